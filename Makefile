@@ -1,0 +1,96 @@
+# capsule: one plain Makefile. Flags per back end come from pkg-config.
+# Targets: all run test bench asan install clean deps
+CC      ?= cc
+BUILD   ?= build
+PREFIX  ?= /usr/local
+DESTDIR ?=
+OPT     ?= -O2 -g
+WERROR  ?= -Werror
+CFLAGS  ?= $(OPT)
+CFLAGS  += -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra -Wpedantic $(WERROR) -Icore -Irender -Iapp
+SAN     ?=
+CFLAGS  += $(SAN)
+LDFLAGS += $(SAN)
+
+PKGS_RENDER := cairo osmesa
+PKGS_APP    := ncursesw inih
+RENDER_CFLAGS = $(shell pkg-config --cflags $(PKGS_RENDER) 2>/dev/null)
+RENDER_LIBS   = $(shell pkg-config --libs $(PKGS_RENDER) 2>/dev/null)
+APP_CFLAGS    = $(shell pkg-config --cflags $(PKGS_APP) 2>/dev/null)
+APP_LIBS      = $(shell pkg-config --libs $(PKGS_APP) 2>/dev/null)
+CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka 2>/dev/null)
+CMOCKA_LIBS   = $(shell pkg-config --libs cmocka 2>/dev/null)
+
+CORE_SRC   := $(wildcard core/*.c)
+RENDER_SRC := $(wildcard render/*.c)
+APP_SRC    := $(wildcard app/*.c)
+TEST_SRC   := $(wildcard tests/test_*.c)
+CORE_OBJ   := $(CORE_SRC:%.c=$(BUILD)/%.o)
+RENDER_OBJ := $(RENDER_SRC:%.c=$(BUILD)/%.o)
+APP_OBJ    := $(APP_SRC:%.c=$(BUILD)/%.o)
+APP_LIB_OBJ := $(filter-out $(BUILD)/app/main.o,$(APP_OBJ))
+TEST_BIN   := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
+LIBS_ALL    = $(APP_LIBS) $(RENDER_LIBS) -lpthread -lm
+
+.PHONY: all run test unit golden e2e bench asan install clean deps
+all: $(BUILD)/.deps $(BUILD)/capsule
+
+$(BUILD)/.deps: scripts/deps.sh
+	@mkdir -p $(BUILD)
+	@scripts/deps.sh
+	@touch $@
+deps:
+	@scripts/deps.sh
+
+$(BUILD)/core/%.o: core/%.c | $(BUILD)/.deps
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -MMD -MP -c $< -o $@
+$(BUILD)/render/%.o: render/%.c | $(BUILD)/.deps
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(RENDER_CFLAGS) -MMD -MP -c $< -o $@
+$(BUILD)/app/%.o: app/%.c | $(BUILD)/.deps
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(APP_CFLAGS) $(RENDER_CFLAGS) -MMD -MP -c $< -o $@
+$(BUILD)/tests/%.o: tests/%.c | $(BUILD)/.deps
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(CMOCKA_CFLAGS) $(APP_CFLAGS) $(RENDER_CFLAGS) -MMD -MP -c $< -o $@
+
+$(BUILD)/libcore.a: $(CORE_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+$(BUILD)/librender.a: $(RENDER_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+$(BUILD)/libapp.a: $(APP_LIB_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(BUILD)/capsule: $(BUILD)/app/main.o $(BUILD)/libapp.a $(BUILD)/librender.a $(BUILD)/libcore.a
+	$(CC) $(LDFLAGS) -o $@ $^ $(LIBS_ALL)
+
+$(BUILD)/tests/%: $(BUILD)/tests/%.o $(BUILD)/libapp.a $(BUILD)/librender.a $(BUILD)/libcore.a
+	$(CC) $(LDFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(LIBS_ALL)
+
+run: all
+	$(BUILD)/capsule tui --preset table1-ps1
+
+# unit tests (cmocka), golden CLI tests, the terminal end-to-end test
+test: all $(TEST_BIN)
+	@scripts/run-tests.sh $(BUILD)
+
+bench: all
+	@scripts/bench.sh $(BUILD)
+
+asan:
+	$(MAKE) BUILD=build-asan OPT="-O1 -g -fno-omit-frame-pointer" \
+	  SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined" test
+
+install: all
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/capsule/presets
+	install -m 755 $(BUILD)/capsule $(DESTDIR)$(PREFIX)/bin/capsule
+	install -m 644 presets/*.ini $(DESTDIR)$(PREFIX)/share/capsule/presets/ 2>/dev/null || true
+
+clean:
+	rm -rf build build-asan
+
+-include $(wildcard $(BUILD)/*/*.d)

@@ -1,0 +1,79 @@
+/*
+ * Runs and what is measured on them (MODEL.md 5): a trajectory sampled on a uniform grid,
+ * and the steady state after a transient: Poincare points at tau = nT, theta range, average
+ * progression per period, stick fraction and the detected period.
+ */
+#ifndef CAPSULE_ANALYSIS_H
+#define CAPSULE_ANALYSIS_H
+
+#include <stddef.h>
+
+#include "params.h"
+#include "sim.h"
+
+#define ANALYSIS_MAX_PERIOD 32
+
+typedef struct run_config {
+    int transient;        /* periods discarded (MODEL.md 5: 100) */
+    int periods;          /* periods recorded (100) */
+    int samples;          /* trajectory samples per period (0: record no trajectory) */
+    int record_transient; /* the trajectory starts at tau = 0 instead of after the transient */
+    sim_options opt;
+} run_config;
+
+/* Defaults: 100 + 100 periods, 100 samples per period, default sim options. */
+void run_config_default(run_config *rc);
+
+typedef struct traj_sample {
+    double tau;
+    double y[4];
+    int phase;      /* enum phase */
+    double N, D, F; /* normal, holding and friction forces (units of m g) */
+    double thdd;    /* theta'' */
+} traj_sample;
+
+typedef struct trajectory {
+    traj_sample *s;
+    size_t n, cap;
+    /* phase switches: tau and new phase */
+    double *ev_tau;
+    int *ev_phase;
+    size_t nev, evcap;
+} trajectory;
+
+void traj_init(trajectory *t);
+void traj_free(trajectory *t);
+
+typedef struct steady_summary {
+    int status;        /* 0, or what stopped the run (status.h) */
+    double status_tau; /* where it stopped */
+    double tau_start, tau_end;
+    double X_start, X_end;
+    double avg_progression; /* (X_end - X_start)/periods, units of l per period */
+    double theta_min, theta_max;
+    double stick_fraction; /* share of recorded time spent stuck */
+    int period;            /* 1..32, or 0 when none is detected */
+    int npoincare;         /* recorded periods */
+    double (*poincare)[4]; /* state at tau = nT for n = transient+1 .. transient+periods */
+    double final_state[4];
+    long steps, rejected, evals, events;
+} steady_summary;
+
+/*
+ * Run from the parameters' initial state (or from y0 when not NULL) for transient + periods
+ * forcing periods; fill out (free with summary_free) and, when traj is not NULL and
+ * rc->samples > 0, the sampled trajectory. Returns out->status.
+ */
+int analysis_run(const capsule_params *p, const run_config *rc, const double *y0,
+                 steady_summary *out, trajectory *traj);
+void summary_free(steady_summary *s);
+
+/* Smallest p in 1..32 for which the points repeat after p periods (within a relative 1e-6
+ * in theta, theta', X'); 0 when none. */
+int analysis_detect_period(const double (*pts)[4], int n);
+
+/* Average progression in cm per period and mean velocity in cm/s (MODEL.md 5). */
+double analysis_cm_per_period(const capsule_params *p, double avg_l);
+double analysis_velocity_cm_s(const capsule_params *p, double avg_l);
+
+#endif

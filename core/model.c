@@ -1,0 +1,110 @@
+/*
+ * MODEL.md 2 in code. The slip accelerations are the closed form of MODEL.md 2.1 (derived
+ * from Eqs. 14-15, not the misprinted Eq. 18); the stuck pendulum is Eq. 20. Friction never
+ * smooths Sign: the phase is passed in and the driver (sim.c) decides it from events.
+ */
+#include "model.h"
+#include "status.h"
+
+#include <math.h>
+
+double model_nu(const capsule_params *p, double dtheta)
+{
+    return dtheta >= 0 ? p->nu_p : p->nu_m;
+}
+
+double model_P(const capsule_params *p, double tau, const double y[4])
+{
+    return sin(y[0]) - p->rho * y[0] - model_nu(p, y[1]) * y[1] + p->h * cos(p->omega * tau);
+}
+
+double model_normal(const capsule_params *p, const double y[4], double thdd)
+{
+    double s = sin(y[0]), c = cos(y[0]);
+    double N = (p->lambda + 1.0) - s * thdd - c * y[1] * y[1];
+    if (p->normal_force == NORMAL_PAPER)
+        N -= (p->rho * y[0] + model_nu(p, y[1]) * y[1]) * s;
+    return N;
+}
+
+int model_eval_phase(const capsule_params *p, double tau, const double y[4], int phase,
+                     model_eval *o)
+{
+    double th = y[0], w = y[1];
+    double s = sin(th), c = cos(th);
+    double P = model_P(p, tau, y);
+    double L1 = p->lambda + 1.0;
+    if (phase == PHASE_STICK && p->friction == FRICTION_EXACT) {
+        o->thdd = P;
+        o->Xdd = 0.0;
+        o->Delta = 1.0;
+        o->N = model_normal(p, y, P);
+        o->D = c * P - s * w * w;
+        o->F = o->D;
+        return CAP_OK;
+    }
+    /* slip in direction sg (sign mode: sg = 0 is frictionless) */
+    double sg = phase > 0 ? 1.0 : phase < 0 ? -1.0 : 0.0;
+    double mus = sg * (phase > 0 ? p->mu_p : p->mu_m);
+    double a = c + mus * s;
+    double Delta = L1 - c * a;
+    if (!(Delta > 0.0))
+        return CAP_DELTA;
+    double num;
+    if (p->normal_force == NORMAL_PAPER) {
+        double tq = p->rho * th + model_nu(p, w) * w;
+        num = a * (s + p->h * cos(p->omega * tau)) - tq * c - (s - mus * c) * w * w - mus * L1;
+    } else {
+        num = a * P - (s - mus * c) * w * w - mus * L1;
+    }
+    o->Xdd = num / Delta;
+    o->thdd = c * o->Xdd + P;
+    o->Delta = Delta;
+    o->N = model_normal(p, y, o->thdd);
+    o->D = c * o->thdd - s * w * w;
+    o->F = mus * o->N;
+    return CAP_OK;
+}
+
+int model_rhs(const capsule_params *p, double tau, const double y[4], int phase, double dydt[4])
+{
+    model_eval e;
+    int st = model_eval_phase(p, tau, y, phase, &e);
+    if (st != CAP_OK)
+        return st;
+    dydt[0] = y[1];
+    dydt[1] = e.thdd;
+    dydt[2] = (phase == PHASE_STICK && p->friction == FRICTION_EXACT) ? 0.0 : y[3];
+    dydt[3] = e.Xdd;
+    return CAP_OK;
+}
+
+void model_stick_margins(const capsule_params *p, double tau, const double y[4], double *lo,
+                         double *hi)
+{
+    double P = model_P(p, tau, y);
+    double N = model_normal(p, y, P);
+    double D = cos(y[0]) * P - sin(y[0]) * y[1] * y[1];
+    *lo = D + p->mu_m * N;
+    *hi = p->mu_p * N - D;
+}
+
+int model_rest_phase(const capsule_params *p, double tau, const double y[4])
+{
+    double lo, hi;
+    model_stick_margins(p, tau, y, &lo, &hi);
+    if (lo >= 0.0 && hi >= 0.0)
+        return PHASE_STICK;
+    return hi < 0.0 ? PHASE_FWD : PHASE_BWD;
+}
+
+double model_energy(const capsule_params *p, const double y[4])
+{
+    return 0.5 * (p->lambda + 1.0) * y[3] * y[3] - y[3] * y[1] * cos(y[0]) + 0.5 * y[1] * y[1] +
+           0.5 * p->rho * y[0] * y[0] + cos(y[0]);
+}
+
+double model_momentum(const capsule_params *p, const double y[4])
+{
+    return (p->lambda + 1.0) * y[3] - y[1] * cos(y[0]);
+}

@@ -1,0 +1,49 @@
+/*
+ * The equations of motion of MODEL.md 2: accelerations in each phase, the normal force N,
+ * the holding force D, the friction F, and the invariants of MODEL.md 3.
+ * State y = (theta, theta', X, X'); primes are d/dtau.
+ */
+#ifndef CAPSULE_MODEL_H
+#define CAPSULE_MODEL_H
+
+#include "params.h"
+
+/* Phase of the capsule: stuck, or slipping forward (+1) / backward (-1). In friction = sign
+ * mode the phase is sign(X') and 0 means "no friction" (the paper's Sign(0) = 0). */
+enum phase { PHASE_BWD = -1, PHASE_STICK = 0, PHASE_FWD = 1 };
+
+/* Forces and accelerations at one instant. */
+typedef struct model_eval {
+    double thdd, Xdd; /* theta'', X'' */
+    double N;         /* normal force, units of m g */
+    double D; /* horizontal force the pendulum puts on the base, D = cos th th'' - sin th th'^2 */
+    double F; /* friction force acting in Eq. 15 */
+    double Delta; /* slip determinant (MODEL.md 2.1); 1 when stuck */
+} model_eval;
+
+/* Pivot damping in effect for this theta' (paper Eq. 6). */
+double model_nu(const capsule_params *p, double dtheta);
+/* P = sin th - rho th - nu th' + h cos(omega tau): theta'' of the stuck pendulum (Eq. 20). */
+double model_P(const capsule_params *p, double tau, const double y[4]);
+/* Normal force for given accelerations (MODEL.md 2, 2.3). */
+double model_normal(const capsule_params *p, const double y[4], double thdd);
+/*
+ * Evaluate accelerations and forces in a phase. For slip phases returns CAP_DELTA when
+ * Delta <= 0. In friction = sign mode, phase 0 is frictionless sliding.
+ */
+int model_eval_phase(const capsule_params *p, double tau, const double y[4], int phase,
+                     model_eval *out);
+/* Right-hand side dy/dtau in a phase; CAP_DELTA as above. */
+int model_rhs(const capsule_params *p, double tau, const double y[4], int phase, double dydt[4]);
+
+/* Stick band margins at X' = 0: lo = D + mu_m N, hi = mu_p N - D (both >= 0 while stuck). */
+void model_stick_margins(const capsule_params *p, double tau, const double y[4], double *lo,
+                         double *hi);
+/* Phase chosen at rest (X' = 0) by the rules of MODEL.md 2.2. */
+int model_rest_phase(const capsule_params *p, double tau, const double y[4]);
+
+/* Energy E and horizontal momentum p (MODEL.md 3). */
+double model_energy(const capsule_params *p, const double y[4]);
+double model_momentum(const capsule_params *p, const double y[4]);
+
+#endif

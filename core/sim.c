@@ -1,0 +1,498 @@
+/*
+ * The driver. Each call of sim_advance_to() takes steps in the current phase, clipped to the
+ * end time (so Poincare samples at tau = nT are exact). After each trial step it evaluates
+ * the phase's event functions at the step end:
+ *
+ *   slip s:    g = s X'                         (X' reaches 0)
+ *   stick:     g = D + mu_m N,  g = mu_p N - D  (D leaves the friction band)
+ *   any phase: g = N                            (lift-off)
+ *
+ * When one turns negative the crossing is bracketed to event_tol, either on the stepper's
+ * dense output or by bisecting the step itself (re-stepping), and the step is retaken to the
+ * far side of the bracket. The new phase follows MODEL.md 2.2. In friction = sign mode there
+ * are no stick events: the right-hand side uses Sign(X') with Sign(0) = 0 as in the paper.
+ */
+#include "sim.h"
+#include "status.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct sim {
+    capsule_params p;
+    sim_options o;
+    double T;
+    double tau, y[4], f[4];
+    int phase;
+    double h; /* next adaptive step */
+    stepper_work w;
+    int status;
+    double status_tau;
+    long steps, rejected, evals, events;
+};
+
+typedef struct rhs_ctx {
+    const capsule_params *p;
+    int phase;
+} rhs_ctx;
+
+static int rhs(void *vctx, double t, const double y[4], double dydt[4])
+{
+    rhs_ctx *c = vctx;
+    int ph = c->phase;
+    if (c->p->friction == FRICTION_SIGN)
+        ph = y[3] > 0 ? PHASE_FWD : y[3] < 0 ? PHASE_BWD : PHASE_STICK;
+    return model_rhs(c->p, t, y, ph, dydt);
+}
+
+void sim_options_default(sim_options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->method = &stepper_dopri5;
+    o->tol = 1e-10;
+    o->event_tol = 1e-12;
+    o->locate = SIM_LOCATE_DENSE;
+}
+
+static void fill_options(sim *s, const sim_options *o)
+{
+    if (o)
+        s->o = *o;
+    else
+        sim_options_default(&s->o);
+    if (!s->o.method)
+        s->o.method = &stepper_dopri5;
+    if (!(s->o.tol > 0))
+        s->o.tol = 1e-10;
+    if (!(s->o.event_tol > 0))
+        s->o.event_tol = 1e-12;
+    s->T = params_period(&s->p);
+    if (!(s->o.dt > 0))
+        s->o.dt = s->T / 1000.0;
+    if (!(s->o.max_step > 0))
+        s->o.max_step = s->T / 10.0;
+}
+
+static int eval_f(sim *s)
+{
+    rhs_ctx c = {&s->p, s->phase};
+    s->evals++;
+    return rhs(&c, s->tau, s->y, s->f);
+}
+
+/* Phase to start in at rest (X' = 0), MODEL.md 2.2. */
+static int decide_rest_phase(const sim *s, double tau, const double y[4])
+{
+    if (s->p.friction == FRICTION_SIGN)
+        return PHASE_STICK;
+    int ph = model_rest_phase(&s->p, tau, y);
+    if (ph != PHASE_STICK) {
+        /* the slip must accelerate the way it goes; if not, stay stuck and let the band
+         * events decide on the next step */
+        model_eval e;
+        if (model_eval_phase(&s->p, tau, y, ph, &e) == CAP_OK && ph * e.Xdd < 0)
+            ph = PHASE_STICK;
+    }
+    return ph;
+}
+
+static int fail(sim *s, int status, double tau)
+{
+    s->status = status;
+    s->status_tau = tau;
+    return status;
+}
+
+static int start(sim *s)
+{
+    s->status = CAP_OK;
+    s->status_tau = 0;
+    if (s->p.friction == FRICTION_SIGN)
+        s->phase = s->y[3] > 0 ? PHASE_FWD : s->y[3] < 0 ? PHASE_BWD : PHASE_STICK;
+    else if (s->y[3] == 0.0)
+        s->phase = decide_rest_phase(s, s->tau, s->y);
+    else
+        s->phase = s->y[3] > 0 ? PHASE_FWD : PHASE_BWD;
+    int st = eval_f(s);
+    if (st)
+        return fail(s, st, s->tau);
+    model_eval e;
+    model_eval_phase(&s->p, s->tau, s->y, s->phase, &e);
+    if (!(e.N > 0))
+        return fail(s, CAP_LIFTOFF, s->tau);
+    return CAP_OK;
+}
+
+void sim_reset(sim *s)
+{
+    double y[4] = {s->p.theta0, s->p.dtheta0, s->p.X0, s->p.dX0};
+    s->steps = s->rejected = s->evals = s->events = 0;
+    s->w.evals = 0;
+    sim_set_state(s, 0.0, y);
+}
+
+void sim_set_state(sim *s, double tau, const double y[4])
+{
+    s->tau = tau;
+    memcpy(s->y, y, sizeof s->y);
+    s->h = s->o.method->adaptive ? fmin(s->o.max_step, 1e-3 * s->T) : s->o.dt;
+    start(s);
+}
+
+sim *sim_new(const capsule_params *p, const sim_options *o)
+{
+    char err[160];
+    if (params_validate(p, err, sizeof err) != CAP_OK)
+        return NULL;
+    sim *s = calloc(1, sizeof *s);
+    if (!s)
+        return NULL;
+    s->p = *p;
+    fill_options(s, o);
+    sim_reset(s);
+    return s;
+}
+
+void sim_free(sim *s)
+{
+    free(s);
+}
+
+int sim_set_params(sim *s, const capsule_params *p)
+{
+    char err[160];
+    if (params_validate(p, err, sizeof err) != CAP_OK)
+        return CAP_EINVAL;
+    s->p = *p;
+    double dt = s->o.dt;
+    fill_options(s, &s->o);
+    s->o.dt = dt;
+    if (s->phase == PHASE_STICK && s->p.friction == FRICTION_EXACT)
+        s->phase = decide_rest_phase(s, s->tau, s->y);
+    else if (s->p.friction == FRICTION_SIGN)
+        s->phase = s->y[3] > 0 ? PHASE_FWD : s->y[3] < 0 ? PHASE_BWD : PHASE_STICK;
+    else if (s->y[3] == 0.0)
+        s->phase = decide_rest_phase(s, s->tau, s->y);
+    s->status = CAP_OK;
+    int st = eval_f(s);
+    return st ? fail(s, st, s->tau) : CAP_OK;
+}
+
+int sim_set_options(sim *s, const sim_options *o)
+{
+    if (!o || !o->method)
+        return CAP_EINVAL;
+    fill_options(s, o);
+    s->h = s->o.method->adaptive ? fmin(s->o.max_step, 1e-3 * s->T) : s->o.dt;
+    return CAP_OK;
+}
+
+/* Event functions of the current phase at (t, y). Returns how many; g[0] is always N. */
+enum { EV_N = 0, EV_SLIP = 1, EV_LO = 1, EV_HI = 2 };
+static int events_eval(const sim *s, int phase, double t, const double y[4], double g[3])
+{
+    model_eval e;
+    model_eval_phase(&s->p, t, y, phase, &e);
+    g[EV_N] = e.N;
+    if (s->p.friction == FRICTION_SIGN)
+        return 1;
+    if (phase == PHASE_STICK) {
+        g[EV_LO] = e.D + s->p.mu_m * e.N;
+        g[EV_HI] = s->p.mu_p * e.N - e.D;
+        return 3;
+    }
+    g[EV_SLIP] = phase * y[3];
+    return 2;
+}
+
+static int triggered(int j, double g0, double g1)
+{
+    (void)j;
+    return g1 < 0.0 || (g1 == 0.0 && g0 > 0.0);
+}
+
+/* Retake the step from the current state with length dt into y1 (w keeps it for dense). */
+static int restep(sim *s, double dt, double y1[4])
+{
+    rhs_ctx c = {&s->p, s->phase};
+    double err[4];
+    long before = s->w.evals;
+    int st = s->o.method->step(&s->w, rhs, &c, s->tau, s->y, s->f, dt, y1, err);
+    s->evals += s->w.evals - before;
+    return st;
+}
+
+static void dense_in(const sim *s, double u, double y[4])
+{
+    if (s->o.method->dense)
+        s->o.method->dense(&s->w, u, y);
+    else
+        stepper_hermite(&s->w, u, y);
+}
+
+/* Value of event j at fraction u of the step dt (dense or by re-stepping). */
+static int event_at(sim *s, int j, double dt, double u, stepper_work *keep, double *gval)
+{
+    double y[4], g[3];
+    if (s->o.locate == SIM_LOCATE_DENSE) {
+        s->w = *keep;
+        dense_in(s, u, y);
+    } else {
+        int st = restep(s, u * dt, y);
+        if (st)
+            return st;
+    }
+    events_eval(s, s->phase, s->tau + u * dt, y, g);
+    *gval = g[j];
+    return CAP_OK;
+}
+
+/* Bracket the first crossing of event j in (0, 1] of the step; returns the far end b. */
+static int locate(sim *s, int j, double dt, double g0, double g1, double *ub)
+{
+    stepper_work keep = s->w;
+    double a = 0.0, b = 1.0, ga = g0, gb = g1;
+    double tol = s->o.event_tol / dt;
+    int side = 0;
+    for (int it = 0; it < 200 && (b - a) > tol; it++) {
+        /* Illinois-modified regula falsi, falling back to bisection */
+        double m = (ga > 0 && gb < 0 && ga - gb > 0) ? b - gb * (b - a) / (gb - ga) : 0.5 * (a + b);
+        if (!(m > a + 0.25 * tol && m < b - 0.25 * tol) || it % 4 == 3)
+            m = 0.5 * (a + b);
+        double gm;
+        int st = event_at(s, j, dt, m, &keep, &gm);
+        if (st) {
+            s->w = keep;
+            return st;
+        }
+        if (triggered(j, ga, gm)) {
+            b = m;
+            gb = gm;
+            if (side == -1)
+                ga *= 0.5;
+            side = -1;
+        } else {
+            a = m;
+            ga = gm;
+            if (side == 1)
+                gb *= 0.5;
+            side = 1;
+        }
+    }
+    s->w = keep;
+    *ub = b;
+    return CAP_OK;
+}
+
+static int finite4(const double y[4])
+{
+    return isfinite(y[0]) && isfinite(y[1]) && isfinite(y[2]) && isfinite(y[3]);
+}
+
+static double err_norm(const sim *s, const double y0[4], const double y1[4], const double e[4])
+{
+    double sum = 0.0;
+    for (int i = 0; i < 4; i++) {
+        double sc = s->o.tol + s->o.tol * fmax(fabs(y0[i]), fabs(y1[i]));
+        double r = e[i] / sc;
+        sum += r * r;
+    }
+    return sqrt(sum / 4.0);
+}
+
+/* Switch phase after an event of kind j at the current state. */
+static int switch_phase(sim *s, int j, const sim_observer *obs)
+{
+    int from = s->phase, to;
+    if (j == EV_N)
+        return fail(s, CAP_LIFTOFF, s->tau);
+    if (from == PHASE_STICK) {
+        to = j == EV_HI ? PHASE_FWD : PHASE_BWD;
+    } else {
+        s->y[3] = 0.0;
+        to = decide_rest_phase(s, s->tau, s->y);
+    }
+    s->phase = to;
+    s->events++;
+    int st = eval_f(s);
+    if (st)
+        return fail(s, st, s->tau);
+    if (obs && obs->on_event && obs->on_event(obs->user, s, s->tau, from, to))
+        return fail(s, CAP_CANCELLED, s->tau);
+    return CAP_OK;
+}
+
+int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
+{
+    const stepper_type *m = s->o.method;
+    rhs_ctx c = {&s->p, s->phase};
+    int stalls = 0;
+    if (s->status)
+        return s->status;
+    while (s->tau < tau_end) {
+        double rem = tau_end - s->tau;
+        double dt = m->adaptive ? fmin(s->h, s->o.max_step) : s->o.dt;
+        int clipped = 0;
+        if (dt >= rem * (1.0 - 1e-12) || rem - dt < 1e-9 * dt) {
+            dt = rem;
+            clipped = 1;
+        }
+        double y1[4], err[4];
+        c.phase = s->phase;
+        long before = s->w.evals;
+        int st = m->step(&s->w, rhs, &c, s->tau, s->y, s->f, dt, y1, err);
+        s->evals += s->w.evals - before;
+        if (st == CAP_DELTA && m->adaptive && dt > 1e-9 * s->T) {
+            s->h = 0.25 * dt;
+            s->rejected++;
+            continue;
+        }
+        if (st)
+            return fail(s, st, s->tau);
+        if (!finite4(y1)) {
+            if (m->adaptive && dt > 1e-9 * s->T) {
+                s->h = 0.25 * dt;
+                s->rejected++;
+                continue;
+            }
+            return fail(s, CAP_NONFINITE, s->tau + dt);
+        }
+        if (m->adaptive) {
+            double en = err_norm(s, s->y, y1, err);
+            double fac = en > 0 ? 0.9 * pow(en, -0.2) : 5.0;
+            fac = fmin(5.0, fmax(0.2, fac));
+            if (en > 1.0) {
+                s->rejected++;
+                s->h = dt * fmin(1.0, fac);
+                if (s->h < 1e-14 * s->T) {
+                    if (s->p.friction != FRICTION_SIGN)
+                        return fail(s, CAP_STEPSIZE, s->tau);
+                } else {
+                    continue;
+                }
+            } else {
+                double hn = dt * fac;
+                s->h = clipped ? fmax(hn, s->h) : hn;
+            }
+        }
+        if (!s->w.f1_valid) {
+            s->evals++;
+            st = rhs(&c, s->tau + dt, y1, s->w.f1);
+            if (st)
+                return fail(s, st, s->tau + dt);
+        }
+        /* events */
+        double g0[3], g1[3];
+        int ne = events_eval(s, s->phase, s->tau, s->y, g0);
+        events_eval(s, s->phase, s->tau + dt, y1, g1);
+        int first = -1;
+        double ufirst = 2.0;
+        for (int j = 0; j < ne; j++) {
+            if (!triggered(j, g0[j], g1[j]))
+                continue;
+            double ub;
+            st = locate(s, j, dt, g0[j], g1[j], &ub);
+            if (st)
+                return fail(s, st, s->tau);
+            if (ub < ufirst) {
+                ufirst = ub;
+                first = j;
+            }
+        }
+        if (first >= 0) {
+            double dte = ufirst * dt;
+            double ye[4];
+            st = restep(s, dte, ye);
+            if (st)
+                return fail(s, st, s->tau);
+            if (!s->w.f1_valid) {
+                s->evals++;
+                rhs(&c, s->tau + dte, ye, s->w.f1);
+            }
+            double t0 = s->tau;
+            s->tau = t0 + dte;
+            memcpy(s->y, ye, sizeof ye);
+            s->steps++;
+            if (obs && obs->on_step && obs->on_step(obs->user, s, t0, s->tau))
+                return fail(s, CAP_CANCELLED, s->tau);
+            st = switch_phase(s, first, obs);
+            if (st)
+                return st;
+            if (dte < 1e-9) {
+                if (++stalls > 64)
+                    return fail(s, CAP_STEPSIZE, s->tau);
+            } else {
+                stalls = 0;
+            }
+            continue;
+        }
+        double t0 = s->tau;
+        s->tau = clipped ? tau_end : t0 + dt;
+        memcpy(s->y, y1, sizeof y1);
+        memcpy(s->f, s->w.f1, sizeof s->f);
+        s->steps++;
+        stalls = 0;
+        if (obs && obs->on_step && obs->on_step(obs->user, s, t0, s->tau))
+            return fail(s, CAP_CANCELLED, s->tau);
+    }
+    return CAP_OK;
+}
+
+double sim_tau(const sim *s)
+{
+    return s->tau;
+}
+void sim_state(const sim *s, double y[4])
+{
+    memcpy(y, s->y, sizeof s->y);
+}
+int sim_phase(const sim *s)
+{
+    return s->phase;
+}
+int sim_status(const sim *s)
+{
+    return s->status;
+}
+double sim_status_tau(const sim *s)
+{
+    return s->status_tau;
+}
+const capsule_params *sim_params(const sim *s)
+{
+    return &s->p;
+}
+const sim_options *sim_opts(const sim *s)
+{
+    return &s->o;
+}
+void sim_dense(const sim *s, double t, double y[4])
+{
+    double u = s->w.dt > 0 ? (t - s->w.t0) / s->w.dt : 0.0;
+    if (u <= 0.0) {
+        memcpy(y, s->w.y0, sizeof s->w.y0);
+        return;
+    }
+    if (u >= 1.0) {
+        memcpy(y, s->w.y1, sizeof s->w.y1);
+        return;
+    }
+    dense_in(s, u, y);
+}
+long sim_steps(const sim *s)
+{
+    return s->steps;
+}
+long sim_rejected(const sim *s)
+{
+    return s->rejected;
+}
+long sim_evals(const sim *s)
+{
+    return s->evals;
+}
+long sim_events(const sim *s)
+{
+    return s->events;
+}

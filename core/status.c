@@ -1,0 +1,25 @@
+/* Human-readable names for the core status codes. */
+#include "status.h"
+
+const char *cap_status_str(int status)
+{
+    switch (status) {
+    case CAP_OK:
+        return "ok";
+    case CAP_EINVAL:
+        return "invalid argument";
+    case CAP_ENOMEM:
+        return "out of memory";
+    case CAP_LIFTOFF:
+        return "normal force N <= 0 (the capsule would lift off)";
+    case CAP_DELTA:
+        return "slip determinant Delta <= 0";
+    case CAP_NONFINITE:
+        return "state became non-finite (diverged)";
+    case CAP_STEPSIZE:
+        return "step size fell below its floor";
+    case CAP_CANCELLED:
+        return "cancelled";
+    }
+    return "unknown status";
+}

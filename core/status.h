@@ -1,0 +1,19 @@
+/* Status codes shared by every core module: 0 is success, the rest name what went wrong. */
+#ifndef CAPSULE_STATUS_H
+#define CAPSULE_STATUS_H
+
+enum cap_status {
+    CAP_OK = 0,
+    CAP_EINVAL,    /* an argument or parameter is out of range */
+    CAP_ENOMEM,    /* allocation failed */
+    CAP_LIFTOFF,   /* normal force N <= 0: the capsule would leave the ground */
+    CAP_DELTA,     /* the slip determinant Delta (MODEL.md 2.1) vanished */
+    CAP_NONFINITE, /* the state became NaN or infinite */
+    CAP_STEPSIZE,  /* the adaptive step fell below its floor */
+    CAP_CANCELLED  /* a caller-supplied callback asked to stop */
+};
+
+/* A short English phrase for a status ("normal force vanished (lift-off)"). */
+const char *cap_status_str(int status);
+
+#endif

@@ -1,0 +1,34 @@
+/* The registry of steppers, and the cubic Hermite dense output used by those without their
+ * own continuous extension. */
+#include "stepper.h"
+
+#include <string.h>
+
+static const stepper_type *const registry[] = {&stepper_dopri5, &stepper_rk4,
+                                               &stepper_euler_cromer};
+
+size_t stepper_count(void)
+{
+    return sizeof registry / sizeof registry[0];
+}
+
+const stepper_type *stepper_at(size_t i)
+{
+    return i < stepper_count() ? registry[i] : NULL;
+}
+
+const stepper_type *stepper_find(const char *name)
+{
+    for (size_t i = 0; i < stepper_count(); i++)
+        if (strcmp(registry[i]->name, name) == 0)
+            return registry[i];
+    return NULL;
+}
+
+void stepper_hermite(const stepper_work *w, double u, double y[STEPPER_DIM])
+{
+    double u2 = u * u, u3 = u2 * u;
+    double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
+    for (int i = 0; i < STEPPER_DIM; i++)
+        y[i] = h00 * w->y0[i] + h10 * w->dt * w->f0[i] + h01 * w->y1[i] + h11 * w->dt * w->f1[i];
+}

@@ -1,0 +1,87 @@
+/*
+ * Dormand-Prince 5(4) with the FSAL property and Shampine's 4th-order continuous extension
+ * (Hairer, Norsett, Wanner, Solving ODEs I, DOPRI5). Seven stages, six new evaluations a step.
+ */
+#include "stepper.h"
+
+#define N STEPPER_DIM
+
+static const double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+static const double a21 = 1.0 / 5;
+static const double a31 = 3.0 / 40, a32 = 9.0 / 40;
+static const double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+static const double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
+                    a54 = -212.0 / 729;
+static const double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                    a65 = -5103.0 / 18656;
+static const double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192, a75 = -2187.0 / 6784,
+                    a76 = 11.0 / 84;
+static const double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                    e6 = 22.0 / 525, e7 = -1.0 / 40;
+static const double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
+                    d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
+                    d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+
+static int step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double y[N],
+                const double f0[N], double h, double y1[N], double err[N])
+{
+    double(*k)[N] = w->k, yt[N];
+    int st, i;
+    for (i = 0; i < N; i++) {
+        k[0][i] = f0[i];
+        yt[i] = y[i] + h * a21 * f0[i];
+    }
+    if ((st = f(ctx, t + c2 * h, yt, k[1])))
+        return st;
+    for (i = 0; i < N; i++)
+        yt[i] = y[i] + h * (a31 * k[0][i] + a32 * k[1][i]);
+    if ((st = f(ctx, t + c3 * h, yt, k[2])))
+        return st;
+    for (i = 0; i < N; i++)
+        yt[i] = y[i] + h * (a41 * k[0][i] + a42 * k[1][i] + a43 * k[2][i]);
+    if ((st = f(ctx, t + c4 * h, yt, k[3])))
+        return st;
+    for (i = 0; i < N; i++)
+        yt[i] = y[i] + h * (a51 * k[0][i] + a52 * k[1][i] + a53 * k[2][i] + a54 * k[3][i]);
+    if ((st = f(ctx, t + c5 * h, yt, k[4])))
+        return st;
+    for (i = 0; i < N; i++)
+        yt[i] = y[i] +
+                h * (a61 * k[0][i] + a62 * k[1][i] + a63 * k[2][i] + a64 * k[3][i] + a65 * k[4][i]);
+    if ((st = f(ctx, t + h, yt, k[5])))
+        return st;
+    for (i = 0; i < N; i++)
+        y1[i] = y[i] +
+                h * (a71 * k[0][i] + a73 * k[2][i] + a74 * k[3][i] + a75 * k[4][i] + a76 * k[5][i]);
+    if ((st = f(ctx, t + h, y1, k[6])))
+        return st;
+    w->evals += 6;
+    for (i = 0; i < N; i++) {
+        err[i] = h * (e1 * k[0][i] + e3 * k[2][i] + e4 * k[3][i] + e5 * k[4][i] + e6 * k[5][i] +
+                      e7 * k[6][i]);
+        w->y0[i] = y[i];
+        w->y1[i] = y1[i];
+        w->f0[i] = f0[i];
+        w->f1[i] = k[6][i];
+    }
+    w->t0 = t;
+    w->dt = h;
+    w->f1_valid = 1;
+    return 0;
+}
+
+static void dense(const stepper_work *w, double u, double y[N])
+{
+    double h = w->dt, u1 = 1.0 - u;
+    for (int i = 0; i < N; i++) {
+        double ydiff = w->y1[i] - w->y0[i];
+        double bspl = h * w->f0[i] - ydiff;
+        double r4 = ydiff - h * w->f1[i] - bspl;
+        double r5 = h * (d1 * w->k[0][i] + d3 * w->k[2][i] + d4 * w->k[3][i] + d5 * w->k[4][i] +
+                         d6 * w->k[5][i] + d7 * w->k[6][i]);
+        y[i] = w->y0[i] + u * (ydiff + u1 * (bspl + u * (r4 + u1 * r5)));
+    }
+}
+
+const stepper_type stepper_dopri5 = {
+    "dopri5", "Dormand-Prince 5(4), adaptive, 4th-order dense output (default)", 5, 1, step, dense};

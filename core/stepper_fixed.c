@@ -1,0 +1,74 @@
+/*
+ * Fixed-step methods kept for comparison with the paper: classical RK4 (paper Sect. 4.3)
+ * and Euler-Cromer (semi-implicit Euler, paper Sect. 3): velocities are advanced with the
+ * accelerations at the start of the step, positions with the new velocities.
+ * Neither has an error estimate; dense output is cubic Hermite.
+ */
+#include "stepper.h"
+
+#define N STEPPER_DIM
+
+static void keep(stepper_work *w, double t, const double y[N], const double f0[N], double h,
+                 const double y1[N])
+{
+    for (int i = 0; i < N; i++) {
+        w->y0[i] = y[i];
+        w->y1[i] = y1[i];
+        w->f0[i] = f0[i];
+    }
+    w->t0 = t;
+    w->dt = h;
+    w->f1_valid = 0;
+}
+
+static int rk4_step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double y[N],
+                    const double f0[N], double h, double y1[N], double err[N])
+{
+    double k2[N], k3[N], k4[N], yt[N];
+    int st, i;
+    for (i = 0; i < N; i++)
+        yt[i] = y[i] + 0.5 * h * f0[i];
+    if ((st = f(ctx, t + 0.5 * h, yt, k2)))
+        return st;
+    for (i = 0; i < N; i++)
+        yt[i] = y[i] + 0.5 * h * k2[i];
+    if ((st = f(ctx, t + 0.5 * h, yt, k3)))
+        return st;
+    for (i = 0; i < N; i++)
+        yt[i] = y[i] + h * k3[i];
+    if ((st = f(ctx, t + h, yt, k4)))
+        return st;
+    w->evals += 3;
+    for (i = 0; i < N; i++) {
+        y1[i] = y[i] + h / 6.0 * (f0[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        err[i] = 0.0;
+    }
+    keep(w, t, y, f0, h, y1);
+    return 0;
+}
+
+static int ec_step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double y[N],
+                   const double f0[N], double h, double y1[N], double err[N])
+{
+    (void)f;
+    (void)ctx;
+    /* y = (theta, theta', X, X'): indices 1, 3 are velocities, 0, 2 positions */
+    y1[1] = y[1] + h * f0[1];
+    y1[3] = y[3] + h * f0[3];
+    y1[0] = y[0] + h * y1[1];
+    y1[2] = y[2] + h * y1[3]; /* stuck: X'' = 0 and X' = 0, so X stays */
+    for (int i = 0; i < N; i++)
+        err[i] = 0.0;
+    keep(w, t, y, f0, h, y1);
+    return 0;
+}
+
+const stepper_type stepper_rk4 = {
+    "rk4", "classical Runge-Kutta 4, fixed step (paper Sect. 4.3)", 4, 0, rk4_step, NULL};
+const stepper_type stepper_euler_cromer = {
+    "euler-cromer",
+    "semi-implicit Euler, fixed step, 1st order (paper Sect. 3)",
+    1,
+    0,
+    ec_step,
+    NULL};

@@ -1,0 +1,172 @@
+/*
+ * The sweep engine. Points are laid out in one array (upward pass, then downward pass). In
+ * fresh mode every point is an independent run and worker threads take the next undone index
+ * from an atomic counter; in follow mode each pass is one chain run in order, and the two
+ * passes run on two threads. Each point's numbers depend only on its own inputs, so the
+ * result is bit-identical whatever the thread count. C11 threads keep core free of POSIX.
+ */
+#include "sweep.h"
+#include "status.h"
+
+#include <math.h>
+#include <stdatomic.h>
+#include <stdlib.h>
+#include <string.h>
+#include <threads.h>
+
+double sweep_value(double from, double to, int steps, int i)
+{
+    if (steps <= 1 || i <= 0)
+        return from;
+    if (i >= steps - 1)
+        return to;
+    return from + (to - from) * ((double)i / (double)(steps - 1));
+}
+
+typedef struct job {
+    const capsule_params *base;
+    const sweep_config *c;
+    sweep_result *r;
+    sweep_progress cb;
+    void *user;
+    atomic_size_t next;
+    atomic_int cancel;
+    size_t done;
+    mtx_t lock;
+    int status;
+} job;
+
+static void run_point(job *j, size_t i, const double *y0)
+{
+    sweep_point *pt = &j->r->pts[i];
+    capsule_params p = *j->base;
+    steady_summary s;
+    if (params_set(&p, j->c->param, pt->value) != CAP_OK) {
+        pt->status = CAP_EINVAL;
+    } else {
+        analysis_run(&p, &j->c->run, y0, &s, NULL);
+        pt->status = s.status;
+        pt->status_tau = s.status_tau;
+        pt->avg_progression = s.avg_progression;
+        pt->theta_min = s.theta_min;
+        pt->theta_max = s.theta_max;
+        pt->stick_fraction = s.stick_fraction;
+        pt->period = s.period;
+        pt->npoincare = s.npoincare;
+        memcpy(pt->final_state, s.final_state, sizeof pt->final_state);
+        pt->theta_poincare = malloc((size_t)(s.npoincare > 0 ? s.npoincare : 1) * sizeof(double));
+        if (pt->theta_poincare)
+            for (int k = 0; k < s.npoincare; k++)
+                pt->theta_poincare[k] = s.poincare[k][0];
+        else
+            pt->npoincare = 0;
+        summary_free(&s);
+    }
+    pt->done = 1;
+    mtx_lock(&j->lock);
+    j->done++;
+    if (j->cb && j->cb(j->user, j->r, i, j->done, j->r->n))
+        atomic_store(&j->cancel, 1);
+    mtx_unlock(&j->lock);
+}
+
+static int fresh_worker(void *arg)
+{
+    job *j = arg;
+    for (;;) {
+        if (atomic_load(&j->cancel))
+            break;
+        size_t i = atomic_fetch_add(&j->next, 1);
+        if (i >= j->r->n)
+            break;
+        run_point(j, i, NULL);
+    }
+    return 0;
+}
+
+typedef struct chain {
+    job *j;
+    size_t first, count;
+} chain;
+
+static int chain_worker(void *arg)
+{
+    chain *ch = arg;
+    const double *prev = NULL;
+    for (size_t k = 0; k < ch->count; k++) {
+        if (atomic_load(&ch->j->cancel))
+            break;
+        size_t i = ch->first + k;
+        run_point(ch->j, i, prev);
+        sweep_point *pt = &ch->j->r->pts[i];
+        /* a failed run hands no state on: the next value starts fresh */
+        prev = pt->status == CAP_OK ? pt->final_state : NULL;
+    }
+    return 0;
+}
+
+int sweep_run(const capsule_params *base, const sweep_config *c, sweep_result *out,
+              sweep_progress cb, void *user)
+{
+    memset(out, 0, sizeof *out);
+    if (c->steps < 1 || c->threads < 1 || c->direction < SWEEP_UP || c->direction > SWEEP_BOTH ||
+        !params_info((size_t)c->param) || !isfinite(c->from) || !isfinite(c->to))
+        return CAP_EINVAL;
+    size_t n = (size_t)c->steps, total = n * (c->direction == SWEEP_BOTH ? 2 : 1);
+    out->pts = calloc(total, sizeof *out->pts);
+    if (!out->pts)
+        return CAP_ENOMEM;
+    out->n = total;
+    size_t k = 0;
+    if (c->direction & SWEEP_UP)
+        for (size_t i = 0; i < n; i++, k++) {
+            out->pts[k].value = sweep_value(c->from, c->to, c->steps, (int)i);
+            out->pts[k].dir = 1;
+        }
+    if (c->direction & SWEEP_DOWN)
+        for (size_t i = 0; i < n; i++, k++) {
+            out->pts[k].value = sweep_value(c->from, c->to, c->steps, (int)(n - 1 - i));
+            out->pts[k].dir = -1;
+        }
+    job j = {.base = base, .c = c, .r = out, .cb = cb, .user = user};
+    atomic_init(&j.next, 0);
+    atomic_init(&j.cancel, 0);
+    if (mtx_init(&j.lock, mtx_plain) != thrd_success)
+        return CAP_ENOMEM;
+    if (c->ic == SWEEP_FRESH) {
+        int nt = c->threads;
+        if ((size_t)nt > total)
+            nt = (int)total;
+        thrd_t *th = calloc((size_t)nt, sizeof *th);
+        int started = 0;
+        for (int t = 1; th && t < nt; t++, started++)
+            if (thrd_create(&th[t], fresh_worker, &j) != thrd_success)
+                break;
+        fresh_worker(&j);
+        for (int t = 1; t <= started; t++)
+            thrd_join(th[t], NULL);
+        free(th);
+    } else {
+        chain up = {&j, 0, (c->direction & SWEEP_UP) ? n : 0};
+        chain down = {&j, up.count, (c->direction & SWEEP_DOWN) ? n : 0};
+        thrd_t t;
+        int two = c->threads > 1 && up.count && down.count &&
+                  thrd_create(&t, chain_worker, &down) == thrd_success;
+        chain_worker(&up);
+        if (two)
+            thrd_join(t, NULL);
+        else if (down.count)
+            chain_worker(&down);
+    }
+    mtx_destroy(&j.lock);
+    return atomic_load(&j.cancel) ? CAP_CANCELLED : CAP_OK;
+}
+
+void sweep_result_free(sweep_result *r)
+{
+    for (size_t i = 0; i < r->n; i++)
+        free(r->pts[i].theta_poincare);
+    free(r->pts);
+    r->pts = NULL;
+    r->n = 0;
+}

@@ -1,0 +1,57 @@
+/*
+ * Parameter sweeps: N evenly spaced values of one parameter (both ends included), each run
+ * to its steady state. Fresh initial states (independent runs, spread over threads) or
+ * following the attractor (each value starts from the previous value's final state), upward,
+ * downward or both so hysteresis shows. Results do not depend on the thread count.
+ */
+#ifndef CAPSULE_SWEEP_H
+#define CAPSULE_SWEEP_H
+
+#include <stddef.h>
+
+#include "analysis.h"
+#include "params.h"
+
+enum sweep_ic { SWEEP_FRESH = 0, SWEEP_FOLLOW = 1 };
+enum sweep_dir { SWEEP_UP = 1, SWEEP_DOWN = 2, SWEEP_BOTH = 3 };
+
+typedef struct sweep_config {
+    int param; /* index in the parameter table */
+    double from, to;
+    int steps;     /* number of values, >= 1 */
+    int ic;        /* enum sweep_ic */
+    int direction; /* enum sweep_dir */
+    int threads;   /* >= 1 */
+    run_config run;
+} sweep_config;
+
+typedef struct sweep_point {
+    double value;
+    int dir; /* +1 computed on the upward pass, -1 on the downward pass */
+    int status;
+    double status_tau;
+    double avg_progression, theta_min, theta_max, stick_fraction;
+    int period;
+    int npoincare;
+    double *theta_poincare; /* theta at each recorded tau = nT */
+    double final_state[4];
+    int done;
+} sweep_point;
+
+typedef struct sweep_result {
+    sweep_point *pts; /* upward values ascending, then downward values descending */
+    size_t n;
+} sweep_result;
+
+/* Called (serialised) after point `index` is finished; return non-zero to cancel. */
+typedef int (*sweep_progress)(void *user, const sweep_result *r, size_t index, size_t done,
+                              size_t total);
+
+/* Value i of n from `from` to `to`, ends exact. */
+double sweep_value(double from, double to, int steps, int i);
+/* Run the sweep; out is filled even on cancel (points not done have done = 0). */
+int sweep_run(const capsule_params *base, const sweep_config *c, sweep_result *out,
+              sweep_progress cb, void *user);
+void sweep_result_free(sweep_result *r);
+
+#endif
