@@ -1,0 +1,70 @@
+/*
+ * Shared command-line handling for the capsule subcommands: the run options every command
+ * takes (--preset, --set, --transient, --periods, --method, --tol, --dt, --locate), the sweep
+ * options, number parsing with errors that name the input, and the exit codes.
+ */
+#ifndef CAPSULE_CLI_H
+#define CAPSULE_CLI_H
+
+#include <stdio.h>
+
+#include "analysis.h"
+#include "params.h"
+#include "preset.h"
+#include "sweep.h"
+
+enum { EXIT_OK = 0, EXIT_FAIL = 1, EXIT_USAGE = 2 };
+
+/* Everything the run options set. */
+typedef struct cli_run {
+    capsule_params p;
+    run_config rc;
+    preset ps;           /* the loaded preset (defaults when none was given) */
+    int have_preset;
+    /* sweep options (used by commands that sweep) */
+    sweep_config sw;
+    int have_sweep_param;
+} cli_run;
+
+/* Defaults: Table 1 PS1, 100 + 100 periods, dopri5 at 1e-10, threads = cores. */
+void cli_run_init(cli_run *r);
+void cli_run_free(cli_run *r);
+
+/*
+ * If argv[*i] is a run option, consume it (and its value, advancing *i) and return 1; return 0
+ * if it is not one; print a one-line error and return -1 if it is malformed.
+ * Run options: --preset NAME|FILE, --set name=value, --transient N, --periods N,
+ * --method NAME, --tol X, --dt X, --locate dense|bisect, --samples N.
+ */
+int cli_run_option(int argc, char **argv, int *i, cli_run *r);
+/*
+ * Sweep options: --param NAME, --from A, --to B, --steps N, --ic fresh|follow,
+ * --direction up|down|both, --threads N. Same return convention.
+ */
+int cli_sweep_option(int argc, char **argv, int *i, cli_run *r);
+/* After parsing: check the sweep options are complete (--param, --from, --to, --steps). */
+int cli_sweep_check(cli_run *r);
+
+/* Help text for the run options and the sweep options. */
+void cli_run_help(FILE *f);
+void cli_sweep_help(FILE *f);
+
+/* Parse numbers; on error print "capsule: OPT: 'TEXT' is not ..." and return -1. */
+int cli_double(const char *opt, const char *text, double *v);
+int cli_int(const char *opt, const char *text, long lo, long hi, int *v);
+/* The value after option argv[*i], or NULL with an error printed. */
+const char *cli_value(int argc, char **argv, int *i);
+
+/* Print "capsule: " + message + newline on stderr. */
+void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+/* Number of online processors (>= 1). */
+int cli_cores(void);
+
+/* Write a JSON string (with quotes and escapes) / number (%.17g, null if non-finite). */
+void json_string(FILE *f, const char *s);
+void json_number(FILE *f, double v);
+/* Write the parameters as a JSON object (dimensionless, physical and dimensional ones). */
+void json_params(FILE *f, const capsule_params *p);
+
+#endif

@@ -1,0 +1,9 @@
+/* The capsule subcommands: each lives in app/cmd_<name>.c (or app/<name>.c) and takes the
+ * arguments after the subcommand name (argv[0] is the subcommand). Returns the exit code. */
+#ifndef CAPSULE_COMMANDS_H
+#define CAPSULE_COMMANDS_H
+
+int cmd_run(int argc, char **argv);
+int cmd_sweep(int argc, char **argv);
+
+#endif
