@@ -19,12 +19,25 @@ enum { EXIT_OK = 0, EXIT_FAIL = 1, EXIT_USAGE = 2 };
 typedef struct cli_run {
     capsule_params p;
     run_config rc;
-    preset ps;           /* the loaded preset (defaults when none was given) */
+    preset ps; /* the loaded preset (defaults when none was given) */
     int have_preset;
     /* sweep options (used by commands that sweep) */
     sweep_config sw;
     int have_sweep_param;
+    /* --set assignments, applied on top of the preset by cli_run_finish() */
+    char **sets;
+    int nsets;
+    int given_sweep_ic, given_sweep_dir;
+    unsigned given; /* CLI_GIVEN_* bits: options given on the command line */
 } cli_run;
+
+enum {
+    CLI_GIVEN_METHOD = 1u << 0,
+    CLI_GIVEN_TOL = 1u << 1,
+    CLI_GIVEN_DT = 1u << 2,
+    CLI_GIVEN_TRANSIENT = 1u << 3,
+    CLI_GIVEN_PERIODS = 1u << 4
+};
 
 /* Defaults: Table 1 PS1, 100 + 100 periods, dopri5 at 1e-10, threads = cores. */
 void cli_run_init(cli_run *r);
@@ -45,6 +58,12 @@ int cli_sweep_option(int argc, char **argv, int *i, cli_run *r);
 /* After parsing: check the sweep options are complete (--param, --from, --to, --steps). */
 int cli_sweep_check(cli_run *r);
 
+/*
+ * After all options are parsed: apply the preset (if any), then every --set in order, and
+ * check the result. Prints an error and returns -1 on failure.
+ */
+int cli_run_finish(cli_run *r);
+
 /* Help text for the run options and the sweep options. */
 void cli_run_help(FILE *f);
 void cli_sweep_help(FILE *f);
@@ -57,6 +76,14 @@ const char *cli_value(int argc, char **argv, int *i);
 
 /* Print "capsule: " + message + newline on stderr. */
 void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+/* Write a trajectory as CSV atomically (tau, states, phase, forces); error printed. */
+int cli_write_trajectory_csv(const char *path, const trajectory *t);
+
+/* Run r->sw with progress on stderr when it is a terminal (capsule sweep's engine). */
+int cli_sweep_run(const cli_run *r, sweep_result *out);
+/* Write a sweep as CSV atomically, one row per value; error printed. */
+int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *res);
 
 /* Number of online processors (>= 1). */
 int cli_cores(void);

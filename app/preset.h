@@ -25,10 +25,10 @@ typedef struct preset {
     char name[128];
     char description[512];
     char figures[128];
-    char path[4096];   /* the file it came from ("" if built in memory) */
+    char path[4096]; /* the file it came from ("" if built in memory) */
     capsule_params p;
-    char method[32];   /* stepper name */
-    double tol, dt;    /* 0 = default */
+    char method[32];        /* stepper name */
+    double tol, dt;         /* 0 = default */
     int transient, periods; /* -1 = not given */
     int has_sweep;
     char sweep_param[32];

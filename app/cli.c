@@ -1,0 +1,480 @@
+/*
+ * Command-line options shared by the subcommands. Every error is one line on stderr that
+ * names the option or parameter and what was wrong; callers exit with EXIT_USAGE.
+ * --set assignments are collected and applied after the preset, whatever their order.
+ */
+#include "cli.h"
+#include "status.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+void cli_error(const char *fmt, ...)
+{
+    va_list ap;
+    fputs("capsule: ", stderr);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+}
+
+int cli_cores(void)
+{
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+    return n >= 1 ? (int)n : 1;
+}
+
+void cli_run_init(cli_run *r)
+{
+    memset(r, 0, sizeof *r);
+    params_default(&r->p);
+    run_config_default(&r->rc);
+    preset_init(&r->ps);
+    r->sw.param = -1;
+    r->sw.steps = 0;
+    r->sw.from = r->sw.to = NAN;
+    r->sw.ic = SWEEP_FRESH;
+    r->sw.direction = SWEEP_UP;
+    r->sw.threads = cli_cores();
+}
+
+void cli_run_free(cli_run *r)
+{
+    for (int i = 0; i < r->nsets; i++)
+        free(r->sets[i]);
+    free(r->sets);
+    r->sets = NULL;
+    r->nsets = 0;
+    preset_free(&r->ps);
+}
+
+int cli_double(const char *opt, const char *text, double *v)
+{
+    char *end = NULL;
+    errno = 0;
+    double x = strtod(text, &end);
+    if (end == text || *end != '\0') {
+        cli_error("%s: '%s' is not a number", opt, text);
+        return -1;
+    }
+    if (!isfinite(x)) {
+        cli_error("%s: '%s' is not a finite number", opt, text);
+        return -1;
+    }
+    *v = x;
+    return 0;
+}
+
+int cli_int(const char *opt, const char *text, long lo, long hi, int *v)
+{
+    char *end = NULL;
+    errno = 0;
+    long x = strtol(text, &end, 10);
+    if (end == text || *end != '\0' || errno) {
+        cli_error("%s: '%s' is not a whole number", opt, text);
+        return -1;
+    }
+    if (x < lo || x > hi) {
+        cli_error("%s: %ld is out of range (must be %ld to %ld)", opt, x, lo, hi);
+        return -1;
+    }
+    *v = (int)x;
+    return 0;
+}
+
+/* Does argv[*i] name option `name` ("--tol" or "--tol=1e-9")? Sets *inl to the inline value. */
+static int is_opt(const char *arg, const char *name, const char **inl)
+{
+    size_t n = strlen(name);
+    if (strncmp(arg, name, n) != 0)
+        return 0;
+    if (arg[n] == '\0') {
+        *inl = NULL;
+        return 1;
+    }
+    if (arg[n] == '=') {
+        *inl = arg + n + 1;
+        return 1;
+    }
+    return 0;
+}
+
+const char *cli_value(int argc, char **argv, int *i)
+{
+    if (*i + 1 >= argc) {
+        cli_error("%s needs a value", argv[*i]);
+        return NULL;
+    }
+    return argv[++*i];
+}
+
+static const char *value_of(int argc, char **argv, int *i, const char *inl)
+{
+    return inl ? inl : cli_value(argc, argv, i);
+}
+
+int cli_run_option(int argc, char **argv, int *i, cli_run *r)
+{
+    const char *a = argv[*i], *inl, *v;
+    if (is_opt(a, "--preset", &inl)) {
+        if (!(v = value_of(argc, argv, i, inl)))
+            return -1;
+        char err[512];
+        preset_free(&r->ps);
+        preset_init(&r->ps);
+        if (preset_load(v, &r->ps, err, sizeof err) != 0) {
+            cli_error("--preset %s: %s", v, err);
+            return -1;
+        }
+        r->have_preset = 1;
+        return 1;
+    }
+    if (is_opt(a, "--set", &inl)) {
+        if (!(v = value_of(argc, argv, i, inl)))
+            return -1;
+        const char *eq = strchr(v, '=');
+        if (!eq || eq == v) {
+            cli_error("--set: '%s' is not of the form name=value", v);
+            return -1;
+        }
+        char **ns = realloc(r->sets, (size_t)(r->nsets + 1) * sizeof *ns);
+        if (!ns)
+            return -1;
+        r->sets = ns;
+        r->sets[r->nsets] = strdup(v);
+        if (!r->sets[r->nsets])
+            return -1;
+        r->nsets++;
+        return 1;
+    }
+    if (is_opt(a, "--transient", &inl)) {
+        if (!(v = value_of(argc, argv, i, inl)))
+            return -1;
+        r->given |= CLI_GIVEN_TRANSIENT;
+        return cli_int("--transient", v, 0, 100000000, &r->rc.transient) ? -1 : 1;
+    }
+    if (is_opt(a, "--periods", &inl)) {
+        if (!(v = value_of(argc, argv, i, inl)))
+            return -1;
+        r->given |= CLI_GIVEN_PERIODS;
+        return cli_int("--periods", v, 1, 100000000, &r->rc.periods) ? -1 : 1;
+    }
+    if (is_opt(a, "--samples", &inl)) {
+        if (!(v = value_of(argc, argv, i, inl)))
+            return -1;
+        return cli_int("--samples", v, 1, 100000, &r->rc.samples) ? -1 : 1;
+    }
+    if (is_opt(a, "--method", &inl)) {
+        if (!(v = value_of(argc, argv, i, inl)))
+            return -1;
+        const stepper_type *m = stepper_find(v);
+        if (!m) {
+            char list[256] = "";
+            for (size_t k = 0; k < stepper_count(); k++) {
+                strcat(list, k ? ", " : "");
+                strcat(list, stepper_at(k)->name);
+            }
+            cli_error("--method: unknown method '%s' (known: %s)", v, list);
+            return -1;
+        }
+        r->rc.opt.method = m;
+        r->given |= CLI_GIVEN_METHOD;
+        return 1;
+    }
+    if (is_opt(a, "--tol", &inl)) {
+        if (!(v = value_of(argc, argv, i, inl)))
+            return -1;
+        double x;
+        if (cli_double("--tol", v, &x))
+            return -1;
+        if (!(x >= 1e-15 && x <= 1e-2)) {
+            cli_error("--tol: %s is out of range (must be in [1e-15, 1e-2])", v);
+            return -1;
+        }
+        r->rc.opt.tol = x;
+        r->given |= CLI_GIVEN_TOL;
+        return 1;
+    }
+    if (is_opt(a, "--dt", &inl)) {
+        if (!(v = value_of(argc, argv, i, inl)))
+            return -1;
+        double x;
+        if (cli_double("--dt", v, &x))
+            return -1;
+        if (!(x > 0 && x <= 10)) {
+            cli_error("--dt: %s is out of range (must be > 0 and <= 10)", v);
+            return -1;
+        }
+        r->rc.opt.dt = x;
+        r->given |= CLI_GIVEN_DT;
+        return 1;
+    }
+    if (is_opt(a, "--locate", &inl)) {
+        if (!(v = value_of(argc, argv, i, inl)))
+            return -1;
+        if (strcmp(v, "dense") == 0)
+            r->rc.opt.locate = SIM_LOCATE_DENSE;
+        else if (strcmp(v, "bisect") == 0)
+            r->rc.opt.locate = SIM_LOCATE_BISECT;
+        else {
+            cli_error("--locate: '%s' is not dense or bisect", v);
+            return -1;
+        }
+        return 1;
+    }
+    return 0;
+}
+
+int cli_sweep_option(int argc, char **argv, int *i, cli_run *r)
+{
+    const char *a = argv[*i], *inl, *v;
+    if (is_opt(a, "--param", &inl)) {
+        if (!(v = value_of(argc, argv, i, inl)))
+            return -1;
+        int k = params_find(v);
+        if (k < 0) {
+            cli_error("--param: unknown parameter '%s'", v);
+            return -1;
+        }
+        if (params_info((size_t)k)->kind == PK_CHOICE) {
+            cli_error("--param: '%s' is a choice, not a number, and cannot be swept", v);
+            return -1;
+        }
+        r->sw.param = k;
+        r->have_sweep_param = 1;
+        return 1;
+    }
+    if (is_opt(a, "--from", &inl)) {
+        if (!(v = value_of(argc, argv, i, inl)))
+            return -1;
+        return cli_double("--from", v, &r->sw.from) ? -1 : 1;
+    }
+    if (is_opt(a, "--to", &inl)) {
+        if (!(v = value_of(argc, argv, i, inl)))
+            return -1;
+        return cli_double("--to", v, &r->sw.to) ? -1 : 1;
+    }
+    if (is_opt(a, "--steps", &inl)) {
+        if (!(v = value_of(argc, argv, i, inl)))
+            return -1;
+        return cli_int("--steps", v, 1, 10000000, &r->sw.steps) ? -1 : 1;
+    }
+    if (is_opt(a, "--threads", &inl)) {
+        if (!(v = value_of(argc, argv, i, inl)))
+            return -1;
+        return cli_int("--threads", v, 1, 1024, &r->sw.threads) ? -1 : 1;
+    }
+    if (is_opt(a, "--ic", &inl)) {
+        if (!(v = value_of(argc, argv, i, inl)))
+            return -1;
+        if (strcmp(v, "fresh") == 0)
+            r->sw.ic = SWEEP_FRESH;
+        else if (strcmp(v, "follow") == 0)
+            r->sw.ic = SWEEP_FOLLOW;
+        else {
+            cli_error("--ic: '%s' is not fresh or follow", v);
+            return -1;
+        }
+        r->given_sweep_ic = 1;
+        return 1;
+    }
+    if (is_opt(a, "--direction", &inl)) {
+        if (!(v = value_of(argc, argv, i, inl)))
+            return -1;
+        if (strcmp(v, "up") == 0)
+            r->sw.direction = SWEEP_UP;
+        else if (strcmp(v, "down") == 0)
+            r->sw.direction = SWEEP_DOWN;
+        else if (strcmp(v, "both") == 0)
+            r->sw.direction = SWEEP_BOTH;
+        else {
+            cli_error("--direction: '%s' is not up, down or both", v);
+            return -1;
+        }
+        r->given_sweep_dir = 1;
+        return 1;
+    }
+    return 0;
+}
+
+int cli_run_finish(cli_run *r)
+{
+    char err[256];
+    if (r->have_preset) {
+        const preset *ps = &r->ps;
+        r->p = ps->p;
+        if (ps->method[0]) {
+            const stepper_type *m = stepper_find(ps->method);
+            if (!m) {
+                cli_error("preset %s: unknown method '%s'", ps->name, ps->method);
+                return -1;
+            }
+            /* what the command line gives wins over the preset */
+            if (!(r->given & CLI_GIVEN_METHOD))
+                r->rc.opt.method = m;
+        }
+        if (ps->tol > 0 && !(r->given & CLI_GIVEN_TOL))
+            r->rc.opt.tol = ps->tol;
+        if (ps->dt > 0 && !(r->given & CLI_GIVEN_DT))
+            r->rc.opt.dt = ps->dt;
+        if (ps->transient >= 0 && !(r->given & CLI_GIVEN_TRANSIENT))
+            r->rc.transient = ps->transient;
+        if (ps->periods > 0 && !(r->given & CLI_GIVEN_PERIODS))
+            r->rc.periods = ps->periods;
+        if (ps->has_sweep) {
+            if (!r->have_sweep_param) {
+                int k = params_find(ps->sweep_param);
+                if (k >= 0) {
+                    r->sw.param = k;
+                    r->have_sweep_param = 1;
+                }
+            }
+            if (isnan(r->sw.from))
+                r->sw.from = ps->sweep_from;
+            if (isnan(r->sw.to))
+                r->sw.to = ps->sweep_to;
+            if (r->sw.steps == 0)
+                r->sw.steps = ps->sweep_steps;
+            if (!r->given_sweep_ic)
+                r->sw.ic = ps->sweep_ic;
+            if (!r->given_sweep_dir && ps->sweep_direction)
+                r->sw.direction = ps->sweep_direction;
+        }
+    }
+    for (int k = 0; k < r->nsets; k++) {
+        char name[64];
+        const char *eq = strchr(r->sets[k], '=');
+        size_t n = (size_t)(eq - r->sets[k]);
+        if (n >= sizeof name)
+            n = sizeof name - 1;
+        memcpy(name, r->sets[k], n);
+        name[n] = '\0';
+        if (params_set_text(&r->p, name, eq + 1, err, sizeof err) != CAP_OK) {
+            cli_error("--set: %s", err);
+            return -1;
+        }
+    }
+    if (params_validate(&r->p, err, sizeof err) != CAP_OK) {
+        cli_error("%s", err);
+        return -1;
+    }
+    return 0;
+}
+
+int cli_sweep_check(cli_run *r)
+{
+    if (!r->have_sweep_param) {
+        cli_error("sweep: --param NAME is required");
+        return -1;
+    }
+    if (isnan(r->sw.from) || isnan(r->sw.to)) {
+        cli_error("sweep: --from and --to are required");
+        return -1;
+    }
+    if (r->sw.steps < 1) {
+        cli_error("sweep: --steps N is required (N >= 1)");
+        return -1;
+    }
+    /* check both ends are valid values of the parameter */
+    capsule_params q = r->p;
+    const param_info *e = params_info((size_t)r->sw.param);
+    double ends[2] = {r->sw.from, r->sw.to};
+    for (int k = 0; k < 2; k++) {
+        if (params_set(&q, r->sw.param, ends[k]) != CAP_OK) {
+            cli_error("sweep: %s = %g is out of range for parameter '%s'", k ? "--to" : "--from",
+                      ends[k], e->name);
+            return -1;
+        }
+    }
+    r->sw.run = r->rc;
+    return 0;
+}
+
+void cli_run_help(FILE *f)
+{
+    fputs("Run options:\n"
+          "  --preset NAME|FILE   start from a preset (see `capsule presets`)\n"
+          "  --set NAME=VALUE     set a parameter (repeatable; applied on top of the preset)\n"
+          "  --transient N        periods discarded before recording (default 100)\n"
+          "  --periods N          periods recorded (default 100)\n"
+          "  --method NAME        integrator:",
+          f);
+    for (size_t k = 0; k < stepper_count(); k++)
+        fprintf(f, " %s", stepper_at(k)->name);
+    fputs(" (default dopri5)\n"
+          "  --tol X              adaptive tolerance, relative and absolute (default 1e-10)\n"
+          "  --dt X               fixed step in tau for rk4/euler-cromer (default T/1000)\n"
+          "  --locate dense|bisect  event location on the dense output (default) or by\n"
+          "                       bisecting the step\n"
+          "  --samples N          trajectory samples per period (default 100)\n"
+          "Parameters (--set NAME=VALUE):\n",
+          f);
+    for (size_t k = 0; k < params_count(); k++) {
+        const param_info *e = params_info(k);
+        fprintf(f, "  %-13s %-8s %s%s%s\n", e->name, e->unit, e->help, e->choices ? ": " : "",
+                e->choices ? e->choices : "");
+    }
+}
+
+void cli_sweep_help(FILE *f)
+{
+    fputs("Sweep options:\n"
+          "  --param NAME         parameter to sweep (any numeric parameter)\n"
+          "  --from A --to B      range, both ends included\n"
+          "  --steps N            number of values\n"
+          "  --ic fresh|follow    fresh initial state per value (default), or start from the\n"
+          "                       previous value's final state (follow the attractor)\n"
+          "  --direction up|down|both  sweep order (default up); both shows hysteresis\n"
+          "  --threads N          worker threads (default: all cores); results do not\n"
+          "                       depend on it\n",
+          f);
+}
+
+void json_string(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\')
+            fprintf(f, "\\%c", c);
+        else if (c < 0x20)
+            fprintf(f, "\\u%04x", c);
+        else
+            fputc(c, f);
+    }
+    fputc('"', f);
+}
+
+void json_number(FILE *f, double v)
+{
+    if (isfinite(v))
+        fprintf(f, "%.17g", v);
+    else
+        fputs("null", f);
+}
+
+void json_params(FILE *f, const capsule_params *p)
+{
+    fputc('{', f);
+    for (size_t k = 0; k < params_count(); k++) {
+        const param_info *e = params_info(k);
+        fprintf(f, "%s\"%s\": ", k ? ", " : "", e->name);
+        if (e->kind == PK_CHOICE) {
+            char buf[32];
+            params_format(p, (int)k, buf, sizeof buf);
+            json_string(f, buf);
+        } else {
+            json_number(f, params_get(p, (int)k));
+        }
+    }
+    fputs(", \"omega_n\": ", f);
+    json_number(f, params_omega_n(p));
+    fputs(", \"period_tau\": ", f);
+    json_number(f, params_period(p));
+    fputc('}', f);
+}

@@ -1,0 +1,215 @@
+/*
+ * capsule run: integrate one parameter set through a transient and a recorded window and
+ * print the steady state (MODEL.md 5), as text or JSON; optionally write the trajectory CSV.
+ */
+#include "cli.h"
+#include "commands.h"
+#include "fileio.h"
+#include "status.h"
+
+#include <errno.h>
+#include <math.h>
+#include <string.h>
+
+static void help(FILE *f)
+{
+    fputs("usage: capsule run [run options] [--csv FILE] [--record-transient] [--json]\n"
+          "Integrate from the initial state, discard the transient, record the steady state\n"
+          "and print it: average progression per period (l, cm, cm/s), theta range, stick\n"
+          "fraction, detected period and the Poincare points at tau = nT.\n"
+          "  --csv FILE           write the trajectory (tau, states, phase, forces)\n"
+          "  --record-transient   the CSV starts at tau = 0 instead of after the transient\n"
+          "  --json               print the summary as JSON\n",
+          f);
+    cli_run_help(f);
+}
+
+static void print_params_text(FILE *f, const capsule_params *p)
+{
+    fprintf(f, "parameters   rho %.6g  nu %.6g", p->rho, p->nu_p);
+    if (p->nu_m != p->nu_p)
+        fprintf(f, " (nu- %.6g)", p->nu_m);
+    fprintf(f, "  h %.6g  omega %.6g  lambda %.6g  mu %.6g", p->h, p->omega, p->lambda, p->mu_p);
+    if (p->mu_m != p->mu_p)
+        fprintf(f, " (mu- %.6g)", p->mu_m);
+    fprintf(f, "\n");
+    fprintf(f,
+            "physical     M %.6g kg  m %.6g kg  l %.6g m  g %.6g m/s2  k %.6g N m/rad  "
+            "c %.6g kg m2/s  A %.6g N m  Omega %.6g rad/s\n",
+            p->M, p->m, p->l, p->g, params_get(p, params_find("k")),
+            params_get(p, params_find("c")), params_get(p, params_find("A")),
+            params_get(p, params_find("Omega")));
+    fprintf(f,
+            "model        normal force %s, friction %s; initial state (%.6g, %.6g, %.6g, %.6g)\n",
+            p->normal_force == NORMAL_RIGID ? "rigid" : "paper",
+            p->friction == FRICTION_SIGN ? "sign (paper's Sign(0) = 0)" : "exact events", p->theta0,
+            p->dtheta0, p->X0, p->dX0);
+}
+
+static void print_text(const cli_run *r, const steady_summary *s)
+{
+    const capsule_params *p = &r->p;
+    if (r->have_preset)
+        printf("preset       %s\n", r->ps.name);
+    print_params_text(stdout, p);
+    printf("method       %s", r->rc.opt.method->name);
+    if (r->rc.opt.method->adaptive)
+        printf(", tol %g", r->rc.opt.tol);
+    else
+        printf(", dt %g", r->rc.opt.dt > 0 ? r->rc.opt.dt : params_period(p) / 1000.0);
+    printf("; %d transient + %d recorded periods (T = %.6g)\n", r->rc.transient, r->rc.periods,
+           params_period(p));
+    if (s->status != CAP_OK)
+        printf("status       stopped at tau = %.10g: %s\n", s->status_tau,
+               cap_status_str(s->status));
+    if (s->npoincare > 0) {
+        printf("average      %.10g l/period = %.6g cm/period, mean velocity %.6g cm/s\n",
+               s->avg_progression, analysis_cm_per_period(p, s->avg_progression),
+               analysis_velocity_cm_s(p, s->avg_progression));
+        printf("theta range  [%.8g, %.8g] rad\n", s->theta_min, s->theta_max);
+        printf("stuck        %.4f of the time\n", s->stick_fraction);
+        if (s->period)
+            printf("period       %d\n", s->period);
+        else
+            printf("period       none detected (1..%d)\n", ANALYSIS_MAX_PERIOD);
+        const double *q = s->poincare[s->npoincare - 1];
+        printf("poincare     last (theta, theta', X, X') = (%.10g, %.10g, %.10g, %.10g)\n", q[0],
+               q[1], q[2], q[3]);
+    }
+    printf("work         %ld steps (%ld rejected), %ld rhs evaluations, %ld events\n", s->steps,
+           s->rejected, s->evals, s->events);
+}
+
+static void print_json(const cli_run *r, const steady_summary *s)
+{
+    const capsule_params *p = &r->p;
+    FILE *f = stdout;
+    fputs("{\n  \"status\": ", f);
+    json_string(f, s->status ? cap_status_str(s->status) : "ok");
+    fputs(",\n  \"status_tau\": ", f);
+    json_number(f, s->status ? s->status_tau : NAN);
+    fputs(",\n  \"avg_progression\": ", f);
+    json_number(f, s->avg_progression);
+    fputs(",\n  \"avg_progression_cm\": ", f);
+    json_number(f, analysis_cm_per_period(p, s->avg_progression));
+    fputs(",\n  \"mean_velocity_cm_s\": ", f);
+    json_number(f, analysis_velocity_cm_s(p, s->avg_progression));
+    fputs(",\n  \"theta_min\": ", f);
+    json_number(f, s->npoincare ? s->theta_min : NAN);
+    fputs(",\n  \"theta_max\": ", f);
+    json_number(f, s->npoincare ? s->theta_max : NAN);
+    fputs(",\n  \"stick_fraction\": ", f);
+    json_number(f, s->stick_fraction);
+    fprintf(f, ",\n  \"period\": %d", s->period);
+    fputs(",\n  \"tau_start\": ", f);
+    json_number(f, s->tau_start);
+    fputs(",\n  \"tau_end\": ", f);
+    json_number(f, s->tau_end);
+    fputs(",\n  \"final_state\": [", f);
+    for (int k = 0; k < 4; k++) {
+        if (k)
+            fputs(", ", f);
+        json_number(f, s->final_state[k]);
+    }
+    fputs("],\n  \"poincare\": [", f);
+    for (int n = 0; n < s->npoincare; n++) {
+        fputs(n ? ",\n    [" : "\n    [", f);
+        for (int k = 0; k < 4; k++) {
+            if (k)
+                fputs(", ", f);
+            json_number(f, s->poincare[n][k]);
+        }
+        fputc(']', f);
+    }
+    fputs("],\n  \"method\": ", f);
+    json_string(f, r->rc.opt.method->name);
+    fputs(",\n  \"tol\": ", f);
+    json_number(f, r->rc.opt.tol);
+    fprintf(f, ",\n  \"transient\": %d,\n  \"periods\": %d", r->rc.transient, r->rc.periods);
+    fprintf(f, ",\n  \"steps\": %ld,\n  \"rhs_evals\": %ld,\n  \"events\": %ld", s->steps, s->evals,
+            s->events);
+    fputs(",\n  \"preset\": ", f);
+    if (r->have_preset)
+        json_string(f, r->ps.name);
+    else
+        fputs("null", f);
+    fputs(",\n  \"params\": ", f);
+    json_params(f, p);
+    fputs("\n}\n", f);
+}
+
+int cli_write_trajectory_csv(const char *path, const trajectory *t)
+{
+    atomic_file af;
+    if (atomic_open(&af, path) != 0) {
+        cli_error("--csv %s: cannot write: %s", path, strerror(errno));
+        return -1;
+    }
+    fputs("tau,theta,dtheta,X,dX,phase,N,D,F,ddtheta\n", af.f);
+    for (size_t i = 0; i < t->n; i++) {
+        const traj_sample *s = &t->s[i];
+        fprintf(af.f, "%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,%.17g,%.17g\n", s->tau, s->y[0],
+                s->y[1], s->y[2], s->y[3], s->phase, s->N, s->D, s->F, s->thdd);
+    }
+    if (atomic_commit(&af) != 0) {
+        cli_error("--csv %s: write failed: %s", path, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+int cmd_run(int argc, char **argv)
+{
+    cli_run r;
+    cli_run_init(&r);
+    const char *csv = NULL;
+    int json = 0, rc = EXIT_USAGE;
+    for (int i = 1; i < argc; i++) {
+        int k = cli_run_option(argc, argv, &i, &r);
+        if (k < 0)
+            goto out;
+        if (k > 0)
+            continue;
+        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+            help(stdout);
+            rc = EXIT_OK;
+            goto out;
+        } else if (strcmp(argv[i], "--json") == 0) {
+            json = 1;
+        } else if (strcmp(argv[i], "--record-transient") == 0) {
+            r.rc.record_transient = 1;
+        } else if (strcmp(argv[i], "--csv") == 0) {
+            if (!(csv = cli_value(argc, argv, &i)))
+                goto out;
+        } else {
+            cli_error("run: unknown option '%s' (try capsule run --help)", argv[i]);
+            goto out;
+        }
+    }
+    if (cli_run_finish(&r))
+        goto out;
+    if (csv && atomic_check_writable(csv) != 0) {
+        cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
+        goto out;
+    }
+    trajectory t;
+    traj_init(&t);
+    steady_summary s;
+    analysis_run(&r.p, &r.rc, NULL, &s, csv ? &t : NULL);
+    rc = EXIT_OK;
+    if (json)
+        print_json(&r, &s);
+    else
+        print_text(&r, &s);
+    if (csv && cli_write_trajectory_csv(csv, &t))
+        rc = EXIT_FAIL;
+    if (s.status != 0) {
+        cli_error("run stopped at tau = %.10g: %s", s.status_tau, cap_status_str(s.status));
+        rc = EXIT_FAIL;
+    }
+    traj_free(&t);
+    summary_free(&s);
+out:
+    cli_run_free(&r);
+    return rc;
+}

@@ -1,0 +1,224 @@
+/*
+ * capsule sweep: steady states over evenly spaced values of one parameter, through the sweep
+ * engine (core/sweep.c). Prints a table, JSON, or CSV; progress with an estimate of the time
+ * left goes to stderr when it is a terminal.
+ */
+#include "cli.h"
+#include "commands.h"
+#include "fileio.h"
+#include "status.h"
+
+#include <errno.h>
+#include <math.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+static void help(FILE *f)
+{
+    fputs("usage: capsule sweep --param NAME --from A --to B --steps N [sweep options]\n"
+          "                     [run options] [--csv FILE] [--json]\n"
+          "Run each value to its steady state and print average progression per period,\n"
+          "Poincare theta, theta range, stick fraction and period.\n"
+          "  --csv FILE           write one row per value (Poincare thetas space-separated)\n"
+          "  --json               print {\"param\": ..., \"points\": [...]}\n",
+          f);
+    cli_sweep_help(f);
+    cli_run_help(f);
+}
+
+typedef struct progress {
+    struct timespec t0;
+    int tty;
+} progress;
+
+static double elapsed(const struct timespec *t0)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)(t.tv_sec - t0->tv_sec) + 1e-9 * (double)(t.tv_nsec - t0->tv_nsec);
+}
+
+static int on_progress(void *user, const sweep_result *r, size_t index, size_t done, size_t total)
+{
+    (void)r;
+    (void)index;
+    progress *pg = user;
+    if (!pg->tty)
+        return 0;
+    double el = elapsed(&pg->t0);
+    double left = done ? el * (double)(total - done) / (double)done : 0;
+    fprintf(stderr, "\rsweep %zu/%zu  %.0f%%  %.1f s elapsed, about %.1f s left   ", done, total,
+            100.0 * (double)done / (double)total, el, left);
+    if (done == total)
+        fputs("\r\033[K", stderr);
+    return 0;
+}
+
+/* Shared by figure code: run a sweep with terminal progress. */
+int cli_sweep_run(const cli_run *r, sweep_result *out)
+{
+    progress pg;
+    clock_gettime(CLOCK_MONOTONIC, &pg.t0);
+    pg.tty = isatty(2);
+    return sweep_run(&r->p, &r->sw, out, on_progress, &pg);
+}
+
+static void print_json(const cli_run *r, const sweep_result *res)
+{
+    FILE *f = stdout;
+    fputs("{\"param\": ", f);
+    json_string(f, params_info((size_t)r->sw.param)->name);
+    fprintf(f, ", \"from\": ");
+    json_number(f, r->sw.from);
+    fprintf(f, ", \"to\": ");
+    json_number(f, r->sw.to);
+    fprintf(f,
+            ", \"steps\": %d, \"ic\": \"%s\", \"direction\": \"%s\", \"transient\": %d, "
+            "\"periods\": %d, \"method\": ",
+            r->sw.steps, r->sw.ic == SWEEP_FOLLOW ? "follow" : "fresh",
+            r->sw.direction == SWEEP_BOTH   ? "both"
+            : r->sw.direction == SWEEP_DOWN ? "down"
+                                            : "up",
+            r->rc.transient, r->rc.periods);
+    json_string(f, r->rc.opt.method->name);
+    fputs(", \"tol\": ", f);
+    json_number(f, r->rc.opt.tol);
+    fputs(",\n \"params\": ", f);
+    json_params(f, &r->p);
+    fputs(",\n \"points\": [", f);
+    for (size_t i = 0; i < res->n; i++) {
+        const sweep_point *pt = &res->pts[i];
+        fputs(i ? ",\n  {" : "\n  {", f);
+        fputs("\"value\": ", f);
+        json_number(f, pt->value);
+        fprintf(f, ", \"direction\": \"%s\", \"status\": ", pt->dir > 0 ? "up" : "down");
+        json_string(f, pt->status ? cap_status_str(pt->status) : "ok");
+        fputs(", \"avg_progression\": ", f);
+        json_number(f, pt->avg_progression);
+        fputs(", \"avg_progression_cm\": ", f);
+        capsule_params q = r->p;
+        params_set(&q, r->sw.param, pt->value);
+        json_number(f, analysis_cm_per_period(&q, pt->avg_progression));
+        fputs(", \"theta_min\": ", f);
+        json_number(f, pt->npoincare ? pt->theta_min : NAN);
+        fputs(", \"theta_max\": ", f);
+        json_number(f, pt->npoincare ? pt->theta_max : NAN);
+        fputs(", \"stick_fraction\": ", f);
+        json_number(f, pt->stick_fraction);
+        fprintf(f, ", \"period\": %d, \"theta_poincare\": [", pt->period);
+        for (int k = 0; k < pt->npoincare; k++) {
+            if (k)
+                fputs(", ", f);
+            json_number(f, pt->theta_poincare[k]);
+        }
+        fputs("]}", f);
+    }
+    fputs("\n]}\n", f);
+}
+
+int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *res)
+{
+    atomic_file af;
+    if (atomic_open(&af, path) != 0) {
+        cli_error("--csv %s: cannot write: %s", path, strerror(errno));
+        return -1;
+    }
+    fprintf(af.f,
+            "%s,direction,status,avg_progression,theta_min,theta_max,stick_fraction,"
+            "period,theta_poincare\n",
+            params_info((size_t)r->sw.param)->name);
+    for (size_t i = 0; i < res->n; i++) {
+        const sweep_point *pt = &res->pts[i];
+        fprintf(af.f, "%.17g,%s,%s,%.17g,%.17g,%.17g,%.17g,%d,", pt->value,
+                pt->dir > 0 ? "up" : "down", pt->status ? "failed" : "ok", pt->avg_progression,
+                pt->theta_min, pt->theta_max, pt->stick_fraction, pt->period);
+        for (int k = 0; k < pt->npoincare; k++)
+            fprintf(af.f, "%s%.17g", k ? " " : "", pt->theta_poincare[k]);
+        fputc('\n', af.f);
+    }
+    if (atomic_commit(&af) != 0) {
+        cli_error("--csv %s: write failed: %s", path, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+static void print_text(const cli_run *r, const sweep_result *res)
+{
+    const char *name = params_info((size_t)r->sw.param)->name;
+    printf("# sweep of %s from %g to %g, %d values, %s, %s; %d + %d periods, %s\n", name,
+           r->sw.from, r->sw.to, r->sw.steps, r->sw.ic == SWEEP_FOLLOW ? "follow" : "fresh",
+           r->sw.direction == SWEEP_BOTH   ? "up and down"
+           : r->sw.direction == SWEEP_DOWN ? "down"
+                                           : "up",
+           r->rc.transient, r->rc.periods, r->rc.opt.method->name);
+    printf("%12s %4s %16s %12s %12s %8s %6s  %s\n", name, "dir", "avg (l/period)", "theta_min",
+           "theta_max", "stuck", "period", "status");
+    for (size_t i = 0; i < res->n; i++) {
+        const sweep_point *pt = &res->pts[i];
+        char per[16];
+        if (pt->period)
+            snprintf(per, sizeof per, "%d", pt->period);
+        else
+            snprintf(per, sizeof per, "-");
+        printf("%12.6g %4s %16.10g %12.6g %12.6g %8.4f %6s  %s\n", pt->value,
+               pt->dir > 0 ? "up" : "down", pt->avg_progression, pt->theta_min, pt->theta_max,
+               pt->stick_fraction, per, pt->status ? cap_status_str(pt->status) : "ok");
+    }
+}
+
+int cmd_sweep(int argc, char **argv)
+{
+    cli_run r;
+    cli_run_init(&r);
+    const char *csv = NULL;
+    int json = 0, rc = EXIT_USAGE;
+    for (int i = 1; i < argc; i++) {
+        int k = cli_run_option(argc, argv, &i, &r);
+        if (k == 0)
+            k = cli_sweep_option(argc, argv, &i, &r);
+        if (k < 0)
+            goto out;
+        if (k > 0)
+            continue;
+        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+            help(stdout);
+            rc = EXIT_OK;
+            goto out;
+        } else if (strcmp(argv[i], "--json") == 0) {
+            json = 1;
+        } else if (strcmp(argv[i], "--csv") == 0) {
+            if (!(csv = cli_value(argc, argv, &i)))
+                goto out;
+        } else {
+            cli_error("sweep: unknown option '%s' (try capsule sweep --help)", argv[i]);
+            goto out;
+        }
+    }
+    if (cli_run_finish(&r) || cli_sweep_check(&r))
+        goto out;
+    if (csv && atomic_check_writable(csv) != 0) {
+        cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
+        goto out;
+    }
+    sweep_result res;
+    int st = cli_sweep_run(&r, &res);
+    if (st != CAP_OK) {
+        cli_error("sweep failed: %s", cap_status_str(st));
+        sweep_result_free(&res);
+        rc = EXIT_FAIL;
+        goto out;
+    }
+    rc = EXIT_OK;
+    if (json)
+        print_json(&r, &res);
+    else if (!csv)
+        print_text(&r, &res);
+    if (csv && cli_write_sweep_csv(csv, &r, &res))
+        rc = EXIT_FAIL;
+    sweep_result_free(&res);
+out:
+    cli_run_free(&r);
+    return rc;
+}
