@@ -407,7 +407,7 @@ void cli_run_help(FILE *f)
     for (size_t k = 0; k < stepper_count(); k++)
         fprintf(f, " %s", stepper_at(k)->name);
     fputs(" (default dopri5)\n"
-          "  --tol X              adaptive tolerance, relative and absolute (default 1e-10)\n"
+          "  --tol X              adaptive tolerance, relative and absolute (default 1e-11)\n"
           "  --dt X               fixed step in tau for rk4/euler-cromer (default T/1000)\n"
           "  --locate dense|bisect  event location on the dense output (default) or by\n"
           "                       bisecting the step\n"

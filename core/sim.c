@@ -50,7 +50,7 @@ void sim_options_default(sim_options *o)
 {
     memset(o, 0, sizeof *o);
     o->method = &stepper_dopri5;
-    o->tol = 1e-10;
+    o->tol = 1e-11;
     o->event_tol = 1e-12;
     o->locate = SIM_LOCATE_DENSE;
 }
@@ -64,7 +64,7 @@ static void fill_options(sim *s, const sim_options *o)
     if (!s->o.method)
         s->o.method = &stepper_dopri5;
     if (!(s->o.tol > 0))
-        s->o.tol = 1e-10;
+        s->o.tol = 1e-11;
     if (!(s->o.event_tol > 0))
         s->o.event_tol = 1e-12;
     s->T = params_period(&s->p);

@@ -15,14 +15,14 @@ enum sim_locate { SIM_LOCATE_DENSE = 0, SIM_LOCATE_BISECT = 1 };
 
 typedef struct sim_options {
     const stepper_type *method; /* NULL: dopri5 */
-    double tol;                 /* adaptive: relative and absolute tolerance; <= 0: 1e-10 */
+    double tol;                 /* adaptive: relative and absolute tolerance; <= 0: 1e-11 */
     double dt;                  /* fixed-step methods: step in tau; <= 0: T/1000 */
     double max_step;            /* adaptive: largest step; <= 0: T/10 */
     double event_tol;           /* width of the bracket an event is located to; <= 0: 1e-12 */
     int locate;                 /* enum sim_locate: root on the dense output, or re-stepping */
 } sim_options;
 
-/* Default options: dopri5, tol 1e-10, events on the dense output to 1e-12. */
+/* Default options: dopri5, tol 1e-11, events on the dense output to 1e-12. */
 void sim_options_default(sim_options *o);
 
 typedef struct sim sim;
