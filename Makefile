@@ -51,6 +51,7 @@ $(BUILD)/render/%.o: render/%.c | $(BUILD)/.deps
 $(BUILD)/app/%.o: app/%.c | $(BUILD)/.deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(APP_CFLAGS) $(RENDER_CFLAGS) -MMD -MP -c $< -o $@
+$(BUILD)/app/preset.o: CFLAGS += -DPRESET_DIR='"$(PREFIX)/share/capsule/presets"'
 $(BUILD)/tests/%.o: tests/%.c | $(BUILD)/.deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(CMOCKA_CFLAGS) $(APP_CFLAGS) $(RENDER_CFLAGS) -MMD -MP -c $< -o $@

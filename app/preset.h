@@ -9,6 +9,7 @@
 #define CAPSULE_PRESET_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "analysis.h"
 #include "params.h"
@@ -30,13 +31,25 @@ typedef struct preset {
     char method[32];        /* stepper name */
     double tol, dt;         /* 0 = default */
     int transient, periods; /* -1 = not given */
+    double tau_end;         /* replay: end of the run in tau (0 = not given) */
     int has_sweep;
     char sweep_param[32];
     double sweep_from, sweep_to;
-    int sweep_steps, sweep_ic, sweep_direction;
+    int sweep_steps, sweep_ic, sweep_direction; /* enum sweep_ic, sweep_dir (0 = up) */
     timeline_entry *timeline;
     size_t ntimeline;
 } preset;
+
+/* Status codes of the functions below (0 = ok). */
+enum {
+    PRESET_OK = 0,
+    PRESET_ENOTFOUND, /* no preset of that name, or the file does not exist */
+    PRESET_EIO,       /* reading or writing failed */
+    PRESET_EPARSE,    /* the file is not a valid preset (err names file, line, text) */
+    PRESET_EEXIST,    /* preset_save: the file exists and force was 0 */
+    PRESET_EINVAL,    /* a bad argument */
+    PRESET_ENOMEM
+};
 
 /* A preset holding the defaults (Table 1 PS1), no timeline. */
 void preset_init(preset *ps);
@@ -47,13 +60,28 @@ void preset_free(preset *ps);
  * .ini). On error returns non-zero and writes "FILE:LINE: what was wrong: 'text'" into err.
  */
 int preset_load(const char *name_or_path, preset *ps, char *err, size_t errlen);
+/* Parse preset text (file names it in messages); ps is only changed on success. */
+int preset_parse(const char *file, const char *text, size_t len, preset *ps, char *err,
+                 size_t errlen);
 /*
- * Save atomically to path. Refuses (returns non-zero, err says so) if the file exists and
- * force is 0.
+ * Save atomically to a path, or to the user's directory as NAME.ini for a bare name (the
+ * directory is created). Refuses with PRESET_EEXIST (err says so) if the file exists and
+ * force is 0: the explorer then asks and calls again with force = 1. Every primary parameter
+ * is written with %.17g, so loading the file gives back the same parameters bit for bit.
  */
-int preset_save(const preset *ps, const char *path, int force, char *err, size_t errlen);
-/* Append a timeline entry (keeps it sorted by tau). */
+int preset_save(const preset *ps, const char *name_or_path, int force, char *err, size_t errlen);
+/* The file preset_save would write for name_or_path. */
+int preset_save_path(const char *name_or_path, char *path, size_t len);
+/* Write the preset as INI text to f (what preset_save puts in the file). */
+int preset_write(FILE *f, const preset *ps);
+/* Append a timeline entry (keeps it sorted by tau; after entries with the same tau). */
 int preset_timeline_add(preset *ps, double tau, int param, double value);
+
+/* The directories searched for NAME.ini, in order: $CAPSULE_PRESET_DIR, ../presets beside
+ * the binary, the installed PRESET_DIR, the user's directory. Returns how many (<= max). */
+int preset_search_dirs(char dirs[][4096], int max);
+/* Find NAME.ini in those directories: 0 and the path, or PRESET_ENOTFOUND. */
+int preset_find(const char *name, char *path, size_t len);
 
 /* List shipped and user presets: calls fn for each (name, description, path). */
 void preset_list(void (*fn)(void *user, const char *name, const char *description,
