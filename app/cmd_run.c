@@ -85,7 +85,9 @@ static void print_json(const cli_run *r, const steady_summary *s)
     const capsule_params *p = &r->p;
     FILE *f = stdout;
     fputs("{\n  \"status\": ", f);
-    json_string(f, s->status ? cap_status_str(s->status) : "ok");
+    json_string(f, cap_status_name(s->status));
+    fputs(",\n  \"status_message\": ", f);
+    json_string(f, cap_status_str(s->status));
     fputs(",\n  \"status_tau\": ", f);
     json_number(f, s->status ? s->status_tau : NAN);
     fputs(",\n  \"avg_progression\": ", f);

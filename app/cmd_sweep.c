@@ -93,7 +93,7 @@ static void print_json(const cli_run *r, const sweep_result *res)
         fputs("\"value\": ", f);
         json_number(f, pt->value);
         fprintf(f, ", \"direction\": \"%s\", \"status\": ", pt->dir > 0 ? "up" : "down");
-        json_string(f, pt->status ? cap_status_str(pt->status) : "ok");
+        json_string(f, cap_status_name(pt->status));
         fputs(", \"avg_progression\": ", f);
         json_number(f, pt->avg_progression);
         fputs(", \"avg_progression_cm\": ", f);
@@ -131,7 +131,7 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
     for (size_t i = 0; i < res->n; i++) {
         const sweep_point *pt = &res->pts[i];
         fprintf(af.f, "%.17g,%s,%s,%.17g,%.17g,%.17g,%.17g,%d,", pt->value,
-                pt->dir > 0 ? "up" : "down", pt->status ? "failed" : "ok", pt->avg_progression,
+                pt->dir > 0 ? "up" : "down", cap_status_name(pt->status), pt->avg_progression,
                 pt->theta_min, pt->theta_max, pt->stick_fraction, pt->period);
         for (int k = 0; k < pt->npoincare; k++)
             fprintf(af.f, "%s%.17g", k ? " " : "", pt->theta_poincare[k]);

@@ -23,3 +23,10 @@ const char *cap_status_str(int status)
     }
     return "unknown status";
 }
+
+const char *cap_status_name(int status)
+{
+    static const char *names[] = {"ok",    "invalid",   "nomem",    "liftoff",
+                                  "delta", "nonfinite", "stepsize", "cancelled"};
+    return status >= 0 && status <= CAP_CANCELLED ? names[status] : "unknown";
+}

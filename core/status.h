@@ -13,6 +13,8 @@ enum cap_status {
     CAP_CANCELLED  /* a caller-supplied callback asked to stop */
 };
 
+/* A one-word name for a status ("ok", "liftoff", "delta", "nonfinite", ...). */
+const char *cap_status_name(int status);
 /* A short English phrase for a status ("normal force vanished (lift-off)"). */
 const char *cap_status_str(int status);
 
