@@ -429,6 +429,16 @@ static int handler(void *user, const char *section, const char *name, const char
     if (c->failed)
         return 0;
     if (c->indented) { /* a continuation line: the reader allows it for description only */
+        char v[256];
+        copy_str(v, sizeof v, value);
+        for (char *q = v; *q; q++) /* inih leaves inline comments on continuations */
+            if (*q == ';' && q > v && isspace((unsigned char)q[-1])) {
+                *q = '\0';
+                break;
+            }
+        for (size_t k = strlen(v); k > 0 && isspace((unsigned char)v[k - 1]); k--)
+            v[k - 1] = '\0';
+        value = v;
         size_t have = strlen(ps->description);
         if (have + 1 + strlen(value) >= sizeof ps->description) {
             fail(c, c->line, "description longer than %zu characters: '%s'",
@@ -1139,4 +1149,71 @@ void preset_list(void (*fn)(void *user, const char *name, const char *descriptio
     for (size_t k = 0; k < nseen; k++)
         free(seen[k]);
     free(seen);
+}
+
+int preset_change(sim *s, int param, double value)
+{
+    capsule_params p = *sim_params(s);
+    if (params_set(&p, param, value) != CAP_OK)
+        return CAP_EINVAL;
+    return sim_set_params(s, &p);
+}
+
+int preset_play(const preset *ps, size_t *next, sim *s, double tau_end, const sim_observer *obs)
+{
+    while (*next < ps->ntimeline && ps->timeline[*next].tau <= tau_end) {
+        const timeline_entry *e = &ps->timeline[*next];
+        int st = sim_advance_to(s, e->tau, obs);
+        if (st)
+            return st;
+        st = preset_change(s, e->param, e->value);
+        if (st)
+            return st;
+        ++*next;
+    }
+    return sim_advance_to(s, tau_end, obs);
+}
+
+void preset_final_params(const preset *ps, const capsule_params *start, double tau_end,
+                         capsule_params *out)
+{
+    *out = *start;
+    for (size_t k = 0; k < ps->ntimeline && ps->timeline[k].tau <= tau_end; k++)
+        params_set(out, ps->timeline[k].param, ps->timeline[k].value);
+}
+
+int preset_capture(preset *out, const preset *base, const capsule_params *p, const run_config *rc,
+                   const char *name)
+{
+    preset_init(out);
+    if (base) {
+        *out = *base;
+        out->timeline = NULL;
+        out->ntimeline = 0;
+        for (size_t k = 0; k < base->ntimeline; k++)
+            if (preset_timeline_add(out, base->timeline[k].tau, base->timeline[k].param,
+                                    base->timeline[k].value) != 0) {
+                preset_free(out);
+                return PRESET_ENOMEM;
+            }
+    }
+    out->path[0] = '\0';
+    if (name && *name) {
+        const char *b = strrchr(name, '/');
+        b = b ? b + 1 : name;
+        size_t n = strlen(b);
+        if (n > 4 && strcmp(b + n - 4, ".ini") == 0)
+            n -= 4;
+        snprintf(out->name, sizeof out->name, "%.*s", (int)(n < 127 ? n : 127), b);
+    }
+    out->p = *p;
+    if (rc) {
+        const stepper_type *m = rc->opt.method ? rc->opt.method : &stepper_dopri5;
+        copy_str(out->method, sizeof out->method, m->name);
+        out->tol = m->adaptive && rc->opt.tol > 0 ? rc->opt.tol : 0;
+        out->dt = !m->adaptive && rc->opt.dt > 0 ? rc->opt.dt : 0;
+        out->transient = rc->transient;
+        out->periods = rc->periods;
+    }
+    return 0;
 }
