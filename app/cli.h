@@ -77,8 +77,9 @@ const char *cli_value(int argc, char **argv, int *i);
 /* Print "capsule: " + message + newline on stderr. */
 void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
-/* Write a trajectory as CSV atomically (tau, states, phase, forces); error printed. */
-int cli_write_trajectory_csv(const char *path, const trajectory *t);
+/* Write a trajectory as CSV atomically (tau, states, phase, forces, Eq. 36 and Lemma 1
+ * margins); error printed. */
+int cli_write_trajectory_csv(const char *path, const capsule_params *p, const trajectory *t);
 
 /* Run r->sw with progress on stderr when it is a terminal (capsule sweep's engine). */
 int cli_sweep_run(const cli_run *r, sweep_result *out);

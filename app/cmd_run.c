@@ -2,6 +2,7 @@
  * capsule run: integrate one parameter set through a transient and a recorded window and
  * print the steady state (MODEL.md 5), as text or JSON; optionally write the trajectory CSV.
  */
+#include "analytic.h"
 #include "cli.h"
 #include "commands.h"
 #include "fileio.h"
@@ -17,7 +18,9 @@ static void help(FILE *f)
           "Integrate from the initial state, discard the transient, record the steady state\n"
           "and print it: average progression per period (l, cm, cm/s), theta range, stick\n"
           "fraction, detected period and the Poincare points at tau = nT.\n"
-          "  --csv FILE           write the trajectory (tau, states, phase, forces)\n"
+          "  --csv FILE           write the trajectory: tau, theta, theta', X, X', phase\n"
+          "                       (-1 back, 0 stuck, 1 forward), N, D, F, theta'', and the\n"
+          "                       paper's Eq. 36 and Lemma 1 margins (>= 0: no slide predicted)\n"
           "  --record-transient   the CSV starts at tau = 0 instead of after the transient\n"
           "  --json               print the summary as JSON\n",
           f);
@@ -140,18 +143,19 @@ static void print_json(const cli_run *r, const steady_summary *s)
     fputs("\n}\n", f);
 }
 
-int cli_write_trajectory_csv(const char *path, const trajectory *t)
+int cli_write_trajectory_csv(const char *path, const capsule_params *p, const trajectory *t)
 {
     atomic_file af;
     if (atomic_open(&af, path) != 0) {
         cli_error("--csv %s: cannot write: %s", path, strerror(errno));
         return -1;
     }
-    fputs("tau,theta,dtheta,X,dX,phase,N,D,F,ddtheta\n", af.f);
+    fputs("tau,theta,dtheta,X,dX,phase,N,D,F,ddtheta,eq36_margin,lemma1_margin\n", af.f);
     for (size_t i = 0; i < t->n; i++) {
         const traj_sample *s = &t->s[i];
-        fprintf(af.f, "%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,%.17g,%.17g\n", s->tau, s->y[0],
-                s->y[1], s->y[2], s->y[3], s->phase, s->N, s->D, s->F, s->thdd);
+        fprintf(af.f, "%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+                s->tau, s->y[0], s->y[1], s->y[2], s->y[3], s->phase, s->N, s->D, s->F, s->thdd,
+                analytic_eq36_margin(p, s->y, s->thdd), analytic_lemma1_margin(p, s->y, s->thdd));
     }
     if (atomic_commit(&af) != 0) {
         cli_error("--csv %s: write failed: %s", path, strerror(errno));
@@ -203,7 +207,7 @@ int cmd_run(int argc, char **argv)
         print_json(&r, &s);
     else
         print_text(&r, &s);
-    if (csv && cli_write_trajectory_csv(csv, &t))
+    if (csv && cli_write_trajectory_csv(csv, &r.p, &t))
         rc = EXIT_FAIL;
     if (s.status != 0) {
         cli_error("run stopped at tau = %.10g: %s", s.status_tau, cap_status_str(s.status));

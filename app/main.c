@@ -19,6 +19,7 @@ typedef struct command {
 static const command commands[] = {
     {"run", cmd_run, "integrate one parameter set and print its steady state"},
     {"sweep", cmd_sweep, "steady states over a range of one parameter"},
+    {"info", cmd_info, "equilibria, harmonic balance and conversions for one parameter set"},
 };
 
 static const command *find(const char *name)

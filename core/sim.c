@@ -431,6 +431,8 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
         s->tau = clipped ? tau_end : t0 + dt;
         memcpy(s->y, y1, sizeof y1);
         memcpy(s->f, s->w.f1, sizeof s->f);
+        if (s->p.friction == FRICTION_SIGN)
+            s->phase = s->y[3] > 0 ? PHASE_FWD : s->y[3] < 0 ? PHASE_BWD : PHASE_STICK;
         s->steps++;
         stalls = 0;
         if (obs && obs->on_step && obs->on_step(obs->user, s, t0, s->tau))

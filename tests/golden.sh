@@ -36,6 +36,7 @@ check rk4 0 run --json --method rk4 --dt 0.01 --transient 5 --periods 3
 check paper-sign 0 run --json --set friction=sign --method euler-cromer --dt 0.001 --transient 5 --periods 3
 check liftoff 1 run --json --set h=3.5
 check dimensional 0 run --json --set k=0.3 --set c=0.05 --set A=0.4 --set Omega=9 --transient 5 --periods 3
+check info-ps1 0 info --json
 check err-unknown-param 2 run --set bogus=1
 check err-malformed 2 run --set rho=0.9.1
 check err-nonfinite 2 run --set nu=inf
