@@ -22,7 +22,10 @@ static void help(FILE *f)
           "                       (-1 back, 0 stuck, 1 forward), N, D, F, theta'', and the\n"
           "                       paper's Eq. 36 and Lemma 1 margins (>= 0: no slide predicted)\n"
           "  --record-transient   the CSV starts at tau = 0 instead of after the transient\n"
-          "  --json               print the summary as JSON\n",
+          "  --json               print the summary as JSON\n"
+          "  --save-preset FILE   save these parameters and run settings as a preset (a bare\n"
+          "                       NAME goes to the user's presets) before running\n"
+          "  --force              let --save-preset replace an existing file\n",
           f);
     cli_run_help(f);
 }
@@ -164,12 +167,41 @@ int cli_write_trajectory_csv(const char *path, const capsule_params *p, const tr
     return 0;
 }
 
+/* --save-preset: the parameters after the preset and every --set, and the run settings. */
+static int save_preset(const cli_run *r, const char *file, int force)
+{
+    preset ps;
+    char err[600], path[4200];
+    if (preset_capture(&ps, r->have_preset ? &r->ps : NULL, &r->p, &r->rc, file) != 0) {
+        cli_error("--save-preset %s: out of memory", file);
+        return -1;
+    }
+    if (r->nsets > 0 || !r->have_preset) {
+        char d[sizeof ps.description - 1];
+        int n = snprintf(d, sizeof d, "Saved by capsule run from %s",
+                         r->have_preset ? r->ps.name : "the defaults (table1-ps1)");
+        for (int k = 0; k < r->nsets && n > 0 && (size_t)n < sizeof d; k++)
+            n += snprintf(d + n, sizeof d - (size_t)n, "%s %s", k ? "," : " with", r->sets[k]);
+        if (snprintf(ps.description, sizeof ps.description, "%s.", d) < 0)
+            ps.description[0] = '\0';
+    }
+    int st = preset_save(&ps, file, force, err, sizeof err);
+    preset_free(&ps);
+    if (st != 0) {
+        cli_error("--save-preset: %s", err);
+        return -1;
+    }
+    preset_save_path(file, path, sizeof path);
+    fprintf(stderr, "capsule: saved preset %s\n", path);
+    return 0;
+}
+
 int cmd_run(int argc, char **argv)
 {
     cli_run r;
     cli_run_init(&r);
-    const char *csv = NULL;
-    int json = 0, rc = EXIT_USAGE;
+    const char *csv = NULL, *save = NULL;
+    int json = 0, rc = EXIT_USAGE, force = 0;
     for (int i = 1; i < argc; i++) {
         int k = cli_run_option(argc, argv, &i, &r);
         if (k < 0)
@@ -187,6 +219,11 @@ int cmd_run(int argc, char **argv)
         } else if (strcmp(argv[i], "--csv") == 0) {
             if (!(csv = cli_value(argc, argv, &i)))
                 goto out;
+        } else if (strcmp(argv[i], "--save-preset") == 0) {
+            if (!(save = cli_value(argc, argv, &i)))
+                goto out;
+        } else if (strcmp(argv[i], "--force") == 0) {
+            force = 1;
         } else {
             cli_error("run: unknown option '%s' (try capsule run --help)", argv[i]);
             goto out;
@@ -194,6 +231,10 @@ int cmd_run(int argc, char **argv)
     }
     if (cli_run_finish(&r))
         goto out;
+    if (save && save_preset(&r, save, force)) {
+        rc = EXIT_FAIL;
+        goto out;
+    }
     if (csv && atomic_check_writable(csv) != 0) {
         cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
         goto out;

@@ -5,6 +5,8 @@
 
 int cmd_run(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
+int cmd_presets(int argc, char **argv);
+int cmd_replay(int argc, char **argv);
 int cmd_info(int argc, char **argv);
 
 #endif

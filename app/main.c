@@ -19,6 +19,8 @@ typedef struct command {
 static const command commands[] = {
     {"run", cmd_run, "integrate one parameter set and print its steady state"},
     {"sweep", cmd_sweep, "steady states over a range of one parameter"},
+    {"presets", cmd_presets, "list the shipped presets and your own"},
+    {"replay", cmd_replay, "play a preset's recorded timeline of changes off-screen"},
     {"info", cmd_info, "equilibria, harmonic balance and conversions for one parameter set"},
 };
 

@@ -9,7 +9,8 @@
  * continue) and over-long lines, and stops the parse at the first error.
  *
  * Parameters: primary fields (rho, nu_p, ..., the initial state, the choices) are set directly
- * in file order, so a saved preset (every primary field with %.17g) loads back bit for bit.
+ * in file order, so a saved preset (every primary field with up to 17 digits, the fewest that
+ * read back to the same double) loads back bit for bit.
  * Derived keys (nu, mu, k, c, A, Omega) are applied after the section through params_set, so
  * the dimensional ones use the file's M, m, l, g whatever the order. lambda, M and m: any
  * two determine the third; all three must agree to 1e-12. Two keys that set the same field
@@ -889,19 +890,41 @@ static void write_description(FILE *f, const char *d)
     fputc('\n', f);
 }
 
+/* The shortest of %.15g, %.16g, %.17g that reads back to the same double (bit exact). */
+static void format_exact(double x, char *buf, size_t len)
+{
+    for (int prec = 15; prec <= 17; prec++) {
+        snprintf(buf, len, "%.*g", prec, x);
+        double back = strtod(buf, NULL);
+        if (memcmp(&back, &x, sizeof x) == 0)
+            return;
+    }
+}
+
 static void write_param(FILE *f, const capsule_params *p, const char *name)
 {
     int i = params_find(name);
     const param_info *e = params_info((size_t)i);
     char v[64];
-    params_format(p, i, v, sizeof v);
+    if (e->kind == PK_CHOICE)
+        params_format(p, i, v, sizeof v);
+    else
+        format_exact(params_get(p, i), v, sizeof v);
     char line[160];
     int n = snprintf(line, sizeof line, "%s = %s", name, v);
     fprintf(f, "%s%*s ; %s [%s]\n", line, n < 32 ? 32 - n : 0, "", e->help, e->unit);
 }
 
+/* format_exact into a 40-byte buffer, returned for use in printf. */
+static const char *exact(double x, char *buf)
+{
+    format_exact(x, buf, 40);
+    return buf;
+}
+
 int preset_write(FILE *f, const preset *ps)
 {
+    char b[40];
     const capsule_params *p = &ps->p;
     fputs("# capsule preset (INI). Comments start with # or ; and units follow the ';'.\n"
           "# Model parameters are dimensionless (MODEL.md 1); lambda = M/m.\n",
@@ -928,9 +951,9 @@ int preset_write(FILE *f, const preset *ps)
         if (ps->method[0])
             fprintf(f, "method = %s\n", ps->method);
         if (ps->tol > 0)
-            fprintf(f, "tol = %.17g\n", ps->tol);
+            fprintf(f, "tol = %s\n", exact(ps->tol, b));
         if (ps->dt > 0)
-            fprintf(f, "dt = %.17g ; fixed step in tau\n", ps->dt);
+            fprintf(f, "dt = %s ; fixed step in tau\n", exact(ps->dt, b));
     }
     if (ps->transient >= 0 || ps->periods > 0 || ps->tau_end > 0) {
         fputs("\n[run]\n", f);
@@ -939,15 +962,16 @@ int preset_write(FILE *f, const preset *ps)
         if (ps->periods > 0)
             fprintf(f, "periods = %d ; periods recorded\n", ps->periods);
         if (ps->tau_end > 0)
-            fprintf(f, "tau_end = %.17g ; replay ends here (tau)\n", ps->tau_end);
+            fprintf(f, "tau_end = %s ; replay ends here (tau)\n", exact(ps->tau_end, b));
     }
     if (ps->has_sweep) {
         static const char *const dir[] = {"up", "up", "down", "both"};
+        char b2[40];
         fprintf(
             f,
-            "\n[sweep]\nparam = %s\nfrom = %.17g\nto = %.17g\nsteps = %d\nic = %s\n"
+            "\n[sweep]\nparam = %s\nfrom = %s\nto = %s\nsteps = %d\nic = %s\n"
             "direction = %s\n",
-            ps->sweep_param, ps->sweep_from, ps->sweep_to, ps->sweep_steps,
+            ps->sweep_param, exact(ps->sweep_from, b), exact(ps->sweep_to, b2), ps->sweep_steps,
             ps->sweep_ic == SWEEP_FOLLOW ? "follow" : "fresh",
             dir[ps->sweep_direction >= 0 && ps->sweep_direction <= 3 ? ps->sweep_direction : 0]);
     }
@@ -956,14 +980,15 @@ int preset_write(FILE *f, const preset *ps)
         for (size_t k = 0; k < ps->ntimeline; k++) {
             const timeline_entry *t = &ps->timeline[k];
             capsule_params s = *p;
-            char v[64];
+            char v[40];
             if (params_info((size_t)t->param)->kind == PK_CHOICE) {
                 params_set(&s, t->param, t->value);
                 params_format(&s, t->param, v, sizeof v);
             } else {
-                snprintf(v, sizeof v, "%.17g", t->value);
+                exact(t->value, v);
             }
-            fprintf(f, "change = %.17g %s %s\n", t->tau, params_info((size_t)t->param)->name, v);
+            fprintf(f, "change = %s %s %s\n", exact(t->tau, b), params_info((size_t)t->param)->name,
+                    v);
         }
     }
     return ferror(f) ? -1 : 0;

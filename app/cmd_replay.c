@@ -1,0 +1,410 @@
+/*
+ * capsule replay: play a preset's timeline off-screen. The run starts from the preset's
+ * initial state, advances to each change's tau exactly, applies it (preset_play) and ends at
+ * tau_end: the preset's [run] tau_end, else the last change plus transient + periods periods
+ * of the final parameters. The summary measures the last `periods` periods after the last
+ * change (or as many as there are) from the step observer, without extra stops, so the final
+ * state is the same as the live run that made the changes, to the last bit.
+ */
+#include "cli.h"
+#include "commands.h"
+#include "fileio.h"
+#include "model.h"
+#include "status.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void help(FILE *f)
+{
+    fputs("usage: capsule replay PRESET [run options] [--tau-end X] [--json] [--csv FILE]\n"
+          "Play the preset's timeline (its [timeline] changes, as the explorer records them)\n"
+          "off-screen: each change is applied at its tau exactly; then print the final state\n"
+          "and the steady-state summary over the last periods after the last change.\n"
+          "  --tau-end X          end of the replay in tau (default: the preset's tau_end, else\n"
+          "                       the last change + transient + periods periods)\n"
+          "  --csv FILE           write the trajectory (tau, states, phase, forces)\n"
+          "  --record-transient   the CSV starts at tau = 0 instead of the recorded window\n"
+          "  --json               print the summary as JSON\n"
+          "  --change TAU NAME=VALUE  add a change to the timeline (repeatable)\n"
+          "  --save-preset FILE   save the preset with its timeline and end (a bare NAME goes\n"
+          "                       to the user's presets); replaying it gives this run again\n"
+          "  --force              let --save-preset replace an existing file\n",
+          f);
+    cli_run_help(f);
+}
+
+typedef struct window {
+    double tau_w, tau_end; /* recorded window */
+    double X_start;
+    int have_start;
+    double th_min, th_max, stuck;
+    /* trajectory */
+    trajectory *traj;
+    double dts, next_sample;
+    int err;
+} window;
+
+static void extend(window *w, double th)
+{
+    if (th < w->th_min)
+        w->th_min = th;
+    if (th > w->th_max)
+        w->th_max = th;
+}
+
+static int push(trajectory *t, const capsule_params *p, double tau, const double y[4], int phase)
+{
+    if (t->n == t->cap) {
+        size_t nc = t->cap ? 2 * t->cap : 1024;
+        traj_sample *ns = realloc(t->s, nc * sizeof *ns);
+        if (!ns)
+            return CAP_ENOMEM;
+        t->s = ns;
+        t->cap = nc;
+    }
+    traj_sample *s = &t->s[t->n++];
+    s->tau = tau;
+    memcpy(s->y, y, sizeof s->y);
+    s->phase = phase;
+    model_eval e;
+    int ph = phase;
+    if (p->friction == FRICTION_SIGN)
+        ph = y[3] > 0 ? PHASE_FWD : y[3] < 0 ? PHASE_BWD : PHASE_STICK;
+    if (model_eval_phase(p, tau, y, ph, &e) != CAP_OK)
+        e.N = e.D = e.F = e.thdd = NAN;
+    s->N = e.N;
+    s->D = e.D;
+    s->F = e.F;
+    s->thdd = e.thdd;
+    return CAP_OK;
+}
+
+static int on_step(void *user, const sim *s, double t0, double t1)
+{
+    window *w = user;
+    double y[4];
+    if (w->traj) {
+        while (w->next_sample <= t1 + 1e-12 * fabs(t1)) {
+            double t = fmin(fmax(w->next_sample, t0), t1);
+            sim_dense(s, t, y);
+            if (push(w->traj, sim_params(s), t, y, sim_phase(s)))
+                return w->err = CAP_ENOMEM;
+            w->next_sample += w->dts;
+        }
+    }
+    if (t1 < w->tau_w)
+        return 0;
+    double a = fmax(t0, w->tau_w), b = t1;
+    if (!w->have_start) {
+        sim_dense(s, a, y);
+        w->X_start = y[2];
+        w->have_start = 1;
+    }
+    if (sim_phase(s) == PHASE_STICK && sim_params(s)->friction == FRICTION_EXACT)
+        w->stuck += b - a;
+    double ya[4], yb[4];
+    sim_dense(s, a, ya);
+    sim_dense(s, b, yb);
+    extend(w, ya[0]);
+    extend(w, yb[0]);
+    if ((ya[1] > 0) != (yb[1] > 0)) { /* an extremum of theta inside: bisect on theta' */
+        double lo = a, hi = b, glo = ya[1];
+        for (int i = 0; i < 60 && hi - lo > 1e-13; i++) {
+            double mid = 0.5 * (lo + hi);
+            sim_dense(s, mid, y);
+            if ((y[1] > 0) == (glo > 0))
+                lo = mid;
+            else
+                hi = mid;
+        }
+        sim_dense(s, 0.5 * (lo + hi), y);
+        extend(w, y[0]);
+    }
+    return 0;
+}
+
+static const char *phase_name(int ph)
+{
+    return ph == PHASE_STICK ? "stuck" : ph == PHASE_FWD ? "slipping forward" : "slipping backward";
+}
+
+int cmd_replay(int argc, char **argv)
+{
+    cli_run r;
+    cli_run_init(&r);
+    const char *csv = NULL, *name = NULL, *save = NULL;
+    int json = 0, rc = EXIT_USAGE, record_transient = 0, force = 0;
+    struct change {
+        double tau;
+        const char *set;
+    } *changes = NULL;
+    int nchanges = 0;
+    double tau_end_opt = NAN;
+    sim *s = NULL;
+    trajectory t;
+    traj_init(&t);
+    for (int i = 1; i < argc; i++) {
+        if (argv[i][0] != '-' && !name) {
+            name = argv[i];
+            char *sub[] = {"--preset", argv[i], NULL};
+            int j = 0;
+            if (cli_run_option(2, sub, &j, &r) < 0)
+                goto out;
+            continue;
+        }
+        int k = cli_run_option(argc, argv, &i, &r);
+        if (k < 0)
+            goto out;
+        if (k > 0) {
+            if (r.have_preset && !name)
+                name = r.ps.name;
+            continue;
+        }
+        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+            help(stdout);
+            rc = EXIT_OK;
+            goto out;
+        } else if (strcmp(argv[i], "--json") == 0) {
+            json = 1;
+        } else if (strcmp(argv[i], "--record-transient") == 0) {
+            record_transient = 1;
+        } else if (strcmp(argv[i], "--csv") == 0) {
+            if (!(csv = cli_value(argc, argv, &i)))
+                goto out;
+        } else if (strcmp(argv[i], "--tau-end") == 0) {
+            const char *v = cli_value(argc, argv, &i);
+            if (!v || cli_double("--tau-end", v, &tau_end_opt))
+                goto out;
+            if (!(tau_end_opt > 0)) {
+                cli_error("--tau-end: %s is out of range (must be > 0)", v);
+                goto out;
+            }
+        } else if (strcmp(argv[i], "--save-preset") == 0) {
+            if (!(save = cli_value(argc, argv, &i)))
+                goto out;
+        } else if (strcmp(argv[i], "--force") == 0) {
+            force = 1;
+        } else if (strcmp(argv[i], "--change") == 0) {
+            const char *tv = cli_value(argc, argv, &i),
+                       *set = tv ? cli_value(argc, argv, &i) : NULL;
+            double tau;
+            if (!set || cli_double("--change", tv, &tau))
+                goto out;
+            if (!(tau >= 0)) {
+                cli_error("--change: tau %s is out of range (must be >= 0)", tv);
+                goto out;
+            }
+            struct change *nc = realloc(changes, (size_t)(nchanges + 1) * sizeof *nc);
+            if (!nc)
+                goto out;
+            changes = nc;
+            changes[nchanges].tau = tau;
+            changes[nchanges++].set = set;
+        } else if (strcmp(argv[i], "--figure") == 0) {
+            cli_error("replay: --figure is not available yet (use --csv and capsule figure)");
+            goto out;
+        } else {
+            cli_error("replay: unknown option '%s' (try capsule replay --help)", argv[i]);
+            goto out;
+        }
+    }
+    if (!r.have_preset) {
+        cli_error("replay: which preset? (capsule replay PRESET; capsule presets lists them)");
+        goto out;
+    }
+    if (cli_run_finish(&r))
+        goto out;
+    if (csv && atomic_check_writable(csv) != 0) {
+        cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
+        goto out;
+    }
+    for (int k = 0; k < nchanges; k++) {
+        char nm[64], err[300];
+        const char *eq = strchr(changes[k].set, '=');
+        int idx = -1;
+        if (eq && eq > changes[k].set && (size_t)(eq - changes[k].set) < sizeof nm) {
+            snprintf(nm, sizeof nm, "%.*s", (int)(eq - changes[k].set), changes[k].set);
+            idx = params_find(nm);
+        }
+        if (idx < 0 || params_info((size_t)idx)->kind == PK_INITIAL) {
+            cli_error("--change: '%s' is not NAME=VALUE with NAME a model parameter",
+                      changes[k].set);
+            goto out;
+        }
+        capsule_params q = r.p;
+        if (params_set_text(&q, nm, eq + 1, err, sizeof err) != 0) {
+            cli_error("--change: %s", err);
+            goto out;
+        }
+        double v = params_info((size_t)idx)->kind == PK_CHOICE ? params_get(&q, idx)
+                                                               : strtod(eq + 1, NULL);
+        if (preset_timeline_add(&r.ps, changes[k].tau, idx, v) != 0)
+            goto out;
+    }
+    const preset *ps = &r.ps;
+    /* the end and the recorded window */
+    double tau_last = ps->ntimeline ? ps->timeline[ps->ntimeline - 1].tau : 0.0;
+    capsule_params fin;
+    preset_final_params(ps, &r.p, HUGE_VAL, &fin);
+    double T = params_period(&fin);
+    double tau_end = !isnan(tau_end_opt) ? tau_end_opt
+                     : ps->tau_end > 0   ? ps->tau_end
+                                         : tau_last + (r.rc.transient + r.rc.periods) * T;
+    if (tau_last > tau_end) { /* the window starts after the last change actually applied */
+        tau_last = 0;
+        for (size_t k = 0; k < ps->ntimeline && ps->timeline[k].tau <= tau_end; k++)
+            tau_last = ps->timeline[k].tau;
+        preset_final_params(ps, &r.p, tau_end, &fin);
+        T = params_period(&fin);
+    }
+    window w = {0};
+    w.tau_end = tau_end;
+    w.tau_w = fmax(tau_last, tau_end - r.rc.periods * T);
+    w.th_min = HUGE_VAL;
+    w.th_max = -HUGE_VAL;
+    if (csv) {
+        w.traj = &t;
+        w.dts = T / (r.rc.samples > 0 ? r.rc.samples : 100);
+        w.next_sample = record_transient ? 0.0 : w.tau_w;
+    }
+    s = sim_new(&r.p, &r.rc.opt);
+    if (!s) {
+        cli_error("replay: cannot start the simulation (bad options)");
+        rc = EXIT_FAIL;
+        goto out;
+    }
+    if (save) {
+        preset out;
+        char err[600], path[4200];
+        if (preset_capture(&out, ps, &r.p, &r.rc, save) != 0)
+            goto out;
+        out.tau_end = tau_end;
+        if (nchanges > 0)
+            snprintf(out.description, sizeof out.description,
+                     "Recorded with capsule replay from %.100s: %zu timeline changes, to tau = %g.",
+                     ps->name, ps->ntimeline, tau_end);
+        int e = preset_save(&out, save, force, err, sizeof err);
+        preset_free(&out);
+        if (e != 0) {
+            cli_error("--save-preset: %s", err);
+            rc = EXIT_FAIL;
+            goto out;
+        }
+        preset_save_path(save, path, sizeof path);
+        fprintf(stderr, "capsule: saved preset %s\n", path);
+    }
+    sim_observer obs = {&w, on_step, NULL};
+    size_t next = 0;
+    int st = sim_status(s);
+    if (st == CAP_OK)
+        st = preset_play(ps, &next, s, tau_end, &obs);
+    if (w.err)
+        st = w.err;
+    double y[4];
+    sim_state(s, y);
+    const capsule_params *p = sim_params(s);
+    double span = sim_tau(s) - w.tau_w;
+    double nper = span / T;
+    double avg = w.have_start && nper > 0 ? (y[2] - w.X_start) / nper : NAN;
+    double stick = span > 0 ? w.stuck / span : NAN;
+    rc = EXIT_OK;
+    if (json) {
+        FILE *f = stdout;
+        fputs("{\n  \"preset\": ", f);
+        json_string(f, ps->name);
+        fputs(",\n  \"status\": ", f);
+        json_string(f, st ? cap_status_str(st) : "ok");
+        fputs(",\n  \"status_tau\": ", f);
+        json_number(f, st ? sim_status_tau(s) : NAN);
+        fprintf(f, ",\n  \"changes\": %zu,\n  \"changes_applied\": %zu", ps->ntimeline, next);
+        fputs(",\n  \"tau_end\": ", f);
+        json_number(f, sim_tau(s));
+        fputs(",\n  \"window_start\": ", f);
+        json_number(f, w.tau_w);
+        fputs(",\n  \"final_state\": [", f);
+        for (int k = 0; k < 4; k++) {
+            if (k)
+                fputs(", ", f);
+            json_number(f, y[k]);
+        }
+        fprintf(f, "],\n  \"final_phase\": %d", sim_phase(s));
+        fputs(",\n  \"avg_progression\": ", f);
+        json_number(f, avg);
+        fputs(",\n  \"avg_progression_cm\": ", f);
+        json_number(f, analysis_cm_per_period(p, avg));
+        fputs(",\n  \"mean_velocity_cm_s\": ", f);
+        json_number(f, analysis_velocity_cm_s(p, avg));
+        fputs(",\n  \"theta_min\": ", f);
+        json_number(f, w.th_min);
+        fputs(",\n  \"theta_max\": ", f);
+        json_number(f, w.th_max);
+        fputs(",\n  \"stick_fraction\": ", f);
+        json_number(f, stick);
+        fputs(",\n  \"method\": ", f);
+        json_string(f, r.rc.opt.method->name);
+        fputs(",\n  \"tol\": ", f);
+        json_number(f, r.rc.opt.tol);
+        fprintf(f, ",\n  \"steps\": %ld,\n  \"rhs_evals\": %ld,\n  \"events\": %ld", sim_steps(s),
+                sim_evals(s), sim_events(s));
+        fputs(",\n  \"params\": ", f);
+        json_params(f, p);
+        fputs("\n}\n", f);
+    } else {
+        printf("preset       %s (%s)\n", ps->name, ps->path);
+        printf("timeline     %zu changes, %zu applied", ps->ntimeline, next);
+        if (ps->ntimeline)
+            printf(", the last at tau = %.10g", tau_last);
+        printf("\n");
+        for (size_t k = 0; k < ps->ntimeline; k++) {
+            char v[64];
+            capsule_params q = *p;
+            if (params_info((size_t)ps->timeline[k].param)->kind == PK_CHOICE) {
+                params_set(&q, ps->timeline[k].param, ps->timeline[k].value);
+                params_format(&q, ps->timeline[k].param, v, sizeof v);
+            } else {
+                snprintf(v, sizeof v, "%.10g", ps->timeline[k].value);
+            }
+            printf("  tau %-14.10g %s = %s%s\n", ps->timeline[k].tau,
+                   params_info((size_t)ps->timeline[k].param)->name, v,
+                   k < next ? "" : "  (not reached)");
+        }
+        printf("final params rho %.6g  nu %.6g  h %.6g  omega %.6g  lambda %.6g  mu %.6g\n", p->rho,
+               p->nu_p, p->h, p->omega, p->lambda, p->mu_p);
+        printf("method       %s", r.rc.opt.method->name);
+        if (r.rc.opt.method->adaptive)
+            printf(", tol %g\n", r.rc.opt.tol);
+        else
+            printf(", dt %g\n", r.rc.opt.dt > 0 ? r.rc.opt.dt : params_period(&r.p) / 1000.0);
+        if (st)
+            printf("status       stopped at tau = %.10g: %s\n", sim_status_tau(s),
+                   cap_status_str(st));
+        printf("window       tau %.10g to %.10g (%.6g periods of T = %.6g)\n", w.tau_w, sim_tau(s),
+               nper, T);
+        if (w.have_start) {
+            printf("average      %.10g l/period = %.6g cm/period, mean velocity %.6g cm/s\n", avg,
+                   analysis_cm_per_period(p, avg), analysis_velocity_cm_s(p, avg));
+            printf("theta range  [%.8g, %.8g] rad\n", w.th_min, w.th_max);
+            printf("stuck        %.4f of the time\n", stick);
+        }
+        printf("final        tau = %.17g, %s\n", sim_tau(s), phase_name(sim_phase(s)));
+        printf("final state  (theta, theta', X, X') = (%.17g, %.17g, %.17g, %.17g)\n", y[0], y[1],
+               y[2], y[3]);
+        printf("work         %ld steps (%ld rejected), %ld rhs evaluations, %ld events\n",
+               sim_steps(s), sim_rejected(s), sim_evals(s), sim_events(s));
+    }
+    if (csv && cli_write_trajectory_csv(csv, p, &t))
+        rc = EXIT_FAIL;
+    if (st) {
+        cli_error("replay stopped at tau = %.10g: %s", sim_status_tau(s), cap_status_str(st));
+        rc = EXIT_FAIL;
+    }
+out:
+    free(changes);
+    sim_free(s);
+    traj_free(&t);
+    cli_run_free(&r);
+    return rc;
+}
