@@ -8,5 +8,7 @@ int cmd_sweep(int argc, char **argv);
 int cmd_presets(int argc, char **argv);
 int cmd_replay(int argc, char **argv);
 int cmd_info(int argc, char **argv);
+int cmd_figure(int argc, char **argv);
+int cmd_report(int argc, char **argv);
 
 #endif

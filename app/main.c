@@ -22,6 +22,8 @@ static const command commands[] = {
     {"presets", cmd_presets, "list the shipped presets and your own"},
     {"replay", cmd_replay, "play a preset's recorded timeline of changes off-screen"},
     {"info", cmd_info, "equilibria, harmonic balance and conversions for one parameter set"},
+    {"figure", cmd_figure, "one figure (PNG, SVG or PDF) of an analysis"},
+    {"report", cmd_report, "the paper's figures and an index, in one directory"},
 };
 
 static const command *find(const char *name)

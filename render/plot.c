@@ -448,6 +448,13 @@ static void text_at(cairo_t *cr, const char *s, double size, double x, double y,
     text_walk(cr, s, size, x - ax * w, y, 1);
 }
 
+/* The font size at which s fits into max px (size itself when it fits). */
+static double fit_size(cairo_t *cr, const char *s, double size, double max)
+{
+    double w = text_width(cr, s, size);
+    return w > max && w > 0 ? size * max / w : size;
+}
+
 /* ---- data ranges and layout ---- */
 
 static void data_range(const plot_panel *p, int want_y, double *lo, double *hi)
@@ -691,8 +698,6 @@ static void draw_marker(cairo_t *cr, const plot_style *st, double s, double x, d
         cairo_set_line_width(cr, 1.8 * s);
         cairo_stroke(cr);
     } else if (st->open) {
-        cairo_set_source_rgb(cr, 1, 1, 1);
-        cairo_fill_preserve(cr);
         set_color(cr, st->color, st->alpha);
         cairo_set_line_width(cr, 1.8 * s);
         cairo_stroke(cr);
@@ -963,28 +968,37 @@ static void draw_panel(cairo_t *cr, const plot_figure *f, const fonts *F, const 
 
     /* axis titles */
     if (p->xlabel)
-        text_at(cr, p->xlabel, F->label, t.bx + 0.5 * t.bw,
+        text_at(cr, p->xlabel, fit_size(cr, p->xlabel, F->label, t.bw), t.bx + 0.5 * t.bw,
                 t.by + t.bh + 0.4 * F->tick + 1.2 * F->tick + 1.25 * F->label, 0.5);
     if (p->ylabel) {
         double xl = t.bx - 0.4 * F->tick - l->ytickw - 0.45 * F->label;
         cairo_save(cr);
         cairo_translate(cr, xl, t.by + 0.5 * t.bh);
         cairo_rotate(cr, -M_PI / 2);
-        text_at(cr, p->ylabel, F->label, 0, 0, 0.5);
+        text_at(cr, p->ylabel, fit_size(cr, p->ylabel, F->label, t.bh), 0, 0, 0.5);
         cairo_restore(cr);
     }
 
     /* letter and title */
     double ty = t.by - 0.6 * F->letter;
+    double lend = t.bx;
     if (f->letters) {
         snprintf(b, sizeof b, "(%c)", 'a' + idx);
         font(cr, 1);
-        double lx = t.bx - l->ytickw - 0.4 * F->tick - (p->ylabel ? 1.3 * F->label : 0);
-        text_at(cr, b, F->letter, fmax(lx, 2 * s), ty, 0);
+        double lx =
+            fmax(t.bx - l->ytickw - 0.4 * F->tick - (p->ylabel ? 1.3 * F->label : 0), 2 * s);
+        text_at(cr, b, F->letter, lx, ty, 0);
+        lend = fmax(lend, lx + text_width(cr, b, F->letter) + 0.6 * F->title);
         font(cr, 0);
     }
-    if (p->title)
-        text_at(cr, p->title, F->title, t.bx + 0.5 * t.bw, ty, 0.5);
+    if (p->title) {
+        /* centred over the box, pushed right of the letter, shrunk to fit */
+        double right = t.bx + t.bw;
+        double size = fit_size(cr, p->title, F->title, right - lend);
+        double w = text_width(cr, p->title, size);
+        double x = fmax(lend, t.bx + 0.5 * t.bw - 0.5 * w);
+        text_at(cr, p->title, size, x, ty, 0);
+    }
     if (has_legend(p))
         draw_legend(cr, F, p, &t);
 }
@@ -992,7 +1006,7 @@ static void draw_panel(cairo_t *cr, const plot_figure *f, const fonts *F, const 
 static void draw_figure(cairo_t *cr, const plot_figure *f)
 {
     fonts F;
-    F.s = fmin(f->w / 1200.0, f->h / 900.0);
+    F.s = fmin(f->w / 1200.0, f->h / (f->rows == 1 && f->cols > 2 ? 650.0 : 900.0));
     if (f->rows > 2)
         F.s = fmin(F.s, f->w / 1200.0) * 0.95;
     F.s = fmax(F.s, 0.3);
