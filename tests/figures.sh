@@ -1,0 +1,23 @@
+#!/bin/sh
+# capsule figure through the binary: a figure is written, bad requests exit 2 with one line
+# on stderr and leave no file (not even a temporary).
+set -u
+C=${CAPSULE:-build/capsule}
+d=$(mktemp -d)
+trap 'rm -rf "$d"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$C" figure well --size 400x300 -o "$d/w.png" || fail "figure well"
+[ "$(od -An -c -j1 -N3 "$d/w.png" | tr -d ' ')" = "PNG" ] || fail "w.png is not a PNG"
+
+for args in "nosuch -o $d/a.png" "well -o $d/a.gif" "well -o $d/no/dir/a.png" "well" \
+    "bifurcation -o $d/a.png" "well --size 3 -o $d/a.png"; do
+    # shellcheck disable=SC2086
+    "$C" figure $args 2>"$d/err" && fail "figure $args succeeded"
+    rc=$?
+    [ "$rc" -eq 2 ] || fail "figure $args exited $rc, not 2"
+    [ "$(wc -l <"$d/err")" -eq 1 ] || fail "figure $args: not one line of error: $(cat "$d/err")"
+done
+[ ! -e "$d/a.png" ] && [ ! -e "$d/a.gif" ] || fail "a failed figure left a file"
+ls "$d" | grep -q tmp && fail "a temporary was left behind"
+echo "figures.sh: ok"

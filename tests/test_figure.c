@@ -1,0 +1,221 @@
+/* Tests of capsule figure, run in-process: every kind writes a PNG of the requested size that
+ * is neither blank nor uniform, SVG and PDF have valid headers, the bifurcation figure's data
+ * equal capsule sweep's CSV for the same options, and bad requests exit 2 leaving no file. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <cairo.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "commands.h"
+
+static char dir[256];
+
+static int run(const char *args[])
+{
+    char *argv[64];
+    int argc = 0;
+    for (; args[argc]; argc++)
+        argv[argc] = (char *)args[argc];
+    argv[argc] = NULL;
+    return args[0][0] == 's' ? cmd_sweep(argc, argv) : cmd_figure(argc, argv);
+}
+
+static void out(char *buf, size_t len, const char *name)
+{
+    snprintf(buf, len, "%s/%s", dir, name);
+}
+
+/* Distinct colours in the image and the share of non-white pixels. */
+static void check_png(const char *path, int w, int h)
+{
+    cairo_surface_t *s = cairo_image_surface_create_from_png(path);
+    assert_int_equal(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+    assert_int_equal(cairo_image_surface_get_width(s), w);
+    assert_int_equal(cairo_image_surface_get_height(s), h);
+    cairo_surface_flush(s);
+    unsigned char *d = cairo_image_surface_get_data(s);
+    int stride = cairo_image_surface_get_stride(s);
+    static unsigned char seen[1 << 15];
+    memset(seen, 0, sizeof seen);
+    long ink = 0, colours = 0;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            uint32_t p = *(uint32_t *)(d + y * stride + 4 * x) & 0xffffff;
+            if (p != 0xffffff)
+                ink++;
+            unsigned key = ((p >> 9) & 0x7c00) | ((p >> 6) & 0x3e0) | ((p >> 3) & 0x1f);
+            if (!seen[key]) {
+                seen[key] = 1;
+                colours++;
+            }
+        }
+    cairo_surface_destroy(s);
+    assert_true(ink > (long)w * h / 50); /* not blank */
+    assert_true(ink < (long)w * h * 9 / 10);
+    assert_true(colours >= 8); /* not uniform: text, lines, several colours */
+}
+
+static void test_kinds(void **state)
+{
+    (void)state;
+    char p[512];
+    const char *kinds[][24] = {
+        {"figure", "time", "--transient", "5", "--periods", "3", NULL},
+        {"figure", "phase", "--transient", "10", "--periods", "3", NULL},
+        {"figure", "phase", "--param", "rho", "--values", "0.9,2.5", "--transient", "10",
+         "--periods", "3", NULL},
+        {"figure", "displacement", "--param", "nu", "--values", "0.6,3.5", "--periods", "5", NULL},
+        {"figure", "well", NULL},
+        {"figure", "portrait", NULL},
+        {"figure", "bifurcation", "--param", "rho", "--from", "0.5", "--to", "1.5", "--steps", "6",
+         "--transient", "10", "--periods", "5", NULL},
+        {"figure", "stickslip", "--set", "m=0.05", "--set", "rho=1.2", "--set", "h=0.15", "--set",
+         "omega=1", NULL},
+        {"figure", "response", "--param", "omega", "--from", "0.5", "--to", "2.5", "--steps", "6",
+         "--transient", "10", "--periods", "5", NULL},
+    };
+    for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++) {
+        const char *a[32];
+        int n = 0;
+        for (; kinds[k][n]; n++)
+            a[n] = kinds[k][n];
+        char name[64];
+        snprintf(name, sizeof name, "k%zu.png", k);
+        out(p, sizeof p, name);
+        a[n++] = "--size";
+        a[n++] = "640x480";
+        a[n++] = "-o";
+        a[n++] = p;
+        a[n] = NULL;
+        assert_int_equal(run(a), 0);
+        check_png(p, 640, 480);
+    }
+}
+
+static void head_is(const char *path, const char *magic)
+{
+    FILE *f = fopen(path, "rb");
+    assert_non_null(f);
+    char b[256] = {0};
+    assert_true(fread(b, 1, sizeof b - 1, f) > 8);
+    fclose(f);
+    assert_non_null(strstr(b, magic));
+}
+
+static void test_vector(void **state)
+{
+    (void)state;
+    char p[512];
+    out(p, sizeof p, "w.svg");
+    assert_int_equal(run((const char *[]){"figure", "well", "-o", p, NULL}), 0);
+    head_is(p, "<svg");
+    out(p, sizeof p, "w.pdf");
+    assert_int_equal(run((const char *[]){"figure", "well", "-o", p, NULL}), 0);
+    head_is(p, "%PDF-");
+}
+
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    assert_non_null(f);
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    rewind(f);
+    char *b = calloc((size_t)n + 1, 1);
+    assert_int_equal(fread(b, 1, (size_t)n, f), (size_t)n);
+    fclose(f);
+    return b;
+}
+
+static void test_bifurcation_data(void **state)
+{
+    (void)state;
+    char img[512], d1[512], d2[512];
+    out(img, sizeof img, "b.png");
+    out(d1, sizeof d1, "fig.csv");
+    out(d2, sizeof d2, "sweep.csv");
+    const char *common[] = {"--param",     "rho",  "--from",      "0.3",    "--to",      "1.2",
+                            "--steps",     "8",    "--transient", "20",     "--periods", "10",
+                            "--direction", "both", "--ic",        "follow", "--threads", "2"};
+    const char *a[40], *b[40];
+    int na = 0, nb = 0;
+    a[na++] = "figure";
+    a[na++] = "bifurcation";
+    b[nb++] = "sweep";
+    for (size_t i = 0; i < sizeof common / sizeof common[0]; i++)
+        a[na++] = b[nb++] = common[i];
+    a[na++] = "--data";
+    a[na++] = d1;
+    a[na++] = "-o";
+    a[na++] = img;
+    a[na] = NULL;
+    b[nb++] = "--csv";
+    b[nb++] = d2;
+    b[nb] = NULL;
+    assert_int_equal(run(a), 0);
+    assert_int_equal(run(b), 0);
+    char *x = slurp(d1), *y = slurp(d2);
+    assert_true(strlen(x) > 100);
+    assert_int_equal(strlen(x), strlen(y));
+    assert_string_equal(x, y);
+    /* 16 rows (8 up, 8 down) and a header */
+    int lines = 0;
+    for (char *c = x; *c; c++)
+        lines += *c == '\n';
+    assert_int_equal(lines, 17);
+    free(x);
+    free(y);
+}
+
+static void test_bad_requests(void **state)
+{
+    (void)state;
+    char p[512];
+    out(p, sizeof p, "bad.jpg");
+    assert_int_equal(run((const char *[]){"figure", "well", "-o", p, NULL}), 2);
+    assert_int_equal(access(p, F_OK), -1);
+    out(p, sizeof p, "bad.png");
+    assert_int_equal(run((const char *[]){"figure", "nosuchkind", "-o", p, NULL}), 2);
+    assert_int_equal(access(p, F_OK), -1);
+    assert_int_equal(run((const char *[]){"figure", "well", NULL}), 2);
+    assert_int_equal(run((const char *[]){"figure", "well", "--size", "9x9", "-o", p, NULL}), 2);
+    assert_int_equal(access(p, F_OK), -1);
+    out(p, sizeof p, "missing/dir/x.png");
+    assert_int_equal(run((const char *[]){"figure", "well", "-o", p, NULL}), 2);
+    out(p, sizeof p, "nox");
+    assert_int_equal(run((const char *[]){"figure", "well", "-o", p, NULL}), 2);
+    assert_int_equal(access(p, F_OK), -1);
+    out(p, sizeof p, "b2.png");
+    assert_int_equal(run((const char *[]){"figure", "bifurcation", "-o", p, NULL}), 2);
+    assert_int_equal(access(p, F_OK), -1);
+    /* no temporaries left anywhere in the directory */
+    char cmd[600];
+    snprintf(cmd, sizeof cmd, "ls %s | grep -q tmp", dir);
+    assert_int_not_equal(system(cmd), 0);
+}
+
+int main(void)
+{
+    snprintf(dir, sizeof dir, "/tmp/test_figure.XXXXXX");
+    if (!mkdtemp(dir))
+        return 1;
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_kinds),
+        cmocka_unit_test(test_vector),
+        cmocka_unit_test(test_bifurcation_data),
+        cmocka_unit_test(test_bad_requests),
+    };
+    int rc = cmocka_run_group_tests(tests, NULL, NULL);
+    char cmd[600];
+    snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
+    if (system(cmd) != 0)
+        rc = 1;
+    return rc;
+}
