@@ -24,6 +24,7 @@ static const command commands[] = {
     {"info", cmd_info, "equilibria, harmonic balance and conversions for one parameter set"},
     {"figure", cmd_figure, "one figure (PNG, SVG or PDF) of an analysis"},
     {"report", cmd_report, "the paper's figures and an index, in one directory"},
+    {"bench", cmd_bench, "time one steady-state run (integration cost per run)"},
 };
 
 static const command *find(const char *name)

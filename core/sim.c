@@ -223,10 +223,28 @@ static int restep(sim *s, double dt, double y1[4])
     return st;
 }
 
+/*
+ * Make the stepper's dense output usable on the last step. Methods with a dense_prep (DOP853)
+ * spend their extra stages only here, so steps nobody looks inside cost nothing more. The
+ * work is a cache of the last step: sim_dense() (const for its callers) fills it too.
+ */
+static int dense_ready(sim *s)
+{
+    const stepper_type *m = s->o.method;
+    if (!m->dense_prep || s->w.dense_ready)
+        return CAP_OK;
+    rhs_ctx c = {&s->p, s->phase};
+    long before = s->w.evals;
+    int st = m->dense_prep(&s->w, rhs, &c);
+    s->evals += s->w.evals - before;
+    return st;
+}
+
 static void dense_in(const sim *s, double u, double y[4])
 {
-    if (s->o.method->dense)
-        s->o.method->dense(&s->w, u, y);
+    const stepper_type *m = s->o.method;
+    if (m->dense && (!m->dense_prep || s->w.dense_ready))
+        m->dense(&s->w, u, y);
     else
         stepper_hermite(&s->w, u, y);
 }
@@ -236,9 +254,9 @@ static int event_at(sim *s, int j, double dt, double u, stepper_work *keep, doub
 {
     double y[4], g[3];
     if (s->o.locate == SIM_LOCATE_DENSE) {
-        s->w = *keep;
         dense_in(s, u, y);
     } else {
+        s->w = *keep;
         int st = restep(s, u * dt, y);
         if (st)
             return st;
@@ -251,7 +269,13 @@ static int event_at(sim *s, int j, double dt, double u, stepper_work *keep, doub
 /* Bracket the first crossing of event j in (0, 1] of the step; returns the far end b. */
 static int locate(sim *s, int j, double dt, double g0, double g1, double *ub)
 {
-    stepper_work keep = s->w;
+    stepper_work keep;
+    if (s->o.locate == SIM_LOCATE_DENSE) {
+        int st = dense_ready(s);
+        if (st)
+            return st;
+    }
+    keep = s->w;
     double a = 0.0, b = 1.0, ga = g0, gb = g1;
     double tol = s->o.event_tol / dt;
     int side = 0;
@@ -290,13 +314,20 @@ static int finite4(const double y[4])
     return isfinite(y[0]) && isfinite(y[1]) && isfinite(y[2]) && isfinite(y[3]);
 }
 
+/* RMS of the scaled error; with an error pair (DOP853), Hairer's combination of the 5th-
+ * and 3rd-order estimates, which behaves like the 8th-order method's own error. */
 static double err_norm(const sim *s, const double y0[4], const double y1[4], const double e[4])
 {
-    double sum = 0.0;
+    double sum = 0.0, sum3 = 0.0;
     for (int i = 0; i < 4; i++) {
         double sc = s->o.tol + s->o.tol * fmax(fabs(y0[i]), fabs(y1[i]));
-        double r = e[i] / sc;
+        double r = e[i] / sc, r3 = s->w.err3[i] / sc;
         sum += r * r;
+        sum3 += r3 * r3;
+    }
+    if (s->w.err_pair) {
+        double deno = sum + 0.01 * sum3;
+        return deno > 0 ? sum / sqrt(4.0 * deno) : 0.0;
     }
     return sqrt(sum / 4.0);
 }
@@ -360,7 +391,7 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
         }
         if (m->adaptive) {
             double en = err_norm(s, s->y, y1, err);
-            double fac = en > 0 ? 0.9 * pow(en, -0.2) : 5.0;
+            double fac = en > 0 ? 0.9 * pow(en, -1.0 / m->order) : 5.0;
             fac = fmin(5.0, fmax(0.2, fac));
             if (en > 1.0) {
                 s->rejected++;
@@ -381,6 +412,7 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
             st = rhs(&c, s->tau + dt, y1, s->w.f1);
             if (st)
                 return fail(s, st, s->tau + dt);
+            s->w.f1_valid = 1;
         }
         /* events */
         double g0[3], g1[3];
@@ -409,6 +441,7 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
             if (!s->w.f1_valid) {
                 s->evals++;
                 rhs(&c, s->tau + dte, ye, s->w.f1);
+                s->w.f1_valid = 1;
             }
             double t0 = s->tau;
             s->tau = t0 + dte;
@@ -480,6 +513,7 @@ void sim_dense(const sim *s, double t, double y[4])
         memcpy(y, s->w.y1, sizeof s->w.y1);
         return;
     }
+    dense_ready((sim *)s);
     dense_in(s, u, y);
 }
 long sim_steps(const sim *s)

@@ -67,6 +67,7 @@ static int step(stepper_work *w, stepper_rhs f, void *ctx, double t, const doubl
     w->t0 = t;
     w->dt = h;
     w->f1_valid = 1;
+    w->err_pair = 0;
     return 0;
 }
 
@@ -84,4 +85,5 @@ static void dense(const stepper_work *w, double u, double y[N])
 }
 
 const stepper_type stepper_dopri5 = {
-    "dopri5", "Dormand-Prince 5(4), adaptive, 4th-order dense output (default)", 5, 1, step, dense};
+    "dopri5", "Dormand-Prince 5(4), adaptive, 4th-order dense output (default)", 5, 1, step, dense,
+    NULL};

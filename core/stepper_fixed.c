@@ -19,6 +19,7 @@ static void keep(stepper_work *w, double t, const double y[N], const double f0[N
     w->t0 = t;
     w->dt = h;
     w->f1_valid = 0;
+    w->err_pair = 0;
 }
 
 static int rk4_step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double y[N],
@@ -64,11 +65,12 @@ static int ec_step(stepper_work *w, stepper_rhs f, void *ctx, double t, const do
 }
 
 const stepper_type stepper_rk4 = {
-    "rk4", "classical Runge-Kutta 4, fixed step (paper Sect. 4.3)", 4, 0, rk4_step, NULL};
+    "rk4", "classical Runge-Kutta 4, fixed step (paper Sect. 4.3)", 4, 0, rk4_step, NULL, NULL};
 const stepper_type stepper_euler_cromer = {
     "euler-cromer",
     "semi-implicit Euler, fixed step, 1st order (paper Sect. 3)",
     1,
     0,
     ec_step,
+    NULL,
     NULL};
