@@ -406,7 +406,7 @@ void cli_run_help(FILE *f)
           f);
     for (size_t k = 0; k < stepper_count(); k++)
         fprintf(f, " %s", stepper_at(k)->name);
-    fputs(" (default dopri5)\n"
+    fputs(" (default dop853)\n"
           "  --tol X              adaptive tolerance, relative and absolute (default 1e-11)\n"
           "  --dt X               fixed step in tau for rk4/euler-cromer (default T/1000)\n"
           "  --locate dense|bisect  event location on the dense output (default) or by\n"

@@ -39,7 +39,7 @@ enum {
     CLI_GIVEN_PERIODS = 1u << 4
 };
 
-/* Defaults: Table 1 PS1, 100 + 100 periods, dopri5 at 1e-11, threads = cores. */
+/* Defaults: Table 1 PS1, 100 + 100 periods, dop853 at 1e-11, threads = cores. */
 void cli_run_init(cli_run *r);
 void cli_run_free(cli_run *r);
 

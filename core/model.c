@@ -18,64 +18,86 @@ double model_P(const capsule_params *p, double tau, const double y[4])
     return sin(y[0]) - p->rho * y[0] - model_nu(p, y[1]) * y[1] + p->h * cos(p->omega * tau);
 }
 
+static double normal_sc(const capsule_params *p, const double y[4], double thdd, double s,
+                        double c);
+
 double model_normal(const capsule_params *p, const double y[4], double thdd)
 {
-    double s = sin(y[0]), c = cos(y[0]);
+    return normal_sc(p, y, thdd, sin(y[0]), cos(y[0]));
+}
+
+/* Normal force with sin/cos of theta already known (MODEL.md 2, 2.3). */
+static double normal_sc(const capsule_params *p, const double y[4], double thdd, double s, double c)
+{
     double N = (p->lambda + 1.0) - s * thdd - c * y[1] * y[1];
     if (p->normal_force == NORMAL_PAPER)
         N -= (p->rho * y[0] + model_nu(p, y[1]) * y[1]) * s;
     return N;
 }
 
-int model_eval_phase(const capsule_params *p, double tau, const double y[4], int phase,
-                     model_eval *o)
+/*
+ * The accelerations of a phase from sin/cos of theta and cos(omega tau), the one place the
+ * right-hand side and the force evaluation share, so both give the same bits.
+ */
+static int accel(const capsule_params *p, const double y[4], int phase, double s, double c,
+                 double ct, double *thdd, double *Xdd, double *Delta)
 {
     double th = y[0], w = y[1];
-    double s = sin(th), c = cos(th);
-    double P = model_P(p, tau, y);
-    double L1 = p->lambda + 1.0;
+    double P = s - p->rho * th - model_nu(p, w) * w + p->h * ct;
     if (phase == PHASE_STICK && p->friction == FRICTION_EXACT) {
-        o->thdd = P;
-        o->Xdd = 0.0;
-        o->Delta = 1.0;
-        o->N = model_normal(p, y, P);
-        o->D = c * P - s * w * w;
-        o->F = o->D;
+        *thdd = P;
+        *Xdd = 0.0;
+        *Delta = 1.0;
         return CAP_OK;
     }
     /* slip in direction sg (sign mode: sg = 0 is frictionless) */
     double sg = phase > 0 ? 1.0 : phase < 0 ? -1.0 : 0.0;
     double mus = sg * (phase > 0 ? p->mu_p : p->mu_m);
+    double L1 = p->lambda + 1.0;
     double a = c + mus * s;
-    double Delta = L1 - c * a;
-    if (!(Delta > 0.0))
+    double D = L1 - c * a;
+    if (!(D > 0.0))
         return CAP_DELTA;
     double num;
     if (p->normal_force == NORMAL_PAPER) {
         double tq = p->rho * th + model_nu(p, w) * w;
-        num = a * (s + p->h * cos(p->omega * tau)) - tq * c - (s - mus * c) * w * w - mus * L1;
+        num = a * (s + p->h * ct) - tq * c - (s - mus * c) * w * w - mus * L1;
     } else {
         num = a * P - (s - mus * c) * w * w - mus * L1;
     }
-    o->Xdd = num / Delta;
-    o->thdd = c * o->Xdd + P;
-    o->Delta = Delta;
-    o->N = model_normal(p, y, o->thdd);
-    o->D = c * o->thdd - s * w * w;
-    o->F = mus * o->N;
+    *Xdd = num / D;
+    *thdd = c * *Xdd + P;
+    *Delta = D;
+    return CAP_OK;
+}
+
+int model_eval_phase(const capsule_params *p, double tau, const double y[4], int phase,
+                     model_eval *o)
+{
+    double s = sin(y[0]), c = cos(y[0]), ct = cos(p->omega * tau);
+    int st = accel(p, y, phase, s, c, ct, &o->thdd, &o->Xdd, &o->Delta);
+    if (st != CAP_OK)
+        return st;
+    o->N = normal_sc(p, y, o->thdd, s, c);
+    o->D = c * o->thdd - s * y[1] * y[1];
+    if (phase == PHASE_STICK && p->friction == FRICTION_EXACT) {
+        o->F = o->D;
+    } else {
+        double sg = phase > 0 ? 1.0 : phase < 0 ? -1.0 : 0.0;
+        o->F = sg * (phase > 0 ? p->mu_p : p->mu_m) * o->N;
+    }
     return CAP_OK;
 }
 
 int model_rhs(const capsule_params *p, double tau, const double y[4], int phase, double dydt[4])
 {
-    model_eval e;
-    int st = model_eval_phase(p, tau, y, phase, &e);
+    /* the hot path: one sin/cos of theta and one cos of the forcing phase, no forces */
+    double s = sin(y[0]), c = cos(y[0]), ct = cos(p->omega * tau), Delta;
+    int st = accel(p, y, phase, s, c, ct, &dydt[1], &dydt[3], &Delta);
     if (st != CAP_OK)
         return st;
     dydt[0] = y[1];
-    dydt[1] = e.thdd;
     dydt[2] = (phase == PHASE_STICK && p->friction == FRICTION_EXACT) ? 0.0 : y[3];
-    dydt[3] = e.Xdd;
     return CAP_OK;
 }
 

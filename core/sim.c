@@ -25,6 +25,8 @@ struct sim {
     double T;
     double tau, y[4], f[4];
     int phase;
+    double g[3]; /* event functions at (tau, y) in this phase, when g_valid */
+    int ng, g_valid;
     double h; /* next adaptive step */
     stepper_work w;
     int status;
@@ -49,7 +51,7 @@ static int rhs(void *vctx, double t, const double y[4], double dydt[4])
 void sim_options_default(sim_options *o)
 {
     memset(o, 0, sizeof *o);
-    o->method = &stepper_dopri5;
+    o->method = &stepper_dop853;
     o->tol = 1e-11;
     o->event_tol = 1e-12;
     o->locate = SIM_LOCATE_DENSE;
@@ -62,7 +64,7 @@ static void fill_options(sim *s, const sim_options *o)
     else
         sim_options_default(&s->o);
     if (!s->o.method)
-        s->o.method = &stepper_dopri5;
+        s->o.method = &stepper_dop853;
     if (!(s->o.tol > 0))
         s->o.tol = 1e-11;
     if (!(s->o.event_tol > 0))
@@ -106,6 +108,7 @@ static int fail(sim *s, int status, double tau)
 
 static int start(sim *s)
 {
+    s->g_valid = 0;
     s->status = CAP_OK;
     s->status_tau = 0;
     if (s->p.friction == FRICTION_SIGN)
@@ -175,6 +178,7 @@ int sim_set_params(sim *s, const capsule_params *p)
     else if (s->y[3] == 0.0)
         s->phase = decide_rest_phase(s, s->tau, s->y);
     s->status = CAP_OK;
+    s->g_valid = 0;
     int st = eval_f(s);
     return st ? fail(s, st, s->tau) : CAP_OK;
 }
@@ -184,6 +188,7 @@ int sim_set_options(sim *s, const sim_options *o)
     if (!o || !o->method)
         return CAP_EINVAL;
     fill_options(s, o);
+    s->g_valid = 0;
     s->h = s->o.method->adaptive ? fmin(s->o.max_step, 1e-3 * s->T) : s->o.dt;
     return CAP_OK;
 }
@@ -415,8 +420,14 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
             s->w.f1_valid = 1;
         }
         /* events */
-        double g0[3], g1[3];
-        int ne = events_eval(s, s->phase, s->tau, s->y, g0);
+        /* events: g at the step start is the previous step's end value (same phase, same
+         * state), so each step evaluates the forces once */
+        double *g0 = s->g, g1[3];
+        if (!s->g_valid) {
+            s->ng = events_eval(s, s->phase, s->tau, s->y, s->g);
+            s->g_valid = 1;
+        }
+        int ne = s->ng;
         events_eval(s, s->phase, s->tau + dt, y1, g1);
         int first = -1;
         double ufirst = 2.0;
@@ -449,6 +460,7 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
             s->steps++;
             if (obs && obs->on_step && obs->on_step(obs->user, s, t0, s->tau))
                 return fail(s, CAP_CANCELLED, s->tau);
+            s->g_valid = 0;
             st = switch_phase(s, first, obs);
             if (st)
                 return st;
@@ -464,8 +476,13 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
         s->tau = clipped ? tau_end : t0 + dt;
         memcpy(s->y, y1, sizeof y1);
         memcpy(s->f, s->w.f1, sizeof s->f);
-        if (s->p.friction == FRICTION_SIGN)
-            s->phase = s->y[3] > 0 ? PHASE_FWD : s->y[3] < 0 ? PHASE_BWD : PHASE_STICK;
+        memcpy(s->g, g1, sizeof g1);
+        if (s->p.friction == FRICTION_SIGN) {
+            int ph = s->y[3] > 0 ? PHASE_FWD : s->y[3] < 0 ? PHASE_BWD : PHASE_STICK;
+            if (ph != s->phase)
+                s->g_valid = 0;
+            s->phase = ph;
+        }
         s->steps++;
         stalls = 0;
         if (obs && obs->on_step && obs->on_step(obs->user, s, t0, s->tau))

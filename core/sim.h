@@ -14,7 +14,7 @@
 enum sim_locate { SIM_LOCATE_DENSE = 0, SIM_LOCATE_BISECT = 1 };
 
 typedef struct sim_options {
-    const stepper_type *method; /* NULL: dopri5 */
+    const stepper_type *method; /* NULL: dop853 */
     double tol;                 /* adaptive: relative and absolute tolerance; <= 0: 1e-11 */
     double dt;                  /* fixed-step methods: step in tau; <= 0: T/1000 */
     double max_step;            /* adaptive: largest step; <= 0: T/10 */
@@ -22,7 +22,8 @@ typedef struct sim_options {
     int locate;                 /* enum sim_locate: root on the dense output, or re-stepping */
 } sim_options;
 
-/* Default options: dopri5, tol 1e-11, events on the dense output to 1e-12. */
+/* Default options: dop853, tol 1e-11 (average progression to 8 digits), events on the dense output
+ * to 1e-12. */
 void sim_options_default(sim_options *o);
 
 typedef struct sim sim;

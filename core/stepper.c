@@ -4,7 +4,7 @@
 
 #include <string.h>
 
-static const stepper_type *const registry[] = {&stepper_dopri5, &stepper_dop853, &stepper_rk4,
+static const stepper_type *const registry[] = {&stepper_dop853, &stepper_dopri5, &stepper_rk4,
                                                &stepper_euler_cromer};
 
 size_t stepper_count(void)

@@ -247,5 +247,5 @@ static void dense(const stepper_work *w, double u, double y[N])
 }
 
 const stepper_type stepper_dop853 = {
-    "dop853",  "Dormand-Prince 8(5,3), adaptive, 7th-order dense output", 8, 1, step, dense,
+    "dop853",  "Dormand-Prince 8(5,3), adaptive, 7th-order dense output (default)", 8, 1, step, dense,
     dense_prep};

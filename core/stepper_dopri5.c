@@ -85,5 +85,5 @@ static void dense(const stepper_work *w, double u, double y[N])
 }
 
 const stepper_type stepper_dopri5 = {
-    "dopri5", "Dormand-Prince 5(4), adaptive, 4th-order dense output (default)", 5, 1, step, dense,
+    "dopri5", "Dormand-Prince 5(4), adaptive, 4th-order dense output", 5, 1, step, dense,
     NULL};

@@ -204,7 +204,11 @@ static void convergence_orders(void **state)
      * (dopri5's 5th-order solution included) */
     for (size_t k = 0; k < stepper_count(); k++) {
         const stepper_type *m = stepper_at(k);
-        double h0 = m->order >= 5 ? 0.05 : m->order >= 4 ? 0.1 : 0.01, errs[2];
+        double h0 = m->order >= 8   ? 0.5
+                    : m->order >= 5 ? 0.05
+                    : m->order >= 4 ? 0.1
+                                    : 0.01,
+               errs[2];
         for (int r = 0; r < 2; r++) {
             double h = h0 / (1 << r), t = 0, y[4] = {p.theta0, 0, 0, 0}, f[4], yn[4], er[4];
             stepper_work w;
