@@ -1033,8 +1033,17 @@ int preset_save(const preset *ps, const char *name_or_path, int force, char *err
         return PRESET_EINVAL;
     }
     if (!is_path(name_or_path)) {
-        char user[4096];
+        /* a user preset named like a shipped one would never be found (shipped come first) */
+        char found[4200], user[4096];
         preset_user_dir(user, sizeof user);
+        size_t ul = strlen(user);
+        if (preset_find(name_or_path, found, sizeof found) == 0 &&
+            !(strncmp(found, user, ul) == 0 && found[ul] == '/')) {
+            snprintf(err, errlen,
+                     "'%s' is a shipped preset (%s); save under another name or to a path",
+                     name_or_path, found);
+            return PRESET_EEXIST;
+        }
         if (mkdir_p(user) != 0) {
             snprintf(err, errlen, "%s: cannot create the directory: %s", user, strerror(errno));
             return PRESET_EIO;

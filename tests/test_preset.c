@@ -367,6 +367,9 @@ static void test_save_never_overwrites(void **state)
     assert_int_equal(preset_load("mine", &back, err, sizeof err), 0);
     same_params(&ps.p, &back.p);
     assert_int_equal(preset_save(&ps, "mine", 0, err, sizeof err), PRESET_EEXIST);
+    /* a user preset may not take a shipped name (it would never be found), even forced */
+    assert_int_equal(preset_save(&ps, "table1-ps1", 1, err, sizeof err), PRESET_EEXIST);
+    assert_non_null(strstr(err, "shipped"));
     /* no temporary left behind */
     char cmd[600];
     snprintf(cmd, sizeof cmd, "ls '%s' '%s/capsule/presets' | grep -q '[.]tmp[.]'", tmpdir, tmpdir);
