@@ -1,11 +1,209 @@
-/* capsule report: placeholder until the report lands (see capsule figure). */
+/*
+ * capsule report: the figures that reproduce the paper's Figs. 2-4, 6-9 and 11-14 from its
+ * parameter sets (the shipped presets), written into one directory with report.md, which lists
+ * each figure, its parameters, the exact command that makes it alone and how it differs from
+ * the paper's figure. Every figure goes through cmd_figure with the listed arguments, so the
+ * command in the index is the one that was run.
+ */
 #include "cli.h"
 #include "commands.h"
+#include "fileio.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+typedef struct entry {
+    const char *file;
+    const char *paper; /* the paper's figure */
+    const char *args;  /* arguments of capsule figure, space-separated */
+    const char *params;
+    const char *notes; /* how it differs from the paper's figure and why */
+} entry;
+
+static const entry entries[] = {
+    {"fig02-time.png", "Fig. 2a, c", "time --preset table1-ps1 --transient 20 --periods 10",
+     "Table 1 PS1: lambda = M/m = 3.623, rho 0.9, nu 0.8, h 1, omega 1.7, mu 0.01, "
+     "(theta, theta', X, X')(0) = (pi/3, 0, 0, 0)",
+     "Time histories of theta and X over 30 forcing periods, the first 20 (transient) dashed. "
+     "The paper puts these in one four-panel figure with the phase planes; here the time "
+     "histories and the phase planes (fig02-phase) are two files. Stick intervals would be "
+     "shaded; this parameter set does not stick in the steady state."},
+    {"fig02-phase.png", "Fig. 2b, d", "phase --preset table1-ps1 --transient 100 --periods 10",
+     "Table 1 PS1 (as above)",
+     "theta-theta' with the transient in grey and the steady orbit in blue, Poincare points "
+     "(tau = nT) in vermilion. The X-X' panel shows only the 10 recorded steady periods: with "
+     "the 100 transient periods it is a solid block, because X drifts forward."},
+    {"fig03-bifurcation-rho.png", "Fig. 3", "bifurcation --preset table2-ps1",
+     "Table 2 PS1, rho swept 0.05..1.5 in 146 values, fresh initial state for each value, "
+     "100 + 100 periods",
+     "Computed with exact stick-slip events and dopri5 (1e-10) instead of the paper's "
+     "Euler-Cromer with Sign(); the sweep range is the preset's. The extrema of the average "
+     "progression need not fall at the paper's rho = 0.25, 0.65, 0.75, 0.9: compare the "
+     "curve with MODEL.md 7."},
+    {"fig04-phase-rho.png", "Fig. 4",
+     "phase --preset table2-ps1 --param rho --values 0.9,2.5,5 --transient 100 --periods 10",
+     "Table 2 PS1 at rho = 0.9, 2.5, 5.0",
+     "One row per rho: phase plane with the transient and the Poincare point, and theta over "
+     "the last 10 periods with the Poincare samples."},
+    {"fig06-displacement-rho.png", "Fig. 6",
+     "displacement --preset table2-ps1 --param rho --values 0.9,1.5,5 --transient 0 "
+     "--periods 40",
+     "Table 2 PS1 at rho = 0.9, 1.5, 5.0, 40 periods from the initial state",
+     "X in units of l (1 l = 30 cm) against tau; the legend gives each curve's average "
+     "progression in cm per period over the 40 periods."},
+    {"fig07-displacement-rho-low.png", "Fig. 7",
+     "displacement --preset table2-ps1 --param rho --values 0.5,0.7 --transient 0 --periods 40",
+     "Table 2 PS1 at rho = 0.5, 0.7", "As Fig. 6, for the low stiffnesses."},
+    {"fig08-bifurcation-nu.png", "Fig. 8", "bifurcation --preset table2-ps2",
+     "Table 2 PS2, nu swept 0.01..5.1 in 510 values, fresh, 100 + 100 periods",
+     "Same method differences as Fig. 3. The paper's maximum of progression is at nu = 1.3."},
+    {"fig09-phase-nu.png", "Fig. 9",
+     "phase --preset table2-ps2 --param nu --values 0.6,1.5,2,3.5 --transient 100 --periods 10",
+     "Table 2 PS2 at nu = 0.6, 1.5, 2.0, 3.5", "As Fig. 4, one row per nu."},
+    {"fig11-displacement-nu.png", "Fig. 11",
+     "displacement --preset table2-ps2 --param nu --values 0.6,3.5,5 --transient 0 --periods 40",
+     "Table 2 PS2 at nu = 0.6, 3.5, 5.0", "As Fig. 6, for the damping."},
+    {"fig12-well.png", "Fig. 12", "well --values 1.5,1,0.5",
+     "rho = 1.5 (k > mgl), 1 (k = mgl), 0.5 (k < mgl)",
+     "The paper gives no rho values; 1.5, 1, 0.5 are chosen. Exact U (thick) and its Taylor "
+     "form Eq. 27 (thin); equilibria are the roots of sin theta = rho theta (dots) and the "
+     "Eq. 32 approximation (open diamonds). Colours and dashes follow the paper's (red solid, "
+     "blue dashed, green dotted), in the Okabe-Ito palette."},
+    {"fig13-portrait.png", "Fig. 13", "portrait --values 1.5,0.5,1",
+     "rho = 1.5, 0.5, 1 (paper's order a: rho > 1, b: rho < 1, c: rho = 1)",
+     "Level curves of the unforced, undamped stuck pendulum (exact, not the cubic "
+     "approximation), with the separatrix for rho < 1. The paper's portraits are numerical "
+     "trajectories whose parameters it does not give."},
+    {"fig14-stickslip.png", "Fig. 14", "stickslip --preset table2-ps3",
+     "Table 2 PS3: m 0.05 kg (lambda 10), rho 1.2, nu 0.6, mu 0.01; h = 0.5 and omega = 0.314 "
+     "assumed (illegible in the paper), first 10 cycles from the initial state",
+     "omega = 0.314 follows from the paper's own 4.2 cm per cycle at 1.2 cm/s (a 3.5 s cycle); "
+     "h = 0.5 gives a clear stick-slip motion (see presets/table2-ps3.ini). The exact model "
+     "moves far less than the paper's 4.2 cm per cycle (the titles give the computed values): "
+     "the paper's figure is not reproduced in size, only in kind. Stick intervals are "
+     "shaded; the Eq. 36 margin is shown under each panel."},
+    {"response-omega.png", "(no paper figure)",
+     "response --preset table1-ps1 --param omega --from 0.2 --to 3 --steps 60 --direction both "
+     "--ic follow --transient 100 --periods 50",
+     "Table 1 PS1, omega swept 0.2..3 up and down, following the attractor",
+     "Harmonic balance of the cubic stuck-pendulum equation (MODEL.md 4), every branch, against "
+     "the full model's simulated amplitude (theta_max - theta_min)/2."},
+};
+
+static void help(FILE *f)
+{
+    fputs("usage: capsule report [-o DIR]\n"
+          "Write the figures that reproduce the paper's Figs. 2-4, 6-9 and 11-14 into DIR\n"
+          "(default: report), with report.md listing each figure, its parameters, the command\n"
+          "that makes it alone and how it differs from the paper's figure.\n",
+          f);
+}
+
+/* Split args into argv (modifies buf). */
+static int split(char *buf, char **argv, int max)
+{
+    int n = 0;
+    for (char *t = strtok(buf, " "); t && n < max - 1; t = strtok(NULL, " "))
+        argv[n++] = t;
+    argv[n] = NULL;
+    return n;
+}
 
 int cmd_report(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    cli_error("report: not available yet in this build; use capsule figure");
-    return EXIT_FAIL;
+    const char *dir = "report";
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+            help(stdout);
+            return EXIT_OK;
+        } else if (!strcmp(argv[i], "-o") || !strcmp(argv[i], "--output")) {
+            if (!(dir = cli_value(argc, argv, &i)))
+                return EXIT_USAGE;
+        } else {
+            cli_error("report: unknown option '%s' (try capsule report --help)", argv[i]);
+            return EXIT_USAGE;
+        }
+    }
+    if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
+        cli_error("report: cannot create %s: %s", dir, strerror(errno));
+        return EXIT_USAGE;
+    }
+    char probe[4200];
+    snprintf(probe, sizeof probe, "%s/report.md", dir);
+    if (atomic_check_writable(probe) != 0) {
+        cli_error("report: cannot write into %s: %s", dir, strerror(errno));
+        return EXIT_USAGE;
+    }
+    int tty = isatty(2), failed = 0;
+    size_t n = sizeof entries / sizeof entries[0];
+    struct timespec t0, t1;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    int ok[sizeof entries / sizeof entries[0]];
+    for (size_t k = 0; k < n; k++) {
+        char buf[1024], out[4200];
+        char *av[64];
+        snprintf(buf, sizeof buf, "figure %s", entries[k].args);
+        int ac = split(buf, av, 60);
+        snprintf(out, sizeof out, "%s/%s", dir, entries[k].file);
+        av[ac++] = "-o";
+        av[ac++] = out;
+        av[ac] = NULL;
+        if (tty) {
+            clock_gettime(CLOCK_MONOTONIC, &t1);
+            double el = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+            fprintf(stderr, "report %zu/%zu %s (%.0f s so far)\n", k + 1, n, entries[k].file, el);
+        }
+        ok[k] = cmd_figure(ac, av) == 0;
+        if (!ok[k])
+            failed++;
+    }
+    atomic_file af;
+    if (atomic_open(&af, probe) != 0) {
+        cli_error("report: cannot write %s: %s", probe, strerror(errno));
+        return EXIT_FAIL;
+    }
+    FILE *f = af.f;
+    fputs("# capsule report: the figures of Liu, Yu & Cang (2018)\n\n"
+          "Made by `capsule report`. Every figure below is made alone by the command under it "
+          "(run from the source tree, or anywhere the presets are found); the parameter sets "
+          "are the shipped presets (`capsule presets`), MODEL.md section 6. All runs use the "
+          "exact event-driven stick-slip model with dopri5 at tolerance 1e-10 unless a preset "
+          "says otherwise; the paper used Euler-Cromer (RK4 for Fig. 14) with a smoothed "
+          "Sign(), so details can differ (MODEL.md 7). Each image carries a caption line with "
+          "the parameters that made it. Figs. 5 and 10 (3D) are not part of this report.\n\n"
+          "Table 2 PS3 (Fig. 14): h and omega are illegible in the paper. The preset assumes "
+          "omega = 0.314, derived from the paper's own 4.2 cm per cycle at 1.2 cm/s "
+          "(a 3.5 s cycle), and h = 0.5, which gives a clear stick-slip motion (stuck for a "
+          "large share of each cycle); neither is fitted to the paper's progression, which "
+          "the exact model does not reach.\n\n",
+          f);
+    for (size_t k = 0; k < n; k++) {
+        const entry *e = &entries[k];
+        fprintf(f, "## %s: %s\n\n", e->paper, e->file);
+        if (ok[k])
+            fprintf(f, "![%s](%s)\n\n", e->paper, e->file);
+        else
+            fputs("**This figure failed; run its command to see why.**\n\n", f);
+        fprintf(f, "- Parameters: %s\n", e->params);
+        fprintf(f, "- Command: `capsule figure %s -o %s`\n", e->args, e->file);
+        fprintf(f, "- Compared with the paper: %s\n\n", e->notes);
+    }
+    if (atomic_commit(&af) != 0) {
+        cli_error("report: cannot write %s: %s", probe, strerror(errno));
+        return EXIT_FAIL;
+    }
+    if (tty) {
+        clock_gettime(CLOCK_MONOTONIC, &t1);
+        fprintf(stderr, "report: %zu figures in %s, %.0f s\n", n - (size_t)failed, dir,
+                (double)(t1.tv_sec - t0.tv_sec));
+    }
+    if (failed) {
+        cli_error("report: %d of %zu figures failed", failed, n);
+        return EXIT_FAIL;
+    }
+    return EXIT_OK;
 }
