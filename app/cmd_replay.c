@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "fileio.h"
 #include "model.h"
+#include "plot.h"
 #include "status.h"
 
 #include <errno.h>
@@ -28,6 +29,8 @@ static void help(FILE *f)
           "  --csv FILE           write the trajectory (tau, states, phase, forces)\n"
           "  --record-transient   the CSV starts at tau = 0 instead of the recorded window\n"
           "  --json               print the summary as JSON\n"
+          "  --figure time|phase -o FILE  draw the replay: theta and X against tau, or the\n"
+          "                       phase portrait (theta, theta'), a line at each change\n"
           "  --change TAU NAME=VALUE  add a change to the timeline (repeatable)\n"
           "  --save-preset FILE   save the preset with its timeline and end (a bare NAME goes\n"
           "                       to the user's presets); replaying it gives this run again\n"
@@ -126,6 +129,58 @@ static int on_step(void *user, const sim *s, double t0, double t1)
     return 0;
 }
 
+/* --figure: theta and X against tau, or the portrait (theta, theta'); a line per change. */
+static int draw(const char *kind, const char *path, const preset *ps, size_t applied,
+                const trajectory *t)
+{
+    if (t->n < 2) {
+        cli_error("--figure: nothing to draw");
+        return -1;
+    }
+    int time = strcmp(kind, "time") == 0;
+    plot_figure *f = plot_new(1000, time ? 700 : 600, time ? 2 : 1, 1);
+    double *a = malloc(t->n * sizeof *a), *b = malloc(t->n * sizeof *b),
+           *c = malloc(t->n * sizeof *c);
+    int st = -1;
+    if (!f || !a || !b || !c)
+        goto done;
+    for (size_t i = 0; i < t->n; i++) {
+        a[i] = t->s[i].tau;
+        b[i] = t->s[i].y[0];
+        c[i] = time ? t->s[i].y[2] : t->s[i].y[1];
+    }
+    plot_style line = plot_style_series(0), mark = plot_style_line(0x888888, 1.0);
+    plot_panel *p0 = plot_get_panel(f, 0);
+    if (time) {
+        plot_panel *p1 = plot_get_panel(f, 1);
+        plot_labels(p0, "τ", "θ (rad)");
+        plot_labels(p1, "τ", "X = x/l");
+        plot_line(p0, a, b, t->n, &line, NULL);
+        plot_line(p1, a, c, t->n, &line, NULL);
+        for (size_t k = 0; k < applied; k++)
+            if (ps->timeline[k].tau >= a[0] && ps->timeline[k].tau <= a[t->n - 1]) {
+                plot_vline(p0, ps->timeline[k].tau, &mark, NULL);
+                plot_vline(p1, ps->timeline[k].tau, &mark, NULL);
+            }
+    } else {
+        plot_labels(p0, "θ (rad)", "θ′");
+        plot_line(p0, b, c, t->n, &line, NULL);
+    }
+    char cap[300], err[300];
+    snprintf(cap, sizeof cap, "capsule replay %s: %zu timeline changes applied", ps->name, applied);
+    plot_caption(f, cap);
+    if (plot_save(f, path, err, sizeof err) != 0)
+        cli_error("--figure: %s", err);
+    else
+        st = 0;
+done:
+    plot_free(f);
+    free(a);
+    free(b);
+    free(c);
+    return st;
+}
+
 static const char *phase_name(int ph)
 {
     return ph == PHASE_STICK ? "stuck" : ph == PHASE_FWD ? "slipping forward" : "slipping backward";
@@ -135,7 +190,7 @@ int cmd_replay(int argc, char **argv)
 {
     cli_run r;
     cli_run_init(&r);
-    const char *csv = NULL, *name = NULL, *save = NULL;
+    const char *csv = NULL, *name = NULL, *save = NULL, *figure = NULL, *figout = NULL;
     int json = 0, rc = EXIT_USAGE, record_transient = 0, force = 0;
     struct change {
         double tau;
@@ -204,8 +259,15 @@ int cmd_replay(int argc, char **argv)
             changes[nchanges].tau = tau;
             changes[nchanges++].set = set;
         } else if (strcmp(argv[i], "--figure") == 0) {
-            cli_error("replay: --figure is not available yet (use --csv and capsule figure)");
-            goto out;
+            if (!(figure = cli_value(argc, argv, &i)))
+                goto out;
+            if (strcmp(figure, "time") != 0 && strcmp(figure, "phase") != 0) {
+                cli_error("--figure: '%s' is not time or phase", figure);
+                goto out;
+            }
+        } else if (strcmp(argv[i], "-o") == 0) {
+            if (!(figout = cli_value(argc, argv, &i)))
+                goto out;
         } else {
             cli_error("replay: unknown option '%s' (try capsule replay --help)", argv[i]);
             goto out;
@@ -217,6 +279,14 @@ int cmd_replay(int argc, char **argv)
     }
     if (cli_run_finish(&r))
         goto out;
+    if (figure && !figout) {
+        cli_error("--figure needs -o FILE");
+        goto out;
+    }
+    if (figout && (plot_format_of(figout) < 0 || atomic_check_writable(figout) != 0)) {
+        cli_error("-o %s: not a writable .png, .svg or .pdf file name", figout);
+        goto out;
+    }
     if (csv && atomic_check_writable(csv) != 0) {
         cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
         goto out;
@@ -265,7 +335,7 @@ int cmd_replay(int argc, char **argv)
     w.tau_w = fmax(tau_last, tau_end - r.rc.periods * T);
     w.th_min = HUGE_VAL;
     w.th_max = -HUGE_VAL;
-    if (csv) {
+    if (csv || figure) {
         w.traj = &t;
         w.dts = T / (r.rc.samples > 0 ? r.rc.samples : 100);
         w.next_sample = record_transient ? 0.0 : w.tau_w;
@@ -396,6 +466,8 @@ int cmd_replay(int argc, char **argv)
                sim_steps(s), sim_rejected(s), sim_evals(s), sim_events(s));
     }
     if (csv && cli_write_trajectory_csv(csv, p, &t))
+        rc = EXIT_FAIL;
+    if (figure && draw(figure, figout, ps, next, &t))
         rc = EXIT_FAIL;
     if (st) {
         cli_error("replay stopped at tau = %.10g: %s", sim_status_tau(s), cap_status_str(st));

@@ -76,6 +76,10 @@ cmp -s "$tmp/s1" "$tmp/s3" && no "the timeline changed nothing"
 "$CAPSULE" replay "$tmp/rec.ini" --csv "$tmp/r.csv" >/dev/null 2>&1 || no "replay --csv failed"
 [ "$(wc -l <"$tmp/r.csv")" -gt 100 ] || no "replay --csv wrote too little"
 
+"$CAPSULE" replay "$tmp/rec.ini" --figure time -o "$tmp/r.png" >/dev/null 2>&1 ||
+    no "replay --figure time failed"
+[ "$(wc -c <"$tmp/r.png" 2>/dev/null || echo 0)" -gt 5000 ] || no "replay --figure wrote no image"
+
 # a bad preset: file, line and text; nothing runs
 printf '[model]\nrho = 0.9\nrho = 0.8\n' >"$tmp/bad.ini"
 if "$CAPSULE" run --preset "$tmp/bad.ini" >"$tmp/bad" 2>&1; then
