@@ -11,5 +11,6 @@ int cmd_info(int argc, char **argv);
 int cmd_figure(int argc, char **argv);
 int cmd_report(int argc, char **argv);
 int cmd_bench(int argc, char **argv);
+int cmd_tui(int argc, char **argv);
 
 #endif

@@ -25,6 +25,7 @@ static const command commands[] = {
     {"figure", cmd_figure, "one figure (PNG, SVG or PDF) of an analysis"},
     {"report", cmd_report, "the paper's figures and an index, in one directory"},
     {"bench", cmd_bench, "time one steady-state run (integration cost per run)"},
+    {"tui", cmd_tui, "the live explorer (the default on a terminal)"},
 };
 
 static const command *find(const char *name)

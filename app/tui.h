@@ -1,0 +1,40 @@
+/*
+ * Internals shared by the explorer's files: the recorded run the screen shows and the PNG
+ * export of it (tui_export.c). The command itself is cmd_tui (commands.h).
+ */
+#ifndef CAPSULE_TUI_H
+#define CAPSULE_TUI_H
+
+#include <stddef.h>
+
+#include "params.h"
+
+/* One recorded state on the uniform sampling grid. */
+typedef struct tui_sample {
+    double tau;
+    double y[4];
+    int phase;
+} tui_sample;
+
+/* What an export draws: the trail (oldest first), the Poincare points, the plot mode. */
+typedef struct tui_view {
+    const capsule_params *p;
+    const char *preset;
+    const tui_sample *trail; /* n samples, oldest first */
+    size_t ntrail;
+    const double (*pc)[4]; /* Poincare points */
+    size_t npc;
+    int plot;           /* 0: theta-theta', 1: X'-X */
+    double tau;         /* now */
+    double periods;     /* periods shown in the time plot */
+    const char *method; /* "dopri5 1e-10" */
+    const char *stats;  /* the status line text */
+} tui_view;
+
+/*
+ * Write the view as a PNG: the phase plot (with Poincare points) above the time plot X(tau).
+ * Returns 0, or -1 with a sentence in err.
+ */
+int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen);
+
+#endif
