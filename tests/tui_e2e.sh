@@ -1,0 +1,158 @@
+#!/bin/sh
+# End-to-end test of the explorer: run the real binary in a shell inside a detached tmux of a
+# fixed size, send keys, read the screen with capture-pane. Checks that a parameter changes
+# (keys and a typed value), the clock on the title line moves on, ? shows the help, q gives the
+# shell back, SIGTERM restores the terminal, a small terminal gets a message instead of the
+# layout, and that without a terminal the command fails with a message.
+set -u
+CAPSULE=${CAPSULE:-build/capsule}
+case "$CAPSULE" in /*) ;; *) CAPSULE="$(pwd)/$CAPSULE" ;; esac
+if ! command -v tmux >/dev/null 2>&1; then
+    echo "tui_e2e: tmux is not installed" >&2
+    exit 1
+fi
+SOCK="capsule-e2e-$$"
+T="tmux -L $SOCK -f /dev/null"
+PROMPT='e2e-ready$ '
+fails=0
+cleanup() { $T kill-server 2>/dev/null; }
+trap cleanup EXIT INT TERM
+
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+ok() { echo "ok: $*"; }
+screen() { $T capture-pane -p -t e2e; }
+# wait_for PATTERN SECONDS: poll the screen until grep finds PATTERN.
+wait_for() {
+    i=0
+    while [ "$i" -lt $(($2 * 10)) ]; do
+        screen | grep -q -- "$1" && return 0
+        sleep 0.1
+        i=$((i + 1))
+    done
+    return 1
+}
+tau() { screen | head -1 | sed -n 's/.*τ *\([0-9][0-9.]*\).*/\1/p'; }
+rho() { screen | grep -o 'ρ  *[0-9][0-9.]*' | head -1 | sed 's/ρ  *//'; }
+
+# 0. without a terminal: an error and a non-zero exit
+if "$CAPSULE" tui </dev/null >/dev/null 2>/tmp/e2e-notty.$$; then
+    fail "tui without a terminal exited 0"
+elif grep -q "terminal" /tmp/e2e-notty.$$; then
+    ok "no terminal: $(cat /tmp/e2e-notty.$$)"
+else
+    fail "no terminal: no message"
+fi
+rm -f /tmp/e2e-notty.$$
+
+$T new-session -d -s e2e -x 100 -y 30 "env -i PATH=\"$PATH\" HOME=\"$HOME\" TERM=tmux-256color LANG=C.UTF-8 PS1='$PROMPT' sh"
+wait_for "e2e-ready" 5 || fail "shell prompt did not appear"
+$T send-keys -t e2e "$CAPSULE tui --speed 8" Enter
+if wait_for "PARAMETERS" 5; then ok "explorer started"; else
+    fail "explorer did not start"
+    screen
+    exit 1
+fi
+
+# 1. the clock moves on
+t1=$(tau)
+sleep 1.5
+t2=$(tau)
+if [ -n "$t1" ] && [ -n "$t2" ] && awk "BEGIN{exit !($t2 > $t1)}"; then
+    ok "tau moves on: $t1 -> $t2"
+else
+    fail "tau did not move on: '$t1' -> '$t2'"
+fi
+
+# 2. a parameter changes by its step, and by a typed value
+r0=$(rho)
+$T send-keys -t e2e "+" "+"
+sleep 0.5
+r1=$(rho)
+if [ "$r0" = "0.9000" ] && [ "$r1" = "0.9200" ]; then ok "rho + + : $r0 -> $r1"; else
+    fail "rho + + : '$r0' -> '$r1' (expected 0.9000 -> 0.9200)"
+fi
+$T send-keys -t e2e Enter
+sleep 0.3
+$T send-keys -t e2e BSpace BSpace BSpace BSpace BSpace BSpace "0.75" Enter
+sleep 0.5
+r2=$(rho)
+if [ "$r2" = "0.7500" ]; then ok "typed rho = $r2"; else fail "typed rho: '$r2' (expected 0.7500)"; fi
+# a value out of range is refused with a message and leaves rho as it was
+$T send-keys -t e2e Enter
+sleep 0.3
+$T send-keys -t e2e BSpace BSpace BSpace BSpace BSpace BSpace "-3" Enter
+if wait_for "out of range" 2 && [ "$(rho)" = "0.7500" ]; then ok "rho = -3 refused"; else
+    fail "rho = -3 not refused: rho '$(rho)'"
+fi
+
+# 3. pause stops the clock, space resumes
+$T send-keys -t e2e " "
+sleep 0.3
+p1=$(tau)
+sleep 1
+p2=$(tau)
+if [ "$p1" = "$p2" ] && screen | head -1 | grep -q paused; then ok "paused at $p1"; else
+    fail "pause: '$p1' -> '$p2'"
+fi
+$T send-keys -t e2e " "
+
+# 4. help
+$T send-keys -t e2e "?"
+if wait_for "KEYS" 2 && screen | grep -q "live bifurcation sweep"; then ok "help shows"; else
+    fail "help did not show"
+fi
+$T send-keys -t e2e Escape
+sleep 0.5
+if screen | grep -q "KEYS"; then fail "help did not close"; else ok "help closes"; fi
+
+# 5. a small terminal: a message instead of the layout; back to normal when enlarged
+$T resize-window -t e2e -x 60 -y 20
+if wait_for "needs at least 80x24" 3; then ok "small terminal message"; else
+    fail "no small-terminal message"
+fi
+$T resize-window -t e2e -x 100 -y 30
+if wait_for "PARAMETERS" 3; then ok "layout back after enlarging"; else fail "layout not back"; fi
+
+# 6. q gives the shell back
+$T send-keys -t e2e q
+sleep 1
+if screen | grep -q "PARAMETERS"; then fail "q: the explorer is still on screen"; fi
+cmd=$($T display-message -p -t e2e '#{pane_current_command}')
+if [ "$cmd" = "sh" ] && screen | grep -q "e2e-ready"; then ok "q gives the shell back"; else
+    fail "q: pane runs '$cmd'"
+    screen
+fi
+
+# 7. SIGTERM: the terminal is restored and the exit status says so
+$T send-keys -t e2e "clear; $CAPSULE tui; echo exit=\$?" Enter
+wait_for "PARAMETERS" 5 || fail "second start"
+shpid=$($T display-message -p -t e2e '#{pane_pid}')
+child=$(pgrep -P "$shpid" | head -1)
+if [ -n "$child" ]; then
+    kill -TERM "$child"
+    if wait_for "exit=143" 3 && ! screen | grep -q "PARAMETERS"; then
+        ok "SIGTERM restores the terminal (exit 143)"
+    else
+        fail "SIGTERM"
+        screen
+    fi
+else
+    fail "no explorer process found under the shell"
+fi
+
+# 8. Ctrl-C likewise
+$T send-keys -t e2e "clear; $CAPSULE tui --ascii; echo exit=\$?" Enter
+if wait_for "PARAMETERS" 5 && ! screen | grep -q "│"; then ok "ASCII mode draws no box characters"; else
+    fail "ASCII mode"
+fi
+$T send-keys -t e2e C-c
+if wait_for "exit=130" 3 && ! screen | grep -q "PARAMETERS"; then ok "Ctrl-C restores the terminal"; else
+    fail "Ctrl-C"
+    screen
+fi
+
+if [ "$fails" -gt 0 ]; then
+    echo "tui_e2e: $fails check(s) failed"
+    exit 1
+fi
+echo "tui_e2e: all checks passed"
