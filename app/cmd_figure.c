@@ -626,10 +626,11 @@ static int fig_portrait(fig *g, plot_figure **out)
         plot_xlim(pp, -lim, lim);
         double ym = sqrt(2 * (emax - emin)) * 1.08;
         plot_ylim(pp, -ym, ym);
-        plot_legend(pp, PLOT_LEGEND_BL);
+        plot_legend(pp, PLOT_LEGEND_NONE);
     }
-    plot_caption(f, "unforced, undamped stuck pendulum θ″ = sin θ − ρθ (Eq. 20 with h = ν = 0): "
-                    "level curves of E = ½θ′^{2} + U(θ)");
+    plot_caption(f, "unforced, undamped stuck pendulum θ″ = sin θ − ρθ (Eq. 20, h = ν = 0): "
+                    "orbits E = ½θ′^{2} + U(θ) = const (blue), separatrix (dashed), "
+                    "stable ● and unstable ○ equilibria");
     *out = f;
     return 0;
 }
@@ -719,7 +720,7 @@ static int fig_bifurcation(fig *g, plot_figure **out)
     char xl[96];
     param_axis_text(g->r.sw.param, xl, sizeof xl);
     plot_labels(a, xl, "Poincaré θ (rad)");
-    plot_labels(b, xl, "average progression (l per period)");
+    plot_labels(b, xl, "progression (l per period)");
     plot_title(a, "angular displacement at τ = nT");
     plot_title(b, "average capsule progression per period");
     double lo = fmin(g->r.sw.from, g->r.sw.to), hi = fmax(g->r.sw.from, g->r.sw.to);

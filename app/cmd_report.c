@@ -40,7 +40,7 @@ static const entry entries[] = {
     {"fig03-bifurcation-rho.png", "Fig. 3", "bifurcation --preset table2-ps1",
      "Table 2 PS1, rho swept 0.05..1.5 in 146 values, fresh initial state for each value, "
      "100 + 100 periods",
-     "Computed with exact stick-slip events and dopri5 (1e-10) instead of the paper's "
+     "Computed with exact stick-slip events and an adaptive integrator instead of the paper's "
      "Euler-Cromer with Sign(); the sweep range is the preset's. The extrema of the average "
      "progression need not fall at the paper's rho = 0.25, 0.65, 0.75, 0.9: compare the "
      "curve with MODEL.md 7."},
@@ -171,8 +171,9 @@ int cmd_report(int argc, char **argv)
           "Made by `capsule report`. Every figure below is made alone by the command under it "
           "(run from the source tree, or anywhere the presets are found); the parameter sets "
           "are the shipped presets (`capsule presets`), MODEL.md section 6. All runs use the "
-          "exact event-driven stick-slip model with dopri5 at tolerance 1e-10 unless a preset "
-          "says otherwise; the paper used Euler-Cromer (RK4 for Fig. 14) with a smoothed "
+          "exact event-driven stick-slip model with the program's default integrator and "
+          "tolerance (named in each caption); the paper used Euler-Cromer (RK4 for Fig. 14) with a "
+          "smoothed "
           "Sign(), so details can differ (MODEL.md 7). Each image carries a caption line with "
           "the parameters that made it. Figs. 5 and 10 (3D) are not part of this report.\n\n"
           "Table 2 PS3 (Fig. 14): h and omega are illegible in the paper. The preset assumes "
