@@ -12,5 +12,6 @@ int cmd_figure(int argc, char **argv);
 int cmd_report(int argc, char **argv);
 int cmd_bench(int argc, char **argv);
 int cmd_tui(int argc, char **argv);
+int cmd_map(int argc, char **argv);
 
 #endif

@@ -24,6 +24,7 @@ static const command commands[] = {
     {"info", cmd_info, "equilibria, harmonic balance and conversions for one parameter set"},
     {"figure", cmd_figure, "one figure (PNG, SVG or PDF) of an analysis"},
     {"report", cmd_report, "the paper's figures and an index, in one directory"},
+    {"map", cmd_map, "average progression over a grid of two parameters (CSV, PNG)"},
     {"bench", cmd_bench, "time one steady-state run (integration cost per run)"},
     {"tui", cmd_tui, "the live explorer (the default on a terminal)"},
 };

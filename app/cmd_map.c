@@ -1,0 +1,252 @@
+/*
+ * capsule map: the average progression per period over a grid of two parameters, every point
+ * an independent run from the initial state, in parallel over all points (core/map.c). Writes
+ * a CSV with one row per point and, with --png, a heat map with a colour bar.
+ */
+#include "cli.h"
+#include "commands.h"
+#include "fileio.h"
+#include "heatmap.h"
+#include "map.h"
+#include "plot.h"
+#include "status.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+static void help(FILE *f)
+{
+    fputs("usage: capsule map --x NAME:FROM:TO:N --y NAME:FROM:TO:N [run options]\n"
+          "                   [--threads N] --csv FILE [--png FILE]\n"
+          "Average progression per period on an N x N grid of two parameters (both ends\n"
+          "included), each point run from the initial state; parallel over all points.\n"
+          "  --x, --y NAME:FROM:TO:N  the two parameters, their ranges and numbers of values\n"
+          "  --threads N          worker threads (default: all cores); results do not\n"
+          "                       depend on it\n"
+          "  --csv FILE           one row per point: x, y, average progression (l and cm),\n"
+          "                       stick fraction, theta range, period, status\n"
+          "  --png FILE           heat map of the average progression (cm per period)\n",
+          f);
+    cli_run_help(f);
+}
+
+/* Parse NAME:FROM:TO:N; one-line error naming the option and the text on failure. */
+static int parse_axis(const char *opt, const char *text, map_axis *a)
+{
+    char name[64], rest[3][64];
+    const char *p = text;
+    const char *c1 = strchr(p, ':');
+    const char *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
+    const char *c3 = c2 ? strchr(c2 + 1, ':') : NULL;
+    if (!c3 || strchr(c3 + 1, ':') || c1 == p || (size_t)(c1 - p) >= sizeof name ||
+        (size_t)(c2 - c1 - 1) >= sizeof rest[0] || (size_t)(c3 - c2 - 1) >= sizeof rest[0] ||
+        strlen(c3 + 1) >= sizeof rest[0]) {
+        cli_error("%s: '%s' is not NAME:FROM:TO:N", opt, text);
+        return -1;
+    }
+    memcpy(name, p, (size_t)(c1 - p));
+    name[c1 - p] = '\0';
+    memcpy(rest[0], c1 + 1, (size_t)(c2 - c1 - 1));
+    rest[0][c2 - c1 - 1] = '\0';
+    memcpy(rest[1], c2 + 1, (size_t)(c3 - c2 - 1));
+    rest[1][c3 - c2 - 1] = '\0';
+    strcpy(rest[2], c3 + 1);
+    int i = params_find(name);
+    const param_info *pi = i >= 0 ? params_info((size_t)i) : NULL;
+    if (!pi || pi->kind == PK_CHOICE) {
+        cli_error("%s: '%s' is not a numeric parameter (see capsule run --help)", opt, name);
+        return -1;
+    }
+    a->param = i;
+    char o2[80];
+    snprintf(o2, sizeof o2, "%s %s FROM", opt, name);
+    if (cli_double(o2, rest[0], &a->from))
+        return -1;
+    snprintf(o2, sizeof o2, "%s %s TO", opt, name);
+    if (cli_double(o2, rest[1], &a->to))
+        return -1;
+    snprintf(o2, sizeof o2, "%s %s N", opt, name);
+    if (cli_int(o2, rest[2], 1, 100000, &a->n))
+        return -1;
+    /* the whole range must be allowed for this parameter */
+    capsule_params p0;
+    params_default(&p0);
+    if (params_set(&p0, i, a->from) != CAP_OK || params_set(&p0, i, a->to) != CAP_OK) {
+        cli_error("%s: %s range %g to %g is outside what %s allows", opt, name, a->from, a->to,
+                  name);
+        return -1;
+    }
+    return 0;
+}
+
+typedef struct progress {
+    struct timespec t0;
+    int tty;
+} progress;
+
+static int on_progress(void *user, size_t done, size_t total)
+{
+    progress *pg = user;
+    if (!pg->tty || (done % 64 && done != total))
+        return 0;
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    double el = (double)(t.tv_sec - pg->t0.tv_sec) + 1e-9 * (double)(t.tv_nsec - pg->t0.tv_nsec);
+    fprintf(stderr, "\rmap %zu/%zu  %.0f%%  %.1f s elapsed   ", done, total,
+            100.0 * (double)done / (double)total, el);
+    if (done == total)
+        fputs("\r\033[K", stderr);
+    return 0;
+}
+
+static int write_csv(const char *path, const cli_run *r, const map_config *c, const map_result *m)
+{
+    atomic_file af;
+    if (atomic_open(&af, path) != 0) {
+        cli_error("--csv %s: cannot write: %s", path, strerror(errno));
+        return -1;
+    }
+    FILE *f = af.f;
+    fprintf(f, "# capsule map: %d x %d, %d + %d periods, %s tol %g\n", m->nx, m->ny,
+            r->rc.transient, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol);
+    fprintf(f,
+            "%s,%s,avg_progression,avg_progression_cm,stick_fraction,theta_min,theta_max,"
+            "period,status\n",
+            params_info((size_t)c->x.param)->name, params_info((size_t)c->y.param)->name);
+    for (size_t k = 0; k < (size_t)m->nx * m->ny; k++) {
+        const map_point *pt = &m->pts[k];
+        capsule_params p = r->p;
+        params_set(&p, c->x.param, pt->x);
+        params_set(&p, c->y.param, pt->y);
+        fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%s\n", pt->x, pt->y,
+                pt->avg_progression, analysis_cm_per_period(&p, pt->avg_progression),
+                pt->stick_fraction, pt->theta_min, pt->theta_max, pt->period,
+                cap_status_name(pt->status));
+    }
+    if (atomic_commit(&af) != 0) {
+        cli_error("--csv %s: write failed: %s", path, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+int cmd_map(int argc, char **argv)
+{
+    cli_run r;
+    cli_run_init(&r);
+    const char *csv = NULL, *png = NULL;
+    int rc = EXIT_USAGE, have_x = 0, have_y = 0;
+    map_config c;
+    memset(&c, 0, sizeof c);
+    c.threads = cli_cores();
+    for (int i = 1; i < argc; i++) {
+        int k = cli_run_option(argc, argv, &i, &r);
+        if (k < 0)
+            goto out;
+        if (k > 0)
+            continue;
+        const char *a = argv[i], *v;
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            help(stdout);
+            rc = EXIT_OK;
+            goto out;
+        } else if (strcmp(a, "--x") == 0 || strcmp(a, "--y") == 0) {
+            if (!(v = cli_value(argc, argv, &i)) || parse_axis(a, v, a[2] == 'x' ? &c.x : &c.y))
+                goto out;
+            *(a[2] == 'x' ? &have_x : &have_y) = 1;
+        } else if (strcmp(a, "--threads") == 0) {
+            if (!(v = cli_value(argc, argv, &i)) || cli_int("--threads", v, 1, 1024, &c.threads))
+                goto out;
+        } else if (strcmp(a, "--csv") == 0) {
+            if (!(csv = cli_value(argc, argv, &i)))
+                goto out;
+        } else if (strcmp(a, "--png") == 0) {
+            if (!(png = cli_value(argc, argv, &i)))
+                goto out;
+        } else {
+            cli_error("map: unknown option '%s' (try capsule map --help)", a);
+            goto out;
+        }
+    }
+    if (!have_x || !have_y) {
+        cli_error("map: --%s NAME:FROM:TO:N is required", have_x ? "y" : "x");
+        goto out;
+    }
+    if (c.x.param == c.y.param) {
+        cli_error("map: --x and --y are both '%s'", params_info((size_t)c.x.param)->name);
+        goto out;
+    }
+    if (!csv) {
+        cli_error("map: --csv FILE is required");
+        goto out;
+    }
+    if (cli_run_finish(&r))
+        goto out;
+    if (atomic_check_writable(csv) != 0) {
+        cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
+        goto out;
+    }
+    if (png && atomic_check_writable(png) != 0) {
+        cli_error("--png %s: cannot write there: %s", png, strerror(errno));
+        goto out;
+    }
+    if (png && plot_format_of(png) != PLOT_PNG) {
+        cli_error("--png %s: the file name must end in .png", png);
+        goto out;
+    }
+    c.run = r.rc;
+    c.run.samples = 0;
+    map_result m;
+    progress pg;
+    clock_gettime(CLOCK_MONOTONIC, &pg.t0);
+    pg.tty = isatty(2);
+    int st = map_run(&r.p, &c, &m, on_progress, &pg);
+    if (st != CAP_OK) {
+        cli_error("map failed: %s", cap_status_str(st));
+        map_result_free(&m);
+        rc = EXIT_FAIL;
+        goto out;
+    }
+    rc = EXIT_OK;
+    if (write_csv(csv, &r, &c, &m))
+        rc = EXIT_FAIL;
+    if (png) {
+        size_t n = (size_t)m.nx * m.ny;
+        double *z = malloc(n * sizeof *z);
+        char err[512], xl[96], yl[96], title[320];
+        const param_info *px = params_info((size_t)c.x.param), *py = params_info((size_t)c.y.param);
+        snprintf(xl, sizeof xl, "%s [%s]", px->name, px->unit);
+        snprintf(yl, sizeof yl, "%s [%s]", py->name, py->unit);
+        snprintf(title, sizeof title, "average progression, %d + %d periods (%s)", r.rc.transient,
+                 r.rc.periods, r.have_preset ? r.ps.name : "defaults");
+        for (size_t k = 0; z && k < n; k++) {
+            capsule_params p = r.p;
+            params_set(&p, c.x.param, m.pts[k].x);
+            params_set(&p, c.y.param, m.pts[k].y);
+            z[k] = m.pts[k].status == CAP_OK ? analysis_cm_per_period(&p, m.pts[k].avg_progression)
+                                             : NAN;
+        }
+        heatmap_spec hs = {z,        m.nx,   m.ny, c.x.from, c.x.to,
+                           c.y.from, c.y.to, xl,   yl,       "cm per period",
+                           title,    0,      0};
+        if (!z || heatmap_png(&hs, png, err, sizeof err)) {
+            cli_error("--png %s", z ? err : "out of memory");
+            rc = EXIT_FAIL;
+        }
+        free(z);
+    }
+    size_t failed = 0;
+    for (size_t k = 0; k < (size_t)m.nx * m.ny; k++)
+        failed += m.pts[k].status != CAP_OK;
+    if (failed)
+        fprintf(stderr, "capsule: map: %zu of %d points stopped early (status in the CSV)\n",
+                failed, m.nx * m.ny);
+    map_result_free(&m);
+out:
+    cli_run_free(&r);
+    return rc;
+}

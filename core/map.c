@@ -1,0 +1,115 @@
+/*
+ * The map engine: nx * ny independent runs. Worker threads (C11) take the next point index
+ * from an atomic counter; each point's numbers depend only on its own parameters, so the
+ * result is bit-identical whatever the thread count.
+ */
+#include "map.h"
+#include "status.h"
+#include "sweep.h"
+
+#include <math.h>
+#include <stdatomic.h>
+#include <stdlib.h>
+#include <string.h>
+#include <threads.h>
+
+typedef struct job {
+    const capsule_params *base;
+    const map_config *c;
+    map_result *r;
+    map_progress cb;
+    void *user;
+    atomic_size_t next;
+    atomic_int cancel;
+    size_t done, total;
+    mtx_t lock;
+} job;
+
+static void run_point(job *j, size_t k)
+{
+    map_point *pt = &j->r->pts[k];
+    capsule_params p = *j->base;
+    if (params_set(&p, j->c->x.param, pt->x) != CAP_OK ||
+        params_set(&p, j->c->y.param, pt->y) != CAP_OK) {
+        pt->status = CAP_EINVAL;
+    } else {
+        steady_summary s;
+        analysis_run(&p, &j->c->run, NULL, &s, NULL);
+        pt->status = s.status;
+        pt->avg_progression = s.avg_progression;
+        pt->stick_fraction = s.stick_fraction;
+        pt->theta_min = s.theta_min;
+        pt->theta_max = s.theta_max;
+        pt->period = s.period;
+        pt->evals = s.evals;
+        summary_free(&s);
+    }
+    if (j->cb) {
+        mtx_lock(&j->lock);
+        j->done++;
+        if (j->cb(j->user, j->done, j->total))
+            atomic_store(&j->cancel, 1);
+        mtx_unlock(&j->lock);
+    }
+}
+
+static int worker(void *arg)
+{
+    job *j = arg;
+    while (!atomic_load(&j->cancel)) {
+        size_t k = atomic_fetch_add(&j->next, 1);
+        if (k >= j->total)
+            break;
+        run_point(j, k);
+    }
+    return 0;
+}
+
+int map_run(const capsule_params *base, const map_config *c, map_result *out, map_progress cb,
+            void *user)
+{
+    memset(out, 0, sizeof *out);
+    if (c->x.n < 1 || c->y.n < 1 || c->threads < 1 || !params_info((size_t)c->x.param) ||
+        !params_info((size_t)c->y.param) || !isfinite(c->x.from) || !isfinite(c->x.to) ||
+        !isfinite(c->y.from) || !isfinite(c->y.to))
+        return CAP_EINVAL;
+    size_t total = (size_t)c->x.n * (size_t)c->y.n;
+    out->pts = calloc(total, sizeof *out->pts);
+    if (!out->pts)
+        return CAP_ENOMEM;
+    out->nx = c->x.n;
+    out->ny = c->y.n;
+    for (int jy = 0; jy < c->y.n; jy++)
+        for (int ix = 0; ix < c->x.n; ix++) {
+            map_point *pt = &out->pts[(size_t)jy * c->x.n + ix];
+            pt->x = sweep_value(c->x.from, c->x.to, c->x.n, ix);
+            pt->y = sweep_value(c->y.from, c->y.to, c->y.n, jy);
+            pt->avg_progression = NAN;
+        }
+    job j = {.base = base, .c = c, .r = out, .cb = cb, .user = user, .total = total};
+    atomic_init(&j.next, 0);
+    atomic_init(&j.cancel, 0);
+    if (mtx_init(&j.lock, mtx_plain) != thrd_success)
+        return CAP_ENOMEM;
+    int nt = c->threads;
+    if ((size_t)nt > total)
+        nt = (int)total;
+    thrd_t *th = calloc((size_t)nt, sizeof *th);
+    int started = 0;
+    for (int t = 1; th && t < nt; t++, started++)
+        if (thrd_create(&th[t], worker, &j) != thrd_success)
+            break;
+    worker(&j);
+    for (int t = 1; t <= started; t++)
+        thrd_join(th[t], NULL);
+    free(th);
+    mtx_destroy(&j.lock);
+    return atomic_load(&j.cancel) ? CAP_CANCELLED : CAP_OK;
+}
+
+void map_result_free(map_result *r)
+{
+    free(r->pts);
+    r->pts = NULL;
+    r->nx = r->ny = 0;
+}

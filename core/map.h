@@ -1,0 +1,47 @@
+/*
+ * Two-parameter maps: the steady state (average progression per period and friends) on an
+ * nx x ny grid of two parameters, every point an independent run from the initial state,
+ * spread over threads. Results do not depend on the thread count.
+ */
+#ifndef CAPSULE_MAP_H
+#define CAPSULE_MAP_H
+
+#include <stddef.h>
+
+#include "analysis.h"
+#include "params.h"
+
+typedef struct map_axis {
+    int param; /* index in the parameter table */
+    double from, to;
+    int n; /* values, >= 1; both ends included (sweep_value) */
+} map_axis;
+
+typedef struct map_config {
+    map_axis x, y;
+    int threads; /* >= 1 */
+    run_config run;
+} map_config;
+
+typedef struct map_point {
+    double x, y;
+    int status;
+    double avg_progression, stick_fraction, theta_min, theta_max;
+    int period;
+    long evals;
+} map_point;
+
+typedef struct map_result {
+    map_point *pts; /* row-major: pts[j * nx + i] is (x_i, y_j) */
+    int nx, ny;
+} map_result;
+
+/* Called (serialised) after each point; return non-zero to cancel. */
+typedef int (*map_progress)(void *user, size_t done, size_t total);
+
+/* Run the map; out is filled even on cancel (returns CAP_CANCELLED). */
+int map_run(const capsule_params *base, const map_config *c, map_result *out, map_progress cb,
+            void *user);
+void map_result_free(map_result *r);
+
+#endif

@@ -1,0 +1,188 @@
+/*
+ * Heat-map PNGs. Each grid point is a cell centred on its parameter values; the axes span
+ * the cells' outer edges. The colour scale runs from the smallest to the largest finite value
+ * (a single value gets a unit range around it). The file is written to a temporary name and
+ * renamed, so a failed write leaves nothing behind.
+ */
+#include "heatmap.h"
+#include "fileio.h"
+#include "plot.h"
+
+#include <cairo.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* Viridis, sampled at 9 points and interpolated linearly. */
+static void colormap(double t, double *r, double *g, double *b)
+{
+    static const double c[9][3] = {
+        {0.267, 0.005, 0.329}, {0.279, 0.175, 0.483}, {0.230, 0.322, 0.546},
+        {0.173, 0.449, 0.558}, {0.128, 0.567, 0.551}, {0.151, 0.683, 0.502},
+        {0.369, 0.789, 0.383}, {0.678, 0.864, 0.190}, {0.993, 0.906, 0.144}};
+    if (!(t > 0))
+        t = 0;
+    if (t > 1)
+        t = 1;
+    double u = t * 8;
+    int k = (int)u;
+    if (k > 7)
+        k = 7;
+    double f = u - k;
+    *r = c[k][0] + f * (c[k + 1][0] - c[k][0]);
+    *g = c[k][1] + f * (c[k + 1][1] - c[k][1]);
+    *b = c[k][2] + f * (c[k + 1][2] - c[k][2]);
+}
+
+static void text_at(cairo_t *cr, double x, double y, double ax, double ay, const char *s)
+{
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, s, &e);
+    cairo_move_to(cr, x - ax * e.width - e.x_bearing, y - ay * e.height - e.y_bearing);
+    cairo_show_text(cr, s);
+}
+
+static void fmt_tick(char *buf, size_t n, double v, double step)
+{
+    if (fabs(v) < 1e-12 * step)
+        v = 0;
+    snprintf(buf, n, "%.4g", v);
+}
+
+static void set_err(char *err, size_t len, const char *msg, const char *path)
+{
+    if (err && len)
+        snprintf(err, len, "%s: %s", path, msg);
+}
+
+int heatmap_png(const heatmap_spec *s, const char *path, char *err, size_t errlen)
+{
+    if (!s || !s->z || s->nx < 1 || s->ny < 1) {
+        set_err(err, errlen, "nothing to draw", path);
+        return -1;
+    }
+    int W = s->width > 0 ? s->width : 1000, H = s->height > 0 ? s->height : 800;
+    double zmin = HUGE_VAL, zmax = -HUGE_VAL;
+    size_t n = (size_t)s->nx * s->ny;
+    for (size_t k = 0; k < n; k++)
+        if (isfinite(s->z[k])) {
+            zmin = fmin(zmin, s->z[k]);
+            zmax = fmax(zmax, s->z[k]);
+        }
+    if (!(zmin <= zmax)) {
+        zmin = 0;
+        zmax = 1;
+    } else if (zmax - zmin <= 1e-300 * fmax(1.0, fabs(zmax))) {
+        zmin -= 0.5;
+        zmax += 0.5;
+    }
+    /* cell edges in parameter units */
+    double dx = s->nx > 1 ? (s->x1 - s->x0) / (s->nx - 1) : 1.0;
+    double dy = s->ny > 1 ? (s->y1 - s->y0) / (s->ny - 1) : 1.0;
+    double xa = s->x0 - 0.5 * dx, xb = s->x1 + 0.5 * dx;
+    double ya = s->y0 - 0.5 * dy, yb = s->y1 + 0.5 * dy;
+    double L = 0.10 * W, R = W - 0.20 * W, T = 0.08 * H, B = H - 0.12 * H;
+    char tmp[4200];
+    atomic_tmpname(path, tmp, sizeof tmp);
+    cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, W, H);
+    cairo_t *cr = cairo_create(sf);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    /* cells */
+    double cw = (R - L) / s->nx, ch = (B - T) / s->ny;
+    for (int j = 0; j < s->ny; j++)
+        for (int i = 0; i < s->nx; i++) {
+            double z = s->z[(size_t)j * s->nx + i], r = 0.6, g = 0.6, b = 0.6;
+            if (isfinite(z))
+                colormap((z - zmin) / (zmax - zmin), &r, &g, &b);
+            cairo_set_source_rgb(cr, r, g, b);
+            /* row 0 at the bottom; a little overlap hides seams */
+            cairo_rectangle(cr, L + i * cw, B - (j + 1) * ch, cw + 0.5, ch + 0.5);
+            cairo_fill(cr);
+        }
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    double fs = 0.018 * H;
+    cairo_set_font_size(cr, fs);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 1.2);
+    cairo_rectangle(cr, L, T, R - L, B - T);
+    cairo_stroke(cr);
+    double t[64], step;
+    char buf[64];
+    int nt = plot_nice_ticks(xa, xb, 8, t, 64, &step);
+    for (int k = 0; k < nt; k++) {
+        double px = L + (t[k] - xa) / (xb - xa) * (R - L);
+        cairo_move_to(cr, px, B);
+        cairo_line_to(cr, px, B + 6);
+        cairo_stroke(cr);
+        fmt_tick(buf, sizeof buf, t[k], step);
+        text_at(cr, px, B + 10, 0.5, 0.0, buf);
+    }
+    nt = plot_nice_ticks(ya, yb, 8, t, 64, &step);
+    for (int k = 0; k < nt; k++) {
+        double py = B - (t[k] - ya) / (yb - ya) * (B - T);
+        cairo_move_to(cr, L - 6, py);
+        cairo_line_to(cr, L, py);
+        cairo_stroke(cr);
+        fmt_tick(buf, sizeof buf, t[k], step);
+        text_at(cr, L - 10, py, 1.0, 0.5, buf);
+    }
+    cairo_set_font_size(cr, 1.2 * fs);
+    text_at(cr, 0.5 * (L + R), H - 0.035 * H, 0.5, 1.0, s->xlabel ? s->xlabel : "x");
+    cairo_save(cr);
+    cairo_translate(cr, 0.025 * W, 0.5 * (T + B));
+    cairo_rotate(cr, -M_PI / 2);
+    text_at(cr, 0, 0, 0.5, 0.0, s->ylabel ? s->ylabel : "y");
+    cairo_restore(cr);
+    if (s->title)
+        text_at(cr, 0.5 * (L + R), 0.5 * T, 0.5, 0.5, s->title);
+    /* colour bar */
+    double bx = R + 0.04 * W, bw = 0.03 * W;
+    for (int k = 0; k < 256; k++) {
+        double r, g, b;
+        colormap(k / 255.0, &r, &g, &b);
+        cairo_set_source_rgb(cr, r, g, b);
+        double y0 = B - (k + 1) * (B - T) / 256.0;
+        cairo_rectangle(cr, bx, y0, bw, (B - T) / 256.0 + 0.5);
+        cairo_fill(cr);
+    }
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_rectangle(cr, bx, T, bw, B - T);
+    cairo_stroke(cr);
+    cairo_set_font_size(cr, fs);
+    nt = plot_nice_ticks(zmin, zmax, 8, t, 64, &step);
+    for (int k = 0; k < nt; k++) {
+        double py = B - (t[k] - zmin) / (zmax - zmin) * (B - T);
+        cairo_move_to(cr, bx + bw, py);
+        cairo_line_to(cr, bx + bw + 5, py);
+        cairo_stroke(cr);
+        fmt_tick(buf, sizeof buf, t[k], step);
+        text_at(cr, bx + bw + 8, py, 0.0, 0.5, buf);
+    }
+    cairo_set_font_size(cr, 1.1 * fs);
+    cairo_save(cr);
+    cairo_translate(cr, W - 0.02 * W, 0.5 * (T + B));
+    cairo_rotate(cr, -M_PI / 2);
+    text_at(cr, 0, 0, 0.5, 1.0, s->zlabel ? s->zlabel : "z");
+    cairo_restore(cr);
+    cairo_status_t cst = cairo_status(cr);
+    cairo_destroy(cr);
+    if (cst != CAIRO_STATUS_SUCCESS) {
+        cairo_surface_destroy(sf);
+        set_err(err, errlen, cairo_status_to_string(cst), path);
+        return -1;
+    }
+    cst = cairo_surface_write_to_png(sf, tmp);
+    cairo_surface_destroy(sf);
+    if (cst != CAIRO_STATUS_SUCCESS) {
+        remove(tmp);
+        set_err(err, errlen, "cannot write the PNG", path);
+        return -1;
+    }
+    if (rename(tmp, path) != 0) {
+        remove(tmp);
+        set_err(err, errlen, "cannot rename the PNG into place", path);
+        return -1;
+    }
+    return 0;
+}

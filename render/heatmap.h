@@ -1,0 +1,23 @@
+/*
+ * A heat map of a scalar on a regular 2-parameter grid, written as PNG with Cairo: cells
+ * coloured on a viridis-like scale, labelled axes with nice ticks, a colour bar with its own
+ * label, and grey for cells without a value (failed runs). plot.h has no image/heat-map
+ * primitive, so this draws directly (fonts and ticks as in plot.c).
+ */
+#ifndef CAPSULE_HEATMAP_H
+#define CAPSULE_HEATMAP_H
+
+#include <stddef.h>
+
+typedef struct heatmap_spec {
+    const double *z; /* z[j * nx + i] at (x_i, y_j); NaN: no value */
+    int nx, ny;
+    double x0, x1, y0, y1; /* parameter values of the first and last column / row */
+    const char *xlabel, *ylabel, *zlabel, *title;
+    int width, height; /* px; <= 0: 1000 x 800 */
+} heatmap_spec;
+
+/* Write the PNG atomically. Returns 0, or -1 with one sentence in err. */
+int heatmap_png(const heatmap_spec *s, const char *path, char *err, size_t errlen);
+
+#endif
