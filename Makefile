@@ -82,8 +82,9 @@ test: all $(TEST_BIN)
 bench: all
 	@scripts/bench.sh $(BUILD)
 
+# fontconfig (through cairo's text) keeps process-wide caches that LeakSanitizer reports
 asan:
-	$(MAKE) BUILD=build-asan OPT="-O1 -g -fno-omit-frame-pointer" \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp $(MAKE) BUILD=build-asan OPT="-O1 -g -fno-omit-frame-pointer" \
 	  SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined" test
 
 install: all

@@ -905,7 +905,10 @@ static int fig_response(fig *g, plot_figure **out)
     plot_style stb = plot_style_line(PLOT_BLUE, 2.6), uns = plot_style_line(PLOT_BLUE, 2.0);
     uns.dash = PLOT_DASHED;
     plot_line(pp, jx, js, nj, &stb, "harmonic balance, stable");
-    plot_line(pp, jx, ju, nj, &uns, "harmonic balance, unstable");
+    int any_unstable = 0;
+    for (size_t i = 0; i < nj; i++)
+        any_unstable |= !isnan(ju[i]);
+    plot_line(pp, jx, ju, nj, &uns, any_unstable ? "harmonic balance, unstable" : NULL);
     /* linear stuck amplitude (MODEL.md 3) */
     enum { NL = 800 };
     double lx[NL], ly[NL];
