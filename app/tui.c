@@ -871,6 +871,27 @@ static void draw_capsule(explorer *ex)
     int ch = r->h - 3, cw = r->w;
     if (ch < 2)
         return;
+    /* The state and the forces, in the sky above the pendulum when there is room. */
+    int free_rows = (int)((4 * ch - 2 - 1.45 * fmin(2 * cw / 2.6, 4 * ch / 1.75)) / 4) - 1;
+    if (free_rows >= 2) {
+        model_eval me;
+        int mph = ph;
+        if (ex->p.friction == FRICTION_SIGN)
+            mph = y[3] > 0 ? PHASE_FWD : y[3] < 0 ? PHASE_BWD : PHASE_STICK;
+        int ok = model_eval_phase(&ex->p, sim_tau(ex->s), y, mph, &me) == 0;
+        char l[4][96];
+        snprintf(l[0], sizeof l[0], "θ  %+8.4f rad", y[0]);
+        snprintf(l[1], sizeof l[1], "θ′ %+8.4f  X′ %+8.4f", y[1], y[3]);
+        if (ok) {
+            snprintf(l[2], sizeof l[2], "N  %8.4f mg", me.N);
+            snprintf(l[3], sizeof l[3], "F  %+8.4f mg", me.F);
+        } else {
+            snprintf(l[2], sizeof l[2], "N  —");
+            snprintf(l[3], sizeof l[3], "F  —");
+        }
+        for (int k = 0; k < 4 && k < free_rows; k++)
+            put(ex, r->y + 1 + k, r->x + 1, r->w - 2, k < 2 ? A_NORMAL : dim, l[k]);
+    }
     tui_canvas *c = &ex->cv_cap;
     if (c->w != cw || c->h != ch)
         tui_canvas_resize(c, cw, ch);
@@ -996,11 +1017,11 @@ static void status_text(explorer *ex, const stats *st, int width, char *out, siz
         snprintf(piece[np++], sizeof piece[0], "stuck   —");
     }
     if (st->period > 0)
-        snprintf(piece[np++], sizeof piece[0], "period-%d", st->period);
+        snprintf(piece[np++], sizeof piece[0], "period-%-2d     ", st->period);
     else if (st->period == 0)
         snprintf(piece[np++], sizeof piece[0], "no period ≤%d", ANALYSIS_MAX_PERIOD);
     else
-        snprintf(piece[np++], sizeof piece[0], "period …");
+        snprintf(piece[np++], sizeof piece[0], "period …     ");
     snprintf(piece[np++], sizeof piece[0], "%s", ex->method);
     snprintf(piece[np++], sizeof piece[0], "%3.0f fps", ex->fps);
     /* All pieces; then a shorter progression; then drop pieces from the end. */
@@ -1738,20 +1759,27 @@ int cmd_tui(int argc, char **argv)
 /* Export the current view (tui_export.c does the drawing). */
 int tui_do_export(explorer *ex)
 {
-    tui_sample *trail = NULL;
-    double periods = 4;
-    size_t n = trail_len(ex, periods);
-    trail = malloc((n ? n : 1) * sizeof *trail);
     size_t ntime = trail_len(ex, TIME_PERS);
-    tui_sample *tt = malloc((ntime ? ntime : 1) * sizeof *tt);
     size_t npc = (size_t)(ex->pc_since < (long)ex->pcn ? ex->pc_since : (long)ex->pcn);
     if (npc > 200)
         npc = 200;
+    size_t nsw = 0;
+    live_sweep *w = &ex->sw;
+    int sweep = ex->ui.sweeping && ex->sweep_live;
+    if (sweep) {
+        pthread_mutex_lock(&w->mx);
+        for (int i = 0; i < w->npts; i++)
+            nsw += (size_t)(w->count[i] > 0 ? w->count[i] : 0);
+        pthread_mutex_unlock(&w->mx);
+    }
+    tui_sample *tt = malloc((ntime ? ntime : 1) * sizeof *tt);
     double(*pc)[4] = malloc((npc ? npc : 1) * sizeof *pc);
-    if (!trail || !tt || !pc) {
-        free(trail);
+    double *sx = malloc((nsw ? nsw : 1) * sizeof *sx), *sy = malloc((nsw ? nsw : 1) * sizeof *sy);
+    if (!tt || !pc || !sx || !sy) {
         free(tt);
         free(pc);
+        free(sx);
+        free(sy);
         show_msg(ex, 1, 6, "export: out of memory");
         return -1;
     }
@@ -1759,30 +1787,54 @@ int tui_do_export(explorer *ex)
         tt[k] = *sample_back(ex, ntime - 1 - k);
     for (size_t k = 0; k < npc; k++)
         memcpy(pc[k], pc_back(ex, k), sizeof pc[0]);
-    (void)trail;
+    if (sweep) {
+        size_t j = 0;
+        pthread_mutex_lock(&w->mx);
+        for (int i = 0; i < w->npts; i++)
+            for (int k = 0; k < w->count[i] && j < nsw; k++, j++) {
+                sx[j] = w->value[i];
+                sy[j] = w->theta[i * w->per + k];
+            }
+        pthread_mutex_unlock(&w->mx);
+        nsw = j;
+    }
     stats st;
     get_stats(ex, &st);
     char stat[512];
     status_text(ex, &st, 400, stat, sizeof stat);
-    tui_view v = {
-        &ex->p,         ex->preset, tt,         ntime, (const double(*)[4])pc, npc, ex->ui.plot,
-        sim_tau(ex->s), TIME_PERS,  ex->method, stat};
+    const char *sym = sweep ? params_info((size_t)w->param)->symbol : NULL;
+    tui_view v = {&ex->p,
+                  ex->preset,
+                  tt,
+                  ntime,
+                  (const double(*)[4])pc,
+                  npc,
+                  ex->ui.plot,
+                  sim_tau(ex->s),
+                  TIME_PERS,
+                  ex->method,
+                  stat,
+                  sx,
+                  sy,
+                  nsw,
+                  sym};
     char path[256], err[256];
     for (int k = 1; k < 1000; k++) {
-        snprintf(path, sizeof path, "capsule-%s-tau%.0f%s%.0d.png", ex->preset, sim_tau(ex->s),
-                 k > 1 ? "-" : "", k > 1 ? k : 0);
+        snprintf(path, sizeof path, "capsule-%s%s-tau%.0f%s%.0d.png", ex->preset,
+                 sweep ? "-sweep" : "", sim_tau(ex->s), k > 1 ? "-" : "", k > 1 ? k : 0);
         if (access(path, F_OK) != 0)
             break;
     }
     int rc = tui_export_png(&v, path, err, sizeof err);
     if (rc == 0) {
         char cwd[4096];
-        show_msg(ex, 0, 8, "exported %s/%s", getcwd(cwd, sizeof cwd) ? cwd : ".", path);
+        show_msg(ex, 0, 10, "exported %s/%s", getcwd(cwd, sizeof cwd) ? cwd : ".", path);
     } else {
-        show_msg(ex, 1, 8, "export failed: %s", err);
+        show_msg(ex, 1, 10, "export failed: %s", err);
     }
-    free(trail);
     free(tt);
     free(pc);
+    free(sx);
+    free(sy);
     return rc;
 }

@@ -29,10 +29,16 @@ typedef struct tui_view {
     double periods;     /* periods shown in the time plot */
     const char *method; /* "dopri5 1e-10" */
     const char *stats;  /* the status line text */
+    /* a bifurcation diagram instead of the phase plot when nsweep > 0 */
+    const double *sweep_x, *sweep_y;
+    size_t nsweep;
+    const char *sweep_label; /* the swept parameter, e.g. "ρ" */
 } tui_view;
 
 /*
- * Write the view as a PNG: the phase plot (with Poincare points) above the time plot X(tau).
+ * Write the view as a PNG through the shared plot layer (render/plot.h): the phase plot with
+ * its Poincare points (or the bifurcation diagram) above the time plot X(tau) with the stuck
+ * intervals shaded.
  * Returns 0, or -1 with a sentence in err.
  */
 int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen);
