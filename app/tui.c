@@ -77,6 +77,7 @@ typedef struct explorer {
     char preset[128];
     char method[48];
     int utf8, color, bench;
+    int changed; /* a parameter was changed since the start */
     /* recording */
     tui_sample ring[RING];
     size_t rhead, rn;
@@ -240,7 +241,7 @@ static void stopped(explorer *ex, int st)
     ex->status = st;
     ex->status_tau = sim_status_tau(ex->s);
     ex->ui.paused = 1;
-    show_msg(ex, 1, 0, "stopped at τ = %.4f: %s. Change a parameter and press space, or r to reset",
+    show_msg(ex, 1, 0, "stopped at τ = %.4f: %s · change a parameter, then space; r resets",
              ex->status_tau, cap_status_str(st));
 }
 
@@ -270,6 +271,7 @@ static void reset_run(explorer *ex)
 
 static void params_changed(explorer *ex)
 {
+    ex->changed = 1;
     int st = sim_set_params(ex->s, &ex->p);
     retime(ex);
     ex->goal = sim_tau(ex->s);
@@ -548,7 +550,8 @@ static void draw_frame(explorer *ex, const stats *st)
     glyph(ex, L->sep_row, C - 1, b->rt, dim);
     /* Title left, clock right. */
     char left[200];
-    snprintf(left, sizeof left, " capsule %s %s ", b->h, ex->preset[0] ? ex->preset : "custom");
+    snprintf(left, sizeof left, " capsule %s %s%s ", b->h, ex->preset[0] ? ex->preset : "custom",
+             ex->changed ? " (changed)" : "");
     put(ex, 0, 2, C - 4, attr_of(ex, CP_TITLE, 0), left);
     char sp[32], right[200];
     tui_speed_label(ex->ui.speed, sp, sizeof sp);
@@ -879,18 +882,19 @@ static void draw_capsule(explorer *ex)
         if (ex->p.friction == FRICTION_SIGN)
             mph = y[3] > 0 ? PHASE_FWD : y[3] < 0 ? PHASE_BWD : PHASE_STICK;
         int ok = model_eval_phase(&ex->p, sim_tau(ex->s), y, mph, &me) == 0;
-        char l[4][96];
+        char l[5][96];
         snprintf(l[0], sizeof l[0], "θ  %+8.4f rad", y[0]);
-        snprintf(l[1], sizeof l[1], "θ′ %+8.4f  X′ %+8.4f", y[1], y[3]);
+        snprintf(l[1], sizeof l[1], "θ′ %+8.4f", y[1]);
+        snprintf(l[2], sizeof l[2], "X′ %+8.4f", y[3]);
         if (ok) {
-            snprintf(l[2], sizeof l[2], "N  %8.4f mg", me.N);
-            snprintf(l[3], sizeof l[3], "F  %+8.4f mg", me.F);
+            snprintf(l[3], sizeof l[3], "N  %8.4f mg", me.N);
+            snprintf(l[4], sizeof l[4], "F  %+8.4f mg", me.F);
         } else {
-            snprintf(l[2], sizeof l[2], "N  —");
-            snprintf(l[3], sizeof l[3], "F  —");
+            snprintf(l[3], sizeof l[3], "N  —");
+            snprintf(l[4], sizeof l[4], "F  —");
         }
-        for (int k = 0; k < 4 && k < free_rows; k++)
-            put(ex, r->y + 1 + k, r->x + 1, r->w - 2, k < 2 ? A_NORMAL : dim, l[k]);
+        for (int k = 0; k < 5 && k < free_rows; k++)
+            put(ex, r->y + 1 + k, r->x + 1, r->w - 2, k < 3 ? A_NORMAL : dim, l[k]);
     }
     tui_canvas *c = &ex->cv_cap;
     if (c->w != cw || c->h != ch)
@@ -1649,7 +1653,10 @@ int cmd_tui(int argc, char **argv)
     ex->p = r.p;
     ex->opt = r.rc.opt;
     ex->bench = bench > 0;
-    snprintf(ex->preset, sizeof ex->preset, "%s", r.have_preset ? r.ps.name : "table1-ps1");
+    snprintf(ex->preset, sizeof ex->preset, "%s",
+             r.have_preset ? r.ps.name
+             : r.nsets     ? "custom"
+                           : "table1-ps1");
     if (ex->opt.method && ex->opt.method->adaptive)
         snprintf(ex->method, sizeof ex->method, "%s %.0e", ex->opt.method->name,
                  ex->opt.tol > 0 ? ex->opt.tol : 1e-10);

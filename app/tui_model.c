@@ -424,12 +424,14 @@ int tui_ui_mouse(tui_ui *u, capsule_params *p, const tui_layout *L, int col, int
         u->help = 0;
         return TE_REDRAW;
     }
-    int onpanel = tui_rect_contains(&L->params, col, row);
-    int r = onpanel ? u->top + (row - L->params.y) : -1;
+    /* The panel's first row is its title and its last the step line (tui.c draw_panel). */
+    int onpanel = tui_rect_contains(&L->params, col, row) && row > L->params.y &&
+                  row < L->params.y + L->params.h - 1;
+    int r = onpanel ? u->top + (row - L->params.y - 1) : -1;
     if (onpanel && r < u->nrows && u->rows[r].param >= 0)
         u->sel = r;
-    else if (what == TM_CLICK)
-        return TE_NONE;
+    else if (what == TM_CLICK || !tui_rect_contains(&L->params, col, row))
+        return TE_NONE; /* the wheel elsewhere on the panel changes the selected one */
     if (what == TM_WHEEL_UP)
         return change_value(u, p, +1);
     if (what == TM_WHEEL_DOWN)
@@ -694,6 +696,8 @@ void tui_ascii(const char *s, char *out, size_t len)
         {"–", "-"},   {"—", "-"},   {"→", "->"},     {"←", "<-"},  {"▸", ">"},      {"…", "..."},
         {"◆", "o"},   {"•", "o"},   {"⏎", "Enter"},  {"␣", "spc"}, {"↑↓", "up/dn"}, {"←→", "<-/->"},
         {"±", "+-"},  {"×", "x"},   {"≥", ">="},     {"≤", "<="},  {"▶", ">"},      {"❚❚", "||"},
+        {"│", "|"},   {"─", "-"},   {"▴", "^"},      {"▾", "v"},   {"●", "O"},      {"⣿", "o"},
+        {"é", "e"},
     };
     size_t o = 0;
     while (*s && o + 1 < len) {

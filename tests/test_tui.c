@@ -313,12 +313,12 @@ static void mouse(void **state)
     tui_layout L;
     tui_layout_compute(120, 36, &L);
     tui_ui_scroll(&u, L.params.h - 2);
-    /* Row r of the panel list is at screen row params.y + r - top. */
+    /* Row r of the panel list is at screen row params.y + 1 + r - top (under the title). */
     int r_h = -1;
     for (int r = 0; r < u.nrows; r++)
         if (u.rows[r].param == params_find("h"))
             r_h = r;
-    int row = L.params.y + r_h - u.top;
+    int row = L.params.y + 1 + r_h - u.top;
     assert_int_equal(tui_ui_mouse(&u, &p, &L, L.params.x + 3, row, TM_CLICK), TE_NONE);
     assert_int_equal(tui_ui_param(&u), params_find("h"));
     /* A click outside the panel changes nothing. */
@@ -326,13 +326,23 @@ static void mouse(void **state)
     assert_int_equal(tui_ui_param(&u), params_find("h"));
     /* The wheel over rho selects and changes it. */
     int r_rho = 0;
-    assert_true(tui_ui_mouse(&u, &p, &L, L.params.x + 3, L.params.y + r_rho - u.top, TM_WHEEL_UP) &
-                TE_PARAMS);
+    assert_true(
+        tui_ui_mouse(&u, &p, &L, L.params.x + 3, L.params.y + 1 + r_rho - u.top, TM_WHEEL_UP) &
+        TE_PARAMS);
     assert_int_equal(tui_ui_param(&u), params_find("rho"));
     assert_true(p.rho == 0.91);
-    tui_ui_mouse(&u, &p, &L, L.params.x + 3, L.params.y - u.top, TM_WHEEL_DOWN);
-    tui_ui_mouse(&u, &p, &L, L.params.x + 3, L.params.y - u.top, TM_WHEEL_DOWN);
+    tui_ui_mouse(&u, &p, &L, L.params.x + 3, L.params.y + 1 - u.top, TM_WHEEL_DOWN);
+    tui_ui_mouse(&u, &p, &L, L.params.x + 3, L.params.y + 1 - u.top, TM_WHEEL_DOWN);
     assert_true(p.rho == 0.89);
+    /* The wheel over the plots does nothing. */
+    assert_int_equal(tui_ui_mouse(&u, &p, &L, L.plot.x + 2, L.plot.y + 2, TM_WHEEL_UP), TE_NONE);
+    assert_true(p.rho == 0.89);
+    /* The title row and the step line are not parameters. */
+    tui_ui_key(&u, &p, 'j');
+    tui_ui_mouse(&u, &p, &L, L.params.x + 3, L.params.y, TM_CLICK);
+    assert_int_equal(tui_ui_param(&u), params_find("nu"));
+    tui_ui_mouse(&u, &p, &L, L.params.x + 3, L.params.y + L.params.h - 1, TM_CLICK);
+    assert_int_equal(tui_ui_param(&u), params_find("nu"));
 }
 
 static void canvas(void **state)

@@ -85,6 +85,17 @@ if wait_for "out of range" 2 && [ "$(rho)" = "0.7500" ]; then ok "rho = -3 refus
     fail "rho = -3 not refused: rho '$(rho)'"
 fi
 
+# 2b. the mouse (X10 encoding, as tmux passes it on): a click on the h row (screen row 4,
+# column 3) selects it, the wheel raises it by its step 0.1
+$T send-keys -t e2e -H 1b 5b 4d 20 24 25 1b 5b 4d 23 24 25
+sleep 0.3
+$T send-keys -t e2e -H 1b 5b 4d 60 24 25
+sleep 0.5
+hrow=$(screen | grep -o '▸h  *[0-9][0-9.]*' | head -1)
+if [ "$hrow" = "▸h      1.1000" ]; then ok "mouse: click selects h, wheel raises it"; else
+    fail "mouse: '$hrow' (expected ▸h      1.1000)"
+fi
+
 # 3. pause stops the clock, space resumes
 $T send-keys -t e2e " "
 sleep 0.3
