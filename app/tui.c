@@ -326,14 +326,25 @@ static void get_stats(const explorer *ex, stats *st)
             s += pc_stick_back(ex, (size_t)k);
         st->stick = s / (n * ex->T);
     }
-    int m = (int)(ex->pc_since < (long)ex->pcn ? ex->pc_since : (long)ex->pcn);
-    if (m > 2 * ANALYSIS_MAX_PERIOD)
-        m = 2 * ANALYSIS_MAX_PERIOD;
-    if (m >= 4) {
+    /* The period from the newest points only: windows of 8, 16, 32, 64 points, smallest
+     * first, so the transient's first points do not hide a settled orbit. */
+    int navail = (int)(ex->pc_since < (long)ex->pcn ? ex->pc_since : (long)ex->pcn);
+    if (navail >= 4)
+        st->period = 0;
+    for (int m = 8; m <= 2 * ANALYSIS_MAX_PERIOD; m *= 2) {
+        int mm = m < navail ? m : navail;
+        if (mm < 4)
+            break;
         double pts[2 * ANALYSIS_MAX_PERIOD][4];
-        for (int k = 0; k < m; k++)
-            memcpy(pts[k], pc_back(ex, (size_t)(m - 1 - k)), sizeof pts[0]);
-        st->period = analysis_detect_period((const double(*)[4])pts, m);
+        for (int k = 0; k < mm; k++)
+            memcpy(pts[k], pc_back(ex, (size_t)(mm - 1 - k)), sizeof pts[0]);
+        int per = analysis_detect_period((const double(*)[4])pts, mm);
+        if (per > 0) {
+            st->period = per;
+            break;
+        }
+        if (mm < m)
+            break;
     }
 }
 
@@ -1028,9 +1039,15 @@ static void status_text(explorer *ex, const stats *st, int width, char *out, siz
         snprintf(piece[np++], sizeof piece[0], "period …     ");
     snprintf(piece[np++], sizeof piece[0], "%s", ex->method);
     snprintf(piece[np++], sizeof piece[0], "%3.0f fps", ex->fps);
-    /* All pieces; then a shorter progression; then drop pieces from the end. */
-    for (int pass = 0; pass < 2; pass++) {
-        if (pass == 1) {
+    /* All pieces; a medium form; the compact one, dropping pieces from the end. */
+    for (int pass = 0; pass < 3; pass++) {
+        if (pass == 1 && st->n >= 1) {
+            snprintf(piece[0], sizeof piece[0], "avg %+.5f l/T · %+.3f cm/T · %+.3f cm/s", st->avg,
+                     analysis_cm_per_period(&ex->p, st->avg),
+                     analysis_velocity_cm_s(&ex->p, st->avg));
+            snprintf(piece[1], sizeof piece[0], "stuck %4.1f%%", 100 * st->stick);
+        }
+        if (pass == 2) {
             /* The compact form, for 80 columns. */
             int k = 0;
             if (st->n >= 1) {
@@ -1048,7 +1065,7 @@ static void status_text(explorer *ex, const stats *st, int width, char *out, siz
                      ex->opt.method ? ex->opt.method->name : "dopri5");
             snprintf(piece[k++], sizeof piece[0], "%.0ffps", ex->fps);
         }
-        for (int keep = np; keep >= (pass == 0 ? np : 1); keep--) {
+        for (int keep = np; keep >= (pass < 2 ? np : 1); keep--) {
             char buf[1024] = "";
             for (int i = 0; i < keep; i++) {
                 if (i)
