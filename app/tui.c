@@ -35,6 +35,7 @@
 #define NPC       512  /* Poincare points kept */
 #define WIN       50   /* periods the averages are taken over */
 #define TIME_PERS 10   /* periods in the time plot */
+#define NPC_SHOWN 64   /* Poincare points drawn */
 
 enum {
     CP_OLD = 1,
@@ -78,6 +79,10 @@ typedef struct explorer {
     char method[48];
     int utf8, color, bench;
     int changed; /* a parameter was changed since the start */
+    /* the preset's own sweep (used by `b` on that parameter) */
+    int ps_sweep_param;
+    double ps_sweep_from, ps_sweep_to;
+    int ps_sweep_ic;
     /* recording */
     tui_sample ring[RING];
     size_t rhead, rn;
@@ -510,7 +515,7 @@ static void draw_axes(const explorer *ex, int row, int col, int cw, int ch, int 
     if (!xticks)
         return;
     n = tui_nice_ticks(m->x0, m->x1, cw >= 40 ? 6 : 4, t);
-    int last_end = col - 1;
+    int last_end = col - lw - 1; /* labels may reach into the y labels' gutter */
     for (int i = 0; i < n; i++) {
         int px, py;
         tui_map_dot(m, t[i], m->y0, &px, &py);
@@ -743,8 +748,8 @@ static void draw_phase(explorer *ex, const stats *st)
         yhi = fmax(yhi, y);
     }
     size_t npc = (size_t)(ex->pc_since < (long)ex->pcn ? ex->pc_since : (long)ex->pcn);
-    if (npc > 200)
-        npc = 200;
+    if (npc > NPC_SHOWN)
+        npc = NPC_SHOWN;
     if (n > 0) {
         tui_range_update(&ex->rx, xlo, xhi);
         tui_range_update(&ex->ry, ylo, yhi);
@@ -886,7 +891,7 @@ static void draw_capsule(explorer *ex)
     if (ch < 2)
         return;
     /* The state and the forces, in the sky above the pendulum when there is room. */
-    int free_rows = (int)((4 * ch - 2 - 1.45 * fmin(2 * cw / 2.6, 4 * ch / 1.75)) / 4) - 1;
+    int free_rows = (int)((4 * ch - 2 - 1.45 * fmin(2 * cw / 2.3, 4 * ch / 1.6)) / 4) - 1;
     if (free_rows >= 2) {
         model_eval me;
         int mph = ph;
@@ -913,7 +918,7 @@ static void draw_capsule(explorer *ex)
     else
         tui_canvas_clear(c);
     int pw = 2 * cw, ph_ = 4 * ch;
-    double s = fmin(pw / 2.6, ph_ / 1.75); /* dots per l */
+    double s = fmin(pw / 2.3, ph_ / 1.6); /* dots per l */
     double ground = ph_ - 2;
     double cx = pw / 2.0;
     double bw = 0.9 * s, bh = 0.35 * s;
@@ -1141,7 +1146,8 @@ static void draw_help(explorer *ex)
         "1 2             phase plot θ–θ′ / X′–X (the last periods, fading)",
         "3 4             time plot X(τ) / θ(τ) (amber where stuck)",
         "b               live bifurcation sweep of the selected parameter",
-        "                over its value ± 40 steps; Esc cancels / closes",
+        "                over its value ± 40 steps (a preset's own sweep range",
+        "                for its parameter); Esc cancels / closes",
         "e               export the view as PNG (named on the status line)",
         "mouse           click a parameter to select it, wheel to change it",
         "Ctrl-L          redraw        ? this help (any key closes)",
@@ -1284,6 +1290,11 @@ static void sweep_start(explorer *ex)
     const param_info *e = params_info((size_t)i);
     double v = params_get(&ex->p, i), step = tui_ui_step(&ex->ui, ex->ui.sel);
     double from = v - 40 * step, to = v + 40 * step;
+    int from_preset = i == ex->ps_sweep_param;
+    if (from_preset) {
+        from = ex->ps_sweep_from;
+        to = ex->ps_sweep_to;
+    }
     if (from < e->min || (e->min_open && from <= e->min))
         from = e->min_open ? e->min + step : e->min;
     if (to > e->max)
@@ -1318,7 +1329,7 @@ static void sweep_start(explorer *ex)
     w->cfg.from = from;
     w->cfg.to = to;
     w->cfg.steps = w->npts;
-    w->cfg.ic = SWEEP_FRESH;
+    w->cfg.ic = from_preset ? ex->ps_sweep_ic : SWEEP_FRESH;
     w->cfg.direction = SWEEP_UP;
     int cores = cli_cores();
     w->cfg.threads = cores > 1 ? cores - 1 : 1;
@@ -1333,8 +1344,8 @@ static void sweep_start(explorer *ex)
         return;
     }
     w->started = 1;
-    show_msg(ex, 0, 4, "sweeping %s from %g to %g (%d values, 100 + 100 periods each)", e->name,
-             from, to, w->npts);
+    show_msg(ex, 0, 5, "sweeping %s from %g to %g (%d values, 100 + 100 periods each%s)", e->name,
+             from, to, w->npts, from_preset ? "; the preset's range" : "");
 }
 
 /* ---- input ---- */
@@ -1682,6 +1693,13 @@ int cmd_tui(int argc, char **argv)
                  ex->opt.dt > 0 ? ex->opt.dt : params_period(&ex->p) / 1000);
     else
         snprintf(ex->method, sizeof ex->method, "dopri5");
+    ex->ps_sweep_param = -1;
+    if (r.have_preset && r.ps.has_sweep) {
+        ex->ps_sweep_param = params_find(r.ps.sweep_param);
+        ex->ps_sweep_from = r.ps.sweep_from;
+        ex->ps_sweep_to = r.ps.sweep_to;
+        ex->ps_sweep_ic = r.ps.sweep_ic;
+    }
     cli_run_free(&r);
     ex->s = sim_new(&ex->p, &ex->opt);
     if (!ex->s) {
@@ -1785,8 +1803,8 @@ int tui_do_export(explorer *ex)
 {
     size_t ntime = trail_len(ex, TIME_PERS);
     size_t npc = (size_t)(ex->pc_since < (long)ex->pcn ? ex->pc_since : (long)ex->pcn);
-    if (npc > 200)
-        npc = 200;
+    if (npc > NPC_SHOWN)
+        npc = NPC_SHOWN;
     size_t nsw = 0;
     live_sweep *w = &ex->sw;
     int sweep = ex->ui.sweeping && ex->sweep_live;

@@ -31,7 +31,7 @@ int tui_layout_compute(int cols, int rows, tui_layout *L)
     int pw = clampi(cols / 4, 24, 34);
     int right_x = 1 + pw + 1;
     int right_w = cols - 1 - right_x;
-    int cw = clampi(cols / 4, 22, 36);
+    int cw = clampi(cols / 4, 22, 48);
     int th = clampi((rows - 5) / 4, 4, 10);
     L->sep_row = upper_bot - th;
     L->params = (tui_rect){1, upper_top, pw, upper_bot - upper_top + 1};
