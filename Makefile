@@ -21,6 +21,13 @@ APP_LIBS      = $(shell pkg-config --libs $(PKGS_APP) 2>/dev/null)
 CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS   = $(shell pkg-config --libs cmocka 2>/dev/null)
 
+# The 3D figures need OSMesa: without it, stop here with the package to install.
+ifeq ($(filter clean deps,$(MAKECMDGOALS)),)
+ifneq ($(shell pkg-config --exists osmesa 2>/dev/null && echo yes),yes)
+$(error OSMesa (pkg-config osmesa) not found: install libosmesa6-dev (sudo apt-get install libosmesa6-dev, or make deps))
+endif
+endif
+
 CORE_SRC   := $(wildcard core/*.c)
 RENDER_SRC := $(wildcard render/*.c)
 APP_SRC    := $(wildcard app/*.c)

@@ -15,7 +15,9 @@
 #include <unistd.h>
 
 #include "analytic.h"
+#include "fig3d.h"
 #include "fileio.h"
+#include "gl3d.h"
 #include "model.h"
 #include "plot.h"
 #include "status.h"
@@ -28,6 +30,10 @@ typedef struct fig {
     int w, h, size_given;
     double values[MAX_VALUES];
     int nvalues;
+    /* 3D kinds */
+    double az, el, tau;
+    int az_given, el_given, tau_given, frames;
+    const char *xspec, *yspec;
 } fig;
 
 typedef int (*fig_fn)(fig *g, plot_figure **out);
@@ -956,6 +962,91 @@ static int fig_response(fig *g, plot_figure **out)
     return 0;
 }
 
+/* ---- 3D kinds (render/fig3d: OSMesa image, Cairo labels); they write the file themselves ---- */
+
+static int check_3d_size(fig *g)
+{
+    if (g->w > GL3D_MAX_SIZE || g->h > GL3D_MAX_SIZE) {
+        cli_error("figure %s: --size %dx%d: 3D figures are at most %dx%d px", g->kind, g->w, g->h,
+                  GL3D_MAX_SIZE, GL3D_MAX_SIZE);
+        return -1;
+    }
+    return 0;
+}
+
+/* Time-contained phase diagram: (tau, X, X') with the transient lighter (Figs. 5, 10). */
+static int fig_phase3d(fig *g, plot_figure **out)
+{
+    (void)out;
+    if (check_3d_size(g))
+        return EXIT_USAGE;
+    int nv = g->nvalues ? g->nvalues : 1;
+    fig3d_panel panels[MAX_VALUES];
+    fig3d_curve curves[MAX_VALUES];
+    double(*pts[MAX_VALUES])[3];
+    char titles[MAX_VALUES][160];
+    memset(pts, 0, sizeof pts);
+    int rc = 0;
+    for (int v = 0; v < nv && !rc; v++) {
+        capsule_params q = g->r.p;
+        if (g->nvalues && value_param(g, v, &q)) {
+            rc = EXIT_USAGE;
+            break;
+        }
+        steady_summary s;
+        trajectory t;
+        if (run_one(g, &q, 1, &s, &t)) {
+            summary_free(&s);
+            traj_free(&t);
+            rc = EXIT_FAIL;
+            break;
+        }
+        pts[v] = malloc((t.n ? t.n : 1) * sizeof *pts[v]);
+        if (!pts[v]) {
+            summary_free(&s);
+            traj_free(&t);
+            cli_error("figure %s: out of memory", g->kind);
+            rc = EXIT_FAIL;
+            break;
+        }
+        double tau_tr = g->r.rc.transient * params_period(&q);
+        size_t n0 = 0;
+        for (size_t i = 0; i < t.n; i++) {
+            pts[v][i][0] = t.s[i].tau;
+            pts[v][i][1] = t.s[i].y[2];
+            pts[v][i][2] = t.s[i].y[3];
+            if (t.s[i].tau < tau_tr - 1e-9)
+                n0 = i + 1;
+        }
+        curves[v] = (fig3d_curve){(const double(*)[3])pts[v], t.n, n0, PLOT_BLUE};
+        char vl[96] = "", n1[32], n2[32];
+        if (g->nvalues)
+            value_label(g, v, vl, sizeof vl);
+        snprintf(titles[v], sizeof titles[v], "%s%s%s%s l = %s cm per period", vl,
+                 g->nvalues ? ": " : "", g->nvalues ? "" : "average progression ",
+                 num(n1, sizeof n1, s.avg_progression, 3),
+                 num(n2, sizeof n2, analysis_cm_per_period(&q, s.avg_progression), 3));
+        panels[v] = (fig3d_panel){&curves[v], 1, titles[v]};
+        summary_free(&s);
+        traj_free(&t);
+    }
+    if (!rc) {
+        char cap[512], err[512];
+        figure_caption(&g->r.p, &g->r.rc, g->nvalues ? g->r.sw.param : -1, cap, sizeof cap);
+        char cap2[600];
+        snprintf(cap2, sizeof cap2, "%s; first %d periods (transient) lighter", cap,
+                 g->r.rc.transient);
+        fig3d_phase_spec sp = {panels, nv, L_TAU, L_X, L_DX, g->az, g->el, cap2, g->w, g->h};
+        if (fig3d_phase(&sp, g->out, err, sizeof err)) {
+            cli_error("figure: %s", err);
+            rc = EXIT_FAIL;
+        }
+    }
+    for (int v = 0; v < nv; v++)
+        free(pts[v]);
+    return rc;
+}
+
 static const kind_info kinds[] = {
     {"time", fig_time, 20, 10, 0, "time histories of theta and X (Fig. 2a, c)"},
     {"phase", fig_phase, 100, 10, 0,
@@ -970,6 +1061,8 @@ static const kind_info kinds[] = {
      "first and ten cycles with stick intervals and the Eq. 36 margin (Fig. 14)"},
     {"response", fig_response, 100, 50, 1,
      "harmonic-balance amplitude against omega or rho, with simulated amplitudes"},
+    {"phase3d", fig_phase3d, 30, 20, 0,
+     "X' against X and tau, transient lighter (Figs. 5, 10); --azimuth, --elevation"},
 };
 
 static const kind_info *find_kind(const char *name)
@@ -1067,6 +1160,8 @@ int cmd_figure(int argc, char **argv)
     g.r.rc.periods = k->periods;
     g.w = 1200;
     g.h = 900;
+    g.az = -40;
+    g.el = 22;
     int rc = EXIT_USAGE;
     for (int i = 2; i < argc; i++) {
         int c = cli_run_option(argc, argv, &i, &g.r);
@@ -1095,6 +1190,18 @@ int cmd_figure(int argc, char **argv)
         } else if (!strcmp(argv[i], "--values")) {
             if (!(v = cli_value(argc, argv, &i)) || parse_values(v, &g))
                 goto out;
+        } else if (!strcmp(argv[i], "--azimuth")) {
+            if (!(v = cli_value(argc, argv, &i)) || cli_double("--azimuth", v, &g.az))
+                goto out;
+            g.az_given = 1;
+        } else if (!strcmp(argv[i], "--elevation")) {
+            if (!(v = cli_value(argc, argv, &i)) || cli_double("--elevation", v, &g.el))
+                goto out;
+            if (g.el < -90 || g.el > 90) {
+                cli_error("--elevation: %g is outside -90..90 degrees", g.el);
+                goto out;
+            }
+            g.el_given = 1;
         } else if (!strcmp(argv[i], "--data")) {
             if (!(g.data = cli_value(argc, argv, &i)))
                 goto out;
@@ -1137,6 +1244,9 @@ int cmd_figure(int argc, char **argv)
             g.h = 600;
         } else if (k->fn == fig_phase && g.nvalues > 2) {
             g.h = 450 * g.nvalues;
+        } else if (k->fn == fig_phase3d && g.nvalues > 1) {
+            g.w = 2000;
+            g.h = g.nvalues > 2 ? 750 * ((g.nvalues + 1) / 2) : 800;
         }
     }
     plot_figure *f = NULL;

@@ -1,5 +1,5 @@
 /*
- * capsule report: the figures that reproduce the paper's Figs. 2-4, 6-9 and 11-14 from its
+ * capsule report: the figures that reproduce the paper's Figs. 2-14 from its
  * parameter sets (the shipped presets), written into one directory with report.md, which lists
  * each figure, its parameters, the exact command that makes it alone and how it differs from
  * the paper's figure. Every figure goes through cmd_figure with the listed arguments, so the
@@ -49,6 +49,13 @@ static const entry entries[] = {
      "Table 2 PS1 at rho = 0.9, 2.5, 5.0",
      "One row per rho: phase plane with the transient and the Poincare point, and theta over "
      "the last 10 periods with the Poincare samples."},
+    {"fig05-phase3d-rho.png", "Fig. 5",
+     "phase3d --preset table2-ps1 --param rho --values 0.7,1 --transient 30 --periods 20",
+     "Table 2 PS1 at rho = 0.7 and 1.0, 30 + 20 periods from the initial state",
+     "Time-contained phase diagram: X' against X and tau as a lit tube rendered off-screen "
+     "with OSMesa, the first 30 periods (transient) in a lighter blue. The paper does not "
+     "give its run length or view; 50 periods keep the turns apart. Change the view with "
+     "--azimuth and --elevation."},
     {"fig06-displacement-rho.png", "Fig. 6",
      "displacement --preset table2-ps1 --param rho --values 0.9,1.5,5 --transient 0 "
      "--periods 40",
@@ -64,6 +71,10 @@ static const entry entries[] = {
     {"fig09-phase-nu.png", "Fig. 9",
      "phase --preset table2-ps2 --param nu --values 0.6,1.5,2,3.5 --transient 100 --periods 10",
      "Table 2 PS2 at nu = 0.6, 1.5, 2.0, 3.5", "As Fig. 4, one row per nu."},
+    {"fig10-phase3d-nu.png", "Fig. 10",
+     "phase3d --preset table2-ps2 --param nu --values 0.6,3 --transient 30 --periods 20",
+     "Table 2 PS2 at nu = 0.6 and 3.0, 30 + 20 periods from the initial state",
+     "As Fig. 5, for the damping."},
     {"fig11-displacement-nu.png", "Fig. 11",
      "displacement --preset table2-ps2 --param nu --values 0.6,3.5,5 --transient 0 --periods 40",
      "Table 2 PS2 at nu = 0.6, 3.5, 5.0", "As Fig. 6, for the damping."},
@@ -97,7 +108,7 @@ static const entry entries[] = {
 static void help(FILE *f)
 {
     fputs("usage: capsule report [-o DIR]\n"
-          "Write the figures that reproduce the paper's Figs. 2-4, 6-9 and 11-14 into DIR\n"
+          "Write the figures that reproduce the paper's Figs. 2-14 into DIR\n"
           "(default: report), with report.md listing each figure, its parameters, the command\n"
           "that makes it alone and how it differs from the paper's figure.\n",
           f);
@@ -175,7 +186,7 @@ int cmd_report(int argc, char **argv)
           "tolerance (named in each caption); the paper used Euler-Cromer (RK4 for Fig. 14) with a "
           "smoothed "
           "Sign(), so details can differ (MODEL.md 7). Each image carries a caption line with "
-          "the parameters that made it. Figs. 5 and 10 (3D) are not part of this report.\n\n"
+          "the parameters that made it.\n\n"
           "Table 2 PS3 (Fig. 14): h and omega are illegible in the paper. The preset assumes "
           "omega = 0.314, derived from the paper's own 4.2 cm per cycle at 1.2 cm/s "
           "(a 3.5 s cycle), and h = 0.5, which gives a clear stick-slip motion (stuck for a "

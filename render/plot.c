@@ -7,6 +7,7 @@
  * their labels no longer touch. Cairo's error state is checked once, at the end of the figure.
  */
 #include "plot.h"
+#include "plot_text.h"
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
@@ -1108,4 +1109,31 @@ int plot_save(plot_figure *f, const char *path, char *err, size_t errlen)
         return PLOT_EIO;
     }
     return PLOT_OK;
+}
+
+/* ---- text helpers for other Cairo drawers (plot_text.h) ---- */
+
+void plot_text_font(cairo_t *cr, int bold)
+{
+    font(cr, bold);
+}
+
+double plot_text_width(cairo_t *cr, const char *s, double size)
+{
+    return text_width(cr, s, size);
+}
+
+void plot_text_draw(cairo_t *cr, const char *s, double size, double x, double y, double ax)
+{
+    text_at(cr, s, size, x, y, ax);
+}
+
+void plot_tick_format(double v, double step, char *buf, size_t len)
+{
+    axis a;
+    memset(&a, 0, sizeof a);
+    a.step = step;
+    int d = step > 0 ? (int)ceil(-log10(step) - 1e-9) : 0;
+    a.decimals = d > 0 ? d : 0;
+    tick_text(&a, v, buf, len);
 }

@@ -1,0 +1,69 @@
+/*
+ * The program's 3D figures: time-contained phase diagrams (X' against X and tau, the paper's
+ * Figs. 5 and 10), the mechanism at one instant, and a shaded surface of a scalar over a
+ * two-parameter grid. Each is rendered with gl3d (OSMesa), then Cairo paints the image and
+ * draws ticks, axis titles, panel letters, colour bar and caption over it in the house style
+ * (LOOK.md), and writes PNG, SVG or PDF (by extension) through a temporary name and a rename.
+ * Every function returns 0, or -1 with one sentence in err and no file left behind.
+ */
+#ifndef CAPSULE_FIG3D_H
+#define CAPSULE_FIG3D_H
+
+#include <stddef.h>
+
+/* One trajectory in data coordinates (x, y, z); its first n_transient points are drawn in a
+ * lighter shade of its colour. */
+typedef struct fig3d_curve {
+    const double (*p)[3];
+    size_t n, n_transient;
+    unsigned color; /* 0xRRGGBB */
+} fig3d_curve;
+
+typedef struct fig3d_panel {
+    const fig3d_curve *curves;
+    int ncurves;
+    const char *title; /* above the box, may be NULL */
+} fig3d_panel;
+
+typedef struct fig3d_phase_spec {
+    const fig3d_panel *panels;
+    int npanels;                          /* 1..8, laid out in up to 2 columns */
+    const char *xlabel, *ylabel, *zlabel; /* z is the vertical axis */
+    double az, el;                        /* camera, degrees */
+    const char *caption;                  /* may be NULL */
+    int width, height;                    /* px */
+} fig3d_phase_spec;
+
+int fig3d_phase(const fig3d_phase_spec *s, const char *path, char *err, size_t errlen);
+
+typedef struct fig3d_surface_spec {
+    const double *z; /* z[j * nx + i] at (x_i, y_j); NaN: no value (a hole) */
+    int nx, ny;      /* >= 2 each */
+    double x0, x1, y0, y1;
+    const char *xlabel, *ylabel, *zlabel, *title, *caption;
+    double az, el;
+    int width, height;
+} fig3d_surface_spec;
+
+/* Colours: a diverging blue-white-vermilion map centred on 0 when z changes sign, else a
+ * sequential (viridis) map; a colour bar on the right. */
+int fig3d_surface(const fig3d_surface_spec *s, const char *path, char *err, size_t errlen);
+
+/* The colour of value t in 0..1 of the sequential map, and of -1..1 of the diverging one. */
+unsigned fig3d_sequential(double t);
+unsigned fig3d_diverging(double t);
+
+typedef struct fig3d_mech_spec {
+    double theta, X; /* pendulum angle (0 upright) and capsule displacement, units of l */
+    int stuck;       /* the capsule sticks at this instant */
+    double view_X;   /* the ground is drawn around this X (follow the capsule: view_X = X) */
+    const char *title, *caption;
+    double az, el;
+    int width, height;
+} fig3d_mech_spec;
+
+/* The capsule body, the pivot with its torsion spring, rod and ball, and the ground with a
+ * scale in units of l. */
+int fig3d_mechanism(const fig3d_mech_spec *s, const char *path, char *err, size_t errlen);
+
+#endif
