@@ -78,7 +78,8 @@ typedef struct explorer {
     char preset[128];
     char method[48];
     int utf8, color, bench;
-    int changed; /* a parameter was changed since the start */
+    int changed;  /* a parameter was changed since the start */
+    int exported; /* a PNG was written (Cairo's caches to release) */
     /* the preset's own sweep (used by `b` on that parameter) */
     int ps_sweep_param;
     double ps_sweep_from, ps_sweep_to;
@@ -1395,8 +1396,13 @@ static int apply_effects(explorer *ex, int fx)
 {
     if (fx & TE_MESSAGE)
         show_msg(ex, 1, 6, "%s", ex->ui.msg);
-    if (fx & TE_PARAMS)
+    if (fx & TE_PARAMS) {
         params_changed(ex);
+        int i = tui_ui_param(&ex->ui);
+        if (i >= 0 && params_info((size_t)i)->kind == PK_INITIAL)
+            show_msg(ex, 0, 5, "%s is part of the initial state: it takes effect on r (reset)",
+                     params_info((size_t)i)->name);
+    }
     if (fx & TE_RESET) {
         ex->ui.paused = 0;
         ex->msg_err = 0;
@@ -1786,6 +1792,8 @@ int cmd_tui(int argc, char **argv)
         sweep_free(&ex->sw);
         pthread_mutex_destroy(&ex->sw.mx);
     }
+    if (ex->exported)
+        tui_export_cleanup();
     tui_canvas_free(&ex->cv_plot);
     tui_canvas_free(&ex->cv_cap);
     tui_canvas_free(&ex->cv_time);
@@ -1868,6 +1876,7 @@ int tui_do_export(explorer *ex)
             break;
     }
     int rc = tui_export_png(&v, path, err, sizeof err);
+    ex->exported = 1;
     if (rc == 0) {
         char cwd[4096];
         show_msg(ex, 0, 10, "exported %s/%s", getcwd(cwd, sizeof cwd) ? cwd : ".", path);

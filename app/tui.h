@@ -42,5 +42,7 @@ typedef struct tui_view {
  * Returns 0, or -1 with a sentence in err.
  */
 int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen);
+/* Release Cairo's font caches at exit (after an export), so leak checkers stay quiet. */
+void tui_export_cleanup(void);
 
 #endif

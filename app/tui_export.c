@@ -8,6 +8,8 @@
 #include "plot.h"
 #include "tui.h"
 
+#include <cairo.h>
+
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -113,4 +115,19 @@ int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen
     st = plot_save(f, path, err, errlen);
     plot_free(f);
     return st ? -1 : 0;
+}
+
+void tui_export_cleanup(void)
+{
+    cairo_debug_reset_static_data();
+}
+
+/*
+ * LeakSanitizer (make asan) calls this hook if it exists: fontconfig keeps its configuration
+ * for the life of the process once Cairo has looked up a font, which LSan reports as a leak.
+ */
+const char *__lsan_default_suppressions(void);
+const char *__lsan_default_suppressions(void)
+{
+    return "leak:libfontconfig.so\n";
 }

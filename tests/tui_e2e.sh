@@ -15,7 +15,11 @@ SOCK="capsule-e2e-$$"
 T="tmux -L $SOCK -f /dev/null"
 PROMPT='e2e-ready$ '
 fails=0
-cleanup() { $T kill-server 2>/dev/null; }
+TMPD=""
+cleanup() {
+    $T kill-server 2>/dev/null
+    [ -n "$TMPD" ] && rm -rf "$TMPD"
+}
 trap cleanup EXIT INT TERM
 
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
@@ -44,9 +48,15 @@ else
 fi
 rm -f /tmp/e2e-notty.$$
 
+# 0b. the headless benchmark keeps 30 frames per second or more at real-time speed
+b=$("$CAPSULE" tui --bench 1 2>&1 | tail -1)
+fps=$(echo "$b" | sed -n 's/.*: \([0-9.]*\) fps.*/\1/p')
+if [ -n "$fps" ] && awk "BEGIN{exit !($fps >= 30)}"; then ok "bench: $b"; else fail "bench: '$b'"; fi
+
 $T new-session -d -s e2e -x 100 -y 30 "env -i PATH=\"$PATH\" HOME=\"$HOME\" TERM=tmux-256color LANG=C.UTF-8 PS1='$PROMPT' sh"
 wait_for "e2e-ready" 5 || fail "shell prompt did not appear"
-$T send-keys -t e2e "$CAPSULE tui --speed 8" Enter
+TMPD=$(mktemp -d)
+$T send-keys -t e2e "cd $TMPD && $CAPSULE tui --speed 8; echo exit=\$?" Enter
 if wait_for "PARAMETERS" 5; then ok "explorer started"; else
     fail "explorer did not start"
     screen
@@ -124,12 +134,38 @@ fi
 $T resize-window -t e2e -x 100 -y 30
 if wait_for "PARAMETERS" 3; then ok "layout back after enlarging"; else fail "layout not back"; fi
 
+# 5b. b runs a live sweep of the selected parameter (h), drawn as it goes; Esc closes it
+$T send-keys -t e2e b
+if wait_for "sweep h: θ at τ=nT" 3; then ok "b starts a sweep"; else fail "b: no sweep on screen"; fi
+if wait_for "done" 60; then ok "sweep finished: $(screen | grep -o 'sweep h[^│]*' | head -1)"; else
+    fail "sweep did not finish"
+fi
+$T send-keys -t e2e Escape
+sleep 0.5
+if screen | grep -q "phase θ–θ′"; then ok "Esc closes the sweep"; else fail "Esc: no phase plot"; fi
+
+# 5c. e exports a PNG and names it on the status line
+$T send-keys -t e2e e
+if wait_for "exported" 5; then
+    f=$(ls "$TMPD"/*.png 2>/dev/null | head -1)
+    if [ -n "$f" ] && [ "$(wc -c <"$f")" -gt 10000 ] && screen | grep -q "$(basename "$f")"; then
+        ok "e exported $(basename "$f") ($(wc -c <"$f") bytes)"
+    else
+        fail "e: no PNG or not named: '$f'"
+    fi
+else
+    fail "e: no 'exported' message"
+    screen | tail -4
+fi
+
 # 6. q gives the shell back
 $T send-keys -t e2e q
 sleep 1
 if screen | grep -q "PARAMETERS"; then fail "q: the explorer is still on screen"; fi
 cmd=$($T display-message -p -t e2e '#{pane_current_command}')
-if [ "$cmd" = "sh" ] && screen | grep -q "e2e-ready"; then ok "q gives the shell back"; else
+if [ "$cmd" = "sh" ] && screen | grep -q "exit=0" && screen | grep -q "e2e-ready"; then
+    ok "q gives the shell back (exit 0)"
+else
     fail "q: pane runs '$cmd'"
     screen
 fi
