@@ -9,6 +9,7 @@
 #include <stdio.h>
 
 #include "analysis.h"
+#include "map.h"
 #include "params.h"
 #include "preset.h"
 #include "sweep.h"
@@ -85,6 +86,10 @@ int cli_write_trajectory_csv(const char *path, const capsule_params *p, const tr
 int cli_sweep_run(const cli_run *r, sweep_result *out);
 /* Write a sweep as CSV atomically, one row per value; error printed. */
 int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *res);
+
+/* Parse a map axis NAME:FROM:TO:N (capsule map, capsule figure surface); one-line error naming
+ * the option and the text on failure. */
+int cli_map_axis(const char *opt, const char *text, map_axis *a);
 
 /* Number of online processors (>= 1). */
 int cli_cores(void);

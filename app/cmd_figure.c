@@ -1047,6 +1047,193 @@ static int fig_phase3d(fig *g, plot_figure **out)
     return rc;
 }
 
+typedef struct map_progress_state {
+    int tty;
+} map_progress_state;
+
+static int surface_progress(void *user, size_t done, size_t total)
+{
+    map_progress_state *ps = user;
+    if (ps->tty && (done % 16 == 0 || done == total))
+        fprintf(stderr, "\rsurface %zu/%zu%s", done, total, done == total ? "\r\033[K" : "");
+    return 0;
+}
+
+/* Average progression over a 2-parameter grid (core/map.c on all cores) as a shaded surface. */
+static int fig_surface(fig *g, plot_figure **out)
+{
+    (void)out;
+    if (check_3d_size(g))
+        return EXIT_USAGE;
+    map_config c;
+    memset(&c, 0, sizeof c);
+    if (!g->xspec || !g->yspec) {
+        cli_error("figure surface: give --x NAME:FROM:TO:N and --y NAME:FROM:TO:N");
+        return EXIT_USAGE;
+    }
+    if (cli_map_axis("--x", g->xspec, &c.x) || cli_map_axis("--y", g->yspec, &c.y))
+        return EXIT_USAGE;
+    if (c.x.param == c.y.param) {
+        cli_error("figure surface: --x and --y are both '%s'",
+                  params_info((size_t)c.x.param)->name);
+        return EXIT_USAGE;
+    }
+    if (c.x.n < 2 || c.y.n < 2) {
+        cli_error("figure surface: a surface needs at least 2 values on each axis");
+        return EXIT_USAGE;
+    }
+    c.threads = g->r.sw.threads > 0 ? g->r.sw.threads : cli_cores();
+    c.run = g->r.rc;
+    c.run.samples = 0;
+    map_result m;
+    map_progress_state ps = {isatty(2)};
+    int st = map_run(&g->r.p, &c, &m, surface_progress, &ps);
+    if (st != CAP_OK) {
+        cli_error("figure surface: the map failed: %s", cap_status_str(st));
+        map_result_free(&m);
+        return EXIT_FAIL;
+    }
+    size_t n = (size_t)m.nx * (size_t)m.ny, failed = 0;
+    double *z = malloc(n * sizeof *z);
+    if (!z) {
+        map_result_free(&m);
+        cli_error("figure surface: out of memory");
+        return EXIT_FAIL;
+    }
+    for (size_t k = 0; k < n; k++) {
+        z[k] = m.pts[k].status == CAP_OK ? m.pts[k].avg_progression : NAN;
+        failed += m.pts[k].status != CAP_OK;
+    }
+    char xl[96], yl[96], cap[512], cap2[700], title[200], err[512];
+    param_axis_text(c.x.param, xl, sizeof xl);
+    param_axis_text(c.y.param, yl, sizeof yl);
+    figure_caption(&g->r.p, &g->r.rc, -1, cap, sizeof cap);
+    snprintf(cap2, sizeof cap2, "%s; grid %d x %d%s", cap, m.nx, m.ny,
+             failed ? " (grey: runs that stopped)" : "");
+    snprintf(title, sizeof title, "average progression over %s and %s, fresh start at each point",
+             params_info((size_t)c.x.param)->symbol, params_info((size_t)c.y.param)->symbol);
+    fig3d_surface_spec sp = {
+        z,        m.nx,   m.ny,  c.x.from, c.x.to,
+        c.y.from, c.y.to, xl,    yl,       "average progression (l per period)",
+        title,    cap2,   g->az, g->el,    g->w,
+        g->h};
+    int rc = 0;
+    if (fig3d_surface(&sp, g->out, err, sizeof err)) {
+        cli_error("figure: %s", err);
+        rc = EXIT_FAIL;
+    }
+    if (failed)
+        fprintf(stderr, "capsule: figure surface: %zu of %zu points stopped early\n", failed, n);
+    free(z);
+    map_result_free(&m);
+    return rc;
+}
+
+/* The state at tau by linear interpolation between trajectory samples (nearest phase). */
+static void state_at(const trajectory *t, double tau, double y[4], int *phase)
+{
+    size_t k = 0;
+    while (k + 1 < t->n && t->s[k + 1].tau <= tau)
+        k++;
+    const traj_sample *a = &t->s[k], *b = k + 1 < t->n ? &t->s[k + 1] : a;
+    double f = b->tau > a->tau ? (tau - a->tau) / (b->tau - a->tau) : 0;
+    f = f < 0 ? 0 : f > 1 ? 1 : f;
+    for (int i = 0; i < 4; i++)
+        y[i] = a->y[i] + f * (b->y[i] - a->y[i]);
+    *phase = f < 0.5 ? a->phase : b->phase;
+}
+
+static int mech_frame(fig *g, const trajectory *t, double tau, double view_X, const char *path)
+{
+    double y[4];
+    int ph;
+    state_at(t, tau, y, &ph);
+    int exact = g->r.p.friction == FRICTION_EXACT;
+    char title[256], n1[32], n2[32], n3[32], cap[600], err[512];
+    snprintf(title, sizeof title, "τ = %s,  θ = %s rad,  X = %s l:  %s", num(n1, sizeof n1, tau, 5),
+             num(n2, sizeof n2, y[0], 3), num(n3, sizeof n3, y[2], 4),
+             exact && ph == PHASE_STICK ? "stuck"
+             : ph == PHASE_FWD          ? "slipping forward"
+             : ph == PHASE_BWD          ? "slipping backward"
+                                        : "slipping");
+    char cap0[512];
+    figure_caption(&g->r.p, &g->r.rc, -1, cap0, sizeof cap0);
+    snprintf(cap, sizeof cap, "%.400s; body green: slipping, amber: stuck", cap0);
+    fig3d_mech_spec sp = {y[0],  y[2], exact && ph == PHASE_STICK, view_X,
+                          title, cap,  g->az_given ? g->az : -25,  g->el_given ? g->el : 14,
+                          g->w,  g->h};
+    if (fig3d_mechanism(&sp, path, err, sizeof err)) {
+        cli_error("figure: %s", err);
+        return EXIT_FAIL;
+    }
+    return 0;
+}
+
+/* The capsule, pendulum, spring and ground at one tau, or --frames N over one period. */
+static int fig_mechanism(fig *g, plot_figure **out)
+{
+    (void)out;
+    if (check_3d_size(g))
+        return EXIT_USAGE;
+    double T = params_period(&g->r.p);
+    if (g->tau_given && g->frames) {
+        cli_error("figure mechanism: give --tau or --frames, not both");
+        return EXIT_USAGE;
+    }
+    capsule_params q = g->r.p;
+    run_config save = g->r.rc;
+    if (g->tau_given) {
+        if (g->tau < 0 || g->tau > 1e6) {
+            cli_error("figure mechanism: --tau %g is outside 0..1e6", g->tau);
+            return EXIT_USAGE;
+        }
+        g->r.rc.transient = 0;
+        g->r.rc.periods = (int)ceil(g->tau / T + 1e-9);
+        if (g->r.rc.periods < 1)
+            g->r.rc.periods = 1;
+    } else {
+        g->r.rc.periods = 1;
+    }
+    g->r.rc.samples = 400;
+    steady_summary s;
+    trajectory t;
+    int rc = run_one(g, &q, 1, &s, &t) ? EXIT_FAIL : 0;
+    g->r.rc = save;
+    if (!rc && t.n == 0) {
+        cli_error("figure mechanism: the run recorded no samples");
+        rc = EXIT_FAIL;
+    }
+    if (!rc) {
+        double t_end = t.s[t.n - 1].tau;
+        if (!g->frames) {
+            double tau = g->tau_given ? g->tau : t_end;
+            double y[4];
+            int ph;
+            state_at(&t, tau, y, &ph);
+            rc = mech_frame(g, &t, tau, y[2], g->out);
+        } else {
+            /* one period ending at the end of the run, the view fixed on its mean X */
+            double t0 = t_end - T, xm = 0;
+            for (int k = 0; k < 16; k++) {
+                double y[4];
+                int ph;
+                state_at(&t, t0 + T * k / 16, y, &ph);
+                xm += y[2] / 16;
+            }
+            const char *dot = strrchr(g->out, '.');
+            int stem = (int)(dot ? dot - g->out : (long)strlen(g->out));
+            for (int k = 0; k < g->frames && !rc; k++) {
+                char path[4200];
+                snprintf(path, sizeof path, "%.*s-%04d%s", stem, g->out, k + 1, dot ? dot : "");
+                rc = mech_frame(g, &t, t0 + T * k / g->frames, xm, path);
+            }
+        }
+    }
+    summary_free(&s);
+    traj_free(&t);
+    return rc;
+}
+
 static const kind_info kinds[] = {
     {"time", fig_time, 20, 10, 0, "time histories of theta and X (Fig. 2a, c)"},
     {"phase", fig_phase, 100, 10, 0,
@@ -1063,6 +1250,11 @@ static const kind_info kinds[] = {
      "harmonic-balance amplitude against omega or rho, with simulated amplitudes"},
     {"phase3d", fig_phase3d, 30, 20, 0,
      "X' against X and tau, transient lighter (Figs. 5, 10); --azimuth, --elevation"},
+    {"surface", fig_surface, 100, 50, 0,
+     "average progression over --x NAME:FROM:TO:N and --y NAME:FROM:TO:N, shaded 3D"},
+    {"mechanism", fig_mechanism, 20, 1, 0,
+     "the capsule, pendulum, spring and ground at --tau T (default: the end of the run);\n"
+     "                --frames N: N images FILE-0001.png ... over the run's last period"},
 };
 
 static const kind_info *find_kind(const char *name)
@@ -1189,6 +1381,19 @@ int cmd_figure(int argc, char **argv)
             g.size_given = 1;
         } else if (!strcmp(argv[i], "--values")) {
             if (!(v = cli_value(argc, argv, &i)) || parse_values(v, &g))
+                goto out;
+        } else if (!strcmp(argv[i], "--tau")) {
+            if (!(v = cli_value(argc, argv, &i)) || cli_double("--tau", v, &g.tau))
+                goto out;
+            g.tau_given = 1;
+        } else if (!strcmp(argv[i], "--frames")) {
+            if (!(v = cli_value(argc, argv, &i)) || cli_int("--frames", v, 1, 10000, &g.frames))
+                goto out;
+        } else if (!strcmp(argv[i], "--x")) {
+            if (!(g.xspec = cli_value(argc, argv, &i)))
+                goto out;
+        } else if (!strcmp(argv[i], "--y")) {
+            if (!(g.yspec = cli_value(argc, argv, &i)))
                 goto out;
         } else if (!strcmp(argv[i], "--azimuth")) {
             if (!(v = cli_value(argc, argv, &i)) || cli_double("--azimuth", v, &g.az))

@@ -34,8 +34,7 @@ static void help(FILE *f)
     cli_run_help(f);
 }
 
-/* Parse NAME:FROM:TO:N; one-line error naming the option and the text on failure. */
-static int parse_axis(const char *opt, const char *text, map_axis *a)
+int cli_map_axis(const char *opt, const char *text, map_axis *a)
 {
     char name[64], rest[3][64];
     const char *p = text;
@@ -155,7 +154,7 @@ int cmd_map(int argc, char **argv)
             rc = EXIT_OK;
             goto out;
         } else if (strcmp(a, "--x") == 0 || strcmp(a, "--y") == 0) {
-            if (!(v = cli_value(argc, argv, &i)) || parse_axis(a, v, a[2] == 'x' ? &c.x : &c.y))
+            if (!(v = cli_value(argc, argv, &i)) || cli_map_axis(a, v, a[2] == 'x' ? &c.x : &c.y))
                 goto out;
             *(a[2] == 'x' ? &have_x : &have_y) = 1;
         } else if (strcmp(a, "--threads") == 0) {

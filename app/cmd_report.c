@@ -103,6 +103,18 @@ static const entry entries[] = {
      "Table 1 PS1, omega swept 0.2..3 up and down, following the attractor",
      "Harmonic balance of the cubic stuck-pendulum equation (MODEL.md 4), every branch, against "
      "the full model's simulated amplitude (theta_max - theta_min)/2."},
+    {"surface-rho-nu.png", "(no paper figure)",
+     "surface --preset table2-ps1 --x rho:0.3:1.5:13 --y nu:0.2:3:13 --transient 100 --periods 50",
+     "Table 2 PS1 with rho and nu both varied, a fresh start at each of 13 x 13 points",
+     "The average progression per period (l) over the plane of Figs. 3 and 8 as a shaded "
+     "surface (OSMesa), coloured on a diverging blue-white-red map centred on zero when the "
+     "progression changes sign; the grid runs on all cores (core/map.c)."},
+    {"mechanism.png", "(no paper figure)",
+     "mechanism --preset table1-ps1 --transient 100 --periods 1",
+     "Table 1 PS1, the state after 101 periods",
+     "The capsule body (green while slipping, amber while stuck), the pivot with its torsion "
+     "spring, rod and ball, and the ground with a scale in units of l. --frames N writes N "
+     "images over the last period for a video."},
 };
 
 static void help(FILE *f)

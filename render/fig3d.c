@@ -452,3 +452,333 @@ int fig3d_phase(const fig3d_phase_spec *s, const char *path, char *err, size_t e
         draw_caption(of.cr, s->caption, W, H, font_unit(W, H));
     return out_close(&of, ok, err, errlen);
 }
+
+/* ---- colour maps ---- */
+
+static unsigned lerp_table(const unsigned *c, int n, double t)
+{
+    if (!(t > 0))
+        t = 0;
+    if (t > 1)
+        t = 1;
+    double u = t * (n - 1);
+    int k = (int)u;
+    if (k > n - 2)
+        k = n - 2;
+    return mix(c[k], c[k + 1], u - k);
+}
+
+unsigned fig3d_sequential(double t)
+{
+    /* viridis */
+    static const unsigned c[9] = {0x440154, 0x472D7B, 0x3B528B, 0x2C728E, 0x21918C,
+                                  0x28AE80, 0x5EC962, 0xADDC30, 0xFDE725};
+    return lerp_table(c, 9, t);
+}
+
+unsigned fig3d_diverging(double t)
+{
+    /* ColorBrewer RdBu (colour-blind safe): blue for negative, red for positive */
+    static const unsigned c[9] = {0x2166AC, 0x4393C3, 0x92C5DE, 0xD1E5F0, 0xF7F7F7,
+                                  0xFDDBC7, 0xF4A582, 0xD6604D, 0xB2182B};
+    return lerp_table(c, 9, 0.5 * (t + 1));
+}
+
+/* ---- surface ---- */
+
+typedef struct cmap {
+    int diverging;
+    double lo, hi; /* value range of the bar */
+} cmap;
+
+static unsigned cmap_color(const cmap *m, double v)
+{
+    if (m->diverging)
+        return fig3d_diverging(v / m->hi);
+    return fig3d_sequential((v - m->lo) / (m->hi - m->lo));
+}
+
+static void colour_bar(cairo_t *cr, const cmap *m, const char *label, double x, double y, double w,
+                       double h, double fs, double ts)
+{
+    int n = (int)h;
+    for (int i = 0; i < n; i++) {
+        double v = m->hi - (m->hi - m->lo) * (i + 0.5) / n, r, g, b;
+        rgb_of(cmap_color(m, v), &r, &g, &b);
+        cairo_set_source_rgb(cr, r, g, b);
+        cairo_rectangle(cr, x, y + i, w, 1.2);
+        cairo_fill(cr);
+    }
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, fmax(1, fs / 16));
+    cairo_rectangle(cr, x, y, w, h);
+    cairo_stroke(cr);
+    double t[MAXT], step = 1;
+    int nt = plot_nice_ticks(m->lo, m->hi, 6, t, MAXT, &step);
+    double maxw = 0;
+    plot_text_font(cr, 0);
+    for (int i = 0; i < nt; i++) {
+        double yy = y + h * (m->hi - t[i]) / (m->hi - m->lo);
+        cairo_move_to(cr, x + w, yy);
+        cairo_line_to(cr, x + w + 0.4 * fs, yy);
+        cairo_stroke(cr);
+        char lab[64];
+        plot_tick_format(t[i], step, lab, sizeof lab);
+        plot_text_draw(cr, lab, fs, x + w + 0.6 * fs, yy + 0.36 * fs, 0);
+        maxw = fmax(maxw, plot_text_width(cr, lab, fs));
+    }
+    if (label)
+        text_rot(cr, label, ts, x + w + 0.9 * fs + maxw + 0.8 * ts, y + h / 2, -M_PI / 2);
+}
+
+int fig3d_surface(const fig3d_surface_spec *s, const char *path, char *err, size_t errlen)
+{
+    if (!s || !s->z || s->nx < 2 || s->ny < 2) {
+        set_err(err, errlen, "%s: a surface needs at least 2 x 2 points%s", path, "");
+        return -1;
+    }
+    int W = s->width, H = s->height;
+    double u = font_unit(W, H), fs = 21 * u, ts = 25 * u;
+    double capH = s->caption ? 34 * u : 0;
+    double barW = 2.0 * fs + 4.5 * fs + 1.6 * ts;
+    int iw = (int)floor(W - barW), ih = (int)floor(H - capH);
+    char gerr[256];
+    int gst;
+    gl3d_scene *sc = gl3d_new(iw > 16 ? iw : 16, ih > 16 ? ih : 16, &gst, gerr, sizeof gerr);
+    if (!sc) {
+        set_err(err, errlen, "%s: %s", path, gerr);
+        return -1;
+    }
+    size_t n = (size_t)s->nx * (size_t)s->ny;
+    double zlo = HUGE_VAL, zhi = -HUGE_VAL;
+    for (size_t k = 0; k < n; k++)
+        if (isfinite(s->z[k])) {
+            zlo = fmin(zlo, s->z[k]);
+            zhi = fmax(zhi, s->z[k]);
+        }
+    if (!(zlo <= zhi)) {
+        gl3d_free(sc);
+        set_err(err, errlen, "%s: no point of the grid has a value%s", path, "");
+        return -1;
+    }
+    axes3d A;
+    memset(&A, 0, sizeof A);
+    A.E[0] = 1.3;
+    A.E[1] = 1.3;
+    A.E[2] = 0.75;
+    A.label[0] = s->xlabel;
+    A.label[1] = s->ylabel;
+    A.label[2] = s->zlabel;
+    axes_range(&A, 0, fmin(s->x0, s->x1), fmax(s->x0, s->x1), 0);
+    axes_range(&A, 1, fmin(s->y0, s->y1), fmax(s->y0, s->y1), 0);
+    axes_range(&A, 2, zlo, zhi, 0.04);
+    cmap m = {0, zlo, zhi};
+    if (zlo < 0 && zhi > 0) {
+        m.diverging = 1;
+        m.hi = fmax(-zlo, zhi);
+        m.lo = -m.hi;
+    } else if (!(zhi > zlo)) {
+        m.lo = zlo - 0.5;
+        m.hi = zhi + 0.5;
+    }
+    double top = s->title ? 2.2 * ts : 0.8 * ts;
+    double wl[3], wh[3];
+    wbox(&A, wl, wh);
+    double ml = 5.2 * fs, mr = 1.0 * fs, mb = 5.0 * fs;
+    gl3d_camera(sc, s->az, s->el, wl, wh, ml, top, iw - ml - mr, ih - top - mb);
+    axes_gl(sc, &A);
+    double *xyz = malloc(n * 3 * sizeof *xyz);
+    unsigned *rgb = malloc(n * sizeof *rgb);
+    int ok = xyz && rgb;
+    if (!ok)
+        set_err(err, errlen, "%s: out of memory%s", path, "");
+    for (int j = 0; ok && j < s->ny; j++)
+        for (int i = 0; i < s->nx; i++) {
+            size_t k = (size_t)j * (size_t)s->nx + (size_t)i;
+            double d[3] = {s->x0 + (s->x1 - s->x0) * i / (s->nx - 1),
+                           s->y0 + (s->y1 - s->y0) * j / (s->ny - 1), s->z[k]};
+            world(&A, d, xyz + 3 * k);
+            if (!isfinite(s->z[k]))
+                xyz[3 * k + 2] = NAN;
+            rgb[k] = isfinite(s->z[k]) ? cmap_color(&m, s->z[k]) : 0x999999;
+        }
+    if (ok) {
+        gl3d_shine(sc, 0.15);
+        gl3d_color(sc, 0xFFFFFF, 1);
+        gl3d_mesh(sc, xyz, rgb, s->nx, s->ny);
+        /* grid lines on the surface, every few points, slightly lifted */
+        int every = s->nx > 24 ? s->nx / 12 : 1;
+        double(*ln)[3] = malloc(((size_t)s->nx + (size_t)s->ny + 2) * 2 * sizeof *ln);
+        gl3d_color(sc, 0x404040, 0.35);
+        for (int pass = 0; ln && pass < 2; pass++) {
+            int na = pass ? s->ny : s->nx, nb = pass ? s->nx : s->ny;
+            int ev = pass ? (s->ny > 24 ? s->ny / 12 : 1) : every;
+            for (int a = 0; a < na; a += ev) {
+                size_t q = 0;
+                for (int b = 0; b < nb; b++) {
+                    int i = pass ? b : a, j = pass ? a : b;
+                    const double *v = xyz + 3 * ((size_t)j * (size_t)s->nx + (size_t)i);
+                    ln[q][0] = v[0];
+                    ln[q][1] = v[1];
+                    ln[q][2] = v[2] + 0.002;
+                    q++;
+                }
+                gl3d_lines(sc, (const double(*)[3])ln, q, 0.8, 1);
+            }
+        }
+        free(ln);
+    }
+    free(xyz);
+    free(rgb);
+    cairo_surface_t *img = NULL;
+    if (ok && gl3d_render(sc, &img, gerr, sizeof gerr) != GL3D_OK) {
+        set_err(err, errlen, "%s: %s", path, gerr);
+        ok = 0;
+    }
+    out_file of;
+    if (ok && out_open(&of, path, W, H, err, errlen))
+        ok = 0;
+    if (!ok) {
+        if (img)
+            cairo_surface_destroy(img);
+        gl3d_free(sc);
+        return -1;
+    }
+    cairo_t *cr = of.cr;
+    cairo_set_source_surface(cr, img, 0, 0);
+    cairo_paint(cr);
+    axes_labels(cr, sc, &A, fs, ts, iw, ih);
+    draw_title(cr, s->title, W / 2.0, 1.3 * ts, W - 2 * ts, ts);
+    colour_bar(cr, &m, s->zlabel, iw + 0.5 * fs, top + 0.5 * ts, 1.4 * fs,
+               ih - top - mb * 0.6 - 0.5 * ts, fs, ts);
+    draw_caption(cr, s->caption, W, H, u);
+    cairo_surface_destroy(img);
+    gl3d_free(sc);
+    return out_close(&of, 1, err, errlen);
+}
+
+/* ---- mechanism ---- */
+
+/* The scene in units of l: ground z = 0, the body a low box, the pivot on its top, the ball at
+ * (-sin theta, cos theta) l from the pivot (MODEL.md 3's sign: theta > 0 leans it backward). */
+int fig3d_mechanism(const fig3d_mech_spec *s, const char *path, char *err, size_t errlen)
+{
+    int W = s->width, H = s->height;
+    double u = font_unit(W, H), fs = 21 * u, ts = 25 * u;
+    double capH = s->caption ? 34 * u : 0;
+    int ih = (int)floor(H - capH);
+    char gerr[256];
+    int gst;
+    gl3d_scene *sc = gl3d_new(W, ih, &gst, gerr, sizeof gerr);
+    if (!sc) {
+        set_err(err, errlen, "%s: %s", path, gerr);
+        return -1;
+    }
+    const double X = s->X, V = s->view_X;
+    const double bw = 0.8, bd = 0.45, bz0 = 0.04, bz1 = 0.5; /* body half-width, half-depth */
+    double flo[3] = {V - 1.5, -0.7, 0}, fhi[3] = {V + 1.5, 0.7, 1.75};
+    double top = s->title ? 2.2 * ts : 0.8 * ts;
+    gl3d_camera(sc, s->az, s->el, flo, fhi, 1.5 * fs, top, W - 3 * fs, ih - top - 2.5 * fs);
+    /* ground: a slab with a scale every 0.1 l, longer marks every 0.5 l */
+    double glo[3] = {V - 4, -0.75, -0.06}, ghi[3] = {V + 4, 0.75, 0};
+    gl3d_shine(sc, 0.05);
+    gl3d_color(sc, 0xE8E4DC, 1);
+    gl3d_cuboid(sc, glo, ghi);
+    double(*mk)[3] = malloc(2 * 81 * sizeof *mk);
+    size_t nm = 0;
+    for (int k = (int)floor((V - 4) * 10); mk && k <= (int)ceil((V + 4) * 10); k++) {
+        double x = k / 10.0;
+        if (x < V - 4 || x > V + 4 || nm + 2 > 162)
+            continue;
+        double len = k % 10 == 0 ? 0.3 : k % 5 == 0 ? 0.2 : 0.1;
+        mk[nm][0] = x, mk[nm][1] = -0.75, mk[nm][2] = 0.001;
+        mk[nm + 1][0] = x, mk[nm + 1][1] = -0.75 + len, mk[nm + 1][2] = 0.001;
+        nm += 2;
+    }
+    gl3d_color(sc, 0x555555, 1);
+    if (mk)
+        gl3d_lines(sc, (const double(*)[3])mk, nm, 1.2, 0);
+    free(mk);
+    /* body: green when slipping, amber when stuck (LOOK.md) */
+    gl3d_shine(sc, 0.35);
+    double blo[3] = {X - bw, -bd, bz0}, bhi[3] = {X + bw, bd, bz1};
+    gl3d_color(sc, s->stuck ? 0xE69F00 : 0x009E73, 1);
+    gl3d_cuboid(sc, blo, bhi);
+    /* feet */
+    gl3d_color(sc, 0x444444, 1);
+    for (int f = 0; f < 4; f++) {
+        double fx = X + ((f & 1) ? 0.6 : -0.6), fy = (f & 2) ? 0.3 : -0.3;
+        double a[3] = {fx, fy, 0}, b[3] = {fx, fy, bz0};
+        gl3d_cylinder(sc, a, b, 0.05);
+    }
+    /* pivot posts and axle along y */
+    const double pz = bz1 + 0.16;
+    gl3d_color(sc, 0x666666, 1);
+    for (int k = 0; k < 2; k++) {
+        double y = k ? 0.2 : -0.2;
+        double plo[3] = {X - 0.04, y - 0.03, bz1}, phi[3] = {X + 0.04, y + 0.03, pz + 0.04};
+        gl3d_cuboid(sc, plo, phi);
+    }
+    double a0[3] = {X, -0.24, pz}, a1[3] = {X, 0.24, pz};
+    gl3d_cylinder(sc, a0, a1, 0.025);
+    /* torsion spring: a coil around the axle, legs to the post and the rod */
+    enum { NC = 400 };
+    double(*coil)[3] = malloc((NC + 2) * sizeof *coil);
+    if (coil) {
+        for (int i = 0; i <= NC; i++) {
+            double t = (double)i / NC, ang = 2 * M_PI * 4 * t + s->theta * t;
+            coil[i][0] = X + 0.075 * sin(ang);
+            coil[i][1] = -0.14 + 0.28 * t;
+            coil[i][2] = pz + 0.075 * cos(ang);
+        }
+        gl3d_color(sc, 0x8A8A8A, 1);
+        gl3d_shine(sc, 0.6);
+        gl3d_tube(sc, (const double(*)[3])coil, NC + 1, 0.012);
+        free(coil);
+    }
+    /* rod and ball */
+    double ball[3] = {X - sin(s->theta), 0, pz + cos(s->theta)}, piv[3] = {X, 0, pz};
+    gl3d_color(sc, 0x333333, 1);
+    gl3d_cylinder(sc, piv, ball, 0.022);
+    gl3d_color(sc, 0xD55E00, 1);
+    gl3d_sphere(sc, ball, 0.11);
+    cairo_surface_t *img = NULL;
+    int ok = gl3d_render(sc, &img, gerr, sizeof gerr) == GL3D_OK;
+    if (!ok)
+        set_err(err, errlen, "%s: %s", path, gerr);
+    out_file of;
+    if (ok && out_open(&of, path, W, H, err, errlen))
+        ok = 0;
+    if (!ok) {
+        if (img)
+            cairo_surface_destroy(img);
+        gl3d_free(sc);
+        return -1;
+    }
+    cairo_t *cr = of.cr;
+    cairo_set_source_surface(cr, img, 0, 0);
+    cairo_paint(cr);
+    /* scale numbers at every l on the front edge of the ground, its name at the right */
+    plot_text_font(cr, 0);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    const char *name = "X = x/l";
+    double nw = plot_text_width(cr, name, fs);
+    for (int k = (int)ceil(V - 4); k <= (int)floor(V + 4); k++) {
+        double p[3] = {k, -0.75, -0.06}, x, y;
+        gl3d_project(sc, p, &x, &y, NULL);
+        if (x < fs || x > W - nw - 2.5 * fs || y > ih - 0.2 * fs)
+            continue;
+        char lab[32];
+        plot_tick_format(k, 1, lab, sizeof lab);
+        plot_text_draw(cr, lab, fs, x, y + 1.1 * fs, 0.5);
+    }
+    double p[3] = {V + 4, -0.75, -0.06}, x, y;
+    gl3d_project(sc, p, &x, &y, NULL);
+    (void)x;
+    plot_text_draw(cr, name, fs, W - 0.6 * fs, fmin(fmax(y, 0) + 1.1 * fs, ih - 0.3 * fs), 1);
+    draw_title(cr, s->title, W / 2.0, 1.3 * ts, W - 2 * ts, ts);
+    draw_caption(cr, s->caption, W, H, u);
+    cairo_surface_destroy(img);
+    gl3d_free(sc);
+    return out_close(&of, 1, err, errlen);
+}

@@ -144,6 +144,66 @@ static void test_phase3d(void **state)
     cairo_surface_destroy(s);
 }
 
+static void test_surface(void **state)
+{
+    (void)state;
+    char p[512];
+    out(p, sizeof p, "s.png");
+    const char *a[] = {
+        "figure", "surface",   "--x", "rho:0.5:1.2:4", "--y", "nu:0.4:2:3", "--transient",
+        "2",      "--periods", "2",   "--threads",     "2",   "--size",     "600x450",
+        "-o",     p,           NULL};
+    assert_int_equal(run(a), 0);
+    cairo_surface_t *s = load(p, 600, 450);
+    /* the colour bar (right of 450 px) holds both ends of one of the two maps */
+    long v0 = count_like(s, 450, 0, 600, 450, 0x440154),
+         v1 = count_like(s, 450, 0, 600, 450, 0xFDE725);
+    long d0 = count_like(s, 450, 0, 600, 450, 0x2166AC),
+         d1 = count_like(s, 450, 0, 600, 450, 0xB2182B);
+    assert_true((v0 > 20 && v1 > 20) || (d0 > 20 && d1 > 20));
+    /* the surface is coloured near the centre of the 3D view (not just panes and grid) */
+    long coloured = 0;
+    for (int y = 120; y < 330; y++)
+        for (int x = 100; x < 350; x++) {
+            uint32_t q = pixel(s, x, y);
+            int r = (q >> 16) & 255, g = (q >> 8) & 255, b = q & 255;
+            int mx = r > g ? (r > b ? r : b) : (g > b ? g : b);
+            int mn = r < g ? (r < b ? r : b) : (g < b ? g : b);
+            coloured += mx - mn > 40;
+        }
+    assert_true(coloured > 500);
+    cairo_surface_destroy(s);
+    assert_int_equal(fig3d_sequential(0), 0x440154);
+    assert_int_equal(fig3d_diverging(1), 0xB2182B);
+    assert_int_equal(fig3d_diverging(0), 0xF7F7F7);
+}
+
+static void test_mechanism(void **state)
+{
+    (void)state;
+    char p[512];
+    out(p, sizeof p, "m.png");
+    const char *a[] = {"figure", "mechanism", "--tau", "7.5", "--size", "600x450", "-o", p, NULL};
+    assert_int_equal(run(a), 0);
+    cairo_surface_t *s = load(p, 600, 450);
+    assert_true(count_like(s, 0, 0, 600, 450, 0xD55E00) > 200); /* the ball */
+    assert_true(count_like(s, 100, 150, 500, 420, 0x009E73) +
+                    count_like(s, 100, 150, 500, 420, 0xE69F00) >
+                2000); /* the body, green or amber */
+    cairo_surface_destroy(s);
+    out(p, sizeof p, "mv.png");
+    const char *b[] = {"figure", "mechanism", "--transient", "1", "--frames", "3",
+                       "--size", "300x200",   "-o",          p,   NULL};
+    assert_int_equal(run(b), 0);
+    for (int k = 1; k <= 3; k++) {
+        char f[600];
+        snprintf(f, sizeof f, "%s/mv-%04d.png", dir, k);
+        cairo_surface_destroy(load(f, 300, 200));
+    }
+    snprintf(p, sizeof p, "%s/mv-0004.png", dir);
+    assert_int_equal(access(p, F_OK), -1);
+}
+
 static void test_bad_requests(void **state)
 {
     (void)state;
@@ -155,6 +215,15 @@ static void test_bad_requests(void **state)
     assert_int_equal(run(b), 2);
     const char *c[] = {"figure", "phase3d", "--azimuth", "x", "-o", p, NULL};
     assert_int_equal(run(c), 2);
+    const char *d[] = {"figure", "surface", "--x", "rho:0.5:1:3", "-o", p, NULL};
+    assert_int_equal(run(d), 2);
+    const char *e[] = {"figure",      "surface", "--x", "rho:0.5:1:3", "--y",
+                       "rho:0.5:1:3", "-o",      p,     NULL};
+    assert_int_equal(run(e), 2);
+    const char *f[] = {"figure", "mechanism", "--tau", "-1", "-o", p, NULL};
+    assert_int_equal(run(f), 2);
+    const char *g[] = {"figure", "mechanism", "--tau", "1", "--frames", "2", "-o", p, NULL};
+    assert_int_equal(run(g), 2);
     assert_int_equal(access(p, F_OK), -1);
     char cmd[600];
     snprintf(cmd, sizeof cmd, "ls %s | grep -q tmp", dir);
@@ -167,8 +236,8 @@ int main(void)
     if (!mkdtemp(dir))
         return 1;
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_sphere),
-        cmocka_unit_test(test_phase3d),
+        cmocka_unit_test(test_sphere),       cmocka_unit_test(test_phase3d),
+        cmocka_unit_test(test_surface),      cmocka_unit_test(test_mechanism),
         cmocka_unit_test(test_bad_requests),
     };
     int rc = cmocka_run_group_tests(tests, NULL, NULL);
