@@ -106,6 +106,8 @@ static int fail(sim *s, int status, double tau)
     return status;
 }
 
+static int finite4(const double y[4]);
+
 static int start(sim *s)
 {
     s->g_valid = 0;
@@ -122,6 +124,8 @@ static int start(sim *s)
         return fail(s, st, s->tau);
     model_eval e;
     model_eval_phase(&s->p, s->tau, s->y, s->phase, &e);
+    if (!finite4(s->y) || !isfinite(e.N) || !finite4(s->f))
+        return fail(s, CAP_NONFINITE, s->tau);
     if (!(e.N > 0))
         return fail(s, CAP_LIFTOFF, s->tau);
     return CAP_OK;

@@ -147,6 +147,21 @@ static void liftoff_reported(void **state)
     summary_free(&s);
 }
 
+/* An overflowing state is reported as divergence, not mistaken for lift-off. */
+static void nonfinite_reported(void **state)
+{
+    (void)state;
+    capsule_params p;
+    params_default(&p);
+    p.rho = 1e308;
+    p.theta0 = 10.0;
+    sim *s = sim_new(&p, NULL);
+    assert_non_null(s);
+    assert_int_equal(sim_status(s), CAP_NONFINITE);
+    assert_int_equal(sim_advance_to(s, 1.0, NULL), CAP_NONFINITE);
+    sim_free(s);
+}
+
 /* The paper's Sign(0) = 0 smoothing, with its fixed-step Euler-Cromer, creeps where the exact
  * stick-slip model keeps the capsule exactly at rest. */
 static void sign_mode_creeps_exact_rests(void **state)
@@ -174,11 +189,9 @@ static void sign_mode_creeps_exact_rests(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(event_time_two_ways),
-        cmocka_unit_test(slip_ends_at_zero_velocity),
-        cmocka_unit_test(poincare_at_exact_periods),
-        cmocka_unit_test(liftoff_reported),
-        cmocka_unit_test(sign_mode_creeps_exact_rests),
+        cmocka_unit_test(event_time_two_ways),       cmocka_unit_test(slip_ends_at_zero_velocity),
+        cmocka_unit_test(poincare_at_exact_periods), cmocka_unit_test(liftoff_reported),
+        cmocka_unit_test(nonfinite_reported),        cmocka_unit_test(sign_mode_creeps_exact_rests),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
