@@ -78,8 +78,9 @@ typedef struct explorer {
     char preset[128];
     char method[48];
     int utf8, color, bench;
-    int changed;  /* a parameter was changed since the start */
-    int exported; /* a PNG was written (Cairo's caches to release) */
+    int changed;                        /* a parameter was changed since the start */
+    int exported;                       /* a PNG was written (Cairo's caches to release) */
+    int sweep_transient, sweep_periods; /* periods per swept value (--transient, --periods) */
     /* the preset's own sweep (used by `b` on that parameter) */
     int ps_sweep_param;
     double ps_sweep_from, ps_sweep_to;
@@ -1311,7 +1312,7 @@ static void sweep_start(explorer *ex)
         w->npts = 160;
     if (w->npts < 20)
         w->npts = 20;
-    w->per = 100;
+    w->per = ex->sweep_periods < 100 ? (ex->sweep_periods > 0 ? ex->sweep_periods : 1) : 100;
     w->param = i;
     w->from = from;
     w->to = to;
@@ -1335,6 +1336,8 @@ static void sweep_start(explorer *ex)
     int cores = cli_cores();
     w->cfg.threads = cores > 1 ? cores - 1 : 1;
     run_config_default(&w->cfg.run);
+    w->cfg.run.transient = ex->sweep_transient;
+    w->cfg.run.periods = ex->sweep_periods;
     w->cfg.run.samples = 0;
     w->cfg.run.opt = ex->opt;
     w->t_start = now_s();
@@ -1345,8 +1348,9 @@ static void sweep_start(explorer *ex)
         return;
     }
     w->started = 1;
-    show_msg(ex, 0, 5, "sweeping %s from %g to %g (%d values, 100 + 100 periods each%s)", e->name,
-             from, to, w->npts, from_preset ? "; the preset's range" : "");
+    show_msg(ex, 0, 5, "sweeping %s from %g to %g (%d values, %d + %d periods each%s)", e->name,
+             from, to, w->npts, ex->sweep_transient, ex->sweep_periods,
+             from_preset ? "; the preset's range" : "");
 }
 
 /* ---- input ---- */
@@ -1390,7 +1394,7 @@ static int translate_key(int ch)
     return ch;
 }
 
-int tui_do_export(explorer *ex);
+static int do_export(explorer *ex);
 
 static int apply_effects(explorer *ex, int fx)
 {
@@ -1432,7 +1436,7 @@ static int apply_effects(explorer *ex, int fx)
     if (fx & TE_SWEEP)
         sweep_start(ex);
     if (fx & TE_EXPORT)
-        tui_do_export(ex);
+        do_export(ex);
     if (fx & TE_REDRAW)
         clearok(curscr, FALSE);
     return fx & TE_QUIT;
@@ -1699,6 +1703,8 @@ int cmd_tui(int argc, char **argv)
                  ex->opt.dt > 0 ? ex->opt.dt : params_period(&ex->p) / 1000);
     else
         snprintf(ex->method, sizeof ex->method, "dopri5");
+    ex->sweep_transient = r.rc.transient;
+    ex->sweep_periods = r.rc.periods;
     ex->ps_sweep_param = -1;
     if (r.have_preset && r.ps.has_sweep) {
         ex->ps_sweep_param = params_find(r.ps.sweep_param);
@@ -1807,7 +1813,7 @@ int cmd_tui(int argc, char **argv)
 }
 
 /* Export the current view (tui_export.c does the drawing). */
-int tui_do_export(explorer *ex)
+static int do_export(explorer *ex)
 {
     size_t ntime = trail_len(ex, TIME_PERS);
     size_t npc = (size_t)(ex->pc_since < (long)ex->pcn ? ex->pc_since : (long)ex->pcn);
