@@ -1,0 +1,135 @@
+/*
+ * The explorer's internals shared by its files: tui.c (the command, the loop, the run and its
+ * records), tui_draw.c (the ncurses drawing), tui_sweep.c (the live sweep thread). The screen
+ * model without ncurses is tui_model.h; the PNG export is tui.h.
+ */
+#ifndef CAPSULE_TUI_APP_H
+#define CAPSULE_TUI_APP_H
+
+#include "sim.h"
+#include "sweep.h"
+#include "tui.h"
+#include "tui_model.h"
+
+#include <curses.h>
+#include <pthread.h>
+#include <stdatomic.h>
+
+#define RING      8192 /* recorded samples */
+#define SPP       100  /* samples per forcing period */
+#define NPC       512  /* Poincare points kept */
+#define WIN       50   /* periods the averages are taken over */
+#define TIME_PERS 10   /* periods in the time plot */
+#define NPC_SHOWN 64   /* Poincare points drawn */
+
+enum {
+    CP_OLD = 1,
+    CP_MID,
+    CP_NEW,
+    CP_PC,
+    CP_CUR,
+    CP_STICK,
+    CP_SLIP,
+    CP_DIM,
+    CP_ERR,
+    CP_SWEEP,
+    CP_BALL,
+    CP_TITLE,
+    CP_COUNT
+};
+
+typedef struct live_sweep {
+    pthread_t th;
+    int started;
+    atomic_int cancel, finished;
+    pthread_mutex_t mx;
+    capsule_params base;
+    sweep_config cfg;
+    int param;
+    double from, to;
+    int npts;
+    int per; /* Poincare values kept per point */
+    double *value;
+    double *theta; /* npts x per */
+    int *count;    /* values stored per point; -1 not done; -2 failed */
+    int ndone, nfailed;
+    double t_start, t_end;
+} live_sweep;
+
+typedef struct explorer {
+    capsule_params p;
+    sim_options opt;
+    sim *s;
+    char preset[128];
+    char method[48];
+    int utf8, color, bench;
+    int changed;                        /* a parameter was changed since the start */
+    int exported;                       /* a PNG was written (Cairo's caches to release) */
+    int sweep_transient, sweep_periods; /* periods per swept value (--transient, --periods) */
+    /* the preset's own sweep (used by `b` on that parameter) */
+    int ps_sweep_param;
+    double ps_sweep_from, ps_sweep_to;
+    int ps_sweep_ic;
+    /* recording */
+    tui_sample ring[RING];
+    size_t rhead, rn;
+    double T, dts, next_sample;
+    long next_pc;
+    double pc[NPC][4], pc_tau[NPC], pc_stick[NPC];
+    size_t pchead, pcn;
+    long pc_since; /* Poincare points since the last parameter change or reset */
+    double stick_acc;
+    int phase_now;
+    int status;
+    double status_tau;
+    /* timing */
+    double goal;   /* tau the run should have reached */
+    double t_meas; /* start of the measuring window */
+    double tau_meas;
+    int frames_meas;
+    double fps, speed_now;
+    long frames;
+    /* screen */
+    tui_ui ui;
+    tui_layout L;
+    tui_canvas cv_plot, cv_cap, cv_time;
+    tui_range rx, ry, rtx, rty, rsy;
+    int range_mode; /* plot mode the ranges were made for */
+    char msg[256];
+    double msg_until;
+    int msg_err;
+    live_sweep sw;
+    int sweep_live; /* sw holds data */
+} explorer;
+
+typedef struct stats {
+    int n;      /* periods averaged */
+    double avg; /* l per period */
+    double stick;
+    int period; /* 0 none; -1 too early */
+} stats;
+
+/* Monotonic wall clock, seconds. */
+double tui_now(void);
+/* Message on the status line for secs seconds (0: until the next message); err in red. */
+void tui_msg(explorer *ex, int err, double secs, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
+/* Recorded sample / Poincare point k back from the newest (0 = newest). */
+const tui_sample *tui_sample_back(const explorer *ex, size_t k);
+const double *tui_pc_back(const explorer *ex, size_t k);
+/* Samples covering the last `periods` periods (at most what is recorded). */
+size_t tui_trail_len(const explorer *ex, double periods);
+/* Averages since the last change: progression, stick fraction, detected period. */
+void tui_get_stats(const explorer *ex, stats *st);
+
+/* Colours (when the terminal has them), the whole screen, the status line's text. */
+void tui_init_colors(explorer *ex);
+void tui_draw(explorer *ex);
+void tui_status_text(explorer *ex, const stats *st, int width, char *out, size_t len);
+
+/* The live sweep of the selected parameter: start (replacing one), cancel and join, free. */
+void tui_sweep_start(explorer *ex);
+void tui_sweep_stop(live_sweep *w);
+void tui_sweep_free(live_sweep *w);
+
+#endif
