@@ -89,6 +89,15 @@ int model_eval_phase(const capsule_params *p, double tau, const double y[4], int
     return CAP_OK;
 }
 
+void model_rhs_from(const capsule_params *p, const double y[4], int phase, const model_eval *e,
+                    double dydt[4])
+{
+    dydt[0] = y[1];
+    dydt[1] = e->thdd;
+    dydt[2] = (phase == PHASE_STICK && p->friction == FRICTION_EXACT) ? 0.0 : y[3];
+    dydt[3] = e->Xdd;
+}
+
 int model_rhs(const capsule_params *p, double tau, const double y[4], int phase, double dydt[4])
 {
     /* the hot path: one sin/cos of theta and one cos of the forcing phase, no forces */

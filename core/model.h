@@ -33,6 +33,10 @@ double model_normal(const capsule_params *p, const double y[4], double thdd);
  */
 int model_eval_phase(const capsule_params *p, double tau, const double y[4], int phase,
                      model_eval *out);
+/* dy/dtau from an evaluation of model_eval_phase in the same phase (the same bits as
+ * model_rhs). */
+void model_rhs_from(const capsule_params *p, const double y[4], int phase, const model_eval *e,
+                    double dydt[4]);
 /* Right-hand side dy/dtau in a phase; CAP_DELTA as above. */
 int model_rhs(const capsule_params *p, double tau, const double y[4], int phase, double dydt[4]);
 

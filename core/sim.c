@@ -199,20 +199,25 @@ int sim_set_options(sim *s, const sim_options *o)
 
 /* Event functions of the current phase at (t, y). Returns how many; g[0] is always N. */
 enum { EV_N = 0, EV_SLIP = 1, EV_LO = 1, EV_HI = 2 };
-static int events_eval(const sim *s, int phase, double t, const double y[4], double g[3])
+static int events_from(const sim *s, int phase, const double y[4], const model_eval *e, double g[3])
 {
-    model_eval e;
-    model_eval_phase(&s->p, t, y, phase, &e);
-    g[EV_N] = e.N;
+    g[EV_N] = e->N;
     if (s->p.friction == FRICTION_SIGN)
         return 1;
     if (phase == PHASE_STICK) {
-        g[EV_LO] = e.D + s->p.mu_m * e.N;
-        g[EV_HI] = s->p.mu_p * e.N - e.D;
+        g[EV_LO] = e->D + s->p.mu_m * e->N;
+        g[EV_HI] = s->p.mu_p * e->N - e->D;
         return 3;
     }
     g[EV_SLIP] = phase * y[3];
     return 2;
+}
+
+static int events_eval(const sim *s, int phase, double t, const double y[4], double g[3])
+{
+    model_eval e;
+    model_eval_phase(&s->p, t, y, phase, &e);
+    return events_from(s, phase, y, &e, g);
 }
 
 static int triggered(int j, double g0, double g1)
@@ -416,9 +421,23 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
                 s->h = clipped ? fmax(hn, s->h) : hn;
             }
         }
+        /* f at the step end, and with exact friction the event values there from the same
+         * force evaluation (the rhs in sign mode uses sign(X')'s phase: kept apart) */
+        double g1[3];
+        int have_g1 = 0;
         if (!s->w.f1_valid) {
             s->evals++;
-            st = rhs(&c, s->tau + dt, y1, s->w.f1);
+            if (s->p.friction == FRICTION_EXACT) {
+                model_eval e;
+                st = model_eval_phase(&s->p, s->tau + dt, y1, s->phase, &e);
+                if (!st) {
+                    model_rhs_from(&s->p, y1, s->phase, &e, s->w.f1);
+                    events_from(s, s->phase, y1, &e, g1);
+                    have_g1 = 1;
+                }
+            } else {
+                st = rhs(&c, s->tau + dt, y1, s->w.f1);
+            }
             if (st)
                 return fail(s, st, s->tau + dt);
             s->w.f1_valid = 1;
@@ -426,13 +445,14 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
         /* events */
         /* events: g at the step start is the previous step's end value (same phase, same
          * state), so each step evaluates the forces once */
-        double *g0 = s->g, g1[3];
+        double *g0 = s->g;
         if (!s->g_valid) {
             s->ng = events_eval(s, s->phase, s->tau, s->y, s->g);
             s->g_valid = 1;
         }
         int ne = s->ng;
-        events_eval(s, s->phase, s->tau + dt, y1, g1);
+        if (!have_g1)
+            events_eval(s, s->phase, s->tau + dt, y1, g1);
         int first = -1;
         double ufirst = 2.0;
         for (int j = 0; j < ne; j++) {
