@@ -162,15 +162,21 @@ static const double DC[4][16] = {
      -0.39177261675615439165231486172e+02, -0.14972683625798562581422125276e+03},
 };
 
-/* yt = y + h * sum_j a_j k_j over the row's stages. */
+/* yt = y + h * sum_j a_j k_j over the row's stages, j ascending. */
 static void combine(const row *r, const double k[][N], double h, const double y[N], double yt[N])
 {
-    for (int i = 0; i < N; i++) {
-        double s = 0.0;
-        for (int m = 0; m < r->n; m++)
-            s += r->a[m] * k[r->j[m] - 1][i];
-        yt[i] = y[i] + h * s;
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    for (int m = 0; m < r->n; m++) {
+        const double a = r->a[m], *km = k[r->j[m] - 1];
+        s0 += a * km[0];
+        s1 += a * km[1];
+        s2 += a * km[2];
+        s3 += a * km[3];
     }
+    yt[0] = y[0] + h * s0;
+    yt[1] = y[1] + h * s1;
+    yt[2] = y[2] + h * s2;
+    yt[3] = y[3] + h * s3;
 }
 
 static int step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double y[N],
@@ -247,5 +253,7 @@ static void dense(const stepper_work *w, double u, double y[N])
 }
 
 const stepper_type stepper_dop853 = {
-    "dop853",  "Dormand-Prince 8(5,3), adaptive, 7th-order dense output (default)", 8, 1, step, dense,
+    "dop853",  "Dormand-Prince 8(5,3), adaptive, 7th-order dense output (default)",
+    8,         1,
+    step,      dense,
     dense_prep};
