@@ -801,9 +801,7 @@ static void draw_help(explorer *ex)
         "                for its parameter); Esc cancels / closes",
         "e               export the view as PNG (named on the status line)",
         "mouse           click a parameter to select it, wheel to change it",
-        "Ctrl-L          redraw        ? this help (any key closes)",
-        "q  Ctrl-C       quit",
-        "",
+        "? Ctrl-L q      this help (any key closes) · redraw · quit (or Ctrl-C)",
         "Poincaré points (τ = nT, T = 2π/ω) in the second colour. Averages:",
         "the last 50 periods since the last change, in l, cm per period, cm/s.",
     };
