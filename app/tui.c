@@ -746,21 +746,23 @@ static int do_export(explorer *ex)
     char stat[512];
     tui_status_text(ex, &st, 400, stat, sizeof stat);
     const char *sym = sweep ? params_info((size_t)w->param)->symbol : NULL;
-    tui_view v = {&ex->p,
-                  ex->preset,
-                  tt,
-                  ntime,
-                  (const double(*)[4])pc,
-                  npc,
-                  ex->ui.plot,
-                  sim_tau(ex->s),
-                  TIME_PERS,
-                  ex->method,
-                  stat,
-                  sx,
-                  sy,
-                  nsw,
-                  sym};
+    tui_view v = {0};
+    v.p = &ex->p;
+    v.preset = ex->preset;
+    v.trail = tt;
+    v.ntrail = ntime;
+    v.pc = (const double(*)[4])pc;
+    v.npc = npc;
+    v.plot = ex->ui.plot;
+    v.timeplot = ex->ui.timeplot;
+    v.tau = sim_tau(ex->s);
+    v.periods = TIME_PERS;
+    v.method = ex->method;
+    v.stats = stat;
+    v.sweep_x = sx;
+    v.sweep_y = sy;
+    v.nsweep = nsw;
+    v.sweep_label = sym;
     char path[256], err[256];
     for (int k = 1; k < 1000; k++) {
         snprintf(path, sizeof path, "capsule-%s%s-tau%.0f%s%.0d.png", ex->preset,

@@ -25,6 +25,7 @@ typedef struct tui_view {
     const double (*pc)[4]; /* Poincare points */
     size_t npc;
     int plot;           /* 0: theta-theta', 1: X'-X */
+    int timeplot;       /* 0: X(tau), 1: theta(tau) */
     double tau;         /* now */
     double periods;     /* periods shown in the time plot */
     const char *method; /* "dopri5 1e-10" */

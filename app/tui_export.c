@@ -2,8 +2,8 @@
  * The explorer's `e` key: the current view as a PNG through the shared plot layer
  * (render/plot.h, the same code as `capsule figure`): (a) the phase plot of the last periods
  * with the Poincare points in vermilion, or the live sweep's bifurcation diagram; (b) X(tau)
- * over the time plot's periods with the stuck intervals as amber bands; a caption with the
- * parameters and the status line.
+ * or theta(tau), as on screen, over the time plot's periods with the stuck intervals as amber
+ * bands; a caption with the parameters and the status line.
  */
 #include "plot.h"
 #include "tui.h"
@@ -78,7 +78,7 @@ int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen
     if (!st && t && X && v->ntrail >= 2) {
         for (size_t k = 0; k < v->ntrail; k++) {
             t[k] = v->trail[k].tau;
-            X[k] = v->trail[k].y[2];
+            X[k] = v->trail[k].y[v->timeplot ? 0 : 2];
         }
         /* Stuck intervals as bands, merged over consecutive stuck samples. */
         int labelled = 0;
@@ -98,7 +98,7 @@ int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen
         plot_style ls = plot_style_line(PLOT_BLACK, 2);
         if (!st)
             st = plot_line(b, t, X, v->ntrail, &ls, NULL);
-        plot_labels(b, "τ = ω_{n} t", "X = x/l");
+        plot_labels(b, "τ = ω_{n} t", v->timeplot ? "θ (rad)" : "X = x/l");
     }
     free(t);
     free(X);
