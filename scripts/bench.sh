@@ -23,7 +23,8 @@ relerr() { awk -v a="$1" -v b="$2" 'BEGIN { d = a - b; if (d < 0) d = -d; printf
 PS2="--preset table2-ps2 --set nu=1.3 --method dop853 --tol 1e-11 --transient 100 --periods 100"
 cores=$(getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
 
-echo "== capsule bench on $(uname -m), $cores cores; $(date -u '+%Y-%m-%d %H:%M UTC')"
+echo "== capsule bench on $(uname -m), $cores cores; $(date -u '+%Y-%m-%d %H:%M UTC'); load average $(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null)"
+echo "   (times are wall clock; other work on the machine inflates them: the load average says how much)"
 echo "   (Table 2 PS2: the preset's own solver line says dopri5 1e-10; the bench asks for the"
 echo "    program default, dop853 at tol 1e-11, explicitly)"
 
@@ -32,6 +33,7 @@ echo "== (a) one run: Table 2 PS2, nu = 1.3, 100 + 100 periods (target: under 2 
 "$C" bench $PS2 --min-time 1 >"$tmp/a" || { echo "bench: capsule bench failed" >&2; exit 1; }
 "$C" bench --preset table2-ps2 --set nu=1.3 --method dopri5 --tol 1e-11 --min-time 0.5 >"$tmp/a5"
 "$C" bench --preset table2-ps2 --set nu=1.3 --method dop853 --tol 1e-13 --repeat 3 >"$tmp/aref"
+"$C" bench --preset table2-ps2 --set nu=1.3 --method dop853 --tol 1e-10 --min-time 0.5 >"$tmp/a10"
 ours_ms=$(key time_ms_median "$tmp/a")
 ours_avg=$(key avg_progression "$tmp/a")
 ref_avg=$(key avg_progression "$tmp/aref")
@@ -43,8 +45,11 @@ printf "   %s steps/s, %s rhs evaluations (%s per period), %s ns per evaluation 
     "$(key ns_per_eval "$tmp/a")"
 printf "   avg_progression %s (tol 1e-13: %s, relative difference %s)\n" "$ours_avg" "$ref_avg" \
     "$(relerr "$ours_avg" "$ref_avg")"
-printf "   for comparison dopri5 tol 1e-11: %s ms, %s rhs evaluations per period, avg %s (rel %s)\n" \
-    "$(key time_ms_median "$tmp/a5")" "$(key evals_per_period "$tmp/a5")" \
+printf "   dop853 tol 1e-10 (still 8 digits, events only to ~7e-10): %s ms (best %s), %s rhs evaluations per period, avg %s (rel %s)\n" \
+    "$(key time_ms_median "$tmp/a10")" "$(key time_ms_best "$tmp/a10")" "$(key evals_per_period "$tmp/a10")" \
+    "$(key avg_progression "$tmp/a10")" "$(relerr "$(key avg_progression "$tmp/a10")" "$ref_avg")"
+printf "   for comparison dopri5 tol 1e-11: %s ms (best %s), %s rhs evaluations per period, avg %s (rel %s)\n" \
+    "$(key time_ms_median "$tmp/a5")" "$(key time_ms_best "$tmp/a5")" "$(key evals_per_period "$tmp/a5")" \
     "$(key avg_progression "$tmp/a5")" "$(relerr "$(key avg_progression "$tmp/a5")" "$ref_avg")"
 
 echo
@@ -96,6 +101,13 @@ if [ -n "$missing" ]; then
 fi
 if command -v xppaut >/dev/null 2>&1; then
     cp tests/bench/capsule.ode "$tmp/"
+    # the same file with a one-step run: xppaut's start-up and parsing, subtracted below
+    sed 's/total=[0-9.e+-]*/total=0.36959913571644627/; s/output=capsule_xpp.dat/output=capsule_0.dat/' \
+        tests/bench/capsule.ode >"$tmp/capsule0.ode"
+    t0=$(now)
+    (cd "$tmp" && xppaut -silent capsule0.ode >xpp0.log 2>&1)
+    t1=$(now)
+    x0=$(elapsed "$t0" "$t1")
     t0=$(now)
     (cd "$tmp" && xppaut -silent capsule.ode >xpp.log 2>&1)
     t1=$(now)
@@ -109,8 +121,11 @@ if command -v xppaut >/dev/null 2>&1; then
         echo "     keeps 8 digits, so its average is good to about 1e-9 absolute"
         printf "     avg_progression %s (ours %s, relative difference %s)\n" "$xavg" "$ours_avg" \
             "$(relerr "$xavg" "$ref_avg")"
-        printf "     %s s wall for the whole xppaut process (start-up included): %s x our run\n" \
-            "$xs" "$(ratio "$(awk -v s="$xs" 'BEGIN { print s * 1000 }')" "$ours_ms")"
+        xi=$(awk -v a="$xs" -v b="$x0" 'BEGIN { d = a - b; if (d < 0) d = 0; printf "%.3f", d }')
+        printf "     %s s wall for the xppaut process, %s s of it start-up (a one-step run):\n" "$xs" "$x0"
+        printf "     about %s s integrating: %s x our run (whole process: %s x)\n" "$xi" \
+            "$(ratio "$(awk -v s="$xi" 'BEGIN { print s * 1000 }')" "$ours_ms")" \
+            "$(ratio "$(awk -v s="$xs" 'BEGIN { print s * 1000 }')" "$ours_ms")"
     else
         echo "   XPPAUT ran but wrote no output: $(tail -2 "$tmp/xpp.log")"
     fi
