@@ -671,6 +671,7 @@ int cmd_tui(int argc, char **argv)
     tui_canvas_init(&ex->cv_cap, 1, 1);
     tui_canvas_init(&ex->cv_time, 1, 1);
     ex->range_mode = -1;
+    ex->time_mode = -1;
     relayout(ex);
     reset_run(ex);
     explorer_loop(ex, fps, bench);
@@ -718,11 +719,15 @@ static int do_export(explorer *ex)
     tui_sample *tt = malloc((ntime ? ntime : 1) * sizeof *tt);
     double(*pc)[4] = malloc((npc ? npc : 1) * sizeof *pc);
     double *sx = malloc((nsw ? nsw : 1) * sizeof *sx), *sy = malloc((nsw ? nsw : 1) * sizeof *sy);
-    if (!tt || !pc || !sx || !sy) {
+    size_t nav = sweep ? (size_t)w->npts : 0, jav = 0;
+    double *av = malloc((nav ? nav : 1) * sizeof *av), *avv = malloc((nav ? nav : 1) * sizeof *avv);
+    if (!tt || !pc || !sx || !sy || !av || !avv) {
         free(tt);
         free(pc);
         free(sx);
         free(sy);
+        free(av);
+        free(avv);
         tui_msg(ex, 1, 6, "export: out of memory");
         return -1;
     }
@@ -737,6 +742,11 @@ static int do_export(explorer *ex)
             for (int k = 0; k < w->count[i] && j < nsw; k++, j++) {
                 sx[j] = w->value[i];
                 sy[j] = w->theta[i * w->per + k];
+            }
+        for (int i = 0; i < w->npts && jav < nav; i++)
+            if (isfinite(w->avg[i])) {
+                avv[jav] = w->value[i];
+                av[jav++] = w->avg[i];
             }
         pthread_mutex_unlock(&w->mx);
         nsw = j;
@@ -763,6 +773,9 @@ static int do_export(explorer *ex)
     v.sweep_y = sy;
     v.nsweep = nsw;
     v.sweep_label = sym;
+    v.sweep_v = avv;
+    v.sweep_avg = av;
+    v.nsweep_avg = jav;
     char path[256], err[256];
     for (int k = 1; k < 1000; k++) {
         snprintf(path, sizeof path, "capsule-%s%s-tau%.0f%s%.0d.png", ex->preset,
@@ -782,5 +795,7 @@ static int do_export(explorer *ex)
     free(pc);
     free(sx);
     free(sy);
+    free(av);
+    free(avv);
     return rc;
 }

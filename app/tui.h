@@ -33,13 +33,15 @@ typedef struct tui_view {
     /* a bifurcation diagram instead of the phase plot when nsweep > 0 */
     const double *sweep_x, *sweep_y;
     size_t nsweep;
-    const char *sweep_label; /* the swept parameter, e.g. "ρ" */
+    const char *sweep_label;           /* the swept parameter, e.g. "ρ" */
+    const double *sweep_v, *sweep_avg; /* average progression at each finished value */
+    size_t nsweep_avg;
 } tui_view;
 
 /*
  * Write the view as a PNG through the shared plot layer (render/plot.h): the phase plot with
  * its Poincare points (or the bifurcation diagram) above the time plot X(tau) with the stuck
- * intervals shaded.
+ * intervals shaded (or, with a sweep, the average progression against the parameter).
  * Returns 0, or -1 with a sentence in err.
  */
 int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen);

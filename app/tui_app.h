@@ -50,6 +50,7 @@ typedef struct live_sweep {
     int npts;
     int per; /* Poincare values kept per point */
     double *value;
+    double *avg;   /* average progression per point, l per period (NAN: not done or failed) */
     double *theta; /* npts x per */
     int *count;    /* values stored per point; -1 not done; -2 failed */
     int ndone, nfailed;
@@ -95,6 +96,7 @@ typedef struct explorer {
     tui_canvas cv_plot, cv_cap, cv_time;
     tui_range rx, ry, rtx, rty, rsy;
     int range_mode; /* plot mode the ranges were made for */
+    int time_mode;  /* time plot mode its range was made for */
     char msg[256];
     double msg_until;
     int msg_err;

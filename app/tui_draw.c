@@ -613,6 +613,81 @@ static void draw_capsule(explorer *ex)
          y[2] * ex->p.l * 100);
 }
 
+/* While a sweep is shown: its average progression against the parameter, in the time plot's
+ * place (the paper's Figs. 7 and 11). */
+static void draw_sweep_progress(explorer *ex)
+{
+    const tui_rect *r = &ex->L.timeplot;
+    live_sweep *w = &ex->sw;
+    int lw = 8;
+    int col = r->x + lw + 1, row = r->y + 1;
+    int cw = r->w - lw - 2, ch = r->h - 1;
+    if (cw < 4 || ch < 1)
+        return;
+    tui_canvas *c = &ex->cv_time;
+    if (c->w != cw || c->h != ch)
+        tui_canvas_resize(c, cw, ch);
+    else
+        tui_canvas_clear(c);
+    pthread_mutex_lock(&w->mx);
+    double lo = HUGE_VAL, hi = -HUGE_VAL, best = -HUGE_VAL, at = NAN;
+    for (int i = 0; i < w->npts; i++)
+        if (isfinite(w->avg[i])) {
+            lo = fmin(lo, w->avg[i]);
+            hi = fmax(hi, w->avg[i]);
+            if (w->avg[i] > best) {
+                best = w->avg[i];
+                at = w->value[i];
+            }
+        }
+    if (lo > hi)
+        lo = -1e-3, hi = 1e-3;
+    if (lo > 0)
+        lo = 0; /* keep zero progression in view */
+    if (hi < 0)
+        hi = 0;
+    double pad = 0.06 * (hi - lo > 0 ? hi - lo : 1e-3);
+    tui_map m = {w->from, w->to, lo - pad, hi + pad, 2 * cw, 4 * ch};
+    int px, py, ox = 0, oy = 0, have = 0;
+    for (int x = 0; x < 2 * cw; x += 2)
+        if (tui_map_dot(&m, w->from + (w->to - w->from) * x / (2.0 * cw - 1), 0, &px, &py))
+            tui_canvas_set(c, px, py, 1);
+    for (int i = 0; i < w->npts; i++) {
+        if (!isfinite(w->avg[i])) {
+            have = 0;
+            continue;
+        }
+        tui_map_dot(&m, w->value[i], w->avg[i], &px, &py);
+        if (have)
+            tui_canvas_line(c, ox, oy, px, py, 2);
+        tui_canvas_set(c, px, py, 2);
+        ox = px;
+        oy = py;
+        have = 1;
+    }
+    pthread_mutex_unlock(&w->mx);
+    static const int pairs[] = {0, CP_DIM, CP_NEW};
+    draw_canvas(ex, c, row, col, pairs, 3, 0);
+    attr_t dim = attr_of(ex, CP_DIM, 0);
+    vrule(ex, col - 1, row, row + ch - 1, dim);
+    char a[32], b[32];
+    tui_fmt_short(a, sizeof a, m.y1, lw - 1);
+    tui_fmt_short(b, sizeof b, m.y0, lw - 1);
+    put(ex, row, col - 1 - (int)strlen(a), lw, dim, a);
+    if (ch > 1)
+        put(ex, row + ch - 1, col - 1 - (int)strlen(b), lw, dim, b);
+    const param_info *e = params_info((size_t)w->param);
+    const char *sym = ex->utf8 ? e->symbol : e->ascii;
+    char t[200];
+    if (isfinite(at))
+        snprintf(t, sizeof t,
+                 "average progression (l/period) against %s · largest %+.5f at %s = %g", sym, best,
+                 sym, at);
+    else
+        snprintf(t, sizeof t, "average progression (l/period) against %s", sym);
+    put(ex, r->y, r->x + 1, r->w - 1, attr_of(ex, CP_TITLE, 0), t);
+}
+
 static void draw_time(explorer *ex)
 {
     const tui_rect *r = &ex->L.timeplot;
@@ -634,8 +709,9 @@ static void draw_time(explorer *ex)
         lo = fmin(lo, v);
         hi = fmax(hi, v);
     }
-    if (ex->range_mode != ex->ui.plot + 2 * ex->ui.timeplot + 10) {
+    if (ex->time_mode != ex->ui.timeplot) {
         ex->rty.valid = 0;
+        ex->time_mode = ex->ui.timeplot;
     }
     if (n > 0)
         tui_range_update(&ex->rty, lo, hi);
@@ -798,12 +874,13 @@ static void draw_help(explorer *ex)
         "3 4             time plot X(τ) / θ(τ) (amber where stuck)",
         "b               live bifurcation sweep of the selected parameter",
         "                over its value ± 40 steps (a preset's own sweep range",
-        "                for its parameter); Esc cancels / closes",
+        "                for its parameter), with the average progression",
+        "                below; Esc cancels / closes",
         "e               export the view as PNG (named on the status line)",
         "mouse           click a parameter to select it, wheel to change it",
-        "? Ctrl-L q      this help (any key closes) · redraw · quit (or Ctrl-C)",
-        "Poincaré points (τ = nT, T = 2π/ω) in the second colour. Averages:",
-        "the last 50 periods since the last change, in l, cm per period, cm/s.",
+        "? Ctrl-L q      help (any key closes) · redraw · quit (or Ctrl-C)",
+        "Poincaré points τ = nT (T = 2π/ω) in the second colour; averages over",
+        "the last 50 periods since a change. Numbers: dimensionless (MODEL.md).",
     };
     int n = (int)(sizeof lines / sizeof lines[0]);
     int w = 0;
@@ -862,7 +939,10 @@ void tui_draw(explorer *ex)
     else
         draw_phase(ex, &st);
     draw_capsule(ex);
-    draw_time(ex);
+    if (ex->ui.sweeping && ex->sweep_live)
+        draw_sweep_progress(ex);
+    else
+        draw_time(ex);
     draw_status(ex, &st);
     draw_keys(ex);
     if (ex->ui.help)

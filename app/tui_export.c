@@ -50,32 +50,32 @@ static int fill_phase(plot_panel *a, const tui_view *v)
     return st;
 }
 
-int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen)
+/* (b) with a sweep: the average progression against the swept parameter. */
+static int fill_progress(plot_panel *b, const tui_view *v)
 {
-    if (v->ntrail < 2 && v->nsweep == 0) {
-        snprintf(err, errlen, "nothing to export yet (run for a moment first)");
-        return -1;
-    }
-    plot_figure *f = plot_new(1200, 900, 2, 1);
-    if (!f) {
-        snprintf(err, errlen, "out of memory");
-        return -1;
-    }
-    plot_panel *a = plot_get_panel(f, 0), *b = plot_get_panel(f, 1);
-    int st;
-    if (v->nsweep > 0) {
-        plot_style ps = plot_style_points(PLOT_BLACK, 3, 0.5);
-        st = plot_points(a, v->sweep_x, v->sweep_y, v->nsweep, &ps, NULL);
-        char xl[64];
-        snprintf(xl, sizeof xl, "%s", v->sweep_label ? v->sweep_label : "parameter");
-        plot_labels(a, xl, "θ at τ = nT (rad)");
-        plot_title(a, "bifurcation diagram");
-    } else {
-        st = fill_phase(a, v);
-    }
-    double *t = malloc((v->ntrail ? v->ntrail : 1) * sizeof *t);
-    double *X = malloc((v->ntrail ? v->ntrail : 1) * sizeof *X);
-    if (!st && t && X && v->ntrail >= 2) {
+    plot_style ls = plot_style_line(PLOT_BLUE, 2);
+    plot_style ps = plot_style_points(PLOT_BLUE, 7, 1);
+    plot_style zs = plot_style_line(PLOT_GREY, 1);
+    int st = plot_line(b, v->sweep_v, v->sweep_avg, v->nsweep_avg, &ls, NULL);
+    if (!st)
+        st = plot_points(b, v->sweep_v, v->sweep_avg, v->nsweep_avg, &ps, NULL);
+    if (!st)
+        st = plot_hline(b, 0, &zs, NULL);
+    plot_labels(b, v->sweep_label ? v->sweep_label : "parameter",
+                "average progression (l per period)");
+    return st;
+}
+
+/* (b) X(tau) or theta(tau) over the trail, the stuck intervals as amber bands. */
+static int fill_time(plot_panel *b, const tui_view *v)
+{
+    if (v->ntrail < 2)
+        return PLOT_OK;
+    double *t = malloc(v->ntrail * sizeof *t);
+    double *X = malloc(v->ntrail * sizeof *X);
+    int st = PLOT_ENOMEM;
+    if (t && X) {
+        st = PLOT_OK;
         for (size_t k = 0; k < v->ntrail; k++) {
             t[k] = v->trail[k].tau;
             X[k] = v->trail[k].y[v->timeplot ? 0 : 2];
@@ -102,6 +102,36 @@ int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen
     }
     free(t);
     free(X);
+    return st;
+}
+
+int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen)
+{
+    if (v->ntrail < 2 && v->nsweep == 0) {
+        snprintf(err, errlen, "nothing to export yet (run for a moment first)");
+        return -1;
+    }
+    plot_figure *f = plot_new(1200, 900, 2, 1);
+    if (!f) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    plot_panel *a = plot_get_panel(f, 0), *b = plot_get_panel(f, 1);
+    int st;
+    if (v->nsweep > 0) {
+        plot_style ps = plot_style_points(PLOT_BLACK, 3, 0.5);
+        st = plot_points(a, v->sweep_x, v->sweep_y, v->nsweep, &ps, NULL);
+        char xl[64];
+        snprintf(xl, sizeof xl, "%s", v->sweep_label ? v->sweep_label : "parameter");
+        plot_labels(a, xl, "θ at τ = nT (rad)");
+        plot_title(a, "bifurcation diagram");
+    } else {
+        st = fill_phase(a, v);
+    }
+    if (!st && v->nsweep > 0 && v->nsweep_avg > 0)
+        st = fill_progress(b, v);
+    else if (!st)
+        st = fill_time(b, v);
     char cap[768];
     snprintf(cap, sizeof cap, "%s: ρ = %g, ν = %g, h = %g, ω = %g, λ = %g, μ = %g; %s; τ = %.2f",
              v->preset, v->p->rho, v->p->nu_p, v->p->h, v->p->omega, v->p->lambda, v->p->mu_p,

@@ -8,6 +8,7 @@
 #include "status.h"
 #include "tui_app.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -23,6 +24,7 @@ static int sweep_cb(void *user, const sweep_result *r, size_t index, size_t done
     pthread_mutex_lock(&w->mx);
     if ((int)index < w->npts) {
         w->value[index] = pt->value;
+        w->avg[index] = pt->status ? NAN : pt->avg_progression;
         if (pt->status) {
             w->count[index] = 0;
             w->nfailed++;
@@ -65,7 +67,8 @@ void tui_sweep_free(live_sweep *w)
     free(w->value);
     free(w->theta);
     free(w->count);
-    w->value = w->theta = NULL;
+    free(w->avg);
+    w->value = w->theta = w->avg = NULL;
     w->count = NULL;
 }
 
@@ -109,9 +112,12 @@ void tui_sweep_start(explorer *ex)
     w->value = calloc((size_t)w->npts, sizeof *w->value);
     w->theta = calloc((size_t)w->npts * (size_t)w->per, sizeof *w->theta);
     w->count = calloc((size_t)w->npts, sizeof *w->count);
+    w->avg = malloc((size_t)w->npts * sizeof *w->avg);
+    for (int k = 0; w->avg && k < w->npts; k++)
+        w->avg[k] = NAN;
     pthread_mutex_init(&w->mx, NULL);
     ex->sweep_live = 1;
-    if (!w->value || !w->theta || !w->count) {
+    if (!w->value || !w->theta || !w->count || !w->avg) {
         tui_msg(ex, 1, 5, "out of memory for the sweep");
         atomic_store(&w->finished, 1);
         return;
