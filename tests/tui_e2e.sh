@@ -198,6 +198,23 @@ if wait_for "exit=130" 3 && ! screen | grep -q "PARAMETERS"; then ok "Ctrl-C res
     screen
 fi
 
+# 9. the numbers on the status line agree with `capsule run` once the run has settled:
+# Table 2 PS3 (stick-slip) at full speed for a few seconds, against 1000 transient periods
+want=$("$CAPSULE" run --preset table2-ps3 --transient 1000 | sed -n 's/^stuck *\([0-9.]*\) of the time.*/\1/p')
+$T resize-window -t e2e -x 130 -y 36
+$T send-keys -t e2e "clear; $CAPSULE tui --preset table2-ps3 --speed max; echo exit=\$?" Enter
+wait_for "PARAMETERS" 5
+sleep 5
+line=$(screen | grep "stuck" | tail -1)
+got=$(echo "$line" | sed -n 's/.*stuck *\([0-9.]*\)%.*/\1/p')
+if [ -n "$want" ] && [ -n "$got" ] && awk "BEGIN{d = $got - 100 * $want; exit !(d < 0.2 && d > -0.2)}" &&
+    echo "$line" | grep -q "period-1"; then
+    ok "PS3 status: stuck $got% (capsule run: $want), period-1"
+else
+    fail "PS3 status '$line' against capsule run stuck fraction '$want'"
+fi
+$T send-keys -t e2e q
+
 if [ "$fails" -gt 0 ]; then
     echo "tui_e2e: $fails check(s) failed"
     exit 1
