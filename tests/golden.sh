@@ -47,5 +47,9 @@ check err-option 2 run --frobnicate
 check err-sweep-param 2 sweep --param friction --from 0 --to 1 --steps 3
 check err-sweep-missing 2 sweep --param rho --from 0.5 --steps 3
 check err-command 2 frobnicate
+check err-map-axis 2 map --x rho:0.5:1.2 --y nu:0.1:3:4 --csv /tmp/capsule-golden-map.csv
+check err-map-param 2 map --x friction:0:1:3 --y nu:0.1:3:4 --csv /tmp/capsule-golden-map.csv
+check err-map-csv 2 map --x rho:0.5:1.2:3 --y nu:0.1:3:4
+check err-bench-repeat 2 bench --repeat 0
 [ "$fail" = 0 ] && echo "golden: all outputs match"
 exit $fail
