@@ -955,19 +955,21 @@ void tui_init_colors(explorer *ex)
     ex->color = ex->color && has_colors() && start_color() == OK;
     if (!ex->color)
         return;
-    use_default_colors();
+    /* The terminal's own colours (-1) where it allows, so a light background works too. */
+    short bg = use_default_colors() == OK ? -1 : COLOR_BLACK;
+    short fg = bg == -1 ? -1 : COLOR_WHITE;
     int rich = COLORS >= 256;
     /* Okabe-Ito where the terminal has 256 colours (LOOK.md), the nearest basic ones otherwise. */
-    init_pair(CP_OLD, rich ? 24 : COLOR_BLUE, -1);
-    init_pair(CP_MID, rich ? 25 : COLOR_BLUE, -1);
-    init_pair(CP_NEW, rich ? 74 : COLOR_CYAN, -1);
-    init_pair(CP_PC, rich ? 166 : COLOR_RED, -1);
-    init_pair(CP_CUR, rich ? 231 : COLOR_WHITE, -1);
-    init_pair(CP_STICK, rich ? 178 : COLOR_YELLOW, -1);
-    init_pair(CP_SLIP, rich ? 36 : COLOR_GREEN, -1);
-    init_pair(CP_DIM, rich ? 244 : COLOR_WHITE, -1);
-    init_pair(CP_ERR, rich ? 196 : COLOR_RED, -1);
-    init_pair(CP_SWEEP, rich ? 252 : COLOR_WHITE, -1);
-    init_pair(CP_BALL, rich ? 32 : COLOR_CYAN, -1);
-    init_pair(CP_TITLE, -1, -1);
+    init_pair(CP_OLD, rich ? 24 : COLOR_BLUE, bg);
+    init_pair(CP_MID, rich ? 25 : COLOR_BLUE, bg);
+    init_pair(CP_NEW, rich ? 74 : COLOR_CYAN, bg);
+    init_pair(CP_PC, rich ? 166 : COLOR_RED, bg);
+    init_pair(CP_CUR, fg, bg);
+    init_pair(CP_STICK, rich ? 178 : COLOR_YELLOW, bg);
+    init_pair(CP_SLIP, rich ? 36 : COLOR_GREEN, bg);
+    init_pair(CP_DIM, rich ? 244 : fg, bg);
+    init_pair(CP_ERR, rich ? 196 : COLOR_RED, bg);
+    init_pair(CP_SWEEP, fg, bg);
+    init_pair(CP_BALL, rich ? 32 : COLOR_CYAN, bg);
+    init_pair(CP_TITLE, fg, bg);
 }
