@@ -90,16 +90,20 @@ int heatmap_png(const heatmap_spec *s, const char *path, char *err, size_t errle
     cairo_paint(cr);
     /* cells */
     double cw = (R - L) / s->nx, ch = (B - T) / s->ny;
+    cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
     for (int j = 0; j < s->ny; j++)
         for (int i = 0; i < s->nx; i++) {
             double z = s->z[(size_t)j * s->nx + i], r = 0.6, g = 0.6, b = 0.6;
             if (isfinite(z))
                 colormap((z - zmin) / (zmax - zmin), &r, &g, &b);
             cairo_set_source_rgb(cr, r, g, b);
-            /* row 0 at the bottom; a little overlap hides seams */
-            cairo_rectangle(cr, L + i * cw, B - (j + 1) * ch, cw + 0.5, ch + 0.5);
+            /* row 0 at the bottom; cell edges on whole pixels, no antialiasing: no seams */
+            double xa0 = floor(L + i * cw + 0.5), xa1 = floor(L + (i + 1) * cw + 0.5);
+            double yb0 = floor(B - (j + 1) * ch + 0.5), yb1 = floor(B - j * ch + 0.5);
+            cairo_rectangle(cr, xa0, yb0, xa1 - xa0, yb1 - yb0);
             cairo_fill(cr);
         }
+    cairo_set_antialias(cr, CAIRO_ANTIALIAS_DEFAULT);
     cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
     double fs = 0.018 * H;
     cairo_set_font_size(cr, fs);
