@@ -58,33 +58,6 @@ static void extend(window *w, double th)
         w->th_max = th;
 }
 
-static int push(trajectory *t, const capsule_params *p, double tau, const double y[4], int phase)
-{
-    if (t->n == t->cap) {
-        size_t nc = t->cap ? 2 * t->cap : 1024;
-        traj_sample *ns = realloc(t->s, nc * sizeof *ns);
-        if (!ns)
-            return CAP_ENOMEM;
-        t->s = ns;
-        t->cap = nc;
-    }
-    traj_sample *s = &t->s[t->n++];
-    s->tau = tau;
-    memcpy(s->y, y, sizeof s->y);
-    s->phase = phase;
-    model_eval e;
-    int ph = phase;
-    if (p->friction == FRICTION_SIGN)
-        ph = y[3] > 0 ? PHASE_FWD : y[3] < 0 ? PHASE_BWD : PHASE_STICK;
-    if (model_eval_phase(p, tau, y, ph, &e) != CAP_OK)
-        e.N = e.D = e.F = e.thdd = NAN;
-    s->N = e.N;
-    s->D = e.D;
-    s->F = e.F;
-    s->thdd = e.thdd;
-    return CAP_OK;
-}
-
 static int on_step(void *user, const sim *s, double t0, double t1)
 {
     window *w = user;
@@ -93,7 +66,7 @@ static int on_step(void *user, const sim *s, double t0, double t1)
         while (w->next_sample <= t1 + 1e-12 * fabs(t1)) {
             double t = fmin(fmax(w->next_sample, t0), t1);
             sim_dense(s, t, y);
-            if (push(w->traj, sim_params(s), t, y, sim_phase(s)))
+            if (traj_push(w->traj, sim_params(s), t, y, sim_phase(s)))
                 return w->err = CAP_ENOMEM;
             w->next_sample += w->dts;
         }

@@ -40,8 +40,7 @@ void summary_free(steady_summary *s)
     s->poincare = NULL;
 }
 
-static int traj_push(trajectory *t, const capsule_params *p, double tau, const double y[4],
-                     int phase)
+int traj_push(trajectory *t, const capsule_params *p, double tau, const double y[4], int phase)
 {
     if (t->n == t->cap) {
         size_t nc = t->cap ? 2 * t->cap : 1024;

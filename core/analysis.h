@@ -43,6 +43,8 @@ typedef struct trajectory {
 
 void traj_init(trajectory *t);
 void traj_free(trajectory *t);
+/* Append a sample at (tau, y) in `phase`, with its forces N, D, F and theta''; CAP_ENOMEM. */
+int traj_push(trajectory *t, const capsule_params *p, double tau, const double y[4], int phase);
 
 typedef struct steady_summary {
     int status;        /* 0, or what stopped the run (status.h) */
