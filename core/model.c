@@ -98,16 +98,21 @@ void model_rhs_from(const capsule_params *p, const double y[4], int phase, const
     dydt[3] = e->Xdd;
 }
 
-int model_rhs(const capsule_params *p, double tau, const double y[4], int phase, double dydt[4])
+int model_rhs_ct(const capsule_params *p, double ct, const double y[4], int phase, double dydt[4])
 {
-    /* the hot path: one sin/cos of theta and one cos of the forcing phase, no forces */
-    double s = sin(y[0]), c = cos(y[0]), ct = cos(p->omega * tau), Delta;
+    /* the hot path: one sin/cos of theta, no forces */
+    double s = sin(y[0]), c = cos(y[0]), Delta;
     int st = accel(p, y, phase, s, c, ct, &dydt[1], &dydt[3], &Delta);
     if (st != CAP_OK)
         return st;
     dydt[0] = y[1];
     dydt[2] = (phase == PHASE_STICK && p->friction == FRICTION_EXACT) ? 0.0 : y[3];
     return CAP_OK;
+}
+
+int model_rhs(const capsule_params *p, double tau, const double y[4], int phase, double dydt[4])
+{
+    return model_rhs_ct(p, cos(p->omega * tau), y, phase, dydt);
 }
 
 void model_stick_margins(const capsule_params *p, double tau, const double y[4], double *lo,

@@ -38,6 +38,8 @@ int model_eval_phase(const capsule_params *p, double tau, const double y[4], int
 void model_rhs_from(const capsule_params *p, const double y[4], int phase, const model_eval *e,
                     double dydt[4]);
 /* Right-hand side dy/dtau in a phase; CAP_DELTA as above. */
+/* The same with ct = cos(omega tau) already computed by the caller (same bits). */
+int model_rhs_ct(const capsule_params *p, double ct, const double y[4], int phase, double dydt[4]);
 int model_rhs(const capsule_params *p, double tau, const double y[4], int phase, double dydt[4]);
 
 /* Stick band margins at X' = 0: lo = D + mu_m N, hi = mu_p N - D (both >= 0 while stuck). */

@@ -34,9 +34,13 @@ struct sim {
     long steps, rejected, evals, events;
 };
 
+/* What the right-hand side needs besides the state; it remembers cos(omega t) of the last
+ * time asked for, since DOP853's last stage and the step-end derivative share t0 + h. */
 typedef struct rhs_ctx {
     const capsule_params *p;
     int phase;
+    int have_ct;
+    double t_ct, ct;
 } rhs_ctx;
 
 static int rhs(void *vctx, double t, const double y[4], double dydt[4])
@@ -45,7 +49,12 @@ static int rhs(void *vctx, double t, const double y[4], double dydt[4])
     int ph = c->phase;
     if (c->p->friction == FRICTION_SIGN)
         ph = y[3] > 0 ? PHASE_FWD : y[3] < 0 ? PHASE_BWD : PHASE_STICK;
-    return model_rhs(c->p, t, y, ph, dydt);
+    if (!c->have_ct || c->t_ct != t) {
+        c->t_ct = t;
+        c->ct = cos(c->p->omega * t);
+        c->have_ct = 1;
+    }
+    return model_rhs_ct(c->p, c->ct, y, ph, dydt);
 }
 
 void sim_options_default(sim_options *o)
@@ -78,7 +87,7 @@ static void fill_options(sim *s, const sim_options *o)
 
 static int eval_f(sim *s)
 {
-    rhs_ctx c = {&s->p, s->phase};
+    rhs_ctx c = {&s->p, s->phase, 0, 0, 0};
     s->evals++;
     return rhs(&c, s->tau, s->y, s->f);
 }
@@ -229,7 +238,7 @@ static int triggered(int j, double g0, double g1)
 /* Retake the step from the current state with length dt into y1 (w keeps it for dense). */
 static int restep(sim *s, double dt, double y1[4])
 {
-    rhs_ctx c = {&s->p, s->phase};
+    rhs_ctx c = {&s->p, s->phase, 0, 0, 0};
     double err[4];
     long before = s->w.evals;
     int st = s->o.method->step(&s->w, rhs, &c, s->tau, s->y, s->f, dt, y1, err);
@@ -247,7 +256,7 @@ static int dense_ready(sim *s)
     const stepper_type *m = s->o.method;
     if (!m->dense_prep || s->w.dense_ready)
         return CAP_OK;
-    rhs_ctx c = {&s->p, s->phase};
+    rhs_ctx c = {&s->p, s->phase, 0, 0, 0};
     long before = s->w.evals;
     int st = m->dense_prep(&s->w, rhs, &c);
     s->evals += s->w.evals - before;
@@ -371,7 +380,7 @@ static int switch_phase(sim *s, int j, const sim_observer *obs)
 int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
 {
     const stepper_type *m = s->o.method;
-    rhs_ctx c = {&s->p, s->phase};
+    rhs_ctx c = {&s->p, s->phase, 0, 0, 0};
     int stalls = 0;
     if (s->status)
         return s->status;
