@@ -2,10 +2,9 @@
  * capsule tui: the live explorer. One loop runs at a fixed frame rate: it reads the keys and
  * the mouse (handled by the screen model, tui_model.c), integrates the capsule for a slice of
  * wall time (sim_advance_to in short chunks, so a slow step never stalls the display), and
- * redraws the whole screen (tui_draw.c); ncurses sends only what changed. A step observer
- * samples the run on a uniform grid (the trail and the time plot), takes the Poincare points
- * at tau = nT and the time spent stuck. The live sweep (`b`) is tui_sweep.c. Signals only set
- * a flag; every exit path calls endwin.
+ * redraws the whole screen (tui_draw.c); ncurses sends only what changed. The run's record
+ * (samples, Poincare points, averages) is tui_record.c, the live sweep (`b`) tui_sweep.c.
+ * Signals only set a flag; every exit path calls endwin.
  */
 #define _XOPEN_SOURCE_EXTENDED 1
 #include "cli.h"
@@ -55,97 +54,7 @@ static double cpu_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* ---- recording ---- */
-
-static void push_sample(explorer *ex, double tau, const double y[4], int phase)
-{
-    tui_sample *r = &ex->ring[ex->rhead];
-    r->tau = tau;
-    memcpy(r->y, y, sizeof r->y);
-    r->phase = phase;
-    ex->rhead = (ex->rhead + 1) % RING;
-    if (ex->rn < RING)
-        ex->rn++;
-}
-
-/* Sample k back from the newest (0 = newest). */
-const tui_sample *tui_sample_back(const explorer *ex, size_t k)
-{
-    return &ex->ring[(ex->rhead + RING - 1 - k) % RING];
-}
-
-static void push_pc(explorer *ex, double tau, const double y[4], double stick)
-{
-    memcpy(ex->pc[ex->pchead], y, sizeof ex->pc[0]);
-    ex->pc_tau[ex->pchead] = tau;
-    ex->pc_stick[ex->pchead] = stick;
-    ex->pchead = (ex->pchead + 1) % NPC;
-    if (ex->pcn < NPC)
-        ex->pcn++;
-    ex->pc_since++;
-}
-
-/* The trail: samples of the last `periods` periods, oldest first, drawn as lines. */
-size_t tui_trail_len(const explorer *ex, double periods)
-{
-    size_t n = (size_t)(periods * SPP);
-    if (n > ex->rn)
-        n = ex->rn;
-    return n;
-}
-
-const double *tui_pc_back(const explorer *ex, size_t k)
-{
-    return ex->pc[(ex->pchead + NPC - 1 - k) % NPC];
-}
-
-static double pc_stick_back(const explorer *ex, size_t k)
-{
-    return ex->pc_stick[(ex->pchead + NPC - 1 - k) % NPC];
-}
-
-static int on_step(void *user, const sim *s, double t0, double t1)
-{
-    explorer *ex = user;
-    int ph = sim_phase(s);
-    int stuck = ph == PHASE_STICK && ex->p.friction == FRICTION_EXACT;
-    double y[4];
-    ex->phase_now = ph;
-    while (ex->next_sample <= t1) {
-        sim_dense(s, ex->next_sample, y);
-        push_sample(ex, ex->next_sample, y, ph);
-        ex->next_sample += ex->dts;
-    }
-    double a = t0;
-    while ((double)ex->next_pc * ex->T <= t1) {
-        double tp = (double)ex->next_pc * ex->T;
-        if (stuck && tp > a)
-            ex->stick_acc += tp - a;
-        a = tp > a ? tp : a;
-        sim_dense(s, tp, y);
-        push_pc(ex, tp, y, ex->stick_acc);
-        ex->stick_acc = 0;
-        ex->next_pc++;
-    }
-    if (stuck && t1 > a)
-        ex->stick_acc += t1 - a;
-    return 0;
-}
-
-/* Period-dependent bookkeeping after the parameters changed (T may have). */
-static void retime(explorer *ex)
-{
-    double tau = sim_tau(ex->s);
-    ex->T = params_period(&ex->p);
-    ex->dts = ex->T / SPP;
-    ex->next_pc = (long)floor(tau / ex->T) + 1;
-    if ((double)ex->next_pc * ex->T <= tau)
-        ex->next_pc++;
-    if (ex->next_sample < tau || ex->next_sample > tau + ex->dts)
-        ex->next_sample = tau + ex->dts;
-    ex->stick_acc = 0;
-    ex->pc_since = 0;
-}
+/* ---- the run ---- */
 
 void tui_msg(explorer *ex, int err, double secs, const char *fmt, ...)
 {
@@ -170,19 +79,9 @@ static void reset_run(explorer *ex)
 {
     sim_set_params(ex->s, &ex->p);
     sim_reset(ex->s);
-    ex->rn = ex->rhead = 0;
-    ex->pcn = ex->pchead = 0;
-    ex->pc_since = 0;
-    ex->T = params_period(&ex->p);
-    ex->dts = ex->T / SPP;
     double y[4];
     sim_state(ex->s, y);
-    ex->phase_now = sim_phase(ex->s);
-    push_sample(ex, 0.0, y, ex->phase_now);
-    push_pc(ex, 0.0, y, 0.0);
-    ex->next_sample = ex->dts;
-    ex->next_pc = 1;
-    ex->stick_acc = 0;
+    tui_record_reset(&ex->rec, &ex->p, sim_tau(ex->s), y, sim_phase(ex->s));
     ex->goal = 0;
     ex->rx.valid = ex->ry.valid = ex->rtx.valid = ex->rty.valid = 0;
     ex->status = sim_status(ex->s);
@@ -194,7 +93,7 @@ static void params_changed(explorer *ex)
 {
     ex->changed = 1;
     int st = sim_set_params(ex->s, &ex->p);
-    retime(ex);
+    tui_record_retime(&ex->rec, &ex->p, sim_tau(ex->s));
     ex->goal = sim_tau(ex->s);
     if (st) {
         stopped(ex, st);
@@ -207,8 +106,8 @@ static void params_changed(explorer *ex)
 /* Integrate toward ex->goal until the goal or the wall-time deadline, in short chunks. */
 static void integrate(explorer *ex, double deadline)
 {
-    sim_observer obs = {ex, on_step, NULL};
-    double chunk = ex->T / 8;
+    sim_observer obs = {&ex->rec, tui_record_on_step, NULL};
+    double chunk = ex->rec.T / 8;
     while (sim_tau(ex->s) < ex->goal) {
         double end = fmin(ex->goal, sim_tau(ex->s) + chunk);
         int st = sim_advance_to(ex->s, end, &obs);
@@ -217,47 +116,6 @@ static void integrate(explorer *ex, double deadline)
             return;
         }
         if (tui_now() >= deadline)
-            break;
-    }
-}
-
-/* ---- statistics ---- */
-
-void tui_get_stats(const explorer *ex, stats *st)
-{
-    long avail = ex->pc_since - 1;
-    if (avail > (long)ex->pcn - 1)
-        avail = (long)ex->pcn - 1;
-    int n = avail > WIN ? WIN : (int)avail;
-    st->n = n;
-    st->avg = NAN;
-    st->stick = NAN;
-    st->period = -1;
-    if (n >= 1) {
-        st->avg = (tui_pc_back(ex, 0)[2] - tui_pc_back(ex, (size_t)n)[2]) / n;
-        double s = 0;
-        for (int k = 0; k < n; k++)
-            s += pc_stick_back(ex, (size_t)k);
-        st->stick = s / (n * ex->T);
-    }
-    /* The period from the newest points only: windows of 8, 16, 32, 64 points, smallest
-     * first, so the transient's first points do not hide a settled orbit. */
-    int navail = (int)(ex->pc_since < (long)ex->pcn ? ex->pc_since : (long)ex->pcn);
-    if (navail >= 4)
-        st->period = 0;
-    for (int m = 8; m <= 2 * ANALYSIS_MAX_PERIOD; m *= 2) {
-        int mm = m < navail ? m : navail;
-        if (mm < 4)
-            break;
-        double pts[2 * ANALYSIS_MAX_PERIOD][4];
-        for (int k = 0; k < mm; k++)
-            memcpy(pts[k], tui_pc_back(ex, (size_t)(mm - 1 - k)), sizeof pts[0]);
-        int per = analysis_detect_period((const double(*)[4])pts, mm);
-        if (per > 0) {
-            st->period = per;
-            break;
-        }
-        if (mm < m)
             break;
     }
 }
@@ -703,10 +561,8 @@ int cmd_tui(int argc, char **argv)
 /* Export the current view (tui_export.c does the drawing). */
 static int do_export(explorer *ex)
 {
-    size_t ntime = tui_trail_len(ex, TIME_PERS);
-    size_t npc = (size_t)(ex->pc_since < (long)ex->pcn ? ex->pc_since : (long)ex->pcn);
-    if (npc > NPC_SHOWN)
-        npc = NPC_SHOWN;
+    size_t ntime = tui_record_trail(&ex->rec, TIME_PERS);
+    size_t npc = tui_record_npc(&ex->rec, NPC_SHOWN);
     size_t nsw = 0;
     live_sweep *w = &ex->sw;
     int sweep = ex->ui.sweeping && ex->sweep_live;
@@ -732,9 +588,9 @@ static int do_export(explorer *ex)
         return -1;
     }
     for (size_t k = 0; k < ntime; k++)
-        tt[k] = *tui_sample_back(ex, ntime - 1 - k);
+        tt[k] = *tui_record_sample(&ex->rec, ntime - 1 - k);
     for (size_t k = 0; k < npc; k++)
-        memcpy(pc[k], tui_pc_back(ex, k), sizeof pc[0]);
+        memcpy(pc[k], tui_record_pc(&ex->rec, k), sizeof pc[0]);
     if (sweep) {
         size_t j = 0;
         pthread_mutex_lock(&w->mx);
@@ -751,8 +607,8 @@ static int do_export(explorer *ex)
         pthread_mutex_unlock(&w->mx);
         nsw = j;
     }
-    stats st;
-    tui_get_stats(ex, &st);
+    tui_stats st;
+    tui_record_stats(&ex->rec, &st);
     char stat[512];
     tui_status_text(ex, &st, 400, stat, sizeof stat);
     const char *sym = sweep ? params_info((size_t)w->param)->symbol : NULL;

@@ -1,7 +1,8 @@
 /*
- * The explorer's internals shared by its files: tui.c (the command, the loop, the run and its
- * records), tui_draw.c (the ncurses drawing), tui_sweep.c (the live sweep thread). The screen
- * model without ncurses is tui_model.h; the PNG export is tui.h.
+ * The explorer's internals shared by its files: tui.c (the command, the loop, the run),
+ * tui_draw.c (the ncurses drawing), tui_sweep.c (the live sweep thread). The parts without
+ * ncurses: the screen model (tui_model.h), the run's record (tui_record.h), the PNG export
+ * (tui.h).
  */
 #ifndef CAPSULE_TUI_APP_H
 #define CAPSULE_TUI_APP_H
@@ -10,17 +11,14 @@
 #include "sweep.h"
 #include "tui.h"
 #include "tui_model.h"
+#include "tui_record.h"
 
 #include <curses.h>
 #include <pthread.h>
 #include <stdatomic.h>
 
-#define RING      8192 /* recorded samples */
-#define SPP       100  /* samples per forcing period */
-#define NPC       512  /* Poincare points kept */
-#define WIN       50   /* periods the averages are taken over */
-#define TIME_PERS 10   /* periods in the time plot */
-#define NPC_SHOWN 64   /* Poincare points drawn */
+#define TIME_PERS 10 /* periods in the time plot */
+#define NPC_SHOWN 64 /* Poincare points drawn */
 
 enum {
     CP_OLD = 1,
@@ -71,16 +69,7 @@ typedef struct explorer {
     int ps_sweep_param;
     double ps_sweep_from, ps_sweep_to;
     int ps_sweep_ic;
-    /* recording */
-    tui_sample ring[RING];
-    size_t rhead, rn;
-    double T, dts, next_sample;
-    long next_pc;
-    double pc[NPC][4], pc_tau[NPC], pc_stick[NPC];
-    size_t pchead, pcn;
-    long pc_since; /* Poincare points since the last parameter change or reset */
-    double stick_acc;
-    int phase_now;
+    tui_record rec; /* what the screen shows of the run */
     int status;
     double status_tau;
     /* timing */
@@ -104,30 +93,16 @@ typedef struct explorer {
     int sweep_live; /* sw holds data */
 } explorer;
 
-typedef struct stats {
-    int n;      /* periods averaged */
-    double avg; /* l per period */
-    double stick;
-    int period; /* 0 none; -1 too early */
-} stats;
-
 /* Monotonic wall clock, seconds. */
 double tui_now(void);
 /* Message on the status line for secs seconds (0: until the next message); err in red. */
 void tui_msg(explorer *ex, int err, double secs, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
-/* Recorded sample / Poincare point k back from the newest (0 = newest). */
-const tui_sample *tui_sample_back(const explorer *ex, size_t k);
-const double *tui_pc_back(const explorer *ex, size_t k);
-/* Samples covering the last `periods` periods (at most what is recorded). */
-size_t tui_trail_len(const explorer *ex, double periods);
-/* Averages since the last change: progression, stick fraction, detected period. */
-void tui_get_stats(const explorer *ex, stats *st);
 
 /* Colours (when the terminal has them), the whole screen, the status line's text. */
 void tui_init_colors(explorer *ex);
 void tui_draw(explorer *ex);
-void tui_status_text(explorer *ex, const stats *st, int width, char *out, size_t len);
+void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, size_t len);
 
 /* The live sweep of the selected parameter: start (replacing one), cancel and join, free. */
 void tui_sweep_start(explorer *ex);

@@ -198,7 +198,7 @@ static void draw_axes(const explorer *ex, int row, int col, int cw, int ch, int 
 
 /* ---- panes ---- */
 
-static void draw_frame(explorer *ex, const stats *st)
+static void draw_frame(explorer *ex, const tui_stats *st)
 {
     const tui_layout *L = &ex->L;
     const borders *b = ex->utf8 ? &B_UTF8 : &B_ASCII;
@@ -233,7 +233,7 @@ static void draw_frame(explorer *ex, const stats *st)
     put(ex, 0, 2, C - 4, attr_of(ex, CP_TITLE, 0), left);
     char sp[32], right[200];
     tui_speed_label(ex->ui.speed, sp, sizeof sp);
-    long periods = (long)floor(sim_tau(ex->s) / ex->T + 1e-9);
+    long periods = (long)floor(sim_tau(ex->s) / ex->rec.T + 1e-9);
     const char *run =
         ex->ui.paused ? (ex->utf8 ? "❚❚ paused" : "|| paused") : (ex->utf8 ? "▶" : ">");
     char actual[48] = "";
@@ -368,7 +368,7 @@ static void plot_coords(const explorer *ex, const double y[4], double *px, doubl
     }
 }
 
-static void draw_phase(explorer *ex, const stats *st)
+static void draw_phase(explorer *ex, const tui_stats *st)
 {
     const tui_rect *r = &ex->L.plot;
     int lw = 6;
@@ -390,19 +390,17 @@ static void draw_phase(explorer *ex, const stats *st)
         periods = 4;
     if (periods > 32)
         periods = 32;
-    size_t n = tui_trail_len(ex, periods);
+    size_t n = tui_record_trail(&ex->rec, periods);
     double xlo = HUGE_VAL, xhi = -HUGE_VAL, ylo = HUGE_VAL, yhi = -HUGE_VAL;
     for (size_t k = 0; k < n; k++) {
         double x, y;
-        plot_coords(ex, tui_sample_back(ex, k)->y, &x, &y);
+        plot_coords(ex, tui_record_sample(&ex->rec, k)->y, &x, &y);
         xlo = fmin(xlo, x);
         xhi = fmax(xhi, x);
         ylo = fmin(ylo, y);
         yhi = fmax(yhi, y);
     }
-    size_t npc = (size_t)(ex->pc_since < (long)ex->pcn ? ex->pc_since : (long)ex->pcn);
-    if (npc > NPC_SHOWN)
-        npc = NPC_SHOWN;
+    size_t npc = tui_record_npc(&ex->rec, NPC_SHOWN);
     if (n > 0) {
         tui_range_update(&ex->rx, xlo, xhi);
         tui_range_update(&ex->ry, ylo, yhi);
@@ -412,7 +410,7 @@ static void draw_phase(explorer *ex, const stats *st)
     for (size_t k = n; k-- > 0;) {
         int px, py;
         double x, y;
-        plot_coords(ex, tui_sample_back(ex, k)->y, &x, &y);
+        plot_coords(ex, tui_record_sample(&ex->rec, k)->y, &x, &y);
         tui_map_dot(&m, x, y, &px, &py);
         int layer = k < n / 3 ? 3 : k < 2 * n / 3 ? 2 : 1;
         if (k + 1 < n)
@@ -423,7 +421,7 @@ static void draw_phase(explorer *ex, const stats *st)
     for (size_t k = 0; k < npc; k++) {
         double x, y;
         int px, py;
-        plot_coords(ex, tui_pc_back(ex, k), &x, &y);
+        plot_coords(ex, tui_record_pc(&ex->rec, k), &x, &y);
         if (tui_map_dot(&m, x, y, &px, &py)) {
             tui_canvas_set(c, px, py, 4);
             tui_canvas_set(c, px + 1, py, 4);
@@ -434,7 +432,7 @@ static void draw_phase(explorer *ex, const stats *st)
     if (n > 0) {
         int px, py;
         double x, y;
-        plot_coords(ex, tui_sample_back(ex, 0)->y, &x, &y);
+        plot_coords(ex, tui_record_sample(&ex->rec, 0)->y, &x, &y);
         tui_map_dot(&m, x, y, &px, &py);
         for (int d = -1; d <= 1; d++) {
             tui_canvas_set(c, px + d, py, 5);
@@ -702,10 +700,10 @@ static void draw_time(explorer *ex)
     else
         tui_canvas_clear(c);
     int k_th = ex->ui.timeplot == 1 ? 0 : 2;
-    size_t n = tui_trail_len(ex, TIME_PERS);
+    size_t n = tui_record_trail(&ex->rec, TIME_PERS);
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     for (size_t k = 0; k < n; k++) {
-        double v = tui_sample_back(ex, k)->y[k_th];
+        double v = tui_record_sample(&ex->rec, k)->y[k_th];
         lo = fmin(lo, v);
         hi = fmax(hi, v);
     }
@@ -716,10 +714,10 @@ static void draw_time(explorer *ex)
     if (n > 0)
         tui_range_update(&ex->rty, lo, hi);
     double tau = sim_tau(ex->s);
-    tui_map m = {tau - TIME_PERS * ex->T, tau, ex->rty.lo, ex->rty.hi, 2 * cw, 4 * ch};
+    tui_map m = {tau - TIME_PERS * ex->rec.T, tau, ex->rty.lo, ex->rty.hi, 2 * cw, 4 * ch};
     int ox = 0, oy = 0;
     for (size_t k = n; k-- > 0;) {
-        const tui_sample *sm = tui_sample_back(ex, k);
+        const tui_sample *sm = tui_record_sample(&ex->rec, k);
         int px, py;
         tui_map_dot(&m, sm->tau, sm->y[k_th], &px, &py);
         int stuck = sm->phase == PHASE_STICK && ex->p.friction == FRICTION_EXACT;
@@ -750,7 +748,7 @@ static void draw_time(explorer *ex)
 }
 
 /* Status text: pieces by priority, joined and cut to width. */
-void tui_status_text(explorer *ex, const stats *st, int width, char *out, size_t len)
+void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, size_t len)
 {
     char piece[6][160];
     int np = 0;
@@ -812,7 +810,7 @@ void tui_status_text(explorer *ex, const stats *st, int width, char *out, size_t
     }
 }
 
-static void draw_status(explorer *ex, const stats *st)
+static void draw_status(explorer *ex, const tui_stats *st)
 {
     const tui_rect *r = &ex->L.status;
     double t = tui_now();
@@ -930,8 +928,8 @@ void tui_draw(explorer *ex)
         refresh();
         return;
     }
-    stats st;
-    tui_get_stats(ex, &st);
+    tui_stats st;
+    tui_record_stats(&ex->rec, &st);
     draw_frame(ex, &st);
     draw_panel(ex);
     if (ex->ui.sweeping && ex->sweep_live)

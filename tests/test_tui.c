@@ -12,7 +12,10 @@
 #include <string.h>
 
 #include "params.h"
+#include "analysis.h"
+#include "sim.h"
 #include "tui_model.h"
+#include "tui_record.h"
 
 static int overlap(const tui_rect *a, const tui_rect *b)
 {
@@ -472,6 +475,104 @@ static void text(void **state)
     assert_string_equal(c, "rho ?");
 }
 
+/* Run the recorder period by period for `periods` periods, as analysis_run steps. */
+static void record_run(const capsule_params *p, int periods, tui_record *r)
+{
+    sim_options o;
+    sim_options_default(&o);
+    sim *s = sim_new(p, &o);
+    assert_non_null(s);
+    double y[4];
+    sim_state(s, y);
+    tui_record_reset(r, p, 0.0, y, sim_phase(s));
+    sim_observer obs = {r, tui_record_on_step, NULL};
+    double T = params_period(p);
+    for (int n = 1; n <= periods; n++)
+        assert_int_equal(sim_advance_to(s, n * T, &obs), 0);
+    sim_free(s);
+}
+
+/* The recorder's averages against analysis_run's on the same window (MODEL.md 5). */
+static void compare_with_analysis(const capsule_params *p)
+{
+    static tui_record r;
+    record_run(p, 150, &r);
+    tui_stats st;
+    tui_record_stats(&r, &st);
+    assert_int_equal(st.n, TUI_WIN);
+    run_config rc;
+    run_config_default(&rc);
+    rc.transient = 150 - TUI_WIN;
+    rc.periods = TUI_WIN;
+    rc.samples = 0;
+    steady_summary sum;
+    assert_int_equal(analysis_run(p, &rc, NULL, &sum, NULL), 0);
+    assert_true(fabs(st.avg - sum.avg_progression) < 1e-9);
+    assert_true(fabs(st.stick - sum.stick_fraction) < 1e-9);
+    assert_int_equal(st.period, sum.period > 0 ? sum.period : 0);
+    /* The newest Poincare point is the state at tau = 150 T. */
+    for (int k = 0; k < 4; k++)
+        assert_true(fabs(tui_record_pc(&r, 0)[k] - sum.final_state[k]) < 1e-9);
+    summary_free(&sum);
+}
+
+static void record_matches_analysis(void **state)
+{
+    (void)state;
+    capsule_params p;
+    params_default(&p); /* Table 1 PS1: slides all the time, period-1 */
+    compare_with_analysis(&p);
+    /* Table 2 PS3's legible parameters with the preset's h and omega: stick-slip */
+    p.rho = 1.2;
+    p.nu_p = p.nu_m = 0.6;
+    p.m = 0.05;
+    p.lambda = p.M / p.m;
+    p.h = 0.5;
+    p.omega = 0.314;
+    compare_with_analysis(&p);
+    static tui_record r;
+    record_run(&p, 150, &r);
+    tui_stats st;
+    tui_record_stats(&r, &st);
+    assert_true(st.stick > 0.3 && st.stick < 0.6);
+}
+
+static void record_samples_and_changes(void **state)
+{
+    (void)state;
+    capsule_params p;
+    params_default(&p);
+    static tui_record r;
+    record_run(&p, 20, &r);
+    double T = params_period(&p);
+    /* 100 samples per period on a uniform grid from tau = 0; the one at 20 T may fall just
+     * past the end by rounding. */
+    assert_true(r.rn == 20 * TUI_SPP + 1 || r.rn == 20 * TUI_SPP);
+    double newest = tui_record_sample(&r, 0)->tau;
+    assert_true(newest <= 20 * T + 1e-9 && newest > 20 * T - T / TUI_SPP - 1e-9);
+    assert_true(fabs(tui_record_sample(&r, r.rn - 1)->tau) < 1e-15);
+    for (size_t k = 0; k + 1 < 50; k++) {
+        double d = tui_record_sample(&r, k)->tau - tui_record_sample(&r, k + 1)->tau;
+        assert_true(fabs(d - T / TUI_SPP) < 1e-9);
+    }
+    assert_int_equal(tui_record_trail(&r, 4), 4 * TUI_SPP);
+    assert_int_equal(tui_record_trail(&r, 1000), r.rn);
+    /* 21 Poincare points (tau = 0 .. 20 T), at tau = nT exactly. */
+    assert_int_equal(tui_record_npc(&r, 1000), 21);
+    assert_int_equal(tui_record_npc(&r, 8), 8);
+    assert_true(fabs(r.pc_tau[(r.pchead + TUI_NPC - 1) % TUI_NPC] - 20 * T) < 1e-12);
+    /* A new parameter value starts the averages again. */
+    p.omega = 1.5;
+    tui_record_retime(&r, &p, 20 * T);
+    tui_stats st;
+    tui_record_stats(&r, &st);
+    assert_int_equal(st.n, 0);
+    assert_true(isnan(st.avg));
+    assert_int_equal(st.period, -1);
+    assert_true(fabs(r.T - 2 * M_PI / 1.5) < 1e-12);
+    assert_true((double)r.next_pc * r.T > 20 * T);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -485,6 +586,8 @@ int main(void)
         cmocka_unit_test(canvas),
         cmocka_unit_test(mapping_and_ticks),
         cmocka_unit_test(text),
+        cmocka_unit_test(record_matches_analysis),
+        cmocka_unit_test(record_samples_and_changes),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
