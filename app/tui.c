@@ -258,7 +258,7 @@ static void help_text(FILE *f)
     fputs("usage: capsule tui [run options] [--speed N|max] [--fps N] [--ascii] [--mono]\n"
           "       capsule tui --bench SECONDS [run options]\n"
           "The live explorer: integrates the capsule while you change its parameters.\n"
-          "Press ? inside for the keys.\n"
+          "Press ? inside for the keys (listed below).\n"
           "  --speed N|max   initial speed: multiple of real time (1, 2, 4, ... 1024) or max\n"
           "  --fps N         frame rate (default 60)\n"
           "  --ascii         ASCII borders and plots even in a UTF-8 locale\n"
@@ -267,6 +267,11 @@ static void help_text(FILE *f)
           "                  frames per second and the CPU share at the chosen speed\n",
           f);
     cli_run_help(f);
+    size_t n;
+    const char *const *lines = tui_help_lines(&n);
+    fputs("\nInside:\n", f);
+    for (size_t i = 1; i < n; i++)
+        fprintf(f, "  %s\n", lines[i]);
 }
 
 static int explorer_loop(explorer *ex, double fps_target, double bench_secs)

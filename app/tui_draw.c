@@ -859,28 +859,9 @@ static void draw_keys(explorer *ex)
 
 static void draw_help(explorer *ex)
 {
-    static const char *const lines[] = {
-        "KEYS",
-        "↑ ↓  k j  Tab   select a parameter (g / G: first / last)",
-        "← →  h l  + -   change it by its step; the run goes on from here",
-        "< >             smaller / larger step (shown under the panel)",
-        "Enter           type an exact value (Enter sets, Esc cancels)",
-        "space           pause / resume",
-        "r               reset to the initial state (θ₀, θ′₀, X₀, X′₀)",
-        "f s             faster / slower: 1x = real time (τ = ω_n t) ... max",
-        "1 2             phase plot θ–θ′ / X′–X (the last periods, fading)",
-        "3 4             time plot X(τ) / θ(τ) (amber where stuck)",
-        "b               live bifurcation sweep of the selected parameter",
-        "                over its value ± 40 steps (a preset's own sweep range",
-        "                for its parameter), with the average progression",
-        "                below; Esc cancels / closes",
-        "e               export the view as PNG (named on the status line)",
-        "mouse           click a parameter to select it, wheel to change it",
-        "? Ctrl-L q      help (any key closes) · redraw · quit (or Ctrl-C)",
-        "Poincaré points τ = nT (T = 2π/ω) in the second colour; averages over",
-        "the last 50 periods since a change. Numbers: dimensionless (MODEL.md).",
-    };
-    int n = (int)(sizeof lines / sizeof lines[0]);
+    size_t nl;
+    const char *const *lines = tui_help_lines(&nl);
+    int n = (int)nl;
     int w = 0;
     for (int i = 0; i < n; i++) {
         int lw = shown_width(ex, lines[i]);

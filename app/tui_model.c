@@ -439,6 +439,34 @@ int tui_ui_mouse(tui_ui *u, capsule_params *p, const tui_layout *L, int col, int
     return TE_NONE;
 }
 
+static const char *const help_lines[] = {
+    "KEYS",
+    "↑ ↓  k j  Tab   select a parameter (g / G: first / last)",
+    "← →  h l  + -   change it by its step; the run goes on from here",
+    "< >             smaller / larger step (shown under the panel)",
+    "Enter           type an exact value (Enter sets, Esc cancels)",
+    "space           pause / resume",
+    "r               reset to the initial state (θ₀, θ′₀, X₀, X′₀)",
+    "f s             faster / slower: 1x = real time (τ = ω_n t) ... max",
+    "1 2             phase plot θ–θ′ / X′–X (the last periods, fading)",
+    "3 4             time plot X(τ) / θ(τ) (amber where stuck)",
+    "b               live bifurcation sweep of the selected parameter",
+    "                over its value ± 40 steps (a preset's own sweep range",
+    "                for its parameter), with the average progression",
+    "                below; Esc cancels / closes",
+    "e               export the view as PNG (named on the status line)",
+    "mouse           click a parameter to select it, wheel to change it",
+    "? Ctrl-L q      help (any key closes) · redraw · quit (or Ctrl-C)",
+    "Poincaré points τ = nT (T = 2π/ω) in the second colour; averages over",
+    "the last 50 periods since a change. Numbers: dimensionless (MODEL.md).",
+};
+
+const char *const *tui_help_lines(size_t *n)
+{
+    *n = sizeof help_lines / sizeof help_lines[0];
+    return help_lines;
+}
+
 /* ---- braille canvas ---- */
 
 int tui_canvas_init(tui_canvas *c, int w, int h)

@@ -159,6 +159,9 @@ enum tui_mouse { TM_CLICK = 1, TM_WHEEL_UP, TM_WHEEL_DOWN };
  * panel selects the row under the pointer and changes it by its step. */
 int tui_ui_mouse(tui_ui *u, capsule_params *p, const tui_layout *L, int col, int row, int what);
 
+/* The help text: every key and what it does (the ? overlay and capsule tui --help). */
+const char *const *tui_help_lines(size_t *n);
+
 /* ---- braille canvas ---- */
 
 /*

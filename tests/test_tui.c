@@ -573,6 +573,25 @@ static void record_samples_and_changes(void **state)
     assert_true((double)r.next_pc * r.T > 20 * T);
 }
 
+/* The help overlay fits an 80x24 terminal (a border and a margin each side) and names the
+ * keys of the issue. */
+static void help_fits(void **state)
+{
+    (void)state;
+    size_t n;
+    const char *const *l = tui_help_lines(&n);
+    assert_true(n >= 10 && n + 2 <= TUI_MIN_ROWS - 2);
+    char all[4096] = "";
+    for (size_t i = 0; i < n; i++) {
+        assert_true(tui_utf8_width(l[i]) + 4 <= TUI_MIN_COLS - 2);
+        strncat(all, l[i], sizeof all - strlen(all) - 1);
+    }
+    static const char *const keys[] = {"Enter", "space", "Esc",    "PNG",  "sweep",
+                                       "mouse", "reset", "faster", "quit", "step"};
+    for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++)
+        assert_non_null(strstr(all, keys[k]));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -588,6 +607,7 @@ int main(void)
         cmocka_unit_test(text),
         cmocka_unit_test(record_matches_analysis),
         cmocka_unit_test(record_samples_and_changes),
+        cmocka_unit_test(help_fits),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
