@@ -25,8 +25,7 @@ cores=$(getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
 
 echo "== capsule bench on $(uname -m), $cores cores; $(date -u '+%Y-%m-%d %H:%M UTC'); load average $(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null)"
 echo "   (times are wall clock; other work on the machine inflates them: the load average says how much)"
-echo "   (Table 2 PS2: the preset's own solver line says dopri5 1e-10; the bench asks for the"
-echo "    program default, dop853 at tol 1e-11, explicitly)"
+echo "   (runs ask for the program default, dop853 at tol 1e-11, explicitly)"
 
 echo
 echo "== (a) one run: Table 2 PS2, nu = 1.3, 100 + 100 periods (target: under 2 ms)"
