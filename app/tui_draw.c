@@ -402,6 +402,8 @@ static void draw_phase(explorer *ex, const tui_stats *st)
     }
     size_t npc = tui_record_npc(&ex->rec, NPC_SHOWN);
     if (n > 0) {
+        if (ex->ui.plot == 1)
+            ex->rx.valid = 0; /* X drifts: follow it */
         tui_range_update(&ex->rx, xlo, xhi);
         tui_range_update(&ex->ry, ylo, yhi);
     }
@@ -711,6 +713,8 @@ static void draw_time(explorer *ex)
         ex->rty.valid = 0;
         ex->time_mode = ex->ui.timeplot;
     }
+    /* The window scrolls and X drifts: fit the data of this frame (no slow shrinking). */
+    ex->rty.valid = 0;
     if (n > 0)
         tui_range_update(&ex->rty, lo, hi);
     double tau = sim_tau(ex->s);
