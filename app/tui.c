@@ -13,6 +13,7 @@
 #include "tui_app.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <langinfo.h>
 #include <math.h>
 #include <poll.h>
@@ -32,11 +33,31 @@ static void on_signal(int sig)
     g_signal = sig;
 }
 
+static int g_saved_stderr = -1;
+
+/* While the screen is ours, stderr (a library's warning) goes to /dev/null, not over it. */
+static void quiet_stderr(void)
+{
+    fflush(stderr);
+    int null = open("/dev/null", O_WRONLY);
+    if (null < 0)
+        return;
+    g_saved_stderr = dup(STDERR_FILENO);
+    if (g_saved_stderr >= 0)
+        dup2(null, STDERR_FILENO);
+    close(null);
+}
+
 static void restore_terminal(void)
 {
     if (g_curses) {
         g_curses = 0;
         endwin();
+    }
+    if (g_saved_stderr >= 0) {
+        dup2(g_saved_stderr, STDERR_FILENO);
+        close(g_saved_stderr);
+        g_saved_stderr = -1;
     }
 }
 
@@ -507,6 +528,8 @@ int cmd_tui(int argc, char **argv)
     }
     set_term(scr);
     g_curses = 1;
+    if (!ex->bench)
+        quiet_stderr();
     cbreak();
     noecho();
     nonl();
