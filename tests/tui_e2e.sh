@@ -18,6 +18,7 @@ fails=0
 TMPD=""
 cleanup() {
     $T kill-server 2>/dev/null
+    rm -f "${TMUX_TMPDIR:-/tmp}/tmux-$(id -u)/$SOCK"
     [ -n "$TMPD" ] && rm -rf "$TMPD"
 }
 trap cleanup EXIT INT TERM
