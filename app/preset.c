@@ -1193,19 +1193,34 @@ int preset_change(sim *s, int param, double value)
     return sim_set_params(s, &p);
 }
 
-int preset_play(const preset *ps, size_t *next, sim *s, double tau_end, const sim_observer *obs)
+int preset_play_step(const preset *ps, size_t *next, sim *s, const sim_observer *obs)
 {
-    while (*next < ps->ntimeline && ps->timeline[*next].tau <= tau_end) {
+    if (*next < ps->ntimeline && ps->timeline[*next].tau <= sim_next_stop(s)) {
         const timeline_entry *e = &ps->timeline[*next];
-        int st = sim_advance_to(s, e->tau, obs);
-        if (st)
-            return st;
-        st = preset_change(s, e->param, e->value);
+        int st = sim_tau(s) < e->tau ? sim_advance_to(s, e->tau, obs) : CAP_OK;
         if (st)
             return st;
         ++*next;
+        return preset_change(s, e->param, e->value);
     }
-    return sim_advance_to(s, tau_end, obs);
+    return sim_advance_quantum(s, obs);
+}
+
+int preset_play(const preset *ps, size_t *next, sim *s, double tau_end, const sim_observer *obs)
+{
+    for (;;) {
+        int st;
+        if (*next < ps->ntimeline && ps->timeline[*next].tau <= tau_end &&
+            ps->timeline[*next].tau <= sim_next_stop(s))
+            st = preset_play_step(ps, next, s, obs);
+        else if (sim_next_stop(s) <= tau_end)
+            st = sim_advance_quantum(s, obs);
+        else
+            break;
+        if (st)
+            return st;
+    }
+    return sim_tau(s) < tau_end ? sim_advance_to(s, tau_end, obs) : CAP_OK;
 }
 
 void preset_final_params(const preset *ps, const capsule_params *start, double tau_end,

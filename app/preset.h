@@ -88,12 +88,17 @@ int preset_find(const char *name, char *path, size_t len);
  * on from the current state: the explorer calls it for a live change (and records it with
  * preset_timeline_add(ps, sim_tau(s), param, value)), playback calls it for each entry.
  * preset_play() integrates s to tau_end, first advancing to each entry's tau (tau <= tau_end)
- * exactly and applying it; *next is the index of the next entry (start at 0), so repeated
- * calls (one per frame) play a timeline piece by piece. Entries before the current tau are
- * applied at once. Returns 0 or the status that stopped the run.
+ * exactly and applying it; it integrates through the sim's stop grid (sim_advance_quantum),
+ * as the explorer does, so a timeline the explorer recorded replays to the same bits; *next is the
+ * index of the next entry (start at 0), so repeated calls (one per frame) play a timeline piece by
+ * piece. Entries before the current tau are applied at once. Returns 0 or the status that stopped
+ * the run.
  */
 int preset_change(sim *s, int param, double value);
 int preset_play(const preset *ps, size_t *next, sim *s, double tau_end, const sim_observer *obs);
+/* One piece of playback for the explorer's frame loop: the next entry if it falls before the
+ * next grid stop (applied there), else one quantum (sim_advance_quantum). */
+int preset_play_step(const preset *ps, size_t *next, sim *s, const sim_observer *obs);
 /* The parameters after every entry with tau <= tau_end has been applied to start. */
 void preset_final_params(const preset *ps, const capsule_params *start, double tau_end,
                          capsule_params *out);
@@ -102,8 +107,8 @@ void preset_final_params(const preset *ps, const capsule_params *start, double t
  * be NULL) on top of base (its description, figures, sweep and timeline are copied; base may
  * be NULL). name (a name or a file path) gives the preset's name. Free with preset_free.
  */
-int preset_capture(preset *out, const preset *base, const capsule_params *p,
-                   const run_config *rc, const char *name);
+int preset_capture(preset *out, const preset *base, const capsule_params *p, const run_config *rc,
+                   const char *name);
 
 /* List shipped and user presets: calls fn for each (name, description, path). */
 void preset_list(void (*fn)(void *user, const char *name, const char *description,

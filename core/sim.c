@@ -27,7 +27,9 @@ struct sim {
     int phase;
     double g[3]; /* event functions at (tau, y) in this phase, when g_valid */
     int ng, g_valid;
-    double h; /* next adaptive step */
+    double h;      /* next adaptive step */
+    double anchor; /* tau of the last reset, set_state, set_params or set_options: the origin
+                    * of the stop grid of sim_advance_quantum */
     stepper_work w;
     int status;
     double status_tau;
@@ -151,6 +153,7 @@ void sim_reset(sim *s)
 void sim_set_state(sim *s, double tau, const double y[4])
 {
     s->tau = tau;
+    s->anchor = tau;
     memcpy(s->y, y, sizeof s->y);
     s->h = s->o.method->adaptive ? fmin(s->o.max_step, 1e-3 * s->T) : s->o.dt;
     start(s);
@@ -177,6 +180,7 @@ void sim_free(sim *s)
 
 int sim_set_params(sim *s, const capsule_params *p)
 {
+    s->anchor = s->tau;
     char err[160];
     if (params_validate(p, err, sizeof err) != CAP_OK)
         return CAP_EINVAL;
@@ -198,6 +202,7 @@ int sim_set_params(sim *s, const capsule_params *p)
 
 int sim_set_options(sim *s, const sim_options *o)
 {
+    s->anchor = s->tau;
     if (!o || !o->method)
         return CAP_EINVAL;
     fill_options(s, o);
@@ -522,6 +527,26 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
             return fail(s, CAP_CANCELLED, s->tau);
     }
     return CAP_OK;
+}
+
+double sim_quantum(const sim *s)
+{
+    return s->T / SIM_QUANTA_PER_PERIOD;
+}
+
+double sim_next_stop(const sim *s)
+{
+    double q = sim_quantum(s);
+    double k = floor((s->tau - s->anchor) / q) + 1.0;
+    double next = s->anchor + k * q;
+    if (next <= s->tau)
+        next = s->anchor + (k + 1.0) * q;
+    return next;
+}
+
+int sim_advance_quantum(sim *s, const sim_observer *obs)
+{
+    return sim_advance_to(s, sim_next_stop(s), obs);
 }
 
 double sim_tau(const sim *s)

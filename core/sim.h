@@ -56,6 +56,21 @@ int sim_set_options(sim *s, const sim_options *o);
 /* Integrate until tau_end exactly; obs may be NULL. Returns 0 or the status that stopped it. */
 int sim_advance_to(sim *s, double tau_end, const sim_observer *obs);
 
+/*
+ * A stop grid for interactive runs. Where an integration stops changes its steps (steps are
+ * clipped to the stop), so a run that is paused and resumed at frame times would not repeat
+ * bit for bit. sim_advance_quantum() advances to the next point of a grid that depends only on
+ * the run itself: tau = anchor + k T/SIM_QUANTA_PER_PERIOD, anchored at the last reset,
+ * set_state, set_params or set_options. The explorer integrates only by quanta and applies
+ * changes only at grid points, so an off-screen replay that does the same (preset_play) ends
+ * in the same state to the last bit.
+ */
+#define SIM_QUANTA_PER_PERIOD 16
+double sim_quantum(const sim *s);
+/* The next grid point after the current tau. */
+double sim_next_stop(const sim *s);
+int sim_advance_quantum(sim *s, const sim_observer *obs);
+
 double sim_tau(const sim *s);
 void sim_state(const sim *s, double y[4]);
 int sim_phase(const sim *s);

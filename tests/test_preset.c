@@ -429,29 +429,49 @@ static void test_replay_equals_live(void **state)
         const char *name, *value;
     } changes[] = {{3.7, "rho", "0.75"}, {10.25, "k", "0.3"},    {10.25, "h", "1.3"},
                    {21.0, "nu", "1.1"},  {33.3, "Omega", "8.5"}, {47.0, "mu_m", "0.02"}};
+    /* the live run integrates as the explorer does: by quanta of the sim's stop grid, a
+     * change applied at the grid point where the user's key arrives */
     sim *live = sim_new(&rec.p, &o);
     assert_non_null(live);
     for (size_t i = 0; i < sizeof changes / sizeof changes[0]; i++) {
-        assert_int_equal(sim_advance_to(live, changes[i].tau, NULL), 0);
+        while (sim_tau(live) < changes[i].tau)
+            assert_int_equal(sim_advance_quantum(live, NULL), 0);
         int k = params_find(changes[i].name);
         double v = strtod(changes[i].value, NULL);
         assert_int_equal(preset_change(live, k, v), 0);
         assert_int_equal(preset_timeline_add(&rec, sim_tau(live), k, v), 0);
     }
-    assert_int_equal(sim_advance_to(live, tau_end, NULL), 0);
+    while (sim_tau(live) < tau_end)
+        assert_int_equal(sim_advance_quantum(live, NULL), 0);
     double ylive[4];
     sim_state(live, ylive);
+    double tau_live = sim_tau(live);
+    /* stopping at arbitrary frame times instead changes the steps, hence the last bits: the
+     * reason for the grid */
+    {
+        sim *frames = sim_new(&rec.p, &o);
+        size_t nx = 0;
+        for (double t = 0.37; t < tau_live; t += 0.37) {
+            assert_int_equal(preset_play(&rec, &nx, frames, t, NULL), 0);
+        }
+        assert_int_equal(preset_play(&rec, &nx, frames, tau_live, NULL), 0);
+        double yf[4];
+        sim_state(frames, yf);
+        assert_true(memcmp(yf, ylive, sizeof yf) != 0);
+        assert_true(fabs(yf[2] - ylive[2]) < 1e-7);
+        sim_free(frames);
+    }
 
     char err[600], path[512];
     tmp_path(path, sizeof path, "recorded.ini");
-    rec.tau_end = tau_end;
+    rec.tau_end = tau_live;
     assert_int_equal(preset_save(&rec, path, 1, err, sizeof err), 0);
     preset back;
     preset_init(&back);
     if (preset_load(path, &back, err, sizeof err) != 0)
         fail_msg("%s", err);
     assert_int_equal(back.ntimeline, sizeof changes / sizeof changes[0]);
-    assert_true(back.tau_end == tau_end);
+    assert_true(back.tau_end == tau_live);
 
     sim *play = sim_new(&back.p, &o);
     size_t next = 0;
@@ -463,7 +483,7 @@ static void test_replay_equals_live(void **state)
     assert_memory_equal(ylive, yplay, sizeof ylive);
     same_params(sim_params(live), sim_params(play));
     capsule_params fin;
-    preset_final_params(&back, &back.p, tau_end, &fin);
+    preset_final_params(&back, &back.p, tau_live, &fin);
     same_params(&fin, sim_params(live));
 
     /* played twice: the same again */
