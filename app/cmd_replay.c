@@ -354,6 +354,14 @@ int cmd_replay(int argc, char **argv)
     double avg = w.have_start && nper > 0 ? (y[2] - w.X_start) / nper : NAN;
     double stick = span > 0 ? w.stuck / span : NAN;
     rc = EXIT_OK;
+    /* a recording carries the state it reached at tau_end: say whether the replay reached it */
+    const char *check = "none";
+    double check_diff = 0;
+    if (ps->has_final_state && st == CAP_OK && sim_tau(s) == ps->tau_end) {
+        check = memcmp(y, ps->final_state, sizeof y) == 0 ? "match" : "differs";
+        for (int k = 0; k < 4; k++)
+            check_diff = fmax(check_diff, fabs(y[k] - ps->final_state[k]));
+    }
     if (json) {
         FILE *f = stdout;
         fputs("{\n  \"preset\": ", f);
@@ -374,6 +382,7 @@ int cmd_replay(int argc, char **argv)
             json_number(f, y[k]);
         }
         fprintf(f, "],\n  \"final_phase\": %d", sim_phase(s));
+        fprintf(f, ",\n  \"recorded_state\": \"%s\"", check);
         fputs(",\n  \"avg_progression\": ", f);
         json_number(f, avg);
         fputs(",\n  \"avg_progression_cm\": ", f);
@@ -435,6 +444,12 @@ int cmd_replay(int argc, char **argv)
         printf("final        tau = %.17g, %s\n", sim_tau(s), phase_name(sim_phase(s)));
         printf("final state  (theta, theta', X, X') = (%.17g, %.17g, %.17g, %.17g)\n", y[0], y[1],
                y[2], y[3]);
+        if (strcmp(check, "match") == 0)
+            printf("recording    reached the recorded final state bit for bit\n");
+        else if (strcmp(check, "differs") == 0)
+            printf("recording    differs from the recorded final state by up to %.3g (another "
+                   "method or tolerance?)\n",
+                   check_diff);
         printf("work         %ld steps (%ld rejected), %ld rhs evaluations, %ld events\n",
                sim_steps(s), sim_rejected(s), sim_evals(s), sim_events(s));
     }

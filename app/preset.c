@@ -355,6 +355,32 @@ static int num_key(parse_ctx *c, const char *name, const char *value, double lo,
     return 0;
 }
 
+/* "theta theta' X X'": the state a recorded run reached at tau_end. */
+static int state_key(parse_ctx *c, const char *name, const char *value, preset *ps)
+{
+    const char *q = value;
+    for (int k = 0; k < 4; k++) {
+        char *end = NULL;
+        double x = strtod(q, &end);
+        if (end == q || !isfinite(x) || (k < 3 && *end != ' ' && *end != '\t')) {
+            fail(c, c->line, "%s: '%s' is not four numbers (theta theta' X X'): '%s'", name, value,
+                 c->raw);
+            return -1;
+        }
+        ps->final_state[k] = x;
+        q = end;
+    }
+    while (*q == ' ' || *q == '\t')
+        q++;
+    if (*q != '\0') {
+        fail(c, c->line, "%s: '%s' is not four numbers (theta theta' X X'): '%s'", name, value,
+             c->raw);
+        return -1;
+    }
+    ps->has_final_state = 1;
+    return 0;
+}
+
 static int int_key(parse_ctx *c, const char *name, const char *value, long lo, long hi, int *v)
 {
     char *end = NULL;
@@ -504,8 +530,10 @@ static int handler(void *user, const char *section, const char *name, const char
             r = int_key(c, name, value, 1, 100000000, &ps->periods);
         else if (strcmp(name, "tau_end") == 0)
             r = num_key(c, name, value, 0, 1e12, &ps->tau_end);
+        else if (strcmp(name, "final_state") == 0)
+            r = state_key(c, name, value, ps);
         else
-            r = unknown(c, name, "transient, periods, tau_end");
+            r = unknown(c, name, "transient, periods, tau_end, final_state");
         break;
     case SEC_SWEEP:
         ps->has_sweep = 1;
@@ -963,6 +991,12 @@ int preset_write(FILE *f, const preset *ps)
             fprintf(f, "periods = %d ; periods recorded\n", ps->periods);
         if (ps->tau_end > 0)
             fprintf(f, "tau_end = %s ; replay ends here (tau)\n", exact(ps->tau_end, b));
+        if (ps->has_final_state) {
+            fputs("final_state =", f);
+            for (int k = 0; k < 4; k++)
+                fprintf(f, " %s", exact(ps->final_state[k], b));
+            fputs(" ; theta theta' X X' the recording reached at tau_end\n", f);
+        }
     }
     if (ps->has_sweep) {
         static const char *const dir[] = {"up", "up", "down", "both"};
@@ -1239,6 +1273,7 @@ int preset_capture(preset *out, const preset *base, const capsule_params *p, con
         *out = *base;
         out->timeline = NULL;
         out->ntimeline = 0;
+        out->has_final_state = 0; /* belongs to base's own recording */
         for (size_t k = 0; k < base->ntimeline; k++)
             if (preset_timeline_add(out, base->timeline[k].tau, base->timeline[k].param,
                                     base->timeline[k].value) != 0) {

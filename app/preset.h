@@ -32,6 +32,8 @@ typedef struct preset {
     double tol, dt;         /* 0 = default */
     int transient, periods; /* -1 = not given */
     double tau_end;         /* replay: end of the run in tau (0 = not given) */
+    int has_final_state;    /* final_state holds the recorded state at tau_end */
+    double final_state[4];  /* [run] final_state: what a replay to tau_end must reach */
     int has_sweep;
     char sweep_param[32];
     double sweep_from, sweep_to;

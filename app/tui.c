@@ -98,6 +98,15 @@ static void stopped(explorer *ex, int st)
 
 static void reset_run(explorer *ex)
 {
+    if (ex->playing) {
+        ex->playing = 0;
+        tui_msg(ex, 0, 5, "playback ended by the reset; changes are recorded from here");
+    }
+    /* the recording starts again from the parameters of this reset */
+    ex->recp.p = ex->p;
+    free(ex->recp.timeline);
+    ex->recp.timeline = NULL;
+    ex->recp.ntimeline = 0;
     sim_set_params(ex->s, &ex->p);
     sim_reset(ex->s);
     double y[4];
@@ -113,6 +122,14 @@ static void reset_run(explorer *ex)
 static void params_changed(explorer *ex)
 {
     ex->changed = 1;
+    if (ex->playing) {
+        ex->playing = 0;
+        tui_msg(ex, 0, 5, "playback ended: you changed a parameter (changes are recorded)");
+    }
+    /* record the change at the grid point the run stands on (sim.h), as replay applies it */
+    if (ex->ui.last_param >= 0 &&
+        preset_timeline_add(&ex->recp, sim_tau(ex->s), ex->ui.last_param, ex->ui.last_value))
+        tui_msg(ex, 1, 5, "out of memory: this change is not recorded");
     int st = sim_set_params(ex->s, &ex->p);
     tui_record_retime(&ex->rec, &ex->p, sim_tau(ex->s));
     ex->goal = sim_tau(ex->s);
@@ -124,14 +141,37 @@ static void params_changed(explorer *ex)
     }
 }
 
-/* Integrate toward ex->goal until the goal or the wall-time deadline, in short chunks. */
+/* A change of the timeline being played back has just been applied to the sim. */
+static void played_change(explorer *ex)
+{
+    const timeline_entry *e = &ex->playps.timeline[ex->play_next - 1];
+    ex->p = *sim_params(ex->s);
+    ex->changed = 1;
+    preset_timeline_add(&ex->recp, e->tau, e->param, e->value);
+    tui_record_retime(&ex->rec, &ex->p, sim_tau(ex->s));
+    char v[64];
+    params_format(&ex->p, e->param, v, sizeof v);
+    tui_msg(ex, 0, 4, "playback %zu/%zu: τ = %.4f, %s = %.12s", ex->play_next, ex->playps.ntimeline,
+            e->tau, params_info((size_t)e->param)->name, v);
+    if (ex->play_next == ex->playps.ntimeline)
+        ex->playing = 0;
+}
+
+/*
+ * Integrate toward ex->goal until the goal or the wall-time deadline, one quantum of the
+ * sim's stop grid at a time (sim.h): the stops never depend on the frame times, so what was
+ * recorded replays to the same bits off-screen (capsule replay). The run may end up to one
+ * quantum (T/16) ahead of the goal.
+ */
 static void integrate(explorer *ex, double deadline)
 {
     sim_observer obs = {&ex->rec, tui_record_on_step, NULL};
-    double chunk = ex->rec.T / 8;
     while (sim_tau(ex->s) < ex->goal) {
-        double end = fmin(ex->goal, sim_tau(ex->s) + chunk);
-        int st = sim_advance_to(ex->s, end, &obs);
+        size_t before = ex->play_next;
+        int st = ex->playing ? preset_play_step(&ex->playps, &ex->play_next, ex->s, &obs)
+                             : sim_advance_quantum(ex->s, &obs);
+        if (ex->playing && ex->play_next != before)
+            played_change(ex);
         if (st) {
             stopped(ex, st);
             return;
@@ -139,6 +179,44 @@ static void integrate(explorer *ex, double deadline)
         if (tui_now() >= deadline)
             break;
     }
+}
+
+/* w: save the run as a preset: the parameters at the last reset and every change since (a
+ * timeline), to the current tau, with the state reached there so a replay can be checked. */
+static void save_preset(explorer *ex)
+{
+    tui_ui *u = &ex->ui;
+    preset out;
+    char err[600], path[4200];
+    if (preset_capture(&out, &ex->recp, &ex->recp.p, NULL, u->pname) != 0) {
+        tui_msg(ex, 1, 6, "cannot save: out of memory");
+        return;
+    }
+    if (ex->opt.method)
+        snprintf(out.method, sizeof out.method, "%s", ex->opt.method->name);
+    out.tol = ex->opt.tol;
+    out.dt = ex->opt.dt;
+    out.tau_end = sim_tau(ex->s);
+    out.has_final_state = 1;
+    sim_state(ex->s, out.final_state);
+    snprintf(out.description, sizeof out.description,
+             "Recorded in the explorer from %.100s: %zu changes, to tau = %.6g (capsule replay "
+             "plays it back).",
+             ex->preset, out.ntimeline, out.tau_end);
+    int e = preset_save(&out, u->pname, u->save_force, err, sizeof err);
+    preset_free(&out);
+    if (e == PRESET_EEXIST) {
+        tui_ui_ask_overwrite(u);
+        tui_msg(ex, 0, 0, "%s exists: overwrite it? y / n", u->pname);
+        return;
+    }
+    if (e != 0) {
+        tui_msg(ex, 1, 8, "not saved: %s", err);
+        return;
+    }
+    preset_save_path(u->pname, path, sizeof path);
+    tui_msg(ex, 0, 10, "saved %s (%zu changes, τ %.2f) · capsule replay %s", path,
+            ex->recp.ntimeline, sim_tau(ex->s), u->pname);
 }
 
 /* ---- input ---- */
@@ -225,6 +303,8 @@ static int apply_effects(explorer *ex, int fx)
         tui_sweep_start(ex);
     if (fx & TE_EXPORT)
         do_export(ex);
+    if (fx & TE_SAVE)
+        save_preset(ex);
     if (fx & TE_REDRAW)
         clearok(curscr, FALSE);
     return fx & TE_QUIT;
@@ -483,7 +563,20 @@ int cmd_tui(int argc, char **argv)
         ex->ps_sweep_to = r.ps.sweep_to;
         ex->ps_sweep_ic = r.ps.sweep_ic;
     }
+    /* what w saves starts from these parameters; a preset's timeline is played back */
+    preset_init(&ex->playps);
+    int capt = preset_capture(&ex->recp, NULL, &ex->p, NULL, ex->preset);
+    int have_timeline = r.have_preset && r.ps.ntimeline > 0;
+    if (capt == 0 && have_timeline)
+        capt = preset_capture(&ex->playps, &r.ps, &ex->p, NULL, r.ps.name);
     cli_run_free(&r);
+    if (capt != 0) {
+        cli_error("tui: out of memory");
+        preset_free(&ex->recp);
+        preset_free(&ex->playps);
+        free(ex);
+        return EXIT_FAIL;
+    }
     ex->s = sim_new(&ex->p, &ex->opt);
     if (!ex->s) {
         cli_error("tui: cannot start the simulation with these parameters or options");
@@ -560,6 +653,13 @@ int cmd_tui(int argc, char **argv)
     ex->time_mode = -1;
     relayout(ex);
     reset_run(ex);
+    if (have_timeline) {
+        ex->playing = 1;
+        ex->play_next = 0;
+        tui_msg(ex, 0, 6, "playing back %s: %zu changes to τ = %.2f (a change of yours ends it)",
+                ex->playps.name, ex->playps.ntimeline,
+                ex->playps.timeline[ex->playps.ntimeline - 1].tau);
+    }
     explorer_loop(ex, fps, bench);
     int sig = g_signal;
     restore_terminal();
@@ -578,6 +678,8 @@ int cmd_tui(int argc, char **argv)
     tui_canvas_free(&ex->cv_cap);
     tui_canvas_free(&ex->cv_time);
     sim_free(ex->s);
+    preset_free(&ex->recp);
+    preset_free(&ex->playps);
     free(ex);
     if (sig) {
         fprintf(stderr, "capsule: stopped by signal %d\n", sig);

@@ -7,6 +7,7 @@
 #ifndef CAPSULE_TUI_APP_H
 #define CAPSULE_TUI_APP_H
 
+#include "preset.h"
 #include "sim.h"
 #include "sweep.h"
 #include "tui.h"
@@ -91,6 +92,12 @@ typedef struct explorer {
     int msg_err;
     live_sweep sw;
     int sweep_live; /* sw holds data */
+    /* presets: what `w` saves (the parameters at the last reset and every change since, at
+     * the tau it was made), and a loaded preset's timeline being played back */
+    preset recp;
+    preset playps;
+    size_t play_next;
+    int playing;
 } explorer;
 
 /* Monotonic wall clock, seconds. */

@@ -832,6 +832,21 @@ static void draw_keys(explorer *ex)
     const tui_rect *r = &ex->L.keys;
     tui_ui *u = &ex->ui;
     attr_t dim = attr_of(ex, CP_DIM, 0);
+    if (u->prompt) {
+        char b[256];
+        if (u->prompt == 2)
+            snprintf(b, sizeof b, " %s exists: overwrite it? y / n", u->pname);
+        else
+            snprintf(b, sizeof b, " save preset as: %s", u->pname);
+        put(ex, r->y, r->x, r->w, A_BOLD, b);
+        int w = shown_width(ex, b);
+        if (u->prompt == 1) {
+            put(ex, r->y, r->x + w, 1, A_REVERSE, " ");
+            put(ex, r->y, r->x + w + 2, r->w - w - 2, dim,
+                "a name (your presets) or a path · ⏎ saves · Esc cancels");
+        }
+        return;
+    }
     if (u->editing) {
         int i = tui_ui_param(u);
         const param_info *e = params_info((size_t)i);
@@ -845,7 +860,7 @@ static void draw_keys(explorer *ex)
     }
     static const char *const items[] = {"↑↓ select", "←→ change", "<> step",   "⏎ type",
                                         "␣ pause",   "r reset",   "f/s speed", "1-4 plots",
-                                        "b sweep",   "e export"};
+                                        "b sweep",   "e export",  "w save"};
     const char *tail = "? help  q quit";
     char buf[512] = " ";
     int w = 1, tw = shown_width(ex, tail);

@@ -109,6 +109,8 @@ int tui_key_action(int key)
         return TA_CANCEL;
     case 'e':
         return TA_EXPORT;
+    case 'w':
+        return TA_SAVE;
     case TK_CTRL_L:
     case TK_RESIZE:
         return TA_REDRAW;
@@ -172,6 +174,7 @@ static int default_exp(double v)
 void tui_ui_init(tui_ui *u, const capsule_params *p)
 {
     memset(u, 0, sizeof *u);
+    u->last_param = -1;
     for (int g = 0; g < G_COUNT; g++) {
         int first = 1;
         for (size_t i = 0; i < params_count() && u->nrows < TUI_MAXROWS; i++) {
@@ -271,7 +274,59 @@ static int change_value(tui_ui *u, capsule_params *p, int dir)
         snprintf(u->msg, sizeof u->msg, "%s cannot be %g (out of range)", e->name, nv);
         return TE_MESSAGE;
     }
+    u->last_param = i;
+    u->last_value = nv;
     return TE_PARAMS;
+}
+
+/* Typing a preset's name (prompt 1), or answering whether to overwrite it (prompt 2). */
+static int prompt_key(tui_ui *u, int key)
+{
+    if (u->prompt == 2) {
+        u->prompt = 0;
+        if (key == 'y' || key == 'Y') {
+            u->save_force = 1;
+            return TE_SAVE | TE_REDRAW;
+        }
+        snprintf(u->msg, sizeof u->msg, "not saved: %s is kept as it was", u->pname);
+        return TE_MESSAGE | TE_REDRAW;
+    }
+    if (key == TK_ESC || key == TK_CTRL_C) {
+        u->prompt = 0;
+        return TE_REDRAW;
+    }
+    if (key == TK_BACKSPACE || key == 127 || key == 8) {
+        u->pname_fresh = 0;
+        if (u->pname_len > 0)
+            u->pname[--u->pname_len] = '\0';
+        return TE_NONE;
+    }
+    if (key == TK_ENTER || key == '\n' || key == '\r') {
+        u->prompt = 0;
+        if (u->pname_len == 0)
+            return TE_REDRAW;
+        u->save_force = 0;
+        return TE_SAVE | TE_REDRAW;
+    }
+    /* a name or a path: letters, digits and . _ - / ~ */
+    int ok = (key >= 'a' && key <= 'z') || (key >= 'A' && key <= 'Z') ||
+             (key >= '0' && key <= '9') || key == '.' || key == '_' || key == '-' || key == '/' ||
+             key == '~';
+    if (ok && u->pname_fresh) { /* typing replaces the name offered */
+        u->pname_fresh = 0;
+        u->pname_len = 0;
+        u->pname[0] = '\0';
+    }
+    if (ok && u->pname_len < TUI_EDITLEN - 1) {
+        u->pname[u->pname_len++] = (char)key;
+        u->pname[u->pname_len] = '\0';
+    }
+    return TE_NONE;
+}
+
+void tui_ui_ask_overwrite(tui_ui *u)
+{
+    u->prompt = 2;
 }
 
 static int edit_key(tui_ui *u, capsule_params *p, int key)
@@ -295,6 +350,9 @@ static int edit_key(tui_ui *u, capsule_params *p, int key)
             snprintf(u->msg, sizeof u->msg, "%s", err);
             return TE_MESSAGE | TE_REDRAW;
         }
+        u->last_param = i;
+        u->last_value =
+            params_info((size_t)i)->kind == PK_CHOICE ? params_get(p, i) : strtod(u->edit, NULL);
         return TE_PARAMS | TE_REDRAW;
     }
     if (key == TK_CTRL_C)
@@ -310,6 +368,8 @@ int tui_ui_key(tui_ui *u, capsule_params *p, int key)
 {
     if (u->editing)
         return edit_key(u, p, key);
+    if (u->prompt)
+        return prompt_key(u, key);
     int a = tui_key_action(key);
     if (u->help && a != TA_QUIT && a != TA_REDRAW && a != TA_NONE) {
         /* Any key closes the help; ? and Esc only close it. */
@@ -364,6 +424,11 @@ int tui_ui_key(tui_ui *u, capsule_params *p, int key)
         u->edit_len = (int)strlen(u->edit);
         return TE_REDRAW;
     }
+    case TA_SAVE:
+        /* offer the last name saved: Enter saves there again (and asks before overwriting) */
+        u->prompt = 1;
+        u->pname_fresh = u->pname_len > 0;
+        return TE_REDRAW;
     case TA_PAUSE:
         u->paused = !u->paused;
         return TE_PAUSE;
@@ -455,6 +520,7 @@ static const char *const help_lines[] = {
     "                for its parameter), with the average progression",
     "                below; Esc cancels / closes",
     "e               export the view as PNG (named on the status line)",
+    "w               save the run as a preset: its changes replay exactly",
     "mouse           click a parameter to select it, wheel to change it",
     "? Ctrl-L q      help (any key closes) · redraw · quit (or Ctrl-C)",
     "Poincaré points τ = nT (T = 2π/ω) in the second colour; averages over",

@@ -83,7 +83,8 @@ enum tui_action {
     TA_EXPORT,
     TA_REDRAW,
     TA_FIRST,
-    TA_LAST
+    TA_LAST,
+    TA_SAVE
 };
 
 /* The action bound to a key (TA_NONE for unbound keys). */
@@ -101,7 +102,8 @@ enum tui_effect {
     TE_REDRAW = 1 << 6, /* repaint everything (layout, plot mode, help) */
     TE_PAUSE = 1 << 7,  /* pause state toggled */
     TE_SPEED = 1 << 8,
-    TE_MESSAGE = 1 << 9 /* ui->msg has something to say */
+    TE_MESSAGE = 1 << 9, /* ui->msg has something to say */
+    TE_SAVE = 1 << 10    /* save the run as preset ui->pname (ui->save_force: overwrite) */
 };
 
 #define TUI_NSPEEDS 12
@@ -135,11 +137,22 @@ typedef struct tui_ui {
     int editing;
     char edit[TUI_EDITLEN];
     int edit_len;
+    /* the last change TE_PARAMS reports: table index and the exact value set */
+    int last_param;
+    double last_value;
+    /* saving a preset (w): 1 typing its name, 2 asking whether to overwrite */
+    int prompt;
+    char pname[TUI_EDITLEN];
+    int pname_len;
+    int pname_fresh; /* the name is the one offered: typing replaces it */
+    int save_force;
     char msg[256];
 } tui_ui;
 
 /* Initial UI state for parameters p: first parameter selected, steps from the values. */
 void tui_ui_init(tui_ui *u, const capsule_params *p);
+/* After TE_SAVE found the preset exists: ask whether to overwrite (y saves with force). */
+void tui_ui_ask_overwrite(tui_ui *u);
 /* The table index of the selected parameter. */
 int tui_ui_param(const tui_ui *u);
 /* The step of row r (10^step_exp). */

@@ -179,6 +179,72 @@ static void change_values(void **state)
     assert_true(p.omega > 0);
 }
 
+/* The change a TE_PARAMS reports, exactly as set (what the explorer records for replay). */
+static void last_change_reported(void **state)
+{
+    (void)state;
+    capsule_params p;
+    params_default(&p);
+    tui_ui u;
+    tui_ui_init(&u, &p);
+    assert_int_equal(u.last_param, -1);
+    tui_ui_key(&u, &p, '+');
+    assert_int_equal(u.last_param, params_find("rho"));
+    assert_true(u.last_value == p.rho);
+    /* a typed dimensional value is reported as typed, not read back through the conversion */
+    while (tui_ui_param(&u) != params_find("k"))
+        tui_ui_key(&u, &p, 'j');
+    tui_ui_key(&u, &p, TK_ENTER);
+    for (int k = 0; k < 20; k++)
+        tui_ui_key(&u, &p, TK_BACKSPACE);
+    for (const char *c = "0.3"; *c; c++)
+        tui_ui_key(&u, &p, *c);
+    assert_true(tui_ui_key(&u, &p, TK_ENTER) & TE_PARAMS);
+    assert_int_equal(u.last_param, params_find("k"));
+    assert_true(u.last_value == 0.3);
+}
+
+/* w: a name prompt; Enter asks to save; the name offered next time is replaced by typing;
+ * the overwrite question saves with force only on y; Esc cancels. */
+static void save_prompt(void **state)
+{
+    (void)state;
+    capsule_params p, q;
+    params_default(&p);
+    q = p;
+    tui_ui u;
+    tui_ui_init(&u, &p);
+    assert_int_equal(tui_ui_key(&u, &p, 'w') & TE_SAVE, 0);
+    assert_int_equal(u.prompt, 1);
+    /* letters are the name, not commands: q does not quit, + changes nothing */
+    for (const char *c = "q+run-1"; *c; c++)
+        assert_int_equal(tui_ui_key(&u, &p, *c) & (TE_QUIT | TE_PARAMS), 0);
+    assert_string_equal(u.pname, "qrun-1");
+    assert_memory_equal(&p, &q, sizeof p);
+    int fx = tui_ui_key(&u, &p, TK_ENTER);
+    assert_true(fx & TE_SAVE);
+    assert_int_equal(u.save_force, 0);
+    assert_int_equal(u.prompt, 0);
+    /* the file exists: the explorer asks; n does not save, y saves with force */
+    tui_ui_ask_overwrite(&u);
+    fx = tui_ui_key(&u, &p, 'n');
+    assert_false(fx & TE_SAVE);
+    assert_true(fx & TE_MESSAGE);
+    tui_ui_ask_overwrite(&u);
+    fx = tui_ui_key(&u, &p, 'y');
+    assert_true(fx & TE_SAVE);
+    assert_int_equal(u.save_force, 1);
+    /* next time the last name is offered: Enter keeps it, typing replaces it */
+    tui_ui_key(&u, &p, 'w');
+    assert_string_equal(u.pname, "qrun-1");
+    tui_ui_key(&u, &p, 'x');
+    assert_string_equal(u.pname, "x");
+    assert_false(tui_ui_key(&u, &p, TK_ESC) & TE_SAVE);
+    assert_int_equal(u.prompt, 0);
+    /* and with the prompt closed the keys are commands again */
+    assert_true(tui_ui_key(&u, &p, 'q') & TE_QUIT);
+}
+
 static void type_value(void **state)
 {
     (void)state;
@@ -600,6 +666,8 @@ int main(void)
         cmocka_unit_test(panel_rows),
         cmocka_unit_test(change_values),
         cmocka_unit_test(type_value),
+        cmocka_unit_test(last_change_reported),
+        cmocka_unit_test(save_prompt),
         cmocka_unit_test(modes_and_speed),
         cmocka_unit_test(mouse),
         cmocka_unit_test(canvas),

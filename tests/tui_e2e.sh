@@ -3,7 +3,8 @@
 # fixed size, send keys, read the screen with capture-pane. Checks that a parameter changes
 # (keys and a typed value), the clock on the title line moves on, ? shows the help, q gives the
 # shell back, SIGTERM restores the terminal, a small terminal gets a message instead of the
-# layout, and that without a terminal the command fails with a message.
+# layout, and that without a terminal the command fails with a message; w saves the run as a
+# preset that replays bit for bit and plays back on screen.
 set -u
 CAPSULE=${CAPSULE:-build/capsule}
 case "$CAPSULE" in /*) ;; *) CAPSULE="$(pwd)/$CAPSULE" ;; esac
@@ -159,6 +160,47 @@ else
     screen | tail -4
 fi
 
+# 5d. w saves the run as a preset (the changes made above are its timeline), a replay
+# off-screen reaches the recorded final state bit for bit, and an existing file is never
+# replaced without a y
+$T send-keys -t e2e w
+sleep 0.3
+$T send-keys -t e2e "$TMPD/rec.ini" Enter
+if wait_for "saved $TMPD/rec.ini" 3 && [ -f "$TMPD/rec.ini" ] &&
+    grep -q "^change = .* rho 0.75" "$TMPD/rec.ini"; then
+    ok "w saved $(grep -c '^change' "$TMPD/rec.ini") recorded changes"
+else
+    fail "w: not saved"
+    screen | tail -4
+fi
+rs=$("$CAPSULE" replay "$TMPD/rec.ini" --json 2>&1 | sed -n 's/.*"recorded_state": "\([a-z]*\)".*/\1/p')
+if [ "$rs" = "match" ]; then ok "capsule replay reaches the recorded state bit for bit"; else
+    fail "replay of the recording: recorded_state '$rs'"
+fi
+sum1=$(cksum <"$TMPD/rec.ini")
+$T send-keys -t e2e w
+sleep 0.3
+$T send-keys -t e2e Enter
+if wait_for "exists: overwrite it" 3; then ok "saving again asks before overwriting"; else
+    fail "no overwrite question"
+fi
+$T send-keys -t e2e n
+if wait_for "not saved" 3 && [ "$(cksum <"$TMPD/rec.ini")" = "$sum1" ]; then
+    ok "n keeps the file as it was"
+else
+    fail "n: file changed or no message"
+fi
+$T send-keys -t e2e w
+sleep 0.3
+$T send-keys -t e2e Enter
+wait_for "exists: overwrite it" 3
+$T send-keys -t e2e y
+if wait_for "saved $TMPD/rec.ini" 3 && [ "$(cksum <"$TMPD/rec.ini")" != "$sum1" ]; then
+    ok "y overwrites"
+else
+    fail "y did not overwrite"
+fi
+
 # 6. q gives the shell back
 $T send-keys -t e2e q
 sleep 1
@@ -213,6 +255,18 @@ if [ -n "$want" ] && [ -n "$got" ] && awk "BEGIN{d = $got - 100 * $want; exit !(
     ok "PS3 status: stuck $got% (capsule run: $want), period-1"
 else
     fail "PS3 status '$line' against capsule run stuck fraction '$want'"
+fi
+$T send-keys -t e2e q
+sleep 1
+
+# 10. a recorded preset plays back on screen
+$T send-keys -t e2e "clear; $CAPSULE tui --preset $TMPD/rec.ini --speed max; echo exit=\$?" Enter
+if wait_for "playing back\|playback [0-9]" 5; then ok "the recording plays back on screen"; else
+    fail "no playback on screen"
+    screen | tail -4
+fi
+if wait_for "ρ  *0.7500" 10; then ok "playback applied the recorded rho = 0.75"; else
+    fail "playback: rho not 0.75"
 fi
 $T send-keys -t e2e q
 
