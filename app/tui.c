@@ -92,8 +92,14 @@ static void stopped(explorer *ex, int st)
     ex->status = st;
     ex->status_tau = sim_status_tau(ex->s);
     ex->ui.paused = 1;
-    tui_msg(ex, 1, 0, "stopped at τ = %.4f: %s · change a parameter, then space; r resets",
-            ex->status_tau, cap_status_str(st));
+    /* the reason first and short, so it fits 80 columns */
+    const char *why = st == CAP_LIFTOFF     ? "lift-off (N <= 0)"
+                      : st == CAP_DELTA     ? "slip determinant Delta <= 0"
+                      : st == CAP_NONFINITE ? "diverged (non-finite state)"
+                      : st == CAP_STEPSIZE  ? "step size underflow"
+                                            : cap_status_str(st);
+    tui_msg(ex, 1, 0, "stopped at τ = %.2f: %s · change a value, then space · r resets",
+            ex->status_tau, why);
 }
 
 static void reset_run(explorer *ex)
