@@ -85,8 +85,9 @@ static void param_axis_text(int k, char *buf, size_t len)
 #define L_X      "X = x/l"
 #define L_DX     "X′ = dX/dτ"
 
-static void figure_caption(const capsule_params *p, const run_config *rc, int skip, char *buf,
-                           size_t len)
+/* The caption line: every parameter but skip and skip2 (the ones a figure varies; -1: none). */
+static void figure_caption2(const capsule_params *p, const run_config *rc, int skip, int skip2,
+                            char *buf, size_t len)
 {
     char nu[64], mu[64];
     if (p->nu_p == p->nu_m)
@@ -100,13 +101,14 @@ static void figure_caption(const capsule_params *p, const run_config *rc, int sk
     int ki = params_find("rho"), kn = params_find("nu"), kh = params_find("h"),
         ko = params_find("omega");
     char rho[32] = "", h[32] = "", om[32] = "";
-    if (skip != ki)
+    if (skip != ki && skip2 != ki)
         snprintf(rho, sizeof rho, "ρ = %g, ", p->rho);
-    if (skip == kn || skip == params_find("nu_p") || skip == params_find("nu_m"))
+    if (skip == kn || skip == params_find("nu_p") || skip == params_find("nu_m") || skip2 == kn ||
+        skip2 == params_find("nu_p") || skip2 == params_find("nu_m"))
         nu[0] = 0;
-    if (skip != kh)
+    if (skip != kh && skip2 != kh)
         snprintf(h, sizeof h, "h = %g, ", p->h);
-    if (skip != ko)
+    if (skip != ko && skip2 != ko)
         snprintf(om, sizeof om, "ω = %g, ", p->omega);
     snprintf(
         buf, len,
@@ -116,6 +118,12 @@ static void figure_caption(const capsule_params *p, const run_config *rc, int sk
         p->dX0, rc->opt.method ? rc->opt.method->name : "dopri5",
         p->friction == FRICTION_SIGN ? " (Sign mode)" : "", rc->opt.tol, rc->transient,
         rc->periods);
+}
+
+static void figure_caption(const capsule_params *p, const run_config *rc, int skip, char *buf,
+                           size_t len)
+{
+    figure_caption2(p, rc, skip, -1, buf, len);
 }
 
 static void set_caption(fig *g, plot_figure *f, int skip)
@@ -1107,7 +1115,7 @@ static int fig_surface(fig *g, plot_figure **out)
     char xl[96], yl[96], cap[512], cap2[700], title[200], err[512];
     param_axis_text(c.x.param, xl, sizeof xl);
     param_axis_text(c.y.param, yl, sizeof yl);
-    figure_caption(&g->r.p, &g->r.rc, -1, cap, sizeof cap);
+    figure_caption2(&g->r.p, &g->r.rc, c.x.param, c.y.param, cap, sizeof cap);
     snprintf(cap2, sizeof cap2, "%s; grid %d x %d%s", cap, m.nx, m.ny,
              failed ? " (grey: runs that stopped)" : "");
     snprintf(title, sizeof title, "average progression over %s and %s, fresh start at each point",

@@ -237,6 +237,10 @@ static void axes_labels(cairo_t *cr, const gl3d_scene *sc, const axes3d *a, doub
     gl3d_project(sc, c3, &cs[0], &cs[1], NULL);
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_set_line_width(cr, fmax(1, fs / 16));
+    /* tick labels drawn so far: where two axes meet at a corner, a label that would overlap
+     * one already drawn is left out */
+    double boxes[64][4];
+    int nbox = 0;
     for (int k = 0; k < 3; k++) {
         int b = (k + 1) % 3, c = (k + 2) % 3;
         double best[3] = {0, 0, 0}, bs0[2] = {0, 0}, bs1[2] = {0, 0}, score = -HUGE_VAL;
@@ -287,7 +291,18 @@ static void axes_labels(cairo_t *cr, const gl3d_scene *sc, const axes3d *a, doub
             double tw = plot_text_width(cr, lab, fs), th = 0.72 * fs;
             double ext = fabs(o[0]) * tw / 2 + fabs(o[1]) * th / 2;
             double r = tick + gap + ext;
-            plot_text_draw(cr, lab, fs, sx + r * o[0], sy + r * o[1] + 0.36 * fs, 0.5);
+            double cx = sx + r * o[0], cy = sy + r * o[1], pad = 0.15 * fs;
+            double bx[4] = {cx - tw / 2 - pad, cy - th / 2 - pad, cx + tw / 2 + pad,
+                            cy + th / 2 + pad};
+            int clash = 0;
+            for (int j = 0; j < nbox && !clash; j++)
+                clash = bx[0] < boxes[j][2] && boxes[j][0] < bx[2] && bx[1] < boxes[j][3] &&
+                        boxes[j][1] < bx[3];
+            if (clash)
+                continue;
+            if (nbox < 64)
+                memcpy(boxes[nbox++], bx, sizeof bx);
+            plot_text_draw(cr, lab, fs, cx, cy + 0.36 * fs, 0.5);
             far = fmax(far, r + ext);
         }
         double ang = k == 2 ? -M_PI / 2 : atan2(d[1], d[0]);
