@@ -409,8 +409,8 @@ static int explorer_loop(explorer *ex, double fps_target, double bench_secs)
                 /* Do not build up a debt the machine cannot pay back. */
                 if (ex->goal - tau > f * wn * 0.25)
                     ex->goal = tau + f * wn * 0.25;
-                if (ex->goal < tau)
-                    ex->goal = tau;
+                /* the run may be up to a quantum ahead of the goal (it stops on its grid):
+                 * the goal catches up by itself, so it is not moved up to the run */
             } else {
                 ex->goal = HUGE_VAL;
             }

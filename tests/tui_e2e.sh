@@ -54,6 +54,13 @@ rm -f /tmp/e2e-notty.$$
 b=$("$CAPSULE" tui --bench 1 2>&1 | tail -1)
 fps=$(echo "$b" | sed -n 's/.*: \([0-9.]*\) fps.*/\1/p')
 if [ -n "$fps" ] && awk "BEGIN{exit !($fps >= 30)}"; then ok "bench: $b"; else fail "bench: '$b'"; fi
+# ... and 1x is real time: tau advances at omega_n per second (within 10 %)
+simx=$(echo "$b" | sed -n 's/.*simulated \([0-9.]*\)x.*/\1/p')
+if [ -n "$simx" ] && awk "BEGIN{exit !($simx > 0.9 && $simx < 1.1)}"; then
+    ok "1x runs at real time (${simx}x)"
+else
+    fail "1x is not real time: '$b'"
+fi
 
 $T new-session -d -s e2e -x 100 -y 30 "env -i PATH=\"$PATH\" HOME=\"$HOME\" TERM=tmux-256color LANG=C.UTF-8 PS1='$PROMPT' sh"
 wait_for "e2e-ready" 5 || fail "shell prompt did not appear"
