@@ -4,6 +4,7 @@
  * result is bit-identical whatever the thread count.
  */
 #include "map.h"
+#include "pool.h"
 #include "status.h"
 #include "sweep.h"
 
@@ -94,15 +95,7 @@ int map_run(const capsule_params *base, const map_config *c, map_result *out, ma
     int nt = c->threads;
     if ((size_t)nt > total)
         nt = (int)total;
-    thrd_t *th = calloc((size_t)nt, sizeof *th);
-    int started = 0;
-    for (int t = 1; th && t < nt; t++, started++)
-        if (thrd_create(&th[t], worker, &j) != thrd_success)
-            break;
-    worker(&j);
-    for (int t = 1; t <= started; t++)
-        thrd_join(th[t], NULL);
-    free(th);
+    pool_run(nt, worker, &j);
     mtx_destroy(&j.lock);
     return atomic_load(&j.cancel) ? CAP_CANCELLED : CAP_OK;
 }

@@ -6,6 +6,7 @@
  * result is bit-identical whatever the thread count. C11 threads keep core free of POSIX.
  */
 #include "sweep.h"
+#include "pool.h"
 #include "status.h"
 
 #include <math.h>
@@ -137,15 +138,7 @@ int sweep_run(const capsule_params *base, const sweep_config *c, sweep_result *o
         int nt = c->threads;
         if ((size_t)nt > total)
             nt = (int)total;
-        thrd_t *th = calloc((size_t)nt, sizeof *th);
-        int started = 0;
-        for (int t = 1; th && t < nt; t++, started++)
-            if (thrd_create(&th[t], fresh_worker, &j) != thrd_success)
-                break;
-        fresh_worker(&j);
-        for (int t = 1; t <= started; t++)
-            thrd_join(th[t], NULL);
-        free(th);
+        pool_run(nt, fresh_worker, &j);
     } else {
         chain up = {&j, 0, (c->direction & SWEEP_UP) ? n : 0};
         chain down = {&j, up.count, (c->direction & SWEEP_DOWN) ? n : 0};
