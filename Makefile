@@ -21,8 +21,13 @@ APP_LIBS      = $(shell pkg-config --libs $(PKGS_APP) 2>/dev/null)
 CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS   = $(shell pkg-config --libs cmocka 2>/dev/null)
 
-# The 3D figures need OSMesa: without it, stop here with the package to install.
+# Before anything is parsed further: the dependency check (scripts/deps.sh installs what is
+# missing with apt-get as root, else prints the command). The 3D figures need OSMesa: without
+# it, stop here with the package to install.
 ifeq ($(filter clean deps,$(MAKECMDGOALS)),)
+ifneq ($(shell scripts/deps.sh 1>&2 && echo yes),yes)
+$(error build dependencies are missing (see the deps: line above; as root, make deps installs them))
+endif
 ifneq ($(shell pkg-config --exists osmesa 2>/dev/null && echo yes),yes)
 $(error OSMesa (pkg-config osmesa) not found: install libosmesa6-dev (sudo apt-get install libosmesa6-dev, or make deps))
 endif

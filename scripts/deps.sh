@@ -4,7 +4,16 @@
 # Usage: scripts/deps.sh [extra-debian-package ...]
 set -u
 need=""
-check_pc() { pkg-config --exists "$1" 2>/dev/null || need="$need $2"; }
+unseen=""
+# check_pc MODULE PACKAGE: the module must be visible to pkg-config
+check_pc() {
+    pkg-config --exists "$1" 2>/dev/null && return
+    if dpkg -s "$2" >/dev/null 2>&1; then
+        unseen="$unseen $2"   # installed, yet pkg-config does not see it
+    else
+        need="$need $2"
+    fi
+}
 command -v pkg-config >/dev/null 2>&1 || need="$need pkg-config"
 if command -v pkg-config >/dev/null 2>&1; then
     check_pc ncursesw libncurses-dev
@@ -20,15 +29,22 @@ command -v tmux >/dev/null 2>&1 || need="$need tmux"
 for p in "$@"; do
     dpkg -s "$p" >/dev/null 2>&1 || need="$need $p"
 done
-[ -z "$need" ] && exit 0
-if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
-    echo "deps: installing$need" >&2
-    export DEBIAN_FRONTEND=noninteractive
-    apt-get update -qq >/dev/null && apt-get install -y -qq $need >/dev/null || {
-        echo "deps: apt-get install failed; run: sudo apt-get install$need" >&2
-        exit 1
-    }
-    exit 0
+status=0
+if [ -n "$need" ]; then
+    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+        echo "deps: installing$need" >&2
+        export DEBIAN_FRONTEND=noninteractive
+        if ! { apt-get update -qq >/dev/null && apt-get install -y -qq $need >/dev/null; }; then
+            echo "deps: apt-get install failed; run: sudo apt-get install$need" >&2
+            status=1
+        fi
+    else
+        echo "deps: missing packages; run: sudo apt-get install$need" >&2
+        status=1
+    fi
 fi
-echo "deps: missing packages; run: sudo apt-get install$need" >&2
-exit 1
+if [ -n "$unseen" ]; then
+    echo "deps: installed but not found by pkg-config (check PKG_CONFIG_PATH):$unseen" >&2
+    status=1
+fi
+exit $status
