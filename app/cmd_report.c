@@ -37,7 +37,8 @@ static const entry entries[] = {
      "theta-theta' with the transient in grey and the steady orbit in blue, Poincare points "
      "(tau = nT) in vermilion. The X-X' panel shows only the 10 recorded steady periods: with "
      "the 100 transient periods it is a solid block, because X drifts forward."},
-    {"fig03-bifurcation-rho.png", "Fig. 3", "bifurcation --preset table2-ps1",
+    {"fig03-bifurcation-rho.png", "Fig. 3",
+     "bifurcation --preset table2-ps1 --param rho --from 0.05 --to 1.5 --steps 146",
      "Table 2 PS1, rho swept 0.05..1.5 in 146 values, fresh initial state for each value, "
      "100 + 100 periods",
      "Computed with exact stick-slip events and an adaptive integrator instead of the paper's "
@@ -65,7 +66,8 @@ static const entry entries[] = {
     {"fig07-displacement-rho-low.png", "Fig. 7",
      "displacement --preset table2-ps1 --param rho --values 0.5,0.7 --transient 0 --periods 40",
      "Table 2 PS1 at rho = 0.5, 0.7", "As Fig. 6, for the low stiffnesses."},
-    {"fig08-bifurcation-nu.png", "Fig. 8", "bifurcation --preset table2-ps2",
+    {"fig08-bifurcation-nu.png", "Fig. 8",
+     "bifurcation --preset table2-ps2 --param nu --from 0.01 --to 5.1 --steps 510",
      "Table 2 PS2, nu swept 0.01..5.1 in 510 values, fresh, 100 + 100 periods",
      "Same method differences as Fig. 3. The paper's maximum of progression is at nu = 1.3."},
     {"fig09-phase-nu.png", "Fig. 9",
@@ -119,11 +121,29 @@ static const entry entries[] = {
 
 static void help(FILE *f)
 {
-    fputs("usage: capsule report [-o DIR]\n"
+    fputs("usage: capsule report [-o DIR] [--preset NAME|FILE] [--set NAME=VALUE ...]\n"
           "Write the figures that reproduce the paper's Figs. 2-14 into DIR\n"
           "(default: report), with report.md listing each figure, its parameters, the command\n"
-          "that makes it alone and how it differs from the paper's figure.\n",
+          "that makes it alone and how it differs from the paper's figure.\n"
+          "  --preset NAME|FILE   make every figure from this preset instead of the paper's\n"
+          "                       parameter sets (the values a figure varies stay as listed)\n"
+          "  --set NAME=VALUE     applied on top, to every figure (repeatable)\n",
           f);
+}
+
+/* The figure's arguments with the user's preset in place of the paper's and the --set list
+ * appended: what the report runs and what its index shows. */
+static void command_of(const char *args, const char *preset, const char *sets, char *buf,
+                       size_t len)
+{
+    const char *p = preset ? strstr(args, "--preset ") : NULL;
+    if (p) {
+        const char *end = strchr(p + 9, ' ');
+        snprintf(buf, len, "%.*s--preset %s%s%s", (int)(p - args), args, preset, end ? end : "",
+                 sets);
+    } else {
+        snprintf(buf, len, "%s%s", args, sets);
+    }
 }
 
 /* Split args into argv (modifies buf). */
@@ -138,7 +158,8 @@ static int split(char *buf, char **argv, int max)
 
 int cmd_report(int argc, char **argv)
 {
-    const char *dir = "report";
+    const char *dir = "report", *user_preset = NULL;
+    char sets[1024] = "";
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
             help(stdout);
@@ -146,6 +167,49 @@ int cmd_report(int argc, char **argv)
         } else if (!strcmp(argv[i], "-o") || !strcmp(argv[i], "--output")) {
             if (!(dir = cli_value(argc, argv, &i)))
                 return EXIT_USAGE;
+        } else if (!strcmp(argv[i], "--preset")) {
+            if (!(user_preset = cli_value(argc, argv, &i)))
+                return EXIT_USAGE;
+            /* check it now: a bad preset is one error, not one per figure */
+            preset ps;
+            char err[600];
+            preset_init(&ps);
+            int e = preset_load(user_preset, &ps, err, sizeof err);
+            preset_free(&ps);
+            if (e != 0) {
+                cli_error("--preset %s: %s", user_preset, err);
+                return EXIT_USAGE;
+            }
+            if (strchr(user_preset, ' ')) {
+                cli_error("--preset '%s': a name or path with a space cannot be passed on",
+                          user_preset);
+                return EXIT_USAGE;
+            }
+        } else if (!strcmp(argv[i], "--set")) {
+            const char *v = cli_value(argc, argv, &i);
+            if (!v)
+                return EXIT_USAGE;
+            capsule_params q;
+            params_default(&q);
+            char err[256], name[64];
+            const char *eq = strchr(v, '=');
+            size_t nl = eq ? (size_t)(eq - v) : 0;
+            if (!eq || nl == 0 || nl >= sizeof name || strchr(v, ' ')) {
+                cli_error("--set: '%s' is not of the form name=value", v);
+                return EXIT_USAGE;
+            }
+            memcpy(name, v, nl);
+            name[nl] = '\0';
+            if (params_set_text(&q, name, eq + 1, err, sizeof err) != 0) {
+                cli_error("--set: %s", err);
+                return EXIT_USAGE;
+            }
+            if (strlen(sets) + strlen(v) + 8 >= sizeof sets) {
+                cli_error("--set: too many assignments");
+                return EXIT_USAGE;
+            }
+            strcat(sets, " --set ");
+            strcat(sets, v);
         } else {
             cli_error("report: unknown option '%s' (try capsule report --help)", argv[i]);
             return EXIT_USAGE;
@@ -167,9 +231,10 @@ int cmd_report(int argc, char **argv)
     clock_gettime(CLOCK_MONOTONIC, &t0);
     int ok[sizeof entries / sizeof entries[0]];
     for (size_t k = 0; k < n; k++) {
-        char buf[1024], out[4200];
+        char buf[2100], cmd[2048], out[4200];
         char *av[64];
-        snprintf(buf, sizeof buf, "figure %s", entries[k].args);
+        command_of(entries[k].args, user_preset, sets, cmd, sizeof cmd);
+        snprintf(buf, sizeof buf, "figure %s", cmd);
         int ac = split(buf, av, 60);
         snprintf(out, sizeof out, "%s/%s", dir, entries[k].file);
         av[ac++] = "-o";
@@ -212,8 +277,15 @@ int cmd_report(int argc, char **argv)
             fprintf(f, "![%s](%s)\n\n", e->paper, e->file);
         else
             fputs("**This figure failed; run its command to see why.**\n\n", f);
-        fprintf(f, "- Parameters: %s\n", e->params);
-        fprintf(f, "- Command: `capsule figure %s -o %s`\n", e->args, e->file);
+        char cmd[2048];
+        command_of(e->args, user_preset, sets, cmd, sizeof cmd);
+        if (user_preset || sets[0])
+            fprintf(f, "- Parameters: from %s%s%s, in place of the paper's: %s\n",
+                    user_preset ? "preset " : "the paper's sets", user_preset ? user_preset : "",
+                    sets, e->params);
+        else
+            fprintf(f, "- Parameters: %s\n", e->params);
+        fprintf(f, "- Command: `capsule figure %s -o %s`\n", cmd, e->file);
         fprintf(f, "- Compared with the paper: %s\n\n", e->notes);
     }
     if (atomic_commit(&af) != 0) {
