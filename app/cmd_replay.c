@@ -29,7 +29,7 @@ static void help(FILE *f)
           "  --csv FILE           write the trajectory (tau, states, phase, forces)\n"
           "  --record-transient   the CSV starts at tau = 0 instead of the recorded window\n"
           "  --json               print the summary as JSON\n"
-          "  --figure time|phase -o FILE  draw the replay: theta and X against tau, or the\n"
+          "  --figure time|phase -o FILE  draw the whole replay: theta and X against tau, or the\n"
           "                       phase portrait (theta, theta'), a line at each change\n"
           "  --change TAU NAME=VALUE  add a change to the timeline (repeatable)\n"
           "  --save-preset FILE   save the preset with its timeline and end (a bare NAME goes\n"
@@ -123,11 +123,12 @@ static int draw(const char *kind, const char *path, const preset *ps, size_t app
         c[i] = time ? t->s[i].y[2] : t->s[i].y[1];
     }
     plot_style line = plot_style_series(0), mark = plot_style_line(0x888888, 1.0);
+    line.marker = PLOT_MARK_NONE; /* one curve: no second cue needed */
     plot_panel *p0 = plot_get_panel(f, 0);
     if (time) {
         plot_panel *p1 = plot_get_panel(f, 1);
-        plot_labels(p0, "τ", "θ (rad)");
-        plot_labels(p1, "τ", "X = x/l");
+        plot_labels(p0, "τ = ω_{n} t", "θ (rad)");
+        plot_labels(p1, "τ = ω_{n} t", "X = x/l");
         plot_line(p0, a, b, t->n, &line, NULL);
         plot_line(p1, a, c, t->n, &line, NULL);
         for (size_t k = 0; k < applied; k++)
@@ -136,11 +137,12 @@ static int draw(const char *kind, const char *path, const preset *ps, size_t app
                 plot_vline(p1, ps->timeline[k].tau, &mark, NULL);
             }
     } else {
-        plot_labels(p0, "θ (rad)", "θ′");
+        plot_labels(p0, "θ (rad)", "θ′ (rad per unit τ)");
         plot_line(p0, b, c, t->n, &line, NULL);
     }
     char cap[300], err[300];
-    snprintf(cap, sizeof cap, "capsule replay %s: %zu timeline changes applied", ps->name, applied);
+    snprintf(cap, sizeof cap, "capsule replay %s: %zu timeline changes applied%s", ps->name,
+             applied, time && applied ? " (grey lines)" : "");
     plot_caption(f, cap);
     if (plot_save(f, path, err, sizeof err) != 0)
         cli_error("--figure: %s", err);
@@ -311,7 +313,7 @@ int cmd_replay(int argc, char **argv)
     if (csv || figure) {
         w.traj = &t;
         w.dts = T / (r.rc.samples > 0 ? r.rc.samples : 100);
-        w.next_sample = record_transient ? 0.0 : w.tau_w;
+        w.next_sample = record_transient || figure ? 0.0 : w.tau_w; /* a figure: the whole replay */
     }
     s = sim_new(&r.p, &r.rc.opt);
     if (!s) {
