@@ -152,6 +152,27 @@ static void dop853_agrees_with_dopri5(void **state)
     }
 }
 
+/* The default method and tolerance give avg_progression to 8 significant digits: within
+ * 5e-9 relative of the tol-1e-13 value both dop853 and dopri5 agree on. */
+static void default_accuracy_8_digits(void **state)
+{
+    (void)state;
+    capsule_params p;
+    sim_options o;
+    sim_options_default(&o);
+    for (int k = 0; k < 2; k++) {
+        if (k == 0)
+            params_default(&p);
+        else
+            table2_ps2(&p, 1.3);
+        double def = avg_progression(&p, o.method, o.tol);
+        double ref = avg_progression(&p, &stepper_dop853, 1e-13);
+        print_message("default %s tol %g: %.12g, reference %.12g, rel %.2g\n", o.method->name,
+                      o.tol, def, ref, fabs(def - ref) / fabs(ref));
+        assert_true(fabs(def - ref) <= 5e-9 * fabs(ref));
+    }
+}
+
 /* model_rhs (the hot path) and model_eval_phase (forces) must give the same accelerations. */
 static void rhs_matches_force_evaluation(void **state)
 {
@@ -210,9 +231,9 @@ static void unchanged_by_optimisation(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(dop853_fixed_step_order_8), cmocka_unit_test(dop853_dense_output_order),
-        cmocka_unit_test(dop853_agrees_with_dopri5), cmocka_unit_test(rhs_matches_force_evaluation),
-        cmocka_unit_test(unchanged_by_optimisation),
+        cmocka_unit_test(dop853_fixed_step_order_8),    cmocka_unit_test(dop853_dense_output_order),
+        cmocka_unit_test(dop853_agrees_with_dopri5),    cmocka_unit_test(default_accuracy_8_digits),
+        cmocka_unit_test(rhs_matches_force_evaluation), cmocka_unit_test(unchanged_by_optimisation),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
