@@ -649,20 +649,29 @@ static int fig_portrait(fig *g, plot_figure **out)
     return 0;
 }
 
+/* Run the figure's sweep (as capsule sweep does) and, with --data, write it as capsule sweep
+ * --csv does. Returns 0, or -1 with the error printed and res freed. */
+static int figure_sweep(fig *g, const char *kind, sweep_result *res)
+{
+    int st = cli_sweep_run(&g->r, res);
+    if (st != CAP_OK) {
+        cli_error("figure %s: the sweep failed: %s", kind, cap_status_str(st));
+        sweep_result_free(res);
+        return -1;
+    }
+    if (g->data && cli_write_sweep_csv(g->data, &g->r, res)) {
+        sweep_result_free(res);
+        return -1;
+    }
+    return 0;
+}
+
 /* Poincare theta and average progression against the swept parameter (Figs. 3, 8). */
 static int fig_bifurcation(fig *g, plot_figure **out)
 {
     sweep_result res;
-    int st = cli_sweep_run(&g->r, &res);
-    if (st != CAP_OK) {
-        cli_error("figure bifurcation: the sweep failed: %s", cap_status_str(st));
-        sweep_result_free(&res);
+    if (figure_sweep(g, "bifurcation", &res))
         return EXIT_FAIL;
-    }
-    if (g->data && cli_write_sweep_csv(g->data, &g->r, &res)) {
-        sweep_result_free(&res);
-        return EXIT_FAIL;
-    }
     plot_figure *f = plot_new(g->w, g->h, 2, 1);
     if (!f) {
         sweep_result_free(&res);
@@ -835,16 +844,8 @@ static int fig_response(fig *g, plot_figure **out)
     }
     int isom = g->r.sw.param == kom;
     sweep_result res;
-    int st = cli_sweep_run(&g->r, &res);
-    if (st != CAP_OK) {
-        cli_error("figure response: the sweep failed: %s", cap_status_str(st));
-        sweep_result_free(&res);
+    if (figure_sweep(g, "response", &res))
         return EXIT_FAIL;
-    }
-    if (g->data && cli_write_sweep_csv(g->data, &g->r, &res)) {
-        sweep_result_free(&res);
-        return EXIT_FAIL;
-    }
     plot_figure *f = plot_new(g->w, g->h, 1, 1);
     if (!f) {
         sweep_result_free(&res);
