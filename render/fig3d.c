@@ -357,6 +357,27 @@ static void draw_title(cairo_t *cr, const char *t, double x, double y, double ma
 
 /* ---- phase3d ---- */
 
+/* Render the scene and open the output file with the 3D image painted on it, ready for the
+ * labels. Returns 0, or -1 with err set (nothing left open). */
+static int open_rendered(gl3d_scene *sc, const char *path, int W, int H, out_file *of, char *err,
+                         size_t errlen)
+{
+    char gerr[256];
+    cairo_surface_t *img = NULL;
+    if (gl3d_render(sc, &img, gerr, sizeof gerr) != GL3D_OK) {
+        set_err(err, errlen, "%s: %s", path, gerr);
+        return -1;
+    }
+    if (out_open(of, path, W, H, err, errlen)) {
+        cairo_surface_destroy(img);
+        return -1;
+    }
+    cairo_set_source_surface(of->cr, img, 0, 0);
+    cairo_paint(of->cr);
+    cairo_surface_destroy(img);
+    return 0;
+}
+
 int fig3d_phase(const fig3d_phase_spec *s, const char *path, char *err, size_t errlen)
 {
     if (!s || s->npanels < 1 || s->npanels > 8) {
@@ -645,29 +666,17 @@ int fig3d_surface(const fig3d_surface_spec *s, const char *path, char *err, size
     }
     free(xyz);
     free(rgb);
-    cairo_surface_t *img = NULL;
-    if (ok && gl3d_render(sc, &img, gerr, sizeof gerr) != GL3D_OK) {
-        set_err(err, errlen, "%s: %s", path, gerr);
-        ok = 0;
-    }
     out_file of;
-    if (ok && out_open(&of, path, W, H, err, errlen))
-        ok = 0;
-    if (!ok) {
-        if (img)
-            cairo_surface_destroy(img);
+    if (!ok || open_rendered(sc, path, W, H, &of, err, errlen)) {
         gl3d_free(sc);
         return -1;
     }
     cairo_t *cr = of.cr;
-    cairo_set_source_surface(cr, img, 0, 0);
-    cairo_paint(cr);
     axes_labels(cr, sc, &A, fs, ts, iw, ih);
     draw_title(cr, s->title, W / 2.0, 1.3 * ts, W - 2 * ts, ts);
     colour_bar(cr, &m, s->zlabel, iw + 0.5 * fs, top + 0.5 * ts, 1.4 * fs,
                ih - top - mb * 0.6 - 0.5 * ts, fs, ts);
     draw_caption(cr, s->caption, W, H, u);
-    cairo_surface_destroy(img);
     gl3d_free(sc);
     return out_close(&of, 1, err, errlen);
 }
@@ -757,22 +766,12 @@ int fig3d_mechanism(const fig3d_mech_spec *s, const char *path, char *err, size_
     gl3d_cylinder(sc, piv, ball, 0.022);
     gl3d_color(sc, 0xD55E00, 1);
     gl3d_sphere(sc, ball, 0.11);
-    cairo_surface_t *img = NULL;
-    int ok = gl3d_render(sc, &img, gerr, sizeof gerr) == GL3D_OK;
-    if (!ok)
-        set_err(err, errlen, "%s: %s", path, gerr);
     out_file of;
-    if (ok && out_open(&of, path, W, H, err, errlen))
-        ok = 0;
-    if (!ok) {
-        if (img)
-            cairo_surface_destroy(img);
+    if (open_rendered(sc, path, W, H, &of, err, errlen)) {
         gl3d_free(sc);
         return -1;
     }
     cairo_t *cr = of.cr;
-    cairo_set_source_surface(cr, img, 0, 0);
-    cairo_paint(cr);
     /* scale numbers at every l on the front edge of the ground, its name at the right */
     plot_text_font(cr, 0);
     cairo_set_source_rgb(cr, 0, 0, 0);
@@ -793,7 +792,6 @@ int fig3d_mechanism(const fig3d_mech_spec *s, const char *path, char *err, size_
     plot_text_draw(cr, name, fs, W - 0.6 * fs, fmin(fmax(y, 0) + 1.1 * fs, ih - 0.3 * fs), 1);
     draw_title(cr, s->title, W / 2.0, 1.3 * ts, W - 2 * ts, ts);
     draw_caption(cr, s->caption, W, H, u);
-    cairo_surface_destroy(img);
     gl3d_free(sc);
     return out_close(&of, 1, err, errlen);
 }
