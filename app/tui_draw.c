@@ -858,21 +858,8 @@ static void draw_keys(explorer *ex)
         put(ex, r->y, r->x + w + 2, r->w - w - 2, dim, "type a value · ⏎ sets · Esc cancels");
         return;
     }
-    static const char *const items[] = {"↑↓ select", "←→ change", "<> step",   "⏎ type",
-                                        "␣ pause",   "r reset",   "f/s speed", "1-4 plots",
-                                        "b sweep",   "e export",  "w save"};
-    const char *tail = "? help  q quit";
-    char buf[512] = " ";
-    int w = 1, tw = shown_width(ex, tail);
-    for (size_t i = 0; i < sizeof items / sizeof items[0]; i++) {
-        int iw = shown_width(ex, items[i]) + 2;
-        if (w + iw + tw > r->w)
-            break;
-        strcat(buf, items[i]);
-        strcat(buf, "  ");
-        w += iw;
-    }
-    strcat(buf, tail);
+    char buf[512];
+    tui_keys_bar(r->w, !ex->utf8, buf, sizeof buf);
     put(ex, r->y, r->x, r->w, A_NORMAL, buf);
 }
 

@@ -6,6 +6,7 @@
 #include <stdint.h>
 #include <cmocka.h>
 
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -639,6 +640,107 @@ static void record_samples_and_changes(void **state)
     assert_true((double)r.next_pc * r.T > 20 * T);
 }
 
+/* How the help names a key. */
+static const char *key_name(int key, char *buf)
+{
+    switch (key) {
+    case TK_UP:
+        return "↑";
+    case TK_DOWN:
+        return "↓";
+    case TK_LEFT:
+        return "←";
+    case TK_RIGHT:
+        return "→";
+    case TK_ENTER:
+        return "Enter";
+    case TK_ESC:
+        return "Esc";
+    case TK_CTRL_L:
+        return "Ctrl-L";
+    case TK_CTRL_C:
+        return "Ctrl-C";
+    case ' ':
+        return "space";
+    case '\t':
+        return "Tab";
+    }
+    buf[0] = (char)key;
+    buf[1] = '\0';
+    return buf;
+}
+
+/* name occurs in s as a word of its own (not inside a longer one). */
+static int has_word(const char *s, const char *name)
+{
+    size_t n = strlen(name);
+    for (const char *p = strstr(s, name); p; p = strstr(p + 1, name)) {
+        int before = p == s || !isalnum((unsigned char)p[-1]);
+        int after = !isalnum((unsigned char)p[n]);
+        if (before && after)
+            return 1;
+    }
+    return 0;
+}
+
+/* The key table: every command has a key, no key is bound twice, each command's first key
+ * is named on its line of help, and the help and the key bar come from the table as the
+ * explorer showed them before the table existed. */
+static void key_table(void **state)
+{
+    (void)state;
+    size_t n;
+    const tui_binding *b = tui_bindings(&n);
+    assert_true(n >= 20);
+    assert_non_null(b[0].label);
+    const char *label = NULL, *help = NULL;
+    for (size_t i = 0; i < n; i++) {
+        if (b[i].label) {
+            label = b[i].label;
+            help = b[i].help;
+        } else {
+            assert_null(b[i].help); /* text only on the first entry of a line */
+        }
+        if (!b[i].fn) {
+            assert_int_equal(b[i].keys[0], 0);
+            continue;
+        }
+        assert_int_not_equal(b[i].keys[0], 0);
+        assert_int_not_equal(b[i].action, TA_NONE);
+        char line[512], nb[2];
+        snprintf(line, sizeof line, "%s %s", label, help ? help : "");
+        assert_true(has_word(line, key_name(b[i].keys[0], nb)));
+        for (int k = 0; k < TUI_BIND_KEYS && b[i].keys[k]; k++) {
+            assert_ptr_equal(tui_binding_of(b[i].keys[k]), &b[i]);
+            assert_int_equal(tui_key_action(b[i].keys[k]), b[i].action);
+        }
+    }
+    assert_null(tui_binding_of(0));
+    /* the key bar of a 100-column terminal, as drawn before */
+    char bar[512];
+    tui_keys_bar(98, 0, bar, sizeof bar);
+    assert_string_equal(bar, " ↑↓ select  ←→ change  <> step  ⏎ type  ␣ pause  r reset  f/s speed  "
+                             "1-4 plots  ? help  q quit");
+    /* wider: every item; narrow: fewer, and always help and quit at the end */
+    tui_keys_bar(200, 0, bar, sizeof bar);
+    assert_non_null(strstr(bar, "b sweep  e export  w save  ? help  q quit"));
+    tui_keys_bar(40, 0, bar, sizeof bar);
+    assert_true(tui_utf8_width(bar) <= 40);
+    assert_string_equal(bar, " ↑↓ select  ←→ change  ? help  q quit");
+    /* ASCII: widths after the conversion (up/dn takes 5 columns, not 2) */
+    tui_keys_bar(40, 1, bar, sizeof bar);
+    char asc[512];
+    tui_ascii(bar, asc, sizeof asc);
+    assert_true(strlen(asc) <= 40);
+    assert_string_equal(bar, " ↑↓ select  ? help  q quit");
+    /* the help starts with the table's first line */
+    const char *const *l = tui_help_lines(&n);
+    assert_string_equal(l[0], "KEYS");
+    assert_string_equal(l[1], "↑ ↓  k j  Tab   select a parameter (g / G: first / last)");
+    assert_string_equal(l[11],
+                        "                over its value ± 40 steps (a preset's own sweep range");
+}
+
 /* The help overlay fits an 80x24 terminal (a border and a margin each side) and names the
  * keys of the issue. */
 static void help_fits(void **state)
@@ -676,6 +778,7 @@ int main(void)
         cmocka_unit_test(record_matches_analysis),
         cmocka_unit_test(record_samples_and_changes),
         cmocka_unit_test(help_fits),
+        cmocka_unit_test(key_table),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
