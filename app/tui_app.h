@@ -1,26 +1,26 @@
 /*
- * The explorer's internals shared by its files: tui.c (the command, the loop, the run),
- * tui_draw.c (the ncurses drawing), tui_sweep.c (the live sweep thread). The parts without
- * ncurses: the screen model (tui_model.h), the run's record (tui_record.h), the PNG export
- * (tui.h).
+ * The explorer's state, shared by its files, and what it does to its run (tui_act.c): reset,
+ * a parameter change, playback of a preset's timeline, integration toward the goal, saving
+ * the run as a preset, the live sweep, the PNG export. The session and its loop are
+ * tui_run.c, the drawing tui_draw.h; the parts without a terminal are the screen model
+ * (tui_model.h), the run's record (tui_record.h), the sweep (tui_sweep.h), the message line
+ * (tui_msg.h) and the clock (tui_clock.h).
  */
 #ifndef CAPSULE_TUI_APP_H
 #define CAPSULE_TUI_APP_H
 
 #include "preset.h"
 #include "sim.h"
-#include "sweep.h"
 #include "tui.h"
 #include "tui_model.h"
+#include "tui_msg.h"
 #include "tui_record.h"
-
-#include <curses.h>
-#include <pthread.h>
-#include <stdatomic.h>
+#include "tui_sweep.h"
 
 #define TIME_PERS 10 /* periods in the time plot */
 #define NPC_SHOWN 64 /* Poincare points drawn */
 
+/* Colour pairs (tui_draw.c sets them up; without colours each has an attribute instead). */
 enum {
     CP_OLD = 1,
     CP_MID,
@@ -37,25 +37,6 @@ enum {
     CP_COUNT
 };
 
-typedef struct live_sweep {
-    pthread_t th;
-    int started;
-    atomic_int cancel, finished;
-    pthread_mutex_t mx;
-    capsule_params base;
-    sweep_config cfg;
-    int param;
-    double from, to;
-    int npts;
-    int per; /* Poincare values kept per point */
-    double *value;
-    double *avg;   /* average progression per point, l per period (NAN: not done or failed) */
-    double *theta; /* npts x per */
-    int *count;    /* values stored per point; -1 not done; -2 failed */
-    int ndone, nfailed;
-    double t_start, t_end;
-} live_sweep;
-
 typedef struct explorer {
     capsule_params p;
     sim_options opt;
@@ -63,6 +44,7 @@ typedef struct explorer {
     char preset[128];
     char method[48];
     int utf8, color, bench;
+    int sweep_threads;                  /* threads of a live sweep */
     int changed;                        /* a parameter was changed since the start */
     int exported;                       /* a PNG was written (Cairo's caches to release) */
     int sweep_transient, sweep_periods; /* periods per swept value (--transient, --periods) */
@@ -85,12 +67,10 @@ typedef struct explorer {
     tui_layout L;
     tui_canvas cv_plot, cv_cap, cv_time;
     tui_range rx, ry, rtx, rty, rsy;
-    int range_mode; /* plot mode the ranges were made for */
-    int time_mode;  /* time plot mode its range was made for */
-    char msg[256];
-    double msg_until;
-    int msg_err;
-    live_sweep sw;
+    int range_mode;  /* plot mode the ranges were made for */
+    int time_mode;   /* time plot mode its range was made for */
+    tui_msgline msg; /* the status line's message */
+    tui_sweep sw;
     int sweep_live; /* sw holds data */
     /* presets: what `w` saves (the parameters at the last reset and every change since, at
      * the tau it was made), and a loaded preset's timeline being played back */
@@ -100,20 +80,21 @@ typedef struct explorer {
     int playing;
 } explorer;
 
-/* Monotonic wall clock, seconds. */
-double tui_now(void);
-/* Message on the status line for secs seconds (0: until the next message); err in red. */
-void tui_msg(explorer *ex, int err, double secs, const char *fmt, ...)
-    __attribute__((format(printf, 4, 5)));
-
-/* Colours (when the terminal has them), the whole screen, the status line's text. */
-void tui_init_colors(explorer *ex);
-void tui_draw(explorer *ex);
-void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, size_t len);
-
-/* The live sweep of the selected parameter: start (replacing one), cancel and join, free. */
-void tui_sweep_start(explorer *ex);
-void tui_sweep_stop(live_sweep *w);
-void tui_sweep_free(live_sweep *w);
+/* Back to the initial state of the current parameters (the recording starts again). */
+void tui_act_reset(explorer *ex);
+/* The parameters were changed by a key: apply them from the current state, record it. */
+void tui_act_params_changed(explorer *ex);
+/* The pause key was pressed: the goal starts again from the run; resuming after a stop
+ * tries again from where it stopped. */
+void tui_act_pause(explorer *ex);
+/* Integrate toward ex->goal until there or until the wall clock reaches deadline. */
+void tui_act_integrate(explorer *ex, double deadline);
+/* Save the run as preset ex->ui.pname (asks first when it exists). */
+void tui_act_save(explorer *ex);
+/* Start a live sweep of the selected parameter (replacing one); cancel a running one. */
+void tui_act_sweep(explorer *ex);
+void tui_act_cancel_sweep(explorer *ex);
+/* Write the view as a PNG in the working directory, named on the status line. */
+int tui_act_export(explorer *ex);
 
 #endif

@@ -1,0 +1,31 @@
+/*
+ * The status line's message (tui_msg.h): formatted into a fixed buffer (cut, never
+ * overflowing), with its expiry on the monotonic clock.
+ */
+#include "tui_msg.h"
+#include "tui_clock.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+
+void tui_msg(tui_msgline *m, int err, double secs, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(m->text, sizeof m->text, fmt, ap);
+    va_end(ap);
+    m->err = err;
+    m->until = secs > 0 ? tui_now() + secs : HUGE_VAL;
+}
+
+void tui_msg_clear(tui_msgline *m)
+{
+    m->err = 0;
+    m->text[0] = '\0';
+}
+
+int tui_msg_shown(const tui_msgline *m, double now)
+{
+    return m->text[0] && (now < m->until || m->err);
+}

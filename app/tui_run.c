@@ -1,0 +1,426 @@
+/*
+ * The explorer's session (tui_run.h): one loop at a fixed frame rate reads the keys and the
+ * mouse (the key table of tui_keys.c turns a key into effects, carried out here through
+ * tui_act.c), integrates the capsule for a slice of wall time (in quanta of the sim's stop
+ * grid, so a slow step never stalls the display), and redraws the whole screen (tui_draw.c);
+ * ncurses sends only what changed. Signals only set a flag; every way out restores the
+ * terminal (endwin, stderr back).
+ */
+#define _XOPEN_SOURCE_EXTENDED 1
+#include "tui_run.h"
+#include "tui_app.h"
+#include "tui_clock.h"
+#include "tui_draw.h"
+
+#include <curses.h>
+#include <fcntl.h>
+#include <langinfo.h>
+#include <math.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+static volatile sig_atomic_t g_signal;
+static int g_curses;
+
+static void on_signal(int sig)
+{
+    g_signal = sig;
+}
+
+static int g_saved_stderr = -1;
+
+/* While the screen is ours, stderr (a library's warning) goes to /dev/null, not over it. */
+static void quiet_stderr(void)
+{
+    fflush(stderr);
+    int null = open("/dev/null", O_WRONLY);
+    if (null < 0)
+        return;
+    g_saved_stderr = dup(STDERR_FILENO);
+    if (g_saved_stderr >= 0)
+        dup2(null, STDERR_FILENO);
+    close(null);
+}
+
+static void restore_terminal(void)
+{
+    if (g_curses) {
+        g_curses = 0;
+        endwin();
+    }
+    if (g_saved_stderr >= 0) {
+        dup2(g_saved_stderr, STDERR_FILENO);
+        close(g_saved_stderr);
+        g_saved_stderr = -1;
+    }
+}
+
+/* ---- input ---- */
+
+static int translate_key(int ch)
+{
+    switch (ch) {
+    case KEY_UP:
+        return TK_UP;
+    case KEY_DOWN:
+        return TK_DOWN;
+    case KEY_LEFT:
+        return TK_LEFT;
+    case KEY_RIGHT:
+        return TK_RIGHT;
+    case KEY_ENTER:
+    case '\n':
+    case '\r':
+        return TK_ENTER;
+    case 27:
+        return TK_ESC;
+    case KEY_BACKSPACE:
+    case 127:
+    case 8:
+        return TK_BACKSPACE;
+    case KEY_RESIZE:
+        return TK_RESIZE;
+    case KEY_PPAGE:
+        return TK_PGUP;
+    case KEY_NPAGE:
+        return TK_PGDN;
+    case KEY_HOME:
+        return TK_HOME;
+    case KEY_END:
+        return TK_END;
+    case 3:
+        return TK_CTRL_C;
+    case 12:
+        return TK_CTRL_L;
+    }
+    return ch;
+}
+
+/* Carry out the effects of a key (tui_ui.h); returns 1 to quit. */
+static int apply_effects(explorer *ex, int fx)
+{
+    if (fx & TE_MESSAGE)
+        tui_msg(&ex->msg, 1, 6, "%s", ex->ui.msg);
+    if (fx & TE_PARAMS)
+        tui_act_params_changed(ex);
+    if (fx & TE_RESET) {
+        ex->ui.paused = 0;
+        tui_msg_clear(&ex->msg);
+        tui_act_reset(ex);
+    }
+    if (fx & TE_PAUSE)
+        tui_act_pause(ex);
+    if (fx & TE_CANCEL)
+        tui_act_cancel_sweep(ex);
+    if (fx & TE_SWEEP)
+        tui_act_sweep(ex);
+    if (fx & TE_EXPORT)
+        tui_act_export(ex);
+    if (fx & TE_SAVE)
+        tui_act_save(ex);
+    if (fx & TE_REDRAW)
+        clearok(curscr, FALSE);
+    return fx & TE_QUIT;
+}
+
+static void relayout(explorer *ex)
+{
+    int rows, cols;
+    getmaxyx(stdscr, rows, cols);
+    tui_layout_compute(cols, rows, &ex->L);
+}
+
+/* Read every pending key; returns 1 to quit. */
+static int handle_input(explorer *ex)
+{
+    int ch;
+    while ((ch = getch()) != ERR) {
+        if (ch == KEY_RESIZE) {
+            relayout(ex);
+            continue;
+        }
+        if (ch == KEY_MOUSE) {
+            MEVENT me;
+            if (getmouse(&me) != OK)
+                continue;
+            int what = 0;
+            if (me.bstate & (BUTTON1_CLICKED | BUTTON1_PRESSED | BUTTON1_RELEASED))
+                what = TM_CLICK;
+            else if (me.bstate & BUTTON4_PRESSED)
+                what = TM_WHEEL_UP;
+#ifdef BUTTON5_PRESSED
+            else if (me.bstate & BUTTON5_PRESSED)
+                what = TM_WHEEL_DOWN;
+#endif
+            if (what && apply_effects(ex, tui_ui_mouse(&ex->ui, &ex->p, &ex->L, me.x, me.y, what)))
+                return 1;
+            continue;
+        }
+        int fx = tui_ui_key(&ex->ui, &ex->p, translate_key(ch));
+        if (!ex->L.ok && (fx & TE_QUIT))
+            return 1;
+        if (apply_effects(ex, fx))
+            return 1;
+    }
+    return 0;
+}
+
+/* ---- the loop and the session ---- */
+
+static void explorer_loop(explorer *ex, double fps_target, double bench_secs, tui_outcome *out)
+{
+    double frame = 1.0 / fps_target;
+    double t_last = tui_now();
+    ex->t_meas = t_last;
+    ex->tau_meas = sim_tau(ex->s);
+    double t_start = t_last, c_start = tui_cpu_now(), tau_start = sim_tau(ex->s);
+    long frames = 0;
+    struct pollfd pfd = {STDIN_FILENO, POLLIN, 0};
+    for (;;) {
+        double t0 = tui_now();
+        if (g_signal)
+            break;
+        if (!ex->bench && handle_input(ex))
+            break;
+        double wall = t0 - t_last;
+        t_last = t0;
+        if (wall > 0.25)
+            wall = 0.25;
+        if (!ex->ui.paused && !ex->status) {
+            double f = tui_speed_factor(ex->ui.speed);
+            double wn = params_omega_n(&ex->p);
+            double tau = sim_tau(ex->s);
+            if (f > 0) {
+                ex->goal += f * wn * wall;
+                /* Do not build up a debt the machine cannot pay back. */
+                if (ex->goal - tau > f * wn * 0.25)
+                    ex->goal = tau + f * wn * 0.25;
+                /* the run may be up to a quantum ahead of the goal (it stops on its grid):
+                 * the goal catches up by itself, so it is not moved up to the run */
+            } else {
+                ex->goal = HUGE_VAL;
+            }
+            tui_act_integrate(ex, t0 + 0.6 * frame);
+            if (f == 0)
+                ex->goal = sim_tau(ex->s);
+        } else {
+            ex->goal = sim_tau(ex->s);
+        }
+        if (ex->sweep_live && tui_sweep_reap(&ex->sw) && !atomic_load(&ex->sw.cancel))
+            tui_msg(&ex->msg, 0, 6, "sweep done: %d values in %.1f s", ex->sw.ndone,
+                    ex->sw.t_end - ex->sw.t_start);
+        tui_draw(ex);
+        frames++;
+        ex->frames_meas++;
+        double t1 = tui_now();
+        if (t1 - ex->t_meas >= 1.0) {
+            ex->fps = ex->frames_meas / (t1 - ex->t_meas);
+            ex->speed_now =
+                (sim_tau(ex->s) - ex->tau_meas) / (params_omega_n(&ex->p) * (t1 - ex->t_meas));
+            ex->t_meas = t1;
+            ex->tau_meas = sim_tau(ex->s);
+            ex->frames_meas = 0;
+        }
+        if (bench_secs > 0 && t1 - t_start >= bench_secs)
+            break;
+        double wait = t0 + frame - tui_now();
+        if (wait > 0) {
+            if (ex->bench) {
+                struct timespec ts = {0, (long)(wait * 1e9)};
+                nanosleep(&ts, NULL);
+            } else {
+                poll(&pfd, 1, (int)ceil(wait * 1000));
+            }
+        }
+    }
+    if (bench_secs > 0) {
+        out->wall = tui_now() - t_start;
+        out->cpu = tui_cpu_now() - c_start;
+        out->tau = sim_tau(ex->s) - tau_start;
+        out->realtime = out->tau / (params_omega_n(&ex->p) * out->wall);
+        out->frames = frames;
+        out->cols = ex->L.cols;
+        out->rows = ex->L.rows;
+        tui_speed_label(ex->ui.speed, out->speed, sizeof out->speed);
+        out->stopped = ex->status != 0;
+    }
+}
+
+/* The explorer for configuration c, its simulation and its presets; NULL with err set. */
+static explorer *explorer_new(const tui_config *c, char *err, size_t errlen)
+{
+    explorer *ex = calloc(1, sizeof *ex);
+    if (!ex) {
+        snprintf(err, errlen, "out of memory");
+        return NULL;
+    }
+    ex->p = c->p;
+    ex->opt = c->opt;
+    ex->bench = c->bench > 0;
+    ex->sweep_threads = c->threads > 0 ? c->threads : 1;
+    snprintf(ex->preset, sizeof ex->preset, "%s", c->name);
+    if (ex->opt.method && ex->opt.method->adaptive)
+        snprintf(ex->method, sizeof ex->method, "%s %.0e", ex->opt.method->name,
+                 ex->opt.tol > 0 ? ex->opt.tol : 1e-10);
+    else if (ex->opt.method)
+        snprintf(ex->method, sizeof ex->method, "%s dt %.2g", ex->opt.method->name,
+                 ex->opt.dt > 0 ? ex->opt.dt : params_period(&ex->p) / 1000);
+    else
+        snprintf(ex->method, sizeof ex->method, "dopri5");
+    ex->sweep_transient = c->transient;
+    ex->sweep_periods = c->periods;
+    ex->ps_sweep_param = -1;
+    if (c->ps && c->ps->has_sweep) {
+        ex->ps_sweep_param = params_find(c->ps->sweep_param);
+        ex->ps_sweep_from = c->ps->sweep_from;
+        ex->ps_sweep_to = c->ps->sweep_to;
+        ex->ps_sweep_ic = c->ps->sweep_ic;
+    }
+    /* what w saves starts from these parameters; a preset's timeline is played back */
+    preset_init(&ex->playps);
+    int capt = preset_capture(&ex->recp, NULL, &ex->p, NULL, ex->preset);
+    if (capt == 0 && c->ps && c->ps->ntimeline > 0)
+        capt = preset_capture(&ex->playps, c->ps, &ex->p, NULL, c->ps->name);
+    if (capt != 0) {
+        snprintf(err, errlen, "out of memory");
+        preset_free(&ex->recp);
+        preset_free(&ex->playps);
+        free(ex);
+        return NULL;
+    }
+    ex->s = sim_new(&ex->p, &ex->opt);
+    if (!ex->s) {
+        snprintf(err, errlen, "cannot start the simulation with these parameters or options");
+        preset_free(&ex->recp);
+        preset_free(&ex->playps);
+        free(ex);
+        return NULL;
+    }
+    const char *cs = nl_langinfo(CODESET);
+    ex->utf8 = !c->ascii && cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0);
+    ex->color = !c->mono && !getenv("NO_COLOR");
+    return ex;
+}
+
+static void explorer_free(explorer *ex)
+{
+    if (ex->sweep_live)
+        tui_sweep_free(&ex->sw);
+    if (ex->exported)
+        tui_export_cleanup();
+    tui_canvas_free(&ex->cv_plot);
+    tui_canvas_free(&ex->cv_cap);
+    tui_canvas_free(&ex->cv_time);
+    sim_free(ex->s);
+    preset_free(&ex->recp);
+    preset_free(&ex->playps);
+    free(ex);
+}
+
+/* The terminal in the explorer's modes: the real one, or for --bench a virtual 120x36 xterm
+ * writing to /dev/null (the same drawing, nobody watching). */
+static SCREEN *open_screen(int bench, FILE **bout, FILE **bin)
+{
+    SCREEN *scr = NULL;
+    *bout = *bin = NULL;
+    if (bench) {
+        *bout = fopen("/dev/null", "w");
+        *bin = fopen("/dev/null", "r");
+        setenv("LINES", "36", 1);
+        setenv("COLUMNS", "120", 1);
+        if (*bout && *bin)
+            scr = newterm("xterm-256color", *bout, *bin);
+        if (!scr && *bout && *bin)
+            scr = newterm("vt100", *bout, *bin);
+    } else {
+        scr = newterm(NULL, stdout, stdin);
+    }
+    if (!scr)
+        return NULL;
+    set_term(scr);
+    g_curses = 1;
+    if (!bench)
+        quiet_stderr();
+    cbreak();
+    noecho();
+    nonl();
+    keypad(stdscr, TRUE);
+    nodelay(stdscr, TRUE);
+    curs_set(0);
+    set_escdelay(25);
+    if (!bench)
+        mousemask(BUTTON1_CLICKED | BUTTON1_PRESSED | BUTTON4_PRESSED
+#ifdef BUTTON5_PRESSED
+                      | BUTTON5_PRESSED
+#endif
+                  ,
+                  NULL);
+    mouseinterval(0);
+    return scr;
+}
+
+int tui_run(const tui_config *c, tui_outcome *out, char *err, size_t errlen)
+{
+    memset(out, 0, sizeof *out);
+    explorer *ex = explorer_new(c, err, errlen);
+    if (!ex)
+        return -1;
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    sigaction(SIGHUP, &sa, NULL);
+    sigaction(SIGQUIT, &sa, NULL);
+    atexit(restore_terminal);
+
+    FILE *bench_out, *bench_in;
+    SCREEN *scr = open_screen(ex->bench, &bench_out, &bench_in);
+    if (!scr) {
+        snprintf(err, errlen, "cannot initialise the terminal (TERM=%s)",
+                 getenv("TERM") ? getenv("TERM") : "unset");
+        if (bench_out)
+            fclose(bench_out);
+        if (bench_in)
+            fclose(bench_in);
+        explorer_free(ex);
+        return -1;
+    }
+    tui_init_colors(ex);
+    tui_ui_init(&ex->ui, &ex->p);
+    if (c->speed >= 0)
+        ex->ui.speed = c->speed;
+    else if (ex->bench)
+        ex->ui.speed = 0; /* real time: 1x */
+    tui_canvas_init(&ex->cv_plot, 1, 1);
+    tui_canvas_init(&ex->cv_cap, 1, 1);
+    tui_canvas_init(&ex->cv_time, 1, 1);
+    ex->range_mode = -1;
+    ex->time_mode = -1;
+    relayout(ex);
+    tui_act_reset(ex);
+    if (ex->playps.ntimeline > 0) {
+        ex->playing = 1;
+        ex->play_next = 0;
+        tui_msg(&ex->msg, 0, 6,
+                "playing back %s: %zu changes to τ = %.2f (a change of yours ends it)",
+                ex->playps.name, ex->playps.ntimeline,
+                ex->playps.timeline[ex->playps.ntimeline - 1].tau);
+    }
+    explorer_loop(ex, c->fps, c->bench, out);
+    out->signal = g_signal;
+    restore_terminal();
+    delscreen(scr);
+    if (bench_out)
+        fclose(bench_out);
+    if (bench_in)
+        fclose(bench_in);
+    explorer_free(ex);
+    return 0;
+}
