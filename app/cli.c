@@ -6,6 +6,8 @@
 #include "cli.h"
 #include "status.h"
 
+#include <stddef.h>
+
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -280,7 +282,7 @@ int cli_sweep_option(int argc, char **argv, int *i, cli_run *r)
             cli_error("--ic: '%s' is not fresh or follow", v);
             return -1;
         }
-        r->given_sweep_ic = 1;
+        r->given |= CLI_GIVEN_IC;
         return 1;
     }
     if (is_opt(a, "--direction", &inl)) {
@@ -296,10 +298,217 @@ int cli_sweep_option(int argc, char **argv, int *i, cli_run *r)
             cli_error("--direction: '%s' is not up, down or both", v);
             return -1;
         }
-        r->given_sweep_dir = 1;
+        r->given |= CLI_GIVEN_DIR;
         return 1;
     }
     return 0;
+}
+
+/* ---- the run and sweep option tables (read by opt_parse) ---- */
+
+static int on_preset(void *target, const char *opt, const char *const *v, char *err, size_t len)
+{
+    cli_run *r = target;
+    char msg[512];
+    preset_free(&r->ps);
+    preset_init(&r->ps);
+    if (preset_load(v[0], &r->ps, msg, sizeof msg) != 0) {
+        snprintf(err, len, "%s %s: %s", opt, v[0], msg);
+        return -1;
+    }
+    r->have_preset = 1;
+    return 0;
+}
+
+static int on_set(void *target, const char *opt, const char *const *v, char *err, size_t len)
+{
+    cli_run *r = target;
+    const char *eq = strchr(v[0], '=');
+    if (!eq || eq == v[0]) {
+        snprintf(err, len, "%s: '%s' is not of the form name=value", opt, v[0]);
+        return -1;
+    }
+    char **ns = realloc(r->sets, (size_t)(r->nsets + 1) * sizeof *ns);
+    if (!ns || !(ns[r->nsets] = strdup(v[0]))) {
+        if (ns)
+            r->sets = ns;
+        snprintf(err, len, "%s: out of memory", opt);
+        return -1;
+    }
+    r->sets = ns;
+    r->nsets++;
+    return 0;
+}
+
+static int on_method(void *target, const char *opt, const char *const *v, char *err, size_t len)
+{
+    cli_run *r = target;
+    const stepper_type *m = stepper_find(v[0]);
+    if (!m) {
+        int n = snprintf(err, len, "%s: unknown method '%s' (known: ", opt, v[0]);
+        for (size_t k = 0; k < stepper_count() && n > 0 && (size_t)n < len; k++)
+            n += snprintf(err + n, len - (size_t)n, "%s%s", k ? ", " : "", stepper_at(k)->name);
+        if (n > 0 && (size_t)n < len)
+            snprintf(err + n, len - (size_t)n, ")");
+        return -1;
+    }
+    r->rc.opt.method = m;
+    return 0;
+}
+
+static int on_param(void *target, const char *opt, const char *const *v, char *err, size_t len)
+{
+    cli_run *r = target;
+    int k = params_find(v[0]);
+    if (k < 0) {
+        snprintf(err, len, "%s: unknown parameter '%s'", opt, v[0]);
+        return -1;
+    }
+    if (params_info((size_t)k)->kind == PK_CHOICE) {
+        snprintf(err, len, "%s: '%s' is a choice, not a number, and cannot be swept", opt, v[0]);
+        return -1;
+    }
+    r->sw.param = k;
+    r->have_sweep_param = 1;
+    return 0;
+}
+
+#define RUN(f) offsetof(cli_run, f)
+const opt_spec cli_run_specs[] = {
+    {.name = "preset",
+     .type = OPT_CALL,
+     .fn = on_preset,
+     .nvalues = 1,
+     .arg = "NAME|FILE",
+     .help = "start from a preset (see `capsule presets`)"},
+    {.name = "set",
+     .type = OPT_CALL,
+     .fn = on_set,
+     .nvalues = 1,
+     .arg = "NAME=VALUE",
+     .help = "set a parameter (repeatable; applied on top of the preset)"},
+    {.name = "transient",
+     .type = OPT_INT,
+     .arg = "N",
+     .offset = RUN(rc.transient),
+     .lo = 0,
+     .hi = 100000000,
+     .given = CLI_GIVEN_TRANSIENT,
+     .help = "periods discarded before recording (default 100)"},
+    {.name = "periods",
+     .type = OPT_INT,
+     .arg = "N",
+     .offset = RUN(rc.periods),
+     .lo = 1,
+     .hi = 100000000,
+     .given = CLI_GIVEN_PERIODS,
+     .help = "periods recorded (default 100)"},
+    {.name = "method",
+     .type = OPT_CALL,
+     .fn = on_method,
+     .nvalues = 1,
+     .arg = "NAME",
+     .given = CLI_GIVEN_METHOD,
+     .help = "integrator (default dop853; the methods are listed below)"},
+    {.name = "tol",
+     .type = OPT_DOUBLE,
+     .arg = "X",
+     .offset = RUN(rc.opt.tol),
+     .lo = 1e-15,
+     .hi = 1e-2,
+     .given = CLI_GIVEN_TOL,
+     .help = "adaptive tolerance, relative and absolute (default 1e-11)"},
+    {.name = "dt",
+     .type = OPT_DOUBLE,
+     .arg = "X",
+     .offset = RUN(rc.opt.dt),
+     .lo = 0,
+     .lo_open = 1,
+     .hi = 10,
+     .given = CLI_GIVEN_DT,
+     .help = "fixed step in tau for rk4/euler-cromer (default T/1000)"},
+    {.name = "locate",
+     .type = OPT_CHOICE,
+     .choices = "dense|bisect",
+     .offset = RUN(rc.opt.locate),
+     .help = "event location on the dense output (default) or by\nbisecting the step"},
+    {.name = "samples",
+     .type = OPT_INT,
+     .arg = "N",
+     .offset = RUN(rc.samples),
+     .lo = 1,
+     .hi = 100000,
+     .help = "trajectory samples per period (default 100)"},
+    {0}};
+
+static const int sweep_dirs[] = {SWEEP_UP, SWEEP_DOWN, SWEEP_BOTH};
+const opt_spec cli_sweep_specs[] = {
+    {.name = "param",
+     .type = OPT_CALL,
+     .fn = on_param,
+     .nvalues = 1,
+     .arg = "NAME",
+     .help = "parameter to sweep (any numeric parameter)"},
+    {.name = "from",
+     .type = OPT_DOUBLE,
+     .arg = "A",
+     .offset = RUN(sw.from),
+     .lo = -HUGE_VAL,
+     .hi = HUGE_VAL,
+     .help = "first value (both ends are included)"},
+    {.name = "to",
+     .type = OPT_DOUBLE,
+     .arg = "B",
+     .offset = RUN(sw.to),
+     .lo = -HUGE_VAL,
+     .hi = HUGE_VAL,
+     .help = "last value"},
+    {.name = "steps",
+     .type = OPT_INT,
+     .arg = "N",
+     .offset = RUN(sw.steps),
+     .lo = 1,
+     .hi = 10000000,
+     .help = "number of values"},
+    {.name = "ic",
+     .type = OPT_CHOICE,
+     .choices = "fresh|follow",
+     .offset = RUN(sw.ic),
+     .given = CLI_GIVEN_IC,
+     .help = "fresh initial state per value (default), or start from the\nprevious value's "
+             "final state (follow the attractor)"},
+    {.name = "direction",
+     .type = OPT_CHOICE,
+     .choices = "up|down|both",
+     .choice_values = sweep_dirs,
+     .offset = RUN(sw.direction),
+     .given = CLI_GIVEN_DIR,
+     .help = "sweep order (default up); both shows hysteresis"},
+    {.name = "threads",
+     .type = OPT_INT,
+     .arg = "N",
+     .offset = RUN(sw.threads),
+     .lo = 1,
+     .hi = 1024,
+     .help = "worker threads (default: all cores); results do not\ndepend on it"},
+    {0}};
+#undef RUN
+
+void cli_run_help_extra(FILE *f)
+{
+    fputs("Methods (--method):\n", f);
+    for (size_t k = 0; k < stepper_count(); k++)
+        fprintf(f, "  %-13s %s\n", stepper_at(k)->name, stepper_at(k)->help);
+    fputs("Parameters (--set NAME=VALUE):\n", f);
+    for (size_t k = 0; k < params_count(); k++) {
+        const param_info *e = params_info(k);
+        /* pad the unit by what it shows, not its bytes (N·m, m/s² are UTF-8) */
+        int w = 0;
+        for (const char *u = e->unit; *u; u++)
+            w += ((unsigned char)*u & 0xC0) != 0x80;
+        fprintf(f, "  %-13s %s%*s %s%s%s\n", e->name, e->unit, w < 8 ? 8 - w : 0, "", e->help,
+                e->choices ? ": " : "", e->choices ? e->choices : "");
+    }
 }
 
 int cli_run_finish(cli_run *r)
@@ -340,9 +549,9 @@ int cli_run_finish(cli_run *r)
                 r->sw.to = ps->sweep_to;
             if (r->sw.steps == 0)
                 r->sw.steps = ps->sweep_steps;
-            if (!r->given_sweep_ic)
+            if (!(r->given & CLI_GIVEN_IC))
                 r->sw.ic = ps->sweep_ic;
-            if (!r->given_sweep_dir && ps->sweep_direction)
+            if (!(r->given & CLI_GIVEN_DIR) && ps->sweep_direction)
                 r->sw.direction = ps->sweep_direction;
         }
     }
@@ -397,42 +606,16 @@ int cli_sweep_check(cli_run *r)
 
 void cli_run_help(FILE *f)
 {
-    fputs("Run options:\n"
-          "  --preset NAME|FILE   start from a preset (see `capsule presets`)\n"
-          "  --set NAME=VALUE     set a parameter (repeatable; applied on top of the preset)\n"
-          "  --transient N        periods discarded before recording (default 100)\n"
-          "  --periods N          periods recorded (default 100)\n"
-          "  --method NAME        integrator:",
-          f);
-    for (size_t k = 0; k < stepper_count(); k++)
-        fprintf(f, " %s", stepper_at(k)->name);
-    fputs(" (default dop853)\n"
-          "  --tol X              adaptive tolerance, relative and absolute (default 1e-11)\n"
-          "  --dt X               fixed step in tau for rk4/euler-cromer (default T/1000)\n"
-          "  --locate dense|bisect  event location on the dense output (default) or by\n"
-          "                       bisecting the step\n"
-          "  --samples N          trajectory samples per period (default 100)\n"
-          "Parameters (--set NAME=VALUE):\n",
-          f);
-    for (size_t k = 0; k < params_count(); k++) {
-        const param_info *e = params_info(k);
-        fprintf(f, "  %-13s %-8s %s%s%s\n", e->name, e->unit, e->help, e->choices ? ": " : "",
-                e->choices ? e->choices : "");
-    }
+    static const opt_group g[] = {{"Run options", cli_run_specs, 0, cli_run_help_extra}, {0}};
+    cmd_entry c = {.name = "", .groups = g};
+    opt_help_groups(f, &c);
 }
 
 void cli_sweep_help(FILE *f)
 {
-    fputs("Sweep options:\n"
-          "  --param NAME         parameter to sweep (any numeric parameter)\n"
-          "  --from A --to B      range, both ends included\n"
-          "  --steps N            number of values\n"
-          "  --ic fresh|follow    fresh initial state per value (default), or start from the\n"
-          "                       previous value's final state (follow the attractor)\n"
-          "  --direction up|down|both  sweep order (default up); both shows hysteresis\n"
-          "  --threads N          worker threads (default: all cores); results do not\n"
-          "                       depend on it\n",
-          f);
+    static const opt_group g[] = {{"Sweep options", cli_sweep_specs, 0, NULL}, {0}};
+    cmd_entry c = {.name = "", .groups = g};
+    opt_help_groups(f, &c);
 }
 
 void json_string(FILE *f, const char *s)

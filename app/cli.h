@@ -10,6 +10,7 @@
 
 #include "analysis.h"
 #include "map.h"
+#include "opt.h"
 #include "params.h"
 #include "preset.h"
 #include "sweep.h"
@@ -28,7 +29,6 @@ typedef struct cli_run {
     /* --set assignments, applied on top of the preset by cli_run_finish() */
     char **sets;
     int nsets;
-    int given_sweep_ic, given_sweep_dir;
     unsigned given; /* CLI_GIVEN_* bits: options given on the command line */
 } cli_run;
 
@@ -37,8 +37,18 @@ enum {
     CLI_GIVEN_TOL = 1u << 1,
     CLI_GIVEN_DT = 1u << 2,
     CLI_GIVEN_TRANSIENT = 1u << 3,
-    CLI_GIVEN_PERIODS = 1u << 4
+    CLI_GIVEN_PERIODS = 1u << 4,
+    CLI_GIVEN_IC = 1u << 5,
+    CLI_GIVEN_DIR = 1u << 6
 };
+
+/* The run options (--preset, --set, --transient, --periods, --method, --tol, --dt, --locate,
+ * --samples) and the sweep options (--param, --from, --to, --steps, --ic, --direction,
+ * --threads) as option tables whose target is a cli_run (opt.h). */
+extern const opt_spec cli_run_specs[];
+extern const opt_spec cli_sweep_specs[];
+/* After the run options in --help: the methods and the parameters. */
+void cli_run_help_extra(FILE *f);
 
 /* Defaults: Table 1 PS1, 100 + 100 periods, dop853 at 1e-11, threads = cores. */
 void cli_run_init(cli_run *r);

@@ -10,20 +10,10 @@
 #include "status.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-
-static void help(FILE *f)
-{
-    fputs("usage: capsule bench [run options] [--repeat N] [--min-time S]\n"
-          "Repeat one steady-state run and print the integration time per run (median and\n"
-          "best), steps, rhs evaluations, steps/s and evaluations per period.\n"
-          "  --repeat N     runs to time (default: as many as fit in --min-time, >= 5)\n"
-          "  --min-time S   seconds to keep repeating for when --repeat is not given (0.5)\n",
-          f);
-    cli_run_help(f);
-}
 
 static double now_s(void)
 {
@@ -38,42 +28,59 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
+typedef struct bench_args {
+    cli_run r;
+    int repeat;
+    double min_time;
+} bench_args;
+
+static const opt_spec bench_specs[] = {
+    {.name = "repeat",
+     .type = OPT_INT,
+     .arg = "N",
+     .offset = offsetof(bench_args, repeat),
+     .lo = 1,
+     .hi = 1000000,
+     .help = "runs to time (default: as many as fit in --min-time, >= 5)"},
+    {.name = "min-time",
+     .type = OPT_DOUBLE,
+     .arg = "S",
+     .offset = offsetof(bench_args, min_time),
+     .lo = 0,
+     .hi = 3600,
+     .help = "seconds to keep repeating for when --repeat is not given (0.5)"},
+    {0}};
+
+static const opt_group bench_groups[] = {
+    {NULL, bench_specs, 0, NULL},
+    {"Run options", cli_run_specs, offsetof(bench_args, r), cli_run_help_extra},
+    {0}};
+
+const cmd_entry cmd_bench_entry = {
+    .name = "bench",
+    .summary = "time one steady-state run (integration cost per run)",
+    .usage = "bench [run options] [--repeat N] [--min-time S]",
+    .about = "Repeat one steady-state run and print the integration time per run (median and\n"
+             "best), steps, rhs evaluations, steps/s and evaluations per period.",
+    .groups = bench_groups,
+    .exec = cmd_bench,
+};
+
 int cmd_bench(int argc, char **argv)
 {
-    cli_run r;
-    cli_run_init(&r);
-    int repeat = 0, rc = EXIT_USAGE;
-    double min_time = 0.5;
+    bench_args a = {.min_time = 0.5};
+    cli_run_init(&a.r);
     double *times = NULL;
-    for (int i = 1; i < argc; i++) {
-        int k = cli_run_option(argc, argv, &i, &r);
-        if (k < 0)
-            goto out;
-        if (k > 0)
-            continue;
-        const char *v;
-        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-            help(stdout);
-            rc = EXIT_OK;
-            goto out;
-        } else if (strcmp(argv[i], "--repeat") == 0) {
-            if (!(v = cli_value(argc, argv, &i)) || cli_int("--repeat", v, 1, 1000000, &repeat))
-                goto out;
-        } else if (strcmp(argv[i], "--min-time") == 0) {
-            if (!(v = cli_value(argc, argv, &i)) || cli_double("--min-time", v, &min_time))
-                goto out;
-            if (!(min_time >= 0 && min_time <= 3600)) {
-                cli_error("--min-time: '%s' is not a time in [0, 3600] s", v);
-                goto out;
-            }
-        } else {
-            cli_error("bench: unknown option '%s' (try capsule bench --help)", argv[i]);
-            goto out;
-        }
-    }
-    if (cli_run_finish(&r))
+    int rc = opt_parse(&cmd_bench_entry, argc, argv, &a, &a.r.given);
+    if (rc != OPT_GO)
         goto out;
-    r.rc.samples = 0;
+    rc = EXIT_USAGE;
+    int repeat = a.repeat;
+    double min_time = a.min_time;
+    cli_run *r = &a.r;
+    if (cli_run_finish(r))
+        goto out;
+    r->rc.samples = 0;
     size_t cap = 64, n = 0;
     times = malloc(cap * sizeof *times);
     if (!times) {
@@ -87,7 +94,7 @@ int cmd_bench(int argc, char **argv)
     for (;;) {
         summary_free(&s);
         double t0 = now_s();
-        analysis_run(&r.p, &r.rc, NULL, &s, NULL);
+        analysis_run(&r->p, &r->rc, NULL, &s, NULL);
         double t1 = now_s();
         if (n == cap) {
             double *nt = realloc(times, 2 * cap * sizeof *times);
@@ -104,9 +111,9 @@ int cmd_bench(int argc, char **argv)
     }
     qsort(times, n, sizeof *times, cmp_double);
     double med = n % 2 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]);
-    int periods = r.rc.transient + r.rc.periods;
-    printf("method %s\n", r.rc.opt.method->name);
-    printf("tol %g\n", r.rc.opt.tol);
+    int periods = r->rc.transient + r->rc.periods;
+    printf("method %s\n", r->rc.opt.method->name);
+    printf("tol %g\n", r->rc.opt.tol);
     printf("periods %d\n", periods);
     printf("runs %zu\n", n);
     printf("time_ms_median %.4f\n", 1e3 * med);
@@ -127,6 +134,6 @@ int cmd_bench(int argc, char **argv)
     summary_free(&s);
 out:
     free(times);
-    cli_run_free(&r);
+    cli_run_free(&a.r);
     return rc;
 }

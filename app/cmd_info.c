@@ -10,42 +10,48 @@
 #include "model.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
-static void help(FILE *f)
-{
-    fputs("usage: capsule info [--preset NAME] [--set NAME=VALUE ...] [--json]\n"
-          "Print the parameters (dimensionless and dimensional), the equilibria of the stuck\n"
-          "pendulum (exact and the paper's Eq. 32), harmonic-balance amplitudes of the cubic\n"
-          "oscillator (all real branches), the linear stuck amplitude and the phase at tau = 0.\n",
-          f);
-}
+typedef struct info_args {
+    cli_run r;
+    int json;
+} info_args;
+
+static const opt_spec info_specs[] = {{.name = "json",
+                                       .type = OPT_FLAG,
+                                       .offset = offsetof(info_args, json),
+                                       .help = "print as JSON"},
+                                      {0}};
+
+static const opt_group info_groups[] = {
+    {NULL, info_specs, 0, NULL},
+    {"Run options", cli_run_specs, offsetof(info_args, r), cli_run_help_extra},
+    {0}};
+
+const cmd_entry cmd_info_entry = {
+    .name = "info",
+    .summary = "equilibria, harmonic balance and conversions for one parameter set",
+    .usage = "info [--preset NAME] [--set NAME=VALUE ...] [--json]",
+    .about = "Print the parameters (dimensionless and dimensional), the equilibria of the stuck\n"
+             "pendulum (exact and the paper's Eq. 32), harmonic-balance amplitudes of the cubic\n"
+             "oscillator (all real branches), the linear stuck amplitude and the phase at tau = 0.",
+    .groups = info_groups,
+    .exec = cmd_info,
+};
 
 int cmd_info(int argc, char **argv)
 {
-    cli_run r;
-    cli_run_init(&r);
-    int json = 0, rc = EXIT_USAGE;
-    for (int i = 1; i < argc; i++) {
-        int k = cli_run_option(argc, argv, &i, &r);
-        if (k < 0)
-            goto out;
-        if (k > 0)
-            continue;
-        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-            help(stdout);
-            rc = EXIT_OK;
-            goto out;
-        } else if (strcmp(argv[i], "--json") == 0) {
-            json = 1;
-        } else {
-            cli_error("info: unknown option '%s' (try capsule info --help)", argv[i]);
-            goto out;
-        }
-    }
-    if (cli_run_finish(&r))
+    info_args a = {0};
+    cli_run_init(&a.r);
+    int rc = opt_parse(&cmd_info_entry, argc, argv, &a, &a.r.given);
+    if (rc != OPT_GO)
         goto out;
-    const capsule_params *p = &r.p;
+    rc = EXIT_USAGE;
+    int json = a.json;
+    if (cli_run_finish(&a.r))
+        goto out;
+    const capsule_params *p = &a.r.p;
     double eq[3], ap[3], A[3];
     int ne = analytic_equilibria(p->rho, eq), na = analytic_equilibria_approx(p->rho, ap);
     int nh = analytic_hb_amplitudes(p->rho, p->nu_p, p->h, p->omega, A);
@@ -113,6 +119,6 @@ int cmd_info(int argc, char **argv)
     }
     rc = EXIT_OK;
 out:
-    cli_run_free(&r);
+    cli_run_free(&a.r);
     return rc;
 }

@@ -13,26 +13,11 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
-
-static void help(FILE *f)
-{
-    fputs("usage: capsule map --x NAME:FROM:TO:N --y NAME:FROM:TO:N [run options]\n"
-          "                   [--threads N] --csv FILE [--png FILE]\n"
-          "Average progression per period on an N x N grid of two parameters (both ends\n"
-          "included), each point run from the initial state; parallel over all points.\n"
-          "  --x, --y NAME:FROM:TO:N  the two parameters, their ranges and numbers of values\n"
-          "  --threads N          worker threads (default: all cores); results do not\n"
-          "                       depend on it\n"
-          "  --csv FILE           one row per point: x, y, average progression (l and cm),\n"
-          "                       stick fraction, theta range, period, status\n"
-          "  --png FILE           heat map of the average progression (cm per period)\n",
-          f);
-    cli_run_help(f);
-}
 
 int cli_map_axis(const char *opt, const char *text, map_axis *a)
 {
@@ -133,57 +118,100 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
     return 0;
 }
 
+typedef struct map_args {
+    cli_run r;
+    map_config c;
+    int have_x, have_y;
+    const char *csv, *png;
+} map_args;
+
+static int on_axis(void *target, const char *opt, const char *const *v, char *err, size_t len)
+{
+    map_args *a = target;
+    int x = opt[2] == 'x';
+    (void)err;
+    (void)len;
+    if (cli_map_axis(opt, v[0], x ? &a->c.x : &a->c.y))
+        return -1;
+    *(x ? &a->have_x : &a->have_y) = 1;
+    return 0;
+}
+
+static const opt_spec map_specs[] = {
+    {.name = "x",
+     .type = OPT_CALL,
+     .fn = on_axis,
+     .nvalues = 1,
+     .arg = "NAME:FROM:TO:N",
+     .help = "the first parameter, its range and number of values"},
+    {.name = "y",
+     .type = OPT_CALL,
+     .fn = on_axis,
+     .nvalues = 1,
+     .arg = "NAME:FROM:TO:N",
+     .help = "the second parameter, likewise"},
+    {.name = "threads",
+     .type = OPT_INT,
+     .arg = "N",
+     .offset = offsetof(map_args, c.threads),
+     .lo = 1,
+     .hi = 1024,
+     .help = "worker threads (default: all cores); results do not\ndepend on it"},
+    {.name = "csv",
+     .type = OPT_STRING,
+     .arg = "FILE",
+     .offset = offsetof(map_args, csv),
+     .help = "one row per point: x, y, average progression (l and cm),\nstick fraction, theta "
+             "range, period, status"},
+    {.name = "png",
+     .type = OPT_STRING,
+     .arg = "FILE",
+     .offset = offsetof(map_args, png),
+     .help = "heat map of the average progression (cm per period)"},
+    {0}};
+
+static const opt_group map_groups[] = {
+    {NULL, map_specs, 0, NULL},
+    {"Run options", cli_run_specs, offsetof(map_args, r), cli_run_help_extra},
+    {0}};
+
+const cmd_entry cmd_map_entry = {
+    .name = "map",
+    .summary = "average progression over a grid of two parameters (CSV, PNG)",
+    .usage = "map --x NAME:FROM:TO:N --y NAME:FROM:TO:N [run options]\n"
+             "                   [--threads N] --csv FILE [--png FILE]",
+    .about = "Average progression per period on an N x N grid of two parameters (both ends\n"
+             "included), each point run from the initial state; parallel over all points.",
+    .groups = map_groups,
+    .exec = cmd_map,
+};
+
 int cmd_map(int argc, char **argv)
 {
-    cli_run r;
-    cli_run_init(&r);
-    const char *csv = NULL, *png = NULL;
-    int rc = EXIT_USAGE, have_x = 0, have_y = 0;
-    map_config c;
-    memset(&c, 0, sizeof c);
-    c.threads = cli_cores();
-    for (int i = 1; i < argc; i++) {
-        int k = cli_run_option(argc, argv, &i, &r);
-        if (k < 0)
-            goto out;
-        if (k > 0)
-            continue;
-        const char *a = argv[i], *v;
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            help(stdout);
-            rc = EXIT_OK;
-            goto out;
-        } else if (strcmp(a, "--x") == 0 || strcmp(a, "--y") == 0) {
-            if (!(v = cli_value(argc, argv, &i)) || cli_map_axis(a, v, a[2] == 'x' ? &c.x : &c.y))
-                goto out;
-            *(a[2] == 'x' ? &have_x : &have_y) = 1;
-        } else if (strcmp(a, "--threads") == 0) {
-            if (!(v = cli_value(argc, argv, &i)) || cli_int("--threads", v, 1, 1024, &c.threads))
-                goto out;
-        } else if (strcmp(a, "--csv") == 0) {
-            if (!(csv = cli_value(argc, argv, &i)))
-                goto out;
-        } else if (strcmp(a, "--png") == 0) {
-            if (!(png = cli_value(argc, argv, &i)))
-                goto out;
-        } else {
-            cli_error("map: unknown option '%s' (try capsule map --help)", a);
-            goto out;
-        }
-    }
+    map_args a = {0};
+    cli_run_init(&a.r);
+    a.c.threads = cli_cores();
+    cli_run *r = &a.r;
+    map_config *c = &a.c;
+    int rc = opt_parse(&cmd_map_entry, argc, argv, &a, &r->given);
+    if (rc != OPT_GO)
+        goto out;
+    rc = EXIT_USAGE;
+    int have_x = a.have_x, have_y = a.have_y;
+    const char *csv = a.csv, *png = a.png;
     if (!have_x || !have_y) {
         cli_error("map: --%s NAME:FROM:TO:N is required", have_x ? "y" : "x");
         goto out;
     }
-    if (c.x.param == c.y.param) {
-        cli_error("map: --x and --y are both '%s'", params_info((size_t)c.x.param)->name);
+    if (c->x.param == c->y.param) {
+        cli_error("map: --x and --y are both '%s'", params_info((size_t)c->x.param)->name);
         goto out;
     }
     if (!csv) {
         cli_error("map: --csv FILE is required");
         goto out;
     }
-    if (cli_run_finish(&r))
+    if (cli_run_finish(r))
         goto out;
     if (atomic_check_writable(csv) != 0) {
         cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
@@ -197,13 +225,13 @@ int cmd_map(int argc, char **argv)
         cli_error("--png %s: the file name must end in .png", png);
         goto out;
     }
-    c.run = r.rc;
-    c.run.samples = 0;
+    c->run = r->rc;
+    c->run.samples = 0;
     map_result m;
     progress pg;
     clock_gettime(CLOCK_MONOTONIC, &pg.t0);
     pg.tty = isatty(2);
-    int st = map_run(&r.p, &c, &m, on_progress, &pg);
+    int st = map_run(&r->p, c, &m, on_progress, &pg);
     if (st != CAP_OK) {
         cli_error("map failed: %s", cap_status_str(st));
         map_result_free(&m);
@@ -211,27 +239,28 @@ int cmd_map(int argc, char **argv)
         goto out;
     }
     rc = EXIT_OK;
-    if (write_csv(csv, &r, &c, &m))
+    if (write_csv(csv, r, c, &m))
         rc = EXIT_FAIL;
     if (png) {
         size_t n = (size_t)m.nx * m.ny;
         double *z = malloc(n * sizeof *z);
         char err[512], xl[96], yl[96], title[320];
-        const param_info *px = params_info((size_t)c.x.param), *py = params_info((size_t)c.y.param);
+        const param_info *px = params_info((size_t)c->x.param),
+                         *py = params_info((size_t)c->y.param);
         snprintf(xl, sizeof xl, "%s [%s]", px->name, px->unit);
         snprintf(yl, sizeof yl, "%s [%s]", py->name, py->unit);
-        snprintf(title, sizeof title, "average progression, %d + %d periods (%s)", r.rc.transient,
-                 r.rc.periods, r.have_preset ? r.ps.name : "defaults");
+        snprintf(title, sizeof title, "average progression, %d + %d periods (%s)", r->rc.transient,
+                 r->rc.periods, r->have_preset ? r->ps.name : "defaults");
         for (size_t k = 0; z && k < n; k++) {
-            capsule_params p = r.p;
-            params_set(&p, c.x.param, m.pts[k].x);
-            params_set(&p, c.y.param, m.pts[k].y);
+            capsule_params p = r->p;
+            params_set(&p, c->x.param, m.pts[k].x);
+            params_set(&p, c->y.param, m.pts[k].y);
             z[k] = m.pts[k].status == CAP_OK ? analysis_cm_per_period(&p, m.pts[k].avg_progression)
                                              : NAN;
         }
-        heatmap_spec hs = {z,        m.nx,   m.ny, c.x.from, c.x.to,
-                           c.y.from, c.y.to, xl,   yl,       "cm per period",
-                           title,    0,      0};
+        heatmap_spec hs = {z,         m.nx,    m.ny, c->x.from, c->x.to,
+                           c->y.from, c->y.to, xl,   yl,        "cm per period",
+                           title,     0,       0};
         if (!z || heatmap_png(&hs, png, err, sizeof err)) {
             cli_error("--png %s", z ? err : "out of memory");
             rc = EXIT_FAIL;
@@ -246,6 +275,6 @@ int cmd_map(int argc, char **argv)
                 failed, m.nx * m.ny);
     map_result_free(&m);
 out:
-    cli_run_free(&r);
+    cli_run_free(r);
     return rc;
 }

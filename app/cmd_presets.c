@@ -5,6 +5,7 @@
 #include "cli.h"
 #include "commands.h"
 
+#include <stddef.h>
 #include <string.h>
 
 typedef struct lister {
@@ -58,26 +59,38 @@ static void one(void *user, const char *name, const char *description, const cha
     l->n++;
 }
 
+static void help_tail(FILE *f)
+{
+    char user[4096];
+    preset_user_dir(user, sizeof user);
+    fprintf(f, "Your own presets are saved in %s\n(capsule run --save-preset NAME).\n", user);
+}
+
+static const opt_spec presets_specs[] = {{.name = "paths",
+                                          .type = OPT_FLAG,
+                                          .offset = offsetof(lister, paths),
+                                          .help = "show the file of each preset"},
+                                         {0}};
+
+static const opt_group presets_groups[] = {{NULL, presets_specs, 0, NULL}, {0}};
+
+const cmd_entry cmd_presets_entry = {
+    .name = "presets",
+    .summary = "list the shipped presets and your own",
+    .usage = "presets [--paths]",
+    .about = "List the presets `--preset NAME` finds: the shipped ones (the paper's\n"
+             "parameter sets) and your own.",
+    .groups = presets_groups,
+    .help_tail = help_tail,
+    .exec = cmd_presets,
+};
+
 int cmd_presets(int argc, char **argv)
 {
     lister l = {0, 0};
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--paths") == 0) {
-            l.paths = 1;
-        } else if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-            char user[4096];
-            preset_user_dir(user, sizeof user);
-            printf("usage: capsule presets [--paths]\n"
-                   "List the presets `--preset NAME` finds: the shipped ones (the paper's\n"
-                   "parameter sets) and your own, saved in %s\n"
-                   "(capsule run --save-preset NAME). --paths shows each file.\n",
-                   user);
-            return EXIT_OK;
-        } else {
-            cli_error("presets: unknown option '%s' (try capsule presets --help)", argv[i]);
-            return EXIT_USAGE;
-        }
-    }
+    int rc = opt_parse(&cmd_presets_entry, argc, argv, &l, NULL);
+    if (rc != OPT_GO)
+        return rc;
     preset_list(one, &l);
     if (l.n == 0) {
         cli_error("no presets found (set CAPSULE_PRESET_DIR to the presets/ directory)");

@@ -15,29 +15,9 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
-
-static void help(FILE *f)
-{
-    fputs("usage: capsule replay PRESET [run options] [--tau-end X] [--json] [--csv FILE]\n"
-          "Play the preset's timeline (its [timeline] changes, as the explorer records them)\n"
-          "off-screen: each change is applied at its tau exactly; then print the final state\n"
-          "and the steady-state summary over the last periods after the last change.\n"
-          "  --tau-end X          end of the replay in tau (default: the preset's tau_end, else\n"
-          "                       the last change + transient + periods periods)\n"
-          "  --csv FILE           write the trajectory (tau, states, phase, forces)\n"
-          "  --record-transient   the CSV starts at tau = 0 instead of the recorded window\n"
-          "  --json               print the summary as JSON\n"
-          "  --figure time|phase -o FILE  draw the whole replay: theta and X against tau, or the\n"
-          "                       phase portrait (theta, theta'), a line at each change\n"
-          "  --change TAU NAME=VALUE  add a change to the timeline (repeatable)\n"
-          "  --save-preset FILE   save the preset with its timeline and end (a bare NAME goes\n"
-          "                       to the user's presets); replaying it gives this run again\n"
-          "  --force              let --save-preset replace an existing file\n",
-          f);
-    cli_run_help(f);
-}
 
 typedef struct window {
     double tau_w, tau_end; /* recorded window */
@@ -161,98 +141,160 @@ static const char *phase_name(int ph)
     return ph == PHASE_STICK ? "stuck" : ph == PHASE_FWD ? "slipping forward" : "slipping backward";
 }
 
+struct change {
+    double tau;
+    const char *set;
+};
+
+typedef struct replay_args {
+    cli_run r;
+    const char *csv, *save, *figure, *figout;
+    int json, record_transient, force;
+    double tau_end;
+    struct change *changes;
+    int nchanges;
+} replay_args;
+
+static int on_change(void *target, const char *opt, const char *const *v, char *err, size_t len)
+{
+    replay_args *a = target;
+    char *end = NULL;
+    double tau = strtod(v[0], &end);
+    if (end == v[0] || *end != '\0' || !isfinite(tau)) {
+        snprintf(err, len, "%s: '%s' is not a number", opt, v[0]);
+        return -1;
+    }
+    if (!(tau >= 0)) {
+        snprintf(err, len, "%s: tau %s is out of range (must be >= 0)", opt, v[0]);
+        return -1;
+    }
+    struct change *nc = realloc(a->changes, (size_t)(a->nchanges + 1) * sizeof *nc);
+    if (!nc) {
+        snprintf(err, len, "%s: out of memory", opt);
+        return -1;
+    }
+    a->changes = nc;
+    a->changes[a->nchanges].tau = tau;
+    a->changes[a->nchanges++].set = v[1];
+    return 0;
+}
+
+static int on_figure(void *target, const char *opt, const char *const *v, char *err, size_t len)
+{
+    replay_args *a = target;
+    if (strcmp(v[0], "time") != 0 && strcmp(v[0], "phase") != 0) {
+        snprintf(err, len, "%s: '%s' is not time or phase", opt, v[0]);
+        return -1;
+    }
+    a->figure = v[0];
+    return 0;
+}
+
+/* The preset to replay: the positional argument, as --preset. */
+static int on_name(void *target, const char *arg, char *err, size_t len)
+{
+    replay_args *a = target;
+    const char *v[1] = {arg};
+    if (a->r.have_preset) {
+        snprintf(err, len, "replay: one preset only ('%s' and '%s')", a->r.ps.name, arg);
+        return -1;
+    }
+    return cli_run_specs[0].fn(&a->r, "--preset", v, err, len);
+}
+
+static const opt_spec replay_specs[] = {
+    {.name = "tau-end",
+     .type = OPT_DOUBLE,
+     .arg = "X",
+     .offset = offsetof(replay_args, tau_end),
+     .lo = 0,
+     .lo_open = 1,
+     .hi = HUGE_VAL,
+     .help = "end of the replay in tau (default: the preset's tau_end, else\nthe last change + "
+             "transient + periods periods)"},
+    {.name = "csv",
+     .type = OPT_STRING,
+     .arg = "FILE",
+     .offset = offsetof(replay_args, csv),
+     .help = "write the trajectory (tau, states, phase, forces)"},
+    {.name = "record-transient",
+     .type = OPT_FLAG,
+     .offset = offsetof(replay_args, record_transient),
+     .help = "the CSV starts at tau = 0 instead of the recorded window"},
+    {.name = "json",
+     .type = OPT_FLAG,
+     .offset = offsetof(replay_args, json),
+     .help = "print the summary as JSON"},
+    {.name = "figure",
+     .type = OPT_CALL,
+     .fn = on_figure,
+     .nvalues = 1,
+     .arg = "time|phase",
+     .help = "draw the whole replay (with -o FILE): theta and X against\ntau, or the phase "
+             "portrait (theta, theta'), a line at each change"},
+    {.name = "output",
+     .shortname = 'o',
+     .type = OPT_STRING,
+     .arg = "FILE",
+     .offset = offsetof(replay_args, figout),
+     .help = "the file --figure writes (.png, .svg, .pdf)"},
+    {.name = "change",
+     .type = OPT_CALL,
+     .fn = on_change,
+     .nvalues = 2,
+     .arg = "TAU NAME=VALUE",
+     .help = "add a change to the timeline (repeatable)"},
+    {.name = "save-preset",
+     .type = OPT_STRING,
+     .arg = "FILE",
+     .offset = offsetof(replay_args, save),
+     .help = "save the preset with its timeline and end (a bare NAME goes\nto the user's "
+             "presets); replaying it gives this run again"},
+    {.name = "force",
+     .type = OPT_FLAG,
+     .offset = offsetof(replay_args, force),
+     .help = "let --save-preset replace an existing file"},
+    {0}};
+
+static const opt_group replay_groups[] = {
+    {NULL, replay_specs, 0, NULL},
+    {"Run options", cli_run_specs, offsetof(replay_args, r), cli_run_help_extra},
+    {0}};
+
+const cmd_entry cmd_replay_entry = {
+    .name = "replay",
+    .summary = "play a preset's recorded timeline of changes off-screen",
+    .usage = "replay PRESET [run options] [--tau-end X] [--json] [--csv FILE]",
+    .about = "Play the preset's timeline (its [timeline] changes, as the explorer records them)\n"
+             "off-screen: each change is applied at its tau exactly; then print the final state\n"
+             "and the steady-state summary over the last periods after the last change.",
+    .groups = replay_groups,
+    .positional = on_name,
+    .exec = cmd_replay,
+};
+
 int cmd_replay(int argc, char **argv)
 {
-    cli_run r;
-    cli_run_init(&r);
-    const char *csv = NULL, *name = NULL, *save = NULL, *figure = NULL, *figout = NULL;
-    int json = 0, rc = EXIT_USAGE, record_transient = 0, force = 0;
-    struct change {
-        double tau;
-        const char *set;
-    } *changes = NULL;
-    int nchanges = 0;
-    double tau_end_opt = NAN;
+    replay_args a = {.tau_end = NAN};
+    cli_run_init(&a.r);
     sim *s = NULL;
     trajectory t;
     traj_init(&t);
-    for (int i = 1; i < argc; i++) {
-        if (argv[i][0] != '-' && !name) {
-            name = argv[i];
-            char *sub[] = {"--preset", argv[i], NULL};
-            int j = 0;
-            if (cli_run_option(2, sub, &j, &r) < 0)
-                goto out;
-            continue;
-        }
-        int k = cli_run_option(argc, argv, &i, &r);
-        if (k < 0)
-            goto out;
-        if (k > 0) {
-            if (r.have_preset && !name)
-                name = r.ps.name;
-            continue;
-        }
-        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-            help(stdout);
-            rc = EXIT_OK;
-            goto out;
-        } else if (strcmp(argv[i], "--json") == 0) {
-            json = 1;
-        } else if (strcmp(argv[i], "--record-transient") == 0) {
-            record_transient = 1;
-        } else if (strcmp(argv[i], "--csv") == 0) {
-            if (!(csv = cli_value(argc, argv, &i)))
-                goto out;
-        } else if (strcmp(argv[i], "--tau-end") == 0) {
-            const char *v = cli_value(argc, argv, &i);
-            if (!v || cli_double("--tau-end", v, &tau_end_opt))
-                goto out;
-            if (!(tau_end_opt > 0)) {
-                cli_error("--tau-end: %s is out of range (must be > 0)", v);
-                goto out;
-            }
-        } else if (strcmp(argv[i], "--save-preset") == 0) {
-            if (!(save = cli_value(argc, argv, &i)))
-                goto out;
-        } else if (strcmp(argv[i], "--force") == 0) {
-            force = 1;
-        } else if (strcmp(argv[i], "--change") == 0) {
-            const char *tv = cli_value(argc, argv, &i),
-                       *set = tv ? cli_value(argc, argv, &i) : NULL;
-            double tau;
-            if (!set || cli_double("--change", tv, &tau))
-                goto out;
-            if (!(tau >= 0)) {
-                cli_error("--change: tau %s is out of range (must be >= 0)", tv);
-                goto out;
-            }
-            struct change *nc = realloc(changes, (size_t)(nchanges + 1) * sizeof *nc);
-            if (!nc)
-                goto out;
-            changes = nc;
-            changes[nchanges].tau = tau;
-            changes[nchanges++].set = set;
-        } else if (strcmp(argv[i], "--figure") == 0) {
-            if (!(figure = cli_value(argc, argv, &i)))
-                goto out;
-            if (strcmp(figure, "time") != 0 && strcmp(figure, "phase") != 0) {
-                cli_error("--figure: '%s' is not time or phase", figure);
-                goto out;
-            }
-        } else if (strcmp(argv[i], "-o") == 0) {
-            if (!(figout = cli_value(argc, argv, &i)))
-                goto out;
-        } else {
-            cli_error("replay: unknown option '%s' (try capsule replay --help)", argv[i]);
-            goto out;
-        }
-    }
-    if (!r.have_preset) {
+    int rc = opt_parse(&cmd_replay_entry, argc, argv, &a, &a.r.given);
+    if (rc != OPT_GO)
+        goto out;
+    rc = EXIT_USAGE;
+    cli_run *rp = &a.r;
+    const char *csv = a.csv, *save = a.save, *figure = a.figure, *figout = a.figout;
+    int json = a.json, record_transient = a.record_transient, force = a.force;
+    struct change *changes = a.changes;
+    int nchanges = a.nchanges;
+    double tau_end_opt = a.tau_end;
+    if (!rp->have_preset) {
         cli_error("replay: which preset? (capsule replay PRESET; capsule presets lists them)");
         goto out;
     }
-    if (cli_run_finish(&r))
+    if (cli_run_finish(rp))
         goto out;
     if (figure && !figout) {
         cli_error("--figure needs -o FILE");
@@ -279,43 +321,43 @@ int cmd_replay(int argc, char **argv)
                       changes[k].set);
             goto out;
         }
-        capsule_params q = r.p;
+        capsule_params q = rp->p;
         if (params_set_text(&q, nm, eq + 1, err, sizeof err) != 0) {
             cli_error("--change: %s", err);
             goto out;
         }
         double v = params_info((size_t)idx)->kind == PK_CHOICE ? params_get(&q, idx)
                                                                : strtod(eq + 1, NULL);
-        if (preset_timeline_add(&r.ps, changes[k].tau, idx, v) != 0)
+        if (preset_timeline_add(&rp->ps, changes[k].tau, idx, v) != 0)
             goto out;
     }
-    const preset *ps = &r.ps;
+    const preset *ps = &rp->ps;
     /* the end and the recorded window */
     double tau_last = ps->ntimeline ? ps->timeline[ps->ntimeline - 1].tau : 0.0;
     capsule_params fin;
-    preset_final_params(ps, &r.p, HUGE_VAL, &fin);
+    preset_final_params(ps, &rp->p, HUGE_VAL, &fin);
     double T = params_period(&fin);
     double tau_end = !isnan(tau_end_opt) ? tau_end_opt
                      : ps->tau_end > 0   ? ps->tau_end
-                                         : tau_last + (r.rc.transient + r.rc.periods) * T;
+                                         : tau_last + (rp->rc.transient + rp->rc.periods) * T;
     if (tau_last > tau_end) { /* the window starts after the last change actually applied */
         tau_last = 0;
         for (size_t k = 0; k < ps->ntimeline && ps->timeline[k].tau <= tau_end; k++)
             tau_last = ps->timeline[k].tau;
-        preset_final_params(ps, &r.p, tau_end, &fin);
+        preset_final_params(ps, &rp->p, tau_end, &fin);
         T = params_period(&fin);
     }
     window w = {0};
     w.tau_end = tau_end;
-    w.tau_w = fmax(tau_last, tau_end - r.rc.periods * T);
+    w.tau_w = fmax(tau_last, tau_end - rp->rc.periods * T);
     w.th_min = HUGE_VAL;
     w.th_max = -HUGE_VAL;
     if (csv || figure) {
         w.traj = &t;
-        w.dts = T / (r.rc.samples > 0 ? r.rc.samples : 100);
+        w.dts = T / (rp->rc.samples > 0 ? rp->rc.samples : 100);
         w.next_sample = record_transient || figure ? 0.0 : w.tau_w; /* a figure: the whole replay */
     }
-    s = sim_new(&r.p, &r.rc.opt);
+    s = sim_new(&rp->p, &rp->rc.opt);
     if (!s) {
         cli_error("replay: cannot start the simulation (bad options)");
         rc = EXIT_FAIL;
@@ -324,7 +366,7 @@ int cmd_replay(int argc, char **argv)
     if (save) {
         preset out;
         char err[600], path[4200];
-        if (preset_capture(&out, ps, &r.p, &r.rc, save) != 0)
+        if (preset_capture(&out, ps, &rp->p, &rp->rc, save) != 0)
             goto out;
         out.tau_end = tau_end;
         if (nchanges > 0)
@@ -398,9 +440,9 @@ int cmd_replay(int argc, char **argv)
         fputs(",\n  \"stick_fraction\": ", f);
         json_number(f, stick);
         fputs(",\n  \"method\": ", f);
-        json_string(f, r.rc.opt.method->name);
+        json_string(f, rp->rc.opt.method->name);
         fputs(",\n  \"tol\": ", f);
-        json_number(f, r.rc.opt.tol);
+        json_number(f, rp->rc.opt.tol);
         fprintf(f, ",\n  \"steps\": %ld,\n  \"rhs_evals\": %ld,\n  \"events\": %ld", sim_steps(s),
                 sim_evals(s), sim_events(s));
         fputs(",\n  \"params\": ", f);
@@ -427,11 +469,11 @@ int cmd_replay(int argc, char **argv)
         }
         printf("final params rho %.6g  nu %.6g  h %.6g  omega %.6g  lambda %.6g  mu %.6g\n", p->rho,
                p->nu_p, p->h, p->omega, p->lambda, p->mu_p);
-        printf("method       %s", r.rc.opt.method->name);
-        if (r.rc.opt.method->adaptive)
-            printf(", tol %g\n", r.rc.opt.tol);
+        printf("method       %s", rp->rc.opt.method->name);
+        if (rp->rc.opt.method->adaptive)
+            printf(", tol %g\n", rp->rc.opt.tol);
         else
-            printf(", dt %g\n", r.rc.opt.dt > 0 ? r.rc.opt.dt : params_period(&r.p) / 1000.0);
+            printf(", dt %g\n", rp->rc.opt.dt > 0 ? rp->rc.opt.dt : params_period(&rp->p) / 1000.0);
         if (st)
             printf("status       stopped at tau = %.10g: %s\n", sim_status_tau(s),
                    cap_status_str(st));
@@ -464,9 +506,9 @@ int cmd_replay(int argc, char **argv)
         rc = EXIT_FAIL;
     }
 out:
-    free(changes);
+    free(a.changes);
     sim_free(s);
     traj_free(&t);
-    cli_run_free(&r);
+    cli_run_free(&a.r);
     return rc;
 }

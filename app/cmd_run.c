@@ -9,26 +9,9 @@
 #include "status.h"
 
 #include <errno.h>
+#include <stddef.h>
 #include <math.h>
 #include <string.h>
-
-static void help(FILE *f)
-{
-    fputs("usage: capsule run [run options] [--csv FILE] [--record-transient] [--json]\n"
-          "Integrate from the initial state, discard the transient, record the steady state\n"
-          "and print it: average progression per period (l, cm, cm/s), theta range, stick\n"
-          "fraction, detected period and the Poincare points at tau = nT.\n"
-          "  --csv FILE           write the trajectory: tau, theta, theta', X, X', phase\n"
-          "                       (-1 back, 0 stuck, 1 forward), N, D, F, theta'', and the\n"
-          "                       paper's Eq. 36 and Lemma 1 margins (>= 0: no slide predicted)\n"
-          "  --record-transient   the CSV starts at tau = 0 instead of after the transient\n"
-          "  --json               print the summary as JSON\n"
-          "  --save-preset FILE   save these parameters and run settings as a preset (a bare\n"
-          "                       NAME goes to the user's presets) before running\n"
-          "  --force              let --save-preset replace an existing file\n",
-          f);
-    cli_run_help(f);
-}
 
 static void print_params_text(FILE *f, const capsule_params *p)
 {
@@ -196,59 +179,84 @@ static int save_preset(const cli_run *r, const char *file, int force)
     return 0;
 }
 
+typedef struct run_args {
+    cli_run r;
+    const char *csv, *save;
+    int json, force;
+} run_args;
+
+static const opt_spec run_specs[] = {
+    {.name = "csv",
+     .type = OPT_STRING,
+     .arg = "FILE",
+     .offset = offsetof(run_args, csv),
+     .help = "write the trajectory: tau, theta, theta', X, X', phase\n(-1 back, 0 stuck, 1 "
+             "forward), N, D, F, theta'', and the\npaper's Eq. 36 and Lemma 1 margins (>= 0: "
+             "no slide predicted)"},
+    {.name = "record-transient",
+     .type = OPT_FLAG,
+     .offset = offsetof(run_args, r.rc.record_transient),
+     .help = "the CSV starts at tau = 0 instead of after the transient"},
+    {.name = "json",
+     .type = OPT_FLAG,
+     .offset = offsetof(run_args, json),
+     .help = "print the summary as JSON"},
+    {.name = "save-preset",
+     .type = OPT_STRING,
+     .arg = "FILE",
+     .offset = offsetof(run_args, save),
+     .help = "save these parameters and run settings as a preset (a bare\nNAME goes to the "
+             "user's presets) before running"},
+    {.name = "force",
+     .type = OPT_FLAG,
+     .offset = offsetof(run_args, force),
+     .help = "let --save-preset replace an existing file"},
+    {0}};
+
+static const opt_group run_groups[] = {
+    {NULL, run_specs, 0, NULL},
+    {"Run options", cli_run_specs, offsetof(run_args, r), cli_run_help_extra},
+    {0}};
+
+const cmd_entry cmd_run_entry = {
+    .name = "run",
+    .summary = "integrate one parameter set and print its steady state",
+    .usage = "run [run options] [--csv FILE] [--record-transient] [--json]",
+    .about = "Integrate from the initial state, discard the transient, record the steady state\n"
+             "and print it: average progression per period (l, cm, cm/s), theta range, stick\n"
+             "fraction, detected period and the Poincare points at tau = nT.",
+    .groups = run_groups,
+    .exec = cmd_run,
+};
+
 int cmd_run(int argc, char **argv)
 {
-    cli_run r;
-    cli_run_init(&r);
-    const char *csv = NULL, *save = NULL;
-    int json = 0, rc = EXIT_USAGE, force = 0;
-    for (int i = 1; i < argc; i++) {
-        int k = cli_run_option(argc, argv, &i, &r);
-        if (k < 0)
-            goto out;
-        if (k > 0)
-            continue;
-        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-            help(stdout);
-            rc = EXIT_OK;
-            goto out;
-        } else if (strcmp(argv[i], "--json") == 0) {
-            json = 1;
-        } else if (strcmp(argv[i], "--record-transient") == 0) {
-            r.rc.record_transient = 1;
-        } else if (strcmp(argv[i], "--csv") == 0) {
-            if (!(csv = cli_value(argc, argv, &i)))
-                goto out;
-        } else if (strcmp(argv[i], "--save-preset") == 0) {
-            if (!(save = cli_value(argc, argv, &i)))
-                goto out;
-        } else if (strcmp(argv[i], "--force") == 0) {
-            force = 1;
-        } else {
-            cli_error("run: unknown option '%s' (try capsule run --help)", argv[i]);
-            goto out;
-        }
-    }
-    if (cli_run_finish(&r))
+    run_args a = {0};
+    cli_run_init(&a.r);
+    int rc = opt_parse(&cmd_run_entry, argc, argv, &a, &a.r.given);
+    if (rc != OPT_GO)
         goto out;
-    if (save && save_preset(&r, save, force)) {
+    rc = EXIT_USAGE;
+    if (cli_run_finish(&a.r))
+        goto out;
+    if (a.save && save_preset(&a.r, a.save, a.force)) {
         rc = EXIT_FAIL;
         goto out;
     }
-    if (csv && atomic_check_writable(csv) != 0) {
-        cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
+    if (a.csv && atomic_check_writable(a.csv) != 0) {
+        cli_error("--csv %s: cannot write there: %s", a.csv, strerror(errno));
         goto out;
     }
     trajectory t;
     traj_init(&t);
     steady_summary s;
-    analysis_run(&r.p, &r.rc, NULL, &s, csv ? &t : NULL);
+    analysis_run(&a.r.p, &a.r.rc, NULL, &s, a.csv ? &t : NULL);
     rc = EXIT_OK;
-    if (json)
-        print_json(&r, &s);
+    if (a.json)
+        print_json(&a.r, &s);
     else
-        print_text(&r, &s);
-    if (csv && cli_write_trajectory_csv(csv, &r.p, &t))
+        print_text(&a.r, &s);
+    if (a.csv && cli_write_trajectory_csv(a.csv, &a.r.p, &t))
         rc = EXIT_FAIL;
     if (s.status != 0) {
         cli_error("run stopped at tau = %.10g: %s", s.status_tau, cap_status_str(s.status));
@@ -257,6 +265,6 @@ int cmd_run(int argc, char **argv)
     traj_free(&t);
     summary_free(&s);
 out:
-    cli_run_free(&r);
+    cli_run_free(&a.r);
     return rc;
 }

@@ -9,23 +9,11 @@
 #include "status.h"
 
 #include <errno.h>
+#include <stddef.h>
 #include <math.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
-
-static void help(FILE *f)
-{
-    fputs("usage: capsule sweep --param NAME --from A --to B --steps N [sweep options]\n"
-          "                     [run options] [--csv FILE] [--json]\n"
-          "Run each value to its steady state and print average progression per period,\n"
-          "Poincare theta, theta range, stick fraction and period.\n"
-          "  --csv FILE           write one row per value (Poincare thetas space-separated)\n"
-          "  --json               print {\"param\": ..., \"points\": [...]}\n",
-          f);
-    cli_sweep_help(f);
-    cli_run_help(f);
-}
 
 typedef struct progress {
     struct timespec t0;
@@ -168,42 +156,59 @@ static void print_text(const cli_run *r, const sweep_result *res)
     }
 }
 
+typedef struct sweep_args {
+    cli_run r;
+    const char *csv;
+    int json;
+} sweep_args;
+
+static const opt_spec sweep_specs[] = {
+    {.name = "csv",
+     .type = OPT_STRING,
+     .arg = "FILE",
+     .offset = offsetof(sweep_args, csv),
+     .help = "write one row per value (Poincare thetas space-separated)"},
+    {.name = "json",
+     .type = OPT_FLAG,
+     .offset = offsetof(sweep_args, json),
+     .help = "print {\"param\": ..., \"points\": [...]}"},
+    {0}};
+
+static const opt_group sweep_groups[] = {
+    {NULL, sweep_specs, 0, NULL},
+    {"Sweep options", cli_sweep_specs, offsetof(sweep_args, r), NULL},
+    {"Run options", cli_run_specs, offsetof(sweep_args, r), cli_run_help_extra},
+    {0}};
+
+const cmd_entry cmd_sweep_entry = {
+    .name = "sweep",
+    .summary = "steady states over a range of one parameter",
+    .usage = "sweep --param NAME --from A --to B --steps N [sweep options]\n"
+             "                     [run options] [--csv FILE] [--json]",
+    .about = "Run each value to its steady state and print average progression per period,\n"
+             "Poincare theta, theta range, stick fraction and period.",
+    .groups = sweep_groups,
+    .exec = cmd_sweep,
+};
+
 int cmd_sweep(int argc, char **argv)
 {
-    cli_run r;
-    cli_run_init(&r);
-    const char *csv = NULL;
-    int json = 0, rc = EXIT_USAGE;
-    for (int i = 1; i < argc; i++) {
-        int k = cli_run_option(argc, argv, &i, &r);
-        if (k == 0)
-            k = cli_sweep_option(argc, argv, &i, &r);
-        if (k < 0)
-            goto out;
-        if (k > 0)
-            continue;
-        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-            help(stdout);
-            rc = EXIT_OK;
-            goto out;
-        } else if (strcmp(argv[i], "--json") == 0) {
-            json = 1;
-        } else if (strcmp(argv[i], "--csv") == 0) {
-            if (!(csv = cli_value(argc, argv, &i)))
-                goto out;
-        } else {
-            cli_error("sweep: unknown option '%s' (try capsule sweep --help)", argv[i]);
-            goto out;
-        }
-    }
-    if (cli_run_finish(&r) || cli_sweep_check(&r))
+    sweep_args a = {0};
+    cli_run_init(&a.r);
+    cli_run *r = &a.r;
+    int rc = opt_parse(&cmd_sweep_entry, argc, argv, &a, &r->given);
+    if (rc != OPT_GO)
+        goto out;
+    rc = EXIT_USAGE;
+    const char *csv = a.csv;
+    if (cli_run_finish(r) || cli_sweep_check(r))
         goto out;
     if (csv && atomic_check_writable(csv) != 0) {
         cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
         goto out;
     }
     sweep_result res;
-    int st = cli_sweep_run(&r, &res);
+    int st = cli_sweep_run(r, &res);
     if (st != CAP_OK) {
         cli_error("sweep failed: %s", cap_status_str(st));
         sweep_result_free(&res);
@@ -211,14 +216,14 @@ int cmd_sweep(int argc, char **argv)
         goto out;
     }
     rc = EXIT_OK;
-    if (json)
-        print_json(&r, &res);
+    if (a.json)
+        print_json(r, &res);
     else if (!csv)
-        print_text(&r, &res);
-    if (csv && cli_write_sweep_csv(csv, &r, &res))
+        print_text(r, &res);
+    if (csv && cli_write_sweep_csv(csv, r, &res))
         rc = EXIT_FAIL;
     sweep_result_free(&res);
 out:
-    cli_run_free(&r);
+    cli_run_free(r);
     return rc;
 }

@@ -10,30 +10,26 @@
 #include <string.h>
 #include <unistd.h>
 
-typedef struct command {
-    const char *name;
-    int (*fn)(int argc, char **argv);
-    const char *summary;
-} command;
+/* Commands not yet on an option table: their own code parses and prints --help. */
+static const cmd_entry figure_entry = {
+    .name = "figure", .summary = "one figure (PNG, SVG or PDF) of an analysis", .exec = cmd_figure};
+static const cmd_entry report_entry = {.name = "report",
+                                       .summary =
+                                           "the paper's figures and an index, in one directory",
+                                       .exec = cmd_report};
+static const cmd_entry tui_entry = {
+    .name = "tui", .summary = "the live explorer (the default on a terminal)", .exec = cmd_tui};
 
-static const command commands[] = {
-    {"run", cmd_run, "integrate one parameter set and print its steady state"},
-    {"sweep", cmd_sweep, "steady states over a range of one parameter"},
-    {"presets", cmd_presets, "list the shipped presets and your own"},
-    {"replay", cmd_replay, "play a preset's recorded timeline of changes off-screen"},
-    {"info", cmd_info, "equilibria, harmonic balance and conversions for one parameter set"},
-    {"figure", cmd_figure, "one figure (PNG, SVG or PDF) of an analysis"},
-    {"report", cmd_report, "the paper's figures and an index, in one directory"},
-    {"map", cmd_map, "average progression over a grid of two parameters (CSV, PNG)"},
-    {"bench", cmd_bench, "time one steady-state run (integration cost per run)"},
-    {"tui", cmd_tui, "the live explorer (the default on a terminal)"},
+static const cmd_entry *const commands[] = {
+    &cmd_run_entry, &cmd_sweep_entry, &cmd_presets_entry, &cmd_replay_entry, &cmd_info_entry,
+    &figure_entry,  &report_entry,    &cmd_map_entry,     &cmd_bench_entry,  &tui_entry,
 };
 
-static const command *find(const char *name)
+static const cmd_entry *find(const char *name)
 {
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-        if (strcmp(commands[i].name, name) == 0)
-            return &commands[i];
+        if (strcmp(commands[i]->name, name) == 0)
+            return commands[i];
     return NULL;
 }
 
@@ -44,16 +40,16 @@ static void usage(FILE *f)
           "Commands:\n",
           f);
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-        fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].summary);
+        fprintf(f, "  %-10s %s\n", commands[i]->name, commands[i]->summary);
 }
 
 int main(int argc, char **argv)
 {
     setlocale(LC_CTYPE, "");
     if (argc < 2) {
-        const command *tui = find("tui");
+        const cmd_entry *tui = find("tui");
         if (tui && isatty(0) && isatty(1))
-            return tui->fn(argc - 1 + 1, (char *[]){"tui", NULL});
+            return tui->exec(argc - 1 + 1, (char *[]){"tui", NULL});
         usage(stderr);
         return EXIT_USAGE;
     }
@@ -62,10 +58,10 @@ int main(int argc, char **argv)
         usage(stdout);
         return EXIT_OK;
     }
-    const command *c = find(argv[1]);
+    const cmd_entry *c = find(argv[1]);
     if (!c) {
         cli_error("unknown command '%s' (try capsule --help)", argv[1]);
         return EXIT_USAGE;
     }
-    return c->fn(argc - 1, argv + 1);
+    return c->exec(argc - 1, argv + 1);
 }

@@ -1,0 +1,360 @@
+/*
+ * The one option parser. It turns a command's option tables into getopt_long's struct option
+ * array (every long option gets its own code, 256 + its position in the tables), lets
+ * getopt_long do the spelling (--name value, --name=value, -o value, unique prefixes) in
+ * RETURN_IN_ORDER mode so that options and positional arguments may come in any order and a
+ * two-value option can take the argument after its own, and stores or calls by type. getopt's
+ * own messages are off (opterr = 0): every error is ours, one line naming the option.
+ */
+#include "opt.h"
+
+#include <errno.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define CODE0 256
+
+static void error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+static void error(const char *fmt, ...)
+{
+    va_list ap;
+    fputs("capsule: ", stderr);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+}
+
+static size_t count_specs(const cmd_entry *c)
+{
+    size_t n = 0;
+    for (const opt_group *g = c->groups; g && g->specs; g++)
+        for (const opt_spec *s = g->specs; s->name; s++)
+            n++;
+    return n;
+}
+
+/* The spec with code k, and its group. */
+static const opt_spec *spec_at(const cmd_entry *c, size_t k, const opt_group **grp)
+{
+    for (const opt_group *g = c->groups; g && g->specs; g++)
+        for (const opt_spec *s = g->specs; s->name; s++, k--)
+            if (k == 0) {
+                *grp = g;
+                return s;
+            }
+    return NULL;
+}
+
+static int takes_value(const opt_spec *s)
+{
+    return s->type == OPT_CALL ? s->nvalues > 0 : s->type != OPT_FLAG;
+}
+
+/* "dense or bisect", "up, down or both" */
+static void choice_list(const char *choices, char *buf, size_t len)
+{
+    size_t n = 0, bars = 0;
+    for (const char *p = choices; *p; p++)
+        bars += *p == '|';
+    buf[0] = '\0';
+    const char *p = choices;
+    for (size_t i = 0; i <= bars && n < len; i++) {
+        const char *bar = strchr(p, '|');
+        int w = bar ? (int)(bar - p) : (int)strlen(p);
+        const char *sep = i == 0 ? "" : i == bars ? " or " : ", ";
+        n += (size_t)snprintf(buf + n, len - n, "%s%.*s", sep, w, p);
+        if (!bar)
+            break;
+        p = bar + 1;
+    }
+}
+
+static int choice_index(const char *choices, const char *text)
+{
+    size_t n = strlen(text);
+    int idx = 0;
+    for (const char *p = choices;; idx++) {
+        const char *bar = strchr(p, '|');
+        size_t w = bar ? (size_t)(bar - p) : strlen(p);
+        if (w == n && strncmp(p, text, n) == 0)
+            return idx;
+        if (!bar)
+            return -1;
+        p = bar + 1;
+    }
+}
+
+/* %g that gives 1e-15 rather than 1.0000000000000001e-15 */
+static void num_text(double v, char *buf, size_t len)
+{
+    snprintf(buf, len, "%g", v);
+}
+
+/* Store one value of spec s into target; 0 or -1 with the error printed. */
+static int store(const opt_spec *s, const char *opt, void *target, const char *const *vals)
+{
+    char *dst = (char *)target + s->offset;
+    const char *v = vals[0];
+    switch (s->type) {
+    case OPT_FLAG:
+        *(int *)dst = 1;
+        return 0;
+    case OPT_STRING:
+        *(const char **)dst = v;
+        return 0;
+    case OPT_INT: {
+        char *end = NULL;
+        errno = 0;
+        long x = strtol(v, &end, 10);
+        if (end == v || *end != '\0' || errno) {
+            error("%s: '%s' is not a whole number", opt, v);
+            return -1;
+        }
+        if (x < (long)s->lo || x > (long)s->hi) {
+            error("%s: %ld is out of range (must be %ld to %ld)", opt, x, (long)s->lo, (long)s->hi);
+            return -1;
+        }
+        *(int *)dst = (int)x;
+        return 0;
+    }
+    case OPT_DOUBLE: {
+        char *end = NULL;
+        double x = strtod(v, &end);
+        if (end == v || *end != '\0') {
+            error("%s: '%s' is not a number", opt, v);
+            return -1;
+        }
+        if (!isfinite(x)) {
+            error("%s: '%s' is not a finite number", opt, v);
+            return -1;
+        }
+        int below = s->lo_open ? !(x > s->lo) : !(x >= s->lo);
+        if (below || !(x <= s->hi)) {
+            char lo[32], hi[32];
+            num_text(s->lo, lo, sizeof lo);
+            num_text(s->hi, hi, sizeof hi);
+            if (isinf(s->hi))
+                error("%s: %s is out of range (must be %s %s)", opt, v,
+                      s->lo_open ? ">" : ">=", lo);
+            else if (s->lo_open)
+                error("%s: %s is out of range (must be > %s and <= %s)", opt, v, lo, hi);
+            else
+                error("%s: %s is out of range (must be in [%s, %s])", opt, v, lo, hi);
+            return -1;
+        }
+        *(double *)dst = x;
+        return 0;
+    }
+    case OPT_CHOICE: {
+        int k = choice_index(s->choices, v);
+        if (k < 0) {
+            char list[256];
+            choice_list(s->choices, list, sizeof list);
+            error("%s: '%s' is not %s", opt, v, list);
+            return -1;
+        }
+        *(int *)dst = s->choice_values ? s->choice_values[k] : k;
+        return 0;
+    }
+    case OPT_CALL: {
+        char err[1024];
+        err[0] = '\0';
+        if (s->fn(target, opt, vals, err, sizeof err) != 0) {
+            if (err[0]) /* else the handler has printed it */
+                error("%s", err);
+            return -1;
+        }
+        return 0;
+    }
+    }
+    return -1;
+}
+
+/* How many long options start with the text of arg (up to '='), for "ambiguous". */
+static int prefix_matches(const cmd_entry *c, const char *arg)
+{
+    size_t n = strcspn(arg, "=");
+    int hits = 0;
+    for (const opt_group *g = c->groups; g && g->specs; g++)
+        for (const opt_spec *s = g->specs; s->name; s++)
+            if (strncmp(s->name, arg, n) == 0)
+                hits += strlen(s->name) == n ? 100 : 1;
+    return hits;
+}
+
+int opt_parse(const cmd_entry *c, int argc, char **argv, void *args, unsigned *given)
+{
+    size_t n = count_specs(c);
+    struct option *lo = calloc(n + 2, sizeof *lo);
+    char *shorts = malloc(3 * n + 8);
+    if (!lo || !shorts) {
+        free(lo);
+        free(shorts);
+        error("%s: out of memory", c->name);
+        return 2;
+    }
+    size_t ns = 0;
+    shorts[ns++] = '-'; /* return non-options in order, as code 1 */
+    shorts[ns++] = ':'; /* a missing value is ':' */
+    shorts[ns++] = 'h';
+    for (size_t k = 0; k < n; k++) {
+        const opt_group *g;
+        const opt_spec *s = spec_at(c, k, &g);
+        lo[k].name = s->name;
+        lo[k].has_arg = takes_value(s) ? required_argument : no_argument;
+        lo[k].val = CODE0 + (int)k;
+        if (s->shortname) {
+            shorts[ns++] = s->shortname;
+            if (takes_value(s))
+                shorts[ns++] = ':';
+        }
+    }
+    lo[n].name = "help";
+    lo[n].val = 'h';
+    shorts[ns] = '\0';
+    if (given)
+        *given = 0;
+
+    int rc = OPT_GO, ch, idx;
+    opterr = 0;
+    optind = 0; /* glibc: start afresh (a test may parse many times in one process) */
+    while (rc == OPT_GO && (ch = getopt_long(argc, argv, shorts, lo, &idx)) != -1) {
+        if (ch == 'h') {
+            opt_help(stdout, c);
+            rc = 0;
+        } else if (ch == 1) {
+            char err[1024] = "";
+            if (!c->positional) {
+                error("%s: unexpected argument '%s' (try capsule %s --help)", c->name, optarg,
+                      c->name);
+                rc = 2;
+            } else if (c->positional(args, optarg, err, sizeof err) != 0) {
+                error("%s", err);
+                rc = 2;
+            }
+        } else if (ch == ':') {
+            const char *a = argv[optind - 1];
+            error("%.*s needs a value", (int)strcspn(a, "="), a);
+            rc = 2;
+        } else if (ch == '?') {
+            const char *a = argv[optind - 1];
+            if (optopt >= CODE0) {
+                error("--%s takes no value", lo[optopt - CODE0].name);
+            } else if (optopt) {
+                error("%s: unknown option '-%c' (try capsule %s --help)", c->name, optopt, c->name);
+            } else if (strncmp(a, "--", 2) == 0 && prefix_matches(c, a + 2) > 1 &&
+                       prefix_matches(c, a + 2) < 100) {
+                error("%s: option '%.*s' is ambiguous (try capsule %s --help)", c->name,
+                      (int)strcspn(a, "="), a, c->name);
+            } else {
+                error("%s: unknown option '%.*s' (try capsule %s --help)", c->name,
+                      (int)strcspn(a, "="), a, c->name);
+            }
+            rc = 2;
+        } else {
+            /* a short option comes back as its letter: find its spec */
+            size_t k = (size_t)(ch - CODE0);
+            if (ch < CODE0)
+                for (k = 0; k < n; k++) {
+                    const opt_group *g;
+                    if (spec_at(c, k, &g)->shortname == ch)
+                        break;
+                }
+            const opt_group *g;
+            const opt_spec *s = spec_at(c, k, &g);
+            char name[64];
+            snprintf(name, sizeof name, "--%s", s->name);
+            const char *vals[3] = {optarg, NULL, NULL};
+            if (s->type == OPT_CALL && s->nvalues == 2) {
+                if (optind >= argc) {
+                    error("%s needs %s", name, s->arg ? s->arg : "two values");
+                    rc = 2;
+                    break;
+                }
+                vals[1] = argv[optind++];
+            }
+            if (store(s, name, (char *)args + g->base, vals) != 0)
+                rc = 2;
+            else if (given)
+                *given |= s->given;
+        }
+    }
+    /* after "--": the rest are positional */
+    for (int i = optind; rc == OPT_GO && i < argc; i++) {
+        char err[1024] = "";
+        if (!c->positional) {
+            error("%s: unexpected argument '%s' (try capsule %s --help)", c->name, argv[i],
+                  c->name);
+            rc = 2;
+        } else if (c->positional(args, argv[i], err, sizeof err) != 0) {
+            error("%s", err);
+            rc = 2;
+        }
+    }
+    free(lo);
+    free(shorts);
+    return rc;
+}
+
+void opt_spec_text(const opt_spec *s, char *buf, size_t len)
+{
+    int n = 0;
+    if (s->shortname)
+        n = snprintf(buf, len, "-%c, ", s->shortname);
+    if (n < 0 || (size_t)n >= len)
+        return;
+    const char *arg = s->arg;
+    char choices[128];
+    if (!arg && s->type == OPT_CHOICE) {
+        snprintf(choices, sizeof choices, "%s", s->choices);
+        arg = choices;
+    }
+    snprintf(buf + n, len - (size_t)n, "--%s%s%s", s->name, arg ? " " : "", arg ? arg : "");
+}
+
+/* The help text of one option: aligned at column 23, continuation lines indented alike. */
+static void help_line(FILE *f, const opt_spec *s)
+{
+    char t[160];
+    opt_spec_text(s, t, sizeof t);
+    fprintf(f, "  %s", t);
+    int w = (int)strlen(t) + 2;
+    fprintf(f, "%*s", w < 21 ? 21 - w + 2 : 2, "");
+    for (const char *h = s->help ? s->help : ""; *h;) {
+        const char *nl = strchr(h, '\n');
+        int k = nl ? (int)(nl - h) : (int)strlen(h);
+        fprintf(f, "%.*s\n", k, h);
+        if (!nl)
+            return;
+        h = nl + 1;
+        fprintf(f, "%23s", "");
+    }
+    fputc('\n', f);
+}
+
+void opt_help(FILE *f, const cmd_entry *c)
+{
+    fprintf(f, "usage: capsule %s\n", c->usage ? c->usage : c->name);
+    if (c->about)
+        fprintf(f, "%s\n", c->about);
+    opt_help_groups(f, c);
+    if (c->help_tail)
+        c->help_tail(f);
+}
+
+void opt_help_groups(FILE *f, const cmd_entry *c)
+{
+    for (const opt_group *g = c->groups; g && g->specs; g++) {
+        if (g->title)
+            fprintf(f, "%s:\n", g->title);
+        for (const opt_spec *s = g->specs; s->name; s++)
+            help_line(f, s);
+        if (g->help_extra)
+            g->help_extra(f);
+    }
+}
