@@ -7,7 +7,7 @@ DESTDIR ?=
 OPT     ?= -O2 -g
 WERROR  ?= -Werror
 CFLAGS  ?= $(OPT)
-CFLAGS  += -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra -Wpedantic $(WERROR) -Icore -Irender -Iapp
+CFLAGS  += -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra -Wpedantic $(WERROR)
 SAN     ?=
 CFLAGS  += $(SAN)
 LDFLAGS += $(SAN)
@@ -33,6 +33,12 @@ $(error OSMesa (pkg-config osmesa) not found: install libosmesa6-dev (sudo apt-g
 endif
 endif
 
+# Each folder sees only the headers it may use (STYLE.md: app -> render -> core), so a wrong
+# include fails the build instead of the layering.
+CORE_INC   := -Icore
+RENDER_INC := -Irender -Icore
+APP_INC    := -Iapp -Irender -Icore
+
 CORE_SRC   := $(wildcard core/*.c)
 RENDER_SRC := $(wildcard render/*.c)
 APP_SRC    := $(wildcard app/*.c)
@@ -56,17 +62,17 @@ deps:
 
 $(BUILD)/core/%.o: core/%.c | $(BUILD)/.deps
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -MMD -MP -c $< -o $@
+	$(CC) $(CFLAGS) $(CORE_INC) -MMD -MP -c $< -o $@
 $(BUILD)/render/%.o: render/%.c | $(BUILD)/.deps
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(RENDER_CFLAGS) -MMD -MP -c $< -o $@
+	$(CC) $(CFLAGS) $(RENDER_INC) $(RENDER_CFLAGS) -MMD -MP -c $< -o $@
 $(BUILD)/app/%.o: app/%.c | $(BUILD)/.deps
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(APP_CFLAGS) $(RENDER_CFLAGS) -MMD -MP -c $< -o $@
+	$(CC) $(CFLAGS) $(APP_INC) $(APP_CFLAGS) $(RENDER_CFLAGS) -MMD -MP -c $< -o $@
 $(BUILD)/app/preset.o: CFLAGS += -DPRESET_DIR='"$(PREFIX)/share/capsule/presets"'
 $(BUILD)/tests/%.o: tests/%.c | $(BUILD)/.deps
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(CMOCKA_CFLAGS) $(APP_CFLAGS) $(RENDER_CFLAGS) -MMD -MP -c $< -o $@
+	$(CC) $(CFLAGS) $(APP_INC) $(CMOCKA_CFLAGS) $(APP_CFLAGS) $(RENDER_CFLAGS) -MMD -MP -c $< -o $@
 
 $(BUILD)/libcore.a: $(CORE_OBJ)
 	@rm -f $@

@@ -19,54 +19,6 @@
 #include <time.h>
 #include <unistd.h>
 
-int cli_map_axis(const char *opt, const char *text, map_axis *a)
-{
-    char name[64], rest[3][64];
-    const char *p = text;
-    const char *c1 = strchr(p, ':');
-    const char *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
-    const char *c3 = c2 ? strchr(c2 + 1, ':') : NULL;
-    if (!c3 || strchr(c3 + 1, ':') || c1 == p || (size_t)(c1 - p) >= sizeof name ||
-        (size_t)(c2 - c1 - 1) >= sizeof rest[0] || (size_t)(c3 - c2 - 1) >= sizeof rest[0] ||
-        strlen(c3 + 1) >= sizeof rest[0]) {
-        cli_error("%s: '%s' is not NAME:FROM:TO:N", opt, text);
-        return -1;
-    }
-    memcpy(name, p, (size_t)(c1 - p));
-    name[c1 - p] = '\0';
-    memcpy(rest[0], c1 + 1, (size_t)(c2 - c1 - 1));
-    rest[0][c2 - c1 - 1] = '\0';
-    memcpy(rest[1], c2 + 1, (size_t)(c3 - c2 - 1));
-    rest[1][c3 - c2 - 1] = '\0';
-    strcpy(rest[2], c3 + 1);
-    int i = params_find(name);
-    const param_info *pi = i >= 0 ? params_info((size_t)i) : NULL;
-    if (!pi || pi->kind == PK_CHOICE) {
-        cli_error("%s: '%s' is not a numeric parameter (see capsule run --help)", opt, name);
-        return -1;
-    }
-    a->param = i;
-    char o2[80];
-    snprintf(o2, sizeof o2, "%s %s FROM", opt, name);
-    if (cli_double(o2, rest[0], &a->from))
-        return -1;
-    snprintf(o2, sizeof o2, "%s %s TO", opt, name);
-    if (cli_double(o2, rest[1], &a->to))
-        return -1;
-    snprintf(o2, sizeof o2, "%s %s N", opt, name);
-    if (cli_int(o2, rest[2], 1, 100000, &a->n))
-        return -1;
-    /* the whole range must be allowed for this parameter */
-    capsule_params p0;
-    params_default(&p0);
-    if (params_set(&p0, i, a->from) != CAP_OK || params_set(&p0, i, a->to) != CAP_OK) {
-        cli_error("%s: %s range %g to %g is outside what %s allows", opt, name, a->from, a->to,
-                  name);
-        return -1;
-    }
-    return 0;
-}
-
 typedef struct progress {
     struct timespec t0;
     int tty;

@@ -129,27 +129,6 @@ static void print_json(const cli_run *r, const steady_summary *s)
     fputs("\n}\n", f);
 }
 
-int cli_write_trajectory_csv(const char *path, const capsule_params *p, const trajectory *t)
-{
-    atomic_file af;
-    if (atomic_open(&af, path) != 0) {
-        cli_error("--csv %s: cannot write: %s", path, strerror(errno));
-        return -1;
-    }
-    fputs("tau,theta,dtheta,X,dX,phase,N,D,F,ddtheta,eq36_margin,lemma1_margin\n", af.f);
-    for (size_t i = 0; i < t->n; i++) {
-        const traj_sample *s = &t->s[i];
-        fprintf(af.f, "%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
-                s->tau, s->y[0], s->y[1], s->y[2], s->y[3], s->phase, s->N, s->D, s->F, s->thdd,
-                analytic_eq36_margin(p, s->y, s->thdd), analytic_lemma1_margin(p, s->y, s->thdd));
-    }
-    if (atomic_commit(&af) != 0) {
-        cli_error("--csv %s: write failed: %s", path, strerror(errno));
-        return -1;
-    }
-    return 0;
-}
-
 /* --save-preset: the parameters after the preset and every --set, and the run settings. */
 static int save_preset(const cli_run *r, const char *file, int force)
 {

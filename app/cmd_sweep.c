@@ -15,43 +15,6 @@
 #include <time.h>
 #include <unistd.h>
 
-typedef struct progress {
-    struct timespec t0;
-    int tty;
-} progress;
-
-static double elapsed(const struct timespec *t0)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)(t.tv_sec - t0->tv_sec) + 1e-9 * (double)(t.tv_nsec - t0->tv_nsec);
-}
-
-static int on_progress(void *user, const sweep_result *r, size_t index, size_t done, size_t total)
-{
-    (void)r;
-    (void)index;
-    progress *pg = user;
-    if (!pg->tty)
-        return 0;
-    double el = elapsed(&pg->t0);
-    double left = done ? el * (double)(total - done) / (double)done : 0;
-    fprintf(stderr, "\rsweep %zu/%zu  %.0f%%  %.1f s elapsed, about %.1f s left   ", done, total,
-            100.0 * (double)done / (double)total, el, left);
-    if (done == total)
-        fputs("\r\033[K", stderr);
-    return 0;
-}
-
-/* Shared by figure code: run a sweep with terminal progress. */
-int cli_sweep_run(const cli_run *r, sweep_result *out)
-{
-    progress pg;
-    clock_gettime(CLOCK_MONOTONIC, &pg.t0);
-    pg.tty = isatty(2);
-    return sweep_run(&r->p, &r->sw, out, on_progress, &pg);
-}
-
 static void print_json(const cli_run *r, const sweep_result *res)
 {
     FILE *f = stdout;
@@ -103,33 +66,6 @@ static void print_json(const cli_run *r, const sweep_result *res)
         fputs("]}", f);
     }
     fputs("\n]}\n", f);
-}
-
-int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *res)
-{
-    atomic_file af;
-    if (atomic_open(&af, path) != 0) {
-        cli_error("--csv %s: cannot write: %s", path, strerror(errno));
-        return -1;
-    }
-    fprintf(af.f,
-            "%s,direction,status,avg_progression,theta_min,theta_max,stick_fraction,"
-            "period,theta_poincare\n",
-            params_info((size_t)r->sw.param)->name);
-    for (size_t i = 0; i < res->n; i++) {
-        const sweep_point *pt = &res->pts[i];
-        fprintf(af.f, "%.17g,%s,%s,%.17g,%.17g,%.17g,%.17g,%d,", pt->value,
-                pt->dir > 0 ? "up" : "down", cap_status_name(pt->status), pt->avg_progression,
-                pt->theta_min, pt->theta_max, pt->stick_fraction, pt->period);
-        for (int k = 0; k < pt->npoincare; k++)
-            fprintf(af.f, "%s%.17g", k ? " " : "", pt->theta_poincare[k]);
-        fputc('\n', af.f);
-    }
-    if (atomic_commit(&af) != 0) {
-        cli_error("--csv %s: write failed: %s", path, strerror(errno));
-        return -1;
-    }
-    return 0;
 }
 
 static void print_text(const cli_run *r, const sweep_result *res)

@@ -1,0 +1,99 @@
+/*
+ * What several commands run and write: a sweep with progress on a terminal, the sweep and
+ * trajectory CSV files (written under a temporary name and renamed, render/fileio.c).
+ */
+#include "analytic.h"
+#include "cli.h"
+#include "fileio.h"
+#include "status.h"
+
+#include <errno.h>
+#include <math.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+typedef struct progress {
+    struct timespec t0;
+    int tty;
+} progress;
+
+static double elapsed(const struct timespec *t0)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)(t.tv_sec - t0->tv_sec) + 1e-9 * (double)(t.tv_nsec - t0->tv_nsec);
+}
+
+static int on_progress(void *user, const sweep_result *r, size_t index, size_t done, size_t total)
+{
+    (void)r;
+    (void)index;
+    progress *pg = user;
+    if (!pg->tty)
+        return 0;
+    double el = elapsed(&pg->t0);
+    double left = done ? el * (double)(total - done) / (double)done : 0;
+    fprintf(stderr, "\rsweep %zu/%zu  %.0f%%  %.1f s elapsed, about %.1f s left   ", done, total,
+            100.0 * (double)done / (double)total, el, left);
+    if (done == total)
+        fputs("\r\033[K", stderr);
+    return 0;
+}
+
+/* Shared by figure code: run a sweep with terminal progress. */
+int cli_sweep_run(const cli_run *r, sweep_result *out)
+{
+    progress pg;
+    clock_gettime(CLOCK_MONOTONIC, &pg.t0);
+    pg.tty = isatty(2);
+    return sweep_run(&r->p, &r->sw, out, on_progress, &pg);
+}
+
+int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *res)
+{
+    atomic_file af;
+    if (atomic_open(&af, path) != 0) {
+        cli_error("--csv %s: cannot write: %s", path, strerror(errno));
+        return -1;
+    }
+    fprintf(af.f,
+            "%s,direction,status,avg_progression,theta_min,theta_max,stick_fraction,"
+            "period,theta_poincare\n",
+            params_info((size_t)r->sw.param)->name);
+    for (size_t i = 0; i < res->n; i++) {
+        const sweep_point *pt = &res->pts[i];
+        fprintf(af.f, "%.17g,%s,%s,%.17g,%.17g,%.17g,%.17g,%d,", pt->value,
+                pt->dir > 0 ? "up" : "down", cap_status_name(pt->status), pt->avg_progression,
+                pt->theta_min, pt->theta_max, pt->stick_fraction, pt->period);
+        for (int k = 0; k < pt->npoincare; k++)
+            fprintf(af.f, "%s%.17g", k ? " " : "", pt->theta_poincare[k]);
+        fputc('\n', af.f);
+    }
+    if (atomic_commit(&af) != 0) {
+        cli_error("--csv %s: write failed: %s", path, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+int cli_write_trajectory_csv(const char *path, const capsule_params *p, const trajectory *t)
+{
+    atomic_file af;
+    if (atomic_open(&af, path) != 0) {
+        cli_error("--csv %s: cannot write: %s", path, strerror(errno));
+        return -1;
+    }
+    fputs("tau,theta,dtheta,X,dX,phase,N,D,F,ddtheta,eq36_margin,lemma1_margin\n", af.f);
+    for (size_t i = 0; i < t->n; i++) {
+        const traj_sample *s = &t->s[i];
+        fprintf(af.f, "%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+                s->tau, s->y[0], s->y[1], s->y[2], s->y[3], s->phase, s->N, s->D, s->F, s->thdd,
+                analytic_eq36_margin(p, s->y, s->thdd), analytic_lemma1_margin(p, s->y, s->thdd));
+    }
+    if (atomic_commit(&af) != 0) {
+        cli_error("--csv %s: write failed: %s", path, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
