@@ -62,6 +62,13 @@ else
     fail "1x is not real time: '$b'"
 fi
 
+# 0c. the explorer's options take --name=value as well as --name value
+b2=$("$CAPSULE" tui --bench=0.3 --speed=2x --fps=30 2>&1 | tail -1)
+case "$b2" in
+*"at speed 2x"*) ok "--bench=0.3 --speed=2x --fps=30: $b2" ;;
+*) fail "--name=value options: '$b2'" ;;
+esac
+
 $T new-session -d -s e2e -x 100 -y 30 "env -i PATH=\"$PATH\" HOME=\"$HOME\" TERM=tmux-256color LANG=C.UTF-8 PS1='$PROMPT' sh"
 wait_for "e2e-ready" 5 || fail "shell prompt did not appear"
 TMPD=$(mktemp -d)
