@@ -91,8 +91,9 @@ void tui_act_pause(explorer *ex);
 void tui_act_integrate(explorer *ex, double deadline);
 /* Save the run as preset ex->ui.pname (asks first when it exists). */
 void tui_act_save(explorer *ex);
-/* Start a live sweep of the selected parameter (replacing one); cancel a running one. */
+/* Start a live sweep of the selected parameter (replacing one). */
 void tui_act_sweep(explorer *ex);
+/* Stop a running sweep after the values in progress, saying how far it got. */
 void tui_act_cancel_sweep(explorer *ex);
 /* Write the view as a PNG in the working directory, named on the status line. */
 int tui_act_export(explorer *ex);

@@ -15,10 +15,13 @@ typedef struct tui_canvas {
     unsigned char *dot; /* (2w) x (4h) */
 } tui_canvas;
 
+/* A cleared canvas of w x h cells (at least 1 x 1); returns 0 or CAP_ENOMEM. */
 int tui_canvas_init(tui_canvas *c, int w, int h);
+/* Release the dots. */
 void tui_canvas_free(tui_canvas *c);
 /* Resize (clears); returns 0 or CAP_ENOMEM. */
 int tui_canvas_resize(tui_canvas *c, int w, int h);
+/* Every dot empty. */
 void tui_canvas_clear(tui_canvas *c);
 /* Set dot (px, py), px in [0, 2w), py in [0, 4h) from the top; keeps the higher layer. */
 void tui_canvas_set(tui_canvas *c, int px, int py, int layer);

@@ -52,8 +52,9 @@ void tui_putf(const explorer *ex, int row, int col, int maxw, attr_t a, const ch
     __attribute__((format(printf, 6, 7)));
 /* Columns s takes once shown (ASCII conversion included). */
 int tui_shown_width(const explorer *ex, const char *s);
-/* A horizontal rule on row from column c0 to c1, a vertical one on col from row r0 to r1. */
+/* A horizontal rule on row from column c0 to c1. */
 void tui_hrule(const explorer *ex, int row, int c0, int c1, attr_t a);
+/* A vertical rule on col from row r0 to r1. */
 void tui_vrule(const explorer *ex, int col, int r0, int r1, attr_t a);
 /* One character cell. */
 void tui_glyph(const explorer *ex, int row, int col, const char *g, attr_t a);
