@@ -47,6 +47,8 @@ void tui_act_reset(explorer *ex)
     ex->recp.ntimeline = 0;
     sim_set_params(ex->s, &ex->p);
     sim_reset(ex->s);
+    ex->midq = 0;
+    ex->off_grid = 0;
     double y[4];
     sim_state(ex->s, y);
     tui_record_reset(&ex->rec, &ex->p, sim_tau(ex->s), y, sim_phase(ex->s));
@@ -64,7 +66,12 @@ void tui_act_params_changed(explorer *ex)
         ex->playing = 0;
         tui_msg(&ex->msg, 0, 5, "playback ended: you changed a parameter (changes are recorded)");
     }
-    /* record the change at the grid point the run stands on (sim.h), as replay applies it */
+    /* record the change at the grid point the run stands on (sim.h), as replay applies it;
+     * a quantum the deadline cut short is finished first, if that is quick */
+    if (ex->midq && tui_act_finish_quantum(ex, 0.05) != 0 && ex->midq) {
+        ex->midq = 0;
+        ex->off_grid = 1;
+    }
     if (ex->ui.last_param >= 0 &&
         preset_timeline_add(&ex->recp, sim_tau(ex->s), ex->ui.last_param, ex->ui.last_value))
         tui_msg(&ex->msg, 1, 5, "out of memory: this change is not recorded");
@@ -104,6 +111,7 @@ void tui_act_pause(explorer *ex)
     if (!ex->ui.paused && ex->status) {
         /* Resume after a stop: try again from where it stopped. */
         int st = sim_set_params(ex->s, &ex->p);
+        ex->midq = 0;
         if (st) {
             stopped(ex, st);
         } else {
@@ -114,21 +122,64 @@ void tui_act_pause(explorer *ex)
     ex->goal = sim_tau(ex->s);
 }
 
+/* The record's observer, cut at the goal and at the frame's deadline: a step past either
+ * asks the sim for a pause (sim.h), so no call outlives its frame, the run does not run
+ * ahead of real time when a quantum is long (omega -> 0), and the next frame goes on exactly
+ * there, to the same bits. */
+typedef struct frame_obs {
+    tui_record *rec;
+    double goal, deadline;
+} frame_obs;
+
+static int frame_step(void *user, const sim *s, double t0, double t1)
+{
+    frame_obs *f = user;
+    tui_record_on_step(f->rec, s, t0, t1);
+    return t1 >= f->goal || tui_now() >= f->deadline ? SIM_STEP_PAUSE : 0;
+}
+
+/* One piece of the run until the deadline: a quantum of the stop grid or the rest of one cut
+ * short before (or a playback step). Returns 0 (ex->midq says whether the quantum is done) or
+ * the status that stopped the run. */
+static int advance(explorer *ex, double goal, double deadline)
+{
+    frame_obs fo = {&ex->rec, goal, deadline};
+    sim_observer obs = {&fo, frame_step, NULL};
+    size_t before = ex->play_next;
+    int st = ex->playing ? preset_play_step(&ex->playps, &ex->play_next, ex->s, &obs)
+                         : sim_advance_quantum(ex->s, &obs);
+    ex->midq = st == CAP_PAUSED;
+    if (ex->playing && ex->play_next != before)
+        played_change(ex);
+    return st == CAP_PAUSED ? 0 : st;
+}
+
+int tui_act_finish_quantum(explorer *ex, double secs)
+{
+    double deadline = tui_now() + secs;
+    while (ex->midq && !ex->status) {
+        int st = advance(ex, HUGE_VAL, deadline);
+        if (st) {
+            stopped(ex, st);
+            return -1;
+        }
+        if (ex->midq && tui_now() >= deadline)
+            return -1;
+    }
+    return ex->status ? -1 : 0;
+}
+
 /*
  * Integrate toward ex->goal until the goal or the wall-time deadline, one quantum of the
  * sim's stop grid at a time (sim.h): the stops never depend on the frame times, so what was
- * recorded replays to the same bits off-screen (capsule replay). The run may end up to one
- * quantum (T/16) ahead of the goal.
+ * recorded replays to the same bits off-screen (capsule replay). A quantum cut short at the
+ * goal or the deadline goes on in the next frame as if it had not been cut; a change or a
+ * save finishes it first, so they happen on the grid.
  */
 void tui_act_integrate(explorer *ex, double deadline)
 {
-    sim_observer obs = {&ex->rec, tui_record_on_step, NULL};
-    while (sim_tau(ex->s) < ex->goal) {
-        size_t before = ex->play_next;
-        int st = ex->playing ? preset_play_step(&ex->playps, &ex->play_next, ex->s, &obs)
-                             : sim_advance_quantum(ex->s, &obs);
-        if (ex->playing && ex->play_next != before)
-            played_change(ex);
+    while (!ex->status && sim_tau(ex->s) < ex->goal) {
+        int st = advance(ex, ex->goal, deadline);
         if (st) {
             stopped(ex, st);
             return;
@@ -145,6 +196,9 @@ void tui_act_save(explorer *ex)
     tui_ui *u = &ex->ui;
     preset out;
     char err[600], path[4200];
+    if (ex->midq)
+        tui_act_finish_quantum(ex, 0.05);
+    int approx = ex->midq || ex->off_grid;
     if (preset_capture(&out, &ex->recp, &ex->recp.p, NULL, u->pname) != 0) {
         tui_msg(&ex->msg, 1, 6, "cannot save: out of memory");
         return;
@@ -172,8 +226,9 @@ void tui_act_save(explorer *ex)
         return;
     }
     preset_save_path(u->pname, path, sizeof path);
-    tui_msg(&ex->msg, 0, 10, "saved %s (%zu changes, τ %.2f) · capsule replay %s", path,
-            ex->recp.ntimeline, sim_tau(ex->s), u->pname);
+    tui_msg(&ex->msg, 0, 10, "saved %s (%zu changes, τ %.2f) · capsule replay %s%s", path,
+            ex->recp.ntimeline, sim_tau(ex->s), u->pname,
+            approx ? " (cut between stop-grid points: replays to rounding, not bit for bit)" : "");
 }
 
 /* b: the selected parameter over its value +- 40 steps (the preset's own range for the
@@ -182,7 +237,10 @@ void tui_act_sweep(explorer *ex)
 {
     tui_sweep *w = &ex->sw;
     if (ex->sweep_live) {
-        tui_sweep_free(w);
+        if (tui_sweep_free(w, 0.2) != 0) {
+            tui_msg(&ex->msg, 1, 5, "the last sweep is still finishing a value; try again");
+            return;
+        }
         ex->sweep_live = 0;
     }
     int i = tui_ui_param(&ex->ui);
@@ -243,8 +301,14 @@ void tui_act_sweep(explorer *ex)
 void tui_act_cancel_sweep(explorer *ex)
 {
     if (ex->sweep_live && !atomic_load(&ex->sw.finished)) {
-        tui_sweep_stop(&ex->sw);
-        tui_msg(&ex->msg, 0, 4, "sweep cancelled after %d of %d values", ex->sw.ndone, ex->sw.npts);
+        if (tui_sweep_stop(&ex->sw, 0.05) == 0)
+            tui_msg(&ex->msg, 0, 4, "sweep cancelled after %d of %d values", ex->sw.ndone,
+                    ex->sw.npts);
+        else
+            tui_msg(&ex->msg, 0, 4,
+                    "sweep cancelled: %d of %d values; the ones in progress end "
+                    "in the background",
+                    ex->sw.ndone, ex->sw.npts);
     }
 }
 

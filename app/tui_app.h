@@ -78,6 +78,10 @@ typedef struct explorer {
     preset playps;
     size_t play_next;
     int playing;
+    /* the last quantum of the stop grid was cut by a frame's deadline (sim.h CAP_PAUSED) and
+     * is finished before anything is applied; off_grid: a change had to be applied between
+     * grid points, so a replay of what w saves matches only to rounding */
+    int midq, off_grid;
 } explorer;
 
 /* Back to the initial state of the current parameters (the recording starts again). */
@@ -87,8 +91,12 @@ void tui_act_params_changed(explorer *ex);
 /* The pause key was pressed: the goal starts again from the run; resuming after a stop
  * tries again from where it stopped. */
 void tui_act_pause(explorer *ex);
-/* Integrate toward ex->goal until there or until the wall clock reaches deadline. */
+/* Integrate toward ex->goal until there or until the wall clock reaches deadline (no call
+ * outlives it: a quantum cut short is finished in the next frames). */
 void tui_act_integrate(explorer *ex, double deadline);
+/* Finish a quantum cut short within secs of wall time: 0 when the run stands on the stop
+ * grid, -1 when it does not (still between points, or stopped). */
+int tui_act_finish_quantum(explorer *ex, double secs);
 /* Save the run as preset ex->ui.pname (asks first when it exists). */
 void tui_act_save(explorer *ex);
 /* Start a live sweep of the selected parameter (replacing one). */

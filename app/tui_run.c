@@ -200,8 +200,7 @@ static void explorer_loop(explorer *ex, double fps_target, double bench_secs, tu
                 /* Do not build up a debt the machine cannot pay back. */
                 if (ex->goal - tau > f * wn * 0.25)
                     ex->goal = tau + f * wn * 0.25;
-                /* the run may be up to a quantum ahead of the goal (it stops on its grid):
-                 * the goal catches up by itself, so it is not moved up to the run */
+                /* the run stops at the goal, inside a quantum if need be (tui_act.c) */
             } else {
                 ex->goal = HUGE_VAL;
             }
@@ -309,8 +308,9 @@ static explorer *explorer_new(const tui_config *c, char *err, size_t errlen)
 
 static void explorer_free(explorer *ex)
 {
-    if (ex->sweep_live)
-        tui_sweep_free(&ex->sw);
+    /* a sweep value that does not end in a moment is left to the process's exit */
+    if (ex->sweep_live && tui_sweep_free(&ex->sw, 1.0) != 0)
+        return;
     if (ex->exported)
         tui_export_cleanup();
     tui_canvas_free(&ex->cv_plot);

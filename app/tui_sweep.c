@@ -10,6 +10,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 static int sweep_cb(void *user, const sweep_result *r, size_t index, size_t done, size_t total)
 {
@@ -97,18 +98,28 @@ int tui_sweep_reap(tui_sweep *w)
     return 1;
 }
 
-void tui_sweep_stop(tui_sweep *w)
+int tui_sweep_stop(tui_sweep *w, double secs)
 {
     if (!w->started)
-        return;
+        return 0;
     atomic_store(&w->cancel, 1);
+    double until = tui_now() + secs;
+    while (!atomic_load(&w->finished)) {
+        if (tui_now() >= until)
+            return -1; /* a value in progress that does not end (a huge period) */
+        struct timespec ts = {0, 2000000};
+        nanosleep(&ts, NULL);
+    }
     pthread_join(w->th, NULL);
     w->started = 0;
+    return 0;
 }
 
-void tui_sweep_free(tui_sweep *w)
+int tui_sweep_free(tui_sweep *w, double secs)
 {
-    tui_sweep_stop(w);
+    if (tui_sweep_stop(w, secs) != 0)
+        return -1;
     free_arrays(w);
     pthread_mutex_destroy(&w->mx);
+    return 0;
 }

@@ -42,9 +42,11 @@ enum tui_sweep_status {
 int tui_sweep_start(tui_sweep *w, const capsule_params *base, const sweep_config *cfg, int per);
 /* If the thread has finished, join it; returns 1 just that once. */
 int tui_sweep_reap(tui_sweep *w);
-/* Cancel (after the values in progress) and join. */
-void tui_sweep_stop(tui_sweep *w);
-/* Stop, and release the arrays and the mutex. */
-void tui_sweep_free(tui_sweep *w);
+/* Cancel (after the values in progress) and join, waiting at most secs: 0, or -1 when a value
+ * in progress has not ended by then (the thread goes on; w is left as it is). */
+int tui_sweep_stop(tui_sweep *w, double secs);
+/* Stop as above, then release the arrays and the mutex; -1 (nothing released) when the thread
+ * is still busy. */
+int tui_sweep_free(tui_sweep *w, double secs);
 
 #endif

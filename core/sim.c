@@ -496,12 +496,15 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
             s->tau = t0 + dte;
             memcpy(s->y, ye, sizeof ye);
             s->steps++;
-            if (obs && obs->on_step && obs->on_step(obs->user, s, t0, s->tau))
+            int ob = obs && obs->on_step ? obs->on_step(obs->user, s, t0, s->tau) : 0;
+            if (ob && ob != SIM_STEP_PAUSE)
                 return fail(s, CAP_CANCELLED, s->tau);
             s->g_valid = 0;
             st = switch_phase(s, first, obs);
             if (st)
                 return st;
+            if (ob == SIM_STEP_PAUSE && s->tau < tau_end)
+                return CAP_PAUSED;
             if (dte < 1e-9) {
                 if (++stalls > 64)
                     return fail(s, CAP_STEPSIZE, s->tau);
@@ -523,7 +526,10 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
         }
         s->steps++;
         stalls = 0;
-        if (obs && obs->on_step && obs->on_step(obs->user, s, t0, s->tau))
+        int ob = obs && obs->on_step ? obs->on_step(obs->user, s, t0, s->tau) : 0;
+        if (ob == SIM_STEP_PAUSE && s->tau < tau_end)
+            return CAP_PAUSED;
+        if (ob && ob != SIM_STEP_PAUSE)
             return fail(s, CAP_CANCELLED, s->tau);
     }
     return CAP_OK;
@@ -538,6 +544,10 @@ double sim_next_stop(const sim *s)
 {
     double q = sim_quantum(s);
     double k = floor((s->tau - s->anchor) / q) + 1.0;
+    /* the smallest grid point above tau, also when a pause left tau a rounding error below
+     * one (the division may round up to it) */
+    while (k > 1.0 && s->anchor + (k - 1.0) * q > s->tau)
+        k -= 1.0;
     double next = s->anchor + k * q;
     if (next <= s->tau)
         next = s->anchor + (k + 1.0) * q;

@@ -30,8 +30,11 @@ typedef struct sim sim;
 
 /*
  * Called after every accepted step [t0, t1] (one phase throughout); sim_dense() gives the
- * state inside it. Return non-zero to stop the run with CAP_CANCELLED.
+ * state inside it. Return non-zero to stop the run with CAP_CANCELLED (sticky), or
+ * SIM_STEP_PAUSE to return from sim_advance_to at once with CAP_PAUSED, the run intact: the
+ * next call goes on exactly as if it had not returned (an interactive caller's deadline).
  */
+#define SIM_STEP_PAUSE (-1)
 typedef int (*sim_step_fn)(void *user, const sim *s, double t0, double t1);
 /* Called at each phase switch at tau, from phase `from` to phase `to`. */
 typedef int (*sim_event_fn)(void *user, const sim *s, double tau, int from, int to);
@@ -53,7 +56,8 @@ void sim_set_state(sim *s, double tau, const double y[4]);
 int sim_set_params(sim *s, const capsule_params *p);
 /* Change method/tolerance and carry on. */
 int sim_set_options(sim *s, const sim_options *o);
-/* Integrate until tau_end exactly; obs may be NULL. Returns 0 or the status that stopped it. */
+/* Integrate until tau_end exactly; obs may be NULL. Returns 0, CAP_PAUSED (the observer
+ * asked, before tau_end; not sticky) or the status that stopped it. */
 int sim_advance_to(sim *s, double tau_end, const sim_observer *obs);
 
 /*
@@ -67,7 +71,7 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs);
  */
 #define SIM_QUANTA_PER_PERIOD 16
 double sim_quantum(const sim *s);
-/* The next grid point after the current tau. */
+/* The next grid point after the current tau (the same one again after a CAP_PAUSED). */
 double sim_next_stop(const sim *s);
 int sim_advance_quantum(sim *s, const sim_observer *obs);
 

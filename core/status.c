@@ -20,13 +20,15 @@ const char *cap_status_str(int status)
         return "step size fell below its floor";
     case CAP_CANCELLED:
         return "cancelled";
+    case CAP_PAUSED:
+        return "paused";
     }
     return "unknown status";
 }
 
 const char *cap_status_name(int status)
 {
-    static const char *names[] = {"ok",    "invalid",   "nomem",    "liftoff",
-                                  "delta", "nonfinite", "stepsize", "cancelled"};
-    return status >= 0 && status <= CAP_CANCELLED ? names[status] : "unknown";
+    static const char *names[] = {"ok",        "invalid",  "nomem",     "liftoff", "delta",
+                                  "nonfinite", "stepsize", "cancelled", "paused"};
+    return status >= 0 && status <= CAP_PAUSED ? names[status] : "unknown";
 }

@@ -10,7 +10,8 @@ enum cap_status {
     CAP_DELTA,     /* the slip determinant Delta (MODEL.md 2.1) vanished */
     CAP_NONFINITE, /* the state became NaN or infinite */
     CAP_STEPSIZE,  /* the adaptive step fell below its floor */
-    CAP_CANCELLED  /* a caller-supplied callback asked to stop */
+    CAP_CANCELLED, /* a caller-supplied callback asked to stop */
+    CAP_PAUSED     /* a step observer asked for a pause (sim.h): not an error, not sticky */
 };
 
 /* A one-word name for a status ("ok", "liftoff", "delta", "nonfinite", ...). */

@@ -11,10 +11,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "params.h"
 #include "analysis.h"
 #include "sim.h"
+#include "status.h"
 #include "tui_model.h"
 #include "tui_record.h"
 
@@ -686,6 +688,107 @@ static int has_word(const char *s, const char *name)
 /* The key table: every command has a key, no key is bound twice, each command's first key
  * is named on its line of help, and the help and the key bar come from the table as the
  * explorer showed them before the table existed. */
+/* An observer that asks for a pause every `every` steps (a frame's deadline, made regular). */
+typedef struct pauser {
+    long n, every;
+} pauser;
+
+static int pause_every(void *user, const sim *s, double t0, double t1)
+{
+    (void)s;
+    (void)t0;
+    (void)t1;
+    pauser *q = user;
+    return ++q->n % q->every == 0 ? SIM_STEP_PAUSE : 0;
+}
+
+/* A run cut short by pauses (CAP_PAUSED) and resumed ends in the same state, to the last bit,
+ * as the same run uncut: on the stop grid of the explorer, with stick-slip events. */
+static void pause_is_bit_neutral(void **state)
+{
+    (void)state;
+    capsule_params p;
+    params_default(&p);
+    p.rho = 1.2; /* Table 2 PS3 as the preset has it: stick-slip, events every period */
+    p.nu_p = p.nu_m = 0.6;
+    p.m = 0.05;
+    p.lambda = p.M / p.m;
+    p.h = 0.5;
+    p.omega = 0.314;
+    for (int every = 1; every <= 7; every += 3) {
+        sim_options o;
+        sim_options_default(&o);
+        sim *a = sim_new(&p, &o), *b = sim_new(&p, &o);
+        assert_non_null(a);
+        assert_non_null(b);
+        pauser q = {0, every};
+        sim_observer obs = {&q, pause_every, NULL};
+        int pauses = 0;
+        for (int k = 0; k < 16 * 20; k++) {
+            assert_int_equal(sim_advance_quantum(a, NULL), 0);
+            int st;
+            while ((st = sim_advance_quantum(b, &obs)) == CAP_PAUSED)
+                pauses++;
+            assert_int_equal(st, 0);
+            assert_true(sim_tau(a) == sim_tau(b));
+        }
+        assert_true(pauses > 100);
+        assert_true(sim_events(a) > 20 && sim_events(a) == sim_events(b));
+        double ya[4], yb[4];
+        sim_state(a, ya);
+        sim_state(b, yb);
+        assert_memory_equal(ya, yb, sizeof ya);
+        assert_int_equal(sim_status(b), 0);
+        sim_free(a);
+        sim_free(b);
+    }
+}
+
+typedef struct deadline_obs {
+    double until;
+} deadline_obs;
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static int stop_at_deadline(void *user, const sim *s, double t0, double t1)
+{
+    (void)s;
+    (void)t0;
+    (void)t1;
+    return now_s() >= ((deadline_obs *)user)->until ? SIM_STEP_PAUSE : 0;
+}
+
+/* issue 16: omega = 1e-9 makes one quantum (T/16 = 3.9e8) take ~1e9 steps. A deadline in the
+ * observer returns within its frame, again and again, and the run is not failed by it. */
+static void deadline_cuts_a_long_quantum(void **state)
+{
+    (void)state;
+    capsule_params p;
+    params_default(&p);
+    p.omega = 1e-9;
+    sim_options o;
+    sim_options_default(&o);
+    sim *s = sim_new(&p, &o);
+    assert_non_null(s);
+    double stop = sim_next_stop(s);
+    for (int k = 0; k < 3; k++) {
+        deadline_obs d = {now_s() + 0.02};
+        sim_observer obs = {&d, stop_at_deadline, NULL};
+        double t0 = now_s(), tau0 = sim_tau(s);
+        assert_int_equal(sim_advance_quantum(s, &obs), CAP_PAUSED);
+        assert_true(now_s() - t0 < 0.2);
+        assert_true(sim_tau(s) > tau0 && sim_tau(s) < stop);
+        assert_int_equal(sim_status(s), 0);
+        assert_true(sim_next_stop(s) == stop); /* the same grid point to go on to */
+    }
+    sim_free(s);
+}
+
 static void key_table(void **state)
 {
     (void)state;
@@ -779,6 +882,8 @@ int main(void)
         cmocka_unit_test(record_samples_and_changes),
         cmocka_unit_test(help_fits),
         cmocka_unit_test(key_table),
+        cmocka_unit_test(pause_is_bit_neutral),
+        cmocka_unit_test(deadline_cuts_a_long_quantum),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
