@@ -216,6 +216,16 @@ void tui_act_save(explorer *ex)
              ex->preset, out.ntimeline, out.tau_end);
     int e = preset_save(&out, u->pname, u->save_force, err, sizeof err);
     preset_free(&out);
+    preset_save_path(u->pname, path, sizeof path);
+    if (e == PRESET_EEXIST && access(path, F_OK) != 0) {
+        /* not a file in the way: the name is a shipped preset's, which would hide the copy */
+        tui_ui_ask_another_name(u);
+        tui_msg(&ex->msg, 1, 12,
+                "%s is a shipped preset: yours would never be found under that name; type "
+                "another",
+                u->pname);
+        return;
+    }
     if (e == PRESET_EEXIST) {
         tui_ui_ask_overwrite(u);
         tui_msg(&ex->msg, 0, 0, "%s exists: overwrite it? y / n", u->pname);
@@ -225,7 +235,6 @@ void tui_act_save(explorer *ex)
         tui_msg(&ex->msg, 1, 8, "not saved: %s", err);
         return;
     }
-    preset_save_path(u->pname, path, sizeof path);
     tui_msg(&ex->msg, 0, 10, "saved %s (%zu changes, τ %.2f) · capsule replay %s%s", path,
             ex->recp.ntimeline, sim_tau(ex->s), u->pname,
             approx ? " (cut between stop-grid points: replays to rounding, not bit for bit)" : "");

@@ -250,35 +250,56 @@ static void draw_status(explorer *ex, const tui_stats *st)
     tui_put(ex, r->y, r->x, r->w, A_NORMAL, buf);
 }
 
+/* An edited line at (row, col) after its label: the text (reverse video while all of it is
+ * selected), the cursor as a reverse cell, then a hint. */
+static void draw_line(explorer *ex, int row, int col, int maxw, const char *label,
+                      const tui_line *l, const char *hint)
+{
+    attr_t dim = tui_attr(ex, CP_DIM, 0);
+    tui_put(ex, row, col, maxw, A_BOLD, label);
+    int x = col + tui_shown_width(ex, label), end = col + maxw;
+    if (l->selected) {
+        tui_put(ex, row, x, end - x, A_REVERSE | A_BOLD, l->text);
+        x += l->len;
+        tui_put(ex, row, x, end - x, A_NORMAL, " ");
+        x++;
+    } else {
+        char a[TUI_LINELEN];
+        snprintf(a, sizeof a, "%.*s", l->cur, l->text);
+        tui_put(ex, row, x, end - x, A_BOLD, a);
+        x += l->cur;
+        char c[2] = {l->cur < l->len ? l->text[l->cur] : ' ', 0};
+        tui_put(ex, row, x, end - x, A_REVERSE, c);
+        x++;
+        if (l->cur < l->len)
+            tui_put(ex, row, x, end - x, A_BOLD, l->text + l->cur + 1);
+        x += l->len > l->cur ? l->len - l->cur - 1 : 0;
+    }
+    tui_put(ex, row, x + 1, end - x - 1, dim, hint);
+}
+
 static void draw_keys(explorer *ex)
 {
     const tui_rect *r = &ex->L.keys;
     tui_ui *u = &ex->ui;
-    attr_t dim = tui_attr(ex, CP_DIM, 0);
-    if (u->prompt) {
+    if (u->prompt == 2) {
         char b[256];
-        if (u->prompt == 2)
-            snprintf(b, sizeof b, " %s exists: overwrite it? y / n", u->pname);
-        else
-            snprintf(b, sizeof b, " save preset as: %s", u->pname);
+        snprintf(b, sizeof b, " %s exists: overwrite it? y / n", u->pname);
         tui_put(ex, r->y, r->x, r->w, A_BOLD, b);
-        int w = tui_shown_width(ex, b);
-        if (u->prompt == 1) {
-            tui_put(ex, r->y, r->x + w, 1, A_REVERSE, " ");
-            tui_put(ex, r->y, r->x + w + 2, r->w - w - 2, dim,
-                    "a name (your presets) or a path · ⏎ saves · Esc cancels");
-        }
+        return;
+    }
+    if (u->prompt) {
+        draw_line(ex, r->y, r->x, r->w, " save preset as: ", &u->pl,
+                  "a name (your presets) or a path · ⏎ saves · Esc cancels");
         return;
     }
     if (u->editing) {
-        int i = tui_ui_param(u);
-        const param_info *e = params_info((size_t)i);
-        char b[256];
-        snprintf(b, sizeof b, " %s = %s", ex->utf8 ? e->symbol : e->ascii, u->edit);
-        tui_put(ex, r->y, r->x, r->w, A_BOLD, b);
-        int w = tui_shown_width(ex, b);
-        tui_put(ex, r->y, r->x + w, 1, A_REVERSE, " ");
-        tui_put(ex, r->y, r->x + w + 2, r->w - w - 2, dim, "type a value · ⏎ sets · Esc cancels");
+        const param_info *e = params_info((size_t)tui_ui_param(u));
+        char b[96];
+        snprintf(b, sizeof b, " %s = ", ex->utf8 ? e->symbol : e->ascii);
+        draw_line(ex, r->y, r->x, r->w, b, &u->ed,
+                  u->ed.selected ? "type to replace · ←→ edit · ⏎ sets · Esc cancels"
+                                 : "⏎ sets · Esc cancels · Ctrl-U clears");
         return;
     }
     char buf[512];

@@ -255,7 +255,7 @@ static const tui_binding bindings[] = {
      "below; Esc cancels / closes",
      "b sweep",
      0},
-    {TA_CANCEL, {TK_ESC}, k_cancel, NULL, NULL, NULL, TB_CLOSES_HELP},
+    {TA_CANCEL, {TK_ESC}, k_cancel, NULL, NULL, NULL, 0},
     {TA_EXPORT,
      {'e'},
      k_export,
@@ -277,9 +277,9 @@ static const tui_binding bindings[] = {
      "? Ctrl-L q",
      "help (any key closes) · redraw · quit (or Ctrl-C)",
      "? help",
-     TB_CLOSES_HELP | TB_BAR_END},
-    {TA_REDRAW, {TK_CTRL_L, TK_RESIZE}, k_redraw, NULL, NULL, NULL, TB_KEEPS_HELP},
-    {TA_QUIT, {'q', 'Q', TK_CTRL_C}, k_quit, NULL, NULL, "q quit", TB_KEEPS_HELP | TB_BAR_END},
+     TB_BAR_END},
+    {TA_REDRAW, {TK_CTRL_L, TK_RESIZE}, k_redraw, NULL, NULL, NULL, 0},
+    {TA_QUIT, {'q', 'Q', TK_CTRL_C}, k_quit, NULL, NULL, "q quit", TB_BAR_END},
 };
 
 #define NBINDINGS (sizeof bindings / sizeof bindings[0])
@@ -319,15 +319,13 @@ int tui_ui_key(tui_ui *u, capsule_params *p, int key)
         return tui_ui_edit_key(u, p, key);
     if (u->prompt)
         return tui_ui_prompt_key(u, key);
+    if (u->help) { /* any key closes the help, and does nothing else */
+        u->help = 0;
+        return TE_REDRAW;
+    }
     const tui_binding *b = tui_binding_of(key);
     if (!b || !b->fn)
         return TE_NONE;
-    if (u->help && !(b->flags & TB_KEEPS_HELP)) {
-        /* Any key closes the help; ? and Esc only close it. */
-        u->help = 0;
-        if (b->flags & TB_CLOSES_HELP)
-            return TE_REDRAW;
-    }
     return b->fn(u, p);
 }
 

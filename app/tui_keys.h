@@ -45,11 +45,9 @@ enum tui_action {
 /* A command: changes u (and p), returns a set of tui_effect. */
 typedef int (*tui_handler)(tui_ui *u, capsule_params *p);
 
-/* How a command behaves while the help overlay is open (the default closes it, then runs). */
+/* How an entry shows (while the help overlay is open, any key only closes it). */
 enum tui_binding_flags {
-    TB_KEEPS_HELP = 1 << 0,  /* runs with the help left open (quit, redraw) */
-    TB_CLOSES_HELP = 1 << 1, /* only closes the help when it is open (?, Esc) */
-    TB_BAR_END = 1 << 2      /* its key bar item is always shown, at the right end */
+    TB_BAR_END = 1 << 2 /* its key bar item is always shown, at the right end */
 };
 
 #define TUI_BIND_KEYS 6

@@ -16,16 +16,24 @@ void tui_msg(tui_msgline *m, int err, double secs, const char *fmt, ...)
     vsnprintf(m->text, sizeof m->text, fmt, ap);
     va_end(ap);
     m->err = err;
+    m->by_key = 0;
     m->until = secs > 0 ? tui_now() + secs : HUGE_VAL;
 }
 
 void tui_msg_clear(tui_msgline *m)
 {
     m->err = 0;
+    m->by_key = 0;
     m->text[0] = '\0';
+}
+
+void tui_msg_key(tui_msgline *m)
+{
+    if (m->by_key)
+        tui_msg_clear(m);
 }
 
 int tui_msg_shown(const tui_msgline *m, double now)
 {
-    return m->text[0] && (now < m->until || m->err);
+    return m->text[0] && now < m->until;
 }

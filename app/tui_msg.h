@@ -8,15 +8,18 @@
 
 typedef struct tui_msgline {
     char text[256];
-    double until; /* tui_now() at which it goes (HUGE_VAL: at the next message) */
-    int err;      /* an error: shown until replaced or cleared */
+    double until; /* tui_now() at which it goes (HUGE_VAL: when replaced or cleared) */
+    int err;      /* an error: drawn in red */
+    int by_key;   /* goes at the next key (a refused value) */
 } tui_msgline;
 
-/* Say fmt for secs seconds (0: until the next message); err draws it as an error. */
+/* Say fmt for secs seconds (0: until replaced or cleared); err draws it as an error. */
 void tui_msg(tui_msgline *m, int err, double secs, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
 /* No message: the numbers again. */
 void tui_msg_clear(tui_msgline *m);
+/* A key was pressed: a message that goes at the next key goes. */
+void tui_msg_key(tui_msgline *m);
 /* 1 if the message is on screen at time now. */
 int tui_msg_shown(const tui_msgline *m, double now);
 

@@ -93,6 +93,8 @@ static int translate_key(int ch)
         return TK_HOME;
     case KEY_END:
         return TK_END;
+    case KEY_DC:
+        return TK_DELETE;
     case 3:
         return TK_CTRL_C;
     case 12:
@@ -104,8 +106,10 @@ static int translate_key(int ch)
 /* Carry out the effects of a key (tui_ui.h); returns 1 to quit. */
 static int apply_effects(explorer *ex, int fx)
 {
-    if (fx & TE_MESSAGE)
-        tui_msg(&ex->msg, 1, 6, "%s", ex->ui.msg);
+    if (fx & TE_MESSAGE) {
+        tui_msg(&ex->msg, 1, 8, "%s", ex->ui.msg);
+        ex->msg.by_key = 1; /* a refusal: it goes at the next key */
+    }
     if (fx & TE_PARAMS)
         tui_act_params_changed(ex);
     if (fx & TE_RESET) {
@@ -157,10 +161,13 @@ static int handle_input(explorer *ex)
             else if (me.bstate & BUTTON5_PRESSED)
                 what = TM_WHEEL_DOWN;
 #endif
+            if (what)
+                tui_msg_key(&ex->msg);
             if (what && apply_effects(ex, tui_ui_mouse(&ex->ui, &ex->p, &ex->L, me.x, me.y, what)))
                 return 1;
             continue;
         }
+        tui_msg_key(&ex->msg);
         int fx = tui_ui_key(&ex->ui, &ex->p, translate_key(ch));
         if (!ex->L.ok && (fx & TE_QUIT))
             return 1;

@@ -174,12 +174,22 @@ int tui_ui_change(tui_ui *u, capsule_params *p, int dir)
     return TE_PARAMS;
 }
 
+const tui_line_keys tui_ui_line_keys = {TK_LEFT, TK_RIGHT,     TK_HOME,
+                                        TK_END,  TK_BACKSPACE, TK_DELETE};
+
 int tui_ui_prompt_begin(tui_ui *u)
 {
     /* offer the last name saved: Enter saves there again (and asks before overwriting) */
     u->prompt = 1;
-    u->pname_fresh = u->pname_len > 0;
+    tui_line_set(&u->pl, u->pname, 1);
     return TE_REDRAW;
+}
+
+/* A name or a path: letters, digits and . _ - / ~ */
+static int name_char(int key)
+{
+    return (key >= 'a' && key <= 'z') || (key >= 'A' && key <= 'Z') || (key >= '0' && key <= '9') ||
+           key == '.' || key == '_' || key == '-' || key == '/' || key == '~';
 }
 
 /* Typing a preset's name (prompt 1), or answering whether to overwrite it (prompt 2). */
@@ -198,32 +208,17 @@ int tui_ui_prompt_key(tui_ui *u, int key)
         u->prompt = 0;
         return TE_REDRAW;
     }
-    if (key == TK_BACKSPACE || key == 127 || key == 8) {
-        u->pname_fresh = 0;
-        if (u->pname_len > 0)
-            u->pname[--u->pname_len] = '\0';
-        return TE_NONE;
-    }
     if (key == TK_ENTER || key == '\n' || key == '\r') {
+        char name[TUI_EDITLEN];
+        tui_line_trimmed(&u->pl, name, sizeof name);
         u->prompt = 0;
-        if (u->pname_len == 0)
+        if (!name[0])
             return TE_REDRAW;
+        snprintf(u->pname, sizeof u->pname, "%s", name);
         u->save_force = 0;
         return TE_SAVE | TE_REDRAW;
     }
-    /* a name or a path: letters, digits and . _ - / ~ */
-    int ok = (key >= 'a' && key <= 'z') || (key >= 'A' && key <= 'Z') ||
-             (key >= '0' && key <= '9') || key == '.' || key == '_' || key == '-' || key == '/' ||
-             key == '~';
-    if (ok && u->pname_fresh) { /* typing replaces the name offered */
-        u->pname_fresh = 0;
-        u->pname_len = 0;
-        u->pname[0] = '\0';
-    }
-    if (ok && u->pname_len < TUI_EDITLEN - 1) {
-        u->pname[u->pname_len++] = (char)key;
-        u->pname[u->pname_len] = '\0';
-    }
+    tui_line_key(&u->pl, key, &tui_ui_line_keys, name_char);
     return TE_NONE;
 }
 
@@ -232,24 +227,31 @@ void tui_ui_ask_overwrite(tui_ui *u)
     u->prompt = 2;
 }
 
+void tui_ui_ask_another_name(tui_ui *u)
+{
+    u->prompt = 1;
+    tui_line_set(&u->pl, u->pname, 1);
+}
+
 int tui_ui_edit_begin(tui_ui *u, const capsule_params *p)
 {
     int i = tui_ui_param(u);
     if (i < 0)
         return TE_NONE;
     u->editing = 1;
-    params_format(p, i, u->edit, sizeof u->edit);
+    char t[TUI_EDITLEN];
+    params_format(p, i, t, sizeof t);
     /* Offer the shortest text that reads back as the value. */
     double v = params_get(p, i);
     for (int prec = 1; prec <= 17 && params_info((size_t)i)->kind != PK_CHOICE; prec++) {
-        char t[TUI_EDITLEN];
-        snprintf(t, sizeof t, "%.*g", prec, v);
-        if (strtod(t, NULL) == v) {
-            snprintf(u->edit, sizeof u->edit, "%s", t);
+        char c[TUI_EDITLEN];
+        snprintf(c, sizeof c, "%.*g", prec, v);
+        if (strtod(c, NULL) == v) {
+            snprintf(t, sizeof t, "%s", c);
             break;
         }
     }
-    u->edit_len = (int)strlen(u->edit);
+    tui_line_set(&u->ed, t, 1);
     return TE_REDRAW;
 }
 
@@ -259,32 +261,26 @@ int tui_ui_edit_key(tui_ui *u, capsule_params *p, int key)
         u->editing = 0;
         return TE_REDRAW;
     }
-    if (key == TK_BACKSPACE || key == 127 || key == 8) {
-        if (u->edit_len > 0)
-            u->edit[--u->edit_len] = '\0';
-        return TE_NONE;
-    }
     if (key == TK_ENTER || key == '\n' || key == '\r') {
         int i = tui_ui_param(u);
+        char text[TUI_EDITLEN];
+        tui_line_trimmed(&u->ed, text, sizeof text);
         u->editing = 0;
-        if (i < 0 || u->edit_len == 0)
+        if (i < 0 || !text[0])
             return TE_REDRAW;
         char err[200];
-        if (params_set_text(p, params_info((size_t)i)->name, u->edit, err, sizeof err) != CAP_OK) {
+        if (params_set_text(p, params_info((size_t)i)->name, text, err, sizeof err) != CAP_OK) {
             snprintf(u->msg, sizeof u->msg, "%s", err);
             return TE_MESSAGE | TE_REDRAW;
         }
         u->last_param = i;
         u->last_value =
-            params_info((size_t)i)->kind == PK_CHOICE ? params_get(p, i) : strtod(u->edit, NULL);
+            params_info((size_t)i)->kind == PK_CHOICE ? params_get(p, i) : strtod(text, NULL);
         return TE_PARAMS | TE_REDRAW;
     }
     if (key == TK_CTRL_C)
         return TE_QUIT;
-    if (key >= 32 && key < 127 && u->edit_len < TUI_EDITLEN - 1) {
-        u->edit[u->edit_len++] = (char)key;
-        u->edit[u->edit_len] = '\0';
-    }
+    tui_line_key(&u->ed, key, &tui_ui_line_keys, NULL);
     return TE_NONE;
 }
 

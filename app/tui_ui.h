@@ -11,6 +11,7 @@
 #include <stddef.h>
 
 #include "params.h"
+#include "tui_edit.h"
 #include "tui_layout.h"
 
 /* Keys other than characters (which are their code points). */
@@ -28,7 +29,8 @@ enum tui_key {
     TK_HOME,
     TK_END,
     TK_CTRL_C,
-    TK_CTRL_L
+    TK_CTRL_L,
+    TK_DELETE
 };
 
 /* Effects a key has, for the main loop to carry out (a bit set). */
@@ -76,16 +78,14 @@ typedef struct tui_ui {
     int help;
     int sweeping; /* a sweep is running or its diagram is on screen */
     int editing;
-    char edit[TUI_EDITLEN];
-    int edit_len;
+    tui_line ed; /* the value being typed */
     /* the last change TE_PARAMS reports: table index and the exact value set */
     int last_param;
     double last_value;
     /* saving a preset (w): 1 typing its name, 2 asking whether to overwrite */
     int prompt;
-    char pname[TUI_EDITLEN];
-    int pname_len;
-    int pname_fresh; /* the name is the one offered: typing replaces it */
+    tui_line pl;             /* the name being typed */
+    char pname[TUI_EDITLEN]; /* the name to save as (the prompt's text at Enter) */
     int save_force;
     char msg[256];
 } tui_ui;
@@ -106,18 +106,24 @@ void tui_ui_move(tui_ui *u, int dir);
  * with u->msg saying why the value is out of range. */
 int tui_ui_change(tui_ui *u, capsule_params *p, int dir);
 
-/* Open the value editor on the selected parameter, with the shortest text that reads back
- * as its value. */
+/* The editor's keys in the explorer's codes (arrows, Home, End, Backspace, Delete). */
+extern const tui_line_keys tui_ui_line_keys;
+/* Open the value editor on the selected parameter with the shortest text that reads back as
+ * its value, selected: typing replaces it, the arrows edit it. */
 int tui_ui_edit_begin(tui_ui *u, const capsule_params *p);
-/* A key while the value editor is open: text, Backspace, Enter sets (TE_PARAMS, or
- * TE_MESSAGE when the text is refused), Esc cancels. */
+/* A key while the value editor is open: line editing (tui_edit.h), Enter sets (TE_PARAMS, or
+ * TE_MESSAGE when the text is refused; blanks around it do not count; empty: nothing), Esc
+ * cancels. */
 int tui_ui_edit_key(tui_ui *u, capsule_params *p, int key);
-/* Open the preset-name prompt, offering the last name saved. */
+/* Open the preset-name prompt, offering the last name saved (selected). */
 int tui_ui_prompt_begin(tui_ui *u);
 /* A key while the prompt is open: the name, Enter (TE_SAVE), Esc; or y / n to overwrite. */
 int tui_ui_prompt_key(tui_ui *u, int key);
 /* After TE_SAVE found the preset exists: ask whether to overwrite (y saves with force). */
 void tui_ui_ask_overwrite(tui_ui *u);
+/* After TE_SAVE was refused for the name itself (a shipped preset's): the prompt again, the
+ * name selected, for another one. */
+void tui_ui_ask_another_name(tui_ui *u);
 
 enum tui_mouse { TM_CLICK = 1, TM_WHEEL_UP, TM_WHEEL_DOWN };
 /* Handle a mouse event at (col, row): a click on a parameter selects it; the wheel over the

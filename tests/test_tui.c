@@ -18,6 +18,8 @@
 #include "sim.h"
 #include "status.h"
 #include "tui_model.h"
+#include "tui_clock.h"
+#include "tui_msg.h"
 #include "tui_record.h"
 
 static int overlap(const tui_rect *a, const tui_rect *b)
@@ -222,9 +224,10 @@ static void save_prompt(void **state)
     /* letters are the name, not commands: q does not quit, + changes nothing */
     for (const char *c = "q+run-1"; *c; c++)
         assert_int_equal(tui_ui_key(&u, &p, *c) & (TE_QUIT | TE_PARAMS), 0);
-    assert_string_equal(u.pname, "qrun-1");
+    assert_string_equal(u.pl.text, "qrun-1");
     assert_memory_equal(&p, &q, sizeof p);
     int fx = tui_ui_key(&u, &p, TK_ENTER);
+    assert_string_equal(u.pname, "qrun-1");
     assert_true(fx & TE_SAVE);
     assert_int_equal(u.save_force, 0);
     assert_int_equal(u.prompt, 0);
@@ -239,11 +242,22 @@ static void save_prompt(void **state)
     assert_int_equal(u.save_force, 1);
     /* next time the last name is offered: Enter keeps it, typing replaces it */
     tui_ui_key(&u, &p, 'w');
-    assert_string_equal(u.pname, "qrun-1");
+    assert_string_equal(u.pl.text, "qrun-1");
+    assert_true(u.pl.selected);
     tui_ui_key(&u, &p, 'x');
-    assert_string_equal(u.pname, "x");
+    assert_string_equal(u.pl.text, "x");
     assert_false(tui_ui_key(&u, &p, TK_ESC) & TE_SAVE);
     assert_int_equal(u.prompt, 0);
+    assert_string_equal(u.pname, "qrun-1");
+    /* a shipped preset's name is refused by the saver: the prompt comes back, selected */
+    snprintf(u.pname, sizeof u.pname, "table2-ps2");
+    tui_ui_ask_another_name(&u);
+    assert_int_equal(u.prompt, 1);
+    assert_true(u.pl.selected);
+    for (const char *c = "mine"; *c; c++)
+        tui_ui_key(&u, &p, *c);
+    assert_true(tui_ui_key(&u, &p, TK_ENTER) & TE_SAVE);
+    assert_string_equal(u.pname, "mine");
     /* and with the prompt closed the keys are commands again */
     assert_true(tui_ui_key(&u, &p, 'q') & TE_QUIT);
 }
@@ -257,16 +271,60 @@ static void type_value(void **state)
     tui_ui_init(&u, &p);
     tui_ui_key(&u, &p, TK_ENTER);
     assert_true(u.editing);
-    assert_string_equal(u.edit, "0.9");
+    assert_string_equal(u.ed.text, "0.9");
+    /* issue 16: the old value is selected, so typing replaces it: 5 gives 5, not 0.95 */
+    assert_true(u.ed.selected);
+    tui_ui_key(&u, &p, '5');
+    assert_string_equal(u.ed.text, "5");
+    assert_true(tui_ui_key(&u, &p, TK_ENTER) & TE_PARAMS);
+    assert_true(p.rho == 5);
+    /* line editing: Left keeps the text, Home, Delete, End, Ctrl-W, Ctrl-U */
+    tui_ui_key(&u, &p, TK_ENTER);
+    tui_ui_key(&u, &p, TK_LEFT);
+    assert_false(u.ed.selected);
+    assert_int_equal(u.ed.cur, 0);
+    tui_ui_key(&u, &p, TK_END);
+    tui_ui_key(&u, &p, '.');
+    tui_ui_key(&u, &p, '2');
+    assert_string_equal(u.ed.text, "5.2");
+    tui_ui_key(&u, &p, TK_HOME);
+    tui_ui_key(&u, &p, TK_DELETE);
+    tui_ui_key(&u, &p, '0');
+    assert_string_equal(u.ed.text, "0.2");
+    tui_ui_key(&u, &p, TK_RIGHT);
+    tui_ui_key(&u, &p, TK_BACKSPACE);
+    assert_string_equal(u.ed.text, "02");
+    tui_ui_key(&u, &p, TL_CTRL_U);
+    assert_string_equal(u.ed.text, "2");
+    tui_ui_key(&u, &p, TK_END);
+    for (const char *c = " 1 22"; *c; c++)
+        tui_ui_key(&u, &p, *c);
+    tui_ui_key(&u, &p, TL_CTRL_W);
+    assert_string_equal(u.ed.text, "2 1 ");
+    tui_ui_key(&u, &p, TL_CTRL_U);
+    assert_int_equal(u.ed.len, 0);
+    /* blanks before and after are treated alike: both are ignored */
+    for (const char *c = "  0.6 "; *c; c++)
+        tui_ui_key(&u, &p, *c);
+    assert_true(tui_ui_key(&u, &p, TK_ENTER) & TE_PARAMS);
+    assert_true(p.rho == 0.6);
+    assert_true(u.last_value == 0.6);
+    /* an empty Enter changes nothing and reports nothing */
+    tui_ui_key(&u, &p, TK_ENTER);
+    tui_ui_key(&u, &p, TK_BACKSPACE);
+    assert_int_equal(u.ed.len, 0);
+    assert_int_equal(tui_ui_key(&u, &p, TK_ENTER), TE_REDRAW);
+    assert_true(p.rho == 0.6);
     /* Clear, type 0.75, Enter. */
+    tui_ui_key(&u, &p, TK_ENTER);
     for (int k = 0; k < 5; k++)
         tui_ui_key(&u, &p, TK_BACKSPACE);
-    assert_int_equal(u.edit_len, 0);
+    assert_int_equal(u.ed.len, 0);
     const char *t = "0.75";
     for (const char *c = t; *c; c++)
         assert_int_equal(tui_ui_key(&u, &p, *c), TE_NONE);
     /* While editing, letters are text, not commands. */
-    assert_true(p.rho == 0.9);
+    assert_true(p.rho == 0.6);
     assert_true(tui_ui_key(&u, &p, TK_ENTER) & TE_PARAMS);
     assert_false(u.editing);
     assert_true(p.rho == 0.75);
@@ -357,14 +415,26 @@ static void modes_and_speed(void **state)
     assert_int_equal(u.timeplot, 1);
     tui_ui_key(&u, &p, '3');
     assert_int_equal(u.timeplot, 0);
-    /* Help: ? opens, any key closes (Esc and ? only close). */
+    /* Help: ? opens, any key closes it and does nothing else (issue 16: q quit, Enter
+     * opened the editor, j moved). */
     tui_ui_key(&u, &p, '?');
     assert_int_equal(u.help, 1);
     tui_ui_key(&u, &p, TK_ESC);
     assert_int_equal(u.help, 0);
-    tui_ui_key(&u, &p, '?');
+    int keys[] = {'j', 'q', TK_ENTER, '+', 'b', 'x', '?', TK_CTRL_L, 'r'};
+    for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) {
+        capsule_params before = p;
+        int sel = u.sel;
+        tui_ui_key(&u, &p, '?');
+        assert_int_equal(u.help, 1);
+        int fx = tui_ui_key(&u, &p, keys[k]);
+        assert_int_equal(u.help, 0);
+        assert_int_equal(fx, TE_REDRAW);
+        assert_false(u.editing || u.sweeping || u.prompt);
+        assert_int_equal(u.sel, sel);
+        assert_memory_equal(&p, &before, sizeof p);
+    }
     tui_ui_key(&u, &p, 'j');
-    assert_int_equal(u.help, 0);
     assert_int_equal(tui_ui_param(&u), params_find("nu"));
     /* Sweep starts, Esc cancels it. */
     tui_ui_key(&u, &p, 'k');
@@ -789,6 +859,25 @@ static void deadline_cuts_a_long_quantum(void **state)
     sim_free(s);
 }
 
+/* issue 16: a refused value's error goes at the next key (it stayed until r); a stop's
+ * message stays until it is dealt with; timed messages go by themselves. */
+static void message_line(void **state)
+{
+    (void)state;
+    tui_msgline m = {0};
+    tui_msg(&m, 1, 8, "rho: 'x' is not a number");
+    m.by_key = 1;
+    assert_true(tui_msg_shown(&m, tui_now()));
+    tui_msg_key(&m);
+    assert_false(tui_msg_shown(&m, tui_now()));
+    tui_msg(&m, 1, 0, "stopped at tau = 3: lift-off");
+    tui_msg_key(&m);
+    assert_true(tui_msg_shown(&m, tui_now() + 1e6));
+    tui_msg(&m, 1, 2, "the last sweep is still finishing a value");
+    assert_true(tui_msg_shown(&m, tui_now()));
+    assert_false(tui_msg_shown(&m, tui_now() + 3));
+}
+
 static void key_table(void **state)
 {
     (void)state;
@@ -882,6 +971,7 @@ int main(void)
         cmocka_unit_test(record_samples_and_changes),
         cmocka_unit_test(help_fits),
         cmocka_unit_test(key_table),
+        cmocka_unit_test(message_line),
         cmocka_unit_test(pause_is_bit_neutral),
         cmocka_unit_test(deadline_cuts_a_long_quantum),
     };
