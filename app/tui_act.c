@@ -54,9 +54,26 @@ void tui_act_reset(explorer *ex)
     tui_record_reset(&ex->rec, &ex->p, sim_tau(ex->s), y, sim_phase(ex->s));
     ex->goal = 0;
     ex->rx.valid = ex->ry.valid = ex->rtx.valid = ex->rty.valid = 0;
+    tui_strip_begin(&ex->strip, 0.0, ex->strip.n ? "reset" : "start");
     ex->status = sim_status(ex->s);
     if (ex->status)
         stopped(ex, ex->status);
+}
+
+void tui_act_change_label(const explorer *ex, char *out, size_t len)
+{
+    const tui_ui *u = &ex->ui;
+    if (u->nchg == 0) {
+        snprintf(out, len, "change");
+        return;
+    }
+    const param_info *e = params_info((size_t)u->chg[0].param);
+    char v[32];
+    if (e->kind == PK_CHOICE)
+        params_format(&ex->p, u->chg[0].param, v, sizeof v);
+    else
+        snprintf(v, sizeof v, "%.4g", u->chg[0].value);
+    snprintf(out, len, "%s %s%s", ex->utf8 ? e->symbol : e->ascii, v, u->nchg > 1 ? " …" : "");
 }
 
 void tui_act_params_changed(explorer *ex)
@@ -72,11 +89,26 @@ void tui_act_params_changed(explorer *ex)
         ex->midq = 0;
         ex->off_grid = 1;
     }
-    if (ex->ui.last_param >= 0 &&
-        preset_timeline_add(&ex->recp, sim_tau(ex->s), ex->ui.last_param, ex->ui.last_value))
-        tui_msg(&ex->msg, 1, 5, "out of memory: this change is not recorded");
-    int st = sim_set_params(ex->s, &ex->p);
+    /* every setting in order, live as the replay does it (preset_change), so a step of
+     * several (undo, the preset's values) replays to the same bits */
+    tui_ui *u = &ex->ui;
+    int st = 0;
+    for (int k = 0; k < u->nchg; k++) {
+        if (preset_timeline_add(&ex->recp, sim_tau(ex->s), u->chg[k].param, u->chg[k].value))
+            tui_msg(&ex->msg, 1, 5, "out of memory: this change is not recorded");
+        if (!st)
+            st = preset_change(ex->s, u->chg[k].param, u->chg[k].value);
+    }
+    if (u->nchg == 0)
+        st = sim_set_params(ex->s, &ex->p);
+    else if (!st)
+        ex->p = *sim_params(ex->s);
     tui_record_retime(&ex->rec, &ex->p, sim_tau(ex->s));
+    char what[64];
+    tui_act_change_label(ex, what, sizeof what);
+    tui_strip_begin(&ex->strip, sim_tau(ex->s), what);
+    if (u->chg_what[0])
+        tui_msg(&ex->msg, 0, 5, "%s: %s", u->chg_what, what);
     ex->goal = sim_tau(ex->s);
     if (st) {
         stopped(ex, st);
@@ -98,6 +130,12 @@ static void played_change(explorer *ex)
     ex->changed = 1;
     preset_timeline_add(&ex->recp, e->tau, e->param, e->value);
     tui_record_retime(&ex->rec, &ex->p, sim_tau(ex->s));
+    char what[64];
+    snprintf(what, sizeof what, "%s %.4g",
+             ex->utf8 ? params_info((size_t)e->param)->symbol
+                      : params_info((size_t)e->param)->ascii,
+             e->value);
+    tui_strip_begin(&ex->strip, sim_tau(ex->s), what);
     char v[64];
     params_format(&ex->p, e->param, v, sizeof v);
     tui_msg(&ex->msg, 0, 4, "playback %zu/%zu: τ = %.4f, %s = %.12s", ex->play_next,
@@ -240,11 +278,79 @@ void tui_act_save(explorer *ex)
             approx ? " (cut between stop-grid points: replays to rounding, not bit for bit)" : "");
 }
 
-/* b: the selected parameter over its value +- 40 steps (the preset's own range for the
- * preset's sweep parameter), clamped to the parameter's range, one value per dot column. */
+/* The step of parameter i: its panel row's, else a tenth of its magnitude. */
+static double param_step(const explorer *ex, int i)
+{
+    for (int r = 0; r < ex->ui.nrows; r++)
+        if (ex->ui.rows[r].param == i)
+            return tui_ui_step(&ex->ui, r);
+    double v = fabs(params_get(&ex->p, i));
+    return v > 0 ? pow(10.0, floor(log10(v)) - 1) : 0.01;
+}
+
+/* The sweep form's defaults for parameter i (tui_form.h): the zoomed range of the sweep of i
+ * on screen at the same number of values (so finer), else the preset's [sweep] for its
+ * parameter, else the value +- 40 steps; clamped to the parameter's range. */
+static void sweep_defaults(void *user, int i, tui_sweep_req *r)
+{
+    explorer *ex = user;
+    const param_info *e = params_info((size_t)i);
+    double v = params_get(&ex->p, i), step = param_step(ex, i);
+    r->param = i;
+    r->from = v - 40 * step;
+    r->to = v + 40 * step;
+    r->steps = 81;
+    r->direction = SWEEP_UP;
+    r->ic = SWEEP_FRESH;
+    const tui_zoom *z = &ex->ui.zsweep;
+    if (i == ex->ps_sweep_param) {
+        r->from = ex->ps_sweep_from;
+        r->to = ex->ps_sweep_to;
+        if (ex->ps_sweep_steps >= 2)
+            r->steps = ex->ps_sweep_steps;
+        r->ic = ex->ps_sweep_ic;
+        r->direction = ex->ps_sweep_dir ? ex->ps_sweep_dir : SWEEP_UP;
+    }
+    if (ex->sweep_live && ex->ui.sweeping && ex->sw.param == i) {
+        r->steps = ex->sw.cfg.steps;
+        r->direction = ex->sw.cfg.direction;
+        r->ic = ex->sw.cfg.ic;
+        r->from = ex->sw.from;
+        r->to = ex->sw.to;
+        if (z->on) {
+            r->from = z->x0;
+            r->to = z->x1;
+        }
+    }
+    if (r->from < e->min || (e->min_open && r->from <= e->min))
+        r->from = e->min_open ? e->min + step : e->min;
+    if (r->to > e->max)
+        r->to = e->max;
+    /* four significant digits of the range are enough to type and read */
+    double q = pow(10.0, floor(log10(fabs(r->to - r->from) > 0 ? fabs(r->to - r->from) : 1)) - 3);
+    r->from = ceil(r->from / q - 1e-9) * q;
+    r->to = floor(r->to / q + 1e-9) * q;
+}
+
+void tui_act_sweep_form(explorer *ex)
+{
+    int i = tui_ui_param(&ex->ui);
+    if (i < 0 || params_info((size_t)i)->kind == PK_CHOICE)
+        i = ex->ps_sweep_param >= 0 ? ex->ps_sweep_param : params_find("rho");
+    if (ex->sweep_live && ex->ui.sweeping)
+        i = ex->sw.param; /* b on a sweep: the same parameter, the range on screen */
+    tui_sweep_req r;
+    sweep_defaults(ex, i, &r);
+    ex->ui.form.defaults = sweep_defaults;
+    ex->ui.form.user = ex;
+    tui_form_open(&ex->ui.form, &r);
+}
+
+/* TE_SWEEP: run the sweep the form asked for (ex->ui.sweep_req), replacing one. */
 void tui_act_sweep(explorer *ex)
 {
     tui_sweep *w = &ex->sw;
+    const tui_sweep_req *q = &ex->ui.sweep_req;
     if (ex->sweep_live) {
         if (tui_sweep_free(w, 0.2) != 0) {
             tui_msg(&ex->msg, 1, 5, "the last sweep is still finishing a value; try again");
@@ -252,38 +358,16 @@ void tui_act_sweep(explorer *ex)
         }
         ex->sweep_live = 0;
     }
-    int i = tui_ui_param(&ex->ui);
-    const param_info *e = params_info((size_t)i);
-    double v = params_get(&ex->p, i), step = tui_ui_step(&ex->ui, ex->ui.sel);
-    double from = v - 40 * step, to = v + 40 * step;
-    int from_preset = i == ex->ps_sweep_param;
-    if (from_preset) {
-        from = ex->ps_sweep_from;
-        to = ex->ps_sweep_to;
-    }
-    if (from < e->min || (e->min_open && from <= e->min))
-        from = e->min_open ? e->min + step : e->min;
-    if (to > e->max)
-        to = e->max;
-    if (!(to > from)) {
-        tui_msg(&ex->msg, 1, 5, "cannot sweep %s around %g with step %g", e->name, v, step);
-        ex->ui.sweeping = 0;
-        return;
-    }
-    int npts = 2 * (ex->L.plot.w - 8);
-    if (npts > 160)
-        npts = 160;
-    if (npts < 20)
-        npts = 20;
+    const param_info *e = params_info((size_t)q->param);
     int per = ex->sweep_periods < 100 ? (ex->sweep_periods > 0 ? ex->sweep_periods : 1) : 100;
     sweep_config cfg;
     memset(&cfg, 0, sizeof cfg);
-    cfg.param = i;
-    cfg.from = from;
-    cfg.to = to;
-    cfg.steps = npts;
-    cfg.ic = from_preset ? ex->ps_sweep_ic : SWEEP_FRESH;
-    cfg.direction = SWEEP_UP;
+    cfg.param = q->param;
+    cfg.from = q->from;
+    cfg.to = q->to;
+    cfg.steps = q->steps;
+    cfg.ic = q->ic;
+    cfg.direction = q->direction;
     cfg.threads = ex->sweep_threads;
     run_config_default(&cfg.run);
     cfg.run.transient = ex->sweep_transient;
@@ -291,6 +375,8 @@ void tui_act_sweep(explorer *ex)
     cfg.run.samples = 0;
     cfg.run.opt = ex->opt;
     ex->rsy.valid = 0;
+    tui_zoom_fit(&ex->ui.zsweep);
+    ex->ui.zsweep.cursor = 0;
     int st = tui_sweep_start(w, &ex->p, &cfg, per);
     if (st == TUI_SWEEP_ENOMEM) {
         tui_msg(&ex->msg, 1, 5, "out of memory for the sweep");
@@ -302,9 +388,11 @@ void tui_act_sweep(explorer *ex)
         tui_msg(&ex->msg, 1, 5, "could not start the sweep thread");
         return;
     }
-    tui_msg(&ex->msg, 0, 5, "sweeping %s from %g to %g (%d values, %d + %d periods each%s)",
-            e->name, from, to, npts, ex->sweep_transient, ex->sweep_periods,
-            from_preset ? "; the preset's range" : "");
+    static const char *const dirs[] = {"", "up", "down", "up and down"};
+    tui_msg(&ex->msg, 0, 6, "sweeping %s from %g to %g: %d values %s, %s, %d + %d periods each",
+            e->name, q->from, q->to, q->steps, dirs[q->direction & 3],
+            q->ic == SWEEP_FOLLOW ? "following the attractor" : "each from the initial state",
+            ex->sweep_transient, ex->sweep_periods);
 }
 
 void tui_act_cancel_sweep(explorer *ex)

@@ -37,6 +37,15 @@ enum {
     CP_COUNT
 };
 
+/* What the status line says of the motion's stability: the hook for the linearisation of
+ * issues 11 and 13, filled there (NAN / 0 while not known; the slot stays empty). */
+typedef struct tui_stability {
+    double multiplier; /* leading Floquet multiplier of the detected period (NAN: none) */
+    double lyapunov;   /* largest Lyapunov exponent, per unit tau, when no period (NAN: none) */
+    int attractor;     /* the attractor's id (1, 2, ...), 0 unknown */
+    int direction;     /* its direction of travel: +1, -1, 0 unknown */
+} tui_stability;
+
 typedef struct explorer {
     capsule_params p;
     sim_options opt;
@@ -51,7 +60,7 @@ typedef struct explorer {
     /* the preset's own sweep (used by `b` on that parameter) */
     int ps_sweep_param;
     double ps_sweep_from, ps_sweep_to;
-    int ps_sweep_ic;
+    int ps_sweep_ic, ps_sweep_steps, ps_sweep_dir;
     tui_record rec; /* what the screen shows of the run */
     int status;
     double status_tau;
@@ -82,12 +91,16 @@ typedef struct explorer {
      * is finished before anything is applied; off_grid: a change had to be applied between
      * grid points, so a replay of what w saves matches only to rounding */
     int midq, off_grid;
+    tui_strip strip;    /* the average progression of each stretch between changes */
+    tui_stability stab; /* the status line's stability slot (not filled yet: issues 11, 13) */
 } explorer;
 
 /* Back to the initial state of the current parameters (the recording starts again). */
 void tui_act_reset(explorer *ex);
 /* The parameters were changed by a key: apply them from the current state, record it. */
 void tui_act_params_changed(explorer *ex);
+/* What the last change set, short: "ν 1.3", "ρ 0.9 …" (several). */
+void tui_act_change_label(const explorer *ex, char *out, size_t len);
 /* The pause key was pressed: the goal starts again from the run; resuming after a stop
  * tries again from where it stopped. */
 void tui_act_pause(explorer *ex);
@@ -99,7 +112,9 @@ void tui_act_integrate(explorer *ex, double deadline);
 int tui_act_finish_quantum(explorer *ex, double secs);
 /* Save the run as preset ex->ui.pname (asks first when it exists). */
 void tui_act_save(explorer *ex);
-/* Start a live sweep of the selected parameter (replacing one). */
+/* Open the sweep form with its defaults (the preset's [sweep], the zoomed range on screen). */
+void tui_act_sweep_form(explorer *ex);
+/* Start the live sweep the form asked for (ex->ui.sweep_req), replacing one. */
 void tui_act_sweep(explorer *ex);
 /* Stop a running sweep after the values in progress, saying how far it got. */
 void tui_act_cancel_sweep(explorer *ex);

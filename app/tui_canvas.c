@@ -7,6 +7,7 @@
 #include "status.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -180,4 +181,64 @@ int tui_nice_ticks(double lo, double hi, int max, double *ticks)
         ticks[n++] = fabs(t) < 1e-9 * step ? 0.0 : t;
     }
     return n;
+}
+
+void tui_tick_label(char *buf, size_t len, double v, double span)
+{
+    if (v == 0 || fabs(v) < 1e-9 * fabs(span)) {
+        snprintf(buf, len, "0");
+        return;
+    }
+    if (fabs(v) >= 1e5 || fabs(v) < 1e-4) {
+        snprintf(buf, len, "%.1e", v);
+        return;
+    }
+    /* the decimals the tick step needs (a fifth of the span rounds up to it) */
+    int dec = span > 0 ? (int)ceil(-log10(span / 5.0)) + 1 : 2;
+    if (dec < 0)
+        dec = 0;
+    if (dec > 6)
+        dec = 6;
+    snprintf(buf, len, "%.*f", dec, v);
+    /* no trailing zeros after the point */
+    char *dot = strchr(buf, '.');
+    if (dot) {
+        char *e = buf + strlen(buf) - 1;
+        while (e > dot && *e == '0')
+            *e-- = '\0';
+        if (e == dot)
+            *e = '\0';
+    }
+}
+
+/* The nice number (1, 2, 5 times a power of ten) at or above x > 0. */
+static double nice_ceil(double x)
+{
+    double p = pow(10.0, floor(log10(x)));
+    static const double mult[] = {1, 2, 5, 10};
+    for (int i = 0; i < 4; i++)
+        if (mult[i] * p >= x * (1 - 1e-12))
+            return mult[i] * p;
+    return 10 * p;
+}
+
+void tui_range_page(tui_range *r, double lo, double hi)
+{
+    if (!isfinite(lo) || !isfinite(hi) || hi < lo)
+        return;
+    double span = hi - lo;
+    if (span < 1e-9 * (1 + fabs(lo) + fabs(hi)))
+        span = 0.05 * (1 + fabs(0.5 * (lo + hi)));
+    double w = r->hi - r->lo;
+    if (r->valid && lo >= r->lo && hi <= r->hi && span >= 0.2 * w)
+        return;
+    double width = nice_ceil(2 * span), q = width / 4, mid = 0.5 * (lo + hi);
+    double a = floor((mid - 0.5 * width) / q) * q;
+    while (a > lo)
+        a -= q;
+    while (a + width < hi)
+        a += q;
+    r->lo = a;
+    r->hi = a + width;
+    r->valid = 1;
 }

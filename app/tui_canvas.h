@@ -6,6 +6,8 @@
 #ifndef CAPSULE_TUI_CANVAS_H
 #define CAPSULE_TUI_CANVAS_H
 
+#include <stddef.h>
+
 /*
  * A canvas of w x h cells, 2 x 4 dots each (Unicode braille). Each dot holds a layer number
  * (0 = empty); a cell shows the dots set and takes the colour of its highest layer.
@@ -52,5 +54,11 @@ void tui_range_update(tui_range *r, double lo, double hi);
 
 /* Up to max "nice" ticks (1, 2 or 5 times a power of ten) inside [lo, hi]; returns how many. */
 int tui_nice_ticks(double lo, double hi, int max, double *ticks);
+/* A tick's label: as many decimals as the axis's span needs (0.25, 1.5, 412), %e for very
+ * large or small values. */
+void tui_tick_label(char *buf, size_t len, double v, double span);
+/* An axis range for data that drifts (X): a window twice the data's span, rounded, that stays
+ * put while the data is inside and jumps by quarters when it leaves, so the ticks do not slide. */
+void tui_range_page(tui_range *r, double lo, double hi);
 
 #endif

@@ -43,35 +43,44 @@ static void draw_frame(explorer *ex, const tui_stats *st)
     tui_glyph(ex, L->sep_row, pcol, b->lt, dim);
     tui_glyph(ex, L->sep_row, ccol, b->bt, dim);
     tui_glyph(ex, L->sep_row, C - 1, b->rt, dim);
-    /* Title left, clock right. */
+    /* Title left, clock right, each clear of the joints (the title ends before the panel's
+     * joint; the clock sits right of the capsule pane's joint, or left of it). */
     char left[200];
-    snprintf(left, sizeof left, " capsule %s %s%s ", b->h, ex->preset[0] ? ex->preset : "custom",
-             ex->changed ? " (changed)" : "");
-    tui_put(ex, 0, 2, C - 4, tui_attr(ex, CP_TITLE, 0), left);
+    snprintf(left, sizeof left, " capsule %s %s ", b->h, ex->preset[0] ? ex->preset : "custom");
+    tui_put(ex, 0, 2, pcol - 3, tui_attr(ex, CP_TITLE, 0), left);
+    int lend = 2 + tui_shown_width(ex, left);
+    if (lend > pcol - 1)
+        lend = pcol - 1;
     char sp[32], right[200];
     tui_speed_label(ex->ui.speed, sp, sizeof sp);
-    long periods = (long)floor(sim_tau(ex->s) / ex->rec.T + 1e-9);
+    long cycles = (long)floor(sim_tau(ex->s) / ex->rec.T + 1e-9);
     const char *run =
         ex->ui.paused ? (ex->utf8 ? "❚❚ paused" : "|| paused") : (ex->utf8 ? "▶" : ">");
     char actual[48] = "";
     double want = tui_speed_factor(ex->ui.speed);
-    if (!ex->ui.paused && !ex->status && (want == 0 || ex->speed_now < 0.8 * want))
+    if (!ex->ui.paused && !ex->status && ex->fps > 0 && (want == 0 || ex->speed_now < 0.8 * want))
         snprintf(actual, sizeof actual, " (%.0fx)", ex->speed_now);
-    snprintf(right, sizeof right, " τ %9.2f · period %5ld · %s %s%s ", sim_tau(ex->s), periods, run,
-             sp, actual);
     (void)st;
-    int rw = tui_shown_width(ex, right);
-    int rc = C - 2 - rw;
-    int lw = tui_shown_width(ex, left) + 2;
-    if (rc < lw) {
-        snprintf(right, sizeof right, " τ %.2f · %s %s ", sim_tau(ex->s), run, sp);
-        rw = tui_shown_width(ex, right);
-        rc = C - 2 - rw;
+    const char *forms[3] = {" τ %9.2f · cycle %5ld · %s %s%s ", " τ %.2f · %s %s%s ", " %s %s%s "};
+    for (int f = 0; f < 3; f++) {
+        if (f == 0)
+            snprintf(right, sizeof right, forms[0], sim_tau(ex->s), cycles, run, sp, actual);
+        else if (f == 1)
+            snprintf(right, sizeof right, forms[1], sim_tau(ex->s), run, sp, actual);
+        else
+            snprintf(right, sizeof right, forms[2], run, sp, actual);
+        int rw = tui_shown_width(ex, right);
+        int rc = C - 2 - rw; /* right of the capsule pane's joint */
+        if (rc <= ccol)
+            rc = ccol - 1 - rw; /* left of it */
+        if (rc > lend && rc + rw <= C - 2 && (rc > ccol || rc + rw < ccol)) {
+            tui_put(ex, 0, rc, rw, tui_attr(ex, CP_TITLE, 0), right);
+            break;
+        }
     }
-    tui_put(ex, 0, rc, rw, tui_attr(ex, CP_TITLE, 0), right);
 }
 
-/* Words of s that fit in cols (no word cut in half). */
+/* Words of s that fit in cols, with "…" when some are left out (no word cut in half). */
 static void word_clip(const char *s, int cols, char *out, size_t len)
 {
     size_t o = 0;
@@ -81,11 +90,13 @@ static void word_clip(const char *s, int cols, char *out, size_t len)
     while (*p) {
         const char *e = strchr(p, ' ');
         size_t n = e ? (size_t)(e - p) : strlen(p);
-        int ww = (int)n;
-        if (strchr(p, '/') && (!e || strchr(p, '/') < e))
-            break; /* stop at formulas */
-        if (w + (w ? 1 : 0) + ww > cols || o + n + 2 > len)
+        int ww = tui_utf8_width(p) - (e ? tui_utf8_width(e) : 0);
+        int more = e != NULL;
+        if (w + (w ? 1 : 0) + ww + (more ? 2 : 0) > cols || o + n + 8 > len) {
+            if (w && o + 5 < len)
+                snprintf(out + o, len - o, " …");
             break;
+        }
         if (w)
             out[o++] = ' ', w++;
         memcpy(out + o, p, n);
@@ -98,12 +109,32 @@ static void word_clip(const char *s, int cols, char *out, size_t len)
     }
 }
 
+/* A panel row's word for a parameter without a unit: short enough for 80 columns. */
+static const char *short_label(const param_info *e)
+{
+    static const struct {
+        const char *name, *label;
+    } labels[] = {
+        {"rho", "stiffness"},        {"nu", "damping"},        {"nu_p", "damping+"},
+        {"nu_m", "damping-"},        {"h", "torque"},          {"omega", "frequency"},
+        {"lambda", "mass M/m"},      {"mu", "friction"},       {"mu_p", "friction+"},
+        {"mu_m", "friction-"},       {"dtheta0", "ang. vel."}, {"dX0", "velocity"},
+        {"normal_force", "N model"}, {"friction", "friction"},
+    };
+    for (size_t k = 0; k < sizeof labels / sizeof labels[0]; k++)
+        if (strcmp(labels[k].name, e->name) == 0)
+            return labels[k].label;
+    return e->name;
+}
+
 static void draw_panel(explorer *ex)
 {
     const tui_rect *r = &ex->L.params;
     tui_ui *u = &ex->ui;
     attr_t dim = tui_attr(ex, CP_DIM, 0);
     tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_TITLE, 0), "PARAMETERS");
+    if (ex->changed)
+        tui_put(ex, r->y, r->x + 12, r->w - 13, tui_attr(ex, CP_STICK, 0), "· changed");
     int height = r->h - 2;
     tui_ui_scroll(u, height);
     if (u->top > 0)
@@ -146,12 +177,7 @@ static void draw_panel(explorer *ex)
         snprintf(line, sizeof line, "%s%s %s ", sel ? (ex->utf8 ? "▸" : ">") : " ", sym, val);
         int used = tui_shown_width(ex, line);
         char tail[128];
-        if (unit[0])
-            snprintf(tail, sizeof tail, "%s", unit);
-        else if (e->kind == PK_CHOICE)
-            snprintf(tail, sizeof tail, "%s", e->name);
-        else
-            word_clip(e->help, r->w - used, tail, sizeof tail);
+        snprintf(tail, sizeof tail, "%s", unit[0] ? unit : short_label(e));
         char full[400];
         snprintf(full, sizeof full, "%s%-*s", line, r->w, tail);
         tui_put(ex, y, r->x, r->w, a, full);
@@ -164,36 +190,63 @@ static void draw_panel(explorer *ex)
     int i = tui_ui_param(u);
     if (i >= 0) {
         const param_info *e = params_info((size_t)i);
-        char b[256], st[32];
+        char b[256], st[32], h[200];
         tui_fmt_short(st, sizeof st, tui_ui_step(u, u->sel), 8);
         if (e->kind == PK_CHOICE)
-            snprintf(b, sizeof b, " %s: %s", e->choices, e->help);
+            snprintf(b, sizeof b, " %s: ", e->choices);
         else
-            snprintf(b, sizeof b, " step %s · %s", st, e->help);
+            snprintf(b, sizeof b, " step %s · ", st);
+        word_clip(e->help, r->w - tui_shown_width(ex, b), h, sizeof h);
+        strncat(b, h, sizeof b - strlen(b) - 1);
         tui_put(ex, r->y + r->h - 1, r->x, r->w, dim, b);
     }
 }
 
-/* Status text: pieces by priority, joined and cut to width. */
+/* The stability slot of the status line (issues 11, 13 fill ex->stab): the leading Floquet
+ * multiplier when a period is found, else the largest Lyapunov exponent; the attractor's id
+ * and its direction of travel. Empty while nothing is known. */
+static void stability_piece(const explorer *ex, int compact, char *out, size_t len)
+{
+    const tui_stability *b = &ex->stab;
+    out[0] = '\0';
+    char at[48] = "";
+    if (b->attractor > 0)
+        snprintf(at, sizeof at, " · attractor #%d %s", b->attractor,
+                 b->direction > 0   ? "→"
+                 : b->direction < 0 ? "←"
+                                    : "·");
+    if (isfinite(b->multiplier))
+        snprintf(out, len, compact ? "|μ₁| %.3f%s" : "|μ₁| %.4f %s%s", fabs(b->multiplier),
+                 compact ? "" : (fabs(b->multiplier) < 1 ? "stable" : "unstable"), at);
+    else if (isfinite(b->lyapunov))
+        snprintf(out, len, compact ? "λ₁ %+.3f%s" : "λ₁ %+.4f%s", b->lyapunov, at);
+}
+
+/* Status text: pieces by priority, joined and cut to width. The detected period is "period-1
+ * orbit" (the period elapsed count is the title's "cycle"). */
 void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, size_t len)
 {
-    char piece[6][160];
+    char piece[7][160];
     int np = 0;
     if (st->n >= 1) {
-        snprintf(piece[np++], sizeof piece[0], "avg %+.5f l/period · %+.3f cm/period · %+.3f cm/s",
-                 st->avg, analysis_cm_per_period(&ex->p, st->avg),
-                 analysis_velocity_cm_s(&ex->p, st->avg));
+        snprintf(piece[np++], sizeof piece[0],
+                 "avg %+.5f l/period · %+.3f cm/period · %+.3f cm/s (%d T)", st->avg,
+                 analysis_cm_per_period(&ex->p, st->avg), analysis_velocity_cm_s(&ex->p, st->avg),
+                 st->n);
         snprintf(piece[np++], sizeof piece[0], "stuck %5.1f%%", 100 * st->stick);
     } else {
-        snprintf(piece[np++], sizeof piece[0], "avg —  (after the first period)");
+        snprintf(piece[np++], sizeof piece[0], "avg —  (after the first whole period)");
         snprintf(piece[np++], sizeof piece[0], "stuck   —");
     }
     if (st->period > 0)
-        snprintf(piece[np++], sizeof piece[0], "period-%-2d     ", st->period);
+        snprintf(piece[np++], sizeof piece[0], "period-%d orbit", st->period);
     else if (st->period == 0)
-        snprintf(piece[np++], sizeof piece[0], "no period ≤%d", ANALYSIS_MAX_PERIOD);
+        snprintf(piece[np++], sizeof piece[0], "no period ≤ %d", ANALYSIS_MAX_PERIOD);
     else
-        snprintf(piece[np++], sizeof piece[0], "period …     ");
+        snprintf(piece[np++], sizeof piece[0], "period …");
+    stability_piece(ex, 0, piece[np], sizeof piece[0]);
+    if (piece[np][0])
+        np++;
     snprintf(piece[np++], sizeof piece[0], "%s", ex->method);
     snprintf(piece[np++], sizeof piece[0], "%3.0f fps", ex->fps);
     /* All pieces; a medium form; the compact one, dropping pieces from the end. */
@@ -215,14 +268,19 @@ void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, si
                 k = 2;
             }
             if (st->period > 0)
-                snprintf(piece[k++], sizeof piece[0], "P%d", st->period);
+                snprintf(piece[k++], sizeof piece[0], "period-%d", st->period);
             else
-                snprintf(piece[k++], sizeof piece[0], "%s", st->period == 0 ? "P?" : "P…");
+                snprintf(piece[k++], sizeof piece[0], "%s",
+                         st->period == 0 ? "no period" : "period …");
+            stability_piece(ex, 1, piece[k], sizeof piece[0]);
+            if (piece[k][0])
+                k++;
             snprintf(piece[k++], sizeof piece[0], "%s",
-                     ex->opt.method ? ex->opt.method->name : "dopri5");
+                     ex->opt.method ? ex->opt.method->name : "dop853");
             snprintf(piece[k++], sizeof piece[0], "%.0ffps", ex->fps);
+            np = k;
         }
-        for (int keep = np; keep >= (pass < 2 ? np : 1); keep--) {
+        for (int keep = np; keep >= (pass < 2 ? np - 1 : 1); keep--) {
             char buf[1024] = "";
             for (int i = 0; i < keep; i++) {
                 if (i)
@@ -346,6 +404,87 @@ static void draw_help(explorer *ex)
         tui_put(ex, y0 + 1 + i, x0 + 2, w - 4, i == 0 ? a : A_NORMAL, lines[i]);
 }
 
+/* A box with a border and a title, cleared inside. */
+static void draw_box(explorer *ex, int x0, int y0, int w, int h, const char *title)
+{
+    const tui_borders *b = tui_borders_of(ex);
+    attr_t a = tui_attr(ex, CP_TITLE, 0);
+    for (int y = y0; y < y0 + h; y++) {
+        move(y, x0);
+        attrset(A_NORMAL);
+        for (int x = 0; x < w; x++)
+            addch(' ');
+    }
+    tui_hrule(ex, y0, x0, x0 + w - 1, a);
+    tui_hrule(ex, y0 + h - 1, x0, x0 + w - 1, a);
+    tui_vrule(ex, x0, y0, y0 + h - 1, a);
+    tui_vrule(ex, x0 + w - 1, y0, y0 + h - 1, a);
+    tui_glyph(ex, y0, x0, b->tl, a);
+    tui_glyph(ex, y0, x0 + w - 1, b->tr, a);
+    tui_glyph(ex, y0 + h - 1, x0, b->bl, a);
+    tui_glyph(ex, y0 + h - 1, x0 + w - 1, b->br, a);
+    tui_put(ex, y0, x0 + 2, w - 4, a, title);
+}
+
+/* The sweep's set-up form (tui_form.h), over the plot pane. */
+static void draw_form(explorer *ex)
+{
+    const tui_form *f = &ex->ui.form;
+    int w = 58, h = TF_COUNT + 4;
+    if (w > ex->L.cols - 4)
+        w = ex->L.cols - 4;
+    int x0 = ex->L.plot.x + (ex->L.plot.w - w) / 2, y0 = ex->L.plot.y + 1;
+    if (x0 < 1)
+        x0 = 1;
+    if (x0 + w > ex->L.cols - 1)
+        x0 = ex->L.cols - 1 - w;
+    draw_box(ex, x0, y0, w, h, " live sweep ");
+    const param_info *e = params_info((size_t)f->param);
+    static const char *const names[TF_COUNT] = {"parameter", "from",      "to",
+                                                "steps",     "direction", "initial state"};
+    attr_t dim = tui_attr(ex, CP_DIM, 0);
+    for (int k = 0; k < TF_COUNT; k++) {
+        int y = y0 + 1 + k, sel = k == f->field;
+        char lab[32];
+        snprintf(lab, sizeof lab, "%s%-14s", sel ? (ex->utf8 ? "▸" : ">") : " ", names[k]);
+        tui_put(ex, y, x0 + 2, 16, sel ? A_BOLD : A_NORMAL, lab);
+        int vx = x0 + 18, vw = w - 20;
+        char v[160];
+        const tui_line *l = k == TF_FROM    ? &f->from
+                            : k == TF_TO    ? &f->to
+                            : k == TF_STEPS ? &f->steps
+                                            : NULL;
+        if (l) {
+            if (sel && l->selected)
+                tui_put(ex, y, vx, vw, A_REVERSE, l->text);
+            else if (sel) {
+                tui_put(ex, y, vx, vw, A_BOLD, l->text);
+                char cch[2] = {l->cur < l->len ? l->text[l->cur] : ' ', 0};
+                tui_put(ex, y, vx + l->cur, 1, A_REVERSE, cch);
+            } else
+                tui_put(ex, y, vx, vw, A_NORMAL, l->text);
+            if (k == TF_STEPS)
+                tui_put(ex, y, vx + l->len + 2, vw - l->len - 2, dim, "values per pass");
+            continue;
+        }
+        if (k == TF_PARAM)
+            snprintf(v, sizeof v, "%s%s%s  (%s)", sel ? "‹ " : "", ex->utf8 ? e->symbol : e->ascii,
+                     sel ? " ›" : "", short_label(e));
+        else if (k == TF_DIR)
+            snprintf(v, sizeof v, "%s",
+                     f->direction == SWEEP_BOTH   ? "both: up, then down (hysteresis)"
+                     : f->direction == SWEEP_DOWN ? "down"
+                                                  : "up");
+        else
+            snprintf(v, sizeof v, "%s",
+                     f->ic == SWEEP_FOLLOW ? "follow (each from the last one's end)"
+                                           : "fresh (each from the initial state)");
+        tui_put(ex, y, vx, vw, sel ? A_BOLD : A_NORMAL, v);
+    }
+    tui_put(ex, y0 + h - 2, x0 + 2, w - 4, dim,
+            "↑↓ field · ←→ choose · type a number · ⏎ runs · Esc");
+}
+
 void tui_draw(explorer *ex)
 {
     erase();
@@ -370,10 +509,14 @@ void tui_draw(explorer *ex)
     tui_draw_capsule(ex);
     if (ex->ui.sweeping && ex->sweep_live)
         tui_draw_sweep_progress(ex);
+    else if (ex->ui.timeplot == 2)
+        tui_draw_strip(ex);
     else
         tui_draw_time(ex);
     draw_status(ex, &st);
     draw_keys(ex);
+    if (ex->ui.form.open)
+        draw_form(ex);
     if (ex->ui.help)
         draw_help(ex);
     refresh();

@@ -21,18 +21,32 @@ void tui_draw(explorer *ex);
 /* The status line's numbers, joined and cut to width (also the export's caption). */
 void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, size_t len);
 
-/* ---- tui_plots.c: each pane inside its rectangle of ex->L ---- */
+/* ---- tui_plots.c, tui_plot_sweep.c, tui_capsule.c: each pane inside its rect of ex->L ---- */
 
+/* Where a plot's canvas goes in its pane: the title row, the canvas, the x axis, its labels;
+ * lw columns of y labels on the left. */
+typedef struct tui_plot_box {
+    int lw, col, row, cw, ch;
+} tui_plot_box;
+void tui_plot_area(const tui_rect *r, int lw, tui_plot_box *b);
+/* The canvas at cw x ch cells, cleared. */
+void tui_canvas_fit(tui_canvas *c, int cw, int ch);
+/* The cursor of z (when on) as a cross on the plot and its values (names xs, ys) at the end of
+ * title_row, ending before column x_end. */
+void tui_draw_cursor(explorer *ex, const tui_zoom *z, const tui_plot_box *b, const char *xs,
+                     const char *ys, int title_row, int x_end);
 /* The phase plot of the last periods (fading) with the Poincare points and the state now. */
 void tui_draw_phase(explorer *ex, const tui_stats *st);
+/* X(tau) or theta(tau) over the last TIME_PERS periods, amber where stuck, tau ticks. */
+void tui_draw_time(explorer *ex);
+/* The average progression of each stretch between changes (time pane mode 5). */
+void tui_draw_strip(explorer *ex);
 /* The live sweep's bifurcation diagram, in the phase plot's place. */
 void tui_draw_sweep(explorer *ex);
-/* The capsule on its track with the pendulum, STICK / SLIP, the state and the forces. */
-void tui_draw_capsule(explorer *ex);
-/* X(tau) or theta(tau) over the last TIME_PERS periods, amber where stuck. */
-void tui_draw_time(explorer *ex);
 /* The live sweep's average progression against the parameter, in the time plot's place. */
 void tui_draw_sweep_progress(explorer *ex);
+/* The capsule on its track with the pendulum, STICK / SLIP, the state and the forces. */
+void tui_draw_capsule(explorer *ex);
 
 /* ---- tui_paint.c ---- */
 
@@ -63,8 +77,9 @@ void tui_glyph(const explorer *ex, int row, int col, const char *g, attr_t a);
 void tui_draw_canvas(const explorer *ex, const tui_canvas *c, int row, int col, const int *pairs,
                      int npairs, int pc_layer);
 /* Axes around a canvas at (row, col) of cw x ch cells: y ticks with labels in the lw columns
- * to its left, and (xticks) x ticks on the row below with their labels under it. */
+ * to its left, and (xticks) x ticks on the row below with their labels under it, the axis's
+ * name (xname, may be NULL) at the right end of that row, never overwritten. */
 void tui_draw_axes(const explorer *ex, int row, int col, int cw, int ch, int lw, const tui_map *m,
-                   int xticks);
+                   int xticks, const char *xname);
 
 #endif

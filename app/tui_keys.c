@@ -7,7 +7,10 @@
  * the entries' bar items in table order while they fit, and always the right-end ones.
  */
 #include "tui_keys.h"
+#include "status.h"
 #include "tui_text.h"
+
+#include <math.h>
 
 #include <stdio.h>
 #include <string.h>
@@ -144,13 +147,8 @@ static int k_time_theta(tui_ui *u, capsule_params *p)
 static int k_sweep(tui_ui *u, capsule_params *p)
 {
     (void)p;
-    const param_info *e = params_info((size_t)tui_ui_param(u));
-    if (e->kind == PK_CHOICE) {
-        snprintf(u->msg, sizeof u->msg, "%s is a choice; a sweep needs a number", e->name);
-        return TE_MESSAGE;
-    }
-    u->sweeping = 1;
-    return TE_SWEEP | TE_REDRAW;
+    (void)u;
+    return TE_SWEEP_FORM | TE_REDRAW;
 }
 
 static int k_cancel(tui_ui *u, capsule_params *p)
@@ -160,6 +158,71 @@ static int k_cancel(tui_ui *u, capsule_params *p)
         return TE_NONE;
     u->sweeping = 0;
     return TE_CANCEL | TE_REDRAW;
+}
+
+static int k_zoom_in(tui_ui *u, capsule_params *p)
+{
+    (void)p;
+    tui_zoom_by(tui_ui_zoom(u), 2.0);
+    return TE_REDRAW;
+}
+
+static int k_zoom_out(tui_ui *u, capsule_params *p)
+{
+    (void)p;
+    tui_zoom_by(tui_ui_zoom(u), 0.5);
+    return TE_REDRAW;
+}
+
+static int k_zoom_fit(tui_ui *u, capsule_params *p)
+{
+    (void)p;
+    tui_zoom_fit(tui_ui_zoom(u));
+    return TE_REDRAW;
+}
+
+static int pan(tui_ui *u, double fx, double fy)
+{
+    tui_zoom_pan(tui_ui_zoom(u), fx, fy);
+    return TE_REDRAW;
+}
+
+static int k_pan_left(tui_ui *u, capsule_params *p)
+{
+    (void)p;
+    return pan(u, -0.25, 0);
+}
+
+static int k_pan_right(tui_ui *u, capsule_params *p)
+{
+    (void)p;
+    return pan(u, 0.25, 0);
+}
+
+static int k_pan_up(tui_ui *u, capsule_params *p)
+{
+    (void)p;
+    return pan(u, 0, 0.25);
+}
+
+static int k_pan_down(tui_ui *u, capsule_params *p)
+{
+    (void)p;
+    return pan(u, 0, -0.25);
+}
+
+static int k_cursor(tui_ui *u, capsule_params *p)
+{
+    (void)p;
+    tui_zoom_cursor_toggle(tui_ui_zoom(u));
+    return TE_REDRAW;
+}
+
+static int k_time_strip(tui_ui *u, capsule_params *p)
+{
+    (void)p;
+    u->timeplot = 2;
+    return TE_REDRAW;
 }
 
 static int k_export(tui_ui *u, capsule_params *p)
@@ -173,6 +236,21 @@ static int k_save(tui_ui *u, capsule_params *p)
 {
     (void)p;
     return tui_ui_prompt_begin(u);
+}
+
+static int k_undo(tui_ui *u, capsule_params *p)
+{
+    return tui_ui_undo(u, p);
+}
+
+static int k_redo(tui_ui *u, capsule_params *p)
+{
+    return tui_ui_redo(u, p);
+}
+
+static int k_origin(tui_ui *u, capsule_params *p)
+{
+    return tui_ui_origin(u, p);
 }
 
 static int k_help(tui_ui *u, capsule_params *p)
@@ -195,8 +273,8 @@ static const tui_binding bindings[] = {
     {TA_PREV,
      {TK_UP, 'k'},
      k_prev,
-     "↑ ↓  k j  Tab",
-     "select a parameter (g / G: first / last)",
+     "↑ ↓  k j  g G",
+     "select a parameter (g G: the first, the last)",
      "↑↓ select",
      0},
     {TA_NEXT, {TK_DOWN, 'j', '\t'}, k_next, NULL, NULL, NULL, 0},
@@ -205,77 +283,99 @@ static const tui_binding bindings[] = {
     {TA_INC,
      {TK_RIGHT, 'l', '+', '='},
      k_inc,
-     "← →  h l  + -",
-     "change it by its step; the run goes on from here",
+     "← →  + -  < >",
+     "change it by its step, from the state now; < > step",
      "←→ change",
      0},
     {TA_DEC, {TK_LEFT, 'h', '-', '_'}, k_dec, NULL, NULL, NULL, 0},
-    {TA_FINER,
-     {'<', ','},
-     k_finer,
-     "< >",
-     "smaller / larger step (shown under the panel)",
-     "<> step",
-     0},
+    {TA_FINER, {'<', ','}, k_finer, NULL, NULL, "<> step", 0},
     {TA_COARSER, {'>', '.'}, k_coarser, NULL, NULL, NULL, 0},
     {TA_EDIT,
      {TK_ENTER, '\n', '\r'},
      k_edit,
      "Enter",
-     "type an exact value (Enter sets, Esc cancels)",
+     "type a value (it opens selected: typing replaces it)",
      "⏎ type",
      0},
-    {TA_PAUSE, {' ', 'p'}, k_pause, "space", "pause / resume", "␣ pause", 0},
-    {TA_RESET, {'r'}, k_reset, "r", "reset to the initial state (θ₀, θ′₀, X₀, X′₀)", "r reset", 0},
-    {TA_FASTER,
-     {'f'},
-     k_faster,
-     "f s",
-     "faster / slower: 1x = real time (τ = ω_n t) ... max",
-     "f/s speed",
+    {TA_UNDO,
+     {'u'},
+     k_undo,
+     "u U o",
+     "undo, redo a change · o: back to the preset's values",
+     "u undo",
      0},
+    {TA_REDO, {'U', 18}, k_redo, NULL, NULL, NULL, 0},
+    {TA_ORIGIN, {'o'}, k_origin, NULL, NULL, NULL, 0},
+    {TA_PAUSE,
+     {' ', 'p'},
+     k_pause,
+     "space r  f s",
+     "pause · reset to the initial state · faster, slower",
+     "␣ pause",
+     0},
+    {TA_RESET, {'r'}, k_reset, NULL, NULL, "r reset", 0},
+    {TA_FASTER, {'f'}, k_faster, NULL, NULL, "f/s speed", 0},
     {TA_SLOWER, {'s'}, k_slower, NULL, NULL, NULL, 0},
     {TA_PLOT_THETA,
      {'1'},
      k_plot_theta,
-     "1 2",
-     "phase plot θ–θ′ / X′–X (the last periods, fading)",
-     "1-4 plots",
+     "1 2  3 4 5",
+     "phase θ–θ′, X′–X · time X(τ), θ(τ), average per change",
+     "1-5 plots",
      0},
     {TA_PLOT_X, {'2'}, k_plot_x, NULL, NULL, NULL, 0},
-    {TA_TIME_X, {'3'}, k_time_x, "3 4", "time plot X(τ) / θ(τ) (amber where stuck)", NULL, 0},
+    {TA_TIME_X, {'3'}, k_time_x, NULL, NULL, NULL, 0},
     {TA_TIME_THETA, {'4'}, k_time_theta, NULL, NULL, NULL, 0},
+    {TA_TIME_STRIP, {'5'}, k_time_strip, NULL, NULL, NULL, 0},
     {TA_SWEEP,
      {'b'},
      k_sweep,
-     "b",
-     "live bifurcation sweep of the selected parameter\n"
-     "over its value ± 40 steps (a preset's own sweep range\n"
-     "for its parameter), with the average progression\n"
-     "below; Esc cancels / closes",
+     "b  Esc",
+     "set up a live sweep (⏎ runs it) · Esc stops, closes it",
      "b sweep",
      0},
     {TA_CANCEL, {TK_ESC}, k_cancel, NULL, NULL, NULL, 0},
+    {TA_ZOOM_IN,
+     {'z'},
+     k_zoom_in,
+     "z Z 0  H J K L",
+     "zoom in, out, fit · pan (then b sweeps the zoomed range)",
+     "z zoom",
+     0},
+    {TA_ZOOM_OUT, {'Z'}, k_zoom_out, NULL, NULL, NULL, 0},
+    {TA_ZOOM_FIT, {'0'}, k_zoom_fit, NULL, NULL, NULL, 0},
+    {TA_PAN_LEFT, {'H'}, k_pan_left, NULL, NULL, NULL, 0},
+    {TA_PAN_DOWN, {'J'}, k_pan_down, NULL, NULL, NULL, 0},
+    {TA_PAN_UP, {'K'}, k_pan_up, NULL, NULL, NULL, 0},
+    {TA_PAN_RIGHT, {'L'}, k_pan_right, NULL, NULL, NULL, 0},
+    {TA_CURSOR,
+     {'c'},
+     k_cursor,
+     "c",
+     "a cursor that reads out values: arrows move it, on a\n"
+     "sweep ⏎ runs at its value, Esc hides it",
+     "c cursor",
+     0},
     {TA_EXPORT,
      {'e'},
      k_export,
-     "e",
-     "export the view as PNG (named on the status line)",
+     "e w",
+     "export the view as PNG · save the run as a preset",
      "e export",
      0},
-    {TA_SAVE,
-     {'w'},
-     k_save,
-     "w",
-     "save the run as a preset: its changes replay exactly",
-     "w save",
+    {TA_SAVE, {'w'}, k_save, NULL, NULL, "w save", 0},
+    {TA_NONE,
+     {0},
+     NULL,
+     "mouse",
+     "click selects, wheel changes; on a plot wheel zooms,\ndrag pans, click puts the cursor",
+     NULL,
      0},
-    {TA_NONE, {0}, NULL, "mouse", "click a parameter to select it, wheel to change it", NULL, 0},
     {TA_HELP,
      {'?'},
      k_help,
      "? Ctrl-L q",
-     "help (any key closes) · redraw · quit (or Ctrl-C)",
+     "help (any key closes it) · redraw · quit (or Ctrl-C)",
      "? help",
      TB_BAR_END},
     {TA_REDRAW, {TK_CTRL_L, TK_RESIZE}, k_redraw, NULL, NULL, NULL, 0},
@@ -286,8 +386,8 @@ static const tui_binding bindings[] = {
 
 /* Under the keys in the help: what the screen shows. */
 static const char *const notes[] = {
-    "Poincaré points τ = nT (T = 2π/ω) in the second colour; averages over",
-    "the last 50 periods since a change. Numbers: dimensionless (MODEL.md).",
+    "τ = ω_n t, period T = 2π/ω, Poincaré points (vermilion) at τ = nT;",
+    "averages over the last 50 whole periods since a change; ′ = d/dτ.",
 };
 
 const tui_binding *tui_bindings(size_t *n)
@@ -313,15 +413,82 @@ int tui_key_action(int key)
     return b ? b->action : TA_NONE;
 }
 
+/* The sweep form's keys (tui_form.h): Enter starts the sweep it describes. */
+static int form_key(tui_ui *u, int key)
+{
+    static const tui_form_keys fk = {TK_UP,
+                                     TK_DOWN,
+                                     TK_ENTER,
+                                     TK_ESC,
+                                     {TK_LEFT, TK_RIGHT, TK_HOME, TK_END, TK_BACKSPACE, TK_DELETE}};
+    if (key == '\n' || key == '\r')
+        key = TK_ENTER;
+    if (key == TK_CTRL_C)
+        key = TK_ESC;
+    tui_sweep_req r;
+    int st = tui_form_key(&u->form, key, &fk, &r, u->msg, sizeof u->msg);
+    if (st == 1) {
+        u->sweep_req = r;
+        u->sweeping = 1;
+        return TE_SWEEP | TE_REDRAW;
+    }
+    return st == -1 ? TE_MESSAGE | TE_REDRAW : TE_REDRAW;
+}
+
+/* The cursor's keys; -1 for a key it does not take. */
+static int cursor_key(tui_ui *u, capsule_params *p, tui_zoom *z, int key)
+{
+    int dx = key == TK_LEFT || key == 'h' ? -1 : key == TK_RIGHT || key == 'l' ? 1 : 0;
+    int dy = key == TK_DOWN || key == 'j' ? -1 : key == TK_UP || key == 'k' ? 1 : 0;
+    if (dx || dy) {
+        tui_zoom_cursor_move(z, dx, dy);
+        return TE_REDRAW;
+    }
+    if (key == TK_ESC) {
+        z->cursor = 0;
+        return TE_REDRAW;
+    }
+    if ((key == TK_ENTER || key == '\n' || key == '\r') && u->sweeping) {
+        /* run at the cursor's value of the swept parameter, to 4 digits of the window */
+        int i = u->sweep_req.param;
+        double w = z->shown.x1 - z->shown.x0;
+        double q = pow(10.0, floor(log10(w > 0 ? w : 1)) - 3);
+        double v = round(z->cx / q) * q;
+        capsule_params before = *p;
+        if (params_set(p, i, v) != CAP_OK) {
+            snprintf(u->msg, sizeof u->msg, "%s cannot be %g (out of range)",
+                     params_info((size_t)i)->name, v);
+            return TE_MESSAGE;
+        }
+        u->last_param = i;
+        u->last_value = v;
+        u->chg[0].param = i;
+        u->chg[0].value = v;
+        u->nchg = 1;
+        u->chg_what = "the cursor's value";
+        tui_hist_push(&u->hist, &before, p);
+        return TE_PARAMS | TE_REDRAW;
+    }
+    return -1;
+}
+
 int tui_ui_key(tui_ui *u, capsule_params *p, int key)
 {
     if (u->editing)
         return tui_ui_edit_key(u, p, key);
     if (u->prompt)
         return tui_ui_prompt_key(u, key);
+    if (u->form.open)
+        return form_key(u, key);
     if (u->help) { /* any key closes the help, and does nothing else */
         u->help = 0;
         return TE_REDRAW;
+    }
+    tui_zoom *z = tui_ui_zoom(u);
+    if (z->cursor) {
+        int fx = cursor_key(u, p, z, key);
+        if (fx >= 0)
+            return fx;
     }
     const tui_binding *b = tui_binding_of(key);
     if (!b || !b->fn)

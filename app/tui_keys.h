@@ -39,7 +39,19 @@ enum tui_action {
     TA_REDRAW,
     TA_FIRST,
     TA_LAST,
-    TA_SAVE
+    TA_SAVE,
+    TA_UNDO,
+    TA_REDO,
+    TA_ORIGIN,
+    TA_ZOOM_IN,
+    TA_ZOOM_OUT,
+    TA_ZOOM_FIT,
+    TA_PAN_LEFT,
+    TA_PAN_DOWN,
+    TA_PAN_UP,
+    TA_PAN_RIGHT,
+    TA_CURSOR,
+    TA_TIME_STRIP
 };
 
 /* A command: changes u (and p), returns a set of tui_effect. */
@@ -70,7 +82,9 @@ const tui_binding *tui_binding_of(int key);
 /* The action bound to a key (TA_NONE for unbound keys). */
 int tui_key_action(int key);
 /*
- * Handle one key: the value editor or the prompt when open, else the key table. Changes u and
+ * Handle one key: the value editor, the prompt or the sweep form when open; the cursor's keys
+ * while it is on (arrows and hjkl move it, Enter on a sweep takes its value, Esc or c hide
+ * it); else the key table. Changes u and
  * p, returns a set of tui_effect. Errors (a value out of range, text that is not a number)
  * leave p unchanged and set TE_MESSAGE with u->msg saying why.
  */

@@ -25,7 +25,7 @@ int tui_layout_compute(int cols, int rows, tui_layout *L)
     int right_x = 1 + pw + 1;
     int right_w = cols - 1 - right_x;
     int cw = clampi(cols / 4, 22, 48);
-    int th = clampi((rows - 5) / 4, 4, 10);
+    int th = clampi((rows - 5) / 3, 6, 12); /* title, 3+ canvas rows, the tau axis and labels */
     L->sep_row = upper_bot - th;
     L->params = (tui_rect){1, upper_top, pw, upper_bot - upper_top + 1};
     L->plot = (tui_rect){right_x, upper_top, right_w - cw - 1, L->sep_row - upper_top};

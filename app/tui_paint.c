@@ -128,23 +128,13 @@ void tui_draw_canvas(const explorer *ex, const tui_canvas *c, int row, int col, 
         }
 }
 
-/* Tick label for v, short. */
-static void tick_label(char *buf, size_t len, double v)
-{
-    if (v == 0)
-        snprintf(buf, len, "0");
-    else if (fabs(v) >= 1e4 || fabs(v) < 1e-3)
-        snprintf(buf, len, "%.0e", v);
-    else
-        snprintf(buf, len, "%g", v);
-}
-
 /*
  * Axes around a canvas placed at (row, col) of cw x ch cells: y ticks on the column left of it
- * (labels right-aligned in lw columns before), x ticks on the row below and labels under that.
+ * (labels right-aligned in lw columns before), x ticks on the row below and labels under that;
+ * the x axis's name at the right end of the label row, where no tick label is put over it.
  */
 void tui_draw_axes(const explorer *ex, int row, int col, int cw, int ch, int lw, const tui_map *m,
-                   int xticks)
+                   int xticks, const char *xname)
 {
     const tui_borders *b = tui_borders_of(ex);
     attr_t dim = tui_attr(ex, CP_DIM, 0);
@@ -152,24 +142,32 @@ void tui_draw_axes(const explorer *ex, int row, int col, int cw, int ch, int lw,
     tui_hrule(ex, row + ch, col, col + cw - 1, dim);
     tui_glyph(ex, row + ch, col - 1, b->bl, dim);
     double t[12];
-    int n = tui_nice_ticks(m->y0, m->y1, ch >= 8 ? 5 : 3, t);
+    int n = tui_nice_ticks(m->y0, m->y1, ch >= 8 ? 5 : ch >= 3 ? 3 : 2, t);
+    int last_row = -1;
     for (int i = 0; i < n; i++) {
         int px, py;
         tui_map_dot(m, m->x0, t[i], &px, &py);
         int r = row + py / 4;
-        if (r < row || r >= row + ch)
+        if (r < row || r >= row + ch || r == last_row)
             continue;
         char lab[32];
-        tick_label(lab, sizeof lab, t[i]);
+        tui_tick_label(lab, sizeof lab, t[i], m->y1 - m->y0);
         int w = (int)strlen(lab);
+        tui_glyph(ex, r, col - 1, b->rt, dim);
         if (w > lw)
             continue;
         tui_put(ex, r, col - 1 - w, w, dim, lab);
-        tui_glyph(ex, r, col - 1, b->rt, dim);
+        last_row = r;
+    }
+    int name_at = col + cw; /* the x name's first column */
+    if (xname && xname[0]) {
+        int nw = tui_shown_width(ex, xname);
+        name_at = col + cw - nw;
+        tui_put(ex, row + ch + 1, name_at, nw, dim, xname);
     }
     if (!xticks)
         return;
-    n = tui_nice_ticks(m->x0, m->x1, cw >= 40 ? 6 : 4, t);
+    n = tui_nice_ticks(m->x0, m->x1, cw >= 40 ? 6 : cw >= 20 ? 4 : 3, t);
     int last_end = col - lw - 1; /* labels may reach into the y labels' gutter */
     for (int i = 0; i < n; i++) {
         int px, py;
@@ -179,10 +177,10 @@ void tui_draw_axes(const explorer *ex, int row, int col, int cw, int ch, int lw,
             continue;
         tui_glyph(ex, row + ch, c, b->tt, dim);
         char lab[32];
-        tick_label(lab, sizeof lab, t[i]);
+        tui_tick_label(lab, sizeof lab, t[i], m->x1 - m->x0);
         int w = (int)strlen(lab);
         int c0 = c - w / 2;
-        if (c0 <= last_end || c0 + w > col + cw)
+        if (c0 <= last_end || c0 + w > name_at - 1)
             continue;
         tui_put(ex, row + ch + 1, c0, w, dim, lab);
         last_end = c0 + w;

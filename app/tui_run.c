@@ -121,6 +121,8 @@ static int apply_effects(explorer *ex, int fx)
         tui_act_pause(ex);
     if (fx & TE_CANCEL)
         tui_act_cancel_sweep(ex);
+    if (fx & TE_SWEEP_FORM)
+        tui_act_sweep_form(ex);
     if (fx & TE_SWEEP)
         tui_act_sweep(ex);
     if (fx & TE_EXPORT)
@@ -217,6 +219,9 @@ static void explorer_loop(explorer *ex, double fps_target, double bench_secs, tu
         } else {
             ex->goal = sim_tau(ex->s);
         }
+        tui_stats st;
+        tui_record_stats(&ex->rec, &st);
+        tui_strip_update(&ex->strip, st.avg, st.n);
         if (ex->sweep_live && tui_sweep_reap(&ex->sw) && !atomic_load(&ex->sw.cancel))
             tui_msg(&ex->msg, 0, 6, "sweep done: %d values in %.1f s", ex->sw.ndone,
                     ex->sw.t_end - ex->sw.t_start);
@@ -266,6 +271,7 @@ static explorer *explorer_new(const tui_config *c, char *err, size_t errlen)
         return NULL;
     }
     ex->p = c->p;
+    ex->stab.multiplier = ex->stab.lyapunov = NAN;
     ex->opt = c->opt;
     ex->bench = c->bench > 0;
     ex->sweep_threads = c->threads > 0 ? c->threads : 1;
@@ -286,6 +292,8 @@ static explorer *explorer_new(const tui_config *c, char *err, size_t errlen)
         ex->ps_sweep_from = c->ps->sweep_from;
         ex->ps_sweep_to = c->ps->sweep_to;
         ex->ps_sweep_ic = c->ps->sweep_ic;
+        ex->ps_sweep_steps = c->ps->sweep_steps;
+        ex->ps_sweep_dir = c->ps->sweep_direction;
     }
     /* what w saves starts from these parameters; a preset's timeline is played back */
     preset_init(&ex->playps);

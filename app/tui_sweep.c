@@ -21,6 +21,8 @@ static int sweep_cb(void *user, const sweep_result *r, size_t index, size_t done
     pthread_mutex_lock(&w->mx);
     if ((int)index < w->npts) {
         w->value[index] = pt->value;
+        w->dir[index] = (signed char)(pt->dir < 0 ? -1 : 1);
+        w->stable[index] = -1; /* the hook: set from the point's multipliers once it has them */
         w->avg[index] = pt->status ? NAN : pt->avg_progression;
         if (pt->status) {
             w->count[index] = 0;
@@ -55,14 +57,17 @@ static void free_arrays(tui_sweep *w)
     free(w->theta);
     free(w->count);
     free(w->avg);
+    free(w->dir);
+    free(w->stable);
     w->value = w->theta = w->avg = NULL;
     w->count = NULL;
+    w->dir = w->stable = NULL;
 }
 
 int tui_sweep_start(tui_sweep *w, const capsule_params *base, const sweep_config *cfg, int per)
 {
     memset(w, 0, sizeof *w);
-    w->npts = cfg->steps;
+    w->npts = cfg->steps * (cfg->direction == SWEEP_BOTH ? 2 : 1);
     w->per = per;
     w->param = cfg->param;
     w->from = cfg->from;
@@ -73,12 +78,17 @@ int tui_sweep_start(tui_sweep *w, const capsule_params *base, const sweep_config
     w->theta = calloc((size_t)w->npts * (size_t)w->per, sizeof *w->theta);
     w->count = calloc((size_t)w->npts, sizeof *w->count);
     w->avg = malloc((size_t)w->npts * sizeof *w->avg);
-    if (!w->value || !w->theta || !w->count || !w->avg) {
+    w->dir = calloc((size_t)w->npts, 1);
+    w->stable = malloc((size_t)w->npts);
+    if (!w->value || !w->theta || !w->count || !w->avg || !w->dir || !w->stable) {
         free_arrays(w);
         return TUI_SWEEP_ENOMEM;
     }
-    for (int k = 0; k < w->npts; k++)
+    for (int k = 0; k < w->npts; k++) {
         w->avg[k] = NAN;
+        w->count[k] = -1;
+        w->stable[k] = -1;
+    }
     pthread_mutex_init(&w->mx, NULL);
     w->t_start = tui_now();
     if (pthread_create(&w->th, NULL, sweep_thread, w) != 0) {

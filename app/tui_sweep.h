@@ -21,9 +21,13 @@ typedef struct tui_sweep {
     sweep_config cfg;
     int param;
     double from, to;
-    int npts;
-    int per; /* Poincare values kept per point */
+    int npts; /* points: cfg.steps, twice that for both directions (up, then down) */
+    int per;  /* Poincare values kept per point */
     double *value;
+    signed char *dir; /* +1 computed on the upward pass, -1 on the downward one */
+    /* the point's stability when the sweep can tell (issues 11, 13: the leading Floquet
+     * multiplier inside the unit circle): 1 stable, 0 unstable, -1 not known (today) */
+    signed char *stable;
     double *avg;   /* average progression per point, l per period (NAN: not done or failed) */
     double *theta; /* npts x per */
     int *count;    /* values stored per point; -1 not done; -2 failed */

@@ -70,6 +70,8 @@ void tui_ui_init(tui_ui *u, const capsule_params *p)
 {
     memset(u, 0, sizeof *u);
     u->last_param = -1;
+    u->origin = *p;
+    u->chg_what = "";
     for (int g = 0; g < G_COUNT; g++) {
         int first = 1;
         for (size_t i = 0; i < params_count() && u->nrows < TUI_MAXROWS; i++) {
@@ -150,6 +152,20 @@ static double snap(double v, double step)
     return fabs(q - r) < 1e-6 ? r * step : v;
 }
 
+/* A change of parameter i to v made by a key: reported, and a step that can be undone. */
+static int one_change(tui_ui *u, const capsule_params *before, const capsule_params *p, int i,
+                      double v)
+{
+    u->last_param = i;
+    u->last_value = v;
+    u->chg[0].param = i;
+    u->chg[0].value = v;
+    u->nchg = 1;
+    u->chg_what = "";
+    tui_hist_push(&u->hist, before, p);
+    return TE_PARAMS;
+}
+
 int tui_ui_change(tui_ui *u, capsule_params *p, int dir)
 {
     int i = tui_ui_param(u);
@@ -165,13 +181,59 @@ int tui_ui_change(tui_ui *u, capsule_params *p, int dir)
     } else {
         nv = snap(v + dir * tui_ui_step(u, u->sel), tui_ui_step(u, u->sel));
     }
+    capsule_params before = *p;
     if (params_set(p, i, nv) != CAP_OK) {
         snprintf(u->msg, sizeof u->msg, "%s cannot be %g (out of range)", e->name, nv);
         return TE_MESSAGE;
     }
-    u->last_param = i;
-    u->last_value = nv;
+    return one_change(u, &before, p, i, nv);
+}
+
+/* Go to parameters `target` as one step: the settings that reach it. */
+static int go_to(tui_ui *u, capsule_params *p, const capsule_params *target, const char *what)
+{
+    capsule_params r;
+    u->nchg = tui_params_diff(p, target, u->chg, TUI_CHG_MAX, &r);
+    if (u->nchg == 0) {
+        snprintf(u->msg, sizeof u->msg, "%s: the values are already these", what);
+        return TE_MESSAGE;
+    }
+    *p = r;
+    u->last_param = u->chg[0].param;
+    u->last_value = u->chg[0].value;
+    u->chg_what = what;
     return TE_PARAMS;
+}
+
+int tui_ui_undo(tui_ui *u, capsule_params *p)
+{
+    capsule_params t;
+    if (tui_hist_undo(&u->hist, &t) != 0) {
+        snprintf(u->msg, sizeof u->msg, "nothing to undo");
+        return TE_MESSAGE;
+    }
+    int fx = go_to(u, p, &t, "undo");
+    return fx & TE_PARAMS ? fx : tui_ui_undo(u, p); /* a step that changed nothing: the next */
+}
+
+int tui_ui_redo(tui_ui *u, capsule_params *p)
+{
+    capsule_params t;
+    if (tui_hist_redo(&u->hist, &t) != 0) {
+        snprintf(u->msg, sizeof u->msg, "nothing to redo");
+        return TE_MESSAGE;
+    }
+    int fx = go_to(u, p, &t, "redo");
+    return fx & TE_PARAMS ? fx : tui_ui_redo(u, p);
+}
+
+int tui_ui_origin(tui_ui *u, capsule_params *p)
+{
+    capsule_params before = *p;
+    int fx = go_to(u, p, &u->origin, "the preset's values");
+    if (fx & TE_PARAMS)
+        tui_hist_push(&u->hist, &before, p);
+    return fx;
 }
 
 const tui_line_keys tui_ui_line_keys = {TK_LEFT, TK_RIGHT,     TK_HOME,
@@ -269,14 +331,14 @@ int tui_ui_edit_key(tui_ui *u, capsule_params *p, int key)
         if (i < 0 || !text[0])
             return TE_REDRAW;
         char err[200];
+        capsule_params before = *p;
         if (params_set_text(p, params_info((size_t)i)->name, text, err, sizeof err) != CAP_OK) {
             snprintf(u->msg, sizeof u->msg, "%s", err);
             return TE_MESSAGE | TE_REDRAW;
         }
-        u->last_param = i;
-        u->last_value =
+        double v =
             params_info((size_t)i)->kind == PK_CHOICE ? params_get(p, i) : strtod(text, NULL);
-        return TE_PARAMS | TE_REDRAW;
+        return one_change(u, &before, p, i, v) | TE_REDRAW;
     }
     if (key == TK_CTRL_C)
         return TE_QUIT;
@@ -284,14 +346,66 @@ int tui_ui_edit_key(tui_ui *u, capsule_params *p, int key)
     return TE_NONE;
 }
 
+tui_zoom *tui_ui_zoom(tui_ui *u)
+{
+    return u->sweeping ? &u->zsweep : &u->zphase;
+}
+
+/* The mouse on the plot pane: wheel zooms, drag pans, click sets the cursor. */
+static int plot_mouse(tui_ui *u, int col, int row, int what)
+{
+    tui_zoom *z = tui_ui_zoom(u);
+    switch (what) {
+    case TM_WHEEL_UP:
+    case TM_WHEEL_DOWN:
+        tui_zoom_at(z, col, row, what == TM_WHEEL_UP ? 1.25 : 0.8);
+        return TE_REDRAW;
+    case TM_PRESS:
+        u->drag = 1;
+        u->dragged = 0;
+        u->drag_col = col;
+        u->drag_row = row;
+        return TE_NONE;
+    case TM_DRAG:
+        if (!u->drag)
+            return TE_NONE;
+        if (col != u->drag_col || row != u->drag_row) {
+            tui_zoom_drag(z, col - u->drag_col, row - u->drag_row);
+            u->drag_col = col;
+            u->drag_row = row;
+            u->dragged = 1;
+        }
+        return TE_REDRAW;
+    case TM_RELEASE:
+    case TM_CLICK:
+        if (u->drag && (col != u->drag_col || row != u->drag_row)) {
+            tui_zoom_drag(z, col - u->drag_col, row - u->drag_row);
+            u->dragged = 1;
+        }
+        if (!(u->drag && u->dragged))
+            tui_zoom_cursor_at(z, col, row);
+        u->drag = 0;
+        return TE_REDRAW;
+    }
+    return TE_NONE;
+}
+
 int tui_ui_mouse(tui_ui *u, capsule_params *p, const tui_layout *L, int col, int row, int what)
 {
-    if (!L->ok || u->editing)
+    if (!L->ok || u->editing || u->prompt || u->form.open)
         return TE_NONE;
     if (u->help) {
+        if (what == TM_DRAG || what == TM_RELEASE)
+            return TE_NONE;
         u->help = 0;
         return TE_REDRAW;
     }
+    if (tui_rect_contains(&L->plot, col, row) || (u->drag && what != TM_PRESS))
+        return plot_mouse(u, col, row, what);
+    if (what == TM_PRESS)
+        what = TM_CLICK;
+    else if (what == TM_DRAG || what == TM_RELEASE)
+        return TE_NONE;
     /* The panel's first row is its title and its last the step line (tui_draw.c draw_panel). */
     int onpanel = tui_rect_contains(&L->params, col, row) && row > L->params.y &&
                   row < L->params.y + L->params.h - 1;

@@ -12,7 +12,10 @@
 
 #include "params.h"
 #include "tui_edit.h"
+#include "tui_form.h"
+#include "tui_hist.h"
 #include "tui_layout.h"
+#include "tui_zoom.h"
 
 /* Keys other than characters (which are their code points). */
 enum tui_key {
@@ -39,14 +42,15 @@ enum tui_effect {
     TE_PARAMS = 1 << 0, /* parameters changed: continue from the current state */
     TE_RESET = 1 << 1,  /* back to the initial state */
     TE_QUIT = 1 << 2,
-    TE_SWEEP = 1 << 3,  /* start a live sweep of the selected parameter */
+    TE_SWEEP = 1 << 3,  /* start the live sweep ui->sweep_req */
     TE_CANCEL = 1 << 4, /* cancel the sweep */
     TE_EXPORT = 1 << 5,
     TE_REDRAW = 1 << 6, /* repaint everything (layout, plot mode, help) */
     TE_PAUSE = 1 << 7,  /* pause state toggled */
     TE_SPEED = 1 << 8,
-    TE_MESSAGE = 1 << 9, /* ui->msg has something to say */
-    TE_SAVE = 1 << 10    /* save the run as preset ui->pname (ui->save_force: overwrite) */
+    TE_MESSAGE = 1 << 9,    /* ui->msg has something to say */
+    TE_SAVE = 1 << 10,      /* save the run as preset ui->pname (ui->save_force: overwrite) */
+    TE_SWEEP_FORM = 1 << 11 /* open the sweep form (the explorer gives its defaults) */
 };
 
 #define TUI_NSPEEDS 12
@@ -76,12 +80,24 @@ typedef struct tui_ui {
     int plot;     /* 0: theta-theta', 1: X'-X */
     int timeplot; /* 0: X(tau), 1: theta(tau) */
     int help;
-    int sweeping; /* a sweep is running or its diagram is on screen */
+    int sweeping;            /* a sweep is running or its diagram is on screen */
+    tui_form form;           /* the sweep's set-up form (b), while open */
+    tui_sweep_req sweep_req; /* the sweep asked for (TE_SWEEP), or the one on screen */
+    /* zoom, pan and cursor of the phase plot and of the sweep's diagram */
+    tui_zoom zphase, zsweep;
+    int drag, drag_col, drag_row, dragged; /* a mouse drag on a plot */
     int editing;
     tui_line ed; /* the value being typed */
-    /* the last change TE_PARAMS reports: table index and the exact value set */
+    /* the last change TE_PARAMS reports: table index and the exact value set (the first of
+     * chg), every setting it made (undo or the preset's values may make several), and what
+     * made it ("" for a key or the mouse on one parameter, "undo", "redo", "preset values") */
     int last_param;
     double last_value;
+    tui_change chg[TUI_CHG_MAX];
+    int nchg;
+    const char *chg_what;
+    tui_hist hist;         /* undo / redo */
+    capsule_params origin; /* the values the explorer started with (the preset's) */
     /* saving a preset (w): 1 typing its name, 2 asking whether to overwrite */
     int prompt;
     tui_line pl;             /* the name being typed */
@@ -105,6 +121,11 @@ void tui_ui_move(tui_ui *u, int dir);
 /* Change the selected parameter by dir steps (a choice cycles): TE_PARAMS, or TE_MESSAGE
  * with u->msg saying why the value is out of range. */
 int tui_ui_change(tui_ui *u, capsule_params *p, int dir);
+/* Undo / redo the last change, or go back to the values the explorer started with (one step
+ * that can be undone): TE_PARAMS with u->chg the settings made, or TE_MESSAGE (nothing to do). */
+int tui_ui_undo(tui_ui *u, capsule_params *p);
+int tui_ui_redo(tui_ui *u, capsule_params *p);
+int tui_ui_origin(tui_ui *u, capsule_params *p);
 
 /* The editor's keys in the explorer's codes (arrows, Home, End, Backspace, Delete). */
 extern const tui_line_keys tui_ui_line_keys;
@@ -125,9 +146,13 @@ void tui_ui_ask_overwrite(tui_ui *u);
  * name selected, for another one. */
 void tui_ui_ask_another_name(tui_ui *u);
 
-enum tui_mouse { TM_CLICK = 1, TM_WHEEL_UP, TM_WHEEL_DOWN };
+/* The zoom of the plot on screen: the sweep's diagram while it is shown, else the phase plot. */
+tui_zoom *tui_ui_zoom(tui_ui *u);
+
+enum tui_mouse { TM_CLICK = 1, TM_WHEEL_UP, TM_WHEEL_DOWN, TM_PRESS, TM_DRAG, TM_RELEASE };
 /* Handle a mouse event at (col, row): a click on a parameter selects it; the wheel over the
- * panel selects the row under the pointer and changes it by its step. */
+ * panel selects the row under the pointer and changes it by its step. On the plot: the wheel
+ * zooms about the pointer, a drag (press, moves, release) pans, a click puts the cursor. */
 int tui_ui_mouse(tui_ui *u, capsule_params *p, const tui_layout *L, int col, int row, int what);
 
 #endif

@@ -17,6 +17,7 @@
 #include "analysis.h"
 #include "sim.h"
 #include "status.h"
+#include "sweep.h"
 #include "tui_model.h"
 #include "tui_clock.h"
 #include "tui_msg.h"
@@ -96,7 +97,17 @@ static void key_map(void **state)
     assert_int_equal(tui_key_action('b'), TA_SWEEP);
     assert_int_equal(tui_key_action(TK_ESC), TA_CANCEL);
     assert_int_equal(tui_key_action('e'), TA_EXPORT);
-    assert_int_equal(tui_key_action('Z'), TA_NONE);
+    assert_int_equal(tui_key_action('u'), TA_UNDO);
+    assert_int_equal(tui_key_action('U'), TA_REDO);
+    assert_int_equal(tui_key_action('o'), TA_ORIGIN);
+    assert_int_equal(tui_key_action('z'), TA_ZOOM_IN);
+    assert_int_equal(tui_key_action('Z'), TA_ZOOM_OUT);
+    assert_int_equal(tui_key_action('0'), TA_ZOOM_FIT);
+    assert_int_equal(tui_key_action('H'), TA_PAN_LEFT);
+    assert_int_equal(tui_key_action('L'), TA_PAN_RIGHT);
+    assert_int_equal(tui_key_action('c'), TA_CURSOR);
+    assert_int_equal(tui_key_action('5'), TA_TIME_STRIP);
+    assert_int_equal(tui_key_action('y'), TA_NONE);
 }
 
 static void panel_rows(void **state)
@@ -374,10 +385,10 @@ static void type_value(void **state)
     assert_int_equal(p.friction, FRICTION_SIGN);
     tui_ui_key(&u, &p, '+');
     assert_int_equal(p.friction, FRICTION_EXACT);
-    /* ... and cannot be swept. */
+    /* b opens the sweep form (the explorer picks a parameter that is a number) */
     fx = tui_ui_key(&u, &p, 'b');
     assert_false(fx & TE_SWEEP);
-    assert_true(fx & TE_MESSAGE);
+    assert_true(fx & TE_SWEEP_FORM);
 }
 
 static void modes_and_speed(void **state)
@@ -436,9 +447,15 @@ static void modes_and_speed(void **state)
     }
     tui_ui_key(&u, &p, 'j');
     assert_int_equal(tui_ui_param(&u), params_find("nu"));
-    /* Sweep starts, Esc cancels it. */
+    /* b asks for the form; Enter in it starts the sweep, Esc cancels it. */
     tui_ui_key(&u, &p, 'k');
-    assert_true(tui_ui_key(&u, &p, 'b') & TE_SWEEP);
+    assert_true(tui_ui_key(&u, &p, 'b') & TE_SWEEP_FORM);
+    tui_sweep_req req = {params_find("rho"), 0.5, 1.3, 81, SWEEP_UP, SWEEP_FRESH};
+    tui_form_open(&u.form, &req);
+    assert_true(tui_ui_key(&u, &p, 'q') == TE_REDRAW); /* the form takes the keys */
+    assert_true(tui_ui_key(&u, &p, TK_ENTER) & TE_SWEEP);
+    assert_false(u.form.open);
+    assert_int_equal(u.sweep_req.steps, 81);
     assert_int_equal(u.sweeping, 1);
     assert_true(tui_ui_key(&u, &p, TK_ESC) & TE_CANCEL);
     assert_int_equal(u.sweeping, 0);
@@ -463,8 +480,8 @@ static void mouse(void **state)
     int row = L.params.y + 1 + r_h - u.top;
     assert_int_equal(tui_ui_mouse(&u, &p, &L, L.params.x + 3, row, TM_CLICK), TE_NONE);
     assert_int_equal(tui_ui_param(&u), params_find("h"));
-    /* A click outside the panel changes nothing. */
-    assert_int_equal(tui_ui_mouse(&u, &p, &L, L.plot.x + 2, L.plot.y + 2, TM_CLICK), TE_NONE);
+    /* A click outside the panel changes no parameter. */
+    assert_false(tui_ui_mouse(&u, &p, &L, L.plot.x + 2, L.plot.y + 2, TM_CLICK) & TE_PARAMS);
     assert_int_equal(tui_ui_param(&u), params_find("h"));
     /* The wheel over rho selects and changes it. */
     int r_rho = 0;
@@ -476,8 +493,8 @@ static void mouse(void **state)
     tui_ui_mouse(&u, &p, &L, L.params.x + 3, L.params.y + 1 - u.top, TM_WHEEL_DOWN);
     tui_ui_mouse(&u, &p, &L, L.params.x + 3, L.params.y + 1 - u.top, TM_WHEEL_DOWN);
     assert_true(p.rho == 0.89);
-    /* The wheel over the plots does nothing. */
-    assert_int_equal(tui_ui_mouse(&u, &p, &L, L.plot.x + 2, L.plot.y + 2, TM_WHEEL_UP), TE_NONE);
+    /* The wheel over the plots changes no parameter (it zooms, below). */
+    assert_false(tui_ui_mouse(&u, &p, &L, L.plot.x + 2, L.plot.y + 2, TM_WHEEL_UP) & TE_PARAMS);
     assert_true(p.rho == 0.89);
     /* The title row and the step line are not parameters. */
     tui_ui_key(&u, &p, 'j');
@@ -878,6 +895,85 @@ static void message_line(void **state)
     assert_false(tui_msg_shown(&m, tui_now() + 3));
 }
 
+/* issue 16: undo and redo of parameter changes, and back to the preset's values, each one
+ * step whose settings (u.chg) take the parameters exactly where they were. */
+static void undo_redo_origin(void **state)
+{
+    (void)state;
+    capsule_params p, p0;
+    params_default(&p);
+    p0 = p;
+    tui_ui u;
+    tui_ui_init(&u, &p);
+    assert_true(tui_ui_key(&u, &p, 'u') & TE_MESSAGE); /* nothing to undo */
+    assert_true(tui_ui_key(&u, &p, '+') & TE_PARAMS);  /* rho 0.9 -> 0.91 */
+    capsule_params p1 = p;
+    tui_ui_key(&u, &p, 'j');
+    assert_true(tui_ui_key(&u, &p, '+') & TE_PARAMS); /* nu 0.8 -> 0.81 */
+    capsule_params p2 = p;
+    /* m (physical base) typed: lambda follows M/m */
+    while (tui_ui_param(&u) != params_find("m"))
+        tui_ui_key(&u, &p, 'j');
+    tui_ui_key(&u, &p, TK_ENTER);
+    for (const char *c = "0.1"; *c; c++)
+        tui_ui_key(&u, &p, *c);
+    assert_true(tui_ui_key(&u, &p, TK_ENTER) & TE_PARAMS);
+    assert_true(p.m == 0.1 && p.lambda == p.M / 0.1);
+    capsule_params p3 = p;
+    int fx = tui_ui_key(&u, &p, 'u');
+    assert_true(fx & TE_PARAMS);
+    assert_string_equal(u.chg_what, "undo");
+    assert_memory_equal(&p, &p2, sizeof p);
+    assert_true(u.nchg >= 1 && u.chg[0].param == params_find("m"));
+    tui_ui_key(&u, &p, 'u');
+    assert_memory_equal(&p, &p1, sizeof p);
+    assert_int_equal(u.nchg, 2); /* nu+ and nu- */
+    assert_int_equal(u.last_param, params_find("nu_p"));
+    tui_ui_key(&u, &p, 'U');
+    assert_memory_equal(&p, &p2, sizeof p);
+    tui_ui_key(&u, &p, 18); /* Ctrl-R redoes too */
+    assert_memory_equal(&p, &p3, sizeof p);
+    assert_true(tui_ui_key(&u, &p, 'U') & TE_MESSAGE); /* nothing to redo */
+    /* o: back to the preset's values in one step of several settings */
+    fx = tui_ui_key(&u, &p, 'o');
+    assert_true(fx & TE_PARAMS);
+    assert_true(u.nchg >= 3);
+    assert_memory_equal(&p, &p0, sizeof p);
+    /* the settings, applied one by one as the replay does, give the same parameters */
+    capsule_params q = p3;
+    for (int k = 0; k < u.nchg; k++)
+        assert_int_equal(params_set(&q, u.chg[k].param, u.chg[k].value), 0);
+    assert_memory_equal(&q, &p0, sizeof q);
+    assert_true(tui_ui_key(&u, &p, 'o') & TE_MESSAGE); /* already there */
+    tui_ui_key(&u, &p, 'u');
+    assert_memory_equal(&p, &p3, sizeof p);
+    /* a new change drops what could be redone */
+    tui_ui_key(&u, &p, 'u');
+    tui_ui_key(&u, &p, '+');
+    assert_true(tui_ui_key(&u, &p, 'U') & TE_MESSAGE);
+}
+
+/* The strip: one stretch per change with its average, the oldest dropped when full. */
+static void progression_strip(void **state)
+{
+    (void)state;
+    static tui_strip s;
+    tui_strip_update(&s, 1, 1); /* nothing yet: ignored */
+    assert_int_equal(s.n, 0);
+    tui_strip_begin(&s, 0, "start");
+    assert_true(isnan(s.seg[0].avg));
+    tui_strip_update(&s, 0.03, 5);
+    tui_strip_begin(&s, 50, "ν 1.3");
+    tui_strip_update(&s, 0.04, 2);
+    assert_int_equal(s.n, 2);
+    assert_true(s.seg[0].avg == 0.03 && s.seg[1].avg == 0.04 && s.seg[1].n == 2);
+    assert_string_equal(s.seg[1].what, "ν 1.3");
+    for (int k = 0; k < TUI_STRIP_MAX; k++)
+        tui_strip_begin(&s, 100 + k, "x");
+    assert_int_equal(s.n, TUI_STRIP_MAX);
+    assert_true(s.seg[0].tau == 100);
+}
+
 static void key_table(void **state)
 {
     (void)state;
@@ -911,11 +1007,11 @@ static void key_table(void **state)
     /* the key bar of a 100-column terminal, as drawn before */
     char bar[512];
     tui_keys_bar(98, 0, bar, sizeof bar);
-    assert_string_equal(bar, " ↑↓ select  ←→ change  <> step  ⏎ type  ␣ pause  r reset  f/s speed  "
-                             "1-4 plots  ? help  q quit");
+    assert_string_equal(bar, " ↑↓ select  ←→ change  <> step  ⏎ type  u undo  ␣ pause  r reset  "
+                             "f/s speed  ? help  q quit");
     /* wider: every item; narrow: fewer, and always help and quit at the end */
     tui_keys_bar(200, 0, bar, sizeof bar);
-    assert_non_null(strstr(bar, "b sweep  e export  w save  ? help  q quit"));
+    assert_non_null(strstr(bar, "b sweep  z zoom  c cursor  e export  w save  ? help  q quit"));
     tui_keys_bar(40, 0, bar, sizeof bar);
     assert_true(tui_utf8_width(bar) <= 40);
     assert_string_equal(bar, " ↑↓ select  ←→ change  ? help  q quit");
@@ -928,9 +1024,8 @@ static void key_table(void **state)
     /* the help starts with the table's first line */
     const char *const *l = tui_help_lines(&n);
     assert_string_equal(l[0], "KEYS");
-    assert_string_equal(l[1], "↑ ↓  k j  Tab   select a parameter (g / G: first / last)");
-    assert_string_equal(l[11],
-                        "                over its value ± 40 steps (a preset's own sweep range");
+    assert_string_equal(l[1], "↑ ↓  k j  g G   select a parameter (g G: the first, the last)");
+    assert_string_equal(l[10], "                sweep ⏎ runs at its value, Esc hides it");
 }
 
 /* The help overlay fits an 80x24 terminal (a border and a margin each side) and names the
@@ -946,8 +1041,9 @@ static void help_fits(void **state)
         assert_true(tui_utf8_width(l[i]) + 4 <= TUI_MIN_COLS - 2);
         strncat(all, l[i], sizeof all - strlen(all) - 1);
     }
-    static const char *const keys[] = {"Enter", "space", "Esc",    "PNG",  "sweep",
-                                       "mouse", "reset", "faster", "quit", "step"};
+    static const char *const keys[] = {"Enter", "space", "Esc",    "PNG",    "sweep",
+                                       "mouse", "reset", "faster", "quit",   "step",
+                                       "undo",  "zoom",  "pan",    "cursor", "preset's values"};
     for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++)
         assert_non_null(strstr(all, keys[k]));
 }
@@ -971,6 +1067,8 @@ int main(void)
         cmocka_unit_test(record_samples_and_changes),
         cmocka_unit_test(help_fits),
         cmocka_unit_test(key_table),
+        cmocka_unit_test(undo_redo_origin),
+        cmocka_unit_test(progression_strip),
         cmocka_unit_test(message_line),
         cmocka_unit_test(pause_is_bit_neutral),
         cmocka_unit_test(deadline_cuts_a_long_quantum),

@@ -1,0 +1,178 @@
+/*
+ * The live sweep's panes (tui_draw.h): the bifurcation diagram (theta at tau = nT against the
+ * parameter) in the phase plot's place and the average progression against the parameter in
+ * the time plot's, both read from the sweep's arrays under its mutex. With both directions the
+ * upward pass is drawn blue and the downward one vermilion over it, so hysteresis shows; a
+ * dotted column marks the parameter's value in the run. The diagram zooms, pans and has a
+ * cursor (tui_zoom.h); the progress plot follows its parameter range.
+ */
+#define _XOPEN_SOURCE_EXTENDED 1
+#include "status.h"
+#include "tui_draw.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* Layer of point i: the pass it belongs to (1 up, 2 down); unstable points (when known) 3. */
+static int layer_of(const tui_sweep *w, int i)
+{
+    if (w->stable[i] == 0)
+        return 3;
+    return w->dir[i] < 0 ? 2 : 1;
+}
+
+void tui_draw_sweep(explorer *ex)
+{
+    const tui_rect *r = &ex->L.plot;
+    tui_sweep *w = &ex->sw;
+    tui_plot_box b;
+    tui_plot_area(r, 6, &b);
+    if (b.cw < 4 || b.ch < 2 || !ex->sweep_live)
+        return;
+    tui_canvas *c = &ex->cv_plot;
+    tui_canvas_fit(c, b.cw, b.ch);
+    pthread_mutex_lock(&w->mx);
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (int i = 0; i < w->npts; i++)
+        for (int k = 0; k < w->count[i]; k++) {
+            lo = fmin(lo, w->theta[i * w->per + k]);
+            hi = fmax(hi, w->theta[i * w->per + k]);
+        }
+    if (lo <= hi)
+        tui_range_update(&ex->rsy, lo, hi);
+    else
+        ex->rsy = (tui_range){-1, 1, 0};
+    tui_map m = {w->from, w->to, ex->rsy.lo, ex->rsy.hi, 2 * b.cw, 4 * b.ch};
+    tui_zoom *z = &ex->ui.zsweep;
+    tui_zoom_window(z, &m.x0, &m.x1, &m.y0, &m.y1);
+    tui_zoom_shown(z, &m, b.col, b.row);
+    int both = w->cfg.direction == SWEEP_BOTH;
+    for (int pass = 0; pass < 2; pass++) /* the down pass over the up pass */
+        for (int i = 0; i < w->npts; i++) {
+            if ((w->dir[i] < 0) != pass)
+                continue;
+            for (int k = 0; k < w->count[i]; k++) {
+                int px, py;
+                if (tui_map_dot(&m, w->value[i], w->theta[i * w->per + k], &px, &py))
+                    tui_canvas_set(c, px, py, layer_of(w, i));
+            }
+        }
+    int ndone = w->ndone, nfailed = w->nfailed, npts = w->npts;
+    pthread_mutex_unlock(&w->mx);
+    /* the parameter's value in the run, as a dotted column */
+    int px, py;
+    if (tui_map_dot(&m, params_get(&ex->p, w->param), m.y0, &px, &py))
+        for (int y = 0; y < 4 * b.ch; y += 3)
+            tui_canvas_set(c, px, y, 4);
+    static const int pairs[] = {0, CP_SWEEP, CP_PC, CP_ERR, CP_DIM};
+    tui_draw_canvas(ex, c, b.row, b.col, pairs, 5, 0);
+    const param_info *e = params_info((size_t)w->param);
+    const char *sym = ex->utf8 ? e->symbol : e->ascii;
+    tui_draw_axes(ex, b.row, b.col, b.cw, b.ch, b.lw, &m, 1, sym);
+    int fin = atomic_load(&w->finished);
+    static const char *const arrows[] = {"", " ↑", " ↓", " ↑↓"};
+    char p0[96], p2[64], p4[64];
+    snprintf(p0, sizeof p0, "sweep %s%s %d/%d%s", sym, arrows[w->cfg.direction & 3], ndone, npts,
+             fin ? (atomic_load(&w->cancel) ? " cancelled" : " done") : "");
+    char val[32];
+    tui_fmt_short(val, sizeof val, params_get(&ex->p, w->param), 8);
+    snprintf(p2, sizeof p2, "%s %s = %s now", ex->utf8 ? "⡇" : ":", sym, val);
+    snprintf(p4, sizeof p4, "%s", fin ? "Esc closes" : "Esc stops");
+    const char *pieces[6] = {p0,
+                             "θ at τ=nT (rad)",
+                             p2,
+                             both ? "blue ↑, vermilion ↓" : "",
+                             z->on ? "zoomed: b sweeps it" : "",
+                             p4};
+    char t[400] = "";
+    for (int k = 0; k < 6; k++) {
+        if (!pieces[k][0])
+            continue;
+        char n2[400];
+        snprintf(n2, sizeof n2, "%s%s%s", t, t[0] ? " · " : "", pieces[k]);
+        if (k > 0 && tui_shown_width(ex, n2) > r->w - 2)
+            continue; /* this one does not fit: the next, shorter, may */
+        snprintf(t, sizeof t, "%s", n2);
+    }
+    tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_TITLE, 0), t);
+    if (z->cursor)
+        tui_draw_cursor(ex, z, &b, sym, "θ", r->y, r->x + r->w);
+    if (nfailed) {
+        char f[64];
+        snprintf(f, sizeof f, " %d stopped (lift-off, divergence) ", nfailed);
+        int fw = tui_shown_width(ex, f);
+        tui_put(ex, b.row, b.col + b.cw - fw, fw, tui_attr(ex, CP_ERR, 0), f);
+    }
+}
+
+/* While a sweep is shown: its average progression against the parameter, in the time plot's
+ * place (the paper's Figs. 7 and 11), over the diagram's parameter range. */
+void tui_draw_sweep_progress(explorer *ex)
+{
+    const tui_rect *r = &ex->L.timeplot;
+    tui_sweep *w = &ex->sw;
+    tui_plot_box b;
+    tui_plot_area(r, 8, &b);
+    if (b.cw < 4 || b.ch < 1)
+        return;
+    tui_canvas *c = &ex->cv_time;
+    tui_canvas_fit(c, b.cw, b.ch);
+    double x0 = w->from, x1 = w->to, y0 = 0, y1 = 0;
+    tui_zoom_window(&ex->ui.zsweep, &x0, &x1, &y0, &y1);
+    pthread_mutex_lock(&w->mx);
+    double lo = HUGE_VAL, hi = -HUGE_VAL, best = -HUGE_VAL, at = NAN;
+    for (int i = 0; i < w->npts; i++)
+        if (isfinite(w->avg[i]) && w->value[i] >= x0 && w->value[i] <= x1) {
+            lo = fmin(lo, w->avg[i]);
+            hi = fmax(hi, w->avg[i]);
+            if (w->avg[i] > best) {
+                best = w->avg[i];
+                at = w->value[i];
+            }
+        }
+    if (lo > hi)
+        lo = -1e-3, hi = 1e-3;
+    if (lo > 0)
+        lo = 0; /* keep zero progression in view */
+    if (hi < 0)
+        hi = 0;
+    double pad = 0.06 * (hi - lo > 0 ? hi - lo : 1e-3);
+    tui_map m = {x0, x1, lo - pad, hi + pad, 2 * b.cw, 4 * b.ch};
+    int px, py;
+    for (int x = 0; x < 2 * b.cw; x += 2)
+        if (tui_map_dot(&m, x0 + (x1 - x0) * x / (2.0 * b.cw - 1), 0, &px, &py))
+            tui_canvas_set(c, px, py, 1);
+    for (int pass = 0; pass < 2; pass++) {
+        int ox = 0, oy = 0, have = 0;
+        for (int i = 0; i < w->npts; i++) {
+            if ((w->dir[i] < 0) != pass || w->count[i] < 0)
+                continue;
+            if (!isfinite(w->avg[i])) {
+                have = 0;
+                continue;
+            }
+            tui_map_dot(&m, w->value[i], w->avg[i], &px, &py);
+            if (have)
+                tui_canvas_line(c, ox, oy, px, py, 2 + pass);
+            tui_canvas_set(c, px, py, 2 + pass);
+            ox = px;
+            oy = py;
+            have = 1;
+        }
+    }
+    pthread_mutex_unlock(&w->mx);
+    static const int pairs[] = {0, CP_DIM, CP_NEW, CP_PC};
+    tui_draw_canvas(ex, c, b.row, b.col, pairs, 4, 0);
+    const param_info *e = params_info((size_t)w->param);
+    const char *sym = ex->utf8 ? e->symbol : e->ascii;
+    tui_draw_axes(ex, b.row, b.col, b.cw, b.ch, b.lw, &m, 1, sym);
+    char t[200];
+    if (isfinite(at))
+        snprintf(t, sizeof t,
+                 "average progression (l/period) against %s · largest %+.5f at %s = %g", sym, best,
+                 sym, at);
+    else
+        snprintf(t, sizeof t, "average progression (l/period) against %s", sym);
+    tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_TITLE, 0), t);
+}
