@@ -2,9 +2,10 @@
  * capsule replay: play a preset's timeline off-screen. The run starts from the preset's
  * initial state, advances to each change's tau exactly, applies it (preset_play) and ends at
  * tau_end: the preset's [run] tau_end, else the last change plus transient + periods periods
- * of the final parameters. The summary measures the last `periods` periods after the last
- * change (or as many as there are) from the step observer, without extra stops, so the final
- * state is the same as the live run that made the changes, to the last bit.
+ * of the final parameters. The summary measures the last `periods` whole periods (between
+ * Poincare points tau = nT) after the last change, or as many as there are, from the step
+ * observer without extra stops: the explorer's definition (tui_record.c), so a recording
+ * gives the average its screen showed, and the final state of the live run to the last bit.
  */
 #include "cli.h"
 #include "commands.h"
@@ -20,9 +21,9 @@
 #include <string.h>
 
 typedef struct window {
-    double tau_w, tau_end; /* recorded window */
-    double X_start;
-    int have_start;
+    double tau_w, tau_we, tau_end; /* the window [tau_w, tau_we] of whole periods; the end */
+    double X_start, X_end;
+    int have_start, have_end;
     double th_min, th_max, stuck;
     /* trajectory */
     trajectory *traj;
@@ -51,14 +52,21 @@ static int on_step(void *user, const sim *s, double t0, double t1)
             w->next_sample += w->dts;
         }
     }
-    if (t1 < w->tau_w)
+    if (t1 < w->tau_w || (w->have_end && t0 >= w->tau_we))
         return 0;
-    double a = fmax(t0, w->tau_w), b = t1;
+    double a = fmax(t0, w->tau_w), b = fmin(t1, w->tau_we);
     if (!w->have_start) {
         sim_dense(s, a, y);
         w->X_start = y[2];
         w->have_start = 1;
     }
+    if (!w->have_end && t1 >= w->tau_we) {
+        sim_dense(s, w->tau_we, y);
+        w->X_end = y[2];
+        w->have_end = 1;
+    }
+    if (b < a)
+        return 0;
     if (sim_phase(s) == PHASE_STICK && sim_params(s)->friction == FRICTION_EXACT)
         w->stuck += b - a;
     double ya[4], yb[4];
@@ -347,9 +355,28 @@ int cmd_replay(int argc, char **argv)
         preset_final_params(ps, &rp->p, tau_end, &fin);
         T = params_period(&fin);
     }
+    /* The window: whole periods between Poincare points tau = nT, as the explorer takes its
+     * average (tui_record.c), so a recording replays to the number its screen showed: the
+     * last point at or before tau_end, back at most `periods` periods but not before the
+     * first point after the last change (tau = 0 counts when there is none). */
     window w = {0};
     w.tau_end = tau_end;
-    w.tau_w = fmax(tau_last, tau_end - rp->rc.periods * T);
+    long n1 = (long)floor(tau_end / T);
+    while ((double)(n1 + 1) * T <= tau_end)
+        n1++;
+    while (n1 > 0 && (double)n1 * T > tau_end)
+        n1--;
+    long nfirst = 0;
+    if (tau_last > 0) {
+        nfirst = (long)floor(tau_last / T) + 1;
+        if ((double)nfirst * T <= tau_last)
+            nfirst++;
+    }
+    long nwin = n1 - nfirst < rp->rc.periods ? n1 - nfirst : rp->rc.periods;
+    if (nwin < 0)
+        nwin = 0;
+    w.tau_w = (double)(n1 - nwin) * T;
+    w.tau_we = (double)n1 * T;
     w.th_min = HUGE_VAL;
     w.th_max = -HUGE_VAL;
     if (csv || figure) {
@@ -393,10 +420,9 @@ int cmd_replay(int argc, char **argv)
     double y[4];
     sim_state(s, y);
     const capsule_params *p = sim_params(s);
-    double span = sim_tau(s) - w.tau_w;
-    double nper = span / T;
-    double avg = w.have_start && nper > 0 ? (y[2] - w.X_start) / nper : NAN;
-    double stick = span > 0 ? w.stuck / span : NAN;
+    double nper = (double)nwin;
+    double avg = w.have_start && w.have_end && nwin > 0 ? (w.X_end - w.X_start) / nper : NAN;
+    double stick = nwin > 0 ? w.stuck / (nwin * T) : NAN;
     rc = EXIT_OK;
     /* a recording carries the state it reached at tau_end: say whether the replay reached it */
     const char *check = "none";
@@ -419,6 +445,9 @@ int cmd_replay(int argc, char **argv)
         json_number(f, sim_tau(s));
         fputs(",\n  \"window_start\": ", f);
         json_number(f, w.tau_w);
+        fputs(",\n  \"window_end\": ", f);
+        json_number(f, w.tau_we);
+        fprintf(f, ",\n  \"window_periods\": %ld", nwin);
         fputs(",\n  \"final_state\": [", f);
         for (int k = 0; k < 4; k++) {
             if (k)
@@ -477,9 +506,9 @@ int cmd_replay(int argc, char **argv)
         if (st)
             printf("status       stopped at tau = %.10g: %s\n", sim_status_tau(s),
                    cap_status_str(st));
-        printf("window       tau %.10g to %.10g (%.6g periods of T = %.6g)\n", w.tau_w, sim_tau(s),
-               nper, T);
-        if (w.have_start) {
+        printf("window       tau %.10g to %.10g (%ld whole periods of T = %.6g)\n", w.tau_w,
+               w.tau_we, nwin, T);
+        if (w.have_start && nwin > 0) {
             printf("average      %.10g l/period = %.6g cm/period, mean velocity %.6g cm/s\n", avg,
                    analysis_cm_per_period(p, avg), analysis_velocity_cm_s(p, avg));
             printf("theta range  [%.8g, %.8g] rad\n", w.th_min, w.th_max);

@@ -34,8 +34,16 @@ typedef struct tui_view {
     const double *sweep_x, *sweep_y;
     size_t nsweep;
     const char *sweep_label;           /* the swept parameter, e.g. "ρ" */
+    const signed char *sweep_d;        /* per sweep point: +1 upward pass, -1 downward */
     const double *sweep_v, *sweep_avg; /* average progression at each finished value */
+    const signed char *sweep_avg_d;    /* per average: its pass */
     size_t nsweep_avg;
+    /* the last change inside the trail (NAN: none): the trail before it is drawn apart and
+     * the time plot marks it, so old and new motion are not mixed unmarked */
+    double change_tau;
+    const char *change_label; /* "ν 1.3" */
+    /* the window of the upper plot when the screen's is zoomed (NAN: automatic) */
+    double xlim[2], ylim[2];
 } tui_view;
 
 /*

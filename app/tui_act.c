@@ -246,6 +246,7 @@ void tui_act_save(explorer *ex)
     out.tol = ex->opt.tol;
     out.dt = ex->opt.dt;
     out.tau_end = sim_tau(ex->s);
+    out.periods = TUI_WIN; /* replay averages over the screen's window (whole periods) */
     out.has_final_state = 1;
     sim_state(ex->s, out.final_state);
     snprintf(out.description, sizeof out.description,
@@ -422,20 +423,16 @@ int tui_act_export(explorer *ex)
             nsw += (size_t)(w->count[i] > 0 ? w->count[i] : 0);
         pthread_mutex_unlock(&w->mx);
     }
+    size_t nav = sweep ? (size_t)w->npts : 0, jav = 0;
     tui_sample *tt = malloc((ntime ? ntime : 1) * sizeof *tt);
     double(*pc)[4] = malloc((npc ? npc : 1) * sizeof *pc);
     double *sx = malloc((nsw ? nsw : 1) * sizeof *sx), *sy = malloc((nsw ? nsw : 1) * sizeof *sy);
-    size_t nav = sweep ? (size_t)w->npts : 0, jav = 0;
     double *av = malloc((nav ? nav : 1) * sizeof *av), *avv = malloc((nav ? nav : 1) * sizeof *avv);
-    if (!tt || !pc || !sx || !sy || !av || !avv) {
-        free(tt);
-        free(pc);
-        free(sx);
-        free(sy);
-        free(av);
-        free(avv);
+    signed char *sd = malloc(nsw ? nsw : 1), *ad = malloc(nav ? nav : 1);
+    int rc = -1;
+    if (!tt || !pc || !sx || !sy || !av || !avv || !sd || !ad) {
         tui_msg(&ex->msg, 1, 6, "export: out of memory");
-        return -1;
+        goto out;
     }
     for (size_t k = 0; k < ntime; k++)
         tt[k] = *tui_record_sample(&ex->rec, ntime - 1 - k);
@@ -448,10 +445,12 @@ int tui_act_export(explorer *ex)
             for (int k = 0; k < w->count[i] && j < nsw; k++, j++) {
                 sx[j] = w->value[i];
                 sy[j] = w->theta[i * w->per + k];
+                sd[j] = w->dir[i];
             }
         for (int i = 0; i < w->npts && jav < nav; i++)
             if (isfinite(w->avg[i])) {
                 avv[jav] = w->value[i];
+                ad[jav] = w->dir[i];
                 av[jav++] = w->avg[i];
             }
         pthread_mutex_unlock(&w->mx);
@@ -470,18 +469,36 @@ int tui_act_export(explorer *ex)
     v.pc = (const double(*)[4])pc;
     v.npc = npc;
     v.plot = ex->ui.plot;
-    v.timeplot = ex->ui.timeplot;
+    v.timeplot = ex->ui.timeplot == 1;
     v.tau = sim_tau(ex->s);
     v.periods = TIME_PERS;
     v.method = ex->method;
     v.stats = stat;
     v.sweep_x = sx;
     v.sweep_y = sy;
+    v.sweep_d = sd;
     v.nsweep = nsw;
     v.sweep_label = sym;
     v.sweep_v = avv;
     v.sweep_avg = av;
+    v.sweep_avg_d = ad;
     v.nsweep_avg = jav;
+    /* the last change, when the exported trail reaches back before it */
+    v.change_tau = NAN;
+    const tui_segment *g = ex->strip.n ? &ex->strip.seg[ex->strip.n - 1] : NULL;
+    if (g && g->tau > 0 && ntime > 0 && tt[0].tau < g->tau) {
+        v.change_tau = g->tau;
+        v.change_label = g->what;
+    }
+    /* what the screen shows of the upper plot: the zoomed window */
+    const tui_zoom *z = sweep ? &ex->ui.zsweep : &ex->ui.zphase;
+    v.xlim[0] = v.xlim[1] = v.ylim[0] = v.ylim[1] = NAN;
+    if (z->on) {
+        v.xlim[0] = z->x0;
+        v.xlim[1] = z->x1;
+        v.ylim[0] = z->y0;
+        v.ylim[1] = z->y1;
+    }
     char path[256], err[256];
     for (int k = 1; k < 1000; k++) {
         snprintf(path, sizeof path, "capsule-%s%s-tau%.0f%s%.0d.png", ex->preset,
@@ -489,7 +506,7 @@ int tui_act_export(explorer *ex)
         if (access(path, F_OK) != 0)
             break;
     }
-    int rc = tui_export_png(&v, path, err, sizeof err);
+    rc = tui_export_png(&v, path, err, sizeof err);
     ex->exported = 1;
     if (rc == 0) {
         char cwd[4096];
@@ -497,11 +514,14 @@ int tui_act_export(explorer *ex)
     } else {
         tui_msg(&ex->msg, 1, 10, "export failed: %s", err);
     }
+out:
     free(tt);
     free(pc);
     free(sx);
     free(sy);
     free(av);
     free(avv);
+    free(sd);
+    free(ad);
     return rc;
 }

@@ -232,8 +232,14 @@ void tui_range_page(tui_range *r, double lo, double hi)
     double w = r->hi - r->lo;
     if (r->valid && lo >= r->lo && hi <= r->hi && span >= 0.2 * w)
         return;
-    double width = nice_ceil(2 * span), q = width / 4, mid = 0.5 * (lo + hi);
+    double width = nice_ceil(2.5 * span), q = width / 4, mid = 0.5 * (lo + hi);
     double a = floor((mid - 0.5 * width) / q) * q;
+    /* left at the top (drifting up): the data at the bottom of the new window, so it has the
+     * whole window to drift through before the next jump; likewise downward */
+    if (r->valid && hi > r->hi && span < 0.5 * width)
+        a = floor(lo / q) * q;
+    else if (r->valid && lo < r->lo && span < 0.5 * width)
+        a = ceil(hi / q) * q - width;
     while (a > lo)
         a -= q;
     while (a + width < hi)

@@ -70,15 +70,24 @@ void tui_draw_capsule(explorer *ex)
         return;
     int pw = 2 * cw, pht = 4 * ch;
     /* where the state goes: above the capsule, beside it, or (no room) nowhere */
-    int nt = ch >= 5 ? 5 : ch;
-    double s_above = fmin(pw / 2.6, (pht - 3 - 4.0 * nt) / 2.4);
-    double s_beside = fmin((pw - 2.0 * (TEXT_COLS + 1)) / 2.6, (pht - 3) / 2.4);
+    /* beside it when that leaves the drawing big enough, else above it, as many lines as
+     * leave the drawing half its size (5: theta, theta', X', N, F; 3: theta, theta', X') */
     double s_none = fmin(pw / 2.6, (pht - 3) / 2.4);
-    int where = s_beside >= s_above ? 2 : 1; /* 1 above, 2 beside */
-    double s = where == 2 ? s_beside : s_above;
-    if (s < 0.45 * s_none) {
-        where = 0;
-        s = s_none;
+    int nt = ch >= 5 ? 5 : ch, where = 0;
+    double s = s_none;
+    double s_beside = fmin((pw - 2.0 * (TEXT_COLS + 1)) / 2.6, (pht - 3) / 2.4);
+    if (s_beside >= 0.55 * s_none) {
+        where = 2;
+        s = s_beside;
+    } else {
+        for (; nt >= 2; nt--) {
+            double s_above = fmin(pw / 2.6, (pht - 3 - 4.0 * nt) / 2.4);
+            if (s_above >= 0.55 * s_none) {
+                where = 1;
+                s = s_above;
+                break;
+            }
+        }
     }
     if (where) {
         char l[5][96];
@@ -92,38 +101,33 @@ void tui_draw_capsule(explorer *ex)
         tui_canvas_resize(c, cw, ch);
     else
         tui_canvas_clear(c);
-    double ground = pht - 2;
-    double cx = where == 2 ? 2.0 * (TEXT_COLS + 1) + (pw - 2.0 * (TEXT_COLS + 1)) / 2.0 : pw / 2.0;
-    double half = 1.15 * s; /* the box: the pendulum's circle and the ball */
-    int gy = (int)ground;
+    tui_capsule_geom g;
+    tui_capsule_geometry(pw, pht, where == 2 ? 2.0 * (TEXT_COLS + 1) : 0, s, y[0], &g);
+    int gy = (int)g.ground;
     tui_canvas_line(c, 0, gy, pw - 1, gy, 1);
     /* Hatching under the ground moves with X so the motion shows. */
-    double spacing = 0.2;
+    double spacing = 0.2, cx = g.px;
     double first = ceil((y[2] - cx / s) / spacing) * spacing;
     if (isfinite(first))
         for (double xw = first; (xw - y[2]) * s + cx < pw; xw += spacing) {
             int hx = (int)floor((xw - y[2]) * s + cx);
             tui_canvas_line(c, hx, gy + 1, hx - 1, gy + 2, 1);
         }
-    int x0 = (int)lround(cx - half), x1 = (int)lround(cx + half);
-    int y1 = gy - 1, y0 = (int)lround(y1 - 2 * half);
+    int x0 = (int)lround(g.x0), x1 = (int)lround(g.x1);
+    int y0 = (int)lround(g.y0), y1 = (int)lround(g.y1);
     tui_canvas_line(c, x0, y0, x1, y0, 2);
     tui_canvas_line(c, x0, y1, x1, y1, 2);
     tui_canvas_line(c, x0, y0, x0, y1, 2);
     tui_canvas_line(c, x1, y0, x1, y1, 2);
-    /* Pendulum about the box's middle, the ball at (-sin th, cos th) l above the pivot (the
-     * energy of MODEL.md 3 has the coupling -X' th' cos th: theta > 0 leans it backward). */
-    double pxv = cx, pyv = y1 - half;
-    double bx = pxv - s * sin(y[0]) * 0.9, by = pyv - s * cos(y[0]) * 0.9;
-    if (isfinite(bx) && isfinite(by)) {
-        tui_canvas_line(c, (int)lround(pxv), (int)lround(pyv), (int)lround(bx), (int)lround(by), 3);
-        double rad = fmax(1.5, 0.12 * s);
-        for (int dy = -(int)rad; dy <= (int)rad; dy++)
-            for (int dx = -(int)rad; dx <= (int)rad; dx++)
-                if (dx * dx + dy * dy <= rad * rad + 0.5)
-                    tui_canvas_set(c, (int)lround(bx) + dx, (int)lround(by) + dy, 4);
+    if (isfinite(g.bx) && isfinite(g.by)) {
+        tui_canvas_line(c, (int)lround(g.px), (int)lround(g.py), (int)lround(g.bx),
+                        (int)lround(g.by), 3);
+        for (int dy = -(int)g.br; dy <= (int)g.br; dy++)
+            for (int dx = -(int)g.br; dx <= (int)g.br; dx++)
+                if (dx * dx + dy * dy <= g.br * g.br + 0.5)
+                    tui_canvas_set(c, (int)lround(g.bx) + dx, (int)lround(g.by) + dy, 4);
     }
-    tui_canvas_set(c, (int)lround(pxv), (int)lround(pyv), 2);
+    tui_canvas_set(c, (int)lround(g.px), (int)lround(g.py), 2);
     const int pairs[] = {0, CP_DIM, pair, 0, CP_BALL};
     tui_draw_canvas(ex, c, r->y + 1, r->x, pairs, 5, 0);
     /* Track: one character per 0.05 l, a bar at every half l, the capsule in the middle. */

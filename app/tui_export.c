@@ -10,6 +10,7 @@
 
 #include <cairo.h>
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -19,6 +20,10 @@ static int fill_phase(plot_panel *a, const tui_view *v)
     if (n4 < 2)
         n4 = v->ntrail;
     const tui_sample *ph = v->trail + (v->ntrail - n4);
+    /* the part before the last change apart (grey), the motion since then in blue */
+    size_t cut = 0;
+    while (isfinite(v->change_tau) && cut < n4 && ph[cut].tau < v->change_tau)
+        cut++;
     int ix = v->plot == 0 ? 0 : 2, iy = v->plot == 0 ? 1 : 3;
     double *x = malloc(n4 * sizeof *x), *y = malloc(n4 * sizeof *y);
     double *px = malloc((v->npc ? v->npc : 1) * sizeof *px);
@@ -34,10 +39,21 @@ static int fill_phase(plot_panel *a, const tui_view *v)
             py[k] = v->pc[k][iy];
         }
         plot_style ls = plot_style_line(PLOT_BLUE, 2);
+        plot_style gs = plot_style_line(PLOT_GREY, 1);
         plot_style ps = plot_style_points(PLOT_VERMILION, 12, 1);
-        st = plot_line(a, x, y, n4, &ls, "trajectory, last 4 periods");
+        char lab[96];
+        st = PLOT_OK;
+        if (cut >= 2) {
+            snprintf(lab, sizeof lab, "before %s",
+                     v->change_label ? v->change_label : "the change");
+            st = plot_line(a, x, y, cut + (cut < n4), &gs, lab);
+        }
+        snprintf(lab, sizeof lab, "%s",
+                 cut ? "trajectory since the change" : "trajectory, last 4 periods");
+        if (!st && n4 - cut >= 2)
+            st = plot_line(a, x + cut, y + cut, n4 - cut, &ls, lab);
         if (!st && v->npc)
-            st = plot_points(a, px, py, v->npc, &ps, "Poincaré points τ = nT");
+            st = plot_points(a, px, py, v->npc, &ps, "Poincaré points τ = nT since the change");
         if (v->plot == 0)
             plot_labels(a, "θ (rad)", "θ′ (rad per unit τ)");
         else
@@ -50,15 +66,59 @@ static int fill_phase(plot_panel *a, const tui_view *v)
     return st;
 }
 
-/* (b) with a sweep: the average progression against the swept parameter. */
+/* The points of pass d (+1 up, -1 down) of x, y with passes pd, into ox, oy: how many. */
+static size_t pass_of(const double *x, const double *y, const signed char *pd, size_t n, int d,
+                      double *ox, double *oy)
+{
+    size_t m = 0;
+    for (size_t k = 0; k < n; k++)
+        if ((pd ? (pd[k] < 0 ? -1 : 1) : 1) == d) {
+            ox[m] = x[k];
+            oy[m++] = y[k];
+        }
+    return m;
+}
+
+/* (a) with a sweep: theta at tau = nT against the parameter, each pass its colour. */
+static int fill_sweep(plot_panel *a, const tui_view *v)
+{
+    double *x = malloc(v->nsweep * sizeof *x), *y = malloc(v->nsweep * sizeof *y);
+    int st = PLOT_ENOMEM;
+    if (x && y) {
+        size_t nu = pass_of(v->sweep_x, v->sweep_y, v->sweep_d, v->nsweep, 1, x, y);
+        plot_style ps = plot_style_points(PLOT_BLACK, 3, 0.5);
+        int both = nu < v->nsweep;
+        st = plot_points(a, x, y, nu, &ps, both ? "upward pass" : NULL);
+        if (!st && both) {
+            size_t nd = pass_of(v->sweep_x, v->sweep_y, v->sweep_d, v->nsweep, -1, x, y);
+            plot_style pd = plot_style_points(PLOT_VERMILION, 3, 0.5);
+            st = plot_points(a, x, y, nd, &pd, "downward pass");
+        }
+    }
+    free(x);
+    free(y);
+    return st;
+}
+
+/* (b) with a sweep: the average progression against the swept parameter, per pass. */
 static int fill_progress(plot_panel *b, const tui_view *v)
 {
-    plot_style ls = plot_style_line(PLOT_BLUE, 2);
-    plot_style ps = plot_style_points(PLOT_BLUE, 7, 1);
     plot_style zs = plot_style_line(PLOT_GREY, 1);
-    int st = plot_line(b, v->sweep_v, v->sweep_avg, v->nsweep_avg, &ls, NULL);
-    if (!st)
-        st = plot_points(b, v->sweep_v, v->sweep_avg, v->nsweep_avg, &ps, NULL);
+    double *x = malloc(v->nsweep_avg * sizeof *x), *y = malloc(v->nsweep_avg * sizeof *y);
+    int st = x && y ? PLOT_OK : PLOT_ENOMEM;
+    for (int d = 1; d >= -1 && !st; d -= 2) {
+        size_t n = pass_of(v->sweep_v, v->sweep_avg, v->sweep_avg_d, v->nsweep_avg, d, x, y);
+        if (n == 0)
+            continue;
+        unsigned col = d > 0 ? PLOT_BLUE : PLOT_VERMILION;
+        plot_style ls = plot_style_line(col, 2);
+        plot_style ps = plot_style_points(col, 7, 1);
+        st = plot_line(b, x, y, n, &ls, d > 0 ? (n < v->nsweep_avg ? "upward" : NULL) : "downward");
+        if (!st)
+            st = plot_points(b, x, y, n, &ps, NULL);
+    }
+    free(x);
+    free(y);
     if (!st)
         st = plot_hline(b, 0, &zs, NULL);
     plot_labels(b, v->sweep_label ? v->sweep_label : "parameter",
@@ -98,6 +158,12 @@ static int fill_time(plot_panel *b, const tui_view *v)
         plot_style ls = plot_style_line(PLOT_BLACK, 2);
         if (!st)
             st = plot_line(b, t, X, v->ntrail, &ls, NULL);
+        if (!st && isfinite(v->change_tau) && v->change_tau > t[0]) {
+            plot_style cs = plot_style_line(PLOT_VERMILION, 1.5);
+            char lab[96];
+            snprintf(lab, sizeof lab, "change: %s", v->change_label ? v->change_label : "");
+            st = plot_vline(b, v->change_tau, &cs, lab);
+        }
         plot_labels(b, "τ = ω_{n} t", v->timeplot ? "θ (rad)" : "X = x/l");
     }
     free(t);
@@ -119,8 +185,7 @@ int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen
     plot_panel *a = plot_get_panel(f, 0), *b = plot_get_panel(f, 1);
     int st;
     if (v->nsweep > 0) {
-        plot_style ps = plot_style_points(PLOT_BLACK, 3, 0.5);
-        st = plot_points(a, v->sweep_x, v->sweep_y, v->nsweep, &ps, NULL);
+        st = fill_sweep(a, v);
         char xl[64];
         snprintf(xl, sizeof xl, "%s", v->sweep_label ? v->sweep_label : "parameter");
         plot_labels(a, xl, "θ at τ = nT (rad)");
@@ -128,6 +193,10 @@ int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen
     } else {
         st = fill_phase(a, v);
     }
+    if (isfinite(v->xlim[0]) && isfinite(v->xlim[1]) && v->xlim[1] > v->xlim[0])
+        plot_xlim(a, v->xlim[0], v->xlim[1]);
+    if (isfinite(v->ylim[0]) && isfinite(v->ylim[1]) && v->ylim[1] > v->ylim[0])
+        plot_ylim(a, v->ylim[0], v->ylim[1]);
     if (!st && v->nsweep > 0 && v->nsweep_avg > 0)
         st = fill_progress(b, v);
     else if (!st)

@@ -5,6 +5,7 @@
  */
 #include "tui_layout.h"
 
+#include <math.h>
 #include <string.h>
 
 static int clampi(int v, int lo, int hi)
@@ -39,4 +40,20 @@ int tui_layout_compute(int cols, int rows, tui_layout *L)
 int tui_rect_contains(const tui_rect *r, int col, int row)
 {
     return col >= r->x && col < r->x + r->w && row >= r->y && row < r->y + r->h;
+}
+
+void tui_capsule_geometry(int pw, int ph, double left, double s, double theta, tui_capsule_geom *g)
+{
+    g->s = s;
+    g->ground = ph - 2;
+    double cx = left + (pw - left) / 2.0, half = 1.15 * s;
+    g->x0 = cx - half;
+    g->x1 = cx + half;
+    g->y1 = g->ground - 1;
+    g->y0 = g->y1 - 2 * half;
+    g->px = cx;
+    g->py = g->y1 - half;
+    g->bx = g->px - 0.9 * s * sin(theta);
+    g->by = g->py - 0.9 * s * cos(theta);
+    g->br = fmax(1.5, 0.12 * s);
 }

@@ -25,6 +25,18 @@ typedef struct tui_layout {
     int sep_row;       /* row of the border between the phase plot and the time plot */
 } tui_layout;
 
+/* The capsule's side view on a canvas of pw x ph dots: the scale s (dots per l), the box that
+ * holds the pendulum's whole circle (pivot at its middle) standing on the ground line, and the
+ * ball for angle theta (theta > 0 leans it backward, to the left). left: dots kept free on the
+ * left (the state written beside it). */
+typedef struct tui_capsule_geom {
+    double s, ground;      /* dots per l; the ground line's dot row */
+    double x0, x1, y0, y1; /* the box */
+    double px, py;         /* the pivot */
+    double bx, by, br;     /* the ball and its radius */
+} tui_capsule_geom;
+void tui_capsule_geometry(int pw, int ph, double left, double s, double theta, tui_capsule_geom *g);
+
 /* Compute the layout for a cols x rows terminal. Returns L->ok. */
 int tui_layout_compute(int cols, int rows, tui_layout *L);
 /* 1 if (col, row) lies in r. */

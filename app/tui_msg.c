@@ -16,7 +16,7 @@ void tui_msg(tui_msgline *m, int err, double secs, const char *fmt, ...)
     vsnprintf(m->text, sizeof m->text, fmt, ap);
     va_end(ap);
     m->err = err;
-    m->by_key = 0;
+    m->by_key = secs > 0; /* news goes at the next key too; a stop's reason stays */
     m->until = secs > 0 ? tui_now() + secs : HUGE_VAL;
 }
 

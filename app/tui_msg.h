@@ -10,10 +10,11 @@ typedef struct tui_msgline {
     char text[256];
     double until; /* tui_now() at which it goes (HUGE_VAL: when replaced or cleared) */
     int err;      /* an error: drawn in red */
-    int by_key;   /* goes at the next key (a refused value) */
+    int by_key;   /* goes at the next key (every timed message) */
 } tui_msgline;
 
-/* Say fmt for secs seconds (0: until replaced or cleared); err draws it as an error. */
+/* Say fmt for secs seconds or until the next key (secs 0: until replaced or cleared, not by a
+ * key); err draws it as an error. */
 void tui_msg(tui_msgline *m, int err, double secs, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
 /* No message: the numbers again. */

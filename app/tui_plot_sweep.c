@@ -60,15 +60,26 @@ void tui_draw_sweep(explorer *ex)
         }
     int ndone = w->ndone, nfailed = w->nfailed, npts = w->npts;
     pthread_mutex_unlock(&w->mx);
-    /* the parameter's value in the run, as a dotted column */
-    int px, py;
-    if (tui_map_dot(&m, params_get(&ex->p, w->param), m.y0, &px, &py))
+    /* the parameter's value in the run, as a dotted column labelled at its top */
+    int px, py, marker = tui_map_dot(&m, params_get(&ex->p, w->param), m.y0, &px, &py);
+    if (marker)
         for (int y = 0; y < 4 * b.ch; y += 3)
             tui_canvas_set(c, px, y, 4);
     static const int pairs[] = {0, CP_SWEEP, CP_PC, CP_ERR, CP_DIM};
     tui_draw_canvas(ex, c, b.row, b.col, pairs, 5, 0);
     const param_info *e = params_info((size_t)w->param);
     const char *sym = ex->utf8 ? e->symbol : e->ascii;
+    if (marker) {
+        char lab[48];
+        int mc = b.col + px / 2;
+        snprintf(lab, sizeof lab, "← %s now", sym);
+        int lw = tui_shown_width(ex, lab);
+        if (mc + 1 + lw > b.col + b.cw) {
+            snprintf(lab, sizeof lab, "%s now →", sym);
+            mc -= lw + 1;
+        }
+        tui_put(ex, b.row, mc + 1, lw, tui_attr(ex, CP_DIM, A_BOLD), lab);
+    }
     tui_draw_axes(ex, b.row, b.col, b.cw, b.ch, b.lw, &m, 1, sym);
     int fin = atomic_load(&w->finished);
     static const char *const arrows[] = {"", " ↑", " ↓", " ↑↓"};
@@ -77,13 +88,13 @@ void tui_draw_sweep(explorer *ex)
              fin ? (atomic_load(&w->cancel) ? " cancelled" : " done") : "");
     char val[32];
     tui_fmt_short(val, sizeof val, params_get(&ex->p, w->param), 8);
-    snprintf(p2, sizeof p2, "%s %s = %s now", ex->utf8 ? "⡇" : ":", sym, val);
+    snprintf(p2, sizeof p2, "%s = %s now", sym, val);
     snprintf(p4, sizeof p4, "%s", fin ? "Esc closes" : "Esc stops");
     const char *pieces[6] = {p0,
                              "θ at τ=nT (rad)",
-                             p2,
                              both ? "blue ↑, vermilion ↓" : "",
                              z->on ? "zoomed: b sweeps it" : "",
+                             p2,
                              p4};
     char t[400] = "";
     for (int k = 0; k < 6; k++) {
@@ -169,8 +180,7 @@ void tui_draw_sweep_progress(explorer *ex)
     tui_draw_axes(ex, b.row, b.col, b.cw, b.ch, b.lw, &m, 1, sym);
     char t[200];
     if (isfinite(at))
-        snprintf(t, sizeof t,
-                 "average progression (l/period) against %s · largest %+.5f at %s = %g", sym, best,
+        snprintf(t, sizeof t, "average progression (l/period) · largest %+.5f at %s = %g", best,
                  sym, at);
     else
         snprintf(t, sizeof t, "average progression (l/period) against %s", sym);

@@ -107,8 +107,7 @@ static int translate_key(int ch)
 static int apply_effects(explorer *ex, int fx)
 {
     if (fx & TE_MESSAGE) {
-        tui_msg(&ex->msg, 1, 8, "%s", ex->ui.msg);
-        ex->msg.by_key = 1; /* a refusal: it goes at the next key */
+        tui_msg(&ex->msg, 1, 8, "%s", ex->ui.msg); /* a refusal: it goes at the next key */
     }
     if (fx & TE_PARAMS)
         tui_act_params_changed(ex);
@@ -409,6 +408,10 @@ int tui_run(const tui_config *c, tui_outcome *out, char *err, size_t errlen)
     }
     tui_init_colors(ex);
     tui_ui_init(&ex->ui, &ex->p);
+    /* a preset made for a sweep starts on its swept parameter (b sweeps it as the preset says) */
+    for (int r = 0; r < ex->ui.nrows && ex->ps_sweep_param >= 0; r++)
+        if (ex->ui.rows[r].param == ex->ps_sweep_param)
+            tui_ui_select(&ex->ui, r);
     if (c->speed >= 0)
         ex->ui.speed = c->speed;
     else if (ex->bench)

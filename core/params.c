@@ -32,10 +32,10 @@
     X(m, "m", "m", "kg", PK_PHYSICAL, 0, INF, 1, 1, NULL, "ball mass")                             \
     X(l, "l", "l", "m", PK_PHYSICAL, 0, INF, 1, 1, NULL, "rod length")                             \
     X(g, "g", "g", "m/s²", PK_PHYSICAL, 0, INF, 1, 1, NULL, "gravity")                             \
-    X(theta0, "θ₀", "theta0", "rad", PK_INITIAL, -INF, INF, 1, 1, NULL, "initial angle")           \
-    X(dtheta0, "θ′₀", "dtheta0", "-", PK_INITIAL, -INF, INF, 1, 1, NULL, "initial d theta/d tau")  \
-    X(X0, "X₀", "X0", "l", PK_INITIAL, -INF, INF, 1, 1, NULL, "initial position x/l")              \
-    X(dX0, "X′₀", "dX0", "-", PK_INITIAL, -INF, INF, 1, 1, NULL, "initial dX/dtau")                \
+    X(theta0, "θ₀", "theta0", "rad", PK_INITIAL, -100, 100, 0, 0, NULL, "initial angle")           \
+    X(dtheta0, "θ′₀", "dtheta0", "-", PK_INITIAL, -100, 100, 0, 0, NULL, "initial d theta/d tau")  \
+    X(X0, "X₀", "X0", "l", PK_INITIAL, -1e6, 1e6, 0, 0, NULL, "initial position x/l")              \
+    X(dX0, "X′₀", "dX0", "-", PK_INITIAL, -100, 100, 0, 0, NULL, "initial dX/dtau")                \
     X(normal_force, "N", "N", "-", PK_CHOICE, 0, 1, 0, 0, "paper|rigid",                           \
       "normal force: paper (Eq. 4) or rigid-body (MODEL.md 2.3)")                                  \
     X(friction, "F", "F", "-", PK_CHOICE, 0, 1, 0, 0, "exact|sign",                                \

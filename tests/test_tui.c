@@ -974,6 +974,173 @@ static void progression_strip(void **state)
     assert_true(s.seg[0].tau == 100);
 }
 
+/* issue 16: zoom about the middle or the cursor, pan by keys and drags, a cursor that moves by
+ * cells and pans at the edge; clicks map screen cells to data through the drawn map. */
+static void zoom_pan_cursor(void **state)
+{
+    (void)state;
+    tui_zoom z = {0};
+    tui_zoom_by(&z, 2); /* nothing drawn yet: nothing to zoom */
+    assert_false(z.on);
+    tui_map m = {0, 4, -1, 1, 80, 40}; /* 40 x 10 cells at screen (10, 5) */
+    tui_zoom_shown(&z, &m, 10, 5);
+    tui_zoom_by(&z, 2);
+    assert_true(z.on);
+    assert_true(fabs(z.x0 - 1) < 1e-12 && fabs(z.x1 - 3) < 1e-12);
+    assert_true(fabs(z.y0 + 0.5) < 1e-12 && fabs(z.y1 - 0.5) < 1e-12);
+    tui_zoom_pan(&z, 0.25, 0);
+    assert_true(fabs(z.x0 - 1.5) < 1e-12 && fabs(z.x1 - 3.5) < 1e-12);
+    tui_zoom_by(&z, 0.5);
+    assert_true(fabs((z.x1 - z.x0) - 4) < 1e-12);
+    tui_zoom_fit(&z);
+    assert_false(z.on);
+    /* a click on the cell at the canvas's middle reads out the middle of the data */
+    assert_true(tui_zoom_cursor_at(&z, 10 + 20, 5 + 5));
+    assert_true(z.cursor);
+    assert_true(fabs(z.cx - 2) < 0.1 && fabs(z.cy - 0) < 0.15);
+    assert_false(tui_zoom_cursor_at(&z, 9, 5)); /* left of the canvas */
+    /* the wheel zooms about the data under the pointer: that point stays put */
+    tui_zoom_at(&z, 10 + 30, 5 + 2, 2);
+    double px = m.x0 + (m.x1 - m.x0) * (2.0 * 30 + 0.5) / 79;
+    assert_true(z.on && z.x0 < px && px < z.x1);
+    assert_true(fabs((px - z.x0) / (z.x1 - px) - (px - m.x0) / (m.x1 - px)) < 1e-9);
+    /* a drag of 4 cells to the right moves the window left by 8 dots' worth */
+    tui_zoom_fit(&z);
+    tui_zoom_drag(&z, 4, 0);
+    assert_true(fabs(z.x0 + 8 * 4.0 / 79) < 1e-12);
+    /* the cursor moves one cell (2 dots) per key and pans the window at its edge */
+    tui_zoom_fit(&z);
+    z.cursor = 0;
+    tui_zoom_cursor_toggle(&z);
+    assert_true(z.cursor && fabs(z.cx - 2) < 1e-12);
+    tui_zoom_cursor_move(&z, 1, 0);
+    assert_true(fabs(z.cx - (2 + 2 * 4.0 / 79)) < 1e-12);
+    for (int k = 0; k < 30; k++)
+        tui_zoom_cursor_move(&z, 1, 0);
+    assert_true(z.on && z.x1 >= z.cx && z.x0 > 0);
+    /* a window too small for doubles to tell apart is refused */
+    tui_zoom w = {0};
+    tui_zoom_shown(&w, &m, 0, 0);
+    for (int k = 0; k < 80; k++)
+        tui_zoom_by(&w, 2);
+    assert_true(w.x1 > w.x0);
+}
+
+/* The sweep form: the defaults shown, fields edited with the line editor (typing replaces),
+ * choices cycled, Enter checked against the parameter's range. */
+static void sweep_form(void **state)
+{
+    (void)state;
+    static const tui_form_keys fk = {TK_UP,
+                                     TK_DOWN,
+                                     TK_ENTER,
+                                     TK_ESC,
+                                     {TK_LEFT, TK_RIGHT, TK_HOME, TK_END, TK_BACKSPACE, TK_DELETE}};
+    tui_form f = {0};
+    tui_sweep_req d = {params_find("nu"), 0.01, 5.1, 510, SWEEP_UP, SWEEP_FRESH}, r;
+    tui_form_open(&f, &d);
+    char msg[200];
+    assert_int_equal(tui_form_key(&f, TK_ENTER, &fk, &r, msg, sizeof msg), 1);
+    assert_false(f.open);
+    assert_true(r.param == d.param && r.from == 0.01 && r.to == 5.1 && r.steps == 510);
+    assert_true(r.direction == SWEEP_UP && r.ic == SWEEP_FRESH);
+    /* to 0.3, 200 values, both ways, following the attractor */
+    tui_form_open(&f, &d);
+    tui_form_key(&f, TK_DOWN, &fk, &r, msg, sizeof msg);
+    tui_form_key(&f, TK_DOWN, &fk, &r, msg, sizeof msg);
+    assert_int_equal(f.field, TF_TO);
+    for (const char *c = "0.3"; *c; c++)
+        tui_form_key(&f, *c, &fk, &r, msg, sizeof msg);
+    assert_string_equal(f.to.text, "0.3");
+    tui_form_key(&f, TK_DOWN, &fk, &r, msg, sizeof msg);
+    for (const char *c = "200"; *c; c++)
+        tui_form_key(&f, *c, &fk, &r, msg, sizeof msg);
+    tui_form_key(&f, TK_DOWN, &fk, &r, msg, sizeof msg);
+    tui_form_key(&f, TK_RIGHT, &fk, &r, msg, sizeof msg);
+    tui_form_key(&f, TK_RIGHT, &fk, &r, msg, sizeof msg);
+    assert_int_equal(f.direction, SWEEP_BOTH);
+    tui_form_key(&f, TK_DOWN, &fk, &r, msg, sizeof msg);
+    tui_form_key(&f, TK_RIGHT, &fk, &r, msg, sizeof msg);
+    assert_int_equal(f.ic, SWEEP_FOLLOW);
+    assert_int_equal(tui_form_key(&f, TK_ENTER, &fk, &r, msg, sizeof msg), 1);
+    assert_true(r.to == 0.3 && r.steps == 200 && r.direction == SWEEP_BOTH && r.ic == SWEEP_FOLLOW);
+    /* refused: to below from, steps not whole, out of the parameter's range; Esc closes */
+    tui_sweep_req bad = {params_find("nu"), 1, 0.5, 10, SWEEP_UP, SWEEP_FRESH};
+    tui_form_open(&f, &bad);
+    assert_int_equal(tui_form_key(&f, TK_ENTER, &fk, &r, msg, sizeof msg), -1);
+    assert_true(f.open && f.field == TF_TO && strstr(msg, "above"));
+    tui_sweep_req neg = {params_find("nu"), -1, 0.5, 10, SWEEP_UP, SWEEP_FRESH};
+    tui_form_open(&f, &neg);
+    assert_int_equal(tui_form_key(&f, TK_ENTER, &fk, &r, msg, sizeof msg), -1);
+    assert_true(strstr(msg, "out of its range") && f.field == TF_FROM);
+    f.field = TF_STEPS;
+    tui_line_set(&f.steps, "2.5", 0);
+    tui_line_set(&f.from, "0", 0);
+    assert_int_equal(tui_form_key(&f, TK_ENTER, &fk, &r, msg, sizeof msg), -1);
+    assert_int_equal(f.field, TF_STEPS);
+    assert_int_equal(tui_form_key(&f, TK_ESC, &fk, &r, msg, sizeof msg), 2);
+    assert_false(f.open);
+    /* the parameter field cycles over numbers only (no choices) */
+    tui_form_open(&f, &d);
+    for (int k = 0; k < 40; k++) {
+        tui_form_key(&f, TK_RIGHT, &fk, &r, msg, sizeof msg);
+        assert_int_not_equal(params_info((size_t)f.param)->kind, PK_CHOICE);
+    }
+}
+
+/* Ticks that do not slide: a drifting X keeps its window until it leaves it; tick labels have
+ * the decimals their step needs. */
+static void paging_and_labels(void **state)
+{
+    (void)state;
+    tui_range r = {0};
+    tui_range_page(&r, 0.30, 0.40);
+    assert_true(r.valid && r.lo <= 0.30 && r.hi >= 0.40);
+    double lo = r.lo, hi = r.hi;
+    int jumps = 0;
+    for (int k = 1; k <= 200; k++) { /* drifts by 0.003 a frame */
+        tui_range_page(&r, 0.30 + 0.003 * k, 0.40 + 0.003 * k);
+        assert_true(r.lo <= 0.30 + 0.003 * k && r.hi >= 0.40 + 0.003 * k);
+        if (r.lo != lo || r.hi != hi)
+            jumps++;
+        lo = r.lo;
+        hi = r.hi;
+    }
+    assert_true(jumps >= 1 && jumps <= 10); /* it jumps now and then, never slides */
+    char b[32];
+    tui_tick_label(b, sizeof b, 1.5, 2.5);
+    assert_string_equal(b, "1.5");
+    tui_tick_label(b, sizeof b, 0.25, 0.5);
+    assert_string_equal(b, "0.25");
+    tui_tick_label(b, sizeof b, 412, 37);
+    assert_string_equal(b, "412");
+    tui_tick_label(b, sizeof b, 3e-17, 2);
+    assert_string_equal(b, "0");
+    tui_tick_label(b, sizeof b, 2e6, 1e6);
+    assert_string_equal(b, "2.0e+06");
+}
+
+/* issue 16: the ball stays inside the capsule at every angle (theta = pi with rho = 0; Table 1
+ * PS2 swings past 2 rad), and the capsule stands on the ground inside the canvas. */
+static void capsule_geometry(void **state)
+{
+    (void)state;
+    static const int sizes[][2] = {{80, 24}, {120, 36}, {200, 50}};
+    for (int k = 0; k < 3; k++) {
+        tui_layout L;
+        tui_layout_compute(sizes[k][0], sizes[k][1], &L);
+        int pw = 2 * L.capsule.w, ph = 4 * (L.capsule.h - 3);
+        double s = fmin(pw / 2.6, (ph - 3) / 2.4);
+        for (double th = -M_PI; th <= 2 * M_PI; th += 0.05) {
+            tui_capsule_geom g;
+            tui_capsule_geometry(pw, ph, 0, s, th, &g);
+            assert_true(g.x0 >= 0 && g.x1 < pw && g.y0 >= 0 && g.y1 < g.ground);
+            assert_true(g.bx - g.br > g.x0 && g.bx + g.br < g.x1);
+            assert_true(g.by - g.br > g.y0 && g.by + g.br < g.y1);
+        }
+    }
+}
+
 static void key_table(void **state)
 {
     (void)state;
@@ -1067,6 +1234,10 @@ int main(void)
         cmocka_unit_test(record_samples_and_changes),
         cmocka_unit_test(help_fits),
         cmocka_unit_test(key_table),
+        cmocka_unit_test(zoom_pan_cursor),
+        cmocka_unit_test(sweep_form),
+        cmocka_unit_test(paging_and_labels),
+        cmocka_unit_test(capsule_geometry),
         cmocka_unit_test(undo_redo_origin),
         cmocka_unit_test(progression_strip),
         cmocka_unit_test(message_line),

@@ -103,12 +103,40 @@ $T send-keys -t e2e BSpace BSpace BSpace BSpace BSpace BSpace "0.75" Enter
 sleep 0.5
 r2=$(rho)
 if [ "$r2" = "0.7500" ]; then ok "typed rho = $r2"; else fail "typed rho: '$r2' (expected 0.7500)"; fi
+# the field opens with the old value selected: typing replaces it (0.75, Enter, 5 gives 5)
+$T send-keys -t e2e Enter
+sleep 0.3
+$T send-keys -t e2e "5" Enter
+sleep 0.5
+if [ "$(rho)" = "5.0000" ]; then ok "typing replaces the old value: rho = 5"; else
+    fail "typing over 0.75: rho '$(rho)' (expected 5.0000, not 0.755)"
+fi
+# ... and edits like a line: Home, Delete, Ctrl-U (5 -> 0.75 by keys)
+$T send-keys -t e2e Enter
+sleep 0.3
+$T send-keys -t e2e Home Delete "0.7" End C-u "0.75" Enter
+sleep 0.5
+if [ "$(rho)" = "0.7500" ]; then ok "line editing: rho = 0.75"; else fail "line editing: rho '$(rho)'"; fi
 # a value out of range is refused with a message and leaves rho as it was
 $T send-keys -t e2e Enter
 sleep 0.3
 $T send-keys -t e2e BSpace BSpace BSpace BSpace BSpace BSpace "-3" Enter
 if wait_for "out of range" 2 && [ "$(rho)" = "0.7500" ]; then ok "rho = -3 refused"; else
     fail "rho = -3 not refused: rho '$(rho)'"
+fi
+# the error goes at the next key, and the numbers are back
+$T send-keys -t e2e C-l
+sleep 0.4
+if ! screen | grep -q "out of range" && screen | grep -q "avg "; then ok "the error goes at the next key"; else
+    fail "the error stayed after a key"
+fi
+# an empty Enter leaves no error behind
+$T send-keys -t e2e Enter
+sleep 0.2
+$T send-keys -t e2e C-u Enter
+sleep 0.4
+if screen | grep -q "avg " && [ "$(rho)" = "0.7500" ]; then ok "an empty Enter changes nothing, says nothing"; else
+    fail "empty Enter: rho '$(rho)'"
 fi
 
 # 2b. the mouse (X10 encoding, as tmux passes it on): a click on the h row (screen row 4,
@@ -135,12 +163,28 @@ $T send-keys -t e2e " "
 
 # 4. help
 $T send-keys -t e2e "?"
-if wait_for "KEYS" 2 && screen | grep -q "live bifurcation sweep"; then ok "help shows"; else
+if wait_for "KEYS" 2 && screen | grep -q "set up a live sweep"; then ok "help shows"; else
     fail "help did not show"
 fi
 $T send-keys -t e2e Escape
 sleep 0.5
 if screen | grep -q "KEYS"; then fail "help did not close"; else ok "help closes"; fi
+# any key closes the help and does nothing else: q does not quit, Enter opens no editor
+$T send-keys -t e2e "?"
+wait_for "KEYS" 2
+$T send-keys -t e2e q
+sleep 0.5
+if ! screen | grep -q "KEYS" && screen | grep -q "PARAMETERS"; then ok "q closes the help, does not quit"; else
+    fail "q in the help"
+fi
+$T send-keys -t e2e "?"
+wait_for "KEYS" 2
+$T send-keys -t e2e Enter
+sleep 0.5
+if ! screen | grep -q "KEYS" && ! screen | grep -q "⏎ sets"; then ok "Enter closes the help, opens no editor"; else
+    fail "Enter in the help"
+    $T send-keys -t e2e Escape
+fi
 
 # 5. a small terminal: a message instead of the layout; back to normal when enlarged
 $T resize-window -t e2e -x 60 -y 20
@@ -150,15 +194,20 @@ fi
 $T resize-window -t e2e -x 100 -y 30
 if wait_for "PARAMETERS" 3; then ok "layout back after enlarging"; else fail "layout not back"; fi
 
-# 5b. b runs a live sweep of the selected parameter (h), drawn as it goes; Esc closes it
+# 5b. b opens the sweep form on the selected parameter (h); Enter runs it, drawn as it goes;
+# Esc closes it
 $T send-keys -t e2e b
-if wait_for "sweep h: θ at τ=nT" 3; then ok "b starts a sweep"; else fail "b: no sweep on screen"; fi
-if wait_for "done" 60; then ok "sweep finished: $(screen | grep -o 'sweep h[^│]*' | head -1)"; else
+if wait_for "live sweep" 3 && screen | grep -q "parameter .*h"; then ok "b opens the sweep form"; else
+    fail "b: no form"
+fi
+$T send-keys -t e2e Enter
+if wait_for "sweep h" 3; then ok "Enter starts the sweep"; else fail "b Enter: no sweep on screen"; fi
+if wait_for "sweep h.* done" 60; then ok "sweep finished: $(screen | grep -o 'sweep h[^│]*' | head -1)"; else
     fail "sweep did not finish"
 fi
 $T send-keys -t e2e Escape
 sleep 0.5
-if screen | grep -q "phase θ–θ′"; then ok "Esc closes the sweep"; else fail "Esc: no phase plot"; fi
+if screen | grep -q "phase: θ′"; then ok "Esc closes the sweep"; else fail "Esc: no phase plot"; fi
 
 # 5c. e exports a PNG and names it on the status line
 $T send-keys -t e2e e
@@ -215,6 +264,36 @@ else
     fail "y did not overwrite"
 fi
 
+# the replay's average is the one the screen shows (whole periods, one definition): pause,
+# save, read the status line once the message has gone
+$T send-keys -t e2e " "
+sleep 0.3
+$T send-keys -t e2e w
+sleep 0.3
+$T send-keys -t e2e C-u "$TMPD/avg.ini" Enter
+wait_for "saved $TMPD/avg.ini" 3
+$T send-keys -t e2e C-l
+sleep 0.4
+shown=$(screen | grep -o 'avg [+-][0-9.]*' | head -1 | sed 's/avg //')
+ravg=$("$CAPSULE" replay "$TMPD/avg.ini" --json 2>&1 | sed -n 's/.*"avg_progression": \([-0-9.e]*\).*/\1/p')
+rshown=$(awk "BEGIN{printf \"%+.5f\", $ravg}" 2>/dev/null)
+if [ -n "$shown" ] && [ "$shown" = "$rshown" ]; then ok "replay average $ravg = the screen's $shown"; else
+    fail "replay average '$ravg' ($rshown) against the screen's '$shown'"
+fi
+$T send-keys -t e2e " "
+
+# 5e. w with a shipped preset's name says why it cannot and asks for another name
+$T send-keys -t e2e w
+sleep 0.3
+$T send-keys -t e2e C-u "table1-ps1" Enter
+if wait_for "shipped preset" 3 && screen | grep -q "save preset as"; then
+    ok "a shipped preset's name is refused, the prompt stays"
+else
+    fail "shipped name: $(screen | tail -3 | head -1)"
+fi
+$T send-keys -t e2e Escape
+sleep 0.3
+
 # 6. q gives the shell back
 $T send-keys -t e2e q
 sleep 1
@@ -225,6 +304,32 @@ if [ "$cmd" = "sh" ] && screen | grep -q "exit=0" && screen | grep -q "e2e-ready
 else
     fail "q: pane runs '$cmd'"
     screen
+fi
+
+# 6b. omega = 1e-9 (a quantum of 1e9 steps) does not freeze the screen: the clock stays
+# real time, help opens at once, q quits (issue 16)
+$T send-keys -t e2e "clear; $CAPSULE tui --speed 1; echo exit=\$?" Enter
+wait_for "PARAMETERS" 5 || fail "start for omega = 1e-9"
+$T send-keys -t e2e j j j Enter
+sleep 0.3
+$T send-keys -t e2e "1e-9" Enter
+sleep 1
+ta=$(tau)
+sleep 1
+tb=$(tau)
+if [ -n "$ta" ] && [ -n "$tb" ] && awk "BEGIN{d = $tb - $ta; exit !(d > 2 && d < 12)}"; then
+    ok "omega = 1e-9 runs at real time: tau $ta -> $tb in a second"
+else
+    fail "omega = 1e-9: tau '$ta' -> '$tb'"
+fi
+$T send-keys -t e2e "?"
+if wait_for "KEYS" 1; then ok "omega = 1e-9: keys answer at once"; else fail "omega = 1e-9: no help within 1 s"; fi
+$T send-keys -t e2e Escape
+$T send-keys -t e2e q
+if wait_for "exit=0" 2; then ok "omega = 1e-9: q quits"; else
+    fail "omega = 1e-9: q did not quit"
+    shpid=$($T display-message -p -t e2e '#{pane_pid}')
+    pkill -KILL -P "$shpid" 2>/dev/null
 fi
 
 # 7. SIGTERM: the terminal is restored and the exit status says so
