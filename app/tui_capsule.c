@@ -70,24 +70,24 @@ void tui_draw_capsule(explorer *ex)
         return;
     int pw = 2 * cw, pht = 4 * ch;
     /* where the state goes: above the capsule, beside it, or (no room) nowhere */
-    /* beside it when that leaves the drawing big enough, else above it, as many lines as
-     * leave the drawing half its size (5: theta, theta', X', N, F; 3: theta, theta', X') */
+    /* above it (as many lines as leave the drawing over half its size: 5 theta, theta', X',
+     * N, F; 3 theta, theta', X'), or beside it when that leaves it bigger */
     double s_none = fmin(pw / 2.6, (pht - 3) / 2.4);
     int nt = ch >= 5 ? 5 : ch, where = 0;
     double s = s_none;
     double s_beside = fmin((pw - 2.0 * (TEXT_COLS + 1)) / 2.6, (pht - 3) / 2.4);
-    if (s_beside >= 0.55 * s_none) {
+    for (; nt >= 2; nt--) {
+        double s_above = fmin(pw / 2.6, (pht - 3 - 4.0 * nt) / 2.4);
+        if (s_above >= 0.55 * s_none) {
+            where = 1;
+            s = s_above;
+            break;
+        }
+    }
+    if (s_beside >= 0.55 * s_none && s_beside > s) {
         where = 2;
         s = s_beside;
-    } else {
-        for (; nt >= 2; nt--) {
-            double s_above = fmin(pw / 2.6, (pht - 3 - 4.0 * nt) / 2.4);
-            if (s_above >= 0.55 * s_none) {
-                where = 1;
-                s = s_above;
-                break;
-            }
-        }
+        nt = ch >= 5 ? 5 : ch;
     }
     if (where) {
         char l[5][96];
@@ -138,13 +138,16 @@ void tui_draw_capsule(explorer *ex)
         const char *g = j == mid ? (ex->utf8 ? "●" : "O") : bar ? "|" : (ex->utf8 ? "·" : ".");
         tui_glyph(ex, tr, r->x + j, g, j == mid ? tui_attr(ex, pair, A_BOLD) : dim);
     }
-    char xs[32];
+    /* X, and what the track's marks are: the cm go first when both do not fit */
+    char xs[32], line[128];
     tui_fmt_short(xs, sizeof xs, y[2], 9);
-    char line[128];
+    const char *key = "| = 0.5 l";
+    int kw = tui_shown_width(ex, key);
     snprintf(line, sizeof line, "X %s l = %.4g cm", xs, y[2] * ex->p.l * 100);
+    if (tui_shown_width(ex, line) + kw + 3 > r->w)
+        snprintf(line, sizeof line, "X %s l", xs);
+    int lw = tui_shown_width(ex, line);
     tui_put(ex, r->y + r->h - 1, r->x + 1, r->w - 1, A_NORMAL, line);
-    const char *key = "| 0.5 l";
-    int kw = tui_shown_width(ex, key), lw = tui_shown_width(ex, line);
-    if (r->w - 2 - lw > kw + 1)
+    if (r->w - 2 - lw >= kw)
         tui_put(ex, r->y + r->h - 1, r->x + r->w - kw - 1, kw, dim, key);
 }

@@ -52,9 +52,12 @@ void tui_draw_cursor(explorer *ex, const tui_zoom *z, const tui_plot_box *b, con
         tui_glyph(ex, r, c, ex->utf8 ? "┼" : "+", tui_attr(ex, CP_CUR, A_BOLD));
     }
     char t[128];
+    int left = b->col - b->lw; /* the pane's first column inside its border */
     snprintf(t, sizeof t, " cursor %s %.6g  %s %.6g ", xs, z->cx, ys, z->cy);
-    int w = tui_shown_width(ex, t);
-    tui_put(ex, title_row, x_end - w, w, tui_attr(ex, CP_CUR, A_REVERSE), t);
+    if (tui_shown_width(ex, t) > x_end - left)
+        snprintf(t, sizeof t, " %s %.4g %s %.4g ", xs, z->cx, ys, z->cy);
+    int w = tui_shown_width(ex, t), at = x_end - w < left ? left : x_end - w;
+    tui_put(ex, title_row, at, x_end - at, tui_attr(ex, CP_CUR, A_REVERSE), t);
 }
 
 void tui_draw_phase(explorer *ex, const tui_stats *st)
