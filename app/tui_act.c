@@ -22,6 +22,7 @@
 static void stopped(explorer *ex, int st)
 {
     ex->status = st;
+    ex->rec_stopped = 1; /* a replay of what w saves stops here too */
     ex->status_tau = sim_status_tau(ex->s);
     ex->ui.paused = 1;
     /* the reason first and short, so it fits 80 columns */
@@ -49,6 +50,7 @@ void tui_act_reset(explorer *ex)
     sim_reset(ex->s);
     ex->midq = 0;
     ex->off_grid = 0;
+    ex->rec_stopped = 0;
     double y[4];
     sim_state(ex->s, y);
     tui_record_reset(&ex->rec, &ex->p, sim_tau(ex->s), y, sim_phase(ex->s));
@@ -276,7 +278,9 @@ void tui_act_save(explorer *ex)
     }
     tui_msg(&ex->msg, 0, 10, "saved %s (%zu changes, τ %.2f) · capsule replay %s%s", path,
             ex->recp.ntimeline, sim_tau(ex->s), u->pname,
-            approx ? " (cut between stop-grid points: replays to rounding, not bit for bit)" : "");
+            ex->rec_stopped ? " (it stopped on the way: a replay stops there too)"
+            : approx ? " (cut between stop-grid points: replays to rounding, not bit for bit)"
+                     : "");
 }
 
 /* The step of parameter i: its panel row's, else a tenth of its magnitude. */

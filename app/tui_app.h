@@ -76,9 +76,10 @@ typedef struct explorer {
     tui_layout L;
     tui_canvas cv_plot, cv_cap, cv_time;
     tui_range rx, ry, rtx, rty, rsy;
-    int range_mode;  /* plot mode the ranges were made for */
-    int time_mode;   /* time plot mode its range was made for */
-    tui_msgline msg; /* the status line's message */
+    int range_mode;    /* plot mode the ranges were made for */
+    double rsy_win[2]; /* the sweep's parameter window its theta range was made for */
+    int time_mode;     /* time plot mode its range was made for */
+    tui_msgline msg;   /* the status line's message */
     tui_sweep sw;
     int sweep_live; /* sw holds data */
     /* presets: what `w` saves (the parameters at the last reset and every change since, at
@@ -91,6 +92,7 @@ typedef struct explorer {
      * is finished before anything is applied; off_grid: a change had to be applied between
      * grid points, so a replay of what w saves matches only to rounding */
     int midq, off_grid;
+    int rec_stopped;    /* the run stopped (lift-off, ...) since the last reset */
     tui_strip strip;    /* the average progression of each stretch between changes */
     tui_stability stab; /* the status line's stability slot (not filled yet: issues 11, 13) */
 } explorer;

@@ -32,19 +32,26 @@ void tui_draw_sweep(explorer *ex)
         return;
     tui_canvas *c = &ex->cv_plot;
     tui_canvas_fit(c, b.cw, b.ch);
+    tui_zoom *z = &ex->ui.zsweep;
+    double x0 = w->from, x1 = w->to, y0 = 0, y1 = 0;
+    tui_zoom_window(z, &x0, &x1, &y0, &y1);
     pthread_mutex_lock(&w->mx);
+    /* theta's range over the values in view, so a zoomed diagram fills its height */
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     for (int i = 0; i < w->npts; i++)
-        for (int k = 0; k < w->count[i]; k++) {
+        for (int k = 0; k < w->count[i] && w->value[i] >= x0 && w->value[i] <= x1; k++) {
             lo = fmin(lo, w->theta[i * w->per + k]);
             hi = fmax(hi, w->theta[i * w->per + k]);
         }
+    if (ex->rsy_win[0] != x0 || ex->rsy_win[1] != x1) /* a new window: fit it at once */
+        ex->rsy.valid = 0;
+    ex->rsy_win[0] = x0;
+    ex->rsy_win[1] = x1;
     if (lo <= hi)
         tui_range_update(&ex->rsy, lo, hi);
-    else
+    else if (!ex->rsy.valid)
         ex->rsy = (tui_range){-1, 1, 0};
-    tui_map m = {w->from, w->to, ex->rsy.lo, ex->rsy.hi, 2 * b.cw, 4 * b.ch};
-    tui_zoom *z = &ex->ui.zsweep;
+    tui_map m = {x0, x1, ex->rsy.lo, ex->rsy.hi, 2 * b.cw, 4 * b.ch};
     tui_zoom_window(z, &m.x0, &m.x1, &m.y0, &m.y1);
     tui_zoom_shown(z, &m, b.col, b.row);
     int both = w->cfg.direction == SWEEP_BOTH;
@@ -101,7 +108,7 @@ void tui_draw_sweep(explorer *ex)
         if (!pieces[k][0])
             continue;
         char n2[400];
-        snprintf(n2, sizeof n2, "%s%s%s", t, t[0] ? " · " : "", pieces[k]);
+        snprintf(n2, sizeof n2, "%.300s%s%.90s", t, t[0] ? " · " : "", pieces[k]);
         if (k > 0 && tui_shown_width(ex, n2) > r->w - 2)
             continue; /* this one does not fit: the next, shorter, may */
         snprintf(t, sizeof t, "%s", n2);

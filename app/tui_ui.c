@@ -72,6 +72,7 @@ void tui_ui_init(tui_ui *u, const capsule_params *p)
     u->last_param = -1;
     u->origin = *p;
     u->chg_what = "";
+    u->zsweep.x_only = 1; /* a bifurcation diagram zooms in the parameter; theta fits itself */
     for (int g = 0; g < G_COUNT; g++) {
         int first = 1;
         for (size_t i = 0; i < params_count() && u->nrows < TUI_MAXROWS; i++) {

@@ -20,8 +20,13 @@ static int current(const tui_zoom *z, double w[4])
     return 1;
 }
 
-static void set(tui_zoom *z, const double w[4])
+static void set(tui_zoom *z, const double in[4])
 {
+    double w[4] = {in[0], in[1], in[2], in[3]};
+    if (z->x_only && z->have_shown) { /* y follows the data: only x is the user's */
+        w[2] = z->shown.y0;
+        w[3] = z->shown.y1;
+    }
     if (!(w[1] > w[0]) || !(w[3] > w[2]) || !isfinite(w[1] - w[0]) || !isfinite(w[3] - w[2]))
         return;
     /* not below what a double can tell apart */
@@ -148,7 +153,9 @@ void tui_zoom_window(const tui_zoom *z, double *x0, double *x1, double *y0, doub
 {
     if (!z->on)
         return;
-    *x0 = z->x0, *x1 = z->x1, *y0 = z->y0, *y1 = z->y1;
+    *x0 = z->x0, *x1 = z->x1;
+    if (!z->x_only)
+        *y0 = z->y0, *y1 = z->y1;
 }
 
 void tui_zoom_shown(tui_zoom *z, const tui_map *m, int col, int row)

@@ -10,6 +10,7 @@
 #include "tui_canvas.h"
 
 typedef struct tui_zoom {
+    int x_only;            /* zoom and pan the x axis only; y stays automatic (a sweep) */
     int on;                /* a fixed window (else the plot's automatic range) */
     double x0, x1, y0, y1; /* the window, when on */
     int cursor;            /* the cursor is shown */
@@ -35,7 +36,7 @@ void tui_zoom_cursor_toggle(tui_zoom *z);
 void tui_zoom_cursor_move(tui_zoom *z, int dx, int dy);
 /* Put the cursor on the screen cell (col, row); 0 if the cell is not on the plot. */
 int tui_zoom_cursor_at(tui_zoom *z, int col, int row);
-/* The window to draw: the zoomed one, or the automatic one given. */
+/* The window to draw: the zoomed one, or the automatic one given (y always, with x_only). */
 void tui_zoom_window(const tui_zoom *z, double *x0, double *x1, double *y0, double *y1);
 /* The drawing's map and the canvas's top-left screen cell, for the next keys and clicks. */
 void tui_zoom_shown(tui_zoom *z, const tui_map *m, int col, int row);

@@ -1,10 +1,13 @@
 #!/bin/sh
 # End-to-end test of the explorer: run the real binary in a shell inside a detached tmux of a
 # fixed size, send keys, read the screen with capture-pane. Checks that a parameter changes
-# (keys and a typed value), the clock on the title line moves on, ? shows the help, q gives the
+# (keys and a typed value: it replaces the old one, line editing), the clock on the title line
+# moves on, ? shows the help and any key only closes it, errors go at the next key, q gives the
 # shell back, SIGTERM restores the terminal, a small terminal gets a message instead of the
-# layout, and that without a terminal the command fails with a message; w saves the run as a
-# preset that replays bit for bit and plays back on screen.
+# layout, and that without a terminal the command fails with a message; the sweep form and its
+# preset defaults; w saves the run as a preset that replays bit for bit, to the average the
+# screen showed, and plays back on screen; a shipped name is refused; omega = 1e-9 does not
+# freeze it (issue 16).
 set -u
 CAPSULE=${CAPSULE:-build/capsule}
 case "$CAPSULE" in /*) ;; *) CAPSULE="$(pwd)/$CAPSULE" ;; esac
@@ -39,6 +42,7 @@ wait_for() {
 }
 tau() { screen | head -1 | sed -n 's/.*τ *\([0-9][0-9.]*\).*/\1/p'; }
 rho() { screen | grep -o 'ρ  *[0-9][0-9.]*' | head -1 | sed 's/ρ  *//'; }
+nu() { screen | grep -o 'ν  *[0-9][0-9.]*' | head -1 | sed 's/ν  *//'; }
 
 # 0. without a terminal: an error and a non-zero exit
 if "$CAPSULE" tui </dev/null >/dev/null 2>/tmp/e2e-notty.$$; then
@@ -103,20 +107,22 @@ $T send-keys -t e2e BSpace BSpace BSpace BSpace BSpace BSpace "0.75" Enter
 sleep 0.5
 r2=$(rho)
 if [ "$r2" = "0.7500" ]; then ok "typed rho = $r2"; else fail "typed rho: '$r2' (expected 0.7500)"; fi
-# the field opens with the old value selected: typing replaces it (0.75, Enter, 5 gives 5)
-$T send-keys -t e2e Enter
+# the field opens with the old value selected: typing replaces it (nu 0.8, Enter, 5 gives 5,
+# not 0.85)
+$T send-keys -t e2e j Enter
 sleep 0.3
 $T send-keys -t e2e "5" Enter
 sleep 0.5
-if [ "$(rho)" = "5.0000" ]; then ok "typing replaces the old value: rho = 5"; else
-    fail "typing over 0.75: rho '$(rho)' (expected 5.0000, not 0.755)"
+if [ "$(nu)" = "5.0000" ]; then ok "typing replaces the old value: nu = 5"; else
+    fail "typing over 0.8: nu '$(nu)' (expected 5.0000, not 0.85)"
 fi
-# ... and edits like a line: Home, Delete, Ctrl-U (5 -> 0.75 by keys)
+# ... and edits like a line: Home, Delete, End, Ctrl-U (5 -> 0.8 by keys)
 $T send-keys -t e2e Enter
 sleep 0.3
-$T send-keys -t e2e Home Delete "0.7" End C-u "0.75" Enter
+$T send-keys -t e2e Home Delete "0.7" End C-u "0.8" Enter
 sleep 0.5
-if [ "$(rho)" = "0.7500" ]; then ok "line editing: rho = 0.75"; else fail "line editing: rho '$(rho)'"; fi
+if [ "$(nu)" = "0.8000" ]; then ok "line editing: nu = 0.8"; else fail "line editing: nu '$(nu)'"; fi
+$T send-keys -t e2e k
 # a value out of range is refused with a message and leaves rho as it was
 $T send-keys -t e2e Enter
 sleep 0.3
@@ -305,6 +311,35 @@ else
     fail "q: pane runs '$cmd'"
     screen
 fi
+
+# 6a. at 80x24 on Table 2 PS2: the sweep form takes the preset's [sweep] (nu 0.01 to 5.1, 510
+# values); after a change the title keeps both joints of the border; the capsule's numbers
+# name their units (N/(m g), rad/τ)
+$T resize-window -t e2e -x 80 -y 24
+$T send-keys -t e2e "clear; $CAPSULE tui --preset table2-ps2; echo exit=\$?" Enter
+wait_for "PARAMETERS" 5 || fail "start on table2-ps2"
+$T send-keys -t e2e b
+if wait_for "live sweep" 3 && screen | grep -q "from  *0.01 " && screen | grep -q "to  *5.1 " &&
+    screen | grep -q "steps  *510 " && screen | grep -q "parameter .*ν"; then
+    ok "the sweep form takes the preset's [sweep]: nu 0.01 to 5.1, 510 values"
+else
+    fail "sweep form defaults"
+    screen | sed -n 3,12p
+fi
+$T send-keys -t e2e Escape
+sleep 0.3
+$T send-keys -t e2e "+"
+sleep 0.6
+joints=$(screen | head -1 | grep -o "┬" | wc -l)
+if [ "$joints" -eq 2 ] && screen | grep -q "changed"; then ok "the title keeps its joints after a change"; else
+    fail "title joints: $joints ($(screen | head -1))"
+fi
+if screen | grep -q "rad/τ" && screen | grep -q "θ (rad)"; then ok "units on the capsule and the axes"; else
+    fail "units: $(screen | sed -n 2,4p)"
+fi
+$T send-keys -t e2e q
+wait_for "exit=0" 2 || fail "q on table2-ps2"
+$T resize-window -t e2e -x 100 -y 30
 
 # 6b. omega = 1e-9 (a quantum of 1e9 steps) does not freeze the screen: the clock stays
 # real time, help opens at once, q quits (issue 16)
