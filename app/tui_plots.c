@@ -138,9 +138,8 @@ void tui_draw_phase(explorer *ex, const tui_stats *st)
     int th = ex->ui.plot == 0;
     tui_draw_axes(ex, b.row, b.col, b.cw, b.ch, b.lw, &m, 1, th ? "θ (rad)" : "X (l)");
     char t[96];
-    snprintf(t, sizeof t, "%s  %s",
-             th ? "phase: θ′ (rad/τ) against θ" : "phase: X′ (l/τ) against X",
-             z->on ? "· zoomed (0 fits)" : "");
+    snprintf(t, sizeof t, "%s%s", th ? "phase: θ′ (rad/τ) against θ" : "phase: X′ (l/τ) against X",
+             z->on ? " · zoomed, 0 fits" : "");
     tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_TITLE, 0), t);
     if (z->cursor) {
         tui_draw_cursor(ex, z, &b, th ? "θ" : "X", th ? "θ′" : "X′", r->y, r->x + r->w);

@@ -25,7 +25,7 @@
 #include <unistd.h>
 
 static volatile sig_atomic_t g_signal;
-static int g_curses;
+static int g_curses, g_drag_mode;
 
 static void on_signal(int sig)
 {
@@ -49,6 +49,11 @@ static void quiet_stderr(void)
 
 static void restore_terminal(void)
 {
+    if (g_drag_mode) {
+        g_drag_mode = 0;
+        fputs("\033[?1002l", stdout);
+        fflush(stdout);
+    }
     if (g_curses) {
         g_curses = 0;
         endwin();
@@ -154,15 +159,21 @@ static int handle_input(explorer *ex)
             if (getmouse(&me) != OK)
                 continue;
             int what = 0;
-            if (me.bstate & (BUTTON1_CLICKED | BUTTON1_PRESSED | BUTTON1_RELEASED))
+            if (me.bstate & BUTTON1_PRESSED)
+                what = TM_PRESS;
+            else if (me.bstate & BUTTON1_RELEASED)
+                what = TM_RELEASE;
+            else if (me.bstate & BUTTON1_CLICKED)
                 what = TM_CLICK;
+            else if (me.bstate & REPORT_MOUSE_POSITION)
+                what = TM_DRAG; /* a move with the button down (button-event tracking) */
             else if (me.bstate & BUTTON4_PRESSED)
                 what = TM_WHEEL_UP;
 #ifdef BUTTON5_PRESSED
             else if (me.bstate & BUTTON5_PRESSED)
                 what = TM_WHEEL_DOWN;
 #endif
-            if (what)
+            if (what && what != TM_DRAG)
                 tui_msg_key(&ex->msg);
             if (what && apply_effects(ex, tui_ui_mouse(&ex->ui, &ex->p, &ex->L, me.x, me.y, what)))
                 return 1;
@@ -367,13 +378,19 @@ static SCREEN *open_screen(int bench, FILE **bout, FILE **bin)
     nodelay(stdscr, TRUE);
     curs_set(0);
     set_escdelay(25);
-    if (!bench)
-        mousemask(BUTTON1_CLICKED | BUTTON1_PRESSED | BUTTON4_PRESSED
+    if (!bench) {
+        mousemask(BUTTON1_CLICKED | BUTTON1_PRESSED | BUTTON1_RELEASED | BUTTON4_PRESSED |
+                      REPORT_MOUSE_POSITION
 #ifdef BUTTON5_PRESSED
                       | BUTTON5_PRESSED
 #endif
                   ,
                   NULL);
+        /* moves with a button down too (xterm's button-event tracking), for drags */
+        fputs("\033[?1002h", stdout);
+        fflush(stdout);
+        g_drag_mode = 1;
+    }
     mouseinterval(0);
     return scr;
 }

@@ -377,6 +377,16 @@ static void type_value(void **state)
         tui_ui_key(&u, &p, *c);
     tui_ui_key(&u, &p, TK_ENTER);
     assert_true(fabs(p.rho - 1.0) < 1e-12);
+    /* issue 16: theta0 = 1e308 was accepted; the initial state has a range now */
+    while (tui_ui_param(&u) != params_find("theta0"))
+        tui_ui_key(&u, &p, 'j');
+    tui_ui_key(&u, &p, TK_ENTER);
+    for (const char *c = "1e308"; *c; c++)
+        tui_ui_key(&u, &p, *c);
+    fx = tui_ui_key(&u, &p, TK_ENTER);
+    assert_true(fx & TE_MESSAGE);
+    assert_false(fx & TE_PARAMS);
+    assert_true(p.theta0 == M_PI / 3);
     /* A choice cycles with + and -. */
     while (tui_ui_param(&u) != params_find("friction"))
         tui_ui_key(&u, &p, 'j');

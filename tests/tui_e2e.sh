@@ -156,6 +156,21 @@ if [ "$hrow" = "▸h      1.1000" ]; then ok "mouse: click selects h, wheel rais
     fail "mouse: '$hrow' (expected ▸h      1.1000)"
 fi
 
+# 2c. the mouse on the phase plot: the wheel zooms (the title says so), 0 fits again; a drag
+# (press, moves with the button down, release) pans
+$T send-keys -t e2e -H 1b 5b 4d 60 53 2b
+sleep 0.4
+if screen | grep -q "zoomed, 0 fits"; then ok "the wheel zooms the phase plot"; else fail "wheel on the plot"; fi
+$T send-keys -t e2e 0
+sleep 0.4
+if ! screen | grep -q "zoomed"; then ok "0 fits the plot again"; else fail "0 did not fit"; fi
+$T send-keys -t e2e -H 1b 5b 4d 20 53 2b
+$T send-keys -t e2e -H 1b 5b 4d 40 4f 2b 1b 5b 4d 40 4b 2b
+$T send-keys -t e2e -H 1b 5b 4d 23 4b 2b
+sleep 0.4
+if screen | grep -q "zoomed, 0 fits"; then ok "a drag pans the phase plot"; else fail "drag on the plot"; fi
+$T send-keys -t e2e 0
+
 # 3. pause stops the clock, space resumes
 $T send-keys -t e2e " "
 sleep 0.3
