@@ -5,6 +5,9 @@
  * draws ticks, axis titles, panel letters, colour bar and caption over it in the house style
  * (LOOK.md), and writes PNG, SVG or PDF (by extension) through a temporary name and a rename.
  * Every function returns 0, or -1 with one sentence in err and no file left behind.
+ *
+ * A figure can also be kept to be written later, like a plot_figure: fig3d_*_new copies the
+ * spec and all it points to, fig3d_save writes the copy, fig3d_free releases it.
  */
 #ifndef CAPSULE_FIG3D_H
 #define CAPSULE_FIG3D_H
@@ -34,6 +37,7 @@ typedef struct fig3d_phase_spec {
     int width, height;                    /* px */
 } fig3d_phase_spec;
 
+/* Panels of X' against X and tau (or any three series), each its own box with its curves. */
 int fig3d_phase(const fig3d_phase_spec *s, const char *path, char *err, size_t errlen);
 
 typedef struct fig3d_surface_spec {
@@ -65,5 +69,15 @@ typedef struct fig3d_mech_spec {
 /* The capsule body, the pivot with its torsion spring, rod and ball, and the ground with a
  * scale in units of l. */
 int fig3d_mechanism(const fig3d_mech_spec *s, const char *path, char *err, size_t errlen);
+
+typedef struct fig3d_figure fig3d_figure;
+
+/* Copies of a spec (and of the curves, values and texts it points to); NULL when out of memory. */
+fig3d_figure *fig3d_phase_new(const fig3d_phase_spec *s);
+fig3d_figure *fig3d_surface_new(const fig3d_surface_spec *s);
+fig3d_figure *fig3d_mechanism_new(const fig3d_mech_spec *s);
+/* Render and write a kept figure to path, as fig3d_phase / _surface / _mechanism do. */
+int fig3d_save(const fig3d_figure *f, const char *path, char *err, size_t errlen);
+void fig3d_free(fig3d_figure *f);
 
 #endif

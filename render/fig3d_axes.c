@@ -1,0 +1,351 @@
+/*
+ * The 3D figures' axes box and output. An axes box maps data ranges onto a fixed world box
+ * (extents per axis), chooses nice ticks, and draws in two passes: in GL the three back panes
+ * (the faces turned away from the eye) with a light grid at the major ticks and the twelve
+ * edges; then, after rendering, in Cairo the ticks and labels on the front floor edges and the
+ * leftmost vertical edge, at the positions gl3d_project gives, each axis title beside its
+ * labels and turned along its edge. The output surface follows the file's extension; the GL
+ * image is painted into it, and the file is written under a temporary name and renamed.
+ */
+#include "fig3d_impl.h"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "fileio.h"
+#include "plot.h"
+#include "plot_text.h"
+
+void fig3d_set_err(char *err, size_t len, const char *fmt, const char *a, const char *b)
+{
+    if (err && len)
+        snprintf(err, len, fmt, a, b);
+}
+
+void fig3d_rgb_of(unsigned c, double *r, double *g, double *b)
+{
+    *r = ((c >> 16) & 255) / 255.0;
+    *g = ((c >> 8) & 255) / 255.0;
+    *b = (c & 255) / 255.0;
+}
+
+unsigned fig3d_mix(unsigned a, unsigned b, double t)
+{
+    double ar, ag, ab, br, bg, bb;
+    fig3d_rgb_of(a, &ar, &ag, &ab);
+    fig3d_rgb_of(b, &br, &bg, &bb);
+    unsigned r = (unsigned)lround(255 * (ar + t * (br - ar)));
+    unsigned g = (unsigned)lround(255 * (ag + t * (bg - ag)));
+    unsigned bl = (unsigned)lround(255 * (ab + t * (bb - ab)));
+    return (r << 16) | (g << 8) | bl;
+}
+
+int fig3d_out_open(out_file *o, const char *path, int w, int h, char *err, size_t errlen)
+{
+    memset(o, 0, sizeof *o);
+    o->path = path;
+    o->fmt = plot_format_of(path);
+    if (o->fmt < 0) {
+        fig3d_set_err(err, errlen, "%s: unknown image format (use .png, .svg or .pdf)%s", path, "");
+        return -1;
+    }
+    if (atomic_check_writable(path) != 0) {
+        fig3d_set_err(err, errlen, "%s: cannot write here: %s", path, strerror(errno));
+        return -1;
+    }
+    atomic_tmpname(path, o->tmp, sizeof o->tmp);
+    if (o->fmt == PLOT_PNG)
+        o->sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+    else if (o->fmt == PLOT_SVG)
+        o->sf = cairo_svg_surface_create(o->tmp, w, h);
+    else
+        o->sf = cairo_pdf_surface_create(o->tmp, w, h);
+    o->cr = cairo_create(o->sf);
+    cairo_set_source_rgb(o->cr, 1, 1, 1);
+    cairo_paint(o->cr);
+    return 0;
+}
+
+int fig3d_out_close(out_file *o, int ok, char *err, size_t errlen)
+{
+    cairo_status_t st = cairo_status(o->cr);
+    cairo_destroy(o->cr);
+    if (ok && st == CAIRO_STATUS_SUCCESS) {
+        if (o->fmt == PLOT_PNG)
+            st = cairo_surface_write_to_png(o->sf, o->tmp);
+        else {
+            cairo_surface_finish(o->sf);
+            st = cairo_surface_status(o->sf);
+        }
+    }
+    cairo_surface_destroy(o->sf);
+    if (!ok || st != CAIRO_STATUS_SUCCESS) {
+        remove(o->tmp);
+        if (ok)
+            fig3d_set_err(err, errlen, "%s: %s", o->path, cairo_status_to_string(st));
+        return -1;
+    }
+    if (rename(o->tmp, o->path) != 0) {
+        int e = errno;
+        remove(o->tmp);
+        fig3d_set_err(err, errlen, "%s: cannot rename the finished file into place: %s", o->path,
+                      strerror(e));
+        return -1;
+    }
+    return 0;
+}
+
+void fig3d_world(const axes3d *a, const double d[3], double w[3])
+{
+    for (int k = 0; k < 3; k++)
+        w[k] = (d[k] - a->lo[k]) / (a->hi[k] - a->lo[k]) * a->E[k] - 0.5 * a->E[k];
+}
+
+/* Ranges with a small margin, and their ticks. */
+void fig3d_axes_range(axes3d *a, int k, double lo, double hi, double margin)
+{
+    if (!(hi > lo)) {
+        double c = isfinite(lo) ? lo : 0, d = fmax(fabs(c) * 0.1, 0.5);
+        lo = c - d;
+        hi = c + d;
+    } else {
+        double d = (hi - lo) * margin;
+        lo -= d;
+        hi += d;
+    }
+    a->lo[k] = lo;
+    a->hi[k] = hi;
+    a->nt[k] = plot_nice_ticks(lo, hi, 6, a->t[k], MAXT, &a->step[k]);
+}
+
+void fig3d_wbox(const axes3d *a, double lo[3], double hi[3])
+{
+    for (int k = 0; k < 3; k++) {
+        lo[k] = -0.5 * a->E[k];
+        hi[k] = 0.5 * a->E[k];
+    }
+}
+
+/* GL part: back panes with the grid, and the twelve edges. */
+void fig3d_axes_gl(gl3d_scene *sc, const axes3d *a)
+{
+    double e[3], lo[3], hi[3];
+    gl3d_eye(sc, e);
+    fig3d_wbox(a, lo, hi);
+    for (int k = 0; k < 3; k++) {
+        double v = e[k] > 0 ? lo[k] : hi[k];
+        int b = (k + 1) % 3, c = (k + 2) % 3;
+        double q[4][3];
+        for (int i = 0; i < 4; i++) {
+            q[i][k] = v;
+            q[i][b] = (i == 1 || i == 2) ? hi[b] : lo[b];
+            q[i][c] = (i >= 2) ? hi[c] : lo[c];
+        }
+        gl3d_color(sc, 0xF4F4F4, 1);
+        gl3d_quad(sc, (const double(*)[3])q);
+        double seg[2 * 2 * MAXT][3];
+        size_t n = 0;
+        for (int pass = 0; pass < 2; pass++) {
+            int ax = pass ? c : b, other = pass ? b : c;
+            for (int i = 0; i < a->nt[ax]; i++) {
+                double d[3] = {a->lo[0], a->lo[1], a->lo[2]}, w[3];
+                d[ax] = a->t[ax][i];
+                fig3d_world(a, d, w);
+                for (int end = 0; end < 2; end++) {
+                    seg[n][k] = v;
+                    seg[n][ax] = w[ax];
+                    seg[n][other] = end ? hi[other] : lo[other];
+                    n++;
+                }
+            }
+        }
+        gl3d_color(sc, 0xD0D0D0, 1);
+        gl3d_lines(sc, (const double(*)[3])seg, n, 1.0, 0);
+    }
+    double ed[24][3];
+    size_t n = 0;
+    for (int k = 0; k < 3; k++) {
+        int b = (k + 1) % 3, c = (k + 2) % 3;
+        for (int i = 0; i < 4; i++)
+            for (int end = 0; end < 2; end++) {
+                ed[n][k] = end ? hi[k] : lo[k];
+                ed[n][b] = (i & 1) ? hi[b] : lo[b];
+                ed[n][c] = (i & 2) ? hi[c] : lo[c];
+                n++;
+            }
+    }
+    gl3d_color(sc, 0x6E6E6E, 1);
+    gl3d_lines(sc, (const double(*)[3])ed, n, 1.1, 0);
+}
+
+/* The edge along axis k at the given values of the other two axes, in screen px. */
+static void edge_screen(const gl3d_scene *sc, const axes3d *a, int k, const double at[3],
+                        double s0[2], double s1[2])
+{
+    double lo[3], hi[3], p[3];
+    fig3d_wbox(a, lo, hi);
+    memcpy(p, at, sizeof p);
+    p[k] = lo[k];
+    gl3d_project(sc, p, &s0[0], &s0[1], NULL);
+    p[k] = hi[k];
+    gl3d_project(sc, p, &s1[0], &s1[1], NULL);
+}
+
+void fig3d_text_rot(cairo_t *cr, const char *s, double size, double x, double y, double angle)
+{
+    cairo_save(cr);
+    cairo_translate(cr, x, y);
+    cairo_rotate(cr, angle);
+    plot_text_draw(cr, s, size, 0, 0.36 * size, 0.5);
+    cairo_restore(cr);
+}
+
+/* Cairo part: ticks, tick labels and titles. fs: tick label size; ts: title size. */
+void fig3d_axes_labels(cairo_t *cr, const gl3d_scene *sc, const axes3d *a, double fs, double ts,
+                       double pw, double ph)
+{
+    double lo[3], hi[3], c3[3] = {0, 0, 0}, cs[2];
+    fig3d_wbox(a, lo, hi);
+    gl3d_project(sc, c3, &cs[0], &cs[1], NULL);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, fmax(1, fs / 16));
+    /* tick labels drawn so far: where two axes meet at a corner, a label that would overlap
+     * one already drawn is left out */
+    double boxes[64][4];
+    int nbox = 0;
+    for (int k = 0; k < 3; k++) {
+        int b = (k + 1) % 3, c = (k + 2) % 3;
+        double best[3] = {0, 0, 0}, bs0[2] = {0, 0}, bs1[2] = {0, 0}, score = -HUGE_VAL;
+        for (int i = 0; i < 4; i++) {
+            double at[3] = {0, 0, 0}, s0[2], s1[2];
+            at[b] = (i & 1) ? hi[b] : lo[b];
+            at[c] = (i & 2) ? hi[c] : lo[c];
+            if (k != 2 && at[2] != lo[2])
+                continue; /* floor axes on the floor */
+            edge_screen(sc, a, k, at, s0, s1);
+            double m = k == 2 ? -0.5 * (s0[0] + s1[0]) : 0.5 * (s0[1] + s1[1]);
+            if (m > score) {
+                score = m;
+                memcpy(best, at, sizeof best);
+                memcpy(bs0, s0, sizeof bs0);
+                memcpy(bs1, s1, sizeof bs1);
+            }
+        }
+        double d[2] = {bs1[0] - bs0[0], bs1[1] - bs0[1]}, len = hypot(d[0], d[1]);
+        if (len < 1e-9)
+            continue;
+        d[0] /= len;
+        d[1] /= len;
+        double o[2] = {-d[1], d[0]};
+        double mid[2] = {0.5 * (bs0[0] + bs1[0]) - cs[0], 0.5 * (bs0[1] + bs1[1]) - cs[1]};
+        if (o[0] * mid[0] + o[1] * mid[1] < 0) {
+            o[0] = -o[0];
+            o[1] = -o[1];
+        }
+        if (k == 2) {
+            o[0] = -1;
+            o[1] = 0;
+        }
+        double tick = 0.45 * fs, gap = 0.35 * fs, far = 0;
+        plot_text_font(cr, 0);
+        for (int i = 0; i < a->nt[k]; i++) {
+            double dd[3] = {a->lo[0], a->lo[1], a->lo[2]}, w[3], sx, sy;
+            dd[k] = a->t[k][i];
+            fig3d_world(a, dd, w);
+            w[b] = best[b];
+            w[c] = best[c];
+            gl3d_project(sc, w, &sx, &sy, NULL);
+            cairo_move_to(cr, sx, sy);
+            cairo_line_to(cr, sx + tick * o[0], sy + tick * o[1]);
+            cairo_stroke(cr);
+            char lab[64];
+            plot_tick_format(a->t[k][i], a->step[k], lab, sizeof lab);
+            double tw = plot_text_width(cr, lab, fs), th = 0.72 * fs;
+            double ext = fabs(o[0]) * tw / 2 + fabs(o[1]) * th / 2;
+            double r = tick + gap + ext;
+            double cx = sx + r * o[0], cy = sy + r * o[1], pad = 0.15 * fs;
+            double bx[4] = {cx - tw / 2 - pad, cy - th / 2 - pad, cx + tw / 2 + pad,
+                            cy + th / 2 + pad};
+            int clash = 0;
+            for (int j = 0; j < nbox && !clash; j++)
+                clash = bx[0] < boxes[j][2] && boxes[j][0] < bx[2] && bx[1] < boxes[j][3] &&
+                        boxes[j][1] < bx[3];
+            if (clash)
+                continue;
+            if (nbox < 64)
+                memcpy(boxes[nbox++], bx, sizeof bx);
+            plot_text_draw(cr, lab, fs, cx, cy + 0.36 * fs, 0.5);
+            far = fmax(far, r + ext);
+        }
+        double ang = k == 2 ? -M_PI / 2 : atan2(d[1], d[0]);
+        if (ang > M_PI / 2)
+            ang -= M_PI;
+        if (ang < -M_PI / 2 - 1e-9)
+            ang += M_PI;
+        double r = far + gap + 0.6 * ts;
+        double mx = 0.5 * (bs0[0] + bs1[0]), my = 0.5 * (bs0[1] + bs1[1]);
+        /* keep the title inside the panel */
+        double tx = mx + r * o[0], ty = my + r * o[1];
+        plot_text_font(cr, 0);
+        double half = a->label[k] ? 0.5 * plot_text_width(cr, a->label[k], ts) : 0;
+        double hx = fabs(cos(ang)) * half + fabs(sin(ang)) * 0.6 * ts;
+        double hy = fabs(sin(ang)) * half + fabs(cos(ang)) * 0.6 * ts;
+        tx = fmin(fmax(tx, hx + 2), pw - hx - 2);
+        ty = fmin(fmax(ty, hy + 2), ph - hy - 2);
+        if (a->label[k])
+            fig3d_text_rot(cr, a->label[k], ts, tx, ty, ang);
+    }
+}
+
+double fig3d_font_unit(int w, int h)
+{
+    return fmin(w / 1200.0, h / 900.0);
+}
+
+void fig3d_draw_caption(cairo_t *cr, const char *cap, int w, int h, double u)
+{
+    if (!cap || !*cap)
+        return;
+    double size = 17 * u;
+    plot_text_font(cr, 0);
+    double tw = plot_text_width(cr, cap, size);
+    if (tw > w * 0.96)
+        size *= w * 0.96 / tw;
+    cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
+    plot_text_draw(cr, cap, size, w / 2.0, h - 0.7 * size, 0.5);
+}
+
+void fig3d_draw_title(cairo_t *cr, const char *t, double x, double y, double maxw, double size)
+{
+    if (!t || !*t)
+        return;
+    plot_text_font(cr, 0);
+    double tw = plot_text_width(cr, t, size);
+    if (tw > maxw)
+        size *= maxw / tw;
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    plot_text_draw(cr, t, size, x, y, 0.5);
+}
+
+int fig3d_open_rendered(gl3d_scene *sc, const char *path, int W, int H, out_file *of, char *err,
+                        size_t errlen)
+{
+    char gerr[256];
+    cairo_surface_t *img = NULL;
+    if (gl3d_render(sc, &img, gerr, sizeof gerr) != GL3D_OK) {
+        fig3d_set_err(err, errlen, "%s: %s", path, gerr);
+        return -1;
+    }
+    if (fig3d_out_open(of, path, W, H, err, errlen)) {
+        cairo_surface_destroy(img);
+        return -1;
+    }
+    cairo_set_source_surface(of->cr, img, 0, 0);
+    cairo_paint(of->cr);
+    cairo_surface_destroy(img);
+    return 0;
+}

@@ -1,0 +1,73 @@
+/*
+ * Internals of the 3D figures shared by render/fig3d*.c (nothing else includes this): the
+ * axes box that maps data ranges onto a fixed world box, the output file (a Cairo surface by
+ * extension, written under a temporary name and renamed), and the text helpers.
+ *   fig3d.c          retained 3D figures: a copy of a spec, written later by fig3d_save
+ *   fig3d_axes.c     the axes box (GL panes and edges, Cairo ticks and titles), output, text
+ *   fig3d_phase.c    time-contained phase diagrams
+ *   fig3d_surface.c  colour maps and the shaded surface
+ *   fig3d_mech.c     the mechanism at one instant
+ */
+#ifndef CAPSULE_FIG3D_IMPL_H
+#define CAPSULE_FIG3D_IMPL_H
+
+#include <cairo.h>
+#include <stddef.h>
+
+#include "gl3d.h"
+
+#define MAXT 16
+
+typedef struct axes3d {
+    double lo[3], hi[3]; /* data */
+    double E[3];         /* world extents; the world box is [-E/2, E/2] */
+    double t[3][MAXT], step[3];
+    int nt[3];
+    const char *label[3];
+} axes3d;
+
+typedef struct out_file {
+    cairo_surface_t *sf;
+    cairo_t *cr;
+    int fmt;
+    char tmp[4200];
+    const char *path;
+} out_file;
+
+/* snprintf(err, len, fmt, a, b) when err is given. */
+void fig3d_set_err(char *err, size_t len, const char *fmt, const char *a, const char *b);
+/* The channels of 0xRRGGBB in 0..1, and the colour a + t (b - a). */
+void fig3d_rgb_of(unsigned c, double *r, double *g, double *b);
+unsigned fig3d_mix(unsigned a, unsigned b, double t);
+
+/* Open the output surface for path (format by extension), w x h, painted white; -1 + err. */
+int fig3d_out_open(out_file *o, const char *path, int w, int h, char *err, size_t errlen);
+/* Finish and rename into place when ok, else (or on a Cairo error) remove it; 0 or -1 + err. */
+int fig3d_out_close(out_file *o, int ok, char *err, size_t errlen);
+/* Render the scene and open the output with the 3D image painted on it; 0 or -1 + err. */
+int fig3d_open_rendered(gl3d_scene *sc, const char *path, int W, int H, out_file *of, char *err,
+                        size_t errlen);
+
+/* Data point d to world coordinates. */
+void fig3d_world(const axes3d *a, const double d[3], double w[3]);
+/* Axis k's range [lo, hi] widened by margin (a degenerate range opened up), and its ticks. */
+void fig3d_axes_range(axes3d *a, int k, double lo, double hi, double margin);
+/* The world box [-E/2, E/2]. */
+void fig3d_wbox(const axes3d *a, double lo[3], double hi[3]);
+/* GL part of the axes: the back panes with the grid, and the twelve edges. */
+void fig3d_axes_gl(gl3d_scene *sc, const axes3d *a);
+/* Cairo part: ticks, tick labels and titles over the rendered image (panel pw x ph px);
+ * fs: tick label size, ts: title size. */
+void fig3d_axes_labels(cairo_t *cr, const gl3d_scene *sc, const axes3d *a, double fs, double ts,
+                       double pw, double ph);
+
+/* Marked-up text centred at (x, y), turned by angle (radians). */
+void fig3d_text_rot(cairo_t *cr, const char *s, double size, double x, double y, double angle);
+/* The font scale of a w x h image (1 at 1200 x 900). */
+double fig3d_font_unit(int w, int h);
+/* The caption line at the bottom, shrunk to fit. */
+void fig3d_draw_caption(cairo_t *cr, const char *cap, int w, int h, double u);
+/* A title centred at x with its baseline at y, shrunk to maxw. */
+void fig3d_draw_title(cairo_t *cr, const char *t, double x, double y, double maxw, double size);
+
+#endif
