@@ -1,0 +1,138 @@
+/*
+ * The figure kinds of `capsule figure`: what a request holds, what a builder hands back, the
+ * kind descriptor (cmd_figure.c holds the one table of them), and the helpers the builders in
+ * app/fig_*.c share. A builder runs the core, fills plot or 3D figures and returns them with a
+ * status and, on failure, one sentence; it never prints, exits or writes a file: the command
+ * prints the sentence, picks the exit code and writes the images.
+ */
+#ifndef CAPSULE_FIG_H
+#define CAPSULE_FIG_H
+
+#include <stddef.h>
+
+#include "cli.h"
+#include "fig3d.h"
+#include "plot.h"
+
+#define FIG_MAX_VALUES 8
+#define FIG_MSG        600
+
+/* What a builder returns. */
+enum fig_status {
+    FIG_OK = 0,
+    FIG_EUSAGE, /* the request cannot be drawn (a value out of range, options that clash) */
+    FIG_EFAIL   /* a run stopped, or memory ran out */
+};
+
+/* What a kind needs beyond the run options (fig_kind.needs). */
+enum fig_need {
+    FIG_SWEEP = 1u << 0,        /* the sweep options of capsule sweep, complete */
+    FIG_VALUES = 1u << 1,       /* takes --param NAME --values a,b,c: a row or curve each */
+    FIG_NEEDS_VALUES = 1u << 2, /* ... and cannot do without them */
+    FIG_RHO_VALUES = 1u << 3,   /* takes --values without --param: values of rho */
+    FIG_GRID = 1u << 4,         /* --x NAME:FROM:TO:N and --y NAME:FROM:TO:N, 2+ values each */
+    FIG_3D = 1u << 5            /* rendered with OSMesa: at most GL3D_MAX_SIZE px a side */
+};
+
+/* What the command lends the builders: how to run a sweep and show a map's progress. */
+typedef struct fig_hooks {
+    int (*sweep)(const cli_run *r, sweep_result *out);
+    map_progress map_progress;
+    void *user;
+} fig_hooks;
+
+/* A request, checked by the command against the kind's needs before the builder sees it. */
+typedef struct fig_request {
+    cli_run r;        /* parameters, run and sweep options */
+    const char *kind; /* the kind's name, for messages */
+    int w, h;         /* image size, px (points for SVG and PDF) */
+    double values[FIG_MAX_VALUES];
+    int nvalues;
+    double az, el, tau; /* 3D view (degrees); mechanism: the instant */
+    int az_given, el_given, tau_given;
+    int frames;    /* mechanism: images over one period, 0: one image */
+    map_axis x, y; /* FIG_GRID */
+    const fig_hooks *hooks;
+} fig_request;
+
+/* One image: a 2D or a 3D figure. */
+typedef struct fig_image {
+    plot_figure *plot;
+    fig3d_figure *fig3d;
+} fig_image;
+
+/* What a builder hands back. */
+typedef struct fig_result {
+    fig_image *img; /* nimg images */
+    int nimg;
+    int numbered;       /* write them as FILE-0001.ext, FILE-0002.ext, ... */
+    sweep_result sweep; /* the sweep the figure shows (have_sweep), for --data */
+    int have_sweep;
+    char note[FIG_MSG]; /* said after the images are written (e.g. points that stopped) */
+    char msg[FIG_MSG];  /* why the builder failed */
+} fig_result;
+
+/* A builder: fills out; returns a fig_status with out->msg set when it is not FIG_OK. */
+typedef int (*fig_builder)(fig_request *q, fig_result *out);
+
+/* One figure kind. */
+typedef struct fig_kind {
+    const char *name;
+    fig_builder build;
+    unsigned needs;         /* enum fig_need bits */
+    int transient, periods; /* default run length (a preset or the command line wins) */
+    int w, h;               /* default size, px */
+    /* the default size when it depends on the number of --values (NULL: w x h) */
+    void (*size)(int nvalues, int *w, int *h);
+    const char *help;
+} fig_kind;
+
+/* The builders, by family: fig_time.c, fig_analytic.c, fig_sweep.c, fig_3d.c. */
+int fig_time(fig_request *q, fig_result *out);
+int fig_phase(fig_request *q, fig_result *out);
+int fig_displacement(fig_request *q, fig_result *out);
+int fig_stickslip(fig_request *q, fig_result *out);
+int fig_well(fig_request *q, fig_result *out);
+int fig_portrait(fig_request *q, fig_result *out);
+int fig_bifurcation(fig_request *q, fig_result *out);
+int fig_response(fig_request *q, fig_result *out);
+int fig_phase3d(fig_request *q, fig_result *out);
+int fig_surface(fig_request *q, fig_result *out);
+int fig_mechanism(fig_request *q, fig_result *out);
+
+/* Default sizes that grow with the number of --values (phase: a row each; phase3d: 2 a row). */
+void fig_phase_size(int nvalues, int *w, int *h);
+void fig_phase3d_size(int nvalues, int *w, int *h);
+
+/* Set out->msg from a format; returns status (for `return fig_fail(out, FIG_EUSAGE, ...)`). */
+int fig_fail(fig_result *out, int status, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+/* Hand an image to the result (which then owns it); FIG_EFAIL with a message when f is NULL
+ * or memory runs out (f is freed then). */
+int fig_add_plot(fig_result *out, plot_figure *f);
+int fig_add_3d(fig_result *out, fig3d_figure *f);
+/* Free the images and the sweep; the result can be reused. */
+void fig_result_free(fig_result *out);
+
+/* Run p with the run options rc (100 samples per period unless rc says), recording from tau = 0
+ * when record_transient; FIG_EFAIL with "figure KIND: the run stopped at ..." on failure (s and
+ * t are freed either way by the caller: summary_free, traj_free). */
+int fig_run(const fig_request *q, const capsule_params *p, const run_config *rc,
+            int record_transient, steady_summary *s, trajectory *t, fig_result *out);
+/* The parameters with --param set to value i; FIG_EUSAGE when it is out of range. */
+int fig_value_params(const fig_request *q, int i, capsule_params *p, fig_result *out);
+/* "ρ = 0.9": the swept parameter's symbol and value i. */
+void fig_value_label(const fig_request *q, int i, char *buf, size_t len);
+
+/* %.Ng with a true minus sign, and 0 for values below 1e-9 in size; returns buf. */
+const char *fig_num(char *buf, size_t len, double v, int digits);
+/* The axis title of parameter k, e.g. "ρ = k/(m g l)", else "symbol (unit)".
+ * (To be replaced by the parameter table's own label when core has one.) */
+void fig_param_axis(int k, char *buf, size_t len);
+/* The caption line: every parameter but skip and skip2 (those a figure varies; -1: none). */
+void fig_caption(const capsule_params *p, const run_config *rc, int skip, int skip2, char *buf,
+                 size_t len);
+/* fig_caption of the request (skip one parameter) as the figure's caption. */
+void fig_set_caption(const fig_request *q, plot_figure *f, int skip);
+
+#endif

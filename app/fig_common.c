@@ -1,0 +1,180 @@
+/*
+ * What the figure builders share (fig.h): results that own their images, runs and --values
+ * with their error sentences, numbers with a true minus sign, parameter axis titles and the
+ * caption line that names every parameter a figure does not vary.
+ */
+#include "fig.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "model.h"
+#include "status.h"
+
+int fig_fail(fig_result *out, int status, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(out->msg, sizeof out->msg, fmt, ap);
+    va_end(ap);
+    return status;
+}
+
+/* Append one image slot; NULL when out of memory. */
+static fig_image *add_image(fig_result *out)
+{
+    fig_image *ni = realloc(out->img, (size_t)(out->nimg + 1) * sizeof *ni);
+    if (!ni)
+        return NULL;
+    out->img = ni;
+    ni[out->nimg] = (fig_image){0};
+    return &ni[out->nimg++];
+}
+
+int fig_add_plot(fig_result *out, plot_figure *f)
+{
+    fig_image *im = f ? add_image(out) : NULL;
+    if (!im) {
+        plot_free(f);
+        return fig_fail(out, FIG_EFAIL, "figure: out of memory");
+    }
+    im->plot = f;
+    return FIG_OK;
+}
+
+int fig_add_3d(fig_result *out, fig3d_figure *f)
+{
+    fig_image *im = f ? add_image(out) : NULL;
+    if (!im) {
+        fig3d_free(f);
+        return fig_fail(out, FIG_EFAIL, "figure: out of memory");
+    }
+    im->fig3d = f;
+    return FIG_OK;
+}
+
+void fig_result_free(fig_result *out)
+{
+    for (int i = 0; i < out->nimg; i++) {
+        plot_free(out->img[i].plot);
+        fig3d_free(out->img[i].fig3d);
+    }
+    free(out->img);
+    out->img = NULL;
+    out->nimg = 0;
+    if (out->have_sweep)
+        sweep_result_free(&out->sweep);
+    out->have_sweep = 0;
+}
+
+int fig_run(const fig_request *q, const capsule_params *p, const run_config *rc0,
+            int record_transient, steady_summary *s, trajectory *t, fig_result *out)
+{
+    run_config rc = *rc0;
+    rc.record_transient = record_transient;
+    if (rc.samples <= 0)
+        rc.samples = 100;
+    traj_init(t);
+    int st = analysis_run(p, &rc, NULL, s, t);
+    if (st != CAP_OK)
+        return fig_fail(out, FIG_EFAIL, "figure %s: the run stopped at tau = %.6g: %s", q->kind,
+                        s->status_tau, cap_status_str(st));
+    return FIG_OK;
+}
+
+int fig_value_params(const fig_request *q, int i, capsule_params *p, fig_result *out)
+{
+    *p = q->r.p;
+    if (params_set(p, q->r.sw.param, q->values[i]) != CAP_OK)
+        return fig_fail(out, FIG_EUSAGE, "figure %s: %s = %g is out of range", q->kind,
+                        params_info((size_t)q->r.sw.param)->name, q->values[i]);
+    return FIG_OK;
+}
+
+void fig_value_label(const fig_request *q, int i, char *buf, size_t len)
+{
+    char v[64];
+    snprintf(buf, len, "%s = %s", params_info((size_t)q->r.sw.param)->symbol,
+             fig_num(v, sizeof v, q->values[i], 6));
+}
+
+const char *fig_num(char *buf, size_t len, double v, int digits)
+{
+    char t[64];
+    if (fabs(v) < 1e-9)
+        v = 0;
+    snprintf(t, sizeof t, "%.*g", digits, v);
+    if (t[0] == '-')
+        snprintf(buf, len, "\xe2\x88\x92%.60s", t + 1);
+    else
+        snprintf(buf, len, "%.63s", t);
+    return buf;
+}
+
+void fig_param_axis(int k, char *buf, size_t len)
+{
+    static const struct {
+        const char *name, *label;
+    } t[] = {{"rho", "ρ = k/(m g l)"},
+             {"nu", "ν = c/(m l^{2} ω_{n})"},
+             {"nu_p", "ν_{+} = c_{+}/(m l^{2} ω_{n})"},
+             {"nu_m", "ν_{−} = c_{−}/(m l^{2} ω_{n})"},
+             {"h", "h = A/(m g l)"},
+             {"omega", "ω = Ω/ω_{n}"},
+             {"lambda", "λ = M/m"},
+             {"mu", "μ"}};
+    const param_info *e = params_info((size_t)k);
+    for (size_t i = 0; i < sizeof t / sizeof t[0]; i++)
+        if (!strcmp(e->name, t[i].name)) {
+            snprintf(buf, len, "%s", t[i].label);
+            return;
+        }
+    if (strcmp(e->unit, "-"))
+        snprintf(buf, len, "%s (%s)", e->symbol, e->unit);
+    else
+        snprintf(buf, len, "%s", e->symbol);
+}
+
+void fig_caption(const capsule_params *p, const run_config *rc, int skip, int skip2, char *buf,
+                 size_t len)
+{
+    char nu[64], mu[64];
+    if (p->nu_p == p->nu_m)
+        snprintf(nu, sizeof nu, "ν = %g", p->nu_p);
+    else
+        snprintf(nu, sizeof nu, "ν_{+} = %g, ν_{−} = %g", p->nu_p, p->nu_m);
+    if (p->mu_p == p->mu_m)
+        snprintf(mu, sizeof mu, "μ = %g", p->mu_p);
+    else
+        snprintf(mu, sizeof mu, "μ_{+} = %g, μ_{−} = %g", p->mu_p, p->mu_m);
+    int ki = params_find("rho"), kn = params_find("nu"), kh = params_find("h"),
+        ko = params_find("omega");
+    char rho[32] = "", h[32] = "", om[32] = "";
+    if (skip != ki && skip2 != ki)
+        snprintf(rho, sizeof rho, "ρ = %g, ", p->rho);
+    if (skip == kn || skip == params_find("nu_p") || skip == params_find("nu_m") || skip2 == kn ||
+        skip2 == params_find("nu_p") || skip2 == params_find("nu_m"))
+        nu[0] = 0;
+    if (skip != kh && skip2 != kh)
+        snprintf(h, sizeof h, "h = %g, ", p->h);
+    if (skip != ko && skip2 != ko)
+        snprintf(om, sizeof om, "ω = %g, ", p->omega);
+    snprintf(
+        buf, len,
+        "λ = %.4g, %s%s%s%s%s%s; (θ, θ′, X, X′)(0) = (%.4g, %g, %g, %g); %s%s, tol %g; %d + %d "
+        "periods",
+        p->lambda, rho, nu[0] ? nu : "", nu[0] ? ", " : "", h, om, mu, p->theta0, p->dtheta0, p->X0,
+        p->dX0, rc->opt.method ? rc->opt.method->name : "dop853",
+        p->friction == FRICTION_SIGN ? " (Sign mode)" : "", rc->opt.tol, rc->transient,
+        rc->periods);
+}
+
+void fig_set_caption(const fig_request *q, plot_figure *f, int skip)
+{
+    char c[512];
+    fig_caption(&q->r.p, &q->r.rc, skip, -1, c, sizeof c);
+    plot_caption(f, c);
+}

@@ -1,0 +1,278 @@
+/*
+ * The time-series figure kinds, each from single runs of the full model (analysis_run):
+ * time histories of theta and X (the paper's Fig. 2a, c), phase portraits with the Poincare
+ * points (Fig. 2b, d; one row per value: Figs. 4, 9), the capsule's displacement for several
+ * values of a parameter (Figs. 6, 7, 11) and the stick-slip cycles with the Eq. 36 margin
+ * (Fig. 14). Curves and bands are drawn by the shared panel builders (fig_panel.h).
+ */
+#include "fig.h"
+#include "fig_panel.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+#include "analytic.h"
+#include "model.h"
+
+/* The run of p recorded from tau = 0, as a track; FIG_OK or FIG_EFAIL (everything freed). */
+static int run_track(const fig_request *q, const capsule_params *p, int record_transient,
+                     steady_summary *s, trajectory *t, fig_track *k, fig_result *out)
+{
+    int st = fig_run(q, p, &q->r.rc, record_transient, s, t, out);
+    if (!st && fig_track_of_traj(k, t, p))
+        st = fig_fail(out, FIG_EFAIL, "figure: out of memory");
+    if (st) {
+        summary_free(s);
+        traj_free(t);
+    }
+    return st;
+}
+
+int fig_time(fig_request *q, fig_result *out)
+{
+    steady_summary s;
+    trajectory t;
+    fig_track k;
+    int st = run_track(q, &q->r.p, 1, &s, &t, &k, out);
+    if (st)
+        return st;
+    plot_figure *f = plot_new(q->w, q->h, 2, 1);
+    if (f) {
+        /* the transient in a lighter dashed line, the recorded steady state in solid blue */
+        fig_time_style ts = {plot_style_line(PLOT_BLUE, 2.0),
+                             plot_style_line(PLOT_SKY, 1.8),
+                             "steady state",
+                             "transient",
+                             s.tau_start,
+                             0.55};
+        ts.transient.dash = PLOT_DASHED;
+        double tend = k.tau[k.n - 1];
+        for (int i = 0; i < 2; i++) {
+            plot_panel *pp = plot_get_panel(f, i);
+            fig_panel_time(pp, &k, i ? 2 : 0, &ts, i ? FIG_LABEL_X : FIG_LABEL_THETA);
+            plot_xlim(pp, 0, tend);
+            plot_legend(pp, i ? PLOT_LEGEND_TL : PLOT_LEGEND_NONE);
+        }
+        char title[160], n1[64], n2[64];
+        snprintf(title, sizeof title, "capsule: average progression %s l = %s cm per period",
+                 fig_num(n1, sizeof n1, s.avg_progression, 4),
+                 fig_num(n2, sizeof n2, analysis_cm_per_period(&q->r.p, s.avg_progression), 3));
+        plot_title(plot_get_panel(f, 1), title);
+        plot_title(plot_get_panel(f, 0), "driving pendulum");
+        fig_set_caption(q, f, -1);
+    }
+    fig_track_free(&k);
+    summary_free(&s);
+    traj_free(&t);
+    return fig_add_plot(out, f);
+}
+
+/* theta over the last recorded periods (at most 10) with the Poincare samples in them. */
+static void last_periods(plot_panel *b, const fig_request *q, const capsule_params *p,
+                         const fig_track *k, const steady_summary *s)
+{
+    double T = params_period(p);
+    int last = q->r.rc.periods < 10 ? q->r.rc.periods : 10;
+    double ta = s->tau_end - last * T;
+    size_t i0 = 0;
+    while (i0 < k->n && k->tau[i0] < ta - 1e-9)
+        i0++;
+    fig_track w = fig_track_slice(k, i0, k->n - i0);
+    fig_time_style ts = {
+        plot_style_line(PLOT_BLUE, 2.0), plot_style_line(PLOT_BLUE, 2.0), NULL, NULL, -INFINITY, 0};
+    fig_panel_time(b, &w, 0, &ts, FIG_LABEL_THETA);
+    double px[ANALYSIS_MAX_PERIOD * 10], py[ANALYSIS_MAX_PERIOD * 10];
+    size_t np = 0;
+    for (int i = 0; i < s->npoincare && np < sizeof px / sizeof px[0]; i++) {
+        double tk = s->tau_start + (i + 1) * T;
+        if (tk >= ta - 1e-9) {
+            px[np] = tk;
+            py[np++] = s->poincare[i][0];
+        }
+    }
+    plot_style ps = plot_style_points(PLOT_VERMILION, 11, 1.0);
+    plot_points(b, px, py, np, &ps, NULL);
+    plot_xlim(b, ta, s->tau_end);
+    char lab[64];
+    snprintf(lab, sizeof lab, "last %d periods, period-%d", last, s->period);
+    if (!s->period)
+        snprintf(lab, sizeof lab, "last %d periods, no period ≤ %d", last, ANALYSIS_MAX_PERIOD);
+    plot_title(b, lab);
+}
+
+void fig_phase_size(int nvalues, int *w, int *h)
+{
+    (void)w;
+    if (nvalues > 2)
+        *h = 450 * nvalues;
+}
+
+int fig_phase(fig_request *q, fig_result *out)
+{
+    int rows = q->nvalues ? q->nvalues : 1;
+    plot_figure *f = plot_new(q->w, q->h, rows, 2);
+    if (!f)
+        return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
+    /* transient in light grey, steady orbit in blue, Poincare points on top */
+    fig_phase_style ps = {plot_style_line(PLOT_BLUE, 2.2),
+                          plot_style_line(0xBBBBBB, 1.2),
+                          plot_style_points(PLOT_VERMILION, 13, 1.0),
+                          "steady state",
+                          "transient",
+                          "Poincaré points, τ = nT",
+                          0,
+                          1};
+    for (int v = 0; v < rows; v++) {
+        capsule_params p = q->r.p;
+        int st = q->nvalues ? fig_value_params(q, v, &p, out) : FIG_OK;
+        steady_summary s;
+        trajectory t;
+        fig_track k;
+        if (!st)
+            st = run_track(q, &p, 1, &s, &t, &k, out);
+        if (st) {
+            plot_free(f);
+            return st;
+        }
+        plot_panel *a = plot_get_panel(f, 2 * v), *b = plot_get_panel(f, 2 * v + 1);
+        ps.split = s.tau_start;
+        ps.show_transient = 1;
+        fig_panel_phase(a, &k, 0, 1, &ps, (const double(*)[4])s.poincare, (size_t)s.npoincare);
+        plot_labels(a, FIG_LABEL_THETA, FIG_LABEL_DTHETA);
+        if (!q->nvalues) {
+            ps.show_transient = 0;
+            fig_panel_phase(b, &k, 2, 3, &ps, (const double(*)[4])s.poincare, (size_t)s.npoincare);
+            plot_labels(b, FIG_LABEL_X, FIG_LABEL_DX);
+            plot_title(a, "driving pendulum");
+            plot_title(b, "capsule (steady state)");
+            plot_legend(b, PLOT_LEGEND_NONE);
+        } else {
+            char lab[64];
+            fig_value_label(q, v, lab, sizeof lab);
+            plot_title(a, lab);
+            plot_legend(a, v == 0 ? PLOT_LEGEND_AUTO : PLOT_LEGEND_NONE);
+            last_periods(b, q, &p, &k, &s);
+        }
+        fig_track_free(&k);
+        summary_free(&s);
+        traj_free(&t);
+    }
+    fig_set_caption(q, f, q->nvalues ? q->r.sw.param : -1);
+    return fig_add_plot(out, f);
+}
+
+int fig_displacement(fig_request *q, fig_result *out)
+{
+    plot_figure *f = plot_new(q->w, q->h, 1, 1);
+    if (!f)
+        return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
+    plot_panel *pp = plot_get_panel(f, 0);
+    double tmax = 0;
+    for (int v = 0; v < q->nvalues; v++) {
+        capsule_params p;
+        steady_summary s;
+        trajectory t;
+        fig_track k;
+        int st = fig_value_params(q, v, &p, out);
+        if (!st)
+            st = run_track(q, &p, 1, &s, &t, &k, out);
+        if (st) {
+            plot_free(f);
+            return st;
+        }
+        char lab[128], vl[64], n1[64];
+        fig_value_label(q, v, vl, sizeof vl);
+        snprintf(lab, sizeof lab, "%s: %s cm per period", vl,
+                 fig_num(n1, sizeof n1, analysis_cm_per_period(&p, s.avg_progression), 3));
+        plot_style ls = plot_style_series(v);
+        plot_line(pp, k.tau, k.y[2], k.n, &ls, lab);
+        tmax = fmax(tmax, k.tau[k.n - 1]);
+        fig_track_free(&k);
+        summary_free(&s);
+        traj_free(&t);
+    }
+    plot_labels(pp, FIG_LABEL_TAU, FIG_LABEL_X);
+    plot_xlim(pp, 0, tmax);
+    plot_legend(pp, PLOT_LEGEND_TL);
+    plot_title(pp, "capsule displacement");
+    fig_set_caption(q, f, q->r.sw.param);
+    return fig_add_plot(out, f);
+}
+
+/* One and ten cycles of X - X0 from the start of the recorded window, over the Eq. 36 margin,
+ * with the stick intervals behind both. */
+static void stickslip_panels(plot_figure *f, const fig_request *q, const fig_track *k,
+                             const steady_summary *s, const double *x, const double *y,
+                             const double *m)
+{
+    const capsule_params *p = &q->r.p;
+    double T = params_period(p), t0 = s->tau_start;
+    int ncyc[2] = {1, q->r.rc.periods < 10 ? q->r.rc.periods : 10};
+    double cm = analysis_cm_per_period(p, s->avg_progression);
+    double vel = analysis_velocity_cm_s(p, s->avg_progression);
+    for (int c = 0; c < 2; c++) {
+        size_t n = 0;
+        while (n < k->n && x[n] <= ncyc[c] * T + 1e-9)
+            n++;
+        plot_panel *up = plot_get_panel(f, c), *dn = plot_get_panel(f, 2 + c);
+        fig_panel_stick_bands(up, k, t0, t0, t0 + ncyc[c] * T, 0.55);
+        fig_panel_stick_bands(dn, k, t0, t0, t0 + ncyc[c] * T, 0.55);
+        plot_style ls = plot_style_line(PLOT_BLUE, 2.4);
+        plot_line(up, x, y, n, &ls, "X − X_{0}");
+        plot_style ms = plot_style_line(PLOT_GREEN, 2.2);
+        plot_line(dn, x, m, n, &ms, "Eq. 36 margin");
+        plot_style z = plot_style_line(PLOT_BLACK, 1.3);
+        z.dash = PLOT_DASHED;
+        plot_hline(dn, 0, &z, NULL);
+        plot_xlim(up, 0, ncyc[c] * T);
+        plot_xlim(dn, 0, ncyc[c] * T);
+        plot_labels(up, "τ − τ_{0}", "X − X_{0} (units of l)");
+        plot_labels(dn, "τ − τ_{0}", "Eq. 36 margin (units of m g)");
+        char tt[160], n1[64], n2[64];
+        if (c == 0)
+            snprintf(tt, sizeof tt, "first cycle: %s cm; %s cm per cycle over %d",
+                     fig_num(n1, sizeof n1, (n ? y[n - 1] : 0) * p->l * 100, 3),
+                     fig_num(n2, sizeof n2, cm, 3), ncyc[1]);
+        else
+            snprintf(tt, sizeof tt, "%d cycles: %s cm/s, stuck %.0f%% of the time", ncyc[c],
+                     fig_num(n1, sizeof n1, vel, 3), 100 * s->stick_fraction);
+        plot_title(up, tt);
+        plot_title(dn, c == 0 ? "≥ 0: Eq. 36 predicts no sliding" : "Eq. 36 margin");
+        plot_legend(up, PLOT_LEGEND_TL);
+        plot_legend(dn, c == 0 ? PLOT_LEGEND_BR : PLOT_LEGEND_NONE);
+    }
+}
+
+int fig_stickslip(fig_request *q, fig_result *out)
+{
+    const capsule_params *p = &q->r.p;
+    steady_summary s;
+    trajectory t;
+    fig_track k;
+    int st = run_track(q, p, 0, &s, &t, &k, out);
+    if (st)
+        return st;
+    plot_figure *f = plot_new(q->w, q->h, 2, 2);
+    size_t n = t.n;
+    double *x = malloc((n ? n : 1) * sizeof *x), *y = malloc((n ? n : 1) * sizeof *y),
+           *m = malloc((n ? n : 1) * sizeof *m);
+    if (f && x && y && m) {
+        for (size_t i = 0; i < n; i++) {
+            x[i] = t.s[i].tau - s.tau_start;
+            y[i] = t.s[i].y[2] - s.X_start;
+            m[i] = analytic_eq36_margin(p, t.s[i].y, t.s[i].thdd);
+        }
+        stickslip_panels(f, q, &k, &s, x, y, m);
+        fig_set_caption(q, f, -1);
+    } else {
+        plot_free(f);
+        f = NULL;
+    }
+    free(x);
+    free(y);
+    free(m);
+    fig_track_free(&k);
+    summary_free(&s);
+    traj_free(&t);
+    return fig_add_plot(out, f);
+}
