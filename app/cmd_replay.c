@@ -8,6 +8,7 @@
  */
 #include "cli.h"
 #include "commands.h"
+#include "fig_panel.h"
 #include "fileio.h"
 #include "model.h"
 #include "plot.h"
@@ -104,7 +105,7 @@ static int on_step(void *user, const sim *s, double t0, double t1)
 
 /* --figure: theta and X against tau, or the portrait (theta, theta'); a line per change. */
 static int draw(const char *kind, const char *path, const preset *ps, size_t applied,
-                const trajectory *t)
+                const trajectory *t, const capsule_params *p)
 {
     if (t->n < 2) {
         cli_error("--figure: nothing to draw");
@@ -112,33 +113,31 @@ static int draw(const char *kind, const char *path, const preset *ps, size_t app
     }
     int time = strcmp(kind, "time") == 0;
     plot_figure *f = plot_new(1000, time ? 700 : 600, time ? 2 : 1, 1);
-    double *a = malloc(t->n * sizeof *a), *b = malloc(t->n * sizeof *b),
-           *c = malloc(t->n * sizeof *c);
-    int st = -1;
-    if (!f || !a || !b || !c)
-        goto done;
-    for (size_t i = 0; i < t->n; i++) {
-        a[i] = t->s[i].tau;
-        b[i] = t->s[i].y[0];
-        c[i] = time ? t->s[i].y[2] : t->s[i].y[1];
+    fig_track k;
+    if (fig_track_of_traj(&k, t, p)) {
+        plot_free(f);
+        return -1;
     }
+    int st = -1;
+    if (!f)
+        goto done;
     plot_style line = plot_style_series(0), mark = plot_style_line(0x888888, 1.0);
     line.marker = PLOT_MARK_NONE; /* one curve: no second cue needed */
     plot_panel *p0 = plot_get_panel(f, 0);
     if (time) {
         plot_panel *p1 = plot_get_panel(f, 1);
-        plot_labels(p0, "τ = ω_{n} t", "θ (rad)");
-        plot_labels(p1, "τ = ω_{n} t", "X = x/l");
-        plot_line(p0, a, b, t->n, &line, NULL);
-        plot_line(p1, a, c, t->n, &line, NULL);
-        for (size_t k = 0; k < applied; k++)
-            if (ps->timeline[k].tau >= a[0] && ps->timeline[k].tau <= a[t->n - 1]) {
-                plot_vline(p0, ps->timeline[k].tau, &mark, NULL);
-                plot_vline(p1, ps->timeline[k].tau, &mark, NULL);
+        fig_time_style ts = {line, line, NULL, NULL, -INFINITY, 0};
+        fig_panel_time(p0, &k, 0, &ts, FIG_LABEL_THETA);
+        fig_panel_time(p1, &k, 2, &ts, FIG_LABEL_X);
+        for (size_t i = 0; i < applied; i++)
+            if (ps->timeline[i].tau >= k.tau[0] && ps->timeline[i].tau <= k.tau[k.n - 1]) {
+                plot_vline(p0, ps->timeline[i].tau, &mark, NULL);
+                plot_vline(p1, ps->timeline[i].tau, &mark, NULL);
             }
     } else {
-        plot_labels(p0, "θ (rad)", "θ′ (rad per unit τ)");
-        plot_line(p0, b, c, t->n, &line, NULL);
+        fig_phase_style phs = {line, line, line, NULL, NULL, NULL, -INFINITY, 0};
+        fig_panel_phase(p0, &k, 0, 1, &phs, NULL, 0);
+        plot_labels(p0, FIG_LABEL_THETA, FIG_LABEL_DTHETA);
     }
     char cap[300], err[300];
     snprintf(cap, sizeof cap, "capsule replay %s: %zu timeline changes applied%s", ps->name,
@@ -150,9 +149,7 @@ static int draw(const char *kind, const char *path, const preset *ps, size_t app
         st = 0;
 done:
     plot_free(f);
-    free(a);
-    free(b);
-    free(c);
+    fig_track_free(&k);
     return st;
 }
 
@@ -457,7 +454,7 @@ int cmd_replay(int argc, char **argv)
     }
     if (csv && cli_write_trajectory_csv(csv, p, &t))
         rc = EXIT_FAIL;
-    if (figure && draw(figure, figout, ps, next, &t))
+    if (figure && draw(figure, figout, ps, next, &t, p))
         rc = EXIT_FAIL;
     if (st) {
         cli_error("replay stopped at tau = %.10g: %s", sim_status_tau(s), cap_status_str(st));
