@@ -43,6 +43,9 @@ APP_OBJ    := $(APP_SRC:%.c=$(BUILD)/%.o)
 APP_LIB_OBJ := $(filter-out $(BUILD)/app/main.o,$(APP_OBJ))
 TEST_BIN   := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 LIBS_ALL    = $(APP_LIBS) $(RENDER_LIBS) -lpthread -lm
+# The sanitizer build only: LeakSanitizer's default suppressions (tests/lsan_hook.c) linked
+# into every binary, for runs that do not see LSAN_OPTIONS (the e2e test's env -i).
+SAN_OBJ    := $(if $(SAN),$(BUILD)/tests/lsan_hook.o)
 
 .PHONY: all run test unit golden e2e bench asan install clean deps
 all: $(BUILD)/.deps $(BUILD)/capsule
@@ -78,10 +81,10 @@ $(BUILD)/libapp.a: $(APP_LIB_OBJ)
 	@rm -f $@
 	ar rcs $@ $^
 
-$(BUILD)/capsule: $(BUILD)/app/main.o $(BUILD)/libapp.a $(BUILD)/librender.a $(BUILD)/libcore.a
+$(BUILD)/capsule: $(BUILD)/app/main.o $(SAN_OBJ) $(BUILD)/libapp.a $(BUILD)/librender.a $(BUILD)/libcore.a
 	$(CC) $(LDFLAGS) -o $@ $^ $(LIBS_ALL)
 
-$(BUILD)/tests/%: $(BUILD)/tests/%.o $(BUILD)/libapp.a $(BUILD)/librender.a $(BUILD)/libcore.a
+$(BUILD)/tests/%: $(BUILD)/tests/%.o $(SAN_OBJ) $(BUILD)/libapp.a $(BUILD)/librender.a $(BUILD)/libcore.a
 	$(CC) $(LDFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(LIBS_ALL)
 
 run: all

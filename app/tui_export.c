@@ -1,52 +1,57 @@
 /*
- * The explorer's `e` key: the current view as a PNG through the shared plot layer
- * (render/plot.h, the same code as `capsule figure`): (a) the phase plot of the last periods
+ * The explorer's `e` key: the current view as a PNG through the shared plot layer and the
+ * panel builders of `capsule figure` (fig_panel.h): (a) the phase plot of the last periods
  * with the Poincare points in vermilion, or the live sweep's bifurcation diagram; (b) X(tau)
  * or theta(tau), as on screen, over the time plot's periods with the stuck intervals as amber
  * bands; a caption with the parameters and the status line.
  */
+#include "fig_panel.h"
 #include "plot.h"
 #include "tui.h"
 
 #include <cairo.h>
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
-static int fill_phase(plot_panel *a, const tui_view *v)
+#include "model.h"
+
+/* The trail as a track: stuck bands come from its samples' phases. */
+static int track_of_view(fig_track *k, const tui_view *v)
+{
+    if (fig_track_init(k, v->ntrail, v->p->friction == FRICTION_EXACT))
+        return PLOT_ENOMEM;
+    for (size_t i = 0; i < v->ntrail; i++) {
+        k->tau[i] = v->trail[i].tau;
+        for (int j = 0; j < 4; j++)
+            k->y[j][i] = v->trail[i].y[j];
+        k->phase[i] = v->trail[i].phase;
+    }
+    return PLOT_OK;
+}
+
+/* (a) the last 4 periods of the trail in the plane on screen, with the Poincare points. */
+static int fill_phase(plot_panel *a, const tui_view *v, const fig_track *k)
 {
     size_t n4 = (size_t)((double)v->ntrail * 4.0 / (v->periods > 4 ? v->periods : 4));
     if (n4 < 2)
         n4 = v->ntrail;
-    const tui_sample *ph = v->trail + (v->ntrail - n4);
-    int ix = v->plot == 0 ? 0 : 2, iy = v->plot == 0 ? 1 : 3;
-    double *x = malloc(n4 * sizeof *x), *y = malloc(n4 * sizeof *y);
-    double *px = malloc((v->npc ? v->npc : 1) * sizeof *px);
-    double *py = malloc((v->npc ? v->npc : 1) * sizeof *py);
-    int st = PLOT_ENOMEM;
-    if (x && y && px && py) {
-        for (size_t k = 0; k < n4; k++) {
-            x[k] = ph[k].y[ix];
-            y[k] = ph[k].y[iy];
-        }
-        for (size_t k = 0; k < v->npc; k++) {
-            px[k] = v->pc[k][ix];
-            py[k] = v->pc[k][iy];
-        }
-        plot_style ls = plot_style_line(PLOT_BLUE, 2);
-        plot_style ps = plot_style_points(PLOT_VERMILION, 12, 1);
-        st = plot_line(a, x, y, n4, &ls, "trajectory, last 4 periods");
-        if (!st && v->npc)
-            st = plot_points(a, px, py, v->npc, &ps, "Poincaré points τ = nT");
-        if (v->plot == 0)
-            plot_labels(a, "θ (rad)", "θ′ (rad per unit τ)");
-        else
-            plot_labels(a, "X = x/l", "X′ (l per unit τ)");
-    }
-    free(x);
-    free(y);
-    free(px);
-    free(py);
+    fig_track last = fig_track_slice(k, v->ntrail - n4, n4);
+    fig_phase_style ps = {plot_style_line(PLOT_BLUE, 2),
+                          plot_style_line(PLOT_BLUE, 2),
+                          plot_style_points(PLOT_VERMILION, 12, 1),
+                          "trajectory, last 4 periods",
+                          NULL,
+                          "Poincaré points τ = nT",
+                          -INFINITY,
+                          0};
+    int st =
+        fig_panel_phase(a, &last, v->plot == 0 ? 0 : 2, v->plot == 0 ? 1 : 3, &ps, v->pc, v->npc);
+    if (v->plot == 0)
+        plot_labels(a, FIG_LABEL_THETA, FIG_LABEL_DTHETA);
+    else
+        plot_labels(a, FIG_LABEL_X, "X′ (l per unit τ)");
     return st;
 }
 
@@ -67,42 +72,14 @@ static int fill_progress(plot_panel *b, const tui_view *v)
 }
 
 /* (b) X(tau) or theta(tau) over the trail, the stuck intervals as amber bands. */
-static int fill_time(plot_panel *b, const tui_view *v)
+static int fill_time(plot_panel *b, const tui_view *v, const fig_track *k)
 {
     if (v->ntrail < 2)
         return PLOT_OK;
-    double *t = malloc(v->ntrail * sizeof *t);
-    double *X = malloc(v->ntrail * sizeof *X);
-    int st = PLOT_ENOMEM;
-    if (t && X) {
-        st = PLOT_OK;
-        for (size_t k = 0; k < v->ntrail; k++) {
-            t[k] = v->trail[k].tau;
-            X[k] = v->trail[k].y[v->timeplot ? 0 : 2];
-        }
-        /* Stuck intervals as bands, merged over consecutive stuck samples. */
-        int labelled = 0;
-        for (size_t k = 0; k + 1 < v->ntrail && !st;) {
-            if (v->trail[k].phase != 0 || v->p->friction != FRICTION_EXACT) {
-                k++;
-                continue;
-            }
-            size_t e = k;
-            while (e + 1 < v->ntrail && v->trail[e + 1].phase == 0)
-                e++;
-            st = plot_band(b, t[k], t[e < v->ntrail - 1 ? e + 1 : e], PLOT_AMBER, 0.8,
-                           labelled ? NULL : "stuck");
-            labelled = 1;
-            k = e + 1;
-        }
-        plot_style ls = plot_style_line(PLOT_BLACK, 2);
-        if (!st)
-            st = plot_line(b, t, X, v->ntrail, &ls, NULL);
-        plot_labels(b, "τ = ω_{n} t", v->timeplot ? "θ (rad)" : "X = x/l");
-    }
-    free(t);
-    free(X);
-    return st;
+    fig_time_style ts = {
+        plot_style_line(PLOT_BLACK, 2), plot_style_line(PLOT_BLACK, 2), NULL, NULL, -INFINITY, 0.8};
+    return fig_panel_time(b, k, v->timeplot ? 0 : 2, &ts,
+                          v->timeplot ? FIG_LABEL_THETA : FIG_LABEL_X);
 }
 
 int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen)
@@ -112,7 +89,9 @@ int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen
         return -1;
     }
     plot_figure *f = plot_new(1200, 900, 2, 1);
-    if (!f) {
+    fig_track k;
+    if (!f || track_of_view(&k, v)) {
+        plot_free(f);
         snprintf(err, errlen, "out of memory");
         return -1;
     }
@@ -126,17 +105,18 @@ int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen
         plot_labels(a, xl, "θ at τ = nT (rad)");
         plot_title(a, "bifurcation diagram");
     } else {
-        st = fill_phase(a, v);
+        st = fill_phase(a, v, &k);
     }
     if (!st && v->nsweep > 0 && v->nsweep_avg > 0)
         st = fill_progress(b, v);
     else if (!st)
-        st = fill_time(b, v);
+        st = fill_time(b, v, &k);
     char cap[768];
     snprintf(cap, sizeof cap, "%s: ρ = %g, ν = %g, h = %g, ω = %g, λ = %g, μ = %g; %s; τ = %.2f",
              v->preset, v->p->rho, v->p->nu_p, v->p->h, v->p->omega, v->p->lambda, v->p->mu_p,
              v->method, v->tau);
     plot_caption(f, cap);
+    fig_track_free(&k);
     if (st) {
         snprintf(err, errlen, "could not build the figure (plot status %d)", st);
         plot_free(f);
@@ -150,14 +130,4 @@ int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen
 void tui_export_cleanup(void)
 {
     cairo_debug_reset_static_data();
-}
-
-/*
- * LeakSanitizer (make asan) calls this hook if it exists: fontconfig keeps its configuration
- * for the life of the process once Cairo has looked up a font, which LSan reports as a leak.
- */
-const char *__lsan_default_suppressions(void);
-const char *__lsan_default_suppressions(void)
-{
-    return "leak:libfontconfig.so\n";
 }
