@@ -66,20 +66,11 @@ fig_track fig_track_slice(const fig_track *k, size_t from, size_t n)
     return s;
 }
 
-/* One band [a, b] clipped to [ta, tb], shifted by -t0. */
-static int band(plot_panel *pp, double a, double b, double t0, double ta, double tb, double alpha)
-{
-    a = fmax(a, ta);
-    b = fmin(b, tb);
-    return b > a ? plot_band(pp, a - t0, b - t0, PLOT_AMBER, alpha, "stuck") : PLOT_OK;
-}
-
-int fig_panel_stick_bands(plot_panel *pp, const fig_track *k, double t0, double ta, double tb,
-                          double alpha)
+int fig_track_stuck(const fig_track *k, fig_interval_fn fn, void *user)
 {
     if (!k->exact || k->n == 0)
-        return PLOT_OK;
-    int st = PLOT_OK;
+        return 0;
+    int st = 0;
     if (!k->has_events) {
         /* runs of stuck samples, each up to the next sample */
         for (size_t i = 0; i + 1 < k->n && !st;) {
@@ -90,7 +81,7 @@ int fig_panel_stick_bands(plot_panel *pp, const fig_track *k, double t0, double 
             size_t e = i;
             while (e + 1 < k->n && k->phase[e + 1] == PHASE_STICK)
                 e++;
-            st = band(pp, k->tau[i], k->tau[e < k->n - 1 ? e + 1 : e], t0, ta, tb, alpha);
+            st = fn(user, k->tau[i], k->tau[e < k->n - 1 ? e + 1 : e]);
             i = e + 1;
         }
         return st;
@@ -104,7 +95,7 @@ int fig_panel_stick_bands(plot_panel *pp, const fig_track *k, double t0, double 
         if (tau > end)
             tau = end;
         if (cur == PHASE_STICK)
-            st = band(pp, start, tau, t0, ta, tb, alpha);
+            st = fn(user, start, tau);
         if (i < k->nev)
             cur = k->ev_phase[i];
         start = tau;
@@ -112,6 +103,27 @@ int fig_panel_stick_bands(plot_panel *pp, const fig_track *k, double t0, double 
             break;
     }
     return st;
+}
+
+typedef struct band_args {
+    plot_panel *pp;
+    double t0, ta, tb, alpha;
+} band_args;
+
+/* One band [a, b] clipped to [ta, tb], shifted by -t0. */
+static int band(void *user, double a, double b)
+{
+    const band_args *g = user;
+    a = fmax(a, g->ta);
+    b = fmin(b, g->tb);
+    return b > a ? plot_band(g->pp, a - g->t0, b - g->t0, PLOT_AMBER, g->alpha, "stuck") : PLOT_OK;
+}
+
+int fig_panel_stick_bands(plot_panel *pp, const fig_track *k, double t0, double ta, double tb,
+                          double alpha)
+{
+    band_args g = {pp, t0, ta, tb, alpha};
+    return fig_track_stuck(k, band, &g);
 }
 
 /* Index of the first sample at or after tau = split. */

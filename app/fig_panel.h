@@ -43,10 +43,18 @@ void fig_track_free(fig_track *k);
 /* Samples from..from+n-1 of k (a view: shares k's columns, never freed by itself). */
 fig_track fig_track_slice(const fig_track *k, size_t from, size_t n);
 
+/* Called with each stuck interval [a, b] in turn; non-zero stops the walk and is returned. */
+typedef int (*fig_interval_fn)(void *user, double a, double b);
+/*
+ * The stuck intervals of the track, in order: between switching instants when the track has
+ * them (exact), else from each run of stuck samples to the sample after it; none outside exact
+ * friction. Returns 0 or what fn returned.
+ */
+int fig_track_stuck(const fig_track *k, fig_interval_fn fn, void *user);
+
 /*
  * The stuck intervals as amber bands of opacity alpha behind the curves, clipped to [ta, tb]
- * and shifted by -t0 (times relative to t0): from the switching instants when the track has
- * them, else from consecutive stuck samples. Nothing outside exact friction. A plot_status.
+ * and shifted by -t0 (times relative to t0), one legend entry "stuck". A plot_status.
  */
 int fig_panel_stick_bands(plot_panel *pp, const fig_track *k, double t0, double ta, double tb,
                           double alpha);

@@ -1,6 +1,7 @@
 /* Tests of capsule figure, run in-process: every kind writes a PNG of the requested size that
  * is neither blank nor uniform, SVG and PDF have valid headers, the bifurcation figure's data
- * equal capsule sweep's CSV for the same options, and bad requests exit 2 leaving no file. */
+ * equal capsule sweep's CSV for the same options, and bad requests exit 2 leaving no file.
+ * The panel builders' stuck intervals agree with the core's stuck time, found two ways. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -8,14 +9,22 @@
 #include <cmocka.h>
 
 #include <cairo.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "commands.h"
+#include "fig_panel.h"
+#include "model.h"
 
 static char dir[256];
+
+static int fig_close(double a, double b, double tol)
+{
+    return fabs(a - b) <= tol * (1 + fabs(b));
+}
 
 static int run(const char *args[])
 {
@@ -201,6 +210,69 @@ static void test_bad_requests(void **state)
     assert_int_not_equal(system(cmd), 0);
 }
 
+typedef struct stuck_sum {
+    double total, lo, hi;
+    int n;
+} stuck_sum;
+
+static int add_stuck(void *user, double a, double b)
+{
+    stuck_sum *u = user;
+    assert_true(b > a);
+    assert_true(a >= u->hi); /* in order, not overlapping */
+    u->total += b - a;
+    u->lo = u->n ? u->lo : a;
+    u->hi = b;
+    u->n++;
+    return 0;
+}
+
+/* The stuck intervals a figure shades: from the switching instants they add up to the stuck
+ * time the core's step observer measured; from the samples alone (the explorer's trail) they
+ * are the same intervals to within a sample spacing each. */
+static void test_stuck_intervals(void **state)
+{
+    (void)state;
+    capsule_params p;
+    params_default(&p);
+    const char *set[][2] = {{"m", "0.05"}, {"rho", "1.2"}, {"h", "0.15"}, {"omega", "1"}};
+    char err[256];
+    for (size_t i = 0; i < 4; i++)
+        assert_int_equal(params_set_text(&p, set[i][0], set[i][1], err, sizeof err), 0);
+    run_config rc;
+    run_config_default(&rc);
+    rc.transient = 5;
+    rc.periods = 4;
+    rc.samples = 400;
+    steady_summary s;
+    trajectory t;
+    traj_init(&t);
+    assert_int_equal(analysis_run(&p, &rc, NULL, &s, &t), 0);
+    assert_true(s.stick_fraction > 0.05 && s.stick_fraction < 0.95);
+    fig_track k;
+    assert_int_equal(fig_track_of_traj(&k, &t, &p), 0);
+    assert_true(fig_close(k.tau[0], s.tau_start, 1e-9) &&
+                fig_close(k.tau[k.n - 1], s.tau_end, 1e-9));
+    stuck_sum ev = {0, 0, -INFINITY, 0}, sm = {0, 0, -INFINITY, 0};
+    assert_int_equal(fig_track_stuck(&k, add_stuck, &ev), 0);
+    double span = s.tau_end - s.tau_start;
+    assert_true(ev.n >= 4);
+    assert_true(fabs(ev.total / span - s.stick_fraction) < 1e-9);
+    k.has_events = 0;
+    assert_int_equal(fig_track_stuck(&k, add_stuck, &sm), 0);
+    double dt = params_period(&p) / rc.samples;
+    assert_int_equal(sm.n, ev.n);
+    assert_true(fabs(sm.total - ev.total) <= 2 * dt * ev.n);
+    /* not exact friction: nothing is shaded */
+    k.exact = 0;
+    stuck_sum none = {0, 0, -INFINITY, 0};
+    assert_int_equal(fig_track_stuck(&k, add_stuck, &none), 0);
+    assert_int_equal(none.n, 0);
+    fig_track_free(&k);
+    summary_free(&s);
+    traj_free(&t);
+}
+
 int main(void)
 {
     snprintf(dir, sizeof dir, "/tmp/test_figure.XXXXXX");
@@ -211,6 +283,7 @@ int main(void)
         cmocka_unit_test(test_vector),
         cmocka_unit_test(test_bifurcation_data),
         cmocka_unit_test(test_bad_requests),
+        cmocka_unit_test(test_stuck_intervals),
     };
     int rc = cmocka_run_group_tests(tests, NULL, NULL);
     char cmd[600];

@@ -2,7 +2,8 @@
  * drawn where gl3d_project says and in its colour, over white corners; sizes beyond the limit
  * fail cleanly; each 3D kind writes a PNG of the requested size with its colours where they
  * belong (trajectory blue near the centre, white corners, the colour bar's ends); bad requests
- * exit 2 and leave no file. */
+ * exit 2 and leave no file. A kept 3D figure, written after the data it was made from are
+ * overwritten, is the same file as the figure drawn directly. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -204,6 +205,89 @@ static void test_mechanism(void **state)
     assert_int_equal(access(p, F_OK), -1);
 }
 
+static char *slurp(const char *path, long *n)
+{
+    FILE *f = fopen(path, "rb");
+    assert_non_null(f);
+    fseek(f, 0, SEEK_END);
+    *n = ftell(f);
+    rewind(f);
+    char *b = malloc((size_t)*n + 1);
+    assert_non_null(b);
+    assert_int_equal(fread(b, 1, (size_t)*n, f), (size_t)*n);
+    fclose(f);
+    return b;
+}
+
+static void same_file(const char *a, const char *b)
+{
+    long na, nb;
+    char *x = slurp(a, &na), *y = slurp(b, &nb);
+    assert_true(na > 1000);
+    assert_int_equal(na, nb);
+    assert_memory_equal(x, y, (size_t)na);
+    free(x);
+    free(y);
+}
+
+static void test_kept(void **state)
+{
+    (void)state;
+    char direct[512], kept[512], err[256];
+    enum { N = 300 };
+    static double pts[N][3], z[12];
+    for (int i = 0; i < N; i++) {
+        pts[i][0] = 0.1 * i;
+        pts[i][1] = sin(0.1 * i);
+        pts[i][2] = cos(0.1 * i);
+    }
+    char title[64] = "a helix", xl[16] = "x", cap[64] = "caption";
+    fig3d_curve c = {(const double(*)[3])pts, N, 40, 0x0072B2};
+    fig3d_panel pn = {&c, 1, title};
+    fig3d_phase_spec ps = {&pn, 1, xl, "y", "z", -40, 22, cap, 400, 300};
+    out(direct, sizeof direct, "direct.png");
+    out(kept, sizeof kept, "kept.png");
+    assert_int_equal(fig3d_phase(&ps, direct, err, sizeof err), 0);
+    fig3d_figure *f = fig3d_phase_new(&ps);
+    assert_non_null(f);
+    memset(pts, 0, sizeof pts); /* the copy must not see this */
+    title[0] = xl[0] = cap[0] = 'Q';
+    c.n = 3;
+    assert_int_equal(fig3d_save(f, kept, err, sizeof err), 0);
+    fig3d_free(f);
+    same_file(direct, kept);
+
+    for (int i = 0; i < 12; i++)
+        z[i] = i == 5 ? NAN : 0.1 * i - 0.3;
+    fig3d_surface_spec ss = {z, 4, 3, 0, 1, 0, 2, xl, "y", "z", title, cap, -40, 22, 400, 300};
+    strcpy(title, "a surface");
+    strcpy(xl, "x");
+    assert_int_equal(fig3d_surface(&ss, direct, err, sizeof err), 0);
+    f = fig3d_surface_new(&ss);
+    assert_non_null(f);
+    memset(z, 0, sizeof z);
+    title[0] = xl[0] = 'Q';
+    assert_int_equal(fig3d_save(f, kept, err, sizeof err), 0);
+    fig3d_free(f);
+    same_file(direct, kept);
+
+    strcpy(title, "the mechanism");
+    fig3d_mech_spec ms = {0.3, 1.2, 1, 1.2, title, cap, -25, 14, 400, 300};
+    assert_int_equal(fig3d_mechanism(&ms, direct, err, sizeof err), 0);
+    f = fig3d_mechanism_new(&ms);
+    assert_non_null(f);
+    title[0] = 'Q';
+    assert_int_equal(fig3d_save(f, kept, err, sizeof err), 0);
+    fig3d_free(f);
+    same_file(direct, kept);
+    /* a kept figure fails like the direct one: no file left behind */
+    out(kept, sizeof kept, "no/such/dir.png");
+    f = fig3d_mechanism_new(&ms);
+    assert_int_not_equal(fig3d_save(f, kept, err, sizeof err), 0);
+    assert_non_null(strstr(err, "no/such/dir.png"));
+    fig3d_free(f);
+}
+
 static void test_bad_requests(void **state)
 {
     (void)state;
@@ -236,9 +320,9 @@ int main(void)
     if (!mkdtemp(dir))
         return 1;
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_sphere),       cmocka_unit_test(test_phase3d),
-        cmocka_unit_test(test_surface),      cmocka_unit_test(test_mechanism),
-        cmocka_unit_test(test_bad_requests),
+        cmocka_unit_test(test_sphere),  cmocka_unit_test(test_phase3d),
+        cmocka_unit_test(test_surface), cmocka_unit_test(test_mechanism),
+        cmocka_unit_test(test_kept),    cmocka_unit_test(test_bad_requests),
     };
     int rc = cmocka_run_group_tests(tests, NULL, NULL);
     char cmd[300];
