@@ -10,6 +10,7 @@
 #include "fileio.h"
 
 #include <errno.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -119,18 +120,6 @@ static const entry entries[] = {
      "images over the last period for a video."},
 };
 
-static void help(FILE *f)
-{
-    fputs("usage: capsule report [-o DIR] [--preset NAME|FILE] [--set NAME=VALUE ...]\n"
-          "Write the figures that reproduce the paper's Figs. 2-14 into DIR\n"
-          "(default: report), with report.md listing each figure, its parameters, the command\n"
-          "that makes it alone and how it differs from the paper's figure.\n"
-          "  --preset NAME|FILE   make every figure from this preset instead of the paper's\n"
-          "                       parameter sets (the values a figure varies stay as listed)\n"
-          "  --set NAME=VALUE     applied on top, to every figure (repeatable)\n",
-          f);
-}
-
 /* The figure's arguments with the user's preset in place of the paper's and the --set list
  * appended: what the report runs and what its index shows. */
 static void command_of(const char *args, const char *preset, const char *sets, char *buf,
@@ -156,65 +145,102 @@ static int split(char *buf, char **argv, int max)
     return n;
 }
 
+typedef struct report_args {
+    const char *dir, *preset;
+    char sets[1024]; /* " --set NAME=VALUE" for each --set, passed on to every figure */
+} report_args;
+
+/* --preset: checked now, so that a bad preset is one error, not one per figure. */
+static int on_preset(void *target, const char *opt, const char *const *v, char *err, size_t len)
+{
+    report_args *a = target;
+    preset ps;
+    char msg[600];
+    preset_init(&ps);
+    int e = preset_load(v[0], &ps, msg, sizeof msg);
+    preset_free(&ps);
+    if (e != 0) {
+        snprintf(err, len, "%s %s: %s", opt, v[0], msg);
+        return -1;
+    }
+    if (strchr(v[0], ' ')) {
+        snprintf(err, len, "%s '%s': a name or path with a space cannot be passed on", opt, v[0]);
+        return -1;
+    }
+    a->preset = v[0];
+    return 0;
+}
+
+/* --set NAME=VALUE: checked now, collected to pass on. */
+static int on_set(void *target, const char *opt, const char *const *v, char *err, size_t len)
+{
+    report_args *a = target;
+    capsule_params q;
+    params_default(&q);
+    char msg[256], name[64];
+    const char *eq = strchr(v[0], '=');
+    size_t nl = eq ? (size_t)(eq - v[0]) : 0;
+    if (!eq || nl == 0 || nl >= sizeof name || strchr(v[0], ' ')) {
+        snprintf(err, len, "%s: '%s' is not of the form name=value", opt, v[0]);
+        return -1;
+    }
+    memcpy(name, v[0], nl);
+    name[nl] = '\0';
+    if (params_set_text(&q, name, eq + 1, msg, sizeof msg) != 0) {
+        snprintf(err, len, "%s: %s", opt, msg);
+        return -1;
+    }
+    if (strlen(a->sets) + strlen(v[0]) + 8 >= sizeof a->sets) {
+        snprintf(err, len, "%s: too many assignments", opt);
+        return -1;
+    }
+    strcat(a->sets, " --set ");
+    strcat(a->sets, v[0]);
+    return 0;
+}
+
+static const opt_spec report_specs[] = {
+    {.name = "output",
+     .shortname = 'o',
+     .type = OPT_STRING,
+     .arg = "DIR",
+     .offset = offsetof(report_args, dir),
+     .help = "the directory (default: report)"},
+    {.name = "preset",
+     .type = OPT_CALL,
+     .fn = on_preset,
+     .nvalues = 1,
+     .arg = "NAME|FILE",
+     .help = "make every figure from this preset instead of the paper's\nparameter sets (the "
+             "values a figure varies stay as listed)"},
+    {.name = "set",
+     .type = OPT_CALL,
+     .fn = on_set,
+     .nvalues = 1,
+     .arg = "NAME=VALUE",
+     .help = "applied on top, to every figure (repeatable)"},
+    {0}};
+
+static const opt_group report_groups[] = {{NULL, report_specs, 0, NULL}, {0}};
+
+const cmd_entry cmd_report_entry = {
+    .name = "report",
+    .summary = "the paper's figures and an index, in one directory",
+    .usage = "report [-o DIR] [--preset NAME|FILE] [--set NAME=VALUE ...]",
+    .about = "Write the figures that reproduce the paper's Figs. 2-14 into DIR\n"
+             "(default: report), with report.md listing each figure, its parameters, the command\n"
+             "that makes it alone and how it differs from the paper's figure.",
+    .groups = report_groups,
+    .exec = cmd_report,
+};
+
 int cmd_report(int argc, char **argv)
 {
-    const char *dir = "report", *user_preset = NULL;
-    char sets[1024] = "";
-    for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-            help(stdout);
-            return EXIT_OK;
-        } else if (!strcmp(argv[i], "-o") || !strcmp(argv[i], "--output")) {
-            if (!(dir = cli_value(argc, argv, &i)))
-                return EXIT_USAGE;
-        } else if (!strcmp(argv[i], "--preset")) {
-            if (!(user_preset = cli_value(argc, argv, &i)))
-                return EXIT_USAGE;
-            /* check it now: a bad preset is one error, not one per figure */
-            preset ps;
-            char err[600];
-            preset_init(&ps);
-            int e = preset_load(user_preset, &ps, err, sizeof err);
-            preset_free(&ps);
-            if (e != 0) {
-                cli_error("--preset %s: %s", user_preset, err);
-                return EXIT_USAGE;
-            }
-            if (strchr(user_preset, ' ')) {
-                cli_error("--preset '%s': a name or path with a space cannot be passed on",
-                          user_preset);
-                return EXIT_USAGE;
-            }
-        } else if (!strcmp(argv[i], "--set")) {
-            const char *v = cli_value(argc, argv, &i);
-            if (!v)
-                return EXIT_USAGE;
-            capsule_params q;
-            params_default(&q);
-            char err[256], name[64];
-            const char *eq = strchr(v, '=');
-            size_t nl = eq ? (size_t)(eq - v) : 0;
-            if (!eq || nl == 0 || nl >= sizeof name || strchr(v, ' ')) {
-                cli_error("--set: '%s' is not of the form name=value", v);
-                return EXIT_USAGE;
-            }
-            memcpy(name, v, nl);
-            name[nl] = '\0';
-            if (params_set_text(&q, name, eq + 1, err, sizeof err) != 0) {
-                cli_error("--set: %s", err);
-                return EXIT_USAGE;
-            }
-            if (strlen(sets) + strlen(v) + 8 >= sizeof sets) {
-                cli_error("--set: too many assignments");
-                return EXIT_USAGE;
-            }
-            strcat(sets, " --set ");
-            strcat(sets, v);
-        } else {
-            cli_error("report: unknown option '%s' (try capsule report --help)", argv[i]);
-            return EXIT_USAGE;
-        }
-    }
+    report_args a = {.dir = "report"};
+    int rc = opt_parse(&cmd_report_entry, argc, argv, &a, NULL);
+    if (rc != OPT_GO)
+        return rc;
+    const char *dir = a.dir, *user_preset = a.preset, *sets = a.sets;
     if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
         cli_error("report: cannot create %s: %s", dir, strerror(errno));
         return EXIT_USAGE;

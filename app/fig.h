@@ -12,6 +12,7 @@
 
 #include "cli.h"
 #include "fig3d.h"
+#include "opt.h"
 #include "plot.h"
 
 #define FIG_MAX_VALUES 8
@@ -48,8 +49,8 @@ typedef struct fig_request {
     int w, h;         /* image size, px (points for SVG and PDF) */
     double values[FIG_MAX_VALUES];
     int nvalues;
-    double az, el, tau; /* 3D view (degrees); mechanism: the instant */
-    int az_given, el_given, tau_given;
+    double az, el; /* 3D view: azimuth and elevation, degrees */
+    double tau;    /* mechanism: the instant, NaN: the end of the run */
     int frames;    /* mechanism: images over one period, 0: one image */
     map_axis x, y; /* FIG_GRID */
     const fig_hooks *hooks;
@@ -84,6 +85,9 @@ typedef struct fig_kind {
     int w, h;               /* default size, px */
     /* the default size when it depends on the number of --values (NULL: w x h) */
     void (*size)(int nvalues, int *w, int *h);
+    double az, el; /* default view of a 3D kind, degrees */
+    /* the kind's own options (an opt.h table into the command's arguments), or NULL */
+    const opt_spec *options;
     const char *help;
 } fig_kind;
 

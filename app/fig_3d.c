@@ -168,22 +168,19 @@ static int mech_frame(const fig_request *q, const trajectory *t, double tau, dou
     char cap0[512];
     fig_caption(&q->r.p, &q->r.rc, -1, -1, cap0, sizeof cap0);
     snprintf(cap, sizeof cap, "%.400s; body green: slipping, amber: stuck", cap0);
-    fig3d_mech_spec sp = {y[0],  y[2], exact && ph == PHASE_STICK, view_X,
-                          title, cap,  q->az_given ? q->az : -25,  q->el_given ? q->el : 14,
-                          q->w,  q->h};
+    fig3d_mech_spec sp = {y[0], y[2], exact && ph == PHASE_STICK, view_X, title, cap, q->az, q->el,
+                          q->w, q->h};
     return fig_add_3d(out, fig3d_mechanism_new(&sp));
 }
 
 int fig_mechanism(fig_request *q, fig_result *out)
 {
     double T = params_period(&q->r.p);
-    if (q->tau_given && q->frames)
+    int at_tau = !isnan(q->tau);
+    if (at_tau && q->frames)
         return fig_fail(out, FIG_EUSAGE, "figure mechanism: give --tau or --frames, not both");
     run_config rc = q->r.rc;
-    if (q->tau_given) {
-        if (q->tau < 0 || q->tau > 1e6)
-            return fig_fail(out, FIG_EUSAGE, "figure mechanism: --tau %g is outside 0..1e6",
-                            q->tau);
+    if (at_tau) {
         rc.transient = 0;
         rc.periods = (int)ceil(q->tau / T + 1e-9);
         if (rc.periods < 1)
@@ -200,7 +197,7 @@ int fig_mechanism(fig_request *q, fig_result *out)
     if (!st) {
         double t_end = t.s[t.n - 1].tau;
         if (!q->frames) {
-            double tau = q->tau_given ? q->tau : t_end;
+            double tau = at_tau ? q->tau : t_end;
             double y[4];
             int ph;
             state_at(&t, tau, y, &ph);

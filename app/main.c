@@ -11,18 +11,12 @@
 #include <unistd.h>
 
 /* Commands not yet on an option table: their own code parses and prints --help. */
-static const cmd_entry figure_entry = {
-    .name = "figure", .summary = "one figure (PNG, SVG or PDF) of an analysis", .exec = cmd_figure};
-static const cmd_entry report_entry = {.name = "report",
-                                       .summary =
-                                           "the paper's figures and an index, in one directory",
-                                       .exec = cmd_report};
 static const cmd_entry tui_entry = {
     .name = "tui", .summary = "the live explorer (the default on a terminal)", .exec = cmd_tui};
 
 static const cmd_entry *const commands[] = {
-    &cmd_run_entry, &cmd_sweep_entry, &cmd_presets_entry, &cmd_replay_entry, &cmd_info_entry,
-    &figure_entry,  &report_entry,    &cmd_map_entry,     &cmd_bench_entry,  &tui_entry,
+    &cmd_run_entry,    &cmd_sweep_entry,  &cmd_presets_entry, &cmd_replay_entry, &cmd_info_entry,
+    &cmd_figure_entry, &cmd_report_entry, &cmd_map_entry,     &cmd_bench_entry,  &tui_entry,
 };
 
 static const cmd_entry *find(const char *name)

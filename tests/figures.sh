@@ -1,6 +1,7 @@
 #!/bin/sh
-# capsule figure through the binary: a figure is written, bad requests exit 2 with one line
-# on stderr and leave no file (not even a temporary).
+# capsule figure through the binary: a figure is written, the same with --name=value; bad
+# requests (an option of another kind among them) exit 2 with one line on stderr and leave no
+# file (not even a temporary); each kind's --help names its own options.
 set -u
 C=${CAPSULE:-build/capsule}
 d=$(mktemp -d)
@@ -10,8 +11,16 @@ fail() { echo "FAIL: $*"; exit 1; }
 "$C" figure well --size 400x300 -o "$d/w.png" || fail "figure well"
 [ "$(od -An -c -j1 -N3 "$d/w.png" | tr -d ' ')" = "PNG" ] || fail "w.png is not a PNG"
 
+"$C" figure well --size=400x300 --values=1.5,0.5 --output="$d/w2.png" || fail "figure well with ="
+"$C" figure well --size 400x300 --values 1.5,0.5 -o "$d/w3.png" || fail "figure well --values"
+cmp -s "$d/w2.png" "$d/w3.png" || fail "the two spellings drew different images"
+cmp -s "$d/w.png" "$d/w2.png" && fail "--values made no difference"
+"$C" figure mechanism --help | grep -q -- "--frames N" || fail "mechanism --help lacks --frames"
+"$C" figure well --help | grep -q -- "--frames" && fail "well --help lists --frames"
+
 for args in "nosuch -o $d/a.png" "well -o $d/a.gif" "well -o $d/no/dir/a.png" "well" \
-    "bifurcation -o $d/a.png" "well --size 3 -o $d/a.png"; do
+    "bifurcation -o $d/a.png" "well --size 3 -o $d/a.png" "well --frames 2 -o $d/a.png" \
+    "time --azimuth 10 -o $d/a.png" "mechanism --tau=-1 -o $d/a.png"; do
     # shellcheck disable=SC2086
     "$C" figure $args 2>"$d/err" && fail "figure $args succeeded"
     rc=$?
