@@ -1,8 +1,9 @@
 /*
  * capsule figure KIND: the command. One table describes every kind (what it needs, its
  * default run length, size and view, its own options, its builder in app/fig_*.c, its help
- * line). The options are opt.h tables: those of every kind, the kind's own, the view of the
- * 3D kinds, the sweep and run options; one parse reads them for the kind named first. The
+ * line). The options are opt.h tables: those of every kind, --values for the kinds that take
+ * them, the kind's own, the view of the 3D kinds, the sweep and run options; one parse reads
+ * them for the kind named first. The
  * command then checks the output name (format, writable directory) and the kind's needs
  * before any work, runs the builder, and does all the talking and writing: the builder's
  * sentence on stderr and its exit code, --data as capsule sweep --csv writes it, and the
@@ -92,6 +93,10 @@ static const opt_spec figure_specs[] = {
      .arg = "WxH",
      .help = "size in pixels (points for SVG/PDF); default 1200x900\n(portrait 1500x600; phase "
              "with --values: 900 high per 2 rows)"},
+    {0}};
+
+/* Of the kinds that draw a row or curve per value. */
+static const opt_spec values_specs[] = {
     {.name = "values",
      .type = OPT_CALL,
      .fn = on_values,
@@ -217,7 +222,8 @@ static void kinds_help(FILE *f)
 }
 
 static const opt_group figure_groups[] = {
-    {NULL, figure_specs, 0, kinds_help},
+    {NULL, figure_specs, 0, NULL},
+    {NULL, values_specs, 0, kinds_help},
     {"Sweep options", cli_sweep_specs, ARG(q.r), NULL},
     {"Run options", cli_run_specs, ARG(q.r), cli_run_help_extra},
     {0}};
@@ -362,20 +368,22 @@ static int make(const fig_kind *k, fig_args *a)
     return rc;
 }
 
-/* The command entry of one kind: the common options, its own, the view of a 3D kind, the sweep
- * and run options (groups has room for 6). */
+/* The command entry of one kind: the common options, --values if it takes them, its own, the
+ * view of a 3D kind, the sweep and run options (groups has room for 7). */
 static cmd_entry kind_entry(const fig_kind *k, opt_group *groups, char *name, size_t nlen,
                             char *usage, size_t len)
 {
     cmd_entry e = cmd_figure_entry;
     int n = 0;
     groups[n++] = (opt_group){NULL, figure_specs, 0, NULL};
+    if (k->needs & (FIG_VALUES | FIG_RHO_VALUES))
+        groups[n++] = (opt_group){NULL, values_specs, 0, NULL};
     if (k->options)
         groups[n++] = (opt_group){"Options of this kind", k->options, 0, NULL};
     if (k->needs & FIG_3D)
         groups[n++] = (opt_group){"View", view_specs, 0, NULL};
-    groups[n++] = figure_groups[1];
     groups[n++] = figure_groups[2];
+    groups[n++] = figure_groups[3];
     groups[n] = (opt_group){0};
     snprintf(usage, len,
              "figure %s [run options] [sweep options] [--size WxH] [options of this kind]\n"
@@ -412,7 +420,7 @@ int cmd_figure(int argc, char **argv)
     a.q.r.rc.transient = k->transient;
     a.q.r.rc.periods = k->periods;
     a.q.az = a.q.el = a.q.tau = NAN;
-    opt_group groups[6];
+    opt_group groups[7];
     char name[64], usage[256];
     cmd_entry e = kind_entry(k, groups, name, sizeof name, usage, sizeof usage);
     /* argv[1] (the kind) stands where opt_parse expects the command's name */
