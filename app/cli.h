@@ -54,18 +54,6 @@ void cli_run_help_extra(FILE *f);
 void cli_run_init(cli_run *r);
 void cli_run_free(cli_run *r);
 
-/*
- * If argv[*i] is a run option, consume it (and its value, advancing *i) and return 1; return 0
- * if it is not one; print a one-line error and return -1 if it is malformed.
- * Run options: --preset NAME|FILE, --set name=value, --transient N, --periods N,
- * --method NAME, --tol X, --dt X, --locate dense|bisect, --samples N.
- */
-int cli_run_option(int argc, char **argv, int *i, cli_run *r);
-/*
- * Sweep options: --param NAME, --from A, --to B, --steps N, --ic fresh|follow,
- * --direction up|down|both, --threads N. Same return convention.
- */
-int cli_sweep_option(int argc, char **argv, int *i, cli_run *r);
 /* After parsing: check the sweep options are complete (--param, --from, --to, --steps). */
 int cli_sweep_check(cli_run *r);
 
@@ -74,16 +62,6 @@ int cli_sweep_check(cli_run *r);
  * check the result. Prints an error and returns -1 on failure.
  */
 int cli_run_finish(cli_run *r);
-
-/* Help text for the run options and the sweep options. */
-void cli_run_help(FILE *f);
-void cli_sweep_help(FILE *f);
-
-/* Parse numbers; on error print "capsule: OPT: 'TEXT' is not ..." and return -1. */
-int cli_double(const char *opt, const char *text, double *v);
-int cli_int(const char *opt, const char *text, long lo, long hi, int *v);
-/* The value after option argv[*i], or NULL with an error printed. */
-const char *cli_value(int argc, char **argv, int *i);
 
 /* Print "capsule: " + message + newline on stderr. */
 void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));

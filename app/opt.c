@@ -95,6 +95,52 @@ static void num_text(double v, char *buf, size_t len)
     snprintf(buf, len, "%g", v);
 }
 
+int opt_int(const char *opt, const char *v, long lo, long hi, int *out)
+{
+    char *end = NULL;
+    errno = 0;
+    long x = strtol(v, &end, 10);
+    if (end == v || *end != '\0' || errno) {
+        error("%s: '%s' is not a whole number", opt, v);
+        return -1;
+    }
+    if (x < lo || x > hi) {
+        error("%s: %ld is out of range (must be %ld to %ld)", opt, x, lo, hi);
+        return -1;
+    }
+    *out = (int)x;
+    return 0;
+}
+
+int opt_double(const char *opt, const char *v, double lo, int lo_open, double hi, double *out)
+{
+    char *end = NULL;
+    double x = strtod(v, &end);
+    if (end == v || *end != '\0') {
+        error("%s: '%s' is not a number", opt, v);
+        return -1;
+    }
+    if (!isfinite(x)) {
+        error("%s: '%s' is not a finite number", opt, v);
+        return -1;
+    }
+    int below = lo_open ? !(x > lo) : !(x >= lo);
+    if (below || !(x <= hi)) {
+        char l[32], h[32];
+        num_text(lo, l, sizeof l);
+        num_text(hi, h, sizeof h);
+        if (isinf(hi))
+            error("%s: %s is out of range (must be %s %s)", opt, v, lo_open ? ">" : ">=", l);
+        else if (lo_open)
+            error("%s: %s is out of range (must be > %s and <= %s)", opt, v, l, h);
+        else
+            error("%s: %s is out of range (must be in [%s, %s])", opt, v, l, h);
+        return -1;
+    }
+    *out = x;
+    return 0;
+}
+
 /* Store one value of spec s into target; 0 or -1 with the error printed. */
 static int store(const opt_spec *s, const char *opt, void *target, const char *const *vals)
 {
@@ -107,49 +153,10 @@ static int store(const opt_spec *s, const char *opt, void *target, const char *c
     case OPT_STRING:
         *(const char **)dst = v;
         return 0;
-    case OPT_INT: {
-        char *end = NULL;
-        errno = 0;
-        long x = strtol(v, &end, 10);
-        if (end == v || *end != '\0' || errno) {
-            error("%s: '%s' is not a whole number", opt, v);
-            return -1;
-        }
-        if (x < (long)s->lo || x > (long)s->hi) {
-            error("%s: %ld is out of range (must be %ld to %ld)", opt, x, (long)s->lo, (long)s->hi);
-            return -1;
-        }
-        *(int *)dst = (int)x;
-        return 0;
-    }
-    case OPT_DOUBLE: {
-        char *end = NULL;
-        double x = strtod(v, &end);
-        if (end == v || *end != '\0') {
-            error("%s: '%s' is not a number", opt, v);
-            return -1;
-        }
-        if (!isfinite(x)) {
-            error("%s: '%s' is not a finite number", opt, v);
-            return -1;
-        }
-        int below = s->lo_open ? !(x > s->lo) : !(x >= s->lo);
-        if (below || !(x <= s->hi)) {
-            char lo[32], hi[32];
-            num_text(s->lo, lo, sizeof lo);
-            num_text(s->hi, hi, sizeof hi);
-            if (isinf(s->hi))
-                error("%s: %s is out of range (must be %s %s)", opt, v,
-                      s->lo_open ? ">" : ">=", lo);
-            else if (s->lo_open)
-                error("%s: %s is out of range (must be > %s and <= %s)", opt, v, lo, hi);
-            else
-                error("%s: %s is out of range (must be in [%s, %s])", opt, v, lo, hi);
-            return -1;
-        }
-        *(double *)dst = x;
-        return 0;
-    }
+    case OPT_INT:
+        return opt_int(opt, v, (long)s->lo, (long)s->hi, (int *)dst);
+    case OPT_DOUBLE:
+        return opt_double(opt, v, s->lo, s->lo_open, s->hi, (double *)dst);
     case OPT_CHOICE: {
         int k = choice_index(s->choices, v);
         if (k < 0) {

@@ -75,6 +75,11 @@ enum { OPT_GO = -1 };
 int opt_parse(const cmd_entry *c, int argc, char **argv, void *args, unsigned *given);
 /* The help text of a command: usage, about, every group's options, the tail. */
 void opt_help(FILE *f, const cmd_entry *c);
+/* The number parsers of the options, for values an option handler takes apart (NAME:FROM:TO:N):
+ * 0, or -1 with "capsule: OPT: 'TEXT' is not a number" (or out of range) printed. A double
+ * must be finite and in [lo, hi] (lo excluded when lo_open; -HUGE_VAL and HUGE_VAL for none). */
+int opt_int(const char *opt, const char *text, long lo, long hi, int *v);
+int opt_double(const char *opt, const char *text, double lo, int lo_open, double hi, double *v);
 /* Only the option groups of that text. */
 void opt_help_groups(FILE *f, const cmd_entry *c);
 /* "--name ARG" as --help shows it, into buf. */
