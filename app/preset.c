@@ -841,8 +841,14 @@ int preset_search_dirs(char dirs[][4096], int max)
             *s = '\0';
             s = strrchr(exe, '/');
             if (s) {
+                /* PREFIX/bin/capsule: ../presets (the source tree, for build/capsule), else
+                 * the installed ../share/capsule/presets, wherever PREFIX or DESTDIR put it */
+                struct stat st;
                 *s = '\0';
-                if (snprintf(dirs[n], sizeof dirs[0], "%s/presets", exe) < (int)sizeof dirs[0])
+                int w = snprintf(dirs[n], sizeof dirs[0], "%s/presets", exe);
+                if (w < (int)sizeof dirs[0] && (stat(dirs[n], &st) != 0 || !S_ISDIR(st.st_mode)))
+                    w = snprintf(dirs[n], sizeof dirs[0], "%s/share/capsule/presets", exe);
+                if (w < (int)sizeof dirs[0])
                     n++;
             }
         }

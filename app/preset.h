@@ -80,7 +80,8 @@ int preset_write(FILE *f, const preset *ps);
 int preset_timeline_add(preset *ps, double tau, int param, double value);
 
 /* The directories searched for NAME.ini, in order: $CAPSULE_PRESET_DIR, ../presets beside
- * the binary, the installed PRESET_DIR, the user's directory. Returns how many (<= max). */
+ * the binary (else ../share/capsule/presets, where make install puts them), the configured
+ * PRESET_DIR, the user's directory. Returns how many (<= max). */
 int preset_search_dirs(char dirs[][4096], int max);
 /* Find NAME.ini in those directories: 0 and the path, or PRESET_ENOTFOUND. */
 int preset_find(const char *name, char *path, size_t len);
