@@ -1,9 +1,11 @@
 # capsule: one plain Makefile. Flags per back end come from pkg-config.
-# Targets: all run test bench asan install clean deps
+# Targets: all run test bench asan install uninstall clean deps
 CC      ?= cc
 BUILD   ?= build
 PREFIX  ?= /usr/local
 DESTDIR ?=
+MANDIR  ?= $(PREFIX)/share/man
+BASHCOMPDIR ?= $(PREFIX)/share/bash-completion/completions
 OPT     ?= -O2 -g
 WERROR  ?= -Werror
 CFLAGS  ?= $(OPT)
@@ -24,7 +26,7 @@ CMOCKA_LIBS   = $(shell pkg-config --libs cmocka 2>/dev/null)
 # Before anything is parsed further: the dependency check (scripts/deps.sh installs what is
 # missing with apt-get as root, else prints the command). The 3D figures need OSMesa: without
 # it, stop here with the package to install.
-ifeq ($(filter clean deps,$(MAKECMDGOALS)),)
+ifeq ($(filter clean deps uninstall,$(MAKECMDGOALS)),)
 ifneq ($(shell scripts/deps.sh 1>&2 && echo yes),yes)
 $(error build dependencies are missing (see the deps: line above; as root, make deps installs them))
 endif
@@ -50,8 +52,8 @@ APP_LIB_OBJ := $(filter-out $(BUILD)/app/main.o,$(APP_OBJ))
 TEST_BIN   := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 LIBS_ALL    = $(APP_LIBS) $(RENDER_LIBS) -lpthread -lm
 
-.PHONY: all run test unit golden e2e bench asan install clean deps
-all: $(BUILD)/.deps $(BUILD)/capsule
+.PHONY: all run test unit golden e2e bench asan install uninstall clean deps FORCE
+all: $(BUILD)/.deps $(BUILD)/capsule $(BUILD)/capsule.1
 
 $(BUILD)/.deps: scripts/deps.sh
 	@mkdir -p $(BUILD)
@@ -69,7 +71,16 @@ $(BUILD)/render/%.o: render/%.c | $(BUILD)/.deps
 $(BUILD)/app/%.o: app/%.c | $(BUILD)/.deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(APP_INC) $(APP_CFLAGS) $(RENDER_CFLAGS) -MMD -MP -c $< -o $@
-$(BUILD)/app/preset.o: CFLAGS += -DPRESET_DIR='"$(PREFIX)/share/capsule/presets"'
+$(BUILD)/app/preset.o $(BUILD)/app/manpage.o: CFLAGS += -DPRESET_DIR='"$(PREFIX)/share/capsule/presets"'
+
+# The version (scripts/version.sh: git describe, else VERSION) goes into build/version.h, which
+# is rewritten only when it changes, so that a new version rebuilds app/version.o alone.
+$(BUILD)/version.h: FORCE
+	@mkdir -p $(BUILD)
+	@scripts/version.sh >$@.tmp && if cmp -s $@.tmp $@; then rm -f $@.tmp; else mv $@.tmp $@; fi
+$(BUILD)/app/version.o: $(BUILD)/version.h
+$(BUILD)/app/version.o: CFLAGS += -I$(BUILD)
+FORCE:
 $(BUILD)/tests/%.o: tests/%.c | $(BUILD)/.deps
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(APP_INC) $(CMOCKA_CFLAGS) $(APP_CFLAGS) $(RENDER_CFLAGS) -MMD -MP -c $< -o $@
@@ -86,6 +97,10 @@ $(BUILD)/libapp.a: $(APP_LIB_OBJ)
 
 $(BUILD)/capsule: $(BUILD)/app/main.o $(BUILD)/libapp.a $(BUILD)/librender.a $(BUILD)/libcore.a
 	$(CC) $(LDFLAGS) -o $@ $^ $(LIBS_ALL)
+
+# capsule(1), from the same tables as --help (capsule manpage)
+$(BUILD)/capsule.1: $(BUILD)/capsule
+	$(BUILD)/capsule manpage >$@.tmp && mv $@.tmp $@
 
 $(BUILD)/tests/%: $(BUILD)/tests/%.o $(BUILD)/libapp.a $(BUILD)/librender.a $(BUILD)/libcore.a
 	$(CC) $(LDFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(LIBS_ALL)
@@ -105,10 +120,22 @@ asan:
 	LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp $(MAKE) BUILD=build-asan OPT="-O1 -g -fno-omit-frame-pointer" \
 	  SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined" test
 
+# The binary finds its presets from its own path (PREFIX/bin/../share/capsule/presets), so a
+# PREFIX given only here, or a DESTDIR staging, needs no rebuild.
 install: all
-	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/capsule/presets
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/capsule/presets \
+	  $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(BASHCOMPDIR)
 	install -m 755 $(BUILD)/capsule $(DESTDIR)$(PREFIX)/bin/capsule
-	install -m 644 presets/*.ini $(DESTDIR)$(PREFIX)/share/capsule/presets/ 2>/dev/null || true
+	install -m 644 presets/*.ini $(DESTDIR)$(PREFIX)/share/capsule/presets/
+	install -m 644 $(BUILD)/capsule.1 $(DESTDIR)$(MANDIR)/man1/capsule.1
+	install -m 644 app/capsule.bash $(DESTDIR)$(BASHCOMPDIR)/capsule
+
+# What install put there, and its own directories once they are empty.
+uninstall:
+	rm -f $(DESTDIR)$(PREFIX)/bin/capsule $(DESTDIR)$(MANDIR)/man1/capsule.1 \
+	  $(DESTDIR)$(BASHCOMPDIR)/capsule \
+	  $(addprefix $(DESTDIR)$(PREFIX)/share/capsule/presets/,$(notdir $(wildcard presets/*.ini)))
+	-rmdir $(DESTDIR)$(PREFIX)/share/capsule/presets $(DESTDIR)$(PREFIX)/share/capsule 2>/dev/null
 
 clean:
 	rm -rf build build-asan
