@@ -26,6 +26,9 @@ else
 fi
 [ -f /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf ] || need="$need fonts-dejavu-core"
 command -v tmux >/dev/null 2>&1 || need="$need tmux"
+# the tests read the man page with groff (warnings on) and man -l
+command -v groff >/dev/null 2>&1 || need="$need groff-base"
+command -v man >/dev/null 2>&1 || need="$need man-db"
 for p in "$@"; do
     dpkg -s "$p" >/dev/null 2>&1 || need="$need $p"
 done
