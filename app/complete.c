@@ -290,19 +290,36 @@ static void positional_name(const cmd_entry *c, const char *help, char *buf, siz
         snprintf(buf, len, "%.*s", (int)strcspn(u, " \n["), u);
 }
 
-/* The first words of the lines of the help's list titled for the placeholder (KIND: "Kinds:"). */
+/* Whether a help line is the title of the list of the placeholder's values: not indented,
+ * ending in ':', with the plural in any case ("Kinds:", "Figure kinds (KIND):" for KIND). */
+static int is_list_title(const char *line, size_t len, const char *ph)
+{
+    size_t m = strlen(ph);
+    if (len < m + 2 || line[0] == ' ' || line[len - 1] != ':')
+        return 0;
+    for (size_t i = 0; i + m < len; i++) {
+        size_t k = 0;
+        while (k < m && tolower((unsigned char)line[i + k]) == tolower((unsigned char)ph[k]))
+            k++;
+        if (k == m && tolower((unsigned char)line[i + m]) == 's')
+            return 1;
+    }
+    return 0;
+}
+
+/* The first words of the indented lines under that title (deeper lines continue the one
+ * before): figure's KIND takes the names its --help lists under "Kinds:". */
 static void add_help_list(out *o, const char *help, const char *ph)
 {
-    char title[64];
-    int n = snprintf(title, sizeof title, "\n%c", ph[0]);
-    for (const char *p = ph + 1; *p && n < (int)sizeof title - 4; p++)
-        title[n++] = (char)tolower((unsigned char)*p);
-    snprintf(title + n, sizeof title - (size_t)n, "s:\n");
-    const char *s = help ? strstr(help, title) : NULL;
-    if (!s)
-        return;
-    /* the indented lines after the title; deeper ones continue the line before */
-    for (s += strlen(title); s[0] == ' ';) {
+    const char *s = help;
+    while (s && *s) {
+        size_t len = strcspn(s, "\n");
+        int title = is_list_title(s, len, ph);
+        s = s[len] ? s + len + 1 : s + len;
+        if (title)
+            break;
+    }
+    while (s && s[0] == ' ') {
         size_t ind = strspn(s, " ");
         if (ind <= 4)
             add2(o, "", s + ind, strcspn(s + ind, " \n"));
