@@ -63,8 +63,8 @@ void commands_usage(FILE *f)
         fprintf(f, "  %-10s %s\n", listed[i]->name, listed[i]->summary);
 }
 
-/* Run `capsule NAME --help` with stdout going to a temporary file, and read that back. */
-static char *captured_help(const cmd_entry *c)
+/* Run `capsule NAME [ARG] --help` with stdout going to a temporary file, and read that back. */
+static char *captured_help(const cmd_entry *c, const char *arg)
 {
     FILE *tmp = tmpfile();
     if (!tmp)
@@ -77,8 +77,8 @@ static char *captured_help(const cmd_entry *c)
         fclose(tmp);
         return NULL;
     }
-    char *argv[] = {(char *)c->name, "--help", NULL};
-    c->exec(2, argv);
+    char *argv[] = {(char *)c->name, arg ? (char *)arg : "--help", arg ? "--help" : NULL, NULL};
+    c->exec(arg ? 3 : 2, argv);
     fflush(stdout);
     dup2(saved, STDOUT_FILENO);
     close(saved);
@@ -96,7 +96,7 @@ static char *captured_help(const cmd_entry *c)
 char *commands_help_text(const cmd_entry *c)
 {
     if (!c->groups && !c->usage)
-        return captured_help(c);
+        return captured_help(c, NULL);
     char *buf = NULL;
     size_t len = 0;
     FILE *f = open_memstream(&buf, &len);
@@ -108,4 +108,9 @@ char *commands_help_text(const cmd_entry *c)
         return NULL;
     }
     return buf;
+}
+
+char *commands_help_text_of(const cmd_entry *c, const char *arg)
+{
+    return captured_help(c, arg);
 }

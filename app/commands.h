@@ -38,6 +38,8 @@ void commands_usage(FILE *f);
  * NULL when out of memory or the text could not be captured.
  */
 char *commands_help_text(const cmd_entry *c);
+/* What `capsule NAME ARG --help` prints (figure KIND --help: that kind's options), as above. */
+char *commands_help_text_of(const cmd_entry *c, const char *arg);
 /* The version: `git describe` of the source tree at build time, else its VERSION file. */
 const char *version_string(void);
 /* The date of that version (YYYY-MM-DD), or "" if unknown. */

@@ -226,13 +226,12 @@ static size_t views_from_usage(const char *help, view *v, size_t n, size_t max)
 /*
  * The options of a command without tables, from the option lines of its --help
  * ("  -o, --output FILE    the image"): a word one space after the name is its placeholder;
- * then those only its usage shows.
+ * then those only its usage shows. Appended to the n views there are; the new count.
  */
-static size_t views_from_help(const char *help, view *v, size_t max)
+static size_t views_from_help(const char *help, view *v, size_t n, size_t max)
 {
-    size_t n = 0;
     if (!help)
-        return 0;
+        return n;
     for (const char *line = help; line && *line && n < max;) {
         const char *nl = strchr(line, '\n');
         size_t ind = strspn(line, " ");
@@ -336,18 +335,38 @@ static int is_listed(const char *name)
     return 0;
 }
 
+/* Whether word is one of the values the help lists for the placeholder. */
+static int in_help_list(const char *help, const char *ph, const char *word)
+{
+    out list = {.prefix = word};
+    add_help_list(&list, help, ph);
+    int found = 0;
+    for (size_t k = 0; k < list.n; k++) {
+        found |= strcmp(list.words[k], word) == 0;
+        free(list.words[k]);
+    }
+    free(list.words);
+    return found;
+}
+
 /* Complete words[n-1] of "capsule words[0] ... words[n-1]" (n >= 2, words[0] a command). */
 static void complete_args(out *o, const cmd_entry *c, char **words, int n)
 {
-    enum { MAXV = 128 };
+    enum { MAXV = 160 };
     static view v[MAXV];
-    char *help = NULL;
-    size_t nv;
-    if (c->groups) {
-        nv = views_from_tables(c, v, MAXV);
-    } else {
-        help = commands_help_text(c);
-        nv = views_from_help(help, v, MAXV);
+    char *help = c->groups ? NULL : commands_help_text(c);
+    size_t nv = c->groups ? views_from_tables(c, v, MAXV) : views_from_help(help, v, 0, MAXV);
+    /* figure KIND: once the kind is there, the options its own --help shows count too */
+    char ph[32];
+    positional_name(c, help, ph, sizeof ph);
+    if (ph[0] && strcmp(ph, "PRESET") != 0 && n > 2 && words[1][0] != '-') {
+        if (!help)
+            help = commands_help_text(c);
+        if (in_help_list(help, ph, words[1])) {
+            char *own = commands_help_text_of(c, words[1]);
+            nv = views_from_help(own, v, nv, MAXV);
+            free(own);
+        }
     }
     const char *cur = words[n - 1];
     int npos = 0, dashdash = 0;
@@ -399,9 +418,7 @@ static void complete_args(out *o, const cmd_entry *c, char **words, int n)
                 add2(o, "--", v[k].name, strlen(v[k].name));
         add(o, "--help");
     } else {
-        char ph[32];
-        positional_name(c, help ? help : NULL, ph, sizeof ph);
-        if (ph[0] && npos == 0 && (c->positional || !c->groups)) {
+        if (ph[0] && npos == 0) {
             if (strcmp(ph, "PRESET") == 0) {
                 add_presets(o, "", cur);
             } else {

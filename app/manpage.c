@@ -179,8 +179,149 @@ static void verbatim(roff *r, const char *text)
     req(r, "RE", NULL);
 }
 
+/* A line of a help block: its text, length, indent and display width (UTF-8 aware). */
+typedef struct hline {
+    const char *s;
+    size_t len;
+    int indent;
+} hline;
+
+/* Byte offset of display column col in line l, or -1 past its end. */
+static int col_byte(const hline *l, int col)
+{
+    int c = 0;
+    for (size_t b = 0; b < l->len; b++) {
+        if (((unsigned char)l->s[b] & 0xC0) == 0x80)
+            continue;
+        if (c++ == col)
+            return (int)b;
+    }
+    return -1;
+}
+
+/* Whether the text after the indent has a gap of two blanks: a two-column line. */
+static int gapped(const hline *l)
+{
+    for (size_t b = (size_t)l->indent + 1; b + 1 < l->len; b++)
+        if (l->s[b] == ' ' && l->s[b + 1] == ' ' && l->s[b - 1] != ' ')
+            return 1;
+    return 0;
+}
+
+/* The column where the second column of every two-column line at indent m starts, or -1. */
+static int second_column(const hline *ls, size_t n, int m)
+{
+    for (int c = m + 2; c < 60; c++) {
+        int fits = 1, any = 0;
+        for (size_t i = 0; i < n && fits; i++) {
+            if (ls[i].indent != m || !gapped(&ls[i]))
+                continue;
+            int b = col_byte(&ls[i], c);
+            fits = b >= 2 && ls[i].s[b] != ' ' && ls[i].s[b - 1] == ' ' && ls[i].s[b - 2] == ' ';
+            any = 1;
+        }
+        if (fits && any)
+            return c;
+    }
+    return -1;
+}
+
+/* An item's first column: an option (with its placeholder) or a name, then its text. */
+static void tagged(roff *r, const char *tag, size_t tn, const char *text, size_t n)
+{
+    while (tn > 0 && tag[tn - 1] == ' ')
+        tn--;
+    req(r, "TP", NULL);
+    char t[160];
+    snprintf(t, sizeof t, "%.*s", (int)tn, tag);
+    if (t[0] == '-')
+        put_synopsis(r, t, 1);
+    else
+        font(r, 'B', t, strlen(t));
+    endline(r);
+    put_n(r, text, n, 1);
+    endline(r);
+}
+
+/*
+ * A block of help text as --help lays it out, as man items: lines at the least indent with
+ * a second column become .TP items (the first column bold), deeper lines continue the item,
+ * or, starting with '-', are its own options (nested items); other lines are paragraphs.
+ * A block with no common second column is kept line by line.
+ */
+static void help_block(roff *r, const char *text)
+{
+    hline ls[256];
+    size_t n = 0;
+    int m = 1000;
+    for (const char *p = text; *p && n < sizeof ls / sizeof ls[0];) {
+        size_t len = strcspn(p, "\n");
+        ls[n] = (hline){p, len, (int)strspn(p, " ")};
+        if (ls[n].indent > 0 && (size_t)ls[n].indent < len && ls[n].indent < m)
+            m = ls[n].indent;
+        n++;
+        p += len + (p[len] == '\n');
+    }
+    if (m == 1000) { /* nothing indented: one paragraph */
+        req(r, "PP", NULL);
+        paragraph(r, text);
+        return;
+    }
+    int c = second_column(ls, n, m);
+    if (c < 0) {
+        verbatim(r, text);
+        return;
+    }
+    int para = 0, nested = 0;
+    for (size_t i = 0; i < n; i++) {
+        const hline *l = &ls[i];
+        const char *t = l->s + l->indent;
+        size_t tl = l->len - (size_t)l->indent;
+        if (tl == 0)
+            continue;
+        if (l->indent > m && !gapped(l)) {
+            endline(r); /* continues the text before */
+            put_n(r, t, tl, 1);
+            continue;
+        }
+        int item = l->indent == m && gapped(l);
+        int sub = l->indent > m && t[0] == '-';
+        if (!sub && nested) {
+            req(r, "RE", NULL);
+            nested = 0;
+        }
+        if (item || sub) {
+            if (sub && !nested) {
+                req(r, "RS", NULL);
+                nested = 1;
+            }
+            int b = item ? col_byte(l, c) : -1;
+            size_t tn = b > 0 ? (size_t)b - (size_t)l->indent : strcspn(t, " ");
+            if (!item)
+                for (size_t k = 0; k + 1 < tl; k++)
+                    if (t[k] == ' ' && t[k + 1] == ' ') {
+                        tn = k;
+                        break;
+                    }
+            const char *d = t + tn;
+            while (d < t + tl && *d == ' ')
+                d++;
+            tagged(r, t, tn, d, tl - (size_t)(d - t));
+            para = 0;
+        } else {
+            if (!para)
+                req(r, "PP", NULL);
+            para = 1;
+            put_n(r, t, tl, 1);
+            endline(r);
+        }
+    }
+    if (nested)
+        req(r, "RE", NULL);
+}
+
 /* What a function printing help (help_tail, help_extra) writes, captured. */
-static void verbatim_fn(roff *r, void (*fn)(FILE *))
+static void help_fn(roff *r, void (*fn)(FILE *))
 {
     char *buf = NULL;
     size_t len = 0;
@@ -189,7 +330,7 @@ static void verbatim_fn(roff *r, void (*fn)(FILE *))
         return;
     fn(f);
     if (fclose(f) == 0)
-        verbatim(r, buf);
+        help_block(r, buf);
     free(buf);
 }
 
@@ -309,10 +450,10 @@ static void command_section(roff *r, const cmd_entry *c)
         }
         option_list(r, g->specs);
         if (g->help_extra && g->help_extra != cli_run_help_extra)
-            verbatim_fn(r, g->help_extra);
+            help_fn(r, g->help_extra);
     }
     if (c->help_tail)
-        verbatim_fn(r, c->help_tail);
+        help_fn(r, c->help_tail);
 }
 
 /* The sections of the shared groups, in the order the commands first take them. */
@@ -348,7 +489,7 @@ static void shared_sections(roff *r)
             endline(r);
             option_list(r, g->specs);
             if (g->help_extra && g->help_extra != cli_run_help_extra)
-                verbatim_fn(r, g->help_extra);
+                help_fn(r, g->help_extra);
         }
     }
 }
