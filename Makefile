@@ -135,7 +135,7 @@ uninstall:
 	rm -f $(DESTDIR)$(PREFIX)/bin/capsule $(DESTDIR)$(MANDIR)/man1/capsule.1 \
 	  $(DESTDIR)$(BASHCOMPDIR)/capsule \
 	  $(addprefix $(DESTDIR)$(PREFIX)/share/capsule/presets/,$(notdir $(wildcard presets/*.ini)))
-	-rmdir $(DESTDIR)$(PREFIX)/share/capsule/presets $(DESTDIR)$(PREFIX)/share/capsule 2>/dev/null
+	rmdir $(DESTDIR)$(PREFIX)/share/capsule/presets $(DESTDIR)$(PREFIX)/share/capsule 2>/dev/null || true
 
 clean:
 	rm -rf build build-asan
