@@ -2,7 +2,9 @@
  * The table of capsule's subcommands, and what is read from it: the list `capsule --help`
  * prints, the look-up by name that main() does, and each command's help text. The man page
  * (app/manpage.c) and the shell completion (app/complete.c) iterate the same table and each
- * entry's option groups, so a command or an option added to its table appears in both.
+ * entry's option groups, so a command or an option added to its table appears in both; they
+ * are commands too, but hidden: main() finds them itself, so that this file does not depend
+ * on the files that depend on it.
  *
  * A command that has no option tables yet parses its own options and prints its own --help:
  * its help text is captured from its stdout (commands_help_text).
@@ -27,10 +29,7 @@ static const cmd_entry *const listed[] = {
     &cmd_bench_entry, &cmd_tui_entry,   &cmd_version_entry,
 };
 
-static const cmd_entry *const hidden[] = {&cmd_manpage_entry, &cmd_complete_entry};
-
 #define NLISTED (sizeof listed / sizeof listed[0])
-#define NHIDDEN (sizeof hidden / sizeof hidden[0])
 
 size_t commands_count(void)
 {
@@ -47,9 +46,6 @@ const cmd_entry *commands_find(const char *name)
     for (size_t i = 0; i < NLISTED; i++)
         if (strcmp(listed[i]->name, name) == 0)
             return listed[i];
-    for (size_t i = 0; i < NHIDDEN; i++)
-        if (strcmp(hidden[i]->name, name) == 0)
-            return hidden[i];
     return NULL;
 }
 

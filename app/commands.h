@@ -20,7 +20,7 @@ extern const cmd_entry cmd_map_entry;
 extern const cmd_entry cmd_bench_entry;
 extern const cmd_entry cmd_tui_entry;
 extern const cmd_entry cmd_version_entry;
-/* Hidden (not listed, for the build and the shell): the man page and the completion. */
+/* Hidden (not listed; main() finds them): the man page and the completion. */
 extern const cmd_entry cmd_manpage_entry;
 extern const cmd_entry cmd_complete_entry;
 
@@ -28,7 +28,7 @@ extern const cmd_entry cmd_complete_entry;
 size_t commands_count(void);
 /* Listed command i (< commands_count()). */
 const cmd_entry *commands_at(size_t i);
-/* A command by name, listed or hidden; NULL if there is none. */
+/* A listed command by name; NULL if there is none. */
 const cmd_entry *commands_find(const char *name);
 /* The text of `capsule --help`: the usage line and every listed command with its summary. */
 void commands_usage(FILE *f);

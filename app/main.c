@@ -1,7 +1,8 @@
 /*
  * The capsule command: find the subcommand in the command table (app/commands.c) and run it.
  * With no subcommand on a terminal it starts the explorer (the "tui" entry); otherwise it
- * prints the list of subcommands. --version is `capsule version`.
+ * prints the list of subcommands. --version is `capsule version`. The hidden commands (the
+ * man page and the shell completion, which read the command table) are looked up here.
  */
 #include "cli.h"
 #include "commands.h"
@@ -10,6 +11,8 @@
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>
+
+static const cmd_entry *const hidden[] = {&cmd_manpage_entry, &cmd_complete_entry};
 
 int main(int argc, char **argv)
 {
@@ -29,6 +32,9 @@ int main(int argc, char **argv)
     if (strcmp(argv[1], "--version") == 0)
         argv[1] = "version";
     const cmd_entry *c = commands_find(argv[1]);
+    for (size_t i = 0; !c && i < sizeof hidden / sizeof hidden[0]; i++)
+        if (strcmp(argv[1], hidden[i]->name) == 0)
+            c = hidden[i];
     if (!c) {
         cli_error("unknown command '%s' (try capsule --help)", argv[1]);
         return EXIT_USAGE;

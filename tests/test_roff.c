@@ -3,7 +3,7 @@
  * apostrophe, a '.' starting a line, UTF-8, backticks to bold), the synopsis fonts, and help
  * text in --help's two-column layout turned into .TP items with nested option items; and the
  * command table (app/commands.c): every listed command is found by its name, the hidden ones
- * too, and each one's help text can be had.
+ * are not listed, and each one's help text can be had.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -112,11 +112,10 @@ static void test_commands_table(void **state)
         free(help);
     }
     assert_null(commands_at(commands_count()));
-    assert_non_null(commands_find("manpage"));
-    assert_non_null(commands_find("complete"));
     assert_null(commands_find("frobnicate"));
-    for (size_t i = 0; i < commands_count(); i++) /* the hidden ones are not listed */
-        assert_true(strcmp(commands_at(i)->name, "complete") != 0);
+    /* the hidden ones are not listed (main finds them) */
+    assert_null(commands_find("complete"));
+    assert_null(commands_find("manpage"));
 }
 
 int main(void)
