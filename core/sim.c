@@ -168,6 +168,7 @@ sim *sim_new(const capsule_params *p, const sim_options *o)
     if (!s)
         return NULL;
     s->p = *p;
+    stepper_work_init(&s->w, STEPPER_DIM);
     fill_options(s, o);
     sim_reset(s);
     return s;
@@ -581,11 +582,11 @@ void sim_dense(const sim *s, double t, double y[4])
 {
     double u = s->w.dt > 0 ? (t - s->w.t0) / s->w.dt : 0.0;
     if (u <= 0.0) {
-        memcpy(y, s->w.y0, sizeof s->w.y0);
+        memcpy(y, s->w.y0, sizeof s->y);
         return;
     }
     if (u >= 1.0) {
-        memcpy(y, s->w.y1, sizeof s->w.y1);
+        memcpy(y, s->w.y1, sizeof s->y);
         return;
     }
     dense_ready((sim *)s);

@@ -1,6 +1,7 @@
-/* The registry of steppers, and the cubic Hermite dense output used by those without their
- * own continuous extension. */
+/* The registry of steppers, the work area's set-up, and the cubic Hermite dense output used by
+ * those without their own continuous extension. */
 #include "stepper.h"
+#include "status.h"
 
 #include <string.h>
 
@@ -25,10 +26,22 @@ const stepper_type *stepper_find(const char *name)
     return NULL;
 }
 
-void stepper_hermite(const stepper_work *w, double u, double y[STEPPER_DIM])
+int stepper_work_init(stepper_work *w, int n)
+{
+    memset(w, 0, sizeof *w);
+    if (n < 1 || n > STEPPER_MAX_DIM) {
+        w->n = STEPPER_DIM;
+        return CAP_EINVAL;
+    }
+    w->n = n;
+    return CAP_OK;
+}
+
+void stepper_hermite(const stepper_work *w, double u, double *y)
 {
     double u2 = u * u, u3 = u2 * u;
     double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
-    for (int i = 0; i < STEPPER_DIM; i++)
+    const int n = stepper_dim(w);
+    for (int i = 0; i < n; i++)
         y[i] = h00 * w->y0[i] + h10 * w->dt * w->f0[i] + h01 * w->y1[i] + h11 * w->dt * w->f1[i];
 }

@@ -1,25 +1,31 @@
 /*
- * One-step integrators for the 4-state capsule system, as const tables chosen by name
- * (GSL odeiv2 style: the stepper takes one step and estimates its error; step-size control
- * and events live in the driver, sim.c).
+ * One-step integrators, as const tables chosen by name (GSL odeiv2 style: the stepper takes
+ * one step and estimates its error; step-size control and events live in the driver, sim.c).
+ * The dimension n is a run-time property of the work area, 1..STEPPER_MAX_DIM: n = 4 is the
+ * capsule state (theta, theta', X, X'); the variational flow integrates the state together
+ * with tangent vectors of the reduced state (theta, theta', X') (MODEL.md 5.1), laid out as
+ * y[4 + 3 j + r] = row r of vector j, so n = 4 + 3 m with m <= 3 (13: the whole fundamental
+ * matrix). X never enters the right-hand side, so no tangent row for X is carried.
  */
 #ifndef CAPSULE_STEPPER_H
 #define CAPSULE_STEPPER_H
 
 #include <stddef.h>
 
-#define STEPPER_DIM        4
+#define STEPPER_DIM        4           /* the capsule state */
+#define STEPPER_TANGENT    3           /* rows of one tangent vector (reduced state) */
+#define STEPPER_MAX_DIM    (4 + 3 * 3) /* the state and its 3x3 fundamental matrix */
 #define STEPPER_MAX_STAGES 16
 
-/* dy/dt = f(t, y); returns 0 or a status (CAP_DELTA). */
-typedef int (*stepper_rhs)(void *ctx, double t, const double y[STEPPER_DIM],
-                           double dydt[STEPPER_DIM]);
+/* dy/dt = f(t, y) for the work's n components; returns 0 or a status (CAP_DELTA). */
+typedef int (*stepper_rhs)(void *ctx, double t, const double *y, double *dydt);
 
 /* Scratch a stepper keeps between step() and dense(): stage derivatives and end points. */
 typedef struct stepper_work {
-    double k[STEPPER_MAX_STAGES][STEPPER_DIM];
-    double y0[STEPPER_DIM], y1[STEPPER_DIM];
-    double f0[STEPPER_DIM], f1[STEPPER_DIM];
+    int n; /* dimension, 1..STEPPER_MAX_DIM; 0 (a zeroed work) reads as STEPPER_DIM */
+    double k[STEPPER_MAX_STAGES][STEPPER_MAX_DIM];
+    double y0[STEPPER_MAX_DIM], y1[STEPPER_MAX_DIM];
+    double f0[STEPPER_MAX_DIM], f1[STEPPER_MAX_DIM];
     double t0, dt;
     int f1_valid; /* f1 = f(t0 + dt, y1) is known (step() computed it: FSAL) */
     long evals;   /* right-hand-side evaluations, accumulated */
@@ -29,10 +35,10 @@ typedef struct stepper_work {
      * 0.01 |e3|^2), scaled norms) instead of taking the norm of err alone.
      */
     int err_pair;
-    double err3[STEPPER_DIM];
+    double err3[STEPPER_MAX_DIM];
     /* Dense-output coefficients built on demand by dense_prep() (DOP853: 3 more stages). */
     int dense_ready;
-    double dc[4][STEPPER_DIM];
+    double dc[4][STEPPER_MAX_DIM];
 } stepper_work;
 
 typedef struct stepper_type {
@@ -41,15 +47,15 @@ typedef struct stepper_type {
     int order;    /* order of the solution */
     int adaptive; /* 1: step() returns an error estimate for step-size control */
     /*
-     * One step from (t, y) with derivative f0 = f(t, y) to y1 = y(t + dt). Adaptive
-     * methods write the local error estimate into err. Returns 0 or the rhs's status;
-     * w keeps what dense() needs.
+     * One step of the work's n components from (t, y) with derivative f0 = f(t, y) to
+     * y1 = y(t + dt). Adaptive methods write the local error estimate into err. Returns 0,
+     * the rhs's status, or CAP_EINVAL for a dimension the method cannot take; w keeps what
+     * dense() needs.
      */
-    int (*step)(stepper_work *w, stepper_rhs f, void *ctx, double t, const double y[STEPPER_DIM],
-                const double f0[STEPPER_DIM], double dt, double y1[STEPPER_DIM],
-                double err[STEPPER_DIM]);
+    int (*step)(stepper_work *w, stepper_rhs f, void *ctx, double t, const double *y,
+                const double *f0, double dt, double *y1, double *err);
     /* State at t0 + u dt, u in [0, 1], from the last step; NULL: cubic Hermite is used. */
-    void (*dense)(const stepper_work *w, double u, double y[STEPPER_DIM]);
+    void (*dense)(const stepper_work *w, double u, double *y);
     /*
      * Optional: make dense() usable on the last step (needs f1 valid); methods whose
      * continuous extension costs extra evaluations do them here, only when asked.
@@ -68,7 +74,16 @@ size_t stepper_count(void);
 const stepper_type *stepper_at(size_t i);
 const stepper_type *stepper_find(const char *name);
 
+/* Zero w and set its dimension n; CAP_EINVAL (w zeroed, n = STEPPER_DIM) if n is not in
+ * 1..STEPPER_MAX_DIM. */
+int stepper_work_init(stepper_work *w, int n);
+/* The dimension w integrates: STEPPER_DIM for a zeroed work, 0 if n is out of range. */
+static inline int stepper_dim(const stepper_work *w)
+{
+    return w->n == 0 ? STEPPER_DIM : w->n > 0 && w->n <= STEPPER_MAX_DIM ? w->n : 0;
+}
+
 /* Cubic Hermite interpolation on the last step (needs y0, y1, f0, f1 of w). */
-void stepper_hermite(const stepper_work *w, double u, double y[STEPPER_DIM]);
+void stepper_hermite(const stepper_work *w, double u, double *y);
 
 #endif

@@ -7,11 +7,15 @@
  * computes them only for the steps where an event is located or an observer looks inside.
  *
  * Stage i (1-based, as in the book) lives in w->k[i - 1]; stage 13 is f1 (copied to k[12]).
- * Each row of the Butcher table is stored sparsely: the method has many zero entries.
+ * Each row of the Butcher table is stored sparsely: the method has many zero entries. Any
+ * dimension n of the work area (stepper.h); components go four at a time through the stage
+ * sums, each summed in the same order whatever n is, so the state's bits do not depend on
+ * how many tangent components ride along.
  */
 #include "stepper.h"
+#include "status.h"
 
-#define N STEPPER_DIM
+#define N STEPPER_MAX_DIM
 
 typedef struct row {
     double c;
@@ -162,39 +166,51 @@ static const double DC[4][16] = {
      -0.39177261675615439165231486172e+02, -0.14972683625798562581422125276e+03},
 };
 
-/* yt = y + h * sum_j a_j k_j over the row's stages, j ascending. */
-static void combine(const row *r, const double k[][N], double h, const double y[N], double yt[N])
+/* yt = y + h * sum_j a_j k_j over the row's stages, j ascending, for n components. */
+static void combine(const row *r, const double k[][N], double h, const double *y, double *yt, int n)
 {
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-    for (int m = 0; m < r->n; m++) {
-        const double a = r->a[m], *km = k[r->j[m] - 1];
-        s0 += a * km[0];
-        s1 += a * km[1];
-        s2 += a * km[2];
-        s3 += a * km[3];
+    int i = 0;
+    for (; i + 4 <= n; i += 4) {
+        double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+        for (int m = 0; m < r->n; m++) {
+            const double a = r->a[m], *km = k[r->j[m] - 1] + i;
+            s0 += a * km[0];
+            s1 += a * km[1];
+            s2 += a * km[2];
+            s3 += a * km[3];
+        }
+        yt[i] = y[i] + h * s0;
+        yt[i + 1] = y[i + 1] + h * s1;
+        yt[i + 2] = y[i + 2] + h * s2;
+        yt[i + 3] = y[i + 3] + h * s3;
     }
-    yt[0] = y[0] + h * s0;
-    yt[1] = y[1] + h * s1;
-    yt[2] = y[2] + h * s2;
-    yt[3] = y[3] + h * s3;
+    for (; i < n; i++) {
+        double s0 = 0.0;
+        for (int m = 0; m < r->n; m++)
+            s0 += r->a[m] * k[r->j[m] - 1][i];
+        yt[i] = y[i] + h * s0;
+    }
 }
 
-static int step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double y[N],
-                const double f0[N], double h, double y1[N], double err[N])
+static int step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double *y,
+                const double *f0, double h, double *y1, double *err)
 {
     double(*k)[N] = w->k, yt[N];
+    const int n = stepper_dim(w);
     int s, i;
-    for (i = 0; i < N; i++)
+    if (!n)
+        return CAP_EINVAL;
+    for (i = 0; i < n; i++)
         k[0][i] = f0[i];
     for (s = 1; s < 12; s++) {
         const row *r = &A[s - 1];
-        combine(r, (const double(*)[N])k, h, y, yt);
+        combine(r, (const double(*)[N])k, h, y, yt, n);
         int e = f(ctx, t + r->c * h, yt, k[s]);
         w->evals++;
         if (e)
             return e;
     }
-    for (i = 0; i < N; i++) {
+    for (i = 0; i < n; i++) {
         double b = 0.0, e5 = 0.0;
         for (s = 0; s < 12; s++) {
             b += B[s] * k[s][i];
@@ -219,18 +235,21 @@ static int dense_prep(stepper_work *w, stepper_rhs f, void *ctx)
 {
     double(*k)[N] = w->k, yt[N];
     double h = w->dt;
-    for (int i = 0; i < N; i++)
+    const int n = stepper_dim(w);
+    if (!n)
+        return CAP_EINVAL;
+    for (int i = 0; i < n; i++)
         k[12][i] = w->f1[i];
     for (int s = 13; s < 16; s++) {
         const row *r = &A[s - 2];
-        combine(r, (const double(*)[N])k, h, w->y0, yt);
+        combine(r, (const double(*)[N])k, h, w->y0, yt, n);
         int e = f(ctx, w->t0 + r->c * h, yt, k[s]);
         w->evals++;
         if (e)
             return e;
     }
     for (int d = 0; d < 4; d++)
-        for (int i = 0; i < N; i++) {
+        for (int i = 0; i < n; i++) {
             double sum = 0.0;
             for (int s = 0; s < 16; s++)
                 sum += DC[d][s] * k[s][i];
@@ -240,10 +259,11 @@ static int dense_prep(stepper_work *w, stepper_rhs f, void *ctx)
     return 0;
 }
 
-static void dense(const stepper_work *w, double u, double y[N])
+static void dense(const stepper_work *w, double u, double *y)
 {
     double h = w->dt, u1 = 1.0 - u;
-    for (int i = 0; i < N; i++) {
+    const int n = stepper_dim(w);
+    for (int i = 0; i < n; i++) {
         double ydiff = w->y1[i] - w->y0[i];
         double bspl = h * w->f0[i] - ydiff;
         double r4 = ydiff - h * w->f1[i] - bspl;

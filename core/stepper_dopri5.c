@@ -1,10 +1,12 @@
 /*
  * Dormand-Prince 5(4) with the FSAL property and Shampine's 4th-order continuous extension
  * (Hairer, Norsett, Wanner, Solving ODEs I, DOPRI5). Seven stages, six new evaluations a step.
+ * Any dimension n of the work area (stepper.h).
  */
 #include "stepper.h"
+#include "status.h"
 
-#define N STEPPER_DIM
+#define N STEPPER_MAX_DIM
 
 static const double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
 static const double a21 = 1.0 / 5;
@@ -22,41 +24,44 @@ static const double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32
                     d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
                     d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
 
-static int step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double y[N],
-                const double f0[N], double h, double y1[N], double err[N])
+static int step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double *y,
+                const double *f0, double h, double *y1, double *err)
 {
     double(*k)[N] = w->k, yt[N];
+    const int n = stepper_dim(w);
     int st, i;
-    for (i = 0; i < N; i++) {
+    if (!n)
+        return CAP_EINVAL;
+    for (i = 0; i < n; i++) {
         k[0][i] = f0[i];
         yt[i] = y[i] + h * a21 * f0[i];
     }
     if ((st = f(ctx, t + c2 * h, yt, k[1])))
         return st;
-    for (i = 0; i < N; i++)
+    for (i = 0; i < n; i++)
         yt[i] = y[i] + h * (a31 * k[0][i] + a32 * k[1][i]);
     if ((st = f(ctx, t + c3 * h, yt, k[2])))
         return st;
-    for (i = 0; i < N; i++)
+    for (i = 0; i < n; i++)
         yt[i] = y[i] + h * (a41 * k[0][i] + a42 * k[1][i] + a43 * k[2][i]);
     if ((st = f(ctx, t + c4 * h, yt, k[3])))
         return st;
-    for (i = 0; i < N; i++)
+    for (i = 0; i < n; i++)
         yt[i] = y[i] + h * (a51 * k[0][i] + a52 * k[1][i] + a53 * k[2][i] + a54 * k[3][i]);
     if ((st = f(ctx, t + c5 * h, yt, k[4])))
         return st;
-    for (i = 0; i < N; i++)
+    for (i = 0; i < n; i++)
         yt[i] = y[i] +
                 h * (a61 * k[0][i] + a62 * k[1][i] + a63 * k[2][i] + a64 * k[3][i] + a65 * k[4][i]);
     if ((st = f(ctx, t + h, yt, k[5])))
         return st;
-    for (i = 0; i < N; i++)
+    for (i = 0; i < n; i++)
         y1[i] = y[i] +
                 h * (a71 * k[0][i] + a73 * k[2][i] + a74 * k[3][i] + a75 * k[4][i] + a76 * k[5][i]);
     if ((st = f(ctx, t + h, y1, k[6])))
         return st;
     w->evals += 6;
-    for (i = 0; i < N; i++) {
+    for (i = 0; i < n; i++) {
         err[i] = h * (e1 * k[0][i] + e3 * k[2][i] + e4 * k[3][i] + e5 * k[4][i] + e6 * k[5][i] +
                       e7 * k[6][i]);
         w->y0[i] = y[i];
@@ -71,10 +76,11 @@ static int step(stepper_work *w, stepper_rhs f, void *ctx, double t, const doubl
     return 0;
 }
 
-static void dense(const stepper_work *w, double u, double y[N])
+static void dense(const stepper_work *w, double u, double *y)
 {
     double h = w->dt, u1 = 1.0 - u;
-    for (int i = 0; i < N; i++) {
+    const int n = stepper_dim(w);
+    for (int i = 0; i < n; i++) {
         double ydiff = w->y1[i] - w->y0[i];
         double bspl = h * w->f0[i] - ydiff;
         double r4 = ydiff - h * w->f1[i] - bspl;
@@ -85,5 +91,4 @@ static void dense(const stepper_work *w, double u, double y[N])
 }
 
 const stepper_type stepper_dopri5 = {
-    "dopri5", "Dormand-Prince 5(4), adaptive, 4th-order dense output", 5, 1, step, dense,
-    NULL};
+    "dopri5", "Dormand-Prince 5(4), adaptive, 4th-order dense output", 5, 1, step, dense, NULL};

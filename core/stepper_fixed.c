@@ -2,16 +2,20 @@
  * Fixed-step methods kept for comparison with the paper: classical RK4 (paper Sect. 4.3)
  * and Euler-Cromer (semi-implicit Euler, paper Sect. 3): velocities are advanced with the
  * accelerations at the start of the step, positions with the new velocities.
- * Neither has an error estimate; dense output is cubic Hermite.
+ * Neither has an error estimate; dense output is cubic Hermite. RK4 takes any dimension n;
+ * Euler-Cromer must know which components are positions, so it takes the layout of stepper.h,
+ * n = 4 + 3 m: the state, then m tangent vectors (dtheta, dtheta', dX'), each advanced by the
+ * linearisation of the same map (velocity rows first, then dtheta with the new dtheta').
  */
 #include "stepper.h"
+#include "status.h"
 
-#define N STEPPER_DIM
+#define N STEPPER_MAX_DIM
 
-static void keep(stepper_work *w, double t, const double y[N], const double f0[N], double h,
-                 const double y1[N])
+static void keep(stepper_work *w, double t, const double *y, const double *f0, double h,
+                 const double *y1, int n)
 {
-    for (int i = 0; i < N; i++) {
+    for (int i = 0; i < n; i++) {
         w->y0[i] = y[i];
         w->y1[i] = y1[i];
         w->f0[i] = f0[i];
@@ -22,45 +26,57 @@ static void keep(stepper_work *w, double t, const double y[N], const double f0[N
     w->err_pair = 0;
 }
 
-static int rk4_step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double y[N],
-                    const double f0[N], double h, double y1[N], double err[N])
+static int rk4_step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double *y,
+                    const double *f0, double h, double *y1, double *err)
 {
     double k2[N], k3[N], k4[N], yt[N];
+    const int n = stepper_dim(w);
     int st, i;
-    for (i = 0; i < N; i++)
+    if (!n)
+        return CAP_EINVAL;
+    for (i = 0; i < n; i++)
         yt[i] = y[i] + 0.5 * h * f0[i];
     if ((st = f(ctx, t + 0.5 * h, yt, k2)))
         return st;
-    for (i = 0; i < N; i++)
+    for (i = 0; i < n; i++)
         yt[i] = y[i] + 0.5 * h * k2[i];
     if ((st = f(ctx, t + 0.5 * h, yt, k3)))
         return st;
-    for (i = 0; i < N; i++)
+    for (i = 0; i < n; i++)
         yt[i] = y[i] + h * k3[i];
     if ((st = f(ctx, t + h, yt, k4)))
         return st;
     w->evals += 3;
-    for (i = 0; i < N; i++) {
+    for (i = 0; i < n; i++) {
         y1[i] = y[i] + h / 6.0 * (f0[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         err[i] = 0.0;
     }
-    keep(w, t, y, f0, h, y1);
+    keep(w, t, y, f0, h, y1, n);
     return 0;
 }
 
-static int ec_step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double y[N],
-                   const double f0[N], double h, double y1[N], double err[N])
+static int ec_step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double *y,
+                   const double *f0, double h, double *y1, double *err)
 {
     (void)f;
     (void)ctx;
+    const int n = stepper_dim(w);
+    if (n < STEPPER_DIM || (n - STEPPER_DIM) % STEPPER_TANGENT != 0)
+        return CAP_EINVAL;
     /* y = (theta, theta', X, X'): indices 1, 3 are velocities, 0, 2 positions */
     y1[1] = y[1] + h * f0[1];
     y1[3] = y[3] + h * f0[3];
     y1[0] = y[0] + h * y1[1];
     y1[2] = y[2] + h * y1[3]; /* stuck: X'' = 0 and X' = 0, so X stays */
-    for (int i = 0; i < N; i++)
+    /* tangent vectors (dtheta, dtheta', dX'): d(theta_1) = dtheta + h d(theta'_1) */
+    for (int b = STEPPER_DIM; b < n; b += STEPPER_TANGENT) {
+        y1[b + 1] = y[b + 1] + h * f0[b + 1];
+        y1[b + 2] = y[b + 2] + h * f0[b + 2];
+        y1[b] = y[b] + h * y1[b + 1];
+    }
+    for (int i = 0; i < n; i++)
         err[i] = 0.0;
-    keep(w, t, y, f0, h, y1);
+    keep(w, t, y, f0, h, y1, n);
     return 0;
 }
 
