@@ -20,13 +20,17 @@ const char *cap_status_str(int status)
         return "step size fell below its floor";
     case CAP_CANCELLED:
         return "cancelled";
+    case CAP_GRAZING:
+        return "an event grazed its switching surface (no saltation matrix)";
+    case CAP_SINGULAR:
+        return "singular linear system";
     }
     return "unknown status";
 }
 
 const char *cap_status_name(int status)
 {
-    static const char *names[] = {"ok",    "invalid",   "nomem",    "liftoff",
-                                  "delta", "nonfinite", "stepsize", "cancelled"};
-    return status >= 0 && status <= CAP_CANCELLED ? names[status] : "unknown";
+    static const char *names[] = {"ok",        "invalid",  "nomem",     "liftoff", "delta",
+                                  "nonfinite", "stepsize", "cancelled", "grazing", "singular"};
+    return status >= 0 && status <= CAP_SINGULAR ? names[status] : "unknown";
 }

@@ -10,7 +10,9 @@ enum cap_status {
     CAP_DELTA,     /* the slip determinant Delta (MODEL.md 2.1) vanished */
     CAP_NONFINITE, /* the state became NaN or infinite */
     CAP_STEPSIZE,  /* the adaptive step fell below its floor */
-    CAP_CANCELLED  /* a caller-supplied callback asked to stop */
+    CAP_CANCELLED, /* a caller-supplied callback asked to stop */
+    CAP_GRAZING,   /* an event met its switching surface tangentially (no saltation matrix) */
+    CAP_SINGULAR   /* a linear system is singular to working precision */
 };
 
 /* A one-word name for a status ("ok", "liftoff", "delta", "nonfinite", ...). */
