@@ -80,8 +80,21 @@ int stepper_work_init(stepper_work *w, int n);
 /* The dimension w integrates: STEPPER_DIM for a zeroed work, 0 if n is out of range. */
 static inline int stepper_dim(const stepper_work *w)
 {
-    return w->n == 0 ? STEPPER_DIM : w->n > 0 && w->n <= STEPPER_MAX_DIM ? w->n : 0;
+    int n = w->n;
+    return (unsigned)(n - 1) < STEPPER_MAX_DIM ? n : n == 0 ? STEPPER_DIM : 0;
 }
+
+/*
+ * For the steppers' own files: a static function body to be expanded at each call, so that
+ * the call with n = STEPPER_DIM is compiled with the dimension known (the hot path keeps the
+ * loops the compiler unrolls). Falls back to a plain inline hint where the attribute is not
+ * understood.
+ */
+#if defined(__GNUC__)
+#define STEPPER_FLATTEN static inline __attribute__((always_inline))
+#else
+#define STEPPER_FLATTEN static inline
+#endif
 
 /* Cubic Hermite interpolation on the last step (needs y0, y1, f0, f1 of w). */
 void stepper_hermite(const stepper_work *w, double u, double *y);

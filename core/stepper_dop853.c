@@ -166,24 +166,34 @@ static const double DC[4][16] = {
      -0.39177261675615439165231486172e+02, -0.14972683625798562581422125276e+03},
 };
 
-/* yt = y + h * sum_j a_j k_j over the row's stages, j ascending, for n components. */
+/* yt = y + h * sum_j a_j k_j over the row's stages, j ascending: four components. */
+static inline void combine4(const row *r, const double k[][N], int i, double h, const double *y,
+                            double *yt)
+{
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    for (int m = 0; m < r->n; m++) {
+        const double a = r->a[m], *km = k[r->j[m] - 1] + i;
+        s0 += a * km[0];
+        s1 += a * km[1];
+        s2 += a * km[2];
+        s3 += a * km[3];
+    }
+    yt[i] = y[i] + h * s0;
+    yt[i + 1] = y[i + 1] + h * s1;
+    yt[i + 2] = y[i + 2] + h * s2;
+    yt[i + 3] = y[i + 3] + h * s3;
+}
+
+/* The same for n components (the capsule state, n = 4, has its own path: the hot one). */
 static void combine(const row *r, const double k[][N], double h, const double *y, double *yt, int n)
 {
-    int i = 0;
-    for (; i + 4 <= n; i += 4) {
-        double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-        for (int m = 0; m < r->n; m++) {
-            const double a = r->a[m], *km = k[r->j[m] - 1] + i;
-            s0 += a * km[0];
-            s1 += a * km[1];
-            s2 += a * km[2];
-            s3 += a * km[3];
-        }
-        yt[i] = y[i] + h * s0;
-        yt[i + 1] = y[i + 1] + h * s1;
-        yt[i + 2] = y[i + 2] + h * s2;
-        yt[i + 3] = y[i + 3] + h * s3;
+    if (n == STEPPER_DIM) {
+        combine4(r, k, 0, h, y, yt);
+        return;
     }
+    int i = 0;
+    for (; i + 4 <= n; i += 4)
+        combine4(r, k, i, h, y, yt);
     for (; i < n; i++) {
         double s0 = 0.0;
         for (int m = 0; m < r->n; m++)

@@ -24,14 +24,12 @@ static const double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32
                     d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
                     d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
 
-static int step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double *y,
-                const double *f0, double h, double *y1, double *err)
+/* One step of n components; expanded twice below, once with n = 4 known to the compiler. */
+STEPPER_FLATTEN int step_n(stepper_work *w, stepper_rhs f, void *ctx, double t, const double *y,
+                           const double *f0, double h, double *y1, double *err, const int n)
 {
     double(*k)[N] = w->k, yt[N];
-    const int n = stepper_dim(w);
     int st, i;
-    if (!n)
-        return CAP_EINVAL;
     for (i = 0; i < n; i++) {
         k[0][i] = f0[i];
         yt[i] = y[i] + h * a21 * f0[i];
@@ -74,6 +72,15 @@ static int step(stepper_work *w, stepper_rhs f, void *ctx, double t, const doubl
     w->f1_valid = 1;
     w->err_pair = 0;
     return 0;
+}
+
+static int step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double *y,
+                const double *f0, double h, double *y1, double *err)
+{
+    const int n = stepper_dim(w);
+    if (n == STEPPER_DIM)
+        return step_n(w, f, ctx, t, y, f0, h, y1, err, STEPPER_DIM);
+    return n ? step_n(w, f, ctx, t, y, f0, h, y1, err, n) : CAP_EINVAL;
 }
 
 static void dense(const stepper_work *w, double u, double *y)

@@ -12,8 +12,8 @@
 
 #define N STEPPER_MAX_DIM
 
-static void keep(stepper_work *w, double t, const double *y, const double *f0, double h,
-                 const double *y1, int n)
+STEPPER_FLATTEN void keep(stepper_work *w, double t, const double *y, const double *f0, double h,
+                          const double *y1, int n)
 {
     for (int i = 0; i < n; i++) {
         w->y0[i] = y[i];
@@ -26,14 +26,12 @@ static void keep(stepper_work *w, double t, const double *y, const double *f0, d
     w->err_pair = 0;
 }
 
-static int rk4_step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double *y,
-                    const double *f0, double h, double *y1, double *err)
+/* One RK4 step of n components; expanded twice in rk4_step, once with n = 4 known. */
+STEPPER_FLATTEN int rk4_n(stepper_work *w, stepper_rhs f, void *ctx, double t, const double *y,
+                          const double *f0, double h, double *y1, double *err, const int n)
 {
     double k2[N], k3[N], k4[N], yt[N];
-    const int n = stepper_dim(w);
     int st, i;
-    if (!n)
-        return CAP_EINVAL;
     for (i = 0; i < n; i++)
         yt[i] = y[i] + 0.5 * h * f0[i];
     if ((st = f(ctx, t + 0.5 * h, yt, k2)))
@@ -55,14 +53,19 @@ static int rk4_step(stepper_work *w, stepper_rhs f, void *ctx, double t, const d
     return 0;
 }
 
-static int ec_step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double *y,
-                   const double *f0, double h, double *y1, double *err)
+static int rk4_step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double *y,
+                    const double *f0, double h, double *y1, double *err)
 {
-    (void)f;
-    (void)ctx;
     const int n = stepper_dim(w);
-    if (n < STEPPER_DIM || (n - STEPPER_DIM) % STEPPER_TANGENT != 0)
-        return CAP_EINVAL;
+    if (n == STEPPER_DIM)
+        return rk4_n(w, f, ctx, t, y, f0, h, y1, err, STEPPER_DIM);
+    return n ? rk4_n(w, f, ctx, t, y, f0, h, y1, err, n) : CAP_EINVAL;
+}
+
+/* One Euler-Cromer step of n = 4 + 3 m components (expanded twice in ec_step). */
+STEPPER_FLATTEN void ec_n(stepper_work *w, double t, const double *y, const double *f0, double h,
+                          double *y1, double *err, const int n)
+{
     /* y = (theta, theta', X, X'): indices 1, 3 are velocities, 0, 2 positions */
     y1[1] = y[1] + h * f0[1];
     y1[3] = y[3] + h * f0[3];
@@ -77,6 +80,20 @@ static int ec_step(stepper_work *w, stepper_rhs f, void *ctx, double t, const do
     for (int i = 0; i < n; i++)
         err[i] = 0.0;
     keep(w, t, y, f0, h, y1, n);
+}
+
+static int ec_step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double *y,
+                   const double *f0, double h, double *y1, double *err)
+{
+    (void)f;
+    (void)ctx;
+    const int n = stepper_dim(w);
+    if (n == STEPPER_DIM)
+        ec_n(w, t, y, f0, h, y1, err, STEPPER_DIM);
+    else if (n > STEPPER_DIM && (n - STEPPER_DIM) % STEPPER_TANGENT == 0)
+        ec_n(w, t, y, f0, h, y1, err, n);
+    else
+        return CAP_EINVAL;
     return 0;
 }
 
