@@ -37,11 +37,19 @@ int stepper_work_init(stepper_work *w, int n)
     return CAP_OK;
 }
 
-void stepper_hermite(const stepper_work *w, double u, double *y)
+STEPPER_FLATTEN void hermite_n(const stepper_work *w, double u, double *y, const int n)
 {
     double u2 = u * u, u3 = u2 * u;
     double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
-    const int n = stepper_dim(w);
     for (int i = 0; i < n; i++)
         y[i] = h00 * w->y0[i] + h10 * w->dt * w->f0[i] + h01 * w->y1[i] + h11 * w->dt * w->f1[i];
+}
+
+void stepper_hermite(const stepper_work *w, double u, double *y)
+{
+    const int n = stepper_dim(w);
+    if (n == STEPPER_DIM)
+        hermite_n(w, u, y, STEPPER_DIM);
+    else
+        hermite_n(w, u, y, n);
 }

@@ -23,7 +23,9 @@ typedef int (*stepper_rhs)(void *ctx, double t, const double *y, double *dydt);
 /* Scratch a stepper keeps between step() and dense(): stage derivatives and end points. */
 typedef struct stepper_work {
     int n; /* dimension, 1..STEPPER_MAX_DIM; 0 (a zeroed work) reads as STEPPER_DIM */
-    double k[STEPPER_MAX_STAGES][STEPPER_MAX_DIM];
+    /* stage derivatives, packed by the dimension: stage s is k[s n .. s n + n - 1], so the
+     * 4-state's stages lie together as they did before n existed */
+    double k[STEPPER_MAX_STAGES * STEPPER_MAX_DIM];
     double y0[STEPPER_MAX_DIM], y1[STEPPER_MAX_DIM];
     double f0[STEPPER_MAX_DIM], f1[STEPPER_MAX_DIM];
     double t0, dt;
@@ -38,7 +40,7 @@ typedef struct stepper_work {
     double err3[STEPPER_MAX_DIM];
     /* Dense-output coefficients built on demand by dense_prep() (DOP853: 3 more stages). */
     int dense_ready;
-    double dc[4][STEPPER_MAX_DIM];
+    double dc[4 * STEPPER_MAX_DIM]; /* row d at dc + d n, packed as k */
 } stepper_work;
 
 typedef struct stepper_type {

@@ -6,7 +6,7 @@
  * the driver only for accepted steps. The dense output needs three more stages; dense_prep()
  * computes them only for the steps where an event is located or an observer looks inside.
  *
- * Stage i (1-based, as in the book) lives in w->k[i - 1]; stage 13 is f1 (copied to k[12]).
+ * Stage i (1-based, as in the book) lives at w->k + (i - 1) n; stage 13 is f1 (copied in).
  * Each row of the Butcher table is stored sparsely: the method has many zero entries. Any
  * dimension n of the work area (stepper.h); components go four at a time through the stage
  * sums, each summed in the same order whatever n is, so the state's bits do not depend on
@@ -167,12 +167,12 @@ static const double DC[4][16] = {
 };
 
 /* yt = y + h * sum_j a_j k_j over the row's stages, j ascending: four components. */
-static inline void combine4(const row *r, const double k[][N], int i, double h, const double *y,
+static inline void combine4(const row *r, const double *k, int n, int i, double h, const double *y,
                             double *yt)
 {
     double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
     for (int m = 0; m < r->n; m++) {
-        const double a = r->a[m], *km = k[r->j[m] - 1] + i;
+        const double a = r->a[m], *km = k + (r->j[m] - 1) * n + i;
         s0 += a * km[0];
         s1 += a * km[1];
         s2 += a * km[2];
@@ -184,38 +184,35 @@ static inline void combine4(const row *r, const double k[][N], int i, double h, 
     yt[i + 3] = y[i + 3] + h * s3;
 }
 
-/* The same for n components (the capsule state, n = 4, has its own path: the hot one). */
-static void combine(const row *r, const double k[][N], double h, const double *y, double *yt, int n)
+/* The same for n components, four at a time. */
+static void combine(const row *r, const double *k, double h, const double *y, double *yt, int n)
 {
-    if (n == STEPPER_DIM) {
-        combine4(r, k, 0, h, y, yt);
-        return;
-    }
     int i = 0;
     for (; i + 4 <= n; i += 4)
-        combine4(r, k, i, h, y, yt);
+        combine4(r, k, n, i, h, y, yt);
     for (; i < n; i++) {
         double s0 = 0.0;
         for (int m = 0; m < r->n; m++)
-            s0 += r->a[m] * k[r->j[m] - 1][i];
+            s0 += r->a[m] * k[(r->j[m] - 1) * n + i];
         yt[i] = y[i] + h * s0;
     }
 }
 
-static int step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double *y,
-                const double *f0, double h, double *y1, double *err)
+/*
+ * The bodies below are expanded twice (STEPPER_FLATTEN), once with n = 4 known so that the
+ * compiler unrolls the capsule state's loops over components as it did before n existed.
+ */
+STEPPER_FLATTEN int step_n(stepper_work *w, stepper_rhs f, void *ctx, double t, const double *y,
+                           const double *f0, double h, double *y1, double *err, const int n)
 {
-    double(*k)[N] = w->k, yt[N];
-    const int n = stepper_dim(w);
+    double *k = w->k, yt[N]; /* stage s at k + s n */
     int s, i;
-    if (!n)
-        return CAP_EINVAL;
     for (i = 0; i < n; i++)
-        k[0][i] = f0[i];
+        k[i] = f0[i];
     for (s = 1; s < 12; s++) {
         const row *r = &A[s - 1];
-        combine(r, (const double(*)[N])k, h, y, yt, n);
-        int e = f(ctx, t + r->c * h, yt, k[s]);
+        combine(r, k, h, y, yt, n);
+        int e = f(ctx, t + r->c * h, yt, k + s * n);
         w->evals++;
         if (e)
             return e;
@@ -223,12 +220,12 @@ static int step(stepper_work *w, stepper_rhs f, void *ctx, double t, const doubl
     for (i = 0; i < n; i++) {
         double b = 0.0, e5 = 0.0;
         for (s = 0; s < 12; s++) {
-            b += B[s] * k[s][i];
-            e5 += ER[s] * k[s][i];
+            b += B[s] * k[s * n + i];
+            e5 += ER[s] * k[s * n + i];
         }
         y1[i] = y[i] + h * b;
         err[i] = h * e5;
-        w->err3[i] = h * (b - BHH1 * k[0][i] - BHH2 * k[8][i] - BHH3 * k[11][i]);
+        w->err3[i] = h * (b - BHH1 * k[i] - BHH2 * k[8 * n + i] - BHH3 * k[11 * n + i]);
         w->y0[i] = y[i];
         w->y1[i] = y1[i];
         w->f0[i] = f0[i];
@@ -241,19 +238,25 @@ static int step(stepper_work *w, stepper_rhs f, void *ctx, double t, const doubl
     return 0;
 }
 
-static int dense_prep(stepper_work *w, stepper_rhs f, void *ctx)
+static int step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double *y,
+                const double *f0, double h, double *y1, double *err)
 {
-    double(*k)[N] = w->k, yt[N];
-    double h = w->dt;
     const int n = stepper_dim(w);
-    if (!n)
-        return CAP_EINVAL;
+    if (n == STEPPER_DIM)
+        return step_n(w, f, ctx, t, y, f0, h, y1, err, STEPPER_DIM);
+    return n ? step_n(w, f, ctx, t, y, f0, h, y1, err, n) : CAP_EINVAL;
+}
+
+STEPPER_FLATTEN int dense_prep_n(stepper_work *w, stepper_rhs f, void *ctx, const int n)
+{
+    double *k = w->k, yt[N];
+    double h = w->dt;
     for (int i = 0; i < n; i++)
-        k[12][i] = w->f1[i];
+        k[12 * n + i] = w->f1[i];
     for (int s = 13; s < 16; s++) {
         const row *r = &A[s - 2];
-        combine(r, (const double(*)[N])k, h, w->y0, yt, n);
-        int e = f(ctx, w->t0 + r->c * h, yt, k[s]);
+        combine(r, k, h, w->y0, yt, n);
+        int e = f(ctx, w->t0 + r->c * h, yt, k + s * n);
         w->evals++;
         if (e)
             return e;
@@ -262,24 +265,41 @@ static int dense_prep(stepper_work *w, stepper_rhs f, void *ctx)
         for (int i = 0; i < n; i++) {
             double sum = 0.0;
             for (int s = 0; s < 16; s++)
-                sum += DC[d][s] * k[s][i];
-            w->dc[d][i] = h * sum;
+                sum += DC[d][s] * k[s * n + i];
+            w->dc[d * n + i] = h * sum;
         }
     w->dense_ready = 1;
     return 0;
 }
 
-static void dense(const stepper_work *w, double u, double *y)
+static int dense_prep(stepper_work *w, stepper_rhs f, void *ctx)
+{
+    const int n = stepper_dim(w);
+    if (n == STEPPER_DIM)
+        return dense_prep_n(w, f, ctx, STEPPER_DIM);
+    return n ? dense_prep_n(w, f, ctx, n) : CAP_EINVAL;
+}
+
+STEPPER_FLATTEN void dense_n(const stepper_work *w, double u, double *y, const int n)
 {
     double h = w->dt, u1 = 1.0 - u;
-    const int n = stepper_dim(w);
     for (int i = 0; i < n; i++) {
         double ydiff = w->y1[i] - w->y0[i];
         double bspl = h * w->f0[i] - ydiff;
         double r4 = ydiff - h * w->f1[i] - bspl;
-        double par = w->dc[0][i] + u * (w->dc[1][i] + u1 * (w->dc[2][i] + u * w->dc[3][i]));
+        const double *dc = w->dc + i;
+        double par = dc[0] + u * (dc[n] + u1 * (dc[2 * n] + u * dc[3 * n]));
         y[i] = w->y0[i] + u * (ydiff + u1 * (bspl + u * (r4 + u1 * par)));
     }
+}
+
+static void dense(const stepper_work *w, double u, double *y)
+{
+    const int n = stepper_dim(w);
+    if (n == STEPPER_DIM)
+        dense_n(w, u, y, STEPPER_DIM);
+    else
+        dense_n(w, u, y, n);
 }
 
 const stepper_type stepper_dop853 = {

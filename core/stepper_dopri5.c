@@ -28,44 +28,42 @@ static const double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32
 STEPPER_FLATTEN int step_n(stepper_work *w, stepper_rhs f, void *ctx, double t, const double *y,
                            const double *f0, double h, double *y1, double *err, const int n)
 {
-    double(*k)[N] = w->k, yt[N];
+    double yt[N], *k0 = w->k, *k1 = k0 + n, *k2 = k1 + n, *k3 = k2 + n, *k4 = k3 + n, *k5 = k4 + n,
+                  *k6 = k5 + n;
     int st, i;
     for (i = 0; i < n; i++) {
-        k[0][i] = f0[i];
+        k0[i] = f0[i];
         yt[i] = y[i] + h * a21 * f0[i];
     }
-    if ((st = f(ctx, t + c2 * h, yt, k[1])))
+    if ((st = f(ctx, t + c2 * h, yt, k1)))
         return st;
     for (i = 0; i < n; i++)
-        yt[i] = y[i] + h * (a31 * k[0][i] + a32 * k[1][i]);
-    if ((st = f(ctx, t + c3 * h, yt, k[2])))
+        yt[i] = y[i] + h * (a31 * k0[i] + a32 * k1[i]);
+    if ((st = f(ctx, t + c3 * h, yt, k2)))
         return st;
     for (i = 0; i < n; i++)
-        yt[i] = y[i] + h * (a41 * k[0][i] + a42 * k[1][i] + a43 * k[2][i]);
-    if ((st = f(ctx, t + c4 * h, yt, k[3])))
+        yt[i] = y[i] + h * (a41 * k0[i] + a42 * k1[i] + a43 * k2[i]);
+    if ((st = f(ctx, t + c4 * h, yt, k3)))
         return st;
     for (i = 0; i < n; i++)
-        yt[i] = y[i] + h * (a51 * k[0][i] + a52 * k[1][i] + a53 * k[2][i] + a54 * k[3][i]);
-    if ((st = f(ctx, t + c5 * h, yt, k[4])))
+        yt[i] = y[i] + h * (a51 * k0[i] + a52 * k1[i] + a53 * k2[i] + a54 * k3[i]);
+    if ((st = f(ctx, t + c5 * h, yt, k4)))
         return st;
     for (i = 0; i < n; i++)
-        yt[i] = y[i] +
-                h * (a61 * k[0][i] + a62 * k[1][i] + a63 * k[2][i] + a64 * k[3][i] + a65 * k[4][i]);
-    if ((st = f(ctx, t + h, yt, k[5])))
+        yt[i] = y[i] + h * (a61 * k0[i] + a62 * k1[i] + a63 * k2[i] + a64 * k3[i] + a65 * k4[i]);
+    if ((st = f(ctx, t + h, yt, k5)))
         return st;
     for (i = 0; i < n; i++)
-        y1[i] = y[i] +
-                h * (a71 * k[0][i] + a73 * k[2][i] + a74 * k[3][i] + a75 * k[4][i] + a76 * k[5][i]);
-    if ((st = f(ctx, t + h, y1, k[6])))
+        y1[i] = y[i] + h * (a71 * k0[i] + a73 * k2[i] + a74 * k3[i] + a75 * k4[i] + a76 * k5[i]);
+    if ((st = f(ctx, t + h, y1, k6)))
         return st;
     w->evals += 6;
     for (i = 0; i < n; i++) {
-        err[i] = h * (e1 * k[0][i] + e3 * k[2][i] + e4 * k[3][i] + e5 * k[4][i] + e6 * k[5][i] +
-                      e7 * k[6][i]);
+        err[i] = h * (e1 * k0[i] + e3 * k2[i] + e4 * k3[i] + e5 * k4[i] + e6 * k5[i] + e7 * k6[i]);
         w->y0[i] = y[i];
         w->y1[i] = y1[i];
         w->f0[i] = f0[i];
-        w->f1[i] = k[6][i];
+        w->f1[i] = k6[i];
     }
     w->t0 = t;
     w->dt = h;
@@ -83,18 +81,28 @@ static int step(stepper_work *w, stepper_rhs f, void *ctx, double t, const doubl
     return n ? step_n(w, f, ctx, t, y, f0, h, y1, err, n) : CAP_EINVAL;
 }
 
-static void dense(const stepper_work *w, double u, double *y)
+STEPPER_FLATTEN void dense_n(const stepper_work *w, double u, double *y, const int n)
 {
     double h = w->dt, u1 = 1.0 - u;
-    const int n = stepper_dim(w);
+    const double *k0 = w->k, *k2 = k0 + 2 * n, *k3 = k2 + n, *k4 = k3 + n, *k5 = k4 + n,
+                 *k6 = k5 + n;
     for (int i = 0; i < n; i++) {
         double ydiff = w->y1[i] - w->y0[i];
         double bspl = h * w->f0[i] - ydiff;
         double r4 = ydiff - h * w->f1[i] - bspl;
-        double r5 = h * (d1 * w->k[0][i] + d3 * w->k[2][i] + d4 * w->k[3][i] + d5 * w->k[4][i] +
-                         d6 * w->k[5][i] + d7 * w->k[6][i]);
+        double r5 =
+            h * (d1 * k0[i] + d3 * k2[i] + d4 * k3[i] + d5 * k4[i] + d6 * k5[i] + d7 * k6[i]);
         y[i] = w->y0[i] + u * (ydiff + u1 * (bspl + u * (r4 + u1 * r5)));
     }
+}
+
+static void dense(const stepper_work *w, double u, double *y)
+{
+    const int n = stepper_dim(w);
+    if (n == STEPPER_DIM)
+        dense_n(w, u, y, STEPPER_DIM);
+    else
+        dense_n(w, u, y, n);
 }
 
 const stepper_type stepper_dopri5 = {
