@@ -30,11 +30,11 @@ STEPPER_FLATTEN int step_n(stepper_work *w, stepper_rhs f, void *ctx, double t, 
 {
     double yt[N], *k0 = w->k, *k1 = k0 + n, *k2 = k1 + n, *k3 = k2 + n, *k4 = k3 + n, *k5 = k4 + n,
                   *k6 = k5 + n;
-    int st, i;
-    for (i = 0; i < n; i++) {
+    int st, i = 0;
+    do { /* n >= 1: the form tells the compiler that yt is written before f reads it */
         k0[i] = f0[i];
         yt[i] = y[i] + h * a21 * f0[i];
-    }
+    } while (++i < n);
     if ((st = f(ctx, t + c2 * h, yt, k1)))
         return st;
     for (i = 0; i < n; i++)

@@ -31,9 +31,10 @@ STEPPER_FLATTEN int rk4_n(stepper_work *w, stepper_rhs f, void *ctx, double t, c
                           const double *f0, double h, double *y1, double *err, const int n)
 {
     double k2[N], k3[N], k4[N], yt[N];
-    int st, i;
-    for (i = 0; i < n; i++)
+    int st, i = 0;
+    do /* n >= 1: the form tells the compiler that yt is written before f reads it */
         yt[i] = y[i] + 0.5 * h * f0[i];
+    while (++i < n);
     if ((st = f(ctx, t + 0.5 * h, yt, k2)))
         return st;
     for (i = 0; i < n; i++)
