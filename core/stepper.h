@@ -22,7 +22,6 @@ typedef int (*stepper_rhs)(void *ctx, double t, const double *y, double *dydt);
 
 /* Scratch a stepper keeps between step() and dense(): stage derivatives and end points. */
 typedef struct stepper_work {
-    int n; /* dimension, 1..STEPPER_MAX_DIM; 0 (a zeroed work) reads as STEPPER_DIM */
     /* stage derivatives, packed by the dimension: stage s is k[s n .. s n + n - 1], so the
      * 4-state's stages lie together as they did before n existed */
     double k[STEPPER_MAX_STAGES * STEPPER_MAX_DIM];
@@ -41,6 +40,9 @@ typedef struct stepper_work {
     /* Dense-output coefficients built on demand by dense_prep() (DOP853: 3 more stages). */
     int dense_ready;
     double dc[4 * STEPPER_MAX_DIM]; /* row d at dc + d n, packed as k */
+    /* dimension, 1..STEPPER_MAX_DIM; 0 (a zeroed work) reads as STEPPER_DIM. Last, so that k
+     * starts the struct and the 4-state's stage rows are aligned as they were before n. */
+    int n;
 } stepper_work;
 
 typedef struct stepper_type {
