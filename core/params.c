@@ -1,45 +1,73 @@
 /*
  * The parameter table and the conversions between dimensionless and dimensional parameters
- * (MODEL.md 1). Each entry is one line of the X-macro below; get and set go through a switch
- * on the entry's name so that a derived parameter writes the primary one it stands for.
+ * (MODEL.md 1). PARAM_TABLE below is the only declaration of a parameter: its name, where it
+ * is stored (a field of capsule_params, or a getter and setter for a derived one), default,
+ * kind, range, symbols, unit, figure axis title and help. Everything else (defaults, get and
+ * set, validation, text input and output, the preset files, --help, the explorer's panel)
+ * reads the table, so a new parameter is one entry here plus its field in capsule_params.
  */
 #include "params.h"
+#include "parse.h"
 #include "status.h"
 
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #define INF HUGE_VAL
-/* X(name, symbol, ascii, unit, kind, min, max, min_open, max_open, choices, help) */
+
+/* How a parameter is stored: a field (with an optional setter that also keeps a related
+ * field in step), or derived through a getter and a setter. */
+#define FIELD(f)     offsetof(capsule_params, f), NULL, NULL
+#define FIELD_SET(f) offsetof(capsule_params, f), NULL, set_##f
+#define DERIVED(n)   0, get_##n, set_##n
+/* Ranges: min, max, min_open, max_open, choices. */
+#define GE0        0, INF, 0, 1, NULL
+#define GT0        0, INF, 1, 1, NULL
+#define ANY        -INF, INF, 1, 1, NULL
+#define CHOICES(s) 0, 0, 0, 0, s
+
+/* X(name, storage, default, kind, range, symbol, ascii, unit, axis title, help) */
 #define PARAM_TABLE(X)                                                                             \
-    X(rho, "ρ", "rho", "-", PK_DIMLESS, 0, INF, 0, 1, NULL, "stiffness k/(m g l)")                 \
-    X(nu, "ν", "nu", "-", PK_DIMLESS, 0, INF, 0, 1, NULL, "pivot damping c/(m l^2 omega_n)")       \
-    X(nu_p, "ν+", "nu+", "-", PK_DIMLESS, 0, INF, 0, 1, NULL, "pivot damping for theta' >= 0")     \
-    X(nu_m, "ν-", "nu-", "-", PK_DIMLESS, 0, INF, 0, 1, NULL, "pivot damping for theta' < 0")      \
-    X(h, "h", "h", "-", PK_DIMLESS, 0, INF, 0, 1, NULL, "torque amplitude A/(m g l)")              \
-    X(omega, "ω", "omega", "-", PK_DIMLESS, 0, INF, 1, 1, NULL, "forcing frequency Omega/omega_n") \
-    X(lambda, "λ", "lambda", "-", PK_DIMLESS, 0, INF, 1, 1, NULL, "mass ratio M/m")                \
-    X(mu, "μ", "mu", "-", PK_DIMLESS, 0, INF, 0, 1, NULL, "Coulomb friction coefficient")          \
-    X(mu_p, "μ+", "mu+", "-", PK_DIMLESS, 0, INF, 0, 1, NULL, "friction when sliding forward")     \
-    X(mu_m, "μ-", "mu-", "-", PK_DIMLESS, 0, INF, 0, 1, NULL, "friction when sliding backward")    \
-    X(k, "k", "k", "N·m/rad", PK_DIMENSIONAL, 0, INF, 0, 1, NULL, "torsion stiffness")             \
-    X(c, "c", "c", "kg·m²/s", PK_DIMENSIONAL, 0, INF, 0, 1, NULL, "pivot damping coefficient")     \
-    X(A, "A", "A", "N·m", PK_DIMENSIONAL, 0, INF, 0, 1, NULL, "torque amplitude")                  \
-    X(Omega, "Ω", "Omega", "rad/s", PK_DIMENSIONAL, 0, INF, 1, 1, NULL, "torque frequency")        \
-    X(M, "M", "M", "kg", PK_PHYSICAL, 0, INF, 1, 1, NULL, "capsule (base) mass")                   \
-    X(m, "m", "m", "kg", PK_PHYSICAL, 0, INF, 1, 1, NULL, "ball mass")                             \
-    X(l, "l", "l", "m", PK_PHYSICAL, 0, INF, 1, 1, NULL, "rod length")                             \
-    X(g, "g", "g", "m/s²", PK_PHYSICAL, 0, INF, 1, 1, NULL, "gravity")                             \
-    X(theta0, "θ₀", "theta0", "rad", PK_INITIAL, -INF, INF, 1, 1, NULL, "initial angle")           \
-    X(dtheta0, "θ′₀", "dtheta0", "-", PK_INITIAL, -INF, INF, 1, 1, NULL, "initial d theta/d tau")  \
-    X(X0, "X₀", "X0", "l", PK_INITIAL, -INF, INF, 1, 1, NULL, "initial position x/l")              \
-    X(dX0, "X′₀", "dX0", "-", PK_INITIAL, -INF, INF, 1, 1, NULL, "initial dX/dtau")                \
-    X(normal_force, "N", "N", "-", PK_CHOICE, 0, 1, 0, 0, "paper|rigid",                           \
-      "normal force: paper (Eq. 4) or rigid-body (MODEL.md 2.3)")                                  \
-    X(friction, "F", "F", "-", PK_CHOICE, 0, 1, 0, 0, "exact|sign",                                \
-      "friction: exact stick-slip events, or the paper's Sign(0) = 0")
+    X(rho, FIELD(rho), 0.9, PK_DIMLESS, GE0, "ρ", "rho", "-", "ρ = k/(m g l)",                     \
+      "stiffness k/(m g l)")                                                                       \
+    X(nu, DERIVED(nu), 0, PK_DIMLESS, GE0, "ν", "nu", "-", "ν = c/(m l^{2} ω_{n})",                \
+      "pivot damping c/(m l^2 omega_n)")                                                           \
+    X(nu_p, FIELD(nu_p), 0.8, PK_DIMLESS, GE0, "ν+", "nu+", "-", "ν_{+} = c_{+}/(m l^{2} ω_{n})",  \
+      "pivot damping for theta' >= 0")                                                             \
+    X(nu_m, FIELD(nu_m), 0.8, PK_DIMLESS, GE0, "ν-", "nu-", "-", "ν_{−} = c_{−}/(m l^{2} ω_{n})",  \
+      "pivot damping for theta' < 0")                                                              \
+    X(h, FIELD(h), 1.0, PK_DIMLESS, GE0, "h", "h", "-", "h = A/(m g l)",                           \
+      "torque amplitude A/(m g l)")                                                                \
+    X(omega, FIELD(omega), 1.7, PK_DIMLESS, GT0, "ω", "omega", "-", "ω = Ω/ω_{n}",                 \
+      "forcing frequency Omega/omega_n")                                                           \
+    X(lambda, FIELD_SET(lambda), 0.5 / 0.138, PK_DIMLESS, GT0, "λ", "lambda", "-", "λ = M/m",      \
+      "mass ratio M/m")                                                                            \
+    X(mu, DERIVED(mu), 0, PK_DIMLESS, GE0, "μ", "mu", "-", "μ", "Coulomb friction coefficient")    \
+    X(mu_p, FIELD(mu_p), 0.01, PK_DIMLESS, GE0, "μ+", "mu+", "-", NULL,                            \
+      "friction when sliding forward")                                                             \
+    X(mu_m, FIELD(mu_m), 0.01, PK_DIMLESS, GE0, "μ-", "mu-", "-", NULL,                            \
+      "friction when sliding backward")                                                            \
+    X(k, DERIVED(k), 0, PK_DIMENSIONAL, GE0, "k", "k", "N·m/rad", NULL, "torsion stiffness")       \
+    X(c, DERIVED(c), 0, PK_DIMENSIONAL, GE0, "c", "c", "kg·m²/s", NULL,                            \
+      "pivot damping coefficient")                                                                 \
+    X(A, DERIVED(A), 0, PK_DIMENSIONAL, GE0, "A", "A", "N·m", NULL, "torque amplitude")            \
+    X(Omega, DERIVED(Omega), 0, PK_DIMENSIONAL, GT0, "Ω", "Omega", "rad/s", NULL,                  \
+      "torque frequency")                                                                          \
+    X(M, FIELD_SET(M), 0.5, PK_PHYSICAL, GT0, "M", "M", "kg", NULL, "capsule (base) mass")         \
+    X(m, FIELD_SET(m), 0.138, PK_PHYSICAL, GT0, "m", "m", "kg", NULL, "ball mass")                 \
+    X(l, FIELD(l), 0.3, PK_PHYSICAL, GT0, "l", "l", "m", NULL, "rod length")                       \
+    X(g, FIELD(g), 9.81, PK_PHYSICAL, GT0, "g", "g", "m/s²", NULL, "gravity")                      \
+    X(theta0, FIELD(theta0), M_PI / 3.0, PK_INITIAL, ANY, "θ₀", "theta0", "rad", NULL,             \
+      "initial angle")                                                                             \
+    X(dtheta0, FIELD(dtheta0), 0, PK_INITIAL, ANY, "θ′₀", "dtheta0", "-", NULL,                    \
+      "initial d theta/d tau")                                                                     \
+    X(X0, FIELD(X0), 0, PK_INITIAL, ANY, "X₀", "X0", "l", NULL, "initial position x/l")            \
+    X(dX0, FIELD(dX0), 0, PK_INITIAL, ANY, "X′₀", "dX0", "-", NULL, "initial dX/dtau")             \
+    X(normal_force, FIELD(normal_force), NORMAL_PAPER, PK_CHOICE, CHOICES("paper|rigid"), "N",     \
+      "N", "-", NULL, "normal force: paper (Eq. 4) or rigid-body (MODEL.md 2.3)")                  \
+    X(friction, FIELD(friction), FRICTION_EXACT, PK_CHOICE, CHOICES("exact|sign"), "F", "F", "-",  \
+      NULL, "friction: exact stick-slip events, or the paper's Sign(0) = 0")
 
 enum {
 #define X(n, ...) P_##n,
@@ -48,29 +76,113 @@ enum {
         P_COUNT
 };
 
-static const param_info table[] = {
-#define X(n, sym, asc, unit, kind, lo, hi, lo_open, hi_open, ch, help)                             \
-    {#n, sym, asc, unit, help, kind, lo, hi, lo_open, hi_open, ch},
+/* The derived parameters (MODEL.md 1), and the setters that keep lambda = M/m. */
+static double mgl(const capsule_params *p)
+{
+    return p->m * p->g * p->l;
+}
+static double get_nu(const capsule_params *p)
+{
+    return p->nu_p;
+}
+static void set_nu(capsule_params *p, double v)
+{
+    p->nu_p = p->nu_m = v;
+}
+static double get_mu(const capsule_params *p)
+{
+    return p->mu_p;
+}
+static void set_mu(capsule_params *p, double v)
+{
+    p->mu_p = p->mu_m = v;
+}
+static double get_k(const capsule_params *p)
+{
+    return p->rho * mgl(p);
+}
+static void set_k(capsule_params *p, double v)
+{
+    p->rho = v / mgl(p);
+}
+static double get_c(const capsule_params *p)
+{
+    return p->nu_p * p->m * p->l * p->l * params_omega_n(p);
+}
+static void set_c(capsule_params *p, double v)
+{
+    p->nu_p = p->nu_m = v / (p->m * p->l * p->l * params_omega_n(p));
+}
+static double get_A(const capsule_params *p)
+{
+    return p->h * mgl(p);
+}
+static void set_A(capsule_params *p, double v)
+{
+    p->h = v / mgl(p);
+}
+static double get_Omega(const capsule_params *p)
+{
+    return p->omega * params_omega_n(p);
+}
+static void set_Omega(capsule_params *p, double v)
+{
+    p->omega = v / params_omega_n(p);
+}
+static void set_lambda(capsule_params *p, double v)
+{
+    p->lambda = v;
+    p->M = v * p->m;
+}
+static void set_M(capsule_params *p, double v)
+{
+    p->M = v;
+    p->lambda = p->M / p->m;
+}
+static void set_m(capsule_params *p, double v)
+{
+    p->m = v;
+    p->lambda = p->M / p->m;
+}
+
+typedef struct entry {
+    param_info info;
+    size_t offset;                            /* primary: the field in capsule_params */
+    double (*get)(const capsule_params *p);   /* derived: the value; NULL: read the field */
+    void (*set)(capsule_params *p, double v); /* NULL: write the field */
+} entry;
+
+static const entry table[] = {
+#define X(n, store, def, kind, range, sym, asc, unit, axis, help)                                  \
+    {{#n, sym, asc, unit, axis, help, kind, range, def}, store},
     PARAM_TABLE(X)
 #undef X
 };
 
+/* The field of a primary parameter: choices are ints, everything else doubles. */
+static double field_get(const capsule_params *p, const entry *e)
+{
+    const char *f = (const char *)p + e->offset;
+    if (e->info.kind == PK_CHOICE)
+        return *(const int *)(const void *)f;
+    return *(const double *)(const void *)f;
+}
+
+static void field_set(capsule_params *p, const entry *e, double v)
+{
+    char *f = (char *)p + e->offset;
+    if (e->info.kind == PK_CHOICE)
+        *(int *)(void *)f = (int)v;
+    else
+        *(double *)(void *)f = v;
+}
+
 void params_default(capsule_params *p)
 {
     memset(p, 0, sizeof *p);
-    p->M = 0.5;
-    p->m = 0.138;
-    p->l = 0.3;
-    p->g = 9.81;
-    p->lambda = p->M / p->m;
-    p->rho = 0.9;
-    p->nu_p = p->nu_m = 0.8;
-    p->h = 1.0;
-    p->omega = 1.7;
-    p->mu_p = p->mu_m = 0.01;
-    p->theta0 = M_PI / 3.0;
-    p->normal_force = NORMAL_PAPER;
-    p->friction = FRICTION_EXACT;
+    for (size_t i = 0; i < P_COUNT; i++)
+        if (!table[i].get)
+            field_set(p, &table[i], table[i].info.def);
 }
 
 size_t params_count(void)
@@ -80,15 +192,20 @@ size_t params_count(void)
 
 const param_info *params_info(size_t i)
 {
-    return i < P_COUNT ? &table[i] : NULL;
+    return i < P_COUNT ? &table[i].info : NULL;
 }
 
 int params_find(const char *name)
 {
     for (int i = 0; i < P_COUNT; i++)
-        if (strcmp(table[i].name, name) == 0)
+        if (strcmp(table[i].info.name, name) == 0)
             return i;
     return -1;
+}
+
+int params_is_primary(int i)
+{
+    return i >= 0 && i < P_COUNT && table[i].get == NULL;
 }
 
 double params_omega_n(const capsule_params *p)
@@ -103,62 +220,18 @@ double params_period(const capsule_params *p)
 
 double params_get(const capsule_params *p, int i)
 {
-    double wn = params_omega_n(p), mgl = p->m * p->g * p->l;
-    switch (i) {
-    case P_rho:
-        return p->rho;
-    case P_nu:
-    case P_nu_p:
-        return p->nu_p;
-    case P_nu_m:
-        return p->nu_m;
-    case P_h:
-        return p->h;
-    case P_omega:
-        return p->omega;
-    case P_lambda:
-        return p->lambda;
-    case P_mu:
-    case P_mu_p:
-        return p->mu_p;
-    case P_mu_m:
-        return p->mu_m;
-    case P_k:
-        return p->rho * mgl;
-    case P_c:
-        return p->nu_p * p->m * p->l * p->l * wn;
-    case P_A:
-        return p->h * mgl;
-    case P_Omega:
-        return p->omega * wn;
-    case P_M:
-        return p->M;
-    case P_m:
-        return p->m;
-    case P_l:
-        return p->l;
-    case P_g:
-        return p->g;
-    case P_theta0:
-        return p->theta0;
-    case P_dtheta0:
-        return p->dtheta0;
-    case P_X0:
-        return p->X0;
-    case P_dX0:
-        return p->dX0;
-    case P_normal_force:
-        return p->normal_force;
-    case P_friction:
-        return p->friction;
-    }
-    return NAN;
+    if (i < 0 || i >= P_COUNT)
+        return NAN;
+    const entry *e = &table[i];
+    return e->get ? e->get(p) : field_get(p, e);
 }
 
 static int in_range(const param_info *e, double v)
 {
     if (!isfinite(v))
         return 0;
+    if (e->kind == PK_CHOICE)
+        return v >= 0 && v == floor(v) && v < parse_choice_count(e->choices);
     if (e->min_open ? !(v > e->min) : !(v >= e->min))
         return 0;
     if (e->max_open ? !(v < e->max) : !(v <= e->max))
@@ -168,115 +241,77 @@ static int in_range(const param_info *e, double v)
 
 int params_set(capsule_params *p, int i, double v)
 {
-    if (i < 0 || i >= P_COUNT || !in_range(&table[i], v))
+    if (i < 0 || i >= P_COUNT || !in_range(&table[i].info, v))
         return CAP_EINVAL;
-    double wn = params_omega_n(p), mgl = p->m * p->g * p->l;
-    switch (i) {
-    case P_rho:
-        p->rho = v;
-        break;
-    case P_nu:
-        p->nu_p = p->nu_m = v;
-        break;
-    case P_nu_p:
-        p->nu_p = v;
-        break;
-    case P_nu_m:
-        p->nu_m = v;
-        break;
-    case P_h:
-        p->h = v;
-        break;
-    case P_omega:
-        p->omega = v;
-        break;
-    case P_lambda:
-        p->lambda = v;
-        p->M = v * p->m;
-        break;
-    case P_mu:
-        p->mu_p = p->mu_m = v;
-        break;
-    case P_mu_p:
-        p->mu_p = v;
-        break;
-    case P_mu_m:
-        p->mu_m = v;
-        break;
-    case P_k:
-        p->rho = v / mgl;
-        break;
-    case P_c:
-        p->nu_p = p->nu_m = v / (p->m * p->l * p->l * wn);
-        break;
-    case P_A:
-        p->h = v / mgl;
-        break;
-    case P_Omega:
-        p->omega = v / wn;
-        break;
-    case P_M:
-        p->M = v;
-        p->lambda = p->M / p->m;
-        break;
-    case P_m:
-        p->m = v;
-        p->lambda = p->M / p->m;
-        break;
-    case P_l:
-        p->l = v;
-        break;
-    case P_g:
-        p->g = v;
-        break;
-    case P_theta0:
-        p->theta0 = v;
-        break;
-    case P_dtheta0:
-        p->dtheta0 = v;
-        break;
-    case P_X0:
-        p->X0 = v;
-        break;
-    case P_dX0:
-        p->dX0 = v;
-        break;
-    case P_normal_force:
-        if (v != 0 && v != 1)
-            return CAP_EINVAL;
-        p->normal_force = (int)v;
-        break;
-    case P_friction:
-        if (v != 0 && v != 1)
-            return CAP_EINVAL;
-        p->friction = (int)v;
-        break;
-    }
+    const entry *e = &table[i];
+    if (e->set)
+        e->set(p, v);
+    else
+        field_set(p, e, v);
     return CAP_OK;
+}
+
+unsigned long long params_writes(int i)
+{
+    if (i < 0 || i >= P_COUNT)
+        return 0;
+    if (!table[i].set)
+        return 1ull << i;
+    /* what the setter writes: set two different values and see which fields differ */
+    capsule_params a, b;
+    params_default(&a);
+    params_default(&b);
+    table[i].set(&a, 1.0);
+    table[i].set(&b, 2.0);
+    unsigned long long mask = 0;
+    for (int k = 0; k < P_COUNT; k++)
+        if (!table[k].get && field_get(&a, &table[k]) != field_get(&b, &table[k]))
+            mask |= 1ull << k;
+    return mask;
 }
 
 static void range_text(const param_info *e, char *buf, size_t len)
 {
-    if (e->max == INF)
+    if (e->kind == PK_CHOICE)
+        snprintf(buf, len, "one of %s", e->choices);
+    else if (e->max == INF)
         snprintf(buf, len, "%s %g", e->min_open ? ">" : ">=", e->min);
     else
         snprintf(buf, len, "in [%g, %g]", e->min, e->max);
 }
 
-static int choice_index(const char *choices, const char *text)
+int params_parse(int i, const char *text, double *v, char *err, size_t errlen)
 {
-    size_t n = strlen(text);
-    int idx = 0;
-    for (const char *c = choices; *c; idx++) {
-        const char *bar = strchr(c, '|');
-        size_t len = bar ? (size_t)(bar - c) : strlen(c);
-        if (len == n && strncmp(c, text, n) == 0)
-            return idx;
-        if (!bar)
-            break;
-        c = bar + 1;
+    const param_info *e = params_info((size_t)i);
+    if (!e) {
+        snprintf(err, errlen, "no parameter %d", i);
+        return CAP_EINVAL;
     }
-    return -1;
+    double x;
+    if (e->kind == PK_CHOICE) {
+        int c = parse_choice(e->choices, text);
+        if (c < 0) {
+            snprintf(err, errlen, "parameter '%s': '%s' is not one of %s", e->name, text,
+                     e->choices);
+            return CAP_EINVAL;
+        }
+        x = c;
+    } else {
+        int st = parse_number(text, &x);
+        if (st != PARSE_OK) {
+            snprintf(err, errlen, "parameter '%s': '%s' is not %s", e->name, text,
+                     st == PARSE_ESYNTAX ? "a number" : "finite");
+            return CAP_EINVAL;
+        }
+    }
+    if (!in_range(e, x)) {
+        char r[64];
+        range_text(e, r, sizeof r);
+        snprintf(err, errlen, "parameter '%s': %s is out of range (must be %s)", e->name, text, r);
+        return CAP_EINVAL;
+    }
+    *v = x;
+    return CAP_OK;
 }
 
 int params_set_text(capsule_params *p, const char *name, const char *text, char *err, size_t errlen)
@@ -286,34 +321,10 @@ int params_set_text(capsule_params *p, const char *name, const char *text, char 
         snprintf(err, errlen, "unknown parameter '%s'", name);
         return CAP_EINVAL;
     }
-    const param_info *e = &table[i];
     double v;
-    if (e->kind == PK_CHOICE) {
-        int c = choice_index(e->choices, text);
-        if (c < 0) {
-            snprintf(err, errlen, "parameter '%s': '%s' is not one of %s", name, text, e->choices);
-            return CAP_EINVAL;
-        }
-        v = c;
-    } else {
-        char *end = NULL;
-        v = strtod(text, &end);
-        if (end == text || *end != '\0') {
-            snprintf(err, errlen, "parameter '%s': '%s' is not a number", name, text);
-            return CAP_EINVAL;
-        }
-        if (!isfinite(v)) {
-            snprintf(err, errlen, "parameter '%s': '%s' is not finite", name, text);
-            return CAP_EINVAL;
-        }
-    }
-    if (params_set(p, i, v) != CAP_OK) {
-        char r[64];
-        range_text(e, r, sizeof r);
-        snprintf(err, errlen, "parameter '%s': %s is out of range (must be %s)", name, text, r);
+    if (params_parse(i, text, &v, err, errlen) != CAP_OK)
         return CAP_EINVAL;
-    }
-    return CAP_OK;
+    return params_set(p, i, v);
 }
 
 void params_format(const capsule_params *p, int i, char *buf, size_t len)
@@ -324,31 +335,37 @@ void params_format(const capsule_params *p, int i, char *buf, size_t len)
         return;
     }
     double v = params_get(p, i);
-    if (e->kind == PK_CHOICE) {
-        const char *c = e->choices;
-        for (int k = 0; k < (int)v && strchr(c, '|'); k++)
-            c = strchr(c, '|') + 1;
-        const char *bar = strchr(c, '|');
-        int n = bar ? (int)(bar - c) : (int)strlen(c);
-        snprintf(buf, len, "%.*s", n, c);
-    } else {
+    if (e->kind == PK_CHOICE)
+        parse_choice_name(e->choices, (int)v, buf, len);
+    else
         snprintf(buf, len, "%.17g", v);
-    }
+}
+
+void params_axis_label(int i, char *buf, size_t len)
+{
+    const param_info *e = params_info((size_t)i);
+    if (!e)
+        snprintf(buf, len, "?");
+    else if (e->axis)
+        snprintf(buf, len, "%s", e->axis);
+    else if (strcmp(e->unit, "-") != 0)
+        snprintf(buf, len, "%s (%s)", e->symbol, e->unit);
+    else
+        snprintf(buf, len, "%s", e->symbol);
 }
 
 int params_validate(const capsule_params *p, char *err, size_t errlen)
 {
-    static const int primary[] = {
-        P_rho, P_nu_p, P_nu_m, P_h,      P_omega,   P_lambda, P_mu_p, P_mu_m,         P_M,
-        P_m,   P_l,    P_g,    P_theta0, P_dtheta0, P_X0,     P_dX0,  P_normal_force, P_friction};
-    for (size_t k = 0; k < sizeof primary / sizeof primary[0]; k++) {
-        const param_info *e = &table[primary[k]];
-        double v = params_get(p, primary[k]);
-        if (!in_range(e, v)) {
+    for (int i = 0; i < P_COUNT; i++) {
+        const entry *e = &table[i];
+        if (e->get)
+            continue; /* derived: follows from the stored ones */
+        double v = field_get(p, e);
+        if (!in_range(&e->info, v)) {
             char r[64];
-            range_text(e, r, sizeof r);
-            snprintf(err, errlen, "parameter '%s' = %g is out of range (must be %s)", e->name, v,
-                     r);
+            range_text(&e->info, r, sizeof r);
+            snprintf(err, errlen, "parameter '%s' = %g is out of range (must be %s)", e->info.name,
+                     v, r);
             return CAP_EINVAL;
         }
     }

@@ -30,16 +30,19 @@ typedef struct capsule_params {
 
 enum param_kind { PK_DIMLESS, PK_DIMENSIONAL, PK_PHYSICAL, PK_INITIAL, PK_CHOICE };
 
+/* One entry of the parameter table (params.c), the only place a parameter is declared. */
 typedef struct param_info {
     const char *name;   /* key used by --set and presets */
     const char *symbol; /* UTF-8 symbol, e.g. "ρ" */
     const char *ascii;  /* ASCII symbol, e.g. "rho" */
     const char *unit;   /* unit or "-" */
+    const char *axis;   /* figure axis title ("ρ = k/(m g l)"); NULL: symbol and unit */
     const char *help;   /* one line */
     int kind;           /* enum param_kind */
-    double min, max;    /* allowed range (inclusive unless min_open/max_open) */
+    double min, max;    /* allowed range (inclusive unless min_open/max_open); not for choices */
     int min_open, max_open;
-    const char *choices; /* PK_CHOICE: "paper|rigid" */
+    const char *choices; /* PK_CHOICE: "paper|rigid"; the value is the index */
+    double def;          /* primary: the default (Table 1 PS1, MODEL.md 6) */
 } param_info;
 
 /* The defaults: Table 1 PS1 (MODEL.md 6) and the initial state (pi/3, 0, 0, 0). */
@@ -51,10 +54,25 @@ const param_info *params_info(size_t i);
 /* Index of a parameter by name, or -1. */
 int params_find(const char *name);
 
+/* 1 if parameter i is stored in capsule_params, 0 if it is derived (nu, mu, k, c, A, Omega). */
+int params_is_primary(int i);
+/*
+ * The primary parameters whose stored values setting parameter i determines, as a bit mask
+ * over table indices (bit j = parameter j): a primary parameter itself, plus what its setter
+ * also writes (M and m write lambda; lambda writes M); k writes rho, nu writes nu_p and nu_m.
+ */
+unsigned long long params_writes(int i);
+
 /* Current value of parameter i (choices return their index). */
 double params_get(const capsule_params *p, int i);
 /* Set parameter i to v; returns CAP_EINVAL (p unchanged) when v is out of range or non-finite. */
 int params_set(capsule_params *p, int i, double v);
+/*
+ * Read the value of parameter i from text: a number in the parameter's range, or for a choice
+ * its name ("rigid"), giving its index. On error returns CAP_EINVAL and writes one sentence
+ * ("parameter 'rho': '0.9x' is not a number") into err.
+ */
+int params_parse(int i, const char *text, double *v, char *err, size_t errlen);
 /*
  * Set a parameter from text ("0.9", "paper"). On error returns CAP_EINVAL and writes one
  * sentence naming the parameter and what was wrong into err (size errlen).
@@ -63,7 +81,10 @@ int params_set_text(capsule_params *p, const char *name, const char *text, char 
                     size_t errlen);
 /* Format parameter i's value as text that params_set_text reads back exactly (%.17g). */
 void params_format(const capsule_params *p, int i, char *buf, size_t len);
-/* Check every value and the derived constraints; err as above. */
+/* The axis title of parameter i for figures: its axis label, else "symbol (unit)" or the
+ * symbol alone for a dimensionless one. */
+void params_axis_label(int i, char *buf, size_t len);
+/* Check every stored value against its range; err as above. */
 int params_validate(const capsule_params *p, char *err, size_t errlen);
 
 /* omega_n = sqrt(g/l) in rad/s; period T = 2 pi/omega in tau. */
