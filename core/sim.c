@@ -11,8 +11,11 @@
  * dense output or by bisecting the step itself (re-stepping), and the step is retaken to the
  * far side of the bracket. The new phase follows MODEL.md 2.2. In friction = sign mode there
  * are no stick events: the right-hand side uses Sign(X') with Sign(0) = 0 as in the paper.
+ * The stepper (stepper.h) takes each trial step and the step-size control (control.h) accepts
+ * or rejects it and picks the next size; the driver keeps only the end times and the events.
  */
 #include "sim.h"
+#include "control.h"
 #include "status.h"
 
 #include <math.h>
@@ -28,6 +31,7 @@ struct sim {
     double g[3]; /* event functions at (tau, y) in this phase, when g_valid */
     int ng, g_valid;
     double h;      /* next adaptive step */
+    control ctl;   /* its step-size control (control.h) */
     double anchor; /* tau of the last reset, set_state, set_params or set_options: the origin
                     * of the stop grid of sim_advance_quantum */
     stepper_work w;
@@ -85,6 +89,7 @@ static void fill_options(sim *s, const sim_options *o)
         s->o.dt = s->T / 1000.0;
     if (!(s->o.max_step > 0))
         s->o.max_step = s->T / 10.0;
+    control_init(&s->ctl, s->o.tol, s->o.method->order, s->T);
 }
 
 static int eval_f(sim *s)
@@ -342,24 +347,6 @@ static int finite4(const double y[4])
     return isfinite(y[0]) && isfinite(y[1]) && isfinite(y[2]) && isfinite(y[3]);
 }
 
-/* RMS of the scaled error; with an error pair (DOP853), Hairer's combination of the 5th-
- * and 3rd-order estimates, which behaves like the 8th-order method's own error. */
-static double err_norm(const sim *s, const double y0[4], const double y1[4], const double e[4])
-{
-    double sum = 0.0, sum3 = 0.0;
-    for (int i = 0; i < 4; i++) {
-        double sc = s->o.tol + s->o.tol * fmax(fabs(y0[i]), fabs(y1[i]));
-        double r = e[i] / sc, r3 = s->w.err3[i] / sc;
-        sum += r * r;
-        sum3 += r3 * r3;
-    }
-    if (s->w.err_pair) {
-        double deno = sum + 0.01 * sum3;
-        return deno > 0 ? sum / sqrt(4.0 * deno) : 0.0;
-    }
-    return sqrt(sum / 4.0);
-}
-
 /* Switch phase after an event of kind j at the current state. */
 static int switch_phase(sim *s, int j, const sim_observer *obs)
 {
@@ -402,38 +389,30 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
         long before = s->w.evals;
         int st = m->step(&s->w, rhs, &c, s->tau, s->y, s->f, dt, y1, err);
         s->evals += s->w.evals - before;
-        if (st == CAP_DELTA && m->adaptive && dt > 1e-9 * s->T) {
-            s->h = 0.25 * dt;
+        if (st == CAP_DELTA && m->adaptive && control_retry(&s->ctl, dt, &s->h)) {
             s->rejected++;
             continue;
         }
         if (st)
             return fail(s, st, s->tau);
         if (!finite4(y1)) {
-            if (m->adaptive && dt > 1e-9 * s->T) {
-                s->h = 0.25 * dt;
+            if (m->adaptive && control_retry(&s->ctl, dt, &s->h)) {
                 s->rejected++;
                 continue;
             }
             return fail(s, CAP_NONFINITE, s->tau + dt);
         }
         if (m->adaptive) {
-            double en = err_norm(s, s->y, y1, err);
-            double fac = en > 0 ? 0.9 * pow(en, -1.0 / m->order) : 5.0;
-            fac = fmin(5.0, fmax(0.2, fac));
-            if (en > 1.0) {
+            double en = control_norm(&s->ctl, 4, s->y, y1, err, s->w.err_pair ? s->w.err3 : NULL);
+            int verdict = control_adjust(&s->ctl, en, dt, s->h, clipped, &s->h);
+            if (verdict != CONTROL_ACCEPT)
                 s->rejected++;
-                s->h = dt * fmin(1.0, fac);
-                if (s->h < 1e-14 * s->T) {
-                    if (s->p.friction != FRICTION_SIGN)
-                        return fail(s, CAP_STEPSIZE, s->tau);
-                } else {
-                    continue;
-                }
-            } else {
-                double hn = dt * fac;
-                s->h = clipped ? fmax(hn, s->h) : hn;
-            }
+            if (verdict == CONTROL_REJECT)
+                continue;
+            /* below the smallest step: give up, except in the paper's Sign mode, whose
+             * chattering at X' = 0 has no small enough step; there the step is taken */
+            if (verdict == CONTROL_TOO_SMALL && s->p.friction != FRICTION_SIGN)
+                return fail(s, CAP_STEPSIZE, s->tau);
         }
         /* f at the step end, and with exact friction the event values there from the same
          * force evaluation (the rhs in sign mode uses sign(X')'s phase: kept apart) */
