@@ -1,15 +1,17 @@
 /*
  * capsule replay: play a preset's timeline off-screen. The run starts from the preset's
- * initial state, advances to each change's tau exactly, applies it (preset_play) and ends at
+ * initial state, advances to each change's tau exactly, applies it (timeline_play) and ends at
  * tau_end: the preset's [run] tau_end, else the last change plus transient + periods periods
  * of the final parameters. The summary measures the last `periods` periods after the last
- * change (or as many as there are) from the step observer, without extra stops, so the final
- * state is the same as the live run that made the changes, to the last bit.
+ * change (or as many as there are) with the step observer's window (core/observe.h), without
+ * extra stops, so the final state is the same as the live run that made the changes, to the
+ * last bit.
  */
 #include "cli.h"
 #include "commands.h"
 #include "fileio.h"
 #include "model.h"
+#include "observe.h"
 #include "plot.h"
 #include "status.h"
 
@@ -18,69 +20,6 @@
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
-
-typedef struct window {
-    double tau_w, tau_end; /* recorded window */
-    double X_start;
-    int have_start;
-    double th_min, th_max, stuck;
-    /* trajectory */
-    trajectory *traj;
-    double dts, next_sample;
-    int err;
-} window;
-
-static void extend(window *w, double th)
-{
-    if (th < w->th_min)
-        w->th_min = th;
-    if (th > w->th_max)
-        w->th_max = th;
-}
-
-static int on_step(void *user, const sim *s, double t0, double t1)
-{
-    window *w = user;
-    double y[4];
-    if (w->traj) {
-        while (w->next_sample <= t1 + 1e-12 * fabs(t1)) {
-            double t = fmin(fmax(w->next_sample, t0), t1);
-            sim_dense(s, t, y);
-            if (traj_push(w->traj, sim_params(s), t, y, sim_phase(s)))
-                return w->err = CAP_ENOMEM;
-            w->next_sample += w->dts;
-        }
-    }
-    if (t1 < w->tau_w)
-        return 0;
-    double a = fmax(t0, w->tau_w), b = t1;
-    if (!w->have_start) {
-        sim_dense(s, a, y);
-        w->X_start = y[2];
-        w->have_start = 1;
-    }
-    if (sim_phase(s) == PHASE_STICK && sim_params(s)->friction == FRICTION_EXACT)
-        w->stuck += b - a;
-    double ya[4], yb[4];
-    sim_dense(s, a, ya);
-    sim_dense(s, b, yb);
-    extend(w, ya[0]);
-    extend(w, yb[0]);
-    if ((ya[1] > 0) != (yb[1] > 0)) { /* an extremum of theta inside: bisect on theta' */
-        double lo = a, hi = b, glo = ya[1];
-        for (int i = 0; i < 60 && hi - lo > 1e-13; i++) {
-            double mid = 0.5 * (lo + hi);
-            sim_dense(s, mid, y);
-            if ((y[1] > 0) == (glo > 0))
-                lo = mid;
-            else
-                hi = mid;
-        }
-        sim_dense(s, 0.5 * (lo + hi), y);
-        extend(w, y[0]);
-    }
-    return 0;
-}
 
 /* --figure: theta and X against tau, or the portrait (theta, theta'); a line per change. */
 static int draw(const char *kind, const char *path, const preset *ps, size_t applied,
@@ -112,9 +51,9 @@ static int draw(const char *kind, const char *path, const preset *ps, size_t app
         plot_line(p0, a, b, t->n, &line, NULL);
         plot_line(p1, a, c, t->n, &line, NULL);
         for (size_t k = 0; k < applied; k++)
-            if (ps->timeline[k].tau >= a[0] && ps->timeline[k].tau <= a[t->n - 1]) {
-                plot_vline(p0, ps->timeline[k].tau, &mark, NULL);
-                plot_vline(p1, ps->timeline[k].tau, &mark, NULL);
+            if (ps->timeline.entries[k].tau >= a[0] && ps->timeline.entries[k].tau <= a[t->n - 1]) {
+                plot_vline(p0, ps->timeline.entries[k].tau, &mark, NULL);
+                plot_vline(p1, ps->timeline.entries[k].tau, &mark, NULL);
             }
     } else {
         plot_labels(p0, "θ (rad)", "θ′ (rad per unit τ)");
@@ -321,42 +260,35 @@ int cmd_replay(int argc, char **argv)
                       changes[k].set);
             goto out;
         }
-        capsule_params q = rp->p;
-        if (params_set_text(&q, nm, eq + 1, err, sizeof err) != 0) {
+        double v;
+        if (params_parse(idx, eq + 1, &v, err, sizeof err) != 0) {
             cli_error("--change: %s", err);
             goto out;
         }
-        double v = params_info((size_t)idx)->kind == PK_CHOICE ? params_get(&q, idx)
-                                                               : strtod(eq + 1, NULL);
-        if (preset_timeline_add(&rp->ps, changes[k].tau, idx, v) != 0)
+        if (timeline_add(&rp->ps.timeline, changes[k].tau, idx, v) != 0)
             goto out;
     }
     const preset *ps = &rp->ps;
     /* the end and the recorded window */
-    double tau_last = ps->ntimeline ? ps->timeline[ps->ntimeline - 1].tau : 0.0;
+    const timeline *tl = &ps->timeline;
+    double tau_last = tl->n ? tl->entries[tl->n - 1].tau : 0.0;
     capsule_params fin;
-    preset_final_params(ps, &rp->p, HUGE_VAL, &fin);
+    timeline_final_params(tl, &rp->p, HUGE_VAL, &fin);
     double T = params_period(&fin);
     double tau_end = !isnan(tau_end_opt) ? tau_end_opt
                      : ps->tau_end > 0   ? ps->tau_end
                                          : tau_last + (rp->rc.transient + rp->rc.periods) * T;
     if (tau_last > tau_end) { /* the window starts after the last change actually applied */
-        tau_last = 0;
-        for (size_t k = 0; k < ps->ntimeline && ps->timeline[k].tau <= tau_end; k++)
-            tau_last = ps->timeline[k].tau;
-        preset_final_params(ps, &rp->p, tau_end, &fin);
+        tau_last = timeline_last_tau(tl, tau_end);
+        timeline_final_params(tl, &rp->p, tau_end, &fin);
         T = params_period(&fin);
     }
-    window w = {0};
-    w.tau_end = tau_end;
-    w.tau_w = fmax(tau_last, tau_end - rp->rc.periods * T);
-    w.th_min = HUGE_VAL;
-    w.th_max = -HUGE_VAL;
-    if (csv || figure) {
-        w.traj = &t;
-        w.dts = T / (rp->rc.samples > 0 ? rp->rc.samples : 100);
-        w.next_sample = record_transient || figure ? 0.0 : w.tau_w; /* a figure: the whole replay */
-    }
+    observe w;
+    observe_init(&w);
+    observe_window(&w, fmax(tau_last, tau_end - rp->rc.periods * T));
+    if (csv || figure) /* a figure: the whole replay */
+        observe_samples(&w, &t, record_transient || figure ? 0.0 : w.tau_w,
+                        T / (rp->rc.samples > 0 ? rp->rc.samples : 100), 0);
     s = sim_new(&rp->p, &rp->rc.opt);
     if (!s) {
         cli_error("replay: cannot start the simulation (bad options)");
@@ -372,7 +304,7 @@ int cmd_replay(int argc, char **argv)
         if (nchanges > 0)
             snprintf(out.description, sizeof out.description,
                      "Recorded with capsule replay from %.100s: %zu timeline changes, to tau = %g.",
-                     ps->name, ps->ntimeline, tau_end);
+                     ps->name, tl->n, tau_end);
         int e = preset_save(&out, save, force, err, sizeof err);
         preset_free(&out);
         if (e != 0) {
@@ -383,11 +315,11 @@ int cmd_replay(int argc, char **argv)
         preset_save_path(save, path, sizeof path);
         fprintf(stderr, "capsule: saved preset %s\n", path);
     }
-    sim_observer obs = {&w, on_step, NULL};
+    sim_observer obs = observe_sim(&w);
     size_t next = 0;
     int st = sim_status(s);
     if (st == CAP_OK)
-        st = preset_play(ps, &next, s, tau_end, &obs);
+        st = timeline_play(tl, &next, s, tau_end, &obs);
     if (w.err)
         st = w.err;
     double y[4];
@@ -414,7 +346,7 @@ int cmd_replay(int argc, char **argv)
         json_string(f, st ? cap_status_str(st) : "ok");
         fputs(",\n  \"status_tau\": ", f);
         json_number(f, st ? sim_status_tau(s) : NAN);
-        fprintf(f, ",\n  \"changes\": %zu,\n  \"changes_applied\": %zu", ps->ntimeline, next);
+        fprintf(f, ",\n  \"changes\": %zu,\n  \"changes_applied\": %zu", tl->n, next);
         fputs(",\n  \"tau_end\": ", f);
         json_number(f, sim_tau(s));
         fputs(",\n  \"window_start\": ", f);
@@ -434,9 +366,9 @@ int cmd_replay(int argc, char **argv)
         fputs(",\n  \"mean_velocity_cm_s\": ", f);
         json_number(f, analysis_velocity_cm_s(p, avg));
         fputs(",\n  \"theta_min\": ", f);
-        json_number(f, w.th_min);
+        json_number(f, w.theta_min);
         fputs(",\n  \"theta_max\": ", f);
-        json_number(f, w.th_max);
+        json_number(f, w.theta_max);
         fputs(",\n  \"stick_fraction\": ", f);
         json_number(f, stick);
         fputs(",\n  \"method\": ", f);
@@ -450,21 +382,21 @@ int cmd_replay(int argc, char **argv)
         fputs("\n}\n", f);
     } else {
         printf("preset       %s (%s)\n", ps->name, ps->path);
-        printf("timeline     %zu changes, %zu applied", ps->ntimeline, next);
-        if (ps->ntimeline)
+        printf("timeline     %zu changes, %zu applied", tl->n, next);
+        if (tl->n)
             printf(", the last at tau = %.10g", tau_last);
         printf("\n");
-        for (size_t k = 0; k < ps->ntimeline; k++) {
+        for (size_t k = 0; k < tl->n; k++) {
             char v[64];
             capsule_params q = *p;
-            if (params_info((size_t)ps->timeline[k].param)->kind == PK_CHOICE) {
-                params_set(&q, ps->timeline[k].param, ps->timeline[k].value);
-                params_format(&q, ps->timeline[k].param, v, sizeof v);
+            if (params_info((size_t)tl->entries[k].param)->kind == PK_CHOICE) {
+                params_set(&q, tl->entries[k].param, tl->entries[k].value);
+                params_format(&q, tl->entries[k].param, v, sizeof v);
             } else {
-                snprintf(v, sizeof v, "%.10g", ps->timeline[k].value);
+                snprintf(v, sizeof v, "%.10g", tl->entries[k].value);
             }
-            printf("  tau %-14.10g %s = %s%s\n", ps->timeline[k].tau,
-                   params_info((size_t)ps->timeline[k].param)->name, v,
+            printf("  tau %-14.10g %s = %s%s\n", tl->entries[k].tau,
+                   params_info((size_t)tl->entries[k].param)->name, v,
                    k < next ? "" : "  (not reached)");
         }
         printf("final params rho %.6g  nu %.6g  h %.6g  omega %.6g  lambda %.6g  mu %.6g\n", p->rho,
@@ -482,7 +414,7 @@ int cmd_replay(int argc, char **argv)
         if (w.have_start) {
             printf("average      %.10g l/period = %.6g cm/period, mean velocity %.6g cm/s\n", avg,
                    analysis_cm_per_period(p, avg), analysis_velocity_cm_s(p, avg));
-            printf("theta range  [%.8g, %.8g] rad\n", w.th_min, w.th_max);
+            printf("theta range  [%.8g, %.8g] rad\n", w.theta_min, w.theta_max);
             printf("stuck        %.4f of the time\n", stick);
         }
         printf("final        tau = %.17g, %s\n", sim_tau(s), phase_name(sim_phase(s)));

@@ -436,12 +436,12 @@ static int timeline_key(parse_ctx *c, const char *name, const char *value)
     if (param_value(c, i, vtext, &v))
         return -1;
     preset *ps = c->ps;
-    if (ps->ntimeline > 0 && tau < ps->timeline[ps->ntimeline - 1].tau) {
+    if (ps->timeline.n > 0 && tau < ps->timeline.entries[ps->timeline.n - 1].tau) {
         fail(c, c->line, "timeline not sorted by tau: %s comes after %.17g: '%s'", tau_s,
-             ps->timeline[ps->ntimeline - 1].tau, c->raw);
+             ps->timeline.entries[ps->timeline.n - 1].tau, c->raw);
         return -1;
     }
-    if (preset_timeline_add(ps, tau, i, v) != 0) {
+    if (timeline_add(&ps->timeline, tau, i, v) != 0) {
         fail(c, c->line, "out of memory: '%s'", c->raw);
         return -1;
     }
@@ -676,29 +676,7 @@ void preset_init(preset *ps)
 
 void preset_free(preset *ps)
 {
-    free(ps->timeline);
-    ps->timeline = NULL;
-    ps->ntimeline = 0;
-}
-
-int preset_timeline_add(preset *ps, double tau, int param, double value)
-{
-    if (!isfinite(tau) || tau < 0 || !params_info((size_t)param) || param < 0)
-        return CAP_EINVAL;
-    timeline_entry *t = realloc(ps->timeline, (ps->ntimeline + 1) * sizeof *t);
-    if (!t)
-        return CAP_ENOMEM;
-    ps->timeline = t;
-    size_t k = ps->ntimeline;
-    while (k > 0 && t[k - 1].tau > tau) { /* after any entries at the same tau */
-        t[k] = t[k - 1];
-        k--;
-    }
-    t[k].tau = tau;
-    t[k].param = param;
-    t[k].value = value;
-    ps->ntimeline++;
-    return 0;
+    timeline_free(&ps->timeline);
 }
 
 static int is_path(const char *s)
@@ -1009,10 +987,10 @@ int preset_write(FILE *f, const preset *ps)
             ps->sweep_ic == SWEEP_FOLLOW ? "follow" : "fresh",
             dir[ps->sweep_direction >= 0 && ps->sweep_direction <= 3 ? ps->sweep_direction : 0]);
     }
-    if (ps->ntimeline) {
+    if (ps->timeline.n) {
         fputs("\n[timeline]\n# change = TAU NAME VALUE: at tau, set NAME to VALUE\n", f);
-        for (size_t k = 0; k < ps->ntimeline; k++) {
-            const timeline_entry *t = &ps->timeline[k];
+        for (size_t k = 0; k < ps->timeline.n; k++) {
+            const timeline_entry *t = &ps->timeline.entries[k];
             capsule_params s = *p;
             char v[40];
             if (params_info((size_t)t->param)->kind == PK_CHOICE) {
@@ -1219,67 +1197,18 @@ void preset_list(void (*fn)(void *user, const char *name, const char *descriptio
     free(seen);
 }
 
-int preset_change(sim *s, int param, double value)
-{
-    capsule_params p = *sim_params(s);
-    if (params_set(&p, param, value) != CAP_OK)
-        return CAP_EINVAL;
-    return sim_set_params(s, &p);
-}
-
-int preset_play_step(const preset *ps, size_t *next, sim *s, const sim_observer *obs)
-{
-    if (*next < ps->ntimeline && ps->timeline[*next].tau <= sim_next_stop(s)) {
-        const timeline_entry *e = &ps->timeline[*next];
-        int st = sim_tau(s) < e->tau ? sim_advance_to(s, e->tau, obs) : CAP_OK;
-        if (st)
-            return st;
-        ++*next;
-        return preset_change(s, e->param, e->value);
-    }
-    return sim_advance_quantum(s, obs);
-}
-
-int preset_play(const preset *ps, size_t *next, sim *s, double tau_end, const sim_observer *obs)
-{
-    for (;;) {
-        int st;
-        if (*next < ps->ntimeline && ps->timeline[*next].tau <= tau_end &&
-            ps->timeline[*next].tau <= sim_next_stop(s))
-            st = preset_play_step(ps, next, s, obs);
-        else if (sim_next_stop(s) <= tau_end)
-            st = sim_advance_quantum(s, obs);
-        else
-            break;
-        if (st)
-            return st;
-    }
-    return sim_tau(s) < tau_end ? sim_advance_to(s, tau_end, obs) : CAP_OK;
-}
-
-void preset_final_params(const preset *ps, const capsule_params *start, double tau_end,
-                         capsule_params *out)
-{
-    *out = *start;
-    for (size_t k = 0; k < ps->ntimeline && ps->timeline[k].tau <= tau_end; k++)
-        params_set(out, ps->timeline[k].param, ps->timeline[k].value);
-}
-
 int preset_capture(preset *out, const preset *base, const capsule_params *p, const run_config *rc,
                    const char *name)
 {
     preset_init(out);
     if (base) {
         *out = *base;
-        out->timeline = NULL;
-        out->ntimeline = 0;
+        timeline_init(&out->timeline);
         out->has_final_state = 0; /* belongs to base's own recording */
-        for (size_t k = 0; k < base->ntimeline; k++)
-            if (preset_timeline_add(out, base->timeline[k].tau, base->timeline[k].param,
-                                    base->timeline[k].value) != 0) {
-                preset_free(out);
-                return PRESET_ENOMEM;
-            }
+        if (timeline_copy(&out->timeline, &base->timeline) != 0) {
+            preset_free(out);
+            return PRESET_ENOMEM;
+        }
     }
     out->path[0] = '\0';
     if (name && *name) {

@@ -14,13 +14,7 @@
 #include "analysis.h"
 #include "params.h"
 #include "sweep.h"
-
-/* One timeline entry: at tau, set parameter `param` (table index) to value. */
-typedef struct timeline_entry {
-    double tau;
-    int param;
-    double value;
-} timeline_entry;
+#include "timeline.h"
 
 typedef struct preset {
     char name[128];
@@ -38,8 +32,7 @@ typedef struct preset {
     char sweep_param[32];
     double sweep_from, sweep_to;
     int sweep_steps, sweep_ic, sweep_direction; /* enum sweep_ic, sweep_dir (0 = up) */
-    timeline_entry *timeline;
-    size_t ntimeline;
+    timeline timeline; /* [timeline]: changes to play back (core/timeline.h) */
 } preset;
 
 /* Status codes of the functions below (0 = ok). */
@@ -76,8 +69,6 @@ int preset_save(const preset *ps, const char *name_or_path, int force, char *err
 int preset_save_path(const char *name_or_path, char *path, size_t len);
 /* Write the preset as INI text to f (what preset_save puts in the file). */
 int preset_write(FILE *f, const preset *ps);
-/* Append a timeline entry (keeps it sorted by tau; after entries with the same tau). */
-int preset_timeline_add(preset *ps, double tau, int param, double value);
 
 /* The directories searched for NAME.ini, in order: $CAPSULE_PRESET_DIR, ../presets beside
  * the binary, the installed PRESET_DIR, the user's directory. Returns how many (<= max). */
@@ -85,25 +76,6 @@ int preset_search_dirs(char dirs[][4096], int max);
 /* Find NAME.ini in those directories: 0 and the path, or PRESET_ENOTFOUND. */
 int preset_find(const char *name, char *path, size_t len);
 
-/*
- * Timeline playback. preset_change() sets one parameter of a running simulation and carries
- * on from the current state: the explorer calls it for a live change (and records it with
- * preset_timeline_add(ps, sim_tau(s), param, value)), playback calls it for each entry.
- * preset_play() integrates s to tau_end, first advancing to each entry's tau (tau <= tau_end)
- * exactly and applying it; it integrates through the sim's stop grid (sim_advance_quantum),
- * as the explorer does, so a timeline the explorer recorded replays to the same bits; *next is the
- * index of the next entry (start at 0), so repeated calls (one per frame) play a timeline piece by
- * piece. Entries before the current tau are applied at once. Returns 0 or the status that stopped
- * the run.
- */
-int preset_change(sim *s, int param, double value);
-int preset_play(const preset *ps, size_t *next, sim *s, double tau_end, const sim_observer *obs);
-/* One piece of playback for the explorer's frame loop: the next entry if it falls before the
- * next grid stop (applied there), else one quantum (sim_advance_quantum). */
-int preset_play_step(const preset *ps, size_t *next, sim *s, const sim_observer *obs);
-/* The parameters after every entry with tau <= tau_end has been applied to start. */
-void preset_final_params(const preset *ps, const capsule_params *start, double tau_end,
-                         capsule_params *out);
 /*
  * A preset of parameters p and run settings rc (method, tol or dt, transient, periods; rc may
  * be NULL) on top of base (its description, figures, sweep and timeline are copied; base may

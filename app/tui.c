@@ -110,9 +110,7 @@ static void reset_run(explorer *ex)
     }
     /* the recording starts again from the parameters of this reset */
     ex->recp.p = ex->p;
-    free(ex->recp.timeline);
-    ex->recp.timeline = NULL;
-    ex->recp.ntimeline = 0;
+    timeline_free(&ex->recp.timeline);
     sim_set_params(ex->s, &ex->p);
     sim_reset(ex->s);
     double y[4];
@@ -134,7 +132,7 @@ static void params_changed(explorer *ex)
     }
     /* record the change at the grid point the run stands on (sim.h), as replay applies it */
     if (ex->ui.last_param >= 0 &&
-        preset_timeline_add(&ex->recp, sim_tau(ex->s), ex->ui.last_param, ex->ui.last_value))
+        timeline_add(&ex->recp.timeline, sim_tau(ex->s), ex->ui.last_param, ex->ui.last_value))
         tui_msg(ex, 1, 5, "out of memory: this change is not recorded");
     int st = sim_set_params(ex->s, &ex->p);
     tui_record_retime(&ex->rec, &ex->p, sim_tau(ex->s));
@@ -150,16 +148,16 @@ static void params_changed(explorer *ex)
 /* A change of the timeline being played back has just been applied to the sim. */
 static void played_change(explorer *ex)
 {
-    const timeline_entry *e = &ex->playps.timeline[ex->play_next - 1];
+    const timeline_entry *e = &ex->playps.timeline.entries[ex->play_next - 1];
     ex->p = *sim_params(ex->s);
     ex->changed = 1;
-    preset_timeline_add(&ex->recp, e->tau, e->param, e->value);
+    timeline_add(&ex->recp.timeline, e->tau, e->param, e->value);
     tui_record_retime(&ex->rec, &ex->p, sim_tau(ex->s));
     char v[64];
     params_format(&ex->p, e->param, v, sizeof v);
-    tui_msg(ex, 0, 4, "playback %zu/%zu: τ = %.4f, %s = %.12s", ex->play_next, ex->playps.ntimeline,
-            e->tau, params_info((size_t)e->param)->name, v);
-    if (ex->play_next == ex->playps.ntimeline)
+    tui_msg(ex, 0, 4, "playback %zu/%zu: τ = %.4f, %s = %.12s", ex->play_next,
+            ex->playps.timeline.n, e->tau, params_info((size_t)e->param)->name, v);
+    if (ex->play_next == ex->playps.timeline.n)
         ex->playing = 0;
 }
 
@@ -174,7 +172,7 @@ static void integrate(explorer *ex, double deadline)
     sim_observer obs = {&ex->rec, tui_record_on_step, NULL};
     while (sim_tau(ex->s) < ex->goal) {
         size_t before = ex->play_next;
-        int st = ex->playing ? preset_play_step(&ex->playps, &ex->play_next, ex->s, &obs)
+        int st = ex->playing ? timeline_play_step(&ex->playps.timeline, &ex->play_next, ex->s, &obs)
                              : sim_advance_quantum(ex->s, &obs);
         if (ex->playing && ex->play_next != before)
             played_change(ex);
@@ -208,7 +206,7 @@ static void save_preset(explorer *ex)
     snprintf(out.description, sizeof out.description,
              "Recorded in the explorer from %.100s: %zu changes, to tau = %.6g (capsule replay "
              "plays it back).",
-             ex->preset, out.ntimeline, out.tau_end);
+             ex->preset, out.timeline.n, out.tau_end);
     int e = preset_save(&out, u->pname, u->save_force, err, sizeof err);
     preset_free(&out);
     if (e == PRESET_EEXIST) {
@@ -222,7 +220,7 @@ static void save_preset(explorer *ex)
     }
     preset_save_path(u->pname, path, sizeof path);
     tui_msg(ex, 0, 10, "saved %s (%zu changes, τ %.2f) · capsule replay %s", path,
-            ex->recp.ntimeline, sim_tau(ex->s), u->pname);
+            ex->recp.timeline.n, sim_tau(ex->s), u->pname);
 }
 
 /* ---- input ---- */
@@ -572,7 +570,7 @@ int cmd_tui(int argc, char **argv)
     /* what w saves starts from these parameters; a preset's timeline is played back */
     preset_init(&ex->playps);
     int capt = preset_capture(&ex->recp, NULL, &ex->p, NULL, ex->preset);
-    int have_timeline = r.have_preset && r.ps.ntimeline > 0;
+    int have_timeline = r.have_preset && r.ps.timeline.n > 0;
     if (capt == 0 && have_timeline)
         capt = preset_capture(&ex->playps, &r.ps, &ex->p, NULL, r.ps.name);
     cli_run_free(&r);
@@ -663,8 +661,8 @@ int cmd_tui(int argc, char **argv)
         ex->playing = 1;
         ex->play_next = 0;
         tui_msg(ex, 0, 6, "playing back %s: %zu changes to τ = %.2f (a change of yours ends it)",
-                ex->playps.name, ex->playps.ntimeline,
-                ex->playps.timeline[ex->playps.ntimeline - 1].tau);
+                ex->playps.name, ex->playps.timeline.n,
+                ex->playps.timeline.entries[ex->playps.timeline.n - 1].tau);
     }
     explorer_loop(ex, fps, bench);
     int sig = g_signal;

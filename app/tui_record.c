@@ -1,19 +1,19 @@
 /*
- * The explorer's record of its run (tui_record.h). The step observer walks each accepted step
- * [t0, t1]: it takes the samples and the Poincare points that fall inside it from the dense
- * output, and adds the stuck part of the step to the current period's stuck time, split at
- * tau = nT. Rings keep the newest samples and points; averages use only points since the last
- * change, so a new parameter value starts its own statistics.
+ * The explorer's record of its run (tui_record.h). Core's step observer walks each accepted
+ * step: it hands over the samples and the Poincare points (each with the time stuck since the
+ * previous one) that fall inside it; here they go into rings that keep the newest ones.
+ * Averages use only points since the last change, so a new parameter value starts its own
+ * statistics.
  */
 #include "tui_record.h"
 #include "analysis.h"
-#include "model.h"
 
 #include <math.h>
 #include <string.h>
 
-static void push_sample(tui_record *r, double tau, const double y[4], int phase)
+static int push_sample(void *user, double tau, const double y[4], int phase)
 {
+    tui_record *r = user;
     tui_sample *s = &r->ring[r->rhead];
     s->tau = tau;
     memcpy(s->y, y, sizeof s->y);
@@ -21,10 +21,12 @@ static void push_sample(tui_record *r, double tau, const double y[4], int phase)
     r->rhead = (r->rhead + 1) % TUI_RING;
     if (r->rn < TUI_RING)
         r->rn++;
+    return 0;
 }
 
-static void push_pc(tui_record *r, double tau, const double y[4], double stick)
+static int push_pc(void *user, double tau, const double y[4], double stick)
 {
+    tui_record *r = user;
     memcpy(r->pc[r->pchead], y, sizeof r->pc[0]);
     r->pc_tau[r->pchead] = tau;
     r->pc_stick[r->pchead] = stick;
@@ -32,6 +34,7 @@ static void push_pc(tui_record *r, double tau, const double y[4], double stick)
     if (r->pcn < TUI_NPC)
         r->pcn++;
     r->pc_since++;
+    return 0;
 }
 
 static double pc_stick_back(const tui_record *r, size_t k)
@@ -68,56 +71,35 @@ void tui_record_reset(tui_record *r, const capsule_params *p, double tau, const 
     r->pcn = r->pchead = 0;
     r->pc_since = 0;
     r->T = params_period(p);
-    r->dts = r->T / TUI_SPP;
-    r->exact = p->friction == FRICTION_EXACT;
-    r->phase_now = phase;
     push_sample(r, tau, y, phase);
     push_pc(r, tau, y, 0.0);
-    r->next_sample = tau + r->dts;
-    r->next_pc = (long)floor(tau / r->T + 0.5) + 1;
-    r->stick_acc = 0;
+    observe_init(&r->obs);
+    r->obs.user = r;
+    r->obs.on_sample = push_sample;
+    r->obs.on_point = push_pc;
+    observe_samples(&r->obs, NULL, tau, r->T / TUI_SPP, 1);
+    observe_points(&r->obs, r->T, (long)floor(tau / r->T + 0.5) + 1);
 }
 
 void tui_record_retime(tui_record *r, const capsule_params *p, double tau)
 {
     r->T = params_period(p);
-    r->dts = r->T / TUI_SPP;
-    r->exact = p->friction == FRICTION_EXACT;
-    r->next_pc = (long)floor(tau / r->T) + 1;
-    if ((double)r->next_pc * r->T <= tau)
-        r->next_pc++;
-    if (r->next_sample < tau || r->next_sample > tau + r->dts)
-        r->next_sample = tau + r->dts;
-    r->stick_acc = 0;
+    long next_pc = (long)floor(tau / r->T) + 1;
+    if ((double)next_pc * r->T <= tau)
+        next_pc++;
+    observe_points(&r->obs, r->T, next_pc);
+    /* the samples go on from the next one due, at the new spacing */
+    double dts = r->T / TUI_SPP, next = r->obs.origin + (double)r->obs.next * r->obs.dts;
+    if (next < tau || next > tau + dts)
+        next = tau + dts;
+    observe_samples(&r->obs, NULL, next, dts, 0);
     r->pc_since = 0;
 }
 
 int tui_record_on_step(void *user, const sim *s, double t0, double t1)
 {
     tui_record *r = user;
-    int ph = sim_phase(s);
-    int stuck = ph == PHASE_STICK && r->exact;
-    double y[4];
-    r->phase_now = ph;
-    while (r->next_sample <= t1) {
-        sim_dense(s, r->next_sample, y);
-        push_sample(r, r->next_sample, y, ph);
-        r->next_sample += r->dts;
-    }
-    double a = t0;
-    while ((double)r->next_pc * r->T <= t1) {
-        double tp = (double)r->next_pc * r->T;
-        if (stuck && tp > a)
-            r->stick_acc += tp - a;
-        a = tp > a ? tp : a;
-        sim_dense(s, tp, y);
-        push_pc(r, tp, y, r->stick_acc);
-        r->stick_acc = 0;
-        r->next_pc++;
-    }
-    if (stuck && t1 > a)
-        r->stick_acc += t1 - a;
-    return 0;
+    return observe_on_step(&r->obs, s, t0, t1);
 }
 
 void tui_record_stats(const tui_record *r, tui_stats *st)

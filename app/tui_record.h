@@ -2,14 +2,16 @@
  * What the explorer remembers of its run, apart from the screen: the state sampled on a uniform
  * grid (SPP samples per forcing period, for the fading trail and the time plot), the Poincare
  * points at tau = nT with the time stuck in each period, and the averages of MODEL.md 5 taken
- * over them. It watches a sim through a step observer; pure C, no terminal, so it is tested
- * against analysis_run (tests/test_tui.c).
+ * over them. It watches a sim through core's step observer (observe.h), which takes the
+ * samples and the Poincare points; pure C, no terminal, so it is tested against analysis_run
+ * (tests/test_tui.c).
  */
 #ifndef CAPSULE_TUI_RECORD_H
 #define CAPSULE_TUI_RECORD_H
 
 #include <stddef.h>
 
+#include "observe.h"
 #include "params.h"
 #include "sim.h"
 #include "tui.h"
@@ -20,16 +22,13 @@
 #define TUI_WIN  50   /* periods the averages are taken over */
 
 typedef struct tui_record {
+    observe obs; /* samples every T/TUI_SPP and the Poincare points, into the rings below */
+    double T;    /* forcing period of the recorded parameters */
     tui_sample ring[TUI_RING];
     size_t rhead, rn;
-    double T, dts, next_sample;
-    long next_pc;
-    int exact; /* friction = exact: phase 0 is stuck */
     double pc[TUI_NPC][4], pc_tau[TUI_NPC], pc_stick[TUI_NPC];
     size_t pchead, pcn;
     long pc_since; /* Poincare points since the last change or reset */
-    double stick_acc;
-    int phase_now;
 } tui_record;
 
 typedef struct tui_stats {

@@ -10,6 +10,7 @@
 
 #include "params.h"
 #include "sim.h"
+#include "traj.h"
 
 #define ANALYSIS_MAX_PERIOD 32
 
@@ -23,28 +24,6 @@ typedef struct run_config {
 
 /* Defaults: 100 + 100 periods, 100 samples per period, default sim options. */
 void run_config_default(run_config *rc);
-
-typedef struct traj_sample {
-    double tau;
-    double y[4];
-    int phase;      /* enum phase */
-    double N, D, F; /* normal, holding and friction forces (units of m g) */
-    double thdd;    /* theta'' */
-} traj_sample;
-
-typedef struct trajectory {
-    traj_sample *s;
-    size_t n, cap;
-    /* phase switches: tau and new phase */
-    double *ev_tau;
-    int *ev_phase;
-    size_t nev, evcap;
-} trajectory;
-
-void traj_init(trajectory *t);
-void traj_free(trajectory *t);
-/* Append a sample at (tau, y) in `phase`, with its forces N, D, F and theta''; CAP_ENOMEM. */
-int traj_push(trajectory *t, const capsule_params *p, double tau, const double y[4], int phase);
 
 typedef struct steady_summary {
     int status;        /* 0, or what stopped the run (status.h) */

@@ -62,7 +62,7 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs);
  * bit for bit. sim_advance_quantum() advances to the next point of a grid that depends only on
  * the run itself: tau = anchor + k T/SIM_QUANTA_PER_PERIOD, anchored at the last reset,
  * set_state, set_params or set_options. The explorer integrates only by quanta and applies
- * changes only at grid points, so an off-screen replay that does the same (preset_play) ends
+ * changes only at grid points, so an off-screen replay that does the same (timeline_play) ends
  * in the same state to the last bit.
  */
 #define SIM_QUANTA_PER_PERIOD 16

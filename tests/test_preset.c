@@ -178,7 +178,7 @@ static void expect_error(const char *text, int line, const char *needle)
     if (!strstr(err, want) || !strstr(err, needle))
         fail_msg("message '%s' lacks '%s' or '%s'", err, want, needle);
     assert_true(ps.p.rho == 42.0);
-    assert_int_equal(ps.ntimeline, 0);
+    assert_int_equal(ps.timeline.n, 0);
     preset_free(&ps);
 }
 
@@ -309,11 +309,11 @@ static void test_parse_features(void **state)
     assert_true(ps.p.nu_p == 0.7 && ps.p.nu_m == 0.7);
     assert_int_equal(ps.p.normal_force, NORMAL_RIGID);
     assert_true(ps.p.theta0 == 0.5);
-    assert_int_equal(ps.ntimeline, 3);
-    assert_int_equal(ps.timeline[0].param, params_find("friction"));
-    assert_true(ps.timeline[0].value == FRICTION_SIGN);
-    assert_int_equal(ps.timeline[1].param, params_find("rho"));
-    assert_true(ps.timeline[2].tau == 2.5);
+    assert_int_equal(ps.timeline.n, 3);
+    assert_int_equal(ps.timeline.entries[0].param, params_find("friction"));
+    assert_true(ps.timeline.entries[0].value == FRICTION_SIGN);
+    assert_int_equal(ps.timeline.entries[1].param, params_find("rho"));
+    assert_true(ps.timeline.entries[2].tau == 2.5);
     preset_free(&ps);
 }
 
@@ -323,15 +323,16 @@ static void test_timeline_add_sorted(void **state)
     preset ps;
     preset_init(&ps);
     int rho = params_find("rho");
-    assert_int_equal(preset_timeline_add(&ps, 5, rho, 0.5), 0);
-    assert_int_equal(preset_timeline_add(&ps, 1, rho, 0.1), 0);
-    assert_int_equal(preset_timeline_add(&ps, 5, rho, 0.6), 0);
-    assert_int_equal(preset_timeline_add(&ps, 3, rho, 0.3), 0);
-    assert_int_not_equal(preset_timeline_add(&ps, -1, rho, 0.3), 0);
-    assert_int_equal(ps.ntimeline, 4);
+    assert_int_equal(timeline_add(&ps.timeline, 5, rho, 0.5), 0);
+    assert_int_equal(timeline_add(&ps.timeline, 1, rho, 0.1), 0);
+    assert_int_equal(timeline_add(&ps.timeline, 5, rho, 0.6), 0);
+    assert_int_equal(timeline_add(&ps.timeline, 3, rho, 0.3), 0);
+    assert_int_not_equal(timeline_add(&ps.timeline, -1, rho, 0.3), 0);
+    assert_int_equal(ps.timeline.n, 4);
     double want[][2] = {{1, 0.1}, {3, 0.3}, {5, 0.5}, {5, 0.6}};
     for (int i = 0; i < 4; i++)
-        assert_true(ps.timeline[i].tau == want[i][0] && ps.timeline[i].value == want[i][1]);
+        assert_true(ps.timeline.entries[i].tau == want[i][0] &&
+                    ps.timeline.entries[i].value == want[i][1]);
     preset_free(&ps);
 }
 
@@ -397,15 +398,16 @@ static void test_round_trip_awkward_values(void **state)
     ps.p.theta0 = -2.0 / 3.0;
     ps.p.dX0 = 1e-300;
     ps.p.friction = FRICTION_SIGN;
-    assert_int_equal(preset_timeline_add(&ps, 0.1 + 0.7, params_find("h"), 1.0 / 7.0), 0);
+    assert_int_equal(timeline_add(&ps.timeline, 0.1 + 0.7, params_find("h"), 1.0 / 7.0), 0);
     char err[600], path[512];
     tmp_path(path, sizeof path, "awkward.ini");
     assert_int_equal(preset_save(&ps, path, 1, err, sizeof err), 0);
     if (preset_load(path, &back, err, sizeof err) != 0)
         fail_msg("%s", err);
     same_params(&ps.p, &back.p);
-    assert_int_equal(back.ntimeline, 1);
-    assert_memory_equal(&ps.timeline[0], &back.timeline[0], sizeof ps.timeline[0]);
+    assert_int_equal(back.timeline.n, 1);
+    assert_memory_equal(&ps.timeline.entries[0], &back.timeline.entries[0],
+                        sizeof ps.timeline.entries[0]);
     preset_free(&ps);
     preset_free(&back);
 }
@@ -438,8 +440,8 @@ static void test_replay_equals_live(void **state)
             assert_int_equal(sim_advance_quantum(live, NULL), 0);
         int k = params_find(changes[i].name);
         double v = strtod(changes[i].value, NULL);
-        assert_int_equal(preset_change(live, k, v), 0);
-        assert_int_equal(preset_timeline_add(&rec, sim_tau(live), k, v), 0);
+        assert_int_equal(timeline_change(live, k, v), 0);
+        assert_int_equal(timeline_add(&rec.timeline, sim_tau(live), k, v), 0);
     }
     while (sim_tau(live) < tau_end)
         assert_int_equal(sim_advance_quantum(live, NULL), 0);
@@ -452,9 +454,9 @@ static void test_replay_equals_live(void **state)
         sim *frames = sim_new(&rec.p, &o);
         size_t nx = 0;
         for (double t = 0.37; t < tau_live; t += 0.37) {
-            assert_int_equal(preset_play(&rec, &nx, frames, t, NULL), 0);
+            assert_int_equal(timeline_play(&rec.timeline, &nx, frames, t, NULL), 0);
         }
-        assert_int_equal(preset_play(&rec, &nx, frames, tau_live, NULL), 0);
+        assert_int_equal(timeline_play(&rec.timeline, &nx, frames, tau_live, NULL), 0);
         double yf[4];
         sim_state(frames, yf);
         assert_true(memcmp(yf, ylive, sizeof yf) != 0);
@@ -470,27 +472,27 @@ static void test_replay_equals_live(void **state)
     preset_init(&back);
     if (preset_load(path, &back, err, sizeof err) != 0)
         fail_msg("%s", err);
-    assert_int_equal(back.ntimeline, sizeof changes / sizeof changes[0]);
+    assert_int_equal(back.timeline.n, sizeof changes / sizeof changes[0]);
     assert_true(back.tau_end == tau_live);
 
     sim *play = sim_new(&back.p, &o);
     size_t next = 0;
-    assert_int_equal(preset_play(&back, &next, play, back.tau_end, NULL), 0);
-    assert_int_equal(next, back.ntimeline);
+    assert_int_equal(timeline_play(&back.timeline, &next, play, back.tau_end, NULL), 0);
+    assert_int_equal(next, back.timeline.n);
     double yplay[4];
     sim_state(play, yplay);
     assert_true(sim_tau(play) == sim_tau(live));
     assert_memory_equal(ylive, yplay, sizeof ylive);
     same_params(sim_params(live), sim_params(play));
     capsule_params fin;
-    preset_final_params(&back, &back.p, tau_live, &fin);
+    timeline_final_params(&back.timeline, &back.p, tau_live, &fin);
     same_params(&fin, sim_params(live));
 
     /* played twice: the same again */
     sim_free(play);
     play = sim_new(&back.p, &o);
     next = 0;
-    assert_int_equal(preset_play(&back, &next, play, back.tau_end, NULL), 0);
+    assert_int_equal(timeline_play(&back.timeline, &next, play, back.tau_end, NULL), 0);
     sim_state(play, yplay);
     assert_memory_equal(ylive, yplay, sizeof ylive);
 

@@ -636,7 +636,7 @@ static void record_samples_and_changes(void **state)
     assert_true(isnan(st.avg));
     assert_int_equal(st.period, -1);
     assert_true(fabs(r.T - 2 * M_PI / 1.5) < 1e-12);
-    assert_true((double)r.next_pc * r.T > 20 * T);
+    assert_true((double)r.obs.next_pc * r.T > 20 * T);
 }
 
 /* The help overlay fits an 80x24 terminal (a border and a margin each side) and names the
