@@ -3,7 +3,8 @@
  * state, the method and tolerance, optional run and sweep settings and a replay timeline.
  * Shipped presets live in presets/ (found beside the binary, in the source tree, or in the
  * installed share directory); the user's own in $XDG_DATA_HOME/capsule/presets, else
- * ~/.local/share/capsule/presets.
+ * ~/.local/share/capsule/presets. app/preset.c finds and lists them, app/preset_parse.c
+ * reads one (its key table is the file format), app/preset_write.c writes and saves one.
  */
 #ifndef CAPSULE_PRESET_H
 #define CAPSULE_PRESET_H
@@ -65,6 +66,8 @@ int preset_parse(const char *file, const char *text, size_t len, preset *ps, cha
  * is written with %.17g, so loading the file gives back the same parameters bit for bit.
  */
 int preset_save(const preset *ps, const char *name_or_path, int force, char *err, size_t errlen);
+/* 1 if s names a file (it has a '/' or ends in .ini), 0 if it is a preset name. */
+int preset_is_path(const char *s);
 /* The file preset_save would write for name_or_path. */
 int preset_save_path(const char *name_or_path, char *path, size_t len);
 /* Write the preset as INI text to f (what preset_save puts in the file). */

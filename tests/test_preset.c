@@ -257,6 +257,108 @@ static void test_error_other(void **state)
     expect_error("[model]\n[sweep]\nparam = rho\nfrom = 0.1\n", 2, "[sweep]");
 }
 
+/* Any derived key next to a key for a value it sets is refused, whichever comes first. */
+static void test_two_keys_for_one_value(void **state)
+{
+    (void)state;
+    int pairs = 0;
+    for (size_t d = 0; d < params_count(); d++) {
+        if (params_is_primary((int)d))
+            continue;
+        for (size_t q = 0; q < params_count(); q++) {
+            if (!(params_writes((int)d) & (1ull << q)))
+                continue;
+            const char *a = params_info(d)->name, *b = params_info(q)->name;
+            char text[200], want[100];
+            snprintf(text, sizeof text, "[model]\n%s = 1\n%s = 1\n", b, a);
+            snprintf(want, sizeof want, "'%s' sets the same parameter as '%s' (line 2)", a, b);
+            expect_error(text, 3, want);
+            snprintf(text, sizeof text, "[model]\n%s = 1\n%s = 1\n", a, b);
+            snprintf(want, sizeof want, "'%s' sets the same parameter as '%s' (line 2)", b, a);
+            expect_error(text, 3, want);
+            pairs++;
+        }
+    }
+    assert_int_equal(pairs, 9); /* nu, mu, c: two each; k, A, Omega: one each */
+    /* lambda, M and m may all be given, when they agree */
+    preset ps;
+    preset_init(&ps);
+    char err[600];
+    const char *ok = "[model]\nlambda = 4\nM = 0.6\nm = 0.15\n";
+    assert_int_equal(preset_parse("t.ini", ok, strlen(ok), &ps, err, sizeof err), 0);
+    preset_free(&ps);
+}
+
+/* The messages in full: what the table knows goes into them. */
+static void test_error_messages_in_full(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *text, *msg;
+    } cases[] = {
+        {"[model]\n[solver]\nmethods = x\n",
+         "t.ini:3: unknown key 'methods' in [solver] (known: method, tol, dt): 'methods = x'"},
+        {"[model]\n[run]\nperiod = 3\n", "t.ini:3: unknown key 'period' in [run] (known: "
+                                         "transient, periods, tau_end, final_state): 'period = 3'"},
+        {"[model]\n[sweep]\nfrom = 1\n", "t.ini:2: [sweep] needs param, from, to and steps: "
+                                         "'[sweep]'"},
+        {"[model]\n[sweep]\ndirection = left\n",
+         "t.ini:3: direction: 'left' is not up, down or both: 'direction = left'"},
+        {"[model]\n[solver]\ntol = inf\n",
+         "t.ini:3: tol: 'inf' is not a finite number: 'tol = inf'"},
+        {"[model]\n[run]\ntau_end = 2e12\n",
+         "t.ini:3: tau_end: 2e12 is out of range (must be in [0, 1e+12]): 'tau_end = 2e12'"},
+        {"[model]\n[run]\ntransient = -1\n",
+         "t.ini:3: transient: -1 is out of range (must be 0 to 100000000): 'transient = -1'"},
+        {"[model]\n[timeline]\nchange = 1 h 2\nchange = 1 h 3 4\n",
+         "t.ini:4: a change is 'change = TAU NAME VALUE': 'change = 1 h 3 4'"},
+        {"[model]\n[bogus]\n", "t.ini:2: unknown section (known: [preset], [model], [initial], "
+                               "[solver], [run], [sweep], [timeline]): '[bogus]'"},
+        {"[preset]\ndescription = a\n[model]\n  b\n",
+         "t.ini:4: indented line (only a description may continue on indented lines): 'b'"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        preset ps;
+        preset_init(&ps);
+        char err[600] = "";
+        assert_int_equal(
+            preset_parse("t.ini", cases[i].text, strlen(cases[i].text), &ps, err, sizeof err),
+            PRESET_EPARSE);
+        assert_string_equal(err, cases[i].msg);
+        preset_free(&ps);
+    }
+}
+
+/* The writer puts every stored parameter of the table in its section once, no derived one. */
+static void test_writer_lists_the_table(void **state)
+{
+    (void)state;
+    preset ps;
+    preset_init(&ps);
+    char *text = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&text, &len);
+    assert_non_null(f);
+    assert_int_equal(preset_write(f, &ps), 0);
+    fclose(f);
+    const char *initial = strstr(text, "\n[initial]\n");
+    assert_non_null(initial);
+    for (size_t i = 0; i < params_count(); i++) {
+        char key[64];
+        snprintf(key, sizeof key, "\n%s = ", params_info(i)->name);
+        const char *at = strstr(text, key);
+        if (!params_is_primary((int)i)) {
+            assert_null(at);
+            continue;
+        }
+        if (!at)
+            fail_msg("%s is not written", params_info(i)->name);
+        assert_null(strstr(at + 1, key));
+        assert_true((params_info(i)->kind == PK_INITIAL) == (at > initial));
+    }
+    free(text);
+}
+
 /* A file that fails names the file itself. */
 static void test_error_names_file(void **state)
 {
@@ -525,6 +627,9 @@ int main(void)
         cmocka_unit_test(test_error_unsorted_timeline),
         cmocka_unit_test(test_error_other),
         cmocka_unit_test(test_error_names_file),
+        cmocka_unit_test(test_two_keys_for_one_value),
+        cmocka_unit_test(test_error_messages_in_full),
+        cmocka_unit_test(test_writer_lists_the_table),
         cmocka_unit_test(test_parse_features),
         cmocka_unit_test(test_timeline_add_sorted),
         cmocka_unit_test(test_save_never_overwrites),
