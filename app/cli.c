@@ -4,6 +4,7 @@
  * --set assignments are collected and applied after the preset, whatever their order.
  */
 #include "cli.h"
+#include "parse.h"
 #include "status.h"
 
 #include <stddef.h>
@@ -57,35 +58,21 @@ void cli_run_free(cli_run *r)
 
 int cli_double(const char *opt, const char *text, double *v)
 {
-    char *end = NULL;
-    errno = 0;
-    double x = strtod(text, &end);
-    if (end == text || *end != '\0') {
-        cli_error("%s: '%s' is not a number", opt, text);
+    char err[300];
+    if (parse_double_in(opt, text, -HUGE_VAL, 0, HUGE_VAL, v, err, sizeof err) != PARSE_OK) {
+        cli_error("%s", err);
         return -1;
     }
-    if (!isfinite(x)) {
-        cli_error("%s: '%s' is not a finite number", opt, text);
-        return -1;
-    }
-    *v = x;
     return 0;
 }
 
 int cli_int(const char *opt, const char *text, long lo, long hi, int *v)
 {
-    char *end = NULL;
-    errno = 0;
-    long x = strtol(text, &end, 10);
-    if (end == text || *end != '\0' || errno) {
-        cli_error("%s: '%s' is not a whole number", opt, text);
+    char err[300];
+    if (parse_int_in(opt, text, lo, hi, v, err, sizeof err) != PARSE_OK) {
+        cli_error("%s", err);
         return -1;
     }
-    if (x < lo || x > hi) {
-        cli_error("%s: %ld is out of range (must be %ld to %ld)", opt, x, lo, hi);
-        return -1;
-    }
-    *v = (int)x;
     return 0;
 }
 

@@ -7,6 +7,7 @@
  * own messages are off (opterr = 0): every error is ours, one line naming the option.
  */
 #include "opt.h"
+#include "parse.h"
 
 #include <errno.h>
 #include <getopt.h>
@@ -55,46 +56,6 @@ static int takes_value(const opt_spec *s)
     return s->type == OPT_CALL ? s->nvalues > 0 : s->type != OPT_FLAG;
 }
 
-/* "dense or bisect", "up, down or both" */
-static void choice_list(const char *choices, char *buf, size_t len)
-{
-    size_t n = 0, bars = 0;
-    for (const char *p = choices; *p; p++)
-        bars += *p == '|';
-    buf[0] = '\0';
-    const char *p = choices;
-    for (size_t i = 0; i <= bars && n < len; i++) {
-        const char *bar = strchr(p, '|');
-        int w = bar ? (int)(bar - p) : (int)strlen(p);
-        const char *sep = i == 0 ? "" : i == bars ? " or " : ", ";
-        n += (size_t)snprintf(buf + n, len - n, "%s%.*s", sep, w, p);
-        if (!bar)
-            break;
-        p = bar + 1;
-    }
-}
-
-static int choice_index(const char *choices, const char *text)
-{
-    size_t n = strlen(text);
-    int idx = 0;
-    for (const char *p = choices;; idx++) {
-        const char *bar = strchr(p, '|');
-        size_t w = bar ? (size_t)(bar - p) : strlen(p);
-        if (w == n && strncmp(p, text, n) == 0)
-            return idx;
-        if (!bar)
-            return -1;
-        p = bar + 1;
-    }
-}
-
-/* %g that gives 1e-15 rather than 1.0000000000000001e-15 */
-static void num_text(double v, char *buf, size_t len)
-{
-    snprintf(buf, len, "%g", v);
-}
-
 /* Store one value of spec s into target; 0 or -1 with the error printed. */
 static int store(const opt_spec *s, const char *opt, void *target, const char *const *vals)
 {
@@ -107,54 +68,24 @@ static int store(const opt_spec *s, const char *opt, void *target, const char *c
     case OPT_STRING:
         *(const char **)dst = v;
         return 0;
-    case OPT_INT: {
-        char *end = NULL;
-        errno = 0;
-        long x = strtol(v, &end, 10);
-        if (end == v || *end != '\0' || errno) {
-            error("%s: '%s' is not a whole number", opt, v);
-            return -1;
-        }
-        if (x < (long)s->lo || x > (long)s->hi) {
-            error("%s: %ld is out of range (must be %ld to %ld)", opt, x, (long)s->lo, (long)s->hi);
-            return -1;
-        }
-        *(int *)dst = (int)x;
-        return 0;
-    }
+    case OPT_INT:
     case OPT_DOUBLE: {
-        char *end = NULL;
-        double x = strtod(v, &end);
-        if (end == v || *end != '\0') {
-            error("%s: '%s' is not a number", opt, v);
+        char err[300];
+        int st =
+            s->type == OPT_INT
+                ? parse_int_in(opt, v, (long)s->lo, (long)s->hi, (int *)dst, err, sizeof err)
+                : parse_double_in(opt, v, s->lo, s->lo_open, s->hi, (double *)dst, err, sizeof err);
+        if (st != PARSE_OK) {
+            error("%s", err);
             return -1;
         }
-        if (!isfinite(x)) {
-            error("%s: '%s' is not a finite number", opt, v);
-            return -1;
-        }
-        int below = s->lo_open ? !(x > s->lo) : !(x >= s->lo);
-        if (below || !(x <= s->hi)) {
-            char lo[32], hi[32];
-            num_text(s->lo, lo, sizeof lo);
-            num_text(s->hi, hi, sizeof hi);
-            if (isinf(s->hi))
-                error("%s: %s is out of range (must be %s %s)", opt, v,
-                      s->lo_open ? ">" : ">=", lo);
-            else if (s->lo_open)
-                error("%s: %s is out of range (must be > %s and <= %s)", opt, v, lo, hi);
-            else
-                error("%s: %s is out of range (must be in [%s, %s])", opt, v, lo, hi);
-            return -1;
-        }
-        *(double *)dst = x;
         return 0;
     }
     case OPT_CHOICE: {
-        int k = choice_index(s->choices, v);
+        int k = parse_choice(s->choices, v);
         if (k < 0) {
             char list[256];
-            choice_list(s->choices, list, sizeof list);
+            parse_choice_list(s->choices, list, sizeof list);
             error("%s: '%s' is not %s", opt, v, list);
             return -1;
         }
