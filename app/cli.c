@@ -4,7 +4,6 @@
  * --set assignments are collected and applied after the preset, whatever their order.
  */
 #include "cli.h"
-#include "parse.h"
 #include "status.h"
 
 #include <stddef.h>
@@ -54,241 +53,6 @@ void cli_run_free(cli_run *r)
     r->sets = NULL;
     r->nsets = 0;
     preset_free(&r->ps);
-}
-
-int cli_double(const char *opt, const char *text, double *v)
-{
-    char err[300];
-    if (parse_double_in(opt, text, -HUGE_VAL, 0, HUGE_VAL, v, err, sizeof err) != PARSE_OK) {
-        cli_error("%s", err);
-        return -1;
-    }
-    return 0;
-}
-
-int cli_int(const char *opt, const char *text, long lo, long hi, int *v)
-{
-    char err[300];
-    if (parse_int_in(opt, text, lo, hi, v, err, sizeof err) != PARSE_OK) {
-        cli_error("%s", err);
-        return -1;
-    }
-    return 0;
-}
-
-/* Does argv[*i] name option `name` ("--tol" or "--tol=1e-9")? Sets *inl to the inline value. */
-static int is_opt(const char *arg, const char *name, const char **inl)
-{
-    size_t n = strlen(name);
-    if (strncmp(arg, name, n) != 0)
-        return 0;
-    if (arg[n] == '\0') {
-        *inl = NULL;
-        return 1;
-    }
-    if (arg[n] == '=') {
-        *inl = arg + n + 1;
-        return 1;
-    }
-    return 0;
-}
-
-const char *cli_value(int argc, char **argv, int *i)
-{
-    if (*i + 1 >= argc) {
-        cli_error("%s needs a value", argv[*i]);
-        return NULL;
-    }
-    return argv[++*i];
-}
-
-static const char *value_of(int argc, char **argv, int *i, const char *inl)
-{
-    return inl ? inl : cli_value(argc, argv, i);
-}
-
-int cli_run_option(int argc, char **argv, int *i, cli_run *r)
-{
-    const char *a = argv[*i], *inl, *v;
-    if (is_opt(a, "--preset", &inl)) {
-        if (!(v = value_of(argc, argv, i, inl)))
-            return -1;
-        char err[512];
-        preset_free(&r->ps);
-        preset_init(&r->ps);
-        if (preset_load(v, &r->ps, err, sizeof err) != 0) {
-            cli_error("--preset %s: %s", v, err);
-            return -1;
-        }
-        r->have_preset = 1;
-        return 1;
-    }
-    if (is_opt(a, "--set", &inl)) {
-        if (!(v = value_of(argc, argv, i, inl)))
-            return -1;
-        const char *eq = strchr(v, '=');
-        if (!eq || eq == v) {
-            cli_error("--set: '%s' is not of the form name=value", v);
-            return -1;
-        }
-        char **ns = realloc(r->sets, (size_t)(r->nsets + 1) * sizeof *ns);
-        if (!ns)
-            return -1;
-        r->sets = ns;
-        r->sets[r->nsets] = strdup(v);
-        if (!r->sets[r->nsets])
-            return -1;
-        r->nsets++;
-        return 1;
-    }
-    if (is_opt(a, "--transient", &inl)) {
-        if (!(v = value_of(argc, argv, i, inl)))
-            return -1;
-        r->given |= CLI_GIVEN_TRANSIENT;
-        return cli_int("--transient", v, 0, 100000000, &r->rc.transient) ? -1 : 1;
-    }
-    if (is_opt(a, "--periods", &inl)) {
-        if (!(v = value_of(argc, argv, i, inl)))
-            return -1;
-        r->given |= CLI_GIVEN_PERIODS;
-        return cli_int("--periods", v, 1, 100000000, &r->rc.periods) ? -1 : 1;
-    }
-    if (is_opt(a, "--samples", &inl)) {
-        if (!(v = value_of(argc, argv, i, inl)))
-            return -1;
-        return cli_int("--samples", v, 1, 100000, &r->rc.samples) ? -1 : 1;
-    }
-    if (is_opt(a, "--method", &inl)) {
-        if (!(v = value_of(argc, argv, i, inl)))
-            return -1;
-        const stepper_type *m = stepper_find(v);
-        if (!m) {
-            char list[256] = "";
-            for (size_t k = 0; k < stepper_count(); k++) {
-                strcat(list, k ? ", " : "");
-                strcat(list, stepper_at(k)->name);
-            }
-            cli_error("--method: unknown method '%s' (known: %s)", v, list);
-            return -1;
-        }
-        r->rc.opt.method = m;
-        r->given |= CLI_GIVEN_METHOD;
-        return 1;
-    }
-    if (is_opt(a, "--tol", &inl)) {
-        if (!(v = value_of(argc, argv, i, inl)))
-            return -1;
-        double x;
-        if (cli_double("--tol", v, &x))
-            return -1;
-        if (!(x >= 1e-15 && x <= 1e-2)) {
-            cli_error("--tol: %s is out of range (must be in [1e-15, 1e-2])", v);
-            return -1;
-        }
-        r->rc.opt.tol = x;
-        r->given |= CLI_GIVEN_TOL;
-        return 1;
-    }
-    if (is_opt(a, "--dt", &inl)) {
-        if (!(v = value_of(argc, argv, i, inl)))
-            return -1;
-        double x;
-        if (cli_double("--dt", v, &x))
-            return -1;
-        if (!(x > 0 && x <= 10)) {
-            cli_error("--dt: %s is out of range (must be > 0 and <= 10)", v);
-            return -1;
-        }
-        r->rc.opt.dt = x;
-        r->given |= CLI_GIVEN_DT;
-        return 1;
-    }
-    if (is_opt(a, "--locate", &inl)) {
-        if (!(v = value_of(argc, argv, i, inl)))
-            return -1;
-        if (strcmp(v, "dense") == 0)
-            r->rc.opt.locate = SIM_LOCATE_DENSE;
-        else if (strcmp(v, "bisect") == 0)
-            r->rc.opt.locate = SIM_LOCATE_BISECT;
-        else {
-            cli_error("--locate: '%s' is not dense or bisect", v);
-            return -1;
-        }
-        return 1;
-    }
-    return 0;
-}
-
-int cli_sweep_option(int argc, char **argv, int *i, cli_run *r)
-{
-    const char *a = argv[*i], *inl, *v;
-    if (is_opt(a, "--param", &inl)) {
-        if (!(v = value_of(argc, argv, i, inl)))
-            return -1;
-        int k = params_find(v);
-        if (k < 0) {
-            cli_error("--param: unknown parameter '%s'", v);
-            return -1;
-        }
-        if (params_info((size_t)k)->kind == PK_CHOICE) {
-            cli_error("--param: '%s' is a choice, not a number, and cannot be swept", v);
-            return -1;
-        }
-        r->sw.param = k;
-        r->have_sweep_param = 1;
-        return 1;
-    }
-    if (is_opt(a, "--from", &inl)) {
-        if (!(v = value_of(argc, argv, i, inl)))
-            return -1;
-        return cli_double("--from", v, &r->sw.from) ? -1 : 1;
-    }
-    if (is_opt(a, "--to", &inl)) {
-        if (!(v = value_of(argc, argv, i, inl)))
-            return -1;
-        return cli_double("--to", v, &r->sw.to) ? -1 : 1;
-    }
-    if (is_opt(a, "--steps", &inl)) {
-        if (!(v = value_of(argc, argv, i, inl)))
-            return -1;
-        return cli_int("--steps", v, 1, 10000000, &r->sw.steps) ? -1 : 1;
-    }
-    if (is_opt(a, "--threads", &inl)) {
-        if (!(v = value_of(argc, argv, i, inl)))
-            return -1;
-        return cli_int("--threads", v, 1, 1024, &r->sw.threads) ? -1 : 1;
-    }
-    if (is_opt(a, "--ic", &inl)) {
-        if (!(v = value_of(argc, argv, i, inl)))
-            return -1;
-        if (strcmp(v, "fresh") == 0)
-            r->sw.ic = SWEEP_FRESH;
-        else if (strcmp(v, "follow") == 0)
-            r->sw.ic = SWEEP_FOLLOW;
-        else {
-            cli_error("--ic: '%s' is not fresh or follow", v);
-            return -1;
-        }
-        r->given |= CLI_GIVEN_IC;
-        return 1;
-    }
-    if (is_opt(a, "--direction", &inl)) {
-        if (!(v = value_of(argc, argv, i, inl)))
-            return -1;
-        if (strcmp(v, "up") == 0)
-            r->sw.direction = SWEEP_UP;
-        else if (strcmp(v, "down") == 0)
-            r->sw.direction = SWEEP_DOWN;
-        else if (strcmp(v, "both") == 0)
-            r->sw.direction = SWEEP_BOTH;
-        else {
-            cli_error("--direction: '%s' is not up, down or both", v);
-            return -1;
-        }
-        r->given |= CLI_GIVEN_DIR;
-        return 1;
-    }
-    return 0;
 }
 
 /* ---- the run and sweep option tables (read by opt_parse) ---- */
@@ -591,20 +355,6 @@ int cli_sweep_check(cli_run *r)
     return 0;
 }
 
-void cli_run_help(FILE *f)
-{
-    static const opt_group g[] = {{"Run options", cli_run_specs, 0, cli_run_help_extra}, {0}};
-    cmd_entry c = {.name = "", .groups = g};
-    opt_help_groups(f, &c);
-}
-
-void cli_sweep_help(FILE *f)
-{
-    static const opt_group g[] = {{"Sweep options", cli_sweep_specs, 0, NULL}, {0}};
-    cmd_entry c = {.name = "", .groups = g};
-    opt_help_groups(f, &c);
-}
-
 /* NAME:FROM:TO:N */
 int cli_map_axis(const char *opt, const char *text, map_axis *a)
 {
@@ -635,13 +385,13 @@ int cli_map_axis(const char *opt, const char *text, map_axis *a)
     a->param = i;
     char o2[80];
     snprintf(o2, sizeof o2, "%s %s FROM", opt, name);
-    if (cli_double(o2, rest[0], &a->from))
+    if (opt_double(o2, rest[0], -HUGE_VAL, 0, HUGE_VAL, &a->from))
         return -1;
     snprintf(o2, sizeof o2, "%s %s TO", opt, name);
-    if (cli_double(o2, rest[1], &a->to))
+    if (opt_double(o2, rest[1], -HUGE_VAL, 0, HUGE_VAL, &a->to))
         return -1;
     snprintf(o2, sizeof o2, "%s %s N", opt, name);
-    if (cli_int(o2, rest[2], 1, 100000, &a->n))
+    if (opt_int(o2, rest[2], 1, 100000, &a->n))
         return -1;
     /* the whole range must be allowed for this parameter */
     capsule_params p0;

@@ -56,6 +56,26 @@ static int takes_value(const opt_spec *s)
     return s->type == OPT_CALL ? s->nvalues > 0 : s->type != OPT_FLAG;
 }
 
+int opt_int(const char *opt, const char *v, long lo, long hi, int *out)
+{
+    char err[300];
+    if (parse_int_in(opt, v, lo, hi, out, err, sizeof err) != PARSE_OK) {
+        error("%s", err);
+        return -1;
+    }
+    return 0;
+}
+
+int opt_double(const char *opt, const char *v, double lo, int lo_open, double hi, double *out)
+{
+    char err[300];
+    if (parse_double_in(opt, v, lo, lo_open, hi, out, err, sizeof err) != PARSE_OK) {
+        error("%s", err);
+        return -1;
+    }
+    return 0;
+}
+
 /* Store one value of spec s into target; 0 or -1 with the error printed. */
 static int store(const opt_spec *s, const char *opt, void *target, const char *const *vals)
 {
@@ -69,18 +89,9 @@ static int store(const opt_spec *s, const char *opt, void *target, const char *c
         *(const char **)dst = v;
         return 0;
     case OPT_INT:
-    case OPT_DOUBLE: {
-        char err[300];
-        int st =
-            s->type == OPT_INT
-                ? parse_int_in(opt, v, (long)s->lo, (long)s->hi, (int *)dst, err, sizeof err)
-                : parse_double_in(opt, v, s->lo, s->lo_open, s->hi, (double *)dst, err, sizeof err);
-        if (st != PARSE_OK) {
-            error("%s", err);
-            return -1;
-        }
-        return 0;
-    }
+        return opt_int(opt, v, (long)s->lo, (long)s->hi, (int *)dst);
+    case OPT_DOUBLE:
+        return opt_double(opt, v, s->lo, s->lo_open, s->hi, (double *)dst);
     case OPT_CHOICE: {
         int k = parse_choice(s->choices, v);
         if (k < 0) {

@@ -3,8 +3,9 @@
  * state, the method and tolerance, optional run and sweep settings and a replay timeline.
  * Shipped presets live in presets/ (found beside the binary, in the source tree, or in the
  * installed share directory); the user's own in $XDG_DATA_HOME/capsule/presets, else
- * ~/.local/share/capsule/presets. app/preset.c finds and lists them, app/preset_parse.c
- * reads one (its key table is the file format), app/preset_write.c writes and saves one.
+ * ~/.local/share/capsule/presets. app/preset.c knows where they are, app/preset_list.c loads
+ * and lists them, app/preset_parse.c reads one (its key table is the file format),
+ * app/preset_write.c writes and saves one.
  */
 #ifndef CAPSULE_PRESET_H
 #define CAPSULE_PRESET_H
@@ -74,7 +75,8 @@ int preset_save_path(const char *name_or_path, char *path, size_t len);
 int preset_write(FILE *f, const preset *ps);
 
 /* The directories searched for NAME.ini, in order: $CAPSULE_PRESET_DIR, ../presets beside
- * the binary, the installed PRESET_DIR, the user's directory. Returns how many (<= max). */
+ * the binary (else ../share/capsule/presets, where make install puts them), the configured
+ * PRESET_DIR, the user's directory. Returns how many (<= max). */
 int preset_search_dirs(char dirs[][4096], int max);
 /* Find NAME.ini in those directories: 0 and the path, or PRESET_ENOTFOUND. */
 int preset_find(const char *name, char *path, size_t len);
