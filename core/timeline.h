@@ -25,6 +25,7 @@ typedef struct timeline {
     size_t n;
 } timeline;
 
+/* An empty timeline; timeline_free releases the entries and leaves it empty. */
 void timeline_init(timeline *t);
 void timeline_free(timeline *t);
 /* Add a change, keeping the order (after entries with the same tau); CAP_EINVAL for a tau

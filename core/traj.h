@@ -26,6 +26,7 @@ typedef struct trajectory {
     size_t nev, evcap;
 } trajectory;
 
+/* An empty trajectory; traj_free releases its arrays and leaves it empty. */
 void traj_init(trajectory *t);
 void traj_free(trajectory *t);
 /* Append a sample at (tau, y) in `phase`, with its forces N, D, F and theta''; CAP_ENOMEM. */
