@@ -7,6 +7,7 @@
  * own messages are off (opterr = 0): every error is ours, one line naming the option.
  */
 #include "opt.h"
+#include "parse.h"
 
 #include <errno.h>
 #include <getopt.h>
@@ -55,89 +56,23 @@ static int takes_value(const opt_spec *s)
     return s->type == OPT_CALL ? s->nvalues > 0 : s->type != OPT_FLAG;
 }
 
-/* "dense or bisect", "up, down or both" */
-static void choice_list(const char *choices, char *buf, size_t len)
-{
-    size_t n = 0, bars = 0;
-    for (const char *p = choices; *p; p++)
-        bars += *p == '|';
-    buf[0] = '\0';
-    const char *p = choices;
-    for (size_t i = 0; i <= bars && n < len; i++) {
-        const char *bar = strchr(p, '|');
-        int w = bar ? (int)(bar - p) : (int)strlen(p);
-        const char *sep = i == 0 ? "" : i == bars ? " or " : ", ";
-        n += (size_t)snprintf(buf + n, len - n, "%s%.*s", sep, w, p);
-        if (!bar)
-            break;
-        p = bar + 1;
-    }
-}
-
-static int choice_index(const char *choices, const char *text)
-{
-    size_t n = strlen(text);
-    int idx = 0;
-    for (const char *p = choices;; idx++) {
-        const char *bar = strchr(p, '|');
-        size_t w = bar ? (size_t)(bar - p) : strlen(p);
-        if (w == n && strncmp(p, text, n) == 0)
-            return idx;
-        if (!bar)
-            return -1;
-        p = bar + 1;
-    }
-}
-
-/* %g that gives 1e-15 rather than 1.0000000000000001e-15 */
-static void num_text(double v, char *buf, size_t len)
-{
-    snprintf(buf, len, "%g", v);
-}
-
 int opt_int(const char *opt, const char *v, long lo, long hi, int *out)
 {
-    char *end = NULL;
-    errno = 0;
-    long x = strtol(v, &end, 10);
-    if (end == v || *end != '\0' || errno) {
-        error("%s: '%s' is not a whole number", opt, v);
+    char err[300];
+    if (parse_int_in(opt, v, lo, hi, out, err, sizeof err) != PARSE_OK) {
+        error("%s", err);
         return -1;
     }
-    if (x < lo || x > hi) {
-        error("%s: %ld is out of range (must be %ld to %ld)", opt, x, lo, hi);
-        return -1;
-    }
-    *out = (int)x;
     return 0;
 }
 
 int opt_double(const char *opt, const char *v, double lo, int lo_open, double hi, double *out)
 {
-    char *end = NULL;
-    double x = strtod(v, &end);
-    if (end == v || *end != '\0') {
-        error("%s: '%s' is not a number", opt, v);
+    char err[300];
+    if (parse_double_in(opt, v, lo, lo_open, hi, out, err, sizeof err) != PARSE_OK) {
+        error("%s", err);
         return -1;
     }
-    if (!isfinite(x)) {
-        error("%s: '%s' is not a finite number", opt, v);
-        return -1;
-    }
-    int below = lo_open ? !(x > lo) : !(x >= lo);
-    if (below || !(x <= hi)) {
-        char l[32], h[32];
-        num_text(lo, l, sizeof l);
-        num_text(hi, h, sizeof h);
-        if (isinf(hi))
-            error("%s: %s is out of range (must be %s %s)", opt, v, lo_open ? ">" : ">=", l);
-        else if (lo_open)
-            error("%s: %s is out of range (must be > %s and <= %s)", opt, v, l, h);
-        else
-            error("%s: %s is out of range (must be in [%s, %s])", opt, v, l, h);
-        return -1;
-    }
-    *out = x;
     return 0;
 }
 
@@ -158,10 +93,10 @@ static int store(const opt_spec *s, const char *opt, void *target, const char *c
     case OPT_DOUBLE:
         return opt_double(opt, v, s->lo, s->lo_open, s->hi, (double *)dst);
     case OPT_CHOICE: {
-        int k = choice_index(s->choices, v);
+        int k = parse_choice(s->choices, v);
         if (k < 0) {
             char list[256];
-            choice_list(s->choices, list, sizeof list);
+            parse_choice_list(s->choices, list, sizeof list);
             error("%s: '%s' is not %s", opt, v, list);
             return -1;
         }

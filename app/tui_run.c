@@ -284,7 +284,7 @@ static explorer *explorer_new(const tui_config *c, char *err, size_t errlen)
     /* what w saves starts from these parameters; a preset's timeline is played back */
     preset_init(&ex->playps);
     int capt = preset_capture(&ex->recp, NULL, &ex->p, NULL, ex->preset);
-    if (capt == 0 && c->ps && c->ps->ntimeline > 0)
+    if (capt == 0 && c->ps && c->ps->timeline.n > 0)
         capt = preset_capture(&ex->playps, c->ps, &ex->p, NULL, c->ps->name);
     if (capt != 0) {
         snprintf(err, errlen, "out of memory");
@@ -405,13 +405,13 @@ int tui_run(const tui_config *c, tui_outcome *out, char *err, size_t errlen)
     ex->time_mode = -1;
     relayout(ex);
     tui_act_reset(ex);
-    if (ex->playps.ntimeline > 0) {
+    if (ex->playps.timeline.n > 0) {
         ex->playing = 1;
         ex->play_next = 0;
         tui_msg(&ex->msg, 0, 6,
                 "playing back %s: %zu changes to τ = %.2f (a change of yours ends it)",
-                ex->playps.name, ex->playps.ntimeline,
-                ex->playps.timeline[ex->playps.ntimeline - 1].tau);
+                ex->playps.name, ex->playps.timeline.n,
+                ex->playps.timeline.entries[ex->playps.timeline.n - 1].tau);
     }
     explorer_loop(ex, c->fps, c->bench, out);
     out->signal = g_signal;

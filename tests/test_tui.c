@@ -637,7 +637,7 @@ static void record_samples_and_changes(void **state)
     assert_true(isnan(st.avg));
     assert_int_equal(st.period, -1);
     assert_true(fabs(r.T - 2 * M_PI / 1.5) < 1e-12);
-    assert_true((double)r.next_pc * r.T > 20 * T);
+    assert_true((double)r.obs.next_pc * r.T > 20 * T);
 }
 
 /* How the help names a key. */
