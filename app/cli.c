@@ -35,7 +35,7 @@ void cli_run_init(cli_run *r)
 {
     memset(r, 0, sizeof *r);
     params_default(&r->p);
-    run_config_default(&r->rc);
+    analysis_config_default(&r->rc);
     preset_init(&r->ps);
     r->sw.param = -1;
     r->sw.steps = 0;
@@ -402,48 +402,4 @@ int cli_map_axis(const char *opt, const char *text, map_axis *a)
         return -1;
     }
     return 0;
-}
-
-void json_string(FILE *f, const char *s)
-{
-    fputc('"', f);
-    for (; *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\')
-            fprintf(f, "\\%c", c);
-        else if (c < 0x20)
-            fprintf(f, "\\u%04x", c);
-        else
-            fputc(c, f);
-    }
-    fputc('"', f);
-}
-
-void json_number(FILE *f, double v)
-{
-    if (isfinite(v))
-        fprintf(f, "%.17g", v);
-    else
-        fputs("null", f);
-}
-
-void json_params(FILE *f, const capsule_params *p)
-{
-    fputc('{', f);
-    for (size_t k = 0; k < params_count(); k++) {
-        const param_info *e = params_info(k);
-        fprintf(f, "%s\"%s\": ", k ? ", " : "", e->name);
-        if (e->kind == PK_CHOICE) {
-            char buf[32];
-            params_format(p, (int)k, buf, sizeof buf);
-            json_string(f, buf);
-        } else {
-            json_number(f, params_get(p, (int)k));
-        }
-    }
-    fputs(", \"omega_n\": ", f);
-    json_number(f, params_omega_n(p));
-    fputs(", \"period_tau\": ", f);
-    json_number(f, params_period(p));
-    fputc('}', f);
 }

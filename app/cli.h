@@ -9,6 +9,7 @@
 #include <stdio.h>
 
 #include "analysis.h"
+#include "json.h"
 #include "map.h"
 #include "opt.h"
 #include "params.h"
@@ -81,11 +82,5 @@ int cli_map_axis(const char *opt, const char *text, map_axis *a);
 
 /* Number of online processors (>= 1). */
 int cli_cores(void);
-
-/* Write a JSON string (with quotes and escapes) / number (%.17g, null if non-finite). */
-void json_string(FILE *f, const char *s);
-void json_number(FILE *f, double v);
-/* Write the parameters as a JSON object (dimensionless, physical and dimensional ones). */
-void json_params(FILE *f, const capsule_params *p);
 
 #endif

@@ -52,8 +52,8 @@ int cli_sweep_run(const cli_run *r, sweep_result *out)
 
 int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *res)
 {
-    atomic_file af;
-    if (atomic_open(&af, path) != 0) {
+    fileio_file af;
+    if (fileio_open(&af, path) != 0) {
         cli_error("--csv %s: cannot write: %s", path, strerror(errno));
         return -1;
     }
@@ -70,7 +70,7 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
             fprintf(af.f, "%s%.17g", k ? " " : "", pt->theta_poincare[k]);
         fputc('\n', af.f);
     }
-    if (atomic_commit(&af) != 0) {
+    if (fileio_commit(&af) != 0) {
         cli_error("--csv %s: write failed: %s", path, strerror(errno));
         return -1;
     }
@@ -79,8 +79,8 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
 
 int cli_write_trajectory_csv(const char *path, const capsule_params *p, const trajectory *t)
 {
-    atomic_file af;
-    if (atomic_open(&af, path) != 0) {
+    fileio_file af;
+    if (fileio_open(&af, path) != 0) {
         cli_error("--csv %s: cannot write: %s", path, strerror(errno));
         return -1;
     }
@@ -91,7 +91,7 @@ int cli_write_trajectory_csv(const char *path, const capsule_params *p, const tr
                 s->tau, s->y[0], s->y[1], s->y[2], s->y[3], s->phase, s->N, s->D, s->F, s->thdd,
                 analytic_eq36_margin(p, s->y, s->thdd), analytic_lemma1_margin(p, s->y, s->thdd));
     }
-    if (atomic_commit(&af) != 0) {
+    if (fileio_commit(&af) != 0) {
         cli_error("--csv %s: write failed: %s", path, strerror(errno));
         return -1;
     }

@@ -92,7 +92,7 @@ int cmd_bench(int argc, char **argv)
     memset(&s, 0, sizeof s);
     double start = now_s();
     for (;;) {
-        summary_free(&s);
+        analysis_summary_free(&s);
         double t0 = now_s();
         analysis_run(&r->p, &r->rc, NULL, &s, NULL);
         double t1 = now_s();
@@ -131,7 +131,7 @@ int cmd_bench(int argc, char **argv)
         cli_error("run stopped at tau = %.10g: %s", s.status_tau, cap_status_str(s.status));
         rc = EXIT_FAIL;
     }
-    summary_free(&s);
+    analysis_summary_free(&s);
 out:
     free(times);
     cli_run_free(&a.r);

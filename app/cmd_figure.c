@@ -256,11 +256,11 @@ static int check_request(const fig_kind *k, fig_args *a)
             cli_error("figure: %s: no image extension (use .png, .svg or .pdf)", a->out);
         return -1;
     }
-    if (atomic_check_writable(a->out) != 0) {
+    if (fileio_check_writable(a->out) != 0) {
         cli_error("figure: %s: cannot write there: %s", a->out, strerror(errno));
         return -1;
     }
-    if (a->data && atomic_check_writable(a->data) != 0) {
+    if (a->data && fileio_check_writable(a->data) != 0) {
         cli_error("figure: --data %s: cannot write there: %s", a->data, strerror(errno));
         return -1;
     }

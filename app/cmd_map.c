@@ -41,8 +41,8 @@ static int on_progress(void *user, size_t done, size_t total)
 
 static int write_csv(const char *path, const cli_run *r, const map_config *c, const map_result *m)
 {
-    atomic_file af;
-    if (atomic_open(&af, path) != 0) {
+    fileio_file af;
+    if (fileio_open(&af, path) != 0) {
         cli_error("--csv %s: cannot write: %s", path, strerror(errno));
         return -1;
     }
@@ -63,7 +63,7 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
                 pt->stick_fraction, pt->theta_min, pt->theta_max, pt->period,
                 cap_status_name(pt->status));
     }
-    if (atomic_commit(&af) != 0) {
+    if (fileio_commit(&af) != 0) {
         cli_error("--csv %s: write failed: %s", path, strerror(errno));
         return -1;
     }
@@ -165,11 +165,11 @@ int cmd_map(int argc, char **argv)
     }
     if (cli_run_finish(r))
         goto out;
-    if (atomic_check_writable(csv) != 0) {
+    if (fileio_check_writable(csv) != 0) {
         cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
         goto out;
     }
-    if (png && atomic_check_writable(png) != 0) {
+    if (png && fileio_check_writable(png) != 0) {
         cli_error("--png %s: cannot write there: %s", png, strerror(errno));
         goto out;
     }

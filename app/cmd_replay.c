@@ -237,11 +237,11 @@ int cmd_replay(int argc, char **argv)
         cli_error("--figure needs -o FILE");
         goto out;
     }
-    if (figout && (plot_format_of(figout) < 0 || atomic_check_writable(figout) != 0)) {
+    if (figout && (plot_format_of(figout) < 0 || fileio_check_writable(figout) != 0)) {
         cli_error("-o %s: not a writable .png, .svg or .pdf file name", figout);
         goto out;
     }
-    if (csv && atomic_check_writable(csv) != 0) {
+    if (csv && fileio_check_writable(csv) != 0) {
         cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
         goto out;
     }

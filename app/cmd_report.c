@@ -247,7 +247,7 @@ int cmd_report(int argc, char **argv)
     }
     char probe[4200];
     snprintf(probe, sizeof probe, "%s/report.md", dir);
-    if (atomic_check_writable(probe) != 0) {
+    if (fileio_check_writable(probe) != 0) {
         cli_error("report: cannot write into %s: %s", dir, strerror(errno));
         return EXIT_USAGE;
     }
@@ -275,8 +275,8 @@ int cmd_report(int argc, char **argv)
         if (!ok[k])
             failed++;
     }
-    atomic_file af;
-    if (atomic_open(&af, probe) != 0) {
+    fileio_file af;
+    if (fileio_open(&af, probe) != 0) {
         cli_error("report: cannot write %s: %s", probe, strerror(errno));
         return EXIT_FAIL;
     }
@@ -314,7 +314,7 @@ int cmd_report(int argc, char **argv)
         fprintf(f, "- Command: `capsule figure %s -o %s`\n", cmd, e->file);
         fprintf(f, "- Compared with the paper: %s\n\n", e->notes);
     }
-    if (atomic_commit(&af) != 0) {
+    if (fileio_commit(&af) != 0) {
         cli_error("report: cannot write %s: %s", probe, strerror(errno));
         return EXIT_FAIL;
     }

@@ -222,7 +222,7 @@ int cmd_run(int argc, char **argv)
         rc = EXIT_FAIL;
         goto out;
     }
-    if (a.csv && atomic_check_writable(a.csv) != 0) {
+    if (a.csv && fileio_check_writable(a.csv) != 0) {
         cli_error("--csv %s: cannot write there: %s", a.csv, strerror(errno));
         goto out;
     }
@@ -242,7 +242,7 @@ int cmd_run(int argc, char **argv)
         rc = EXIT_FAIL;
     }
     traj_free(&t);
-    summary_free(&s);
+    analysis_summary_free(&s);
 out:
     cli_run_free(&a.r);
     return rc;

@@ -139,7 +139,7 @@ int cmd_sweep(int argc, char **argv)
     const char *csv = a.csv;
     if (cli_run_finish(r) || cli_sweep_check(r))
         goto out;
-    if (csv && atomic_check_writable(csv) != 0) {
+    if (csv && fileio_check_writable(csv) != 0) {
         cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
         goto out;
     }

@@ -120,7 +120,7 @@ void fig_result_free(fig_result *out);
 
 /* Run p with the run options rc (100 samples per period unless rc says), recording from tau = 0
  * when record_transient; FIG_EFAIL with "figure KIND: the run stopped at ..." on failure (s and
- * t are freed either way by the caller: summary_free, traj_free). */
+ * t are freed either way by the caller: analysis_summary_free, traj_free). */
 int fig_run(const fig_request *q, const capsule_params *p, const run_config *rc,
             int record_transient, steady_summary *s, trajectory *t, fig_result *out);
 /* The parameters with --param set to value i; FIG_EUSAGE when it is out of range. */

@@ -56,7 +56,7 @@ static int phase3d_panel(const fig_request *q, int v, double (**pts)[3], fig3d_c
                  fig_num(n1, sizeof n1, s.avg_progression, 3),
                  fig_num(n2, sizeof n2, analysis_cm_per_period(&p, s.avg_progression), 3));
     }
-    summary_free(&s);
+    analysis_summary_free(&s);
     traj_free(&t);
     return st;
 }
@@ -216,7 +216,7 @@ int fig_mechanism(fig_request *q, fig_result *out)
                 st = mech_frame(q, &t, t0 + T * k / q->frames, xm, out);
         }
     }
-    summary_free(&s);
+    analysis_summary_free(&s);
     traj_free(&t);
     return st;
 }

@@ -22,7 +22,7 @@ static int run_track(const fig_request *q, const capsule_params *p, int record_t
     if (!st && fig_track_of_traj(k, t, p))
         st = fig_fail(out, FIG_EFAIL, "figure: out of memory");
     if (st) {
-        summary_free(s);
+        analysis_summary_free(s);
         traj_free(t);
     }
     return st;
@@ -62,7 +62,7 @@ int fig_time(fig_request *q, fig_result *out)
         fig_set_caption(q, f, -1);
     }
     fig_track_free(&k);
-    summary_free(&s);
+    analysis_summary_free(&s);
     traj_free(&t);
     return fig_add_plot(out, f);
 }
@@ -154,7 +154,7 @@ int fig_phase(fig_request *q, fig_result *out)
             last_periods(b, q, &p, &k, &s);
         }
         fig_track_free(&k);
-        summary_free(&s);
+        analysis_summary_free(&s);
         traj_free(&t);
     }
     fig_set_caption(q, f, q->nvalues ? q->r.sw.param : -1);
@@ -188,7 +188,7 @@ int fig_displacement(fig_request *q, fig_result *out)
         plot_line(pp, k.tau, k.y[2], k.n, &ls, lab);
         tmax = fmax(tmax, k.tau[k.n - 1]);
         fig_track_free(&k);
-        summary_free(&s);
+        analysis_summary_free(&s);
         traj_free(&t);
     }
     plot_labels(pp, FIG_LABEL_TAU, FIG_LABEL_X);
@@ -272,7 +272,7 @@ int fig_stickslip(fig_request *q, fig_result *out)
     free(y);
     free(m);
     fig_track_free(&k);
-    summary_free(&s);
+    analysis_summary_free(&s);
     traj_free(&t);
     return fig_add_plot(out, f);
 }

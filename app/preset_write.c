@@ -229,14 +229,14 @@ int preset_save(const preset *ps, const char *name_or_path, int force, char *err
         snprintf(err, errlen, "%s exists; not overwriting it (use --force to replace it)", path);
         return PRESET_EEXIST;
     }
-    atomic_file af;
-    if (atomic_open(&af, path) != 0) {
+    fileio_file af;
+    if (fileio_open(&af, path) != 0) {
         snprintf(err, errlen, "%s: cannot write: %s", path, strerror(errno));
         return PRESET_EIO;
     }
     if (preset_write(af.f, ps) != 0 || fflush(af.f) != 0) {
         snprintf(err, errlen, "%s: write failed: %s", path, strerror(errno));
-        atomic_abort(&af);
+        fileio_abort(&af);
         return PRESET_EIO;
     }
     if (!force) {
@@ -263,8 +263,8 @@ int preset_save(const preset *ps, const char *name_or_path, int force, char *err
                 snprintf(err, errlen, "%s exists; not overwriting it", path);
                 return PRESET_EEXIST;
             }
-            if (atomic_open(&af, path) != 0 || preset_write(af.f, ps) != 0 ||
-                atomic_commit(&af) != 0) {
+            if (fileio_open(&af, path) != 0 || preset_write(af.f, ps) != 0 ||
+                fileio_commit(&af) != 0) {
                 snprintf(err, errlen, "%s: cannot write: %s", path, strerror(e));
                 return PRESET_EIO;
             }
@@ -273,7 +273,7 @@ int preset_save(const preset *ps, const char *name_or_path, int force, char *err
         remove(af.tmp);
         return 0;
     }
-    if (atomic_commit(&af) != 0) {
+    if (fileio_commit(&af) != 0) {
         snprintf(err, errlen, "%s: write failed: %s", path, strerror(errno));
         return PRESET_EIO;
     }

@@ -216,7 +216,7 @@ void tui_act_sweep(explorer *ex)
     cfg.ic = from_preset ? ex->ps_sweep_ic : SWEEP_FRESH;
     cfg.direction = SWEEP_UP;
     cfg.threads = ex->sweep_threads;
-    run_config_default(&cfg.run);
+    analysis_config_default(&cfg.run);
     cfg.run.transient = ex->sweep_transient;
     cfg.run.periods = ex->sweep_periods;
     cfg.run.samples = 0;

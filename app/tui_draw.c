@@ -219,7 +219,7 @@ void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, si
             else
                 snprintf(piece[k++], sizeof piece[0], "%s", st->period == 0 ? "P?" : "P…");
             snprintf(piece[k++], sizeof piece[0], "%s",
-                     ex->opt.method ? ex->opt.method->name : "dopri5");
+                     ex->opt.method ? ex->opt.method->name : "dop853");
             snprintf(piece[k++], sizeof piece[0], "%.0ffps", ex->fps);
         }
         for (int keep = np; keep >= (pass < 2 ? np : 1); keep--) {

@@ -271,7 +271,7 @@ static explorer *explorer_new(const tui_config *c, char *err, size_t errlen)
         snprintf(ex->method, sizeof ex->method, "%s dt %.2g", ex->opt.method->name,
                  ex->opt.dt > 0 ? ex->opt.dt : params_period(&ex->p) / 1000);
     else
-        snprintf(ex->method, sizeof ex->method, "dopri5");
+        snprintf(ex->method, sizeof ex->method, "dop853");
     ex->sweep_transient = c->transient;
     ex->sweep_periods = c->periods;
     ex->ps_sweep_param = -1;

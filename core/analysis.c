@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-void run_config_default(run_config *rc)
+void analysis_config_default(run_config *rc)
 {
     memset(rc, 0, sizeof *rc);
     rc->transient = 100;
@@ -21,7 +21,7 @@ void run_config_default(run_config *rc)
     sim_options_default(&rc->opt);
 }
 
-void summary_free(steady_summary *s)
+void analysis_summary_free(steady_summary *s)
 {
     free(s->poincare);
     s->poincare = NULL;

@@ -23,7 +23,7 @@ typedef struct run_config {
 } run_config;
 
 /* Defaults: 100 + 100 periods, 100 samples per period, default sim options. */
-void run_config_default(run_config *rc);
+void analysis_config_default(run_config *rc);
 
 typedef struct steady_summary {
     int status;        /* 0, or what stopped the run (status.h) */
@@ -42,12 +42,12 @@ typedef struct steady_summary {
 
 /*
  * Run from the parameters' initial state (or from y0 when not NULL) for transient + periods
- * forcing periods; fill out (free with summary_free) and, when traj is not NULL and
+ * forcing periods; fill out (free with analysis_summary_free) and, when traj is not NULL and
  * rc->samples > 0, the sampled trajectory. Returns out->status.
  */
 int analysis_run(const capsule_params *p, const run_config *rc, const double *y0,
                  steady_summary *out, trajectory *traj);
-void summary_free(steady_summary *s);
+void analysis_summary_free(steady_summary *s);
 
 /* Smallest p in 1..32 for which the points repeat after p periods (within a relative 1e-6
  * in theta, theta', X'); 0 when none. */

@@ -43,7 +43,7 @@ static void run_point(job *j, size_t k)
         pt->theta_max = s.theta_max;
         pt->period = s.period;
         pt->evals = s.evals;
-        summary_free(&s);
+        analysis_summary_free(&s);
     }
     if (j->cb) {
         mtx_lock(&j->lock);

@@ -61,7 +61,7 @@ static void run_point(job *j, size_t i, const double *y0)
                 pt->theta_poincare[k] = s.poincare[k][0];
         else
             pt->npoincare = 0;
-        summary_free(&s);
+        analysis_summary_free(&s);
     }
     pt->done = 1;
     mtx_lock(&j->lock);

@@ -53,11 +53,11 @@ int fig3d_out_open(out_file *o, const char *path, int w, int h, char *err, size_
         fig3d_set_err(err, errlen, "%s: unknown image format (use .png, .svg or .pdf)%s", path, "");
         return -1;
     }
-    if (atomic_check_writable(path) != 0) {
+    if (fileio_check_writable(path) != 0) {
         fig3d_set_err(err, errlen, "%s: cannot write here: %s", path, strerror(errno));
         return -1;
     }
-    atomic_tmpname(path, o->tmp, sizeof o->tmp);
+    fileio_tmpname(path, o->tmp, sizeof o->tmp);
     if (o->fmt == PLOT_PNG)
         o->sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
     else if (o->fmt == PLOT_SVG)

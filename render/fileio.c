@@ -6,12 +6,12 @@
 #include <string.h>
 #include <unistd.h>
 
-void atomic_tmpname(const char *path, char *tmp, size_t len)
+void fileio_tmpname(const char *path, char *tmp, size_t len)
 {
     snprintf(tmp, len, "%s.tmp.%ld", path, (long)getpid());
 }
 
-int atomic_open(atomic_file *af, const char *path)
+int fileio_open(fileio_file *af, const char *path)
 {
     memset(af, 0, sizeof *af);
     if (strlen(path) >= sizeof af->path) {
@@ -19,12 +19,12 @@ int atomic_open(atomic_file *af, const char *path)
         return -1;
     }
     strcpy(af->path, path);
-    atomic_tmpname(path, af->tmp, sizeof af->tmp);
+    fileio_tmpname(path, af->tmp, sizeof af->tmp);
     af->f = fopen(af->tmp, "w");
     return af->f ? 0 : -1;
 }
 
-int atomic_commit(atomic_file *af)
+int fileio_commit(fileio_file *af)
 {
     int bad = ferror(af->f);
     if (fclose(af->f) != 0)
@@ -39,7 +39,7 @@ int atomic_commit(atomic_file *af)
     return 0;
 }
 
-void atomic_abort(atomic_file *af)
+void fileio_abort(fileio_file *af)
 {
     if (af->f)
         fclose(af->f);
@@ -47,7 +47,7 @@ void atomic_abort(atomic_file *af)
     remove(af->tmp);
 }
 
-int atomic_check_writable(const char *path)
+int fileio_check_writable(const char *path)
 {
     char dir[4096];
     const char *slash = strrchr(path, '/');

@@ -7,21 +7,21 @@
 
 #include <stdio.h>
 
-typedef struct atomic_file {
+typedef struct fileio_file {
     FILE *f;
     char path[4096];
     char tmp[4200];
-} atomic_file;
+} fileio_file;
 
 /* Open PATH.tmp.PID for writing; returns 0, or -1 with errno set. */
-int atomic_open(atomic_file *af, const char *path);
+int fileio_open(fileio_file *af, const char *path);
 /* Make a temporary name for PATH (for writers that open files themselves, like Cairo). */
-void atomic_tmpname(const char *path, char *tmp, size_t len);
+void fileio_tmpname(const char *path, char *tmp, size_t len);
 /* Flush, close and rename onto the target; returns 0, or -1 (temporary removed). */
-int atomic_commit(atomic_file *af);
+int fileio_commit(fileio_file *af);
 /* Close and remove the temporary. */
-void atomic_abort(atomic_file *af);
+void fileio_abort(fileio_file *af);
 /* Can a file be created at PATH (its directory exists and is writable)? 0 or -1/errno. */
-int atomic_check_writable(const char *path);
+int fileio_check_writable(const char *path);
 
 #endif

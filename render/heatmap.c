@@ -83,7 +83,7 @@ int heatmap_png(const heatmap_spec *s, const char *path, char *err, size_t errle
     double ya = s->y0 - 0.5 * dy, yb = s->y1 + 0.5 * dy;
     double L = 0.10 * W, R = W - 0.20 * W, T = 0.08 * H, B = H - 0.12 * H;
     char tmp[4200];
-    atomic_tmpname(path, tmp, sizeof tmp);
+    fileio_tmpname(path, tmp, sizeof tmp);
     cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, W, H);
     cairo_t *cr = cairo_create(sf);
     cairo_set_source_rgb(cr, 1, 1, 1);

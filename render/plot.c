@@ -302,12 +302,12 @@ int plot_save(plot_figure *f, const char *path, char *err, size_t errlen)
             snprintf(err, errlen, "%s: no image extension (use .png, .svg or .pdf)", path);
         return PLOT_EFORMAT;
     }
-    if (atomic_check_writable(path) != 0) {
+    if (fileio_check_writable(path) != 0) {
         snprintf(err, errlen, "%s: cannot write here: %s", path, strerror(errno));
         return PLOT_EIO;
     }
     char tmp[4200];
-    atomic_tmpname(path, tmp, sizeof tmp);
+    fileio_tmpname(path, tmp, sizeof tmp);
     cairo_surface_t *sf;
     if (fmt == PLOT_PNG)
         sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, f->w, f->h);

@@ -110,7 +110,7 @@ static void poincare_at_exact_periods(void **state)
     capsule_params p;
     params_default(&p);
     run_config rc;
-    run_config_default(&rc);
+    analysis_config_default(&rc);
     rc.transient = 3;
     rc.periods = 7;
     rc.opt.method = &stepper_rk4;
@@ -120,7 +120,7 @@ static void poincare_at_exact_periods(void **state)
     assert_true(s.tau_end == 10 * params_period(&p));
     assert_true(s.tau_start == 3 * params_period(&p));
     assert_int_equal(s.npoincare, 7);
-    summary_free(&s);
+    analysis_summary_free(&s);
 }
 
 static void liftoff_reported(void **state)
@@ -130,7 +130,7 @@ static void liftoff_reported(void **state)
     params_default(&p);
     p.h = 3.5; /* strong forcing: the pendulum's swing lifts the capsule after a while */
     run_config rc;
-    run_config_default(&rc);
+    analysis_config_default(&rc);
     steady_summary s;
     int st = analysis_run(&p, &rc, NULL, &s, NULL);
     assert_int_equal(st, CAP_LIFTOFF);
@@ -144,7 +144,7 @@ static void liftoff_reported(void **state)
     model_eval_phase(&p, sim_tau(sm), y, sim_phase(sm), &e);
     assert_true(fabs(e.N) < 1e-6);
     sim_free(sm);
-    summary_free(&s);
+    analysis_summary_free(&s);
 }
 
 /* An overflowing state is reported as divergence, not mistaken for lift-off. */
@@ -171,7 +171,7 @@ static void sign_mode_creeps_exact_rests(void **state)
     params_default(&p);
     p.mu_p = p.mu_m = 0.5;
     run_config rc;
-    run_config_default(&rc);
+    analysis_config_default(&rc);
     rc.transient = 0;
     rc.periods = 20;
     steady_summary ex, sg;
@@ -182,8 +182,8 @@ static void sign_mode_creeps_exact_rests(void **state)
     rc.opt.dt = 1e-3;
     assert_int_equal(analysis_run(&p, &rc, NULL, &sg, NULL), CAP_OK);
     assert_true(sg.X_end != 0.0);
-    summary_free(&ex);
-    summary_free(&sg);
+    analysis_summary_free(&ex);
+    analysis_summary_free(&sg);
 }
 
 int main(void)

@@ -240,7 +240,7 @@ static void test_stuck_intervals(void **state)
     for (size_t i = 0; i < 4; i++)
         assert_int_equal(params_set_text(&p, set[i][0], set[i][1], err, sizeof err), 0);
     run_config rc;
-    run_config_default(&rc);
+    analysis_config_default(&rc);
     rc.transient = 5;
     rc.periods = 4;
     rc.samples = 400;
@@ -269,7 +269,7 @@ static void test_stuck_intervals(void **state)
     assert_int_equal(fig_track_stuck(&k, add_stuck, &none), 0);
     assert_int_equal(none.n, 0);
     fig_track_free(&k);
-    summary_free(&s);
+    analysis_summary_free(&s);
     traj_free(&t);
 }
 

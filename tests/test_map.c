@@ -24,7 +24,7 @@ static void config(map_config *c, int threads)
     c->x = (map_axis){params_find("rho"), 0.8, 1.0, 4};
     c->y = (map_axis){params_find("nu"), 0.5, 1.5, 3};
     c->threads = threads;
-    run_config_default(&c->run);
+    analysis_config_default(&c->run);
     c->run.transient = 10;
     c->run.periods = 10;
     c->run.samples = 0;
@@ -57,7 +57,7 @@ static void threads_do_not_change_results(void **state)
     steady_summary s;
     assert_int_equal(analysis_run(&q, &c1.run, NULL, &s, NULL), CAP_OK);
     assert_true(s.avg_progression == a.pts[6].avg_progression);
-    summary_free(&s);
+    analysis_summary_free(&s);
     /* and the map is not flat */
     assert_true(a.pts[0].avg_progression != a.pts[11].avg_progression);
     /* heat map: written, not uniform */

@@ -112,7 +112,7 @@ static void stuck_linear_amplitude_and_exact_rest(void **state)
     p.theta0 = 0.0;
     p.X0 = 0.25;
     run_config rc;
-    run_config_default(&rc);
+    analysis_config_default(&rc);
     rc.transient = 100;
     rc.periods = 100;
     steady_summary s;
@@ -124,7 +124,7 @@ static void stuck_linear_amplitude_and_exact_rest(void **state)
     assert_true(s.X_end == 0.25 && s.X_start == 0.25);
     assert_true(s.avg_progression == 0.0);
     assert_int_equal(s.period, 1);
-    summary_free(&s);
+    analysis_summary_free(&s);
 }
 
 /* With friction holding the capsule (PS1 forcing, mu = 1) there is zero drift over 100
@@ -136,13 +136,13 @@ static void exact_rest_ps1(void **state)
     params_default(&p);
     p.mu_p = p.mu_m = 1.0;
     run_config rc;
-    run_config_default(&rc);
+    analysis_config_default(&rc);
     rc.transient = 0;
     steady_summary s;
     assert_int_equal(analysis_run(&p, &rc, NULL, &s, NULL), CAP_OK);
     assert_true(s.X_end == p.X0);
     assert_true(s.stick_fraction == 1.0);
-    summary_free(&s);
+    analysis_summary_free(&s);
 }
 
 static int stuck_rhs(void *ctx, double t, const double y[4], double d[4])

@@ -124,14 +124,14 @@ static void table2_ps2(capsule_params *p, double nu)
 static double avg_progression(const capsule_params *p, const stepper_type *m, double tol)
 {
     run_config rc;
-    run_config_default(&rc);
+    analysis_config_default(&rc);
     rc.samples = 0;
     rc.opt.method = m;
     rc.opt.tol = tol;
     steady_summary s;
     assert_int_equal(analysis_run(p, &rc, NULL, &s, NULL), CAP_OK);
     double v = s.avg_progression;
-    summary_free(&s);
+    analysis_summary_free(&s);
     return v;
 }
 

@@ -22,7 +22,7 @@ static void config(sweep_config *c, int ic, int dir, int threads)
     c->ic = ic;
     c->direction = dir;
     c->threads = threads;
-    run_config_default(&c->run);
+    analysis_config_default(&c->run);
     c->run.transient = 20;
     c->run.periods = 10;
 }
@@ -84,7 +84,7 @@ static void fresh_points_equal_single_runs(void **state)
     steady_summary s;
     analysis_run(&q, &c.run, NULL, &s, NULL);
     assert_memory_equal(&s.avg_progression, &r.pts[3].avg_progression, sizeof(double));
-    summary_free(&s);
+    analysis_summary_free(&s);
     sweep_result_free(&r);
 }
 
@@ -107,8 +107,8 @@ static void follow_starts_from_previous_state(void **state)
     steady_summary f;
     analysis_run(&q, &c.run, NULL, &f, NULL);
     assert_true(memcmp(f.final_state, r.pts[2].final_state, sizeof f.final_state) != 0);
-    summary_free(&s);
-    summary_free(&f);
+    analysis_summary_free(&s);
+    analysis_summary_free(&f);
     sweep_result_free(&r);
 }
 

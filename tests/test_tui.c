@@ -568,7 +568,7 @@ static void compare_with_analysis(const capsule_params *p)
     tui_record_stats(&r, &st);
     assert_int_equal(st.n, TUI_WIN);
     run_config rc;
-    run_config_default(&rc);
+    analysis_config_default(&rc);
     rc.transient = 150 - TUI_WIN;
     rc.periods = TUI_WIN;
     rc.samples = 0;
@@ -580,7 +580,7 @@ static void compare_with_analysis(const capsule_params *p)
     /* The newest Poincare point is the state at tau = 150 T. */
     for (int k = 0; k < 4; k++)
         assert_true(fabs(tui_record_pc(&r, 0)[k] - sum.final_state[k]) < 1e-9);
-    summary_free(&sum);
+    analysis_summary_free(&sum);
 }
 
 static void record_matches_analysis(void **state)
