@@ -1,16 +1,19 @@
 /*
  * capsule replay: play a preset's timeline off-screen. The run starts from the preset's
- * initial state, advances to each change's tau exactly, applies it (preset_play) and ends at
+ * initial state, advances to each change's tau exactly, applies it (timeline_play) and ends at
  * tau_end: the preset's [run] tau_end, else the last change plus transient + periods periods
  * of the final parameters. The summary measures the last `periods` whole periods (between
- * Poincare points tau = nT) after the last change, or as many as there are, from the step
- * observer without extra stops: the explorer's definition (tui_record.c), so a recording
- * gives the average its screen showed, and the final state of the live run to the last bit.
+ * Poincare points tau = nT) after the last change, or as many as there are, with the step
+ * observer (core/observe.h) and without extra stops: the explorer's definition (tui_record.c),
+ * so a recording gives the average its screen showed, and the final state of the live run to
+ * the last bit.
  */
 #include "cli.h"
 #include "commands.h"
+#include "fig_panel.h"
 #include "fileio.h"
 #include "model.h"
+#include "observe.h"
 #include "plot.h"
 #include "status.h"
 
@@ -20,79 +23,35 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct window {
-    double tau_w, tau_we, tau_end; /* the window [tau_w, tau_we] of whole periods; the end */
-    double X_start, X_end;
-    int have_start, have_end;
-    double th_min, th_max, stuck;
-    /* trajectory */
-    trajectory *traj;
-    double dts, next_sample;
-    int err;
-} window;
+/* The whole periods [n0 T, n1 T] the summary is taken over, as the explorer's screen takes
+ * them: X at both ends and the time stuck between, from the observer's Poincare points. */
+typedef struct whole_periods {
+    long n0, n1, next;
+    double X0, X1, stuck;
+    int have0, have1;
+} whole_periods;
 
-static void extend(window *w, double th)
+static int on_point(void *user, double tau, const double y[4], double stuck)
 {
-    if (th < w->th_min)
-        w->th_min = th;
-    if (th > w->th_max)
-        w->th_max = th;
-}
-
-static int on_step(void *user, const sim *s, double t0, double t1)
-{
-    window *w = user;
-    double y[4];
-    if (w->traj) {
-        while (w->next_sample <= t1 + 1e-12 * fabs(t1)) {
-            double t = fmin(fmax(w->next_sample, t0), t1);
-            sim_dense(s, t, y);
-            if (traj_push(w->traj, sim_params(s), t, y, sim_phase(s)))
-                return w->err = CAP_ENOMEM;
-            w->next_sample += w->dts;
+    (void)tau;
+    whole_periods *w = user;
+    long n = w->next++;
+    if (n == w->n0) {
+        w->X0 = y[2];
+        w->have0 = 1;
+    } else if (n > w->n0 && n <= w->n1) {
+        w->stuck += stuck;
+        if (n == w->n1) {
+            w->X1 = y[2];
+            w->have1 = 1;
         }
-    }
-    if (t1 < w->tau_w || (w->have_end && t0 >= w->tau_we))
-        return 0;
-    double a = fmax(t0, w->tau_w), b = fmin(t1, w->tau_we);
-    if (!w->have_start) {
-        sim_dense(s, a, y);
-        w->X_start = y[2];
-        w->have_start = 1;
-    }
-    if (!w->have_end && t1 >= w->tau_we) {
-        sim_dense(s, w->tau_we, y);
-        w->X_end = y[2];
-        w->have_end = 1;
-    }
-    if (b < a)
-        return 0;
-    if (sim_phase(s) == PHASE_STICK && sim_params(s)->friction == FRICTION_EXACT)
-        w->stuck += b - a;
-    double ya[4], yb[4];
-    sim_dense(s, a, ya);
-    sim_dense(s, b, yb);
-    extend(w, ya[0]);
-    extend(w, yb[0]);
-    if ((ya[1] > 0) != (yb[1] > 0)) { /* an extremum of theta inside: bisect on theta' */
-        double lo = a, hi = b, glo = ya[1];
-        for (int i = 0; i < 60 && hi - lo > 1e-13; i++) {
-            double mid = 0.5 * (lo + hi);
-            sim_dense(s, mid, y);
-            if ((y[1] > 0) == (glo > 0))
-                lo = mid;
-            else
-                hi = mid;
-        }
-        sim_dense(s, 0.5 * (lo + hi), y);
-        extend(w, y[0]);
     }
     return 0;
 }
 
 /* --figure: theta and X against tau, or the portrait (theta, theta'); a line per change. */
 static int draw(const char *kind, const char *path, const preset *ps, size_t applied,
-                const trajectory *t)
+                const trajectory *t, const capsule_params *p)
 {
     if (t->n < 2) {
         cli_error("--figure: nothing to draw");
@@ -100,33 +59,32 @@ static int draw(const char *kind, const char *path, const preset *ps, size_t app
     }
     int time = strcmp(kind, "time") == 0;
     plot_figure *f = plot_new(1000, time ? 700 : 600, time ? 2 : 1, 1);
-    double *a = malloc(t->n * sizeof *a), *b = malloc(t->n * sizeof *b),
-           *c = malloc(t->n * sizeof *c);
-    int st = -1;
-    if (!f || !a || !b || !c)
-        goto done;
-    for (size_t i = 0; i < t->n; i++) {
-        a[i] = t->s[i].tau;
-        b[i] = t->s[i].y[0];
-        c[i] = time ? t->s[i].y[2] : t->s[i].y[1];
+    fig_track k;
+    if (fig_track_of_traj(&k, t, p)) {
+        plot_free(f);
+        return -1;
     }
+    int st = -1;
+    if (!f)
+        goto done;
     plot_style line = plot_style_series(0), mark = plot_style_line(0x888888, 1.0);
     line.marker = PLOT_MARK_NONE; /* one curve: no second cue needed */
     plot_panel *p0 = plot_get_panel(f, 0);
     if (time) {
         plot_panel *p1 = plot_get_panel(f, 1);
-        plot_labels(p0, "τ = ω_{n} t", "θ (rad)");
-        plot_labels(p1, "τ = ω_{n} t", "X = x/l");
-        plot_line(p0, a, b, t->n, &line, NULL);
-        plot_line(p1, a, c, t->n, &line, NULL);
-        for (size_t k = 0; k < applied; k++)
-            if (ps->timeline[k].tau >= a[0] && ps->timeline[k].tau <= a[t->n - 1]) {
-                plot_vline(p0, ps->timeline[k].tau, &mark, NULL);
-                plot_vline(p1, ps->timeline[k].tau, &mark, NULL);
+        fig_time_style ts = {line, line, NULL, NULL, -INFINITY, 0};
+        fig_panel_time(p0, &k, 0, &ts, FIG_LABEL_THETA);
+        fig_panel_time(p1, &k, 2, &ts, FIG_LABEL_X);
+        for (size_t i = 0; i < applied; i++)
+            if (ps->timeline.entries[i].tau >= k.tau[0] &&
+                ps->timeline.entries[i].tau <= k.tau[k.n - 1]) {
+                plot_vline(p0, ps->timeline.entries[i].tau, &mark, NULL);
+                plot_vline(p1, ps->timeline.entries[i].tau, &mark, NULL);
             }
     } else {
-        plot_labels(p0, "θ (rad)", "θ′ (rad per unit τ)");
-        plot_line(p0, b, c, t->n, &line, NULL);
+        fig_phase_style phs = {line, line, line, NULL, NULL, NULL, -INFINITY, 0};
+        fig_panel_phase(p0, &k, 0, 1, &phs, NULL, 0);
+        plot_labels(p0, FIG_LABEL_THETA, FIG_LABEL_DTHETA);
     }
     char cap[300], err[300];
     snprintf(cap, sizeof cap, "capsule replay %s: %zu timeline changes applied%s", ps->name,
@@ -138,9 +96,7 @@ static int draw(const char *kind, const char *path, const preset *ps, size_t app
         st = 0;
 done:
     plot_free(f);
-    free(a);
-    free(b);
-    free(c);
+    fig_track_free(&k);
     return st;
 }
 
@@ -308,11 +264,11 @@ int cmd_replay(int argc, char **argv)
         cli_error("--figure needs -o FILE");
         goto out;
     }
-    if (figout && (plot_format_of(figout) < 0 || atomic_check_writable(figout) != 0)) {
+    if (figout && (plot_format_of(figout) < 0 || fileio_check_writable(figout) != 0)) {
         cli_error("-o %s: not a writable .png, .svg or .pdf file name", figout);
         goto out;
     }
-    if (csv && atomic_check_writable(csv) != 0) {
+    if (csv && fileio_check_writable(csv) != 0) {
         cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
         goto out;
     }
@@ -329,61 +285,58 @@ int cmd_replay(int argc, char **argv)
                       changes[k].set);
             goto out;
         }
-        capsule_params q = rp->p;
-        if (params_set_text(&q, nm, eq + 1, err, sizeof err) != 0) {
+        double v;
+        if (params_parse(idx, eq + 1, &v, err, sizeof err) != 0) {
             cli_error("--change: %s", err);
             goto out;
         }
-        double v = params_info((size_t)idx)->kind == PK_CHOICE ? params_get(&q, idx)
-                                                               : strtod(eq + 1, NULL);
-        if (preset_timeline_add(&rp->ps, changes[k].tau, idx, v) != 0)
+        if (timeline_add(&rp->ps.timeline, changes[k].tau, idx, v) != 0)
             goto out;
     }
     const preset *ps = &rp->ps;
     /* the end and the recorded window */
-    double tau_last = ps->ntimeline ? ps->timeline[ps->ntimeline - 1].tau : 0.0;
+    const timeline *tl = &ps->timeline;
+    double tau_last = tl->n ? tl->entries[tl->n - 1].tau : 0.0;
     capsule_params fin;
-    preset_final_params(ps, &rp->p, HUGE_VAL, &fin);
+    timeline_final_params(tl, &rp->p, HUGE_VAL, &fin);
     double T = params_period(&fin);
     double tau_end = !isnan(tau_end_opt) ? tau_end_opt
                      : ps->tau_end > 0   ? ps->tau_end
                                          : tau_last + (rp->rc.transient + rp->rc.periods) * T;
     if (tau_last > tau_end) { /* the window starts after the last change actually applied */
-        tau_last = 0;
-        for (size_t k = 0; k < ps->ntimeline && ps->timeline[k].tau <= tau_end; k++)
-            tau_last = ps->timeline[k].tau;
-        preset_final_params(ps, &rp->p, tau_end, &fin);
+        tau_last = timeline_last_tau(tl, tau_end);
+        timeline_final_params(tl, &rp->p, tau_end, &fin);
         T = params_period(&fin);
     }
-    /* The window: whole periods between Poincare points tau = nT, as the explorer takes its
-     * average (tui_record.c), so a recording replays to the number its screen showed: the
-     * last point at or before tau_end, back at most `periods` periods but not before the
-     * first point after the last change (tau = 0 counts when there is none). */
-    window w = {0};
-    w.tau_end = tau_end;
-    long n1 = (long)floor(tau_end / T);
-    while ((double)(n1 + 1) * T <= tau_end)
-        n1++;
-    while (n1 > 0 && (double)n1 * T > tau_end)
-        n1--;
+    /* The window: the last point n1 T at or before tau_end, back at most `periods` periods
+     * but not before the first point after the last change (tau = 0 counts when there is
+     * none), as tui_record.c counts them. */
+    whole_periods wp = {0};
+    wp.n1 = (long)floor(tau_end / T);
+    while ((double)(wp.n1 + 1) * T <= tau_end)
+        wp.n1++;
+    while (wp.n1 > 0 && (double)wp.n1 * T > tau_end)
+        wp.n1--;
     long nfirst = 0;
     if (tau_last > 0) {
         nfirst = (long)floor(tau_last / T) + 1;
         if ((double)nfirst * T <= tau_last)
             nfirst++;
     }
-    long nwin = n1 - nfirst < rp->rc.periods ? n1 - nfirst : rp->rc.periods;
+    long nwin = wp.n1 - nfirst < rp->rc.periods ? wp.n1 - nfirst : rp->rc.periods;
     if (nwin < 0)
         nwin = 0;
-    w.tau_w = (double)(n1 - nwin) * T;
-    w.tau_we = (double)n1 * T;
-    w.th_min = HUGE_VAL;
-    w.th_max = -HUGE_VAL;
-    if (csv || figure) {
-        w.traj = &t;
-        w.dts = T / (rp->rc.samples > 0 ? rp->rc.samples : 100);
-        w.next_sample = record_transient || figure ? 0.0 : w.tau_w; /* a figure: the whole replay */
-    }
+    wp.n0 = wp.n1 - nwin;
+    wp.next = wp.n0;
+    observe w;
+    observe_init(&w);
+    observe_window(&w, (double)wp.n0 * T);
+    observe_points(&w, T, wp.n0);
+    w.on_point = on_point;
+    w.user = &wp;
+    if (csv || figure) /* a figure: the whole replay */
+        observe_samples(&w, &t, record_transient || figure ? 0.0 : w.tau_w,
+                        T / (rp->rc.samples > 0 ? rp->rc.samples : 100), 0);
     s = sim_new(&rp->p, &rp->rc.opt);
     if (!s) {
         cli_error("replay: cannot start the simulation (bad options)");
@@ -399,7 +352,7 @@ int cmd_replay(int argc, char **argv)
         if (nchanges > 0)
             snprintf(out.description, sizeof out.description,
                      "Recorded with capsule replay from %.100s: %zu timeline changes, to tau = %g.",
-                     ps->name, ps->ntimeline, tau_end);
+                     ps->name, tl->n, tau_end);
         int e = preset_save(&out, save, force, err, sizeof err);
         preset_free(&out);
         if (e != 0) {
@@ -410,19 +363,18 @@ int cmd_replay(int argc, char **argv)
         preset_save_path(save, path, sizeof path);
         fprintf(stderr, "capsule: saved preset %s\n", path);
     }
-    sim_observer obs = {&w, on_step, NULL};
+    sim_observer obs = observe_sim(&w);
     size_t next = 0;
     int st = sim_status(s);
     if (st == CAP_OK)
-        st = preset_play(ps, &next, s, tau_end, &obs);
+        st = timeline_play(tl, &next, s, tau_end, &obs);
     if (w.err)
         st = w.err;
     double y[4];
     sim_state(s, y);
     const capsule_params *p = sim_params(s);
-    double nper = (double)nwin;
-    double avg = w.have_start && w.have_end && nwin > 0 ? (w.X_end - w.X_start) / nper : NAN;
-    double stick = nwin > 0 ? w.stuck / (nwin * T) : NAN;
+    double avg = wp.have0 && wp.have1 && nwin > 0 ? (wp.X1 - wp.X0) / (double)nwin : NAN;
+    double stick = wp.have1 && nwin > 0 ? wp.stuck / ((double)nwin * T) : NAN;
     rc = EXIT_OK;
     /* a recording carries the state it reached at tau_end: say whether the replay reached it */
     const char *check = "none";
@@ -440,13 +392,13 @@ int cmd_replay(int argc, char **argv)
         json_string(f, st ? cap_status_str(st) : "ok");
         fputs(",\n  \"status_tau\": ", f);
         json_number(f, st ? sim_status_tau(s) : NAN);
-        fprintf(f, ",\n  \"changes\": %zu,\n  \"changes_applied\": %zu", ps->ntimeline, next);
+        fprintf(f, ",\n  \"changes\": %zu,\n  \"changes_applied\": %zu", tl->n, next);
         fputs(",\n  \"tau_end\": ", f);
         json_number(f, sim_tau(s));
         fputs(",\n  \"window_start\": ", f);
         json_number(f, w.tau_w);
         fputs(",\n  \"window_end\": ", f);
-        json_number(f, w.tau_we);
+        json_number(f, (double)wp.n1 * T);
         fprintf(f, ",\n  \"window_periods\": %ld", nwin);
         fputs(",\n  \"final_state\": [", f);
         for (int k = 0; k < 4; k++) {
@@ -463,9 +415,9 @@ int cmd_replay(int argc, char **argv)
         fputs(",\n  \"mean_velocity_cm_s\": ", f);
         json_number(f, analysis_velocity_cm_s(p, avg));
         fputs(",\n  \"theta_min\": ", f);
-        json_number(f, w.th_min);
+        json_number(f, w.theta_min);
         fputs(",\n  \"theta_max\": ", f);
-        json_number(f, w.th_max);
+        json_number(f, w.theta_max);
         fputs(",\n  \"stick_fraction\": ", f);
         json_number(f, stick);
         fputs(",\n  \"method\": ", f);
@@ -479,21 +431,21 @@ int cmd_replay(int argc, char **argv)
         fputs("\n}\n", f);
     } else {
         printf("preset       %s (%s)\n", ps->name, ps->path);
-        printf("timeline     %zu changes, %zu applied", ps->ntimeline, next);
-        if (ps->ntimeline)
+        printf("timeline     %zu changes, %zu applied", tl->n, next);
+        if (tl->n)
             printf(", the last at tau = %.10g", tau_last);
         printf("\n");
-        for (size_t k = 0; k < ps->ntimeline; k++) {
+        for (size_t k = 0; k < tl->n; k++) {
             char v[64];
             capsule_params q = *p;
-            if (params_info((size_t)ps->timeline[k].param)->kind == PK_CHOICE) {
-                params_set(&q, ps->timeline[k].param, ps->timeline[k].value);
-                params_format(&q, ps->timeline[k].param, v, sizeof v);
+            if (params_info((size_t)tl->entries[k].param)->kind == PK_CHOICE) {
+                params_set(&q, tl->entries[k].param, tl->entries[k].value);
+                params_format(&q, tl->entries[k].param, v, sizeof v);
             } else {
-                snprintf(v, sizeof v, "%.10g", ps->timeline[k].value);
+                snprintf(v, sizeof v, "%.10g", tl->entries[k].value);
             }
-            printf("  tau %-14.10g %s = %s%s\n", ps->timeline[k].tau,
-                   params_info((size_t)ps->timeline[k].param)->name, v,
+            printf("  tau %-14.10g %s = %s%s\n", tl->entries[k].tau,
+                   params_info((size_t)tl->entries[k].param)->name, v,
                    k < next ? "" : "  (not reached)");
         }
         printf("final params rho %.6g  nu %.6g  h %.6g  omega %.6g  lambda %.6g  mu %.6g\n", p->rho,
@@ -507,11 +459,11 @@ int cmd_replay(int argc, char **argv)
             printf("status       stopped at tau = %.10g: %s\n", sim_status_tau(s),
                    cap_status_str(st));
         printf("window       tau %.10g to %.10g (%ld whole periods of T = %.6g)\n", w.tau_w,
-               w.tau_we, nwin, T);
-        if (w.have_start && nwin > 0) {
+               (double)wp.n1 * T, nwin, T);
+        if (wp.have1 && nwin > 0) {
             printf("average      %.10g l/period = %.6g cm/period, mean velocity %.6g cm/s\n", avg,
                    analysis_cm_per_period(p, avg), analysis_velocity_cm_s(p, avg));
-            printf("theta range  [%.8g, %.8g] rad\n", w.th_min, w.th_max);
+            printf("theta range  [%.8g, %.8g] rad\n", w.theta_min, w.theta_max);
             printf("stuck        %.4f of the time\n", stick);
         }
         printf("final        tau = %.17g, %s\n", sim_tau(s), phase_name(sim_phase(s)));
@@ -528,7 +480,7 @@ int cmd_replay(int argc, char **argv)
     }
     if (csv && cli_write_trajectory_csv(csv, p, &t))
         rc = EXIT_FAIL;
-    if (figure && draw(figure, figout, ps, next, &t))
+    if (figure && draw(figure, figout, ps, next, &t, p))
         rc = EXIT_FAIL;
     if (st) {
         cli_error("replay stopped at tau = %.10g: %s", sim_status_tau(s), cap_status_str(st));

@@ -43,9 +43,7 @@ void tui_act_reset(explorer *ex)
     }
     /* the recording starts again from the parameters of this reset */
     ex->recp.p = ex->p;
-    free(ex->recp.timeline);
-    ex->recp.timeline = NULL;
-    ex->recp.ntimeline = 0;
+    timeline_free(&ex->recp.timeline);
     sim_set_params(ex->s, &ex->p);
     sim_reset(ex->s);
     ex->midq = 0;
@@ -91,15 +89,15 @@ void tui_act_params_changed(explorer *ex)
         ex->midq = 0;
         ex->off_grid = 1;
     }
-    /* every setting in order, live as the replay does it (preset_change), so a step of
+    /* every setting in order, live as the replay does it (timeline_change), so a step of
      * several (undo, the preset's values) replays to the same bits */
     tui_ui *u = &ex->ui;
     int st = 0;
     for (int k = 0; k < u->nchg; k++) {
-        if (preset_timeline_add(&ex->recp, sim_tau(ex->s), u->chg[k].param, u->chg[k].value))
+        if (timeline_add(&ex->recp.timeline, sim_tau(ex->s), u->chg[k].param, u->chg[k].value))
             tui_msg(&ex->msg, 1, 5, "out of memory: this change is not recorded");
         if (!st)
-            st = preset_change(ex->s, u->chg[k].param, u->chg[k].value);
+            st = timeline_change(ex->s, u->chg[k].param, u->chg[k].value);
     }
     if (u->nchg == 0)
         st = sim_set_params(ex->s, &ex->p);
@@ -127,10 +125,10 @@ void tui_act_params_changed(explorer *ex)
 /* A change of the timeline being played back has just been applied to the sim. */
 static void played_change(explorer *ex)
 {
-    const timeline_entry *e = &ex->playps.timeline[ex->play_next - 1];
+    const timeline_entry *e = &ex->playps.timeline.entries[ex->play_next - 1];
     ex->p = *sim_params(ex->s);
     ex->changed = 1;
-    preset_timeline_add(&ex->recp, e->tau, e->param, e->value);
+    timeline_add(&ex->recp.timeline, e->tau, e->param, e->value);
     tui_record_retime(&ex->rec, &ex->p, sim_tau(ex->s));
     char what[64];
     snprintf(what, sizeof what, "%s %.4g",
@@ -141,8 +139,8 @@ static void played_change(explorer *ex)
     char v[64];
     params_format(&ex->p, e->param, v, sizeof v);
     tui_msg(&ex->msg, 0, 4, "playback %zu/%zu: τ = %.4f, %s = %.12s", ex->play_next,
-            ex->playps.ntimeline, e->tau, params_info((size_t)e->param)->name, v);
-    if (ex->play_next == ex->playps.ntimeline)
+            ex->playps.timeline.n, e->tau, params_info((size_t)e->param)->name, v);
+    if (ex->play_next == ex->playps.timeline.n)
         ex->playing = 0;
 }
 
@@ -174,7 +172,9 @@ typedef struct frame_obs {
 static int frame_step(void *user, const sim *s, double t0, double t1)
 {
     frame_obs *f = user;
-    tui_record_on_step(f->rec, s, t0, t1);
+    int r = tui_record_on_step(f->rec, s, t0, t1);
+    if (r)
+        return r;
     return t1 >= f->goal || tui_now() >= f->deadline ? SIM_STEP_PAUSE : 0;
 }
 
@@ -186,7 +186,7 @@ static int advance(explorer *ex, double goal, double deadline)
     frame_obs fo = {&ex->rec, goal, deadline};
     sim_observer obs = {&fo, frame_step, NULL};
     size_t before = ex->play_next;
-    int st = ex->playing ? preset_play_step(&ex->playps, &ex->play_next, ex->s, &obs)
+    int st = ex->playing ? timeline_play_step(&ex->playps.timeline, &ex->play_next, ex->s, &obs)
                          : sim_advance_quantum(ex->s, &obs);
     ex->midq = st == CAP_PAUSED;
     if (ex->playing && ex->play_next != before)
@@ -254,7 +254,7 @@ void tui_act_save(explorer *ex)
     snprintf(out.description, sizeof out.description,
              "Recorded in the explorer from %.100s: %zu changes, to tau = %.6g (capsule replay "
              "plays it back).",
-             ex->preset, out.ntimeline, out.tau_end);
+             ex->preset, out.timeline.n, out.tau_end);
     int e = preset_save(&out, u->pname, u->save_force, err, sizeof err);
     preset_free(&out);
     preset_save_path(u->pname, path, sizeof path);
@@ -277,7 +277,7 @@ void tui_act_save(explorer *ex)
         return;
     }
     tui_msg(&ex->msg, 0, 10, "saved %s (%zu changes, τ %.2f) · capsule replay %s%s", path,
-            ex->recp.ntimeline, sim_tau(ex->s), u->pname,
+            ex->recp.timeline.n, sim_tau(ex->s), u->pname,
             ex->rec_stopped ? " (it stopped on the way: a replay stops there too)"
             : approx ? " (cut between stop-grid points: replays to rounding, not bit for bit)"
                      : "");
@@ -374,7 +374,7 @@ void tui_act_sweep(explorer *ex)
     cfg.ic = q->ic;
     cfg.direction = q->direction;
     cfg.threads = ex->sweep_threads;
-    run_config_default(&cfg.run);
+    analysis_config_default(&cfg.run);
     cfg.run.transient = ex->sweep_transient;
     cfg.run.periods = ex->sweep_periods;
     cfg.run.samples = 0;
@@ -500,8 +500,10 @@ int tui_act_export(explorer *ex)
     if (z->on) {
         v.xlim[0] = z->x0;
         v.xlim[1] = z->x1;
-        v.ylim[0] = z->y0;
-        v.ylim[1] = z->y1;
+        if (!z->x_only) {
+            v.ylim[0] = z->y0;
+            v.ylim[1] = z->y1;
+        }
     }
     char path[256], err[256];
     for (int k = 1; k < 1000; k++) {

@@ -10,6 +10,7 @@
 
 #include "params.h"
 #include "sim.h"
+#include "traj.h"
 
 #define ANALYSIS_MAX_PERIOD 32
 
@@ -22,29 +23,7 @@ typedef struct run_config {
 } run_config;
 
 /* Defaults: 100 + 100 periods, 100 samples per period, default sim options. */
-void run_config_default(run_config *rc);
-
-typedef struct traj_sample {
-    double tau;
-    double y[4];
-    int phase;      /* enum phase */
-    double N, D, F; /* normal, holding and friction forces (units of m g) */
-    double thdd;    /* theta'' */
-} traj_sample;
-
-typedef struct trajectory {
-    traj_sample *s;
-    size_t n, cap;
-    /* phase switches: tau and new phase */
-    double *ev_tau;
-    int *ev_phase;
-    size_t nev, evcap;
-} trajectory;
-
-void traj_init(trajectory *t);
-void traj_free(trajectory *t);
-/* Append a sample at (tau, y) in `phase`, with its forces N, D, F and theta''; CAP_ENOMEM. */
-int traj_push(trajectory *t, const capsule_params *p, double tau, const double y[4], int phase);
+void analysis_config_default(run_config *rc);
 
 typedef struct steady_summary {
     int status;        /* 0, or what stopped the run (status.h) */
@@ -63,12 +42,12 @@ typedef struct steady_summary {
 
 /*
  * Run from the parameters' initial state (or from y0 when not NULL) for transient + periods
- * forcing periods; fill out (free with summary_free) and, when traj is not NULL and
+ * forcing periods; fill out (free with analysis_summary_free) and, when traj is not NULL and
  * rc->samples > 0, the sampled trajectory. Returns out->status.
  */
 int analysis_run(const capsule_params *p, const run_config *rc, const double *y0,
                  steady_summary *out, trajectory *traj);
-void summary_free(steady_summary *s);
+void analysis_summary_free(steady_summary *s);
 
 /* Smallest p in 1..32 for which the points repeat after p periods (within a relative 1e-6
  * in theta, theta', X'); 0 when none. */

@@ -20,6 +20,10 @@ const char *cap_status_str(int status)
         return "step size fell below its floor";
     case CAP_CANCELLED:
         return "cancelled";
+    case CAP_GRAZING:
+        return "an event grazed its switching surface (no saltation matrix)";
+    case CAP_SINGULAR:
+        return "singular linear system";
     case CAP_PAUSED:
         return "paused";
     }
@@ -28,7 +32,8 @@ const char *cap_status_str(int status)
 
 const char *cap_status_name(int status)
 {
-    static const char *names[] = {"ok",        "invalid",  "nomem",     "liftoff", "delta",
-                                  "nonfinite", "stepsize", "cancelled", "paused"};
+    static const char *names[] = {"ok",      "invalid",   "nomem",    "liftoff",
+                                  "delta",   "nonfinite", "stepsize", "cancelled",
+                                  "grazing", "singular",  "paused"};
     return status >= 0 && status <= CAP_PAUSED ? names[status] : "unknown";
 }

@@ -11,6 +11,8 @@ enum cap_status {
     CAP_NONFINITE, /* the state became NaN or infinite */
     CAP_STEPSIZE,  /* the adaptive step fell below its floor */
     CAP_CANCELLED, /* a caller-supplied callback asked to stop */
+    CAP_GRAZING,   /* an event met its switching surface tangentially (no saltation matrix) */
+    CAP_SINGULAR,  /* a linear system is singular to working precision */
     CAP_PAUSED     /* a step observer asked for a pause (sim.h): not an error, not sticky */
 };
 

@@ -178,7 +178,7 @@ static void expect_error(const char *text, int line, const char *needle)
     if (!strstr(err, want) || !strstr(err, needle))
         fail_msg("message '%s' lacks '%s' or '%s'", err, want, needle);
     assert_true(ps.p.rho == 42.0);
-    assert_int_equal(ps.ntimeline, 0);
+    assert_int_equal(ps.timeline.n, 0);
     preset_free(&ps);
 }
 
@@ -257,6 +257,108 @@ static void test_error_other(void **state)
     expect_error("[model]\n[sweep]\nparam = rho\nfrom = 0.1\n", 2, "[sweep]");
 }
 
+/* Any derived key next to a key for a value it sets is refused, whichever comes first. */
+static void test_two_keys_for_one_value(void **state)
+{
+    (void)state;
+    int pairs = 0;
+    for (size_t d = 0; d < params_count(); d++) {
+        if (params_is_primary((int)d))
+            continue;
+        for (size_t q = 0; q < params_count(); q++) {
+            if (!(params_writes((int)d) & (1ull << q)))
+                continue;
+            const char *a = params_info(d)->name, *b = params_info(q)->name;
+            char text[200], want[100];
+            snprintf(text, sizeof text, "[model]\n%s = 1\n%s = 1\n", b, a);
+            snprintf(want, sizeof want, "'%s' sets the same parameter as '%s' (line 2)", a, b);
+            expect_error(text, 3, want);
+            snprintf(text, sizeof text, "[model]\n%s = 1\n%s = 1\n", a, b);
+            snprintf(want, sizeof want, "'%s' sets the same parameter as '%s' (line 2)", b, a);
+            expect_error(text, 3, want);
+            pairs++;
+        }
+    }
+    assert_int_equal(pairs, 9); /* nu, mu, c: two each; k, A, Omega: one each */
+    /* lambda, M and m may all be given, when they agree */
+    preset ps;
+    preset_init(&ps);
+    char err[600];
+    const char *ok = "[model]\nlambda = 4\nM = 0.6\nm = 0.15\n";
+    assert_int_equal(preset_parse("t.ini", ok, strlen(ok), &ps, err, sizeof err), 0);
+    preset_free(&ps);
+}
+
+/* The messages in full: what the table knows goes into them. */
+static void test_error_messages_in_full(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *text, *msg;
+    } cases[] = {
+        {"[model]\n[solver]\nmethods = x\n",
+         "t.ini:3: unknown key 'methods' in [solver] (known: method, tol, dt): 'methods = x'"},
+        {"[model]\n[run]\nperiod = 3\n", "t.ini:3: unknown key 'period' in [run] (known: "
+                                         "transient, periods, tau_end, final_state): 'period = 3'"},
+        {"[model]\n[sweep]\nfrom = 1\n", "t.ini:2: [sweep] needs param, from, to and steps: "
+                                         "'[sweep]'"},
+        {"[model]\n[sweep]\ndirection = left\n",
+         "t.ini:3: direction: 'left' is not up, down or both: 'direction = left'"},
+        {"[model]\n[solver]\ntol = inf\n",
+         "t.ini:3: tol: 'inf' is not a finite number: 'tol = inf'"},
+        {"[model]\n[run]\ntau_end = 2e12\n",
+         "t.ini:3: tau_end: 2e12 is out of range (must be in [0, 1e+12]): 'tau_end = 2e12'"},
+        {"[model]\n[run]\ntransient = -1\n",
+         "t.ini:3: transient: -1 is out of range (must be 0 to 100000000): 'transient = -1'"},
+        {"[model]\n[timeline]\nchange = 1 h 2\nchange = 1 h 3 4\n",
+         "t.ini:4: a change is 'change = TAU NAME VALUE': 'change = 1 h 3 4'"},
+        {"[model]\n[bogus]\n", "t.ini:2: unknown section (known: [preset], [model], [initial], "
+                               "[solver], [run], [sweep], [timeline]): '[bogus]'"},
+        {"[preset]\ndescription = a\n[model]\n  b\n",
+         "t.ini:4: indented line (only a description may continue on indented lines): 'b'"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        preset ps;
+        preset_init(&ps);
+        char err[600] = "";
+        assert_int_equal(
+            preset_parse("t.ini", cases[i].text, strlen(cases[i].text), &ps, err, sizeof err),
+            PRESET_EPARSE);
+        assert_string_equal(err, cases[i].msg);
+        preset_free(&ps);
+    }
+}
+
+/* The writer puts every stored parameter of the table in its section once, no derived one. */
+static void test_writer_lists_the_table(void **state)
+{
+    (void)state;
+    preset ps;
+    preset_init(&ps);
+    char *text = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&text, &len);
+    assert_non_null(f);
+    assert_int_equal(preset_write(f, &ps), 0);
+    fclose(f);
+    const char *initial = strstr(text, "\n[initial]\n");
+    assert_non_null(initial);
+    for (size_t i = 0; i < params_count(); i++) {
+        char key[64];
+        snprintf(key, sizeof key, "\n%s = ", params_info(i)->name);
+        const char *at = strstr(text, key);
+        if (!params_is_primary((int)i)) {
+            assert_null(at);
+            continue;
+        }
+        if (!at)
+            fail_msg("%s is not written", params_info(i)->name);
+        assert_null(strstr(at + 1, key));
+        assert_true((params_info(i)->kind == PK_INITIAL) == (at > initial));
+    }
+    free(text);
+}
+
 /* A file that fails names the file itself. */
 static void test_error_names_file(void **state)
 {
@@ -309,11 +411,11 @@ static void test_parse_features(void **state)
     assert_true(ps.p.nu_p == 0.7 && ps.p.nu_m == 0.7);
     assert_int_equal(ps.p.normal_force, NORMAL_RIGID);
     assert_true(ps.p.theta0 == 0.5);
-    assert_int_equal(ps.ntimeline, 3);
-    assert_int_equal(ps.timeline[0].param, params_find("friction"));
-    assert_true(ps.timeline[0].value == FRICTION_SIGN);
-    assert_int_equal(ps.timeline[1].param, params_find("rho"));
-    assert_true(ps.timeline[2].tau == 2.5);
+    assert_int_equal(ps.timeline.n, 3);
+    assert_int_equal(ps.timeline.entries[0].param, params_find("friction"));
+    assert_true(ps.timeline.entries[0].value == FRICTION_SIGN);
+    assert_int_equal(ps.timeline.entries[1].param, params_find("rho"));
+    assert_true(ps.timeline.entries[2].tau == 2.5);
     preset_free(&ps);
 }
 
@@ -323,15 +425,16 @@ static void test_timeline_add_sorted(void **state)
     preset ps;
     preset_init(&ps);
     int rho = params_find("rho");
-    assert_int_equal(preset_timeline_add(&ps, 5, rho, 0.5), 0);
-    assert_int_equal(preset_timeline_add(&ps, 1, rho, 0.1), 0);
-    assert_int_equal(preset_timeline_add(&ps, 5, rho, 0.6), 0);
-    assert_int_equal(preset_timeline_add(&ps, 3, rho, 0.3), 0);
-    assert_int_not_equal(preset_timeline_add(&ps, -1, rho, 0.3), 0);
-    assert_int_equal(ps.ntimeline, 4);
+    assert_int_equal(timeline_add(&ps.timeline, 5, rho, 0.5), 0);
+    assert_int_equal(timeline_add(&ps.timeline, 1, rho, 0.1), 0);
+    assert_int_equal(timeline_add(&ps.timeline, 5, rho, 0.6), 0);
+    assert_int_equal(timeline_add(&ps.timeline, 3, rho, 0.3), 0);
+    assert_int_not_equal(timeline_add(&ps.timeline, -1, rho, 0.3), 0);
+    assert_int_equal(ps.timeline.n, 4);
     double want[][2] = {{1, 0.1}, {3, 0.3}, {5, 0.5}, {5, 0.6}};
     for (int i = 0; i < 4; i++)
-        assert_true(ps.timeline[i].tau == want[i][0] && ps.timeline[i].value == want[i][1]);
+        assert_true(ps.timeline.entries[i].tau == want[i][0] &&
+                    ps.timeline.entries[i].value == want[i][1]);
     preset_free(&ps);
 }
 
@@ -397,15 +500,16 @@ static void test_round_trip_awkward_values(void **state)
     ps.p.theta0 = -2.0 / 3.0;
     ps.p.dX0 = 1e-300;
     ps.p.friction = FRICTION_SIGN;
-    assert_int_equal(preset_timeline_add(&ps, 0.1 + 0.7, params_find("h"), 1.0 / 7.0), 0);
+    assert_int_equal(timeline_add(&ps.timeline, 0.1 + 0.7, params_find("h"), 1.0 / 7.0), 0);
     char err[600], path[512];
     tmp_path(path, sizeof path, "awkward.ini");
     assert_int_equal(preset_save(&ps, path, 1, err, sizeof err), 0);
     if (preset_load(path, &back, err, sizeof err) != 0)
         fail_msg("%s", err);
     same_params(&ps.p, &back.p);
-    assert_int_equal(back.ntimeline, 1);
-    assert_memory_equal(&ps.timeline[0], &back.timeline[0], sizeof ps.timeline[0]);
+    assert_int_equal(back.timeline.n, 1);
+    assert_memory_equal(&ps.timeline.entries[0], &back.timeline.entries[0],
+                        sizeof ps.timeline.entries[0]);
     preset_free(&ps);
     preset_free(&back);
 }
@@ -438,8 +542,8 @@ static void test_replay_equals_live(void **state)
             assert_int_equal(sim_advance_quantum(live, NULL), 0);
         int k = params_find(changes[i].name);
         double v = strtod(changes[i].value, NULL);
-        assert_int_equal(preset_change(live, k, v), 0);
-        assert_int_equal(preset_timeline_add(&rec, sim_tau(live), k, v), 0);
+        assert_int_equal(timeline_change(live, k, v), 0);
+        assert_int_equal(timeline_add(&rec.timeline, sim_tau(live), k, v), 0);
     }
     while (sim_tau(live) < tau_end)
         assert_int_equal(sim_advance_quantum(live, NULL), 0);
@@ -452,9 +556,9 @@ static void test_replay_equals_live(void **state)
         sim *frames = sim_new(&rec.p, &o);
         size_t nx = 0;
         for (double t = 0.37; t < tau_live; t += 0.37) {
-            assert_int_equal(preset_play(&rec, &nx, frames, t, NULL), 0);
+            assert_int_equal(timeline_play(&rec.timeline, &nx, frames, t, NULL), 0);
         }
-        assert_int_equal(preset_play(&rec, &nx, frames, tau_live, NULL), 0);
+        assert_int_equal(timeline_play(&rec.timeline, &nx, frames, tau_live, NULL), 0);
         double yf[4];
         sim_state(frames, yf);
         assert_true(memcmp(yf, ylive, sizeof yf) != 0);
@@ -470,27 +574,27 @@ static void test_replay_equals_live(void **state)
     preset_init(&back);
     if (preset_load(path, &back, err, sizeof err) != 0)
         fail_msg("%s", err);
-    assert_int_equal(back.ntimeline, sizeof changes / sizeof changes[0]);
+    assert_int_equal(back.timeline.n, sizeof changes / sizeof changes[0]);
     assert_true(back.tau_end == tau_live);
 
     sim *play = sim_new(&back.p, &o);
     size_t next = 0;
-    assert_int_equal(preset_play(&back, &next, play, back.tau_end, NULL), 0);
-    assert_int_equal(next, back.ntimeline);
+    assert_int_equal(timeline_play(&back.timeline, &next, play, back.tau_end, NULL), 0);
+    assert_int_equal(next, back.timeline.n);
     double yplay[4];
     sim_state(play, yplay);
     assert_true(sim_tau(play) == sim_tau(live));
     assert_memory_equal(ylive, yplay, sizeof ylive);
     same_params(sim_params(live), sim_params(play));
     capsule_params fin;
-    preset_final_params(&back, &back.p, tau_live, &fin);
+    timeline_final_params(&back.timeline, &back.p, tau_live, &fin);
     same_params(&fin, sim_params(live));
 
     /* played twice: the same again */
     sim_free(play);
     play = sim_new(&back.p, &o);
     next = 0;
-    assert_int_equal(preset_play(&back, &next, play, back.tau_end, NULL), 0);
+    assert_int_equal(timeline_play(&back.timeline, &next, play, back.tau_end, NULL), 0);
     sim_state(play, yplay);
     assert_memory_equal(ylive, yplay, sizeof ylive);
 
@@ -523,6 +627,9 @@ int main(void)
         cmocka_unit_test(test_error_unsorted_timeline),
         cmocka_unit_test(test_error_other),
         cmocka_unit_test(test_error_names_file),
+        cmocka_unit_test(test_two_keys_for_one_value),
+        cmocka_unit_test(test_error_messages_in_full),
+        cmocka_unit_test(test_writer_lists_the_table),
         cmocka_unit_test(test_parse_features),
         cmocka_unit_test(test_timeline_add_sorted),
         cmocka_unit_test(test_save_never_overwrites),

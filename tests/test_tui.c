@@ -667,7 +667,7 @@ static void compare_with_analysis(const capsule_params *p)
     tui_record_stats(&r, &st);
     assert_int_equal(st.n, TUI_WIN);
     run_config rc;
-    run_config_default(&rc);
+    analysis_config_default(&rc);
     rc.transient = 150 - TUI_WIN;
     rc.periods = TUI_WIN;
     rc.samples = 0;
@@ -679,7 +679,7 @@ static void compare_with_analysis(const capsule_params *p)
     /* The newest Poincare point is the state at tau = 150 T. */
     for (int k = 0; k < 4; k++)
         assert_true(fabs(tui_record_pc(&r, 0)[k] - sum.final_state[k]) < 1e-9);
-    summary_free(&sum);
+    analysis_summary_free(&sum);
 }
 
 static void record_matches_analysis(void **state)
@@ -736,7 +736,7 @@ static void record_samples_and_changes(void **state)
     assert_true(isnan(st.avg));
     assert_int_equal(st.period, -1);
     assert_true(fabs(r.T - 2 * M_PI / 1.5) < 1e-12);
-    assert_true((double)r.next_pc * r.T > 20 * T);
+    assert_true((double)r.obs.next_pc * r.T > 20 * T);
 }
 
 /* How the help names a key. */
