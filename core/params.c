@@ -22,12 +22,12 @@
 #define FIELD_SET(f) offsetof(capsule_params, f), NULL, set_##f
 #define DERIVED(n)   0, get_##n, set_##n
 /* Ranges: min, max, min_open, max_open, choices. */
-#define GE0 0, INF, 0, 1, NULL
-#define GT0 0, INF, 1, 1, NULL
-/* the initial state: bounded so a typo (1e308) is refused and its numbers fit the explorer */
-#define BOUNDED    -100, 100, 0, 0, NULL
-#define POSITION   -1e6, 1e6, 0, 0, NULL
+#define GE0        0, INF, 0, 1, NULL
+#define GT0        0, INF, 1, 1, NULL
 #define CHOICES(s) 0, 0, 0, 0, s
+/* the initial state: bounded, so a typo (1e308) is refused and its numbers fit the explorer */
+#define BOUNDED  -100, 100, 0, 0, NULL
+#define POSITION -1e6, 1e6, 0, 0, NULL
 
 /* X(name, storage, default, kind, range, symbol, ascii, unit, axis title, help) */
 #define PARAM_TABLE(X)                                                                             \
