@@ -72,7 +72,8 @@ void tui_draw_sweep(explorer *ex)
     if (marker)
         for (int y = 0; y < 4 * b.ch; y += 3)
             tui_canvas_set(c, px, y, 4);
-    static const int pairs[] = {0, CP_SWEEP, CP_PC, CP_ERR, CP_DIM};
+    /* one pass in the plain colour; two: the upward blue, the downward vermilion */
+    const int pairs[] = {0, both ? CP_NEW : CP_SWEEP, CP_PC, CP_ERR, CP_DIM};
     tui_draw_canvas(ex, c, b.row, b.col, pairs, 5, 0);
     const param_info *e = params_info((size_t)w->param);
     const char *sym = ex->utf8 ? e->symbol : e->ascii;
@@ -192,4 +193,9 @@ void tui_draw_sweep_progress(explorer *ex)
     else
         snprintf(t, sizeof t, "average progression (l/period) against %s", sym);
     tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_TITLE, 0), t);
+    if (w->cfg.direction == SWEEP_BOTH) { /* which pass is which, at the right end */
+        const char *leg = ex->color ? " ↑ blue  ↓ vermilion" : " ↑ and ↓ overlaid";
+        int lg = tui_shown_width(ex, leg);
+        tui_put(ex, r->y, r->x + r->w - lg, lg, tui_attr(ex, CP_DIM, A_BOLD), leg);
+    }
 }
