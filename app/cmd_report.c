@@ -27,7 +27,8 @@ typedef struct entry {
 
 static const entry entries[] = {
     {"fig02-time.png", "Fig. 2a, c", "time --preset table1-ps1 --transient 20 --periods 10",
-     "Table 1 PS1: lambda = M/m = 3.623, rho 0.9, nu 0.8, h 1, omega 1.7, mu 0.01, "
+     "Table 1 PS1: lambda = 3.6 (as printed; M = lambda m = 0.4968 kg), rho 0.9, nu 0.8, h 1, "
+     "omega 1.7, mu 0.01, "
      "(theta, theta', X, X')(0) = (pi/3, 0, 0, 0)",
      "Time histories of theta and X over 30 forcing periods, the first 20 (transient) dashed. "
      "The paper puts these in one four-panel figure with the phase planes; here the time "

@@ -58,11 +58,13 @@ static const param_info table[] = {
 void params_default(capsule_params *p)
 {
     memset(p, 0, sizeof *p);
-    p->M = 0.5;
+    /* lambda as Table 1 prints it (its dimensionless equations use 3.6); m = 0.138 kg kept,
+     * so M = lambda m = 0.4968 kg (the paper's M = 0.5 kg gives M/m = 3.623) */
+    p->lambda = 3.6;
     p->m = 0.138;
+    p->M = p->lambda * p->m;
     p->l = 0.3;
     p->g = 9.81;
-    p->lambda = p->M / p->m;
     p->rho = 0.9;
     p->nu_p = p->nu_m = 0.8;
     p->h = 1.0;

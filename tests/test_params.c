@@ -24,8 +24,9 @@ static void paper_conversions(void **state)
     assert_int_equal(params_set(&p, params_find("nu"), 1.3), CAP_OK);
     assert_true(fabs(params_get(&p, params_find("c")) - 0.0923) < 5e-5);
     assert_true(p.nu_p == 1.3 && p.nu_m == 1.3);
-    /* lambda = M/m */
-    assert_true(fabs(p.lambda - 0.5 / 0.138) < 1e-15);
+    /* lambda as Table 1 prints it, and the capsule mass it implies, M = lambda m */
+    assert_true(p.lambda == 3.6 && p.m == 0.138);
+    assert_true(fabs(p.M - 3.6 * 0.138) < 1e-15);
 }
 
 static void conversions_both_ways(void **state)
@@ -46,6 +47,7 @@ static void conversions_both_ways(void **state)
         params_set(&p, kl, before);
     }
     /* M and m set lambda; lambda sets M */
+    assert_int_equal(params_set(&p, params_find("M"), 0.5), CAP_OK);
     assert_int_equal(params_set(&p, params_find("m"), 0.1), CAP_OK);
     assert_true(fabs(p.lambda - 5.0) < 1e-14);
     assert_int_equal(params_set(&p, params_find("M"), 1.0), CAP_OK);

@@ -79,9 +79,12 @@ static void test_shipped_load_and_round_trip(void **state)
         assert_string_equal(a.name, shipped[i]);
         assert_true(strlen(a.description) > 20);
         assert_true(a.figures[0] != '\0');
-        /* lambda = M/m in every row, M = 0.5, l = 0.3, g = 9.81, mu = 0.01 (MODEL.md 6) */
-        assert_true(a.p.lambda == a.p.M / a.p.m);
-        assert_true(a.p.M == 0.5 && a.p.l == 0.3 && a.p.g == 9.81);
+        /* lambda = M/m in every row, as printed (3.6, 5 or 10: M = lambda m follows, 0.5 kg
+         * or, for m = 0.138 kg, 0.4968 kg), l = 0.3, g = 9.81, mu = 0.01 (MODEL.md 6) */
+        assert_true(fabs(a.p.lambda - a.p.M / a.p.m) <= 1e-12 * a.p.lambda);
+        assert_true(a.p.lambda == 3.6 || a.p.lambda == 5 || a.p.lambda == 10);
+        assert_true(fabs(a.p.M - (a.p.m == 0.138 ? 0.4968 : 0.5)) < 1e-12);
+        assert_true(a.p.l == 0.3 && a.p.g == 9.81);
         assert_true(a.p.mu_p == 0.01 && a.p.mu_m == 0.01);
         tmp_path(path, sizeof path, "rt.ini");
         if (preset_save(&a, path, 1, err, sizeof err) != 0)
