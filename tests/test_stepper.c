@@ -214,6 +214,8 @@ static void unchanged_by_optimisation(void **state)
     (void)state;
     capsule_params p;
     table2_ps2(&p, 1.3);
+    /* the references were computed with lambda = M/m = 0.5/0.138, the default then */
+    assert_int_equal(params_set(&p, params_find("M"), 0.5), CAP_OK);
     struct {
         const stepper_type *m;
         double tol, before;
