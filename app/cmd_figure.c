@@ -23,31 +23,59 @@
 #include "fileio.h"
 #include "gl3d.h"
 
+/* How --size was given. */
+enum size_kind { SIZE_DEFAULT = 0, SIZE_PX, SIZE_CM, SIZE_COLUMN, SIZE_PAGE };
+
 /* The command's arguments: the request, and what only the command uses. */
 typedef struct fig_args {
     fig_request q;
     const char *out, *data, *xspec, *yspec;
-    int size_given;
+    int size_kind;         /* enum size_kind */
+    double size_w, size_h; /* px or cm, as size_kind says */
 } fig_args;
 
+/* --size: WxH (px at --dpi), WxHcm, WxHmm, WxHin, column or page. */
 static int on_size(void *target, const char *opt, const char *const *v, char *err, size_t len)
 {
     fig_args *a = target;
+    if (!strcmp(v[0], "column") || !strcmp(v[0], "page")) {
+        a->size_kind = v[0][0] == 'c' ? SIZE_COLUMN : SIZE_PAGE;
+        return 0;
+    }
     char *e;
-    long w = strtol(v[0], &e, 10), h = 0;
-    int ok = e != v[0] && (*e == 'x' || *e == 'X');
+    double w = strtod(v[0], &e), h = 0, k = 0;
+    int ok = e != v[0] && (*e == 'x' || *e == 'X') && isfinite(w);
     if (ok) {
         const char *s = e + 1;
-        h = strtol(s, &e, 10);
-        ok = e != s && !*e && w >= 100 && h >= 100 && w <= 20000 && h <= 20000;
+        h = strtod(s, &e);
+        ok = e != s && isfinite(h);
     }
+    if (ok) {
+        if (!*e)
+            k = 0;
+        else if (!strcmp(e, "cm"))
+            k = 1;
+        else if (!strcmp(e, "mm"))
+            k = 0.1;
+        else if (!strcmp(e, "in"))
+            k = 2.54;
+        else
+            ok = 0;
+    }
+    if (ok && k == 0)
+        ok = w == floor(w) && h == floor(h) && w >= 100 && h >= 100 && w <= 20000 && h <= 20000;
+    if (ok && k > 0)
+        ok = w * k >= 1.5 && h * k >= 1.5 && w * k <= 70 && h * k <= 70;
     if (!ok) {
-        snprintf(err, len, "%s: '%s' is not WxH with 100 <= W, H <= 20000", opt, v[0]);
+        snprintf(err, len,
+                 "%s: '%s' is not WxH (px, 100 to 20000), WxHcm, WxHmm, WxHin (1.5 to 70 cm), "
+                 "column or page",
+                 opt, v[0]);
         return -1;
     }
-    a->q.w = (int)w;
-    a->q.h = (int)h;
-    a->size_given = 1;
+    a->size_kind = k > 0 ? SIZE_CM : SIZE_PX;
+    a->size_w = k > 0 ? w * k : w;
+    a->size_h = k > 0 ? h * k : h;
     return 0;
 }
 
@@ -90,9 +118,17 @@ static const opt_spec figure_specs[] = {
      .type = OPT_CALL,
      .fn = on_size,
      .nvalues = 1,
-     .arg = "WxH",
-     .help = "size in pixels (points for SVG/PDF); default 1200x900\n(portrait 1500x600; phase "
-             "with --values: 900 high per 2 rows)"},
+     .arg = "WxH[cm|mm|in]",
+     .help = "the figure's size: pixels at --dpi, or a print size (the PDF\nand SVG page); "
+             "column (8.5 cm wide) or page (17.5 cm);\ndefault: each kind's (capsule figure "
+             "KIND --help)"},
+    {.name = "dpi",
+     .type = OPT_DOUBLE,
+     .arg = "N",
+     .offset = ARG(q.dpi),
+     .lo = 72,
+     .hi = 1200,
+     .help = "resolution of the PNG (and of a 3D figure's image); default 300"},
     {0}};
 
 /* Of the kinds that draw a row or curve per value. */
@@ -129,6 +165,26 @@ static const opt_spec data_specs[] = {{.name = "data",
                                        .offset = ARG(data),
                                        .help = "also write the sweep as capsule sweep --csv does"},
                                       {0}};
+static const int xscale_values[] = {FIG_XSCALE_AUTO, FIG_XSCALE_LINEAR, FIG_XSCALE_LOG};
+static const opt_spec bifurcation_specs[] = {
+    {.name = "data",
+     .type = OPT_STRING,
+     .arg = "FILE",
+     .offset = ARG(data),
+     .help = "also write the sweep as capsule sweep --csv does"},
+    {.name = "follow",
+     .type = OPT_FLAG,
+     .offset = ARG(q.follow),
+     .help = "also sweep up and down following the attractor (--ic follow),\ndrawn beside "
+             "the requested sweep"},
+    {.name = "xscale",
+     .type = OPT_CHOICE,
+     .arg = "auto|linear|log",
+     .offset = ARG(q.xscale),
+     .choices = "auto|linear|log",
+     .choice_values = xscale_values,
+     .help = "the swept parameter's axis (auto: log when it spans 50 times)"},
+    {0}};
 static const opt_spec grid_specs[] = {
     {.name = "x",
      .type = OPT_STRING,
@@ -158,28 +214,34 @@ static const opt_spec mechanism_specs[] = {
      .help = "N images FILE-0001.png ... over the run's last period"},
     {0}};
 
+/* Sizes in cm: a journal column is 8.5 cm wide, a page 17.5 cm. */
 static const fig_kind kinds[] = {
-    {"time", fig_time, 0, 20, 10, 1200, 900, NULL, 0, 0, NULL,
+    {"time", fig_time, 0, 20, 10, FIG_PAGE_CM, 10, NULL, 0, 0, NULL,
      "time histories of theta and X (Fig. 2a, c)"},
-    {"phase", fig_phase, FIG_VALUES, 100, 10, 1200, 900, fig_phase_size, 0, 0, NULL,
+    {"phase", fig_phase, FIG_VALUES, 100, 10, FIG_PAGE_CM, 7.5, fig_phase_size, 0, 0, NULL,
      "phase portraits with Poincare points (Fig. 2b, d); with --values: Figs. 4, 9"},
-    {"displacement", fig_displacement, FIG_VALUES | FIG_NEEDS_VALUES, 0, 40, 1200, 900, NULL, 0, 0,
-     NULL, "X against time for --param NAME --values a,b,c (Figs. 6, 7, 11)"},
-    {"well", fig_well, FIG_RHO_VALUES, 0, 1, 1200, 900, NULL, 0, 0, NULL,
-     "potential U(theta) for rho > 1, = 1, < 1 (Fig. 12)"},
-    {"portrait", fig_portrait, FIG_RHO_VALUES, 0, 1, 1500, 600, NULL, 0, 0, NULL,
-     "phase portraits of the stuck pendulum (Fig. 13)"},
-    {"bifurcation", fig_bifurcation, FIG_SWEEP, 100, 100, 1200, 900, NULL, 0, 0, data_specs,
-     "Poincare theta and average progression against a swept parameter (Figs. 3, 8)"},
-    {"stickslip", fig_stickslip, 0, 0, 10, 1200, 900, NULL, 0, 0, NULL,
+    {"displacement", fig_displacement, FIG_VALUES, 0, 40, FIG_COLUMN_CM, 7.5, NULL, 0, 0, NULL,
+     "X against time for --param NAME --values a,b,c (Figs. 6, 7, 11; default\n"
+     "rho = 0.9, 1.5, 5 as in Fig. 6)"},
+    {"well", fig_well, FIG_RHO_VALUES, 0, 1, FIG_COLUMN_CM, 7, NULL, 0, 0, NULL,
+     "potential U(theta) for rho > 1, = 1, < 1 (Fig. 12), or the rho of --set"},
+    {"portrait", fig_portrait, FIG_RHO_VALUES, 0, 1, FIG_PAGE_CM, 6.5, NULL, 0, 0, NULL,
+     "phase portraits of the stuck pendulum (Fig. 13), or the rho of --set"},
+    {"bifurcation", fig_bifurcation, FIG_SWEEP, 100, 100, FIG_PAGE_CM, 11, NULL, 0, 0,
+     bifurcation_specs,
+     "Poincare theta and average progression against a swept parameter (Figs. 3, 8;\n"
+     "default: the preset's [sweep], else rho 0.05..1.5 as in Fig. 3)"},
+    {"stickslip", fig_stickslip, 0, 0, 10, FIG_PAGE_CM, 12, NULL, 0, 0, NULL,
      "first and ten cycles with stick intervals and the Eq. 36 margin (Fig. 14)"},
-    {"response", fig_response, FIG_SWEEP, 100, 50, 1200, 900, NULL, 0, 0, data_specs,
-     "harmonic-balance amplitude against omega or rho, with simulated amplitudes"},
-    {"phase3d", fig_phase3d, FIG_VALUES | FIG_3D, 30, 20, 1200, 900, fig_phase3d_size, -40, 22,
-     NULL, "X' against X and tau, transient lighter (Figs. 5, 10)"},
-    {"surface", fig_surface, FIG_GRID | FIG_3D, 100, 50, 1200, 900, NULL, -40, 22, grid_specs,
-     "average progression over --x NAME:FROM:TO:N and --y NAME:FROM:TO:N, shaded 3D"},
-    {"mechanism", fig_mechanism, FIG_3D, 20, 1, 1200, 900, NULL, -25, 14, mechanism_specs,
+    {"response", fig_response, FIG_SWEEP, 100, 50, FIG_COLUMN_CM, 8, NULL, 0, 0, data_specs,
+     "harmonic-balance amplitude against omega or rho, with simulated amplitudes\n"
+     "(default: omega 0.2..3 up and down, following the attractor)"},
+    {"phase3d", fig_phase3d, FIG_VALUES | FIG_3D, 30, 20, FIG_COLUMN_CM, 7, fig_phase3d_size, -40,
+     22, NULL, "X' against X and tau, transient lighter (Figs. 5, 10)"},
+    {"surface", fig_surface, FIG_GRID | FIG_3D, 100, 50, FIG_PAGE_CM, 11, NULL, -40, 22, grid_specs,
+     "average progression over --x NAME:FROM:TO:N and --y NAME:FROM:TO:N, shaded 3D\n"
+     "(default: rho 0.3..1.5 and nu 0.2..3, 13 x 13)"},
+    {"mechanism", fig_mechanism, FIG_3D, 20, 1, FIG_COLUMN_CM, 6.5, NULL, -25, 14, mechanism_specs,
      "the capsule, pendulum, spring and ground at --tau T (default: the end of the\n"
      "run), or --frames N images over the run's last period"},
 };
@@ -239,6 +301,73 @@ const cmd_entry cmd_figure_entry = {
     .exec = cmd_figure,
 };
 
+/* The paper's ranges of a swept parameter (Figs. 3, 8 and the report's response figure), and
+ * the values of the displacement figures (Figs. 6 and 11). */
+static const struct {
+    const char *name;
+    double from, to;
+    int steps;
+    double values[3];
+} paper_ranges[] = {{"rho", 0.05, 1.5, 146, {0.9, 1.5, 5}},
+                    {"nu", 0.01, 5.1, 510, {0.6, 3.5, 5}},
+                    {"omega", 0.2, 3, 57, {1, 1.7, 2.5}}};
+
+/* What a kind needs and was not given, from the preset or the paper, so that every kind runs
+ * with only -o: a sweep (the preset's [sweep], else the paper's range of --param, else rho
+ * 0.05..1.5 or, for response, omega 0.2..3 up and down following the attractor), the values of
+ * a displacement figure, a surface's grid. Called after cli_run_finish. */
+static void kind_defaults(const fig_kind *k, fig_args *a)
+{
+    fig_request *q = &a->q;
+    cli_run *r = &q->r;
+    int response = k->build == fig_response;
+    if ((k->needs & FIG_SWEEP) && !r->have_sweep_param) {
+        r->sw.param = params_find(response ? "omega" : "rho");
+        r->have_sweep_param = 1;
+        if (response) {
+            if (!(r->given & CLI_GIVEN_DIR))
+                r->sw.direction = SWEEP_BOTH;
+            if (!(r->given & CLI_GIVEN_IC))
+                r->sw.ic = SWEEP_FOLLOW;
+        }
+    }
+    int disp = k->build == fig_displacement && !q->nvalues;
+    if (disp && !r->have_sweep_param) {
+        r->sw.param = params_find("rho");
+        r->have_sweep_param = 1;
+    }
+    if ((k->needs & FIG_SWEEP) || disp) {
+        const char *name = params_info((size_t)r->sw.param)->name;
+        double v = params_get(&r->p, r->sw.param), from = 0.5 * v, to = 1.5 * v;
+        double vals[3] = {0.5 * v, v, 1.5 * v};
+        int steps = 51;
+        for (size_t i = 0; i < sizeof paper_ranges / sizeof paper_ranges[0]; i++)
+            if (!strcmp(paper_ranges[i].name, name)) {
+                from = paper_ranges[i].from;
+                to = paper_ranges[i].to;
+                steps = paper_ranges[i].steps;
+                memcpy(vals, paper_ranges[i].values, sizeof vals);
+            }
+        if (k->needs & FIG_SWEEP) {
+            if (isnan(r->sw.from))
+                r->sw.from = from;
+            if (isnan(r->sw.to))
+                r->sw.to = to;
+            if (r->sw.steps == 0)
+                r->sw.steps = steps;
+        } else {
+            memcpy(q->values, vals, sizeof vals);
+            q->nvalues = 3;
+        }
+    }
+    if (k->needs & FIG_GRID) {
+        if (!a->xspec)
+            a->xspec = a->yspec && !strncmp(a->yspec, "rho:", 4) ? "nu:0.2:3:13" : "rho:0.3:1.5:13";
+        if (!a->yspec)
+            a->yspec = !strncmp(a->xspec, "nu:", 3) ? "rho:0.3:1.5:13" : "nu:0.2:3:13";
+    }
+}
+
 /* The output names, then the run and the kind's needs; 0, or -1 with the error printed. */
 static int check_request(const fig_kind *k, fig_args *a)
 {
@@ -270,17 +399,40 @@ static int check_request(const fig_kind *k, fig_args *a)
     }
     if (cli_run_finish(&q->r))
         return -1;
+    kind_defaults(k, a);
     if ((k->needs & FIG_SWEEP) && cli_sweep_check(&q->r))
         return -1;
-    if (!a->size_given) {
-        q->w = k->w;
-        q->h = k->h;
-        if (k->size)
-            k->size(q->nvalues, &q->w, &q->h);
+    if (!(q->dpi > 0))
+        q->dpi = 300;
+    double wcm = k->wcm, hcm = k->hcm;
+    if (k->size)
+        k->size(q->nvalues, &wcm, &hcm);
+    if (a->size_kind == SIZE_COLUMN || a->size_kind == SIZE_PAGE) {
+        double w = a->size_kind == SIZE_COLUMN ? FIG_COLUMN_CM : FIG_PAGE_CM;
+        hcm *= w / wcm;
+        wcm = w;
+    } else if (a->size_kind == SIZE_CM) {
+        wcm = a->size_w;
+        hcm = a->size_h;
+    } else if (a->size_kind == SIZE_PX) {
+        wcm = a->size_w / q->dpi * 2.54;
+        hcm = a->size_h / q->dpi * 2.54;
+    }
+    q->wcm = wcm;
+    q->hcm = hcm;
+    q->w = a->size_kind == SIZE_PX ? (int)a->size_w : (int)lround(wcm / 2.54 * q->dpi);
+    q->h = a->size_kind == SIZE_PX ? (int)a->size_h : (int)lround(hcm / 2.54 * q->dpi);
+    if (q->w < 100 || q->h < 100 || q->w > 20000 || q->h > 20000 || wcm < 1.5 || hcm < 1.5 ||
+        wcm > 70 || hcm > 70) {
+        cli_error("figure %s: %.3g x %.3g cm at %g dpi is %d x %d px: give 1.5 to 70 cm and 100 "
+                  "to 20000 px a side",
+                  k->name, wcm, hcm, q->dpi, q->w, q->h);
+        return -1;
     }
     if ((k->needs & FIG_3D) && (q->w > GL3D_MAX_SIZE || q->h > GL3D_MAX_SIZE)) {
-        cli_error("figure %s: --size %dx%d: 3D figures are at most %dx%d px", k->name, q->w, q->h,
-                  GL3D_MAX_SIZE, GL3D_MAX_SIZE);
+        cli_error("figure %s: %d x %d px: 3D figures are at most %dx%d px (a smaller --size or "
+                  "--dpi)",
+                  k->name, q->w, q->h, GL3D_MAX_SIZE, GL3D_MAX_SIZE);
         return -1;
     }
     if ((k->needs & FIG_NEEDS_VALUES) && !q->nvalues) {
@@ -288,10 +440,6 @@ static int check_request(const fig_kind *k, fig_args *a)
         return -1;
     }
     if (k->needs & FIG_GRID) {
-        if (!a->xspec || !a->yspec) {
-            cli_error("figure %s: give --x NAME:FROM:TO:N and --y NAME:FROM:TO:N", k->name);
-            return -1;
-        }
         if (cli_map_axis("--x", a->xspec, &q->x) || cli_map_axis("--y", a->yspec, &q->y))
             return -1;
         if (q->x.param == q->y.param) {

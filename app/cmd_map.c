@@ -212,7 +212,7 @@ int cmd_map(int argc, char **argv)
         }
         heatmap_spec hs = {z,         m.nx,    m.ny, c->x.from, c->x.to,
                            c->y.from, c->y.to, xl,   yl,        "cm per period",
-                           title,     0,       0};
+                           title,     0,       0,    0,         1};
         if (!z || heatmap_png(&hs, png, err, sizeof err)) {
             cli_error("--png %s", z ? err : "out of memory");
             rc = EXIT_FAIL;

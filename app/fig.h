@@ -29,7 +29,7 @@ enum fig_status {
 enum fig_need {
     FIG_SWEEP = 1u << 0,        /* the sweep options of capsule sweep, complete */
     FIG_VALUES = 1u << 1,       /* takes --param NAME --values a,b,c: a row or curve each */
-    FIG_NEEDS_VALUES = 1u << 2, /* ... and cannot do without them */
+    FIG_NEEDS_VALUES = 1u << 2, /* ... and cannot do without them (every kind has defaults) */
     FIG_RHO_VALUES = 1u << 3,   /* takes --values without --param: values of rho */
     FIG_GRID = 1u << 4,         /* --x NAME:FROM:TO:N and --y NAME:FROM:TO:N, 2+ values each */
     FIG_3D = 1u << 5            /* rendered with OSMesa: at most GL3D_MAX_SIZE px a side */
@@ -46,15 +46,26 @@ typedef struct fig_hooks {
 typedef struct fig_request {
     cli_run r;        /* parameters, run and sweep options */
     const char *kind; /* the kind's name, for messages */
-    int w, h;         /* image size, px (points for SVG and PDF) */
+    double wcm, hcm;  /* the figure's size, cm (the PDF and SVG page) */
+    double dpi;       /* the PNG's resolution (and of the 3D image in every format) */
+    int w, h;         /* the size in px at dpi */
     double values[FIG_MAX_VALUES];
     int nvalues;
     double az, el; /* 3D view: azimuth and elevation, degrees */
     double tau;    /* mechanism: the instant, NaN: the end of the run */
     int frames;    /* mechanism: images over one period, 0: one image */
     map_axis x, y; /* FIG_GRID */
+    int follow;    /* bifurcation: also the sweep following the attractor, drawn beside */
+    int xscale;    /* bifurcation: enum fig_xscale */
     const fig_hooks *hooks;
 } fig_request;
+
+/* The swept parameter's axis of a bifurcation diagram. */
+enum fig_xscale {
+    FIG_XSCALE_AUTO = 0, /* log when the range is positive and spans 50 times or more */
+    FIG_XSCALE_LINEAR,
+    FIG_XSCALE_LOG
+};
 
 /* One image: a 2D or a 3D figure. */
 typedef struct fig_image {
@@ -82,9 +93,9 @@ typedef struct fig_kind {
     fig_builder build;
     unsigned needs;         /* enum fig_need bits */
     int transient, periods; /* default run length (a preset or the command line wins) */
-    int w, h;               /* default size, px */
-    /* the default size when it depends on the number of --values (NULL: w x h) */
-    void (*size)(int nvalues, int *w, int *h);
+    double wcm, hcm;        /* default size, cm: a column is 8.5 cm wide, a page 17.5 cm */
+    /* the default size when it depends on the number of --values (NULL: wcm x hcm) */
+    void (*size)(int nvalues, double *wcm, double *hcm);
     double az, el; /* default view of a 3D kind, degrees */
     /* the kind's own options (an opt.h table into the command's arguments), or NULL */
     const opt_spec *options;
@@ -104,9 +115,18 @@ int fig_phase3d(fig_request *q, fig_result *out);
 int fig_surface(fig_request *q, fig_result *out);
 int fig_mechanism(fig_request *q, fig_result *out);
 
-/* Default sizes that grow with the number of --values (phase: a row each; phase3d: 2 a row). */
-void fig_phase_size(int nvalues, int *w, int *h);
-void fig_phase3d_size(int nvalues, int *w, int *h);
+/* Print widths, cm: a journal column and a page. */
+#define FIG_COLUMN_CM 8.5
+#define FIG_PAGE_CM   17.5
+
+/* Default sizes (cm) that grow with the number of --values (phase: a row each; phase3d: 2 a
+ * row). */
+void fig_phase_size(int nvalues, double *wcm, double *hcm);
+void fig_phase3d_size(int nvalues, double *wcm, double *hcm);
+
+/* A print figure of the request's size and resolution with rows x cols panels; NULL on a bad
+ * size. */
+plot_figure *fig_plot_new(const fig_request *q, int rows, int cols);
 
 /* Set out->msg from a format; returns status (for `return fig_fail(out, FIG_EUSAGE, ...)`). */
 int fig_fail(fig_result *out, int status, const char *fmt, ...)

@@ -16,11 +16,11 @@
 #include "model.h"
 #include "status.h"
 
-void fig_phase3d_size(int nvalues, int *w, int *h)
+void fig_phase3d_size(int nvalues, double *wcm, double *hcm)
 {
     if (nvalues > 1) {
-        *w = 2000;
-        *h = nvalues > 2 ? 750 * ((nvalues + 1) / 2) : 800;
+        *wcm = FIG_PAGE_CM;
+        *hcm = 1.2 + 6.8 * ((nvalues + 1) / 2);
     }
 }
 
@@ -79,8 +79,8 @@ int fig_phase3d(fig_request *q, fig_result *out)
         fig_caption(&q->r.p, &q->r.rc, q->nvalues ? q->r.sw.param : -1, -1, cap, sizeof cap);
         snprintf(cap2, sizeof cap2, "%s; first %d periods (transient) lighter", cap,
                  q->r.rc.transient);
-        fig3d_phase_spec sp = {panels, nv,    FIG_LABEL_TAU, FIG_LABEL_X, FIG_LABEL_DX,
-                               q->az,  q->el, cap2,          q->w,        q->h};
+        fig3d_phase_spec sp = {panels, nv,   FIG_LABEL_TAU, FIG_LABEL_X, FIG_LABEL_DX, q->az,
+                               q->el,  cap2, q->w,          q->h,        q->dpi};
         st = fig_add_3d(out, fig3d_phase_new(&sp));
     }
     for (int v = 0; v < nv; v++)
@@ -125,7 +125,7 @@ int fig_surface(fig_request *q, fig_result *out)
         z,        m.nx,   m.ny,  c.x.from, c.x.to,
         c.y.from, c.y.to, xl,    yl,       "average progression (l per period)",
         title,    cap2,   q->az, q->el,    q->w,
-        q->h};
+        q->h,     q->dpi, 1};
     st = fig_add_3d(out, fig3d_surface_new(&sp));
     if (failed)
         snprintf(out->note, sizeof out->note, "figure surface: %zu of %zu points stopped early",
@@ -168,8 +168,9 @@ static int mech_frame(const fig_request *q, const trajectory *t, double tau, dou
     char cap0[512];
     fig_caption(&q->r.p, &q->r.rc, -1, -1, cap0, sizeof cap0);
     snprintf(cap, sizeof cap, "%.400s; body green: slipping, amber: stuck", cap0);
-    fig3d_mech_spec sp = {y[0], y[2], exact && ph == PHASE_STICK, view_X, title, cap, q->az, q->el,
-                          q->w, q->h};
+    fig3d_mech_spec sp = {
+        y[0], y[2],  exact && ph == PHASE_STICK, view_X, title, cap, q->az, q->el, q->w,
+        q->h, q->dpi};
     return fig_add_3d(out, fig3d_mechanism_new(&sp));
 }
 

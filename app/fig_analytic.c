@@ -42,7 +42,7 @@ int fig_well(fig_request *q, fig_result *out)
     int nr = rho_values(q, def, 3, rho, out);
     if (nr < 0)
         return FIG_EUSAGE;
-    plot_figure *f = plot_new(q->w, q->h, 1, 1);
+    plot_figure *f = fig_plot_new(q, 1, 1);
     if (!f)
         return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
     plot_panel *pp = plot_get_panel(f, 0);
@@ -155,7 +155,7 @@ int fig_portrait(fig_request *q, fig_result *out)
     int nr = rho_values(q, def, 3, rho, out);
     if (nr < 0)
         return FIG_EUSAGE;
-    plot_figure *f = plot_new(q->w, q->h, 1, nr);
+    plot_figure *f = fig_plot_new(q, 1, nr);
     if (!f)
         return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
     double lim = 3.0;

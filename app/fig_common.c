@@ -34,6 +34,11 @@ static fig_image *add_image(fig_result *out)
     return &ni[out->nimg++];
 }
 
+plot_figure *fig_plot_new(const fig_request *q, int rows, int cols)
+{
+    return plot_new_print(q->wcm * PLOT_PT_PER_CM, q->hcm * PLOT_PT_PER_CM, q->dpi, rows, cols);
+}
+
 int fig_add_plot(fig_result *out, plot_figure *f)
 {
     fig_image *im = f ? add_image(out) : NULL;

@@ -33,7 +33,7 @@ int fig_bifurcation(fig_request *q, fig_result *out)
     if (st)
         return st;
     const sweep_result *res = &out->sweep;
-    plot_figure *f = plot_new(q->w, q->h, 2, 1);
+    plot_figure *f = fig_plot_new(q, 2, 1);
     if (!f)
         return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
     plot_panel *a = plot_get_panel(f, 0), *b = plot_get_panel(f, 1);
@@ -126,7 +126,7 @@ int fig_response(fig_request *q, fig_result *out)
     if (st)
         return st;
     const sweep_result *res = &out->sweep;
-    plot_figure *f = plot_new(q->w, q->h, 1, 1);
+    plot_figure *f = fig_plot_new(q, 1, 1);
     if (!f)
         return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
     plot_panel *pp = plot_get_panel(f, 0);

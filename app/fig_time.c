@@ -36,7 +36,7 @@ int fig_time(fig_request *q, fig_result *out)
     int st = run_track(q, &q->r.p, 1, &s, &t, &k, out);
     if (st)
         return st;
-    plot_figure *f = plot_new(q->w, q->h, 2, 1);
+    plot_figure *f = fig_plot_new(q, 2, 1);
     if (f) {
         /* the transient in a lighter dashed line, the recorded steady state in solid blue */
         fig_time_style ts = {plot_style_line(PLOT_BLUE, 2.0),
@@ -100,17 +100,17 @@ static void last_periods(plot_panel *b, const fig_request *q, const capsule_para
     plot_title(b, lab);
 }
 
-void fig_phase_size(int nvalues, int *w, int *h)
+void fig_phase_size(int nvalues, double *wcm, double *hcm)
 {
-    (void)w;
-    if (nvalues > 2)
-        *h = 450 * nvalues;
+    (void)wcm;
+    if (nvalues > 1)
+        *hcm = 1.6 + 5.2 * nvalues;
 }
 
 int fig_phase(fig_request *q, fig_result *out)
 {
     int rows = q->nvalues ? q->nvalues : 1;
-    plot_figure *f = plot_new(q->w, q->h, rows, 2);
+    plot_figure *f = fig_plot_new(q, rows, 2);
     if (!f)
         return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
     /* transient in light grey, steady orbit in blue, Poincare points on top */
@@ -163,7 +163,7 @@ int fig_phase(fig_request *q, fig_result *out)
 
 int fig_displacement(fig_request *q, fig_result *out)
 {
-    plot_figure *f = plot_new(q->w, q->h, 1, 1);
+    plot_figure *f = fig_plot_new(q, 1, 1);
     if (!f)
         return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
     plot_panel *pp = plot_get_panel(f, 0);
@@ -252,7 +252,7 @@ int fig_stickslip(fig_request *q, fig_result *out)
     int st = run_track(q, p, 0, &s, &t, &k, out);
     if (st)
         return st;
-    plot_figure *f = plot_new(q->w, q->h, 2, 2);
+    plot_figure *f = fig_plot_new(q, 2, 2);
     size_t n = t.n;
     double *x = malloc((n ? n : 1) * sizeof *x), *y = malloc((n ? n : 1) * sizeof *y),
            *m = malloc((n ? n : 1) * sizeof *m);

@@ -6,6 +6,11 @@
  * (LOOK.md), and writes PNG, SVG or PDF (by extension) through a temporary name and a rename.
  * Every function returns 0, or -1 with one sentence in err and no file left behind.
  *
+ * Sizes are image pixels. With dpi > 0 the figure is for print: type at 8 and 9 pt and no line
+ * under 0.5 pt at that resolution, the PNG carries dpi in its pHYs chunk and the PDF or SVG page
+ * is width x height px at dpi (the 3D image embedded at that resolution, the text as vectors).
+ * With dpi 0 sizes scale with the image (a screen figure, 1 at 1200 x 900).
+ *
  * A figure can also be kept to be written later, like a plot_figure: fig3d_*_new copies the
  * spec and all it points to, fig3d_save writes the copy, fig3d_free releases it.
  */
@@ -35,6 +40,7 @@ typedef struct fig3d_phase_spec {
     double az, el;                        /* camera, degrees */
     const char *caption;                  /* may be NULL */
     int width, height;                    /* px */
+    double dpi;                           /* print resolution, 0: a screen figure */
 } fig3d_phase_spec;
 
 /* Panels of X' against X and tau (or any three series), each its own box with its curves. */
@@ -47,9 +53,11 @@ typedef struct fig3d_surface_spec {
     const char *xlabel, *ylabel, *zlabel, *title, *caption;
     double az, el;
     int width, height;
+    double dpi;
+    int signed_z; /* z is a signed quantity: the diverging map centred on 0 whatever its range */
 } fig3d_surface_spec;
 
-/* Colours: a diverging blue-white-vermilion map centred on 0 when z changes sign, else a
+/* Colours: a diverging blue-white-red map centred on 0 (z signed, or changing sign), else a
  * sequential (viridis) map; a colour bar on the right. */
 int fig3d_surface(const fig3d_surface_spec *s, const char *path, char *err, size_t errlen);
 
@@ -64,6 +72,7 @@ typedef struct fig3d_mech_spec {
     const char *title, *caption;
     double az, el;
     int width, height;
+    double dpi;
 } fig3d_mech_spec;
 
 /* The capsule body, the pivot with its torsion spring, rod and ball, and the ground with a

@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "fileio.h"
+#include "pngfile.h"
 #include "plot.h"
 #include "plot_text.h"
 
@@ -44,10 +45,12 @@ unsigned fig3d_mix(unsigned a, unsigned b, double t)
     return (r << 16) | (g << 8) | bl;
 }
 
-int fig3d_out_open(out_file *o, const char *path, int w, int h, char *err, size_t errlen)
+int fig3d_out_open(out_file *o, const char *path, int w, int h, double dpi, char *err,
+                   size_t errlen)
 {
     memset(o, 0, sizeof *o);
     o->path = path;
+    o->dpi = dpi;
     o->fmt = plot_format_of(path);
     if (o->fmt < 0) {
         fig3d_set_err(err, errlen, "%s: unknown image format (use .png, .svg or .pdf)%s", path, "");
@@ -58,13 +61,18 @@ int fig3d_out_open(out_file *o, const char *path, int w, int h, char *err, size_
         return -1;
     }
     atomic_tmpname(path, o->tmp, sizeof o->tmp);
+    double k = dpi > 0 ? 72 / dpi : 1; /* points per px of a vector page */
     if (o->fmt == PLOT_PNG)
         o->sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
     else if (o->fmt == PLOT_SVG)
-        o->sf = cairo_svg_surface_create(o->tmp, w, h);
+        o->sf = cairo_svg_surface_create(o->tmp, w * k, h * k);
     else
-        o->sf = cairo_pdf_surface_create(o->tmp, w, h);
+        o->sf = cairo_pdf_surface_create(o->tmp, w * k, h * k);
+    if (o->fmt == PLOT_PDF)
+        cairo_pdf_surface_set_metadata(o->sf, CAIRO_PDF_METADATA_CREATOR, "capsule");
     o->cr = cairo_create(o->sf);
+    if (o->fmt != PLOT_PNG)
+        cairo_scale(o->cr, k, k);
     cairo_set_source_rgb(o->cr, 1, 1, 1);
     cairo_paint(o->cr);
     return 0;
@@ -76,7 +84,7 @@ int fig3d_out_close(out_file *o, int ok, char *err, size_t errlen)
     cairo_destroy(o->cr);
     if (ok && st == CAIRO_STATUS_SUCCESS) {
         if (o->fmt == PLOT_PNG)
-            st = cairo_surface_write_to_png(o->sf, o->tmp);
+            st = pngfile_write(o->sf, o->tmp, o->dpi > 0 ? o->dpi : 96);
         else {
             cairo_surface_finish(o->sf);
             st = cairo_surface_status(o->sf);
@@ -164,7 +172,7 @@ void fig3d_axes_gl(gl3d_scene *sc, const axes3d *a)
             }
         }
         gl3d_color(sc, 0xD0D0D0, 1);
-        gl3d_lines(sc, (const double(*)[3])seg, n, 1.0, 0);
+        gl3d_lines(sc, (const double(*)[3])seg, n, 1.0 * (a->lw > 0 ? a->lw : 1), 0);
     }
     double ed[24][3];
     size_t n = 0;
@@ -179,7 +187,7 @@ void fig3d_axes_gl(gl3d_scene *sc, const axes3d *a)
             }
     }
     gl3d_color(sc, 0x6E6E6E, 1);
-    gl3d_lines(sc, (const double(*)[3])ed, n, 1.1, 0);
+    gl3d_lines(sc, (const double(*)[3])ed, n, 1.1 * (a->lw > 0 ? a->lw : 1), 0);
 }
 
 /* The edge along axis k at the given values of the other two axes, in screen px. */
@@ -212,7 +220,7 @@ void fig3d_axes_labels(cairo_t *cr, const gl3d_scene *sc, const axes3d *a, doubl
     fig3d_wbox(a, lo, hi);
     gl3d_project(sc, c3, &cs[0], &cs[1], NULL);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_set_line_width(cr, fmax(1, fs / 16));
+    cairo_set_line_width(cr, fmax(fmax(1, fs / 16), a->lw));
     /* tick labels drawn so far: where two axes meet at a corner, a label that would overlap
      * one already drawn is left out */
     double boxes[64][4];
@@ -251,6 +259,8 @@ void fig3d_axes_labels(cairo_t *cr, const gl3d_scene *sc, const axes3d *a, doubl
             o[1] = 0;
         }
         double tick = 0.45 * fs, gap = 0.35 * fs, far = 0;
+        plot_tickfmt fmt;
+        plot_tickfmt_of(a->t[k], a->nt[k], a->step[k], 0, &fmt);
         plot_text_font(cr, 0);
         for (int i = 0; i < a->nt[k]; i++) {
             double dd[3] = {a->lo[0], a->lo[1], a->lo[2]}, w[3], sx, sy;
@@ -263,7 +273,7 @@ void fig3d_axes_labels(cairo_t *cr, const gl3d_scene *sc, const axes3d *a, doubl
             cairo_line_to(cr, sx + tick * o[0], sy + tick * o[1]);
             cairo_stroke(cr);
             char lab[64];
-            plot_tick_format(a->t[k][i], a->step[k], lab, sizeof lab);
+            plot_tickfmt_text(&fmt, a->t[k][i], lab, sizeof lab);
             double tw = plot_text_width(cr, lab, fs), th = 0.72 * fs;
             double ext = fabs(o[0]) * tw / 2 + fabs(o[1]) * th / 2;
             double r = tick + gap + ext;
@@ -290,33 +300,86 @@ void fig3d_axes_labels(cairo_t *cr, const gl3d_scene *sc, const axes3d *a, doubl
         double mx = 0.5 * (bs0[0] + bs1[0]), my = 0.5 * (bs0[1] + bs1[1]);
         /* keep the title inside the panel */
         double tx = mx + r * o[0], ty = my + r * o[1];
+        /* the title, with the labels' exponent or offset after it */
+        char title[256], note[96];
+        plot_tickfmt_note(&fmt, note, sizeof note);
+        snprintf(title, sizeof title, "%s%s%s%s", a->label[k] ? a->label[k] : "",
+                 note[0] ? "  (" : "", note, note[0] ? ")" : "");
         plot_text_font(cr, 0);
-        double half = a->label[k] ? 0.5 * plot_text_width(cr, a->label[k], ts) : 0;
+        double half = title[0] ? 0.5 * plot_text_width(cr, title, ts) : 0;
         double hx = fabs(cos(ang)) * half + fabs(sin(ang)) * 0.6 * ts;
         double hy = fabs(sin(ang)) * half + fabs(cos(ang)) * 0.6 * ts;
         tx = fmin(fmax(tx, hx + 2), pw - hx - 2);
         ty = fmin(fmax(ty, hy + 2), ph - hy - 2);
-        if (a->label[k])
-            fig3d_text_rot(cr, a->label[k], ts, tx, ty, ang);
+        if (title[0])
+            fig3d_text_rot(cr, title, ts, tx, ty, ang);
     }
 }
 
-double fig3d_font_unit(int w, int h)
+void fig3d_units(int w, int h, double dpi, units3d *U)
 {
-    return fmin(w / 1200.0, h / 900.0);
+    U->dpi = dpi;
+    if (dpi > 0) {
+        double k = dpi / 72; /* px per pt */
+        U->fs = 8 * k;
+        U->ts = 9 * k;
+        U->cs = 8 * k;
+        U->u = U->fs / 21;
+        U->lw = fmax(1.0, 0.5 * k);
+        return;
+    }
+    U->u = fmin(w / 1200.0, h / 900.0);
+    U->fs = 21 * U->u;
+    U->ts = 25 * U->u;
+    U->cs = 17 * U->u;
+    U->lw = 1;
 }
 
-void fig3d_draw_caption(cairo_t *cr, const char *cap, int w, int h, double u)
+/* The caption's lines (print: wrapped to the width; screen: one). */
+static int caption_lines(cairo_t *cr, const char *cap, int w, const units3d *U, const char **starts,
+                         size_t *lens)
 {
     if (!cap || !*cap)
-        return;
-    double size = 17 * u;
+        return 0;
     plot_text_font(cr, 0);
-    double tw = plot_text_width(cr, cap, size);
-    if (tw > w * 0.96)
-        size *= w * 0.96 / tw;
+    if (U->dpi <= 0) {
+        starts[0] = cap;
+        lens[0] = strlen(cap);
+        return 1;
+    }
+    return plot_text_wrap(cr, cap, U->cs, w - 2 * U->cs, starts, lens, 6);
+}
+
+double fig3d_caption_height(const char *cap, int w, const units3d *U)
+{
+    if (!cap || !*cap)
+        return 0;
+    if (U->dpi <= 0)
+        return 34 * U->u;
+    cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 4, 4);
+    cairo_t *cr = cairo_create(sf);
+    const char *st[6];
+    size_t ln[6];
+    int n = caption_lines(cr, cap, w, U, st, ln);
+    cairo_destroy(cr);
+    cairo_surface_destroy(sf);
+    return (n * 1.25 + 0.7) * U->cs;
+}
+
+void fig3d_draw_caption(cairo_t *cr, const char *cap, int w, int h, const units3d *U)
+{
+    const char *st[6];
+    size_t ln[6];
+    int n = caption_lines(cr, cap, w, U, st, ln);
     cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
-    plot_text_draw(cr, cap, size, w / 2.0, h - 0.7 * size, 0.5);
+    for (int k = 0; k < n; k++) {
+        char line[1024];
+        snprintf(line, sizeof line, "%.*s", (int)ln[k], st[k]);
+        double size = U->cs, tw = plot_text_width(cr, line, size);
+        if (tw > w * 0.96)
+            size *= w * 0.96 / tw;
+        plot_text_draw(cr, line, size, w / 2.0, h - (n - 1 - k) * 1.25 * U->cs - 0.7 * U->cs, 0.5);
+    }
 }
 
 void fig3d_draw_title(cairo_t *cr, const char *t, double x, double y, double maxw, double size)
@@ -331,8 +394,8 @@ void fig3d_draw_title(cairo_t *cr, const char *t, double x, double y, double max
     plot_text_draw(cr, t, size, x, y, 0.5);
 }
 
-int fig3d_open_rendered(gl3d_scene *sc, const char *path, int W, int H, out_file *of, char *err,
-                        size_t errlen)
+int fig3d_open_rendered(gl3d_scene *sc, const char *path, int W, int H, double dpi, out_file *of,
+                        char *err, size_t errlen)
 {
     char gerr[256];
     cairo_surface_t *img = NULL;
@@ -340,7 +403,7 @@ int fig3d_open_rendered(gl3d_scene *sc, const char *path, int W, int H, out_file
         fig3d_set_err(err, errlen, "%s: %s", path, gerr);
         return -1;
     }
-    if (fig3d_out_open(of, path, W, H, err, errlen)) {
+    if (fig3d_out_open(of, path, W, H, dpi, err, errlen)) {
         cairo_surface_destroy(img);
         return -1;
     }

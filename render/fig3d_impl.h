@@ -18,18 +18,30 @@
 
 #define MAXT 16
 
+/* Sizes of a 3D figure in image pixels: a print figure (dpi > 0) sets type at 8 pt (ticks,
+ * caption) and 9 pt (titles) with no line under 0.5 pt; a screen figure scales them with its
+ * size (1 at 1200 x 900). */
+typedef struct units3d {
+    double dpi;        /* 0: a screen figure */
+    double u;          /* px per style unit (the sizes written for 1200 x 900) */
+    double fs, ts, cs; /* tick label, title and caption sizes */
+    double lw;         /* px per px of a line width at 1200 x 900, at least 0.5 pt */
+} units3d;
+
 typedef struct axes3d {
     double lo[3], hi[3]; /* data */
     double E[3];         /* world extents; the world box is [-E/2, E/2] */
     double t[3][MAXT], step[3];
     int nt[3];
     const char *label[3];
+    double lw; /* line width scale (units3d.lw) */
 } axes3d;
 
 typedef struct out_file {
     cairo_surface_t *sf;
     cairo_t *cr;
     int fmt;
+    double dpi;
     char tmp[4200];
     const char *path;
 } out_file;
@@ -40,13 +52,16 @@ void fig3d_set_err(char *err, size_t len, const char *fmt, const char *a, const 
 void fig3d_rgb_of(unsigned c, double *r, double *g, double *b);
 unsigned fig3d_mix(unsigned a, unsigned b, double t);
 
-/* Open the output surface for path (format by extension), w x h, painted white; -1 + err. */
-int fig3d_out_open(out_file *o, const char *path, int w, int h, char *err, size_t errlen);
+/* Open the output surface for path (format by extension), w x h px, painted white; -1 + err.
+ * With dpi > 0 the PDF or SVG page is w x h px at dpi (drawn in px, scaled) and the PNG says
+ * dpi in its pHYs chunk. */
+int fig3d_out_open(out_file *o, const char *path, int w, int h, double dpi, char *err,
+                   size_t errlen);
 /* Finish and rename into place when ok, else (or on a Cairo error) remove it; 0 or -1 + err. */
 int fig3d_out_close(out_file *o, int ok, char *err, size_t errlen);
 /* Render the scene and open the output with the 3D image painted on it; 0 or -1 + err. */
-int fig3d_open_rendered(gl3d_scene *sc, const char *path, int W, int H, out_file *of, char *err,
-                        size_t errlen);
+int fig3d_open_rendered(gl3d_scene *sc, const char *path, int W, int H, double dpi, out_file *of,
+                        char *err, size_t errlen);
 
 /* Data point d to world coordinates. */
 void fig3d_world(const axes3d *a, const double d[3], double w[3]);
@@ -63,10 +78,12 @@ void fig3d_axes_labels(cairo_t *cr, const gl3d_scene *sc, const axes3d *a, doubl
 
 /* Marked-up text centred at (x, y), turned by angle (radians). */
 void fig3d_text_rot(cairo_t *cr, const char *s, double size, double x, double y, double angle);
-/* The font scale of a w x h image (1 at 1200 x 900). */
-double fig3d_font_unit(int w, int h);
-/* The caption line at the bottom, shrunk to fit. */
-void fig3d_draw_caption(cairo_t *cr, const char *cap, int w, int h, double u);
+/* The sizes of a w x h px image at dpi (0: a screen figure). */
+void fig3d_units(int w, int h, double dpi, units3d *U);
+/* Height the caption takes at the bottom of a w px wide image (0 for none). */
+double fig3d_caption_height(const char *cap, int w, const units3d *U);
+/* The caption at the bottom: wrapped to the width in print, shrunk to fit on screen. */
+void fig3d_draw_caption(cairo_t *cr, const char *cap, int w, int h, const units3d *U);
 /* A title centred at x with its baseline at y, shrunk to maxw. */
 void fig3d_draw_title(cairo_t *cr, const char *t, double x, double y, double maxw, double size);
 

@@ -17,8 +17,10 @@
 int fig3d_mechanism(const fig3d_mech_spec *s, const char *path, char *err, size_t errlen)
 {
     int W = s->width, H = s->height;
-    double u = fig3d_font_unit(W, H), fs = 21 * u, ts = 25 * u;
-    double capH = s->caption ? 34 * u : 0;
+    units3d U;
+    fig3d_units(W, H, s->dpi, &U);
+    double fs = U.fs, ts = U.ts;
+    double capH = fig3d_caption_height(s->caption, W, &U);
     int ih = (int)floor(H - capH);
     char gerr[256];
     int gst;
@@ -50,7 +52,7 @@ int fig3d_mechanism(const fig3d_mech_spec *s, const char *path, char *err, size_
     }
     gl3d_color(sc, 0x555555, 1);
     if (mk)
-        gl3d_lines(sc, (const double(*)[3])mk, nm, 1.2, 0);
+        gl3d_lines(sc, (const double(*)[3])mk, nm, 1.2 * U.lw, 0);
     free(mk);
     /* body: green when slipping, amber when stuck (LOOK.md) */
     gl3d_shine(sc, 0.35);
@@ -96,7 +98,7 @@ int fig3d_mechanism(const fig3d_mech_spec *s, const char *path, char *err, size_
     gl3d_color(sc, 0xD55E00, 1);
     gl3d_sphere(sc, ball, 0.11);
     out_file of;
-    if (fig3d_open_rendered(sc, path, W, H, &of, err, errlen)) {
+    if (fig3d_open_rendered(sc, path, W, H, s->dpi, &of, err, errlen)) {
         gl3d_free(sc);
         return -1;
     }
@@ -120,7 +122,7 @@ int fig3d_mechanism(const fig3d_mech_spec *s, const char *path, char *err, size_
     (void)x;
     plot_text_draw(cr, name, fs, W - 0.6 * fs, fmin(fmax(y, 0) + 1.1 * fs, ih - 0.3 * fs), 1);
     fig3d_draw_title(cr, s->title, W / 2.0, 1.3 * ts, W - 2 * ts, ts);
-    fig3d_draw_caption(cr, s->caption, W, H, u);
+    fig3d_draw_caption(cr, s->caption, W, H, &U);
     gl3d_free(sc);
     return fig3d_out_close(&of, 1, err, errlen);
 }

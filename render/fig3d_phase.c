@@ -21,8 +21,11 @@ int fig3d_phase(const fig3d_phase_spec *s, const char *path, char *err, size_t e
     }
     int cols = s->npanels > 1 ? 2 : 1, rows = (s->npanels + cols - 1) / cols;
     int W = s->width, H = s->height;
-    double u = fmin(fig3d_font_unit(W / cols, H / rows), 1.6 * fig3d_font_unit(W, H));
-    double capH = s->caption ? 34 * fig3d_font_unit(W, H) : 0;
+    units3d U, Up;
+    fig3d_units(W, H, s->dpi, &U);
+    fig3d_units(W / cols, H / rows, s->dpi, &Up);
+    double u = s->dpi > 0 ? U.u : fmin(Up.u, 1.6 * U.u);
+    double capH = fig3d_caption_height(s->caption, W, &U);
     double pw = (double)W / cols, ph = (H - capH) / rows;
     char gerr[256];
     int gst;
@@ -33,7 +36,7 @@ int fig3d_phase(const fig3d_phase_spec *s, const char *path, char *err, size_t e
     }
     gl3d_free(probe);
     out_file of;
-    if (fig3d_out_open(&of, path, W, H, err, errlen))
+    if (fig3d_out_open(&of, path, W, H, s->dpi, err, errlen))
         return -1;
     int ok = 1;
     for (int pi = 0; pi < s->npanels && ok; pi++) {
@@ -48,6 +51,7 @@ int fig3d_phase(const fig3d_phase_spec *s, const char *path, char *err, size_t e
         A.label[0] = s->xlabel;
         A.label[1] = s->ylabel;
         A.label[2] = s->zlabel;
+        A.lw = U.lw;
         for (int k = 0; k < 3; k++) {
             double lo = HUGE_VAL, hi = -HUGE_VAL;
             for (int c = 0; c < P->ncurves; c++)
@@ -64,7 +68,7 @@ int fig3d_phase(const fig3d_phase_spec *s, const char *path, char *err, size_t e
             ok = 0;
             break;
         }
-        double fs = 21 * u, ts = 25 * u;
+        double fs = s->dpi > 0 ? U.fs : 21 * u, ts = s->dpi > 0 ? U.ts : 25 * u;
         double top = P->title ? 2.2 * ts : 0.8 * ts;
         double wl[3], wh[3];
         fig3d_wbox(&A, wl, wh);
@@ -120,6 +124,6 @@ int fig3d_phase(const fig3d_phase_spec *s, const char *path, char *err, size_t e
         gl3d_free(sc);
     }
     if (ok)
-        fig3d_draw_caption(of.cr, s->caption, W, H, fig3d_font_unit(W, H));
+        fig3d_draw_caption(of.cr, s->caption, W, H, &U);
     return fig3d_out_close(&of, ok, err, errlen);
 }

@@ -7,6 +7,7 @@
 #include "fig3d_impl.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -73,6 +74,8 @@ static void colour_bar(cairo_t *cr, const cmap *m, const char *label, double x, 
     cairo_stroke(cr);
     double t[MAXT], step = 1;
     int nt = plot_nice_ticks(m->lo, m->hi, 6, t, MAXT, &step);
+    plot_tickfmt fmt;
+    plot_tickfmt_of(t, nt, step, 0, &fmt);
     double maxw = 0;
     plot_text_font(cr, 0);
     for (int i = 0; i < nt; i++) {
@@ -81,12 +84,16 @@ static void colour_bar(cairo_t *cr, const cmap *m, const char *label, double x, 
         cairo_line_to(cr, x + w + 0.4 * fs, yy);
         cairo_stroke(cr);
         char lab[64];
-        plot_tick_format(t[i], step, lab, sizeof lab);
+        plot_tickfmt_text(&fmt, t[i], lab, sizeof lab);
         plot_text_draw(cr, lab, fs, x + w + 0.6 * fs, yy + 0.36 * fs, 0);
         maxw = fmax(maxw, plot_text_width(cr, lab, fs));
     }
-    if (label)
-        fig3d_text_rot(cr, label, ts, x + w + 0.9 * fs + maxw + 0.8 * ts, y + h / 2, -M_PI / 2);
+    char title[256], note[96];
+    plot_tickfmt_note(&fmt, note, sizeof note);
+    snprintf(title, sizeof title, "%s%s%s%s", label ? label : "", note[0] ? "  (" : "", note,
+             note[0] ? ")" : "");
+    if (title[0])
+        fig3d_text_rot(cr, title, ts, x + w + 0.9 * fs + maxw + 0.8 * ts, y + h / 2, -M_PI / 2);
 }
 
 int fig3d_surface(const fig3d_surface_spec *s, const char *path, char *err, size_t errlen)
@@ -96,8 +103,10 @@ int fig3d_surface(const fig3d_surface_spec *s, const char *path, char *err, size
         return -1;
     }
     int W = s->width, H = s->height;
-    double u = fig3d_font_unit(W, H), fs = 21 * u, ts = 25 * u;
-    double capH = s->caption ? 34 * u : 0;
+    units3d U;
+    fig3d_units(W, H, s->dpi, &U);
+    double fs = U.fs, ts = U.ts;
+    double capH = fig3d_caption_height(s->caption, W, &U);
     double barW = 2.0 * fs + 4.5 * fs + 1.6 * ts;
     int iw = (int)floor(W - barW), ih = (int)floor(H - capH);
     char gerr[256];
@@ -127,11 +136,12 @@ int fig3d_surface(const fig3d_surface_spec *s, const char *path, char *err, size
     A.label[0] = s->xlabel;
     A.label[1] = s->ylabel;
     A.label[2] = s->zlabel;
+    A.lw = U.lw;
     fig3d_axes_range(&A, 0, fmin(s->x0, s->x1), fmax(s->x0, s->x1), 0);
     fig3d_axes_range(&A, 1, fmin(s->y0, s->y1), fmax(s->y0, s->y1), 0);
     fig3d_axes_range(&A, 2, zlo, zhi, 0.04);
     cmap m = {0, zlo, zhi};
-    if (zlo < 0 && zhi > 0) {
+    if ((zlo < 0 && zhi > 0) || (s->signed_z && (zlo != 0 || zhi != 0))) {
         m.diverging = 1;
         m.hi = fmax(-zlo, zhi);
         m.lo = -m.hi;
@@ -181,7 +191,7 @@ int fig3d_surface(const fig3d_surface_spec *s, const char *path, char *err, size
                     ln[q][2] = v[2] + 0.002;
                     q++;
                 }
-                gl3d_lines(sc, (const double(*)[3])ln, q, 0.8, 1);
+                gl3d_lines(sc, (const double(*)[3])ln, q, 0.8 * U.lw, 1);
             }
         }
         free(ln);
@@ -189,7 +199,7 @@ int fig3d_surface(const fig3d_surface_spec *s, const char *path, char *err, size
     free(xyz);
     free(rgb);
     out_file of;
-    if (!ok || fig3d_open_rendered(sc, path, W, H, &of, err, errlen)) {
+    if (!ok || fig3d_open_rendered(sc, path, W, H, s->dpi, &of, err, errlen)) {
         gl3d_free(sc);
         return -1;
     }
@@ -198,7 +208,7 @@ int fig3d_surface(const fig3d_surface_spec *s, const char *path, char *err, size
     fig3d_draw_title(cr, s->title, W / 2.0, 1.3 * ts, W - 2 * ts, ts);
     colour_bar(cr, &m, s->zlabel, iw + 0.5 * fs, top + 0.5 * ts, 1.4 * fs,
                ih - top - mb * 0.6 - 0.5 * ts, fs, ts);
-    fig3d_draw_caption(cr, s->caption, W, H, u);
+    fig3d_draw_caption(cr, s->caption, W, H, &U);
     gl3d_free(sc);
     return fig3d_out_close(&of, 1, err, errlen);
 }

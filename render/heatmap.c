@@ -1,37 +1,32 @@
 /*
  * Heat-map PNGs. Each grid point is a cell centred on its parameter values; the axes span
  * the cells' outer edges. The colour scale runs from the smallest to the largest finite value
- * (a single value gets a unit range around it). The file is written to a temporary name and
+ * (a single value gets a unit range around it), or for a signed quantity symmetrically about
+ * zero, so white is zero and blue and red say the sign. The colours are the 3D surface's
+ * (fig3d_sequential, fig3d_diverging). The file is written to a temporary name and
  * renamed, so a failed write leaves nothing behind.
  */
 #include "heatmap.h"
+#include "fig3d.h"
 #include "fileio.h"
 #include "plot.h"
+#include "pngfile.h"
 
 #include <cairo.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-/* Viridis, sampled at 9 points and interpolated linearly. */
-static void colormap(double t, double *r, double *g, double *b)
+/* The colour of value z on the map: viridis over [zmin, zmax], or the diverging map over
+ * [-zmax, zmax] (zmin = -zmax) for a signed quantity. */
+static void colormap(double z, double zmin, double zmax, int diverging, double *r, double *g,
+                     double *b)
 {
-    static const double c[9][3] = {
-        {0.267, 0.005, 0.329}, {0.279, 0.175, 0.483}, {0.230, 0.322, 0.546},
-        {0.173, 0.449, 0.558}, {0.128, 0.567, 0.551}, {0.151, 0.683, 0.502},
-        {0.369, 0.789, 0.383}, {0.678, 0.864, 0.190}, {0.993, 0.906, 0.144}};
-    if (!(t > 0))
-        t = 0;
-    if (t > 1)
-        t = 1;
-    double u = t * 8;
-    int k = (int)u;
-    if (k > 7)
-        k = 7;
-    double f = u - k;
-    *r = c[k][0] + f * (c[k + 1][0] - c[k][0]);
-    *g = c[k][1] + f * (c[k + 1][1] - c[k][1]);
-    *b = c[k][2] + f * (c[k + 1][2] - c[k][2]);
+    unsigned c =
+        diverging ? fig3d_diverging(z / zmax) : fig3d_sequential((z - zmin) / (zmax - zmin));
+    *r = ((c >> 16) & 255) / 255.0;
+    *g = ((c >> 8) & 255) / 255.0;
+    *b = (c & 255) / 255.0;
 }
 
 static void text_at(cairo_t *cr, double x, double y, double ax, double ay, const char *s)
@@ -72,6 +67,11 @@ int heatmap_png(const heatmap_spec *s, const char *path, char *err, size_t errle
     if (!(zmin <= zmax)) {
         zmin = 0;
         zmax = 1;
+    } else if (s->signed_z) {
+        zmax = fmax(fabs(zmin), fabs(zmax));
+        if (!(zmax > 0))
+            zmax = 1;
+        zmin = -zmax;
     } else if (zmax - zmin <= 1e-300 * fmax(1.0, fabs(zmax))) {
         zmin -= 0.5;
         zmax += 0.5;
@@ -95,7 +95,7 @@ int heatmap_png(const heatmap_spec *s, const char *path, char *err, size_t errle
         for (int i = 0; i < s->nx; i++) {
             double z = s->z[(size_t)j * s->nx + i], r = 0.6, g = 0.6, b = 0.6;
             if (isfinite(z))
-                colormap((z - zmin) / (zmax - zmin), &r, &g, &b);
+                colormap(z, zmin, zmax, s->signed_z, &r, &g, &b);
             cairo_set_source_rgb(cr, r, g, b);
             /* row 0 at the bottom; cell edges on whole pixels, no antialiasing: no seams */
             double xa0 = floor(L + i * cw + 0.5), xa1 = floor(L + (i + 1) * cw + 0.5);
@@ -144,7 +144,7 @@ int heatmap_png(const heatmap_spec *s, const char *path, char *err, size_t errle
     double bx = R + 0.04 * W, bw = 0.03 * W;
     for (int k = 0; k < 256; k++) {
         double r, g, b;
-        colormap(k / 255.0, &r, &g, &b);
+        colormap(zmin + (zmax - zmin) * k / 255.0, zmin, zmax, s->signed_z, &r, &g, &b);
         cairo_set_source_rgb(cr, r, g, b);
         double y0 = B - (k + 1) * (B - T) / 256.0;
         cairo_rectangle(cr, bx, y0, bw, (B - T) / 256.0 + 0.5);
@@ -176,7 +176,7 @@ int heatmap_png(const heatmap_spec *s, const char *path, char *err, size_t errle
         set_err(err, errlen, cairo_status_to_string(cst), path);
         return -1;
     }
-    cst = cairo_surface_write_to_png(sf, tmp);
+    cst = pngfile_write(sf, tmp, s->dpi > 0 ? s->dpi : 96);
     cairo_surface_destroy(sf);
     if (cst != CAIRO_STATUS_SUCCESS) {
         remove(tmp);

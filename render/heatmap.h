@@ -1,8 +1,9 @@
 /*
  * A heat map of a scalar on a regular 2-parameter grid, written as PNG with Cairo: cells
- * coloured on a viridis-like scale, labelled axes with nice ticks, a colour bar with its own
- * label, and grey for cells without a value (failed runs). plot.h has no image/heat-map
- * primitive, so this draws directly (fonts and ticks as in plot.c).
+ * coloured on viridis, or for a signed quantity on a diverging blue-white-red map centred on
+ * zero, labelled axes with nice ticks, a colour bar with its own label, and grey for cells
+ * without a value (failed runs). The PNG carries its resolution (pHYs). plot.h has no
+ * image/heat-map primitive, so this draws directly (fonts and ticks as in plot.c).
  */
 #ifndef CAPSULE_HEATMAP_H
 #define CAPSULE_HEATMAP_H
@@ -15,6 +16,8 @@ typedef struct heatmap_spec {
     double x0, x1, y0, y1; /* parameter values of the first and last column / row */
     const char *xlabel, *ylabel, *zlabel, *title;
     int width, height; /* px; <= 0: 1000 x 800 */
+    double dpi;        /* written into the PNG; <= 0: 96 */
+    int signed_z;      /* z is signed (a progression): diverging map, symmetric about 0 */
 } heatmap_spec;
 
 /* Write the PNG atomically. Returns 0, or -1 with one sentence in err. */

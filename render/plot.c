@@ -2,7 +2,9 @@
  * The plotting layer's figures: panels collect items (lines, points, bands, reference lines,
  * text) with copies of their data; plot_save lays everything out (plot_layout.c), draws it in
  * one pass (plot_draw.c) onto a Cairo surface chosen by the file extension and renames the
- * finished file into place. Cairo's error state is checked once, at the end of the figure.
+ * finished file into place. A print figure is drawn in points: its PDF and SVG page is its size,
+ * its PNG surface is dpi/72 times larger with the drawing scaled to it, written with a pHYs
+ * chunk (pngfile.c). Cairo's error state is checked once, at the end of the figure.
  */
 #include "plot.h"
 #include "plot_impl.h"
@@ -17,6 +19,7 @@
 #include <string.h>
 
 #include "fileio.h"
+#include "pngfile.h"
 
 static char *dupstr(const char *s)
 {
@@ -54,16 +57,15 @@ plot_style plot_style_points(unsigned color, double size, double alpha)
     return s;
 }
 
-plot_figure *plot_new(int width, int height, int rows, int cols)
+/* A figure of w x h drawing units; no checks. */
+static plot_figure *figure_new(double w, double h, double dpi, int rows, int cols)
 {
-    if (width < 100 || height < 100 || width > 20000 || height > 20000 || rows < 1 || cols < 1 ||
-        rows * cols > MAX_PANELS)
-        return NULL;
     plot_figure *f = calloc(1, sizeof *f);
     if (!f)
         return NULL;
-    f->w = width;
-    f->h = height;
+    f->w = w;
+    f->h = h;
+    f->dpi = dpi;
     f->rows = rows;
     f->cols = cols;
     f->npanels = rows * cols;
@@ -71,6 +73,23 @@ plot_figure *plot_new(int width, int height, int rows, int cols)
     for (int i = 0; i < f->npanels; i++)
         f->p[i].legend = PLOT_LEGEND_AUTO;
     return f;
+}
+
+plot_figure *plot_new(int width, int height, int rows, int cols)
+{
+    if (width < 100 || height < 100 || width > 20000 || height > 20000 || rows < 1 || cols < 1 ||
+        rows * cols > MAX_PANELS)
+        return NULL;
+    return figure_new(width, height, 0, rows, cols);
+}
+
+plot_figure *plot_new_print(double width_pt, double height_pt, double dpi, int rows, int cols)
+{
+    if (!(width_pt >= 36 && height_pt >= 36 && width_pt <= 2000 && height_pt <= 2000) ||
+        !(dpi >= 72 && dpi <= 2400) || width_pt * dpi / 72 > 20000 ||
+        height_pt * dpi / 72 > 20000 || rows < 1 || cols < 1 || rows * cols > MAX_PANELS)
+        return NULL;
+    return figure_new(width_pt, height_pt, dpi, rows, cols);
 }
 
 void plot_free(plot_figure *f)
@@ -146,6 +165,16 @@ void plot_ylim(plot_panel *p, double lo, double hi)
 void plot_legend(plot_panel *p, int pos)
 {
     p->legend = pos;
+}
+
+void plot_xlog(plot_panel *p, int on)
+{
+    p->xlog = on != 0;
+}
+
+void plot_ylog(plot_panel *p, int on)
+{
+    p->ylog = on != 0;
 }
 
 static item *add_item(plot_panel *p, int kind, const plot_style *s, const char *label)
@@ -309,19 +338,25 @@ int plot_save(plot_figure *f, const char *path, char *err, size_t errlen)
     char tmp[4200];
     atomic_tmpname(path, tmp, sizeof tmp);
     cairo_surface_t *sf;
+    int pw, ph;
+    plot_png_size(f, &pw, &ph);
     if (fmt == PLOT_PNG)
-        sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, f->w, f->h);
+        sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, pw, ph);
     else if (fmt == PLOT_SVG)
         sf = cairo_svg_surface_create(tmp, f->w, f->h);
     else
         sf = cairo_pdf_surface_create(tmp, f->w, f->h);
+    if (fmt == PLOT_PDF)
+        cairo_pdf_surface_set_metadata(sf, CAIRO_PDF_METADATA_CREATOR, "capsule");
     cairo_t *cr = cairo_create(sf);
+    if (fmt == PLOT_PNG && f->dpi > 0)
+        cairo_scale(cr, pw / f->w, ph / f->h);
     plot_draw_figure(cr, f);
     cairo_status_t st = cairo_status(cr);
     cairo_destroy(cr);
     if (st == CAIRO_STATUS_SUCCESS) {
         if (fmt == PLOT_PNG)
-            st = cairo_surface_write_to_png(sf, tmp);
+            st = pngfile_write(sf, tmp, f->dpi > 0 ? f->dpi : 96);
         else {
             cairo_surface_finish(sf);
             st = cairo_surface_status(sf);
@@ -341,4 +376,26 @@ int plot_save(plot_figure *f, const char *path, char *err, size_t errlen)
         return PLOT_EIO;
     }
     return PLOT_OK;
+}
+
+void plot_png_size(const plot_figure *f, int *w, int *h)
+{
+    double k = f->dpi > 0 ? f->dpi / 72 : 1;
+    *w = (int)lround(f->w * k);
+    *h = (int)lround(f->h * k);
+}
+
+long plot_legend_covered(plot_figure *f, int i)
+{
+    if (!f || i < 0 || i >= f->npanels)
+        return -1;
+    cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 16, 16);
+    cairo_t *cr = cairo_create(sf);
+    fonts F;
+    plot_fonts(f, &F);
+    layout L[MAX_PANELS];
+    plot_layout_figure(cr, f, &F, L);
+    cairo_destroy(cr);
+    cairo_surface_destroy(sf);
+    return L[i].has_legend ? L[i].covered : -1;
 }

@@ -2,13 +2,23 @@
  * A small retained-mode plotting layer on Cairo for the program's figures (house style in
  * LOOK.md): a figure holds a grid of panels; each panel collects line and scatter series,
  * marked points, shaded vertical intervals, reference lines and text, then plot_save lays
- * everything out (nice ticks, closed axis box, grid, legend, panel letters) and writes PNG,
- * SVG or PDF depending on the file name, through a temporary name and a rename.
+ * everything out (nice ticks, linear or log axes, closed axis box, grid, legend, panel letters)
+ * and writes PNG, SVG or PDF depending on the file name, through a temporary name and a rename.
+ *
+ * Two kinds of figure. A print figure (plot_new_print) has a size in points (1/72 in) and a
+ * resolution: the PDF and SVG page is that size, the PNG has size x dpi/72 pixels and says so
+ * in its pHYs chunk, text is set at fixed sizes (tick labels 8 pt, titles 9 pt) and style sizes
+ * (line widths, marker diameters) are half-points, no line thinner than 0.5 pt. A screen figure
+ * (plot_new) is width x height pixels (points for SVG and PDF), 96 dpi in its pHYs, and its
+ * sizes are pixels at 1200 x 900 that scale with the figure.
  *
  * Text is DejaVu Sans through Cairo's toy text API. Labels take a tiny markup: "_{...}" is a
  * subscript and "^{...}" a superscript, e.g. "τ = ω_{n} t". Non-finite values in a line's data
- * break the line. Sizes (line widths, marker sizes) are in pixels at the default size
- * 1200x900 and scale with the figure.
+ * break the line. SVG output keeps no <text>: Cairo's SVG surface writes every glyph as an
+ * outline (<symbol> + <use>, each glyph once), so the text looks the same everywhere but is not
+ * text; the PDF keeps real text (embedded subset fonts with their Unicode mapping). Dense
+ * scatter series are drawn as a few merged paths (points closer than a quarter of a marker
+ * merged, overlaps kept as opacity), so a 51,000-point diagram is not 51,000 SVG elements.
  */
 #ifndef CAPSULE_PLOT_H
 #define CAPSULE_PLOT_H
@@ -47,7 +57,9 @@ enum plot_marker {
     PLOT_MARK_CROSS
 };
 enum plot_legend_pos {
-    PLOT_LEGEND_AUTO = 0, /* the corner with the fewest data points */
+    PLOT_LEGEND_AUTO = 0, /* "best": of nine places in the box the one that hides least data;
+                           * when every place hides some, room is made above the data (or, with
+                           * a fixed y range, the legend goes right of the box) */
     PLOT_LEGEND_NONE,
     PLOT_LEGEND_TL,
     PLOT_LEGEND_TR,
@@ -76,8 +88,15 @@ plot_style plot_style_points(unsigned color, double size, double alpha);
 typedef struct plot_figure plot_figure;
 typedef struct plot_panel plot_panel;
 
-/* A figure of width x height px with rows x cols panels (1..16 in all); NULL on bad size. */
+/* Points per centimetre: a figure 8.5 cm wide is plot_new_print(8.5 * PLOT_PT_PER_CM, ...). */
+#define PLOT_PT_PER_CM (72.0 / 2.54)
+
+/* A screen figure of width x height px with rows x cols panels (1..16 in all); NULL on bad
+ * size. */
 plot_figure *plot_new(int width, int height, int rows, int cols);
+/* A print figure of width x height pt (36..2000 each) for dpi 72..2400, with rows x cols
+ * panels; NULL on a bad size. */
+plot_figure *plot_new_print(double width_pt, double height_pt, double dpi, int rows, int cols);
 void plot_free(plot_figure *f);
 /* Panel i (row-major), NULL when out of range. */
 plot_panel *plot_get_panel(plot_figure *f, int i);
@@ -93,6 +112,9 @@ void plot_title(plot_panel *p, const char *title);
 void plot_xlim(plot_panel *p, double lo, double hi);
 void plot_ylim(plot_panel *p, double lo, double hi);
 void plot_legend(plot_panel *p, int pos);
+/* Logarithmic x or y axis (on != 0): decades labelled, values <= 0 left out. */
+void plot_xlog(plot_panel *p, int on);
+void plot_ylog(plot_panel *p, int on);
 
 /* Series; label NULL keeps them out of the legend. Data are copied. Return a plot_status. */
 int plot_line(plot_panel *p, const double *x, const double *y, size_t n, const plot_style *s,
@@ -114,6 +136,14 @@ int plot_format_of(const char *path);
  * plot_status, writes one sentence into err (errlen bytes) and leaves no file behind.
  */
 int plot_save(plot_figure *f, const char *path, char *err, size_t errlen);
+/* Size of the PNG plot_save writes, px. */
+void plot_png_size(const plot_figure *f, int *w, int *h);
+/*
+ * After laying the figure out as plot_save would: how much data panel i's legend covers
+ * (line vertices and crossing segments, points, reference lines; 0: none), -1 when the panel
+ * shows no legend. For tests and checks.
+ */
+long plot_legend_covered(plot_figure *f, int i);
 /*
  * Nice major ticks for [lo, hi]: a step of 1, 2 or 5 x 10^k giving 4..max_ticks ticks inside
  * the range where possible. Writes up to cap ticks into t; returns the count and the step.

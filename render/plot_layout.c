@@ -1,14 +1,21 @@
 /*
  * Layout of a plot figure: per panel, the data range of its items (or the fixed limits) with a
- * small margin, ticks by the 1-2-5 rule thinned until their labels no longer touch, and the
- * axis box placed inside its grid cell with margins measured from the actual tick labels and
- * titles. The left margins of a column and the top and bottom margins of a row are shared so
- * boxes line up; a second pass redoes the ticks for the final box sizes.
+ * small margin, in log10 on a log axis; ticks by the 1-2-5 rule (decades, with 2 and 5 between
+ * them when there are few, on a log axis) thinned until their labels no longer touch; the
+ * labels' exponent or offset (plot_tickfmt_of); and the axis box placed inside its grid cell
+ * with margins measured from the actual tick labels, notes and titles. The left margins of a
+ * column and the top and bottom margins of a row are shared so boxes line up; a second pass
+ * redoes the ticks for the final box sizes. Then each legend is placed (plot_legend.c); where
+ * an automatic one would hide data, the layout is redone with room above the data (or, with a
+ * fixed y range or a legend too tall for that, with the legend right of the box). The type
+ * sizes of a figure (fixed points in print, scaled on screen) and its caption's lines are here
+ * too, since the layout measures with them.
  */
 #include "plot_impl.h"
 #include "plot_text.h"
 
 #include <math.h>
+#include <string.h>
 
 int plot_nice_ticks(double lo, double hi, int max_ticks, double *t, int cap, double *step)
 {
@@ -39,39 +46,63 @@ int plot_nice_ticks(double lo, double hi, int max_ticks, double *t, int cap, dou
     return n;
 }
 
-/* Scale (x 10^k for very large or small values) and decimals of an axis's tick labels. */
-static void axis_format(axis *a)
+/* Ticks of a log axis (lo, hi in log10): every decade, or every 2nd, 5th ... when they would
+ * be more than max; with 2 and 5 x 10^k labelled too when fewer than 3 decades show, and the
+ * unlabelled 2..9 x 10^k as minor ticks. */
+static void log_ticks(axis *a, int max)
 {
-    double big = 0;
-    for (int i = 0; i < a->nt; i++)
-        big = fmax(big, fabs(a->t[i]));
-    a->exp10 = 0;
-    if (big >= 1e5 || (big > 0 && big < 1e-3))
-        a->exp10 = (int)floor(log10(big));
-    double s = a->step / pow(10.0, a->exp10);
-    int d = (int)ceil(-log10(s) - 1e-9);
-    a->decimals = d > 0 ? d : 0;
+    a->nt = a->nminor = 0;
+    int k0 = (int)ceil(a->lo - 1e-9), k1 = (int)floor(a->hi + 1e-9);
+    int nd = k1 - k0 + 1, every = 1;
+    while (nd / every > max && every < 100)
+        every = every == 1 ? 2 : every == 2 ? 5 : 2 * every;
+    int dense = nd < 3;
+    for (int k = (int)floor(a->lo); k <= (int)ceil(a->hi); k++)
+        for (int m = 1; m <= 9; m++) {
+            double v = k + log10((double)m);
+            if (v < a->lo - 1e-9 || v > a->hi + 1e-9)
+                continue;
+            int major =
+                m == 1 ? (((k % every) + every) % every == 0) : (dense && (m == 2 || m == 5));
+            if (major && a->nt < MAX_TICKS)
+                a->t[a->nt++] = v;
+            else if (!major && every == 1 && a->nminor < MAX_TICKS)
+                a->minor[a->nminor++] = v;
+        }
+    a->step = every;
+    plot_tickfmt_of(a->t, a->nt, 1, 1, &a->fmt);
 }
 
-/* The data range of a panel along x or y, with a 4% margin (a degenerate range widened). */
-static void data_range(const plot_panel *p, int want_y, double *lo, double *hi)
+/* The data range of a panel along x or y (in axis coordinates: log10 on a log axis), with a 4%
+ * margin (a degenerate range widened); headroom: that share of the range added on top. */
+static void data_range(const plot_panel *p, int want_y, int log, double headroom, double *lo,
+                       double *hi)
 {
     double a = INFINITY, b = -INFINITY;
+    axis ax = {.log = log};
     for (size_t k = 0; k < p->n; k++) {
         const item *it = &p->it[k];
         if (it->kind == IT_LINE || it->kind == IT_POINTS) {
-            const double *v = want_y ? it->y : it->x;
-            for (size_t i = 0; i < it->n; i++)
-                if (isfinite(v[i]) && isfinite(want_y ? it->x[i] : it->y[i])) {
-                    a = fmin(a, v[i]);
-                    b = fmax(b, v[i]);
+            const double *v = want_y ? it->y : it->x, *o = want_y ? it->x : it->y;
+            for (size_t i = 0; i < it->n; i++) {
+                double c = plot_axis_coord(&ax, v[i]);
+                if (isfinite(c) && isfinite(o[i])) {
+                    a = fmin(a, c);
+                    b = fmax(b, c);
                 }
+            }
         } else if ((it->kind == IT_HLINE && want_y) || (it->kind == IT_VLINE && !want_y)) {
-            a = fmin(a, it->a);
-            b = fmax(b, it->a);
+            double c = plot_axis_coord(&ax, it->a);
+            if (isfinite(c)) {
+                a = fmin(a, c);
+                b = fmax(b, c);
+            }
         } else if (it->kind == IT_BAND && !want_y) {
-            a = fmin(a, it->a);
-            b = fmax(b, it->b);
+            double c0 = plot_axis_coord(&ax, it->a), c1 = plot_axis_coord(&ax, it->b);
+            if (isfinite(c0) && isfinite(c1)) {
+                a = fmin(a, c0);
+                b = fmax(b, c1);
+            }
         }
     }
     if (!(a <= b)) {
@@ -79,7 +110,7 @@ static void data_range(const plot_panel *p, int want_y, double *lo, double *hi)
         b = 1;
     }
     if (b - a < 1e-12 * fmax(1.0, fabs(a))) {
-        double d = fabs(a) > 0 ? 0.1 * fabs(a) : 1.0;
+        double d = log ? 0.5 : fabs(a) > 0 ? 0.1 * fabs(a) : 1.0;
         a -= d;
         b += d;
     } else {
@@ -87,6 +118,7 @@ static void data_range(const plot_panel *p, int want_y, double *lo, double *hi)
         a -= pad;
         b += pad;
     }
+    b += headroom * (b - a);
     *lo = a;
     *hi = b;
 }
@@ -95,23 +127,30 @@ static void data_range(const plot_panel *p, int want_y, double *lo, double *hi)
 static void axis_ticks(cairo_t *cr, const fonts *F, axis *a, double pixels, int horizontal)
 {
     for (int max = 8; max >= 2; max--) {
-        a->nt = plot_nice_ticks(a->lo, a->hi, max, a->t, MAX_TICKS, &a->step);
-        axis_format(a);
+        if (a->log)
+            log_ticks(a, max);
+        else {
+            a->nt = plot_nice_ticks(a->lo, a->hi, max, a->t, MAX_TICKS, &a->step);
+            a->nminor = 0;
+            plot_tickfmt_of(a->t, a->nt, a->step, 0, &a->fmt);
+        }
         if (a->nt < 2)
             return;
-        double need;
+        double need, gap = HUGE_VAL;
+        for (int i = 1; i < a->nt; i++)
+            gap = fmin(gap, (a->t[i] - a->t[i - 1]) / (a->hi - a->lo) * pixels);
         if (horizontal) {
             double wmax = 0;
             char b[64];
             plot_text_font(cr, 0);
             for (int i = 0; i < a->nt; i++) {
-                plot_tick_text(a, a->t[i], b, sizeof b);
+                plot_tickfmt_text(&a->fmt, a->t[i], b, sizeof b);
                 wmax = fmax(wmax, plot_text_width(cr, b, F->tick));
             }
             need = wmax + 0.8 * F->tick;
         } else
             need = 1.8 * F->tick;
-        if (a->step / (a->hi - a->lo) * pixels >= need)
+        if (gap >= need)
             return;
     }
 }
@@ -122,77 +161,72 @@ static double ytick_width(cairo_t *cr, const fonts *F, const axis *a)
     char b[64];
     plot_text_font(cr, 0);
     for (int i = 0; i < a->nt; i++) {
-        plot_tick_text(a, a->t[i], b, sizeof b);
+        plot_tickfmt_text(&a->fmt, a->t[i], b, sizeof b);
         w = fmax(w, plot_text_width(cr, b, F->tick));
     }
     return w;
 }
 
-int plot_has_legend(const plot_panel *p)
+/* Does the axis show a note (exponent or offset) beside it? */
+static int has_note(const axis *a)
 {
-    if (p->legend == PLOT_LEGEND_NONE)
-        return 0;
-    for (size_t k = 0; k < p->n; k++)
-        if (p->it[k].label && p->it[k].kind != IT_TEXT)
-            return 1;
-    return 0;
+    return !a->log && (a->fmt.exp10 != 0 || a->fmt.offset != 0);
 }
 
-void plot_legend_size(cairo_t *cr, const fonts *F, const plot_panel *p, double *w, double *h)
+/* One layout of every panel, with the given headroom and legends-outside per panel. */
+static void layout_once(cairo_t *cr, const plot_figure *f, const fonts *F, layout *L,
+                        const double *headroom, const int *outside)
 {
-    double tw = 0;
-    int n = 0;
-    plot_text_font(cr, 0);
-    for (size_t k = 0; k < p->n; k++)
-        if (p->it[k].label && p->it[k].kind != IT_TEXT) {
-            tw = fmax(tw, plot_text_width(cr, p->it[k].label, F->legend));
-            n++;
-        }
-    *w = tw + 3.6 * F->legend;
-    *h = n * 1.35 * F->legend + 0.6 * F->legend;
-}
-
-void plot_layout_figure(cairo_t *cr, const plot_figure *f, const fonts *F, layout *L)
-{
-    double caph = f->caption ? 1.9 * F->caption : 0;
-    double cw = (double)f->w / f->cols, ch = (f->h - caph) / f->rows;
+    double caph = 0;
+    if (f->caption) {
+        const char *st[8];
+        size_t ln[8];
+        caph = (plot_caption_lines(cr, f, F, st, ln, 8) * 1.25 + 0.6) * F->caption;
+    }
+    double cw = f->w / f->cols, ch = (f->h - caph) / f->rows;
     double left[MAX_PANELS], bottom[MAX_PANELS], top[MAX_PANELS], right[MAX_PANELS];
     for (int pass = 0; pass < 2; pass++) {
         for (int i = 0; i < f->npanels; i++) {
             const plot_panel *p = &f->p[i];
             layout *l = &L[i];
             if (pass == 0) {
+                memset(l, 0, sizeof *l);
+                l->xa.log = p->xlog;
+                l->ya.log = p->ylog;
                 if (p->xfix) {
-                    l->xa.lo = p->x0;
-                    l->xa.hi = p->x1;
-                } else
-                    data_range(p, 0, &l->xa.lo, &l->xa.hi);
+                    l->xa.lo = plot_axis_coord(&l->xa, p->x0);
+                    l->xa.hi = plot_axis_coord(&l->xa, p->x1);
+                }
+                if (!p->xfix || !(l->xa.hi > l->xa.lo))
+                    data_range(p, 0, p->xlog, 0, &l->xa.lo, &l->xa.hi);
                 if (p->yfix) {
-                    l->ya.lo = p->y0;
-                    l->ya.hi = p->y1;
-                } else
-                    data_range(p, 1, &l->ya.lo, &l->ya.hi);
+                    l->ya.lo = plot_axis_coord(&l->ya, p->y0);
+                    l->ya.hi = plot_axis_coord(&l->ya, p->y1);
+                }
+                if (!p->yfix || !(l->ya.hi > l->ya.lo))
+                    data_range(p, 1, p->ylog, headroom[i], &l->ya.lo, &l->ya.hi);
                 l->bw = cw * 0.75;
                 l->bh = ch * 0.7;
+                l->has_legend = plot_has_legend(p);
+                l->legend_outside =
+                    l->has_legend && (p->legend == PLOT_LEGEND_OUTSIDE ||
+                                      (p->legend == PLOT_LEGEND_AUTO && outside[i]));
+                if (l->has_legend)
+                    plot_legend_size(cr, F, p, &l->lw, &l->lh);
             }
             axis_ticks(cr, F, &l->xa, l->bw, 1);
             axis_ticks(cr, F, &l->ya, l->bh, 0);
             l->ytickw = ytick_width(cr, F, &l->ya);
             left[i] = 0.5 * F->label + (p->ylabel ? 1.3 * F->label : 0) + l->ytickw + 0.5 * F->tick;
-            bottom[i] =
-                0.5 * F->tick + 1.2 * F->tick + (p->xlabel ? 1.5 * F->label : 0) + 0.4 * F->label;
+            bottom[i] = 0.5 * F->tick + 1.2 * F->tick + (p->xlabel ? 1.5 * F->label : 0) +
+                        0.4 * F->label + (has_note(&l->xa) ? 1.3 * F->tick : 0);
             int head = (f->letters || p->title);
             top[i] = head ? 1.9 * F->letter : 1.0 * F->tick;
-            if (l->ya.exp10)
-                top[i] = fmax(top[i], 1.8 * F->tick);
+            if (has_note(&l->ya))
+                top[i] += 1.4 * F->tick;
             right[i] = 1.2 * F->tick;
-            if (l->xa.exp10)
-                right[i] += 3.0 * F->tick;
-            if (plot_has_legend(p) && p->legend == PLOT_LEGEND_OUTSIDE) {
-                double lw, lh;
-                plot_legend_size(cr, F, p, &lw, &lh);
-                right[i] += lw + 0.5 * F->tick;
-            }
+            if (l->legend_outside)
+                right[i] += l->lw + 0.5 * F->tick;
         }
         /* share margins along columns and rows */
         for (int i = 0; i < f->npanels; i++) {
@@ -213,4 +247,76 @@ void plot_layout_figure(cairo_t *cr, const plot_figure *f, const fonts *F, layou
             l->bh = fmax(10, ch - tm - bm);
         }
     }
+    for (int i = 0; i < f->npanels; i++)
+        if (L[i].has_legend)
+            plot_legend_place(&f->p[i], F, &L[i]);
+}
+
+void plot_layout_figure(cairo_t *cr, const plot_figure *f, const fonts *F, layout *L)
+{
+    double headroom[MAX_PANELS] = {0};
+    int outside[MAX_PANELS] = {0};
+    for (int round = 0; round < 4; round++) {
+        layout_once(cr, f, F, L, headroom, outside);
+        int again = 0;
+        for (int i = 0; i < f->npanels; i++) {
+            const layout *l = &L[i];
+            if (!l->has_legend || l->legend_outside || l->covered <= 0 ||
+                f->p[i].legend != PLOT_LEGEND_AUTO)
+                continue;
+            /* the legend and a gap above the data: the share of the box to keep free */
+            double need = (l->lh + 1.5 * F->tick) / l->bh;
+            if (f->p[i].yfix || need > 0.45 || headroom[i] > 1.0)
+                outside[i] = 1;
+            else
+                headroom[i] = headroom[i] == 0 ? need / (1 - need) : headroom[i] + need;
+            again = 1;
+        }
+        if (!again)
+            break;
+    }
+}
+
+void plot_fonts(const plot_figure *f, fonts *F)
+{
+    if (f->dpi > 0) {
+        /* print: points; type at 8-9 pt, style sizes in half-points */
+        F->s = 0.5;
+        F->minw = 0.5;
+        F->tick = 8;
+        F->label = 9;
+        F->letter = 9;
+        F->title = 9;
+        F->legend = 8;
+        F->caption = 8;
+        return;
+    }
+    F->s = fmin(f->w / 1200.0, f->h / (f->rows == 1 && f->cols > 2 ? 650.0 : 900.0));
+    if (f->rows > 2)
+        F->s = fmin(F->s, f->w / 1200.0) * 0.95;
+    F->s = fmax(F->s, 0.3);
+    F->minw = 0;
+    F->tick = 22 * F->s;
+    F->label = 26 * F->s;
+    F->letter = 28 * F->s;
+    F->title = 24 * F->s;
+    F->legend = 20 * F->s;
+    F->caption = 20 * F->s;
+}
+
+int plot_caption_lines(cairo_t *cr, const plot_figure *f, const fonts *F, const char **starts,
+                       size_t *lens, int max)
+{
+    if (!f->caption || !f->caption[0])
+        return 0;
+    plot_text_font(cr, 0);
+    if (f->dpi <= 0 || max < 2) {
+        /* a screen figure: one line, shrunk to fit when drawn */
+        starts[0] = f->caption;
+        lens[0] = 0;
+        while (f->caption[lens[0]])
+            lens[0]++;
+        return 1;
+    }
+    return plot_text_wrap(cr, f->caption, F->caption, f->w - 2 * F->caption, starts, lens, max);
 }

@@ -1,8 +1,9 @@
 /*
  * Text for the plot layer and the other Cairo drawers (plot_text.h): DejaVu Sans through
  * Cairo's toy text API, with a tiny markup walked run by run: "_{...}" is a subscript and
- * "^{...}" a superscript at 0.7 of the size, shifted down or up. Tick labels are value /
- * 10^exp10 with the axis's decimals and a true minus sign (U+2212), never "-0".
+ * "^{...}" a superscript at 0.7 of the size, shifted down or up. Tick labels follow one rule
+ * (plot_tickfmt_of): (value - offset) / 10^exp10 with the axis's decimals and a true minus sign
+ * (U+2212), never "-0"; log axes label their decades with the values.
  */
 #include "plot_impl.h"
 #include "plot_text.h"
@@ -11,25 +12,102 @@
 #include <stdio.h>
 #include <string.h>
 
-#define FONT "DejaVu Sans"
+#define FONT  "DejaVu Sans"
+#define MINUS "\xe2\x88\x92"
 
-/* Format tick value v of axis a as UTF-8 text with a true minus sign. */
-void plot_tick_text(const axis *a, double v, char *buf, size_t len)
+/* buf = tmp with a true minus sign for a leading '-' and no "-0" (all digits zero). */
+static void with_minus(const char *tmp, char *buf, size_t len)
 {
-    double x = v / pow(10.0, a->exp10);
-    char tmp[64];
-    snprintf(tmp, sizeof tmp, "%.*f", a->decimals, x);
-    if (tmp[0] == '-') {
-        int zero = 1;
-        for (const char *c = tmp + 1; *c; c++)
-            if (*c >= '1' && *c <= '9')
-                zero = 0;
-        if (zero)
-            snprintf(buf, len, "%.60s", tmp + 1);
-        else
-            snprintf(buf, len, "\xe2\x88\x92%.56s", tmp + 1);
-    } else
+    if (tmp[0] != '-') {
         snprintf(buf, len, "%.60s", tmp);
+        return;
+    }
+    int zero = 1;
+    for (const char *c = tmp + 1; *c; c++)
+        if (*c >= '1' && *c <= '9')
+            zero = 0;
+    if (zero)
+        snprintf(buf, len, "%.60s", tmp + 1);
+    else
+        snprintf(buf, len, MINUS "%.56s", tmp + 1);
+}
+
+void plot_tickfmt_of(const double *t, int n, double step, int log, plot_tickfmt *f)
+{
+    memset(f, 0, sizeof *f);
+    f->log = log;
+    if (log || n <= 0 || !(step > 0))
+        return;
+    double lo = t[0], hi = t[n - 1], big = fmax(fabs(lo), fabs(hi));
+    if (big / step >= 1e4 && (lo > 0 || hi < 0)) {
+        /* a narrow range far from zero: subtract the round value below it */
+        double span = fmax(hi - lo, step), P = pow(10.0, floor(log10(span)) + 1);
+        f->offset = floor(lo / P) * P;
+        int d = (int)ceil(-log10(P) - 1e-9);
+        f->off_decimals = d > 0 ? d : 0;
+    }
+    double bigd = 0;
+    for (int i = 0; i < n; i++)
+        bigd = fmax(bigd, fabs(t[i] - f->offset));
+    if (bigd >= 1e5 || (bigd > 0 && bigd < 1e-3))
+        f->exp10 = (int)floor(log10(bigd));
+    double s = step / pow(10.0, f->exp10);
+    int d = (int)ceil(-log10(s) - 1e-9);
+    f->decimals = d > 0 ? d : 0;
+}
+
+/* "10^{k}" with a true minus sign in the exponent. */
+static void power_text(int k, char *buf, size_t len)
+{
+    if (k < 0)
+        snprintf(buf, len, "10^{" MINUS "%d}", -k);
+    else
+        snprintf(buf, len, "10^{%d}", k);
+}
+
+void plot_tickfmt_text(const plot_tickfmt *f, double v, char *buf, size_t len)
+{
+    char tmp[64];
+    if (f->log) {
+        double x = pow(10.0, v);
+        int k = (int)floor(v + 1e-9);
+        double mant = x / pow(10.0, k);
+        if (x >= 1e-3 && x < 1e4) {
+            int d = k < 0 ? -k : 0;
+            snprintf(tmp, sizeof tmp, "%.*f", d, x);
+            with_minus(tmp, buf, len);
+        } else if (fabs(mant - 1) < 1e-6) {
+            power_text(k, buf, len);
+        } else {
+            char p[32];
+            power_text(k, p, sizeof p);
+            snprintf(buf, len, "%.0f\xc3\x97%s", mant, p);
+        }
+        return;
+    }
+    double x = (v - f->offset) / pow(10.0, f->exp10);
+    snprintf(tmp, sizeof tmp, "%.*f", f->decimals, x);
+    with_minus(tmp, buf, len);
+}
+
+void plot_tickfmt_note(const plot_tickfmt *f, char *buf, size_t len)
+{
+    char e[48] = "", o[96] = "", tmp[64];
+    if (f->log) {
+        buf[0] = 0;
+        return;
+    }
+    if (f->exp10) {
+        char p[32];
+        power_text(f->exp10, p, sizeof p);
+        snprintf(e, sizeof e, "\xc3\x97%s", p);
+    }
+    if (f->offset != 0) {
+        snprintf(tmp, sizeof tmp, "%.*f", f->off_decimals, fabs(f->offset));
+        snprintf(o, sizeof o, "%s%s%s%s", e[0] ? " " : "", f->offset < 0 ? MINUS : "+",
+                 e[0] ? " " : "", tmp);
+    }
+    snprintf(buf, len, "%s%s", e, o);
 }
 
 static void run_one(cairo_t *cr, const char *s, int level, double size, double *x, double y,
@@ -101,10 +179,47 @@ double plot_text_fit(cairo_t *cr, const char *s, double size, double max)
 
 void plot_tick_format(double v, double step, char *buf, size_t len)
 {
-    axis a;
-    memset(&a, 0, sizeof a);
-    a.step = step;
+    plot_tickfmt f;
+    memset(&f, 0, sizeof f);
     int d = step > 0 ? (int)ceil(-log10(step) - 1e-9) : 0;
-    a.decimals = d > 0 ? d : 0;
-    plot_tick_text(&a, v, buf, len);
+    f.decimals = d > 0 ? d : 0;
+    plot_tickfmt_text(&f, v, buf, len);
+}
+
+int plot_text_wrap(cairo_t *cr, const char *s, double size, double maxw, const char **starts,
+                   size_t *lens, int max)
+{
+    int n = 0;
+    while (*s == ' ')
+        s++;
+    while (*s && n < max) {
+        size_t len = strlen(s), best = len;
+        if (n < max - 1) {
+            /* the longest prefix ending before a space outside braces that fits */
+            char buf[1024];
+            int depth = 0;
+            best = 0;
+            for (size_t i = 0; i <= len; i++) {
+                if (s[i] == '{')
+                    depth++;
+                else if (s[i] == '}' && depth > 0)
+                    depth--;
+                if ((s[i] == ' ' && depth == 0) || s[i] == 0) {
+                    size_t m = i < sizeof buf - 1 ? i : sizeof buf - 1;
+                    memcpy(buf, s, m);
+                    buf[m] = 0;
+                    if (plot_text_width(cr, buf, size) <= maxw || best == 0)
+                        best = i;
+                    else
+                        break;
+                }
+            }
+        }
+        starts[n] = s;
+        lens[n++] = best;
+        s += best;
+        while (*s == ' ')
+            s++;
+    }
+    return n;
 }

@@ -19,7 +19,7 @@ cmp -s "$d/w.png" "$d/w2.png" && fail "--values made no difference"
 "$C" figure well --help | grep -q -- "--frames" && fail "well --help lists --frames"
 
 for args in "nosuch -o $d/a.png" "well -o $d/a.gif" "well -o $d/no/dir/a.png" "well" \
-    "bifurcation -o $d/a.png" "well --size 3 -o $d/a.png" "well --frames 2 -o $d/a.png" \
+    "bifurcation --param friction -o $d/a.png" "well --size 3 -o $d/a.png" "well --frames 2 -o $d/a.png" \
     "time --azimuth 10 -o $d/a.png" "time --values 1,2 -o $d/a.png" \
     "mechanism --tau=-1 -o $d/a.png"; do
     # shellcheck disable=SC2086

@@ -202,7 +202,8 @@ static void test_bad_requests(void **state)
     assert_int_equal(run((const char *[]){"figure", "well", "-o", p, NULL}), 2);
     assert_int_equal(access(p, F_OK), -1);
     out(p, sizeof p, "b2.png");
-    assert_int_equal(run((const char *[]){"figure", "bifurcation", "-o", p, NULL}), 2);
+    assert_int_equal(
+        run((const char *[]){"figure", "bifurcation", "--param", "friction", "-o", p, NULL}), 2);
     assert_int_equal(access(p, F_OK), -1);
     /* no temporaries left anywhere in the directory */
     char cmd[600];

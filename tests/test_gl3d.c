@@ -116,8 +116,8 @@ static void test_phase3d(void **state)
     (void)state;
     char p[512];
     out(p, sizeof p, "p3.png");
-    const char *a[] = {"figure", "phase3d", "--transient", "3", "--periods", "3",
-                       "--size", "600x450", "-o",          p,   NULL};
+    const char *a[] = {"figure",  "phase3d", "--transient", "3",  "--periods", "3", "--size",
+                       "600x450", "--dpi",   "100",         "-o", p,           NULL};
     assert_int_equal(run(a), 0);
     cairo_surface_t *s = load(p, 600, 450);
     /* the steady orbit (Okabe-Ito blue) near the centre, the transient lighter, and black
@@ -135,9 +135,9 @@ static void test_phase3d(void **state)
     cairo_surface_destroy(s);
     /* two panels */
     out(p, sizeof p, "p3b.png");
-    const char *b[] = {"figure", "phase3d", "--transient", "2",        "--periods",
-                       "2",      "--param", "rho",         "--values", "0.7,1",
-                       "--size", "800x400", "-o",          p,          NULL};
+    const char *b[] = {"figure",  "phase3d", "--transient", "2",     "--periods", "2",
+                       "--param", "rho",     "--values",    "0.7,1", "--size",    "800x400",
+                       "--dpi",   "100",     "-o",          p,       NULL};
     assert_int_equal(run(b), 0);
     s = load(p, 800, 400);
     assert_true(count_like(s, 50, 80, 400, 320, 0x0072B2) > 50);
@@ -150,10 +150,16 @@ static void test_surface(void **state)
     (void)state;
     char p[512];
     out(p, sizeof p, "s.png");
-    const char *a[] = {
-        "figure", "surface",   "--x", "rho:0.5:1.2:4", "--y", "nu:0.4:2:3", "--transient",
-        "2",      "--periods", "2",   "--threads",     "2",   "--size",     "600x450",
-        "-o",     p,           NULL};
+    const char *a[] = {"figure",      "surface",
+                       "--x",         "rho:0.5:1.2:4",
+                       "--y",         "nu:0.4:2:3",
+                       "--transient", "2",
+                       "--periods",   "2",
+                       "--threads",   "2",
+                       "--size",      "600x450",
+                       "--dpi",       "100",
+                       "-o",          p,
+                       NULL};
     assert_int_equal(run(a), 0);
     cairo_surface_t *s = load(p, 600, 450);
     /* the colour bar (right of 450 px) holds both ends of one of the two maps */
@@ -184,7 +190,8 @@ static void test_mechanism(void **state)
     (void)state;
     char p[512];
     out(p, sizeof p, "m.png");
-    const char *a[] = {"figure", "mechanism", "--tau", "7.5", "--size", "600x450", "-o", p, NULL};
+    const char *a[] = {"figure", "mechanism", "--tau", "7.5", "--size", "600x450",
+                       "--dpi",  "100",       "-o",    p,     NULL};
     assert_int_equal(run(a), 0);
     cairo_surface_t *s = load(p, 600, 450);
     assert_true(count_like(s, 0, 0, 600, 450, 0xD55E00) > 200); /* the ball */
@@ -193,8 +200,8 @@ static void test_mechanism(void **state)
                 2000); /* the body, green or amber */
     cairo_surface_destroy(s);
     out(p, sizeof p, "mv.png");
-    const char *b[] = {"figure", "mechanism", "--transient", "1", "--frames", "3",
-                       "--size", "300x200",   "-o",          p,   NULL};
+    const char *b[] = {"figure",  "mechanism", "--transient", "1",  "--frames", "3", "--size",
+                       "300x200", "--dpi",     "100",         "-o", p,          NULL};
     assert_int_equal(run(b), 0);
     for (int k = 1; k <= 3; k++) {
         char f[600];
@@ -244,7 +251,7 @@ static void test_kept(void **state)
     char title[64] = "a helix", xl[16] = "x", cap[64] = "caption";
     fig3d_curve c = {(const double(*)[3])pts, N, 40, 0x0072B2};
     fig3d_panel pn = {&c, 1, title};
-    fig3d_phase_spec ps = {&pn, 1, xl, "y", "z", -40, 22, cap, 400, 300};
+    fig3d_phase_spec ps = {&pn, 1, xl, "y", "z", -40, 22, cap, 400, 300, 0};
     out(direct, sizeof direct, "direct.png");
     out(kept, sizeof kept, "kept.png");
     assert_int_equal(fig3d_phase(&ps, direct, err, sizeof err), 0);
@@ -259,7 +266,8 @@ static void test_kept(void **state)
 
     for (int i = 0; i < 12; i++)
         z[i] = i == 5 ? NAN : 0.1 * i - 0.3;
-    fig3d_surface_spec ss = {z, 4, 3, 0, 1, 0, 2, xl, "y", "z", title, cap, -40, 22, 400, 300};
+    fig3d_surface_spec ss = {z,   4,     3,   0,   1,  0,   2,   xl,  "y",
+                             "z", title, cap, -40, 22, 400, 300, 150, 0};
     strcpy(title, "a surface");
     strcpy(xl, "x");
     assert_int_equal(fig3d_surface(&ss, direct, err, sizeof err), 0);
@@ -272,7 +280,7 @@ static void test_kept(void **state)
     same_file(direct, kept);
 
     strcpy(title, "the mechanism");
-    fig3d_mech_spec ms = {0.3, 1.2, 1, 1.2, title, cap, -25, 14, 400, 300};
+    fig3d_mech_spec ms = {0.3, 1.2, 1, 1.2, title, cap, -25, 14, 400, 300, 0};
     assert_int_equal(fig3d_mechanism(&ms, direct, err, sizeof err), 0);
     f = fig3d_mechanism_new(&ms);
     assert_non_null(f);
@@ -299,7 +307,7 @@ static void test_bad_requests(void **state)
     assert_int_equal(run(b), 2);
     const char *c[] = {"figure", "phase3d", "--azimuth", "x", "-o", p, NULL};
     assert_int_equal(run(c), 2);
-    const char *d[] = {"figure", "surface", "--x", "rho:0.5:1:3", "-o", p, NULL};
+    const char *d[] = {"figure", "surface", "--x", "rho:0.5:1:1", "-o", p, NULL};
     assert_int_equal(run(d), 2);
     const char *e[] = {"figure",      "surface", "--x", "rho:0.5:1:3", "--y",
                        "rho:0.5:1:3", "-o",      p,     NULL};

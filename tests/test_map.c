@@ -68,7 +68,7 @@ static void threads_do_not_change_results(void **state)
     char path[] = "/tmp/capsule-test-map-XXXXXX.png", err[256];
     int fd = mkstemps(path, 4);
     assert_true(fd >= 0);
-    heatmap_spec hs = {z, 4, 3, 0.8, 1.0, 0.5, 1.5, "rho", "nu", "avg", "t", 200, 160};
+    heatmap_spec hs = {z, 4, 3, 0.8, 1.0, 0.5, 1.5, "rho", "nu", "avg", "t", 200, 160, 0, 1};
     assert_int_equal(heatmap_png(&hs, path, err, sizeof err), 0);
     FILE *f = fopen(path, "rb");
     assert_non_null(f);

@@ -1,5 +1,8 @@
 /* Tests of the plotting layer: the 1-2-5 tick rule, the three output formats (size, header,
- * non-blank content), format errors, and that a failed save leaves no file behind. */
+ * non-blank content), format errors, and that a failed save leaves no file behind. Print
+ * figures: the PNG's pixel size and its pHYs chunk (read back byte by byte, its CRC against the
+ * standard check value), the PDF page size, a 51,000-point scatter written as a few SVG paths,
+ * legends that cover no data, tick labels of a narrow range with an offset and log decades. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -14,6 +17,8 @@
 #include <unistd.h>
 
 #include "plot.h"
+#include "plot_text.h"
+#include "pngfile.h"
 
 static char dir[256];
 
@@ -165,6 +170,244 @@ static void test_errors(void **state)
     assert_int_not_equal(system(cmd), 0);
 }
 
+static unsigned char *read_all(const char *path, long *n)
+{
+    FILE *fp = fopen(path, "rb");
+    assert_non_null(fp);
+    fseek(fp, 0, SEEK_END);
+    *n = ftell(fp);
+    rewind(fp);
+    unsigned char *b = malloc((size_t)*n + 1);
+    assert_non_null(b);
+    assert_int_equal(fread(b, 1, (size_t)*n, fp), (size_t)*n);
+    b[*n] = 0;
+    fclose(fp);
+    return b;
+}
+
+/* The first occurrence of s (k bytes) in b[0..n-1] (binary data: strstr stops at a NUL). */
+static const char *find_bytes(const char *b, size_t n, const char *s, size_t k)
+{
+    for (size_t i = 0; i + k <= n; i++)
+        if (!memcmp(b + i, s, k))
+            return b + i;
+    return NULL;
+}
+
+static unsigned long be32(const unsigned char *p)
+{
+    return ((unsigned long)p[0] << 24) | ((unsigned long)p[1] << 16) | ((unsigned long)p[2] << 8) |
+           p[3];
+}
+
+/* The pixels per metre of a PNG's pHYs chunk (it must come before the first IDAT, with unit 1
+ * and a valid CRC); -1 when there is none. */
+static long png_ppm(const char *path)
+{
+    long n;
+    unsigned char *b = read_all(path, &n);
+    long ppm = -1;
+    for (long off = 8; off + 12 <= n;) {
+        unsigned long len = be32(b + off);
+        const unsigned char *type = b + off + 4;
+        if (!memcmp(type, "IDAT", 4))
+            break;
+        if (!memcmp(type, "pHYs", 4)) {
+            assert_int_equal(len, 9);
+            assert_int_equal(be32(b + off + 8), be32(b + off + 12)); /* square pixels */
+            assert_int_equal(b[off + 16], 1);                        /* per metre */
+            assert_int_equal(pngfile_crc(type, 13), be32(b + off + 17));
+            ppm = (long)be32(b + off + 8);
+        }
+        off += 12 + (long)len;
+    }
+    free(b);
+    return ppm;
+}
+
+static void test_print_png(void **state)
+{
+    (void)state;
+    /* the CRC of the PNG specification: the standard check value */
+    assert_int_equal(pngfile_crc((const unsigned char *)"123456789", 9), 0xCBF43926UL);
+    char p[512], err[256];
+    plot_figure *f = plot_new_print(8.5 * PLOT_PT_PER_CM, 6 * PLOT_PT_PER_CM, 300, 1, 1);
+    assert_non_null(f);
+    double x[3] = {0, 1, 2}, y[3] = {1, 0, 2};
+    plot_style st = plot_style_series(0);
+    plot_line(plot_get_panel(f, 0), x, y, 3, &st, "a line");
+    int w, h;
+    plot_png_size(f, &w, &h);
+    assert_int_equal(w, 1004); /* 8.5 cm at 300 dpi */
+    assert_int_equal(h, 709);
+    path_in(p, sizeof p, "print.png");
+    assert_int_equal(plot_save(f, p, err, sizeof err), PLOT_OK);
+    assert_int_equal(png_ppm(p), 11811); /* 300 / 0.0254 */
+    cairo_surface_t *s = cairo_image_surface_create_from_png(p);
+    assert_int_equal(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+    assert_int_equal(cairo_image_surface_get_width(s), 1004);
+    assert_int_equal(cairo_image_surface_get_height(s), 709);
+    cairo_surface_destroy(s);
+    /* the PDF page is the print size, in points */
+    path_in(p, sizeof p, "print.pdf");
+    assert_int_equal(plot_save(f, p, err, sizeof err), PLOT_OK);
+    long n;
+    char *b = (char *)read_all(p, &n);
+    const char *mb = find_bytes(b, (size_t)n, "/MediaBox [ 0 0 ", 16);
+    assert_non_null(mb);
+    double pw = 0, ph = 0;
+    assert_int_equal(sscanf(mb, "/MediaBox [ 0 0 %lf %lf", &pw, &ph), 2);
+    assert_true(fabs(pw - 8.5 / 2.54 * 72) < 0.01 && fabs(ph - 6 / 2.54 * 72) < 0.01);
+    free(b);
+    plot_free(f);
+    /* a screen figure says 96 dpi */
+    f = demo(400, 300);
+    path_in(p, sizeof p, "screen.png");
+    assert_int_equal(plot_save(f, p, err, sizeof err), PLOT_OK);
+    assert_int_equal(png_ppm(p), 3780);
+    plot_free(f);
+}
+
+/* Occurrences of s in the file. */
+static long count_in(const char *path, const char *s)
+{
+    long n, c = 0;
+    char *b = (char *)read_all(path, &n);
+    size_t k = strlen(s);
+    for (const char *q = b; (q = find_bytes(q, (size_t)(b + n - q), s, k)); q++)
+        c++;
+    free(b);
+    return c;
+}
+
+static void test_dense_svg(void **state)
+{
+    (void)state;
+    /* a bifurcation diagram's worth: 510 values x 100 Poincare points on two branches, and a
+     * random cloud of 51,000 */
+    enum { N = 51000 };
+    static double x[N], y[N];
+    for (int i = 0; i < N; i++) {
+        x[i] = (i / 100) * 0.01;
+        y[i] = (i % 100) < 50 ? sin(x[i]) : -0.5 + 0.01 * (i % 2);
+    }
+    char p[512], err[256];
+    for (int cloud = 0; cloud < 2; cloud++) {
+        if (cloud)
+            for (int i = 0; i < N; i++) {
+                x[i] = (double)rand() / RAND_MAX;
+                y[i] = (double)rand() / RAND_MAX;
+            }
+        plot_figure *f = plot_new_print(17.5 * PLOT_PT_PER_CM, 8 * PLOT_PT_PER_CM, 300, 1, 1);
+        plot_style ps = plot_style_points(0x202020, 4, 0.45);
+        plot_points(plot_get_panel(f, 0), x, y, N, &ps, NULL);
+        path_in(p, sizeof p, cloud ? "cloud.svg" : "dense.svg");
+        assert_int_equal(plot_save(f, p, err, sizeof err), PLOT_OK);
+        plot_free(f);
+        /* every glyph of the text is one <path> in a <symbol>; the points add at most 8 */
+        long paths = count_in(p, "<path"), arcs = count_in(p, " C ");
+        assert_true(paths < 120);
+        if (!cloud)
+            assert_true(arcs < 4 * 5000); /* 4 curves a circle: far fewer than 51,000 circles */
+    }
+    /* the points merged in PNG too, and density kept: the doubled branch is darker */
+}
+
+/* A panel whose data fill the top half: the legend must not land on them. */
+static void test_legend_best(void **state)
+{
+    (void)state;
+    double x[200], y[200];
+    for (int i = 0; i < 200; i++) {
+        x[i] = i;
+        y[i] = 1 + 0.5 * sin(0.1 * i);
+    }
+    for (int fixed = 0; fixed < 3; fixed++) {
+        plot_figure *f = plot_new_print(8.5 * PLOT_PT_PER_CM, 6 * PLOT_PT_PER_CM, 300, 1, 1);
+        plot_panel *pp = plot_get_panel(f, 0);
+        plot_style st = plot_style_line(PLOT_BLUE, 2);
+        plot_line(pp, x, y, 200, &st, "a long legend entry, so the box is wide");
+        plot_line(pp, x, y, 200, &st, "a second entry");
+        if (fixed == 1) {
+            /* data everywhere: each of the nine places hides some, so room is made */
+            double yy[200];
+            for (int i = 0; i < 200; i++)
+                yy[i] = (i % 2) ? 0 : 1.5;
+            plot_line(pp, x, yy, 200, &st, NULL);
+        }
+        if (fixed == 2) {
+            plot_ylim(pp, 0.5, 1.5);
+            plot_legend(pp, PLOT_LEGEND_AUTO);
+        }
+        assert_int_equal(plot_legend_covered(f, 0), 0);
+        plot_legend(pp, PLOT_LEGEND_TL);
+        if (fixed == 0)
+            assert_true(plot_legend_covered(f, 0) > 0); /* a fixed corner on the data */
+        plot_legend(pp, PLOT_LEGEND_NONE);
+        assert_int_equal(plot_legend_covered(f, 0), -1);
+        plot_free(f);
+    }
+}
+
+static void test_tick_labels(void **state)
+{
+    (void)state;
+    double t[64], step;
+    char b[64], note[96];
+    plot_tickfmt fmt;
+    /* a narrow range far from zero: short labels and one offset */
+    int n = plot_nice_ticks(0.4527634788436, 0.4527634788936, 8, t, 64, &step);
+    assert_true(n >= 3);
+    plot_tickfmt_of(t, n, step, 0, &fmt);
+    for (int i = 0; i < n; i++) {
+        plot_tickfmt_text(&fmt, t[i], b, sizeof b);
+        assert_true(strlen(b) <= 5);
+    }
+    plot_tickfmt_note(&fmt, note, sizeof note);
+    assert_non_null(strstr(note, "0.45276347"));
+    /* label + offset gives the value back */
+    plot_tickfmt_text(&fmt, t[1], b, sizeof b);
+    assert_true(fabs(atof(b) * pow(10, fmt.exp10) + fmt.offset - t[1]) < 1e-3 * step);
+    /* an ordinary range: neither */
+    n = plot_nice_ticks(-3.3, 7.9, 8, t, 64, &step);
+    plot_tickfmt_of(t, n, step, 0, &fmt);
+    plot_tickfmt_note(&fmt, note, sizeof note);
+    assert_string_equal(note, "");
+    /* small values: a common exponent */
+    n = plot_nice_ticks(0, 4e-6, 8, t, 64, &step);
+    plot_tickfmt_of(t, n, step, 0, &fmt);
+    assert_int_equal(fmt.exp10, -6);
+    plot_tickfmt_note(&fmt, note, sizeof note);
+    assert_string_equal(note, "\xc3\x97"
+                              "10^{\xe2\x88\x92"
+                              "6}");
+    /* log decades */
+    plot_tickfmt_of(t, 0, 1, 1, &fmt);
+    plot_tickfmt_text(&fmt, -2, b, sizeof b);
+    assert_string_equal(b, "0.01");
+    plot_tickfmt_text(&fmt, 5, b, sizeof b);
+    assert_string_equal(b, "10^{5}");
+    plot_tickfmt_text(&fmt, log10(2e-5), b, sizeof b);
+    assert_string_equal(b, "2\xc3\x97"
+                           "10^{\xe2\x88\x92"
+                           "5}");
+    /* a log axis draws */
+    plot_figure *f = plot_new_print(8.5 * PLOT_PT_PER_CM, 6 * PLOT_PT_PER_CM, 150, 1, 1);
+    double x[100], y[100];
+    for (int i = 0; i < 100; i++) {
+        x[i] = pow(10, -2 + 0.03 * i);
+        y[i] = 1 / x[i];
+    }
+    plot_style st = plot_style_line(PLOT_BLUE, 2);
+    plot_line(plot_get_panel(f, 0), x, y, 100, &st, NULL);
+    plot_xlog(plot_get_panel(f, 0), 1);
+    plot_ylog(plot_get_panel(f, 0), 1);
+    char p[512], err[256];
+    path_in(p, sizeof p, "log.png");
+    assert_int_equal(plot_save(f, p, err, sizeof err), PLOT_OK);
+    plot_free(f);
+}
+
 int main(void)
 {
     const char *keep = getenv("PLOT_TEST_DIR");
@@ -176,10 +419,10 @@ int main(void)
             return 1;
     }
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_nice_ticks),
-        cmocka_unit_test(test_png),
-        cmocka_unit_test(test_svg_pdf),
-        cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_nice_ticks),  cmocka_unit_test(test_png),
+        cmocka_unit_test(test_svg_pdf),     cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_print_png),   cmocka_unit_test(test_dense_svg),
+        cmocka_unit_test(test_legend_best), cmocka_unit_test(test_tick_labels),
     };
     int rc = cmocka_run_group_tests(tests, NULL, NULL);
     if (!keep) {

@@ -1,0 +1,20 @@
+/*
+ * PNG files that carry their resolution. Cairo writes no pHYs chunk, so a viewer or a journal's
+ * system takes a 2067 px wide figure for 72 or 96 dpi and prints it 55 cm wide. pngfile_write
+ * lets Cairo encode the image into memory and writes it out with a pHYs chunk (pixels per metre,
+ * the unit "metre") right after IHDR, where the PNG specification puts it.
+ */
+#ifndef CAPSULE_PNGFILE_H
+#define CAPSULE_PNGFILE_H
+
+#include <cairo.h>
+#include <stddef.h>
+
+/* Write image surface s to path as a PNG of dpi dots per inch (> 0); a cairo_status_t
+ * (CAIRO_STATUS_WRITE_ERROR when the file cannot be written). */
+cairo_status_t pngfile_write(cairo_surface_t *s, const char *path, double dpi);
+
+/* The CRC-32 of the PNG specification (ISO 3309) over n bytes. */
+unsigned long pngfile_crc(const unsigned char *b, size_t n);
+
+#endif
