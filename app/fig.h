@@ -143,6 +143,23 @@ void fig_result_free(fig_result *out);
  * t are freed either way by the caller: summary_free, traj_free). */
 int fig_run(const fig_request *q, const capsule_params *p, const run_config *rc,
             int record_transient, steady_summary *s, trajectory *t, fig_result *out);
+/* A run's steady state as every legend and title quotes it (issue 17: the same window
+ * everywhere, and said): the average progression over periods from..to. */
+typedef struct fig_steady {
+    double avg;   /* l per period */
+    int from, to; /* the window, periods counted from 1 */
+    int period;   /* detected period, 0: none */
+    double stick; /* stuck share of the window */
+} fig_steady;
+
+/* The steady state of p over the standard window: the first max(100, --transient) periods
+ * discarded, the next 100 recorded (MODEL.md 5, the bifurcation diagrams' convention). */
+int fig_steady_of(const fig_request *q, const capsule_params *p, fig_steady *s, fig_result *out);
+/* "0.791 cm per period", "≈ 0 cm per period" below 1e-6 cm; returns buf. */
+const char *fig_cm_text(char *buf, size_t len, const capsule_params *p, double avg);
+/* "periods 101–200" of a steady window. */
+const char *fig_window_text(char *buf, size_t len, const fig_steady *s);
+
 /* The parameters with --param set to value i; FIG_EUSAGE when it is out of range. */
 int fig_value_params(const fig_request *q, int i, capsule_params *p, fig_result *out);
 /* "ρ = 0.9": the swept parameter's symbol and value i. */

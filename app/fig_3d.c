@@ -34,6 +34,9 @@ static int phase3d_panel(const fig_request *q, int v, double (**pts)[3], fig3d_c
         return st;
     steady_summary s;
     trajectory t;
+    fig_steady ss;
+    if ((st = fig_steady_of(q, &p, &ss, out)))
+        return st;
     st = fig_run(q, &p, &q->r.rc, 1, &s, &t, out);
     if (!st && !(*pts = malloc((t.n ? t.n : 1) * sizeof **pts)))
         st = fig_fail(out, FIG_EFAIL, "figure %s: out of memory", q->kind);
@@ -48,13 +51,11 @@ static int phase3d_panel(const fig_request *q, int v, double (**pts)[3], fig3d_c
                 n0 = i + 1;
         }
         *curve = (fig3d_curve){(const double(*)[3]) * pts, t.n, n0, PLOT_BLUE};
-        char vl[96] = "", n1[32], n2[32];
+        char vl[96] = "", n1[64], w[64];
         if (q->nvalues)
             fig_value_label(q, v, vl, sizeof vl);
-        snprintf(title, tlen, "%s%s%s%s l = %s cm per period", vl, q->nvalues ? ": " : "",
-                 q->nvalues ? "" : "average progression ",
-                 fig_num(n1, sizeof n1, s.avg_progression, 3),
-                 fig_num(n2, sizeof n2, analysis_cm_per_period(&p, s.avg_progression), 3));
+        snprintf(title, tlen, "%s%s%s (steady, %s)", vl, q->nvalues ? ": " : "",
+                 fig_cm_text(n1, sizeof n1, &p, ss.avg), fig_window_text(w, sizeof w, &ss));
     }
     summary_free(&s);
     traj_free(&t);

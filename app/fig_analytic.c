@@ -12,10 +12,50 @@
 
 #include "analytic.h"
 
-/* The rho values of the figure: --values (of rho, > 0), else the ndef defaults; the count, or
- * -1 with the message set. */
+/* Was parameter name (or one that sets it: k for rho) given with --set? The last such value
+ * is in q->r.p. */
+static int set_given(const fig_request *q, const char *name, const char *alias)
+{
+    for (int i = 0; i < q->r.nsets; i++) {
+        const char *a = q->r.sets[i];
+        size_t n = strlen(name), m = alias ? strlen(alias) : 0;
+        if ((!strncmp(a, name, n) && a[n] == '=') ||
+            (alias && !strncmp(a, alias, m) && a[m] == '='))
+            return 1;
+    }
+    return 0;
+}
+
+/* The --set assignments that do not change the stuck pendulum's portrait (anything but rho
+ * and what sets it), for a note; "" when none. */
+static void unused_sets(const fig_request *q, char *buf, size_t len)
+{
+    static const char *const used[] = {"rho=", "k=", "m=", "l=", "g="};
+    buf[0] = 0;
+    for (int i = 0; i < q->r.nsets; i++) {
+        int u = 0;
+        for (size_t k = 0; k < sizeof used / sizeof used[0]; k++)
+            u |= !strncmp(q->r.sets[i], used[k], strlen(used[k]));
+        if (!u && strlen(buf) + strlen(q->r.sets[i]) + 3 < len) {
+            strcat(buf, buf[0] ? ", " : "");
+            strcat(buf, q->r.sets[i]);
+        }
+    }
+}
+
+/* The rho values of the figure: --values (of rho, > 0), else the rho of --set rho=... (or
+ * k=...), else the ndef defaults; the count, or -1 with the message set. Notes what --set
+ * gave that the figure does not use. */
 static int rho_values(const fig_request *q, const double *def, int ndef, double *v, fig_result *out)
 {
+    char unused[300];
+    unused_sets(q, unused, sizeof unused);
+    int given = set_given(q, "rho", "k");
+    if (unused[0])
+        snprintf(out->note, sizeof out->note,
+                 "figure %s: the unforced, undamped stuck pendulum depends on rho only; --set %s "
+                 "does not change it",
+                 q->kind, unused);
     if (q->nvalues) {
         if (params_find("rho") != q->r.sw.param && q->r.have_sweep_param) {
             fig_fail(out, FIG_EUSAGE, "figure %s: the values are of rho (--param rho)", q->kind);
@@ -29,10 +69,29 @@ static int rho_values(const fig_request *q, const double *def, int ndef, double 
             }
             v[i] = q->values[i];
         }
+        if (given)
+            snprintf(out->note, sizeof out->note,
+                     "figure %s: --values gives the rho values; "
+                     "--set rho (or k) is not used",
+                     q->kind);
         return q->nvalues;
+    }
+    if (given) {
+        v[0] = q->r.p.rho;
+        return 1;
     }
     memcpy(v, def, (size_t)ndef * sizeof *v);
     return ndef;
+}
+
+/* The outer equilibrium theta* > 0 of rho (the root of sin theta = rho theta), 0 for rho >= 1. */
+static double outer_equilibrium(double rho)
+{
+    double e[3], m = 0;
+    int n = analytic_equilibria(rho, e);
+    for (int k = 0; k < n; k++)
+        m = fmax(m, fabs(e[k]));
+    return m;
 }
 
 /* The potential well U(theta) for rho > 1, = 1, < 1, equilibria exact and Eq. 32 (Fig. 12). */
@@ -47,7 +106,19 @@ int fig_well(fig_request *q, fig_result *out)
         return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
     plot_panel *pp = plot_get_panel(f, 0);
     enum { N = 601 };
-    double th[N], U[N], Ut[N], umin = 0;
+    double th[N], U[N], Ut[N], umin = 0, umax = 0;
+    /* the range: the wells and their walls (1.8 theta* for rho < 1), at least pi when a value
+     * has no well or there are several values */
+    double lim = 0;
+    int nowell = 0;
+    for (int v = 0; v < nr; v++) {
+        double e = outer_equilibrium(rho[v]);
+        lim = fmax(lim, 1.8 * e);
+        nowell |= e == 0;
+    }
+    if (nowell || nr > 1)
+        lim = fmax(lim, M_PI);
+    lim = fmax(lim, 0.5);
     static const unsigned col[] = {PLOT_VERMILION, PLOT_BLUE, PLOT_GREEN, PLOT_PURPLE,
                                    PLOT_ORANGE,    PLOT_SKY,  PLOT_BLACK, PLOT_GREY};
     static const int dash[] = {PLOT_SOLID, PLOT_DASHED, PLOT_DOTTED, PLOT_DASHDOT};
@@ -56,10 +127,11 @@ int fig_well(fig_request *q, fig_result *out)
     size_t ne = 0, na = 0;
     for (int v = 0; v < nr; v++) {
         for (int i = 0; i < N; i++) {
-            th[i] = -M_PI + 2 * M_PI * i / (N - 1);
+            th[i] = -lim + 2 * lim * i / (N - 1);
             U[i] = analytic_potential(rho[v], th[i]);
             Ut[i] = analytic_potential_taylor(rho[v], th[i]);
             umin = fmin(umin, U[i]);
+            umax = fmax(umax, U[i]);
         }
         char lab[64];
         snprintf(lab, sizeof lab, "ρ = %g%s", rho[v],
@@ -94,9 +166,13 @@ int fig_well(fig_request *q, fig_result *out)
     pa.open = 1;
     plot_points(pp, ax, ay, na, &pa, "±√(6(1 − ρ)), Eq. 32");
     plot_labels(pp, FIG_LABEL_THETA, "U = ½ρθ^{2} + cos θ − 1 (units of m g l)");
-    plot_xlim(pp, -M_PI, M_PI);
-    plot_ylim(pp, umin - 0.25, 1.6);
-    plot_legend(pp, PLOT_LEGEND_TR);
+    /* up to four well depths above zero (1.6 without a well), never above the curves */
+    double top = umin < 0 ? fmax(4 * -umin, nr > 1 ? 1.6 : 0) : 1.6;
+    top = fmin(top, umax);
+    double span = top - umin;
+    plot_xlim(pp, -lim, lim);
+    plot_ylim(pp, umin - 0.08 * span, top + 0.04 * span);
+    plot_legend(pp, PLOT_LEGEND_AUTO);
     plot_title(pp, "potential well of the stuck pendulum");
     plot_letters(f, 0);
     return fig_add_plot(out, f);
@@ -158,9 +234,11 @@ int fig_portrait(fig_request *q, fig_result *out)
     plot_figure *f = fig_plot_new(q, 1, nr);
     if (!f)
         return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
-    double lim = 3.0;
     for (int v = 0; v < nr; v++) {
         plot_panel *pp = plot_get_panel(f, v);
+        /* the wells and the separatrix around them for rho < 1, else 3 rad */
+        double eq = outer_equilibrium(rho[v]);
+        double lim = eq > 0 ? fmax(1.2, 1.75 * eq) : 3.0;
         double e[3];
         int n = analytic_equilibria(rho[v], e);
         double emin = 0;

@@ -90,6 +90,46 @@ int fig_run(const fig_request *q, const capsule_params *p, const run_config *rc0
     return FIG_OK;
 }
 
+int fig_steady_of(const fig_request *q, const capsule_params *p, fig_steady *s, fig_result *out)
+{
+    run_config rc = q->r.rc;
+    rc.transient = rc.transient > 100 ? rc.transient : 100;
+    rc.periods = 100;
+    rc.samples = 0;
+    rc.record_transient = 0;
+    steady_summary sum;
+    int st = analysis_run(p, &rc, NULL, &sum, NULL);
+    if (st == CAP_OK) {
+        s->avg = sum.avg_progression;
+        s->from = rc.transient + 1;
+        s->to = rc.transient + rc.periods;
+        s->period = sum.period;
+        s->stick = sum.stick_fraction;
+    }
+    summary_free(&sum);
+    if (st != CAP_OK)
+        return fig_fail(out, FIG_EFAIL, "figure %s: the steady-state run stopped: %s", q->kind,
+                        cap_status_str(st));
+    return FIG_OK;
+}
+
+const char *fig_cm_text(char *buf, size_t len, const capsule_params *p, double avg)
+{
+    double cm = analysis_cm_per_period(p, avg);
+    char n[64];
+    if (fabs(cm) < 1e-6)
+        snprintf(buf, len, "≈ 0 cm per period");
+    else
+        snprintf(buf, len, "%s cm per period", fig_num(n, sizeof n, cm, 3));
+    return buf;
+}
+
+const char *fig_window_text(char *buf, size_t len, const fig_steady *s)
+{
+    snprintf(buf, len, "periods %d–%d", s->from, s->to);
+    return buf;
+}
+
 int fig_value_params(const fig_request *q, int i, capsule_params *p, fig_result *out)
 {
     *p = q->r.p;

@@ -8,109 +8,286 @@
 #include "fig.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "analytic.h"
 #include "status.h"
 
-/* Run the request's sweep into out->sweep; FIG_EFAIL with the reason when it fails. */
-static int run_sweep(const fig_request *q, fig_result *out)
+/* Run the sweep r into res; FIG_EFAIL with the reason when it fails (res freed then). */
+static int run_sweep_of(const fig_request *q, const cli_run *r, sweep_result *res, fig_result *out)
 {
-    int st = q->hooks->sweep(&q->r, &out->sweep);
+    int st = q->hooks->sweep(r, res);
     if (st != CAP_OK) {
-        sweep_result_free(&out->sweep);
+        sweep_result_free(res);
         return fig_fail(out, FIG_EFAIL, "figure %s: the sweep failed: %s", q->kind,
                         cap_status_str(st));
     }
-    out->have_sweep = 1;
     return FIG_OK;
 }
 
-/* Poincare theta and average progression against the swept parameter (Figs. 3, 8). */
+/* Run the request's sweep into out->sweep (kept for --data). */
+static int run_sweep(const fig_request *q, fig_result *out)
+{
+    int st = run_sweep_of(q, &q->r, &out->sweep, out);
+    out->have_sweep = st == FIG_OK;
+    return st;
+}
+
+/* The sign of an average progression, zero below 1e-9 l per period (a symmetric motion). */
+static int progression_sign(double v)
+{
+    return v > 1e-9 ? 1 : v < -1e-9 ? -1 : 0;
+}
+
+/* What a column of the bifurcation figure draws from: one sweep. */
+typedef struct bif_column {
+    const sweep_result *res;
+    plot_panel *a, *b; /* Poincare theta, progression */
+    const char *how;   /* "fresh start at each value", ... */
+} bif_column;
+
+/* The values where runs stopped, as bands of one sweep step in both panels, one legend entry
+ * per kind of stop (lift-off, ...). */
+static void stopped_bands(const bif_column *c, double step)
+{
+    for (size_t i = 0; i < c->res->n; i++) {
+        const sweep_point *pt = &c->res->pts[i];
+        if (pt->status == CAP_OK)
+            continue;
+        char lab[96];
+        snprintf(lab, sizeof lab, "run stopped: %s",
+                 pt->status == CAP_LIFTOFF ? "lift-off, N ≤ 0" : cap_status_name(pt->status));
+        plot_band(c->a, pt->value - 0.5 * step, pt->value + 0.5 * step, PLOT_GREY, 0.35, NULL);
+        plot_band(c->b, pt->value - 0.5 * step, pt->value + 0.5 * step, PLOT_GREY, 0.35, lab);
+    }
+}
+
+/*
+ * The progression of one direction of a sweep: a line through consecutive values of the same
+ * period and sign of progression only (points of different motions are never joined; the
+ * attractor catalogue of issue 13 will refine this), a marker where a value has no neighbour
+ * of its kind, and open grey circles for the values where no period was found.
+ */
+static void progression_series(const bif_column *c, int dir, const plot_style *ls,
+                               const char *label, int *noperiod_labelled, int recorded)
+{
+    const sweep_result *res = c->res;
+    size_t n = 0;
+    for (size_t i = 0; i < res->n; i++)
+        n += res->pts[i].dir == dir;
+    double *x = malloc((2 * n + 1) * sizeof *x), *y = malloc((2 * n + 1) * sizeof *y);
+    double *px = malloc((n + 1) * sizeof *px), *py = malloc((n + 1) * sizeof *py);
+    double *nx = malloc((n + 1) * sizeof *nx), *ny = malloc((n + 1) * sizeof *ny);
+    if (x && y && px && py && nx && ny) {
+        size_t m = 0, np = 0, nn = 0;
+        const sweep_point *prev = NULL;
+        for (size_t i = 0; i < res->n; i++) {
+            const sweep_point *pt = &res->pts[i];
+            if (pt->dir != dir)
+                continue;
+            if (pt->status != CAP_OK) {
+                prev = NULL;
+                continue;
+            }
+            if (!pt->period) {
+                nx[nn] = pt->value;
+                ny[nn++] = pt->avg_progression;
+                prev = NULL;
+                continue;
+            }
+            int joined =
+                prev && prev->period == pt->period &&
+                progression_sign(prev->avg_progression) == progression_sign(pt->avg_progression);
+            if (!joined && m > 0) {
+                x[m] = y[m] = NAN; /* break the line */
+                m++;
+            }
+            x[m] = pt->value;
+            y[m++] = pt->avg_progression;
+            prev = pt;
+        }
+        /* values alone between breaks get a marker */
+        for (size_t k = 0; k < m; k++) {
+            int alone = isfinite(x[k]) && (k == 0 || !isfinite(x[k - 1])) &&
+                        (k + 1 == m || !isfinite(x[k + 1]));
+            if (alone) {
+                px[np] = x[k];
+                py[np++] = y[k];
+            }
+        }
+        plot_line(c->b, x, y, m, ls, label);
+        plot_style ps = *ls;
+        ps.size = 4;
+        if (ps.marker == PLOT_MARK_NONE)
+            ps.marker = PLOT_MARK_CIRCLE;
+        plot_points(c->b, px, py, np, &ps, NULL);
+        if (nn) {
+            char lab[96];
+            snprintf(lab, sizeof lab, "no period ≤ %d within %d periods", ANALYSIS_MAX_PERIOD,
+                     recorded);
+            plot_style os = plot_style_points(0x555555, 6, 1);
+            os.open = 1;
+            plot_points(c->b, nx, ny, nn, &os, *noperiod_labelled ? NULL : lab);
+            *noperiod_labelled = 1;
+        }
+    }
+    free(x);
+    free(y);
+    free(px);
+    free(py);
+    free(nx);
+    free(ny);
+}
+
+/* One column: the Poincare theta of every value and the progression under it; the directions
+ * named in the legend of the theta panel, "no period" once in the figure (*noperiod). */
+static int bif_draw(const fig_request *q, const bif_column *c, double step, int *noperiod)
+{
+    const sweep_result *res = c->res;
+    size_t cap = 0;
+    for (size_t i = 0; i < res->n; i++)
+        cap += (size_t)res->pts[i].npoincare;
+    double *bx = malloc((cap ? cap : 1) * sizeof *bx), *by = malloc((cap ? cap : 1) * sizeof *by);
+    if (!bx || !by) {
+        free(bx);
+        free(by);
+        return PLOT_ENOMEM;
+    }
+    int both = 0;
+    for (size_t i = 0; i < res->n; i++)
+        both |= res->pts[i].dir < 0;
+    stopped_bands(c, step);
+    for (int dir = 1; dir >= -1; dir -= 2) {
+        size_t nb = 0;
+        for (size_t i = 0; i < res->n; i++) {
+            const sweep_point *pt = &res->pts[i];
+            if (pt->dir != dir || pt->status != CAP_OK)
+                continue;
+            for (int k = 0; k < pt->npoincare; k++) {
+                bx[nb] = pt->value;
+                by[nb++] = pt->theta_poincare[k];
+            }
+        }
+        if (!nb)
+            continue;
+        const char *lab = NULL;
+        char labv[64];
+        if (both) {
+            snprintf(labv, sizeof labv, "%s %s", dir > 0 ? "increasing" : "decreasing",
+                     params_info((size_t)q->r.sw.param)->symbol);
+            lab = labv;
+        }
+        plot_style ps = plot_style_points(dir > 0 ? 0x202020 : PLOT_VERMILION, 3.2, 0.45);
+        if (dir < 0) {
+            ps.marker = PLOT_MARK_SQUARE;
+            ps.size = 2.6;
+        }
+        plot_points(c->a, bx, by, nb, &ps, lab);
+        plot_style ls = plot_style_series(dir > 0 ? 0 : 1);
+        ls.width = 2.2;
+        ls.marker = PLOT_MARK_NONE;
+        progression_series(c, dir, &ls, NULL, noperiod, q->r.rc.periods);
+    }
+    free(bx);
+    free(by);
+    plot_style z = plot_style_line(PLOT_GREY, 1.2);
+    z.dash = PLOT_DASHED;
+    plot_hline(c->b, 0, &z, NULL);
+    char xl[96], t[160];
+    fig_param_axis(q->r.sw.param, xl, sizeof xl);
+    plot_labels(c->a, xl, "Poincaré θ (rad)");
+    plot_labels(c->b, xl, "progression (l per period)");
+    snprintf(t, sizeof t, "θ at τ = nT, %s", c->how);
+    plot_title(c->a, t);
+    snprintf(t, sizeof t, "average progression, %s", c->how);
+    plot_title(c->b, t);
+    return PLOT_OK;
+}
+
+/* The range of the Poincare theta (what = 0) or the progression (1) of a sweep. */
+static void sweep_range(const sweep_result *r, int what, double *lo, double *hi)
+{
+    for (size_t i = 0; i < r->n; i++) {
+        const sweep_point *pt = &r->pts[i];
+        if (pt->status != CAP_OK)
+            continue;
+        if (what) {
+            *lo = fmin(*lo, pt->avg_progression);
+            *hi = fmax(*hi, pt->avg_progression);
+        } else
+            for (int k = 0; k < pt->npoincare; k++) {
+                *lo = fmin(*lo, pt->theta_poincare[k]);
+                *hi = fmax(*hi, pt->theta_poincare[k]);
+            }
+    }
+}
+
+/* Poincare theta and average progression against the swept parameter (Figs. 3, 8); with
+ * --follow, the sweep following the attractor up and down in a second column, on the same
+ * axes. */
 int fig_bifurcation(fig_request *q, fig_result *out)
 {
     int st = run_sweep(q, out);
     if (st)
         return st;
-    const sweep_result *res = &out->sweep;
-    plot_figure *f = fig_plot_new(q, 2, 1);
-    if (!f)
+    sweep_result fol = {0};
+    if (q->follow) {
+        cli_run r = q->r;
+        r.sw.ic = SWEEP_FOLLOW;
+        r.sw.direction = SWEEP_BOTH;
+        r.sw.run = r.rc;
+        if ((st = run_sweep_of(q, &r, &fol, out)))
+            return st;
+    }
+    int cols = q->follow ? 2 : 1;
+    plot_figure *f = fig_plot_new(q, 2, cols);
+    if (!f) {
+        sweep_result_free(&fol);
         return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
-    plot_panel *a = plot_get_panel(f, 0), *b = plot_get_panel(f, 1);
-    size_t cap = 0;
-    for (size_t i = 0; i < res->n; i++)
-        cap += (size_t)res->pts[i].npoincare;
-    double *bx = malloc((cap ? cap : 1) * sizeof *bx), *by = malloc((cap ? cap : 1) * sizeof *by);
-    double *vx = malloc((res->n ? res->n : 1) * sizeof *vx);
-    double *vy = malloc((res->n ? res->n : 1) * sizeof *vy);
-    double fx[4096], fy[4096];
-    size_t nf = 0;
-    int both = q->r.sw.direction == SWEEP_BOTH;
-    if (bx && by && vx && vy) {
-        for (int dir = 1; dir >= -1; dir -= 2) {
-            size_t nb = 0, nv = 0;
-            for (size_t i = 0; i < res->n; i++) {
-                const sweep_point *pt = &res->pts[i];
-                if (pt->dir != dir)
-                    continue;
-                if (pt->status != CAP_OK) {
-                    if (nf < 4096) {
-                        fx[nf] = pt->value;
-                        fy[nf++] = 0;
-                    }
-                    vx[nv] = pt->value;
-                    vy[nv++] = NAN;
-                    continue;
-                }
-                for (int k = 0; k < pt->npoincare; k++) {
-                    bx[nb] = pt->value;
-                    by[nb++] = pt->theta_poincare[k];
-                }
-                vx[nv] = pt->value;
-                vy[nv++] = pt->avg_progression;
-            }
-            if (!nv)
-                continue;
-            plot_style ps = plot_style_points(dir > 0 ? 0x202020 : PLOT_VERMILION, 6, 0.45);
-            if (dir < 0) {
-                ps.marker = PLOT_MARK_SQUARE;
-                ps.size = 4;
-            }
-            plot_points(a, bx, by, nb, &ps,
-                        both ? (dir > 0 ? "increasing sweep" : "decreasing sweep") : NULL);
-            plot_style ls = plot_style_series(dir > 0 ? 0 : 1);
-            ls.width = 2.2;
-            ls.size = 7;
-            if (nv > 60)
-                ls.marker = PLOT_MARK_NONE;
-            plot_line(b, vx, vy, nv, &ls,
-                      both ? (dir > 0 ? "increasing sweep" : "decreasing sweep") : NULL);
-        }
-        if (nf) {
-            plot_style fs = plot_style_points(PLOT_PURPLE, 10, 1.0);
-            fs.marker = PLOT_MARK_CROSS;
-            plot_points(b, fx, fy, nf, &fs, "run stopped (see capsule sweep)");
-        }
     }
-    free(bx);
-    free(by);
-    free(vx);
-    free(vy);
-    plot_style z = plot_style_line(PLOT_GREY, 1.2);
-    z.dash = PLOT_DASHED;
-    plot_hline(b, 0, &z, NULL);
-    char xl[96];
-    fig_param_axis(q->r.sw.param, xl, sizeof xl);
-    plot_labels(a, xl, "Poincaré θ (rad)");
-    plot_labels(b, xl, "progression (l per period)");
-    plot_title(a, "angular displacement at τ = nT");
-    plot_title(b, "average capsule progression per period");
     double lo = fmin(q->r.sw.from, q->r.sw.to), hi = fmax(q->r.sw.from, q->r.sw.to);
-    if (hi > lo) {
-        plot_xlim(a, lo, hi);
-        plot_xlim(b, lo, hi);
+    double step = q->r.sw.steps > 1 ? (hi - lo) / (q->r.sw.steps - 1) : fmax(0.01 * hi, 1e-6);
+    int logx =
+        q->xscale == FIG_XSCALE_LOG || (q->xscale == FIG_XSCALE_AUTO && lo > 0 && hi >= 50 * lo);
+    if (logx && !(lo > 0)) {
+        plot_free(f);
+        sweep_result_free(&fol);
+        return fig_fail(out, FIG_EUSAGE, "figure bifurcation: --xscale log needs a range above 0");
     }
-    fig_set_caption(q, f, q->r.sw.param);
+    static const char *how[2][2] = {{"fresh start at each value", "following the attractor"},
+                                    {"fresh start at each value", "following, up and down"}};
+    double ylo[2] = {INFINITY, INFINITY}, yhi[2] = {-INFINITY, -INFINITY};
+    int noperiod = 0;
+    for (int c = 0; c < cols; c++) {
+        const sweep_result *res = c ? &fol : &out->sweep;
+        bif_column col = {res, plot_get_panel(f, c), plot_get_panel(f, cols + c),
+                          how[q->follow][c]};
+        if (!c && q->r.sw.ic == SWEEP_FOLLOW)
+            col.how = "following the attractor";
+        if (bif_draw(q, &col, step, &noperiod) != PLOT_OK) {
+            plot_free(f);
+            sweep_result_free(&fol);
+            return fig_fail(out, FIG_EFAIL, "figure: out of memory");
+        }
+        for (int w = 0; w < 2; w++)
+            sweep_range(res, w, &ylo[w], &yhi[w]);
+    }
+    for (int i = 0; i < 2 * cols; i++) {
+        plot_panel *pp = plot_get_panel(f, i);
+        if (hi > lo)
+            plot_xlim(pp, lo, hi);
+        plot_xlog(pp, logx);
+        int w = i >= cols;
+        if (cols > 1 && yhi[w] > ylo[w]) /* the same scale side by side */
+            plot_ylim(pp, ylo[w] - 0.05 * (yhi[w] - ylo[w]), yhi[w] + 0.05 * (yhi[w] - ylo[w]));
+    }
+    sweep_result_free(&fol);
+    char cap[512], cap2[640];
+    fig_caption(&q->r.p, &q->r.rc, q->r.sw.param, -1, cap, sizeof cap);
+    snprintf(cap2, sizeof cap2, "%s; %d values; averages over periods %d–%d of each run", cap,
+             q->r.sw.steps, q->r.rc.transient + 1, q->r.rc.transient + q->r.rc.periods);
+    plot_caption(f, cap2);
     return fig_add_plot(out, f);
 }
 

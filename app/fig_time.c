@@ -9,7 +9,9 @@
 #include "fig_panel.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "analytic.h"
 #include "model.h"
@@ -33,16 +35,23 @@ int fig_time(fig_request *q, fig_result *out)
     steady_summary s;
     trajectory t;
     fig_track k;
-    int st = run_track(q, &q->r.p, 1, &s, &t, &k, out);
+    fig_steady ss;
+    int st = fig_steady_of(q, &q->r.p, &ss, out);
+    if (!st)
+        st = run_track(q, &q->r.p, 1, &s, &t, &k, out);
     if (st)
         return st;
     plot_figure *f = fig_plot_new(q, 2, 1);
     if (f) {
-        /* the transient in a lighter dashed line, the recorded steady state in solid blue */
+        /* the transient in a lighter dashed line, the recorded periods in solid blue */
+        char l1[64], l2[64];
+        snprintf(l1, sizeof l1, "periods %d–%d", q->r.rc.transient + 1,
+                 q->r.rc.transient + q->r.rc.periods);
+        snprintf(l2, sizeof l2, "periods 1–%d (transient)", q->r.rc.transient);
         fig_time_style ts = {plot_style_line(PLOT_BLUE, 2.0),
                              plot_style_line(PLOT_SKY, 1.8),
-                             "steady state",
-                             "transient",
+                             l1,
+                             q->r.rc.transient ? l2 : NULL,
                              s.tau_start,
                              0.55};
         ts.transient.dash = PLOT_DASHED;
@@ -51,12 +60,12 @@ int fig_time(fig_request *q, fig_result *out)
             plot_panel *pp = plot_get_panel(f, i);
             fig_panel_time(pp, &k, i ? 2 : 0, &ts, i ? FIG_LABEL_X : FIG_LABEL_THETA);
             plot_xlim(pp, 0, tend);
-            plot_legend(pp, i ? PLOT_LEGEND_TL : PLOT_LEGEND_NONE);
+            plot_legend(pp, i ? PLOT_LEGEND_AUTO : PLOT_LEGEND_NONE);
         }
-        char title[160], n1[64], n2[64];
-        snprintf(title, sizeof title, "capsule: average progression %s l = %s cm per period",
-                 fig_num(n1, sizeof n1, s.avg_progression, 4),
-                 fig_num(n2, sizeof n2, analysis_cm_per_period(&q->r.p, s.avg_progression), 3));
+        char title[200], n1[64], n2[64], w[64];
+        snprintf(title, sizeof title, "capsule: steady average %s l = %s (%s)",
+                 fig_num(n1, sizeof n1, ss.avg, 3), fig_cm_text(n2, sizeof n2, &q->r.p, ss.avg),
+                 fig_window_text(w, sizeof w, &ss));
         plot_title(plot_get_panel(f, 1), title);
         plot_title(plot_get_panel(f, 0), "driving pendulum");
         fig_set_caption(q, f, -1);
@@ -168,12 +177,15 @@ int fig_displacement(fig_request *q, fig_result *out)
         return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
     plot_panel *pp = plot_get_panel(f, 0);
     double tmax = 0;
+    fig_steady ss = {0};
     for (int v = 0; v < q->nvalues; v++) {
         capsule_params p;
         steady_summary s;
         trajectory t;
         fig_track k;
         int st = fig_value_params(q, v, &p, out);
+        if (!st)
+            st = fig_steady_of(q, &p, &ss, out);
         if (!st)
             st = run_track(q, &p, 1, &s, &t, &k, out);
         if (st) {
@@ -182,8 +194,7 @@ int fig_displacement(fig_request *q, fig_result *out)
         }
         char lab[128], vl[64], n1[64];
         fig_value_label(q, v, vl, sizeof vl);
-        snprintf(lab, sizeof lab, "%s: %s cm per period", vl,
-                 fig_num(n1, sizeof n1, analysis_cm_per_period(&p, s.avg_progression), 3));
+        snprintf(lab, sizeof lab, "%s: %s", vl, fig_cm_text(n1, sizeof n1, &p, ss.avg));
         plot_style ls = plot_style_series(v);
         plot_line(pp, k.tau, k.y[2], k.n, &ls, lab);
         tmax = fmax(tmax, k.tau[k.n - 1]);
@@ -193,23 +204,24 @@ int fig_displacement(fig_request *q, fig_result *out)
     }
     plot_labels(pp, FIG_LABEL_TAU, FIG_LABEL_X);
     plot_xlim(pp, 0, tmax);
-    plot_legend(pp, PLOT_LEGEND_TL);
-    plot_title(pp, "capsule displacement");
+    plot_legend(pp, PLOT_LEGEND_AUTO);
+    char title[128], w[64];
+    snprintf(title, sizeof title, "legend: steady averages, %s", fig_window_text(w, sizeof w, &ss));
+    plot_title(pp, title);
     fig_set_caption(q, f, q->r.sw.param);
     return fig_add_plot(out, f);
 }
 
 /* One and ten cycles of X - X0 from the start of the recorded window, over the Eq. 36 margin,
- * with the stick intervals behind both. */
+ * with the stick intervals behind both: the first cycle is the transient from rest; the steady
+ * drift (a separate run over the standard window) is what the capsule keeps doing. */
 static void stickslip_panels(plot_figure *f, const fig_request *q, const fig_track *k,
-                             const steady_summary *s, const double *x, const double *y,
-                             const double *m)
+                             const steady_summary *s, const fig_steady *ss, const double *x,
+                             const double *y, const double *m)
 {
     const capsule_params *p = &q->r.p;
     double T = params_period(p), t0 = s->tau_start;
     int ncyc[2] = {1, q->r.rc.periods < 10 ? q->r.rc.periods : 10};
-    double cm = analysis_cm_per_period(p, s->avg_progression);
-    double vel = analysis_velocity_cm_s(p, s->avg_progression);
     for (int c = 0; c < 2; c++) {
         size_t n = 0;
         while (n < k->n && x[n] <= ncyc[c] * T + 1e-9)
@@ -229,17 +241,26 @@ static void stickslip_panels(plot_figure *f, const fig_request *q, const fig_tra
         plot_labels(up, "τ − τ_{0}", "X − X_{0} (units of l)");
         plot_labels(dn, "τ − τ_{0}", "Eq. 36 margin (units of m g)");
         char tt[160], n1[64], n2[64];
+        const char *from = q->r.rc.transient ? "cycle" : "cycle from rest";
         if (c == 0)
-            snprintf(tt, sizeof tt, "first cycle: %s cm; %s cm per cycle over %d",
-                     fig_num(n1, sizeof n1, (n ? y[n - 1] : 0) * p->l * 100, 3),
-                     fig_num(n2, sizeof n2, cm, 3), ncyc[1]);
-        else
-            snprintf(tt, sizeof tt, "%d cycles: %s cm/s, stuck %.0f%% of the time", ncyc[c],
-                     fig_num(n1, sizeof n1, vel, 3), 100 * s->stick_fraction);
+            snprintf(tt, sizeof tt, "first %s (transient): %s cm", from,
+                     fig_num(n1, sizeof n1, (n ? y[n - 1] : 0) * p->l * 100, 3));
+        else {
+            fig_cm_text(n2, sizeof n2, p, ss->avg);
+            char *per = strstr(n2, " per period");
+            if (per)
+                snprintf(per, sizeof n2 - (size_t)(per - n2), " per cycle");
+            snprintf(tt, sizeof tt, "%d cycles; steady drift %s", ncyc[c], n2);
+        }
         plot_title(up, tt);
-        plot_title(dn, c == 0 ? "≥ 0: Eq. 36 predicts no sliding" : "Eq. 36 margin");
-        plot_legend(up, PLOT_LEGEND_TL);
-        plot_legend(dn, c == 0 ? PLOT_LEGEND_BR : PLOT_LEGEND_NONE);
+        if (c == 0)
+            snprintf(tt, sizeof tt, "≥ 0: Eq. 36 predicts no sliding");
+        else
+            snprintf(tt, sizeof tt, "Eq. 36 margin; stuck %.0f%% of these %d cycles",
+                     100 * s->stick_fraction, ncyc[1]);
+        plot_title(dn, tt);
+        plot_legend(up, PLOT_LEGEND_AUTO);
+        plot_legend(dn, c == 0 ? PLOT_LEGEND_AUTO : PLOT_LEGEND_NONE);
     }
 }
 
@@ -249,7 +270,10 @@ int fig_stickslip(fig_request *q, fig_result *out)
     steady_summary s;
     trajectory t;
     fig_track k;
-    int st = run_track(q, p, 0, &s, &t, &k, out);
+    fig_steady ss;
+    int st = fig_steady_of(q, p, &ss, out);
+    if (!st)
+        st = run_track(q, p, 0, &s, &t, &k, out);
     if (st)
         return st;
     plot_figure *f = fig_plot_new(q, 2, 2);
@@ -262,8 +286,15 @@ int fig_stickslip(fig_request *q, fig_result *out)
             y[i] = t.s[i].y[2] - s.X_start;
             m[i] = analytic_eq36_margin(p, t.s[i].y, t.s[i].thdd);
         }
-        stickslip_panels(f, q, &k, &s, x, y, m);
-        fig_set_caption(q, f, -1);
+        stickslip_panels(f, q, &k, &s, &ss, x, y, m);
+        char cap[512], cap2[700], w[64];
+        fig_caption(&q->r.p, &q->r.rc, -1, -1, cap, sizeof cap);
+        char per[32] = "no period found";
+        if (ss.period)
+            snprintf(per, sizeof per, "period %d", ss.period);
+        snprintf(cap2, sizeof cap2, "%s; steady drift over %s (%s, stuck %.0f%%)", cap,
+                 fig_window_text(w, sizeof w, &ss), per, 100 * ss.stick);
+        plot_caption(f, cap2);
     } else {
         plot_free(f);
         f = NULL;

@@ -210,7 +210,7 @@ static void draw_panel(cairo_t *cr, const plot_figure *f, const fonts *F, const 
     static const int order[] = {IT_BAND, IT_HLINE, IT_VLINE, IT_LINE, IT_POINTS};
     for (int o = 0; o < 5; o++) {
         cairo_save(cr);
-        double r = order[o] >= IT_LINE ? rmax : 0;
+        double r = order[o] == IT_LINE || order[o] == IT_POINTS ? rmax : 0;
         cairo_rectangle(cr, l->bx - r, l->by - r, l->bw + 2 * r, l->bh + 2 * r);
         cairo_clip(cr);
         for (size_t k = 0; k < p->n; k++)

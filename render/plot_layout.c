@@ -255,21 +255,28 @@ static void layout_once(cairo_t *cr, const plot_figure *f, const fonts *F, layou
 void plot_layout_figure(cairo_t *cr, const plot_figure *f, const fonts *F, layout *L)
 {
     double headroom[MAX_PANELS] = {0};
-    int outside[MAX_PANELS] = {0};
-    for (int round = 0; round < 4; round++) {
+    int outside[MAX_PANELS] = {0}, settled[MAX_PANELS] = {0};
+    double cw = f->w / f->cols;
+    for (int round = 0; round < 5; round++) {
         layout_once(cr, f, F, L, headroom, outside);
         int again = 0;
         for (int i = 0; i < f->npanels; i++) {
             const layout *l = &L[i];
-            if (!l->has_legend || l->legend_outside || l->covered <= 0 ||
+            if (!l->has_legend || settled[i] || l->covered <= 0 ||
                 f->p[i].legend != PLOT_LEGEND_AUTO)
                 continue;
             /* the legend and a gap above the data: the share of the box to keep free */
             double need = (l->lh + 1.5 * F->tick) / l->bh;
-            if (f->p[i].yfix || need > 0.45 || headroom[i] > 1.0)
-                outside[i] = 1;
-            else
+            if (!outside[i] && !f->p[i].yfix && need <= 0.45 && headroom[i] <= 1.0) {
                 headroom[i] = headroom[i] == 0 ? need / (1 - need) : headroom[i] + need;
+            } else if (!outside[i] && l->lw + 0.5 * F->tick < 0.35 * cw) {
+                outside[i] = 1; /* right of the box, when that leaves the box most of the cell */
+                headroom[i] = 0;
+            } else {
+                /* no room anywhere: the place inside that hides least */
+                outside[i] = 0;
+                settled[i] = 1;
+            }
             again = 1;
         }
         if (!again)

@@ -170,6 +170,7 @@ void plot_legend_draw(cairo_t *cr, const fonts *F, const plot_panel *p, const la
             if (it->st.marker != PLOT_MARK_NONE && it->kind != IT_HLINE && it->kind != IT_VLINE) {
                 plot_style st = it->st;
                 st.alpha = fmax(st.alpha, 0.8);
+                st.size = fmax(st.size, 7); /* a dot of a dense cloud, big enough to see */
                 plot_draw_marker(cr, &st, F, 0.5 * (sx0 + sx1), yy);
             }
         }
