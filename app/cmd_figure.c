@@ -233,7 +233,7 @@ static const fig_kind kinds[] = {
      "default: the preset's [sweep], else rho 0.05..1.5 as in Fig. 3)"},
     {"stickslip", fig_stickslip, 0, 0, 10, FIG_PAGE_CM, 12, NULL, 0, 0, NULL,
      "first and ten cycles with stick intervals and the Eq. 36 margin (Fig. 14)"},
-    {"response", fig_response, FIG_SWEEP, 100, 50, FIG_COLUMN_CM, 8, NULL, 0, 0, data_specs,
+    {"response", fig_response, FIG_SWEEP, 100, 50, FIG_PAGE_CM, 9, NULL, 0, 0, data_specs,
      "harmonic-balance amplitude against omega or rho, with simulated amplitudes\n"
      "(default: omega 0.2..3 up and down, following the attractor)"},
     {"phase3d", fig_phase3d, FIG_VALUES | FIG_3D, 30, 20, FIG_COLUMN_CM, 7, fig_phase3d_size, -40,

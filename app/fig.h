@@ -102,7 +102,8 @@ typedef struct fig_kind {
     const char *help;
 } fig_kind;
 
-/* The builders, by family: fig_time.c, fig_analytic.c, fig_sweep.c, fig_3d.c. */
+/* The builders, by family: fig_time.c, fig_analytic.c, fig_sweep.c, fig_response.c,
+ * fig_3d.c. */
 int fig_time(fig_request *q, fig_result *out);
 int fig_phase(fig_request *q, fig_result *out);
 int fig_displacement(fig_request *q, fig_result *out);
@@ -118,6 +119,15 @@ int fig_mechanism(fig_request *q, fig_result *out);
 /* Print widths, cm: a journal column and a page. */
 #define FIG_COLUMN_CM 8.5
 #define FIG_PAGE_CM   17.5
+
+/*
+ * Harmonic balance of the cubic stuck pendulum (fig_response.c): the amplitudes A of
+ * theta = c + A cos(omega tau + phi), ascending (how many, 0..3). in_well: about one of the
+ * wells of rho < 1, c^2 = 6 (1 - rho) - 3 A^2 / 2 > 0, [(2 (1 - rho) - 5 A^2/8 - omega^2) A]^2
+ * + (nu omega A)^2 = h^2; else about theta = 0 (c = 0, MODEL.md 4), for rho < 1 only the
+ * amplitudes that span both wells, A >= 2 sqrt(1 - rho).
+ */
+int fig_hb_amplitudes(int in_well, double rho, double nu, double h, double omega, double A[3]);
 
 /* Default sizes (cm) that grow with the number of --values (phase: a row each; phase3d: 2 a
  * row). */
@@ -143,6 +153,11 @@ void fig_result_free(fig_result *out);
  * t are freed either way by the caller: summary_free, traj_free). */
 int fig_run(const fig_request *q, const capsule_params *p, const run_config *rc,
             int record_transient, steady_summary *s, trajectory *t, fig_result *out);
+/* Run sweep r through the command's hooks into res; FIG_EFAIL with the reason (res freed). */
+int fig_sweep_of(const fig_request *q, const cli_run *r, sweep_result *res, fig_result *out);
+/* The request's own sweep into out->sweep (kept for --data, have_sweep set). */
+int fig_sweep(const fig_request *q, fig_result *out);
+
 /* A run's steady state as every legend and title quotes it (issue 17: the same window
  * everywhere, and said): the average progression over periods from..to. */
 typedef struct fig_steady {

@@ -90,6 +90,24 @@ int fig_run(const fig_request *q, const capsule_params *p, const run_config *rc0
     return FIG_OK;
 }
 
+int fig_sweep_of(const fig_request *q, const cli_run *r, sweep_result *res, fig_result *out)
+{
+    int st = q->hooks->sweep(r, res);
+    if (st != CAP_OK) {
+        sweep_result_free(res);
+        return fig_fail(out, FIG_EFAIL, "figure %s: the sweep failed: %s", q->kind,
+                        cap_status_str(st));
+    }
+    return FIG_OK;
+}
+
+int fig_sweep(const fig_request *q, fig_result *out)
+{
+    int st = fig_sweep_of(q, &q->r, &out->sweep, out);
+    out->have_sweep = st == FIG_OK;
+    return st;
+}
+
 int fig_steady_of(const fig_request *q, const capsule_params *p, fig_steady *s, fig_result *out)
 {
     run_config rc = q->r.rc;
