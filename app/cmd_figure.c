@@ -185,6 +185,13 @@ static const opt_spec bifurcation_specs[] = {
      .choice_values = xscale_values,
      .help = "the swept parameter's axis (auto: log when it spans 50 times)"},
     {0}};
+static const opt_spec phase3d_specs[] = {
+    {.name = "raw-x",
+     .type = OPT_FLAG,
+     .offset = ARG(q.raw_x),
+     .help = "draw X itself, not X less the steady drift (the drift then\nfills only the "
+             "box's diagonal)"},
+    {0}};
 static const opt_spec grid_specs[] = {
     {.name = "x",
      .type = OPT_STRING,
@@ -223,11 +230,11 @@ static const fig_kind kinds[] = {
     {"displacement", fig_displacement, FIG_VALUES, 0, 40, FIG_COLUMN_CM, 7.5, NULL, 0, 0, NULL,
      "X against time for --param NAME --values a,b,c (Figs. 6, 7, 11; default\n"
      "rho = 0.9, 1.5, 5 as in Fig. 6)"},
-    {"well", fig_well, FIG_RHO_VALUES, 0, 1, FIG_COLUMN_CM, 7, NULL, 0, 0, NULL,
+    {"well", fig_well, FIG_RHO_VALUES, 0, 1, FIG_COLUMN_CM, 9, NULL, 0, 0, NULL,
      "potential U(theta) for rho > 1, = 1, < 1 (Fig. 12), or the rho of --set"},
     {"portrait", fig_portrait, FIG_RHO_VALUES, 0, 1, FIG_PAGE_CM, 6.5, NULL, 0, 0, NULL,
      "phase portraits of the stuck pendulum (Fig. 13), or the rho of --set"},
-    {"bifurcation", fig_bifurcation, FIG_SWEEP, 100, 100, FIG_PAGE_CM, 11, NULL, 0, 0,
+    {"bifurcation", fig_bifurcation, FIG_SWEEP, 100, 100, FIG_PAGE_CM, 12, NULL, 0, 0,
      bifurcation_specs,
      "Poincare theta and average progression against a swept parameter (Figs. 3, 8;\n"
      "default: the preset's [sweep], else rho 0.05..1.5 as in Fig. 3)"},
@@ -236,8 +243,9 @@ static const fig_kind kinds[] = {
     {"response", fig_response, FIG_SWEEP, 100, 50, FIG_PAGE_CM, 9, NULL, 0, 0, data_specs,
      "harmonic-balance amplitude against omega or rho, with simulated amplitudes\n"
      "(default: omega 0.2..3 up and down, following the attractor)"},
-    {"phase3d", fig_phase3d, FIG_VALUES | FIG_3D, 30, 20, FIG_COLUMN_CM, 7, fig_phase3d_size, -40,
-     22, NULL, "X' against X and tau, transient lighter (Figs. 5, 10)"},
+    {"phase3d", fig_phase3d, FIG_VALUES | FIG_3D, 30, 20, FIG_PAGE_CM, 9, fig_phase3d_size, -40, 22,
+     phase3d_specs,
+     "X' against X (less the steady drift) and tau, transient lighter (Figs. 5, 10)"},
     {"surface", fig_surface, FIG_GRID | FIG_3D, 100, 50, FIG_PAGE_CM, 11, NULL, -40, 22, grid_specs,
      "average progression over --x NAME:FROM:TO:N and --y NAME:FROM:TO:N, shaded 3D\n"
      "(default: rho 0.3..1.5 and nu 0.2..3, 13 x 13)"},

@@ -28,25 +28,30 @@ typedef struct entry {
 static const entry entries[] = {
     {"fig02-time.png", "Fig. 2a, c", "time --preset table1-ps1 --transient 20 --periods 10",
      "Table 1 PS1: lambda = 3.6 (as printed; M = lambda m = 0.4968 kg), rho 0.9, nu 0.8, h 1, "
-     "omega 1.7, mu 0.01, "
-     "(theta, theta', X, X')(0) = (pi/3, 0, 0, 0)",
+     "omega 1.7, mu 0.01, (theta, theta', X, X')(0) = (pi/3, 0, 0, 0)",
      "Time histories of theta and X over 30 forcing periods, the first 20 (transient) dashed. "
-     "The paper puts these in one four-panel figure with the phase planes; here the time "
-     "histories and the phase planes (fig02-phase) are two files. Stick intervals would be "
-     "shaded; this parameter set does not stick in the steady state."},
+     "The title's average is the steady state over periods 101-200, as in every figure of "
+     "this report. The paper puts these in one four-panel figure with the phase planes; here "
+     "they are two files. This parameter set does not stick in the steady state, so there are "
+     "no stick bands."},
     {"fig02-phase.png", "Fig. 2b, d", "phase --preset table1-ps1 --transient 100 --periods 10",
      "Table 1 PS1 (as above)",
      "theta-theta' with the transient in grey and the steady orbit in blue, Poincare points "
      "(tau = nT) in vermilion. The X-X' panel shows only the 10 recorded steady periods: with "
      "the 100 transient periods it is a solid block, because X drifts forward."},
     {"fig03-bifurcation-rho.png", "Fig. 3",
-     "bifurcation --preset table2-ps1 --param rho --from 0.05 --to 1.5 --steps 146",
-     "Table 2 PS1, rho swept 0.05..1.5 in 146 values, fresh initial state for each value, "
-     "100 + 100 periods",
-     "Computed with exact stick-slip events and an adaptive integrator instead of the paper's "
-     "Euler-Cromer with Sign(); the sweep range is the preset's. The extrema of the average "
-     "progression need not fall at the paper's rho = 0.25, 0.65, 0.75, 0.9: compare the "
-     "curve with MODEL.md 7."},
+     "bifurcation --preset table2-ps1 --param rho --from 0.05 --to 1.5 --steps 146 --follow",
+     "Table 2 PS1, rho swept 0.05..1.5 in 146 values, 100 + 100 periods: (a, c) a fresh start "
+     "(pi/3, 0, 0, 0) at each value as the paper does, (b, d) following the attractor up and "
+     "down",
+     "Exact stick-slip events and an adaptive integrator instead of the paper's Euler-Cromer "
+     "with Sign(). The extrema of the average progression fall at rho = 0.86 (maximum), 0.18 "
+     "(minimum), 0.44 and 0.55 (local maximum and minimum) against the paper's 0.9, 0.25, 0.65 "
+     "and 0.75; rho = 0.7 progresses (0.27 cm per period) where the paper reports no net "
+     "progress. For rho > 1 the steady drift is zero to 1e-10 l per period: with symmetric "
+     "friction the model is invariant under theta -> -theta, X -> -X, tau -> tau + T/2 "
+     "(MODEL.md 3.1), and the single-well motion is its own mirror image. Lines join only "
+     "values of the same period and sign of progression; open circles: no period found."},
     {"fig04-phase-rho.png", "Fig. 4",
      "phase --preset table2-ps1 --param rho --values 0.9,2.5,5 --transient 100 --periods 10",
      "Table 2 PS1 at rho = 0.9, 2.5, 5.0",
@@ -56,29 +61,43 @@ static const entry entries[] = {
      "phase3d --preset table2-ps1 --param rho --values 0.7,1 --transient 30 --periods 20",
      "Table 2 PS1 at rho = 0.7 and 1.0, 30 + 20 periods from the initial state",
      "Time-contained phase diagram: X' against X and tau as a lit tube rendered off-screen "
-     "with OSMesa, the first 30 periods (transient) in a lighter blue. The paper does not "
-     "give its run length or view; 50 periods keep the turns apart. Change the view with "
-     "--azimuth and --elevation."},
+     "with OSMesa, the first 30 periods (transient) lighter. X is drawn less its steady "
+     "drift (X - v tau, v from the title's average), so the box holds the motion instead of a "
+     "band along its diagonal; --raw-x draws X itself. The paper does not give its run "
+     "length or view; change the view with --azimuth and --elevation."},
     {"fig06-displacement-rho.png", "Fig. 6",
      "displacement --preset table2-ps1 --param rho --values 0.9,1.5,5 --transient 0 "
      "--periods 40",
      "Table 2 PS1 at rho = 0.9, 1.5, 5.0, 40 periods from the initial state",
-     "X in units of l (1 l = 30 cm) against tau; the legend gives each curve's average "
-     "progression in cm per period over the 40 periods."},
+     "X in units of l (1 l = 30 cm) against tau. The legend gives each steady average over "
+     "periods 101-200, not the average over the 40 periods drawn (which includes the "
+     "transient and read -0.03 and -0.05 cm per period for rho = 1.5 and 5): for rho > 1 the "
+     "steady drift is zero (see Fig. 3), which the paper's Fig. 6 does not show."},
     {"fig07-displacement-rho-low.png", "Fig. 7",
      "displacement --preset table2-ps1 --param rho --values 0.5,0.7 --transient 0 --periods 40",
-     "Table 2 PS1 at rho = 0.5, 0.7", "As Fig. 6, for the low stiffnesses."},
+     "Table 2 PS1 at rho = 0.5, 0.7",
+     "As Fig. 6, for the low stiffnesses. The paper reports oscillation without net progress "
+     "for both; here rho = 0.7 crawls forward and rho = 0.5 slowly backward (legend)."},
     {"fig08-bifurcation-nu.png", "Fig. 8",
-     "bifurcation --preset table2-ps2 --param nu --from 0.01 --to 5.1 --steps 510",
-     "Table 2 PS2, nu swept 0.01..5.1 in 510 values, fresh, 100 + 100 periods",
-     "Same method differences as Fig. 3. The paper's maximum of progression is at nu = 1.3."},
+     "bifurcation --preset table2-ps2 --param nu --from 0.01 --to 5.1 --steps 510 --follow",
+     "Table 2 PS2, nu swept 0.01..5.1 in 510 values, 100 + 100 periods: (a, c) fresh start "
+     "at each value, (b, d) following the attractor up and down; nu on a log axis",
+     "The maximum of progression is at nu = 1.39, with nu = 1.3 (the paper's optimum) 0.2% "
+     "lower: the curve is flat there. From the fresh start, nu in [0.02, 0.25] lands on the "
+     "mirror image of the forward attractor and goes backward at the same speed; the sweep "
+     "that follows the attractor (b, d) stays forward throughout, as the paper's Fig. 8 does. "
+     "For nu <= 0.05 no period is found within the 100 recorded periods (open circles): the "
+     "lightly damped transient has not died out (with 1000 transient periods nu = 0.01, 0.03 "
+     "and 0.05 are period 1 and nu = 0.02 period 5 without drift). The log axis gives the "
+     "region nu < 0.27 half the width instead of 5%."},
     {"fig09-phase-nu.png", "Fig. 9",
      "phase --preset table2-ps2 --param nu --values 0.6,1.5,2,3.5 --transient 100 --periods 10",
      "Table 2 PS2 at nu = 0.6, 1.5, 2.0, 3.5", "As Fig. 4, one row per nu."},
     {"fig10-phase3d-nu.png", "Fig. 10",
      "phase3d --preset table2-ps2 --param nu --values 0.6,3 --transient 30 --periods 20",
      "Table 2 PS2 at nu = 0.6 and 3.0, 30 + 20 periods from the initial state",
-     "As Fig. 5, for the damping."},
+     "As Fig. 5, for the damping. The titles' averages are steady (periods 101-200) and agree "
+     "with Fig. 11's legend for the same nu."},
     {"fig11-displacement-nu.png", "Fig. 11",
      "displacement --preset table2-ps2 --param nu --values 0.6,3.5,5 --transient 0 --periods 40",
      "Table 2 PS2 at nu = 0.6, 3.5, 5.0", "As Fig. 6, for the damping."},
@@ -87,7 +106,8 @@ static const entry entries[] = {
      "The paper gives no rho values; 1.5, 1, 0.5 are chosen. Exact U (thick) and its Taylor "
      "form Eq. 27 (thin); equilibria are the roots of sin theta = rho theta (dots) and the "
      "Eq. 32 approximation (open diamonds). Colours and dashes follow the paper's (red solid, "
-     "blue dashed, green dotted), in the Okabe-Ito palette."},
+     "blue dashed, green dotted), in the Okabe-Ito palette. capsule figure well --set rho=0.8 "
+     "draws one rho with the range fitted to its wells."},
     {"fig13-portrait.png", "Fig. 13", "portrait --values 1.5,0.5,1",
      "rho = 1.5, 0.5, 1 (paper's order a: rho > 1, b: rho < 1, c: rho = 1)",
      "Level curves of the unforced, undamped stuck pendulum (exact, not the cubic "
@@ -95,24 +115,31 @@ static const entry entries[] = {
      "trajectories whose parameters it does not give."},
     {"fig14-stickslip.png", "Fig. 14", "stickslip --preset table2-ps3",
      "Table 2 PS3: m 0.05 kg (lambda 10), rho 1.2, nu 0.6, mu 0.01; h = 0.5 and omega = 0.314 "
-     "assumed (illegible in the paper), first 10 cycles from the initial state",
+     "assumed (illegible in the paper), the first 10 cycles from the initial state",
      "omega = 0.314 follows from the paper's own 4.2 cm per cycle at 1.2 cm/s (a 3.5 s cycle); "
-     "h = 0.5 gives a clear stick-slip motion (see presets/table2-ps3.ini). The exact model "
-     "moves far less than the paper's 4.2 cm per cycle (the titles give the computed values): "
-     "the paper's figure is not reproduced in size, only in kind. Stick intervals are "
-     "shaded; the Eq. 36 margin is shown under each panel."},
+     "h = 0.5 gives a clear stick-slip motion (see presets/table2-ps3.ini). Only the first "
+     "cycle moves the capsule (1.24 cm, panel a: a transient from rest); after it the capsule "
+     "shuttles between 0.010 l and 0.049 l and the steady drift is zero (title of b): with "
+     "rho = 1.2 and symmetric friction the symmetry of MODEL.md 3.1 allows no net progression "
+     "in the steady state. The paper's 4.2 cm per cycle is not reproduced. Stick intervals "
+     "are shaded; the Eq. 36 margin is shown under each panel."},
     {"response-omega.png", "(no paper figure)",
      "response --preset table1-ps1 --param omega --from 0.2 --to 3 --steps 60 --direction both "
      "--ic follow --transient 100 --periods 50",
      "Table 1 PS1, omega swept 0.2..3 up and down, following the attractor",
-     "Harmonic balance of the cubic stuck-pendulum equation (MODEL.md 4), every branch, against "
-     "the full model's simulated amplitude (theta_max - theta_min)/2."},
+     "Harmonic balance of the cubic stuck-pendulum equation (MODEL.md 4) against the full "
+     "model's simulated amplitude (theta_max - theta_min)/2. rho = 0.9 < 1, so theta = 0 is "
+     "unstable and the motion above omega = 1.1 stays in one well: the balance is taken about "
+     "the well there (theta = c + A cos, c^2 = 6(1 - rho) - 3A^2/2), and about theta = 0 for "
+     "the larger motions across both wells, where the two branches join."},
     {"surface-rho-nu.png", "(no paper figure)",
      "surface --preset table2-ps1 --x rho:0.3:1.5:13 --y nu:0.2:3:13 --transient 100 --periods 50",
      "Table 2 PS1 with rho and nu both varied, a fresh start at each of 13 x 13 points",
      "The average progression per period (l) over the plane of Figs. 3 and 8 as a shaded "
-     "surface (OSMesa), coloured on a diverging blue-white-red map centred on zero when the "
-     "progression changes sign; the grid runs on all cores (core/map.c)."},
+     "surface (OSMesa), on a diverging blue-white-red map centred on zero (progression is "
+     "signed); the grid runs on all cores (core/map.c). Neighbouring points may lie on "
+     "different attractors (a fresh start at each), so steps in the surface can be jumps "
+     "between a motion and its mirror image."},
     {"mechanism.png", "(no paper figure)",
      "mechanism --preset table1-ps1 --transient 100 --periods 1",
      "Table 1 PS1, the state after 101 periods",
@@ -288,9 +315,23 @@ int cmd_report(int argc, char **argv)
           "are the shipped presets (`capsule presets`), MODEL.md section 6. All runs use the "
           "exact event-driven stick-slip model with the program's default integrator and "
           "tolerance (named in each caption); the paper used Euler-Cromer (RK4 for Fig. 14) with a "
-          "smoothed "
-          "Sign(), so details can differ (MODEL.md 7). Each image carries a caption line with "
-          "the parameters that made it.\n\n"
+          "smoothed Sign(), so details can differ (MODEL.md 7). Each image carries a caption "
+          "with the parameters that made it.\n\n"
+          "Print: each figure is a journal column (8.5 cm) or a page (17.5 cm) wide at 300 dpi "
+          "(the PNG says so in its pHYs chunk), with 8-9 pt type; `-o FILE.pdf` or `.svg` gives "
+          "the same figure as vectors on a page of that size.\n\n"
+          "Averages: every average progression in a legend or title is the steady state over "
+          "periods 101-200 of a run from the initial state (the bifurcation diagrams' window, "
+          "MODEL.md 5), whatever stretch of the run the figure draws, and says so.\n\n"
+          "Mass ratio: lambda is the paper's printed 3.6 (5.0, 10), which its dimensionless "
+          "equations use; with m = 0.138 kg kept, M = lambda m = 0.4968 kg (the paper's "
+          "M = 0.5 kg would give M/m = 3.623). Against M/m = 3.623 this moves the Table 2 PS2 "
+          "average progression at nu = 1.3 by +0.8% (1.127 -> 1.136 cm per period).\n\n"
+          "Symmetry: with symmetric friction the model is invariant under theta -> -theta, "
+          "X -> -X, tau -> tau + T/2 (MODEL.md 3.1): every asymmetric motion has a mirror image "
+          "going the other way at the same speed, and a motion that is its own image has no net "
+          "progression. That is why the steady drift is zero for rho > 1 (Figs. 3, 6, 14) and "
+          "why a fresh start can land on the backward mirror image (Fig. 8).\n\n"
           "Table 2 PS3 (Fig. 14): h and omega are illegible in the paper. The preset assumes "
           "omega = 0.314, derived from the paper's own 4.2 cm per cycle at 1.2 cm/s "
           "(a 3.5 s cycle), and h = 0.5, which gives a clear stick-slip motion (stuck for a "

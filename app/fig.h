@@ -57,6 +57,7 @@ typedef struct fig_request {
     map_axis x, y; /* FIG_GRID */
     int follow;    /* bifurcation: also the sweep following the attractor, drawn beside */
     int xscale;    /* bifurcation: enum fig_xscale */
+    int raw_x;     /* phase3d: X itself, not X less the steady drift */
     const fig_hooks *hooks;
 } fig_request;
 

@@ -20,7 +20,7 @@ void fig_phase3d_size(int nvalues, double *wcm, double *hcm)
 {
     if (nvalues > 1) {
         *wcm = FIG_PAGE_CM;
-        *hcm = 1.2 + 6.8 * ((nvalues + 1) / 2);
+        *hcm = 0.8 + 6.6 * ((nvalues + 1) / 2);
     }
 }
 
@@ -41,11 +41,14 @@ static int phase3d_panel(const fig_request *q, int v, double (**pts)[3], fig3d_c
     if (!st && !(*pts = malloc((t.n ? t.n : 1) * sizeof **pts)))
         st = fig_fail(out, FIG_EFAIL, "figure %s: out of memory", q->kind);
     if (!st) {
-        double tau_tr = q->r.rc.transient * params_period(&p);
+        double T = params_period(&p), tau_tr = q->r.rc.transient * T;
+        /* X less the steady drift (l per unit tau), so the motion fills the box instead of a
+         * band along its diagonal */
+        double v_drift = q->raw_x ? 0 : ss.avg / T;
         size_t n0 = 0;
         for (size_t i = 0; i < t.n; i++) {
             (*pts)[i][0] = t.s[i].tau;
-            (*pts)[i][1] = t.s[i].y[2];
+            (*pts)[i][1] = t.s[i].y[2] - v_drift * t.s[i].tau;
             (*pts)[i][2] = t.s[i].y[3];
             if (t.s[i].tau < tau_tr - 1e-9)
                 n0 = i + 1;
@@ -76,12 +79,17 @@ int fig_phase3d(fig_request *q, fig_result *out)
         panels[v] = (fig3d_panel){&curves[v], 1, titles[v]};
     }
     if (!st) {
-        char cap[512], cap2[600];
+        char cap[512], cap2[720];
         fig_caption(&q->r.p, &q->r.rc, q->nvalues ? q->r.sw.param : -1, -1, cap, sizeof cap);
-        snprintf(cap2, sizeof cap2, "%s; first %d periods (transient) lighter", cap,
-                 q->r.rc.transient);
-        fig3d_phase_spec sp = {panels, nv,   FIG_LABEL_TAU, FIG_LABEL_X, FIG_LABEL_DX, q->az,
-                               q->el,  cap2, q->w,          q->h,        q->dpi};
+        snprintf(cap2, sizeof cap2, "%s; first %d periods (transient) lighter%s", cap,
+                 q->r.rc.transient,
+                 q->raw_x ? ""
+                          : "; X less the steady drift v̄τ of the title's average, so the box "
+                            "holds the motion, not the drift");
+        fig3d_phase_spec sp = {
+            panels,       nv,    FIG_LABEL_TAU, q->raw_x ? FIG_LABEL_X : "X − v̄τ",
+            FIG_LABEL_DX, q->az, q->el,         cap2,
+            q->w,         q->h,  q->dpi};
         st = fig_add_3d(out, fig3d_phase_new(&sp));
     }
     for (int v = 0; v < nv; v++)
@@ -118,8 +126,9 @@ int fig_surface(fig_request *q, fig_result *out)
     fig_param_axis(c.x.param, xl, sizeof xl);
     fig_param_axis(c.y.param, yl, sizeof yl);
     fig_caption(&q->r.p, &q->r.rc, c.x.param, c.y.param, cap, sizeof cap);
-    snprintf(cap2, sizeof cap2, "%s; grid %d x %d%s", cap, m.nx, m.ny,
-             failed ? " (grey: runs that stopped)" : "");
+    snprintf(cap2, sizeof cap2, "%s; grid %d x %d%s; averages over periods %d–%d of each run", cap,
+             m.nx, m.ny, failed ? " (grey: runs that stopped)" : "", c.run.transient + 1,
+             c.run.transient + c.run.periods);
     snprintf(title, sizeof title, "average progression over %s and %s, fresh start at each point",
              params_info((size_t)c.x.param)->symbol, params_info((size_t)c.y.param)->symbol);
     fig3d_surface_spec sp = {

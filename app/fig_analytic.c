@@ -165,7 +165,7 @@ int fig_well(fig_request *q, fig_result *out)
     pa.marker = PLOT_MARK_DIAMOND;
     pa.open = 1;
     plot_points(pp, ax, ay, na, &pa, "±√(6(1 − ρ)), Eq. 32");
-    plot_labels(pp, FIG_LABEL_THETA, "U = ½ρθ^{2} + cos θ − 1 (units of m g l)");
+    plot_labels(pp, FIG_LABEL_THETA, "U (units of m g l)");
     /* up to four well depths above zero (1.6 without a well), never above the curves */
     double top = umin < 0 ? fmax(4 * -umin, nr > 1 ? 1.6 : 0) : 1.6;
     top = fmin(top, umax);
@@ -173,7 +173,7 @@ int fig_well(fig_request *q, fig_result *out)
     plot_xlim(pp, -lim, lim);
     plot_ylim(pp, umin - 0.08 * span, top + 0.04 * span);
     plot_legend(pp, PLOT_LEGEND_AUTO);
-    plot_title(pp, "potential well of the stuck pendulum");
+    plot_title(pp, "stuck pendulum: U = ½ρθ^{2} + cos θ − 1");
     plot_letters(f, 0);
     return fig_add_plot(out, f);
 }

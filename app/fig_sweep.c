@@ -25,7 +25,27 @@ typedef struct bif_column {
     const sweep_result *res;
     plot_panel *a, *b; /* Poincare theta, progression */
     const char *how;   /* "fresh start at each value", ... */
+    plot_panel *leg;   /* the panel that carries the figure's legend (under all panels) */
+    int *labelled;     /* legend entries made so far: enum bif_entry bits */
 } bif_column;
+
+/* The figure legend's entries, each made once. */
+enum bif_entry { BIF_UP = 1, BIF_DOWN = 2, BIF_NOPERIOD = 4, BIF_STOPPED = 8 };
+
+/* A legend entry without data in the legend panel, once per figure. */
+static void legend_entry(const bif_column *c, int entry, int kind, const plot_style *st,
+                         const char *label)
+{
+    if (*c->labelled & entry)
+        return;
+    *c->labelled |= entry;
+    if (kind == 0)
+        plot_line(c->leg, NULL, NULL, 0, st, label);
+    else if (kind == 1)
+        plot_points(c->leg, NULL, NULL, 0, st, label);
+    else
+        plot_band(c->leg, NAN, NAN, PLOT_GREY, 0.35, label);
+}
 
 /* The values where runs stopped, as bands of one sweep step in both panels, one legend entry
  * per kind of stop (lift-off, ...). */
@@ -39,7 +59,8 @@ static void stopped_bands(const bif_column *c, double step)
         snprintf(lab, sizeof lab, "run stopped: %s",
                  pt->status == CAP_LIFTOFF ? "lift-off, N ≤ 0" : cap_status_name(pt->status));
         plot_band(c->a, pt->value - 0.5 * step, pt->value + 0.5 * step, PLOT_GREY, 0.35, NULL);
-        plot_band(c->b, pt->value - 0.5 * step, pt->value + 0.5 * step, PLOT_GREY, 0.35, lab);
+        plot_band(c->b, pt->value - 0.5 * step, pt->value + 0.5 * step, PLOT_GREY, 0.35, NULL);
+        legend_entry(c, BIF_STOPPED, 2, NULL, lab);
     }
 }
 
@@ -49,8 +70,7 @@ static void stopped_bands(const bif_column *c, double step)
  * attractor catalogue of issue 13 will refine this), a marker where a value has no neighbour
  * of its kind, and open grey circles for the values where no period was found.
  */
-static void progression_series(const bif_column *c, int dir, const plot_style *ls,
-                               const char *label, int *noperiod_labelled, int recorded)
+static void progression_series(const bif_column *c, int dir, const plot_style *ls, int recorded)
 {
     const sweep_result *res = c->res;
     size_t n = 0;
@@ -96,7 +116,7 @@ static void progression_series(const bif_column *c, int dir, const plot_style *l
                 py[np++] = y[k];
             }
         }
-        plot_line(c->b, x, y, m, ls, label);
+        plot_line(c->b, x, y, m, ls, NULL);
         plot_style ps = *ls;
         ps.size = 4;
         if (ps.marker == PLOT_MARK_NONE)
@@ -108,8 +128,8 @@ static void progression_series(const bif_column *c, int dir, const plot_style *l
                      recorded);
             plot_style os = plot_style_points(0x555555, 6, 1);
             os.open = 1;
-            plot_points(c->b, nx, ny, nn, &os, *noperiod_labelled ? NULL : lab);
-            *noperiod_labelled = 1;
+            plot_points(c->b, nx, ny, nn, &os, NULL);
+            legend_entry(c, BIF_NOPERIOD, 1, &os, lab);
         }
     }
     free(x);
@@ -120,9 +140,9 @@ static void progression_series(const bif_column *c, int dir, const plot_style *l
     free(ny);
 }
 
-/* One column: the Poincare theta of every value and the progression under it; the directions
- * named in the legend of the theta panel, "no period" once in the figure (*noperiod). */
-static int bif_draw(const fig_request *q, const bif_column *c, double step, int *noperiod)
+/* One column: the Poincare theta of every value and the progression under it, coloured by
+ * direction when the column has both (dark dots and blue lines otherwise). */
+static int bif_draw(const fig_request *q, const bif_column *c, double step)
 {
     const sweep_result *res = c->res;
     size_t cap = 0;
@@ -151,23 +171,28 @@ static int bif_draw(const fig_request *q, const bif_column *c, double step, int 
         }
         if (!nb)
             continue;
-        const char *lab = NULL;
-        char labv[64];
-        if (both) {
-            snprintf(labv, sizeof labv, "%s %s", dir > 0 ? "increasing" : "decreasing",
-                     params_info((size_t)q->r.sw.param)->symbol);
-            lab = labv;
-        }
-        plot_style ps = plot_style_points(dir > 0 ? 0x202020 : PLOT_VERMILION, 3.2, 0.45);
+        plot_style ps = plot_style_points(dir < 0 ? PLOT_VERMILION
+                                          : both  ? PLOT_BLUE
+                                                  : 0x202020,
+                                          3.2, 0.45);
         if (dir < 0) {
             ps.marker = PLOT_MARK_SQUARE;
             ps.size = 2.6;
         }
-        plot_points(c->a, bx, by, nb, &ps, lab);
+        plot_points(c->a, bx, by, nb, &ps, NULL);
         plot_style ls = plot_style_series(dir > 0 ? 0 : 1);
         ls.width = 2.2;
         ls.marker = PLOT_MARK_NONE;
-        progression_series(c, dir, &ls, NULL, noperiod, q->r.rc.periods);
+        progression_series(c, dir, &ls, q->r.rc.periods);
+        if (both) {
+            char lab[64];
+            snprintf(lab, sizeof lab, "%s %s (dots and line)",
+                     dir > 0 ? "increasing" : "decreasing",
+                     params_info((size_t)q->r.sw.param)->symbol);
+            plot_style es = ls;
+            es.marker = ps.marker;
+            legend_entry(c, dir > 0 ? BIF_UP : BIF_DOWN, 0, &es, lab);
+        }
     }
     free(bx);
     free(by);
@@ -177,7 +202,7 @@ static int bif_draw(const fig_request *q, const bif_column *c, double step, int 
     char xl[96], t[160];
     fig_param_axis(q->r.sw.param, xl, sizeof xl);
     plot_labels(c->a, xl, "Poincaré θ (rad)");
-    plot_labels(c->b, xl, "progression (l per period)");
+    plot_labels(c->b, xl, "ΔX per period (l)");
     snprintf(t, sizeof t, "θ at τ = nT, %s", c->how);
     plot_title(c->a, t);
     snprintf(t, sizeof t, "average progression, %s", c->how);
@@ -238,14 +263,16 @@ int fig_bifurcation(fig_request *q, fig_result *out)
     static const char *how[2][2] = {{"fresh start at each value", "following the attractor"},
                                     {"fresh start at each value", "following, up and down"}};
     double ylo[2] = {INFINITY, INFINITY}, yhi[2] = {-INFINITY, -INFINITY};
-    int noperiod = 0;
+    int labelled = 0;
+    plot_panel *leg = plot_get_panel(f, 2 * cols - 1);
     for (int c = 0; c < cols; c++) {
         const sweep_result *res = c ? &fol : &out->sweep;
-        bif_column col = {res, plot_get_panel(f, c), plot_get_panel(f, cols + c),
-                          how[q->follow][c]};
+        bif_column col = {
+            res,      plot_get_panel(f, c), plot_get_panel(f, cols + c), how[q->follow][c], leg,
+            &labelled};
         if (!c && q->r.sw.ic == SWEEP_FOLLOW)
             col.how = "following the attractor";
-        if (bif_draw(q, &col, step, &noperiod) != PLOT_OK) {
+        if (bif_draw(q, &col, step) != PLOT_OK) {
             plot_free(f);
             sweep_result_free(&fol);
             return fig_fail(out, FIG_EFAIL, "figure: out of memory");
@@ -255,6 +282,7 @@ int fig_bifurcation(fig_request *q, fig_result *out)
     }
     for (int i = 0; i < 2 * cols; i++) {
         plot_panel *pp = plot_get_panel(f, i);
+        plot_legend(pp, pp == leg ? PLOT_LEGEND_BELOW : PLOT_LEGEND_NONE);
         if (hi > lo)
             plot_xlim(pp, lo, hi);
         plot_xlog(pp, logx);

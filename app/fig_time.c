@@ -99,7 +99,7 @@ static void last_periods(plot_panel *b, const fig_request *q, const capsule_para
             py[np++] = s->poincare[i][0];
         }
     }
-    plot_style ps = plot_style_points(PLOT_VERMILION, 11, 1.0);
+    plot_style ps = plot_style_points(PLOT_VERMILION, 8, 1.0);
     plot_points(b, px, py, np, &ps, NULL);
     plot_xlim(b, ta, s->tau_end);
     char lab[64];
@@ -125,7 +125,7 @@ int fig_phase(fig_request *q, fig_result *out)
     /* transient in light grey, steady orbit in blue, Poincare points on top */
     fig_phase_style ps = {plot_style_line(PLOT_BLUE, 2.2),
                           plot_style_line(0xBBBBBB, 1.2),
-                          plot_style_points(PLOT_VERMILION, 13, 1.0),
+                          plot_style_points(PLOT_VERMILION, 9, 1.0),
                           "steady state",
                           "transient",
                           "Poincaré points, τ = nT",

@@ -65,7 +65,9 @@ enum plot_legend_pos {
     PLOT_LEGEND_TR,
     PLOT_LEGEND_BL,
     PLOT_LEGEND_BR,
-    PLOT_LEGEND_OUTSIDE /* to the right of the box */
+    PLOT_LEGEND_OUTSIDE, /* to the right of the box */
+    PLOT_LEGEND_BELOW    /* the figure's legend: in rows under all the panels, above the
+                          * caption (one panel of a figure) */
 };
 
 typedef struct plot_style {

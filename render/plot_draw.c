@@ -150,6 +150,17 @@ static void draw_item(cairo_t *cr, const layout *l, const item *it, const fonts 
     case IT_POINTS:
         if (it->n > DENSE_POINTS && draw_dense(cr, l, it, F) == 0)
             break;
+        if (it->st.alpha >= 0.99) {
+            /* opaque: one path for the whole series (overlaps look the same) */
+            cairo_set_dash(cr, NULL, 0, 0);
+            for (size_t i = 0; i < it->n; i++) {
+                double X = plot_px(l, it->x[i]), Y = plot_py(l, it->y[i]);
+                if (inside(l, X, Y))
+                    plot_marker_path(cr, it->st.marker, X, Y, 0.5 * it->st.size * F->s);
+            }
+            plot_marker_finish(cr, &it->st, F, it->st.alpha);
+            break;
+        }
         for (size_t i = 0; i < it->n; i++) {
             double X = plot_px(l, it->x[i]), Y = plot_py(l, it->y[i]);
             if (inside(l, X, Y))
@@ -265,14 +276,16 @@ static void draw_panel(cairo_t *cr, const plot_figure *f, const fonts *F, const 
     /* axis titles */
     if (p->xlabel)
         plot_text_draw(
-            cr, p->xlabel, plot_text_fit(cr, p->xlabel, F->label, l->bw), l->bx + 0.5 * l->bw,
+            cr, p->xlabel, fmax(plot_text_fit(cr, p->xlabel, F->label, l->bw), F->minfont),
+            l->bx + 0.5 * l->bw,
             l->by + l->bh + 0.4 * F->tick + 1.2 * F->tick + xnote + 1.25 * F->label, 0.5);
     if (p->ylabel) {
         double xl = l->bx - 0.4 * F->tick - l->ytickw - 0.45 * F->label;
         cairo_save(cr);
         cairo_translate(cr, xl, l->by + 0.5 * l->bh);
         cairo_rotate(cr, -M_PI / 2);
-        plot_text_draw(cr, p->ylabel, plot_text_fit(cr, p->ylabel, F->label, l->bh), 0, 0, 0.5);
+        plot_text_draw(cr, p->ylabel,
+                       fmax(plot_text_fit(cr, p->ylabel, F->label, l->bh), F->minfont), 0, 0, 0.5);
         cairo_restore(cr);
     }
 
@@ -291,7 +304,7 @@ static void draw_panel(cairo_t *cr, const plot_figure *f, const fonts *F, const 
     if (p->title) {
         /* centred over the box, pushed right of the letter, shrunk to fit */
         double right = l->bx + l->bw;
-        double size = plot_text_fit(cr, p->title, F->title, right - lend);
+        double size = fmax(plot_text_fit(cr, p->title, F->title, right - lend), F->minfont);
         double w = plot_text_width(cr, p->title, size);
         double x = fmax(lend, l->bx + 0.5 * l->bw - 0.5 * w);
         plot_text_draw(cr, p->title, size, x, ty, 0);

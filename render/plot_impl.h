@@ -75,14 +75,15 @@ typedef struct layout {
     axis xa, ya;
     double ytickw;
     /* the legend: where it goes (outside: right of the box), its size, the data it covers */
-    int has_legend, legend_outside;
+    int has_legend, legend_outside, legend_below;
     double lx, ly, lw, lh;
     long covered;
 } layout;
 
 typedef struct fonts {
-    double s;    /* drawing units per style unit (plot_style sizes) */
-    double minw; /* the thinnest line drawn: 0.5 pt in print, none on screen */
+    double s;       /* drawing units per style unit (plot_style sizes) */
+    double minw;    /* the thinnest line drawn: 0.5 pt in print, none on screen */
+    double minfont; /* titles shrink to fit down to this: 8 pt in print, no limit on screen */
     double tick, label, letter, title, legend, caption;
 } fonts;
 
@@ -101,6 +102,8 @@ void plot_layout_figure(cairo_t *cr, const plot_figure *f, const fonts *F, layou
 int plot_has_legend(const plot_panel *p);
 /* Width and height of the panel's legend box. */
 void plot_legend_size(cairo_t *cr, const fonts *F, const plot_panel *p, double *w, double *h);
+/* Height of the panel's legend set in rows across width maxw (PLOT_LEGEND_BELOW). */
+double plot_legend_rows_height(cairo_t *cr, const fonts *F, const plot_panel *p, double maxw);
 /* Place the legend of laid-out panel p in l (lx, ly, covered): its fixed corner, or the one of
  * nine positions that covers the least data (ties: the first in matplotlib's order). */
 void plot_legend_place(const plot_panel *p, const fonts *F, layout *l);

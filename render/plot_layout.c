@@ -174,8 +174,27 @@ static int has_note(const axis *a)
 }
 
 /* One layout of every panel, with the given headroom and legends-outside per panel. */
+/* Do two panels' legends have the same entries (labels, in order)? */
+static int same_entries(const plot_panel *a, const plot_panel *b)
+{
+    size_t i = 0, j = 0;
+    for (;;) {
+        while (i < a->n && (!a->it[i].label || a->it[i].kind == IT_TEXT))
+            i++;
+        while (j < b->n && (!b->it[j].label || b->it[j].kind == IT_TEXT))
+            j++;
+        if (i == a->n || j == b->n)
+            return i == a->n && j == b->n;
+        if (strcmp(a->it[i].label, b->it[j].label))
+            return 0;
+        i++;
+        j++;
+    }
+}
+
 static void layout_once(cairo_t *cr, const plot_figure *f, const fonts *F, layout *L,
-                        const double *headroom, const int *outside)
+                        const double *headroom, const int *outside, int below_auto,
+                        const int *hidden)
 {
     double caph = 0;
     if (f->caption) {
@@ -183,7 +202,15 @@ static void layout_once(cairo_t *cr, const plot_figure *f, const fonts *F, layou
         size_t ln[8];
         caph = (plot_caption_lines(cr, f, F, st, ln, 8) * 1.25 + 0.6) * F->caption;
     }
-    double cw = f->w / f->cols, ch = (f->h - caph) / f->rows;
+    /* a figure legend (PLOT_LEGEND_BELOW): a strip of rows above the caption */
+    int below = -1;
+    double striph = 0, stripw = f->w - 2 * F->legend;
+    for (int i = 0; i < f->npanels && below < 0; i++)
+        if ((f->p[i].legend == PLOT_LEGEND_BELOW || i == below_auto) && plot_has_legend(&f->p[i])) {
+            below = i;
+            striph = plot_legend_rows_height(cr, F, &f->p[i], stripw);
+        }
+    double cw = f->w / f->cols, ch = (f->h - caph - striph) / f->rows;
     double left[MAX_PANELS], bottom[MAX_PANELS], top[MAX_PANELS], right[MAX_PANELS];
     for (int pass = 0; pass < 2; pass++) {
         for (int i = 0; i < f->npanels; i++) {
@@ -207,11 +234,20 @@ static void layout_once(cairo_t *cr, const plot_figure *f, const fonts *F, layou
                     data_range(p, 1, p->ylog, headroom[i], &l->ya.lo, &l->ya.hi);
                 l->bw = cw * 0.75;
                 l->bh = ch * 0.7;
-                l->has_legend = plot_has_legend(p);
+                l->has_legend = plot_has_legend(p) && !hidden[i];
                 l->legend_outside =
                     l->has_legend && (p->legend == PLOT_LEGEND_OUTSIDE ||
                                       (p->legend == PLOT_LEGEND_AUTO && outside[i]));
-                if (l->has_legend)
+                l->legend_below = i == below;
+                if (l->has_legend && (p->legend == PLOT_LEGEND_BELOW || i == below_auto) &&
+                    i != below)
+                    l->has_legend = 0; /* one figure legend */
+                if (l->legend_below) {
+                    l->lw = stripw;
+                    l->lh = striph;
+                    l->lx = F->legend;
+                    l->ly = f->h - caph - striph;
+                } else if (l->has_legend)
                     plot_legend_size(cr, F, p, &l->lw, &l->lh);
             }
             axis_ticks(cr, F, &l->xa, l->bw, 1);
@@ -255,14 +291,17 @@ static void layout_once(cairo_t *cr, const plot_figure *f, const fonts *F, layou
 void plot_layout_figure(cairo_t *cr, const plot_figure *f, const fonts *F, layout *L)
 {
     double headroom[MAX_PANELS] = {0};
-    int outside[MAX_PANELS] = {0}, settled[MAX_PANELS] = {0};
+    int outside[MAX_PANELS] = {0}, settled[MAX_PANELS] = {0}, hidden[MAX_PANELS] = {0};
+    int below_auto = -1, has_below = 0;
     double cw = f->w / f->cols;
-    for (int round = 0; round < 5; round++) {
-        layout_once(cr, f, F, L, headroom, outside);
+    for (int i = 0; i < f->npanels; i++)
+        has_below |= f->p[i].legend == PLOT_LEGEND_BELOW;
+    for (int round = 0; round < 6; round++) {
+        layout_once(cr, f, F, L, headroom, outside, below_auto, hidden);
         int again = 0;
         for (int i = 0; i < f->npanels; i++) {
             const layout *l = &L[i];
-            if (!l->has_legend || settled[i] || l->covered <= 0 ||
+            if (!l->has_legend || settled[i] || l->covered <= 0 || l->legend_below ||
                 f->p[i].legend != PLOT_LEGEND_AUTO)
                 continue;
             /* the legend and a gap above the data: the share of the box to keep free */
@@ -272,8 +311,20 @@ void plot_layout_figure(cairo_t *cr, const plot_figure *f, const fonts *F, layou
             } else if (!outside[i] && l->lw + 0.5 * F->tick < 0.35 * cw) {
                 outside[i] = 1; /* right of the box, when that leaves the box most of the cell */
                 headroom[i] = 0;
+            } else if (!has_below && below_auto < 0) {
+                /* no room in or beside the box: the figure's legend, under the panels */
+                outside[i] = 0;
+                headroom[i] = 0;
+                below_auto = i;
+                settled[i] = 1;
+            } else if (below_auto >= 0 && same_entries(&f->p[i], &f->p[below_auto])) {
+                /* the strip already says it: no second copy */
+                outside[i] = 0;
+                headroom[i] = 0;
+                hidden[i] = 1;
+                settled[i] = 1;
             } else {
-                /* no room anywhere: the place inside that hides least */
+                /* the strip is taken: the place inside that hides least */
                 outside[i] = 0;
                 settled[i] = 1;
             }
@@ -290,6 +341,7 @@ void plot_fonts(const plot_figure *f, fonts *F)
         /* print: points; type at 8-9 pt, style sizes in half-points */
         F->s = 0.5;
         F->minw = 0.5;
+        F->minfont = 8;
         F->tick = 8;
         F->label = 9;
         F->letter = 9;
@@ -303,6 +355,7 @@ void plot_fonts(const plot_figure *f, fonts *F)
         F->s = fmin(F->s, f->w / 1200.0) * 0.95;
     F->s = fmax(F->s, 0.3);
     F->minw = 0;
+    F->minfont = 0;
     F->tick = 22 * F->s;
     F->label = 26 * F->s;
     F->letter = 28 * F->s;

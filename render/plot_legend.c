@@ -10,6 +10,7 @@
 #include "plot_text.h"
 
 #include <math.h>
+#include <stdlib.h>
 
 int plot_has_legend(const plot_panel *p)
 {
@@ -33,6 +34,46 @@ void plot_legend_size(cairo_t *cr, const fonts *F, const plot_panel *p, double *
         }
     *w = tw + 3.6 * F->legend;
     *h = n * 1.35 * F->legend + 0.6 * F->legend;
+}
+
+/* Width of one entry set in a row: sample, gap, text, gap to the next. */
+static double entry_width(cairo_t *cr, const fonts *F, const item *it)
+{
+    return 3.0 * F->legend + plot_text_width(cr, it->label, F->legend) + 1.2 * F->legend;
+}
+
+/* Lay the entries out in a grid across maxw, as many columns of the widest entry as fit: the
+ * x offset and row of each labelled item k into xs[k] and rows[k] when they are given;
+ * returns the number of rows. */
+static int legend_rows(cairo_t *cr, const fonts *F, const plot_panel *p, double maxw, double *xs,
+                       int *rows)
+{
+    double colw = 0;
+    int n = 0;
+    plot_text_font(cr, 0);
+    for (size_t k = 0; k < p->n; k++)
+        if (p->it[k].label && p->it[k].kind != IT_TEXT) {
+            colw = fmax(colw, entry_width(cr, F, &p->it[k]));
+            n++;
+        }
+    int ncols = colw > 0 ? (int)(maxw / colw) : 1;
+    if (ncols < 1)
+        ncols = 1;
+    if (ncols > n)
+        ncols = n > 0 ? n : 1;
+    int idx = 0;
+    for (size_t k = 0; k < p->n && xs; k++)
+        if (p->it[k].label && p->it[k].kind != IT_TEXT) {
+            xs[k] = (idx % ncols) * colw;
+            rows[k] = idx / ncols;
+            idx++;
+        }
+    return (n + ncols - 1) / ncols;
+}
+
+double plot_legend_rows_height(cairo_t *cr, const fonts *F, const plot_panel *p, double maxw)
+{
+    return legend_rows(cr, F, p, maxw, NULL, NULL) * 1.35 * F->legend + 0.5 * F->legend;
 }
 
 /* Does the segment (x0, y0)-(x1, y1) meet the rectangle [rx0, rx1] x [ry0, ry1]? (Liang-Barsky) */
@@ -94,6 +135,10 @@ long plot_legend_cover(const plot_panel *p, const layout *l, double x, double y,
 void plot_legend_place(const plot_panel *p, const fonts *F, layout *l)
 {
     double m = 0.5 * F->tick, lw = l->lw, lh = l->lh;
+    if (l->legend_below) { /* placed by the layout */
+        l->covered = 0;
+        return;
+    }
     if (l->legend_outside) {
         l->lx = l->bx + l->bw + 0.5 * F->tick;
         l->ly = l->by;
@@ -138,20 +183,45 @@ void plot_legend_place(const plot_panel *p, const fonts *F, layout *l)
 void plot_legend_draw(cairo_t *cr, const fonts *F, const plot_panel *p, const layout *l)
 {
     double x = l->lx, y = l->ly, lw = l->lw, lh = l->lh;
-    cairo_set_dash(cr, NULL, 0, 0);
-    cairo_rectangle(cr, x, y, lw, lh);
-    cairo_set_source_rgba(cr, 1, 1, 1, 0.88);
-    cairo_fill_preserve(cr);
-    cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
-    cairo_set_line_width(cr, plot_line_width(F, 1.0));
-    cairo_stroke(cr);
     double row = 1.35 * F->legend;
+    double *xs = NULL, x0 = x;
+    int *rows = NULL;
+    if (l->legend_below) {
+        /* rows of entries, centred under the panels, no frame */
+        xs = calloc(p->n ? p->n : 1, sizeof *xs);
+        rows = calloc(p->n ? p->n : 1, sizeof *rows);
+        if (!xs || !rows) {
+            free(xs);
+            free(rows);
+            return;
+        }
+        legend_rows(cr, F, p, lw, xs, rows);
+        /* centre the block of rows: shift by half the room the widest row leaves */
+        double widest = 0;
+        plot_text_font(cr, 0);
+        for (size_t k = 0; k < p->n; k++)
+            if (p->it[k].label && p->it[k].kind != IT_TEXT)
+                widest = fmax(widest, xs[k] + entry_width(cr, F, &p->it[k]));
+        x0 = l->lx + 0.5 * (lw - widest);
+    } else {
+        cairo_set_dash(cr, NULL, 0, 0);
+        cairo_rectangle(cr, x, y, lw, lh);
+        cairo_set_source_rgba(cr, 1, 1, 1, 0.88);
+        cairo_fill_preserve(cr);
+        cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
+        cairo_set_line_width(cr, plot_line_width(F, 1.0));
+        cairo_stroke(cr);
+    }
     double yy = y + 0.3 * F->legend + 0.5 * row;
     plot_text_font(cr, 0);
     for (size_t k = 0; k < p->n; k++) {
         const item *it = &p->it[k];
         if (!it->label || it->kind == IT_TEXT)
             continue;
+        if (l->legend_below) {
+            x = x0 + xs[k];
+            yy = y + 0.3 * F->legend + (rows[k] + 0.5) * row;
+        }
         double sx0 = x + 0.4 * F->legend, sx1 = x + 2.6 * F->legend;
         if (it->kind == IT_BAND) {
             plot_set_color(cr, it->st.color, fmax(it->st.alpha, 0.6));
@@ -178,4 +248,6 @@ void plot_legend_draw(cairo_t *cr, const fonts *F, const plot_panel *p, const la
         plot_text_draw(cr, it->label, F->legend, x + 3.0 * F->legend, yy + 0.36 * F->legend, 0);
         yy += row;
     }
+    free(xs);
+    free(rows);
 }

@@ -186,8 +186,9 @@ void plot_tick_format(double v, double step, char *buf, size_t len)
     plot_tickfmt_text(&f, v, buf, len);
 }
 
-int plot_text_wrap(cairo_t *cr, const char *s, double size, double maxw, const char **starts,
-                   size_t *lens, int max)
+/* Greedy breaking at width maxw. */
+static int wrap_greedy(cairo_t *cr, const char *s, double size, double maxw, const char **starts,
+                       size_t *lens, int max)
 {
     int n = 0;
     while (*s == ' ')
@@ -222,4 +223,23 @@ int plot_text_wrap(cairo_t *cr, const char *s, double size, double maxw, const c
             s++;
     }
     return n;
+}
+
+int plot_text_wrap(cairo_t *cr, const char *s, double size, double maxw, const char **starts,
+                   size_t *lens, int max)
+{
+    int n = wrap_greedy(cr, s, size, maxw, starts, lens, max);
+    if (n < 2 || n >= max)
+        return n;
+    /* balanced: the narrowest width that still needs no more lines, so the last line is not
+     * a lone word */
+    double lo = 0.3 * maxw, hi = maxw;
+    for (int it = 0; it < 14; it++) {
+        double m = 0.5 * (lo + hi);
+        if (wrap_greedy(cr, s, size, m, starts, lens, max) <= n)
+            hi = m;
+        else
+            lo = m;
+    }
+    return wrap_greedy(cr, s, size, hi, starts, lens, max);
 }

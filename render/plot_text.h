@@ -42,8 +42,9 @@ double plot_text_width(cairo_t *cr, const char *s, double size);
 void plot_text_draw(cairo_t *cr, const char *s, double size, double x, double y, double ax);
 /*
  * Break marked-up text into lines of at most maxw at a font size, at spaces outside the
- * markup's braces: the start of each line into starts, its length into lens (up to max lines,
- * the last one taking the rest). Returns the number of lines (0 for empty text).
+ * markup's braces, balanced (as few lines as fit, of even length): the start of each line into
+ * starts, its length into lens (up to max lines, the last one taking the rest). Returns the
+ * number of lines (0 for empty text).
  */
 int plot_text_wrap(cairo_t *cr, const char *s, double size, double maxw, const char **starts,
                    size_t *lens, int max);

@@ -15,6 +15,20 @@ fail() { echo "FAIL: $*"; exit 1; }
 "$C" figure well --size 400x300 --values 1.5,0.5 -o "$d/w3.png" || fail "figure well --values"
 cmp -s "$d/w2.png" "$d/w3.png" || fail "the two spellings drew different images"
 cmp -s "$d/w.png" "$d/w2.png" && fail "--values made no difference"
+# every kind runs with only -o (short runs to keep the test quick): the sweeps, the values and
+# the grid come from the paper when they are not given
+for k in bifurcation response displacement surface; do
+    "$C" figure "$k" --transient 2 --periods 3 --size 500x400 -o "$d/only-$k.png" 2>"$d/err" ||
+        fail "figure $k with only -o: $(cat "$d/err")"
+done
+# --set rho is honoured by the analytic kinds, and changes the image
+"$C" figure well --set rho=0.8 --size 400x300 -o "$d/w08.png" || fail "well --set rho"
+cmp -s "$d/w.png" "$d/w08.png" && fail "well ignored --set rho=0.8"
+"$C" figure portrait --size 600x300 -o "$d/p.png" || fail "portrait"
+"$C" figure portrait --set rho=0.3 --size 600x300 -o "$d/p03.png" || fail "portrait --set rho"
+cmp -s "$d/p.png" "$d/p03.png" && fail "portrait ignored --set rho=0.3"
+"$C" figure well --set nu=3 --size 400x300 -o "$d/wnu.png" 2>"$d/err" || fail "well --set nu"
+grep -q "rho only" "$d/err" || fail "well --set nu=3 said nothing about nu"
 "$C" figure mechanism --help | grep -q -- "--frames N" || fail "mechanism --help lacks --frames"
 "$C" figure well --help | grep -q -- "--frames" && fail "well --help lists --frames"
 

@@ -1,7 +1,10 @@
 /* Tests of capsule figure, run in-process: every kind writes a PNG of the requested size that
  * is neither blank nor uniform, SVG and PDF have valid headers, the bifurcation figure's data
  * equal capsule sweep's CSV for the same options, and bad requests exit 2 leaving no file.
- * The panel builders' stuck intervals agree with the core's stuck time, found two ways. */
+ * The panel builders' stuck intervals agree with the core's stuck time, found two ways.
+ * Print: the default PNG is its size in cm at 300 dpi and says so (pHYs), the PDF page is that
+ * size, a 51,000-point bifurcation diagram is a few SVG paths, and the builders' legends hide
+ * no data. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -16,6 +19,7 @@
 #include <unistd.h>
 
 #include "analytic.h"
+#include "cli.h"
 #include "commands.h"
 #include "fig.h"
 #include "fig_panel.h"
@@ -332,8 +336,149 @@ static void test_hb_well(void **state)
     }
 }
 
+static unsigned char *read_file(const char *path, long *n)
+{
+    FILE *f = fopen(path, "rb");
+    assert_non_null(f);
+    fseek(f, 0, SEEK_END);
+    *n = ftell(f);
+    rewind(f);
+    unsigned char *b = malloc((size_t)*n + 1);
+    assert_non_null(b);
+    assert_int_equal(fread(b, 1, (size_t)*n, f), (size_t)*n);
+    fclose(f);
+    b[*n] = 0;
+    return b;
+}
+
+static long count_bytes(const unsigned char *b, long n, const char *s)
+{
+    long c = 0, k = (long)strlen(s);
+    for (long i = 0; i + k <= n; i++)
+        c += !memcmp(b + i, s, (size_t)k);
+    return c;
+}
+
+/* A column-wide figure by default: 8.5 x 9 cm at 300 dpi, pHYs 11811 px per metre; the PDF
+ * page 8.5 x 9 cm in points; --size column --dpi 150 halves the pixels. */
+static void test_print_sizes(void **state)
+{
+    (void)state;
+    char p[512];
+    out(p, sizeof p, "wp.png");
+    assert_int_equal(run((const char *[]){"figure", "well", "-o", p, NULL}), 0);
+    cairo_surface_t *s = cairo_image_surface_create_from_png(p);
+    assert_int_equal(cairo_image_surface_get_width(s), 1004);
+    assert_int_equal(cairo_image_surface_get_height(s), 1063);
+    cairo_surface_destroy(s);
+    long n;
+    unsigned char *b = read_file(p, &n);
+    /* signature, IHDR, then pHYs */
+    assert_memory_equal(b + 37, "pHYs", 4);
+    long ppm = ((long)b[41] << 24) | (b[42] << 16) | (b[43] << 8) | b[44];
+    assert_int_equal(ppm, 11811);
+    free(b);
+    out(p, sizeof p, "wp.pdf");
+    assert_int_equal(run((const char *[]){"figure", "well", "-o", p, NULL}), 0);
+    b = read_file(p, &n);
+    assert_true(count_bytes(b, n, "/MediaBox [ 0 0 240.94") == 1);
+    assert_true(count_bytes(b, n, " 255.11") >= 1);
+    free(b);
+    out(p, sizeof p, "wp2.png");
+    assert_int_equal(
+        run((const char *[]){"figure", "well", "--size", "page", "--dpi", "150", "-o", p, NULL}),
+        0);
+    s = cairo_image_surface_create_from_png(p);
+    assert_int_equal(cairo_image_surface_get_width(s), 1033); /* 17.5 cm at 150 dpi */
+    cairo_surface_destroy(s);
+}
+
+/* 510 values x 100 Poincare points: merged into a few paths, not 51,000 circles. */
+static void test_dense_svg(void **state)
+{
+    (void)state;
+    char p[512];
+    out(p, sizeof p, "b.svg");
+    assert_int_equal(
+        run((const char *[]){"figure", "bifurcation", "--preset", "table2-ps2", "--transient", "5",
+                             "--periods", "100", "--threads", "2", "-o", p, NULL}),
+        0);
+    long n;
+    unsigned char *b = read_file(p, &n);
+    long paths = count_bytes(b, n, "<path");
+    print_message("bifurcation SVG: %ld bytes, %ld <path> elements\n", n, paths);
+    assert_true(paths < 200);
+    assert_true(n < 3000000);
+    free(b);
+}
+
+/* Build kind k's figure in-process from args (after "figure KIND") and return its result. */
+static void build(fig_builder fn, const char *kind, const char *const *sets, double wcm, double hcm,
+                  fig_result *res, fig_request *q)
+{
+    memset(q, 0, sizeof *q);
+    cli_run_init(&q->r);
+    for (int i = 0; sets && sets[i]; i += 2) {
+        if (!strcmp(sets[i], "preset")) {
+            char err[600];
+            assert_int_equal(preset_load(sets[i + 1], &q->r.ps, err, sizeof err), 0);
+            q->r.have_preset = 1;
+        } else if (!strcmp(sets[i], "transient")) {
+            q->r.rc.transient = atoi(sets[i + 1]);
+            q->r.given |= CLI_GIVEN_TRANSIENT;
+        } else if (!strcmp(sets[i], "periods")) {
+            q->r.rc.periods = atoi(sets[i + 1]);
+            q->r.given |= CLI_GIVEN_PERIODS;
+        }
+    }
+    assert_int_equal(cli_run_finish(&q->r), 0);
+    q->kind = kind;
+    q->wcm = wcm;
+    q->hcm = hcm;
+    q->dpi = 300;
+    q->w = (int)lround(wcm / 2.54 * 300);
+    q->h = (int)lround(hcm / 2.54 * 300);
+    q->az = q->el = 0;
+    q->tau = NAN;
+    static fig_hooks hooks = {cli_sweep_run, NULL, NULL};
+    q->hooks = &hooks;
+    memset(res, 0, sizeof *res);
+    assert_int_equal(fn(q, res), FIG_OK);
+    assert_true(res->nimg >= 1 && res->img[0].plot);
+}
+
+/* The legends of the 2D kinds hide no data (checked on the laid-out figures). */
+static void test_legends_clear(void **state)
+{
+    (void)state;
+    static const struct {
+        fig_builder fn;
+        const char *kind;
+        const char *sets[8];
+        double wcm, hcm; /* the kind's default size */
+    } kinds[] = {{fig_time, "time", {"transient", "5", "periods", "5", NULL}, 17.5, 10},
+                 {fig_phase, "phase", {"transient", "20", "periods", "5", NULL}, 17.5, 7.5},
+                 {fig_stickslip, "stickslip", {"preset", "table2-ps3", NULL}, 17.5, 12},
+                 {fig_well, "well", {NULL}, 8.5, 9},
+                 {fig_portrait, "portrait", {NULL}, 17.5, 6.5}};
+    for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++) {
+        fig_request q;
+        fig_result res;
+        build(kinds[k].fn, kinds[k].kind, kinds[k].sets, kinds[k].wcm, kinds[k].hcm, &res, &q);
+        plot_figure *f = res.img[0].plot;
+        for (int i = 0; plot_get_panel(f, i); i++) {
+            long c = plot_legend_covered(f, i);
+            if (c > 0)
+                fail_msg("figure %s panel %d: the legend hides %ld data", kinds[k].kind, i, c);
+        }
+        fig_result_free(&res);
+        cli_run_free(&q.r);
+    }
+}
+
 int main(void)
 {
+    setenv("CAPSULE_PRESET_DIR", "presets", 1); /* run from the source tree */
     snprintf(dir, sizeof dir, "/tmp/test_figure.XXXXXX");
     if (!mkdtemp(dir))
         return 1;
@@ -344,6 +489,9 @@ int main(void)
         cmocka_unit_test(test_bad_requests),
         cmocka_unit_test(test_stuck_intervals),
         cmocka_unit_test(test_hb_well),
+        cmocka_unit_test(test_print_sizes),
+        cmocka_unit_test(test_dense_svg),
+        cmocka_unit_test(test_legends_clear),
     };
     int rc = cmocka_run_group_tests(tests, NULL, NULL);
     char cmd[600];
