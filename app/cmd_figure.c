@@ -527,7 +527,7 @@ static int make(const fig_kind *k, fig_args *a)
 /* The command entry of one kind: the common options, --values if it takes them, its own, the
  * view of a 3D kind, the sweep and run options (groups has room for 7). */
 static cmd_entry kind_entry(const fig_kind *k, opt_group *groups, char *name, size_t nlen,
-                            char *usage, size_t len)
+                            char *usage, size_t len, char *about, size_t alen)
 {
     cmd_entry e = cmd_figure_entry;
     int n = 0;
@@ -548,7 +548,10 @@ static cmd_entry kind_entry(const fig_kind *k, opt_group *groups, char *name, si
     snprintf(name, nlen, "figure %s", k->name); /* errors say "try capsule figure KIND --help" */
     e.name = name;
     e.usage = usage;
-    e.about = k->help;
+    snprintf(about, alen, "%s\nDefault size: %g x %g cm (%s) at 300 dpi%s.", k->help, k->wcm,
+             k->hcm, k->wcm == FIG_COLUMN_CM ? "a column wide" : "a page wide",
+             k->size ? ", larger with --values" : "");
+    e.about = about;
     e.groups = groups;
     return e;
 }
@@ -577,8 +580,9 @@ int cmd_figure(int argc, char **argv)
     a.q.r.rc.periods = k->periods;
     a.q.az = a.q.el = a.q.tau = NAN;
     opt_group groups[7];
-    char name[64], usage[256];
-    cmd_entry e = kind_entry(k, groups, name, sizeof name, usage, sizeof usage);
+    char name[64], usage[256], about[512];
+    cmd_entry e =
+        kind_entry(k, groups, name, sizeof name, usage, sizeof usage, about, sizeof about);
     /* argv[1] (the kind) stands where opt_parse expects the command's name */
     int rc = opt_parse(&e, argc - 1, argv + 1, &a, &a.q.r.given);
     if (rc == OPT_GO)

@@ -388,8 +388,8 @@ void fig3d_draw_title(cairo_t *cr, const char *t, double x, double y, double max
         return;
     plot_text_font(cr, 0);
     double tw = plot_text_width(cr, t, size);
-    if (tw > maxw)
-        size *= maxw / tw;
+    if (tw > maxw) /* shrink to fit, but not under 8/9 of the size (8 pt in print) */
+        size *= fmax(maxw / tw, 8.0 / 9.0);
     cairo_set_source_rgb(cr, 0, 0, 0);
     plot_text_draw(cr, t, size, x, y, 0.5);
 }

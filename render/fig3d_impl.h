@@ -84,7 +84,7 @@ void fig3d_units(int w, int h, double dpi, units3d *U);
 double fig3d_caption_height(const char *cap, int w, const units3d *U);
 /* The caption at the bottom: wrapped to the width in print, shrunk to fit on screen. */
 void fig3d_draw_caption(cairo_t *cr, const char *cap, int w, int h, const units3d *U);
-/* A title centred at x with its baseline at y, shrunk to maxw. */
+/* A title centred at x with its baseline at y, shrunk towards maxw (to 8/9 of size at most). */
 void fig3d_draw_title(cairo_t *cr, const char *t, double x, double y, double maxw, double size);
 
 #endif

@@ -109,14 +109,18 @@ int fig3d_phase(const fig3d_phase_spec *s, const char *path, char *err, size_t e
             cairo_save(cr);
             cairo_translate(cr, px0, py0);
             fig3d_axes_labels(cr, sc, &A, fs, ts, iw, ih);
-            fig3d_draw_title(cr, P->title, iw / 2.0, 1.3 * ts, iw - 6 * ts, ts);
+            /* the letter at the left, the title centred in the room right of it */
+            double left = 0.6 * ts;
             if (s->npanels > 1) {
                 char let[8];
                 snprintf(let, sizeof let, "(%c)", 'a' + pi);
                 plot_text_font(cr, 1);
                 cairo_set_source_rgb(cr, 0, 0, 0);
                 plot_text_draw(cr, let, ts, 0.6 * ts, 1.3 * ts, 0);
+                left += plot_text_width(cr, let, ts) + 0.6 * ts;
             }
+            double room = iw - left - 0.6 * ts;
+            fig3d_draw_title(cr, P->title, left + 0.5 * room, 1.3 * ts, room, ts);
             cairo_restore(cr);
         }
         if (img)
