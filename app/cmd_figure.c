@@ -246,7 +246,8 @@ static const fig_kind kinds[] = {
     {"phase3d", fig_phase3d, FIG_VALUES | FIG_3D, 30, 20, FIG_PAGE_CM, 9, fig_phase3d_size, -40, 22,
      phase3d_specs,
      "X' against X (less the steady drift) and tau, transient lighter (Figs. 5, 10)"},
-    {"surface", fig_surface, FIG_GRID | FIG_3D, 100, 50, FIG_PAGE_CM, 11, NULL, -40, 22, grid_specs,
+    {"surface", fig_surface, FIG_GRID | FIG_3D, 100, 100, FIG_PAGE_CM, 11, NULL, -40, 22,
+     grid_specs,
      "average progression over --x NAME:FROM:TO:N and --y NAME:FROM:TO:N, shaded 3D\n"
      "(default: rho 0.3..1.5 and nu 0.2..3, 13 x 13)"},
     {"mechanism", fig_mechanism, FIG_3D, 20, 1, FIG_COLUMN_CM, 6.5, NULL, -25, 14, mechanism_specs,

@@ -133,7 +133,7 @@ static const entry entries[] = {
      "the well there (theta = c + A cos, c^2 = 6(1 - rho) - 3A^2/2), and about theta = 0 for "
      "the larger motions across both wells, where the two branches join."},
     {"surface-rho-nu.png", "(no paper figure)",
-     "surface --preset table2-ps1 --x rho:0.3:1.5:13 --y nu:0.2:3:13 --transient 100 --periods 50",
+     "surface --preset table2-ps1 --x rho:0.3:1.5:13 --y nu:0.2:3:13 --transient 100 --periods 100",
      "Table 2 PS1 with rho and nu both varied, a fresh start at each of 13 x 13 points",
      "The average progression per period (l) over the plane of Figs. 3 and 8 as a shaded "
      "surface (OSMesa), on a diverging blue-white-red map centred on zero (progression is "
