@@ -29,7 +29,7 @@ enum fig_status {
 enum fig_need {
     FIG_SWEEP = 1u << 0,        /* the sweep options of capsule sweep, complete */
     FIG_VALUES = 1u << 1,       /* takes --param NAME --values a,b,c: a row or curve each */
-    FIG_NEEDS_VALUES = 1u << 2, /* ... and cannot do without them */
+    FIG_NEEDS_VALUES = 1u << 2, /* ... and cannot do without them (every kind has defaults) */
     FIG_RHO_VALUES = 1u << 3,   /* takes --values without --param: values of rho */
     FIG_GRID = 1u << 4,         /* --x NAME:FROM:TO:N and --y NAME:FROM:TO:N, 2+ values each */
     FIG_3D = 1u << 5            /* rendered with OSMesa: at most GL3D_MAX_SIZE px a side */
@@ -46,15 +46,27 @@ typedef struct fig_hooks {
 typedef struct fig_request {
     cli_run r;        /* parameters, run and sweep options */
     const char *kind; /* the kind's name, for messages */
-    int w, h;         /* image size, px (points for SVG and PDF) */
+    double wcm, hcm;  /* the figure's size, cm (the PDF and SVG page) */
+    double dpi;       /* the PNG's resolution (and of the 3D image in every format) */
+    int w, h;         /* the size in px at dpi */
     double values[FIG_MAX_VALUES];
     int nvalues;
     double az, el; /* 3D view: azimuth and elevation, degrees */
     double tau;    /* mechanism: the instant, NaN: the end of the run */
     int frames;    /* mechanism: images over one period, 0: one image */
     map_axis x, y; /* FIG_GRID */
+    int follow;    /* bifurcation: also the sweep following the attractor, drawn beside */
+    int xscale;    /* bifurcation: enum fig_xscale */
+    int raw_x;     /* phase3d: X itself, not X less the steady drift */
     const fig_hooks *hooks;
 } fig_request;
+
+/* The swept parameter's axis of a bifurcation diagram. */
+enum fig_xscale {
+    FIG_XSCALE_AUTO = 0, /* log when the range is positive and spans 50 times or more */
+    FIG_XSCALE_LINEAR,
+    FIG_XSCALE_LOG
+};
 
 /* One image: a 2D or a 3D figure. */
 typedef struct fig_image {
@@ -82,16 +94,17 @@ typedef struct fig_kind {
     fig_builder build;
     unsigned needs;         /* enum fig_need bits */
     int transient, periods; /* default run length (a preset or the command line wins) */
-    int w, h;               /* default size, px */
-    /* the default size when it depends on the number of --values (NULL: w x h) */
-    void (*size)(int nvalues, int *w, int *h);
+    double wcm, hcm;        /* default size, cm: a column is 8.5 cm wide, a page 17.5 cm */
+    /* the default size when it depends on the number of --values (NULL: wcm x hcm) */
+    void (*size)(int nvalues, double *wcm, double *hcm);
     double az, el; /* default view of a 3D kind, degrees */
     /* the kind's own options (an opt.h table into the command's arguments), or NULL */
     const opt_spec *options;
     const char *help;
 } fig_kind;
 
-/* The builders, by family: fig_time.c, fig_analytic.c, fig_sweep.c, fig_3d.c. */
+/* The builders, by family: fig_time.c, fig_analytic.c, fig_sweep.c, fig_response.c,
+ * fig_3d.c. */
 int fig_time(fig_request *q, fig_result *out);
 int fig_phase(fig_request *q, fig_result *out);
 int fig_displacement(fig_request *q, fig_result *out);
@@ -104,9 +117,27 @@ int fig_phase3d(fig_request *q, fig_result *out);
 int fig_surface(fig_request *q, fig_result *out);
 int fig_mechanism(fig_request *q, fig_result *out);
 
-/* Default sizes that grow with the number of --values (phase: a row each; phase3d: 2 a row). */
-void fig_phase_size(int nvalues, int *w, int *h);
-void fig_phase3d_size(int nvalues, int *w, int *h);
+/* Print widths, cm: a journal column and a page. */
+#define FIG_COLUMN_CM 8.5
+#define FIG_PAGE_CM   17.5
+
+/*
+ * Harmonic balance of the cubic stuck pendulum (fig_response.c): the amplitudes A of
+ * theta = c + A cos(omega tau + phi), ascending (how many, 0..3). in_well: about one of the
+ * wells of rho < 1, c^2 = 6 (1 - rho) - 3 A^2 / 2 > 0, [(2 (1 - rho) - 5 A^2/8 - omega^2) A]^2
+ * + (nu omega A)^2 = h^2; else about theta = 0 (c = 0, MODEL.md 4), for rho < 1 only the
+ * amplitudes that span both wells, A >= 2 sqrt(1 - rho).
+ */
+int fig_hb_amplitudes(int in_well, double rho, double nu, double h, double omega, double A[3]);
+
+/* Default sizes (cm) that grow with the number of --values (phase: a row each; phase3d: 2 a
+ * row). */
+void fig_phase_size(int nvalues, double *wcm, double *hcm);
+void fig_phase3d_size(int nvalues, double *wcm, double *hcm);
+
+/* A print figure of the request's size and resolution with rows x cols panels; NULL on a bad
+ * size. */
+plot_figure *fig_plot_new(const fig_request *q, int rows, int cols);
 
 /* Set out->msg from a format; returns status (for `return fig_fail(out, FIG_EUSAGE, ...)`). */
 int fig_fail(fig_result *out, int status, const char *fmt, ...)
@@ -123,6 +154,28 @@ void fig_result_free(fig_result *out);
  * t are freed either way by the caller: analysis_summary_free, traj_free). */
 int fig_run(const fig_request *q, const capsule_params *p, const run_config *rc,
             int record_transient, steady_summary *s, trajectory *t, fig_result *out);
+/* Run sweep r through the command's hooks into res; FIG_EFAIL with the reason (res freed). */
+int fig_sweep_of(const fig_request *q, const cli_run *r, sweep_result *res, fig_result *out);
+/* The request's own sweep into out->sweep (kept for --data, have_sweep set). */
+int fig_sweep(const fig_request *q, fig_result *out);
+
+/* A run's steady state as every legend and title quotes it (issue 17: the same window
+ * everywhere, and said): the average progression over periods from..to. */
+typedef struct fig_steady {
+    double avg;   /* l per period */
+    int from, to; /* the window, periods counted from 1 */
+    int period;   /* detected period, 0: none */
+    double stick; /* stuck share of the window */
+} fig_steady;
+
+/* The steady state of p over the standard window: the first max(100, --transient) periods
+ * discarded, the next 100 recorded (MODEL.md 5, the bifurcation diagrams' convention). */
+int fig_steady_of(const fig_request *q, const capsule_params *p, fig_steady *s, fig_result *out);
+/* "0.791 cm per period", "≈ 0 cm per period" below 1e-6 cm; returns buf. */
+const char *fig_cm_text(char *buf, size_t len, const capsule_params *p, double avg);
+/* "periods 101–200" of a steady window. */
+const char *fig_window_text(char *buf, size_t len, const fig_steady *s);
+
 /* The parameters with --param set to value i; FIG_EUSAGE when it is out of range. */
 int fig_value_params(const fig_request *q, int i, capsule_params *p, fig_result *out);
 /* "ρ = 0.9": the swept parameter's symbol and value i. */

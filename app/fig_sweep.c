@@ -1,248 +1,300 @@
 /*
- * The sweep-based figure kinds, from one run per value of a parameter through capsule sweep's
- * engine (the command's hooks->sweep; the result is kept for --data): the bifurcation diagram
- * of the Poincare theta with the average progression under it (the paper's Figs. 3, 8), and
- * the harmonic-balance response of the cubic stuck-pendulum equation (MODEL.md 4, every
- * branch, stable and unstable) against the simulated amplitudes.
+ * The bifurcation diagram (the paper's Figs. 3, 8): the Poincare theta of every value of a
+ * swept parameter with the average progression under it, from one run per value through
+ * capsule sweep's engine (the command's hooks->sweep; the result is kept for --data), and with
+ * --follow the sweep that follows the attractor up and down beside it. Lines join only values
+ * of the same period and sign of progression; stopped runs are bands; a wide positive range
+ * gets a log axis.
  */
 #include "fig.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 
-#include "analytic.h"
 #include "status.h"
 
-/* Run the request's sweep into out->sweep; FIG_EFAIL with the reason when it fails. */
-static int run_sweep(const fig_request *q, fig_result *out)
+/* The sign of an average progression, zero below 1e-9 l per period (a symmetric motion). */
+static int progression_sign(double v)
 {
-    int st = q->hooks->sweep(&q->r, &out->sweep);
-    if (st != CAP_OK) {
-        sweep_result_free(&out->sweep);
-        return fig_fail(out, FIG_EFAIL, "figure %s: the sweep failed: %s", q->kind,
-                        cap_status_str(st));
-    }
-    out->have_sweep = 1;
-    return FIG_OK;
+    return v > 1e-9 ? 1 : v < -1e-9 ? -1 : 0;
 }
 
-/* Poincare theta and average progression against the swept parameter (Figs. 3, 8). */
-int fig_bifurcation(fig_request *q, fig_result *out)
+/* What a column of the bifurcation figure draws from: one sweep. */
+typedef struct bif_column {
+    const sweep_result *res;
+    plot_panel *a, *b; /* Poincare theta, progression */
+    const char *how;   /* "fresh start at each value", ... */
+    plot_panel *leg;   /* the panel that carries the figure's legend (under all panels) */
+    int *labelled;     /* legend entries made so far: enum bif_entry bits */
+} bif_column;
+
+/* The figure legend's entries, each made once. */
+enum bif_entry { BIF_UP = 1, BIF_DOWN = 2, BIF_NOPERIOD = 4, BIF_STOPPED = 8 };
+
+/* A legend entry without data in the legend panel, once per figure. */
+static void legend_entry(const bif_column *c, int entry, int kind, const plot_style *st,
+                         const char *label)
 {
-    int st = run_sweep(q, out);
-    if (st)
-        return st;
-    const sweep_result *res = &out->sweep;
-    plot_figure *f = plot_new(q->w, q->h, 2, 1);
-    if (!f)
-        return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
-    plot_panel *a = plot_get_panel(f, 0), *b = plot_get_panel(f, 1);
+    if (*c->labelled & entry)
+        return;
+    *c->labelled |= entry;
+    if (kind == 0)
+        plot_line(c->leg, NULL, NULL, 0, st, label);
+    else if (kind == 1)
+        plot_points(c->leg, NULL, NULL, 0, st, label);
+    else
+        plot_band(c->leg, NAN, NAN, PLOT_GREY, 0.35, label);
+}
+
+/* The values where runs stopped, as bands of one sweep step in both panels, one legend entry
+ * per kind of stop (lift-off, ...). */
+static void stopped_bands(const bif_column *c, double step)
+{
+    for (size_t i = 0; i < c->res->n; i++) {
+        const sweep_point *pt = &c->res->pts[i];
+        if (pt->status == CAP_OK)
+            continue;
+        char lab[96];
+        snprintf(lab, sizeof lab, "run stopped: %s",
+                 pt->status == CAP_LIFTOFF ? "lift-off, N ≤ 0" : cap_status_name(pt->status));
+        plot_band(c->a, pt->value - 0.5 * step, pt->value + 0.5 * step, PLOT_GREY, 0.35, NULL);
+        plot_band(c->b, pt->value - 0.5 * step, pt->value + 0.5 * step, PLOT_GREY, 0.35, NULL);
+        legend_entry(c, BIF_STOPPED, 2, NULL, lab);
+    }
+}
+
+/*
+ * The progression of one direction of a sweep: a line through consecutive values of the same
+ * period and sign of progression only (points of different motions are never joined; the
+ * attractor catalogue of issue 13 will refine this), a marker where a value has no neighbour
+ * of its kind, and open grey circles for the values where no period was found.
+ */
+static void progression_series(const bif_column *c, int dir, const plot_style *ls, int recorded)
+{
+    const sweep_result *res = c->res;
+    size_t n = 0;
+    for (size_t i = 0; i < res->n; i++)
+        n += res->pts[i].dir == dir;
+    double *x = malloc((2 * n + 1) * sizeof *x), *y = malloc((2 * n + 1) * sizeof *y);
+    double *px = malloc((n + 1) * sizeof *px), *py = malloc((n + 1) * sizeof *py);
+    double *nx = malloc((n + 1) * sizeof *nx), *ny = malloc((n + 1) * sizeof *ny);
+    if (x && y && px && py && nx && ny) {
+        size_t m = 0, np = 0, nn = 0;
+        const sweep_point *prev = NULL;
+        for (size_t i = 0; i < res->n; i++) {
+            const sweep_point *pt = &res->pts[i];
+            if (pt->dir != dir)
+                continue;
+            if (pt->status != CAP_OK) {
+                prev = NULL;
+                continue;
+            }
+            if (!pt->period) {
+                nx[nn] = pt->value;
+                ny[nn++] = pt->avg_progression;
+                prev = NULL;
+                continue;
+            }
+            int joined =
+                prev && prev->period == pt->period &&
+                progression_sign(prev->avg_progression) == progression_sign(pt->avg_progression);
+            if (!joined && m > 0) {
+                x[m] = y[m] = NAN; /* break the line */
+                m++;
+            }
+            x[m] = pt->value;
+            y[m++] = pt->avg_progression;
+            prev = pt;
+        }
+        /* values alone between breaks get a marker */
+        for (size_t k = 0; k < m; k++) {
+            int alone = isfinite(x[k]) && (k == 0 || !isfinite(x[k - 1])) &&
+                        (k + 1 == m || !isfinite(x[k + 1]));
+            if (alone) {
+                px[np] = x[k];
+                py[np++] = y[k];
+            }
+        }
+        plot_line(c->b, x, y, m, ls, NULL);
+        plot_style ps = *ls;
+        ps.size = 4;
+        if (ps.marker == PLOT_MARK_NONE)
+            ps.marker = PLOT_MARK_CIRCLE;
+        plot_points(c->b, px, py, np, &ps, NULL);
+        if (nn) {
+            char lab[96];
+            snprintf(lab, sizeof lab, "no period ≤ %d within %d periods", ANALYSIS_MAX_PERIOD,
+                     recorded);
+            plot_style os = plot_style_points(0x555555, 6, 1);
+            os.open = 1;
+            plot_points(c->b, nx, ny, nn, &os, NULL);
+            legend_entry(c, BIF_NOPERIOD, 1, &os, lab);
+        }
+    }
+    free(x);
+    free(y);
+    free(px);
+    free(py);
+    free(nx);
+    free(ny);
+}
+
+/* One column: the Poincare theta of every value and the progression under it, coloured by
+ * direction when the column has both (dark dots and blue lines otherwise). */
+static int bif_draw(const fig_request *q, const bif_column *c, double step)
+{
+    const sweep_result *res = c->res;
     size_t cap = 0;
     for (size_t i = 0; i < res->n; i++)
         cap += (size_t)res->pts[i].npoincare;
     double *bx = malloc((cap ? cap : 1) * sizeof *bx), *by = malloc((cap ? cap : 1) * sizeof *by);
-    double *vx = malloc((res->n ? res->n : 1) * sizeof *vx);
-    double *vy = malloc((res->n ? res->n : 1) * sizeof *vy);
-    double fx[4096], fy[4096];
-    size_t nf = 0;
-    int both = q->r.sw.direction == SWEEP_BOTH;
-    if (bx && by && vx && vy) {
-        for (int dir = 1; dir >= -1; dir -= 2) {
-            size_t nb = 0, nv = 0;
-            for (size_t i = 0; i < res->n; i++) {
-                const sweep_point *pt = &res->pts[i];
-                if (pt->dir != dir)
-                    continue;
-                if (pt->status != CAP_OK) {
-                    if (nf < 4096) {
-                        fx[nf] = pt->value;
-                        fy[nf++] = 0;
-                    }
-                    vx[nv] = pt->value;
-                    vy[nv++] = NAN;
-                    continue;
-                }
-                for (int k = 0; k < pt->npoincare; k++) {
-                    bx[nb] = pt->value;
-                    by[nb++] = pt->theta_poincare[k];
-                }
-                vx[nv] = pt->value;
-                vy[nv++] = pt->avg_progression;
-            }
-            if (!nv)
+    if (!bx || !by) {
+        free(bx);
+        free(by);
+        return PLOT_ENOMEM;
+    }
+    int both = 0;
+    for (size_t i = 0; i < res->n; i++)
+        both |= res->pts[i].dir < 0;
+    stopped_bands(c, step);
+    for (int dir = 1; dir >= -1; dir -= 2) {
+        size_t nb = 0;
+        for (size_t i = 0; i < res->n; i++) {
+            const sweep_point *pt = &res->pts[i];
+            if (pt->dir != dir || pt->status != CAP_OK)
                 continue;
-            plot_style ps = plot_style_points(dir > 0 ? 0x202020 : PLOT_VERMILION, 6, 0.45);
-            if (dir < 0) {
-                ps.marker = PLOT_MARK_SQUARE;
-                ps.size = 4;
+            for (int k = 0; k < pt->npoincare; k++) {
+                bx[nb] = pt->value;
+                by[nb++] = pt->theta_poincare[k];
             }
-            plot_points(a, bx, by, nb, &ps,
-                        both ? (dir > 0 ? "increasing sweep" : "decreasing sweep") : NULL);
-            plot_style ls = plot_style_series(dir > 0 ? 0 : 1);
-            ls.width = 2.2;
-            ls.size = 7;
-            if (nv > 60)
-                ls.marker = PLOT_MARK_NONE;
-            plot_line(b, vx, vy, nv, &ls,
-                      both ? (dir > 0 ? "increasing sweep" : "decreasing sweep") : NULL);
         }
-        if (nf) {
-            plot_style fs = plot_style_points(PLOT_PURPLE, 10, 1.0);
-            fs.marker = PLOT_MARK_CROSS;
-            plot_points(b, fx, fy, nf, &fs, "run stopped (see capsule sweep)");
+        if (!nb)
+            continue;
+        plot_style ps = plot_style_points(dir < 0 ? PLOT_VERMILION
+                                          : both  ? PLOT_BLUE
+                                                  : 0x202020,
+                                          3.2, 0.45);
+        if (dir < 0) {
+            ps.marker = PLOT_MARK_SQUARE;
+            ps.size = 2.6;
+        }
+        plot_points(c->a, bx, by, nb, &ps, NULL);
+        plot_style ls = plot_style_series(dir > 0 ? 0 : 1);
+        ls.width = 2.2;
+        ls.marker = PLOT_MARK_NONE;
+        progression_series(c, dir, &ls, q->r.rc.periods);
+        if (both) {
+            char lab[64];
+            snprintf(lab, sizeof lab, "%s %s (dots and line)",
+                     dir > 0 ? "increasing" : "decreasing",
+                     params_info((size_t)q->r.sw.param)->symbol);
+            plot_style es = ls;
+            es.marker = ps.marker;
+            legend_entry(c, dir > 0 ? BIF_UP : BIF_DOWN, 0, &es, lab);
         }
     }
     free(bx);
     free(by);
-    free(vx);
-    free(vy);
     plot_style z = plot_style_line(PLOT_GREY, 1.2);
     z.dash = PLOT_DASHED;
-    plot_hline(b, 0, &z, NULL);
-    char xl[96];
+    plot_hline(c->b, 0, &z, NULL);
+    char xl[96], t[160];
     fig_param_axis(q->r.sw.param, xl, sizeof xl);
-    plot_labels(a, xl, "Poincaré θ (rad)");
-    plot_labels(b, xl, "progression (l per period)");
-    plot_title(a, "angular displacement at τ = nT");
-    plot_title(b, "average capsule progression per period");
-    double lo = fmin(q->r.sw.from, q->r.sw.to), hi = fmax(q->r.sw.from, q->r.sw.to);
-    if (hi > lo) {
-        plot_xlim(a, lo, hi);
-        plot_xlim(b, lo, hi);
-    }
-    fig_set_caption(q, f, q->r.sw.param);
-    return fig_add_plot(out, f);
+    plot_labels(c->a, xl, "Poincaré θ (rad)");
+    plot_labels(c->b, xl, "ΔX per period (l)");
+    snprintf(t, sizeof t, "θ at τ = nT, %s", c->how);
+    plot_title(c->a, t);
+    snprintf(t, sizeof t, "average progression, %s", c->how);
+    plot_title(c->b, t);
+    return PLOT_OK;
 }
 
-/* Harmonic-balance amplitude against omega or rho, every branch, with simulated amplitudes
- * ((theta_max - theta_min)/2 from the sweep) on top. */
-int fig_response(fig_request *q, fig_result *out)
+/* The range of the Poincare theta (what = 0) or the progression (1) of a sweep. */
+static void sweep_range(const sweep_result *r, int what, double *lo, double *hi)
 {
-    int kom = params_find("omega"), kro = params_find("rho");
-    if (q->r.sw.param != kom && q->r.sw.param != kro)
-        return fig_fail(out, FIG_EUSAGE, "figure response: --param must be omega or rho");
-    int isom = q->r.sw.param == kom;
-    int st = run_sweep(q, out);
+    for (size_t i = 0; i < r->n; i++) {
+        const sweep_point *pt = &r->pts[i];
+        if (pt->status != CAP_OK)
+            continue;
+        if (what) {
+            *lo = fmin(*lo, pt->avg_progression);
+            *hi = fmax(*hi, pt->avg_progression);
+        } else
+            for (int k = 0; k < pt->npoincare; k++) {
+                *lo = fmin(*lo, pt->theta_poincare[k]);
+                *hi = fmax(*hi, pt->theta_poincare[k]);
+            }
+    }
+}
+
+/* Poincare theta and average progression against the swept parameter (Figs. 3, 8); with
+ * --follow, the sweep following the attractor up and down in a second column, on the same
+ * axes. */
+int fig_bifurcation(fig_request *q, fig_result *out)
+{
+    int st = fig_sweep(q, out);
     if (st)
         return st;
-    const sweep_result *res = &out->sweep;
-    plot_figure *f = plot_new(q->w, q->h, 1, 1);
-    if (!f)
+    sweep_result fol = {0};
+    if (q->follow) {
+        cli_run r = q->r;
+        r.sw.ic = SWEEP_FOLLOW;
+        r.sw.direction = SWEEP_BOTH;
+        r.sw.run = r.rc;
+        if ((st = fig_sweep_of(q, &r, &fol, out)))
+            return st;
+    }
+    int cols = q->follow ? 2 : 1;
+    plot_figure *f = fig_plot_new(q, 2, cols);
+    if (!f) {
+        sweep_result_free(&fol);
         return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
-    plot_panel *pp = plot_get_panel(f, 0);
-    const capsule_params *p = &q->r.p;
-    double nu = p->nu_p, h = p->h;
+    }
     double lo = fmin(q->r.sw.from, q->r.sw.to), hi = fmax(q->r.sw.from, q->r.sw.to);
-    /* the curve parametrised by the amplitude A: two sides, each split stable/unstable */
-    enum { NA = 3000 };
-    static double cx[2][NA], cs[2][NA], cu[2][NA];
-    double amax_sim = 0;
-    for (size_t i = 0; i < res->n; i++)
-        if (res->pts[i].status == CAP_OK)
-            amax_sim = fmax(amax_sim, 0.5 * (res->pts[i].theta_max - res->pts[i].theta_min));
-    double Atop = fmax(1.5, 1.3 * amax_sim);
-    for (int side = 0; side < 2; side++) {
-        int prev_unst = -1;
-        for (int i = 0; i < NA; i++) {
-            double A = Atop * (i + 1) / NA, x = NAN;
-            if (isom) {
-                double c = (p->rho - 1) * A + A * A * A / 8;
-                double B = nu * nu * A * A - 2 * c * A, C = c * c - h * h;
-                double disc = B * B - 4 * A * A * C;
-                if (disc >= 0) {
-                    double s = (-B + (side ? 1 : -1) * sqrt(disc)) / (2 * A * A);
-                    if (s > 0)
-                        x = sqrt(s);
-                }
-            } else {
-                double om = p->omega, w = h * h - nu * nu * om * om * A * A;
-                if (w >= 0)
-                    x = 1 + om * om - A * A / 8 + (side ? 1 : -1) * sqrt(w) / A;
-                if (!(x > 0))
-                    x = NAN;
-            }
-            cx[side][i] = x;
-            cs[side][i] = cu[side][i] = NAN;
-            if (isnan(x))
-                continue;
-            double r[3];
-            int nr = isom ? analytic_hb_amplitudes(p->rho, nu, h, x, r)
-                          : analytic_hb_amplitudes(x, nu, h, p->omega, r);
-            int unst =
-                nr == 3 && fabs(A - r[1]) < fabs(A - r[0]) && fabs(A - r[1]) < fabs(A - r[2]);
-            (unst ? cu : cs)[side][i] = A;
-            if (prev_unst >= 0 && prev_unst != unst) /* join the two pieces */
-                (unst ? cs : cu)[side][i] = A;
-            prev_unst = unst;
+    double step = q->r.sw.steps > 1 ? (hi - lo) / (q->r.sw.steps - 1) : fmax(0.01 * hi, 1e-6);
+    int logx =
+        q->xscale == FIG_XSCALE_LOG || (q->xscale == FIG_XSCALE_AUTO && lo > 0 && hi >= 50 * lo);
+    if (logx && !(lo > 0)) {
+        plot_free(f);
+        sweep_result_free(&fol);
+        return fig_fail(out, FIG_EUSAGE, "figure bifurcation: --xscale log needs a range above 0");
+    }
+    static const char *how[2][2] = {{"fresh start at each value", "following the attractor"},
+                                    {"fresh start at each value", "following, up and down"}};
+    double ylo[2] = {INFINITY, INFINITY}, yhi[2] = {-INFINITY, -INFINITY};
+    int labelled = 0;
+    plot_panel *leg = plot_get_panel(f, 2 * cols - 1);
+    for (int c = 0; c < cols; c++) {
+        const sweep_result *res = c ? &fol : &out->sweep;
+        bif_column col = {
+            res,      plot_get_panel(f, c), plot_get_panel(f, cols + c), how[q->follow][c], leg,
+            &labelled};
+        if (!c && q->r.sw.ic == SWEEP_FOLLOW)
+            col.how = "following the attractor";
+        if (bif_draw(q, &col, step) != PLOT_OK) {
+            plot_free(f);
+            sweep_result_free(&fol);
+            return fig_fail(out, FIG_EFAIL, "figure: out of memory");
         }
+        for (int w = 0; w < 2; w++)
+            sweep_range(res, w, &ylo[w], &yhi[w]);
     }
-    /* one polyline: side 0 with A ascending, then side 1 with A descending, joined at the
-     * tip where the two sides meet (invalid points at the junction dropped) */
-    static double jx[2 * NA], js[2 * NA], ju[2 * NA];
-    size_t nj = 0;
-    int last0 = NA - 1, first1 = NA - 1;
-    while (last0 >= 0 && isnan(cx[0][last0]))
-        last0--;
-    while (first1 >= 0 && isnan(cx[1][first1]))
-        first1--;
-    for (int i = 0; i <= last0; i++, nj++) {
-        jx[nj] = cx[0][i];
-        js[nj] = cs[0][i];
-        ju[nj] = cu[0][i];
+    for (int i = 0; i < 2 * cols; i++) {
+        plot_panel *pp = plot_get_panel(f, i);
+        plot_legend(pp, pp == leg ? PLOT_LEGEND_BELOW : PLOT_LEGEND_NONE);
+        if (hi > lo)
+            plot_xlim(pp, lo, hi);
+        plot_xlog(pp, logx);
+        int w = i >= cols;
+        if (cols > 1 && yhi[w] > ylo[w]) /* the same scale side by side */
+            plot_ylim(pp, ylo[w] - 0.05 * (yhi[w] - ylo[w]), yhi[w] + 0.05 * (yhi[w] - ylo[w]));
     }
-    for (int i = first1; i >= 0; i--, nj++) {
-        jx[nj] = cx[1][i];
-        js[nj] = cs[1][i];
-        ju[nj] = cu[1][i];
-    }
-    plot_style stb = plot_style_line(PLOT_BLUE, 2.6), uns = plot_style_line(PLOT_BLUE, 2.0);
-    uns.dash = PLOT_DASHED;
-    plot_line(pp, jx, js, nj, &stb, "harmonic balance, stable");
-    int any_unstable = 0;
-    for (size_t i = 0; i < nj; i++)
-        any_unstable |= !isnan(ju[i]);
-    plot_line(pp, jx, ju, nj, &uns, any_unstable ? "harmonic balance, unstable" : NULL);
-    /* linear stuck amplitude (MODEL.md 3) */
-    enum { NL = 800 };
-    double lx[NL], ly[NL];
-    for (int i = 0; i < NL; i++) {
-        lx[i] = lo + (hi - lo) * i / (NL - 1);
-        ly[i] = isom ? analytic_linear_amplitude(p->rho, nu, h, lx[i])
-                     : analytic_linear_amplitude(lx[i], nu, h, p->omega);
-    }
-    plot_style lin = plot_style_line(0x666666, 1.8);
-    lin.dash = PLOT_DOTTED;
-    plot_line(pp, lx, ly, NL, &lin, "linear, h/√((ρ−1−ω^{2})^{2} + (νω)^{2})");
-    for (int dir = 1; dir >= -1; dir -= 2) {
-        double *sx = malloc((res->n ? res->n : 1) * sizeof *sx);
-        double *sy = malloc((res->n ? res->n : 1) * sizeof *sy);
-        size_t ns = 0;
-        if (sx && sy)
-            for (size_t i = 0; i < res->n; i++)
-                if (res->pts[i].dir == dir && res->pts[i].status == CAP_OK) {
-                    sx[ns] = res->pts[i].value;
-                    sy[ns++] = 0.5 * (res->pts[i].theta_max - res->pts[i].theta_min);
-                }
-        if (ns) {
-            plot_style ps = plot_style_points(dir > 0 ? PLOT_VERMILION : PLOT_GREEN, 10, 0.9);
-            if (dir < 0) {
-                ps.marker = PLOT_MARK_TRIANGLE;
-                ps.open = 1;
-            }
-            plot_points(pp, sx, sy, ns, &ps,
-                        dir > 0 ? "simulated, (θ_{max} − θ_{min})/2, increasing"
-                                : "simulated, decreasing");
-        }
-        free(sx);
-        free(sy);
-    }
-    char xl[96];
-    fig_param_axis(q->r.sw.param, xl, sizeof xl);
-    plot_labels(pp, xl, "amplitude of θ (rad)");
-    plot_xlim(pp, lo, hi);
-    plot_ylim(pp, 0, Atop);
-    plot_title(pp, "θ″ + (ρ−1)θ + θ^{3}/6 + νθ′ = h cos ωτ against the full model");
-    plot_letters(f, 0);
-    fig_set_caption(q, f, q->r.sw.param);
+    sweep_result_free(&fol);
+    char cap[512], cap2[640];
+    fig_caption(&q->r.p, &q->r.rc, q->r.sw.param, -1, cap, sizeof cap);
+    snprintf(cap2, sizeof cap2, "%s; %d values; averages over periods %d–%d of each run", cap,
+             q->r.sw.steps, q->r.rc.transient + 1, q->r.rc.transient + q->r.rc.periods);
+    plot_caption(f, cap2);
     return fig_add_plot(out, f);
 }

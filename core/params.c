@@ -43,7 +43,7 @@
       "torque amplitude A/(m g l)")                                                                \
     X(omega, FIELD(omega), 1.7, PK_DIMLESS, GT0, "ω", "omega", "-", "ω = Ω/ω_{n}",                 \
       "forcing frequency Omega/omega_n")                                                           \
-    X(lambda, FIELD_SET(lambda), 0.5 / 0.138, PK_DIMLESS, GT0, "λ", "lambda", "-", "λ = M/m",      \
+    X(lambda, FIELD_SET(lambda), 3.6, PK_DIMLESS, GT0, "λ", "lambda", "-", "λ = M/m",              \
       "mass ratio M/m")                                                                            \
     X(mu, DERIVED(mu), 0, PK_DIMLESS, GE0, "μ", "mu", "-", "μ", "Coulomb friction coefficient")    \
     X(mu_p, FIELD(mu_p), 0.01, PK_DIMLESS, GE0, "μ+", "mu+", "-", NULL,                            \
@@ -56,7 +56,7 @@
     X(A, DERIVED(A), 0, PK_DIMENSIONAL, GE0, "A", "A", "N·m", NULL, "torque amplitude")            \
     X(Omega, DERIVED(Omega), 0, PK_DIMENSIONAL, GT0, "Ω", "Omega", "rad/s", NULL,                  \
       "torque frequency")                                                                          \
-    X(M, FIELD_SET(M), 0.5, PK_PHYSICAL, GT0, "M", "M", "kg", NULL, "capsule (base) mass")         \
+    X(M, FIELD_SET(M), 3.6 * 0.138, PK_PHYSICAL, GT0, "M", "M", "kg", NULL, "capsule (base) mass") \
     X(m, FIELD_SET(m), 0.138, PK_PHYSICAL, GT0, "m", "m", "kg", NULL, "ball mass")                 \
     X(l, FIELD(l), 0.3, PK_PHYSICAL, GT0, "l", "l", "m", NULL, "rod length")                       \
     X(g, FIELD(g), 9.81, PK_PHYSICAL, GT0, "g", "g", "m/s²", NULL, "gravity")                      \

@@ -21,8 +21,11 @@ int fig3d_phase(const fig3d_phase_spec *s, const char *path, char *err, size_t e
     }
     int cols = s->npanels > 1 ? 2 : 1, rows = (s->npanels + cols - 1) / cols;
     int W = s->width, H = s->height;
-    double u = fmin(fig3d_font_unit(W / cols, H / rows), 1.6 * fig3d_font_unit(W, H));
-    double capH = s->caption ? 34 * fig3d_font_unit(W, H) : 0;
+    units3d U, Up;
+    fig3d_units(W, H, s->dpi, &U);
+    fig3d_units(W / cols, H / rows, s->dpi, &Up);
+    double u = s->dpi > 0 ? U.u : fmin(Up.u, 1.6 * U.u);
+    double capH = fig3d_caption_height(s->caption, W, &U);
     double pw = (double)W / cols, ph = (H - capH) / rows;
     char gerr[256];
     int gst;
@@ -33,7 +36,7 @@ int fig3d_phase(const fig3d_phase_spec *s, const char *path, char *err, size_t e
     }
     gl3d_free(probe);
     out_file of;
-    if (fig3d_out_open(&of, path, W, H, err, errlen))
+    if (fig3d_out_open(&of, path, W, H, s->dpi, err, errlen))
         return -1;
     int ok = 1;
     for (int pi = 0; pi < s->npanels && ok; pi++) {
@@ -48,6 +51,7 @@ int fig3d_phase(const fig3d_phase_spec *s, const char *path, char *err, size_t e
         A.label[0] = s->xlabel;
         A.label[1] = s->ylabel;
         A.label[2] = s->zlabel;
+        A.lw = U.lw;
         for (int k = 0; k < 3; k++) {
             double lo = HUGE_VAL, hi = -HUGE_VAL;
             for (int c = 0; c < P->ncurves; c++)
@@ -64,7 +68,7 @@ int fig3d_phase(const fig3d_phase_spec *s, const char *path, char *err, size_t e
             ok = 0;
             break;
         }
-        double fs = 21 * u, ts = 25 * u;
+        double fs = s->dpi > 0 ? U.fs : 21 * u, ts = s->dpi > 0 ? U.ts : 25 * u;
         double top = P->title ? 2.2 * ts : 0.8 * ts;
         double wl[3], wh[3];
         fig3d_wbox(&A, wl, wh);
@@ -105,14 +109,18 @@ int fig3d_phase(const fig3d_phase_spec *s, const char *path, char *err, size_t e
             cairo_save(cr);
             cairo_translate(cr, px0, py0);
             fig3d_axes_labels(cr, sc, &A, fs, ts, iw, ih);
-            fig3d_draw_title(cr, P->title, iw / 2.0, 1.3 * ts, iw - 6 * ts, ts);
+            /* the letter at the left, the title centred in the room right of it */
+            double left = 0.6 * ts;
             if (s->npanels > 1) {
                 char let[8];
                 snprintf(let, sizeof let, "(%c)", 'a' + pi);
                 plot_text_font(cr, 1);
                 cairo_set_source_rgb(cr, 0, 0, 0);
                 plot_text_draw(cr, let, ts, 0.6 * ts, 1.3 * ts, 0);
+                left += plot_text_width(cr, let, ts) + 0.6 * ts;
             }
+            double room = iw - left - 0.6 * ts;
+            fig3d_draw_title(cr, P->title, left + 0.5 * room, 1.3 * ts, room, ts);
             cairo_restore(cr);
         }
         if (img)
@@ -120,6 +128,6 @@ int fig3d_phase(const fig3d_phase_spec *s, const char *path, char *err, size_t e
         gl3d_free(sc);
     }
     if (ok)
-        fig3d_draw_caption(of.cr, s->caption, W, H, fig3d_font_unit(W, H));
+        fig3d_draw_caption(of.cr, s->caption, W, H, &U);
     return fig3d_out_close(&of, ok, err, errlen);
 }

@@ -24,8 +24,9 @@ static void paper_conversions(void **state)
     assert_int_equal(params_set(&p, params_find("nu"), 1.3), CAP_OK);
     assert_true(fabs(params_get(&p, params_find("c")) - 0.0923) < 5e-5);
     assert_true(p.nu_p == 1.3 && p.nu_m == 1.3);
-    /* lambda = M/m */
-    assert_true(fabs(p.lambda - 0.5 / 0.138) < 1e-15);
+    /* lambda as Table 1 prints it, and the capsule mass it implies, M = lambda m */
+    assert_true(p.lambda == 3.6 && p.m == 0.138);
+    assert_true(fabs(p.M - 3.6 * 0.138) < 1e-15);
 }
 
 static void conversions_both_ways(void **state)
@@ -46,6 +47,7 @@ static void conversions_both_ways(void **state)
         params_set(&p, kl, before);
     }
     /* M and m set lambda; lambda sets M */
+    assert_int_equal(params_set(&p, params_find("M"), 0.5), CAP_OK);
     assert_int_equal(params_set(&p, params_find("m"), 0.1), CAP_OK);
     assert_true(fabs(p.lambda - 5.0) < 1e-14);
     assert_int_equal(params_set(&p, params_find("M"), 1.0), CAP_OK);
@@ -103,9 +105,10 @@ static void defaults_are_table1_ps1(void **state)
     params_default(&p);
     assert_true(p.rho == 0.9 && p.nu_p == 0.8 && p.nu_m == 0.8 && p.h == 1.0 && p.omega == 1.7);
     assert_true(p.mu_p == 0.01 && p.mu_m == 0.01);
-    assert_true(p.M == 0.5 && p.m == 0.138 && p.l == 0.3 && p.g == 9.81);
-    double lambda = p.M / p.m; /* bit for bit what the program always used */
-    assert_memory_equal(&p.lambda, &lambda, sizeof lambda);
+    /* lambda as Table 1 prints it; m = 0.138 kg kept, so M = lambda m (MODEL.md 6) */
+    assert_true(p.lambda == 3.6 && p.m == 0.138 && p.l == 0.3 && p.g == 9.81);
+    double M = 3.6 * 0.138;
+    assert_memory_equal(&p.M, &M, sizeof M);
     assert_true(p.theta0 == M_PI / 3.0 && p.dtheta0 == 0 && p.X0 == 0 && p.dX0 == 0);
     assert_int_equal(p.normal_force, NORMAL_PAPER);
     assert_int_equal(p.friction, FRICTION_EXACT);
