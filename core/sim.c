@@ -13,45 +13,25 @@
  * are no stick events: the right-hand side uses Sign(X') with Sign(0) = 0 as in the paper.
  * The stepper (stepper.h) takes each trial step and the step-size control (control.h) accepts
  * or rejects it and picks the next size; the driver keeps only the end times and the events.
+ *
+ * A variational run (options.variational) integrates the state with the three columns of Phi,
+ * n = 13, with the same stepper; the error norm is the state's alone, so the steps, and the
+ * state's bits, are those of a plain run. What is particular to it is in sim_tangent.c: the
+ * tangents' right-hand side, the saltation matrices at the switches, the cut at theta' = 0.
  */
 #include "sim.h"
 #include "control.h"
+#include "jacobian.h"
+#include "sim_impl.h"
 #include "status.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-struct sim {
-    capsule_params p;
-    sim_options o;
-    double T;
-    double tau, y[4], f[4];
-    int phase;
-    double g[3]; /* event functions at (tau, y) in this phase, when g_valid */
-    int ng, g_valid;
-    double h;      /* next adaptive step */
-    control ctl;   /* its step-size control (control.h) */
-    double anchor; /* tau of the last reset, set_state, set_params or set_options: the origin
-                    * of the stop grid of sim_advance_quantum */
-    stepper_work w;
-    int status;
-    double status_tau;
-    long steps, rejected, evals, events;
-};
-
-/* What the right-hand side needs besides the state; it remembers cos(omega t) of the last
- * time asked for, since DOP853's last stage and the step-end derivative share t0 + h. */
-typedef struct rhs_ctx {
-    const capsule_params *p;
-    int phase;
-    int have_ct;
-    double t_ct, ct;
-} rhs_ctx;
-
-static int rhs(void *vctx, double t, const double y[4], double dydt[4])
+int sim_rhs(void *vctx, double t, const double y[4], double dydt[4])
 {
-    rhs_ctx *c = vctx;
+    sim_rhs_ctx *c = vctx;
     int ph = c->phase;
     if (c->p->friction == FRICTION_SIGN)
         ph = y[3] > 0 ? PHASE_FWD : y[3] < 0 ? PHASE_BWD : PHASE_STICK;
@@ -61,6 +41,17 @@ static int rhs(void *vctx, double t, const double y[4], double dydt[4])
         c->have_ct = 1;
     }
     return model_rhs_ct(c->p, c->ct, y, ph, dydt);
+}
+
+stepper_rhs sim_rhs_of(const sim *s)
+{
+    return s->n > STEPPER_DIM ? sim_rhs_var : sim_rhs;
+}
+
+sim_rhs_ctx sim_ctx(const sim *s)
+{
+    sim_rhs_ctx c = {&s->p, s->phase, 0, 0, 0, s->damp};
+    return c;
 }
 
 void sim_options_default(sim_options *o)
@@ -94,9 +85,11 @@ static void fill_options(sim *s, const sim_options *o)
 
 static int eval_f(sim *s)
 {
-    rhs_ctx c = {&s->p, s->phase, 0, 0, 0};
+    if (s->n > STEPPER_DIM)
+        s->fside = s->damp = sim_side_at(s, s->tau, s->y);
+    sim_rhs_ctx c = sim_ctx(s);
     s->evals++;
-    return rhs(&c, s->tau, s->y, s->f);
+    return sim_rhs_of(s)(&c, s->tau, s->y, s->f);
 }
 
 /* Phase to start in at rest (X' = 0), MODEL.md 2.2. */
@@ -113,6 +106,14 @@ static int decide_rest_phase(const sim *s, double tau, const double y[4])
             ph = PHASE_STICK;
     }
     return ph;
+}
+
+/* The rest rule's margin test and the slip's acceleration disagree only where the margin is
+ * zero to rounding (X'' = margin / Delta, MODEL.md 2.1): slip ended on the band's edge, a
+ * corner of the flow map with no saltation matrix. */
+static int rest_on_edge(const sim *s, double tau, const double y[4], int ph)
+{
+    return ph == PHASE_STICK && model_rest_phase(&s->p, tau, y) != PHASE_STICK;
 }
 
 static int fail(sim *s, int status, double tau)
@@ -135,6 +136,9 @@ static int start(sim *s)
         s->phase = decide_rest_phase(s, s->tau, s->y);
     else
         s->phase = s->y[3] > 0 ? PHASE_FWD : PHASE_BWD;
+    s->vstatus = CAP_OK;
+    s->vtau = 0;
+    sim_tangent_project(s);
     int st = eval_f(s);
     if (st)
         return fail(s, st, s->tau);
@@ -159,7 +163,8 @@ void sim_set_state(sim *s, double tau, const double y[4])
 {
     s->tau = tau;
     s->anchor = tau;
-    memcpy(s->y, y, sizeof s->y);
+    memcpy(s->y, y, 4 * sizeof s->y[0]);
+    sim_tangent_identity(s);
     s->h = s->o.method->adaptive ? fmin(s->o.max_step, 1e-3 * s->T) : s->o.dt;
     start(s);
 }
@@ -173,8 +178,13 @@ sim *sim_new(const capsule_params *p, const sim_options *o)
     if (!s)
         return NULL;
     s->p = *p;
-    stepper_work_init(&s->w, STEPPER_DIM);
     fill_options(s, o);
+    if (s->o.variational && p->friction == FRICTION_SIGN) {
+        free(s);
+        return NULL;
+    }
+    s->n = s->o.variational ? STEPPER_MAX_DIM : STEPPER_DIM;
+    stepper_work_init(&s->w, s->n);
     sim_reset(s);
     return s;
 }
@@ -190,6 +200,8 @@ int sim_set_params(sim *s, const capsule_params *p)
     char err[160];
     if (params_validate(p, err, sizeof err) != CAP_OK)
         return CAP_EINVAL;
+    if (s->n > STEPPER_DIM && p->friction == FRICTION_SIGN)
+        return CAP_EINVAL;
     s->p = *p;
     double dt = s->o.dt;
     fill_options(s, &s->o);
@@ -202,6 +214,9 @@ int sim_set_params(sim *s, const capsule_params *p)
         s->phase = decide_rest_phase(s, s->tau, s->y);
     s->status = CAP_OK;
     s->g_valid = 0;
+    s->vstatus = CAP_OK;
+    sim_tangent_identity(s);
+    sim_tangent_project(s);
     int st = eval_f(s);
     return st ? fail(s, st, s->tau) : CAP_OK;
 }
@@ -209,12 +224,19 @@ int sim_set_params(sim *s, const capsule_params *p)
 int sim_set_options(sim *s, const sim_options *o)
 {
     s->anchor = s->tau;
-    if (!o || !o->method)
+    if (!o || !o->method || (o->variational && s->p.friction == FRICTION_SIGN))
         return CAP_EINVAL;
+    int n = o->variational ? STEPPER_MAX_DIM : STEPPER_DIM;
     fill_options(s, o);
     s->g_valid = 0;
     s->h = s->o.method->adaptive ? fmin(s->o.max_step, 1e-3 * s->T) : s->o.dt;
-    return CAP_OK;
+    if (n == s->n)
+        return CAP_OK;
+    s->n = n;
+    stepper_work_init(&s->w, n);
+    sim_tangent_reset(s);
+    int st = eval_f(s);
+    return st ? fail(s, st, s->tau) : CAP_OK;
 }
 
 /* Event functions of the current phase at (t, y). Returns how many; g[0] is always N. */
@@ -247,12 +269,12 @@ static int triggered(int j, double g0, double g1)
 }
 
 /* Retake the step from the current state with length dt into y1 (w keeps it for dense). */
-static int restep(sim *s, double dt, double y1[4])
+static int restep(sim *s, double dt, double *y1)
 {
-    rhs_ctx c = {&s->p, s->phase, 0, 0, 0};
-    double err[4];
+    sim_rhs_ctx c = sim_ctx(s);
+    double err[STEPPER_MAX_DIM];
     long before = s->w.evals;
-    int st = s->o.method->step(&s->w, rhs, &c, s->tau, s->y, s->f, dt, y1, err);
+    int st = s->o.method->step(&s->w, sim_rhs_of(s), &c, s->tau, s->y, s->f, dt, y1, err);
     s->evals += s->w.evals - before;
     return st;
 }
@@ -262,19 +284,20 @@ static int restep(sim *s, double dt, double y1[4])
  * spend their extra stages only here, so steps nobody looks inside cost nothing more. The
  * work is a cache of the last step: sim_dense() (const for its callers) fills it too.
  */
-static int dense_ready(sim *s)
+int sim_dense_ready(sim *s)
 {
     const stepper_type *m = s->o.method;
     if (!m->dense_prep || s->w.dense_ready)
         return CAP_OK;
-    rhs_ctx c = {&s->p, s->phase, 0, 0, 0};
+    sim_rhs_ctx c = sim_ctx(s);
     long before = s->w.evals;
-    int st = m->dense_prep(&s->w, rhs, &c);
+    int st = m->dense_prep(&s->w, sim_rhs_of(s), &c);
     s->evals += s->w.evals - before;
     return st;
 }
 
-static void dense_in(const sim *s, double u, double y[4])
+/* The state (and in a variational run Phi: y has n components) at fraction u of the step. */
+void sim_dense_all(const sim *s, double u, double *y)
 {
     const stepper_type *m = s->o.method;
     if (m->dense && (!m->dense_prep || s->w.dense_ready))
@@ -283,10 +306,21 @@ static void dense_in(const sim *s, double u, double y[4])
         stepper_hermite(&s->w, u, y);
 }
 
+static void dense_in(const sim *s, double u, double y[4])
+{
+    if (s->n == STEPPER_DIM) {
+        sim_dense_all(s, u, y);
+        return;
+    }
+    double all[STEPPER_MAX_DIM];
+    sim_dense_all(s, u, all);
+    memcpy(y, all, 4 * sizeof y[0]);
+}
+
 /* Value of event j at fraction u of the step dt (dense or by re-stepping). */
 static int event_at(sim *s, int j, double dt, double u, stepper_work *keep, double *gval)
 {
-    double y[4], g[3];
+    double y[STEPPER_MAX_DIM], g[3];
     if (s->o.locate == SIM_LOCATE_DENSE) {
         dense_in(s, u, y);
     } else {
@@ -305,7 +339,7 @@ static int locate(sim *s, int j, double dt, double g0, double g1, double *ub)
 {
     stepper_work keep;
     if (s->o.locate == SIM_LOCATE_DENSE) {
-        int st = dense_ready(s);
+        int st = sim_dense_ready(s);
         if (st)
             return st;
     }
@@ -360,6 +394,11 @@ static int switch_phase(sim *s, int j, const sim_observer *obs)
         s->y[3] = 0.0;
         to = decide_rest_phase(s, s->tau, s->y);
     }
+    if (s->n > STEPPER_DIM) {
+        if (rest_on_edge(s, s->tau, s->y, to))
+            sim_tangent_fail(s, CAP_GRAZING);
+        sim_tangent_switch(s, from, to);
+    }
     s->phase = to;
     s->events++;
     int st = eval_f(s);
@@ -373,7 +412,9 @@ static int switch_phase(sim *s, int j, const sim_observer *obs)
 int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
 {
     const stepper_type *m = s->o.method;
-    rhs_ctx c = {&s->p, s->phase, 0, 0, 0};
+    const stepper_rhs fn = sim_rhs_of(s);
+    const int n = s->n;
+    sim_rhs_ctx c = sim_ctx(s);
     int stalls = 0;
     if (s->status)
         return s->status;
@@ -385,10 +426,18 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
             dt = rem;
             clipped = 1;
         }
-        double y1[4], err[4];
+        double y1[STEPPER_MAX_DIM], err[STEPPER_MAX_DIM];
         c.phase = s->phase;
+        if (n > STEPPER_DIM) {
+            c.damp = s->damp = sim_side_at(s, s->tau, s->y);
+            if (s->damp != s->fside) {
+                if (sim_tangent_f(s, s->tau, s->y, s->damp, s->f) != CAP_OK)
+                    return fail(s, CAP_DELTA, s->tau);
+                s->fside = s->damp;
+            }
+        }
         long before = s->w.evals;
-        int st = m->step(&s->w, rhs, &c, s->tau, s->y, s->f, dt, y1, err);
+        int st = m->step(&s->w, fn, &c, s->tau, s->y, s->f, dt, y1, err);
         s->evals += s->w.evals - before;
         if (st == CAP_DELTA && m->adaptive && control_retry(&s->ctl, dt, &s->h)) {
             s->rejected++;
@@ -428,15 +477,19 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
                     model_rhs_from(&s->p, y1, s->phase, &e, s->w.f1);
                     events_from(s, s->phase, y1, &e, g1);
                     have_g1 = 1;
+                    if (n > STEPPER_DIM)
+                        st = sim_tangent_f(s, s->tau + dt, y1, s->damp, s->w.f1);
                 }
             } else {
-                st = rhs(&c, s->tau + dt, y1, s->w.f1);
+                st = sim_rhs(&c, s->tau + dt, y1, s->w.f1);
             }
             if (st)
                 return fail(s, st, s->tau + dt);
             s->w.f1_valid = 1;
         }
-        /* events */
+        int fside;
+        if ((st = sim_tangent_step_end(s, dt, y1, &fside)))
+            return fail(s, st, s->tau);
         /* events: g at the step start is the previous step's end value (same phase, same
          * state), so each step evaluates the forces once */
         double *g0 = s->g;
@@ -463,18 +516,20 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
         }
         if (first >= 0) {
             double dte = ufirst * dt;
-            double ye[4];
+            double ye[STEPPER_MAX_DIM];
             st = restep(s, dte, ye);
             if (st)
                 return fail(s, st, s->tau);
             if (!s->w.f1_valid) {
                 s->evals++;
-                rhs(&c, s->tau + dte, ye, s->w.f1);
+                fn(&c, s->tau + dte, ye, s->w.f1);
                 s->w.f1_valid = 1;
             }
+            if ((st = sim_tangent_step_end(s, dte, ye, &fside)))
+                return fail(s, st, s->tau);
             double t0 = s->tau;
             s->tau = t0 + dte;
-            memcpy(s->y, ye, sizeof ye);
+            memcpy(s->y, ye, (size_t)n * sizeof ye[0]);
             s->steps++;
             if (obs && obs->on_step && obs->on_step(obs->user, s, t0, s->tau))
                 return fail(s, CAP_CANCELLED, s->tau);
@@ -492,8 +547,9 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
         }
         double t0 = s->tau;
         s->tau = clipped ? tau_end : t0 + dt;
-        memcpy(s->y, y1, sizeof y1);
-        memcpy(s->f, s->w.f1, sizeof s->f);
+        memcpy(s->y, y1, (size_t)n * sizeof y1[0]);
+        memcpy(s->f, s->w.f1, (size_t)n * sizeof y1[0]);
+        s->fside = fside;
         memcpy(s->g, g1, sizeof g1);
         if (s->p.friction == FRICTION_SIGN) {
             int ph = s->y[3] > 0 ? PHASE_FWD : s->y[3] < 0 ? PHASE_BWD : PHASE_STICK;
@@ -535,7 +591,7 @@ double sim_tau(const sim *s)
 }
 void sim_state(const sim *s, double y[4])
 {
-    memcpy(y, s->y, sizeof s->y);
+    memcpy(y, s->y, 4 * sizeof y[0]);
 }
 int sim_phase(const sim *s)
 {
@@ -561,14 +617,14 @@ void sim_dense(const sim *s, double t, double y[4])
 {
     double u = s->w.dt > 0 ? (t - s->w.t0) / s->w.dt : 0.0;
     if (u <= 0.0) {
-        memcpy(y, s->w.y0, sizeof s->y);
+        memcpy(y, s->w.y0, 4 * sizeof y[0]);
         return;
     }
     if (u >= 1.0) {
-        memcpy(y, s->w.y1, sizeof s->y);
+        memcpy(y, s->w.y1, 4 * sizeof y[0]);
         return;
     }
-    dense_ready((sim *)s);
+    sim_dense_ready((sim *)s);
     dense_in(s, u, y);
 }
 long sim_steps(const sim *s)

@@ -3,6 +3,11 @@
  * exactly at the events of MODEL.md 2.2 (X' reaching 0; the holding force leaving the
  * friction band), each located to event_tol in tau on the step, never by smoothing Sign.
  * It also stops on lift-off (N <= 0), a vanishing Delta and non-finite states.
+ *
+ * With options.variational the driver also carries the fundamental matrix Phi of the reduced
+ * state (theta, theta', X') (MODEL.md 5.1): the same stepper and the same steps (the error norm
+ * is the state's, so the state keeps the bits of a plain run), the saltation matrix of each
+ * switch applied at the event. X never enters the dynamics, so it has no row or column.
  */
 #ifndef CAPSULE_SIM_H
 #define CAPSULE_SIM_H
@@ -20,6 +25,7 @@ typedef struct sim_options {
     double max_step;            /* adaptive: largest step; <= 0: T/10 */
     double event_tol;           /* width of the bracket an event is located to; <= 0: 1e-12 */
     int locate;                 /* enum sim_locate: root on the dense output, or re-stepping */
+    int variational; /* 1: carry Phi with the state (exact friction only); 0: a plain run */
 } sim_options;
 
 /* Default options: dop853, tol 1e-11 (average progression to 8 digits), events on the dense output
@@ -42,16 +48,18 @@ typedef struct sim_observer {
     sim_event_fn on_event;
 } sim_observer;
 
-/* A simulation from the parameters' initial state at tau = 0; NULL on bad options/memory. */
+/* A simulation from the parameters' initial state at tau = 0; NULL on bad options/memory, and
+ * for options.variational with friction = sign (that mode has no stick events to linearise). */
 sim *sim_new(const capsule_params *p, const sim_options *o);
 void sim_free(sim *s);
 /* Back to the initial state of the current parameters at tau = 0. */
 void sim_reset(sim *s);
 /* Start from state y at time tau instead (the phase is decided by MODEL.md 2.2). */
 void sim_set_state(sim *s, double tau, const double y[4]);
-/* Change parameters and carry on from the current state (re-deciding a stuck phase). */
+/* Change parameters and carry on from the current state (re-deciding a stuck phase); Phi is
+ * reset. CAP_EINVAL for friction = sign in a variational run. */
 int sim_set_params(sim *s, const capsule_params *p);
-/* Change method/tolerance and carry on. */
+/* Change method/tolerance and carry on (switching variational on or off resets Phi). */
 int sim_set_options(sim *s, const sim_options *o);
 /* Integrate until tau_end exactly; obs may be NULL. Returns 0 or the status that stopped it. */
 int sim_advance_to(sim *s, double tau_end, const sim_observer *obs);
@@ -86,5 +94,27 @@ long sim_steps(const sim *s);
 long sim_rejected(const sim *s);
 long sim_evals(const sim *s);
 long sim_events(const sim *s);
+
+/*
+ * The variational flow (options.variational). Phi is row-major, Phi[3 r + j] = d y_r / d y0_j
+ * over the reduced state y = (theta, theta', X'), from the last reset, set_state, set_params or
+ * sim_tangent_set. While the capsule is stuck a perturbation of X' is annihilated at once: a
+ * start in the stuck phase takes Phi = S I with S the slip-to-stick saltation matrix, whose X'
+ * row is zero (the same from either sliding direction), and so does sim_tangent_set.
+ */
+/* 1 if the run carries Phi. */
+int sim_is_variational(const sim *s);
+/* Phi = I (projected as above when stuck); clears sim_tangent_status. */
+void sim_tangent_reset(sim *s);
+/* Phi = P (row-major 3x3), projected as above when stuck; clears sim_tangent_status. */
+void sim_tangent_set(sim *s, const double P[9]);
+/* Phi since the last reset, row-major; the identity for a plain run. */
+void sim_tangent(const sim *s, double P[9]);
+/*
+ * CAP_OK, or why Phi is not the derivative of the flow since its last reset: CAP_GRAZING (an
+ * event met its surface tangentially, or slip ended exactly on the edge of the friction band:
+ * the flow map has a corner there) or CAP_DELTA; *tau (may be NULL) where it first happened.
+ */
+int sim_tangent_status(const sim *s, double *tau);
 
 #endif
