@@ -24,13 +24,16 @@ const char *cap_status_str(int status)
         return "an event grazed its switching surface (no saltation matrix)";
     case CAP_SINGULAR:
         return "singular linear system";
+    case CAP_NOCONV:
+        return "Newton's method did not converge to a periodic orbit";
     }
     return "unknown status";
 }
 
 const char *cap_status_name(int status)
 {
-    static const char *names[] = {"ok",        "invalid",  "nomem",     "liftoff", "delta",
-                                  "nonfinite", "stepsize", "cancelled", "grazing", "singular"};
-    return status >= 0 && status <= CAP_SINGULAR ? names[status] : "unknown";
+    static const char *names[] = {"ok",      "invalid",   "nomem",    "liftoff",
+                                  "delta",   "nonfinite", "stepsize", "cancelled",
+                                  "grazing", "singular",  "noconv"};
+    return status >= 0 && status <= CAP_NOCONV ? names[status] : "unknown";
 }

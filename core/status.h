@@ -12,7 +12,8 @@ enum cap_status {
     CAP_STEPSIZE,  /* the adaptive step fell below its floor */
     CAP_CANCELLED, /* a caller-supplied callback asked to stop */
     CAP_GRAZING,   /* an event met its switching surface tangentially (no saltation matrix) */
-    CAP_SINGULAR   /* a linear system is singular to working precision */
+    CAP_SINGULAR,  /* a linear system is singular to working precision */
+    CAP_NOCONV     /* an iteration (Newton's method for a periodic orbit) did not converge */
 };
 
 /* A one-word name for a status ("ok", "liftoff", "delta", "nonfinite", ...). */

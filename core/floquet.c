@@ -1,0 +1,202 @@
+/*
+ * Newton's method on the K-period stroboscopic map (floquet.h). One evaluation of the map is a
+ * variational run from the section tau = 0 (the forcing is T-periodic, so any tau = nT is the
+ * same section) to K T: it gives P(y) and M = dP/dy together. The Newton step solves
+ * (M - I) dy = -(P(y) - y); it is halved until the residual falls (a damped Newton step), and
+ * when no step helps or M - I is singular, the map is iterated 20 K periods from the best point
+ * (the pull of a stable orbit) and Newton starts again. A point stuck at the section stays at
+ * X' = 0: there P's X' row is zero (every perturbation of X' is annihilated) and so is the step's.
+ */
+#include "floquet.h"
+#include "linalg.h"
+#include "model.h"
+#include "status.h"
+
+#include <math.h>
+#include <string.h>
+
+void floquet_config_default(floquet_config *c)
+{
+    memset(c, 0, sizeof *c);
+    c->period = 1;
+    c->transient = 100;
+    c->max_iter = 20;
+    c->ftol = 1e-10;
+    c->restarts = 3;
+    sim_options_default(&c->opt);
+}
+
+const char *floquet_phase_name(int phase)
+{
+    return phase == PHASE_STICK ? "stick" : phase > 0 ? "slip+" : "slip-";
+}
+
+/* One evaluation of the map: where it went, its residual and Jacobian, the switches. */
+typedef struct strobe {
+    double y[4];  /* the start (theta, theta', X, X') */
+    double y1[4]; /* the state after K periods */
+    double F[3];  /* P(y) - y over the reduced state */
+    double r;     /* max |F| */
+    double M[9];
+    int start_phase, nev, vstatus;
+    double vtau;
+    floquet_event ev[FLOQUET_MAX_EVENTS];
+} strobe;
+
+static int on_event(void *user, const sim *s, double tau, int from, int to)
+{
+    (void)s;
+    strobe *b = user;
+    if (b->nev < FLOQUET_MAX_EVENTS) {
+        b->ev[b->nev].tau = tau;
+        b->ev[b->nev].from = from;
+        b->ev[b->nev].to = to;
+    }
+    b->nev++;
+    return 0;
+}
+
+static int evaluate(sim *s, int K, double T, strobe *b)
+{
+    sim_observer obs = {b, NULL, on_event};
+    b->nev = 0;
+    sim_set_state(s, 0.0, b->y);
+    b->start_phase = sim_phase(s);
+    int st = sim_advance_to(s, K * T, &obs);
+    if (st != CAP_OK)
+        return st;
+    sim_state(s, b->y1);
+    sim_tangent(s, b->M);
+    b->vstatus = sim_tangent_status(s, &b->vtau);
+    b->F[0] = b->y1[0] - b->y[0];
+    b->F[1] = b->y1[1] - b->y[1];
+    b->F[2] = b->y1[3] - b->y[3];
+    b->r = fmax(fabs(b->F[0]), fmax(fabs(b->F[1]), fabs(b->F[2])));
+    return isfinite(b->r) ? CAP_OK : CAP_NONFINITE;
+}
+
+/* The damped Newton step from cur: CAP_OK with cur replaced by a point of smaller residual,
+ * or CAP_NOCONV / CAP_SINGULAR when none was found. */
+static int newton_step(sim *s, int K, double T, strobe *cur, strobe *try)
+{
+    double A[9], dz[3];
+    memcpy(A, cur->M, sizeof A);
+    for (int i = 0; i < 3; i++)
+        A[4 * i] -= 1.0;
+    for (int i = 0; i < 3; i++)
+        dz[i] = -cur->F[i];
+    int st = linalg_solve(3, A, dz, dz);
+    if (st != CAP_OK)
+        return st;
+    /* stuck at the section and still stuck K periods on: X' stays 0 */
+    if (cur->y[3] == 0.0 && cur->M[6] == 0.0 && cur->M[7] == 0.0 && cur->M[8] == 0.0)
+        dz[2] = 0.0;
+    double lam = 1.0;
+    for (int h = 0; h < 12; h++, lam *= 0.5) {
+        memcpy(try->y, cur->y, sizeof try->y);
+        try->y[0] += lam * dz[0];
+        try->y[1] += lam * dz[1];
+        try->y[3] += lam * dz[2];
+        if (evaluate(s, K, T, try) == CAP_OK && try->r < cur->r) {
+            *cur = *try;
+            return CAP_OK;
+        }
+    }
+    return CAP_NOCONV;
+}
+
+int floquet_multipliers(const double M[9], floquet_result *out)
+{
+    int st = linalg_eig(3, M, out->re, out->im);
+    if (st != CAP_OK)
+        return st;
+    out->stable = 1;
+    for (int k = 0; k < 3; k++) {
+        out->mod[k] = hypot(out->re[k], out->im[k]);
+        if (!(out->mod[k] < 1.0))
+            out->stable = 0;
+    }
+    out->kind = out->im[0] != 0.0  ? FLOQUET_COMPLEX
+                : out->re[0] < 0.0 ? FLOQUET_REAL_NEG
+                                   : FLOQUET_REAL_POS;
+    return CAP_OK;
+}
+
+/* The start: y0, or the state after the transient of a plain run. */
+static int start_point(const capsule_params *p, const floquet_config *c, const double *y0,
+                       double y[4])
+{
+    if (y0) {
+        memcpy(y, y0, 4 * sizeof y[0]);
+        return CAP_OK;
+    }
+    sim_options o = c->opt;
+    o.variational = 0;
+    sim *s = sim_new(p, &o);
+    if (!s)
+        return CAP_EINVAL;
+    int st = sim_advance_to(s, c->transient * params_period(p), NULL);
+    sim_state(s, y);
+    sim_free(s);
+    return st;
+}
+
+int floquet_solve(const capsule_params *p, const floquet_config *c, const double *y0,
+                  floquet_result *out)
+{
+    memset(out, 0, sizeof *out);
+    if (c->period < 1 || c->max_iter < 1 || !(c->ftol > 0) || p->friction == FRICTION_SIGN)
+        return out->status = CAP_EINVAL;
+    strobe cur, try;
+    memset(&cur, 0, sizeof cur);
+    int st = start_point(p, c, y0, cur.y);
+    if (st != CAP_OK)
+        return out->status = st;
+    sim_options o = c->opt;
+    o.variational = 1;
+    sim *s = sim_new(p, &o);
+    if (!s)
+        return out->status = CAP_EINVAL;
+    const int K = c->period;
+    const double T = params_period(p);
+    cur.y[2] = 0.0; /* X is immaterial: translation invariance */
+    st = evaluate(s, K, T, &cur);
+    for (int attempt = 0; st == CAP_OK && cur.r > c->ftol; attempt++) {
+        int it;
+        for (it = 0; it < c->max_iter && cur.r > c->ftol; it++) {
+            if (newton_step(s, K, T, &cur, &try) != CAP_OK)
+                break;
+            out->iterations++;
+        }
+        if (cur.r <= c->ftol || attempt >= c->restarts)
+            break;
+        /* fallback: let the map pull the point for 20 K periods, then Newton again */
+        out->restarts++;
+        sim_set_state(s, 0.0, cur.y);
+        st = sim_advance_to(s, 20.0 * K * T, NULL);
+        if (st == CAP_OK) {
+            sim_state(s, cur.y);
+            cur.y[2] = 0.0;
+            st = evaluate(s, K, T, &cur);
+        }
+    }
+    /* one more step where it still helps: the residual to the integration's noise */
+    if (st == CAP_OK && cur.r <= c->ftol && cur.r > 1e-3 * c->ftol &&
+        newton_step(s, K, T, &cur, &try) == CAP_OK)
+        out->iterations++;
+    sim_free(s);
+    memcpy(out->orbit, cur.y, sizeof out->orbit);
+    out->residual = cur.r;
+    if (st != CAP_OK)
+        return out->status = st;
+    if (!(cur.r <= c->ftol))
+        return out->status = CAP_NOCONV;
+    memcpy(out->M, cur.M, sizeof out->M);
+    out->start_phase = cur.start_phase;
+    out->nevents = cur.nev;
+    memcpy(out->ev, cur.ev, sizeof out->ev);
+    out->tangent_status = cur.vstatus;
+    out->tangent_tau = cur.vtau;
+    out->progression = (cur.y1[2] - cur.y[2]) / K;
+    return out->status = floquet_multipliers(cur.M, out);
+}

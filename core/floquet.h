@@ -1,0 +1,75 @@
+/*
+ * Periodic orbits and their Floquet multipliers (MODEL.md 5.1). The K-period stroboscopic map
+ * P: y(0) -> y(K T) of the reduced state y = (theta, theta', X') (X never enters the dynamics:
+ * translation invariance) is solved for a fixed point by Newton's method, the monodromy matrix
+ * M = dP/dy from the variational flow (sim.h) being the Jacobian; M's eigenvalues are the
+ * multipliers. Exact friction only.
+ */
+#ifndef CAPSULE_FLOQUET_H
+#define CAPSULE_FLOQUET_H
+
+#include "params.h"
+#include "sim.h"
+
+#define FLOQUET_MAX_EVENTS 64
+
+/* What the leading multiplier (largest modulus) is, and what its crossing of the unit circle
+ * would bring: a fold or symmetry breaking (real positive), a period doubling (real
+ * negative), a torus, Neimark-Sacker (complex pair). */
+enum floquet_kind { FLOQUET_REAL_POS = 0, FLOQUET_REAL_NEG = 1, FLOQUET_COMPLEX = 2 };
+
+typedef struct floquet_config {
+    int period;      /* K >= 1: a fixed point of the K-period map */
+    int transient;   /* periods run from the initial state before Newton (when no y0) */
+    int max_iter;    /* Newton iterations per attempt (default 20) */
+    double ftol;     /* converged when max |P(y) - y| <= ftol (default 1e-10) */
+    int restarts;    /* when Newton stalls: iterate the map 20 K periods and try again (3) */
+    sim_options opt; /* the integration (the variational flow is switched on) */
+} floquet_config;
+
+/* Defaults: K = 1, 100 transient periods, 20 iterations, ftol 1e-10, 3 restarts, default
+ * sim options. */
+void floquet_config_default(floquet_config *c);
+
+/* A switch during one pass along the orbit: tau from the section, from and to phases. */
+typedef struct floquet_event {
+    double tau;
+    int from, to;
+} floquet_event;
+
+typedef struct floquet_result {
+    int status;      /* CAP_OK, CAP_NOCONV, CAP_EINVAL (friction = sign) or a run's status */
+    int iterations;  /* Newton steps taken, all attempts */
+    int restarts;    /* fallbacks used */
+    double orbit[4]; /* (theta, theta', X, X') at tau = 0 mod T on the orbit */
+    double residual; /* max |P(y) - y| over the reduced state at the last point tried */
+    double M[9];     /* monodromy matrix, row-major over (theta, theta', X') */
+    double re[3], im[3], mod[3];          /* multipliers, largest modulus first */
+    int stable;                           /* every |multiplier| < 1 */
+    int kind;                             /* enum floquet_kind of the leading multiplier */
+    int start_phase;                      /* phase at the section */
+    int nevents;                          /* switches in one pass of K periods ... */
+    floquet_event ev[FLOQUET_MAX_EVENTS]; /* ... the first FLOQUET_MAX_EVENTS of them */
+    int tangent_status; /* CAP_GRAZING when the orbit meets a switching surface tangentially or
+                         * ends a slip on the band's edge: M is one-sided there */
+    double tangent_tau;
+    double progression; /* (X(K T) - X(0)) / K, l per period */
+} floquet_result;
+
+/*
+ * Find the K-periodic orbit from y0 (the state at a section tau = nT), or when y0 is NULL from
+ * the state after c->transient periods from the parameters' initial state, and its
+ * multipliers. Returns out->status; with CAP_NOCONV, out->orbit is the last point tried and
+ * holds no orbit (nor do the multipliers).
+ */
+int floquet_solve(const capsule_params *p, const floquet_config *c, const double *y0,
+                  floquet_result *out);
+
+/* Multipliers of a 3x3 monodromy matrix into out (re, im, mod, stable, kind); CAP_OK or
+ * linalg_eig's status. */
+int floquet_multipliers(const double M[9], floquet_result *out);
+
+/* "stick", "slip+", "slip-" for a phase. */
+const char *floquet_phase_name(int phase);
+
+#endif
