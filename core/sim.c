@@ -29,31 +29,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-int sim_rhs(void *vctx, double t, const double y[4], double dydt[4])
-{
-    sim_rhs_ctx *c = vctx;
-    int ph = c->phase;
-    if (c->p->friction == FRICTION_SIGN)
-        ph = y[3] > 0 ? PHASE_FWD : y[3] < 0 ? PHASE_BWD : PHASE_STICK;
-    if (!c->have_ct || c->t_ct != t) {
-        c->t_ct = t;
-        c->ct = cos(c->p->omega * t);
-        c->have_ct = 1;
-    }
-    return model_rhs_ct(c->p, c->ct, y, ph, dydt);
-}
-
-stepper_rhs sim_rhs_of(const sim *s)
-{
-    return s->n > STEPPER_DIM ? sim_rhs_var : sim_rhs;
-}
-
-sim_rhs_ctx sim_ctx(const sim *s)
-{
-    sim_rhs_ctx c = {&s->p, s->phase, 0, 0, 0, s->damp};
-    return c;
-}
-
 void sim_options_default(sim_options *o)
 {
     memset(o, 0, sizeof *o);
@@ -277,33 +252,6 @@ static int restep(sim *s, double dt, double *y1)
     int st = s->o.method->step(&s->w, sim_rhs_of(s), &c, s->tau, s->y, s->f, dt, y1, err);
     s->evals += s->w.evals - before;
     return st;
-}
-
-/*
- * Make the stepper's dense output usable on the last step. Methods with a dense_prep (DOP853)
- * spend their extra stages only here, so steps nobody looks inside cost nothing more. The
- * work is a cache of the last step: sim_dense() (const for its callers) fills it too.
- */
-int sim_dense_ready(sim *s)
-{
-    const stepper_type *m = s->o.method;
-    if (!m->dense_prep || s->w.dense_ready)
-        return CAP_OK;
-    sim_rhs_ctx c = sim_ctx(s);
-    long before = s->w.evals;
-    int st = m->dense_prep(&s->w, sim_rhs_of(s), &c);
-    s->evals += s->w.evals - before;
-    return st;
-}
-
-/* The state (and in a variational run Phi: y has n components) at fraction u of the step. */
-void sim_dense_all(const sim *s, double u, double *y)
-{
-    const stepper_type *m = s->o.method;
-    if (m->dense && (!m->dense_prep || s->w.dense_ready))
-        m->dense(&s->w, u, y);
-    else
-        stepper_hermite(&s->w, u, y);
 }
 
 static void dense_in(const sim *s, double u, double y[4])

@@ -1,6 +1,8 @@
 /*
- * Inside the driver: the sim struct and what core/sim.c (the event driver) and
- * core/sim_tangent.c (its variational flow) share. Not for other modules: they use sim.h.
+ * Inside the driver: the sim struct and what its three files share: core/sim.c (the event
+ * driver) uses core/sim_step.c (the right-hand sides, the dense output) and core/sim_tangent.c
+ * (the variational flow), which uses sim_step.c; nothing calls back. Not for other modules:
+ * they use sim.h.
  */
 #ifndef CAPSULE_SIM_IMPL_H
 #define CAPSULE_SIM_IMPL_H

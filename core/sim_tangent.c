@@ -18,26 +18,6 @@
 
 #include <string.h>
 
-/* The variational right-hand side: the state's (the same bits as rhs), then J v for each
- * column v of Phi, J the reduced field's Jacobian with the step's damping side. */
-int sim_rhs_var(void *vctx, double t, const double *y, double *dydt)
-{
-    sim_rhs_ctx *c = vctx;
-    double f[3], J[3][3];
-    int st = sim_rhs(vctx, t, y, dydt);
-    if (st == CAP_OK)
-        st = jacobian_field(c->p, t, y, c->phase, c->damp, f, J, NULL);
-    if (st != CAP_OK)
-        return st;
-    for (int j = 0; j < 3; j++) {
-        const double *v = y + 4 + 3 * j;
-        double *dv = dydt + 4 + 3 * j;
-        for (int r = 0; r < 3; r++)
-            dv[r] = J[r][0] * v[0] + J[r][1] * v[1] + J[r][2] * v[2];
-    }
-    return CAP_OK;
-}
-
 /* The damping side of a step from (tau, y) in the current phase: fixed for equal nu. */
 int sim_side_at(const sim *s, double tau, const double *y)
 {
