@@ -1,0 +1,196 @@
+/*
+ * capsule lyapunov: the Lyapunov spectrum of the reduced state (theta, theta', X') by
+ * Benettin's method on the variational flow (core/lyapunov.c), per unit tau and per forcing
+ * period, with the standard error of the batch means, after the run options' transient. A
+ * sticking motion's X' direction is annihilated at every slip-to-stick switch: its exponent is
+ * -inf (null in JSON) and the other two are not affected. As text or JSON.
+ */
+#include "cli.h"
+#include "commands.h"
+#include "lyapunov.h"
+#include "status.h"
+
+#include <math.h>
+#include <stddef.h>
+
+typedef struct lyap_args {
+    cli_run r;
+    int batches, json;
+} lyap_args;
+
+static const opt_spec lyap_specs[] = {
+    {.name = "batches",
+     .type = OPT_INT,
+     .arg = "B",
+     .offset = offsetof(lyap_args, batches),
+     .lo = 1,
+     .hi = 10000,
+     .help = "batches of the measured periods for the error (default 10)"},
+    {.name = "json",
+     .type = OPT_FLAG,
+     .offset = offsetof(lyap_args, json),
+     .help = "print as JSON"},
+    {0}};
+
+static const opt_group lyap_groups[] = {
+    {NULL, lyap_specs, 0, NULL},
+    {"Run options", cli_run_specs, offsetof(lyap_args, r), cli_run_help_extra},
+    {0}};
+
+#define LYAP_DEFAULT_PERIODS 1000
+
+static void lyap_help_tail(FILE *f)
+{
+    fprintf(f,
+            "Here --periods N is the number of periods measured (default %d, not the\n"
+            "preset's). Exponents are those of the reduced state (theta, theta', X'): X never\n"
+            "enters the equations (translation invariance). While stuck, X' = 0 is imposed:\n"
+            "a motion that sticks has one exponent -inf. Needs friction=exact.\n",
+            LYAP_DEFAULT_PERIODS);
+}
+
+const cmd_entry cmd_lyapunov_entry = {
+    .name = "lyapunov",
+    .summary = "Lyapunov exponents of a run (Benettin's method)",
+    .usage = "lyapunov [run options] [--periods N] [--batches B] [--json]",
+    .about = "After the transient, integrate the variational flow with the state, orthonormalise\n"
+             "it at every tau = nT and print the Lyapunov exponents of the reduced state per unit\n"
+             "tau and per forcing period, largest first, each with the standard error of the\n"
+             "batch means. On a periodic orbit they are ln|multiplier| / T (capsule stability).",
+    .groups = lyap_groups,
+    .help_tail = lyap_help_tail,
+    .exec = cmd_lyapunov,
+};
+
+/* What the largest exponent says about the motion. */
+static const char *verdict(const lyapunov_result *l)
+{
+    double e = l->exponent[0], err = isfinite(l->error[0]) ? l->error[0] : 0.0;
+    if (e > 3 * err && e > 1e-3)
+        return "positive: chaotic";
+    if (e > -3 * err - 1e-3)
+        return "zero within its error: quasi-periodic, or close to a bifurcation";
+    return "negative: the motion settles on a periodic orbit";
+}
+
+static void print_text(const lyap_args *a, const lyapunov_config *c, const lyapunov_result *l)
+{
+    const capsule_params *p = &a->r.p;
+    if (a->r.have_preset)
+        printf("preset       %s\n", a->r.ps.name);
+    printf("parameters   rho %.6g  nu %.6g  h %.6g  omega %.6g  lambda %.6g  mu %.6g\n", p->rho,
+           p->nu_p, p->h, p->omega, p->lambda, p->mu_p);
+    printf("method       %s, tol %g; %d transient + %d measured periods, Gram-Schmidt at every "
+           "tau = nT, %d batches\n",
+           c->opt.method->name, c->opt.tol, c->transient, c->periods, c->batches);
+    printf("exponents    of the reduced state (theta, theta', X'); X excluded by translation "
+           "invariance\n");
+    printf("             %-26s per period (T = %.6g)\n", "per unit tau", l->T);
+    for (int j = 0; j < 3; j++) {
+        if (isinf(l->exponent[j])) {
+            printf("  lambda%d    -inf  (X' annihilated: %ld slip-to-stick switches)\n", j + 1,
+                   l->sticks);
+            continue;
+        }
+        printf("  lambda%d    %+.8f +- %-9.2g %+.8f +- %.2g\n", j + 1, l->exponent[j], l->error[j],
+               l->exponent[j] * l->T, l->error[j] * l->T);
+    }
+    printf("largest      %s\n", verdict(l));
+    if (l->tangent_status != CAP_OK)
+        printf("warning      at tau = %.10g %s: the exponents are one-sided there\n",
+               l->tangent_tau, cap_status_str(l->tangent_status));
+}
+
+static void json_list(FILE *o, const double *v, double scale)
+{
+    fputc('[', o);
+    for (int j = 0; j < 3; j++) {
+        if (j)
+            fputs(", ", o);
+        json_number(o, v[j] * scale);
+    }
+    fputc(']', o);
+}
+
+static void print_json(const lyap_args *a, const lyapunov_config *c, const lyapunov_result *l)
+{
+    FILE *o = stdout;
+    fputs("{\n  \"status\": ", o);
+    json_string(o, cap_status_name(l->status));
+    fputs(",\n  \"status_message\": ", o);
+    json_string(o, cap_status_str(l->status));
+    fputs(",\n  \"reduced_state\": [\"theta\", \"theta'\", \"X'\"]", o);
+    fputs(",\n  \"note\": ", o);
+    json_string(o, "exponents of the reduced state (theta, theta', X') per unit tau, largest "
+                   "first; X is excluded by translation invariance; null with annihilated true: "
+                   "-inf, X' annihilated by sticking");
+    fputs(",\n  \"exponents\": ", o);
+    json_list(o, l->exponent, 1.0);
+    fputs(",\n  \"errors\": ", o);
+    json_list(o, l->error, 1.0);
+    fputs(",\n  \"exponents_per_period\": ", o);
+    json_list(o, l->exponent, l->T);
+    fputs(",\n  \"annihilated\": [", o);
+    for (int j = 0; j < 3; j++)
+        fprintf(o, "%s%s", j ? ", " : "", isinf(l->exponent[j]) ? "true" : "false");
+    fputs("],\n  \"T\": ", o);
+    json_number(o, l->T);
+    fprintf(o, ",\n  \"transient\": %d,\n  \"periods\": %d,\n  \"batches\": %d", c->transient,
+            l->periods, c->batches);
+    fprintf(o, ",\n  \"sticks\": %ld,\n  \"grazing\": %s", l->sticks,
+            l->tangent_status == CAP_OK ? "false" : "true");
+    fputs(",\n  \"verdict\": ", o);
+    json_string(o, l->status == CAP_OK ? verdict(l) : "");
+    fputs(",\n  \"method\": ", o);
+    json_string(o, c->opt.method->name);
+    fputs(",\n  \"tol\": ", o);
+    json_number(o, c->opt.tol);
+    fputs(",\n  \"preset\": ", o);
+    if (a->r.have_preset)
+        json_string(o, a->r.ps.name);
+    else
+        fputs("null", o);
+    fputs(",\n  \"params\": ", o);
+    json_params(o, &a->r.p);
+    fputs("\n}\n", o);
+}
+
+int cmd_lyapunov(int argc, char **argv)
+{
+    lyap_args a = {0};
+    cli_run_init(&a.r);
+    int rc = opt_parse(&cmd_lyapunov_entry, argc, argv, &a, &a.r.given);
+    if (rc != OPT_GO)
+        goto out;
+    rc = EXIT_USAGE;
+    if (cli_run_finish(&a.r))
+        goto out;
+    if (a.r.p.friction == FRICTION_SIGN) {
+        cli_error("lyapunov: friction=sign (the paper's Sign(0) = 0) has no stick events and "
+                  "no exact linearisation; use friction=exact");
+        goto out;
+    }
+    lyapunov_config c;
+    lyapunov_config_default(&c);
+    c.transient = a.r.rc.transient;
+    c.periods = (a.r.given & CLI_GIVEN_PERIODS) ? a.r.rc.periods : LYAP_DEFAULT_PERIODS;
+    if (a.batches)
+        c.batches = a.batches;
+    if (c.batches > c.periods)
+        c.batches = c.periods;
+    c.opt = a.r.rc.opt;
+    lyapunov_result l;
+    lyapunov_run(&a.r.p, &c, NULL, &l);
+    if (a.json)
+        print_json(&a, &c, &l);
+    else if (l.status == CAP_OK)
+        print_text(&a, &c, &l);
+    rc = EXIT_OK;
+    if (l.status != CAP_OK) {
+        cli_error("lyapunov: the run stopped: %s", cap_status_str(l.status));
+        rc = EXIT_FAIL;
+    }
+out:
+    cli_run_free(&a.r);
+    return rc;
+}

@@ -1,0 +1,283 @@
+/*
+ * capsule stability: the periodic orbit a run settles on and its Floquet multipliers. The run
+ * options give a steady-state run (analysis_run); from its final state, a section tau = nT,
+ * Newton's method on the K-period stroboscopic map (core/floquet.c) converges to the orbit,
+ * K from --period or else the period the run detected. Printed: the orbit point, the Newton
+ * residual, the switches of one pass, the multipliers of the reduced state (theta, theta', X')
+ * with stability and the kind of the leading one; as text or JSON. A run that does not converge
+ * says so and prints no orbit (exit 1).
+ */
+#include "cli.h"
+#include "commands.h"
+#include "floquet.h"
+#include "model.h"
+#include "status.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <string.h>
+
+typedef struct stability_args {
+    cli_run r;
+    int period, json;
+} stability_args;
+
+static const opt_spec stability_specs[] = {
+    {.name = "period",
+     .type = OPT_INT,
+     .arg = "K",
+     .offset = offsetof(stability_args, period),
+     .lo = 1,
+     .hi = 1000,
+     .help = "look for a fixed point of the K-period map (default: the\nperiod the run "
+             "detects, else 1)"},
+    {.name = "json",
+     .type = OPT_FLAG,
+     .offset = offsetof(stability_args, json),
+     .help = "print as JSON"},
+    {0}};
+
+static const opt_group stability_groups[] = {
+    {NULL, stability_specs, 0, NULL},
+    {"Run options", cli_run_specs, offsetof(stability_args, r), cli_run_help_extra},
+    {0}};
+
+static void stability_help_tail(FILE *f)
+{
+    fputs("Multipliers are those of the reduced state (theta, theta', X'): X never enters the\n"
+          "equations (translation invariance), so it has none. While stuck, X' = 0 is imposed:\n"
+          "a sticking orbit has a multiplier 0. The leading multiplier tells what its crossing\n"
+          "of the unit circle brings: real positive a fold or symmetry breaking, real negative\n"
+          "a period doubling, a complex pair a torus (Neimark-Sacker). Needs friction=exact.\n",
+          f);
+}
+
+const cmd_entry cmd_stability_entry = {
+    .name = "stability",
+    .summary = "the periodic orbit of a run and its Floquet multipliers",
+    .usage = "stability [run options] [--period K] [--json]",
+    .about = "Run to the steady state, converge by Newton's method on the K-period stroboscopic\n"
+             "map (tau = nT) to the periodic orbit and print the orbit point, the Newton\n"
+             "residual, the switches of one period, the Floquet multipliers (real, imaginary,\n"
+             "modulus), whether the orbit is stable and the kind of the leading multiplier.",
+    .groups = stability_groups,
+    .help_tail = stability_help_tail,
+    .exec = cmd_stability,
+};
+
+static const char *kind_text(int kind)
+{
+    return kind == FLOQUET_COMPLEX    ? "complex pair: a torus (Neimark-Sacker) ahead"
+           : kind == FLOQUET_REAL_NEG ? "real negative: period doubling ahead"
+                                      : "real positive: a fold or symmetry breaking ahead";
+}
+
+static const char *kind_name(int kind)
+{
+    return kind == FLOQUET_COMPLEX    ? "complex"
+           : kind == FLOQUET_REAL_NEG ? "real_negative"
+                                      : "real_positive";
+}
+
+/* "slip+, slip-, stick, ..." : the phases visited in one pass, from the section on. */
+static void sequence(const floquet_result *f, char *buf, size_t len)
+{
+    int n = snprintf(buf, len, "%s", floquet_phase_name(f->start_phase));
+    int m = f->nevents < FLOQUET_MAX_EVENTS ? f->nevents : FLOQUET_MAX_EVENTS;
+    for (int k = 0; k < m && n > 0 && (size_t)n < len; k++)
+        n += snprintf(buf + n, len - (size_t)n, ", %s", floquet_phase_name(f->ev[k].to));
+    if (m < f->nevents && n > 0 && (size_t)n < len)
+        snprintf(buf + n, len - (size_t)n, ", ...");
+}
+
+static void print_text(const stability_args *a, const steady_summary *s, int K,
+                       const floquet_result *f)
+{
+    const capsule_params *p = &a->r.p;
+    if (a->r.have_preset)
+        printf("preset       %s\n", a->r.ps.name);
+    printf("parameters   rho %.6g  nu %.6g", p->rho, p->nu_p);
+    if (p->nu_m != p->nu_p)
+        printf(" (nu- %.6g)", p->nu_m);
+    printf("  h %.6g  omega %.6g  lambda %.6g  mu %.6g", p->h, p->omega, p->lambda, p->mu_p);
+    if (p->mu_m != p->mu_p)
+        printf(" (mu- %.6g)", p->mu_m);
+    printf("  normal force %s\n", p->normal_force == NORMAL_RIGID ? "rigid" : "paper");
+    printf("start        the state after %d + %d periods (%s, tol %g); the run's period: ",
+           a->r.rc.transient, a->r.rc.periods, a->r.rc.opt.method->name, a->r.rc.opt.tol);
+    if (s->period)
+        printf("%d\n", s->period);
+    else
+        printf("none detected\n");
+    if (f->status != CAP_OK) {
+        printf("orbit        none found: %s (period %d, residual %.3g after %d Newton steps and "
+               "%d restarts)\n",
+               cap_status_str(f->status), K, f->residual, f->iterations, f->restarts);
+        return;
+    }
+    double T = params_period(p);
+    printf("orbit        period %d: (theta, theta', X') = (%.10f, %.10f, %.10f) at tau = nT\n", K,
+           f->orbit[0], f->orbit[1], f->orbit[3]);
+    printf("             (X is immaterial: translation invariance); progression %.10g l/period\n",
+           f->progression);
+    printf("residual     %.3g (max |P(y) - y|) after %d Newton steps", f->residual, f->iterations);
+    if (f->restarts)
+        printf(", %d restarts", f->restarts);
+    printf("\n");
+    char seq[512];
+    sequence(f, seq, sizeof seq);
+    printf("events       %s  (%d switches in %d period%s, T = %.6g)\n", seq, f->nevents, K,
+           K > 1 ? "s" : "", T);
+    int m = f->nevents < FLOQUET_MAX_EVENTS ? f->nevents : FLOQUET_MAX_EVENTS;
+    for (int k = 0; k < m && k < 12; k++)
+        printf("             tau = nT + %-12.8f %s -> %s\n", f->ev[k].tau,
+               floquet_phase_name(f->ev[k].from), floquet_phase_name(f->ev[k].to));
+    printf("multipliers  of the reduced state (theta, theta', X'); X excluded by translation "
+           "invariance\n");
+    printf("             %14s %14s %14s\n", "re", "im", "|mu|");
+    for (int k = 0; k < 3; k++)
+        printf("             %14.10f %14.10f %14.10f\n", f->re[k], f->im[k], f->mod[k]);
+    printf("stable       %s (largest |mu| = %.8g)\n", f->stable ? "yes" : "no", f->mod[0]);
+    printf("leading      %s\n", kind_text(f->kind));
+    if (f->tangent_status != CAP_OK)
+        printf("warning      at tau = nT + %.8g %s: the multipliers are one-sided there\n",
+               f->tangent_tau, cap_status_str(f->tangent_status));
+}
+
+static void print_json(const stability_args *a, const steady_summary *s, int K,
+                       const floquet_result *f)
+{
+    FILE *o = stdout;
+    fputs("{\n  \"status\": ", o);
+    json_string(o, cap_status_name(f->status));
+    fputs(",\n  \"status_message\": ", o);
+    json_string(o, cap_status_str(f->status));
+    fprintf(o, ",\n  \"period\": %d,\n  \"run_period\": %d", K, s->period);
+    fputs(",\n  \"reduced_state\": [\"theta\", \"theta'\", \"X'\"]", o);
+    fputs(",\n  \"note\": ", o);
+    json_string(o, "multipliers of the reduced state (theta, theta', X'); X is excluded by "
+                   "translation invariance (orbit[2] is the run's X at the section)");
+    fputs(",\n  \"residual\": ", o);
+    json_number(o, f->residual);
+    fprintf(o, ",\n  \"iterations\": %d,\n  \"restarts\": %d", f->iterations, f->restarts);
+    if (f->status != CAP_OK) {
+        fputs(",\n  \"orbit\": null,\n  \"multipliers\": null,\n  \"stable\": null,\n"
+              "  \"events\": null",
+              o);
+    } else {
+        fputs(",\n  \"orbit\": [", o);
+        for (int k = 0; k < 4; k++) {
+            if (k)
+                fputs(", ", o);
+            json_number(o, f->orbit[k]);
+        }
+        fputs("],\n  \"multipliers\": [", o);
+        for (int k = 0; k < 3; k++) {
+            fputs(k ? ", {\"re\": " : "{\"re\": ", o);
+            json_number(o, f->re[k]);
+            fputs(", \"im\": ", o);
+            json_number(o, f->im[k]);
+            fputs(", \"abs\": ", o);
+            json_number(o, f->mod[k]);
+            fputc('}', o);
+        }
+        fputs("],\n  \"monodromy\": [", o);
+        for (int i = 0; i < 3; i++) {
+            fputs(i ? ", [" : "[", o);
+            for (int j = 0; j < 3; j++) {
+                if (j)
+                    fputs(", ", o);
+                json_number(o, f->M[3 * i + j]);
+            }
+            fputc(']', o);
+        }
+        fprintf(o, "],\n  \"stable\": %s,\n  \"leading\": ", f->stable ? "true" : "false");
+        json_string(o, kind_name(f->kind));
+        fputs(",\n  \"start_phase\": ", o);
+        json_string(o, floquet_phase_name(f->start_phase));
+        fputs(",\n  \"events\": [", o);
+        int m = f->nevents < FLOQUET_MAX_EVENTS ? f->nevents : FLOQUET_MAX_EVENTS;
+        for (int k = 0; k < m; k++) {
+            fputs(k ? ",\n    {\"tau\": " : "\n    {\"tau\": ", o);
+            json_number(o, f->ev[k].tau);
+            fputs(", \"from\": ", o);
+            json_string(o, floquet_phase_name(f->ev[k].from));
+            fputs(", \"to\": ", o);
+            json_string(o, floquet_phase_name(f->ev[k].to));
+            fputc('}', o);
+        }
+        fprintf(o, "],\n  \"nevents\": %d", f->nevents);
+        char seq[512];
+        sequence(f, seq, sizeof seq);
+        fputs(",\n  \"sequence\": ", o);
+        json_string(o, seq);
+        fputs(",\n  \"progression\": ", o);
+        json_number(o, f->progression);
+        fputs(",\n  \"grazing\": ", o);
+        fputs(f->tangent_status == CAP_OK ? "false" : "true", o);
+    }
+    fputs(",\n  \"method\": ", o);
+    json_string(o, a->r.rc.opt.method->name);
+    fputs(",\n  \"tol\": ", o);
+    json_number(o, a->r.rc.opt.tol);
+    fprintf(o, ",\n  \"transient\": %d,\n  \"periods\": %d", a->r.rc.transient, a->r.rc.periods);
+    fputs(",\n  \"preset\": ", o);
+    if (a->r.have_preset)
+        json_string(o, a->r.ps.name);
+    else
+        fputs("null", o);
+    fputs(",\n  \"params\": ", o);
+    json_params(o, &a->r.p);
+    fputs("\n}\n", o);
+}
+
+int cmd_stability(int argc, char **argv)
+{
+    stability_args a = {0};
+    cli_run_init(&a.r);
+    int rc = opt_parse(&cmd_stability_entry, argc, argv, &a, &a.r.given);
+    if (rc != OPT_GO)
+        goto out;
+    rc = EXIT_USAGE;
+    if (cli_run_finish(&a.r))
+        goto out;
+    if (a.r.p.friction == FRICTION_SIGN) {
+        cli_error("stability: friction=sign (the paper's Sign(0) = 0) has no stick events and "
+                  "no exact linearisation; use friction=exact");
+        goto out;
+    }
+    rc = EXIT_FAIL;
+    steady_summary s;
+    a.r.rc.samples = 0;
+    analysis_run(&a.r.p, &a.r.rc, NULL, &s, NULL);
+    if (s.status != CAP_OK) {
+        cli_error("stability: the run stopped at tau = %.10g: %s", s.status_tau,
+                  cap_status_str(s.status));
+        analysis_summary_free(&s);
+        goto out;
+    }
+    floquet_config fc;
+    floquet_config_default(&fc);
+    fc.period = a.period ? a.period : s.period ? s.period : 1;
+    fc.opt = a.r.rc.opt;
+    floquet_result f;
+    floquet_solve(&a.r.p, &fc, s.final_state, &f);
+    f.orbit[2] = s.final_state[2]; /* X where the run stopped: immaterial, kept for the record */
+    if (a.json)
+        print_json(&a, &s, fc.period, &f);
+    else
+        print_text(&a, &s, fc.period, &f);
+    if (f.status == CAP_OK)
+        rc = EXIT_OK;
+    else if (f.status == CAP_NOCONV)
+        cli_error("stability: Newton's method did not converge to a period-%d orbit from the "
+                  "run's steady state (residual %.3g)%s",
+                  fc.period, f.residual,
+                  s.period ? "" : "; the run found no period: try --period K or more --transient");
+    else
+        cli_error("stability: %s", cap_status_str(f.status));
+    analysis_summary_free(&s);
+out:
+    cli_run_free(&a.r);
+    return rc;
+}
