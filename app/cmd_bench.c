@@ -30,7 +30,7 @@ static int cmp_double(const void *a, const void *b)
 
 typedef struct bench_args {
     cli_run r;
-    int repeat;
+    int repeat, variational;
     double min_time;
 } bench_args;
 
@@ -49,6 +49,11 @@ static const opt_spec bench_specs[] = {
      .lo = 0,
      .hi = 3600,
      .help = "seconds to keep repeating for when --repeat is not given (0.5)"},
+    {.name = "variational",
+     .type = OPT_FLAG,
+     .offset = offsetof(bench_args, variational),
+     .help = "integrate the variational flow (Phi, 3x3) with the state, as\nstability and "
+             "lyapunov do (friction=exact)"},
     {0}};
 
 static const opt_group bench_groups[] = {
@@ -59,7 +64,7 @@ static const opt_group bench_groups[] = {
 const cmd_entry cmd_bench_entry = {
     .name = "bench",
     .summary = "time one steady-state run (integration cost per run)",
-    .usage = "bench [run options] [--repeat N] [--min-time S]",
+    .usage = "bench [run options] [--repeat N] [--min-time S] [--variational]",
     .about = "Repeat one steady-state run and print the integration time per run (median and\n"
              "best), steps, rhs evaluations, steps/s and evaluations per period.",
     .groups = bench_groups,
@@ -81,6 +86,11 @@ int cmd_bench(int argc, char **argv)
     if (cli_run_finish(r))
         goto out;
     r->rc.samples = 0;
+    if (a.variational && r->p.friction == FRICTION_SIGN) {
+        cli_error("bench: --variational needs friction=exact");
+        goto out;
+    }
+    r->rc.opt.variational = a.variational;
     size_t cap = 64, n = 0;
     times = malloc(cap * sizeof *times);
     if (!times) {
@@ -113,6 +123,7 @@ int cmd_bench(int argc, char **argv)
     double med = n % 2 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]);
     int periods = r->rc.transient + r->rc.periods;
     printf("method %s\n", r->rc.opt.method->name);
+    printf("variational %d\n", a.variational);
     printf("tol %g\n", r->rc.opt.tol);
     printf("periods %d\n", periods);
     printf("runs %zu\n", n);

@@ -6,7 +6,9 @@
 #  (c) a 200 x 200 map of average progression (rho x nu), all threads;
 #  (d) the same trajectory in XPPAUT and in SciPy's solve_ivp (DOP853 with events), with the
 #      average progression each gives and the time ratios;
-#  (e) the explorer's headless frame-rate benchmark.
+#  (e) the explorer's headless frame-rate benchmark;
+#  (f) the variational flow (issue 11: capsule stability, lyapunov) against a plain run: the
+#      same run with Phi carried along (target: at most about 3x), the state's bits unchanged.
 # Usage: scripts/bench.sh [BUILD_DIR]   (BENCH_MAP_N=200 sets the map size)
 set -u
 B=${1:-build}
@@ -157,3 +159,22 @@ if "$C" tui --help 2>&1 | grep -q -- '--bench'; then
 else
     echo "   capsule tui --bench is not available in this build"
 fi
+
+echo
+echo "== (f) variational flow: the run of (a) with its 3x3 Phi carried along (target: at most about 3x)"
+"$C" bench $PS2 --variational --min-time 1 >"$tmp/v" || echo "   capsule bench --variational failed"
+"$C" bench $PS2 --set nu_m=0.9 --min-time 0.5 >"$tmp/p9"
+"$C" bench $PS2 --set nu_m=0.9 --variational --min-time 0.5 >"$tmp/v9"
+printf "   plain %s ms (best %s), variational %s ms (best %s): %s x (best %s x)\n" \
+    "$ours_ms" "$(key time_ms_best "$tmp/a")" "$(key time_ms_median "$tmp/v")" \
+    "$(key time_ms_best "$tmp/v")" "$(ratio "$(key time_ms_median "$tmp/v")" "$ours_ms")" \
+    "$(ratio "$(key time_ms_best "$tmp/v")" "$(key time_ms_best "$tmp/a")")"
+if [ "$(key avg_progression "$tmp/v")" = "$ours_avg" ] && [ "$(key steps "$tmp/v")" = "$(key steps "$tmp/a")" ]; then
+    echo "   same steps and the same avg_progression to the last digit: the state is a plain run's"
+else
+    echo "   DIFFERENT from the plain run: avg $(key avg_progression "$tmp/v") vs $ours_avg"
+fi
+printf "   nu- = 0.9 (tangents cut at theta' = 0): plain %s ms, variational %s ms: %s x (best %s x)\n" \
+    "$(key time_ms_median "$tmp/p9")" "$(key time_ms_median "$tmp/v9")" \
+    "$(ratio "$(key time_ms_median "$tmp/v9")" "$(key time_ms_median "$tmp/p9")")" \
+    "$(ratio "$(key time_ms_best "$tmp/v9")" "$(key time_ms_best "$tmp/p9")")"
