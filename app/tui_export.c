@@ -1,9 +1,10 @@
 /*
  * The explorer's `e` key: the current view as a PNG through the shared plot layer and the
  * panel builders of `capsule figure` (fig_panel.h): (a) the phase plot of the last periods
- * with the Poincare points in vermilion, or the live sweep's bifurcation diagram; (b) X(tau)
- * or theta(tau), as on screen, over the time plot's periods with the stuck intervals as amber
- * bands; a caption with the parameters and the status line.
+ * with the Poincare points in vermilion (the motion before the last change apart, in grey), or
+ * the live sweep's bifurcation diagram, a colour per pass; (b) X(tau) or theta(tau), as on
+ * screen, over the time plot's periods with the stuck intervals as amber bands and the last
+ * change marked, or the sweep's average progression; a caption with the parameters.
  */
 #include "fig_panel.h"
 #include "plot.h"
@@ -31,21 +32,25 @@ static int track_of_view(fig_track *k, const tui_view *v)
     return PLOT_OK;
 }
 
-/* (a) the last 4 periods of the trail in the plane on screen, with the Poincare points. */
+/* (a) the last 4 periods of the trail in the plane on screen, with the Poincare points; the
+ * part before the last change (when it is in them) apart, in grey. */
 static int fill_phase(plot_panel *a, const tui_view *v, const fig_track *k)
 {
     size_t n4 = (size_t)((double)v->ntrail * 4.0 / (v->periods > 4 ? v->periods : 4));
     if (n4 < 2)
         n4 = v->ntrail;
     fig_track last = fig_track_slice(k, v->ntrail - n4, n4);
+    int split = isfinite(v->change_tau) && n4 > 0 && last.tau[0] < v->change_tau;
+    char before[96];
+    snprintf(before, sizeof before, "before %s", v->change_label ? v->change_label : "the change");
     fig_phase_style ps = {plot_style_line(PLOT_BLUE, 2),
-                          plot_style_line(PLOT_BLUE, 2),
+                          plot_style_line(PLOT_GREY, 1),
                           plot_style_points(PLOT_VERMILION, 12, 1),
-                          "trajectory, last 4 periods",
-                          NULL,
-                          "Poincaré points τ = nT",
-                          -INFINITY,
-                          0};
+                          split ? "trajectory since the change" : "trajectory, last 4 periods",
+                          split ? before : NULL,
+                          "Poincaré points τ = nT since the change",
+                          split ? v->change_tau : -INFINITY,
+                          split};
     int st =
         fig_panel_phase(a, &last, v->plot == 0 ? 0 : 2, v->plot == 0 ? 1 : 3, &ps, v->pc, v->npc);
     if (v->plot == 0)
@@ -55,15 +60,63 @@ static int fill_phase(plot_panel *a, const tui_view *v, const fig_track *k)
     return st;
 }
 
-/* (b) with a sweep: the average progression against the swept parameter. */
+/* The points of pass d (+1 up, -1 down) of x, y with passes pd, into ox, oy: how many. */
+static size_t pass_of(const double *x, const double *y, const signed char *pd, size_t n, int d,
+                      double *ox, double *oy)
+{
+    size_t m = 0;
+    for (size_t k = 0; k < n; k++)
+        if ((pd ? (pd[k] < 0 ? -1 : 1) : 1) == d) {
+            ox[m] = x[k];
+            oy[m++] = y[k];
+        }
+    return m;
+}
+
+/* (a) with a sweep: theta at tau = nT against the parameter, each pass its colour. */
+static int fill_sweep(plot_panel *a, const tui_view *v)
+{
+    double *x = malloc(v->nsweep * sizeof *x), *y = malloc(v->nsweep * sizeof *y);
+    int st = PLOT_ENOMEM;
+    if (x && y) {
+        size_t nu = pass_of(v->sweep_x, v->sweep_y, v->sweep_d, v->nsweep, 1, x, y);
+        plot_style ps = plot_style_points(PLOT_BLACK, 3, 0.5);
+        int both = nu < v->nsweep;
+        st = plot_points(a, x, y, nu, &ps, both ? "upward pass" : NULL);
+        if (!st && both) {
+            size_t nd = pass_of(v->sweep_x, v->sweep_y, v->sweep_d, v->nsweep, -1, x, y);
+            plot_style pd = plot_style_points(PLOT_VERMILION, 3, 0.5);
+            st = plot_points(a, x, y, nd, &pd, "downward pass");
+        }
+    }
+    free(x);
+    free(y);
+    char xl[64];
+    snprintf(xl, sizeof xl, "%s", v->sweep_label ? v->sweep_label : "parameter");
+    plot_labels(a, xl, "θ at τ = nT (rad)");
+    plot_title(a, "bifurcation diagram");
+    return st;
+}
+
+/* (b) with a sweep: the average progression against the swept parameter, per pass. */
 static int fill_progress(plot_panel *b, const tui_view *v)
 {
-    plot_style ls = plot_style_line(PLOT_BLUE, 2);
-    plot_style ps = plot_style_points(PLOT_BLUE, 7, 1);
     plot_style zs = plot_style_line(PLOT_GREY, 1);
-    int st = plot_line(b, v->sweep_v, v->sweep_avg, v->nsweep_avg, &ls, NULL);
-    if (!st)
-        st = plot_points(b, v->sweep_v, v->sweep_avg, v->nsweep_avg, &ps, NULL);
+    double *x = malloc(v->nsweep_avg * sizeof *x), *y = malloc(v->nsweep_avg * sizeof *y);
+    int st = x && y ? PLOT_OK : PLOT_ENOMEM;
+    for (int d = 1; d >= -1 && !st; d -= 2) {
+        size_t n = pass_of(v->sweep_v, v->sweep_avg, v->sweep_avg_d, v->nsweep_avg, d, x, y);
+        if (n == 0)
+            continue;
+        unsigned col = d > 0 ? PLOT_BLUE : PLOT_VERMILION;
+        plot_style ls = plot_style_line(col, 2);
+        plot_style ps = plot_style_points(col, 7, 1);
+        st = plot_line(b, x, y, n, &ls, d > 0 ? (n < v->nsweep_avg ? "upward" : NULL) : "downward");
+        if (!st)
+            st = plot_points(b, x, y, n, &ps, NULL);
+    }
+    free(x);
+    free(y);
     if (!st)
         st = plot_hline(b, 0, &zs, NULL);
     plot_labels(b, v->sweep_label ? v->sweep_label : "parameter",
@@ -71,15 +124,23 @@ static int fill_progress(plot_panel *b, const tui_view *v)
     return st;
 }
 
-/* (b) X(tau) or theta(tau) over the trail, the stuck intervals as amber bands. */
+/* (b) X(tau) or theta(tau) over the trail, the stuck intervals as amber bands, the last
+ * change (when it is in the trail) as a vermilion line. */
 static int fill_time(plot_panel *b, const tui_view *v, const fig_track *k)
 {
     if (v->ntrail < 2)
         return PLOT_OK;
     fig_time_style ts = {
         plot_style_line(PLOT_BLACK, 2), plot_style_line(PLOT_BLACK, 2), NULL, NULL, -INFINITY, 0.8};
-    return fig_panel_time(b, k, v->timeplot ? 0 : 2, &ts,
-                          v->timeplot ? FIG_LABEL_THETA : FIG_LABEL_X);
+    int st =
+        fig_panel_time(b, k, v->timeplot ? 0 : 2, &ts, v->timeplot ? FIG_LABEL_THETA : FIG_LABEL_X);
+    if (!st && isfinite(v->change_tau) && v->change_tau > v->trail[0].tau) {
+        plot_style cs = plot_style_line(PLOT_VERMILION, 1.5);
+        char lab[96];
+        snprintf(lab, sizeof lab, "change: %s", v->change_label ? v->change_label : "");
+        st = plot_vline(b, v->change_tau, &cs, lab);
+    }
+    return st;
 }
 
 int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen)
@@ -97,16 +158,15 @@ int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen
     }
     plot_panel *a = plot_get_panel(f, 0), *b = plot_get_panel(f, 1);
     int st;
-    if (v->nsweep > 0) {
-        plot_style ps = plot_style_points(PLOT_BLACK, 3, 0.5);
-        st = plot_points(a, v->sweep_x, v->sweep_y, v->nsweep, &ps, NULL);
-        char xl[64];
-        snprintf(xl, sizeof xl, "%s", v->sweep_label ? v->sweep_label : "parameter");
-        plot_labels(a, xl, "θ at τ = nT (rad)");
-        plot_title(a, "bifurcation diagram");
-    } else {
+    if (v->nsweep > 0)
+        st = fill_sweep(a, v);
+    else
         st = fill_phase(a, v, &k);
-    }
+    /* what the screen shows of the upper plot: the zoomed window */
+    if (isfinite(v->xlim[0]) && isfinite(v->xlim[1]) && v->xlim[1] > v->xlim[0])
+        plot_xlim(a, v->xlim[0], v->xlim[1]);
+    if (isfinite(v->ylim[0]) && isfinite(v->ylim[1]) && v->ylim[1] > v->ylim[0])
+        plot_ylim(a, v->ylim[0], v->ylim[1]);
     if (!st && v->nsweep > 0 && v->nsweep_avg > 0)
         st = fill_progress(b, v);
     else if (!st)

@@ -39,17 +39,27 @@ enum tui_action {
     TA_REDRAW,
     TA_FIRST,
     TA_LAST,
-    TA_SAVE
+    TA_SAVE,
+    TA_UNDO,
+    TA_REDO,
+    TA_ORIGIN,
+    TA_ZOOM_IN,
+    TA_ZOOM_OUT,
+    TA_ZOOM_FIT,
+    TA_PAN_LEFT,
+    TA_PAN_DOWN,
+    TA_PAN_UP,
+    TA_PAN_RIGHT,
+    TA_CURSOR,
+    TA_TIME_STRIP
 };
 
 /* A command: changes u (and p), returns a set of tui_effect. */
 typedef int (*tui_handler)(tui_ui *u, capsule_params *p);
 
-/* How a command behaves while the help overlay is open (the default closes it, then runs). */
+/* How an entry shows (while the help overlay is open, any key only closes it). */
 enum tui_binding_flags {
-    TB_KEEPS_HELP = 1 << 0,  /* runs with the help left open (quit, redraw) */
-    TB_CLOSES_HELP = 1 << 1, /* only closes the help when it is open (?, Esc) */
-    TB_BAR_END = 1 << 2      /* its key bar item is always shown, at the right end */
+    TB_BAR_END = 1 << 2 /* its key bar item is always shown, at the right end */
 };
 
 #define TUI_BIND_KEYS 6
@@ -72,7 +82,9 @@ const tui_binding *tui_binding_of(int key);
 /* The action bound to a key (TA_NONE for unbound keys). */
 int tui_key_action(int key);
 /*
- * Handle one key: the value editor or the prompt when open, else the key table. Changes u and
+ * Handle one key: the value editor, the prompt or the sweep form when open; the cursor's keys
+ * while it is on (arrows and hjkl move it, Enter on a sweep takes its value, Esc or c hide
+ * it); else the key table. Changes u and
  * p, returns a set of tui_effect. Errors (a value out of range, text that is not a number)
  * leave p unchanged and set TE_MESSAGE with u->msg saying why.
  */

@@ -25,7 +25,7 @@
 #include <unistd.h>
 
 static volatile sig_atomic_t g_signal;
-static int g_curses;
+static int g_curses, g_drag_mode;
 
 static void on_signal(int sig)
 {
@@ -49,6 +49,11 @@ static void quiet_stderr(void)
 
 static void restore_terminal(void)
 {
+    if (g_drag_mode) {
+        g_drag_mode = 0;
+        fputs("\033[?1002l", stdout);
+        fflush(stdout);
+    }
     if (g_curses) {
         g_curses = 0;
         endwin();
@@ -93,6 +98,8 @@ static int translate_key(int ch)
         return TK_HOME;
     case KEY_END:
         return TK_END;
+    case KEY_DC:
+        return TK_DELETE;
     case 3:
         return TK_CTRL_C;
     case 12:
@@ -104,8 +111,9 @@ static int translate_key(int ch)
 /* Carry out the effects of a key (tui_ui.h); returns 1 to quit. */
 static int apply_effects(explorer *ex, int fx)
 {
-    if (fx & TE_MESSAGE)
-        tui_msg(&ex->msg, 1, 6, "%s", ex->ui.msg);
+    if (fx & TE_MESSAGE) {
+        tui_msg(&ex->msg, 1, 8, "%s", ex->ui.msg); /* a refusal: it goes at the next key */
+    }
     if (fx & TE_PARAMS)
         tui_act_params_changed(ex);
     if (fx & TE_RESET) {
@@ -117,6 +125,8 @@ static int apply_effects(explorer *ex, int fx)
         tui_act_pause(ex);
     if (fx & TE_CANCEL)
         tui_act_cancel_sweep(ex);
+    if (fx & TE_SWEEP_FORM)
+        tui_act_sweep_form(ex);
     if (fx & TE_SWEEP)
         tui_act_sweep(ex);
     if (fx & TE_EXPORT)
@@ -149,18 +159,27 @@ static int handle_input(explorer *ex)
             if (getmouse(&me) != OK)
                 continue;
             int what = 0;
-            if (me.bstate & (BUTTON1_CLICKED | BUTTON1_PRESSED | BUTTON1_RELEASED))
+            if (me.bstate & BUTTON1_PRESSED)
+                what = TM_PRESS;
+            else if (me.bstate & BUTTON1_RELEASED)
+                what = TM_RELEASE;
+            else if (me.bstate & BUTTON1_CLICKED)
                 what = TM_CLICK;
+            else if (me.bstate & REPORT_MOUSE_POSITION)
+                what = TM_DRAG; /* a move with the button down (button-event tracking) */
             else if (me.bstate & BUTTON4_PRESSED)
                 what = TM_WHEEL_UP;
 #ifdef BUTTON5_PRESSED
             else if (me.bstate & BUTTON5_PRESSED)
                 what = TM_WHEEL_DOWN;
 #endif
+            if (what && what != TM_DRAG)
+                tui_msg_key(&ex->msg);
             if (what && apply_effects(ex, tui_ui_mouse(&ex->ui, &ex->p, &ex->L, me.x, me.y, what)))
                 return 1;
             continue;
         }
+        tui_msg_key(&ex->msg);
         int fx = tui_ui_key(&ex->ui, &ex->p, translate_key(ch));
         if (!ex->L.ok && (fx & TE_QUIT))
             return 1;
@@ -200,8 +219,7 @@ static void explorer_loop(explorer *ex, double fps_target, double bench_secs, tu
                 /* Do not build up a debt the machine cannot pay back. */
                 if (ex->goal - tau > f * wn * 0.25)
                     ex->goal = tau + f * wn * 0.25;
-                /* the run may be up to a quantum ahead of the goal (it stops on its grid):
-                 * the goal catches up by itself, so it is not moved up to the run */
+                /* the run stops at the goal, inside a quantum if need be (tui_act.c) */
             } else {
                 ex->goal = HUGE_VAL;
             }
@@ -211,6 +229,9 @@ static void explorer_loop(explorer *ex, double fps_target, double bench_secs, tu
         } else {
             ex->goal = sim_tau(ex->s);
         }
+        tui_stats st;
+        tui_record_stats(&ex->rec, &st);
+        tui_strip_update(&ex->strip, st.avg, st.n);
         if (ex->sweep_live && tui_sweep_reap(&ex->sw) && !atomic_load(&ex->sw.cancel))
             tui_msg(&ex->msg, 0, 6, "sweep done: %d values in %.1f s", ex->sw.ndone,
                     ex->sw.t_end - ex->sw.t_start);
@@ -260,6 +281,7 @@ static explorer *explorer_new(const tui_config *c, char *err, size_t errlen)
         return NULL;
     }
     ex->p = c->p;
+    ex->stab.multiplier = ex->stab.lyapunov = NAN;
     ex->opt = c->opt;
     ex->bench = c->bench > 0;
     ex->sweep_threads = c->threads > 0 ? c->threads : 1;
@@ -280,6 +302,8 @@ static explorer *explorer_new(const tui_config *c, char *err, size_t errlen)
         ex->ps_sweep_from = c->ps->sweep_from;
         ex->ps_sweep_to = c->ps->sweep_to;
         ex->ps_sweep_ic = c->ps->sweep_ic;
+        ex->ps_sweep_steps = c->ps->sweep_steps;
+        ex->ps_sweep_dir = c->ps->sweep_direction;
     }
     /* what w saves starts from these parameters; a preset's timeline is played back */
     preset_init(&ex->playps);
@@ -309,8 +333,9 @@ static explorer *explorer_new(const tui_config *c, char *err, size_t errlen)
 
 static void explorer_free(explorer *ex)
 {
-    if (ex->sweep_live)
-        tui_sweep_free(&ex->sw);
+    /* a sweep value that does not end in a moment is left to the process's exit */
+    if (ex->sweep_live && tui_sweep_free(&ex->sw, 1.0) != 0)
+        return;
     if (ex->exported)
         tui_export_cleanup();
     tui_canvas_free(&ex->cv_plot);
@@ -353,13 +378,19 @@ static SCREEN *open_screen(int bench, FILE **bout, FILE **bin)
     nodelay(stdscr, TRUE);
     curs_set(0);
     set_escdelay(25);
-    if (!bench)
-        mousemask(BUTTON1_CLICKED | BUTTON1_PRESSED | BUTTON4_PRESSED
+    if (!bench) {
+        mousemask(BUTTON1_CLICKED | BUTTON1_PRESSED | BUTTON1_RELEASED | BUTTON4_PRESSED |
+                      REPORT_MOUSE_POSITION
 #ifdef BUTTON5_PRESSED
                       | BUTTON5_PRESSED
 #endif
                   ,
                   NULL);
+        /* moves with a button down too (xterm's button-event tracking), for drags */
+        fputs("\033[?1002h", stdout);
+        fflush(stdout);
+        g_drag_mode = 1;
+    }
     mouseinterval(0);
     return scr;
 }
@@ -394,6 +425,10 @@ int tui_run(const tui_config *c, tui_outcome *out, char *err, size_t errlen)
     }
     tui_init_colors(ex);
     tui_ui_init(&ex->ui, &ex->p);
+    /* a preset made for a sweep starts on its swept parameter (b sweeps it as the preset says) */
+    for (int r = 0; r < ex->ui.nrows && ex->ps_sweep_param >= 0; r++)
+        if (ex->ui.rows[r].param == ex->ps_sweep_param)
+            tui_ui_select(&ex->ui, r);
     if (c->speed >= 0)
         ex->ui.speed = c->speed;
     else if (ex->bench)

@@ -13,6 +13,7 @@ enum cap_status {
     CAP_CANCELLED, /* a caller-supplied callback asked to stop */
     CAP_GRAZING,   /* an event met its switching surface tangentially (no saltation matrix) */
     CAP_SINGULAR,  /* a linear system is singular to working precision */
+    CAP_PAUSED,    /* a step observer asked for a pause (sim.h): not an error, not sticky */
     CAP_NOCONV     /* an iteration (Newton's method for a periodic orbit) did not converge */
 };
 
