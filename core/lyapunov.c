@@ -1,6 +1,8 @@
 /*
  * Benettin's method (lyapunov.h). After the transient the run switches its variational flow on
- * (sim_set_options) with Phi = I. At every section tau = nT the columns of Phi are
+ * (sim_set_options) with Phi = I; the first c->align sections only orthonormalise (the vectors
+ * turn to the directions of growth), the sums start after them. At every section tau = nT the
+ * columns of Phi are
  * orthonormalised by modified Gram-Schmidt (linalg_orthonormalize), ln r_jj is added to batch
  * b's sum, and Phi is set to Q. The exponents are the sums over the measured time; the error
  * is the standard error of the batch exponents (batch means: correlations between periods
@@ -25,6 +27,7 @@ void lyapunov_config_default(lyapunov_config *c)
 {
     memset(c, 0, sizeof *c);
     c->transient = 100;
+    c->align = 20;
     c->periods = 1000;
     c->batches = 10;
     sim_options_default(&c->opt);
@@ -60,7 +63,7 @@ typedef struct benettin {
     int dead[3];
 } benettin;
 
-/* One section: orthonormalise Phi, accumulate into batch b, set Phi = Q. */
+/* One section: orthonormalise Phi, accumulate into batch b (none: b < 0), set Phi = Q. */
 static void section(sim *s, benettin *bn, int b, int annihilated)
 {
     double P[9], v[9], r[3];
@@ -69,7 +72,7 @@ static void section(sim *s, benettin *bn, int b, int annihilated)
         for (int i = 0; i < 3; i++)
             v[3 * j + i] = annihilated && j == 2 ? 0.0 : P[3 * i + j];
     linalg_orthonormalize(3, 3, v, r);
-    for (int j = 0; j < 3; j++) {
+    for (int j = 0; j < 3 && b >= 0; j++) {
         if (r[j] > 0.0)
             bn->bsum[b][j] += log(r[j]);
         else
@@ -111,7 +114,8 @@ int lyapunov_run(const capsule_params *p, const lyapunov_config *c, const double
     memset(out, 0, sizeof *out);
     for (int j = 0; j < 3; j++)
         out->exponent[j] = out->error[j] = NAN;
-    if (c->transient < 0 || c->periods < 1 || c->batches < 1 || p->friction == FRICTION_SIGN)
+    if (c->transient < 0 || c->align < 0 || c->periods < 1 || c->batches < 1 ||
+        p->friction == FRICTION_SIGN)
         return out->status = CAP_EINVAL;
     const int N = c->periods, nb = c->batches < N ? c->batches : N;
     const double T = params_period(p);
@@ -135,10 +139,10 @@ int lyapunov_run(const capsule_params *p, const lyapunov_config *c, const double
         st = sim_set_options(s, &o);
     long sticks = 0;
     sim_observer obs = {&sticks, NULL, count_sticks};
-    for (int n = 1; st == CAP_OK && n <= N; n++) {
+    for (int n = 1 - c->align; st == CAP_OK && n <= N; n++) {
         long before = sticks;
         int stuck = sim_phase(s) == PHASE_STICK;
-        st = sim_advance_to(s, (c->transient + n) * T, &obs);
+        st = sim_advance_to(s, (c->transient + c->align + n) * T, &obs);
         if (st != CAP_OK)
             break;
         double tv;
@@ -146,6 +150,11 @@ int lyapunov_run(const capsule_params *p, const lyapunov_config *c, const double
         if (vs != CAP_OK && out->tangent_status == CAP_OK) {
             out->tangent_status = vs;
             out->tangent_tau = tv;
+        }
+        if (n < 1) {
+            section(s, &bn, -1, stuck || sticks > before);
+            sticks = 0;
+            continue;
         }
         section(s, &bn, (int)((long)(n - 1) * nb / N), stuck || sticks > before);
         out->periods = n;

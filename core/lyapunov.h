@@ -14,12 +14,16 @@
 
 typedef struct lyapunov_config {
     int transient;   /* periods discarded first (plain run, as analysis_run; default 100) */
+    int align;       /* then periods of the method not counted, while the vectors turn to the
+                      * growth directions (default 20): without them an estimate over t is
+                      * biased by ln(cos angle)/t, 1e-2 over 100 periods */
     int periods;     /* periods measured (default 1000) */
     int batches;     /* the measured periods are split into this many batches (default 10) */
     sim_options opt; /* the integration (the variational flow is switched on) */
 } lyapunov_config;
 
-/* Defaults: 100 transient and 1000 measured periods, 10 batches, default sim options. */
+/* Defaults: 100 transient, 20 alignment and 1000 measured periods, 10 batches, default sim
+ * options. */
 void lyapunov_config_default(lyapunov_config *c);
 
 typedef struct lyapunov_result {
@@ -36,7 +40,8 @@ typedef struct lyapunov_result {
 
 /*
  * Run c->transient periods from y0 (the state at tau = 0, or the parameters' initial state
- * when NULL), then c->periods periods of Benettin's method. Returns out->status.
+ * when NULL), then c->align + c->periods periods of Benettin's method, the last c->periods
+ * counted. Returns out->status.
  */
 int lyapunov_run(const capsule_params *p, const lyapunov_config *c, const double *y0,
                  lyapunov_result *out);

@@ -3,8 +3,9 @@
  *
  * - on periodic orbits of Table 2 PS2 (slipping at nu = 1.3, a complex pair at nu = 0.01,
  *   sticking at mu = 0.1) every finite exponent equals ln|multiplier| / T from the Floquet
- *   multipliers (Newton + monodromy, core/floquet.c), within the batch error and the 1/N bias
- *   of the orientation, and their sum equals ln|det M| / T (Liouville: the sum of ln r_jj over
+ *   multipliers (Newton + monodromy, core/floquet.c), within 5 batch errors + 2e-5 (the
+ *   alignment periods remove the orientation's bias), and their sum equals ln|det M| / T
+ *   (Liouville: the sum of ln r_jj over
  *   a period is ln|det Phi|);
  * - the sticking orbit's third exponent is -inf (X' annihilated at every slip-to-stick) and
  *   its other two are finite and as the multipliers say;
@@ -78,7 +79,7 @@ static void periodic_orbits(void **state)
                 continue;
             }
             assert_true(isfinite(l.exponent[j]) && l.error[j] > 0);
-            assert_true(fabs(l.exponent[j] - want) <= 5 * l.error[j] + 5e-4);
+            assert_true(fabs(l.exponent[j] - want) <= 5 * l.error[j] + 2e-5);
             sum += l.exponent[j];
         }
         if (cases[k].sticks) {
