@@ -58,14 +58,17 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
         return -1;
     }
     fprintf(af.f,
-            "%s,direction,status,avg_progression,theta_min,theta_max,stick_fraction,"
-            "period,theta_poincare\n",
-            params_info((size_t)r->sw.param)->name);
+            "%s,direction,status,avg_progression,theta_min,theta_max,stick_fraction,period,%s",
+            params_info((size_t)r->sw.param)->name,
+            r->sw.stability ? "max_multiplier,lyapunov_max," : "");
+    fputs("theta_poincare\n", af.f);
     for (size_t i = 0; i < res->n; i++) {
         const sweep_point *pt = &res->pts[i];
         fprintf(af.f, "%.17g,%s,%s,%.17g,%.17g,%.17g,%.17g,%d,", pt->value,
                 pt->dir > 0 ? "up" : "down", cap_status_name(pt->status), pt->avg_progression,
                 pt->theta_min, pt->theta_max, pt->stick_fraction, pt->period);
+        if (r->sw.stability)
+            fprintf(af.f, "%.17g,%.17g,", pt->max_multiplier, pt->lyapunov_max);
         for (int k = 0; k < pt->npoincare; k++)
             fprintf(af.f, "%s%.17g", k ? " " : "", pt->theta_poincare[k]);
         fputc('\n', af.f);

@@ -175,6 +175,12 @@ static const fig_kind kinds[] = {
      "first and ten cycles with stick intervals and the Eq. 36 margin (Fig. 14)"},
     {"response", fig_response, FIG_SWEEP, 100, 50, 1200, 900, NULL, 0, 0, data_specs,
      "harmonic-balance amplitude against omega or rho, with simulated amplitudes"},
+    {"lyapunov", fig_lyapunov, FIG_SWEEP, 100, 100, 1200, 900, NULL, 0, 0, data_specs,
+     "largest Lyapunov exponent and Floquet multiplier against a swept parameter,\n"
+     "chaotic values (exponent > 0) shaded"},
+    {"lyapunov-map", fig_lyapunov_map, FIG_GRID, 100, 100, 1400, 900, NULL, 0, 0, grid_specs,
+     "largest Lyapunov exponent over --x NAME:FROM:TO:N and --y NAME:FROM:TO:N,\n"
+     "chaotic points in vermilion"},
     {"phase3d", fig_phase3d, FIG_VALUES | FIG_3D, 30, 20, 1200, 900, fig_phase3d_size, -40, 22,
      NULL, "X' against X and tau, transient lighter (Figs. 5, 10)"},
     {"surface", fig_surface, FIG_GRID | FIG_3D, 100, 50, 1200, 900, NULL, -40, 22, grid_specs,

@@ -1,7 +1,8 @@
 /*
  * capsule map: the average progression per period over a grid of two parameters, every point
  * an independent run from the initial state, in parallel over all points (core/map.c). Writes
- * a CSV with one row per point and, with --png, a heat map with a colour bar.
+ * a CSV with one row per point and, with --png, a heat map with a colour bar. With --stability
+ * each point also gets the largest |Floquet multiplier| and Lyapunov exponent (core/stability.c).
  */
 #include "cli.h"
 #include "commands.h"
@@ -51,17 +52,21 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
             r->rc.transient, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol);
     fprintf(f,
             "%s,%s,avg_progression,avg_progression_cm,stick_fraction,theta_min,theta_max,"
-            "period,status\n",
-            params_info((size_t)c->x.param)->name, params_info((size_t)c->y.param)->name);
+            "period,status%s\n",
+            params_info((size_t)c->x.param)->name, params_info((size_t)c->y.param)->name,
+            c->stability ? ",max_multiplier,lyapunov_max" : "");
     for (size_t k = 0; k < (size_t)m->nx * m->ny; k++) {
         const map_point *pt = &m->pts[k];
         capsule_params p = r->p;
         params_set(&p, c->x.param, pt->x);
         params_set(&p, c->y.param, pt->y);
-        fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%s\n", pt->x, pt->y,
+        fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%s", pt->x, pt->y,
                 pt->avg_progression, analysis_cm_per_period(&p, pt->avg_progression),
                 pt->stick_fraction, pt->theta_min, pt->theta_max, pt->period,
                 cap_status_name(pt->status));
+        if (c->stability)
+            fprintf(f, ",%.17g,%.17g", pt->max_multiplier, pt->lyapunov_max);
+        fputc('\n', f);
     }
     if (fileio_commit(&af) != 0) {
         cli_error("--csv %s: write failed: %s", path, strerror(errno));
@@ -120,6 +125,11 @@ static const opt_spec map_specs[] = {
      .arg = "FILE",
      .offset = offsetof(map_args, png),
      .help = "heat map of the average progression (cm per period)"},
+    {.name = "stability",
+     .type = OPT_FLAG,
+     .offset = offsetof(map_args, c.stability),
+     .help = "also the columns max_multiplier and lyapunov_max, of the\nreduced state "
+             "(theta, theta', X'), as capsule sweep --stability"},
     {0}};
 
 static const opt_group map_groups[] = {
@@ -131,7 +141,7 @@ const cmd_entry cmd_map_entry = {
     .name = "map",
     .summary = "average progression over a grid of two parameters (CSV, PNG)",
     .usage = "map --x NAME:FROM:TO:N --y NAME:FROM:TO:N [run options]\n"
-             "                   [--threads N] --csv FILE [--png FILE]",
+             "                   [--threads N] --csv FILE [--png FILE] [--stability]",
     .about = "Average progression per period on an N x N grid of two parameters (both ends\n"
              "included), each point run from the initial state; parallel over all points.",
     .groups = map_groups,
@@ -165,6 +175,10 @@ int cmd_map(int argc, char **argv)
     }
     if (cli_run_finish(r))
         goto out;
+    if (c->stability && r->p.friction == FRICTION_SIGN) {
+        cli_error("map: --stability needs friction=exact (Sign mode has no stick events)");
+        goto out;
+    }
     if (fileio_check_writable(csv) != 0) {
         cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
         goto out;

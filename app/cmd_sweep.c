@@ -1,7 +1,8 @@
 /*
  * capsule sweep: steady states over evenly spaced values of one parameter, through the sweep
  * engine (core/sweep.c). Prints a table, JSON, or CSV; progress with an estimate of the time
- * left goes to stderr when it is a terminal.
+ * left goes to stderr when it is a terminal. With --stability each value also gets the largest
+ * |Floquet multiplier| of its orbit and its largest Lyapunov exponent (core/stability.c).
  */
 #include "cli.h"
 #include "commands.h"
@@ -57,6 +58,12 @@ static void print_json(const cli_run *r, const sweep_result *res)
         json_number(f, pt->npoincare ? pt->theta_max : NAN);
         fputs(", \"stick_fraction\": ", f);
         json_number(f, pt->stick_fraction);
+        if (r->sw.stability) {
+            fputs(", \"max_multiplier\": ", f);
+            json_number(f, pt->max_multiplier);
+            fputs(", \"lyapunov_max\": ", f);
+            json_number(f, pt->lyapunov_max);
+        }
         fprintf(f, ", \"period\": %d, \"theta_poincare\": [", pt->period);
         for (int k = 0; k < pt->npoincare; k++) {
             if (k)
@@ -77,8 +84,14 @@ static void print_text(const cli_run *r, const sweep_result *res)
            : r->sw.direction == SWEEP_DOWN ? "down"
                                            : "up",
            r->rc.transient, r->rc.periods, r->rc.opt.method->name);
-    printf("%12s %4s %16s %12s %12s %8s %6s  %s\n", name, "dir", "avg (l/period)", "theta_min",
-           "theta_max", "stuck", "period", "status");
+    if (r->sw.stability)
+        printf("# max |mu|, lambda_max (per unit tau): of the reduced state (theta, theta', X'), X "
+               "excluded by translation invariance\n");
+    printf("%12s %4s %16s %12s %12s %8s %6s", name, "dir", "avg (l/period)", "theta_min",
+           "theta_max", "stuck", "period");
+    if (r->sw.stability)
+        printf(" %10s %11s", "max |mu|", "lambda_max");
+    printf("  %s\n", "status");
     for (size_t i = 0; i < res->n; i++) {
         const sweep_point *pt = &res->pts[i];
         char per[16];
@@ -86,9 +99,11 @@ static void print_text(const cli_run *r, const sweep_result *res)
             snprintf(per, sizeof per, "%d", pt->period);
         else
             snprintf(per, sizeof per, "-");
-        printf("%12.6g %4s %16.10g %12.6g %12.6g %8.4f %6s  %s\n", pt->value,
-               pt->dir > 0 ? "up" : "down", pt->avg_progression, pt->theta_min, pt->theta_max,
-               pt->stick_fraction, per, pt->status ? cap_status_str(pt->status) : "ok");
+        printf("%12.6g %4s %16.10g %12.6g %12.6g %8.4f %6s", pt->value, pt->dir > 0 ? "up" : "down",
+               pt->avg_progression, pt->theta_min, pt->theta_max, pt->stick_fraction, per);
+        if (r->sw.stability)
+            printf(" %10.6f %+11.6f", pt->max_multiplier, pt->lyapunov_max);
+        printf("  %s\n", pt->status ? cap_status_str(pt->status) : "ok");
     }
 }
 
@@ -108,6 +123,12 @@ static const opt_spec sweep_specs[] = {
      .type = OPT_FLAG,
      .offset = offsetof(sweep_args, json),
      .help = "print {\"param\": ..., \"points\": [...]}"},
+    {.name = "stability",
+     .type = OPT_FLAG,
+     .offset = offsetof(sweep_args, r.sw.stability),
+     .help = "also max_multiplier (largest |Floquet multiplier| of the\nperiodic orbit, none "
+             "without a period) and lyapunov_max (largest\nexponent per unit tau over --periods "
+             "more periods), both of\nthe reduced state (theta, theta', X'); friction=exact"},
     {0}};
 
 static const opt_group sweep_groups[] = {
@@ -120,7 +141,7 @@ const cmd_entry cmd_sweep_entry = {
     .name = "sweep",
     .summary = "steady states over a range of one parameter",
     .usage = "sweep --param NAME --from A --to B --steps N [sweep options]\n"
-             "                     [run options] [--csv FILE] [--json]",
+             "                     [run options] [--csv FILE] [--json] [--stability]",
     .about = "Run each value to its steady state and print average progression per period,\n"
              "Poincare theta, theta range, stick fraction and period.",
     .groups = sweep_groups,
@@ -139,6 +160,10 @@ int cmd_sweep(int argc, char **argv)
     const char *csv = a.csv;
     if (cli_run_finish(r) || cli_sweep_check(r))
         goto out;
+    if (r->sw.stability && r->p.friction == FRICTION_SIGN) {
+        cli_error("sweep: --stability needs friction=exact (Sign mode has no stick events)");
+        goto out;
+    }
     if (csv && fileio_check_writable(csv) != 0) {
         cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
         goto out;

@@ -91,7 +91,7 @@ typedef struct fig_kind {
     const char *help;
 } fig_kind;
 
-/* The builders, by family: fig_time.c, fig_analytic.c, fig_sweep.c, fig_3d.c. */
+/* The builders, by family: fig_time.c, fig_analytic.c, fig_sweep.c, fig_stability.c, fig_3d.c. */
 int fig_time(fig_request *q, fig_result *out);
 int fig_phase(fig_request *q, fig_result *out);
 int fig_displacement(fig_request *q, fig_result *out);
@@ -100,6 +100,8 @@ int fig_well(fig_request *q, fig_result *out);
 int fig_portrait(fig_request *q, fig_result *out);
 int fig_bifurcation(fig_request *q, fig_result *out);
 int fig_response(fig_request *q, fig_result *out);
+int fig_lyapunov(fig_request *q, fig_result *out);
+int fig_lyapunov_map(fig_request *q, fig_result *out);
 int fig_phase3d(fig_request *q, fig_result *out);
 int fig_surface(fig_request *q, fig_result *out);
 int fig_mechanism(fig_request *q, fig_result *out);

@@ -5,6 +5,7 @@
  */
 #include "map.h"
 #include "pool.h"
+#include "stability.h"
 #include "status.h"
 #include "sweep.h"
 
@@ -43,6 +44,8 @@ static void run_point(job *j, size_t k)
         pt->theta_max = s.theta_max;
         pt->period = s.period;
         pt->evals = s.evals;
+        if (j->c->stability)
+            stability_columns(&p, &j->c->run, &s, &pt->max_multiplier, &pt->lyapunov_max);
         analysis_summary_free(&s);
     }
     if (j->cb) {
@@ -85,7 +88,7 @@ int map_run(const capsule_params *base, const map_config *c, map_result *out, ma
             map_point *pt = &out->pts[(size_t)jy * c->x.n + ix];
             pt->x = sweep_value(c->x.from, c->x.to, c->x.n, ix);
             pt->y = sweep_value(c->y.from, c->y.to, c->y.n, jy);
-            pt->avg_progression = NAN;
+            pt->avg_progression = pt->max_multiplier = pt->lyapunov_max = NAN;
         }
     job j = {.base = base, .c = c, .r = out, .cb = cb, .user = user, .total = total};
     atomic_init(&j.next, 0);

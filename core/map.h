@@ -19,7 +19,8 @@ typedef struct map_axis {
 
 typedef struct map_config {
     map_axis x, y;
-    int threads; /* >= 1 */
+    int threads;   /* >= 1 */
+    int stability; /* 1: also each point's max_multiplier and lyapunov_max (stability.h) */
     run_config run;
 } map_config;
 
@@ -29,6 +30,7 @@ typedef struct map_point {
     double avg_progression, stick_fraction, theta_min, theta_max;
     int period;
     long evals;
+    double max_multiplier, lyapunov_max; /* with map_config.stability, else NAN */
 } map_point;
 
 typedef struct map_result {

@@ -7,6 +7,7 @@
  */
 #include "sweep.h"
 #include "pool.h"
+#include "stability.h"
 #include "status.h"
 
 #include <math.h>
@@ -42,6 +43,7 @@ static void run_point(job *j, size_t i, const double *y0)
     sweep_point *pt = &j->r->pts[i];
     capsule_params p = *j->base;
     steady_summary s;
+    pt->max_multiplier = pt->lyapunov_max = NAN;
     if (params_set(&p, j->c->param, pt->value) != CAP_OK) {
         pt->status = CAP_EINVAL;
     } else {
@@ -61,6 +63,8 @@ static void run_point(job *j, size_t i, const double *y0)
                 pt->theta_poincare[k] = s.poincare[k][0];
         else
             pt->npoincare = 0;
+        if (j->c->stability)
+            stability_columns(&p, &j->c->run, &s, &pt->max_multiplier, &pt->lyapunov_max);
         analysis_summary_free(&s);
     }
     pt->done = 1;
@@ -123,11 +127,13 @@ int sweep_run(const capsule_params *base, const sweep_config *c, sweep_result *o
         for (size_t i = 0; i < n; i++, k++) {
             out->pts[k].value = sweep_value(c->from, c->to, c->steps, (int)i);
             out->pts[k].dir = 1;
+            out->pts[k].max_multiplier = out->pts[k].lyapunov_max = NAN;
         }
     if (c->direction & SWEEP_DOWN)
         for (size_t i = 0; i < n; i++, k++) {
             out->pts[k].value = sweep_value(c->from, c->to, c->steps, (int)(n - 1 - i));
             out->pts[k].dir = -1;
+            out->pts[k].max_multiplier = out->pts[k].lyapunov_max = NAN;
         }
     job j = {.base = base, .c = c, .r = out, .cb = cb, .user = user};
     atomic_init(&j.next, 0);

@@ -22,6 +22,7 @@ typedef struct sweep_config {
     int ic;        /* enum sweep_ic */
     int direction; /* enum sweep_dir */
     int threads;   /* >= 1 */
+    int stability; /* 1: also each point's max_multiplier and lyapunov_max (stability.h) */
     run_config run;
 } sweep_config;
 
@@ -35,6 +36,7 @@ typedef struct sweep_point {
     int npoincare;
     double *theta_poincare; /* theta at each recorded tau = nT */
     double final_state[4];
+    double max_multiplier, lyapunov_max; /* with sweep_config.stability, else NAN */
     int done;
 } sweep_point;
 

@@ -6,7 +6,10 @@
 #  - lyapunov's largest exponent equals ln|largest multiplier| / T;
 #  - a sticking orbit: a multiplier 0, an exponent -inf (null in JSON, "annihilated");
 #  - no convergence: exit 1, "orbit": null, a message; friction=sign: exit 2;
-#  - every printed multiplier or exponent says it is of the reduced state (theta, theta', X').
+#  - every printed multiplier or exponent says it is of the reduced state (theta, theta', X');
+#  - sweep/map --stability: the columns, chaotic at rho = 0.542857 (no multiplier: no period),
+#    the period-2 orbit's multiplier as capsule stability gives it; the figure kinds lyapunov
+#    and lyapunov-map draw (a PNG of some size) and count the chaotic values.
 CAPSULE=${CAPSULE:-build/capsule}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -96,6 +99,41 @@ grep -q 'friction=sign' "$tmp/e" || no "friction=sign message: $(cat "$tmp/e")"
 "$CAPSULE" lyapunov --set nu=1.3 --periods 100 >"$tmp/lt.txt"
 for f in "$tmp/t.txt" "$tmp/lt.txt" "$tmp/s.json" "$tmp/l.json"; do
     grep -q "reduced state (theta, theta', X')" "$f" || no "$(basename "$f") does not say reduced state"
+done
+NU=0.113877551020408
+"$CAPSULE" sweep --set nu=$NU --param rho --from 0.542857142857143 --to 0.6 --steps 2 --stability \
+    --json >"$tmp/sw.json" 2>/dev/null || no "sweep --stability failed"
+awk '/"value"/ { n++; split($0, a, "\"lyapunov_max\": "); split(a[2], b, ","); l[n] = b[1];
+    split($0, c, "\"max_multiplier\": "); split(c[2], d, ","); m[n] = d[1] }
+    END { if (n != 2 || !(l[1] > 0.01) || m[1] != "null" || !(m[2] > 0.6 && m[2] < 0.65) || !(l[2] < -0.05)) {
+        print n, l[1], m[1], l[2], m[2]; exit 1 } }' "$tmp/sw.json" ||
+    no "sweep --stability: not chaotic at rho 0.542857 and period 2 at 0.6"
+"$CAPSULE" stability --set nu=$NU --set rho=0.6 --json >"$tmp/p6.json"
+m2=$(sed -n 's/.*"value": 0.59999999999999998.*"max_multiplier": \([^,]*\),.*/\1/p' "$tmp/sw.json")
+set -- $(list multipliers "$tmp/p6.json")
+[ -n "$m2" ] && [ "$m2" = "$3" ] || no "sweep's max_multiplier $m2 is not stability's |mu1| $3"
+"$CAPSULE" sweep --set nu=1.3 --param rho --from 0.9 --to 0.9 --steps 1 --stability --csv "$tmp/sw.csv" ||
+    no "sweep --stability --csv failed"
+head -1 "$tmp/sw.csv" | grep -q ',period,max_multiplier,lyapunov_max,theta_poincare$' || no "sweep CSV header: $(head -1 "$tmp/sw.csv")"
+"$CAPSULE" sweep --set nu=1.3 --param rho --from 0.9 --to 0.9 --steps 1 --csv "$tmp/sw0.csv"
+grep -q max_multiplier "$tmp/sw0.csv" && no "the columns without --stability"
+"$CAPSULE" map --set nu=1.3 --x rho:0.85:0.9:2 --y mu:0.01:0.1:2 --stability --csv "$tmp/m.csv" 2>/dev/null ||
+    no "map --stability failed"
+sed -n 2p "$tmp/m.csv" | grep -q ',status,max_multiplier,lyapunov_max$' || no "map CSV header: $(sed -n 2p "$tmp/m.csv")"
+awk -F, 'NR > 2 { if (!($10 > 0 && $10 < 1) || !($11 < 0)) bad++ } END { exit bad > 0 || NR != 6 }' "$tmp/m.csv" ||
+    no "map --stability values: $(cat "$tmp/m.csv")"
+"$CAPSULE" map --set friction=sign --x rho:0.85:0.9:2 --y mu:0.01:0.1:2 --stability --csv "$tmp/m2.csv" 2>/dev/null
+[ $? = 2 ] || no "map --stability with friction=sign should be refused"
+
+"$CAPSULE" figure lyapunov --set nu=$NU --param rho --from 0.542857142857143 --to 0.6 --steps 2 \
+    --size 600x500 -o "$tmp/ly.png" 2>"$tmp/ly.err" || no "figure lyapunov failed: $(cat "$tmp/ly.err")"
+grep -q '1 value with lambda_max > 0.005' "$tmp/ly.err" || no "figure lyapunov note: $(cat "$tmp/ly.err")"
+"$CAPSULE" figure lyapunov-map --set nu=1.3 --x rho:0.85:0.9:3 --y mu:0.01:0.1:3 --size 700x500 \
+    -o "$tmp/lm.png" 2>"$tmp/lm.err" || no "figure lyapunov-map failed: $(cat "$tmp/lm.err")"
+grep -q '0 chaotic, 0 near zero, .* (of 9)' "$tmp/lm.err" || no "figure lyapunov-map note: $(cat "$tmp/lm.err")"
+for f in ly lm; do
+    [ "$(od -An -c -j1 -N3 "$tmp/$f.png" | tr -d ' ')" = "PNG" ] || no "$f.png is not a PNG"
+    [ "$(wc -c <"$tmp/$f.png")" -gt 15000 ] || no "$f.png is suspiciously small (blank?)"
 done
 [ "$fail" = 0 ] && echo "stability: ok"
 exit $fail

@@ -1,0 +1,221 @@
+/*
+ * The stability figure kinds, from the sweep or map engines with their stability columns
+ * (core/stability.c): `lyapunov`, the largest Lyapunov exponent against a swept parameter, with
+ * ln(max |multiplier|) / (K T) of the periodic orbits on top (the two agree where the motion is
+ * periodic) and the largest |multiplier| under it; `lyapunov-map`, the largest exponent over a
+ * grid of two parameters, a dot per run in four classes, chaotic (lambda > 0) in vermilion, so
+ * that chaotic windows stand out. Both are of the reduced state (theta, theta', X').
+ */
+#include "fig.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "status.h"
+
+/* lambda within this of 0 (per unit tau) counts as zero: the error of a few hundred periods */
+#define LYAP_ZERO 0.005
+
+int fig_lyapunov(fig_request *q, fig_result *out)
+{
+    if (q->r.p.friction == FRICTION_SIGN)
+        return fig_fail(out, FIG_EUSAGE, "figure %s: needs friction=exact", q->kind);
+    q->r.sw.stability = 1;
+    int st = q->hooks->sweep(&q->r, &out->sweep);
+    if (st != CAP_OK) {
+        sweep_result_free(&out->sweep);
+        return fig_fail(out, FIG_EFAIL, "figure %s: the sweep failed: %s", q->kind,
+                        cap_status_str(st));
+    }
+    out->have_sweep = 1;
+    const sweep_result *res = &out->sweep;
+    plot_figure *f = plot_new(q->w, q->h, 2, 1);
+    if (!f)
+        return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
+    plot_panel *a = plot_get_panel(f, 0), *b = plot_get_panel(f, 1);
+    size_t n = res->n ? res->n : 1;
+    double *x = malloc(n * sizeof *x), *l = malloc(n * sizeof *l), *m = malloc(n * sizeof *m);
+    double *fx = malloc(n * sizeof *fx), *fl = malloc(n * sizeof *fl);
+    double *cx = malloc(n * sizeof *cx), *cl = malloc(n * sizeof *cl);
+    int both = q->r.sw.direction == SWEEP_BOTH, chaotic = 0;
+    if (x && l && m && fx && fl && cx && cl) {
+        /* pale bands behind the values with a positive exponent, half way to their neighbours */
+        for (size_t i = 0; i < res->n; i++) {
+            const sweep_point *pt = &res->pts[i];
+            if (!(pt->lyapunov_max > LYAP_ZERO) || pt->dir < 0)
+                continue;
+            double lo = pt->value, hi = pt->value;
+            if (i > 0 && res->pts[i - 1].dir == pt->dir)
+                lo = 0.5 * (pt->value + res->pts[i - 1].value);
+            if (i + 1 < res->n && res->pts[i + 1].dir == pt->dir)
+                hi = 0.5 * (pt->value + res->pts[i + 1].value);
+            plot_band(a, fmin(lo, hi), fmax(lo, hi), PLOT_VERMILION, 0.15,
+                      chaotic++ ? NULL : "λ_{max} > 0: chaotic");
+        }
+        for (int dir = 1; dir >= -1; dir -= 2) {
+            size_t nv = 0, nf = 0, nc = 0;
+            for (size_t i = 0; i < res->n; i++) {
+                const sweep_point *pt = &res->pts[i];
+                if (pt->dir != dir)
+                    continue;
+                x[nv] = pt->value;
+                l[nv] = pt->status == CAP_OK ? pt->lyapunov_max : NAN;
+                m[nv++] = pt->status == CAP_OK ? pt->max_multiplier : NAN;
+                if (pt->lyapunov_max > LYAP_ZERO) {
+                    cx[nc] = pt->value;
+                    cl[nc++] = pt->lyapunov_max;
+                }
+                if (pt->period > 0 && pt->max_multiplier > 0) {
+                    capsule_params p = q->r.p;
+                    params_set(&p, q->r.sw.param, pt->value);
+                    fx[nf] = pt->value;
+                    fl[nf++] = log(pt->max_multiplier) / (pt->period * params_period(&p));
+                }
+            }
+            if (!nv)
+                continue;
+            const char *dl = both ? (dir > 0 ? ", increasing sweep" : ", decreasing sweep") : "";
+            char lab[160];
+            plot_style ls = plot_style_series(dir > 0 ? 0 : 1);
+            ls.width = 2.2;
+            ls.size = 7;
+            if (nv > 60)
+                ls.marker = PLOT_MARK_NONE;
+            snprintf(lab, sizeof lab, "λ_{max}, Benettin%s", dl);
+            plot_line(a, x, l, nv, &ls, lab);
+            plot_style fs = plot_style_points(PLOT_GREEN, nv > 60 ? 5 : 9, 0.9);
+            fs.marker = PLOT_MARK_CIRCLE;
+            fs.open = 1;
+            snprintf(lab, sizeof lab, "ln max |μ| / (K T), Floquet%s", dl);
+            plot_points(a, fx, fl, nf, &fs, nf ? lab : NULL);
+            plot_style cs = plot_style_points(PLOT_VERMILION, nv > 60 ? 6 : 10, 1.0);
+            plot_points(a, cx, cl, nc, &cs, NULL);
+            plot_style ms = plot_style_series(dir > 0 ? 0 : 1);
+            ms.width = 2.2;
+            ms.size = 7;
+            if (nv > 60)
+                ms.marker = PLOT_MARK_NONE;
+            snprintf(lab, sizeof lab, "max |μ|%s", dl);
+            plot_line(b, x, m, nv, &ms, both ? lab : NULL);
+        }
+    }
+    free(x);
+    free(l);
+    free(m);
+    free(fx);
+    free(fl);
+    free(cx);
+    free(cl);
+    plot_style z = plot_style_line(PLOT_GREY, 1.2);
+    z.dash = PLOT_DASHED;
+    plot_hline(a, 0, &z, NULL);
+    plot_hline(b, 1, &z, "|μ| = 1");
+    char xl[96];
+    fig_param_axis(q->r.sw.param, xl, sizeof xl);
+    plot_labels(a, xl, "λ_{max} (per unit τ)");
+    plot_labels(b, xl, "max |μ| (Floquet)");
+    plot_title(a, "largest Lyapunov exponent of the reduced state (θ, θ′, X′)");
+    plot_title(b, "largest Floquet multiplier of the periodic orbit (none: no period found)");
+    double lo = fmin(q->r.sw.from, q->r.sw.to), hi = fmax(q->r.sw.from, q->r.sw.to);
+    if (hi > lo) {
+        plot_xlim(a, lo, hi);
+        plot_xlim(b, lo, hi);
+    }
+    plot_letters(f, 1);
+    fig_set_caption(q, f, q->r.sw.param);
+    if (chaotic)
+        snprintf(out->note, sizeof out->note, "figure %s: %d value%s with lambda_max > %g", q->kind,
+                 chaotic, chaotic > 1 ? "s" : "", LYAP_ZERO);
+    return fig_add_plot(out, f);
+}
+
+/* The classes of the map, most negative first. */
+static const struct {
+    double below; /* lambda < below */
+    unsigned color;
+    const char *label;
+} classes[] = {
+    {-0.05, PLOT_BLUE, "λ_{max} < −0.05"},
+    {-LYAP_ZERO, PLOT_SKY, "−0.05 ≤ λ_{max} < −0.005"},
+    {LYAP_ZERO, PLOT_ORANGE, "|λ_{max}| ≤ 0.005"},
+    {HUGE_VAL, PLOT_VERMILION, "λ_{max} > 0.005: chaotic"},
+};
+enum { NCLASSES = sizeof classes / sizeof classes[0] };
+
+int fig_lyapunov_map(fig_request *q, fig_result *out)
+{
+    if (q->r.p.friction == FRICTION_SIGN)
+        return fig_fail(out, FIG_EUSAGE, "figure %s: needs friction=exact", q->kind);
+    map_config c;
+    memset(&c, 0, sizeof c);
+    c.x = q->x;
+    c.y = q->y;
+    c.threads = q->r.sw.threads > 0 ? q->r.sw.threads : cli_cores();
+    c.run = q->r.rc;
+    c.run.samples = 0;
+    c.stability = 1;
+    map_result mr;
+    int st = map_run(&q->r.p, &c, &mr, q->hooks->map_progress, q->hooks->user);
+    if (st != CAP_OK) {
+        map_result_free(&mr);
+        return fig_fail(out, FIG_EFAIL, "figure %s: the map failed: %s", q->kind,
+                        cap_status_str(st));
+    }
+    size_t n = (size_t)mr.nx * (size_t)mr.ny;
+    double *px = malloc(n * sizeof *px), *py = malloc(n * sizeof *py);
+    plot_figure *f = plot_new(q->w, q->h, 1, 1);
+    if (!px || !py || !f) {
+        free(px);
+        free(py);
+        plot_free(f);
+        map_result_free(&mr);
+        return fig_fail(out, FIG_EFAIL, "figure %s: out of memory", q->kind);
+    }
+    plot_panel *pp = plot_get_panel(f, 0);
+    /* a dot per run, a little smaller than the grid's spacing (the box is at least about 0.55
+     * of the figure's width beside the legend and 0.75 of its height) */
+    double dx = (c.x.to - c.x.from) / (mr.nx - 1), dy = (c.y.to - c.y.from) / (mr.ny - 1);
+    double dot = 0.85 * fmin(0.55 * q->w / mr.nx, 0.75 * q->h / mr.ny);
+    int counts[NCLASSES + 1] = {0};
+    for (int k = 0; k <= NCLASSES; k++) {
+        size_t np = 0;
+        for (size_t i = 0; i < n; i++) {
+            const map_point *pt = &mr.pts[i];
+            int cls = NCLASSES;
+            if (pt->status == CAP_OK && !isnan(pt->lyapunov_max))
+                for (cls = 0; cls < NCLASSES - 1 && !(pt->lyapunov_max < classes[cls].below);)
+                    cls++;
+            if (cls != k)
+                continue;
+            px[np] = pt->x;
+            py[np++] = pt->y;
+        }
+        counts[k] = (int)np;
+        plot_style s = plot_style_points(k < NCLASSES ? classes[k].color : PLOT_GREY, dot, 1.0);
+        s.marker = PLOT_MARK_CIRCLE;
+        char lab[160];
+        snprintf(lab, sizeof lab, "%s (%d)", k < NCLASSES ? classes[k].label : "run stopped",
+                 (int)np);
+        plot_points(pp, px, py, np, &s, np ? lab : NULL);
+    }
+    plot_xlim(pp, fmin(c.x.from, c.x.to) - 0.5 * fabs(dx), fmax(c.x.from, c.x.to) + 0.5 * fabs(dx));
+    plot_ylim(pp, fmin(c.y.from, c.y.to) - 0.5 * fabs(dy), fmax(c.y.from, c.y.to) + 0.5 * fabs(dy));
+    plot_legend(pp, PLOT_LEGEND_OUTSIDE);
+    char xl[96], yl[96], cap[512], cap2[700];
+    fig_param_axis(c.x.param, xl, sizeof xl);
+    fig_param_axis(c.y.param, yl, sizeof yl);
+    plot_labels(pp, xl, yl);
+    plot_title(pp, "largest Lyapunov exponent of the reduced state (θ, θ′, X′), per unit τ");
+    fig_caption(&q->r.p, &q->r.rc, c.x.param, c.y.param, cap, sizeof cap);
+    snprintf(cap2, sizeof cap2, "%s, then %d periods of Benettin's method; grid %d x %d", cap,
+             c.run.periods, mr.nx, mr.ny);
+    plot_caption(f, cap2);
+    snprintf(out->note, sizeof out->note,
+             "figure %s: %d chaotic, %d near zero, %d + %d periodic, %d stopped (of %zu)", q->kind,
+             counts[3], counts[2], counts[1], counts[0], counts[4], n);
+    free(px);
+    free(py);
+    map_result_free(&mr);
+    return fig_add_plot(out, f);
+}

@@ -1,0 +1,41 @@
+/*
+ * The two stability columns of a sweep or map point (stability.h): Newton's method on the
+ * run's own period from its final state (a few variational periods when the run has settled),
+ * then Benettin's method over as many periods as the run recorded (about 2.6 times their cost).
+ * X is set to 0: it never enters the dynamics.
+ */
+#include "stability.h"
+#include "floquet.h"
+#include "lyapunov.h"
+#include "status.h"
+
+#include <math.h>
+#include <string.h>
+
+void stability_columns(const capsule_params *p, const run_config *rc, const steady_summary *s,
+                       double *max_multiplier, double *lyapunov_max)
+{
+    *max_multiplier = *lyapunov_max = NAN;
+    if (s->status != CAP_OK || p->friction == FRICTION_SIGN)
+        return;
+    double y0[4];
+    memcpy(y0, s->final_state, sizeof y0);
+    y0[2] = 0.0;
+    if (s->period > 0) {
+        floquet_config fc;
+        floquet_config_default(&fc);
+        fc.period = s->period;
+        fc.opt = rc->opt;
+        floquet_result f;
+        if (floquet_solve(p, &fc, y0, &f) == CAP_OK)
+            *max_multiplier = f.mod[0];
+    }
+    lyapunov_config lc;
+    lyapunov_config_default(&lc);
+    lc.transient = 0;
+    lc.periods = rc->periods;
+    lc.opt = rc->opt;
+    lyapunov_result l;
+    if (lyapunov_run(p, &lc, y0, &l) == CAP_OK)
+        *lyapunov_max = l.exponent[0];
+}

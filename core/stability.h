@@ -1,0 +1,23 @@
+/*
+ * The stability columns of one steady-state run, for the sweeps and maps that ask for them
+ * (capsule sweep --stability, capsule map --stability): the largest |Floquet multiplier| of the
+ * orbit the run settled on and its largest Lyapunov exponent, both of the reduced state
+ * (theta, theta', X') (MODEL.md 5.1). Exact friction only.
+ */
+#ifndef CAPSULE_STABILITY_H
+#define CAPSULE_STABILITY_H
+
+#include "analysis.h"
+#include "params.h"
+
+/*
+ * From the run's final state s->final_state (a section tau = nT): *max_multiplier, the largest
+ * modulus of the multipliers of the s->period-periodic orbit found by Newton's method
+ * (floquet.h; NAN when the run found no period or Newton does not converge), and
+ * *lyapunov_max, the largest exponent per unit tau over rc->periods more periods (lyapunov.h;
+ * NAN when that run stops). Both NAN for a run that stopped or friction = sign.
+ */
+void stability_columns(const capsule_params *p, const run_config *rc, const steady_summary *s,
+                       double *max_multiplier, double *lyapunov_max);
+
+#endif
