@@ -135,8 +135,12 @@ static void print_text(const stability_args *a, const steady_summary *s, int K,
     printf("multipliers  of the reduced state (theta, theta', X'); X excluded by translation "
            "invariance\n");
     printf("             %14s %14s %14s\n", "re", "im", "|mu|");
-    for (int k = 0; k < 3; k++)
-        printf("             %14.10f %14.10f %14.10f\n", f->re[k], f->im[k], f->mod[k]);
+    for (int k = 0; k < 3; k++) {
+        /* a zero multiplier (sticking) is zero to rounding: show its size, not -0.0000000000 */
+        const char *fmt = f->mod[k] < 1e-10 ? "             %14.3g %14.3g %14.3g\n"
+                                            : "             %14.10f %14.10f %14.10f\n";
+        printf(fmt, f->re[k], f->im[k], f->mod[k]);
+    }
     printf("stable       %s (largest |mu| = %.8g)\n", f->stable ? "yes" : "no", f->mod[0]);
     printf("leading      %s\n", kind_text(f->kind));
     if (f->tangent_status != CAP_OK)
