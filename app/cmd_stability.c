@@ -116,8 +116,11 @@ static void print_text(const stability_args *a, const steady_summary *s, int K,
         return;
     }
     double T = params_period(p);
-    printf("orbit        period %d: (theta, theta', X') = (%.10f, %.10f, %.10f) at tau = nT\n", K,
-           f->orbit[0], f->orbit[1], f->orbit[3]);
+    printf("orbit        period %d: (theta, theta', X') = (%.10f, %.10f, %.10f) at tau = nT\n",
+           f->period, f->orbit[0], f->orbit[1], f->orbit[3]);
+    if (f->period != K)
+        printf("             (found as a fixed point of the %d-period map)\n", K);
+    K = f->period;
     printf("             (X is immaterial: translation invariance); progression %.10g l/period\n",
            f->progression);
     printf("residual     %.3g (max |P(y) - y|) after %d Newton steps", f->residual, f->iterations);
@@ -156,7 +159,8 @@ static void print_json(const stability_args *a, const steady_summary *s, int K,
     json_string(o, cap_status_name(f->status));
     fputs(",\n  \"status_message\": ", o);
     json_string(o, cap_status_str(f->status));
-    fprintf(o, ",\n  \"period\": %d,\n  \"run_period\": %d", K, s->period);
+    fprintf(o, ",\n  \"period\": %d,\n  \"period_searched\": %d,\n  \"run_period\": %d",
+            f->status == CAP_OK ? f->period : K, K, s->period);
     fputs(",\n  \"reduced_state\": [\"theta\", \"theta'\", \"X'\"]", o);
     fputs(",\n  \"note\": ", o);
     json_string(o, "multipliers of the reduced state (theta, theta', X'); X is excluded by "

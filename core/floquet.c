@@ -184,6 +184,18 @@ int floquet_solve(const capsule_params *p, const floquet_config *c, const double
     if (st == CAP_OK && cur.r <= c->ftol && cur.r > 1e-3 * c->ftol &&
         newton_step(s, K, T, &cur, &try) == CAP_OK)
         out->iterations++;
+    /* the least period: the first divisor d of K whose map returns to the point */
+    out->period = K;
+    for (int d = 1; st == CAP_OK && cur.r <= c->ftol && d < K; d++) {
+        if (K % d)
+            continue;
+        try = cur;
+        if (evaluate(s, d, T, &try) == CAP_OK && try.r <= 10 * c->ftol) {
+            cur = try;
+            out->period = d;
+            break;
+        }
+    }
     sim_free(s);
     memcpy(out->orbit, cur.y, sizeof out->orbit);
     out->residual = cur.r;
@@ -197,6 +209,6 @@ int floquet_solve(const capsule_params *p, const floquet_config *c, const double
     memcpy(out->ev, cur.ev, sizeof out->ev);
     out->tangent_status = cur.vstatus;
     out->tangent_tau = cur.vtau;
-    out->progression = (cur.y1[2] - cur.y[2]) / K;
+    out->progression = (cur.y1[2] - cur.y[2]) / out->period;
     return out->status = floquet_multipliers(cur.M, out);
 }

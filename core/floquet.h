@@ -39,6 +39,8 @@ typedef struct floquet_event {
 
 typedef struct floquet_result {
     int status;      /* CAP_OK, CAP_NOCONV, CAP_EINVAL (friction = sign) or a run's status */
+    int period;      /* the orbit's least period, a divisor of c->period (M, the multipliers and
+                      * the events are those of this many periods) */
     int iterations;  /* Newton steps taken, all attempts */
     int restarts;    /* fallbacks used */
     double orbit[4]; /* (theta, theta', X, X') at tau = 0 mod T on the orbit */
@@ -59,8 +61,10 @@ typedef struct floquet_result {
 /*
  * Find the K-periodic orbit from y0 (the state at a section tau = nT), or when y0 is NULL from
  * the state after c->transient periods from the parameters' initial state, and its
- * multipliers. Returns out->status; with CAP_NOCONV, out->orbit is the last point tried and
- * holds no orbit (nor do the multipliers).
+ * multipliers. A fixed point of the K-period map may have a smaller period d | K (the map over
+ * d periods returns to it within 10 ftol): then out->period = d and M is the d-period one.
+ * Returns out->status; with CAP_NOCONV, out->orbit is the last point tried and holds no orbit
+ * (nor do the multipliers).
  */
 int floquet_solve(const capsule_params *p, const floquet_config *c, const double *y0,
                   floquet_result *out);

@@ -27,8 +27,9 @@ void stability_columns(const capsule_params *p, const run_config *rc, const stea
         fc.period = s->period;
         fc.opt = rc->opt;
         floquet_result f;
+        /* of the s->period-period map, also when the orbit's least period divides it */
         if (floquet_solve(p, &fc, y0, &f) == CAP_OK)
-            *max_multiplier = f.mod[0];
+            *max_multiplier = pow(f.mod[0], (double)s->period / f.period);
     }
     lyapunov_config lc;
     lyapunov_config_default(&lc);

@@ -12,7 +12,7 @@
 
 /*
  * From the run's final state s->final_state (a section tau = nT): *max_multiplier, the largest
- * modulus of the multipliers of the s->period-periodic orbit found by Newton's method
+ * modulus of the multipliers of the s->period-period map at the orbit found by Newton's method
  * (floquet.h; NAN when the run found no period or Newton does not converge), and
  * *lyapunov_max, the largest exponent per unit tau over rc->periods more periods (lyapunov.h;
  * NAN when that run stops). Both NAN for a run that stopped or friction = sign.

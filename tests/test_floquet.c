@@ -13,6 +13,7 @@
  *   the driver's steps and the det S from saltation_switch, none of it from the tangents;
  * - a sticking orbit has a multiplier 0 (det S = 0 at slip-to-stick), a slipping one none;
  * - Newton converges from the initial state itself to the orbit the long transient reaches,
+ *   finds the least period of a fixed point of the K-period map (K = 3 on a period-1 orbit),
  *   and says CAP_NOCONV (orbit not claimed) where it cannot: K = 1 at the period-2 parameters.
  */
 #include <setjmp.h>
@@ -96,6 +97,7 @@ static void solve(const orbit_case *c, capsule_params *p, floquet_result *r)
     assert_int_equal(floquet_solve(p, &fc, NULL, r), CAP_OK);
     assert_true(r->residual <= fc.ftol);
     assert_int_equal(r->tangent_status, CAP_OK);
+    assert_int_equal(r->period, c->K);
 }
 
 static void monodromy_against_differences(void **state)
@@ -252,6 +254,16 @@ static void newton(void **state)
                 near.ev[1].tau < params_period(&p));
     assert_int_equal(near.ev[0].from, -near.ev[0].to);
     assert_true(near.progression > 0.03 && near.progression < 0.04);
+    /* a period-1 orbit is a fixed point of the 3-period map too: its least period is found and
+     * the multipliers are the 1-period ones */
+    fc.period = 3;
+    assert_int_equal(floquet_solve(&p, &fc, NULL, &far), CAP_OK);
+    assert_int_equal(far.period, 1);
+    assert_int_equal(near.period, 1);
+    for (int k = 0; k < 3; k++)
+        assert_true(fabs(far.mod[k] - near.mod[k]) <= 1e-8);
+    assert_int_equal(far.nevents, 2);
+    fc.period = 1;
     /* too few iterations: no orbit is claimed */
     fc.max_iter = 1;
     fc.restarts = 0;
