@@ -12,6 +12,7 @@
  * with its own side's damping; the state keeps the step's values, so its bits do not change.
  */
 #include "jacobian.h"
+#include "model.h"
 #include "saltation.h"
 #include "sim_impl.h"
 #include "status.h"
@@ -48,11 +49,15 @@ void sim_tangent_switch(sim *s, int from, int to)
 }
 
 /* At rest a perturbation of X' starts a slip that ends at once: the slip-to-stick saltation
- * matrix (from either direction: both give X' row 0 and X' column (0, -cos theta, 0)). */
+ * matrix (from either direction: both give X' row 0 and X' column (0, -cos theta, 0)); from
+ * the side farther from its band edge, where the slip's X'' = -margin / Delta is not small. */
 void sim_tangent_project(sim *s)
 {
-    if (s->n > STEPPER_DIM && s->phase == PHASE_STICK)
-        sim_tangent_switch(s, PHASE_FWD, PHASE_STICK);
+    if (s->n == STEPPER_DIM || s->phase != PHASE_STICK)
+        return;
+    double lo, hi;
+    model_stick_margins(&s->p, s->tau, s->y, &lo, &hi);
+    sim_tangent_switch(s, hi >= lo ? PHASE_FWD : PHASE_BWD, PHASE_STICK);
 }
 
 void sim_tangent_identity(sim *s)
