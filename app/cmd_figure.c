@@ -243,6 +243,12 @@ static const fig_kind kinds[] = {
     {"response", fig_response, FIG_SWEEP, 100, 50, FIG_PAGE_CM, 9, NULL, 0, 0, data_specs,
      "harmonic-balance amplitude against omega or rho, with simulated amplitudes\n"
      "(default: omega 0.2..3 up and down, following the attractor)"},
+    {"lyapunov", fig_lyapunov, FIG_SWEEP, 100, 100, FIG_PAGE_CM, 9, NULL, 0, 0, data_specs,
+     "largest Lyapunov exponent and Floquet multiplier against a swept parameter,\n"
+     "chaotic values (exponent > 0) shaded"},
+    {"lyapunov-map", fig_lyapunov_map, FIG_GRID, 100, 100, FIG_PAGE_CM, 11, NULL, 0, 0, grid_specs,
+     "largest Lyapunov exponent over --x NAME:FROM:TO:N and --y NAME:FROM:TO:N,\n"
+     "chaotic points in vermilion"},
     {"phase3d", fig_phase3d, FIG_VALUES | FIG_3D, 30, 20, FIG_PAGE_CM, 9, fig_phase3d_size, -40, 22,
      phase3d_specs,
      "X' against X (less the steady drift) and tau, transient lighter (Figs. 5, 10)"},

@@ -26,6 +26,8 @@ const char *cap_status_str(int status)
         return "singular linear system";
     case CAP_PAUSED:
         return "paused";
+    case CAP_NOCONV:
+        return "Newton's method did not converge to a periodic orbit";
     }
     return "unknown status";
 }
@@ -34,6 +36,6 @@ const char *cap_status_name(int status)
 {
     static const char *names[] = {"ok",      "invalid",   "nomem",    "liftoff",
                                   "delta",   "nonfinite", "stepsize", "cancelled",
-                                  "grazing", "singular",  "paused"};
-    return status >= 0 && status <= CAP_PAUSED ? names[status] : "unknown";
+                                  "grazing", "singular",  "paused",   "noconv"};
+    return status >= 0 && status <= CAP_NOCONV ? names[status] : "unknown";
 }
