@@ -249,6 +249,9 @@ static const fig_kind kinds[] = {
     {"lyapunov-map", fig_lyapunov_map, FIG_GRID, 100, 100, FIG_PAGE_CM, 11, NULL, 0, 0, grid_specs,
      "largest Lyapunov exponent over --x NAME:FROM:TO:N and --y NAME:FROM:TO:N,\n"
      "chaotic points in vermilion"},
+    {"basins", fig_basins, FIG_GRID, 100, 100, FIG_PAGE_CM, 13, NULL, 0, 0, grid_specs,
+     "the attractor each start reaches over --x NAME:FROM:TO:N and --y NAME:FROM:TO:N\n"
+     "(initial-state values or parameters; default theta0 -pi..pi x dtheta0 -3..3, 41 x 41)"},
     {"phase3d", fig_phase3d, FIG_VALUES | FIG_3D, 30, 20, FIG_PAGE_CM, 9, fig_phase3d_size, -40, 22,
      phase3d_specs,
      "X' against X (less the steady drift) and tau, transient lighter (Figs. 5, 10)"},
@@ -378,6 +381,12 @@ static void kind_defaults(const fig_kind *k, fig_args *a)
             memcpy(q->values, vals, sizeof vals);
             q->nvalues = 3;
         }
+    }
+    if (k->build == fig_basins) {
+        if (!a->xspec)
+            a->xspec = "theta0:-3.141592653589793:3.141592653589793:41";
+        if (!a->yspec)
+            a->yspec = "dtheta0:-3:3:41";
     }
     if (k->needs & FIG_GRID) {
         if (!a->xspec)

@@ -10,6 +10,7 @@
 
 #include <stddef.h>
 
+#include "basins.h"
 #include "cli.h"
 #include "fig3d.h"
 #include "opt.h"
@@ -104,7 +105,7 @@ typedef struct fig_kind {
 } fig_kind;
 
 /* The builders, by family: fig_time.c, fig_analytic.c, fig_sweep.c, fig_response.c,
- * fig_stability.c, fig_3d.c. */
+ * fig_stability.c, fig_3d.c, fig_basins.c. */
 int fig_time(fig_request *q, fig_result *out);
 int fig_phase(fig_request *q, fig_result *out);
 int fig_displacement(fig_request *q, fig_result *out);
@@ -118,6 +119,11 @@ int fig_lyapunov_map(fig_request *q, fig_result *out);
 int fig_phase3d(fig_request *q, fig_result *out);
 int fig_surface(fig_request *q, fig_result *out);
 int fig_mechanism(fig_request *q, fig_result *out);
+/* fig_basins.c: run the basins of q->x x q->y and draw them; fig_basins_draw draws a result
+ * (capsule basins --png) into a figure of q's size. */
+int fig_basins(fig_request *q, fig_result *out);
+int fig_basins_draw(const fig_request *q, const basins_config *c, const basins_result *b,
+                    fig_result *out);
 
 /* Print widths, cm: a journal column and a page. */
 #define FIG_COLUMN_CM 8.5

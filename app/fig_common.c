@@ -188,7 +188,11 @@ void fig_param_axis(int k, char *buf, size_t len)
              {"h", "h = A/(m g l)"},
              {"omega", "ω = Ω/ω_{n}"},
              {"lambda", "λ = M/m"},
-             {"mu", "μ"}};
+             {"mu", "μ"},
+             {"theta0", "θ_{0} (rad)"},
+             {"dtheta0", "θ′_{0} (rad per unit τ)"},
+             {"X0", "X_{0} = x_{0}/l"},
+             {"dX0", "X′_{0} (l per unit τ)"}};
     const param_info *e = params_info((size_t)k);
     for (size_t i = 0; i < sizeof t / sizeof t[0]; i++)
         if (!strcmp(e->name, t[i].name)) {

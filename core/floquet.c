@@ -41,7 +41,18 @@ typedef struct strobe {
     int start_phase, nev, vstatus;
     double vtau;
     floquet_event ev[FLOQUET_MAX_EVENTS];
+    const floquet_config *c; /* for its cancel hook */
 } strobe;
+
+/* The caller's cancel hook, asked after every step. */
+static int on_step(void *user, const sim *s, double t0, double t1)
+{
+    (void)s;
+    (void)t0;
+    (void)t1;
+    const floquet_config *c = ((const strobe *)user)->c;
+    return c->cancel && c->cancel(c->cancel_user);
+}
 
 static int on_event(void *user, const sim *s, double tau, int from, int to)
 {
@@ -58,7 +69,7 @@ static int on_event(void *user, const sim *s, double tau, int from, int to)
 
 static int evaluate(sim *s, int K, double T, strobe *b)
 {
-    sim_observer obs = {b, NULL, on_event};
+    sim_observer obs = {b, on_step, on_event};
     b->nev = 0;
     sim_set_state(s, 0.0, b->y);
     b->start_phase = sim_phase(s);
@@ -94,13 +105,17 @@ static int newton_step(sim *s, int K, double T, strobe *cur, strobe *try)
     double lam = 1.0;
     for (int h = 0; h < 12; h++, lam *= 0.5) {
         memcpy(try->y, cur->y, sizeof try->y);
+        try->c = cur->c;
         try->y[0] += lam * dz[0];
         try->y[1] += lam * dz[1];
         try->y[3] += lam * dz[2];
-        if (evaluate(s, K, T, try) == CAP_OK && try->r < cur->r) {
+        int est = evaluate(s, K, T, try);
+        if (est == CAP_OK && try->r < cur->r) {
             *cur = *try;
             return CAP_OK;
         }
+        if (est == CAP_CANCELLED)
+            return est;
     }
     return CAP_NOCONV;
 }
@@ -135,7 +150,9 @@ static int start_point(const capsule_params *p, const floquet_config *c, const d
     sim *s = sim_new(p, &o);
     if (!s)
         return CAP_EINVAL;
-    int st = sim_advance_to(s, c->transient * params_period(p), NULL);
+    strobe hook = {.c = c};
+    sim_observer obs = {&hook, on_step, NULL};
+    int st = sim_advance_to(s, c->transient * params_period(p), &obs);
     sim_state(s, y);
     sim_free(s);
     return st;
@@ -149,6 +166,7 @@ int floquet_solve(const capsule_params *p, const floquet_config *c, const double
         return out->status = CAP_EINVAL;
     strobe cur, try;
     memset(&cur, 0, sizeof cur);
+    cur.c = c;
     int st = start_point(p, c, y0, cur.y);
     if (st != CAP_OK)
         return out->status = st;
@@ -164,16 +182,22 @@ int floquet_solve(const capsule_params *p, const floquet_config *c, const double
     for (int attempt = 0; st == CAP_OK && cur.r > c->ftol; attempt++) {
         int it;
         for (it = 0; it < c->max_iter && cur.r > c->ftol; it++) {
-            if (newton_step(s, K, T, &cur, &try) != CAP_OK)
+            int nst = newton_step(s, K, T, &cur, &try);
+            if (nst == CAP_CANCELLED)
+                st = nst;
+            if (nst != CAP_OK)
                 break;
             out->iterations++;
         }
+        if (st != CAP_OK)
+            break;
         if (cur.r <= c->ftol || attempt >= c->restarts)
             break;
         /* fallback: let the map pull the point for 20 K periods, then Newton again */
         out->restarts++;
         sim_set_state(s, 0.0, cur.y);
-        st = sim_advance_to(s, 20.0 * K * T, NULL);
+        sim_observer obs = {&cur, on_step, NULL};
+        st = sim_advance_to(s, 20.0 * K * T, &obs);
         if (st == CAP_OK) {
             sim_state(s, cur.y);
             cur.y[2] = 0.0;

@@ -25,6 +25,9 @@ typedef struct floquet_config {
     double ftol;     /* converged when max |P(y) - y| <= ftol (default 1e-10) */
     int restarts;    /* when Newton stalls: iterate the map 20 K periods and try again (3) */
     sim_options opt; /* the integration (the variational flow is switched on) */
+    /* asked after every step: non-zero stops the solve with CAP_CANCELLED (NULL: never) */
+    int (*cancel)(void *user);
+    void *cancel_user;
 } floquet_config;
 
 /* Defaults: K = 1, 100 transient periods, 20 iterations, ftol 1e-10, 3 restarts, default

@@ -33,13 +33,28 @@ void lyapunov_config_default(lyapunov_config *c)
     sim_options_default(&c->opt);
 }
 
+/* What the observer counts (slip-to-stick switches) and asks (the caller's cancel hook). */
+typedef struct watch {
+    long sticks;
+    const lyapunov_config *c;
+} watch;
+
 static int count_sticks(void *user, const sim *s, double tau, int from, int to)
 {
     (void)s;
     (void)tau;
     if (from != PHASE_STICK && to == PHASE_STICK)
-        ++*(long *)user;
+        ((watch *)user)->sticks++;
     return 0;
+}
+
+static int ask_cancel(void *user, const sim *s, double t0, double t1)
+{
+    (void)s;
+    (void)t0;
+    (void)t1;
+    const lyapunov_config *c = ((const watch *)user)->c;
+    return c->cancel && c->cancel(c->cancel_user);
 }
 
 /* Sort the three exponents (and their errors) largest first; -inf last. */
@@ -132,15 +147,16 @@ int lyapunov_run(const capsule_params *p, const lyapunov_config *c, const double
     if (y0)
         sim_set_state(s, 0.0, y0);
     int st = sim_status(s);
+    watch w = {0, c};
+    sim_observer obs = {&w, ask_cancel, count_sticks};
     for (int n = 1; st == CAP_OK && n <= c->transient; n++)
-        st = sim_advance_to(s, n * T, NULL);
+        st = sim_advance_to(s, n * T, &obs);
     o.variational = 1;
     if (st == CAP_OK)
         st = sim_set_options(s, &o);
-    long sticks = 0;
-    sim_observer obs = {&sticks, NULL, count_sticks};
+    w.sticks = 0;
     for (int n = 1 - c->align; st == CAP_OK && n <= N; n++) {
-        long before = sticks;
+        long before = w.sticks;
         int stuck = sim_phase(s) == PHASE_STICK;
         st = sim_advance_to(s, (c->transient + c->align + n) * T, &obs);
         if (st != CAP_OK)
@@ -152,14 +168,14 @@ int lyapunov_run(const capsule_params *p, const lyapunov_config *c, const double
             out->tangent_tau = tv;
         }
         if (n < 1) {
-            section(s, &bn, -1, stuck || sticks > before);
-            sticks = 0;
+            section(s, &bn, -1, stuck || w.sticks > before);
+            w.sticks = 0;
             continue;
         }
-        section(s, &bn, (int)((long)(n - 1) * nb / N), stuck || sticks > before);
+        section(s, &bn, (int)((long)(n - 1) * nb / N), stuck || w.sticks > before);
         out->periods = n;
     }
-    out->sticks = sticks;
+    out->sticks = w.sticks;
     sim_state(s, out->final_state);
     if (st == CAP_OK)
         finish(&bn, N, T, out);

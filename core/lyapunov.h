@@ -20,6 +20,9 @@ typedef struct lyapunov_config {
     int periods;     /* periods measured (default 1000) */
     int batches;     /* the measured periods are split into this many batches (default 10) */
     sim_options opt; /* the integration (the variational flow is switched on) */
+    /* asked after every step: non-zero stops the run with CAP_CANCELLED (NULL: never) */
+    int (*cancel)(void *user);
+    void *cancel_user;
 } lyapunov_config;
 
 /* Defaults: 100 transient, 20 alignment and 1000 measured periods, 10 batches, default sim

@@ -241,6 +241,21 @@ int plot_points(plot_panel *p, const double *x, const double *y, size_t n, const
     return add_series(p, IT_POINTS, x, y, n, s, label);
 }
 
+int plot_tiles(plot_panel *p, const double *x, const double *y, size_t n, double w, double h,
+               const plot_style *s, int hatch, const char *label)
+{
+    if (!p || !(w > 0) || !(h > 0) || hatch < PLOT_HATCH_NONE || hatch > PLOT_HATCH_HORIZ)
+        return PLOT_EINVAL;
+    int st = add_series(p, IT_TILES, x, y, n, s, label);
+    if (st != PLOT_OK)
+        return st;
+    item *it = &p->it[p->n - 1];
+    it->a = w;
+    it->b = h;
+    it->hatch = hatch;
+    return PLOT_OK;
+}
+
 int plot_band(plot_panel *p, double x0, double x1, unsigned color, double alpha, const char *label)
 {
     if (!p)

@@ -70,6 +70,16 @@ enum plot_legend_pos {
                           * caption (one panel of a figure) */
 };
 
+/* Line patterns over the filled cells of plot_tiles: a second cue where colours must be told
+ * apart in greyscale. */
+enum plot_hatch {
+    PLOT_HATCH_NONE = 0,
+    PLOT_HATCH_DIAG,  /* lines rising to the right */
+    PLOT_HATCH_BACK,  /* lines falling to the right */
+    PLOT_HATCH_CROSS, /* both */
+    PLOT_HATCH_HORIZ  /* horizontal lines */
+};
+
 typedef struct plot_style {
     unsigned color; /* 0xRRGGBB */
     double alpha;   /* 0..1 */
@@ -123,6 +133,14 @@ int plot_line(plot_panel *p, const double *x, const double *y, size_t n, const p
               const char *label);
 int plot_points(plot_panel *p, const double *x, const double *y, size_t n, const plot_style *s,
                 const char *label);
+/*
+ * Cells of a regular grid: a w x h rectangle (data units) centred at each (x[i], y[i]), filled
+ * with the style's colour (alpha ignored: opaque, no seams between cells of one series) and, with
+ * hatch (enum plot_hatch), lined over in the style's width (dark lines, or light ones on a dark
+ * fill). Drawn behind everything else; the legend shows a swatch. Data are copied.
+ */
+int plot_tiles(plot_panel *p, const double *x, const double *y, size_t n, double w, double h,
+               const plot_style *s, int hatch, const char *label);
 /* A shaded vertical interval [x0, x1] behind the series (one legend entry per label). */
 int plot_band(plot_panel *p, double x0, double x1, unsigned color, double alpha, const char *label);
 /* Horizontal / vertical reference lines. */

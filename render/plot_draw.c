@@ -1,7 +1,7 @@
 /*
  * Drawing a laid-out plot figure with Cairo, in the house style (LOOK.md): per panel the grid
- * at major ticks, the items clipped to the box (bands, then reference lines, then lines, then
- * points, so data stays on top of shading; a marker whose centre is inside the box is drawn
+ * at major ticks, the items clipped to the box (tiles, bands, then reference lines, then lines,
+ * then points, so data stays on top of shading; a marker whose centre is inside the box is drawn
  * whole, never cut by the box), text items, the closed box with inward ticks on all four sides
  * (and the minor ticks of a log axis), tick labels with the axis's exponent or offset note,
  * axis titles, the panel letter and title, and the legend where the layout placed it. A dense
@@ -81,9 +81,39 @@ static int draw_dense(cairo_t *cr, const layout *l, const item *it, const fonts 
     return 0;
 }
 
+/* Tiles: one path of every cell of the series, filled without antialiasing (neighbouring cells
+ * share their edge pixels exactly: no seams), then the hatch clipped to it. */
+static void draw_tiles(cairo_t *cr, const layout *l, const item *it, const fonts *F)
+{
+    cairo_save(cr);
+    cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
+    plot_set_color(cr, it->st.color, 1.0);
+    for (size_t i = 0; i < it->n; i++) {
+        double X0 = plot_px(l, it->x[i] - 0.5 * it->a), X1 = plot_px(l, it->x[i] + 0.5 * it->a);
+        double Y0 = plot_py(l, it->y[i] - 0.5 * it->b), Y1 = plot_py(l, it->y[i] + 0.5 * it->b);
+        if (isfinite(X0) && isfinite(X1) && isfinite(Y0) && isfinite(Y1))
+            cairo_rectangle(cr, fmin(X0, X1), fmin(Y0, Y1), fabs(X1 - X0), fabs(Y1 - Y0));
+    }
+    if (it->hatch == PLOT_HATCH_NONE) {
+        cairo_fill(cr);
+    } else {
+        cairo_fill_preserve(cr);
+        cairo_clip(cr);
+        cairo_set_antialias(cr, CAIRO_ANTIALIAS_DEFAULT);
+        plot_set_color(cr, plot_contrast(it->st.color), 0.8);
+        cairo_set_line_width(cr, plot_line_width(F, it->st.width));
+        cairo_set_dash(cr, NULL, 0, 0);
+        plot_hatch_lines(cr, it->hatch, l->bx, l->by, l->bw, l->bh, 6.0 * F->s);
+    }
+    cairo_restore(cr);
+}
+
 static void draw_item(cairo_t *cr, const layout *l, const item *it, const fonts *F)
 {
     switch (it->kind) {
+    case IT_TILES:
+        draw_tiles(cr, l, it, F);
+        break;
     case IT_BAND: {
         double a = plot_px(l, it->a), b = plot_px(l, it->b);
         if (!isfinite(a) || !isfinite(b))
@@ -218,8 +248,8 @@ static void draw_panel(cairo_t *cr, const plot_figure *f, const fonts *F, const 
     for (size_t k = 0; k < p->n; k++)
         if (p->it[k].kind == IT_POINTS || p->it[k].kind == IT_LINE)
             rmax = fmax(rmax, 0.5 * p->it[k].st.size * F->s + F->minw + 1);
-    static const int order[] = {IT_BAND, IT_HLINE, IT_VLINE, IT_LINE, IT_POINTS};
-    for (int o = 0; o < 5; o++) {
+    static const int order[] = {IT_TILES, IT_BAND, IT_HLINE, IT_VLINE, IT_LINE, IT_POINTS};
+    for (int o = 0; o < 6; o++) {
         cairo_save(cr);
         double r = order[o] == IT_LINE || order[o] == IT_POINTS ? rmax : 0;
         cairo_rectangle(cr, l->bx - r, l->by - r, l->bw + 2 * r, l->bh + 2 * r);

@@ -26,14 +26,15 @@
 #define MAX_PANELS 16
 #define MAX_TICKS  64
 
-enum item_kind { IT_LINE, IT_POINTS, IT_BAND, IT_HLINE, IT_VLINE, IT_TEXT };
+enum item_kind { IT_LINE, IT_POINTS, IT_BAND, IT_HLINE, IT_VLINE, IT_TEXT, IT_TILES };
 
 typedef struct item {
     int kind;
     plot_style st;
     double *x, *y;
     size_t n;
-    double a, b;   /* band x0, x1; hline/vline value; text position */
+    double a, b;   /* band x0, x1; hline/vline value; text position; tile width, height */
+    int hatch;     /* tiles: enum plot_hatch */
     double dx, dy; /* text offset */
     char *label;   /* legend entry or text */
 } item;
@@ -131,6 +132,12 @@ double plot_line_width(const fonts *F, double w);
 void plot_marker_path(cairo_t *cr, int m, double x, double y, double r);
 void plot_marker_finish(cairo_t *cr, const plot_style *st, const fonts *F, double alpha);
 void plot_draw_marker(cairo_t *cr, const plot_style *st, const fonts *F, double x, double y);
+
+/* The hatch lines of pattern `hatch` over the current clip region, spaced `gap`, in the
+ * current source and line width, within the rectangle (x, y, w, h) (plot_prim.c). */
+void plot_hatch_lines(cairo_t *cr, int hatch, double x, double y, double w, double h, double gap);
+/* Black or white, whichever stands out on colour c (by its luminance). */
+unsigned plot_contrast(unsigned c);
 
 /* The font size at which marked-up s fits into max px (size itself when it fits). */
 double plot_text_fit(cairo_t *cr, const char *s, double size, double max);

@@ -97,6 +97,17 @@ static void data_range(const plot_panel *p, int want_y, int log, double headroom
                 a = fmin(a, c);
                 b = fmax(b, c);
             }
+        } else if (it->kind == IT_TILES) {
+            const double *v = want_y ? it->y : it->x;
+            double half = 0.5 * (want_y ? it->b : it->a);
+            for (size_t i = 0; i < it->n; i++) {
+                double c0 = plot_axis_coord(&ax, v[i] - half),
+                       c1 = plot_axis_coord(&ax, v[i] + half);
+                if (isfinite(c0) && isfinite(c1)) {
+                    a = fmin(a, c0);
+                    b = fmax(b, c1);
+                }
+            }
         } else if (it->kind == IT_BAND && !want_y) {
             double c0 = plot_axis_coord(&ax, it->a), c1 = plot_axis_coord(&ax, it->b);
             if (isfinite(c0) && isfinite(c1)) {

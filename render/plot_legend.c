@@ -105,7 +105,7 @@ long plot_legend_cover(const plot_panel *p, const layout *l, double x, double y,
     double x1 = x + w, y1 = y + h;
     for (size_t k = 0; k < p->n; k++) {
         const item *it = &p->it[k];
-        if (it->kind == IT_LINE || it->kind == IT_POINTS) {
+        if (it->kind == IT_LINE || it->kind == IT_POINTS || it->kind == IT_TILES) {
             double pxp = NAN, pyp = NAN;
             for (size_t i = 0; i < it->n; i++) {
                 double X = plot_px(l, it->x[i]), Y = plot_py(l, it->y[i]);
@@ -227,6 +227,22 @@ void plot_legend_draw(cairo_t *cr, const fonts *F, const plot_panel *p, const la
             plot_set_color(cr, it->st.color, fmax(it->st.alpha, 0.6));
             cairo_rectangle(cr, sx0, yy - 0.4 * F->legend, sx1 - sx0, 0.8 * F->legend);
             cairo_fill(cr);
+        } else if (it->kind == IT_TILES) {
+            double sy = yy - 0.45 * F->legend, sw = sx1 - sx0, sh = 0.9 * F->legend;
+            cairo_save(cr);
+            plot_set_color(cr, it->st.color, 1.0);
+            cairo_rectangle(cr, sx0, sy, sw, sh);
+            cairo_fill_preserve(cr);
+            cairo_clip(cr);
+            plot_set_color(cr, plot_contrast(it->st.color), 0.8);
+            cairo_set_line_width(cr, plot_line_width(F, it->st.width));
+            cairo_set_dash(cr, NULL, 0, 0);
+            plot_hatch_lines(cr, it->hatch, sx0, sy, sw, sh, 6.0 * F->s);
+            cairo_restore(cr);
+            cairo_set_source_rgb(cr, 0.4, 0.4, 0.4);
+            cairo_set_line_width(cr, plot_line_width(F, 0.5));
+            cairo_rectangle(cr, sx0, sy, sw, sh);
+            cairo_stroke(cr);
         } else {
             if (it->kind != IT_POINTS) {
                 plot_set_color(cr, it->st.color, it->st.alpha);

@@ -1,7 +1,8 @@
 /*
  * The plot layer's drawing primitives, shared by the layout, the legend and the drawing
  * (plot_impl.h): axis coordinates (log10 on a log axis) and their place in a laid-out box,
- * colours, dashes, line widths (never under the figure's thinnest) and markers.
+ * colours, dashes, line widths (never under the figure's thinnest), markers and the hatch of
+ * tiles.
  */
 #include "plot_impl.h"
 
@@ -123,4 +124,38 @@ double plot_px(const layout *l, double x)
 double plot_py(const layout *l, double y)
 {
     return plot_cy(l, plot_axis_coord(&l->ya, y));
+}
+
+void plot_hatch_lines(cairo_t *cr, int hatch, double x, double y, double w, double h, double gap)
+{
+    if (hatch == PLOT_HATCH_NONE || !(gap > 0))
+        return;
+    double d = w + h;
+    if (hatch == PLOT_HATCH_HORIZ) {
+        for (double v = y + 0.5 * gap; v < y + h; v += gap) {
+            cairo_move_to(cr, x, v);
+            cairo_line_to(cr, x + w, v);
+        }
+    }
+    /* lines x + y = const (rising) and x - y = const (falling), anchored to whole multiples of
+     * the gap so that neighbouring areas line up */
+    double start = floor((x + y) / gap) * gap;
+    for (double c = start;
+         (hatch == PLOT_HATCH_DIAG || hatch == PLOT_HATCH_CROSS) && c <= x + y + d; c += gap) {
+        cairo_move_to(cr, c - y, y);
+        cairo_line_to(cr, c - y - h, y + h);
+    }
+    start = floor((x - y - h) / gap) * gap;
+    for (double c = start;
+         (hatch == PLOT_HATCH_BACK || hatch == PLOT_HATCH_CROSS) && c <= x + w - y; c += gap) {
+        cairo_move_to(cr, c + y, y);
+        cairo_line_to(cr, c + y + h, y + h);
+    }
+    cairo_stroke(cr);
+}
+
+unsigned plot_contrast(unsigned c)
+{
+    double r = ((c >> 16) & 255) / 255.0, g = ((c >> 8) & 255) / 255.0, b = (c & 255) / 255.0;
+    return 0.299 * r + 0.587 * g + 0.114 * b < 0.45 ? 0xFFFFFFu : 0x000000u;
 }

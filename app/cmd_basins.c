@@ -1,0 +1,390 @@
+/*
+ * capsule basins: which attractor each start of a grid reaches (core/basins.c). The axes are
+ * initial-state values (theta0, dtheta0, X0, dX0) or parameters; every cell is a steady-state
+ * run from its own start whose periodic orbit is found by Newton's method and compared with the
+ * others up to a cyclic shift and the mirror symmetry (core/attractor.c). Writes a CSV with one
+ * row per cell, prints the catalogue of attractors (as text or --json) and, with --png, the
+ * basins figure (app/fig_basins.c). Progress with the time left goes to stderr on a terminal.
+ */
+#include "cli.h"
+#include "commands.h"
+#include "fig.h"
+#include "fileio.h"
+#include "status.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+typedef struct progress {
+    struct timespec t0;
+    int tty;
+} progress;
+
+static int on_progress(void *user, size_t done, size_t total)
+{
+    progress *pg = user;
+    if (!pg->tty || (done % 16 && done != total))
+        return 0;
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    double el = (double)(t.tv_sec - pg->t0.tv_sec) + 1e-9 * (double)(t.tv_nsec - pg->t0.tv_nsec);
+    double left = done ? el * (double)(total - done) / (double)done : 0;
+    fprintf(stderr, "\rbasins %zu/%zu  %.0f%%  %.1f s elapsed, about %.1f s left   ", done, total,
+            100.0 * (double)done / (double)total, el, left);
+    if (done == total)
+        fputs("\r\033[K", stderr);
+    return 0;
+}
+
+typedef struct basins_args {
+    cli_run r;
+    basins_config c;
+    int have_x, have_y, json, lyap;
+    const char *csv, *png;
+} basins_args;
+
+static int on_axis(void *target, const char *opt, const char *const *v, char *err, size_t len)
+{
+    basins_args *a = target;
+    int x = opt[2] == 'x';
+    (void)err;
+    (void)len;
+    if (cli_map_axis(opt, v[0], x ? &a->c.x : &a->c.y))
+        return -1;
+    *(x ? &a->have_x : &a->have_y) = 1;
+    return 0;
+}
+
+static const opt_spec basins_specs[] = {
+    {.name = "x",
+     .type = OPT_CALL,
+     .fn = on_axis,
+     .nvalues = 1,
+     .arg = "NAME:FROM:TO:N",
+     .help = "the first axis: an initial-state value (theta0, dtheta0,\nX0, dX0) or a "
+             "parameter, its range and number of values"},
+    {.name = "y",
+     .type = OPT_CALL,
+     .fn = on_axis,
+     .nvalues = 1,
+     .arg = "NAME:FROM:TO:N",
+     .help = "the second axis, likewise"},
+    {.name = "threads",
+     .type = OPT_INT,
+     .arg = "N",
+     .offset = offsetof(basins_args, c.threads),
+     .lo = 1,
+     .hi = 1024,
+     .help = "worker threads (default: all cores); results do not\ndepend on it"},
+    {.name = "lyapunov-periods",
+     .type = OPT_INT,
+     .arg = "N",
+     .offset = offsetof(basins_args, lyap),
+     .lo = 0,
+     .hi = 100000,
+     .help = "runs without a period: N periods of Benettin's method class\nthem chaotic "
+             "(largest exponent > 0.005) or not (default 100;\n0: not classed)"},
+    {.name = "csv",
+     .type = OPT_STRING,
+     .arg = "FILE",
+     .offset = offsetof(basins_args, csv),
+     .help = "one row per cell: the two axes, attractor (its id, empty\nwhen none), status, "
+             "period, avg_progression (l per period)"},
+    {.name = "png",
+     .type = OPT_STRING,
+     .arg = "FILE",
+     .offset = offsetof(basins_args, png),
+     .help = "the basins figure (.png, .svg or .pdf), a page wide"},
+    {.name = "json",
+     .type = OPT_FLAG,
+     .offset = offsetof(basins_args, json),
+     .help = "print the catalogue as {\"attractors\": [...], ...}"},
+    {0}};
+
+static const opt_group basins_groups[] = {
+    {NULL, basins_specs, 0, NULL},
+    {"Run options", cli_run_specs, offsetof(basins_args, r), cli_run_help_extra},
+    {0}};
+
+static void basins_help_tail(FILE *f)
+{
+    fputs("Ids: P<period><direction>, '+' forward, '-' backward, 's' self-symmetric (its own\n"
+          "mirror image under theta -> -theta, X -> -X, tau -> tau + T/2: no net progression),\n"
+          "'z' no drift but not self-symmetric; \"#2\" numbers further attractors of one kind.\n"
+          "With two initial-state axes every cell has the same parameters and attractors are\n"
+          "told apart by their orbits (points at tau = nT up to a cyclic shift, to 1e-5 of the\n"
+          "orbit's size); with a parameter axis they can only be grouped by kind.\n"
+          "Example: capsule basins --preset table2-ps2 --set nu=0.1 --transient 60 --periods 40\n"
+          "         --x theta0:-3.1416:3.1416:100 --y dtheta0:-3:3:100 --csv b.csv --png b.png\n",
+          f);
+}
+
+const cmd_entry cmd_basins_entry = {
+    .name = "basins",
+    .summary = "which attractor each start of a grid reaches (CSV, PNG, JSON)",
+    .usage = "basins --x NAME:FROM:TO:N --y NAME:FROM:TO:N [run options]\n"
+             "                      [--threads N] --csv FILE [--png FILE] [--json]",
+    .about = "Run every start of an N x N grid of initial-state values or parameters to its\n"
+             "steady state, converge to its periodic orbit (Newton's method on the map) and\n"
+             "name the attractor it reaches: its period, direction, speed, stick share,\n"
+             "multipliers and mirror partner. Runs without a period are classed chaotic or\n"
+             "not by their largest Lyapunov exponent; lift-off and divergence keep their\n"
+             "status.",
+    .groups = basins_groups,
+    .help_tail = basins_help_tail,
+    .exec = cmd_basins,
+};
+
+static const char *cell_status(const basins_cell *c)
+{
+    attractor_orbit o = {.cls = c->cls, .status = c->status};
+    return attractor_class_name(&o);
+}
+
+static int write_csv(const char *path, const cli_run *r, const basins_config *c,
+                     const basins_result *b)
+{
+    fileio_file af;
+    if (fileio_open(&af, path) != 0) {
+        cli_error("--csv %s: cannot write: %s", path, strerror(errno));
+        return -1;
+    }
+    FILE *f = af.f;
+    fprintf(f, "# capsule basins: %d x %d, %d + %d periods, %s tol %g; attractors %s\n", b->nx,
+            b->ny, r->rc.transient, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol,
+            b->cat.by_state ? "by orbit" : "by kind");
+    fprintf(f, "%s,%s,attractor,status,period,avg_progression\n",
+            params_info((size_t)c->x.param)->name, params_info((size_t)c->y.param)->name);
+    for (size_t k = 0; k < (size_t)b->nx * b->ny; k++) {
+        const basins_cell *cell = &b->cells[k];
+        fprintf(f, "%.17g,%.17g,%s,%s,%d,%.17g\n", cell->x, cell->y,
+                cell->entry >= 0 ? b->cat.e[cell->entry].id : "", cell_status(cell), cell->period,
+                cell->avg_progression);
+    }
+    if (fileio_commit(&af) != 0) {
+        cli_error("--csv %s: write failed: %s", path, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+static double share(size_t k, const basins_result *b)
+{
+    return (double)k / (double)((size_t)b->nx * b->ny);
+}
+
+static size_t forward(const basins_result *b)
+{
+    size_t fwd = 0;
+    for (int k = 0; k < b->cat.n; k++)
+        fwd += b->cat.e[k].orbit.direction > 0 ? b->cat.e[k].count : 0;
+    return fwd;
+}
+
+static void print_axis(FILE *f, const map_axis *a)
+{
+    fputs("{\"name\": ", f);
+    json_string(f, params_info((size_t)a->param)->name);
+    fputs(", \"from\": ", f);
+    json_number(f, a->from);
+    fputs(", \"to\": ", f);
+    json_number(f, a->to);
+    fprintf(f, ", \"n\": %d}", a->n);
+}
+
+static void print_json(const basins_args *a, const basins_result *b)
+{
+    FILE *f = stdout;
+    const cli_run *r = &a->r;
+    fputs("{\"x\": ", f);
+    print_axis(f, &a->c.x);
+    fputs(", \"y\": ", f);
+    print_axis(f, &a->c.y);
+    fprintf(f, ", \"by_state\": %s, \"transient\": %d, \"periods\": %d, \"method\": ",
+            b->cat.by_state ? "true" : "false", r->rc.transient, r->rc.periods);
+    json_string(f, r->rc.opt.method->name);
+    fputs(", \"tol\": ", f);
+    json_number(f, r->rc.opt.tol);
+    fputs(",\n \"params\": ", f);
+    json_params(f, &r->p);
+    fputs(",\n \"attractors\": [", f);
+    for (int k = 0; k < b->cat.n; k++) {
+        const attractor_entry *e = &b->cat.e[k];
+        const attractor_orbit *o = &e->orbit;
+        fputs(k ? ",\n  {\"id\": " : "\n  {\"id\": ", f);
+        json_string(f, e->id);
+        fprintf(f, ", \"period\": %d, \"direction\": ", o->period);
+        json_string(f, o->direction > 0 ? "forward" : o->direction < 0 ? "backward" : "none");
+        fputs(", \"avg_progression\": ", f);
+        json_number(f, o->drift);
+        fputs(", \"avg_progression_cm\": ", f);
+        json_number(f, analysis_cm_per_period(&r->p, o->drift));
+        fputs(", \"stick_fraction\": ", f);
+        json_number(f, o->stick_fraction);
+        fputs(", \"share\": ", f);
+        json_number(f, share(e->count, b));
+        fprintf(f, ", \"count\": %zu, \"mirror_of\": ", e->count);
+        if (e->mirror >= 0)
+            json_string(f, b->cat.e[e->mirror].id);
+        else
+            fputs("null", f);
+        fprintf(f, ", \"self_symmetric\": %s, \"state\": [", o->symmetric ? "true" : "false");
+        double st[4] = {o->pts[0][0], o->pts[0][1], 0.0, o->pts[0][2]};
+        for (int i = 0; i < 4; i++) {
+            if (i)
+                fputs(", ", f);
+            json_number(f, st[i]);
+        }
+        fputs("], \"events\": ", f);
+        json_string(f, o->sequence);
+        fputs(", \"multipliers\": [", f);
+        for (int i = 0; i < 3; i++) {
+            fputs(i ? ", {\"re\": " : "{\"re\": ", f);
+            json_number(f, o->re[i]);
+            fputs(", \"im\": ", f);
+            json_number(f, o->im[i]);
+            fputs(", \"abs\": ", f);
+            json_number(f, o->mod[i]);
+            fputs("}", f);
+        }
+        fprintf(f, "], \"stable\": %s}", o->stable ? "true" : "false");
+    }
+    fprintf(f,
+            "\n ],\n \"cells\": %zu, \"forward_share\": %.17g, \"no_period\": %zu, \"chaotic\": "
+            "%zu, \"stopped\": %zu}\n",
+            b->cat.runs, share(forward(b), b), b->cat.noperiod, b->cat.chaotic, b->cat.stopped);
+}
+
+static void print_text(const basins_args *a, const basins_result *b)
+{
+    const cli_run *r = &a->r;
+    printf("# basins over %s x %s, %d x %d starts, %d + %d periods, %s tol %g\n",
+           params_info((size_t)a->c.x.param)->name, params_info((size_t)a->c.y.param)->name, b->nx,
+           b->ny, r->rc.transient, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol);
+    printf("# %s; multipliers of the reduced state (theta, theta', X')\n",
+           b->cat.by_state ? "attractors told apart by their periodic orbits"
+                           : "parameters vary: attractors grouped by period and direction");
+    printf("%-8s %6s %-9s %12s %15s %7s %7s %-7s %9s  %s\n", "id", "period", "direction",
+           "cm/period", "l/period", "stuck", "share", "mirror", "max |mu|", "events");
+    for (int k = 0; k < b->cat.n; k++) {
+        const attractor_entry *e = &b->cat.e[k];
+        const attractor_orbit *o = &e->orbit;
+        printf("%-8s %6d %-9s %12.6f %15.10f %7.4f %6.2f%% %-7s %9.6f  %s\n", e->id, o->period,
+               o->direction > 0   ? "forward"
+               : o->direction < 0 ? "backward"
+                                  : "none",
+               analysis_cm_per_period(&r->p, o->drift), o->drift, o->stick_fraction,
+               100 * share(e->count, b),
+               e->mirror == k   ? "self"
+               : e->mirror >= 0 ? b->cat.e[e->mirror].id
+                                : "-",
+               o->mod[0], o->sequence);
+    }
+    printf("no period %.2f%% (chaotic %.2f%%), stopped %.2f%%; forward %.2f%% of the starts\n",
+           100 * share(b->cat.noperiod + b->cat.chaotic, b), 100 * share(b->cat.chaotic, b),
+           100 * share(b->cat.stopped, b), 100 * share(forward(b), b));
+}
+
+/* The figure, a page wide, as capsule figure basins draws it. */
+static int write_png(const basins_args *a, const basins_result *b)
+{
+    fig_request q;
+    memset(&q, 0, sizeof q);
+    q.r = a->r;
+    q.kind = "basins";
+    q.wcm = FIG_PAGE_CM;
+    q.hcm = 13;
+    q.dpi = 300;
+    q.w = (int)lround(q.wcm / 2.54 * q.dpi);
+    q.h = (int)lround(q.hcm / 2.54 * q.dpi);
+    q.x = a->c.x;
+    q.y = a->c.y;
+    fig_result res;
+    memset(&res, 0, sizeof res);
+    char err[600];
+    int rc = 0;
+    if (fig_basins_draw(&q, &a->c, b, &res) != FIG_OK) {
+        cli_error("--png %s: %s", a->png, res.msg);
+        rc = -1;
+    } else if (plot_save(res.img[0].plot, a->png, err, sizeof err) != PLOT_OK) {
+        cli_error("--png %s", err);
+        rc = -1;
+    }
+    fig_result_free(&res);
+    return rc;
+}
+
+int cmd_basins(int argc, char **argv)
+{
+    basins_args a;
+    memset(&a, 0, sizeof a);
+    cli_run_init(&a.r);
+    a.c.threads = cli_cores();
+    a.lyap = 100;
+    cli_run *r = &a.r;
+    basins_config *c = &a.c;
+    int rc = opt_parse(&cmd_basins_entry, argc, argv, &a, &r->given);
+    if (rc != OPT_GO)
+        goto out;
+    rc = EXIT_USAGE;
+    if (!a.have_x || !a.have_y) {
+        cli_error("basins: --%s NAME:FROM:TO:N is required", a.have_x ? "y" : "x");
+        goto out;
+    }
+    if (c->x.param == c->y.param) {
+        cli_error("basins: --x and --y are both '%s'", params_info((size_t)c->x.param)->name);
+        goto out;
+    }
+    if (!a.csv) {
+        cli_error("basins: --csv FILE is required");
+        goto out;
+    }
+    if (cli_run_finish(r))
+        goto out;
+    if (fileio_check_writable(a.csv) != 0) {
+        cli_error("--csv %s: cannot write there: %s", a.csv, strerror(errno));
+        goto out;
+    }
+    if (a.png && plot_format_of(a.png) < 0) {
+        cli_error("--png %s: the file name must end in .png, .svg or .pdf", a.png);
+        goto out;
+    }
+    if (a.png && fileio_check_writable(a.png) != 0) {
+        cli_error("--png %s: cannot write there: %s", a.png, strerror(errno));
+        goto out;
+    }
+    c->run = r->rc;
+    c->run.samples = 0;
+    attractor_config_default(&c->attr);
+    c->attr.opt = r->rc.opt;
+    c->attr.chaos_periods = r->p.friction == FRICTION_SIGN ? 0 : a.lyap;
+    basins_result b;
+    progress pg;
+    clock_gettime(CLOCK_MONOTONIC, &pg.t0);
+    pg.tty = isatty(2);
+    int st = basins_run(&r->p, c, &b, on_progress, &pg);
+    if (st != CAP_OK) {
+        cli_error("basins failed: %s", cap_status_str(st));
+        basins_result_free(&b);
+        rc = EXIT_FAIL;
+        goto out;
+    }
+    rc = EXIT_OK;
+    if (write_csv(a.csv, r, c, &b))
+        rc = EXIT_FAIL;
+    if (a.json)
+        print_json(&a, &b);
+    else
+        print_text(&a, &b);
+    if (a.png && write_png(&a, &b))
+        rc = EXIT_FAIL;
+    basins_result_free(&b);
+out:
+    cli_run_free(r);
+    return rc;
+}

@@ -1,0 +1,215 @@
+/*
+ * The basins figure (capsule basins --png, capsule figure basins): every cell of the grid
+ * filled with the colour of the attractor its start reaches (core/basins.c), a legend naming
+ * each by period, direction and speed ("P1 forward 1.14 cm per period"). The palette says the
+ * direction before the legend is read: attractors that go forward are blue, sky and green,
+ * backward ones vermilion, orange and purple and also hatched, so that a mirror pair stays two
+ * in greyscale; those without net progression are yellow with level lines. Runs without a
+ * period are light grey with a rising hatch (dark grey, cross-hatched when chaotic), runs that
+ * stopped (lift-off, ...) near-black.
+ */
+#include "fig.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "status.h"
+
+/* The fill and hatch of attractor entry k: by direction, then by its rank in that direction. */
+static void entry_look(const attractor_catalogue *cat, int k, unsigned *color, int *hatch)
+{
+    static const unsigned fwd[] = {PLOT_BLUE, PLOT_SKY, PLOT_GREEN};
+    static const unsigned bwd[] = {PLOT_VERMILION, PLOT_ORANGE, PLOT_PURPLE};
+    const attractor_orbit *o = &cat->e[k].orbit;
+    int rank = 0;
+    for (int j = 0; j < k; j++)
+        rank += cat->e[j].orbit.direction == o->direction;
+    if (o->direction > 0) {
+        *color = fwd[rank % 3];
+        *hatch = rank < 3 ? PLOT_HATCH_NONE : PLOT_HATCH_HORIZ;
+    } else if (o->direction < 0) {
+        *color = bwd[rank % 3];
+        *hatch = rank < 3 ? PLOT_HATCH_BACK : PLOT_HATCH_CROSS;
+    } else {
+        *color = rank % 2 ? 0xD8CC3Cu : 0xF0E442u; /* Okabe-Ito yellow, and a darker one */
+        *hatch = PLOT_HATCH_HORIZ;
+    }
+}
+
+/* The legend text of entry k: "P1 forward 1.14 cm per period, 43% (mirror of P1-)". By kind
+ * (parameter axes) the speed varies over the grid: its range over the cells. */
+static void entry_label(const fig_request *q, const basins_result *b, int k, char *buf, size_t len)
+{
+    const attractor_entry *e = &b->cat.e[k];
+    const attractor_orbit *o = &e->orbit;
+    const char *hash = strchr(e->id, '#');
+    char speed[96], n1[32], n2[32], mir[48] = "";
+    if (b->cat.by_state) {
+        if (o->direction == 0)
+            snprintf(speed, sizeof speed, "%s",
+                     o->symmetric ? "self-symmetric, no net progression" : "no net progression");
+        else
+            fig_cm_text(speed, sizeof speed, &q->r.p, o->drift);
+    } else {
+        double lo = HUGE_VAL, hi = -HUGE_VAL;
+        for (size_t i = 0; i < (size_t)b->nx * b->ny; i++)
+            if (b->cells[i].entry == k) {
+                lo = fmin(lo, b->cells[i].avg_progression);
+                hi = fmax(hi, b->cells[i].avg_progression);
+            }
+        if (o->direction == 0 || !(lo <= hi))
+            snprintf(speed, sizeof speed, "%s",
+                     o->symmetric ? "self-symmetric, no net progression" : "no net progression");
+        else
+            snprintf(speed, sizeof speed, "%s to %s cm per period",
+                     fig_num(n1, sizeof n1, analysis_cm_per_period(&q->r.p, lo), 3),
+                     fig_num(n2, sizeof n2, analysis_cm_per_period(&q->r.p, hi), 3));
+    }
+    if (e->mirror >= 0 && e->mirror != k)
+        snprintf(mir, sizeof mir, ", mirror of %s", b->cat.e[e->mirror].id);
+    snprintf(buf, len, "P%d %s%s%s %s · %.1f%%%s", o->period,
+             o->direction > 0   ? "forward"
+             : o->direction < 0 ? "backward"
+                                : "standing",
+             hash ? " " : "", hash ? hash : "", speed,
+             100.0 * (double)e->count / (double)(b->cat.runs ? b->cat.runs : 1), mir);
+}
+
+/* The cells of one class into x, y; returns their count. */
+static size_t cells_of(const basins_result *b, int entry, int cls, int status, double *x, double *y)
+{
+    size_t m = 0;
+    for (size_t i = 0; i < (size_t)b->nx * b->ny; i++) {
+        const basins_cell *c = &b->cells[i];
+        int in = entry >= 0 ? c->entry == entry
+                            : c->entry < 0 && c->cls == cls && (status < 0 || c->status == status);
+        if (in) {
+            x[m] = c->x;
+            y[m++] = c->y;
+        }
+    }
+    return m;
+}
+
+int fig_basins_draw(const fig_request *q, const basins_config *c, const basins_result *b,
+                    fig_result *out)
+{
+    size_t n = (size_t)b->nx * b->ny;
+    double *x = malloc((n ? n : 1) * sizeof *x), *y = malloc((n ? n : 1) * sizeof *y);
+    plot_figure *f = fig_plot_new(q, 1, 1);
+    if (!x || !y || !f) {
+        free(x);
+        free(y);
+        plot_free(f);
+        return fig_fail(out, FIG_EFAIL, "figure %s: out of memory or a bad size", q->kind);
+    }
+    plot_panel *pp = plot_get_panel(f, 0);
+    double dx = b->nx > 1 ? (c->x.to - c->x.from) / (b->nx - 1) : fmax(fabs(c->x.from), 1.0);
+    double dy = b->ny > 1 ? (c->y.to - c->y.from) / (b->ny - 1) : fmax(fabs(c->y.from), 1.0);
+    char lab[256];
+    for (int k = 0; k < b->cat.n; k++) {
+        size_t m = cells_of(b, k, 0, -1, x, y);
+        unsigned color;
+        int hatch;
+        entry_look(&b->cat, k, &color, &hatch);
+        plot_style s = plot_style_points(color, 1, 1);
+        s.width = 0.6;
+        entry_label(q, b, k, lab, sizeof lab);
+        plot_tiles(pp, x, y, m, fabs(dx), fabs(dy), &s, hatch, lab);
+    }
+    static const struct {
+        int cls, status;
+        unsigned color;
+        int hatch;
+        const char *label;
+    } other[] = {
+        {ATTR_NOPERIOD, -1, 0xDDDDDDu, PLOT_HATCH_DIAG, "no period"},
+        {ATTR_CHAOTIC, -1, 0x777777u, PLOT_HATCH_CROSS, "no period, chaotic (λ_{max} > 0.005)"},
+        {ATTR_STOPPED, CAP_LIFTOFF, 0x3C3C3Cu, PLOT_HATCH_NONE, "lift-off (N ≤ 0)"},
+    };
+    for (size_t i = 0; i < sizeof other / sizeof other[0]; i++) {
+        size_t m = cells_of(b, -1, other[i].cls, other[i].status, x, y);
+        plot_style s = plot_style_points(other[i].color, 1, 1);
+        s.width = 0.6;
+        snprintf(lab, sizeof lab, "%s · %.1f%%", other[i].label,
+                 100.0 * (double)m / (double)(n ? n : 1));
+        if (other[i].cls == ATTR_NOPERIOD)
+            snprintf(lab, sizeof lab, "no period ≤ %d within %d periods · %.1f%%",
+                     ANALYSIS_MAX_PERIOD, q->r.rc.periods, 100.0 * (double)m / (double)(n ? n : 1));
+        if (m)
+            plot_tiles(pp, x, y, m, fabs(dx), fabs(dy), &s, other[i].hatch, lab);
+    }
+    /* any other stop (divergence, a vanishing Delta, ...), one entry each */
+    for (int st = CAP_EINVAL; st <= CAP_NOCONV; st++) {
+        if (st == CAP_LIFTOFF)
+            continue;
+        size_t m = cells_of(b, -1, ATTR_STOPPED, st, x, y);
+        if (!m)
+            continue;
+        plot_style s = plot_style_points(0x444444u, 1, 1);
+        s.width = 0.6;
+        snprintf(lab, sizeof lab, "run stopped: %s · %.1f%%", cap_status_str(st),
+                 100.0 * (double)m / (double)n);
+        plot_tiles(pp, x, y, m, fabs(dx), fabs(dy), &s, PLOT_HATCH_HORIZ, lab);
+    }
+    free(x);
+    free(y);
+    plot_xlim(pp, fmin(c->x.from, c->x.to) - 0.5 * fabs(dx),
+              fmax(c->x.from, c->x.to) + 0.5 * fabs(dx));
+    plot_ylim(pp, fmin(c->y.from, c->y.to) - 0.5 * fabs(dy),
+              fmax(c->y.from, c->y.to) + 0.5 * fabs(dy));
+    plot_legend(pp, PLOT_LEGEND_BELOW);
+    char xl[96], yl[96], cap[512], cap2[800];
+    fig_param_axis(c->x.param, xl, sizeof xl);
+    fig_param_axis(c->y.param, yl, sizeof yl);
+    plot_labels(pp, xl, yl);
+    size_t fwd = 0;
+    for (int k = 0; k < b->cat.n; k++)
+        fwd += b->cat.e[k].orbit.direction > 0 ? b->cat.e[k].count : 0;
+    char title[160];
+    snprintf(title, sizeof title, "attractor reached from each start: %.1f%% go forward",
+             100.0 * (double)fwd / (double)(n ? n : 1));
+    plot_title(pp, title);
+    fig_caption(&q->r.p, &q->r.rc, c->x.param, c->y.param, cap, sizeof cap);
+    snprintf(cap2, sizeof cap2, "%s; grid %d x %d; attractors %s", cap, b->nx, b->ny,
+             b->cat.by_state ? "told apart by their periodic orbits (Newton on the map)"
+                             : "grouped by period and direction (the parameters vary)");
+    plot_caption(f, cap2);
+    return fig_add_plot(out, f);
+}
+
+int fig_basins(fig_request *q, fig_result *out)
+{
+    basins_config c;
+    memset(&c, 0, sizeof c);
+    c.x = q->x;
+    c.y = q->y;
+    c.threads = q->r.sw.threads > 0 ? q->r.sw.threads : cli_cores();
+    c.run = q->r.rc;
+    c.run.samples = 0;
+    attractor_config_default(&c.attr);
+    c.attr.opt = q->r.rc.opt;
+    c.attr.chaos_periods = q->r.p.friction == FRICTION_SIGN ? 0 : 100;
+    basins_result b;
+    int st = basins_run(&q->r.p, &c, &b, q->hooks->map_progress, q->hooks->user);
+    if (st != CAP_OK) {
+        basins_result_free(&b);
+        return fig_fail(out, FIG_EFAIL, "figure %s: the basins failed: %s", q->kind,
+                        cap_status_str(st));
+    }
+    st = fig_basins_draw(q, &c, &b, out);
+    size_t fwd = 0, n = (size_t)b.nx * b.ny;
+    for (int k = 0; k < b.cat.n; k++)
+        fwd += b.cat.e[k].orbit.direction > 0 ? b.cat.e[k].count : 0;
+    if (st == FIG_OK)
+        snprintf(out->note, sizeof out->note,
+                 "figure %s: %d attractors, %.1f%% of %zu starts go forward, %.1f%% without a "
+                 "period, %.1f%% stopped",
+                 q->kind, b.cat.n, 100.0 * (double)fwd / (double)n, n,
+                 100.0 * (double)(b.cat.noperiod + b.cat.chaotic) / (double)n,
+                 100.0 * (double)b.cat.stopped / (double)n);
+    basins_result_free(&b);
+    return st;
+}
