@@ -43,6 +43,7 @@ void cli_run_init(cli_run *r)
     r->sw.ic = SWEEP_FRESH;
     r->sw.direction = SWEEP_UP;
     r->sw.threads = cli_cores();
+    r->sw.attractors = 1;
 }
 
 void cli_run_free(cli_run *r)

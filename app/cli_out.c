@@ -58,8 +58,8 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
         return -1;
     }
     fprintf(af.f,
-            "%s,direction,status,avg_progression,theta_min,theta_max,stick_fraction,period,%s",
-            params_info((size_t)r->sw.param)->name,
+            "%s,direction,status,avg_progression,theta_min,theta_max,stick_fraction,period,%s%s",
+            params_info((size_t)r->sw.param)->name, r->sw.attractors ? "attractor," : "",
             r->sw.stability ? "max_multiplier,lyapunov_max," : "");
     fputs("theta_poincare\n", af.f);
     for (size_t i = 0; i < res->n; i++) {
@@ -67,6 +67,8 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
         fprintf(af.f, "%.17g,%s,%s,%.17g,%.17g,%.17g,%.17g,%d,", pt->value,
                 pt->dir > 0 ? "up" : "down", cap_status_name(pt->status), pt->avg_progression,
                 pt->theta_min, pt->theta_max, pt->stick_fraction, pt->period);
+        if (r->sw.attractors)
+            fprintf(af.f, "%s,", pt->attractor.id);
         if (r->sw.stability)
             fprintf(af.f, "%.17g,%.17g,", pt->max_multiplier, pt->lyapunov_max);
         for (int k = 0; k < pt->npoincare; k++)

@@ -52,7 +52,7 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
             r->rc.transient, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol);
     fprintf(f,
             "%s,%s,avg_progression,avg_progression_cm,stick_fraction,theta_min,theta_max,"
-            "period,status%s\n",
+            "period,status,attractor%s\n",
             params_info((size_t)c->x.param)->name, params_info((size_t)c->y.param)->name,
             c->stability ? ",max_multiplier,lyapunov_max" : "");
     for (size_t k = 0; k < (size_t)m->nx * m->ny; k++) {
@@ -60,10 +60,10 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
         capsule_params p = r->p;
         params_set(&p, c->x.param, pt->x);
         params_set(&p, c->y.param, pt->y);
-        fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%s", pt->x, pt->y,
+        fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%s,%s", pt->x, pt->y,
                 pt->avg_progression, analysis_cm_per_period(&p, pt->avg_progression),
                 pt->stick_fraction, pt->theta_min, pt->theta_max, pt->period,
-                cap_status_name(pt->status));
+                cap_status_name(pt->status), pt->attractor.id);
         if (c->stability)
             fprintf(f, ",%.17g,%.17g", pt->max_multiplier, pt->lyapunov_max);
         fputc('\n', f);
@@ -119,7 +119,8 @@ static const opt_spec map_specs[] = {
      .arg = "FILE",
      .offset = offsetof(map_args, csv),
      .help = "one row per point: x, y, average progression (l and cm),\nstick fraction, theta "
-             "range, period, status"},
+             "range, period, status, attractor (its\nkind: P1+ forward, P1- backward, P1s "
+             "self-symmetric)"},
     {.name = "png",
      .type = OPT_STRING,
      .arg = "FILE",
@@ -193,6 +194,7 @@ int cmd_map(int argc, char **argv)
     }
     c->run = r->rc;
     c->run.samples = 0;
+    c->attractors = 1;
     map_result m;
     progress pg;
     clock_gettime(CLOCK_MONOTONIC, &pg.t0);

@@ -64,6 +64,13 @@ static void print_json(const cli_run *r, const sweep_result *res)
             fputs(", \"lyapunov_max\": ", f);
             json_number(f, pt->lyapunov_max);
         }
+        if (r->sw.attractors) {
+            fputs(", \"attractor\": ", f);
+            if (pt->attractor.id[0])
+                json_string(f, pt->attractor.id);
+            else
+                fputs("null", f);
+        }
         fprintf(f, ", \"period\": %d, \"theta_poincare\": [", pt->period);
         for (int k = 0; k < pt->npoincare; k++) {
             if (k)
@@ -87,8 +94,8 @@ static void print_text(const cli_run *r, const sweep_result *res)
     if (r->sw.stability)
         printf("# max |mu|, lambda_max (per unit tau): of the reduced state (theta, theta', X'), X "
                "excluded by translation invariance\n");
-    printf("%12s %4s %16s %12s %12s %8s %6s", name, "dir", "avg (l/period)", "theta_min",
-           "theta_max", "stuck", "period");
+    printf("%12s %4s %16s %12s %12s %8s %6s %-9s", name, "dir", "avg (l/period)", "theta_min",
+           "theta_max", "stuck", "period", "attractor");
     if (r->sw.stability)
         printf(" %10s %11s", "max |mu|", "lambda_max");
     printf("  %s\n", "status");
@@ -101,6 +108,7 @@ static void print_text(const cli_run *r, const sweep_result *res)
             snprintf(per, sizeof per, "-");
         printf("%12.6g %4s %16.10g %12.6g %12.6g %8.4f %6s", pt->value, pt->dir > 0 ? "up" : "down",
                pt->avg_progression, pt->theta_min, pt->theta_max, pt->stick_fraction, per);
+        printf(" %-9s", pt->attractor.id[0] ? pt->attractor.id : "-");
         if (r->sw.stability)
             printf(" %10.6f %+11.6f", pt->max_multiplier, pt->lyapunov_max);
         printf("  %s\n", pt->status ? cap_status_str(pt->status) : "ok");

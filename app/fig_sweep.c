@@ -3,14 +3,15 @@
  * swept parameter with the average progression under it, from one run per value through
  * capsule sweep's engine (the command's hooks->sweep; the result is kept for --data), and with
  * --follow the sweep that follows the attractor up and down beside it. Lines join only values
- * of the same period and sign of progression; stopped runs are bands; a wide positive range
- * gets a log axis.
+ * of the same attractor (period and direction: a motion is never joined to its mirror image);
+ * stopped runs are bands; a wide positive range gets a log axis.
  */
 #include "fig.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "status.h"
 
@@ -20,6 +21,17 @@ static int progression_sign(double v)
     return v > 1e-9 ? 1 : v < -1e-9 ? -1 : 0;
 }
 
+/* May a line join two neighbouring values? Only when they reached the same attractor (its kind:
+ * period and direction, core/attractor.h), or without attractors, the same period and sign of
+ * progression. */
+static int same_motion(const sweep_point *a, const sweep_point *b)
+{
+    if (a->attractor.id[0] || b->attractor.id[0])
+        return !strcmp(a->attractor.id, b->attractor.id);
+    return a->period == b->period &&
+           progression_sign(a->avg_progression) == progression_sign(b->avg_progression);
+}
+
 /* What a column of the bifurcation figure draws from: one sweep. */
 typedef struct bif_column {
     const sweep_result *res;
@@ -27,7 +39,13 @@ typedef struct bif_column {
     const char *how;   /* "fresh start at each value", ... */
     plot_panel *leg;   /* the panel that carries the figure's legend (under all panels) */
     int *labelled;     /* legend entries made so far: enum bif_entry bits */
+    int logx;          /* the swept parameter's axis is logarithmic */
+    /* the attractor ids written beside the lines of this column */
+    char (*ids)[ATTRACTOR_ID_LEN];
+    int *nids;
 } bif_column;
+
+#define BIF_MAX_IDS 16
 
 /* The figure legend's entries, each made once. */
 enum bif_entry { BIF_UP = 1, BIF_DOWN = 2, BIF_NOPERIOD = 4, BIF_STOPPED = 8 };
@@ -64,11 +82,41 @@ static void stopped_bands(const bif_column *c, double step)
     }
 }
 
+/* The attractor's id (P1+, P1-) beside a line of 3 values or more x[from..to-1], at the value
+ * nearest the middle of its range on the axis, above the line for the upward pass and below it
+ * for the downward one; once per id and column. */
+static void segment_label(const bif_column *c, int dir, const sweep_point *first, const double *x,
+                          const double *y, size_t from, size_t to)
+{
+    if (!first || !first->attractor.id[0] || to < from + 3)
+        return;
+    for (int k = 0; k < *c->nids; k++)
+        if (!strcmp(c->ids[k], first->attractor.id))
+            return;
+    if (*c->nids < BIF_MAX_IDS)
+        snprintf(c->ids[(*c->nids)++], ATTRACTOR_ID_LEN, "%s", first->attractor.id);
+    double a = x[from], b = x[to - 1];
+    double want = c->logx && a > 0 && b > 0 ? sqrt(a * b) : 0.5 * (a + b);
+    size_t mid = from;
+    for (size_t k = from; k < to; k++)
+        if (fabs(x[k] - want) < fabs(x[mid] - want))
+            mid = k;
+    char lab[2 * ATTRACTOR_ID_LEN];
+    /* a true minus sign for a backward motion */
+    const char *minus = strchr(first->attractor.id, '-');
+    if (minus)
+        snprintf(lab, sizeof lab, "%.*s−%s", (int)(minus - first->attractor.id),
+                 first->attractor.id, minus + 1);
+    else
+        snprintf(lab, sizeof lab, "%s", first->attractor.id);
+    plot_text(c->b, x[mid], y[mid], -4, dir > 0 ? -10 : 14, lab);
+}
+
 /*
  * The progression of one direction of a sweep: a line through consecutive values of the same
- * period and sign of progression only (points of different motions are never joined; the
- * attractor catalogue of issue 13 will refine this), a marker where a value has no neighbour
- * of its kind, and open grey circles for the values where no period was found.
+ * attractor only (same_motion: points of different motions, a motion and its mirror image
+ * among them, are never joined), a marker where a value has no neighbour of its kind, and open
+ * grey circles for the values where no period was found.
  */
 static void progression_series(const bif_column *c, int dir, const plot_style *ls, int recorded)
 {
@@ -80,8 +128,8 @@ static void progression_series(const bif_column *c, int dir, const plot_style *l
     double *px = malloc((n + 1) * sizeof *px), *py = malloc((n + 1) * sizeof *py);
     double *nx = malloc((n + 1) * sizeof *nx), *ny = malloc((n + 1) * sizeof *ny);
     if (x && y && px && py && nx && ny) {
-        size_t m = 0, np = 0, nn = 0;
-        const sweep_point *prev = NULL;
+        size_t m = 0, np = 0, nn = 0, seg = 0;
+        const sweep_point *prev = NULL, *first = NULL;
         for (size_t i = 0; i < res->n; i++) {
             const sweep_point *pt = &res->pts[i];
             if (pt->dir != dir)
@@ -96,17 +144,22 @@ static void progression_series(const bif_column *c, int dir, const plot_style *l
                 prev = NULL;
                 continue;
             }
-            int joined =
-                prev && prev->period == pt->period &&
-                progression_sign(prev->avg_progression) == progression_sign(pt->avg_progression);
+            int joined = prev && same_motion(prev, pt);
             if (!joined && m > 0) {
+                segment_label(c, dir, first, x, y, seg, m);
                 x[m] = y[m] = NAN; /* break the line */
                 m++;
+            }
+            if (!joined) {
+                seg = m;
+                first = pt;
             }
             x[m] = pt->value;
             y[m++] = pt->avg_progression;
             prev = pt;
         }
+        if (m > 0)
+            segment_label(c, dir, first, x, y, seg, m);
         /* values alone between breaks get a marker */
         for (size_t k = 0; k < m; k++) {
             int alone = isfinite(x[k]) && (k == 0 || !isfinite(x[k - 1])) &&
@@ -267,9 +320,17 @@ int fig_bifurcation(fig_request *q, fig_result *out)
     plot_panel *leg = plot_get_panel(f, 2 * cols - 1);
     for (int c = 0; c < cols; c++) {
         const sweep_result *res = c ? &fol : &out->sweep;
-        bif_column col = {
-            res,      plot_get_panel(f, c), plot_get_panel(f, cols + c), how[q->follow][c], leg,
-            &labelled};
+        char ids[BIF_MAX_IDS][ATTRACTOR_ID_LEN];
+        int nids = 0;
+        bif_column col = {res,
+                          plot_get_panel(f, c),
+                          plot_get_panel(f, cols + c),
+                          how[q->follow][c],
+                          leg,
+                          &labelled,
+                          logx,
+                          ids,
+                          &nids};
         if (!c && q->r.sw.ic == SWEEP_FOLLOW)
             col.how = "following the attractor";
         if (bif_draw(q, &col, step) != PLOT_OK) {

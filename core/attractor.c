@@ -416,17 +416,15 @@ void attractor_catalogue_free(attractor_catalogue *cat)
     memset(cat, 0, sizeof *cat);
 }
 
-int attractor_brief_of(const capsule_params *p, const attractor_config *c, const steady_summary *s,
-                       attractor_brief *b)
+void attractor_brief_of(const capsule_params *p, const sim_options *opt, const steady_summary *s,
+                        attractor_brief *b)
 {
+    attractor_config c;
+    attractor_config_default(&c);
+    c.opt = *opt;
     attractor_orbit o;
-    int st = attractor_identify(p, c, s, &o);
+    attractor_identify(p, &c, s, &o);
     memset(b, 0, sizeof *b);
-    if (st != CAP_OK) {
-        b->cls = ATTR_NOPERIOD;
-        b->drift = b->max_multiplier = b->lyapunov = NAN;
-        return st;
-    }
     attractor_kind(&o, b->id, sizeof b->id);
     b->cls = o.cls;
     b->period = o.period;
@@ -436,5 +434,4 @@ int attractor_brief_of(const capsule_params *p, const attractor_config *c, const
     b->drift = o.drift;
     b->max_multiplier = o.mod[0];
     b->lyapunov = o.lyapunov;
-    return CAP_OK;
 }

@@ -128,8 +128,9 @@ typedef struct attractor_brief {
     double drift, max_multiplier, lyapunov; /* NAN when not known */
 } attractor_brief;
 
-/* Identify s's attractor (attractor_identify) into b. CAP_OK or CAP_CANCELLED. */
-int attractor_brief_of(const capsule_params *p, const attractor_config *c, const steady_summary *s,
-                       attractor_brief *b);
+/* Identify s's attractor (attractor_identify, default tolerance, not classing runs without a
+ * period) with the integration opt into b. */
+void attractor_brief_of(const capsule_params *p, const sim_options *opt, const steady_summary *s,
+                        attractor_brief *b);
 
 #endif

@@ -46,6 +46,8 @@ static void run_point(job *j, size_t k)
         pt->evals = s.evals;
         if (j->c->stability)
             stability_columns(&p, &j->c->run, &s, &pt->max_multiplier, &pt->lyapunov_max);
+        if (j->c->attractors)
+            attractor_brief_of(&p, &j->c->run.opt, &s, &pt->attractor);
         analysis_summary_free(&s);
     }
     if (j->cb) {

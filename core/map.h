@@ -9,6 +9,7 @@
 #include <stddef.h>
 
 #include "analysis.h"
+#include "attractor.h"
 #include "params.h"
 
 typedef struct map_axis {
@@ -19,8 +20,9 @@ typedef struct map_axis {
 
 typedef struct map_config {
     map_axis x, y;
-    int threads;   /* >= 1 */
-    int stability; /* 1: also each point's max_multiplier and lyapunov_max (stability.h) */
+    int threads;    /* >= 1 */
+    int stability;  /* 1: also each point's max_multiplier and lyapunov_max (stability.h) */
+    int attractors; /* 1: also each point's attractor (attractor.h: its kind, P1+, ...) */
     run_config run;
 } map_config;
 
@@ -31,6 +33,7 @@ typedef struct map_point {
     int period;
     long evals;
     double max_multiplier, lyapunov_max; /* with map_config.stability, else NAN */
+    attractor_brief attractor;           /* with map_config.attractors, else zero */
 } map_point;
 
 typedef struct map_result {

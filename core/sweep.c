@@ -65,6 +65,8 @@ static void run_point(job *j, size_t i, const double *y0)
             pt->npoincare = 0;
         if (j->c->stability)
             stability_columns(&p, &j->c->run, &s, &pt->max_multiplier, &pt->lyapunov_max);
+        if (j->c->attractors)
+            attractor_brief_of(&p, &j->c->run.opt, &s, &pt->attractor);
         analysis_summary_free(&s);
     }
     pt->done = 1;

@@ -10,6 +10,7 @@
 #include <stddef.h>
 
 #include "analysis.h"
+#include "attractor.h"
 #include "params.h"
 
 enum sweep_ic { SWEEP_FRESH = 0, SWEEP_FOLLOW = 1 };
@@ -18,11 +19,12 @@ enum sweep_dir { SWEEP_UP = 1, SWEEP_DOWN = 2, SWEEP_BOTH = 3 };
 typedef struct sweep_config {
     int param; /* index in the parameter table */
     double from, to;
-    int steps;     /* number of values, >= 1 */
-    int ic;        /* enum sweep_ic */
-    int direction; /* enum sweep_dir */
-    int threads;   /* >= 1 */
-    int stability; /* 1: also each point's max_multiplier and lyapunov_max (stability.h) */
+    int steps;      /* number of values, >= 1 */
+    int ic;         /* enum sweep_ic */
+    int direction;  /* enum sweep_dir */
+    int threads;    /* >= 1 */
+    int stability;  /* 1: also each point's max_multiplier and lyapunov_max (stability.h) */
+    int attractors; /* 1: also each point's attractor (attractor.h: its kind, P1+, ...) */
     run_config run;
 } sweep_config;
 
@@ -37,6 +39,7 @@ typedef struct sweep_point {
     double *theta_poincare; /* theta at each recorded tau = nT */
     double final_state[4];
     double max_multiplier, lyapunov_max; /* with sweep_config.stability, else NAN */
+    attractor_brief attractor;           /* with sweep_config.attractors, else zero */
     int done;
 } sweep_point;
 
