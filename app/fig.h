@@ -125,6 +125,11 @@ int fig_basins(fig_request *q, fig_result *out);
 int fig_basins_draw(const fig_request *q, const basins_config *c, const basins_result *b,
                     fig_result *out);
 
+/* May a figure's line join two neighbouring values of a sweep? Only when they reached the same
+ * attractor (its kind, core/attractor.h: period and direction); values without one join each
+ * other; a sweep without attractors: the same period and sign of progression (fig_sweep.c). */
+int fig_same_attractor(const sweep_point *a, const sweep_point *b);
+
 /* Print widths, cm: a journal column and a page. */
 #define FIG_COLUMN_CM 8.5
 #define FIG_PAGE_CM   17.5

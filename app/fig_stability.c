@@ -2,9 +2,9 @@
  * The stability figure kinds, from the sweep or map engines with their stability columns
  * (core/stability.c): `lyapunov`, the largest Lyapunov exponent against a swept parameter, with
  * ln(max |multiplier|) / (K T) of the periodic orbits on top (the two agree where the motion is
- * periodic) and the largest |multiplier| under it; `lyapunov-map`, the largest exponent over a
- * grid of two parameters, a dot per run in four classes, chaotic (lambda > 0) in vermilion, so
- * that chaotic windows stand out. Both are of the reduced state (theta, theta', X').
+ * periodic) and the largest |multiplier| under it, the lines broken where the attractor changes;
+ * `lyapunov-map`, the largest exponent over a grid of two parameters, a dot per run in four
+ * classes, chaotic (lambda > 0) in vermilion, so that chaotic windows stand out. Both are of the reduced state (theta, theta', X').
  */
 #include "fig.h"
 
@@ -35,7 +35,8 @@ int fig_lyapunov(fig_request *q, fig_result *out)
         return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
     plot_panel *a = plot_get_panel(f, 0), *b = plot_get_panel(f, 1);
     size_t n = res->n ? res->n : 1;
-    double *x = malloc(n * sizeof *x), *l = malloc(n * sizeof *l), *m = malloc(n * sizeof *m);
+    double *x = malloc(2 * n * sizeof *x), *l = malloc(2 * n * sizeof *l),
+           *m = malloc(2 * n * sizeof *m);
     double *fx = malloc(n * sizeof *fx), *fl = malloc(n * sizeof *fl);
     double *cx = malloc(n * sizeof *cx), *cl = malloc(n * sizeof *cl);
     int both = q->r.sw.direction == SWEEP_BOTH, chaotic = 0;
@@ -55,10 +56,16 @@ int fig_lyapunov(fig_request *q, fig_result *out)
         }
         for (int dir = 1; dir >= -1; dir -= 2) {
             size_t nv = 0, nf = 0, nc = 0;
+            const sweep_point *prev = NULL;
             for (size_t i = 0; i < res->n; i++) {
                 const sweep_point *pt = &res->pts[i];
                 if (pt->dir != dir)
                     continue;
+                if (prev && !fig_same_attractor(prev, pt)) {
+                    x[nv] = l[nv] = m[nv] = NAN; /* no line across attractors */
+                    nv++;
+                }
+                prev = pt;
                 x[nv] = pt->value;
                 l[nv] = pt->status == CAP_OK ? pt->lyapunov_max : NAN;
                 m[nv++] = pt->status == CAP_OK ? pt->max_multiplier : NAN;

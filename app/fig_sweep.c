@@ -21,13 +21,12 @@ static int progression_sign(double v)
     return v > 1e-9 ? 1 : v < -1e-9 ? -1 : 0;
 }
 
-/* May a line join two neighbouring values? Only when they reached the same attractor (its kind:
- * period and direction, core/attractor.h), or without attractors, the same period and sign of
- * progression. */
-static int same_motion(const sweep_point *a, const sweep_point *b)
+int fig_same_attractor(const sweep_point *a, const sweep_point *b)
 {
     if (a->attractor.id[0] || b->attractor.id[0])
         return !strcmp(a->attractor.id, b->attractor.id);
+    if (a->period <= 0 || b->period <= 0)
+        return 1;
     return a->period == b->period &&
            progression_sign(a->avg_progression) == progression_sign(b->avg_progression);
 }
@@ -114,7 +113,7 @@ static void segment_label(const bif_column *c, int dir, const sweep_point *first
 
 /*
  * The progression of one direction of a sweep: a line through consecutive values of the same
- * attractor only (same_motion: points of different motions, a motion and its mirror image
+ * attractor only (fig_same_attractor: points of different motions, a motion and its mirror image
  * among them, are never joined), a marker where a value has no neighbour of its kind, and open
  * grey circles for the values where no period was found.
  */
@@ -144,7 +143,7 @@ static void progression_series(const bif_column *c, int dir, const plot_style *l
                 prev = NULL;
                 continue;
             }
-            int joined = prev && same_motion(prev, pt);
+            int joined = prev && fig_same_attractor(prev, pt);
             if (!joined && m > 0) {
                 segment_label(c, dir, first, x, y, seg, m);
                 x[m] = y[m] = NAN; /* break the line */
