@@ -15,6 +15,7 @@
 #include "tui_model.h"
 #include "tui_msg.h"
 #include "tui_record.h"
+#include "tui_stab.h"
 #include "tui_sweep.h"
 
 #define TIME_PERS 10 /* periods in the time plot */
@@ -36,15 +37,6 @@ enum {
     CP_TITLE,
     CP_COUNT
 };
-
-/* What the status line says of the motion's stability: the hook for the linearisation of
- * issues 11 and 13, filled there (NAN / 0 while not known; the slot stays empty). */
-typedef struct tui_stability {
-    double multiplier; /* leading Floquet multiplier of the detected period (NAN: none) */
-    double lyapunov;   /* largest Lyapunov exponent, per unit tau, when no period (NAN: none) */
-    int attractor;     /* the attractor's id (1, 2, ...), 0 unknown */
-    int direction;     /* its direction of travel: +1, -1, 0 unknown */
-} tui_stability;
 
 typedef struct explorer {
     capsule_params p;
@@ -94,7 +86,8 @@ typedef struct explorer {
     int midq, off_grid;
     int rec_stopped;    /* the run stopped (lift-off, ...) since the last reset */
     tui_strip strip;    /* the average progression of each stretch between changes */
-    tui_stability stab; /* the status line's stability slot (not filled yet: issues 11, 13) */
+    tui_stability stab; /* the status line's stability slot (tui_stab.h fills it) */
+    tui_stab stabw;     /* the background job that finds it */
 } explorer;
 
 /* Back to the initial state of the current parameters (the recording starts again). */

@@ -202,24 +202,27 @@ static void draw_panel(explorer *ex)
     }
 }
 
-/* The stability slot of the status line (issues 11, 13 fill ex->stab): the leading Floquet
- * multiplier when a period is found, else the largest Lyapunov exponent; the attractor's id
- * and its direction of travel. Empty while nothing is known. */
+/* The stability slot of the status line (tui_stab.h fills ex->stab): the largest |Floquet
+ * multiplier| of the orbit when a period is found, else the largest Lyapunov exponent; the
+ * attractor's id and its direction of travel. Empty while nothing is known. */
 static void stability_piece(const explorer *ex, int compact, char *out, size_t len)
 {
     const tui_stability *b = &ex->stab;
     out[0] = '\0';
-    char at[48] = "";
-    if (b->attractor > 0)
-        snprintf(at, sizeof at, " · attractor #%d %s", b->attractor,
-                 b->direction > 0   ? "→"
-                 : b->direction < 0 ? "←"
-                                    : "·");
+    char at[64] = "";
+    if (b->attractor[0])
+        snprintf(at, sizeof at, compact ? " %s%s" : " · %s %s", b->attractor,
+                 b->direction > 0   ? (ex->utf8 ? "→" : ">")
+                 : b->direction < 0 ? (ex->utf8 ? "←" : "<")
+                                    : (compact ? "" : "standing"));
+    const char *mu = ex->utf8 ? "|μ₁|" : "|mu1|", *la = ex->utf8 ? "λ₁" : "lambda1";
     if (isfinite(b->multiplier))
-        snprintf(out, len, compact ? "|μ₁| %.3f%s" : "|μ₁| %.4f %s%s", fabs(b->multiplier),
-                 compact ? "" : (fabs(b->multiplier) < 1 ? "stable" : "unstable"), at);
+        snprintf(out, len, compact ? "%s %.3f%s%s" : "%s %.4f %s%s", mu, b->multiplier,
+                 compact ? "" : (b->multiplier < 1 ? "stable" : "unstable"), at);
     else if (isfinite(b->lyapunov))
-        snprintf(out, len, compact ? "λ₁ %+.3f%s" : "λ₁ %+.4f%s", b->lyapunov, at);
+        snprintf(out, len, compact ? "%s %+.3f%s" : "%s %+.4f%s", la, b->lyapunov,
+                 compact ? (b->chaotic ? " chaos" : "")
+                         : (b->chaotic ? " chaotic" : " (no period)"));
 }
 
 /* Status text: pieces by priority, joined and cut to width. The detected period is "period-1

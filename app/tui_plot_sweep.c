@@ -3,7 +3,8 @@
  * parameter) in the phase plot's place and the average progression against the parameter in
  * the time plot's, both read from the sweep's arrays under its mutex. With both directions the
  * upward pass is drawn blue and the downward one vermilion over it, so hysteresis shows; a
- * dotted column marks the parameter's value in the run. The diagram zooms, pans and has a
+ * dotted column marks the parameter's value in the run; values whose periodic orbit is unstable
+ * (tui_sweep.h) are drawn red, and the title says how many. The diagram zooms, pans and has a
  * cursor (tui_zoom.h); the progress plot follows its parameter range.
  */
 #define _XOPEN_SOURCE_EXTENDED 1
@@ -65,7 +66,11 @@ void tui_draw_sweep(explorer *ex)
                     tui_canvas_set(c, px, py, layer_of(w, i));
             }
         }
-    int ndone = w->ndone, nfailed = w->nfailed, npts = w->npts;
+    int ndone = w->ndone, nfailed = w->nfailed, npts = w->npts, nstable = 0, nunstable = 0;
+    for (int i = 0; i < w->npts; i++) {
+        nstable += w->stable[i] == 1;
+        nunstable += w->stable[i] == 0;
+    }
     pthread_mutex_unlock(&w->mx);
     /* the parameter's value in the run, as a dotted column labelled at its top */
     int px, py, marker = tui_map_dot(&m, params_get(&ex->p, w->param), m.y0, &px, &py);
@@ -91,21 +96,26 @@ void tui_draw_sweep(explorer *ex)
     tui_draw_axes(ex, b.row, b.col, b.cw, b.ch, b.lw, &m, 1, sym);
     int fin = atomic_load(&w->finished);
     static const char *const arrows[] = {"", " ↑", " ↓", " ↑↓"};
-    char p0[96], p2[64], p4[64];
+    char p0[96], p2[64], p4[64], p5[64] = "";
+    if (nunstable)
+        snprintf(p5, sizeof p5, "%d unstable (%s)", nunstable, ex->color ? "red" : "bold");
+    else if (nstable)
+        snprintf(p5, sizeof p5, "orbits stable");
     snprintf(p0, sizeof p0, "sweep %s%s %d/%d%s", sym, arrows[w->cfg.direction & 3], ndone, npts,
              fin ? (atomic_load(&w->cancel) ? " cancelled" : " done") : "");
     char val[32];
     tui_fmt_short(val, sizeof val, params_get(&ex->p, w->param), 8);
     snprintf(p2, sizeof p2, "%s = %s now", sym, val);
     snprintf(p4, sizeof p4, "%s", fin ? "Esc closes" : "Esc stops");
-    const char *pieces[6] = {p0,
+    const char *pieces[7] = {p0,
                              "θ at τ=nT (rad)",
                              both ? "blue ↑, vermilion ↓" : "",
+                             p5,
                              z->on ? "zoomed: b sweeps it" : "",
                              p2,
                              p4};
     char t[400] = "";
-    for (int k = 0; k < 6; k++) {
+    for (int k = 0; k < 7; k++) {
         if (!pieces[k][0])
             continue;
         char n2[400];
@@ -141,6 +151,25 @@ void tui_draw_sweep_progress(explorer *ex)
     tui_zoom_window(&ex->ui.zsweep, &x0, &x1, &y0, &y1);
     pthread_mutex_lock(&w->mx);
     double lo = HUGE_VAL, hi = -HUGE_VAL, best = -HUGE_VAL, at = NAN;
+    /* the attractors in view and the parameter range of each */
+    enum { NA = 4 };
+    char ids[NA][ATTRACTOR_ID_LEN];
+    double alo[NA], ahi[NA];
+    int na = 0;
+    for (int i = 0; i < w->npts; i++)
+        if (w->count[i] >= 0 && w->attr[i][0] && w->value[i] >= x0 && w->value[i] <= x1) {
+            int k = 0;
+            while (k < na && strcmp(ids[k], w->attr[i]))
+                k++;
+            if (k == na && na < NA) {
+                snprintf(ids[na], sizeof ids[na], "%s", w->attr[i]);
+                alo[na] = ahi[na] = w->value[i];
+                na++;
+            } else if (k < na) {
+                alo[k] = fmin(alo[k], w->value[i]);
+                ahi[k] = fmax(ahi[k], w->value[i]);
+            }
+        }
     for (int i = 0; i < w->npts; i++)
         if (isfinite(w->avg[i]) && w->value[i] >= x0 && w->value[i] <= x1) {
             lo = fmin(lo, w->avg[i]);
@@ -163,7 +192,7 @@ void tui_draw_sweep_progress(explorer *ex)
         if (tui_map_dot(&m, x0 + (x1 - x0) * x / (2.0 * b.cw - 1), 0, &px, &py))
             tui_canvas_set(c, px, py, 1);
     for (int pass = 0; pass < 2; pass++) {
-        int ox = 0, oy = 0, have = 0;
+        int ox = 0, oy = 0, have = 0, last = -1;
         for (int i = 0; i < w->npts; i++) {
             if ((w->dir[i] < 0) != pass || w->count[i] < 0)
                 continue;
@@ -172,8 +201,10 @@ void tui_draw_sweep_progress(explorer *ex)
                 continue;
             }
             tui_map_dot(&m, w->value[i], w->avg[i], &px, &py);
-            if (have)
+            /* no line from one attractor to another (a motion and its mirror image) */
+            if (have && strcmp(w->attr[i], w->attr[last]) == 0)
                 tui_canvas_line(c, ox, oy, px, py, 2 + pass);
+            last = i;
             tui_canvas_set(c, px, py, 2 + pass);
             ox = px;
             oy = py;
@@ -186,12 +217,21 @@ void tui_draw_sweep_progress(explorer *ex)
     const param_info *e = params_info((size_t)w->param);
     const char *sym = ex->utf8 ? e->symbol : e->ascii;
     tui_draw_axes(ex, b.row, b.col, b.cw, b.ch, b.lw, &m, 1, sym);
-    char t[200];
+    char t[400], list[200] = "";
+    for (int k = 0; k < na; k++) {
+        char one[80];
+        snprintf(one, sizeof one, "%s%s %s %.3g–%.3g", k ? ", " : " · ", ids[k], sym, alo[k],
+                 ahi[k]);
+        if (!ex->utf8)
+            snprintf(one, sizeof one, "%s%s %s %.3g-%.3g", k ? ", " : " . ", ids[k], sym, alo[k],
+                     ahi[k]);
+        strncat(list, one, sizeof list - strlen(list) - 1);
+    }
     if (isfinite(at))
-        snprintf(t, sizeof t, "average progression (l/period) · largest %+.5f at %s = %g", best,
-                 sym, at);
+        snprintf(t, sizeof t, "average progression (l/period)%s · largest %+.5f at %s = %g", list,
+                 best, sym, at);
     else
-        snprintf(t, sizeof t, "average progression (l/period) against %s", sym);
+        snprintf(t, sizeof t, "average progression (l/period) against %s%s", sym, list);
     tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_TITLE, 0), t);
     if (w->cfg.direction == SWEEP_BOTH) { /* which pass is which, at the right end */
         const char *leg = ex->color ? " ↑ blue  ↓ vermilion" : " ↑ and ↓ overlaid";

@@ -232,6 +232,7 @@ static void explorer_loop(explorer *ex, double fps_target, double bench_secs, tu
         tui_stats st;
         tui_record_stats(&ex->rec, &st);
         tui_strip_update(&ex->strip, st.avg, st.n);
+        tui_stab_frame(&ex->stabw, &ex->p, &ex->opt, &ex->rec, &st, ex->status != 0, &ex->stab);
         if (ex->sweep_live && tui_sweep_reap(&ex->sw) && !atomic_load(&ex->sw.cancel))
             tui_msg(&ex->msg, 0, 6, "sweep done: %d values in %.1f s", ex->sw.ndone,
                     ex->sw.t_end - ex->sw.t_start);
@@ -282,6 +283,7 @@ static explorer *explorer_new(const tui_config *c, char *err, size_t errlen)
     }
     ex->p = c->p;
     ex->stab.multiplier = ex->stab.lyapunov = NAN;
+    tui_stab_init(&ex->stabw);
     ex->opt = c->opt;
     ex->bench = c->bench > 0;
     ex->sweep_threads = c->threads > 0 ? c->threads : 1;
@@ -335,6 +337,8 @@ static void explorer_free(explorer *ex)
 {
     /* a sweep value that does not end in a moment is left to the process's exit */
     if (ex->sweep_live && tui_sweep_free(&ex->sw, 1.0) != 0)
+        return;
+    if (tui_stab_stop(&ex->stabw, 1.0) != 0)
         return;
     if (ex->exported)
         tui_export_cleanup();

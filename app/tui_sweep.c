@@ -1,13 +1,15 @@
 /*
  * The explorer's live bifurcation sweep (tui_sweep.h): sweep_run on a background thread; its
  * progress callback copies each finished point (the value and theta at the recorded tau = nT)
- * into arrays the drawing reads under the same mutex, and returns the cancel flag, so Esc
- * stops the sweep after the points in progress.
+ * into arrays the drawing reads under the same mutex, with whether the point's periodic orbit
+ * is stable (every |multiplier| < 1, from the sweep's attractor column), and returns the cancel
+ * flag, so Esc stops the sweep after the points in progress.
  */
 #include "tui_sweep.h"
 #include "tui_clock.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -22,7 +24,11 @@ static int sweep_cb(void *user, const sweep_result *r, size_t index, size_t done
     if ((int)index < w->npts) {
         w->value[index] = pt->value;
         w->dir[index] = (signed char)(pt->dir < 0 ? -1 : 1);
-        w->stable[index] = -1; /* the hook: set from the point's multipliers once it has them */
+        /* its orbit's multipliers (Newton's method on the map, core/attractor.h) */
+        w->stable[index] = (signed char)(pt->attractor.cls != ATTR_PERIODIC ? -1
+                                         : pt->attractor.stable             ? 1
+                                                                            : 0);
+        snprintf(w->attr[index], ATTRACTOR_ID_LEN, "%s", pt->attractor.id);
         w->avg[index] = pt->status ? NAN : pt->avg_progression;
         if (pt->status) {
             w->count[index] = 0;
@@ -59,6 +65,8 @@ static void free_arrays(tui_sweep *w)
     free(w->avg);
     free(w->dir);
     free(w->stable);
+    free(w->attr);
+    w->attr = NULL;
     w->value = w->theta = w->avg = NULL;
     w->count = NULL;
     w->dir = w->stable = NULL;
@@ -74,13 +82,15 @@ int tui_sweep_start(tui_sweep *w, const capsule_params *base, const sweep_config
     w->to = cfg->to;
     w->base = *base;
     w->cfg = *cfg;
+    w->cfg.attractors = 1; /* each point's orbit and multipliers: stable or not */
     w->value = calloc((size_t)w->npts, sizeof *w->value);
     w->theta = calloc((size_t)w->npts * (size_t)w->per, sizeof *w->theta);
     w->count = calloc((size_t)w->npts, sizeof *w->count);
     w->avg = malloc((size_t)w->npts * sizeof *w->avg);
     w->dir = calloc((size_t)w->npts, 1);
     w->stable = malloc((size_t)w->npts);
-    if (!w->value || !w->theta || !w->count || !w->avg || !w->dir || !w->stable) {
+    w->attr = calloc((size_t)w->npts, sizeof *w->attr);
+    if (!w->value || !w->theta || !w->count || !w->avg || !w->dir || !w->stable || !w->attr) {
         free_arrays(w);
         return TUI_SWEEP_ENOMEM;
     }

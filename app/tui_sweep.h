@@ -9,6 +9,7 @@
 #include <pthread.h>
 #include <stdatomic.h>
 
+#include "attractor.h"
 #include "params.h"
 #include "sweep.h"
 
@@ -25,9 +26,10 @@ typedef struct tui_sweep {
     int per;  /* Poincare values kept per point */
     double *value;
     signed char *dir; /* +1 computed on the upward pass, -1 on the downward one */
-    /* the point's stability when the sweep can tell (issues 11, 13: the leading Floquet
-     * multiplier inside the unit circle): 1 stable, 0 unstable, -1 not known (today) */
+    /* the point's stability: 1 its periodic orbit is stable (every Floquet multiplier inside
+     * the unit circle), 0 unstable, -1 not known (no period, or Newton's method failed) */
     signed char *stable;
+    char (*attr)[ATTRACTOR_ID_LEN]; /* the point's attractor (its kind, "P1+"); "" none */
     double *avg;   /* average progression per point, l per period (NAN: not done or failed) */
     double *theta; /* npts x per */
     int *count;    /* values stored per point; -1 not done; -2 failed */

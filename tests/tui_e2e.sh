@@ -7,7 +7,8 @@
 # layout, and that without a terminal the command fails with a message; the sweep form and its
 # preset defaults; w saves the run as a preset that replays bit for bit, to the average the
 # screen showed, and plays back on screen; a shipped name is refused; omega = 1e-9 does not
-# freeze it (issue 16).
+# freeze it (issue 16); the status line names the attractor and its multiplier, or the
+# exponent of a chaotic run (issue 13).
 set -u
 CAPSULE=${CAPSULE:-build/capsule}
 case "$CAPSULE" in /*) ;; *) CAPSULE="$(pwd)/$CAPSULE" ;; esac
@@ -438,6 +439,35 @@ if wait_for "ρ  *0.7500" 10; then ok "playback applied the recorded rho = 0.75"
     fail "playback: rho not 0.75"
 fi
 $T send-keys -t e2e q
+
+sleep 0.5
+
+# 11. live stability (issues 13, 16): Table 2 PS2 at nu = 1.3 settles on the forward attractor
+# P1+ with |mu_1| = 0.7212 (capsule stability: 0.7212380381); nu typed as 0.1 and a reset
+# (the start pi/3 falls into the mirror's basin) give P1-; the chaotic case of issue 11 gets an
+# exponent; q quits at once while a job may run
+$T send-keys -t e2e "clear; $CAPSULE tui --preset table2-ps2 --set nu=1.3 --speed max; echo exit=\$?" Enter
+if wait_for "P1+ *→" 15 && screen | grep -q "|μ₁| 0.721"; then
+    ok "live stability: $(screen | grep -o '|μ₁| [^│]*' | head -1)"
+else
+    fail "live stability at nu = 1.3: $(screen | grep stuck | tail -1)"
+fi
+$T send-keys -t e2e Enter
+sleep 0.3
+$T send-keys -t e2e "0.1" Enter
+sleep 0.3
+$T send-keys -t e2e r
+if wait_for "|μ₁| 0.80[0-9]* .*P1- *←" 15; then ok "nu = 0.1 from the start: the mirror image P1-"; else
+    fail "nu = 0.1 reset: $(screen | grep stuck | tail -1)"
+fi
+$T send-keys -t e2e q
+if wait_for "exit=0" 3; then ok "q with the stability job: exit 0"; else fail "q did not quit"; fi
+$T send-keys -t e2e "clear; $CAPSULE tui --set rho=0.542857 --set nu=0.113878 --speed max; echo exit=\$?" Enter
+if wait_for "λ₁ +0.0[0-9]* chaotic" 25; then ok "chaotic: $(screen | grep -o 'λ₁ [^│]*' | head -1)"; else
+    fail "no exponent for the chaotic case: $(screen | grep stuck | tail -1)"
+fi
+$T send-keys -t e2e q
+wait_for "exit=0" 3 || fail "q after the chaotic case"
 
 if [ "$fails" -gt 0 ]; then
     echo "tui_e2e: $fails check(s) failed"
