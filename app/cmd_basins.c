@@ -89,12 +89,22 @@ static const opt_spec basins_specs[] = {
      .hi = 100000,
      .help = "runs without a period: N periods of Benettin's method class\nthem chaotic "
              "(largest exponent > 0.005) or not (default 100;\n0: not classed)"},
+    {.name = "starts",
+     .type = OPT_INT,
+     .arg = "N",
+     .offset = offsetof(basins_args, c.starts),
+     .lo = 2,
+     .hi = 100,
+     .help = "the census: every cell (parameter axes) is itself a coarse\nbasin of N x N "
+             "starts over theta0 in [-pi, pi] x dtheta0 in\n[-3, 3]; its attractors are told "
+             "apart and counted"},
     {.name = "csv",
      .type = OPT_STRING,
      .arg = "FILE",
      .offset = offsetof(basins_args, csv),
      .help = "one row per cell: the two axes, attractor (its id, empty\nwhen none), status, "
-             "period, avg_progression (l per period)"},
+             "period, avg_progression (l per period); the census:\nattractors (how many), "
+             "kinds, forward_share, no_period_share,\nstopped_share"},
     {.name = "png",
      .type = OPT_STRING,
      .arg = "FILE",
@@ -118,9 +128,13 @@ static void basins_help_tail(FILE *f)
           "'z' no drift but not self-symmetric; \"#2\" numbers further attractors of one kind.\n"
           "With two initial-state axes every cell has the same parameters and attractors are\n"
           "told apart by their orbits (points at tau = nT up to a cyclic shift, to 1e-5 of the\n"
-          "orbit's size); with a parameter axis they can only be grouped by kind.\n"
+          "orbit's size); with a parameter axis they can only be grouped by kind, unless\n"
+          "--starts N makes every cell a census of N x N starts whose attractors are told\n"
+          "apart and counted (how many coexist at those parameters, and which).\n"
           "Example: capsule basins --preset table2-ps2 --set nu=0.1 --transient 60 --periods 40\n"
-          "         --x theta0:-3.1416:3.1416:100 --y dtheta0:-3:3:100 --csv b.csv --png b.png\n",
+          "         --x theta0:-3.1416:3.1416:100 --y dtheta0:-3:3:100 --csv b.csv --png b.png\n"
+          "         capsule basins --preset table2-ps2 --x rho:0.05:1.5:30 --y nu:0.01:5.1:30\n"
+          "         --starts 6 --transient 100 --periods 40 --csv census.csv --png census.png\n",
           f);
 }
 
@@ -157,11 +171,22 @@ static int write_csv(const char *path, const cli_run *r, const basins_config *c,
     FILE *f = af.f;
     fprintf(f, "# capsule basins: %d x %d, %d + %d periods, %s tol %g; attractors %s\n", b->nx,
             b->ny, r->rc.transient, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol,
-            b->cat.by_state ? "by orbit" : "by kind");
-    fprintf(f, "%s,%s,attractor,status,period,avg_progression\n",
-            params_info((size_t)c->x.param)->name, params_info((size_t)c->y.param)->name);
+            b->starts > 1     ? "counted per cell by orbit over its starts"
+            : b->cat.by_state ? "by orbit"
+                              : "by kind");
+    const char *xn = params_info((size_t)c->x.param)->name,
+               *yn = params_info((size_t)c->y.param)->name;
+    if (b->starts > 1)
+        fprintf(f, "%s,%s,attractors,kinds,forward_share,no_period_share,stopped_share\n", xn, yn);
+    else
+        fprintf(f, "%s,%s,attractor,status,period,avg_progression\n", xn, yn);
     for (size_t k = 0; k < (size_t)b->nx * b->ny; k++) {
         const basins_cell *cell = &b->cells[k];
+        if (b->starts > 1) {
+            fprintf(f, "%.17g,%.17g,%d,%s,%.17g,%.17g,%.17g\n", cell->x, cell->y, cell->coexist,
+                    cell->kinds, cell->forward, cell->noperiod, cell->stopped);
+            continue;
+        }
         fprintf(f, "%.17g,%.17g,%s,%s,%d,%.17g\n", cell->x, cell->y,
                 cell->entry >= 0 ? b->cat.e[cell->entry].id : "", cell_status(cell), cell->period,
                 cell->avg_progression);
@@ -173,9 +198,39 @@ static int write_csv(const char *path, const cli_run *r, const basins_config *c,
     return 0;
 }
 
+/* A share of every run (the census: of every start of every cell). */
 static double share(size_t k, const basins_result *b)
 {
-    return (double)k / (double)((size_t)b->nx * b->ny);
+    return (double)k / (double)((size_t)b->nx * b->ny * (size_t)b->starts);
+}
+
+/* The census: how many cells have n coexisting attractors (n < 9; 8 means 8 or more). */
+static void coexistence(const basins_result *b, size_t hist[9])
+{
+    memset(hist, 0, 9 * sizeof hist[0]);
+    for (size_t k = 0; k < (size_t)b->nx * b->ny; k++)
+        hist[b->cells[k].coexist < 8 ? b->cells[k].coexist : 8]++;
+}
+
+/* The census: the distinct sets of kinds, in order of first appearance, with their cells. */
+typedef struct combo {
+    const char *kinds;
+    size_t cells;
+} combo;
+
+static int combos(const basins_result *b, combo *out, int max)
+{
+    int n = 0;
+    for (size_t k = 0; k < (size_t)b->nx * b->ny; k++) {
+        int i = 0;
+        while (i < n && strcmp(out[i].kinds, b->cells[k].kinds))
+            i++;
+        if (i == n && n < max)
+            out[n++] = (combo){b->cells[k].kinds, 0};
+        if (i < n)
+            out[i].cells++;
+    }
+    return n;
 }
 
 static size_t forward(const basins_result *b)
@@ -255,20 +310,46 @@ static void print_json(const basins_args *a, const basins_result *b)
         fprintf(f, "], \"stable\": %s}", o->stable ? "true" : "false");
     }
     fprintf(f,
-            "\n ],\n \"cells\": %zu, \"forward_share\": %.17g, \"no_period\": %zu, \"chaotic\": "
-            "%zu, \"stopped\": %zu}\n",
-            b->cat.runs, share(forward(b), b), b->cat.noperiod, b->cat.chaotic, b->cat.stopped);
+            "\n ],\n \"cells\": %zu, \"runs\": %zu, \"forward_share\": %.17g, \"no_period\": %zu, "
+            "\"chaotic\": %zu, \"stopped\": %zu",
+            (size_t)b->nx * b->ny, b->cat.runs, share(forward(b), b), b->cat.noperiod,
+            b->cat.chaotic, b->cat.stopped);
+    if (b->starts > 1) {
+        size_t hist[9];
+        coexistence(b, hist);
+        fprintf(f, ",\n \"starts_per_cell\": %d, \"coexistence\": [", b->starts);
+        for (int n = 0, first = 1; n < 9; n++)
+            if (hist[n]) {
+                fprintf(f, "%s{\"attractors\": %d, \"cells\": %zu}", first ? "" : ", ", n, hist[n]);
+                first = 0;
+            }
+        combo cb[64];
+        int nc = combos(b, cb, 64);
+        fputs("],\n \"combinations\": [", f);
+        for (int i = 0; i < nc; i++) {
+            fputs(i ? ", {\"kinds\": " : "{\"kinds\": ", f);
+            json_string(f, cb[i].kinds);
+            fprintf(f, ", \"cells\": %zu}", cb[i].cells);
+        }
+        fputs("]", f);
+    }
+    fputs("}\n", f);
 }
 
 static void print_text(const basins_args *a, const basins_result *b)
 {
     const cli_run *r = &a->r;
-    printf("# basins over %s x %s, %d x %d starts, %d + %d periods, %s tol %g\n",
+    char each[64] = "starts";
+    if (b->starts > 1)
+        snprintf(each, sizeof each, "cells of %d starts each", b->starts);
+    printf("# basins over %s x %s, %d x %d %s, %d + %d periods, %s tol %g\n",
            params_info((size_t)a->c.x.param)->name, params_info((size_t)a->c.y.param)->name, b->nx,
-           b->ny, r->rc.transient, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol);
+           b->ny, each, r->rc.transient, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol);
     printf("# %s; multipliers of the reduced state (theta, theta', X')\n",
-           b->cat.by_state ? "attractors told apart by their periodic orbits"
-                           : "parameters vary: attractors grouped by period and direction");
+           b->starts > 1     ? "census: grouped by kind (speed, multipliers: the first run that "
+                               "reached it); each cell counts its own by orbit"
+           : b->cat.by_state ? "attractors told apart by their periodic orbits"
+                             : "parameters vary: attractors grouped by period and direction");
     printf("%-8s %6s %-9s %12s %15s %7s %7s %-7s %9s  %s\n", "id", "period", "direction",
            "cm/period", "l/period", "stuck", "share", "mirror", "max |mu|", "events");
     for (int k = 0; k < b->cat.n; k++) {
@@ -288,6 +369,21 @@ static void print_text(const basins_args *a, const basins_result *b)
     printf("no period %.2f%% (chaotic %.2f%%), stopped %.2f%%; forward %.2f%% of the starts\n",
            100 * share(b->cat.noperiod + b->cat.chaotic, b), 100 * share(b->cat.chaotic, b),
            100 * share(b->cat.stopped, b), 100 * share(forward(b), b));
+    if (b->starts > 1) {
+        size_t hist[9], cells = (size_t)b->nx * b->ny;
+        coexistence(b, hist);
+        printf("coexisting attractors per cell (%d starts each):", b->starts);
+        for (int n = 0; n < 9; n++)
+            if (hist[n])
+                printf("  %d%s: %zu cells (%.1f%%)", n, n == 8 ? "+" : "", hist[n],
+                       100.0 * (double)hist[n] / (double)cells);
+        printf("\n");
+        combo cb[64];
+        int nc = combos(b, cb, 64);
+        for (int i = 0; i < nc; i++)
+            printf("  %-24s %6zu cells (%.1f%%)\n", cb[i].kinds[0] ? cb[i].kinds : "(none)",
+                   cb[i].cells, 100.0 * (double)cb[i].cells / (double)cells);
+    }
 }
 
 /* The figure, a page wide, as capsule figure basins draws it. */
@@ -324,6 +420,7 @@ int cmd_basins(int argc, char **argv)
     basins_args a;
     memset(&a, 0, sizeof a);
     cli_run_init(&a.r);
+    basins_config_default(&a.c);
     a.c.threads = cli_cores();
     a.lyap = 100;
     cli_run *r = &a.r;
@@ -338,6 +435,14 @@ int cmd_basins(int argc, char **argv)
     }
     if (c->x.param == c->y.param) {
         cli_error("basins: --x and --y are both '%s'", params_info((size_t)c->x.param)->name);
+        goto out;
+    }
+    if (c->starts >= 2 &&
+        (basins_by_state(c) || c->x.param == params_find("theta0") ||
+         c->x.param == params_find("dtheta0") || c->y.param == params_find("theta0") ||
+         c->y.param == params_find("dtheta0"))) {
+        cli_error("basins: --starts runs theta0 x dtheta0 in every cell: the axes must be "
+                  "parameters");
         goto out;
     }
     if (!a.csv) {
@@ -360,7 +465,6 @@ int cmd_basins(int argc, char **argv)
     }
     c->run = r->rc;
     c->run.samples = 0;
-    attractor_config_default(&c->attr);
     c->attr.opt = r->rc.opt;
     c->attr.chaos_periods = r->p.friction == FRICTION_SIGN ? 0 : a.lyap;
     basins_result b;

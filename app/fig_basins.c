@@ -6,7 +6,8 @@
  * backward ones vermilion, orange and purple and also hatched, so that a mirror pair stays two
  * in greyscale; those without net progression are yellow with level lines. Runs without a
  * period are light grey with a rising hatch (dark grey, cross-hatched when chaotic), runs that
- * stopped (lift-off, ...) near-black.
+ * stopped (lift-off, ...) near-black. The census (capsule basins --starts N) colours each cell of
+ * a parameter grid by how many attractors its starts reached.
  */
 #include "fig.h"
 
@@ -93,9 +94,81 @@ static size_t cells_of(const basins_result *b, int entry, int cls, int status, d
     return m;
 }
 
+/* The census: every cell coloured by how many attractors its starts reached. */
+static int census_draw(const fig_request *q, const basins_config *c, const basins_result *b,
+                       fig_result *out)
+{
+    size_t n = (size_t)b->nx * b->ny;
+    double *x = malloc((n ? n : 1) * sizeof *x), *y = malloc((n ? n : 1) * sizeof *y);
+    plot_figure *f = fig_plot_new(q, 1, 1);
+    if (!x || !y || !f) {
+        free(x);
+        free(y);
+        plot_free(f);
+        return fig_fail(out, FIG_EFAIL, "figure %s: out of memory or a bad size", q->kind);
+    }
+    plot_panel *pp = plot_get_panel(f, 0);
+    double dx = b->nx > 1 ? (c->x.to - c->x.from) / (b->nx - 1) : fmax(fabs(c->x.from), 1.0);
+    double dy = b->ny > 1 ? (c->y.to - c->y.from) / (b->ny - 1) : fmax(fabs(c->y.from), 1.0);
+    static const struct {
+        unsigned color;
+        int hatch;
+    } look[] = {{0xDDDDDDu, PLOT_HATCH_DIAG},       {PLOT_SKY, PLOT_HATCH_NONE},
+                {PLOT_BLUE, PLOT_HATCH_NONE},       {PLOT_ORANGE, PLOT_HATCH_BACK},
+                {PLOT_VERMILION, PLOT_HATCH_CROSS}, {0x3C3C3Cu, PLOT_HATCH_NONE}};
+    size_t multi = 0;
+    for (int k = 0; k < 6; k++) {
+        size_t m = 0;
+        for (size_t i = 0; i < n; i++) {
+            int cnt = b->cells[i].coexist < 5 ? b->cells[i].coexist : 4;
+            if (b->cells[i].coexist == 0 && b->cells[i].stopped >= 1.0)
+                cnt = 5;
+            if (cnt == k) {
+                x[m] = b->cells[i].x;
+                y[m++] = b->cells[i].y;
+            }
+        }
+        if (k >= 2 && k <= 4)
+            multi += m;
+        char lab[128];
+        static const char *what[] = {"no periodic attractor", "1 attractor", "2 attractors",
+                                     "3 attractors",          "4 or more",   "every start stopped"};
+        snprintf(lab, sizeof lab, "%s · %.1f%%", what[k], 100.0 * (double)m / (double)n);
+        plot_style st = plot_style_points(look[k].color, 1, 1);
+        st.width = 0.6;
+        if (m)
+            plot_tiles(pp, x, y, m, fabs(dx), fabs(dy), &st, look[k].hatch, lab);
+    }
+    free(x);
+    free(y);
+    plot_xlim(pp, fmin(c->x.from, c->x.to) - 0.5 * fabs(dx),
+              fmax(c->x.from, c->x.to) + 0.5 * fabs(dx));
+    plot_ylim(pp, fmin(c->y.from, c->y.to) - 0.5 * fabs(dy),
+              fmax(c->y.from, c->y.to) + 0.5 * fabs(dy));
+    plot_legend(pp, PLOT_LEGEND_BELOW);
+    char xl[96], yl[96], cap[512], cap2[800], title[160];
+    fig_param_axis(c->x.param, xl, sizeof xl);
+    fig_param_axis(c->y.param, yl, sizeof yl);
+    plot_labels(pp, xl, yl);
+    snprintf(title, sizeof title,
+             "coexisting attractors: %.1f%% of the parameters have two or more",
+             100.0 * (double)multi / (double)n);
+    plot_title(pp, title);
+    fig_caption(&q->r.p, &q->r.rc, c->x.param, c->y.param, cap, sizeof cap);
+    snprintf(
+        cap2, sizeof cap2,
+        "%s; grid %d x %d, each cell %d starts (θ_{0}, θ′_{0}) in [%.3g, %.3g] x [%.3g, %.3g], "
+        "their attractors told apart by their periodic orbits",
+        cap, b->nx, b->ny, b->starts, c->box[0], c->box[1], c->box[2], c->box[3]);
+    plot_caption(f, cap2);
+    return fig_add_plot(out, f);
+}
+
 int fig_basins_draw(const fig_request *q, const basins_config *c, const basins_result *b,
                     fig_result *out)
 {
+    if (b->starts > 1)
+        return census_draw(q, c, b, out);
     size_t n = (size_t)b->nx * b->ny;
     double *x = malloc((n ? n : 1) * sizeof *x), *y = malloc((n ? n : 1) * sizeof *y);
     plot_figure *f = fig_plot_new(q, 1, 1);
@@ -183,13 +256,12 @@ int fig_basins_draw(const fig_request *q, const basins_config *c, const basins_r
 int fig_basins(fig_request *q, fig_result *out)
 {
     basins_config c;
-    memset(&c, 0, sizeof c);
+    basins_config_default(&c);
     c.x = q->x;
     c.y = q->y;
     c.threads = q->r.sw.threads > 0 ? q->r.sw.threads : cli_cores();
     c.run = q->r.rc;
     c.run.samples = 0;
-    attractor_config_default(&c.attr);
     c.attr.opt = q->r.rc.opt;
     c.attr.chaos_periods = q->r.p.friction == FRICTION_SIGN ? 0 : 100;
     basins_result b;

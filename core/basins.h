@@ -3,8 +3,13 @@
  * dX0) or parameters, every cell is a steady-state run from its own start whose attractor is
  * identified (attractor.h); the catalogue of the attractors reached names each cell's. With
  * two initial-state axes every cell has the same parameters and the catalogue tells attractors
- * apart by their orbits; with a parameter axis it can only group them by kind. Cells are spread
- * over threads; the result does not depend on the thread count.
+ * apart by their orbits; with a parameter axis it can only group them by kind.
+ *
+ * The census (starts >= 2, parameter axes): every cell is itself a coarse basin of starts x
+ * starts initial states over theta0 x dtheta0 (the box), whose attractors are told apart by
+ * their orbits and counted: how many coexist at those parameters, and of which kinds.
+ *
+ * Cells are spread over threads; the result does not depend on the thread count.
  */
 #ifndef CAPSULE_BASINS_H
 #define CAPSULE_BASINS_H
@@ -16,35 +21,49 @@
 #include "map.h"
 #include "params.h"
 
+#define BASINS_KINDS_LEN 64
+
 typedef struct basins_config {
     map_axis x, y; /* the axes (map.h): parameter indices, ranges, values (both ends in) */
     int threads;   /* >= 1 */
     run_config run;
     attractor_config attr;
+    int starts;    /* 0 or 1: a run per cell; >= 2: the census, starts x starts per cell */
+    double box[4]; /* the census's starts: theta0 from box[0] to box[1], dtheta0 from box[2]
+                    * to box[3] (both ends in) */
 } basins_config;
 
-/* One cell: its start and what its run reached. */
+/* One cell: its start and what its run reached (the census: what its starts reached). */
 typedef struct basins_cell {
     double x, y;
-    int status;             /* the run's status */
-    int cls;                /* enum attractor_class */
-    int entry;              /* its attractor in the catalogue, -1 none */
+    int status;             /* the run's status (the census: of its first start) */
+    int cls;                /* enum attractor_class (the census: periodic when any is) */
+    int entry;              /* its attractor in the catalogue, -1 none (the census: -1) */
     int period;             /* the attractor's least period, 0 none */
     double avg_progression; /* the run's own, over its recorded periods (l per period) */
     double lyapunov;        /* no period: the largest exponent when classed, else NAN */
+    /* the census */
+    int coexist;                  /* attractors its starts reached, told apart by orbit */
+    char kinds[BASINS_KINDS_LEN]; /* their ids in canonical order, "P1+ P1-" */
+    double forward;               /* share of its starts that go forward */
+    double noperiod, stopped;     /* shares without a period, and stopped */
 } basins_cell;
 
 typedef struct basins_result {
     basins_cell *cells; /* row-major: cells[j * nx + i] is (x_i, y_j) */
     int nx, ny;
-    attractor_catalogue cat;
+    int starts;              /* per cell: 1, or the census's starts x starts */
+    attractor_catalogue cat; /* of every run (the census: by kind, over all starts) */
 } basins_result;
 
+/* Defaults: threads 1, analysis_config_default, attractor_config_default, no census, the box
+ * theta0 in [-pi, pi] x dtheta0 in [-3, 3]; the axes are the caller's. */
+void basins_config_default(basins_config *c);
 /* 1 when both axes are initial-state values (the catalogue is by state), else 0. */
 int basins_by_state(const basins_config *c);
-/* Run the grid (cb as in map.h, after each cell, serialised; non-zero cancels) and build the
- * catalogue. Returns CAP_OK, CAP_EINVAL, CAP_ENOMEM or CAP_CANCELLED (out holds what was
- * done, no catalogue). */
+/* Run the grid (cb as in map.h, after each run, serialised; non-zero cancels) and build the
+ * catalogue. Returns CAP_OK, CAP_EINVAL (also: a census with an axis theta0 or dtheta0),
+ * CAP_ENOMEM or CAP_CANCELLED (out holds what was done, no catalogue). */
 int basins_run(const capsule_params *base, const basins_config *c, basins_result *out,
                map_progress cb, void *user);
 void basins_result_free(basins_result *r);

@@ -8,6 +8,7 @@
 #    each the other's mirror_of; a cell of the CSV against capsule run from that start;
 #  - rho = 1.2: one self-symmetric attractor with no drift;
 #  - --png and figure basins write a PNG that is not tiny; bad axes are refused (exit 2);
+#  - the census (--starts): counts and kinds per cell in the CSV, the histogram in the JSON;
 #  - sweep --csv and --json, and map --csv, have the attractor column; a sweep of nu across
 #    0.27 (fresh starts) changes from P1- to P1+.
 CAPSULE=${CAPSULE:-build/capsule}
@@ -69,6 +70,18 @@ grep -q 'go forward' "$tmp/f.err" || no "figure basins note: $(cat "$tmp/f.err")
 [ $? -eq 2 ] || no "the same axis twice is not refused"
 "$CAPSULE" basins --x theta0:0:1:2 --csv "$tmp/x.csv" 2>/dev/null
 [ $? -eq 2 ] || no "a missing --y is not refused"
+
+# the census: a cell per parameter pair, counting the attractors of its starts
+"$CAPSULE" basins --x rho:0.9:1.2:2 --y nu:1.3:1.3:1 --starts 3 --transient 80 --periods 20 \
+    --csv "$tmp/c.csv" --json >"$tmp/c.json" || no "basins --starts failed"
+[ "$(sed -n 2p "$tmp/c.csv")" = "rho,nu,attractors,kinds,forward_share,no_period_share,stopped_share" ] ||
+    no "census CSV header: $(sed -n 2p "$tmp/c.csv")"
+grep -q '^0.9[0-9]*,1.3[0-9]*,2,P1+ P1-,' "$tmp/c.csv" || no "census rho 0.9: $(sed -n 3p "$tmp/c.csv")"
+grep -q '^1.2[0-9]*,1.3[0-9]*,1,P1s,0,' "$tmp/c.csv" || no "census rho 1.2: $(sed -n 4p "$tmp/c.csv")"
+grep -q '"coexistence": \[{"attractors": 1, "cells": 1}, {"attractors": 2, "cells": 1}\]' "$tmp/c.json" ||
+    no "census JSON: $(grep coexistence "$tmp/c.json")"
+"$CAPSULE" basins --x theta0:0:1:2 --y nu:1:2:2 --starts 3 --csv "$tmp/x.csv" 2>/dev/null
+[ $? -eq 2 ] || no "--starts over theta0 is not refused"
 
 "$CAPSULE" sweep --param nu --from 0.2 --to 0.4 --steps 5 --transient 80 --periods 20 \
     --csv "$tmp/w.csv" || no "sweep failed"

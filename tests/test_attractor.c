@@ -369,6 +369,56 @@ static void classes_and_cancel(void **state)
     analysis_summary_free(&s);
 }
 
+/* The census: every cell of a parameter grid counts the attractors of its own starts, the same
+ * as a basin over theta0 x dtheta0 at that cell's parameters gives. */
+static void census_counts(void **state)
+{
+    (void)state;
+    capsule_params p;
+    params_default(&p);
+    basins_config c;
+    basins_config_default(&c);
+    c.x = (map_axis){params_find("rho"), 0.9, 1.2, 2};
+    c.y = (map_axis){params_find("nu"), 0.1, 1.3, 2};
+    c.threads = 2;
+    c.run.transient = 100;
+    c.run.periods = 30;
+    c.starts = 3;
+    basins_result b;
+    assert_int_equal(basins_run(&p, &c, &b, NULL, NULL), CAP_OK);
+    assert_int_equal(b.starts, 9);
+    assert_int_equal(b.cat.runs, 36);
+    for (size_t k = 0; k < 4; k++) {
+        const basins_cell *cell = &b.cells[k];
+        capsule_params q = p;
+        params_set(&q, c.x.param, cell->x);
+        params_set(&q, c.y.param, cell->y);
+        basins_config d;
+        basins_config_default(&d);
+        d.x = (map_axis){params_find("theta0"), c.box[0], c.box[1], 3};
+        d.y = (map_axis){params_find("dtheta0"), c.box[2], c.box[3], 3};
+        d.threads = 1;
+        d.run = c.run;
+        basins_result one;
+        assert_int_equal(basins_run(&q, &d, &one, NULL, NULL), CAP_OK);
+        assert_int_equal(cell->coexist, one.cat.n);
+        char kinds[BASINS_KINDS_LEN] = "";
+        for (int e = 0; e < one.cat.n; e++) {
+            strcat(kinds, e ? " " : "");
+            strcat(kinds, one.cat.e[e].id);
+        }
+        assert_string_equal(cell->kinds, kinds);
+        basins_result_free(&one);
+    }
+    /* rho 1.2 is single-well: one self-symmetric attractor; rho 0.9, nu 1.3 the mirror pair */
+    assert_string_equal(b.cells[3].kinds, "P1s");
+    assert_string_equal(b.cells[2].kinds, "P1+ P1-");
+    basins_result_free(&b);
+    /* a census over theta0 is refused */
+    c.x.param = params_find("theta0");
+    assert_int_equal(basins_run(&p, &c, &b, NULL, NULL), CAP_EINVAL);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -379,6 +429,7 @@ int main(void)
         cmocka_unit_test(catalogue_order_and_names),
         cmocka_unit_test(anisotropic_has_no_mirror),
         cmocka_unit_test(classes_and_cancel),
+        cmocka_unit_test(census_counts),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
