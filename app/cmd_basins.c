@@ -355,11 +355,14 @@ static void print_text(const basins_args *a, const basins_result *b)
     for (int k = 0; k < b->cat.n; k++) {
         const attractor_entry *e = &b->cat.e[k];
         const attractor_orbit *o = &e->orbit;
+        /* a drift that is zero to rounding (a self-symmetric orbit) printed as 0, not -0.000000;
+         * the JSON keeps its digits */
+        double drift = o->direction == 0 && fabs(o->drift) < ATTRACTOR_NO_DRIFT ? 0.0 : o->drift;
         printf("%-8s %6d %-9s %12.6f %15.10f %7.4f %6.2f%% %-7s %9.6f  %s\n", e->id, o->period,
                o->direction > 0   ? "forward"
                : o->direction < 0 ? "backward"
                                   : "none",
-               analysis_cm_per_period(&r->p, o->drift), o->drift, o->stick_fraction,
+               analysis_cm_per_period(&r->p, drift), drift, o->stick_fraction,
                100 * share(e->count, b),
                e->mirror == k   ? "self"
                : e->mirror >= 0 ? b->cat.e[e->mirror].id
