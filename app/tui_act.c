@@ -427,7 +427,7 @@ int tui_act_export(explorer *ex)
             nsw += (size_t)(w->count[i] > 0 ? w->count[i] : 0);
         pthread_mutex_unlock(&w->mx);
     }
-    size_t nav = sweep ? (size_t)w->npts : 0, jav = 0;
+    size_t nav = sweep ? 2 * (size_t)w->npts : 0, jav = 0; /* with a break between attractors */
     tui_sample *tt = malloc((ntime ? ntime : 1) * sizeof *tt);
     double(*pc)[4] = malloc((npc ? npc : 1) * sizeof *pc);
     double *sx = malloc((nsw ? nsw : 1) * sizeof *sx), *sy = malloc((nsw ? nsw : 1) * sizeof *sy);
@@ -451,8 +451,17 @@ int tui_act_export(explorer *ex)
                 sy[j] = w->theta[i * w->per + k];
                 sd[j] = w->dir[i];
             }
-        for (int i = 0; i < w->npts && jav < nav; i++)
+        for (int i = 0, last = -1; i < w->npts && jav + 1 < nav; i++)
             if (isfinite(w->avg[i])) {
+                /* no line from one attractor to another, nor from a value without one: a break
+                 * (NAN) between them */
+                if (last >= 0 && w->dir[last] == w->dir[i] &&
+                    (!w->attr[i][0] || strcmp(w->attr[last], w->attr[i]))) {
+                    avv[jav] = NAN;
+                    ad[jav] = w->dir[i];
+                    av[jav++] = NAN;
+                }
+                last = i;
                 avv[jav] = w->value[i];
                 ad[jav] = w->dir[i];
                 av[jav++] = w->avg[i];

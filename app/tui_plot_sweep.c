@@ -201,8 +201,9 @@ void tui_draw_sweep_progress(explorer *ex)
                 continue;
             }
             tui_map_dot(&m, w->value[i], w->avg[i], &px, &py);
-            /* no line from one attractor to another (a motion and its mirror image) */
-            if (have && strcmp(w->attr[i], w->attr[last]) == 0)
+            /* no line from one attractor to another (a motion and its mirror image), nor
+             * from a value without one */
+            if (have && w->attr[i][0] && strcmp(w->attr[i], w->attr[last]) == 0)
                 tui_canvas_line(c, ox, oy, px, py, 2 + pass);
             last = i;
             tui_canvas_set(c, px, py, 2 + pass);
@@ -232,10 +233,10 @@ void tui_draw_sweep_progress(explorer *ex)
                  best, sym, at);
     else
         snprintf(t, sizeof t, "average progression (l/period) against %s%s", sym, list);
-    tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_TITLE, 0), t);
-    if (w->cfg.direction == SWEEP_BOTH) { /* which pass is which, at the right end */
-        const char *leg = ex->color ? " ↑ blue  ↓ vermilion" : " ↑ and ↓ overlaid";
-        int lg = tui_shown_width(ex, leg);
+    const char *leg = ex->color ? " ↑ blue  ↓ vermilion" : " ↑ and ↓ overlaid";
+    int both_ways = w->cfg.direction == SWEEP_BOTH, lg = both_ways ? tui_shown_width(ex, leg) : 0;
+    /* the title stops short of the legend */
+    tui_put(ex, r->y, r->x + 1, r->w - 1 - (lg ? lg + 1 : 0), tui_attr(ex, CP_TITLE, 0), t);
+    if (both_ways) /* which pass is which, at the right end */
         tui_put(ex, r->y, r->x + r->w - lg, lg, tui_attr(ex, CP_DIM, A_BOLD), leg);
-    }
 }
