@@ -385,7 +385,7 @@ int attractor_catalogue_build(const attractor_orbit *const *orbits, size_t n, in
         for (int j = 0; j < k; j++)
             nth += !strcmp(attractor_kind(&cat->e[j].orbit, other, sizeof other), kind);
         if (nth > 1)
-            snprintf(e->id, sizeof e->id, "%s#%d", kind, nth);
+            snprintf(e->id, sizeof e->id, "%.8s#%d", kind, nth % 10000);
         else
             snprintf(e->id, sizeof e->id, "%s", kind);
     }
