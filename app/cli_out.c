@@ -54,7 +54,7 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
 {
     fileio_file af;
     if (fileio_open(&af, path) != 0) {
-        cli_error("--csv %s: cannot write: %s", path, strerror(errno));
+        cli_error("--csv %s: cannot write: %s", path, fileio_strerror(errno));
         return -1;
     }
     fprintf(af.f,
@@ -71,7 +71,7 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
         fputc('\n', af.f);
     }
     if (fileio_commit(&af) != 0) {
-        cli_error("--csv %s: write failed: %s", path, strerror(errno));
+        cli_error("--csv %s: write failed: %s", path, fileio_strerror(errno));
         return -1;
     }
     return 0;
@@ -81,7 +81,7 @@ int cli_write_trajectory_csv(const char *path, const capsule_params *p, const tr
 {
     fileio_file af;
     if (fileio_open(&af, path) != 0) {
-        cli_error("--csv %s: cannot write: %s", path, strerror(errno));
+        cli_error("--csv %s: cannot write: %s", path, fileio_strerror(errno));
         return -1;
     }
     fputs("tau,theta,dtheta,X,dX,phase,N,D,F,ddtheta,eq36_margin,lemma1_margin\n", af.f);
@@ -92,7 +92,7 @@ int cli_write_trajectory_csv(const char *path, const capsule_params *p, const tr
                 analytic_eq36_margin(p, s->y, s->thdd), analytic_lemma1_margin(p, s->y, s->thdd));
     }
     if (fileio_commit(&af) != 0) {
-        cli_error("--csv %s: write failed: %s", path, strerror(errno));
+        cli_error("--csv %s: write failed: %s", path, fileio_strerror(errno));
         return -1;
     }
     return 0;

@@ -257,11 +257,11 @@ static int check_request(const fig_kind *k, fig_args *a)
         return -1;
     }
     if (fileio_check_writable(a->out) != 0) {
-        cli_error("figure: %s: cannot write there: %s", a->out, strerror(errno));
+        cli_error("figure: %s: cannot write there: %s", a->out, fileio_strerror(errno));
         return -1;
     }
     if (a->data && fileio_check_writable(a->data) != 0) {
-        cli_error("figure: --data %s: cannot write there: %s", a->data, strerror(errno));
+        cli_error("figure: --data %s: cannot write there: %s", a->data, fileio_strerror(errno));
         return -1;
     }
     if (q->nvalues && !q->r.have_sweep_param && !(k->needs & FIG_RHO_VALUES)) {

@@ -43,7 +43,7 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
 {
     fileio_file af;
     if (fileio_open(&af, path) != 0) {
-        cli_error("--csv %s: cannot write: %s", path, strerror(errno));
+        cli_error("--csv %s: cannot write: %s", path, fileio_strerror(errno));
         return -1;
     }
     FILE *f = af.f;
@@ -64,7 +64,7 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
                 cap_status_name(pt->status));
     }
     if (fileio_commit(&af) != 0) {
-        cli_error("--csv %s: write failed: %s", path, strerror(errno));
+        cli_error("--csv %s: write failed: %s", path, fileio_strerror(errno));
         return -1;
     }
     return 0;
@@ -166,11 +166,11 @@ int cmd_map(int argc, char **argv)
     if (cli_run_finish(r))
         goto out;
     if (fileio_check_writable(csv) != 0) {
-        cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
+        cli_error("--csv %s: cannot write there: %s", csv, fileio_strerror(errno));
         goto out;
     }
     if (png && fileio_check_writable(png) != 0) {
-        cli_error("--png %s: cannot write there: %s", png, strerror(errno));
+        cli_error("--png %s: cannot write there: %s", png, fileio_strerror(errno));
         goto out;
     }
     if (png && plot_format_of(png) != PLOT_PNG) {

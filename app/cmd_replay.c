@@ -242,7 +242,7 @@ int cmd_replay(int argc, char **argv)
         goto out;
     }
     if (csv && fileio_check_writable(csv) != 0) {
-        cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
+        cli_error("--csv %s: cannot write there: %s", csv, fileio_strerror(errno));
         goto out;
     }
     for (int k = 0; k < nchanges; k++) {

@@ -242,13 +242,13 @@ int cmd_report(int argc, char **argv)
         return rc;
     const char *dir = a.dir, *user_preset = a.preset, *sets = a.sets;
     if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
-        cli_error("report: cannot create %s: %s", dir, strerror(errno));
+        cli_error("report: cannot create %s: %s", dir, fileio_strerror(errno));
         return EXIT_USAGE;
     }
     char probe[4200];
     snprintf(probe, sizeof probe, "%s/report.md", dir);
     if (fileio_check_writable(probe) != 0) {
-        cli_error("report: cannot write into %s: %s", dir, strerror(errno));
+        cli_error("report: cannot write into %s: %s", dir, fileio_strerror(errno));
         return EXIT_USAGE;
     }
     int tty = isatty(2), failed = 0;
@@ -277,7 +277,7 @@ int cmd_report(int argc, char **argv)
     }
     fileio_file af;
     if (fileio_open(&af, probe) != 0) {
-        cli_error("report: cannot write %s: %s", probe, strerror(errno));
+        cli_error("report: cannot write %s: %s", probe, fileio_strerror(errno));
         return EXIT_FAIL;
     }
     FILE *f = af.f;
@@ -315,7 +315,7 @@ int cmd_report(int argc, char **argv)
         fprintf(f, "- Compared with the paper: %s\n\n", e->notes);
     }
     if (fileio_commit(&af) != 0) {
-        cli_error("report: cannot write %s: %s", probe, strerror(errno));
+        cli_error("report: cannot write %s: %s", probe, fileio_strerror(errno));
         return EXIT_FAIL;
     }
     if (tty) {

@@ -223,7 +223,7 @@ int cmd_run(int argc, char **argv)
         goto out;
     }
     if (a.csv && fileio_check_writable(a.csv) != 0) {
-        cli_error("--csv %s: cannot write there: %s", a.csv, strerror(errno));
+        cli_error("--csv %s: cannot write there: %s", a.csv, fileio_strerror(errno));
         goto out;
     }
     trajectory t;

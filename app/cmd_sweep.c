@@ -140,7 +140,7 @@ int cmd_sweep(int argc, char **argv)
     if (cli_run_finish(r) || cli_sweep_check(r))
         goto out;
     if (csv && fileio_check_writable(csv) != 0) {
-        cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
+        cli_error("--csv %s: cannot write there: %s", csv, fileio_strerror(errno));
         goto out;
     }
     sweep_result res;

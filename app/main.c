@@ -3,10 +3,13 @@
  * With no subcommand on a terminal it starts the explorer (the "tui" entry); otherwise it
  * prints the list of subcommands. --version is `capsule version`. The hidden commands (the
  * man page and the shell completion, which read the command table) are looked up here.
+ * Whatever the command, standard output is flushed and closed at the end and a write error
+ * there (a full disk, a closed pipe) is reported and makes the exit status 1.
  */
 #include "cli.h"
 #include "commands.h"
 
+#include <errno.h>
 #include <locale.h>
 #include <stdio.h>
 #include <string.h>
@@ -14,7 +17,25 @@
 
 static const cmd_entry *const hidden[] = {&cmd_manpage_entry, &cmd_complete_entry};
 
-int main(int argc, char **argv)
+/* Flush and close stdout; a write that failed on the way is reported now. */
+static int finish_stdout(int rc)
+{
+    int bad = ferror(stdout), e = 0;
+    if (fflush(stdout) != 0) {
+        bad = 1;
+        e = errno;
+    }
+    if (fclose(stdout) != 0 && !bad) {
+        bad = 1;
+        e = errno;
+    }
+    if (!bad)
+        return rc;
+    cli_error("cannot write to standard output: %s", strerror(e ? e : EIO));
+    return rc == EXIT_OK ? EXIT_FAIL : rc;
+}
+
+static int dispatch(int argc, char **argv)
 {
     setlocale(LC_CTYPE, "");
     if (argc < 2) {
@@ -40,4 +61,9 @@ int main(int argc, char **argv)
         return EXIT_USAGE;
     }
     return c->exec(argc - 1, argv + 1);
+}
+
+int main(int argc, char **argv)
+{
+    return finish_stdout(dispatch(argc, argv));
 }

@@ -221,7 +221,8 @@ int preset_save(const preset *ps, const char *name_or_path, int force, char *err
             return PRESET_EEXIST;
         }
         if (mkdir_p(user) != 0) {
-            snprintf(err, errlen, "%s: cannot create the directory: %s", user, strerror(errno));
+            snprintf(err, errlen, "%s: cannot create the directory: %s", user,
+                     fileio_strerror(errno));
             return PRESET_EIO;
         }
     }
@@ -231,11 +232,11 @@ int preset_save(const preset *ps, const char *name_or_path, int force, char *err
     }
     fileio_file af;
     if (fileio_open(&af, path) != 0) {
-        snprintf(err, errlen, "%s: cannot write: %s", path, strerror(errno));
+        snprintf(err, errlen, "%s: cannot write: %s", path, fileio_strerror(errno));
         return PRESET_EIO;
     }
     if (preset_write(af.f, ps) != 0 || fflush(af.f) != 0) {
-        snprintf(err, errlen, "%s: write failed: %s", path, strerror(errno));
+        snprintf(err, errlen, "%s: write failed: %s", path, fileio_strerror(errno));
         fileio_abort(&af);
         return PRESET_EIO;
     }
@@ -265,7 +266,7 @@ int preset_save(const preset *ps, const char *name_or_path, int force, char *err
             }
             if (fileio_open(&af, path) != 0 || preset_write(af.f, ps) != 0 ||
                 fileio_commit(&af) != 0) {
-                snprintf(err, errlen, "%s: cannot write: %s", path, strerror(e));
+                snprintf(err, errlen, "%s: cannot write: %s", path, fileio_strerror(e));
                 return PRESET_EIO;
             }
             return 0;
@@ -274,7 +275,7 @@ int preset_save(const preset *ps, const char *name_or_path, int force, char *err
         return 0;
     }
     if (fileio_commit(&af) != 0) {
-        snprintf(err, errlen, "%s: write failed: %s", path, strerror(errno));
+        snprintf(err, errlen, "%s: write failed: %s", path, fileio_strerror(errno));
         return PRESET_EIO;
     }
     return 0;

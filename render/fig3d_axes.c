@@ -54,7 +54,7 @@ int fig3d_out_open(out_file *o, const char *path, int w, int h, char *err, size_
         return -1;
     }
     if (fileio_check_writable(path) != 0) {
-        fig3d_set_err(err, errlen, "%s: cannot write here: %s", path, strerror(errno));
+        fig3d_set_err(err, errlen, "%s: cannot write here: %s", path, fileio_strerror(errno));
         return -1;
     }
     fileio_tmpname(path, o->tmp, sizeof o->tmp);
@@ -89,11 +89,9 @@ int fig3d_out_close(out_file *o, int ok, char *err, size_t errlen)
             fig3d_set_err(err, errlen, "%s: %s", o->path, cairo_status_to_string(st));
         return -1;
     }
-    if (rename(o->tmp, o->path) != 0) {
-        int e = errno;
-        remove(o->tmp);
-        fig3d_set_err(err, errlen, "%s: cannot rename the finished file into place: %s", o->path,
-                      strerror(e));
+    if (fileio_place(o->tmp, o->path) != 0) {
+        fig3d_set_err(err, errlen, "%s: cannot put the finished file in place: %s", o->path,
+                      fileio_strerror(errno));
         return -1;
     }
     return 0;

@@ -1,38 +1,285 @@
-/* Atomic file output through a temporary name and rename(2). */
+/*
+ * Safe file output (fileio.h). Every writer resolves the target first: symlinks are followed
+ * by hand (readlink, up to 40 levels, so a dangling link names the file to create), then the
+ * target's type decides. A regular file or a new name gets a temporary beside it that is
+ * renamed over it at the end, with the old file's permissions; a FIFO or a character device
+ * is opened directly (a FIFO without O_NONBLOCK would block until a reader comes: with it,
+ * no reader is an error), so /dev/null stays a device even for root. The temporary's name,
+ * ".NAME.capsule-tmp.PID", lets a later writer find those of dead processes and remove them.
+ */
 #include "fileio.h"
 
+#include <dirent.h>
 #include <errno.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
 #include <unistd.h>
+
+#define TMP_TAG ".capsule-tmp."
+
+const char *fileio_strerror(int err)
+{
+    switch (err) {
+    case EISDIR:
+        return "it is a directory";
+    case ENOTSUP:
+        return "it is not a regular file, FIFO or character device";
+    case ENXIO:
+        return "the FIFO has no reader";
+    case EINVAL:
+        return "the file name is empty";
+    default:
+        return strerror(err);
+    }
+}
+
+/* PATH with its symlinks followed (a dangling one gives the name it points to) into out. */
+static int resolve(const char *path, char *out, size_t len)
+{
+    if (!path || !*path) {
+        errno = EINVAL;
+        return -1;
+    }
+    if (strlen(path) >= len) {
+        errno = ENAMETOOLONG;
+        return -1;
+    }
+    strcpy(out, path);
+    for (int depth = 0; depth < 40; depth++) {
+        struct stat st;
+        if (lstat(out, &st) != 0 || !S_ISLNK(st.st_mode))
+            return 0;
+        char link[4096];
+        ssize_t n = readlink(out, link, sizeof link - 1);
+        if (n < 0)
+            return -1;
+        link[n] = '\0';
+        if (link[0] == '/') {
+            if ((size_t)n >= len) {
+                errno = ENAMETOOLONG;
+                return -1;
+            }
+            strcpy(out, link);
+        } else {
+            char *slash = strrchr(out, '/');
+            size_t dl = slash ? (size_t)(slash - out) + 1 : 0;
+            if (dl + (size_t)n >= len) {
+                errno = ENAMETOOLONG;
+                return -1;
+            }
+            memmove(out + dl, link, (size_t)n + 1);
+        }
+    }
+    errno = ELOOP;
+    return -1;
+}
+
+/* The directory part of path ("." when none) into dir. */
+static void dir_of(const char *path, char *dir, size_t len)
+{
+    const char *slash = strrchr(path, '/');
+    if (!slash)
+        snprintf(dir, len, ".");
+    else if (slash == path)
+        snprintf(dir, len, "/");
+    else
+        snprintf(dir, len, "%.*s", (int)(slash - path), path);
+}
+
+/* Remove ".*.capsule-tmp.PID" in dir whose PID is not a running process. */
+static void remove_stale(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (!d)
+        return;
+    struct dirent *de;
+    pid_t me = getpid();
+    while ((de = readdir(d))) {
+        const char *tag = de->d_name[0] == '.' ? strstr(de->d_name, TMP_TAG) : NULL;
+        if (!tag)
+            continue;
+        char *end = NULL;
+        long pid = strtol(tag + strlen(TMP_TAG), &end, 10);
+        if (!end || *end || pid <= 0 || pid == (long)me)
+            continue;
+        if (kill((pid_t)pid, 0) == 0 || errno != ESRCH)
+            continue;
+        char p[4400];
+        if (snprintf(p, sizeof p, "%s/%s", dir, de->d_name) < (int)sizeof p)
+            unlink(p);
+    }
+    closedir(d);
+}
+
+static void tmp_for(const char *target, char *tmp, size_t len)
+{
+    const char *slash = strrchr(target, '/');
+    const char *base = slash ? slash + 1 : target;
+    int dl = slash ? (int)(slash - target) + 1 : 0;
+    snprintf(tmp, len, "%.*s.%s" TMP_TAG "%ld", dl, target, base, (long)getpid());
+}
 
 void fileio_tmpname(const char *path, char *tmp, size_t len)
 {
-    snprintf(tmp, len, "%s.tmp.%ld", path, (long)getpid());
+    char target[4096], dir[4096];
+    if (resolve(path, target, sizeof target) != 0)
+        snprintf(target, sizeof target, "%s", path ? path : "");
+    dir_of(target, dir, sizeof dir);
+    remove_stale(dir);
+    tmp_for(target, tmp, len);
+}
+
+/* What kind of target: 0 absent or regular, 1 FIFO or character device, -1 refused. */
+static int target_kind(const char *target, struct stat *st)
+{
+    if (stat(target, st) != 0)
+        return errno == ENOENT ? 0 : -1;
+    if (S_ISREG(st->st_mode))
+        return 0;
+    if (S_ISFIFO(st->st_mode) || S_ISCHR(st->st_mode))
+        return 1;
+    errno = S_ISDIR(st->st_mode) ? EISDIR : ENOTSUP;
+    return -1;
+}
+
+/* Open a FIFO or device for writing without blocking on a FIFO that has no reader. */
+static int open_direct(const char *target)
+{
+    int fd = open(target, O_WRONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0)
+        return -1;
+    int fl = fcntl(fd, F_GETFL);
+    if (fl != -1)
+        fcntl(fd, F_SETFL, fl & ~O_NONBLOCK);
+    return fd;
 }
 
 int fileio_open(fileio_file *af, const char *path)
 {
     memset(af, 0, sizeof *af);
-    if (strlen(path) >= sizeof af->path) {
-        errno = ENAMETOOLONG;
+    if (resolve(path, af->path, sizeof af->path) != 0)
+        return -1;
+    struct stat st;
+    int kind = target_kind(af->path, &st);
+    if (kind < 0)
+        return -1;
+    int fd;
+    if (kind == 1) {
+        af->direct = 1;
+        fd = open_direct(af->path);
+    } else {
+        fileio_tmpname(af->path, af->tmp, sizeof af->tmp);
+        unlink(af->tmp);
+        fd = open(af->tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd >= 0 && stat(af->path, &st) == 0)
+            fchmod(fd, st.st_mode & 07777);
+    }
+    if (fd < 0)
+        return -1;
+    af->f = fdopen(fd, "w");
+    if (!af->f) {
+        int e = errno;
+        close(fd);
+        if (!af->direct)
+            unlink(af->tmp);
+        errno = e;
         return -1;
     }
-    strcpy(af->path, path);
-    fileio_tmpname(path, af->tmp, sizeof af->tmp);
-    af->f = fopen(af->tmp, "w");
-    return af->f ? 0 : -1;
+    return 0;
+}
+
+/* Copy the file src into the open descriptor fd; 0 or -1 with errno. */
+static int copy_into(const char *src, int fd)
+{
+    int in = open(src, O_RDONLY | O_CLOEXEC);
+    if (in < 0)
+        return -1;
+    char buf[65536];
+    ssize_t n;
+    int bad = 0;
+    while (!bad && (n = read(in, buf, sizeof buf)) != 0) {
+        if (n < 0) {
+            if (errno == EINTR)
+                continue;
+            bad = 1;
+            break;
+        }
+        for (ssize_t off = 0; off < n;) {
+            ssize_t w = write(fd, buf + off, (size_t)(n - off));
+            if (w < 0 && errno == EINTR)
+                continue;
+            if (w <= 0) {
+                if (w == 0)
+                    errno = EIO;
+                bad = 1;
+                break;
+            }
+            off += w;
+        }
+    }
+    int e = errno;
+    close(in);
+    errno = e;
+    return bad ? -1 : 0;
+}
+
+int fileio_place(const char *tmp, const char *path)
+{
+    char target[4096];
+    struct stat st;
+    int st_ok = resolve(path, target, sizeof target) == 0;
+    int kind = st_ok ? target_kind(target, &st) : -1;
+    int e = errno, r = -1;
+    if (kind == 0) {
+        r = rename(tmp, target);
+        e = errno;
+    } else if (kind == 1) {
+        int fd = open_direct(target);
+        if (fd >= 0) {
+            r = copy_into(tmp, fd);
+            e = errno;
+            if (close(fd) != 0 && r == 0) {
+                r = -1;
+                e = errno;
+            }
+        } else {
+            e = errno;
+        }
+    }
+    if (r != 0 || kind == 1)
+        unlink(tmp);
+    errno = e;
+    return r;
 }
 
 int fileio_commit(fileio_file *af)
 {
-    int bad = ferror(af->f);
-    if (fclose(af->f) != 0)
+    int bad = ferror(af->f), e = 0;
+    if (fflush(af->f) != 0) { /* a stream in error retries and gives the cause again */
         bad = 1;
+        e = errno;
+    }
+    if (fclose(af->f) != 0 && !bad) {
+        bad = 1;
+        e = errno;
+    }
     af->f = NULL;
-    if (bad || rename(af->tmp, af->path) != 0) {
-        int e = errno ? errno : EIO;
-        remove(af->tmp);
+    if (bad) {
+        if (!af->direct)
+            unlink(af->tmp);
+        errno = e ? e : EIO;
+        return -1;
+    }
+    if (af->direct)
+        return 0;
+    if (rename(af->tmp, af->path) != 0) {
+        e = errno;
+        unlink(af->tmp);
         errno = e;
         return -1;
     }
@@ -44,18 +291,27 @@ void fileio_abort(fileio_file *af)
     if (af->f)
         fclose(af->f);
     af->f = NULL;
-    remove(af->tmp);
+    if (!af->direct && af->tmp[0])
+        unlink(af->tmp);
 }
 
 int fileio_check_writable(const char *path)
 {
-    char dir[4096];
-    const char *slash = strrchr(path, '/');
-    if (!slash)
-        strcpy(dir, ".");
-    else if (slash == path)
-        strcpy(dir, "/");
-    else
-        snprintf(dir, sizeof dir, "%.*s", (int)(slash - path), path);
-    return access(dir, W_OK);
+    char target[4096], dir[4096];
+    if (resolve(path, target, sizeof target) != 0)
+        return -1;
+    struct stat st;
+    int kind = target_kind(target, &st);
+    if (kind < 0)
+        return -1;
+    if (kind == 1)
+        return access(target, W_OK);
+    dir_of(target, dir, sizeof dir);
+    if (stat(dir, &st) != 0)
+        return -1;
+    if (!S_ISDIR(st.st_mode)) {
+        errno = ENOTDIR;
+        return -1;
+    }
+    return access(dir, W_OK | X_OK);
 }

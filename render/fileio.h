@@ -1,6 +1,13 @@
 /*
- * Atomic file output: write to a temporary name beside the target, then rename, so a failed
- * run never leaves a half-written file and never clobbers a good one.
+ * File output that never leaves a half-written file and never replaces what it should not.
+ *
+ * A regular file (or a name that does not exist yet) is written under a temporary name in the
+ * same directory, ".NAME.capsule-tmp.PID", and renamed over the target when complete; a failed
+ * or interrupted write leaves the old file as it was. A symlink is followed: its target is
+ * written, the link stays. A FIFO or a character device (/dev/null, a terminal) is written
+ * through directly, never replaced; a directory, a block device or a socket is refused.
+ * Temporaries left by a process that was killed inside the rename window are recognised by
+ * their name and removed the next time a file is written in that directory.
  */
 #ifndef CAPSULE_FILEIO_H
 #define CAPSULE_FILEIO_H
@@ -9,19 +16,29 @@
 
 typedef struct fileio_file {
     FILE *f;
-    char path[4096];
+    int direct;      /* writing straight into a FIFO or device: no temporary, no rename */
+    char path[4096]; /* the target, symlinks resolved */
     char tmp[4200];
 } fileio_file;
 
-/* Open PATH.tmp.PID for writing; returns 0, or -1 with errno set. */
+/* Open PATH for writing as above; returns 0, or -1 with errno set (fileio_strerror). */
 int fileio_open(fileio_file *af, const char *path);
-/* Make a temporary name for PATH (for writers that open files themselves, like Cairo). */
+/* The temporary name for PATH's target (for writers that open files themselves, like Cairo);
+ * stale temporaries of dead capsule processes in that directory are removed. */
 void fileio_tmpname(const char *path, char *tmp, size_t len);
-/* Flush, close and rename onto the target; returns 0, or -1 (temporary removed). */
+/* Put the finished temporary TMP in place of PATH (rename, or a copy into a FIFO or device);
+ * 0, or -1 with errno set. The temporary is gone either way. */
+int fileio_place(const char *tmp, const char *path);
+/* Check every write, flush, close and put in place; returns 0, or -1 with errno set (ENOSPC,
+ * EIO, ...) and nothing left under either name but the old target. */
 int fileio_commit(fileio_file *af);
-/* Close and remove the temporary. */
+/* Close and remove the temporary (a FIFO or device is only closed). */
 void fileio_abort(fileio_file *af);
-/* Can a file be created at PATH (its directory exists and is writable)? 0 or -1/errno. */
+/* Could PATH be written: not "", its directory exists and is writable, and it is not a
+ * directory, block device or socket. 0, or -1 with errno set. Call it before long work. */
 int fileio_check_writable(const char *path);
+/* strerror, with the reasons of this module in words: "it is a directory", "it is not a
+ * regular file, FIFO or character device", "the FIFO has no reader", "the name is empty". */
+const char *fileio_strerror(int err);
 
 #endif

@@ -183,8 +183,7 @@ int heatmap_png(const heatmap_spec *s, const char *path, char *err, size_t errle
         set_err(err, errlen, "cannot write the PNG", path);
         return -1;
     }
-    if (rename(tmp, path) != 0) {
-        remove(tmp);
+    if (fileio_place(tmp, path) != 0) {
         set_err(err, errlen, "cannot rename the PNG into place", path);
         return -1;
     }

@@ -303,7 +303,7 @@ int plot_save(plot_figure *f, const char *path, char *err, size_t errlen)
         return PLOT_EFORMAT;
     }
     if (fileio_check_writable(path) != 0) {
-        snprintf(err, errlen, "%s: cannot write here: %s", path, strerror(errno));
+        snprintf(err, errlen, "%s: cannot write here: %s", path, fileio_strerror(errno));
         return PLOT_EIO;
     }
     char tmp[4200];
@@ -333,11 +333,9 @@ int plot_save(plot_figure *f, const char *path, char *err, size_t errlen)
         snprintf(err, errlen, "%s: %s", path, cairo_status_to_string(st));
         return st == CAIRO_STATUS_WRITE_ERROR ? PLOT_EIO : PLOT_ECAIRO;
     }
-    if (rename(tmp, path) != 0) {
-        int e = errno;
-        remove(tmp);
-        snprintf(err, errlen, "%s: cannot rename the finished file into place: %s", path,
-                 strerror(e));
+    if (fileio_place(tmp, path) != 0) {
+        snprintf(err, errlen, "%s: cannot put the finished file in place: %s", path,
+                 fileio_strerror(errno));
         return PLOT_EIO;
     }
     return PLOT_OK;
