@@ -190,6 +190,11 @@ const opt_spec cli_run_specs[] = {
      .lo = 1,
      .hi = 100000,
      .help = "trajectory samples per period (default 100)"},
+    {.name = "no-work-limit",
+     .type = OPT_FLAG,
+     .offset = RUN(no_work_limit),
+     .help = "run even when the work is estimated far above the limit\n(5e9 rhs evaluations, "
+             "minutes) or would hold over 2 GB;\nCtrl-C stops it with what it has"},
     {0}};
 
 static const int sweep_dirs[] = {SWEEP_UP, SWEEP_DOWN, SWEEP_BOTH};
@@ -323,7 +328,8 @@ int cli_run_finish(cli_run *r)
         cli_error("%s", err);
         return -1;
     }
-    return 0;
+    double span = (r->rc.transient + (double)r->rc.periods) * params_period(&r->p);
+    return cli_work_check(r, &r->p, 1, span, r->rc.periods * 32.0);
 }
 
 int cli_sweep_check(cli_run *r)
@@ -352,6 +358,15 @@ int cli_sweep_check(cli_run *r)
         }
     }
     r->sw.run = r->rc;
+    /* the work at the costlier end, for every value (twice for both directions) */
+    double runs = (double)r->sw.steps * (r->sw.direction == SWEEP_BOTH ? 2 : 1);
+    double span = (r->rc.transient + (double)r->rc.periods);
+    for (int k = 0; k < 2; k++) {
+        params_set(&q, r->sw.param, ends[k]);
+        double bytes = runs * (sizeof(sweep_point) + 8.0 * r->rc.periods);
+        if (cli_work_check(r, &q, runs, span * params_period(&q), bytes))
+            return -1;
+    }
     return 0;
 }
 

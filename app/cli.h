@@ -9,6 +9,7 @@
 #include <stdio.h>
 
 #include "analysis.h"
+#include "fileio.h"
 #include "json.h"
 #include "map.h"
 #include "opt.h"
@@ -30,7 +31,8 @@ typedef struct cli_run {
     /* --set assignments, applied on top of the preset by cli_run_finish() */
     char **sets;
     int nsets;
-    unsigned given; /* CLI_GIVEN_* bits: options given on the command line */
+    unsigned given;    /* CLI_GIVEN_* bits: options given on the command line */
+    int no_work_limit; /* --no-work-limit: run even when the work estimate is far too high */
 } cli_run;
 
 enum {
@@ -64,6 +66,41 @@ int cli_sweep_check(cli_run *r);
  */
 int cli_run_finish(cli_run *r);
 
+/*
+ * Refuse work that cannot finish or would take far too long: `runs` integrations of tau_span
+ * each at parameters p (the worst end of a sweep or map) holding `bytes` of results. A step
+ * that does not advance tau is always refused; a work estimate above WORK_LIMIT_EVALS
+ * (core/work.h) or more than CLI_MEMORY_LIMIT bytes unless --no-work-limit was given. Prints
+ * one line naming the cause and what to change, and returns -1; 0 when the work may start.
+ */
+int cli_work_check(const cli_run *r, const capsule_params *p, double runs, double tau_span,
+                   double bytes);
+#define CLI_MEMORY_LIMIT (2.0 * 1024 * 1024 * 1024)
+
+/*
+ * Long work on the command line: cli_progress_begin installs a SIGINT/SIGTERM handler that
+ * only sets a flag (a second Ctrl-C kills as usual) and starts a progress line on stderr when
+ * it is a terminal and the work lasts over a second; cli_progress_tau is a run_config
+ * progress callback (user = the cli_progress): it prints "what: tau X of Y (Z%)" at most
+ * 4 times a second and returns 1 once interrupted, which stops the run with what it has.
+ */
+typedef struct cli_progress {
+    const char *what;
+    double total; /* tau at the end, for the percentage */
+    double t0;    /* start, seconds on the monotonic clock */
+    double shown; /* when the line was last printed */
+    int tty;
+    long calls;
+} cli_progress;
+void cli_progress_begin(cli_progress *pg, const char *what, double total);
+int cli_progress_tau(void *user, double tau);
+/* 1 once SIGINT or SIGTERM came since cli_progress_begin. */
+int cli_interrupted(void);
+/* Clear the progress line and restore the signal handlers. */
+void cli_progress_end(cli_progress *pg);
+/* Exit status of a run stopped by Ctrl-C (128 + SIGINT). */
+enum { EXIT_INTERRUPTED = 130 };
+
 /* Print "capsule: " + message + newline on stderr. */
 void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
@@ -71,7 +108,21 @@ void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
  * margins); error printed. */
 int cli_write_trajectory_csv(const char *path, const capsule_params *p, const trajectory *t);
 
-/* Run r->sw with progress on stderr when it is a terminal (capsule sweep's engine). */
+/* A trajectory CSV written as the run makes it (--csv of capsule run): open makes t a stream
+ * into the file (core/traj.h traj_stream), close checks every write and puts the file in
+ * place. Nothing of the trajectory is held in memory. Errors printed; 0 or -1. */
+typedef struct cli_csv_stream {
+    fileio_file af;
+    const char *path;
+    const capsule_params *p;
+    int failed; /* a write failed: the run was stopped */
+} cli_csv_stream;
+int cli_csv_stream_open(cli_csv_stream *cs, const char *path, const capsule_params *p,
+                        trajectory *t);
+int cli_csv_stream_close(cli_csv_stream *cs);
+
+/* Run r->sw with progress on stderr when it is a terminal (capsule sweep's engine); Ctrl-C
+ * stops it with the values done so far (CAP_CANCELLED, the rest have done = 0). */
 int cli_sweep_run(const cli_run *r, sweep_result *out);
 /* Write a sweep as CSV atomically, one row per value; error printed. */
 int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *res);

@@ -1,17 +1,138 @@
 /*
  * What several commands run and write: a sweep with progress on a terminal, the sweep and
- * trajectory CSV files (written under a temporary name and renamed, render/fileio.c).
+ * trajectory CSV files (render/fileio.c: a temporary renamed over a regular file, written
+ * through into a FIFO or device), the trajectory CSV streamed row by row as the run makes it,
+ * the work check before long runs, and their progress line and Ctrl-C.
  */
 #include "analytic.h"
 #include "cli.h"
 #include "fileio.h"
 #include "status.h"
+#include "work.h"
 
 #include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
+
+static volatile sig_atomic_t interrupted;
+static struct sigaction old_int, old_term;
+static int handlers_on;
+
+static void on_signal(int sig)
+{
+    interrupted = 1;
+    /* a second signal takes the default action: the user insists */
+    signal(sig, SIG_DFL);
+}
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+void cli_progress_begin(cli_progress *pg, const char *what, double total)
+{
+    memset(pg, 0, sizeof *pg);
+    pg->what = what;
+    pg->total = total;
+    pg->t0 = pg->shown = now_s();
+    pg->tty = isatty(2);
+    interrupted = 0;
+    if (!handlers_on) {
+        struct sigaction sa;
+        memset(&sa, 0, sizeof sa);
+        sa.sa_handler = on_signal;
+        sigemptyset(&sa.sa_mask);
+        sigaction(SIGINT, &sa, &old_int);
+        sigaction(SIGTERM, &sa, &old_term);
+        handlers_on = 1;
+    }
+}
+
+int cli_interrupted(void)
+{
+    return interrupted != 0;
+}
+
+int cli_progress_tau(void *user, double tau)
+{
+    cli_progress *pg = user;
+    if (interrupted)
+        return 1;
+    if (!pg || !pg->tty || (++pg->calls & 255) != 0)
+        return 0;
+    double t = now_s();
+    if (t - pg->t0 < 1.0 || t - pg->shown < 0.25)
+        return 0;
+    pg->shown = t;
+    double f = pg->total > 0 ? tau / pg->total : 0;
+    double left = f > 0 ? (t - pg->t0) * (1 - f) / f : 0;
+    fprintf(stderr, "\r%s: tau %.6g of %.6g (%.0f%%), about %.0f s left (Ctrl-C stops)   ",
+            pg->what, tau, pg->total, 100 * f, left);
+    return 0;
+}
+
+void cli_progress_end(cli_progress *pg)
+{
+    if (pg && pg->tty && pg->shown > pg->t0)
+        fputs("\r\033[K", stderr);
+    if (handlers_on) {
+        sigaction(SIGINT, &old_int, NULL);
+        sigaction(SIGTERM, &old_term, NULL);
+        handlers_on = 0;
+    }
+}
+
+/* A duration in words for the work check: "40 s", "3.2 hours", "12 days". */
+static void duration(double s, char *buf, size_t len)
+{
+    if (s < 120)
+        snprintf(buf, len, "%.0f s", s);
+    else if (s < 7200)
+        snprintf(buf, len, "%.0f minutes", s / 60);
+    else if (s < 2 * 86400)
+        snprintf(buf, len, "%.1f hours", s / 3600);
+    else if (s < 1e4 * 365 * 86400)
+        snprintf(buf, len, "%.3g days", s / 86400);
+    else
+        snprintf(buf, len, "longer than anyone can wait");
+}
+
+int cli_work_check(const cli_run *r, const capsule_params *p, double runs, double tau_span,
+                   double bytes)
+{
+    const sim_options *o = &r->rc.opt;
+    if (!work_step_advances(p, o, tau_span)) {
+        cli_error("the step dt = %g does not advance tau at tau = %.6g (it is below tau's "
+                  "rounding): use a larger --dt or a shorter run",
+                  o->dt > 0 ? o->dt : params_period(p) / 1000, tau_span);
+        return -1;
+    }
+    if (r->no_work_limit)
+        return 0;
+    double evals = runs * work_estimate(p, o, tau_span);
+    if (!(evals <= WORK_LIMIT_EVALS)) {
+        char d[64];
+        duration(evals / 1.5e7, d, sizeof d);
+        cli_error("this needs about %.2g rhs evaluations (%s on one core), far above the limit "
+                  "of %.0e: shorten it (--periods, --transient, --steps, a larger --dt or --tol) "
+                  "or give --no-work-limit",
+                  evals, d, WORK_LIMIT_EVALS);
+        return -1;
+    }
+    if (!(bytes <= CLI_MEMORY_LIMIT)) {
+        cli_error("this would hold about %.2g GB of results in memory, above the limit of %.0f "
+                  "GB: record fewer periods or values, or give --no-work-limit",
+                  bytes / 1e9, CLI_MEMORY_LIMIT / 1e9);
+        return -1;
+    }
+    return 0;
+}
 
 typedef struct progress {
     struct timespec t0;
@@ -30,6 +151,8 @@ static int on_progress(void *user, const sweep_result *r, size_t index, size_t d
     (void)r;
     (void)index;
     progress *pg = user;
+    if (interrupted)
+        return 1;
     if (!pg->tty)
         return 0;
     double el = elapsed(&pg->t0);
@@ -47,7 +170,11 @@ int cli_sweep_run(const cli_run *r, sweep_result *out)
     progress pg;
     clock_gettime(CLOCK_MONOTONIC, &pg.t0);
     pg.tty = isatty(2);
-    return sweep_run(&r->p, &r->sw, out, on_progress, &pg);
+    cli_progress cp;
+    cli_progress_begin(&cp, "sweep", 0);
+    int st = sweep_run(&r->p, &r->sw, out, on_progress, &pg);
+    cli_progress_end(&cp);
+    return st;
 }
 
 int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *res)
@@ -63,6 +190,8 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
             params_info((size_t)r->sw.param)->name);
     for (size_t i = 0; i < res->n; i++) {
         const sweep_point *pt = &res->pts[i];
+        if (!pt->done)
+            continue; /* stopped by Ctrl-C before this value */
         fprintf(af.f, "%.17g,%s,%s,%.17g,%.17g,%.17g,%.17g,%d,", pt->value,
                 pt->dir > 0 ? "up" : "down", cap_status_name(pt->status), pt->avg_progression,
                 pt->theta_min, pt->theta_max, pt->stick_fraction, pt->period);
@@ -77,6 +206,16 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
     return 0;
 }
 
+static void csv_row(FILE *f, const capsule_params *p, const traj_sample *s)
+{
+    fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", s->tau,
+            s->y[0], s->y[1], s->y[2], s->y[3], s->phase, s->N, s->D, s->F, s->thdd,
+            analytic_eq36_margin(p, s->y, s->thdd), analytic_lemma1_margin(p, s->y, s->thdd));
+}
+
+static const char csv_header[] =
+    "tau,theta,dtheta,X,dX,phase,N,D,F,ddtheta,eq36_margin,lemma1_margin\n";
+
 int cli_write_trajectory_csv(const char *path, const capsule_params *p, const trajectory *t)
 {
     fileio_file af;
@@ -84,15 +223,48 @@ int cli_write_trajectory_csv(const char *path, const capsule_params *p, const tr
         cli_error("--csv %s: cannot write: %s", path, fileio_strerror(errno));
         return -1;
     }
-    fputs("tau,theta,dtheta,X,dX,phase,N,D,F,ddtheta,eq36_margin,lemma1_margin\n", af.f);
-    for (size_t i = 0; i < t->n; i++) {
-        const traj_sample *s = &t->s[i];
-        fprintf(af.f, "%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
-                s->tau, s->y[0], s->y[1], s->y[2], s->y[3], s->phase, s->N, s->D, s->F, s->thdd,
-                analytic_eq36_margin(p, s->y, s->thdd), analytic_lemma1_margin(p, s->y, s->thdd));
-    }
+    fputs(csv_header, af.f);
+    for (size_t i = 0; i < t->n && !ferror(af.f); i++)
+        csv_row(af.f, p, &t->s[i]);
     if (fileio_commit(&af) != 0) {
         cli_error("--csv %s: write failed: %s", path, fileio_strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+/* The sink of a streamed trajectory: one row per sample; a write error stops the run. */
+static int csv_sink(void *user, const traj_sample *s)
+{
+    cli_csv_stream *cs = user;
+    csv_row(cs->af.f, cs->p, s);
+    if (ferror(cs->af.f)) {
+        cs->failed = 1;
+        return 1;
+    }
+    return 0;
+}
+
+int cli_csv_stream_open(cli_csv_stream *cs, const char *path, const capsule_params *p,
+                        trajectory *t)
+{
+    memset(cs, 0, sizeof *cs);
+    cs->path = path;
+    cs->p = p;
+    if (fileio_open(&cs->af, path) != 0) {
+        cli_error("--csv %s: cannot write: %s", path, fileio_strerror(errno));
+        return -1;
+    }
+    fputs(csv_header, cs->af.f);
+    traj_init(t);
+    traj_stream(t, csv_sink, cs);
+    return 0;
+}
+
+int cli_csv_stream_close(cli_csv_stream *cs)
+{
+    if (fileio_commit(&cs->af) != 0) {
+        cli_error("--csv %s: write failed: %s", cs->path, fileio_strerror(errno));
         return -1;
     }
     return 0;

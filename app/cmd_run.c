@@ -218,26 +218,54 @@ int cmd_run(int argc, char **argv)
     rc = EXIT_USAGE;
     if (cli_run_finish(&a.r))
         goto out;
-    if (a.save && save_preset(&a.r, a.save, a.force)) {
-        rc = EXIT_FAIL;
-        goto out;
-    }
+    /* every output is checked before anything is written or run */
     if (a.csv && fileio_check_writable(a.csv) != 0) {
         cli_error("--csv %s: cannot write there: %s", a.csv, fileio_strerror(errno));
         goto out;
     }
+    if (a.save) {
+        char path[4200];
+        if (preset_save_path(a.save, path, sizeof path) != 0) {
+            cli_error("--save-preset: '%s' is not a preset name or file", a.save);
+            goto out;
+        }
+        if (preset_is_path(a.save) && fileio_check_writable(path) != 0) {
+            cli_error("--save-preset %s: cannot write there: %s", path, fileio_strerror(errno));
+            goto out;
+        }
+    }
+    if (a.save && save_preset(&a.r, a.save, a.force)) {
+        rc = EXIT_FAIL;
+        goto out;
+    }
+    /* the trajectory goes to the CSV as it is made: nothing of it is held */
     trajectory t;
     traj_init(&t);
+    cli_csv_stream cs;
+    if (a.csv && cli_csv_stream_open(&cs, a.csv, &a.r.p, &t)) {
+        rc = EXIT_FAIL;
+        goto out;
+    }
+    cli_progress pg;
+    double T = params_period(&a.r.p);
+    cli_progress_begin(&pg, "run", (a.r.rc.transient + (double)a.r.rc.periods) * T);
+    a.r.rc.progress = cli_progress_tau;
+    a.r.rc.progress_user = &pg;
     steady_summary s;
     analysis_run(&a.r.p, &a.r.rc, NULL, &s, a.csv ? &t : NULL);
+    cli_progress_end(&pg);
     rc = EXIT_OK;
     if (a.json)
         print_json(&a.r, &s);
     else
         print_text(&a.r, &s);
-    if (a.csv && cli_write_trajectory_csv(a.csv, &a.r.p, &t))
+    if (a.csv && (cli_csv_stream_close(&cs) || cs.failed))
         rc = EXIT_FAIL;
-    if (s.status != 0) {
+    if (s.status == CAP_CANCELLED && cli_interrupted()) {
+        cli_error("run interrupted at tau = %.10g: the summary%s hold%s what was done",
+                  s.status_tau, a.csv ? " and the CSV" : "", a.csv ? "" : "s");
+        rc = EXIT_INTERRUPTED;
+    } else if (s.status != 0 && !(a.csv && cs.failed)) {
         cli_error("run stopped at tau = %.10g: %s", s.status_tau, cap_status_str(s.status));
         rc = EXIT_FAIL;
     }

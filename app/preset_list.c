@@ -7,14 +7,40 @@
 
 #include <dirent.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+/* Open a preset file for reading: never blocking (a FIFO opened plainly waits for a writer
+ * forever), and only a regular file (anything else fails with ENOTSUP, or EISDIR). */
+static FILE *open_regular(const char *path)
+{
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0)
+        return NULL;
+    struct stat st;
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        int e = S_ISDIR(st.st_mode) ? EISDIR : ENOTSUP;
+        close(fd);
+        errno = e;
+        return NULL;
+    }
+    int fl = fcntl(fd, F_GETFL);
+    if (fl != -1)
+        fcntl(fd, F_SETFL, fl & ~O_NONBLOCK);
+    FILE *f = fdopen(fd, "rb");
+    if (!f)
+        close(fd);
+    return f;
+}
 
 static int read_all(const char *path, char **out, size_t *len)
 {
-    FILE *f = fopen(path, "rb");
+    FILE *f = open_regular(path);
     if (!f)
         return -1;
     size_t cap = 4096, n = 0;
@@ -59,7 +85,8 @@ static int load_file(const char *path, preset *ps, char *err, size_t errlen)
     char *buf;
     size_t len;
     if (read_all(path, &buf, &len) != 0) {
-        snprintf(err, errlen, "%s: cannot read: %s", path, strerror(errno));
+        snprintf(err, errlen, "%s: cannot read: %s", path,
+                 errno == ENOTSUP ? "it is not a regular file" : strerror(errno));
         return errno == ENOENT ? PRESET_ENOTFOUND : PRESET_EIO;
     }
     preset tmp;

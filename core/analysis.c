@@ -83,6 +83,8 @@ int analysis_run(const capsule_params *p, const run_config *rc, const double *y0
     observe ob;
     observe_init(&ob);
     observe_window(&ob, rc->transient * T);
+    ob.on_progress = rc->progress;
+    ob.progress_user = rc->progress_user;
     int sampling = traj && rc->samples > 0;
     double dts = sampling ? T / rc->samples : 0;
     int traj_on = sampling && (rc->record_transient || rc->transient == 0);

@@ -20,6 +20,10 @@ typedef struct run_config {
     int samples;          /* trajectory samples per period (0: record no trajectory) */
     int record_transient; /* the trajectory starts at tau = 0 instead of after the transient */
     sim_options opt;
+    /* called after every step with its end tau (may be NULL); non-zero stops the run with
+     * CAP_CANCELLED and the summary of what was done (observe.h on_progress) */
+    int (*progress)(void *user, double tau);
+    void *progress_user;
 } run_config;
 
 /* Defaults: 100 + 100 periods, 100 samples per period, default sim options. */

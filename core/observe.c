@@ -65,8 +65,9 @@ static int take_samples(observe *o, const sim *s, double t0, double t1)
             return 0;
         t = fmin(fmax(t, t0), t1);
         sim_dense(s, t, y);
-        if (o->traj && traj_push(o->traj, sim_params(s), t, y, sim_phase(s)))
-            return stopped(o, CAP_ENOMEM);
+        int pst = o->traj ? traj_push(o->traj, sim_params(s), t, y, sim_phase(s)) : CAP_OK;
+        if (pst)
+            return stopped(o, pst);
         if (o->on_sample) {
             int st = o->on_sample(o->user, t, y, sim_phase(s));
             if (st)
@@ -137,6 +138,8 @@ int observe_on_step(void *user, const sim *s, double t0, double t1)
     if (take_samples(o, s, t0, t1) || take_points(o, s, stuck, t0, t1))
         return o->err;
     watch_window(o, s, stuck, t0, t1);
+    if (o->on_progress && o->on_progress(o->progress_user, t1))
+        return stopped(o, CAP_CANCELLED);
     return 0;
 }
 

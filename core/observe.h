@@ -39,7 +39,11 @@ typedef struct observe {
     double X_start;              /* X at tau_w */
     double stuck;                /* time stuck in the window (friction = exact) */
     double theta_min, theta_max; /* theta range in the window */
-    int err;                     /* what stopped the run: CAP_ENOMEM or a callback's value */
+    int err; /* what stopped the run: CAP_ENOMEM, a callback's value or CAP_CANCELLED */
+    /* after every step, with its end tau (NULL: none); non-zero stops the run (CAP_CANCELLED):
+     * progress display and Ctrl-C for long work */
+    int (*on_progress)(void *user, double tau);
+    void *progress_user;
 } observe;
 
 /* Nothing recorded, empty theta range. */

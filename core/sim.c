@@ -385,6 +385,8 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
             dt = rem;
             clipped = 1;
         }
+        if (!(s->tau + dt > s->tau)) /* a step below tau's rounding: tau would never advance */
+            return fail(s, CAP_STEPSIZE, s->tau);
         double y1[4], err[4];
         c.phase = s->phase;
         long before = s->w.evals;

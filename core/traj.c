@@ -1,7 +1,8 @@
 /*
  * Trajectories (traj.h): growable arrays of samples and phase switches. Each sample keeps the
  * forces of MODEL.md 2 evaluated in its phase (in friction = sign mode, the phase of sign(X')),
- * so a CSV or a figure needs no second pass through the model.
+ * so a CSV or a figure needs no second pass through the model. A trajectory either holds its
+ * samples (at most TRAJ_MAX_HELD) or streams them to a sink (a CSV writer) and holds nothing.
  */
 #include "traj.h"
 #include "model.h"
@@ -24,17 +25,30 @@ void traj_free(trajectory *t)
     traj_init(t);
 }
 
+void traj_stream(trajectory *t, traj_sink sink, void *user)
+{
+    t->sink = sink;
+    t->sink_user = user;
+}
+
 int traj_push(trajectory *t, const capsule_params *p, double tau, const double y[4], int phase)
 {
-    if (t->n == t->cap) {
-        size_t nc = t->cap ? 2 * t->cap : 1024;
-        traj_sample *ns = realloc(t->s, nc * sizeof *ns);
-        if (!ns)
-            return CAP_ENOMEM;
-        t->s = ns;
-        t->cap = nc;
+    traj_sample one;
+    traj_sample *s = &one;
+    if (!t->sink) {
+        if (t->n == t->cap) {
+            if (t->cap >= TRAJ_MAX_HELD)
+                return CAP_ENOMEM;
+            size_t nc = t->cap ? 2 * t->cap : 1024;
+            traj_sample *ns = realloc(t->s, nc * sizeof *ns);
+            if (!ns)
+                return CAP_ENOMEM;
+            t->s = ns;
+            t->cap = nc;
+        }
+        s = &t->s[t->n];
     }
-    traj_sample *s = &t->s[t->n++];
+    t->n++;
     s->tau = tau;
     memcpy(s->y, y, sizeof s->y);
     s->phase = phase;
@@ -48,12 +62,18 @@ int traj_push(trajectory *t, const capsule_params *p, double tau, const double y
     s->D = e.D;
     s->F = e.F;
     s->thdd = e.thdd;
+    if (t->sink && t->sink(t->sink_user, s))
+        return CAP_CANCELLED;
     return CAP_OK;
 }
 
 int traj_event(trajectory *t, double tau, int phase)
 {
+    if (t->sink)
+        return CAP_OK;
     if (t->nev == t->evcap) {
+        if (t->evcap >= TRAJ_MAX_HELD)
+            return CAP_ENOMEM;
         size_t nc = t->evcap ? 2 * t->evcap : 256;
         double *nt = realloc(t->ev_tau, nc * sizeof *nt);
         if (!nt)
