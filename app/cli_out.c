@@ -8,7 +8,6 @@
 #include "cli.h"
 #include "fileio.h"
 #include "status.h"
-#include "work.h"
 
 #include <errno.h>
 #include <math.h>
@@ -86,52 +85,6 @@ void cli_progress_end(cli_progress *pg)
         sigaction(SIGTERM, &old_term, NULL);
         handlers_on = 0;
     }
-}
-
-/* A duration in words for the work check: "40 s", "3.2 hours", "12 days". */
-static void duration(double s, char *buf, size_t len)
-{
-    if (s < 120)
-        snprintf(buf, len, "%.0f s", s);
-    else if (s < 7200)
-        snprintf(buf, len, "%.0f minutes", s / 60);
-    else if (s < 2 * 86400)
-        snprintf(buf, len, "%.1f hours", s / 3600);
-    else if (s < 1e4 * 365 * 86400)
-        snprintf(buf, len, "%.3g days", s / 86400);
-    else
-        snprintf(buf, len, "longer than anyone can wait");
-}
-
-int cli_work_check(const cli_run *r, const capsule_params *p, double runs, double tau_span,
-                   double bytes)
-{
-    const sim_options *o = &r->rc.opt;
-    if (!work_step_advances(p, o, tau_span)) {
-        cli_error("the step dt = %g does not advance tau at tau = %.6g (it is below tau's "
-                  "rounding): use a larger --dt or a shorter run",
-                  o->dt > 0 ? o->dt : params_period(p) / 1000, tau_span);
-        return -1;
-    }
-    if (r->no_work_limit)
-        return 0;
-    double evals = runs * work_estimate(p, o, tau_span);
-    if (!(evals <= WORK_LIMIT_EVALS)) {
-        char d[64];
-        duration(evals / 1.5e7, d, sizeof d);
-        cli_error("this needs about %.2g rhs evaluations (%s on one core), far above the limit "
-                  "of %.0e: shorten it (--periods, --transient, --steps, a larger --dt or --tol) "
-                  "or give --no-work-limit",
-                  evals, d, WORK_LIMIT_EVALS);
-        return -1;
-    }
-    if (!(bytes <= CLI_MEMORY_LIMIT)) {
-        cli_error("this would hold about %.2g GB of results in memory, above the limit of %.0f "
-                  "GB: record fewer periods or values, or give --no-work-limit",
-                  bytes / 1e9, CLI_MEMORY_LIMIT / 1e9);
-        return -1;
-    }
-    return 0;
 }
 
 typedef struct progress {

@@ -27,6 +27,8 @@ typedef struct progress {
 static int on_progress(void *user, size_t done, size_t total)
 {
     progress *pg = user;
+    if (cli_interrupted())
+        return 1;
     if (!pg->tty || (done % 64 && done != total))
         return 0;
     struct timespec t;
@@ -177,13 +179,32 @@ int cmd_map(int argc, char **argv)
         cli_error("--png %s: the file name must end in .png", png);
         goto out;
     }
+    /* the work at the costliest corner, for every point */
+    double runs = (double)c->x.n * c->y.n;
+    double span = r->rc.transient + (double)r->rc.periods;
+    for (int k = 0; k < 4; k++) {
+        capsule_params q = r->p;
+        params_set(&q, c->x.param, k & 1 ? c->x.to : c->x.from);
+        params_set(&q, c->y.param, k & 2 ? c->y.to : c->y.from);
+        if (cli_work_check(r, &q, runs, span * params_period(&q), runs * sizeof(map_point)))
+            goto out;
+    }
     c->run = r->rc;
     c->run.samples = 0;
     map_result m;
     progress pg;
     clock_gettime(CLOCK_MONOTONIC, &pg.t0);
     pg.tty = isatty(2);
+    cli_progress cp;
+    cli_progress_begin(&cp, "map", 0);
     int st = map_run(&r->p, c, &m, on_progress, &pg);
+    cli_progress_end(&cp);
+    if (st == CAP_CANCELLED && cli_interrupted()) {
+        cli_error("map interrupted: nothing written");
+        map_result_free(&m);
+        rc = EXIT_INTERRUPTED;
+        goto out;
+    }
     if (st != CAP_OK) {
         cli_error("map failed: %s", cap_status_str(st));
         map_result_free(&m);

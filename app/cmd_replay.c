@@ -217,6 +217,8 @@ int cmd_replay(int argc, char **argv)
     sim *s = NULL;
     trajectory t;
     traj_init(&t);
+    cli_csv_stream cs;
+    int cs_open = 0;
     int rc = opt_parse(&cmd_replay_entry, argc, argv, &a, &a.r.given);
     if (rc != OPT_GO)
         goto out;
@@ -281,6 +283,17 @@ int cmd_replay(int argc, char **argv)
         timeline_final_params(tl, &rp->p, tau_end, &fin);
         T = params_period(&fin);
     }
+    /* the replay's whole length at its costlier parameters (before or after the changes) */
+    if (cli_work_check(rp, &rp->p, 1, tau_end, 0) || cli_work_check(rp, &fin, 1, tau_end, 0))
+        goto out;
+    /* without a figure the CSV is streamed as the replay makes it, nothing held */
+    int streaming = csv && !figure;
+    if (streaming && cli_csv_stream_open(&cs, csv, &fin, &t)) {
+        rc = EXIT_FAIL;
+        goto out;
+    }
+    cs_open = streaming;
+    cli_progress pg;
     observe w;
     observe_init(&w);
     observe_window(&w, fmax(tau_last, tau_end - rp->rc.periods * T));
@@ -316,10 +329,14 @@ int cmd_replay(int argc, char **argv)
     sim_observer obs = observe_sim(&w);
     size_t next = 0;
     int st = sim_status(s);
+    cli_progress_begin(&pg, "replay", tau_end);
+    w.on_progress = cli_progress_tau;
+    w.progress_user = &pg;
     if (st == CAP_OK)
         st = timeline_play(tl, &next, s, tau_end, &obs);
     if (w.err)
         st = w.err;
+    cli_progress_end(&pg);
     double y[4];
     sim_state(s, y);
     const capsule_params *p = sim_params(s);
@@ -427,15 +444,22 @@ int cmd_replay(int argc, char **argv)
         printf("work         %ld steps (%ld rejected), %ld rhs evaluations, %ld events\n",
                sim_steps(s), sim_rejected(s), sim_evals(s), sim_events(s));
     }
-    if (csv && cli_write_trajectory_csv(csv, p, &t))
+    cs_open = 0;
+    if (streaming ? cli_csv_stream_close(&cs) || cs.failed
+                  : csv && cli_write_trajectory_csv(csv, p, &t))
         rc = EXIT_FAIL;
     if (figure && draw(figure, figout, ps, next, &t, p))
         rc = EXIT_FAIL;
-    if (st) {
+    if (st == CAP_CANCELLED && cli_interrupted()) {
+        cli_error("replay interrupted at tau = %.10g: the output holds what was done", sim_tau(s));
+        rc = EXIT_INTERRUPTED;
+    } else if (st && !(streaming && cs.failed)) {
         cli_error("replay stopped at tau = %.10g: %s", sim_status_tau(s), cap_status_str(st));
         rc = EXIT_FAIL;
     }
 out:
+    if (cs_open)
+        fileio_abort(&cs.af);
     free(a.changes);
     sim_free(s);
     traj_free(&t);

@@ -11,6 +11,7 @@
 #include <errno.h>
 #include <stddef.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
@@ -145,6 +146,19 @@ int cmd_sweep(int argc, char **argv)
     }
     sweep_result res;
     int st = cli_sweep_run(r, &res);
+    int stopped = st == CAP_CANCELLED && cli_interrupted();
+    if (stopped) { /* Ctrl-C: what was done, in value order of the done points */
+        size_t k = 0;
+        for (size_t i = 0; i < res.n; i++) {
+            if (res.pts[i].done)
+                res.pts[k++] = res.pts[i];
+            else
+                free(res.pts[i].theta_poincare);
+        }
+        res.n = k;
+        cli_error("sweep interrupted: %zu values done, written below", k);
+        st = CAP_OK;
+    }
     if (st != CAP_OK) {
         cli_error("sweep failed: %s", cap_status_str(st));
         sweep_result_free(&res);
@@ -158,6 +172,8 @@ int cmd_sweep(int argc, char **argv)
         print_text(r, &res);
     if (csv && cli_write_sweep_csv(csv, r, &res))
         rc = EXIT_FAIL;
+    if (stopped)
+        rc = EXIT_INTERRUPTED;
     sweep_result_free(&res);
 out:
     cli_run_free(r);

@@ -97,11 +97,13 @@ typedef struct parse_ctx {
     const char *file;
     const char *buf;
     size_t len, pos;
-    int line;       /* number of the line last handed to inih (1-based) */
-    char raw[1024]; /* that line, trimmed, for messages */
-    int indented;   /* it starts with white space (inih takes it as a continuation) */
-    int cont_ok;    /* the last key was the description: an indented line may continue it */
-    int section_line[MAXSEC]; /* line of each section's header (0: none yet) */
+    int line;                   /* number of the line last handed to inih (1-based) */
+    char raw[1024];             /* that line, trimmed, for messages */
+    int indented;               /* it starts with white space (inih takes it as a continuation) */
+    int cont_ok;                /* the last key was a text: an indented line may continue it */
+    const struct key_def *cont; /* that key */
+    int join;                   /* its last line ended in a lone backslash: no space */
+    int section_line[MAXSEC];   /* line of each section's header (0: none yet) */
     preset *ps;
     char *err;
     size_t errlen;
@@ -225,14 +227,16 @@ static char *reader(char *str, int num, void *stream)
     }
     if (n > (size_t)num - 1) {
         fail(c, c->line,
-             "line longer than %d characters (split a description over indented "
+             "line longer than %d characters (split a text over indented "
              "continuation lines): '%.40s...'",
              num - 2, c->raw);
         return NULL;
     }
     int blank = tn == 0 || t[0] == '#' || t[0] == ';';
     if (!blank && c->indented && !c->cont_ok) {
-        fail(c, c->line, "indented line (only a description may continue on indented lines): '%s'",
+        fail(c, c->line,
+             "indented line (only a text key such as description may continue on indented "
+             "lines): '%s'",
              c->raw);
         return NULL;
     }
@@ -328,14 +332,45 @@ static int param_key(parse_ctx *c, const char *section, const char *name, const 
     return 0;
 }
 
+/*
+ * A piece of a text key (its line or a continuation line) appended to dst: \\, \; and \# are
+ * the characters themselves, a lone backslash at the end joins the next line without a space
+ * (c->join), any other backslash is itself; every run of white space becomes one space.
+ */
+static int text_piece(parse_ctx *c, char *dst, size_t n, const char *value)
+{
+    size_t have = strlen(dst);
+    int space = have > 0 && !c->join;
+    c->join = 0;
+    for (const char *q = value; *q; q++) {
+        char ch = *q;
+        if (ch == '\\' && (q[1] == '\\' || q[1] == ';' || q[1] == '#')) {
+            ch = *++q;
+        } else if (ch == '\\' && q[1] == '\0') {
+            c->join = 1;
+            break;
+        } else if (isspace((unsigned char)ch)) {
+            space = have > 0;
+            continue;
+        }
+        if (have + space + 1 >= n) {
+            fail(c, c->line, "text longer than %zu characters: '%s'", n - 1, c->raw);
+            return -1;
+        }
+        if (space)
+            dst[have++] = ' ';
+        space = 0;
+        dst[have++] = ch;
+        dst[have] = '\0';
+    }
+    return 0;
+}
+
 static int text_value(parse_ctx *c, char *dst, size_t n, const char *value)
 {
-    if (strlen(value) >= n) {
-        fail(c, c->line, "text longer than %zu characters: '%s'", n - 1, c->raw);
-        return -1;
-    }
-    snprintf(dst, n, "%s", value);
-    return 0;
+    dst[0] = '\0';
+    c->join = 0;
+    return text_piece(c, dst, n, value);
 }
 
 /* "theta theta' X X'": the state a recorded run reached at tau_end. */
@@ -458,7 +493,7 @@ static int key_value(parse_ctx *c, const key_def *k, const char *value)
     return -1;
 }
 
-/* An indented line continuing the description (the reader lets no other through). */
+/* An indented line continuing a text key (the reader lets no other through). */
 static int continuation(parse_ctx *c, const char *value)
 {
     char v[256];
@@ -470,14 +505,8 @@ static int continuation(parse_ctx *c, const char *value)
         }
     for (size_t k = strlen(v); k > 0 && isspace((unsigned char)v[k - 1]); k--)
         v[k - 1] = '\0';
-    char *d = c->ps->description;
-    size_t have = strlen(d), size = sizeof c->ps->description;
-    if (have + 1 + strlen(v) >= size) {
-        fail(c, c->line, "description longer than %zu characters: '%s'", size - 1, c->raw);
-        return 0;
-    }
-    snprintf(d + have, size - have, "%s%s", have ? " " : "", v);
-    return 1;
+    const key_def *k = c->cont;
+    return text_piece(c, (char *)c->ps + k->offset, k->size, v) == 0;
 }
 
 static int handler(void *user, const char *section, const char *name, const char *value)
@@ -491,8 +520,9 @@ static int handler(void *user, const char *section, const char *name, const char
         fail(c, c->line, "key outside any section (start with [preset] or [model]): '%s'", c->raw);
         return 0;
     }
-    c->cont_ok = strcmp(section, "preset") == 0 && strcmp(name, "description") == 0;
     const key_def *k = find_key(section, name);
+    c->cont = k && k->type == K_TEXT ? k : NULL;
+    c->cont_ok = c->cont != NULL;
     if (!k) {
         char list[256];
         known_keys(section, list, sizeof list);
@@ -582,22 +612,27 @@ static int finish(parse_ctx *c)
         return -1;
     }
     int il = params_find("lambda"), iM = params_find("M"), im = params_find("m");
+    /* the primaries as given (checked together below), then the derived keys in file order,
+     * each refused by its line if with the others it makes a derived value unusable */
     for (int i = 0; i < (int)params_count() && i < MAXPARAMS; i++)
         if (c->param_line[i] && params_is_primary(i) && i != il && i != iM && i != im)
-            params_set(p, i, c->param_value[i]);
+            params_set_unchecked(p, i, c->param_value[i]);
     if (masses(c, p))
         return -1;
-    for (int k = 0; k < c->nderived; k++) {
-        int i = c->derived[k];
-        if (params_set(p, i, c->param_value[i]) != CAP_OK) {
-            fail(c, 0, "cannot set '%s' to %.17g", params_info((size_t)i)->name, c->param_value[i]);
-            return -1;
-        }
-    }
     char msg[300];
     if (params_validate(p, msg, sizeof msg) != CAP_OK) {
         fail(c, c->section_line[model], "%s: '[model]'", msg);
         return -1;
+    }
+    for (int k = 0; k < c->nderived; k++) {
+        int i = c->derived[k];
+        char v[40], t[256];
+        snprintf(v, sizeof v, "%.17g", c->param_value[i]);
+        if (params_set_text(p, params_info((size_t)i)->name, v, msg, sizeof msg) != CAP_OK) {
+            line_text(c->buf, c->len, c->param_line[i], t, sizeof t);
+            fail(c, c->param_line[i], "%s: '%s'", msg, t);
+            return -1;
+        }
     }
     for (size_t k = 0; k < NKEYS; k++)
         ps->has_sweep |= c->key_line[k] && strcmp(keys[k].section, "sweep") == 0;

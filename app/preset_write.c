@@ -1,8 +1,9 @@
 /*
  * Writing presets: the INI text of a preset (every primary parameter of the table with the
  * fewest digits that read back to the same double, so a saved preset loads back bit for bit;
- * a description wrapped onto indented continuation lines) and saving it atomically, never
- * over an existing file unless asked to.
+ * texts with \\, \; and \# escaped and wrapped onto indented continuation lines, a word too
+ * long for a line cut with a trailing backslash, so any text loads back as it was) and saving
+ * it atomically, never over an existing file unless asked to.
  */
 #include "preset.h"
 #include "fileio.h"
@@ -15,45 +16,79 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-static const char *trim_left(const char *s)
+/* The text as presets hold it: every run of white space one space, none at either end. */
+static void canonical(const char *in, char *out, size_t len)
 {
-    while (*s && isspace((unsigned char)*s))
-        s++;
-    return s;
-}
-
-/* Write a description, wrapped onto indented continuation lines, with no inline comments. */
-static void write_description(FILE *f, const char *d)
-{
-    char buf[sizeof((preset *)0)->description];
-    snprintf(buf, sizeof buf, "%s", d);
-    for (char *s = buf; *s; s++) {
-        if (*s == '\n' || *s == '\r' || *s == '\t')
-            *s = ' ';
-    }
-    /* " ;" would start an inline comment: drop the space before it */
-    char out[sizeof buf];
     size_t o = 0;
-    for (size_t i = 0; buf[i]; i++) {
-        if (isspace((unsigned char)buf[i]) && (buf[i + 1] == ';' || buf[i + 1] == ' '))
+    int space = 0;
+    for (const char *q = in; *q && o + 1 < len; q++) {
+        if (isspace((unsigned char)*q)) {
+            space = o > 0;
             continue;
-        out[o++] = buf[i];
+        }
+        if (space && o + 2 < len)
+            out[o++] = ' ';
+        space = 0;
+        out[o++] = *q;
     }
     out[o] = '\0';
-    const char *s = trim_left(out);
-    fputs("description =", f);
-    size_t col = 13;
-    while (*s) {
-        const char *sp = strchr(s, ' ');
-        size_t w = sp ? (size_t)(sp - s) : strlen(s);
-        if (col + 1 + w > 96 && col > 20 && *s != '#' && *s != ';') {
-            fputs("\n   ", f);
-            col = 3;
+}
+
+/* One character as the file spells it: \\, \; and \# escaped, so that no text can start a
+ * comment or read back differently (app/preset_parse.c unescapes). Returns its length. */
+static int unit_of(char ch, char out[3])
+{
+    if (ch == '\\' || ch == ';' || ch == '#') {
+        out[0] = '\\';
+        out[1] = ch;
+        out[2] = '\0';
+        return 2;
+    }
+    out[0] = ch;
+    out[1] = '\0';
+    return 1;
+}
+
+#define LINE_MAX_COLS 96 /* well under inih's 198 characters */
+
+/*
+ * "key = text" for a text key, on as many lines as it takes: breaks go between words onto
+ * indented continuation lines (read back as one space), and a word too long for a line is cut
+ * between characters with a trailing backslash (read back as nothing).
+ */
+static void write_text(FILE *f, const char *key, const char *text)
+{
+    char buf[1024];
+    canonical(text, buf, sizeof buf);
+    if (!buf[0])
+        return;
+    int col = fprintf(f, "%s =", key), fresh = 1; /* fresh: nothing of the text on this line */
+    for (const char *w = buf; *w;) {
+        size_t n = strcspn(w, " ");
+        int ew = 0;
+        char u[3];
+        for (size_t i = 0; i < n; i++)
+            ew += unit_of(w[i], u);
+        if (!fresh && col + 1 + ew > LINE_MAX_COLS) {
+            fputs("\n  ", f);
+            col = 2;
         }
-        fprintf(f, " %.*s", (int)w, s);
-        col += 1 + w;
-        s += w;
-        s = trim_left(s);
+        fputc(' ', f);
+        col++;
+        for (size_t i = 0; i < n; i++) {
+            int k = unit_of(w[i], u);
+            /* cut a long word between characters (not inside UTF-8 ones) */
+            if (col + k + 1 > LINE_MAX_COLS && ((unsigned char)w[i] & 0xC0) != 0x80) {
+                fputs("\\\n   ", f);
+                col = 3;
+            }
+            fputs(u, f);
+            col += k;
+        }
+        fresh = 0;
+        w += n;
+        while (*w == ' ')
+            w++;
     }
     fputc('\n', f);
 }
@@ -106,12 +141,9 @@ int preset_write(FILE *f, const preset *ps)
           "# Model parameters are dimensionless (MODEL.md 1); lambda = M/m.\n",
           f);
     fputs("\n[preset]\n", f);
-    if (ps->name[0])
-        fprintf(f, "name = %s\n", ps->name);
-    if (ps->description[0])
-        write_description(f, ps->description);
-    if (ps->figures[0])
-        fprintf(f, "figures = %s\n", ps->figures);
+    write_text(f, "name", ps->name);
+    write_text(f, "description", ps->description);
+    write_text(f, "figures", ps->figures);
     fputs("\n[model]\n", f);
     write_params(f, p, 0);
     fputs("\n[initial]\n", f);
@@ -125,7 +157,7 @@ int preset_write(FILE *f, const preset *ps)
         if (ps->dt > 0)
             fprintf(f, "dt = %s ; fixed step in tau\n", exact(ps->dt, b));
     }
-    if (ps->transient >= 0 || ps->periods > 0 || ps->tau_end > 0) {
+    if (ps->transient >= 0 || ps->periods > 0 || ps->tau_end > 0 || ps->has_final_state) {
         fputs("\n[run]\n", f);
         if (ps->transient >= 0)
             fprintf(f, "transient = %d ; periods discarded\n", ps->transient);

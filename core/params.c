@@ -10,6 +10,7 @@
 #include "parse.h"
 #include "status.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -239,16 +240,94 @@ static int in_range(const param_info *e, double v)
     return 1;
 }
 
-int params_set(capsule_params *p, int i, double v)
+/*
+ * The derived values must be usable numbers: m g l, omega_n, m l^2 omega_n, the period in
+ * seconds and the dimensional k, c, A, Omega finite, and not flushed to zero (below DBL_MIN)
+ * when what they scale is not zero. Otherwise a description of the first bad one goes into
+ * what ("k = rho m g l = inf") and 1 is returned.
+ */
+static int derived_bad(const capsule_params *p, char *what, size_t len)
 {
-    if (i < 0 || i >= P_COUNT || !in_range(&table[i].info, v))
-        return CAP_EINVAL;
+    double wn = params_omega_n(p), ml2wn = p->m * p->l * p->l * wn;
+    struct {
+        const char *name;
+        double v, scale; /* scale: what it multiplies (0: may be 0) */
+    } d[] = {
+        {"m g l", mgl(p), 1},
+        {"omega_n = sqrt(g/l)", wn, 1},
+        {"m l^2 omega_n", ml2wn, 1},
+        {"M = lambda m", p->lambda * p->m, 1},
+        {"the period in seconds 2 pi/(omega omega_n)", params_period(p) / wn, 1},
+        {"k = rho m g l", get_k(p), p->rho},
+        {"c = nu m l^2 omega_n", get_c(p), p->nu_p},
+        {"c- = nu- m l^2 omega_n", p->nu_m * ml2wn, p->nu_m},
+        {"A = h m g l", get_A(p), p->h},
+        {"Omega = omega omega_n", get_Omega(p), p->omega},
+    };
+    for (size_t k = 0; k < sizeof d / sizeof d[0]; k++) {
+        int bad = !isfinite(d[k].v) || (d[k].scale != 0 && !(fabs(d[k].v) >= DBL_MIN));
+        if (bad) {
+            snprintf(what, len, "%s = %g (%s)", d[k].name, d[k].v,
+                     isfinite(d[k].v) ? "too small to hold" : "not finite");
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* Set without checks beyond the table's range; the state may be left unusable. */
+static void set_raw(capsule_params *p, int i, double v)
+{
     const entry *e = &table[i];
     if (e->set)
         e->set(p, v);
     else
         field_set(p, e, v);
+}
+
+/* Set i to v on a copy and keep it only if every stored value is in range, the derived values
+ * are usable (derived_bad) and a derived parameter reads back as v (to 1e-9: no overflow or
+ * underflow in its conversion). what (may be NULL) says what went wrong. */
+static int set_checked(capsule_params *p, int i, double v, char *what, size_t len)
+{
+    char tmp[160];
+    if (!what) {
+        what = tmp;
+        len = sizeof tmp;
+    }
+    capsule_params q = *p;
+    set_raw(&q, i, v);
+    for (int k = 0; k < P_COUNT; k++)
+        if (!table[k].get && !in_range(&table[k].info, field_get(&q, &table[k]))) {
+            snprintf(what, len, "%s = %g (out of range)", table[k].info.name,
+                     field_get(&q, &table[k]));
+            return CAP_EINVAL;
+        }
+    if (derived_bad(&q, what, len))
+        return CAP_EINVAL;
+    if (table[i].get) {
+        double back = table[i].get(&q);
+        if (!(fabs(back - v) <= 1e-9 * fabs(v))) {
+            snprintf(what, len, "%s = %g when read back (the conversion overflows or underflows)",
+                     table[i].info.name, back);
+            return CAP_EINVAL;
+        }
+    }
+    *p = q;
     return CAP_OK;
+}
+
+void params_set_unchecked(capsule_params *p, int i, double v)
+{
+    if (i >= 0 && i < P_COUNT)
+        set_raw(p, i, v);
+}
+
+int params_set(capsule_params *p, int i, double v)
+{
+    if (i < 0 || i >= P_COUNT || !in_range(&table[i].info, v))
+        return CAP_EINVAL;
+    return set_checked(p, i, v, NULL, 0);
 }
 
 unsigned long long params_writes(int i)
@@ -324,7 +403,14 @@ int params_set_text(capsule_params *p, const char *name, const char *text, char 
     double v;
     if (params_parse(i, text, &v, err, errlen) != CAP_OK)
         return CAP_EINVAL;
-    return params_set(p, i, v);
+    char what[160];
+    if (set_checked(p, i, v, what, sizeof what) != CAP_OK) {
+        snprintf(err, errlen,
+                 "parameter '%s': %s is refused: with the other parameters it makes %s", name, text,
+                 what);
+        return CAP_EINVAL;
+    }
+    return CAP_OK;
 }
 
 void params_format(const capsule_params *p, int i, char *buf, size_t len)
@@ -368,6 +454,14 @@ int params_validate(const capsule_params *p, char *err, size_t errlen)
                      v, r);
             return CAP_EINVAL;
         }
+    }
+    char what[160];
+    if (derived_bad(p, what, sizeof what)) {
+        snprintf(err, errlen,
+                 "the parameters make %s (M = %g, m = %g, l = %g, g = %g, rho = %g, nu = %g, "
+                 "h = %g, omega = %g)",
+                 what, p->M, p->m, p->l, p->g, p->rho, p->nu_p, p->h, p->omega);
+        return CAP_EINVAL;
     }
     return CAP_OK;
 }

@@ -65,8 +65,14 @@ unsigned long long params_writes(int i);
 
 /* Current value of parameter i (choices return their index). */
 double params_get(const capsule_params *p, int i);
-/* Set parameter i to v; returns CAP_EINVAL (p unchanged) when v is out of range or non-finite. */
+/* Set parameter i to v; returns CAP_EINVAL (p unchanged) when v is out of range or non-finite,
+ * or when with the other parameters it makes a derived value unusable: m g l, omega_n,
+ * m l^2 omega_n, the period in seconds, k, c, A or Omega not finite or flushed to zero, or a
+ * dimensional value that does not read back as set (overflow or underflow in the conversion). */
 int params_set(capsule_params *p, int i, double v);
+/* Set parameter i to v as given, no checks: for readers that set several values and then
+ * check them together with params_validate (a preset file). */
+void params_set_unchecked(capsule_params *p, int i, double v);
 /*
  * Read the value of parameter i from text: a number in the parameter's range, or for a choice
  * its name ("rigid"), giving its index. On error returns CAP_EINVAL and writes one sentence
@@ -84,7 +90,8 @@ void params_format(const capsule_params *p, int i, char *buf, size_t len);
 /* The axis title of parameter i for figures: its axis label, else "symbol (unit)" or the
  * symbol alone for a dimensionless one. */
 void params_axis_label(int i, char *buf, size_t len);
-/* Check every stored value against its range; err as above. */
+/* Check every stored value against its range and the derived values as params_set does;
+ * err as above, naming the derived value and the parameters that make it. */
 int params_validate(const capsule_params *p, char *err, size_t errlen);
 
 /* omega_n = sqrt(g/l) in rad/s; period T = 2 pi/omega in tau. */

@@ -491,7 +491,7 @@ static void test_round_trip_awkward_values(void **state)
     ps.p.rho = 0.1 + 0.2;
     ps.p.nu_p = 1.0 / 3.0;
     ps.p.nu_m = nextafter(0.8, 1.0);
-    ps.p.h = 5e-324;
+    ps.p.h = 1e-300; /* (5e-324 would flush A = h m g l to zero: refused) */
     ps.p.omega = M_PI;
     ps.p.m = 0.07;
     ps.p.M = 0.5;
