@@ -4,6 +4,7 @@
  * --set assignments are collected and applied after the preset, whatever their order.
  */
 #include "cli.h"
+#include "parse.h"
 #include "status.h"
 #include "work.h"
 
@@ -19,11 +20,20 @@
 void cli_error(const char *fmt, ...)
 {
     va_list ap;
-    fputs("capsule: ", stderr);
     va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
+    int n = vsnprintf(NULL, 0, fmt, ap);
     va_end(ap);
-    fputc('\n', stderr);
+    char *msg = n >= 0 ? malloc((size_t)n + 1) : NULL;
+    if (!msg) {
+        fputs("capsule: (out of memory for the error message)\n", stderr);
+        return;
+    }
+    va_start(ap, fmt);
+    vsnprintf(msg, (size_t)n + 1, fmt, ap);
+    va_end(ap);
+    parse_shorten(msg);
+    fprintf(stderr, "capsule: %s\n", msg);
+    free(msg);
 }
 
 int cli_cores(void)
@@ -77,7 +87,9 @@ static int on_set(void *target, const char *opt, const char *const *v, char *err
     cli_run *r = target;
     const char *eq = strchr(v[0], '=');
     if (!eq || eq == v[0]) {
-        snprintf(err, len, "%s: '%s' is not of the form name=value", opt, v[0]);
+        char qb[64];
+        snprintf(err, len, "%s: '%s' is not of the form name=value", opt,
+                 parse_quote(v[0], qb, sizeof qb));
         return -1;
     }
     char **ns = realloc(r->sets, (size_t)(r->nsets + 1) * sizeof *ns);
@@ -97,7 +109,9 @@ static int on_method(void *target, const char *opt, const char *const *v, char *
     cli_run *r = target;
     const stepper_type *m = stepper_find(v[0]);
     if (!m) {
-        int n = snprintf(err, len, "%s: unknown method '%s' (known: ", opt, v[0]);
+        char qb[64];
+        int n = snprintf(err, len, "%s: unknown method '%s' (known: ", opt,
+                         parse_quote(v[0], qb, sizeof qb));
         for (size_t k = 0; k < stepper_count() && n > 0 && (size_t)n < len; k++)
             n += snprintf(err + n, len - (size_t)n, "%s%s", k ? ", " : "", stepper_at(k)->name);
         if (n > 0 && (size_t)n < len)
@@ -113,7 +127,8 @@ static int on_param(void *target, const char *opt, const char *const *v, char *e
     cli_run *r = target;
     int k = params_find(v[0]);
     if (k < 0) {
-        snprintf(err, len, "%s: unknown parameter '%s'", opt, v[0]);
+        char qb[64];
+        snprintf(err, len, "%s: unknown parameter '%s'", opt, parse_quote(v[0], qb, sizeof qb));
         return -1;
     }
     if (params_info((size_t)k)->kind == PK_CHOICE) {

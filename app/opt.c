@@ -20,14 +20,25 @@
 
 static void error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
+/* The message with every huge word cut (parse_shorten): an argument of any length is
+ * echoed in a line. */
 static void error(const char *fmt, ...)
 {
     va_list ap;
-    fputs("capsule: ", stderr);
     va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
+    int n = vsnprintf(NULL, 0, fmt, ap);
     va_end(ap);
-    fputc('\n', stderr);
+    char *msg = n >= 0 ? malloc((size_t)n + 1) : NULL;
+    if (!msg) {
+        fputs("capsule: (out of memory for the error message)\n", stderr);
+        return;
+    }
+    va_start(ap, fmt);
+    vsnprintf(msg, (size_t)n + 1, fmt, ap);
+    va_end(ap);
+    parse_shorten(msg);
+    fprintf(stderr, "capsule: %s\n", msg);
+    free(msg);
 }
 
 static size_t count_specs(const cmd_entry *c)

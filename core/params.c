@@ -367,8 +367,11 @@ int params_parse(int i, const char *text, double *v, char *err, size_t errlen)
         return CAP_EINVAL;
     }
     double x;
+    char qb[64];
+    const char *full = text;
+    text = parse_quote(full, qb, sizeof qb);
     if (e->kind == PK_CHOICE) {
-        int c = parse_choice(e->choices, text);
+        int c = parse_choice(e->choices, full);
         if (c < 0) {
             snprintf(err, errlen, "parameter '%s': '%s' is not one of %s", e->name, text,
                      e->choices);
@@ -376,7 +379,7 @@ int params_parse(int i, const char *text, double *v, char *err, size_t errlen)
         }
         x = c;
     } else {
-        int st = parse_number(text, &x);
+        int st = parse_number(full, &x);
         if (st != PARSE_OK) {
             snprintf(err, errlen, "parameter '%s': '%s' is not %s", e->name, text,
                      st == PARSE_ESYNTAX ? "a number" : "finite");
@@ -396,8 +399,9 @@ int params_parse(int i, const char *text, double *v, char *err, size_t errlen)
 int params_set_text(capsule_params *p, const char *name, const char *text, char *err, size_t errlen)
 {
     int i = params_find(name);
+    char qb[64];
     if (i < 0) {
-        snprintf(err, errlen, "unknown parameter '%s'", name);
+        snprintf(err, errlen, "unknown parameter '%s'", parse_quote(name, qb, sizeof qb));
         return CAP_EINVAL;
     }
     double v;
@@ -406,8 +410,8 @@ int params_set_text(capsule_params *p, const char *name, const char *text, char 
     char what[160];
     if (set_checked(p, i, v, what, sizeof what) != CAP_OK) {
         snprintf(err, errlen,
-                 "parameter '%s': %s is refused: with the other parameters it makes %s", name, text,
-                 what);
+                 "parameter '%s': %s is refused: with the other parameters it makes %s", name,
+                 parse_quote(text, qb, sizeof qb), what);
         return CAP_EINVAL;
     }
     return CAP_OK;

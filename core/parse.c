@@ -40,6 +40,8 @@ int parse_double_in(const char *label, const char *text, double lo, int lo_open,
 {
     double x;
     int st = parse_number(text, &x);
+    char qb[64];
+    text = parse_quote(text, qb, sizeof qb);
     if (st == PARSE_ESYNTAX) {
         snprintf(err, errlen, "%s: '%s' is not a number", label, text);
         return st;
@@ -69,7 +71,9 @@ int parse_int_in(const char *label, const char *text, long lo, long hi, int *v, 
                  size_t errlen)
 {
     long x;
+    char qb[64];
     if (parse_whole(text, &x) != PARSE_OK) {
+        text = parse_quote(text, qb, sizeof qb);
         snprintf(err, errlen, "%s: '%s' is not a whole number", label, text);
         return PARSE_ESYNTAX;
     }
@@ -143,4 +147,43 @@ void parse_choice_list(const char *choices, char *buf, size_t len)
             break;
         used += (size_t)w;
     }
+}
+
+const char *parse_quote(const char *text, char *buf, size_t len)
+{
+    size_t n = strlen(text);
+    if (n <= 80 || len < 64)
+        return text;
+    snprintf(buf, len, "%.48s...%s", text, text + n - 8);
+    return buf;
+}
+
+void parse_shorten(char *msg)
+{
+    char *w = msg;
+    const char *r = msg;
+    while (*r) {
+        size_t n = strcspn(r, " \t\n");
+        if (n > 80) {
+            size_t head = 48, tail = 8;
+            /* do not cut a UTF-8 character in two */
+            while (head > 0 && ((unsigned char)r[head] & 0xC0) == 0x80)
+                head--;
+            while (tail < n && ((unsigned char)r[n - tail] & 0xC0) == 0x80)
+                tail++;
+            memmove(w, r, head);
+            memcpy(w + head, "...", 3);
+            memmove(w + head + 3, r + n - tail, tail);
+            w += head + 3 + tail;
+        } else {
+            memmove(w, r, n);
+            w += n;
+        }
+        r += n;
+        size_t sp = strspn(r, " \t\n");
+        memmove(w, r, sp);
+        w += sp;
+        r += sp;
+    }
+    *w = '\0';
 }

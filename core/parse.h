@@ -38,4 +38,11 @@ void parse_choice_name(const char *choices, int k, char *buf, size_t len);
 /* The choices as prose: "a, b or c". */
 void parse_choice_list(const char *choices, char *buf, size_t len);
 
+/* text for quoting in a message: itself when short, else its first 48 and last 8 characters
+ * around "..." in buf (len >= 64). */
+const char *parse_quote(const char *text, char *buf, size_t len);
+/* Cut every run of more than 80 non-blank characters in msg to its first 48, "..." and its
+ * last 8, in place, so that an error quoting a huge argument stays one readable line. */
+void parse_shorten(char *msg);
+
 #endif
