@@ -3,7 +3,8 @@
  * parameter sets (the shipped presets), written into one directory with report.md, which lists
  * each figure, its parameters, the exact command that makes it alone and how it differs from
  * the paper's figure. Every figure goes through cmd_figure with the listed arguments, so the
- * command in the index is the one that was run.
+ * command in the index is the one that was run. report.md is written first, marked incomplete,
+ * and rewritten complete at the end: a report killed midway says so.
  */
 #include "cli.h"
 #include "commands.h"
@@ -234,6 +235,67 @@ const cmd_entry cmd_report_entry = {
     .exec = cmd_report,
 };
 
+/*
+ * report.md: with ok NULL, the index of a report being made, marked incomplete, written before
+ * the first figure so that a report stopped midway never shows an old complete index beside
+ * new figures; then with ok[k] for each figure, the finished index. 0 or -1 (error printed).
+ */
+static int write_index(const char *probe, const char *user_preset, const char *sets, const int *ok)
+{
+    size_t n = sizeof entries / sizeof entries[0];
+    fileio_file af;
+    if (fileio_open(&af, probe) != 0) {
+        cli_error("report: cannot write %s: %s", probe, fileio_strerror(errno));
+        return -1;
+    }
+    FILE *f = af.f;
+    fputs("# capsule report: the figures of Liu, Yu & Cang (2018)\n\n"
+          "Made by `capsule report`. Every figure below is made alone by the command under it "
+          "(run from the source tree, or anywhere the presets are found); the parameter sets "
+          "are the shipped presets (`capsule presets`), MODEL.md section 6. All runs use the "
+          "exact event-driven stick-slip model with the program's default integrator and "
+          "tolerance (named in each caption); the paper used Euler-Cromer (RK4 for Fig. 14) with a "
+          "smoothed "
+          "Sign(), so details can differ (MODEL.md 7). Each image carries a caption line with "
+          "the parameters that made it.\n\n"
+          "Table 2 PS3 (Fig. 14): h and omega are illegible in the paper. The preset assumes "
+          "omega = 0.314, derived from the paper's own 4.2 cm per cycle at 1.2 cm/s "
+          "(a 3.5 s cycle), and h = 0.5, which gives a clear stick-slip motion (stuck for a "
+          "large share of each cycle); neither is fitted to the paper's progression, which "
+          "the exact model does not reach.\n\n",
+          f);
+    if (!ok)
+        fputs("**Incomplete: `capsule report` is making these figures, or was stopped before it "
+              "finished. A figure below may be missing or left from an earlier run; run "
+              "`capsule report` again to finish.**\n\n",
+              f);
+    for (size_t k = 0; k < n; k++) {
+        const entry *e = &entries[k];
+        fprintf(f, "## %s: %s\n\n", e->paper, e->file);
+        if (!ok)
+            fputs("_(not made yet)_\n\n", f);
+        else if (ok[k])
+            fprintf(f, "![%s](%s)\n\n", e->paper, e->file);
+        else
+            fputs("**This figure failed; run its command to see why.**\n\n", f);
+        char cmd[2048];
+        command_of(e->args, user_preset, sets, cmd, sizeof cmd);
+        if (user_preset || sets[0])
+            fprintf(f, "- Parameters: from %s%s%s, in place of the paper's: %s\n",
+                    user_preset ? "preset " : "the paper's sets", user_preset ? user_preset : "",
+                    sets, e->params);
+        else
+            fprintf(f, "- Parameters: %s\n", e->params);
+        fprintf(f, "- Command: `capsule figure %s -o %s`\n", cmd, e->file);
+        fprintf(f, "- Compared with the paper: %s\n\n", e->notes);
+    }
+    if (fileio_commit(&af) != 0) {
+        cli_error("report: cannot write %s: %s", probe, fileio_strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
 int cmd_report(int argc, char **argv)
 {
     report_args a = {.dir = "report"};
@@ -256,6 +318,8 @@ int cmd_report(int argc, char **argv)
     struct timespec t0, t1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
     int ok[sizeof entries / sizeof entries[0]];
+    if (write_index(probe, user_preset, sets, NULL) != 0)
+        return EXIT_FAIL;
     for (size_t k = 0; k < n; k++) {
         char buf[2100], cmd[2048], out[4200];
         char *av[64];
@@ -275,49 +339,8 @@ int cmd_report(int argc, char **argv)
         if (!ok[k])
             failed++;
     }
-    fileio_file af;
-    if (fileio_open(&af, probe) != 0) {
-        cli_error("report: cannot write %s: %s", probe, fileio_strerror(errno));
+    if (write_index(probe, user_preset, sets, ok) != 0)
         return EXIT_FAIL;
-    }
-    FILE *f = af.f;
-    fputs("# capsule report: the figures of Liu, Yu & Cang (2018)\n\n"
-          "Made by `capsule report`. Every figure below is made alone by the command under it "
-          "(run from the source tree, or anywhere the presets are found); the parameter sets "
-          "are the shipped presets (`capsule presets`), MODEL.md section 6. All runs use the "
-          "exact event-driven stick-slip model with the program's default integrator and "
-          "tolerance (named in each caption); the paper used Euler-Cromer (RK4 for Fig. 14) with a "
-          "smoothed "
-          "Sign(), so details can differ (MODEL.md 7). Each image carries a caption line with "
-          "the parameters that made it.\n\n"
-          "Table 2 PS3 (Fig. 14): h and omega are illegible in the paper. The preset assumes "
-          "omega = 0.314, derived from the paper's own 4.2 cm per cycle at 1.2 cm/s "
-          "(a 3.5 s cycle), and h = 0.5, which gives a clear stick-slip motion (stuck for a "
-          "large share of each cycle); neither is fitted to the paper's progression, which "
-          "the exact model does not reach.\n\n",
-          f);
-    for (size_t k = 0; k < n; k++) {
-        const entry *e = &entries[k];
-        fprintf(f, "## %s: %s\n\n", e->paper, e->file);
-        if (ok[k])
-            fprintf(f, "![%s](%s)\n\n", e->paper, e->file);
-        else
-            fputs("**This figure failed; run its command to see why.**\n\n", f);
-        char cmd[2048];
-        command_of(e->args, user_preset, sets, cmd, sizeof cmd);
-        if (user_preset || sets[0])
-            fprintf(f, "- Parameters: from %s%s%s, in place of the paper's: %s\n",
-                    user_preset ? "preset " : "the paper's sets", user_preset ? user_preset : "",
-                    sets, e->params);
-        else
-            fprintf(f, "- Parameters: %s\n", e->params);
-        fprintf(f, "- Command: `capsule figure %s -o %s`\n", cmd, e->file);
-        fprintf(f, "- Compared with the paper: %s\n\n", e->notes);
-    }
-    if (fileio_commit(&af) != 0) {
-        cli_error("report: cannot write %s: %s", probe, fileio_strerror(errno));
-        return EXIT_FAIL;
-    }
     if (tty) {
         clock_gettime(CLOCK_MONOTONIC, &t1);
         fprintf(stderr, "report: %zu figures in %s, %.0f s\n", n - (size_t)failed, dir,
