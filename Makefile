@@ -1,5 +1,5 @@
 # capsule: one plain Makefile. Flags per back end come from pkg-config.
-# Targets: all run test bench asan install uninstall clean deps
+# Targets: all run test bench asan fuzz fuzz-run valgrind install uninstall clean deps
 CC      ?= cc
 BUILD   ?= build
 PREFIX  ?= /usr/local
@@ -55,7 +55,7 @@ LIBS_ALL    = $(APP_LIBS) $(RENDER_LIBS) -lpthread -lm
 # into every binary, for runs that do not see LSAN_OPTIONS (the e2e test's env -i).
 SAN_OBJ    := $(if $(SAN),$(BUILD)/tests/lsan_hook.o)
 
-.PHONY: all run test unit golden e2e bench asan install uninstall clean deps FORCE
+.PHONY: all run test unit golden e2e bench asan fuzz fuzz-run valgrind install uninstall clean deps FORCE
 all: $(BUILD)/.deps $(BUILD)/capsule $(BUILD)/capsule.1
 
 $(BUILD)/.deps: scripts/deps.sh
@@ -123,6 +123,41 @@ asan:
 	LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp $(MAKE) BUILD=build-asan OPT="-O1 -g -fno-omit-frame-pointer" \
 	  SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined" test
 
+# Fuzzing (libFuzzer from Debian's clang and libclang-rt): the preset reader with the round trip,
+# --set with the derived-value checks, the option parser. The libraries are built again with
+# clang in build-fuzz; fuzz-run runs each harness FUZZ_TIME seconds from the committed seeds
+# in fuzz/corpus (new inputs go to build-fuzz/corpus, the committed ones stay as they are).
+FUZZ_CC    ?= clang
+FUZZ_TIME  ?= 60
+FUZZ_NAMES := preset set opt
+FUZZ_BIN   := $(FUZZ_NAMES:%=build-fuzz/fuzz_%)
+fuzz:
+	@scripts/deps.sh clang libclang-rt-dev
+	$(MAKE) BUILD=build-fuzz CC=$(FUZZ_CC) OPT="-O1 -g -fno-omit-frame-pointer" \
+	  SAN="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
+	  build-fuzz/libapp.a build-fuzz/librender.a build-fuzz/libcore.a
+	$(MAKE) BUILD=build-fuzz CC=$(FUZZ_CC) $(FUZZ_BIN)
+build-fuzz/fuzz_%: fuzz/fuzz_%.c build-fuzz/libapp.a build-fuzz/librender.a build-fuzz/libcore.a
+	$(FUZZ_CC) -O1 -g -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra $(WERROR) \
+	  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined $(APP_INC) \
+	  $(APP_CFLAGS) $(RENDER_CFLAGS) $< build-fuzz/libapp.a build-fuzz/librender.a \
+	  build-fuzz/libcore.a $(LIBS_ALL) -o $@
+fuzz-run: fuzz
+	@for n in $(FUZZ_NAMES); do \
+	  mkdir -p build-fuzz/corpus/$$n && \
+	  echo "fuzz $$n: $(FUZZ_TIME) s" && \
+	  CAPSULE_PRESET_DIR=$(CURDIR)/presets build-fuzz/fuzz_$$n -max_total_time=$(FUZZ_TIME) \
+	    -close_fd_mask=3 -max_len=4096 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+	    build-fuzz/corpus/$$n fuzz/corpus/$$n 2>build-fuzz/fuzz_$$n.log || \
+	    { tail -60 build-fuzz/fuzz_$$n.log; echo "fuzz $$n: FAILED"; exit 1; }; \
+	  grep -E "^stat::number_of_executed_units|^Done" build-fuzz/fuzz_$$n.log; \
+	done; echo "fuzz: $(FUZZ_NAMES) ran $(FUZZ_TIME) s each, no failure"
+
+# valgrind over a few commands (memcheck: errors and definite leaks fail); see scripts/valgrind.sh
+valgrind: all
+	@scripts/deps.sh valgrind
+	@scripts/valgrind.sh $(BUILD)
+
 # The binary finds its presets from its own path (PREFIX/bin/../share/capsule/presets), so a
 # PREFIX given only here, or a DESTDIR staging, needs no rebuild.
 install: all
@@ -141,6 +176,6 @@ uninstall:
 	rmdir $(DESTDIR)$(PREFIX)/share/capsule/presets $(DESTDIR)$(PREFIX)/share/capsule 2>/dev/null || true
 
 clean:
-	rm -rf build build-asan
+	rm -rf build build-asan build-fuzz
 
 -include $(wildcard $(BUILD)/*/*.d)

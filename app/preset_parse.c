@@ -347,7 +347,7 @@ static int text_piece(parse_ctx *c, char *dst, size_t n, const char *value)
         if (ch == '\\' && (q[1] == '\\' || q[1] == ';' || q[1] == '#')) {
             ch = *++q;
         } else if (ch == '\\' && q[1] == '\0') {
-            c->join = 1;
+            c->join = 1; /* and white space before it is dropped */
             break;
         } else if (isspace((unsigned char)ch)) {
             space = have > 0;

@@ -78,7 +78,7 @@ static void write_text(FILE *f, const char *key, const char *text)
         for (size_t i = 0; i < n; i++) {
             int k = unit_of(w[i], u);
             /* cut a long word between characters (not inside UTF-8 ones) */
-            if (col + k + 1 > LINE_MAX_COLS && ((unsigned char)w[i] & 0xC0) != 0x80) {
+            if (i > 0 && col + k + 1 > LINE_MAX_COLS && ((unsigned char)w[i] & 0xC0) != 0x80) {
                 fputs("\\\n   ", f);
                 col = 3;
             }

@@ -166,10 +166,11 @@ void parse_shorten(char *msg)
         size_t n = strcspn(r, " \t\n");
         if (n > 80) {
             size_t head = 48, tail = 8;
-            /* do not cut a UTF-8 character in two */
-            while (head > 0 && ((unsigned char)r[head] & 0xC0) == 0x80)
+            /* do not cut a UTF-8 character in two (at most 3 bytes back: not invalid text,
+             * which may have any number of continuation bytes, so the result stays shorter) */
+            while (head > 45 && ((unsigned char)r[head] & 0xC0) == 0x80)
                 head--;
-            while (tail < n && ((unsigned char)r[n - tail] & 0xC0) == 0x80)
+            while (tail < 11 && ((unsigned char)r[n - tail] & 0xC0) == 0x80)
                 tail++;
             memmove(w, r, head);
             memcpy(w + head, "...", 3);
