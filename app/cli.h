@@ -94,12 +94,11 @@ typedef struct cli_progress {
 } cli_progress;
 void cli_progress_begin(cli_progress *pg, const char *what, double total);
 int cli_progress_tau(void *user, double tau);
-/* 1 once SIGINT or SIGTERM came since cli_progress_begin. */
+/* The signal (SIGINT or SIGTERM) that came since cli_progress_begin, or 0; a command stopped
+ * by it exits with 128 + that signal (130 for Ctrl-C), as a shell reports a killed one. */
 int cli_interrupted(void);
 /* Clear the progress line and restore the signal handlers. */
 void cli_progress_end(cli_progress *pg);
-/* Exit status of a run stopped by Ctrl-C (128 + SIGINT). */
-enum { EXIT_INTERRUPTED = 130 };
 
 /* Print "capsule: " + message + newline on stderr. */
 void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));

@@ -22,7 +22,7 @@ static int handlers_on;
 
 static void on_signal(int sig)
 {
-    interrupted = 1;
+    interrupted = sig;
     /* a second signal takes the default action: the user insists */
     signal(sig, SIG_DFL);
 }
@@ -49,13 +49,18 @@ void cli_progress_begin(cli_progress *pg, const char *what, double total)
         sigemptyset(&sa.sa_mask);
         sigaction(SIGINT, &sa, &old_int);
         sigaction(SIGTERM, &sa, &old_term);
+        /* a signal the caller ignores (a background job's SIGINT, nohup) stays ignored */
+        if (old_int.sa_handler == SIG_IGN)
+            sigaction(SIGINT, &old_int, NULL);
+        if (old_term.sa_handler == SIG_IGN)
+            sigaction(SIGTERM, &old_term, NULL);
         handlers_on = 1;
     }
 }
 
 int cli_interrupted(void)
 {
-    return interrupted != 0;
+    return interrupted;
 }
 
 int cli_progress_tau(void *user, double tau)
@@ -177,7 +182,7 @@ int cli_write_trajectory_csv(const char *path, const capsule_params *p, const tr
         return -1;
     }
     fputs(csv_header, af.f);
-    for (size_t i = 0; i < t->n && !ferror(af.f); i++)
+    for (size_t i = 0; i < t->n && !fileio_failed(&af); i++)
         csv_row(af.f, p, &t->s[i]);
     if (fileio_commit(&af) != 0) {
         cli_error("--csv %s: write failed: %s", path, fileio_strerror(errno));
@@ -191,7 +196,7 @@ static int csv_sink(void *user, const traj_sample *s)
 {
     cli_csv_stream *cs = user;
     csv_row(cs->af.f, cs->p, s);
-    if (ferror(cs->af.f)) {
+    if (fileio_failed(&cs->af)) {
         cs->failed = 1;
         return 1;
     }

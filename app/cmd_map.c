@@ -202,7 +202,7 @@ int cmd_map(int argc, char **argv)
     if (st == CAP_CANCELLED && cli_interrupted()) {
         cli_error("map interrupted: nothing written");
         map_result_free(&m);
-        rc = EXIT_INTERRUPTED;
+        rc = 128 + cli_interrupted();
         goto out;
     }
     if (st != CAP_OK) {

@@ -452,7 +452,7 @@ int cmd_replay(int argc, char **argv)
         rc = EXIT_FAIL;
     if (st == CAP_CANCELLED && cli_interrupted()) {
         cli_error("replay interrupted at tau = %.10g: the output holds what was done", sim_tau(s));
-        rc = EXIT_INTERRUPTED;
+        rc = 128 + cli_interrupted();
     } else if (st && !(streaming && cs.failed)) {
         cli_error("replay stopped at tau = %.10g: %s", sim_status_tau(s), cap_status_str(st));
         rc = EXIT_FAIL;

@@ -264,7 +264,7 @@ int cmd_run(int argc, char **argv)
     if (s.status == CAP_CANCELLED && cli_interrupted()) {
         cli_error("run interrupted at tau = %.10g: the summary%s hold%s what was done",
                   s.status_tau, a.csv ? " and the CSV" : "", a.csv ? "" : "s");
-        rc = EXIT_INTERRUPTED;
+        rc = 128 + cli_interrupted();
     } else if (s.status != 0 && !(a.csv && cs.failed)) {
         cli_error("run stopped at tau = %.10g: %s", s.status_tau, cap_status_str(s.status));
         rc = EXIT_FAIL;

@@ -173,7 +173,7 @@ int cmd_sweep(int argc, char **argv)
     if (csv && cli_write_sweep_csv(csv, r, &res))
         rc = EXIT_FAIL;
     if (stopped)
-        rc = EXIT_INTERRUPTED;
+        rc = 128 + cli_interrupted();
     sweep_result_free(&res);
 out:
     cli_run_free(r);

@@ -257,12 +257,21 @@ int fileio_place(const char *tmp, const char *path)
     return r;
 }
 
+int fileio_failed(fileio_file *af)
+{
+    if (!ferror(af->f))
+        return 0;
+    if (!af->err)
+        af->err = errno ? errno : EIO;
+    return 1;
+}
+
 int fileio_commit(fileio_file *af)
 {
-    int bad = ferror(af->f), e = 0;
-    if (fflush(af->f) != 0) { /* a stream in error retries and gives the cause again */
+    int bad = fileio_failed(af), e = af->err;
+    if (fflush(af->f) != 0) {
         bad = 1;
-        e = errno;
+        e = e ? e : errno;
     }
     if (fclose(af->f) != 0 && !bad) {
         bad = 1;

@@ -17,6 +17,7 @@
 typedef struct fileio_file {
     FILE *f;
     int direct;      /* writing straight into a FIFO or device: no temporary, no rename */
+    int err;         /* errno of the first failed write (fileio_failed), or 0 */
     char path[4096]; /* the target, symlinks resolved */
     char tmp[4200];
 } fileio_file;
@@ -29,6 +30,9 @@ void fileio_tmpname(const char *path, char *tmp, size_t len);
 /* Put the finished temporary TMP in place of PATH (rename, or a copy into a FIFO or device);
  * 0, or -1 with errno set. The temporary is gone either way. */
 int fileio_place(const char *tmp, const char *path);
+/* 1 when a write to af->f has failed (ferror), keeping the first failure's errno for the
+ * commit's error: a writer calls it to stop early. */
+int fileio_failed(fileio_file *af);
 /* Check every write, flush, close and put in place; returns 0, or -1 with errno set (ENOSPC,
  * EIO, ...) and nothing left under either name but the old target. */
 int fileio_commit(fileio_file *af);
