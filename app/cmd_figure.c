@@ -272,6 +272,15 @@ static int check_request(const fig_kind *k, fig_args *a)
         return -1;
     if ((k->needs & FIG_SWEEP) && cli_sweep_check(&q->r))
         return -1;
+    /* a figure holds its trajectories: at most TRAJ_MAX_HELD samples each */
+    double held = (double)q->r.rc.samples * (q->r.rc.transient + (double)q->r.rc.periods);
+    if (!(k->needs & (FIG_SWEEP | FIG_GRID)) && held > (double)TRAJ_MAX_HELD) {
+        cli_error("figure %s: %d samples per period over %d periods is %.3g samples, more than "
+                  "the %zu a figure holds: lower --samples or --periods",
+                  k->name, q->r.rc.samples, q->r.rc.transient + q->r.rc.periods, held,
+                  TRAJ_MAX_HELD);
+        return -1;
+    }
     if (!a->size_given) {
         q->w = k->w;
         q->h = k->h;

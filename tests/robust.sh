@@ -128,6 +128,8 @@ grep -q "interrupted" big.err && grep -q "^average" big.out && ok || bad "Ctrl-C
 [ "$(head -c 4 big.csv)" = "tau," ] && [ "$(wc -l <big.csv)" -gt 100000 ] && ok ||
     bad "Ctrl-C: the CSV was not kept"
 rm -f big.csv
+expect figure-held 2 "more than the 16777216 a figure holds" figure time --samples 100000 \
+    --periods 1000 -o held.png
 
 # ---- numbers ----
 expect overflow-m 2 "parameter 'm': 1e10 is refused" run --set g=1e300 --set m=1e10 --set A=1
