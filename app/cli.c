@@ -368,9 +368,16 @@ int cli_work_check(const cli_run *r, const capsule_params *p, double runs, doubl
 {
     const sim_options *o = &r->rc.opt;
     if (!work_step_advances(p, o, tau_span)) {
-        cli_error("the step dt = %g does not advance tau at tau = %.6g (it is below tau's "
-                  "rounding): use a larger --dt or a shorter run",
-                  o->dt > 0 ? o->dt : params_period(p) / 1000, tau_span);
+        if (o->method && !o->method->adaptive)
+            cli_error("the step dt = %g is too small for tau up to %.6g, where tau's rounding is "
+                      "%.3g (it would not advance, or only by a few roundings): use a larger "
+                      "--dt or a shorter run",
+                      o->dt > 0 ? o->dt : params_period(p) / 1000, tau_span,
+                      work_tau_rounding(tau_span));
+        else
+            cli_error("the run ends at tau = %.3g (T = 2 pi/omega = %.3g), where tau's rounding "
+                      "%.3g is too coarse for the motion's steps: a larger omega or fewer periods",
+                      tau_span, params_period(p), work_tau_rounding(tau_span));
         return -1;
     }
     if (r->no_work_limit)

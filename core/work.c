@@ -38,12 +38,17 @@ double work_estimate(const capsule_params *p, const sim_options *o, double tau_s
     return tau_span * rate * per;
 }
 
+double work_tau_rounding(double tau_end)
+{
+    double t = fabs(tau_end);
+    return isfinite(t) ? nextafter(t, HUGE_VAL) - t : HUGE_VAL;
+}
+
 int work_step_advances(const capsule_params *p, const sim_options *o, double tau_end)
 {
     const stepper_type *m = method_of(o);
-    if (!m->adaptive) {
-        double dt = fixed_dt(p, o);
-        return tau_end + dt > tau_end && dt > 4 * nextafter(tau_end, HUGE_VAL) - 4 * tau_end;
-    }
-    return isfinite(tau_end);
+    /* a step must be a thousand roundings of tau or more: fixed ones dt, adaptive ones at
+     * least of the motion's own scale, 1e-3 in tau */
+    double step = m->adaptive ? 1.0 : fixed_dt(p, o);
+    return work_tau_rounding(tau_end) <= 1e-3 * step;
 }

@@ -22,8 +22,11 @@
  * and dopri5 within a factor of about 3. Returns +inf when the span is not finite.
  */
 double work_estimate(const capsule_params *p, const sim_options *o, double tau_span);
-/* 1 when steps of the run's smallest planned size still advance tau at tau_end (a fixed dt
- * below tau_end's rounding would never get there), else 0. */
+/* The rounding of tau at tau_end (the gap to the next double). */
+double work_tau_rounding(double tau_end);
+/* 1 when the run's steps still advance tau cleanly at tau_end: a fixed dt, or for adaptive
+ * methods the 1e-3 the motion needs at least, is a thousand roundings of tau or more (a dt
+ * below tau's rounding would never get there; omega = 1e-300 puts tau_end at 1e303). */
 int work_step_advances(const capsule_params *p, const sim_options *o, double tau_end);
 
 #endif

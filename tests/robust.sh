@@ -99,11 +99,11 @@ timeout -s KILL 2 "$CAPSULE" report -o rep >/dev/null 2>&1
 grep -q "Incomplete" rep/report.md && ok || bad "a killed report left no incomplete index"
 
 # ---- time and memory ----
-expect dt-no-advance 2 "does not advance tau" run --method rk4 --dt 1e-300
+expect dt-no-advance 2 "is too small for tau up to" run --method rk4 --dt 1e-300
 expect dt-tiny 2 "far above the limit" run --method rk4 --dt 1e-9
 expect omega-tiny 2 "far above the limit" run --set omega=1e-6
 expect nu-huge 2 "far above the limit" run --set nu=1e6
-expect omega-1e-300 2 "far above the limit" run --set omega=1e-300
+expect omega-1e-300 2 "too coarse for the motion" run --set omega=1e-300 --no-work-limit
 expect sweep-huge 2 "far above the limit" sweep --param rho --from 0.5 --to 1 --steps 10000000
 grep -v '^\[run\]\|^transient\|^periods' "$CAPSULE_PRESET_DIR/table1-ps1.ini" >long.ini
 printf '\n[run]\ntau_end = 1e12\n' >>long.ini

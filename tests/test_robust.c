@@ -420,7 +420,35 @@ static void test_work_estimate(void **state)
     assert_false(work_step_advances(&p, &o, 700));
     o.dt = 1e-3;
     assert_true(work_step_advances(&p, &o, 700));
+    o.dt = 1e-14; /* advances, but by a few roundings of tau at 700 (1.1e-13) */
+    assert_false(work_step_advances(&p, &o, 700));
+    o.method = NULL; /* adaptive: tau up to 1e12 resolves, 1e303 does not */
+    assert_true(work_step_advances(&p, &o, 1e12));
+    assert_false(work_step_advances(&p, &o, 1.2e303));
     assert_true(isinf(work_estimate(&p, &o, HUGE_VAL)));
+}
+
+/* A huge word in a message is cut, never lengthened, also in invalid UTF-8 (the fuzzer's
+ * find: 0x80 bytes made the cut move past the word). */
+static void test_shorten(void **state)
+{
+    (void)state;
+    static char msg[130000];
+    snprintf(msg, sizeof msg, "run: unknown option '--");
+    size_t n = strlen(msg);
+    memset(msg + n, 'x', 120000);
+    snprintf(msg + n + 120000, sizeof msg - n - 120000, "' (try capsule run --help)");
+    parse_shorten(msg);
+    assert_true(strlen(msg) < 120);
+    assert_non_null(strstr(msg, "xxx...xxx"));
+    assert_non_null(strstr(msg, "(try capsule run --help)"));
+    char bad[200];
+    memset(bad, 0x80, sizeof bad - 1);
+    bad[sizeof bad - 1] = '\0';
+    parse_shorten(bad);
+    assert_true(strlen(bad) <= 80);
+    char q[64];
+    assert_true(strlen(parse_quote(msg + 0, q, sizeof q)) <= 120);
 }
 
 int main(void)
@@ -437,6 +465,7 @@ int main(void)
         cmocka_unit_test(test_traj_stream),
         cmocka_unit_test(test_progress_stops_run),
         cmocka_unit_test(test_work_estimate),
+        cmocka_unit_test(test_shorten),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
