@@ -344,8 +344,13 @@ int cli_run_finish(cli_run *r)
         cli_error("%s", err);
         return -1;
     }
+    return 0;
+}
+
+int cli_run_work(const cli_run *r, double runs)
+{
     double span = (r->rc.transient + (double)r->rc.periods) * params_period(&r->p);
-    return cli_work_check(r, &r->p, 1, span, r->rc.periods * 32.0);
+    return cli_work_check(r, &r->p, runs, span, runs * r->rc.periods * 32.0);
 }
 
 /* A duration in words for the work check: "40 s", "3.2 hours", "12 days". */

@@ -75,6 +75,8 @@ int cli_run_finish(cli_run *r);
  */
 int cli_work_check(const cli_run *r, const capsule_params *p, double runs, double tau_span,
                    double bytes);
+/* cli_work_check for `runs` runs of r's transient + periods at r's parameters. */
+int cli_run_work(const cli_run *r, double runs);
 #define CLI_MEMORY_LIMIT (2.0 * 1024 * 1024 * 1024)
 
 /*

@@ -78,7 +78,7 @@ int cmd_bench(int argc, char **argv)
     int repeat = a.repeat;
     double min_time = a.min_time;
     cli_run *r = &a.r;
-    if (cli_run_finish(r))
+    if (cli_run_finish(r) || cli_run_work(r, repeat > 0 ? repeat : 5))
         goto out;
     r->rc.samples = 0;
     size_t cap = 64, n = 0;

@@ -272,6 +272,11 @@ static int check_request(const fig_kind *k, fig_args *a)
         return -1;
     if ((k->needs & FIG_SWEEP) && cli_sweep_check(&q->r))
         return -1;
+    /* the runs of a figure of runs (not of a sweep or a map, checked as such, nor the
+     * analytic ones) */
+    if (!(k->needs & (FIG_SWEEP | FIG_GRID | FIG_RHO_VALUES)) &&
+        cli_run_work(&q->r, q->nvalues > 0 ? q->nvalues : 1))
+        return -1;
     /* a figure holds its trajectories: at most TRAJ_MAX_HELD samples each */
     double held = (double)q->r.rc.samples * (q->r.rc.transient + (double)q->r.rc.periods);
     if (!(k->needs & (FIG_SWEEP | FIG_GRID)) && held > (double)TRAJ_MAX_HELD) {

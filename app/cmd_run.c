@@ -216,7 +216,7 @@ int cmd_run(int argc, char **argv)
     if (rc != OPT_GO)
         goto out;
     rc = EXIT_USAGE;
-    if (cli_run_finish(&a.r))
+    if (cli_run_finish(&a.r) || cli_run_work(&a.r, 1))
         goto out;
     /* every output is checked before anything is written or run */
     if (a.csv && fileio_check_writable(a.csv) != 0) {
