@@ -4,7 +4,9 @@
  * --set assignments are collected and applied after the preset, whatever their order.
  */
 #include "cli.h"
+#include "parse.h"
 #include "status.h"
+#include "work.h"
 
 #include <stddef.h>
 
@@ -18,11 +20,20 @@
 void cli_error(const char *fmt, ...)
 {
     va_list ap;
-    fputs("capsule: ", stderr);
     va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
+    int n = vsnprintf(NULL, 0, fmt, ap);
     va_end(ap);
-    fputc('\n', stderr);
+    char *msg = n >= 0 ? malloc((size_t)n + 1) : NULL;
+    if (!msg) {
+        fputs("capsule: (out of memory for the error message)\n", stderr);
+        return;
+    }
+    va_start(ap, fmt);
+    vsnprintf(msg, (size_t)n + 1, fmt, ap);
+    va_end(ap);
+    parse_shorten(msg);
+    fprintf(stderr, "capsule: %s\n", msg);
+    free(msg);
 }
 
 int cli_cores(void)
@@ -76,7 +87,9 @@ static int on_set(void *target, const char *opt, const char *const *v, char *err
     cli_run *r = target;
     const char *eq = strchr(v[0], '=');
     if (!eq || eq == v[0]) {
-        snprintf(err, len, "%s: '%s' is not of the form name=value", opt, v[0]);
+        char qb[64];
+        snprintf(err, len, "%s: '%s' is not of the form name=value", opt,
+                 parse_quote(v[0], qb, sizeof qb));
         return -1;
     }
     char **ns = realloc(r->sets, (size_t)(r->nsets + 1) * sizeof *ns);
@@ -96,7 +109,9 @@ static int on_method(void *target, const char *opt, const char *const *v, char *
     cli_run *r = target;
     const stepper_type *m = stepper_find(v[0]);
     if (!m) {
-        int n = snprintf(err, len, "%s: unknown method '%s' (known: ", opt, v[0]);
+        char qb[64];
+        int n = snprintf(err, len, "%s: unknown method '%s' (known: ", opt,
+                         parse_quote(v[0], qb, sizeof qb));
         for (size_t k = 0; k < stepper_count() && n > 0 && (size_t)n < len; k++)
             n += snprintf(err + n, len - (size_t)n, "%s%s", k ? ", " : "", stepper_at(k)->name);
         if (n > 0 && (size_t)n < len)
@@ -112,7 +127,8 @@ static int on_param(void *target, const char *opt, const char *const *v, char *e
     cli_run *r = target;
     int k = params_find(v[0]);
     if (k < 0) {
-        snprintf(err, len, "%s: unknown parameter '%s'", opt, v[0]);
+        char qb[64];
+        snprintf(err, len, "%s: unknown parameter '%s'", opt, parse_quote(v[0], qb, sizeof qb));
         return -1;
     }
     if (params_info((size_t)k)->kind == PK_CHOICE) {
@@ -190,6 +206,11 @@ const opt_spec cli_run_specs[] = {
      .lo = 1,
      .hi = 100000,
      .help = "trajectory samples per period (default 100)"},
+    {.name = "no-work-limit",
+     .type = OPT_FLAG,
+     .offset = RUN(no_work_limit),
+     .help = "run even when the work is estimated far above the limit\n(5e9 rhs evaluations, "
+             "minutes) or would hold over 2 GB;\nCtrl-C stops it with what it has"},
     {0}};
 
 static const int sweep_dirs[] = {SWEEP_UP, SWEEP_DOWN, SWEEP_BOTH};
@@ -326,6 +347,65 @@ int cli_run_finish(cli_run *r)
     return 0;
 }
 
+int cli_run_work(const cli_run *r, double runs)
+{
+    double span = (r->rc.transient + (double)r->rc.periods) * params_period(&r->p);
+    return cli_work_check(r, &r->p, runs, span, runs * r->rc.periods * 32.0);
+}
+
+/* A duration in words for the work check: "40 s", "3.2 hours", "12 days". */
+static void duration(double s, char *buf, size_t len)
+{
+    if (s < 120)
+        snprintf(buf, len, "%.0f s", s);
+    else if (s < 7200)
+        snprintf(buf, len, "%.0f minutes", s / 60);
+    else if (s < 2 * 86400)
+        snprintf(buf, len, "%.1f hours", s / 3600);
+    else if (s < 1e4 * 365 * 86400)
+        snprintf(buf, len, "%.3g days", s / 86400);
+    else
+        snprintf(buf, len, "longer than anyone can wait");
+}
+
+int cli_work_check(const cli_run *r, const capsule_params *p, double runs, double tau_span,
+                   double bytes)
+{
+    const sim_options *o = &r->rc.opt;
+    if (!work_step_advances(p, o, tau_span)) {
+        if (o->method && !o->method->adaptive)
+            cli_error("the step dt = %g is too small for tau up to %.6g, where tau's rounding is "
+                      "%.3g (it would not advance, or only by a few roundings): use a larger "
+                      "--dt or a shorter run",
+                      o->dt > 0 ? o->dt : params_period(p) / 1000, tau_span,
+                      work_tau_rounding(tau_span));
+        else
+            cli_error("the run ends at tau = %.3g (T = 2 pi/omega = %.3g), where tau's rounding "
+                      "%.3g is too coarse for the motion's steps: a larger omega or fewer periods",
+                      tau_span, params_period(p), work_tau_rounding(tau_span));
+        return -1;
+    }
+    if (r->no_work_limit)
+        return 0;
+    double evals = runs * work_estimate(p, o, tau_span);
+    if (!(evals <= WORK_LIMIT_EVALS)) {
+        char d[64];
+        duration(evals / 1.5e7, d, sizeof d);
+        cli_error("this needs about %.2g rhs evaluations (%s on one core), far above the limit "
+                  "of %.0e: shorten it (--periods, --transient, --steps, a larger --dt or --tol) "
+                  "or give --no-work-limit",
+                  evals, d, WORK_LIMIT_EVALS);
+        return -1;
+    }
+    if (!(bytes <= CLI_MEMORY_LIMIT)) {
+        cli_error("this would hold about %.2g GB of results in memory, above the limit of %.0f "
+                  "GB: record fewer periods or values, or give --no-work-limit",
+                  bytes / 1e9, CLI_MEMORY_LIMIT / 1e9);
+        return -1;
+    }
+    return 0;
+}
+
 int cli_sweep_check(cli_run *r)
 {
     if (!r->have_sweep_param) {
@@ -352,6 +432,15 @@ int cli_sweep_check(cli_run *r)
         }
     }
     r->sw.run = r->rc;
+    /* the work at the costlier end, for every value (twice for both directions) */
+    double runs = (double)r->sw.steps * (r->sw.direction == SWEEP_BOTH ? 2 : 1);
+    double span = (r->rc.transient + (double)r->rc.periods);
+    for (int k = 0; k < 2; k++) {
+        params_set(&q, r->sw.param, ends[k]);
+        double bytes = runs * (sizeof(sweep_point) + 8.0 * r->rc.periods);
+        if (cli_work_check(r, &q, runs, span * params_period(&q), bytes))
+            return -1;
+    }
     return 0;
 }
 

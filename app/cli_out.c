@@ -1,6 +1,8 @@
 /*
  * What several commands run and write: a sweep with progress on a terminal, the sweep and
- * trajectory CSV files (written under a temporary name and renamed, render/fileio.c).
+ * trajectory CSV files (render/fileio.c: a temporary renamed over a regular file, written
+ * through into a FIFO or device), the trajectory CSV streamed row by row as the run makes it,
+ * the work check before long runs, and their progress line and Ctrl-C.
  */
 #include "analytic.h"
 #include "cli.h"
@@ -9,9 +11,86 @@
 
 #include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
+
+static volatile sig_atomic_t interrupted;
+static struct sigaction old_int, old_term;
+static int handlers_on;
+
+static void on_signal(int sig)
+{
+    interrupted = sig;
+    /* a second signal takes the default action: the user insists */
+    signal(sig, SIG_DFL);
+}
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+void cli_progress_begin(cli_progress *pg, const char *what, double total)
+{
+    memset(pg, 0, sizeof *pg);
+    pg->what = what;
+    pg->total = total;
+    pg->t0 = pg->shown = now_s();
+    pg->tty = isatty(2);
+    interrupted = 0;
+    if (!handlers_on) {
+        struct sigaction sa;
+        memset(&sa, 0, sizeof sa);
+        sa.sa_handler = on_signal;
+        sigemptyset(&sa.sa_mask);
+        sigaction(SIGINT, &sa, &old_int);
+        sigaction(SIGTERM, &sa, &old_term);
+        /* a signal the caller ignores (a background job's SIGINT, nohup) stays ignored */
+        if (old_int.sa_handler == SIG_IGN)
+            sigaction(SIGINT, &old_int, NULL);
+        if (old_term.sa_handler == SIG_IGN)
+            sigaction(SIGTERM, &old_term, NULL);
+        handlers_on = 1;
+    }
+}
+
+int cli_interrupted(void)
+{
+    return interrupted;
+}
+
+int cli_progress_tau(void *user, double tau)
+{
+    cli_progress *pg = user;
+    if (interrupted)
+        return 1;
+    if (!pg || !pg->tty || (++pg->calls & 255) != 0)
+        return 0;
+    double t = now_s();
+    if (t - pg->t0 < 1.0 || t - pg->shown < 0.25)
+        return 0;
+    pg->shown = t;
+    double f = pg->total > 0 ? tau / pg->total : 0;
+    double left = f > 0 ? (t - pg->t0) * (1 - f) / f : 0;
+    fprintf(stderr, "\r%s: tau %.6g of %.6g (%.0f%%), about %.0f s left (Ctrl-C stops)   ",
+            pg->what, tau, pg->total, 100 * f, left);
+    return 0;
+}
+
+void cli_progress_end(cli_progress *pg)
+{
+    if (pg && pg->tty && pg->shown > pg->t0)
+        fputs("\r\033[K", stderr);
+    if (handlers_on) {
+        sigaction(SIGINT, &old_int, NULL);
+        sigaction(SIGTERM, &old_term, NULL);
+        handlers_on = 0;
+    }
+}
 
 typedef struct progress {
     struct timespec t0;
@@ -30,6 +109,8 @@ static int on_progress(void *user, const sweep_result *r, size_t index, size_t d
     (void)r;
     (void)index;
     progress *pg = user;
+    if (interrupted)
+        return 1;
     if (!pg->tty)
         return 0;
     double el = elapsed(&pg->t0);
@@ -47,14 +128,18 @@ int cli_sweep_run(const cli_run *r, sweep_result *out)
     progress pg;
     clock_gettime(CLOCK_MONOTONIC, &pg.t0);
     pg.tty = isatty(2);
-    return sweep_run(&r->p, &r->sw, out, on_progress, &pg);
+    cli_progress cp;
+    cli_progress_begin(&cp, "sweep", 0);
+    int st = sweep_run(&r->p, &r->sw, out, on_progress, &pg);
+    cli_progress_end(&cp);
+    return st;
 }
 
 int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *res)
 {
     fileio_file af;
     if (fileio_open(&af, path) != 0) {
-        cli_error("--csv %s: cannot write: %s", path, strerror(errno));
+        cli_error("--csv %s: cannot write: %s", path, fileio_strerror(errno));
         return -1;
     }
     fprintf(af.f,
@@ -64,6 +149,8 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
     fputs("theta_poincare\n", af.f);
     for (size_t i = 0; i < res->n; i++) {
         const sweep_point *pt = &res->pts[i];
+        if (!pt->done)
+            continue; /* stopped by Ctrl-C before this value */
         fprintf(af.f, "%.17g,%s,%s,%.17g,%.17g,%.17g,%.17g,%d,", pt->value,
                 pt->dir > 0 ? "up" : "down", cap_status_name(pt->status), pt->avg_progression,
                 pt->theta_min, pt->theta_max, pt->stick_fraction, pt->period);
@@ -74,28 +161,71 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
         fputc('\n', af.f);
     }
     if (fileio_commit(&af) != 0) {
-        cli_error("--csv %s: write failed: %s", path, strerror(errno));
+        cli_error("--csv %s: write failed: %s", path, fileio_strerror(errno));
         return -1;
     }
     return 0;
 }
 
+static void csv_row(FILE *f, const capsule_params *p, const traj_sample *s)
+{
+    fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", s->tau,
+            s->y[0], s->y[1], s->y[2], s->y[3], s->phase, s->N, s->D, s->F, s->thdd,
+            analytic_eq36_margin(p, s->y, s->thdd), analytic_lemma1_margin(p, s->y, s->thdd));
+}
+
+static const char csv_header[] =
+    "tau,theta,dtheta,X,dX,phase,N,D,F,ddtheta,eq36_margin,lemma1_margin\n";
+
 int cli_write_trajectory_csv(const char *path, const capsule_params *p, const trajectory *t)
 {
     fileio_file af;
     if (fileio_open(&af, path) != 0) {
-        cli_error("--csv %s: cannot write: %s", path, strerror(errno));
+        cli_error("--csv %s: cannot write: %s", path, fileio_strerror(errno));
         return -1;
     }
-    fputs("tau,theta,dtheta,X,dX,phase,N,D,F,ddtheta,eq36_margin,lemma1_margin\n", af.f);
-    for (size_t i = 0; i < t->n; i++) {
-        const traj_sample *s = &t->s[i];
-        fprintf(af.f, "%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
-                s->tau, s->y[0], s->y[1], s->y[2], s->y[3], s->phase, s->N, s->D, s->F, s->thdd,
-                analytic_eq36_margin(p, s->y, s->thdd), analytic_lemma1_margin(p, s->y, s->thdd));
-    }
+    fputs(csv_header, af.f);
+    for (size_t i = 0; i < t->n && !fileio_failed(&af); i++)
+        csv_row(af.f, p, &t->s[i]);
     if (fileio_commit(&af) != 0) {
-        cli_error("--csv %s: write failed: %s", path, strerror(errno));
+        cli_error("--csv %s: write failed: %s", path, fileio_strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+/* The sink of a streamed trajectory: one row per sample; a write error stops the run. */
+static int csv_sink(void *user, const traj_sample *s)
+{
+    cli_csv_stream *cs = user;
+    csv_row(cs->af.f, cs->p, s);
+    if (fileio_failed(&cs->af)) {
+        cs->failed = 1;
+        return 1;
+    }
+    return 0;
+}
+
+int cli_csv_stream_open(cli_csv_stream *cs, const char *path, const capsule_params *p,
+                        trajectory *t)
+{
+    memset(cs, 0, sizeof *cs);
+    cs->path = path;
+    cs->p = p;
+    if (fileio_open(&cs->af, path) != 0) {
+        cli_error("--csv %s: cannot write: %s", path, fileio_strerror(errno));
+        return -1;
+    }
+    fputs(csv_header, cs->af.f);
+    traj_init(t);
+    traj_stream(t, csv_sink, cs);
+    return 0;
+}
+
+int cli_csv_stream_close(cli_csv_stream *cs)
+{
+    if (fileio_commit(&cs->af) != 0) {
+        cli_error("--csv %s: write failed: %s", cs->path, fileio_strerror(errno));
         return -1;
     }
     return 0;

@@ -3,7 +3,8 @@
  * parameter sets (the shipped presets), written into one directory with report.md, which lists
  * each figure, its parameters, the exact command that makes it alone and how it differs from
  * the paper's figure. Every figure goes through cmd_figure with the listed arguments, so the
- * command in the index is the one that was run.
+ * command in the index is the one that was run. report.md is written first, marked incomplete,
+ * and rewritten complete at the end: a report killed midway says so.
  */
 #include "cli.h"
 #include "commands.h"
@@ -262,51 +263,18 @@ const cmd_entry cmd_report_entry = {
     .exec = cmd_report,
 };
 
-int cmd_report(int argc, char **argv)
+/*
+ * report.md: with ok NULL, the index of a report being made, marked incomplete, written before
+ * the first figure so that a report stopped midway never shows an old complete index beside
+ * new figures; then with ok[k] for each figure, the finished index. 0 or -1 (error printed).
+ */
+static int write_index(const char *probe, const char *user_preset, const char *sets, const int *ok)
 {
-    report_args a = {.dir = "report"};
-    int rc = opt_parse(&cmd_report_entry, argc, argv, &a, NULL);
-    if (rc != OPT_GO)
-        return rc;
-    const char *dir = a.dir, *user_preset = a.preset, *sets = a.sets;
-    if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
-        cli_error("report: cannot create %s: %s", dir, strerror(errno));
-        return EXIT_USAGE;
-    }
-    char probe[4200];
-    snprintf(probe, sizeof probe, "%s/report.md", dir);
-    if (fileio_check_writable(probe) != 0) {
-        cli_error("report: cannot write into %s: %s", dir, strerror(errno));
-        return EXIT_USAGE;
-    }
-    int tty = isatty(2), failed = 0;
     size_t n = sizeof entries / sizeof entries[0];
-    struct timespec t0, t1;
-    clock_gettime(CLOCK_MONOTONIC, &t0);
-    int ok[sizeof entries / sizeof entries[0]];
-    for (size_t k = 0; k < n; k++) {
-        char buf[2100], cmd[2048], out[4200];
-        char *av[64];
-        command_of(entries[k].args, user_preset, sets, cmd, sizeof cmd);
-        snprintf(buf, sizeof buf, "figure %s", cmd);
-        int ac = split(buf, av, 60);
-        snprintf(out, sizeof out, "%s/%s", dir, entries[k].file);
-        av[ac++] = "-o";
-        av[ac++] = out;
-        av[ac] = NULL;
-        if (tty) {
-            clock_gettime(CLOCK_MONOTONIC, &t1);
-            double el = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
-            fprintf(stderr, "report %zu/%zu %s (%.0f s so far)\n", k + 1, n, entries[k].file, el);
-        }
-        ok[k] = cmd_figure(ac, av) == 0;
-        if (!ok[k])
-            failed++;
-    }
     fileio_file af;
     if (fileio_open(&af, probe) != 0) {
-        cli_error("report: cannot write %s: %s", probe, strerror(errno));
-        return EXIT_FAIL;
+        cli_error("report: cannot write %s: %s", probe, fileio_strerror(errno));
+        return -1;
     }
     FILE *f = af.f;
     fputs("# capsule report: the figures of Liu, Yu & Cang (2018)\n\n"
@@ -340,10 +308,17 @@ int cmd_report(int argc, char **argv)
           "large share of each cycle); neither is fitted to the paper's progression, which "
           "the exact model does not reach.\n\n",
           f);
+    if (!ok)
+        fputs("**Incomplete: `capsule report` is making these figures, or was stopped before it "
+              "finished. A figure below may be missing or left from an earlier run; run "
+              "`capsule report` again to finish.**\n\n",
+              f);
     for (size_t k = 0; k < n; k++) {
         const entry *e = &entries[k];
         fprintf(f, "## %s: %s\n\n", e->paper, e->file);
-        if (ok[k])
+        if (!ok)
+            fputs("_(not made yet)_\n\n", f);
+        else if (ok[k])
             fprintf(f, "![%s](%s)\n\n", e->paper, e->file);
         else
             fputs("**This figure failed; run its command to see why.**\n\n", f);
@@ -359,9 +334,57 @@ int cmd_report(int argc, char **argv)
         fprintf(f, "- Compared with the paper: %s\n\n", e->notes);
     }
     if (fileio_commit(&af) != 0) {
-        cli_error("report: cannot write %s: %s", probe, strerror(errno));
-        return EXIT_FAIL;
+        cli_error("report: cannot write %s: %s", probe, fileio_strerror(errno));
+        return -1;
     }
+    return 0;
+}
+
+int cmd_report(int argc, char **argv)
+{
+    report_args a = {.dir = "report"};
+    int rc = opt_parse(&cmd_report_entry, argc, argv, &a, NULL);
+    if (rc != OPT_GO)
+        return rc;
+    const char *dir = a.dir, *user_preset = a.preset, *sets = a.sets;
+    if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
+        cli_error("report: cannot create %s: %s", dir, fileio_strerror(errno));
+        return EXIT_USAGE;
+    }
+    char probe[4200];
+    snprintf(probe, sizeof probe, "%s/report.md", dir);
+    if (fileio_check_writable(probe) != 0) {
+        cli_error("report: cannot write into %s: %s", dir, fileio_strerror(errno));
+        return EXIT_USAGE;
+    }
+    int tty = isatty(2), failed = 0;
+    size_t n = sizeof entries / sizeof entries[0];
+    struct timespec t0, t1;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    int ok[sizeof entries / sizeof entries[0]];
+    if (write_index(probe, user_preset, sets, NULL) != 0)
+        return EXIT_FAIL;
+    for (size_t k = 0; k < n; k++) {
+        char buf[2100], cmd[2048], out[4200];
+        char *av[64];
+        command_of(entries[k].args, user_preset, sets, cmd, sizeof cmd);
+        snprintf(buf, sizeof buf, "figure %s", cmd);
+        int ac = split(buf, av, 60);
+        snprintf(out, sizeof out, "%s/%s", dir, entries[k].file);
+        av[ac++] = "-o";
+        av[ac++] = out;
+        av[ac] = NULL;
+        if (tty) {
+            clock_gettime(CLOCK_MONOTONIC, &t1);
+            double el = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+            fprintf(stderr, "report %zu/%zu %s (%.0f s so far)\n", k + 1, n, entries[k].file, el);
+        }
+        ok[k] = cmd_figure(ac, av) == 0;
+        if (!ok[k])
+            failed++;
+    }
+    if (write_index(probe, user_preset, sets, ok) != 0)
+        return EXIT_FAIL;
     if (tty) {
         clock_gettime(CLOCK_MONOTONIC, &t1);
         fprintf(stderr, "report: %zu figures in %s, %.0f s\n", n - (size_t)failed, dir,
