@@ -414,11 +414,11 @@ static int check_request(const fig_kind *k, fig_args *a)
         return -1;
     }
     if (fileio_check_writable(a->out) != 0) {
-        cli_error("figure: %s: cannot write there: %s", a->out, strerror(errno));
+        cli_error("figure: %s: cannot write there: %s", a->out, fileio_strerror(errno));
         return -1;
     }
     if (a->data && fileio_check_writable(a->data) != 0) {
-        cli_error("figure: --data %s: cannot write there: %s", a->data, strerror(errno));
+        cli_error("figure: --data %s: cannot write there: %s", a->data, fileio_strerror(errno));
         return -1;
     }
     if (q->nvalues && !q->r.have_sweep_param && !(k->needs & FIG_RHO_VALUES)) {
@@ -430,6 +430,20 @@ static int check_request(const fig_kind *k, fig_args *a)
     kind_defaults(k, a);
     if ((k->needs & FIG_SWEEP) && cli_sweep_check(&q->r))
         return -1;
+    /* the runs of a figure of runs (not of a sweep or a map, checked as such, nor the
+     * analytic ones) */
+    if (!(k->needs & (FIG_SWEEP | FIG_GRID | FIG_RHO_VALUES)) &&
+        cli_run_work(&q->r, q->nvalues > 0 ? q->nvalues : 1))
+        return -1;
+    /* a figure holds its trajectories: at most TRAJ_MAX_HELD samples each */
+    double held = (double)q->r.rc.samples * (q->r.rc.transient + (double)q->r.rc.periods);
+    if (!(k->needs & (FIG_SWEEP | FIG_GRID)) && held > (double)TRAJ_MAX_HELD) {
+        cli_error("figure %s: %d samples per period over %d periods is %.3g samples, more than "
+                  "the %zu a figure holds: lower --samples or --periods",
+                  k->name, q->r.rc.samples, q->r.rc.transient + q->r.rc.periods, held,
+                  TRAJ_MAX_HELD);
+        return -1;
+    }
     if (!(q->dpi > 0))
         q->dpi = 300;
     double wcm = k->wcm, hcm = k->hcm;

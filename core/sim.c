@@ -374,6 +374,8 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
             dt = rem;
             clipped = 1;
         }
+        if (!(s->tau + dt > s->tau)) /* a step below tau's rounding: tau would never advance */
+            return fail(s, CAP_STEPSIZE, s->tau);
         double y1[STEPPER_MAX_DIM], err[STEPPER_MAX_DIM];
         c.phase = s->phase;
         if (n > STEPPER_DIM) {

@@ -318,7 +318,7 @@ static void test_error_messages_in_full(void **state)
         {"[model]\n[bogus]\n", "t.ini:2: unknown section (known: [preset], [model], [initial], "
                                "[solver], [run], [sweep], [timeline]): '[bogus]'"},
         {"[preset]\ndescription = a\n[model]\n  b\n",
-         "t.ini:4: indented line (only a description may continue on indented lines): 'b'"},
+         "t.ini:4: indented line (only a text key such as description may continue on indented lines): 'b'"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         preset ps;
@@ -494,7 +494,7 @@ static void test_round_trip_awkward_values(void **state)
     ps.p.rho = 0.1 + 0.2;
     ps.p.nu_p = 1.0 / 3.0;
     ps.p.nu_m = nextafter(0.8, 1.0);
-    ps.p.h = 5e-324;
+    ps.p.h = 1e-300; /* (5e-324 would flush A = h m g l to zero: refused) */
     ps.p.omega = M_PI;
     ps.p.m = 0.07;
     ps.p.M = 0.5;
