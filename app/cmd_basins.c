@@ -28,6 +28,8 @@ typedef struct progress {
 static int on_progress(void *user, size_t done, size_t total)
 {
     progress *pg = user;
+    if (cli_interrupted())
+        return 1;
     if (!pg->tty || (done % 16 && done != total))
         return 0;
     struct timespec t;
@@ -165,7 +167,7 @@ static int write_csv(const char *path, const cli_run *r, const basins_config *c,
 {
     fileio_file af;
     if (fileio_open(&af, path) != 0) {
-        cli_error("--csv %s: cannot write: %s", path, strerror(errno));
+        cli_error("--csv %s: cannot write: %s", path, fileio_strerror(errno));
         return -1;
     }
     FILE *f = af.f;
@@ -192,7 +194,7 @@ static int write_csv(const char *path, const cli_run *r, const basins_config *c,
                 cell->avg_progression);
     }
     if (fileio_commit(&af) != 0) {
-        cli_error("--csv %s: write failed: %s", path, strerror(errno));
+        cli_error("--csv %s: write failed: %s", path, fileio_strerror(errno));
         return -1;
     }
     return 0;
@@ -455,7 +457,7 @@ int cmd_basins(int argc, char **argv)
     if (cli_run_finish(r))
         goto out;
     if (fileio_check_writable(a.csv) != 0) {
-        cli_error("--csv %s: cannot write there: %s", a.csv, strerror(errno));
+        cli_error("--csv %s: cannot write there: %s", a.csv, fileio_strerror(errno));
         goto out;
     }
     if (a.png && plot_format_of(a.png) < 0) {
@@ -463,8 +465,20 @@ int cmd_basins(int argc, char **argv)
         goto out;
     }
     if (a.png && fileio_check_writable(a.png) != 0) {
-        cli_error("--png %s: cannot write there: %s", a.png, strerror(errno));
+        cli_error("--png %s: cannot write there: %s", a.png, fileio_strerror(errno));
         goto out;
+    }
+    /* the work at the costliest corner, for every run: the run, Newton's few periods and the
+     * pass (about 10 periods of the variational flow), Benettin's periods when no period */
+    double runs = (double)c->x.n * c->y.n * (c->starts >= 2 ? (double)c->starts * c->starts : 1);
+    double span = r->rc.transient + (double)r->rc.periods + 10 + 2.6 * a.lyap;
+    for (int k = 0; k < 4; k++) {
+        capsule_params q = r->p;
+        params_set(&q, c->x.param, k & 1 ? c->x.to : c->x.from);
+        params_set(&q, c->y.param, k & 2 ? c->y.to : c->y.from);
+        if (cli_work_check(r, &q, runs, span * params_period(&q),
+                           runs * sizeof(attractor_orbit) + runs * sizeof(basins_cell)))
+            goto out;
     }
     c->run = r->rc;
     c->run.samples = 0;
@@ -474,7 +488,16 @@ int cmd_basins(int argc, char **argv)
     progress pg;
     clock_gettime(CLOCK_MONOTONIC, &pg.t0);
     pg.tty = isatty(2);
+    cli_progress cp;
+    cli_progress_begin(&cp, "basins", 0);
     int st = basins_run(&r->p, c, &b, on_progress, &pg);
+    cli_progress_end(&cp);
+    if (st == CAP_CANCELLED && cli_interrupted()) {
+        cli_error("basins interrupted: nothing written");
+        basins_result_free(&b);
+        rc = 128 + cli_interrupted();
+        goto out;
+    }
     if (st != CAP_OK) {
         cli_error("basins failed: %s", cap_status_str(st));
         basins_result_free(&b);
