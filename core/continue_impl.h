@@ -1,0 +1,106 @@
+/*
+ * What the three files of the continuation share (continue.h): the work area, a converged
+ * solution with its map evaluation, and the corrector, tangent and location steps. Not a
+ * public interface: core/continue*.c only.
+ */
+#ifndef CAPSULE_CONTINUE_IMPL_H
+#define CAPSULE_CONTINUE_IMPL_H
+
+#include "continue.h"
+#include "floquet.h"
+
+/* The work area of one cont_run. */
+typedef struct cwork {
+    capsule_params p; /* the parameters of the last pass (base with param set) */
+    double cur;       /* the param value p holds */
+    const cont_config *c;
+    sim *var, *plain; /* a variational and a plain run of the same options */
+    double scale;     /* |to - from|: p enters the arclength as p / scale */
+    double lo, hi;    /* the range */
+    int sym;          /* the symmetry of MODEL.md 3.1 holds (mu_p = mu_m, nu_p = nu_m) */
+    cont_result *res;
+    int cancelled;
+    int polish; /* Newton takes one more step after reaching ftol (for the optimum) */
+} cwork;
+
+/* One pass of the K-period map from a section: where it went, the residual, the monodromy
+ * (the identity for a plain run) and the switches on the way. */
+typedef struct cpass {
+    double y[4];  /* the start (theta, theta', X = 0, X') */
+    double y1[4]; /* the state after K periods */
+    double F[3];  /* P(z) - z over the reduced state */
+    double r;     /* max |F| */
+    double M[9];
+    int start_phase, nev, vstatus; /* nev counts every switch; ev holds the first ones */
+    double vtau;
+    floquet_event ev[FLOQUET_MAX_EVENTS];
+} cpass;
+
+/* A solution u = (theta, theta', X', p) with the map evaluated there. */
+typedef struct csol {
+    double u[4];
+    int K;
+    cpass pass;   /* of the variational run at u */
+    double Gp[3]; /* dP/dp at u (central differences) */
+    double t[4];  /* unit tangent in scaled coordinates */
+    int iters;
+} csol;
+
+/* Scaled coordinates: (z, p / scale). */
+void cw_scaled(const cwork *w, const double u[4], double s[4]);
+/* Set the parameter on both runs; CAP_EINVAL when out of range. */
+int cw_param(cwork *w, double p);
+/* One pass of the K-period map from u with run s (w->var or w->plain), with the switches
+ * the driver's end-of-step test misses found and taken (continue_orbit.c). */
+int cw_pass(cwork *w, sim *s, int K, const double u[4], cpass *b);
+/* dP/dp at u by central differences (one-sided at the end of the parameter's range). */
+int cw_gp(cwork *w, int K, const double u[4], double Gp[3]);
+/*
+ * Newton's method from x->u for G(z, p) = 0 with the bordering row . (scaled u) = rhs, or with
+ * p fixed when row is NULL; x->pass is the evaluation at the converged point, x->Gp too when
+ * with_gp. CAP_OK, CAP_NOCONV or the status of a pass (lift-off, Delta).
+ */
+int cw_correct(cwork *w, int K, const double *row, double rhs, int with_gp, csol *x);
+/* The unit tangent at x from its M and Gp, bordered by row (scaled); oriented along ref when
+ * ref is not NULL. CAP_OK or CAP_SINGULAR. */
+int cw_tangent(const cwork *w, csol *x, const double row[4], const double *ref);
+/* A branch point from a solution (multipliers, sequence, tests, sections, mirror distance). */
+int cw_fill(cwork *w, const csol *x, cont_point *pt);
+/* The mirror image (MODEL.md 3.1) of the orbit through u at the section: R y(T/2). */
+int cw_mirror_state(cwork *w, const double u[4], double m[4]);
+/* Durations of the phases of the cyclic sequence of a pass (in seq's order); how many, or -1
+ * when the pass had too many switches. */
+int cw_sequence(const cpass *b, double KT, char seq[CONT_SEQ_LEN + 1], double *dur);
+/* A unit vector v with A v ~ 0 for a nearly singular 3x3 A (inverse iteration). */
+void cw_null_vector(const double A[9], double v[3]);
+
+/* Append a point (copied) to a branch; its index or -1 when out of memory. */
+int cb_add_point(cont_branch *b, const cont_point *pt);
+/* Insert a point at index i, shifting the specials' point indices; 0 or -1. */
+int cb_insert_point(cont_branch *b, size_t i, const cont_point *pt);
+/* Append a special point; its index or -1. */
+int cb_add_special(cont_branch *b, const cont_special *sp);
+
+/* Special points between two consecutive converged solutions a and b of branch br: located,
+ * inserted before b's point (not yet added), acted on (switches queued by the caller from
+ * *act). Returns what to do next (enum cont_action). */
+enum cont_action { CONT_GO_ON = 0, CONT_END_MIRROR = 1 };
+typedef struct cont_switch {
+    int type; /* 0: a new branch from u, t; 1: PD; 2: symmetry-breaking pitchfork; 3: the
+               * symmetric branch through a pitchfork tip, dir +1 / -1 in p */
+    int K;
+    int parent, special;
+    int dir;
+    csol at; /* the special point's solution */
+    double v[3];
+} cont_switch;
+int cl_between(cwork *w, int br, const csol *a, const cont_point *pa, const csol *b,
+               const cont_point *pb, cont_switch *sw, int *nsw, int maxsw);
+/* The optimum of the progression around regular points i0 < i1 < i2 of branch br, if the
+ * progression turns there: located and inserted. */
+void cl_optimum(cwork *w, int br, int i0, int i1, int i2);
+/* Where a branch ends with a failing pass (lift-off, Delta): the last sigma in (0, ds) that
+ * converges from a along its tangent; its solution into *end. CAP_OK or not found. */
+int cl_boundary(cwork *w, const csol *a, double ds, csol *end);
+
+#endif
