@@ -185,6 +185,31 @@ static const opt_spec bifurcation_specs[] = {
      .choice_values = xscale_values,
      .help = "the swept parameter's axis (auto: log when it spans 50 times)"},
     {0}};
+static const opt_spec continuation_specs[] = {
+    {.name = "data",
+     .type = OPT_STRING,
+     .arg = "FILE",
+     .offset = ARG(data),
+     .help = "also write the follow sweeps as capsule sweep --csv does"},
+    {.name = "period",
+     .type = OPT_INT,
+     .arg = "K",
+     .offset = ARG(q.cont_period),
+     .lo = 1,
+     .hi = 16,
+     .help = "follow the K-period orbit (default: the run's period)"},
+    {.name = "mirror",
+     .type = OPT_FLAG,
+     .offset = ARG(q.cont_mirror),
+     .help = "also the mirror image of every asymmetric branch"},
+    {.name = "xscale",
+     .type = OPT_CHOICE,
+     .arg = "auto|linear|log",
+     .offset = ARG(q.xscale),
+     .choices = "auto|linear|log",
+     .choice_values = xscale_values,
+     .help = "the parameter's axis (auto: log when it spans 50 times)"},
+    {0}};
 static const opt_spec phase3d_specs[] = {
     {.name = "raw-x",
      .type = OPT_FLAG,
@@ -249,6 +274,11 @@ static const fig_kind kinds[] = {
     {"lyapunov-map", fig_lyapunov_map, FIG_GRID, 100, 100, FIG_PAGE_CM, 11, NULL, 0, 0, grid_specs,
      "largest Lyapunov exponent over --x NAME:FROM:TO:N and --y NAME:FROM:TO:N,\n"
      "chaotic points in vermilion"},
+    {"continuation", fig_continuation, FIG_SWEEP, 100, 100, FIG_PAGE_CM, 14, NULL, 0, 0,
+     continuation_specs,
+     "the branches of capsule continue over the sweeps following the attractor up\n"
+     "and down: theta at tau = nT and the progression, stable solid, unstable dashed,\n"
+     "special points marked (continue --param NAME from --from to --to)"},
     {"phase3d", fig_phase3d, FIG_VALUES | FIG_3D, 30, 20, FIG_PAGE_CM, 9, fig_phase3d_size, -40, 22,
      phase3d_specs,
      "X' against X (less the steady drift) and tau, transient lighter (Figs. 5, 10)"},

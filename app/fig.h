@@ -58,6 +58,7 @@ typedef struct fig_request {
     int follow;    /* bifurcation: also the sweep following the attractor, drawn beside */
     int xscale;    /* bifurcation: enum fig_xscale */
     int raw_x;     /* phase3d: X itself, not X less the steady drift */
+    int cont_period, cont_mirror; /* continuation: --period K (0: the run's), --mirror */
     const fig_hooks *hooks;
 } fig_request;
 
@@ -104,7 +105,7 @@ typedef struct fig_kind {
 } fig_kind;
 
 /* The builders, by family: fig_time.c, fig_analytic.c, fig_sweep.c, fig_response.c,
- * fig_stability.c, fig_3d.c. */
+ * fig_stability.c, fig_cont.c, fig_3d.c. */
 int fig_time(fig_request *q, fig_result *out);
 int fig_phase(fig_request *q, fig_result *out);
 int fig_displacement(fig_request *q, fig_result *out);
@@ -115,6 +116,7 @@ int fig_bifurcation(fig_request *q, fig_result *out);
 int fig_response(fig_request *q, fig_result *out);
 int fig_lyapunov(fig_request *q, fig_result *out);
 int fig_lyapunov_map(fig_request *q, fig_result *out);
+int fig_continuation(fig_request *q, fig_result *out);
 int fig_phase3d(fig_request *q, fig_result *out);
 int fig_surface(fig_request *q, fig_result *out);
 int fig_mechanism(fig_request *q, fig_result *out);

@@ -383,6 +383,29 @@ static int start_switch(cwork *w, const cont_switch *s, csol *x, cont_point *fir
     return CAP_NOCONV;
 }
 
+/* The sequence of the mirror image: + and - exchanged, least rotation again. */
+static void mirror_seq(char *seq)
+{
+    int m = (int)strlen(seq);
+    char t[CONT_SEQ_LEN + 1];
+    if (seq[0] == '?')
+        return;
+    for (int k = 0; k < m; k++)
+        t[k] = seq[k] == '+' ? '-' : seq[k] == '-' ? '+' : seq[k];
+    int best = 0;
+    for (int r = 1; r < m; r++)
+        for (int k = 0; k < m; k++) {
+            char a = t[(r + k) % m], c = t[(best + k) % m];
+            if (a != c) {
+                if (a < c)
+                    best = r;
+                break;
+            }
+        }
+    for (int k = 0; k < m; k++)
+        seq[k] = t[(best + k) % m];
+}
+
 /* The mirror image of branch bi as a new branch. */
 static void mirror_branch(cwork *w, int bi)
 {
@@ -413,6 +436,10 @@ static void mirror_branch(cwork *w, int bi)
     for (size_t k = 0; k < b->nsp; k++) {
         cont_special s = b->sp[k];
         s.branch = -1;
+        if (s.kind == CONT_OPTIMUM)
+            s.value = -s.value;
+        mirror_seq(s.before);
+        mirror_seq(s.after);
         if (cb_add_special(m, &s) < 0)
             return;
     }

@@ -428,6 +428,8 @@ void cl_optimum(cwork *w, int br, int i0, int i1, int i2)
             s.width = B->sp[at].width;
             s.nonsmooth = 1;
             s.point = B->sp[at].point;
+            strcpy(s.before, B->sp[at].before);
+            strcpy(s.after, B->sp[at].after);
             cb_add_special(B, &s);
             return;
         }

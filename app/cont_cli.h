@@ -1,0 +1,37 @@
+/*
+ * The continuation as the command line runs it (capsule continue, capsule figure
+ * continuation): the steady state of a run at the range's first value, then core/continue.c
+ * from there.
+ */
+#ifndef CAPSULE_CONT_CLI_H
+#define CAPSULE_CONT_CLI_H
+
+#include <stddef.h>
+
+#include "cli.h"
+#include "continue.h"
+
+/* What the continuation options set beyond the run options. */
+typedef struct cont_cli_opts {
+    int period;      /* --period K; 0: the run's detected period, else 1 */
+    int mirror;      /* --mirror: also the mirror image of every asymmetric branch */
+    int no_switch;   /* --no-switch: do not follow the branches born on the way */
+    int max_points;  /* --max-points N; 0: the default */
+    double step_max; /* --step-max X; 0: the default */
+} cont_cli_opts;
+
+/* What the start was. */
+typedef struct cont_cli_start {
+    int run_period; /* the period the run detected (0: none) */
+    int period;     /* K searched */
+} cont_cli_start;
+
+/*
+ * Run r->p's steady state at --param = --from (r's run options; --transient 0 starts from the
+ * initial values themselves), then the continuation from --from to --to. Returns CAP_OK, or a
+ * status with one sentence in err ("the run at nu = 5.1 stopped at tau = ...: ...").
+ */
+int cont_cli_run(const cli_run *r, const cont_cli_opts *o, cont_result *res, cont_cli_start *start,
+                 char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,269 @@
+/*
+ * The continuation figure (capsule figure continuation): the branches of core/continue.c over
+ * the brute-force sweeps that follow the attractor up and down (core/sweep.c), (a) the theta of
+ * each orbit at tau = nT and (b) its average progression against the parameter. A branch is a
+ * solid line where its orbit is stable and a dashed one where it is not; mirror images (with
+ * --mirror) and the branches born at period doublings have their own colours; each kind of
+ * special point has its marker, named in the legend with where it is.
+ */
+#include "fig.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cont_cli.h"
+#include "status.h"
+
+/* How each kind of special point is marked. */
+static const struct {
+    int kind;
+    int marker, open;
+    unsigned color;
+} marks[] = {
+    {CONT_FOLD, PLOT_MARK_TRIANGLE, 0, PLOT_VERMILION},
+    {CONT_PITCHFORK, PLOT_MARK_DIAMOND, 0, PLOT_BLUE},
+    {CONT_BRANCH_POINT, PLOT_MARK_DIAMOND, 1, PLOT_BLUE},
+    {CONT_PD, PLOT_MARK_SQUARE, 0, PLOT_GREEN},
+    {CONT_TORUS, PLOT_MARK_CIRCLE, 0, PLOT_PURPLE},
+    {CONT_STICK, PLOT_MARK_CIRCLE, 1, PLOT_ORANGE},
+    {CONT_GRAZE_BAND, PLOT_MARK_TRIANGLE, 1, PLOT_ORANGE},
+    {CONT_REVERSAL, PLOT_MARK_SQUARE, 1, PLOT_ORANGE},
+    {CONT_SEQUENCE, PLOT_MARK_CROSS, 0, PLOT_ORANGE},
+    {CONT_OPTIMUM, PLOT_MARK_CIRCLE, 0, PLOT_BLACK},
+    {CONT_LIFTOFF, PLOT_MARK_CROSS, 0, PLOT_VERMILION},
+    {CONT_DELTA, PLOT_MARK_CROSS, 0, PLOT_PURPLE},
+};
+enum { NMARKS = sizeof marks / sizeof marks[0] };
+
+/* The colour of a branch: the first one's black, mirror images purple, longer periods green,
+ * then orange. */
+static unsigned branch_color(const cont_result *res, const cont_branch *b)
+{
+    if (b->mirror_of >= 0)
+        return PLOT_PURPLE;
+    int K0 = res->nbr ? res->br[0].period : 1;
+    return b->period == K0 ? PLOT_BLACK : b->period == 2 * K0 ? PLOT_GREEN : PLOT_ORANGE;
+}
+
+/* One quantity of a branch (what = 0..K-1: theta at section j; what = -1: the progression)
+ * as two lines: the segments between two stable points solid, the others dashed. */
+static int branch_lines(plot_panel *pp, const cont_branch *b, int what, unsigned color,
+                        const char *lab_stable, const char *lab_unstable)
+{
+    size_t n = b->npts;
+    double *x = malloc((3 * n + 1) * sizeof *x), *y = malloc((3 * n + 1) * sizeof *y);
+    if (!x || !y) {
+        free(x);
+        free(y);
+        return PLOT_ENOMEM;
+    }
+    for (int stable = 1; stable >= 0; stable--) {
+        size_t m = 0;
+        int open = 0;
+        for (size_t i = 0; i + 1 < n; i++) {
+            int seg = b->pts[i].stable && b->pts[i + 1].stable;
+            if (seg != stable) {
+                if (open)
+                    x[m] = y[m] = NAN, m++;
+                open = 0;
+                continue;
+            }
+            for (size_t j = open ? i + 1 : i; j <= i + 1; j++) {
+                const cont_point *p = &b->pts[j];
+                x[m] = p->param;
+                y[m++] = what < 0 ? p->progression : p->theta_sec[what];
+            }
+            open = 1;
+        }
+        plot_style s = plot_style_line(color, stable ? 1.6 : 1.3);
+        s.dash = stable ? PLOT_SOLID : PLOT_DASHED;
+        plot_line(pp, x, y, m, &s, stable ? lab_stable : lab_unstable);
+    }
+    free(x);
+    free(y);
+    return PLOT_OK;
+}
+
+/* The sweep's Poincare thetas (what = 0) or progressions (1) of one direction as dots. */
+static int sweep_dots(plot_panel *pp, const sweep_result *res, int dir, int what, const char *lab)
+{
+    size_t cap = 1;
+    for (size_t i = 0; i < res->n; i++)
+        cap += what ? 1 : (size_t)res->pts[i].npoincare;
+    double *x = malloc(cap * sizeof *x), *y = malloc(cap * sizeof *y);
+    if (!x || !y) {
+        free(x);
+        free(y);
+        return PLOT_ENOMEM;
+    }
+    size_t m = 0;
+    for (size_t i = 0; i < res->n; i++) {
+        const sweep_point *pt = &res->pts[i];
+        if (pt->dir != dir || pt->status != CAP_OK)
+            continue;
+        if (what) {
+            x[m] = pt->value;
+            y[m++] = pt->avg_progression;
+        } else {
+            for (int k = 0; k < pt->npoincare; k++) {
+                x[m] = pt->value;
+                y[m++] = pt->theta_poincare[k];
+            }
+        }
+    }
+    plot_style s = plot_style_points(dir > 0 ? PLOT_SKY : PLOT_ORANGE, dir > 0 ? 6.5 : 4.5, 0.6);
+    s.marker = dir > 0 ? PLOT_MARK_CIRCLE : PLOT_MARK_SQUARE;
+    plot_points(pp, x, y, m, &s, lab);
+    free(x);
+    free(y);
+    return PLOT_OK;
+}
+
+/* The special points of every branch on both panels, one legend entry per kind (with where,
+ * when there are at most two). */
+static void special_marks(plot_panel *a, plot_panel *b, const cont_result *res, int param)
+{
+    for (int k = 0; k < NMARKS; k++) {
+        double xs[64], ya[64], yb[64], where[2];
+        size_t n = 0, nw = 0;
+        for (size_t bi = 0; bi < res->nbr; bi++) {
+            const cont_branch *br = &res->br[bi];
+            for (size_t i = 0; i < br->nsp && n < 64; i++) {
+                const cont_special *s = &br->sp[i];
+                if (s->kind != marks[k].kind || s->point < 0 || (size_t)s->point >= br->npts)
+                    continue;
+                const cont_point *p = &br->pts[s->point];
+                xs[n] = s->param;
+                ya[n] = p->theta_sec[0];
+                yb[n++] = s->kind == CONT_OPTIMUM ? s->value : p->progression;
+                if (br->mirror_of < 0 && nw < 2)
+                    where[nw++] = s->param;
+                else if (br->mirror_of < 0)
+                    nw = 3;
+            }
+        }
+        if (!n)
+            continue;
+        char lab[160];
+        int len = snprintf(lab, sizeof lab, "%s", cont_kind_name(marks[k].kind));
+        if (nw <= 2) {
+            len += snprintf(lab + len, sizeof lab - (size_t)len,
+                            " at %s =", params_info((size_t)param)->symbol);
+            for (size_t i = 0; i < nw && len > 0 && (size_t)len < sizeof lab; i++)
+                len += snprintf(lab + len, sizeof lab - (size_t)len, "%s %.6g", i ? "," : "",
+                                where[i]);
+        }
+        plot_style s = plot_style_points(marks[k].color, 8, 1.0);
+        s.marker = marks[k].marker;
+        s.open = marks[k].open;
+        s.width = 1.2;
+        plot_points(a, xs, ya, n, &s, lab);
+        plot_points(b, xs, yb, n, &s, NULL);
+    }
+}
+
+int fig_continuation(fig_request *q, fig_result *out)
+{
+    if (q->r.p.friction == FRICTION_SIGN)
+        return fig_fail(out, FIG_EUSAGE, "figure %s: needs friction=exact", q->kind);
+    cli_run r = q->r;
+    r.sw.ic = SWEEP_FOLLOW;
+    r.sw.direction = SWEEP_BOTH;
+    r.sw.run = r.rc;
+    int st = fig_sweep_of(q, &r, &out->sweep, out);
+    if (st)
+        return st;
+    out->have_sweep = 1;
+    cont_cli_opts o = {.period = q->cont_period, .mirror = q->cont_mirror};
+    cont_result res;
+    cont_cli_start start;
+    char err[400];
+    if (cont_cli_run(&q->r, &o, &res, &start, err, sizeof err) != CAP_OK) {
+        cont_result_free(&res);
+        return fig_fail(out, FIG_EFAIL, "figure %s: %s", q->kind, err);
+    }
+    plot_figure *f = fig_plot_new(q, 2, 1);
+    if (!f) {
+        cont_result_free(&res);
+        return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
+    }
+    plot_panel *a = plot_get_panel(f, 0), *b = plot_get_panel(f, 1);
+    double lo = fmin(q->r.sw.from, q->r.sw.to), hi = fmax(q->r.sw.from, q->r.sw.to);
+    int logx =
+        q->xscale == FIG_XSCALE_LOG || (q->xscale == FIG_XSCALE_AUTO && lo > 0 && hi >= 50 * lo);
+    const char *sym = params_info((size_t)q->r.sw.param)->symbol;
+    char lab1[96], lab2[96];
+    snprintf(lab1, sizeof lab1, "sweep following the attractor, increasing %s", sym);
+    snprintf(lab2, sizeof lab2, "sweep following the attractor, decreasing %s", sym);
+    int bad = 0;
+    for (int w = 0; w < 2; w++) {
+        bad |= sweep_dots(w ? b : a, &out->sweep, 1, w, w ? NULL : lab1);
+        bad |= sweep_dots(w ? b : a, &out->sweep, -1, w, w ? NULL : lab2);
+    }
+    int said_mirror = 0, said_long = 0, unstable = 0;
+    for (size_t k = 0; k < res.nbr; k++)
+        for (size_t i = 0; i + 1 < res.br[k].npts; i++)
+            unstable |= !(res.br[k].pts[i].stable && res.br[k].pts[i + 1].stable);
+    for (size_t k = 0; k < res.nbr; k++) {
+        const cont_branch *br = &res.br[k];
+        unsigned c = branch_color(&res, br);
+        const char *ls = NULL, *lu = NULL;
+        char l1[96], l2[96];
+        if (k == 0) {
+            snprintf(l1, sizeof l1, "continuation, period %d: stable", br->period);
+            snprintf(l2, sizeof l2, "continuation, period %d: unstable", br->period);
+            ls = l1;
+            lu = unstable ? l2 : NULL;
+        } else if (br->mirror_of >= 0 && !said_mirror++) {
+            ls = unstable ? "mirror image (dashed: unstable)" : "mirror image";
+        } else if (c != PLOT_BLACK && c != PLOT_PURPLE && !said_long++) {
+            snprintf(l1, sizeof l1, "period-%d branch%s", br->period,
+                     unstable ? " (dashed: unstable)" : "");
+            ls = l1;
+        }
+        for (int j = 0; j < br->period && j < CONT_MAX_PERIOD; j++)
+            bad |= branch_lines(a, br, j, c, j ? NULL : ls, j ? NULL : lu);
+        bad |= branch_lines(b, br, -1, c, NULL, NULL);
+    }
+    special_marks(a, b, &res, q->r.sw.param);
+    if (bad) {
+        plot_free(f);
+        cont_result_free(&res);
+        return fig_fail(out, FIG_EFAIL, "figure: out of memory");
+    }
+    plot_style z = plot_style_line(PLOT_GREY, 1.0);
+    z.dash = PLOT_DOTTED;
+    plot_hline(b, 0, &z, NULL);
+    char xl[96];
+    fig_param_axis(q->r.sw.param, xl, sizeof xl);
+    plot_labels(a, xl, "θ at τ = nT (rad)");
+    plot_labels(b, xl, "ΔX per period (l)");
+    plot_title(a, "periodic orbits followed by continuation, over the follow sweeps");
+    plot_title(b, "average progression along the branches");
+    for (int i = 0; i < 2; i++) {
+        plot_panel *pp = plot_get_panel(f, i);
+        plot_legend(pp, i ? PLOT_LEGEND_NONE : PLOT_LEGEND_BELOW);
+        if (hi > lo)
+            plot_xlim(pp, lo, hi);
+        plot_xlog(pp, logx);
+    }
+    plot_letters(f, 1);
+    char cap[512], cap2[700];
+    fig_caption(&q->r.p, &q->r.rc, q->r.sw.param, -1, cap, sizeof cap);
+    snprintf(cap2, sizeof cap2,
+             "%s; continuation from %s = %g (the state after %d + %d periods), %zu branch%s; "
+             "sweeps: %d values each way, %d + %d periods",
+             cap, params_info((size_t)q->r.sw.param)->name, q->r.sw.from, q->r.rc.transient,
+             q->r.rc.periods, res.nbr, res.nbr == 1 ? "" : "es", q->r.sw.steps, q->r.rc.transient,
+             q->r.rc.periods);
+    plot_caption(f, cap2);
+    size_t nsp = 0;
+    for (size_t k = 0; k < res.nbr; k++)
+        nsp += res.br[k].mirror_of < 0 ? res.br[k].nsp : 0;
+    snprintf(out->note, sizeof out->note, "figure %s: %zu branch%s, %zu special point%s", q->kind,
+             res.nbr, res.nbr == 1 ? "" : "es", nsp, nsp == 1 ? "" : "s");
+    cont_result_free(&res);
+    return fig_add_plot(out, f);
+}
