@@ -1,6 +1,7 @@
 /*
  * capsule report: the figures that reproduce the paper's Figs. 2-14 from its
- * parameter sets (the shipped presets), written into one directory with report.md, which lists
+ * parameter sets (the shipped presets), with the branches behind Figs. 3 and 8 followed by
+ * continuation beside them, written into one directory with report.md, which lists
  * each figure, its parameters, the exact command that makes it alone and how it differs from
  * the paper's figure. Every figure goes through cmd_figure with the listed arguments, so the
  * command in the index is the one that was run.
@@ -52,6 +53,26 @@ static const entry entries[] = {
      "friction the model is invariant under theta -> -theta, X -> -X, tau -> tau + T/2 "
      "(MODEL.md 3.1), and the single-well motion is its own mirror image. Lines join only "
      "values of the same period and sign of progression; open circles: no period found."},
+    {"fig03-continuation-rho.png", "Fig. 3 (continuation)",
+     "continuation --preset table2-ps1 --param rho --from 0.05 --to 1.5 --steps 146 --mirror",
+     "Table 2 PS1, rho from 0.05 to 1.5: the orbit of the run at rho = 0.05 followed by "
+     "pseudo-arclength continuation (capsule continue), its mirror image, and the branches "
+     "born on the way, over the sweeps that follow the attractor up and down (dots)",
+     "The paper's Fig. 3 is a brute-force sweep; this is the branch behind it, stable or not. "
+     "The orbit is stable from 0.05 to rho = 1.0057320, where it ends in a symmetry-breaking "
+     "pitchfork: above it the attractor is the symmetric orbit (its own mirror image, zero "
+     "drift), below it that orbit exists but is unstable (dashed; |mu| = 13 at rho = 0.05). "
+     "The extrema of the progression, located to 1e-8: minimum at rho = 0.18370863 "
+     "(-1.31 cm per period), maximum at 0.43811049 (0.445 cm), minimum at 0.54753277 "
+     "(-0.113 cm), maximum at 0.86184765 (1.069 cm), against the paper's 0.25, 0.65, 0.75 and "
+     "0.9; the one at 0.438 is a corner, where a stuck interval appears at a reversal, not a "
+     "smooth optimum. Between 0.73 and 0.78 the event sequence changes five times (stuck "
+     "intervals appear, the band is grazed at 0.74478367, a reversal goes), which makes the "
+     "steep rise to the maximum; these are non-smooth points where the branch goes on with the "
+     "new sequence. The progression is zero at rho = 0.400, 0.494 and 0.619 (the paper: no net "
+     "progress at 0.5 and 0.7) and from the pitchfork on. Nothing happens at rho = 0.25 (the "
+     "paper's grazing): the branch is smooth there. The mirror image (purple) goes backward at "
+     "the same speed: a fresh start can land on either."},
     {"fig04-phase-rho.png", "Fig. 4",
      "phase --preset table2-ps1 --param rho --values 0.9,2.5,5 --transient 100 --periods 10",
      "Table 2 PS1 at rho = 0.9, 2.5, 5.0",
@@ -90,6 +111,20 @@ static const entry entries[] = {
      "lightly damped transient has not died out (with 1000 transient periods nu = 0.01, 0.03 "
      "and 0.05 are period 1 and nu = 0.02 period 5 without drift). The log axis gives the "
      "region nu < 0.27 half the width instead of 5%."},
+    {"fig08-continuation-nu.png", "Fig. 8 (continuation)",
+     "continuation --preset table2-ps2 --param nu --from 5.1 --to 0.01 --steps 103 --mirror",
+     "Table 2 PS2, nu from 5.1 down to 0.01: the orbit of the run at nu = 5.1 followed by "
+     "continuation, and its mirror image, over the sweeps that follow the attractor up and "
+     "down in 103 values; nu on a log axis",
+     "One branch, stable and period-1 over the whole range with no bifurcation and no change "
+     "of its event sequence (slip+, slip-), as the paper says; its mirror image (purple) is "
+     "stable too and goes backward at the same speed. Below nu = 0.27 the fresh start of "
+     "Fig. 8 (a, c) lands on the mirror image: the two coexist at every nu, and which one a "
+     "run reaches depends on its start, not on nu. The optimum of the progression is at "
+     "nu = 1.3900712 (0.0379388 l = 1.138 cm per period), a smooth and flat maximum: at the "
+     "paper's nu = 1.3 the progression is 0.17% lower, so a sweep on a grid reads anything "
+     "from 1.3 to 1.4. Towards nu = 0.01 the leading multipliers are a complex pair of modulus "
+     "0.97: the slow spiral onto the orbit is why the sweeps find no period there."},
     {"fig09-phase-nu.png", "Fig. 9",
      "phase --preset table2-ps2 --param nu --values 0.6,1.5,2,3.5 --transient 100 --periods 10",
      "Table 2 PS2 at nu = 0.6, 1.5, 2.0, 3.5", "As Fig. 4, one row per nu."},

@@ -69,49 +69,6 @@ const char *cont_stop_text(int stop)
     return stop >= 0 && stop <= CONT_STOP_CANCELLED ? text[stop] : "?";
 }
 
-static void *grow(void *p, size_t *cap, size_t n, size_t size)
-{
-    if (n < *cap)
-        return p;
-    size_t c = *cap ? 2 * *cap : 64;
-    void *q = realloc(p, c * size);
-    if (q)
-        *cap = c;
-    return q;
-}
-
-int cb_add_point(cont_branch *b, const cont_point *pt)
-{
-    cont_point *q = grow(b->pts, &b->cap, b->npts, sizeof *q);
-    if (!q || b->npts >= b->cap)
-        return -1;
-    b->pts = q;
-    b->pts[b->npts] = *pt;
-    return (int)b->npts++;
-}
-
-int cb_insert_point(cont_branch *b, size_t i, const cont_point *pt)
-{
-    if (i > b->npts || cb_add_point(b, pt) < 0)
-        return -1;
-    memmove(&b->pts[i + 1], &b->pts[i], (b->npts - 1 - i) * sizeof *b->pts);
-    b->pts[i] = *pt;
-    for (size_t k = 0; k < b->nsp; k++)
-        if (b->sp[k].point >= (int)i)
-            b->sp[k].point++;
-    return 0;
-}
-
-int cb_add_special(cont_branch *b, const cont_special *sp)
-{
-    cont_special *q = grow(b->sp, &b->spcap, b->nsp, sizeof *q);
-    if (!q || b->nsp >= b->spcap)
-        return -1;
-    b->sp = q;
-    b->sp[b->nsp] = *sp;
-    return (int)b->nsp++;
-}
-
 static int new_branch(cwork *w, int K, int parent)
 {
     cont_result *r = w->res;
@@ -208,6 +165,9 @@ static void follow(cwork *w, int bi, csol *x, cont_switch **q, size_t *nq, size_
             if (strcmp(s1, b->pts[b->npts - 1].seq) == 0)
                 st = CAP_NOCONV;
         }
+        cont_point pb;
+        if (st == CAP_OK)
+            st = cw_fill(w, &y, &pb);
         if (st != CAP_OK) {
             if (st == CAP_LIFTOFF || st == CAP_DELTA)
                 fail = st;
@@ -234,16 +194,11 @@ static void follow(cwork *w, int bi, csol *x, cont_switch **q, size_t *nq, size_
             }
             return;
         }
-        cont_point pb;
-        if (cw_fill(w, &y, &pb) != CAP_OK) {
-            b->stop = CONT_STOP_NOCONV;
-            return;
-        }
         cont_switch sw[16];
         int nsw = 0;
         int act = cl_between(w, bi, x, &b->pts[reg[2]], &y, &pb, sw, &nsw, 16);
         for (int k = 0; k < nsw; k++) {
-            cont_switch *n = grow(*q, qcap, *nq, sizeof **q);
+            cont_switch *n = cb_grow(*q, qcap, *nq, sizeof **q);
             if (!n)
                 break;
             *q = n;

@@ -74,6 +74,9 @@ int cw_sequence(const cpass *b, double KT, char seq[CONT_SEQ_LEN + 1], double *d
 /* A unit vector v with A v ~ 0 for a nearly singular 3x3 A (inverse iteration). */
 void cw_null_vector(const double A[9], double v[3]);
 
+/* p with room for n + 1 elements of size bytes (capacity *cap, doubled as needed), or NULL
+ * (p still valid then) when out of memory. */
+void *cb_grow(void *p, size_t *cap, size_t n, size_t size);
 /* Append a point (copied) to a branch; its index or -1 when out of memory. */
 int cb_add_point(cont_branch *b, const cont_point *pt);
 /* Insert a point at index i, shifting the specials' point indices; 0 or -1. */

@@ -164,7 +164,7 @@ typedef struct found {
     double sigma;
     int kind, nonsmooth, sw; /* sw: the switch it asks for (cont_switch.type) or -1 */
     csol x;
-    double width;
+    double param, width; /* param: x's, or a better estimate (tip_param) */
     char before[CONT_SEQ_LEN + 1], after[CONT_SEQ_LEN + 1];
 } found;
 
@@ -199,12 +199,51 @@ static int record(cwork *w, const csol *a, const csol *b, double sb, int j, foun
     cw_scaled(w, a->u, sa);
     f->sigma = dot4(a->t, s) - dot4(a->t, sa);
     f->width = fabs(hi.u[3] - lo.u[3]);
+    f->param = f->x.u[3];
     seq_of(w, &lo, f->before, NULL);
     seq_of(w, &hi, f->after, NULL);
     f->nonsmooth = j != T_SEQ && strcmp(f->before, f->after) != 0;
     if (j == T_SEQ)
         f->kind = seq_kind(w, &lo, &hi);
     return 0;
+}
+
+/*
+ * The parameter of a pitchfork met from the asymmetric side. There the tangent is that of a
+ * branch point (two branches cross, the bordered Jacobian is singular), so the fold test
+ * locates the tip only roughly in sigma; but p is even in the asymmetry a: p = p* + k a^2 +
+ * m a^4 with a^2 = |R y(T/2) - z|^2. Three orbits on a's side of the tip, where the Jacobian
+ * is well conditioned, and a quadratic in a^2 give p* (to O(a^6)); the width says how far the
+ * linear extrapolation of the nearer two falls from it.
+ */
+static void tip_param(cwork *w, const csol *a, const csol *b, double sb, found *f)
+{
+    double s[4], sa[4], x2[3], p[3];
+    cw_scaled(w, f->x.u, s);
+    cw_scaled(w, a->u, sa);
+    double stip = dot4(a->t, s) - dot4(a->t, sa), d = fmin(4e-3, 0.25 * stip);
+    for (int k = 0; k < 3; k++) {
+        csol x;
+        double m[4];
+        if (!(d > 0) || solve_at(w, a, a, 0.0, b, sb, stip - (k + 1) * d, 0, &x) != CAP_OK ||
+            cw_mirror_state(w, x.u, m) != CAP_OK)
+            return;
+        x2[k] = 0.0;
+        for (int i = 0; i < 3; i++)
+            x2[k] += (m[i] - x.u[i]) * (m[i] - x.u[i]);
+        p[k] = x.u[3];
+    }
+    if (!(x2[0] < x2[1] && x2[1] < x2[2]))
+        return;
+    double l0 = x2[1] * x2[2] / ((x2[0] - x2[1]) * (x2[0] - x2[2]));
+    double l1 = x2[0] * x2[2] / ((x2[1] - x2[0]) * (x2[1] - x2[2]));
+    double l2 = x2[0] * x2[1] / ((x2[2] - x2[0]) * (x2[2] - x2[1]));
+    double quad = l0 * p[0] + l1 * p[1] + l2 * p[2];
+    double lin = (x2[1] * p[0] - x2[0] * p[1]) / (x2[1] - x2[0]);
+    if (!isfinite(quad))
+        return;
+    f->param = quad;
+    f->width = fabs(quad - lin);
 }
 
 int cl_between(cwork *w, int br, const csol *a, const cont_point *pa, const csol *b,
@@ -227,6 +266,7 @@ int cl_between(cwork *w, int br, const csol *a, const cont_point *pa, const csol
         if (!bp && w->sym && as < 1e3 * tiny && as < 0.1 * fmin(pa->asym, pb->asym)) {
             f[nf].kind = CONT_PITCHFORK;
             f[nf].sw = 3;
+            tip_param(w, a, b, sb, &f[nf]);
         }
         nf++;
     }
@@ -282,7 +322,7 @@ int cl_between(cwork *w, int br, const csol *a, const cont_point *pa, const csol
         cont_special s;
         memset(&s, 0, sizeof s);
         s.kind = f[i].kind;
-        s.param = f[i].x.u[3];
+        s.param = f[i].param;
         s.width = f[i].width;
         s.value = NAN;
         s.nonsmooth = f[i].nonsmooth;

@@ -64,24 +64,29 @@ static int on_event(void *user, const sim *s, double tau, int from, int to)
     return 0;
 }
 
-/* The switching function of the step's phase at t on the dense output: the stick band's
- * smaller margin when stuck, s X' in a slip s. */
-static double switching(const sim *s, double t)
+/* The switching functions of the step's phase at t on the dense output: which = 0 the stick
+ * band's smaller margin when stuck, s X' in a slip s; which = 1 the normal force N. */
+static double switching(const sim *s, int which, double t)
 {
-    double y[4], lo, hi;
+    double y[4];
+    model_eval e;
     sim_dense(s, t, y);
-    if (sim_phase(s) != PHASE_STICK)
+    if (which == 0 && sim_phase(s) != PHASE_STICK)
         return sim_phase(s) * y[3];
-    model_stick_margins(sim_params(s), t, y, &lo, &hi);
-    return fmin(lo, hi);
+    const capsule_params *p = sim_params(s);
+    if (model_eval_phase(p, t, y, sim_phase(s), &e) != CAP_OK)
+        return -1.0;
+    if (which)
+        return e.N;
+    return fmin(e.D + p->mu_m * e.N, p->mu_p * e.N - e.D);
 }
 
-/* The root of the switching function in [a, b] where it changes sign, by bisection. */
-static double root_in(const sim *s, double a, double b)
+/* The root of switching function j in [a, b] where it changes sign, by bisection. */
+static double root_in(const sim *s, int j, double a, double b)
 {
-    double ga = switching(s, a);
+    double ga = switching(s, j, a);
     for (int it = 0; it < 50; it++) {
-        double m = 0.5 * (a + b), gm = switching(s, m);
+        double m = 0.5 * (a + b), gm = switching(s, j, m);
         if ((gm < 0) == (ga < 0)) {
             a = m;
             ga = gm;
@@ -92,47 +97,46 @@ static double root_in(const sim *s, double a, double b)
     return 0.5 * (a + b);
 }
 
-/* The lowest value inside [a, b] around tm by golden section, stopping once it is below 0. */
-static double golden(const sim *s, double a, double b, double h, double *tm)
+/* The lowest value of function j inside [a, b] by golden section, stopping once below 0. */
+static double golden(const sim *s, int j, double a, double b, double h, double *tm)
 {
     const double r = 0.6180339887498949;
     double x1 = b - r * (b - a), x2 = a + r * (b - a);
-    double f1 = switching(s, x1), f2 = switching(s, x2);
+    double f1 = switching(s, j, x1), f2 = switching(s, j, x2);
     for (int it = 0; it < 40 && b - a > 1e-7 * h && f1 >= 0 && f2 >= 0; it++) {
         if (f1 < f2) {
             b = x2;
             x2 = x1;
             f2 = f1;
             x1 = b - r * (b - a);
-            f1 = switching(s, x1);
+            f1 = switching(s, j, x1);
         } else {
             a = x1;
             x1 = x2;
             f1 = f2;
             x2 = a + r * (b - a);
-            f2 = switching(s, x2);
+            f2 = switching(s, j, x2);
         }
     }
     *tm = f1 < f2 ? x1 : x2;
     return fmin(f1, f2);
 }
 
-/* After each step: where the function falls inside the step from both ends, its lowest value
+/* Function j in one step: where it falls inside the step from both ends, its lowest value
  * from eight samples, then by golden section where they leave it in doubt; below zero, a
- * switch the driver did not see. Its window goes into the watch. */
-static int watch_step(void *user, const sim *s, double t0, double t1)
+ * switch the driver did not see, whose window goes into the watch. */
+static void watch_one(watch *wt, const sim *s, int j, double t0, double t1)
 {
-    watch *wt = user;
-    double h = t1 - t0, d = 1e-3 * h, g0 = switching(s, t0), g1 = switching(s, t1);
-    if (wt->n >= CW_DIPS || !(d > 0) || !(switching(s, t0 + d) < g0) ||
-        !(switching(s, t1 - d) < g1))
-        return 0;
+    double h = t1 - t0, d = 1e-3 * h, g0 = switching(s, j, t0), g1 = switching(s, j, t1);
+    if (wt->n >= CW_DIPS || !(d > 0) || !(switching(s, j, t0 + d) < g0) ||
+        !(switching(s, j, t1 - d) < g1))
+        return;
     double g[9];
     int k = 1;
     g[0] = g0;
     g[8] = g1;
     for (int i = 1; i < 8; i++) {
-        g[i] = switching(s, t0 + 0.125 * i * h);
+        g[i] = switching(s, j, t0 + 0.125 * i * h);
         if (g[i] < g[k])
             k = i;
     }
@@ -141,13 +145,20 @@ static int watch_step(void *user, const sim *s, double t0, double t1)
         /* the parabola through the lowest sample and its neighbours */
         double c2 = g[k - 1] - 2 * g[k] + g[k + 1], c1 = 0.5 * (g[k + 1] - g[k - 1]);
         if (!(c2 > 0) || g[k] - c1 * c1 / (2 * c2) > 0.5 * g[k])
-            return 0;
-        if (!(golden(s, tm - 0.125 * h, tm + 0.125 * h, h, &tm) < 0))
-            return 0;
+            return;
+        if (!(golden(s, j, tm - 0.125 * h, tm + 0.125 * h, h, &tm) < 0))
+            return;
     }
-    wt->ta[wt->n] = root_in(s, t0, tm);
-    wt->tb[wt->n] = root_in(s, tm, t1);
+    wt->ta[wt->n] = root_in(s, j, t0, tm);
+    wt->tb[wt->n] = root_in(s, j, tm, t1);
     wt->n++;
+}
+
+/* After each step: the phase's switching function and the normal force. */
+static int watch_step(void *user, const sim *s, double t0, double t1)
+{
+    watch_one(user, s, 0, t0, t1);
+    watch_one(user, s, 1, t0, t1);
     return 0;
 }
 
