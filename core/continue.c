@@ -3,11 +3,11 @@
  * given state at p = from; a branch is then followed by predictor steps along the unit tangent
  * (scaled coordinates (z, p / |to - from|)) and Newton corrections on the plane through the
  * predicted point normal to the tangent. The step grows by 1.5 after an easy correction (at
- * most 3 Newton steps) and shrinks by 0.6 after a hard one (7 or more); a failed correction or
- * a tangent that turned by more than 37 degrees halves it (except across a change of the event
- * sequence, where the tangent has a corner). A step that would leave the range is cut to end
- * exactly on it. When a correction fails at the smallest step, the branch ends there: with
- * lift-off or Delta <= 0 the place is bisected to ptol.
+ * most 3 Newton steps), by 1.1 after 4 or 5, and shrinks by 0.6 after a hard one (8 or more); a
+ * failed correction or a tangent that turned by more than 37 degrees halves it (except across a
+ * change of the event sequence, where the tangent has a corner). A step that would leave the range
+ * is cut to end exactly on it. When a correction fails at the smallest step, the branch ends there:
+ * with lift-off or Delta <= 0 the place is bisected to ptol.
  *
  * Between each pair of points continue_locate.c finds the special points; the new branches
  * they ask for (the 2K branch at a period doubling, the asymmetric one at a symmetry-breaking
@@ -134,7 +134,8 @@ static void follow(cwork *w, int bi, csol *x, cont_switch **q, size_t *nq, size_
     for (;;) {
         cont_branch *b = &w->res->br[bi];
         b->stop_param = x->u[3];
-        if ((int)b->npts >= c->max_points) {
+        /* a branch of period K costs K times as much a point: K times fewer points */
+        if ((int)b->npts >= (c->max_points / x->K > 100 ? c->max_points / x->K : 100)) {
             b->stop = CONT_STOP_POINTS;
             return;
         }
@@ -248,7 +249,9 @@ static void follow(cwork *w, int bi, csol *x, cont_switch **q, size_t *nq, size_
         }
         if (y.iters <= 3)
             ds = fmin(1.5 * ds, c->ds_max);
-        else if (y.iters >= 7)
+        else if (y.iters <= 5)
+            ds = fmin(1.1 * ds, c->ds_max);
+        else if (y.iters >= 8)
             ds = fmax(0.6 * ds, c->ds_min);
         *x = y;
     }

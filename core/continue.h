@@ -21,8 +21,8 @@
 #include "params.h"
 #include "sim.h"
 
-#define CONT_MAX_PERIOD 16 /* no branch of a longer period is started */
-#define CONT_SEQ_LEN    48 /* phases of one pass kept in a point's sequence */
+#define CONT_MAX_PERIOD 16  /* no branch of a longer period is started */
+#define CONT_SEQ_LEN    160 /* phases of one pass kept in a point's sequence */
 
 /* The kinds of special points. */
 enum cont_kind {
@@ -111,7 +111,7 @@ typedef struct cont_config {
     double from, to;            /* the range; the first branch starts at from */
     int period;                 /* K >= 1; the orbit's least period when that divides K */
     double ds0, ds_min, ds_max; /* arclength steps in (z, p / |to - from|) */
-    int max_points;             /* per branch */
+    int max_points;             /* per branch of period 1; max_points / K (at least 100) for K */
     int max_branches;           /* branches started at PD and pitchforks count */
     double ftol;                /* Newton: max |P(z) - z| (1e-11) */
     double ptol;                /* special points to this in p (1e-9) */

@@ -33,7 +33,7 @@ typedef struct cpass {
     double M[9];
     int start_phase, nev, vstatus; /* nev counts every switch; ev holds the first ones */
     double vtau;
-    floquet_event ev[FLOQUET_MAX_EVENTS];
+    floquet_event ev[CONT_SEQ_LEN];
 } cpass;
 
 /* A solution u = (theta, theta', X', p) with the map evaluated there. */

@@ -55,7 +55,7 @@ static int on_event(void *user, const sim *s, double tau, int from, int to)
 {
     (void)s;
     cpass *b = ((watch *)user)->b;
-    if (b->nev < FLOQUET_MAX_EVENTS) {
+    if (b->nev < CONT_SEQ_LEN) {
         b->ev[b->nev].tau = tau;
         b->ev[b->nev].from = from;
         b->ev[b->nev].to = to;
@@ -417,7 +417,7 @@ static char phase_char(int ph)
 int cw_sequence(const cpass *b, double KT, char seq[CONT_SEQ_LEN + 1], double *dur)
 {
     int n = b->nev;
-    if (n > FLOQUET_MAX_EVENTS || n + 1 > CONT_SEQ_LEN) {
+    if (n + 1 > CONT_SEQ_LEN) {
         strcpy(seq, "?");
         return -1;
     }
