@@ -84,7 +84,7 @@ static int new_branch(cwork *w, int K, int parent)
     return (int)r->nbr++;
 }
 
-static int cw_init(cwork *w, const capsule_params *base, const cont_config *c, cont_result *res)
+static int work_init(cwork *w, const capsule_params *base, const cont_config *c, cont_result *res)
 {
     memset(w, 0, sizeof *w);
     w->c = c;
@@ -105,7 +105,7 @@ static int cw_init(cwork *w, const capsule_params *base, const cont_config *c, c
     return w->var && w->plain ? CAP_OK : CAP_EINVAL;
 }
 
-static void cw_free(cwork *w)
+static void work_free(cwork *w)
 {
     sim_free(w->var);
     sim_free(w->plain);
@@ -124,7 +124,7 @@ static void follow(cwork *w, int bi, csol *x, cont_switch **q, size_t *nq, size_
 {
     const cont_config *c = w->c;
     cont_point pt;
-    if (cw_fill(w, x, &pt) != CAP_OK || cb_add_point(&w->res->br[bi], &pt) < 0) {
+    if (cont_fill(w, x, &pt) != CAP_OK || cont_branch_add_point(&w->res->br[bi], &pt) < 0) {
         w->res->br[bi].stop = CONT_STOP_NOCONV;
         return;
     }
@@ -150,25 +150,25 @@ static void follow(cwork *w, int bi, csol *x, cont_switch **q, size_t *nq, size_
             for (int i = 0; i < 3; i++)
                 y.u[i] = x->u[i] + f * ds * x->t[i];
             y.u[3] = bound;
-            st = cw_correct(w, x->K, NULL, 0.0, 1, &y);
+            st = cont_correct(w, x->K, NULL, 0.0, 1, &y);
         } else {
             double s[4];
-            cw_scaled(w, y.u, s);
-            st = cw_correct(w, x->K, x->t, dot4(x->t, s), 1, &y);
+            cont_scaled(w, y.u, s);
+            st = cont_correct(w, x->K, x->t, dot4(x->t, s), 1, &y);
         }
         if (st == CAP_OK)
-            st = cw_tangent(w, &y, x->t, x->t);
+            st = cont_tangent(w, &y, x->t, x->t);
         if (st == CAP_OK && !at_end && dot4(y.t, x->t) < 0.8 && ds > 8 * c->ds_min &&
             strcmp(b->pts[b->npts - 1].seq, "?") != 0) {
             char s1[CONT_SEQ_LEN + 1];
-            cw_param(w, y.u[3]);
-            cw_sequence(&y.pass, y.K * params_period(&w->p), s1, NULL);
+            cont_param(w, y.u[3]);
+            cont_sequence(&y.pass, y.K * params_period(&w->p), s1, NULL);
             if (strcmp(s1, b->pts[b->npts - 1].seq) == 0)
                 st = CAP_NOCONV;
         }
         cont_point pb;
         if (st == CAP_OK)
-            st = cw_fill(w, &y, &pb);
+            st = cont_fill(w, &y, &pb);
         if (st != CAP_OK) {
             if (st == CAP_LIFTOFF || st == CAP_DELTA)
                 fail = st;
@@ -179,7 +179,7 @@ static void follow(cwork *w, int bi, csol *x, cont_switch **q, size_t *nq, size_
             if (fail == CAP_LIFTOFF || fail == CAP_DELTA) {
                 csol e;
                 b->stop = fail == CAP_LIFTOFF ? CONT_STOP_LIFTOFF : CONT_STOP_DELTA;
-                if (cl_boundary(w, x, 4 * c->ds_min, &e) == CAP_OK) {
+                if (cont_locate_boundary(w, x, 4 * c->ds_min, &e) == CAP_OK) {
                     cont_special s;
                     memset(&s, 0, sizeof s);
                     s.kind = fail == CAP_LIFTOFF ? CONT_LIFTOFF : CONT_DELTA;
@@ -187,7 +187,7 @@ static void follow(cwork *w, int bi, csol *x, cont_switch **q, size_t *nq, size_
                     s.value = NAN;
                     s.branch = -1;
                     s.point = (int)b->npts - 1;
-                    cb_add_special(b, &s);
+                    cont_branch_add_special(b, &s);
                     b->stop_param = e.u[3];
                 }
             } else {
@@ -197,9 +197,9 @@ static void follow(cwork *w, int bi, csol *x, cont_switch **q, size_t *nq, size_
         }
         cont_switch sw[16];
         int nsw = 0;
-        int act = cl_between(w, bi, x, &b->pts[reg[2]], &y, &pb, sw, &nsw, 16);
+        int act = cont_locate_between(w, bi, x, &b->pts[reg[2]], &y, &pb, sw, &nsw, 16);
         for (int k = 0; k < nsw; k++) {
-            cont_switch *n = cb_grow(*q, qcap, *nq, sizeof **q);
+            cont_switch *n = cont_grow(*q, qcap, *nq, sizeof **q);
             if (!n)
                 break;
             *q = n;
@@ -211,7 +211,7 @@ static void follow(cwork *w, int bi, csol *x, cont_switch **q, size_t *nq, size_
             b->stop_param = b->pts[b->npts - 1].param;
             return;
         }
-        if (cb_add_point(b, &pb) < 0) {
+        if (cont_branch_add_point(b, &pb) < 0) {
             b->stop = CONT_STOP_NOCONV;
             return;
         }
@@ -220,7 +220,7 @@ static void follow(cwork *w, int bi, csol *x, cont_switch **q, size_t *nq, size_
         reg[2] = (int)b->npts - 1;
         if (reg[0] >= 0) {
             size_t before = b->npts;
-            cl_optimum(w, bi, reg[0], reg[1], reg[2]);
+            cont_locate_optimum(w, bi, reg[0], reg[1], reg[2]);
             b = &w->res->br[bi];
             if (b->npts > before) /* a point inserted before reg[2] */
                 reg[2]++;
@@ -236,10 +236,10 @@ static void follow(cwork *w, int bi, csol *x, cont_switch **q, size_t *nq, size_
             return;
         }
         double s0[4], s1[4];
-        cw_scaled(w, y.u, s1);
+        cont_scaled(w, y.u, s1);
         double u0[4] = {b->pts[0].state[0], b->pts[0].state[1], b->pts[0].state[3],
                         b->pts[0].param};
-        cw_scaled(w, u0, s0);
+        cont_scaled(w, u0, s0);
         double dist = 0.0;
         for (int i = 0; i < 4; i++)
             dist += (s1[i] - s0[i]) * (s1[i] - s0[i]);
@@ -269,44 +269,44 @@ static int start_switch(cwork *w, const cont_switch *s, csol *x, cont_point *fir
             x->u[3] = at->u[3] + s->dir * d * w->scale;
             if (x->u[3] < w->lo || x->u[3] > w->hi)
                 return CAP_EINVAL;
-            if (cw_correct(w, s->K, NULL, 0.0, 1, x) != CAP_OK)
+            if (cont_correct(w, s->K, NULL, 0.0, 1, x) != CAP_OK)
                 continue;
             double m[4];
-            if (cw_mirror_state(w, x->u, m) != CAP_OK)
+            if (cont_mirror_state(w, x->u, m) != CAP_OK)
                 continue;
             double as =
                 fmax(fabs(m[0] - x->u[0]), fmax(fabs(m[1] - x->u[1]), fabs(m[2] - x->u[2])));
             if (as > 1e-6 * zsz)
                 continue;
-            if (cw_tangent(w, x, E_P, NULL) != CAP_OK)
+            if (cont_tangent(w, x, E_P, NULL) != CAP_OK)
                 continue;
             if (x->t[3] * s->dir < 0)
                 for (int i = 0; i < 4; i++)
                     x->t[i] = -x->t[i];
             csol b = *at;
             memcpy(b.t, x->t, sizeof b.t);
-            return cw_fill(w, &b, first);
+            return cont_fill(w, &b, first);
         }
         return CAP_NOCONV;
     }
     /* PD or a pitchfork on a symmetric branch: along the null vector, p free */
     static const double amp[] = {1e-2, 3e-3, 3e-2, 1e-3};
     double row[4] = {s->v[0], s->v[1], s->v[2], 0.0}, sa[4];
-    cw_scaled(w, at->u, sa);
+    cont_scaled(w, at->u, sa);
     for (int k = 0; k < 4; k++) {
         double a = amp[k] * zsz;
         *x = *at;
         for (int i = 0; i < 3; i++)
             x->u[i] = at->u[i] + a * s->v[i];
-        if (cw_correct(w, s->K, row, dot4(row, sa) + a, 1, x) != CAP_OK)
+        if (cont_correct(w, s->K, row, dot4(row, sa) + a, 1, x) != CAP_OK)
             continue;
         if (s->type == 1) {
             cpass b;
-            if (cw_pass(w, w->plain, s->K / 2, x->u, &b) != CAP_OK || b.r < 1e3 * w->c->ftol)
+            if (cont_pass(w, w->plain, s->K / 2, x->u, &b) != CAP_OK || b.r < 1e3 * w->c->ftol)
                 continue; /* that is the K-periodic orbit again */
         } else {
             double m[4];
-            if (cw_mirror_state(w, x->u, m) != CAP_OK)
+            if (cont_mirror_state(w, x->u, m) != CAP_OK)
                 continue;
             double as =
                 fmax(fabs(m[0] - x->u[0]), fmax(fabs(m[1] - x->u[1]), fabs(m[2] - x->u[2])));
@@ -317,14 +317,14 @@ static int start_switch(cwork *w, const cont_switch *s, csol *x, cont_point *fir
                 x->u[0] = m[0];
                 x->u[1] = m[1];
                 x->u[2] = m[2];
-                if (cw_correct(w, s->K, NULL, 0.0, 1, x) != CAP_OK)
+                if (cont_correct(w, s->K, NULL, 0.0, 1, x) != CAP_OK)
                     continue;
             }
         }
-        if (cw_tangent(w, x, row, NULL) != CAP_OK)
+        if (cont_tangent(w, x, row, NULL) != CAP_OK)
             continue;
         double su[4], away[4];
-        cw_scaled(w, x->u, su);
+        cont_scaled(w, x->u, su);
         for (int i = 0; i < 4; i++)
             away[i] = su[i] - sa[i];
         if (dot4(x->t, away) < 0)
@@ -333,10 +333,10 @@ static int start_switch(cwork *w, const cont_switch *s, csol *x, cont_point *fir
         /* the first point: the special point itself as an orbit of this map */
         csol b = *at;
         b.K = s->K;
-        if (cw_pass(w, w->var, s->K, b.u, &b.pass) != CAP_OK)
+        if (cont_pass(w, w->var, s->K, b.u, &b.pass) != CAP_OK)
             return CAP_NOCONV;
         memcpy(b.t, x->t, sizeof b.t);
-        return cw_fill(w, &b, first);
+        return cont_fill(w, &b, first);
     }
     return CAP_NOCONV;
 }
@@ -380,13 +380,13 @@ static void mirror_branch(cwork *w, int bi)
         memset(&x, 0, sizeof x);
         double u[4] = {p->state[0], p->state[1], p->state[3], p->param};
         cont_point q;
-        if (cw_mirror_state(w, u, x.u) != CAP_OK ||
-            cw_correct(w, b->period, NULL, 0, 0, &x) != CAP_OK || cw_fill(w, &x, &q) != CAP_OK)
+        if (cont_mirror_state(w, u, x.u) != CAP_OK ||
+            cont_correct(w, b->period, NULL, 0, 0, &x) != CAP_OK || cont_fill(w, &x, &q) != CAP_OK)
             continue;
         memcpy(q.tangent, p->tangent, sizeof q.tangent);
         q.tangent[0] = -q.tangent[0]; /* only its p component is meaningful */
         q.special = p->special;
-        if (cb_add_point(m, &q) < 0)
+        if (cont_branch_add_point(m, &q) < 0)
             return;
         b = &w->res->br[bi];
         m = &w->res->br[mi];
@@ -398,7 +398,7 @@ static void mirror_branch(cwork *w, int bi)
             s.value = -s.value;
         mirror_seq(s.before);
         mirror_seq(s.after);
-        if (cb_add_special(m, &s) < 0)
+        if (cont_branch_add_special(m, &s) < 0)
             return;
     }
 }
@@ -412,9 +412,9 @@ int cont_run(const capsule_params *base, const cont_config *c, const double y0[4
         !(c->ftol > 0) || !(c->ptol > 0))
         return out->status = CAP_EINVAL;
     cwork w;
-    int st = cw_init(&w, base, c, out);
+    int st = work_init(&w, base, c, out);
     if (st != CAP_OK) {
-        cw_free(&w);
+        work_free(&w);
         return out->status = st;
     }
     floquet_config fc;
@@ -431,12 +431,12 @@ int cont_run(const capsule_params *base, const cont_config *c, const double y0[4
         x.u[1] = fr.orbit[1];
         x.u[2] = fr.orbit[3];
         x.u[3] = c->from;
-        st = cw_correct(&w, fr.period, NULL, 0.0, 1, &x);
+        st = cont_correct(&w, fr.period, NULL, 0.0, 1, &x);
     }
     if (st == CAP_OK)
-        st = cw_tangent(&w, &x, E_P, NULL);
+        st = cont_tangent(&w, &x, E_P, NULL);
     if (st != CAP_OK) {
-        cw_free(&w);
+        work_free(&w);
         return out->status = st == CAP_SINGULAR ? CAP_NOCONV : st;
     }
     if (x.t[3] * (c->to - c->from) < 0)
@@ -458,7 +458,7 @@ int cont_run(const capsule_params *base, const cont_config *c, const double y0[4
         if (bi < 0)
             break;
         out->br[s.parent].sp[s.special].branch = bi;
-        if (cb_add_point(&out->br[bi], &first) < 0)
+        if (cont_branch_add_point(&out->br[bi], &first) < 0)
             break;
         follow(&w, bi, &x, &q, &nq, &qcap);
     }
@@ -478,7 +478,7 @@ int cont_run(const capsule_params *base, const cont_config *c, const double y0[4
         for (size_t k = 0; k < n; k++)
             if (!out->br[k].symmetric)
                 mirror_branch(&w, (int)k);
-    cw_free(&w);
+    work_free(&w);
     return out->status = CAP_OK;
 }
 
@@ -503,7 +503,7 @@ int cont_point_at(const capsule_params *base, const cont_config *c, const cont_b
     cont_result res;
     memset(&res, 0, sizeof res);
     cwork w;
-    int st = cw_init(&w, base, c, &res);
+    int st = work_init(&w, base, c, &res);
     if (st == CAP_OK) {
         const cont_point *A = &b->pts[j], *B = &b->pts[j + 1];
         double f = B->param != A->param ? (value - A->param) / (B->param - A->param) : 0.0;
@@ -513,12 +513,12 @@ int cont_point_at(const capsule_params *base, const cont_config *c, const cont_b
         x.u[1] = A->state[1] + f * (B->state[1] - A->state[1]);
         x.u[2] = A->state[3] + f * (B->state[3] - A->state[3]);
         x.u[3] = value;
-        st = cw_correct(&w, b->period, NULL, 0.0, 1, &x);
+        st = cont_correct(&w, b->period, NULL, 0.0, 1, &x);
         if (st == CAP_OK)
-            st = cw_tangent(&w, &x, A->tangent, A->tangent);
+            st = cont_tangent(&w, &x, A->tangent, A->tangent);
         if (st == CAP_OK)
-            st = cw_fill(&w, &x, out);
+            st = cont_fill(&w, &x, out);
     }
-    cw_free(&w);
+    work_free(&w);
     return st;
 }

@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-void *cb_grow(void *p, size_t *cap, size_t n, size_t size)
+void *cont_grow(void *p, size_t *cap, size_t n, size_t size)
 {
     if (n < *cap)
         return p;
@@ -18,9 +18,9 @@ void *cb_grow(void *p, size_t *cap, size_t n, size_t size)
     return q;
 }
 
-int cb_add_point(cont_branch *b, const cont_point *pt)
+int cont_branch_add_point(cont_branch *b, const cont_point *pt)
 {
-    cont_point *q = cb_grow(b->pts, &b->cap, b->npts, sizeof *q);
+    cont_point *q = cont_grow(b->pts, &b->cap, b->npts, sizeof *q);
     if (!q || b->npts >= b->cap)
         return -1;
     b->pts = q;
@@ -28,9 +28,9 @@ int cb_add_point(cont_branch *b, const cont_point *pt)
     return (int)b->npts++;
 }
 
-int cb_insert_point(cont_branch *b, size_t i, const cont_point *pt)
+int cont_branch_insert_point(cont_branch *b, size_t i, const cont_point *pt)
 {
-    if (i > b->npts || cb_add_point(b, pt) < 0)
+    if (i > b->npts || cont_branch_add_point(b, pt) < 0)
         return -1;
     memmove(&b->pts[i + 1], &b->pts[i], (b->npts - 1 - i) * sizeof *b->pts);
     b->pts[i] = *pt;
@@ -40,9 +40,9 @@ int cb_insert_point(cont_branch *b, size_t i, const cont_point *pt)
     return 0;
 }
 
-int cb_add_special(cont_branch *b, const cont_special *sp)
+int cont_branch_add_special(cont_branch *b, const cont_special *sp)
 {
-    cont_special *q = cb_grow(b->sp, &b->spcap, b->nsp, sizeof *q);
+    cont_special *q = cont_grow(b->sp, &b->spcap, b->nsp, sizeof *q);
     if (!q || b->nsp >= b->spcap)
         return -1;
     b->sp = q;

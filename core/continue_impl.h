@@ -47,42 +47,42 @@ typedef struct csol {
 } csol;
 
 /* Scaled coordinates: (z, p / scale). */
-void cw_scaled(const cwork *w, const double u[4], double s[4]);
+void cont_scaled(const cwork *w, const double u[4], double s[4]);
 /* Set the parameter on both runs; CAP_EINVAL when out of range. */
-int cw_param(cwork *w, double p);
+int cont_param(cwork *w, double p);
 /* One pass of the K-period map from u with run s (w->var or w->plain), with the switches
  * the driver's end-of-step test misses found and taken (continue_orbit.c). */
-int cw_pass(cwork *w, sim *s, int K, const double u[4], cpass *b);
+int cont_pass(cwork *w, sim *s, int K, const double u[4], cpass *b);
 /* dP/dp at u by central differences (one-sided at the end of the parameter's range). */
-int cw_gp(cwork *w, int K, const double u[4], double Gp[3]);
+int cont_gp(cwork *w, int K, const double u[4], double Gp[3]);
 /*
  * Newton's method from x->u for G(z, p) = 0 with the bordering row . (scaled u) = rhs, or with
  * p fixed when row is NULL; x->pass is the evaluation at the converged point, x->Gp too when
  * with_gp. CAP_OK, CAP_NOCONV or the status of a pass (lift-off, Delta).
  */
-int cw_correct(cwork *w, int K, const double *row, double rhs, int with_gp, csol *x);
+int cont_correct(cwork *w, int K, const double *row, double rhs, int with_gp, csol *x);
 /* The unit tangent at x from its M and Gp, bordered by row (scaled); oriented along ref when
  * ref is not NULL. CAP_OK or CAP_SINGULAR. */
-int cw_tangent(const cwork *w, csol *x, const double row[4], const double *ref);
+int cont_tangent(const cwork *w, csol *x, const double row[4], const double *ref);
 /* A branch point from a solution (multipliers, sequence, tests, sections, mirror distance). */
-int cw_fill(cwork *w, const csol *x, cont_point *pt);
+int cont_fill(cwork *w, const csol *x, cont_point *pt);
 /* The mirror image (MODEL.md 3.1) of the orbit through u at the section: R y(T/2). */
-int cw_mirror_state(cwork *w, const double u[4], double m[4]);
+int cont_mirror_state(cwork *w, const double u[4], double m[4]);
 /* Durations of the phases of the cyclic sequence of a pass (in seq's order); how many, or -1
  * when the pass had too many switches. */
-int cw_sequence(const cpass *b, double KT, char seq[CONT_SEQ_LEN + 1], double *dur);
+int cont_sequence(const cpass *b, double KT, char seq[CONT_SEQ_LEN + 1], double *dur);
 /* A unit vector v with A v ~ 0 for a nearly singular 3x3 A (inverse iteration). */
-void cw_null_vector(const double A[9], double v[3]);
+void cont_null_vector(const double A[9], double v[3]);
 
 /* p with room for n + 1 elements of size bytes (capacity *cap, doubled as needed), or NULL
  * (p still valid then) when out of memory. */
-void *cb_grow(void *p, size_t *cap, size_t n, size_t size);
+void *cont_grow(void *p, size_t *cap, size_t n, size_t size);
 /* Append a point (copied) to a branch; its index or -1 when out of memory. */
-int cb_add_point(cont_branch *b, const cont_point *pt);
+int cont_branch_add_point(cont_branch *b, const cont_point *pt);
 /* Insert a point at index i, shifting the specials' point indices; 0 or -1. */
-int cb_insert_point(cont_branch *b, size_t i, const cont_point *pt);
+int cont_branch_insert_point(cont_branch *b, size_t i, const cont_point *pt);
 /* Append a special point; its index or -1. */
-int cb_add_special(cont_branch *b, const cont_special *sp);
+int cont_branch_add_special(cont_branch *b, const cont_special *sp);
 
 /* Special points between two consecutive converged solutions a and b of branch br: located,
  * inserted before b's point (not yet added), acted on (switches queued by the caller from
@@ -97,13 +97,13 @@ typedef struct cont_switch {
     csol at; /* the special point's solution */
     double v[3];
 } cont_switch;
-int cl_between(cwork *w, int br, const csol *a, const cont_point *pa, const csol *b,
-               const cont_point *pb, cont_switch *sw, int *nsw, int maxsw);
+int cont_locate_between(cwork *w, int br, const csol *a, const cont_point *pa, const csol *b,
+                        const cont_point *pb, cont_switch *sw, int *nsw, int maxsw);
 /* The optimum of the progression around regular points i0 < i1 < i2 of branch br, if the
  * progression turns there: located and inserted. */
-void cl_optimum(cwork *w, int br, int i0, int i1, int i2);
+void cont_locate_optimum(cwork *w, int br, int i0, int i1, int i2);
 /* Where a branch ends with a failing pass (lift-off, Delta): the last sigma in (0, ds) that
  * converges from a along its tangent; its solution into *end. CAP_OK or not found. */
-int cl_boundary(cwork *w, const csol *a, double ds, csol *end);
+int cont_locate_boundary(cwork *w, const csol *a, double ds, csol *end);
 
 #endif

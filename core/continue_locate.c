@@ -32,10 +32,10 @@ static int solve_at(cwork *w, const csol *a, const csol *lo, double slo, const c
     *x = *lo;
     for (int i = 0; i < 4; i++)
         x->u[i] = lo->u[i] + f * (hi->u[i] - lo->u[i]);
-    cw_scaled(w, a->u, sa);
-    int st = cw_correct(w, a->K, a->t, dot4(a->t, sa) + sigma, need_t, x);
+    cont_scaled(w, a->u, sa);
+    int st = cont_correct(w, a->K, a->t, dot4(a->t, sa) + sigma, need_t, x);
     if (st == CAP_OK && need_t)
-        st = cw_tangent(w, x, a->t, a->t);
+        st = cont_tangent(w, x, a->t, a->t);
     return st;
 }
 
@@ -57,8 +57,8 @@ static double test_of(const csol *x, int j)
 
 static void seq_of(cwork *w, const csol *x, char s[CONT_SEQ_LEN + 1], double *dur)
 {
-    cw_param(w, x->u[3]);
-    cw_sequence(&x->pass, x->K * params_period(&w->p), s, dur);
+    cont_param(w, x->u[3]);
+    cont_sequence(&x->pass, x->K * params_period(&w->p), s, dur);
 }
 
 /* Whether the bracket [lo, hi] is small enough. */
@@ -178,7 +178,7 @@ static double asym_of(cwork *w, const csol *x)
     if (!w->sym)
         return NAN;
     double m[4];
-    if (cw_mirror_state(w, x->u, m) != CAP_OK)
+    if (cont_mirror_state(w, x->u, m) != CAP_OK)
         return NAN;
     return fmax(fabs(m[0] - x->u[0]), fmax(fabs(m[1] - x->u[1]), fabs(m[2] - x->u[2])));
 }
@@ -192,11 +192,11 @@ static int record(cwork *w, const csol *a, const csol *b, double sb, int j, foun
     int st = locate(w, a, b, sb, j, &lo, &hi, &best);
     (void)st;
     f->x = *best;
-    if (cw_gp(w, a->K, f->x.u, f->x.Gp) != CAP_OK || cw_tangent(w, &f->x, a->t, a->t) != CAP_OK)
+    if (cont_gp(w, a->K, f->x.u, f->x.Gp) != CAP_OK || cont_tangent(w, &f->x, a->t, a->t) != CAP_OK)
         return -1;
     double s[4], sa[4];
-    cw_scaled(w, f->x.u, s);
-    cw_scaled(w, a->u, sa);
+    cont_scaled(w, f->x.u, s);
+    cont_scaled(w, a->u, sa);
     f->sigma = dot4(a->t, s) - dot4(a->t, sa);
     f->width = fabs(hi.u[3] - lo.u[3]);
     f->param = f->x.u[3];
@@ -219,14 +219,14 @@ static int record(cwork *w, const csol *a, const csol *b, double sb, int j, foun
 static void tip_param(cwork *w, const csol *a, const csol *b, double sb, found *f)
 {
     double s[4], sa[4], x2[3], p[3];
-    cw_scaled(w, f->x.u, s);
-    cw_scaled(w, a->u, sa);
+    cont_scaled(w, f->x.u, s);
+    cont_scaled(w, a->u, sa);
     double stip = dot4(a->t, s) - dot4(a->t, sa), d = fmin(4e-3, 0.25 * stip);
     for (int k = 0; k < 3; k++) {
         csol x;
         double m[4];
         if (!(d > 0) || solve_at(w, a, a, 0.0, b, sb, stip - (k + 1) * d, 0, &x) != CAP_OK ||
-            cw_mirror_state(w, x.u, m) != CAP_OK)
+            cont_mirror_state(w, x.u, m) != CAP_OK)
             return;
         x2[k] = 0.0;
         for (int i = 0; i < 3; i++)
@@ -246,14 +246,14 @@ static void tip_param(cwork *w, const csol *a, const csol *b, double sb, found *
     f->width = fabs(quad - lin);
 }
 
-int cl_between(cwork *w, int br, const csol *a, const cont_point *pa, const csol *b,
-               const cont_point *pb, cont_switch *sw, int *nsw, int maxsw)
+int cont_locate_between(cwork *w, int br, const csol *a, const cont_point *pa, const csol *b,
+                        const cont_point *pb, cont_switch *sw, int *nsw, int maxsw)
 {
     found f[12];
     int nf = 0, action = CONT_GO_ON;
     double sa[4], sbv[4];
-    cw_scaled(w, a->u, sa);
-    cw_scaled(w, b->u, sbv);
+    cont_scaled(w, a->u, sa);
+    cont_scaled(w, b->u, sbv);
     double sb = dot4(a->t, sbv) - dot4(a->t, sa);
     if (!(sb > 0))
         return CONT_GO_ON;
@@ -317,7 +317,7 @@ int cl_between(cwork *w, int br, const csol *a, const cont_point *pa, const csol
     cont_branch *B = &w->res->br[br];
     for (int i = 0; i < nf; i++) {
         cont_point pt;
-        if (cw_fill(w, &f[i].x, &pt) != CAP_OK)
+        if (cont_fill(w, &f[i].x, &pt) != CAP_OK)
             continue;
         cont_special s;
         memset(&s, 0, sizeof s);
@@ -333,11 +333,11 @@ int cl_between(cwork *w, int br, const csol *a, const cont_point *pa, const csol
             int k = pt.im[0] != 0.0 ? 0 : 1;
             s.value = atan2(fabs(pt.im[k]), pt.re[k]);
         }
-        int si = cb_add_special(B, &s);
+        int si = cont_branch_add_special(B, &s);
         if (si < 0)
             break;
         pt.special = si;
-        int pi = cb_add_point(B, &pt);
+        int pi = cont_branch_add_point(B, &pt);
         B->sp[si].point = pi;
         if (f[i].sw >= 0 && *nsw < maxsw) {
             cont_switch *q = &sw[(*nsw)++];
@@ -350,7 +350,7 @@ int cl_between(cwork *w, int br, const csol *a, const cont_point *pa, const csol
             double A[9];
             for (int k = 0; k < 9; k++)
                 A[k] = f[i].x.pass.M[k] + (k % 4 == 0 ? (f[i].sw == 1 ? 1.0 : -1.0) : 0.0);
-            cw_null_vector(A, q->v);
+            cont_null_vector(A, q->v);
         }
         if (f[i].sw == 3) {
             /* the tip: it goes on as its own mirror image; the symmetric branch both ways */
@@ -380,7 +380,7 @@ static int orbit_at(cwork *w, const cont_branch *B, int i0, int i2, double p, cs
     x->u[2] = A->state[3] + f * (C->state[3] - A->state[3]);
     x->u[3] = p;
     x->K = B->period;
-    int st = cw_correct(w, B->period, NULL, 0.0, 0, x);
+    int st = cont_correct(w, B->period, NULL, 0.0, 0, x);
     *g = x->pass.y1[2] / B->period;
     return st;
 }
@@ -424,7 +424,7 @@ static int optimum_newton(cwork *w, const cont_branch *B, int i0, int i2, double
     return *width < w->c->ptol ? 0 : -1;
 }
 
-void cl_optimum(cwork *w, int br, int i0, int i1, int i2)
+void cont_locate_optimum(cwork *w, int br, int i0, int i1, int i2)
 {
     cont_branch *B = &w->res->br[br];
     const cont_point *P0 = &B->pts[i0], *P1 = &B->pts[i1], *P2 = &B->pts[i2];
@@ -470,7 +470,7 @@ void cl_optimum(cwork *w, int br, int i0, int i1, int i2)
             s.point = B->sp[at].point;
             strcpy(s.before, B->sp[at].before);
             strcpy(s.after, B->sp[at].after);
-            cb_add_special(B, &s);
+            cont_branch_add_special(B, &s);
             return;
         }
     }
@@ -479,17 +479,17 @@ void cl_optimum(cwork *w, int br, int i0, int i1, int i2)
     w->polish = 1;
     int st = orbit_at(w, B, i0, i2, p, &x, &gv);
     w->polish = 0;
-    if (st != CAP_OK || cw_gp(w, x.K, x.u, x.Gp) != CAP_OK)
+    if (st != CAP_OK || cont_gp(w, x.K, x.u, x.Gp) != CAP_OK)
         return;
-    if (cw_tangent(w, &x, P1->tangent, P1->tangent) != CAP_OK)
+    if (cont_tangent(w, &x, P1->tangent, P1->tangent) != CAP_OK)
         return;
     cont_point pt;
-    if (cw_fill(w, &x, &pt) != CAP_OK)
+    if (cont_fill(w, &x, &pt) != CAP_OK)
         return;
     s.param = p;
     s.value = gv;
     s.width = ok ? width : phi - plo;
-    int si = cb_add_special(B, &s);
+    int si = cont_branch_add_special(B, &s);
     if (si < 0)
         return;
     pt.special = si;
@@ -497,14 +497,14 @@ void cl_optimum(cwork *w, int br, int i0, int i1, int i2)
     size_t j = (size_t)i0 + 1;
     while ((int)j < i2 && (B->pts[j].param - p) * (p2 - p0) < 0)
         j++;
-    if (cb_insert_point(B, j, &pt) == 0)
+    if (cont_branch_insert_point(B, j, &pt) == 0)
         B->sp[si].point = (int)j;
 }
 
-int cl_boundary(cwork *w, const csol *a, double ds, csol *end)
+int cont_locate_boundary(cwork *w, const csol *a, double ds, csol *end)
 {
     double lo = 0.0, hi = ds, sa[4];
-    cw_scaled(w, a->u, sa);
+    cont_scaled(w, a->u, sa);
     *end = *a;
     int found_any = 0;
     csol x;
@@ -516,7 +516,7 @@ int cl_boundary(cwork *w, const csol *a, double ds, csol *end)
         for (int i = 0; i < 3; i++)
             x.u[i] = a->u[i] + m * a->t[i];
         x.u[3] = a->u[3] + m * a->t[3] * w->scale;
-        if (cw_correct(w, a->K, a->t, dot4(a->t, sa) + m, 0, &x) == CAP_OK) {
+        if (cont_correct(w, a->K, a->t, dot4(a->t, sa) + m, 0, &x) == CAP_OK) {
             lo = m;
             *end = x;
             found_any = 1;

@@ -17,7 +17,7 @@
 #include <math.h>
 #include <string.h>
 
-void cw_scaled(const cwork *w, const double u[4], double s[4])
+void cont_scaled(const cwork *w, const double u[4], double s[4])
 {
     s[0] = u[0];
     s[1] = u[1];
@@ -25,7 +25,7 @@ void cw_scaled(const cwork *w, const double u[4], double s[4])
     s[3] = u[3] / w->scale;
 }
 
-int cw_param(cwork *w, double p)
+int cont_param(cwork *w, double p)
 {
     if (p == w->cur)
         return CAP_OK;
@@ -276,9 +276,9 @@ static int run_watched(cwork *w, sim *s, const double u[4], double tau_end, cpas
     return st;
 }
 
-int cw_pass(cwork *w, sim *s, int K, const double u[4], cpass *b)
+int cont_pass(cwork *w, sim *s, int K, const double u[4], cpass *b)
 {
-    int st = cw_param(w, u[3]);
+    int st = cont_param(w, u[3]);
     if (st != CAP_OK)
         return st;
     return run_watched(w, s, u, K * params_period(&w->p), b, NULL, 0, NULL);
@@ -289,14 +289,14 @@ static int plain_at(cwork *w, int K, const double u[4], double p, double out[3])
 {
     double v[4] = {u[0], u[1], u[2], p};
     cpass b;
-    int st = cw_pass(w, w->plain, K, v, &b);
+    int st = cont_pass(w, w->plain, K, v, &b);
     out[0] = b.y1[0];
     out[1] = b.y1[1];
     out[2] = b.y1[3];
     return st;
 }
 
-int cw_gp(cwork *w, int K, const double u[4], double Gp[3])
+int cont_gp(cwork *w, int K, const double u[4], double Gp[3])
 {
     double p = u[3], h = 1e-4 * fmax(fabs(p), 0.1 * w->scale);
     capsule_params q = w->p;
@@ -327,18 +327,18 @@ static int stuck_row(const cpass *b)
     return b->M[6] == 0.0 && b->M[7] == 0.0 && b->M[8] == 0.0;
 }
 
-int cw_correct(cwork *w, int K, const double *row, double rhs, int with_gp, csol *x)
+int cont_correct(cwork *w, int K, const double *row, double rhs, int with_gp, csol *x)
 {
     const int maxit = 16;
     double last_r = HUGE_VAL;
     int have_gp = 0, worse = 0, polished = !w->polish, st;
     x->K = K;
     for (int it = 0;; it++) {
-        if ((st = cw_pass(w, w->var, K, x->u, &x->pass)) != CAP_OK)
+        if ((st = cont_pass(w, w->var, K, x->u, &x->pass)) != CAP_OK)
             return st;
         double s[4], c = 0.0;
         if (row) {
-            cw_scaled(w, x->u, s);
+            cont_scaled(w, x->u, s);
             c = row[0] * s[0] + row[1] * s[1] + row[2] * s[2] + row[3] * s[3] - rhs;
         }
         double r = x->pass.r;
@@ -354,7 +354,7 @@ int cw_correct(cwork *w, int K, const double *row, double rhs, int with_gp, csol
         last_r = r;
         /* dP/dp only while far from the solution, then as a chord */
         if (row && (!have_gp || r > 1e-7)) {
-            if ((st = cw_gp(w, K, x->u, x->Gp)) != CAP_OK)
+            if ((st = cont_gp(w, K, x->u, x->Gp)) != CAP_OK)
                 return st;
             have_gp = 1;
         }
@@ -382,12 +382,12 @@ int cw_correct(cwork *w, int K, const double *row, double rhs, int with_gp, csol
         if (stuck_row(&x->pass) && x->pass.y1[3] == 0.0 && fabs(x->u[2]) < 1e-9)
             x->u[2] = 0.0;
     }
-    if (with_gp && (st = cw_gp(w, K, x->u, x->Gp)) != CAP_OK)
+    if (with_gp && (st = cont_gp(w, K, x->u, x->Gp)) != CAP_OK)
         return st;
     return CAP_OK;
 }
 
-int cw_tangent(const cwork *w, csol *x, const double row[4], const double *ref)
+int cont_tangent(const cwork *w, csol *x, const double row[4], const double *ref)
 {
     double A[16], t[4] = {0, 0, 0, 1};
     for (int i = 0; i < 3; i++) {
@@ -414,7 +414,7 @@ static char phase_char(int ph)
     return ph == PHASE_STICK ? 'S' : ph > 0 ? '+' : '-';
 }
 
-int cw_sequence(const cpass *b, double KT, char seq[CONT_SEQ_LEN + 1], double *dur)
+int cont_sequence(const cpass *b, double KT, char seq[CONT_SEQ_LEN + 1], double *dur)
 {
     int n = b->nev;
     if (n + 1 > CONT_SEQ_LEN) {
@@ -458,7 +458,7 @@ int cw_sequence(const cpass *b, double KT, char seq[CONT_SEQ_LEN + 1], double *d
     return m;
 }
 
-void cw_null_vector(const double A[9], double v[3])
+void cont_null_vector(const double A[9], double v[3])
 {
     double B[9], x[3] = {0.5773502691896258, 0.5773502691896258, 0.5773502691896258};
     double amax = 0.0;
@@ -483,9 +483,9 @@ void cw_null_vector(const double A[9], double v[3])
     memcpy(v, x, sizeof x);
 }
 
-int cw_mirror_state(cwork *w, const double u[4], double m[4])
+int cont_mirror_state(cwork *w, const double u[4], double m[4])
 {
-    int st = cw_param(w, u[3]);
+    int st = cont_param(w, u[3]);
     if (st != CAP_OK)
         return st;
     cpass b;
@@ -502,7 +502,7 @@ int cw_mirror_state(cwork *w, const double u[4], double m[4])
  * pass that stops at every half period. */
 static int sections(cwork *w, int K, const double u[4], cont_point *pt)
 {
-    int st = cw_param(w, u[3]);
+    int st = cont_param(w, u[3]);
     if (st != CAP_OK)
         return st;
     double T = params_period(&w->p), stops[2 * CONT_MAX_PERIOD], ys[2 * CONT_MAX_PERIOD][4];
@@ -522,7 +522,7 @@ static int sections(cwork *w, int K, const double u[4], cont_point *pt)
     return CAP_OK;
 }
 
-int cw_fill(cwork *w, const csol *x, cont_point *pt)
+int cont_fill(cwork *w, const csol *x, cont_point *pt)
 {
     memset(pt, 0, sizeof *pt);
     const cpass *b = &x->pass;
@@ -554,11 +554,11 @@ int cw_fill(cwork *w, const csol *x, cont_point *pt)
     pt->test[1] = linalg_det(3, A);
     pt->test[2] = linalg_det(3, B);
     pt->test[3] = fr.im[0] != 0.0 ? fr.mod[0] - 1.0 : fr.im[1] != 0.0 ? fr.mod[1] - 1.0 : NAN;
-    if ((st = cw_param(w, x->u[3])) != CAP_OK)
+    if ((st = cont_param(w, x->u[3])) != CAP_OK)
         return st;
     double T = params_period(&w->p);
     double dur[CONT_SEQ_LEN + 1];
-    int m = cw_sequence(b, K * T, pt->seq, dur);
+    int m = cont_sequence(b, K * T, pt->seq, dur);
     double stuck = 0.0;
     for (int k = 0; k < m; k++)
         if (pt->seq[k] == 'S')

@@ -128,7 +128,7 @@ static void gp_central_differences(void **state)
     o.variational = 0;
     w.plain = sim_new(&p, &o);
     double u[4] = {fr.orbit[0], fr.orbit[1], fr.orbit[3], 1.3}, Gp[3];
-    assert_int_equal(cw_gp(&w, 1, u, Gp), CAP_OK);
+    assert_int_equal(cont_gp(&w, 1, u, Gp), CAP_OK);
     /* Richardson: D(h) = (P(p + h) - P(p - h)) / 2h, (4 D(h) - D(2h)) / 3, h = 2e-3 */
     double h = 2e-3, a[4], b[4], a2[4], b2[4];
     capsule_params q = p;
