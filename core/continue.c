@@ -219,11 +219,11 @@ static void follow(cwork *w, int bi, csol *x, cont_switch **q, size_t *nq, size_
         reg[1] = reg[2];
         reg[2] = (int)b->npts - 1;
         if (reg[0] >= 0) {
-            size_t before = b->npts;
-            cont_locate_optimum(w, bi, reg[0], reg[1], reg[2]);
+            int j = cont_locate_optimum(w, bi, reg[0], reg[1], reg[2]);
             b = &w->res->br[bi];
-            if (b->npts > before) /* a point inserted before reg[2] */
-                reg[2]++;
+            for (int k = 1; j >= 0 && k < 3; k++) /* a point inserted before them */
+                if (reg[k] >= j)
+                    reg[k]++;
         }
         if (c->progress && c->progress(c->user, w->res, (size_t)bi)) {
             b->stop = CONT_STOP_CANCELLED;

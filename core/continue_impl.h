@@ -100,8 +100,8 @@ typedef struct cont_switch {
 int cont_locate_between(cwork *w, int br, const csol *a, const cont_point *pa, const csol *b,
                         const cont_point *pb, cont_switch *sw, int *nsw, int maxsw);
 /* The optimum of the progression around regular points i0 < i1 < i2 of branch br, if the
- * progression turns there: located and inserted. */
-void cont_locate_optimum(cwork *w, int br, int i0, int i1, int i2);
+ * progression turns there: located and inserted; the index of the point inserted, or -1. */
+int cont_locate_optimum(cwork *w, int br, int i0, int i1, int i2);
 /* Where a branch ends with a failing pass (lift-off, Delta): the last sigma in (0, ds) that
  * converges from a along its tangent; its solution into *end. CAP_OK or not found. */
 int cont_locate_boundary(cwork *w, const csol *a, double ds, csol *end);

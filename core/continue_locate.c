@@ -424,7 +424,7 @@ static int optimum_newton(cwork *w, const cont_branch *B, int i0, int i2, double
     return *width < w->c->ptol ? 0 : -1;
 }
 
-void cont_locate_optimum(cwork *w, int br, int i0, int i1, int i2)
+int cont_locate_optimum(cwork *w, int br, int i0, int i1, int i2)
 {
     cont_branch *B = &w->res->br[br];
     const cont_point *P0 = &B->pts[i0], *P1 = &B->pts[i1], *P2 = &B->pts[i2];
@@ -432,11 +432,11 @@ void cont_locate_optimum(cwork *w, int br, int i0, int i1, int i2)
     double g0 = P0->progression, g1 = P1->progression, g2 = P2->progression;
     double d1 = (g1 - g0) / (p1 - p0), d2 = (g2 - g1) / (p2 - p1);
     if (!((p1 - p0) * (p2 - p1) > 0) || !(d1 * d2 < 0))
-        return;
+        return -1;
     /* a symmetric orbit does not travel: its progression is zero to rounding */
     double tiny = 1e-6 * (1.0 + fabs(P1->state[0]) + fabs(P1->state[1]));
     if (w->sym && P0->asym < tiny && P1->asym < tiny && P2->asym < tiny)
-        return;
+        return -1;
     double plo = fmin(p0, p2), phi = fmax(p0, p2);
     /* the vertex of the parabola through the three points */
     double c2 = (d2 - d1) / (p2 - p0), p = 0.5 * (p0 + p1) - d1 / (2 * c2), width = phi - plo;
@@ -471,7 +471,7 @@ void cont_locate_optimum(cwork *w, int br, int i0, int i1, int i2)
             strcpy(s.before, B->sp[at].before);
             strcpy(s.after, B->sp[at].after);
             cont_branch_add_special(B, &s);
-            return;
+            return -1;
         }
     }
     csol x;
@@ -480,25 +480,27 @@ void cont_locate_optimum(cwork *w, int br, int i0, int i1, int i2)
     int st = orbit_at(w, B, i0, i2, p, &x, &gv);
     w->polish = 0;
     if (st != CAP_OK || cont_gp(w, x.K, x.u, x.Gp) != CAP_OK)
-        return;
+        return -1;
     if (cont_tangent(w, &x, P1->tangent, P1->tangent) != CAP_OK)
-        return;
+        return -1;
     cont_point pt;
     if (cont_fill(w, &x, &pt) != CAP_OK)
-        return;
+        return -1;
     s.param = p;
     s.value = gv;
     s.width = ok ? width : phi - plo;
     int si = cont_branch_add_special(B, &s);
     if (si < 0)
-        return;
+        return -1;
     pt.special = si;
     /* in its place by p */
     size_t j = (size_t)i0 + 1;
     while ((int)j < i2 && (B->pts[j].param - p) * (p2 - p0) < 0)
         j++;
-    if (cont_branch_insert_point(B, j, &pt) == 0)
-        B->sp[si].point = (int)j;
+    if (cont_branch_insert_point(B, j, &pt) != 0)
+        return -1;
+    B->sp[si].point = (int)j;
+    return (int)j;
 }
 
 int cont_locate_boundary(cwork *w, const csol *a, double ds, csol *end)
