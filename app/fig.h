@@ -127,9 +127,16 @@ int fig_basins(fig_request *q, fig_result *out);
 int fig_basins_draw(const fig_request *q, const basins_config *c, const basins_result *b,
                     fig_result *out);
 
-/* May a figure's line join two neighbouring values of a sweep? Only when they reached the same
- * attractor (its kind, core/attractor.h: period and direction); values without one join each
- * other; a sweep without attractors: the same period and sign of progression (fig_sweep.c). */
+/*
+ * May a figure join two neighbouring runs (their periods and theta ranges) as one motion? Only
+ * when both are periodic with the same period and each range is nearer the other than the
+ * other's mirror image [-max, -min] (MODEL.md 3.1): a motion and its mirror image, which the
+ * attractor ids P1+ and P1- tell apart, are never joined, while one branch whose progression
+ * passes through zero (its id turning from P1- to P1+) stays one line (fig_sweep.c).
+ */
+int fig_same_motion(int pa, double mina, double maxa, int pb, double minb, double maxb);
+/* fig_same_motion of two values of a sweep; values without a period join each other (the
+ * figures draw those apart). */
 int fig_same_attractor(const sweep_point *a, const sweep_point *b);
 
 /* Print widths, cm: a journal column and a page. */

@@ -97,6 +97,40 @@ int fig_phase3d(fig_request *q, fig_result *out)
     return st;
 }
 
+/* The edges of the surface's grid that join two points of one motion (fig_same_motion): the
+ * masks of fig3d_surface_spec, or NULL when out of memory; how many edges were cut. */
+static size_t surface_joins(const map_result *m, unsigned char **jx, unsigned char **jy)
+{
+    size_t nx = (size_t)m->nx, ny = (size_t)m->ny, cut = 0;
+    *jx = malloc((nx - 1) * ny);
+    *jy = malloc(nx * (ny - 1));
+    if (!*jx || !*jy) {
+        free(*jx);
+        free(*jy);
+        *jx = *jy = NULL;
+        return 0;
+    }
+    for (size_t j = 0; j < ny; j++)
+        for (size_t i = 0; i < nx; i++) {
+            const map_point *a = &m->pts[j * nx + i];
+            for (int d = 0; d < 2; d++) {
+                if ((d == 0 && i + 1 == nx) || (d == 1 && j + 1 == ny))
+                    continue;
+                const map_point *b = d == 0 ? a + 1 : a + nx;
+                int ok = a->status == CAP_OK && b->status == CAP_OK &&
+                         fig_same_motion(a->period, a->theta_min, a->theta_max, b->period,
+                                         b->theta_min, b->theta_max);
+                /* edges at a stopped run are holes anyway: count only the cuts between values */
+                cut += !ok && a->status == CAP_OK && b->status == CAP_OK;
+                if (d == 0)
+                    (*jx)[j * (nx - 1) + i] = (unsigned char)ok;
+                else
+                    (*jy)[j * nx + i] = (unsigned char)ok;
+            }
+        }
+    return cut;
+}
+
 int fig_surface(fig_request *q, fig_result *out)
 {
     map_config c;
@@ -122,21 +156,33 @@ int fig_surface(fig_request *q, fig_result *out)
         z[k] = m.pts[k].status == CAP_OK ? m.pts[k].avg_progression : NAN;
         failed += m.pts[k].status != CAP_OK;
     }
-    char xl[96], yl[96], cap[512], cap2[700], title[200];
+    unsigned char *jx, *jy;
+    size_t cut = surface_joins(&m, &jx, &jy);
+    if (!jx) {
+        free(z);
+        map_result_free(&m);
+        return fig_fail(out, FIG_EFAIL, "figure surface: out of memory");
+    }
+    char xl[96], yl[96], cap[512], cap2[900], title[200];
     fig_param_axis(c.x.param, xl, sizeof xl);
     fig_param_axis(c.y.param, yl, sizeof yl);
     fig_caption(&q->r.p, &q->r.rc, c.x.param, c.y.param, cap, sizeof cap);
-    snprintf(cap2, sizeof cap2, "%s; grid %d x %d%s; averages over periods %d–%d of each run", cap,
-             m.nx, m.ny, failed ? " (grey: runs that stopped)" : "", c.run.transient + 1,
-             c.run.transient + c.run.periods);
+    snprintf(cap2, sizeof cap2,
+             "%s; grid %d x %d%s; averages over periods %d–%d of each run; the surface joins only "
+             "neighbours on one motion (the same period, not its mirror image): gaps are jumps "
+             "between motions%s",
+             cap, m.nx, m.ny, failed ? " (holes: runs that stopped)" : "", c.run.transient + 1,
+             c.run.transient + c.run.periods, cut ? "" : " (none here)");
     snprintf(title, sizeof title, "average progression over %s and %s, fresh start at each point",
              params_info((size_t)c.x.param)->symbol, params_info((size_t)c.y.param)->symbol);
     fig3d_surface_spec sp = {
         z,        m.nx,   m.ny,  c.x.from, c.x.to,
         c.y.from, c.y.to, xl,    yl,       "average progression (l per period)",
         title,    cap2,   q->az, q->el,    q->w,
-        q->h,     q->dpi, 1};
+        q->h,     q->dpi, 1,     jx,       jy};
     st = fig_add_3d(out, fig3d_surface_new(&sp));
+    free(jx);
+    free(jy);
     if (failed)
         snprintf(out->note, sizeof out->note, "figure surface: %zu of %zu points stopped early",
                  failed, n);

@@ -164,6 +164,28 @@ static int census_draw(const fig_request *q, const basins_config *c, const basin
     return fig_add_plot(out, f);
 }
 
+/* With two initial-state axes: the request's own start (the preset's, (pi/3, 0) for the paper's
+ * sets) as a ringed white dot, so that the basin it falls in can be read. */
+static void start_mark(const fig_request *q, const basins_config *c, plot_panel *pp)
+{
+    if (!basins_by_state(c))
+        return;
+    double sx = params_get(&q->r.p, c->x.param), sy = params_get(&q->r.p, c->y.param);
+    if (sx < fmin(c->x.from, c->x.to) || sx > fmax(c->x.from, c->x.to) ||
+        sy < fmin(c->y.from, c->y.to) || sy > fmax(c->y.from, c->y.to))
+        return;
+    char lab[160], n1[32], n2[32];
+    snprintf(lab, sizeof lab, "the runs' own initial state, (%s, %s) = (%s, %s)",
+             params_info((size_t)c->x.param)->symbol, params_info((size_t)c->y.param)->symbol,
+             fig_num(n1, sizeof n1, sx, 4), fig_num(n2, sizeof n2, sy, 4));
+    plot_style w = plot_style_points(0xFFFFFFu, 11, 1);
+    plot_points(pp, &sx, &sy, 1, &w, NULL);
+    plot_style r = plot_style_points(PLOT_BLACK, 11, 1);
+    r.open = 1;
+    r.width = 2.2;
+    plot_points(pp, &sx, &sy, 1, &r, lab);
+}
+
 int fig_basins_draw(const fig_request *q, const basins_config *c, const basins_result *b,
                     fig_result *out)
 {
@@ -229,6 +251,7 @@ int fig_basins_draw(const fig_request *q, const basins_config *c, const basins_r
     }
     free(x);
     free(y);
+    start_mark(q, c, pp);
     plot_xlim(pp, fmin(c->x.from, c->x.to) - 0.5 * fabs(dx),
               fmax(c->x.from, c->x.to) + 0.5 * fabs(dx));
     plot_ylim(pp, fmin(c->y.from, c->y.to) - 0.5 * fabs(dy),

@@ -3,8 +3,9 @@
  * swept parameter with the average progression under it, from one run per value through
  * capsule sweep's engine (the command's hooks->sweep; the result is kept for --data), and with
  * --follow the sweep that follows the attractor up and down beside it. Lines join only values
- * of the same attractor (period and direction: a motion is never joined to its mirror image);
- * stopped runs are bands; a wide positive range gets a log axis.
+ * of the same motion (fig_same_motion: the same period, and never a motion and its mirror
+ * image), each run of one attractor id named beside it; stopped runs are bands; a wide positive
+ * range gets a log axis.
  */
 #include "fig.h"
 
@@ -15,20 +16,23 @@
 
 #include "status.h"
 
-/* The sign of an average progression, zero below 1e-9 l per period (a symmetric motion). */
-static int progression_sign(double v)
+int fig_same_motion(int pa, double mina, double maxa, int pb, double minb, double maxb)
 {
-    return v > 1e-9 ? 1 : v < -1e-9 ? -1 : 0;
+    if (pa <= 0 || pa != pb)
+        return 0;
+    double same = fabs(mina - minb) + fabs(maxa - maxb);
+    double mirror = fabs(mina + maxb) + fabs(maxa + minb);
+    /* a self-symmetric neighbour is as near the one as its mirror image: join (the pitchfork
+     * where both are born from it) */
+    return same <= mirror + 1e-6 * (1 + fabs(mina) + fabs(maxa));
 }
 
 int fig_same_attractor(const sweep_point *a, const sweep_point *b)
 {
-    if (a->attractor.id[0] || b->attractor.id[0])
-        return !strcmp(a->attractor.id, b->attractor.id);
     if (a->period <= 0 || b->period <= 0)
         return 1;
-    return a->period == b->period &&
-           progression_sign(a->avg_progression) == progression_sign(b->avg_progression);
+    return fig_same_motion(a->period, a->theta_min, a->theta_max, b->period, b->theta_min,
+                           b->theta_max);
 }
 
 /* What a column of the bifurcation figure draws from: one sweep. */
@@ -42,6 +46,7 @@ typedef struct bif_column {
     /* the attractor ids written beside the lines of this column */
     char (*ids)[ATTRACTOR_ID_LEN];
     int *nids;
+    double ylo, yhi; /* the progression panels' range: labels stay inside it */
 } bif_column;
 
 #define BIF_MAX_IDS 16
@@ -81,9 +86,10 @@ static void stopped_bands(const bif_column *c, double step)
     }
 }
 
-/* The attractor's id (P1+, P1-) beside a line of 3 values or more x[from..to-1], at the value
- * nearest the middle of its range on the axis, above the line for the upward pass and below it
- * for the downward one; once per id and column. */
+/* The attractor's id (P1+, P1-) beside a run of 3 values or more x[from..to-1] of one line, at
+ * the value nearest the middle of its range on the axis, above the line for the upward pass and
+ * below it for the downward one (the other way in the top or bottom fifth of the panel, so it
+ * stays inside the box); once per id and column. */
 static void segment_label(const bif_column *c, int dir, const sweep_point *first, const double *x,
                           const double *y, size_t from, size_t to)
 {
@@ -108,7 +114,15 @@ static void segment_label(const bif_column *c, int dir, const sweep_point *first
                  first->attractor.id, minus + 1);
     else
         snprintf(lab, sizeof lab, "%s", first->attractor.id);
-    plot_text(c->b, x[mid], y[mid], -4, dir > 0 ? -10 : 14, lab);
+    int above = dir > 0;
+    if (c->yhi > c->ylo) {
+        double f = (y[mid] - c->ylo) / (c->yhi - c->ylo);
+        if (f > 0.8)
+            above = 0;
+        else if (f < 0.2)
+            above = 1;
+    }
+    plot_text(c->b, x[mid], y[mid], -4, above ? -10 : 16, lab);
 }
 
 /*
@@ -144,12 +158,17 @@ static void progression_series(const bif_column *c, int dir, const plot_style *l
                 continue;
             }
             int joined = prev && fig_same_attractor(prev, pt);
-            if (!joined && m > 0) {
+            /* a new run of one id: where the line breaks, or where its id changes on it (a
+             * branch whose progression passes through zero) */
+            if (m > 0 && (!joined || strcmp(first->attractor.id, pt->attractor.id))) {
                 segment_label(c, dir, first, x, y, seg, m);
+                first = NULL;
+            }
+            if (!joined && m > 0) {
                 x[m] = y[m] = NAN; /* break the line */
                 m++;
             }
-            if (!joined) {
+            if (!first) {
                 seg = m;
                 first = pt;
             }
@@ -315,6 +334,9 @@ int fig_bifurcation(fig_request *q, fig_result *out)
     static const char *how[2][2] = {{"fresh start at each value", "following the attractor"},
                                     {"fresh start at each value", "following, up and down"}};
     double ylo[2] = {INFINITY, INFINITY}, yhi[2] = {-INFINITY, -INFINITY};
+    for (int c = 0; c < cols; c++)
+        for (int w = 0; w < 2; w++)
+            sweep_range(c ? &fol : &out->sweep, w, &ylo[w], &yhi[w]);
     int labelled = 0;
     plot_panel *leg = plot_get_panel(f, 2 * cols - 1);
     for (int c = 0; c < cols; c++) {
@@ -329,7 +351,9 @@ int fig_bifurcation(fig_request *q, fig_result *out)
                           &labelled,
                           logx,
                           ids,
-                          &nids};
+                          &nids,
+                          ylo[1],
+                          yhi[1]};
         if (!c && q->r.sw.ic == SWEEP_FOLLOW)
             col.how = "following the attractor";
         if (bif_draw(q, &col, step) != PLOT_OK) {
@@ -337,8 +361,6 @@ int fig_bifurcation(fig_request *q, fig_result *out)
             sweep_result_free(&fol);
             return fig_fail(out, FIG_EFAIL, "figure: out of memory");
         }
-        for (int w = 0; w < 2; w++)
-            sweep_range(res, w, &ylo[w], &yhi[w]);
     }
     for (int i = 0; i < 2 * cols; i++) {
         plot_panel *pp = plot_get_panel(f, i);

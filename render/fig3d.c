@@ -103,6 +103,10 @@ fig3d_figure *fig3d_surface_new(const fig3d_surface_spec *s)
     fig3d_surface_spec *c = &f->surface;
     *c = *s;
     c->z = keep(f, s->z, (size_t)s->nx * (size_t)s->ny * sizeof *s->z);
+    if (s->nx >= 2 && s->ny >= 2) {
+        c->join_x = keep(f, s->join_x, (size_t)(s->nx - 1) * (size_t)s->ny);
+        c->join_y = keep(f, s->join_y, (size_t)s->nx * (size_t)(s->ny - 1));
+    }
     c->xlabel = keep_str(f, s->xlabel);
     c->ylabel = keep_str(f, s->ylabel);
     c->zlabel = keep_str(f, s->zlabel);

@@ -55,10 +55,15 @@ typedef struct fig3d_surface_spec {
     int width, height;
     double dpi;
     int signed_z; /* z is a signed quantity: the diverging map centred on 0 whatever its range */
+    /* the neighbours the surface joins (NULL: all): join_x[j * (nx - 1) + i] from (x_i, y_j) to
+     * (x_i+1, y_j), join_y[j * nx + i] from (x_i, y_j) to (x_i, y_j+1); a cell with an edge of 0
+     * is left out, so points of different motions are never joined by the surface */
+    const unsigned char *join_x, *join_y;
 } fig3d_surface_spec;
 
 /* Colours: a diverging blue-white-red map centred on 0 (z signed, or changing sign), else a
- * sequential (viridis) map; a colour bar on the right. */
+ * sequential (viridis) map; a colour bar on the right. The grid lines on the surface break where
+ * it does. */
 int fig3d_surface(const fig3d_surface_spec *s, const char *path, char *err, size_t errlen);
 
 /* The colour of value t in 0..1 of the sequential map, and of -1..1 of the diverging one. */

@@ -173,28 +173,62 @@ int fig3d_surface(const fig3d_surface_spec *s, const char *path, char *err, size
     if (ok) {
         gl3d_shine(sc, 0.15);
         gl3d_color(sc, 0xFFFFFF, 1);
-        gl3d_mesh(sc, xyz, rgb, s->nx, s->ny);
-        /* grid lines on the surface, every few points, slightly lifted */
+        gl3d_mesh(sc, xyz, rgb, s->nx, s->ny, s->join_x, s->join_y);
+        /* grid lines on the surface, every few points, slightly lifted, as separate segments
+         * so that they break where the surface does */
+        /* the cells the mesh draws (all four edges joined, all corners finite): a grid line
+         * is drawn along an edge of a drawn cell only */
+        unsigned char *cell = calloc((size_t)(s->nx - 1) * (size_t)(s->ny - 1), 1);
+        for (int j = 0; cell && j + 1 < s->ny; j++)
+            for (int i = 0; i + 1 < s->nx; i++) {
+                size_t k = (size_t)j * (size_t)s->nx + (size_t)i;
+                int d = isfinite(s->z[k]) && isfinite(s->z[k + 1]) &&
+                        isfinite(s->z[k + (size_t)s->nx]) && isfinite(s->z[k + (size_t)s->nx + 1]);
+                if (s->join_x)
+                    d = d && s->join_x[(size_t)j * (size_t)(s->nx - 1) + (size_t)i] &&
+                        s->join_x[(size_t)(j + 1) * (size_t)(s->nx - 1) + (size_t)i];
+                if (s->join_y)
+                    d = d && s->join_y[k] && s->join_y[k + 1];
+                cell[(size_t)j * (size_t)(s->nx - 1) + (size_t)i] = (unsigned char)d;
+            }
         int every = s->nx > 24 ? s->nx / 12 : 1;
-        double(*ln)[3] = malloc(((size_t)s->nx + (size_t)s->ny + 2) * 2 * sizeof *ln);
+        size_t nseg = 2 * ((size_t)s->nx * (size_t)s->ny + 1);
+        double(*ln)[3] = malloc(nseg * 2 * sizeof *ln);
         gl3d_color(sc, 0x404040, 0.35);
         for (int pass = 0; ln && pass < 2; pass++) {
             int na = pass ? s->ny : s->nx, nb = pass ? s->nx : s->ny;
             int ev = pass ? (s->ny > 24 ? s->ny / 12 : 1) : every;
-            for (int a = 0; a < na; a += ev) {
-                size_t q = 0;
-                for (int b = 0; b < nb; b++) {
+            size_t q = 0;
+            for (int a = 0; a < na; a += ev)
+                for (int b = 0; b + 1 < nb; b++) {
                     int i = pass ? b : a, j = pass ? a : b;
-                    const double *v = xyz + 3 * ((size_t)j * (size_t)s->nx + (size_t)i);
-                    ln[q][0] = v[0];
-                    ln[q][1] = v[1];
-                    ln[q][2] = v[2] + 0.002;
-                    q++;
+                    size_t k0 = (size_t)j * (size_t)s->nx + (size_t)i;
+                    size_t k1 = pass ? k0 + 1 : k0 + (size_t)s->nx;
+                    /* the cells on either side of the edge */
+                    size_t cw = (size_t)(s->nx - 1);
+                    int side = 0;
+                    if (cell && pass) {
+                        side = (j > 0 && cell[(size_t)(j - 1) * cw + (size_t)i]) ||
+                               (j + 1 < s->ny && cell[(size_t)j * cw + (size_t)i]);
+                    } else if (cell) {
+                        side = (i > 0 && cell[(size_t)j * cw + (size_t)(i - 1)]) ||
+                               (i + 1 < s->nx && cell[(size_t)j * cw + (size_t)i]);
+                    }
+                    if (!side)
+                        continue;
+                    for (int t = 0; t < 2; t++) {
+                        const double *v = xyz + 3 * (t ? k1 : k0);
+                        ln[q][0] = v[0];
+                        ln[q][1] = v[1];
+                        ln[q][2] = v[2] + 0.002;
+                        q++;
+                    }
                 }
-                gl3d_lines(sc, (const double(*)[3])ln, q, 0.8 * U.lw, 1);
-            }
+            if (q)
+                gl3d_lines(sc, (const double(*)[3])ln, q, 0.8 * U.lw, 0);
         }
         free(ln);
+        free(cell);
     }
     free(xyz);
     free(rgb);

@@ -425,29 +425,47 @@ void gl3d_cuboid(gl3d_scene *s, const double lo[3], const double hi[3])
     end_prim(s);
 }
 
-void gl3d_mesh(gl3d_scene *s, const double *xyz, const unsigned *rgb, int nx, int ny)
+/* May the mesh join vertex (i, j) to its neighbour (i + di, j + dj) (one of di, dj is 1, the
+ * other 0, or -1 for the neighbour before)? Both finite and the edge not masked out. */
+static int mesh_joined(const double *xyz, int nx, int ny, const unsigned char *jx,
+                       const unsigned char *jy, int i, int j, int di, int dj)
+{
+    int i2 = i + di, j2 = j + dj;
+    if (i2 < 0 || j2 < 0 || i2 >= nx || j2 >= ny)
+        return 0;
+    if (!isfinite(xyz[((size_t)j2 * (size_t)nx + (size_t)i2) * 3 + 2]) ||
+        !isfinite(xyz[((size_t)j * (size_t)nx + (size_t)i) * 3 + 2]))
+        return 0;
+    int a = di < 0 || dj < 0 ? i2 : i, b = di < 0 || dj < 0 ? j2 : j;
+    if (di && jx)
+        return jx[(size_t)b * (size_t)(nx - 1) + (size_t)a] != 0;
+    if (dj && jy)
+        return jy[(size_t)b * (size_t)nx + (size_t)a] != 0;
+    return 1;
+}
+
+void gl3d_mesh(gl3d_scene *s, const double *xyz, const unsigned *rgb, int nx, int ny,
+               const unsigned char *join_x, const unsigned char *join_y)
 {
     if (nx < 2 || ny < 2)
         return;
     begin_prim(s, 1);
     double a = s->alpha;
-#define V(i, j) (xyz + ((size_t)(j) * (size_t)nx + (size_t)(i)) * 3)
+#define V(i, j)         (xyz + ((size_t)(j) * (size_t)nx + (size_t)(i)) * 3)
+#define J(i, j, di, dj) mesh_joined(xyz, nx, ny, join_x, join_y, i, j, di, dj)
     for (int j = 0; j + 1 < ny; j++) {
         glBegin(GL_TRIANGLES);
         for (int i = 0; i + 1 < nx; i++) {
-            int ok = 1;
-            for (int c = 0; c < 4; c++)
-                ok = ok && isfinite(V(i + (c & 1), j + (c >> 1))[2]);
-            if (!ok)
+            if (!(J(i, j, 1, 0) && J(i, j, 0, 1) && J(i + 1, j, 0, 1) && J(i, j + 1, 1, 0)))
                 continue;
             static const int tri[6][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 0}, {1, 1}, {0, 1}};
             for (int k = 0; k < 6; k++) {
                 int ii = i + tri[k][0], jj = j + tri[k][1];
-                /* normal from central differences, one-sided at the edges and at holes */
-                int i0 = ii > 0 && isfinite(V(ii - 1, jj)[2]) ? ii - 1 : ii;
-                int i1 = ii + 1 < nx && isfinite(V(ii + 1, jj)[2]) ? ii + 1 : ii;
-                int j0 = jj > 0 && isfinite(V(ii, jj - 1)[2]) ? jj - 1 : jj;
-                int j1 = jj + 1 < ny && isfinite(V(ii, jj + 1)[2]) ? jj + 1 : jj;
+                /* normal from central differences, one-sided at the edges, holes and breaks */
+                int i0 = J(ii, jj, -1, 0) ? ii - 1 : ii;
+                int i1 = J(ii, jj, 1, 0) ? ii + 1 : ii;
+                int j0 = J(ii, jj, 0, -1) ? jj - 1 : jj;
+                int j1 = J(ii, jj, 0, 1) ? jj + 1 : jj;
                 double du[3], dv[3], nn[3];
                 for (int q = 0; q < 3; q++) {
                     du[q] = V(i1, jj)[q] - V(i0, jj)[q];
@@ -467,6 +485,7 @@ void gl3d_mesh(gl3d_scene *s, const double *xyz, const unsigned *rgb, int nx, in
         }
         glEnd();
     }
+#undef J
 #undef V
     end_prim(s);
 }

@@ -64,9 +64,12 @@ void gl3d_cylinder(gl3d_scene *s, const double a[3], const double b[3], double r
 void gl3d_cuboid(gl3d_scene *s, const double lo[3], const double hi[3]);
 /*
  * A lit mesh over an nx x ny grid of vertices xyz[(j * nx + i) * 3 ...] with per-vertex colours
- * rgb[j * nx + i]; vertices with a non-finite z leave their cells out.
+ * rgb[j * nx + i]; vertices with a non-finite z leave their cells out, and so do the edges that
+ * join_x[j * (nx - 1) + i] (from vertex (i, j) to (i + 1, j)) or join_y[j * nx + i] (from (i, j)
+ * to (i, j + 1)) mark 0: a cell is drawn only when its four edges join (NULL: all of them).
  */
-void gl3d_mesh(gl3d_scene *s, const double *xyz, const unsigned *rgb, int nx, int ny);
+void gl3d_mesh(gl3d_scene *s, const double *xyz, const unsigned *rgb, int nx, int ny,
+               const unsigned char *join_x, const unsigned char *join_y);
 
 /*
  * Render onto a new opaque image surface of the scene's size over a white background. Returns

@@ -266,8 +266,8 @@ static void test_kept(void **state)
 
     for (int i = 0; i < 12; i++)
         z[i] = i == 5 ? NAN : 0.1 * i - 0.3;
-    fig3d_surface_spec ss = {z,   4,     3,   0,   1,  0,   2,   xl,  "y",
-                             "z", title, cap, -40, 22, 400, 300, 150, 0};
+    fig3d_surface_spec ss = {z,     4,   3,   0,  1,   0,   2,   xl, "y",  "z",
+                             title, cap, -40, 22, 400, 300, 150, 0,  NULL, NULL};
     strcpy(title, "a surface");
     strcpy(xl, "x");
     assert_int_equal(fig3d_surface(&ss, direct, err, sizeof err), 0);
