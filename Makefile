@@ -14,10 +14,12 @@ SAN     ?=
 CFLAGS  += $(SAN)
 LDFLAGS += $(SAN)
 
+# OSMesa's headers are needed to build, its library only when a 3D figure is drawn: render/
+# gl3d_load.c opens it with dlopen, so no command links libOSMesa (and its libLLVM) at start-up.
 PKGS_RENDER := cairo osmesa
 PKGS_APP    := ncursesw inih
 RENDER_CFLAGS = $(shell pkg-config --cflags $(PKGS_RENDER) 2>/dev/null)
-RENDER_LIBS   = $(shell pkg-config --libs $(PKGS_RENDER) 2>/dev/null)
+RENDER_LIBS   = $(shell pkg-config --libs cairo 2>/dev/null) -ldl
 APP_CFLAGS    = $(shell pkg-config --cflags $(PKGS_APP) 2>/dev/null)
 APP_LIBS      = $(shell pkg-config --libs $(PKGS_APP) 2>/dev/null)
 CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka 2>/dev/null)

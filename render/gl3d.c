@@ -4,12 +4,12 @@
  * and draws it once per tile of the 3x supersampled image: the modelview holds the camera's
  * rotation (so lighting and highlights are in eye space), the projection an orthographic map
  * of the fitted view onto that tile. Each tile is read back and box-filtered 3x3 into the
- * Cairo surface, so images up to GL3D_MAX_SIZE need only one tile's memory in GL.
+ * Cairo surface, so images up to GL3D_MAX_SIZE need only one tile's memory in GL. OSMesa is
+ * loaded on the first gl3d_new (gl3d_load.h): the GL calls below go through its table.
  */
 #include "gl3d.h"
+#include "gl3d_load.h"
 
-#include <GL/gl.h>
-#include <GL/osmesa.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -71,6 +71,10 @@ gl3d_scene *gl3d_new(int w, int h, int *st, char *err, size_t errlen)
                  GL3D_MAX_SIZE, w, h);
         set_err(err, errlen, m);
         *st = GL3D_EINVAL;
+        return NULL;
+    }
+    if (gl3d_load(err, errlen)) {
+        *st = GL3D_ENOLIB;
         return NULL;
     }
     gl3d_scene *s = calloc(1, sizeof *s);

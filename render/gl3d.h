@@ -8,7 +8,8 @@
  *
  * World axes: z is up. Azimuth turns the eye about z (0: the eye on the -y side, x to the
  * right; positive: the eye moves toward +x); elevation lifts it (positive: looking down).
- * One scene at a time per process (OSMesa's current context).
+ * One scene at a time per process (OSMesa's current context). OSMesa is loaded at run time,
+ * on the first gl3d_new, so a program that draws no 3D never maps it.
  */
 #ifndef CAPSULE_GL3D_H
 #define CAPSULE_GL3D_H
@@ -22,9 +23,10 @@
 
 enum gl3d_status {
     GL3D_OK = 0,
-    GL3D_EINVAL,  /* bad size (outside 16..GL3D_MAX_SIZE) or argument */
-    GL3D_ENOMEM,  /* allocation failed */
-    GL3D_ECONTEXT /* OSMesa could not make a context or a buffer of that size */
+    GL3D_EINVAL,   /* bad size (outside 16..GL3D_MAX_SIZE) or argument */
+    GL3D_ENOMEM,   /* allocation failed */
+    GL3D_ECONTEXT, /* OSMesa could not make a context or a buffer of that size */
+    GL3D_ENOLIB    /* OSMesa could not be loaded (gl3d_load.h) */
 };
 
 typedef struct gl3d_scene gl3d_scene;
