@@ -145,7 +145,10 @@ const opt_spec cli_run_specs[] = {
      .lo = 0,
      .hi = 100000000,
      .given = CLI_GIVEN_TRANSIENT,
-     .help = "periods discarded before recording (default 100)"},
+     .help = "periods discarded before recording, a fixed count; without it run,\n"
+             "bench, sweep and map end the transient once the Poincare map has\n"
+             "converged to a cycle (to 10 x --tol; up to 1000 periods where it\n"
+             "contracts slowly, 100 where nothing contracts); figures use 100"},
     {.name = "periods",
      .type = OPT_INT,
      .arg = "N",
@@ -168,7 +171,9 @@ const opt_spec cli_run_specs[] = {
      .lo = 1e-15,
      .hi = 1e-2,
      .given = CLI_GIVEN_TOL,
-     .help = "adaptive tolerance, relative and absolute (default 1e-11)"},
+     .help = "adaptive tolerance, relative and absolute (default 1e-11;\n"
+             "sweep and map: 1e-10, measured to keep 7 significant digits of\n"
+             "the average progression)"},
     {.name = "dt",
      .type = OPT_DOUBLE,
      .arg = "X",
@@ -322,6 +327,16 @@ int cli_run_finish(cli_run *r)
     if (params_validate(&r->p, err, sizeof err) != CAP_OK) {
         cli_error("%s", err);
         return -1;
+    }
+    if (r->task == CLI_TASK_SWEEP && !(r->given & CLI_GIVEN_TOL) && !(r->ps.tol > 0))
+        r->rc.opt.tol = CLI_SWEEP_TOL;
+    if (r->task != CLI_TASK_TRAJ && !(r->given & CLI_GIVEN_TRANSIENT) &&
+        !(r->have_preset && r->ps.converge == 0)) {
+        r->rc.converge = 1;
+        char b[32]; /* 10 x tol, with the digits tol was given with (1e-10, not 9.99...e-11) */
+        snprintf(b, sizeof b, "%.12g", 10 * r->rc.opt.tol);
+        r->rc.conv_tol = strtod(b, NULL);
+        r->rc.from_cycle = r->task == CLI_TASK_SWEEP;
     }
     return 0;
 }

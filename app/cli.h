@@ -31,7 +31,19 @@ typedef struct cli_run {
     char **sets;
     int nsets;
     unsigned given; /* CLI_GIVEN_* bits: options given on the command line */
+    int task;       /* enum cli_task: which defaults cli_run_finish applies */
 } cli_run;
+
+/*
+ * The defaults a command's runs get (set r->task before cli_run_finish):
+ *   CLI_TASK_TRAJ   fixed transient (100, or the preset's): figures, replay, the explorer;
+ *   CLI_TASK_RUN    the transient ends when the Poincare map has converged to 10 x --tol
+ *                   (run_config.converge), unless --transient N is given: run, bench;
+ *   CLI_TASK_SWEEP  as CLI_TASK_RUN, at the looser default --tol CLI_SWEEP_TOL, and the
+ *                   summary of a converged point comes from one cycle (from_cycle): sweep, map.
+ */
+enum cli_task { CLI_TASK_TRAJ = 0, CLI_TASK_RUN, CLI_TASK_SWEEP };
+#define CLI_SWEEP_TOL 1e-10
 
 enum {
     CLI_GIVEN_METHOD = 1u << 0,
@@ -75,6 +87,14 @@ int cli_write_trajectory_csv(const char *path, const capsule_params *p, const tr
 int cli_sweep_run(const cli_run *r, sweep_result *out);
 /* Write a sweep as CSV atomically, one row per value; error printed. */
 int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *res);
+
+/* How the transient of run s ended: "100 transient", or with rc->converge "58 transient
+ * (converged to a 1-cycle, residual 7.4e-11)" / "(not converged ...)". */
+void cli_transient_text(char *buf, size_t len, const run_config *rc, const steady_summary *s);
+/* The value of a JSON "transient" key: the fixed count, or with rc->converge the periods used
+ * followed by a "transient_converge" member (converged, cycle, residual, tol, max, fallback,
+ * from_cycle). */
+void cli_json_transient(FILE *f, const run_config *rc, const steady_summary *s);
 
 /* Parse a map axis NAME:FROM:TO:N (capsule map, capsule figure surface); one-line error naming
  * the option and the text on failure. */

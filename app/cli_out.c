@@ -1,6 +1,7 @@
 /*
  * What several commands run and write: a sweep with progress on a terminal, the sweep and
- * trajectory CSV files (written under a temporary name and renamed, render/fileio.c).
+ * trajectory CSV files (written under a temporary name and renamed, render/fileio.c), and how
+ * a run's transient ended, as text and JSON.
  */
 #include "analytic.h"
 #include "cli.h"
@@ -59,13 +60,14 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
     }
     fprintf(af.f,
             "%s,direction,status,avg_progression,theta_min,theta_max,stick_fraction,"
-            "period,theta_poincare\n",
+            "period,transient,residual,theta_poincare\n",
             params_info((size_t)r->sw.param)->name);
     for (size_t i = 0; i < res->n; i++) {
         const sweep_point *pt = &res->pts[i];
-        fprintf(af.f, "%.17g,%s,%s,%.17g,%.17g,%.17g,%.17g,%d,", pt->value,
+        fprintf(af.f, "%.17g,%s,%s,%.17g,%.17g,%.17g,%.17g,%d,%d,%.3g,", pt->value,
                 pt->dir > 0 ? "up" : "down", cap_status_name(pt->status), pt->avg_progression,
-                pt->theta_min, pt->theta_max, pt->stick_fraction, pt->period);
+                pt->theta_min, pt->theta_max, pt->stick_fraction, pt->period, pt->transient_used,
+                pt->residual);
         for (int k = 0; k < pt->npoincare; k++)
             fprintf(af.f, "%s%.17g", k ? " " : "", pt->theta_poincare[k]);
         fputc('\n', af.f);
@@ -96,4 +98,32 @@ int cli_write_trajectory_csv(const char *path, const capsule_params *p, const tr
         return -1;
     }
     return 0;
+}
+
+void cli_transient_text(char *buf, size_t len, const run_config *rc, const steady_summary *s)
+{
+    if (!rc->converge || rc->transient == 0)
+        snprintf(buf, len, "%d transient", rc->transient);
+    else if (s->cycle)
+        snprintf(buf, len, "%d transient (converged to a %d-cycle, residual %.2g)",
+                 s->transient_used, s->cycle, s->residual);
+    else
+        snprintf(buf, len, "%d transient (not converged to 10 x tol, residual %.2g)",
+                 s->transient_used, s->residual);
+}
+
+void cli_json_transient(FILE *f, const run_config *rc, const steady_summary *s)
+{
+    if (!rc->converge || rc->transient == 0) {
+        fprintf(f, "%d", rc->transient);
+        return;
+    }
+    fprintf(f, "%d,\n  \"transient_converge\": {\"converged\": %s, \"cycle\": %d, \"residual\": ",
+            s->transient_used, s->cycle ? "true" : "false", s->cycle);
+    json_number(f, s->residual);
+    fputs(", \"tol\": ", f);
+    json_number(f, rc->conv_tol);
+    fprintf(f, ", \"max\": %d, \"fallback\": %d, \"from_cycle\": %s}",
+            rc->transient_max > 0 ? rc->transient_max : ANALYSIS_TRANSIENT_MAX, rc->transient,
+            s->from_cycle ? "true" : "false");
 }

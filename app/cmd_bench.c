@@ -70,6 +70,7 @@ int cmd_bench(int argc, char **argv)
 {
     bench_args a = {.min_time = 0.5};
     cli_run_init(&a.r);
+    a.r.task = CLI_TASK_RUN;
     double *times = NULL;
     int rc = opt_parse(&cmd_bench_entry, argc, argv, &a, &a.r.given);
     if (rc != OPT_GO)
@@ -111,10 +112,15 @@ int cmd_bench(int argc, char **argv)
     }
     qsort(times, n, sizeof *times, cmp_double);
     double med = n % 2 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]);
-    int periods = r->rc.transient + r->rc.periods;
+    int periods = s.transient_used + r->rc.periods;
     printf("method %s\n", r->rc.opt.method->name);
     printf("tol %g\n", r->rc.opt.tol);
     printf("periods %d\n", periods);
+    printf("transient %d\n", s.transient_used);
+    printf("transient_mode %s\n", !r->rc.converge ? "fixed"
+                                  : s.cycle       ? "converged"
+                                                  : "not-converged");
+    printf("residual %.3g\n", s.residual);
     printf("runs %zu\n", n);
     printf("time_ms_median %.4f\n", 1e3 * med);
     printf("time_ms_best %.4f\n", 1e3 * times[0]);

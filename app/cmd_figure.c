@@ -419,6 +419,9 @@ int cmd_figure(int argc, char **argv)
     a.q.kind = k->name;
     a.q.r.rc.transient = k->transient;
     a.q.r.rc.periods = k->periods;
+    /* figures over many runs are computed as capsule sweep and capsule map compute them */
+    if (k->needs & (FIG_SWEEP | FIG_GRID))
+        a.q.r.task = CLI_TASK_SWEEP;
     a.q.az = a.q.el = a.q.tau = NAN;
     opt_group groups[7];
     char name[64], usage[256];

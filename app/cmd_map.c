@@ -47,21 +47,29 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
         return -1;
     }
     FILE *f = af.f;
-    fprintf(f, "# capsule map: %d x %d, %d + %d periods, %s tol %g\n", m->nx, m->ny,
-            r->rc.transient, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol);
+    if (r->rc.converge)
+        fprintf(f,
+                "# capsule map: %d x %d, transient until converged to %g (else %d) + %d periods"
+                "%s, %s tol %g\n",
+                m->nx, m->ny, r->rc.conv_tol, r->rc.transient, r->rc.periods,
+                r->rc.from_cycle ? " (a converged point: its cycle)" : "", r->rc.opt.method->name,
+                r->rc.opt.tol);
+    else
+        fprintf(f, "# capsule map: %d x %d, %d + %d periods, %s tol %g\n", m->nx, m->ny,
+                r->rc.transient, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol);
     fprintf(f,
             "%s,%s,avg_progression,avg_progression_cm,stick_fraction,theta_min,theta_max,"
-            "period,status\n",
+            "period,status,transient,residual\n",
             params_info((size_t)c->x.param)->name, params_info((size_t)c->y.param)->name);
     for (size_t k = 0; k < (size_t)m->nx * m->ny; k++) {
         const map_point *pt = &m->pts[k];
         capsule_params p = r->p;
         params_set(&p, c->x.param, pt->x);
         params_set(&p, c->y.param, pt->y);
-        fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%s\n", pt->x, pt->y,
+        fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%s,%d,%.3g\n", pt->x, pt->y,
                 pt->avg_progression, analysis_cm_per_period(&p, pt->avg_progression),
                 pt->stick_fraction, pt->theta_min, pt->theta_max, pt->period,
-                cap_status_name(pt->status));
+                cap_status_name(pt->status), pt->transient_used, pt->residual);
     }
     if (fileio_commit(&af) != 0) {
         cli_error("--csv %s: write failed: %s", path, strerror(errno));
@@ -114,7 +122,8 @@ static const opt_spec map_specs[] = {
      .arg = "FILE",
      .offset = offsetof(map_args, csv),
      .help = "one row per point: x, y, average progression (l and cm),\nstick fraction, theta "
-             "range, period, status"},
+             "range, period, status, transient periods\nused, residual reached (nan: none "
+             "estimated)"},
     {.name = "png",
      .type = OPT_STRING,
      .arg = "FILE",
@@ -133,7 +142,11 @@ const cmd_entry cmd_map_entry = {
     .usage = "map --x NAME:FROM:TO:N --y NAME:FROM:TO:N [run options]\n"
              "                   [--threads N] --csv FILE [--png FILE]",
     .about = "Average progression per period on an N x N grid of two parameters (both ends\n"
-             "included), each point run from the initial state; parallel over all points.",
+             "included), each point run from the initial state; parallel over all points.\n"
+             "Defaults for maps: --tol 1e-10 (measured to keep 7 significant digits of the\n"
+             "average progression); each point's transient ends when its Poincare map has\n"
+             "converged to a cycle (to 10 x tol) and its summary is taken over that cycle;\n"
+             "--transient N fixes the transient and records --periods periods.",
     .groups = map_groups,
     .exec = cmd_map,
 };
@@ -142,6 +155,7 @@ int cmd_map(int argc, char **argv)
 {
     map_args a = {0};
     cli_run_init(&a.r);
+    a.r.task = CLI_TASK_SWEEP;
     a.c.threads = cli_cores();
     cli_run *r = &a.r;
     map_config *c = &a.c;
@@ -201,8 +215,12 @@ int cmd_map(int argc, char **argv)
                          *py = params_info((size_t)c->y.param);
         snprintf(xl, sizeof xl, "%s [%s]", px->name, px->unit);
         snprintf(yl, sizeof yl, "%s [%s]", py->name, py->unit);
-        snprintf(title, sizeof title, "average progression, %d + %d periods (%s)", r->rc.transient,
-                 r->rc.periods, r->have_preset ? r->ps.name : "defaults");
+        if (r->rc.converge)
+            snprintf(title, sizeof title, "average progression, converged steady states (%s)",
+                     r->have_preset ? r->ps.name : "defaults");
+        else
+            snprintf(title, sizeof title, "average progression, %d + %d periods (%s)",
+                     r->rc.transient, r->rc.periods, r->have_preset ? r->ps.name : "defaults");
         for (size_t k = 0; z && k < n; k++) {
             capsule_params p = r->p;
             params_set(&p, c->x.param, m.pts[k].x);

@@ -46,8 +46,9 @@ static void print_text(const cli_run *r, const steady_summary *s)
         printf(", tol %g", r->rc.opt.tol);
     else
         printf(", dt %g", r->rc.opt.dt > 0 ? r->rc.opt.dt : params_period(p) / 1000.0);
-    printf("; %d transient + %d recorded periods (T = %.6g)\n", r->rc.transient, r->rc.periods,
-           params_period(p));
+    char tr[160];
+    cli_transient_text(tr, sizeof tr, &r->rc, s);
+    printf("; %s + %d recorded periods (T = %.6g)\n", tr, r->rc.periods, params_period(p));
     if (s->status != CAP_OK)
         printf("status       stopped at tau = %.10g: %s\n", s->status_tau,
                cap_status_str(s->status));
@@ -116,7 +117,9 @@ static void print_json(const cli_run *r, const steady_summary *s)
     json_string(f, r->rc.opt.method->name);
     fputs(",\n  \"tol\": ", f);
     json_number(f, r->rc.opt.tol);
-    fprintf(f, ",\n  \"transient\": %d,\n  \"periods\": %d", r->rc.transient, r->rc.periods);
+    fputs(",\n  \"transient\": ", f);
+    cli_json_transient(f, &r->rc, s);
+    fprintf(f, ",\n  \"periods\": %d", r->rc.periods);
     fprintf(f, ",\n  \"steps\": %ld,\n  \"rhs_evals\": %ld,\n  \"events\": %ld", s->steps, s->evals,
             s->events);
     fputs(",\n  \"preset\": ", f);
@@ -203,7 +206,10 @@ const cmd_entry cmd_run_entry = {
     .usage = "run [run options] [--csv FILE] [--record-transient] [--json]",
     .about = "Integrate from the initial state, discard the transient, record the steady state\n"
              "and print it: average progression per period (l, cm, cm/s), theta range, stick\n"
-             "fraction, detected period and the Poincare points at tau = nT.",
+             "fraction, detected period and the Poincare points at tau = nT. The transient ends\n"
+             "when the Poincare map has converged to a cycle (residual below 10 x --tol, at\n"
+             "most 1000 periods; 100 where nothing contracts), unless --transient N fixes it;\n"
+             "the recorded periods are always integrated.",
     .groups = run_groups,
     .exec = cmd_run,
 };
@@ -212,6 +218,7 @@ int cmd_run(int argc, char **argv)
 {
     run_args a = {0};
     cli_run_init(&a.r);
+    a.r.task = CLI_TASK_RUN;
     int rc = opt_parse(&cmd_run_entry, argc, argv, &a, &a.r.given);
     if (rc != OPT_GO)
         goto out;

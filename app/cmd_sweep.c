@@ -26,12 +26,12 @@ static void print_json(const cli_run *r, const sweep_result *res)
     json_number(f, r->sw.to);
     fprintf(f,
             ", \"steps\": %d, \"ic\": \"%s\", \"direction\": \"%s\", \"transient\": %d, "
-            "\"periods\": %d, \"method\": ",
+            "\"converge\": %s, \"periods\": %d, \"method\": ",
             r->sw.steps, r->sw.ic == SWEEP_FOLLOW ? "follow" : "fresh",
             r->sw.direction == SWEEP_BOTH   ? "both"
             : r->sw.direction == SWEEP_DOWN ? "down"
                                             : "up",
-            r->rc.transient, r->rc.periods);
+            r->rc.transient, r->rc.converge ? "true" : "false", r->rc.periods);
     json_string(f, r->rc.opt.method->name);
     fputs(", \"tol\": ", f);
     json_number(f, r->rc.opt.tol);
@@ -57,7 +57,10 @@ static void print_json(const cli_run *r, const sweep_result *res)
         json_number(f, pt->npoincare ? pt->theta_max : NAN);
         fputs(", \"stick_fraction\": ", f);
         json_number(f, pt->stick_fraction);
-        fprintf(f, ", \"period\": %d, \"theta_poincare\": [", pt->period);
+        fprintf(f, ", \"period\": %d, \"transient\": %d, \"cycle\": %d, \"residual\": ", pt->period,
+                pt->transient_used, pt->cycle);
+        json_number(f, pt->residual);
+        fputs(", \"theta_poincare\": [", f);
         for (int k = 0; k < pt->npoincare; k++) {
             if (k)
                 fputs(", ", f);
@@ -71,12 +74,18 @@ static void print_json(const cli_run *r, const sweep_result *res)
 static void print_text(const cli_run *r, const sweep_result *res)
 {
     const char *name = params_info((size_t)r->sw.param)->name;
-    printf("# sweep of %s from %g to %g, %d values, %s, %s; %d + %d periods, %s\n", name,
+    char tr[96];
+    if (r->rc.converge)
+        snprintf(tr, sizeof tr, "transient until converged to %g (else %d)", r->rc.conv_tol,
+                 r->rc.transient);
+    else
+        snprintf(tr, sizeof tr, "%d", r->rc.transient);
+    printf("# sweep of %s from %g to %g, %d values, %s, %s; %s + %d periods, %s tol %g\n", name,
            r->sw.from, r->sw.to, r->sw.steps, r->sw.ic == SWEEP_FOLLOW ? "follow" : "fresh",
            r->sw.direction == SWEEP_BOTH   ? "up and down"
            : r->sw.direction == SWEEP_DOWN ? "down"
                                            : "up",
-           r->rc.transient, r->rc.periods, r->rc.opt.method->name);
+           tr, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol);
     printf("%12s %4s %16s %12s %12s %8s %6s  %s\n", name, "dir", "avg (l/period)", "theta_min",
            "theta_max", "stuck", "period", "status");
     for (size_t i = 0; i < res->n; i++) {
@@ -122,7 +131,11 @@ const cmd_entry cmd_sweep_entry = {
     .usage = "sweep --param NAME --from A --to B --steps N [sweep options]\n"
              "                     [run options] [--csv FILE] [--json]",
     .about = "Run each value to its steady state and print average progression per period,\n"
-             "Poincare theta, theta range, stick fraction and period.",
+             "Poincare theta, theta range, stick fraction and period. Defaults for sweeps:\n"
+             "--tol 1e-10 (measured to keep 7 significant digits of the average\n"
+             "progression); each value's transient ends when its Poincare map has converged\n"
+             "to a cycle (to 10 x tol) and its summary and Poincare points are taken from\n"
+             "that cycle; --transient N fixes the transient and integrates --periods periods.",
     .groups = sweep_groups,
     .exec = cmd_sweep,
 };
@@ -131,6 +144,7 @@ int cmd_sweep(int argc, char **argv)
 {
     sweep_args a = {0};
     cli_run_init(&a.r);
+    a.r.task = CLI_TASK_SWEEP;
     cli_run *r = &a.r;
     int rc = opt_parse(&cmd_sweep_entry, argc, argv, &a, &r->given);
     if (rc != OPT_GO)

@@ -162,14 +162,17 @@ void fig_caption(const capsule_params *p, const run_config *rc, int skip, int sk
         snprintf(h, sizeof h, "h = %g, ", p->h);
     if (skip != ko && skip2 != ko)
         snprintf(om, sizeof om, "ω = %g, ", p->omega);
-    snprintf(
-        buf, len,
-        "λ = %.4g, %s%s%s%s%s%s; (θ, θ′, X, X′)(0) = (%.4g, %g, %g, %g); %s%s, tol %g; %d + %d "
-        "periods",
-        p->lambda, rho, nu[0] ? nu : "", nu[0] ? ", " : "", h, om, mu, p->theta0, p->dtheta0, p->X0,
-        p->dX0, rc->opt.method ? rc->opt.method->name : "dop853",
-        p->friction == FRICTION_SIGN ? " (Sign mode)" : "", rc->opt.tol, rc->transient,
-        rc->periods);
+    char tr[64];
+    if (rc->converge && rc->transient > 0)
+        snprintf(tr, sizeof tr, "transient to convergence");
+    else
+        snprintf(tr, sizeof tr, "%d", rc->transient);
+    snprintf(buf, len,
+             "λ = %.4g, %s%s%s%s%s%s; (θ, θ′, X, X′)(0) = (%.4g, %g, %g, %g); %s%s, tol %g; %s + "
+             "%d periods",
+             p->lambda, rho, nu[0] ? nu : "", nu[0] ? ", " : "", h, om, mu, p->theta0, p->dtheta0,
+             p->X0, p->dX0, rc->opt.method ? rc->opt.method->name : "dop853",
+             p->friction == FRICTION_SIGN ? " (Sign mode)" : "", rc->opt.tol, tr, rc->periods);
 }
 
 void fig_set_caption(const fig_request *q, plot_figure *f, int skip)

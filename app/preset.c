@@ -24,6 +24,7 @@ void preset_init(preset *ps)
     params_default(&ps->p);
     ps->transient = -1;
     ps->periods = -1;
+    ps->converge = -1;
     ps->sweep_ic = SWEEP_FRESH;
 }
 
@@ -125,6 +126,7 @@ int preset_capture(preset *out, const preset *base, const capsule_params *p, con
         out->dt = !m->adaptive && rc->opt.dt > 0 ? rc->opt.dt : 0;
         out->transient = rc->transient;
         out->periods = rc->periods;
+        out->converge = rc->converge != 0;
     }
     return 0;
 }

@@ -27,6 +27,8 @@ typedef struct preset {
     char method[32];        /* stepper name */
     double tol, dt;         /* 0 = default */
     int transient, periods; /* -1 = not given */
+    int converge;           /* [run] converge = no|yes: -1 not given; no: the transient is the
+                             * fixed count, yes: it ends once converged (run_config.converge) */
     double tau_end;         /* replay: end of the run in tau (0 = not given) */
     int has_final_state;    /* final_state holds the recorded state at tau_end */
     double final_state[4];  /* [run] final_state: what a replay to tau_end must reach */

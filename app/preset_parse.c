@@ -63,6 +63,7 @@ typedef struct key_def {
 #define AT(f)            .offset = offsetof(preset, f), .size = sizeof(((preset *)0)->f)
 static const int ic_values[] = {SWEEP_FRESH, SWEEP_FOLLOW};
 static const int dir_values[] = {SWEEP_UP, SWEEP_DOWN, SWEEP_BOTH};
+static const int no_yes[] = {0, 1};
 
 /* Every key of a preset file; a section's keys are listed together, sections in file order. */
 static const key_def keys[] = {
@@ -76,6 +77,7 @@ static const key_def keys[] = {
     {KEY("solver", "dt", K_DOUBLE), AT(dt), .lo = 1e-9, .hi = 10},
     {KEY("run", "transient", K_INT), AT(transient), .lo = 0, .hi = 1e8},
     {KEY("run", "periods", K_INT), AT(periods), .lo = 1, .hi = 1e8},
+    {KEY("run", "converge", K_CHOICE), AT(converge), .choices = "no|yes", .values = no_yes},
     {KEY("run", "tau_end", K_DOUBLE), AT(tau_end), .lo = 0, .hi = 1e12},
     {KEY("run", "final_state", K_STATE), AT(final_state)},
     {KEY("sweep", "param", K_SWEEP_PARAM), AT(sweep_param), .flags = KEY_NEEDED},

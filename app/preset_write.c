@@ -125,12 +125,15 @@ int preset_write(FILE *f, const preset *ps)
         if (ps->dt > 0)
             fprintf(f, "dt = %s ; fixed step in tau\n", exact(ps->dt, b));
     }
-    if (ps->transient >= 0 || ps->periods > 0 || ps->tau_end > 0) {
+    if (ps->transient >= 0 || ps->periods > 0 || ps->tau_end > 0 || ps->converge >= 0) {
         fputs("\n[run]\n", f);
         if (ps->transient >= 0)
             fprintf(f, "transient = %d ; periods discarded\n", ps->transient);
         if (ps->periods > 0)
             fprintf(f, "periods = %d ; periods recorded\n", ps->periods);
+        if (ps->converge >= 0)
+            fprintf(f, "converge = %s ; %s\n", ps->converge ? "yes" : "no",
+                    ps->converge ? "the transient ends once converged" : "a fixed transient");
         if (ps->tau_end > 0)
             fprintf(f, "tau_end = %s ; replay ends here (tau)\n", exact(ps->tau_end, b));
         if (ps->has_final_state) {

@@ -2,9 +2,12 @@
  * Steady-state runs. A run advances period by period with sim_advance_to(nT), so every
  * Poincare point is the state at exactly tau = nT. The step observer (observe.h) watches the
  * recorded window from the end of the transient on (stuck time, theta range) and, when asked,
- * samples the trajectory on the grid tau = k T/samples by dense output.
+ * samples the trajectory on the grid tau = k T/samples by dense output. With rc->converge the
+ * transient's Poincare points go to the convergence detector (converge.h), which says when
+ * the transient may end (run_config).
  */
 #include "analysis.h"
+#include "converge.h"
 #include "observe.h"
 #include "status.h"
 
@@ -18,6 +21,8 @@ void analysis_config_default(run_config *rc)
     rc->transient = 100;
     rc->periods = 100;
     rc->samples = 100;
+    rc->conv_tol = ANALYSIS_CONV_TOL;
+    rc->transient_max = ANALYSIS_TRANSIENT_MAX;
     sim_options_default(&rc->opt);
 }
 
@@ -63,6 +68,51 @@ double analysis_velocity_cm_s(const capsule_params *p, double avg_l)
     return analysis_cm_per_period(p, avg_l) / period_s;
 }
 
+/*
+ * The transient: a fixed count, or (rc->converge) until the detector sees a converged cycle.
+ * Returns the status; *used is the number of periods integrated.
+ */
+static int run_transient(sim *s, const run_config *rc, double T, const sim_observer *obs,
+                         steady_summary *out)
+{
+    int st = sim_status(s);
+    if (!rc->converge) {
+        int n = 1;
+        for (; st == CAP_OK && n <= rc->transient; n++)
+            st = sim_advance_to(s, n * T, obs);
+        out->transient_used = n - 1;
+        out->residual = NAN;
+        return st;
+    }
+    double tol = rc->conv_tol > 0 ? rc->conv_tol : ANALYSIS_CONV_TOL;
+    int nmax = rc->transient_max > 0 ? rc->transient_max : ANALYSIS_TRANSIENT_MAX;
+    if (nmax < rc->transient)
+        nmax = rc->transient;
+    converge cv;
+    converge_init(&cv, tol, ANALYSIS_MAX_PERIOD);
+    double y[4];
+    sim_state(s, y);
+    converge_push(&cv, y);
+    int n = 0;
+    while (st == CAP_OK && n < nmax) {
+        st = sim_advance_to(s, (n + 1) * T, obs);
+        if (st != CAP_OK)
+            break;
+        n++;
+        sim_state(s, y);
+        if (converge_push(&cv, y))
+            break;
+        /* past the fixed count, wait on only while the contraction says the tolerance is in
+         * reach within nmax */
+        if (n >= rc->transient && !(cv.contracting && n + converge_eta(&cv) <= nmax))
+            break;
+    }
+    out->transient_used = n;
+    out->cycle = cv.cycle;
+    out->residual = cv.residual;
+    return st;
+}
+
 int analysis_run(const capsule_params *p, const run_config *rc, const double *y0,
                  steady_summary *out, trajectory *traj)
 {
@@ -82,7 +132,6 @@ int analysis_run(const capsule_params *p, const run_config *rc, const double *y0
     double T = params_period(p);
     observe ob;
     observe_init(&ob);
-    observe_window(&ob, rc->transient * T);
     int sampling = traj && rc->samples > 0;
     double dts = sampling ? T / rc->samples : 0;
     int traj_on = sampling && (rc->record_transient || rc->transient == 0);
@@ -94,19 +143,26 @@ int analysis_run(const capsule_params *p, const run_config *rc, const double *y0
         traj_push(traj, p, 0.0, y, sim_phase(s));
         observe_samples(&ob, traj, 0.0, dts, 1);
     }
-    for (int n = 1; st == CAP_OK && n <= rc->transient; n++)
-        st = sim_advance_to(s, n * T, &obs);
+    if (st == CAP_OK)
+        st = run_transient(s, rc, T, &obs, out);
+    int n0 = out->transient_used;
+    observe_window(&ob, n0 * T);
     double y[4];
     sim_state(s, y);
     out->tau_start = sim_tau(s);
     out->X_start = y[2];
     if (st == CAP_OK && sampling && !traj_on) {
         traj_push(traj, p, sim_tau(s), y, sim_phase(s));
-        observe_samples(&ob, traj, 0.0, dts, (long)rc->transient * rc->samples + 1);
+        observe_samples(&ob, traj, 0.0, dts, (long)n0 * rc->samples + 1);
     }
     observe_extend(&ob, y[0]);
-    for (int n = 1; st == CAP_OK && n <= rc->periods; n++) {
-        st = sim_advance_to(s, (rc->transient + n) * T, &obs);
+    /* one cycle stands for the recorded window when the transient converged and nothing
+     * samples the trajectory */
+    int K = out->cycle;
+    int cyc = rc->from_cycle && K > 0 && K <= rc->periods && !sampling;
+    int nrec = cyc ? K : rc->periods;
+    for (int n = 1; st == CAP_OK && n <= nrec; n++) {
+        st = sim_advance_to(s, (n0 + n) * T, &obs);
         if (st == CAP_OK) {
             sim_state(s, out->poincare[n - 1]);
             out->npoincare = n;
@@ -126,6 +182,17 @@ int analysis_run(const capsule_params *p, const run_config *rc, const double *y0
     out->stick_fraction = span > 0 ? ob.stuck / span : NAN;
     out->theta_min = ob.theta_min;
     out->theta_max = ob.theta_max;
+    if (cyc && st == CAP_OK && done == K) {
+        /* the window as the cycle repeated: point n is point n mod K, X advanced by the
+         * progression of the cycles before it */
+        double dX = out->X_end - out->X_start;
+        for (int n = K; n < rc->periods; n++) {
+            memcpy(out->poincare[n], out->poincare[n - K], sizeof out->poincare[n]);
+            out->poincare[n][2] += dX;
+        }
+        out->npoincare = done = rc->periods;
+        out->from_cycle = 1;
+    }
     out->period =
         st == CAP_OK ? analysis_detect_period((const double(*)[4])out->poincare, done) : 0;
     out->steps = sim_steps(s);

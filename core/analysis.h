@@ -15,14 +15,33 @@
 #define ANALYSIS_MAX_PERIOD 32
 
 typedef struct run_config {
-    int transient;        /* periods discarded (MODEL.md 5: 100) */
+    int transient;        /* periods discarded (MODEL.md 5: 100); with converge, the count
+                           * after which a run that nothing contracts stops waiting */
     int periods;          /* periods recorded (100) */
     int samples;          /* trajectory samples per period (0: record no trajectory) */
     int record_transient; /* the trajectory starts at tau = 0 instead of after the transient */
+    /*
+     * Convergence-aware transient (converge.h). With converge set the transient ends at the
+     * first period where the Poincare map has converged onto a K-cycle (K <= 32) to conv_tol;
+     * where it contracts but has not yet, it goes on (up to transient_max periods, while the
+     * contraction says that is enough); where nothing contracts it stops after `transient`
+     * periods, as a fixed count would. With from_cycle, a converged run that records no
+     * trajectory integrates one cycle and takes the summary from it: average progression =
+     * X gained over the cycle / K, theta range and stuck share over the cycle, and the
+     * Poincare points are the cycle's repeated (X advanced by a cycle's progression each time).
+     */
+    int converge;
+    double conv_tol;   /* <= 0: ANALYSIS_CONV_TOL */
+    int transient_max; /* <= 0: ANALYSIS_TRANSIENT_MAX */
+    int from_cycle;
     sim_options opt;
 } run_config;
 
-/* Defaults: 100 + 100 periods, 100 samples per period, default sim options. */
+#define ANALYSIS_CONV_TOL      1e-10
+#define ANALYSIS_TRANSIENT_MAX 1000
+
+/* Defaults: 100 + 100 periods (fixed: converge off), 100 samples per period, default sim
+ * options; conv_tol and transient_max at their defaults for when converge is turned on. */
 void analysis_config_default(run_config *rc);
 
 typedef struct steady_summary {
@@ -38,6 +57,10 @@ typedef struct steady_summary {
     double (*poincare)[4]; /* state at tau = nT for n = transient+1 .. transient+periods */
     double final_state[4];
     long steps, rejected, evals, events;
+    int transient_used; /* transient periods integrated (rc->transient unless converging) */
+    int cycle;          /* converge: the K-cycle the transient converged to, 0 if it did not */
+    double residual;    /* converge: the residual reached (converge.h; NaN: no estimate) */
+    int from_cycle;     /* the summary was computed from one integrated cycle */
 } steady_summary;
 
 /*

@@ -26,25 +26,32 @@ typedef struct job {
     mtx_t lock;
 } job;
 
+void map_point_run(const capsule_params *base, const map_config *c, map_point *pt)
+{
+    capsule_params p = *base;
+    if (params_set(&p, c->x.param, pt->x) != CAP_OK ||
+        params_set(&p, c->y.param, pt->y) != CAP_OK) {
+        pt->status = CAP_EINVAL;
+        return;
+    }
+    steady_summary s;
+    analysis_run(&p, &c->run, NULL, &s, NULL);
+    pt->status = s.status;
+    pt->avg_progression = s.avg_progression;
+    pt->stick_fraction = s.stick_fraction;
+    pt->theta_min = s.theta_min;
+    pt->theta_max = s.theta_max;
+    pt->period = s.period;
+    pt->evals = s.evals;
+    pt->transient_used = s.transient_used;
+    pt->cycle = s.cycle;
+    pt->residual = s.residual;
+    analysis_summary_free(&s);
+}
+
 static void run_point(job *j, size_t k)
 {
-    map_point *pt = &j->r->pts[k];
-    capsule_params p = *j->base;
-    if (params_set(&p, j->c->x.param, pt->x) != CAP_OK ||
-        params_set(&p, j->c->y.param, pt->y) != CAP_OK) {
-        pt->status = CAP_EINVAL;
-    } else {
-        steady_summary s;
-        analysis_run(&p, &j->c->run, NULL, &s, NULL);
-        pt->status = s.status;
-        pt->avg_progression = s.avg_progression;
-        pt->stick_fraction = s.stick_fraction;
-        pt->theta_min = s.theta_min;
-        pt->theta_max = s.theta_max;
-        pt->period = s.period;
-        pt->evals = s.evals;
-        analysis_summary_free(&s);
-    }
+    map_point_run(j->base, j->c, &j->r->pts[k]);
     if (j->cb) {
         mtx_lock(&j->lock);
         j->done++;
@@ -66,8 +73,7 @@ static int worker(void *arg)
     return 0;
 }
 
-int map_run(const capsule_params *base, const map_config *c, map_result *out, map_progress cb,
-            void *user)
+int map_layout(const map_config *c, map_result *out)
 {
     memset(out, 0, sizeof *out);
     if (c->x.n < 1 || c->y.n < 1 || c->threads < 1 || !params_info((size_t)c->x.param) ||
@@ -87,6 +93,16 @@ int map_run(const capsule_params *base, const map_config *c, map_result *out, ma
             pt->y = sweep_value(c->y.from, c->y.to, c->y.n, jy);
             pt->avg_progression = NAN;
         }
+    return CAP_OK;
+}
+
+int map_run(const capsule_params *base, const map_config *c, map_result *out, map_progress cb,
+            void *user)
+{
+    int lst = map_layout(c, out);
+    if (lst != CAP_OK)
+        return lst;
+    size_t total = (size_t)out->nx * (size_t)out->ny;
     job j = {.base = base, .c = c, .r = out, .cb = cb, .user = user, .total = total};
     atomic_init(&j.next, 0);
     atomic_init(&j.cancel, 0);

@@ -29,6 +29,9 @@ typedef struct map_point {
     double avg_progression, stick_fraction, theta_min, theta_max;
     int period;
     long evals;
+    /* the transient (steady_summary): periods used, converged cycle (0: none), residual */
+    int transient_used, cycle;
+    double residual;
 } map_point;
 
 typedef struct map_result {
@@ -39,6 +42,12 @@ typedef struct map_result {
 /* Called (serialised) after each point; return non-zero to cancel. */
 typedef int (*map_progress)(void *user, size_t done, size_t total);
 
+/* Lay out the grid (x, y of every point, nothing run): what map_run starts from and what a
+ * distributed runner shares between its processes. CAP_EINVAL / CAP_ENOMEM. */
+int map_layout(const map_config *c, map_result *out);
+/* Run one point at its (x, y) from the initial state, filling every result field of pt: the
+ * one place a summary becomes a point, so a new column is one line here. */
+void map_point_run(const capsule_params *base, const map_config *c, map_point *pt);
 /* Run the map; out is filled even on cancel (returns CAP_CANCELLED). */
 int map_run(const capsule_params *base, const map_config *c, map_result *out, map_progress cb,
             void *user);

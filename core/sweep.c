@@ -37,15 +37,15 @@ typedef struct job {
     int status;
 } job;
 
-static void run_point(job *j, size_t i, const double *y0)
+void sweep_point_run(const capsule_params *base, const sweep_config *c, sweep_point *pt,
+                     const double *y0)
 {
-    sweep_point *pt = &j->r->pts[i];
-    capsule_params p = *j->base;
+    capsule_params p = *base;
     steady_summary s;
-    if (params_set(&p, j->c->param, pt->value) != CAP_OK) {
+    if (params_set(&p, c->param, pt->value) != CAP_OK) {
         pt->status = CAP_EINVAL;
     } else {
-        analysis_run(&p, &j->c->run, y0, &s, NULL);
+        analysis_run(&p, &c->run, y0, &s, NULL);
         pt->status = s.status;
         pt->status_tau = s.status_tau;
         pt->avg_progression = s.avg_progression;
@@ -54,6 +54,10 @@ static void run_point(job *j, size_t i, const double *y0)
         pt->stick_fraction = s.stick_fraction;
         pt->period = s.period;
         pt->npoincare = s.npoincare;
+        pt->transient_used = s.transient_used;
+        pt->cycle = s.cycle;
+        pt->residual = s.residual;
+        pt->evals = s.evals;
         memcpy(pt->final_state, s.final_state, sizeof pt->final_state);
         pt->theta_poincare = malloc((size_t)(s.npoincare > 0 ? s.npoincare : 1) * sizeof(double));
         if (pt->theta_poincare)
@@ -64,6 +68,11 @@ static void run_point(job *j, size_t i, const double *y0)
         analysis_summary_free(&s);
     }
     pt->done = 1;
+}
+
+static void run_point(job *j, size_t i, const double *y0)
+{
+    sweep_point_run(j->base, j->c, &j->r->pts[i], y0);
     mtx_lock(&j->lock);
     j->done++;
     if (j->cb && j->cb(j->user, j->r, i, j->done, j->r->n))
@@ -106,8 +115,7 @@ static int chain_worker(void *arg)
     return 0;
 }
 
-int sweep_run(const capsule_params *base, const sweep_config *c, sweep_result *out,
-              sweep_progress cb, void *user)
+int sweep_layout(const sweep_config *c, sweep_result *out)
 {
     memset(out, 0, sizeof *out);
     if (c->steps < 1 || c->threads < 1 || c->direction < SWEEP_UP || c->direction > SWEEP_BOTH ||
@@ -129,6 +137,16 @@ int sweep_run(const capsule_params *base, const sweep_config *c, sweep_result *o
             out->pts[k].value = sweep_value(c->from, c->to, c->steps, (int)(n - 1 - i));
             out->pts[k].dir = -1;
         }
+    return CAP_OK;
+}
+
+int sweep_run(const capsule_params *base, const sweep_config *c, sweep_result *out,
+              sweep_progress cb, void *user)
+{
+    int lst = sweep_layout(c, out);
+    if (lst != CAP_OK)
+        return lst;
+    size_t n = (size_t)c->steps, total = out->n;
     job j = {.base = base, .c = c, .r = out, .cb = cb, .user = user};
     atomic_init(&j.next, 0);
     atomic_init(&j.cancel, 0);

@@ -36,6 +36,11 @@ typedef struct sweep_point {
     double *theta_poincare; /* theta at each recorded tau = nT */
     double final_state[4];
     int done;
+    /* how the run went (steady_summary): transient periods used, the cycle it converged to
+     * (0: none or not converging), the residual reached (NaN: no estimate), work */
+    int transient_used, cycle;
+    double residual;
+    long evals;
 } sweep_point;
 
 typedef struct sweep_result {
@@ -49,6 +54,16 @@ typedef int (*sweep_progress)(void *user, const sweep_result *r, size_t index, s
 
 /* Value i of n from `from` to `to`, ends exact. */
 double sweep_value(double from, double to, int steps, int i);
+/* Lay the points out (values and directions, nothing run): what sweep_run starts from and
+ * what a distributed runner shares between its processes. CAP_EINVAL / CAP_ENOMEM. */
+int sweep_layout(const sweep_config *c, sweep_result *out);
+/*
+ * Run one point: its value from pt, from the parameters' initial state or y0 (follow mode),
+ * filling every result field of pt (and done = 1). The one place a summary becomes a point,
+ * so a new column is one line here.
+ */
+void sweep_point_run(const capsule_params *base, const sweep_config *c, sweep_point *pt,
+                     const double *y0);
 /* Run the sweep; out is filled even on cancel (points not done have done = 0). */
 int sweep_run(const capsule_params *base, const sweep_config *c, sweep_result *out,
               sweep_progress cb, void *user);

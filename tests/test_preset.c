@@ -298,8 +298,9 @@ static void test_error_messages_in_full(void **state)
     } cases[] = {
         {"[model]\n[solver]\nmethods = x\n",
          "t.ini:3: unknown key 'methods' in [solver] (known: method, tol, dt): 'methods = x'"},
-        {"[model]\n[run]\nperiod = 3\n", "t.ini:3: unknown key 'period' in [run] (known: "
-                                         "transient, periods, tau_end, final_state): 'period = 3'"},
+        {"[model]\n[run]\nperiod = 3\n",
+         "t.ini:3: unknown key 'period' in [run] (known: "
+         "transient, periods, converge, tau_end, final_state): 'period = 3'"},
         {"[model]\n[sweep]\nfrom = 1\n", "t.ini:2: [sweep] needs param, from, to and steps: "
                                          "'[sweep]'"},
         {"[model]\n[sweep]\ndirection = left\n",

@@ -1,0 +1,102 @@
+/*
+ * The convergence detector of converge.h. Each push costs O(kmax^2) comparisons at most (the
+ * window maxima are recomputed from the rings), small against the period of integration that
+ * produced the point. The window W is at least 4 periods so that a 1-cycle approached along a
+ * spiral (complex multipliers, d oscillating) is judged over more than one turn.
+ */
+#include "converge.h"
+
+#include <math.h>
+#include <string.h>
+
+static int window(int k)
+{
+    return k * ((4 + k - 1) / k);
+}
+
+void converge_init(converge *c, double tol, int kmax)
+{
+    memset(c, 0, sizeof *c);
+    c->tol = tol;
+    c->kmax = kmax < 1 ? 1 : kmax > CONVERGE_MAX_K ? CONVERGE_MAX_K : kmax;
+    c->residual = NAN;
+    c->q = NAN;
+}
+
+static double dist(const double *a, const double *b)
+{
+    double m = 0;
+    for (int i = 0; i < 3; i++) {
+        double e = fabs(a[i] - b[i]) / (1.0 + fabs(a[i]));
+        if (e > m || isnan(e))
+            m = e;
+    }
+    return m;
+}
+
+int converge_push(converge *c, const double y[4])
+{
+    const int ring = c->kmax + 1;
+    double *pn = c->p[c->n % ring];
+    pn[0] = y[0];
+    pn[1] = y[1];
+    pn[2] = y[3];
+    long n = c->n++;
+    c->cycle = 0;
+    c->contracting = 0;
+    c->best_k = 0;
+    c->residual = NAN;
+    c->q = NAN;
+    double best = HUGE_VAL, rc = 0, qc = 0;
+    for (int k = 1; k <= c->kmax && k <= n; k++) {
+        int w = window(k), len = 3 * w;
+        double dk = dist(pn, c->p[(n - k) % ring]);
+        c->d[k][n % len] = dk;
+        if (n < k + len - 1) /* d_n(K) exists from n = K on: three windows are needed */
+            continue;
+        double now = 0, before = 0, before2 = 0;
+        for (int j = 0; j < w; j++) {
+            now = fmax(now, c->d[k][(n - j) % len]);
+            before = fmax(before, c->d[k][(n - w - j) % len]);
+            before2 = fmax(before2, c->d[k][(n - 2 * w - j) % len]);
+        }
+        /* the slower of the last two contractions: a sequence that only just fell near a
+         * cycle (before2 large, before small) is not yet taken for a geometric approach */
+        double q1 = before > 0 ? now / before : now > 0 ? HUGE_VAL : 0.0;
+        double q2 = before2 > 0 ? before / before2 : before > 0 ? HUGE_VAL : 0.0;
+        double q = pow(fmax(q1, q2), (double)k / w);
+        double r = q < 1 ? now * q / (1 - q) : HUGE_VAL;
+        if (now == 0)
+            r = 0;
+        if (q < 1)
+            c->contracting = 1;
+        if (r < best || c->best_k == 0) {
+            best = r;
+            c->best_k = k;
+            c->q = q;
+            c->residual = r;
+        }
+        if (!c->cycle && r <= c->tol) {
+            c->cycle = k;
+            rc = r;
+            qc = q;
+        }
+    }
+    if (c->cycle) { /* the converged cycle's own numbers, not a longer one's */
+        c->best_k = c->cycle;
+        c->residual = rc;
+        c->q = qc;
+    }
+    return c->cycle;
+}
+
+double converge_eta(const converge *c)
+{
+    if (c->cycle)
+        return 0;
+    if (!(c->q < 1) || !(c->residual > 0) || !(c->residual < HUGE_VAL))
+        return HUGE_VAL;
+    if (c->q <= 0)
+        return c->best_k;
+    return c->best_k * log(c->tol / c->residual) / log(c->q);
+}
