@@ -45,19 +45,23 @@ APP_INC    := -Iapp -Irender -Icore
 
 CORE_SRC   := $(wildcard core/*.c)
 RENDER_SRC := $(wildcard render/*.c)
-APP_SRC    := $(wildcard app/*.c)
+# app/mpi*.c belong to build/capsule-mpi alone (make mpi): the plain binary does not link MPI
+APP_SRC    := $(filter-out app/mpi%.c,$(wildcard app/*.c))
+MPI_SRC    := $(wildcard app/mpi*.c)
 TEST_SRC   := $(wildcard tests/test_*.c)
 CORE_OBJ   := $(CORE_SRC:%.c=$(BUILD)/%.o)
 RENDER_OBJ := $(RENDER_SRC:%.c=$(BUILD)/%.o)
 APP_OBJ    := $(APP_SRC:%.c=$(BUILD)/%.o)
 APP_LIB_OBJ := $(filter-out $(BUILD)/app/main.o,$(APP_OBJ))
 TEST_BIN   := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
+MPI_OBJ    := $(MPI_SRC:%.c=$(BUILD)/mpi/%.o)
+MPICC      ?= mpicc
 LIBS_ALL    = $(APP_LIBS) $(RENDER_LIBS) -lpthread -lm
 # The sanitizer build only: LeakSanitizer's default suppressions (tests/lsan_hook.c) linked
 # into every binary, for runs that do not see LSAN_OPTIONS (the e2e test's env -i).
 SAN_OBJ    := $(if $(SAN),$(BUILD)/tests/lsan_hook.o)
 
-.PHONY: all run test unit golden e2e bench asan install uninstall clean deps FORCE
+.PHONY: all run test unit golden e2e bench asan install uninstall clean deps mpi FORCE
 all: $(BUILD)/.deps $(BUILD)/capsule $(BUILD)/capsule.1
 
 $(BUILD)/.deps: scripts/deps.sh
@@ -103,6 +107,15 @@ $(BUILD)/libapp.a: $(APP_LIB_OBJ)
 $(BUILD)/capsule: $(BUILD)/app/main.o $(SAN_OBJ) $(BUILD)/libapp.a $(BUILD)/librender.a $(BUILD)/libcore.a
 	$(CC) $(LDFLAGS) -o $@ $^ $(LIBS_ALL)
 
+# build/capsule-mpi: capsule sweep|map over MPI ranks (Debian's OpenMPI: libopenmpi-dev and
+# openmpi-bin, which scripts/deps.sh installs); the same libraries, its own main and engines.
+$(BUILD)/mpi/app/%.o: app/%.c | $(BUILD)/.deps
+	@mkdir -p $(dir $@)
+	$(MPICC) $(CFLAGS) $(APP_INC) $(APP_CFLAGS) $(RENDER_CFLAGS) -MMD -MP -c $< -o $@
+$(BUILD)/capsule-mpi: $(MPI_OBJ) $(SAN_OBJ) $(BUILD)/libapp.a $(BUILD)/librender.a $(BUILD)/libcore.a
+	$(MPICC) $(LDFLAGS) -o $@ $^ $(LIBS_ALL)
+mpi: $(BUILD)/capsule-mpi
+
 # capsule(1), from the same tables as --help (capsule manpage)
 $(BUILD)/capsule.1: $(BUILD)/capsule
 	$(BUILD)/capsule manpage >$@.tmp && mv $@.tmp $@
@@ -114,10 +127,10 @@ run: all
 	$(BUILD)/capsule tui --preset table1-ps1
 
 # unit tests (cmocka), golden CLI tests, the terminal end-to-end test
-test: all $(TEST_BIN)
+test: all $(BUILD)/capsule-mpi $(TEST_BIN)
 	@scripts/run-tests.sh $(BUILD)
 
-bench: all
+bench: all $(BUILD)/capsule-mpi
 	@scripts/bench.sh $(BUILD)
 
 # fontconfig (through cairo's text) keeps process-wide caches that LeakSanitizer reports
@@ -145,4 +158,4 @@ uninstall:
 clean:
 	rm -rf build build-asan
 
--include $(wildcard $(BUILD)/*/*.d)
+-include $(wildcard $(BUILD)/*/*.d) $(wildcard $(BUILD)/mpi/*/*.d)

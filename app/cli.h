@@ -83,6 +83,21 @@ void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
  * margins); error printed. */
 int cli_write_trajectory_csv(const char *path, const capsule_params *p, const trajectory *t);
 
+/*
+ * The engines the commands run their points on: the threaded sweep_run and map_run unless a
+ * distributed program (app/mpi_main.c, build/capsule-mpi) installs its own before running a
+ * command. A process that is not the writer computes its share and prints and writes nothing:
+ * the commands skip their output (and the checks of output paths) there.
+ */
+typedef struct cli_engine {
+    int (*sweep)(const capsule_params *base, const sweep_config *c, sweep_result *out,
+                 sweep_progress cb, void *user);
+    int (*map)(const capsule_params *base, const map_config *c, map_result *out, map_progress cb,
+               void *user);
+    int writer; /* 1: this process prints and writes the files */
+} cli_engine;
+extern cli_engine cli_engines;
+
 /* Run r->sw with progress on stderr when it is a terminal (capsule sweep's engine). */
 int cli_sweep_run(const cli_run *r, sweep_result *out);
 /* Write a sweep as CSV atomically, one row per value; error printed. */

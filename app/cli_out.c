@@ -42,13 +42,15 @@ static int on_progress(void *user, const sweep_result *r, size_t index, size_t d
     return 0;
 }
 
+cli_engine cli_engines = {sweep_run, map_run, 1};
+
 /* Shared by figure code: run a sweep with terminal progress. */
 int cli_sweep_run(const cli_run *r, sweep_result *out)
 {
     progress pg;
     clock_gettime(CLOCK_MONOTONIC, &pg.t0);
-    pg.tty = isatty(2);
-    return sweep_run(&r->p, &r->sw, out, on_progress, &pg);
+    pg.tty = isatty(2) && cli_engines.writer;
+    return cli_engines.sweep(&r->p, &r->sw, out, on_progress, &pg);
 }
 
 int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *res)

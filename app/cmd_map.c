@@ -179,11 +179,11 @@ int cmd_map(int argc, char **argv)
     }
     if (cli_run_finish(r))
         goto out;
-    if (fileio_check_writable(csv) != 0) {
+    if (cli_engines.writer && fileio_check_writable(csv) != 0) {
         cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
         goto out;
     }
-    if (png && fileio_check_writable(png) != 0) {
+    if (png && cli_engines.writer && fileio_check_writable(png) != 0) {
         cli_error("--png %s: cannot write there: %s", png, strerror(errno));
         goto out;
     }
@@ -196,8 +196,8 @@ int cmd_map(int argc, char **argv)
     map_result m;
     progress pg;
     clock_gettime(CLOCK_MONOTONIC, &pg.t0);
-    pg.tty = isatty(2);
-    int st = map_run(&r->p, c, &m, on_progress, &pg);
+    pg.tty = isatty(2) && cli_engines.writer;
+    int st = cli_engines.map(&r->p, c, &m, on_progress, &pg);
     if (st != CAP_OK) {
         cli_error("map failed: %s", cap_status_str(st));
         map_result_free(&m);
@@ -205,6 +205,10 @@ int cmd_map(int argc, char **argv)
         goto out;
     }
     rc = EXIT_OK;
+    if (!cli_engines.writer) {
+        map_result_free(&m);
+        goto out;
+    }
     if (write_csv(csv, r, c, &m))
         rc = EXIT_FAIL;
     if (png) {

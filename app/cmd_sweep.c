@@ -153,7 +153,7 @@ int cmd_sweep(int argc, char **argv)
     const char *csv = a.csv;
     if (cli_run_finish(r) || cli_sweep_check(r))
         goto out;
-    if (csv && fileio_check_writable(csv) != 0) {
+    if (csv && cli_engines.writer && fileio_check_writable(csv) != 0) {
         cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
         goto out;
     }
@@ -166,6 +166,10 @@ int cmd_sweep(int argc, char **argv)
         goto out;
     }
     rc = EXIT_OK;
+    if (!cli_engines.writer) {
+        sweep_result_free(&res);
+        goto out;
+    }
     if (a.json)
         print_json(r, &res);
     else if (!csv)

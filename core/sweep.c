@@ -115,6 +115,26 @@ static int chain_worker(void *arg)
     return 0;
 }
 
+void sweep_chain_run(const capsule_params *base, const sweep_config *c, sweep_point *pts,
+                     size_t count)
+{
+    const double *prev = NULL;
+    for (size_t k = 0; k < count; k++) {
+        sweep_point_run(base, c, &pts[k], prev);
+        prev = pts[k].status == CAP_OK ? pts[k].final_state : NULL;
+    }
+}
+
+size_t sweep_passes(const sweep_config *c, size_t first[2], size_t count[2])
+{
+    size_t n = (size_t)c->steps;
+    first[0] = 0;
+    count[0] = (c->direction & SWEEP_UP) ? n : 0;
+    first[1] = count[0];
+    count[1] = (c->direction & SWEEP_DOWN) ? n : 0;
+    return (count[0] > 0) + (count[1] > 0);
+}
+
 int sweep_layout(const sweep_config *c, sweep_result *out)
 {
     memset(out, 0, sizeof *out);

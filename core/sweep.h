@@ -64,6 +64,13 @@ int sweep_layout(const sweep_config *c, sweep_result *out);
  */
 void sweep_point_run(const capsule_params *base, const sweep_config *c, sweep_point *pt,
                      const double *y0);
+/* Follow mode: run pts[0..count-1] in order, each from the previous point's final state (a
+ * failed run hands no state on: the next starts fresh). */
+void sweep_chain_run(const capsule_params *base, const sweep_config *c, sweep_point *pts,
+                     size_t count);
+/* The passes of the layout: pass 0 (up) and 1 (down) start at first[] and hold count[]
+ * points (0 when the direction has no such pass). Returns how many passes are non-empty. */
+size_t sweep_passes(const sweep_config *c, size_t first[2], size_t count[2]);
 /* Run the sweep; out is filled even on cancel (points not done have done = 0). */
 int sweep_run(const capsule_params *base, const sweep_config *c, sweep_result *out,
               sweep_progress cb, void *user);

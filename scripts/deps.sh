@@ -26,6 +26,9 @@ else
 fi
 [ -f /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf ] || need="$need fonts-dejavu-core"
 command -v tmux >/dev/null 2>&1 || need="$need tmux"
+# build/capsule-mpi (make mpi) and its test: Debian's OpenMPI
+command -v mpicc >/dev/null 2>&1 || need="$need libopenmpi-dev"
+command -v mpirun >/dev/null 2>&1 || need="$need openmpi-bin"
 # the tests read the man page with groff (warnings on) and man -l
 command -v groff >/dev/null 2>&1 || need="$need groff-base"
 command -v man >/dev/null 2>&1 || need="$need man-db"

@@ -1,0 +1,44 @@
+#!/bin/sh
+# build/capsule-mpi under mpirun -np 2 writes what the threaded capsule writes, byte for byte:
+# a map (CSV and PNG), sweeps fresh and following in both directions (JSON and CSV); a rank 0
+# that cannot write its output stops every rank (exit 2, no hang); the plain binary does not
+# link MPI.
+set -u
+C=${CAPSULE:-build/capsule}
+M=$(dirname "$C")/capsule-mpi
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+no() { echo "FAIL: $*"; fail=1; }
+[ -x "$M" ] || { echo "FAIL: $M not built (make mpi)"; exit 1; }
+command -v mpirun >/dev/null 2>&1 || { echo "FAIL: mpirun missing (apt-get install openmpi-bin)"; exit 1; }
+if ldd "$C" | grep -q -i 'libmpi'; then no "$C links MPI"; fi
+ldd "$M" | grep -q 'libmpi' || no "$M does not link MPI"
+root=""
+[ "$(id -u)" = 0 ] && root=--allow-run-as-root
+# quiet OpenMPI in containers: no single-copy (ptrace) transfers between the ranks
+export OMPI_MCA_btl_vader_single_copy_mechanism=none
+mpi() { timeout 300 mpirun $root --oversubscribe -np 2 "$M" "$@"; }
+map="--preset table2-ps2 --x rho:0.5:1.2:5 --y nu:0.01:5.1:6"
+"$C" map $map --threads 2 --csv "$tmp/t.csv" --png "$tmp/t.png" 2>/dev/null || no "threaded map failed"
+mpi map $map --csv "$tmp/m.csv" --png "$tmp/m.png" 2>"$tmp/m.err" || no "mpi map failed: $(cat "$tmp/m.err")"
+cmp -s "$tmp/t.csv" "$tmp/m.csv" || no "map CSV differs: $(diff "$tmp/t.csv" "$tmp/m.csv" | head -4)"
+cmp -s "$tmp/t.png" "$tmp/m.png" || no "map PNG differs"
+for ic in "fresh --direction up" "follow --direction both" "fresh --direction both" "follow --direction down"; do
+    sw="--preset table2-ps2 --param nu --from 0.1 --to 3 --steps 7 --ic $ic"
+    "$C" sweep $sw --json >"$tmp/t.json" || no "threaded sweep $ic failed"
+    mpi sweep $sw --json >"$tmp/m.json" 2>"$tmp/e" || no "mpi sweep $ic failed: $(cat "$tmp/e")"
+    cmp -s "$tmp/t.json" "$tmp/m.json" || no "sweep --ic $ic JSON differs"
+    "$C" sweep $sw --csv "$tmp/t2.csv" || no "threaded sweep $ic csv failed"
+    mpi sweep $sw --csv "$tmp/m2.csv" 2>"$tmp/e" || no "mpi sweep $ic csv failed: $(cat "$tmp/e")"
+    cmp -s "$tmp/t2.csv" "$tmp/m2.csv" || no "sweep --ic $ic CSV differs"
+    grep -q '"avg_progression": 0.0' "$tmp/m.json" || no "sweep --ic $ic: no progression in the output"
+done
+mpi map --x rho:0.5:1.2:3 --y nu:0.1:3:4 --csv "$tmp/no/such/dir/x.csv" >/dev/null 2>"$tmp/e"
+rc=$?
+[ $rc -eq 2 ] || no "unwritable --csv: exit $rc, not 2: $(head -3 "$tmp/e")"
+grep -q 'cannot write there' "$tmp/e" || no "unwritable --csv: no message"
+mpi run >/dev/null 2>"$tmp/e"
+[ $? -eq 2 ] || no "capsule-mpi run: not refused"
+[ $fail -eq 0 ] && echo "mpi.sh: ok"
+exit $fail
