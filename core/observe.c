@@ -100,11 +100,13 @@ static int take_points(observe *o, const sim *s, int stuck, double t0, double t1
     return 0;
 }
 
+static double extremum(const sim *s, double a, double b, double ga, double gb);
+
 static void watch_window(observe *o, const sim *s, int stuck, double t0, double t1)
 {
     if (t1 < o->tau_w)
         return;
-    double a = fmax(t0, o->tau_w), b = t1, ya[4], yb[4], y[4];
+    double a = fmax(t0, o->tau_w), b = t1, ya[4], yb[4];
     sim_dense(s, a, ya);
     if (!o->have_start) {
         o->X_start = ya[2];
@@ -115,19 +117,44 @@ static void watch_window(observe *o, const sim *s, int stuck, double t0, double 
     sim_dense(s, b, yb);
     observe_extend(o, ya[0]);
     observe_extend(o, yb[0]);
-    if ((ya[1] > 0) != (yb[1] > 0)) { /* an extremum of theta inside: bisect on theta' */
-        double lo = a, hi = b, glo = ya[1];
-        for (int i = 0; i < 60 && hi - lo > 1e-13; i++) {
-            double mid = 0.5 * (lo + hi);
-            sim_dense(s, mid, y);
-            if ((y[1] > 0) == (glo > 0))
-                lo = mid;
-            else
-                hi = mid;
+    if ((ya[1] > 0) != (yb[1] > 0)) /* an extremum of theta inside: the root of theta' */
+        observe_extend(o, extremum(s, a, b, ya[1], yb[1]));
+}
+
+/*
+ * theta at the root of theta' in [a, b] (theta'(a), theta'(b) of opposite signs), on the dense
+ * output. theta is flat there, so an instant off by dt changes it by |theta''| dt^2 / 2:
+ * locating the root to 1e-9 in tau leaves theta exact to rounding. Illinois regula falsi
+ * (halving the weight of an end kept twice) gets there in a handful of evaluations, where
+ * bisection to 1e-13 took 60.
+ */
+static double extremum(const sim *s, double a, double b, double ga, double gb)
+{
+    double y[4], t = 0.5 * (a + b);
+    int side = 0;
+    for (int i = 0; i < 40 && b - a > 1e-9; i++) {
+        t = (ga - gb) != 0 ? b - gb * (b - a) / (gb - ga) : 0.5 * (a + b);
+        if (!(t > a && t < b))
+            t = 0.5 * (a + b);
+        sim_dense(s, t, y);
+        if ((y[1] > 0) == (ga > 0)) {
+            a = t;
+            ga = y[1];
+            if (side == 1)
+                gb *= 0.5;
+            side = 1;
+        } else {
+            b = t;
+            gb = y[1];
+            if (side == -1)
+                ga *= 0.5;
+            side = -1;
         }
-        sim_dense(s, 0.5 * (lo + hi), y);
-        observe_extend(o, y[0]);
+        if (fabs(y[1]) < 1e-14) /* theta is then off by theta'^2 / (2 theta''): nothing */
+            break;
     }
+    sim_dense(s, t, y);
+    return y[0];
 }
 
 int observe_on_step(void *user, const sim *s, double t0, double t1)
