@@ -171,7 +171,7 @@ const opt_spec cli_run_specs[] = {
      .lo = 1e-15,
      .hi = 1e-2,
      .given = CLI_GIVEN_TOL,
-     .help = "adaptive tolerance, relative and absolute (default 1e-11;\n"
+     .help = "adaptive tolerance, relative and absolute (default 5e-12;\n"
              "sweep and map: 1e-10, measured to keep 7 significant digits of\n"
              "the average progression)"},
     {.name = "dt",

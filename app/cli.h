@@ -63,7 +63,7 @@ extern const opt_spec cli_sweep_specs[];
 /* After the run options in --help: the methods and the parameters. */
 void cli_run_help_extra(FILE *f);
 
-/* Defaults: Table 1 PS1, 100 + 100 periods, dop853 at 1e-11, threads = cores. */
+/* Defaults: Table 1 PS1, 100 + 100 periods, dop853 at SIM_TOL (5e-12), threads = cores. */
 void cli_run_init(cli_run *r);
 void cli_run_free(cli_run *r);
 

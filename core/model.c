@@ -74,7 +74,12 @@ static int accel(const capsule_params *p, const double y[4], int phase, double s
 int model_eval_phase(const capsule_params *p, double tau, const double y[4], int phase,
                      model_eval *o)
 {
-    double s = sin(y[0]), c = cos(y[0]), ct = cos(p->omega * tau);
+    return model_eval_sc(p, sin(y[0]), cos(y[0]), cos(p->omega * tau), y, phase, o);
+}
+
+int model_eval_sc(const capsule_params *p, double s, double c, double ct, const double y[4],
+                  int phase, model_eval *o)
+{
     int st = accel(p, y, phase, s, c, ct, &o->thdd, &o->Xdd, &o->Delta);
     if (st != CAP_OK)
         return st;
@@ -101,7 +106,13 @@ void model_rhs_from(const capsule_params *p, const double y[4], int phase, const
 int model_rhs_ct(const capsule_params *p, double ct, const double y[4], int phase, double dydt[4])
 {
     /* the hot path: one sin/cos of theta, no forces */
-    double s = sin(y[0]), c = cos(y[0]), Delta;
+    return model_rhs_sc(p, sin(y[0]), cos(y[0]), ct, y, phase, dydt);
+}
+
+int model_rhs_sc(const capsule_params *p, double s, double c, double ct, const double y[4],
+                 int phase, double dydt[4])
+{
+    double Delta;
     int st = accel(p, y, phase, s, c, ct, &dydt[1], &dydt[3], &Delta);
     if (st != CAP_OK)
         return st;

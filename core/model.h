@@ -33,6 +33,9 @@ double model_normal(const capsule_params *p, const double y[4], double thdd);
  */
 int model_eval_phase(const capsule_params *p, double tau, const double y[4], int phase,
                      model_eval *out);
+/* The same with s = sin(theta), c = cos(theta) and ct = cos(omega tau) given. */
+int model_eval_sc(const capsule_params *p, double s, double c, double ct, const double y[4],
+                  int phase, model_eval *out);
 /* dy/dtau from an evaluation of model_eval_phase in the same phase (the same bits as
  * model_rhs). */
 void model_rhs_from(const capsule_params *p, const double y[4], int phase, const model_eval *e,
@@ -40,6 +43,9 @@ void model_rhs_from(const capsule_params *p, const double y[4], int phase, const
 /* Right-hand side dy/dtau in a phase; CAP_DELTA as above. */
 /* The same with ct = cos(omega tau) already computed by the caller (same bits). */
 int model_rhs_ct(const capsule_params *p, double ct, const double y[4], int phase, double dydt[4]);
+/* The same with s = sin(theta) and c = cos(theta) given too (the driver's anchored trig). */
+int model_rhs_sc(const capsule_params *p, double s, double c, double ct, const double y[4],
+                 int phase, double dydt[4]);
 int model_rhs(const capsule_params *p, double tau, const double y[4], int phase, double dydt[4]);
 
 /* Stick band margins at X' = 0: lo = D + mu_m N, hi = mu_p N - D (both >= 0 while stuck). */

@@ -17,6 +17,7 @@
 #include "sim.h"
 #include "control.h"
 #include "status.h"
+#include "trig.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -35,18 +36,22 @@ struct sim {
     double anchor; /* tau of the last reset, set_state, set_params or set_options: the origin
                     * of the stop grid of sim_advance_quantum */
     stepper_work w;
+    trig_anchor th, wt; /* the force evaluations' sin/cos of theta and omega tau (trig.h) */
     int status;
     double status_tau;
     long steps, rejected, evals, events;
 };
 
 /* What the right-hand side needs besides the state; it remembers cos(omega t) of the last
- * time asked for, since DOP853's last stage and the step-end derivative share t0 + h. */
+ * time asked for, since DOP853's last stage and the step-end derivative share t0 + h, and
+ * takes sin/cos of theta and of omega t from anchors near the last ones (trig.h): a few
+ * multiply-adds instead of two libm calls per evaluation. */
 typedef struct rhs_ctx {
     const capsule_params *p;
     int phase;
     int have_ct;
     double t_ct, ct;
+    trig_anchor th, wt;
 } rhs_ctx;
 
 static int rhs(void *vctx, double t, const double y[4], double dydt[4])
@@ -56,18 +61,21 @@ static int rhs(void *vctx, double t, const double y[4], double dydt[4])
     if (c->p->friction == FRICTION_SIGN)
         ph = y[3] > 0 ? PHASE_FWD : y[3] < 0 ? PHASE_BWD : PHASE_STICK;
     if (!c->have_ct || c->t_ct != t) {
+        double st;
         c->t_ct = t;
-        c->ct = cos(c->p->omega * t);
+        trig_sincos(&c->wt, c->p->omega * t, &st, &c->ct);
         c->have_ct = 1;
     }
-    return model_rhs_ct(c->p, c->ct, y, ph, dydt);
+    double s, co;
+    trig_sincos(&c->th, y[0], &s, &co);
+    return model_rhs_sc(c->p, s, co, c->ct, y, ph, dydt);
 }
 
 void sim_options_default(sim_options *o)
 {
     memset(o, 0, sizeof *o);
     o->method = &stepper_dop853;
-    o->tol = 1e-11;
+    o->tol = SIM_TOL;
     o->event_tol = 1e-12;
     o->locate = SIM_LOCATE_DENSE;
 }
@@ -81,7 +89,7 @@ static void fill_options(sim *s, const sim_options *o)
     if (!s->o.method)
         s->o.method = &stepper_dop853;
     if (!(s->o.tol > 0))
-        s->o.tol = 1e-11;
+        s->o.tol = SIM_TOL;
     if (!(s->o.event_tol > 0))
         s->o.event_tol = 1e-12;
     s->T = params_period(&s->p);
@@ -94,7 +102,7 @@ static void fill_options(sim *s, const sim_options *o)
 
 static int eval_f(sim *s)
 {
-    rhs_ctx c = {&s->p, s->phase, 0, 0, 0};
+    rhs_ctx c = {.p = &s->p, .phase = s->phase};
     s->evals++;
     return rhs(&c, s->tau, s->y, s->f);
 }
@@ -233,10 +241,19 @@ static int events_from(const sim *s, int phase, const double y[4], const model_e
     return 2;
 }
 
-static int events_eval(const sim *s, int phase, double t, const double y[4], double g[3])
+/* Forces at (t, y) in a phase, through the sim's trig anchors. */
+static int eval_at(sim *s, double t, const double y[4], int phase, model_eval *e)
+{
+    double sn, cs, sw, cw;
+    trig_sincos(&s->th, y[0], &sn, &cs);
+    trig_sincos(&s->wt, s->p.omega * t, &sw, &cw);
+    return model_eval_sc(&s->p, sn, cs, cw, y, phase, e);
+}
+
+static int events_eval(sim *s, int phase, double t, const double y[4], double g[3])
 {
     model_eval e;
-    model_eval_phase(&s->p, t, y, phase, &e);
+    eval_at(s, t, y, phase, &e);
     return events_from(s, phase, y, &e, g);
 }
 
@@ -249,7 +266,7 @@ static int triggered(int j, double g0, double g1)
 /* Retake the step from the current state with length dt into y1 (w keeps it for dense). */
 static int restep(sim *s, double dt, double y1[4])
 {
-    rhs_ctx c = {&s->p, s->phase, 0, 0, 0};
+    rhs_ctx c = {.p = &s->p, .phase = s->phase};
     double err[4];
     long before = s->w.evals;
     int st = s->o.method->step(&s->w, rhs, &c, s->tau, s->y, s->f, dt, y1, err);
@@ -267,7 +284,7 @@ static int dense_ready(sim *s)
     const stepper_type *m = s->o.method;
     if (!m->dense_prep || s->w.dense_ready)
         return CAP_OK;
-    rhs_ctx c = {&s->p, s->phase, 0, 0, 0};
+    rhs_ctx c = {.p = &s->p, .phase = s->phase};
     long before = s->w.evals;
     int st = m->dense_prep(&s->w, rhs, &c);
     s->evals += s->w.evals - before;
@@ -373,7 +390,7 @@ static int switch_phase(sim *s, int j, const sim_observer *obs)
 int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
 {
     const stepper_type *m = s->o.method;
-    rhs_ctx c = {&s->p, s->phase, 0, 0, 0};
+    rhs_ctx c = {.p = &s->p, .phase = s->phase};
     int stalls = 0;
     if (s->status)
         return s->status;
@@ -423,7 +440,7 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
             s->evals++;
             if (s->p.friction == FRICTION_EXACT) {
                 model_eval e;
-                st = model_eval_phase(&s->p, s->tau + dt, y1, s->phase, &e);
+                st = eval_at(s, s->tau + dt, y1, s->phase, &e);
                 if (!st) {
                     model_rhs_from(&s->p, y1, s->phase, &e, s->w.f1);
                     events_from(s, s->phase, y1, &e, g1);

@@ -15,15 +15,18 @@ enum sim_locate { SIM_LOCATE_DENSE = 0, SIM_LOCATE_BISECT = 1 };
 
 typedef struct sim_options {
     const stepper_type *method; /* NULL: dop853 */
-    double tol;                 /* adaptive: relative and absolute tolerance; <= 0: 1e-11 */
+    double tol;                 /* adaptive: relative and absolute tolerance; <= 0: SIM_TOL */
     double dt;                  /* fixed-step methods: step in tau; <= 0: T/1000 */
     double max_step;            /* adaptive: largest step; <= 0: T/10 */
     double event_tol;           /* width of the bracket an event is located to; <= 0: 1e-12 */
     int locate;                 /* enum sim_locate: root on the dense output, or re-stepping */
 } sim_options;
 
-/* Default options: dop853, tol 1e-11 (average progression to 8 digits), events on the dense output
- * to 1e-12. */
+/* The default tolerance: avg_progression of Table 2 PS1 and PS2 within 1e-9 relative of tol 1e-13
+ * (5.6e-10 and 1.5e-10 at nu = 0.8 and 1.3; 1e-11 gave 2.1e-9 and 1.1e-9). */
+#define SIM_TOL 5e-12
+
+/* Default options: dop853, tol SIM_TOL, events on the dense output to 1e-12. */
 void sim_options_default(sim_options *o);
 
 typedef struct sim sim;

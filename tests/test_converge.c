@@ -175,6 +175,36 @@ static void fixed_count_kept(void **state)
     analysis_summary_free(&s);
 }
 
+/* The accuracy rule of issue 14: a run at the default settings of the commands (tol SIM_TOL,
+ * the transient ending once converged to 10 x tol) gives avg_progression within 1e-9 relative
+ * of tol 1e-13 after a 1000-period transient, for Table 2 PS1 (rho = 0.9) and PS2 at nu = 0.8
+ * (the same point) and nu = 1.3. */
+static void accuracy_rule_at_default_settings(void **state)
+{
+    (void)state;
+    double nus[2] = {0.8, 1.3};
+    for (int k = 0; k < 2; k++) {
+        capsule_params p;
+        ps2(&p, nus[k]);
+        run_config rc;
+        analysis_config_default(&rc);
+        steady_summary ref, s;
+        rc.opt.tol = 1e-13;
+        rc.transient = 1000;
+        assert_int_equal(analysis_run(&p, &rc, NULL, &ref, NULL), CAP_OK);
+        analysis_config_default(&rc);
+        rc.converge = 1;
+        rc.conv_tol = 10 * SIM_TOL;
+        assert_int_equal(analysis_run(&p, &rc, NULL, &s, NULL), CAP_OK);
+        double rel = fabs(s.avg_progression / ref.avg_progression - 1);
+        print_message("nu %g: default %.15g, reference %.15g, rel %.2g, %d transient periods\n",
+                      nus[k], s.avg_progression, ref.avg_progression, rel, s.transient_used);
+        assert_true(rel <= 1e-9);
+        analysis_summary_free(&ref);
+        analysis_summary_free(&s);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -185,6 +215,7 @@ int main(void)
         cmocka_unit_test(transient_ends_when_converged),
         cmocka_unit_test(summary_from_cycle),
         cmocka_unit_test(fixed_count_kept),
+        cmocka_unit_test(accuracy_rule_at_default_settings),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -224,7 +224,9 @@ static void unchanged_by_optimisation(void **state)
         double v = avg_progression(&p, ref[k].m, ref[k].tol);
         print_message("%s tol %g: %.17g (before %.17g)\n", ref[k].m->name, ref[k].tol, v,
                       ref[k].before);
-        assert_true(fabs(v - ref[k].before) <= 1e-12 * fabs(ref[k].before));
+        /* anchored trig (core/trig.h) rounds sin/cos differently in the last place, which moves
+         * the step sequence: the average moves by the integration error, 2.3e-12 at tol 1e-13 */
+        assert_true(fabs(v - ref[k].before) <= 1e-11 * fabs(ref[k].before));
     }
 }
 
