@@ -317,8 +317,9 @@ static int event_at(sim *s, int j, double dt, double u, stepper_work *keep, doub
     return CAP_OK;
 }
 
-/* Bracket the first crossing of event j in (0, 1] of the step; returns the far end b. */
-static int locate(sim *s, int j, double dt, double g0, double g1, double *ub)
+/* Bracket the first crossing of event j in (0, b1] of the step (g1 its value at b1); returns
+ * the far end b. */
+static int locate(sim *s, int j, double dt, double g0, double g1, double b1, double *ub)
 {
     stepper_work keep;
     if (s->o.locate == SIM_LOCATE_DENSE) {
@@ -327,7 +328,7 @@ static int locate(sim *s, int j, double dt, double g0, double g1, double *ub)
             return st;
     }
     keep = s->w;
-    double a = 0.0, b = 1.0, ga = g0, gb = g1;
+    double a = 0.0, b = b1, ga = g0, gb = g1;
     double tol = s->o.event_tol / dt;
     int side = 0;
     for (int it = 0; it < 200 && (b - a) > tol; it++) {
@@ -357,6 +358,45 @@ static int locate(sim *s, int j, double dt, double g0, double g1, double *ub)
     }
     s->w = keep;
     *ub = b;
+    return CAP_OK;
+}
+
+/*
+ * A stuck step whose band functions are positive at both ends may still leave the band in
+ * between (D pokes out of [-mu_m N, mu_p N] and comes back within one long, smooth step),
+ * and the sign test at the ends misses that slip. So the band is also looked at inside, at
+ * u = 1/4, 1/2, 3/4 on the step's Hermite cubic (no right-hand side evaluations); where it
+ * dips below zero there, the dense output confirms it and the crossing is bracketed in
+ * (0, u]. Sets *first and *ufirst as the end test does.
+ */
+static int band_inside(sim *s, double dt, const double g0[3], int *first, double *ufirst)
+{
+    for (int k = 1; k <= 3; k++) {
+        double u = 0.25 * k, y[4], g[3] = {0, 0, 0};
+        stepper_hermite(&s->w, u, y);
+        events_eval(s, PHASE_STICK, s->tau + u * dt, y, g);
+        if (!(g[EV_LO] < 0 || g[EV_HI] < 0))
+            continue;
+        int st = dense_ready(s);
+        if (st)
+            return st;
+        dense_in(s, u, y);
+        events_eval(s, PHASE_STICK, s->tau + u * dt, y, g);
+        for (int j = EV_LO; j <= EV_HI; j++) {
+            double ub;
+            if (!triggered(j, g0[j], g[j]))
+                continue;
+            st = locate(s, j, dt, g0[j], g[j], u, &ub);
+            if (st)
+                return st;
+            if (ub < *ufirst) {
+                *ufirst = ub;
+                *first = j;
+            }
+        }
+        if (*first >= 0)
+            return CAP_OK;
+    }
     return CAP_OK;
 }
 
@@ -470,13 +510,18 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
             if (!triggered(j, g0[j], g1[j]))
                 continue;
             double ub;
-            st = locate(s, j, dt, g0[j], g1[j], &ub);
+            st = locate(s, j, dt, g0[j], g1[j], 1.0, &ub);
             if (st)
                 return fail(s, st, s->tau);
             if (ub < ufirst) {
                 ufirst = ub;
                 first = j;
             }
+        }
+        if (first < 0 && s->phase == PHASE_STICK && s->p.friction == FRICTION_EXACT) {
+            st = band_inside(s, dt, g0, &first, &ufirst);
+            if (st)
+                return fail(s, st, s->tau);
         }
         if (first >= 0) {
             double dte = ufirst * dt;
