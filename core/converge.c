@@ -9,6 +9,7 @@
 #include <math.h>
 #include <string.h>
 
+/* W: K for K >= 4, else the multiple of K that reaches 4 (4, 4, 6): W/K is 1, 2 or 4 */
 static int window(int k)
 {
     return k * ((4 + k - 1) / k);
@@ -55,16 +56,31 @@ int converge_push(converge *c, const double y[4])
         if (n < k + len - 1) /* d_n(K) exists from n = K on: three windows are needed */
             continue;
         double now = 0, before = 0, before2 = 0;
+        const double *dk3 = c->d[k];
+        /* the three windows end at n, n - W and n - 2W: walk the ring back without a modulo
+         * per element */
+        int i0 = (int)(n % len), i1 = i0 - w, i2 = i0 - 2 * w;
+        i1 += i1 < 0 ? len : 0;
+        i2 += i2 < 0 ? len : 0;
         for (int j = 0; j < w; j++) {
-            now = fmax(now, c->d[k][(n - j) % len]);
-            before = fmax(before, c->d[k][(n - w - j) % len]);
-            before2 = fmax(before2, c->d[k][(n - 2 * w - j) % len]);
+            double a = dk3[i0], b = dk3[i1], e = dk3[i2];
+            now = a > now || isnan(a) ? a : now;
+            before = b > before || isnan(b) ? b : before;
+            before2 = e > before2 || isnan(e) ? e : before2;
+            i0 = i0 ? i0 - 1 : len - 1;
+            i1 = i1 ? i1 - 1 : len - 1;
+            i2 = i2 ? i2 - 1 : len - 1;
         }
         /* the slower of the last two contractions: a sequence that only just fell near a
          * cycle (before2 large, before small) is not yet taken for a geometric approach */
         double q1 = before > 0 ? now / before : now > 0 ? HUGE_VAL : 0.0;
         double q2 = before2 > 0 ? before / before2 : before > 0 ? HUGE_VAL : 0.0;
-        double q = pow(fmax(q1, q2), (double)k / w);
+        double q = q1 > q2 ? q1 : q2;
+        /* per cycle: the K/W-th power, W/K = 1, 2 or 4 (window()) */
+        if (w == 2 * k)
+            q = sqrt(q);
+        else if (w == 4 * k)
+            q = sqrt(sqrt(q));
         double r = q < 1 ? now * q / (1 - q) : HUGE_VAL;
         if (now == 0)
             r = 0;
