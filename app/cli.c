@@ -172,7 +172,7 @@ const opt_spec cli_run_specs[] = {
      .hi = 1e-2,
      .given = CLI_GIVEN_TOL,
      .help = "adaptive tolerance, relative and absolute (default 5e-12;\n"
-             "sweep and map: 1e-10, measured to keep 7 significant digits of\n"
+             "sweep and map: 1e-10, measured to keep 6 significant digits of\n"
              "the average progression)"},
     {.name = "dt",
      .type = OPT_DOUBLE,
@@ -337,6 +337,8 @@ int cli_run_finish(cli_run *r)
         snprintf(b, sizeof b, "%.12g", 10 * r->rc.opt.tol);
         r->rc.conv_tol = strtod(b, NULL);
         r->rc.from_cycle = r->task == CLI_TASK_SWEEP;
+        if (r->task == CLI_TASK_SWEEP)
+            r->rc.coarse_tol = CLI_SWEEP_COARSE_TOL;
     }
     return 0;
 }

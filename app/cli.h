@@ -39,11 +39,13 @@ typedef struct cli_run {
  *   CLI_TASK_TRAJ   fixed transient (100, or the preset's): figures, replay, the explorer;
  *   CLI_TASK_RUN    the transient ends when the Poincare map has converged to 10 x --tol
  *                   (run_config.converge), unless --transient N is given: run, bench;
- *   CLI_TASK_SWEEP  as CLI_TASK_RUN, at the looser default --tol CLI_SWEEP_TOL, and the
- *                   summary of a converged point comes from one cycle (from_cycle): sweep, map.
+ *   CLI_TASK_SWEEP  as CLI_TASK_RUN, at the looser default --tol CLI_SWEEP_TOL, with the way
+ *                   to the attractor at CLI_SWEEP_COARSE_TOL (run_config.coarse_tol), and
+ *                   the summary of a converged point from one cycle (from_cycle): sweep, map.
  */
 enum cli_task { CLI_TASK_TRAJ = 0, CLI_TASK_RUN, CLI_TASK_SWEEP };
-#define CLI_SWEEP_TOL 1e-10
+#define CLI_SWEEP_TOL        1e-10
+#define CLI_SWEEP_COARSE_TOL 1e-8
 
 enum {
     CLI_GIVEN_METHOD = 1u << 0,

@@ -143,10 +143,11 @@ const cmd_entry cmd_map_entry = {
              "                   [--threads N] --csv FILE [--png FILE]",
     .about = "Average progression per period on an N x N grid of two parameters (both ends\n"
              "included), each point run from the initial state; parallel over all points.\n"
-             "Defaults for maps: --tol 1e-10 (measured to keep 7 significant digits of the\n"
-             "average progression); each point's transient ends when its Poincare map has\n"
-             "converged to a cycle (to 10 x tol) and its summary is taken over that cycle;\n"
-             "--transient N fixes the transient and records --periods periods.",
+             "Defaults for maps: --tol 1e-10 (measured to keep 6 significant digits of the\n"
+             "average progression); each point's transient runs at tol 1e-8 until its\n"
+             "Poincare map has converged to 1e-7, then at --tol until converged to 10 x tol,\n"
+             "and its summary is taken over that cycle; --transient N fixes the transient\n"
+             "(all at --tol) and records --periods periods.",
     .groups = map_groups,
     .exec = cmd_map,
 };

@@ -132,10 +132,11 @@ const cmd_entry cmd_sweep_entry = {
              "                     [run options] [--csv FILE] [--json]",
     .about = "Run each value to its steady state and print average progression per period,\n"
              "Poincare theta, theta range, stick fraction and period. Defaults for sweeps:\n"
-             "--tol 1e-10 (measured to keep 7 significant digits of the average\n"
-             "progression); each value's transient ends when its Poincare map has converged\n"
-             "to a cycle (to 10 x tol) and its summary and Poincare points are taken from\n"
-             "that cycle; --transient N fixes the transient and integrates --periods periods.",
+             "--tol 1e-10 (measured to keep 6 significant digits of the average\n"
+             "progression); each value's transient runs at tol 1e-8 until its Poincare map\n"
+             "has converged to 1e-7, then at --tol until converged to 10 x tol, and its\n"
+             "summary and Poincare points are taken from that cycle; --transient N fixes\n"
+             "the transient (all at --tol) and integrates --periods periods.",
     .groups = sweep_groups,
     .exec = cmd_sweep,
 };

@@ -88,24 +88,45 @@ static int run_transient(sim *s, const run_config *rc, double T, const sim_obser
     int nmax = rc->transient_max > 0 ? rc->transient_max : ANALYSIS_TRANSIENT_MAX;
     if (nmax < rc->transient)
         nmax = rc->transient;
+    /* stage 0 (with a coarse_tol): to the attractor at coarse_tol; stage 1: at the run's
+     * tolerance until converged to conv_tol. The detector starts afresh in each stage (the
+     * coarse map's cycle is not the fine one's), and may give up only once it has seen 16
+     * periods of its stage. */
+    int coarse = rc->coarse_tol > rc->opt.tol && rc->opt.method->adaptive;
     converge cv;
-    converge_init(&cv, tol, ANALYSIS_MAX_PERIOD);
     double y[4];
-    sim_state(s, y);
-    converge_push(&cv, y);
     int n = 0;
-    while (st == CAP_OK && n < nmax) {
-        st = sim_advance_to(s, (n + 1) * T, obs);
-        if (st != CAP_OK)
-            break;
-        n++;
+    for (int stage = coarse ? 0 : 1; stage < 2 && st == CAP_OK; stage++) {
+        sim_options o = *sim_opts(s);
+        o.tol = stage == 0 ? rc->coarse_tol : rc->opt.tol;
+        if (coarse)
+            sim_set_options(s, &o);
+        converge_init(&cv, stage == 0 ? 10 * rc->coarse_tol : tol, ANALYSIS_MAX_PERIOD);
         sim_state(s, y);
-        if (converge_push(&cv, y))
+        converge_push(&cv, y);
+        int stop = 0, m = 0;
+        while (st == CAP_OK && n < nmax) {
+            st = sim_advance_to(s, (n + 1) * T, obs);
+            if (st != CAP_OK)
+                break;
+            n++;
+            m++;
+            sim_state(s, y);
+            if (converge_push(&cv, y))
+                break;
+            /* past the fixed count, wait on only while the contraction says the tolerance
+             * is in reach within nmax */
+            if (n >= rc->transient && m > 16 &&
+                !(cv.contracting && n + converge_eta(&cv) <= nmax)) {
+                stop = 1;
+                break;
+            }
+        }
+        if (stop && stage == 0) { /* nothing converges: the recording at the run's tolerance */
+            o.tol = rc->opt.tol;
+            sim_set_options(s, &o);
             break;
-        /* past the fixed count, wait on only while the contraction says the tolerance is in
-         * reach within nmax */
-        if (n >= rc->transient && !(cv.contracting && n + converge_eta(&cv) <= nmax))
-            break;
+        }
     }
     out->transient_used = n;
     out->cycle = cv.cycle;

@@ -34,6 +34,10 @@ typedef struct run_config {
     double conv_tol;   /* <= 0: ANALYSIS_CONV_TOL */
     int transient_max; /* <= 0: ANALYSIS_TRANSIENT_MAX */
     int from_cycle;
+    /* > opt.tol (adaptive methods): the converging transient starts at this tolerance until
+     * the map has converged to 10 x coarse_tol, then goes on at opt.tol until converged to
+     * conv_tol; the way to the attractor needs no more accuracy than that (sweeps, maps) */
+    double coarse_tol;
     sim_options opt;
 } run_config;
 

@@ -175,6 +175,40 @@ static void fixed_count_kept(void **state)
     analysis_summary_free(&s);
 }
 
+/* A coarse first stage (the way to the attractor at tol 1e-8) gives the same converged
+ * summary as a transient all at the fine tolerance, for fewer evaluations. */
+static void coarse_transient_same_answer(void **state)
+{
+    (void)state;
+    double nus[3] = {0.5, 1.3, 4.0};
+    long fine_evals = 0, coarse_evals = 0;
+    for (int k = 0; k < 3; k++) {
+        capsule_params p;
+        ps2(&p, nus[k]);
+        run_config rc;
+        analysis_config_default(&rc);
+        rc.opt.tol = 1e-10;
+        rc.converge = 1;
+        rc.conv_tol = 1e-9;
+        rc.from_cycle = 1;
+        steady_summary a, b;
+        assert_int_equal(analysis_run(&p, &rc, NULL, &a, NULL), CAP_OK);
+        rc.coarse_tol = 1e-8;
+        assert_int_equal(analysis_run(&p, &rc, NULL, &b, NULL), CAP_OK);
+        assert_true(a.cycle > 0 && b.cycle > 0);
+        assert_true(b.residual <= 1e-9);
+        assert_true(fabs(b.avg_progression / a.avg_progression - 1) < 1e-7);
+        assert_int_equal(a.period, b.period);
+        fine_evals += a.evals;
+        coarse_evals += b.evals;
+        analysis_summary_free(&a);
+        analysis_summary_free(&b);
+    }
+    print_message("evaluations: %ld all at 1e-10, %ld with the coarse stage\n", fine_evals,
+                  coarse_evals);
+    assert_true(coarse_evals < fine_evals);
+}
+
 /* The accuracy rule of issue 14: a run at the default settings of the commands (tol SIM_TOL,
  * the transient ending once converged to 10 x tol) gives avg_progression within 1e-9 relative
  * of tol 1e-13 after a 1000-period transient, for Table 2 PS1 (rho = 0.9) and PS2 at nu = 0.8
@@ -216,6 +250,7 @@ int main(void)
         cmocka_unit_test(summary_from_cycle),
         cmocka_unit_test(fixed_count_kept),
         cmocka_unit_test(accuracy_rule_at_default_settings),
+        cmocka_unit_test(coarse_transient_same_answer),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
