@@ -7,7 +7,9 @@
  * the MPI ones of app/mpi_run.c, which spread the points over the ranks and gather them on
  * rank 0. Rank 0 alone prints and writes files, so the output is that of `capsule sweep|map`
  * to the byte; the other ranks' stdout and stderr go to /dev/null (CAPSULE_MPI_VERBOSE=1
- * keeps them). Every rank exits with rank 0's status.
+ * keeps them). Every rank exits with rank 0's status. CAPSULE_MPI_TIMING=1 has rank 0 say on
+ * stderr how long the command took from MPI_Init on (what mpirun's own start-up adds is
+ * outside it), for make bench.
  */
 #include "cli.h"
 #include "commands.h"
@@ -34,6 +36,7 @@ int main(int argc, char **argv)
 {
     setlocale(LC_CTYPE, "");
     MPI_Init(&argc, &argv);
+    double t0 = MPI_Wtime();
     int rank = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     if (rank != 0)
@@ -56,6 +59,13 @@ int main(int argc, char **argv)
     }
     mpi_engine_settle();
     MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    const char *tv = getenv("CAPSULE_MPI_TIMING");
+    if (rank == 0 && tv && *tv && strcmp(tv, "0") != 0) {
+        int np = 1;
+        MPI_Comm_size(MPI_COMM_WORLD, &np);
+        fprintf(stderr, "capsule-mpi: %d ranks, %.3f s from MPI_Init to the end of the command\n",
+                np, MPI_Wtime() - t0);
+    }
     MPI_Finalize();
     return rc;
 }
