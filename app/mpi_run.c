@@ -3,10 +3,14 @@
  * rank holds the same configuration and lays out the same points. The work is handed out one
  * unit at a time (a point; in follow mode a whole pass, since each point starts from the one
  * before) from a counter on rank 0 that every rank, rank 0 included, advances with an atomic
- * MPI_Fetch_and_op: whoever is free takes the next unit, so points that cost twice as much as
- * others balance out, and no rank sits idle as a coordinator. At the end rank 0 gathers each
+ * MPI_Fetch_and_op: whoever is free takes the next units (a chunk that shrinks to one as the
+ * work runs out), so points that cost twice as much as others balance out, and no rank sits
+ * idle as a coordinator. At the end rank 0 gathers each
  * rank's points (their structs as bytes, the Poincare thetas of sweeps as doubles) into its
  * own result, which the command then writes exactly as the threaded program does.
+ *
+ * A new fixed-size field of sweep_point or map_point (a column) needs nothing here: the
+ * structs travel as bytes. Only variable-length arrays (the Poincare thetas) travel apart.
  *
  * Before any work, rank 0 broadcasts "go"; a rank 0 that stops before its engine (an output
  * path it cannot write) broadcasts "no" from mpi_engine_settle, so no rank waits forever.
@@ -47,12 +51,19 @@ void mpi_engine_settle(void)
 
 typedef void (*unit_fn)(void *user, size_t unit);
 
-/* Units 0..n-1 over all ranks, each once; *mine (malloc'ed) lists the units run here. */
+/*
+ * Units 0..n-1 over all ranks, each once; *mine (malloc'ed) lists the units run here. Each
+ * fetch takes a chunk of c units, c = (units left, as last seen) / (4 ranks), at least 1:
+ * guided self-scheduling, so that over a network, where rank 0 answers a fetch only when it
+ * is itself between points, there are a few fetches per rank and not one per point, and the
+ * chunks shrink to single points towards the end, where the balance is made.
+ */
 static int distribute(size_t n, unit_fn run, void *user, size_t **mine, size_t *nmine)
 {
     long *counter = NULL;
     MPI_Win win;
-    int me = rank_of();
+    int me = rank_of(), np = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &np);
     if (MPI_Win_allocate(me == 0 ? (MPI_Aint)sizeof(long) : 0, sizeof(long), MPI_INFO_NULL,
                          MPI_COMM_WORLD, &counter, &win) != MPI_SUCCESS)
         return CAP_ENOMEM;
@@ -62,26 +73,32 @@ static int distribute(size_t n, unit_fn run, void *user, size_t **mine, size_t *
     size_t cap = 64, k = 0;
     size_t *list = malloc(cap * sizeof *list);
     int st = list ? CAP_OK : CAP_ENOMEM;
+    long seen = 0;
     MPI_Win_lock_all(0, win);
     for (;;) {
-        long one = 1, next = 0;
-        MPI_Fetch_and_op(&one, &next, MPI_LONG, 0, 0, MPI_SUM, win);
+        long left = (long)n - seen, chunk = left / (4L * np), next = 0;
+        if (chunk < 1)
+            chunk = 1;
+        MPI_Fetch_and_op(&chunk, &next, MPI_LONG, 0, 0, MPI_SUM, win);
         MPI_Win_flush(0, win);
         if (next < 0 || (size_t)next >= n)
             break;
-        if (st == CAP_OK && k == cap) {
-            size_t *nl = realloc(list, 2 * cap * sizeof *list);
-            if (nl) {
-                list = nl;
-                cap *= 2;
-            } else {
-                st = CAP_ENOMEM;
+        seen = next + chunk;
+        for (long u = next; u < seen && (size_t)u < n; u++) {
+            if (st == CAP_OK && k == cap) {
+                size_t *nl = realloc(list, 2 * cap * sizeof *list);
+                if (nl) {
+                    list = nl;
+                    cap *= 2;
+                } else {
+                    st = CAP_ENOMEM;
+                }
             }
+            /* a unit taken is always run, so none is lost; only unlisted without memory */
+            run(user, (size_t)u);
+            if (st == CAP_OK)
+                list[k++] = (size_t)u;
         }
-        /* a unit taken is always run, so none is lost; it is only unlisted without memory */
-        run(user, (size_t)next);
-        if (st == CAP_OK)
-            list[k++] = (size_t)next;
     }
     MPI_Win_unlock_all(win);
     MPI_Win_free(&win);

@@ -18,6 +18,10 @@ root=""
 [ "$(id -u)" = 0 ] && root=--allow-run-as-root
 # quiet OpenMPI in containers: no single-copy (ptrace) transfers between the ranks
 export OMPI_MCA_btl_vader_single_copy_mechanism=none
+# Under make asan: OpenMPI's components leak at MPI_Finalize from libraries it has already
+# unloaded, which LeakSanitizer can neither name nor suppress; the sanitizers still check
+# every access (and the engines' points are the threaded tests' sweep_point_run/map_point_run)
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 mpi() { timeout 300 mpirun $root --oversubscribe -np 2 "$M" "$@"; }
 map="--preset table2-ps2 --x rho:0.5:1.2:5 --y nu:0.01:5.1:6"
 "$C" map $map --threads 2 --csv "$tmp/t.csv" --png "$tmp/t.png" 2>/dev/null || no "threaded map failed"
