@@ -526,13 +526,19 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
         if (first >= 0) {
             double dte = ufirst * dt;
             double ye[4];
-            st = restep(s, dte, ye);
-            if (st)
-                return fail(s, st, s->tau);
-            if (!s->w.f1_valid) {
-                s->evals++;
-                rhs(&c, s->tau + dte, ye, s->w.f1);
-                s->w.f1_valid = 1;
+            if (s->o.locate == SIM_LOCATE_DENSE && s->w.dense_ready) {
+                /* the state at the event from the dense output the bracket was found on (the
+                 * step stays the whole trial step, which the observer reads inside) */
+                dense_in(s, ufirst, ye);
+            } else {
+                st = restep(s, dte, ye);
+                if (st)
+                    return fail(s, st, s->tau);
+                if (!s->w.f1_valid) {
+                    s->evals++;
+                    rhs(&c, s->tau + dte, ye, s->w.f1);
+                    s->w.f1_valid = 1;
+                }
             }
             double t0 = s->tau;
             s->tau = t0 + dte;

@@ -217,16 +217,16 @@ static void unchanged_by_optimisation(void **state)
     struct {
         const stepper_type *m;
         double tol, before;
-    } ref[] = {{&stepper_dop853, 1e-13, 0.037578246708525727},
-               {&stepper_dopri5, 1e-11, 0.03757824693278241},
-               {&stepper_dop853, 1e-10, 0.037578246787183189}};
+    } ref[] = {{&stepper_dop853, 1e-13, 0.037578246708180829},
+               {&stepper_dopri5, 1e-11, 0.037578246932844131},
+               {&stepper_dop853, 1e-10, 0.037578246750706451}};
     for (size_t k = 0; k < sizeof ref / sizeof ref[0]; k++) {
         double v = avg_progression(&p, ref[k].m, ref[k].tol);
         print_message("%s tol %g: %.17g (before %.17g)\n", ref[k].m->name, ref[k].tol, v,
                       ref[k].before);
-        /* anchored trig (core/trig.h) rounds sin/cos differently in the last place, which moves
-         * the step sequence: the average moves by the integration error, 2.3e-12 at tol 1e-13 */
-        assert_true(fabs(v - ref[k].before) <= 1e-11 * fabs(ref[k].before));
+        /* the values since issue 14 (anchored trig, core/trig.h; DOP853's state at an event
+         * from its dense output): a later change that only optimises keeps them to 1e-12 */
+        assert_true(fabs(v - ref[k].before) <= 1e-12 * fabs(ref[k].before));
     }
 }
 
