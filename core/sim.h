@@ -23,7 +23,7 @@ typedef struct sim_options {
 } sim_options;
 
 /* The default tolerance: avg_progression of Table 2 PS1 and PS2 within 1e-9 relative of tol 1e-13
- * (5.6e-10 and 1.5e-10 at nu = 0.8 and 1.3; 1e-11 gave 2.1e-9 and 1.1e-9). */
+ * (1.4e-10 and 5.2e-11 at nu = 0.8 and 1.3; 1e-11 gives 1.2e-9 and 5.9e-10). */
 #define SIM_TOL 5e-12
 
 /* Default options: dop853, tol SIM_TOL, events on the dense output to 1e-12. */

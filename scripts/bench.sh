@@ -244,7 +244,7 @@ if command -v xppaut >/dev/null 2>&1; then
         xd=$(ratio "$(awk -v s="$xi" 'BEGIN { print s * 1000 }')" "$def_ms")
         printf "     about %s s integrating: %s x our run (whole process: %s x); %s x our run at the\n" \
             "$xi" "$xr" "$(ratio "$(awk -v s="$xs" 'BEGIN { print s * 1000 }')" "$ours_ms")" "$xd"
-        echo "     default settings, which gives the answer to 1.5e-10 (converged transient, tol 5e-12)"
+        echo "     default settings (converged transient, tol 5e-12; see (b) for its accuracy)"
     else
         echo "   XPPAUT ran but wrote no output: $(tail -2 "$tmp/xpp.log")"
     fi
