@@ -47,22 +47,28 @@ echo "    transient ends once the Poincare map has converged to 10 x tol)"
 
 echo
 echo "== (a) start-up: capsule run --transient 0 --periods 1 (target: 10 ms and 12 MB)"
-N=20
+N=30
 "$C" run --transient 0 --periods 1 >/dev/null || { echo "bench: capsule run failed" >&2; exit 1; }
-t0=$(now)
-i=0
-while [ $i -lt $N ]; do "$C" run --transient 0 --periods 1 >/dev/null; i=$((i + 1)); done
-t1=$(now)
-start_ms=$(awk -v a="$t0" -v b="$t1" -v n=$N 'BEGIN { printf "%.1f", 1000 * (b - a) / n }')
-t0=$(now)
-i=0
-while [ $i -lt $N ]; do /bin/true; i=$((i + 1)); done
-t1=$(now)
-true_ms=$(awk -v a="$t0" -v b="$t1" -v n=$N 'BEGIN { printf "%.1f", 1000 * (b - a) / n }')
+# perf stat times the process alone; without perf, a shell loop (which adds the shell's fork)
+if perf stat -r 3 /bin/true >/dev/null 2>&1; then
+    how="perf stat, mean of $N"
+    pstat() { perf stat -r $N "$@" 2>&1 >/dev/null | awk '/seconds time elapsed/ { printf "%.1f", 1000 * $1 }'; }
+else
+    how="mean of $N, shell loop"
+    pstat() {
+        t0=$(now)
+        i=0
+        while [ $i -lt $N ]; do "$@" >/dev/null; i=$((i + 1)); done
+        t1=$(now)
+        awk -v a="$t0" -v b="$t1" -v n=$N 'BEGIN { printf "%.1f", 1000 * (b - a) / n }'
+    }
+fi
+start_ms=$(pstat "$C" run --transient 0 --periods 1)
+true_ms=$(pstat /bin/true)
 rss_kb=$(/usr/bin/time -f '%M' "$C" run --transient 0 --periods 1 2>&1 >/dev/null | tail -1)
 start_mb=$(awk -v k="$rss_kb" 'BEGIN { printf "%.1f", k / 1024 }')
-printf "   %s ms per command (mean of %d, process start to exit), %s MB maximum resident\n" \
-    "$start_ms" $N "$start_mb"
+printf "   %s ms per command (%s, process start to exit), %s MB maximum resident\n" \
+    "$start_ms" "$how" "$start_mb"
 printf "   (starting /bin/true takes %s ms here now: that much of it is the machine's process start-up)\n" \
     "$true_ms"
 libs=$(ldd "$C" | grep -c -i -E 'osmesa|llvm')
