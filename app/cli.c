@@ -171,9 +171,10 @@ const opt_spec cli_run_specs[] = {
      .lo = 1e-15,
      .hi = 1e-2,
      .given = CLI_GIVEN_TOL,
-     .help = "adaptive tolerance, relative and absolute (default 5e-12;\n"
-             "sweep and map: 1e-10, measured to keep 6 significant digits of\n"
-             "the average progression)"},
+     .help = "adaptive tolerance, relative and absolute (default: run and\n"
+             "bench 5e-12, average progression to 9 digits; sweep and map\n"
+             "1e-10, measured to keep 6 significant digits; figures, replay,\n"
+             "the explorer and the stability commands 1e-11)"},
     {.name = "dt",
      .type = OPT_DOUBLE,
      .arg = "X",
@@ -328,8 +329,8 @@ int cli_run_finish(cli_run *r)
         cli_error("%s", err);
         return -1;
     }
-    if (r->task == CLI_TASK_SWEEP && !(r->given & CLI_GIVEN_TOL) && !(r->ps.tol > 0))
-        r->rc.opt.tol = CLI_SWEEP_TOL;
+    if (r->task != CLI_TASK_TRAJ && !(r->given & CLI_GIVEN_TOL) && !(r->ps.tol > 0))
+        r->rc.opt.tol = r->task == CLI_TASK_SWEEP ? CLI_SWEEP_TOL : CLI_RUN_TOL;
     if (r->task != CLI_TASK_TRAJ && !(r->given & CLI_GIVEN_TRANSIENT) &&
         !(r->have_preset && r->ps.converge == 0)) {
         r->rc.converge = 1;

@@ -44,6 +44,9 @@ typedef struct cli_run {
  *                   the summary of a converged point from one cycle (from_cycle): sweep, map.
  */
 enum cli_task { CLI_TASK_TRAJ = 0, CLI_TASK_RUN, CLI_TASK_SWEEP };
+/* run and bench: avg_progression of Table 2 PS1 and PS2 within 1e-9 relative of tol 1e-13
+ * (1.4e-10 and 5.2e-11 at nu = 0.8 and 1.3; the drivers' 1e-11 gives 1.2e-9 and 5.9e-10) */
+#define CLI_RUN_TOL          5e-12
 #define CLI_SWEEP_TOL        1e-10
 #define CLI_SWEEP_COARSE_TOL 1e-8
 
@@ -65,7 +68,7 @@ extern const opt_spec cli_sweep_specs[];
 /* After the run options in --help: the methods and the parameters. */
 void cli_run_help_extra(FILE *f);
 
-/* Defaults: Table 1 PS1, 100 + 100 periods, dop853 at SIM_TOL (5e-12), threads = cores. */
+/* Defaults: Table 1 PS1, 100 + 100 periods, dop853 at 1e-11, threads = cores. */
 void cli_run_init(cli_run *r);
 void cli_run_free(cli_run *r);
 

@@ -2,10 +2,11 @@
  * capsule replay: play a preset's timeline off-screen. The run starts from the preset's
  * initial state, advances to each change's tau exactly, applies it (timeline_play) and ends at
  * tau_end: the preset's [run] tau_end, else the last change plus transient + periods periods
- * of the final parameters. The summary measures the last `periods` periods after the last
- * change (or as many as there are) with the step observer's window (core/observe.h), without
- * extra stops, so the final state is the same as the live run that made the changes, to the
- * last bit.
+ * of the final parameters. The summary measures the last `periods` whole periods (between
+ * Poincare points tau = nT) after the last change, or as many as there are, with the step
+ * observer (core/observe.h) and without extra stops: the explorer's definition (tui_record.c),
+ * so a recording gives the average its screen showed, and the final state of the live run to
+ * the last bit.
  */
 #include "cli.h"
 #include "commands.h"
@@ -21,6 +22,32 @@
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
+
+/* The whole periods [n0 T, n1 T] the summary is taken over, as the explorer's screen takes
+ * them: X at both ends and the time stuck between, from the observer's Poincare points. */
+typedef struct whole_periods {
+    long n0, n1, next;
+    double X0, X1, stuck;
+    int have0, have1;
+} whole_periods;
+
+static int on_point(void *user, double tau, const double y[4], double stuck)
+{
+    (void)tau;
+    whole_periods *w = user;
+    long n = w->next++;
+    if (n == w->n0) {
+        w->X0 = y[2];
+        w->have0 = 1;
+    } else if (n > w->n0 && n <= w->n1) {
+        w->stuck += stuck;
+        if (n == w->n1) {
+            w->X1 = y[2];
+            w->have1 = 1;
+        }
+    }
+    return 0;
+}
 
 /* --figure: theta and X against tau, or the portrait (theta, theta'); a line per change. */
 static int draw(const char *kind, const char *path, const preset *ps, size_t applied,
@@ -281,9 +308,32 @@ int cmd_replay(int argc, char **argv)
         timeline_final_params(tl, &rp->p, tau_end, &fin);
         T = params_period(&fin);
     }
+    /* The window: the last point n1 T at or before tau_end, back at most `periods` periods
+     * but not before the first point after the last change (tau = 0 counts when there is
+     * none), as tui_record.c counts them. */
+    whole_periods wp = {0};
+    wp.n1 = (long)floor(tau_end / T);
+    while ((double)(wp.n1 + 1) * T <= tau_end)
+        wp.n1++;
+    while (wp.n1 > 0 && (double)wp.n1 * T > tau_end)
+        wp.n1--;
+    long nfirst = 0;
+    if (tau_last > 0) {
+        nfirst = (long)floor(tau_last / T) + 1;
+        if ((double)nfirst * T <= tau_last)
+            nfirst++;
+    }
+    long nwin = wp.n1 - nfirst < rp->rc.periods ? wp.n1 - nfirst : rp->rc.periods;
+    if (nwin < 0)
+        nwin = 0;
+    wp.n0 = wp.n1 - nwin;
+    wp.next = wp.n0;
     observe w;
     observe_init(&w);
-    observe_window(&w, fmax(tau_last, tau_end - rp->rc.periods * T));
+    observe_window(&w, (double)wp.n0 * T);
+    observe_points(&w, T, wp.n0);
+    w.on_point = on_point;
+    w.user = &wp;
     if (csv || figure) /* a figure: the whole replay */
         observe_samples(&w, &t, record_transient || figure ? 0.0 : w.tau_w,
                         T / (rp->rc.samples > 0 ? rp->rc.samples : 100), 0);
@@ -323,10 +373,8 @@ int cmd_replay(int argc, char **argv)
     double y[4];
     sim_state(s, y);
     const capsule_params *p = sim_params(s);
-    double span = sim_tau(s) - w.tau_w;
-    double nper = span / T;
-    double avg = w.have_start && nper > 0 ? (y[2] - w.X_start) / nper : NAN;
-    double stick = span > 0 ? w.stuck / span : NAN;
+    double avg = wp.have0 && wp.have1 && nwin > 0 ? (wp.X1 - wp.X0) / (double)nwin : NAN;
+    double stick = wp.have1 && nwin > 0 ? wp.stuck / ((double)nwin * T) : NAN;
     rc = EXIT_OK;
     /* a recording carries the state it reached at tau_end: say whether the replay reached it */
     const char *check = "none";
@@ -349,6 +397,9 @@ int cmd_replay(int argc, char **argv)
         json_number(f, sim_tau(s));
         fputs(",\n  \"window_start\": ", f);
         json_number(f, w.tau_w);
+        fputs(",\n  \"window_end\": ", f);
+        json_number(f, (double)wp.n1 * T);
+        fprintf(f, ",\n  \"window_periods\": %ld", nwin);
         fputs(",\n  \"final_state\": [", f);
         for (int k = 0; k < 4; k++) {
             if (k)
@@ -407,9 +458,9 @@ int cmd_replay(int argc, char **argv)
         if (st)
             printf("status       stopped at tau = %.10g: %s\n", sim_status_tau(s),
                    cap_status_str(st));
-        printf("window       tau %.10g to %.10g (%.6g periods of T = %.6g)\n", w.tau_w, sim_tau(s),
-               nper, T);
-        if (w.have_start) {
+        printf("window       tau %.10g to %.10g (%ld whole periods of T = %.6g)\n", w.tau_w,
+               (double)wp.n1 * T, nwin, T);
+        if (wp.have1 && nwin > 0) {
             printf("average      %.10g l/period = %.6g cm/period, mean velocity %.6g cm/s\n", avg,
                    analysis_cm_per_period(p, avg), analysis_velocity_cm_s(p, avg));
             printf("theta range  [%.8g, %.8g] rad\n", w.theta_min, w.theta_max);

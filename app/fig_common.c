@@ -34,6 +34,11 @@ static fig_image *add_image(fig_result *out)
     return &ni[out->nimg++];
 }
 
+plot_figure *fig_plot_new(const fig_request *q, int rows, int cols)
+{
+    return plot_new_print(q->wcm * PLOT_PT_PER_CM, q->hcm * PLOT_PT_PER_CM, q->dpi, rows, cols);
+}
+
 int fig_add_plot(fig_result *out, plot_figure *f)
 {
     fig_image *im = f ? add_image(out) : NULL;
@@ -83,6 +88,64 @@ int fig_run(const fig_request *q, const capsule_params *p, const run_config *rc0
         return fig_fail(out, FIG_EFAIL, "figure %s: the run stopped at tau = %.6g: %s", q->kind,
                         s->status_tau, cap_status_str(st));
     return FIG_OK;
+}
+
+int fig_sweep_of(const fig_request *q, const cli_run *r, sweep_result *res, fig_result *out)
+{
+    int st = q->hooks->sweep(r, res);
+    if (st != CAP_OK) {
+        sweep_result_free(res);
+        return fig_fail(out, FIG_EFAIL, "figure %s: the sweep failed: %s", q->kind,
+                        cap_status_str(st));
+    }
+    return FIG_OK;
+}
+
+int fig_sweep(const fig_request *q, fig_result *out)
+{
+    int st = fig_sweep_of(q, &q->r, &out->sweep, out);
+    out->have_sweep = st == FIG_OK;
+    return st;
+}
+
+int fig_steady_of(const fig_request *q, const capsule_params *p, fig_steady *s, fig_result *out)
+{
+    run_config rc = q->r.rc;
+    rc.transient = rc.transient > 100 ? rc.transient : 100;
+    rc.periods = 100;
+    rc.samples = 0;
+    rc.record_transient = 0;
+    steady_summary sum;
+    int st = analysis_run(p, &rc, NULL, &sum, NULL);
+    if (st == CAP_OK) {
+        s->avg = sum.avg_progression;
+        s->from = rc.transient + 1;
+        s->to = rc.transient + rc.periods;
+        s->period = sum.period;
+        s->stick = sum.stick_fraction;
+    }
+    analysis_summary_free(&sum);
+    if (st != CAP_OK)
+        return fig_fail(out, FIG_EFAIL, "figure %s: the steady-state run stopped: %s", q->kind,
+                        cap_status_str(st));
+    return FIG_OK;
+}
+
+const char *fig_cm_text(char *buf, size_t len, const capsule_params *p, double avg)
+{
+    double cm = analysis_cm_per_period(p, avg);
+    char n[64];
+    if (fabs(cm) < 1e-6)
+        snprintf(buf, len, "≈ 0 cm per period");
+    else
+        snprintf(buf, len, "%s cm per period", fig_num(n, sizeof n, cm, 3));
+    return buf;
+}
+
+const char *fig_window_text(char *buf, size_t len, const fig_steady *s)
+{
+    snprintf(buf, len, "periods %d–%d", s->from, s->to);
+    return buf;
 }
 
 int fig_value_params(const fig_request *q, int i, capsule_params *p, fig_result *out)

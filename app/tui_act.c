@@ -22,6 +22,7 @@
 static void stopped(explorer *ex, int st)
 {
     ex->status = st;
+    ex->rec_stopped = 1; /* a replay of what w saves stops here too */
     ex->status_tau = sim_status_tau(ex->s);
     ex->ui.paused = 1;
     /* the reason first and short, so it fits 80 columns */
@@ -45,14 +46,34 @@ void tui_act_reset(explorer *ex)
     timeline_free(&ex->recp.timeline);
     sim_set_params(ex->s, &ex->p);
     sim_reset(ex->s);
+    ex->midq = 0;
+    ex->off_grid = 0;
+    ex->rec_stopped = 0;
     double y[4];
     sim_state(ex->s, y);
     tui_record_reset(&ex->rec, &ex->p, sim_tau(ex->s), y, sim_phase(ex->s));
     ex->goal = 0;
     ex->rx.valid = ex->ry.valid = ex->rtx.valid = ex->rty.valid = 0;
+    tui_strip_begin(&ex->strip, 0.0, ex->strip.n ? "reset" : "start");
     ex->status = sim_status(ex->s);
     if (ex->status)
         stopped(ex, ex->status);
+}
+
+void tui_act_change_label(const explorer *ex, char *out, size_t len)
+{
+    const tui_ui *u = &ex->ui;
+    if (u->nchg == 0) {
+        snprintf(out, len, "change");
+        return;
+    }
+    const param_info *e = params_info((size_t)u->chg[0].param);
+    char v[32];
+    if (e->kind == PK_CHOICE)
+        params_format(&ex->p, u->chg[0].param, v, sizeof v);
+    else
+        snprintf(v, sizeof v, "%.4g", u->chg[0].value);
+    snprintf(out, len, "%s %s%s", ex->utf8 ? e->symbol : e->ascii, v, u->nchg > 1 ? " …" : "");
 }
 
 void tui_act_params_changed(explorer *ex)
@@ -62,12 +83,32 @@ void tui_act_params_changed(explorer *ex)
         ex->playing = 0;
         tui_msg(&ex->msg, 0, 5, "playback ended: you changed a parameter (changes are recorded)");
     }
-    /* record the change at the grid point the run stands on (sim.h), as replay applies it */
-    if (ex->ui.last_param >= 0 &&
-        timeline_add(&ex->recp.timeline, sim_tau(ex->s), ex->ui.last_param, ex->ui.last_value))
-        tui_msg(&ex->msg, 1, 5, "out of memory: this change is not recorded");
-    int st = sim_set_params(ex->s, &ex->p);
+    /* record the change at the grid point the run stands on (sim.h), as replay applies it;
+     * a quantum the deadline cut short is finished first, if that is quick */
+    if (ex->midq && tui_act_finish_quantum(ex, 0.05) != 0 && ex->midq) {
+        ex->midq = 0;
+        ex->off_grid = 1;
+    }
+    /* every setting in order, live as the replay does it (timeline_change), so a step of
+     * several (undo, the preset's values) replays to the same bits */
+    tui_ui *u = &ex->ui;
+    int st = 0;
+    for (int k = 0; k < u->nchg; k++) {
+        if (timeline_add(&ex->recp.timeline, sim_tau(ex->s), u->chg[k].param, u->chg[k].value))
+            tui_msg(&ex->msg, 1, 5, "out of memory: this change is not recorded");
+        if (!st)
+            st = timeline_change(ex->s, u->chg[k].param, u->chg[k].value);
+    }
+    if (u->nchg == 0)
+        st = sim_set_params(ex->s, &ex->p);
+    else if (!st)
+        ex->p = *sim_params(ex->s);
     tui_record_retime(&ex->rec, &ex->p, sim_tau(ex->s));
+    char what[64];
+    tui_act_change_label(ex, what, sizeof what);
+    tui_strip_begin(&ex->strip, sim_tau(ex->s), what);
+    if (u->chg_what[0])
+        tui_msg(&ex->msg, 0, 5, "%s: %s", u->chg_what, what);
     ex->goal = sim_tau(ex->s);
     if (st) {
         stopped(ex, st);
@@ -89,6 +130,12 @@ static void played_change(explorer *ex)
     ex->changed = 1;
     timeline_add(&ex->recp.timeline, e->tau, e->param, e->value);
     tui_record_retime(&ex->rec, &ex->p, sim_tau(ex->s));
+    char what[64];
+    snprintf(what, sizeof what, "%s %.4g",
+             ex->utf8 ? params_info((size_t)e->param)->symbol
+                      : params_info((size_t)e->param)->ascii,
+             e->value);
+    tui_strip_begin(&ex->strip, sim_tau(ex->s), what);
     char v[64];
     params_format(&ex->p, e->param, v, sizeof v);
     tui_msg(&ex->msg, 0, 4, "playback %zu/%zu: τ = %.4f, %s = %.12s", ex->play_next,
@@ -102,6 +149,7 @@ void tui_act_pause(explorer *ex)
     if (!ex->ui.paused && ex->status) {
         /* Resume after a stop: try again from where it stopped. */
         int st = sim_set_params(ex->s, &ex->p);
+        ex->midq = 0;
         if (st) {
             stopped(ex, st);
         } else {
@@ -112,21 +160,66 @@ void tui_act_pause(explorer *ex)
     ex->goal = sim_tau(ex->s);
 }
 
+/* The record's observer, cut at the goal and at the frame's deadline: a step past either
+ * asks the sim for a pause (sim.h), so no call outlives its frame, the run does not run
+ * ahead of real time when a quantum is long (omega -> 0), and the next frame goes on exactly
+ * there, to the same bits. */
+typedef struct frame_obs {
+    tui_record *rec;
+    double goal, deadline;
+} frame_obs;
+
+static int frame_step(void *user, const sim *s, double t0, double t1)
+{
+    frame_obs *f = user;
+    int r = tui_record_on_step(f->rec, s, t0, t1);
+    if (r)
+        return r;
+    return t1 >= f->goal || tui_now() >= f->deadline ? SIM_STEP_PAUSE : 0;
+}
+
+/* One piece of the run until the deadline: a quantum of the stop grid or the rest of one cut
+ * short before (or a playback step). Returns 0 (ex->midq says whether the quantum is done) or
+ * the status that stopped the run. */
+static int advance(explorer *ex, double goal, double deadline)
+{
+    frame_obs fo = {&ex->rec, goal, deadline};
+    sim_observer obs = {&fo, frame_step, NULL};
+    size_t before = ex->play_next;
+    int st = ex->playing ? timeline_play_step(&ex->playps.timeline, &ex->play_next, ex->s, &obs)
+                         : sim_advance_quantum(ex->s, &obs);
+    ex->midq = st == CAP_PAUSED;
+    if (ex->playing && ex->play_next != before)
+        played_change(ex);
+    return st == CAP_PAUSED ? 0 : st;
+}
+
+int tui_act_finish_quantum(explorer *ex, double secs)
+{
+    double deadline = tui_now() + secs;
+    while (ex->midq && !ex->status) {
+        int st = advance(ex, HUGE_VAL, deadline);
+        if (st) {
+            stopped(ex, st);
+            return -1;
+        }
+        if (ex->midq && tui_now() >= deadline)
+            return -1;
+    }
+    return ex->status ? -1 : 0;
+}
+
 /*
  * Integrate toward ex->goal until the goal or the wall-time deadline, one quantum of the
  * sim's stop grid at a time (sim.h): the stops never depend on the frame times, so what was
- * recorded replays to the same bits off-screen (capsule replay). The run may end up to one
- * quantum (T/16) ahead of the goal.
+ * recorded replays to the same bits off-screen (capsule replay). A quantum cut short at the
+ * goal or the deadline goes on in the next frame as if it had not been cut; a change or a
+ * save finishes it first, so they happen on the grid.
  */
 void tui_act_integrate(explorer *ex, double deadline)
 {
-    sim_observer obs = {&ex->rec, tui_record_on_step, NULL};
-    while (sim_tau(ex->s) < ex->goal) {
-        size_t before = ex->play_next;
-        int st = ex->playing ? timeline_play_step(&ex->playps.timeline, &ex->play_next, ex->s, &obs)
-                             : sim_advance_quantum(ex->s, &obs);
-        if (ex->playing && ex->play_next != before)
-            played_change(ex);
+    while (!ex->status && sim_tau(ex->s) < ex->goal) {
+        int st = advance(ex, ex->goal, deadline);
         if (st) {
             stopped(ex, st);
             return;
@@ -143,6 +236,9 @@ void tui_act_save(explorer *ex)
     tui_ui *u = &ex->ui;
     preset out;
     char err[600], path[4200];
+    if (ex->midq)
+        tui_act_finish_quantum(ex, 0.05);
+    int approx = ex->midq || ex->off_grid;
     if (preset_capture(&out, &ex->recp, &ex->recp.p, NULL, u->pname) != 0) {
         tui_msg(&ex->msg, 1, 6, "cannot save: out of memory");
         return;
@@ -152,6 +248,7 @@ void tui_act_save(explorer *ex)
     out.tol = ex->opt.tol;
     out.dt = ex->opt.dt;
     out.tau_end = sim_tau(ex->s);
+    out.periods = TUI_WIN; /* replay averages over the screen's window (whole periods) */
     out.has_final_state = 1;
     sim_state(ex->s, out.final_state);
     snprintf(out.description, sizeof out.description,
@@ -160,6 +257,16 @@ void tui_act_save(explorer *ex)
              ex->preset, out.timeline.n, out.tau_end);
     int e = preset_save(&out, u->pname, u->save_force, err, sizeof err);
     preset_free(&out);
+    preset_save_path(u->pname, path, sizeof path);
+    if (e == PRESET_EEXIST && access(path, F_OK) != 0) {
+        /* not a file in the way: the name is a shipped preset's, which would hide the copy */
+        tui_ui_ask_another_name(u);
+        tui_msg(&ex->msg, 1, 12,
+                "%s is a shipped preset: yours would never be found under that name; type "
+                "another",
+                u->pname);
+        return;
+    }
     if (e == PRESET_EEXIST) {
         tui_ui_ask_overwrite(u);
         tui_msg(&ex->msg, 0, 0, "%s exists: overwrite it? y / n", u->pname);
@@ -169,52 +276,103 @@ void tui_act_save(explorer *ex)
         tui_msg(&ex->msg, 1, 8, "not saved: %s", err);
         return;
     }
-    preset_save_path(u->pname, path, sizeof path);
-    tui_msg(&ex->msg, 0, 10, "saved %s (%zu changes, τ %.2f) · capsule replay %s", path,
-            ex->recp.timeline.n, sim_tau(ex->s), u->pname);
+    tui_msg(&ex->msg, 0, 10, "saved %s (%zu changes, τ %.2f) · capsule replay %s%s", path,
+            ex->recp.timeline.n, sim_tau(ex->s), u->pname,
+            ex->rec_stopped ? " (it stopped on the way: a replay stops there too)"
+            : approx ? " (cut between stop-grid points: replays to rounding, not bit for bit)"
+                     : "");
 }
 
-/* b: the selected parameter over its value +- 40 steps (the preset's own range for the
- * preset's sweep parameter), clamped to the parameter's range, one value per dot column. */
+/* The step of parameter i: its panel row's, else a tenth of its magnitude. */
+static double param_step(const explorer *ex, int i)
+{
+    for (int r = 0; r < ex->ui.nrows; r++)
+        if (ex->ui.rows[r].param == i)
+            return tui_ui_step(&ex->ui, r);
+    double v = fabs(params_get(&ex->p, i));
+    return v > 0 ? pow(10.0, floor(log10(v)) - 1) : 0.01;
+}
+
+/* The sweep form's defaults for parameter i (tui_form.h): the zoomed range of the sweep of i
+ * on screen at the same number of values (so finer), else the preset's [sweep] for its
+ * parameter, else the value +- 40 steps; clamped to the parameter's range. */
+static void sweep_defaults(void *user, int i, tui_sweep_req *r)
+{
+    explorer *ex = user;
+    const param_info *e = params_info((size_t)i);
+    double v = params_get(&ex->p, i), step = param_step(ex, i);
+    r->param = i;
+    r->from = v - 40 * step;
+    r->to = v + 40 * step;
+    r->steps = 81;
+    r->direction = SWEEP_UP;
+    r->ic = SWEEP_FRESH;
+    const tui_zoom *z = &ex->ui.zsweep;
+    if (i == ex->ps_sweep_param) {
+        r->from = ex->ps_sweep_from;
+        r->to = ex->ps_sweep_to;
+        if (ex->ps_sweep_steps >= 2)
+            r->steps = ex->ps_sweep_steps;
+        r->ic = ex->ps_sweep_ic;
+        r->direction = ex->ps_sweep_dir ? ex->ps_sweep_dir : SWEEP_UP;
+    }
+    if (ex->sweep_live && ex->ui.sweeping && ex->sw.param == i) {
+        r->steps = ex->sw.cfg.steps;
+        r->direction = ex->sw.cfg.direction;
+        r->ic = ex->sw.cfg.ic;
+        r->from = ex->sw.from;
+        r->to = ex->sw.to;
+        if (z->on) {
+            r->from = z->x0;
+            r->to = z->x1;
+        }
+    }
+    if (r->from < e->min || (e->min_open && r->from <= e->min))
+        r->from = e->min_open ? e->min + step : e->min;
+    if (r->to > e->max)
+        r->to = e->max;
+    /* four significant digits of the range are enough to type and read */
+    double q = pow(10.0, floor(log10(fabs(r->to - r->from) > 0 ? fabs(r->to - r->from) : 1)) - 3);
+    r->from = ceil(r->from / q - 1e-9) * q;
+    r->to = floor(r->to / q + 1e-9) * q;
+}
+
+void tui_act_sweep_form(explorer *ex)
+{
+    int i = tui_ui_param(&ex->ui);
+    if (i < 0 || params_info((size_t)i)->kind == PK_CHOICE)
+        i = ex->ps_sweep_param >= 0 ? ex->ps_sweep_param : params_find("rho");
+    if (ex->sweep_live && ex->ui.sweeping)
+        i = ex->sw.param; /* b on a sweep: the same parameter, the range on screen */
+    tui_sweep_req r;
+    sweep_defaults(ex, i, &r);
+    ex->ui.form.defaults = sweep_defaults;
+    ex->ui.form.user = ex;
+    tui_form_open(&ex->ui.form, &r);
+}
+
+/* TE_SWEEP: run the sweep the form asked for (ex->ui.sweep_req), replacing one. */
 void tui_act_sweep(explorer *ex)
 {
     tui_sweep *w = &ex->sw;
+    const tui_sweep_req *q = &ex->ui.sweep_req;
     if (ex->sweep_live) {
-        tui_sweep_free(w);
+        if (tui_sweep_free(w, 0.2) != 0) {
+            tui_msg(&ex->msg, 1, 5, "the last sweep is still finishing a value; try again");
+            return;
+        }
         ex->sweep_live = 0;
     }
-    int i = tui_ui_param(&ex->ui);
-    const param_info *e = params_info((size_t)i);
-    double v = params_get(&ex->p, i), step = tui_ui_step(&ex->ui, ex->ui.sel);
-    double from = v - 40 * step, to = v + 40 * step;
-    int from_preset = i == ex->ps_sweep_param;
-    if (from_preset) {
-        from = ex->ps_sweep_from;
-        to = ex->ps_sweep_to;
-    }
-    if (from < e->min || (e->min_open && from <= e->min))
-        from = e->min_open ? e->min + step : e->min;
-    if (to > e->max)
-        to = e->max;
-    if (!(to > from)) {
-        tui_msg(&ex->msg, 1, 5, "cannot sweep %s around %g with step %g", e->name, v, step);
-        ex->ui.sweeping = 0;
-        return;
-    }
-    int npts = 2 * (ex->L.plot.w - 8);
-    if (npts > 160)
-        npts = 160;
-    if (npts < 20)
-        npts = 20;
+    const param_info *e = params_info((size_t)q->param);
     int per = ex->sweep_periods < 100 ? (ex->sweep_periods > 0 ? ex->sweep_periods : 1) : 100;
     sweep_config cfg;
     memset(&cfg, 0, sizeof cfg);
-    cfg.param = i;
-    cfg.from = from;
-    cfg.to = to;
-    cfg.steps = npts;
-    cfg.ic = from_preset ? ex->ps_sweep_ic : SWEEP_FRESH;
-    cfg.direction = SWEEP_UP;
+    cfg.param = q->param;
+    cfg.from = q->from;
+    cfg.to = q->to;
+    cfg.steps = q->steps;
+    cfg.ic = q->ic;
+    cfg.direction = q->direction;
     cfg.threads = ex->sweep_threads;
     analysis_config_default(&cfg.run);
     cfg.run.transient = ex->sweep_transient;
@@ -222,6 +380,8 @@ void tui_act_sweep(explorer *ex)
     cfg.run.samples = 0;
     cfg.run.opt = ex->opt;
     ex->rsy.valid = 0;
+    tui_zoom_fit(&ex->ui.zsweep);
+    ex->ui.zsweep.cursor = 0;
     int st = tui_sweep_start(w, &ex->p, &cfg, per);
     if (st == TUI_SWEEP_ENOMEM) {
         tui_msg(&ex->msg, 1, 5, "out of memory for the sweep");
@@ -233,16 +393,24 @@ void tui_act_sweep(explorer *ex)
         tui_msg(&ex->msg, 1, 5, "could not start the sweep thread");
         return;
     }
-    tui_msg(&ex->msg, 0, 5, "sweeping %s from %g to %g (%d values, %d + %d periods each%s)",
-            e->name, from, to, npts, ex->sweep_transient, ex->sweep_periods,
-            from_preset ? "; the preset's range" : "");
+    static const char *const dirs[] = {"", "up", "down", "up and down"};
+    tui_msg(&ex->msg, 0, 6, "sweeping %s from %g to %g: %d values %s, %s, %d + %d periods each",
+            e->name, q->from, q->to, q->steps, dirs[q->direction & 3],
+            q->ic == SWEEP_FOLLOW ? "following the attractor" : "each from the initial state",
+            ex->sweep_transient, ex->sweep_periods);
 }
 
 void tui_act_cancel_sweep(explorer *ex)
 {
     if (ex->sweep_live && !atomic_load(&ex->sw.finished)) {
-        tui_sweep_stop(&ex->sw);
-        tui_msg(&ex->msg, 0, 4, "sweep cancelled after %d of %d values", ex->sw.ndone, ex->sw.npts);
+        if (tui_sweep_stop(&ex->sw, 0.05) == 0)
+            tui_msg(&ex->msg, 0, 4, "sweep cancelled after %d of %d values", ex->sw.ndone,
+                    ex->sw.npts);
+        else
+            tui_msg(&ex->msg, 0, 4,
+                    "sweep cancelled: %d of %d values; the ones in progress end "
+                    "in the background",
+                    ex->sw.ndone, ex->sw.npts);
     }
 }
 
@@ -259,20 +427,16 @@ int tui_act_export(explorer *ex)
             nsw += (size_t)(w->count[i] > 0 ? w->count[i] : 0);
         pthread_mutex_unlock(&w->mx);
     }
+    size_t nav = sweep ? (size_t)w->npts : 0, jav = 0;
     tui_sample *tt = malloc((ntime ? ntime : 1) * sizeof *tt);
     double(*pc)[4] = malloc((npc ? npc : 1) * sizeof *pc);
     double *sx = malloc((nsw ? nsw : 1) * sizeof *sx), *sy = malloc((nsw ? nsw : 1) * sizeof *sy);
-    size_t nav = sweep ? (size_t)w->npts : 0, jav = 0;
     double *av = malloc((nav ? nav : 1) * sizeof *av), *avv = malloc((nav ? nav : 1) * sizeof *avv);
-    if (!tt || !pc || !sx || !sy || !av || !avv) {
-        free(tt);
-        free(pc);
-        free(sx);
-        free(sy);
-        free(av);
-        free(avv);
+    signed char *sd = malloc(nsw ? nsw : 1), *ad = malloc(nav ? nav : 1);
+    int rc = -1;
+    if (!tt || !pc || !sx || !sy || !av || !avv || !sd || !ad) {
         tui_msg(&ex->msg, 1, 6, "export: out of memory");
-        return -1;
+        goto out;
     }
     for (size_t k = 0; k < ntime; k++)
         tt[k] = *tui_record_sample(&ex->rec, ntime - 1 - k);
@@ -285,10 +449,12 @@ int tui_act_export(explorer *ex)
             for (int k = 0; k < w->count[i] && j < nsw; k++, j++) {
                 sx[j] = w->value[i];
                 sy[j] = w->theta[i * w->per + k];
+                sd[j] = w->dir[i];
             }
         for (int i = 0; i < w->npts && jav < nav; i++)
             if (isfinite(w->avg[i])) {
                 avv[jav] = w->value[i];
+                ad[jav] = w->dir[i];
                 av[jav++] = w->avg[i];
             }
         pthread_mutex_unlock(&w->mx);
@@ -307,18 +473,38 @@ int tui_act_export(explorer *ex)
     v.pc = (const double(*)[4])pc;
     v.npc = npc;
     v.plot = ex->ui.plot;
-    v.timeplot = ex->ui.timeplot;
+    v.timeplot = ex->ui.timeplot == 1;
     v.tau = sim_tau(ex->s);
     v.periods = TIME_PERS;
     v.method = ex->method;
     v.stats = stat;
     v.sweep_x = sx;
     v.sweep_y = sy;
+    v.sweep_d = sd;
     v.nsweep = nsw;
     v.sweep_label = sym;
     v.sweep_v = avv;
     v.sweep_avg = av;
+    v.sweep_avg_d = ad;
     v.nsweep_avg = jav;
+    /* the last change, when the exported trail reaches back before it */
+    v.change_tau = NAN;
+    const tui_segment *g = ex->strip.n ? &ex->strip.seg[ex->strip.n - 1] : NULL;
+    if (g && g->tau > 0 && ntime > 0 && tt[0].tau < g->tau) {
+        v.change_tau = g->tau;
+        v.change_label = g->what;
+    }
+    /* what the screen shows of the upper plot: the zoomed window */
+    const tui_zoom *z = sweep ? &ex->ui.zsweep : &ex->ui.zphase;
+    v.xlim[0] = v.xlim[1] = v.ylim[0] = v.ylim[1] = NAN;
+    if (z->on) {
+        v.xlim[0] = z->x0;
+        v.xlim[1] = z->x1;
+        if (!z->x_only) {
+            v.ylim[0] = z->y0;
+            v.ylim[1] = z->y1;
+        }
+    }
     char path[256], err[256];
     for (int k = 1; k < 1000; k++) {
         snprintf(path, sizeof path, "capsule-%s%s-tau%.0f%s%.0d.png", ex->preset,
@@ -326,7 +512,7 @@ int tui_act_export(explorer *ex)
         if (access(path, F_OK) != 0)
             break;
     }
-    int rc = tui_export_png(&v, path, err, sizeof err);
+    rc = tui_export_png(&v, path, err, sizeof err);
     ex->exported = 1;
     if (rc == 0) {
         char cwd[4096];
@@ -334,11 +520,14 @@ int tui_act_export(explorer *ex)
     } else {
         tui_msg(&ex->msg, 1, 10, "export failed: %s", err);
     }
+out:
     free(tt);
     free(pc);
     free(sx);
     free(sy);
     free(av);
     free(avv);
+    free(sd);
+    free(ad);
     return rc;
 }

@@ -21,9 +21,13 @@ typedef struct tui_sweep {
     sweep_config cfg;
     int param;
     double from, to;
-    int npts;
-    int per; /* Poincare values kept per point */
+    int npts; /* points: cfg.steps, twice that for both directions (up, then down) */
+    int per;  /* Poincare values kept per point */
     double *value;
+    signed char *dir; /* +1 computed on the upward pass, -1 on the downward one */
+    /* the point's stability when the sweep can tell (issues 11, 13: the leading Floquet
+     * multiplier inside the unit circle): 1 stable, 0 unstable, -1 not known (today) */
+    signed char *stable;
     double *avg;   /* average progression per point, l per period (NAN: not done or failed) */
     double *theta; /* npts x per */
     int *count;    /* values stored per point; -1 not done; -2 failed */
@@ -42,9 +46,11 @@ enum tui_sweep_status {
 int tui_sweep_start(tui_sweep *w, const capsule_params *base, const sweep_config *cfg, int per);
 /* If the thread has finished, join it; returns 1 just that once. */
 int tui_sweep_reap(tui_sweep *w);
-/* Cancel (after the values in progress) and join. */
-void tui_sweep_stop(tui_sweep *w);
-/* Stop, and release the arrays and the mutex. */
-void tui_sweep_free(tui_sweep *w);
+/* Cancel (after the values in progress) and join, waiting at most secs: 0, or -1 when a value
+ * in progress has not ended by then (the thread goes on; w is left as it is). */
+int tui_sweep_stop(tui_sweep *w, double secs);
+/* Stop as above, then release the arrays and the mutex; -1 (nothing released) when the thread
+ * is still busy. */
+int tui_sweep_free(tui_sweep *w, double secs);
 
 #endif

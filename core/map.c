@@ -5,6 +5,7 @@
  */
 #include "map.h"
 #include "pool.h"
+#include "stability.h"
 #include "status.h"
 #include "sweep.h"
 
@@ -46,6 +47,8 @@ void map_point_run(const capsule_params *base, const map_config *c, map_point *p
     pt->transient_used = s.transient_used;
     pt->cycle = s.cycle;
     pt->residual = s.residual;
+    if (c->stability)
+        stability_columns(&p, &c->run, &s, &pt->max_multiplier, &pt->lyapunov_max);
     analysis_summary_free(&s);
 }
 
@@ -91,7 +94,7 @@ int map_layout(const map_config *c, map_result *out)
             map_point *pt = &out->pts[(size_t)jy * c->x.n + ix];
             pt->x = sweep_value(c->x.from, c->x.to, c->x.n, ix);
             pt->y = sweep_value(c->y.from, c->y.to, c->y.n, jy);
-            pt->avg_progression = NAN;
+            pt->avg_progression = pt->max_multiplier = pt->lyapunov_max = NAN;
         }
     return CAP_OK;
 }

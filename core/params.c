@@ -24,8 +24,10 @@
 /* Ranges: min, max, min_open, max_open, choices. */
 #define GE0        0, INF, 0, 1, NULL
 #define GT0        0, INF, 1, 1, NULL
-#define ANY        -INF, INF, 1, 1, NULL
 #define CHOICES(s) 0, 0, 0, 0, s
+/* the initial state: bounded, so a typo (1e308) is refused and its numbers fit the explorer */
+#define BOUNDED  -100, 100, 0, 0, NULL
+#define POSITION -1e6, 1e6, 0, 0, NULL
 
 /* X(name, storage, default, kind, range, symbol, ascii, unit, axis title, help) */
 #define PARAM_TABLE(X)                                                                             \
@@ -41,7 +43,7 @@
       "torque amplitude A/(m g l)")                                                                \
     X(omega, FIELD(omega), 1.7, PK_DIMLESS, GT0, "ω", "omega", "-", "ω = Ω/ω_{n}",                 \
       "forcing frequency Omega/omega_n")                                                           \
-    X(lambda, FIELD_SET(lambda), 0.5 / 0.138, PK_DIMLESS, GT0, "λ", "lambda", "-", "λ = M/m",      \
+    X(lambda, FIELD_SET(lambda), 3.6, PK_DIMLESS, GT0, "λ", "lambda", "-", "λ = M/m",              \
       "mass ratio M/m")                                                                            \
     X(mu, DERIVED(mu), 0, PK_DIMLESS, GE0, "μ", "mu", "-", "μ", "Coulomb friction coefficient")    \
     X(mu_p, FIELD(mu_p), 0.01, PK_DIMLESS, GE0, "μ+", "mu+", "-", NULL,                            \
@@ -54,16 +56,16 @@
     X(A, DERIVED(A), 0, PK_DIMENSIONAL, GE0, "A", "A", "N·m", NULL, "torque amplitude")            \
     X(Omega, DERIVED(Omega), 0, PK_DIMENSIONAL, GT0, "Ω", "Omega", "rad/s", NULL,                  \
       "torque frequency")                                                                          \
-    X(M, FIELD_SET(M), 0.5, PK_PHYSICAL, GT0, "M", "M", "kg", NULL, "capsule (base) mass")         \
+    X(M, FIELD_SET(M), 3.6 * 0.138, PK_PHYSICAL, GT0, "M", "M", "kg", NULL, "capsule (base) mass") \
     X(m, FIELD_SET(m), 0.138, PK_PHYSICAL, GT0, "m", "m", "kg", NULL, "ball mass")                 \
     X(l, FIELD(l), 0.3, PK_PHYSICAL, GT0, "l", "l", "m", NULL, "rod length")                       \
     X(g, FIELD(g), 9.81, PK_PHYSICAL, GT0, "g", "g", "m/s²", NULL, "gravity")                      \
-    X(theta0, FIELD(theta0), M_PI / 3.0, PK_INITIAL, ANY, "θ₀", "theta0", "rad", NULL,             \
+    X(theta0, FIELD(theta0), M_PI / 3.0, PK_INITIAL, BOUNDED, "θ₀", "theta0", "rad", NULL,         \
       "initial angle")                                                                             \
-    X(dtheta0, FIELD(dtheta0), 0, PK_INITIAL, ANY, "θ′₀", "dtheta0", "-", NULL,                    \
+    X(dtheta0, FIELD(dtheta0), 0, PK_INITIAL, BOUNDED, "θ′₀", "dtheta0", "-", NULL,                \
       "initial d theta/d tau")                                                                     \
-    X(X0, FIELD(X0), 0, PK_INITIAL, ANY, "X₀", "X0", "l", NULL, "initial position x/l")            \
-    X(dX0, FIELD(dX0), 0, PK_INITIAL, ANY, "X′₀", "dX0", "-", NULL, "initial dX/dtau")             \
+    X(X0, FIELD(X0), 0, PK_INITIAL, POSITION, "X₀", "X0", "l", NULL, "initial position x/l")       \
+    X(dX0, FIELD(dX0), 0, PK_INITIAL, BOUNDED, "X′₀", "dX0", "-", NULL, "initial dX/dtau")         \
     X(normal_force, FIELD(normal_force), NORMAL_PAPER, PK_CHOICE, CHOICES("paper|rigid"), "N",     \
       "N", "-", NULL, "normal force: paper (Eq. 4) or rigid-body (MODEL.md 2.3)")                  \
     X(friction, FIELD(friction), FRICTION_EXACT, PK_CHOICE, CHOICES("exact|sign"), "F", "F", "-",  \

@@ -8,14 +8,24 @@
  *   any phase: g = N                            (lift-off)
  *
  * When one turns negative the crossing is bracketed to event_tol, either on the stepper's
- * dense output or by bisecting the step itself (re-stepping), and the step is retaken to the
- * far side of the bracket. The new phase follows MODEL.md 2.2. In friction = sign mode there
- * are no stick events: the right-hand side uses Sign(X') with Sign(0) = 0 as in the paper.
- * The stepper (stepper.h) takes each trial step and the step-size control (control.h) accepts
- * or rejects it and picks the next size; the driver keeps only the end times and the events.
+ * dense output (the state at the event is then the dense output's at the far side of the
+ * bracket) or by bisecting the step itself (re-stepping, and the step is retaken to the far
+ * side of the bracket). A stuck step is also looked at inside (band_inside), since the
+ * holding force can leave the band and come back within one long step. The new phase follows
+ * MODEL.md 2.2. In friction = sign mode there are no stick events: the right-hand side uses
+ * Sign(X') with Sign(0) = 0 as in the paper. The stepper (stepper.h) takes each trial step and the
+ * step-size control (control.h) accepts or rejects it and picks the next size; the driver keeps
+ * only the end times and the events.
+ *
+ * A variational run (options.variational) integrates the state with the three columns of Phi,
+ * n = 13, with the same stepper; the error norm is the state's alone, so the steps, and the
+ * state's bits, are those of a plain run. What is particular to it is in sim_tangent.c: the
+ * tangents' right-hand side, the saltation matrices at the switches, the cut at theta' = 0.
  */
 #include "sim.h"
 #include "control.h"
+#include "jacobian.h"
+#include "sim_impl.h"
 #include "status.h"
 #include "trig.h"
 
@@ -23,59 +33,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-struct sim {
-    capsule_params p;
-    sim_options o;
-    double T;
-    double tau, y[4], f[4];
-    int phase;
-    double g[3]; /* event functions at (tau, y) in this phase, when g_valid */
-    int ng, g_valid;
-    double h;      /* next adaptive step */
-    control ctl;   /* its step-size control (control.h) */
-    double anchor; /* tau of the last reset, set_state, set_params or set_options: the origin
-                    * of the stop grid of sim_advance_quantum */
-    stepper_work w;
-    trig_anchor th, wt; /* the force evaluations' sin/cos of theta and omega tau (trig.h) */
-    int status;
-    double status_tau;
-    long steps, rejected, evals, events;
-};
-
-/* What the right-hand side needs besides the state; it remembers cos(omega t) of the last
- * time asked for, since DOP853's last stage and the step-end derivative share t0 + h, and
- * takes sin/cos of theta and of omega t from anchors near the last ones (trig.h): a few
- * multiply-adds instead of two libm calls per evaluation. */
-typedef struct rhs_ctx {
-    const capsule_params *p;
-    int phase;
-    int have_ct;
-    double t_ct, ct;
-    trig_anchor th, wt;
-} rhs_ctx;
-
-static int rhs(void *vctx, double t, const double y[4], double dydt[4])
-{
-    rhs_ctx *c = vctx;
-    int ph = c->phase;
-    if (c->p->friction == FRICTION_SIGN)
-        ph = y[3] > 0 ? PHASE_FWD : y[3] < 0 ? PHASE_BWD : PHASE_STICK;
-    if (!c->have_ct || c->t_ct != t) {
-        double st;
-        c->t_ct = t;
-        trig_sincos(&c->wt, c->p->omega * t, &st, &c->ct);
-        c->have_ct = 1;
-    }
-    double s, co;
-    trig_sincos(&c->th, y[0], &s, &co);
-    return model_rhs_sc(c->p, s, co, c->ct, y, ph, dydt);
-}
-
 void sim_options_default(sim_options *o)
 {
     memset(o, 0, sizeof *o);
     o->method = &stepper_dop853;
-    o->tol = SIM_TOL;
+    o->tol = 1e-11;
     o->event_tol = 1e-12;
     o->locate = SIM_LOCATE_DENSE;
 }
@@ -89,7 +51,7 @@ static void fill_options(sim *s, const sim_options *o)
     if (!s->o.method)
         s->o.method = &stepper_dop853;
     if (!(s->o.tol > 0))
-        s->o.tol = SIM_TOL;
+        s->o.tol = 1e-11;
     if (!(s->o.event_tol > 0))
         s->o.event_tol = 1e-12;
     s->T = params_period(&s->p);
@@ -102,9 +64,11 @@ static void fill_options(sim *s, const sim_options *o)
 
 static int eval_f(sim *s)
 {
-    rhs_ctx c = {.p = &s->p, .phase = s->phase};
+    if (s->n > STEPPER_DIM)
+        s->fside = s->damp = sim_side_at(s, s->tau, s->y);
+    sim_rhs_ctx c = sim_ctx(s);
     s->evals++;
-    return rhs(&c, s->tau, s->y, s->f);
+    return sim_rhs_of(s)(&c, s->tau, s->y, s->f);
 }
 
 /* Phase to start in at rest (X' = 0), MODEL.md 2.2. */
@@ -121,6 +85,14 @@ static int decide_rest_phase(const sim *s, double tau, const double y[4])
             ph = PHASE_STICK;
     }
     return ph;
+}
+
+/* The rest rule's margin test and the slip's acceleration disagree only where the margin is
+ * zero to rounding (X'' = margin / Delta, MODEL.md 2.1): slip ended on the band's edge, a
+ * corner of the flow map with no saltation matrix. */
+static int rest_on_edge(const sim *s, double tau, const double y[4], int ph)
+{
+    return ph == PHASE_STICK && model_rest_phase(&s->p, tau, y) != PHASE_STICK;
 }
 
 static int fail(sim *s, int status, double tau)
@@ -143,6 +115,9 @@ static int start(sim *s)
         s->phase = decide_rest_phase(s, s->tau, s->y);
     else
         s->phase = s->y[3] > 0 ? PHASE_FWD : PHASE_BWD;
+    s->vstatus = CAP_OK;
+    s->vtau = 0;
+    sim_tangent_project(s);
     int st = eval_f(s);
     if (st)
         return fail(s, st, s->tau);
@@ -167,7 +142,8 @@ void sim_set_state(sim *s, double tau, const double y[4])
 {
     s->tau = tau;
     s->anchor = tau;
-    memcpy(s->y, y, sizeof s->y);
+    memcpy(s->y, y, 4 * sizeof s->y[0]);
+    sim_tangent_identity(s);
     s->h = s->o.method->adaptive ? fmin(s->o.max_step, 1e-3 * s->T) : s->o.dt;
     start(s);
 }
@@ -181,8 +157,13 @@ sim *sim_new(const capsule_params *p, const sim_options *o)
     if (!s)
         return NULL;
     s->p = *p;
-    stepper_work_init(&s->w, STEPPER_DIM);
     fill_options(s, o);
+    if (s->o.variational && p->friction == FRICTION_SIGN) {
+        free(s);
+        return NULL;
+    }
+    s->n = s->o.variational ? STEPPER_MAX_DIM : STEPPER_DIM;
+    stepper_work_init(&s->w, s->n);
     sim_reset(s);
     return s;
 }
@@ -198,6 +179,8 @@ int sim_set_params(sim *s, const capsule_params *p)
     char err[160];
     if (params_validate(p, err, sizeof err) != CAP_OK)
         return CAP_EINVAL;
+    if (s->n > STEPPER_DIM && p->friction == FRICTION_SIGN)
+        return CAP_EINVAL;
     s->p = *p;
     double dt = s->o.dt;
     fill_options(s, &s->o);
@@ -210,6 +193,9 @@ int sim_set_params(sim *s, const capsule_params *p)
         s->phase = decide_rest_phase(s, s->tau, s->y);
     s->status = CAP_OK;
     s->g_valid = 0;
+    s->vstatus = CAP_OK;
+    sim_tangent_identity(s);
+    sim_tangent_project(s);
     int st = eval_f(s);
     return st ? fail(s, st, s->tau) : CAP_OK;
 }
@@ -217,12 +203,19 @@ int sim_set_params(sim *s, const capsule_params *p)
 int sim_set_options(sim *s, const sim_options *o)
 {
     s->anchor = s->tau;
-    if (!o || !o->method)
+    if (!o || !o->method || (o->variational && s->p.friction == FRICTION_SIGN))
         return CAP_EINVAL;
+    int n = o->variational ? STEPPER_MAX_DIM : STEPPER_DIM;
     fill_options(s, o);
     s->g_valid = 0;
     s->h = s->o.method->adaptive ? fmin(s->o.max_step, 1e-3 * s->T) : s->o.dt;
-    return CAP_OK;
+    if (n == s->n)
+        return CAP_OK;
+    s->n = n;
+    stepper_work_init(&s->w, n);
+    sim_tangent_reset(s);
+    int st = eval_f(s);
+    return st ? fail(s, st, s->tau) : CAP_OK;
 }
 
 /* Event functions of the current phase at (t, y). Returns how many; g[0] is always N. */
@@ -241,7 +234,8 @@ static int events_from(const sim *s, int phase, const double y[4], const model_e
     return 2;
 }
 
-/* Forces at (t, y) in a phase, through the sim's trig anchors. */
+/* Forces at (t, y) in a phase, with sin/cos of theta and omega t from the sim's anchors
+ * (trig.h), the same sequence in a plain and a variational run. */
 static int eval_at(sim *s, double t, const double y[4], int phase, model_eval *e)
 {
     double sn, cs, sw, cw;
@@ -264,46 +258,31 @@ static int triggered(int j, double g0, double g1)
 }
 
 /* Retake the step from the current state with length dt into y1 (w keeps it for dense). */
-static int restep(sim *s, double dt, double y1[4])
+static int restep(sim *s, double dt, double *y1)
 {
-    rhs_ctx c = {.p = &s->p, .phase = s->phase};
-    double err[4];
+    sim_rhs_ctx c = sim_ctx(s);
+    double err[STEPPER_MAX_DIM];
     long before = s->w.evals;
-    int st = s->o.method->step(&s->w, rhs, &c, s->tau, s->y, s->f, dt, y1, err);
-    s->evals += s->w.evals - before;
-    return st;
-}
-
-/*
- * Make the stepper's dense output usable on the last step. Methods with a dense_prep (DOP853)
- * spend their extra stages only here, so steps nobody looks inside cost nothing more. The
- * work is a cache of the last step: sim_dense() (const for its callers) fills it too.
- */
-static int dense_ready(sim *s)
-{
-    const stepper_type *m = s->o.method;
-    if (!m->dense_prep || s->w.dense_ready)
-        return CAP_OK;
-    rhs_ctx c = {.p = &s->p, .phase = s->phase};
-    long before = s->w.evals;
-    int st = m->dense_prep(&s->w, rhs, &c);
+    int st = s->o.method->step(&s->w, sim_rhs_of(s), &c, s->tau, s->y, s->f, dt, y1, err);
     s->evals += s->w.evals - before;
     return st;
 }
 
 static void dense_in(const sim *s, double u, double y[4])
 {
-    const stepper_type *m = s->o.method;
-    if (m->dense && (!m->dense_prep || s->w.dense_ready))
-        m->dense(&s->w, u, y);
-    else
-        stepper_hermite(&s->w, u, y);
+    if (s->n == STEPPER_DIM) {
+        sim_dense_all(s, u, y);
+        return;
+    }
+    double all[STEPPER_MAX_DIM];
+    sim_dense_all(s, u, all);
+    memcpy(y, all, 4 * sizeof y[0]);
 }
 
 /* Value of event j at fraction u of the step dt (dense or by re-stepping). */
 static int event_at(sim *s, int j, double dt, double u, stepper_work *keep, double *gval)
 {
-    double y[4], g[3];
+    double y[STEPPER_MAX_DIM], g[3];
     if (s->o.locate == SIM_LOCATE_DENSE) {
         dense_in(s, u, y);
     } else {
@@ -323,7 +302,7 @@ static int locate(sim *s, int j, double dt, double g0, double g1, double b1, dou
 {
     stepper_work keep;
     if (s->o.locate == SIM_LOCATE_DENSE) {
-        int st = dense_ready(s);
+        int st = sim_dense_ready(s);
         if (st)
             return st;
     }
@@ -372,12 +351,12 @@ static int locate(sim *s, int j, double dt, double g0, double g1, double b1, dou
 static int band_inside(sim *s, double dt, const double g0[3], int *first, double *ufirst)
 {
     for (int k = 1; k <= 3; k++) {
-        double u = 0.25 * k, y[4], g[3] = {0, 0, 0};
+        double u = 0.25 * k, y[STEPPER_MAX_DIM], g[3] = {0, 0, 0};
         stepper_hermite(&s->w, u, y);
         events_eval(s, PHASE_STICK, s->tau + u * dt, y, g);
         if (!(g[EV_LO] < 0 || g[EV_HI] < 0))
             continue;
-        int st = dense_ready(s);
+        int st = sim_dense_ready(s);
         if (st)
             return st;
         dense_in(s, u, y);
@@ -417,6 +396,11 @@ static int switch_phase(sim *s, int j, const sim_observer *obs)
         s->y[3] = 0.0;
         to = decide_rest_phase(s, s->tau, s->y);
     }
+    if (s->n > STEPPER_DIM) {
+        if (rest_on_edge(s, s->tau, s->y, to))
+            sim_tangent_fail(s, CAP_GRAZING);
+        sim_tangent_switch(s, from, to);
+    }
     s->phase = to;
     s->events++;
     int st = eval_f(s);
@@ -430,7 +414,9 @@ static int switch_phase(sim *s, int j, const sim_observer *obs)
 int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
 {
     const stepper_type *m = s->o.method;
-    rhs_ctx c = {.p = &s->p, .phase = s->phase};
+    const stepper_rhs fn = sim_rhs_of(s);
+    const int n = s->n;
+    sim_rhs_ctx c = sim_ctx(s);
     int stalls = 0;
     if (s->status)
         return s->status;
@@ -442,10 +428,18 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
             dt = rem;
             clipped = 1;
         }
-        double y1[4], err[4];
+        double y1[STEPPER_MAX_DIM], err[STEPPER_MAX_DIM];
         c.phase = s->phase;
+        if (n > STEPPER_DIM) {
+            c.damp = s->damp = sim_side_at(s, s->tau, s->y);
+            if (s->damp != s->fside) {
+                if (sim_tangent_f(s, s->tau, s->y, s->damp, s->f) != CAP_OK)
+                    return fail(s, CAP_DELTA, s->tau);
+                s->fside = s->damp;
+            }
+        }
         long before = s->w.evals;
-        int st = m->step(&s->w, rhs, &c, s->tau, s->y, s->f, dt, y1, err);
+        int st = m->step(&s->w, fn, &c, s->tau, s->y, s->f, dt, y1, err);
         s->evals += s->w.evals - before;
         if (st == CAP_DELTA && m->adaptive && control_retry(&s->ctl, dt, &s->h)) {
             s->rejected++;
@@ -485,15 +479,19 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
                     model_rhs_from(&s->p, y1, s->phase, &e, s->w.f1);
                     events_from(s, s->phase, y1, &e, g1);
                     have_g1 = 1;
+                    if (n > STEPPER_DIM)
+                        st = sim_tangent_f(s, s->tau + dt, y1, s->damp, s->w.f1);
                 }
             } else {
-                st = rhs(&c, s->tau + dt, y1, s->w.f1);
+                st = sim_rhs(&c, s->tau + dt, y1, s->w.f1);
             }
             if (st)
                 return fail(s, st, s->tau + dt);
             s->w.f1_valid = 1;
         }
-        /* events */
+        int fside;
+        if ((st = sim_tangent_step_end(s, dt, y1, &fside)))
+            return fail(s, st, s->tau);
         /* events: g at the step start is the previous step's end value (same phase, same
          * state), so each step evaluates the forces once */
         double *g0 = s->g;
@@ -525,31 +523,42 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
         }
         if (first >= 0) {
             double dte = ufirst * dt;
-            double ye[4];
-            if (s->o.locate == SIM_LOCATE_DENSE && s->w.dense_ready) {
-                /* the state at the event from the dense output the bracket was found on (the
-                 * step stays the whole trial step, which the observer reads inside) */
-                dense_in(s, ufirst, ye);
-            } else {
+            double ye[STEPPER_MAX_DIM], ys[4];
+            /* located on the dense output: the state at the event is the dense output's, no
+             * step retaken to it (a variational run retakes it for Phi and keeps the same
+             * state). Not with nu_p != nu_m: the field has a kink at theta' = 0, and the
+             * interpolant across one is less accurate than a step to the event. */
+            int dense =
+                s->o.locate == SIM_LOCATE_DENSE && s->w.dense_ready && s->p.nu_p == s->p.nu_m;
+            if (dense)
+                dense_in(s, ufirst, ys);
+            if (!dense || n > STEPPER_DIM) {
                 st = restep(s, dte, ye);
                 if (st)
                     return fail(s, st, s->tau);
                 if (!s->w.f1_valid) {
                     s->evals++;
-                    rhs(&c, s->tau + dte, ye, s->w.f1);
+                    fn(&c, s->tau + dte, ye, s->w.f1);
                     s->w.f1_valid = 1;
                 }
             }
+            if (dense)
+                memcpy(ye, ys, sizeof ys);
+            if ((st = sim_tangent_step_end(s, dte, ye, &fside)))
+                return fail(s, st, s->tau);
             double t0 = s->tau;
             s->tau = t0 + dte;
-            memcpy(s->y, ye, sizeof ye);
+            memcpy(s->y, ye, (size_t)n * sizeof ye[0]);
             s->steps++;
-            if (obs && obs->on_step && obs->on_step(obs->user, s, t0, s->tau))
+            int ob = obs && obs->on_step ? obs->on_step(obs->user, s, t0, s->tau) : 0;
+            if (ob && ob != SIM_STEP_PAUSE)
                 return fail(s, CAP_CANCELLED, s->tau);
             s->g_valid = 0;
             st = switch_phase(s, first, obs);
             if (st)
                 return st;
+            if (ob == SIM_STEP_PAUSE && s->tau < tau_end)
+                return CAP_PAUSED;
             if (dte < 1e-9) {
                 if (++stalls > 64)
                     return fail(s, CAP_STEPSIZE, s->tau);
@@ -560,8 +569,9 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
         }
         double t0 = s->tau;
         s->tau = clipped ? tau_end : t0 + dt;
-        memcpy(s->y, y1, sizeof y1);
-        memcpy(s->f, s->w.f1, sizeof s->f);
+        memcpy(s->y, y1, (size_t)n * sizeof y1[0]);
+        memcpy(s->f, s->w.f1, (size_t)n * sizeof y1[0]);
+        s->fside = fside;
         memcpy(s->g, g1, sizeof g1);
         if (s->p.friction == FRICTION_SIGN) {
             int ph = s->y[3] > 0 ? PHASE_FWD : s->y[3] < 0 ? PHASE_BWD : PHASE_STICK;
@@ -571,7 +581,10 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
         }
         s->steps++;
         stalls = 0;
-        if (obs && obs->on_step && obs->on_step(obs->user, s, t0, s->tau))
+        int ob = obs && obs->on_step ? obs->on_step(obs->user, s, t0, s->tau) : 0;
+        if (ob == SIM_STEP_PAUSE && s->tau < tau_end)
+            return CAP_PAUSED;
+        if (ob && ob != SIM_STEP_PAUSE)
             return fail(s, CAP_CANCELLED, s->tau);
     }
     return CAP_OK;
@@ -586,6 +599,10 @@ double sim_next_stop(const sim *s)
 {
     double q = sim_quantum(s);
     double k = floor((s->tau - s->anchor) / q) + 1.0;
+    /* the smallest grid point above tau, also when a pause left tau a rounding error below
+     * one (the division may round up to it) */
+    while (k > 1.0 && s->anchor + (k - 1.0) * q > s->tau)
+        k -= 1.0;
     double next = s->anchor + k * q;
     if (next <= s->tau)
         next = s->anchor + (k + 1.0) * q;
@@ -603,7 +620,7 @@ double sim_tau(const sim *s)
 }
 void sim_state(const sim *s, double y[4])
 {
-    memcpy(y, s->y, sizeof s->y);
+    memcpy(y, s->y, 4 * sizeof y[0]);
 }
 int sim_phase(const sim *s)
 {
@@ -629,14 +646,14 @@ void sim_dense(const sim *s, double t, double y[4])
 {
     double u = s->w.dt > 0 ? (t - s->w.t0) / s->w.dt : 0.0;
     if (u <= 0.0) {
-        memcpy(y, s->w.y0, sizeof s->y);
+        memcpy(y, s->w.y0, 4 * sizeof y[0]);
         return;
     }
     if (u >= 1.0) {
-        memcpy(y, s->w.y1, sizeof s->y);
+        memcpy(y, s->w.y1, 4 * sizeof y[0]);
         return;
     }
-    dense_ready((sim *)s);
+    sim_dense_ready((sim *)s);
     dense_in(s, u, y);
 }
 long sim_steps(const sim *s)

@@ -7,6 +7,7 @@
  */
 #include "sweep.h"
 #include "pool.h"
+#include "stability.h"
 #include "status.h"
 
 #include <math.h>
@@ -42,6 +43,7 @@ void sweep_point_run(const capsule_params *base, const sweep_config *c, sweep_po
 {
     capsule_params p = *base;
     steady_summary s;
+    pt->max_multiplier = pt->lyapunov_max = NAN;
     if (params_set(&p, c->param, pt->value) != CAP_OK) {
         pt->status = CAP_EINVAL;
     } else {
@@ -65,6 +67,8 @@ void sweep_point_run(const capsule_params *base, const sweep_config *c, sweep_po
                 pt->theta_poincare[k] = s.poincare[k][0];
         else
             pt->npoincare = 0;
+        if (c->stability)
+            stability_columns(&p, &c->run, &s, &pt->max_multiplier, &pt->lyapunov_max);
         analysis_summary_free(&s);
     }
     pt->done = 1;
@@ -151,11 +155,13 @@ int sweep_layout(const sweep_config *c, sweep_result *out)
         for (size_t i = 0; i < n; i++, k++) {
             out->pts[k].value = sweep_value(c->from, c->to, c->steps, (int)i);
             out->pts[k].dir = 1;
+            out->pts[k].max_multiplier = out->pts[k].lyapunov_max = NAN;
         }
     if (c->direction & SWEEP_DOWN)
         for (size_t i = 0; i < n; i++, k++) {
             out->pts[k].value = sweep_value(c->from, c->to, c->steps, (int)(n - 1 - i));
             out->pts[k].dir = -1;
+            out->pts[k].max_multiplier = out->pts[k].lyapunov_max = NAN;
         }
     return CAP_OK;
 }

@@ -1,27 +1,28 @@
 /*
- * sin and cos near a point whose sin and cos are known, for the right-hand side's hot path
- * (sim.c). An anchor keeps x0, sin x0 and cos x0; for x within TRIG_REACH of it
+ * sin and cos for the right-hand side's hot path (sim_step.c, sim.c), by angle addition from
+ * the nearest point of a fixed grid x0 = k TRIG_CELL, whose sin and cos an anchor keeps:
  *
  *     sin x = sin x0 cos d + cos x0 sin d,   cos x = cos x0 cos d - sin x0 sin d,   d = x - x0,
  *
- * with sin d and cos d from their Taylor series (|d| <= 0.4: the first omitted terms are below
- * 1e-18 of the result), a few multiply-adds instead of a libm call; farther away the anchor moves
- * to x (one sin and cos from libm). The result agrees with libm's to a few units in the last place,
- * absolute, and depends only on the sequence of arguments, never on threads or timing.
+ * with sin d and cos d from their Taylor series (|d| <= TRIG_CELL / 2 = 0.4: the first omitted
+ * terms are below 1e-18 of the result), a few multiply-adds instead of a libm call; libm is
+ * asked only when x moves to another cell. The grid is fixed, so the result is a function of x
+ * alone, whatever was asked before: a run paused and resumed, or one that evaluates more (a
+ * variational run), gets the same bits. It agrees with libm's to a few units in the last place.
  */
 #ifndef CAPSULE_TRIG_H
 #define CAPSULE_TRIG_H
 
 #include <math.h>
 
-#define TRIG_REACH 0.4
+#define TRIG_CELL 0.8
 
 typedef struct trig_anchor {
-    double x0, s0, c0;
+    double k, x0, s0, c0; /* the cell k, x0 = k TRIG_CELL, sin x0, cos x0 */
     int valid;
 } trig_anchor;
 
-/* sin and cos of |d| <= TRIG_REACH by their series (Horner in d^2). */
+/* sin and cos of |d| <= TRIG_CELL / 2 by their series (Horner in d^2). */
 static inline void trig_near(double d, double *s, double *c)
 {
     double z = d * d;
@@ -37,21 +38,19 @@ static inline void trig_near(double d, double *s, double *c)
                                                                   z * (-1.0 / 87178291200.0)))))));
 }
 
-/* sin x and cos x through the anchor a (moved to x when x is out of its reach). */
+/* sin x and cos x through the anchor a (moved to x's cell when x is in another one). */
 static inline void trig_sincos(trig_anchor *a, double x, double *s, double *c)
 {
-    double d = x - a->x0;
-    if (!a->valid || !(fabs(d) <= TRIG_REACH)) {
-        a->x0 = x;
-        a->s0 = sin(x);
-        a->c0 = cos(x);
+    double k = floor(x * (1.0 / TRIG_CELL) + 0.5);
+    if (!a->valid || k != a->k) {
+        a->k = k;
+        a->x0 = k * TRIG_CELL;
+        a->s0 = sin(a->x0);
+        a->c0 = cos(a->x0);
         a->valid = 1;
-        *s = a->s0;
-        *c = a->c0;
-        return;
     }
     double sd, cd;
-    trig_near(d, &sd, &cd);
+    trig_near(x - a->x0, &sd, &cd);
     *s = a->s0 * cd + a->c0 * sd;
     *c = a->c0 * cd - a->s0 * sd;
 }

@@ -1,6 +1,6 @@
 #!/bin/sh
-# make bench: the speed figures of issues 7 and 14, measured in one run, each against its
-# target, with a closing table of all of them.
+# make bench: the speed figures of issues 7, 11 and 14, measured in one run, each against its
+# target, with a closing table of those of issue 14.
 #  (a) start-up of a text command (wall time and memory), and of a 3D figure for contrast;
 #  (b) one run of Table 2 PS2 (nu = 1.3), timed inside the program (capsule bench repeats it):
 #      200 fixed periods, and at the default settings (the transient ends once converged);
@@ -8,7 +8,9 @@
 #  (c) a 1000-value nu sweep at the default settings, 1 and 2 threads, and over 2 MPI ranks;
 #  (d) a 200 x 200 map of average progression (rho x nu) at the default settings;
 #  (e) the same 200-period trajectory in XPPAUT and in SciPy's solve_ivp (DOP853 with events);
-#  (f) the explorer's headless frame-rate benchmark.
+#  (f) the explorer's headless frame-rate benchmark;
+#  (g) the variational flow (issue 11: capsule stability, lyapunov) against a plain run: the
+#      same run with Phi carried along (target: at most about 3x), the state's bits unchanged.
 # Usage: scripts/bench.sh [BUILD_DIR]   (BENCH_MAP_N=200 sets the map size)
 set -u
 B=${1:-build}
@@ -75,10 +77,10 @@ libs=$(ldd "$C" | grep -c -i -E 'osmesa|llvm')
 printf "   OSMesa/LLVM linked into %s: %s (loaded with dlopen by the first 3D figure only)\n" "$C" \
     "$([ "$libs" -eq 0 ] && echo no || echo YES)"
 t0=$(now)
-f3=$(/usr/bin/time -f '%M' "$C" figure mechanism --size 400x300 --transient 2 --periods 1 \
+f3=$(/usr/bin/time -f '%M' "$C" figure mechanism --size 600x450 --transient 2 --periods 1 \
     -o "$tmp/m.png" 2>&1 >/dev/null | tail -1)
 t1=$(now)
-printf "   for contrast, a 3D figure (mechanism, 400x300): %s s, %s MB (OSMesa and LLVM loaded)\n" \
+printf "   for contrast, a 3D figure (mechanism, 600x450): %s s, %s MB (OSMesa and LLVM loaded)\n" \
     "$(elapsed "$t0" "$t1")" "$(awk -v k="$f3" 'BEGIN { printf "%.0f", k / 1024 }')"
 target "text command start-up" "$start_ms" ms 10 le
 target "text command memory" "$start_mb" MB 12 le
@@ -288,6 +290,27 @@ if "$C" tui --help 2>&1 | grep -q -- '--bench'; then
 else
     echo "   capsule tui --bench is not available in this build"
 fi
+
+echo
+echo "== (g) variational flow: the 200-period run of (b) with its 3x3 Phi carried along (target: at most about 3x)"
+"$C" bench $PS2 --transient 100 --periods 100 --variational --min-time 1 >"$tmp/v" ||
+    echo "   capsule bench --variational failed"
+"$C" bench $PS2 --transient 100 --periods 100 --set nu_m=0.9 --min-time 0.5 >"$tmp/p9"
+"$C" bench $PS2 --transient 100 --periods 100 --set nu_m=0.9 --variational --min-time 0.5 >"$tmp/v9"
+printf "   plain %s ms (best %s), variational %s ms (best %s): %s x (best %s x)\n" \
+    "$run_ms" "$(key time_ms_best "$tmp/a")" "$(key time_ms_median "$tmp/v")" \
+    "$(key time_ms_best "$tmp/v")" "$(ratio "$(key time_ms_median "$tmp/v")" "$run_ms")" \
+    "$(ratio "$(key time_ms_best "$tmp/v")" "$(key time_ms_best "$tmp/a")")"
+if [ "$(key avg_progression "$tmp/v")" = "$(key avg_progression "$tmp/a")" ] &&
+    [ "$(key steps "$tmp/v")" = "$(key steps "$tmp/a")" ]; then
+    echo "   same steps and the same avg_progression to the last digit: the state is a plain run's"
+else
+    echo "   DIFFERENT from the plain run: avg $(key avg_progression "$tmp/v") vs $(key avg_progression "$tmp/a")"
+fi
+printf "   nu- = 0.9 (tangents cut at theta' = 0): plain %s ms, variational %s ms: %s x (best %s x)\n" \
+    "$(key time_ms_median "$tmp/p9")" "$(key time_ms_median "$tmp/v9")" \
+    "$(ratio "$(key time_ms_median "$tmp/v9")" "$(key time_ms_median "$tmp/p9")")" \
+    "$(ratio "$(key time_ms_best "$tmp/v9")" "$(key time_ms_best "$tmp/p9")")"
 
 echo
 echo "== summary (issue 14 targets); load average now $(loadavg)"

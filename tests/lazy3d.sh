@@ -14,11 +14,11 @@ fi
 LD_DEBUG=files "$C" run --preset table2-ps2 --transient 2 --periods 2 >/dev/null 2>"$tmp/run.dbg" ||
     no "capsule run failed"
 grep -q -i 'libOSMesa' "$tmp/run.dbg" && no "capsule run opened libOSMesa"
-LD_DEBUG=files "$C" figure mechanism --size 320x240 --transient 2 --periods 2 -o "$tmp/m.png" >/dev/null \
+LD_DEBUG=files "$C" figure mechanism --size 600x450 --transient 2 --periods 2 -o "$tmp/m.png" >/dev/null \
     2>"$tmp/fig.dbg" || no "figure mechanism failed: $(grep -v '^ *[0-9]*:' "$tmp/fig.dbg")"
 grep -q 'libOSMesa' "$tmp/fig.dbg" || no "figure mechanism did not load libOSMesa"
 [ -s "$tmp/m.png" ] || no "figure mechanism wrote no PNG"
-CAPSULE_OSMESA=libcapsule-no-such-osmesa.so "$C" figure mechanism --size 320x240 --transient 2 --periods 2 -o "$tmp/x.png" 2>"$tmp/err"
+CAPSULE_OSMESA=libcapsule-no-such-osmesa.so "$C" figure mechanism --size 600x450 --transient 2 --periods 2 -o "$tmp/x.png" 2>"$tmp/err"
 rc=$?
 [ $rc -eq 1 ] || no "missing OSMesa: exit $rc, not 1"
 grep -q 'install libosmesa6' "$tmp/err" || no "missing OSMesa: message lacks the package: $(cat "$tmp/err")"

@@ -209,7 +209,7 @@ static void coarse_transient_same_answer(void **state)
     assert_true(coarse_evals < fine_evals);
 }
 
-/* The accuracy rule of issue 14: a run at the default settings of the commands (tol SIM_TOL,
+/* The accuracy rule of issue 14: a run at the default settings of capsule run (tol 5e-12,
  * the transient ending once converged to 10 x tol) gives avg_progression within 1e-9 relative
  * of tol 1e-13 after a 1000-period transient, for Table 2 PS1 (rho = 0.9) and PS2 at nu = 0.8
  * (the same point) and nu = 1.3. */
@@ -227,8 +227,9 @@ static void accuracy_rule_at_default_settings(void **state)
         rc.transient = 1000;
         assert_int_equal(analysis_run(&p, &rc, NULL, &ref, NULL), CAP_OK);
         analysis_config_default(&rc);
+        rc.opt.tol = 5e-12; /* CLI_RUN_TOL */
         rc.converge = 1;
-        rc.conv_tol = 10 * SIM_TOL;
+        rc.conv_tol = 5e-11;
         assert_int_equal(analysis_run(&p, &rc, NULL, &s, NULL), CAP_OK);
         double rel = fabs(s.avg_progression / ref.avg_progression - 1);
         print_message("nu %g: default %.15g, reference %.15g, rel %.2g, %d transient periods\n",

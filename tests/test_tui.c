@@ -11,11 +11,16 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "params.h"
 #include "analysis.h"
 #include "sim.h"
+#include "status.h"
+#include "sweep.h"
 #include "tui_model.h"
+#include "tui_clock.h"
+#include "tui_msg.h"
 #include "tui_record.h"
 
 static int overlap(const tui_rect *a, const tui_rect *b)
@@ -92,7 +97,17 @@ static void key_map(void **state)
     assert_int_equal(tui_key_action('b'), TA_SWEEP);
     assert_int_equal(tui_key_action(TK_ESC), TA_CANCEL);
     assert_int_equal(tui_key_action('e'), TA_EXPORT);
-    assert_int_equal(tui_key_action('Z'), TA_NONE);
+    assert_int_equal(tui_key_action('u'), TA_UNDO);
+    assert_int_equal(tui_key_action('U'), TA_REDO);
+    assert_int_equal(tui_key_action('o'), TA_ORIGIN);
+    assert_int_equal(tui_key_action('z'), TA_ZOOM_IN);
+    assert_int_equal(tui_key_action('Z'), TA_ZOOM_OUT);
+    assert_int_equal(tui_key_action('0'), TA_ZOOM_FIT);
+    assert_int_equal(tui_key_action('H'), TA_PAN_LEFT);
+    assert_int_equal(tui_key_action('L'), TA_PAN_RIGHT);
+    assert_int_equal(tui_key_action('c'), TA_CURSOR);
+    assert_int_equal(tui_key_action('5'), TA_TIME_STRIP);
+    assert_int_equal(tui_key_action('y'), TA_NONE);
 }
 
 static void panel_rows(void **state)
@@ -220,9 +235,10 @@ static void save_prompt(void **state)
     /* letters are the name, not commands: q does not quit, + changes nothing */
     for (const char *c = "q+run-1"; *c; c++)
         assert_int_equal(tui_ui_key(&u, &p, *c) & (TE_QUIT | TE_PARAMS), 0);
-    assert_string_equal(u.pname, "qrun-1");
+    assert_string_equal(u.pl.text, "qrun-1");
     assert_memory_equal(&p, &q, sizeof p);
     int fx = tui_ui_key(&u, &p, TK_ENTER);
+    assert_string_equal(u.pname, "qrun-1");
     assert_true(fx & TE_SAVE);
     assert_int_equal(u.save_force, 0);
     assert_int_equal(u.prompt, 0);
@@ -237,11 +253,22 @@ static void save_prompt(void **state)
     assert_int_equal(u.save_force, 1);
     /* next time the last name is offered: Enter keeps it, typing replaces it */
     tui_ui_key(&u, &p, 'w');
-    assert_string_equal(u.pname, "qrun-1");
+    assert_string_equal(u.pl.text, "qrun-1");
+    assert_true(u.pl.selected);
     tui_ui_key(&u, &p, 'x');
-    assert_string_equal(u.pname, "x");
+    assert_string_equal(u.pl.text, "x");
     assert_false(tui_ui_key(&u, &p, TK_ESC) & TE_SAVE);
     assert_int_equal(u.prompt, 0);
+    assert_string_equal(u.pname, "qrun-1");
+    /* a shipped preset's name is refused by the saver: the prompt comes back, selected */
+    snprintf(u.pname, sizeof u.pname, "table2-ps2");
+    tui_ui_ask_another_name(&u);
+    assert_int_equal(u.prompt, 1);
+    assert_true(u.pl.selected);
+    for (const char *c = "mine"; *c; c++)
+        tui_ui_key(&u, &p, *c);
+    assert_true(tui_ui_key(&u, &p, TK_ENTER) & TE_SAVE);
+    assert_string_equal(u.pname, "mine");
     /* and with the prompt closed the keys are commands again */
     assert_true(tui_ui_key(&u, &p, 'q') & TE_QUIT);
 }
@@ -255,16 +282,60 @@ static void type_value(void **state)
     tui_ui_init(&u, &p);
     tui_ui_key(&u, &p, TK_ENTER);
     assert_true(u.editing);
-    assert_string_equal(u.edit, "0.9");
+    assert_string_equal(u.ed.text, "0.9");
+    /* issue 16: the old value is selected, so typing replaces it: 5 gives 5, not 0.95 */
+    assert_true(u.ed.selected);
+    tui_ui_key(&u, &p, '5');
+    assert_string_equal(u.ed.text, "5");
+    assert_true(tui_ui_key(&u, &p, TK_ENTER) & TE_PARAMS);
+    assert_true(p.rho == 5);
+    /* line editing: Left keeps the text, Home, Delete, End, Ctrl-W, Ctrl-U */
+    tui_ui_key(&u, &p, TK_ENTER);
+    tui_ui_key(&u, &p, TK_LEFT);
+    assert_false(u.ed.selected);
+    assert_int_equal(u.ed.cur, 0);
+    tui_ui_key(&u, &p, TK_END);
+    tui_ui_key(&u, &p, '.');
+    tui_ui_key(&u, &p, '2');
+    assert_string_equal(u.ed.text, "5.2");
+    tui_ui_key(&u, &p, TK_HOME);
+    tui_ui_key(&u, &p, TK_DELETE);
+    tui_ui_key(&u, &p, '0');
+    assert_string_equal(u.ed.text, "0.2");
+    tui_ui_key(&u, &p, TK_RIGHT);
+    tui_ui_key(&u, &p, TK_BACKSPACE);
+    assert_string_equal(u.ed.text, "02");
+    tui_ui_key(&u, &p, TL_CTRL_U);
+    assert_string_equal(u.ed.text, "2");
+    tui_ui_key(&u, &p, TK_END);
+    for (const char *c = " 1 22"; *c; c++)
+        tui_ui_key(&u, &p, *c);
+    tui_ui_key(&u, &p, TL_CTRL_W);
+    assert_string_equal(u.ed.text, "2 1 ");
+    tui_ui_key(&u, &p, TL_CTRL_U);
+    assert_int_equal(u.ed.len, 0);
+    /* blanks before and after are treated alike: both are ignored */
+    for (const char *c = "  0.6 "; *c; c++)
+        tui_ui_key(&u, &p, *c);
+    assert_true(tui_ui_key(&u, &p, TK_ENTER) & TE_PARAMS);
+    assert_true(p.rho == 0.6);
+    assert_true(u.last_value == 0.6);
+    /* an empty Enter changes nothing and reports nothing */
+    tui_ui_key(&u, &p, TK_ENTER);
+    tui_ui_key(&u, &p, TK_BACKSPACE);
+    assert_int_equal(u.ed.len, 0);
+    assert_int_equal(tui_ui_key(&u, &p, TK_ENTER), TE_REDRAW);
+    assert_true(p.rho == 0.6);
     /* Clear, type 0.75, Enter. */
+    tui_ui_key(&u, &p, TK_ENTER);
     for (int k = 0; k < 5; k++)
         tui_ui_key(&u, &p, TK_BACKSPACE);
-    assert_int_equal(u.edit_len, 0);
+    assert_int_equal(u.ed.len, 0);
     const char *t = "0.75";
     for (const char *c = t; *c; c++)
         assert_int_equal(tui_ui_key(&u, &p, *c), TE_NONE);
     /* While editing, letters are text, not commands. */
-    assert_true(p.rho == 0.9);
+    assert_true(p.rho == 0.6);
     assert_true(tui_ui_key(&u, &p, TK_ENTER) & TE_PARAMS);
     assert_false(u.editing);
     assert_true(p.rho == 0.75);
@@ -306,6 +377,16 @@ static void type_value(void **state)
         tui_ui_key(&u, &p, *c);
     tui_ui_key(&u, &p, TK_ENTER);
     assert_true(fabs(p.rho - 1.0) < 1e-12);
+    /* issue 16: theta0 = 1e308 was accepted; the initial state has a range now */
+    while (tui_ui_param(&u) != params_find("theta0"))
+        tui_ui_key(&u, &p, 'j');
+    tui_ui_key(&u, &p, TK_ENTER);
+    for (const char *c = "1e308"; *c; c++)
+        tui_ui_key(&u, &p, *c);
+    fx = tui_ui_key(&u, &p, TK_ENTER);
+    assert_true(fx & TE_MESSAGE);
+    assert_false(fx & TE_PARAMS);
+    assert_true(p.theta0 == M_PI / 3);
     /* A choice cycles with + and -. */
     while (tui_ui_param(&u) != params_find("friction"))
         tui_ui_key(&u, &p, 'j');
@@ -314,10 +395,10 @@ static void type_value(void **state)
     assert_int_equal(p.friction, FRICTION_SIGN);
     tui_ui_key(&u, &p, '+');
     assert_int_equal(p.friction, FRICTION_EXACT);
-    /* ... and cannot be swept. */
+    /* b opens the sweep form (the explorer picks a parameter that is a number) */
     fx = tui_ui_key(&u, &p, 'b');
     assert_false(fx & TE_SWEEP);
-    assert_true(fx & TE_MESSAGE);
+    assert_true(fx & TE_SWEEP_FORM);
 }
 
 static void modes_and_speed(void **state)
@@ -355,18 +436,36 @@ static void modes_and_speed(void **state)
     assert_int_equal(u.timeplot, 1);
     tui_ui_key(&u, &p, '3');
     assert_int_equal(u.timeplot, 0);
-    /* Help: ? opens, any key closes (Esc and ? only close). */
+    /* Help: ? opens, any key closes it and does nothing else (issue 16: q quit, Enter
+     * opened the editor, j moved). */
     tui_ui_key(&u, &p, '?');
     assert_int_equal(u.help, 1);
     tui_ui_key(&u, &p, TK_ESC);
     assert_int_equal(u.help, 0);
-    tui_ui_key(&u, &p, '?');
+    int keys[] = {'j', 'q', TK_ENTER, '+', 'b', 'x', '?', TK_CTRL_L, 'r'};
+    for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) {
+        capsule_params before = p;
+        int sel = u.sel;
+        tui_ui_key(&u, &p, '?');
+        assert_int_equal(u.help, 1);
+        int fx = tui_ui_key(&u, &p, keys[k]);
+        assert_int_equal(u.help, 0);
+        assert_int_equal(fx, TE_REDRAW);
+        assert_false(u.editing || u.sweeping || u.prompt);
+        assert_int_equal(u.sel, sel);
+        assert_memory_equal(&p, &before, sizeof p);
+    }
     tui_ui_key(&u, &p, 'j');
-    assert_int_equal(u.help, 0);
     assert_int_equal(tui_ui_param(&u), params_find("nu"));
-    /* Sweep starts, Esc cancels it. */
+    /* b asks for the form; Enter in it starts the sweep, Esc cancels it. */
     tui_ui_key(&u, &p, 'k');
-    assert_true(tui_ui_key(&u, &p, 'b') & TE_SWEEP);
+    assert_true(tui_ui_key(&u, &p, 'b') & TE_SWEEP_FORM);
+    tui_sweep_req req = {params_find("rho"), 0.5, 1.3, 81, SWEEP_UP, SWEEP_FRESH};
+    tui_form_open(&u.form, &req);
+    assert_true(tui_ui_key(&u, &p, 'q') == TE_REDRAW); /* the form takes the keys */
+    assert_true(tui_ui_key(&u, &p, TK_ENTER) & TE_SWEEP);
+    assert_false(u.form.open);
+    assert_int_equal(u.sweep_req.steps, 81);
     assert_int_equal(u.sweeping, 1);
     assert_true(tui_ui_key(&u, &p, TK_ESC) & TE_CANCEL);
     assert_int_equal(u.sweeping, 0);
@@ -391,8 +490,8 @@ static void mouse(void **state)
     int row = L.params.y + 1 + r_h - u.top;
     assert_int_equal(tui_ui_mouse(&u, &p, &L, L.params.x + 3, row, TM_CLICK), TE_NONE);
     assert_int_equal(tui_ui_param(&u), params_find("h"));
-    /* A click outside the panel changes nothing. */
-    assert_int_equal(tui_ui_mouse(&u, &p, &L, L.plot.x + 2, L.plot.y + 2, TM_CLICK), TE_NONE);
+    /* A click outside the panel changes no parameter. */
+    assert_false(tui_ui_mouse(&u, &p, &L, L.plot.x + 2, L.plot.y + 2, TM_CLICK) & TE_PARAMS);
     assert_int_equal(tui_ui_param(&u), params_find("h"));
     /* The wheel over rho selects and changes it. */
     int r_rho = 0;
@@ -404,8 +503,8 @@ static void mouse(void **state)
     tui_ui_mouse(&u, &p, &L, L.params.x + 3, L.params.y + 1 - u.top, TM_WHEEL_DOWN);
     tui_ui_mouse(&u, &p, &L, L.params.x + 3, L.params.y + 1 - u.top, TM_WHEEL_DOWN);
     assert_true(p.rho == 0.89);
-    /* The wheel over the plots does nothing. */
-    assert_int_equal(tui_ui_mouse(&u, &p, &L, L.plot.x + 2, L.plot.y + 2, TM_WHEEL_UP), TE_NONE);
+    /* The wheel over the plots changes no parameter (it zooms, below). */
+    assert_false(tui_ui_mouse(&u, &p, &L, L.plot.x + 2, L.plot.y + 2, TM_WHEEL_UP) & TE_PARAMS);
     assert_true(p.rho == 0.89);
     /* The title row and the step line are not parameters. */
     tui_ui_key(&u, &p, 'j');
@@ -686,6 +785,372 @@ static int has_word(const char *s, const char *name)
 /* The key table: every command has a key, no key is bound twice, each command's first key
  * is named on its line of help, and the help and the key bar come from the table as the
  * explorer showed them before the table existed. */
+/* An observer that asks for a pause every `every` steps (a frame's deadline, made regular). */
+typedef struct pauser {
+    long n, every;
+} pauser;
+
+static int pause_every(void *user, const sim *s, double t0, double t1)
+{
+    (void)s;
+    (void)t0;
+    (void)t1;
+    pauser *q = user;
+    return ++q->n % q->every == 0 ? SIM_STEP_PAUSE : 0;
+}
+
+/* A run cut short by pauses (CAP_PAUSED) and resumed ends in the same state, to the last bit,
+ * as the same run uncut: on the stop grid of the explorer, with stick-slip events. */
+static void pause_is_bit_neutral(void **state)
+{
+    (void)state;
+    capsule_params p;
+    params_default(&p);
+    p.rho = 1.2; /* Table 2 PS3 as the preset has it: stick-slip, events every period */
+    p.nu_p = p.nu_m = 0.6;
+    p.m = 0.05;
+    p.lambda = p.M / p.m;
+    p.h = 0.5;
+    p.omega = 0.314;
+    for (int every = 1; every <= 7; every += 3) {
+        sim_options o;
+        sim_options_default(&o);
+        sim *a = sim_new(&p, &o), *b = sim_new(&p, &o);
+        assert_non_null(a);
+        assert_non_null(b);
+        pauser q = {0, every};
+        sim_observer obs = {&q, pause_every, NULL};
+        int pauses = 0;
+        for (int k = 0; k < 16 * 20; k++) {
+            assert_int_equal(sim_advance_quantum(a, NULL), 0);
+            int st;
+            while ((st = sim_advance_quantum(b, &obs)) == CAP_PAUSED)
+                pauses++;
+            assert_int_equal(st, 0);
+            assert_true(sim_tau(a) == sim_tau(b));
+        }
+        assert_true(pauses > 100);
+        assert_true(sim_events(a) > 20 && sim_events(a) == sim_events(b));
+        double ya[4], yb[4];
+        sim_state(a, ya);
+        sim_state(b, yb);
+        assert_memory_equal(ya, yb, sizeof ya);
+        assert_int_equal(sim_status(b), 0);
+        sim_free(a);
+        sim_free(b);
+    }
+}
+
+typedef struct deadline_obs {
+    double until;
+} deadline_obs;
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static int stop_at_deadline(void *user, const sim *s, double t0, double t1)
+{
+    (void)s;
+    (void)t0;
+    (void)t1;
+    return now_s() >= ((deadline_obs *)user)->until ? SIM_STEP_PAUSE : 0;
+}
+
+/* issue 16: omega = 1e-9 makes one quantum (T/16 = 3.9e8) take ~1e9 steps. A deadline in the
+ * observer returns within its frame, again and again, and the run is not failed by it. */
+static void deadline_cuts_a_long_quantum(void **state)
+{
+    (void)state;
+    capsule_params p;
+    params_default(&p);
+    p.omega = 1e-9;
+    sim_options o;
+    sim_options_default(&o);
+    sim *s = sim_new(&p, &o);
+    assert_non_null(s);
+    double stop = sim_next_stop(s);
+    for (int k = 0; k < 3; k++) {
+        deadline_obs d = {now_s() + 0.02};
+        sim_observer obs = {&d, stop_at_deadline, NULL};
+        double t0 = now_s(), tau0 = sim_tau(s);
+        assert_int_equal(sim_advance_quantum(s, &obs), CAP_PAUSED);
+        assert_true(now_s() - t0 < 0.2);
+        assert_true(sim_tau(s) > tau0 && sim_tau(s) < stop);
+        assert_int_equal(sim_status(s), 0);
+        assert_true(sim_next_stop(s) == stop); /* the same grid point to go on to */
+    }
+    sim_free(s);
+}
+
+/* issue 16: a refused value's error goes at the next key (it stayed until r); a stop's
+ * message stays until it is dealt with; timed messages go by themselves. */
+static void message_line(void **state)
+{
+    (void)state;
+    tui_msgline m = {0};
+    tui_msg(&m, 1, 8, "rho: 'x' is not a number");
+    m.by_key = 1;
+    assert_true(tui_msg_shown(&m, tui_now()));
+    tui_msg_key(&m);
+    assert_false(tui_msg_shown(&m, tui_now()));
+    tui_msg(&m, 1, 0, "stopped at tau = 3: lift-off");
+    tui_msg_key(&m);
+    assert_true(tui_msg_shown(&m, tui_now() + 1e6));
+    tui_msg(&m, 1, 2, "the last sweep is still finishing a value");
+    assert_true(tui_msg_shown(&m, tui_now()));
+    assert_false(tui_msg_shown(&m, tui_now() + 3));
+}
+
+/* issue 16: undo and redo of parameter changes, and back to the preset's values, each one
+ * step whose settings (u.chg) take the parameters exactly where they were. */
+static void undo_redo_origin(void **state)
+{
+    (void)state;
+    capsule_params p, p0;
+    params_default(&p);
+    p0 = p;
+    tui_ui u;
+    tui_ui_init(&u, &p);
+    assert_true(tui_ui_key(&u, &p, 'u') & TE_MESSAGE); /* nothing to undo */
+    assert_true(tui_ui_key(&u, &p, '+') & TE_PARAMS);  /* rho 0.9 -> 0.91 */
+    capsule_params p1 = p;
+    tui_ui_key(&u, &p, 'j');
+    assert_true(tui_ui_key(&u, &p, '+') & TE_PARAMS); /* nu 0.8 -> 0.81 */
+    capsule_params p2 = p;
+    /* m (physical base) typed: lambda follows M/m */
+    while (tui_ui_param(&u) != params_find("m"))
+        tui_ui_key(&u, &p, 'j');
+    tui_ui_key(&u, &p, TK_ENTER);
+    for (const char *c = "0.1"; *c; c++)
+        tui_ui_key(&u, &p, *c);
+    assert_true(tui_ui_key(&u, &p, TK_ENTER) & TE_PARAMS);
+    assert_true(p.m == 0.1 && p.lambda == p.M / 0.1);
+    capsule_params p3 = p;
+    int fx = tui_ui_key(&u, &p, 'u');
+    assert_true(fx & TE_PARAMS);
+    assert_string_equal(u.chg_what, "undo");
+    assert_memory_equal(&p, &p2, sizeof p);
+    assert_true(u.nchg >= 1 && u.chg[0].param == params_find("m"));
+    tui_ui_key(&u, &p, 'u');
+    assert_memory_equal(&p, &p1, sizeof p);
+    assert_int_equal(u.nchg, 2); /* nu+ and nu- */
+    assert_int_equal(u.last_param, params_find("nu_p"));
+    tui_ui_key(&u, &p, 'U');
+    assert_memory_equal(&p, &p2, sizeof p);
+    tui_ui_key(&u, &p, 18); /* Ctrl-R redoes too */
+    assert_memory_equal(&p, &p3, sizeof p);
+    assert_true(tui_ui_key(&u, &p, 'U') & TE_MESSAGE); /* nothing to redo */
+    /* o: back to the preset's values in one step of several settings */
+    fx = tui_ui_key(&u, &p, 'o');
+    assert_true(fx & TE_PARAMS);
+    assert_true(u.nchg >= 3);
+    assert_memory_equal(&p, &p0, sizeof p);
+    /* the settings, applied one by one as the replay does, give the same parameters */
+    capsule_params q = p3;
+    for (int k = 0; k < u.nchg; k++)
+        assert_int_equal(params_set(&q, u.chg[k].param, u.chg[k].value), 0);
+    assert_memory_equal(&q, &p0, sizeof q);
+    assert_true(tui_ui_key(&u, &p, 'o') & TE_MESSAGE); /* already there */
+    tui_ui_key(&u, &p, 'u');
+    assert_memory_equal(&p, &p3, sizeof p);
+    /* a new change drops what could be redone */
+    tui_ui_key(&u, &p, 'u');
+    tui_ui_key(&u, &p, '+');
+    assert_true(tui_ui_key(&u, &p, 'U') & TE_MESSAGE);
+}
+
+/* The strip: one stretch per change with its average, the oldest dropped when full. */
+static void progression_strip(void **state)
+{
+    (void)state;
+    static tui_strip s;
+    tui_strip_update(&s, 1, 1); /* nothing yet: ignored */
+    assert_int_equal(s.n, 0);
+    tui_strip_begin(&s, 0, "start");
+    assert_true(isnan(s.seg[0].avg));
+    tui_strip_update(&s, 0.03, 5);
+    tui_strip_begin(&s, 50, "ν 1.3");
+    tui_strip_update(&s, 0.04, 2);
+    assert_int_equal(s.n, 2);
+    assert_true(s.seg[0].avg == 0.03 && s.seg[1].avg == 0.04 && s.seg[1].n == 2);
+    assert_string_equal(s.seg[1].what, "ν 1.3");
+    for (int k = 0; k < TUI_STRIP_MAX; k++)
+        tui_strip_begin(&s, 100 + k, "x");
+    assert_int_equal(s.n, TUI_STRIP_MAX);
+    assert_true(s.seg[0].tau == 100);
+}
+
+/* issue 16: zoom about the middle or the cursor, pan by keys and drags, a cursor that moves by
+ * cells and pans at the edge; clicks map screen cells to data through the drawn map. */
+static void zoom_pan_cursor(void **state)
+{
+    (void)state;
+    tui_zoom z = {0};
+    tui_zoom_by(&z, 2); /* nothing drawn yet: nothing to zoom */
+    assert_false(z.on);
+    tui_map m = {0, 4, -1, 1, 80, 40}; /* 40 x 10 cells at screen (10, 5) */
+    tui_zoom_shown(&z, &m, 10, 5);
+    tui_zoom_by(&z, 2);
+    assert_true(z.on);
+    assert_true(fabs(z.x0 - 1) < 1e-12 && fabs(z.x1 - 3) < 1e-12);
+    assert_true(fabs(z.y0 + 0.5) < 1e-12 && fabs(z.y1 - 0.5) < 1e-12);
+    tui_zoom_pan(&z, 0.25, 0);
+    assert_true(fabs(z.x0 - 1.5) < 1e-12 && fabs(z.x1 - 3.5) < 1e-12);
+    tui_zoom_by(&z, 0.5);
+    assert_true(fabs((z.x1 - z.x0) - 4) < 1e-12);
+    tui_zoom_fit(&z);
+    assert_false(z.on);
+    /* a click on the cell at the canvas's middle reads out the middle of the data */
+    assert_true(tui_zoom_cursor_at(&z, 10 + 20, 5 + 5));
+    assert_true(z.cursor);
+    assert_true(fabs(z.cx - 2) < 0.1 && fabs(z.cy - 0) < 0.15);
+    assert_false(tui_zoom_cursor_at(&z, 9, 5)); /* left of the canvas */
+    /* the wheel zooms about the data under the pointer: that point stays put */
+    tui_zoom_at(&z, 10 + 30, 5 + 2, 2);
+    double px = m.x0 + (m.x1 - m.x0) * (2.0 * 30 + 0.5) / 79;
+    assert_true(z.on && z.x0 < px && px < z.x1);
+    assert_true(fabs((px - z.x0) / (z.x1 - px) - (px - m.x0) / (m.x1 - px)) < 1e-9);
+    /* a drag of 4 cells to the right moves the window left by 8 dots' worth */
+    tui_zoom_fit(&z);
+    tui_zoom_drag(&z, 4, 0);
+    assert_true(fabs(z.x0 + 8 * 4.0 / 79) < 1e-12);
+    /* the cursor moves one cell (2 dots) per key and pans the window at its edge */
+    tui_zoom_fit(&z);
+    z.cursor = 0;
+    tui_zoom_cursor_toggle(&z);
+    assert_true(z.cursor && fabs(z.cx - 2) < 1e-12);
+    tui_zoom_cursor_move(&z, 1, 0);
+    assert_true(fabs(z.cx - (2 + 2 * 4.0 / 79)) < 1e-12);
+    for (int k = 0; k < 30; k++)
+        tui_zoom_cursor_move(&z, 1, 0);
+    assert_true(z.on && z.x1 >= z.cx && z.x0 > 0);
+    /* a window too small for doubles to tell apart is refused */
+    tui_zoom w = {0};
+    tui_zoom_shown(&w, &m, 0, 0);
+    for (int k = 0; k < 80; k++)
+        tui_zoom_by(&w, 2);
+    assert_true(w.x1 > w.x0);
+}
+
+/* The sweep form: the defaults shown, fields edited with the line editor (typing replaces),
+ * choices cycled, Enter checked against the parameter's range. */
+static void sweep_form(void **state)
+{
+    (void)state;
+    static const tui_form_keys fk = {TK_UP,
+                                     TK_DOWN,
+                                     TK_ENTER,
+                                     TK_ESC,
+                                     {TK_LEFT, TK_RIGHT, TK_HOME, TK_END, TK_BACKSPACE, TK_DELETE}};
+    tui_form f = {0};
+    tui_sweep_req d = {params_find("nu"), 0.01, 5.1, 510, SWEEP_UP, SWEEP_FRESH}, r;
+    tui_form_open(&f, &d);
+    char msg[200];
+    assert_int_equal(tui_form_key(&f, TK_ENTER, &fk, &r, msg, sizeof msg), 1);
+    assert_false(f.open);
+    assert_true(r.param == d.param && r.from == 0.01 && r.to == 5.1 && r.steps == 510);
+    assert_true(r.direction == SWEEP_UP && r.ic == SWEEP_FRESH);
+    /* to 0.3, 200 values, both ways, following the attractor */
+    tui_form_open(&f, &d);
+    tui_form_key(&f, TK_DOWN, &fk, &r, msg, sizeof msg);
+    tui_form_key(&f, TK_DOWN, &fk, &r, msg, sizeof msg);
+    assert_int_equal(f.field, TF_TO);
+    for (const char *c = "0.3"; *c; c++)
+        tui_form_key(&f, *c, &fk, &r, msg, sizeof msg);
+    assert_string_equal(f.to.text, "0.3");
+    tui_form_key(&f, TK_DOWN, &fk, &r, msg, sizeof msg);
+    for (const char *c = "200"; *c; c++)
+        tui_form_key(&f, *c, &fk, &r, msg, sizeof msg);
+    tui_form_key(&f, TK_DOWN, &fk, &r, msg, sizeof msg);
+    tui_form_key(&f, TK_RIGHT, &fk, &r, msg, sizeof msg);
+    tui_form_key(&f, TK_RIGHT, &fk, &r, msg, sizeof msg);
+    assert_int_equal(f.direction, SWEEP_BOTH);
+    tui_form_key(&f, TK_DOWN, &fk, &r, msg, sizeof msg);
+    tui_form_key(&f, TK_RIGHT, &fk, &r, msg, sizeof msg);
+    assert_int_equal(f.ic, SWEEP_FOLLOW);
+    assert_int_equal(tui_form_key(&f, TK_ENTER, &fk, &r, msg, sizeof msg), 1);
+    assert_true(r.to == 0.3 && r.steps == 200 && r.direction == SWEEP_BOTH && r.ic == SWEEP_FOLLOW);
+    /* refused: to below from, steps not whole, out of the parameter's range; Esc closes */
+    tui_sweep_req bad = {params_find("nu"), 1, 0.5, 10, SWEEP_UP, SWEEP_FRESH};
+    tui_form_open(&f, &bad);
+    assert_int_equal(tui_form_key(&f, TK_ENTER, &fk, &r, msg, sizeof msg), -1);
+    assert_true(f.open && f.field == TF_TO && strstr(msg, "above"));
+    tui_sweep_req neg = {params_find("nu"), -1, 0.5, 10, SWEEP_UP, SWEEP_FRESH};
+    tui_form_open(&f, &neg);
+    assert_int_equal(tui_form_key(&f, TK_ENTER, &fk, &r, msg, sizeof msg), -1);
+    assert_true(strstr(msg, "out of its range") && f.field == TF_FROM);
+    f.field = TF_STEPS;
+    tui_line_set(&f.steps, "2.5", 0);
+    tui_line_set(&f.from, "0", 0);
+    assert_int_equal(tui_form_key(&f, TK_ENTER, &fk, &r, msg, sizeof msg), -1);
+    assert_int_equal(f.field, TF_STEPS);
+    assert_int_equal(tui_form_key(&f, TK_ESC, &fk, &r, msg, sizeof msg), 2);
+    assert_false(f.open);
+    /* the parameter field cycles over numbers only (no choices) */
+    tui_form_open(&f, &d);
+    for (int k = 0; k < 40; k++) {
+        tui_form_key(&f, TK_RIGHT, &fk, &r, msg, sizeof msg);
+        assert_int_not_equal(params_info((size_t)f.param)->kind, PK_CHOICE);
+    }
+}
+
+/* Ticks that do not slide: a drifting X keeps its window until it leaves it; tick labels have
+ * the decimals their step needs. */
+static void paging_and_labels(void **state)
+{
+    (void)state;
+    tui_range r = {0};
+    tui_range_page(&r, 0.30, 0.40);
+    assert_true(r.valid && r.lo <= 0.30 && r.hi >= 0.40);
+    double lo = r.lo, hi = r.hi;
+    int jumps = 0;
+    for (int k = 1; k <= 200; k++) { /* drifts by 0.003 a frame */
+        tui_range_page(&r, 0.30 + 0.003 * k, 0.40 + 0.003 * k);
+        assert_true(r.lo <= 0.30 + 0.003 * k && r.hi >= 0.40 + 0.003 * k);
+        if (r.lo != lo || r.hi != hi)
+            jumps++;
+        lo = r.lo;
+        hi = r.hi;
+    }
+    assert_true(jumps >= 1 && jumps <= 10); /* it jumps now and then, never slides */
+    char b[32];
+    tui_tick_label(b, sizeof b, 1.5, 2.5);
+    assert_string_equal(b, "1.5");
+    tui_tick_label(b, sizeof b, 0.25, 0.5);
+    assert_string_equal(b, "0.25");
+    tui_tick_label(b, sizeof b, 412, 37);
+    assert_string_equal(b, "412");
+    tui_tick_label(b, sizeof b, 3e-17, 2);
+    assert_string_equal(b, "0");
+    tui_tick_label(b, sizeof b, 2e6, 1e6);
+    assert_string_equal(b, "2.0e+06");
+}
+
+/* issue 16: the ball stays inside the capsule at every angle (theta = pi with rho = 0; Table 1
+ * PS2 swings past 2 rad), and the capsule stands on the ground inside the canvas. */
+static void capsule_geometry(void **state)
+{
+    (void)state;
+    static const int sizes[][2] = {{80, 24}, {120, 36}, {200, 50}};
+    for (int k = 0; k < 3; k++) {
+        tui_layout L;
+        tui_layout_compute(sizes[k][0], sizes[k][1], &L);
+        int pw = 2 * L.capsule.w, ph = 4 * (L.capsule.h - 3);
+        double s = fmin(pw / 2.6, (ph - 3) / 2.4);
+        for (double th = -M_PI; th <= 2 * M_PI; th += 0.05) {
+            tui_capsule_geom g;
+            tui_capsule_geometry(pw, ph, 0, s, th, &g);
+            assert_true(g.x0 >= 0 && g.x1 < pw && g.y0 >= 0 && g.y1 < g.ground);
+            assert_true(g.bx - g.br > g.x0 && g.bx + g.br < g.x1);
+            assert_true(g.by - g.br > g.y0 && g.by + g.br < g.y1);
+        }
+    }
+}
+
 static void key_table(void **state)
 {
     (void)state;
@@ -719,11 +1184,11 @@ static void key_table(void **state)
     /* the key bar of a 100-column terminal, as drawn before */
     char bar[512];
     tui_keys_bar(98, 0, bar, sizeof bar);
-    assert_string_equal(bar, " ↑↓ select  ←→ change  <> step  ⏎ type  ␣ pause  r reset  f/s speed  "
-                             "1-4 plots  ? help  q quit");
+    assert_string_equal(bar, " ↑↓ select  ←→ change  <> step  ⏎ type  u undo  ␣ pause  r reset  "
+                             "f/s speed  ? help  q quit");
     /* wider: every item; narrow: fewer, and always help and quit at the end */
     tui_keys_bar(200, 0, bar, sizeof bar);
-    assert_non_null(strstr(bar, "b sweep  e export  w save  ? help  q quit"));
+    assert_non_null(strstr(bar, "b sweep  z zoom  c cursor  e export  w save  ? help  q quit"));
     tui_keys_bar(40, 0, bar, sizeof bar);
     assert_true(tui_utf8_width(bar) <= 40);
     assert_string_equal(bar, " ↑↓ select  ←→ change  ? help  q quit");
@@ -736,9 +1201,8 @@ static void key_table(void **state)
     /* the help starts with the table's first line */
     const char *const *l = tui_help_lines(&n);
     assert_string_equal(l[0], "KEYS");
-    assert_string_equal(l[1], "↑ ↓  k j  Tab   select a parameter (g / G: first / last)");
-    assert_string_equal(l[11],
-                        "                over its value ± 40 steps (a preset's own sweep range");
+    assert_string_equal(l[1], "↑ ↓  k j  g G   select a parameter (g G: the first, the last)");
+    assert_string_equal(l[10], "                sweep ⏎ runs at its value, Esc hides it");
 }
 
 /* The help overlay fits an 80x24 terminal (a border and a margin each side) and names the
@@ -754,8 +1218,9 @@ static void help_fits(void **state)
         assert_true(tui_utf8_width(l[i]) + 4 <= TUI_MIN_COLS - 2);
         strncat(all, l[i], sizeof all - strlen(all) - 1);
     }
-    static const char *const keys[] = {"Enter", "space", "Esc",    "PNG",  "sweep",
-                                       "mouse", "reset", "faster", "quit", "step"};
+    static const char *const keys[] = {"Enter", "space", "Esc",    "PNG",    "sweep",
+                                       "mouse", "reset", "faster", "quit",   "step",
+                                       "undo",  "zoom",  "pan",    "cursor", "preset's values"};
     for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++)
         assert_non_null(strstr(all, keys[k]));
 }
@@ -779,6 +1244,15 @@ int main(void)
         cmocka_unit_test(record_samples_and_changes),
         cmocka_unit_test(help_fits),
         cmocka_unit_test(key_table),
+        cmocka_unit_test(zoom_pan_cursor),
+        cmocka_unit_test(sweep_form),
+        cmocka_unit_test(paging_and_labels),
+        cmocka_unit_test(capsule_geometry),
+        cmocka_unit_test(undo_redo_origin),
+        cmocka_unit_test(progression_strip),
+        cmocka_unit_test(message_line),
+        cmocka_unit_test(pause_is_bit_neutral),
+        cmocka_unit_test(deadline_cuts_a_long_quantum),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
