@@ -38,19 +38,25 @@ static inline void trig_near(double d, double *s, double *c)
                                                                   z * (-1.0 / 87178291200.0)))))));
 }
 
-/* sin x and cos x through the anchor a (moved to x's cell when x is in another one). */
+/* sin x and cos x through the anchor a (moved to x's cell when x is in another one). Well
+ * inside the anchor's cell (1e-9 from its edges, far more than the rounding of x / TRIG_CELL)
+ * the cell is known without computing it, and the result is the same. */
 static inline void trig_sincos(trig_anchor *a, double x, double *s, double *c)
 {
-    double k = floor(x * (1.0 / TRIG_CELL) + 0.5);
-    if (!a->valid || k != a->k) {
-        a->k = k;
-        a->x0 = k * TRIG_CELL;
-        a->s0 = sin(a->x0);
-        a->c0 = cos(a->x0);
-        a->valid = 1;
+    double d = x - a->x0;
+    if (!(a->valid && fabs(d) < 0.5 * TRIG_CELL - 1e-9)) {
+        double k = floor(x * (1.0 / TRIG_CELL) + 0.5);
+        if (!a->valid || k != a->k) {
+            a->k = k;
+            a->x0 = k * TRIG_CELL;
+            a->s0 = sin(a->x0);
+            a->c0 = cos(a->x0);
+            a->valid = 1;
+        }
+        d = x - a->x0;
     }
     double sd, cd;
-    trig_near(x - a->x0, &sd, &cd);
+    trig_near(d, &sd, &cd);
     *s = a->s0 * cd + a->c0 * sd;
     *c = a->c0 * cd - a->s0 * sd;
 }
