@@ -12,7 +12,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 RHO, NU, H, OM, MU = 0.9, 1.3, 1.0, 1.7, 0.01
-LAM = 0.5 / 0.138
+LAM = 3.6  # the printed lambda, the program's Table 2 PS2
 L1 = LAM + 1.0
 T = 2 * math.pi / OM
 TOL = float(sys.argv[1]) if len(sys.argv) > 1 else 1e-11
