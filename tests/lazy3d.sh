@@ -22,7 +22,8 @@ CAPSULE_OSMESA=libcapsule-no-such-osmesa.so "$C" figure mechanism --size 600x450
 rc=$?
 [ $rc -eq 1 ] || no "missing OSMesa: exit $rc, not 1"
 grep -q 'install libosmesa6' "$tmp/err" || no "missing OSMesa: message lacks the package: $(cat "$tmp/err")"
-[ "$(wc -l <"$tmp/err")" -eq 1 ] || no "missing OSMesa: more than one line: $(cat "$tmp/err")"
+# one sentence (under make asan LeakSanitizer adds its statistics after it)
+[ "$(grep -c '^capsule:' "$tmp/err")" -eq 1 ] || no "missing OSMesa: not one sentence: $(cat "$tmp/err")"
 [ -e "$tmp/x.png" ] && no "missing OSMesa: a file was written"
 [ $fail -eq 0 ] && echo "lazy3d.sh: ok"
 exit $fail
