@@ -28,6 +28,8 @@ typedef struct progress {
 static int on_progress(void *user, size_t done, size_t total)
 {
     progress *pg = user;
+    if (cli_interrupted())
+        return 1;
     if (!pg->tty || (done % 64 && done != total))
         return 0;
     struct timespec t;
@@ -44,7 +46,7 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
 {
     fileio_file af;
     if (fileio_open(&af, path) != 0) {
-        cli_error("--csv %s: cannot write: %s", path, strerror(errno));
+        cli_error("--csv %s: cannot write: %s", path, fileio_strerror(errno));
         return -1;
     }
     FILE *f = af.f;
@@ -77,7 +79,7 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
         fprintf(f, ",%d,%.3g\n", pt->transient_used, pt->residual);
     }
     if (fileio_commit(&af) != 0) {
-        cli_error("--csv %s: write failed: %s", path, strerror(errno));
+        cli_error("--csv %s: write failed: %s", path, fileio_strerror(errno));
         return -1;
     }
     return 0;
@@ -199,16 +201,26 @@ int cmd_map(int argc, char **argv)
         goto out;
     }
     if (cli_engines.writer && fileio_check_writable(csv) != 0) {
-        cli_error("--csv %s: cannot write there: %s", csv, strerror(errno));
+        cli_error("--csv %s: cannot write there: %s", csv, fileio_strerror(errno));
         goto out;
     }
     if (png && cli_engines.writer && fileio_check_writable(png) != 0) {
-        cli_error("--png %s: cannot write there: %s", png, strerror(errno));
+        cli_error("--png %s: cannot write there: %s", png, fileio_strerror(errno));
         goto out;
     }
     if (png && plot_format_of(png) != PLOT_PNG) {
         cli_error("--png %s: the file name must end in .png", png);
         goto out;
+    }
+    /* the work at the costliest corner, for every point */
+    double runs = (double)c->x.n * c->y.n;
+    double span = r->rc.transient + (double)r->rc.periods;
+    for (int k = 0; k < 4; k++) {
+        capsule_params q = r->p;
+        params_set(&q, c->x.param, k & 1 ? c->x.to : c->x.from);
+        params_set(&q, c->y.param, k & 2 ? c->y.to : c->y.from);
+        if (cli_work_check(r, &q, runs, span * params_period(&q), runs * sizeof(map_point)))
+            goto out;
     }
     c->run = r->rc;
     c->run.samples = 0;
@@ -216,7 +228,16 @@ int cmd_map(int argc, char **argv)
     progress pg;
     clock_gettime(CLOCK_MONOTONIC, &pg.t0);
     pg.tty = isatty(2) && cli_engines.writer;
+    cli_progress cp;
+    cli_progress_begin(&cp, "map", 0);
     int st = cli_engines.map(&r->p, c, &m, on_progress, &pg);
+    cli_progress_end(&cp);
+    if (st == CAP_CANCELLED && cli_interrupted()) {
+        cli_error("map interrupted: nothing written");
+        map_result_free(&m);
+        rc = 128 + cli_interrupted();
+        goto out;
+    }
     if (st != CAP_OK) {
         cli_error("map failed: %s", cap_status_str(st));
         map_result_free(&m);

@@ -39,6 +39,10 @@ typedef struct run_config {
      * conv_tol; the way to the attractor needs no more accuracy than that (sweeps, maps) */
     double coarse_tol;
     sim_options opt;
+    /* called after every step with its end tau (may be NULL); non-zero stops the run with
+     * CAP_CANCELLED and the summary of what was done (observe.h on_progress) */
+    int (*progress)(void *user, double tau);
+    void *progress_user;
 } run_config;
 
 #define ANALYSIS_CONV_TOL      1e-10
