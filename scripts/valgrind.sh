@@ -31,6 +31,8 @@ vg definite run run --transient 5 --periods 5 --csv "$tmp/run.csv" --save-preset
 vg definite replay replay "$tmp/p.ini" --csv "$tmp/replay.csv"
 vg definite sweep sweep --param rho --from 0.6 --to 1.2 --steps 4 --threads 2 --transient 5 \
     --periods 5 --csv "$tmp/sweep.csv"
+vg definite converging-sweep sweep --preset table2-ps2 --param nu --from 0.8 --to 1.4 --steps 3 \
+    --threads 2 --csv "$tmp/sweep2.csv"
 vg definite info info --json
 vg definite presets presets
 vg definite bad-set run --set g=1e300 --set m=1e10
