@@ -162,9 +162,11 @@ const opt_spec cli_run_specs[] = {
      .hi = 100000000,
      .given = CLI_GIVEN_TRANSIENT,
      .help = "periods discarded before recording, a fixed count; without it run,\n"
-             "bench, sweep and map end the transient once the Poincare map has\n"
-             "converged to a cycle (to 10 x --tol; up to 1000 periods where it\n"
-             "contracts slowly, 100 where nothing contracts); figures use 100"},
+             "bench, sweep, map and the bifurcation, response and surface figures\n"
+             "end the transient once the Poincare map has converged to a cycle (to\n"
+             "10 x --tol; up to 1000 periods where it contracts slowly, 100 where\n"
+             "nothing contracts); other figures, replay, the explorer and the\n"
+             "stability commands discard 100 (or the figure kind's count)"},
     {.name = "periods",
      .type = OPT_INT,
      .arg = "N",
