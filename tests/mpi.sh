@@ -28,6 +28,11 @@ map="--preset table2-ps2 --x rho:0.5:1.2:5 --y nu:0.01:5.1:6"
 mpi map $map --csv "$tmp/m.csv" --png "$tmp/m.png" 2>"$tmp/m.err" || no "mpi map failed: $(cat "$tmp/m.err")"
 cmp -s "$tmp/t.csv" "$tmp/m.csv" || no "map CSV differs: $(diff "$tmp/t.csv" "$tmp/m.csv" | head -4)"
 cmp -s "$tmp/t.png" "$tmp/m.png" || no "map PNG differs"
+# the stability columns travel with the points
+st="--set nu=1.3 --x rho:0.85:0.9:2 --y mu:0.01:0.1:2 --stability"
+"$C" map $st --threads 2 --csv "$tmp/ts.csv" 2>/dev/null || no "threaded map --stability failed"
+mpi map $st --csv "$tmp/ms.csv" 2>"$tmp/e" || no "mpi map --stability failed: $(cat "$tmp/e")"
+cmp -s "$tmp/ts.csv" "$tmp/ms.csv" || no "map --stability CSV differs"
 for ic in "fresh --direction up" "follow --direction both" "fresh --direction both" "follow --direction down"; do
     sw="--preset table2-ps2 --param nu --from 0.1 --to 3 --steps 7 --ic $ic"
     "$C" sweep $sw --json >"$tmp/t.json" || no "threaded sweep $ic failed"
