@@ -49,6 +49,8 @@ void map_point_run(const capsule_params *base, const map_config *c, map_point *p
     pt->residual = s.residual;
     if (c->stability)
         stability_columns(&p, &c->run, &s, &pt->max_multiplier, &pt->lyapunov_max);
+    if (c->attractors)
+        attractor_brief_of(&p, &c->run.opt, &s, &pt->attractor);
     analysis_summary_free(&s);
 }
 

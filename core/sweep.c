@@ -69,6 +69,8 @@ void sweep_point_run(const capsule_params *base, const sweep_config *c, sweep_po
             pt->npoincare = 0;
         if (c->stability)
             stability_columns(&p, &c->run, &s, &pt->max_multiplier, &pt->lyapunov_max);
+        if (c->attractors)
+            attractor_brief_of(&p, &c->run.opt, &s, &pt->attractor);
         analysis_summary_free(&s);
     }
     pt->done = 1;

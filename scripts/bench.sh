@@ -193,7 +193,7 @@ map_s=$(elapsed "$t0" "$t1")
 pts=$((MAPN * MAPN))
 printf "   %s s wall on %s threads, %s points/s; %s\n" "$map_s" "$cores" \
     "$(awk -v s="$map_s" -v n=$pts 'BEGIN { printf "%.0f", n / s }')" "$(head -c 200 "$tmp/map.err")"
-awk -F, 'NR > 2 { n++; t += $10; if ($11 == "nan" || $11 + 0 > 1e-9) u++ }
+awk -F, 'NR > 2 { n++; t += $11; if ($12 == "nan" || $12 + 0 > 1e-9) u++ }
     END { printf "   transient periods: mean %.0f; %d of %d points did not converge to 1e-9\n", t / n, u, n }' "$tmp/map.csv"
 mkdir -p "$B/bench"
 cp "$tmp/map.csv" "$tmp/map.png" "$B/bench/" 2>/dev/null && echo "   written: $B/bench/map.csv, $B/bench/map.png"
