@@ -9,6 +9,7 @@
 #include <stdio.h>
 
 #include "analysis.h"
+#include "basins.h"
 #include "fileio.h"
 #include "json.h"
 #include "map.h"
@@ -137,6 +138,8 @@ typedef struct cli_engine {
                  sweep_progress cb, void *user);
     int (*map)(const capsule_params *base, const map_config *c, map_result *out, map_progress cb,
                void *user);
+    int (*basins)(const capsule_params *base, const basins_config *c, basins_result *out,
+                  map_progress cb, void *user);
     int writer; /* 1: this process prints and writes the files */
 } cli_engine;
 extern cli_engine cli_engines;

@@ -123,7 +123,7 @@ static int on_progress(void *user, const sweep_result *r, size_t index, size_t d
     return 0;
 }
 
-cli_engine cli_engines = {sweep_run, map_run, 1};
+cli_engine cli_engines = {sweep_run, map_run, basins_run, 1};
 
 /* Shared by figure code: run a sweep with terminal progress. */
 int cli_sweep_run(const cli_run *r, sweep_result *out)

@@ -456,7 +456,7 @@ int cmd_basins(int argc, char **argv)
     }
     if (cli_run_finish(r))
         goto out;
-    if (fileio_check_writable(a.csv) != 0) {
+    if (cli_engines.writer && fileio_check_writable(a.csv) != 0) {
         cli_error("--csv %s: cannot write there: %s", a.csv, fileio_strerror(errno));
         goto out;
     }
@@ -464,7 +464,7 @@ int cmd_basins(int argc, char **argv)
         cli_error("--png %s: the file name must end in .png, .svg or .pdf", a.png);
         goto out;
     }
-    if (a.png && fileio_check_writable(a.png) != 0) {
+    if (a.png && cli_engines.writer && fileio_check_writable(a.png) != 0) {
         cli_error("--png %s: cannot write there: %s", a.png, fileio_strerror(errno));
         goto out;
     }
@@ -487,10 +487,10 @@ int cmd_basins(int argc, char **argv)
     basins_result b;
     progress pg;
     clock_gettime(CLOCK_MONOTONIC, &pg.t0);
-    pg.tty = isatty(2);
+    pg.tty = isatty(2) && cli_engines.writer;
     cli_progress cp;
     cli_progress_begin(&cp, "basins", 0);
-    int st = basins_run(&r->p, c, &b, on_progress, &pg);
+    int st = cli_engines.basins(&r->p, c, &b, on_progress, &pg);
     cli_progress_end(&cp);
     if (st == CAP_CANCELLED && cli_interrupted()) {
         cli_error("basins interrupted: nothing written");
@@ -505,6 +505,10 @@ int cmd_basins(int argc, char **argv)
         goto out;
     }
     rc = EXIT_OK;
+    if (!cli_engines.writer) {
+        basins_result_free(&b);
+        goto out;
+    }
     if (write_csv(a.csv, r, c, &b))
         rc = EXIT_FAIL;
     if (a.json)

@@ -1,7 +1,7 @@
 /*
  * build/capsule-mpi: the capsule command for sweeps and maps over MPI ranks (make mpi).
  *
- *     mpirun -np N build/capsule-mpi sweep|map [the same options as capsule]
+ *     mpirun -np N build/capsule-mpi sweep|map|basins [the same options as capsule]
  *
  * Every rank runs the same command with the same arguments; the sweep and map engines are
  * the MPI ones of app/mpi_run.c, which spread the points over the ranks and gather them on
@@ -21,7 +21,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char *const distributed[] = {"sweep", "map"};
+static const char *const distributed[] = {"sweep", "map", "basins"};
 
 static void quiet(void)
 {
@@ -43,6 +43,7 @@ int main(int argc, char **argv)
         quiet();
     cli_engines.sweep = mpi_sweep_run;
     cli_engines.map = mpi_map_run;
+    cli_engines.basins = mpi_basins_run;
     cli_engines.writer = rank == 0;
     const cmd_entry *c = NULL;
     for (size_t i = 0; argc >= 2 && i < sizeof distributed / sizeof distributed[0]; i++)
@@ -52,9 +53,9 @@ int main(int argc, char **argv)
     if (c) {
         rc = c->exec(argc - 1, argv + 1);
     } else {
-        cli_error("capsule-mpi runs %s and %s over MPI ranks (mpirun -np N capsule-mpi sweep "
-                  "...); for anything else use capsule",
-                  distributed[0], distributed[1]);
+        cli_error("capsule-mpi runs %s, %s and %s over MPI ranks (mpirun -np N capsule-mpi "
+                  "sweep ...); for anything else use capsule",
+                  distributed[0], distributed[1], distributed[2]);
         rc = EXIT_USAGE;
     }
     mpi_engine_settle();

@@ -1,7 +1,7 @@
 /*
- * Sweeps and maps over MPI ranks (mpi_engine.h). Every rank parses the same command line, so every
- * rank holds the same configuration and lays out the same points. The work is handed out one
- * unit at a time (a point; in follow mode a whole pass, since each point starts from the one
+ * Sweeps, maps and basins over MPI ranks (mpi_engine.h). Every rank parses the same command line,
+ * so every rank holds the same configuration and lays out the same points. The work is handed out
+ * one unit at a time (a point; in follow mode a whole pass, since each point starts from the one
  * before) from a counter on rank 0 that every rank, rank 0 included, advances with an atomic
  * MPI_Fetch_and_op: whoever is free takes the next units (a chunk that shrinks to one as the
  * work runs out), so points that cost twice as much as others balance out, and no rank sits
@@ -195,6 +195,52 @@ int mpi_map_run(const capsule_params *base, const map_config *c, map_result *out
     free(displs);
     free(all);
     return st1 != CAP_OK ? st1 : st2;
+}
+
+/* ---- basins: each run's slot (its attractor, plain data) travels; rank 0 finishes ---- */
+
+typedef struct basins_job {
+    const capsule_params *base;
+    const basins_config *c;
+    basins_result *r;
+    basins_slot *slots;
+} basins_job;
+
+static void basins_unit(void *user, size_t k)
+{
+    basins_job *j = user;
+    basins_slot_run(j->base, j->c, j->r, k, &j->slots[k], NULL, NULL);
+}
+
+int mpi_basins_run(const capsule_params *base, const basins_config *c, basins_result *out,
+                   map_progress cb, void *user)
+{
+    (void)cb;
+    (void)user;
+    memset(out, 0, sizeof *out);
+    if (!start())
+        return CAP_CANCELLED;
+    basins_slot *slots;
+    size_t total;
+    int st = basins_layout(c, out, &slots, &total);
+    if (st != CAP_OK)
+        return st;
+    basins_job j = {base, c, out, slots};
+    size_t *mine = NULL, nmine = 0;
+    int st1 = distribute(total, basins_unit, &j, &mine, &nmine);
+    int *counts = NULL, *displs = NULL;
+    uint64_t *all = NULL;
+    int st2 = gather_points(slots, sizeof *slots, mine, nmine, &counts, &displs, &all);
+    free(mine);
+    free(counts);
+    free(displs);
+    free(all);
+    st = st1 != CAP_OK ? st1 : st2;
+    /* the catalogue and the cells from every slot, where they are: on rank 0 */
+    if (st == CAP_OK && rank_of() == 0)
+        st = basins_finish(c, out, slots);
+    free(slots);
+    return st;
 }
 
 /* ---- sweeps ---- */

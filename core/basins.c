@@ -23,9 +23,8 @@ typedef struct job {
     const capsule_params *base;
     const basins_config *c;
     basins_result *r;
-    attractor_orbit *orbits; /* one per run */
-    double *avg;             /* each run's average progression */
-    int per;                 /* runs per cell */
+    basins_slot *slots; /* one per run */
+    int per;            /* runs per cell */
     map_progress cb;
     void *user;
     atomic_size_t next;
@@ -58,39 +57,46 @@ static int job_cancelled(void *user)
     return atomic_load(&((job *)user)->cancel);
 }
 
-static void run_one(job *j, size_t k)
+void basins_slot_run(const capsule_params *base, const basins_config *c, const basins_result *r,
+                     size_t k, basins_slot *slot, int (*cancel)(void *), void *cancel_user)
 {
-    const basins_cell *cell = &j->r->cells[k / (size_t)j->per];
-    attractor_orbit *o = &j->orbits[k];
-    capsule_params p = *j->base;
-    int st = params_set(&p, j->c->x.param, cell->x) == CAP_OK &&
-             params_set(&p, j->c->y.param, cell->y) == CAP_OK;
-    if (st && j->per > 1) {
-        int n = j->c->starts, s = (int)(k % (size_t)j->per);
-        st = params_set(&p, params_find("theta0"),
-                        sweep_value(j->c->box[0], j->c->box[1], n, s % n)) == CAP_OK &&
-             params_set(&p, params_find("dtheta0"),
-                        sweep_value(j->c->box[2], j->c->box[3], n, s / n)) == CAP_OK;
+    int per = r->starts > 0 ? r->starts : 1;
+    const basins_cell *cell = &r->cells[k / (size_t)per];
+    attractor_orbit *o = &slot->orbit;
+    capsule_params p = *base;
+    int st = params_set(&p, c->x.param, cell->x) == CAP_OK &&
+             params_set(&p, c->y.param, cell->y) == CAP_OK;
+    if (st && per > 1) {
+        int n = c->starts, s = (int)(k % (size_t)per);
+        st = params_set(&p, params_find("theta0"), sweep_value(c->box[0], c->box[1], n, s % n)) ==
+                 CAP_OK &&
+             params_set(&p, params_find("dtheta0"), sweep_value(c->box[2], c->box[3], n, s / n)) ==
+                 CAP_OK;
     }
-    j->avg[k] = NAN;
+    slot->avg = NAN;
     if (!st) {
         memset(o, 0, sizeof *o);
         o->cls = ATTR_STOPPED;
         o->status = CAP_EINVAL;
     } else {
         steady_summary s;
-        analysis_run(&p, &j->c->run, NULL, &s, NULL);
-        attractor_config ac = j->c->attr;
-        ac.cancel = job_cancelled;
-        ac.cancel_user = j;
+        analysis_run(&p, &c->run, NULL, &s, NULL);
+        attractor_config ac = c->attr;
+        ac.cancel = cancel;
+        ac.cancel_user = cancel_user;
         if (attractor_identify(&p, &ac, &s, o) != CAP_OK) {
             memset(o, 0, sizeof *o);
             o->cls = ATTR_STOPPED;
             o->status = CAP_CANCELLED;
         }
-        j->avg[k] = s.avg_progression;
+        slot->avg = s.avg_progression;
         analysis_summary_free(&s);
     }
+}
+
+static void run_one(job *j, size_t k)
+{
+    basins_slot_run(j->base, j->c, j->r, k, &j->slots[k], job_cancelled, j);
     mtx_lock(&j->lock);
     j->done++;
     if (j->cb && j->cb(j->user, j->done, j->total))
@@ -111,41 +117,43 @@ static int worker(void *arg)
 }
 
 /* A cell of the census: its own catalogue of its starts, by state. */
-static int census_cell(const job *j, size_t c, const attractor_orbit **ptr)
+static int census_cell(const basins_config *c, basins_result *r, const basins_slot *slots, size_t k,
+                       const attractor_orbit **ptr)
 {
-    basins_cell *cell = &j->r->cells[c];
-    size_t first = c * (size_t)j->per, n = (size_t)j->per;
+    basins_cell *cell = &r->cells[k];
+    size_t per = (size_t)r->starts, first = k * per, n = per;
     for (size_t s = 0; s < n; s++)
-        ptr[s] = &j->orbits[first + s];
+        ptr[s] = &slots[first + s].orbit;
     attractor_catalogue cat;
-    int st = attractor_catalogue_build(ptr, n, 1, j->c->attr.tol, &cat, NULL);
+    int st = attractor_catalogue_build(ptr, n, 1, c->attr.tol, &cat, NULL);
     if (st != CAP_OK)
         return st;
     cell->coexist = cat.n;
     size_t fwd = 0;
     cell->kinds[0] = '\0';
-    for (int k = 0; k < cat.n; k++) {
-        fwd += cat.e[k].orbit.direction > 0 ? cat.e[k].count : 0;
+    for (int e = 0; e < cat.n; e++) {
+        fwd += cat.e[e].orbit.direction > 0 ? cat.e[e].count : 0;
         size_t at = strlen(cell->kinds);
-        snprintf(cell->kinds + at, sizeof cell->kinds - at, "%s%s", k ? " " : "", cat.e[k].id);
+        snprintf(cell->kinds + at, sizeof cell->kinds - at, "%s%s", e ? " " : "", cat.e[e].id);
     }
     cell->forward = (double)fwd / (double)n;
     cell->noperiod = (double)(cat.noperiod + cat.chaotic) / (double)n;
     cell->stopped = (double)cat.stopped / (double)n;
-    const attractor_orbit *o = &j->orbits[first];
+    const attractor_orbit *o = &slots[first].orbit;
     cell->status = o->status;
     cell->cls = cat.n > 0 ? ATTR_PERIODIC : o->cls;
     cell->period = cat.n > 0 ? cat.e[0].orbit.period : 0;
-    cell->avg_progression = j->avg[first];
+    cell->avg_progression = slots[first].avg;
     cell->lyapunov = o->lyapunov;
     attractor_catalogue_free(&cat);
     return CAP_OK;
 }
 
-int basins_run(const capsule_params *base, const basins_config *c, basins_result *out,
-               map_progress cb, void *user)
+int basins_layout(const basins_config *c, basins_result *out, basins_slot **slots, size_t *total)
 {
     memset(out, 0, sizeof *out);
+    *slots = NULL;
+    *total = 0;
     int census = c->starts >= 2;
     int kth = params_find("theta0"), kdth = params_find("dtheta0");
     if (c->x.n < 1 || c->y.n < 1 || c->threads < 1 || !params_info((size_t)c->x.param) ||
@@ -156,30 +164,15 @@ int basins_run(const capsule_params *base, const basins_config *c, basins_result
         return CAP_EINVAL;
     size_t cells = (size_t)c->x.n * (size_t)c->y.n;
     int per = census ? c->starts * c->starts : 1;
-    size_t total = cells * (size_t)per;
     out->cells = calloc(cells, sizeof *out->cells);
-    attractor_orbit *orbits = calloc(total, sizeof *orbits);
-    double *avg = calloc(total, sizeof *avg);
-    const attractor_orbit **ptr = malloc(total * sizeof *ptr);
-    int *index = malloc(total * sizeof *index);
-    job j = {.base = base,
-             .c = c,
-             .r = out,
-             .orbits = orbits,
-             .avg = avg,
-             .per = per,
-             .cb = cb,
-             .user = user,
-             .total = total};
-    if (!out->cells || !orbits || !avg || !ptr || !index ||
-        mtx_init(&j.lock, mtx_plain) != thrd_success) {
-        free(orbits);
-        free(avg);
-        free(ptr);
-        free(index);
+    *slots = calloc(cells * (size_t)per, sizeof **slots);
+    if (!out->cells || !*slots) {
+        free(*slots);
+        *slots = NULL;
         basins_result_free(out);
         return CAP_ENOMEM;
     }
+    *total = cells * (size_t)per;
     out->nx = c->x.n;
     out->ny = c->y.n;
     out->starts = per;
@@ -193,33 +186,34 @@ int basins_run(const capsule_params *base, const basins_config *c, basins_result
             cell->status = CAP_CANCELLED;
             cell->avg_progression = cell->lyapunov = NAN;
         }
-    atomic_init(&j.next, 0);
-    atomic_init(&j.cancel, 0);
-    int nt = c->threads;
-    if ((size_t)nt > total)
-        nt = (int)total;
-    pool_run(nt, worker, &j);
-    mtx_destroy(&j.lock);
-    int st = atomic_load(&j.cancel) ? CAP_CANCELLED : CAP_OK;
-    if (st == CAP_OK) {
-        for (size_t k = 0; k < total; k++)
-            ptr[k] = &orbits[k];
+    return CAP_OK;
+}
+
+int basins_finish(const basins_config *c, basins_result *out, const basins_slot *slots)
+{
+    int census = c->starts >= 2;
+    size_t cells = (size_t)out->nx * (size_t)out->ny, total = cells * (size_t)out->starts;
+    const attractor_orbit **ptr = malloc((total ? total : 1) * sizeof *ptr);
+    int *index = malloc((total ? total : 1) * sizeof *index);
+    int st = ptr && index ? CAP_OK : CAP_ENOMEM;
+    for (size_t k = 0; st == CAP_OK && k < total; k++)
+        ptr[k] = &slots[k].orbit;
+    if (st == CAP_OK)
         st = attractor_catalogue_build(ptr, total, !census && basins_by_state(c), c->attr.tol,
                                        &out->cat, index);
-    }
     for (size_t k = 0; st == CAP_OK && k < cells; k++) {
         basins_cell *cell = &out->cells[k];
         if (census) {
-            st = census_cell(&j, k, ptr);
+            st = census_cell(c, out, slots, k, ptr);
             continue;
         }
-        const attractor_orbit *o = &orbits[k];
+        const attractor_orbit *o = &slots[k].orbit;
         cell->entry = index[k];
         cell->status = o->status;
         cell->cls = o->cls;
         cell->period = o->cls == ATTR_PERIODIC ? o->period : 0;
         cell->lyapunov = o->lyapunov;
-        cell->avg_progression = avg[k];
+        cell->avg_progression = slots[k].avg;
         cell->coexist = index[k] >= 0;
         snprintf(cell->kinds, sizeof cell->kinds, "%s",
                  index[k] >= 0 ? out->cat.e[index[k]].id : "");
@@ -227,10 +221,43 @@ int basins_run(const capsule_params *base, const basins_config *c, basins_result
         cell->noperiod = o->cls == ATTR_NOPERIOD || o->cls == ATTR_CHAOTIC;
         cell->stopped = o->cls == ATTR_STOPPED;
     }
-    free(orbits);
-    free(avg);
     free(ptr);
     free(index);
+    return st;
+}
+
+int basins_run(const capsule_params *base, const basins_config *c, basins_result *out,
+               map_progress cb, void *user)
+{
+    basins_slot *slots;
+    size_t total;
+    int st = basins_layout(c, out, &slots, &total);
+    if (st != CAP_OK)
+        return st;
+    job j = {.base = base,
+             .c = c,
+             .r = out,
+             .slots = slots,
+             .per = out->starts,
+             .cb = cb,
+             .user = user,
+             .total = total};
+    if (mtx_init(&j.lock, mtx_plain) != thrd_success) {
+        free(slots);
+        basins_result_free(out);
+        return CAP_ENOMEM;
+    }
+    atomic_init(&j.next, 0);
+    atomic_init(&j.cancel, 0);
+    int nt = c->threads;
+    if ((size_t)nt > total)
+        nt = (int)total;
+    pool_run(nt, worker, &j);
+    mtx_destroy(&j.lock);
+    st = atomic_load(&j.cancel) ? CAP_CANCELLED : CAP_OK;
+    if (st == CAP_OK)
+        st = basins_finish(c, out, slots);
+    free(slots);
     return st;
 }
 

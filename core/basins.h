@@ -61,6 +61,20 @@ typedef struct basins_result {
 void basins_config_default(basins_config *c);
 /* 1 when both axes are initial-state values (the catalogue is by state), else 0. */
 int basins_by_state(const basins_config *c);
+/* What one run of the grid reached: its attractor and its own average progression. Plain
+ * data, so a distributed runner can move it as bytes. */
+typedef struct basins_slot {
+    attractor_orbit orbit;
+    double avg;
+} basins_slot;
+/* The parts of basins_run, for a runner of its own (build/capsule-mpi): lay out the cells and
+ * the *total run slots (nothing run; CAP_EINVAL, CAP_ENOMEM); run slot k of r (cancel, may be
+ * NULL, stops an attractor's identification); build the catalogue and the cells from every
+ * slot. */
+int basins_layout(const basins_config *c, basins_result *out, basins_slot **slots, size_t *total);
+void basins_slot_run(const capsule_params *base, const basins_config *c, const basins_result *r,
+                     size_t k, basins_slot *slot, int (*cancel)(void *), void *cancel_user);
+int basins_finish(const basins_config *c, basins_result *out, const basins_slot *slots);
 /* Run the grid (cb as in map.h, after each run, serialised; non-zero cancels) and build the
  * catalogue. Returns CAP_OK, CAP_EINVAL (also: a census with an axis theta0 or dtheta0),
  * CAP_ENOMEM or CAP_CANCELLED (out holds what was done, no catalogue). */

@@ -1,8 +1,8 @@
 #!/bin/sh
 # build/capsule-mpi under mpirun -np 2 writes what the threaded capsule writes, byte for byte:
-# a map (CSV and PNG), sweeps fresh and following in both directions (JSON and CSV); a rank 0
-# that cannot write its output stops every rank (exit 2, no hang); the plain binary does not
-# link MPI.
+# a map (CSV and PNG), basins and a census, sweeps fresh and following in both directions (JSON
+# and CSV); a rank 0 that cannot write its output stops every rank (exit 2, no hang); the plain
+# binary does not link MPI.
 set -u
 C=${CAPSULE:-build/capsule}
 M=$(dirname "$C")/capsule-mpi
@@ -28,6 +28,19 @@ map="--preset table2-ps2 --x rho:0.5:1.2:5 --y nu:0.01:5.1:6"
 mpi map $map --csv "$tmp/m.csv" --png "$tmp/m.png" 2>"$tmp/m.err" || no "mpi map failed: $(cat "$tmp/m.err")"
 cmp -s "$tmp/t.csv" "$tmp/m.csv" || no "map CSV differs: $(diff "$tmp/t.csv" "$tmp/m.csv" | head -4)"
 cmp -s "$tmp/t.png" "$tmp/m.png" || no "map PNG differs"
+# basins: a grid of starts (the catalogue by orbit) and a census, each run a unit
+bs="--preset table2-ps2 --set nu=1.3 --transient 60 --periods 20 --x theta0:-3.14:3.14:5 --y dtheta0:-3:3:4"
+"$C" basins $bs --threads 2 --csv "$tmp/tb.csv" --png "$tmp/tb.png" --json >"$tmp/tb.json" ||
+    no "threaded basins failed"
+mpi basins $bs --csv "$tmp/mb.csv" --png "$tmp/mb.png" --json >"$tmp/mb.json" 2>"$tmp/e" ||
+    no "mpi basins failed: $(cat "$tmp/e")"
+cmp -s "$tmp/tb.csv" "$tmp/mb.csv" && cmp -s "$tmp/tb.png" "$tmp/mb.png" &&
+    cmp -s "$tmp/tb.json" "$tmp/mb.json" || no "basins CSV, PNG or JSON differ"
+grep -q 'P1-' "$tmp/mb.csv" && grep -q 'P1+' "$tmp/mb.csv" || no "basins: not both mirror attractors"
+cs="--preset table2-ps2 --x rho:0.6:1.2:2 --y nu:0.5:1.3:2 --starts 2 --transient 40 --periods 20"
+"$C" basins $cs --threads 2 --csv "$tmp/tc.csv" >/dev/null || no "threaded census failed"
+mpi basins $cs --csv "$tmp/mc.csv" >/dev/null 2>"$tmp/e" || no "mpi census failed: $(cat "$tmp/e")"
+cmp -s "$tmp/tc.csv" "$tmp/mc.csv" || no "census CSV differs"
 # the stability columns travel with the points
 st="--set nu=1.3 --x rho:0.85:0.9:2 --y mu:0.01:0.1:2 --stability"
 "$C" map $st --threads 2 --csv "$tmp/ts.csv" 2>/dev/null || no "threaded map --stability failed"
