@@ -139,7 +139,9 @@ done
 if cmp -s "$tmp/sweep1.csv" "$tmp/sweep2.csv"; then same=identical; else same=DIFFERENT; fi
 thr_up=$(ratio "$sweep1" "$sweep2")
 printf "   speed-up 2 vs 1 thread: %s; the two CSVs are %s\n" "$thr_up" "$same"
-awk -F, 'NR > 1 { n++; t += $9; if ($9 > m) m = $9; if ($10 == "nan" || $10 + 0 > 1e-9) u++ }
+# the transient and residual columns found by name in the header (other columns come and go)
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "transient") ct = i; if ($i == "residual") cr = i }; next }
+    { n++; t += $ct; if ($ct > m) m = $ct; if ($cr == "nan" || $cr + 0 > 1e-9) u++ }
     END { printf "   transient periods: mean %.0f, largest %d; %d of %d values did not converge to 1e-9\n", t / n, m, u, n }' \
     "$tmp/sweep2.csv"
 t0=$(now)
@@ -193,7 +195,8 @@ map_s=$(elapsed "$t0" "$t1")
 pts=$((MAPN * MAPN))
 printf "   %s s wall on %s threads, %s points/s; %s\n" "$map_s" "$cores" \
     "$(awk -v s="$map_s" -v n=$pts 'BEGIN { printf "%.0f", n / s }')" "$(head -c 200 "$tmp/map.err")"
-awk -F, 'NR > 2 { n++; t += $11; if ($12 == "nan" || $12 + 0 > 1e-9) u++ }
+awk -F, 'NR == 2 { for (i = 1; i <= NF; i++) { if ($i == "transient") ct = i; if ($i == "residual") cr = i }; next }
+    NR > 2 { n++; t += $ct; if ($cr == "nan" || $cr + 0 > 1e-9) u++ }
     END { printf "   transient periods: mean %.0f; %d of %d points did not converge to 1e-9\n", t / n, u, n }' "$tmp/map.csv"
 mkdir -p "$B/bench"
 cp "$tmp/map.csv" "$tmp/map.png" "$B/bench/" 2>/dev/null && echo "   written: $B/bench/map.csv, $B/bench/map.png"
