@@ -193,4 +193,7 @@ uninstall:
 clean:
 	rm -rf build build-asan build-fuzz
 
+# a change of flags in this file rebuilds everything (objects do not go stale at -O2 under -O3)
+$(CORE_OBJ) $(RENDER_OBJ) $(APP_OBJ): Makefile
+
 -include $(wildcard $(BUILD)/*/*.d) $(wildcard $(BUILD)/mpi/*/*.d)

@@ -10,12 +10,12 @@
  * When one turns negative the crossing is bracketed to event_tol, either on the stepper's
  * dense output (the state at the event is then the dense output's at the far side of the
  * bracket) or by bisecting the step itself (re-stepping, and the step is retaken to the far
- * side of the bracket). A stuck step is also looked at inside (band_inside), since the
- * holding force can leave the band and come back within one long step. The new phase follows
- * MODEL.md 2.2. In friction = sign mode there are no stick events: the right-hand side uses
- * Sign(X') with Sign(0) = 0 as in the paper. The stepper (stepper.h) takes each trial step and the
- * step-size control (control.h) accepts or rejects it and picks the next size; the driver keeps
- * only the end times and the events.
+ * side of the bracket). Every step is also looked at inside (dip_inside), since an event
+ * function can cross zero and come back within one step (a short slip inside a long stuck step).
+ * The new phase follows MODEL.md 2.2. In friction = sign mode there are no stick events: the
+ * right-hand side uses Sign(X') with Sign(0) = 0 as in the paper. The stepper (stepper.h) takes
+ * each trial step and the step-size control (control.h) accepts or rejects it and picks the next
+ * size; the driver keeps only the end times and the events.
  *
  * A variational run (options.variational) integrates the state with the three columns of Phi,
  * n = 13, with the same stepper; the error norm is the state's alone, so the steps, and the
@@ -341,40 +341,138 @@ static int locate(sim *s, int j, double dt, double g0, double g1, double b1, dou
 }
 
 /*
- * A stuck step whose band functions are positive at both ends may still leave the band in
- * between (D pokes out of [-mu_m N, mu_p N] and comes back within one long, smooth step),
- * and the sign test at the ends misses that slip. So the band is also looked at inside, at
- * u = 1/4, 1/2, 3/4 on the step's Hermite cubic (no right-hand side evaluations); where it
- * dips below zero there, the dense output confirms it and the crossing is bracketed in
- * (0, u]. Sets *first and *ufirst as the end test does.
+ * An event function that is positive at both ends of a step can still dip below zero and come
+ * back inside it (a short slip inside a long stuck step, X' touching 0 and turning during a
+ * slip, N grazing 0), and the sign test at the ends misses it. So each function is modelled on
+ * the step by a cubic in u: X' (slip) by its Hermite cubic from X' and X'' at the ends (free),
+ * the band margins and N by the cubic through their values at u = 0, 1/3, 2/3, 1 (the inner two
+ * on the state's Hermite cubic, no right-hand side evaluations). Where the model has an
+ * interior minimum that comes down at least halfway to zero from the lower end, the true
+ * minimum is searched on the dense output (golden section); if it is below zero, the crossing
+ * before it is bracketed as at a step end. N is modelled only once it is below a quarter of its
+ * resting value (lambda + 1).
  */
-static int band_inside(sim *s, double dt, const double g0[3], int *first, double *ufirst)
+
+/* The interior minimum of the cubic through (0, p0), (1/3, pa), (2/3, pb), (1, p1), or of the
+ * Hermite cubic from p0, p1 and the slopes d0, d1 (per unit u) when hermite; 0 if none. */
+static int cubic_min(int hermite, double p0, double pa, double pb, double p1, double d0, double d1,
+                     double *umin, double *pmin)
 {
-    for (int k = 1; k <= 3; k++) {
-        double u = 0.25 * k, y[STEPPER_MAX_DIM], g[3] = {0, 0, 0};
-        stepper_hermite(&s->w, u, y);
-        events_eval(s, PHASE_STICK, s->tau + u * dt, y, g);
-        if (!(g[EV_LO] < 0 || g[EV_HI] < 0))
+    double c0 = p0, c1, c2, c3;
+    if (hermite) {
+        c1 = d0;
+        c2 = 3.0 * (p1 - p0) - 2.0 * d0 - d1;
+        c3 = 2.0 * (p0 - p1) + d0 + d1;
+    } else { /* Newton's divided differences on the nodes 0, 1/3, 2/3, 1 */
+        c1 = (-11.0 * p0 + 18.0 * pa - 9.0 * pb + 2.0 * p1) / 2.0;
+        c2 = (2.0 * p0 - 5.0 * pa + 4.0 * pb - p1) * 4.5;
+        c3 = (-p0 + 3.0 * pa - 3.0 * pb + p1) * 4.5;
+    }
+    /* p'(u) = c1 + 2 c2 u + 3 c3 u^2 = 0, and p''(u) = 2 c2 + 6 c3 u > 0 */
+    double best = HUGE_VAL, ub = 0.0, r[2];
+    int nr = 0;
+    if (fabs(c3) < 1e-14 * (fabs(c1) + fabs(c2) + 1e-300)) {
+        if (c2 > 0)
+            r[nr++] = -c1 / (2.0 * c2);
+    } else {
+        double disc = c2 * c2 - 3.0 * c3 * c1;
+        if (disc >= 0) {
+            double q = -(c2 + copysign(sqrt(disc), c2));
+            r[nr++] = q / (3.0 * c3);
+            if (q != 0)
+                r[nr++] = c1 / q;
+        }
+    }
+    for (int k = 0; k < nr; k++) {
+        double u = r[k];
+        if (!(u > 0.0 && u < 1.0) || !(2.0 * c2 + 6.0 * c3 * u > 0))
+            continue;
+        double v = c0 + u * (c1 + u * (c2 + u * c3));
+        if (v < best) {
+            best = v;
+            ub = u;
+        }
+    }
+    if (best == HUGE_VAL)
+        return 0;
+    *umin = ub;
+    *pmin = best;
+    return 1;
+}
+
+/* Event j's value at fraction u of the step on the dense output. */
+static double dense_event(sim *s, int j, double dt, double u)
+{
+    double y[STEPPER_MAX_DIM], g[3] = {0, 0, 0};
+    dense_in(s, u, y);
+    if (j == EV_SLIP && s->phase != PHASE_STICK)
+        return s->phase * y[3]; /* X' needs no forces */
+    events_eval(s, s->phase, s->tau + u * dt, y, g);
+    return g[j];
+}
+
+static int dip_inside(sim *s, double dt, const double g0[3], const double g1[3], int ne, int *first,
+                      double *ufirst)
+{
+    const int stuck = s->phase == PHASE_STICK;
+    double ga[3] = {0, 0, 0}, gb[3] = {0, 0, 0};
+    int have_inner = 0;
+    double Nrest = s->p.lambda + 1.0;
+    for (int j = 0; j < ne; j++) {
+        if (!(g0[j] > 0 && g1[j] > 0))
+            continue; /* a crossing at the end is the end test's */
+        if (j == EV_N && !(fmin(g0[j], g1[j]) < 0.25 * Nrest))
+            continue;
+        double umin, pmin;
+        int hermite = !stuck && j == EV_SLIP;
+        if (!hermite && !have_inner) {
+            double y[STEPPER_MAX_DIM];
+            stepper_hermite(&s->w, 1.0 / 3.0, y);
+            events_eval(s, s->phase, s->tau + dt / 3.0, y, ga);
+            stepper_hermite(&s->w, 2.0 / 3.0, y);
+            events_eval(s, s->phase, s->tau + 2.0 * dt / 3.0, y, gb);
+            have_inner = 1;
+        }
+        double d0 = hermite ? s->phase * s->w.f0[3] * dt : 0.0;
+        double d1 = hermite ? s->phase * s->w.f1[3] * dt : 0.0;
+        if (!cubic_min(hermite, g0[j], ga[j], gb[j], g1[j], d0, d1, &umin, &pmin) ||
+            !(pmin < 0.5 * fmin(g0[j], g1[j])))
             continue;
         int st = sim_dense_ready(s);
         if (st)
             return st;
-        dense_in(s, u, y);
-        events_eval(s, PHASE_STICK, s->tau + u * dt, y, g);
-        for (int j = EV_LO; j <= EV_HI; j++) {
-            double ub;
-            if (!triggered(j, g0[j], g[j]))
-                continue;
-            st = locate(s, j, dt, g0[j], g[j], u, &ub);
-            if (st)
-                return st;
-            if (ub < *ufirst) {
-                *ufirst = ub;
-                *first = j;
+        /* golden section for the true minimum, in a bracket about the model's */
+        const double gr = 0.5 * (sqrt(5.0) - 1.0);
+        double a = fmax(0.0, umin - 0.25), b = fmin(1.0, umin + 0.25);
+        double x1 = b - gr * (b - a), x2 = a + gr * (b - a);
+        double f1 = dense_event(s, j, dt, x1), f2 = dense_event(s, j, dt, x2);
+        double tol = s->o.event_tol / dt;
+        for (int it = 0; it < 80 && b - a > tol && f1 >= 0 && f2 >= 0; it++) {
+            if (f1 < f2) {
+                b = x2;
+                x2 = x1;
+                f2 = f1;
+                x1 = b - gr * (b - a);
+                f1 = dense_event(s, j, dt, x1);
+            } else {
+                a = x1;
+                x1 = x2;
+                f1 = f2;
+                x2 = a + gr * (b - a);
+                f2 = dense_event(s, j, dt, x2);
             }
         }
-        if (*first >= 0)
-            return CAP_OK;
+        double um = f1 < f2 ? x1 : x2, gm = fmin(f1, f2);
+        if (!(gm < 0) || um >= *ufirst)
+            continue;
+        double ub;
+        st = locate(s, j, dt, g0[j], gm, um, &ub);
+        if (st)
+            return st;
+        if (ub < *ufirst) {
+            *ufirst = ub;
+            *first = j;
+        }
     }
     return CAP_OK;
 }
@@ -518,8 +616,8 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
                 first = j;
             }
         }
-        if (first < 0 && s->phase == PHASE_STICK && s->p.friction == FRICTION_EXACT) {
-            st = band_inside(s, dt, g0, &first, &ufirst);
+        if (s->p.friction == FRICTION_EXACT) {
+            st = dip_inside(s, dt, g0, g1, ne, &first, &ufirst);
             if (st)
                 return fail(s, st, s->tau);
         }

@@ -31,12 +31,12 @@ static int on_event(void *user, const sim *s, double tau, int from, int to)
     return 0;
 }
 
-static int events_in(double tol, double *avg)
+static int events_in_at(double rho, double nu, double tol, double *avg)
 {
     capsule_params p;
     params_default(&p);
-    assert_int_equal(params_set(&p, params_find("rho"), 0.72105263157894739), CAP_OK);
-    assert_int_equal(params_set(&p, params_find("nu"), 1.3494736842105262), CAP_OK);
+    assert_int_equal(params_set(&p, params_find("rho"), rho), CAP_OK);
+    assert_int_equal(params_set(&p, params_find("nu"), nu), CAP_OK);
     sim_options o;
     sim_options_default(&o);
     o.tol = tol;
@@ -54,6 +54,11 @@ static int events_in(double tol, double *avg)
     return c.n;
 }
 
+static int events_in(double tol, double *avg)
+{
+    return events_in_at(0.72105263157894739, 1.3494736842105262, tol, avg);
+}
+
 static void brief_slip_inside_a_stuck_step(void **state)
 {
     (void)state;
@@ -67,10 +72,31 @@ static void brief_slip_inside_a_stuck_step(void **state)
     assert_true(fabs(a11 / a13 - 1) < 1e-8);
 }
 
+/* Table 2 PS1 at rho = 0.7447: a slip of 0.036 (1% of T) inside a stuck interval of 0.44. Three
+ * looks inside each stuck step (every quarter) fell beside it at tol 5e-12 and lost it every
+ * period; the cubic model of the band margin over the step finds its dip wherever it falls.
+ * The same 20 periods at every tolerance from 1e-9 to 1e-14 (other step sequences, other
+ * places of the dip within a step) have the same six events a period. */
+static void short_slip_between_the_looks(void **state)
+{
+    (void)state;
+    const double tols[] = {1e-9, 1e-10, 1e-11, 5e-12, 1e-12, 1e-13, 1e-14};
+    double ref, a;
+    int n = events_in_at(0.7447, 0.8, 1e-14, &ref);
+    assert_int_equal(n, 6 * 20);
+    for (size_t k = 0; k < sizeof tols / sizeof tols[0]; k++) {
+        int m = events_in_at(0.7447, 0.8, tols[k], &a);
+        if (m != n)
+            fail_msg("tol %g: %d events in 20 periods, %d at tol 1e-14", tols[k], m, n);
+        assert_true(fabs(a / ref - 1) < 1e-5 * (1e4 * tols[k] > 1 ? 1e4 * tols[k] : 1));
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(brief_slip_inside_a_stuck_step),
+        cmocka_unit_test(short_slip_between_the_looks),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
