@@ -1,13 +1,14 @@
 /*
- * Inside the driver: the sim struct and what its three files share: core/sim.c (the event
- * driver) uses core/sim_step.c (the right-hand sides, the dense output) and core/sim_tangent.c
- * (the variational flow), which uses sim_step.c; nothing calls back. Not for other modules:
- * they use sim.h.
+ * Inside the driver: the sim struct and what its files share: core/sim.c (the event
+ * driver) uses core/sim_event.c (events), core/sim_step.c (the right-hand sides, the dense output)
+ * and core/sim_tangent.c (the variational flow), which uses sim_step.c; nothing calls back. Not for
+ * other modules: they use sim.h.
  */
 #ifndef CAPSULE_SIM_IMPL_H
 #define CAPSULE_SIM_IMPL_H
 
 #include "control.h"
+#include "model.h"
 #include "sim.h"
 #include "stepper.h"
 #include "trig.h"
@@ -75,5 +76,27 @@ int sim_tangent_f(sim *s, double t, const double *y, int damp, double *f);
 /* After a variational step of dt to y1 (f1 valid in the work): the tangents cut at theta' = 0
  * when the step crossed it, f1's tangent rows of the side it ends on (*fside). */
 int sim_tangent_step_end(sim *s, double dt, double *y1, int *fside);
+
+/* The event functions: g[EV_N] = N in every phase; slip: g[EV_SLIP] = s X'; stuck:
+ * g[EV_LO] = D + mu_m N, g[EV_HI] = mu_p N - D (sim_event.c). */
+enum { EV_N = 0, EV_SLIP = 1, EV_LO = 1, EV_HI = 2 };
+/* The event functions of a phase from an evaluation at y; returns how many. */
+int sim_events_from(const sim *s, int phase, const double y[4], const model_eval *e, double g[3]);
+/* The forces at (t, y) in a phase, sin/cos from the sim's anchors; the same with the events. */
+int sim_eval_at(sim *s, double t, const double y[4], int phase, model_eval *e);
+int sim_events_eval(sim *s, int phase, double t, const double y[4], double g[3]);
+/* Has event j crossed from g0 to g1 (g1 < 0, or g1 = 0 from above)? */
+int sim_triggered(int j, double g0, double g1);
+/* Retake the step from the current state with length dt into y1 (the work keeps it). */
+int sim_restep(sim *s, double dt, double *y1);
+/* The state (4 components) at fraction u of the last step on the dense output. */
+void sim_dense4(const sim *s, double u, double y[4]);
+/* Bracket the first crossing of event j in (0, b1] of the step dt (g0, g1 its values at 0 and
+ * b1) to event_tol; *ub the far end. */
+int sim_locate(sim *s, int j, double dt, double g0, double g1, double b1, double *ub);
+/* The look inside the step for an event function that dips below zero and comes back; lowers
+ * *ufirst (and sets *first) to the earliest such crossing it brackets. */
+int sim_dip_inside(sim *s, double dt, const double g0[3], const double g1[3], int ne, int *first,
+                   double *ufirst);
 
 #endif
