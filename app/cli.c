@@ -162,7 +162,12 @@ const opt_spec cli_run_specs[] = {
      .lo = 0,
      .hi = 100000000,
      .given = CLI_GIVEN_TRANSIENT,
-     .help = "periods discarded before recording (default 100)"},
+     .help = "periods discarded before recording, a fixed count; without it run,\n"
+             "bench, sweep, map and the bifurcation, response and surface figures\n"
+             "end the transient once the Poincare map has converged to a cycle (to\n"
+             "10 x --tol; up to 1000 periods where it contracts slowly, 100 where\n"
+             "nothing contracts); other figures, replay, the explorer and the\n"
+             "stability commands discard 100 (or the figure kind's count)"},
     {.name = "periods",
      .type = OPT_INT,
      .arg = "N",
@@ -185,7 +190,10 @@ const opt_spec cli_run_specs[] = {
      .lo = 1e-15,
      .hi = 1e-2,
      .given = CLI_GIVEN_TOL,
-     .help = "adaptive tolerance, relative and absolute (default 1e-11)"},
+     .help = "adaptive tolerance, relative and absolute (default: run and\n"
+             "bench 5e-12, average progression to 9 digits; sweep and map\n"
+             "1e-10, measured to keep 6 significant digits; figures, replay,\n"
+             "the explorer and the stability commands 1e-11)"},
     {.name = "dt",
      .type = OPT_DOUBLE,
      .arg = "X",
@@ -344,6 +352,18 @@ int cli_run_finish(cli_run *r)
     if (params_validate(&r->p, err, sizeof err) != CAP_OK) {
         cli_error("%s", err);
         return -1;
+    }
+    if (r->task != CLI_TASK_TRAJ && !(r->given & CLI_GIVEN_TOL) && !(r->ps.tol > 0))
+        r->rc.opt.tol = r->task == CLI_TASK_SWEEP ? CLI_SWEEP_TOL : CLI_RUN_TOL;
+    if (r->task != CLI_TASK_TRAJ && !(r->given & CLI_GIVEN_TRANSIENT) &&
+        !(r->have_preset && r->ps.converge == 0)) {
+        r->rc.converge = 1;
+        char b[32]; /* 10 x tol, with the digits tol was given with (1e-10, not 9.99...e-11) */
+        snprintf(b, sizeof b, "%.12g", 10 * r->rc.opt.tol);
+        r->rc.conv_tol = strtod(b, NULL);
+        r->rc.from_cycle = r->task == CLI_TASK_SWEEP;
+        if (r->task == CLI_TASK_SWEEP)
+            r->rc.coarse_tol = CLI_SWEEP_COARSE_TOL;
     }
     return 0;
 }

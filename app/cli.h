@@ -9,6 +9,7 @@
 #include <stdio.h>
 
 #include "analysis.h"
+#include "basins.h"
 #include "fileio.h"
 #include "json.h"
 #include "map.h"
@@ -33,7 +34,24 @@ typedef struct cli_run {
     int nsets;
     unsigned given;    /* CLI_GIVEN_* bits: options given on the command line */
     int no_work_limit; /* --no-work-limit: run even when the work estimate is far too high */
+    int task;          /* enum cli_task: which defaults cli_run_finish applies */
 } cli_run;
+
+/*
+ * The defaults a command's runs get (set r->task before cli_run_finish):
+ *   CLI_TASK_TRAJ   fixed transient (100, or the preset's): figures, replay, the explorer;
+ *   CLI_TASK_RUN    the transient ends when the Poincare map has converged to 10 x --tol
+ *                   (run_config.converge), unless --transient N is given: run, bench;
+ *   CLI_TASK_SWEEP  as CLI_TASK_RUN, at the looser default --tol CLI_SWEEP_TOL, with the way
+ *                   to the attractor at CLI_SWEEP_COARSE_TOL (run_config.coarse_tol), and
+ *                   the summary of a converged point from one cycle (from_cycle): sweep, map.
+ */
+enum cli_task { CLI_TASK_TRAJ = 0, CLI_TASK_RUN, CLI_TASK_SWEEP };
+/* run and bench: avg_progression of Table 2 PS1 and PS2 within 1e-9 relative of tol 1e-13
+ * (1.4e-10 and 5.2e-11 at nu = 0.8 and 1.3; the drivers' 1e-11 gives 1.2e-9 and 5.9e-10) */
+#define CLI_RUN_TOL          5e-12
+#define CLI_SWEEP_TOL        1e-10
+#define CLI_SWEEP_COARSE_TOL 1e-8
 
 enum {
     CLI_GIVEN_METHOD = 1u << 0,
@@ -109,6 +127,23 @@ void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
  * margins); error printed. */
 int cli_write_trajectory_csv(const char *path, const capsule_params *p, const trajectory *t);
 
+/*
+ * The engines the commands run their points on: the threaded sweep_run and map_run unless a
+ * distributed program (app/mpi_main.c, build/capsule-mpi) installs its own before running a
+ * command. A process that is not the writer computes its share and prints and writes nothing:
+ * the commands skip their output (and the checks of output paths) there.
+ */
+typedef struct cli_engine {
+    int (*sweep)(const capsule_params *base, const sweep_config *c, sweep_result *out,
+                 sweep_progress cb, void *user);
+    int (*map)(const capsule_params *base, const map_config *c, map_result *out, map_progress cb,
+               void *user);
+    int (*basins)(const capsule_params *base, const basins_config *c, basins_result *out,
+                  map_progress cb, void *user);
+    int writer; /* 1: this process prints and writes the files */
+} cli_engine;
+extern cli_engine cli_engines;
+
 /* A trajectory CSV written as the run makes it (--csv of capsule run): open makes t a stream
  * into the file (core/traj.h traj_stream), close checks every write and puts the file in
  * place. Nothing of the trajectory is held in memory. Errors printed; 0 or -1. */
@@ -127,6 +162,14 @@ int cli_csv_stream_close(cli_csv_stream *cs);
 int cli_sweep_run(const cli_run *r, sweep_result *out);
 /* Write a sweep as CSV atomically, one row per value; error printed. */
 int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *res);
+
+/* How the transient of run s ended: "100 transient", or with rc->converge "58 transient
+ * (converged to a 1-cycle, residual 7.4e-11)" / "(not converged ...)". */
+void cli_transient_text(char *buf, size_t len, const run_config *rc, const steady_summary *s);
+/* The value of a JSON "transient" key: the fixed count, or with rc->converge the periods used
+ * followed by a "transient_converge" member (converged, cycle, residual, tol, max, fallback,
+ * from_cycle). */
+void cli_json_transient(FILE *f, const run_config *rc, const steady_summary *s);
 
 /* Parse a map axis NAME:FROM:TO:N (capsule map, capsule figure surface); one-line error naming
  * the option and the text on failure. */

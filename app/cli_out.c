@@ -2,7 +2,8 @@
  * What several commands run and write: a sweep with progress on a terminal, the sweep and
  * trajectory CSV files (render/fileio.c: a temporary renamed over a regular file, written
  * through into a FIFO or device), the trajectory CSV streamed row by row as the run makes it,
- * the work check before long runs, and their progress line and Ctrl-C.
+ * the work check before long runs, their progress line and Ctrl-C, and how a run's transient
+ * ended, as text and JSON.
  */
 #include "analytic.h"
 #include "cli.h"
@@ -122,15 +123,17 @@ static int on_progress(void *user, const sweep_result *r, size_t index, size_t d
     return 0;
 }
 
+cli_engine cli_engines = {sweep_run, map_run, basins_run, 1};
+
 /* Shared by figure code: run a sweep with terminal progress. */
 int cli_sweep_run(const cli_run *r, sweep_result *out)
 {
     progress pg;
     clock_gettime(CLOCK_MONOTONIC, &pg.t0);
-    pg.tty = isatty(2);
+    pg.tty = isatty(2) && cli_engines.writer;
     cli_progress cp;
     cli_progress_begin(&cp, "sweep", 0);
-    int st = sweep_run(&r->p, &r->sw, out, on_progress, &pg);
+    int st = cli_engines.sweep(&r->p, &r->sw, out, on_progress, &pg);
     cli_progress_end(&cp);
     return st;
 }
@@ -146,7 +149,7 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
             "%s,direction,status,avg_progression,theta_min,theta_max,stick_fraction,period,%s%s",
             params_info((size_t)r->sw.param)->name, r->sw.attractors ? "attractor," : "",
             r->sw.stability ? "max_multiplier,lyapunov_max," : "");
-    fputs("theta_poincare\n", af.f);
+    fputs("transient,residual,theta_poincare\n", af.f);
     for (size_t i = 0; i < res->n; i++) {
         const sweep_point *pt = &res->pts[i];
         if (!pt->done)
@@ -158,6 +161,7 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
             fprintf(af.f, "%s,", pt->attractor.id);
         if (r->sw.stability)
             fprintf(af.f, "%.17g,%.17g,", pt->max_multiplier, pt->lyapunov_max);
+        fprintf(af.f, "%d,%.3g,", pt->transient_used, pt->residual);
         for (int k = 0; k < pt->npoincare; k++)
             fprintf(af.f, "%s%.17g", k ? " " : "", pt->theta_poincare[k]);
         fputc('\n', af.f);
@@ -231,4 +235,32 @@ int cli_csv_stream_close(cli_csv_stream *cs)
         return -1;
     }
     return 0;
+}
+
+void cli_transient_text(char *buf, size_t len, const run_config *rc, const steady_summary *s)
+{
+    if (!rc->converge || rc->transient == 0)
+        snprintf(buf, len, "%d transient", rc->transient);
+    else if (s->cycle)
+        snprintf(buf, len, "%d transient (converged to a %d-cycle, residual %.2g)",
+                 s->transient_used, s->cycle, s->residual);
+    else
+        snprintf(buf, len, "%d transient (not converged to 10 x tol, residual %.2g)",
+                 s->transient_used, s->residual);
+}
+
+void cli_json_transient(FILE *f, const run_config *rc, const steady_summary *s)
+{
+    if (!rc->converge || rc->transient == 0) {
+        fprintf(f, "%d", rc->transient);
+        return;
+    }
+    fprintf(f, "%d,\n  \"transient_converge\": {\"converged\": %s, \"cycle\": %d, \"residual\": ",
+            s->transient_used, s->cycle ? "true" : "false", s->cycle);
+    json_number(f, s->residual);
+    fputs(", \"tol\": ", f);
+    json_number(f, rc->conv_tol);
+    fprintf(f, ", \"max\": %d, \"fallback\": %d, \"from_cycle\": %s}",
+            rc->transient_max > 0 ? rc->transient_max : ANALYSIS_TRANSIENT_MAX, rc->transient,
+            s->from_cycle ? "true" : "false");
 }

@@ -50,11 +50,19 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
         return -1;
     }
     FILE *f = af.f;
-    fprintf(f, "# capsule map: %d x %d, %d + %d periods, %s tol %g\n", m->nx, m->ny,
-            r->rc.transient, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol);
+    if (r->rc.converge)
+        fprintf(f,
+                "# capsule map: %d x %d, transient until converged to %g (else %d) + %d periods"
+                "%s, %s tol %g\n",
+                m->nx, m->ny, r->rc.conv_tol, r->rc.transient, r->rc.periods,
+                r->rc.from_cycle ? " (a converged point: its cycle)" : "", r->rc.opt.method->name,
+                r->rc.opt.tol);
+    else
+        fprintf(f, "# capsule map: %d x %d, %d + %d periods, %s tol %g\n", m->nx, m->ny,
+                r->rc.transient, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol);
     fprintf(f,
             "%s,%s,avg_progression,avg_progression_cm,stick_fraction,theta_min,theta_max,"
-            "period,status,attractor%s\n",
+            "period,status,attractor%s,transient,residual\n",
             params_info((size_t)c->x.param)->name, params_info((size_t)c->y.param)->name,
             c->stability ? ",max_multiplier,lyapunov_max" : "");
     for (size_t k = 0; k < (size_t)m->nx * m->ny; k++) {
@@ -68,7 +76,7 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
                 cap_status_name(pt->status), pt->attractor.id);
         if (c->stability)
             fprintf(f, ",%.17g,%.17g", pt->max_multiplier, pt->lyapunov_max);
-        fputc('\n', f);
+        fprintf(f, ",%d,%.3g\n", pt->transient_used, pt->residual);
     }
     if (fileio_commit(&af) != 0) {
         cli_error("--csv %s: write failed: %s", path, fileio_strerror(errno));
@@ -122,7 +130,7 @@ static const opt_spec map_specs[] = {
      .offset = offsetof(map_args, csv),
      .help = "one row per point: x, y, average progression (l and cm),\nstick fraction, theta "
              "range, period, status, attractor (its\nkind: P1+ forward, P1- backward, P1s "
-             "self-symmetric)"},
+             "self-symmetric), transient\nperiods used, residual reached (nan: none estimated)"},
     {.name = "png",
      .type = OPT_STRING,
      .arg = "FILE",
@@ -132,7 +140,8 @@ static const opt_spec map_specs[] = {
      .type = OPT_FLAG,
      .offset = offsetof(map_args, c.stability),
      .help = "also the columns max_multiplier and lyapunov_max, of the\nreduced state "
-             "(theta, theta', X'), as capsule sweep --stability"},
+             "(theta, theta', X'), as capsule sweep --stability (with the\nrun settings of "
+             "capsule stability)"},
     {0}};
 
 static const opt_group map_groups[] = {
@@ -146,7 +155,12 @@ const cmd_entry cmd_map_entry = {
     .usage = "map --x NAME:FROM:TO:N --y NAME:FROM:TO:N [run options]\n"
              "                   [--threads N] --csv FILE [--png FILE] [--stability]",
     .about = "Average progression per period on an N x N grid of two parameters (both ends\n"
-             "included), each point run from the initial state; parallel over all points.",
+             "included), each point run from the initial state; parallel over all points.\n"
+             "Defaults for maps: --tol 1e-10 (measured to keep 6 significant digits of the\n"
+             "average progression); each point's transient runs at tol 1e-8 until its\n"
+             "Poincare map has converged to 1e-7, then at --tol until converged to 10 x tol,\n"
+             "and its summary is taken over that cycle; --transient N fixes the transient\n"
+             "(all at --tol) and records --periods periods.",
     .groups = map_groups,
     .exec = cmd_map,
 };
@@ -155,6 +169,7 @@ int cmd_map(int argc, char **argv)
 {
     map_args a = {0};
     cli_run_init(&a.r);
+    a.r.task = CLI_TASK_SWEEP;
     a.c.threads = cli_cores();
     cli_run *r = &a.r;
     map_config *c = &a.c;
@@ -176,17 +191,20 @@ int cmd_map(int argc, char **argv)
         cli_error("map: --csv FILE is required");
         goto out;
     }
+    /* the columns of --stability are capsule stability's: its run settings too */
+    if (c->stability)
+        r->task = CLI_TASK_TRAJ;
     if (cli_run_finish(r))
         goto out;
     if (c->stability && r->p.friction == FRICTION_SIGN) {
         cli_error("map: --stability needs friction=exact (Sign mode has no stick events)");
         goto out;
     }
-    if (fileio_check_writable(csv) != 0) {
+    if (cli_engines.writer && fileio_check_writable(csv) != 0) {
         cli_error("--csv %s: cannot write there: %s", csv, fileio_strerror(errno));
         goto out;
     }
-    if (png && fileio_check_writable(png) != 0) {
+    if (png && cli_engines.writer && fileio_check_writable(png) != 0) {
         cli_error("--png %s: cannot write there: %s", png, fileio_strerror(errno));
         goto out;
     }
@@ -210,10 +228,10 @@ int cmd_map(int argc, char **argv)
     map_result m;
     progress pg;
     clock_gettime(CLOCK_MONOTONIC, &pg.t0);
-    pg.tty = isatty(2);
+    pg.tty = isatty(2) && cli_engines.writer;
     cli_progress cp;
     cli_progress_begin(&cp, "map", 0);
-    int st = map_run(&r->p, c, &m, on_progress, &pg);
+    int st = cli_engines.map(&r->p, c, &m, on_progress, &pg);
     cli_progress_end(&cp);
     if (st == CAP_CANCELLED && cli_interrupted()) {
         cli_error("map interrupted: nothing written");
@@ -228,6 +246,10 @@ int cmd_map(int argc, char **argv)
         goto out;
     }
     rc = EXIT_OK;
+    if (!cli_engines.writer) {
+        map_result_free(&m);
+        goto out;
+    }
     if (write_csv(csv, r, c, &m))
         rc = EXIT_FAIL;
     if (png) {
@@ -238,8 +260,12 @@ int cmd_map(int argc, char **argv)
                          *py = params_info((size_t)c->y.param);
         snprintf(xl, sizeof xl, "%s [%s]", px->name, px->unit);
         snprintf(yl, sizeof yl, "%s [%s]", py->name, py->unit);
-        snprintf(title, sizeof title, "average progression, %d + %d periods (%s)", r->rc.transient,
-                 r->rc.periods, r->have_preset ? r->ps.name : "defaults");
+        if (r->rc.converge)
+            snprintf(title, sizeof title, "average progression, converged steady states (%s)",
+                     r->have_preset ? r->ps.name : "defaults");
+        else
+            snprintf(title, sizeof title, "average progression, %d + %d periods (%s)",
+                     r->rc.transient, r->rc.periods, r->have_preset ? r->ps.name : "defaults");
         for (size_t k = 0; z && k < n; k++) {
             capsule_params p = r->p;
             params_set(&p, c->x.param, m.pts[k].x);

@@ -28,12 +28,12 @@ static void print_json(const cli_run *r, const sweep_result *res)
     json_number(f, r->sw.to);
     fprintf(f,
             ", \"steps\": %d, \"ic\": \"%s\", \"direction\": \"%s\", \"transient\": %d, "
-            "\"periods\": %d, \"method\": ",
+            "\"converge\": %s, \"periods\": %d, \"method\": ",
             r->sw.steps, r->sw.ic == SWEEP_FOLLOW ? "follow" : "fresh",
             r->sw.direction == SWEEP_BOTH   ? "both"
             : r->sw.direction == SWEEP_DOWN ? "down"
                                             : "up",
-            r->rc.transient, r->rc.periods);
+            r->rc.transient, r->rc.converge ? "true" : "false", r->rc.periods);
     json_string(f, r->rc.opt.method->name);
     fputs(", \"tol\": ", f);
     json_number(f, r->rc.opt.tol);
@@ -72,7 +72,10 @@ static void print_json(const cli_run *r, const sweep_result *res)
             else
                 fputs("null", f);
         }
-        fprintf(f, ", \"period\": %d, \"theta_poincare\": [", pt->period);
+        fprintf(f, ", \"period\": %d, \"transient\": %d, \"cycle\": %d, \"residual\": ", pt->period,
+                pt->transient_used, pt->cycle);
+        json_number(f, pt->residual);
+        fputs(", \"theta_poincare\": [", f);
         for (int k = 0; k < pt->npoincare; k++) {
             if (k)
                 fputs(", ", f);
@@ -86,12 +89,18 @@ static void print_json(const cli_run *r, const sweep_result *res)
 static void print_text(const cli_run *r, const sweep_result *res)
 {
     const char *name = params_info((size_t)r->sw.param)->name;
-    printf("# sweep of %s from %g to %g, %d values, %s, %s; %d + %d periods, %s\n", name,
+    char tr[96];
+    if (r->rc.converge)
+        snprintf(tr, sizeof tr, "transient until converged to %g (else %d)", r->rc.conv_tol,
+                 r->rc.transient);
+    else
+        snprintf(tr, sizeof tr, "%d", r->rc.transient);
+    printf("# sweep of %s from %g to %g, %d values, %s, %s; %s + %d periods, %s tol %g\n", name,
            r->sw.from, r->sw.to, r->sw.steps, r->sw.ic == SWEEP_FOLLOW ? "follow" : "fresh",
            r->sw.direction == SWEEP_BOTH   ? "up and down"
            : r->sw.direction == SWEEP_DOWN ? "down"
                                            : "up",
-           r->rc.transient, r->rc.periods, r->rc.opt.method->name);
+           tr, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol);
     if (r->sw.stability)
         printf("# max |mu|, lambda_max (per unit tau): of the reduced state (theta, theta', X'), X "
                "excluded by translation invariance\n");
@@ -137,7 +146,8 @@ static const opt_spec sweep_specs[] = {
      .offset = offsetof(sweep_args, r.sw.stability),
      .help = "also max_multiplier (largest |Floquet multiplier| of the\nperiodic orbit, none "
              "without a period) and lyapunov_max (largest\nexponent per unit tau over --periods "
-             "more periods), both of\nthe reduced state (theta, theta', X'); friction=exact"},
+             "more periods), both of\nthe reduced state (theta, theta', X'); friction=exact;\n"
+             "with the run settings of capsule stability (tol 1e-11, a\nfixed transient)"},
     {0}};
 
 static const opt_group sweep_groups[] = {
@@ -152,7 +162,12 @@ const cmd_entry cmd_sweep_entry = {
     .usage = "sweep --param NAME --from A --to B --steps N [sweep options]\n"
              "                     [run options] [--csv FILE] [--json] [--stability]",
     .about = "Run each value to its steady state and print average progression per period,\n"
-             "Poincare theta, theta range, stick fraction and period.",
+             "Poincare theta, theta range, stick fraction and period. Defaults for sweeps:\n"
+             "--tol 1e-10 (measured to keep 6 significant digits of the average\n"
+             "progression); each value's transient runs at tol 1e-8 until its Poincare map\n"
+             "has converged to 1e-7, then at --tol until converged to 10 x tol, and its\n"
+             "summary and Poincare points are taken from that cycle; --transient N fixes\n"
+             "the transient (all at --tol) and integrates --periods periods.",
     .groups = sweep_groups,
     .exec = cmd_sweep,
 };
@@ -161,19 +176,23 @@ int cmd_sweep(int argc, char **argv)
 {
     sweep_args a = {0};
     cli_run_init(&a.r);
+    a.r.task = CLI_TASK_SWEEP;
     cli_run *r = &a.r;
     int rc = opt_parse(&cmd_sweep_entry, argc, argv, &a, &r->given);
     if (rc != OPT_GO)
         goto out;
     rc = EXIT_USAGE;
     const char *csv = a.csv;
+    /* the columns of --stability are capsule stability's: its run settings too */
+    if (r->sw.stability)
+        r->task = CLI_TASK_TRAJ;
     if (cli_run_finish(r) || cli_sweep_check(r))
         goto out;
     if (r->sw.stability && r->p.friction == FRICTION_SIGN) {
         cli_error("sweep: --stability needs friction=exact (Sign mode has no stick events)");
         goto out;
     }
-    if (csv && fileio_check_writable(csv) != 0) {
+    if (csv && cli_engines.writer && fileio_check_writable(csv) != 0) {
         cli_error("--csv %s: cannot write there: %s", csv, fileio_strerror(errno));
         goto out;
     }
@@ -199,6 +218,10 @@ int cmd_sweep(int argc, char **argv)
         goto out;
     }
     rc = EXIT_OK;
+    if (!cli_engines.writer) {
+        sweep_result_free(&res);
+        goto out;
+    }
     if (a.json)
         print_json(r, &res);
     else if (!csv)

@@ -1,18 +1,21 @@
 /*
- * The driver. Each call of sim_advance_to() takes steps in the current phase, clipped to the
- * end time (so Poincare samples at tau = nT are exact). After each trial step it evaluates
- * the phase's event functions at the step end:
+ * The driver (its events in sim_event.c). Each call of sim_advance_to() takes steps in the current
+ * phase, clipped to the end time (so Poincare samples at tau = nT are exact). After each trial step
+ * it evaluates the phase's event functions at the step end:
  *
  *   slip s:    g = s X'                         (X' reaches 0)
  *   stick:     g = D + mu_m N,  g = mu_p N - D  (D leaves the friction band)
  *   any phase: g = N                            (lift-off)
  *
  * When one turns negative the crossing is bracketed to event_tol, either on the stepper's
- * dense output or by bisecting the step itself (re-stepping), and the step is retaken to the
- * far side of the bracket. The new phase follows MODEL.md 2.2. In friction = sign mode there
- * are no stick events: the right-hand side uses Sign(X') with Sign(0) = 0 as in the paper.
- * The stepper (stepper.h) takes each trial step and the step-size control (control.h) accepts
- * or rejects it and picks the next size; the driver keeps only the end times and the events.
+ * dense output (the state at the event is then the dense output's at the far side of the
+ * bracket) or by bisecting the step itself (re-stepping, and the step is retaken to the far
+ * side of the bracket). Every step is also looked at inside (dip_inside), since an event
+ * function can cross zero and come back within one step (a short slip inside a long stuck step).
+ * The new phase follows MODEL.md 2.2. In friction = sign mode there are no stick events: the
+ * right-hand side uses Sign(X') with Sign(0) = 0 as in the paper. The stepper (stepper.h) takes
+ * each trial step and the step-size control (control.h) accepts or rejects it and picks the next
+ * size; the driver keeps only the end times and the events.
  *
  * A variational run (options.variational) integrates the state with the three columns of Phi,
  * n = 13, with the same stepper; the error norm is the state's alone, so the steps, and the
@@ -24,6 +27,7 @@
 #include "jacobian.h"
 #include "sim_impl.h"
 #include "status.h"
+#include "trig.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -214,117 +218,6 @@ int sim_set_options(sim *s, const sim_options *o)
     return st ? fail(s, st, s->tau) : CAP_OK;
 }
 
-/* Event functions of the current phase at (t, y). Returns how many; g[0] is always N. */
-enum { EV_N = 0, EV_SLIP = 1, EV_LO = 1, EV_HI = 2 };
-static int events_from(const sim *s, int phase, const double y[4], const model_eval *e, double g[3])
-{
-    g[EV_N] = e->N;
-    if (s->p.friction == FRICTION_SIGN)
-        return 1;
-    if (phase == PHASE_STICK) {
-        g[EV_LO] = e->D + s->p.mu_m * e->N;
-        g[EV_HI] = s->p.mu_p * e->N - e->D;
-        return 3;
-    }
-    g[EV_SLIP] = phase * y[3];
-    return 2;
-}
-
-static int events_eval(const sim *s, int phase, double t, const double y[4], double g[3])
-{
-    model_eval e;
-    model_eval_phase(&s->p, t, y, phase, &e);
-    return events_from(s, phase, y, &e, g);
-}
-
-static int triggered(int j, double g0, double g1)
-{
-    (void)j;
-    return g1 < 0.0 || (g1 == 0.0 && g0 > 0.0);
-}
-
-/* Retake the step from the current state with length dt into y1 (w keeps it for dense). */
-static int restep(sim *s, double dt, double *y1)
-{
-    sim_rhs_ctx c = sim_ctx(s);
-    double err[STEPPER_MAX_DIM];
-    long before = s->w.evals;
-    int st = s->o.method->step(&s->w, sim_rhs_of(s), &c, s->tau, s->y, s->f, dt, y1, err);
-    s->evals += s->w.evals - before;
-    return st;
-}
-
-static void dense_in(const sim *s, double u, double y[4])
-{
-    if (s->n == STEPPER_DIM) {
-        sim_dense_all(s, u, y);
-        return;
-    }
-    double all[STEPPER_MAX_DIM];
-    sim_dense_all(s, u, all);
-    memcpy(y, all, 4 * sizeof y[0]);
-}
-
-/* Value of event j at fraction u of the step dt (dense or by re-stepping). */
-static int event_at(sim *s, int j, double dt, double u, stepper_work *keep, double *gval)
-{
-    double y[STEPPER_MAX_DIM], g[3];
-    if (s->o.locate == SIM_LOCATE_DENSE) {
-        dense_in(s, u, y);
-    } else {
-        s->w = *keep;
-        int st = restep(s, u * dt, y);
-        if (st)
-            return st;
-    }
-    events_eval(s, s->phase, s->tau + u * dt, y, g);
-    *gval = g[j];
-    return CAP_OK;
-}
-
-/* Bracket the first crossing of event j in (0, 1] of the step; returns the far end b. */
-static int locate(sim *s, int j, double dt, double g0, double g1, double *ub)
-{
-    stepper_work keep;
-    if (s->o.locate == SIM_LOCATE_DENSE) {
-        int st = sim_dense_ready(s);
-        if (st)
-            return st;
-    }
-    keep = s->w;
-    double a = 0.0, b = 1.0, ga = g0, gb = g1;
-    double tol = s->o.event_tol / dt;
-    int side = 0;
-    for (int it = 0; it < 200 && (b - a) > tol; it++) {
-        /* Illinois-modified regula falsi, falling back to bisection */
-        double m = (ga > 0 && gb < 0 && ga - gb > 0) ? b - gb * (b - a) / (gb - ga) : 0.5 * (a + b);
-        if (!(m > a + 0.25 * tol && m < b - 0.25 * tol) || it % 4 == 3)
-            m = 0.5 * (a + b);
-        double gm;
-        int st = event_at(s, j, dt, m, &keep, &gm);
-        if (st) {
-            s->w = keep;
-            return st;
-        }
-        if (triggered(j, ga, gm)) {
-            b = m;
-            gb = gm;
-            if (side == -1)
-                ga *= 0.5;
-            side = -1;
-        } else {
-            a = m;
-            ga = gm;
-            if (side == 1)
-                gb *= 0.5;
-            side = 1;
-        }
-    }
-    s->w = keep;
-    *ub = b;
-    return CAP_OK;
-}
-
 static int finite4(const double y[4])
 {
     return isfinite(y[0]) && isfinite(y[1]) && isfinite(y[2]) && isfinite(y[3]);
@@ -422,10 +315,10 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
             s->evals++;
             if (s->p.friction == FRICTION_EXACT) {
                 model_eval e;
-                st = model_eval_phase(&s->p, s->tau + dt, y1, s->phase, &e);
+                st = sim_eval_at(s, s->tau + dt, y1, s->phase, &e);
                 if (!st) {
                     model_rhs_from(&s->p, y1, s->phase, &e, s->w.f1);
-                    events_from(s, s->phase, y1, &e, g1);
+                    sim_events_from(s, s->phase, y1, &e, g1);
                     have_g1 = 1;
                     if (n > STEPPER_DIM)
                         st = sim_tangent_f(s, s->tau + dt, y1, s->damp, s->w.f1);
@@ -444,19 +337,19 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
          * state), so each step evaluates the forces once */
         double *g0 = s->g;
         if (!s->g_valid) {
-            s->ng = events_eval(s, s->phase, s->tau, s->y, s->g);
+            s->ng = sim_events_eval(s, s->phase, s->tau, s->y, s->g);
             s->g_valid = 1;
         }
         int ne = s->ng;
         if (!have_g1)
-            events_eval(s, s->phase, s->tau + dt, y1, g1);
+            sim_events_eval(s, s->phase, s->tau + dt, y1, g1);
         int first = -1;
         double ufirst = 2.0;
         for (int j = 0; j < ne; j++) {
-            if (!triggered(j, g0[j], g1[j]))
+            if (!sim_triggered(j, g0[j], g1[j]))
                 continue;
             double ub;
-            st = locate(s, j, dt, g0[j], g1[j], &ub);
+            st = sim_locate(s, j, dt, g0[j], g1[j], 1.0, &ub);
             if (st)
                 return fail(s, st, s->tau);
             if (ub < ufirst) {
@@ -464,17 +357,34 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
                 first = j;
             }
         }
-        if (first >= 0) {
-            double dte = ufirst * dt;
-            double ye[STEPPER_MAX_DIM];
-            st = restep(s, dte, ye);
+        if (s->p.friction == FRICTION_EXACT) {
+            st = sim_dip_inside(s, dt, g0, g1, ne, &first, &ufirst);
             if (st)
                 return fail(s, st, s->tau);
-            if (!s->w.f1_valid) {
-                s->evals++;
-                fn(&c, s->tau + dte, ye, s->w.f1);
-                s->w.f1_valid = 1;
+        }
+        if (first >= 0) {
+            double dte = ufirst * dt;
+            double ye[STEPPER_MAX_DIM], ys[4];
+            /* located on the dense output: the state at the event is the dense output's, no
+             * step retaken to it (a variational run retakes it for Phi and keeps the same
+             * state). Not with nu_p != nu_m: the field has a kink at theta' = 0, and the
+             * interpolant across one is less accurate than a step to the event. */
+            int dense =
+                s->o.locate == SIM_LOCATE_DENSE && s->w.dense_ready && s->p.nu_p == s->p.nu_m;
+            if (dense)
+                sim_dense4(s, ufirst, ys);
+            if (!dense || n > STEPPER_DIM) {
+                st = sim_restep(s, dte, ye);
+                if (st)
+                    return fail(s, st, s->tau);
+                if (!s->w.f1_valid) {
+                    s->evals++;
+                    fn(&c, s->tau + dte, ye, s->w.f1);
+                    s->w.f1_valid = 1;
+                }
             }
+            if (dense)
+                memcpy(ye, ys, sizeof ys);
             if ((st = sim_tangent_step_end(s, dte, ye, &fside)))
                 return fail(s, st, s->tau);
             double t0 = s->tau;
@@ -585,7 +495,7 @@ void sim_dense(const sim *s, double t, double y[4])
         return;
     }
     sim_dense_ready((sim *)s);
-    dense_in(s, u, y);
+    sim_dense4(s, u, y);
 }
 long sim_steps(const sim *s)
 {

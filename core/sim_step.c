@@ -1,10 +1,10 @@
 /*
  * What a step of the driver evaluates (sim_impl.h): the right-hand sides, the state's
- * (model_rhs_ct in the phase the driver holds, Sign(X') in friction = sign mode, cos(omega t)
- * remembered for the stages that share a time) and the variational one (the state's, then
- * J v for every column v of Phi with jacobian.c's analytic Jacobian), and the stepper's dense
- * output on the last step. Shared by the driver (sim.c) and its variational flow
- * (sim_tangent.c), and depending on neither.
+ * (model_rhs_sc in the phase the driver holds, Sign(X') in friction = sign mode, cos(omega t)
+ * remembered for the stages that share a time, sin/cos from the context's anchors) and the
+ * variational one (the state's, then J v for every column v of Phi with jacobian.c's analytic
+ * Jacobian), and the stepper's dense output on the last step. Shared by the driver (sim.c) and its
+ * variational flow (sim_tangent.c), and depending on neither.
  */
 #include "jacobian.h"
 #include "model.h"
@@ -20,11 +20,14 @@ int sim_rhs(void *vctx, double t, const double y[4], double dydt[4])
     if (c->p->friction == FRICTION_SIGN)
         ph = y[3] > 0 ? PHASE_FWD : y[3] < 0 ? PHASE_BWD : PHASE_STICK;
     if (!c->have_ct || c->t_ct != t) {
+        double st;
         c->t_ct = t;
-        c->ct = cos(c->p->omega * t);
+        trig_sincos(&c->wt, c->p->omega * t, &st, &c->ct);
         c->have_ct = 1;
     }
-    return model_rhs_ct(c->p, c->ct, y, ph, dydt);
+    double s, co;
+    trig_sincos(&c->th, y[0], &s, &co);
+    return model_rhs_sc(c->p, s, co, c->ct, y, ph, dydt);
 }
 
 /* The variational right-hand side: the state's (the same bits as rhs), then J v for each
@@ -54,7 +57,7 @@ stepper_rhs sim_rhs_of(const sim *s)
 
 sim_rhs_ctx sim_ctx(const sim *s)
 {
-    sim_rhs_ctx c = {&s->p, s->phase, 0, 0, 0, s->damp};
+    sim_rhs_ctx c = {.p = &s->p, .phase = s->phase, .damp = s->damp};
     return c;
 }
 

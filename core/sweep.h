@@ -41,6 +41,11 @@ typedef struct sweep_point {
     double max_multiplier, lyapunov_max; /* with sweep_config.stability, else NAN */
     attractor_brief attractor;           /* with sweep_config.attractors, else zero */
     int done;
+    /* how the run went (steady_summary): transient periods used, the cycle it converged to
+     * (0: none or not converging), the residual reached (NaN: no estimate), work */
+    int transient_used, cycle;
+    double residual;
+    long evals;
 } sweep_point;
 
 typedef struct sweep_result {
@@ -54,6 +59,23 @@ typedef int (*sweep_progress)(void *user, const sweep_result *r, size_t index, s
 
 /* Value i of n from `from` to `to`, ends exact. */
 double sweep_value(double from, double to, int steps, int i);
+/* Lay the points out (values and directions, nothing run): what sweep_run starts from and
+ * what a distributed runner shares between its processes. CAP_EINVAL / CAP_ENOMEM. */
+int sweep_layout(const sweep_config *c, sweep_result *out);
+/*
+ * Run one point: its value from pt, from the parameters' initial state or y0 (follow mode),
+ * filling every result field of pt (and done = 1). The one place a summary becomes a point,
+ * so a new column is one line here.
+ */
+void sweep_point_run(const capsule_params *base, const sweep_config *c, sweep_point *pt,
+                     const double *y0);
+/* Follow mode: run pts[0..count-1] in order, each from the previous point's final state (a
+ * failed run hands no state on: the next starts fresh). */
+void sweep_chain_run(const capsule_params *base, const sweep_config *c, sweep_point *pts,
+                     size_t count);
+/* The passes of the layout: pass 0 (up) and 1 (down) start at first[] and hold count[]
+ * points (0 when the direction has no such pass). Returns how many passes are non-empty. */
+size_t sweep_passes(const sweep_config *c, size_t first[2], size_t count[2]);
 /* Run the sweep; out is filled even on cancel (points not done have done = 0). */
 int sweep_run(const capsule_params *base, const sweep_config *c, sweep_result *out,
               sweep_progress cb, void *user);

@@ -48,8 +48,9 @@ awk -F'"share": ' '{ for (i = 2; i <= NF; i++) { split($i, v, ","); s += v[1] } 
 # a cell against capsule run from that start: the same average progression
 row=$(grep ',P1-,' "$tmp/a.csv" | head -1)
 th=$(echo "$row" | cut -d, -f1) dth=$(echo "$row" | cut -d, -f2) avg=$(echo "$row" | cut -d, -f6)
+# (at basins' tolerance: capsule run's own default is 5e-12)
 run=$("$CAPSULE" run --set nu=1.3 --set theta0="$th" --set dtheta0="$dth" --transient 80 \
-    --periods 30 --json | sed -n 's/^ *"avg_progression": \([-0-9.e]*\),*$/\1/p')
+    --periods 30 --tol 1e-11 --json | sed -n 's/^ *"avg_progression": \([-0-9.e]*\),*$/\1/p')
 awk -v a="$avg" -v b="$run" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 1e-12 && a < 0) }' ||
     no "cell ($th, $dth): $avg, capsule run: $run"
 
@@ -104,5 +105,5 @@ ids=$(sed 1d "$tmp/w.csv" | cut -d, -f9 | tr '\n' ' ')
 "$CAPSULE" map --x rho:0.8:1.2:2 --y nu:1:1.3:2 --transient 50 --periods 20 --csv "$tmp/m.csv" ||
     no "map failed"
 grep -v '^#' "$tmp/m.csv" | head -1 | grep -q ',status,attractor' || no "map CSV has no attractor column"
-grep -q ',P1s$' "$tmp/m.csv" || no "map: rho = 1.2 is not P1s"
+grep -q ',P1s,' "$tmp/m.csv" || no "map: rho = 1.2 is not P1s"
 exit $fail

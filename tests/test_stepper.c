@@ -219,13 +219,15 @@ static void unchanged_by_optimisation(void **state)
     struct {
         const stepper_type *m;
         double tol, before;
-    } ref[] = {{&stepper_dop853, 1e-13, 0.037578246708525727},
-               {&stepper_dopri5, 1e-11, 0.03757824693278241},
-               {&stepper_dop853, 1e-10, 0.037578246787183189}};
+    } ref[] = {{&stepper_dop853, 1e-13, 0.037578246708182432},
+               {&stepper_dopri5, 1e-11, 0.03757824693302439},
+               {&stepper_dop853, 1e-10, 0.037578246750723694}};
     for (size_t k = 0; k < sizeof ref / sizeof ref[0]; k++) {
         double v = avg_progression(&p, ref[k].m, ref[k].tol);
         print_message("%s tol %g: %.17g (before %.17g)\n", ref[k].m->name, ref[k].tol, v,
                       ref[k].before);
+        /* the values since issue 14 (anchored trig, core/trig.h; DOP853's state at an event
+         * from its dense output): a later change that only optimises keeps them to 1e-12 */
         assert_true(fabs(v - ref[k].before) <= 1e-12 * fabs(ref[k].before));
     }
 }
