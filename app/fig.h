@@ -206,11 +206,14 @@ void fig_value_label(const fig_request *q, int i, char *buf, size_t len);
 /* %.Ng with a true minus sign, and 0 for values below 1e-9 in size; returns buf. */
 const char *fig_num(char *buf, size_t len, double v, int digits);
 /* The axis title of parameter k, e.g. "ρ = k/(m g l)", else "symbol (unit)".
- * (To be replaced by the parameter table's own label when core has one.) */
+ * (the parameter table's axis label, core/params.c). */
 void fig_param_axis(int k, char *buf, size_t len);
 /* The caption line: every parameter but skip and skip2 (those a figure varies; -1: none). */
 void fig_caption(const capsule_params *p, const run_config *rc, int skip, int skip2, char *buf,
                  size_t len);
+/* Which periods an average covers: "averages over periods 101–200 of each run" for a fixed
+ * transient, "averages over the 100 periods after each run's transient" when it converges. */
+const char *fig_window(const run_config *rc, char *buf, size_t len);
 /* fig_caption of the request (skip one parameter) as the figure's caption. */
 void fig_set_caption(const fig_request *q, plot_figure *f, int skip);
 

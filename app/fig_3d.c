@@ -163,16 +163,16 @@ int fig_surface(fig_request *q, fig_result *out)
         map_result_free(&m);
         return fig_fail(out, FIG_EFAIL, "figure surface: out of memory");
     }
-    char xl[96], yl[96], cap[512], cap2[900], title[200];
+    char xl[96], yl[96], cap[512], cap2[900], title[200], win[96];
     fig_param_axis(c.x.param, xl, sizeof xl);
     fig_param_axis(c.y.param, yl, sizeof yl);
     fig_caption(&q->r.p, &q->r.rc, c.x.param, c.y.param, cap, sizeof cap);
     snprintf(cap2, sizeof cap2,
-             "%s; grid %d x %d%s; averages over periods %d–%d of each run; the surface joins only "
+             "%s; grid %d x %d%s; %s; the surface joins only "
              "neighbours on one motion (the same period, not its mirror image): gaps are jumps "
              "between motions%s",
-             cap, m.nx, m.ny, failed ? " (holes: runs that stopped)" : "", c.run.transient + 1,
-             c.run.transient + c.run.periods, cut ? "" : " (none here)");
+             cap, m.nx, m.ny, failed ? " (holes: runs that stopped)" : "",
+             fig_window(&c.run, win, sizeof win), cut ? "" : " (none here)");
     snprintf(title, sizeof title, "average progression over %s and %s, fresh start at each point",
              params_info((size_t)c.x.param)->symbol, params_info((size_t)c.y.param)->symbol);
     fig3d_surface_spec sp = {

@@ -179,67 +179,69 @@ const char *fig_num(char *buf, size_t len, double v, int digits)
 
 void fig_param_axis(int k, char *buf, size_t len)
 {
-    static const struct {
-        const char *name, *label;
-    } t[] = {{"rho", "ρ = k/(m g l)"},
-             {"nu", "ν = c/(m l^{2} ω_{n})"},
-             {"nu_p", "ν_{+} = c_{+}/(m l^{2} ω_{n})"},
-             {"nu_m", "ν_{−} = c_{−}/(m l^{2} ω_{n})"},
-             {"h", "h = A/(m g l)"},
-             {"omega", "ω = Ω/ω_{n}"},
-             {"lambda", "λ = M/m"},
-             {"mu", "μ"},
-             {"theta0", "θ_{0} (rad)"},
-             {"dtheta0", "θ′_{0} (rad per unit τ)"},
-             {"X0", "X_{0} = x_{0}/l"},
-             {"dX0", "X′_{0} (l per unit τ)"}};
-    const param_info *e = params_info((size_t)k);
-    for (size_t i = 0; i < sizeof t / sizeof t[0]; i++)
-        if (!strcmp(e->name, t[i].name)) {
-            snprintf(buf, len, "%s", t[i].label);
-            return;
-        }
-    if (strcmp(e->unit, "-"))
-        snprintf(buf, len, "%s (%s)", e->symbol, e->unit);
-    else
-        snprintf(buf, len, "%s", e->symbol);
+    params_axis_label(k, buf, len);
 }
 
 void fig_caption(const capsule_params *p, const run_config *rc, int skip, int skip2, char *buf,
                  size_t len)
 {
-    char nu[64], mu[64];
-    if (p->nu_p == p->nu_m)
-        snprintf(nu, sizeof nu, "ν = %g", p->nu_p);
-    else
-        snprintf(nu, sizeof nu, "ν_{+} = %g, ν_{−} = %g", p->nu_p, p->nu_m);
-    if (p->mu_p == p->mu_m)
-        snprintf(mu, sizeof mu, "μ = %g", p->mu_p);
-    else
-        snprintf(mu, sizeof mu, "μ_{+} = %g, μ_{−} = %g", p->mu_p, p->mu_m);
-    int ki = params_find("rho"), kn = params_find("nu"), kh = params_find("h"),
-        ko = params_find("omega");
-    char rho[32] = "", h[32] = "", om[32] = "";
-    if (skip != ki && skip2 != ki)
-        snprintf(rho, sizeof rho, "ρ = %g, ", p->rho);
-    if (skip == kn || skip == params_find("nu_p") || skip == params_find("nu_m") || skip2 == kn ||
-        skip2 == params_find("nu_p") || skip2 == params_find("nu_m"))
-        nu[0] = 0;
-    if (skip != kh && skip2 != kh)
-        snprintf(h, sizeof h, "h = %g, ", p->h);
-    if (skip != ko && skip2 != ko)
-        snprintf(om, sizeof om, "ω = %g, ", p->omega);
+    /* every parameter but the varied ones, joined by ", " */
+    int kmu = params_find("mu"), kmp = params_find("mu_p"), kmm = params_find("mu_m");
+    int ki = params_find("rho"), kn = params_find("nu"), knp = params_find("nu_p"),
+        knm = params_find("nu_m"), kh = params_find("h"), ko = params_find("omega");
+#define VARIED(k) (skip == (k) || skip2 == (k))
+    char list[256];
+    size_t u = 0;
+    list[0] = '\0';
+#define ADD(...)                                                                                   \
+    do {                                                                                           \
+        if (u < sizeof list)                                                                       \
+            u += (size_t)snprintf(list + u, sizeof list - u, ", " __VA_ARGS__);                    \
+    } while (0)
+    if (!VARIED(ki))
+        ADD("ρ = %g", p->rho);
+    if (!VARIED(kn) && !VARIED(knp) && !VARIED(knm)) {
+        if (p->nu_p == p->nu_m)
+            ADD("ν = %g", p->nu_p);
+        else
+            ADD("ν_{+} = %g, ν_{−} = %g", p->nu_p, p->nu_m);
+    }
+    if (!VARIED(kh))
+        ADD("h = %g", p->h);
+    if (!VARIED(ko))
+        ADD("ω = %g", p->omega);
+    if (VARIED(kmp))
+        ADD("μ_{−} = %g", p->mu_m);
+    else if (VARIED(kmm))
+        ADD("μ_{+} = %g", p->mu_p);
+    else if (!VARIED(kmu)) {
+        if (p->mu_p == p->mu_m)
+            ADD("μ = %g", p->mu_p);
+        else
+            ADD("μ_{+} = %g, μ_{−} = %g", p->mu_p, p->mu_m);
+    }
+#undef ADD
+#undef VARIED
     char tr[64];
     if (rc->converge && rc->transient > 0)
         snprintf(tr, sizeof tr, "transient to convergence");
     else
         snprintf(tr, sizeof tr, "%d", rc->transient);
     snprintf(buf, len,
-             "λ = %.4g, %s%s%s%s%s%s; (θ, θ′, X, X′)(0) = (%.4g, %g, %g, %g); %s%s, tol %g; %s + "
-             "%d periods",
-             p->lambda, rho, nu[0] ? nu : "", nu[0] ? ", " : "", h, om, mu, p->theta0, p->dtheta0,
-             p->X0, p->dX0, rc->opt.method ? rc->opt.method->name : "dop853",
+             "λ = %.4g%s; (θ, θ′, X, X′)(0) = (%.4g, %g, %g, %g); %s%s, tol %g; %s + %d periods",
+             p->lambda, list, p->theta0, p->dtheta0, p->X0, p->dX0,
+             rc->opt.method ? rc->opt.method->name : "dop853",
              p->friction == FRICTION_SIGN ? " (Sign mode)" : "", rc->opt.tol, tr, rc->periods);
+}
+
+const char *fig_window(const run_config *rc, char *buf, size_t len)
+{
+    if (rc->converge && rc->transient > 0)
+        snprintf(buf, len, "averages over the %d periods after each run's transient", rc->periods);
+    else
+        snprintf(buf, len, "averages over periods %d–%d of each run", rc->transient + 1,
+                 rc->transient + rc->periods);
+    return buf;
 }
 
 void fig_set_caption(const fig_request *q, plot_figure *f, int skip)

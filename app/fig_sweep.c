@@ -375,8 +375,9 @@ int fig_bifurcation(fig_request *q, fig_result *out)
     sweep_result_free(&fol);
     char cap[512], cap2[640];
     fig_caption(&q->r.p, &q->r.rc, q->r.sw.param, -1, cap, sizeof cap);
-    snprintf(cap2, sizeof cap2, "%s; %d values; averages over periods %d–%d of each run", cap,
-             q->r.sw.steps, q->r.rc.transient + 1, q->r.rc.transient + q->r.rc.periods);
+    char win[96];
+    snprintf(cap2, sizeof cap2, "%s; %d values; %s", cap, q->r.sw.steps,
+             fig_window(&q->r.rc, win, sizeof win));
     plot_caption(f, cap2);
     return fig_add_plot(out, f);
 }

@@ -347,48 +347,77 @@ int report_nu(report_ctx *ctx, FILE *f)
             "cannot see: from the fresh start %d of 103 values are period 1 and %d find%s no "
             "period within 100 + 100 periods. At nu = 0.01 the leading multipliers are a "
             "complex pair of modulus %.3f, so a transient shrinks by that factor per period and "
-            "needs about %.0f periods to fall by 1e-6. Fig. 8's values without a period, run "
-            "again from the same start with 1000 transient periods:",
+            "needs about %.0f periods to fall by 1e-6. The lightest dampings of Fig. 8, each "
+            "from the paper's start: first 100 + 100 periods (the protocol of MODEL.md 5), then "
+            "with the transient Fig. 8 itself uses (until the Poincare map has converged, "
+            "tol %.0e):",
             br->period, bifs, bifs == 1 ? "" : "s", seqs, seqs == 1 ? "" : "s",
             br->npts ? br->pts[0].seq : "?", br->npts, unstable, maxmod, maxmod_at, period1, noper,
             noper == 1 ? "s" : "", last ? last->mod[0] : NAN,
-            last && last->mod[0] < 1 ? log(1e-6) / log(last->mod[0]) : NAN);
+            last && last->mod[0] < 1 ? log(1e-6) / log(last->mod[0]) : NAN, CLI_SWEEP_TOL);
+    int low_fixed_none = 0, low_other = 0;
+    char low_ids[160] = "";
     for (int i = 1; i <= 5; i++) {
         double nu = 0.01 * i;
         capsule_params q = *p;
         q.nu_p = q.nu_m = nu;
         int per[2];
-        char id[ATTRACTOR_ID_LEN] = "";
-        double v = NAN;
+        char id[2][ATTRACTOR_ID_LEN] = {"", ""};
+        double v[2] = {NAN, NAN};
         for (int k = 0; k < 2; k++) {
             run_config rc = b.r.rc;
             rc.samples = 0;
-            rc.transient = k ? 1000 : 100;
+            if (k) { /* the figure's sweep settings (cli_run_finish, CLI_TASK_SWEEP) */
+                rc.opt.tol = CLI_SWEEP_TOL;
+                rc.converge = 1;
+                rc.conv_tol = 10 * CLI_SWEEP_TOL;
+                rc.coarse_tol = CLI_SWEEP_COARSE_TOL;
+                rc.from_cycle = 1;
+            }
             steady_summary sum;
             analysis_run(&q, &rc, NULL, &sum, NULL);
             per[k] = sum.status == CAP_OK ? sum.period : -1;
-            if (k && sum.status == CAP_OK) {
+            if (per[k] > 0) {
                 attractor_brief ab;
                 memset(&ab, 0, sizeof ab);
                 attractor_brief_of(&q, &rc.opt, &sum, &ab);
-                snprintf(id, sizeof id, "%s", ab.id);
-                v = sum.avg_progression;
+                snprintf(id[k], sizeof id[k], "%s", ab.id);
+                v[k] = sum.avg_progression;
             }
             analysis_summary_free(&sum);
         }
-        if (per[0] == 0)
-            fprintf(f, " nu = %.2f: %s (%s per period);", nu,
-                    per[1] > 0 && id[0] ? id : "still no period", report_cm(c1, sizeof c1, p, v));
+        low_fixed_none += per[0] == 0;
+        if (per[1] != 1 || strcmp(id[1], "P1+") != 0) {
+            low_other++;
+            size_t u = strlen(low_ids);
+            snprintf(low_ids + u, sizeof low_ids - u, "%s%s at %.2f", u ? ", " : "",
+                     per[1] > 0 ? id[1] : "no period", nu);
+        }
+        fprintf(f, " nu = %.2f: %s, then %s (%s per period);", nu,
+                per[0] > 0 ? id[0] : per[0] == 0 ? "no period" : "failed",
+                per[1] > 0 ? id[1] : per[1] == 0 ? "no period" : "failed",
+                report_cm(c1, sizeof c1, p, per[1] > 0 ? v[1] : v[0]));
     }
-    fputs(" the runs had not settled. Each settles on one of the attractors that coexist at "
-          "so little damping: the branch (P1+), its mirror image (P1-) or another motion "
-          "(fig-basins-nu01.png shows how finely their basins interleave); the branch itself "
-          "is period 1 and stable there.\n\n",
-          f);
+    fprintf(f,
+            " %d of the 5 fixed runs had not settled. Each run settles on one of the attractors "
+            "that coexist at so little damping: the branch (P1+), its mirror image (P1-) or "
+            "another motion, self-symmetric and standing (fig-basins-nu01.png shows how finely "
+            "their basins interleave), and a small change of nu moves the paper's start from "
+            "one basin to another; the branch itself is period 1 and stable there.\n\n",
+            low_fixed_none);
     snprintf(s, sizeof s, "one stable period-1 branch, no bifurcation; |mu| %.2f at 0.01",
              last ? last->mod[0] : NAN);
-    report_row_add(ctx, "nu", "period-1 throughout", "nu in [0.01, 5.1]", s,
-                   "agrees; a sweep finds no period at nu <= 0.05 (slow transient)");
+    {
+        char why[240];
+        if (low_other)
+            snprintf(why, sizeof why,
+                     "agrees for the branch; at nu <= 0.05 the paper's start reaches "
+                     "coexisting motions (%s): slow transients, interleaved basins",
+                     low_ids);
+        else
+            snprintf(why, sizeof why, "agrees");
+        report_row_add(ctx, "nu", "period-1 throughout", "nu in [0.01, 5.1]", s, why);
+    }
     fputs("### The angular amplitude falls monotonically with nu\n\n", f);
     fprintf(f,
             "Ours: yes. Along the sweep that follows the attractor upwards the amplitude "

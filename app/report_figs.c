@@ -23,7 +23,8 @@ const report_figure report_figures[] = {
      "the 100 transient periods it is a solid block, because X drifts forward."},
     {"fig03-bifurcation-rho.png", "Fig. 3",
      "bifurcation --preset table2-ps1 --param rho --from 0.05 --to 1.5 --steps 146 --follow",
-     "Table 2 PS1, rho swept 0.05..1.5 in 146 values, 100 + 100 periods: (a, c) a fresh start "
+     "Table 2 PS1, rho swept 0.05..1.5 in 146 values, each run's transient until its Poincare "
+     "map has converged, then 100 periods: (a, c) a fresh start "
      "(pi/3, 0, 0, 0) at each value as the paper does, (b, d) following the attractor up and "
      "down",
      "Exact stick-slip events and an adaptive integrator instead of the paper's Euler-Cromer "
@@ -32,9 +33,9 @@ const report_figure report_figures[] = {
      "P1- where it goes backward and P1+ where it goes forward, and P1s (its own mirror "
      "image, no progression) beyond. The extrema and zeros of the progression sit at other "
      "rho than the paper's (section \"The elasticity sweep\"), and for rho > 1 the steady "
-     "drift is zero (section \"Progression for rho > 1\"). Open circles: no period within "
-     "100 periods, at the pitchfork near rho = 1 where the orbit's multiplier is near 1 and "
-     "the transient slow. The sweeps up and down coincide: no hysteresis."},
+     "drift is zero (section \"Progression for rho > 1\"). Open circles: no period found, "
+     "at the pitchfork near rho = 1 where the orbit's multiplier is near 1 and the transient "
+     "slow. The sweeps up and down coincide: no hysteresis."},
     {"fig03-continuation-rho.png", "Fig. 3 (continuation)",
      "continuation --preset table2-ps1 --param rho --from 0.05 --to 1.5 --steps 146 --mirror",
      "Table 2 PS1, rho from 0.05 to 1.5: the orbit of the run at rho = 0.05 followed by "
@@ -82,15 +83,18 @@ const report_figure report_figures[] = {
      "rho = 0.7 crawls forward (legend; section \"The elasticity sweep\")."},
     {"fig08-bifurcation-nu.png", "Fig. 8",
      "bifurcation --preset table2-ps2 --param nu --from 0.01 --to 5.1 --steps 510 --follow",
-     "Table 2 PS2, nu swept 0.01..5.1 in 510 values, 100 + 100 periods: (a, c) fresh start "
+     "Table 2 PS2, nu swept 0.01..5.1 in 510 values, each run's transient until its Poincare "
+     "map has converged, then 100 periods: (a, c) fresh start "
      "at each value, (b, d) following the attractor up and down; nu on a log axis",
      "From the fresh start, nu below about 0.27 lands on the mirror image of the forward "
      "attractor (P1-) and goes backward at the same speed: the start (pi/3, 0) lies in the "
      "mirror's basin there (fig-basins-nu01.png), and the line is broken, never joined, "
      "between the two. The sweep that follows the attractor (b, d) stays forward throughout, "
-     "as the paper's Fig. 8 does. For nu <= 0.05 no period is found within 100 recorded "
-     "periods (open circles): the lightly damped transient has not died out (section \"The "
-     "viscosity sweep\": the orbit is there, stable, period 1). The log axis gives nu < 0.27 "
+     "as the paper's Fig. 8 does. For nu <= 0.05 the lightly damped transient is long (a "
+     "fixed 100 + 100 periods finds no period there) and the fresh start lands, value by "
+     "value, on the forward motion, its mirror image or another, self-symmetric motion that "
+     "coexists at so little damping (section \"The viscosity sweep\" names them; the forward "
+     "orbit is there throughout, stable, period 1). The log axis gives nu < 0.27 "
      "half the width instead of 5%. The maximum is flat near nu = 1.39 (section)."},
     {"fig08-continuation-nu.png", "Fig. 8 (continuation)",
      "continuation --preset table2-ps2 --param nu --from 5.1 --to 0.01 --steps 103 --mirror",

@@ -47,9 +47,9 @@
     X(lambda, FIELD_SET(lambda), 3.6, PK_DIMLESS, GT0, "λ", "lambda", "-", "λ = M/m",              \
       "mass ratio M/m")                                                                            \
     X(mu, DERIVED(mu), 0, PK_DIMLESS, GE0, "μ", "mu", "-", "μ", "Coulomb friction coefficient")    \
-    X(mu_p, FIELD(mu_p), 0.01, PK_DIMLESS, GE0, "μ+", "mu+", "-", NULL,                            \
+    X(mu_p, FIELD(mu_p), 0.01, PK_DIMLESS, GE0, "μ+", "mu+", "-", "μ_{+} (sliding forward)",       \
       "friction when sliding forward")                                                             \
-    X(mu_m, FIELD(mu_m), 0.01, PK_DIMLESS, GE0, "μ-", "mu-", "-", NULL,                            \
+    X(mu_m, FIELD(mu_m), 0.01, PK_DIMLESS, GE0, "μ-", "mu-", "-", "μ_{−} (sliding backward)",      \
       "friction when sliding backward")                                                            \
     X(k, DERIVED(k), 0, PK_DIMENSIONAL, GE0, "k", "k", "N·m/rad", NULL, "torsion stiffness")       \
     X(c, DERIVED(c), 0, PK_DIMENSIONAL, GE0, "c", "c", "kg·m²/s", NULL,                            \
@@ -61,12 +61,14 @@
     X(m, FIELD_SET(m), 0.138, PK_PHYSICAL, GT0, "m", "m", "kg", NULL, "ball mass")                 \
     X(l, FIELD(l), 0.3, PK_PHYSICAL, GT0, "l", "l", "m", NULL, "rod length")                       \
     X(g, FIELD(g), 9.81, PK_PHYSICAL, GT0, "g", "g", "m/s²", NULL, "gravity")                      \
-    X(theta0, FIELD(theta0), M_PI / 3.0, PK_INITIAL, BOUNDED, "θ₀", "theta0", "rad", NULL,         \
-      "initial angle")                                                                             \
-    X(dtheta0, FIELD(dtheta0), 0, PK_INITIAL, BOUNDED, "θ′₀", "dtheta0", "-", NULL,                \
-      "initial d theta/d tau")                                                                     \
-    X(X0, FIELD(X0), 0, PK_INITIAL, POSITION, "X₀", "X0", "l", NULL, "initial position x/l")       \
-    X(dX0, FIELD(dX0), 0, PK_INITIAL, BOUNDED, "X′₀", "dX0", "-", NULL, "initial dX/dtau")         \
+    X(theta0, FIELD(theta0), M_PI / 3.0, PK_INITIAL, BOUNDED, "θ₀", "theta0", "rad",               \
+      "θ_{0} (rad)", "initial angle")                                                              \
+    X(dtheta0, FIELD(dtheta0), 0, PK_INITIAL, BOUNDED, "θ′₀", "dtheta0", "-",                      \
+      "θ′_{0} (rad per unit τ)", "initial d theta/d tau")                                          \
+    X(X0, FIELD(X0), 0, PK_INITIAL, POSITION, "X₀", "X0", "l", "X_{0} = x_{0}/l",                  \
+      "initial position x/l")                                                                      \
+    X(dX0, FIELD(dX0), 0, PK_INITIAL, BOUNDED, "X′₀", "dX0", "-", "X′_{0} (l per unit τ)",         \
+      "initial dX/dtau")                                                                           \
     X(normal_force, FIELD(normal_force), NORMAL_PAPER, PK_CHOICE, CHOICES("paper|rigid"), "N",     \
       "N", "-", NULL, "normal force: paper (Eq. 4) or rigid-body (MODEL.md 2.3)")                  \
     X(friction, FIELD(friction), FRICTION_EXACT, PK_CHOICE, CHOICES("exact|sign"), "F", "F", "-",  \

@@ -163,7 +163,7 @@ static void axis_labels_and_parse(void **state)
     params_axis_label(params_find("k"), b, sizeof b);
     assert_string_equal(b, "k (N·m/rad)");
     params_axis_label(params_find("mu_p"), b, sizeof b);
-    assert_string_equal(b, "μ+");
+    assert_string_equal(b, "μ_{+} (sliding forward)");
     double v = -1;
     assert_int_equal(params_parse(params_find("friction"), "sign", &v, err, sizeof err), CAP_OK);
     assert_true(v == FRICTION_SIGN);
