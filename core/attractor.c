@@ -370,7 +370,8 @@ int attractor_catalogue_build(const attractor_orbit *const *orbits, size_t n, in
     }
     for (int k = 0; k < cat->n; k++)
         cat->e[k].mirror = k; /* the old index, for a moment */
-    qsort(cat->e, (size_t)cat->n, sizeof *cat->e, entry_cmp);
+    if (cat->n > 0)           /* an empty catalogue has no array (qsort wants one) */
+        qsort(cat->e, (size_t)cat->n, sizeof *cat->e, entry_cmp);
     for (int k = 0; k < cat->n; k++)
         where[cat->e[k].mirror] = k;
     for (size_t i = 0; index && i < n; i++)
