@@ -117,9 +117,11 @@ static size_t surface_joins(const map_result *m, unsigned char **jx, unsigned ch
                 if ((d == 0 && i + 1 == nx) || (d == 1 && j + 1 == ny))
                     continue;
                 const map_point *b = d == 0 ? a + 1 : a + nx;
+                /* runs without a period join each other, as in a sweep's line */
                 int ok = a->status == CAP_OK && b->status == CAP_OK &&
-                         fig_same_motion(a->period, a->theta_min, a->theta_max, b->period,
-                                         b->theta_min, b->theta_max);
+                         ((a->period <= 0 && b->period <= 0) ||
+                          fig_same_motion(a->period, a->theta_min, a->theta_max, b->period,
+                                          b->theta_min, b->theta_max));
                 /* edges at a stopped run are holes anyway: count only the cuts between values */
                 cut += !ok && a->status == CAP_OK && b->status == CAP_OK;
                 if (d == 0)

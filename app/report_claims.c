@@ -394,8 +394,12 @@ int report_nu(report_ctx *ctx, FILE *f)
                      per[1] > 0 ? id[1] : "no period", nu);
         }
         fprintf(f, " nu = %.2f: %s, then %s (%s per period);", nu,
-                per[0] > 0 ? id[0] : per[0] == 0 ? "no period" : "failed",
-                per[1] > 0 ? id[1] : per[1] == 0 ? "no period" : "failed",
+                per[0] > 0    ? id[0]
+                : per[0] == 0 ? "no period"
+                              : "failed",
+                per[1] > 0    ? id[1]
+                : per[1] == 0 ? "no period"
+                              : "failed",
                 report_cm(c1, sizeof c1, p, per[1] > 0 ? v[1] : v[0]));
     }
     fprintf(f,

@@ -159,7 +159,9 @@ const report_figure report_figures[] = {
      "shuttles between two stuck positions and the steady drift is zero (title of b): with "
      "rho = 1.2 and symmetric friction the symmetry allows no net progression in the steady "
      "state, and the search over (h, omega) finds none (section \"Table 2 PS3\"). Stick "
-     "intervals are shaded; the Eq. 36 margin is shown under each panel."},
+     "intervals are shaded; the Eq. 36 margin is shown under each panel: it is "
+     "mostly negative while the capsule is stuck, because the paper's criterion is not the "
+     "model's stick test (section \"Table 2 PS3\")."},
     {"fig14-anisotropic.png", "Fig. 14 (anisotropic friction)",
      "bifurcation --preset table2-ps3 --param mu_m --from 0.0025 --to 0.04 --steps 61 "
      "--transient 100 --periods 100 --xscale log",

@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "analytic.h"
 #include "basins.h"
 #include "map.h"
 #include "status.h"
@@ -75,6 +76,39 @@ static double from_rest(const capsule_params *p, const run_config *rc0, int peri
     double v = s.status == CAP_OK ? s.avg_progression : NAN;
     analysis_summary_free(&s);
     return v;
+}
+
+/* Eq. 36 against the model's own stick test over `periods` steady cycles (after `transient`):
+ * the shares of the stuck time and of the slipping time in which its margin is >= 0 ("no
+ * sliding"), from samples on a fine grid; -1 when the run failed. */
+static int eq36_agreement(const capsule_params *p, const run_config *rc0, int transient,
+                          int periods, double *stuck_ok, double *slip_ok)
+{
+    run_config rc = *rc0;
+    rc.converge = 0;
+    rc.transient = transient;
+    rc.periods = periods;
+    rc.samples = 400;
+    steady_summary s;
+    trajectory t;
+    traj_init(&t);
+    int st = analysis_run(p, &rc, NULL, &s, &t);
+    size_t nst = 0, nsl = 0, okst = 0, oksl = 0;
+    for (size_t i = 0; st == CAP_OK && i < t.n; i++) {
+        int ok = analytic_eq36_margin(p, t.s[i].y, t.s[i].thdd) >= 0;
+        if (t.s[i].phase == PHASE_STICK) {
+            nst++;
+            okst += ok;
+        } else {
+            nsl++;
+            oksl += ok;
+        }
+    }
+    *stuck_ok = nst ? (double)okst / (double)nst : NAN;
+    *slip_ok = nsl ? (double)oksl / (double)nsl : NAN;
+    traj_free(&t);
+    analysis_summary_free(&s);
+    return st == CAP_OK ? 0 : -1;
 }
 
 /* The search with symmetric friction: the steady map, the census, the first cycle. */
@@ -279,6 +313,22 @@ int report_ps3(report_ctx *ctx, FILE *f)
     } else {
         fputs("  (no h in [0.5, 1] gives 4.2 cm per cycle with mu- = 3 mu+)\n\n", f);
     }
+    double okst = NAN, oksl = NAN, okst3 = NAN, oksl3 = NAN;
+    eq36_agreement(p, &r.rc, 100, 10, &okst, &oksl);
+    if (isfinite(hs))
+        eq36_agreement(&q, &r.rc, 100, 10, &okst3, &oksl3);
+    fprintf(f,
+            "- The paper's stick criterion, Eq. 36, drawn under Fig. 14's panels: over 10 steady "
+            "cycles its margin is >= 0 (\"no sliding\") in %.0f%% of the time the capsule is "
+            "stuck and in %.0f%% of the time it slides (with mu- = 3 mu+ and h = %.3f: %.0f%% "
+            "and %.0f%%). Eq. 36 is not the model's stick condition: its horizontal force has "
+            "a rho theta cos(theta) term that Eq. 15 does not (the spring torque acts between "
+            "the pendulum and the capsule, inside the system), and its normal force lacks the "
+            "damping term of Eq. 4 (MODEL.md 2.2, 4). The program's stick test is the band "
+            "-mu- N <= D <= mu+ N of Eqs. 14-15, which holds by construction while stuck; the "
+            "margin is drawn as the paper's diagnostic, and it cannot predict where this motion "
+            "sticks.\n\n",
+            100 * okst, 100 * oksl, hs, 100 * okst3, 100 * oksl3);
     snprintf(s, sizeof s,
              "steady drift 0 at every (h, omega); the first cycle from rest reaches %.2f cm",
              first_best);
