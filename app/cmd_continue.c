@@ -88,7 +88,8 @@ static const opt_spec continue_specs[] = {
      .offset = ARG(o.max_points),
      .lo = 10,
      .hi = 1000000,
-     .help = "points per branch at most (default 3000; a period-K branch\ngets N / K, at least 100)"},
+     .help =
+         "points per branch at most (default 3000; a period-K branch\ngets N / K, at least 100)"},
     {.name = "step-max",
      .type = OPT_DOUBLE,
      .arg = "X",

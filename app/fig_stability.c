@@ -4,7 +4,8 @@
  * ln(max |multiplier|) / (K T) of the periodic orbits on top (the two agree where the motion is
  * periodic) and the largest |multiplier| under it, the lines broken where the attractor changes;
  * `lyapunov-map`, the largest exponent over a grid of two parameters, a dot per run in four
- * classes, chaotic (lambda > 0) in vermilion, so that chaotic windows stand out. Both are of the reduced state (theta, theta', X').
+ * classes, chaotic (lambda > 0) in vermilion, so that chaotic windows stand out. Both are of the
+ * reduced state (theta, theta', X').
  */
 #include "fig.h"
 

@@ -319,7 +319,8 @@ static void test_error_messages_in_full(void **state)
         {"[model]\n[bogus]\n", "t.ini:2: unknown section (known: [preset], [model], [initial], "
                                "[solver], [run], [sweep], [timeline]): '[bogus]'"},
         {"[preset]\ndescription = a\n[model]\n  b\n",
-         "t.ini:4: indented line (only a text key such as description may continue on indented lines): 'b'"},
+         "t.ini:4: indented line (only a text key such as description may continue on indented "
+         "lines): 'b'"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         preset ps;
