@@ -127,9 +127,16 @@ int fig_basins(fig_request *q, fig_result *out);
 int fig_basins_draw(const fig_request *q, const basins_config *c, const basins_result *b,
                     fig_result *out);
 
-/* May a figure's line join two neighbouring values of a sweep? Only when they reached the same
- * attractor (its kind, core/attractor.h: period and direction); values without one join each
- * other; a sweep without attractors: the same period and sign of progression (fig_sweep.c). */
+/*
+ * May a figure join two neighbouring runs (their periods and theta ranges) as one motion? Only
+ * when both are periodic with the same period and each range is nearer the other than the
+ * other's mirror image [-max, -min] (MODEL.md 3.1): a motion and its mirror image, which the
+ * attractor ids P1+ and P1- tell apart, are never joined, while one branch whose progression
+ * passes through zero (its id turning from P1- to P1+) stays one line (fig_sweep.c).
+ */
+int fig_same_motion(int pa, double mina, double maxa, int pb, double minb, double maxb);
+/* fig_same_motion of two values of a sweep; values without a period join each other (the
+ * figures draw those apart). */
 int fig_same_attractor(const sweep_point *a, const sweep_point *b);
 
 /* Print widths, cm: a journal column and a page. */
@@ -199,11 +206,14 @@ void fig_value_label(const fig_request *q, int i, char *buf, size_t len);
 /* %.Ng with a true minus sign, and 0 for values below 1e-9 in size; returns buf. */
 const char *fig_num(char *buf, size_t len, double v, int digits);
 /* The axis title of parameter k, e.g. "ρ = k/(m g l)", else "symbol (unit)".
- * (To be replaced by the parameter table's own label when core has one.) */
+ * (the parameter table's axis label, core/params.c). */
 void fig_param_axis(int k, char *buf, size_t len);
 /* The caption line: every parameter but skip and skip2 (those a figure varies; -1: none). */
 void fig_caption(const capsule_params *p, const run_config *rc, int skip, int skip2, char *buf,
                  size_t len);
+/* Which periods an average covers: "averages over periods 101–200 of each run" for a fixed
+ * transient, "averages over the 100 periods after each run's transient" when it converges. */
+const char *fig_window(const run_config *rc, char *buf, size_t len);
 /* fig_caption of the request (skip one parameter) as the figure's caption. */
 void fig_set_caption(const fig_request *q, plot_figure *f, int skip);
 
