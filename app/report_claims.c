@@ -416,7 +416,7 @@ int report_nu(report_ctx *ctx, FILE *f)
         if (low_other)
             snprintf(why, sizeof why,
                      "agrees for the branch; at nu <= 0.05 the paper's start reaches "
-                     "coexisting motions (%s): slow transients, interleaved basins",
+                     "coexisting motions (%.100s): slow transients, interleaved basins",
                      low_ids);
         else
             snprintf(why, sizeof why, "agrees");

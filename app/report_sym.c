@@ -168,7 +168,7 @@ int report_symmetry(report_ctx *ctx, FILE *f)
           "- The census of Table 2 PS1 over rho (nu = 0.8; every value a coarse basin of 6 x 6 "
           "starts over theta0 in [-pi, pi] x theta'0 in [-3, 3]):\n\n",
           f);
-    double sym_from;
+    double sym_from = NAN;
     bad |= census_text(ctx, f, &sym_from);
     fprintf(f,
             "Below rho = 1 the starts reach a forward motion and its mirror image (P1+ and "
