@@ -15,6 +15,8 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 void cli_error(const char *fmt, ...)
@@ -422,6 +424,41 @@ int cli_work_check(const cli_run *r, const capsule_params *p, double runs, doubl
         cli_error("this would hold about %.2g GB of results in memory, above the limit of %.0f "
                   "GB: record fewer periods or values, or give --no-work-limit",
                   bytes / 1e9, CLI_MEMORY_LIMIT / 1e9);
+        return -1;
+    }
+    return 0;
+}
+
+int cli_csv_size_check(const cli_run *r, const char *opt, const char *path, double rows)
+{
+    double bytes = rows * CLI_CSV_ROW_BYTES;
+    struct stat st;
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode))
+        return 0; /* written through (fileio): a device or FIFO keeps nothing */
+    char dir[4096];
+    const char *slash = strrchr(path, '/');
+    if (!slash)
+        snprintf(dir, sizeof dir, ".");
+    else if (slash == path)
+        snprintf(dir, sizeof dir, "/");
+    else
+        snprintf(dir, sizeof dir, "%.*s", (int)(slash - path), path);
+    struct statvfs fs;
+    if (statvfs(dir, &fs) == 0) {
+        double have = (double)fs.f_bavail * (double)fs.f_frsize;
+        if (stat(path, &st) == 0) /* the file it replaces is freed when the new one is in */
+            have += (double)st.st_size;
+        if (bytes > have) {
+            cli_error("%s %s: the trajectory would be about %.3g GB (%.3g rows), more than the "
+                      "%.3g GB free there: record fewer --periods or --samples",
+                      opt, path, bytes / 1e9, rows, have / 1e9);
+            return -1;
+        }
+    }
+    if (!r->no_work_limit && !(bytes <= CLI_CSV_LIMIT)) {
+        cli_error("%s %s: the trajectory would be about %.3g GB (%.3g rows), above the limit of "
+                  "%.0f GB: record fewer --periods or --samples, or give --no-work-limit",
+                  opt, path, bytes / 1e9, rows, CLI_CSV_LIMIT / 1e9);
         return -1;
     }
     return 0;

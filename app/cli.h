@@ -96,6 +96,16 @@ int cli_work_check(const cli_run *r, const capsule_params *p, double runs, doubl
 /* cli_work_check for `runs` runs of r's transient + periods at r's parameters. */
 int cli_run_work(const cli_run *r, double runs);
 #define CLI_MEMORY_LIMIT (2.0 * 1024 * 1024 * 1024)
+/*
+ * A trajectory CSV of about `rows` rows to path, checked before the run (the CSV is streamed, so
+ * it is the disk that fills, not memory): refused when it would not fit in the free space of
+ * path's file system, or would be over CLI_CSV_LIMIT bytes unless --no-work-limit was given.
+ * A path that is not a regular file (a FIFO, a device such as /dev/null) is not measured.
+ * Prints one line naming opt and path, and returns -1; 0 when the run may start.
+ */
+int cli_csv_size_check(const cli_run *r, const char *opt, const char *path, double rows);
+#define CLI_CSV_LIMIT     (4.0 * 1024 * 1024 * 1024)
+#define CLI_CSV_ROW_BYTES 230.0 /* a row of 12 columns at 17 digits, measured */
 
 /*
  * Long work on the command line: cli_progress_begin installs a SIGINT/SIGTERM handler that

@@ -313,6 +313,12 @@ int cmd_replay(int argc, char **argv)
     /* the replay's whole length at its costlier parameters (before or after the changes) */
     if (cli_work_check(rp, &rp->p, 1, tau_end, 0) || cli_work_check(rp, &fin, 1, tau_end, 0))
         goto out;
+    if (csv) {
+        double per = rp->rc.samples > 0 ? rp->rc.samples : 100;
+        double span = record_transient ? tau_end / T : (double)rp->rc.periods;
+        if (cli_csv_size_check(rp, "--csv", csv, per * span + 1))
+            goto out;
+    }
     /* without a figure the CSV is streamed as the replay makes it, nothing held */
     int streaming = csv && !figure;
     if (streaming && cli_csv_stream_open(&cs, csv, &fin, &t)) {

@@ -230,6 +230,12 @@ int cmd_run(int argc, char **argv)
         cli_error("--csv %s: cannot write there: %s", a.csv, fileio_strerror(errno));
         goto out;
     }
+    if (a.csv) {
+        double per = a.r.rc.samples > 0 ? a.r.rc.samples : 100;
+        double recorded = a.r.rc.periods + (a.r.rc.record_transient ? a.r.rc.transient : 0);
+        if (cli_csv_size_check(&a.r, "--csv", a.csv, per * recorded + 1))
+            goto out;
+    }
     if (a.save) {
         char path[4200];
         if (preset_save_path(a.save, path, sizeof path) != 0) {

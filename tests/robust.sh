@@ -115,7 +115,7 @@ expect presets-fifo 0 "" presets
 tr -s " \n" " " <presets-fifo.out | grep -q "fifo.*not a regular file" && ok || bad "presets: the FIFO not reported"
 expect preset-dev 2 "not a regular file" run --preset /dev/zero
 # 100000 samples per period streamed: the memory stays bounded; Ctrl-C keeps what was done
-"$CAPSULE" run --samples 100000 --periods 1000 --csv big.csv >big.out 2>big.err &
+"$CAPSULE" run --samples 100000 --periods 40 --csv big.csv >big.out 2>big.err &
 pid=$!
 sleep 3
 rss=$(ps -o rss= -p $pid 2>/dev/null | tr -d ' ')
@@ -128,6 +128,16 @@ grep -q "interrupted" big.err && grep -q "^average" big.out && ok || bad "Ctrl-C
 [ "$(head -c 4 big.csv)" = "tau," ] && [ "$(wc -l <big.csv)" -gt 100000 ] && ok ||
     bad "Ctrl-C: the CSV was not kept"
 rm -f big.csv
+# a CSV that would fill the disk is refused before the run, naming its size
+expect csv-too-big 2 "above the limit of 4 GB" run --samples 100000 --periods 1000 --csv big.csv
+[ ! -e big.csv ] && ok || bad "csv-too-big: a file was made"
+expect csv-too-big-replay 2 "above the limit of 4 GB" replay table2-ps2 --samples 100000 \
+    --periods 1000 --csv big.csv
+expect csv-dev-null 0 "" run --samples 100000 --periods 2 --transient 1 --csv /dev/null
+if [ "$(id -u)" = 0 ] && mkdir small && mount -t tmpfs -o size=1m tmpfs small 2>/dev/null; then
+    expect csv-no-space 2 "GB free there" run --periods 100 --csv small/x.csv
+    umount small
+fi
 expect figure-held 2 "more than the 16777216 a figure holds" figure time --samples 100000 \
     --periods 1000 -o held.png
 
