@@ -77,8 +77,10 @@ static void write_text(FILE *f, const char *key, const char *text)
         col++;
         for (size_t i = 0; i < n; i++) {
             int k = unit_of(w[i], u);
-            /* cut a long word between characters (not inside UTF-8 ones) */
-            if (i > 0 && col + k + 1 > LINE_MAX_COLS && ((unsigned char)w[i] & 0xC0) != 0x80) {
+            /* cut a long word between characters, not inside a UTF-8 one (at most three
+             * continuation bytes): a longer run of them is no UTF-8 and is cut anyway */
+            int inside = ((unsigned char)w[i] & 0xC0) == 0x80;
+            if (i > 0 && col + k + 1 > LINE_MAX_COLS + (inside ? 4 : 0)) {
                 fputs("\\\n   ", f);
                 col = 3;
             }

@@ -85,12 +85,19 @@ static void test_description_round_trip(void **state)
     char semis[300];
     memset(semis, ';', sizeof semis - 1);
     semis[sizeof semis - 1] = '\0';
+    /* no UTF-8: 150 continuation bytes in a row, which the writer may not keep on one line
+     * waiting for the character's end (make fuzz-run found it) */
+    char conts[200];
+    memset(conts, 0xA6, sizeof conts - 1);
+    memcpy(conts, "semicol;;;;", 11);
+    conts[sizeof conts - 1] = '\0';
     const char *texts[] = {
         ";starts with a semicolon",
         "# starts like a comment",
         "a ; b ;c # d \\ e \\\\ f\\;g trailing backslash\\",
         longword,
         semis,
+        conts,
         "x \\",
         "\\",
         "many words to wrap many words to wrap many words to wrap many words to wrap many "
