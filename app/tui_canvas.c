@@ -189,8 +189,17 @@ void tui_tick_label(char *buf, size_t len, double v, double span)
         snprintf(buf, len, "0");
         return;
     }
-    if (fabs(v) >= 1e5 || fabs(v) < 1e-4) {
+    /* a large value with a small span (tau late in a long run) needs more digits than two,
+     * or neighbouring ticks print alike: as many as the tick step needs */
+    double step = span > 0 ? span / 5.0 : fabs(v);
+    if (fabs(v) >= 1e5 && step >= 1e-2 * fabs(v)) {
         snprintf(buf, len, "%.1e", v);
+        return;
+    }
+    if (fabs(v) >= 1e9 || fabs(v) < 1e-4) {
+        int sig = (int)floor(log10(fabs(v))) - (int)floor(log10(step)) + 1;
+        sig = sig < 2 ? 2 : sig > 10 ? 10 : sig;
+        snprintf(buf, len, "%.*e", sig - 1, v);
         return;
     }
     /* the decimals the tick step needs (a fifth of the span rounds up to it) */

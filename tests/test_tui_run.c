@@ -507,6 +507,15 @@ static void paging_and_labels(void **state)
     assert_string_equal(b, "0");
     tui_tick_label(b, sizeof b, 2e6, 1e6);
     assert_string_equal(b, "2.0e+06");
+    /* late in a long run: tau 413410 over ten periods of 3.7; neighbouring ticks differ */
+    tui_tick_label(b, sizeof b, 413410, 37);
+    assert_string_equal(b, "413410");
+    tui_tick_label(b, sizeof b, 413420, 37);
+    assert_string_equal(b, "413420");
+    tui_tick_label(b, sizeof b, 4.1341e9, 5e5);
+    assert_string_equal(b, "4.1341e+09");
+    tui_tick_label(b, sizeof b, 4.1342e9, 5e5);
+    assert_string_equal(b, "4.1342e+09");
 }
 
 /* issue 16: the ball stays inside the capsule at every angle (theta = pi with rho = 0; Table 1
