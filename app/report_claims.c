@@ -251,19 +251,37 @@ int report_rho(report_ctx *ctx, FILE *f)
             report_cm(c1, sizeof c1, p, v05), report_cm(c2, sizeof c2, p, v07));
     for (int i = 0; i < nz; i++)
         fprintf(f, "%s rho = %.6f", i ? (i + 1 == nz ? " and" : ",") : "", zeros[i]);
+    /* the zeros nearest the paper's two, and whether each value agrees: within 0.02 in rho
+     * of a zero, or slower than 5% of the largest speed */
+    double z05 = NAN, z07 = NAN;
+    for (int i = 0; i < nz; i++) {
+        if (isnan(z05) || fabs(zeros[i] - 0.5) < fabs(z05 - 0.5))
+            z05 = zeros[i];
+        if (isnan(z07) || fabs(zeros[i] - 0.7) < fabs(z07 - 0.7))
+            z07 = zeros[i];
+    }
+    double vmax = nopt >= 4 ? fabs(opt[3]->value) : NAN;
+    int ok05 = fabs(z05 - 0.5) < 0.02 || fabs(v05) < 0.05 * vmax;
+    int ok07 = fabs(z07 - 0.7) < 0.02 || fabs(v07) < 0.05 * vmax;
     fprintf(f,
             " on the branch, and from the pitchfork at rho = %.7f on (the symmetric orbit). "
-            "So rho = 0.5 is within %.3f of a zero (%.0f%% of the largest speed) and agrees "
-            "with the paper, while rho = 0.7 crawls forward at %.0f%% of the maximum. Why: "
-            "the same shift of the curve as the extrema's (above): the paper's zeros at 0.5 "
-            "and 0.7 lie between its extrema as ours at 0.494 and 0.619 lie between ours.\n\n",
-            npf ? pf[0]->param : NAN, nz >= 2 ? fabs(zeros[1] - 0.5) : NAN,
-            nopt >= 4 ? 100 * fabs(v05) / opt[3]->value : NAN,
-            nopt >= 4 ? 100 * v07 / opt[3]->value : NAN);
+            "So rho = 0.5 is %.3f from its nearest zero (%.3f), at %.0f%% of the largest speed, "
+            "and %s the paper, while rho = 0.7 is %.3f from its nearest zero (%.3f), at %.0f%% "
+            "of the largest speed, and %s. Why: the same shift of the curve as the extrema's "
+            "(above): the paper's zeros at 0.5 and 0.7 lie between its extrema as ours at "
+            "%.3f and %.3f lie between ours.\n\n",
+            npf ? pf[0]->param : NAN, fabs(z05 - 0.5), z05, 100 * fabs(v05) / vmax,
+            ok05 ? "agrees with" : "differs from", fabs(z07 - 0.7), z07, 100 * fabs(v07) / vmax,
+            ok07      ? "agrees with it"
+            : v07 > 0 ? "crawls forward"
+                      : "goes backward",
+            z05, z07);
     snprintf(s, sizeof s, "%s at 0.5, %s at 0.7 (cm per period)", report_cm(c1, sizeof c1, p, v05),
              report_cm(c2, sizeof c2, p, v07));
-    report_row_add(ctx, "rho", "no net progress", "rho = 0.5 and 0.7", s,
-                   "0.5 agrees (a zero at 0.494); 0.7 progresses: the curve's shift");
+    char why[240];
+    snprintf(why, sizeof why, "0.5 %s (a zero at %.3f); 0.7 %s (a zero at %.3f): the curve's shift",
+             ok05 ? "agrees" : "differs", z05, ok07 ? "agrees" : "progresses", z07);
+    report_row_add(ctx, "rho", "no net progress", "rho = 0.5 and 0.7", s, why);
     sweep_result_free(&sw);
     branch_free(&b);
     return 0;
