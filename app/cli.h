@@ -124,6 +124,16 @@ typedef struct cli_progress {
 } cli_progress;
 void cli_progress_begin(cli_progress *pg, const char *what, double total);
 int cli_progress_tau(void *user, double tau);
+/* The engines' progress callback for sweeps, maps and basins (user = the cli_progress):
+ * "what: done/total  P%  S s elapsed, about L s left" at most 4 times a second once the work
+ * has lasted a second, cleared at the end; 1 once interrupted, which stops the engine.
+ * cli_progress_values has the sweep engine's signature, cli_progress_points the others'. */
+int cli_progress_points(void *user, size_t done, size_t total);
+int cli_progress_values(void *user, const sweep_result *r, size_t index, size_t done, size_t total);
+/* After a map or basins engine run of `what` with status st: 0 when it succeeded; else prints
+ * "what interrupted: nothing written" or "what failed: ..." and returns the exit code
+ * (128 + the signal, or 1). */
+int cli_engine_verdict(const char *what, int st);
 /* The signal (SIGINT or SIGTERM) that came since cli_progress_begin, or 0; a command stopped
  * by it exits with 128 + that signal (130 for Ctrl-C), as a shell reports a killed one. */
 int cli_interrupted(void);

@@ -93,33 +93,46 @@ void cli_progress_end(cli_progress *pg)
     }
 }
 
-typedef struct progress {
-    struct timespec t0;
-    int tty;
-} progress;
-
-static double elapsed(const struct timespec *t0)
+int cli_progress_points(void *user, size_t done, size_t total)
 {
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)(t.tv_sec - t0->tv_sec) + 1e-9 * (double)(t.tv_nsec - t0->tv_nsec);
+    cli_progress *pg = user;
+    if (interrupted)
+        return 1;
+    if (!pg || !pg->tty)
+        return 0;
+    double t = now_s();
+    if (done == total) {
+        if (pg->shown > pg->t0)
+            fputs("\r\033[K", stderr);
+        pg->shown = pg->t0; /* cleared: cli_progress_end need not */
+        return 0;
+    }
+    if (t - pg->t0 < 1.0 || t - pg->shown < 0.25)
+        return 0;
+    pg->shown = t;
+    double el = t - pg->t0, left = done ? el * (double)(total - done) / (double)done : 0;
+    fprintf(stderr, "\r%s %zu/%zu  %.0f%%  %.1f s elapsed, about %.1f s left (Ctrl-C stops)   ",
+            pg->what, done, total, 100.0 * (double)done / (double)total, el, left);
+    return 0;
 }
 
-static int on_progress(void *user, const sweep_result *r, size_t index, size_t done, size_t total)
+int cli_progress_values(void *user, const sweep_result *r, size_t index, size_t done, size_t total)
 {
     (void)r;
     (void)index;
-    progress *pg = user;
-    if (interrupted)
-        return 1;
-    if (!pg->tty)
-        return 0;
-    double el = elapsed(&pg->t0);
-    double left = done ? el * (double)(total - done) / (double)done : 0;
-    fprintf(stderr, "\rsweep %zu/%zu  %.0f%%  %.1f s elapsed, about %.1f s left   ", done, total,
-            100.0 * (double)done / (double)total, el, left);
-    if (done == total)
-        fputs("\r\033[K", stderr);
+    return cli_progress_points(user, done, total);
+}
+
+int cli_engine_verdict(const char *what, int st)
+{
+    if (st == CAP_CANCELLED && cli_interrupted()) {
+        cli_error("%s interrupted: nothing written", what);
+        return 128 + cli_interrupted();
+    }
+    if (st != CAP_OK) {
+        cli_error("%s failed: %s", what, cap_status_str(st));
+        return EXIT_FAIL;
+    }
     return 0;
 }
 
@@ -128,12 +141,10 @@ cli_engine cli_engines = {sweep_run, map_run, basins_run, 1};
 /* Shared by figure code: run a sweep with terminal progress. */
 int cli_sweep_run(const cli_run *r, sweep_result *out)
 {
-    progress pg;
-    clock_gettime(CLOCK_MONOTONIC, &pg.t0);
-    pg.tty = isatty(2) && cli_engines.writer;
     cli_progress cp;
     cli_progress_begin(&cp, "sweep", 0);
-    int st = cli_engines.sweep(&r->p, &r->sw, out, on_progress, &pg);
+    cp.tty = cp.tty && cli_engines.writer;
+    int st = cli_engines.sweep(&r->p, &r->sw, out, cli_progress_values, &cp);
     cli_progress_end(&cp);
     return st;
 }

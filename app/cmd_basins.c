@@ -20,29 +20,6 @@
 #include <time.h>
 #include <unistd.h>
 
-typedef struct progress {
-    struct timespec t0;
-    int tty;
-} progress;
-
-static int on_progress(void *user, size_t done, size_t total)
-{
-    progress *pg = user;
-    if (cli_interrupted())
-        return 1;
-    if (!pg->tty || (done % 16 && done != total))
-        return 0;
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    double el = (double)(t.tv_sec - pg->t0.tv_sec) + 1e-9 * (double)(t.tv_nsec - pg->t0.tv_nsec);
-    double left = done ? el * (double)(total - done) / (double)done : 0;
-    fprintf(stderr, "\rbasins %zu/%zu  %.0f%%  %.1f s elapsed, about %.1f s left   ", done, total,
-            100.0 * (double)done / (double)total, el, left);
-    if (done == total)
-        fputs("\r\033[K", stderr);
-    return 0;
-}
-
 typedef struct basins_args {
     cli_run r;
     basins_config c;
@@ -485,23 +462,13 @@ int cmd_basins(int argc, char **argv)
     c->attr.opt = r->rc.opt;
     c->attr.chaos_periods = r->p.friction == FRICTION_SIGN ? 0 : a.lyap;
     basins_result b;
-    progress pg;
-    clock_gettime(CLOCK_MONOTONIC, &pg.t0);
-    pg.tty = isatty(2) && cli_engines.writer;
     cli_progress cp;
     cli_progress_begin(&cp, "basins", 0);
-    int st = cli_engines.basins(&r->p, c, &b, on_progress, &pg);
+    cp.tty = cp.tty && cli_engines.writer;
+    int st = cli_engines.basins(&r->p, c, &b, cli_progress_points, &cp);
     cli_progress_end(&cp);
-    if (st == CAP_CANCELLED && cli_interrupted()) {
-        cli_error("basins interrupted: nothing written");
+    if ((rc = cli_engine_verdict("basins", st)) != 0) {
         basins_result_free(&b);
-        rc = 128 + cli_interrupted();
-        goto out;
-    }
-    if (st != CAP_OK) {
-        cli_error("basins failed: %s", cap_status_str(st));
-        basins_result_free(&b);
-        rc = EXIT_FAIL;
         goto out;
     }
     rc = EXIT_OK;

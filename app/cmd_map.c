@@ -20,28 +20,6 @@
 #include <time.h>
 #include <unistd.h>
 
-typedef struct progress {
-    struct timespec t0;
-    int tty;
-} progress;
-
-static int on_progress(void *user, size_t done, size_t total)
-{
-    progress *pg = user;
-    if (cli_interrupted())
-        return 1;
-    if (!pg->tty || (done % 64 && done != total))
-        return 0;
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    double el = (double)(t.tv_sec - pg->t0.tv_sec) + 1e-9 * (double)(t.tv_nsec - pg->t0.tv_nsec);
-    fprintf(stderr, "\rmap %zu/%zu  %.0f%%  %.1f s elapsed   ", done, total,
-            100.0 * (double)done / (double)total, el);
-    if (done == total)
-        fputs("\r\033[K", stderr);
-    return 0;
-}
-
 static int write_csv(const char *path, const cli_run *r, const map_config *c, const map_result *m)
 {
     fileio_file af;
@@ -226,23 +204,13 @@ int cmd_map(int argc, char **argv)
     c->run.samples = 0;
     c->attractors = 1;
     map_result m;
-    progress pg;
-    clock_gettime(CLOCK_MONOTONIC, &pg.t0);
-    pg.tty = isatty(2) && cli_engines.writer;
     cli_progress cp;
     cli_progress_begin(&cp, "map", 0);
-    int st = cli_engines.map(&r->p, c, &m, on_progress, &pg);
+    cp.tty = cp.tty && cli_engines.writer;
+    int st = cli_engines.map(&r->p, c, &m, cli_progress_points, &cp);
     cli_progress_end(&cp);
-    if (st == CAP_CANCELLED && cli_interrupted()) {
-        cli_error("map interrupted: nothing written");
+    if ((rc = cli_engine_verdict("map", st)) != 0) {
         map_result_free(&m);
-        rc = 128 + cli_interrupted();
-        goto out;
-    }
-    if (st != CAP_OK) {
-        cli_error("map failed: %s", cap_status_str(st));
-        map_result_free(&m);
-        rc = EXIT_FAIL;
         goto out;
     }
     rc = EXIT_OK;
