@@ -250,14 +250,18 @@ int fig_continuation(fig_request *q, fig_result *out)
         plot_xlog(pp, logx);
     }
     plot_letters(f, 1);
-    char cap[512], cap2[700];
+    char cap[512], cap2[900];
     fig_caption(&q->r.p, &q->r.rc, q->r.sw.param, -1, cap, sizeof cap);
+    char runs[96]; /* how long each run went: the start's and the sweeps' */
+    if (q->r.rc.converge && q->r.rc.transient > 0)
+        snprintf(runs, sizeof runs, "a transient to convergence + %d periods", q->r.rc.periods);
+    else
+        snprintf(runs, sizeof runs, "%d + %d periods", q->r.rc.transient, q->r.rc.periods);
     snprintf(cap2, sizeof cap2,
-             "%s; continuation from %s = %g (the state after %d + %d periods), %zu branch%s; "
-             "sweeps: %d values each way, %d + %d periods",
-             cap, params_info((size_t)q->r.sw.param)->name, q->r.sw.from, q->r.rc.transient,
-             q->r.rc.periods, res.nbr, res.nbr == 1 ? "" : "es", q->r.sw.steps, q->r.rc.transient,
-             q->r.rc.periods);
+             "%s; continuation from %s = %g (the state after %s), %zu branch%s; sweeps: %d "
+             "values each way, %s",
+             cap, params_info((size_t)q->r.sw.param)->symbol, q->r.sw.from, runs, res.nbr,
+             res.nbr == 1 ? "" : "es", q->r.sw.steps, runs);
     plot_caption(f, cap2);
     size_t nsp = 0;
     for (size_t k = 0; k < res.nbr; k++)
