@@ -402,7 +402,7 @@ void tui_act_sweep(explorer *ex)
 
 void tui_act_cancel_sweep(explorer *ex)
 {
-    if (ex->sweep_live && !atomic_load(&ex->sw.finished)) {
+    if (ex->sweep_live && !atomic_load(&ex->sw.job.finished)) {
         if (tui_sweep_stop(&ex->sw, 0.05) == 0)
             tui_msg(&ex->msg, 0, 4, "sweep cancelled after %d of %d values", ex->sw.ndone,
                     ex->sw.npts);

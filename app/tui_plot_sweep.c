@@ -94,7 +94,7 @@ void tui_draw_sweep(explorer *ex)
         tui_put(ex, b.row, mc + 1, lw, tui_attr(ex, CP_DIM, A_BOLD), lab);
     }
     tui_draw_axes(ex, b.row, b.col, b.cw, b.ch, b.lw, &m, 1, sym);
-    int fin = atomic_load(&w->finished);
+    int fin = atomic_load(&w->job.finished);
     static const char *const arrows[] = {"", " ↑", " ↓", " ↑↓"};
     char p0[96], p2[64], p4[64], p5[64] = "";
     if (nunstable)
@@ -102,7 +102,7 @@ void tui_draw_sweep(explorer *ex)
     else if (nstable)
         snprintf(p5, sizeof p5, "orbits stable");
     snprintf(p0, sizeof p0, "sweep %s%s %d/%d%s", sym, arrows[w->cfg.direction & 3], ndone, npts,
-             fin ? (atomic_load(&w->cancel) ? " cancelled" : " done") : "");
+             fin ? (atomic_load(&w->job.cancel) ? " cancelled" : " done") : "");
     char val[32];
     tui_fmt_short(val, sizeof val, params_get(&ex->p, w->param), 8);
     snprintf(p2, sizeof p2, "%s = %s now", sym, val);

@@ -233,7 +233,7 @@ static void explorer_loop(explorer *ex, double fps_target, double bench_secs, tu
         tui_record_stats(&ex->rec, &st);
         tui_strip_update(&ex->strip, st.avg, st.n);
         tui_stab_frame(&ex->stabw, &ex->p, &ex->opt, &ex->rec, &st, ex->status != 0, &ex->stab);
-        if (ex->sweep_live && tui_sweep_reap(&ex->sw) && !atomic_load(&ex->sw.cancel))
+        if (ex->sweep_live && tui_sweep_reap(&ex->sw) && !atomic_load(&ex->sw.job.cancel))
             tui_msg(&ex->msg, 0, 6, "sweep done: %d values in %.1f s", ex->sw.ndone,
                     ex->sw.t_end - ex->sw.t_start);
         tui_draw(ex);

@@ -12,7 +12,6 @@
 
 #include <math.h>
 #include <string.h>
-#include <time.h>
 
 static void unknown(tui_stability *out)
 {
@@ -23,8 +22,7 @@ static void unknown(tui_stability *out)
 void tui_stab_init(tui_stab *w)
 {
     memset(w, 0, sizeof *w);
-    atomic_init(&w->cancel, 0);
-    atomic_init(&w->finished, 0);
+    tui_job_init(&w->job);
     unknown(&w->res);
     unknown(&w->kept);
     w->asked_gen = w->res_gen = -1;
@@ -65,21 +63,21 @@ void tui_stab_compute(const capsule_params *p, const sim_options *opt, const dou
 
 static int cancelled(void *user)
 {
-    return atomic_load(&((tui_stab *)user)->cancel);
+    return atomic_load(&((tui_stab *)user)->job.cancel);
 }
 
 static void *job_thread(void *arg)
 {
     tui_stab *w = arg;
     tui_stab_compute(&w->p, &w->opt, w->y0, w->period, cancelled, w, &w->res);
-    atomic_store(&w->finished, 1);
+    tui_job_finish(&w->job);
     return NULL;
 }
 
 int tui_stab_start(tui_stab *w, const capsule_params *p, const sim_options *opt, const double y0[4],
                    int period, long gen)
 {
-    if (w->started)
+    if (w->job.started)
         return -1;
     w->p = *p;
     w->opt = *opt;
@@ -87,38 +85,17 @@ int tui_stab_start(tui_stab *w, const capsule_params *p, const sim_options *opt,
     w->period = period;
     w->gen = gen;
     unknown(&w->res);
-    atomic_store(&w->cancel, 0);
-    atomic_store(&w->finished, 0);
-    if (pthread_create(&w->th, NULL, job_thread, w) != 0)
-        return -1;
-    w->started = 1;
-    return 0;
+    return tui_job_start(&w->job, job_thread, w);
 }
 
 int tui_stab_reap(tui_stab *w)
 {
-    if (!w->started || !atomic_load(&w->finished))
-        return 0;
-    pthread_join(w->th, NULL);
-    w->started = 0;
-    return 1;
+    return tui_job_reap(&w->job);
 }
 
 int tui_stab_stop(tui_stab *w, double secs)
 {
-    if (!w->started)
-        return 0;
-    atomic_store(&w->cancel, 1);
-    double until = tui_now() + secs;
-    while (!atomic_load(&w->finished)) {
-        if (tui_now() >= until)
-            return -1;
-        struct timespec ts = {0, 2000000};
-        nanosleep(&ts, NULL);
-    }
-    pthread_join(w->th, NULL);
-    w->started = 0;
-    return 0;
+    return tui_job_stop(&w->job, secs);
 }
 
 void tui_stab_frame(tui_stab *w, const capsule_params *p, const sim_options *opt,
@@ -127,17 +104,17 @@ void tui_stab_frame(tui_stab *w, const capsule_params *p, const sim_options *opt
     if (memcmp(p, &w->seen_p, sizeof *p) != 0 || rec->pc_since < w->seen_pc) {
         w->cur_gen++;
         w->seen_p = *p;
-        if (w->started)
-            atomic_store(&w->cancel, 1); /* its answer would be of the old run */
+        if (w->job.started)
+            atomic_store(&w->job.cancel, 1); /* its answer would be of the old run */
     }
     w->seen_pc = rec->pc_since;
-    if (tui_stab_reap(w) && w->gen == w->cur_gen && !atomic_load(&w->cancel)) {
+    if (tui_stab_reap(w) && w->gen == w->cur_gen && !atomic_load(&w->job.cancel)) {
         w->kept = w->res;
         w->res_gen = w->gen;
         w->res_period = w->period;
     }
     int want = st->period >= 0 && rec->pcn > 0 && rec->pc_since > 0 && !stopped;
-    if (want && !w->started && (w->asked_gen != w->cur_gen || w->asked_period != st->period) &&
+    if (want && !w->job.started && (w->asked_gen != w->cur_gen || w->asked_period != st->period) &&
         tui_stab_start(w, p, opt, tui_record_pc(rec, 0), st->period, w->cur_gen) == 0) {
         w->asked_gen = w->cur_gen;
         w->asked_period = st->period;

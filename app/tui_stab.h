@@ -9,12 +9,12 @@
 #ifndef CAPSULE_TUI_STAB_H
 #define CAPSULE_TUI_STAB_H
 
-#include <pthread.h>
 #include <stdatomic.h>
 
 #include "attractor.h"
 #include "params.h"
 #include "sim.h"
+#include "tui_job.h"
 #include "tui_record.h"
 
 #define TUI_STAB_LYAP_PERIODS 300 /* Benettin's periods when no period is found */
@@ -31,9 +31,7 @@ typedef struct tui_stability {
 
 /* The background job and what the explorer last asked of it. */
 typedef struct tui_stab {
-    pthread_t th;
-    int started; /* a thread to join */
-    atomic_int cancel, finished;
+    tui_job job;
     /* the job: parameters, integration, start at a section tau = nT, the run's period */
     capsule_params p;
     sim_options opt;

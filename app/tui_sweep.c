@@ -12,7 +12,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 static int sweep_cb(void *user, const sweep_result *r, size_t index, size_t done, size_t total)
 {
@@ -42,7 +41,7 @@ static int sweep_cb(void *user, const sweep_result *r, size_t index, size_t done
         w->ndone++;
     }
     pthread_mutex_unlock(&w->mx);
-    return atomic_load(&w->cancel);
+    return atomic_load(&w->job.cancel);
 }
 
 static void *sweep_thread(void *arg)
@@ -53,7 +52,7 @@ static void *sweep_thread(void *arg)
     sweep_run(&w->base, &w->cfg, &res, sweep_cb, w);
     sweep_result_free(&res);
     w->t_end = tui_now();
-    atomic_store(&w->finished, 1);
+    tui_job_finish(&w->job);
     return NULL;
 }
 
@@ -101,38 +100,20 @@ int tui_sweep_start(tui_sweep *w, const capsule_params *base, const sweep_config
     }
     pthread_mutex_init(&w->mx, NULL);
     w->t_start = tui_now();
-    if (pthread_create(&w->th, NULL, sweep_thread, w) != 0) {
-        atomic_store(&w->finished, 1);
+    tui_job_init(&w->job);
+    if (tui_job_start(&w->job, sweep_thread, w) != 0)
         return TUI_SWEEP_ETHREAD;
-    }
-    w->started = 1;
     return 0;
 }
 
 int tui_sweep_reap(tui_sweep *w)
 {
-    if (!w->started || !atomic_load(&w->finished))
-        return 0;
-    pthread_join(w->th, NULL);
-    w->started = 0;
-    return 1;
+    return tui_job_reap(&w->job);
 }
 
 int tui_sweep_stop(tui_sweep *w, double secs)
 {
-    if (!w->started)
-        return 0;
-    atomic_store(&w->cancel, 1);
-    double until = tui_now() + secs;
-    while (!atomic_load(&w->finished)) {
-        if (tui_now() >= until)
-            return -1; /* a value in progress that does not end (a huge period) */
-        struct timespec ts = {0, 2000000};
-        nanosleep(&ts, NULL);
-    }
-    pthread_join(w->th, NULL);
-    w->started = 0;
-    return 0;
+    return tui_job_stop(&w->job, secs);
 }
 
 int tui_sweep_free(tui_sweep *w, double secs)

@@ -12,11 +12,10 @@
 #include "attractor.h"
 #include "params.h"
 #include "sweep.h"
+#include "tui_job.h"
 
 typedef struct tui_sweep {
-    pthread_t th;
-    int started;
-    atomic_int cancel, finished;
+    tui_job job; /* the thread; job.cancel stops it after the values in progress */
     pthread_mutex_t mx;
     capsule_params base;
     sweep_config cfg;

@@ -1,0 +1,60 @@
+/*
+ * The explorer's background jobs (tui_job.h): pthreads with an atomic cancel flag the job
+ * polls and a finished flag it sets, polled by the frame loop every 2 ms while it waits.
+ */
+#include "tui_job.h"
+#include "tui_clock.h"
+
+#include <time.h>
+
+void tui_job_init(tui_job *j)
+{
+    j->started = 0;
+    atomic_init(&j->cancel, 0);
+    atomic_init(&j->finished, 0);
+}
+
+int tui_job_start(tui_job *j, void *(*fn)(void *), void *arg)
+{
+    if (j->started)
+        return -1;
+    atomic_store(&j->cancel, 0);
+    atomic_store(&j->finished, 0);
+    if (pthread_create(&j->th, NULL, fn, arg) != 0) {
+        atomic_store(&j->finished, 1);
+        return -1;
+    }
+    j->started = 1;
+    return 0;
+}
+
+void tui_job_finish(tui_job *j)
+{
+    atomic_store(&j->finished, 1);
+}
+
+int tui_job_reap(tui_job *j)
+{
+    if (!j->started || !atomic_load(&j->finished))
+        return 0;
+    pthread_join(j->th, NULL);
+    j->started = 0;
+    return 1;
+}
+
+int tui_job_stop(tui_job *j, double secs)
+{
+    if (!j->started)
+        return 0;
+    atomic_store(&j->cancel, 1);
+    double until = tui_now() + secs;
+    while (!atomic_load(&j->finished)) {
+        if (tui_now() >= until)
+            return -1; /* a step in progress that does not end (a huge period) */
+        struct timespec ts = {0, 2000000};
+        nanosleep(&ts, NULL);
+    }
+    pthread_join(j->th, NULL);
+    j->started = 0;
+    return 0;
+}

@@ -1,0 +1,33 @@
+/*
+ * One background job of the explorer on a thread of its own (the live sweep, tui_sweep.h, and
+ * the live stability, tui_stab.h): started, asked to stop through its cancel flag, which the
+ * job reads between steps, and joined once it says it has finished, so the frame loop never
+ * waits on it.
+ */
+#ifndef CAPSULE_TUI_JOB_H
+#define CAPSULE_TUI_JOB_H
+
+#include <pthread.h>
+#include <stdatomic.h>
+
+typedef struct tui_job {
+    pthread_t th;
+    int started; /* a thread to join */
+    atomic_int cancel, finished;
+} tui_job;
+
+/* No thread, not cancelled, not finished. */
+void tui_job_init(tui_job *j);
+/* Run fn(arg) on a new thread (cancel and finished cleared first); fn ends with
+ * tui_job_finish. 0, or -1 when one is still to be joined or the thread did not start (then
+ * finished is set, as for a job that ended at once). */
+int tui_job_start(tui_job *j, void *(*fn)(void *), void *arg);
+/* Said by the job's thread as its last act. */
+void tui_job_finish(tui_job *j);
+/* If the thread has finished, join it; returns 1 just that once. */
+int tui_job_reap(tui_job *j);
+/* Ask the job to stop and join it, waiting at most secs: 0, or -1 when it has not ended (it
+ * goes on in the background; a later reap or stop joins it). */
+int tui_job_stop(tui_job *j, double secs);
+
+#endif
