@@ -6,6 +6,7 @@ PREFIX  ?= /usr/local
 DESTDIR ?=
 MANDIR  ?= $(PREFIX)/share/man
 BASHCOMPDIR ?= $(PREFIX)/share/bash-completion/completions
+DOCDIR  ?= $(PREFIX)/share/doc/capsule
 OPT     ?= -O3 -g
 WERROR  ?= -Werror
 CFLAGS  ?= $(OPT)
@@ -37,32 +38,55 @@ $(error OSMesa (pkg-config osmesa) not found: install libosmesa6-dev (sudo apt-g
 endif
 endif
 
-# Each folder sees only the headers it may use (STYLE.md: app -> render -> core), so a wrong
-# include fails the build instead of the layering.
-CORE_INC   := -Icore
-RENDER_INC := -Irender -Icore
-APP_INC    := -Iapp -Irender -Icore
+# The layers, lowest first (STYLE.md: app -> render -> core, and app/ by family): each sees only
+# the headers of its own folder and the layers below it, so a wrong include fails the build, and
+# scripts/layers.sh links each layer's archive with only the layers below it, so a call upward
+# fails `make` at link level too. app/cmd holds the commands, main and the command table;
+# app/mpi is build/capsule-mpi's alone (make mpi).
+LAYERS      := core render preset cli fig report tui cmd
+DIR_core    := core
+DIR_render  := render
+DIR_preset  := app/preset
+DIR_cli     := app/cli
+DIR_fig     := app/fig
+DIR_report  := app/report
+DIR_tui     := app/tui
+DIR_cmd     := app/cmd
+BELOW_core   :=
+BELOW_render := core
+BELOW_preset := render core
+BELOW_cli    := preset render core
+BELOW_fig    := cli preset render core
+BELOW_report := fig cli preset render core
+BELOW_tui    := fig cli preset render core
+BELOW_cmd    := tui report fig cli preset render core
+INC_OF       = $(foreach l,$(1) $(BELOW_$(1)),-I$(DIR_$(l)))
+XCFLAGS_core   :=
+XCFLAGS_render  = $(RENDER_CFLAGS)
+XCFLAGS_preset  = $(APP_CFLAGS)
+ALL_INC    := $(call INC_OF,cmd)
+MPI_INC    := -Iapp/mpi $(ALL_INC)
 
-CORE_SRC   := $(wildcard core/*.c)
-RENDER_SRC := $(wildcard render/*.c)
-# app/mpi*.c belong to build/capsule-mpi alone (make mpi): the plain binary does not link MPI
-APP_SRC    := $(filter-out app/mpi%.c,$(wildcard app/*.c))
-MPI_SRC    := $(wildcard app/mpi*.c)
-TEST_SRC   := $(wildcard tests/test_*.c)
+SRC_OF      = $(wildcard $(DIR_$(1))/*.c)
+LIB_OF      = $(BUILD)/lib$(1).a
+CORE_SRC   := $(call SRC_OF,core)
 CORE_OBJ   := $(CORE_SRC:%.c=$(BUILD)/%.o)
-RENDER_OBJ := $(RENDER_SRC:%.c=$(BUILD)/%.o)
-APP_OBJ    := $(APP_SRC:%.c=$(BUILD)/%.o)
-APP_LIB_OBJ := $(filter-out $(BUILD)/app/main.o,$(APP_OBJ))
+LAYER_OBJ   = $(filter-out $(BUILD)/app/cmd/main.o,$(patsubst %.c,$(BUILD)/%.o,$(call SRC_OF,$(1))))
+ALL_OBJ    := $(foreach l,$(LAYERS),$(patsubst %.c,$(BUILD)/%.o,$(call SRC_OF,$(l))))
+MPI_SRC    := $(wildcard app/mpi/*.c)
+TEST_SRC   := $(wildcard tests/test_*.c)
 TEST_BIN   := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 MPI_OBJ    := $(MPI_SRC:%.c=$(BUILD)/mpi/%.o)
 MPICC      ?= mpicc
+# the archives, highest layer first, as the linker reads them
+LIBS_INT    = $(foreach l,cmd tui report fig cli preset render core,$(call LIB_OF,$(l)))
 LIBS_ALL    = $(APP_LIBS) $(RENDER_LIBS) -lpthread -lm
 # The sanitizer build only: LeakSanitizer's default suppressions (tests/lsan_hook.c) linked
 # into every binary, for runs that do not see LSAN_OPTIONS (the e2e test's env -i).
 SAN_OBJ    := $(if $(SAN),$(BUILD)/tests/lsan_hook.o)
 
-.PHONY: all run test unit golden e2e bench asan fuzz fuzz-run valgrind install uninstall clean deps mpi FORCE
-all: $(BUILD)/.deps $(BUILD)/capsule $(BUILD)/capsule.1
+.PHONY: all run test unit golden e2e bench asan fuzz fuzz-run valgrind install uninstall clean deps mpi layers FORCE
+all: $(BUILD)/.deps $(BUILD)/capsule $(BUILD)/capsule.1 $(BUILD)/layers.ok
 
 $(BUILD)/.deps: scripts/deps.sh
 	@mkdir -p $(BUILD)
@@ -71,48 +95,48 @@ $(BUILD)/.deps: scripts/deps.sh
 deps:
 	@scripts/deps.sh
 
-$(BUILD)/core/%.o: core/%.c | $(BUILD)/.deps
-	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(CORE_INC) -MMD -MP -c $< -o $@
-$(BUILD)/render/%.o: render/%.c | $(BUILD)/.deps
-	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(RENDER_INC) $(RENDER_CFLAGS) -MMD -MP -c $< -o $@
-$(BUILD)/app/%.o: app/%.c | $(BUILD)/.deps
-	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(APP_INC) $(APP_CFLAGS) $(RENDER_CFLAGS) -MMD -MP -c $< -o $@
-$(BUILD)/app/preset.o $(BUILD)/app/manpage.o: CFLAGS += -DPRESET_DIR='"$(PREFIX)/share/capsule/presets"'
+# one compile rule and one archive per layer
+define LAYER_RULES
+$(BUILD)/$(DIR_$(1))/%.o: $(DIR_$(1))/%.c | $(BUILD)/.deps
+	@mkdir -p $$(dir $$@)
+	$$(CC) $$(CFLAGS) $(call INC_OF,$(1)) $$(if $$(filter core,$(1)),,$$(if $$(filter render,$(1)),$$(RENDER_CFLAGS),$$(APP_CFLAGS) $$(RENDER_CFLAGS))) -MMD -MP -c $$< -o $$@
+$(call LIB_OF,$(1)): $(call LAYER_OBJ,$(1)) $(DIR_$(1))
+	@rm -f $$@
+	ar rcs $$@ $$(filter %.o,$$^)
+endef
+$(foreach l,$(LAYERS),$(eval $(call LAYER_RULES,$(l))))
+$(BUILD)/app/preset/preset.o $(BUILD)/app/cmd/manpage.o: CFLAGS += -DPRESET_DIR='"$(PREFIX)/share/capsule/presets"'
+
+# The layering, checked on every build: includes (scripts/layers.sh reads them) and links (each
+# layer's archive whole, with only the layers below it: an upward call is an undefined symbol).
+$(BUILD)/layers.ok: scripts/layers.sh $(foreach l,$(LAYERS),$(call LIB_OF,$(l)))
+	@scripts/layers.sh $(BUILD) "$(CC)" "$(LDFLAGS) $(SAN_OBJ_ABS)" "$(LIBS_ALL)" $(foreach l,$(LAYERS),$(l):$(DIR_$(l)):$(subst $(eval) ,+,$(BELOW_$(l))))
+	@touch $@
+layers: $(BUILD)/layers.ok
+SAN_OBJ_ABS = $(if $(SAN),$(CURDIR)/$(BUILD)/tests/lsan_hook.o)
+$(BUILD)/layers.ok: $(SAN_OBJ)
 
 # The version (scripts/version.sh: git describe, else VERSION) goes into build/version.h, which
-# is rewritten only when it changes, so that a new version rebuilds app/version.o alone.
+# is rewritten only when it changes, so that a new version rebuilds app/cmd/version.o alone.
 $(BUILD)/version.h: FORCE
 	@mkdir -p $(BUILD)
 	@scripts/version.sh >$@.tmp && if cmp -s $@.tmp $@; then rm -f $@.tmp; else mv $@.tmp $@; fi
-$(BUILD)/app/version.o: $(BUILD)/version.h
-$(BUILD)/app/version.o: CFLAGS += -I$(BUILD)
+$(BUILD)/app/cmd/version.o: $(BUILD)/version.h
+$(BUILD)/app/cmd/version.o: CFLAGS += -I$(BUILD)
 FORCE:
 $(BUILD)/tests/%.o: tests/%.c | $(BUILD)/.deps
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(APP_INC) $(CMOCKA_CFLAGS) $(APP_CFLAGS) $(RENDER_CFLAGS) -MMD -MP -c $< -o $@
+	$(CC) $(CFLAGS) $(ALL_INC) $(CMOCKA_CFLAGS) $(APP_CFLAGS) $(RENDER_CFLAGS) -MMD -MP -c $< -o $@
 
-$(BUILD)/libcore.a: $(CORE_OBJ)
-	@rm -f $@
-	ar rcs $@ $^
-$(BUILD)/librender.a: $(RENDER_OBJ)
-	@rm -f $@
-	ar rcs $@ $^
-$(BUILD)/libapp.a: $(APP_LIB_OBJ)
-	@rm -f $@
-	ar rcs $@ $^
-
-$(BUILD)/capsule: $(BUILD)/app/main.o $(SAN_OBJ) $(BUILD)/libapp.a $(BUILD)/librender.a $(BUILD)/libcore.a
+$(BUILD)/capsule: $(BUILD)/app/cmd/main.o $(SAN_OBJ) $(LIBS_INT)
 	$(CC) $(LDFLAGS) -o $@ $^ $(LIBS_ALL)
 
-# build/capsule-mpi: capsule sweep|map over MPI ranks (Debian's OpenMPI: libopenmpi-dev and
-# openmpi-bin, which scripts/deps.sh installs); the same libraries, its own main and engines.
-$(BUILD)/mpi/app/%.o: app/%.c | $(BUILD)/.deps
+# build/capsule-mpi: capsule sweep|map|basins over MPI ranks (Debian's OpenMPI: libopenmpi-dev
+# and openmpi-bin, which scripts/deps.sh installs); the same libraries, its own main and engines.
+$(BUILD)/mpi/app/mpi/%.o: app/mpi/%.c | $(BUILD)/.deps
 	@mkdir -p $(dir $@)
-	$(MPICC) $(CFLAGS) $(APP_INC) $(APP_CFLAGS) $(RENDER_CFLAGS) -MMD -MP -c $< -o $@
-$(BUILD)/capsule-mpi: $(MPI_OBJ) $(SAN_OBJ) $(BUILD)/libapp.a $(BUILD)/librender.a $(BUILD)/libcore.a
+	$(MPICC) $(CFLAGS) $(MPI_INC) $(APP_CFLAGS) $(RENDER_CFLAGS) -MMD -MP -c $< -o $@
+$(BUILD)/capsule-mpi: $(MPI_OBJ) $(SAN_OBJ) $(LIBS_INT)
 	$(MPICC) $(LDFLAGS) -o $@ $^ $(LIBS_ALL)
 mpi: $(BUILD)/capsule-mpi
 
@@ -120,7 +144,7 @@ mpi: $(BUILD)/capsule-mpi
 $(BUILD)/capsule.1: $(BUILD)/capsule
 	$(BUILD)/capsule manpage >$@.tmp && mv $@.tmp $@
 
-$(BUILD)/tests/%: $(BUILD)/tests/%.o $(SAN_OBJ) $(BUILD)/libapp.a $(BUILD)/librender.a $(BUILD)/libcore.a
+$(BUILD)/tests/%: $(BUILD)/tests/%.o $(SAN_OBJ) $(LIBS_INT)
 	$(CC) $(LDFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(LIBS_ALL)
 
 run: all
@@ -146,17 +170,17 @@ FUZZ_CC    ?= clang
 FUZZ_TIME  ?= 60
 FUZZ_NAMES := preset set opt
 FUZZ_BIN   := $(FUZZ_NAMES:%=build-fuzz/fuzz_%)
+FUZZ_LIBS  := $(foreach l,cmd tui report fig cli preset render core,build-fuzz/lib$(l).a)
 fuzz:
 	@scripts/deps.sh clang libclang-rt-dev
 	$(MAKE) BUILD=build-fuzz CC=$(FUZZ_CC) OPT="-O1 -g -fno-omit-frame-pointer" \
 	  SAN="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
-	  build-fuzz/libapp.a build-fuzz/librender.a build-fuzz/libcore.a
+	  $(FUZZ_LIBS)
 	$(MAKE) BUILD=build-fuzz CC=$(FUZZ_CC) $(FUZZ_BIN)
-build-fuzz/fuzz_%: fuzz/fuzz_%.c build-fuzz/libapp.a build-fuzz/librender.a build-fuzz/libcore.a
+build-fuzz/fuzz_%: fuzz/fuzz_%.c $(FUZZ_LIBS)
 	$(FUZZ_CC) -O1 -g -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra $(WERROR) \
-	  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined $(APP_INC) \
-	  $(APP_CFLAGS) $(RENDER_CFLAGS) $< build-fuzz/libapp.a build-fuzz/librender.a \
-	  build-fuzz/libcore.a $(LIBS_ALL) -o $@
+	  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined $(ALL_INC) \
+	  $(APP_CFLAGS) $(RENDER_CFLAGS) $< $(FUZZ_LIBS) $(LIBS_ALL) -o $@
 fuzz-run: fuzz
 	@for n in $(FUZZ_NAMES); do \
 	  mkdir -p build-fuzz/corpus/$$n && \
@@ -181,19 +205,22 @@ install: all
 	install -m 755 $(BUILD)/capsule $(DESTDIR)$(PREFIX)/bin/capsule
 	install -m 644 presets/*.ini $(DESTDIR)$(PREFIX)/share/capsule/presets/
 	install -m 644 $(BUILD)/capsule.1 $(DESTDIR)$(MANDIR)/man1/capsule.1
-	install -m 644 app/capsule.bash $(DESTDIR)$(BASHCOMPDIR)/capsule
+	install -m 644 app/cmd/capsule.bash $(DESTDIR)$(BASHCOMPDIR)/capsule
+	install -d $(DESTDIR)$(DOCDIR)
+	install -m 644 docs/MODEL.md $(DESTDIR)$(DOCDIR)/MODEL.md
 
 # What install put there, and its own directories once they are empty.
 uninstall:
 	rm -f $(DESTDIR)$(PREFIX)/bin/capsule $(DESTDIR)$(MANDIR)/man1/capsule.1 \
-	  $(DESTDIR)$(BASHCOMPDIR)/capsule \
+	  $(DESTDIR)$(BASHCOMPDIR)/capsule $(DESTDIR)$(DOCDIR)/MODEL.md \
 	  $(addprefix $(DESTDIR)$(PREFIX)/share/capsule/presets/,$(notdir $(wildcard presets/*.ini)))
-	rmdir $(DESTDIR)$(PREFIX)/share/capsule/presets $(DESTDIR)$(PREFIX)/share/capsule 2>/dev/null || true
+	rmdir $(DESTDIR)$(PREFIX)/share/capsule/presets $(DESTDIR)$(PREFIX)/share/capsule \
+	  $(DESTDIR)$(DOCDIR) 2>/dev/null || true
 
 clean:
 	rm -rf build build-asan build-fuzz
 
 # a change of flags in this file rebuilds everything (objects do not go stale at -O2 under -O3)
-$(CORE_OBJ) $(RENDER_OBJ) $(APP_OBJ): Makefile
+$(ALL_OBJ): Makefile
 
--include $(wildcard $(BUILD)/*/*.d) $(wildcard $(BUILD)/mpi/*/*.d)
+-include $(wildcard $(BUILD)/*/*.d $(BUILD)/*/*/*.d $(BUILD)/mpi/*/*/*.d)

@@ -1,5 +1,5 @@
 /*
- * Runs and what is measured on them (MODEL.md 5): a trajectory sampled on a uniform grid,
+ * Runs and what is measured on them (docs/MODEL.md 5): a trajectory sampled on a uniform grid,
  * and the steady state after a transient: Poincare points at tau = nT, theta range, average
  * progression per period, stick fraction and the detected period.
  */
@@ -15,7 +15,7 @@
 #define ANALYSIS_MAX_PERIOD 32
 
 typedef struct run_config {
-    int transient;        /* periods discarded (MODEL.md 5: 100); with converge, the count
+    int transient;        /* periods discarded (docs/MODEL.md 5: 100); with converge, the count
                            * after which a run that nothing contracts stops waiting */
     int periods;          /* periods recorded (100) */
     int samples;          /* trajectory samples per period (0: record no trajectory) */
@@ -84,7 +84,7 @@ void analysis_summary_free(steady_summary *s);
  * in theta, theta', X'); 0 when none. */
 int analysis_detect_period(const double (*pts)[4], int n);
 
-/* Average progression in cm per period and mean velocity in cm/s (MODEL.md 5). */
+/* Average progression in cm per period and mean velocity in cm/s (docs/MODEL.md 5). */
 double analysis_cm_per_period(const capsule_params *p, double avg_l);
 double analysis_velocity_cm_s(const capsule_params *p, double avg_l);
 

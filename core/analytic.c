@@ -1,5 +1,5 @@
 /*
- * Closed forms and small root finders for MODEL.md 4. The harmonic-balance equation is a
+ * Closed forms and small root finders for docs/MODEL.md 4. The harmonic-balance equation is a
  * cubic in u = A^2: u^3/64 + a u^2/4 + (a^2 + b^2) u - h^2 = 0 with a = rho - 1 - omega^2,
  * b = nu omega; its real positive roots are found by bracketing between the cubic's turning
  * points and bisection, which is robust at the fold where two roots merge.

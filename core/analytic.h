@@ -1,5 +1,5 @@
 /*
- * The analytic companions of paper Sect. 4 (MODEL.md 4): the potential well of the stuck
+ * The analytic companions of paper Sect. 4 (docs/MODEL.md 4): the potential well of the stuck
  * pendulum, its equilibria (exact and the paper's Taylor approximation), harmonic-balance
  * amplitudes of the cubic oscillator, the linear stuck amplitude, and the paper's no-slide
  * criteria Eq. 36 and Lemma 1 (Eq. 43) as margins along a trajectory.

@@ -1,6 +1,6 @@
 /*
  * Attractors: which motion a run has settled on, and the catalogue of those a set of runs
- * reaches (MODEL.md 3.1, 5.1).
+ * reaches (docs/MODEL.md 3.1, 5.1).
  *
  * A run's steady state is identified by converging to its periodic orbit: Newton's method on the
  * stroboscopic map of the period the run detected (floquet.h) gives the orbit's point, its least

@@ -13,7 +13,7 @@
  * they ask for (the 2K branch at a period doubling, the asymmetric one at a symmetry-breaking
  * pitchfork, the symmetric one through the tip of an asymmetric branch) are queued and
  * followed in turn, away from where they were born. With c->mirror every asymmetric branch
- * gets its mirror image (MODEL.md 3.1: R y(tau + T/2), R = diag(-1, -1, -1) on the reduced
+ * gets its mirror image (docs/MODEL.md 3.1: R y(tau + T/2), R = diag(-1, -1, -1) on the reduced
  * state), each point corrected by Newton at its p.
  */
 #include "continue_impl.h"

@@ -1,13 +1,13 @@
 /*
  * Path-following of the periodic motions (issue 12): pseudo-arclength continuation of a fixed
  * point of the K-period stroboscopic map P(z; p) of the reduced state z = (theta, theta', X')
- * (X never enters the dynamics: MODEL.md 5.1) in one parameter p of the table. Each point is
+ * (X never enters the dynamics: docs/MODEL.md 5.1) in one parameter p of the table. Each point is
  * corrected by Newton's method on G(z, p) = P(z; p) - z bordered by the arclength condition,
  * with the monodromy M = dP/dz from the variational flow and dP/dp by central differences; its
  * multipliers give its stability. Along the way the bifurcations are detected by test functions
  * and located by secant and bisection on the arclength: folds (a multiplier through +1 where
  * the branch turns), branch points (through +1 where it goes on; pitchforks when the orbit is
- * its own mirror image, MODEL.md 3.1), period doublings (through -1), tori (a complex pair
+ * its own mirror image, docs/MODEL.md 3.1), period doublings (through -1), tori (a complex pair
  * through the unit circle); so are the changes of the event sequence of one period (where the
  * smooth theory does not apply), the extrema of the average progression and the end of the
  * model (lift-off N = 0, Delta <= 0). At period doublings and symmetry-breaking pitchforks the

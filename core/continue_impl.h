@@ -17,7 +17,7 @@ typedef struct cwork {
     sim *var, *plain; /* a variational and a plain run of the same options */
     double scale;     /* |to - from|: p enters the arclength as p / scale */
     double lo, hi;    /* the range */
-    int sym;          /* the symmetry of MODEL.md 3.1 holds (mu_p = mu_m, nu_p = nu_m) */
+    int sym;          /* the symmetry of docs/MODEL.md 3.1 holds (mu_p = mu_m, nu_p = nu_m) */
     cont_result *res;
     int cancelled;
     int polish; /* Newton takes one more step after reaching ftol (for the optimum) */
@@ -66,7 +66,7 @@ int cont_correct(cwork *w, int K, const double *row, double rhs, int with_gp, cs
 int cont_tangent(const cwork *w, csol *x, const double row[4], const double *ref);
 /* A branch point from a solution (multipliers, sequence, tests, sections, mirror distance). */
 int cont_fill(cwork *w, const csol *x, cont_point *pt);
-/* The mirror image (MODEL.md 3.1) of the orbit through u at the section: R y(T/2). */
+/* The mirror image (docs/MODEL.md 3.1) of the orbit through u at the section: R y(T/2). */
 int cont_mirror_state(cwork *w, const double u[4], double m[4]);
 /* Durations of the phases of the cyclic sequence of a pass (in seq's order); how many, or -1
  * when the pass had too many switches. */

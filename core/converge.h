@@ -7,7 +7,7 @@
  * ratios, to the power K/W: one sudden drop is not a geometric approach), and the
  * distance of P_n to the K-cycle it approaches as the geometric tail
  *
- *     residual = dmax q / (1 - q)          (MODEL.md 5: the map contracts onto the cycle)
+ *     residual = dmax q / (1 - q)          (docs/MODEL.md 5: the map contracts onto the cycle)
  *
  * The run has converged to a K-cycle once that residual is below the tolerance (the smallest
  * such K is reported). Pure computation, no allocation: the state lives in the struct.

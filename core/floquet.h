@@ -1,5 +1,5 @@
 /*
- * Periodic orbits and their Floquet multipliers (MODEL.md 5.1). The K-period stroboscopic map
+ * Periodic orbits and their Floquet multipliers (docs/MODEL.md 5.1). The K-period stroboscopic map
  * P: y(0) -> y(K T) of the reduced state y = (theta, theta', X') (X never enters the dynamics:
  * translation invariance) is solved for a fixed point by Newton's method, the monodromy matrix
  * M = dP/dy from the variational flow (sim.h) being the Jacobian; M's eigenvalues are the

@@ -1,5 +1,5 @@
 /*
- * Analytic derivatives of MODEL.md 2 with respect to the reduced state (theta, theta', X')
+ * Analytic derivatives of docs/MODEL.md 2 with respect to the reduced state (theta, theta', X')
  * and tau. Every quantity of the closed form is carried with its partials in theta, theta'
  * and tau (the slip field does not depend on X', the stuck one has X'' = 0), following the
  * same expressions as model.c: P, the slip determinant Delta, the numerator of X'' for the
@@ -72,7 +72,7 @@ int jacobian_field(const capsule_params *p, double tau, const double state[4], i
         ft[2] = 0.0;
         return CAP_OK;
     }
-    /* slip in direction sg (sign mode: sg = 0 is frictionless), MODEL.md 2.1 */
+    /* slip in direction sg (sign mode: sg = 0 is frictionless), docs/MODEL.md 2.1 */
     double sg = phase > 0 ? 1.0 : phase < 0 ? -1.0 : 0.0;
     double mus = sg * (phase > 0 ? p->mu_p : p->mu_m);
     double L1 = p->lambda + 1.0;
@@ -127,7 +127,8 @@ int jacobian_switch_grad(const capsule_params *p, double tau, const double state
     dual P = stuck_P(p, tau, th, w, s, c, nu);
     /* D = cos th P - sin th th'^2 */
     dual D = {c * P.v - s * w * w, -s * P.v + c * P.th - c * w * w, c * P.w - 2.0 * s * w, c * P.t};
-    /* N = (lambda+1) - sin th P - cos th th'^2 [- (rho th + nu th') sin th] (MODEL.md 2, 2.3) */
+    /* N = (lambda+1) - sin th P - cos th th'^2 [- (rho th + nu th') sin th] (docs/MODEL.md 2, 2.3)
+     */
     dual N = {(p->lambda + 1.0) - s * P.v - c * w * w, -c * P.v - s * P.th + s * w * w,
               -s * P.w - 2.0 * c * w, -s * P.t};
     if (p->normal_force == NORMAL_PAPER) {

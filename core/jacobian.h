@@ -1,8 +1,8 @@
 /*
- * The linearisation of the capsule's vector field (MODEL.md 5.1): for each phase, the
+ * The linearisation of the capsule's vector field (docs/MODEL.md 5.1): for each phase, the
  * derivative of the reduced field f = (theta', theta'', X'') with respect to the reduced
  * state y = (theta, theta', X') and to tau, and the gradients of the switching functions of
- * MODEL.md 2.2. X never enters the right-hand side (translation invariance), so it has no
+ * docs/MODEL.md 2.2. X never enters the right-hand side (translation invariance), so it has no
  * row or column here. Matrices are row-major: J[i][j] = d f_i / d y_j.
  */
 #ifndef CAPSULE_JACOBIAN_H
@@ -39,7 +39,7 @@ int jacobian_damping_side(const capsule_params *p, double tau, const double stat
 int jacobian_field(const capsule_params *p, double tau, const double state[4], int phase, int damp,
                    double f[3], double J[3][3], double ft[3]);
 
-/* The switching functions of MODEL.md 2.2. */
+/* The switching functions of docs/MODEL.md 2.2. */
 enum jacobian_switch {
     JACOBIAN_SW_DX = 0, /* g = X': slip ends (to stick or to the other direction) */
     JACOBIAN_SW_LO = 1, /* g = D + mu_m N with the stuck field: stick ends backward */

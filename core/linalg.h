@@ -1,5 +1,5 @@
 /*
- * Small dense linear algebra for the linearised flow (MODEL.md 5.1): n x n matrices with
+ * Small dense linear algebra for the linearised flow (docs/MODEL.md 5.1): n x n matrices with
  * n <= LINALG_MAX, stored row-major in flat arrays (A[i n + j]; a double[3][3] passes as
  * &A[0][0]). Products, a solve for Newton's method, the determinant, all eigenvalues of a
  * real matrix (complex pairs included) and Gram-Schmidt orthonormalisation for Benettin's

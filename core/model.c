@@ -1,5 +1,5 @@
 /*
- * MODEL.md 2 in code. The slip accelerations are the closed form of MODEL.md 2.1 (derived
+ * docs/MODEL.md 2 in code. The slip accelerations are the closed form of docs/MODEL.md 2.1 (derived
  * from Eqs. 14-15, not the misprinted Eq. 18); the stuck pendulum is Eq. 20. Friction never
  * smooths Sign: the phase is passed in and the driver (sim.c) decides it from events.
  */
@@ -26,7 +26,7 @@ double model_normal(const capsule_params *p, const double y[4], double thdd)
     return normal_sc(p, y, thdd, sin(y[0]), cos(y[0]));
 }
 
-/* Normal force with sin/cos of theta already known (MODEL.md 2, 2.3). */
+/* Normal force with sin/cos of theta already known (docs/MODEL.md 2, 2.3). */
 static double normal_sc(const capsule_params *p, const double y[4], double thdd, double s, double c)
 {
     double N = (p->lambda + 1.0) - s * thdd - c * y[1] * y[1];

@@ -1,6 +1,6 @@
 /*
- * The equations of motion of MODEL.md 2: accelerations in each phase, the normal force N,
- * the holding force D, the friction F, and the invariants of MODEL.md 3.
+ * The equations of motion of docs/MODEL.md 2: accelerations in each phase, the normal force N,
+ * the holding force D, the friction F, and the invariants of docs/MODEL.md 3.
  * State y = (theta, theta', X, X'); primes are d/dtau.
  */
 #ifndef CAPSULE_MODEL_H
@@ -18,14 +18,14 @@ typedef struct model_eval {
     double N;         /* normal force, units of m g */
     double D; /* horizontal force the pendulum puts on the base, D = cos th th'' - sin th th'^2 */
     double F; /* friction force acting in Eq. 15 */
-    double Delta; /* slip determinant (MODEL.md 2.1); 1 when stuck */
+    double Delta; /* slip determinant (docs/MODEL.md 2.1); 1 when stuck */
 } model_eval;
 
 /* Pivot damping in effect for this theta' (paper Eq. 6). */
 double model_nu(const capsule_params *p, double dtheta);
 /* P = sin th - rho th - nu th' + h cos(omega tau): theta'' of the stuck pendulum (Eq. 20). */
 double model_P(const capsule_params *p, double tau, const double y[4]);
-/* Normal force for given accelerations (MODEL.md 2, 2.3). */
+/* Normal force for given accelerations (docs/MODEL.md 2, 2.3). */
 double model_normal(const capsule_params *p, const double y[4], double thdd);
 /*
  * Evaluate accelerations and forces in a phase. For slip phases returns CAP_DELTA when
@@ -51,10 +51,10 @@ int model_rhs(const capsule_params *p, double tau, const double y[4], int phase,
 /* Stick band margins at X' = 0: lo = D + mu_m N, hi = mu_p N - D (both >= 0 while stuck). */
 void model_stick_margins(const capsule_params *p, double tau, const double y[4], double *lo,
                          double *hi);
-/* Phase chosen at rest (X' = 0) by the rules of MODEL.md 2.2. */
+/* Phase chosen at rest (X' = 0) by the rules of docs/MODEL.md 2.2. */
 int model_rest_phase(const capsule_params *p, double tau, const double y[4]);
 
-/* Energy E and horizontal momentum p (MODEL.md 3). */
+/* Energy E and horizontal momentum p (docs/MODEL.md 3). */
 double model_energy(const capsule_params *p, const double y[4]);
 double model_momentum(const capsule_params *p, const double y[4]);
 

@@ -1,6 +1,6 @@
 /*
  * The parameter table and the conversions between dimensionless and dimensional parameters
- * (MODEL.md 1). PARAM_TABLE below is the only declaration of a parameter: its name, where it
+ * (docs/MODEL.md 1). PARAM_TABLE below is the only declaration of a parameter: its name, where it
  * is stored (a field of capsule_params, or a getter and setter for a derived one), default,
  * kind, range, symbols, unit, figure axis title and help. Everything else (defaults, get and
  * set, validation, text input and output, the preset files, --help, the explorer's panel)
@@ -70,7 +70,7 @@
     X(dX0, FIELD(dX0), 0, PK_INITIAL, BOUNDED, "X′₀", "dX0", "-", "X′_{0} (l per unit τ)",         \
       "initial dX/dtau")                                                                           \
     X(normal_force, FIELD(normal_force), NORMAL_PAPER, PK_CHOICE, CHOICES("paper|rigid"), "N",     \
-      "N", "-", NULL, "normal force: paper (Eq. 4) or rigid-body (MODEL.md 2.3)")                  \
+      "N", "-", NULL, "normal force: paper (Eq. 4) or rigid-body (docs/MODEL.md 2.3)")             \
     X(friction, FIELD(friction), FRICTION_EXACT, PK_CHOICE, CHOICES("exact|sign"), "F", "F", "-",  \
       NULL, "friction: exact stick-slip events, or the paper's Sign(0) = 0")
 
@@ -81,7 +81,7 @@ enum {
         P_COUNT
 };
 
-/* The derived parameters (MODEL.md 1), and the setters that keep lambda = M/m. */
+/* The derived parameters (docs/MODEL.md 1), and the setters that keep lambda = M/m. */
 static double mgl(const capsule_params *p)
 {
     return p->m * p->g * p->l;

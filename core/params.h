@@ -1,5 +1,5 @@
 /*
- * The model's parameters (MODEL.md 1): one transparent struct and one table that drives the
+ * The model's parameters (docs/MODEL.md 1): one transparent struct and one table that drives the
  * CLI's --set, the preset parser, the explorer's panel and --help.
  *
  * Dimensionless parameters are primary and stored; the dimensional ones (k, c, A, Omega) are
@@ -42,10 +42,10 @@ typedef struct param_info {
     double min, max;    /* allowed range (inclusive unless min_open/max_open); not for choices */
     int min_open, max_open;
     const char *choices; /* PK_CHOICE: "paper|rigid"; the value is the index */
-    double def;          /* primary: the default (Table 1 PS1, MODEL.md 6) */
+    double def;          /* primary: the default (Table 1 PS1, docs/MODEL.md 6) */
 } param_info;
 
-/* The defaults: Table 1 PS1 (MODEL.md 6) and the initial state (pi/3, 0, 0, 0). */
+/* The defaults: Table 1 PS1 (docs/MODEL.md 6) and the initial state (pi/3, 0, 0, 0). */
 void params_default(capsule_params *p);
 
 /* Number of entries in the parameter table, and entry i. */

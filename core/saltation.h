@@ -1,8 +1,8 @@
 /*
- * Saltation matrices (MODEL.md 5.1): the jump of the fundamental matrix of the reduced state
+ * Saltation matrices (docs/MODEL.md 5.1): the jump of the fundamental matrix of the reduced state
  * (theta, theta', X') where the flow switches from the field f- to f+ on a surface
  * g(y, tau) = 0, S = I + (f+ - f-) grad(g)^T / (grad(g) . f- + dg/dtau). The events are those
- * of MODEL.md 2.2: slip to stick and reversal of the sliding direction (g = X'), stick to slip
+ * of docs/MODEL.md 2.2: slip to stick and reversal of the sliding direction (g = X'), stick to slip
  * (g = D + mu_m N or mu_p N - D reaching zero). Matrices are row-major 3x3.
  */
 #ifndef CAPSULE_SALTATION_H

@@ -12,7 +12,7 @@
  * bracket) or by bisecting the step itself (re-stepping, and the step is retaken to the far
  * side of the bracket). Every step is also looked at inside (dip_inside), since an event
  * function can cross zero and come back within one step (a short slip inside a long stuck step).
- * The new phase follows MODEL.md 2.2. In friction = sign mode there are no stick events: the
+ * The new phase follows docs/MODEL.md 2.2. In friction = sign mode there are no stick events: the
  * right-hand side uses Sign(X') with Sign(0) = 0 as in the paper. The stepper (stepper.h) takes
  * each trial step and the step-size control (control.h) accepts or rejects it and picks the next
  * size; the driver keeps only the end times and the events.
@@ -71,7 +71,7 @@ static int eval_f(sim *s)
     return sim_rhs_of(s)(&c, s->tau, s->y, s->f);
 }
 
-/* Phase to start in at rest (X' = 0), MODEL.md 2.2. */
+/* Phase to start in at rest (X' = 0), docs/MODEL.md 2.2. */
 static int decide_rest_phase(const sim *s, double tau, const double y[4])
 {
     if (s->p.friction == FRICTION_SIGN)
@@ -88,7 +88,7 @@ static int decide_rest_phase(const sim *s, double tau, const double y[4])
 }
 
 /* The rest rule's margin test and the slip's acceleration disagree only where the margin is
- * zero to rounding (X'' = margin / Delta, MODEL.md 2.1): slip ended on the band's edge, a
+ * zero to rounding (X'' = margin / Delta, docs/MODEL.md 2.1): slip ended on the band's edge, a
  * corner of the flow map with no saltation matrix. */
 static int rest_on_edge(const sim *s, double tau, const double y[4], int ph)
 {

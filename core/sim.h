@@ -1,12 +1,12 @@
 /*
  * The event-driven driver: integrates the capsule through stick and slip phases, switching
- * exactly at the events of MODEL.md 2.2 (X' reaching 0; the holding force leaving the
+ * exactly at the events of docs/MODEL.md 2.2 (X' reaching 0; the holding force leaving the
  * friction band), each located to event_tol in tau on the step, never by smoothing Sign.
  * It also stops on lift-off (N <= 0), a vanishing Delta and non-finite states.
  *
  * With options.variational the driver also carries the fundamental matrix Phi of the reduced
- * state (theta, theta', X') (MODEL.md 5.1): the same stepper and the same steps (the error norm
- * is the state's, so the state keeps the bits of a plain run), the saltation matrix of each
+ * state (theta, theta', X') (docs/MODEL.md 5.1): the same stepper and the same steps (the error
+ * norm is the state's, so the state keeps the bits of a plain run), the saltation matrix of each
  * switch applied at the event. X never enters the dynamics, so it has no row or column.
  */
 #ifndef CAPSULE_SIM_H
@@ -57,7 +57,7 @@ sim *sim_new(const capsule_params *p, const sim_options *o);
 void sim_free(sim *s);
 /* Back to the initial state of the current parameters at tau = 0. */
 void sim_reset(sim *s);
-/* Start from state y at time tau instead (the phase is decided by MODEL.md 2.2). */
+/* Start from state y at time tau instead (the phase is decided by docs/MODEL.md 2.2). */
 void sim_set_state(sim *s, double tau, const double y[4]);
 /* Change parameters and carry on from the current state (re-deciding a stuck phase); Phi is
  * reset. CAP_EINVAL for friction = sign in a variational run. */

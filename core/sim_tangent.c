@@ -1,5 +1,5 @@
 /*
- * The driver's variational flow (sim.h, MODEL.md 5.1). A variational run integrates 13
+ * The driver's variational flow (sim.h, docs/MODEL.md 5.1). A variational run integrates 13
  * components, the state and the three columns of Phi in stepper.h's layout, with the run's own
  * stepper and steps (the error norm is the state's: sim.c). Between events Phi' = J Phi with J
  * the analytic Jacobian of jacobian.c; at a switch Phi <- S Phi with the saltation matrix of

@@ -2,7 +2,7 @@
  * The stability columns of one steady-state run, for the sweeps and maps that ask for them
  * (capsule sweep --stability, capsule map --stability): the largest |Floquet multiplier| of the
  * orbit the run settled on and its largest Lyapunov exponent, both of the reduced state
- * (theta, theta', X') (MODEL.md 5.1). Exact friction only.
+ * (theta, theta', X') (docs/MODEL.md 5.1). Exact friction only.
  */
 #ifndef CAPSULE_STABILITY_H
 #define CAPSULE_STABILITY_H

@@ -7,7 +7,7 @@ enum cap_status {
     CAP_EINVAL,    /* an argument or parameter is out of range */
     CAP_ENOMEM,    /* allocation failed */
     CAP_LIFTOFF,   /* normal force N <= 0: the capsule would leave the ground */
-    CAP_DELTA,     /* the slip determinant Delta (MODEL.md 2.1) vanished */
+    CAP_DELTA,     /* the slip determinant Delta (docs/MODEL.md 2.1) vanished */
     CAP_NONFINITE, /* the state became NaN or infinite */
     CAP_STEPSIZE,  /* the adaptive step fell below its floor */
     CAP_CANCELLED, /* a caller-supplied callback asked to stop */

@@ -3,7 +3,7 @@
  * one step and estimates its error; step-size control and events live in the driver, sim.c).
  * The dimension n is a run-time property of the work area, 1..STEPPER_MAX_DIM: n = 4 is the
  * capsule state (theta, theta', X, X'); the variational flow integrates the state together
- * with tangent vectors of the reduced state (theta, theta', X') (MODEL.md 5.1), laid out as
+ * with tangent vectors of the reduced state (theta, theta', X') (docs/MODEL.md 5.1), laid out as
  * y[4 + 3 j + r] = row r of vector j, so n = 4 + 3 m with m <= 3 (13: the whole fundamental
  * matrix). X never enters the right-hand side, so no tangent row for X is carried.
  */

@@ -1,8 +1,8 @@
 /*
  * Trajectories (traj.h): growable arrays of samples and phase switches. Each sample keeps the
- * forces of MODEL.md 2 evaluated in its phase (in friction = sign mode, the phase of sign(X')),
- * so a CSV or a figure needs no second pass through the model. A trajectory either holds its
- * samples (at most TRAJ_MAX_HELD) or streams them to a sink (a CSV writer) and holds nothing.
+ * forces of docs/MODEL.md 2 evaluated in its phase (in friction = sign mode, the phase of
+ * sign(X')), so a CSV or a figure needs no second pass through the model. A trajectory either holds
+ * its samples (at most TRAJ_MAX_HELD) or streams them to a sink (a CSV writer) and holds nothing.
  */
 #include "traj.h"
 #include "model.h"

@@ -1,5 +1,5 @@
 /*
- * libFuzzer harness for the option parser (app/opt.c) on the tables every run command uses
+ * libFuzzer harness for the option parser (app/cli/opt.c) on the tables every run command uses
  * (cli_run_specs, cli_sweep_specs) plus one of each other kind (a short string option, a
  * two-value call): the input is NUL-separated arguments. Whatever parses is finished as the
  * commands finish it (cli_run_finish: the preset, every --set, the derived-value and work

@@ -1,5 +1,5 @@
 /*
- * libFuzzer harness for the preset reader (app/preset_parse.c) with the round-trip property:
+ * libFuzzer harness for the preset reader (app/preset/preset_parse.c) with the round-trip property:
  * whatever parses must, written (preset_write) and parsed again, give the same preset, field
  * for field and bit for bit, and write the same text a second time. Any difference aborts
  * with both texts on stderr. Built by `make fuzz`, run by `make fuzz-run`.

@@ -269,7 +269,7 @@ if "$PY" -c 'import scipy' >/dev/null 2>&1; then
         savg=$(key avg_progression "$tmp/sp")
         sr=$(ratio "$(awk -v s="$ss" 'BEGIN { print s * 1000 }')" "$ours_ms")
         echo "   SciPy $("$PY" -c 'import scipy; print(scipy.__version__)') solve_ivp (tests/bench/scipy_bench.py): DOP853, rtol = atol = 1e-11,"
-        echo "     terminal events for X' = 0 and the stick band, phases switched as in MODEL.md 2.2"
+        echo "     terminal events for X' = 0 and the stick band, phases switched as in docs/MODEL.md 2.2"
         printf "     avg_progression %s (relative difference to ours %s)\n" "$savg" \
             "$(relerr "$savg" "$ours_avg")"
         sd=$(ratio "$(awk -v s="$ss" 'BEGIN { print s * 1000 }')" "$def_ms")

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Bash completion (app/capsule.bash over the hidden `capsule complete`): first the oracle's
+# Bash completion (app/cmd/capsule.bash over the hidden `capsule complete`): first the oracle's
 # answers for each kind of word (subcommands, options, --set NAME=, a choice parameter's
 # values, presets, figure kinds, choice values, files), then the real thing: bash --norc in a
 # detached tmux, the completion file sourced, keys typed, the line read with capture-pane.
@@ -105,7 +105,7 @@ tab() {
     fi
 }
 wait_screen 'cmpl\$' || no "bash did not start"
-$T send-keys -t c "source $SRC/app/capsule.bash; clear" Enter
+$T send-keys -t c "source $SRC/app/cmd/capsule.bash; clear" Enter
 wait_line "" || no "sourcing the completion failed: $(screen)"
 
 tab "capsule fig" "capsule figure"

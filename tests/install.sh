@@ -51,8 +51,8 @@ for f in bin/capsule share/man/man1/capsule.1 share/bash-completion/completions/
     [ -f "$P/$f" ] || no "make install did not install $f"
 done
 [ -x "$P/bin/capsule" ] || no "bin/capsule is not executable"
-cmp -s "$SRC/app/capsule.bash" "$P/share/bash-completion/completions/capsule" ||
-    no "the installed completion is not app/capsule.bash"
+cmp -s "$SRC/app/cmd/capsule.bash" "$P/share/bash-completion/completions/capsule" ||
+    no "the installed completion is not app/cmd/capsule.bash"
 presets_from "$P/bin/capsule" "$P/share/capsule/presets"
 (cd "$tmp/elsewhere" && "$P/bin/capsule" run --preset table2-ps2 --transient 2 --periods 1) \
     >/dev/null 2>&1 || no "the installed capsule cannot run --preset table2-ps2"
@@ -115,7 +115,7 @@ mk install DESTDIR="$D" PREFIX=/usr >"$tmp/make.out" 2>&1 || {
     cat "$tmp/make.out"
 }
 for f in usr/bin/capsule usr/share/man/man1/capsule.1 usr/share/bash-completion/completions/capsule \
-    usr/share/capsule/presets/table1-ps1.ini; do
+    usr/share/capsule/presets/table1-ps1.ini usr/share/doc/capsule/MODEL.md; do
     [ -f "$D/$f" ] || no "DESTDIR: $f not installed"
 done
 [ "$(find "$D" -type f | grep -cv "^$D/usr/")" = 0 ] || no "DESTDIR: files outside DESTDIR/usr"

@@ -26,7 +26,7 @@ for f in $(sed -n 's/^##* .*: \([a-z0-9-]*\.png\)$/\1/p' "$d/r/report.md"); do
 done
 [ "$n" -ge 17 ] || { echo "report: only $n figures listed"; fail=1; }
 [ "$(ls "$d/r"/*.png | wc -l)" -eq "$n" ] || { echo "report: files and index disagree"; fail=1; }
-# one section per paper claim (MODEL.md 7), and the evidence sections
+# one section per paper claim (docs/MODEL.md 7), and the evidence sections
 r="$d/r/report.md"
 for h in "## The symmetry theta -> -theta" "### Grazing of the angular displacement at rho = 0.25" \
     "### The extrema of the average progression" "### No net progress at rho = 0.5 and 0.7" \

@@ -1,4 +1,4 @@
-/* The analytic companions (MODEL.md 4): equilibria solve sin th = rho th and approach the
+/* The analytic companions (docs/MODEL.md 4): equilibria solve sin th = rho th and approach the
  * paper's sqrt(6(1-rho)) near rho = 1; harmonic-balance amplitudes satisfy their equation and
  * give three branches inside the fold; the linear amplitude limit; period detection. */
 #include <setjmp.h>

@@ -23,7 +23,7 @@
 #include "sim.h"
 #include "status.h"
 
-/* Table 2 PS2 at nu (MODEL.md 6): lambda 3.6, rho 0.9, h 1, omega 1.7, mu 0.01. */
+/* Table 2 PS2 at nu (docs/MODEL.md 6): lambda 3.6, rho 0.9, h 1, omega 1.7, mu 0.01. */
 static void ps2(capsule_params *p, double nu)
 {
     params_default(p);

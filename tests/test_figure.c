@@ -308,7 +308,7 @@ static void cubic_orbit(double rho, double nu, double h, double om, double theta
     *mean = 0.5 * (hi + lo);
 }
 
-/* The response figure's harmonic balance: about theta = 0 it is MODEL.md 4's (core's
+/* The response figure's harmonic balance: about theta = 0 it is docs/MODEL.md 4's (core's
  * analytic_hb_amplitudes); in a well of rho < 1 it agrees with the cubic equation integrated by
  * RK4 (amplitude and offset) at small forcing, where one harmonic describes the motion. */
 static void test_hb_well(void **state)

@@ -1,5 +1,5 @@
 /*
- * The option parser (app/opt.c): both spellings of every option, each type's store and its
+ * The option parser (app/cli/opt.c): both spellings of every option, each type's store and its
  * errors, given bits, two-value options, positional arguments, and that every option of every
  * command on a table appears in its --help.
  */

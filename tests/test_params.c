@@ -1,4 +1,4 @@
-/* Parameter table and unit conversions (MODEL.md 1 and the paper's text). */
+/* Parameter table and unit conversions (docs/MODEL.md 1 and the paper's text). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -97,7 +97,7 @@ static void format_round_trip(void **state)
     assert_true(q.rho == p.rho && q.M == p.M && q.theta0 == p.theta0);
 }
 
-/* The defaults come from the table: Table 1 PS1 (MODEL.md 6), written out here by hand. */
+/* The defaults come from the table: Table 1 PS1 (docs/MODEL.md 6), written out here by hand. */
 static void defaults_are_table1_ps1(void **state)
 {
     (void)state;
@@ -105,7 +105,7 @@ static void defaults_are_table1_ps1(void **state)
     params_default(&p);
     assert_true(p.rho == 0.9 && p.nu_p == 0.8 && p.nu_m == 0.8 && p.h == 1.0 && p.omega == 1.7);
     assert_true(p.mu_p == 0.01 && p.mu_m == 0.01);
-    /* lambda as Table 1 prints it; m = 0.138 kg kept, so M = lambda m (MODEL.md 6) */
+    /* lambda as Table 1 prints it; m = 0.138 kg kept, so M = lambda m (docs/MODEL.md 6) */
     assert_true(p.lambda == 3.6 && p.m == 0.138 && p.l == 0.3 && p.g == 9.81);
     double M = 3.6 * 0.138;
     assert_memory_equal(&p.M, &M, sizeof M);

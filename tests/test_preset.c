@@ -80,7 +80,7 @@ static void test_shipped_load_and_round_trip(void **state)
         assert_true(strlen(a.description) > 20);
         assert_true(a.figures[0] != '\0');
         /* lambda = M/m in every row, as printed (3.6, 5 or 10: M = lambda m follows, 0.5 kg
-         * or, for m = 0.138 kg, 0.4968 kg), l = 0.3, g = 9.81, mu = 0.01 (MODEL.md 6) */
+         * or, for m = 0.138 kg, 0.4968 kg), l = 0.3, g = 9.81, mu = 0.01 (docs/MODEL.md 6) */
         assert_true(fabs(a.p.lambda - a.p.M / a.p.m) <= 1e-12 * a.p.lambda);
         assert_true(a.p.lambda == 3.6 || a.p.lambda == 5 || a.p.lambda == 10);
         assert_true(fabs(a.p.M - (a.p.m == 0.138 ? 0.4968 : 0.5)) < 1e-12);
@@ -113,7 +113,7 @@ static void test_shipped_load_and_round_trip(void **state)
     }
 }
 
-/* The paper's rows (MODEL.md 6), checked against the table rather than the files' text. */
+/* The paper's rows (docs/MODEL.md 6), checked against the table rather than the files' text. */
 static void test_shipped_values(void **state)
 {
     (void)state;

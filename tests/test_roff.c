@@ -1,8 +1,8 @@
 /*
- * The roff writer of the man page (app/roff.c): what it escapes (backslash, '-', the
+ * The roff writer of the man page (app/cli/roff.c): what it escapes (backslash, '-', the
  * apostrophe, a '.' starting a line, UTF-8, backticks to bold), the synopsis fonts, and help
  * text in --help's two-column layout turned into .TP items with nested option items; and the
- * command table (app/commands.c): every listed command is found by its name, the hidden ones
+ * command table (app/cmd/commands.c): every listed command is found by its name, the hidden ones
  * are not listed, and each one's help text can be had.
  */
 #include <setjmp.h>

@@ -1,6 +1,6 @@
 /*
  * Physics of the integrator and its events against what is known independently:
- * conservation laws (MODEL.md 3), the stuck pendulum's linear amplitude, each stepper's
+ * conservation laws (docs/MODEL.md 3), the stuck pendulum's linear amplitude, each stepper's
  * convergence order, one event located two ways, exact rest, exact Poincare times, lift-off.
  */
 #include <setjmp.h>
@@ -97,7 +97,7 @@ static void energy_conserved_when_conservative(void **state)
 }
 
 /* rho > 1, large friction: the capsule stays stuck and the pendulum is the linear
- * oscillator of MODEL.md 3, amplitude h / sqrt((rho - 1 - omega^2)^2 + (nu omega)^2);
+ * oscillator of docs/MODEL.md 3, amplitude h / sqrt((rho - 1 - omega^2)^2 + (nu omega)^2);
  * and it rests exactly: X does not move at all. */
 static void stuck_linear_amplitude_and_exact_rest(void **state)
 {

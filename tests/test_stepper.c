@@ -196,7 +196,7 @@ static void rhs_matches_force_evaluation(void **state)
                 if (s1 != CAP_OK)
                     continue;
                 assert_true(f[1] == e.thdd && f[3] == e.Xdd && f[0] == y[1]);
-                /* and the forces still follow MODEL.md 2 from the accelerations */
+                /* and the forces still follow docs/MODEL.md 2 from the accelerations */
                 assert_true(e.N == model_normal(&p, y, e.thdd));
                 if (ph == PHASE_STICK && p.friction == FRICTION_EXACT)
                     assert_true(e.thdd == model_P(&p, tau, y) && f[2] == 0.0);

@@ -1,5 +1,5 @@
 /* The explorer's screen model without a terminal: layout, keys, mouse, braille canvas,
- * ticks and number formatting (app/tui_model.h). */
+ * ticks and number formatting (app/tui/tui_model.h). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>

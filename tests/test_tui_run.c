@@ -40,7 +40,7 @@ static void record_run(const capsule_params *p, int periods, tui_record *r)
     sim_free(s);
 }
 
-/* The recorder's averages against analysis_run's on the same window (MODEL.md 5). */
+/* The recorder's averages against analysis_run's on the same window (docs/MODEL.md 5). */
 static void compare_with_analysis(const capsule_params *p)
 {
     static tui_record r;

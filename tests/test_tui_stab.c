@@ -1,7 +1,7 @@
 /*
- * The explorer's live stability without a terminal (app/tui_stab.h): the job against capsule
+ * The explorer's live stability without a terminal (app/tui/tui_stab.h): the job against capsule
  * stability's numbers, the frame function that never waits, a change that forgets, a job that
- * stops when asked; and the live sweep's stable flags and attractors (app/tui_sweep.h).
+ * stops when asked; and the live sweep's stable flags and attractors (app/tui/tui_sweep.h).
  */
 #include <setjmp.h>
 #include <stdarg.h>

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The capsule with exact stick-slip events in SciPy: solve_ivp(DOP853) integrates one phase
 (slip forward, slip backward, stick) until a terminal event (X' = 0 in slip; the holding force
-leaving the friction band while stuck), switches phase by the rules of MODEL.md 2.2 and goes
+leaving the friction band while stuck), switches phase by the rules of docs/MODEL.md 2.2 and goes
 on. Table 2 PS2 at nu = 1.3, 100 + 100 periods, rtol = atol = TOL (argv[1], default 1e-11).
 Prints avg_progression, rhs evaluations, events and the integration time."""
 import math

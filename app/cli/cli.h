@@ -1,0 +1,201 @@
+/*
+ * Shared command-line handling for the capsule subcommands: the run options every command
+ * takes (--preset, --set, --transient, --periods, --method, --tol, --dt, --locate), the sweep
+ * options, number parsing with errors that name the input, and the exit codes.
+ */
+#ifndef CAPSULE_CLI_H
+#define CAPSULE_CLI_H
+
+#include <stdio.h>
+
+#include "analysis.h"
+#include "basins.h"
+#include "fileio.h"
+#include "json.h"
+#include "map.h"
+#include "opt.h"
+#include "params.h"
+#include "preset.h"
+#include "sweep.h"
+
+enum { EXIT_OK = 0, EXIT_FAIL = 1, EXIT_USAGE = 2 };
+
+/* Everything the run options set. */
+typedef struct cli_run {
+    capsule_params p;
+    run_config rc;
+    preset ps; /* the loaded preset (defaults when none was given) */
+    int have_preset;
+    /* sweep options (used by commands that sweep) */
+    sweep_config sw;
+    int have_sweep_param;
+    /* --set assignments, applied on top of the preset by cli_run_finish() */
+    char **sets;
+    int nsets;
+    unsigned given;    /* CLI_GIVEN_* bits: options given on the command line */
+    int no_work_limit; /* --no-work-limit: run even when the work estimate is far too high */
+    int task;          /* enum cli_task: which defaults cli_run_finish applies */
+} cli_run;
+
+/*
+ * The defaults a command's runs get (set r->task before cli_run_finish):
+ *   CLI_TASK_TRAJ   fixed transient (100, or the preset's): figures, replay, the explorer;
+ *   CLI_TASK_RUN    the transient ends when the Poincare map has converged to 10 x --tol
+ *                   (run_config.converge), unless --transient N is given: run, bench;
+ *   CLI_TASK_SWEEP  as CLI_TASK_RUN, at the looser default --tol CLI_SWEEP_TOL, with the way
+ *                   to the attractor at CLI_SWEEP_COARSE_TOL (run_config.coarse_tol), and
+ *                   the summary of a converged point from one cycle (from_cycle): sweep, map.
+ */
+enum cli_task { CLI_TASK_TRAJ = 0, CLI_TASK_RUN, CLI_TASK_SWEEP };
+/* run and bench: avg_progression of Table 2 PS1 and PS2 within 1e-9 relative of tol 1e-13
+ * (1.4e-10 and 5.2e-11 at nu = 0.8 and 1.3; the drivers' 1e-11 gives 1.2e-9 and 5.9e-10) */
+#define CLI_RUN_TOL          5e-12
+#define CLI_SWEEP_TOL        1e-10
+#define CLI_SWEEP_COARSE_TOL 1e-8
+
+enum {
+    CLI_GIVEN_METHOD = 1u << 0,
+    CLI_GIVEN_TOL = 1u << 1,
+    CLI_GIVEN_DT = 1u << 2,
+    CLI_GIVEN_TRANSIENT = 1u << 3,
+    CLI_GIVEN_PERIODS = 1u << 4,
+    CLI_GIVEN_IC = 1u << 5,
+    CLI_GIVEN_DIR = 1u << 6
+};
+
+/* The run options (--preset, --set, --transient, --periods, --method, --tol, --dt, --locate,
+ * --samples) and the sweep options (--param, --from, --to, --steps, --ic, --direction,
+ * --threads) as option tables whose target is a cli_run (opt.h). */
+extern const opt_spec cli_run_specs[];
+extern const opt_spec cli_sweep_specs[];
+/* After the run options in --help: the methods and the parameters. */
+void cli_run_help_extra(FILE *f);
+
+/* Defaults: Table 1 PS1, 100 + 100 periods, dop853 at 1e-11, threads = cores. */
+void cli_run_init(cli_run *r);
+void cli_run_free(cli_run *r);
+
+/* After parsing: check the sweep options are complete (--param, --from, --to, --steps). */
+int cli_sweep_check(cli_run *r);
+
+/*
+ * After all options are parsed: apply the preset (if any), then every --set in order, and
+ * check the result. Prints an error and returns -1 on failure.
+ */
+int cli_run_finish(cli_run *r);
+
+/*
+ * Refuse work that cannot finish or would take far too long: `runs` integrations of tau_span
+ * each at parameters p (the worst end of a sweep or map) holding `bytes` of results. A step
+ * that does not advance tau is always refused; a work estimate above WORK_LIMIT_EVALS
+ * (core/work.h) or more than CLI_MEMORY_LIMIT bytes unless --no-work-limit was given. Prints
+ * one line naming the cause and what to change, and returns -1; 0 when the work may start.
+ */
+int cli_work_check(const cli_run *r, const capsule_params *p, double runs, double tau_span,
+                   double bytes);
+/* cli_work_check for `runs` runs of r's transient + periods at r's parameters. */
+int cli_run_work(const cli_run *r, double runs);
+#define CLI_MEMORY_LIMIT (2.0 * 1024 * 1024 * 1024)
+/*
+ * A trajectory CSV of about `rows` rows to path, checked before the run (the CSV is streamed, so
+ * it is the disk that fills, not memory): refused when it would not fit in the free space of
+ * path's file system, or would be over CLI_CSV_LIMIT bytes unless --no-work-limit was given.
+ * A path that is not a regular file (a FIFO, a device such as /dev/null) is not measured.
+ * Prints one line naming opt and path, and returns -1; 0 when the run may start.
+ */
+int cli_csv_size_check(const cli_run *r, const char *opt, const char *path, double rows);
+#define CLI_CSV_LIMIT     (4.0 * 1024 * 1024 * 1024)
+#define CLI_CSV_ROW_BYTES 230.0 /* a row of 12 columns at 17 digits, measured */
+
+/*
+ * Long work on the command line: cli_progress_begin installs a SIGINT/SIGTERM handler that
+ * only sets a flag (a second Ctrl-C kills as usual) and starts a progress line on stderr when
+ * it is a terminal and the work lasts over a second; cli_progress_tau is a run_config
+ * progress callback (user = the cli_progress): it prints "what: tau X of Y (Z%)" at most
+ * 4 times a second and returns 1 once interrupted, which stops the run with what it has.
+ */
+typedef struct cli_progress {
+    const char *what;
+    double total; /* tau at the end, for the percentage */
+    double t0;    /* start, seconds on the monotonic clock */
+    double shown; /* when the line was last printed */
+    int tty;
+    long calls;
+} cli_progress;
+void cli_progress_begin(cli_progress *pg, const char *what, double total);
+int cli_progress_tau(void *user, double tau);
+/* The engines' progress callback for sweeps, maps and basins (user = the cli_progress):
+ * "what: done/total  P%  S s elapsed, about L s left" at most 4 times a second once the work
+ * has lasted a second, cleared at the end; 1 once interrupted, which stops the engine.
+ * cli_progress_values has the sweep engine's signature, cli_progress_points the others'. */
+int cli_progress_points(void *user, size_t done, size_t total);
+int cli_progress_values(void *user, const sweep_result *r, size_t index, size_t done, size_t total);
+/* After a map or basins engine run of `what` with status st: 0 when it succeeded; else prints
+ * "what interrupted: nothing written" or "what failed: ..." and returns the exit code
+ * (128 + the signal, or 1). */
+int cli_engine_verdict(const char *what, int st);
+/* The signal (SIGINT or SIGTERM) that came since cli_progress_begin, or 0; a command stopped
+ * by it exits with 128 + that signal (130 for Ctrl-C), as a shell reports a killed one. */
+int cli_interrupted(void);
+/* Clear the progress line and restore the signal handlers. */
+void cli_progress_end(cli_progress *pg);
+
+/* Print "capsule: " + message + newline on stderr. */
+void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+/* Write a trajectory as CSV atomically (tau, states, phase, forces, Eq. 36 and Lemma 1
+ * margins); error printed. */
+int cli_write_trajectory_csv(const char *path, const capsule_params *p, const trajectory *t);
+
+/*
+ * The engines the commands run their points on: the threaded sweep_run and map_run unless a
+ * distributed program (app/mpi/mpi_main.c, build/capsule-mpi) installs its own before running a
+ * command. A process that is not the writer computes its share and prints and writes nothing:
+ * the commands skip their output (and the checks of output paths) there.
+ */
+typedef struct cli_engine {
+    int (*sweep)(const capsule_params *base, const sweep_config *c, sweep_result *out,
+                 sweep_progress cb, void *user);
+    int (*map)(const capsule_params *base, const map_config *c, map_result *out, map_progress cb,
+               void *user);
+    int (*basins)(const capsule_params *base, const basins_config *c, basins_result *out,
+                  map_progress cb, void *user);
+    int writer; /* 1: this process prints and writes the files */
+} cli_engine;
+extern cli_engine cli_engines;
+
+/* A trajectory CSV written as the run makes it (--csv of capsule run): open makes t a stream
+ * into the file (core/traj.h traj_stream), close checks every write and puts the file in
+ * place. Nothing of the trajectory is held in memory. Errors printed; 0 or -1. */
+typedef struct cli_csv_stream {
+    fileio_file af;
+    const char *path;
+    const capsule_params *p;
+    int failed; /* a write failed: the run was stopped */
+} cli_csv_stream;
+int cli_csv_stream_open(cli_csv_stream *cs, const char *path, const capsule_params *p,
+                        trajectory *t);
+int cli_csv_stream_close(cli_csv_stream *cs);
+
+/* Run r->sw with progress on stderr when it is a terminal (capsule sweep's engine); Ctrl-C
+ * stops it with the values done so far (CAP_CANCELLED, the rest have done = 0). */
+int cli_sweep_run(const cli_run *r, sweep_result *out);
+/* Write a sweep as CSV atomically, one row per value; error printed. */
+int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *res);
+
+/* How the transient of run s ended: "100 transient", or with rc->converge "58 transient
+ * (converged to a 1-cycle, residual 7.4e-11)" / "(not converged ...)". */
+void cli_transient_text(char *buf, size_t len, const run_config *rc, const steady_summary *s);
+/* The value of a JSON "transient" key: the fixed count, or with rc->converge the periods used
+ * followed by a "transient_converge" member (converged, cycle, residual, tol, max, fallback,
+ * from_cycle). */
+void cli_json_transient(FILE *f, const run_config *rc, const steady_summary *s);
+
+/* Parse a map axis NAME:FROM:TO:N (capsule map, capsule figure surface); one-line error naming
+ * the option and the text on failure. */
+int cli_map_axis(const char *opt, const char *text, map_axis *a);
+
+/* Number of online processors (>= 1). */
+int cli_cores(void);
+
+#endif

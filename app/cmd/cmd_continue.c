@@ -1,0 +1,474 @@
+/*
+ * capsule continue: path-following of the periodic motion of a run in one parameter
+ * (core/continue.c). The run options give the steady state at --from (or, with --transient 0,
+ * the initial values themselves); from there the K-periodic orbit is followed to --to by
+ * pseudo-arclength continuation with its stability at every point, its special points (folds,
+ * pitchforks, period doublings with the 2K branch followed, tori, changes of the event
+ * sequence, optima of the progression) located and named, and the place and reason where a
+ * branch ends. Printed as a table per branch, JSON or CSV.
+ */
+#include "cli.h"
+#include "commands.h"
+#include "cont_cli.h"
+#include "fileio.h"
+#include "status.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stddef.h>
+#include <string.h>
+
+typedef struct continue_args {
+    cli_run r;
+    cont_cli_opts o;
+    int json, summary;
+    const char *csv;
+} continue_args;
+
+static int on_param(void *target, const char *opt, const char *const *v, char *err, size_t len)
+{
+    cli_run *r = &((continue_args *)target)->r;
+    int k = params_find(v[0]);
+    if (k < 0) {
+        snprintf(err, len, "%s: unknown parameter '%s'", opt, v[0]);
+        return -1;
+    }
+    if (params_info((size_t)k)->kind == PK_CHOICE || params_info((size_t)k)->kind == PK_INITIAL) {
+        snprintf(err, len, "%s: '%s' is not a model parameter that can be followed", opt, v[0]);
+        return -1;
+    }
+    r->sw.param = k;
+    r->have_sweep_param = 1;
+    return 0;
+}
+
+#define ARG(f) offsetof(continue_args, f)
+static const opt_spec continue_specs[] = {
+    {.name = "param",
+     .type = OPT_CALL,
+     .fn = on_param,
+     .nvalues = 1,
+     .arg = "NAME",
+     .help = "the parameter to follow the orbit in (any numeric model\nparameter; default: "
+             "the preset's [sweep])"},
+    {.name = "from",
+     .type = OPT_DOUBLE,
+     .arg = "A",
+     .offset = ARG(r.sw.from),
+     .lo = -HUGE_VAL,
+     .hi = HUGE_VAL,
+     .help = "where the run is made and the branch starts"},
+    {.name = "to",
+     .type = OPT_DOUBLE,
+     .arg = "B",
+     .offset = ARG(r.sw.to),
+     .lo = -HUGE_VAL,
+     .hi = HUGE_VAL,
+     .help = "the other end of the range"},
+    {.name = "period",
+     .type = OPT_INT,
+     .arg = "K",
+     .offset = ARG(o.period),
+     .lo = 1,
+     .hi = CONT_MAX_PERIOD,
+     .help = "follow a fixed point of the K-period map (default: the\nperiod the run "
+             "detects, else 1)"},
+    {.name = "mirror",
+     .type = OPT_FLAG,
+     .offset = ARG(o.mirror),
+     .help = "also the mirror image of every asymmetric branch (docs/MODEL.md 3.1:\nit travels "
+             "the other way at the same speed)"},
+    {.name = "no-switch",
+     .type = OPT_FLAG,
+     .offset = ARG(o.no_switch),
+     .help = "do not follow the branches born at period doublings and\npitchforks"},
+    {.name = "max-points",
+     .type = OPT_INT,
+     .arg = "N",
+     .offset = ARG(o.max_points),
+     .lo = 10,
+     .hi = 1000000,
+     .help =
+         "points per branch at most (default 3000; a period-K branch\ngets N / K, at least 100)"},
+    {.name = "step-max",
+     .type = OPT_DOUBLE,
+     .arg = "X",
+     .offset = ARG(o.step_max),
+     .lo = 1e-5,
+     .hi = 1,
+     .help = "the largest arclength step, in (theta, theta', X', p / |B - A|)\n(default 0.02)"},
+    {.name = "json", .type = OPT_FLAG, .offset = ARG(json), .help = "print as JSON"},
+    {.name = "csv",
+     .type = OPT_STRING,
+     .arg = "FILE",
+     .offset = ARG(csv),
+     .help = "write every point of every branch, one row each"},
+    {.name = "summary",
+     .type = OPT_FLAG,
+     .offset = ARG(summary),
+     .help = "print the branches and their special points, not every point"},
+    {0}};
+#undef ARG
+
+static const opt_group continue_groups[] = {
+    {NULL, continue_specs, 0, NULL},
+    {"Run options", cli_run_specs, offsetof(continue_args, r), cli_run_help_extra},
+    {0}};
+
+static void continue_help_tail(FILE *f)
+{
+    fputs("Special points (kind): fold (a multiplier through +1, the branch turns back),\n"
+          "pitchfork (symmetry breaking, on an orbit that is its own mirror image),\n"
+          "branch-point (another +1 crossing), period-doubling (through -1: the 2K branch is\n"
+          "followed too), torus (a complex pair through the unit circle), optimum (an extremum\n"
+          "of the average progression over the parameter), and the changes of the event\n"
+          "sequence of one period, where the smooth theory does not apply and the branch goes\n"
+          "on with the new sequence: stick (a stuck interval appears or vanishes), graze-band\n"
+          "(the stick band is grazed: a stuck interval splits or two join), reversal (a\n"
+          "reversal of the sliding appears or vanishes), sequence (another change). A branch\n"
+          "ends at the range's end, at lift-off (N = 0) or Delta = 0 on the orbit (liftoff,\n"
+          "delta: outside the model), or where Newton's method fails. Multipliers are those of\n"
+          "the reduced state (theta, theta', X'): X never enters the equations. Sequences: the\n"
+          "phases of one pass in order, S stuck, + slipping forward, - backward, cyclic.\n"
+          "Needs friction=exact.\n",
+          f);
+}
+
+const cmd_entry cmd_continue_entry = {
+    .name = "continue",
+    .summary = "follow a periodic orbit in a parameter: branches and bifurcations",
+    .usage = "continue --param NAME --from A --to B [run options] [--period K] [--mirror]\n"
+             "                        [--json] [--csv FILE]",
+    .about = "Run to the steady state at NAME = A, converge to its K-periodic orbit and follow it\n"
+             "to B by pseudo-arclength continuation (Newton on the stroboscopic map with the\n"
+             "monodromy matrix), stable or not, with the stability of every point; locate its\n"
+             "folds, pitchforks, period doublings (then follow the 2K branch), tori, the changes\n"
+             "of its event sequence and the optima of its average progression to 1e-8 in NAME.",
+    .groups = continue_groups,
+    .help_tail = continue_help_tail,
+    .exec = cmd_continue,
+};
+
+/* What a kind of special point means, for the text output. */
+static const char *kind_text(int kind)
+{
+    switch (kind) {
+    case CONT_FOLD:
+        return "a multiplier through +1: the branch turns back";
+    case CONT_PD:
+        return "a multiplier through -1: period doubling";
+    case CONT_TORUS:
+        return "a complex pair through the unit circle: a torus";
+    case CONT_PITCHFORK:
+        return "symmetry breaking: +1 on an orbit that is its own mirror image";
+    case CONT_BRANCH_POINT:
+        return "a multiplier through +1 where another branch crosses";
+    case CONT_STICK:
+        return "a stuck interval appears or vanishes";
+    case CONT_GRAZE_BAND:
+        return "the stick band is grazed: a stuck interval splits or two join";
+    case CONT_REVERSAL:
+        return "a reversal of the sliding appears or vanishes";
+    case CONT_SEQUENCE:
+        return "the event sequence changes";
+    case CONT_OPTIMUM:
+        return "an extremum of the average progression";
+    case CONT_LIFTOFF:
+        return "the normal force reaches 0 on the orbit: the branch ends (lift-off)";
+    case CONT_DELTA:
+        return "Delta reaches 0 on the orbit: the branch ends";
+    }
+    return "";
+}
+
+static void print_special(const continue_args *a, const cont_result *res, const cont_branch *b,
+                          const cont_special *s)
+{
+    const capsule_params *p = &a->r.p;
+    const char *name = params_info((size_t)a->r.sw.param)->name;
+    printf("             %-16s %s = %-15.10f %s", cont_kind_name(s->kind), name, s->param,
+           kind_text(s->kind));
+    if (s->kind == CONT_OPTIMUM) {
+        capsule_params q = *p;
+        params_set(&q, a->r.sw.param, s->param);
+        int max = s->point > 0 && (size_t)s->point + 1 < b->npts
+                      ? b->pts[s->point].progression >= b->pts[s->point - 1].progression
+                      : s->value > 0;
+        printf(" (%s): %.10g l/period, %.6g cm/period", max ? "maximum" : "minimum", s->value,
+               analysis_cm_per_period(&q, s->value));
+    }
+    if (s->kind == CONT_TORUS)
+        printf(" (angle %.6g rad)", s->value);
+    if (s->kind >= CONT_STICK && s->kind <= CONT_SEQUENCE)
+        printf(": %s -> %s; non-smooth, the branch goes on with the new sequence", s->before,
+               s->after);
+    else if (s->nonsmooth)
+        printf(" (non-smooth: at a change of the event sequence, %s -> %s)", s->before, s->after);
+    if (s->branch >= 0)
+        printf("; branch %d (period %d) starts here", s->branch, res->br[s->branch].period);
+    if (s->width > 1e-8)
+        printf(" [located to %.2g only]", s->width);
+    printf("\n");
+}
+
+static void print_text(const continue_args *a, const cont_result *res, const cont_cli_start *st)
+{
+    const capsule_params *p = &a->r.p;
+    const param_info *e = params_info((size_t)a->r.sw.param);
+    printf("continuation of %s from %.10g to %.10g", e->name, a->r.sw.from, a->r.sw.to);
+    if (a->r.have_preset)
+        printf(" (preset %s)", a->r.ps.name);
+    printf("\nparameters   rho %.6g  nu %.6g", p->rho, p->nu_p);
+    if (p->nu_m != p->nu_p)
+        printf(" (nu- %.6g)", p->nu_m);
+    printf("  h %.6g  omega %.6g  lambda %.6g  mu %.6g", p->h, p->omega, p->lambda, p->mu_p);
+    if (p->mu_m != p->mu_p)
+        printf(" (mu- %.6g)", p->mu_m);
+    printf("  normal force %s; %s swept\n", p->normal_force == NORMAL_RIGID ? "rigid" : "paper",
+           e->name);
+    printf("start        the state after %d + %d periods at %s = %.10g (%s, tol %g); the run's "
+           "period: ",
+           a->r.rc.transient, a->r.rc.periods, e->name, a->r.sw.from, a->r.rc.opt.method->name,
+           a->r.rc.opt.tol);
+    if (st->run_period)
+        printf("%d; period %d followed\n", st->run_period, st->period);
+    else
+        printf("none detected; period %d followed\n", st->period);
+    printf("             multipliers of the reduced state (theta, theta', X'); sequences: S "
+           "stuck, + forward, - backward\n");
+    for (size_t k = 0; k < res->nbr; k++) {
+        const cont_branch *b = &res->br[k];
+        printf("branch %-5zu period %d, %zu points, %s %.10g -> %.10g", k, b->period, b->npts,
+               e->name, b->npts ? b->pts[0].param : NAN, b->stop_param);
+        if (b->mirror_of >= 0)
+            printf(", the mirror image of branch %d", b->mirror_of);
+        else if (b->parent >= 0)
+            printf(", from branch %d", b->parent);
+        if (b->symmetric)
+            printf(", its own mirror image (no progression)");
+        printf(": %s\n", cont_stop_text(b->stop));
+        for (size_t i = 0; i < b->nsp; i++)
+            print_special(a, res, b, &b->sp[i]);
+        if (a->summary)
+            continue;
+        printf("             %14s %13s %13s %13s %6s %11s %16s %7s  %s\n", e->name, "theta",
+               "theta'", "X'", "stable", "max|mu|", "avg (l/period)", "stuck", "sequence");
+        for (size_t i = 0; i < b->npts; i++) {
+            const cont_point *pt = &b->pts[i];
+            printf("             %14.10f %13.9f %13.9f %13.9f %6s %11.8f %16.10g %7.4f  %s%s%s\n",
+                   pt->param, pt->state[0], pt->state[1], pt->state[3], pt->stable ? "yes" : "no",
+                   pt->mod[0], pt->progression, pt->stick_fraction, pt->seq,
+                   pt->special >= 0 ? "  " : "",
+                   pt->special >= 0 ? cont_kind_name(b->sp[pt->special].kind) : "");
+        }
+    }
+}
+
+static void json_bool_or_null(FILE *o, int v)
+{
+    fputs(v < 0 ? "null" : v ? "true" : "false", o);
+}
+
+static void print_json(const continue_args *a, const cont_result *res, const cont_cli_start *st)
+{
+    FILE *o = stdout;
+    const param_info *e = params_info((size_t)a->r.sw.param);
+    fputs("{\n  \"param\": ", o);
+    json_string(o, e->name);
+    fputs(",\n  \"from\": ", o);
+    json_number(o, a->r.sw.from);
+    fputs(",\n  \"to\": ", o);
+    json_number(o, a->r.sw.to);
+    fprintf(o, ",\n  \"period\": %d,\n  \"run_period\": %d", st->period, st->run_period);
+    fputs(",\n  \"reduced_state\": [\"theta\", \"theta'\", \"X'\"]", o);
+    fputs(",\n  \"note\": ", o);
+    json_string(o, "state = [theta, theta', X, X'] at tau = nT with X = 0; multipliers of the "
+                   "reduced state (theta, theta', X') of the K-period map");
+    fputs(",\n  \"method\": ", o);
+    json_string(o, a->r.rc.opt.method->name);
+    fputs(",\n  \"tol\": ", o);
+    json_number(o, a->r.rc.opt.tol);
+    fprintf(o, ",\n  \"transient\": %d,\n  \"periods\": %d,\n  \"passes\": %ld", a->r.rc.transient,
+            a->r.rc.periods, res->passes);
+    fputs(",\n  \"preset\": ", o);
+    if (a->r.have_preset)
+        json_string(o, a->r.ps.name);
+    else
+        fputs("null", o);
+    fputs(",\n  \"params\": ", o);
+    json_params(o, &a->r.p);
+    fputs(",\n  \"branches\": [", o);
+    for (size_t k = 0; k < res->nbr; k++) {
+        const cont_branch *b = &res->br[k];
+        fprintf(o, "%s\n    {\"id\": %zu, \"period\": %d, \"parent\": ", k ? "," : "", k,
+                b->period);
+        if (b->parent >= 0)
+            fprintf(o, "%d", b->parent);
+        else
+            fputs("null", o);
+        fputs(", \"mirror_of\": ", o);
+        if (b->mirror_of >= 0)
+            fprintf(o, "%d", b->mirror_of);
+        else
+            fputs("null", o);
+        fputs(", \"symmetric\": ", o);
+        json_bool_or_null(o, b->symmetric);
+        fputs(", \"stop\": ", o);
+        json_string(o, cont_stop_name(b->stop));
+        fputs(", \"stop_param\": ", o);
+        json_number(o, b->stop_param);
+        fputs(", \"stop_reason\": ", o);
+        json_string(o, cont_stop_text(b->stop));
+        fputs(",\n     \"special\": [", o);
+        for (size_t i = 0; i < b->nsp; i++) {
+            const cont_special *s = &b->sp[i];
+            fputs(i ? ",\n       {\"kind\": " : "\n       {\"kind\": ", o);
+            json_string(o, cont_kind_name(s->kind));
+            fputs(", \"param\": ", o);
+            json_number(o, s->param);
+            fputs(", \"width\": ", o);
+            json_number(o, s->width);
+            fprintf(o, ", \"point\": %d, \"nonsmooth\": %s", s->point,
+                    s->nonsmooth ? "true" : "false");
+            fputs(", \"value\": ", o);
+            json_number(o, s->value);
+            fputs(", \"before\": ", o);
+            json_string(o, s->before);
+            fputs(", \"after\": ", o);
+            json_string(o, s->after);
+            fputs(", \"branch\": ", o);
+            if (s->branch >= 0)
+                fprintf(o, "%d", s->branch);
+            else
+                fputs("null", o);
+            fputc('}', o);
+        }
+        fputs("],\n     \"points\": [", o);
+        for (size_t i = 0; i < b->npts; i++) {
+            const cont_point *pt = &b->pts[i];
+            fputs(i ? ",\n       {\"param\": " : "\n       {\"param\": ", o);
+            json_number(o, pt->param);
+            fputs(", \"state\": [", o);
+            for (int j = 0; j < 4; j++) {
+                if (j)
+                    fputs(", ", o);
+                json_number(o, pt->state[j]);
+            }
+            fprintf(o, "], \"stable\": %s, \"multipliers\": [", pt->stable ? "true" : "false");
+            for (int j = 0; j < 3; j++) {
+                fputs(j ? ", {\"re\": " : "{\"re\": ", o);
+                json_number(o, pt->re[j]);
+                fputs(", \"im\": ", o);
+                json_number(o, pt->im[j]);
+                fputs(", \"abs\": ", o);
+                json_number(o, pt->mod[j]);
+                fputc('}', o);
+            }
+            fputs("], \"avg_progression\": ", o);
+            json_number(o, pt->progression);
+            fputs(", \"stick_fraction\": ", o);
+            json_number(o, pt->stick_fraction);
+            fputs(", \"sequence\": ", o);
+            json_string(o, pt->seq);
+            fputs(", \"residual\": ", o);
+            json_number(o, pt->residual);
+            fputs(", \"special\": ", o);
+            if (pt->special >= 0)
+                json_string(o, cont_kind_name(b->sp[pt->special].kind));
+            else
+                fputs("null", o);
+            fputc('}', o);
+        }
+        fputs("]}", o);
+    }
+    fputs("\n  ]\n}\n", o);
+}
+
+static int write_csv(const continue_args *a, const cont_result *res)
+{
+    fileio_file af;
+    if (fileio_open(&af, a->csv) != 0) {
+        cli_error("--csv %s: cannot write: %s", a->csv, strerror(errno));
+        return -1;
+    }
+    FILE *f = af.f;
+    fprintf(f,
+            "branch,period,%s,theta,dtheta,X,dX,stable,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,"
+            "mu3_im,max_abs_mu,avg_progression,stick_fraction,sequence,special\n",
+            params_info((size_t)a->r.sw.param)->name);
+    for (size_t k = 0; k < res->nbr; k++) {
+        const cont_branch *b = &res->br[k];
+        for (size_t i = 0; i < b->npts; i++) {
+            const cont_point *pt = &b->pts[i];
+            fprintf(f, "%zu,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%d", k, b->period, pt->param,
+                    pt->state[0], pt->state[1], pt->state[2], pt->state[3], pt->stable);
+            for (int j = 0; j < 3; j++)
+                fprintf(f, ",%.17g,%.17g", pt->re[j], pt->im[j]);
+            fprintf(f, ",%.17g,%.17g,%.17g,%s,%s\n", pt->mod[0], pt->progression,
+                    pt->stick_fraction, pt->seq,
+                    pt->special >= 0 ? cont_kind_name(b->sp[pt->special].kind) : "");
+        }
+    }
+    if (fileio_commit(&af) != 0) {
+        cli_error("--csv %s: write failed: %s", a->csv, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+int cmd_continue(int argc, char **argv)
+{
+    continue_args a;
+    memset(&a, 0, sizeof a);
+    cli_run_init(&a.r);
+    int rc = opt_parse(&cmd_continue_entry, argc, argv, &a, &a.r.given);
+    if (rc != OPT_GO)
+        goto out;
+    rc = EXIT_USAGE;
+    if (cli_run_finish(&a.r))
+        goto out;
+    if (!a.r.have_sweep_param || isnan(a.r.sw.from) || isnan(a.r.sw.to)) {
+        cli_error("continue: --param NAME, --from A and --to B are required (or a preset "
+                  "with a [sweep])");
+        goto out;
+    }
+    if (a.r.sw.from == a.r.sw.to) {
+        cli_error("continue: --from and --to are the same value");
+        goto out;
+    }
+    capsule_params q = a.r.p;
+    const char *name = params_info((size_t)a.r.sw.param)->name;
+    if (params_set(&q, a.r.sw.param, a.r.sw.from) != CAP_OK ||
+        params_set(&q, a.r.sw.param, a.r.sw.to) != CAP_OK) {
+        cli_error("continue: %s from %g to %g is outside what %s allows", name, a.r.sw.from,
+                  a.r.sw.to, name);
+        goto out;
+    }
+    if (a.r.p.friction == FRICTION_SIGN) {
+        cli_error("continue: friction=sign (the paper's Sign(0) = 0) has no stick events and "
+                  "no exact linearisation; use friction=exact");
+        goto out;
+    }
+    if (a.csv && fileio_check_writable(a.csv) != 0) {
+        cli_error("continue: --csv %s: cannot write there: %s", a.csv, strerror(errno));
+        goto out;
+    }
+    rc = EXIT_FAIL;
+    cont_result res;
+    cont_cli_start st;
+    char err[400];
+    if (cont_cli_run(&a.r, &a.o, &res, &st, err, sizeof err) != CAP_OK) {
+        cli_error("continue: %s", err);
+        cont_result_free(&res);
+        goto out;
+    }
+    if (a.json)
+        print_json(&a, &res, &st);
+    else
+        print_text(&a, &res, &st);
+    rc = a.csv && write_csv(&a, &res) ? EXIT_FAIL : EXIT_OK;
+    cont_result_free(&res);
+out:
+    cli_run_free(&a.r);
+    return rc;
+}

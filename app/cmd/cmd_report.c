@@ -1,0 +1,358 @@
+/*
+ * capsule report: the figures that reproduce the paper's Figs. 2-14 from its parameter sets
+ * (the shipped presets), with the branches behind Figs. 3 and 8 followed by continuation, the
+ * basins that show the symmetry and the anisotropic friction Fig. 14 needs beside them, written
+ * into one directory with report.md. report.md sets each of the paper's claims against the
+ * program's number, computed by the same run (app/report_*.c), says why they differ with the
+ * evidence, and lists each figure (app/report/report_figs.c) with its parameters, the exact command
+ * that makes it alone and how it differs from the paper's figure. Every figure goes through
+ * cmd_figure with the listed arguments, so the command in the index is the one that was run.
+ * report.md is written first, marked incomplete, and rewritten complete at the end: a report
+ * killed midway says so.
+ */
+#include "cli.h"
+#include "commands.h"
+#include "fileio.h"
+#include "report.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+/* The figure's arguments with the user's preset in place of the paper's and the --set list
+ * appended: what the report runs and what its index shows. */
+static void command_of(const char *args, const char *preset, const char *sets, char *buf,
+                       size_t len)
+{
+    const char *p = preset ? strstr(args, "--preset ") : NULL;
+    if (p) {
+        const char *end = strchr(p + 9, ' ');
+        snprintf(buf, len, "%.*s--preset %s%s%s", (int)(p - args), args, preset, end ? end : "",
+                 sets);
+    } else {
+        snprintf(buf, len, "%s%s", args, sets);
+    }
+}
+
+/* Split args into argv (modifies buf). */
+static int split(char *buf, char **argv, int max)
+{
+    int n = 0;
+    for (char *t = strtok(buf, " "); t && n < max - 1; t = strtok(NULL, " "))
+        argv[n++] = t;
+    argv[n] = NULL;
+    return n;
+}
+
+typedef struct report_args {
+    const char *dir, *preset;
+    char sets[1024]; /* " --set NAME=VALUE" for each --set, passed on to every figure */
+    char *set[64];   /* the same, one NAME=VALUE each, for the sections' computations */
+    int nset;
+} report_args;
+
+/* --preset: checked now, so that a bad preset is one error, not one per figure. */
+static int on_preset(void *target, const char *opt, const char *const *v, char *err, size_t len)
+{
+    report_args *a = target;
+    preset ps;
+    char msg[600];
+    preset_init(&ps);
+    int e = preset_load(v[0], &ps, msg, sizeof msg);
+    preset_free(&ps);
+    if (e != 0) {
+        snprintf(err, len, "%s %s: %s", opt, v[0], msg);
+        return -1;
+    }
+    if (strchr(v[0], ' ')) {
+        snprintf(err, len, "%s '%s': a name or path with a space cannot be passed on", opt, v[0]);
+        return -1;
+    }
+    a->preset = v[0];
+    return 0;
+}
+
+/* --set NAME=VALUE: checked now, collected to pass on. */
+static int on_set(void *target, const char *opt, const char *const *v, char *err, size_t len)
+{
+    report_args *a = target;
+    capsule_params q;
+    params_default(&q);
+    char msg[256], name[64];
+    const char *eq = strchr(v[0], '=');
+    size_t nl = eq ? (size_t)(eq - v[0]) : 0;
+    if (!eq || nl == 0 || nl >= sizeof name || strchr(v[0], ' ')) {
+        snprintf(err, len, "%s: '%s' is not of the form name=value", opt, v[0]);
+        return -1;
+    }
+    memcpy(name, v[0], nl);
+    name[nl] = '\0';
+    if (params_set_text(&q, name, eq + 1, msg, sizeof msg) != 0) {
+        snprintf(err, len, "%s: %s", opt, msg);
+        return -1;
+    }
+    if (strlen(a->sets) + strlen(v[0]) + 8 >= sizeof a->sets ||
+        a->nset >= (int)(sizeof a->set / sizeof a->set[0])) {
+        snprintf(err, len, "%s: too many assignments", opt);
+        return -1;
+    }
+    if (!(a->set[a->nset] = strdup(v[0]))) {
+        snprintf(err, len, "%s: out of memory", opt);
+        return -1;
+    }
+    a->nset++;
+    strcat(a->sets, " --set ");
+    strcat(a->sets, v[0]);
+    return 0;
+}
+
+static const opt_spec report_specs[] = {
+    {.name = "output",
+     .shortname = 'o',
+     .type = OPT_STRING,
+     .arg = "DIR",
+     .offset = offsetof(report_args, dir),
+     .help = "the directory (default: report)"},
+    {.name = "preset",
+     .type = OPT_CALL,
+     .fn = on_preset,
+     .nvalues = 1,
+     .arg = "NAME|FILE",
+     .help = "make every figure from this preset instead of the paper's\nparameter sets (the "
+             "values a figure varies stay as listed)"},
+    {.name = "set",
+     .type = OPT_CALL,
+     .fn = on_set,
+     .nvalues = 1,
+     .arg = "NAME=VALUE",
+     .help = "applied on top, to every figure (repeatable)"},
+    {0}};
+
+static const opt_group report_groups[] = {{NULL, report_specs, 0, NULL}, {0}};
+
+const cmd_entry cmd_report_entry = {
+    .name = "report",
+    .summary = "the paper's figures and an index, in one directory",
+    .usage = "report [-o DIR] [--preset NAME|FILE] [--set NAME=VALUE ...]",
+    .about = "Write the figures that reproduce the paper's Figs. 2-14 into DIR\n"
+             "(default: report), with report.md listing each figure, its parameters, the command\n"
+             "that makes it alone and how it differs from the paper's figure.",
+    .groups = report_groups,
+    .exec = cmd_report,
+};
+
+/* The sections of report.md in their order. */
+static int (*const sections[])(report_ctx *, FILE *) = {
+    report_symmetry, report_rho, report_stiff, report_nu, report_ps3, report_numerics};
+enum { NSECTIONS = sizeof sections / sizeof sections[0] };
+
+/*
+ * report.md: with ok NULL, the index of a report being made, marked incomplete, written before
+ * the first figure so that a report stopped midway never shows an old complete index beside
+ * new figures; then with ok[k] for each figure and the sections' text, the finished report.
+ * 0 or -1 (error printed).
+ */
+static int write_index(const char *probe, const char *user_preset, const char *sets, const int *ok,
+                       const report_ctx *ctx, const char *body)
+{
+    size_t n = report_nfigures;
+    fileio_file af;
+    if (fileio_open(&af, probe) != 0) {
+        cli_error("report: cannot write %s: %s", probe, fileio_strerror(errno));
+        return -1;
+    }
+    FILE *f = af.f;
+    fputs("# capsule report: the paper's claims, our numbers, and the figures of Liu, Yu & "
+          "Cang (2018)\n\n"
+          "Made by `capsule report`. Each of the paper's claims (docs/MODEL.md 7) is set against "
+          "the number this program computes for it, in this same run, with why the two differ "
+          "and the evidence; then every figure is listed with the command that makes it alone "
+          "(run from the source tree, or anywhere the presets are found) and how it differs "
+          "from the paper's. The parameter sets are the shipped presets (`capsule presets`), "
+          "docs/MODEL.md section 6. All runs use the exact event-driven stick-slip model with the "
+          "program's default integrator and tolerance (named in each caption); the paper used "
+          "Euler-Cromer (RK4 for Fig. 14) with a smoothed Sign(), which the section on the "
+          "numerics emulates.\n\n"
+          "Print: each figure is a journal column (8.5 cm) or a page (17.5 cm) wide at 300 dpi "
+          "(the PNG says so in its pHYs chunk), with 8-9 pt type; `-o FILE.pdf` or `.svg` gives "
+          "the same figure as vectors on a page of that size. The PDF keeps its text as text; "
+          "the SVG has it as glyph outlines, because Cairo's SVG surface writes no <text> "
+          "elements.\n\n"
+          "Averages: every average progression in a legend, title or section is the steady "
+          "state over periods 101-200 of a run from the initial state (the bifurcation "
+          "diagrams' window, docs/MODEL.md 5) unless it says otherwise (the first cycle, the first "
+          "40 periods), whatever stretch of the run a figure draws. The sweeps drawn in "
+          "Figs. 3, 8 and 14 and the surface end each run's transient instead when its "
+          "Poincare map has converged (at tol 1e-10, the sweeps' default) and average the "
+          "100 periods after it: where both settle the two agree to 6 significant digits (make "
+          "bench measures it); "
+          "where 100 periods are too few (the lightest damping, the pitchfork) the converged "
+          "transient finds a period the fixed one misses.\n\n"
+          "Mass ratio: lambda is the paper's printed 3.6 (5.0, 10), which its dimensionless "
+          "equations use; with m = 0.138 kg kept, M = lambda m = 0.4968 kg (the paper's "
+          "M = 0.5 kg would give M/m = 3.623). Against M/m = 3.623 this moves the Table 2 PS2 "
+          "average progression at nu = 1.3 by +0.8% (1.127 -> 1.136 cm per period).\n\n",
+          f);
+    if (user_preset || sets[0])
+        fprintf(f,
+                "This report was made with %s%s%s: the figures use it in place of the paper's "
+                "sets; the claims below are computed from the paper's sets%s%s.\n\n",
+                user_preset ? "the preset " : "", user_preset ? user_preset : "",
+                sets[0] ? sets : "", sets[0] ? " with" : "", sets[0] ? sets : "");
+    if (!ok)
+        fputs("**Incomplete: `capsule report` is making these figures, or was stopped before it "
+              "finished. A figure below may be missing or left from an earlier run; run "
+              "`capsule report` again to finish.**\n\n",
+              f);
+    if (ctx && ctx->nrows) {
+        fputs("## Summary: the paper's claims and ours\n\n"
+              "| claim | the paper | ours | why |\n|---|---|---|---|\n",
+              f);
+        for (int i = 0; i < ctx->nrows; i++)
+            fprintf(f, "| %s | %s | %s | %s |\n", ctx->rows[i].claim, ctx->rows[i].paper,
+                    ctx->rows[i].ours, ctx->rows[i].why);
+        fputs("\nThe sections below give each number with how it was computed and the "
+              "evidence; the figures after them show it.\n\n",
+              f);
+    }
+    if (body)
+        fputs(body, f);
+    fputs("## The figures\n\n", f);
+    for (size_t k = 0; k < n; k++) {
+        const report_figure *e = &report_figures[k];
+        fprintf(f, "### %s: %s\n\n", e->paper, e->file);
+        if (!ok)
+            fputs("_(not made yet)_\n\n", f);
+        else if (ok[k])
+            fprintf(f, "![%s](%s)\n\n", e->paper, e->file);
+        else
+            fputs("**This figure failed; run its command to see why.**\n\n", f);
+        char cmd[2048];
+        command_of(e->args, user_preset, sets, cmd, sizeof cmd);
+        if (user_preset || sets[0])
+            fprintf(f, "- Parameters: from %s%s%s, in place of the paper's: %s\n",
+                    user_preset ? "preset " : "the paper's sets", user_preset ? user_preset : "",
+                    sets, e->params);
+        else
+            fprintf(f, "- Parameters: %s\n", e->params);
+        fprintf(f, "- Command: `capsule figure %s -o %s`\n", cmd, e->file);
+        fprintf(f, "- Compared with the paper: %s\n\n", e->notes);
+    }
+    if (fileio_commit(&af) != 0) {
+        cli_error("report: cannot write %s: %s", probe, fileio_strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+static double seconds_since(const struct timespec *t0)
+{
+    struct timespec t1;
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    return (double)(t1.tv_sec - t0->tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0->tv_nsec);
+}
+
+/* The sections into one text (malloc'd, NULL when out of memory); *failed counts those whose
+ * computation failed (each says so in its text). */
+static char *make_sections(report_ctx *ctx, int *failed)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&buf, &len);
+    if (!f)
+        return NULL;
+    *failed = 0;
+    for (int k = 0; k < NSECTIONS; k++) {
+        struct timespec t0;
+        clock_gettime(CLOCK_MONOTONIC, &t0);
+        *failed += sections[k](ctx, f) != 0;
+        if (ctx->tty)
+            fprintf(stderr, "report: section %d of %d done in %.1f s\n", k + 1, NSECTIONS,
+                    seconds_since(&t0));
+    }
+    if (fclose(f) != 0) {
+        free(buf);
+        return NULL;
+    }
+    return buf;
+}
+
+int cmd_report(int argc, char **argv)
+{
+    report_args a = {.dir = "report"};
+    int rc = opt_parse(&cmd_report_entry, argc, argv, &a, NULL);
+    if (rc != OPT_GO) {
+        for (int k = 0; k < a.nset; k++)
+            free(a.set[k]);
+        return rc;
+    }
+    const char *dir = a.dir, *user_preset = a.preset, *sets = a.sets;
+    report_ctx ctx = {.sets = a.set, .nsets = a.nset, .threads = cli_cores(), .tty = isatty(2)};
+    int status = EXIT_OK;
+    char probe[4200];
+    snprintf(probe, sizeof probe, "%s/report.md", dir);
+    if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
+        cli_error("report: cannot create %s: %s", dir, fileio_strerror(errno));
+        status = EXIT_USAGE;
+    } else if (fileio_check_writable(probe) != 0) {
+        cli_error("report: cannot write into %s: %s", dir, fileio_strerror(errno));
+        status = EXIT_USAGE;
+    }
+    size_t n = report_nfigures;
+    int *ok = calloc(n, sizeof *ok), failed = 0, sfailed = 0;
+    char *body = NULL;
+    struct timespec t0;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    if (status == EXIT_OK && !ok) {
+        cli_error("report: out of memory");
+        status = EXIT_FAIL;
+    }
+    if (status == EXIT_OK && write_index(probe, user_preset, sets, NULL, NULL, NULL) != 0)
+        status = EXIT_FAIL;
+    if (status == EXIT_OK) {
+        body = make_sections(&ctx, &sfailed);
+        if (!body) {
+            cli_error("report: out of memory");
+            status = EXIT_FAIL;
+        }
+    }
+    for (size_t k = 0; status == EXIT_OK && k < n; k++) {
+        char buf[2100], cmd[2048], out[4200];
+        char *av[64];
+        command_of(report_figures[k].args, user_preset, sets, cmd, sizeof cmd);
+        snprintf(buf, sizeof buf, "figure %s", cmd);
+        int ac = split(buf, av, 60);
+        snprintf(out, sizeof out, "%s/%s", dir, report_figures[k].file);
+        av[ac++] = "-o";
+        av[ac++] = out;
+        av[ac] = NULL;
+        if (ctx.tty)
+            fprintf(stderr, "report %zu/%zu %s (%.0f s so far)\n", k + 1, n, report_figures[k].file,
+                    seconds_since(&t0));
+        ok[k] = cmd_figure(ac, av) == 0;
+        if (!ok[k])
+            failed++;
+    }
+    if (status == EXIT_OK && write_index(probe, user_preset, sets, ok, &ctx, body) != 0)
+        status = EXIT_FAIL;
+    if (status == EXIT_OK && ctx.tty)
+        fprintf(stderr, "report: %zu figures and %d sections in %s, %.0f s\n", n - (size_t)failed,
+                NSECTIONS, dir, seconds_since(&t0));
+    if (status == EXIT_OK && (failed || sfailed)) {
+        if (failed)
+            cli_error("report: %d of %zu figures failed", failed, n);
+        if (sfailed)
+            cli_error("report: %d of %d sections could not compute everything", sfailed, NSECTIONS);
+        status = EXIT_FAIL;
+    }
+    free(body);
+    free(ok);
+    for (int k = 0; k < a.nset; k++)
+        free(a.set[k]);
+    return status;
+}

@@ -1,0 +1,58 @@
+/*
+ * What the explorer remembers of its run, apart from the screen: the state sampled on a uniform
+ * grid (SPP samples per forcing period, for the fading trail and the time plot), the Poincare
+ * points at tau = nT with the time stuck in each period, and the averages of docs/MODEL.md 5 taken
+ * over them. It watches a sim through core's step observer (observe.h), which takes the
+ * samples and the Poincare points; pure C, no terminal, so it is tested against analysis_run
+ * (tests/test_tui.c).
+ */
+#ifndef CAPSULE_TUI_RECORD_H
+#define CAPSULE_TUI_RECORD_H
+
+#include <stddef.h>
+
+#include "observe.h"
+#include "params.h"
+#include "sim.h"
+#include "tui.h"
+
+#define TUI_RING 8192 /* recorded samples */
+#define TUI_SPP  100  /* samples per forcing period */
+#define TUI_NPC  512  /* Poincare points kept */
+#define TUI_WIN  50   /* periods the averages are taken over */
+
+typedef struct tui_record {
+    observe obs; /* samples every T/TUI_SPP and the Poincare points, into the rings below */
+    double T;    /* forcing period of the recorded parameters */
+    tui_sample ring[TUI_RING];
+    size_t rhead, rn;
+    double pc[TUI_NPC][4], pc_tau[TUI_NPC], pc_stick[TUI_NPC];
+    size_t pchead, pcn;
+    long pc_since; /* Poincare points since the last change or reset */
+} tui_record;
+
+typedef struct tui_stats {
+    int n;        /* periods averaged (0: not one yet) */
+    double avg;   /* average progression, l per period (NAN when n = 0) */
+    double stick; /* share of those periods spent stuck */
+    int period;   /* detected period 1..32; 0 none; -1 too early to say */
+} tui_stats;
+
+/* Start afresh at (tau, y) in `phase` (tau should be a multiple of T, as after a reset). */
+void tui_record_reset(tui_record *r, const capsule_params *p, double tau, const double y[4],
+                      int phase);
+/* The parameters changed at tau (T may have): next Poincare time, averages start again. */
+void tui_record_retime(tui_record *r, const capsule_params *p, double tau);
+/* Step observer for sim_advance_to (user = the record). */
+int tui_record_on_step(void *user, const sim *s, double t0, double t1);
+/* Sample / Poincare point k back from the newest (0 = newest). */
+const tui_sample *tui_record_sample(const tui_record *r, size_t k);
+const double *tui_record_pc(const tui_record *r, size_t k);
+/* Samples covering the last `periods` periods; Poincare points since the change, at most max. */
+size_t tui_record_trail(const tui_record *r, double periods);
+size_t tui_record_npc(const tui_record *r, size_t max);
+/* Averages over the last TUI_WIN periods since the change, and the period of the newest
+ * Poincare points (windows of 8, 16, 32, 64, smallest first). */
+void tui_record_stats(const tui_record *r, tui_stats *st);
+
+#endif
