@@ -18,6 +18,7 @@
  */
 #include "continue_impl.h"
 #include "status.h"
+#include "work.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -93,7 +94,8 @@ static int work_init(cwork *w, const capsule_params *base, const cont_config *c,
     if (params_set(&w->p, c->param, c->from) != CAP_OK)
         return CAP_EINVAL;
     w->cur = c->from;
-    w->scale = fabs(c->to - c->from);
+    w->range = fabs(c->to - c->from);
+    w->scale = cont_pscale(w, c->from);
     w->lo = fmin(c->from, c->to);
     w->hi = fmax(c->from, c->to);
     w->sym = w->p.mu_p == w->p.mu_m && w->p.nu_p == w->p.nu_m;
@@ -134,6 +136,7 @@ static void follow(cwork *w, int bi, csol *x, cont_switch **q, size_t *nq, size_
     for (;;) {
         cont_branch *b = &w->res->br[bi];
         b->stop_param = x->u[3];
+        cont_rescale(w, x->u[3], x->t);
         /* a branch of period K costs K times as much a point: K times fewer points */
         if ((int)b->npts >= (c->max_points / x->K > 100 ? c->max_points / x->K : 100)) {
             b->stop = CONT_STOP_POINTS;
@@ -243,7 +246,9 @@ static void follow(cwork *w, int bi, csol *x, cont_switch **q, size_t *nq, size_
         double dist = 0.0;
         for (int i = 0; i < 4; i++)
             dist += (s1[i] - s0[i]) * (s1[i] - s0[i]);
-        if (b->npts > 20 && sqrt(dist) < 0.5 * ds && dot4(y.t, b->pts[0].tangent) > 0.9) {
+        double t1[4];
+        cont_tangent_convert(y.t, w->scale, w->range, t1);
+        if (b->npts > 20 && sqrt(dist) < 0.5 * ds && dot4(t1, b->pts[0].tangent) > 0.9) {
             b->stop = CONT_STOP_CLOSED;
             return;
         }
@@ -261,6 +266,7 @@ static void follow(cwork *w, int bi, csol *x, cont_switch **q, size_t *nq, size_
 static int start_switch(cwork *w, const cont_switch *s, csol *x, cont_point *first)
 {
     const csol *at = &s->at;
+    w->scale = cont_pscale(w, at->u[3]);
     double zsz = fmax(0.1, fmax(fabs(at->u[0]), fmax(fabs(at->u[1]), fabs(at->u[2]))));
     if (s->type == 3) {
         /* the symmetric branch: at fixed p a little way off the tip, a symmetric orbit */
@@ -506,6 +512,9 @@ int cont_point_at(const capsule_params *base, const cont_config *c, const cont_b
     int st = work_init(&w, base, c, &res);
     if (st == CAP_OK) {
         const cont_point *A = &b->pts[j], *B = &b->pts[j + 1];
+        double ta[4];
+        w.scale = cont_pscale(&w, value);
+        cont_tangent_convert(A->tangent, w.range, w.scale, ta);
         double f = B->param != A->param ? (value - A->param) / (B->param - A->param) : 0.0;
         csol x;
         memset(&x, 0, sizeof x);
@@ -515,10 +524,28 @@ int cont_point_at(const capsule_params *base, const cont_config *c, const cont_b
         x.u[3] = value;
         st = cont_correct(&w, b->period, NULL, 0.0, 1, &x);
         if (st == CAP_OK)
-            st = cont_tangent(&w, &x, A->tangent, A->tangent);
+            st = cont_tangent(&w, &x, ta, ta);
         if (st == CAP_OK)
             st = cont_fill(&w, &x, out);
     }
     work_free(&w);
     return st;
+}
+
+double cont_work_estimate(const capsule_params *base, const cont_config *c)
+{
+    cwork w;
+    memset(&w, 0, sizeof w);
+    w.range = fabs(c->to - c->from);
+    if (!(w.range > 0) || !isfinite(w.range) || !(c->ds_max > 0))
+        return HUGE_VAL;
+    capsule_params q = *base;
+    double p = c->from, dir = c->to > c->from ? 1.0 : -1.0, evals = 0.0;
+    for (int n = 0; n < c->max_points && (p - c->to) * dir < 0; n++) {
+        if (params_set(&q, c->param, p) != CAP_OK)
+            return HUGE_VAL;
+        evals += 10.0 * work_estimate(&q, &c->opt, c->period * params_period(&q));
+        p += dir * c->ds_max * cont_pscale(&w, p);
+    }
+    return evals;
 }

@@ -137,6 +137,15 @@ int cont_run(const capsule_params *base, const cont_config *c, const double y0[4
              cont_result *out);
 void cont_result_free(cont_result *r);
 
+/*
+ * The right-hand-side evaluations a continuation with c will take at the least (for the work
+ * limit of the command line, work.h): points spaced by the largest step in p the step control
+ * allows (ds_max times the scale of p, continue_impl.h), up to max_points, each about 10
+ * passes of K periods (measured: 620 passes for the 62 points of Table 2 PS2 over nu in
+ * [0.5, 5.1]) of work_estimate at its p. +inf when a value is out of the parameter's range.
+ */
+double cont_work_estimate(const capsule_params *base, const cont_config *c);
+
 /* The point of branch b at p = value, by Newton's method at fixed p from the branch points on
  * either side of value (the first such pair); CAP_OK, CAP_EINVAL (value not on the branch) or
  * Newton's status. */

@@ -15,7 +15,8 @@ typedef struct cwork {
     double cur;       /* the param value p holds */
     const cont_config *c;
     sim *var, *plain; /* a variational and a plain run of the same options */
-    double scale;     /* |to - from|: p enters the arclength as p / scale */
+    double scale;     /* p enters the arclength as p / scale (cont_pscale, set per step) */
+    double range;     /* |to - from| */
     double lo, hi;    /* the range */
     int sym;          /* the symmetry of docs/MODEL.md 3.1 holds (mu_p = mu_m, nu_p = nu_m) */
     cont_result *res;
@@ -48,6 +49,14 @@ typedef struct csol {
 
 /* Scaled coordinates: (z, p / scale). */
 void cont_scaled(const cwork *w, const double u[4], double s[4]);
+/* The scale of p at p: min(|to - from|, max(|p|, 1)). The range when it is moderate; over a
+ * range of decades the parameter's own size, so that a step moves p by at most ds_max times
+ * its size and what happens near p = 1 is resolved the same whatever the range's far end. */
+double cont_pscale(const cwork *w, double p);
+/* The unit tangent t of scale s_from (p component dp/ds / s_from) in scale s_to. */
+void cont_tangent_convert(const double t[4], double s_from, double s_to, double out[4]);
+/* Set w->scale to cont_pscale(p), converting the tangent t (of the old scale) with it. */
+void cont_rescale(cwork *w, double p, double t[4]);
 /* Set the parameter on both runs; CAP_EINVAL when out of range. */
 int cont_param(cwork *w, double p);
 /* One pass of the K-period map from u with run s (w->var or w->plain), with the switches

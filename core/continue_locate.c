@@ -7,8 +7,9 @@
  * pair for tori), bisection for the event sequence, each until the bracket is below ptol in p
  * (for a fold, where p is stationary, until it is below 1e-7 in sigma). A test function that
  * jumps where the sequence changes is flagged non-smooth. The extrema of the progression are
- * found over p by Newton's method on its derivative from five orbits p* + k h, k = -2..2
- * (fourth-order differences), each solved at fixed p.
+ * found over p by Newton's method on its derivative from seven orbits p* + k h, k = -3..3
+ * (sixth-order differences), each solved at fixed p at tolerance 1e-12, h = 5e-3 times the
+ * scale of p; then again with 2h, the difference of the two being the width reported.
  */
 #include "continue_impl.h"
 #include "linalg.h"
@@ -387,11 +388,12 @@ static int orbit_at(cwork *w, const cont_branch *B, int i0, int i2, double p, cs
 
 /* The extremum of the progression near p from seven orbits p + k h, k = -3..3: Newton's
  * method on g'(p) with sixth-order differences (g'' from the inner three), h shrunk fourfold
- * whenever the seven do not share one event sequence. Returns 0 with *p, -1 when it failed. */
+ * whenever the seven do not share one event sequence. Returns 0 with *p and the last step in
+ * *width, -1 when it failed. */
 static int optimum_newton(cwork *w, const cont_branch *B, int i0, int i2, double plo, double phi,
-                          double *pp, double *width)
+                          double h, double *pp, double *width)
 {
-    double p = *pp, h = 5e-3 * w->scale, g[7];
+    double p = *pp, g[7];
     csol x;
     x.K = B->period;
     char s0[CONT_SEQ_LEN + 1], sk[CONT_SEQ_LEN + 1];
@@ -424,6 +426,41 @@ static int optimum_newton(cwork *w, const cont_branch *B, int i0, int i2, double
     return *width < w->c->ptol ? 0 : -1;
 }
 
+/* Both runs at tolerance tol, or back to the configured one (tol <= 0). The optimum's orbits
+ * are taken at 1e-12: Table 2 PS2's progression near nu = 1.39 is smooth to 5e-13 at the
+ * default 1e-11, to 4e-14 at 1e-12, and to only 1e-12 at 1e-13 and 1e-14 (the rounding of
+ * the longer runs), and each 1e-14 of it moves the optimum by about 1e-10. */
+static void set_tol(cwork *w, double tol)
+{
+    sim_options o = w->c->opt;
+    if (tol > 0)
+        o.tol = tol;
+    o.variational = 1;
+    sim_set_options(w->var, &o);
+    o.variational = 0;
+    sim_set_options(w->plain, &o);
+}
+
+/* The optimum by optimum_newton with h = 5e-3 times the scale of p at 1e-12, then again from
+ * there with 2h: *width is the larger of the last step and the difference of the two (the
+ * truncation error of the wider stencil bounds the narrower one's). 0, or -1. */
+static int optimum_two_widths(cwork *w, const cont_branch *B, int i0, int i2, double plo,
+                              double phi, double *pp, double *width)
+{
+    double h = 5e-3 * w->scale, p = *pp, p2, w1, w2;
+    w->polish = 1;
+    set_tol(w, 1e-12);
+    int ok = optimum_newton(w, B, i0, i2, plo, phi, h, &p, &w1) == 0;
+    p2 = p;
+    if (ok && optimum_newton(w, B, i0, i2, plo, phi, 2 * h, &p2, &w2) == 0)
+        w1 = fmax(w1, fabs(p2 - p));
+    set_tol(w, 0);
+    w->polish = 0;
+    *pp = p;
+    *width = w1;
+    return ok ? 0 : -1;
+}
+
 int cont_locate_optimum(cwork *w, int br, int i0, int i1, int i2)
 {
     cont_branch *B = &w->res->br[br];
@@ -446,9 +483,7 @@ int cont_locate_optimum(cwork *w, int br, int i0, int i1, int i2)
     memset(&s, 0, sizeof s);
     s.kind = CONT_OPTIMUM;
     s.branch = -1;
-    w->polish = 1;
-    int ok = optimum_newton(w, B, i0, i2, plo, phi, &p, &width) == 0;
-    w->polish = 0;
+    int ok = optimum_two_widths(w, B, i0, i2, plo, phi, &p, &width) == 0;
     if (!ok) {
         /* at a corner: the change of sequence between the three points with the extreme
          * progression (a maximum when the slope falls), if there is one */
@@ -481,7 +516,9 @@ int cont_locate_optimum(cwork *w, int br, int i0, int i1, int i2)
     w->polish = 0;
     if (st != CAP_OK || cont_gp(w, x.K, x.u, x.Gp) != CAP_OK)
         return -1;
-    if (cont_tangent(w, &x, P1->tangent, P1->tangent) != CAP_OK)
+    double t1[4];
+    cont_tangent_convert(P1->tangent, w->range, w->scale, t1);
+    if (cont_tangent(w, &x, t1, t1) != CAP_OK)
         return -1;
     cont_point pt;
     if (cont_fill(w, &x, &pt) != CAP_OK)

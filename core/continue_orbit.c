@@ -3,7 +3,8 @@
  * u = (theta, theta', X', p), Newton's corrector, the tangent, and what a branch point records.
  *
  * The map and M come from one variational pass (cpass_eval). dP/dp is taken by central
- * differences of two plain passes at p +- h with h = 1e-4 max(|p|, 0.1 |to - from|): the map is
+ * differences of two plain passes at p +- h with h = 1e-4 max(|p|, 0.1 s), s the scale of p
+ * (cont_pscale: at most |to - from|, so a range of decades does not widen it): the map is
  * computed to about 1e-12 (tol 1e-11) and its third derivative in p is of order one, so the
  * truncation h^2/6 and the noise 1e-12/h balance near h = 1e-4 and dP/dp is good to about
  * 1e-8 (measured in tests/test_continue.c against a Richardson extrapolation). Its error only
@@ -23,6 +24,28 @@ void cont_scaled(const cwork *w, const double u[4], double s[4])
     s[1] = u[1];
     s[2] = u[2];
     s[3] = u[3] / w->scale;
+}
+
+double cont_pscale(const cwork *w, double p)
+{
+    return fmin(w->range, fmax(fabs(p), 1.0));
+}
+
+void cont_tangent_convert(const double t[4], double s_from, double s_to, double out[4])
+{
+    double v[4] = {t[0], t[1], t[2], t[3] * s_from / s_to};
+    double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
+    for (int i = 0; i < 4; i++)
+        out[i] = n > 0 ? v[i] / n : t[i];
+}
+
+void cont_rescale(cwork *w, double p, double t[4])
+{
+    double s = cont_pscale(w, p);
+    if (s == w->scale)
+        return;
+    cont_tangent_convert(t, w->scale, s, t);
+    w->scale = s;
 }
 
 int cont_param(cwork *w, double p)
@@ -536,7 +559,7 @@ int cont_fill(cwork *w, const csol *x, cont_point *pt)
     pt->progression = b->y1[2] / K;
     pt->grazing = b->vstatus != CAP_OK;
     pt->special = -1;
-    memcpy(pt->tangent, x->t, sizeof pt->tangent);
+    cont_tangent_convert(x->t, w->scale, w->range, pt->tangent);
     floquet_result fr;
     int st = floquet_multipliers(b->M, &fr);
     if (st != CAP_OK)

@@ -7,7 +7,10 @@
 #  - the orbit at the branch's end is a fixed point of `capsule run` started there;
 #  - a branch that reaches lift-off stops there and says so (kind liftoff, stop liftoff);
 #  - the period-doubling case switches to a period-2 branch;
-#  - bad input: exit 2 with one line; the figure kind writes a PNG of some size.
+#  - bad input: exit 2 with one line; the figure kind writes a PNG of some size;
+#  - issue 22.5: a range to 1e10 is refused at once with a work estimate (exit 2; it ran for
+#    over 400 s), and one to 1e20 starts under --no-work-limit (it failed with Delta <= 0);
+#    issue 22.6: the optimum to 50 is the optimum to 5.1 (it moved by 4e-5 silently).
 CAPSULE=${CAPSULE:-build/capsule}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -68,6 +71,17 @@ for args in "--from 1 --to 2" "--param rho --from 1 --to 1" "--param rho --from 
     rc=$?
     [ "$rc" = 2 ] && [ "$(wc -l <"$tmp/e")" = 1 ] || no "'$args': exit $rc, $(cat "$tmp/e")"
 done
+# issue 22.5: huge ranges
+timeout 20 "$CAPSULE" continue --preset table2-ps2 --from 0.5 --to 1e10 >/dev/null 2>"$tmp/e"
+rc=$?
+[ "$rc" = 2 ] && grep -q "rhs evaluations" "$tmp/e" || no "--to 1e10: exit $rc, $(cat "$tmp/e")"
+timeout 60 "$CAPSULE" continue --preset table2-ps2 --from 0.5 --to 1e20 --no-work-limit \
+    --max-points 40 --summary >"$tmp/big.txt" 2>"$tmp/e" || no "--to 1e20 failed: $(cat "$tmp/e")"
+grep -q "largest number of points" "$tmp/big.txt" || no "--to 1e20 did not follow the branch"
+# issue 22.6: the same optimum whatever the range
+o1=$("$CAPSULE" continue --preset table2-ps2 --from 0.5 --to 5.1 --summary | grep optimum)
+o2=$("$CAPSULE" continue --preset table2-ps2 --from 0.5 --to 50 --summary | grep optimum)
+[ "$o1" = "$o2" ] || no "the optimum to 5.1 and to 50 differ: $o1 / $o2"
 # the figure
 "$CAPSULE" figure continuation --preset table2-ps2 --param nu --from 2 --to 1 --steps 11 --mirror \
     -o "$tmp/f.png" 2>"$tmp/f.err" || no "figure continuation failed: $(cat "$tmp/f.err")"

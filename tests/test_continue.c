@@ -18,7 +18,12 @@
  *   same orbits at the same parameters;
  * - the symmetry-breaking pitchfork of Table 1 PS1 over omega: the symmetric branch loses
  *   stability there and the asymmetric one moves forward, its mirror image backward at the
- *   same speed.
+ *   same speed;
+ * - issue 22.6: Table 2 PS2's optimum (nu = 1.39007116554) and stick points (12.665, 16.264)
+ *   are the same to 1e-9 whether the range ends at 5.1, 50, 100 or 1e6, and the optimum is
+ *   within 2e-9 of an independent estimate (floquet_solve's orbits, the root of a fourth-order
+ *   difference of the progression, Richardson-extrapolated from h = 0.01 and 0.005); a range
+ *   to 1e20 starts (it failed with Delta <= 0 from a difference step of 1e15 in nu).
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -52,9 +57,10 @@ static capsule_params base(void)
     return p;
 }
 
-/* The steady state at param = from, then the continuation to `to`. */
-static void follow(const capsule_params *b, const char *param, double from, double to, int mirror,
-                   cont_result *res)
+/* The steady state at param = from, then the continuation to `to` (at most max_points a
+ * branch, 0: the default). */
+static void follow_n(const capsule_params *b, const char *param, double from, double to, int mirror,
+                     int max_points, cont_result *res)
 {
     capsule_params p = *b;
     set(&p, param, from);
@@ -71,9 +77,17 @@ static void follow(const capsule_params *b, const char *param, double from, doub
     c.to = to;
     c.period = s.period ? s.period : 1;
     c.mirror = mirror;
+    if (max_points)
+        c.max_points = max_points;
     assert_int_equal(cont_run(b, &c, s.final_state, res), CAP_OK);
     analysis_summary_free(&s);
     assert_true(res->nbr >= 1);
+}
+
+static void follow(const capsule_params *b, const char *param, double from, double to, int mirror,
+                   cont_result *res)
+{
+    follow_n(b, param, from, to, mirror, 0, res);
 }
 
 static const cont_special *find_special(const cont_result *r, int kind, int which)
@@ -439,6 +453,74 @@ static void pitchfork_and_mirror(void **state)
     cont_result_free(&r);
 }
 
+/* The progression of the period-1 orbit of Table 2 PS2 at nu (floquet_solve at tol 1e-12). */
+static double ps2_progression(double nu, double y[4])
+{
+    capsule_params p = base();
+    set(&p, "nu", nu);
+    floquet_config fc;
+    floquet_config_default(&fc);
+    fc.opt.tol = 1e-12;
+    fc.ftol = 1e-13;
+    floquet_result fr;
+    assert_int_equal(floquet_solve(&p, &fc, y[0] != 0 ? y : NULL, &fr), CAP_OK);
+    memcpy(y, fr.orbit, sizeof fr.orbit);
+    return fr.progression;
+}
+
+/* The root of g' by Newton from the five-point differences of step h. */
+static double ps2_optimum(double p, double h)
+{
+    double y[4] = {0};
+    for (int it = 0; it < 5; it++) {
+        double g[5];
+        for (int k = 0; k < 5; k++)
+            g[k] = ps2_progression(p + (k - 2) * h, y);
+        double d = (g[0] - 8 * g[1] + 8 * g[3] - g[4]) / (12 * h);
+        double dd = (g[1] - 2 * g[2] + g[3]) / (h * h);
+        p -= d / dd;
+    }
+    return p;
+}
+
+static void specials_whatever_the_range(void **state)
+{
+    (void)state;
+    capsule_params p = base();
+    double a = ps2_optimum(1.39, 0.01), b = ps2_optimum(1.39, 0.005), ref = (16 * b - a) / 15;
+    static const double ends[] = {5.1, 50, 100, 1e6};
+    double opt[4], st1[4], st2[4];
+    for (int k = 0; k < 4; k++) {
+        cont_result r;
+        follow_n(&p, "nu", 0.5, ends[k], 0, k == 3 ? 400 : 0, &r);
+        const cont_special *o = find_special(&r, CONT_OPTIMUM, 0);
+        assert_non_null(o);
+        opt[k] = o->param;
+        assert_true(o->width < 1e-9);
+        const cont_special *s1 = find_special(&r, CONT_STICK, 0);
+        const cont_special *s2 = find_special(&r, CONT_STICK, 1);
+        st1[k] = s1 ? s1->param : NAN;
+        st2[k] = s2 ? s2->param : NAN;
+        print_message("nu 0.5 to %g: optimum %.11f (width %.2g), stick %.10f, %.10f\n", ends[k],
+                      opt[k], o->width, st1[k], st2[k]);
+        cont_result_free(&r);
+    }
+    print_message("the optimum by floquet_solve and differences: %.11f\n", ref);
+    for (int k = 0; k < 4; k++) {
+        assert_true(fabs(opt[k] - ref) < 2e-9);
+        assert_true(fabs(opt[k] - opt[0]) < 1e-9);
+        if (k > 0) {
+            assert_true(fabs(st1[k] - 12.665092714) < 1e-9);
+            assert_true(fabs(st2[k] - 16.2641387) < 1e-9);
+        }
+    }
+    /* a range to 1e20 starts and follows the branch (40 points) */
+    cont_result r;
+    follow_n(&p, "nu", 0.5, 1e20, 0, 40, &r);
+    assert_int_equal(r.br[0].stop, CONT_STOP_POINTS);
+    cont_result_free(&r);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -449,6 +531,7 @@ int main(void)
         cmocka_unit_test(period_doubling_where_period_doubles),
         cmocka_unit_test(same_either_way),
         cmocka_unit_test(pitchfork_and_mirror),
+        cmocka_unit_test(specials_whatever_the_range),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -5,10 +5,44 @@
  */
 #include "cont_cli.h"
 #include "status.h"
+#include "work.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+
+/* The continuation's configuration from the run and continuation options, for period K. */
+static void make_config(const cli_run *r, const cont_cli_opts *o, int K, cont_config *c)
+{
+    cont_config_default(c);
+    c->param = r->sw.param;
+    c->from = r->sw.from;
+    c->to = r->sw.to;
+    c->period = K;
+    c->mirror = o->mirror;
+    c->switching = !o->no_switch;
+    if (o->max_points)
+        c->max_points = o->max_points;
+    if (o->step_max > 0) {
+        c->ds_max = o->step_max;
+        c->ds0 = fmin(c->ds0, c->ds_max);
+    }
+    c->opt = r->rc.opt;
+}
+
+int cont_cli_work_check(const cli_run *r, const cont_cli_opts *o)
+{
+    capsule_params q = r->p;
+    if (params_set(&q, r->sw.param, r->sw.from) != CAP_OK)
+        return 0; /* the caller says what is wrong with the value */
+    double span = (r->rc.transient + (double)r->rc.periods) * params_period(&q);
+    if (cli_work_check(r, &q, 1, span, 0))
+        return -1;
+    cont_config c;
+    make_config(r, o, o->period ? o->period : 1, &c);
+    double pass = c.period * params_period(&q), per = work_estimate(&q, &c.opt, pass);
+    return cli_work_check(r, &q, cont_work_estimate(&r->p, &c) / fmax(per, 1.0), pass, 0);
+}
 
 int cont_cli_run(const cli_run *r, const cont_cli_opts *o, cont_result *res, cont_cli_start *start,
                  char *err, size_t errlen)
@@ -32,20 +66,7 @@ int cont_cli_run(const cli_run *r, const cont_cli_opts *o, cont_result *res, con
         return st;
     }
     cont_config c;
-    cont_config_default(&c);
-    c.param = r->sw.param;
-    c.from = r->sw.from;
-    c.to = r->sw.to;
-    c.period = o->period ? o->period : s.period ? s.period : 1;
-    c.mirror = o->mirror;
-    c.switching = !o->no_switch;
-    if (o->max_points)
-        c.max_points = o->max_points;
-    if (o->step_max > 0) {
-        c.ds_max = o->step_max;
-        c.ds0 = fmin(c.ds0, c.ds_max);
-    }
-    c.opt = r->rc.opt;
+    make_config(r, o, o->period ? o->period : s.period ? s.period : 1, &c);
     start->run_period = s.period;
     start->period = c.period;
     int st = cont_run(&r->p, &c, s.final_state, res);

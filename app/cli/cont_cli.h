@@ -26,6 +26,10 @@ typedef struct cont_cli_start {
     int period;     /* K searched */
 } cont_cli_start;
 
+/* The work limit (cli_work_check) for the run at --from and the continuation after it
+ * (cont_work_estimate): 0, or -1 with the message printed. */
+int cont_cli_work_check(const cli_run *r, const cont_cli_opts *o);
+
 /*
  * Run r->p's steady state at --param = --from (r's run options; --transient 0 starts from the
  * initial values themselves), then the continuation from --from to --to. Returns CAP_OK, or a

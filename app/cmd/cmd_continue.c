@@ -453,6 +453,8 @@ int cmd_continue(int argc, char **argv)
         cli_error("continue: --csv %s: cannot write there: %s", a.csv, strerror(errno));
         goto out;
     }
+    if (cont_cli_work_check(&a.r, &a.o))
+        goto out;
     rc = EXIT_FAIL;
     cont_result res;
     cont_cli_start st;

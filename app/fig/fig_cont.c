@@ -177,6 +177,8 @@ int fig_continuation(fig_request *q, fig_result *out)
         return st;
     out->have_sweep = 1;
     cont_cli_opts o = {.period = q->cont_period, .mirror = q->cont_mirror};
+    if (cont_cli_work_check(&q->r, &o))
+        return fig_fail(out, FIG_EUSAGE, "figure %s: the continuation is too long", q->kind);
     cont_result res;
     cont_cli_start start;
     char err[400];
