@@ -13,7 +13,7 @@
 #include "plot_text.h"
 
 /* The scene in units of l: ground z = 0, the body a low box, the pivot on its top, the ball at
- * (-sin theta, cos theta) l from the pivot (docs/MODEL.md 3's sign: theta > 0 leans it backward).
+ * (-sin theta, cos theta) l from the pivot (docs/MODEL.md 1's sign: theta > 0 leans it backward).
  */
 int fig3d_mechanism(const fig3d_mech_spec *s, const char *path, char *err, size_t errlen)
 {
