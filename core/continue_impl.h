@@ -9,6 +9,16 @@
 #include "continue.h"
 #include "floquet.h"
 
+/* An observer of every pass besides the continuation's own (the two-parameter continuation's
+ * grazing functions, core/curve_probe.c): told when a run starts, after each step and at each
+ * switch, as sim.h's observer is. */
+typedef struct cprobe {
+    void *user;
+    void (*start)(void *user, const sim *s);
+    void (*step)(void *user, const sim *s, double t0, double t1);
+    void (*event)(void *user, const sim *s, double tau, int from, int to);
+} cprobe;
+
 /* The work area of one cont_run. */
 typedef struct cwork {
     capsule_params p; /* the parameters of the last pass (base with param set) */
@@ -21,7 +31,8 @@ typedef struct cwork {
     int sym;          /* the symmetry of docs/MODEL.md 3.1 holds (mu_p = mu_m, nu_p = nu_m) */
     cont_result *res;
     int cancelled;
-    int polish; /* Newton takes one more step after reaching ftol (for the optimum) */
+    int polish;          /* Newton takes one more step after reaching ftol (for the optimum) */
+    const cprobe *probe; /* told of every pass, or NULL */
 } cwork;
 
 /* One pass of the K-period map from a section: where it went, the residual, the monodromy
@@ -62,6 +73,8 @@ int cont_param(cwork *w, double p);
 /* One pass of the K-period map from u with run s (w->var or w->plain), with the switches
  * the driver's end-of-step test misses found and taken (continue_orbit.c). */
 int cont_pass(cwork *w, sim *s, int K, const double u[4], cpass *b);
+/* The same over any number of periods (half a period: the symmetric orbits' map). */
+int cont_pass_span(cwork *w, sim *s, double periods, const double u[4], cpass *b);
 /* dP/dp at u by central differences (one-sided at the end of the parameter's range). */
 int cont_gp(cwork *w, int K, const double u[4], double Gp[3]);
 /*
@@ -80,6 +93,11 @@ int cont_mirror_state(cwork *w, const double u[4], double m[4]);
 /* Durations of the phases of the cyclic sequence of a pass (in seq's order); how many, or -1
  * when the pass had too many switches. */
 int cont_sequence(const cpass *b, double KT, char seq[CONT_SEQ_LEN + 1], double *dur);
+/* The kind of a change of sequence from s1 (phase durations d1) to s2, from the phase born
+ * there: the shortest of the side with more phases. A stuck one: CONT_STICK; a slip between
+ * two stuck ones: CONT_GRAZE_BAND; a slip next to one of the other direction: CONT_REVERSAL;
+ * else CONT_SEQUENCE. */
+int cont_seq_change_kind(const char *s1, const double *d1, const char *s2, const double *d2);
 /* A unit vector v with A v ~ 0 for a nearly singular 3x3 A (inverse iteration). */
 void cont_null_vector(const double A[9], double v[3]);
 

@@ -132,15 +132,8 @@ static int locate(cwork *w, const csol *a, const csol *b, double sb, int j, csol
     return st;
 }
 
-/* The kind of a change of sequence, from the phase born there: the shortest of the side with
- * more phases. A stuck one: a stuck interval; a slip between two stuck ones: the band grazed;
- * a slip next to one of the other direction: a reversal. */
-static int seq_kind(cwork *w, const csol *lo, const csol *hi)
+int cont_seq_change_kind(const char *s1, const double *d1, const char *s2, const double *d2)
 {
-    char s1[CONT_SEQ_LEN + 1], s2[CONT_SEQ_LEN + 1];
-    double d1[CONT_SEQ_LEN + 1], d2[CONT_SEQ_LEN + 1];
-    seq_of(w, lo, s1, d1);
-    seq_of(w, hi, s2, d2);
     int n1 = (int)strlen(s1), n2 = (int)strlen(s2);
     if (n1 == n2 || s1[0] == '?' || s2[0] == '?')
         return CONT_SEQUENCE;
@@ -158,6 +151,15 @@ static int seq_kind(cwork *w, const csol *lo, const csol *hi)
     if ((prev != 'S' && prev != s[k]) || (next != 'S' && next != s[k]))
         return CONT_REVERSAL;
     return CONT_SEQUENCE;
+}
+
+static int seq_kind(cwork *w, const csol *lo, const csol *hi)
+{
+    char s1[CONT_SEQ_LEN + 1], s2[CONT_SEQ_LEN + 1];
+    double d1[CONT_SEQ_LEN + 1], d2[CONT_SEQ_LEN + 1];
+    seq_of(w, lo, s1, d1);
+    seq_of(w, hi, s2, d2);
+    return cont_seq_change_kind(s1, d1, s2, d2);
 }
 
 /* One special point found between a and b. */

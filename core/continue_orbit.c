@@ -72,12 +72,15 @@ typedef struct watch {
     int n;
     double ta[CW_DIPS], tb[CW_DIPS];
     cpass *b;
+    const cprobe *probe; /* the caller's own observer, or NULL */
 } watch;
 
 static int on_event(void *user, const sim *s, double tau, int from, int to)
 {
-    (void)s;
-    cpass *b = ((watch *)user)->b;
+    const watch *wt = user;
+    cpass *b = wt->b;
+    if (wt->probe)
+        wt->probe->event(wt->probe->user, s, tau, from, to);
     if (b->nev < CONT_SEQ_LEN) {
         b->ev[b->nev].tau = tau;
         b->ev[b->nev].from = from;
@@ -180,6 +183,9 @@ static void watch_one(watch *wt, const sim *s, int j, double t0, double t1)
 /* After each step: the phase's switching function and the normal force. */
 static int watch_step(void *user, const sim *s, double t0, double t1)
 {
+    const watch *wt = user;
+    if (wt->probe)
+        wt->probe->step(wt->probe->user, s, t0, t1);
     watch_one(user, s, 0, t0, t1);
     watch_one(user, s, 1, t0, t1);
     return 0;
@@ -232,6 +238,8 @@ static int pass_run(sim *s, double tau_end, cpass *b, const watch *fine, watch *
     b->nev = 0;
     seen->n = 0;
     seen->b = b;
+    if (seen->probe)
+        seen->probe->start(seen->probe->user, s);
     sim_set_state(s, 0.0, b->y);
     b->start_phase = sim_phase(s);
     sim_options o = *sim_opts(s), keep = o;
@@ -285,6 +293,7 @@ static int run_watched(cwork *w, sim *s, const double u[4], double tau_end, cpas
     b->y[2] = 0.0;
     b->y[3] = u[2];
     watch fine = {0}, seen = {0};
+    seen.probe = w->probe;
     int st;
     for (int k = 0;; k++) {
         w->res->passes++;
@@ -301,10 +310,15 @@ static int run_watched(cwork *w, sim *s, const double u[4], double tau_end, cpas
 
 int cont_pass(cwork *w, sim *s, int K, const double u[4], cpass *b)
 {
+    return cont_pass_span(w, s, K, u, b);
+}
+
+int cont_pass_span(cwork *w, sim *s, double periods, const double u[4], cpass *b)
+{
     int st = cont_param(w, u[3]);
     if (st != CAP_OK)
         return st;
-    return run_watched(w, s, u, K * params_period(&w->p), b, NULL, 0, NULL);
+    return run_watched(w, s, u, periods * params_period(&w->p), b, NULL, 0, NULL);
 }
 
 /* The reduced state after one plain pass at p. */

@@ -8,7 +8,7 @@
 #ifndef CAPSULE_LINALG_H
 #define CAPSULE_LINALG_H
 
-#define LINALG_MAX 4
+#define LINALG_MAX 5 /* the two-parameter continuation's extended system (curve_sys.c) */
 
 /* A = I. */
 void linalg_identity(int n, double *A);

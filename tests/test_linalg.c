@@ -266,8 +266,8 @@ static void random_matrices(void **state)
             assert_true(fabs(sum - tr) <= 1e-13 * n);
         }
     print_message("random matrices n = 1..4: worst scaled residual %.2g\n", worst);
-    double A[25] = {0}, re[5], im[5];
-    assert_int_equal(linalg_eig(5, A, re, im), CAP_EINVAL);
+    double A[(LINALG_MAX + 1) * (LINALG_MAX + 1)] = {0}, re[LINALG_MAX + 1], im[LINALG_MAX + 1];
+    assert_int_equal(linalg_eig(LINALG_MAX + 1, A, re, im), CAP_EINVAL);
     double B[9] = {1, 0, 0, 0, NAN, 0, 0, 0, 1};
     assert_int_equal(linalg_eig(3, B, re, im), CAP_EINVAL);
 }

@@ -11,8 +11,7 @@
 #include <stdio.h>
 #include <string.h>
 
-/* The continuation's configuration from the run and continuation options, for period K. */
-static void make_config(const cli_run *r, const cont_cli_opts *o, int K, cont_config *c)
+void cont_cli_config(const cli_run *r, const cont_cli_opts *o, int K, cont_config *c)
 {
     cont_config_default(c);
     c->param = r->sw.param;
@@ -30,18 +29,65 @@ static void make_config(const cli_run *r, const cont_cli_opts *o, int K, cont_co
     c->opt = r->rc.opt;
 }
 
+int cont_cli_work_limit(const cli_run *r, double evals, const char *advice, char *msg, size_t len)
+{
+    if (r->no_work_limit || evals <= WORK_LIMIT_EVALS)
+        return 0;
+    double s = evals / 1.5e7; /* one core, as cli_work_check counts */
+    char d[48];
+    if (!(s < 1e4 * 365 * 86400))
+        snprintf(d, sizeof d, "longer than anyone can wait");
+    else if (s < 2 * 3600)
+        snprintf(d, sizeof d, "%.0f minutes", s / 60);
+    else if (s < 2 * 86400)
+        snprintf(d, sizeof d, "%.1f hours", s / 3600);
+    else
+        snprintf(d, sizeof d, "%.3g days", s / 86400);
+    snprintf(msg, len,
+             "this needs about %.2g rhs evaluations (%s on one core), far above the limit of "
+             "%.0e: %s, or give --no-work-limit",
+             evals, d, WORK_LIMIT_EVALS, advice);
+    return -1;
+}
+
+int cont_cli_work_text(const cli_run *r, const cont_cli_opts *o, char *msg, size_t len)
+{
+    cont_config c;
+    cont_cli_config(r, o, o->period ? o->period : 1, &c);
+    return cont_cli_work_limit(r, cont_work_estimate(&r->p, &c),
+                               "a shorter range, a larger --step-max or fewer --max-points", msg,
+                               len);
+}
+
 int cont_cli_work_check(const cli_run *r, const cont_cli_opts *o)
 {
     capsule_params q = r->p;
     if (params_set(&q, r->sw.param, r->sw.from) != CAP_OK)
         return 0; /* the caller says what is wrong with the value */
     double span = (r->rc.transient + (double)r->rc.periods) * params_period(&q);
+    char msg[400];
     if (cli_work_check(r, &q, 1, span, 0))
         return -1;
-    cont_config c;
-    make_config(r, o, o->period ? o->period : 1, &c);
-    double pass = c.period * params_period(&q), per = work_estimate(&q, &c.opt, pass);
-    return cli_work_check(r, &q, cont_work_estimate(&r->p, &c) / fmax(per, 1.0), pass, 0);
+    if (cont_cli_work_text(r, o, msg, sizeof msg) == 0)
+        return 0;
+    cli_error("continue: %s", msg);
+    return -1;
+}
+
+int cont_cli_steady(const cli_run *r, const capsule_params *p, steady_summary *s, char *err,
+                    size_t errlen)
+{
+    run_config rc = r->rc;
+    rc.samples = 0;
+    analysis_run(p, &rc, NULL, s, NULL);
+    if (s->status == CAP_OK)
+        return CAP_OK;
+    const param_info *e = params_info((size_t)r->sw.param);
+    snprintf(err, errlen, "the run at %s = %g stopped at tau = %.10g: %s", e->name,
+             params_get(p, r->sw.param), s->status_tau, cap_status_str(s->status));
+    int st = s->status;
+    analysis_summary_free(s);
+    return st;
 }
 
 int cont_cli_run(const cli_run *r, const cont_cli_opts *o, cont_result *res, cont_cli_start *start,
@@ -54,22 +100,15 @@ int cont_cli_run(const cli_run *r, const cont_cli_opts *o, cont_result *res, con
         snprintf(err, errlen, "%s = %g is out of range", e->name, r->sw.from);
         return CAP_EINVAL;
     }
-    run_config rc = r->rc;
-    rc.samples = 0;
     steady_summary s;
-    analysis_run(&p, &rc, NULL, &s, NULL);
-    if (s.status != CAP_OK) {
-        snprintf(err, errlen, "the run at %s = %g stopped at tau = %.10g: %s", e->name, r->sw.from,
-                 s.status_tau, cap_status_str(s.status));
-        int st = s.status;
-        analysis_summary_free(&s);
+    int st = cont_cli_steady(r, &p, &s, err, errlen);
+    if (st != CAP_OK)
         return st;
-    }
     cont_config c;
-    make_config(r, o, o->period ? o->period : s.period ? s.period : 1, &c);
+    cont_cli_config(r, o, o->period ? o->period : s.period ? s.period : 1, &c);
     start->run_period = s.period;
     start->period = c.period;
-    int st = cont_run(&r->p, &c, s.final_state, res);
+    st = cont_run(&r->p, &c, s.final_state, res);
     analysis_summary_free(&s);
     if (st != CAP_OK)
         snprintf(err, errlen, "no period-%d orbit near the run's steady state at %s = %g: %s",

@@ -26,8 +26,21 @@ typedef struct cont_cli_start {
     int period;     /* K searched */
 } cont_cli_start;
 
-/* The work limit (cli_work_check) for the run at --from and the continuation after it
- * (cont_work_estimate): 0, or -1 with the message printed. */
+/* The continuation's configuration from the run and continuation options, for period K. */
+void cont_cli_config(const cli_run *r, const cont_cli_opts *o, int K, cont_config *c);
+/* The steady state of r's run options at p (no samples): CAP_OK, or the run's status with "the
+ * run at NAME = V stopped at tau = ...: why" in err (s freed then). */
+int cont_cli_steady(const cli_run *r, const capsule_params *p, steady_summary *s, char *err,
+                    size_t errlen);
+
+/* Whether evals rhs evaluations stay within the work limit (work.h; --no-work-limit lifts it):
+ * 0, or -1 with "this needs about ... : ADVICE, or give --no-work-limit" in msg. */
+int cont_cli_work_limit(const cli_run *r, double evals, const char *advice, char *msg, size_t len);
+/* The same for the continuation (cont_work_estimate), with the message in msg (for figure
+ * builders, which do not print). */
+int cont_cli_work_text(const cli_run *r, const cont_cli_opts *o, char *msg, size_t len);
+/* The work limit for the run at --from (cli_work_check) and the continuation after it: 0, or -1
+ * with the message printed. */
 int cont_cli_work_check(const cli_run *r, const cont_cli_opts *o);
 
 /*

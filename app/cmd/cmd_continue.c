@@ -8,6 +8,7 @@
  * branch ends. Printed as a table per branch, JSON or CSV.
  */
 #include "cli.h"
+#include "cmd_curves.h"
 #include "commands.h"
 #include "cont_cli.h"
 #include "fileio.h"
@@ -21,6 +22,7 @@
 typedef struct continue_args {
     cli_run r;
     cont_cli_opts o;
+    curve_cli_opts co;
     int json, summary;
     const char *csv;
 } continue_args;
@@ -39,6 +41,33 @@ static int on_param(void *target, const char *opt, const char *const *v, char *e
     }
     r->sw.param = k;
     r->have_sweep_param = 1;
+    return 0;
+}
+
+static int on_param2(void *target, const char *opt, const char *const *v, char *err, size_t len)
+{
+    curve_cli_opts *co = &((continue_args *)target)->co;
+    int k = params_find(v[0]);
+    if (k < 0 || params_info((size_t)k)->kind == PK_CHOICE ||
+        params_info((size_t)k)->kind == PK_INITIAL) {
+        snprintf(err, len, "%s: '%s' is not a model parameter that can be followed", opt, v[0]);
+        return -1;
+    }
+    co->param2 = k;
+    return 0;
+}
+
+static int on_curve(void *target, const char *opt, const char *const *v, char *err, size_t len)
+{
+    curve_cli_opts *co = &((continue_args *)target)->co;
+    co->curve = curve_kind_find(v[0]);
+    if (co->curve < 0) {
+        snprintf(err, len,
+                 "%s: '%s' is not a kind of curve (fold, period-doubling, pitchfork, torus, "
+                 "stick-onset, graze, reversal, lift-off, zero, optimum)",
+                 opt, v[0]);
+        return -1;
+    }
     return 0;
 }
 
@@ -97,6 +126,36 @@ static const opt_spec continue_specs[] = {
      .lo = 1e-5,
      .hi = 1,
      .help = "the largest arclength step, in (theta, theta', X', p / |B - A|)\n(default 0.02)"},
+    {.name = "param2",
+     .type = OPT_CALL,
+     .fn = on_param2,
+     .nvalues = 1,
+     .arg = "NAME",
+     .help = "a second parameter: follow each special point of the branch\nas a curve in the "
+             "plane of the two (two-parameter continuation)"},
+    {.name = "from2",
+     .type = OPT_DOUBLE,
+     .arg = "C",
+     .offset = ARG(co.from2),
+     .lo = -HUGE_VAL,
+     .hi = HUGE_VAL,
+     .help = "the second parameter's range, C to D: the branch is followed\nat the run's own "
+             "value of it when that lies in the range, else at C"},
+    {.name = "to2",
+     .type = OPT_DOUBLE,
+     .arg = "D",
+     .offset = ARG(co.to2),
+     .lo = -HUGE_VAL,
+     .hi = HUGE_VAL,
+     .help = "(see --from2)"},
+    {.name = "curve",
+     .type = OPT_CALL,
+     .fn = on_curve,
+     .nvalues = 1,
+     .arg = "KIND",
+     .help = "with --param2: only the curve of the first point of KIND from\n--from (fold, "
+             "period-doubling, pitchfork, torus, stick-onset,\ngraze, reversal, lift-off, zero, "
+             "optimum)"},
     {.name = "json", .type = OPT_FLAG, .offset = ARG(json), .help = "print as JSON"},
     {.name = "csv",
      .type = OPT_STRING,
@@ -138,6 +197,7 @@ const cmd_entry cmd_continue_entry = {
     .name = "continue",
     .summary = "follow a periodic orbit in a parameter: branches and bifurcations",
     .usage = "continue --param NAME --from A --to B [run options] [--period K] [--mirror]\n"
+             "                        [--param2 NAME2 --from2 C --to2 D [--curve KIND]]\n"
              "                        [--json] [--csv FILE]",
     .about = "Run to the steady state at NAME = A, converge to its K-periodic orbit and follow it\n"
              "to B by pseudo-arclength continuation (Newton on the stroboscopic map with the\n"
@@ -421,6 +481,8 @@ int cmd_continue(int argc, char **argv)
     continue_args a;
     memset(&a, 0, sizeof a);
     cli_run_init(&a.r);
+    a.co.param2 = a.co.curve = -1;
+    a.co.from2 = a.co.to2 = NAN;
     int rc = opt_parse(&cmd_continue_entry, argc, argv, &a, &a.r.given);
     if (rc != OPT_GO)
         goto out;
@@ -451,6 +513,15 @@ int cmd_continue(int argc, char **argv)
     }
     if (a.csv && fileio_check_writable(a.csv) != 0) {
         cli_error("continue: --csv %s: cannot write there: %s", a.csv, strerror(errno));
+        goto out;
+    }
+    if (a.co.param2 >= 0) {
+        cmd_curves_args ca = {&a.r, &a.o, &a.co, a.json, a.summary, a.csv};
+        rc = cmd_continue_curves(&ca);
+        goto out;
+    }
+    if (a.co.curve >= 0 || !isnan(a.co.from2) || !isnan(a.co.to2)) {
+        cli_error("continue: --from2, --to2 and --curve go with --param2 NAME");
         goto out;
     }
     if (cont_cli_work_check(&a.r, &a.o))

@@ -12,12 +12,15 @@
 
 #include "basins.h"
 #include "cli.h"
+#include "curve.h"
 #include "fig3d.h"
 #include "opt.h"
 #include "plot.h"
 
 #define FIG_MAX_VALUES 8
 #define FIG_MSG        600
+/* lambda within this of 0 (per unit tau) counts as zero: the error of a few hundred periods */
+#define FIG_LYAP_ZERO 0.005
 
 /* What a builder returns. */
 enum fig_status {
@@ -60,6 +63,7 @@ typedef struct fig_request {
     int xscale;    /* bifurcation: enum fig_xscale */
     int raw_x;     /* phase3d: X itself, not X less the steady drift */
     int cont_period, cont_mirror; /* continuation: --period K (0: the run's), --mirror */
+    int cont_curve;               /* curves: --curve KIND (enum curve_kind), -1: every kind */
     const fig_hooks *hooks;
 } fig_request;
 
@@ -118,6 +122,12 @@ int fig_response(fig_request *q, fig_result *out);
 int fig_lyapunov(fig_request *q, fig_result *out);
 int fig_lyapunov_map(fig_request *q, fig_result *out);
 int fig_continuation(fig_request *q, fig_result *out);
+/* fig_curves.c: the two-parameter continuation's curves over q->x x q->y (P across, Q along)
+ * on a map of the plane; fig_curves_draw draws given results (the map, the curves, the Q the
+ * branch was followed at) into a figure of q's size and grid, for the report and the explorer. */
+int fig_curves(fig_request *q, fig_result *out);
+int fig_curves_draw(const fig_request *q, const map_result *mr, const curve_result *cr,
+                    double start2, fig_result *out);
 int fig_phase3d(fig_request *q, fig_result *out);
 int fig_surface(fig_request *q, fig_result *out);
 int fig_mechanism(fig_request *q, fig_result *out);

@@ -177,8 +177,9 @@ int fig_continuation(fig_request *q, fig_result *out)
         return st;
     out->have_sweep = 1;
     cont_cli_opts o = {.period = q->cont_period, .mirror = q->cont_mirror};
-    if (cont_cli_work_check(&q->r, &o))
-        return fig_fail(out, FIG_EUSAGE, "figure %s: the continuation is too long", q->kind);
+    char msg[400];
+    if (cont_cli_work_text(&q->r, &o, msg, sizeof msg))
+        return fig_fail(out, FIG_EUSAGE, "figure %s: %s", q->kind, msg);
     cont_result res;
     cont_cli_start start;
     char err[400];

@@ -15,8 +15,7 @@
 
 #include "status.h"
 
-/* lambda within this of 0 (per unit tau) counts as zero: the error of a few hundred periods */
-#define LYAP_ZERO 0.005
+#define LYAP_ZERO FIG_LYAP_ZERO
 
 int fig_lyapunov(fig_request *q, fig_result *out)
 {

@@ -1,0 +1,320 @@
+/*
+ * capsule continue --param2: the two-parameter continuation (core/curve.c) from the command
+ * line. The branch in P is followed at the start value of Q (curve_cli_start2), and the curve
+ * of each of its special points (and of each zero of its progression) in the plane (P, Q),
+ * printed as a table per curve with its ends and codimension-two points, as JSON (curves:
+ * [{kind, points: [{P: v, Q: v, stable, multipliers, ...}], special: [{kind, P: v, Q: v}]}]
+ * with the two parameters' names for P and Q) or as CSV, one row per point. Ctrl-C stops it
+ * with the curves finished so far printed, and exit 130.
+ */
+#include "cmd_curves.h"
+#include "fileio.h"
+#include "status.h"
+
+#include <errno.h>
+#include <math.h>
+#include <string.h>
+
+/* What a codimension-two point is, in words: its kind, or the kind of curve it meets. */
+static void cd2_words(const curve_special *s, char *buf, size_t len)
+{
+    if (s->kind == CD2_MEETS) {
+        const char *k = s->other >= 0 ? curve_kind_name(s->other) : "change-of-sequence";
+        if (strcmp(s->before, s->after) != 0)
+            snprintf(buf, len, "meets a %s curve (sequence %s -> %s)", k, s->before, s->after);
+        else
+            snprintf(buf, len, "meets a %s curve", k);
+    } else if (s->kind == CD2_DEGENERATE) {
+        snprintf(buf, len, "%s: %s", curve_cd2_text(s->kind), s->why);
+    } else {
+        snprintf(buf, len, "%s", curve_cd2_text(s->kind));
+    }
+}
+
+/* An end of a curve: where (its point) and why. */
+static void print_end(const char *pn, const char *qn, const curve_point *pt, int end)
+{
+    printf("%s = %.10g, %s = %.10g (%s)", pn, pt->p, qn, pt->q, curve_end_text(end));
+}
+
+static void print_text(const cmd_curves_args *a, const curve_result *res, double q0)
+{
+    const char *pn = params_info((size_t)a->r->sw.param)->name;
+    const char *qn = params_info((size_t)a->co->param2)->name;
+    const capsule_params *p = &a->r->p;
+    printf("two-parameter continuation in (%s, %s): %s from %.10g to %.10g, %s from %.10g to "
+           "%.10g",
+           pn, qn, pn, a->r->sw.from, a->r->sw.to, qn, a->co->from2, a->co->to2);
+    if (a->r->have_preset)
+        printf(" (preset %s)", a->r->ps.name);
+    printf("\nparameters   rho %.6g  nu %.6g  h %.6g  omega %.6g  lambda %.6g  mu %.6g\n", p->rho,
+           p->nu_p, p->h, p->omega, p->lambda, p->mu_p);
+    size_t nsp = 0;
+    for (size_t k = 0; k < res->branch.nbr; k++)
+        nsp += res->branch.br[k].nsp;
+    printf("start        the branch in %s at %s = %.10g: %zu branch%s, %zu special points; %zu "
+           "curve%s followed\n",
+           pn, qn, q0, res->branch.nbr, res->branch.nbr == 1 ? "" : "es", nsp, res->ncv,
+           res->ncv == 1 ? "" : "s");
+    for (size_t k = 0; k < res->ncv; k++) {
+        const curve_curve *cv = &res->cv[k];
+        printf("curve %-6zu %s (period %d), %zu points, from %s = %.10g on branch %d at %s = "
+               "%.10g\n",
+               k, curve_kind_name(cv->kind), cv->period, cv->npts, pn, cv->p0, cv->branch, qn, q0);
+        printf("             ends at ");
+        print_end(pn, qn, &cv->pts[0], cv->end[0]);
+        printf("\n             and at ");
+        print_end(pn, qn, &cv->pts[cv->npts - 1], cv->end[1]);
+        printf("\n");
+        for (size_t i = 0; i < cv->nsp; i++) {
+            char w[400];
+            cd2_words(&cv->sp[i], w, sizeof w);
+            printf("             %-16s %s = %.10f, %s = %.10f: %s\n",
+                   curve_cd2_name(cv->sp[i].kind), pn, cv->sp[i].p, qn, cv->sp[i].q, w);
+        }
+        if (a->summary)
+            continue;
+        printf("             %14s %14s %12s %12s %12s %6s %10s %14s %7s  %s\n", pn, qn, "theta",
+               "theta'", "X'", "stable", "max|mu|", "avg (l/period)", "stuck", "sequence");
+        for (size_t i = 0; i < cv->npts; i++) {
+            const curve_point *pt = &cv->pts[i];
+            printf("             %14.10f %14.10f %12.8f %12.8f %12.8f %6s %10.6f %14.8g %7.4f  "
+                   "%s%s%s\n",
+                   pt->p, pt->q, pt->state[0], pt->state[1], pt->state[3],
+                   pt->stable ? "yes" : "no", pt->mod[0], pt->progression, pt->stick_fraction,
+                   pt->seq, pt->special >= 0 ? "  " : "",
+                   pt->special >= 0 ? curve_cd2_name(cv->sp[pt->special].kind) : "");
+        }
+    }
+}
+
+/* "NAME": v, "NAME2": v */
+static void json_pq(FILE *o, const char *pn, const char *qn, double p, double q)
+{
+    json_string(o, pn);
+    fputs(": ", o);
+    json_number(o, p);
+    fputs(", ", o);
+    json_string(o, qn);
+    fputs(": ", o);
+    json_number(o, q);
+}
+
+static void json_point(FILE *o, const char *pn, const char *qn, const curve_curve *cv,
+                       const curve_point *pt)
+{
+    fputc('{', o);
+    json_pq(o, pn, qn, pt->p, pt->q);
+    fputs(", \"state\": [", o);
+    for (int j = 0; j < 4; j++) {
+        if (j)
+            fputs(", ", o);
+        json_number(o, pt->state[j]);
+    }
+    fprintf(o, "], \"stable\": %s, \"multipliers\": [", pt->stable ? "true" : "false");
+    for (int j = 0; j < 3; j++) {
+        fputs(j ? ", {\"re\": " : "{\"re\": ", o);
+        json_number(o, pt->re[j]);
+        fputs(", \"im\": ", o);
+        json_number(o, pt->im[j]);
+        fputs(", \"abs\": ", o);
+        json_number(o, pt->mod[j]);
+        fputc('}', o);
+    }
+    fputs("], \"avg_progression\": ", o);
+    json_number(o, pt->progression);
+    fputs(", \"stick_fraction\": ", o);
+    json_number(o, pt->stick_fraction);
+    fputs(", \"sequence\": ", o);
+    json_string(o, pt->seq);
+    fputs(", \"test\": ", o);
+    json_number(o, pt->test);
+    fputs(", \"residual\": ", o);
+    json_number(o, pt->residual);
+    fputs(", \"special\": ", o);
+    if (pt->special >= 0)
+        json_string(o, curve_cd2_name(cv->sp[pt->special].kind));
+    else
+        fputs("null", o);
+    fputc('}', o);
+}
+
+static void json_curve(FILE *o, const char *pn, const char *qn, const curve_curve *cv)
+{
+    fputs("\n    {\"kind\": ", o);
+    json_string(o, curve_kind_name(cv->kind));
+    fprintf(o, ", \"period\": %d, \"branch\": %d, \"start\": {", cv->period, cv->branch);
+    json_pq(o, pn, qn, cv->pts[cv->start].p, cv->pts[cv->start].q);
+    fputs("},\n     \"ends\": [", o);
+    for (int e = 0; e < 2; e++) {
+        const curve_point *pt = &cv->pts[e ? cv->npts - 1 : 0];
+        fputs(e ? ", {\"stop\": " : "{\"stop\": ", o);
+        json_string(o, curve_end_name(cv->end[e]));
+        fputs(", \"reason\": ", o);
+        json_string(o, curve_end_text(cv->end[e]));
+        fputs(", ", o);
+        json_pq(o, pn, qn, pt->p, pt->q);
+        fputc('}', o);
+    }
+    fputs("],\n     \"special\": [", o);
+    for (size_t i = 0; i < cv->nsp; i++) {
+        const curve_special *s = &cv->sp[i];
+        char w[400];
+        cd2_words(s, w, sizeof w);
+        fputs(i ? ",\n       {\"kind\": " : "\n       {\"kind\": ", o);
+        json_string(o, curve_cd2_name(s->kind));
+        fputs(", ", o);
+        json_pq(o, pn, qn, s->p, s->q);
+        fputs(", \"meets\": ", o);
+        if (s->kind == CD2_MEETS && s->other >= 0)
+            json_string(o, curve_kind_name(s->other));
+        else
+            fputs("null", o);
+        fputs(", \"before\": ", o);
+        json_string(o, s->before);
+        fputs(", \"after\": ", o);
+        json_string(o, s->after);
+        fprintf(o, ", \"point\": %d, \"text\": ", s->point);
+        json_string(o, w);
+        fputc('}', o);
+    }
+    fputs("],\n     \"points\": [", o);
+    for (size_t i = 0; i < cv->npts; i++) {
+        fputs(i ? ",\n       " : "\n       ", o);
+        json_point(o, pn, qn, cv, &cv->pts[i]);
+    }
+    fputs("]}", o);
+}
+
+static void print_json(const cmd_curves_args *a, const curve_result *res, double q0,
+                       int interrupted)
+{
+    FILE *o = stdout;
+    const char *pn = params_info((size_t)a->r->sw.param)->name;
+    const char *qn = params_info((size_t)a->co->param2)->name;
+    fputs("{\n  \"param\": ", o);
+    json_string(o, pn);
+    fputs(", \"from\": ", o);
+    json_number(o, a->r->sw.from);
+    fputs(", \"to\": ", o);
+    json_number(o, a->r->sw.to);
+    fputs(",\n  \"param2\": ", o);
+    json_string(o, qn);
+    fputs(", \"from2\": ", o);
+    json_number(o, a->co->from2);
+    fputs(", \"to2\": ", o);
+    json_number(o, a->co->to2);
+    fputs(", \"start2\": ", o);
+    json_number(o, q0);
+    fprintf(o, ",\n  \"passes\": %ld, \"interrupted\": %s", res->passes,
+            interrupted ? "true" : "false");
+    fputs(",\n  \"method\": ", o);
+    json_string(o, a->r->rc.opt.method->name);
+    fputs(", \"tol\": ", o);
+    json_number(o, a->r->rc.opt.tol);
+    fputs(",\n  \"preset\": ", o);
+    if (a->r->have_preset)
+        json_string(o, a->r->ps.name);
+    else
+        fputs("null", o);
+    fputs(",\n  \"params\": ", o);
+    json_params(o, &a->r->p);
+    fputs(",\n  \"curves\": [", o);
+    for (size_t k = 0; k < res->ncv; k++) {
+        if (k)
+            fputc(',', o);
+        json_curve(o, pn, qn, &res->cv[k]);
+    }
+    fputs("\n  ]\n}\n", o);
+}
+
+static int write_csv(const cmd_curves_args *a, const curve_result *res)
+{
+    fileio_file af;
+    if (fileio_open(&af, a->csv) != 0) {
+        cli_error("--csv %s: cannot write: %s", a->csv, strerror(errno));
+        return -1;
+    }
+    FILE *f = af.f;
+    fprintf(f,
+            "curve,kind,period,%s,%s,theta,dtheta,X,dX,stable,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,"
+            "mu3_im,max_abs_mu,avg_progression,stick_fraction,sequence,test,special\n",
+            params_info((size_t)a->r->sw.param)->name, params_info((size_t)a->co->param2)->name);
+    for (size_t k = 0; k < res->ncv; k++) {
+        const curve_curve *cv = &res->cv[k];
+        for (size_t i = 0; i < cv->npts; i++) {
+            const curve_point *pt = &cv->pts[i];
+            fprintf(f, "%zu,%s,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d", k,
+                    curve_kind_name(cv->kind), cv->period, pt->p, pt->q, pt->state[0], pt->state[1],
+                    pt->state[2], pt->state[3], pt->stable);
+            for (int j = 0; j < 3; j++)
+                fprintf(f, ",%.17g,%.17g", pt->re[j], pt->im[j]);
+            fprintf(f, ",%.17g,%.17g,%.17g,%s,%.17g,%s\n", pt->mod[0], pt->progression,
+                    pt->stick_fraction, pt->seq, pt->test,
+                    pt->special >= 0 ? curve_cd2_name(cv->sp[pt->special].kind) : "");
+        }
+    }
+    if (fileio_commit(&af) != 0) {
+        cli_error("--csv %s: write failed: %s", a->csv, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+static int cancel(void *user, const curve_result *r)
+{
+    (void)user;
+    (void)r;
+    return cli_interrupted() != 0;
+}
+
+int cmd_continue_curves(const cmd_curves_args *a)
+{
+    const curve_cli_opts *co = a->co;
+    const char *qn = params_info((size_t)co->param2)->name;
+    if (co->param2 == a->r->sw.param ||
+        (params_writes(co->param2) & params_writes(a->r->sw.param)) != 0) {
+        cli_error("continue: --param2 %s is the parameter of --param, or set with it", qn);
+        return EXIT_USAGE;
+    }
+    if (isnan(co->from2) || isnan(co->to2)) {
+        cli_error("continue: --param2 %s needs --from2 C and --to2 D", qn);
+        return EXIT_USAGE;
+    }
+    if (co->from2 == co->to2) {
+        cli_error("continue: --from2 and --to2 are the same value");
+        return EXIT_USAGE;
+    }
+    capsule_params q = a->r->p;
+    if (params_set(&q, co->param2, co->from2) != CAP_OK ||
+        params_set(&q, co->param2, co->to2) != CAP_OK) {
+        cli_error("continue: %s from %g to %g is outside what %s allows", qn, co->from2, co->to2,
+                  qn);
+        return EXIT_USAGE;
+    }
+    if (curve_cli_work_check(a->r, a->o, co))
+        return EXIT_USAGE;
+    cli_progress pg;
+    cli_progress_begin(&pg, "continue", 0);
+    curve_result res;
+    cont_cli_start st;
+    char err[500];
+    int s = curve_cli_run(a->r, a->o, co, cancel, NULL, &res, &st, err, sizeof err);
+    int sig = cli_interrupted();
+    cli_progress_end(&pg);
+    if (s != CAP_OK) {
+        cli_error("continue: %s", err);
+        curve_result_free(&res);
+        return sig ? 128 + sig : EXIT_FAIL;
+    }
+    double q0 = curve_cli_start2(a->r, co);
+    if (a->json)
+        print_json(a, &res, q0, sig != 0);
+    else
+        print_text(a, &res, q0);
+    int rc = a->csv && write_csv(a, &res) ? EXIT_FAIL : EXIT_OK;
+    if (sig)
+        cli_error("continue interrupted: the curves finished so far are printed");
+    curve_result_free(&res);
+    return sig ? 128 + sig : rc;
+}
