@@ -333,6 +333,12 @@ static int plain_at(cwork *w, int K, const double u[4], double p, double out[3])
     return st;
 }
 
+/* A pass that leaves the model: the parameter on that side is past the end of the branch. */
+static int outside(int st)
+{
+    return st == CAP_LIFTOFF || st == CAP_DELTA || st == CAP_NONFINITE;
+}
+
 int cont_gp(cwork *w, int K, const double u[4], double Gp[3])
 {
     double p = u[3], h = 1e-4 * fmax(fabs(p), 0.1 * w->scale);
@@ -342,11 +348,17 @@ int cont_gp(cwork *w, int K, const double u[4], double Gp[3])
     double a[3], b[3], c[3];
     int st;
     if (lo_ok && hi_ok) {
-        if ((st = plain_at(w, K, u, p + h, a)) || (st = plain_at(w, K, u, p - h, b)))
+        if ((st = plain_at(w, K, u, p + h, a)) == CAP_OK &&
+            (st = plain_at(w, K, u, p - h, b)) == CAP_OK) {
+            for (int i = 0; i < 3; i++)
+                Gp[i] = (a[i] - b[i]) / (2 * h);
+            return CAP_OK;
+        }
+        /* within h of where the orbit leaves the model (lift-off): from the other side, so
+         * that the branch is not cut short by the difference step */
+        if (!outside(st))
             return st;
-        for (int i = 0; i < 3; i++)
-            Gp[i] = (a[i] - b[i]) / (2 * h);
-        return CAP_OK;
+        hi_ok = plain_at(w, K, u, p + h, a) == CAP_OK;
     }
     /* one-sided, second order: (-3 P(p) + 4 P(p + d) - P(p + 2d)) / (2d), d = +-h */
     double d = hi_ok ? h : -h;
@@ -367,12 +379,20 @@ static int stuck_row(const cpass *b)
 int cont_correct(cwork *w, int K, const double *row, double rhs, int with_gp, csol *x)
 {
     const int maxit = 16;
-    double last_r = HUGE_VAL;
+    double last_r = HUGE_VAL, prev[4], d[4] = {0};
     int have_gp = 0, worse = 0, polished = !w->polish, st;
     x->K = K;
     for (int it = 0;; it++) {
-        if ((st = cont_pass(w, w->var, K, x->u, &x->pass)) != CAP_OK)
-            return st;
+        /* a step that leaves the model (lift-off) is halved, up to six times: the iterate, not
+         * the orbit, went outside */
+        for (int half = 0; (st = cont_pass(w, w->var, K, x->u, &x->pass)) != CAP_OK; half++) {
+            if (it == 0 || half >= 6 || !outside(st))
+                return st;
+            for (int i = 0; i < 4; i++) {
+                d[i] *= 0.5;
+                x->u[i] = prev[i] + d[i];
+            }
+        }
         double s[4], c = 0.0;
         if (row) {
             cont_scaled(w, x->u, s);
@@ -396,7 +416,7 @@ int cont_correct(cwork *w, int K, const double *row, double rhs, int with_gp, cs
             have_gp = 1;
         }
         int n = row ? 4 : 3;
-        double A[16], d[4];
+        double A[16];
         for (int i = 0; i < 3; i++) {
             for (int j = 0; j < 3; j++)
                 A[n * i + j] = x->pass.M[3 * i + j] - (i == j);
@@ -411,13 +431,14 @@ int cont_correct(cwork *w, int K, const double *row, double rhs, int with_gp, cs
         }
         if ((st = linalg_solve(n, A, d, d)) != CAP_OK)
             return st;
-        x->u[0] += d[0];
-        x->u[1] += d[1];
-        x->u[2] += d[2];
-        if (row)
-            x->u[3] += d[3] * w->scale;
-        if (stuck_row(&x->pass) && x->pass.y1[3] == 0.0 && fabs(x->u[2]) < 1e-9)
+        memcpy(prev, x->u, sizeof prev);
+        d[3] = row ? d[3] * w->scale : 0.0;
+        for (int i = 0; i < 4; i++)
+            x->u[i] += d[i];
+        if (stuck_row(&x->pass) && x->pass.y1[3] == 0.0 && fabs(x->u[2]) < 1e-9) {
+            d[2] -= x->u[2];
             x->u[2] = 0.0;
+        }
     }
     if (with_gp && (st = cont_gp(w, K, x->u, x->Gp)) != CAP_OK)
         return st;

@@ -181,8 +181,9 @@ static int collect_starts(const cont_result *r, double q, cv_start **s, size_t *
             const cont_special *sp = &b->sp[i];
             int kind = curve_kind_of(sp);
             const cont_point *pt = &b->pts[sp->point];
+            /* from the orbit of its point (a lift-off's special lies past the last orbit) */
             if (kind >= 0 &&
-                add_start(s, n, &cap, kind, (int)k, sp->point, pt, pt, 0.0, sp->param, q) != 0)
+                add_start(s, n, &cap, kind, (int)k, sp->point, pt, pt, 0.0, pt->param, q) != 0)
                 return CAP_ENOMEM;
         }
         for (size_t i = 0; i + 1 < b->npts && !b->symmetric; i++) {
@@ -436,6 +437,10 @@ static int start_point(cvwork *cw, const cv_start *s, int K, cvsol *x)
     cw->half = s->kind == CURVE_PITCHFORK;
     if (cw->half && (!cw->w.sym || K % 2 == 0))
         return CAP_EINVAL;
+    /* a non-smooth kind on an orbit that is its own mirror image: its event and the mirror
+     * one happen at once, and on the half-period map (the symmetric orbits) they stay one */
+    if (!smooth_kind(s->kind) && cw->w.sym && K % 2 == 1)
+        cw->half = !(cv_asym(cw, s->u) > 1e-6 * (1.0 + fabs(s->u[0]) + fabs(s->u[1])));
     cw->w.probe = smooth_kind(s->kind) ? NULL : &cw->probe;
     cw->mech = MECH_NONE;
     cw->tstar = NAN;

@@ -14,8 +14,8 @@
  * one of the same mechanism and direction nearest the last point's instant (within a tenth
  * of the pass). Stick onset is an X' graze in a slip (curve_impl.h: the band always holds
  * there) or the band's margin at an instant X' reaches 0, which is also where a reversal is
- * born; a graze is the band's margin grazing 0 while stuck; lift-off is N grazing 1e-9 (at 0
- * itself a pass would stop there).
+ * born; a graze is the band's margin grazing 0 while stuck; lift-off is the least N (at an
+ * interior minimum or on either side of a switch) reaching LIFTOFF_N.
  */
 #include "curve_impl.h"
 #include "linalg.h"
@@ -25,7 +25,10 @@
 #include <stdio.h>
 #include <string.h>
 
-#define LIFTOFF_N 1e-9
+/* The lift-off curve is where the least N is this (at 0 a pass would stop there): its
+ * differences in z are over 1e-9, so that they do not lift off, and it lies about 3e-8 in the
+ * parameters from N = 0 (dN/dh is 3 for Table 1 PS1) */
+#define LIFTOFF_N 1e-7
 
 static double det_shift(const double M[9], double s)
 {
@@ -57,6 +60,11 @@ int cv_cond_variational(int kind)
 int cv_cond_zfree(int kind)
 {
     return kind == CURVE_OPTIMUM;
+}
+
+double cv_cond_zstep(int kind)
+{
+    return kind == CURVE_LIFTOFF ? 1e-9 : 1e-5;
 }
 
 double cv_cond_ftol(int kind, double ftol, double tol)
@@ -162,7 +170,7 @@ int cv_condition(cvwork *cw, const double u[5], const cpass *b, double *phi)
     case CURVE_OPTIMUM:
         return optimum_cond(cw, u, b, phi);
     }
-    double span = cw->K * params_period(&cw->w.p), v, at;
+    double span = (cw->half ? 0.5 : 1.0) * cw->K * params_period(&cw->w.p), v, at;
     int side;
     if (cv_candidate(&cw->seen, cw->mech, cw->mphase, cw->tstar, span, 0.1 * span, &v, &at,
                      &side) != 0) {
@@ -190,7 +198,7 @@ int cv_cond_start(cvwork *cw, const double u[5])
                                     {MECH_EVENT, MECH_NONE},
                                     {MECH_N, MECH_NONE}};
     const int *mk = mechs[cw->kind - CURVE_STICK];
-    double span = cw->K * params_period(&cw->w.p), best = HUGE_VAL;
+    double span = (cw->half ? 0.5 : 1.0) * cw->K * params_period(&cw->w.p), best = HUGE_VAL;
     for (int i = 0; i < 2 && mk[i] != MECH_NONE; i++)
         for (int ph = -1; ph <= 1; ph += 2) {
             double v, at;

@@ -31,6 +31,7 @@ typedef struct cv_ev {
     int from, to;
     double tau;
     double margin; /* X' = 0 from a slip: the band's smaller margin there (> 0: it sticks) */
+    double n_before, n_after; /* N there in the phase before and after */
     /* the minimum the function that ended the phase (s X' of the slip, the band's margin of
      * the stuck phase) would have reached without the switch, -q^2 / (2 a) from its rate q and
      * its curvature a there: what a graze born just before becomes on the other side */
@@ -66,7 +67,7 @@ enum cv_mech {
     MECH_EVENT,  /* the band's margin at an X' = 0 switch from a slip of direction phase: > 0 it
                   * sticks, < 0 it reverses (stick onset or reversal, from either side) */
     MECH_BAND,   /* the band's margin grazes 0 while stuck, or (born) a stuck-to-slip switch */
-    MECH_N       /* N grazes 0 */
+    MECH_N       /* N reaches 0: at an interior minimum, or just before or after a switch */
 };
 
 /* The test functions along a curve (codimension two). */
@@ -153,6 +154,8 @@ int cv_condition(cvwork *cw, const double u[5], const cpass *b, double *phi);
 int cv_cond_variational(int kind);
 int cv_cond_zfree(int kind);
 double cv_cond_tol(int kind, double tol);
+/* The step of the condition's differences in z (relative). */
+double cv_cond_zstep(int kind);
 /* The orbit equations' tolerance on a curve of kind, of ftol with runs at tol. */
 double cv_cond_ftol(int kind, double ftol, double tol);
 /* Choose the non-smooth kinds' mechanism at the start u (a pass made there); CAP_OK or

@@ -170,6 +170,9 @@ static void on_event(void *user, const sim *s, double tau, int from, int to)
     e->to = to;
     e->tau = tau;
     e->margin = fmin(lo, hi);
+    model_eval ev;
+    e->n_before = model_eval_phase(sn->p, tau, y, from, &ev) == CAP_OK ? ev.N : NAN;
+    e->n_after = model_eval_phase(sn->p, tau, y, to, &ev) == CAP_OK ? ev.N : NAN;
     int j = from == PHASE_STICK && to == PHASE_FWD ? 1 : 0;
     double q = sn->end_q[j], a = sn->end_a[j];
     e->born = a > 0 && isfinite(q) ? -q * q / (2 * a) : NAN;
@@ -201,42 +204,62 @@ void cv_probe_finish(cv_seen *s, double span)
     }
 }
 
+/* The candidate i of mechanism mech and phase ph: its instant, value and margin; 0, or -1 when
+ * i is not one. Lift-off has three kinds: N's interior minima, and N just before and just
+ * after each switch (where N jumps with theta''; i counts both sides of each switch). */
+static int candidate_i(const cv_seen *s, int i, int mech, int ph, double *t, double *v, double *m)
+{
+    *m = NAN;
+    if (i < s->nmin) {
+        const cv_min *x = &s->mins[i];
+        int fn = mech == MECH_XGRAZE ? CVF_SLIP : mech == MECH_BAND ? CVF_BAND : CVF_N;
+        if (mech == MECH_EVENT || x->fn != fn || (fn == CVF_SLIP && x->phase != ph))
+            return -1;
+        *t = x->tau;
+        *v = x->value;
+        return 0;
+    }
+    int k = (i - s->nmin) / 2, after = (i - s->nmin) % 2;
+    const cv_ev *e = &s->ev[k];
+    *t = e->tau;
+    if (mech == MECH_N) {
+        *v = after ? e->n_after : e->n_before;
+        return 0;
+    }
+    if (after || (mech == MECH_BAND) != (e->from == PHASE_STICK) ||
+        (mech != MECH_BAND && e->from != ph))
+        return -1;
+    *v = mech == MECH_EVENT ? e->margin : e->born;
+    *m = e->margin;
+    return 0;
+}
+
 int cv_candidate(const cv_seen *s, int mech, int ph, double tau, double span, double window,
                  double *value, double *at, int *side)
 {
     double best = HUGE_VAL;
     int found = 0;
-    for (int i = 0; i < s->nmin + s->nev; i++) {
-        double t, v, m = NAN;
-        if (i < s->nmin) {
-            const cv_min *x = &s->mins[i];
-            int fn = mech == MECH_XGRAZE ? CVF_SLIP : mech == MECH_BAND ? CVF_BAND : CVF_N;
-            if (mech == MECH_EVENT || x->fn != fn || (fn == CVF_SLIP && x->phase != ph))
-                continue;
-            t = x->tau;
-            v = x->value;
-        } else {
-            const cv_ev *e = &s->ev[i - s->nmin];
-            if (mech == MECH_N || (mech == MECH_BAND) != (e->from == PHASE_STICK))
-                continue;
-            if (mech != MECH_BAND && e->from != ph)
-                continue;
-            t = e->tau;
-            v = mech == MECH_EVENT ? e->margin : e->born;
-            m = e->margin;
-        }
-        if (!isfinite(v))
+    for (int i = 0; i < s->nmin + 2 * s->nev; i++) {
+        double t, v, m;
+        if (candidate_i(s, i, mech, ph, &t, &v, &m) != 0 || !isfinite(v))
             continue;
+        /* the one nearest tau (the start: the one nearest zero); for lift-off the least N
+         * near tau, whichever kind it is (their least is what lifts off, and continuous) */
         double d = isnan(tau) ? fabs(v) : fabs(remainder(t - tau, span));
         if (!isnan(tau) && d > window)
             continue;
+        if (mech == MECH_N && !isnan(tau))
+            d = v;
         if (d < best) {
             best = d;
             *value = v;
             *at = t;
             /* which piece of the condition: a minimum (+1) or the switch past it (-1); at a
              * switch's margin, stuck (+1) or reversed (-1) */
-            *side = mech == MECH_EVENT ? (m >= 0 ? 1 : -1) : i < s->nmin ? 1 : -1;
+            *side = mech == MECH_EVENT ? (m >= 0 ? 1 : -1)
+                    : mech == MECH_N   ? 1
+                    : i < s->nmin      ? 1
+                                       : -1;
             found = 1;
         }
     }

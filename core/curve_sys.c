@@ -5,7 +5,9 @@
  * condition phi(u) (curve_cond.c). G's z block is M - I (or -M_h - I) from the variational
  * pass; its P and Q columns are central differences of passes at P +- h, Q +- h with h =
  * 1e-4 max(|x|, 0.1 s) as in continue_orbit.c; phi's row is differences too (over 1e-5 in
- * z, variational passes where phi needs the monodromy), taken from the same passes. Newton's
+ * z, 1e-9 for lift-off, variational passes where phi needs the monodromy), taken from the same
+ * passes, one-sided where a pass lifts off or falls on the other piece of a non-smooth
+ * condition. Newton's
  * method solves (G, phi) with one more row: the arclength plane, or one parameter held at a
  * value (the start on the branch, the edge of the box); its step is halved, up to six times,
  * where a pass fails (the orbit would lift off), and its Jacobian is kept once G is below 1e-6
@@ -124,6 +126,12 @@ int cv_pass(cvwork *cw, int var, const double u[5], cpass *b, double G[3])
     return CAP_OK;
 }
 
+/* A pass that left the model (lift-off): the point was past the end of the orbits. */
+static int outside(int st)
+{
+    return st == CAP_LIFTOFF || st == CAP_DELTA || st == CAP_NONFINITE;
+}
+
 /* G and phi at u (a variational pass when the condition needs M) and phi's side. */
 static int eval(cvwork *cw, const double u[5], double Gphi[4], int *side)
 {
@@ -154,8 +162,12 @@ static int column(cvwork *cw, const cvsol *x, int j, double col[4])
         int side, st;
         memcpy(u, x->u, sizeof u);
         u[j] = k ? v - h : v + h;
-        if ((st = eval(cw, u, f[k], &side)) != CAP_OK)
-            return st;
+        if ((st = eval(cw, u, f[k], &side)) != CAP_OK) {
+            if (!outside(st))
+                return st;
+            ok[k] = 0; /* within h of lift-off: from the other side */
+            continue;
+        }
         ok[k] = side == x->side ? 2 : 1;
     }
     int both = ok[0] && ok[1] && (ok[0] == ok[1]);
@@ -181,13 +193,16 @@ static int jacobian(cvwork *cw, cvsol *x)
         x->J[15 + j] = 0.0;
         if (cv_cond_zfree(cw->kind))
             continue;
-        double u[5], f[4], h = 1e-5 * fmax(1.0, fabs(x->u[j]));
+        double u[5], f[4], h = cv_cond_zstep(cw->kind) * fmax(1.0, fabs(x->u[j]));
         int side;
         for (int k = 0; k < 2; k++) {
             memcpy(u, x->u, sizeof u);
             u[j] += k ? -h : h;
-            if ((st = eval(cw, u, f, &side)) != CAP_OK)
-                return st;
+            if ((st = eval(cw, u, f, &side)) != CAP_OK) {
+                if (k || !outside(st))
+                    return st;
+                continue; /* past lift-off: the other way */
+            }
             x->J[15 + j] = (f[3] - x->phi) / (k ? -h : h);
             if (side == x->side)
                 break; /* else the other way, on x's piece */
@@ -284,7 +299,7 @@ int cv_correct(cvwork *cw, const double *row, double rhs, int fix, double fixval
                 x->u[2] = 0.0; /* stuck at the section: X' is 0 on the orbit */
             if ((st = evaluate(cw, x)) == CAP_OK)
                 break;
-            if (half >= 6 || st == CAP_EINVAL)
+            if (half >= 6 || !outside(st))
                 return st;
             for (int i = 0; i < 5; i++)
                 d[i] *= 0.5;

@@ -5,7 +5,8 @@
 #    of Table 2 PS2's nu branch at 1.3900712 (to 1e-6 here; the unit test holds it to 1e-8),
 #    every point's state at X = 0, and a text and CSV output that agree with it;
 #  - the orbit at the branch's end is a fixed point of `capsule run` started there;
-#  - a branch that reaches lift-off stops there and says so (kind liftoff, stop liftoff);
+#  - a branch that reaches lift-off stops there and says so (kind liftoff, stop liftoff), at
+#    h = 3.44301 (test_continue: the orbit exists just below and not just above);
 #  - the period-doubling case switches to a period-2 branch;
 #  - bad input: exit 2 with one line; the figure kind writes a PNG of some size;
 #  - issue 22.5: a range to 1e10 is refused at once with a work estimate (exit 2; it ran for
@@ -53,7 +54,7 @@ awk -v a="$1" -v b="$2" -v c="$3" -v x="$4" -v y="$5" -v z="$7" 'BEGIN {
 # lift-off: Table 1 PS1 over h, on the symmetric branch past the pitchfork
 "$CAPSULE" continue --param h --from 1 --to 6 --json >"$tmp/h.json" || no "the h branch failed"
 grep -q '"stop": "liftoff"' "$tmp/h.json" || no "no branch stops at lift-off"
-grep -q '"kind": "liftoff", "param": 3.44266' "$tmp/h.json" || no "no lift-off at h = 3.44266"
+grep -q '"kind": "liftoff", "param": 3.44301' "$tmp/h.json" || no "no lift-off at h = 3.44301"
 grep -q '"kind": "pitchfork", "param": 3.20607' "$tmp/h.json" || no "no pitchfork at h = 3.20607"
 "$CAPSULE" continue --param h --from 1 --to 6 --summary | grep -q "lift-off" ||
     no "the text does not say lift-off"

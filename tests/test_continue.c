@@ -23,7 +23,10 @@
  *   are the same to 1e-9 whether the range ends at 5.1, 50, 100 or 1e6, and the optimum is
  *   within 2e-9 of an independent estimate (floquet_solve's orbits, the root of a fourth-order
  *   difference of the progression, Richardson-extrapolated from h = 0.01 and 0.005); a range
- *   to 1e20 starts (it failed with Delta <= 0 from a difference step of 1e15 in nu).
+ *   to 1e20 starts (it failed with Delta <= 0 from a difference step of 1e15 in nu);
+ * - a branch ends at lift-off where the orbit ends: Table 1 PS1 over h, floquet_solve finds the
+ *   orbit 1e-6 below the end and lifts off 1e-6 above it (the end was 3.4e-4 early: within a
+ *   difference step of lift-off dP/dp failed, and so did every correction).
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -521,6 +524,37 @@ static void specials_whatever_the_range(void **state)
     cont_result_free(&r);
 }
 
+static void liftoff_where_the_orbit_ends(void **state)
+{
+    (void)state;
+    capsule_params p = base();
+    cont_result r;
+    follow(&p, "h", 1, 6, 0, &r);
+    const cont_special *lo = find_special(&r, CONT_LIFTOFF, 0);
+    assert_non_null(lo);
+    const cont_branch *b = NULL;
+    for (size_t k = 0; k < r.nbr; k++)
+        if (r.br[k].stop == CONT_STOP_LIFTOFF)
+            b = &r.br[k];
+    assert_non_null(b);
+    double y[4];
+    memcpy(y, b->pts[b->npts - 1].state, sizeof y);
+    int st[2];
+    for (int k = 0; k < 2; k++) {
+        capsule_params q = p;
+        set(&q, "h", lo->param + (k ? 1e-6 : -1e-6));
+        floquet_config fc;
+        floquet_config_default(&fc);
+        floquet_result fr;
+        st[k] = floquet_solve(&q, &fc, y, &fr);
+    }
+    print_message("lift-off at h = %.10f: floquet_solve %s 1e-6 below, %s 1e-6 above\n", lo->param,
+                  cap_status_name(st[0]), cap_status_name(st[1]));
+    assert_int_equal(st[0], CAP_OK);
+    assert_int_equal(st[1], CAP_LIFTOFF);
+    cont_result_free(&r);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -532,6 +566,7 @@ int main(void)
         cmocka_unit_test(same_either_way),
         cmocka_unit_test(pitchfork_and_mirror),
         cmocka_unit_test(specials_whatever_the_range),
+        cmocka_unit_test(liftoff_where_the_orbit_ends),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
