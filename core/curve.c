@@ -133,13 +133,6 @@ typedef struct cv_start {
     double u[5];
 } cv_start;
 
-/* Where the curves cross Q = start2 (to skip starts on them). */
-typedef struct cv_xings {
-    int kind;
-    double p[32];
-    int n;
-} cv_xings;
-
 static int add_start(cv_start **s, size_t *n, size_t *cap, int kind, int br, int point,
                      const cont_point *a, const cont_point *b, double f, double p, double q)
 {
@@ -216,7 +209,7 @@ static double dot5(const double a[5], const double b[5])
 }
 
 /* Where the step from x to y crosses Q = start2: located with Q held there, kept in xs. */
-static void crossing(cvwork *cw, const cvsol *x, const cvsol *y, cv_xings *xs)
+static void crossing(cvwork *cw, const cvsol *x, const cvsol *y, cv_track *xs)
 {
     double q0 = cw->c->start2, fx = x->u[4] - q0, fy = y->u[4] - q0;
     if (!(fx * fy < 0) || xs->n >= 32)
@@ -286,7 +279,7 @@ static int smooth_kind(int k)
 }
 
 /* One half of a curve from x0 (its tangent times dir) into cv; how it ended. */
-static int follow_half(cvwork *cw, curve_curve *cv, const cvsol *x0, int dir, cv_xings *xs)
+static int follow_half(cvwork *cw, curve_curve *cv, const cvsol *x0, int dir, cv_track *xs)
 {
     const curve_config *c = cw->c;
     cvsol x = *x0, y;
@@ -461,7 +454,7 @@ static int start_point(cvwork *cw, const cv_start *s, int K, cvsol *x)
 
 /* Follow the curve of start s into out; CAP_OK, or why it could not start. */
 static int follow_curve(cvwork *cw, const cv_start *s, const cvsol *x, curve_curve *out,
-                        cv_xings *xs)
+                        cv_track *xs)
 {
     curve_curve a, b;
     memset(&a, 0, sizeof a);
@@ -470,6 +463,10 @@ static int follow_curve(cvwork *cw, const cv_start *s, const cvsol *x, curve_cur
     a.kind = b.kind = s->kind;
     double sp = cw->sp, sq = cw->sq, t0 = cw->tstar;
     xs->kind = s->kind;
+    xs->K = cw->K;
+    xs->half = cw->half;
+    xs->mech = cw->mech;
+    xs->mphase = cw->mphase;
     xs->n = 0;
     xs->p[xs->n++] = x->u[3];
     int ea = follow_half(cw, &a, x, 1, xs), eb = CURVE_END_CLOSED;
@@ -510,7 +507,7 @@ static int check(const curve_config *c, const capsule_params *base)
 
 /* Whether start x lies on a curve already followed (one of its kind crossing Q = start2
  * there). */
-static int on_curve(const cvwork *cw, const cv_xings *xs, size_t n, int kind, double p)
+static int on_curve(const cvwork *cw, const cv_track *xs, size_t n, int kind, double p)
 {
     for (size_t k = 0; k < n; k++)
         for (int i = 0; xs[k].kind == kind && i < xs[k].n; i++)
@@ -533,7 +530,7 @@ int curve_run(const capsule_params *base, const curve_config *c, const double y0
     cvwork cw;
     cv_start *starts = NULL;
     size_t ns = 0;
-    cv_xings *xs = NULL;
+    cv_track *xs = NULL;
     st = cv_work_init(&cw, base, c, out);
     if (st == CAP_OK)
         st = collect_starts(&out->branch, c->start2, &starts, &ns);
@@ -564,6 +561,8 @@ int curve_run(const capsule_params *base, const curve_config *c, const double y0
         if (c->locate >= 0)
             break;
     }
+    if (st == CAP_OK && !cw.cancelled)
+        cv_meetings(&cw, out, xs);
     free(starts);
     free(xs);
     cv_work_free(&cw);

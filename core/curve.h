@@ -91,6 +91,8 @@ typedef struct curve_point {
     double stick_fraction; /* stuck share of one pass */
     double test;           /* the defining condition at the point */
     double asym;           /* distance from the orbit to its mirror image (NAN: no symmetry) */
+    double tau_event;      /* the non-smooth kinds: the instant of the event the condition
+                            * follows, tau from the section (NAN for the smooth kinds) */
     double residual;       /* max |P(z) - z| */
     char seq[CONT_SEQ_LEN + 1];
     int special; /* index of the codimension-two point it is, or -1 */
@@ -101,7 +103,7 @@ typedef struct curve_special {
     int other; /* CD2_MEETS: the kind of curve met (enum curve_kind; -1: another change of
                 * the event sequence) */
     double p, q;
-    int point;                                              /* its point on the curve */
+    int point; /* its point on the curve (-1: located on the polylines only, see why) */
     char before[CONT_SEQ_LEN + 1], after[CONT_SEQ_LEN + 1]; /* the sequences on either side */
     char why[120];                                          /* CD2_DEGENERATE: what failed */
 } curve_special;

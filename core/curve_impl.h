@@ -169,6 +169,18 @@ double cv_asym(cvwork *cw, const double u[5]);
 /* The test functions at x (its full-period pass, its distance to its mirror image). */
 void cv_tests(cvwork *cw, const cvsol *x, const cpass *full, double asym, double tests[CVT_N]);
 
+/* What the driver keeps of a curve: its condition (kind, period, map, mechanism) and where it
+ * crosses Q = start2 (to skip starts that lie on it). */
+typedef struct cv_track {
+    int kind, K, half, mech, mphase;
+    double p[32];
+    int n;
+} cv_track;
+
+/* curve_meet.c: where two curves of r of one orbit cross (their polylines, then the point
+ * where both conditions hold by Newton's method), added to both as CD2_MEETS. */
+void cv_meetings(cvwork *cw, curve_result *r, const cv_track *tr);
+
 /* curve_cd2.c: the codimension-two points between consecutive points a and b of curve cv
  * (with their tests), located on a's plane and added (the point too); returns 1 when the curve
  * must end there (a degenerate condition). */

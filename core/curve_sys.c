@@ -354,6 +354,7 @@ int cv_fill(cvwork *cw, const cvsol *x, curve_point *pt, double tests[CVT_N])
     pt->test = x->phi;
     pt->progression = b->y1[2] / cw->K;
     pt->special = -1;
+    pt->tau_event = x->tg;
     floquet_result fr;
     if ((st = floquet_multipliers(b->M, &fr)) != CAP_OK)
         return st;

@@ -14,7 +14,10 @@
  *   the harmonic balance's, omega^2 - sqrt(3) nu omega = rho - 1 (docs/MODEL.md 4);
  * - a curve is the same whichever end it is followed from: the fold curve from either fold, the
  *   pitchfork curve from nu = 0.8 and from nu = 1.4 (ends to 1e-8, every point within 1e-6 of
- *   the other curve).
+ *   the other curve);
+ * - where two stick-onset curves of Table 2 PS1 cross, the one-parameter run in rho at that
+ *   nu has both stick onsets at that rho (to 1e-7): two stick points, or one change of the
+ *   sequence that gives birth to two stuck phases at once; 0.01 in nu away they are apart.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -401,13 +404,74 @@ static void same_whichever_end(void **state)
     curve_result_free(&r);
 }
 
+/* The stick points of the branch in rho at nu from a to b (from state y): how many within d
+ * of rho and how many stuck phases they give birth to there. */
+static int sticks_near(double nu, double a, double b, const double y[4], double rho, double d,
+                       int *born)
+{
+    capsule_params p;
+    params_default(&p);
+    set(&p, "nu", nu);
+    cont_config c;
+    cont_config_default(&c);
+    c.param = params_find("rho");
+    c.from = a;
+    c.to = b;
+    c.switching = 0;
+    cont_result r;
+    assert_int_equal(cont_run(&p, &c, y, &r), CAP_OK);
+    int n = 0;
+    *born = 0;
+    for (size_t j = 0; j < r.br[0].nsp; j++) {
+        const cont_special *s = &r.br[0].sp[j];
+        if (s->kind != CONT_STICK || !(fabs(s->param - rho) < d))
+            continue;
+        n++;
+        int nb = 0, na = 0;
+        for (const char *q = s->before; *q; q++)
+            nb += *q == 'S';
+        for (const char *q = s->after; *q; q++)
+            na += *q == 'S';
+        *born += abs(na - nb);
+    }
+    cont_result_free(&r);
+    return n;
+}
+
+static void meeting_is_where_both_hold(void **state)
+{
+    (void)state;
+    int n = 0;
+    for (size_t k = 0; k < ps1.ncv; k++) {
+        const curve_curve *cv = &ps1.cv[k];
+        for (size_t i = 0; i < cv->nsp; i++) {
+            const curve_special *s = &cv->sp[i];
+            if (s->kind != CD2_MEETS || cv->kind != CURVE_STICK || s->other != CURVE_STICK)
+                continue;
+            assert_true(s->point >= 0); /* refined onto both curves */
+            const double *y = cv->pts[s->point].state;
+            int born, there = sticks_near(s->q, s->p - 0.01, s->p + 0.01, y, s->p, 1e-7, &born);
+            int b1, b2,
+                off1 = sticks_near(s->q + 0.01, s->p - 0.01, s->p + 0.01, y, s->p, 1e-5, &b1),
+                off2 = sticks_near(s->q - 0.01, s->p - 0.01, s->p + 0.01, y, s->p, 1e-5, &b2);
+            print_message("stick-onset curves meet at rho = %.10f, nu = %.10f: %d stick points "
+                          "within 1e-7 there, %d stuck phases born; within 1e-5 of it at nu "
+                          "+- 0.01: %d, %d\n",
+                          s->p, s->q, there, born, off1, off2);
+            assert_true(there >= 1 && born >= 2);
+            assert_true(off1 <= 1 && off2 <= 1);
+            n++;
+        }
+    }
+    assert_true(n >= 2); /* on each of the two curves */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(points_agree_with_locator),
-        cmocka_unit_test(curves_separate_the_map),
-        cmocka_unit_test(fold_curve_ends_in_a_cusp),
-        cmocka_unit_test(same_whichever_end),
+        cmocka_unit_test(points_agree_with_locator),  cmocka_unit_test(curves_separate_the_map),
+        cmocka_unit_test(fold_curve_ends_in_a_cusp),  cmocka_unit_test(same_whichever_end),
+        cmocka_unit_test(meeting_is_where_both_hold),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
