@@ -4,7 +4,9 @@
  * (where it changes sign between two points), are the starts, in the order of the branches and
  * of their points. Each start is corrected onto its kind's extended system with Q held at start2,
  * which locates it on the branch again; a start that lies on a curve already followed (one of
- * the same kind crossing Q = start2 within 1e-6 sP of it) is skipped. Each curve is then followed
+ * the same kind crossing Q = start2 within 1e-6 sP of it) is skipped. Then the kinds the curves
+ * met but no start began (a period-doubling curve that zero curves cross) are followed from the
+ * first meeting with each. Each curve is then followed
  * both ways: predictor steps along the unit tangent in (z, P / sP, Q / sQ), corrections on the
  * plane normal to it, the step grown by 1.5 after an easy correction (3 Newton steps or fewer),
  * by 1.1 after 4 or 5, shrunk by 0.6 after 8 or more, halved after a failure or a turn of more
@@ -422,8 +424,8 @@ static void set_tol(cvwork *cw, double tol)
     sim_set_options(cw->w.plain, &o);
 }
 
-/* The start corrected onto the kind's system at Q = start2, with its tangent. */
-static int start_point(cvwork *cw, const cv_start *s, int K, cvsol *x)
+/* The start corrected onto the kind's system with Q held at fixq, with its tangent. */
+static int start_point(cvwork *cw, const cv_start *s, int K, double fixq, cvsol *x)
 {
     cw->kind = s->kind;
     cw->K = K;
@@ -444,7 +446,7 @@ static int start_point(cvwork *cw, const cv_start *s, int K, cvsol *x)
     cv_rescale(cw, x->u, t);
     int st = cv_cond_start(cw, x->u);
     if (st == CAP_OK)
-        st = cv_correct(cw, NULL, 0.0, 4, cw->c->start2, x);
+        st = cv_correct(cw, NULL, 0.0, 4, fixq, x);
     if (st == CAP_OK)
         st = cv_tangent(cw, x, NULL);
     if (st == CAP_OK)
@@ -516,6 +518,64 @@ static int on_curve(const cvwork *cw, const cv_track *xs, size_t n, int kind, do
     return 0;
 }
 
+/* Whether a curve of kind passes within 1e-4 (scaled) of (p, q). */
+static int near_curve(const cvwork *cw, const curve_result *r, int kind, double p, double q)
+{
+    for (size_t k = 0; k < r->ncv; k++)
+        for (size_t i = 0; r->cv[k].kind == kind && i + 1 < r->cv[k].npts; i++) {
+            const curve_point *a = &r->cv[k].pts[i], *b = &r->cv[k].pts[i + 1];
+            double ax = a->p / cw->prange, ay = a->q / cw->qrange, dx = b->p / cw->prange - ax,
+                   dy = b->q / cw->qrange - ay, x = p / cw->prange - ax, y = q / cw->qrange - ay;
+            double l2 = dx * dx + dy * dy, t = l2 > 0 ? (x * dx + y * dy) / l2 : 0.0;
+            t = fmax(0.0, fmin(1.0, t));
+            if (hypot(x - t * dx, y - t * dy) < 1e-4)
+                return 1;
+        }
+    return 0;
+}
+
+/* Follow the curve of start s (Q held at fixq to put it on its curve) unless it lies on one
+ * followed already: 1 when added, 0 when not, -1 when out of memory. */
+static int add_curve(cvwork *cw, curve_result *out, cv_track *xs, const cv_start *s, int K,
+                     double fixq)
+{
+    cvsol x;
+    if (start_point(cw, s, K, fixq, &x) != CAP_OK ||
+        (fixq == cw->c->start2 ? on_curve(cw, xs, out->ncv, s->kind, x.u[3])
+                               : near_curve(cw, out, s->kind, x.u[3], x.u[4])))
+        return 0;
+    curve_curve *g = realloc(out->cv, (out->ncv + 1) * sizeof *g);
+    if (!g)
+        return -1;
+    out->cv = g;
+    if (follow_curve(cw, s, &x, &out->cv[out->ncv], &xs[out->ncv]) != CAP_OK) {
+        free_curve(&out->cv[out->ncv]);
+        return -1;
+    }
+    out->ncv++;
+    return 1;
+}
+
+/* The curves of the kinds met on the way that no start on the branch began (a period-doubling
+ * curve the zero curves meet, ...), each from the first point it was met at. */
+static int meeting_starts(cvwork *cw, curve_result *out, cv_track *xs)
+{
+    for (size_t k = 0; k < out->ncv && (int)out->ncv < cw->c->max_curves; k++)
+        for (size_t i = 0; i < out->cv[k].nsp && !cw->cancelled; i++) {
+            const curve_special *sp = &out->cv[k].sp[i];
+            if (sp->kind != CD2_MEETS || sp->other < 0 || sp->point < 0 ||
+                (int)out->ncv >= cw->c->max_curves || near_curve(cw, out, sp->other, sp->p, sp->q))
+                continue;
+            const curve_point *pt = &out->cv[k].pts[sp->point];
+            cv_start s = {sp->other, out->cv[k].branch, -1, {0}};
+            double u[5] = {pt->state[0], pt->state[1], pt->state[3], pt->p, pt->q};
+            memcpy(s.u, u, sizeof u);
+            if (add_curve(cw, out, xs, &s, out->cv[k].period, pt->q) < 0)
+                return CAP_ENOMEM;
+        }
+    return CAP_OK;
+}
+
 int curve_run(const capsule_params *base, const curve_config *c, const double y0[4],
               curve_result *out)
 {
@@ -534,33 +594,21 @@ int curve_run(const capsule_params *base, const curve_config *c, const double y0
     st = cv_work_init(&cw, base, c, out);
     if (st == CAP_OK)
         st = collect_starts(&out->branch, c->start2, &starts, &ns);
-    if (st == CAP_OK && ns > 0 && !(xs = calloc(ns, sizeof *xs)))
+    if (st == CAP_OK && !(xs = calloc((size_t)c->max_curves + 1, sizeof *xs)))
         st = CAP_ENOMEM;
     for (size_t i = 0; st == CAP_OK && i < ns && !cw.cancelled; i++) {
         if ((int)out->ncv >= c->max_curves)
             break;
         if (c->locate >= 0 && starts[i].kind != c->locate)
             continue;
-        cvsol x;
-        int K = out->branch.br[starts[i].branch].period;
-        if (start_point(&cw, &starts[i], K, &x) != CAP_OK ||
-            on_curve(&cw, xs, out->ncv, starts[i].kind, x.u[3]))
-            continue;
-        curve_curve *g = realloc(out->cv, (out->ncv + 1) * sizeof *g);
-        if (!g) {
+        int K = out->branch.br[starts[i].branch].period, added;
+        if ((added = add_curve(&cw, out, xs, &starts[i], K, c->start2)) < 0)
             st = CAP_ENOMEM;
-            break;
-        }
-        out->cv = g;
-        if (follow_curve(&cw, &starts[i], &x, &out->cv[out->ncv], &xs[out->ncv]) != CAP_OK) {
-            free_curve(&out->cv[out->ncv]);
-            st = CAP_ENOMEM;
-            break;
-        }
-        out->ncv++;
-        if (c->locate >= 0)
+        if (added > 0 && c->locate >= 0)
             break;
     }
+    if (st == CAP_OK && c->locate < 0)
+        st = meeting_starts(&cw, out, xs);
     if (st == CAP_OK && !cw.cancelled)
         cv_meetings(&cw, out, xs);
     free(starts);

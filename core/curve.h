@@ -4,7 +4,7 @@
  * special point of a branch followed in P at Q = start2, each curve is followed both ways by
  * pseudo-arclength in (z, P, Q), z = (theta, theta', X') at the section, on an extended
  * system: the periodic-orbit equations P^K(z) - z = 0 of core/continue_orbit.c with the kind's
- * defining condition appended (docs/MODEL.md 7):
+ * defining condition appended (docs/MODEL.md 5.8):
  *
  *   fold             det(M - I) = 0
  *   period-doubling  det(M + I) = 0
@@ -86,8 +86,10 @@ typedef struct curve_point {
     double p, q;                 /* the two parameters */
     double state[4];             /* (theta, theta', X = 0, X') at the section */
     double re[3], im[3], mod[3]; /* multipliers of the K-period map, largest first */
-    int stable;
-    double progression;    /* average progression, l per period */
+    int stable;         /* every multiplier inside the unit circle but the kind's critical ones (the
+                         * one at +1 of a fold or pitchfork, -1 of a period doubling, the pair of a
+                         * torus), which are on it */
+    double progression; /* average progression, l per period */
     double stick_fraction; /* stuck share of one pass */
     double test;           /* the defining condition at the point */
     double asym;           /* distance from the orbit to its mirror image (NAN: no symmetry) */

@@ -335,6 +335,31 @@ int cv_tangent(const cvwork *cw, cvsol *x, const double *ref)
     return CAP_SINGULAR;
 }
 
+/* Every multiplier inside the unit circle but the kind's critical ones, which are on it by
+ * definition (the one nearest +1 on fold and pitchfork curves, nearest -1 on period-doubling
+ * ones, the complex pair on torus curves). */
+static int stable_but_critical(int kind, const floquet_result *fr)
+{
+    int skip = -1;
+    double best = HUGE_VAL;
+    for (int k = 0; k < 3; k++) {
+        double d = kind == CURVE_FOLD || kind == CURVE_PITCHFORK ? hypot(fr->re[k] - 1, fr->im[k])
+                   : kind == CURVE_PD                            ? hypot(fr->re[k] + 1, fr->im[k])
+                                                                 : HUGE_VAL;
+        if (d < best) {
+            best = d;
+            skip = k;
+        }
+    }
+    for (int k = 0; k < 3; k++) {
+        if (k == skip || (kind == CURVE_TORUS && fr->im[k] != 0.0))
+            continue;
+        if (!(fr->mod[k] < 1.0))
+            return 0;
+    }
+    return 1;
+}
+
 int cv_fill(cvwork *cw, const cvsol *x, curve_point *pt, double tests[CVT_N])
 {
     memset(pt, 0, sizeof *pt);
@@ -361,7 +386,7 @@ int cv_fill(cvwork *cw, const cvsol *x, curve_point *pt, double tests[CVT_N])
     memcpy(pt->re, fr.re, sizeof pt->re);
     memcpy(pt->im, fr.im, sizeof pt->im);
     memcpy(pt->mod, fr.mod, sizeof pt->mod);
-    pt->stable = fr.stable;
+    pt->stable = stable_but_critical(cw->kind, &fr);
     if ((st = cont_param(&cw->w, x->u[3])) != CAP_OK)
         return st;
     double T = cw->K * params_period(&cw->w.p), dur[CONT_SEQ_LEN + 1], stuck = 0.0;

@@ -52,10 +52,10 @@ static void print_text(const cmd_curves_args *a, const curve_result *res, double
     size_t nsp = 0;
     for (size_t k = 0; k < res->branch.nbr; k++)
         nsp += res->branch.br[k].nsp;
-    printf("start        the branch in %s at %s = %.10g: %zu branch%s, %zu special points; %zu "
+    printf("start        the branch in %s at %s = %.10g: %zu branch%s, %zu special point%s; %zu "
            "curve%s followed\n",
-           pn, qn, q0, res->branch.nbr, res->branch.nbr == 1 ? "" : "es", nsp, res->ncv,
-           res->ncv == 1 ? "" : "s");
+           pn, qn, q0, res->branch.nbr, res->branch.nbr == 1 ? "" : "es", nsp, nsp == 1 ? "" : "s",
+           res->ncv, res->ncv == 1 ? "" : "s");
     for (size_t k = 0; k < res->ncv; k++) {
         const curve_curve *cv = &res->cv[k];
         printf("curve %-6zu %s (period %d), %zu points, from %s = %.10g on branch %d at %s = "

@@ -166,26 +166,45 @@ static int draw_curves(plot_panel *pp, const curve_result *cr, int label, double
         free(x);
         free(y);
     }
-    plot_style d = plot_style_points(PLOT_BLACK, 9, 0.9);
-    d.marker = PLOT_MARK_DIAMOND;
+    /* a marker per kind of point, named in the legend; the name beside the first of a group */
+    static const struct {
+        int marker;
+        const char *label;
+    } marks[] = {{PLOT_MARK_DIAMOND, "where two curves meet"},
+                 {PLOT_MARK_TRIANGLE, "cusp"},
+                 {PLOT_MARK_CROSS, "the condition degenerates"},
+                 {PLOT_MARK_CIRCLE, "other codimension-two points"}};
+    int shown[4] = {0};
     double named[64][2];
     int nnamed = 0;
     for (size_t k = 0; k < cr->ncv; k++)
         for (size_t i = 0; i < cr->cv[k].nsp; i++) {
             const curve_special *sp = &cr->cv[k].sp[i];
-            plot_points(pp, &sp->p, &sp->q, 1, &d, label && ncd2 == 0 ? "codimension two" : NULL);
+            int m = sp->kind == CD2_MEETS        ? 0
+                    : sp->kind == CD2_CUSP       ? 1
+                    : sp->kind == CD2_DEGENERATE ? 2
+                                                 : 3;
+            plot_style d = plot_style_points(PLOT_BLACK, m == 2 ? 11 : 9, 0.9);
+            d.marker = marks[m].marker;
+            d.width = 2.0;
+            plot_points(pp, &sp->p, &sp->q, 1, &d, label && !shown[m]++ ? marks[m].label : NULL);
             ncd2++;
-            /* the name beside it, on the side with room, once for points close together */
             int near = 0;
             for (int j = 0; j < nnamed && !near; j++)
-                near = fabs(named[j][0] - sp->p) < 0.03 * (xhi - xlo) &&
-                       fabs(named[j][1] - sp->q) < 0.03 * (yhi - ylo);
+                near = fabs(named[j][0] - sp->p) < 0.2 * (xhi - xlo) &&
+                       fabs(named[j][1] - sp->q) < 0.04 * (yhi - ylo);
             if (near || nnamed >= 64)
                 continue;
             named[nnamed][0] = sp->p;
             named[nnamed++][1] = sp->q;
-            int left = sp->p > xlo + 0.75 * (xhi - xlo);
-            const char *name = curve_cd2_name(sp->kind);
+            char name[64];
+            if (sp->kind == CD2_MEETS)
+                snprintf(name, sizeof name, "meets %s",
+                         sp->other >= 0 ? curve_kind_name(sp->other) : "a sequence change");
+            else
+                snprintf(name, sizeof name, "%s", curve_cd2_name(sp->kind));
+            /* on the side with room: left of points in the right third of the box */
+            int left = sp->p > xlo + 0.66 * (xhi - xlo);
             plot_text(pp, sp->p, sp->q, left ? -8.0 - 5.0 * (double)strlen(name) : 6.0, -5.0, name);
         }
     return ncd2;
