@@ -127,7 +127,7 @@ void cv_probe_finish(cv_seen *s, double span);
 int cv_candidate(const cv_seen *s, int mech, int ph, double tau, double span, double window,
                  double *value, double *at, int *side);
 
-/* curve_sys.c */
+/* curve_pass.c */
 int cv_work_init(cvwork *cw, const capsule_params *base, const curve_config *c, curve_result *r);
 void cv_work_free(cvwork *cw);
 /* Set Q on both runs (P is set by each pass). */
@@ -137,8 +137,8 @@ void cv_scaled(const cvwork *cw, const double u[5], double s[5]);
 void cv_rescale(cvwork *cw, const double u[5], double t[5]);
 /* A pass at u (variational or plain; the half-period map for the pitchfork) and its G. */
 int cv_pass(cvwork *cw, int var, const double u[5], cpass *b, double G[3]);
-/* Newton's method on (G, phi) bordered by row . s(u) = rhs (row NULL: u[fix] = fixval).
- * CAP_OK with x->J at the solution, CAP_NOCONV, or a pass's status. */
+/* curve_sys.c: Newton's method on (G, phi) bordered by row . s(u) = rhs (row NULL: u[fix] =
+ * fixval). CAP_OK with x->J at the solution, CAP_NOCONV, or a pass's status. */
 int cv_correct(cvwork *cw, const double *row, double rhs, int fix, double fixval, cvsol *x);
 /* The unit tangent at x from x->J, bordered by ref (scaled; oriented along it) or, when ref is
  * NULL, by the Q axis, else the P axis. */

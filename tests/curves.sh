@@ -65,5 +65,9 @@ done
     -o "$tmp/f.png" 2>"$tmp/f.err" || no "figure curves failed: $(cat "$tmp/f.err")"
 [ "$(wc -c <"$tmp/f.png" 2>/dev/null || echo 0)" -gt 30000 ] || no "the figure is missing or small"
 grep -q "curves, .* codimension-two points" "$tmp/f.err" || no "the figure's note: $(cat "$tmp/f.err")"
+"$CAPSULE" figure curves --preset table2-ps1 --x rho:0.95:1.1:3 --y nu:0.6:1.0:3 --curve nonsense \
+    -o "$tmp/g.png" 2>"$tmp/e"
+rc=$?
+[ "$rc" = 2 ] && [ "$(wc -l <"$tmp/e")" = 1 ] || no "figure --curve nonsense: exit $rc, $(cat "$tmp/e")"
 [ "$fail" = 0 ] && echo "curves.sh: ok"
 exit $fail

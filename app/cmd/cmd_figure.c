@@ -210,43 +210,22 @@ static const opt_spec continuation_specs[] = {
      .choice_values = xscale_values,
      .help = "the parameter's axis (auto: log when it spans 50 times)"},
     {0}};
-static int on_curve(void *target, const char *opt, const char *const *v, char *err, size_t len)
-{
-    fig_args *a = target;
-    a->q.cont_curve = curve_kind_find(v[0]);
-    if (a->q.cont_curve >= 0)
-        return 0;
-    snprintf(err, len,
-             "%s: '%s' is not a kind of curve (fold, period-doubling, pitchfork, torus, "
-             "stick-onset, graze, reversal, lift-off, zero, optimum)",
-             opt, v[0]);
-    return -1;
-}
 static const opt_spec curves_specs[] = {
     {.name = "x",
      .type = OPT_STRING,
      .arg = "NAME:FROM:TO:N",
      .offset = ARG(xspec),
-     .help = "the parameter P across: the branch is followed in it"},
+     .help = "P across: the branch is followed in it"},
     {.name = "y",
      .type = OPT_STRING,
      .arg = "NAME:FROM:TO:N",
      .offset = ARG(yspec),
-     .help = "the parameter Q along (the branch at the preset's Q when it\nlies in the range, "
-             "else at FROM)"},
-    {.name = "period",
-     .type = OPT_INT,
-     .arg = "K",
-     .offset = ARG(q.cont_period),
-     .lo = 1,
-     .hi = 16,
-     .help = "follow the K-period orbit (default: the run's period)"},
+     .help = "Q along (the branch at the run's Q if in range, else at FROM)"},
     {.name = "curve",
-     .type = OPT_CALL,
-     .fn = on_curve,
-     .nvalues = 1,
+     .type = OPT_STRING,
      .arg = "KIND",
-     .help = "only the curve of the first point of KIND (default: every one)"},
+     .offset = ARG(q.cont_curve_name),
+     .help = "only the curve of the first point of KIND"},
     {0}};
 static const opt_spec phase3d_specs[] = {
     {.name = "raw-x",
@@ -321,10 +300,8 @@ static const fig_kind kinds[] = {
      "and down: theta at tau = nT and the progression, stable solid, unstable dashed,\n"
      "special points marked (continue --param NAME from --from to --to)"},
     {"curves", fig_curves, FIG_GRID, 100, 100, FIG_PAGE_CM, 24, NULL, 0, 0, curves_specs,
-     "the two-parameter continuation's curves (fold, pitchfork, stick onset, zero and\n"
-     "optimum of the progression, ...) over the map of --x and --y: the regions of the\n"
-     "steady state and the largest Lyapunov exponent, codimension-two points marked\n"
-     "(default: rho 0.3..1.5 and nu 0.2..3, 13 x 13; capsule continue --param2)"},
+     "the curves of capsule continue --param2 over the map of --x and --y: its regions\n"
+     "and largest Lyapunov exponent, codimension-two points marked"},
     {"phase3d", fig_phase3d, FIG_VALUES | FIG_3D, 30, 20, FIG_PAGE_CM, 9, fig_phase3d_size, -40, 22,
      phase3d_specs,
      "X' against X (less the steady drift) and tau, transient lighter (Figs. 5, 10)"},
@@ -689,7 +666,6 @@ int cmd_figure(int argc, char **argv)
     if (k->needs & (FIG_SWEEP | FIG_GRID))
         a.q.r.task = CLI_TASK_SWEEP;
     a.q.az = a.q.el = a.q.tau = NAN;
-    a.q.cont_curve = -1;
     opt_group groups[7];
     char name[64], usage[256], about[512];
     cmd_entry e =

@@ -63,7 +63,7 @@ typedef struct fig_request {
     int xscale;    /* bifurcation: enum fig_xscale */
     int raw_x;     /* phase3d: X itself, not X less the steady drift */
     int cont_period, cont_mirror; /* continuation: --period K (0: the run's), --mirror */
-    int cont_curve;               /* curves: --curve KIND (enum curve_kind), -1: every kind */
+    const char *cont_curve_name;  /* curves: --curve KIND, NULL: every kind */
     const fig_hooks *hooks;
 } fig_request;
 

@@ -280,8 +280,14 @@ int fig_curves(fig_request *q, fig_result *out)
     r.sw.from = q->x.from;
     r.sw.to = q->x.to;
     r.have_sweep_param = 1;
+    int kind = q->cont_curve_name ? curve_kind_find(q->cont_curve_name) : -1;
+    if (q->cont_curve_name && kind < 0)
+        return fig_fail(out, FIG_EUSAGE,
+                        "figure %s: --curve: '%s' is not a kind of curve (fold, period-doubling, "
+                        "pitchfork, torus, stick-onset, graze, reversal, lift-off, zero, optimum)",
+                        q->kind, q->cont_curve_name);
     cont_cli_opts o = {.period = q->cont_period};
-    curve_cli_opts co = {q->y.param, q->y.from, q->y.to, q->cont_curve};
+    curve_cli_opts co = {q->y.param, q->y.from, q->y.to, kind};
     char msg[500];
     if (curve_cli_work_text(&r, &o, &co, msg, sizeof msg))
         return fig_fail(out, FIG_EUSAGE, "figure %s: %s", q->kind, msg);
