@@ -96,8 +96,8 @@ static const curve_curve *find(const curve_result *r, int kind, double p0)
     return NULL;
 }
 
-/* The special point of kind of the branch in rho from a to b at nu, from the state y. */
-static double locator(double nu, double a, double b, const double y[4], int kind)
+/* The branch in rho from a to b at nu, from the state y (no branches switched to). */
+static void branch_in_rho(double nu, double a, double b, const double y[4], cont_result *r)
 {
     capsule_params p;
     params_default(&p);
@@ -108,8 +108,14 @@ static double locator(double nu, double a, double b, const double y[4], int kind
     c.from = a;
     c.to = b;
     c.switching = 0;
+    assert_int_equal(cont_run(&p, &c, y, r), CAP_OK);
+}
+
+/* The special point of kind of the branch in rho from a to b at nu, from the state y. */
+static double locator(double nu, double a, double b, const double y[4], int kind)
+{
     cont_result r;
-    assert_int_equal(cont_run(&p, &c, y, &r), CAP_OK);
+    branch_in_rho(nu, a, b, y, &r);
     double v = NAN;
     for (size_t i = 0; i < r.br[0].nsp && isnan(v); i++)
         if (r.br[0].sp[i].kind == kind)
@@ -409,17 +415,8 @@ static void same_whichever_end(void **state)
 static int sticks_near(double nu, double a, double b, const double y[4], double rho, double d,
                        int *born)
 {
-    capsule_params p;
-    params_default(&p);
-    set(&p, "nu", nu);
-    cont_config c;
-    cont_config_default(&c);
-    c.param = params_find("rho");
-    c.from = a;
-    c.to = b;
-    c.switching = 0;
     cont_result r;
-    assert_int_equal(cont_run(&p, &c, y, &r), CAP_OK);
+    branch_in_rho(nu, a, b, y, &r);
     int n = 0;
     *born = 0;
     for (size_t j = 0; j < r.br[0].nsp; j++) {

@@ -188,6 +188,9 @@ int fig_run(const fig_request *q, const capsule_params *p, const run_config *rc,
             int record_transient, steady_summary *s, trajectory *t, fig_result *out);
 /* Run sweep r through the command's hooks into res; FIG_EFAIL with the reason (res freed). */
 int fig_sweep_of(const fig_request *q, const cli_run *r, sweep_result *res, fig_result *out);
+/* The map of q->x x q->y with the run options (and the stability columns when stability),
+ * through the command's progress hook; FIG_EFAIL with the reason (mr freed). */
+int fig_map_of(const fig_request *q, int stability, map_result *mr, fig_result *out);
 /* The request's own sweep into out->sweep (kept for --data, have_sweep set). */
 int fig_sweep(const fig_request *q, fig_result *out);
 

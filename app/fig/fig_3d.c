@@ -135,19 +135,10 @@ static size_t surface_joins(const map_result *m, unsigned char **jx, unsigned ch
 
 int fig_surface(fig_request *q, fig_result *out)
 {
-    map_config c;
-    memset(&c, 0, sizeof c);
-    c.x = q->x;
-    c.y = q->y;
-    c.threads = q->r.sw.threads > 0 ? q->r.sw.threads : cli_cores();
-    c.run = q->r.rc;
-    c.run.samples = 0;
     map_result m;
-    int st = map_run(&q->r.p, &c, &m, q->hooks->map_progress, q->hooks->user);
-    if (st != CAP_OK) {
-        map_result_free(&m);
-        return fig_fail(out, FIG_EFAIL, "figure surface: the map failed: %s", cap_status_str(st));
-    }
+    int st = fig_map_of(q, 0, &m, out);
+    if (st != FIG_OK)
+        return st;
     size_t n = (size_t)m.nx * (size_t)m.ny, failed = 0;
     double *z = malloc(n * sizeof *z);
     if (!z) {
@@ -166,20 +157,20 @@ int fig_surface(fig_request *q, fig_result *out)
         return fig_fail(out, FIG_EFAIL, "figure surface: out of memory");
     }
     char xl[96], yl[96], cap[512], cap2[900], title[200], win[96];
-    fig_param_axis(c.x.param, xl, sizeof xl);
-    fig_param_axis(c.y.param, yl, sizeof yl);
-    fig_caption(&q->r.p, &q->r.rc, c.x.param, c.y.param, cap, sizeof cap);
+    fig_param_axis(q->x.param, xl, sizeof xl);
+    fig_param_axis(q->y.param, yl, sizeof yl);
+    fig_caption(&q->r.p, &q->r.rc, q->x.param, q->y.param, cap, sizeof cap);
     snprintf(cap2, sizeof cap2,
              "%s; grid %d x %d%s; %s; the surface joins only "
              "neighbours on one motion (the same period, not its mirror image): gaps are jumps "
              "between motions%s",
              cap, m.nx, m.ny, failed ? " (holes: runs that stopped)" : "",
-             fig_window(&c.run, win, sizeof win), cut ? "" : " (none here)");
+             fig_window(&q->r.rc, win, sizeof win), cut ? "" : " (none here)");
     snprintf(title, sizeof title, "average progression over %s and %s, fresh start at each point",
-             params_info((size_t)c.x.param)->symbol, params_info((size_t)c.y.param)->symbol);
+             params_info((size_t)q->x.param)->symbol, params_info((size_t)q->y.param)->symbol);
     fig3d_surface_spec sp = {
-        z,        m.nx,   m.ny,  c.x.from, c.x.to,
-        c.y.from, c.y.to, xl,    yl,       "average progression (l per period)",
+        z,        m.nx,   m.ny,  q->x.from, q->x.to,
+        q->y.from, q->y.to, xl,    yl,       "average progression (l per period)",
         title,    cap2,   q->az, q->el,    q->w,
         q->h,     q->dpi, 1,     jx,       jy};
     st = fig_add_3d(out, fig3d_surface_new(&sp));

@@ -250,3 +250,20 @@ void fig_set_caption(const fig_request *q, plot_figure *f, int skip)
     fig_caption(&q->r.p, &q->r.rc, skip, -1, c, sizeof c);
     plot_caption(f, c);
 }
+
+int fig_map_of(const fig_request *q, int stability, map_result *mr, fig_result *out)
+{
+    map_config c;
+    memset(&c, 0, sizeof c);
+    c.x = q->x;
+    c.y = q->y;
+    c.threads = q->r.sw.threads > 0 ? q->r.sw.threads : cli_cores();
+    c.run = q->r.rc;
+    c.run.samples = 0;
+    c.stability = stability;
+    int st = map_run(&q->r.p, &c, mr, q->hooks->map_progress, q->hooks->user);
+    if (st == CAP_OK)
+        return FIG_OK;
+    map_result_free(mr);
+    return fig_fail(out, FIG_EFAIL, "figure %s: the map failed: %s", q->kind, cap_status_str(st));
+}

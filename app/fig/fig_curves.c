@@ -291,21 +291,10 @@ int fig_curves(fig_request *q, fig_result *out)
     char msg[500];
     if (curve_cli_work_text(&r, &o, &co, msg, sizeof msg))
         return fig_fail(out, FIG_EUSAGE, "figure %s: %s", q->kind, msg);
-    map_config c;
-    memset(&c, 0, sizeof c);
-    c.x = q->x;
-    c.y = q->y;
-    c.threads = q->r.sw.threads > 0 ? q->r.sw.threads : cli_cores();
-    c.run = q->r.rc;
-    c.run.samples = 0;
-    c.stability = 1;
     map_result mr;
-    int st = map_run(&q->r.p, &c, &mr, q->hooks->map_progress, q->hooks->user);
-    if (st != CAP_OK) {
-        map_result_free(&mr);
-        return fig_fail(out, FIG_EFAIL, "figure %s: the map failed: %s", q->kind,
-                        cap_status_str(st));
-    }
+    int st = fig_map_of(q, 1, &mr, out);
+    if (st != FIG_OK)
+        return st;
     curve_result cr;
     cont_cli_start start;
     if (curve_cli_run(&r, &o, &co, cancel_never, NULL, &cr, &start, msg, sizeof msg) != CAP_OK) {

@@ -154,21 +154,10 @@ int fig_lyapunov_map(fig_request *q, fig_result *out)
 {
     if (q->r.p.friction == FRICTION_SIGN)
         return fig_fail(out, FIG_EUSAGE, "figure %s: needs friction=exact", q->kind);
-    map_config c;
-    memset(&c, 0, sizeof c);
-    c.x = q->x;
-    c.y = q->y;
-    c.threads = q->r.sw.threads > 0 ? q->r.sw.threads : cli_cores();
-    c.run = q->r.rc;
-    c.run.samples = 0;
-    c.stability = 1;
     map_result mr;
-    int st = map_run(&q->r.p, &c, &mr, q->hooks->map_progress, q->hooks->user);
-    if (st != CAP_OK) {
-        map_result_free(&mr);
-        return fig_fail(out, FIG_EFAIL, "figure %s: the map failed: %s", q->kind,
-                        cap_status_str(st));
-    }
+    int st = fig_map_of(q, 1, &mr, out);
+    if (st != FIG_OK)
+        return st;
     size_t n = (size_t)mr.nx * (size_t)mr.ny;
     double *px = malloc(n * sizeof *px), *py = malloc(n * sizeof *py);
     plot_figure *f = plot_new(q->w, q->h, 1, 1);
@@ -182,7 +171,7 @@ int fig_lyapunov_map(fig_request *q, fig_result *out)
     plot_panel *pp = plot_get_panel(f, 0);
     /* a dot per run, a little smaller than the grid's spacing (the box is at least about 0.55
      * of the figure's width beside the legend and 0.75 of its height) */
-    double dx = (c.x.to - c.x.from) / (mr.nx - 1), dy = (c.y.to - c.y.from) / (mr.ny - 1);
+    double dx = (q->x.to - q->x.from) / (mr.nx - 1), dy = (q->y.to - q->y.from) / (mr.ny - 1);
     double dot = 0.85 * fmin(0.55 * q->w / mr.nx, 0.75 * q->h / mr.ny);
     int counts[NCLASSES + 1] = {0};
     for (int k = 0; k <= NCLASSES; k++) {
@@ -206,17 +195,19 @@ int fig_lyapunov_map(fig_request *q, fig_result *out)
                  (int)np);
         plot_points(pp, px, py, np, &s, np ? lab : NULL);
     }
-    plot_xlim(pp, fmin(c.x.from, c.x.to) - 0.5 * fabs(dx), fmax(c.x.from, c.x.to) + 0.5 * fabs(dx));
-    plot_ylim(pp, fmin(c.y.from, c.y.to) - 0.5 * fabs(dy), fmax(c.y.from, c.y.to) + 0.5 * fabs(dy));
+    plot_xlim(pp, fmin(q->x.from, q->x.to) - 0.5 * fabs(dx),
+              fmax(q->x.from, q->x.to) + 0.5 * fabs(dx));
+    plot_ylim(pp, fmin(q->y.from, q->y.to) - 0.5 * fabs(dy),
+              fmax(q->y.from, q->y.to) + 0.5 * fabs(dy));
     plot_legend(pp, PLOT_LEGEND_OUTSIDE);
     char xl[96], yl[96], cap[512], cap2[700];
-    fig_param_axis(c.x.param, xl, sizeof xl);
-    fig_param_axis(c.y.param, yl, sizeof yl);
+    fig_param_axis(q->x.param, xl, sizeof xl);
+    fig_param_axis(q->y.param, yl, sizeof yl);
     plot_labels(pp, xl, yl);
     plot_title(pp, "largest Lyapunov exponent of the reduced state (θ, θ′, X′), per unit τ");
-    fig_caption(&q->r.p, &q->r.rc, c.x.param, c.y.param, cap, sizeof cap);
+    fig_caption(&q->r.p, &q->r.rc, q->x.param, q->y.param, cap, sizeof cap);
     snprintf(cap2, sizeof cap2, "%s, then %d periods of Benettin's method; grid %d x %d", cap,
-             c.run.periods, mr.nx, mr.ny);
+             q->r.rc.periods, mr.nx, mr.ny);
     plot_caption(f, cap2);
     snprintf(out->note, sizeof out->note,
              "figure %s: %d chaotic, %d near zero, %d + %d periodic, %d stopped (of %zu)", q->kind,
