@@ -1,10 +1,11 @@
 /*
  * The parameter table and the conversions between dimensionless and dimensional parameters
- * (docs/MODEL.md 1). PARAM_TABLE below is the only declaration of a parameter: its name, where it
- * is stored (a field of capsule_params, or a getter and setter for a derived one), default,
- * kind, range, symbols, unit, figure axis title and help. Everything else (defaults, get and
- * set, validation, text input and output, the preset files, --help, the explorer's panel)
- * reads the table, so a new parameter is one entry here plus its field in capsule_params.
+ * (docs/MODEL.md 1). PARAM_TABLE (params.h) is the only declaration of a parameter: its name,
+ * where it is stored (a field of capsule_params, generated from the same line, or a getter and
+ * setter here for a derived one), default, kind, range, symbols, unit, figure axis title and
+ * help. This file makes the table's entries from it; everything else (defaults, get and set,
+ * validation, text input and output, the preset files, --help, the explorer's panel) reads
+ * them, so a new parameter is one line of PARAM_TABLE (and a getter and setter if derived).
  */
 #include "params.h"
 #include "parse.h"
@@ -17,62 +18,18 @@
 
 #define INF HUGE_VAL
 
-/* How a parameter is stored: a field (with an optional setter that also keeps a related
- * field in step), or derived through a getter and a setter. */
-#define FIELD(f)     offsetof(capsule_params, f), NULL, NULL
-#define FIELD_SET(f) offsetof(capsule_params, f), NULL, set_##f
-#define DERIVED(n)   0, get_##n, set_##n
-/* Ranges: min, max, min_open, max_open, choices. */
-#define GE0        0, INF, 0, 1, NULL
-#define GT0        0, INF, 1, 1, NULL
-#define CHOICES(s) 0, 0, 0, 0, s
-/* the initial state: bounded, so a typo (1e308) is refused and its numbers fit the explorer */
-#define BOUNDED  -100, 100, 0, 0, NULL
-#define POSITION -1e6, 1e6, 0, 0, NULL
+/* The table's ranges: min, max, min_open, max_open, choices. */
+#define PR_GE0        0, INF, 0, 1, NULL
+#define PR_GT0        0, INF, 1, 1, NULL
+#define PR_CHOICES(s) 0, 0, 0, 0, s
+#define PR_BOUNDED    -100, 100, 0, 0, NULL
+#define PR_POSITION   -1e6, 1e6, 0, 0, NULL
 
-/* X(name, storage, default, kind, range, symbol, ascii, unit, axis title, help) */
-#define PARAM_TABLE(X)                                                                             \
-    X(rho, FIELD(rho), 0.9, PK_DIMLESS, GE0, "ρ", "rho", "-", "ρ = k/(m g l)",                     \
-      "stiffness k/(m g l)")                                                                       \
-    X(nu, DERIVED(nu), 0, PK_DIMLESS, GE0, "ν", "nu", "-", "ν = c/(m l^{2} ω_{n})",                \
-      "pivot damping c/(m l^2 omega_n)")                                                           \
-    X(nu_p, FIELD(nu_p), 0.8, PK_DIMLESS, GE0, "ν+", "nu+", "-", "ν_{+} = c_{+}/(m l^{2} ω_{n})",  \
-      "pivot damping for theta' >= 0")                                                             \
-    X(nu_m, FIELD(nu_m), 0.8, PK_DIMLESS, GE0, "ν-", "nu-", "-", "ν_{−} = c_{−}/(m l^{2} ω_{n})",  \
-      "pivot damping for theta' < 0")                                                              \
-    X(h, FIELD(h), 1.0, PK_DIMLESS, GE0, "h", "h", "-", "h = A/(m g l)",                           \
-      "torque amplitude A/(m g l)")                                                                \
-    X(omega, FIELD(omega), 1.7, PK_DIMLESS, GT0, "ω", "omega", "-", "ω = Ω/ω_{n}",                 \
-      "forcing frequency Omega/omega_n")                                                           \
-    X(lambda, FIELD_SET(lambda), 3.6, PK_DIMLESS, GT0, "λ", "lambda", "-", "λ = M/m",              \
-      "mass ratio M/m")                                                                            \
-    X(mu, DERIVED(mu), 0, PK_DIMLESS, GE0, "μ", "mu", "-", "μ", "Coulomb friction coefficient")    \
-    X(mu_p, FIELD(mu_p), 0.01, PK_DIMLESS, GE0, "μ+", "mu+", "-", "μ_{+} (sliding forward)",       \
-      "friction when sliding forward")                                                             \
-    X(mu_m, FIELD(mu_m), 0.01, PK_DIMLESS, GE0, "μ-", "mu-", "-", "μ_{−} (sliding backward)",      \
-      "friction when sliding backward")                                                            \
-    X(k, DERIVED(k), 0, PK_DIMENSIONAL, GE0, "k", "k", "N·m/rad", NULL, "torsion stiffness")       \
-    X(c, DERIVED(c), 0, PK_DIMENSIONAL, GE0, "c", "c", "kg·m²/s", NULL,                            \
-      "pivot damping coefficient")                                                                 \
-    X(A, DERIVED(A), 0, PK_DIMENSIONAL, GE0, "A", "A", "N·m", NULL, "torque amplitude")            \
-    X(Omega, DERIVED(Omega), 0, PK_DIMENSIONAL, GT0, "Ω", "Omega", "rad/s", NULL,                  \
-      "torque frequency")                                                                          \
-    X(M, FIELD_SET(M), 3.6 * 0.138, PK_PHYSICAL, GT0, "M", "M", "kg", NULL, "capsule (base) mass") \
-    X(m, FIELD_SET(m), 0.138, PK_PHYSICAL, GT0, "m", "m", "kg", NULL, "ball mass")                 \
-    X(l, FIELD(l), 0.3, PK_PHYSICAL, GT0, "l", "l", "m", NULL, "rod length")                       \
-    X(g, FIELD(g), 9.81, PK_PHYSICAL, GT0, "g", "g", "m/s²", NULL, "gravity")                      \
-    X(theta0, FIELD(theta0), M_PI / 3.0, PK_INITIAL, BOUNDED, "θ₀", "theta0", "rad",               \
-      "θ_{0} (rad)", "initial angle")                                                              \
-    X(dtheta0, FIELD(dtheta0), 0, PK_INITIAL, BOUNDED, "θ′₀", "dtheta0", "-",                      \
-      "θ′_{0} (rad per unit τ)", "initial d theta/d tau")                                          \
-    X(X0, FIELD(X0), 0, PK_INITIAL, POSITION, "X₀", "X0", "l", "X_{0} = x_{0}/l",                  \
-      "initial position x/l")                                                                      \
-    X(dX0, FIELD(dX0), 0, PK_INITIAL, BOUNDED, "X′₀", "dX0", "-", "X′_{0} (l per unit τ)",         \
-      "initial dX/dtau")                                                                           \
-    X(normal_force, FIELD(normal_force), NORMAL_PAPER, PK_CHOICE, CHOICES("paper|rigid"), "N",     \
-      "N", "-", NULL, "normal force: paper (Eq. 4) or rigid-body (docs/MODEL.md 2.3)")             \
-    X(friction, FIELD(friction), FRICTION_EXACT, PK_CHOICE, CHOICES("exact|sign"), "F", "F", "-",  \
-      NULL, "friction: exact stick-slip events, or the paper's Sign(0) = 0")
+/* How a parameter is stored (the table's second column): a field, a field whose setter also
+ * keeps a related field in step, or derived through a getter and a setter. */
+#define STORE_FIELD(n)     offsetof(capsule_params, n), NULL, NULL
+#define STORE_FIELD_SET(n) offsetof(capsule_params, n), NULL, set_##n
+#define STORE_DERIVED(n)   0, get_##n, set_##n
 
 enum {
 #define X(n, ...) P_##n,
@@ -159,7 +116,7 @@ typedef struct entry {
 
 static const entry table[] = {
 #define X(n, store, def, kind, range, sym, asc, unit, axis, help)                                  \
-    {{#n, sym, asc, unit, axis, help, kind, range, def}, store},
+    {{#n, sym, asc, unit, axis, help, kind, range, def}, STORE_##store(n)},
     PARAM_TABLE(X)
 #undef X
 };

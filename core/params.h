@@ -14,23 +14,82 @@
 
 enum normal_force_model { NORMAL_PAPER = 0, NORMAL_RIGID = 1 };
 enum friction_mode { FRICTION_EXACT = 0, FRICTION_SIGN = 1 };
-
-typedef struct capsule_params {
-    double rho;        /* stiffness k/(m g l) */
-    double nu_p, nu_m; /* pivot damping for theta' >= 0 and theta' < 0 (paper Eq. 6) */
-    double h;          /* torque amplitude A/(m g l) */
-    double omega;      /* forcing frequency Omega/omega_n */
-    double lambda;     /* mass ratio M/m */
-    double mu_p, mu_m; /* Coulomb friction forward and backward (paper Eq. 5) */
-    double M, m, l, g; /* physical base: kg, kg, m, m/s^2 */
-    double theta0, dtheta0, X0, dX0; /* initial state at tau = 0 */
-    int normal_force;                /* enum normal_force_model */
-    int friction;                    /* enum friction_mode */
-} capsule_params;
-
 enum param_kind { PK_DIMLESS, PK_DIMENSIONAL, PK_PHYSICAL, PK_INITIAL, PK_CHOICE };
 
-/* One entry of the parameter table (params.c), the only place a parameter is declared. */
+/*
+ * PARAM_TABLE is the only declaration of a parameter: one line
+ *   X(name, storage, default, kind, range, symbol, ascii, unit, axis title, help)
+ * that generates its field of capsule_params below and its entry of the table params.c reads
+ * (defaults, get and set, validation, text, presets, --help, the explorer's panel).
+ *   storage  FIELD (a field of capsule_params), FIELD_SET (a field whose setter set_NAME in
+ *            params.c also writes a related one), DERIVED (no field: get_NAME and set_NAME)
+ *   kind     enum param_kind; a PK_CHOICE field is an int (the index of its choice), every
+ *            other field a double
+ *   range    PR_GE0 (>= 0), PR_GT0 (> 0), PR_BOUNDED ([-100, 100]: a typo such as 1e308 is
+ *            refused and the explorer's numbers fit), PR_POSITION ([-1e6, 1e6]),
+ *            PR_CHOICES("a|b") (defined in params.c, where the table's entries are made)
+ *   default  of a stored parameter: Table 1 PS1 (docs/MODEL.md 6), the initial state
+ *            (pi/3, 0, 0, 0); derived ones have 0 there and follow from the stored ones.
+ * The fields are in the table's order; nothing depends on the struct's layout.
+ */
+#define PARAM_TABLE(X)                                                                             \
+    X(rho, FIELD, 0.9, PK_DIMLESS, PR_GE0, "ρ", "rho", "-", "ρ = k/(m g l)",                       \
+      "stiffness k/(m g l)")                                                                       \
+    X(nu, DERIVED, 0, PK_DIMLESS, PR_GE0, "ν", "nu", "-", "ν = c/(m l^{2} ω_{n})",                 \
+      "pivot damping c/(m l^2 omega_n)")                                                           \
+    X(nu_p, FIELD, 0.8, PK_DIMLESS, PR_GE0, "ν+", "nu+", "-", "ν_{+} = c_{+}/(m l^{2} ω_{n})",     \
+      "pivot damping for theta' >= 0")                                                             \
+    X(nu_m, FIELD, 0.8, PK_DIMLESS, PR_GE0, "ν-", "nu-", "-", "ν_{−} = c_{−}/(m l^{2} ω_{n})",     \
+      "pivot damping for theta' < 0")                                                              \
+    X(h, FIELD, 1.0, PK_DIMLESS, PR_GE0, "h", "h", "-", "h = A/(m g l)",                           \
+      "torque amplitude A/(m g l)")                                                                \
+    X(omega, FIELD, 1.7, PK_DIMLESS, PR_GT0, "ω", "omega", "-", "ω = Ω/ω_{n}",                     \
+      "forcing frequency Omega/omega_n")                                                           \
+    X(lambda, FIELD_SET, 3.6, PK_DIMLESS, PR_GT0, "λ", "lambda", "-", "λ = M/m", "mass ratio M/m") \
+    X(mu, DERIVED, 0, PK_DIMLESS, PR_GE0, "μ", "mu", "-", "μ", "Coulomb friction coefficient")     \
+    X(mu_p, FIELD, 0.01, PK_DIMLESS, PR_GE0, "μ+", "mu+", "-", "μ_{+} (sliding forward)",          \
+      "friction when sliding forward")                                                             \
+    X(mu_m, FIELD, 0.01, PK_DIMLESS, PR_GE0, "μ-", "mu-", "-", "μ_{−} (sliding backward)",         \
+      "friction when sliding backward")                                                            \
+    X(k, DERIVED, 0, PK_DIMENSIONAL, PR_GE0, "k", "k", "N·m/rad", NULL, "torsion stiffness")       \
+    X(c, DERIVED, 0, PK_DIMENSIONAL, PR_GE0, "c", "c", "kg·m²/s", NULL,                            \
+      "pivot damping coefficient")                                                                 \
+    X(A, DERIVED, 0, PK_DIMENSIONAL, PR_GE0, "A", "A", "N·m", NULL, "torque amplitude")            \
+    X(Omega, DERIVED, 0, PK_DIMENSIONAL, PR_GT0, "Ω", "Omega", "rad/s", NULL, "torque frequency")  \
+    X(M, FIELD_SET, 3.6 * 0.138, PK_PHYSICAL, PR_GT0, "M", "M", "kg", NULL, "capsule (base) mass") \
+    X(m, FIELD_SET, 0.138, PK_PHYSICAL, PR_GT0, "m", "m", "kg", NULL, "ball mass")                 \
+    X(l, FIELD, 0.3, PK_PHYSICAL, PR_GT0, "l", "l", "m", NULL, "rod length")                       \
+    X(g, FIELD, 9.81, PK_PHYSICAL, PR_GT0, "g", "g", "m/s²", NULL, "gravity")                      \
+    X(theta0, FIELD, M_PI / 3.0, PK_INITIAL, PR_BOUNDED, "θ₀", "theta0", "rad", "θ_{0} (rad)",     \
+      "initial angle")                                                                             \
+    X(dtheta0, FIELD, 0, PK_INITIAL, PR_BOUNDED, "θ′₀", "dtheta0", "-", "θ′_{0} (rad per unit τ)", \
+      "initial d theta/d tau")                                                                     \
+    X(X0, FIELD, 0, PK_INITIAL, PR_POSITION, "X₀", "X0", "l", "X_{0} = x_{0}/l",                   \
+      "initial position x/l")                                                                      \
+    X(dX0, FIELD, 0, PK_INITIAL, PR_BOUNDED, "X′₀", "dX0", "-", "X′_{0} (l per unit τ)",           \
+      "initial dX/dtau")                                                                           \
+    X(normal_force, FIELD, NORMAL_PAPER, PK_CHOICE, PR_CHOICES("paper|rigid"), "N", "N", "-",      \
+      NULL, "normal force: paper (Eq. 4) or rigid-body (docs/MODEL.md 2.3)")                       \
+    X(friction, FIELD, FRICTION_EXACT, PK_CHOICE, PR_CHOICES("exact|sign"), "F", "F", "-", NULL,   \
+      "friction: exact stick-slip events, or the paper's Sign(0) = 0")
+
+#define PARAM_CTYPE_PK_DIMLESS        double
+#define PARAM_CTYPE_PK_DIMENSIONAL    double
+#define PARAM_CTYPE_PK_PHYSICAL       double
+#define PARAM_CTYPE_PK_INITIAL        double
+#define PARAM_CTYPE_PK_CHOICE         int
+#define PARAM_DECL_FIELD(n, type)     type n;
+#define PARAM_DECL_FIELD_SET(n, type) type n;
+#define PARAM_DECL_DERIVED(n, type)
+
+/* The stored (primary) parameters, one field per FIELD or FIELD_SET line of the table. */
+typedef struct capsule_params {
+#define X(n, store, def, kind, ...) PARAM_DECL_##store(n, PARAM_CTYPE_##kind)
+    PARAM_TABLE(X)
+#undef X
+} capsule_params;
+
+/* One entry of the parameter table (a PARAM_TABLE line, made in params.c). */
 typedef struct param_info {
     const char *name;   /* key used by --set and presets */
     const char *symbol; /* UTF-8 symbol, e.g. "ρ" */
