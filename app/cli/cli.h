@@ -186,10 +186,21 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
 /* How the transient of run s ended: "100 transient", or with rc->converge "58 transient
  * (converged to a 1-cycle, residual 7.4e-11)" / "(not converged ...)". */
 void cli_transient_text(char *buf, size_t len, const run_config *rc, const steady_summary *s);
-/* The value of a JSON "transient" key: the fixed count, or with rc->converge the periods used
- * followed by a "transient_converge" member (converged, cycle, residual, tol, max, fallback,
- * from_cycle). */
-void cli_json_transient(FILE *f, const run_config *rc, const steady_summary *s);
+/* The JSON members every command writes alike (app/cli/cli_json.c), into w (json.h): */
+/* "transient": the fixed count, or with rc->converge the periods used followed by a
+ * "transient_converge" object (converged, cycle, residual, tol, max, fallback, from_cycle). */
+void cli_json_transient(json_writer *w, const run_config *rc, const steady_summary *s);
+/* "status": its name ("liftoff"), "status_message": its sentence (core/status.h). */
+void cli_json_status(json_writer *w, int status);
+/* "method" and "tol" of the run options. */
+void cli_json_method(json_writer *w, const run_config *rc);
+/* "preset": its name or null, "params": the parameters (json_params). */
+void cli_json_preset_params(json_writer *w, const cli_run *r);
+/* An inline array of n multipliers, each {"re", "im", "abs"}. */
+void cli_json_multipliers(json_writer *w, const char *key, const double *re, const double *im,
+                          const double *mod, int n);
+/* "reduced_state": ["theta", "theta'", "X'"] and "note": note. */
+void cli_json_reduced(json_writer *w, const char *note);
 
 /* Parse a map axis NAME:FROM:TO:N (capsule map, capsule figure surface); one-line error naming
  * the option and the text on failure. */

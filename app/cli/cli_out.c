@@ -3,7 +3,7 @@
  * trajectory CSV files (render/fileio.c: a temporary renamed over a regular file, written
  * through into a FIFO or device), the trajectory CSV streamed row by row as the run makes it,
  * the work check before long runs, their progress line and Ctrl-C, and how a run's transient
- * ended, as text and JSON.
+ * ended, as text.
  */
 #include "analytic.h"
 #include "cli.h"
@@ -258,20 +258,4 @@ void cli_transient_text(char *buf, size_t len, const run_config *rc, const stead
     else
         snprintf(buf, len, "%d transient (not converged to 10 x tol, residual %.2g)",
                  s->transient_used, s->residual);
-}
-
-void cli_json_transient(FILE *f, const run_config *rc, const steady_summary *s)
-{
-    if (!rc->converge || rc->transient == 0) {
-        fprintf(f, "%d", rc->transient);
-        return;
-    }
-    fprintf(f, "%d,\n  \"transient_converge\": {\"converged\": %s, \"cycle\": %d, \"residual\": ",
-            s->transient_used, s->cycle ? "true" : "false", s->cycle);
-    json_number(f, s->residual);
-    fputs(", \"tol\": ", f);
-    json_number(f, rc->conv_tol);
-    fprintf(f, ", \"max\": %d, \"fallback\": %d, \"from_cycle\": %s}",
-            rc->transient_max > 0 ? rc->transient_max : ANALYSIS_TRANSIENT_MAX, rc->transient,
-            s->from_cycle ? "true" : "false");
 }

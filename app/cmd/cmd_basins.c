@@ -220,99 +220,93 @@ static size_t forward(const basins_result *b)
     return fwd;
 }
 
-static void print_axis(FILE *f, const map_axis *a)
+static void print_axis(json_writer *w, const char *key, const map_axis *a)
 {
-    fputs("{\"name\": ", f);
-    json_string(f, params_info((size_t)a->param)->name);
-    fputs(", \"from\": ", f);
-    json_number(f, a->from);
-    fputs(", \"to\": ", f);
-    json_number(f, a->to);
-    fprintf(f, ", \"n\": %d}", a->n);
+    json_object(w, key, JSON_INLINE);
+    json_str(w, "name", params_info((size_t)a->param)->name);
+    json_num(w, "from", a->from);
+    json_num(w, "to", a->to);
+    json_int(w, "n", a->n);
+    json_end(w);
+}
+
+static void print_attractor(json_writer *w, const basins_result *b, const capsule_params *p,
+                            const attractor_entry *e)
+{
+    const attractor_orbit *o = &e->orbit;
+    json_object(w, NULL, JSON_INLINE);
+    json_str(w, "id", e->id);
+    json_int(w, "period", o->period);
+    json_str(w, "direction", o->direction > 0 ? "forward" : o->direction < 0 ? "backward" : "none");
+    json_num(w, "avg_progression", o->drift);
+    json_num(w, "avg_progression_cm", analysis_cm_per_period(p, o->drift));
+    json_num(w, "stick_fraction", o->stick_fraction);
+    json_num(w, "share", share(e->count, b));
+    json_int(w, "count", (long long)e->count);
+    json_str(w, "mirror_of", e->mirror >= 0 ? b->cat.e[e->mirror].id : NULL);
+    json_bool(w, "self_symmetric", o->symmetric);
+    double st[4] = {o->pts[0][0], o->pts[0][1], 0.0, o->pts[0][2]};
+    json_nums(w, "state", st, 4);
+    json_str(w, "events", o->sequence);
+    cli_json_multipliers(w, "multipliers", o->re, o->im, o->mod, 3);
+    json_bool(w, "stable", o->stable);
+    json_end(w);
+}
+
+/* The census: cells by number of coexisting attractors, and the combinations of kinds. */
+static void print_census(json_writer *w, const basins_result *b)
+{
+    size_t hist[9];
+    coexistence(b, hist);
+    json_int(w, "starts_per_cell", b->starts);
+    json_array(w, "coexistence", JSON_INLINE);
+    for (int n = 0; n < 9; n++)
+        if (hist[n]) {
+            json_object(w, NULL, JSON_INLINE);
+            json_int(w, "attractors", n);
+            json_int(w, "cells", (long long)hist[n]);
+            json_end(w);
+        }
+    json_end(w);
+    combo cb[64];
+    int nc = combos(b, cb, 64);
+    json_array(w, "combinations", JSON_INLINE);
+    for (int i = 0; i < nc; i++) {
+        json_object(w, NULL, JSON_INLINE);
+        json_str(w, "kinds", cb[i].kinds);
+        json_int(w, "cells", (long long)cb[i].cells);
+        json_end(w);
+    }
+    json_end(w);
 }
 
 static void print_json(const basins_args *a, const basins_result *b)
 {
-    FILE *f = stdout;
     const cli_run *r = &a->r;
-    fputs("{\"x\": ", f);
-    print_axis(f, &a->c.x);
-    fputs(", \"y\": ", f);
-    print_axis(f, &a->c.y);
-    fprintf(f, ", \"by_state\": %s, \"transient\": %d, \"periods\": %d, \"method\": ",
-            b->cat.by_state ? "true" : "false", r->rc.transient, r->rc.periods);
-    json_string(f, r->rc.opt.method->name);
-    fputs(", \"tol\": ", f);
-    json_number(f, r->rc.opt.tol);
-    fputs(",\n \"params\": ", f);
-    json_params(f, &r->p);
-    fputs(",\n \"attractors\": [", f);
-    for (int k = 0; k < b->cat.n; k++) {
-        const attractor_entry *e = &b->cat.e[k];
-        const attractor_orbit *o = &e->orbit;
-        fputs(k ? ",\n  {\"id\": " : "\n  {\"id\": ", f);
-        json_string(f, e->id);
-        fprintf(f, ", \"period\": %d, \"direction\": ", o->period);
-        json_string(f, o->direction > 0 ? "forward" : o->direction < 0 ? "backward" : "none");
-        fputs(", \"avg_progression\": ", f);
-        json_number(f, o->drift);
-        fputs(", \"avg_progression_cm\": ", f);
-        json_number(f, analysis_cm_per_period(&r->p, o->drift));
-        fputs(", \"stick_fraction\": ", f);
-        json_number(f, o->stick_fraction);
-        fputs(", \"share\": ", f);
-        json_number(f, share(e->count, b));
-        fprintf(f, ", \"count\": %zu, \"mirror_of\": ", e->count);
-        if (e->mirror >= 0)
-            json_string(f, b->cat.e[e->mirror].id);
-        else
-            fputs("null", f);
-        fprintf(f, ", \"self_symmetric\": %s, \"state\": [", o->symmetric ? "true" : "false");
-        double st[4] = {o->pts[0][0], o->pts[0][1], 0.0, o->pts[0][2]};
-        for (int i = 0; i < 4; i++) {
-            if (i)
-                fputs(", ", f);
-            json_number(f, st[i]);
-        }
-        fputs("], \"events\": ", f);
-        json_string(f, o->sequence);
-        fputs(", \"multipliers\": [", f);
-        for (int i = 0; i < 3; i++) {
-            fputs(i ? ", {\"re\": " : "{\"re\": ", f);
-            json_number(f, o->re[i]);
-            fputs(", \"im\": ", f);
-            json_number(f, o->im[i]);
-            fputs(", \"abs\": ", f);
-            json_number(f, o->mod[i]);
-            fputs("}", f);
-        }
-        fprintf(f, "], \"stable\": %s}", o->stable ? "true" : "false");
-    }
-    fprintf(f,
-            "\n ],\n \"cells\": %zu, \"runs\": %zu, \"forward_share\": %.17g, \"no_period\": %zu, "
-            "\"chaotic\": %zu, \"stopped\": %zu",
-            (size_t)b->nx * b->ny, b->cat.runs, share(forward(b), b), b->cat.noperiod,
-            b->cat.chaotic, b->cat.stopped);
-    if (b->starts > 1) {
-        size_t hist[9];
-        coexistence(b, hist);
-        fprintf(f, ",\n \"starts_per_cell\": %d, \"coexistence\": [", b->starts);
-        for (int n = 0, first = 1; n < 9; n++)
-            if (hist[n]) {
-                fprintf(f, "%s{\"attractors\": %d, \"cells\": %zu}", first ? "" : ", ", n, hist[n]);
-                first = 0;
-            }
-        combo cb[64];
-        int nc = combos(b, cb, 64);
-        fputs("],\n \"combinations\": [", f);
-        for (int i = 0; i < nc; i++) {
-            fputs(i ? ", {\"kinds\": " : "{\"kinds\": ", f);
-            json_string(f, cb[i].kinds);
-            fprintf(f, ", \"cells\": %zu}", cb[i].cells);
-        }
-        fputs("]", f);
-    }
-    fputs("}\n", f);
+    json_writer w;
+    json_begin(&w, stdout);
+    json_object(&w, NULL, JSON_LINES);
+    print_axis(&w, "x", &a->c.x);
+    print_axis(&w, "y", &a->c.y);
+    json_bool(&w, "by_state", b->cat.by_state);
+    json_int(&w, "transient", r->rc.transient);
+    json_int(&w, "periods", r->rc.periods);
+    cli_json_method(&w, &r->rc);
+    json_params(&w, "params", &r->p);
+    json_array(&w, "attractors", JSON_LINES);
+    for (int k = 0; k < b->cat.n; k++)
+        print_attractor(&w, b, &r->p, &b->cat.e[k]);
+    json_end(&w);
+    json_int(&w, "cells", (long long)b->nx * b->ny);
+    json_int(&w, "runs", (long long)b->cat.runs);
+    json_num(&w, "forward_share", share(forward(b), b));
+    json_int(&w, "no_period", (long long)b->cat.noperiod);
+    json_int(&w, "chaotic", (long long)b->cat.chaotic);
+    json_int(&w, "stopped", (long long)b->cat.stopped);
+    if (b->starts > 1)
+        print_census(&w, b);
+    json_end(&w);
+    json_finish(&w);
 }
 
 static void print_text(const basins_args *a, const basins_result *b)

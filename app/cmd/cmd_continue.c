@@ -264,124 +264,93 @@ static void print_text(const continue_args *a, const cont_result *res, const con
     }
 }
 
-static void json_bool_or_null(FILE *o, int v)
+/* An index that is absent when negative. */
+static void json_index(json_writer *w, const char *key, int i)
 {
-    fputs(v < 0 ? "null" : v ? "true" : "false", o);
+    if (i >= 0)
+        json_int(w, key, i);
+    else
+        json_null(w, key);
+}
+
+static void print_json_special(json_writer *w, const cont_special *s)
+{
+    json_object(w, NULL, JSON_INLINE);
+    json_str(w, "kind", cont_kind_name(s->kind));
+    json_num(w, "param", s->param);
+    json_num(w, "width", s->width);
+    json_int(w, "point", s->point);
+    json_bool(w, "nonsmooth", s->nonsmooth);
+    json_num(w, "value", s->value);
+    json_str(w, "before", s->before);
+    json_str(w, "after", s->after);
+    json_index(w, "branch", s->branch);
+    json_end(w);
+}
+
+static void print_json_point(json_writer *w, const cont_branch *b, const cont_point *pt)
+{
+    json_object(w, NULL, JSON_INLINE);
+    json_num(w, "param", pt->param);
+    json_nums(w, "state", pt->state, 4);
+    json_bool(w, "stable", pt->stable);
+    cli_json_multipliers(w, "multipliers", pt->re, pt->im, pt->mod, 3);
+    json_num(w, "avg_progression", pt->progression);
+    json_num(w, "stick_fraction", pt->stick_fraction);
+    json_str(w, "sequence", pt->seq);
+    json_num(w, "residual", pt->residual);
+    json_str(w, "special", pt->special >= 0 ? cont_kind_name(b->sp[pt->special].kind) : NULL);
+    json_end(w);
+}
+
+static void print_json_branch(json_writer *w, size_t id, const cont_branch *b)
+{
+    json_object(w, NULL, JSON_LINES);
+    json_int(w, "id", (long long)id);
+    json_int(w, "period", b->period);
+    json_index(w, "parent", b->parent);
+    json_index(w, "mirror_of", b->mirror_of);
+    if (b->symmetric < 0)
+        json_null(w, "symmetric");
+    else
+        json_bool(w, "symmetric", b->symmetric);
+    json_str(w, "stop", cont_stop_name(b->stop));
+    json_num(w, "stop_param", b->stop_param);
+    json_str(w, "stop_reason", cont_stop_text(b->stop));
+    json_array(w, "special", JSON_LINES);
+    for (size_t i = 0; i < b->nsp; i++)
+        print_json_special(w, &b->sp[i]);
+    json_end(w);
+    json_array(w, "points", JSON_LINES);
+    for (size_t i = 0; i < b->npts; i++)
+        print_json_point(w, b, &b->pts[i]);
+    json_end(w);
+    json_end(w);
 }
 
 static void print_json(const continue_args *a, const cont_result *res, const cont_cli_start *st)
 {
-    FILE *o = stdout;
-    const param_info *e = params_info((size_t)a->r.sw.param);
-    fputs("{\n  \"param\": ", o);
-    json_string(o, e->name);
-    fputs(",\n  \"from\": ", o);
-    json_number(o, a->r.sw.from);
-    fputs(",\n  \"to\": ", o);
-    json_number(o, a->r.sw.to);
-    fprintf(o, ",\n  \"period\": %d,\n  \"run_period\": %d", st->period, st->run_period);
-    fputs(",\n  \"reduced_state\": [\"theta\", \"theta'\", \"X'\"]", o);
-    fputs(",\n  \"note\": ", o);
-    json_string(o, "state = [theta, theta', X, X'] at tau = nT with X = 0; multipliers of the "
-                   "reduced state (theta, theta', X') of the K-period map");
-    fputs(",\n  \"method\": ", o);
-    json_string(o, a->r.rc.opt.method->name);
-    fputs(",\n  \"tol\": ", o);
-    json_number(o, a->r.rc.opt.tol);
-    fprintf(o, ",\n  \"transient\": %d,\n  \"periods\": %d,\n  \"passes\": %ld", a->r.rc.transient,
-            a->r.rc.periods, res->passes);
-    fputs(",\n  \"preset\": ", o);
-    if (a->r.have_preset)
-        json_string(o, a->r.ps.name);
-    else
-        fputs("null", o);
-    fputs(",\n  \"params\": ", o);
-    json_params(o, &a->r.p);
-    fputs(",\n  \"branches\": [", o);
-    for (size_t k = 0; k < res->nbr; k++) {
-        const cont_branch *b = &res->br[k];
-        fprintf(o, "%s\n    {\"id\": %zu, \"period\": %d, \"parent\": ", k ? "," : "", k,
-                b->period);
-        if (b->parent >= 0)
-            fprintf(o, "%d", b->parent);
-        else
-            fputs("null", o);
-        fputs(", \"mirror_of\": ", o);
-        if (b->mirror_of >= 0)
-            fprintf(o, "%d", b->mirror_of);
-        else
-            fputs("null", o);
-        fputs(", \"symmetric\": ", o);
-        json_bool_or_null(o, b->symmetric);
-        fputs(", \"stop\": ", o);
-        json_string(o, cont_stop_name(b->stop));
-        fputs(", \"stop_param\": ", o);
-        json_number(o, b->stop_param);
-        fputs(", \"stop_reason\": ", o);
-        json_string(o, cont_stop_text(b->stop));
-        fputs(",\n     \"special\": [", o);
-        for (size_t i = 0; i < b->nsp; i++) {
-            const cont_special *s = &b->sp[i];
-            fputs(i ? ",\n       {\"kind\": " : "\n       {\"kind\": ", o);
-            json_string(o, cont_kind_name(s->kind));
-            fputs(", \"param\": ", o);
-            json_number(o, s->param);
-            fputs(", \"width\": ", o);
-            json_number(o, s->width);
-            fprintf(o, ", \"point\": %d, \"nonsmooth\": %s", s->point,
-                    s->nonsmooth ? "true" : "false");
-            fputs(", \"value\": ", o);
-            json_number(o, s->value);
-            fputs(", \"before\": ", o);
-            json_string(o, s->before);
-            fputs(", \"after\": ", o);
-            json_string(o, s->after);
-            fputs(", \"branch\": ", o);
-            if (s->branch >= 0)
-                fprintf(o, "%d", s->branch);
-            else
-                fputs("null", o);
-            fputc('}', o);
-        }
-        fputs("],\n     \"points\": [", o);
-        for (size_t i = 0; i < b->npts; i++) {
-            const cont_point *pt = &b->pts[i];
-            fputs(i ? ",\n       {\"param\": " : "\n       {\"param\": ", o);
-            json_number(o, pt->param);
-            fputs(", \"state\": [", o);
-            for (int j = 0; j < 4; j++) {
-                if (j)
-                    fputs(", ", o);
-                json_number(o, pt->state[j]);
-            }
-            fprintf(o, "], \"stable\": %s, \"multipliers\": [", pt->stable ? "true" : "false");
-            for (int j = 0; j < 3; j++) {
-                fputs(j ? ", {\"re\": " : "{\"re\": ", o);
-                json_number(o, pt->re[j]);
-                fputs(", \"im\": ", o);
-                json_number(o, pt->im[j]);
-                fputs(", \"abs\": ", o);
-                json_number(o, pt->mod[j]);
-                fputc('}', o);
-            }
-            fputs("], \"avg_progression\": ", o);
-            json_number(o, pt->progression);
-            fputs(", \"stick_fraction\": ", o);
-            json_number(o, pt->stick_fraction);
-            fputs(", \"sequence\": ", o);
-            json_string(o, pt->seq);
-            fputs(", \"residual\": ", o);
-            json_number(o, pt->residual);
-            fputs(", \"special\": ", o);
-            if (pt->special >= 0)
-                json_string(o, cont_kind_name(b->sp[pt->special].kind));
-            else
-                fputs("null", o);
-            fputc('}', o);
-        }
-        fputs("]}", o);
-    }
-    fputs("\n  ]\n}\n", o);
+    json_writer w;
+    json_begin(&w, stdout);
+    json_object(&w, NULL, JSON_LINES);
+    json_str(&w, "param", params_info((size_t)a->r.sw.param)->name);
+    json_num(&w, "from", a->r.sw.from);
+    json_num(&w, "to", a->r.sw.to);
+    json_int(&w, "period", st->period);
+    json_int(&w, "run_period", st->run_period);
+    cli_json_reduced(&w, "state = [theta, theta', X, X'] at tau = nT with X = 0; multipliers of "
+                         "the reduced state (theta, theta', X') of the K-period map");
+    cli_json_method(&w, &a->r.rc);
+    json_int(&w, "transient", a->r.rc.transient);
+    json_int(&w, "periods", a->r.rc.periods);
+    json_int(&w, "passes", res->passes);
+    cli_json_preset_params(&w, &a->r);
+    json_array(&w, "branches", JSON_LINES);
+    for (size_t k = 0; k < res->nbr; k++)
+        print_json_branch(&w, k, &res->br[k]);
+    json_end(&w);
+    json_end(&w);
+    json_finish(&w);
 }
 
 static int write_csv(const continue_args *a, const cont_result *res)

@@ -61,30 +61,19 @@ int cmd_info(int argc, char **argv)
     int ph = p->dX0 != 0 ? (p->dX0 > 0 ? 1 : -1) : model_rest_phase(p, 0.0, y0);
     const char *phname = ph == 0 ? "stick" : ph > 0 ? "slip forward" : "slip backward";
     if (json) {
-        fputs("{\"params\": ", stdout);
-        json_params(stdout, p);
-        fputs(",\n \"equilibria\": [", stdout);
-        for (int k = 0; k < ne; k++) {
-            fputs(k ? ", " : "", stdout);
-            json_number(stdout, eq[k]);
-        }
-        fputs("],\n \"equilibria_approx\": [", stdout);
-        for (int k = 0; k < na; k++) {
-            fputs(k ? ", " : "", stdout);
-            json_number(stdout, ap[k]);
-        }
-        fputs("],\n \"hb_amplitudes\": [", stdout);
-        for (int k = 0; k < nh; k++) {
-            fputs(k ? ", " : "", stdout);
-            json_number(stdout, A[k]);
-        }
-        fputs("],\n \"linear_amplitude\": ", stdout);
-        json_number(stdout, lin);
-        fprintf(stdout, ",\n \"initial_phase\": \"%s\", \"stick_margin_low\": ", phname);
-        json_number(stdout, lo);
-        fputs(", \"stick_margin_high\": ", stdout);
-        json_number(stdout, hi);
-        fputs("}\n", stdout);
+        json_writer w;
+        json_begin(&w, stdout);
+        json_object(&w, NULL, JSON_LINES);
+        json_params(&w, "params", p);
+        json_nums(&w, "equilibria", eq, (size_t)ne);
+        json_nums(&w, "equilibria_approx", ap, (size_t)na);
+        json_nums(&w, "hb_amplitudes", A, (size_t)nh);
+        json_num(&w, "linear_amplitude", lin);
+        json_str(&w, "initial_phase", phname);
+        json_num(&w, "stick_margin_low", lo);
+        json_num(&w, "stick_margin_high", hi);
+        json_end(&w);
+        json_finish(&w);
     } else {
         printf("rho %.6g  nu %.6g  h %.6g  omega %.6g  lambda %.6g  mu %.6g\n", p->rho, p->nu_p,
                p->h, p->omega, p->lambda, p->mu_p);

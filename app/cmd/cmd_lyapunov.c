@@ -101,58 +101,36 @@ static void print_text(const lyap_args *a, const lyapunov_config *c, const lyapu
                l->tangent_tau, cap_status_str(l->tangent_status));
 }
 
-static void json_list(FILE *o, const double *v, double scale)
-{
-    fputc('[', o);
-    for (int j = 0; j < 3; j++) {
-        if (j)
-            fputs(", ", o);
-        json_number(o, v[j] * scale);
-    }
-    fputc(']', o);
-}
-
 static void print_json(const lyap_args *a, const lyapunov_config *c, const lyapunov_result *l)
 {
-    FILE *o = stdout;
-    fputs("{\n  \"status\": ", o);
-    json_string(o, cap_status_name(l->status));
-    fputs(",\n  \"status_message\": ", o);
-    json_string(o, cap_status_str(l->status));
-    fputs(",\n  \"reduced_state\": [\"theta\", \"theta'\", \"X'\"]", o);
-    fputs(",\n  \"note\": ", o);
-    json_string(o, "exponents of the reduced state (theta, theta', X') per unit tau, largest "
-                   "first; X is excluded by translation invariance; null with annihilated true: "
-                   "-inf, X' annihilated by sticking");
-    fputs(",\n  \"exponents\": ", o);
-    json_list(o, l->exponent, 1.0);
-    fputs(",\n  \"errors\": ", o);
-    json_list(o, l->error, 1.0);
-    fputs(",\n  \"exponents_per_period\": ", o);
-    json_list(o, l->exponent, l->T);
-    fputs(",\n  \"annihilated\": [", o);
+    json_writer w;
+    json_begin(&w, stdout);
+    json_object(&w, NULL, JSON_LINES);
+    cli_json_status(&w, l->status);
+    cli_json_reduced(&w, "exponents of the reduced state (theta, theta', X') per unit tau, largest "
+                         "first; X is excluded by translation invariance; null with annihilated "
+                         "true: -inf, X' annihilated by sticking");
+    double per_period[3];
     for (int j = 0; j < 3; j++)
-        fprintf(o, "%s%s", j ? ", " : "", isinf(l->exponent[j]) ? "true" : "false");
-    fputs("],\n  \"T\": ", o);
-    json_number(o, l->T);
-    fprintf(o, ",\n  \"transient\": %d,\n  \"periods\": %d,\n  \"batches\": %d", c->transient,
-            l->periods, c->batches);
-    fprintf(o, ",\n  \"sticks\": %ld,\n  \"grazing\": %s", l->sticks,
-            l->tangent_status == CAP_OK ? "false" : "true");
-    fputs(",\n  \"verdict\": ", o);
-    json_string(o, l->status == CAP_OK ? verdict(l) : "");
-    fputs(",\n  \"method\": ", o);
-    json_string(o, c->opt.method->name);
-    fputs(",\n  \"tol\": ", o);
-    json_number(o, c->opt.tol);
-    fputs(",\n  \"preset\": ", o);
-    if (a->r.have_preset)
-        json_string(o, a->r.ps.name);
-    else
-        fputs("null", o);
-    fputs(",\n  \"params\": ", o);
-    json_params(o, &a->r.p);
-    fputs("\n}\n", o);
+        per_period[j] = l->exponent[j] * l->T;
+    json_nums(&w, "exponents", l->exponent, 3);
+    json_nums(&w, "errors", l->error, 3);
+    json_nums(&w, "exponents_per_period", per_period, 3);
+    json_array(&w, "annihilated", JSON_INLINE);
+    for (int j = 0; j < 3; j++)
+        json_bool(&w, NULL, isinf(l->exponent[j]));
+    json_end(&w);
+    json_num(&w, "T", l->T);
+    json_int(&w, "transient", c->transient);
+    json_int(&w, "periods", l->periods);
+    json_int(&w, "batches", c->batches);
+    json_int(&w, "sticks", l->sticks);
+    json_bool(&w, "grazing", l->tangent_status != CAP_OK);
+    json_str(&w, "verdict", l->status == CAP_OK ? verdict(l) : "");
+    cli_json_method(&w, &a->r.rc);
+    cli_json_preset_params(&w, &a->r);
+    json_end(&w);
+    json_finish(&w);
 }
 
 int cmd_lyapunov(int argc, char **argv)

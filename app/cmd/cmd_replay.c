@@ -408,50 +408,34 @@ int cmd_replay(int argc, char **argv)
             check_diff = fmax(check_diff, fabs(y[k] - ps->final_state[k]));
     }
     if (json) {
-        FILE *f = stdout;
-        fputs("{\n  \"preset\": ", f);
-        json_string(f, ps->name);
-        fputs(",\n  \"status\": ", f);
-        json_string(f, st ? cap_status_str(st) : "ok");
-        fputs(",\n  \"status_tau\": ", f);
-        json_number(f, st ? sim_status_tau(s) : NAN);
-        fprintf(f, ",\n  \"changes\": %zu,\n  \"changes_applied\": %zu", tl->n, next);
-        fputs(",\n  \"tau_end\": ", f);
-        json_number(f, sim_tau(s));
-        fputs(",\n  \"window_start\": ", f);
-        json_number(f, w.tau_w);
-        fputs(",\n  \"window_end\": ", f);
-        json_number(f, (double)wp.n1 * T);
-        fprintf(f, ",\n  \"window_periods\": %ld", nwin);
-        fputs(",\n  \"final_state\": [", f);
-        for (int k = 0; k < 4; k++) {
-            if (k)
-                fputs(", ", f);
-            json_number(f, y[k]);
-        }
-        fprintf(f, "],\n  \"final_phase\": %d", sim_phase(s));
-        fprintf(f, ",\n  \"recorded_state\": \"%s\"", check);
-        fputs(",\n  \"avg_progression\": ", f);
-        json_number(f, avg);
-        fputs(",\n  \"avg_progression_cm\": ", f);
-        json_number(f, analysis_cm_per_period(p, avg));
-        fputs(",\n  \"mean_velocity_cm_s\": ", f);
-        json_number(f, analysis_velocity_cm_s(p, avg));
-        fputs(",\n  \"theta_min\": ", f);
-        json_number(f, w.theta_min);
-        fputs(",\n  \"theta_max\": ", f);
-        json_number(f, w.theta_max);
-        fputs(",\n  \"stick_fraction\": ", f);
-        json_number(f, stick);
-        fputs(",\n  \"method\": ", f);
-        json_string(f, rp->rc.opt.method->name);
-        fputs(",\n  \"tol\": ", f);
-        json_number(f, rp->rc.opt.tol);
-        fprintf(f, ",\n  \"steps\": %ld,\n  \"rhs_evals\": %ld,\n  \"events\": %ld", sim_steps(s),
-                sim_evals(s), sim_events(s));
-        fputs(",\n  \"params\": ", f);
-        json_params(f, p);
-        fputs("\n}\n", f);
+        json_writer jw;
+        json_begin(&jw, stdout);
+        json_object(&jw, NULL, JSON_LINES);
+        json_str(&jw, "preset", ps->name);
+        json_str(&jw, "status", st ? cap_status_str(st) : "ok");
+        json_num(&jw, "status_tau", st ? sim_status_tau(s) : NAN);
+        json_int(&jw, "changes", (long long)tl->n);
+        json_int(&jw, "changes_applied", (long long)next);
+        json_num(&jw, "tau_end", sim_tau(s));
+        json_num(&jw, "window_start", w.tau_w);
+        json_num(&jw, "window_end", (double)wp.n1 * T);
+        json_int(&jw, "window_periods", nwin);
+        json_nums(&jw, "final_state", y, 4);
+        json_int(&jw, "final_phase", sim_phase(s));
+        json_str(&jw, "recorded_state", check);
+        json_num(&jw, "avg_progression", avg);
+        json_num(&jw, "avg_progression_cm", analysis_cm_per_period(p, avg));
+        json_num(&jw, "mean_velocity_cm_s", analysis_velocity_cm_s(p, avg));
+        json_num(&jw, "theta_min", w.theta_min);
+        json_num(&jw, "theta_max", w.theta_max);
+        json_num(&jw, "stick_fraction", stick);
+        cli_json_method(&jw, &rp->rc);
+        json_int(&jw, "steps", sim_steps(s));
+        json_int(&jw, "rhs_evals", sim_evals(s));
+        json_int(&jw, "events", sim_events(s));
+        json_params(&jw, "params", p);
+        json_end(&jw);
+        json_finish(&jw);
     } else {
         printf("preset       %s (%s)\n", ps->name, ps->path);
         printf("timeline     %zu changes, %zu applied", tl->n, next);

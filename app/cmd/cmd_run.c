@@ -73,63 +73,34 @@ static void print_text(const cli_run *r, const steady_summary *s)
 static void print_json(const cli_run *r, const steady_summary *s)
 {
     const capsule_params *p = &r->p;
-    FILE *f = stdout;
-    fputs("{\n  \"status\": ", f);
-    json_string(f, cap_status_name(s->status));
-    fputs(",\n  \"status_message\": ", f);
-    json_string(f, cap_status_str(s->status));
-    fputs(",\n  \"status_tau\": ", f);
-    json_number(f, s->status ? s->status_tau : NAN);
-    fputs(",\n  \"avg_progression\": ", f);
-    json_number(f, s->avg_progression);
-    fputs(",\n  \"avg_progression_cm\": ", f);
-    json_number(f, analysis_cm_per_period(p, s->avg_progression));
-    fputs(",\n  \"mean_velocity_cm_s\": ", f);
-    json_number(f, analysis_velocity_cm_s(p, s->avg_progression));
-    fputs(",\n  \"theta_min\": ", f);
-    json_number(f, s->npoincare ? s->theta_min : NAN);
-    fputs(",\n  \"theta_max\": ", f);
-    json_number(f, s->npoincare ? s->theta_max : NAN);
-    fputs(",\n  \"stick_fraction\": ", f);
-    json_number(f, s->stick_fraction);
-    fprintf(f, ",\n  \"period\": %d", s->period);
-    fputs(",\n  \"tau_start\": ", f);
-    json_number(f, s->tau_start);
-    fputs(",\n  \"tau_end\": ", f);
-    json_number(f, s->tau_end);
-    fputs(",\n  \"final_state\": [", f);
-    for (int k = 0; k < 4; k++) {
-        if (k)
-            fputs(", ", f);
-        json_number(f, s->final_state[k]);
-    }
-    fputs("],\n  \"poincare\": [", f);
-    for (int n = 0; n < s->npoincare; n++) {
-        fputs(n ? ",\n    [" : "\n    [", f);
-        for (int k = 0; k < 4; k++) {
-            if (k)
-                fputs(", ", f);
-            json_number(f, s->poincare[n][k]);
-        }
-        fputc(']', f);
-    }
-    fputs("],\n  \"method\": ", f);
-    json_string(f, r->rc.opt.method->name);
-    fputs(",\n  \"tol\": ", f);
-    json_number(f, r->rc.opt.tol);
-    fputs(",\n  \"transient\": ", f);
-    cli_json_transient(f, &r->rc, s);
-    fprintf(f, ",\n  \"periods\": %d", r->rc.periods);
-    fprintf(f, ",\n  \"steps\": %ld,\n  \"rhs_evals\": %ld,\n  \"events\": %ld", s->steps, s->evals,
-            s->events);
-    fputs(",\n  \"preset\": ", f);
-    if (r->have_preset)
-        json_string(f, r->ps.name);
-    else
-        fputs("null", f);
-    fputs(",\n  \"params\": ", f);
-    json_params(f, p);
-    fputs("\n}\n", f);
+    json_writer w;
+    json_begin(&w, stdout);
+    json_object(&w, NULL, JSON_LINES);
+    cli_json_status(&w, s->status);
+    json_num(&w, "status_tau", s->status ? s->status_tau : NAN);
+    json_num(&w, "avg_progression", s->avg_progression);
+    json_num(&w, "avg_progression_cm", analysis_cm_per_period(p, s->avg_progression));
+    json_num(&w, "mean_velocity_cm_s", analysis_velocity_cm_s(p, s->avg_progression));
+    json_num(&w, "theta_min", s->npoincare ? s->theta_min : NAN);
+    json_num(&w, "theta_max", s->npoincare ? s->theta_max : NAN);
+    json_num(&w, "stick_fraction", s->stick_fraction);
+    json_int(&w, "period", s->period);
+    json_num(&w, "tau_start", s->tau_start);
+    json_num(&w, "tau_end", s->tau_end);
+    json_nums(&w, "final_state", s->final_state, 4);
+    json_array(&w, "poincare", JSON_LINES);
+    for (int n = 0; n < s->npoincare; n++)
+        json_nums(&w, NULL, s->poincare[n], 4);
+    json_end(&w);
+    cli_json_method(&w, &r->rc);
+    cli_json_transient(&w, &r->rc, s);
+    json_int(&w, "periods", r->rc.periods);
+    json_int(&w, "steps", s->steps);
+    json_int(&w, "rhs_evals", s->evals);
+    json_int(&w, "events", s->events);
+    cli_json_preset_params(&w, r);
+    json_end(&w);
+    json_finish(&w);
 }
 
 /* --save-preset: the parameters after the preset and every --set, and the run settings. */

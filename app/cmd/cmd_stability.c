@@ -151,92 +151,65 @@ static void print_text(const stability_args *a, const steady_summary *s, int K,
                f->tangent_tau, cap_status_str(f->tangent_status));
 }
 
+/* The orbit found: its point, multipliers, monodromy matrix, events. */
+static void print_json_orbit(json_writer *w, const floquet_result *f)
+{
+    json_nums(w, "orbit", f->orbit, 4);
+    cli_json_multipliers(w, "multipliers", f->re, f->im, f->mod, 3);
+    json_array(w, "monodromy", JSON_INLINE);
+    for (int i = 0; i < 3; i++)
+        json_nums(w, NULL, &f->M[3 * i], 3);
+    json_end(w);
+    json_bool(w, "stable", f->stable);
+    json_str(w, "leading", kind_name(f->kind));
+    json_str(w, "start_phase", floquet_phase_name(f->start_phase));
+    json_array(w, "events", JSON_LINES);
+    int m = f->nevents < FLOQUET_MAX_EVENTS ? f->nevents : FLOQUET_MAX_EVENTS;
+    for (int k = 0; k < m; k++) {
+        json_object(w, NULL, JSON_INLINE);
+        json_num(w, "tau", f->ev[k].tau);
+        json_str(w, "from", floquet_phase_name(f->ev[k].from));
+        json_str(w, "to", floquet_phase_name(f->ev[k].to));
+        json_end(w);
+    }
+    json_end(w);
+    json_int(w, "nevents", f->nevents);
+    char seq[512];
+    sequence(f, seq, sizeof seq);
+    json_str(w, "sequence", seq);
+    json_num(w, "progression", f->progression);
+    json_bool(w, "grazing", f->tangent_status != CAP_OK);
+}
+
 static void print_json(const stability_args *a, const steady_summary *s, int K,
                        const floquet_result *f)
 {
-    FILE *o = stdout;
-    fputs("{\n  \"status\": ", o);
-    json_string(o, cap_status_name(f->status));
-    fputs(",\n  \"status_message\": ", o);
-    json_string(o, cap_status_str(f->status));
-    fprintf(o, ",\n  \"period\": %d,\n  \"period_searched\": %d,\n  \"run_period\": %d",
-            f->status == CAP_OK ? f->period : K, K, s->period);
-    fputs(",\n  \"reduced_state\": [\"theta\", \"theta'\", \"X'\"]", o);
-    fputs(",\n  \"note\": ", o);
-    json_string(o, "multipliers of the reduced state (theta, theta', X'); X is excluded by "
-                   "translation invariance (orbit[2] is the run's X at the section)");
-    fputs(",\n  \"residual\": ", o);
-    json_number(o, f->residual);
-    fprintf(o, ",\n  \"iterations\": %d,\n  \"restarts\": %d", f->iterations, f->restarts);
-    if (f->status != CAP_OK) {
-        fputs(",\n  \"orbit\": null,\n  \"multipliers\": null,\n  \"stable\": null,\n"
-              "  \"events\": null",
-              o);
+    json_writer w;
+    json_begin(&w, stdout);
+    json_object(&w, NULL, JSON_LINES);
+    cli_json_status(&w, f->status);
+    json_int(&w, "period", f->status == CAP_OK ? f->period : K);
+    json_int(&w, "period_searched", K);
+    json_int(&w, "run_period", s->period);
+    cli_json_reduced(&w, "multipliers of the reduced state (theta, theta', X'); X is excluded by "
+                         "translation invariance (orbit[2] is the run's X at the section)");
+    json_num(&w, "residual", f->residual);
+    json_int(&w, "iterations", f->iterations);
+    json_int(&w, "restarts", f->restarts);
+    if (f->status == CAP_OK) {
+        print_json_orbit(&w, f);
     } else {
-        fputs(",\n  \"orbit\": [", o);
-        for (int k = 0; k < 4; k++) {
-            if (k)
-                fputs(", ", o);
-            json_number(o, f->orbit[k]);
-        }
-        fputs("],\n  \"multipliers\": [", o);
-        for (int k = 0; k < 3; k++) {
-            fputs(k ? ", {\"re\": " : "{\"re\": ", o);
-            json_number(o, f->re[k]);
-            fputs(", \"im\": ", o);
-            json_number(o, f->im[k]);
-            fputs(", \"abs\": ", o);
-            json_number(o, f->mod[k]);
-            fputc('}', o);
-        }
-        fputs("],\n  \"monodromy\": [", o);
-        for (int i = 0; i < 3; i++) {
-            fputs(i ? ", [" : "[", o);
-            for (int j = 0; j < 3; j++) {
-                if (j)
-                    fputs(", ", o);
-                json_number(o, f->M[3 * i + j]);
-            }
-            fputc(']', o);
-        }
-        fprintf(o, "],\n  \"stable\": %s,\n  \"leading\": ", f->stable ? "true" : "false");
-        json_string(o, kind_name(f->kind));
-        fputs(",\n  \"start_phase\": ", o);
-        json_string(o, floquet_phase_name(f->start_phase));
-        fputs(",\n  \"events\": [", o);
-        int m = f->nevents < FLOQUET_MAX_EVENTS ? f->nevents : FLOQUET_MAX_EVENTS;
-        for (int k = 0; k < m; k++) {
-            fputs(k ? ",\n    {\"tau\": " : "\n    {\"tau\": ", o);
-            json_number(o, f->ev[k].tau);
-            fputs(", \"from\": ", o);
-            json_string(o, floquet_phase_name(f->ev[k].from));
-            fputs(", \"to\": ", o);
-            json_string(o, floquet_phase_name(f->ev[k].to));
-            fputc('}', o);
-        }
-        fprintf(o, "],\n  \"nevents\": %d", f->nevents);
-        char seq[512];
-        sequence(f, seq, sizeof seq);
-        fputs(",\n  \"sequence\": ", o);
-        json_string(o, seq);
-        fputs(",\n  \"progression\": ", o);
-        json_number(o, f->progression);
-        fputs(",\n  \"grazing\": ", o);
-        fputs(f->tangent_status == CAP_OK ? "false" : "true", o);
+        json_null(&w, "orbit");
+        json_null(&w, "multipliers");
+        json_null(&w, "stable");
+        json_null(&w, "events");
     }
-    fputs(",\n  \"method\": ", o);
-    json_string(o, a->r.rc.opt.method->name);
-    fputs(",\n  \"tol\": ", o);
-    json_number(o, a->r.rc.opt.tol);
-    fprintf(o, ",\n  \"transient\": %d,\n  \"periods\": %d", a->r.rc.transient, a->r.rc.periods);
-    fputs(",\n  \"preset\": ", o);
-    if (a->r.have_preset)
-        json_string(o, a->r.ps.name);
-    else
-        fputs("null", o);
-    fputs(",\n  \"params\": ", o);
-    json_params(o, &a->r.p);
-    fputs("\n}\n", o);
+    cli_json_method(&w, &a->r.rc);
+    json_int(&w, "transient", a->r.rc.transient);
+    json_int(&w, "periods", a->r.rc.periods);
+    cli_json_preset_params(&w, &a->r);
+    json_end(&w);
+    json_finish(&w);
 }
 
 int cmd_stability(int argc, char **argv)

@@ -17,73 +17,58 @@
 #include <time.h>
 #include <unistd.h>
 
+static void print_json_point(json_writer *w, const cli_run *r, const sweep_point *pt)
+{
+    capsule_params q = r->p;
+    params_set(&q, r->sw.param, pt->value);
+    json_object(w, NULL, JSON_INLINE);
+    json_num(w, "value", pt->value);
+    json_str(w, "direction", pt->dir > 0 ? "up" : "down");
+    json_str(w, "status", cap_status_name(pt->status));
+    json_num(w, "avg_progression", pt->avg_progression);
+    json_num(w, "avg_progression_cm", analysis_cm_per_period(&q, pt->avg_progression));
+    json_num(w, "theta_min", pt->npoincare ? pt->theta_min : NAN);
+    json_num(w, "theta_max", pt->npoincare ? pt->theta_max : NAN);
+    json_num(w, "stick_fraction", pt->stick_fraction);
+    if (r->sw.stability) {
+        json_num(w, "max_multiplier", pt->max_multiplier);
+        json_num(w, "lyapunov_max", pt->lyapunov_max);
+    }
+    if (r->sw.attractors)
+        json_str(w, "attractor", pt->attractor.id[0] ? pt->attractor.id : NULL);
+    json_int(w, "period", pt->period);
+    json_int(w, "transient", pt->transient_used);
+    json_int(w, "cycle", pt->cycle);
+    json_num(w, "residual", pt->residual);
+    json_nums(w, "theta_poincare", pt->theta_poincare, (size_t)pt->npoincare);
+    json_end(w);
+}
+
 static void print_json(const cli_run *r, const sweep_result *res)
 {
-    FILE *f = stdout;
-    fputs("{\"param\": ", f);
-    json_string(f, params_info((size_t)r->sw.param)->name);
-    fprintf(f, ", \"from\": ");
-    json_number(f, r->sw.from);
-    fprintf(f, ", \"to\": ");
-    json_number(f, r->sw.to);
-    fprintf(f,
-            ", \"steps\": %d, \"ic\": \"%s\", \"direction\": \"%s\", \"transient\": %d, "
-            "\"converge\": %s, \"periods\": %d, \"method\": ",
-            r->sw.steps, r->sw.ic == SWEEP_FOLLOW ? "follow" : "fresh",
-            r->sw.direction == SWEEP_BOTH   ? "both"
-            : r->sw.direction == SWEEP_DOWN ? "down"
-                                            : "up",
-            r->rc.transient, r->rc.converge ? "true" : "false", r->rc.periods);
-    json_string(f, r->rc.opt.method->name);
-    fputs(", \"tol\": ", f);
-    json_number(f, r->rc.opt.tol);
-    fputs(",\n \"params\": ", f);
-    json_params(f, &r->p);
-    fputs(",\n \"points\": [", f);
-    for (size_t i = 0; i < res->n; i++) {
-        const sweep_point *pt = &res->pts[i];
-        fputs(i ? ",\n  {" : "\n  {", f);
-        fputs("\"value\": ", f);
-        json_number(f, pt->value);
-        fprintf(f, ", \"direction\": \"%s\", \"status\": ", pt->dir > 0 ? "up" : "down");
-        json_string(f, cap_status_name(pt->status));
-        fputs(", \"avg_progression\": ", f);
-        json_number(f, pt->avg_progression);
-        fputs(", \"avg_progression_cm\": ", f);
-        capsule_params q = r->p;
-        params_set(&q, r->sw.param, pt->value);
-        json_number(f, analysis_cm_per_period(&q, pt->avg_progression));
-        fputs(", \"theta_min\": ", f);
-        json_number(f, pt->npoincare ? pt->theta_min : NAN);
-        fputs(", \"theta_max\": ", f);
-        json_number(f, pt->npoincare ? pt->theta_max : NAN);
-        fputs(", \"stick_fraction\": ", f);
-        json_number(f, pt->stick_fraction);
-        if (r->sw.stability) {
-            fputs(", \"max_multiplier\": ", f);
-            json_number(f, pt->max_multiplier);
-            fputs(", \"lyapunov_max\": ", f);
-            json_number(f, pt->lyapunov_max);
-        }
-        if (r->sw.attractors) {
-            fputs(", \"attractor\": ", f);
-            if (pt->attractor.id[0])
-                json_string(f, pt->attractor.id);
-            else
-                fputs("null", f);
-        }
-        fprintf(f, ", \"period\": %d, \"transient\": %d, \"cycle\": %d, \"residual\": ", pt->period,
-                pt->transient_used, pt->cycle);
-        json_number(f, pt->residual);
-        fputs(", \"theta_poincare\": [", f);
-        for (int k = 0; k < pt->npoincare; k++) {
-            if (k)
-                fputs(", ", f);
-            json_number(f, pt->theta_poincare[k]);
-        }
-        fputs("]}", f);
-    }
-    fputs("\n]}\n", f);
+    json_writer w;
+    json_begin(&w, stdout);
+    json_object(&w, NULL, JSON_LINES);
+    json_str(&w, "param", params_info((size_t)r->sw.param)->name);
+    json_num(&w, "from", r->sw.from);
+    json_num(&w, "to", r->sw.to);
+    json_int(&w, "steps", r->sw.steps);
+    json_str(&w, "ic", r->sw.ic == SWEEP_FOLLOW ? "follow" : "fresh");
+    json_str(&w, "direction",
+             r->sw.direction == SWEEP_BOTH   ? "both"
+             : r->sw.direction == SWEEP_DOWN ? "down"
+                                             : "up");
+    json_int(&w, "transient", r->rc.transient);
+    json_bool(&w, "converge", r->rc.converge);
+    json_int(&w, "periods", r->rc.periods);
+    cli_json_method(&w, &r->rc);
+    json_params(&w, "params", &r->p);
+    json_array(&w, "points", JSON_LINES);
+    for (size_t i = 0; i < res->n; i++)
+        print_json_point(&w, r, &res->pts[i]);
+    json_end(&w);
+    json_end(&w);
+    json_finish(&w);
 }
 
 static void print_text(const cli_run *r, const sweep_result *res)
