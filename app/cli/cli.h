@@ -60,7 +60,9 @@ enum {
     CLI_GIVEN_TRANSIENT = 1u << 3,
     CLI_GIVEN_PERIODS = 1u << 4,
     CLI_GIVEN_IC = 1u << 5,
-    CLI_GIVEN_DIR = 1u << 6
+    CLI_GIVEN_DIR = 1u << 6,
+    CLI_GIVEN_X = 1u << 7, /* --x and --y of a grid */
+    CLI_GIVEN_Y = 1u << 8
 };
 
 /* The run options (--preset, --set, --transient, --periods, --method, --tol, --dt, --locate,
@@ -202,9 +204,67 @@ void cli_json_multipliers(json_writer *w, const char *key, const double *re, con
 /* "reduced_state": ["theta", "theta'", "X'"] and "note": note. */
 void cli_json_reduced(json_writer *w, const char *note);
 
-/* Parse a map axis NAME:FROM:TO:N (capsule map, capsule figure surface); one-line error naming
- * the option and the text on failure. */
-int cli_map_axis(const char *opt, const char *text, map_axis *a);
+/*
+ * The prologue every command that runs the model goes through (app/cli/cli_start.c):
+ * cli_start initialises the command's cli_run (at offset run in its arguments, with task),
+ * calls defaults, parses the options, then check (the command's own checks of its options),
+ * refuses a missing required output, applies the preset and every --set (cli_run_finish),
+ * refuses friction=sign with CLI_EXACT, checks the sweep options and their work with
+ * CLI_SWEEP, calls prepare (checks of the final parameters, the work estimate), checks one
+ * run's work with CLI_WORK_RUN and every output's image format and directory. It returns
+ * OPT_GO when the work may start, else the exit code (0 after --help, 2 for bad input); the
+ * caller frees the cli_run in either case. cli_main is cli_start, then body when it may run,
+ * then cleanup and cli_run_free whatever happened; it returns the exit code. A hook returns 0,
+ * or -1 with the error printed (exit 2); body returns the exit code.
+ */
+enum { CLI_EXACT = 1u << 0, CLI_SWEEP = 1u << 1, CLI_WORK_RUN = 1u << 2 };
+/* The image formats an output takes (bits of enum plot_format); 0: any file. */
+#define CLI_PNG   1u
+#define CLI_IMAGE 7u
+typedef struct cli_output {
+    const char *opt; /* "--csv", "-o" */
+    size_t offset;   /* of its path (const char *, NULL when not given) in the arguments */
+    unsigned formats;
+    int required;
+} cli_output;
+typedef struct cli_command {
+    const cmd_entry *entry;
+    size_t run; /* offset of the cli_run in the arguments */
+    int task;   /* enum cli_task */
+    unsigned flags;
+    void (*defaults)(void *args); /* after cli_run_init, before parsing (may be NULL) */
+    int (*check)(void *args);
+    int (*prepare)(void *args);
+    int (*body)(void *args);
+    void (*cleanup)(void *args);
+    const cli_output *outputs; /* ends with opt NULL; may be NULL */
+} cli_command;
+int cli_start(const cli_command *c, int argc, char **argv, void *args);
+int cli_main(const cli_command *c, int argc, char **argv, void *args);
+/* "WHAT: friction=sign (...) has no stick events ...; use friction=exact" and -1 when r's
+ * friction is sign; else 0. */
+int cli_require_exact(const cli_run *r, const char *what);
+
+/*
+ * A grid axis NAME:FROM:TO:N (map, basins, the surface and basins figures): a numeric
+ * parameter, two finite ends that its range allows, and 1 to 100000 values, the ends different
+ * when N > 1. 0, or -1 with one line naming the option and the part that is wrong.
+ */
+int cli_axis_parse(const char *opt, const char *text, map_axis *a);
+/* The axis as an option (OPT_CALL at the map_axis's offset, with a CLI_GIVEN bit). */
+int cli_axis_option(void *axis, const char *opt, const char *const *v, char *err, size_t len);
+#define CLI_AXIS_SPEC(opt, off, bit, text)                                                         \
+    {                                                                                              \
+        .name = opt, .type = OPT_CALL, .fn = cli_axis_option, .nvalues = 1,                        \
+        .arg = "NAME:FROM:TO:N", .offset = off, .given = bit, .help = text                         \
+    }
+/* The two axes of a grid: both given (CLI_GIVEN_X, CLI_GIVEN_Y in given), of different
+ * parameters, at least min_n values each; 0, or -1 with "what: ..." printed. */
+int cli_grid_check(const char *what, unsigned given, const map_axis *x, const map_axis *y,
+                   int min_n);
+/* cli_work_check of `runs` runs of `periods` periods each, at every corner of the grid. */
+int cli_grid_work(const cli_run *r, const map_axis *x, const map_axis *y, double runs,
+                  double periods, double bytes);
 
 /* Number of online processors (>= 1). */
 int cli_cores(void);

@@ -117,7 +117,7 @@ static int store(const opt_spec *s, const char *opt, void *target, const char *c
     case OPT_CALL: {
         char err[1024];
         err[0] = '\0';
-        if (s->fn(target, opt, vals, err, sizeof err) != 0) {
+        if (s->fn(dst, opt, vals, err, sizeof err) != 0) {
             if (err[0]) /* else the handler has printed it */
                 error("%s", err);
             return -1;

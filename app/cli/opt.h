@@ -21,7 +21,7 @@ enum opt_type {
     OPT_DOUBLE, /* double, finite, in [lo, hi] (lo excluded when lo_open) */
     OPT_STRING, /* const char *, pointing into argv */
     OPT_CHOICE, /* int: the index of the value in choices "a|b|c" (or choice_values[index]) */
-    OPT_CALL    /* fn(target, "--name", values, ...) with nvalues values (0: a flag) */
+    OPT_CALL    /* fn(target + offset, "--name", values, ...) with nvalues values (0: a flag) */
 };
 
 /* An OPT_CALL handler: 0, or -1 with one sentence in err (it names the option itself; an
@@ -34,7 +34,8 @@ typedef struct opt_spec {
     char shortname;           /* 'o' for -o, or 0 */
     int type;                 /* enum opt_type */
     const char *arg;          /* placeholder for --help ("FILE"); NULL for a flag */
-    size_t offset;            /* where the value goes, from the group's target */
+    size_t offset;            /* where the value goes (OPT_CALL: what fn gets), from the group's
+                                 target */
     double lo, hi;            /* OPT_INT, OPT_DOUBLE: the allowed range */
     int lo_open;              /* OPT_DOUBLE: lo itself is not allowed */
     const char *choices;      /* OPT_CHOICE: "dense|bisect" */

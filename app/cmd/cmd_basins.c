@@ -23,36 +23,15 @@
 typedef struct basins_args {
     cli_run r;
     basins_config c;
-    int have_x, have_y, json, lyap;
+    int json, lyap;
     const char *csv, *png;
 } basins_args;
 
-static int on_axis(void *target, const char *opt, const char *const *v, char *err, size_t len)
-{
-    basins_args *a = target;
-    int x = opt[2] == 'x';
-    (void)err;
-    (void)len;
-    if (cli_map_axis(opt, v[0], x ? &a->c.x : &a->c.y))
-        return -1;
-    *(x ? &a->have_x : &a->have_y) = 1;
-    return 0;
-}
-
 static const opt_spec basins_specs[] = {
-    {.name = "x",
-     .type = OPT_CALL,
-     .fn = on_axis,
-     .nvalues = 1,
-     .arg = "NAME:FROM:TO:N",
-     .help = "the first axis: an initial-state value (theta0, dtheta0,\nX0, dX0) or a "
-             "parameter, its range and number of values"},
-    {.name = "y",
-     .type = OPT_CALL,
-     .fn = on_axis,
-     .nvalues = 1,
-     .arg = "NAME:FROM:TO:N",
-     .help = "the second axis, likewise"},
+    CLI_AXIS_SPEC("x", offsetof(basins_args, c.x), CLI_GIVEN_X,
+                  "the first axis: an initial-state value (theta0, dtheta0,\nX0, dX0) or a "
+                  "parameter, its range and number of values"),
+    CLI_AXIS_SPEC("y", offsetof(basins_args, c.y), CLI_GIVEN_Y, "the second axis, likewise"),
     {.name = "threads",
      .type = OPT_INT,
      .arg = "N",
@@ -391,66 +370,67 @@ static int write_png(const basins_args *a, const basins_result *b)
     return rc;
 }
 
-int cmd_basins(int argc, char **argv)
+static void basins_defaults(void *args)
 {
-    basins_args a;
-    memset(&a, 0, sizeof a);
-    cli_run_init(&a.r);
-    basins_config_default(&a.c);
-    a.c.threads = cli_cores();
-    a.lyap = 100;
-    cli_run *r = &a.r;
-    basins_config *c = &a.c;
-    int rc = opt_parse(&cmd_basins_entry, argc, argv, &a, &r->given);
-    if (rc != OPT_GO)
-        goto out;
-    rc = EXIT_USAGE;
-    if (!a.have_x || !a.have_y) {
-        cli_error("basins: --%s NAME:FROM:TO:N is required", a.have_x ? "y" : "x");
-        goto out;
-    }
-    if (c->x.param == c->y.param) {
-        cli_error("basins: --x and --y are both '%s'", params_info((size_t)c->x.param)->name);
-        goto out;
-    }
+    basins_args *a = args;
+    basins_config_default(&a->c);
+    a->c.threads = cli_cores();
+    a->lyap = 100;
+}
+
+static int basins_check(void *args)
+{
+    basins_args *a = args;
+    const basins_config *c = &a->c;
+    if (cli_grid_check("basins", a->r.given, &c->x, &c->y, 1))
+        return -1;
     if (c->starts >= 2 &&
         (basins_by_state(c) || c->x.param == params_find("theta0") ||
          c->x.param == params_find("dtheta0") || c->y.param == params_find("theta0") ||
          c->y.param == params_find("dtheta0"))) {
         cli_error("basins: --starts runs theta0 x dtheta0 in every cell: the axes must be "
                   "parameters");
-        goto out;
+        return -1;
     }
-    if (!a.csv) {
-        cli_error("basins: --csv FILE is required");
-        goto out;
-    }
-    if (cli_run_finish(r))
-        goto out;
-    if (cli_engines.writer && fileio_check_writable(a.csv) != 0) {
-        cli_error("--csv %s: cannot write there: %s", a.csv, fileio_strerror(errno));
-        goto out;
-    }
-    if (a.png && plot_format_of(a.png) < 0) {
-        cli_error("--png %s: the file name must end in .png, .svg or .pdf", a.png);
-        goto out;
-    }
-    if (a.png && cli_engines.writer && fileio_check_writable(a.png) != 0) {
-        cli_error("--png %s: cannot write there: %s", a.png, fileio_strerror(errno));
-        goto out;
-    }
-    /* the work at the costliest corner, for every run: the run, Newton's few periods and the
-     * pass (about 10 periods of the variational flow), Benettin's periods when no period */
+    return 0;
+}
+
+/* The work at the costliest corner, for every run: the run, Newton's few periods and the pass
+ * (about 10 periods of the variational flow), Benettin's periods when no period. */
+static int basins_prepare(void *args)
+{
+    basins_args *a = args;
+    const cli_run *r = &a->r;
+    const basins_config *c = &a->c;
     double runs = (double)c->x.n * c->y.n * (c->starts >= 2 ? (double)c->starts * c->starts : 1);
-    double span = r->rc.transient + (double)r->rc.periods + 10 + 2.6 * a.lyap;
-    for (int k = 0; k < 4; k++) {
-        capsule_params q = r->p;
-        params_set(&q, c->x.param, k & 1 ? c->x.to : c->x.from);
-        params_set(&q, c->y.param, k & 2 ? c->y.to : c->y.from);
-        if (cli_work_check(r, &q, runs, span * params_period(&q),
-                           runs * sizeof(attractor_orbit) + runs * sizeof(basins_cell)))
-            goto out;
-    }
+    double span = r->rc.transient + (double)r->rc.periods + 10 + 2.6 * a->lyap;
+    return cli_grid_work(r, &c->x, &c->y, runs, span,
+                         runs * sizeof(attractor_orbit) + runs * sizeof(basins_cell));
+}
+
+static const cli_output basins_outputs[] = {{"--csv", offsetof(basins_args, csv), 0, 1},
+                                            {"--png", offsetof(basins_args, png), CLI_IMAGE, 0},
+                                            {0}};
+
+static const cli_command basins_command = {
+    .entry = &cmd_basins_entry,
+    .run = offsetof(basins_args, r),
+    .task = CLI_TASK_TRAJ,
+    .defaults = basins_defaults,
+    .check = basins_check,
+    .prepare = basins_prepare,
+    .outputs = basins_outputs,
+};
+
+int cmd_basins(int argc, char **argv)
+{
+    basins_args a;
+    memset(&a, 0, sizeof a);
+    cli_run *r = &a.r;
+    basins_config *c = &a.c;
+    int rc = cli_start(&basins_command, argc, argv, &a);
+    if (rc != OPT_GO)
+        goto out;
     c->run = r->rc;
     c->run.samples = 0;
     c->attr.opt = r->rc.opt;

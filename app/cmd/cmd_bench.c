@@ -71,26 +71,33 @@ const cmd_entry cmd_bench_entry = {
     .exec = cmd_bench,
 };
 
+/* The work of every run timed; --variational needs the exact linearisation. */
+static int bench_prepare(void *args)
+{
+    bench_args *a = args;
+    if (cli_run_work(&a->r, a->repeat > 0 ? a->repeat : 5))
+        return -1;
+    return a->variational ? cli_require_exact(&a->r, "bench --variational") : 0;
+}
+
+static const cli_command bench_command = {
+    .entry = &cmd_bench_entry,
+    .run = offsetof(bench_args, r),
+    .task = CLI_TASK_RUN,
+    .prepare = bench_prepare,
+};
+
 int cmd_bench(int argc, char **argv)
 {
     bench_args a = {.min_time = 0.5};
-    cli_run_init(&a.r);
-    a.r.task = CLI_TASK_RUN;
     double *times = NULL;
-    int rc = opt_parse(&cmd_bench_entry, argc, argv, &a, &a.r.given);
+    int rc = cli_start(&bench_command, argc, argv, &a);
     if (rc != OPT_GO)
         goto out;
-    rc = EXIT_USAGE;
     int repeat = a.repeat;
     double min_time = a.min_time;
     cli_run *r = &a.r;
-    if (cli_run_finish(r) || cli_run_work(r, repeat > 0 ? repeat : 5))
-        goto out;
     r->rc.samples = 0;
-    if (a.variational && r->p.friction == FRICTION_SIGN) {
-        cli_error("bench: --variational needs friction=exact");
-        goto out;
-    }
     r->rc.opt.variational = a.variational;
     size_t cap = 64, n = 0;
     times = malloc(cap * sizeof *times);

@@ -385,59 +385,66 @@ static int write_csv(const continue_args *a, const cont_result *res)
     return 0;
 }
 
+/* The parameter and its range, from the options or the preset's [sweep]. */
+static int continue_prepare(void *args)
+{
+    continue_args *a = args;
+    const cli_run *r = &a->r;
+    if (!r->have_sweep_param || isnan(r->sw.from) || isnan(r->sw.to)) {
+        cli_error("continue: --param NAME, --from A and --to B are required (or a preset "
+                  "with a [sweep])");
+        return -1;
+    }
+    if (r->sw.from == r->sw.to) {
+        cli_error("continue: --from and --to are the same value");
+        return -1;
+    }
+    capsule_params q = r->p;
+    const char *name = params_info((size_t)r->sw.param)->name;
+    if (params_set(&q, r->sw.param, r->sw.from) != CAP_OK ||
+        params_set(&q, r->sw.param, r->sw.to) != CAP_OK) {
+        cli_error("continue: %s from %g to %g is outside what %s allows", name, r->sw.from,
+                  r->sw.to, name);
+        return -1;
+    }
+    return 0;
+}
+
+static int continue_body(void *args)
+{
+    continue_args *a = args;
+    cont_result res;
+    cont_cli_start st;
+    char err[400];
+    if (cont_cli_run(&a->r, &a->o, &res, &st, err, sizeof err) != CAP_OK) {
+        cli_error("continue: %s", err);
+        cont_result_free(&res);
+        return EXIT_FAIL;
+    }
+    if (a->json)
+        print_json(a, &res, &st);
+    else
+        print_text(a, &res, &st);
+    int rc = a->csv && write_csv(a, &res) ? EXIT_FAIL : EXIT_OK;
+    cont_result_free(&res);
+    return rc;
+}
+
+static const cli_output continue_outputs[] = {{"--csv", offsetof(continue_args, csv), 0, 0}, {0}};
+
+static const cli_command continue_command = {
+    .entry = &cmd_continue_entry,
+    .run = offsetof(continue_args, r),
+    .task = CLI_TASK_TRAJ,
+    .flags = CLI_EXACT,
+    .prepare = continue_prepare,
+    .body = continue_body,
+    .outputs = continue_outputs,
+};
+
 int cmd_continue(int argc, char **argv)
 {
     continue_args a;
     memset(&a, 0, sizeof a);
-    cli_run_init(&a.r);
-    int rc = opt_parse(&cmd_continue_entry, argc, argv, &a, &a.r.given);
-    if (rc != OPT_GO)
-        goto out;
-    rc = EXIT_USAGE;
-    if (cli_run_finish(&a.r))
-        goto out;
-    if (!a.r.have_sweep_param || isnan(a.r.sw.from) || isnan(a.r.sw.to)) {
-        cli_error("continue: --param NAME, --from A and --to B are required (or a preset "
-                  "with a [sweep])");
-        goto out;
-    }
-    if (a.r.sw.from == a.r.sw.to) {
-        cli_error("continue: --from and --to are the same value");
-        goto out;
-    }
-    capsule_params q = a.r.p;
-    const char *name = params_info((size_t)a.r.sw.param)->name;
-    if (params_set(&q, a.r.sw.param, a.r.sw.from) != CAP_OK ||
-        params_set(&q, a.r.sw.param, a.r.sw.to) != CAP_OK) {
-        cli_error("continue: %s from %g to %g is outside what %s allows", name, a.r.sw.from,
-                  a.r.sw.to, name);
-        goto out;
-    }
-    if (a.r.p.friction == FRICTION_SIGN) {
-        cli_error("continue: friction=sign (the paper's Sign(0) = 0) has no stick events and "
-                  "no exact linearisation; use friction=exact");
-        goto out;
-    }
-    if (a.csv && fileio_check_writable(a.csv) != 0) {
-        cli_error("continue: --csv %s: cannot write there: %s", a.csv, strerror(errno));
-        goto out;
-    }
-    rc = EXIT_FAIL;
-    cont_result res;
-    cont_cli_start st;
-    char err[400];
-    if (cont_cli_run(&a.r, &a.o, &res, &st, err, sizeof err) != CAP_OK) {
-        cli_error("continue: %s", err);
-        cont_result_free(&res);
-        goto out;
-    }
-    if (a.json)
-        print_json(&a, &res, &st);
-    else
-        print_text(&a, &res, &st);
-    rc = a.csv && write_csv(&a, &res) ? EXIT_FAIL : EXIT_OK;
-    cont_result_free(&res);
-out:
-    cli_run_free(&a.r);
-    return rc;
+    return cli_main(&continue_command, argc, argv, &a);
 }

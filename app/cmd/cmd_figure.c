@@ -29,6 +29,7 @@ enum size_kind { SIZE_DEFAULT = 0, SIZE_PX, SIZE_CM, SIZE_COLUMN, SIZE_PAGE };
 /* The command's arguments: the request, and what only the command uses. */
 typedef struct fig_args {
     fig_request q;
+    const fig_kind *kind;
     const char *out, *data, *xspec, *yspec;
     int size_kind;         /* enum size_kind */
     double size_w, size_h; /* px or cm, as size_kind says */
@@ -426,37 +427,24 @@ static void kind_defaults(const fig_kind *k, fig_args *a)
     }
 }
 
-/* The output names, then the run and the kind's needs; 0, or -1 with the error printed. */
-static int check_request(const fig_kind *k, fig_args *a)
+/* Before the preset and --set: --values of a swept parameter need it named. */
+static int figure_check(void *args)
 {
-    fig_request *q = &a->q;
-    if (!a->out) {
-        cli_error("figure: give the output file with -o FILE.png|.svg|.pdf");
-        return -1;
-    }
-    if (plot_format_of(a->out) < 0) {
-        const char *dot = strrchr(a->out, '.');
-        if (dot && !strchr(dot, '/'))
-            cli_error("figure: %s: unknown image format '%s' (use .png, .svg or .pdf)", a->out,
-                      dot);
-        else
-            cli_error("figure: %s: no image extension (use .png, .svg or .pdf)", a->out);
-        return -1;
-    }
-    if (fileio_check_writable(a->out) != 0) {
-        cli_error("figure: %s: cannot write there: %s", a->out, fileio_strerror(errno));
-        return -1;
-    }
-    if (a->data && fileio_check_writable(a->data) != 0) {
-        cli_error("figure: --data %s: cannot write there: %s", a->data, fileio_strerror(errno));
-        return -1;
-    }
-    if (q->nvalues && !q->r.have_sweep_param && !(k->needs & FIG_RHO_VALUES)) {
+    const fig_args *a = args;
+    const fig_kind *k = a->kind;
+    if (a->q.nvalues && !a->q.r.have_sweep_param && !(k->needs & FIG_RHO_VALUES)) {
         cli_error("figure %s: --values needs --param NAME", k->name);
         return -1;
     }
-    if (cli_run_finish(&q->r))
-        return -1;
+    return 0;
+}
+
+/* The run and the kind's needs, after the preset and --set; 0, or -1 with the error printed. */
+static int figure_prepare(void *args)
+{
+    fig_args *a = args;
+    const fig_kind *k = a->kind;
+    fig_request *q = &a->q;
     kind_defaults(k, a);
     if ((k->needs & FIG_SWEEP) && cli_sweep_check(&q->r))
         return -1;
@@ -512,17 +500,11 @@ static int check_request(const fig_kind *k, fig_args *a)
         return -1;
     }
     if (k->needs & FIG_GRID) {
-        if (cli_map_axis("--x", a->xspec, &q->x) || cli_map_axis("--y", a->yspec, &q->y))
+        char what[64];
+        snprintf(what, sizeof what, "figure %s", k->name);
+        if (cli_axis_parse("--x", a->xspec, &q->x) || cli_axis_parse("--y", a->yspec, &q->y) ||
+            cli_grid_check(what, CLI_GIVEN_X | CLI_GIVEN_Y, &q->x, &q->y, 2))
             return -1;
-        if (q->x.param == q->y.param) {
-            cli_error("figure %s: --x and --y are both '%s'", k->name,
-                      params_info((size_t)q->x.param)->name);
-            return -1;
-        }
-        if (q->x.n < 2 || q->y.n < 2) {
-            cli_error("figure %s: a surface needs at least 2 values on each axis", k->name);
-            return -1;
-        }
     }
     if (isnan(q->az))
         q->az = k->az;
@@ -530,6 +512,17 @@ static int check_request(const fig_kind *k, fig_args *a)
         q->el = k->el;
     return 0;
 }
+
+/* The kind's own run length (presets and --transient, --periods override it). */
+static void kind_run(void *args)
+{
+    fig_args *a = args;
+    a->q.r.rc.transient = a->kind->transient;
+    a->q.r.rc.periods = a->kind->periods;
+}
+
+static const cli_output figure_outputs[] = {
+    {"-o", ARG(out), CLI_IMAGE, 1}, {"--data", ARG(data), 0, 0}, {0}};
 
 /* Progress of a map on a terminal (user: whether stderr is one). */
 static int map_progress_tty(void *user, size_t done, size_t total)
@@ -638,22 +631,27 @@ int cmd_figure(int argc, char **argv)
     }
     fig_args a;
     memset(&a, 0, sizeof a);
-    cli_run_init(&a.q.r);
+    a.kind = k;
     a.q.kind = k->name;
-    a.q.r.rc.transient = k->transient;
-    a.q.r.rc.periods = k->periods;
-    /* figures over many runs are computed as capsule sweep and capsule map compute them */
-    if (k->needs & (FIG_SWEEP | FIG_GRID))
-        a.q.r.task = CLI_TASK_SWEEP;
     a.q.az = a.q.el = a.q.tau = NAN;
     opt_group groups[7];
     char name[64], usage[256], about[512];
     cmd_entry e =
         kind_entry(k, groups, name, sizeof name, usage, sizeof usage, about, sizeof about);
+    /* figures over many runs are computed as capsule sweep and capsule map compute them */
+    cli_command fc = {
+        .entry = &e,
+        .run = ARG(q.r),
+        .task = k->needs & (FIG_SWEEP | FIG_GRID) ? CLI_TASK_SWEEP : CLI_TASK_TRAJ,
+        .defaults = kind_run,
+        .check = figure_check,
+        .prepare = figure_prepare,
+        .outputs = figure_outputs,
+    };
     /* argv[1] (the kind) stands where opt_parse expects the command's name */
-    int rc = opt_parse(&e, argc - 1, argv + 1, &a, &a.q.r.given);
+    int rc = cli_start(&fc, argc - 1, argv + 1, &a);
     if (rc == OPT_GO)
-        rc = check_request(k, &a) ? EXIT_USAGE : make(k, &a);
+        rc = make(k, &a);
     cli_run_free(&a.q.r);
     return rc;
 }

@@ -40,18 +40,10 @@ const cmd_entry cmd_info_entry = {
     .exec = cmd_info,
 };
 
-int cmd_info(int argc, char **argv)
+static int info_body(void *args)
 {
-    info_args a = {0};
-    cli_run_init(&a.r);
-    int rc = opt_parse(&cmd_info_entry, argc, argv, &a, &a.r.given);
-    if (rc != OPT_GO)
-        goto out;
-    rc = EXIT_USAGE;
-    int json = a.json;
-    if (cli_run_finish(&a.r))
-        goto out;
-    const capsule_params *p = &a.r.p;
+    const info_args *a = args;
+    const capsule_params *p = &a->r.p;
     double eq[3], ap[3], A[3];
     int ne = analytic_equilibria(p->rho, eq), na = analytic_equilibria_approx(p->rho, ap);
     int nh = analytic_hb_amplitudes(p->rho, p->nu_p, p->h, p->omega, A);
@@ -60,7 +52,7 @@ int cmd_info(int argc, char **argv)
     model_stick_margins(p, 0.0, y0, &lo, &hi);
     int ph = p->dX0 != 0 ? (p->dX0 > 0 ? 1 : -1) : model_rest_phase(p, 0.0, y0);
     const char *phname = ph == 0 ? "stick" : ph > 0 ? "slip forward" : "slip backward";
-    if (json) {
+    if (a->json) {
         json_writer w;
         json_begin(&w, stdout);
         json_object(&w, NULL, JSON_LINES);
@@ -106,8 +98,18 @@ int cmd_info(int argc, char **argv)
         printf("at tau = 0   %s (stick band margins: D + mu- N = %.6g, mu+ N - D = %.6g)\n", phname,
                lo, hi);
     }
-    rc = EXIT_OK;
-out:
-    cli_run_free(&a.r);
-    return rc;
+    return EXIT_OK;
+}
+
+static const cli_command info_command = {
+    .entry = &cmd_info_entry,
+    .run = offsetof(info_args, r),
+    .task = CLI_TASK_TRAJ,
+    .body = info_body,
+};
+
+int cmd_info(int argc, char **argv)
+{
+    info_args a = {0};
+    return cli_main(&info_command, argc, argv, &a);
 }

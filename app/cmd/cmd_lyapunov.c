@@ -16,6 +16,7 @@
 typedef struct lyap_args {
     cli_run r;
     int batches, json;
+    int periods; /* measured: --periods, else LYAP_DEFAULT_PERIODS */
 } lyap_args;
 
 static const opt_spec lyap_specs[] = {
@@ -133,42 +134,52 @@ static void print_json(const lyap_args *a, const lyapunov_config *c, const lyapu
     json_finish(&w);
 }
 
+/* The measured periods (not the preset's), and their work with Benettin's variational flow. */
+static int lyap_prepare(void *args)
+{
+    lyap_args *a = args;
+    const cli_run *r = &a->r;
+    a->periods = (r->given & CLI_GIVEN_PERIODS) ? r->rc.periods : LYAP_DEFAULT_PERIODS;
+    double span = (r->rc.transient + (double)a->periods) * params_period(&r->p);
+    return cli_work_check(r, &r->p, 1, span, 0);
+}
+
+static int lyap_body(void *args)
+{
+    lyap_args *a = args;
+    lyapunov_config c;
+    lyapunov_config_default(&c);
+    c.transient = a->r.rc.transient;
+    c.periods = a->periods;
+    if (a->batches)
+        c.batches = a->batches;
+    if (c.batches > c.periods)
+        c.batches = c.periods;
+    c.opt = a->r.rc.opt;
+    lyapunov_result l;
+    lyapunov_run(&a->r.p, &c, NULL, &l);
+    if (a->json)
+        print_json(a, &c, &l);
+    else if (l.status == CAP_OK)
+        print_text(a, &c, &l);
+    if (l.status != CAP_OK) {
+        cli_error("lyapunov: the run stopped: %s", cap_status_str(l.status));
+        return EXIT_FAIL;
+    }
+    return EXIT_OK;
+}
+
+static const cli_command lyap_command = {
+    .entry = &cmd_lyapunov_entry,
+    .run = offsetof(lyap_args, r),
+    .task = CLI_TASK_TRAJ,
+    .flags = CLI_EXACT,
+    .prepare = lyap_prepare,
+    .body = lyap_body,
+};
+
 int cmd_lyapunov(int argc, char **argv)
 {
     lyap_args a = {0};
-    cli_run_init(&a.r);
-    int rc = opt_parse(&cmd_lyapunov_entry, argc, argv, &a, &a.r.given);
-    if (rc != OPT_GO)
-        goto out;
-    rc = EXIT_USAGE;
-    if (cli_run_finish(&a.r))
-        goto out;
-    if (a.r.p.friction == FRICTION_SIGN) {
-        cli_error("lyapunov: friction=sign (the paper's Sign(0) = 0) has no stick events and "
-                  "no exact linearisation; use friction=exact");
-        goto out;
-    }
-    lyapunov_config c;
-    lyapunov_config_default(&c);
-    c.transient = a.r.rc.transient;
-    c.periods = (a.r.given & CLI_GIVEN_PERIODS) ? a.r.rc.periods : LYAP_DEFAULT_PERIODS;
-    if (a.batches)
-        c.batches = a.batches;
-    if (c.batches > c.periods)
-        c.batches = c.periods;
-    c.opt = a.r.rc.opt;
-    lyapunov_result l;
-    lyapunov_run(&a.r.p, &c, NULL, &l);
-    if (a.json)
-        print_json(&a, &c, &l);
-    else if (l.status == CAP_OK)
-        print_text(&a, &c, &l);
-    rc = EXIT_OK;
-    if (l.status != CAP_OK) {
-        cli_error("lyapunov: the run stopped: %s", cap_status_str(l.status));
-        rc = EXIT_FAIL;
-    }
-out:
-    cli_run_free(&a.r);
-    return rc;
+    return cli_main(&lyap_command, argc, argv, &a);
 }

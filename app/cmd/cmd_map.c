@@ -66,35 +66,13 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
 typedef struct map_args {
     cli_run r;
     map_config c;
-    int have_x, have_y;
     const char *csv, *png;
 } map_args;
 
-static int on_axis(void *target, const char *opt, const char *const *v, char *err, size_t len)
-{
-    map_args *a = target;
-    int x = opt[2] == 'x';
-    (void)err;
-    (void)len;
-    if (cli_map_axis(opt, v[0], x ? &a->c.x : &a->c.y))
-        return -1;
-    *(x ? &a->have_x : &a->have_y) = 1;
-    return 0;
-}
-
 static const opt_spec map_specs[] = {
-    {.name = "x",
-     .type = OPT_CALL,
-     .fn = on_axis,
-     .nvalues = 1,
-     .arg = "NAME:FROM:TO:N",
-     .help = "the first parameter, its range and number of values"},
-    {.name = "y",
-     .type = OPT_CALL,
-     .fn = on_axis,
-     .nvalues = 1,
-     .arg = "NAME:FROM:TO:N",
-     .help = "the second parameter, likewise"},
+    CLI_AXIS_SPEC("x", offsetof(map_args, c.x), CLI_GIVEN_X,
+                  "the first parameter, its range and number of values"),
+    CLI_AXIS_SPEC("y", offsetof(map_args, c.y), CLI_GIVEN_Y, "the second parameter, likewise"),
     {.name = "threads",
      .type = OPT_INT,
      .arg = "N",
@@ -143,63 +121,56 @@ const cmd_entry cmd_map_entry = {
     .exec = cmd_map,
 };
 
+static void map_defaults(void *args)
+{
+    ((map_args *)args)->c.threads = cli_cores();
+}
+
+/* The grid; the columns of --stability are capsule stability's: its run settings too. */
+static int map_check(void *args)
+{
+    map_args *a = args;
+    if (cli_grid_check("map", a->r.given, &a->c.x, &a->c.y, 1))
+        return -1;
+    if (a->c.stability)
+        a->r.task = CLI_TASK_TRAJ;
+    return 0;
+}
+
+/* The work at the costliest corner, for every point. */
+static int map_prepare(void *args)
+{
+    map_args *a = args;
+    const cli_run *r = &a->r;
+    if (a->c.stability && cli_require_exact(r, "map --stability"))
+        return -1;
+    double runs = (double)a->c.x.n * a->c.y.n;
+    return cli_grid_work(r, &a->c.x, &a->c.y, runs, r->rc.transient + (double)r->rc.periods,
+                         runs * sizeof(map_point));
+}
+
+static const cli_output map_outputs[] = {
+    {"--csv", offsetof(map_args, csv), 0, 1}, {"--png", offsetof(map_args, png), CLI_PNG, 0}, {0}};
+
+static const cli_command map_command = {
+    .entry = &cmd_map_entry,
+    .run = offsetof(map_args, r),
+    .task = CLI_TASK_SWEEP,
+    .defaults = map_defaults,
+    .check = map_check,
+    .prepare = map_prepare,
+    .outputs = map_outputs,
+};
+
 int cmd_map(int argc, char **argv)
 {
     map_args a = {0};
-    cli_run_init(&a.r);
-    a.r.task = CLI_TASK_SWEEP;
-    a.c.threads = cli_cores();
     cli_run *r = &a.r;
     map_config *c = &a.c;
-    int rc = opt_parse(&cmd_map_entry, argc, argv, &a, &r->given);
+    int rc = cli_start(&map_command, argc, argv, &a);
     if (rc != OPT_GO)
         goto out;
-    rc = EXIT_USAGE;
-    int have_x = a.have_x, have_y = a.have_y;
     const char *csv = a.csv, *png = a.png;
-    if (!have_x || !have_y) {
-        cli_error("map: --%s NAME:FROM:TO:N is required", have_x ? "y" : "x");
-        goto out;
-    }
-    if (c->x.param == c->y.param) {
-        cli_error("map: --x and --y are both '%s'", params_info((size_t)c->x.param)->name);
-        goto out;
-    }
-    if (!csv) {
-        cli_error("map: --csv FILE is required");
-        goto out;
-    }
-    /* the columns of --stability are capsule stability's: its run settings too */
-    if (c->stability)
-        r->task = CLI_TASK_TRAJ;
-    if (cli_run_finish(r))
-        goto out;
-    if (c->stability && r->p.friction == FRICTION_SIGN) {
-        cli_error("map: --stability needs friction=exact (Sign mode has no stick events)");
-        goto out;
-    }
-    if (cli_engines.writer && fileio_check_writable(csv) != 0) {
-        cli_error("--csv %s: cannot write there: %s", csv, fileio_strerror(errno));
-        goto out;
-    }
-    if (png && cli_engines.writer && fileio_check_writable(png) != 0) {
-        cli_error("--png %s: cannot write there: %s", png, fileio_strerror(errno));
-        goto out;
-    }
-    if (png && plot_format_of(png) != PLOT_PNG) {
-        cli_error("--png %s: the file name must end in .png", png);
-        goto out;
-    }
-    /* the work at the costliest corner, for every point */
-    double runs = (double)c->x.n * c->y.n;
-    double span = r->rc.transient + (double)r->rc.periods;
-    for (int k = 0; k < 4; k++) {
-        capsule_params q = r->p;
-        params_set(&q, c->x.param, k & 1 ? c->x.to : c->x.from);
-        params_set(&q, c->y.param, k & 2 ? c->y.to : c->y.from);
-        if (cli_work_check(r, &q, runs, span * params_period(&q), runs * sizeof(map_point)))
-            goto out;
-    }
     c->run = r->rc;
     c->run.samples = 0;
     c->attractors = 1;

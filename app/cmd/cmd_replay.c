@@ -114,10 +114,27 @@ typedef struct replay_args {
     cli_run r;
     const char *csv, *save, *figure, *figout;
     int json, record_transient, force;
-    double tau_end;
+    double tau_end; /* --tau-end (NaN: none), then the end of the replay */
     struct change *changes;
     int nchanges;
+    /* from the timeline, before the replay: its last change that is applied, and the
+     * parameters after it with their period */
+    double tau_last, T;
+    capsule_params fin;
 } replay_args;
+
+/* What the replay did and measured, for the output. */
+typedef struct replay_out {
+    whole_periods wp;
+    long nwin; /* whole periods in the window */
+    observe w;
+    sim *s;
+    size_t next; /* changes applied */
+    int st;
+    double y[4], avg, stick;
+    const char *check; /* the recorded final state: "none", "match" or "differs" */
+    double check_diff;
+} replay_out;
 
 static int on_change(void *target, const char *opt, const char *const *v, char *err, size_t len)
 {
@@ -237,273 +254,338 @@ const cmd_entry cmd_replay_entry = {
     .exec = cmd_replay,
 };
 
-int cmd_replay(int argc, char **argv)
+/* The preset is the positional argument; --figure needs its file. */
+static int replay_check(void *args)
 {
-    replay_args a = {.tau_end = NAN};
-    cli_run_init(&a.r);
-    sim *s = NULL;
-    trajectory t;
-    traj_init(&t);
-    cli_csv_stream cs;
-    int cs_open = 0;
-    int rc = opt_parse(&cmd_replay_entry, argc, argv, &a, &a.r.given);
-    if (rc != OPT_GO)
-        goto out;
-    rc = EXIT_USAGE;
-    cli_run *rp = &a.r;
-    const char *csv = a.csv, *save = a.save, *figure = a.figure, *figout = a.figout;
-    int json = a.json, record_transient = a.record_transient, force = a.force;
-    struct change *changes = a.changes;
-    int nchanges = a.nchanges;
-    double tau_end_opt = a.tau_end;
-    if (!rp->have_preset) {
+    const replay_args *a = args;
+    if (!a->r.have_preset) {
         cli_error("replay: which preset? (capsule replay PRESET; capsule presets lists them)");
-        goto out;
+        return -1;
     }
-    if (cli_run_finish(rp))
-        goto out;
-    if (figure && !figout) {
+    if (a->figure && !a->figout) {
         cli_error("--figure needs -o FILE");
-        goto out;
+        return -1;
     }
-    if (figout && (plot_format_of(figout) < 0 || fileio_check_writable(figout) != 0)) {
-        cli_error("-o %s: not a writable .png, .svg or .pdf file name", figout);
-        goto out;
-    }
-    if (csv && fileio_check_writable(csv) != 0) {
-        cli_error("--csv %s: cannot write there: %s", csv, fileio_strerror(errno));
-        goto out;
-    }
-    for (int k = 0; k < nchanges; k++) {
+    return 0;
+}
+
+/* Every --change into the preset's timeline. */
+static int add_changes(replay_args *a)
+{
+    for (int k = 0; k < a->nchanges; k++) {
+        const struct change *ch = &a->changes[k];
         char nm[64], err[300];
-        const char *eq = strchr(changes[k].set, '=');
+        const char *eq = strchr(ch->set, '=');
         int idx = -1;
-        if (eq && eq > changes[k].set && (size_t)(eq - changes[k].set) < sizeof nm) {
-            snprintf(nm, sizeof nm, "%.*s", (int)(eq - changes[k].set), changes[k].set);
+        if (eq && eq > ch->set && (size_t)(eq - ch->set) < sizeof nm) {
+            snprintf(nm, sizeof nm, "%.*s", (int)(eq - ch->set), ch->set);
             idx = params_find(nm);
         }
         if (idx < 0 || params_info((size_t)idx)->kind == PK_INITIAL) {
-            cli_error("--change: '%s' is not NAME=VALUE with NAME a model parameter",
-                      changes[k].set);
-            goto out;
+            cli_error("--change: '%s' is not NAME=VALUE with NAME a model parameter", ch->set);
+            return -1;
         }
         double v;
         if (params_parse(idx, eq + 1, &v, err, sizeof err) != 0) {
             cli_error("--change: %s", err);
-            goto out;
+            return -1;
         }
-        if (timeline_add(&rp->ps.timeline, changes[k].tau, idx, v) != 0)
-            goto out;
+        if (timeline_add(&a->r.ps.timeline, ch->tau, idx, v) != 0) {
+            cli_error("--change: out of memory");
+            return -1;
+        }
     }
+    return 0;
+}
+
+/* The timeline with the changes, the end, and the work and CSV size of the whole replay. */
+static int replay_prepare(void *args)
+{
+    replay_args *a = args;
+    cli_run *rp = &a->r;
+    if (add_changes(a))
+        return -1;
     const preset *ps = &rp->ps;
-    /* the end and the recorded window */
     const timeline *tl = &ps->timeline;
-    double tau_last = tl->n ? tl->entries[tl->n - 1].tau : 0.0;
-    capsule_params fin;
-    timeline_final_params(tl, &rp->p, HUGE_VAL, &fin);
-    double T = params_period(&fin);
-    double tau_end = !isnan(tau_end_opt) ? tau_end_opt
-                     : ps->tau_end > 0   ? ps->tau_end
-                                         : tau_last + (rp->rc.transient + rp->rc.periods) * T;
-    if (tau_last > tau_end) { /* the window starts after the last change actually applied */
-        tau_last = timeline_last_tau(tl, tau_end);
-        timeline_final_params(tl, &rp->p, tau_end, &fin);
-        T = params_period(&fin);
+    a->tau_last = tl->n ? tl->entries[tl->n - 1].tau : 0.0;
+    timeline_final_params(tl, &rp->p, HUGE_VAL, &a->fin);
+    a->T = params_period(&a->fin);
+    if (isnan(a->tau_end))
+        a->tau_end = ps->tau_end > 0 ? ps->tau_end
+                                     : a->tau_last + (rp->rc.transient + rp->rc.periods) * a->T;
+    if (a->tau_last > a->tau_end) { /* the window starts after the last change actually applied */
+        a->tau_last = timeline_last_tau(tl, a->tau_end);
+        timeline_final_params(tl, &rp->p, a->tau_end, &a->fin);
+        a->T = params_period(&a->fin);
     }
     /* the replay's whole length at its costlier parameters (before or after the changes) */
-    if (cli_work_check(rp, &rp->p, 1, tau_end, 0) || cli_work_check(rp, &fin, 1, tau_end, 0))
-        goto out;
-    if (csv) {
+    if (cli_work_check(rp, &rp->p, 1, a->tau_end, 0) ||
+        cli_work_check(rp, &a->fin, 1, a->tau_end, 0))
+        return -1;
+    if (a->csv) {
         double per = rp->rc.samples > 0 ? rp->rc.samples : 100;
-        double span = record_transient ? tau_end / T : (double)rp->rc.periods;
-        if (cli_csv_size_check(rp, "--csv", csv, per * span + 1))
-            goto out;
+        double span = a->record_transient ? a->tau_end / a->T : (double)rp->rc.periods;
+        if (cli_csv_size_check(rp, "--csv", a->csv, per * span + 1))
+            return -1;
     }
-    /* without a figure the CSV is streamed as the replay makes it, nothing held */
-    int streaming = csv && !figure;
-    if (streaming && cli_csv_stream_open(&cs, csv, &fin, &t)) {
-        rc = EXIT_FAIL;
-        goto out;
-    }
-    cs_open = streaming;
-    cli_progress pg;
-    /* The window: the last point n1 T at or before tau_end, back at most `periods` periods
-     * but not before the first point after the last change (tau = 0 counts when there is
-     * none), as tui_record.c counts them. */
-    whole_periods wp = {0};
-    wp.n1 = (long)floor(tau_end / T);
-    while ((double)(wp.n1 + 1) * T <= tau_end)
-        wp.n1++;
-    while (wp.n1 > 0 && (double)wp.n1 * T > tau_end)
-        wp.n1--;
+    return 0;
+}
+
+/* The window: the last point n1 T at or before tau_end, back at most `periods` periods but not
+ * before the first point after the last change (tau = 0 counts when there is none), as
+ * tui_record.c counts them. Returns the number of whole periods in it. */
+static long window(const replay_args *a, whole_periods *wp)
+{
+    double T = a->T;
+    memset(wp, 0, sizeof *wp);
+    wp->n1 = (long)floor(a->tau_end / T);
+    while ((double)(wp->n1 + 1) * T <= a->tau_end)
+        wp->n1++;
+    while (wp->n1 > 0 && (double)wp->n1 * T > a->tau_end)
+        wp->n1--;
     long nfirst = 0;
-    if (tau_last > 0) {
-        nfirst = (long)floor(tau_last / T) + 1;
-        if ((double)nfirst * T <= tau_last)
+    if (a->tau_last > 0) {
+        nfirst = (long)floor(a->tau_last / T) + 1;
+        if ((double)nfirst * T <= a->tau_last)
             nfirst++;
     }
-    long nwin = wp.n1 - nfirst < rp->rc.periods ? wp.n1 - nfirst : rp->rc.periods;
+    long nwin = wp->n1 - nfirst < a->r.rc.periods ? wp->n1 - nfirst : a->r.rc.periods;
     if (nwin < 0)
         nwin = 0;
-    wp.n0 = wp.n1 - nwin;
-    wp.next = wp.n0;
-    observe w;
-    observe_init(&w);
-    observe_window(&w, (double)wp.n0 * T);
-    observe_points(&w, T, wp.n0);
-    w.on_point = on_point;
-    w.user = &wp;
-    if (csv || figure) /* a figure: the whole replay */
-        observe_samples(&w, &t, record_transient || figure ? 0.0 : w.tau_w,
+    wp->n0 = wp->n1 - nwin;
+    wp->next = wp->n0;
+    return nwin;
+}
+
+/* --save-preset: the preset with its timeline and the end, before the replay. */
+static int save_recording(const replay_args *a)
+{
+    const preset *ps = &a->r.ps;
+    preset out;
+    char err[600], path[4200];
+    if (preset_capture(&out, ps, &a->r.p, &a->r.rc, a->save) != 0) {
+        cli_error("--save-preset %s: out of memory", a->save);
+        return -1;
+    }
+    out.tau_end = a->tau_end;
+    if (a->nchanges > 0)
+        snprintf(out.description, sizeof out.description,
+                 "Recorded with capsule replay from %.100s: %zu timeline changes, to tau = %g.",
+                 ps->name, ps->timeline.n, a->tau_end);
+    int e = preset_save(&out, a->save, a->force, err, sizeof err);
+    preset_free(&out);
+    if (e != 0) {
+        cli_error("--save-preset: %s", err);
+        return -1;
+    }
+    preset_save_path(a->save, path, sizeof path);
+    fprintf(stderr, "capsule: saved preset %s\n", path);
+    return 0;
+}
+
+static void print_json(const replay_args *a, const replay_out *o)
+{
+    const capsule_params *p = sim_params(o->s);
+    json_writer jw;
+    json_begin(&jw, stdout);
+    json_object(&jw, NULL, JSON_LINES);
+    json_str(&jw, "preset", a->r.ps.name);
+    json_str(&jw, "status", o->st ? cap_status_str(o->st) : "ok");
+    json_num(&jw, "status_tau", o->st ? sim_status_tau(o->s) : NAN);
+    json_int(&jw, "changes", (long long)a->r.ps.timeline.n);
+    json_int(&jw, "changes_applied", (long long)o->next);
+    json_num(&jw, "tau_end", sim_tau(o->s));
+    json_num(&jw, "window_start", o->w.tau_w);
+    json_num(&jw, "window_end", (double)o->wp.n1 * a->T);
+    json_int(&jw, "window_periods", o->nwin);
+    json_nums(&jw, "final_state", o->y, 4);
+    json_int(&jw, "final_phase", sim_phase(o->s));
+    json_str(&jw, "recorded_state", o->check);
+    json_num(&jw, "avg_progression", o->avg);
+    json_num(&jw, "avg_progression_cm", analysis_cm_per_period(p, o->avg));
+    json_num(&jw, "mean_velocity_cm_s", analysis_velocity_cm_s(p, o->avg));
+    json_num(&jw, "theta_min", o->w.theta_min);
+    json_num(&jw, "theta_max", o->w.theta_max);
+    json_num(&jw, "stick_fraction", o->stick);
+    cli_json_method(&jw, &a->r.rc);
+    json_int(&jw, "steps", sim_steps(o->s));
+    json_int(&jw, "rhs_evals", sim_evals(o->s));
+    json_int(&jw, "events", sim_events(o->s));
+    json_params(&jw, "params", p);
+    json_end(&jw);
+    json_finish(&jw);
+}
+
+static void print_text(const replay_args *a, const replay_out *o)
+{
+    const preset *ps = &a->r.ps;
+    const timeline *tl = &ps->timeline;
+    const capsule_params *p = sim_params(o->s);
+    const run_config *rc = &a->r.rc;
+    printf("preset       %s (%s)\n", ps->name, ps->path);
+    printf("timeline     %zu changes, %zu applied", tl->n, o->next);
+    if (tl->n)
+        printf(", the last at tau = %.10g", a->tau_last);
+    printf("\n");
+    for (size_t k = 0; k < tl->n; k++) {
+        char v[64];
+        capsule_params q = *p;
+        if (params_info((size_t)tl->entries[k].param)->kind == PK_CHOICE) {
+            params_set(&q, tl->entries[k].param, tl->entries[k].value);
+            params_format(&q, tl->entries[k].param, v, sizeof v);
+        } else {
+            snprintf(v, sizeof v, "%.10g", tl->entries[k].value);
+        }
+        printf("  tau %-14.10g %s = %s%s\n", tl->entries[k].tau,
+               params_info((size_t)tl->entries[k].param)->name, v,
+               k < o->next ? "" : "  (not reached)");
+    }
+    printf("final params rho %.6g  nu %.6g  h %.6g  omega %.6g  lambda %.6g  mu %.6g\n", p->rho,
+           p->nu_p, p->h, p->omega, p->lambda, p->mu_p);
+    printf("method       %s", rc->opt.method->name);
+    if (rc->opt.method->adaptive)
+        printf(", tol %g\n", rc->opt.tol);
+    else
+        printf(", dt %g\n", rc->opt.dt > 0 ? rc->opt.dt : params_period(&a->r.p) / 1000.0);
+    if (o->st)
+        printf("status       stopped at tau = %.10g: %s\n", sim_status_tau(o->s),
+               cap_status_str(o->st));
+    printf("window       tau %.10g to %.10g (%ld whole periods of T = %.6g)\n", o->w.tau_w,
+           (double)o->wp.n1 * a->T, o->nwin, a->T);
+    if (o->wp.have1 && o->nwin > 0) {
+        printf("average      %.10g l/period = %.6g cm/period, mean velocity %.6g cm/s\n", o->avg,
+               analysis_cm_per_period(p, o->avg), analysis_velocity_cm_s(p, o->avg));
+        printf("theta range  [%.8g, %.8g] rad\n", o->w.theta_min, o->w.theta_max);
+        printf("stuck        %.4f of the time\n", o->stick);
+    }
+    printf("final        tau = %.17g, %s\n", sim_tau(o->s), phase_name(sim_phase(o->s)));
+    printf("final state  (theta, theta', X, X') = (%.17g, %.17g, %.17g, %.17g)\n", o->y[0], o->y[1],
+           o->y[2], o->y[3]);
+    if (strcmp(o->check, "match") == 0)
+        printf("recording    reached the recorded final state bit for bit\n");
+    else if (strcmp(o->check, "differs") == 0)
+        printf("recording    differs from the recorded final state by up to %.3g (another "
+               "method or tolerance?)\n",
+               o->check_diff);
+    printf("work         %ld steps (%ld rejected), %ld rhs evaluations, %ld events\n",
+           sim_steps(o->s), sim_rejected(o->s), sim_evals(o->s), sim_events(o->s));
+}
+
+/* Play the timeline to the end with the observer o->w: o's results, or an exit code. */
+static int play(const replay_args *a, replay_out *o, trajectory *t)
+{
+    const cli_run *rp = &a->r;
+    const preset *ps = &rp->ps;
+    double T = a->T;
+    o->nwin = window(a, &o->wp);
+    observe *w = &o->w;
+    observe_init(w);
+    observe_window(w, (double)o->wp.n0 * T);
+    observe_points(w, T, o->wp.n0);
+    w->on_point = on_point;
+    w->user = &o->wp;
+    if (a->csv || a->figure) /* a figure: the whole replay */
+        observe_samples(w, t, a->record_transient || a->figure ? 0.0 : w->tau_w,
                         T / (rp->rc.samples > 0 ? rp->rc.samples : 100), 0);
-    s = sim_new(&rp->p, &rp->rc.opt);
-    if (!s) {
+    o->s = sim_new(&rp->p, &rp->rc.opt);
+    if (!o->s) {
         cli_error("replay: cannot start the simulation (bad options)");
-        rc = EXIT_FAIL;
-        goto out;
+        return EXIT_FAIL;
     }
-    if (save) {
-        preset out;
-        char err[600], path[4200];
-        if (preset_capture(&out, ps, &rp->p, &rp->rc, save) != 0)
-            goto out;
-        out.tau_end = tau_end;
-        if (nchanges > 0)
-            snprintf(out.description, sizeof out.description,
-                     "Recorded with capsule replay from %.100s: %zu timeline changes, to tau = %g.",
-                     ps->name, tl->n, tau_end);
-        int e = preset_save(&out, save, force, err, sizeof err);
-        preset_free(&out);
-        if (e != 0) {
-            cli_error("--save-preset: %s", err);
-            rc = EXIT_FAIL;
-            goto out;
-        }
-        preset_save_path(save, path, sizeof path);
-        fprintf(stderr, "capsule: saved preset %s\n", path);
-    }
-    sim_observer obs = observe_sim(&w);
-    size_t next = 0;
-    int st = sim_status(s);
-    cli_progress_begin(&pg, "replay", tau_end);
-    w.on_progress = cli_progress_tau;
-    w.progress_user = &pg;
-    if (st == CAP_OK)
-        st = timeline_play(tl, &next, s, tau_end, &obs);
-    if (w.err)
-        st = w.err;
+    if (a->save && save_recording(a))
+        return EXIT_FAIL;
+    sim_observer obs = observe_sim(w);
+    cli_progress pg;
+    o->next = 0;
+    o->st = sim_status(o->s);
+    cli_progress_begin(&pg, "replay", a->tau_end);
+    w->on_progress = cli_progress_tau;
+    w->progress_user = &pg;
+    if (o->st == CAP_OK)
+        o->st = timeline_play(&ps->timeline, &o->next, o->s, a->tau_end, &obs);
+    if (w->err)
+        o->st = w->err;
     cli_progress_end(&pg);
-    double y[4];
-    sim_state(s, y);
-    const capsule_params *p = sim_params(s);
-    double avg = wp.have0 && wp.have1 && nwin > 0 ? (wp.X1 - wp.X0) / (double)nwin : NAN;
-    double stick = wp.have1 && nwin > 0 ? wp.stuck / ((double)nwin * T) : NAN;
-    rc = EXIT_OK;
+    sim_state(o->s, o->y);
+    const whole_periods *wp = &o->wp;
+    o->avg = wp->have0 && wp->have1 && o->nwin > 0 ? (wp->X1 - wp->X0) / (double)o->nwin : NAN;
+    o->stick = wp->have1 && o->nwin > 0 ? wp->stuck / ((double)o->nwin * T) : NAN;
     /* a recording carries the state it reached at tau_end: say whether the replay reached it */
-    const char *check = "none";
-    double check_diff = 0;
-    if (ps->has_final_state && st == CAP_OK && sim_tau(s) == ps->tau_end) {
-        check = memcmp(y, ps->final_state, sizeof y) == 0 ? "match" : "differs";
+    o->check = "none";
+    o->check_diff = 0;
+    if (ps->has_final_state && o->st == CAP_OK && sim_tau(o->s) == ps->tau_end) {
+        o->check = memcmp(o->y, ps->final_state, sizeof o->y) == 0 ? "match" : "differs";
         for (int k = 0; k < 4; k++)
-            check_diff = fmax(check_diff, fabs(y[k] - ps->final_state[k]));
+            o->check_diff = fmax(o->check_diff, fabs(o->y[k] - ps->final_state[k]));
     }
-    if (json) {
-        json_writer jw;
-        json_begin(&jw, stdout);
-        json_object(&jw, NULL, JSON_LINES);
-        json_str(&jw, "preset", ps->name);
-        json_str(&jw, "status", st ? cap_status_str(st) : "ok");
-        json_num(&jw, "status_tau", st ? sim_status_tau(s) : NAN);
-        json_int(&jw, "changes", (long long)tl->n);
-        json_int(&jw, "changes_applied", (long long)next);
-        json_num(&jw, "tau_end", sim_tau(s));
-        json_num(&jw, "window_start", w.tau_w);
-        json_num(&jw, "window_end", (double)wp.n1 * T);
-        json_int(&jw, "window_periods", nwin);
-        json_nums(&jw, "final_state", y, 4);
-        json_int(&jw, "final_phase", sim_phase(s));
-        json_str(&jw, "recorded_state", check);
-        json_num(&jw, "avg_progression", avg);
-        json_num(&jw, "avg_progression_cm", analysis_cm_per_period(p, avg));
-        json_num(&jw, "mean_velocity_cm_s", analysis_velocity_cm_s(p, avg));
-        json_num(&jw, "theta_min", w.theta_min);
-        json_num(&jw, "theta_max", w.theta_max);
-        json_num(&jw, "stick_fraction", stick);
-        cli_json_method(&jw, &rp->rc);
-        json_int(&jw, "steps", sim_steps(s));
-        json_int(&jw, "rhs_evals", sim_evals(s));
-        json_int(&jw, "events", sim_events(s));
-        json_params(&jw, "params", p);
-        json_end(&jw);
-        json_finish(&jw);
-    } else {
-        printf("preset       %s (%s)\n", ps->name, ps->path);
-        printf("timeline     %zu changes, %zu applied", tl->n, next);
-        if (tl->n)
-            printf(", the last at tau = %.10g", tau_last);
-        printf("\n");
-        for (size_t k = 0; k < tl->n; k++) {
-            char v[64];
-            capsule_params q = *p;
-            if (params_info((size_t)tl->entries[k].param)->kind == PK_CHOICE) {
-                params_set(&q, tl->entries[k].param, tl->entries[k].value);
-                params_format(&q, tl->entries[k].param, v, sizeof v);
-            } else {
-                snprintf(v, sizeof v, "%.10g", tl->entries[k].value);
-            }
-            printf("  tau %-14.10g %s = %s%s\n", tl->entries[k].tau,
-                   params_info((size_t)tl->entries[k].param)->name, v,
-                   k < next ? "" : "  (not reached)");
-        }
-        printf("final params rho %.6g  nu %.6g  h %.6g  omega %.6g  lambda %.6g  mu %.6g\n", p->rho,
-               p->nu_p, p->h, p->omega, p->lambda, p->mu_p);
-        printf("method       %s", rp->rc.opt.method->name);
-        if (rp->rc.opt.method->adaptive)
-            printf(", tol %g\n", rp->rc.opt.tol);
-        else
-            printf(", dt %g\n", rp->rc.opt.dt > 0 ? rp->rc.opt.dt : params_period(&rp->p) / 1000.0);
-        if (st)
-            printf("status       stopped at tau = %.10g: %s\n", sim_status_tau(s),
-                   cap_status_str(st));
-        printf("window       tau %.10g to %.10g (%ld whole periods of T = %.6g)\n", w.tau_w,
-               (double)wp.n1 * T, nwin, T);
-        if (wp.have1 && nwin > 0) {
-            printf("average      %.10g l/period = %.6g cm/period, mean velocity %.6g cm/s\n", avg,
-                   analysis_cm_per_period(p, avg), analysis_velocity_cm_s(p, avg));
-            printf("theta range  [%.8g, %.8g] rad\n", w.theta_min, w.theta_max);
-            printf("stuck        %.4f of the time\n", stick);
-        }
-        printf("final        tau = %.17g, %s\n", sim_tau(s), phase_name(sim_phase(s)));
-        printf("final state  (theta, theta', X, X') = (%.17g, %.17g, %.17g, %.17g)\n", y[0], y[1],
-               y[2], y[3]);
-        if (strcmp(check, "match") == 0)
-            printf("recording    reached the recorded final state bit for bit\n");
-        else if (strcmp(check, "differs") == 0)
-            printf("recording    differs from the recorded final state by up to %.3g (another "
-                   "method or tolerance?)\n",
-                   check_diff);
-        printf("work         %ld steps (%ld rejected), %ld rhs evaluations, %ld events\n",
-               sim_steps(s), sim_rejected(s), sim_evals(s), sim_events(s));
+    return EXIT_OK;
+}
+
+static int replay_body(void *args)
+{
+    replay_args *a = args;
+    trajectory t;
+    traj_init(&t);
+    replay_out o;
+    memset(&o, 0, sizeof o);
+    /* without a figure the CSV is streamed as the replay makes it, nothing held */
+    int streaming = a->csv && !a->figure;
+    cli_csv_stream cs;
+    if (streaming && cli_csv_stream_open(&cs, a->csv, &a->fin, &t))
+        return EXIT_FAIL;
+    int rc = play(a, &o, &t);
+    if (rc != EXIT_OK) {
+        if (streaming)
+            fileio_abort(&cs.af);
+        sim_free(o.s);
+        traj_free(&t);
+        return rc;
     }
-    cs_open = 0;
+    if (a->json)
+        print_json(a, &o);
+    else
+        print_text(a, &o);
+    const capsule_params *p = sim_params(o.s);
     if (streaming ? cli_csv_stream_close(&cs) || cs.failed
-                  : csv && cli_write_trajectory_csv(csv, p, &t))
+                  : a->csv && cli_write_trajectory_csv(a->csv, p, &t))
         rc = EXIT_FAIL;
-    if (figure && draw(figure, figout, ps, next, &t, p))
+    if (a->figure && draw(a->figure, a->figout, &a->r.ps, o.next, &t, p))
         rc = EXIT_FAIL;
-    if (st == CAP_CANCELLED && cli_interrupted()) {
-        cli_error("replay interrupted at tau = %.10g: the output holds what was done", sim_tau(s));
+    if (o.st == CAP_CANCELLED && cli_interrupted()) {
+        cli_error("replay interrupted at tau = %.10g: the output holds what was done",
+                  sim_tau(o.s));
         rc = 128 + cli_interrupted();
-    } else if (st && !(streaming && cs.failed)) {
-        cli_error("replay stopped at tau = %.10g: %s", sim_status_tau(s), cap_status_str(st));
+    } else if (o.st && !(streaming && cs.failed)) {
+        cli_error("replay stopped at tau = %.10g: %s", sim_status_tau(o.s), cap_status_str(o.st));
         rc = EXIT_FAIL;
     }
-out:
-    if (cs_open)
-        fileio_abort(&cs.af);
-    free(a.changes);
-    sim_free(s);
+    sim_free(o.s);
     traj_free(&t);
-    cli_run_free(&a.r);
     return rc;
+}
+
+static void replay_cleanup(void *args)
+{
+    free(((replay_args *)args)->changes);
+}
+
+static const cli_output replay_outputs[] = {{"-o", offsetof(replay_args, figout), CLI_IMAGE, 0},
+                                            {"--csv", offsetof(replay_args, csv), 0, 0},
+                                            {0}};
+
+static const cli_command replay_command = {
+    .entry = &cmd_replay_entry,
+    .run = offsetof(replay_args, r),
+    .task = CLI_TASK_TRAJ,
+    .check = replay_check,
+    .prepare = replay_prepare,
+    .body = replay_body,
+    .cleanup = replay_cleanup,
+    .outputs = replay_outputs,
+};
+
+int cmd_replay(int argc, char **argv)
+{
+    replay_args a = {.tau_end = NAN};
+    return cli_main(&replay_command, argc, argv, &a);
 }

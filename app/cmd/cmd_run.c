@@ -185,77 +185,83 @@ const cmd_entry cmd_run_entry = {
     .exec = cmd_run,
 };
 
-int cmd_run(int argc, char **argv)
+/* The checks of the outputs beyond their directory: the CSV's size, the preset's name. */
+static int run_prepare(void *args)
 {
-    run_args a = {0};
-    cli_run_init(&a.r);
-    a.r.task = CLI_TASK_RUN;
-    int rc = opt_parse(&cmd_run_entry, argc, argv, &a, &a.r.given);
-    if (rc != OPT_GO)
-        goto out;
-    rc = EXIT_USAGE;
-    if (cli_run_finish(&a.r) || cli_run_work(&a.r, 1))
-        goto out;
-    /* every output is checked before anything is written or run */
-    if (a.csv && fileio_check_writable(a.csv) != 0) {
-        cli_error("--csv %s: cannot write there: %s", a.csv, fileio_strerror(errno));
-        goto out;
+    run_args *a = args;
+    if (a->csv) {
+        double per = a->r.rc.samples > 0 ? a->r.rc.samples : 100;
+        double recorded = a->r.rc.periods + (a->r.rc.record_transient ? a->r.rc.transient : 0);
+        if (cli_csv_size_check(&a->r, "--csv", a->csv, per * recorded + 1))
+            return -1;
     }
-    if (a.csv) {
-        double per = a.r.rc.samples > 0 ? a.r.rc.samples : 100;
-        double recorded = a.r.rc.periods + (a.r.rc.record_transient ? a.r.rc.transient : 0);
-        if (cli_csv_size_check(&a.r, "--csv", a.csv, per * recorded + 1))
-            goto out;
-    }
-    if (a.save) {
+    if (a->save) {
         char path[4200];
-        if (preset_save_path(a.save, path, sizeof path) != 0) {
-            cli_error("--save-preset: '%s' is not a preset name or file", a.save);
-            goto out;
+        if (preset_save_path(a->save, path, sizeof path) != 0) {
+            cli_error("--save-preset: '%s' is not a preset name or file", a->save);
+            return -1;
         }
-        if (preset_is_path(a.save) && fileio_check_writable(path) != 0) {
+        if (preset_is_path(a->save) && fileio_check_writable(path) != 0) {
             cli_error("--save-preset %s: cannot write there: %s", path, fileio_strerror(errno));
-            goto out;
+            return -1;
         }
     }
-    if (a.save && save_preset(&a.r, a.save, a.force)) {
-        rc = EXIT_FAIL;
-        goto out;
-    }
+    return 0;
+}
+
+static int run_body(void *args)
+{
+    run_args *a = args;
+    if (a->save && save_preset(&a->r, a->save, a->force))
+        return EXIT_FAIL;
     /* the trajectory goes to the CSV as it is made: nothing of it is held */
     trajectory t;
     traj_init(&t);
     cli_csv_stream cs;
-    if (a.csv && cli_csv_stream_open(&cs, a.csv, &a.r.p, &t)) {
-        rc = EXIT_FAIL;
-        goto out;
-    }
+    if (a->csv && cli_csv_stream_open(&cs, a->csv, &a->r.p, &t))
+        return EXIT_FAIL;
     cli_progress pg;
-    double T = params_period(&a.r.p);
-    cli_progress_begin(&pg, "run", (a.r.rc.transient + (double)a.r.rc.periods) * T);
-    a.r.rc.progress = cli_progress_tau;
-    a.r.rc.progress_user = &pg;
+    double T = params_period(&a->r.p);
+    cli_progress_begin(&pg, "run", (a->r.rc.transient + (double)a->r.rc.periods) * T);
+    a->r.rc.progress = cli_progress_tau;
+    a->r.rc.progress_user = &pg;
     steady_summary s;
-    analysis_run(&a.r.p, &a.r.rc, NULL, &s, a.csv ? &t : NULL);
+    analysis_run(&a->r.p, &a->r.rc, NULL, &s, a->csv ? &t : NULL);
     cli_progress_end(&pg);
-    rc = EXIT_OK;
-    if (a.json)
-        print_json(&a.r, &s);
+    int rc = EXIT_OK;
+    if (a->json)
+        print_json(&a->r, &s);
     else
-        print_text(&a.r, &s);
-    if (a.csv && (cli_csv_stream_close(&cs) || cs.failed))
+        print_text(&a->r, &s);
+    if (a->csv && (cli_csv_stream_close(&cs) || cs.failed))
         rc = EXIT_FAIL;
     if (s.status == CAP_CANCELLED && cli_interrupted()) {
         cli_error("run interrupted at tau = %.10g: the summary%s hold%s what was done",
-                  s.status_tau, a.csv ? " and the CSV" : "", a.csv ? "" : "s");
+                  s.status_tau, a->csv ? " and the CSV" : "", a->csv ? "" : "s");
         rc = 128 + cli_interrupted();
-    } else if (s.status != 0 && !(a.csv && cs.failed)) {
+    } else if (s.status != 0 && !(a->csv && cs.failed)) {
         cli_error("run stopped at tau = %.10g: %s", s.status_tau, cap_status_str(s.status));
         rc = EXIT_FAIL;
     }
     traj_free(&t);
     analysis_summary_free(&s);
-out:
-    cli_run_free(&a.r);
     return rc;
+}
+
+static const cli_output run_outputs[] = {{"--csv", offsetof(run_args, csv), 0, 0}, {0}};
+
+static const cli_command run_command = {
+    .entry = &cmd_run_entry,
+    .run = offsetof(run_args, r),
+    .task = CLI_TASK_RUN,
+    .flags = CLI_WORK_RUN,
+    .prepare = run_prepare,
+    .body = run_body,
+    .outputs = run_outputs,
+};
+
+int cmd_run(int argc, char **argv)
+{
+    run_args a = {0};
+    return cli_main(&run_command, argc, argv, &a);
 }

@@ -212,42 +212,30 @@ static void print_json(const stability_args *a, const steady_summary *s, int K,
     json_finish(&w);
 }
 
-int cmd_stability(int argc, char **argv)
+static int stability_body(void *args)
 {
-    stability_args a = {0};
-    cli_run_init(&a.r);
-    int rc = opt_parse(&cmd_stability_entry, argc, argv, &a, &a.r.given);
-    if (rc != OPT_GO)
-        goto out;
-    rc = EXIT_USAGE;
-    if (cli_run_finish(&a.r))
-        goto out;
-    if (a.r.p.friction == FRICTION_SIGN) {
-        cli_error("stability: friction=sign (the paper's Sign(0) = 0) has no stick events and "
-                  "no exact linearisation; use friction=exact");
-        goto out;
-    }
-    rc = EXIT_FAIL;
+    stability_args *a = args;
     steady_summary s;
-    a.r.rc.samples = 0;
-    analysis_run(&a.r.p, &a.r.rc, NULL, &s, NULL);
+    a->r.rc.samples = 0;
+    analysis_run(&a->r.p, &a->r.rc, NULL, &s, NULL);
     if (s.status != CAP_OK) {
         cli_error("stability: the run stopped at tau = %.10g: %s", s.status_tau,
                   cap_status_str(s.status));
         analysis_summary_free(&s);
-        goto out;
+        return EXIT_FAIL;
     }
     floquet_config fc;
     floquet_config_default(&fc);
-    fc.period = a.period ? a.period : s.period ? s.period : 1;
-    fc.opt = a.r.rc.opt;
+    fc.period = a->period ? a->period : s.period ? s.period : 1;
+    fc.opt = a->r.rc.opt;
     floquet_result f;
-    floquet_solve(&a.r.p, &fc, s.final_state, &f);
+    floquet_solve(&a->r.p, &fc, s.final_state, &f);
     f.orbit[2] = s.final_state[2]; /* X where the run stopped: immaterial, kept for the record */
-    if (a.json)
-        print_json(&a, &s, fc.period, &f);
+    if (a->json)
+        print_json(a, &s, fc.period, &f);
     else
-        print_text(&a, &s, fc.period, &f);
+        print_text(a, &s, fc.period, &f);
+    int rc = EXIT_FAIL;
     if (f.status == CAP_OK)
         rc = EXIT_OK;
     else if (f.status == CAP_NOCONV)
@@ -258,7 +246,19 @@ int cmd_stability(int argc, char **argv)
     else
         cli_error("stability: %s", cap_status_str(f.status));
     analysis_summary_free(&s);
-out:
-    cli_run_free(&a.r);
     return rc;
+}
+
+static const cli_command stability_command = {
+    .entry = &cmd_stability_entry,
+    .run = offsetof(stability_args, r),
+    .task = CLI_TASK_TRAJ,
+    .flags = CLI_EXACT | CLI_WORK_RUN,
+    .body = stability_body,
+};
+
+int cmd_stability(int argc, char **argv)
+{
+    stability_args a = {0};
+    return cli_main(&stability_command, argc, argv, &a);
 }

@@ -157,30 +157,41 @@ const cmd_entry cmd_sweep_entry = {
     .exec = cmd_sweep,
 };
 
+/* The columns of --stability are capsule stability's: its run settings too. */
+static int sweep_check(void *args)
+{
+    sweep_args *a = args;
+    if (a->r.sw.stability)
+        a->r.task = CLI_TASK_TRAJ;
+    return 0;
+}
+
+static int sweep_prepare(void *args)
+{
+    sweep_args *a = args;
+    return a->r.sw.stability ? cli_require_exact(&a->r, "sweep --stability") : 0;
+}
+
+static const cli_output sweep_outputs[] = {{"--csv", offsetof(sweep_args, csv), 0, 0}, {0}};
+
+static const cli_command sweep_command = {
+    .entry = &cmd_sweep_entry,
+    .run = offsetof(sweep_args, r),
+    .task = CLI_TASK_SWEEP,
+    .flags = CLI_SWEEP,
+    .check = sweep_check,
+    .prepare = sweep_prepare,
+    .outputs = sweep_outputs,
+};
+
 int cmd_sweep(int argc, char **argv)
 {
     sweep_args a = {0};
-    cli_run_init(&a.r);
-    a.r.task = CLI_TASK_SWEEP;
     cli_run *r = &a.r;
-    int rc = opt_parse(&cmd_sweep_entry, argc, argv, &a, &r->given);
+    int rc = cli_start(&sweep_command, argc, argv, &a);
     if (rc != OPT_GO)
         goto out;
-    rc = EXIT_USAGE;
     const char *csv = a.csv;
-    /* the columns of --stability are capsule stability's: its run settings too */
-    if (r->sw.stability)
-        r->task = CLI_TASK_TRAJ;
-    if (cli_run_finish(r) || cli_sweep_check(r))
-        goto out;
-    if (r->sw.stability && r->p.friction == FRICTION_SIGN) {
-        cli_error("sweep: --stability needs friction=exact (Sign mode has no stick events)");
-        goto out;
-    }
-    if (csv && cli_engines.writer && fileio_check_writable(csv) != 0) {
-        cli_error("--csv %s: cannot write there: %s", csv, fileio_strerror(errno));
-        goto out;
-    }
     sweep_result res;
     int st = cli_sweep_run(r, &res);
     int stopped = st == CAP_CANCELLED && cli_interrupted();

@@ -107,15 +107,17 @@ const cmd_entry cmd_tui_entry = {
     .exec = cmd_tui,
 };
 
+static const cli_command tui_command = {
+    .entry = &cmd_tui_entry,
+    .run = offsetof(tui_args, r),
+    .task = CLI_TASK_TRAJ,
+};
+
 int cmd_tui(int argc, char **argv)
 {
     tui_args a = {.fps = 60, .speed = -1};
-    cli_run_init(&a.r);
-    int rc = opt_parse(&cmd_tui_entry, argc, argv, &a, &a.r.given);
+    int rc = cli_start(&tui_command, argc, argv, &a);
     if (rc != OPT_GO)
-        goto out;
-    rc = EXIT_USAGE;
-    if (cli_run_finish(&a.r))
         goto out;
     rc = EXIT_FAIL;
     if (a.bench <= 0 && (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO))) {
