@@ -60,11 +60,14 @@ check basins-census 0 "coexistence combinations" basins --json --x rho:0.5:1.2:2
 check continue 0 "branches param" continue --json --param h --from 1 --to 4 --max-points 100
 check stability 0 "status orbit multipliers monodromy" stability --json
 check stability-noconv 1 "status orbit" stability --json --set rho=0.6 --set nu=0.113877551020408 --period 1
+check stability-liftoff 1 "status status_message orbit" stability --json --set h=3.5
+grep -q '"status": "liftoff"' "$tmp/stability-liftoff.json" || no "stability-liftoff: no liftoff status"
 grep -q '"orbit": null' "$tmp/stability-noconv.json" || no "stability-noconv: an orbit that was not found"
 check lyapunov 0 "exponents annihilated" lyapunov --json --periods 30 --transient 10
 check lyapunov-liftoff 1 "status exponents" lyapunov --json --set h=3.5 --periods 30
 check replay 0 "final_state changes" replay table1-ps1 --json --change 10 rho=0.8 --tau-end 40 $short
-check replay-liftoff 1 "status status_tau" replay table1-ps1 --json --change 10 h=3.5 --tau-end 40 $short
+check replay-liftoff 1 "status status_message status_tau" replay table1-ps1 --json --change 10 h=3.5 --tau-end 40 $short
+grep -q '"status": "liftoff"' "$tmp/replay-liftoff.json" || no "replay-liftoff: status is not the name liftoff"
 check info 0 "params equilibria hb_amplitudes" info --json
 
 # every command with a --json option was checked above
@@ -72,6 +75,6 @@ for c in $("$CAPSULE" --help | awk '/^  [a-z]/ { print $1 }'); do
     "$CAPSULE" "$c" --help 2>/dev/null | grep -q -- '--json' || continue
     grep -qx "$c" "$tmp/commands" || no "capsule $c has --json but no check here"
 done
-[ "$(wc -l <"$tmp/done")" -ge 16 ] || no "not every check ran"
+[ "$(wc -l <"$tmp/done")" -ge 17 ] || no "not every check ran"
 [ "$fail" = 0 ] && echo "json: every command's --json is valid JSON"
 exit $fail

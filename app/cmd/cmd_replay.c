@@ -390,7 +390,7 @@ static void print_json(const replay_args *a, const replay_out *o)
     json_begin(&jw, stdout);
     json_object(&jw, NULL, JSON_LINES);
     json_str(&jw, "preset", a->r.ps.name);
-    json_str(&jw, "status", o->st ? cap_status_str(o->st) : "ok");
+    cli_json_status(&jw, o->st);
     json_num(&jw, "status_tau", o->st ? sim_status_tau(o->s) : NAN);
     json_int(&jw, "changes", (long long)a->r.ps.timeline.n);
     json_int(&jw, "changes_applied", (long long)o->next);

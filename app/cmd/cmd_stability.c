@@ -219,6 +219,13 @@ static int stability_body(void *args)
     a->r.rc.samples = 0;
     analysis_run(&a->r.p, &a->r.rc, NULL, &s, NULL);
     if (s.status != CAP_OK) {
+        if (a->json) { /* the run's status, and no orbit searched */
+            floquet_result none;
+            memset(&none, 0, sizeof none);
+            none.status = s.status;
+            none.residual = NAN;
+            print_json(a, &s, a->period ? a->period : 1, &none);
+        }
         cli_error("stability: the run stopped at tau = %.10g: %s", s.status_tau,
                   cap_status_str(s.status));
         analysis_summary_free(&s);
