@@ -104,6 +104,13 @@ static int fail(sim *s, int status, double tau)
 
 static int finite4(const double y[4]);
 
+/* The method's dense output was prepared on the last step (DOP853's extra stages). */
+static int dense_prepared(const sim *s)
+{
+    const stepper_type *m = s->o.method;
+    return m->dense_prepared && m->dense_prepared(&s->w);
+}
+
 static int start(sim *s)
 {
     s->g_valid = 0;
@@ -296,7 +303,8 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
             return fail(s, CAP_NONFINITE, s->tau + dt);
         }
         if (m->adaptive) {
-            double en = control_norm(&s->ctl, 4, s->y, y1, err, s->w.err_pair ? s->w.err3 : NULL);
+            double en =
+                control_norm(&s->ctl, 4, s->y, y1, err, m->err_low ? m->err_low(&s->w) : NULL);
             int verdict = control_adjust(&s->ctl, en, dt, s->h, clipped, &s->h);
             if (verdict != CONTROL_ACCEPT)
                 s->rejected++;
@@ -370,7 +378,7 @@ int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
              * state). Not with nu_p != nu_m: the field has a kink at theta' = 0, and the
              * interpolant across one is less accurate than a step to the event. */
             int dense =
-                s->o.locate == SIM_LOCATE_DENSE && s->w.dense_ready && s->p.nu_p == s->p.nu_m;
+                s->o.locate == SIM_LOCATE_DENSE && dense_prepared(s) && s->p.nu_p == s->p.nu_m;
             if (dense)
                 sim_dense4(s, ufirst, ys);
             if (!dense || n > STEPPER_DIM) {

@@ -69,7 +69,7 @@ sim_rhs_ctx sim_ctx(const sim *s)
 int sim_dense_ready(sim *s)
 {
     const stepper_type *m = s->o.method;
-    if (!m->dense_prep || s->w.dense_ready)
+    if (!m->dense_prep || m->dense_prepared(&s->w))
         return CAP_OK;
     sim_rhs_ctx c = sim_ctx(s);
     long before = s->w.evals;
@@ -82,7 +82,7 @@ int sim_dense_ready(sim *s)
 void sim_dense_all(const sim *s, double u, double *y)
 {
     const stepper_type *m = s->o.method;
-    if (m->dense && (!m->dense_prep || s->w.dense_ready))
+    if (m->dense && (!m->dense_prep || m->dense_prepared(&s->w)))
         m->dense(&s->w, u, y);
     else
         stepper_hermite(&s->w, u, y);

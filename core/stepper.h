@@ -20,6 +20,16 @@
 /* dy/dt = f(t, y) for the work's n components; returns 0 or a status (CAP_DELTA). */
 typedef int (*stepper_rhs)(void *ctx, double t, const double *y, double *dydt);
 
+/* DOP853's own state between step(), dense_prep() and dense() (stepper_dop853.c alone reads
+ * it): the 3rd-order error estimate of the last step, which the driver combines with the 5th-
+ * order one as Hairer's DOP853 does (stepper_type.err_low), and the dense-output coefficients
+ * dense_prep() builds on demand from 3 more stages. */
+typedef struct stepper_dop853_state {
+    double err3[STEPPER_MAX_DIM];
+    double dc[4 * STEPPER_MAX_DIM]; /* row d at dc + d n, packed as k */
+    int dense_ready;                /* dc holds the last step's coefficients */
+} stepper_dop853_state;
+
 /* Scratch a stepper keeps between step() and dense(): stage derivatives and end points. */
 typedef struct stepper_work {
     /* stage derivatives, packed by the dimension: stage s is k[s n .. s n + n - 1], so the
@@ -30,16 +40,10 @@ typedef struct stepper_work {
     double t0, dt;
     int f1_valid; /* f1 = f(t0 + dt, y1) is known (step() computed it: FSAL) */
     long evals;   /* right-hand-side evaluations, accumulated */
-    /*
-     * Error pair (DOP853): err from step() is the 5th-order estimate and err3 the 3rd-order
-     * one; the driver combines them as Hairer's DOP853 does (|e5|^2 / sqrt(|e5|^2 +
-     * 0.01 |e3|^2), scaled norms) instead of taking the norm of err alone.
-     */
-    int err_pair;
-    double err3[STEPPER_MAX_DIM];
-    /* Dense-output coefficients built on demand by dense_prep() (DOP853: 3 more stages). */
-    int dense_ready;
-    double dc[4 * STEPPER_MAX_DIM]; /* row d at dc + d n, packed as k */
+    /* what one method alone keeps */
+    union {
+        stepper_dop853_state dop853;
+    } own;
     /* dimension, 1..STEPPER_MAX_DIM; 0 (a zeroed work) reads as STEPPER_DIM. Last, so that k
      * starts the struct and the 4-state's stage rows are aligned as they were before n. */
     int n;
@@ -66,6 +70,11 @@ typedef struct stepper_type {
      * NULL: dense() needs no preparation. Returns 0 or the rhs's status.
      */
     int (*dense_prep)(stepper_work *w, stepper_rhs f, void *ctx);
+    /* With dense_prep: 1 when it has run on the last step (NULL: never). */
+    int (*dense_prepared)(const stepper_work *w);
+    /* Optional: a second, lower-order error estimate of the last step, which the step-size
+     * control combines with err (control_norm; DOP853's 3rd-order one); NULL: none. */
+    const double *(*err_low)(const stepper_work *w);
 } stepper_type;
 
 extern const stepper_type stepper_dopri5;

@@ -225,16 +225,15 @@ STEPPER_FLATTEN int step_n(stepper_work *w, stepper_rhs f, void *ctx, double t, 
         }
         y1[i] = y[i] + h * b;
         err[i] = h * e5;
-        w->err3[i] = h * (b - BHH1 * k[i] - BHH2 * k[8 * n + i] - BHH3 * k[11 * n + i]);
+        w->own.dop853.err3[i] = h * (b - BHH1 * k[i] - BHH2 * k[8 * n + i] - BHH3 * k[11 * n + i]);
         w->y0[i] = y[i];
         w->y1[i] = y1[i];
         w->f0[i] = f0[i];
     }
-    w->err_pair = 1;
     w->t0 = t;
     w->dt = h;
     w->f1_valid = 0;
-    w->dense_ready = 0;
+    w->own.dop853.dense_ready = 0;
     return 0;
 }
 
@@ -266,9 +265,9 @@ STEPPER_FLATTEN int dense_prep_n(stepper_work *w, stepper_rhs f, void *ctx, cons
             double sum = 0.0;
             for (int s = 0; s < 16; s++)
                 sum += DC[d][s] * k[s * n + i];
-            w->dc[d * n + i] = h * sum;
+            w->own.dop853.dc[d * n + i] = h * sum;
         }
-    w->dense_ready = 1;
+    w->own.dop853.dense_ready = 1;
     return 0;
 }
 
@@ -287,7 +286,7 @@ STEPPER_FLATTEN void dense_n(const stepper_work *w, double u, double *y, const i
         double ydiff = w->y1[i] - w->y0[i];
         double bspl = h * w->f0[i] - ydiff;
         double r4 = ydiff - h * w->f1[i] - bspl;
-        const double *dc = w->dc + i;
+        const double *dc = w->own.dop853.dc + i;
         double par = dc[0] + u * (dc[n] + u1 * (dc[2 * n] + u * dc[3 * n]));
         y[i] = w->y0[i] + u * (ydiff + u1 * (bspl + u * (r4 + u1 * par)));
     }
@@ -302,8 +301,24 @@ static void dense(const stepper_work *w, double u, double *y)
         dense_n(w, u, y, n);
 }
 
+static int dense_prepared(const stepper_work *w)
+{
+    return w->own.dop853.dense_ready;
+}
+
+static const double *err_low(const stepper_work *w)
+{
+    return w->own.dop853.err3;
+}
+
 const stepper_type stepper_dop853 = {
-    "dop853",  "Dormand-Prince 8(5,3), adaptive, 7th-order dense output (default)",
-    8,         1,
-    step,      dense,
-    dense_prep};
+    .name = "dop853",
+    .help = "Dormand-Prince 8(5,3), adaptive, 7th-order dense output (default)",
+    .order = 8,
+    .adaptive = 1,
+    .step = step,
+    .dense = dense,
+    .dense_prep = dense_prep,
+    .dense_prepared = dense_prepared,
+    .err_low = err_low,
+};

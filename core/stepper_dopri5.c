@@ -68,7 +68,6 @@ STEPPER_FLATTEN int step_n(stepper_work *w, stepper_rhs f, void *ctx, double t, 
     w->t0 = t;
     w->dt = h;
     w->f1_valid = 1;
-    w->err_pair = 0;
     return 0;
 }
 
@@ -106,4 +105,10 @@ static void dense(const stepper_work *w, double u, double *y)
 }
 
 const stepper_type stepper_dopri5 = {
-    "dopri5", "Dormand-Prince 5(4), adaptive, 4th-order dense output", 5, 1, step, dense, NULL};
+    .name = "dopri5",
+    .help = "Dormand-Prince 5(4), adaptive, 4th-order dense output",
+    .order = 5,
+    .adaptive = 1,
+    .step = step,
+    .dense = dense,
+};

@@ -23,7 +23,6 @@ STEPPER_FLATTEN void keep(stepper_work *w, double t, const double *y, const doub
     w->t0 = t;
     w->dt = h;
     w->f1_valid = 0;
-    w->err_pair = 0;
 }
 
 /* One RK4 step of n components; expanded twice in rk4_step, once with n = 4 known. */
@@ -99,12 +98,14 @@ static int ec_step(stepper_work *w, stepper_rhs f, void *ctx, double t, const do
 }
 
 const stepper_type stepper_rk4 = {
-    "rk4", "classical Runge-Kutta 4, fixed step (paper Sect. 4.3)", 4, 0, rk4_step, NULL, NULL};
+    .name = "rk4",
+    .help = "classical Runge-Kutta 4, fixed step (paper Sect. 4.3)",
+    .order = 4,
+    .step = rk4_step,
+};
 const stepper_type stepper_euler_cromer = {
-    "euler-cromer",
-    "semi-implicit Euler, fixed step, 1st order (paper Sect. 3)",
-    1,
-    0,
-    ec_step,
-    NULL,
-    NULL};
+    .name = "euler-cromer",
+    .help = "semi-implicit Euler, fixed step, 1st order (paper Sect. 3)",
+    .order = 1,
+    .step = ec_step,
+};

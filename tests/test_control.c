@@ -93,7 +93,7 @@ static double controlled_run(double tol, long *steps)
         double dt = fmin(h, 10.0 - t);
         int clipped = dt < h;
         assert_int_equal(stepper_dop853.step(&w, oscillators, NULL, t, y, f, dt, y1, err), 0);
-        double en = control_norm(&c, 4, y, y1, err, w.err_pair ? w.err3 : NULL);
+        double en = control_norm(&c, 4, y, y1, err, stepper_dop853.err_low(&w));
         int v = control_adjust(&c, en, dt, h, clipped, &h);
         assert_int_not_equal(v, CONTROL_TOO_SMALL);
         if (v == CONTROL_REJECT)
