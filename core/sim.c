@@ -257,184 +257,247 @@ static int switch_phase(sim *s, int j, const sim_observer *obs)
     return CAP_OK;
 }
 
-int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
+/* A trial step that was rejected: take it again with the new s->h. */
+enum { STEP_RETRY = -1 };
+
+/*
+ * One trial step from s->tau toward tau_end (clipped to it): y1 and err, the step *dt and
+ * whether it was clipped. CAP_OK when the step is accepted, STEP_RETRY when the control
+ * rejected it (or a Delta = 0 or non-finite trial it can shorten), else the failure.
+ */
+static int trial_step(sim *s, sim_rhs_ctx *c, stepper_rhs fn, double tau_end, double *dtp,
+                      int *clipped, double *y1, double *err)
 {
     const stepper_type *m = s->o.method;
-    const stepper_rhs fn = sim_rhs_of(s);
+    double rem = tau_end - s->tau;
+    double dt = m->adaptive ? fmin(s->h, s->o.max_step) : s->o.dt;
+    *clipped = 0;
+    if (dt >= rem * (1.0 - 1e-12) || rem - dt < 1e-9 * dt) {
+        dt = rem;
+        *clipped = 1;
+    }
+    *dtp = dt;
+    if (!(s->tau + dt > s->tau)) /* a step below tau's rounding: tau would never advance */
+        return fail(s, CAP_STEPSIZE, s->tau);
+    c->phase = s->phase;
+    if (s->n > STEPPER_DIM) {
+        c->damp = s->damp = sim_side_at(s, s->tau, s->y);
+        if (s->damp != s->fside) {
+            if (sim_tangent_f(s, s->tau, s->y, s->damp, s->f) != CAP_OK)
+                return fail(s, CAP_DELTA, s->tau);
+            s->fside = s->damp;
+        }
+    }
+    long before = s->w.evals;
+    int st = m->step(&s->w, fn, c, s->tau, s->y, s->f, dt, y1, err);
+    s->evals += s->w.evals - before;
+    if (st == CAP_DELTA && m->adaptive && control_retry(&s->ctl, dt, &s->h)) {
+        s->rejected++;
+        return STEP_RETRY;
+    }
+    if (st)
+        return fail(s, st, s->tau);
+    if (!finite4(y1)) {
+        if (m->adaptive && control_retry(&s->ctl, dt, &s->h)) {
+            s->rejected++;
+            return STEP_RETRY;
+        }
+        return fail(s, CAP_NONFINITE, s->tau + dt);
+    }
+    if (m->adaptive) {
+        double en = control_norm(&s->ctl, 4, s->y, y1, err, m->err_low ? m->err_low(&s->w) : NULL);
+        int verdict = control_adjust(&s->ctl, en, dt, s->h, *clipped, &s->h);
+        if (verdict != CONTROL_ACCEPT)
+            s->rejected++;
+        if (verdict == CONTROL_REJECT)
+            return STEP_RETRY;
+        /* below the smallest step: give up, except in the paper's Sign mode, whose
+         * chattering at X' = 0 has no small enough step; there the step is taken */
+        if (verdict == CONTROL_TOO_SMALL && s->p.friction != FRICTION_SIGN)
+            return fail(s, CAP_STEPSIZE, s->tau);
+    }
+    return CAP_OK;
+}
+
+/*
+ * f at the step end (s->w.f1, unless the method has it), and with exact friction the event
+ * values there from the same force evaluation into g1 (*have_g1 = 1; the rhs in sign mode uses
+ * sign(X')'s phase: kept apart). CAP_OK or the failure.
+ */
+static int step_end_values(sim *s, sim_rhs_ctx *c, double dt, const double *y1, double g1[3],
+                           int *have_g1)
+{
+    *have_g1 = 0;
+    if (s->w.f1_valid)
+        return CAP_OK;
+    s->evals++;
+    int st;
+    if (s->p.friction == FRICTION_EXACT) {
+        model_eval e;
+        st = sim_eval_at(s, s->tau + dt, y1, s->phase, &e);
+        if (!st) {
+            model_rhs_from(&s->p, y1, s->phase, &e, s->w.f1);
+            sim_events_from(s, s->phase, y1, &e, g1);
+            *have_g1 = 1;
+            if (s->n > STEPPER_DIM)
+                st = sim_tangent_f(s, s->tau + dt, y1, s->damp, s->w.f1);
+        }
+    } else {
+        st = sim_rhs(c, s->tau + dt, y1, s->w.f1);
+    }
+    if (st)
+        return fail(s, st, s->tau + dt);
+    s->w.f1_valid = 1;
+    return CAP_OK;
+}
+
+/*
+ * The first event inside the step: *first its index (-1: none), *ufirst its place as a
+ * fraction of dt. g at the step start is the previous step's end value (same phase, same
+ * state), so each step evaluates the forces once. CAP_OK or the failure.
+ */
+static int first_event(sim *s, double dt, const double *y1, double g1[3], int have_g1, int *first,
+                       double *ufirst)
+{
+    double *g0 = s->g;
+    if (!s->g_valid) {
+        s->ng = sim_events_eval(s, s->phase, s->tau, s->y, s->g);
+        s->g_valid = 1;
+    }
+    int ne = s->ng, st;
+    if (!have_g1)
+        sim_events_eval(s, s->phase, s->tau + dt, y1, g1);
+    *first = -1;
+    *ufirst = 2.0;
+    for (int j = 0; j < ne; j++) {
+        if (!sim_triggered(j, g0[j], g1[j]))
+            continue;
+        double ub;
+        st = sim_locate(s, j, dt, g0[j], g1[j], 1.0, &ub);
+        if (st)
+            return fail(s, st, s->tau);
+        if (ub < *ufirst) {
+            *ufirst = ub;
+            *first = j;
+        }
+    }
+    if (s->p.friction == FRICTION_EXACT) {
+        st = sim_dip_inside(s, dt, g0, g1, ne, first, ufirst);
+        if (st)
+            return fail(s, st, s->tau);
+    }
+    return CAP_OK;
+}
+
+/*
+ * Go to event `first` at ufirst dt into the step, tell the observer and switch the phase.
+ * CAP_OK to go on, CAP_PAUSED when the observer asked for a pause, else the failure.
+ */
+static int event_step(sim *s, sim_rhs_ctx *c, stepper_rhs fn, int first, double ufirst, double dt,
+                      double tau_end, const sim_observer *obs, int *fside, int *stalls)
+{
     const int n = s->n;
+    double dte = ufirst * dt;
+    double ye[STEPPER_MAX_DIM], ys[4];
+    int st;
+    /* located on the dense output: the state at the event is the dense output's, no step
+     * retaken to it (a variational run retakes it for Phi and keeps the same state). Not with
+     * nu_p != nu_m: the field has a kink at theta' = 0, and the interpolant across one is less
+     * accurate than a step to the event. */
+    int dense = s->o.locate == SIM_LOCATE_DENSE && dense_prepared(s) && s->p.nu_p == s->p.nu_m;
+    if (dense)
+        sim_dense4(s, ufirst, ys);
+    if (!dense || n > STEPPER_DIM) {
+        st = sim_restep(s, dte, ye);
+        if (st)
+            return fail(s, st, s->tau);
+        if (!s->w.f1_valid) {
+            s->evals++;
+            fn(c, s->tau + dte, ye, s->w.f1);
+            s->w.f1_valid = 1;
+        }
+    }
+    if (dense)
+        memcpy(ye, ys, sizeof ys);
+    if ((st = sim_tangent_step_end(s, dte, ye, fside)))
+        return fail(s, st, s->tau);
+    double t0 = s->tau;
+    s->tau = t0 + dte;
+    memcpy(s->y, ye, (size_t)n * sizeof ye[0]);
+    s->steps++;
+    int ob = obs && obs->on_step ? obs->on_step(obs->user, s, t0, s->tau) : 0;
+    if (ob && ob != SIM_STEP_PAUSE)
+        return fail(s, CAP_CANCELLED, s->tau);
+    s->g_valid = 0;
+    st = switch_phase(s, first, obs);
+    if (st)
+        return st;
+    if (ob == SIM_STEP_PAUSE && s->tau < tau_end)
+        return CAP_PAUSED;
+    if (dte < 1e-9) {
+        if (++*stalls > 64)
+            return fail(s, CAP_STEPSIZE, s->tau);
+    } else {
+        *stalls = 0;
+    }
+    return CAP_OK;
+}
+
+/* Take the whole step: the state, f and g at its end, the phase of sign mode; then the
+ * observer. CAP_OK to go on, CAP_PAUSED, or CAP_CANCELLED when the observer stops the run. */
+static int accept_step(sim *s, double dt, int clipped, double tau_end, const double *y1,
+                       const double g1[3], int fside, const sim_observer *obs)
+{
+    double t0 = s->tau;
+    s->tau = clipped ? tau_end : t0 + dt;
+    memcpy(s->y, y1, (size_t)s->n * sizeof y1[0]);
+    memcpy(s->f, s->w.f1, (size_t)s->n * sizeof y1[0]);
+    s->fside = fside;
+    memcpy(s->g, g1, 3 * sizeof g1[0]);
+    if (s->p.friction == FRICTION_SIGN) {
+        int ph = s->y[3] > 0 ? PHASE_FWD : s->y[3] < 0 ? PHASE_BWD : PHASE_STICK;
+        if (ph != s->phase)
+            s->g_valid = 0;
+        s->phase = ph;
+    }
+    s->steps++;
+    int ob = obs && obs->on_step ? obs->on_step(obs->user, s, t0, s->tau) : 0;
+    if (ob == SIM_STEP_PAUSE && s->tau < tau_end)
+        return CAP_PAUSED;
+    if (ob && ob != SIM_STEP_PAUSE)
+        return fail(s, CAP_CANCELLED, s->tau);
+    return CAP_OK;
+}
+
+int sim_advance_to(sim *s, double tau_end, const sim_observer *obs)
+{
+    const stepper_rhs fn = sim_rhs_of(s);
     sim_rhs_ctx c = sim_ctx(s);
     int stalls = 0;
     if (s->status)
         return s->status;
     while (s->tau < tau_end) {
-        double rem = tau_end - s->tau;
-        double dt = m->adaptive ? fmin(s->h, s->o.max_step) : s->o.dt;
-        int clipped = 0;
-        if (dt >= rem * (1.0 - 1e-12) || rem - dt < 1e-9 * dt) {
-            dt = rem;
-            clipped = 1;
-        }
-        if (!(s->tau + dt > s->tau)) /* a step below tau's rounding: tau would never advance */
-            return fail(s, CAP_STEPSIZE, s->tau);
-        double y1[STEPPER_MAX_DIM], err[STEPPER_MAX_DIM];
-        c.phase = s->phase;
-        if (n > STEPPER_DIM) {
-            c.damp = s->damp = sim_side_at(s, s->tau, s->y);
-            if (s->damp != s->fside) {
-                if (sim_tangent_f(s, s->tau, s->y, s->damp, s->f) != CAP_OK)
-                    return fail(s, CAP_DELTA, s->tau);
-                s->fside = s->damp;
-            }
-        }
-        long before = s->w.evals;
-        int st = m->step(&s->w, fn, &c, s->tau, s->y, s->f, dt, y1, err);
-        s->evals += s->w.evals - before;
-        if (st == CAP_DELTA && m->adaptive && control_retry(&s->ctl, dt, &s->h)) {
-            s->rejected++;
+        double dt, y1[STEPPER_MAX_DIM], err[STEPPER_MAX_DIM], g1[3], ufirst;
+        int clipped, have_g1, fside, first;
+        int st = trial_step(s, &c, fn, tau_end, &dt, &clipped, y1, err);
+        if (st == STEP_RETRY)
             continue;
-        }
         if (st)
-            return fail(s, st, s->tau);
-        if (!finite4(y1)) {
-            if (m->adaptive && control_retry(&s->ctl, dt, &s->h)) {
-                s->rejected++;
-                continue;
-            }
-            return fail(s, CAP_NONFINITE, s->tau + dt);
-        }
-        if (m->adaptive) {
-            double en =
-                control_norm(&s->ctl, 4, s->y, y1, err, m->err_low ? m->err_low(&s->w) : NULL);
-            int verdict = control_adjust(&s->ctl, en, dt, s->h, clipped, &s->h);
-            if (verdict != CONTROL_ACCEPT)
-                s->rejected++;
-            if (verdict == CONTROL_REJECT)
-                continue;
-            /* below the smallest step: give up, except in the paper's Sign mode, whose
-             * chattering at X' = 0 has no small enough step; there the step is taken */
-            if (verdict == CONTROL_TOO_SMALL && s->p.friction != FRICTION_SIGN)
-                return fail(s, CAP_STEPSIZE, s->tau);
-        }
-        /* f at the step end, and with exact friction the event values there from the same
-         * force evaluation (the rhs in sign mode uses sign(X')'s phase: kept apart) */
-        double g1[3];
-        int have_g1 = 0;
-        if (!s->w.f1_valid) {
-            s->evals++;
-            if (s->p.friction == FRICTION_EXACT) {
-                model_eval e;
-                st = sim_eval_at(s, s->tau + dt, y1, s->phase, &e);
-                if (!st) {
-                    model_rhs_from(&s->p, y1, s->phase, &e, s->w.f1);
-                    sim_events_from(s, s->phase, y1, &e, g1);
-                    have_g1 = 1;
-                    if (n > STEPPER_DIM)
-                        st = sim_tangent_f(s, s->tau + dt, y1, s->damp, s->w.f1);
-                }
-            } else {
-                st = sim_rhs(&c, s->tau + dt, y1, s->w.f1);
-            }
-            if (st)
-                return fail(s, st, s->tau + dt);
-            s->w.f1_valid = 1;
-        }
-        int fside;
+            return st;
+        if ((st = step_end_values(s, &c, dt, y1, g1, &have_g1)))
+            return st;
         if ((st = sim_tangent_step_end(s, dt, y1, &fside)))
             return fail(s, st, s->tau);
-        /* events: g at the step start is the previous step's end value (same phase, same
-         * state), so each step evaluates the forces once */
-        double *g0 = s->g;
-        if (!s->g_valid) {
-            s->ng = sim_events_eval(s, s->phase, s->tau, s->y, s->g);
-            s->g_valid = 1;
-        }
-        int ne = s->ng;
-        if (!have_g1)
-            sim_events_eval(s, s->phase, s->tau + dt, y1, g1);
-        int first = -1;
-        double ufirst = 2.0;
-        for (int j = 0; j < ne; j++) {
-            if (!sim_triggered(j, g0[j], g1[j]))
-                continue;
-            double ub;
-            st = sim_locate(s, j, dt, g0[j], g1[j], 1.0, &ub);
-            if (st)
-                return fail(s, st, s->tau);
-            if (ub < ufirst) {
-                ufirst = ub;
-                first = j;
-            }
-        }
-        if (s->p.friction == FRICTION_EXACT) {
-            st = sim_dip_inside(s, dt, g0, g1, ne, &first, &ufirst);
-            if (st)
-                return fail(s, st, s->tau);
-        }
+        if ((st = first_event(s, dt, y1, g1, have_g1, &first, &ufirst)))
+            return st;
         if (first >= 0) {
-            double dte = ufirst * dt;
-            double ye[STEPPER_MAX_DIM], ys[4];
-            /* located on the dense output: the state at the event is the dense output's, no
-             * step retaken to it (a variational run retakes it for Phi and keeps the same
-             * state). Not with nu_p != nu_m: the field has a kink at theta' = 0, and the
-             * interpolant across one is less accurate than a step to the event. */
-            int dense =
-                s->o.locate == SIM_LOCATE_DENSE && dense_prepared(s) && s->p.nu_p == s->p.nu_m;
-            if (dense)
-                sim_dense4(s, ufirst, ys);
-            if (!dense || n > STEPPER_DIM) {
-                st = sim_restep(s, dte, ye);
-                if (st)
-                    return fail(s, st, s->tau);
-                if (!s->w.f1_valid) {
-                    s->evals++;
-                    fn(&c, s->tau + dte, ye, s->w.f1);
-                    s->w.f1_valid = 1;
-                }
-            }
-            if (dense)
-                memcpy(ye, ys, sizeof ys);
-            if ((st = sim_tangent_step_end(s, dte, ye, &fside)))
-                return fail(s, st, s->tau);
-            double t0 = s->tau;
-            s->tau = t0 + dte;
-            memcpy(s->y, ye, (size_t)n * sizeof ye[0]);
-            s->steps++;
-            int ob = obs && obs->on_step ? obs->on_step(obs->user, s, t0, s->tau) : 0;
-            if (ob && ob != SIM_STEP_PAUSE)
-                return fail(s, CAP_CANCELLED, s->tau);
-            s->g_valid = 0;
-            st = switch_phase(s, first, obs);
-            if (st)
+            if ((st = event_step(s, &c, fn, first, ufirst, dt, tau_end, obs, &fside, &stalls)))
                 return st;
-            if (ob == SIM_STEP_PAUSE && s->tau < tau_end)
-                return CAP_PAUSED;
-            if (dte < 1e-9) {
-                if (++stalls > 64)
-                    return fail(s, CAP_STEPSIZE, s->tau);
-            } else {
-                stalls = 0;
-            }
             continue;
         }
-        double t0 = s->tau;
-        s->tau = clipped ? tau_end : t0 + dt;
-        memcpy(s->y, y1, (size_t)n * sizeof y1[0]);
-        memcpy(s->f, s->w.f1, (size_t)n * sizeof y1[0]);
-        s->fside = fside;
-        memcpy(s->g, g1, sizeof g1);
-        if (s->p.friction == FRICTION_SIGN) {
-            int ph = s->y[3] > 0 ? PHASE_FWD : s->y[3] < 0 ? PHASE_BWD : PHASE_STICK;
-            if (ph != s->phase)
-                s->g_valid = 0;
-            s->phase = ph;
-        }
-        s->steps++;
         stalls = 0;
-        int ob = obs && obs->on_step ? obs->on_step(obs->user, s, t0, s->tau) : 0;
-        if (ob == SIM_STEP_PAUSE && s->tau < tau_end)
-            return CAP_PAUSED;
-        if (ob && ob != SIM_STEP_PAUSE)
-            return fail(s, CAP_CANCELLED, s->tau);
+        if ((st = accept_step(s, dt, clipped, tau_end, y1, g1, fside, obs)))
+            return st;
     }
     return CAP_OK;
 }
