@@ -21,9 +21,9 @@ static int state_lines(explorer *ex, const double y[4], int ph, char l[5][96])
 {
     model_eval me;
     int mph = ph;
-    if (ex->p.friction == FRICTION_SIGN)
+    if (ex->run.p.friction == FRICTION_SIGN)
         mph = y[3] > 0 ? PHASE_FWD : y[3] < 0 ? PHASE_BWD : PHASE_STICK;
-    int ok = model_eval_phase(&ex->p, sim_tau(ex->s), y, mph, &me) == 0;
+    int ok = model_eval_phase(&ex->run.p, sim_tau(ex->run.s), y, mph, &me) == 0;
     char a[32], b[32], c[32], d[32], e[32];
     tui_fmt_fixed(a, sizeof a, y[0], 8, 4);
     tui_fmt_fixed(b, sizeof b, y[1], 8, 4);
@@ -45,18 +45,18 @@ static int state_lines(explorer *ex, const double y[4], int ph, char l[5][96])
 
 void tui_draw_capsule(explorer *ex)
 {
-    const tui_rect *r = &ex->L.capsule;
+    const tui_rect *r = &ex->view.L.capsule;
     double y[4];
-    sim_state(ex->s, y);
-    int ph = sim_phase(ex->s);
+    sim_state(ex->run.s, y);
+    int ph = sim_phase(ex->run.s);
     attr_t dim = tui_attr(ex, CP_DIM, 0);
     tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_TITLE, 0), "CAPSULE");
     char ind[32];
     int pair;
-    if (ex->status) {
+    if (ex->run.status) {
         snprintf(ind, sizeof ind, "STOPPED");
         pair = CP_ERR;
-    } else if (ph == PHASE_STICK && ex->p.friction == FRICTION_EXACT) {
+    } else if (ph == PHASE_STICK && ex->run.p.friction == FRICTION_EXACT) {
         snprintf(ind, sizeof ind, "STICK");
         pair = CP_STICK;
     } else {
@@ -96,7 +96,7 @@ void tui_draw_capsule(explorer *ex)
             tui_put(ex, r->y + 1 + k, r->x + 1, where == 2 ? TEXT_COLS : r->w - 2,
                     k < 3 ? A_NORMAL : dim, l[k]);
     }
-    tui_canvas *c = &ex->cv_cap;
+    tui_canvas *c = &ex->view.cv_cap;
     if (c->w != cw || c->h != ch)
         tui_canvas_resize(c, cw, ch);
     else
@@ -135,7 +135,9 @@ void tui_draw_capsule(explorer *ex)
     for (int j = 0; j < r->w; j++) {
         double a = y[2] + (j - mid - 0.5) * 0.05, b = a + 0.05;
         int bar = floor(b / 0.5) != floor(a / 0.5);
-        const char *g = j == mid ? (ex->utf8 ? "●" : "O") : bar ? "|" : (ex->utf8 ? "·" : ".");
+        const char *g = j == mid ? (ex->view.utf8 ? "●" : "O")
+                        : bar    ? "|"
+                                 : (ex->view.utf8 ? "·" : ".");
         tui_glyph(ex, tr, r->x + j, g, j == mid ? tui_attr(ex, pair, A_BOLD) : dim);
     }
     /* X, and what the track's marks are: the cm go first when both do not fit */
@@ -143,7 +145,7 @@ void tui_draw_capsule(explorer *ex)
     tui_fmt_short(xs, sizeof xs, y[2], 9);
     const char *key = "| = 0.5 l";
     int kw = tui_shown_width(ex, key);
-    snprintf(line, sizeof line, "X %s l = %.4g cm", xs, y[2] * ex->p.l * 100);
+    snprintf(line, sizeof line, "X %s l = %.4g cm", xs, y[2] * ex->run.p.l * 100);
     if (tui_shown_width(ex, line) + kw + 3 > r->w)
         snprintf(line, sizeof line, "X %s l", xs);
     int lw = tui_shown_width(ex, line);

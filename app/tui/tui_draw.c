@@ -17,7 +17,7 @@
 
 static void draw_frame(explorer *ex, const tui_stats *st)
 {
-    const tui_layout *L = &ex->L;
+    const tui_layout *L = &ex->view.L;
     const tui_borders *b = tui_borders_of(ex);
     attr_t dim = tui_attr(ex, CP_DIM, 0);
     int C = L->cols, R = L->rows;
@@ -46,27 +46,29 @@ static void draw_frame(explorer *ex, const tui_stats *st)
     /* Title left, clock right, each clear of the joints (the title ends before the panel's
      * joint; the clock sits right of the capsule pane's joint, or left of it). */
     char left[200];
-    snprintf(left, sizeof left, " capsule %s %s ", b->h, ex->preset[0] ? ex->preset : "custom");
+    snprintf(left, sizeof left, " capsule %s %s ", b->h,
+             ex->run.preset[0] ? ex->run.preset : "custom");
     tui_put(ex, 0, 2, pcol - 3, tui_attr(ex, CP_TITLE, 0), left);
     int lend = 2 + tui_shown_width(ex, left);
     if (lend > pcol - 1)
         lend = pcol - 1;
     char sp[32], right[200];
-    tui_speed_label(ex->ui.speed, sp, sizeof sp);
-    long cycles = (long)floor(sim_tau(ex->s) / ex->rec.T + 1e-9);
-    const char *run =
-        ex->ui.paused ? (ex->utf8 ? "❚❚ paused" : "|| paused") : (ex->utf8 ? "▶" : ">");
+    tui_speed_label(ex->view.ui.speed, sp, sizeof sp);
+    long cycles = (long)floor(sim_tau(ex->run.s) / ex->run.rec.T + 1e-9);
+    const char *run = ex->view.ui.paused ? (ex->view.utf8 ? "❚❚ paused" : "|| paused")
+                                         : (ex->view.utf8 ? "▶" : ">");
     char actual[48] = "";
-    double want = tui_speed_factor(ex->ui.speed);
-    if (!ex->ui.paused && !ex->status && ex->fps > 0 && (want == 0 || ex->speed_now < 0.8 * want))
-        snprintf(actual, sizeof actual, " (%.0fx)", ex->speed_now);
+    double want = tui_speed_factor(ex->view.ui.speed);
+    if (!ex->view.ui.paused && !ex->run.status && ex->run.fps > 0 &&
+        (want == 0 || ex->run.speed_now < 0.8 * want))
+        snprintf(actual, sizeof actual, " (%.0fx)", ex->run.speed_now);
     (void)st;
     const char *forms[3] = {" τ %9.2f · cycle %5ld · %s %s%s ", " τ %.2f · %s %s%s ", " %s %s%s "};
     for (int f = 0; f < 3; f++) {
         if (f == 0)
-            snprintf(right, sizeof right, forms[0], sim_tau(ex->s), cycles, run, sp, actual);
+            snprintf(right, sizeof right, forms[0], sim_tau(ex->run.s), cycles, run, sp, actual);
         else if (f == 1)
-            snprintf(right, sizeof right, forms[1], sim_tau(ex->s), run, sp, actual);
+            snprintf(right, sizeof right, forms[1], sim_tau(ex->run.s), run, sp, actual);
         else
             snprintf(right, sizeof right, forms[2], run, sp, actual);
         int rw = tui_shown_width(ex, right);
@@ -129,23 +131,23 @@ static const char *short_label(const param_info *e)
 
 static void draw_panel(explorer *ex)
 {
-    const tui_rect *r = &ex->L.params;
-    tui_ui *u = &ex->ui;
+    const tui_rect *r = &ex->view.L.params;
+    tui_ui *u = &ex->view.ui;
     attr_t dim = tui_attr(ex, CP_DIM, 0);
     tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_TITLE, 0), "PARAMETERS");
-    if (ex->changed)
+    if (ex->run.changed)
         tui_put(ex, r->y, r->x + 12, r->w - 13, tui_attr(ex, CP_STICK, 0), "· changed");
     int height = r->h - 2;
     tui_ui_scroll(u, height);
     if (u->top > 0)
-        tui_put(ex, r->y, r->x + r->w - 2, 1, dim, ex->utf8 ? "▴" : "^");
-    int symw = ex->utf8 ? 3 : 7;
+        tui_put(ex, r->y, r->x + r->w - 2, 1, dim, ex->view.utf8 ? "▴" : "^");
+    int symw = ex->view.utf8 ? 3 : 7;
     for (int k = 0; k < height && u->top + k < u->nrows; k++) {
         int row = u->top + k, y = r->y + 1 + k;
         const tui_panel_row *pr = &u->rows[row];
         if (pr->param < 0) {
             char h[128];
-            snprintf(h, sizeof h, "%s %s ", ex->utf8 ? "─" : "-", pr->heading);
+            snprintf(h, sizeof h, "%s %s ", ex->view.utf8 ? "─" : "-", pr->heading);
             int w = tui_shown_width(ex, h);
             tui_put(ex, y, r->x + 1, r->w - 1, dim, h);
             tui_hrule(ex, y, r->x + 1 + w, r->x + r->w - 2, dim);
@@ -155,9 +157,9 @@ static void draw_panel(explorer *ex)
         int sel = row == u->sel;
         attr_t a = sel ? (A_REVERSE | A_BOLD) : A_NORMAL;
         char val[64], sym[32];
-        double v = params_get(&ex->p, pr->param);
+        double v = params_get(&ex->run.p, pr->param);
         if (e->kind == PK_CHOICE) {
-            params_format(&ex->p, pr->param, val, sizeof val);
+            params_format(&ex->run.p, pr->param, val, sizeof val);
             char t[64];
             snprintf(t, sizeof t, "%9s", val);
             snprintf(val, sizeof val, "%s", t);
@@ -169,12 +171,12 @@ static void draw_panel(explorer *ex)
                 dec = 9;
             tui_fmt_fixed(val, sizeof val, v, 9, dec);
         }
-        const char *s = ex->utf8 ? e->symbol : e->ascii;
-        int sw = ex->utf8 ? tui_utf8_width(s) : (int)strlen(s);
+        const char *s = ex->view.utf8 ? e->symbol : e->ascii;
+        int sw = ex->view.utf8 ? tui_utf8_width(s) : (int)strlen(s);
         snprintf(sym, sizeof sym, "%s%*s", s, sw < symw ? symw - sw : 0, "");
         char line[256];
         const char *unit = strcmp(e->unit, "-") == 0 ? "" : e->unit;
-        snprintf(line, sizeof line, "%s%s %s ", sel ? (ex->utf8 ? "▸" : ">") : " ", sym, val);
+        snprintf(line, sizeof line, "%s%s %s ", sel ? (ex->view.utf8 ? "▸" : ">") : " ", sym, val);
         int used = tui_shown_width(ex, line);
         char tail[128];
         snprintf(tail, sizeof tail, "%s", unit[0] ? unit : short_label(e));
@@ -185,7 +187,7 @@ static void draw_panel(explorer *ex)
             tui_put(ex, y, r->x + used, r->w - used, dim, tail);
     }
     if (u->top + height < u->nrows)
-        tui_put(ex, r->y + r->h - 2, r->x + r->w - 2, 1, dim, ex->utf8 ? "▾" : "v");
+        tui_put(ex, r->y + r->h - 2, r->x + r->w - 2, 1, dim, ex->view.utf8 ? "▾" : "v");
     /* Bottom row: the selected parameter's step and what it is. */
     int i = tui_ui_param(u);
     if (i >= 0) {
@@ -202,20 +204,20 @@ static void draw_panel(explorer *ex)
     }
 }
 
-/* The stability slot of the status line (tui_stab.h fills ex->stab): the largest |Floquet
+/* The stability slot of the status line (tui_stab.h fills ex->jobs.stab): the largest |Floquet
  * multiplier| of the orbit when a period is found, else the largest Lyapunov exponent; the
  * attractor's id and its direction of travel. Empty while nothing is known. */
 static void stability_piece(const explorer *ex, int compact, char *out, size_t len)
 {
-    const tui_stability *b = &ex->stab;
+    const tui_stability *b = &ex->jobs.stab;
     out[0] = '\0';
     char at[64] = "";
     if (b->attractor[0])
         snprintf(at, sizeof at, compact ? " %s%s" : " · %s %s", b->attractor,
-                 b->direction > 0   ? (ex->utf8 ? "→" : ">")
-                 : b->direction < 0 ? (ex->utf8 ? "←" : "<")
+                 b->direction > 0   ? (ex->view.utf8 ? "→" : ">")
+                 : b->direction < 0 ? (ex->view.utf8 ? "←" : "<")
                                     : (compact ? "" : "standing"));
-    const char *mu = ex->utf8 ? "|μ₁|" : "|mu1|", *la = ex->utf8 ? "λ₁" : "lambda1";
+    const char *mu = ex->view.utf8 ? "|μ₁|" : "|mu1|", *la = ex->view.utf8 ? "λ₁" : "lambda1";
     if (isfinite(b->multiplier))
         snprintf(out, len, compact ? "%s %.3f%s%s" : "%s %.4f %s%s", mu, b->multiplier,
                  compact ? "" : (b->multiplier < 1 ? "stable" : "unstable"), at);
@@ -234,8 +236,8 @@ void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, si
     if (st->n >= 1) {
         snprintf(piece[np++], sizeof piece[0],
                  "avg %+.5f l/period · %+.3f cm/period · %+.3f cm/s (%d T)", st->avg,
-                 analysis_cm_per_period(&ex->p, st->avg), analysis_velocity_cm_s(&ex->p, st->avg),
-                 st->n);
+                 analysis_cm_per_period(&ex->run.p, st->avg),
+                 analysis_velocity_cm_s(&ex->run.p, st->avg), st->n);
         snprintf(piece[np++], sizeof piece[0], "stuck %5.1f%%", 100 * st->stick);
     } else {
         snprintf(piece[np++], sizeof piece[0], "avg —  (after the first whole period)");
@@ -250,14 +252,14 @@ void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, si
     stability_piece(ex, 0, piece[np], sizeof piece[0]);
     if (piece[np][0])
         np++;
-    snprintf(piece[np++], sizeof piece[0], "%s", ex->method);
-    snprintf(piece[np++], sizeof piece[0], "%3.0f fps", ex->fps);
+    snprintf(piece[np++], sizeof piece[0], "%s", ex->run.method);
+    snprintf(piece[np++], sizeof piece[0], "%3.0f fps", ex->run.fps);
     /* All pieces; a medium form; the compact one, dropping pieces from the end. */
     for (int pass = 0; pass < 3; pass++) {
         if (pass == 1 && st->n >= 1) {
             snprintf(piece[0], sizeof piece[0], "avg %+.5f l/T · %+.3f cm/T · %+.3f cm/s", st->avg,
-                     analysis_cm_per_period(&ex->p, st->avg),
-                     analysis_velocity_cm_s(&ex->p, st->avg));
+                     analysis_cm_per_period(&ex->run.p, st->avg),
+                     analysis_velocity_cm_s(&ex->run.p, st->avg));
             snprintf(piece[1], sizeof piece[0], "stuck %4.1f%%", 100 * st->stick);
         }
         if (pass == 2) {
@@ -265,7 +267,7 @@ void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, si
             int k = 0;
             if (st->n >= 1) {
                 snprintf(piece[k++], sizeof piece[0], "avg %+.5f l/T %+.3f cm/s", st->avg,
-                         analysis_velocity_cm_s(&ex->p, st->avg));
+                         analysis_velocity_cm_s(&ex->run.p, st->avg));
                 snprintf(piece[k++], sizeof piece[0], "stuck %3.0f%%", 100 * st->stick);
             } else {
                 k = 2;
@@ -279,8 +281,8 @@ void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, si
             if (piece[k][0])
                 k++;
             snprintf(piece[k++], sizeof piece[0], "%s",
-                     ex->opt.method ? ex->opt.method->name : "dop853");
-            snprintf(piece[k++], sizeof piece[0], "%.0ffps", ex->fps);
+                     ex->run.opt.method ? ex->run.opt.method->name : "dop853");
+            snprintf(piece[k++], sizeof piece[0], "%.0ffps", ex->run.fps);
             np = k;
         }
         for (int keep = np; keep >= (pass < 2 ? np - 1 : 1); keep--) {
@@ -300,10 +302,10 @@ void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, si
 
 static void draw_status(explorer *ex, const tui_stats *st)
 {
-    const tui_rect *r = &ex->L.status;
-    if (tui_msg_shown(&ex->msg, tui_now())) {
-        tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, ex->msg.err ? CP_ERR : CP_TITLE, 0),
-                ex->msg.text);
+    const tui_rect *r = &ex->view.L.status;
+    if (tui_msg_shown(&ex->view.msg, tui_now())) {
+        tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, ex->view.msg.err ? CP_ERR : CP_TITLE, 0),
+                ex->view.msg.text);
         return;
     }
     char buf[1024];
@@ -341,8 +343,8 @@ static void draw_line(explorer *ex, int row, int col, int maxw, const char *labe
 
 static void draw_keys(explorer *ex)
 {
-    const tui_rect *r = &ex->L.keys;
-    tui_ui *u = &ex->ui;
+    const tui_rect *r = &ex->view.L.keys;
+    tui_ui *u = &ex->view.ui;
     if (u->prompt == 2) {
         char b[256];
         snprintf(b, sizeof b, " %s exists: overwrite it? y / n", u->pname);
@@ -357,14 +359,14 @@ static void draw_keys(explorer *ex)
     if (u->editing) {
         const param_info *e = params_info((size_t)tui_ui_param(u));
         char b[96];
-        snprintf(b, sizeof b, " %s = ", ex->utf8 ? e->symbol : e->ascii);
+        snprintf(b, sizeof b, " %s = ", ex->view.utf8 ? e->symbol : e->ascii);
         draw_line(ex, r->y, r->x, r->w, b, &u->ed,
                   u->ed.selected ? "type to replace · ←→ edit · ⏎ sets · Esc cancels"
                                  : "⏎ sets · Esc cancels · Ctrl-U clears");
         return;
     }
     char buf[512];
-    tui_keys_bar(r->w, !ex->utf8, buf, sizeof buf);
+    tui_keys_bar(r->w, !ex->view.utf8, buf, sizeof buf);
     tui_put(ex, r->y, r->x, r->w, A_NORMAL, buf);
 }
 
@@ -380,12 +382,12 @@ static void draw_help(explorer *ex)
             w = lw;
     }
     w += 4;
-    if (w > ex->L.cols - 2)
-        w = ex->L.cols - 2;
+    if (w > ex->view.L.cols - 2)
+        w = ex->view.L.cols - 2;
     int h = n + 2;
-    if (h > ex->L.rows - 2)
-        h = ex->L.rows - 2;
-    int x0 = (ex->L.cols - w) / 2, y0 = (ex->L.rows - h) / 2;
+    if (h > ex->view.L.rows - 2)
+        h = ex->view.L.rows - 2;
+    int x0 = (ex->view.L.cols - w) / 2, y0 = (ex->view.L.rows - h) / 2;
     const tui_borders *b = tui_borders_of(ex);
     attr_t a = tui_attr(ex, CP_TITLE, 0);
     for (int y = y0; y < y0 + h; y++) {
@@ -432,15 +434,15 @@ static void draw_box(explorer *ex, int x0, int y0, int w, int h, const char *tit
 /* The sweep's set-up form (tui_form.h), over the plot pane. */
 static void draw_form(explorer *ex)
 {
-    const tui_form *f = &ex->ui.form;
+    const tui_form *f = &ex->view.ui.form;
     int w = 58, h = TF_COUNT + 4;
-    if (w > ex->L.cols - 4)
-        w = ex->L.cols - 4;
-    int x0 = ex->L.plot.x + (ex->L.plot.w - w) / 2, y0 = ex->L.plot.y + 1;
+    if (w > ex->view.L.cols - 4)
+        w = ex->view.L.cols - 4;
+    int x0 = ex->view.L.plot.x + (ex->view.L.plot.w - w) / 2, y0 = ex->view.L.plot.y + 1;
     if (x0 < 1)
         x0 = 1;
-    if (x0 + w > ex->L.cols - 1)
-        x0 = ex->L.cols - 1 - w;
+    if (x0 + w > ex->view.L.cols - 1)
+        x0 = ex->view.L.cols - 1 - w;
     draw_box(ex, x0, y0, w, h, " live sweep ");
     const param_info *e = params_info((size_t)f->param);
     static const char *const names[TF_COUNT] = {"parameter", "from",      "to",
@@ -449,7 +451,7 @@ static void draw_form(explorer *ex)
     for (int k = 0; k < TF_COUNT; k++) {
         int y = y0 + 1 + k, sel = k == f->field;
         char lab[32];
-        snprintf(lab, sizeof lab, "%s%-14s", sel ? (ex->utf8 ? "▸" : ">") : " ", names[k]);
+        snprintf(lab, sizeof lab, "%s%-14s", sel ? (ex->view.utf8 ? "▸" : ">") : " ", names[k]);
         tui_put(ex, y, x0 + 2, 16, sel ? A_BOLD : A_NORMAL, lab);
         int vx = x0 + 18, vw = w - 20;
         char v[160];
@@ -471,8 +473,8 @@ static void draw_form(explorer *ex)
             continue;
         }
         if (k == TF_PARAM)
-            snprintf(v, sizeof v, "%s%s%s  (%s)", sel ? "‹ " : "", ex->utf8 ? e->symbol : e->ascii,
-                     sel ? " ›" : "", short_label(e));
+            snprintf(v, sizeof v, "%s%s%s  (%s)", sel ? "‹ " : "",
+                     ex->view.utf8 ? e->symbol : e->ascii, sel ? " ›" : "", short_label(e));
         else if (k == TF_DIR)
             snprintf(v, sizeof v, "%s",
                      f->direction == SWEEP_BOTH   ? "both: up, then down (hysteresis)"
@@ -491,44 +493,44 @@ static void draw_form(explorer *ex)
 void tui_draw(explorer *ex)
 {
     erase();
-    if (!ex->L.ok) {
+    if (!ex->view.L.ok) {
         char b[200];
         snprintf(b, sizeof b, "capsule needs at least %dx%d (this is %dx%d)", TUI_MIN_COLS,
-                 TUI_MIN_ROWS, ex->L.cols, ex->L.rows);
-        int r = ex->L.rows / 2;
-        tui_put(ex, r > 0 ? r - 1 : 0, 0, ex->L.cols, A_BOLD, b);
-        tui_put(ex, r, 0, ex->L.cols, A_NORMAL, "enlarge the terminal, or press q to quit");
+                 TUI_MIN_ROWS, ex->view.L.cols, ex->view.L.rows);
+        int r = ex->view.L.rows / 2;
+        tui_put(ex, r > 0 ? r - 1 : 0, 0, ex->view.L.cols, A_BOLD, b);
+        tui_put(ex, r, 0, ex->view.L.cols, A_NORMAL, "enlarge the terminal, or press q to quit");
         refresh();
         return;
     }
     tui_stats st;
-    tui_record_stats(&ex->rec, &st);
+    tui_record_stats(&ex->run.rec, &st);
     draw_frame(ex, &st);
     draw_panel(ex);
-    if (ex->ui.sweeping && ex->sweep_live)
+    if (ex->view.ui.sweeping && ex->jobs.sweep_live)
         tui_draw_sweep(ex);
     else
         tui_draw_phase(ex, &st);
     tui_draw_capsule(ex);
-    if (ex->ui.sweeping && ex->sweep_live)
+    if (ex->view.ui.sweeping && ex->jobs.sweep_live)
         tui_draw_sweep_progress(ex);
-    else if (ex->ui.timeplot == 2)
+    else if (ex->view.ui.timeplot == 2)
         tui_draw_strip(ex);
     else
         tui_draw_time(ex);
     draw_status(ex, &st);
     draw_keys(ex);
-    if (ex->ui.form.open)
+    if (ex->view.ui.form.open)
         draw_form(ex);
-    if (ex->ui.help)
+    if (ex->view.ui.help)
         draw_help(ex);
     refresh();
 }
 
 void tui_init_colors(explorer *ex)
 {
-    ex->color = ex->color && has_colors() && start_color() == OK;
-    if (!ex->color)
+    ex->view.color = ex->view.color && has_colors() && start_color() == OK;
+    if (!ex->view.color)
         return;
     /* The terminal's own colours (-1) where it allows, so a light background works too. */
     short bg = use_default_colors() == OK ? -1 : COLOR_BLACK;

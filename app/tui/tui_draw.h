@@ -21,7 +21,8 @@ void tui_draw(explorer *ex);
 /* The status line's numbers, joined and cut to width (also the export's caption). */
 void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, size_t len);
 
-/* ---- tui_plots.c, tui_plot_sweep.c, tui_capsule.c: each pane inside its rect of ex->L ---- */
+/* ---- tui_plots.c, tui_plot_sweep.c, tui_capsule.c: each pane inside its rect of ex->view.L ----
+ */
 
 /* Where a plot's canvas goes in its pane: the title row, the canvas, the x axis, its labels;
  * lw columns of y labels on the left. */

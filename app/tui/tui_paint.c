@@ -17,7 +17,7 @@ static const tui_borders B_ASCII = {"-", "|", "+", "+", "+", "+", "+", "+", "+",
 
 const tui_borders *tui_borders_of(const explorer *ex)
 {
-    return ex->utf8 ? &B_UTF8 : &B_ASCII;
+    return ex->view.utf8 ? &B_UTF8 : &B_ASCII;
 }
 
 attr_t tui_attr(const explorer *ex, int pair, attr_t extra)
@@ -29,7 +29,7 @@ attr_t tui_attr(const explorer *ex, int pair, attr_t extra)
     };
     if (pair <= 0 || pair >= CP_COUNT)
         return extra;
-    if (!ex->color)
+    if (!ex->view.color)
         return mono[pair] | extra;
     attr_t a = (attr_t)COLOR_PAIR(pair) | extra;
     if (pair == CP_NEW || pair == CP_PC || pair == CP_CUR || pair == CP_TITLE || pair == CP_ERR ||
@@ -44,7 +44,7 @@ void tui_put(const explorer *ex, int row, int col, int maxw, attr_t a, const cha
     char asc[1024], clip[1024];
     if (maxw <= 0)
         return;
-    if (!ex->utf8) {
+    if (!ex->view.utf8) {
         tui_ascii(s, asc, sizeof asc);
         s = asc;
     }
@@ -67,7 +67,7 @@ void tui_putf(const explorer *ex, int row, int col, int maxw, attr_t a, const ch
 /* Columns s takes once shown (ASCII conversion included). */
 int tui_shown_width(const explorer *ex, const char *s)
 {
-    if (ex->utf8)
+    if (ex->view.utf8)
         return tui_utf8_width(s);
     char asc[1024];
     tui_ascii(s, asc, sizeof asc);
@@ -113,12 +113,12 @@ void tui_draw_canvas(const explorer *ex, const tui_canvas *c, int row, int col, 
             int pair = layer < npairs ? pairs[layer] : 0;
             attr_t a = tui_attr(ex, pair, 0);
             char g[4];
-            if (!ex->color && pc_layer && layer == pc_layer) {
+            if (!ex->view.color && pc_layer && layer == pc_layer) {
                 /* Without colour the Poincare points need their own glyph. */
-                tui_glyph(ex, row + cy, col + cx, ex->utf8 ? "•" : "o", a);
+                tui_glyph(ex, row + cy, col + cx, ex->view.utf8 ? "•" : "o", a);
                 continue;
             }
-            if (ex->utf8)
+            if (ex->view.utf8)
                 tui_braille_utf8(bits, g);
             else {
                 g[0] = tui_braille_ascii(bits);

@@ -25,15 +25,15 @@ static int layer_of(const tui_sweep *w, int i)
 
 void tui_draw_sweep(explorer *ex)
 {
-    const tui_rect *r = &ex->L.plot;
-    tui_sweep *w = &ex->sw;
+    const tui_rect *r = &ex->view.L.plot;
+    tui_sweep *w = &ex->jobs.sw;
     tui_plot_box b;
     tui_plot_area(r, 6, &b);
-    if (b.cw < 4 || b.ch < 2 || !ex->sweep_live)
+    if (b.cw < 4 || b.ch < 2 || !ex->jobs.sweep_live)
         return;
-    tui_canvas *c = &ex->cv_plot;
+    tui_canvas *c = &ex->view.cv_plot;
     tui_canvas_fit(c, b.cw, b.ch);
-    tui_zoom *z = &ex->ui.zsweep;
+    tui_zoom *z = &ex->view.ui.zsweep;
     double x0 = w->from, x1 = w->to, y0 = 0, y1 = 0;
     tui_zoom_window(z, &x0, &x1, &y0, &y1);
     pthread_mutex_lock(&w->mx);
@@ -44,15 +44,15 @@ void tui_draw_sweep(explorer *ex)
             lo = fmin(lo, w->theta[i * w->per + k]);
             hi = fmax(hi, w->theta[i * w->per + k]);
         }
-    if (ex->rsy_win[0] != x0 || ex->rsy_win[1] != x1) /* a new window: fit it at once */
-        ex->rsy.valid = 0;
-    ex->rsy_win[0] = x0;
-    ex->rsy_win[1] = x1;
+    if (ex->view.rsy_win[0] != x0 || ex->view.rsy_win[1] != x1) /* a new window: fit it at once */
+        ex->view.rsy.valid = 0;
+    ex->view.rsy_win[0] = x0;
+    ex->view.rsy_win[1] = x1;
     if (lo <= hi)
-        tui_range_update(&ex->rsy, lo, hi);
-    else if (!ex->rsy.valid)
-        ex->rsy = (tui_range){-1, 1, 0};
-    tui_map m = {x0, x1, ex->rsy.lo, ex->rsy.hi, 2 * b.cw, 4 * b.ch};
+        tui_range_update(&ex->view.rsy, lo, hi);
+    else if (!ex->view.rsy.valid)
+        ex->view.rsy = (tui_range){-1, 1, 0};
+    tui_map m = {x0, x1, ex->view.rsy.lo, ex->view.rsy.hi, 2 * b.cw, 4 * b.ch};
     tui_zoom_window(z, &m.x0, &m.x1, &m.y0, &m.y1);
     tui_zoom_shown(z, &m, b.col, b.row);
     int both = w->cfg.direction == SWEEP_BOTH;
@@ -73,7 +73,7 @@ void tui_draw_sweep(explorer *ex)
     }
     pthread_mutex_unlock(&w->mx);
     /* the parameter's value in the run, as a dotted column labelled at its top */
-    int px, py, marker = tui_map_dot(&m, params_get(&ex->p, w->param), m.y0, &px, &py);
+    int px, py, marker = tui_map_dot(&m, params_get(&ex->run.p, w->param), m.y0, &px, &py);
     if (marker)
         for (int y = 0; y < 4 * b.ch; y += 3)
             tui_canvas_set(c, px, y, 4);
@@ -81,7 +81,7 @@ void tui_draw_sweep(explorer *ex)
     const int pairs[] = {0, both ? CP_NEW : CP_SWEEP, CP_PC, CP_ERR, CP_DIM};
     tui_draw_canvas(ex, c, b.row, b.col, pairs, 5, 0);
     const param_info *e = params_info((size_t)w->param);
-    const char *sym = ex->utf8 ? e->symbol : e->ascii;
+    const char *sym = ex->view.utf8 ? e->symbol : e->ascii;
     if (marker) {
         char lab[48];
         int mc = b.col + px / 2;
@@ -98,13 +98,13 @@ void tui_draw_sweep(explorer *ex)
     static const char *const arrows[] = {"", " ↑", " ↓", " ↑↓"};
     char p0[96], p2[64], p4[64], p5[64] = "";
     if (nunstable)
-        snprintf(p5, sizeof p5, "%d unstable (%s)", nunstable, ex->color ? "red" : "bold");
+        snprintf(p5, sizeof p5, "%d unstable (%s)", nunstable, ex->view.color ? "red" : "bold");
     else if (nstable)
         snprintf(p5, sizeof p5, "orbits stable");
     snprintf(p0, sizeof p0, "sweep %s%s %d/%d%s", sym, arrows[w->cfg.direction & 3], ndone, npts,
              fin ? (atomic_load(&w->job.cancel) ? " cancelled" : " done") : "");
     char val[32];
-    tui_fmt_short(val, sizeof val, params_get(&ex->p, w->param), 8);
+    tui_fmt_short(val, sizeof val, params_get(&ex->run.p, w->param), 8);
     snprintf(p2, sizeof p2, "%s = %s now", sym, val);
     snprintf(p4, sizeof p4, "%s", fin ? "Esc closes" : "Esc stops");
     const char *pieces[7] = {p0,
@@ -139,16 +139,16 @@ void tui_draw_sweep(explorer *ex)
  * place (the paper's Figs. 7 and 11), over the diagram's parameter range. */
 void tui_draw_sweep_progress(explorer *ex)
 {
-    const tui_rect *r = &ex->L.timeplot;
-    tui_sweep *w = &ex->sw;
+    const tui_rect *r = &ex->view.L.timeplot;
+    tui_sweep *w = &ex->jobs.sw;
     tui_plot_box b;
     tui_plot_area(r, 8, &b);
     if (b.cw < 4 || b.ch < 1)
         return;
-    tui_canvas *c = &ex->cv_time;
+    tui_canvas *c = &ex->view.cv_time;
     tui_canvas_fit(c, b.cw, b.ch);
     double x0 = w->from, x1 = w->to, y0 = 0, y1 = 0;
-    tui_zoom_window(&ex->ui.zsweep, &x0, &x1, &y0, &y1);
+    tui_zoom_window(&ex->view.ui.zsweep, &x0, &x1, &y0, &y1);
     pthread_mutex_lock(&w->mx);
     double lo = HUGE_VAL, hi = -HUGE_VAL, best = -HUGE_VAL, at = NAN;
     /* the attractors in view and the parameter range of each */
@@ -216,14 +216,14 @@ void tui_draw_sweep_progress(explorer *ex)
     static const int pairs[] = {0, CP_DIM, CP_NEW, CP_PC};
     tui_draw_canvas(ex, c, b.row, b.col, pairs, 4, 0);
     const param_info *e = params_info((size_t)w->param);
-    const char *sym = ex->utf8 ? e->symbol : e->ascii;
+    const char *sym = ex->view.utf8 ? e->symbol : e->ascii;
     tui_draw_axes(ex, b.row, b.col, b.cw, b.ch, b.lw, &m, 1, sym);
     char t[400], list[200] = "";
     for (int k = 0; k < na; k++) {
         char one[80];
         snprintf(one, sizeof one, "%s%s %s %.3g–%.3g", k ? ", " : " · ", ids[k], sym, alo[k],
                  ahi[k]);
-        if (!ex->utf8)
+        if (!ex->view.utf8)
             snprintf(one, sizeof one, "%s%s %s %.3g-%.3g", k ? ", " : " . ", ids[k], sym, alo[k],
                      ahi[k]);
         strncat(list, one, sizeof list - strlen(list) - 1);
@@ -233,7 +233,7 @@ void tui_draw_sweep_progress(explorer *ex)
                  best, sym, at);
     else
         snprintf(t, sizeof t, "average progression (l/period) against %s%s", sym, list);
-    const char *leg = ex->color ? " ↑ blue  ↓ vermilion" : " ↑ and ↓ overlaid";
+    const char *leg = ex->view.color ? " ↑ blue  ↓ vermilion" : " ↑ and ↓ overlaid";
     int both_ways = w->cfg.direction == SWEEP_BOTH, lg = both_ways ? tui_shown_width(ex, leg) : 0;
     /* the title stops short of the legend */
     tui_put(ex, r->y, r->x + 1, r->w - 1 - (lg ? lg + 1 : 0), tui_attr(ex, CP_TITLE, 0), t);

@@ -15,7 +15,7 @@
 
 static void plot_coords(const explorer *ex, const double y[4], double *px, double *py)
 {
-    if (ex->ui.plot == 0) {
+    if (ex->view.ui.plot == 0) {
         *px = y[0];
         *py = y[1];
     } else {
@@ -49,7 +49,7 @@ void tui_draw_cursor(explorer *ex, const tui_zoom *z, const tui_plot_box *b, con
     int px, py;
     if (tui_map_dot(&z->shown, z->cx, z->cy, &px, &py)) {
         int c = b->col + px / 2, r = b->row + py / 4;
-        tui_glyph(ex, r, c, ex->utf8 ? "┼" : "+", tui_attr(ex, CP_CUR, A_BOLD));
+        tui_glyph(ex, r, c, ex->view.utf8 ? "┼" : "+", tui_attr(ex, CP_CUR, A_BOLD));
     }
     char t[128];
     int left = b->col - b->lw; /* the pane's first column inside its border */
@@ -62,49 +62,50 @@ void tui_draw_cursor(explorer *ex, const tui_zoom *z, const tui_plot_box *b, con
 
 void tui_draw_phase(explorer *ex, const tui_stats *st)
 {
-    const tui_rect *r = &ex->L.plot;
+    const tui_rect *r = &ex->view.L.plot;
     tui_plot_box b;
     tui_plot_area(r, 6, &b);
     if (b.cw < 4 || b.ch < 2)
         return;
-    tui_canvas *c = &ex->cv_plot;
+    tui_canvas *c = &ex->view.cv_plot;
     tui_canvas_fit(c, b.cw, b.ch);
-    if (ex->range_mode != ex->ui.plot) {
-        ex->rx.valid = ex->ry.valid = 0;
-        ex->range_mode = ex->ui.plot;
+    if (ex->view.range_mode != ex->view.ui.plot) {
+        ex->view.rx.valid = ex->view.ry.valid = 0;
+        ex->view.range_mode = ex->view.ui.plot;
     }
     double periods = st->period > 0 ? 2.0 * st->period : 4.0;
     if (periods < 4)
         periods = 4;
     if (periods > 32)
         periods = 32;
-    size_t n = tui_record_trail(&ex->rec, periods);
+    size_t n = tui_record_trail(&ex->run.rec, periods);
     double xlo = HUGE_VAL, xhi = -HUGE_VAL, ylo = HUGE_VAL, yhi = -HUGE_VAL;
     for (size_t k = 0; k < n; k++) {
         double x, y;
-        plot_coords(ex, tui_record_sample(&ex->rec, k)->y, &x, &y);
+        plot_coords(ex, tui_record_sample(&ex->run.rec, k)->y, &x, &y);
         xlo = fmin(xlo, x);
         xhi = fmax(xhi, x);
         ylo = fmin(ylo, y);
         yhi = fmax(yhi, y);
     }
-    size_t npc = tui_record_npc(&ex->rec, NPC_SHOWN);
+    size_t npc = tui_record_npc(&ex->run.rec, NPC_SHOWN);
     if (n > 0) {
-        if (ex->ui.plot == 1)
-            tui_range_page(&ex->rx, xlo, xhi); /* X drifts: a window that jumps, not slides */
+        if (ex->view.ui.plot == 1)
+            tui_range_page(&ex->view.rx, xlo, xhi); /* X drifts: a window that jumps, not slides */
         else
-            tui_range_update(&ex->rx, xlo, xhi);
-        tui_range_update(&ex->ry, ylo, yhi);
+            tui_range_update(&ex->view.rx, xlo, xhi);
+        tui_range_update(&ex->view.ry, ylo, yhi);
     }
-    tui_map m = {ex->rx.lo, ex->rx.hi, ex->ry.lo, ex->ry.hi, 2 * b.cw, 4 * b.ch};
-    tui_zoom *z = &ex->ui.zphase;
+    tui_map m = {ex->view.rx.lo, ex->view.rx.hi, ex->view.ry.lo,
+                 ex->view.ry.hi, 2 * b.cw,       4 * b.ch};
+    tui_zoom *z = &ex->view.ui.zphase;
     tui_zoom_window(z, &m.x0, &m.x1, &m.y0, &m.y1);
     tui_zoom_shown(z, &m, b.col, b.row);
     int ox = 0, oy = 0;
     for (size_t k = n; k-- > 0;) {
         int px, py;
         double x, y;
-        plot_coords(ex, tui_record_sample(&ex->rec, k)->y, &x, &y);
+        plot_coords(ex, tui_record_sample(&ex->run.rec, k)->y, &x, &y);
         tui_map_dot(&m, x, y, &px, &py);
         int layer = k < n / 3 ? 3 : k < 2 * n / 3 ? 2 : 1;
         if (k + 1 < n)
@@ -115,7 +116,7 @@ void tui_draw_phase(explorer *ex, const tui_stats *st)
     for (size_t k = 0; k < npc; k++) {
         double x, y;
         int px, py;
-        plot_coords(ex, tui_record_pc(&ex->rec, k), &x, &y);
+        plot_coords(ex, tui_record_pc(&ex->run.rec, k), &x, &y);
         if (tui_map_dot(&m, x, y, &px, &py)) {
             tui_canvas_set(c, px, py, 4);
             tui_canvas_set(c, px + 1, py, 4);
@@ -126,7 +127,7 @@ void tui_draw_phase(explorer *ex, const tui_stats *st)
     if (n > 0) {
         int px, py;
         double x, y;
-        plot_coords(ex, tui_record_sample(&ex->rec, 0)->y, &x, &y);
+        plot_coords(ex, tui_record_sample(&ex->run.rec, 0)->y, &x, &y);
         tui_map_dot(&m, x, y, &px, &py);
         for (int d = -1; d <= 1; d++) {
             tui_canvas_set(c, px + d, py, 5);
@@ -135,7 +136,7 @@ void tui_draw_phase(explorer *ex, const tui_stats *st)
     }
     static const int pairs[] = {0, CP_OLD, CP_MID, CP_NEW, CP_PC, CP_CUR};
     tui_draw_canvas(ex, c, b.row, b.col, pairs, 6, 4);
-    int th = ex->ui.plot == 0;
+    int th = ex->view.ui.plot == 0;
     tui_draw_axes(ex, b.row, b.col, b.cw, b.ch, b.lw, &m, 1, th ? "θ (rad)" : "X (l)");
     char t[96];
     snprintf(t, sizeof t, "%s%s", th ? "phase: θ′ (rad/τ) against θ" : "phase: X′ (l/τ) against X",
@@ -147,9 +148,9 @@ void tui_draw_phase(explorer *ex, const tui_stats *st)
     }
     char leg[96];
     snprintf(leg, sizeof leg, "%s Poincaré τ=nT",
-             ex->utf8 && ex->color ? "⣿"
-             : ex->utf8            ? "•"
-                                   : "o");
+             ex->view.utf8 && ex->view.color ? "⣿"
+             : ex->view.utf8                 ? "•"
+                                             : "o");
     int lwid = tui_shown_width(ex, leg), tw = tui_shown_width(ex, t);
     if (r->w - lwid - 2 > tw + 1)
         tui_put(ex, r->y, r->x + r->w - lwid - 1, lwid, tui_attr(ex, CP_PC, 0), leg);
@@ -157,38 +158,39 @@ void tui_draw_phase(explorer *ex, const tui_stats *st)
 
 void tui_draw_time(explorer *ex)
 {
-    const tui_rect *r = &ex->L.timeplot;
+    const tui_rect *r = &ex->view.L.timeplot;
     tui_plot_box b;
     tui_plot_area(r, 7, &b);
     if (b.cw < 4 || b.ch < 1)
         return;
-    tui_canvas *c = &ex->cv_time;
+    tui_canvas *c = &ex->view.cv_time;
     tui_canvas_fit(c, b.cw, b.ch);
-    int k_th = ex->ui.timeplot == 1 ? 0 : 2;
-    size_t n = tui_record_trail(&ex->rec, TIME_PERS);
+    int k_th = ex->view.ui.timeplot == 1 ? 0 : 2;
+    size_t n = tui_record_trail(&ex->run.rec, TIME_PERS);
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     for (size_t k = 0; k < n; k++) {
-        double v = tui_record_sample(&ex->rec, k)->y[k_th];
+        double v = tui_record_sample(&ex->run.rec, k)->y[k_th];
         lo = fmin(lo, v);
         hi = fmax(hi, v);
     }
-    if (ex->time_mode != ex->ui.timeplot) {
-        ex->rty.valid = 0;
-        ex->time_mode = ex->ui.timeplot;
+    if (ex->view.time_mode != ex->view.ui.timeplot) {
+        ex->view.rty.valid = 0;
+        ex->view.time_mode = ex->view.ui.timeplot;
     }
     /* X drifts: a window that jumps by quarters; theta: grows at once, shrinks slowly */
     if (n > 0 && k_th == 2)
-        tui_range_page(&ex->rty, lo, hi);
+        tui_range_page(&ex->view.rty, lo, hi);
     else if (n > 0)
-        tui_range_update(&ex->rty, lo, hi);
-    double tau = sim_tau(ex->s);
-    tui_map m = {tau - TIME_PERS * ex->rec.T, tau, ex->rty.lo, ex->rty.hi, 2 * b.cw, 4 * b.ch};
+        tui_range_update(&ex->view.rty, lo, hi);
+    double tau = sim_tau(ex->run.s);
+    tui_map m = {
+        tau - TIME_PERS * ex->run.rec.T, tau, ex->view.rty.lo, ex->view.rty.hi, 2 * b.cw, 4 * b.ch};
     int ox = 0, oy = 0;
     for (size_t k = n; k-- > 0;) {
-        const tui_sample *sm = tui_record_sample(&ex->rec, k);
+        const tui_sample *sm = tui_record_sample(&ex->run.rec, k);
         int px, py;
         tui_map_dot(&m, sm->tau, sm->y[k_th], &px, &py);
-        int stuck = sm->phase == PHASE_STICK && ex->p.friction == FRICTION_EXACT;
+        int stuck = sm->phase == PHASE_STICK && ex->run.p.friction == FRICTION_EXACT;
         if (k + 1 < n)
             tui_canvas_line(c, ox, oy, px, py, stuck ? 2 : 1);
         ox = px;
@@ -201,24 +203,25 @@ void tui_draw_time(explorer *ex)
     snprintf(t, sizeof t, "%s against τ, the last %d periods", k_th ? "X (l)" : "θ (rad)",
              TIME_PERS);
     tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_TITLE, 0), t);
-    const char *leg = ex->color ? "amber: stuck · 3 4 5: X θ avg" : "bold: stuck · 3 4 5: X θ avg";
+    const char *leg =
+        ex->view.color ? "amber: stuck · 3 4 5: X θ avg" : "bold: stuck · 3 4 5: X θ avg";
     int lw2 = tui_shown_width(ex, leg);
     if (r->w > lw2 + tui_shown_width(ex, t) + 3)
-        tui_put(ex, r->y, r->x + r->w - lw2 - 1, lw2, ex->color ? tui_attr(ex, CP_STICK, 0) : 0,
-                leg);
+        tui_put(ex, r->y, r->x + r->w - lw2 - 1, lw2,
+                ex->view.color ? tui_attr(ex, CP_STICK, 0) : 0, leg);
 }
 
 /* The average progression of each stretch between changes, as bars over zero, the newest
  * (still being measured) last; under each bar what started it. */
 void tui_draw_strip(explorer *ex)
 {
-    const tui_rect *r = &ex->L.timeplot;
-    const tui_strip *s = &ex->strip;
+    const tui_rect *r = &ex->view.L.timeplot;
+    const tui_strip *s = &ex->run.strip;
     tui_plot_box b;
     tui_plot_area(r, 8, &b);
     if (b.cw < 8 || b.ch < 1)
         return;
-    tui_canvas *c = &ex->cv_time;
+    tui_canvas *c = &ex->view.cv_time;
     tui_canvas_fit(c, b.cw, b.ch);
     /* as many stretches as fit at 7 columns each, the newest */
     int fit = b.cw / 7, first = s->n > fit ? s->n - fit : 0, shown = s->n - first;

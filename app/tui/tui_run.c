@@ -112,13 +112,14 @@ static int translate_key(int ch)
 static int apply_effects(explorer *ex, int fx)
 {
     if (fx & TE_MESSAGE) {
-        tui_msg(&ex->msg, 1, 8, "%s", ex->ui.msg); /* a refusal: it goes at the next key */
+        tui_msg(&ex->view.msg, 1, 8, "%s",
+                ex->view.ui.msg); /* a refusal: it goes at the next key */
     }
     if (fx & TE_PARAMS)
         tui_act_params_changed(ex);
     if (fx & TE_RESET) {
-        ex->ui.paused = 0;
-        tui_msg_clear(&ex->msg);
+        ex->view.ui.paused = 0;
+        tui_msg_clear(&ex->view.msg);
         tui_act_reset(ex);
     }
     if (fx & TE_PAUSE)
@@ -142,7 +143,7 @@ static void relayout(explorer *ex)
 {
     int rows, cols;
     getmaxyx(stdscr, rows, cols);
-    tui_layout_compute(cols, rows, &ex->L);
+    tui_layout_compute(cols, rows, &ex->view.L);
 }
 
 /* Read every pending key; returns 1 to quit. */
@@ -174,14 +175,15 @@ static int handle_input(explorer *ex)
                 what = TM_WHEEL_DOWN;
 #endif
             if (what && what != TM_DRAG)
-                tui_msg_key(&ex->msg);
-            if (what && apply_effects(ex, tui_ui_mouse(&ex->ui, &ex->p, &ex->L, me.x, me.y, what)))
+                tui_msg_key(&ex->view.msg);
+            if (what && apply_effects(ex, tui_ui_mouse(&ex->view.ui, &ex->run.p, &ex->view.L, me.x,
+                                                       me.y, what)))
                 return 1;
             continue;
         }
-        tui_msg_key(&ex->msg);
-        int fx = tui_ui_key(&ex->ui, &ex->p, translate_key(ch));
-        if (!ex->L.ok && (fx & TE_QUIT))
+        tui_msg_key(&ex->view.msg);
+        int fx = tui_ui_key(&ex->view.ui, &ex->run.p, translate_key(ch));
+        if (!ex->view.L.ok && (fx & TE_QUIT))
             return 1;
         if (apply_effects(ex, fx))
             return 1;
@@ -195,64 +197,66 @@ static void explorer_loop(explorer *ex, double fps_target, double bench_secs, tu
 {
     double frame = 1.0 / fps_target;
     double t_last = tui_now();
-    ex->t_meas = t_last;
-    ex->tau_meas = sim_tau(ex->s);
-    double t_start = t_last, c_start = tui_cpu_now(), tau_start = sim_tau(ex->s);
+    ex->run.t_meas = t_last;
+    ex->run.tau_meas = sim_tau(ex->run.s);
+    double t_start = t_last, c_start = tui_cpu_now(), tau_start = sim_tau(ex->run.s);
     long frames = 0;
     struct pollfd pfd = {STDIN_FILENO, POLLIN, 0};
     for (;;) {
         double t0 = tui_now();
         if (g_signal)
             break;
-        if (!ex->bench && handle_input(ex))
+        if (!ex->view.bench && handle_input(ex))
             break;
         double wall = t0 - t_last;
         t_last = t0;
         if (wall > 0.25)
             wall = 0.25;
-        if (!ex->ui.paused && !ex->status) {
-            double f = tui_speed_factor(ex->ui.speed);
-            double wn = params_omega_n(&ex->p);
-            double tau = sim_tau(ex->s);
+        if (!ex->view.ui.paused && !ex->run.status) {
+            double f = tui_speed_factor(ex->view.ui.speed);
+            double wn = params_omega_n(&ex->run.p);
+            double tau = sim_tau(ex->run.s);
             if (f > 0) {
-                ex->goal += f * wn * wall;
+                ex->run.goal += f * wn * wall;
                 /* Do not build up a debt the machine cannot pay back. */
-                if (ex->goal - tau > f * wn * 0.25)
-                    ex->goal = tau + f * wn * 0.25;
+                if (ex->run.goal - tau > f * wn * 0.25)
+                    ex->run.goal = tau + f * wn * 0.25;
                 /* the run stops at the goal, inside a quantum if need be (tui_act.c) */
             } else {
-                ex->goal = HUGE_VAL;
+                ex->run.goal = HUGE_VAL;
             }
             tui_act_integrate(ex, t0 + 0.6 * frame);
             if (f == 0)
-                ex->goal = sim_tau(ex->s);
+                ex->run.goal = sim_tau(ex->run.s);
         } else {
-            ex->goal = sim_tau(ex->s);
+            ex->run.goal = sim_tau(ex->run.s);
         }
         tui_stats st;
-        tui_record_stats(&ex->rec, &st);
-        tui_strip_update(&ex->strip, st.avg, st.n);
-        tui_stab_frame(&ex->stabw, &ex->p, &ex->opt, &ex->rec, &st, ex->status != 0, &ex->stab);
-        if (ex->sweep_live && tui_sweep_reap(&ex->sw) && !atomic_load(&ex->sw.job.cancel))
-            tui_msg(&ex->msg, 0, 6, "sweep done: %d values in %.1f s", ex->sw.ndone,
-                    ex->sw.t_end - ex->sw.t_start);
+        tui_record_stats(&ex->run.rec, &st);
+        tui_strip_update(&ex->run.strip, st.avg, st.n);
+        tui_stab_frame(&ex->jobs.stabw, &ex->run.p, &ex->run.opt, &ex->run.rec, &st,
+                       ex->run.status != 0, &ex->jobs.stab);
+        if (ex->jobs.sweep_live && tui_sweep_reap(&ex->jobs.sw) &&
+            !atomic_load(&ex->jobs.sw.job.cancel))
+            tui_msg(&ex->view.msg, 0, 6, "sweep done: %d values in %.1f s", ex->jobs.sw.ndone,
+                    ex->jobs.sw.t_end - ex->jobs.sw.t_start);
         tui_draw(ex);
         frames++;
-        ex->frames_meas++;
+        ex->run.frames_meas++;
         double t1 = tui_now();
-        if (t1 - ex->t_meas >= 1.0) {
-            ex->fps = ex->frames_meas / (t1 - ex->t_meas);
-            ex->speed_now =
-                (sim_tau(ex->s) - ex->tau_meas) / (params_omega_n(&ex->p) * (t1 - ex->t_meas));
-            ex->t_meas = t1;
-            ex->tau_meas = sim_tau(ex->s);
-            ex->frames_meas = 0;
+        if (t1 - ex->run.t_meas >= 1.0) {
+            ex->run.fps = ex->run.frames_meas / (t1 - ex->run.t_meas);
+            ex->run.speed_now = (sim_tau(ex->run.s) - ex->run.tau_meas) /
+                                (params_omega_n(&ex->run.p) * (t1 - ex->run.t_meas));
+            ex->run.t_meas = t1;
+            ex->run.tau_meas = sim_tau(ex->run.s);
+            ex->run.frames_meas = 0;
         }
         if (bench_secs > 0 && t1 - t_start >= bench_secs)
             break;
         double wait = t0 + frame - tui_now();
         if (wait > 0) {
-            if (ex->bench) {
+            if (ex->view.bench) {
                 struct timespec ts = {0, (long)(wait * 1e9)};
                 nanosleep(&ts, NULL);
             } else {
@@ -263,13 +267,13 @@ static void explorer_loop(explorer *ex, double fps_target, double bench_secs, tu
     if (bench_secs > 0) {
         out->wall = tui_now() - t_start;
         out->cpu = tui_cpu_now() - c_start;
-        out->tau = sim_tau(ex->s) - tau_start;
-        out->realtime = out->tau / (params_omega_n(&ex->p) * out->wall);
+        out->tau = sim_tau(ex->run.s) - tau_start;
+        out->realtime = out->tau / (params_omega_n(&ex->run.p) * out->wall);
         out->frames = frames;
-        out->cols = ex->L.cols;
-        out->rows = ex->L.rows;
-        tui_speed_label(ex->ui.speed, out->speed, sizeof out->speed);
-        out->stopped = ex->status != 0;
+        out->cols = ex->view.L.cols;
+        out->rows = ex->view.L.rows;
+        tui_speed_label(ex->view.ui.speed, out->speed, sizeof out->speed);
+        out->stopped = ex->run.status != 0;
     }
 }
 
@@ -281,73 +285,73 @@ static explorer *explorer_new(const tui_config *c, char *err, size_t errlen)
         snprintf(err, errlen, "out of memory");
         return NULL;
     }
-    ex->p = c->p;
-    ex->stab.multiplier = ex->stab.lyapunov = NAN;
-    tui_stab_init(&ex->stabw);
-    ex->opt = c->opt;
-    ex->bench = c->bench > 0;
-    ex->sweep_threads = c->threads > 0 ? c->threads : 1;
-    snprintf(ex->preset, sizeof ex->preset, "%s", c->name);
-    if (ex->opt.method && ex->opt.method->adaptive)
-        snprintf(ex->method, sizeof ex->method, "%s %.0e", ex->opt.method->name,
-                 ex->opt.tol > 0 ? ex->opt.tol : 1e-10);
-    else if (ex->opt.method)
-        snprintf(ex->method, sizeof ex->method, "%s dt %.2g", ex->opt.method->name,
-                 ex->opt.dt > 0 ? ex->opt.dt : params_period(&ex->p) / 1000);
+    ex->run.p = c->p;
+    ex->jobs.stab.multiplier = ex->jobs.stab.lyapunov = NAN;
+    tui_stab_init(&ex->jobs.stabw);
+    ex->run.opt = c->opt;
+    ex->view.bench = c->bench > 0;
+    ex->jobs.sweep_threads = c->threads > 0 ? c->threads : 1;
+    snprintf(ex->run.preset, sizeof ex->run.preset, "%s", c->name);
+    if (ex->run.opt.method && ex->run.opt.method->adaptive)
+        snprintf(ex->run.method, sizeof ex->run.method, "%s %.0e", ex->run.opt.method->name,
+                 ex->run.opt.tol > 0 ? ex->run.opt.tol : 1e-10);
+    else if (ex->run.opt.method)
+        snprintf(ex->run.method, sizeof ex->run.method, "%s dt %.2g", ex->run.opt.method->name,
+                 ex->run.opt.dt > 0 ? ex->run.opt.dt : params_period(&ex->run.p) / 1000);
     else
-        snprintf(ex->method, sizeof ex->method, "dop853");
-    ex->sweep_transient = c->transient;
-    ex->sweep_periods = c->periods;
-    ex->ps_sweep_param = -1;
+        snprintf(ex->run.method, sizeof ex->run.method, "dop853");
+    ex->jobs.sweep_transient = c->transient;
+    ex->jobs.sweep_periods = c->periods;
+    ex->jobs.ps_sweep_param = -1;
     if (c->ps && c->ps->has_sweep) {
-        ex->ps_sweep_param = params_find(c->ps->sweep_param);
-        ex->ps_sweep_from = c->ps->sweep_from;
-        ex->ps_sweep_to = c->ps->sweep_to;
-        ex->ps_sweep_ic = c->ps->sweep_ic;
-        ex->ps_sweep_steps = c->ps->sweep_steps;
-        ex->ps_sweep_dir = c->ps->sweep_direction;
+        ex->jobs.ps_sweep_param = params_find(c->ps->sweep_param);
+        ex->jobs.ps_sweep_from = c->ps->sweep_from;
+        ex->jobs.ps_sweep_to = c->ps->sweep_to;
+        ex->jobs.ps_sweep_ic = c->ps->sweep_ic;
+        ex->jobs.ps_sweep_steps = c->ps->sweep_steps;
+        ex->jobs.ps_sweep_dir = c->ps->sweep_direction;
     }
     /* what w saves starts from these parameters; a preset's timeline is played back */
-    preset_init(&ex->playps);
-    int capt = preset_capture(&ex->recp, NULL, &ex->p, NULL, ex->preset);
+    preset_init(&ex->run.playps);
+    int capt = preset_capture(&ex->run.recp, NULL, &ex->run.p, NULL, ex->run.preset);
     if (capt == 0 && c->ps && c->ps->timeline.n > 0)
-        capt = preset_capture(&ex->playps, c->ps, &ex->p, NULL, c->ps->name);
+        capt = preset_capture(&ex->run.playps, c->ps, &ex->run.p, NULL, c->ps->name);
     if (capt != 0) {
         snprintf(err, errlen, "out of memory");
-        preset_free(&ex->recp);
-        preset_free(&ex->playps);
+        preset_free(&ex->run.recp);
+        preset_free(&ex->run.playps);
         free(ex);
         return NULL;
     }
-    ex->s = sim_new(&ex->p, &ex->opt);
-    if (!ex->s) {
+    ex->run.s = sim_new(&ex->run.p, &ex->run.opt);
+    if (!ex->run.s) {
         snprintf(err, errlen, "cannot start the simulation with these parameters or options");
-        preset_free(&ex->recp);
-        preset_free(&ex->playps);
+        preset_free(&ex->run.recp);
+        preset_free(&ex->run.playps);
         free(ex);
         return NULL;
     }
     const char *cs = nl_langinfo(CODESET);
-    ex->utf8 = !c->ascii && cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0);
-    ex->color = !c->mono && !getenv("NO_COLOR");
+    ex->view.utf8 = !c->ascii && cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0);
+    ex->view.color = !c->mono && !getenv("NO_COLOR");
     return ex;
 }
 
 static void explorer_free(explorer *ex)
 {
     /* a sweep value that does not end in a moment is left to the process's exit */
-    if (ex->sweep_live && tui_sweep_free(&ex->sw, 1.0) != 0)
+    if (ex->jobs.sweep_live && tui_sweep_free(&ex->jobs.sw, 1.0) != 0)
         return;
-    if (tui_stab_stop(&ex->stabw, 1.0) != 0)
+    if (tui_stab_stop(&ex->jobs.stabw, 1.0) != 0)
         return;
-    if (ex->exported)
+    if (ex->view.exported)
         tui_export_cleanup();
-    tui_canvas_free(&ex->cv_plot);
-    tui_canvas_free(&ex->cv_cap);
-    tui_canvas_free(&ex->cv_time);
-    sim_free(ex->s);
-    preset_free(&ex->recp);
-    preset_free(&ex->playps);
+    tui_canvas_free(&ex->view.cv_plot);
+    tui_canvas_free(&ex->view.cv_cap);
+    tui_canvas_free(&ex->view.cv_time);
+    sim_free(ex->run.s);
+    preset_free(&ex->run.recp);
+    preset_free(&ex->run.playps);
     free(ex);
 }
 
@@ -416,7 +420,7 @@ int tui_run(const tui_config *c, tui_outcome *out, char *err, size_t errlen)
     atexit(restore_terminal);
 
     FILE *bench_out, *bench_in;
-    SCREEN *scr = open_screen(ex->bench, &bench_out, &bench_in);
+    SCREEN *scr = open_screen(ex->view.bench, &bench_out, &bench_in);
     if (!scr) {
         snprintf(err, errlen, "cannot initialise the terminal (TERM=%s)",
                  getenv("TERM") ? getenv("TERM") : "unset");
@@ -428,29 +432,29 @@ int tui_run(const tui_config *c, tui_outcome *out, char *err, size_t errlen)
         return -1;
     }
     tui_init_colors(ex);
-    tui_ui_init(&ex->ui, &ex->p);
+    tui_ui_init(&ex->view.ui, &ex->run.p);
     /* a preset made for a sweep starts on its swept parameter (b sweeps it as the preset says) */
-    for (int r = 0; r < ex->ui.nrows && ex->ps_sweep_param >= 0; r++)
-        if (ex->ui.rows[r].param == ex->ps_sweep_param)
-            tui_ui_select(&ex->ui, r);
+    for (int r = 0; r < ex->view.ui.nrows && ex->jobs.ps_sweep_param >= 0; r++)
+        if (ex->view.ui.rows[r].param == ex->jobs.ps_sweep_param)
+            tui_ui_select(&ex->view.ui, r);
     if (c->speed >= 0)
-        ex->ui.speed = c->speed;
-    else if (ex->bench)
-        ex->ui.speed = 0; /* real time: 1x */
-    tui_canvas_init(&ex->cv_plot, 1, 1);
-    tui_canvas_init(&ex->cv_cap, 1, 1);
-    tui_canvas_init(&ex->cv_time, 1, 1);
-    ex->range_mode = -1;
-    ex->time_mode = -1;
+        ex->view.ui.speed = c->speed;
+    else if (ex->view.bench)
+        ex->view.ui.speed = 0; /* real time: 1x */
+    tui_canvas_init(&ex->view.cv_plot, 1, 1);
+    tui_canvas_init(&ex->view.cv_cap, 1, 1);
+    tui_canvas_init(&ex->view.cv_time, 1, 1);
+    ex->view.range_mode = -1;
+    ex->view.time_mode = -1;
     relayout(ex);
     tui_act_reset(ex);
-    if (ex->playps.timeline.n > 0) {
-        ex->playing = 1;
-        ex->play_next = 0;
-        tui_msg(&ex->msg, 0, 6,
+    if (ex->run.playps.timeline.n > 0) {
+        ex->run.playing = 1;
+        ex->run.play_next = 0;
+        tui_msg(&ex->view.msg, 0, 6,
                 "playing back %s: %zu changes to τ = %.2f (a change of yours ends it)",
-                ex->playps.name, ex->playps.timeline.n,
-                ex->playps.timeline.entries[ex->playps.timeline.n - 1].tau);
+                ex->run.playps.name, ex->run.playps.timeline.n,
+                ex->run.playps.timeline.entries[ex->run.playps.timeline.n - 1].tau);
     }
     explorer_loop(ex, c->fps, c->bench, out);
     out->signal = g_signal;
