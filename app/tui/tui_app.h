@@ -2,12 +2,12 @@
  * The explorer's state, shared by its files, in three parts: the run (the model, its
  * integration, record and playback), the view (the terminal, layout, canvases, ranges, keys)
  * and the background jobs (the live sweep, the stability); and what it does to its run
- * (tui_act.c): reset,
- * a parameter change, playback of a preset's timeline, integration toward the goal, saving
- * the run as a preset, the live sweep, the PNG export. The session and its loop are
- * tui_run.c, the drawing tui_draw.h; the parts without a terminal are the screen model
- * (tui_model.h), the run's record (tui_record.h), the sweep (tui_sweep.h), the message line
- * (tui_msg.h) and the clock (tui_clock.h).
+ * (tui_act.c): reset, a parameter change, playback of a preset's timeline, integration toward
+ * the goal, saving the run as a preset, the live sweep, the PNG export. The session and its
+ * loop are tui_run.c, the drawing tui_draw.h (the screen), tui_panes.h and tui_paint.h; the
+ * parts without a terminal are the screen model (tui_model.h), the run's record
+ * (tui_record.h), the sweep (tui_sweep.h), the message line (tui_msg.h) and the clock
+ * (tui_clock.h).
  */
 #ifndef CAPSULE_TUI_APP_H
 #define CAPSULE_TUI_APP_H

@@ -1,5 +1,5 @@
 /*
- * The explorer's capsule pane (tui_draw.h): a side view of the capsule on the ground with the
+ * The explorer's capsule pane (tui_panes.h): a side view of the capsule on the ground with the
  * pendulum swinging about a pivot at its middle, drawn on a braille canvas. The box is as tall
  * as the pendulum's whole circle, so the ball stays inside at every angle (theta = pi hangs it
  * under the pivot; Table 1 PS2 swings it past 2 rad). The state and the forces are written
@@ -8,7 +8,8 @@
  */
 #define _XOPEN_SOURCE_EXTENDED 1
 #include "status.h"
-#include "tui_draw.h"
+#include "tui_panes.h"
+#include "tui_paint.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -10,6 +10,8 @@
 #include "analysis.h"
 #include "tui_clock.h"
 #include "tui_draw.h"
+#include "tui_paint.h"
+#include "tui_panes.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -1,14 +1,13 @@
 /*
- * The explorer's drawing primitives (tui_draw.h): every piece of text goes through tui_put,
+ * The explorer's drawing primitives (tui_paint.h): every piece of text goes through tui_put,
  * which converts it to ASCII without a UTF-8 locale and clips it to its columns, so a pane
  * never writes into its neighbour; colours fall back to attributes without colours. Axes put
  * nice ticks (tui_canvas.h) on the braille canvas's dot grid.
  */
 #define _XOPEN_SOURCE_EXTENDED 1
-#include "tui_draw.h"
+#include "tui_paint.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -52,16 +51,6 @@ void tui_put(const explorer *ex, int row, int col, int maxw, attr_t a, const cha
     attrset(a);
     mvaddstr(row, col, clip);
     attrset(A_NORMAL);
-}
-
-void tui_putf(const explorer *ex, int row, int col, int maxw, attr_t a, const char *fmt, ...)
-{
-    char buf[1024];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(buf, sizeof buf, fmt, ap);
-    va_end(ap);
-    tui_put(ex, row, col, maxw, a, buf);
 }
 
 /* Columns s takes once shown (ASCII conversion included). */

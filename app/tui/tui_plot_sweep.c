@@ -1,5 +1,5 @@
 /*
- * The live sweep's panes (tui_draw.h): the bifurcation diagram (theta at tau = nT against the
+ * The live sweep's panes (tui_panes.h): the bifurcation diagram (theta at tau = nT against the
  * parameter) in the phase plot's place and the average progression against the parameter in
  * the time plot's, both read from the sweep's arrays under its mutex. With both directions the
  * upward pass is drawn blue and the downward one vermilion over it, so hysteresis shows; a
@@ -9,7 +9,8 @@
  */
 #define _XOPEN_SOURCE_EXTENDED 1
 #include "status.h"
-#include "tui_draw.h"
+#include "tui_panes.h"
+#include "tui_paint.h"
 
 #include <math.h>
 #include <stdio.h>

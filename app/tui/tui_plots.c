@@ -1,5 +1,5 @@
 /*
- * The explorer's plots of the run (tui_draw.h): the phase plot, the time plot and the strip
+ * The explorer's plots of the run (tui_panes.h): the phase plot, the time plot and the strip
  * of the average per change, each drawn every frame on its braille canvas from the run's
  * record (tui_record.h). Ranges grow at once and shrink slowly (theta, theta', X'), or page
  * in steps for the drifting X, so ticks do not slide; a zoomed window (tui_zoom.h) replaces
@@ -7,7 +7,8 @@
  */
 #define _XOPEN_SOURCE_EXTENDED 1
 #include "status.h"
-#include "tui_draw.h"
+#include "tui_panes.h"
+#include "tui_paint.h"
 
 #include <math.h>
 #include <stdio.h>
