@@ -258,14 +258,6 @@ const char *attractor_kind(const attractor_orbit *o, char *buf, size_t len)
     return buf;
 }
 
-const char *attractor_direction_name(const attractor_orbit *o)
-{
-    return o->direction > 0   ? "forward"
-           : o->direction < 0 ? "backward"
-           : o->symmetric     ? "none (self-symmetric)"
-                              : "none";
-}
-
 const char *attractor_class_name(const attractor_orbit *o)
 {
     switch (o->cls) {

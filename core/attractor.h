@@ -90,8 +90,6 @@ int attractor_identify(const capsule_params *p, const attractor_config *c, const
 
 /* The kind "P1+" of a periodic orbit, "" for the other classes; returns buf. */
 const char *attractor_kind(const attractor_orbit *o, char *buf, size_t len);
-/* "forward", "backward", "none (self-symmetric)", "none". */
-const char *attractor_direction_name(const attractor_orbit *o);
 /* "periodic", "no_period", "chaotic", or the run's status name ("liftoff", ...). */
 const char *attractor_class_name(const attractor_orbit *o);
 

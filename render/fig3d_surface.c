@@ -43,7 +43,7 @@ unsigned fig3d_diverging(double t)
     return lerp_table(c, 9, 0.5 * (t + 1));
 }
 
-/* ---- surface ---- */
+/* The surface: its colour map, colour bar and drawing. */
 
 typedef struct cmap {
     int diverging;

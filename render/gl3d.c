@@ -191,7 +191,7 @@ double gl3d_scale(const gl3d_scene *s)
     return s->scale;
 }
 
-/* ---- recording ---- */
+/* Recording the scene's primitives. */
 
 static void begin_prim(gl3d_scene *s, int lit)
 {
@@ -494,7 +494,7 @@ void gl3d_mesh(gl3d_scene *s, const double *xyz, const unsigned *rgb, int nx, in
     end_prim(s);
 }
 
-/* ---- rendering ---- */
+/* Rendering the recorded scene with OSMesa. */
 
 static void setup_gl(const gl3d_scene *s)
 {

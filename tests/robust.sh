@@ -36,7 +36,7 @@ expect() {
     fi
 }
 
-# ---- output files ----
+# Output files:
 mkdir dev
 if mknod dev/null c 1 3 2>/dev/null; then # root: a device node of our own, not /dev/null
     ln -s dev/null devlink
@@ -98,7 +98,7 @@ expect stale 0 "" run $short --csv x.csv
 timeout -s KILL 2 "$CAPSULE" report -o rep >/dev/null 2>&1
 grep -q "Incomplete" rep/report.md && ok || bad "a killed report left no incomplete index"
 
-# ---- time and memory ----
+# Time and memory:
 expect dt-no-advance 2 "is too small for tau up to" run --method rk4 --dt 1e-300
 expect dt-tiny 2 "far above the limit" run --method rk4 --dt 1e-9
 expect omega-tiny 2 "far above the limit" run --set omega=1e-6
@@ -141,7 +141,7 @@ fi
 expect figure-held 2 "more than the 16777216 a figure holds" figure time --samples 100000 \
     --periods 1000 -o held.png
 
-# ---- numbers ----
+# Numbers:
 expect overflow-m 2 "parameter 'm': 1e10 is refused" run --set g=1e300 --set m=1e10 --set A=1
 expect overflow-l 2 "parameter 'l': 1e200 is refused" run --set l=1e200 --set k=5
 expect underflow-l 2 "parameter 'l': 1e-200 is refused" run --set l=1e-200

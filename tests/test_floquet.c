@@ -160,7 +160,8 @@ static void monodromy_against_differences(void **state)
     }
 }
 
-/* ---- Liouville ---- */
+/* Liouville's formula across the switches: ln det Phi = the integral of tr A plus the sum of
+ * ln |det S| over the saltation matrices. */
 
 typedef struct liouville {
     const capsule_params *p;

@@ -143,7 +143,7 @@ static void slip_to_stick_and_edges(void **state)
     assert_int_equal(saltation_switch(&p, 0, y, 1, -1, S), CAP_OK);
 }
 
-/* ---- brute force across one event of the driver ---- */
+/* Brute force across one event of the driver. */
 
 typedef struct flow_ctx {
     const capsule_params *p;

@@ -69,7 +69,7 @@ void cli_run_free(cli_run *r)
     preset_free(&r->ps);
 }
 
-/* ---- the run and sweep option tables (read by opt_parse) ---- */
+/* The run and sweep option tables (read by opt_parse). */
 
 static int on_preset(void *target, const char *opt, const char *const *v, char *err, size_t len)
 {

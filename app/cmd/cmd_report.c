@@ -3,7 +3,7 @@
  * (the shipped presets), with the branches behind Figs. 3 and 8 followed by continuation, the
  * basins that show the symmetry and the anisotropic friction Fig. 14 needs beside them, written
  * into one directory with report.md. report.md sets each of the paper's claims against the
- * program's number, computed by the same run (app/report_*.c), says why they differ with the
+ * program's number, computed by the same run (app/report), says why they differ with the
  * evidence, and lists each figure (app/report/report_figs.c) with its parameters, the exact command
  * that makes it alone and how it differs from the paper's figure. Every figure goes through
  * cmd_figure with the listed arguments, so the command in the index is the one that was run.

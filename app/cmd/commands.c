@@ -1,13 +1,13 @@
 /*
  * The table of capsule's subcommands, and what is read from it: the list `capsule --help`
- * prints, the look-up by name that main() does, and each command's help text. The man page
- * (app/cmd/manpage.c) and the shell completion (app/cmd/complete.c) iterate the same table and each
- * entry's option groups, so a command or an option added to its table appears in both; they
- * are commands too, but hidden: main() finds them itself, so that this file does not depend
- * on the files that depend on it.
+ * prints, the look-up by name that main() does, and each command's help text, made from its
+ * option tables (opt_help). The man page (app/cmd/manpage.c) and the shell completion
+ * (app/cmd/complete.c) iterate the same table and each entry's option groups, so a command or
+ * an option added to its table appears in both; they are commands too, but hidden: main()
+ * lists them itself, so that this file does not depend on the files that depend on it.
  *
- * A command that has no option tables yet parses its own options and prints its own --help:
- * its help text is captured from its stdout (commands_help_text).
+ * The help of `capsule figure KIND`, whose options depend on the kind, is what that command
+ * prints, captured from its stdout (commands_help_text_of).
  */
 #include "commands.h"
 
@@ -52,7 +52,7 @@ void commands_usage(FILE *f)
         fprintf(f, "  %-10s %s\n", listed[i]->name, listed[i]->summary);
 }
 
-/* Run `capsule NAME [ARG] --help` with stdout going to a temporary file, and read that back. */
+/* Run `capsule NAME ARG --help` with stdout going to a temporary file, and read that back. */
 static char *captured_help(const cmd_entry *c, const char *arg)
 {
     FILE *tmp = tmpfile();
@@ -66,8 +66,8 @@ static char *captured_help(const cmd_entry *c, const char *arg)
         fclose(tmp);
         return NULL;
     }
-    char *argv[] = {(char *)c->name, arg ? (char *)arg : "--help", arg ? "--help" : NULL, NULL};
-    c->exec(arg ? 3 : 2, argv);
+    char *argv[] = {(char *)c->name, (char *)arg, "--help", NULL};
+    c->exec(3, argv);
     fflush(stdout);
     dup2(saved, STDOUT_FILENO);
     close(saved);
@@ -84,8 +84,6 @@ static char *captured_help(const cmd_entry *c, const char *arg)
 
 char *commands_help_text(const cmd_entry *c)
 {
-    if (!c->groups && !c->usage)
-        return captured_help(c, NULL);
     char *buf = NULL;
     size_t len = 0;
     FILE *f = open_memstream(&buf, &len);

@@ -36,13 +36,11 @@ const cmd_entry *commands_at(size_t i);
 const cmd_entry *commands_find(const char *name);
 /* The text of `capsule --help`: the usage line and every listed command with its summary. */
 void commands_usage(FILE *f);
-/*
- * The full --help text of c: from its option tables (opt_help), or, for a command without
- * tables, what `capsule NAME --help` prints (its stdout is captured). malloc'ed, NUL-ended;
- * NULL when out of memory or the text could not be captured.
- */
+/* The full --help text of c, from its option tables (opt_help): malloc'ed, NUL-ended; NULL
+ * when out of memory. */
 char *commands_help_text(const cmd_entry *c);
-/* What `capsule NAME ARG --help` prints (figure KIND --help: that kind's options), as above. */
+/* What `capsule NAME ARG --help` prints (figure KIND --help: that kind's options), captured
+ * from its stdout: as above, NULL too when it could not be captured. */
 char *commands_help_text_of(const cmd_entry *c, const char *arg);
 /* The version: `git describe` of the source tree at build time, else its VERSION file. */
 const char *version_string(void);

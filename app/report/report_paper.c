@@ -6,7 +6,7 @@
  * The program's model has no misprinted variant (it derives the slip phase from Eqs. 14-15,
  * docs/MODEL.md 2.1), so Eq. 18 is integrated here as the paper states it, term by term, with
  * Sign(y4) and Euler-Cromer: A42 as printed, or with its one wrong term corrected, which must
- * then agree with core's euler-cromer + friction=sign (tests/test_report.c checks it). Each
+ * then agree with core's euler-cromer + friction=sign (tests/report.sh checks it). Each
  * variant's curve is read for the four extrema the paper names and for the progression at
  * rho = 0.5, 0.7 and beyond rho = 1.
  */

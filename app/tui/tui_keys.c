@@ -15,7 +15,7 @@
 #include <stdio.h>
 #include <string.h>
 
-/* ---- handlers ---- */
+/* The handlers, one per action: each changes the UI state or the parameters. */
 
 static int k_quit(tui_ui *u, capsule_params *p)
 {
@@ -267,7 +267,7 @@ static int k_redraw(tui_ui *u, capsule_params *p)
     return TE_REDRAW;
 }
 
-/* ---- the table ---- */
+/* The bindings: every action with its keys, key-bar label and help line. */
 
 static const tui_binding bindings[] = {
     {TA_PREV,
@@ -496,7 +496,7 @@ int tui_ui_key(tui_ui *u, capsule_params *p, int key)
     return b->fn(u, p);
 }
 
-/* ---- help and key bar ---- */
+/* The help overlay and the key bar, from the bindings. */
 
 #define HELP_MAX   40
 #define HELP_WIDTH 160

@@ -65,7 +65,7 @@ static void restore_terminal(void)
     }
 }
 
-/* ---- input ---- */
+/* Input: the terminal's keys and mouse turned into the explorer's keys (tui_keys.h). */
 
 static int translate_key(int ch)
 {
@@ -191,7 +191,7 @@ static int handle_input(explorer *ex)
     return 0;
 }
 
-/* ---- the loop and the session ---- */
+/* The frame loop, and the session around it. */
 
 static void explorer_loop(explorer *ex, double fps_target, double bench_secs, tui_outcome *out)
 {
