@@ -1,7 +1,7 @@
 /*
  * Two-parameter maps: bit-identical across thread counts, each point equal to a single run
- * of its parameters, the grid laid out row-major with exact ends, and the heat map PNG
- * written and not uniform.
+ * of its parameters, the grid laid out row-major with exact ends, and the heat map PNG showing
+ * every cell's value: grey where there is none, the colour map's colour at its value elsewhere.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -13,7 +13,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
+#include <cairo.h>
+
+#include "fig3d.h"
 #include "heatmap.h"
 #include "map.h"
 #include "status.h"
@@ -28,6 +32,77 @@ static void config(map_config *c, int threads)
     c->run.transient = 10;
     c->run.periods = 10;
     c->run.samples = 0;
+}
+
+/* The colour 0xRRGGBB of pixel (x, y) of an RGB24 image. */
+static unsigned pixel(cairo_surface_t *s, int x, int y)
+{
+    const unsigned char *d = cairo_image_surface_get_data(s);
+    return *(const uint32_t *)(const void *)(d + (size_t)y * cairo_image_surface_get_stride(s) +
+                                             4 * (size_t)x) &
+           0xFFFFFFu;
+}
+
+/*
+ * The heat map PNG at path shows z (nx x ny, row 0 at the bottom, one NaN): the cell without a
+ * value is grey (heatmap.h), found by its pixels, which gives the grid; at every other cell's
+ * centre the colour is the diverging map's (z signed) at z / max |z|, white at 0, and cells of
+ * different values have different colours.
+ */
+static void heatmap_cells_shown(const char *path, const double *z, int nx, int ny)
+{
+    cairo_surface_t *s = cairo_image_surface_create_from_png(path);
+    assert_int_equal(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+    cairo_surface_flush(s);
+    int W = cairo_image_surface_get_width(s), H = cairo_image_surface_get_height(s);
+    int gx0 = W, gx1 = -1, gy0 = H, gy1 = -1, nan_at = -1;
+    for (int k = 0; k < nx * ny; k++)
+        if (isnan(z[k]))
+            nan_at = k;
+    assert_true(nan_at >= 0);
+    /* the grey cell's inside (grey 0.6 with its four neighbours: not antialiased text) */
+    for (int y = 1; y + 1 < H; y++)
+        for (int x = 1; x + 1 < W; x++)
+            if (pixel(s, x, y) == 0x999999u && pixel(s, x - 1, y) == 0x999999u &&
+                pixel(s, x + 1, y) == 0x999999u && pixel(s, x, y - 1) == 0x999999u &&
+                pixel(s, x, y + 1) == 0x999999u) {
+                gx0 = x < gx0 ? x : gx0;
+                gx1 = x > gx1 ? x : gx1;
+                gy0 = y < gy0 ? y : gy0;
+                gy1 = y > gy1 ? y : gy1;
+            }
+    gx0--, gx1++, gy0--, gy1++;
+    assert_true(gx1 - gx0 > 10 && gy1 - gy0 > 10);
+    double cw = gx1 - gx0 + 1, ch = gy1 - gy0 + 1;
+    int in = nan_at % nx, jn = nan_at / nx;
+    double left = gx0 - in * cw, bottom = gy1 + 1 + jn * ch; /* the grid's outer edges */
+    assert_true(left >= 0 && left + nx * cw <= W && bottom - ny * ch >= 0 && bottom <= H);
+    double zmax = 0; /* signed: the diverging map over [-max |z|, max |z|] */
+    for (int k = 0; k < nx * ny; k++)
+        if (!isnan(z[k]))
+            zmax = fmax(zmax, fabs(z[k]));
+    assert_true(zmax > 0);
+    unsigned seen[64];
+    int nseen = 0, nvalues = 0;
+    for (int k = 0; k < nx * ny; k++) {
+        if (k == nan_at)
+            continue;
+        int x = (int)(left + (k % nx + 0.5) * cw), y = (int)(bottom - (k / nx + 0.5) * ch);
+        unsigned c = pixel(s, x, y);
+        assert_int_equal(c, fig3d_diverging(z[k] / zmax));
+        int i = 0;
+        while (i < nseen && seen[i] != c)
+            i++;
+        if (i == nseen)
+            seen[nseen++] = c;
+        int first = 1;
+        for (int m = 0; m < k; m++)
+            first &= m == nan_at || z[m] != z[k];
+        nvalues += first;
+    }
+    assert_int_equal(nseen, nvalues); /* one colour per value: 11 here */
+    assert_true(nvalues >= nx * ny - 1 - 1);
+    cairo_surface_destroy(s);
 }
 
 static void threads_do_not_change_results(void **state)
@@ -60,7 +135,7 @@ static void threads_do_not_change_results(void **state)
     analysis_summary_free(&s);
     /* and the map is not flat */
     assert_true(a.pts[0].avg_progression != a.pts[11].avg_progression);
-    /* heat map: written, not uniform */
+    /* heat map: written, and its cells show the values */
     double z[12];
     for (int k = 0; k < 12; k++)
         z[k] = a.pts[k].avg_progression;
@@ -68,16 +143,10 @@ static void threads_do_not_change_results(void **state)
     char path[] = "/tmp/capsule-test-map-XXXXXX.png", err[256];
     int fd = mkstemps(path, 4);
     assert_true(fd >= 0);
+    close(fd);
     heatmap_spec hs = {z, 4, 3, 0.8, 1.0, 0.5, 1.5, "rho", "nu", "avg", "t", 200, 160, 0, 1};
     assert_int_equal(heatmap_png(&hs, path, err, sizeof err), 0);
-    FILE *f = fopen(path, "rb");
-    assert_non_null(f);
-    unsigned char sig[8];
-    assert_int_equal(fread(sig, 1, 8, f), 8);
-    assert_memory_equal(sig, "\x89PNG\r\n\x1a\n", 8);
-    fseek(f, 0, SEEK_END);
-    assert_true(ftell(f) > 1000);
-    fclose(f);
+    heatmap_cells_shown(path, z, 4, 3);
     remove(path);
     map_result_free(&a);
     map_result_free(&b);
