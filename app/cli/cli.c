@@ -23,19 +23,8 @@ void cli_error(const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    int n = vsnprintf(NULL, 0, fmt, ap);
+    opt_verror(fmt, ap);
     va_end(ap);
-    char *msg = n >= 0 ? malloc((size_t)n + 1) : NULL;
-    if (!msg) {
-        fputs("capsule: (out of memory for the error message)\n", stderr);
-        return;
-    }
-    va_start(ap, fmt);
-    vsnprintf(msg, (size_t)n + 1, fmt, ap);
-    va_end(ap);
-    parse_shorten(msg);
-    fprintf(stderr, "capsule: %s\n", msg);
-    free(msg);
 }
 
 int cli_cores(void)

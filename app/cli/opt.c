@@ -18,27 +18,32 @@
 
 #define CODE0 256
 
+void opt_verror(const char *fmt, va_list ap)
+{
+    va_list again;
+    va_copy(again, ap);
+    int n = vsnprintf(NULL, 0, fmt, ap);
+    char *msg = n >= 0 ? malloc((size_t)n + 1) : NULL;
+    if (!msg) {
+        va_end(again);
+        fputs("capsule: (out of memory for the error message)\n", stderr);
+        return;
+    }
+    vsnprintf(msg, (size_t)n + 1, fmt, again);
+    va_end(again);
+    parse_shorten(msg);
+    fprintf(stderr, "capsule: %s\n", msg);
+    free(msg);
+}
+
 static void error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
-/* The message with every huge word cut (parse_shorten): an argument of any length is
- * echoed in a line. */
 static void error(const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    int n = vsnprintf(NULL, 0, fmt, ap);
+    opt_verror(fmt, ap);
     va_end(ap);
-    char *msg = n >= 0 ? malloc((size_t)n + 1) : NULL;
-    if (!msg) {
-        fputs("capsule: (out of memory for the error message)\n", stderr);
-        return;
-    }
-    va_start(ap, fmt);
-    vsnprintf(msg, (size_t)n + 1, fmt, ap);
-    va_end(ap);
-    parse_shorten(msg);
-    fprintf(stderr, "capsule: %s\n", msg);
-    free(msg);
 }
 
 static size_t count_specs(const cmd_entry *c)

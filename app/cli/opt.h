@@ -12,6 +12,7 @@
 #ifndef CAPSULE_OPT_H
 #define CAPSULE_OPT_H
 
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
 
@@ -81,6 +82,9 @@ void opt_help(FILE *f, const cmd_entry *c);
  * must be finite and in [lo, hi] (lo excluded when lo_open; -HUGE_VAL and HUGE_VAL for none). */
 int opt_int(const char *opt, const char *text, long lo, long hi, int *v);
 int opt_double(const char *opt, const char *text, double lo, int lo_open, double hi, double *v);
+/* Print "capsule: " + the message + newline on stderr, every huge word in it cut
+ * (parse_shorten), so an argument of any length is echoed in a line (cli_error is this). */
+void opt_verror(const char *fmt, va_list ap);
 /* Only the option groups of that text. */
 void opt_help_groups(FILE *f, const cmd_entry *c);
 /* "--name ARG" as --help shows it, into buf. */

@@ -160,38 +160,30 @@ static const opt_spec view_specs[] = {{.name = "azimuth",
                                       {0}};
 
 /* The kinds' own options. */
-static const opt_spec data_specs[] = {{.name = "data",
-                                       .type = OPT_STRING,
-                                       .arg = "FILE",
-                                       .offset = ARG(data),
-                                       .help = "also write the sweep as capsule sweep --csv does"},
-                                      {0}};
 static const int xscale_values[] = {FIG_XSCALE_AUTO, FIG_XSCALE_LINEAR, FIG_XSCALE_LOG};
+/* --data FILE and --xscale, which several kinds take. */
+#define DATA_SPEC(text)                                                                            \
+    {                                                                                              \
+        .name = "data", .type = OPT_STRING, .arg = "FILE", .offset = ARG(data), .help = text       \
+    }
+#define XSCALE_SPEC(text)                                                                          \
+    {                                                                                              \
+        .name = "xscale", .type = OPT_CHOICE, .arg = "auto|linear|log", .offset = ARG(q.xscale),   \
+        .choices = "auto|linear|log", .choice_values = xscale_values, .help = text                 \
+    }
+static const opt_spec data_specs[] = {DATA_SPEC("also write the sweep as capsule sweep --csv does"),
+                                      {0}};
 static const opt_spec bifurcation_specs[] = {
-    {.name = "data",
-     .type = OPT_STRING,
-     .arg = "FILE",
-     .offset = ARG(data),
-     .help = "also write the sweep as capsule sweep --csv does"},
+    DATA_SPEC("also write the sweep as capsule sweep --csv does"),
     {.name = "follow",
      .type = OPT_FLAG,
      .offset = ARG(q.follow),
      .help = "also sweep up and down following the attractor (--ic follow),\ndrawn beside "
              "the requested sweep"},
-    {.name = "xscale",
-     .type = OPT_CHOICE,
-     .arg = "auto|linear|log",
-     .offset = ARG(q.xscale),
-     .choices = "auto|linear|log",
-     .choice_values = xscale_values,
-     .help = "the swept parameter's axis (auto: log when it spans 50 times)"},
+    XSCALE_SPEC("the swept parameter's axis (auto: log when it spans 50 times)"),
     {0}};
 static const opt_spec continuation_specs[] = {
-    {.name = "data",
-     .type = OPT_STRING,
-     .arg = "FILE",
-     .offset = ARG(data),
-     .help = "also write the follow sweeps as capsule sweep --csv does"},
+    DATA_SPEC("also write the follow sweeps as capsule sweep --csv does"),
     {.name = "period",
      .type = OPT_INT,
      .arg = "K",
@@ -203,13 +195,7 @@ static const opt_spec continuation_specs[] = {
      .type = OPT_FLAG,
      .offset = ARG(q.cont_mirror),
      .help = "also the mirror image of every asymmetric branch"},
-    {.name = "xscale",
-     .type = OPT_CHOICE,
-     .arg = "auto|linear|log",
-     .offset = ARG(q.xscale),
-     .choices = "auto|linear|log",
-     .choice_values = xscale_values,
-     .help = "the parameter's axis (auto: log when it spans 50 times)"},
+    XSCALE_SPEC("the parameter's axis (auto: log when it spans 50 times)"),
     {0}};
 static const opt_spec phase3d_specs[] = {
     {.name = "raw-x",

@@ -39,26 +39,28 @@ plot_figure *fig_plot_new(const fig_request *q, int rows, int cols)
     return plot_new_print(q->wcm * PLOT_PT_PER_CM, q->hcm * PLOT_PT_PER_CM, q->dpi, rows, cols);
 }
 
-int fig_add_plot(fig_result *out, plot_figure *f)
+/* A made figure, 2D or 3D, as the next image; freed when there is no room for it. */
+static int add_made(fig_result *out, plot_figure *p, fig3d_figure *g)
 {
-    fig_image *im = f ? add_image(out) : NULL;
+    fig_image *im = p || g ? add_image(out) : NULL;
     if (!im) {
-        plot_free(f);
+        plot_free(p);
+        fig3d_free(g);
         return fig_fail(out, FIG_EFAIL, "figure: out of memory");
     }
-    im->plot = f;
+    im->plot = p;
+    im->fig3d = g;
     return FIG_OK;
+}
+
+int fig_add_plot(fig_result *out, plot_figure *f)
+{
+    return add_made(out, f, NULL);
 }
 
 int fig_add_3d(fig_result *out, fig3d_figure *f)
 {
-    fig_image *im = f ? add_image(out) : NULL;
-    if (!im) {
-        fig3d_free(f);
-        return fig_fail(out, FIG_EFAIL, "figure: out of memory");
-    }
-    im->fig3d = f;
-    return FIG_OK;
+    return add_made(out, NULL, f);
 }
 
 void fig_result_free(fig_result *out)

@@ -315,6 +315,28 @@ static void draw_status(explorer *ex, const tui_stats *st)
     tui_put(ex, r->y, r->x, r->w, A_NORMAL, buf);
 }
 
+/* A box with a border and a title, cleared inside. */
+static void draw_box(explorer *ex, int x0, int y0, int w, int h, const char *title)
+{
+    const tui_borders *b = tui_borders_of(ex);
+    attr_t a = tui_attr(ex, CP_TITLE, 0);
+    for (int y = y0; y < y0 + h; y++) {
+        move(y, x0);
+        attrset(A_NORMAL);
+        for (int x = 0; x < w; x++)
+            addch(' ');
+    }
+    tui_hrule(ex, y0, x0, x0 + w - 1, a);
+    tui_hrule(ex, y0 + h - 1, x0, x0 + w - 1, a);
+    tui_vrule(ex, x0, y0, y0 + h - 1, a);
+    tui_vrule(ex, x0 + w - 1, y0, y0 + h - 1, a);
+    tui_glyph(ex, y0, x0, b->tl, a);
+    tui_glyph(ex, y0, x0 + w - 1, b->tr, a);
+    tui_glyph(ex, y0 + h - 1, x0, b->bl, a);
+    tui_glyph(ex, y0 + h - 1, x0 + w - 1, b->br, a);
+    tui_put(ex, y0, x0 + 2, w - 4, a, title);
+}
+
 /* An edited line at (row, col) after its label: the text (reverse video while all of it is
  * selected), the cursor as a reverse cell, then a hint. */
 static void draw_line(explorer *ex, int row, int col, int maxw, const char *label,
@@ -390,47 +412,10 @@ static void draw_help(explorer *ex)
     if (h > ex->view.L.rows - 2)
         h = ex->view.L.rows - 2;
     int x0 = (ex->view.L.cols - w) / 2, y0 = (ex->view.L.rows - h) / 2;
-    const tui_borders *b = tui_borders_of(ex);
     attr_t a = tui_attr(ex, CP_TITLE, 0);
-    for (int y = y0; y < y0 + h; y++) {
-        move(y, x0);
-        attrset(A_NORMAL);
-        for (int x = 0; x < w; x++)
-            addch(' ');
-    }
-    tui_hrule(ex, y0, x0, x0 + w - 1, a);
-    tui_hrule(ex, y0 + h - 1, x0, x0 + w - 1, a);
-    tui_vrule(ex, x0, y0, y0 + h - 1, a);
-    tui_vrule(ex, x0 + w - 1, y0, y0 + h - 1, a);
-    tui_glyph(ex, y0, x0, b->tl, a);
-    tui_glyph(ex, y0, x0 + w - 1, b->tr, a);
-    tui_glyph(ex, y0 + h - 1, x0, b->bl, a);
-    tui_glyph(ex, y0 + h - 1, x0 + w - 1, b->br, a);
-    tui_put(ex, y0, x0 + 2, w - 4, a, " help ");
+    draw_box(ex, x0, y0, w, h, " help ");
     for (int i = 0; i < n && i < h - 2; i++)
         tui_put(ex, y0 + 1 + i, x0 + 2, w - 4, i == 0 ? a : A_NORMAL, lines[i]);
-}
-
-/* A box with a border and a title, cleared inside. */
-static void draw_box(explorer *ex, int x0, int y0, int w, int h, const char *title)
-{
-    const tui_borders *b = tui_borders_of(ex);
-    attr_t a = tui_attr(ex, CP_TITLE, 0);
-    for (int y = y0; y < y0 + h; y++) {
-        move(y, x0);
-        attrset(A_NORMAL);
-        for (int x = 0; x < w; x++)
-            addch(' ');
-    }
-    tui_hrule(ex, y0, x0, x0 + w - 1, a);
-    tui_hrule(ex, y0 + h - 1, x0, x0 + w - 1, a);
-    tui_vrule(ex, x0, y0, y0 + h - 1, a);
-    tui_vrule(ex, x0 + w - 1, y0, y0 + h - 1, a);
-    tui_glyph(ex, y0, x0, b->tl, a);
-    tui_glyph(ex, y0, x0 + w - 1, b->tr, a);
-    tui_glyph(ex, y0 + h - 1, x0, b->bl, a);
-    tui_glyph(ex, y0 + h - 1, x0 + w - 1, b->br, a);
-    tui_put(ex, y0, x0 + 2, w - 4, a, title);
 }
 
 /* The sweep's set-up form (tui_form.h), over the plot pane. */

@@ -460,14 +460,7 @@ static int cursor_key(tui_ui *u, capsule_params *p, tui_zoom *z, int key)
                      params_info((size_t)i)->name, v);
             return TE_MESSAGE;
         }
-        u->last_param = i;
-        u->last_value = v;
-        u->chg[0].param = i;
-        u->chg[0].value = v;
-        u->nchg = 1;
-        u->chg_what = "the cursor's value";
-        tui_hist_push(&u->hist, &before, p);
-        return TE_PARAMS | TE_REDRAW;
+        return tui_ui_one_change(u, &before, p, i, v, "the cursor's value") | TE_REDRAW;
     }
     return -1;
 }

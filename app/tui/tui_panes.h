@@ -13,9 +13,10 @@
 typedef struct tui_plot_box {
     int lw, col, row, cw, ch;
 } tui_plot_box;
-void tui_plot_area(const tui_rect *r, int lw, tui_plot_box *b);
-/* The canvas at cw x ch cells, cleared. */
-void tui_canvas_fit(tui_canvas *c, int cw, int ch);
+/* Lay out b in pane r with lw columns of y labels; 0 when the canvas would be smaller than
+ * min_cw x min_ch cells, else 1 with c fitted to it and cleared. */
+int tui_plot_begin(const tui_rect *r, int lw, int min_cw, int min_ch, tui_canvas *c,
+                   tui_plot_box *b);
 /* The cursor of z (when on) as a cross on the plot and its values (names xs, ys) at the end of
  * title_row, ending before column x_end. */
 void tui_draw_cursor(explorer *ex, const tui_zoom *z, const tui_plot_box *b, const char *xs,

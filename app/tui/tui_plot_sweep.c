@@ -29,11 +29,9 @@ void tui_draw_sweep(explorer *ex)
     const tui_rect *r = &ex->view.L.plot;
     tui_sweep *w = &ex->jobs.sw;
     tui_plot_box b;
-    tui_plot_area(r, 6, &b);
-    if (b.cw < 4 || b.ch < 2 || !ex->jobs.sweep_live)
-        return;
     tui_canvas *c = &ex->view.cv_plot;
-    tui_canvas_fit(c, b.cw, b.ch);
+    if (!ex->jobs.sweep_live || !tui_plot_begin(r, 6, 4, 2, c, &b))
+        return;
     tui_zoom *z = &ex->view.ui.zsweep;
     double x0 = w->from, x1 = w->to, y0 = 0, y1 = 0;
     tui_zoom_window(z, &x0, &x1, &y0, &y1);
@@ -143,11 +141,9 @@ void tui_draw_sweep_progress(explorer *ex)
     const tui_rect *r = &ex->view.L.timeplot;
     tui_sweep *w = &ex->jobs.sw;
     tui_plot_box b;
-    tui_plot_area(r, 8, &b);
-    if (b.cw < 4 || b.ch < 1)
-        return;
     tui_canvas *c = &ex->view.cv_time;
-    tui_canvas_fit(c, b.cw, b.ch);
+    if (!tui_plot_begin(r, 8, 4, 1, c, &b))
+        return;
     double x0 = w->from, x1 = w->to, y0 = 0, y1 = 0;
     tui_zoom_window(&ex->view.ui.zsweep, &x0, &x1, &y0, &y1);
     pthread_mutex_lock(&w->mx);

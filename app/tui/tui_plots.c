@@ -25,21 +25,21 @@ static void plot_coords(const explorer *ex, const double y[4], double *px, doubl
     }
 }
 
-void tui_plot_area(const tui_rect *r, int lw, tui_plot_box *b)
+int tui_plot_begin(const tui_rect *r, int lw, int min_cw, int min_ch, tui_canvas *c,
+                   tui_plot_box *b)
 {
     b->lw = lw;
     b->col = r->x + lw + 1;
     b->row = r->y + 1;
     b->cw = r->w - lw - 2;
     b->ch = r->h - 3;
-}
-
-void tui_canvas_fit(tui_canvas *c, int cw, int ch)
-{
-    if (c->w != cw || c->h != ch)
-        tui_canvas_resize(c, cw, ch);
+    if (b->cw < min_cw || b->ch < min_ch)
+        return 0;
+    if (c->w != b->cw || c->h != b->ch)
+        tui_canvas_resize(c, b->cw, b->ch);
     else
         tui_canvas_clear(c);
+    return 1;
 }
 
 void tui_draw_cursor(explorer *ex, const tui_zoom *z, const tui_plot_box *b, const char *xs,
@@ -65,11 +65,9 @@ void tui_draw_phase(explorer *ex, const tui_stats *st)
 {
     const tui_rect *r = &ex->view.L.plot;
     tui_plot_box b;
-    tui_plot_area(r, 6, &b);
-    if (b.cw < 4 || b.ch < 2)
-        return;
     tui_canvas *c = &ex->view.cv_plot;
-    tui_canvas_fit(c, b.cw, b.ch);
+    if (!tui_plot_begin(r, 6, 4, 2, c, &b))
+        return;
     if (ex->view.range_mode != ex->view.ui.plot) {
         ex->view.rx.valid = ex->view.ry.valid = 0;
         ex->view.range_mode = ex->view.ui.plot;
@@ -161,11 +159,9 @@ void tui_draw_time(explorer *ex)
 {
     const tui_rect *r = &ex->view.L.timeplot;
     tui_plot_box b;
-    tui_plot_area(r, 7, &b);
-    if (b.cw < 4 || b.ch < 1)
-        return;
     tui_canvas *c = &ex->view.cv_time;
-    tui_canvas_fit(c, b.cw, b.ch);
+    if (!tui_plot_begin(r, 7, 4, 1, c, &b))
+        return;
     int k_th = ex->view.ui.timeplot == 1 ? 0 : 2;
     size_t n = tui_record_trail(&ex->run.rec, TIME_PERS);
     double lo = HUGE_VAL, hi = -HUGE_VAL;
@@ -219,11 +215,9 @@ void tui_draw_strip(explorer *ex)
     const tui_rect *r = &ex->view.L.timeplot;
     const tui_strip *s = &ex->run.strip;
     tui_plot_box b;
-    tui_plot_area(r, 8, &b);
-    if (b.cw < 8 || b.ch < 1)
-        return;
     tui_canvas *c = &ex->view.cv_time;
-    tui_canvas_fit(c, b.cw, b.ch);
+    if (!tui_plot_begin(r, 8, 8, 1, c, &b))
+        return;
     /* as many stretches as fit at 7 columns each, the newest */
     int fit = b.cw / 7, first = s->n > fit ? s->n - fit : 0, shown = s->n - first;
     double lo = 0, hi = 0;

@@ -153,16 +153,15 @@ static double snap(double v, double step)
     return fabs(q - r) < 1e-6 ? r * step : v;
 }
 
-/* A change of parameter i to v made by a key: reported, and a step that can be undone. */
-static int one_change(tui_ui *u, const capsule_params *before, const capsule_params *p, int i,
-                      double v)
+int tui_ui_one_change(tui_ui *u, const capsule_params *before, const capsule_params *p, int i,
+                      double v, const char *what)
 {
     u->last_param = i;
     u->last_value = v;
     u->chg[0].param = i;
     u->chg[0].value = v;
     u->nchg = 1;
-    u->chg_what = "";
+    u->chg_what = what;
     tui_hist_push(&u->hist, before, p);
     return TE_PARAMS;
 }
@@ -187,7 +186,7 @@ int tui_ui_change(tui_ui *u, capsule_params *p, int dir)
         snprintf(u->msg, sizeof u->msg, "%s cannot be %g (out of range)", e->name, nv);
         return TE_MESSAGE;
     }
-    return one_change(u, &before, p, i, nv);
+    return tui_ui_one_change(u, &before, p, i, nv, "");
 }
 
 /* Go to parameters `target` as one step: the settings that reach it. */
@@ -339,7 +338,7 @@ int tui_ui_edit_key(tui_ui *u, capsule_params *p, int key)
         }
         double v =
             params_info((size_t)i)->kind == PK_CHOICE ? params_get(p, i) : strtod(text, NULL);
-        return one_change(u, &before, p, i, v) | TE_REDRAW;
+        return tui_ui_one_change(u, &before, p, i, v, "") | TE_REDRAW;
     }
     if (key == TK_CTRL_C)
         return TE_QUIT;

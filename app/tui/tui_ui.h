@@ -120,6 +120,10 @@ void tui_ui_scroll(tui_ui *u, int height);
 void tui_ui_move(tui_ui *u, int dir);
 /* Change the selected parameter by dir steps (a choice cycles): TE_PARAMS, or TE_MESSAGE
  * with u->msg saying why the value is out of range. */
+/* A change of parameter i to v (p, from before) made by a key: reported (what: how it was set,
+ * or ""), and a step that can be undone; returns TE_PARAMS. */
+int tui_ui_one_change(tui_ui *u, const capsule_params *before, const capsule_params *p, int i,
+                      double v, const char *what);
 int tui_ui_change(tui_ui *u, capsule_params *p, int dir);
 /* Undo / redo the last change, or go back to the values the explorer started with (one step
  * that can be undone): TE_PARAMS with u->chg the settings made, or TE_MESSAGE (nothing to do). */
