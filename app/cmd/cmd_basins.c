@@ -23,36 +23,15 @@
 typedef struct basins_args {
     cli_run r;
     basins_config c;
-    int have_x, have_y, json, lyap;
+    int json, lyap;
     const char *csv, *png;
 } basins_args;
 
-static int on_axis(void *target, const char *opt, const char *const *v, char *err, size_t len)
-{
-    basins_args *a = target;
-    int x = opt[2] == 'x';
-    (void)err;
-    (void)len;
-    if (cli_map_axis(opt, v[0], x ? &a->c.x : &a->c.y))
-        return -1;
-    *(x ? &a->have_x : &a->have_y) = 1;
-    return 0;
-}
-
 static const opt_spec basins_specs[] = {
-    {.name = "x",
-     .type = OPT_CALL,
-     .fn = on_axis,
-     .nvalues = 1,
-     .arg = "NAME:FROM:TO:N",
-     .help = "the first axis: an initial-state value (theta0, dtheta0,\nX0, dX0) or a "
-             "parameter, its range and number of values"},
-    {.name = "y",
-     .type = OPT_CALL,
-     .fn = on_axis,
-     .nvalues = 1,
-     .arg = "NAME:FROM:TO:N",
-     .help = "the second axis, likewise"},
+    CLI_AXIS_SPEC("x", offsetof(basins_args, c.x), CLI_GIVEN_X,
+                  "the first axis: an initial-state value (theta0, dtheta0,\nX0, dX0) or a "
+                  "parameter, its range and number of values"),
+    CLI_AXIS_SPEC("y", offsetof(basins_args, c.y), CLI_GIVEN_Y, "the second axis, likewise"),
     {.name = "threads",
      .type = OPT_INT,
      .arg = "N",
@@ -220,99 +199,93 @@ static size_t forward(const basins_result *b)
     return fwd;
 }
 
-static void print_axis(FILE *f, const map_axis *a)
+static void print_axis(json_writer *w, const char *key, const map_axis *a)
 {
-    fputs("{\"name\": ", f);
-    json_string(f, params_info((size_t)a->param)->name);
-    fputs(", \"from\": ", f);
-    json_number(f, a->from);
-    fputs(", \"to\": ", f);
-    json_number(f, a->to);
-    fprintf(f, ", \"n\": %d}", a->n);
+    json_object(w, key, JSON_INLINE);
+    json_str(w, "name", params_info((size_t)a->param)->name);
+    json_num(w, "from", a->from);
+    json_num(w, "to", a->to);
+    json_int(w, "n", a->n);
+    json_end(w);
+}
+
+static void print_attractor(json_writer *w, const basins_result *b, const capsule_params *p,
+                            const attractor_entry *e)
+{
+    const attractor_orbit *o = &e->orbit;
+    json_object(w, NULL, JSON_INLINE);
+    json_str(w, "id", e->id);
+    json_int(w, "period", o->period);
+    json_str(w, "direction", o->direction > 0 ? "forward" : o->direction < 0 ? "backward" : "none");
+    json_num(w, "avg_progression", o->drift);
+    json_num(w, "avg_progression_cm", analysis_cm_per_period(p, o->drift));
+    json_num(w, "stick_fraction", o->stick_fraction);
+    json_num(w, "share", share(e->count, b));
+    json_int(w, "count", (long long)e->count);
+    json_str(w, "mirror_of", e->mirror >= 0 ? b->cat.e[e->mirror].id : NULL);
+    json_bool(w, "self_symmetric", o->symmetric);
+    double st[4] = {o->pts[0][0], o->pts[0][1], 0.0, o->pts[0][2]};
+    json_nums(w, "state", st, 4);
+    json_str(w, "events", o->sequence);
+    cli_json_multipliers(w, "multipliers", o->re, o->im, o->mod, 3);
+    json_bool(w, "stable", o->stable);
+    json_end(w);
+}
+
+/* The census: cells by number of coexisting attractors, and the combinations of kinds. */
+static void print_census(json_writer *w, const basins_result *b)
+{
+    size_t hist[9];
+    coexistence(b, hist);
+    json_int(w, "starts_per_cell", b->starts);
+    json_array(w, "coexistence", JSON_INLINE);
+    for (int n = 0; n < 9; n++)
+        if (hist[n]) {
+            json_object(w, NULL, JSON_INLINE);
+            json_int(w, "attractors", n);
+            json_int(w, "cells", (long long)hist[n]);
+            json_end(w);
+        }
+    json_end(w);
+    combo cb[64];
+    int nc = combos(b, cb, 64);
+    json_array(w, "combinations", JSON_INLINE);
+    for (int i = 0; i < nc; i++) {
+        json_object(w, NULL, JSON_INLINE);
+        json_str(w, "kinds", cb[i].kinds);
+        json_int(w, "cells", (long long)cb[i].cells);
+        json_end(w);
+    }
+    json_end(w);
 }
 
 static void print_json(const basins_args *a, const basins_result *b)
 {
-    FILE *f = stdout;
     const cli_run *r = &a->r;
-    fputs("{\"x\": ", f);
-    print_axis(f, &a->c.x);
-    fputs(", \"y\": ", f);
-    print_axis(f, &a->c.y);
-    fprintf(f, ", \"by_state\": %s, \"transient\": %d, \"periods\": %d, \"method\": ",
-            b->cat.by_state ? "true" : "false", r->rc.transient, r->rc.periods);
-    json_string(f, r->rc.opt.method->name);
-    fputs(", \"tol\": ", f);
-    json_number(f, r->rc.opt.tol);
-    fputs(",\n \"params\": ", f);
-    json_params(f, &r->p);
-    fputs(",\n \"attractors\": [", f);
-    for (int k = 0; k < b->cat.n; k++) {
-        const attractor_entry *e = &b->cat.e[k];
-        const attractor_orbit *o = &e->orbit;
-        fputs(k ? ",\n  {\"id\": " : "\n  {\"id\": ", f);
-        json_string(f, e->id);
-        fprintf(f, ", \"period\": %d, \"direction\": ", o->period);
-        json_string(f, o->direction > 0 ? "forward" : o->direction < 0 ? "backward" : "none");
-        fputs(", \"avg_progression\": ", f);
-        json_number(f, o->drift);
-        fputs(", \"avg_progression_cm\": ", f);
-        json_number(f, analysis_cm_per_period(&r->p, o->drift));
-        fputs(", \"stick_fraction\": ", f);
-        json_number(f, o->stick_fraction);
-        fputs(", \"share\": ", f);
-        json_number(f, share(e->count, b));
-        fprintf(f, ", \"count\": %zu, \"mirror_of\": ", e->count);
-        if (e->mirror >= 0)
-            json_string(f, b->cat.e[e->mirror].id);
-        else
-            fputs("null", f);
-        fprintf(f, ", \"self_symmetric\": %s, \"state\": [", o->symmetric ? "true" : "false");
-        double st[4] = {o->pts[0][0], o->pts[0][1], 0.0, o->pts[0][2]};
-        for (int i = 0; i < 4; i++) {
-            if (i)
-                fputs(", ", f);
-            json_number(f, st[i]);
-        }
-        fputs("], \"events\": ", f);
-        json_string(f, o->sequence);
-        fputs(", \"multipliers\": [", f);
-        for (int i = 0; i < 3; i++) {
-            fputs(i ? ", {\"re\": " : "{\"re\": ", f);
-            json_number(f, o->re[i]);
-            fputs(", \"im\": ", f);
-            json_number(f, o->im[i]);
-            fputs(", \"abs\": ", f);
-            json_number(f, o->mod[i]);
-            fputs("}", f);
-        }
-        fprintf(f, "], \"stable\": %s}", o->stable ? "true" : "false");
-    }
-    fprintf(f,
-            "\n ],\n \"cells\": %zu, \"runs\": %zu, \"forward_share\": %.17g, \"no_period\": %zu, "
-            "\"chaotic\": %zu, \"stopped\": %zu",
-            (size_t)b->nx * b->ny, b->cat.runs, share(forward(b), b), b->cat.noperiod,
-            b->cat.chaotic, b->cat.stopped);
-    if (b->starts > 1) {
-        size_t hist[9];
-        coexistence(b, hist);
-        fprintf(f, ",\n \"starts_per_cell\": %d, \"coexistence\": [", b->starts);
-        for (int n = 0, first = 1; n < 9; n++)
-            if (hist[n]) {
-                fprintf(f, "%s{\"attractors\": %d, \"cells\": %zu}", first ? "" : ", ", n, hist[n]);
-                first = 0;
-            }
-        combo cb[64];
-        int nc = combos(b, cb, 64);
-        fputs("],\n \"combinations\": [", f);
-        for (int i = 0; i < nc; i++) {
-            fputs(i ? ", {\"kinds\": " : "{\"kinds\": ", f);
-            json_string(f, cb[i].kinds);
-            fprintf(f, ", \"cells\": %zu}", cb[i].cells);
-        }
-        fputs("]", f);
-    }
-    fputs("}\n", f);
+    json_writer w;
+    json_begin(&w, stdout);
+    json_object(&w, NULL, JSON_LINES);
+    print_axis(&w, "x", &a->c.x);
+    print_axis(&w, "y", &a->c.y);
+    json_bool(&w, "by_state", b->cat.by_state);
+    json_int(&w, "transient", r->rc.transient);
+    json_int(&w, "periods", r->rc.periods);
+    cli_json_method(&w, &r->rc);
+    json_params(&w, "params", &r->p);
+    json_array(&w, "attractors", JSON_LINES);
+    for (int k = 0; k < b->cat.n; k++)
+        print_attractor(&w, b, &r->p, &b->cat.e[k]);
+    json_end(&w);
+    json_int(&w, "cells", (long long)b->nx * b->ny);
+    json_int(&w, "runs", (long long)b->cat.runs);
+    json_num(&w, "forward_share", share(forward(b), b));
+    json_int(&w, "no_period", (long long)b->cat.noperiod);
+    json_int(&w, "chaotic", (long long)b->cat.chaotic);
+    json_int(&w, "stopped", (long long)b->cat.stopped);
+    if (b->starts > 1)
+        print_census(&w, b);
+    json_end(&w);
+    json_finish(&w);
 }
 
 static void print_text(const basins_args *a, const basins_result *b)
@@ -397,66 +370,67 @@ static int write_png(const basins_args *a, const basins_result *b)
     return rc;
 }
 
-int cmd_basins(int argc, char **argv)
+static void basins_defaults(void *args)
 {
-    basins_args a;
-    memset(&a, 0, sizeof a);
-    cli_run_init(&a.r);
-    basins_config_default(&a.c);
-    a.c.threads = cli_cores();
-    a.lyap = 100;
-    cli_run *r = &a.r;
-    basins_config *c = &a.c;
-    int rc = opt_parse(&cmd_basins_entry, argc, argv, &a, &r->given);
-    if (rc != OPT_GO)
-        goto out;
-    rc = EXIT_USAGE;
-    if (!a.have_x || !a.have_y) {
-        cli_error("basins: --%s NAME:FROM:TO:N is required", a.have_x ? "y" : "x");
-        goto out;
-    }
-    if (c->x.param == c->y.param) {
-        cli_error("basins: --x and --y are both '%s'", params_info((size_t)c->x.param)->name);
-        goto out;
-    }
+    basins_args *a = args;
+    basins_config_default(&a->c);
+    a->c.threads = cli_cores();
+    a->lyap = 100;
+}
+
+static int basins_check(void *args)
+{
+    basins_args *a = args;
+    const basins_config *c = &a->c;
+    if (cli_grid_check("basins", a->r.given, &c->x, &c->y, 1))
+        return -1;
     if (c->starts >= 2 &&
         (basins_by_state(c) || c->x.param == params_find("theta0") ||
          c->x.param == params_find("dtheta0") || c->y.param == params_find("theta0") ||
          c->y.param == params_find("dtheta0"))) {
         cli_error("basins: --starts runs theta0 x dtheta0 in every cell: the axes must be "
                   "parameters");
-        goto out;
+        return -1;
     }
-    if (!a.csv) {
-        cli_error("basins: --csv FILE is required");
-        goto out;
-    }
-    if (cli_run_finish(r))
-        goto out;
-    if (cli_engines.writer && fileio_check_writable(a.csv) != 0) {
-        cli_error("--csv %s: cannot write there: %s", a.csv, fileio_strerror(errno));
-        goto out;
-    }
-    if (a.png && plot_format_of(a.png) < 0) {
-        cli_error("--png %s: the file name must end in .png, .svg or .pdf", a.png);
-        goto out;
-    }
-    if (a.png && cli_engines.writer && fileio_check_writable(a.png) != 0) {
-        cli_error("--png %s: cannot write there: %s", a.png, fileio_strerror(errno));
-        goto out;
-    }
-    /* the work at the costliest corner, for every run: the run, Newton's few periods and the
-     * pass (about 10 periods of the variational flow), Benettin's periods when no period */
+    return 0;
+}
+
+/* The work at the costliest corner, for every run: the run, Newton's few periods and the pass
+ * (about 10 periods of the variational flow), Benettin's periods when no period. */
+static int basins_prepare(void *args)
+{
+    basins_args *a = args;
+    const cli_run *r = &a->r;
+    const basins_config *c = &a->c;
     double runs = (double)c->x.n * c->y.n * (c->starts >= 2 ? (double)c->starts * c->starts : 1);
-    double span = r->rc.transient + (double)r->rc.periods + 10 + 2.6 * a.lyap;
-    for (int k = 0; k < 4; k++) {
-        capsule_params q = r->p;
-        params_set(&q, c->x.param, k & 1 ? c->x.to : c->x.from);
-        params_set(&q, c->y.param, k & 2 ? c->y.to : c->y.from);
-        if (cli_work_check(r, &q, runs, span * params_period(&q),
-                           runs * sizeof(attractor_orbit) + runs * sizeof(basins_cell)))
-            goto out;
-    }
+    double span = r->rc.transient + (double)r->rc.periods + 10 + 2.6 * a->lyap;
+    return cli_grid_work(r, &c->x, &c->y, runs, span,
+                         runs * sizeof(attractor_orbit) + runs * sizeof(basins_cell));
+}
+
+static const cli_output basins_outputs[] = {{"--csv", offsetof(basins_args, csv), 0, 1},
+                                            {"--png", offsetof(basins_args, png), CLI_IMAGE, 0},
+                                            {0}};
+
+static const cli_command basins_command = {
+    .entry = &cmd_basins_entry,
+    .run = offsetof(basins_args, r),
+    .task = CLI_TASK_TRAJ,
+    .defaults = basins_defaults,
+    .check = basins_check,
+    .prepare = basins_prepare,
+    .outputs = basins_outputs,
+};
+
+int cmd_basins(int argc, char **argv)
+{
+    basins_args a;
+    memset(&a, 0, sizeof a);
+    cli_run *r = &a.r;
+    basins_config *c = &a.c;
+    int rc = cli_start(&basins_command, argc, argv, &a);
+    if (rc != OPT_GO)
+        goto out;
     c->run = r->rc;
     c->run.samples = 0;
     c->attr.opt = r->rc.opt;

@@ -15,7 +15,7 @@
 #include <stdio.h>
 #include <string.h>
 
-/* ---- handlers ---- */
+/* The handlers, one per action: each changes the UI state or the parameters. */
 
 static int k_quit(tui_ui *u, capsule_params *p)
 {
@@ -267,7 +267,7 @@ static int k_redraw(tui_ui *u, capsule_params *p)
     return TE_REDRAW;
 }
 
-/* ---- the table ---- */
+/* The bindings: every action with its keys, key-bar label and help line. */
 
 static const tui_binding bindings[] = {
     {TA_PREV,
@@ -460,14 +460,7 @@ static int cursor_key(tui_ui *u, capsule_params *p, tui_zoom *z, int key)
                      params_info((size_t)i)->name, v);
             return TE_MESSAGE;
         }
-        u->last_param = i;
-        u->last_value = v;
-        u->chg[0].param = i;
-        u->chg[0].value = v;
-        u->nchg = 1;
-        u->chg_what = "the cursor's value";
-        tui_hist_push(&u->hist, &before, p);
-        return TE_PARAMS | TE_REDRAW;
+        return tui_ui_one_change(u, &before, p, i, v, "the cursor's value") | TE_REDRAW;
     }
     return -1;
 }
@@ -496,7 +489,7 @@ int tui_ui_key(tui_ui *u, capsule_params *p, int key)
     return b->fn(u, p);
 }
 
-/* ---- help and key bar ---- */
+/* The help overlay and the key bar, from the bindings. */
 
 #define HELP_MAX   40
 #define HELP_WIDTH 160
