@@ -12,6 +12,7 @@
 #ifndef CAPSULE_OPT_H
 #define CAPSULE_OPT_H
 
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
 
@@ -21,7 +22,7 @@ enum opt_type {
     OPT_DOUBLE, /* double, finite, in [lo, hi] (lo excluded when lo_open) */
     OPT_STRING, /* const char *, pointing into argv */
     OPT_CHOICE, /* int: the index of the value in choices "a|b|c" (or choice_values[index]) */
-    OPT_CALL    /* fn(target, "--name", values, ...) with nvalues values (0: a flag) */
+    OPT_CALL    /* fn(target + offset, "--name", values, ...) with nvalues values (0: a flag) */
 };
 
 /* An OPT_CALL handler: 0, or -1 with one sentence in err (it names the option itself; an
@@ -34,7 +35,8 @@ typedef struct opt_spec {
     char shortname;           /* 'o' for -o, or 0 */
     int type;                 /* enum opt_type */
     const char *arg;          /* placeholder for --help ("FILE"); NULL for a flag */
-    size_t offset;            /* where the value goes, from the group's target */
+    size_t offset;            /* where the value goes (OPT_CALL: what fn gets), from the group's
+                                 target */
     double lo, hi;            /* OPT_INT, OPT_DOUBLE: the allowed range */
     int lo_open;              /* OPT_DOUBLE: lo itself is not allowed */
     const char *choices;      /* OPT_CHOICE: "dense|bisect" */
@@ -80,6 +82,9 @@ void opt_help(FILE *f, const cmd_entry *c);
  * must be finite and in [lo, hi] (lo excluded when lo_open; -HUGE_VAL and HUGE_VAL for none). */
 int opt_int(const char *opt, const char *text, long lo, long hi, int *v);
 int opt_double(const char *opt, const char *text, double lo, int lo_open, double hi, double *v);
+/* Print "capsule: " + the message + newline on stderr, every huge word in it cut
+ * (parse_shorten), so an argument of any length is echoed in a line (cli_error is this). */
+void opt_verror(const char *fmt, va_list ap);
 /* Only the option groups of that text. */
 void opt_help_groups(FILE *f, const cmd_entry *c);
 /* "--name ARG" as --help shows it, into buf. */

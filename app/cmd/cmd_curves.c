@@ -88,144 +88,103 @@ static void print_text(const cmd_curves_args *a, const curve_result *res, double
     }
 }
 
-/* "NAME": v, "NAME2": v */
-static void json_pq(FILE *o, const char *pn, const char *qn, double p, double q)
-{
-    json_string(o, pn);
-    fputs(": ", o);
-    json_number(o, p);
-    fputs(", ", o);
-    json_string(o, qn);
-    fputs(": ", o);
-    json_number(o, q);
-}
-
-static void json_point(FILE *o, const char *pn, const char *qn, const curve_curve *cv,
+static void json_point(json_writer *w, const char *pn, const char *qn, const curve_curve *cv,
                        const curve_point *pt)
 {
-    fputc('{', o);
-    json_pq(o, pn, qn, pt->p, pt->q);
-    fputs(", \"state\": [", o);
-    for (int j = 0; j < 4; j++) {
-        if (j)
-            fputs(", ", o);
-        json_number(o, pt->state[j]);
-    }
-    fprintf(o, "], \"stable\": %s, \"multipliers\": [", pt->stable ? "true" : "false");
-    for (int j = 0; j < 3; j++) {
-        fputs(j ? ", {\"re\": " : "{\"re\": ", o);
-        json_number(o, pt->re[j]);
-        fputs(", \"im\": ", o);
-        json_number(o, pt->im[j]);
-        fputs(", \"abs\": ", o);
-        json_number(o, pt->mod[j]);
-        fputc('}', o);
-    }
-    fputs("], \"avg_progression\": ", o);
-    json_number(o, pt->progression);
-    fputs(", \"stick_fraction\": ", o);
-    json_number(o, pt->stick_fraction);
-    fputs(", \"sequence\": ", o);
-    json_string(o, pt->seq);
-    fputs(", \"test\": ", o);
-    json_number(o, pt->test);
-    fputs(", \"residual\": ", o);
-    json_number(o, pt->residual);
-    fputs(", \"special\": ", o);
-    if (pt->special >= 0)
-        json_string(o, curve_cd2_name(cv->sp[pt->special].kind));
-    else
-        fputs("null", o);
-    fputc('}', o);
+    json_object(w, NULL, JSON_INLINE);
+    json_num(w, pn, pt->p);
+    json_num(w, qn, pt->q);
+    json_nums(w, "state", pt->state, 4);
+    json_bool(w, "stable", pt->stable);
+    cli_json_multipliers(w, "multipliers", pt->re, pt->im, pt->mod, 3);
+    json_num(w, "avg_progression", pt->progression);
+    json_num(w, "stick_fraction", pt->stick_fraction);
+    json_str(w, "sequence", pt->seq);
+    json_num(w, "tau_event", pt->tau_event);
+    json_num(w, "test", pt->test);
+    json_num(w, "residual", pt->residual);
+    json_str(w, "special", pt->special >= 0 ? curve_cd2_name(cv->sp[pt->special].kind) : NULL);
+    json_end(w);
 }
 
-static void json_curve(FILE *o, const char *pn, const char *qn, const curve_curve *cv)
+static void json_special(json_writer *w, const char *pn, const char *qn, const curve_special *s)
 {
-    fputs("\n    {\"kind\": ", o);
-    json_string(o, curve_kind_name(cv->kind));
-    fprintf(o, ", \"period\": %d, \"branch\": %d, \"start\": {", cv->period, cv->branch);
-    json_pq(o, pn, qn, cv->pts[cv->start].p, cv->pts[cv->start].q);
-    fputs("},\n     \"ends\": [", o);
+    char text[400];
+    cd2_words(s, text, sizeof text);
+    json_object(w, NULL, JSON_INLINE);
+    json_str(w, "kind", curve_cd2_name(s->kind));
+    json_num(w, pn, s->p);
+    json_num(w, qn, s->q);
+    json_str(w, "meets", s->kind == CD2_MEETS && s->other >= 0 ? curve_kind_name(s->other) : NULL);
+    json_str(w, "before", s->before);
+    json_str(w, "after", s->after);
+    if (s->point >= 0)
+        json_int(w, "point", s->point);
+    else
+        json_null(w, "point");
+    json_str(w, "text", text);
+    json_end(w);
+}
+
+static void json_curve(json_writer *w, const char *pn, const char *qn, const curve_curve *cv)
+{
+    json_object(w, NULL, JSON_LINES);
+    json_str(w, "kind", curve_kind_name(cv->kind));
+    json_int(w, "period", cv->period);
+    json_int(w, "branch", cv->branch);
+    json_object(w, "start", JSON_INLINE);
+    json_num(w, pn, cv->pts[cv->start].p);
+    json_num(w, qn, cv->pts[cv->start].q);
+    json_end(w);
+    json_array(w, "ends", JSON_INLINE);
     for (int e = 0; e < 2; e++) {
         const curve_point *pt = &cv->pts[e ? cv->npts - 1 : 0];
-        fputs(e ? ", {\"stop\": " : "{\"stop\": ", o);
-        json_string(o, curve_end_name(cv->end[e]));
-        fputs(", \"reason\": ", o);
-        json_string(o, curve_end_text(cv->end[e]));
-        fputs(", ", o);
-        json_pq(o, pn, qn, pt->p, pt->q);
-        fputc('}', o);
+        json_object(w, NULL, JSON_INLINE);
+        json_str(w, "stop", curve_end_name(cv->end[e]));
+        json_str(w, "reason", curve_end_text(cv->end[e]));
+        json_num(w, pn, pt->p);
+        json_num(w, qn, pt->q);
+        json_end(w);
     }
-    fputs("],\n     \"special\": [", o);
-    for (size_t i = 0; i < cv->nsp; i++) {
-        const curve_special *s = &cv->sp[i];
-        char w[400];
-        cd2_words(s, w, sizeof w);
-        fputs(i ? ",\n       {\"kind\": " : "\n       {\"kind\": ", o);
-        json_string(o, curve_cd2_name(s->kind));
-        fputs(", ", o);
-        json_pq(o, pn, qn, s->p, s->q);
-        fputs(", \"meets\": ", o);
-        if (s->kind == CD2_MEETS && s->other >= 0)
-            json_string(o, curve_kind_name(s->other));
-        else
-            fputs("null", o);
-        fputs(", \"before\": ", o);
-        json_string(o, s->before);
-        fputs(", \"after\": ", o);
-        json_string(o, s->after);
-        fprintf(o, ", \"point\": %d, \"text\": ", s->point);
-        json_string(o, w);
-        fputc('}', o);
-    }
-    fputs("],\n     \"points\": [", o);
-    for (size_t i = 0; i < cv->npts; i++) {
-        fputs(i ? ",\n       " : "\n       ", o);
-        json_point(o, pn, qn, cv, &cv->pts[i]);
-    }
-    fputs("]}", o);
+    json_end(w);
+    json_array(w, "special", JSON_LINES);
+    for (size_t i = 0; i < cv->nsp; i++)
+        json_special(w, pn, qn, &cv->sp[i]);
+    json_end(w);
+    json_array(w, "points", JSON_LINES);
+    for (size_t i = 0; i < cv->npts; i++)
+        json_point(w, pn, qn, cv, &cv->pts[i]);
+    json_end(w);
+    json_end(w);
 }
 
 static void print_json(const cmd_curves_args *a, const curve_result *res, double q0,
                        int interrupted)
 {
-    FILE *o = stdout;
     const char *pn = params_info((size_t)a->r->sw.param)->name;
     const char *qn = params_info((size_t)a->co->param2)->name;
-    fputs("{\n  \"param\": ", o);
-    json_string(o, pn);
-    fputs(", \"from\": ", o);
-    json_number(o, a->r->sw.from);
-    fputs(", \"to\": ", o);
-    json_number(o, a->r->sw.to);
-    fputs(",\n  \"param2\": ", o);
-    json_string(o, qn);
-    fputs(", \"from2\": ", o);
-    json_number(o, a->co->from2);
-    fputs(", \"to2\": ", o);
-    json_number(o, a->co->to2);
-    fputs(", \"start2\": ", o);
-    json_number(o, q0);
-    fprintf(o, ",\n  \"passes\": %ld, \"interrupted\": %s", res->passes,
-            interrupted ? "true" : "false");
-    fputs(",\n  \"method\": ", o);
-    json_string(o, a->r->rc.opt.method->name);
-    fputs(", \"tol\": ", o);
-    json_number(o, a->r->rc.opt.tol);
-    fputs(",\n  \"preset\": ", o);
-    if (a->r->have_preset)
-        json_string(o, a->r->ps.name);
-    else
-        fputs("null", o);
-    fputs(",\n  \"params\": ", o);
-    json_params(o, &a->r->p);
-    fputs(",\n  \"curves\": [", o);
-    for (size_t k = 0; k < res->ncv; k++) {
-        if (k)
-            fputc(',', o);
-        json_curve(o, pn, qn, &res->cv[k]);
-    }
-    fputs("\n  ]\n}\n", o);
+    json_writer w;
+    json_begin(&w, stdout);
+    json_object(&w, NULL, JSON_LINES);
+    json_str(&w, "param", pn);
+    json_num(&w, "from", a->r->sw.from);
+    json_num(&w, "to", a->r->sw.to);
+    json_str(&w, "param2", qn);
+    json_num(&w, "from2", a->co->from2);
+    json_num(&w, "to2", a->co->to2);
+    json_num(&w, "start2", q0);
+    cli_json_reduced(&w, "state = [theta, theta', X, X'] at tau = nT with X = 0; multipliers of "
+                         "the reduced state (theta, theta', X') of the K-period map");
+    cli_json_method(&w, &a->r->rc);
+    json_int(&w, "passes", res->passes);
+    json_bool(&w, "interrupted", interrupted);
+    cli_json_preset_params(&w, a->r);
+    json_array(&w, "curves", JSON_LINES);
+    for (size_t k = 0; k < res->ncv; k++)
+        json_curve(&w, pn, qn, &res->cv[k]);
+    json_end(&w);
+    json_end(&w);
+    json_finish(&w);
 }
 
 static int write_csv(const cmd_curves_args *a, const curve_result *res)
@@ -268,38 +227,41 @@ static int cancel(void *user, const curve_result *r)
     return cli_interrupted() != 0;
 }
 
-int cmd_continue_curves(const cmd_curves_args *a)
+int cmd_curves_prepare(const cmd_curves_args *a)
 {
     const curve_cli_opts *co = a->co;
     const char *qn = params_info((size_t)co->param2)->name;
     if (co->param2 == a->r->sw.param ||
         (params_writes(co->param2) & params_writes(a->r->sw.param)) != 0) {
         cli_error("continue: --param2 %s is the parameter of --param, or set with it", qn);
-        return EXIT_USAGE;
+        return -1;
     }
     if (isnan(co->from2) || isnan(co->to2)) {
         cli_error("continue: --param2 %s needs --from2 C and --to2 D", qn);
-        return EXIT_USAGE;
+        return -1;
     }
     if (co->from2 == co->to2) {
         cli_error("continue: --from2 and --to2 are the same value");
-        return EXIT_USAGE;
+        return -1;
     }
     capsule_params q = a->r->p;
     if (params_set(&q, co->param2, co->from2) != CAP_OK ||
         params_set(&q, co->param2, co->to2) != CAP_OK) {
         cli_error("continue: %s from %g to %g is outside what %s allows", qn, co->from2, co->to2,
                   qn);
-        return EXIT_USAGE;
+        return -1;
     }
-    if (curve_cli_work_check(a->r, a->o, co))
-        return EXIT_USAGE;
+    return curve_cli_work_check(a->r, a->o, co);
+}
+
+int cmd_curves_body(const cmd_curves_args *a)
+{
     cli_progress pg;
     cli_progress_begin(&pg, "continue", 0);
     curve_result res;
     cont_cli_start st;
     char err[500];
-    int s = curve_cli_run(a->r, a->o, co, cancel, NULL, &res, &st, err, sizeof err);
+    int s = curve_cli_run(a->r, a->o, a->co, cancel, NULL, &res, &st, err, sizeof err);
     int sig = cli_interrupted();
     cli_progress_end(&pg);
     if (s != CAP_OK) {
@@ -307,7 +269,7 @@ int cmd_continue_curves(const cmd_curves_args *a)
         curve_result_free(&res);
         return sig ? 128 + sig : EXIT_FAIL;
     }
-    double q0 = curve_cli_start2(a->r, co);
+    double q0 = curve_cli_start2(a->r, a->co);
     if (a->json)
         print_json(a, &res, q0, sig != 0);
     else

@@ -13,7 +13,10 @@ typedef struct cmd_curves_args {
     const char *csv;
 } cmd_curves_args;
 
-/* Check the two-parameter options, run, print; the exit code. */
-int cmd_continue_curves(const cmd_curves_args *a);
+/* The checks of the two-parameter options and the work limit, once the run options are final
+ * (the command's prepare): 0, or -1 with the error printed. */
+int cmd_curves_prepare(const cmd_curves_args *a);
+/* Run and print (the command's body); the exit code. */
+int cmd_curves_body(const cmd_curves_args *a);
 
 #endif

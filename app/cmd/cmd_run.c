@@ -73,63 +73,34 @@ static void print_text(const cli_run *r, const steady_summary *s)
 static void print_json(const cli_run *r, const steady_summary *s)
 {
     const capsule_params *p = &r->p;
-    FILE *f = stdout;
-    fputs("{\n  \"status\": ", f);
-    json_string(f, cap_status_name(s->status));
-    fputs(",\n  \"status_message\": ", f);
-    json_string(f, cap_status_str(s->status));
-    fputs(",\n  \"status_tau\": ", f);
-    json_number(f, s->status ? s->status_tau : NAN);
-    fputs(",\n  \"avg_progression\": ", f);
-    json_number(f, s->avg_progression);
-    fputs(",\n  \"avg_progression_cm\": ", f);
-    json_number(f, analysis_cm_per_period(p, s->avg_progression));
-    fputs(",\n  \"mean_velocity_cm_s\": ", f);
-    json_number(f, analysis_velocity_cm_s(p, s->avg_progression));
-    fputs(",\n  \"theta_min\": ", f);
-    json_number(f, s->npoincare ? s->theta_min : NAN);
-    fputs(",\n  \"theta_max\": ", f);
-    json_number(f, s->npoincare ? s->theta_max : NAN);
-    fputs(",\n  \"stick_fraction\": ", f);
-    json_number(f, s->stick_fraction);
-    fprintf(f, ",\n  \"period\": %d", s->period);
-    fputs(",\n  \"tau_start\": ", f);
-    json_number(f, s->tau_start);
-    fputs(",\n  \"tau_end\": ", f);
-    json_number(f, s->tau_end);
-    fputs(",\n  \"final_state\": [", f);
-    for (int k = 0; k < 4; k++) {
-        if (k)
-            fputs(", ", f);
-        json_number(f, s->final_state[k]);
-    }
-    fputs("],\n  \"poincare\": [", f);
-    for (int n = 0; n < s->npoincare; n++) {
-        fputs(n ? ",\n    [" : "\n    [", f);
-        for (int k = 0; k < 4; k++) {
-            if (k)
-                fputs(", ", f);
-            json_number(f, s->poincare[n][k]);
-        }
-        fputc(']', f);
-    }
-    fputs("],\n  \"method\": ", f);
-    json_string(f, r->rc.opt.method->name);
-    fputs(",\n  \"tol\": ", f);
-    json_number(f, r->rc.opt.tol);
-    fputs(",\n  \"transient\": ", f);
-    cli_json_transient(f, &r->rc, s);
-    fprintf(f, ",\n  \"periods\": %d", r->rc.periods);
-    fprintf(f, ",\n  \"steps\": %ld,\n  \"rhs_evals\": %ld,\n  \"events\": %ld", s->steps, s->evals,
-            s->events);
-    fputs(",\n  \"preset\": ", f);
-    if (r->have_preset)
-        json_string(f, r->ps.name);
-    else
-        fputs("null", f);
-    fputs(",\n  \"params\": ", f);
-    json_params(f, p);
-    fputs("\n}\n", f);
+    json_writer w;
+    json_begin(&w, stdout);
+    json_object(&w, NULL, JSON_LINES);
+    cli_json_status(&w, s->status);
+    json_num(&w, "status_tau", s->status ? s->status_tau : NAN);
+    json_num(&w, "avg_progression", s->avg_progression);
+    json_num(&w, "avg_progression_cm", analysis_cm_per_period(p, s->avg_progression));
+    json_num(&w, "mean_velocity_cm_s", analysis_velocity_cm_s(p, s->avg_progression));
+    json_num(&w, "theta_min", s->npoincare ? s->theta_min : NAN);
+    json_num(&w, "theta_max", s->npoincare ? s->theta_max : NAN);
+    json_num(&w, "stick_fraction", s->stick_fraction);
+    json_int(&w, "period", s->period);
+    json_num(&w, "tau_start", s->tau_start);
+    json_num(&w, "tau_end", s->tau_end);
+    json_nums(&w, "final_state", s->final_state, 4);
+    json_array(&w, "poincare", JSON_LINES);
+    for (int n = 0; n < s->npoincare; n++)
+        json_nums(&w, NULL, s->poincare[n], 4);
+    json_end(&w);
+    cli_json_method(&w, &r->rc);
+    cli_json_transient(&w, &r->rc, s);
+    json_int(&w, "periods", r->rc.periods);
+    json_int(&w, "steps", s->steps);
+    json_int(&w, "rhs_evals", s->evals);
+    json_int(&w, "events", s->events);
+    cli_json_preset_params(&w, r);
+    json_end(&w);
+    json_finish(&w);
 }
 
 /* --save-preset: the parameters after the preset and every --set, and the run settings. */
@@ -214,77 +185,83 @@ const cmd_entry cmd_run_entry = {
     .exec = cmd_run,
 };
 
-int cmd_run(int argc, char **argv)
+/* The checks of the outputs beyond their directory: the CSV's size, the preset's name. */
+static int run_prepare(void *args)
 {
-    run_args a = {0};
-    cli_run_init(&a.r);
-    a.r.task = CLI_TASK_RUN;
-    int rc = opt_parse(&cmd_run_entry, argc, argv, &a, &a.r.given);
-    if (rc != OPT_GO)
-        goto out;
-    rc = EXIT_USAGE;
-    if (cli_run_finish(&a.r) || cli_run_work(&a.r, 1))
-        goto out;
-    /* every output is checked before anything is written or run */
-    if (a.csv && fileio_check_writable(a.csv) != 0) {
-        cli_error("--csv %s: cannot write there: %s", a.csv, fileio_strerror(errno));
-        goto out;
+    run_args *a = args;
+    if (a->csv) {
+        double per = a->r.rc.samples > 0 ? a->r.rc.samples : 100;
+        double recorded = a->r.rc.periods + (a->r.rc.record_transient ? a->r.rc.transient : 0);
+        if (cli_csv_size_check(&a->r, "--csv", a->csv, per * recorded + 1))
+            return -1;
     }
-    if (a.csv) {
-        double per = a.r.rc.samples > 0 ? a.r.rc.samples : 100;
-        double recorded = a.r.rc.periods + (a.r.rc.record_transient ? a.r.rc.transient : 0);
-        if (cli_csv_size_check(&a.r, "--csv", a.csv, per * recorded + 1))
-            goto out;
-    }
-    if (a.save) {
+    if (a->save) {
         char path[4200];
-        if (preset_save_path(a.save, path, sizeof path) != 0) {
-            cli_error("--save-preset: '%s' is not a preset name or file", a.save);
-            goto out;
+        if (preset_save_path(a->save, path, sizeof path) != 0) {
+            cli_error("--save-preset: '%s' is not a preset name or file", a->save);
+            return -1;
         }
-        if (preset_is_path(a.save) && fileio_check_writable(path) != 0) {
+        if (preset_is_path(a->save) && fileio_check_writable(path) != 0) {
             cli_error("--save-preset %s: cannot write there: %s", path, fileio_strerror(errno));
-            goto out;
+            return -1;
         }
     }
-    if (a.save && save_preset(&a.r, a.save, a.force)) {
-        rc = EXIT_FAIL;
-        goto out;
-    }
+    return 0;
+}
+
+static int run_body(void *args)
+{
+    run_args *a = args;
+    if (a->save && save_preset(&a->r, a->save, a->force))
+        return EXIT_FAIL;
     /* the trajectory goes to the CSV as it is made: nothing of it is held */
     trajectory t;
     traj_init(&t);
     cli_csv_stream cs;
-    if (a.csv && cli_csv_stream_open(&cs, a.csv, &a.r.p, &t)) {
-        rc = EXIT_FAIL;
-        goto out;
-    }
+    if (a->csv && cli_csv_stream_open(&cs, a->csv, &a->r.p, &t))
+        return EXIT_FAIL;
     cli_progress pg;
-    double T = params_period(&a.r.p);
-    cli_progress_begin(&pg, "run", (a.r.rc.transient + (double)a.r.rc.periods) * T);
-    a.r.rc.progress = cli_progress_tau;
-    a.r.rc.progress_user = &pg;
+    double T = params_period(&a->r.p);
+    cli_progress_begin(&pg, "run", (a->r.rc.transient + (double)a->r.rc.periods) * T);
+    a->r.rc.progress = cli_progress_tau;
+    a->r.rc.progress_user = &pg;
     steady_summary s;
-    analysis_run(&a.r.p, &a.r.rc, NULL, &s, a.csv ? &t : NULL);
+    analysis_run(&a->r.p, &a->r.rc, NULL, &s, a->csv ? &t : NULL);
     cli_progress_end(&pg);
-    rc = EXIT_OK;
-    if (a.json)
-        print_json(&a.r, &s);
+    int rc = EXIT_OK;
+    if (a->json)
+        print_json(&a->r, &s);
     else
-        print_text(&a.r, &s);
-    if (a.csv && (cli_csv_stream_close(&cs) || cs.failed))
+        print_text(&a->r, &s);
+    if (a->csv && (cli_csv_stream_close(&cs) || cs.failed))
         rc = EXIT_FAIL;
     if (s.status == CAP_CANCELLED && cli_interrupted()) {
         cli_error("run interrupted at tau = %.10g: the summary%s hold%s what was done",
-                  s.status_tau, a.csv ? " and the CSV" : "", a.csv ? "" : "s");
+                  s.status_tau, a->csv ? " and the CSV" : "", a->csv ? "" : "s");
         rc = 128 + cli_interrupted();
-    } else if (s.status != 0 && !(a.csv && cs.failed)) {
+    } else if (s.status != 0 && !(a->csv && cs.failed)) {
         cli_error("run stopped at tau = %.10g: %s", s.status_tau, cap_status_str(s.status));
         rc = EXIT_FAIL;
     }
     traj_free(&t);
     analysis_summary_free(&s);
-out:
-    cli_run_free(&a.r);
     return rc;
+}
+
+static const cli_output run_outputs[] = {{"--csv", offsetof(run_args, csv), 0, 0}, {0}};
+
+static const cli_command run_command = {
+    .entry = &cmd_run_entry,
+    .run = offsetof(run_args, r),
+    .task = CLI_TASK_RUN,
+    .flags = CLI_WORK_RUN,
+    .prepare = run_prepare,
+    .body = run_body,
+    .outputs = run_outputs,
+};
+
+int cmd_run(int argc, char **argv)
+{
+    run_args a = {0};
+    return cli_main(&run_command, argc, argv, &a);
 }
