@@ -129,7 +129,8 @@ int curve_kind_of(const cont_special *s)
     return -1;
 }
 
-/* A place a curve starts: its kind, branch and point (for the order), the orbit there. */
+/* A place a curve starts: its kind, branch and point (for the order; -1 - k: a meeting on
+ * curve k), the orbit there. */
 typedef struct cv_start {
     int kind, branch, point;
     double u[5];
@@ -481,7 +482,9 @@ static int follow_curve(cvwork *cw, const cv_start *s, const cvsol *x, curve_cur
     out->kind = s->kind;
     out->period = cw->K;
     out->branch = s->branch;
+    out->from = s->point < 0 ? -s->point - 1 : -1;
     out->p0 = x->u[3];
+    out->q0 = x->u[4];
     out->end[0] = eb;
     out->end[1] = ea;
     int st = join(out, &a, &b);
@@ -567,7 +570,7 @@ static int meeting_starts(cvwork *cw, curve_result *out, cv_track *xs)
                 (int)out->ncv >= cw->c->max_curves || near_curve(cw, out, sp->other, sp->p, sp->q))
                 continue;
             const curve_point *pt = &out->cv[k].pts[sp->point];
-            cv_start s = {sp->other, out->cv[k].branch, -1, {0}};
+            cv_start s = {sp->other, out->cv[k].branch, -1 - (int)k, {0}};
             double u[5] = {pt->state[0], pt->state[1], pt->state[3], pt->p, pt->q};
             memcpy(s.u, u, sizeof u);
             if (add_curve(cw, out, xs, &s, out->cv[k].period, pt->q) < 0)

@@ -114,7 +114,9 @@ typedef struct curve_curve {
     int kind;         /* enum curve_kind */
     int period;       /* K */
     int branch;       /* the one-parameter branch it started from */
-    double p0;        /* its start on that branch (at Q = start2) */
+    int from;         /* -1: it started on that branch at Q = start2; else the curve that met it
+                       * where it started */
+    double p0, q0;    /* where it started */
     int start;        /* the start's index in pts */
     curve_point *pts; /* from one end to the other */
     size_t npts, cap;

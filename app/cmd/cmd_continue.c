@@ -189,7 +189,14 @@ static void continue_help_tail(FILE *f)
           "delta: outside the model), or where Newton's method fails. Multipliers are those of\n"
           "the reduced state (theta, theta', X'): X never enters the equations. Sequences: the\n"
           "phases of one pass in order, S stuck, + slipping forward, - backward, cyclic.\n"
-          "Needs friction=exact.\n",
+          "Needs friction=exact.\n"
+          "With --param2 NAME2 --from2 C --to2 D each special point of the branch (and each\n"
+          "zero of its progression) is followed as a curve in the plane (NAME, NAME2): fold,\n"
+          "period-doubling, pitchfork, torus, stick-onset, graze, reversal, lift-off, zero,\n"
+          "optimum, each to the edge of the box, lift-off or where its condition degenerates,\n"
+          "with the codimension-two points met on the way (cusp, fold-flip, resonances, meets:\n"
+          "where it meets a curve of another kind, double-zero, double-optimum, degenerate).\n"
+          "The branch is taken at the run's own NAME2 when it lies between C and D, else at C.\n",
           f);
 }
 

@@ -58,9 +58,12 @@ static void print_text(const cmd_curves_args *a, const curve_result *res, double
            res->ncv, res->ncv == 1 ? "" : "s");
     for (size_t k = 0; k < res->ncv; k++) {
         const curve_curve *cv = &res->cv[k];
-        printf("curve %-6zu %s (period %d), %zu points, from %s = %.10g on branch %d at %s = "
-               "%.10g\n",
-               k, curve_kind_name(cv->kind), cv->period, cv->npts, pn, cv->p0, cv->branch, qn, q0);
+        printf("curve %-6zu %s (period %d), %zu points, from %s = %.10g", k,
+               curve_kind_name(cv->kind), cv->period, cv->npts, pn, cv->p0);
+        if (cv->from < 0)
+            printf(" on branch %d at %s = %.10g\n", cv->branch, qn, q0);
+        else
+            printf(", %s = %.10g, where curve %d meets it\n", qn, cv->q0, cv->from);
         printf("             ends at ");
         print_end(pn, qn, &cv->pts[0], cv->end[0]);
         printf("\n             and at ");
@@ -132,6 +135,10 @@ static void json_curve(json_writer *w, const char *pn, const char *qn, const cur
     json_str(w, "kind", curve_kind_name(cv->kind));
     json_int(w, "period", cv->period);
     json_int(w, "branch", cv->branch);
+    if (cv->from >= 0)
+        json_int(w, "from_curve", cv->from);
+    else
+        json_null(w, "from_curve");
     json_object(w, "start", JSON_INLINE);
     json_num(w, pn, cv->pts[cv->start].p);
     json_num(w, qn, cv->pts[cv->start].q);
