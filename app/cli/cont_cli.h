@@ -26,6 +26,16 @@ typedef struct cont_cli_start {
     int period;     /* K searched */
 } cont_cli_start;
 
+/* The CSV columns of an orbit that every continuation's rows share (their own come first and
+ * last), and one row's worth of them: state, stable, the multipliers, max |mu|, progression,
+ * stick share, sequence. */
+#define CONT_CLI_CSV_ORBIT                                                                         \
+    "theta,dtheta,X,dX,stable,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,mu3_im,max_abs_mu,"               \
+    "avg_progression,stick_fraction,sequence"
+void cont_cli_csv_orbit(FILE *f, const double state[4], int stable, const double re[3],
+                        const double im[3], const double mod[3], double progression, double stick,
+                        const char *seq);
+
 /* The continuation's configuration from the run and continuation options, for period K. */
 void cont_cli_config(const cli_run *r, const cont_cli_opts *o, int K, cont_config *c);
 /* The steady state of r's run options at p (no samples): CAP_OK, or the run's status with "the

@@ -428,21 +428,16 @@ static int write_csv(const continue_args *a, const cont_result *res)
         return -1;
     }
     FILE *f = af.f;
-    fprintf(f,
-            "branch,period,%s,theta,dtheta,X,dX,stable,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,"
-            "mu3_im,max_abs_mu,avg_progression,stick_fraction,sequence,special\n",
+    fprintf(f, "branch,period,%s," CONT_CLI_CSV_ORBIT ",special\n",
             params_info((size_t)a->r.sw.param)->name);
     for (size_t k = 0; k < res->nbr; k++) {
         const cont_branch *b = &res->br[k];
         for (size_t i = 0; i < b->npts; i++) {
             const cont_point *pt = &b->pts[i];
-            fprintf(f, "%zu,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%d", k, b->period, pt->param,
-                    pt->state[0], pt->state[1], pt->state[2], pt->state[3], pt->stable);
-            for (int j = 0; j < 3; j++)
-                fprintf(f, ",%.17g,%.17g", pt->re[j], pt->im[j]);
-            fprintf(f, ",%.17g,%.17g,%.17g,%s,%s\n", pt->mod[0], pt->progression,
-                    pt->stick_fraction, pt->seq,
-                    pt->special >= 0 ? cont_kind_name(b->sp[pt->special].kind) : "");
+            fprintf(f, "%zu,%d,%.17g,", k, b->period, pt->param);
+            cont_cli_csv_orbit(f, pt->state, pt->stable, pt->re, pt->im, pt->mod, pt->progression,
+                               pt->stick_fraction, pt->seq);
+            fprintf(f, ",%s\n", pt->special >= 0 ? cont_kind_name(b->sp[pt->special].kind) : "");
         }
     }
     if (fileio_commit(&af) != 0) {

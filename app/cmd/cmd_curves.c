@@ -202,21 +202,17 @@ static int write_csv(const cmd_curves_args *a, const curve_result *res)
         return -1;
     }
     FILE *f = af.f;
-    fprintf(f,
-            "curve,kind,period,%s,%s,theta,dtheta,X,dX,stable,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,"
-            "mu3_im,max_abs_mu,avg_progression,stick_fraction,sequence,test,special\n",
+    fprintf(f, "curve,kind,period,%s,%s," CONT_CLI_CSV_ORBIT ",test,special\n",
             params_info((size_t)a->r->sw.param)->name, params_info((size_t)a->co->param2)->name);
     for (size_t k = 0; k < res->ncv; k++) {
         const curve_curve *cv = &res->cv[k];
         for (size_t i = 0; i < cv->npts; i++) {
             const curve_point *pt = &cv->pts[i];
-            fprintf(f, "%zu,%s,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d", k,
-                    curve_kind_name(cv->kind), cv->period, pt->p, pt->q, pt->state[0], pt->state[1],
-                    pt->state[2], pt->state[3], pt->stable);
-            for (int j = 0; j < 3; j++)
-                fprintf(f, ",%.17g,%.17g", pt->re[j], pt->im[j]);
-            fprintf(f, ",%.17g,%.17g,%.17g,%s,%.17g,%s\n", pt->mod[0], pt->progression,
-                    pt->stick_fraction, pt->seq, pt->test,
+            fprintf(f, "%zu,%s,%d,%.17g,%.17g,", k, curve_kind_name(cv->kind), cv->period, pt->p,
+                    pt->q);
+            cont_cli_csv_orbit(f, pt->state, pt->stable, pt->re, pt->im, pt->mod, pt->progression,
+                               pt->stick_fraction, pt->seq);
+            fprintf(f, ",%.17g,%s\n", pt->test,
                     pt->special >= 0 ? curve_cd2_name(cv->sp[pt->special].kind) : "");
         }
     }
