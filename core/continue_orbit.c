@@ -3,7 +3,8 @@
  * u = (theta, theta', X', p), Newton's corrector, the tangent, and what a branch point records.
  *
  * The map and M come from one variational pass (cpass_eval). dP/dp is taken by central
- * differences of two plain passes at p +- h with h = 1e-4 max(|p|, 0.1 |to - from|): the map is
+ * differences of two plain passes at p +- h with h = 1e-4 max(|p|, 0.1 s), s the scale of p
+ * (cont_pscale: at most |to - from|, so a range of decades does not widen it): the map is
  * computed to about 1e-12 (tol 1e-11) and its third derivative in p is of order one, so the
  * truncation h^2/6 and the noise 1e-12/h balance near h = 1e-4 and dP/dp is good to about
  * 1e-8 (measured in tests/test_continue.c against a Richardson extrapolation). Its error only
@@ -23,6 +24,28 @@ void cont_scaled(const cwork *w, const double u[4], double s[4])
     s[1] = u[1];
     s[2] = u[2];
     s[3] = u[3] / w->scale;
+}
+
+double cont_pscale(const cwork *w, double p)
+{
+    return fmin(w->range, fmax(fabs(p), 1.0));
+}
+
+void cont_tangent_convert(const double t[4], double s_from, double s_to, double out[4])
+{
+    double v[4] = {t[0], t[1], t[2], t[3] * s_from / s_to};
+    double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] + v[3] * v[3]);
+    for (int i = 0; i < 4; i++)
+        out[i] = n > 0 ? v[i] / n : t[i];
+}
+
+void cont_rescale(cwork *w, double p, double t[4])
+{
+    double s = cont_pscale(w, p);
+    if (s == w->scale)
+        return;
+    cont_tangent_convert(t, w->scale, s, t);
+    w->scale = s;
 }
 
 int cont_param(cwork *w, double p)
@@ -49,12 +72,15 @@ typedef struct watch {
     int n;
     double ta[CW_DIPS], tb[CW_DIPS];
     cpass *b;
+    const cprobe *probe; /* the caller's own observer, or NULL */
 } watch;
 
 static int on_event(void *user, const sim *s, double tau, int from, int to)
 {
-    (void)s;
-    cpass *b = ((watch *)user)->b;
+    const watch *wt = user;
+    cpass *b = wt->b;
+    if (wt->probe)
+        wt->probe->event(wt->probe->user, s, tau, from, to);
     if (b->nev < CONT_SEQ_LEN) {
         b->ev[b->nev].tau = tau;
         b->ev[b->nev].from = from;
@@ -157,6 +183,9 @@ static void watch_one(watch *wt, const sim *s, int j, double t0, double t1)
 /* After each step: the phase's switching function and the normal force. */
 static int watch_step(void *user, const sim *s, double t0, double t1)
 {
+    const watch *wt = user;
+    if (wt->probe)
+        wt->probe->step(wt->probe->user, s, t0, t1);
     watch_one(user, s, 0, t0, t1);
     watch_one(user, s, 1, t0, t1);
     return 0;
@@ -209,6 +238,8 @@ static int pass_run(sim *s, double tau_end, cpass *b, const watch *fine, watch *
     b->nev = 0;
     seen->n = 0;
     seen->b = b;
+    if (seen->probe)
+        seen->probe->start(seen->probe->user, s);
     sim_set_state(s, 0.0, b->y);
     b->start_phase = sim_phase(s);
     sim_options o = *sim_opts(s), keep = o;
@@ -262,6 +293,7 @@ static int run_watched(cwork *w, sim *s, const double u[4], double tau_end, cpas
     b->y[2] = 0.0;
     b->y[3] = u[2];
     watch fine = {0}, seen = {0};
+    seen.probe = w->probe;
     int st;
     for (int k = 0;; k++) {
         w->res->passes++;
@@ -278,10 +310,15 @@ static int run_watched(cwork *w, sim *s, const double u[4], double tau_end, cpas
 
 int cont_pass(cwork *w, sim *s, int K, const double u[4], cpass *b)
 {
+    return cont_pass_span(w, s, K, u, b);
+}
+
+int cont_pass_span(cwork *w, sim *s, double periods, const double u[4], cpass *b)
+{
     int st = cont_param(w, u[3]);
     if (st != CAP_OK)
         return st;
-    return run_watched(w, s, u, K * params_period(&w->p), b, NULL, 0, NULL);
+    return run_watched(w, s, u, periods * params_period(&w->p), b, NULL, 0, NULL);
 }
 
 /* The reduced state after one plain pass at p. */
@@ -296,6 +333,12 @@ static int plain_at(cwork *w, int K, const double u[4], double p, double out[3])
     return st;
 }
 
+/* A pass that leaves the model: the parameter on that side is past the end of the branch. */
+static int outside(int st)
+{
+    return st == CAP_LIFTOFF || st == CAP_DELTA || st == CAP_NONFINITE;
+}
+
 int cont_gp(cwork *w, int K, const double u[4], double Gp[3])
 {
     double p = u[3], h = 1e-4 * fmax(fabs(p), 0.1 * w->scale);
@@ -305,11 +348,17 @@ int cont_gp(cwork *w, int K, const double u[4], double Gp[3])
     double a[3], b[3], c[3];
     int st;
     if (lo_ok && hi_ok) {
-        if ((st = plain_at(w, K, u, p + h, a)) || (st = plain_at(w, K, u, p - h, b)))
+        if ((st = plain_at(w, K, u, p + h, a)) == CAP_OK &&
+            (st = plain_at(w, K, u, p - h, b)) == CAP_OK) {
+            for (int i = 0; i < 3; i++)
+                Gp[i] = (a[i] - b[i]) / (2 * h);
+            return CAP_OK;
+        }
+        /* within h of where the orbit leaves the model (lift-off): from the other side, so
+         * that the branch is not cut short by the difference step */
+        if (!outside(st))
             return st;
-        for (int i = 0; i < 3; i++)
-            Gp[i] = (a[i] - b[i]) / (2 * h);
-        return CAP_OK;
+        hi_ok = plain_at(w, K, u, p + h, a) == CAP_OK;
     }
     /* one-sided, second order: (-3 P(p) + 4 P(p + d) - P(p + 2d)) / (2d), d = +-h */
     double d = hi_ok ? h : -h;
@@ -330,12 +379,20 @@ static int stuck_row(const cpass *b)
 int cont_correct(cwork *w, int K, const double *row, double rhs, int with_gp, csol *x)
 {
     const int maxit = 16;
-    double last_r = HUGE_VAL;
+    double last_r = HUGE_VAL, prev[4], d[4] = {0};
     int have_gp = 0, worse = 0, polished = !w->polish, st;
     x->K = K;
     for (int it = 0;; it++) {
-        if ((st = cont_pass(w, w->var, K, x->u, &x->pass)) != CAP_OK)
-            return st;
+        /* a step that leaves the model (lift-off) is halved, up to six times: the iterate, not
+         * the orbit, went outside */
+        for (int half = 0; (st = cont_pass(w, w->var, K, x->u, &x->pass)) != CAP_OK; half++) {
+            if (it == 0 || half >= 6 || !outside(st))
+                return st;
+            for (int i = 0; i < 4; i++) {
+                d[i] *= 0.5;
+                x->u[i] = prev[i] + d[i];
+            }
+        }
         double s[4], c = 0.0;
         if (row) {
             cont_scaled(w, x->u, s);
@@ -359,7 +416,7 @@ int cont_correct(cwork *w, int K, const double *row, double rhs, int with_gp, cs
             have_gp = 1;
         }
         int n = row ? 4 : 3;
-        double A[16], d[4];
+        double A[16];
         for (int i = 0; i < 3; i++) {
             for (int j = 0; j < 3; j++)
                 A[n * i + j] = x->pass.M[3 * i + j] - (i == j);
@@ -374,13 +431,14 @@ int cont_correct(cwork *w, int K, const double *row, double rhs, int with_gp, cs
         }
         if ((st = linalg_solve(n, A, d, d)) != CAP_OK)
             return st;
-        x->u[0] += d[0];
-        x->u[1] += d[1];
-        x->u[2] += d[2];
-        if (row)
-            x->u[3] += d[3] * w->scale;
-        if (stuck_row(&x->pass) && x->pass.y1[3] == 0.0 && fabs(x->u[2]) < 1e-9)
+        memcpy(prev, x->u, sizeof prev);
+        d[3] = row ? d[3] * w->scale : 0.0;
+        for (int i = 0; i < 4; i++)
+            x->u[i] += d[i];
+        if (stuck_row(&x->pass) && x->pass.y1[3] == 0.0 && fabs(x->u[2]) < 1e-9) {
+            d[2] -= x->u[2];
             x->u[2] = 0.0;
+        }
     }
     if (with_gp && (st = cont_gp(w, K, x->u, x->Gp)) != CAP_OK)
         return st;
@@ -536,7 +594,7 @@ int cont_fill(cwork *w, const csol *x, cont_point *pt)
     pt->progression = b->y1[2] / K;
     pt->grazing = b->vstatus != CAP_OK;
     pt->special = -1;
-    memcpy(pt->tangent, x->t, sizeof pt->tangent);
+    cont_tangent_convert(x->t, w->scale, w->range, pt->tangent);
     floquet_result fr;
     int st = floquet_multipliers(b->M, &fr);
     if (st != CAP_OK)
