@@ -18,7 +18,6 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "analytic.h"
 #include "cli.h"
 #include "commands.h"
 #include "fig.h"
@@ -280,62 +279,6 @@ static void test_stuck_intervals(void **state)
     traj_free(&t);
 }
 
-/* The cubic stuck pendulum theta'' + (rho - 1) theta + theta^3/6 + nu theta' = h cos(omega tau)
- * by RK4 from theta0 at rest: the half range and the mean of theta over the last 20 of n
- * periods. */
-static void cubic_orbit(double rho, double nu, double h, double om, double theta0, int n,
-                        double *amp, double *mean)
-{
-    double T = 2 * M_PI / om, dt = T / 2000, y[2] = {theta0, 0}, lo = INFINITY, hi = -INFINITY;
-    for (long k = 0; k < 2000L * n; k++) {
-        double t = k * dt, s[4][2], yy[2];
-        for (int st = 0; st < 4; st++) {
-            double c = st == 0 ? 0 : st == 3 ? 1 : 0.5, tt = t + c * dt;
-            yy[0] = y[0] + (st ? c * dt * s[st - 1][0] : 0);
-            yy[1] = y[1] + (st ? c * dt * s[st - 1][1] : 0);
-            s[st][0] = yy[1];
-            s[st][1] =
-                -(rho - 1) * yy[0] - yy[0] * yy[0] * yy[0] / 6 - nu * yy[1] + h * cos(om * tt);
-        }
-        for (int i = 0; i < 2; i++)
-            y[i] += dt / 6 * (s[0][i] + 2 * s[1][i] + 2 * s[2][i] + s[3][i]);
-        if (k >= 2000L * (n - 20)) {
-            lo = fmin(lo, y[0]);
-            hi = fmax(hi, y[0]);
-        }
-    }
-    *amp = 0.5 * (hi - lo);
-    *mean = 0.5 * (hi + lo);
-}
-
-/* The response figure's harmonic balance: about theta = 0 it is docs/MODEL.md 4's (core's
- * analytic_hb_amplitudes); in a well of rho < 1 it agrees with the cubic equation integrated by
- * RK4 (amplitude and offset) at small forcing, where one harmonic describes the motion. */
-static void test_hb_well(void **state)
-{
-    (void)state;
-    for (double om = 0.3; om < 3; om += 0.1) {
-        double a[3], b[3];
-        int na = fig_hb_amplitudes(0, 1.5, 0.3, 1.0, om, a);
-        int nb = analytic_hb_amplitudes(1.5, 0.3, 1.0, om, b);
-        assert_int_equal(na, nb);
-        for (int i = 0; i < na; i++)
-            assert_true(fabs(a[i] - b[i]) < 1e-6);
-    }
-    assert_int_equal(fig_hb_amplitudes(1, 1.2, 0.3, 0.05, 1, (double[3]){0}), 0);
-    const double rho = 0.5, nu = 0.3, h = 0.05, oms[] = {0.6, 0.8, 1.5};
-    for (size_t i = 0; i < 3; i++) {
-        double A[3], amp, mean;
-        int n = fig_hb_amplitudes(1, rho, nu, h, oms[i], A);
-        assert_int_equal(n, 1);
-        cubic_orbit(rho, nu, h, oms[i], sqrt(6 * (1 - rho)), 200, &amp, &mean);
-        double c = sqrt(6 * (1 - rho) - 1.5 * A[0] * A[0]);
-        print_message("omega %g: HB A %.5f c %.5f, RK4 %.5f %.5f\n", oms[i], A[0], c, amp, mean);
-        assert_true(fabs(A[0] - amp) < 0.03 * amp);
-        assert_true(fabs(c - mean) < 0.01 * mean);
-    }
-}
-
 static unsigned char *read_file(const char *path, long *n)
 {
     FILE *f = fopen(path, "rb");
@@ -488,7 +431,6 @@ int main(void)
         cmocka_unit_test(test_bifurcation_data),
         cmocka_unit_test(test_bad_requests),
         cmocka_unit_test(test_stuck_intervals),
-        cmocka_unit_test(test_hb_well),
         cmocka_unit_test(test_print_sizes),
         cmocka_unit_test(test_dense_svg),
         cmocka_unit_test(test_legends_clear),

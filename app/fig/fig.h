@@ -143,15 +143,6 @@ int fig_same_attractor(const sweep_point *a, const sweep_point *b);
 #define FIG_COLUMN_CM 8.5
 #define FIG_PAGE_CM   17.5
 
-/*
- * Harmonic balance of the cubic stuck pendulum (fig_response.c): the amplitudes A of
- * theta = c + A cos(omega tau + phi), ascending (how many, 0..3). in_well: about one of the
- * wells of rho < 1, c^2 = 6 (1 - rho) - 3 A^2 / 2 > 0, [(2 (1 - rho) - 5 A^2/8 - omega^2) A]^2
- * + (nu omega A)^2 = h^2; else about theta = 0 (c = 0, docs/MODEL.md 4), for rho < 1 only the
- * amplitudes that span both wells, A >= 2 sqrt(1 - rho).
- */
-int fig_hb_amplitudes(int in_well, double rho, double nu, double h, double omega, double A[3]);
-
 /* Default sizes (cm) that grow with the number of --values (phase: a row each; phase3d: 2 a
  * row). */
 void fig_phase_size(int nvalues, double *wcm, double *hcm);

@@ -10,9 +10,10 @@
  *
  * while c^2 > 0, that is A < 2 sqrt(1 - rho); at that amplitude it joins the balance about
  * theta = 0 (c = 0, K = rho - 1 + A^2 / 8, the motion across both wells), which is the only one
- * for rho >= 1. Each family is drawn parametrised by A, stable and unstable (the middle of
- * three amplitudes) apart; the linear amplitude is taken about the well too; simulated points
- * are filled when the motion stays in one well and open when it crosses theta = 0.
+ * for rho >= 1 (core/analytic.c solves both). Each family is drawn parametrised by A, stable and
+ * unstable (the middle of three amplitudes) apart; the linear amplitude is taken about the well
+ * too; simulated points are filled when the motion stays in one well and open when it crosses
+ * theta = 0.
  */
 #include "fig.h"
 
@@ -23,65 +24,6 @@
 #include "analytic.h"
 #include "status.h"
 
-/* The two balances: in one well (c != 0) and about theta = 0 (c = 0). */
-enum { HB_WELL = 0, HB_ZERO = 1 };
-
-/* The stiffness of family fam at amplitude A: K(A). */
-static double hb_K(int fam, double rho, double A)
-{
-    return fam == HB_WELL ? 2 * (1 - rho) - 5 * A * A / 8 : rho - 1 + A * A / 8;
-}
-
-/* Is amplitude A on family fam's own domain (the well's c^2 > 0; about zero its complement)? */
-static int hb_domain(int fam, double rho, double A)
-{
-    double Ac2 = 4 * (1 - rho);
-    return fam == HB_WELL ? A * A < Ac2 : A * A >= Ac2;
-}
-
-/* The amplitudes of family fam at (rho, nu, h, omega) on its domain up to Amax, ascending:
- * the sign changes of g(A) = [(K - omega^2)^2 + (nu omega)^2] A^2 - h^2 on a fine grid,
- * refined by bisection. Returns how many (0..3). */
-static int hb_amplitudes(int fam, double rho, double nu, double h, double om, double Amax,
-                         double r[3])
-{
-    enum { G = 4000 };
-    int n = 0;
-    double a0 = 0, g0 = NAN;
-    for (int i = 1; i <= G && n < 3; i++) {
-        double a = Amax * i / G;
-        double k = hb_K(fam, rho, a) - om * om;
-        double g = (k * k + nu * nu * om * om) * a * a - h * h;
-        if (!hb_domain(fam, rho, a)) {
-            g0 = NAN;
-            continue;
-        }
-        if (isfinite(g0) && (g0 < 0) != (g < 0)) {
-            double lo = a0, hi = a;
-            for (int it = 0; it < 60; it++) {
-                double m = 0.5 * (lo + hi), km = hb_K(fam, rho, m) - om * om;
-                double gm = (km * km + nu * nu * om * om) * m * m - h * h;
-                if ((gm < 0) == (g0 < 0))
-                    lo = m;
-                else
-                    hi = m;
-            }
-            r[n++] = 0.5 * (lo + hi);
-        }
-        a0 = a;
-        g0 = g;
-    }
-    return n;
-}
-
-int fig_hb_amplitudes(int in_well, double rho, double nu, double h, double omega, double A[3])
-{
-    if (in_well && !(rho < 1))
-        return 0;
-    return hb_amplitudes(in_well ? HB_WELL : HB_ZERO, rho, nu, h, omega,
-                         in_well ? 2 * sqrt(1 - rho) : 20, A);
-}
-
 /* The curve of one family as points (x(A), A) for A up to Atop, both roots of x, split into
  * stable (ys) and unstable (yu) in one polyline (one root ascending in A, the other back). */
 typedef struct hb_curve {
@@ -89,27 +31,12 @@ typedef struct hb_curve {
     size_t n;
 } hb_curve;
 
-/* x(A) of family fam on side (the root of the quadratic, 0 or 1), NaN where there is none. */
+/* x(A) of family fam on side (0 or 1): the omega or rho at which A is an amplitude, NaN where
+ * there is none. */
 static double hb_x(int fam, int isom, const capsule_params *p, int side, double A)
 {
-    double nu = p->nu_p, h = p->h;
-    if (isom) {
-        /* omega^2 = s: s^2 + (nu^2 - 2K) s + (K^2 - h^2 / A^2) = 0 */
-        double K = hb_K(fam, p->rho, A), B = nu * nu - 2 * K, C = K * K - h * h / (A * A);
-        double disc = B * B - 4 * C;
-        if (disc < 0 || !hb_domain(fam, p->rho, A))
-            return NAN;
-        double s = (-B + (side ? 1 : -1) * sqrt(disc)) / 2;
-        return s > 0 ? sqrt(s) : NAN;
-    }
-    double om = p->omega, w = h * h - nu * nu * om * om * A * A;
-    if (w < 0)
-        return NAN;
-    double sq = (side ? 1 : -1) * sqrt(w) / A;
-    /* K(rho) - omega^2 = sq, K linear in rho */
-    double x =
-        fam == HB_WELL ? 1 - (om * om + 5 * A * A / 8 + sq) / 2 : 1 + om * om - A * A / 8 + sq;
-    return x > 0 && hb_domain(fam, x, A) ? x : NAN;
+    return isom ? analytic_hb_omega(fam, p->rho, p->nu_p, p->h, A, side)
+                : analytic_hb_rho(fam, p->nu_p, p->h, p->omega, A, side);
 }
 
 static int hb_curve_of(int fam, int isom, const capsule_params *p, double Atop, hb_curve *c)
@@ -141,8 +68,8 @@ static int hb_curve_of(int fam, int isom, const capsule_params *p, double Atop, 
                 continue;
             }
             double r[3];
-            int nr = isom ? hb_amplitudes(fam, p->rho, p->nu_p, p->h, x, 2 * Atop, r)
-                          : hb_amplitudes(fam, x, p->nu_p, p->h, p->omega, 2 * Atop, r);
+            int nr = isom ? analytic_hb_branch(fam, p->rho, p->nu_p, p->h, x, r)
+                          : analytic_hb_branch(fam, x, p->nu_p, p->h, p->omega, r);
             int unst =
                 nr == 3 && fabs(A - r[1]) < fabs(A - r[0]) && fabs(A - r[1]) < fabs(A - r[2]);
             (unst ? c->yu : c->ys)[k] = A;
@@ -163,8 +90,7 @@ static void hb_curve_free(hb_curve *c)
 /* The linear amplitude about the well (rho < 1) or about theta = 0. */
 static double linear_amplitude(double rho, double nu, double h, double om)
 {
-    double k = rho < 1 ? 2 * (1 - rho) : rho - 1;
-    return h / sqrt((k - om * om) * (k - om * om) + nu * nu * om * om);
+    return analytic_hb_linear(rho < 1 ? ANALYTIC_HB_WELL : ANALYTIC_HB_ZERO, rho, nu, h, om);
 }
 
 /* Harmonic-balance amplitude against omega or rho, both families, with simulated amplitudes
@@ -193,15 +119,18 @@ int fig_response(fig_request *q, fig_result *out)
     /* the wells exist where rho < 1: for the omega sweep at this rho, for the rho sweep below 1 */
     int wells = isom ? p->rho < 1 : lo < 1, any_unstable = 0, *unstable = &any_unstable,
         any_cross = 0;
+    /* the well's family first (where there are wells), then the one about theta = 0 */
+    static const int fams[2] = {ANALYTIC_HB_WELL, ANALYTIC_HB_ZERO};
     static const char *lab[2] = {"HB in one well", "HB about θ = 0, across the wells"};
-    for (int fam = wells ? HB_WELL : HB_ZERO; fam <= HB_ZERO; fam++) {
+    for (int k = wells ? 0 : 1; k < 2; k++) {
+        int fam = fams[k];
         hb_curve c;
         if (hb_curve_of(fam, isom, p, Atop, &c)) {
             hb_curve_free(&c);
             plot_free(f);
             return fig_fail(out, FIG_EFAIL, "figure: out of memory");
         }
-        unsigned col = fam == HB_WELL ? PLOT_BLUE : (wells ? PLOT_PURPLE : PLOT_BLUE);
+        unsigned col = fam == ANALYTIC_HB_WELL ? PLOT_BLUE : (wells ? PLOT_PURPLE : PLOT_BLUE);
         plot_style stb = plot_style_line(col, 2.6), uns = plot_style_line(col, 2.0);
         uns.dash = PLOT_DASHED;
         int any_s = 0;
@@ -210,7 +139,7 @@ int fig_response(fig_request *q, fig_result *out)
             *unstable |= !isnan(c.yu[i]);
         }
         plot_line(pp, c.x, c.ys, c.n, &stb,
-                  any_s ? (wells ? lab[fam] : "harmonic balance (HB)") : NULL);
+                  any_s ? (wells ? lab[k] : "harmonic balance (HB)") : NULL);
         plot_line(pp, c.x, c.yu, c.n, &uns, NULL);
         hb_curve_free(&c);
     }
