@@ -1,6 +1,7 @@
 /*
  * docs/MODEL.md 2 in code. The slip accelerations are the closed form of docs/MODEL.md 2.1 (derived
- * from Eqs. 14-15, not the misprinted Eq. 18); the stuck pendulum is Eq. 20. Friction never
+ * from Eqs. 14-15, not the misprinted Eq. 18), or with equations = eq18 the paper's Eq. 18 term
+ * by term as printed, for reproducing its numbers; the stuck pendulum is Eq. 20. Friction never
  * smooths Sign: the phase is passed in and the driver (sim.c) decides it from events.
  */
 #include "model.h"
@@ -36,6 +37,33 @@ static double normal_sc(const capsule_params *p, const double y[4], double thdd,
 }
 
 /*
+ * The paper's Eq. 18 term by term (model_eq18): S = Sign(y4), the phase's slip direction, and
+ * mS = mu S with mu = mu_p forward, mu_m backward; the damping nu of theta''s sign.
+ */
+static int eq18_accel(const capsule_params *p, const double y[4], int phase, double s1, double c1,
+                      double ct, int a42, double *thdd, double *Xdd, double *Delta)
+{
+    double S = phase > 0 ? 1.0 : phase < 0 ? -1.0 : 0.0;
+    double mS = S * (phase > 0 ? p->mu_p : p->mu_m);
+    double nu = model_nu(p, y[1]), rho = p->rho, L1 = p->lambda + 1.0;
+    double hc = p->h * ct, a = c1 + mS * s1;
+    double D = L1 - c1 * a;
+    if (!(D > 0.0))
+        return CAP_DELTA;
+    double A21 = -rho * L1 + mS * rho * s1 * c1;
+    double A22 = -nu * L1 + (mS * c1 - s1) * y[1] * c1 + mS * nu * s1 * c1;
+    double A41 = -rho * a + mS * rho * s1;
+    double A42 =
+        (mS * c1 - s1) * y[1] - nu * a + (a42 == MODEL_A42_PRINTED ? -nu * s1 * S : mS * nu * s1);
+    double B2 = -mS * L1 * c1 + L1 * s1 + L1 * hc;
+    double B4 = -mS * L1 + a * s1 + a * hc;
+    *thdd = (A21 * y[0] + A22 * y[1] + B2) / D;
+    *Xdd = (A41 * y[0] + A42 * y[1] + B4) / D;
+    *Delta = D;
+    return CAP_OK;
+}
+
+/*
  * The accelerations of a phase from sin/cos of theta and cos(omega tau), the one place the
  * right-hand side and the force evaluation share, so both give the same bits.
  */
@@ -50,6 +78,8 @@ static int accel(const capsule_params *p, const double y[4], int phase, double s
         *Delta = 1.0;
         return CAP_OK;
     }
+    if (p->equations == EQUATIONS_EQ18)
+        return eq18_accel(p, y, phase, s, c, ct, MODEL_A42_PRINTED, thdd, Xdd, Delta);
     /* slip in direction sg (sign mode: sg = 0 is frictionless) */
     double sg = phase > 0 ? 1.0 : phase < 0 ? -1.0 : 0.0;
     double mus = sg * (phase > 0 ? p->mu_p : p->mu_m);
@@ -124,6 +154,19 @@ int model_rhs_sc(const capsule_params *p, double s, double c, double ct, const d
 int model_rhs(const capsule_params *p, double tau, const double y[4], int phase, double dydt[4])
 {
     return model_rhs_ct(p, cos(p->omega * tau), y, phase, dydt);
+}
+
+int model_eq18(const capsule_params *p, double tau, const double y[4], int phase, int a42,
+               double dydt[4])
+{
+    double Delta;
+    int st = eq18_accel(p, y, phase, sin(y[0]), cos(y[0]), cos(p->omega * tau), a42, &dydt[1],
+                        &dydt[3], &Delta);
+    if (st != CAP_OK)
+        return st;
+    dydt[0] = y[1];
+    dydt[2] = y[3];
+    return CAP_OK;
 }
 
 void model_stick_margins(const capsule_params *p, double tau, const double y[4], double *lo,

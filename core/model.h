@@ -1,6 +1,7 @@
 /*
  * The equations of motion of docs/MODEL.md 2: accelerations in each phase, the normal force N,
- * the holding force D, the friction F, and the invariants of docs/MODEL.md 3.
+ * the holding force D, the friction F, and the invariants of docs/MODEL.md 3; with
+ * equations = eq18 the slip accelerations are the paper's Eq. 18 as printed instead.
  * State y = (theta, theta', X, X'); primes are d/dtau.
  */
 #ifndef CAPSULE_MODEL_H
@@ -47,6 +48,22 @@ int model_rhs_ct(const capsule_params *p, double ct, const double y[4], int phas
 int model_rhs_sc(const capsule_params *p, double s, double c, double ct, const double y[4],
                  int phase, double dydt[4]);
 int model_rhs(const capsule_params *p, double tau, const double y[4], int phase, double dydt[4]);
+
+/* The form of A42 in the paper's Eq. 18. */
+enum model_a42 {
+    MODEL_A42_PRINTED = 0,  /* as printed: - nu sin(y1) Sign(y4) */
+    MODEL_A42_CORRECTED = 1 /* the one wrong term fixed: + mu nu sin(y1) Sign(y4) */
+};
+/*
+ * The paper's Eq. 18 in a phase (equations = eq18 uses it with MODEL_A42_PRINTED): y' = A y + B
+ * over Delta term by term as printed, Sign(y4) the slip direction of the phase (0: none, the
+ * paper's Sign(0) = 0), mu Sign(y4) read as mu_p for y4 > 0 and -mu_m for y4 < 0 (the paper has
+ * mu_p = mu_m), nu the damping of theta''s sign (paper Eq. 6), the paper's normal force. With
+ * MODEL_A42_CORRECTED it is docs/MODEL.md 2.1 in another arrangement, equal to rounding; as
+ * printed X'' gains -(1 + mu) nu Sign(y4) sin(y1) y2 / Delta. CAP_DELTA when Delta <= 0.
+ */
+int model_eq18(const capsule_params *p, double tau, const double y[4], int phase, int a42,
+               double dydt[4]);
 
 /* Stick band margins at X' = 0: lo = D + mu_m N, hi = mu_p N - D (both >= 0 while stuck). */
 void model_stick_margins(const capsule_params *p, double tau, const double y[4], double *lo,

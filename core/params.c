@@ -72,7 +72,11 @@
     X(normal_force, FIELD(normal_force), NORMAL_PAPER, PK_CHOICE, CHOICES("paper|rigid"), "N",     \
       "N", "-", NULL, "normal force: paper (Eq. 4) or rigid-body (docs/MODEL.md 2.3)")             \
     X(friction, FIELD(friction), FRICTION_EXACT, PK_CHOICE, CHOICES("exact|sign"), "F", "F", "-",  \
-      NULL, "friction: exact stick-slip events, or the paper's Sign(0) = 0")
+      NULL, "friction: exact stick-slip events, or the paper's Sign(0) = 0")                       \
+    X(equations, FIELD(equations), EQUATIONS_DERIVED, PK_CHOICE, CHOICES("derived|eq18"), "Eq",    \
+      "Eq", "-", NULL,                                                                             \
+      "slip equations: derived (Eqs. 14-15, docs/MODEL.md 2.1) or eq18 (the paper's Eq. 18 as "    \
+      "printed, A42 included, Sign(X'): needs friction=sign)")
 
 enum {
 #define X(n, ...) P_##n,
@@ -462,6 +466,19 @@ int params_validate(const capsule_params *p, char *err, size_t errlen)
                      v, r);
             return CAP_EINVAL;
         }
+    }
+    /* Eq. 18 as printed has Sign(X') in every term and the paper's normal force built in */
+    if (p->equations == EQUATIONS_EQ18 && p->friction != FRICTION_SIGN) {
+        snprintf(err, errlen,
+                 "equations=eq18 is the paper's Eq. 18 as printed, with Sign(X') and no stick "
+                 "phase: it needs friction=sign, not exact");
+        return CAP_EINVAL;
+    }
+    if (p->equations == EQUATIONS_EQ18 && p->normal_force != NORMAL_PAPER) {
+        snprintf(err, errlen,
+                 "equations=eq18 is written with the paper's normal force (Eq. 4): it needs "
+                 "normal_force=paper, not rigid");
+        return CAP_EINVAL;
     }
     char what[160];
     if (derived_bad(p, what, sizeof what)) {

@@ -14,6 +14,9 @@
 
 enum normal_force_model { NORMAL_PAPER = 0, NORMAL_RIGID = 1 };
 enum friction_mode { FRICTION_EXACT = 0, FRICTION_SIGN = 1 };
+/* The slip equations: Eqs. 14-15 solved (docs/MODEL.md 2.1), or the paper's Eq. 18 as printed
+ * (model.h, model_eq18; needs friction = sign and normal_force = paper). */
+enum equations_form { EQUATIONS_DERIVED = 0, EQUATIONS_EQ18 = 1 };
 
 typedef struct capsule_params {
     double rho;        /* stiffness k/(m g l) */
@@ -26,6 +29,7 @@ typedef struct capsule_params {
     double theta0, dtheta0, X0, dX0; /* initial state at tau = 0 */
     int normal_force;                /* enum normal_force_model */
     int friction;                    /* enum friction_mode */
+    int equations;                   /* enum equations_form */
 } capsule_params;
 
 enum param_kind { PK_DIMLESS, PK_DIMENSIONAL, PK_PHYSICAL, PK_INITIAL, PK_CHOICE };
@@ -90,8 +94,10 @@ void params_format(const capsule_params *p, int i, char *buf, size_t len);
 /* The axis title of parameter i for figures: its axis label, else "symbol (unit)" or the
  * symbol alone for a dimensionless one. */
 void params_axis_label(int i, char *buf, size_t len);
-/* Check every stored value against its range and the derived values as params_set does;
- * err as above, naming the derived value and the parameters that make it. */
+/* Check every stored value against its range, the choices that need each other
+ * (equations = eq18 needs friction = sign and normal_force = paper; params_set, one value at a
+ * time, does not check them), and the derived values as params_set does; err as above, naming
+ * the derived value and the parameters that make it. */
 int params_validate(const capsule_params *p, char *err, size_t errlen);
 
 /* omega_n = sqrt(g/l) in rad/s; period T = 2 pi/omega in tau. */

@@ -34,6 +34,8 @@ check ps2-nu13 0 run --json --set nu=1.3 --transient 20 --periods 5
 check stickslip-rigid 0 run --json --set mu=0.1 --set normal_force=rigid --transient 10 --periods 4
 check rk4 0 run --json --method rk4 --dt 0.01 --transient 5 --periods 3
 check paper-sign 0 run --json --set friction=sign --method euler-cromer --dt 0.001 --transient 5 --periods 3
+check paper-eq18 0 run --json --set equations=eq18 --set friction=sign --method euler-cromer --dt 0.001 --transient 5 --periods 3
+check err-eq18-exact 2 run --set equations=eq18
 check liftoff 1 run --json --set h=3.5
 check dimensional 0 run --json --set k=0.3 --set c=0.05 --set A=0.4 --set Omega=9 --transient 5 --periods 3
 check info-ps1 0 info --json

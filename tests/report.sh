@@ -47,13 +47,27 @@ if [ -z "$rep" ] || [ -z "$cont" ] ||
     echo "report: optimum nu '$rep' against capsule continue's '$cont'"
     fail=1
 fi
-# a motion and its mirror image go at the same speed, and the report's emulation of the paper's
-# method is core's euler-cromer with friction=sign
-for pat in "The mirror pairs' speeds agree to \([0-9.e+-]*\) l" \
-    "friction=sign to \([0-9.e+-]*\) l per period"; do
-    v=$(sed -n "s/.*$pat.*/\1/p" "$r" | head -1)
-    if [ -z "$v" ] || ! awk -v v="$v" 'BEGIN { exit !(v < 1e-8) }'; then
-        echo "report: '$pat' gave '$v', not below 1e-8"
+# a motion and its mirror image go at the same speed
+pat="The mirror pairs' speeds agree to \([0-9.e+-]*\) l"
+v=$(sed -n "s/.*$pat.*/\1/p" "$r" | head -1)
+if [ -z "$v" ] || ! awk -v v="$v" 'BEGIN { exit !(v < 1e-8) }'; then
+    echo "report: '$pat' gave '$v', not below 1e-8"
+    fail=1
+fi
+# Eq. 18 as printed is core's model variant: the command the report gives for its row, run at
+# rho = 0.5 and 0.7, prints the row's values there (cm per period, 4 digits)
+row=$(grep '^| Eq. 18 as printed' "$r")
+eqcmd=$(sed -n 's/.*Each value of its row is the cm per period of `capsule \(run [^`]*\)` at that rho.*/\1/p' "$r")
+[ -n "$row" ] && [ -n "$eqcmd" ] || { echo "report: no Eq. 18 row or command"; fail=1; }
+for k in 0.5:7 0.7:8; do
+    rho=${k%:*}
+    want=$(echo "$row" | awk -F'|' -v c="${k#*:}" '{ print $c }' | sed 's/^ *//; s/ cm *$//; s/−/-/')
+    # shellcheck disable=SC2046
+    got=$("$CAPSULE" $(echo "$eqcmd" | sed "s/rho=R/rho=$rho/") --json |
+        sed -n 's/.*"avg_progression_cm": \([^,]*\),.*/\1/p')
+    got=$(awk -v v="$got" 'BEGIN { printf "%.4g", v }')
+    if [ -z "$want" ] || [ "$got" != "$want" ]; then
+        echo "report: Eq. 18 at rho = $rho: the report says '$want' cm, capsule $eqcmd gives '$got'"
         fail=1
     fi
 done

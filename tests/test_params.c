@@ -127,6 +127,10 @@ static void get_set_round_trip(void **state)
         double back = params_get(&p, (int)i);
         if (fabs(back - v) > 1e-15 * fabs(v))
             fail_msg("%s: set %.17g, got %.17g", e->name, v, back);
+        if (!strcmp(e->name, "equations")) { /* eq18 needs friction = sign */
+            assert_int_equal(params_validate(&p, NULL, 0), CAP_EINVAL);
+            p.friction = FRICTION_SIGN;
+        }
         assert_int_equal(params_validate(&p, NULL, 0), CAP_OK);
     }
 }

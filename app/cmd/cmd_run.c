@@ -29,10 +29,11 @@ static void print_params_text(FILE *f, const capsule_params *p)
             params_get(p, params_find("c")), params_get(p, params_find("A")),
             params_get(p, params_find("Omega")));
     fprintf(f,
-            "model        normal force %s, friction %s; initial state (%.6g, %.6g, %.6g, %.6g)\n",
+            "model        normal force %s, friction %s%s; initial state (%.6g, %.6g, %.6g, %.6g)\n",
             p->normal_force == NORMAL_RIGID ? "rigid" : "paper",
-            p->friction == FRICTION_SIGN ? "sign (paper's Sign(0) = 0)" : "exact events", p->theta0,
-            p->dtheta0, p->X0, p->dX0);
+            p->friction == FRICTION_SIGN ? "sign (paper's Sign(0) = 0)" : "exact events",
+            p->equations == EQUATIONS_EQ18 ? ", Eq. 18 as printed" : "", p->theta0, p->dtheta0,
+            p->X0, p->dX0);
 }
 
 static void print_text(const cli_run *r, const steady_summary *s)

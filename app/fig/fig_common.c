@@ -231,7 +231,10 @@ void fig_caption(const capsule_params *p, const run_config *rc, int skip, int sk
              "λ = %.4g%s; (θ, θ′, X, X′)(0) = (%.4g, %g, %g, %g); %s%s, tol %g; %s + %d periods",
              p->lambda, list, p->theta0, p->dtheta0, p->X0, p->dX0,
              rc->opt.method ? rc->opt.method->name : "dop853",
-             p->friction == FRICTION_SIGN ? " (Sign mode)" : "", rc->opt.tol, tr, rc->periods);
+             p->equations == EQUATIONS_EQ18 ? " (Eq. 18 as printed, Sign mode)"
+             : p->friction == FRICTION_SIGN ? " (Sign mode)"
+                                            : "",
+             rc->opt.tol, tr, rc->periods);
 }
 
 const char *fig_window(const run_config *rc, char *buf, size_t len)

@@ -66,22 +66,4 @@ int report_stiff(report_ctx *c, FILE *f);
 int report_ps3(report_ctx *c, FILE *f);
 int report_numerics(report_ctx *c, FILE *f);
 
-/* The form of A42 in the paper's Eq. 18. */
-enum report_a42 {
-    REPORT_A42_PRINTED = 0, /* as printed: -nu sin(y1) Sign(y4) */
-    REPORT_A42_DERIVED =
-        1 /* derived from Eqs. 14-15 (docs/MODEL.md 2.1): +mu nu sin(y1) Sign(y4) */
-};
-
-/*
- * The paper's own numerics, independent of core/model.c: Eq. 18's state-space form with
- * Sign(y4) (Sign(0) = 0, no stick phase) stepped by Euler-Cromer (velocities first, with the
- * accelerations at the start of the step, then positions with the new velocities) at steps of
- * T/steps_per_period. The average progression (l per period) over periods transient + 1 ..
- * transient + periods from p's initial state; NAN when Delta <= 0 or the state is not finite.
- * Uses p's rho, nu (nu_p), h, omega, lambda, mu (mu_p), normal force of Eq. 4 (the paper's).
- */
-double report_paper_run(const capsule_params *p, int a42, int steps_per_period, int transient,
-                        int periods);
-
 #endif

@@ -2,12 +2,10 @@
  * What the paper's numerics can and cannot explain (report.md's section on them): the
  * elasticity sweep of Fig. 3 made again with the paper's method (Euler-Cromer with a smoothed
  * Sign(), MATLAB's sign(0) = 0, core's friction=sign), with coarse steps, with RK4, with the
- * other normal force, the mass ratio of the paper's masses, and with Eq. 18 as it is printed.
- * The program's model has no misprinted variant (it derives the slip phase from Eqs. 14-15,
- * docs/MODEL.md 2.1), so Eq. 18 is integrated here as the paper states it, term by term, with
- * Sign(y4) and Euler-Cromer: A42 as printed, or with its one wrong term corrected, which must
- * then agree with core's euler-cromer + friction=sign (tests/test_report.c checks it). Each
- * variant's curve is read for the four extrema the paper names and for the progression at
+ * other normal force, the mass ratio of the paper's masses, and with Eq. 18 as it is printed
+ * (core's model variant equations=eq18, so that `capsule run` reproduces every value of its
+ * row; with its one wrong term corrected Eq. 18 is the derived model, tests/test_model.c).
+ * Each variant's curve is read for the four extrema the paper names and for the progression at
  * rho = 0.5, 0.7 and beyond rho = 1.
  */
 #include "report.h"
@@ -18,50 +16,6 @@
 
 #include "status.h"
 
-/* Eq. 18's right-hand side, y' = A y + B over Delta, with S = Sign(y4). */
-static int eq18(const capsule_params *p, int a42, double tau, const double y[4], double d[4])
-{
-    double s1 = sin(y[0]), c1 = cos(y[0]), S = y[3] > 0 ? 1.0 : y[3] < 0 ? -1.0 : 0.0;
-    double mu = p->mu_p, nu = p->nu_p, rho = p->rho, L1 = p->lambda + 1.0;
-    double hc = p->h * cos(p->omega * tau), a = c1 + mu * s1 * S;
-    double Delta = L1 - c1 * a;
-    if (!(Delta > 0))
-        return CAP_DELTA;
-    double A21 = -rho * L1 + mu * rho * s1 * S * c1;
-    double A22 = -nu * L1 + (mu * c1 * S - s1) * y[1] * c1 + mu * nu * s1 * S * c1;
-    double A41 = -rho * a + mu * rho * s1 * S;
-    double A42 = (mu * c1 * S - s1) * y[1] - nu * a +
-                 (a42 == REPORT_A42_PRINTED ? -nu * s1 * S : mu * nu * s1 * S);
-    double B2 = -mu * L1 * S * c1 + L1 * s1 + L1 * hc;
-    double B4 = -mu * L1 * S + a * s1 + a * hc;
-    d[0] = y[1];
-    d[1] = (A21 * y[0] + A22 * y[1] + B2) / Delta;
-    d[2] = y[3];
-    d[3] = (A41 * y[0] + A42 * y[1] + B4) / Delta;
-    return CAP_OK;
-}
-
-double report_paper_run(const capsule_params *p, int a42, int steps_per_period, int transient,
-                        int periods)
-{
-    double y[4] = {p->theta0, p->dtheta0, p->X0, p->dX0}, d[4];
-    double T = params_period(p), dt = T / steps_per_period, X0 = y[2];
-    long n = (long)steps_per_period * (transient + periods);
-    for (long k = 0; k < n; k++) {
-        if (k == (long)steps_per_period * transient)
-            X0 = y[2];
-        if (eq18(p, a42, (double)k * dt, y, d) != CAP_OK)
-            return NAN;
-        y[1] += dt * d[1];
-        y[3] += dt * d[3];
-        y[0] += dt * y[1];
-        y[2] += dt * y[3];
-        if (!(fabs(y[0]) + fabs(y[1]) + fabs(y[2]) + fabs(y[3]) < 1e9))
-            return NAN;
-    }
-    return (y[2] - X0) / periods;
-}
-
 #define NRHO 146 /* rho 0.05, 0.06, ..., 1.5, as Fig. 3 */
 
 /* One way of making Fig. 3's curve. */
@@ -69,36 +23,43 @@ typedef struct variant {
     const char *label;
     const char *method; /* core's method, NULL: the default */
     double dt;          /* fixed step, 0: T/1000 */
-    const char *set;    /* one more --set, or NULL */
+    const char *set[2]; /* up to two more --set, or NULL */
     int follow;         /* follow the attractor upwards instead of a fresh start */
-    int a42;            /* Eq. 18 here (enum report_a42), or -1: core's model */
     int numerics;       /* only the numerics differ from the first row's (the same model) */
 } variant;
 
+/* The rows the text reads by name. */
+enum { ROW_PROGRAM = 0, ROW_PAPER = 2, ROW_COARSE = 3, ROW_EQ18 = 6, FIRST_PARAM_ROW = 9 };
+
 static const variant variants[] = {
-    {"exact events, dop853 tol 1e-11 (the program)", NULL, 0, NULL, 0, -1, 0},
-    {"following the attractor upwards", NULL, 0, NULL, 1, -1, 1},
-    {"the paper's method: Euler-Cromer, Sign(), dt = T/1000", "euler-cromer", 0, "friction=sign", 0,
-     -1, 1},
-    {"Euler-Cromer, Sign(), dt = 0.05", "euler-cromer", 0.05, "friction=sign", 0, -1, 1},
-    {"RK4 (the paper's Sect. 4.3), Sign(), dt = T/1000", "rk4", 0, "friction=sign", 0, -1, 1},
-    {"exact events, Euler-Cromer dt = T/1000", "euler-cromer", 0, NULL, 0, -1, 1},
-    {"Eq. 18 as derived, Euler-Cromer, Sign(), T/1000 (the report's own integrator)", NULL, 0, NULL,
-     0, REPORT_A42_DERIVED, 1},
-    {"Eq. 18 as printed (A42), Euler-Cromer, Sign(), T/1000", NULL, 0, NULL, 0, REPORT_A42_PRINTED,
+    {"exact events, dop853 tol 1e-11 (the program)", NULL, 0, {NULL}, 0, 0},
+    {"following the attractor upwards", NULL, 0, {NULL}, 1, 1},
+    {"the paper's method: Euler-Cromer, Sign(), dt = T/1000",
+     "euler-cromer",
+     0,
+     {"friction=sign"},
+     0,
+     1},
+    {"Euler-Cromer, Sign(), dt = 0.05", "euler-cromer", 0.05, {"friction=sign"}, 0, 1},
+    {"RK4 (the paper's Sect. 4.3), Sign(), dt = T/1000", "rk4", 0, {"friction=sign"}, 0, 1},
+    {"exact events, Euler-Cromer dt = T/1000", "euler-cromer", 0, {NULL}, 0, 1},
+    {"Eq. 18 as printed (A42), Euler-Cromer, Sign(), T/1000",
+     "euler-cromer",
+     0,
+     {"friction=sign", "equations=eq18"},
+     0,
      0},
-    {"rigid-body normal force (docs/MODEL.md 2.3)", NULL, 0, "normal_force=rigid", 0, -1, 0},
-    {"lambda = M/m = 0.5/0.138 = 3.623", NULL, 0, "M=0.5", 0, -1, 0},
-    {"h = 0.7 (printed: 1)", NULL, 0, "h=0.7", 0, -1, 0},
-    {"h = 1.2", NULL, 0, "h=1.2", 0, -1, 0},
-    {"nu = 0.6 (printed: 0.8)", NULL, 0, "nu=0.6", 0, -1, 0},
-    {"nu = 1.0", NULL, 0, "nu=1", 0, -1, 0},
-    {"omega = 1.5 (printed: 1.7)", NULL, 0, "omega=1.5", 0, -1, 0},
-    {"omega = 1.9", NULL, 0, "omega=1.9", 0, -1, 0},
-    {"mu = 0.005 (printed: 0.01)", NULL, 0, "mu=0.005", 0, -1, 0},
-    {"mu = 0.02", NULL, 0, "mu=0.02", 0, -1, 0},
+    {"rigid-body normal force (docs/MODEL.md 2.3)", NULL, 0, {"normal_force=rigid"}, 0, 0},
+    {"lambda = M/m = 0.5/0.138 = 3.623", NULL, 0, {"M=0.5"}, 0, 0},
+    {"h = 0.7 (printed: 1)", NULL, 0, {"h=0.7"}, 0, 0},
+    {"h = 1.2", NULL, 0, {"h=1.2"}, 0, 0},
+    {"nu = 0.6 (printed: 0.8)", NULL, 0, {"nu=0.6"}, 0, 0},
+    {"nu = 1.0", NULL, 0, {"nu=1"}, 0, 0},
+    {"omega = 1.5 (printed: 1.7)", NULL, 0, {"omega=1.5"}, 0, 0},
+    {"omega = 1.9", NULL, 0, {"omega=1.9"}, 0, 0},
+    {"mu = 0.005 (printed: 0.01)", NULL, 0, {"mu=0.005"}, 0, 0},
+    {"mu = 0.02", NULL, 0, {"mu=0.02"}, 0, 0},
 };
-enum { FIRST_PARAM_ROW = 10 }; /* the rows from here change one printed parameter */
 enum { NVAR = sizeof variants / sizeof variants[0] };
 
 /* What a curve shows: the four extrema below rho = 1 (global minimum, the largest local
@@ -195,22 +156,16 @@ static int curve(const report_ctx *c, int k, const double *rho, double *v)
     if (report_run_of(c, "table2-ps1", &r) != 0)
         return -1;
     int st = CAP_OK;
-    if (w->set) {
+    for (int j = 0; j < 2 && w->set[j] && st == CAP_OK; j++) {
         char name[64], err[256];
-        const char *eq = strchr(w->set, '=');
-        snprintf(name, sizeof name, "%.*s", (int)(eq - w->set), w->set);
+        const char *eq = strchr(w->set[j], '=');
+        snprintf(name, sizeof name, "%.*s", (int)(eq - w->set[j]), w->set[j]);
         st = params_set_text(&r.p, name, eq + 1, err, sizeof err);
     }
     if (w->method)
         r.rc.opt.method = stepper_find(w->method);
     r.rc.opt.dt = w->dt;
-    if (st == CAP_OK && w->a42 >= 0) {
-        for (int i = 0; i < NRHO; i++) {
-            capsule_params p = r.p;
-            p.rho = rho[i];
-            v[i] = report_paper_run(&p, w->a42, 1000, 100, 100);
-        }
-    } else if (st == CAP_OK) {
+    if (st == CAP_OK) {
         r.sw.param = params_find("rho");
         r.sw.from = rho[0];
         r.sw.to = rho[NRHO - 1];
@@ -229,6 +184,24 @@ static int curve(const report_ctx *c, int k, const double *rho, double *v)
     }
     cli_run_free(&r);
     return st == CAP_OK ? 0 : -1;
+}
+
+/* The command that makes one value of the Eq. 18 row (rho = R): capsule run with the
+ * variant, the paper's method and the curve's run, the user's --set after the paper's set. */
+static const char *eq18_command(const report_ctx *c, char *buf, size_t len)
+{
+    cli_run r;
+    double T = report_run_of(c, "table2-ps1", &r) == 0 ? params_period(&r.p) : NAN;
+    int n = snprintf(buf, len, "capsule run --preset table2-ps1");
+    for (int k = 0; k < c->nsets && n >= 0 && (size_t)n < len; k++)
+        n += snprintf(buf + n, len - (size_t)n, " --set %s", c->sets[k]);
+    if (n >= 0 && (size_t)n < len)
+        snprintf(buf + n, len - (size_t)n,
+                 " --set rho=R --set friction=sign --set equations=eq18 --method euler-cromer "
+                 "--dt %.17g --transient %d --periods %d",
+                 T / 1000, r.rc.transient, r.rc.periods);
+    cli_run_free(&r);
+    return buf;
 }
 
 int report_numerics(report_ctx *c, FILE *f)
@@ -284,7 +257,7 @@ int report_numerics(report_ctx *c, FILE *f)
           "the continuation below locates the program's to 1e-8.)\n\n",
           f);
     /* what the rows say */
-    double shift = 0, dev = 0;
+    double shift = 0;
     int worst = 0;
     for (int k = 1; k < NVAR; k++) {
         if (!rd[k].ok || !rd[0].ok || !variants[k].numerics)
@@ -296,15 +269,12 @@ int report_numerics(report_ctx *c, FILE *f)
                 worst = k;
             }
     }
-    for (int i = 0; i < NRHO; i++)
-        if (isfinite(v[2][i]) && isfinite(v[6][i]))
-            dev = fmax(dev, fabs(v[2][i] - v[6][i]));
     double big = 0, ref = 0;
     for (int i = 0; i < NRHO; i++) {
-        if (isfinite(v[7][i]))
-            big = fmax(big, fabs(v[7][i]));
-        if (isfinite(v[0][i]))
-            ref = fmax(ref, fabs(v[0][i]));
+        if (isfinite(v[ROW_EQ18][i]))
+            big = fmax(big, fabs(v[ROW_EQ18][i]));
+        if (isfinite(v[ROW_PROGRAM][i]))
+            ref = fmax(ref, fabs(v[ROW_PROGRAM][i]));
     }
     char b1[48], b2[48], b3[48];
     fprintf(f,
@@ -316,22 +286,25 @@ int report_numerics(report_ctx *c, FILE *f)
             "method, %s with dt = 0.05) where the exact model's symmetric motion stands still "
             "(%s): that creep, not a real drift, is what the paper's Figs. 6 and 7 can show "
             "for rho = 1.5 and 5.\n",
-            shift, variants[worst].label, report_cm(b1, sizeof b1, &p, rd[2].stiff),
-            report_cm(b2, sizeof b2, &p, rd[3].stiff), report_cm(b3, sizeof b3, &p, rd[0].stiff));
-    fprintf(f,
-            "- Eq. 18 integrated as derived (A42 with +mu nu sin(y1) Sign(y4)) by this "
-            "report's own Euler-Cromer agrees with core's euler-cromer + friction=sign to "
-            "%.1e l per period over the whole curve: the emulation is the paper's method.\n",
-            dev);
+            shift, variants[worst].label, report_cm(b1, sizeof b1, &p, rd[ROW_PAPER].stiff),
+            report_cm(b2, sizeof b2, &p, rd[ROW_COARSE].stiff),
+            report_cm(b3, sizeof b3, &p, rd[ROW_PROGRAM].stiff));
+    fputs("- Eq. 18 with its one wrong term corrected (A42 with +mu nu sin(y1) Sign(y4)) is the "
+          "program's slip field (docs/MODEL.md 2.1) written another way, equal to rounding "
+          "(tests/test_model.c): the paper's method above is Eq. 18 as derived.\n",
+          f);
+    char cmd[1400];
     fprintf(f,
             "- Eq. 18 as printed (A42 with -nu sin(y1) Sign(y4)) adds -(1 + mu) nu Sign(X') "
             "sin(theta) theta' / Delta to X'', of the size of X'' itself: the progression "
             "reaches %s per period (%.0f times the program's largest, %s) and the curve has "
             "none of the paper's features: no local maximum and minimum, its maximum at the "
             "start of the range (row above). Whatever the paper's code integrated, it was not "
-            "this: the misprint is in the typesetting and explains nothing.\n",
+            "this: the misprint is in the typesetting and explains nothing. Each value of its "
+            "row is the cm per period of `%s` at that rho (the program's model variant "
+            "equations=eq18).\n",
             report_cm(b1, sizeof b1, &p, big), ref > 0 ? big / ref : NAN,
-            report_cm(b2, sizeof b2, &p, ref));
+            report_cm(b2, sizeof b2, &p, ref), eq18_command(c, cmd, sizeof cmd));
     /* the row nearest the paper's four extrema */
     static const double paper_x[4] = {0.25, 0.65, 0.75, 0.9};
     int nearest = 0;
@@ -366,12 +339,12 @@ int report_numerics(report_ctx *c, FILE *f)
             "printed parameter, so it lies in what the paper's code computed that its text "
             "does not say.\n\n",
             pmove, variants[nearest].label, dmin);
-    if (rd[0].ok && rd[2].ok) {
+    if (rd[ROW_PROGRAM].ok && rd[ROW_PAPER].ok) {
         char ours[200], why[240];
         snprintf(ours, sizeof ours,
                  "extrema within %.3f of the exact model's; creep up to %s "
                  "per period for rho > 1",
-                 shift, report_cm(b1, sizeof b1, &p, rd[2].stiff));
+                 shift, report_cm(b1, sizeof b1, &p, rd[ROW_PAPER].stiff));
         snprintf(why, sizeof why,
                  "Sign() creeps where the model rests; Eq. 18 as printed gives %.0f times the "
                  "speed and another curve: a misprint only",

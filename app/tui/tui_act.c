@@ -110,7 +110,11 @@ void tui_act_params_changed(explorer *ex)
     if (u->chg_what[0])
         tui_msg(&ex->msg, 0, 5, "%s: %s", u->chg_what, what);
     ex->goal = sim_tau(ex->s);
-    if (st) {
+    char err[200];
+    if (st == CAP_EINVAL && params_validate(&ex->p, err, sizeof err) != CAP_OK) {
+        stopped(ex, st); /* choices that need each other (equations = eq18): say which */
+        tui_msg(&ex->msg, 1, 0, "%s · change a value, then space", err);
+    } else if (st) {
         stopped(ex, st);
     } else if (ex->status) {
         ex->status = 0;
