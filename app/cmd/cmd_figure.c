@@ -1,308 +1,18 @@
 /*
- * capsule figure KIND: the command. One table describes every kind (what it needs, its
- * default run length, size and view, its own options, its builder in app/fig/fig_*.c, its help
- * line). The options are opt.h tables: those of every kind, --values for the kinds that take
- * them, the kind's own, the view of the 3D kinds, the sweep and run options; one parse reads
- * them for the kind named first. The
- * command then checks the output name (format, writable directory) and the kind's needs
- * before any work, runs the builder, and does all the talking and writing: the builder's
- * sentence on stderr and its exit code, --data as capsule sweep --csv writes it, and the
- * images (one file, or FILE-0001.ext ... for frames), each written atomically.
+ * capsule figure KIND: the command. The kinds, their options and what becomes of a request
+ * are app/fig's (fig_kind.c); the command parses the options of the kind named first from its
+ * command line into a fig_options (one parse over the kind's option groups: those of every
+ * kind, --values for the kinds that take them, the kind's own, the view of the 3D kinds, the
+ * sweep and run options), then fig_prepare checks them before any work and fig_make builds and
+ * writes the figure. --help lists the kinds with their own options.
  */
 #include "cli.h"
 #include "commands.h"
 #include "fig.h"
 
-#include <errno.h>
-#include <math.h>
 #include <stddef.h>
-#include <stdlib.h>
+#include <stdio.h>
 #include <string.h>
-#include <unistd.h>
-
-#include "fileio.h"
-#include "gl3d.h"
-
-/* How --size was given. */
-enum size_kind { SIZE_DEFAULT = 0, SIZE_PX, SIZE_CM, SIZE_COLUMN, SIZE_PAGE };
-
-/* The command's arguments: the request, and what only the command uses. */
-typedef struct fig_args {
-    fig_request q;
-    const char *out, *data, *xspec, *yspec;
-    int size_kind;         /* enum size_kind */
-    double size_w, size_h; /* px or cm, as size_kind says */
-} fig_args;
-
-/* --size: WxH (px at --dpi), WxHcm, WxHmm, WxHin, column or page. */
-static int on_size(void *target, const char *opt, const char *const *v, char *err, size_t len)
-{
-    fig_args *a = target;
-    if (!strcmp(v[0], "column") || !strcmp(v[0], "page")) {
-        a->size_kind = v[0][0] == 'c' ? SIZE_COLUMN : SIZE_PAGE;
-        return 0;
-    }
-    char *e;
-    double w = strtod(v[0], &e), h = 0, k = 0;
-    int ok = e != v[0] && (*e == 'x' || *e == 'X') && isfinite(w);
-    if (ok) {
-        const char *s = e + 1;
-        h = strtod(s, &e);
-        ok = e != s && isfinite(h);
-    }
-    if (ok) {
-        if (!*e)
-            k = 0;
-        else if (!strcmp(e, "cm"))
-            k = 1;
-        else if (!strcmp(e, "mm"))
-            k = 0.1;
-        else if (!strcmp(e, "in"))
-            k = 2.54;
-        else
-            ok = 0;
-    }
-    if (ok && k == 0)
-        ok = w == floor(w) && h == floor(h) && w >= 100 && h >= 100 && w <= 20000 && h <= 20000;
-    if (ok && k > 0)
-        ok = w * k >= 1.5 && h * k >= 1.5 && w * k <= 70 && h * k <= 70;
-    if (!ok) {
-        snprintf(err, len,
-                 "%s: '%s' is not WxH (px, 100 to 20000), WxHcm, WxHmm, WxHin (1.5 to 70 cm), "
-                 "column or page",
-                 opt, v[0]);
-        return -1;
-    }
-    a->size_kind = k > 0 ? SIZE_CM : SIZE_PX;
-    a->size_w = k > 0 ? w * k : w;
-    a->size_h = k > 0 ? h * k : h;
-    return 0;
-}
-
-static int on_values(void *target, const char *opt, const char *const *v, char *err, size_t len)
-{
-    fig_request *q = &((fig_args *)target)->q;
-    q->nvalues = 0;
-    for (const char *s = v[0]; *s;) {
-        char *e;
-        double x = strtod(s, &e);
-        if (e == s || !isfinite(x) || (*e && *e != ',')) {
-            snprintf(err, len, "%s: '%s' is not a comma-separated list of numbers", opt, v[0]);
-            return -1;
-        }
-        if (q->nvalues == FIG_MAX_VALUES) {
-            snprintf(err, len, "%s: at most %d values", opt, FIG_MAX_VALUES);
-            return -1;
-        }
-        q->values[q->nvalues++] = x;
-        s = *e ? e + 1 : e;
-    }
-    if (!q->nvalues) {
-        snprintf(err, len, "%s: no values given", opt);
-        return -1;
-    }
-    return 0;
-}
-
-#define ARG(f) offsetof(fig_args, f)
-
-/* Options of every kind. */
-static const opt_spec figure_specs[] = {
-    {.name = "output",
-     .shortname = 'o',
-     .type = OPT_STRING,
-     .arg = "FILE",
-     .offset = ARG(out),
-     .help = "the image; its extension picks PNG, SVG or PDF"},
-    {.name = "size",
-     .type = OPT_CALL,
-     .fn = on_size,
-     .nvalues = 1,
-     .arg = "WxH[cm|mm|in]",
-     .help = "the figure's size: pixels at --dpi, or a print size (the PDF\nand SVG page); "
-             "column (8.5 cm wide) or page (17.5 cm);\ndefault: each kind's (capsule figure "
-             "KIND --help)"},
-    {.name = "dpi",
-     .type = OPT_DOUBLE,
-     .arg = "N",
-     .offset = ARG(q.dpi),
-     .lo = 72,
-     .hi = 1200,
-     .help = "resolution of the PNG (and of a 3D figure's image); default 300"},
-    {0}};
-
-/* Of the kinds that draw a row or curve per value. */
-static const opt_spec values_specs[] = {
-    {.name = "values",
-     .type = OPT_CALL,
-     .fn = on_values,
-     .nvalues = 1,
-     .arg = "a,b,c",
-     .help = "values of --param, one curve or row each (up to 8)"},
-    {0}};
-
-/* The view of the 3D kinds. */
-static const opt_spec view_specs[] = {{.name = "azimuth",
-                                       .type = OPT_DOUBLE,
-                                       .arg = "DEG",
-                                       .offset = ARG(q.az),
-                                       .lo = -HUGE_VAL,
-                                       .hi = HUGE_VAL,
-                                       .help = "turn the view about the vertical axis"},
-                                      {.name = "elevation",
-                                       .type = OPT_DOUBLE,
-                                       .arg = "DEG",
-                                       .offset = ARG(q.el),
-                                       .lo = -90,
-                                       .hi = 90,
-                                       .help = "lift the eye (positive: looking down)"},
-                                      {0}};
-
-/* The kinds' own options. */
-static const opt_spec data_specs[] = {{.name = "data",
-                                       .type = OPT_STRING,
-                                       .arg = "FILE",
-                                       .offset = ARG(data),
-                                       .help = "also write the sweep as capsule sweep --csv does"},
-                                      {0}};
-static const int xscale_values[] = {FIG_XSCALE_AUTO, FIG_XSCALE_LINEAR, FIG_XSCALE_LOG};
-static const opt_spec bifurcation_specs[] = {
-    {.name = "data",
-     .type = OPT_STRING,
-     .arg = "FILE",
-     .offset = ARG(data),
-     .help = "also write the sweep as capsule sweep --csv does"},
-    {.name = "follow",
-     .type = OPT_FLAG,
-     .offset = ARG(q.follow),
-     .help = "also sweep up and down following the attractor (--ic follow),\ndrawn beside "
-             "the requested sweep"},
-    {.name = "xscale",
-     .type = OPT_CHOICE,
-     .arg = "auto|linear|log",
-     .offset = ARG(q.xscale),
-     .choices = "auto|linear|log",
-     .choice_values = xscale_values,
-     .help = "the swept parameter's axis (auto: log when it spans 50 times)"},
-    {0}};
-static const opt_spec continuation_specs[] = {
-    {.name = "data",
-     .type = OPT_STRING,
-     .arg = "FILE",
-     .offset = ARG(data),
-     .help = "also write the follow sweeps as capsule sweep --csv does"},
-    {.name = "period",
-     .type = OPT_INT,
-     .arg = "K",
-     .offset = ARG(q.cont_period),
-     .lo = 1,
-     .hi = 16,
-     .help = "follow the K-period orbit (default: the run's period)"},
-    {.name = "mirror",
-     .type = OPT_FLAG,
-     .offset = ARG(q.cont_mirror),
-     .help = "also the mirror image of every asymmetric branch"},
-    {.name = "xscale",
-     .type = OPT_CHOICE,
-     .arg = "auto|linear|log",
-     .offset = ARG(q.xscale),
-     .choices = "auto|linear|log",
-     .choice_values = xscale_values,
-     .help = "the parameter's axis (auto: log when it spans 50 times)"},
-    {0}};
-static const opt_spec phase3d_specs[] = {
-    {.name = "raw-x",
-     .type = OPT_FLAG,
-     .offset = ARG(q.raw_x),
-     .help = "draw X itself, not X less the steady drift (the drift then\nfills only the "
-             "box's diagonal)"},
-    {0}};
-static const opt_spec grid_specs[] = {
-    {.name = "x",
-     .type = OPT_STRING,
-     .arg = "NAME:FROM:TO:N",
-     .offset = ARG(xspec),
-     .help = "the parameter across, its range and number of values"},
-    {.name = "y",
-     .type = OPT_STRING,
-     .arg = "NAME:FROM:TO:N",
-     .offset = ARG(yspec),
-     .help = "the parameter along"},
-    {0}};
-static const opt_spec mechanism_specs[] = {
-    {.name = "tau",
-     .type = OPT_DOUBLE,
-     .arg = "T",
-     .offset = ARG(q.tau),
-     .lo = 0,
-     .hi = 1e6,
-     .help = "the instant (default: the end of the run)"},
-    {.name = "frames",
-     .type = OPT_INT,
-     .arg = "N",
-     .offset = ARG(q.frames),
-     .lo = 1,
-     .hi = 10000,
-     .help = "N images FILE-0001.png ... over the run's last period"},
-    {0}};
-
-/* Sizes in cm: a journal column is 8.5 cm wide, a page 17.5 cm. */
-static const fig_kind kinds[] = {
-    {"time", fig_time, 0, 20, 10, FIG_PAGE_CM, 10, NULL, 0, 0, NULL,
-     "time histories of theta and X (Fig. 2a, c)"},
-    {"phase", fig_phase, FIG_VALUES, 100, 10, FIG_PAGE_CM, 7.5, fig_phase_size, 0, 0, NULL,
-     "phase portraits with Poincare points (Fig. 2b, d); with --values: Figs. 4, 9"},
-    {"displacement", fig_displacement, FIG_VALUES, 0, 40, FIG_COLUMN_CM, 7.5, NULL, 0, 0, NULL,
-     "X against time for --param NAME --values a,b,c (Figs. 6, 7, 11; default\n"
-     "rho = 0.9, 1.5, 5 as in Fig. 6)"},
-    {"well", fig_well, FIG_RHO_VALUES, 0, 1, FIG_COLUMN_CM, 9, NULL, 0, 0, NULL,
-     "potential U(theta) for rho > 1, = 1, < 1 (Fig. 12), or the rho of --set"},
-    {"portrait", fig_portrait, FIG_RHO_VALUES, 0, 1, FIG_PAGE_CM, 6.5, NULL, 0, 0, NULL,
-     "phase portraits of the stuck pendulum (Fig. 13), or the rho of --set"},
-    {"bifurcation", fig_bifurcation, FIG_SWEEP, 100, 100, FIG_PAGE_CM, 12, NULL, 0, 0,
-     bifurcation_specs,
-     "Poincare theta and average progression against a swept parameter (Figs. 3, 8;\n"
-     "default: the preset's [sweep], else rho 0.05..1.5 as in Fig. 3)"},
-    {"stickslip", fig_stickslip, 0, 0, 10, FIG_PAGE_CM, 12, NULL, 0, 0, NULL,
-     "first and ten cycles with stick intervals and the Eq. 36 margin (Fig. 14)"},
-    {"response", fig_response, FIG_SWEEP, 100, 50, FIG_PAGE_CM, 9, NULL, 0, 0, data_specs,
-     "harmonic-balance amplitude against omega or rho, with simulated amplitudes\n"
-     "(default: omega 0.2..3 up and down, following the attractor)"},
-    {"lyapunov", fig_lyapunov, FIG_SWEEP, 100, 100, FIG_PAGE_CM, 9, NULL, 0, 0, data_specs,
-     "largest Lyapunov exponent and Floquet multiplier against a swept parameter,\n"
-     "chaotic values (exponent > 0) shaded"},
-    {"lyapunov-map", fig_lyapunov_map, FIG_GRID, 100, 100, FIG_PAGE_CM, 11, NULL, 0, 0, grid_specs,
-     "largest Lyapunov exponent over --x NAME:FROM:TO:N and --y NAME:FROM:TO:N,\n"
-     "chaotic points in vermilion"},
-    {"basins", fig_basins, FIG_GRID, 100, 100, FIG_PAGE_CM, 13, NULL, 0, 0, grid_specs,
-     "the attractor each start reaches over --x NAME:FROM:TO:N and --y NAME:FROM:TO:N\n"
-     "(initial-state values or parameters; default theta0 -pi..pi x dtheta0 -3..3, 41 x 41)"},
-    {"continuation", fig_continuation, FIG_SWEEP, 100, 100, FIG_PAGE_CM, 14, NULL, 0, 0,
-     continuation_specs,
-     "the branches of capsule continue over the sweeps following the attractor up\n"
-     "and down: theta at tau = nT and the progression, stable solid, unstable dashed,\n"
-     "special points marked (continue --param NAME from --from to --to)"},
-    {"phase3d", fig_phase3d, FIG_VALUES | FIG_3D, 30, 20, FIG_PAGE_CM, 9, fig_phase3d_size, -40, 22,
-     phase3d_specs,
-     "X' against X (less the steady drift) and tau, transient lighter (Figs. 5, 10)"},
-    {"surface", fig_surface, FIG_GRID | FIG_3D, 100, 100, FIG_PAGE_CM, 11, NULL, -40, 22,
-     grid_specs,
-     "average progression over --x NAME:FROM:TO:N and --y NAME:FROM:TO:N, shaded 3D\n"
-     "(default: rho 0.3..1.5 and nu 0.2..3, 13 x 13)"},
-    {"mechanism", fig_mechanism, FIG_3D, 20, 1, FIG_COLUMN_CM, 6.5, NULL, -25, 14, mechanism_specs,
-     "the capsule, pendulum, spring and ground at --tau T (default: the end of the\n"
-     "run), or --frames N images over the run's last period"},
-};
-
-enum { NKINDS = sizeof kinds / sizeof kinds[0] };
-
-static const fig_kind *find_kind(const char *name)
-{
-    for (size_t i = 0; i < NKINDS; i++)
-        if (!strcmp(kinds[i].name, name))
-            return &kinds[i];
-    return NULL;
-}
 
 /* One kind's line in the list: its name and help, then its own options. */
 static void kind_help(FILE *f, const fig_kind *k)
@@ -313,7 +23,7 @@ static void kind_help(FILE *f, const fig_kind *k)
         fprintf(f, "%.*s\n%16s", (int)(nl - h), h, "");
     fprintf(f, "%s\n", h);
     for (int g = 0; g < 2; g++)
-        for (const opt_spec *s = g ? (k->needs & FIG_3D ? view_specs : NULL) : k->options;
+        for (const opt_spec *s = g ? (k->needs & FIG_3D ? fig_view_specs : NULL) : k->options;
              s && s->name; s++) {
             char t[160];
             opt_spec_text(s, t, sizeof t);
@@ -328,18 +38,18 @@ static void kind_help(FILE *f, const fig_kind *k)
 static void kinds_help(FILE *f)
 {
     fputs("Kinds (capsule figure KIND --help: the options of one):\n", f);
-    for (size_t i = 0; i < NKINDS; i++)
-        kind_help(f, &kinds[i]);
+    for (size_t i = 0; i < fig_kind_count(); i++)
+        kind_help(f, fig_kind_at(i));
     fputs("Each kind has its own default run length (e.g. time 20 + 10 periods, phase 100 + 10);\n"
           "--transient/--periods and presets override it.\n",
           f);
 }
 
 static const opt_group figure_groups[] = {
-    {NULL, figure_specs, 0, NULL},
-    {NULL, values_specs, 0, kinds_help},
-    {"Sweep options", cli_sweep_specs, ARG(q.r), NULL},
-    {"Run options", cli_run_specs, ARG(q.r), cli_run_help_extra},
+    {NULL, fig_figure_specs, 0, NULL},
+    {NULL, fig_values_specs, 0, kinds_help},
+    {"Sweep options", cli_sweep_specs, offsetof(fig_options, q.r), NULL},
+    {"Run options", cli_run_specs, offsetof(fig_options, q.r), cli_run_help_extra},
     {0}};
 
 const cmd_entry cmd_figure_entry = {
@@ -353,258 +63,13 @@ const cmd_entry cmd_figure_entry = {
     .exec = cmd_figure,
 };
 
-/* The paper's ranges of a swept parameter (Figs. 3, 8 and the report's response figure), and
- * the values of the displacement figures (Figs. 6 and 11). */
-static const struct {
-    const char *name;
-    double from, to;
-    int steps;
-    double values[3];
-} paper_ranges[] = {{"rho", 0.05, 1.5, 146, {0.9, 1.5, 5}},
-                    {"nu", 0.01, 5.1, 510, {0.6, 3.5, 5}},
-                    {"omega", 0.2, 3, 57, {1, 1.7, 2.5}}};
-
-/* What a kind needs and was not given, from the preset or the paper, so that every kind runs
- * with only -o: a sweep (the preset's [sweep], else the paper's range of --param, else rho
- * 0.05..1.5 or, for response, omega 0.2..3 up and down following the attractor), the values of
- * a displacement figure, a surface's grid. Called after cli_run_finish. */
-static void kind_defaults(const fig_kind *k, fig_args *a)
-{
-    fig_request *q = &a->q;
-    cli_run *r = &q->r;
-    int response = k->build == fig_response;
-    if ((k->needs & FIG_SWEEP) && !r->have_sweep_param) {
-        r->sw.param = params_find(response ? "omega" : "rho");
-        r->have_sweep_param = 1;
-        if (response) {
-            if (!(r->given & CLI_GIVEN_DIR))
-                r->sw.direction = SWEEP_BOTH;
-            if (!(r->given & CLI_GIVEN_IC))
-                r->sw.ic = SWEEP_FOLLOW;
-        }
-    }
-    int disp = k->build == fig_displacement && !q->nvalues;
-    if (disp && !r->have_sweep_param) {
-        r->sw.param = params_find("rho");
-        r->have_sweep_param = 1;
-    }
-    if ((k->needs & FIG_SWEEP) || disp) {
-        const char *name = params_info((size_t)r->sw.param)->name;
-        double v = params_get(&r->p, r->sw.param), from = 0.5 * v, to = 1.5 * v;
-        double vals[3] = {0.5 * v, v, 1.5 * v};
-        int steps = 51;
-        for (size_t i = 0; i < sizeof paper_ranges / sizeof paper_ranges[0]; i++)
-            if (!strcmp(paper_ranges[i].name, name)) {
-                from = paper_ranges[i].from;
-                to = paper_ranges[i].to;
-                steps = paper_ranges[i].steps;
-                memcpy(vals, paper_ranges[i].values, sizeof vals);
-            }
-        if (k->needs & FIG_SWEEP) {
-            if (isnan(r->sw.from))
-                r->sw.from = from;
-            if (isnan(r->sw.to))
-                r->sw.to = to;
-            if (r->sw.steps == 0)
-                r->sw.steps = steps;
-        } else {
-            memcpy(q->values, vals, sizeof vals);
-            q->nvalues = 3;
-        }
-    }
-    if (k->build == fig_basins) {
-        if (!a->xspec)
-            a->xspec = "theta0:-3.141592653589793:3.141592653589793:41";
-        if (!a->yspec)
-            a->yspec = "dtheta0:-3:3:41";
-    }
-    if (k->needs & FIG_GRID) {
-        if (!a->xspec)
-            a->xspec = a->yspec && !strncmp(a->yspec, "rho:", 4) ? "nu:0.2:3:13" : "rho:0.3:1.5:13";
-        if (!a->yspec)
-            a->yspec = !strncmp(a->xspec, "nu:", 3) ? "rho:0.3:1.5:13" : "nu:0.2:3:13";
-    }
-}
-
-/* The output names, then the run and the kind's needs; 0, or -1 with the error printed. */
-static int check_request(const fig_kind *k, fig_args *a)
-{
-    fig_request *q = &a->q;
-    if (!a->out) {
-        cli_error("figure: give the output file with -o FILE.png|.svg|.pdf");
-        return -1;
-    }
-    if (plot_format_of(a->out) < 0) {
-        const char *dot = strrchr(a->out, '.');
-        if (dot && !strchr(dot, '/'))
-            cli_error("figure: %s: unknown image format '%s' (use .png, .svg or .pdf)", a->out,
-                      dot);
-        else
-            cli_error("figure: %s: no image extension (use .png, .svg or .pdf)", a->out);
-        return -1;
-    }
-    if (fileio_check_writable(a->out) != 0) {
-        cli_error("figure: %s: cannot write there: %s", a->out, fileio_strerror(errno));
-        return -1;
-    }
-    if (a->data && fileio_check_writable(a->data) != 0) {
-        cli_error("figure: --data %s: cannot write there: %s", a->data, fileio_strerror(errno));
-        return -1;
-    }
-    if (q->nvalues && !q->r.have_sweep_param && !(k->needs & FIG_RHO_VALUES)) {
-        cli_error("figure %s: --values needs --param NAME", k->name);
-        return -1;
-    }
-    if (cli_run_finish(&q->r))
-        return -1;
-    kind_defaults(k, a);
-    if ((k->needs & FIG_SWEEP) && cli_sweep_check(&q->r))
-        return -1;
-    /* the runs of a figure of runs (not of a sweep or a map, checked as such, nor the
-     * analytic ones) */
-    if (!(k->needs & (FIG_SWEEP | FIG_GRID | FIG_RHO_VALUES)) &&
-        cli_run_work(&q->r, q->nvalues > 0 ? q->nvalues : 1))
-        return -1;
-    /* a figure holds its trajectories: at most TRAJ_MAX_HELD samples each */
-    double held = (double)q->r.rc.samples * (q->r.rc.transient + (double)q->r.rc.periods);
-    if (!(k->needs & (FIG_SWEEP | FIG_GRID)) && held > (double)TRAJ_MAX_HELD) {
-        cli_error("figure %s: %d samples per period over %d periods is %.3g samples, more than "
-                  "the %zu a figure holds: lower --samples or --periods",
-                  k->name, q->r.rc.samples, q->r.rc.transient + q->r.rc.periods, held,
-                  TRAJ_MAX_HELD);
-        return -1;
-    }
-    if (!(q->dpi > 0))
-        q->dpi = 300;
-    double wcm = k->wcm, hcm = k->hcm;
-    if (k->size)
-        k->size(q->nvalues, &wcm, &hcm);
-    if (a->size_kind == SIZE_COLUMN || a->size_kind == SIZE_PAGE) {
-        double w = a->size_kind == SIZE_COLUMN ? FIG_COLUMN_CM : FIG_PAGE_CM;
-        hcm *= w / wcm;
-        wcm = w;
-    } else if (a->size_kind == SIZE_CM) {
-        wcm = a->size_w;
-        hcm = a->size_h;
-    } else if (a->size_kind == SIZE_PX) {
-        wcm = a->size_w / q->dpi * 2.54;
-        hcm = a->size_h / q->dpi * 2.54;
-    }
-    q->wcm = wcm;
-    q->hcm = hcm;
-    q->w = a->size_kind == SIZE_PX ? (int)a->size_w : (int)lround(wcm / 2.54 * q->dpi);
-    q->h = a->size_kind == SIZE_PX ? (int)a->size_h : (int)lround(hcm / 2.54 * q->dpi);
-    if (q->w < 100 || q->h < 100 || q->w > 20000 || q->h > 20000 || wcm < 1.5 || hcm < 1.5 ||
-        wcm > 70 || hcm > 70) {
-        cli_error("figure %s: %.3g x %.3g cm at %g dpi is %d x %d px: give 1.5 to 70 cm and 100 "
-                  "to 20000 px a side",
-                  k->name, wcm, hcm, q->dpi, q->w, q->h);
-        return -1;
-    }
-    if ((k->needs & FIG_3D) && (q->w > GL3D_MAX_SIZE || q->h > GL3D_MAX_SIZE)) {
-        cli_error("figure %s: %d x %d px: 3D figures are at most %dx%d px (a smaller --size or "
-                  "--dpi)",
-                  k->name, q->w, q->h, GL3D_MAX_SIZE, GL3D_MAX_SIZE);
-        return -1;
-    }
-    if ((k->needs & FIG_NEEDS_VALUES) && !q->nvalues) {
-        cli_error("figure %s: give --param NAME --values a,b,c", k->name);
-        return -1;
-    }
-    if (k->needs & FIG_GRID) {
-        if (cli_map_axis("--x", a->xspec, &q->x) || cli_map_axis("--y", a->yspec, &q->y))
-            return -1;
-        if (q->x.param == q->y.param) {
-            cli_error("figure %s: --x and --y are both '%s'", k->name,
-                      params_info((size_t)q->x.param)->name);
-            return -1;
-        }
-        if (q->x.n < 2 || q->y.n < 2) {
-            cli_error("figure %s: a surface needs at least 2 values on each axis", k->name);
-            return -1;
-        }
-    }
-    if (isnan(q->az))
-        q->az = k->az;
-    if (isnan(q->el))
-        q->el = k->el;
-    return 0;
-}
-
-/* Progress of a map on a terminal (user: whether stderr is one). */
-static int map_progress_tty(void *user, size_t done, size_t total)
-{
-    if (*(const int *)user && (done % 16 == 0 || done == total))
-        fprintf(stderr, "\rsurface %zu/%zu%s", done, total, done == total ? "\r\033[K" : "");
-    return 0;
-}
-
-/* Write image i of res under its name; an exit code, the error printed. */
-static int write_image(const fig_result *res, int i, const char *out)
-{
-    char path[4200], err[512];
-    if (res->numbered) {
-        const char *dot = strrchr(out, '.');
-        int stem = (int)(dot ? dot - out : (long)strlen(out));
-        snprintf(path, sizeof path, "%.*s-%04d%s", stem, out, i + 1, dot ? dot : "");
-    } else {
-        snprintf(path, sizeof path, "%s", out);
-    }
-    const fig_image *im = &res->img[i];
-    if (im->plot) {
-        int st = plot_save(im->plot, path, err, sizeof err);
-        if (st != PLOT_OK) {
-            cli_error("figure: %s", err);
-            return (st == PLOT_EFORMAT || st == PLOT_EIO) ? EXIT_USAGE : EXIT_FAIL;
-        }
-    } else if (fig3d_save(im->fig3d, path, err, sizeof err)) {
-        cli_error("figure: %s", err);
-        return EXIT_FAIL;
-    }
-    return EXIT_OK;
-}
-
-/* Build the figure and write what it made; an exit code. */
-static int make(const fig_kind *k, fig_args *a)
-{
-    int tty = isatty(2);
-    fig_hooks hooks = {cli_sweep_run, map_progress_tty, &tty};
-    a->q.hooks = &hooks;
-    fig_result res;
-    memset(&res, 0, sizeof res);
-    int st = k->build(&a->q, &res), rc = EXIT_OK;
-    if (st != FIG_OK) {
-        cli_error("%s", res.msg);
-        rc = st == FIG_EUSAGE ? EXIT_USAGE : EXIT_FAIL;
-    } else if (a->data && res.have_sweep && cli_write_sweep_csv(a->data, &a->q.r, &res.sweep)) {
-        rc = EXIT_FAIL;
-    } else {
-        for (int i = 0; i < res.nimg && rc == EXIT_OK; i++)
-            rc = write_image(&res, i, a->out);
-    }
-    if (res.note[0])
-        cli_error("%s", res.note);
-    fig_result_free(&res);
-    return rc;
-}
-
 /* The command entry of one kind: the common options, --values if it takes them, its own, the
- * view of a 3D kind, the sweep and run options (groups has room for 7). */
+ * view of a 3D kind, the sweep and run options (fig_kind_groups). */
 static cmd_entry kind_entry(const fig_kind *k, opt_group *groups, char *name, size_t nlen,
                             char *usage, size_t len, char *about, size_t alen)
 {
     cmd_entry e = cmd_figure_entry;
-    int n = 0;
-    groups[n++] = (opt_group){NULL, figure_specs, 0, NULL};
-    if (k->needs & (FIG_VALUES | FIG_RHO_VALUES))
-        groups[n++] = (opt_group){NULL, values_specs, 0, NULL};
-    if (k->options)
-        groups[n++] = (opt_group){"Options of this kind", k->options, 0, NULL};
-    if (k->needs & FIG_3D)
-        groups[n++] = (opt_group){"View", view_specs, 0, NULL};
-    groups[n++] = figure_groups[2];
-    groups[n++] = figure_groups[3];
-    groups[n] = (opt_group){0};
+    fig_kind_groups(k, groups);
     snprintf(usage, len,
              "figure %s [run options] [sweep options] [--size WxH] [options of this kind]\n"
              "                      -o FILE.png|.svg|.pdf",
@@ -626,34 +91,26 @@ int cmd_figure(int argc, char **argv)
         opt_help(argc < 2 ? stderr : stdout, &cmd_figure_entry);
         return argc < 2 ? EXIT_USAGE : EXIT_OK;
     }
-    const fig_kind *k = find_kind(argv[1]);
+    const fig_kind *k = fig_kind_find(argv[1]);
     if (!k) {
         char list[256] = "";
-        for (size_t i = 0; i < NKINDS; i++) {
+        for (size_t i = 0; i < fig_kind_count(); i++) {
             strcat(list, i ? ", " : "");
-            strcat(list, kinds[i].name);
+            strcat(list, fig_kind_at(i)->name);
         }
         cli_error("figure: unknown kind '%s' (known: %s)", argv[1], list);
         return EXIT_USAGE;
     }
-    fig_args a;
-    memset(&a, 0, sizeof a);
-    cli_run_init(&a.q.r);
-    a.q.kind = k->name;
-    a.q.r.rc.transient = k->transient;
-    a.q.r.rc.periods = k->periods;
-    /* figures over many runs are computed as capsule sweep and capsule map compute them */
-    if (k->needs & (FIG_SWEEP | FIG_GRID))
-        a.q.r.task = CLI_TASK_SWEEP;
-    a.q.az = a.q.el = a.q.tau = NAN;
-    opt_group groups[7];
+    fig_options a;
+    fig_options_init(&a, k);
+    opt_group groups[FIG_GROUPS];
     char name[64], usage[256], about[512];
     cmd_entry e =
         kind_entry(k, groups, name, sizeof name, usage, sizeof usage, about, sizeof about);
     /* argv[1] (the kind) stands where opt_parse expects the command's name */
     int rc = opt_parse(&e, argc - 1, argv + 1, &a, &a.q.r.given);
     if (rc == OPT_GO)
-        rc = check_request(k, &a) ? EXIT_USAGE : make(k, &a);
-    cli_run_free(&a.q.r);
+        rc = fig_prepare(k, &a) ? EXIT_USAGE : fig_make(k, &a);
+    fig_options_free(&a);
     return rc;
 }

@@ -1,9 +1,10 @@
 /*
  * The figure kinds of `capsule figure`: what a request holds, what a builder hands back, the
- * kind descriptor (cmd_figure.c holds the one table of them), and the helpers the builders in
- * app/fig/fig_*.c share. A builder runs the core, fills plot or 3D figures and returns them with a
- * status and, on failure, one sentence; it never prints, exits or writes a file: the command
- * prints the sentence, picks the exit code and writes the images.
+ * kind descriptor and the one table of them (fig_kind.c), the options of a figure as typed
+ * values (fig_options, filled by the command's parse or set by value as the report does), and
+ * the helpers the builders in app/fig/fig_*.c share. A builder runs the core, fills plot or 3D
+ * figures and returns them with a status and, on failure, one sentence; it never prints, exits
+ * or writes a file: fig_make prints the sentence, picks the exit code and writes the images.
  */
 #ifndef CAPSULE_FIG_H
 #define CAPSULE_FIG_H
@@ -104,6 +105,44 @@ typedef struct fig_kind {
     const opt_spec *options;
     const char *help;
 } fig_kind;
+
+/* The kinds, in the order of capsule figure --help; a kind by name, or NULL. */
+size_t fig_kind_count(void);
+const fig_kind *fig_kind_at(size_t i);
+const fig_kind *fig_kind_find(const char *name);
+
+/* The options of one figure (capsule figure KIND ...) as typed values: the request, and what
+ * becomes of it (the files, the grid and size as given). */
+typedef struct fig_options {
+    fig_request q;
+    const char *out;           /* -o FILE: the image */
+    const char *data;          /* --data FILE: also the sweep as CSV, or NULL */
+    const char *xspec, *yspec; /* --x, --y NAME:FROM:TO:N, or NULL: the kind's default, unless
+                                * q.x, q.y are set by value (n > 0) */
+    int size_kind;             /* how --size was given (fig_kind.c) */
+    double size_w, size_h;     /* px or cm, as size_kind says */
+} fig_options;
+
+/* The option tables of every kind (-o, --size, --dpi), of the kinds that take --values, and
+ * of the view of the 3D kinds. */
+extern const opt_spec fig_figure_specs[];
+extern const opt_spec fig_values_specs[];
+extern const opt_spec fig_view_specs[];
+/* The option groups of kind k for opt_parse into a fig_options: every kind's, --values, the
+ * kind's own, the view of a 3D kind, the sweep and the run options; how many (the array ends
+ * with an empty group). */
+#define FIG_GROUPS 7
+int fig_kind_groups(const fig_kind *k, opt_group groups[FIG_GROUPS]);
+/* Options with nothing given for kind k: its run length and task, the 3D view from the kind. */
+void fig_options_init(fig_options *o, const fig_kind *k);
+void fig_options_free(fig_options *o);
+/* After the options are given: fill in what k needs and was not given (a sweep from the
+ * preset or the paper's range, the values, the grid), check the output names, the run, the
+ * size and k's needs. 0, or -1 with the error printed (a usage error). */
+int fig_prepare(const fig_kind *k, fig_options *o);
+/* Build the figure of prepared options and write it (and --data); an exit code (EXIT_OK,
+ * EXIT_USAGE, EXIT_FAIL), errors and the builder's note printed. */
+int fig_make(const fig_kind *k, fig_options *o);
 
 /* The builders, by family: fig_time.c, fig_analytic.c, fig_sweep.c, fig_response.c,
  * fig_stability.c, fig_cont.c, fig_3d.c, fig_basins.c. */
