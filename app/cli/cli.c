@@ -71,39 +71,53 @@ void cli_run_free(cli_run *r)
 
 /* ---- the run and sweep option tables (read by opt_parse) ---- */
 
-static int on_preset(void *target, const char *opt, const char *const *v, char *err, size_t len)
+int cli_run_preset(cli_run *r, const char *name, char *err, size_t len)
 {
-    cli_run *r = target;
-    char msg[512];
     preset_free(&r->ps);
     preset_init(&r->ps);
-    if (preset_load(v[0], &r->ps, msg, sizeof msg) != 0) {
+    if (preset_load(name, &r->ps, err, len) != 0)
+        return -1;
+    r->have_preset = 1;
+    return 0;
+}
+
+int cli_run_add_set(cli_run *r, const char *text, char *err, size_t len)
+{
+    const char *eq = strchr(text, '=');
+    if (!eq || eq == text) {
+        char qb[64];
+        snprintf(err, len, "'%s' is not of the form name=value", parse_quote(text, qb, sizeof qb));
+        return -1;
+    }
+    char **ns = realloc(r->sets, (size_t)(r->nsets + 1) * sizeof *ns);
+    if (!ns || !(ns[r->nsets] = strdup(text))) {
+        if (ns)
+            r->sets = ns;
+        snprintf(err, len, "out of memory");
+        return -1;
+    }
+    r->sets = ns;
+    r->nsets++;
+    return 0;
+}
+
+static int on_preset(void *target, const char *opt, const char *const *v, char *err, size_t len)
+{
+    char msg[512];
+    if (cli_run_preset(target, v[0], msg, sizeof msg) != 0) {
         snprintf(err, len, "%s %s: %s", opt, v[0], msg);
         return -1;
     }
-    r->have_preset = 1;
     return 0;
 }
 
 static int on_set(void *target, const char *opt, const char *const *v, char *err, size_t len)
 {
-    cli_run *r = target;
-    const char *eq = strchr(v[0], '=');
-    if (!eq || eq == v[0]) {
-        char qb[64];
-        snprintf(err, len, "%s: '%s' is not of the form name=value", opt,
-                 parse_quote(v[0], qb, sizeof qb));
+    char msg[128];
+    if (cli_run_add_set(target, v[0], msg, sizeof msg) != 0) {
+        snprintf(err, len, "%s: %s", opt, msg);
         return -1;
     }
-    char **ns = realloc(r->sets, (size_t)(r->nsets + 1) * sizeof *ns);
-    if (!ns || !(ns[r->nsets] = strdup(v[0]))) {
-        if (ns)
-            r->sets = ns;
-        snprintf(err, len, "%s: out of memory", opt);
-        return -1;
-    }
-    r->sets = ns;
-    r->nsets++;
     return 0;
 }
 

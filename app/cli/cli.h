@@ -75,6 +75,12 @@ void cli_run_help_extra(FILE *f);
 void cli_run_init(cli_run *r);
 void cli_run_free(cli_run *r);
 
+/* What --preset and --set do, for callers that set the run options by value: load preset
+ * NAME (a shipped name or a file) into r, or add one NAME=VALUE to the --set list (the value
+ * is checked by cli_run_finish); 0, or -1 with the reason in err. */
+int cli_run_preset(cli_run *r, const char *name, char *err, size_t len);
+int cli_run_add_set(cli_run *r, const char *text, char *err, size_t len);
+
 /* After parsing: check the sweep options are complete (--param, --from, --to, --steps). */
 int cli_sweep_check(cli_run *r);
 

@@ -5,8 +5,9 @@
  * into one directory with report.md. report.md sets each of the paper's claims against the
  * program's number, computed by the same run (app/report_*.c), says why they differ with the
  * evidence, and lists each figure (app/report/report_figs.c) with its parameters, the exact command
- * that makes it alone and how it differs from the paper's figure. Every figure goes through
- * cmd_figure with the listed arguments, so the command in the index is the one that was run.
+ * that makes it alone and how it differs from the paper's figure. Every figure is made from its
+ * options given by value (app/fig's fig_spec, as capsule figure's parse would set them), and
+ * the command in the index is written from the same values, so it is the one that was run.
  * report.md is written first, marked incomplete, and rewritten complete at the end: a report
  * killed midway says so.
  */
@@ -24,35 +25,9 @@
 #include <time.h>
 #include <unistd.h>
 
-/* The figure's arguments with the user's preset in place of the paper's and the --set list
- * appended: what the report runs and what its index shows. */
-static void command_of(const char *args, const char *preset, const char *sets, char *buf,
-                       size_t len)
-{
-    const char *p = preset ? strstr(args, "--preset ") : NULL;
-    if (p) {
-        const char *end = strchr(p + 9, ' ');
-        snprintf(buf, len, "%.*s--preset %s%s%s", (int)(p - args), args, preset, end ? end : "",
-                 sets);
-    } else {
-        snprintf(buf, len, "%s%s", args, sets);
-    }
-}
-
-/* Split args into argv (modifies buf). */
-static int split(char *buf, char **argv, int max)
-{
-    int n = 0;
-    for (char *t = strtok(buf, " "); t && n < max - 1; t = strtok(NULL, " "))
-        argv[n++] = t;
-    argv[n] = NULL;
-    return n;
-}
-
 typedef struct report_args {
     const char *dir, *preset;
-    char sets[1024]; /* " --set NAME=VALUE" for each --set, passed on to every figure */
-    char *set[64];   /* the same, one NAME=VALUE each, for the sections' computations */
+    char *set[64]; /* the user's --set, one NAME=VALUE each, for the figures and the sections */
     int nset;
 } report_args;
 
@@ -69,10 +44,6 @@ static int on_preset(void *target, const char *opt, const char *const *v, char *
         snprintf(err, len, "%s %s: %s", opt, v[0], msg);
         return -1;
     }
-    if (strchr(v[0], ' ')) {
-        snprintf(err, len, "%s '%s': a name or path with a space cannot be passed on", opt, v[0]);
-        return -1;
-    }
     a->preset = v[0];
     return 0;
 }
@@ -86,7 +57,7 @@ static int on_set(void *target, const char *opt, const char *const *v, char *err
     char msg[256], name[64];
     const char *eq = strchr(v[0], '=');
     size_t nl = eq ? (size_t)(eq - v[0]) : 0;
-    if (!eq || nl == 0 || nl >= sizeof name || strchr(v[0], ' ')) {
+    if (!eq || nl == 0 || nl >= sizeof name) {
         snprintf(err, len, "%s: '%s' is not of the form name=value", opt, v[0]);
         return -1;
     }
@@ -96,8 +67,7 @@ static int on_set(void *target, const char *opt, const char *const *v, char *err
         snprintf(err, len, "%s: %s", opt, msg);
         return -1;
     }
-    if (strlen(a->sets) + strlen(v[0]) + 8 >= sizeof a->sets ||
-        a->nset >= (int)(sizeof a->set / sizeof a->set[0])) {
+    if (a->nset >= (int)(sizeof a->set / sizeof a->set[0])) {
         snprintf(err, len, "%s: too many assignments", opt);
         return -1;
     }
@@ -106,8 +76,6 @@ static int on_set(void *target, const char *opt, const char *const *v, char *err
         return -1;
     }
     a->nset++;
-    strcat(a->sets, " --set ");
-    strcat(a->sets, v[0]);
     return 0;
 }
 
@@ -157,9 +125,10 @@ enum { NSECTIONS = sizeof sections / sizeof sections[0] };
  * new figures; then with ok[k] for each figure and the sections' text, the finished report.
  * 0 or -1 (error printed).
  */
-static int write_index(const char *probe, const char *user_preset, const char *sets, const int *ok,
-                       const report_ctx *ctx, const char *body)
+static int write_index(const char *probe, const char *sets, const int *ok, const report_ctx *ctx,
+                       const char *body)
 {
+    const char *user_preset = ctx->preset;
     size_t n = report_nfigures;
     fileio_file af;
     if (fileio_open(&af, probe) != 0) {
@@ -209,7 +178,7 @@ static int write_index(const char *probe, const char *user_preset, const char *s
               "finished. A figure below may be missing or left from an earlier run; run "
               "`capsule report` again to finish.**\n\n",
               f);
-    if (ctx && ctx->nrows) {
+    if (ok && ctx->nrows) {
         fputs("## Summary: the paper's claims and ours\n\n"
               "| claim | the paper | ours | why |\n|---|---|---|---|\n",
               f);
@@ -232,8 +201,12 @@ static int write_index(const char *probe, const char *user_preset, const char *s
             fprintf(f, "![%s](%s)\n\n", e->paper, e->file);
         else
             fputs("**This figure failed; run its command to see why.**\n\n", f);
-        char cmd[2048];
-        command_of(e->args, user_preset, sets, cmd, sizeof cmd);
+        char *cmd = report_figure_command(ctx, k);
+        if (!cmd) {
+            fileio_abort(&af);
+            cli_error("report: out of memory");
+            return -1;
+        }
         if (user_preset || sets[0])
             fprintf(f, "- Parameters: from %s%s%s, in place of the paper's: %s\n",
                     user_preset ? "preset " : "the paper's sets", user_preset ? user_preset : "",
@@ -241,6 +214,7 @@ static int write_index(const char *probe, const char *user_preset, const char *s
         else
             fprintf(f, "- Parameters: %s\n", e->params);
         fprintf(f, "- Command: `capsule figure %s -o %s`\n", cmd, e->file);
+        free(cmd);
         fprintf(f, "- Compared with the paper: %s\n\n", e->notes);
     }
     if (fileio_commit(&af) != 0) {
@@ -282,6 +256,33 @@ static char *make_sections(report_ctx *ctx, int *failed)
     return buf;
 }
 
+/* "DIR/FILE", malloc'd (NULL when out of memory). */
+static char *path_in(const char *dir, const char *file)
+{
+    size_t n = strlen(dir) + strlen(file) + 2;
+    char *p = malloc(n);
+    if (p)
+        snprintf(p, n, "%s/%s", dir, file);
+    return p;
+}
+
+/* " --set NAME=VALUE" for each of the user's --set, as report.md quotes them; malloc'd. */
+static char *sets_text(const report_args *a)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&buf, &len);
+    if (!f)
+        return NULL;
+    for (int k = 0; k < a->nset; k++)
+        fprintf(f, " --set %s", a->set[k]);
+    if (fclose(f) != 0) {
+        free(buf);
+        return NULL;
+    }
+    return buf;
+}
+
 int cmd_report(int argc, char **argv)
 {
     report_args a = {.dir = "report"};
@@ -291,28 +292,30 @@ int cmd_report(int argc, char **argv)
             free(a.set[k]);
         return rc;
     }
-    const char *dir = a.dir, *user_preset = a.preset, *sets = a.sets;
-    report_ctx ctx = {.sets = a.set, .nsets = a.nset, .threads = cli_cores(), .tty = isatty(2)};
+    const char *dir = a.dir;
+    report_ctx ctx = {.preset = a.preset,
+                      .sets = a.set,
+                      .nsets = a.nset,
+                      .threads = cli_cores(),
+                      .tty = isatty(2)};
     int status = EXIT_OK;
-    char probe[4200];
-    snprintf(probe, sizeof probe, "%s/report.md", dir);
-    if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
+    char *probe = path_in(dir, "report.md"), *sets = sets_text(&a);
+    size_t n = report_nfigures;
+    int *ok = calloc(n, sizeof *ok), failed = 0, sfailed = 0;
+    if (!probe || !sets || !ok) {
+        cli_error("report: out of memory");
+        status = EXIT_FAIL;
+    } else if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
         cli_error("report: cannot create %s: %s", dir, fileio_strerror(errno));
         status = EXIT_USAGE;
     } else if (fileio_check_writable(probe) != 0) {
         cli_error("report: cannot write into %s: %s", dir, fileio_strerror(errno));
         status = EXIT_USAGE;
     }
-    size_t n = report_nfigures;
-    int *ok = calloc(n, sizeof *ok), failed = 0, sfailed = 0;
     char *body = NULL;
     struct timespec t0;
     clock_gettime(CLOCK_MONOTONIC, &t0);
-    if (status == EXIT_OK && !ok) {
-        cli_error("report: out of memory");
-        status = EXIT_FAIL;
-    }
-    if (status == EXIT_OK && write_index(probe, user_preset, sets, NULL, NULL, NULL) != 0)
+    if (status == EXIT_OK && write_index(probe, sets, NULL, &ctx, NULL) != 0)
         status = EXIT_FAIL;
     if (status == EXIT_OK) {
         body = make_sections(&ctx, &sfailed);
@@ -322,23 +325,16 @@ int cmd_report(int argc, char **argv)
         }
     }
     for (size_t k = 0; status == EXIT_OK && k < n; k++) {
-        char buf[2100], cmd[2048], out[4200];
-        char *av[64];
-        command_of(report_figures[k].args, user_preset, sets, cmd, sizeof cmd);
-        snprintf(buf, sizeof buf, "figure %s", cmd);
-        int ac = split(buf, av, 60);
-        snprintf(out, sizeof out, "%s/%s", dir, report_figures[k].file);
-        av[ac++] = "-o";
-        av[ac++] = out;
-        av[ac] = NULL;
+        char *out = path_in(dir, report_figures[k].file);
         if (ctx.tty)
             fprintf(stderr, "report %zu/%zu %s (%.0f s so far)\n", k + 1, n, report_figures[k].file,
                     seconds_since(&t0));
-        ok[k] = cmd_figure(ac, av) == 0;
+        ok[k] = out && report_figure_make(&ctx, k, out) == EXIT_OK;
         if (!ok[k])
             failed++;
+        free(out);
     }
-    if (status == EXIT_OK && write_index(probe, user_preset, sets, ok, &ctx, body) != 0)
+    if (status == EXIT_OK && write_index(probe, sets, ok, &ctx, body) != 0)
         status = EXIT_FAIL;
     if (status == EXIT_OK && ctx.tty)
         fprintf(stderr, "report: %zu figures and %d sections in %s, %.0f s\n", n - (size_t)failed,
@@ -352,6 +348,8 @@ int cmd_report(int argc, char **argv)
     }
     free(body);
     free(ok);
+    free(probe);
+    free(sets);
     for (int k = 0; k < a.nset; k++)
         free(a.set[k]);
     return status;

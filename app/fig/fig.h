@@ -144,6 +144,45 @@ int fig_prepare(const fig_kind *k, fig_options *o);
  * EXIT_USAGE, EXIT_FAIL), errors and the builder's note printed. */
 int fig_make(const fig_kind *k, fig_options *o);
 
+/* A map axis asked for by value (--x, --y NAME:FROM:TO:N). */
+typedef struct fig_spec_axis {
+    const char *param; /* NULL: not given */
+    double from, to;
+    int n;
+} fig_spec_axis;
+
+#define FIG_SPEC_SETS 4
+
+/* A figure asked for by value: capsule figure KIND with these options and no others (what
+ * capsule report makes; fig_spec_command writes the command line that makes it alone). */
+typedef struct fig_spec {
+    const char *kind;
+    const char *preset;             /* --preset NAME|FILE, NULL: none */
+    const char *set[FIG_SPEC_SETS]; /* --set NAME=VALUE, up to the first NULL */
+    const char *param;              /* --param NAME, NULL: none */
+    double from, to;                /* --from, --to, given with --steps */
+    int steps;                      /* --steps N, 0: no range given */
+    int direction;                  /* --direction: enum sweep_dir, 0: not given */
+    int ic_follow;                  /* --ic follow */
+    double values[FIG_MAX_VALUES];  /* --values, nvalues of them */
+    int nvalues;
+    fig_spec_axis x, y;          /* --x, --y */
+    int run, transient, periods; /* with run: --transient and --periods */
+    int follow, mirror;          /* --follow (bifurcation), --mirror (continuation) */
+    int xscale;                  /* --xscale: enum fig_xscale, FIG_XSCALE_AUTO: not given */
+} fig_spec;
+
+/* The options of spec s into o as capsule figure's parse would set them, with preset in place
+ * of s's own when both are given (a spec without a preset keeps none), the nsets NAME=VALUE of
+ * sets after s's own --set, and out as -o; then fig_prepare. 0, or -1 with the error printed
+ * (free o with fig_options_free either way). */
+int fig_spec_options(const fig_spec *s, const char *preset, char *const *sets, int nsets,
+                     const char *out, fig_options *o);
+/* The arguments of capsule figure that make s (the same preset and sets), without -o: its
+ * options in a fixed order, numbers in the fewest digits that read back the same, words quoted
+ * for a POSIX shell where they must be. malloc'd, NULL when out of memory. */
+char *fig_spec_command(const fig_spec *s, const char *preset, char *const *sets, int nsets);
+
 /* The builders, by family: fig_time.c, fig_analytic.c, fig_sweep.c, fig_response.c,
  * fig_stability.c, fig_cont.c, fig_3d.c, fig_basins.c. */
 int fig_time(fig_request *q, fig_result *out);

@@ -13,12 +13,13 @@
 #include <stdio.h>
 
 #include "cli.h"
+#include "fig.h"
 
-/* A figure of the report: made by `capsule figure ARGS -o FILE`. */
+/* A figure of the report: what `capsule figure SPEC -o FILE` makes. */
 typedef struct report_figure {
     const char *file;
     const char *paper; /* the paper's figure, or "(no paper figure)" */
-    const char *args;  /* arguments of capsule figure, space-separated */
+    fig_spec spec;     /* the kind and its options, by value */
     const char *params;
     const char *notes; /* how it differs from the paper's figure and why */
 } report_figure;
@@ -34,9 +35,10 @@ typedef struct report_row {
     char claim[160], paper[96], ours[200], why[240], section[64];
 } report_row;
 
-/* What the sections share: the user's --set (applied on top of the paper's sets), the summary
- * rows collected, and progress on stderr. */
+/* What the figures and sections share: the user's --preset (the figures') and --set (applied
+ * on top of the paper's sets), the summary rows collected, and progress on stderr. */
 typedef struct report_ctx {
+    const char *preset; /* the user's --preset for the figures, or NULL: the paper's sets */
     char **sets;
     int nsets;
     int threads;
@@ -44,6 +46,13 @@ typedef struct report_ctx {
     report_row rows[REPORT_ROWS];
     int nrows;
 } report_ctx;
+
+/* Make figure k of report_figures into out (the user's preset and --set applied, as its
+ * command in report.md says); an exit code, errors printed. */
+int report_figure_make(const report_ctx *c, size_t k, const char *out);
+/* The arguments of capsule figure that make figure k alone, without -o (fig_spec_command);
+ * malloc'd, NULL when out of memory. */
+char *report_figure_command(const report_ctx *c, size_t k);
 
 /* The parameters and run options of the shipped preset NAME with the user's --set on top
  * (cli_run_finish); 0, or -1 with the error printed. Free with cli_run_free. */

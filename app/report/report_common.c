@@ -14,21 +14,15 @@ int report_run_of(const report_ctx *c, const char *preset, cli_run *r)
 {
     char err[600];
     cli_run_init(r);
-    if (preset_load(preset, &r->ps, err, sizeof err) != 0) {
+    if (cli_run_preset(r, preset, err, sizeof err) != 0) {
         cli_error("report: preset %s: %s", preset, err);
         return -1;
     }
-    r->have_preset = 1;
-    if (c->nsets) {
-        r->sets = calloc((size_t)c->nsets, sizeof *r->sets);
-        for (int k = 0; r->sets && k < c->nsets; k++)
-            if ((r->sets[k] = strdup(c->sets[k])))
-                r->nsets = k + 1;
-        if (r->nsets != c->nsets) {
-            cli_error("report: out of memory");
+    for (int k = 0; k < c->nsets; k++)
+        if (cli_run_add_set(r, c->sets[k], err, sizeof err) != 0) {
+            cli_error("report: --set %s", err);
             return -1;
         }
-    }
     if (cli_run_finish(r) != 0)
         return -1;
     r->sw.threads = c->threads;

@@ -1,14 +1,19 @@
 /*
  * The figures of capsule report: for each, the file, the paper's figure it stands for, the
- * arguments of `capsule figure` that make it (the report runs exactly these, and report.md
- * shows them), the parameters in words, and how it differs from the paper's figure and why.
+ * options of `capsule figure` that make it as values (the report makes it from exactly these,
+ * and report.md shows them as the command line, fig_spec_command), the parameters in words, and
+ * how it differs from the paper's figure and why.
  * The numbers behind the differences are not repeated here: the sections of report.md compute
  * them in the same run, and the notes point to them.
  */
 #include "report.h"
 
+#include <stdlib.h>
+
 const report_figure report_figures[] = {
-    {"fig02-time.png", "Fig. 2a, c", "time --preset table1-ps1 --transient 20 --periods 10",
+    {"fig02-time.png",
+     "Fig. 2a, c",
+     {.kind = "time", .preset = "table1-ps1", .run = 1, .transient = 20, .periods = 10},
      "Table 1 PS1: lambda = 3.6 (as printed; M = lambda m = 0.4968 kg), rho 0.9, nu 0.8, h 1, "
      "omega 1.7, mu 0.01, (theta, theta', X, X')(0) = (pi/3, 0, 0, 0)",
      "Time histories of theta and X over 30 forcing periods, the first 20 (transient) dashed. "
@@ -16,13 +21,22 @@ const report_figure report_figures[] = {
      "this report. The paper puts these in one four-panel figure with the phase planes; here "
      "they are two files. This parameter set does not stick in the steady state, so there are "
      "no stick bands."},
-    {"fig02-phase.png", "Fig. 2b, d", "phase --preset table1-ps1 --transient 100 --periods 10",
+    {"fig02-phase.png",
+     "Fig. 2b, d",
+     {.kind = "phase", .preset = "table1-ps1", .run = 1, .transient = 100, .periods = 10},
      "Table 1 PS1 (as above)",
      "theta-theta' with the transient in grey and the steady orbit in blue, Poincare points "
      "(tau = nT) in vermilion. The X-X' panel shows only the 10 recorded steady periods: with "
      "the 100 transient periods it is a solid block, because X drifts forward."},
-    {"fig03-bifurcation-rho.png", "Fig. 3",
-     "bifurcation --preset table2-ps1 --param rho --from 0.05 --to 1.5 --steps 146 --follow",
+    {"fig03-bifurcation-rho.png",
+     "Fig. 3",
+     {.kind = "bifurcation",
+      .preset = "table2-ps1",
+      .param = "rho",
+      .from = 0.05,
+      .to = 1.5,
+      .steps = 146,
+      .follow = 1},
      "Table 2 PS1, rho swept 0.05..1.5 in 146 values, each run's transient until its Poincare "
      "map has converged, then 100 periods: (a, c) a fresh start "
      "(pi/3, 0, 0, 0) at each value as the paper does, (b, d) following the attractor up and "
@@ -36,8 +50,15 @@ const report_figure report_figures[] = {
      "drift is zero (section \"Progression for rho > 1\"). Open circles: no period found, "
      "at the pitchfork near rho = 1 where the orbit's multiplier is near 1 and the transient "
      "slow. The sweeps up and down coincide: no hysteresis."},
-    {"fig03-continuation-rho.png", "Fig. 3 (continuation)",
-     "continuation --preset table2-ps1 --param rho --from 0.05 --to 1.5 --steps 146 --mirror",
+    {"fig03-continuation-rho.png",
+     "Fig. 3 (continuation)",
+     {.kind = "continuation",
+      .preset = "table2-ps1",
+      .param = "rho",
+      .from = 0.05,
+      .to = 1.5,
+      .steps = 146,
+      .mirror = 1},
      "Table 2 PS1, rho from 0.05 to 1.5: the orbit of the run at rho = 0.05 followed by "
      "pseudo-arclength continuation (capsule continue), its mirror image, and the branches "
      "born on the way, over the sweeps that follow the attractor up and down (dots)",
@@ -49,14 +70,30 @@ const report_figure report_figures[] = {
      "(zero drift) is left; below it that orbit exists but is unstable (dashed). Nothing "
      "happens at rho = 0.25 (the paper's grazing). The mirror image (purple) goes backward at "
      "the same speed. The located values are in the section \"The elasticity sweep\"."},
-    {"fig04-phase-rho.png", "Fig. 4",
-     "phase --preset table2-ps1 --param rho --values 0.9,2.5,5 --transient 100 --periods 10",
+    {"fig04-phase-rho.png",
+     "Fig. 4",
+     {.kind = "phase",
+      .preset = "table2-ps1",
+      .param = "rho",
+      .values = {0.9, 2.5, 5},
+      .nvalues = 3,
+      .run = 1,
+      .transient = 100,
+      .periods = 10},
      "Table 2 PS1 at rho = 0.9, 2.5, 5.0",
      "One row per rho: phase plane with the transient and the Poincare point, and theta over "
      "the last 10 periods with the Poincare samples. For rho = 2.5 and 5 the steady orbit is "
      "symmetric about theta = 0 (its own mirror image), for 0.9 it lies in one well."},
-    {"fig05-phase3d-rho.png", "Fig. 5",
-     "phase3d --preset table2-ps1 --param rho --values 0.7,1 --transient 30 --periods 20",
+    {"fig05-phase3d-rho.png",
+     "Fig. 5",
+     {.kind = "phase3d",
+      .preset = "table2-ps1",
+      .param = "rho",
+      .values = {0.7, 1},
+      .nvalues = 2,
+      .run = 1,
+      .transient = 30,
+      .periods = 20},
      "Table 2 PS1 at rho = 0.7 and 1.0, 30 + 20 periods from the initial state",
      "Time-contained phase diagram: X' against X and tau as a lit tube rendered off-screen "
      "with OSMesa, the first 30 periods (transient) lighter. X is drawn less its steady "
@@ -66,23 +103,45 @@ const report_figure report_figures[] = {
      "sweep\"). At rho = 1.0, just below the pitchfork, the asymmetric orbit still travels. "
      "The paper does not give its run length or view; change the view with --azimuth and "
      "--elevation."},
-    {"fig06-displacement-rho.png", "Fig. 6",
-     "displacement --preset table2-ps1 --param rho --values 0.9,1.5,5 --transient 0 "
-     "--periods 40",
+    {"fig06-displacement-rho.png",
+     "Fig. 6",
+     {.kind = "displacement",
+      .preset = "table2-ps1",
+      .param = "rho",
+      .values = {0.9, 1.5, 5},
+      .nvalues = 3,
+      .run = 1,
+      .transient = 0,
+      .periods = 40},
      "Table 2 PS1 at rho = 0.9, 1.5, 5.0, 40 periods from the initial state",
      "X in units of l (1 l = 30 cm) against tau. The legend gives each steady average over "
      "periods 101-200, not the average over the 40 periods drawn, which includes the "
      "transient. For rho > 1 the steady drift is zero: the paper's Fig. 6 shows the capsule "
      "travelling there, which in the exact model is only the transient, and with the paper's "
      "Sign() a creep (section \"Progression for rho > 1\")."},
-    {"fig07-displacement-rho-low.png", "Fig. 7",
-     "displacement --preset table2-ps1 --param rho --values 0.5,0.7 --transient 0 --periods 40",
+    {"fig07-displacement-rho-low.png",
+     "Fig. 7",
+     {.kind = "displacement",
+      .preset = "table2-ps1",
+      .param = "rho",
+      .values = {0.5, 0.7},
+      .nvalues = 2,
+      .run = 1,
+      .transient = 0,
+      .periods = 40},
      "Table 2 PS1 at rho = 0.5, 0.7",
      "As Fig. 6, for the low stiffnesses. The paper reports oscillation without net progress "
      "for both; here rho = 0.5 is near a zero of the progression (slowly backward) and "
      "rho = 0.7 crawls forward (legend; section \"The elasticity sweep\")."},
-    {"fig08-bifurcation-nu.png", "Fig. 8",
-     "bifurcation --preset table2-ps2 --param nu --from 0.01 --to 5.1 --steps 510 --follow",
+    {"fig08-bifurcation-nu.png",
+     "Fig. 8",
+     {.kind = "bifurcation",
+      .preset = "table2-ps2",
+      .param = "nu",
+      .from = 0.01,
+      .to = 5.1,
+      .steps = 510,
+      .follow = 1},
      "Table 2 PS2, nu swept 0.01..5.1 in 510 values, each run's transient until its Poincare "
      "map has converged, then 100 periods: (a, c) fresh start "
      "at each value, (b, d) following the attractor up and down; nu on a log axis",
@@ -96,8 +155,15 @@ const report_figure report_figures[] = {
      "coexists at so little damping (section \"The viscosity sweep\" names them; the forward "
      "orbit is there throughout, stable, period 1). The log axis gives nu < 0.27 "
      "half the width instead of 5%. The maximum is flat near nu = 1.39 (section)."},
-    {"fig08-continuation-nu.png", "Fig. 8 (continuation)",
-     "continuation --preset table2-ps2 --param nu --from 5.1 --to 0.01 --steps 103 --mirror",
+    {"fig08-continuation-nu.png",
+     "Fig. 8 (continuation)",
+     {.kind = "continuation",
+      .preset = "table2-ps2",
+      .param = "nu",
+      .from = 5.1,
+      .to = 0.01,
+      .steps = 103,
+      .mirror = 1},
      "Table 2 PS2, nu from 5.1 down to 0.01: the orbit of the run at nu = 5.1 followed by "
      "continuation, and its mirror image, over the sweeps that follow the attractor up and "
      "down in 103 values; nu on a log axis",
@@ -106,9 +172,16 @@ const report_figure report_figures[] = {
      "stable too and goes backward at the same speed: the two coexist at every nu, and which "
      "one a run reaches depends on its start, not on nu. The optimum (black dot) is a smooth, "
      "flat maximum a little above the paper's 1.3 (section \"The viscosity sweep\")."},
-    {"fig-basins-nu13.png", "(no paper figure: the symmetry)",
-     "basins --preset table2-ps2 --set nu=1.3 --x theta0:-3.14159265:3.14159265:61 "
-     "--y dtheta0:-3:3:61 --transient 100 --periods 50",
+    {"fig-basins-nu13.png",
+     "(no paper figure: the symmetry)",
+     {.kind = "basins",
+      .preset = "table2-ps2",
+      .set = {"nu=1.3"},
+      .x = {"theta0", -3.14159265, 3.14159265, 61},
+      .y = {"dtheta0", -3, 3, 61},
+      .run = 1,
+      .transient = 100,
+      .periods = 50},
      "Table 2 PS2 at nu = 1.3 (the paper's optimum), 61 x 61 starts (theta0, theta'0) over "
      "[-pi, pi] x [-3, 3], 100 + 50 periods each",
      "The attractor each start reaches: the forward motion (blue) and its mirror image "
@@ -116,41 +189,79 @@ const report_figure report_figures[] = {
      "outside the model). The ringed dot is the paper's start (pi/3, 0): at this nu it lies "
      "in the forward basin. The paper's sweeps see one start only; both motions exist at "
      "every parameter of its Fig. 8 (section \"The symmetry\")."},
-    {"fig-basins-nu01.png", "(no paper figure: the symmetry)",
-     "basins --preset table2-ps2 --set nu=0.1 --x theta0:-3.14159265:3.14159265:61 "
-     "--y dtheta0:-3:3:61 --transient 100 --periods 50",
+    {"fig-basins-nu01.png",
+     "(no paper figure: the symmetry)",
+     {.kind = "basins",
+      .preset = "table2-ps2",
+      .set = {"nu=0.1"},
+      .x = {"theta0", -3.14159265, 3.14159265, 61},
+      .y = {"dtheta0", -3, 3, 61},
+      .run = 1,
+      .transient = 100,
+      .periods = 50},
      "Table 2 PS2 at nu = 0.1, as above",
      "With light damping the basins interleave finely, a self-symmetric period-3 motion "
      "(yellow, no progression) joins the mirror pair, and most starts lift off. The paper's "
      "start lies in the mirror's (backward) basin: why the fresh-start sweep of Fig. 8 goes "
      "backward for nu below about 0.27. The grid's cells are 0.1 rad wide, so the finest "
      "interleaving is not resolved; the shares depend on the grid by a few per cent."},
-    {"fig09-phase-nu.png", "Fig. 9",
-     "phase --preset table2-ps2 --param nu --values 0.6,1.5,2,3.5 --transient 100 --periods 10",
-     "Table 2 PS2 at nu = 0.6, 1.5, 2.0, 3.5", "As Fig. 4, one row per nu."},
-    {"fig10-phase3d-nu.png", "Fig. 10",
-     "phase3d --preset table2-ps2 --param nu --values 0.6,3 --transient 30 --periods 20",
+    {"fig09-phase-nu.png",
+     "Fig. 9",
+     {.kind = "phase",
+      .preset = "table2-ps2",
+      .param = "nu",
+      .values = {0.6, 1.5, 2, 3.5},
+      .nvalues = 4,
+      .run = 1,
+      .transient = 100,
+      .periods = 10},
+     "Table 2 PS2 at nu = 0.6, 1.5, 2.0, 3.5",
+     "As Fig. 4, one row per nu."},
+    {"fig10-phase3d-nu.png",
+     "Fig. 10",
+     {.kind = "phase3d",
+      .preset = "table2-ps2",
+      .param = "nu",
+      .values = {0.6, 3},
+      .nvalues = 2,
+      .run = 1,
+      .transient = 30,
+      .periods = 20},
      "Table 2 PS2 at nu = 0.6 and 3.0, 30 + 20 periods from the initial state",
      "As Fig. 5, for the damping. The titles' averages are steady (periods 101-200) and agree "
      "with Fig. 11's legend for the same nu."},
-    {"fig11-displacement-nu.png", "Fig. 11",
-     "displacement --preset table2-ps2 --param nu --values 0.6,3.5,5 --transient 0 --periods 40",
+    {"fig11-displacement-nu.png",
+     "Fig. 11",
+     {.kind = "displacement",
+      .preset = "table2-ps2",
+      .param = "nu",
+      .values = {0.6, 3.5, 5},
+      .nvalues = 3,
+      .run = 1,
+      .transient = 0,
+      .periods = 40},
      "Table 2 PS2 at nu = 0.6, 3.5, 5.0",
      "As Fig. 6, for the damping: the progression falls with nu beyond the optimum, as the "
      "paper says."},
-    {"fig12-well.png", "Fig. 12", "well --values 1.5,1,0.5",
+    {"fig12-well.png",
+     "Fig. 12",
+     {.kind = "well", .values = {1.5, 1, 0.5}, .nvalues = 3},
      "rho = 1.5 (k > mgl), 1 (k = mgl), 0.5 (k < mgl)",
      "The paper gives no rho values; 1.5, 1, 0.5 are chosen. Exact U (thick) and its Taylor "
      "form Eq. 27 (thin); equilibria are the roots of sin theta = rho theta (dots) and the "
      "Eq. 32 approximation (open diamonds). Colours and dashes follow the paper's (red solid, "
      "blue dashed, green dotted), in the Okabe-Ito palette. capsule figure well --set rho=0.8 "
      "draws one rho with the range fitted to its wells."},
-    {"fig13-portrait.png", "Fig. 13", "portrait --values 1.5,0.5,1",
+    {"fig13-portrait.png",
+     "Fig. 13",
+     {.kind = "portrait", .values = {1.5, 0.5, 1}, .nvalues = 3},
      "rho = 1.5, 0.5, 1 (paper's order a: rho > 1, b: rho < 1, c: rho = 1)",
      "Level curves of the unforced, undamped stuck pendulum (exact, not the cubic "
      "approximation), with the separatrix for rho < 1. The paper's portraits are numerical "
      "trajectories whose parameters it does not give."},
-    {"fig14-stickslip.png", "Fig. 14", "stickslip --preset table2-ps3",
+    {"fig14-stickslip.png",
+     "Fig. 14",
+     {.kind = "stickslip", .preset = "table2-ps3"},
      "Table 2 PS3: m 0.05 kg (lambda 10), rho 1.2, nu 0.6, mu 0.01; h = 0.5 and omega = 0.314 "
      "assumed (illegible in the paper), the first 10 cycles from the initial state",
      "omega = 0.314 follows from the paper's own 4.2 cm per cycle at 1.2 cm/s (a 3.5 s cycle); "
@@ -162,9 +273,18 @@ const report_figure report_figures[] = {
      "intervals are shaded; the Eq. 36 margin is shown under each panel: it is "
      "mostly negative while the capsule is stuck, because the paper's criterion is not the "
      "model's stick test (section \"Table 2 PS3\")."},
-    {"fig14-anisotropic.png", "Fig. 14 (anisotropic friction)",
-     "bifurcation --preset table2-ps3 --param mu_m --from 0.0025 --to 0.04 --steps 61 "
-     "--transient 100 --periods 100 --xscale log",
+    {"fig14-anisotropic.png",
+     "Fig. 14 (anisotropic friction)",
+     {.kind = "bifurcation",
+      .preset = "table2-ps3",
+      .param = "mu_m",
+      .from = 0.0025,
+      .to = 0.04,
+      .steps = 61,
+      .run = 1,
+      .transient = 100,
+      .periods = 100,
+      .xscale = FIG_XSCALE_LOG},
      "Table 2 PS3 as in Fig. 14, mu+ = 0.01, mu- swept 0.0025..0.04 (mu-/mu+ 0.25..4) on a log "
      "axis, a fresh start at each value, 100 + 100 periods",
      "Not in the paper, which assumes mu+ = mu- (its Sect. 2.2): what anisotropic friction "
@@ -172,8 +292,9 @@ const report_figure report_figures[] = {
      "it travels the way the friction is weaker (P1+ for mu- > mu+), and from mu- of about "
      "2 mu+ on it never slides backward and the speed stops growing. Steady values per "
      "mu-/mu+ in the section \"Table 2 PS3\"."},
-    {"fig14-stickslip-anisotropic.png", "Fig. 14 (mu- = 3 mu+)",
-     "stickslip --preset table2-ps3 --set mu_m=0.03 --set h=0.74",
+    {"fig14-stickslip-anisotropic.png",
+     "Fig. 14 (mu- = 3 mu+)",
+     {.kind = "stickslip", .preset = "table2-ps3", .set = {"mu_m=0.03", "h=0.74"}},
      "Table 2 PS3 with mu- = 3 mu+ = 0.03 and h = 0.74 (omega 0.314 as assumed), the first 10 "
      "cycles from the initial state",
      "The paper's Fig. 14 numbers in the steady state: an always-forward stick-slip motion "
@@ -181,18 +302,34 @@ const report_figure report_figures[] = {
      "h = 0.74 is the value the section \"Table 2 PS3\" finds for 4.2 cm per cycle at this "
      "mu-/mu+, rounded: a fit of the two free values to the paper's one number, shown for "
      "what Fig. 14 needs, not as the paper's parameters."},
-    {"response-omega.png", "(no paper figure)",
-     "response --preset table1-ps1 --param omega --from 0.2 --to 3 --steps 60 --direction both "
-     "--ic follow --transient 100 --periods 50",
+    {"response-omega.png",
+     "(no paper figure)",
+     {.kind = "response",
+      .preset = "table1-ps1",
+      .param = "omega",
+      .from = 0.2,
+      .to = 3,
+      .steps = 60,
+      .direction = SWEEP_BOTH,
+      .ic_follow = 1,
+      .run = 1,
+      .transient = 100,
+      .periods = 50},
      "Table 1 PS1, omega swept 0.2..3 up and down, following the attractor",
      "Harmonic balance of the cubic stuck-pendulum equation (docs/MODEL.md 4) against the full "
      "model's simulated amplitude (theta_max - theta_min)/2. rho = 0.9 < 1, so theta = 0 is "
      "unstable and the motion above omega = 1.1 stays in one well: the balance is taken about "
      "the well there (theta = c + A cos, c^2 = 6(1 - rho) - 3A^2/2), and about theta = 0 for "
      "the larger motions across both wells, where the two branches join."},
-    {"surface-rho-nu.png", "(no paper figure)",
-     "surface --preset table2-ps1 --x rho:0.3:1.5:31 --y nu:0.2:3:31 --transient 100 "
-     "--periods 100",
+    {"surface-rho-nu.png",
+     "(no paper figure)",
+     {.kind = "surface",
+      .preset = "table2-ps1",
+      .x = {"rho", 0.3, 1.5, 31},
+      .y = {"nu", 0.2, 3, 31},
+      .run = 1,
+      .transient = 100,
+      .periods = 100},
      "Table 2 PS1 with rho and nu both varied, a fresh start at each of 31 x 31 points",
      "The average progression per period (l) over the plane of Figs. 3 and 8 as a shaded "
      "surface (OSMesa), on a diverging blue-white-red map centred on zero (progression is "
@@ -201,8 +338,9 @@ const report_figure report_figures[] = {
      "image): the gaps are where the fresh start jumps between a motion and its mirror image "
      "(low nu, below rho = 1) or finds no period (near the pitchfork), and the plateau "
      "beyond rho = 1 is the symmetric motion's zero drift."},
-    {"mechanism.png", "(no paper figure)",
-     "mechanism --preset table1-ps1 --transient 100 --periods 1",
+    {"mechanism.png",
+     "(no paper figure)",
+     {.kind = "mechanism", .preset = "table1-ps1", .run = 1, .transient = 100, .periods = 1},
      "Table 1 PS1, the state after 101 periods",
      "The capsule body (green while slipping, amber while stuck), the pivot with its torsion "
      "spring, rod and ball, and the ground with a scale in units of l. --frames N writes N "
@@ -210,3 +348,19 @@ const report_figure report_figures[] = {
 };
 
 const size_t report_nfigures = sizeof report_figures / sizeof report_figures[0];
+
+int report_figure_make(const report_ctx *c, size_t k, const char *out)
+{
+    const fig_spec *s = &report_figures[k].spec;
+    fig_options o;
+    int rc = fig_spec_options(s, c->preset, c->sets, c->nsets, out, &o) != 0
+                 ? EXIT_USAGE
+                 : fig_make(fig_kind_find(s->kind), &o);
+    fig_options_free(&o);
+    return rc;
+}
+
+char *report_figure_command(const report_ctx *c, size_t k)
+{
+    return fig_spec_command(&report_figures[k].spec, c->preset, c->sets, c->nsets);
+}
