@@ -1,12 +1,19 @@
 #!/bin/sh
 # capsule report: every figure it lists is written (a non-trivial PNG), report.md names each
 # file with the command that makes it alone, and that command run alone gives the same image
-# byte for byte. A bad --preset is one error and exit 2, before any figure is made.
+# byte for byte. A bad --preset is one error and exit 2, before any figure is made. A report
+# from a preset whose path has spaces in it (made beside the first) works, and its commands
+# quote the path so that a shell runs them as they are.
 set -u
 CAPSULE=${CAPSULE:-build/capsule}
 d=$(mktemp -d)
 trap 'rm -rf "$d"' EXIT
 fail=0
+mkdir -p "$d/my presets"
+cp presets/table1-ps1.ini "$d/my presets/ps 1.ini"
+"$CAPSULE" report --preset "$d/my presets/ps 1.ini" -o "$d/with space" >/dev/null \
+    2>"$d/err-space" &
+space=$!
 if ! "$CAPSULE" report -o "$d/r" >/dev/null 2>"$d/err"; then
     echo "report failed:"
     cat "$d/err"
@@ -76,6 +83,23 @@ cmd=$(sed -n 's/^- Command: `capsule \(figure well .*\) -o fig12-well.png`$/\1/p
 # shellcheck disable=SC2086
 "$CAPSULE" $cmd -o "$d/alone.png" || fail=1
 cmp -s "$d/alone.png" "$d/r/fig12-well.png" || { echo "report: fig12 alone differs"; fail=1; }
+# the report from a preset path with spaces: complete, the path quoted in every command that
+# has a preset, and such a command run by a shell gives the report's image byte for byte
+if ! wait "$space"; then
+    echo "report --preset 'PATH WITH SPACES' failed:"
+    cat "$d/err-space"
+    fail=1
+fi
+rs="$d/with space/report.md"
+grep -q "incomplete" "$rs" && { echo "report (space): still marked incomplete"; fail=1; }
+[ "$(ls "$d/with space"/*.png | wc -l)" -eq "$n" ] || { echo "report (space): figures missing"; fail=1; }
+np=$(grep -c "^- Command: .* --preset '$d/my presets/ps 1.ini' " "$rs")
+[ "$np" -eq "$(grep -c '^- Command: .* --preset ' "$d/r/report.md")" ] && [ "$np" -ge 15 ] ||
+    { echo "report (space): $np commands quote the preset"; fail=1; }
+cmd=$(sed -n 's/^- Command: `capsule \(figure time .*\) -o fig02-time.png`$/\1/p' "$rs")
+eval "\"\$CAPSULE\" $cmd -o \"\$d/alone-space.png\"" || fail=1
+cmp -s "$d/alone-space.png" "$d/with space/fig02-time.png" ||
+    { echo "report (space): fig02 alone differs: $cmd"; fail=1; }
 # a bad preset: one line, exit 2, nothing written
 "$CAPSULE" report --preset no-such-preset -o "$d/bad" 2>"$d/err2"
 rc=$?

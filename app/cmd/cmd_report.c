@@ -293,7 +293,8 @@ int cmd_report(int argc, char **argv)
         return rc;
     }
     const char *dir = a.dir;
-    report_ctx ctx = {.preset = a.preset,
+    report_ctx ctx = {.dir = dir,
+                      .preset = a.preset,
                       .sets = a.set,
                       .nsets = a.nset,
                       .threads = cli_cores(),
@@ -325,14 +326,12 @@ int cmd_report(int argc, char **argv)
         }
     }
     for (size_t k = 0; status == EXIT_OK && k < n; k++) {
-        char *out = path_in(dir, report_figures[k].file);
         if (ctx.tty)
             fprintf(stderr, "report %zu/%zu %s (%.0f s so far)\n", k + 1, n, report_figures[k].file,
                     seconds_since(&t0));
-        ok[k] = out && report_figure_make(&ctx, k, out) == EXIT_OK;
+        ok[k] = report_figure_make(&ctx, k) == EXIT_OK;
         if (!ok[k])
             failed++;
-        free(out);
     }
     if (status == EXIT_OK && write_index(probe, sets, ok, &ctx, body) != 0)
         status = EXIT_FAIL;
@@ -346,6 +345,7 @@ int cmd_report(int argc, char **argv)
             cli_error("report: %d of %d sections could not compute everything", sfailed, NSECTIONS);
         status = EXIT_FAIL;
     }
+    report_ctx_free(&ctx);
     free(body);
     free(ok);
     free(probe);

@@ -13,6 +13,7 @@
 
 #include "basins.h"
 #include "cli.h"
+#include "continue.h"
 #include "fig3d.h"
 #include "opt.h"
 #include "plot.h"
@@ -44,6 +45,16 @@ typedef struct fig_hooks {
     void *user;
 } fig_hooks;
 
+/* What a caller already has for a request, used by the builder instead of computing it again
+ * (capsule report computes each once for the figure and the section that cites it); a NULL
+ * member is computed. */
+typedef struct fig_given {
+    const sweep_result *sweep;  /* fig_sweep of the request: bifurcation */
+    const sweep_result *follow; /* fig_follow_sweep of the request: bifurcation --follow,
+                                 * continuation */
+    const cont_result *cont;    /* fig_cont_run of the request: continuation */
+} fig_given;
+
 /* A request, checked by the command against the kind's needs before the builder sees it. */
 typedef struct fig_request {
     cli_run r;        /* parameters, run and sweep options */
@@ -62,6 +73,7 @@ typedef struct fig_request {
     int raw_x;     /* phase3d: X itself, not X less the steady drift */
     int cont_period, cont_mirror; /* continuation: --period K (0: the run's), --mirror */
     const fig_hooks *hooks;
+    const fig_given *given; /* NULL: nothing given */
 } fig_request;
 
 /* The swept parameter's axis of a bifurcation diagram. */
@@ -249,6 +261,13 @@ int fig_run(const fig_request *q, const capsule_params *p, const run_config *rc,
 int fig_sweep_of(const fig_request *q, const cli_run *r, sweep_result *res, fig_result *out);
 /* The request's own sweep into out->sweep (kept for --data, have_sweep set). */
 int fig_sweep(const fig_request *q, fig_result *out);
+/* The sweep of the request that follows the attractor up and down (--ic follow --direction
+ * both, the request's run), as bifurcation --follow and continuation draw it; res freed on
+ * failure. */
+int fig_follow_sweep(const fig_request *q, sweep_result *res, fig_result *out);
+/* The continuation of the continuation figure: capsule continue's (cont_cli_run) from the
+ * request's run at --from, with its --period and --mirror; res freed on failure. */
+int fig_cont_run(const fig_request *q, cont_result *res, fig_result *out);
 
 /* A run's steady state as every legend and title quotes it (issue 17: the same window
  * everywhere, and said): the average progression over periods from..to. */

@@ -108,6 +108,15 @@ int fig_sweep(const fig_request *q, fig_result *out)
     return st;
 }
 
+int fig_follow_sweep(const fig_request *q, sweep_result *res, fig_result *out)
+{
+    cli_run r = q->r;
+    r.sw.ic = SWEEP_FOLLOW;
+    r.sw.direction = SWEEP_BOTH;
+    r.sw.run = r.rc;
+    return fig_sweep_of(q, &r, res, out);
+}
+
 int fig_steady_of(const fig_request *q, const capsule_params *p, fig_steady *s, fig_result *out)
 {
     run_config rc = q->r.rc;

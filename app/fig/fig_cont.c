@@ -164,29 +164,40 @@ static void special_marks(plot_panel *a, plot_panel *b, const cont_result *res, 
     }
 }
 
+int fig_cont_run(const fig_request *q, cont_result *res, fig_result *out)
+{
+    cont_cli_opts o = {.period = q->cont_period, .mirror = q->cont_mirror};
+    cont_cli_start start;
+    char err[400];
+    if (cont_cli_run(&q->r, &o, res, &start, err, sizeof err) != CAP_OK) {
+        cont_result_free(res);
+        return fig_fail(out, FIG_EFAIL, "figure %s: %s", q->kind, err);
+    }
+    return FIG_OK;
+}
+
 int fig_continuation(fig_request *q, fig_result *out)
 {
     if (q->r.p.friction == FRICTION_SIGN)
         return fig_fail(out, FIG_EUSAGE, "figure %s: needs friction=exact", q->kind);
-    cli_run r = q->r;
-    r.sw.ic = SWEEP_FOLLOW;
-    r.sw.direction = SWEEP_BOTH;
-    r.sw.run = r.rc;
-    int st = fig_sweep_of(q, &r, &out->sweep, out);
-    if (st)
-        return st;
-    out->have_sweep = 1;
-    cont_cli_opts o = {.period = q->cont_period, .mirror = q->cont_mirror};
-    cont_result res;
-    cont_cli_start start;
-    char err[400];
-    if (cont_cli_run(&q->r, &o, &res, &start, err, sizeof err) != CAP_OK) {
-        cont_result_free(&res);
-        return fig_fail(out, FIG_EFAIL, "figure %s: %s", q->kind, err);
+    /* the follow sweeps (kept for --data when computed here) and the branches: given or run */
+    const sweep_result *fol = q->given ? q->given->follow : NULL;
+    const cont_result *given = q->given ? q->given->cont : NULL;
+    int st;
+    if (!fol) {
+        if ((st = fig_follow_sweep(q, &out->sweep, out)))
+            return st;
+        out->have_sweep = 1;
+        fol = &out->sweep;
     }
+    cont_result own;
+    memset(&own, 0, sizeof own);
+    if (!given && (st = fig_cont_run(q, &own, out)))
+        return st;
+    const cont_result *res = given ? given : &own;
     plot_figure *f = fig_plot_new(q, 2, 1);
     if (!f) {
-        cont_result_free(&res);
+        cont_result_free(&own);
         return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
     }
     plot_panel *a = plot_get_panel(f, 0), *b = plot_get_panel(f, 1);
@@ -199,16 +210,16 @@ int fig_continuation(fig_request *q, fig_result *out)
     snprintf(lab2, sizeof lab2, "sweep following the attractor, decreasing %s", sym);
     int bad = 0;
     for (int w = 0; w < 2; w++) {
-        bad |= sweep_dots(w ? b : a, &out->sweep, 1, w, w ? NULL : lab1);
-        bad |= sweep_dots(w ? b : a, &out->sweep, -1, w, w ? NULL : lab2);
+        bad |= sweep_dots(w ? b : a, fol, 1, w, w ? NULL : lab1);
+        bad |= sweep_dots(w ? b : a, fol, -1, w, w ? NULL : lab2);
     }
     int said_mirror = 0, said_long = 0, unstable = 0;
-    for (size_t k = 0; k < res.nbr; k++)
-        for (size_t i = 0; i + 1 < res.br[k].npts; i++)
-            unstable |= !(res.br[k].pts[i].stable && res.br[k].pts[i + 1].stable);
-    for (size_t k = 0; k < res.nbr; k++) {
-        const cont_branch *br = &res.br[k];
-        unsigned c = branch_color(&res, br);
+    for (size_t k = 0; k < res->nbr; k++)
+        for (size_t i = 0; i + 1 < res->br[k].npts; i++)
+            unstable |= !(res->br[k].pts[i].stable && res->br[k].pts[i + 1].stable);
+    for (size_t k = 0; k < res->nbr; k++) {
+        const cont_branch *br = &res->br[k];
+        unsigned c = branch_color(res, br);
         const char *ls = NULL, *lu = NULL;
         char l1[96], l2[96];
         if (k == 0) {
@@ -227,10 +238,10 @@ int fig_continuation(fig_request *q, fig_result *out)
             bad |= branch_lines(a, br, j, c, j ? NULL : ls, j ? NULL : lu);
         bad |= branch_lines(b, br, -1, c, NULL, NULL);
     }
-    special_marks(a, b, &res, q->r.sw.param);
+    special_marks(a, b, res, q->r.sw.param);
     if (bad) {
         plot_free(f);
-        cont_result_free(&res);
+        cont_result_free(&own);
         return fig_fail(out, FIG_EFAIL, "figure: out of memory");
     }
     plot_style z = plot_style_line(PLOT_GREY, 1.0);
@@ -260,14 +271,14 @@ int fig_continuation(fig_request *q, fig_result *out)
     snprintf(cap2, sizeof cap2,
              "%s; continuation from %s = %g (the state after %s), %zu branch%s; sweeps: %d "
              "values each way, %s",
-             cap, params_info((size_t)q->r.sw.param)->symbol, q->r.sw.from, runs, res.nbr,
-             res.nbr == 1 ? "" : "es", q->r.sw.steps, runs);
+             cap, params_info((size_t)q->r.sw.param)->symbol, q->r.sw.from, runs, res->nbr,
+             res->nbr == 1 ? "" : "es", q->r.sw.steps, runs);
     plot_caption(f, cap2);
     size_t nsp = 0;
-    for (size_t k = 0; k < res.nbr; k++)
-        nsp += res.br[k].mirror_of < 0 ? res.br[k].nsp : 0;
+    for (size_t k = 0; k < res->nbr; k++)
+        nsp += res->br[k].mirror_of < 0 ? res->br[k].nsp : 0;
     snprintf(out->note, sizeof out->note, "figure %s: %zu branch%s, %zu special point%s", q->kind,
-             res.nbr, res.nbr == 1 ? "" : "es", nsp, nsp == 1 ? "" : "s");
-    cont_result_free(&res);
+             res->nbr, res->nbr == 1 ? "" : "es", nsp, nsp == 1 ? "" : "s");
+    cont_result_free(&own);
     return fig_add_plot(out, f);
 }

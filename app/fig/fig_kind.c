@@ -320,6 +320,18 @@ int fig_kind_groups(const fig_kind *k, opt_group groups[FIG_GROUPS])
     return n;
 }
 
+/* Progress of a map on a terminal, when stderr is one. */
+static int map_progress_tty(void *user, size_t done, size_t total)
+{
+    (void)user;
+    if ((done % 16 == 0 || done == total) && isatty(2))
+        fprintf(stderr, "\rsurface %zu/%zu%s", done, total, done == total ? "\r\033[K" : "");
+    return 0;
+}
+
+/* How the command's figures run a sweep and show a map's progress. */
+static const fig_hooks command_hooks = {cli_sweep_run, map_progress_tty, NULL};
+
 void fig_options_init(fig_options *o, const fig_kind *k)
 {
     memset(o, 0, sizeof *o);
@@ -331,6 +343,7 @@ void fig_options_init(fig_options *o, const fig_kind *k)
     if (k->needs & (FIG_SWEEP | FIG_GRID))
         o->q.r.task = CLI_TASK_SWEEP;
     o->q.az = o->q.el = o->q.tau = NAN;
+    o->q.hooks = &command_hooks;
 }
 
 void fig_options_free(fig_options *o)
@@ -518,14 +531,6 @@ int fig_prepare(const fig_kind *k, fig_options *a)
     return 0;
 }
 
-/* Progress of a map on a terminal (user: whether stderr is one). */
-static int map_progress_tty(void *user, size_t done, size_t total)
-{
-    if (*(const int *)user && (done % 16 == 0 || done == total))
-        fprintf(stderr, "\rsurface %zu/%zu%s", done, total, done == total ? "\r\033[K" : "");
-    return 0;
-}
-
 /* Write image i of res under its name; an exit code, the error printed. */
 static int write_image(const fig_result *res, int i, const char *out)
 {
@@ -554,9 +559,6 @@ static int write_image(const fig_result *res, int i, const char *out)
 /* Build the figure and write what it made; an exit code. */
 int fig_make(const fig_kind *k, fig_options *a)
 {
-    int tty = isatty(2);
-    fig_hooks hooks = {cli_sweep_run, map_progress_tty, &tty};
-    a->q.hooks = &hooks;
     fig_result res;
     memset(&res, 0, sizeof res);
     int st = k->build(&a->q, &res), rc = EXIT_OK;

@@ -304,22 +304,26 @@ static void sweep_range(const sweep_result *r, int what, double *lo, double *hi)
  * axes. */
 int fig_bifurcation(fig_request *q, fig_result *out)
 {
-    int st = fig_sweep(q, out);
-    if (st)
-        return st;
-    sweep_result fol = {0};
-    if (q->follow) {
-        cli_run r = q->r;
-        r.sw.ic = SWEEP_FOLLOW;
-        r.sw.direction = SWEEP_BOTH;
-        r.sw.run = r.rc;
-        if ((st = fig_sweep_of(q, &r, &fol, out)))
+    /* the sweep from the fresh start (kept for --data when computed here) and the follow
+     * sweep: given or run */
+    const sweep_result *fresh = q->given ? q->given->sweep : NULL;
+    int st;
+    if (!fresh) {
+        if ((st = fig_sweep(q, out)))
             return st;
+        fresh = &out->sweep;
+    }
+    sweep_result own = {0}; /* the follow sweep, when it is not given */
+    const sweep_result *fol = q->given ? q->given->follow : NULL;
+    if (q->follow && !fol) {
+        if ((st = fig_follow_sweep(q, &own, out)))
+            return st;
+        fol = &own;
     }
     int cols = q->follow ? 2 : 1;
     plot_figure *f = fig_plot_new(q, 2, cols);
     if (!f) {
-        sweep_result_free(&fol);
+        sweep_result_free(&own);
         return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
     }
     double lo = fmin(q->r.sw.from, q->r.sw.to), hi = fmax(q->r.sw.from, q->r.sw.to);
@@ -328,7 +332,7 @@ int fig_bifurcation(fig_request *q, fig_result *out)
         q->xscale == FIG_XSCALE_LOG || (q->xscale == FIG_XSCALE_AUTO && lo > 0 && hi >= 50 * lo);
     if (logx && !(lo > 0)) {
         plot_free(f);
-        sweep_result_free(&fol);
+        sweep_result_free(&own);
         return fig_fail(out, FIG_EUSAGE, "figure bifurcation: --xscale log needs a range above 0");
     }
     static const char *how[2][2] = {{"fresh start at each value", "following the attractor"},
@@ -336,11 +340,11 @@ int fig_bifurcation(fig_request *q, fig_result *out)
     double ylo[2] = {INFINITY, INFINITY}, yhi[2] = {-INFINITY, -INFINITY};
     for (int c = 0; c < cols; c++)
         for (int w = 0; w < 2; w++)
-            sweep_range(c ? &fol : &out->sweep, w, &ylo[w], &yhi[w]);
+            sweep_range(c ? fol : fresh, w, &ylo[w], &yhi[w]);
     int labelled = 0;
     plot_panel *leg = plot_get_panel(f, 2 * cols - 1);
     for (int c = 0; c < cols; c++) {
-        const sweep_result *res = c ? &fol : &out->sweep;
+        const sweep_result *res = c ? fol : fresh;
         char ids[BIF_MAX_IDS][ATTRACTOR_ID_LEN];
         int nids = 0;
         bif_column col = {res,
@@ -358,7 +362,7 @@ int fig_bifurcation(fig_request *q, fig_result *out)
             col.how = "following the attractor";
         if (bif_draw(q, &col, step) != PLOT_OK) {
             plot_free(f);
-            sweep_result_free(&fol);
+            sweep_result_free(&own);
             return fig_fail(out, FIG_EFAIL, "figure: out of memory");
         }
     }
@@ -372,7 +376,7 @@ int fig_bifurcation(fig_request *q, fig_result *out)
         if (cols > 1 && yhi[w] > ylo[w]) /* the same scale side by side */
             plot_ylim(pp, ylo[w] - 0.05 * (yhi[w] - ylo[w]), yhi[w] + 0.05 * (yhi[w] - ylo[w]));
     }
-    sweep_result_free(&fol);
+    sweep_result_free(&own);
     char cap[512], cap2[640];
     fig_caption(&q->r.p, &q->r.rc, q->r.sw.param, -1, cap, sizeof cap);
     char win[96];

@@ -1,6 +1,7 @@
 /*
  * capsule report's parts (app/cmd/cmd_report.c is the command): the figures it makes
- * (report_figs.c), the sections of report.md that set each of the paper's claims against the
+ * (report_figs.c) and what it computes once for a figure and the section that cites it
+ * (report_make.c), the sections of report.md that set each of the paper's claims against the
  * program's own number, computed by the report run itself (report_claims.c: the elasticity and
  * viscosity sweeps, the symmetry; report_ps3.c: Fig. 14's parameter set and anisotropic
  * friction; report_paper.c: what the paper's numerics and its misprinted Eq. 18 change).
@@ -15,6 +16,10 @@
 #include "cli.h"
 #include "fig.h"
 
+/* The branches the report computes once, each for its continuation figure, the figures that
+ * draw its follow sweep, and the section that cites it. */
+enum report_branch_id { REPORT_NO_BRANCH = 0, REPORT_RHO, REPORT_NU, REPORT_NBRANCH };
+
 /* A figure of the report: what `capsule figure SPEC -o FILE` makes. */
 typedef struct report_figure {
     const char *file;
@@ -22,7 +27,24 @@ typedef struct report_figure {
     fig_spec spec;     /* the kind and its options, by value */
     const char *params;
     const char *notes; /* how it differs from the paper's figure and why */
+    int branch;        /* enum report_branch_id: the branch it draws (the continuation figure
+                        * whose branch it is, or a bifurcation diagram that draws its follow
+                        * sweep), REPORT_NO_BRANCH: it computes all it draws */
 } report_figure;
+
+/* A branch: the prepared options of its continuation figure (o.q.r is the run), the sweep
+ * following the attractor up and down (fig_follow_sweep) and the continuation (fig_cont_run);
+ * and the sweep from the fresh start of the bifurcation diagram that draws it (fig_sweep of
+ * that figure's options fo); all from the paper's set with the user's --set. */
+typedef struct report_branch {
+    int state, fresh_state; /* 0: not computed yet, 1: computed, -1: failed (msg says why) */
+    fig_options o;
+    sweep_result follow;
+    cont_result cont;
+    fig_options fo;
+    sweep_result fresh;
+    char msg[FIG_MSG];
+} report_branch;
 
 /* The figures, in the order of report.md. */
 extern const report_figure report_figures[];
@@ -38,6 +60,7 @@ typedef struct report_row {
 /* What the figures and sections share: the user's --preset (the figures') and --set (applied
  * on top of the paper's sets), the summary rows collected, and progress on stderr. */
 typedef struct report_ctx {
+    const char *dir;    /* where the figures go */
     const char *preset; /* the user's --preset for the figures, or NULL: the paper's sets */
     char **sets;
     int nsets;
@@ -45,14 +68,24 @@ typedef struct report_ctx {
     int tty; /* say on stderr what is being computed */
     report_row rows[REPORT_ROWS];
     int nrows;
+    report_branch br[REPORT_NBRANCH]; /* computed once, when first needed (report_make.c) */
 } report_ctx;
 
-/* Make figure k of report_figures into out (the user's preset and --set applied, as its
- * command in report.md says); an exit code, errors printed. */
-int report_figure_make(const report_ctx *c, size_t k, const char *out);
+/* Make figure k of report_figures into DIR/FILE (the user's preset and --set applied, as its
+ * command in report.md says), drawing the report's branch where it has one; an exit code,
+ * errors printed. */
+int report_figure_make(report_ctx *c, size_t k);
 /* The arguments of capsule figure that make figure k alone, without -o (fig_spec_command);
  * malloc'd, NULL when out of memory. */
 char *report_figure_command(const report_ctx *c, size_t k);
+/* Branch id (its continuation and follow sweep), computed on the first call: NULL when it
+ * failed (c->br[id].msg says why). */
+const report_branch *report_branch_get(report_ctx *c, int id);
+/* The fresh-start sweep of branch id's bifurcation diagram, computed on the first call; NULL
+ * when it failed. */
+const sweep_result *report_fresh_get(report_ctx *c, int id);
+/* Free what was computed once. */
+void report_ctx_free(report_ctx *c);
 
 /* The parameters and run options of the shipped preset NAME with the user's --set on top
  * (cli_run_finish); 0, or -1 with the error printed. Free with cli_run_free. */

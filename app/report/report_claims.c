@@ -16,67 +16,66 @@
 #include "cont_cli.h"
 #include "status.h"
 
-/* A continuation of the report: its run (parameters, options), configuration and result. */
+/* A branch of the report (report_branch_get: the continuation drawn in its figure) as the
+ * sections read it: the run it was made with, its configuration for Newton's method at a
+ * value, the result. */
 typedef struct branch_run {
-    cli_run r;
+    const cli_run *r;
     cont_config c;
-    cont_result res;
-    int ok;
+    const cont_result *res;
 } branch_run;
 
-/* Follow the orbit of PRESET's steady state at PARAM = from to `to` (as capsule continue). */
-static int branch_follow(const report_ctx *ctx, const char *preset, const char *param, double from,
-                         double to, branch_run *b, FILE *f)
+/* The report's branch id into b; -1 with the failure said in f. */
+static int branch_of(report_ctx *ctx, int id, branch_run *b, FILE *f)
 {
     memset(b, 0, sizeof *b);
-    if (report_run_of(ctx, preset, &b->r) != 0)
-        return -1;
-    b->r.sw.param = params_find(param);
-    b->r.sw.from = from;
-    b->r.sw.to = to;
-    cont_cli_opts o;
-    memset(&o, 0, sizeof o);
-    cont_cli_start start;
-    char err[400];
-    if (cont_cli_run(&b->r, &o, &b->res, &start, err, sizeof err) != CAP_OK || b->res.nbr == 0) {
-        fprintf(f, "**The continuation failed: %s.**\n\n", err);
+    const report_branch *s = report_branch_get(ctx, id);
+    if (!s) {
+        fprintf(f, "**The continuation failed: %s.**\n\n", ctx->br[id].msg);
         return -1;
     }
+    b->r = &s->o.q.r;
+    b->res = &s->cont;
     cont_config_default(&b->c);
-    b->c.param = b->r.sw.param;
-    b->c.from = from;
-    b->c.to = to;
-    b->c.period = b->res.br[0].period;
-    b->c.opt = b->r.rc.opt;
-    b->ok = 1;
+    b->c.param = b->r->sw.param;
+    b->c.from = b->r->sw.from;
+    b->c.to = b->r->sw.to;
+    b->c.period = b->res->br[0].period;
+    b->c.opt = b->r->rc.opt;
     return 0;
-}
-
-static void branch_free(branch_run *b)
-{
-    cont_result_free(&b->res);
-    cli_run_free(&b->r);
 }
 
 /* The progression on branch 0 at value (Newton's method there); NAN when not on it. */
 static double branch_at(const branch_run *b, double value)
 {
     cont_point pt;
-    if (cont_point_at(&b->r.p, &b->c, &b->res.br[0], value, &pt) != CAP_OK)
+    if (cont_point_at(&b->r->p, &b->c, &b->res->br[0], value, &pt) != CAP_OK)
         return NAN;
     return pt.progression;
 }
 
+/* Is point i of br a pitchfork: where the branch meets the symmetric orbit, whose progression
+ * is zero (the sections name it apart; with a looser tolerance its located point can fall a
+ * hair past the zero)? */
+static int at_pitchfork(const cont_branch *br, size_t i)
+{
+    for (size_t k = 0; k < br->nsp; k++)
+        if (br->sp[k].kind == CONT_PITCHFORK && br->sp[k].point == (int)i)
+            return 1;
+    return 0;
+}
+
 /* The zeros of the progression along branch 0 (where it changes sign between two points,
- * refined by the secant method on cont_point_at); how many, at most max. */
+ * refined by the secant method on cont_point_at) but at a pitchfork; how many, at most max. */
 static int branch_zeros(const branch_run *b, double *z, int max)
 {
-    const cont_branch *br = &b->res.br[0];
+    const cont_branch *br = &b->res->br[0];
     int n = 0;
     for (size_t i = 0; i + 1 < br->npts && n < max; i++) {
         double a = br->pts[i].param, fa = br->pts[i].progression;
         double c = br->pts[i + 1].param, fc = br->pts[i + 1].progression;
-        if (br->symmetric || !(fa * fc < 0) || fabs(fa) < 1e-9 || fabs(fc) < 1e-9)
+        if (br->symmetric || !(fa * fc < 0) || fabs(fa) < 1e-9 || fabs(fc) < 1e-9 ||
+            at_pitchfork(br, i) || at_pitchfork(br, i + 1))
             continue;
         for (int it = 0; it < 6 && fabs(c - a) > 1e-10; it++) {
             double m = c - fc * (c - a) / (fc - fa), fm = branch_at(b, m);
@@ -115,11 +114,11 @@ static double branch_interp(const cont_branch *br, double value)
     return NAN;
 }
 
-/* A sweep of b's parameter with the report's run options; 0 or -1. */
-static int sweep_of(const report_ctx *ctx, const branch_run *b, double from, double to, int n,
-                    int ic, sweep_result *res)
+/* A sweep of r's parameter with r's run options; 0 or -1. */
+static int sweep_of(const report_ctx *ctx, const cli_run *r0, double from, double to, int n, int ic,
+                    sweep_result *res)
 {
-    cli_run r = b->r;
+    cli_run r = *r0;
     r.sw.from = from;
     r.sw.to = to;
     r.sw.steps = n;
@@ -139,35 +138,32 @@ int report_rho(report_ctx *ctx, FILE *f)
     fputs("## The elasticity sweep (Fig. 3, Table 2 PS1): the paper's claims\n\n"
           "Our numbers come from the periodic orbit behind Fig. 3 followed by continuation from "
           "rho = 0.05 to 1.5 (`capsule continue --preset table2-ps1 --param rho --from 0.05 "
-          "--to 1.5`; figure fig03-continuation-rho.png), every special point located to 1e-8 "
+          "--to 1.5 --tol 1e-10`, the branch of figure fig03-continuation-rho.png), every special "
+          "point located to 1e-8 "
           "in rho, and from the fresh-start sweep of Fig. 3 (146 values).\n\n",
           f);
-    if (branch_follow(ctx, "table2-ps1", "rho", 0.05, 1.5, &b, f) != 0) {
-        branch_free(&b);
+    if (branch_of(ctx, REPORT_RHO, &b, f) != 0)
         return -1;
-    }
-    const cont_branch *br = &b.res.br[0];
-    const capsule_params *p = &b.r.p;
+    const cont_branch *br = &b.res->br[0];
+    const capsule_params *p = &b.r->p;
     const cont_special *opt[8], *pf[2];
     int nopt = specials(br, CONT_OPTIMUM, opt, 8), npf = specials(br, CONT_PITCHFORK, pf, 2);
     double zeros[8];
     int nz = branch_zeros(&b, zeros, 8);
-    sweep_result sw;
-    memset(&sw, 0, sizeof sw);
-    int have_sw = sweep_of(ctx, &b, 0.05, 1.5, 146, SWEEP_FRESH, &sw) == 0;
+    const sweep_result *sw = report_fresh_get(ctx, REPORT_RHO);
     int on_mirror = 0, compared = 0;
     double pi_at = NAN;
-    for (size_t i = 0; have_sw && i < sw.n; i++) {
-        const sweep_point *pt = &sw.pts[i];
+    for (size_t i = 0; sw && i < sw->n; i++) {
+        const sweep_point *pt = &sw->pts[i];
         double vb = branch_interp(br, pt->value);
         if (pt->status != CAP_OK || !isfinite(vb) || fabs(vb) < 1e-6)
             continue;
         compared++;
         on_mirror += fabs(pt->avg_progression - vb) > fabs(pt->avg_progression + vb);
-        if (i > 0 && isnan(pi_at) && sw.pts[i - 1].theta_max >= M_PI && pt->theta_max < M_PI)
-            pi_at = sw.pts[i - 1].value + (M_PI - sw.pts[i - 1].theta_max) /
-                                              (pt->theta_max - sw.pts[i - 1].theta_max) *
-                                              (pt->value - sw.pts[i - 1].value);
+        if (i > 0 && isnan(pi_at) && sw->pts[i - 1].theta_max >= M_PI && pt->theta_max < M_PI)
+            pi_at = sw->pts[i - 1].value + (M_PI - sw->pts[i - 1].theta_max) /
+                                               (pt->theta_max - sw->pts[i - 1].theta_max) *
+                                               (pt->value - sw->pts[i - 1].value);
     }
     char c1[48], c2[48], c3[48], c4[48], s[200];
     /* grazing at 0.25 */
@@ -282,8 +278,6 @@ int report_rho(report_ctx *ctx, FILE *f)
     snprintf(why, sizeof why, "0.5 %s (a zero at %.3f); 0.7 %s (a zero at %.3f): the curve's shift",
              ok05 ? "agrees" : "differs", z05, ok07 ? "agrees" : "progresses", z07);
     report_row_add(ctx, "rho", "no net progress", "rho = 0.5 and 0.7", s, why);
-    sweep_result_free(&sw);
-    branch_free(&b);
     return 0;
 }
 
@@ -293,16 +287,18 @@ int report_nu(report_ctx *ctx, FILE *f)
     branch_run b;
     fputs("## The viscosity sweep (Fig. 8, Table 2 PS2): the paper's claims\n\n"
           "Our numbers: the orbit of the run at nu = 5.1 followed down to 0.01 by continuation "
-          "(`capsule continue --preset table2-ps2 --from 5.1 --to 0.01`; figure "
-          "fig08-continuation-nu.png), and sweeps of 103 values from the fresh start and "
+          "(`capsule continue --preset table2-ps2 --from 5.1 --to 0.01 --tol 1e-10`, the branch of "
+          "figure fig08-continuation-nu.png), and sweeps of 103 values from the fresh start and "
           "following the attractor upwards.\n\n",
           f);
-    if (branch_follow(ctx, "table2-ps2", "nu", 5.1, 0.01, &b, f) != 0) {
-        branch_free(&b);
+    cli_run r; /* the sweeps' and the single runs': the report's (100 + 100 periods) */
+    if (report_run_of(ctx, "table2-ps2", &r) != 0 || branch_of(ctx, REPORT_NU, &b, f) != 0) {
+        cli_run_free(&r);
         return -1;
     }
-    const cont_branch *br = &b.res.br[0];
-    const capsule_params *p = &b.r.p;
+    r.sw.param = b.r->sw.param;
+    const cont_branch *br = &b.res->br[0];
+    const capsule_params *p = &b.r->p;
     int bifs = 0, seqs = 0, unstable = 0;
     double maxmod = 0, maxmod_at = NAN;
     for (size_t i = 0; i < br->nsp; i++) {
@@ -322,8 +318,8 @@ int report_nu(report_ctx *ctx, FILE *f)
     sweep_result fr, fo;
     memset(&fr, 0, sizeof fr);
     memset(&fo, 0, sizeof fo);
-    int okf = sweep_of(ctx, &b, 0.01, 5.1, 103, SWEEP_FRESH, &fr) == 0;
-    int oko = sweep_of(ctx, &b, 0.01, 5.1, 103, SWEEP_FOLLOW, &fo) == 0;
+    int okf = sweep_of(ctx, &r, 0.01, 5.1, 103, SWEEP_FRESH, &fr) == 0;
+    int oko = sweep_of(ctx, &r, 0.01, 5.1, 103, SWEEP_FOLLOW, &fo) == 0;
     int noper = 0, period1 = 0;
     double mir_lo = NAN, mir_hi = NAN;
     for (size_t i = 0; okf && i < fr.n; i++) {
@@ -384,7 +380,7 @@ int report_nu(report_ctx *ctx, FILE *f)
         char id[2][ATTRACTOR_ID_LEN] = {"", ""};
         double v[2] = {NAN, NAN};
         for (int k = 0; k < 2; k++) {
-            run_config rc = b.r.rc;
+            run_config rc = r.rc;
             rc.samples = 0;
             if (k) { /* the figure's sweep settings (cli_run_finish, CLI_TASK_SWEEP) */
                 rc.opt.tol = CLI_SWEEP_TOL;
@@ -485,6 +481,6 @@ int report_nu(report_ctx *ctx, FILE *f)
     }
     sweep_result_free(&fr);
     sweep_result_free(&fo);
-    branch_free(&b);
+    cli_run_free(&r);
     return 0;
 }
