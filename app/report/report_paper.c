@@ -186,42 +186,25 @@ static int curve(const report_ctx *c, int k, const double *rho, double *v)
     return st == CAP_OK ? 0 : -1;
 }
 
-/* The command that makes one value of the Eq. 18 row (rho = R): capsule run with the
+/* The command that makes one value of the Eq. 18 row (rho = R), into f: capsule run with the
  * variant, the paper's method and the curve's run, the user's --set after the paper's set. */
-static const char *eq18_command(const report_ctx *c, char *buf, size_t len)
+static void eq18_command(const report_ctx *c, FILE *f)
 {
     cli_run r;
     double T = report_run_of(c, "table2-ps1", &r) == 0 ? params_period(&r.p) : NAN;
-    int n = snprintf(buf, len, "capsule run --preset table2-ps1");
-    for (int k = 0; k < c->nsets && n >= 0 && (size_t)n < len; k++)
-        n += snprintf(buf + n, len - (size_t)n, " --set %s", c->sets[k]);
-    if (n >= 0 && (size_t)n < len)
-        snprintf(buf + n, len - (size_t)n,
-                 " --set rho=R --set friction=sign --set equations=eq18 --method euler-cromer "
-                 "--dt %.17g --transient %d --periods %d",
-                 T / 1000, r.rc.transient, r.rc.periods);
+    fputs("capsule run --preset table2-ps1", f);
+    for (int k = 0; k < c->nsets; k++)
+        fprintf(f, " --set %s", c->sets[k]);
+    fprintf(f,
+            " --set rho=R --set friction=sign --set equations=eq18 --method euler-cromer "
+            "--dt %.17g --transient %d --periods %d",
+            T / 1000, r.rc.transient, r.rc.periods);
     cli_run_free(&r);
-    return buf;
 }
 
-int report_numerics(report_ctx *c, FILE *f)
+/* The table of the curves' readings (p for the centimetres). */
+static void numerics_table(const reading *rd, const capsule_params *p, FILE *f)
 {
-    report_say(c, "the paper's numerics and Eq. 18");
-    double rho[NRHO], v[NVAR][NRHO];
-    reading rd[NVAR];
-    capsule_params p;
-    params_default(&p);
-    for (int i = 0; i < NRHO; i++)
-        rho[i] = sweep_value(0.05, 1.5, NRHO, i);
-    int failed = 0;
-    for (int k = 0; k < NVAR; k++) {
-        if (curve(c, k, rho, v[k]) != 0) {
-            failed = 1;
-            rd[k].ok = 0;
-            continue;
-        }
-        read_curve(rho, v[k], &rd[k]);
-    }
     fputs("## What the integrator, Sign() and the misprinted Eq. 18 explain\n\n"
           "The paper integrated its Eq. 18 in MATLAB with Euler-Cromer and a smoothed Sign() "
           "(Sect. 3; RK4 for Fig. 14), without stick events. Fig. 3's curve (Table 2 PS1, a "
@@ -243,22 +226,27 @@ int report_numerics(report_ctx *c, FILE *f)
         }
         char b[8][48];
         fprintf(f, "| %s | %.3f (%s) |", variants[k].label, r->x[0],
-                report_cm(b[0], sizeof b[0], &p, r->v[0]));
+                report_cm(b[0], sizeof b[0], p, r->v[0]));
         if (r->have_inner)
-            fprintf(f, " %.3f (%s) | %.3f (%s) |", r->x[1], report_cm(b[1], 48, &p, r->v[1]),
-                    r->x[2], report_cm(b[2], 48, &p, r->v[2]));
+            fprintf(f, " %.3f (%s) | %.3f (%s) |", r->x[1], report_cm(b[1], 48, p, r->v[1]),
+                    r->x[2], report_cm(b[2], 48, p, r->v[2]));
         else
             fputs(" none | none |", f);
-        fprintf(f, " %.3f (%s) | %s | %s | %s |\n", r->x[3], report_cm(b[3], 48, &p, r->v[3]),
-                report_cm(b[4], 48, &p, r->at05), report_cm(b[5], 48, &p, r->at07),
-                report_cm(b[6], 48, &p, r->stiff));
+        fprintf(f, " %.3f (%s) | %s | %s | %s |\n", r->x[3], report_cm(b[3], 48, p, r->v[3]),
+                report_cm(b[4], 48, p, r->at05), report_cm(b[5], 48, p, r->at07),
+                report_cm(b[6], 48, p, r->stiff));
     }
     fputs("\n(Progression in cm per period; each extremum to about 0.003 in rho on this grid, "
           "the continuation below locates the program's to 1e-8.)\n\n",
           f);
-    /* what the rows say */
+}
+
+/* The largest shift of an extremum from the program's among the rows that change only the
+ * numerics, and the row with it. */
+static double numerics_shift(const reading *rd, int *worst)
+{
     double shift = 0;
-    int worst = 0;
+    *worst = 0;
     for (int k = 1; k < NVAR; k++) {
         if (!rd[k].ok || !rd[0].ok || !variants[k].numerics)
             continue;
@@ -266,45 +254,16 @@ int report_numerics(report_ctx *c, FILE *f)
             if ((e == 0 || e == 3 || (rd[k].have_inner && rd[0].have_inner)) &&
                 fabs(rd[k].x[e] - rd[0].x[e]) > shift) {
                 shift = fabs(rd[k].x[e] - rd[0].x[e]);
-                worst = k;
+                *worst = k;
             }
     }
-    double big = 0, ref = 0;
-    for (int i = 0; i < NRHO; i++) {
-        if (isfinite(v[ROW_EQ18][i]))
-            big = fmax(big, fabs(v[ROW_EQ18][i]));
-        if (isfinite(v[ROW_PROGRAM][i]))
-            ref = fmax(ref, fabs(v[ROW_PROGRAM][i]));
-    }
-    char b1[48], b2[48], b3[48];
-    fprintf(f,
-            "- Integrator, step and Sign(): the rows that change only the numerics put the four "
-            "extrema within %.3f in rho of the program's (the most: %s); none "
-            "moves the inner pair from about 0.44 and 0.55 towards the paper's 0.65 and 0.75. "
-            "What Sign() does change is rho > 1: "
-            "without stick events the capsule creeps (up to %s per period with the paper's "
-            "method, %s with dt = 0.05) where the exact model's symmetric motion stands still "
-            "(%s): that creep, not a real drift, is what the paper's Figs. 6 and 7 can show "
-            "for rho = 1.5 and 5.\n",
-            shift, variants[worst].label, report_cm(b1, sizeof b1, &p, rd[ROW_PAPER].stiff),
-            report_cm(b2, sizeof b2, &p, rd[ROW_COARSE].stiff),
-            report_cm(b3, sizeof b3, &p, rd[ROW_PROGRAM].stiff));
-    fputs("- Eq. 18 with its one wrong term corrected (A42 with +mu nu sin(y1) Sign(y4)) is the "
-          "program's slip field (docs/MODEL.md 2.1) written another way, equal to rounding "
-          "(tests/test_model.c): the paper's method above is Eq. 18 as derived.\n",
-          f);
-    char cmd[1400];
-    fprintf(f,
-            "- Eq. 18 as printed (A42 with -nu sin(y1) Sign(y4)) adds -(1 + mu) nu Sign(X') "
-            "sin(theta) theta' / Delta to X'', of the size of X'' itself: the progression "
-            "reaches %s per period (%.0f times the program's largest, %s) and the curve has "
-            "none of the paper's features: no local maximum and minimum, its maximum at the "
-            "start of the range (row above). Whatever the paper's code integrated, it was not "
-            "this: the misprint is in the typesetting and explains nothing. Each value of its "
-            "row is the cm per period of `%s` at that rho (the program's model variant "
-            "equations=eq18).\n",
-            report_cm(b1, sizeof b1, &p, big), ref > 0 ? big / ref : NAN,
-            report_cm(b2, sizeof b2, &p, ref), eq18_command(c, cmd, sizeof cmd));
+    return shift;
+}
+
+/* What else is ruled out (the normal force, the mass ratio, the start, the printed parameters:
+ * the row nearest the paper's four extrema), and what stays open. */
+static void numerics_ruled_out(const reading *rd, FILE *f)
+{
     /* the row nearest the paper's four extrema */
     static const double paper_x[4] = {0.25, 0.65, 0.75, 0.9};
     int nearest = 0;
@@ -339,6 +298,66 @@ int report_numerics(report_ctx *c, FILE *f)
             "printed parameter, so it lies in what the paper's code computed that its text "
             "does not say.\n\n",
             pmove, variants[nearest].label, dmin);
+}
+
+int report_numerics(report_ctx *c, FILE *f)
+{
+    report_say(c, "the paper's numerics and Eq. 18");
+    double rho[NRHO], v[NVAR][NRHO];
+    reading rd[NVAR];
+    capsule_params p;
+    params_default(&p);
+    for (int i = 0; i < NRHO; i++)
+        rho[i] = sweep_value(0.05, 1.5, NRHO, i);
+    int failed = 0;
+    for (int k = 0; k < NVAR; k++) {
+        if (curve(c, k, rho, v[k]) != 0) {
+            failed = 1;
+            rd[k].ok = 0;
+            continue;
+        }
+        read_curve(rho, v[k], &rd[k]);
+    }
+    numerics_table(rd, &p, f);
+    int worst;
+    double shift = numerics_shift(rd, &worst);
+    double big = 0, ref = 0;
+    for (int i = 0; i < NRHO; i++) {
+        if (isfinite(v[ROW_EQ18][i]))
+            big = fmax(big, fabs(v[ROW_EQ18][i]));
+        if (isfinite(v[ROW_PROGRAM][i]))
+            ref = fmax(ref, fabs(v[ROW_PROGRAM][i]));
+    }
+    char b1[48], b2[48], b3[48];
+    fprintf(f,
+            "- Integrator, step and Sign(): the rows that change only the numerics put the four "
+            "extrema within %.3f in rho of the program's (the most: %s); none "
+            "moves the inner pair from about 0.44 and 0.55 towards the paper's 0.65 and 0.75. "
+            "What Sign() does change is rho > 1: "
+            "without stick events the capsule creeps (up to %s per period with the paper's "
+            "method, %s with dt = 0.05) where the exact model's symmetric motion stands still "
+            "(%s): that creep, not a real drift, is what the paper's Figs. 6 and 7 can show "
+            "for rho = 1.5 and 5.\n",
+            shift, variants[worst].label, report_cm(b1, sizeof b1, &p, rd[ROW_PAPER].stiff),
+            report_cm(b2, sizeof b2, &p, rd[ROW_COARSE].stiff),
+            report_cm(b3, sizeof b3, &p, rd[ROW_PROGRAM].stiff));
+    fputs("- Eq. 18 with its one wrong term corrected (A42 with +mu nu sin(y1) Sign(y4)) is the "
+          "program's slip field (docs/MODEL.md 2.1) written another way, equal to rounding "
+          "(tests/test_model.c): the paper's method above is Eq. 18 as derived.\n",
+          f);
+    fprintf(f,
+            "- Eq. 18 as printed (A42 with -nu sin(y1) Sign(y4)) adds -(1 + mu) nu Sign(X') "
+            "sin(theta) theta' / Delta to X'', of the size of X'' itself: the progression "
+            "reaches %s per period (%.0f times the program's largest, %s) and the curve has "
+            "none of the paper's features: no local maximum and minimum, its maximum at the "
+            "start of the range (row above). Whatever the paper's code integrated, it was not "
+            "this: the misprint is in the typesetting and explains nothing. Each value of its "
+            "row is the cm per period of `",
+            report_cm(b1, sizeof b1, &p, big), ref > 0 ? big / ref : NAN,
+            report_cm(b2, sizeof b2, &p, ref));
+    eq18_command(c, f);
+    fputs("` at that rho (the program's model variant equations=eq18).\n", f);
+    numerics_ruled_out(rd, f);
     if (rd[ROW_PROGRAM].ok && rd[ROW_PAPER].ok) {
         char ours[200], why[240];
         snprintf(ours, sizeof ours,
