@@ -4,7 +4,8 @@
  * The panel builders' stuck intervals agree with the core's stuck time, found two ways.
  * Print: the default PNG is its size in cm at 300 dpi and says so (pHYs), the PDF page is that
  * size, a 51,000-point bifurcation diagram is a few SVG paths, and the builders' legends hide
- * no data. */
+ * no data. A figure given by value (as capsule report makes them) is the one its written
+ * command line makes. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -16,6 +17,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -23,6 +25,7 @@
 #include "fig.h"
 #include "fig_panel.h"
 #include "model.h"
+#include "report.h"
 
 static char dir[256];
 
@@ -419,6 +422,131 @@ static void test_legends_clear(void **state)
     }
 }
 
+/* Split a command line as a POSIX shell does for words without expansions: blanks part
+ * words, '...' quotes, \' is a quote (the forms fig_spec_command writes); argv points into
+ * buf. */
+static int shell_words(const char *line, char *buf, char **argv, int max)
+{
+    int n = 0, in_word = 0, quoted = 0;
+    char *o = buf;
+    for (const char *c = line; *c; c++) {
+        if (!quoted && *c == ' ') {
+            if (in_word)
+                *o++ = '\0';
+            in_word = 0;
+            continue;
+        }
+        if (!in_word) {
+            assert_true(n < max - 1);
+            argv[n++] = o;
+            in_word = 1;
+        }
+        if (*c == '\'')
+            quoted = !quoted;
+        else if (!quoted && *c == '\\' && c[1])
+            *o++ = *++c;
+        else
+            *o++ = *c;
+    }
+    *o = '\0';
+    argv[n] = NULL;
+    return n;
+}
+
+/* The options a request runs with, as the figure and its caption see them. */
+static void same_request(const fig_options *a, const fig_options *b)
+{
+    const fig_request *x = &a->q, *y = &b->q;
+    for (size_t i = 0; i < params_count(); i++)
+        assert_true(params_get(&x->r.p, (int)i) == params_get(&y->r.p, (int)i));
+    assert_memory_equal(&x->r.rc.opt, &y->r.rc.opt, sizeof x->r.rc.opt);
+    assert_int_equal(x->r.rc.transient, y->r.rc.transient);
+    assert_int_equal(x->r.rc.periods, y->r.rc.periods);
+    assert_int_equal(x->r.rc.converge, y->r.rc.converge);
+    assert_true(x->r.rc.conv_tol == y->r.rc.conv_tol && x->r.rc.coarse_tol == y->r.rc.coarse_tol);
+    assert_int_equal(x->r.sw.param, y->r.sw.param);
+    assert_true(x->r.sw.steps == y->r.sw.steps &&
+                (x->r.sw.steps == 0 || (x->r.sw.from == y->r.sw.from && x->r.sw.to == y->r.sw.to)));
+    assert_int_equal(x->r.sw.ic, y->r.sw.ic);
+    assert_int_equal(x->r.sw.direction, y->r.sw.direction);
+    assert_int_equal(x->nvalues, y->nvalues);
+    for (int i = 0; i < x->nvalues; i++)
+        assert_true(x->values[i] == y->values[i]);
+    assert_memory_equal(&x->x, &y->x, sizeof x->x);
+    assert_memory_equal(&x->y, &y->y, sizeof x->y);
+    assert_int_equal(x->follow, y->follow);
+    assert_int_equal(x->cont_mirror, y->cont_mirror);
+    assert_int_equal(x->xscale, y->xscale);
+    assert_true(x->w == y->w && x->h == y->h && x->dpi == y->dpi);
+}
+
+/* A figure given by value (fig_spec, as capsule report makes its figures) is the figure its
+ * command line makes: for every figure of the report, and with a preset path that has spaces
+ * and a quote in it and a --set on top, the command fig_spec_command writes, split as a shell
+ * splits it and parsed by capsule figure's option tables, gives the same request as the values
+ * themselves; the numbers are written in their fewest digits. */
+static void test_spec_command(void **state)
+{
+    (void)state;
+    char odd[300], path[320], png[320];
+    snprintf(odd, sizeof odd, "%s/it's a preset", dir);
+    assert_int_equal(mkdir(odd, 0777), 0);
+    snprintf(path, sizeof path, "%s/table 1.ini", odd);
+    FILE *f = fopen(path, "w"), *g = fopen("presets/table1-ps1.ini", "r");
+    assert_non_null(f);
+    assert_non_null(g);
+    for (int ch; (ch = fgetc(g)) != EOF;)
+        fputc(ch, f);
+    fclose(g);
+    fclose(f);
+    out(png, sizeof png, "spec.png");
+    char *more[] = {"h=0.9"};
+    for (int variant = 0; variant < 2; variant++)
+        for (size_t k = 0; k < report_nfigures; k++) {
+            const fig_spec *s = &report_figures[k].spec;
+            const char *preset = variant ? path : NULL;
+            fig_options a, b;
+            assert_int_equal(fig_spec_options(s, preset, more, variant, png, &a), 0);
+            char *cmd = fig_spec_command(s, preset, more, variant);
+            assert_non_null(cmd);
+            if (variant && s->preset)
+                assert_non_null(strstr(cmd, "--preset '"));
+            char buf[2048], *argv[64];
+            int argc = shell_words(cmd, buf, argv, 60);
+            argv[argc++] = "-o";
+            argv[argc++] = png;
+            argv[argc] = NULL;
+            const fig_kind *kind = fig_kind_find(argv[0]);
+            assert_non_null(kind);
+            fig_options_init(&b, kind);
+            opt_group groups[FIG_GROUPS];
+            fig_kind_groups(kind, groups);
+            cmd_entry e = cmd_figure_entry;
+            e.groups = groups;
+            assert_int_equal(opt_parse(&e, argc, argv, &b, &b.q.r.given), OPT_GO);
+            assert_int_equal(fig_prepare(kind, &b), 0);
+            same_request(&a, &b);
+            if (variant && s->preset)
+                assert_string_equal(b.q.r.ps.name, "table1-ps1");
+            free(cmd);
+            fig_options_free(&a);
+            fig_options_free(&b);
+        }
+    fig_spec s = {.kind = "basins",
+                  .preset = "table2-ps2",
+                  .x = {"theta0", -3.14159265, 3.14159265, 61},
+                  .y = {"dtheta0", -3, 3, 61},
+                  .param = "nu",
+                  .from = 0.05,
+                  .to = 1.0 / 3,
+                  .steps = 7};
+    char *cmd = fig_spec_command(&s, NULL, NULL, 0);
+    assert_string_equal(cmd, "basins --preset table2-ps2 --param nu --from 0.05 --to "
+                             "0.3333333333333333 --steps 7 --x theta0:-3.14159265:3.14159265:61 "
+                             "--y dtheta0:-3:3:61");
+    free(cmd);
+}
+
 int main(void)
 {
     setenv("CAPSULE_PRESET_DIR", "presets", 1); /* run from the source tree */
@@ -434,6 +562,7 @@ int main(void)
         cmocka_unit_test(test_print_sizes),
         cmocka_unit_test(test_dense_svg),
         cmocka_unit_test(test_legends_clear),
+        cmocka_unit_test(test_spec_command),
     };
     int rc = cmocka_run_group_tests(tests, NULL, NULL);
     char cmd[600];
