@@ -107,5 +107,12 @@ if [ "$rc" -ne 2 ] || [ "$(wc -l <"$d/err2")" -ne 1 ] || [ -e "$d/bad/report.md"
     echo "report: bad preset gave exit $rc: $(cat "$d/err2")"
     fail=1
 fi
+# --set that cannot go together (eq18 without friction=sign): one line, exit 2, nothing written
+"$CAPSULE" report --set equations=eq18 -o "$d/bad2" 2>"$d/err3"
+rc=$?
+if [ "$rc" -ne 2 ] || [ "$(wc -l <"$d/err3")" -ne 1 ] || [ -e "$d/bad2/report.md" ]; then
+    echo "report: --set equations=eq18 gave exit $rc: $(cat "$d/err3")"
+    fail=1
+fi
 [ "$fail" = 0 ] && echo "report.sh: ok ($n figures)"
 exit $fail

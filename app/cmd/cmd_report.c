@@ -3,7 +3,7 @@
  * (the shipped presets), with the branches behind Figs. 3 and 8 followed by continuation, the
  * basins that show the symmetry and the anisotropic friction Fig. 14 needs beside them, written
  * into one directory with report.md. report.md sets each of the paper's claims against the
- * program's number, computed by the same run (app/report_*.c), says why they differ with the
+ * program's number, computed by the same run (app/report/report_*.c), says why they differ with the
  * evidence, and lists each figure (app/report/report_figs.c) with its parameters, the exact command
  * that makes it alone and how it differs from the paper's figure. Every figure is made from its
  * options given by value (app/fig's fig_spec, as capsule figure's parse would set them), and
@@ -24,6 +24,8 @@
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
+
+#include "status.h"
 
 typedef struct report_args {
     const char *dir, *preset;
@@ -283,10 +285,31 @@ static char *sets_text(const report_args *a)
     return buf;
 }
 
+/* The --set together on the default parameters (Table 1 PS1, which some figures use): one
+ * error for choices that need each other (equations=eq18 without friction=sign) rather than
+ * one per figure and section. */
+static int sets_valid(const report_args *a)
+{
+    capsule_params q;
+    params_default(&q);
+    char name[64], msg[300];
+    for (int k = 0; k < a->nset; k++) {
+        const char *eq = strchr(a->set[k], '=');
+        snprintf(name, sizeof name, "%.*s", (int)(eq - a->set[k]), a->set[k]);
+        params_set_text(&q, name, eq + 1, msg, sizeof msg);
+    }
+    if (params_validate(&q, msg, sizeof msg) == CAP_OK)
+        return 1;
+    cli_error("report: --set: %s", msg);
+    return 0;
+}
+
 int cmd_report(int argc, char **argv)
 {
     report_args a = {.dir = "report"};
     int rc = opt_parse(&cmd_report_entry, argc, argv, &a, NULL);
+    if (rc == OPT_GO && !sets_valid(&a))
+        rc = EXIT_USAGE;
     if (rc != OPT_GO) {
         for (int k = 0; k < a.nset; k++)
             free(a.set[k]);

@@ -5,16 +5,14 @@
  * computed when first needed, by the section that cites them or by the figure, and every figure
  * that draws one is handed it (fig_given) instead of computing it again, when it would compute
  * the very same thing: the figures are made from the paper's sets (no user preset) and their
- * request has the same parameters, run and sweep as the branch's. The fresh-start sweep of
- * Table 2 PS1 that two sections read is computed once the same way.
+ * request has the same parameters, run and sweep as the branch's. The sweep from the fresh
+ * start of the bifurcation diagram that draws a branch (Fig. 3's) is computed once the same
+ * way, for the diagram and the section that reads it.
  */
 #include "report.h"
 
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
-
-#include "status.h"
 
 /* "DIR/FILE" of figure k, malloc'd (NULL when out of memory). */
 static char *out_of(const report_ctx *c, size_t k)
