@@ -518,13 +518,12 @@ static void test_spec_command(void **state)
             argv[argc] = NULL;
             const fig_kind *kind = fig_kind_find(argv[0]);
             assert_non_null(kind);
-            fig_options_init(&b, kind);
+            memset(&b, 0, sizeof b);
             opt_group groups[FIG_GROUPS];
             fig_kind_groups(kind, groups);
             cmd_entry e = cmd_figure_entry;
             e.groups = groups;
-            assert_int_equal(opt_parse(&e, argc, argv, &b, &b.q.r.given), OPT_GO);
-            assert_int_equal(fig_prepare(kind, &b), 0);
+            assert_int_equal(fig_start(kind, &e, argc, argv, &b), OPT_GO);
             same_request(&a, &b);
             if (variant && s->preset)
                 assert_string_equal(b.q.r.ps.name, "table1-ps1");

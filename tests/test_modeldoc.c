@@ -1,6 +1,6 @@
 /*
  * The model document's parameter table (docs/MODEL.md 1.1) against the program's own
- * (core/params.c's PARAM_TABLE, read through params_info): every parameter must have one row,
+ * (core/params.h's PARAM_TABLE, read through params_info): every parameter must have one row,
  * and its default, range and unit must be the program's. The document is read from
  * $CAPSULE_SRC/docs/MODEL.md (default: the current directory, the source tree when make test
  * runs). A derived parameter's default is its value at the defaults of the primary ones, which

@@ -3,8 +3,9 @@
  * are app/fig's (fig_kind.c); the command parses the options of the kind named first from its
  * command line into a fig_options (one parse over the kind's option groups: those of every
  * kind, --values for the kinds that take them, the kind's own, the view of the 3D kinds, the
- * sweep and run options), then fig_prepare checks them before any work and fig_make builds and
- * writes the figure. --help lists the kinds with their own options.
+ * sweep and run options) in the figure's prologue (fig_start: the one of every command,
+ * app/cli/cli_start.c, with the kind's checks), which checks them before any work, then
+ * fig_make builds and writes the figure. --help lists the kinds with their own options.
  */
 #include "cli.h"
 #include "commands.h"
@@ -102,15 +103,15 @@ int cmd_figure(int argc, char **argv)
         return EXIT_USAGE;
     }
     fig_options a;
-    fig_options_init(&a, k);
+    memset(&a, 0, sizeof a);
     opt_group groups[FIG_GROUPS];
     char name[64], usage[256], about[512];
     cmd_entry e =
         kind_entry(k, groups, name, sizeof name, usage, sizeof usage, about, sizeof about);
-    /* argv[1] (the kind) stands where opt_parse expects the command's name */
-    int rc = opt_parse(&e, argc - 1, argv + 1, &a, &a.q.r.given);
+    /* argv[1] (the kind) stands where the prologue's parse expects the command's name */
+    int rc = fig_start(k, &e, argc - 1, argv + 1, &a);
     if (rc == OPT_GO)
-        rc = fig_prepare(k, &a) ? EXIT_USAGE : fig_make(k, &a);
+        rc = fig_make(k, &a);
     fig_options_free(&a);
     return rc;
 }

@@ -16,6 +16,7 @@
 typedef struct lyap_args {
     cli_run r;
     int batches, json;
+    int periods; /* measured: --periods, else LYAP_DEFAULT_PERIODS */
 } lyap_args;
 
 static const opt_spec lyap_specs[] = {
@@ -101,96 +102,84 @@ static void print_text(const lyap_args *a, const lyapunov_config *c, const lyapu
                l->tangent_tau, cap_status_str(l->tangent_status));
 }
 
-static void json_list(FILE *o, const double *v, double scale)
-{
-    fputc('[', o);
-    for (int j = 0; j < 3; j++) {
-        if (j)
-            fputs(", ", o);
-        json_number(o, v[j] * scale);
-    }
-    fputc(']', o);
-}
-
 static void print_json(const lyap_args *a, const lyapunov_config *c, const lyapunov_result *l)
 {
-    FILE *o = stdout;
-    fputs("{\n  \"status\": ", o);
-    json_string(o, cap_status_name(l->status));
-    fputs(",\n  \"status_message\": ", o);
-    json_string(o, cap_status_str(l->status));
-    fputs(",\n  \"reduced_state\": [\"theta\", \"theta'\", \"X'\"]", o);
-    fputs(",\n  \"note\": ", o);
-    json_string(o, "exponents of the reduced state (theta, theta', X') per unit tau, largest "
-                   "first; X is excluded by translation invariance; null with annihilated true: "
-                   "-inf, X' annihilated by sticking");
-    fputs(",\n  \"exponents\": ", o);
-    json_list(o, l->exponent, 1.0);
-    fputs(",\n  \"errors\": ", o);
-    json_list(o, l->error, 1.0);
-    fputs(",\n  \"exponents_per_period\": ", o);
-    json_list(o, l->exponent, l->T);
-    fputs(",\n  \"annihilated\": [", o);
+    json_writer w;
+    json_begin(&w, stdout);
+    json_object(&w, NULL, JSON_LINES);
+    cli_json_status(&w, l->status);
+    cli_json_reduced(&w, "exponents of the reduced state (theta, theta', X') per unit tau, largest "
+                         "first; X is excluded by translation invariance; null with annihilated "
+                         "true: -inf, X' annihilated by sticking");
+    double per_period[3];
     for (int j = 0; j < 3; j++)
-        fprintf(o, "%s%s", j ? ", " : "", isinf(l->exponent[j]) ? "true" : "false");
-    fputs("],\n  \"T\": ", o);
-    json_number(o, l->T);
-    fprintf(o, ",\n  \"transient\": %d,\n  \"periods\": %d,\n  \"batches\": %d", c->transient,
-            l->periods, c->batches);
-    fprintf(o, ",\n  \"sticks\": %ld,\n  \"grazing\": %s", l->sticks,
-            l->tangent_status == CAP_OK ? "false" : "true");
-    fputs(",\n  \"verdict\": ", o);
-    json_string(o, l->status == CAP_OK ? verdict(l) : "");
-    fputs(",\n  \"method\": ", o);
-    json_string(o, c->opt.method->name);
-    fputs(",\n  \"tol\": ", o);
-    json_number(o, c->opt.tol);
-    fputs(",\n  \"preset\": ", o);
-    if (a->r.have_preset)
-        json_string(o, a->r.ps.name);
-    else
-        fputs("null", o);
-    fputs(",\n  \"params\": ", o);
-    json_params(o, &a->r.p);
-    fputs("\n}\n", o);
+        per_period[j] = l->exponent[j] * l->T;
+    json_nums(&w, "exponents", l->exponent, 3);
+    json_nums(&w, "errors", l->error, 3);
+    json_nums(&w, "exponents_per_period", per_period, 3);
+    json_array(&w, "annihilated", JSON_INLINE);
+    for (int j = 0; j < 3; j++)
+        json_bool(&w, NULL, isinf(l->exponent[j]));
+    json_end(&w);
+    json_num(&w, "T", l->T);
+    json_int(&w, "transient", c->transient);
+    json_int(&w, "periods", l->periods);
+    json_int(&w, "batches", c->batches);
+    json_int(&w, "sticks", l->sticks);
+    json_bool(&w, "grazing", l->tangent_status != CAP_OK);
+    json_str(&w, "verdict", l->status == CAP_OK ? verdict(l) : "");
+    cli_json_method(&w, &a->r.rc);
+    cli_json_preset_params(&w, &a->r);
+    json_end(&w);
+    json_finish(&w);
 }
+
+/* The measured periods (not the preset's), and their work with Benettin's variational flow. */
+static int lyap_prepare(void *args)
+{
+    lyap_args *a = args;
+    const cli_run *r = &a->r;
+    a->periods = (r->given & CLI_GIVEN_PERIODS) ? r->rc.periods : LYAP_DEFAULT_PERIODS;
+    double span = (r->rc.transient + (double)a->periods) * params_period(&r->p);
+    return cli_work_check(r, &r->p, 1, span, 0);
+}
+
+static int lyap_body(void *args)
+{
+    lyap_args *a = args;
+    lyapunov_config c;
+    lyapunov_config_default(&c);
+    c.transient = a->r.rc.transient;
+    c.periods = a->periods;
+    if (a->batches)
+        c.batches = a->batches;
+    if (c.batches > c.periods)
+        c.batches = c.periods;
+    c.opt = a->r.rc.opt;
+    lyapunov_result l;
+    lyapunov_run(&a->r.p, &c, NULL, &l);
+    if (a->json)
+        print_json(a, &c, &l);
+    else if (l.status == CAP_OK)
+        print_text(a, &c, &l);
+    if (l.status != CAP_OK) {
+        cli_error("lyapunov: the run stopped: %s", cap_status_str(l.status));
+        return EXIT_FAIL;
+    }
+    return EXIT_OK;
+}
+
+static const cli_command lyap_command = {
+    .entry = &cmd_lyapunov_entry,
+    .run = offsetof(lyap_args, r),
+    .task = CLI_TASK_TRAJ,
+    .flags = CLI_EXACT,
+    .prepare = lyap_prepare,
+    .body = lyap_body,
+};
 
 int cmd_lyapunov(int argc, char **argv)
 {
     lyap_args a = {0};
-    cli_run_init(&a.r);
-    int rc = opt_parse(&cmd_lyapunov_entry, argc, argv, &a, &a.r.given);
-    if (rc != OPT_GO)
-        goto out;
-    rc = EXIT_USAGE;
-    if (cli_run_finish(&a.r))
-        goto out;
-    if (a.r.p.friction == FRICTION_SIGN) {
-        cli_error("lyapunov: friction=sign (the paper's Sign(0) = 0) has no stick events and "
-                  "no exact linearisation; use friction=exact");
-        goto out;
-    }
-    lyapunov_config c;
-    lyapunov_config_default(&c);
-    c.transient = a.r.rc.transient;
-    c.periods = (a.r.given & CLI_GIVEN_PERIODS) ? a.r.rc.periods : LYAP_DEFAULT_PERIODS;
-    if (a.batches)
-        c.batches = a.batches;
-    if (c.batches > c.periods)
-        c.batches = c.periods;
-    c.opt = a.r.rc.opt;
-    lyapunov_result l;
-    lyapunov_run(&a.r.p, &c, NULL, &l);
-    if (a.json)
-        print_json(&a, &c, &l);
-    else if (l.status == CAP_OK)
-        print_text(&a, &c, &l);
-    rc = EXIT_OK;
-    if (l.status != CAP_OK) {
-        cli_error("lyapunov: the run stopped: %s", cap_status_str(l.status));
-        rc = EXIT_FAIL;
-    }
-out:
-    cli_run_free(&a.r);
-    return rc;
+    return cli_main(&lyap_command, argc, argv, &a);
 }

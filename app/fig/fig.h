@@ -123,16 +123,24 @@ size_t fig_kind_count(void);
 const fig_kind *fig_kind_at(size_t i);
 const fig_kind *fig_kind_find(const char *name);
 
+struct fig_spec;
+
 /* The options of one figure (capsule figure KIND ...) as typed values: the request, and what
  * becomes of it (the files, the grid and size as given). */
 typedef struct fig_options {
     fig_request q;
+    const fig_kind *kind;
     const char *out;           /* -o FILE: the image */
     const char *data;          /* --data FILE: also the sweep as CSV, or NULL */
     const char *xspec, *yspec; /* --x, --y NAME:FROM:TO:N, or NULL: the kind's default, unless
                                 * q.x, q.y are set by value (n > 0) */
     int size_kind;             /* how --size was given (fig_kind.c) */
     double size_w, size_h;     /* px or cm, as size_kind says */
+    /* set by value (fig_spec_options): applied where the parse would set the options */
+    const struct fig_spec *spec;
+    const char *spec_preset;
+    char *const *spec_sets;
+    int spec_nsets;
 } fig_options;
 
 /* The option tables of every kind (-o, --size, --dpi), of the kinds that take --values, and
@@ -145,14 +153,15 @@ extern const opt_spec fig_view_specs[];
  * with an empty group). */
 #define FIG_GROUPS 7
 int fig_kind_groups(const fig_kind *k, opt_group groups[FIG_GROUPS]);
-/* Options with nothing given for kind k: its run length and task, the 3D view from the kind. */
-void fig_options_init(fig_options *o, const fig_kind *k);
+/* The prologue of a figure of kind k (cli_start, cli.h): its run length, the options of argv
+ * parsed with entry e (a fig_kind_groups entry; argv[0] its name), those of o->spec if set,
+ * --values' parameter, the preset and --set, what k needs and was not given (a sweep from the
+ * preset or the paper's range, the values, the grid), the run's work, the size, and the output
+ * files; o must be zero but for the spec fields. OPT_GO when the figure may be made, else the
+ * exit code with the error printed; free o with fig_options_free either way. */
+int fig_start(const fig_kind *k, const cmd_entry *e, int argc, char **argv, fig_options *o);
 void fig_options_free(fig_options *o);
-/* After the options are given: fill in what k needs and was not given (a sweep from the
- * preset or the paper's range, the values, the grid), check the output names, the run, the
- * size and k's needs. 0, or -1 with the error printed (a usage error). */
-int fig_prepare(const fig_kind *k, fig_options *o);
-/* Build the figure of prepared options and write it (and --data); an exit code (EXIT_OK,
+/* Build the figure of started options and write it (and --data); an exit code (EXIT_OK,
  * EXIT_USAGE, EXIT_FAIL), errors and the builder's note printed. */
 int fig_make(const fig_kind *k, fig_options *o);
 
@@ -184,12 +193,15 @@ typedef struct fig_spec {
     int xscale;                  /* --xscale: enum fig_xscale, FIG_XSCALE_AUTO: not given */
 } fig_spec;
 
-/* The options of spec s into o as capsule figure's parse would set them, with preset in place
- * of s's own when both are given (a spec without a preset keeps none), the nsets NAME=VALUE of
- * sets after s's own --set, and out as -o; then fig_prepare. 0, or -1 with the error printed
- * (free o with fig_options_free either way). */
+/* The options of spec s into o through the figure's prologue (fig_start, no command line),
+ * set as capsule figure's parse would set them, with preset in place of s's own when both are
+ * given (a spec without a preset keeps none), the nsets NAME=VALUE of sets after s's own --set,
+ * and out as -o. 0, or -1 with the error printed (free o with fig_options_free either way). */
 int fig_spec_options(const fig_spec *s, const char *preset, char *const *sets, int nsets,
                      const char *out, fig_options *o);
+/* fig_start's step for o->spec: its options into o (after the parse, before the preset and
+ * --set are applied); 0, or -1 with the error printed. */
+int fig_spec_apply(fig_options *o);
 /* The arguments of capsule figure that make s (the same preset and sets), without -o: its
  * options in a fixed order, numbers in the fewest digits that read back the same, words quoted
  * for a POSIX shell where they must be. malloc'd, NULL when out of memory. */

@@ -149,38 +149,30 @@ const opt_spec fig_view_specs[] = {{.name = "azimuth",
                                    {0}};
 
 /* The kinds' own options. */
-static const opt_spec data_specs[] = {{.name = "data",
-                                       .type = OPT_STRING,
-                                       .arg = "FILE",
-                                       .offset = ARG(data),
-                                       .help = "also write the sweep as capsule sweep --csv does"},
-                                      {0}};
 static const int xscale_values[] = {FIG_XSCALE_AUTO, FIG_XSCALE_LINEAR, FIG_XSCALE_LOG};
+/* --data FILE and --xscale, which several kinds take. */
+#define DATA_SPEC(text)                                                                            \
+    {                                                                                              \
+        .name = "data", .type = OPT_STRING, .arg = "FILE", .offset = ARG(data), .help = text       \
+    }
+#define XSCALE_SPEC(text)                                                                          \
+    {                                                                                              \
+        .name = "xscale", .type = OPT_CHOICE, .arg = "auto|linear|log", .offset = ARG(q.xscale),   \
+        .choices = "auto|linear|log", .choice_values = xscale_values, .help = text                 \
+    }
+static const opt_spec data_specs[] = {DATA_SPEC("also write the sweep as capsule sweep --csv does"),
+                                      {0}};
 static const opt_spec bifurcation_specs[] = {
-    {.name = "data",
-     .type = OPT_STRING,
-     .arg = "FILE",
-     .offset = ARG(data),
-     .help = "also write the sweep as capsule sweep --csv does"},
+    DATA_SPEC("also write the sweep as capsule sweep --csv does"),
     {.name = "follow",
      .type = OPT_FLAG,
      .offset = ARG(q.follow),
      .help = "also sweep up and down following the attractor (--ic follow),\ndrawn beside "
              "the requested sweep"},
-    {.name = "xscale",
-     .type = OPT_CHOICE,
-     .arg = "auto|linear|log",
-     .offset = ARG(q.xscale),
-     .choices = "auto|linear|log",
-     .choice_values = xscale_values,
-     .help = "the swept parameter's axis (auto: log when it spans 50 times)"},
+    XSCALE_SPEC("the swept parameter's axis (auto: log when it spans 50 times)"),
     {0}};
 static const opt_spec continuation_specs[] = {
-    {.name = "data",
-     .type = OPT_STRING,
-     .arg = "FILE",
-     .offset = ARG(data),
-     .help = "also write the follow sweeps as capsule sweep --csv does"},
+    DATA_SPEC("also write the follow sweeps as capsule sweep --csv does"),
     {.name = "period",
      .type = OPT_INT,
      .arg = "K",
@@ -192,13 +184,7 @@ static const opt_spec continuation_specs[] = {
      .type = OPT_FLAG,
      .offset = ARG(q.cont_mirror),
      .help = "also the mirror image of every asymmetric branch"},
-    {.name = "xscale",
-     .type = OPT_CHOICE,
-     .arg = "auto|linear|log",
-     .offset = ARG(q.xscale),
-     .choices = "auto|linear|log",
-     .choice_values = xscale_values,
-     .help = "the parameter's axis (auto: log when it spans 50 times)"},
+    XSCALE_SPEC("the parameter's axis (auto: log when it spans 50 times)"),
     {0}};
 static const opt_spec phase3d_specs[] = {
     {.name = "raw-x",
@@ -320,37 +306,6 @@ int fig_kind_groups(const fig_kind *k, opt_group groups[FIG_GROUPS])
     return n;
 }
 
-/* Progress of a map on a terminal, when stderr is one. */
-static int map_progress_tty(void *user, size_t done, size_t total)
-{
-    (void)user;
-    if ((done % 16 == 0 || done == total) && isatty(2))
-        fprintf(stderr, "\rsurface %zu/%zu%s", done, total, done == total ? "\r\033[K" : "");
-    return 0;
-}
-
-/* How the command's figures run a sweep and show a map's progress. */
-static const fig_hooks command_hooks = {cli_sweep_run, map_progress_tty, NULL};
-
-void fig_options_init(fig_options *o, const fig_kind *k)
-{
-    memset(o, 0, sizeof *o);
-    cli_run_init(&o->q.r);
-    o->q.kind = k->name;
-    o->q.r.rc.transient = k->transient;
-    o->q.r.rc.periods = k->periods;
-    /* figures over many runs are computed as capsule sweep and capsule map compute them */
-    if (k->needs & (FIG_SWEEP | FIG_GRID))
-        o->q.r.task = CLI_TASK_SWEEP;
-    o->q.az = o->q.el = o->q.tau = NAN;
-    o->q.hooks = &command_hooks;
-}
-
-void fig_options_free(fig_options *o)
-{
-    cli_run_free(&o->q.r);
-}
-
 /* The paper's ranges of a swept parameter (Figs. 3, 8 and the report's response figure), and
  * the values of the displacement figures (Figs. 6 and 11). */
 static const struct {
@@ -410,7 +365,7 @@ static void kind_defaults(const fig_kind *k, fig_options *a)
             q->nvalues = 3;
         }
     }
-    int by_value = q->x.n > 0 && q->y.n > 0; /* the grid set as map axes (fig_options) */
+    int by_value = q->x.n > 0 && q->y.n > 0; /* the grid set as map axes (fig_spec) */
     if (k->build == fig_basins && !by_value) {
         if (!a->xspec)
             a->xspec = "theta0:-3.141592653589793:3.141592653589793:41";
@@ -425,37 +380,27 @@ static void kind_defaults(const fig_kind *k, fig_options *a)
     }
 }
 
-/* The output names, then the run and the kind's needs; 0, or -1 with the error printed. */
-int fig_prepare(const fig_kind *k, fig_options *a)
+/* Before the preset and --set: the options set by value (as if parsed), then --values of a
+ * swept parameter need it named. */
+static int figure_check(void *args)
 {
-    fig_request *q = &a->q;
-    if (!a->out) {
-        cli_error("figure: give the output file with -o FILE.png|.svg|.pdf");
+    fig_options *a = args;
+    const fig_kind *k = a->kind;
+    if (a->spec && fig_spec_apply(a) != 0)
         return -1;
-    }
-    if (plot_format_of(a->out) < 0) {
-        const char *dot = strrchr(a->out, '.');
-        if (dot && !strchr(dot, '/'))
-            cli_error("figure: %s: unknown image format '%s' (use .png, .svg or .pdf)", a->out,
-                      dot);
-        else
-            cli_error("figure: %s: no image extension (use .png, .svg or .pdf)", a->out);
-        return -1;
-    }
-    if (fileio_check_writable(a->out) != 0) {
-        cli_error("figure: %s: cannot write there: %s", a->out, fileio_strerror(errno));
-        return -1;
-    }
-    if (a->data && fileio_check_writable(a->data) != 0) {
-        cli_error("figure: --data %s: cannot write there: %s", a->data, fileio_strerror(errno));
-        return -1;
-    }
-    if (q->nvalues && !q->r.have_sweep_param && !(k->needs & FIG_RHO_VALUES)) {
+    if (a->q.nvalues && !a->q.r.have_sweep_param && !(k->needs & FIG_RHO_VALUES)) {
         cli_error("figure %s: --values needs --param NAME", k->name);
         return -1;
     }
-    if (cli_run_finish(&q->r))
-        return -1;
+    return 0;
+}
+
+/* The run and the kind's needs, after the preset and --set; 0, or -1 with the error printed. */
+static int figure_prepare(void *args)
+{
+    fig_options *a = args;
+    const fig_kind *k = a->kind;
+    fig_request *q = &a->q;
     kind_defaults(k, a);
     if ((k->needs & FIG_SWEEP) && cli_sweep_check(&q->r))
         return -1;
@@ -511,24 +456,75 @@ int fig_prepare(const fig_kind *k, fig_options *a)
         return -1;
     }
     if (k->needs & FIG_GRID) {
-        if (a->xspec &&
-            (cli_map_axis("--x", a->xspec, &q->x) || cli_map_axis("--y", a->yspec, &q->y)))
+        char what[64];
+        snprintf(what, sizeof what, "figure %s", k->name);
+        if ((a->xspec &&
+             (cli_axis_parse("--x", a->xspec, &q->x) || cli_axis_parse("--y", a->yspec, &q->y))) ||
+            cli_grid_check(what, CLI_GIVEN_X | CLI_GIVEN_Y, &q->x, &q->y, 2))
             return -1;
-        if (q->x.param == q->y.param) {
-            cli_error("figure %s: --x and --y are both '%s'", k->name,
-                      params_info((size_t)q->x.param)->name);
-            return -1;
-        }
-        if (q->x.n < 2 || q->y.n < 2) {
-            cli_error("figure %s: a surface needs at least 2 values on each axis", k->name);
-            return -1;
-        }
     }
     if (isnan(q->az))
         q->az = k->az;
     if (isnan(q->el))
         q->el = k->el;
     return 0;
+}
+
+/* The kind's own run length (presets and --transient, --periods override it). */
+static void kind_run(void *args)
+{
+    fig_options *a = args;
+    a->q.r.rc.transient = a->kind->transient;
+    a->q.r.rc.periods = a->kind->periods;
+}
+
+static const cli_output figure_outputs[] = {
+    {"-o", ARG(out), CLI_IMAGE, 1}, {"--data", ARG(data), 0, 0}, {0}};
+
+/* Progress of a map on a terminal, when stderr is one. */
+static int map_progress_tty(void *user, size_t done, size_t total)
+{
+    (void)user;
+    if ((done % 16 == 0 || done == total) && isatty(2))
+        fprintf(stderr, "\rsurface %zu/%zu%s", done, total, done == total ? "\r\033[K" : "");
+    return 0;
+}
+
+/* How the command's figures run a sweep and show a map's progress. */
+static const fig_hooks command_hooks = {cli_sweep_run, map_progress_tty, NULL};
+
+int fig_start(const fig_kind *k, const cmd_entry *e, int argc, char **argv, fig_options *o)
+{
+    const fig_spec *spec = o->spec;
+    const char *preset = o->spec_preset, *out = o->out;
+    char *const *sets = o->spec_sets;
+    int nsets = o->spec_nsets;
+    memset(o, 0, sizeof *o);
+    o->kind = k;
+    o->q.kind = k->name;
+    o->q.az = o->q.el = o->q.tau = NAN;
+    o->q.hooks = &command_hooks;
+    o->spec = spec;
+    o->spec_preset = preset;
+    o->spec_sets = sets;
+    o->spec_nsets = nsets;
+    o->out = spec ? out : NULL;
+    /* figures over many runs are computed as capsule sweep and capsule map compute them */
+    cli_command fc = {
+        .entry = e,
+        .run = ARG(q.r),
+        .task = k->needs & (FIG_SWEEP | FIG_GRID) ? CLI_TASK_SWEEP : CLI_TASK_TRAJ,
+        .defaults = kind_run,
+        .check = figure_check,
+        .prepare = figure_prepare,
+        .outputs = figure_outputs,
+    };
+    return cli_start(&fc, argc, argv, o);
+}
+
+void fig_options_free(fig_options *o)
+{
+    cli_run_free(&o->q.r);
 }
 
 /* Write image i of res under its name; an exit code, the error printed. */
@@ -556,7 +552,6 @@ static int write_image(const fig_result *res, int i, const char *out)
     return EXIT_OK;
 }
 
-/* Build the figure and write what it made; an exit code. */
 int fig_make(const fig_kind *k, fig_options *a)
 {
     fig_result res;

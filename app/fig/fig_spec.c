@@ -2,7 +2,8 @@
  * A figure asked for by value (fig.h, fig_spec): the options of capsule figure KIND that it
  * gives, set into a fig_options as the command's parse sets them (the run options through
  * cli_run_preset and cli_run_add_set, the sweep and the grid as values, the given bits the
- * parse would set), and written back as the command line that makes the same figure alone:
+ * parse would set) in the figure's own prologue (fig_start, where the parse would be), and
+ * written back as the command line that makes the same figure alone:
  * the options in one fixed order, each number in the fewest digits that read back as the same
  * double, a word in single quotes where a POSIX shell would split or expand it. capsule report
  * makes its figures this way, so what its index shows is what it ran, and a preset path with a
@@ -21,20 +22,13 @@ static const char *preset_of(const fig_spec *s, const char *preset)
     return s->preset && preset ? preset : s->preset;
 }
 
-int fig_spec_options(const fig_spec *s, const char *preset, char *const *sets, int nsets,
-                     const char *out, fig_options *o)
+int fig_spec_apply(fig_options *o)
 {
-    const fig_kind *k = fig_kind_find(s->kind);
-    if (!k) {
-        memset(o, 0, sizeof *o);
-        cli_run_init(&o->q.r);
-        cli_error("figure: unknown kind '%s'", s->kind);
-        return -1;
-    }
-    fig_options_init(o, k);
+    const fig_spec *s = o->spec;
+    const fig_kind *k = o->kind;
     cli_run *r = &o->q.r;
     char err[600];
-    const char *ps = preset_of(s, preset);
+    const char *ps = preset_of(s, o->spec_preset);
     if (ps && cli_run_preset(r, ps, err, sizeof err) != 0) {
         cli_error("figure %s: --preset %s: %s", k->name, ps, err);
         return -1;
@@ -44,8 +38,8 @@ int fig_spec_options(const fig_spec *s, const char *preset, char *const *sets, i
             cli_error("figure %s: --set: %s", k->name, err);
             return -1;
         }
-    for (int i = 0; i < nsets; i++)
-        if (cli_run_add_set(r, sets[i], err, sizeof err) != 0) {
+    for (int i = 0; i < o->spec_nsets; i++)
+        if (cli_run_add_set(r, o->spec_sets[i], err, sizeof err) != 0) {
             cli_error("figure %s: --set: %s", k->name, err);
             return -1;
         }
@@ -84,6 +78,7 @@ int fig_spec_options(const fig_spec *s, const char *preset, char *const *sets, i
             return -1;
         }
         *qa[a] = (map_axis){p, ax[a]->from, ax[a]->to, ax[a]->n};
+        r->given |= a ? CLI_GIVEN_Y : CLI_GIVEN_X;
     }
     if (s->run) {
         r->rc.transient = s->transient;
@@ -93,8 +88,32 @@ int fig_spec_options(const fig_spec *s, const char *preset, char *const *sets, i
     o->q.follow = s->follow;
     o->q.cont_mirror = s->mirror;
     o->q.xscale = s->xscale;
+    return 0;
+}
+
+int fig_spec_options(const fig_spec *s, const char *preset, char *const *sets, int nsets,
+                     const char *out, fig_options *o)
+{
+    memset(o, 0, sizeof *o);
+    cli_run_init(&o->q.r);
+    const fig_kind *k = fig_kind_find(s->kind);
+    if (!k) {
+        cli_error("figure: unknown kind '%s'", s->kind);
+        return -1;
+    }
+    cli_run_free(&o->q.r);
+    o->spec = s;
+    o->spec_preset = preset;
+    o->spec_sets = sets;
+    o->spec_nsets = nsets;
     o->out = out;
-    return fig_prepare(k, o);
+    char name[64];
+    snprintf(name, sizeof name, "figure %s", k->name);
+    opt_group groups[FIG_GROUPS];
+    fig_kind_groups(k, groups);
+    cmd_entry e = {.name = name, .usage = name, .about = "", .groups = groups};
+    char *argv[] = {name, NULL};
+    return fig_start(k, &e, 1, argv, o) == OPT_GO ? 0 : -1;
 }
 
 /* v in the fewest significant digits that read back as v: 0.05, 3.14159265, 146. */
