@@ -136,7 +136,10 @@ typedef struct fig_options {
                                 * q.x, q.y are set by value (n > 0) */
     int size_kind;             /* how --size was given (fig_kind.c) */
     double size_w, size_h;     /* px or cm, as size_kind says */
-    /* set by value (fig_spec_options): applied where the parse would set the options */
+    /* options set by value (fig_spec_options): apply puts them in where the parse would have
+     * set them (after it, before the preset and --set are applied); 0, or -1 with the error
+     * printed */
+    int (*apply)(struct fig_options *o);
     const struct fig_spec *spec;
     const char *spec_preset;
     char *const *spec_sets;
@@ -154,11 +157,11 @@ extern const opt_spec fig_view_specs[];
 #define FIG_GROUPS 7
 int fig_kind_groups(const fig_kind *k, opt_group groups[FIG_GROUPS]);
 /* The prologue of a figure of kind k (cli_start, cli.h): its run length, the options of argv
- * parsed with entry e (a fig_kind_groups entry; argv[0] its name), those of o->spec if set,
+ * parsed with entry e (a fig_kind_groups entry; argv[0] its name), those o->apply sets,
  * --values' parameter, the preset and --set, what k needs and was not given (a sweep from the
  * preset or the paper's range, the values, the grid), the run's work, the size, and the output
- * files; o must be zero but for the spec fields. OPT_GO when the figure may be made, else the
- * exit code with the error printed; free o with fig_options_free either way. */
+ * files; o must be zero but for apply and the spec fields. OPT_GO when the figure may be made, else
+ * the exit code with the error printed; free o with fig_options_free either way. */
 int fig_start(const fig_kind *k, const cmd_entry *e, int argc, char **argv, fig_options *o);
 void fig_options_free(fig_options *o);
 /* Build the figure of started options and write it (and --data); an exit code (EXIT_OK,
@@ -199,9 +202,7 @@ typedef struct fig_spec {
  * and out as -o. 0, or -1 with the error printed (free o with fig_options_free either way). */
 int fig_spec_options(const fig_spec *s, const char *preset, char *const *sets, int nsets,
                      const char *out, fig_options *o);
-/* fig_start's step for o->spec: its options into o (after the parse, before the preset and
- * --set are applied); 0, or -1 with the error printed. */
-int fig_spec_apply(fig_options *o);
+
 /* The arguments of capsule figure that make s (the same preset and sets), without -o: its
  * options in a fixed order, numbers in the fewest digits that read back the same, words quoted
  * for a POSIX shell where they must be. malloc'd, NULL when out of memory. */

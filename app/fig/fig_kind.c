@@ -386,7 +386,7 @@ static int figure_check(void *args)
 {
     fig_options *a = args;
     const fig_kind *k = a->kind;
-    if (a->spec && fig_spec_apply(a) != 0)
+    if (a->apply && a->apply(a) != 0)
         return -1;
     if (a->q.nvalues && !a->q.r.have_sweep_param && !(k->needs & FIG_RHO_VALUES)) {
         cli_error("figure %s: --values needs --param NAME", k->name);
@@ -495,6 +495,7 @@ static const fig_hooks command_hooks = {cli_sweep_run, map_progress_tty, NULL};
 
 int fig_start(const fig_kind *k, const cmd_entry *e, int argc, char **argv, fig_options *o)
 {
+    int (*apply)(fig_options *) = o->apply;
     const fig_spec *spec = o->spec;
     const char *preset = o->spec_preset, *out = o->out;
     char *const *sets = o->spec_sets;
@@ -504,11 +505,12 @@ int fig_start(const fig_kind *k, const cmd_entry *e, int argc, char **argv, fig_
     o->q.kind = k->name;
     o->q.az = o->q.el = o->q.tau = NAN;
     o->q.hooks = &command_hooks;
+    o->apply = apply;
     o->spec = spec;
     o->spec_preset = preset;
     o->spec_sets = sets;
     o->spec_nsets = nsets;
-    o->out = spec ? out : NULL;
+    o->out = apply ? out : NULL;
     /* figures over many runs are computed as capsule sweep and capsule map compute them */
     cli_command fc = {
         .entry = e,

@@ -22,7 +22,8 @@ static const char *preset_of(const fig_spec *s, const char *preset)
     return s->preset && preset ? preset : s->preset;
 }
 
-int fig_spec_apply(fig_options *o)
+/* The spec's options into o, in the prologue where the parse would set them (apply). */
+static int apply_spec(fig_options *o)
 {
     const fig_spec *s = o->spec;
     const fig_kind *k = o->kind;
@@ -102,6 +103,7 @@ int fig_spec_options(const fig_spec *s, const char *preset, char *const *sets, i
         return -1;
     }
     cli_run_free(&o->q.r);
+    o->apply = apply_spec;
     o->spec = s;
     o->spec_preset = preset;
     o->spec_sets = sets;
