@@ -110,6 +110,15 @@ int fig_sweep(const fig_request *q, fig_result *out)
     return st;
 }
 
+int fig_follow_sweep(const fig_request *q, sweep_result *res, fig_result *out)
+{
+    cli_run r = q->r;
+    r.sw.ic = SWEEP_FOLLOW;
+    r.sw.direction = SWEEP_BOTH;
+    r.sw.run = r.rc;
+    return fig_sweep_of(q, &r, res, out);
+}
+
 int fig_steady_of(const fig_request *q, const capsule_params *p, fig_steady *s, fig_result *out)
 {
     run_config rc = q->r.rc;
@@ -233,7 +242,10 @@ void fig_caption(const capsule_params *p, const run_config *rc, int skip, int sk
              "λ = %.4g%s; (θ, θ′, X, X′)(0) = (%.4g, %g, %g, %g); %s%s, tol %g; %s + %d periods",
              p->lambda, list, p->theta0, p->dtheta0, p->X0, p->dX0,
              rc->opt.method ? rc->opt.method->name : "dop853",
-             p->friction == FRICTION_SIGN ? " (Sign mode)" : "", rc->opt.tol, tr, rc->periods);
+             p->equations == EQUATIONS_EQ18 ? " (Eq. 18 as printed, Sign mode)"
+             : p->friction == FRICTION_SIGN ? " (Sign mode)"
+                                            : "",
+             rc->opt.tol, tr, rc->periods);
 }
 
 const char *fig_window(const run_config *rc, char *buf, size_t len)

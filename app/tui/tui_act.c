@@ -112,7 +112,11 @@ void tui_act_params_changed(explorer *ex)
     if (u->chg_what[0])
         tui_msg(&ex->view.msg, 0, 5, "%s: %s", u->chg_what, what);
     ex->run.goal = sim_tau(ex->run.s);
-    if (st) {
+    char err[200];
+    if (st == CAP_EINVAL && params_validate(&ex->run.p, err, sizeof err) != CAP_OK) {
+        stopped(ex, st); /* choices that need each other (equations = eq18): say which */
+        tui_msg(&ex->view.msg, 1, 0, "%s · change a value, then space", err);
+    } else if (st) {
         stopped(ex, st);
     } else if (ex->run.status) {
         ex->run.status = 0;
