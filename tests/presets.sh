@@ -32,6 +32,21 @@ grep -q 'nu 1.3 ' "$tmp/run" || no "--set nu=1.3 not applied on top of the prese
 "$CAPSULE" run --preset table2-ps2 --transient 5 --periods 2 | grep -q 'nu 0.8 ' ||
     no "table2-ps2 does not start at nu = 0.8"
 
+# a preset's transient = 0 (table2-ps3: the first ten cycles from rest) is honoured and said:
+# the run records from tau = 0, as --transient 0 does, and every output says 0
+"$CAPSULE" run --preset table2-ps3 --json >"$tmp/ps3" || no "run --preset table2-ps3 failed"
+"$CAPSULE" run --preset table2-ps3 --transient 0 --json >"$tmp/ps3-0" || no "--transient 0 failed"
+cmp -s "$tmp/ps3" "$tmp/ps3-0" || no "table2-ps3's transient = 0 is not --transient 0"
+grep -q '"tau_start": 0,' "$tmp/ps3" || no "table2-ps3 does not record from tau = 0"
+grep -q '"transient": 0,' "$tmp/ps3" || no "table2-ps3's JSON does not say transient 0"
+grep -q 'transient_converge' "$tmp/ps3" && no "table2-ps3 still converges its transient"
+"$CAPSULE" run --preset table2-ps3 | grep -q '; 0 transient + 10 recorded periods' ||
+    no "table2-ps3's text does not say 0 transient + 10 periods"
+# the converging transient says the periods it integrated, in the text and the JSON alike
+used=$("$CAPSULE" run --preset table2-ps2 --json | sed -n 's/^  "transient": \([0-9]*\),/\1/p')
+"$CAPSULE" run --preset table2-ps2 | grep -q "; $used transient (converged" ||
+    no "table2-ps2's text and JSON disagree on the transient ($used)"
+
 # save: refuses to overwrite without --force, keeps the old file
 f=$tmp/mine.ini
 "$CAPSULE" run --preset table2-ps2 --set nu=1.3 --transient 5 --periods 2 --save-preset "$f" \

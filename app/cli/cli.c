@@ -360,8 +360,10 @@ int cli_run_finish(cli_run *r)
     }
     if (r->task != CLI_TASK_TRAJ && !(r->given & CLI_GIVEN_TOL) && !(r->ps.tol > 0))
         r->rc.opt.tol = r->task == CLI_TASK_SWEEP ? CLI_SWEEP_TOL : CLI_RUN_TOL;
+    /* a preset's converge = no, or its transient = 0 (record from the initial state), fixes
+     * the transient as --transient N does */
     if (r->task != CLI_TASK_TRAJ && !(r->given & CLI_GIVEN_TRANSIENT) &&
-        !(r->have_preset && r->ps.converge == 0)) {
+        !(r->have_preset && (r->ps.converge == 0 || r->ps.transient == 0))) {
         r->rc.converge = 1;
         char b[32]; /* 10 x tol, with the digits tol was given with (1e-10, not 9.99...e-11) */
         snprintf(b, sizeof b, "%.12g", 10 * r->rc.opt.tol);

@@ -9,8 +9,8 @@
 
 void cli_json_transient(json_writer *w, const run_config *rc, const steady_summary *s)
 {
-    if (!rc->converge || rc->transient == 0) {
-        json_int(w, "transient", rc->transient);
+    if (!rc->converge) {
+        json_int(w, "transient", s->transient_used);
         return;
     }
     json_int(w, "transient", s->transient_used);

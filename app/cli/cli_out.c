@@ -250,8 +250,8 @@ int cli_csv_stream_close(cli_csv_stream *cs)
 
 void cli_transient_text(char *buf, size_t len, const run_config *rc, const steady_summary *s)
 {
-    if (!rc->converge || rc->transient == 0)
-        snprintf(buf, len, "%d transient", rc->transient);
+    if (!rc->converge)
+        snprintf(buf, len, "%d transient", s->transient_used);
     else if (s->cycle)
         snprintf(buf, len, "%d transient (converged to a %d-cycle, residual %.2g)",
                  s->transient_used, s->cycle, s->residual);

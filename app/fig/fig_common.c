@@ -234,7 +234,7 @@ void fig_caption(const capsule_params *p, const run_config *rc, int skip, int sk
 #undef ADD
 #undef VARIED
     char tr[64];
-    if (rc->converge && rc->transient > 0)
+    if (rc->converge)
         snprintf(tr, sizeof tr, "transient to convergence");
     else
         snprintf(tr, sizeof tr, "%d", rc->transient);
@@ -250,7 +250,7 @@ void fig_caption(const capsule_params *p, const run_config *rc, int skip, int sk
 
 const char *fig_window(const run_config *rc, char *buf, size_t len)
 {
-    if (rc->converge && rc->transient > 0)
+    if (rc->converge)
         snprintf(buf, len, "averages over the %d periods after each run's transient", rc->periods);
     else
         snprintf(buf, len, "averages over periods %d–%d of each run", rc->transient + 1,

@@ -270,7 +270,7 @@ int fig_continuation(fig_request *q, fig_result *out)
     char cap[512], cap2[900];
     fig_caption(&q->r.p, &q->r.rc, q->r.sw.param, -1, cap, sizeof cap);
     char runs[96]; /* how long each run went: the start's and the sweeps' */
-    if (q->r.rc.converge && q->r.rc.transient > 0)
+    if (q->r.rc.converge)
         snprintf(runs, sizeof runs, "a transient to convergence + %d periods", q->r.rc.periods);
     else
         snprintf(runs, sizeof runs, "%d + %d periods", q->r.rc.transient, q->r.rc.periods);
