@@ -83,7 +83,9 @@ int map_layout(const map_config *c, map_result *out)
     memset(out, 0, sizeof *out);
     if (c->x.n < 1 || c->y.n < 1 || c->threads < 1 || !params_info((size_t)c->x.param) ||
         !params_info((size_t)c->y.param) || !isfinite(c->x.from) || !isfinite(c->x.to) ||
-        !isfinite(c->y.from) || !isfinite(c->y.to))
+        !isfinite(c->y.from) || !isfinite(c->y.to) ||
+        !sweep_spacing_ok(c->x.from, c->x.to, c->x_spacing) ||
+        !sweep_spacing_ok(c->y.from, c->y.to, c->y_spacing))
         return CAP_EINVAL;
     size_t total = (size_t)c->x.n * (size_t)c->y.n;
     out->pts = calloc(total, sizeof *out->pts);
@@ -94,8 +96,8 @@ int map_layout(const map_config *c, map_result *out)
     for (int jy = 0; jy < c->y.n; jy++)
         for (int ix = 0; ix < c->x.n; ix++) {
             map_point *pt = &out->pts[(size_t)jy * c->x.n + ix];
-            pt->x = sweep_value(c->x.from, c->x.to, c->x.n, ix);
-            pt->y = sweep_value(c->y.from, c->y.to, c->y.n, jy);
+            pt->x = sweep_value_spaced(c->x.from, c->x.to, c->x.n, ix, c->x_spacing);
+            pt->y = sweep_value_spaced(c->y.from, c->y.to, c->y.n, jy, c->y_spacing);
             pt->avg_progression = pt->max_multiplier = pt->lyapunov_max = NAN;
         }
     return CAP_OK;

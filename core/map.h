@@ -24,6 +24,7 @@ typedef struct map_config {
     int stability;  /* 1: also each point's max_multiplier and lyapunov_max (stability.h) */
     int attractors; /* 1: also each point's attractor (attractor.h: its kind, P1+, ...) */
     run_config run;
+    int x_spacing, y_spacing; /* enum sweep_spacing of each axis (sweep.h): 0 evenly */
 } map_config;
 
 typedef struct map_point {

@@ -25,6 +25,18 @@ double sweep_value(double from, double to, int steps, int i)
     return from + (to - from) * ((double)i / (double)(steps - 1));
 }
 
+double sweep_value_spaced(double from, double to, int steps, int i, int spacing)
+{
+    if (spacing != SWEEP_LOG || steps <= 1 || i <= 0 || i >= steps - 1)
+        return sweep_value(from, to, steps, i);
+    return exp(sweep_value(log(from), log(to), steps, i));
+}
+
+int sweep_spacing_ok(double from, double to, int spacing)
+{
+    return spacing == SWEEP_LINEAR || (spacing == SWEEP_LOG && from > 0 && to > 0);
+}
+
 typedef struct job {
     const capsule_params *base;
     const sweep_config *c;
@@ -145,7 +157,8 @@ int sweep_layout(const sweep_config *c, sweep_result *out)
 {
     memset(out, 0, sizeof *out);
     if (c->steps < 1 || c->threads < 1 || c->direction < SWEEP_UP || c->direction > SWEEP_BOTH ||
-        !params_info((size_t)c->param) || !isfinite(c->from) || !isfinite(c->to))
+        !params_info((size_t)c->param) || !isfinite(c->from) || !isfinite(c->to) ||
+        !sweep_spacing_ok(c->from, c->to, c->spacing))
         return CAP_EINVAL;
     size_t n = (size_t)c->steps, total = n * (c->direction == SWEEP_BOTH ? 2 : 1);
     out->pts = calloc(total, sizeof *out->pts);
@@ -155,13 +168,14 @@ int sweep_layout(const sweep_config *c, sweep_result *out)
     size_t k = 0;
     if (c->direction & SWEEP_UP)
         for (size_t i = 0; i < n; i++, k++) {
-            out->pts[k].value = sweep_value(c->from, c->to, c->steps, (int)i);
+            out->pts[k].value = sweep_value_spaced(c->from, c->to, c->steps, (int)i, c->spacing);
             out->pts[k].dir = 1;
             out->pts[k].max_multiplier = out->pts[k].lyapunov_max = NAN;
         }
     if (c->direction & SWEEP_DOWN)
         for (size_t i = 0; i < n; i++, k++) {
-            out->pts[k].value = sweep_value(c->from, c->to, c->steps, (int)(n - 1 - i));
+            out->pts[k].value =
+                sweep_value_spaced(c->from, c->to, c->steps, (int)(n - 1 - i), c->spacing);
             out->pts[k].dir = -1;
             out->pts[k].max_multiplier = out->pts[k].lyapunov_max = NAN;
         }

@@ -15,11 +15,14 @@
 
 enum sweep_ic { SWEEP_FRESH = 0, SWEEP_FOLLOW = 1 };
 enum sweep_dir { SWEEP_UP = 1, SWEEP_DOWN = 2, SWEEP_BOTH = 3 };
+/* How the values lie between from and to: evenly, or evenly in log (from, to > 0). */
+enum sweep_spacing { SWEEP_LINEAR = 0, SWEEP_LOG = 1 };
 
 typedef struct sweep_config {
     int param; /* index in the parameter table */
     double from, to;
     int steps;      /* number of values, >= 1 */
+    int spacing;    /* enum sweep_spacing */
     int ic;         /* enum sweep_ic */
     int direction;  /* enum sweep_dir */
     int threads;    /* >= 1 */
@@ -59,6 +62,10 @@ typedef int (*sweep_progress)(void *user, const sweep_result *r, size_t index, s
 
 /* Value i of n from `from` to `to`, ends exact. */
 double sweep_value(double from, double to, int steps, int i);
+/* The same, spaced by enum sweep_spacing (SWEEP_LOG: from * (to/from)^(i/(n-1))). */
+double sweep_value_spaced(double from, double to, int steps, int i, int spacing);
+/* Can from..to be spaced so (log: both > 0)? */
+int sweep_spacing_ok(double from, double to, int spacing);
 /* Lay the points out (values and directions, nothing run): what sweep_run starts from and
  * what a distributed runner shares between its processes. CAP_EINVAL / CAP_ENOMEM. */
 int sweep_layout(const sweep_config *c, sweep_result *out);

@@ -134,7 +134,8 @@ int plot_line(plot_panel *p, const double *x, const double *y, size_t n, const p
 int plot_points(plot_panel *p, const double *x, const double *y, size_t n, const plot_style *s,
                 const char *label);
 /*
- * Cells of a regular grid: a w x h rectangle (data units) centred at each (x[i], y[i]), filled
+ * Cells of a regular grid: a w x h rectangle (data units; on a log axis the cell's step in ln,
+ * for a grid evenly spaced in log) centred at each (x[i], y[i]), filled
  * with the style's colour (alpha ignored: opaque, no seams between cells of one series) and, with
  * hatch (enum plot_hatch), lined over in the style's width (dark lines, or light ones on a dark
  * fill). Drawn behind everything else; the legend shows a swatch. Data are copied.

@@ -89,8 +89,12 @@ static void draw_tiles(cairo_t *cr, const layout *l, const item *it, const fonts
     cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
     plot_set_color(cr, it->st.color, 1.0);
     for (size_t i = 0; i < it->n; i++) {
-        double X0 = plot_px(l, it->x[i] - 0.5 * it->a), X1 = plot_px(l, it->x[i] + 0.5 * it->a);
-        double Y0 = plot_py(l, it->y[i] - 0.5 * it->b), Y1 = plot_py(l, it->y[i] + 0.5 * it->b);
+        double x = it->x[i], y = it->y[i], a = 0.5 * it->a, b = 0.5 * it->b;
+        /* on a log axis the cell's size is its step in ln: the cells of a log grid */
+        double X0 = plot_px(l, l->xa.log ? x * exp(-a) : x - a);
+        double X1 = plot_px(l, l->xa.log ? x * exp(a) : x + a);
+        double Y0 = plot_py(l, l->ya.log ? y * exp(-b) : y - b);
+        double Y1 = plot_py(l, l->ya.log ? y * exp(b) : y + b);
         if (isfinite(X0) && isfinite(X1) && isfinite(Y0) && isfinite(Y1))
             cairo_rectangle(cr, fmin(X0, X1), fmin(Y0, Y1), fabs(X1 - X0), fabs(Y1 - Y0));
     }

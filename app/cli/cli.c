@@ -270,6 +270,11 @@ const opt_spec cli_sweep_specs[] = {
      .offset = RUN(sw.direction),
      .given = CLI_GIVEN_DIR,
      .help = "sweep order (default up); both shows hysteresis"},
+    {.name = "spacing",
+     .type = OPT_CHOICE,
+     .choices = "linear|log",
+     .offset = RUN(sw.spacing),
+     .help = "values evenly spaced (default), or evenly in log (FROM, TO > 0)"},
     {.name = "threads",
      .type = OPT_INT,
      .arg = "N",
@@ -481,6 +486,10 @@ int cli_sweep_check(cli_run *r)
     }
     if (r->sw.steps < 1) {
         cli_error("sweep: --steps N is required (N >= 1)");
+        return -1;
+    }
+    if (!sweep_spacing_ok(r->sw.from, r->sw.to, r->sw.spacing)) {
+        cli_error("sweep: --spacing log needs --from and --to both > 0");
         return -1;
     }
     /* check both ends are valid values of the parameter */

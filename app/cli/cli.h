@@ -257,6 +257,8 @@ int cli_require_exact(const cli_run *r, const char *what);
  * when N > 1. 0, or -1 with one line naming the option and the part that is wrong.
  */
 int cli_axis_parse(const char *opt, const char *text, map_axis *a);
+/* The same, taking NAME:FROM:TO:N:log too (FROM, TO > 0): *spacing is the enum sweep_spacing. */
+int cli_axis_parse_spaced(const char *opt, const char *text, map_axis *a, int *spacing);
 /* The axis as an option (OPT_CALL at the map_axis's offset, with a CLI_GIVEN bit). */
 int cli_axis_option(void *axis, const char *opt, const char *const *v, char *err, size_t len);
 #define CLI_AXIS_SPEC(opt, off, bit, text)                                                         \

@@ -130,13 +130,13 @@ int cli_main(const cli_command *c, int argc, char **argv, void *args)
     return rc;
 }
 
-/* Split NAME:FROM:TO:N into its four parts (each < 64 bytes); the number of parts found. */
-static int axis_parts(const char *text, char part[4][64])
+/* Split NAME:FROM:TO:N[:log] into its parts (each < 64 bytes); the number of parts found. */
+static int axis_parts(const char *text, char part[5][64])
 {
     int n = 0;
     for (const char *p = text;; n++) {
         size_t k = strcspn(p, ":");
-        if (n < 4) {
+        if (n < 5) {
             if (k >= 64)
                 return -1;
             memcpy(part[n], p, k);
@@ -150,15 +150,29 @@ static int axis_parts(const char *text, char part[4][64])
 
 int cli_axis_parse(const char *opt, const char *text, map_axis *a)
 {
-    char part[4][64], label[96];
+    return cli_axis_parse_spaced(opt, text, a, NULL);
+}
+
+int cli_axis_parse_spaced(const char *opt, const char *text, map_axis *a, int *spaced)
+{
+    char part[5][64], label[96];
     int n = axis_parts(text, part);
-    if (n != 4 || !part[0][0]) {
-        cli_error("%s: '%s' is not NAME:FROM:TO:N (%s)", opt, text,
-                  n < 0    ? "a part is too long"
-                  : n != 4 ? (n < 4 ? "too few parts" : "too many parts")
-                           : "no NAME");
+    if (n < 4 || n > 5 || !part[0][0] || (n == 5 && strcmp(part[4], "log") != 0)) {
+        cli_error("%s: '%s' is not NAME:FROM:TO:N or NAME:FROM:TO:N:log (%s)", opt, text,
+                  n < 0                                   ? "a part is too long"
+                  : n < 4                                 ? "too few parts"
+                  : n > 5                                 ? "too many parts"
+                  : n == 5 && strcmp(part[4], "log") != 0 ? "the fifth part is not log"
+                                                          : "no NAME");
         return -1;
     }
+    int spacing = n == 5 ? SWEEP_LOG : SWEEP_LINEAR;
+    if (spacing == SWEEP_LOG && !spaced) {
+        cli_error("%s: '%s': a log grid (:log) is not taken here", opt, text);
+        return -1;
+    }
+    if (spaced)
+        *spaced = spacing;
     int i = params_find(part[0]);
     const param_info *pi = i >= 0 ? params_info((size_t)i) : NULL;
     if (!pi || pi->kind == PK_CHOICE) {
@@ -175,6 +189,10 @@ int cli_axis_parse(const char *opt, const char *text, map_axis *a)
     snprintf(label, sizeof label, "%s %s N", opt, part[0]);
     if (opt_int(label, part[3], 1, 100000, &a->n))
         return -1;
+    if (!sweep_spacing_ok(a->from, a->to, spacing)) {
+        cli_error("%s: %s FROM and TO must both be > 0 for a log grid", opt, part[0]);
+        return -1;
+    }
     if (a->from == a->to && a->n > 1) {
         cli_error("%s: %s FROM and TO are both %g: its %d values would be the same", opt, part[0],
                   a->from, a->n);

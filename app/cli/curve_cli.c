@@ -29,6 +29,10 @@ static void make_config(const cli_run *r, const cont_cli_opts *o, const curve_cl
     c->to2 = co->to2;
     c->start2 = curve_cli_start2(r, co);
     c->locate = co->curve;
+    if (o->step_max > 0) { /* --step-max: the curves' largest step too */
+        c->ds_max = o->step_max;
+        c->ds0 = fmin(c->ds0, c->ds_max);
+    }
 }
 
 int curve_cli_work_text(const cli_run *r, const cont_cli_opts *o, const curve_cli_opts *co,

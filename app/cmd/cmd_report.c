@@ -117,8 +117,9 @@ const cmd_entry cmd_report_entry = {
 };
 
 /* The sections of report.md in their order. */
-static int (*const sections[])(report_ctx *, FILE *) = {
-    report_symmetry, report_rho, report_stiff, report_nu, report_ps3, report_numerics};
+static int (*const sections[])(report_ctx *, FILE *) = {report_model, report_symmetry, report_rho,
+                                                        report_stiff, report_nu,       report_plane,
+                                                        report_ps3,   report_numerics};
 enum { NSECTIONS = sizeof sections / sizeof sections[0] };
 
 /*
@@ -182,11 +183,14 @@ static int write_index(const char *probe, const char *sets, const int *ok, const
               f);
     if (ok && ctx->nrows) {
         fputs("## Summary: the paper's claims and ours\n\n"
-              "| claim | the paper | ours | why |\n|---|---|---|---|\n",
+              "| claim | the paper | ours | why | figure | command |\n"
+              "|---|---|---|---|---|---|\n",
               f);
-        for (int i = 0; i < ctx->nrows; i++)
-            fprintf(f, "| %s | %s | %s | %s |\n", ctx->rows[i].claim, ctx->rows[i].paper,
-                    ctx->rows[i].ours, ctx->rows[i].why);
+        for (int i = 0; i < ctx->nrows; i++) {
+            const report_row *w = &ctx->rows[i];
+            fprintf(f, "| %s | %s | %s | %s | %s | %s |\n", w->claim, w->paper, w->ours, w->why,
+                    w->figure, w->cmd);
+        }
         fputs("\nThe sections below give each number with how it was computed and the "
               "evidence; the figures after them show it.\n\n",
               f);
@@ -215,7 +219,7 @@ static int write_index(const char *probe, const char *sets, const int *ok, const
                     sets, e->params);
         else
             fprintf(f, "- Parameters: %s\n", e->params);
-        fprintf(f, "- Command: `capsule figure %s -o %s`\n", cmd, e->file);
+        fprintf(f, "- Command: `capsule %s`\n", cmd);
         free(cmd);
         fprintf(f, "- Compared with the paper: %s\n\n", e->notes);
     }

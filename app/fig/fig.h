@@ -67,15 +67,17 @@ typedef struct fig_request {
     int w, h;         /* the size in px at dpi */
     double values[FIG_MAX_VALUES];
     int nvalues;
-    double az, el; /* 3D view: azimuth and elevation, degrees */
-    double tau;    /* mechanism: the instant, NaN: the end of the run */
-    int frames;    /* mechanism: images over one period, 0: one image */
-    map_axis x, y; /* FIG_GRID */
-    int follow;    /* bifurcation: also the sweep following the attractor, drawn beside */
-    int xscale;    /* bifurcation: enum fig_xscale */
-    int raw_x;     /* phase3d: X itself, not X less the steady drift */
+    double az, el;            /* 3D view: azimuth and elevation, degrees */
+    double tau;               /* mechanism: the instant, NaN: the end of the run */
+    int frames;               /* mechanism: images over one period, 0: one image */
+    map_axis x, y;            /* FIG_GRID */
+    int x_spacing, y_spacing; /* FIG_GRID: enum sweep_spacing (NAME:FROM:TO:N:log) */
+    int follow; /* bifurcation: also the sweep following the attractor, drawn beside */
+    int xscale; /* bifurcation: enum fig_xscale */
+    int raw_x;  /* phase3d: X itself, not X less the steady drift */
     int cont_period, cont_mirror; /* continuation: --period K (0: the run's), --mirror */
     const char *cont_curve_name;  /* curves: --curve KIND, NULL: every kind */
+    double cont_step_max;         /* curves: --step-max X, 0: the default */
     const fig_hooks *hooks;
     const fig_given *given; /* NULL: nothing given */
 } fig_request;
@@ -198,6 +200,10 @@ typedef struct fig_spec {
     int run, transient, periods; /* with run: --transient and --periods */
     int follow, mirror;          /* --follow (bifurcation), --mirror (continuation) */
     int xscale;                  /* --xscale: enum fig_xscale, FIG_XSCALE_AUTO: not given */
+    int spacing;                 /* --spacing log (SWEEP_LOG), 0: not given */
+    double step_max;             /* curves: --step-max X, 0: not given */
+    const char *curve;           /* curves: --curve KIND, NULL: not given */
+    int x_log, y_log;            /* --x, --y NAME:FROM:TO:N:log */
 } fig_spec;
 
 /* The options of spec s into o through the figure's prologue (fig_start, no command line),

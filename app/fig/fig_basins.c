@@ -276,6 +276,24 @@ int fig_basins_draw(const fig_request *q, const basins_config *c, const basins_r
     return fig_add_plot(out, f);
 }
 
+/* "; the parameters' start (theta0, theta'0) reaches ID" when the grid is over those two and
+ * the start is inside it (the cell nearest it), appended to note. */
+static void note_start(const fig_request *q, const basins_result *b, char *note, size_t len)
+{
+    int kth = params_find("theta0"), kdth = params_find("dtheta0");
+    if (q->x.param != kth || q->y.param != kdth || b->nx < 2 || b->ny < 2)
+        return;
+    double x0 = q->r.p.theta0, y0 = q->r.p.dtheta0;
+    double dx = (q->x.to - q->x.from) / (b->nx - 1), dy = (q->y.to - q->y.from) / (b->ny - 1);
+    long ix = lround((x0 - q->x.from) / dx), iy = lround((y0 - q->y.from) / dy);
+    if (ix < 0 || iy < 0 || ix >= b->nx || iy >= b->ny)
+        return;
+    const basins_cell *cl = &b->cells[(size_t)iy * (size_t)b->nx + (size_t)ix];
+    size_t u = strlen(note);
+    snprintf(note + u, len - u, "; the cell of the start (%.4g, %.4g): %s", x0, y0,
+             cl->entry >= 0 ? b->cat.e[cl->entry].id : "no attractor");
+}
+
 int fig_basins(fig_request *q, fig_result *out)
 {
     basins_config c;
@@ -298,13 +316,22 @@ int fig_basins(fig_request *q, fig_result *out)
     size_t fwd = 0, n = (size_t)b.nx * b.ny;
     for (int k = 0; k < b.cat.n; k++)
         fwd += b.cat.e[k].orbit.direction > 0 ? b.cat.e[k].count : 0;
-    if (st == FIG_OK)
-        snprintf(out->note, sizeof out->note,
-                 "figure %s: %d attractors, %.1f%% of %zu starts go forward, %.1f%% without a "
-                 "period, %.1f%% stopped",
-                 q->kind, b.cat.n, 100.0 * (double)fwd / (double)n, n,
-                 100.0 * (double)(b.cat.noperiod + b.cat.chaotic) / (double)n,
-                 100.0 * (double)b.cat.stopped / (double)n);
+    if (st == FIG_OK) {
+        int w = snprintf(out->note, sizeof out->note,
+                         "figure %s: %d attractors, %.1f%% of %zu starts go forward, %.1f%% "
+                         "without a period, %.1f%% stopped",
+                         q->kind, b.cat.n, 100.0 * (double)fwd / (double)n, n,
+                         100.0 * (double)(b.cat.noperiod + b.cat.chaotic) / (double)n,
+                         100.0 * (double)b.cat.stopped / (double)n);
+        for (int k = 0; k < b.cat.n && w > 0 && (size_t)w < sizeof out->note; k++) {
+            const attractor_entry *e = &b.cat.e[k];
+            w += snprintf(out->note + w, sizeof out->note - (size_t)w,
+                          "%s %s %.1f%% at %.6g cm per period", k ? "," : ";", e->id,
+                          100.0 * (double)e->count / (double)n,
+                          analysis_cm_per_period(&q->r.p, e->orbit.drift));
+        }
+        note_start(q, &b, out->note, sizeof out->note);
+    }
     basins_result_free(&b);
     return st;
 }

@@ -275,6 +275,8 @@ int fig_map_of(const fig_request *q, int stability, map_result *mr, fig_result *
     c.run = q->r.rc;
     c.run.samples = 0;
     c.stability = stability;
+    c.x_spacing = q->x_spacing;
+    c.y_spacing = q->y_spacing;
     int st = map_run(&q->r.p, &c, mr, q->hooks->map_progress, q->hooks->user);
     if (st == CAP_OK)
         return FIG_OK;

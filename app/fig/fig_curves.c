@@ -85,9 +85,19 @@ static int exponent_of(const map_point *pt)
     return l < -0.05 ? L_NEG : l < -FIG_LYAP_ZERO ? L_SMALL : l <= FIG_LYAP_ZERO ? L_ZERO : L_POS;
 }
 
+/* The step of a map's grid across (axis 0) or along (1): in ln on a log grid (plot_tiles). */
+static double grid_step(const map_result *mr, int axis, int log_spaced)
+{
+    size_t k = axis ? (size_t)mr->nx : 1;
+    if ((axis ? mr->ny : mr->nx) < 2)
+        return log_spaced ? 0.1 : 1.0;
+    double a = axis ? mr->pts[0].y : mr->pts[0].x, b = axis ? mr->pts[k].y : mr->pts[k].x;
+    return log_spaced ? fabs(log(b / a)) : fabs(b - a);
+}
+
 /* The cells of mr in classes cls (count n) by classify, as tiles; the counts into counts. */
-static int tiles(plot_panel *pp, const map_result *mr, const cell_class *cls, int n,
-                 int (*classify)(const map_point *), int *counts)
+static int tiles(const fig_request *q, plot_panel *pp, const map_result *mr, const cell_class *cls,
+                 int n, int (*classify)(const map_point *), int *counts)
 {
     size_t m = (size_t)mr->nx * (size_t)mr->ny;
     double *x = malloc(m * sizeof *x), *y = malloc(m * sizeof *y);
@@ -96,8 +106,7 @@ static int tiles(plot_panel *pp, const map_result *mr, const cell_class *cls, in
         free(y);
         return -1;
     }
-    double dx = mr->nx > 1 ? fabs(mr->pts[1].x - mr->pts[0].x) : 1.0;
-    double dy = mr->ny > 1 ? fabs(mr->pts[mr->nx].y - mr->pts[0].y) : 1.0;
+    double dx = grid_step(mr, 0, q->x_spacing), dy = grid_step(mr, 1, q->y_spacing);
     for (int k = 0; k < n; k++) {
         size_t np = 0;
         for (size_t i = 0; i < m; i++)
@@ -218,15 +227,19 @@ int fig_curves_draw(const fig_request *q, const map_result *mr, const curve_resu
         return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
     plot_panel *a = plot_get_panel(f, 0), *b = plot_get_panel(f, 1);
     int reg[R_N], lyap[L_N];
-    if (tiles(a, mr, regions, R_N, region_of, reg) ||
-        tiles(b, mr, exponents, L_N, exponent_of, lyap)) {
+    if (tiles(q, a, mr, regions, R_N, region_of, reg) ||
+        tiles(q, b, mr, exponents, L_N, exponent_of, lyap)) {
         plot_free(f);
         return fig_fail(out, FIG_EFAIL, "figure %s: out of memory", q->kind);
     }
-    double dx = mr->nx > 1 ? fabs(mr->pts[1].x - mr->pts[0].x) : 0.0;
-    double dy = mr->ny > 1 ? fabs(mr->pts[mr->nx].y - mr->pts[0].y) : 0.0;
-    double xlo = fmin(q->x.from, q->x.to) - 0.5 * dx, xhi = fmax(q->x.from, q->x.to) + 0.5 * dx;
-    double ylo = fmin(q->y.from, q->y.to) - 0.5 * dy, yhi = fmax(q->y.from, q->y.to) + 0.5 * dy;
+    double dx = grid_step(mr, 0, q->x_spacing), dy = grid_step(mr, 1, q->y_spacing);
+    double xlo = fmin(q->x.from, q->x.to), xhi = fmax(q->x.from, q->x.to);
+    double ylo = fmin(q->y.from, q->y.to), yhi = fmax(q->y.from, q->y.to);
+    /* the box holds the outer cells whole */
+    xlo = q->x_spacing ? xlo * exp(-0.5 * dx) : xlo - 0.5 * dx;
+    xhi = q->x_spacing ? xhi * exp(0.5 * dx) : xhi + 0.5 * dx;
+    ylo = q->y_spacing ? ylo * exp(-0.5 * dy) : ylo - 0.5 * dy;
+    yhi = q->y_spacing ? yhi * exp(0.5 * dy) : yhi + 0.5 * dy;
     int ncd2 = draw_curves(a, cr, 1, xlo, xhi, ylo, yhi);
     draw_curves(b, cr, 0, xlo, xhi, ylo, yhi);
     plot_style st = plot_style_line(PLOT_GREY, 1.5);
@@ -237,11 +250,22 @@ int fig_curves_draw(const fig_request *q, const map_result *mr, const curve_resu
              start2);
     plot_hline(a, start2, &st, lab);
     plot_hline(b, start2, &st, NULL);
+    /* the parameter set's own P: the line a sweep in Q at that P follows */
+    double p0 = params_get(&q->r.p, q->x.param);
+    if (p0 > xlo && p0 < xhi) {
+        plot_style sv = plot_style_line(PLOT_GREY, 1.5);
+        sv.dash = PLOT_DOTTED;
+        snprintf(lab, sizeof lab, "%s = %.4g, the parameter set's own", ex->symbol, p0);
+        plot_vline(a, p0, &sv, lab);
+        plot_vline(b, p0, &sv, NULL);
+    }
     fig_param_axis(q->x.param, xl, sizeof xl);
     fig_param_axis(q->y.param, yl, sizeof yl);
     plot_panel *pp[2] = {a, b};
     for (int k = 0; k < 2; k++) {
         plot_labels(pp[k], xl, yl);
+        plot_xlog(pp[k], q->x_spacing == SWEEP_LOG);
+        plot_ylog(pp[k], q->y_spacing == SWEEP_LOG);
         plot_xlim(pp[k], xlo, xhi);
         plot_ylim(pp[k], ylo, yhi);
         plot_legend(pp[k], PLOT_LEGEND_OUTSIDE);
@@ -256,11 +280,16 @@ int fig_curves_draw(const fig_request *q, const map_result *mr, const curve_resu
              "%s = %.4g",
              cap, mr->nx, mr->ny, ex->symbol, ey->symbol, start2);
     plot_caption(f, cap2);
+    double all = (double)mr->nx * (double)mr->ny / 100.0;
     snprintf(out->note, sizeof out->note,
              "figure %s: %zu curves, %d codimension-two points; cells: %d forward, %d backward, "
-             "%d no drift, %d chaotic, %d stopped",
+             "%d no drift, %d chaotic, %d stopped; largest exponent of the %d cells: %.1f%% "
+             "periodic (below -0.005), %.1f%% within 0.005 of zero, %.1f%% chaotic (above 0.005), "
+             "%.1f%% stopped (lift-off)",
              q->kind, cr->ncv, ncd2, reg[R_FWD] + reg[R_FWD_S], reg[R_BWD] + reg[R_BWD_S],
-             reg[R_SYM] + reg[R_SYM_S], reg[R_CHAOS], reg[R_STOP]);
+             reg[R_SYM] + reg[R_SYM_S], reg[R_CHAOS], reg[R_STOP], mr->nx * mr->ny,
+             (lyap[L_NEG] + lyap[L_SMALL]) / all, lyap[L_ZERO] / all, lyap[L_POS] / all,
+             lyap[L_STOP] / all);
     return fig_add_plot(out, f);
 }
 
@@ -286,7 +315,7 @@ int fig_curves(fig_request *q, fig_result *out)
                         "figure %s: --curve: '%s' is not a kind of curve (fold, period-doubling, "
                         "pitchfork, torus, stick-onset, graze, reversal, lift-off, zero, optimum)",
                         q->kind, q->cont_curve_name);
-    cont_cli_opts o = {.period = q->cont_period};
+    cont_cli_opts o = {.period = q->cont_period, .step_max = q->cont_step_max};
     curve_cli_opts co = {q->y.param, q->y.from, q->y.to, kind};
     char msg[500];
     if (curve_cli_work_text(&r, &o, &co, msg, sizeof msg))

@@ -189,12 +189,12 @@ static const opt_spec continuation_specs[] = {
 static const opt_spec curves_specs[] = {
     {.name = "x",
      .type = OPT_STRING,
-     .arg = "NAME:FROM:TO:N",
+     .arg = "NAME:FROM:TO:N[:log]",
      .offset = ARG(xspec),
-     .help = "P across: the branch is followed in it"},
+     .help = "P across: the branch is followed in it (:log: a log grid)"},
     {.name = "y",
      .type = OPT_STRING,
-     .arg = "NAME:FROM:TO:N",
+     .arg = "NAME:FROM:TO:N[:log]",
      .offset = ARG(yspec),
      .help = "Q along (the branch at the run's Q if in range, else at FROM)"},
     {.name = "curve",
@@ -202,6 +202,15 @@ static const opt_spec curves_specs[] = {
      .arg = "KIND",
      .offset = ARG(q.cont_curve_name),
      .help = "only the curve of the first point of KIND"},
+    {.name = "step-max",
+     .type = OPT_DOUBLE,
+     .arg = "X",
+     .offset = ARG(q.cont_step_max),
+     .lo = 0,
+     .lo_open = 1,
+     .hi = 1,
+     .help = "the largest arclength step of the branch and the curves (capsule\ncontinue "
+             "--step-max)"},
     {0}};
 static const opt_spec phase3d_specs[] = {
     {.name = "raw-x",
@@ -478,8 +487,11 @@ static int figure_prepare(void *args)
     if (k->needs & FIG_GRID) {
         char what[64];
         snprintf(what, sizeof what, "figure %s", k->name);
+        /* the kinds that draw a map of runs on their axes take a log grid (NAME:FROM:TO:N:log) */
+        int logs = k->build == fig_curves || k->build == fig_lyapunov_map;
         if ((a->xspec &&
-             (cli_axis_parse("--x", a->xspec, &q->x) || cli_axis_parse("--y", a->yspec, &q->y))) ||
+             (cli_axis_parse_spaced("--x", a->xspec, &q->x, logs ? &q->x_spacing : NULL) ||
+              cli_axis_parse_spaced("--y", a->yspec, &q->y, logs ? &q->y_spacing : NULL))) ||
             cli_grid_check(what, CLI_GIVEN_X | CLI_GIVEN_Y, &q->x, &q->y, 2))
             return -1;
     }

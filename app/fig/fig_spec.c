@@ -66,6 +66,8 @@ static int apply_spec(fig_options *o)
         r->sw.ic = SWEEP_FOLLOW;
         r->given |= CLI_GIVEN_IC;
     }
+    if (s->spacing)
+        r->sw.spacing = s->spacing;
     memcpy(o->q.values, s->values, sizeof o->q.values);
     o->q.nvalues = s->nvalues;
     const fig_spec_axis *ax[2] = {&s->x, &s->y};
@@ -79,6 +81,7 @@ static int apply_spec(fig_options *o)
             return -1;
         }
         *qa[a] = (map_axis){p, ax[a]->from, ax[a]->to, ax[a]->n};
+        *(a ? &o->q.y_spacing : &o->q.x_spacing) = (a ? s->y_log : s->x_log) ? SWEEP_LOG : 0;
         r->given |= a ? CLI_GIVEN_Y : CLI_GIVEN_X;
     }
     if (s->run) {
@@ -86,6 +89,8 @@ static int apply_spec(fig_options *o)
         r->rc.periods = s->periods;
         r->given |= CLI_GIVEN_TRANSIENT | CLI_GIVEN_PERIODS;
     }
+    o->q.cont_step_max = s->step_max;
+    o->q.cont_curve_name = s->curve;
     o->q.follow = s->follow;
     o->q.cont_mirror = s->mirror;
     o->q.xscale = s->xscale;
@@ -175,19 +180,26 @@ char *fig_spec_command(const fig_spec *s, const char *preset, char *const *sets,
                                              : "up");
     if (s->ic_follow)
         fputs(" --ic follow", f);
+    if (s->spacing == SWEEP_LOG)
+        fputs(" --spacing log", f);
     for (int i = 0; i < s->nvalues; i++)
         fprintf(f, "%s%s", i ? "," : " --values ", num(s->values[i], a, sizeof a));
     const fig_spec_axis *ax[2] = {&s->x, &s->y};
     for (int i = 0; i < 2; i++)
         if (ax[i]->param)
-            fprintf(f, " --%c %s:%s:%s:%d", "xy"[i], ax[i] -> param, num(ax[i]->from, a, sizeof a),
-                    num(ax[i]->to, b, sizeof b), ax[i] -> n);
+            fprintf(f, " --%c %s:%s:%s:%d%s", "xy"[i], ax[i] -> param,
+                    num(ax[i]->from, a, sizeof a), num(ax[i]->to, b, sizeof b), ax[i] -> n,
+                    (i ? s->y_log : s->x_log) ? ":log" : "");
     if (s->run)
         fprintf(f, " --transient %d --periods %d", s->transient, s->periods);
     if (s->follow)
         fputs(" --follow", f);
     if (s->mirror)
         fputs(" --mirror", f);
+    if (s->step_max > 0)
+        fprintf(f, " --step-max %s", num(s->step_max, a, sizeof a));
+    if (s->curve)
+        fprintf(f, " --curve %s", s->curve);
     if (s->xscale)
         fprintf(f, " --xscale %s", s->xscale == FIG_XSCALE_LOG ? "log" : "linear");
     for (int i = 0; i < nsets; i++)

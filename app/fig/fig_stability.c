@@ -137,6 +137,14 @@ int fig_lyapunov(fig_request *q, fig_result *out)
     return fig_add_plot(out, f);
 }
 
+/* The step of a grid of n values from a to b, in ln when log (plot_tiles' cell size). */
+static double grid_step(double a, double b, int n, int log_spaced)
+{
+    if (n < 2)
+        return log_spaced ? 0.1 : fmax(fabs(a) * 0.1, 1e-3);
+    return log_spaced ? fabs(log(b / a)) / (n - 1) : fabs(b - a) / (n - 1);
+}
+
 /* The classes of the map, most negative first. */
 static const struct {
     double below; /* lambda < below */
@@ -169,10 +177,11 @@ int fig_lyapunov_map(fig_request *q, fig_result *out)
         return fig_fail(out, FIG_EFAIL, "figure %s: out of memory", q->kind);
     }
     plot_panel *pp = plot_get_panel(f, 0);
-    /* a dot per run, a little smaller than the grid's spacing (the box is at least about 0.55
-     * of the figure's width beside the legend and 0.75 of its height) */
-    double dx = (q->x.to - q->x.from) / (mr.nx - 1), dy = (q->y.to - q->y.from) / (mr.ny - 1);
-    double dot = 0.85 * fmin(0.55 * q->w / mr.nx, 0.75 * q->h / mr.ny);
+    /* a cell per run, filling the grid's step (in ln on a log grid), the box holding the outer
+     * cells whole */
+    int lx = q->x_spacing == SWEEP_LOG, ly = q->y_spacing == SWEEP_LOG;
+    double dx = grid_step(q->x.from, q->x.to, mr.nx, lx),
+           dy = grid_step(q->y.from, q->y.to, mr.ny, ly);
     int counts[NCLASSES + 1] = {0};
     for (int k = 0; k <= NCLASSES; k++) {
         size_t np = 0;
@@ -188,17 +197,21 @@ int fig_lyapunov_map(fig_request *q, fig_result *out)
             py[np++] = pt->y;
         }
         counts[k] = (int)np;
-        plot_style s = plot_style_points(k < NCLASSES ? classes[k].color : PLOT_GREY, dot, 1.0);
-        s.marker = PLOT_MARK_CIRCLE;
+        plot_style s = plot_style_line(k < NCLASSES ? classes[k].color : PLOT_GREY, 0.8);
         char lab[160];
-        snprintf(lab, sizeof lab, "%s (%d)", k < NCLASSES ? classes[k].label : "run stopped",
-                 (int)np);
-        plot_points(pp, px, py, np, &s, np ? lab : NULL);
+        snprintf(lab, sizeof lab, "%s (%d)",
+                 k < NCLASSES ? classes[k].label : "run stopped (lift-off)", (int)np);
+        if (np)
+            plot_tiles(pp, px, py, np, dx, dy, &s, k == NCLASSES - 1 ? PLOT_HATCH_CROSS : 0, lab);
     }
-    plot_xlim(pp, fmin(q->x.from, q->x.to) - 0.5 * fabs(dx),
-              fmax(q->x.from, q->x.to) + 0.5 * fabs(dx));
-    plot_ylim(pp, fmin(q->y.from, q->y.to) - 0.5 * fabs(dy),
-              fmax(q->y.from, q->y.to) + 0.5 * fabs(dy));
+    double xlo = fmin(q->x.from, q->x.to), xhi = fmax(q->x.from, q->x.to);
+    double ylo = fmin(q->y.from, q->y.to), yhi = fmax(q->y.from, q->y.to);
+    plot_xlog(pp, lx);
+    plot_ylog(pp, ly);
+    plot_xlim(pp, lx ? xlo * exp(-0.5 * dx) : xlo - 0.5 * dx,
+              lx ? xhi * exp(0.5 * dx) : xhi + 0.5 * dx);
+    plot_ylim(pp, ly ? ylo * exp(-0.5 * dy) : ylo - 0.5 * dy,
+              ly ? yhi * exp(0.5 * dy) : yhi + 0.5 * dy);
     plot_legend(pp, PLOT_LEGEND_OUTSIDE);
     char xl[96], yl[96], cap[512], cap2[700];
     fig_param_axis(q->x.param, xl, sizeof xl);
@@ -209,9 +222,12 @@ int fig_lyapunov_map(fig_request *q, fig_result *out)
     snprintf(cap2, sizeof cap2, "%s, then %d periods of Benettin's method; grid %d x %d", cap,
              q->r.rc.periods, mr.nx, mr.ny);
     plot_caption(f, cap2);
+    double all = (double)n / 100.0;
     snprintf(out->note, sizeof out->note,
-             "figure %s: %d chaotic, %d near zero, %d + %d periodic, %d stopped (of %zu)", q->kind,
-             counts[3], counts[2], counts[1], counts[0], counts[4], n);
+             "figure %s: %d chaotic, %d near zero, %d + %d periodic, %d stopped (of %zu): "
+             "%.1f%% periodic, %.1f%% near zero, %.1f%% chaotic, %.1f%% lift off",
+             q->kind, counts[3], counts[2], counts[1], counts[0], counts[4], n,
+             (counts[0] + counts[1]) / all, counts[2] / all, counts[3] / all, counts[4] / all);
     free(px);
     free(py);
     map_result_free(&mr);

@@ -84,6 +84,29 @@ int preset_search_dirs(char dirs[][4096], int max)
     return n;
 }
 
+int preset_doc_find(const char *file, char *path, size_t len)
+{
+    char exe[4096];
+    ssize_t k = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (k <= 0)
+        return PRESET_ENOTFOUND;
+    exe[k] = '\0';
+    for (int up = 0; up < 2; up++) { /* PREFIX/bin/capsule: PREFIX */
+        char *s = strrchr(exe, '/');
+        if (!s)
+            return PRESET_ENOTFOUND;
+        *s = '\0';
+    }
+    /* the source tree (build/capsule: docs/FILE), else the installed share/doc/capsule/FILE */
+    static const char *const where[] = {"%s/docs/%s", "%s/share/doc/capsule/%s"};
+    for (size_t i = 0; i < sizeof where / sizeof where[0]; i++) {
+        int w = snprintf(path, len, where[i], exe, file);
+        if (w >= 0 && (size_t)w < len && access(path, R_OK) == 0)
+            return 0;
+    }
+    return PRESET_ENOTFOUND;
+}
+
 int preset_find(const char *name, char *path, size_t len)
 {
     char dirs[4][4096];

@@ -1,12 +1,12 @@
 /*
  * capsule report's parts (app/cmd/cmd_report.c is the command): the figures it makes
- * (report_figs.c) and what it computes once for a figure and the section that cites it
- * (report_make.c), the sections of report.md that set each of the paper's claims against the
- * program's own number, computed by the report run itself (report_claims.c: the elasticity and
- * viscosity sweeps, the symmetry; report_ps3.c: Fig. 14's parameter set and anisotropic
- * friction; report_paper.c: what the paper's numerics and its misprinted Eq. 18 change).
- * Sections are markdown written into a FILE; the summary table at the top of report.md is
- * collected from them as they run.
+ * (report_figs.c), the commands it quotes and runs to read its numbers (report_exec.c), and the
+ * sections of report.md, each of the paper's claims set against the program's number with the
+ * command that prints it (report_rho.c: the elasticity sweep of Fig. 3; report_nu.c: the
+ * viscosity sweep of Fig. 8; report_plane.c: the (rho, nu) plane, its Lyapunov map and curves;
+ * report_ps3.c: Fig. 14's parameter set; report_sym.c: the symmetry; report_paper.c: what the
+ * paper's numerics and its misprinted Eq. 18 change). Sections are markdown written into a
+ * FILE; the summary table at the top of report.md is collected from them as they run.
  */
 #ifndef CAPSULE_REPORT_H
 #define CAPSULE_REPORT_H
@@ -16,49 +16,42 @@
 #include "cli.h"
 #include "fig.h"
 
-/* The branches the report computes once, each for its continuation figure, the figures that
- * draw its follow sweep, and the section that cites it. */
-enum report_branch_id { REPORT_NO_BRANCH = 0, REPORT_RHO, REPORT_NU, REPORT_NBRANCH };
-
 /* A figure of the report: what `capsule figure SPEC -o FILE` makes. */
 typedef struct report_figure {
     const char *file;
-    const char *paper; /* the paper's figure, or "(no paper figure)" */
-    fig_spec spec;     /* the kind and its options, by value */
-    const char *params;
-    const char *notes; /* how it differs from the paper's figure and why */
-    int branch;        /* enum report_branch_id: the branch it draws (the continuation figure
-                        * whose branch it is, or a bifurcation diagram that draws its follow
-                        * sweep), REPORT_NO_BRANCH: it computes all it draws */
+    const char *paper;  /* the paper's figure, or "(no paper figure)" */
+    fig_spec spec;      /* the kind and its options, by value */
+    const char *params; /* the parameters in words */
+    const char *notes;  /* how it differs from the paper's figure and why */
 } report_figure;
-
-/* A branch: the prepared options of its continuation figure (o.q.r is the run), the sweep
- * following the attractor up and down (fig_follow_sweep) and the continuation (fig_cont_run);
- * and the sweep from the fresh start of the bifurcation diagram that draws it (fig_sweep of
- * that figure's options fo); all from the paper's set with the user's --set. */
-typedef struct report_branch {
-    int state, fresh_state; /* 0: not computed yet, 1: computed, -1: failed (msg says why) */
-    fig_options o;
-    sweep_result follow;
-    cont_result cont;
-    fig_options fo;
-    sweep_result fresh;
-    char msg[FIG_MSG];
-} report_branch;
 
 /* The figures, in the order of report.md. */
 extern const report_figure report_figures[];
 extern const size_t report_nfigures;
+/* The figure of file name file, or -1. */
+long report_figure_find(const char *file);
 
 #define REPORT_ROWS 24
+#define REPORT_OUTS 160
+#define REPORT_CMD  1024
 
-/* One row of the summary table: the claim, the paper's value, ours, and why they differ. */
+/* One row of the summary table: the claim, the paper's value, ours, why, the figure, the
+ * command that prints ours. */
 typedef struct report_row {
-    char claim[160], paper[96], ours[200], why[240], section[64];
+    char claim[120], paper[96], ours[240], why[240], figure[64], cmd[REPORT_CMD];
 } report_row;
 
+/* A command report.md quotes (`capsule CMD`, CMD without the "capsule"), run once: its exit
+ * status (-1: it could not be run) and its standard output and error together. */
+typedef struct report_out {
+    char cmd[REPORT_CMD];
+    char *text;
+    int status;
+} report_out;
+
 /* What the figures and sections share: the user's --preset (the figures') and --set (applied
- * on top of the paper's sets), the summary rows collected, and progress on stderr. */
+ * on top of the paper's sets), the summary rows collected, the commands run, and progress on
+ * stderr. */
 typedef struct report_ctx {
     const char *dir;    /* where the figures go */
     const char *preset; /* the user's --preset for the figures, or NULL: the paper's sets */
@@ -68,43 +61,77 @@ typedef struct report_ctx {
     int tty; /* say on stderr what is being computed */
     report_row rows[REPORT_ROWS];
     int nrows;
-    report_branch br[REPORT_NBRANCH]; /* computed once, when first needed (report_make.c) */
+    report_out outs[REPORT_OUTS];
+    int nouts;
+    int made[64]; /* figure k: 0 not made yet, 1 made, -1 failed */
 } report_ctx;
 
 /* Make figure k of report_figures into DIR/FILE (the user's preset and --set applied, as its
- * command in report.md says), drawing the report's branch where it has one; an exit code,
- * errors printed. */
+ * command in report.md says): capsule figure run as quoted; an exit code. The output of its command
+ * is kept (report_exec). */
 int report_figure_make(report_ctx *c, size_t k);
-/* The arguments of capsule figure that make figure k alone, without -o (fig_spec_command);
+/* The arguments of capsule figure that make figure k alone, with "-o FILE" (fig_spec_command);
  * malloc'd, NULL when out of memory. */
 char *report_figure_command(const report_ctx *c, size_t k);
-/* Branch id (its continuation and follow sweep), computed on the first call: NULL when it
- * failed (c->br[id].msg says why). */
-const report_branch *report_branch_get(report_ctx *c, int id);
-/* The fresh-start sweep of branch id's bifurcation diagram, computed on the first call; NULL
- * when it failed. */
-const sweep_result *report_fresh_get(report_ctx *c, int id);
+/* Figure k's command run (made once): its output, NULL when it could not be run. */
+const report_out *report_figure_out(report_ctx *c, size_t k);
 /* Free what was computed once. */
 void report_ctx_free(report_ctx *c);
 
-/* The parameters and run options of the shipped preset NAME with the user's --set on top
- * (cli_run_finish); 0, or -1 with the error printed. Free with cli_run_free. */
-int report_run_of(const report_ctx *c, const char *preset, cli_run *r);
-/* A summary row (ignored beyond REPORT_ROWS); the texts are printf formats' results. */
-void report_row_add(report_ctx *c, const char *section, const char *claim, const char *paper,
-                    const char *ours, const char *why);
-/* "1.069 cm" for an average progression in l per period of p (4 significant digits), with a
+/*
+ * Run `capsule CMD [--preset PRESET [the user's --set]] EXTRA` (EXTRA a printf format, may be
+ * NULL) once, as a child of this binary; the output kept in c. NULL only when the command line
+ * is too long or too many commands were run. report_run_line runs a line as it is (its " -o
+ * FILE" written into out_dir when that is not NULL).
+ */
+const report_out *report_exec(report_ctx *c, const char *cmd, const char *preset, const char *fmt,
+                              ...) __attribute__((format(printf, 4, 5)));
+const report_out *report_run_line(report_ctx *c, const char *line, const char *out_dir);
+/* Read n values by the scanf format fmt from the k-th (from 0) line of o's output that gives
+ * them all; 0, or -1 (o failed, or no such line). */
+int report_scan(const report_out *o, int k, int n, const char *fmt, ...)
+    __attribute__((format(scanf, 4, 5)));
+/* A special point as capsule continue prints it ("optimum  rho = 0.18370863  an extremum of the
+ * average progression (minimum): ... cm/period"): its kind, value, and the rest of its line, and
+ * the progression in cm its line gives (NAN: none). */
+typedef struct report_special {
+    char kind[32];
+    double value, cm;
+    char text[400];
+} report_special;
+/* The special points of o's output in param, in order; how many (at most max). */
+int report_specials(const report_out *o, const char *param, report_special *sp, int max);
+/* The first of kind in sp[0..n-1] from index from, or -1. */
+int report_special_find(const report_special *sp, int n, const char *kind, int from);
+/* How many times word occurs in o's output (0 when o failed). */
+int report_count(const report_out *o, const char *word);
+void report_outs_free(report_ctx *c);
+/* "`capsule CMD`" of o, into buf; returns buf. */
+const char *report_q(char *buf, size_t len, const report_out *o);
+/* "**`capsule CMD` failed (exit N): first line of its output.**" into f. */
+void report_failed(FILE *f, const report_out *o);
+
+/* The parameters and run options of the shipped preset NAME with the user's --set on top, as
+ * capsule run sets them (cli_run_finish with task); 0, or -1 with the error printed. Free with
+ * cli_run_free. */
+int report_run_of(const report_ctx *c, const char *preset, int task, cli_run *r);
+/* A summary row (ignored beyond REPORT_ROWS). */
+void report_row_add(report_ctx *c, const char *claim, const char *paper, const char *ours,
+                    const char *why, const char *figure, const char *cmd);
+/* "1.069" for a progression in cm (4 significant digits, 2 for |v| < 1e-4 as 2.7e-09), with a
  * true minus sign; returns buf. */
-const char *report_cm(char *buf, size_t len, const capsule_params *p, double l_per_period);
+const char *report_num(char *buf, size_t len, double v);
 /* Say what is being computed (on a terminal). */
 void report_say(const report_ctx *c, const char *what);
 
 /* The sections, each one markdown "## ..." heading and its text; 0, or -1 when a computation
  * failed (the section then says so in its text). */
+int report_model(report_ctx *c, FILE *f);
 int report_symmetry(report_ctx *c, FILE *f);
 int report_rho(report_ctx *c, FILE *f);
-int report_nu(report_ctx *c, FILE *f);
 int report_stiff(report_ctx *c, FILE *f);
+int report_nu(report_ctx *c, FILE *f);
+int report_plane(report_ctx *c, FILE *f);
 int report_ps3(report_ctx *c, FILE *f);
 int report_numerics(report_ctx *c, FILE *f);
 

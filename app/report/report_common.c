@@ -1,8 +1,8 @@
 /*
  * What the sections of capsule report share (report.h): the run of a shipped preset with the
- * user's --set on top, the summary rows, a progression in centimetres, progress on stderr. In
- * a file of their own so that the command (cmd_report.c) and its sections (report_*.c) depend
- * on it and not on each other.
+ * user's --set on top, the summary rows, numbers as report.md prints them, the quoting of a
+ * command, progress on stderr. In a file of their own so that the command (cmd_report.c) and
+ * its sections (report_*.c) depend on it and not on each other.
  */
 #include "report.h"
 
@@ -10,10 +10,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-int report_run_of(const report_ctx *c, const char *preset, cli_run *r)
+int report_run_of(const report_ctx *c, const char *preset, int task, cli_run *r)
 {
     char err[600];
     cli_run_init(r);
+    r->task = task;
     if (cli_run_preset(r, preset, err, sizeof err) != 0) {
         cli_error("report: preset %s: %s", preset, err);
         return -1;
@@ -29,29 +30,47 @@ int report_run_of(const report_ctx *c, const char *preset, cli_run *r)
     return 0;
 }
 
-void report_row_add(report_ctx *c, const char *section, const char *claim, const char *paper,
-                    const char *ours, const char *why)
+void report_row_add(report_ctx *c, const char *claim, const char *paper, const char *ours,
+                    const char *why, const char *figure, const char *cmd)
 {
     if (c->nrows >= REPORT_ROWS)
         return;
     report_row *w = &c->rows[c->nrows++];
-    snprintf(w->section, sizeof w->section, "%s", section);
     snprintf(w->claim, sizeof w->claim, "%s", claim);
     snprintf(w->paper, sizeof w->paper, "%s", paper);
     snprintf(w->ours, sizeof w->ours, "%s", ours);
     snprintf(w->why, sizeof w->why, "%s", why);
+    snprintf(w->figure, sizeof w->figure, "%s", figure);
+    snprintf(w->cmd, sizeof w->cmd, "%s", cmd);
 }
 
-const char *report_cm(char *buf, size_t len, const capsule_params *p, double l_per_period)
+const char *report_num(char *buf, size_t len, double v)
 {
-    double v = analysis_cm_per_period(p, l_per_period);
     if (!isfinite(v))
         snprintf(buf, len, "(none)");
-    else if (fabs(v) < 5e-5 && v != 0)
-        snprintf(buf, len, "%s%.1e cm", v < 0 ? "−" : "", fabs(v));
+    else if (fabs(v) < 1e-4 && v != 0)
+        snprintf(buf, len, "%s%.1e", v < 0 ? "−" : "", fabs(v));
     else
-        snprintf(buf, len, "%s%.4g cm", v < 0 ? "−" : "", fabs(v));
+        snprintf(buf, len, "%s%.4g", v < 0 ? "−" : "", fabs(v));
     return buf;
+}
+
+const char *report_q(char *buf, size_t len, const report_out *o)
+{
+    snprintf(buf, len, "`capsule %s`", o ? o->cmd : "(none)");
+    return buf;
+}
+
+void report_failed(FILE *f, const report_out *o)
+{
+    if (!o) {
+        fputs("**A command could not be run (too many, or too long).**\n\n", f);
+        return;
+    }
+    const char *t = o->text ? o->text : "";
+    const char *e = strchr(t, '\n');
+    fprintf(f, "**`capsule %s` failed (exit %d): %.*s**\n\n", o->cmd, o->status,
+            (int)(e ? e - t : (long)strlen(t)), t);
 }
 
 void report_say(const report_ctx *c, const char *what)

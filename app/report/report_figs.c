@@ -18,16 +18,14 @@ const report_figure report_figures[] = {
      "The title's average is the steady state over periods 101-200, as in every figure of "
      "this report. The paper puts these in one four-panel figure with the phase planes; here "
      "they are two files. This parameter set does not stick in the steady state, so there are "
-     "no stick bands.",
-     REPORT_NO_BRANCH},
+     "no stick bands."},
     {"fig02-phase.png",
      "Fig. 2b, d",
      {.kind = "phase", .preset = "table1-ps1", .run = 1, .transient = 100, .periods = 10},
      "Table 1 PS1 (as above)",
      "theta-theta' with the transient in grey and the steady orbit in blue, Poincare points "
      "(tau = nT) in vermilion. The X-X' panel shows only the 10 recorded steady periods: with "
-     "the 100 transient periods it is a solid block, because X drifts forward.",
-     REPORT_NO_BRANCH},
+     "the 100 transient periods it is a solid block, because X drifts forward."},
     {"fig03-bifurcation-rho.png",
      "Fig. 3",
      {.kind = "bifurcation",
@@ -49,8 +47,7 @@ const report_figure report_figures[] = {
      "rho than the paper's (section \"The elasticity sweep\"), and for rho > 1 the steady "
      "drift is zero (section \"Progression for rho > 1\"). Open circles: no period found, "
      "at the pitchfork near rho = 1 where the orbit's multiplier is near 1 and the transient "
-     "slow. The sweeps up and down coincide: no hysteresis.",
-     REPORT_RHO},
+     "slow. The sweeps up and down coincide: no hysteresis."},
     {"fig03-continuation-rho.png",
      "Fig. 3 (continuation)",
      {.kind = "continuation",
@@ -70,8 +67,7 @@ const report_figure report_figures[] = {
      "symmetry-breaking pitchfork near rho = 1.006 beyond which only the symmetric orbit "
      "(zero drift) is left; below it that orbit exists but is unstable (dashed). Nothing "
      "happens at rho = 0.25 (the paper's grazing). The mirror image (purple) goes backward at "
-     "the same speed. The located values are in the section \"The elasticity sweep\".",
-     REPORT_RHO},
+     "the same speed. The located values are in the section \"The elasticity sweep\"."},
     {"fig04-phase-rho.png",
      "Fig. 4",
      {.kind = "phase",
@@ -85,8 +81,7 @@ const report_figure report_figures[] = {
      "Table 2 PS1 at rho = 0.9, 2.5, 5.0",
      "One row per rho: phase plane with the transient and the Poincare point, and theta over "
      "the last 10 periods with the Poincare samples. For rho = 2.5 and 5 the steady orbit is "
-     "symmetric about theta = 0 (its own mirror image), for 0.9 it lies in one well.",
-     REPORT_NO_BRANCH},
+     "symmetric about theta = 0 (its own mirror image), for 0.9 it lies in one well."},
     {"fig05-phase3d-rho.png",
      "Fig. 5",
      {.kind = "phase3d",
@@ -105,8 +100,7 @@ const report_figure report_figures[] = {
      "without net progress; here it crawls forward (title; section \"The elasticity "
      "sweep\"). At rho = 1.0, just below the pitchfork, the asymmetric orbit still travels. "
      "The paper does not give its run length or view; change the view with --azimuth and "
-     "--elevation.",
-     REPORT_NO_BRANCH},
+     "--elevation."},
     {"fig06-displacement-rho.png",
      "Fig. 6",
      {.kind = "displacement",
@@ -122,8 +116,7 @@ const report_figure report_figures[] = {
      "periods 101-200, not the average over the 40 periods drawn, which includes the "
      "transient. For rho > 1 the steady drift is zero: the paper's Fig. 6 shows the capsule "
      "travelling there, which in the exact model is only the transient, and with the paper's "
-     "Sign() a creep (section \"Progression for rho > 1\").",
-     REPORT_NO_BRANCH},
+     "Sign() a creep (section \"Progression for rho > 1\")."},
     {"fig07-displacement-rho-low.png",
      "Fig. 7",
      {.kind = "displacement",
@@ -137,8 +130,7 @@ const report_figure report_figures[] = {
      "Table 2 PS1 at rho = 0.5, 0.7",
      "As Fig. 6, for the low stiffnesses. The paper reports oscillation without net progress "
      "for both; here rho = 0.5 is near a zero of the progression (slowly backward) and "
-     "rho = 0.7 crawls forward (legend; section \"The elasticity sweep\").",
-     REPORT_NO_BRANCH},
+     "rho = 0.7 crawls forward (legend; section \"The elasticity sweep\")."},
     {"fig08-bifurcation-nu.png",
      "Fig. 8",
      {.kind = "bifurcation",
@@ -160,8 +152,7 @@ const report_figure report_figures[] = {
      "value, on the forward motion, its mirror image or another, self-symmetric motion that "
      "coexists at so little damping (section \"The viscosity sweep\" names them; the forward "
      "orbit is there throughout, stable, period 1). The log axis gives nu < 0.27 "
-     "half the width instead of 5%. The maximum is flat near nu = 1.39 (section).",
-     REPORT_NO_BRANCH},
+     "half the width instead of 5%. The maximum is flat near nu = 1.39 (section)."},
     {"fig08-continuation-nu.png",
      "Fig. 8 (continuation)",
      {.kind = "continuation",
@@ -178,8 +169,7 @@ const report_figure report_figures[] = {
      "of its event sequence (slip+, slip-), as the paper says; its mirror image (purple) is "
      "stable too and goes backward at the same speed: the two coexist at every nu, and which "
      "one a run reaches depends on its start, not on nu. The optimum (black dot) is a smooth, "
-     "flat maximum a little above the paper's 1.3 (section \"The viscosity sweep\").",
-     REPORT_NU},
+     "flat maximum a little above the paper's 1.3 (section \"The viscosity sweep\")."},
     {"fig-basins-nu13.png",
      "(no paper figure: the symmetry)",
      {.kind = "basins",
@@ -196,8 +186,7 @@ const report_figure report_figures[] = {
      "(vermilion, hatched) share the plane almost equally, the rest lifts off (N <= 0, "
      "outside the model). The ringed dot is the paper's start (pi/3, 0): at this nu it lies "
      "in the forward basin. The paper's sweeps see one start only; both motions exist at "
-     "every parameter of its Fig. 8 (section \"The symmetry\").",
-     REPORT_NO_BRANCH},
+     "every parameter of its Fig. 8 (section \"The symmetry\")."},
     {"fig-basins-nu01.png",
      "(no paper figure: the symmetry)",
      {.kind = "basins",
@@ -213,8 +202,7 @@ const report_figure report_figures[] = {
      "(yellow, no progression) joins the mirror pair, and most starts lift off. The paper's "
      "start lies in the mirror's (backward) basin: why the fresh-start sweep of Fig. 8 goes "
      "backward for nu below about 0.27. The grid's cells are 0.1 rad wide, so the finest "
-     "interleaving is not resolved; the shares depend on the grid by a few per cent.",
-     REPORT_NO_BRANCH},
+     "interleaving is not resolved; the shares depend on the grid by a few per cent."},
     {"fig09-phase-nu.png",
      "Fig. 9",
      {.kind = "phase",
@@ -226,8 +214,7 @@ const report_figure report_figures[] = {
       .transient = 100,
       .periods = 10},
      "Table 2 PS2 at nu = 0.6, 1.5, 2.0, 3.5",
-     "As Fig. 4, one row per nu.",
-     REPORT_NO_BRANCH},
+     "As Fig. 4, one row per nu."},
     {"fig10-phase3d-nu.png",
      "Fig. 10",
      {.kind = "phase3d",
@@ -240,8 +227,7 @@ const report_figure report_figures[] = {
       .periods = 20},
      "Table 2 PS2 at nu = 0.6 and 3.0, 30 + 20 periods from the initial state",
      "As Fig. 5, for the damping. The titles' averages are steady (periods 101-200) and agree "
-     "with Fig. 11's legend for the same nu.",
-     REPORT_NO_BRANCH},
+     "with Fig. 11's legend for the same nu."},
     {"fig11-displacement-nu.png",
      "Fig. 11",
      {.kind = "displacement",
@@ -254,8 +240,7 @@ const report_figure report_figures[] = {
       .periods = 40},
      "Table 2 PS2 at nu = 0.6, 3.5, 5.0",
      "As Fig. 6, for the damping: the progression falls with nu beyond the optimum, as the "
-     "paper says.",
-     REPORT_NO_BRANCH},
+     "paper says."},
     {"fig12-well.png",
      "Fig. 12",
      {.kind = "well", .values = {1.5, 1, 0.5}, .nvalues = 3},
@@ -264,16 +249,14 @@ const report_figure report_figures[] = {
      "form Eq. 27 (thin); equilibria are the roots of sin theta = rho theta (dots) and the "
      "Eq. 32 approximation (open diamonds). Colours and dashes follow the paper's (red solid, "
      "blue dashed, green dotted), in the Okabe-Ito palette. capsule figure well --set rho=0.8 "
-     "draws one rho with the range fitted to its wells.",
-     REPORT_NO_BRANCH},
+     "draws one rho with the range fitted to its wells."},
     {"fig13-portrait.png",
      "Fig. 13",
      {.kind = "portrait", .values = {1.5, 0.5, 1}, .nvalues = 3},
      "rho = 1.5, 0.5, 1 (paper's order a: rho > 1, b: rho < 1, c: rho = 1)",
      "Level curves of the unforced, undamped stuck pendulum (exact, not the cubic "
      "approximation), with the separatrix for rho < 1. The paper's portraits are numerical "
-     "trajectories whose parameters it does not give.",
-     REPORT_NO_BRANCH},
+     "trajectories whose parameters it does not give."},
     {"fig14-stickslip.png",
      "Fig. 14",
      {.kind = "stickslip", .preset = "table2-ps3"},
@@ -287,8 +270,7 @@ const report_figure report_figures[] = {
      "state, and the search over (h, omega) finds none (section \"Table 2 PS3\"). Stick "
      "intervals are shaded; the Eq. 36 margin is shown under each panel: it is "
      "mostly negative while the capsule is stuck, because the paper's criterion is not the "
-     "model's stick test (section \"Table 2 PS3\").",
-     REPORT_NO_BRANCH},
+     "model's stick test (section \"Table 2 PS3\")."},
     {"fig14-anisotropic.png",
      "Fig. 14 (anisotropic friction)",
      {.kind = "bifurcation",
@@ -307,8 +289,7 @@ const report_figure report_figures[] = {
      "does. At mu- = mu+ the motion is its own mirror image and stands (P1s); on either side "
      "it travels the way the friction is weaker (P1+ for mu- > mu+), and from mu- of about "
      "2 mu+ on it never slides backward and the speed stops growing. Steady values per "
-     "mu-/mu+ in the section \"Table 2 PS3\".",
-     REPORT_NO_BRANCH},
+     "mu-/mu+ in the section \"Table 2 PS3\"."},
     {"fig14-stickslip-anisotropic.png",
      "Fig. 14 (mu- = 3 mu+)",
      {.kind = "stickslip", .preset = "table2-ps3", .set = {"mu_m=0.03", "h=0.74"}},
@@ -318,8 +299,7 @@ const report_figure report_figures[] = {
      "(a forward slip and a stuck rest each cycle) of about 4.2 cm per 3.5 s cycle, 1.2 cm/s. "
      "h = 0.74 is the value the section \"Table 2 PS3\" finds for 4.2 cm per cycle at this "
      "mu-/mu+, rounded: a fit of the two free values to the paper's one number, shown for "
-     "what Fig. 14 needs, not as the paper's parameters.",
-     REPORT_NO_BRANCH},
+     "what Fig. 14 needs, not as the paper's parameters."},
     {"response-omega.png",
      "(no paper figure)",
      {.kind = "response",
@@ -338,8 +318,25 @@ const report_figure report_figures[] = {
      "model's simulated amplitude (theta_max - theta_min)/2. rho = 0.9 < 1, so theta = 0 is "
      "unstable and the motion above omega = 1.1 stays in one well: the balance is taken about "
      "the well there (theta = c + A cos, c^2 = 6(1 - rho) - 3A^2/2), and about theta = 0 for "
-     "the larger motions across both wells, where the two branches join.",
-     REPORT_NO_BRANCH},
+     "the larger motions across both wells, where the two branches join."},
+    {"fig-plane-rho-nu.png",
+     "(no paper figure: the plane of Figs. 3 and 8)",
+     {.kind = "curves",
+      .preset = "table2-ps1",
+      .x = {"rho", 0.05, 1.5, 25},
+      .y = {"nu", 0.01, 5.1, 25},
+      .y_log = 1,
+      .curve = "zero"},
+     "Table 2 PS1 with rho (0.05..1.5, 25 values) and nu (0.01..5.1, 25 values evenly in log) "
+     "both varied, a run from the paper's start at each cell; the zero curve by two-parameter "
+     "continuation from the branch in rho at nu = 0.8",
+     "(a) What each cell's run does: forward, backward (hatched where it sticks part of the "
+     "period), no drift (a self-symmetric orbit), chaotic, lift-off; the curve on which the "
+     "progression of the branch through Fig. 3's first zero is zero, followed in (rho, nu). "
+     "(b) The largest Lyapunov exponent of each cell (section \"Mainly periodic?\"). The "
+     "dashed line is Fig. 3's sweep (nu = 0.8), the dotted one Fig. 8's (rho = 0.9). `capsule "
+     "figure curves` without --curve draws every curve of the branch's special points (folds, "
+     "period doublings, the pitchfork, the onsets of sticking, the zeros), about 30 s more."},
     {"surface-rho-nu.png",
      "(no paper figure)",
      {.kind = "surface",
@@ -356,16 +353,14 @@ const report_figure report_figures[] = {
      "points only when they are on one motion (the same period, not a motion and its mirror "
      "image): the gaps are where the fresh start jumps between a motion and its mirror image "
      "(low nu, below rho = 1) or finds no period (near the pitchfork), and the plateau "
-     "beyond rho = 1 is the symmetric motion's zero drift.",
-     REPORT_NO_BRANCH},
+     "beyond rho = 1 is the symmetric motion's zero drift."},
     {"mechanism.png",
      "(no paper figure)",
      {.kind = "mechanism", .preset = "table1-ps1", .run = 1, .transient = 100, .periods = 1},
      "Table 1 PS1, the state after 101 periods",
      "The capsule body (green while slipping, amber while stuck), the pivot with its torsion "
      "spring, rod and ball, and the ground with a scale in units of l. --frames N writes N "
-     "images over the last period for a video.",
-     REPORT_NO_BRANCH},
+     "images over the last period for a video."},
 };
 
 const size_t report_nfigures = sizeof report_figures / sizeof report_figures[0];

@@ -1,12 +1,12 @@
 /*
- * What the paper's numerics can and cannot explain (report.md's section on them): the
- * elasticity sweep of Fig. 3 made again with the paper's method (Euler-Cromer with a smoothed
- * Sign(), MATLAB's sign(0) = 0, core's friction=sign), with coarse steps, with RK4, with the
- * other normal force, the mass ratio of the paper's masses, and with Eq. 18 as it is printed
- * (core's model variant equations=eq18, so that `capsule run` reproduces every value of its
- * row; with its one wrong term corrected Eq. 18 is the derived model, tests/test_model.c).
- * Each variant's curve is read for the four extrema the paper names and for the progression at
- * rho = 0.5, 0.7 and beyond rho = 1.
+ * What the paper's numerics change (report.md): the progression beyond the pitchfork (Figs. 6
+ * and 7), where the exact model stands still and a fixed step with the paper's Sign() creeps,
+ * measured against the step for each method; and Fig. 3's four extrema made again every way the
+ * paper's numbers could differ from ours: its method (Euler-Cromer with a smoothed Sign(),
+ * MATLAB's sign(0) = 0, core's friction=sign), RK4, Eq. 18 as printed (core's model variant
+ * equations=eq18), the other normal force, the mass ratio of the paper's masses and the printed
+ * parameters changed. Every row is a command: a continuation (its extrema located) for the
+ * exact model, a sweep (its extrema at grid values) for the fixed-step methods.
  */
 #include "report.h"
 
@@ -14,85 +14,138 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "status.h"
-
 #define NRHO 146 /* rho 0.05, 0.06, ..., 1.5, as Fig. 3 */
 
-/* One way of making Fig. 3's curve. */
-typedef struct variant {
-    const char *label;
-    const char *method; /* core's method, NULL: the default */
-    double dt;          /* fixed step, 0: T/1000 */
-    const char *set[2]; /* up to two more --set, or NULL */
-    int follow;         /* follow the attractor upwards instead of a fresh start */
-    int numerics;       /* only the numerics differ from the first row's (the same model) */
-} variant;
-
-/* The rows the text reads by name. */
-enum { ROW_PROGRAM = 0, ROW_PAPER = 2, ROW_COARSE = 3, ROW_EQ18 = 6, FIRST_PARAM_ROW = 9 };
-
-static const variant variants[] = {
-    {"exact events, dop853 tol 1e-11 (the program)", NULL, 0, {NULL}, 0, 0},
-    {"following the attractor upwards", NULL, 0, {NULL}, 1, 1},
-    {"the paper's method: Euler-Cromer, Sign(), dt = T/1000",
-     "euler-cromer",
-     0,
-     {"friction=sign"},
-     0,
-     1},
-    {"Euler-Cromer, Sign(), dt = 0.05", "euler-cromer", 0.05, {"friction=sign"}, 0, 1},
-    {"RK4 (the paper's Sect. 4.3), Sign(), dt = T/1000", "rk4", 0, {"friction=sign"}, 0, 1},
-    {"exact events, Euler-Cromer dt = T/1000", "euler-cromer", 0, {NULL}, 0, 1},
-    {"Eq. 18 as printed (A42), Euler-Cromer, Sign(), T/1000",
-     "euler-cromer",
-     0,
-     {"friction=sign", "equations=eq18"},
-     0,
-     0},
-    {"rigid-body normal force (docs/MODEL.md 2.3)", NULL, 0, {"normal_force=rigid"}, 0, 0},
-    {"lambda = M/m = 0.5/0.138 = 3.623", NULL, 0, {"M=0.5"}, 0, 0},
-    {"h = 0.7 (printed: 1)", NULL, 0, {"h=0.7"}, 0, 0},
-    {"h = 1.2", NULL, 0, {"h=1.2"}, 0, 0},
-    {"nu = 0.6 (printed: 0.8)", NULL, 0, {"nu=0.6"}, 0, 0},
-    {"nu = 1.0", NULL, 0, {"nu=1"}, 0, 0},
-    {"omega = 1.5 (printed: 1.7)", NULL, 0, {"omega=1.5"}, 0, 0},
-    {"omega = 1.9", NULL, 0, {"omega=1.9"}, 0, 0},
-    {"mu = 0.005 (printed: 0.01)", NULL, 0, {"mu=0.005"}, 0, 0},
-    {"mu = 0.02", NULL, 0, {"mu=0.02"}, 0, 0},
-};
-enum { NVAR = sizeof variants / sizeof variants[0] };
-
-/* What a curve shows: the four extrema below rho = 1 (global minimum, the largest local
- * maximum after it, the deepest local minimum after that, the global maximum), each refined by
- * a parabola through its three grid values, the progression at 0.5 and 0.7 and the largest
- * |progression| from 1.05 on. */
-typedef struct reading {
-    int ok;
-    double x[4], v[4]; /* rho and progression of min, local max, local min, max */
-    int have_inner;
-    double at05, at07, stiff;
-} reading;
-
-static double refine(const double *rho, const double *v, int i, double *vi)
+/* The period T of Table 2 PS1 (with the user's --set) for a step of T/n. */
+static double period_ps1(const report_ctx *c)
 {
-    *vi = v[i];
-    if (i <= 0 || i >= NRHO - 1)
-        return rho[i];
-    double den = v[i + 1] - 2 * v[i] + v[i - 1], h = rho[i + 1] - rho[i];
-    if (!(fabs(den) > 0))
-        return rho[i];
-    double t = 0.5 * (v[i - 1] - v[i + 1]) / den;
-    if (fabs(t) > 1)
-        return rho[i];
-    *vi = v[i] - 0.25 * (v[i - 1] - v[i + 1]) * t;
-    return rho[i] + t * h;
+    cli_run r;
+    double T = report_run_of(c, "table2-ps1", CLI_TASK_RUN, &r) == 0 ? params_period(&r.p) : NAN;
+    cli_run_free(&r);
+    return T;
 }
 
-static void read_curve(const double *rho, const double *v, reading *r)
+/* One row of the drift against the step. */
+typedef struct creep_row {
+    const char *label, *method;
+    int per; /* steps per period; 0: adaptive */
+    int sign;
+} creep_row;
+
+static const creep_row creep_rows[] = {
+    {"Euler-Cromer, Sign() (the paper's method)", "euler-cromer", 1000, 1},
+    {"Euler-Cromer, Sign()", "euler-cromer", 10000, 1},
+    {"RK4, Sign() (the paper's Sect. 4.3)", "rk4", 1000, 1},
+    {"RK4, Sign()", "rk4", 10000, 1},
+    {"DOP853 (adaptive), Sign()", NULL, 0, 1},
+    {"DOP853, exact stick-slip events (the program)", NULL, 0, 0},
+};
+enum { NCREEP = sizeof creep_rows / sizeof creep_rows[0] };
+
+/* The creep table at rho = 1.5; the largest |drift| of a fixed step into *worst. */
+static int creep_table(report_ctx *c, FILE *f, double *worst)
+{
+    double T = period_ps1(c);
+    fputs("| method | step | drift at ρ = 1.5 (cm per period) | stuck share | command |\n"
+          "|---|---|---|---|---|\n",
+          f);
+    *worst = 0;
+    int bad = 0;
+    for (int k = 0; k < NCREEP; k++) {
+        const creep_row *w = &creep_rows[k];
+        char extra[200] = "--set rho=1.5", step[48] = "adaptive, tol 5e-12";
+        size_t n = strlen(extra);
+        if (w->sign)
+            n += (size_t)snprintf(extra + n, sizeof extra - n, " --set friction=sign");
+        if (w->method)
+            snprintf(extra + n, sizeof extra - n, " --method %s --dt %.17g", w->method, T / w->per);
+        if (w->per)
+            snprintf(step, sizeof step, "T/%d", w->per);
+        const report_out *o = report_exec(c, "run", "table2-ps1", "%s", extra);
+        double v, st;
+        char q[REPORT_CMD + 16], b[32];
+        if (report_scan(o, 0, 1, "average %*g l/period = %lf cm/period", &v) ||
+            report_scan(o, 0, 1, "stuck %lf of the time", &st)) {
+            fprintf(f, "| %s | %s | (failed) | | %s |\n", w->label, step, report_q(q, sizeof q, o));
+            bad = 1;
+            continue;
+        }
+        if (w->per)
+            *worst = fmax(*worst, fabs(v));
+        fprintf(f, "| %s | %s | %s | %.4f | %s |\n", w->label, step, report_num(b, sizeof b, v), st,
+                report_q(q, sizeof q, o));
+    }
+    fputc('\n', f);
+    return bad;
+}
+
+int report_stiff(report_ctx *c, FILE *f)
+{
+    const report_out *cont =
+        report_exec(c, "continue", "table2-ps1", "--param rho --from 0.05 --to 1.5");
+    report_special sp[48];
+    int n = report_specials(cont, "rho", sp, 48), ip = report_special_find(sp, n, "pitchfork", 0);
+    double v[2], v40;
+    const report_out *o15 = report_exec(c, "run", "table2-ps1", "--set rho=1.5");
+    const report_out *o5 = report_exec(c, "run", "table2-ps1", "--set rho=5");
+    const report_out *o40 =
+        report_exec(c, "run", "table2-ps1", "--set rho=1.5 --transient 0 --periods 40");
+    char q[4][REPORT_CMD + 16], b[4][32];
+    fputs("### Progression for ρ > 1 (Figs. 6 and 7)\n\n"
+          "The paper: \"travelling distance of the capsule increases and then decreases\" with "
+          "the stiffness; its Fig. 6 shows the capsule travel at ρ = 0.9, 1.5 and 5.0.\n\n",
+          f);
+    if (ip < 0 || report_scan(o15, 0, 1, "average %*g l/period = %lf cm/period", &v[0]) ||
+        report_scan(o5, 0, 1, "average %*g l/period = %lf cm/period", &v[1]) ||
+        report_scan(o40, 0, 1, "average %*g l/period = %lf cm/period", &v40)) {
+        report_failed(f, ip < 0 ? cont : o15);
+        return -1;
+    }
+    fprintf(f,
+            "Ours: beyond the pitchfork at ρ = %.8f (%s) the one attractor is self-symmetric "
+            "(P1s) and stands still: %s cm per period at ρ = 1.5 and %s cm at 5.0, rounding "
+            "(%s, %s). Over the first 40 periods from the start, what Fig. 6 draws, the "
+            "transient moves it by %s cm per period (%s).\n\n",
+            sp[ip].value, report_q(q[0], sizeof q[0], cont), report_num(b[0], sizeof b[0], v[0]),
+            report_num(b[1], sizeof b[1], v[1]), report_q(q[1], sizeof q[1], o15),
+            report_q(q[2], sizeof q[2], o5), report_num(b[2], sizeof b[2], v40),
+            report_q(q[3], sizeof q[3], o40));
+    fprintf(f,
+            "Why: a motion that is its own mirror image cannot travel (section \"The mirror "
+            "symmetry\"). With the paper's Sign() and a fixed step the capsule creeps instead, "
+            "and the creep is an error of the step, not of the friction model: at ρ = 1.5 the "
+            "exact orbit never sticks (its stuck share is 0, %s), so Sign() changes nothing by "
+            "keeping it from resting; what a fixed step misses is the instant each slip "
+            "reverses, where the friction force jumps. The creep falls with the step, faster "
+            "than the step, and an adaptive step with the same Sign() leaves only rounding:\n\n",
+            q[1]);
+    double worst;
+    int bad = creep_table(c, f, &worst);
+    fputs("Figure: fig06-displacement-rho.png, fig03-bifurcation-rho.png.\n\n", f);
+    char ours[240];
+    snprintf(ours, sizeof ours, "no drift past the pitchfork at %.4f (%s cm per period at 1.5)",
+             sp[ip].value, b[0]);
+    report_row_add(c, "the capsule travels for ρ = 1.5, 5 (Fig. 6)", "progression, decreasing",
+                   ours,
+                   "a self-symmetric motion cannot travel; a fixed step with Sign() creeps, "
+                   "less with a smaller step",
+                   "fig06-displacement-rho.png", q[1]);
+    return bad ? -1 : 0;
+}
+
+/* The four extrema below rho = 1 of a curve (x, v), n points: global minimum, the largest
+ * local maximum after it (by prominence, so that wiggles do not count), the deepest local
+ * minimum after that, the global maximum; have_inner 0 when there is no such pair. */
+typedef struct reading {
+    int ok, have_inner;
+    double x[4];
+} reading;
+
+static void read_curve(const double *x, const double *v, int n, reading *r)
 {
     memset(r, 0, sizeof *r);
     int n1 = 0, imin = -1, imax = -1;
-    while (n1 < NRHO && rho[n1] < 0.995)
+    while (n1 < n && x[n1] < 0.995)
         n1++;
     for (int i = 0; i < n1; i++) {
         if (!isfinite(v[i]))
@@ -102,13 +155,9 @@ static void read_curve(const double *rho, const double *v, reading *r)
         if (imax < 0 || v[i] > v[imax])
             imax = i;
     }
-    if (imin < 0 || imax < 0)
+    if (imin < 0)
         return;
     r->ok = 1;
-    /* the inner pair: the local maximum between the two of the largest prominence (its height
-     * over the higher of the lowest points on either side, up to a higher value or the range's
-     * end), so that the wiggles of Sign()'s creep near the top do not count; then the lowest
-     * point between it and the global maximum */
     int lo = imin < imax ? imin : imax, hi = imin < imax ? imax : imin, b = -1, c = -1;
     double best = 0;
     for (int i = lo + 1; i < hi; i++) {
@@ -119,257 +168,120 @@ static void read_curve(const double *rho, const double *v, reading *r)
             left = fmin(left, v[j]);
         for (int j = i + 1; j <= hi && v[j] <= v[i]; j++)
             right = fmin(right, v[j]);
-        double prom = v[i] - fmax(left, right);
-        if (prom > best) {
-            best = prom;
+        if (v[i] - fmax(left, right) > best) {
+            best = v[i] - fmax(left, right);
             b = i;
         }
     }
     for (int i = b + 1; b > 0 && i < hi; i++)
         if (c < 0 || v[i] < v[c])
             c = i;
-    r->x[0] = refine(rho, v, imin, &r->v[0]);
-    r->x[3] = refine(rho, v, imax, &r->v[3]);
+    r->x[0] = x[imin];
+    r->x[3] = x[imax];
     r->have_inner = b > 0 && c > 0;
     if (r->have_inner) {
-        r->x[1] = refine(rho, v, b, &r->v[1]);
-        r->x[2] = refine(rho, v, c, &r->v[2]);
+        r->x[1] = x[b];
+        r->x[2] = x[c];
     }
-    int i05 = 0, i07 = 0;
-    for (int i = 0; i < NRHO; i++) {
-        if (fabs(rho[i] - 0.5) < fabs(rho[i05] - 0.5))
-            i05 = i;
-        if (fabs(rho[i] - 0.7) < fabs(rho[i07] - 0.7))
-            i07 = i;
-        if (rho[i] >= 1.045)
-            r->stiff = fmax(r->stiff, fabs(v[i]));
-    }
-    r->at05 = v[i05];
-    r->at07 = v[i07];
 }
 
-/* Variant k's curve over rho into v (NAN where a run stopped); 0 or -1. */
-static int curve(const report_ctx *c, int k, const double *rho, double *v)
-{
-    const variant *w = &variants[k];
-    cli_run r;
-    if (report_run_of(c, "table2-ps1", &r) != 0)
-        return -1;
-    int st = CAP_OK;
-    for (int j = 0; j < 2 && w->set[j] && st == CAP_OK; j++) {
-        char name[64], err[256];
-        const char *eq = strchr(w->set[j], '=');
-        snprintf(name, sizeof name, "%.*s", (int)(eq - w->set[j]), w->set[j]);
-        st = params_set_text(&r.p, name, eq + 1, err, sizeof err);
-    }
-    if (w->method)
-        r.rc.opt.method = stepper_find(w->method);
-    r.rc.opt.dt = w->dt;
-    if (st == CAP_OK) {
-        r.sw.param = params_find("rho");
-        r.sw.from = rho[0];
-        r.sw.to = rho[NRHO - 1];
-        r.sw.steps = NRHO;
-        r.sw.ic = w->follow ? SWEEP_FOLLOW : SWEEP_FRESH;
-        r.sw.direction = SWEEP_UP;
-        r.sw.threads = c->threads;
-        r.sw.attractors = 0;
-        r.sw.run = r.rc;
-        r.sw.run.samples = 0;
-        sweep_result res;
-        st = sweep_run(&r.p, &r.sw, &res, NULL, NULL);
-        for (size_t i = 0; i < res.n && i < NRHO; i++)
-            v[i] = res.pts[i].status == CAP_OK ? res.pts[i].avg_progression : NAN;
-        sweep_result_free(&res);
-    }
-    cli_run_free(&r);
-    return st == CAP_OK ? 0 : -1;
-}
+/* A row of the extrema: how it is made. */
+typedef struct variant {
+    const char *label;
+    const char *cmd; /* "continue" (located) or "sweep" (grid values) */
+    const char *extra;
+} variant;
 
-/* The command that makes one value of the Eq. 18 row (rho = R), into f: capsule run with the
- * variant, the paper's method and the curve's run, the user's --set after the paper's set. */
-static void eq18_command(const report_ctx *c, FILE *f)
-{
-    cli_run r;
-    double T = report_run_of(c, "table2-ps1", &r) == 0 ? params_period(&r.p) : NAN;
-    fputs("capsule run --preset table2-ps1", f);
-    for (int k = 0; k < c->nsets; k++)
-        fprintf(f, " --set %s", c->sets[k]);
-    fprintf(f,
-            " --set rho=R --set friction=sign --set equations=eq18 --method euler-cromer "
-            "--dt %.17g --transient %d --periods %d",
-            T / 1000, r.rc.transient, r.rc.periods);
-    cli_run_free(&r);
-}
+static const variant variants[] = {
+    {"exact events, DOP853 (the program)", "continue", ""},
+    {"the paper's method: Euler-Cromer, Sign(), T/1000", "sweep",
+     "--set friction=sign "
+     "--method euler-cromer"},
+    {"RK4, Sign(), T/1000", "sweep", "--set friction=sign --method rk4"},
+    {"Eq. 18 as printed, Euler-Cromer, Sign(), T/1000", "sweep",
+     "--set friction=sign --set equations=eq18 --method euler-cromer"},
+    {"rigid-body normal force (docs/MODEL.md 2.3)", "continue", "--set normal_force=rigid"},
+    {"M = 0.5 kg, the paper's masses (λ = 3.623)", "continue", "--set M=0.5"},
+    {"h = 0.7 (the paper's 1)", "continue", "--set h=0.7"},
+    {"ν = 0.6 (the paper's 0.8)", "continue", "--set nu=0.6"},
+    {"ω = 1.5 (the paper's 1.7)", "continue", "--set omega=1.5"},
+    {"μ = 0.005 (the paper's 0.01)", "continue", "--set mu=0.005"},
+};
+enum { NVAR = sizeof variants / sizeof variants[0] };
 
-/* The table of the curves' readings (p for the centimetres). */
-static void numerics_table(const reading *rd, const capsule_params *p, FILE *f)
+/* Variant w's curve (x, v) from its command's output: the branch's optima, or the sweep's
+ * rows; the number of points. */
+static int curve_of(const report_out *o, const variant *w, double *x, double *v, int max)
 {
-    fputs("## What the integrator, Sign() and the misprinted Eq. 18 explain\n\n"
-          "The paper integrated its Eq. 18 in MATLAB with Euler-Cromer and a smoothed Sign() "
-          "(Sect. 3; RK4 for Fig. 14), without stick events. Fig. 3's curve (Table 2 PS1, a "
-          "fresh start at rho = 0.05, 0.06, ..., 1.5, periods 101-200) made again every way "
-          "the paper's numbers could differ from ours, and read for the four extrema the "
-          "paper names (the global minimum below rho = 1, the largest local maximum after it, "
-          "the deepest local minimum after that, the global maximum), each refined by a "
-          "parabola through its grid values:\n\n"
-          "| how | minimum | local maximum | local minimum | maximum | at rho = 0.5 | at "
-          "rho = 0.7 | largest drift, rho >= 1.05 |\n|---|---|---|---|---|---|---|---|\n"
-          "| the paper (Sect. 3.2) | 0.25 | 0.65 | 0.75 | 0.9 | no net progress | no net "
-          "progress | progresses (Figs. 6, 7) |\n",
-          f);
-    for (int k = 0; k < NVAR; k++) {
-        const reading *r = &rd[k];
-        if (!r->ok) {
-            fprintf(f, "| %s | (failed) | | | | | | |\n", variants[k].label);
-            continue;
-        }
-        char b[8][48];
-        fprintf(f, "| %s | %.3f (%s) |", variants[k].label, r->x[0],
-                report_cm(b[0], sizeof b[0], p, r->v[0]));
-        if (r->have_inner)
-            fprintf(f, " %.3f (%s) | %.3f (%s) |", r->x[1], report_cm(b[1], 48, p, r->v[1]),
-                    r->x[2], report_cm(b[2], 48, p, r->v[2]));
-        else
-            fputs(" none | none |", f);
-        fprintf(f, " %.3f (%s) | %s | %s | %s |\n", r->x[3], report_cm(b[3], 48, p, r->v[3]),
-                report_cm(b[4], 48, p, r->at05), report_cm(b[5], 48, p, r->at07),
-                report_cm(b[6], 48, p, r->stiff));
-    }
-    fputs("\n(Progression in cm per period; each extremum to about 0.003 in rho on this grid, "
-          "the continuation below locates the program's to 1e-8.)\n\n",
-          f);
-}
-
-/* The largest shift of an extremum from the program's among the rows that change only the
- * numerics, and the row with it. */
-static double numerics_shift(const reading *rd, int *worst)
-{
-    double shift = 0;
-    *worst = 0;
-    for (int k = 1; k < NVAR; k++) {
-        if (!rd[k].ok || !rd[0].ok || !variants[k].numerics)
-            continue;
-        for (int e = 0; e < 4; e++)
-            if ((e == 0 || e == 3 || (rd[k].have_inner && rd[0].have_inner)) &&
-                fabs(rd[k].x[e] - rd[0].x[e]) > shift) {
-                shift = fabs(rd[k].x[e] - rd[0].x[e]);
-                *worst = k;
+    int n = 0;
+    if (strcmp(w->cmd, "continue") == 0) {
+        report_special sp[48];
+        int ns = report_specials(o, "rho", sp, 48);
+        for (int i = 0; i < ns && n < max; i++)
+            if (strcmp(sp[i].kind, "optimum") == 0) {
+                x[n] = sp[i].value;
+                v[n++] = sp[i].cm;
             }
+        return n;
     }
-    return shift;
-}
-
-/* What else is ruled out (the normal force, the mass ratio, the start, the printed parameters:
- * the row nearest the paper's four extrema), and what stays open. */
-static void numerics_ruled_out(const reading *rd, FILE *f)
-{
-    /* the row nearest the paper's four extrema */
-    static const double paper_x[4] = {0.25, 0.65, 0.75, 0.9};
-    int nearest = 0;
-    double dmin = HUGE_VAL, pmove = 0;
-    for (int k = 0; k < NVAR; k++) {
-        if (!rd[k].ok || !rd[k].have_inner)
-            continue;
-        double d = 0;
-        for (int e = 0; e < 4; e++)
-            d = fmax(d, fabs(rd[k].x[e] - paper_x[e]));
-        if (d < dmin) {
-            dmin = d;
-            nearest = k;
-        }
-        if (k >= FIRST_PARAM_ROW && rd[0].have_inner)
-            for (int e = 1; e < 3; e++)
-                pmove = fmax(pmove, fabs(rd[k].x[e] - rd[0].x[e]));
-    }
-    fprintf(f,
-            "- Also ruled out: the normal force (a rigid-body N moves the extrema, but not "
-            "towards the paper's), the mass ratio (3.6 as printed against 0.5/0.138: the "
-            "extrema stay), the sweep direction and the start (following the attractor gives "
-            "the same branch, and the fresh start never leaves it below the pitchfork: section "
-            "\"The elasticity sweep\"), and the printed parameters themselves: changing h, nu, "
-            "omega or mu by 20-50%% (the last rows) moves the inner pair by %.3f at most, and "
-            "all four extrema with it. Of all the rows the nearest to the paper's four values "
-            "is \"%s\", still %.3f away in the worst of them.\n"
-            "- Still open: the paper's curve has the same shape as ours (a minimum, a local "
-            "maximum and minimum, the maximum, with zero progression between them), its "
-            "extrema shifted to larger rho, most of all the inner pair (0.44/0.55 against "
-            "0.65/0.75). No numerical choice we can name reproduces that, nor a change of one "
-            "printed parameter, so it lies in what the paper's code computed that its text "
-            "does not say.\n\n",
-            pmove, variants[nearest].label, dmin);
+    for (; n < max; n++)
+        if (report_scan(o, n, 2, " %lf up %lf", &x[n], &v[n]) != 0)
+            break;
+    return n;
 }
 
 int report_numerics(report_ctx *c, FILE *f)
 {
-    report_say(c, "the paper's numerics and Eq. 18");
-    double rho[NRHO], v[NVAR][NRHO];
-    reading rd[NVAR];
-    capsule_params p;
-    params_default(&p);
-    for (int i = 0; i < NRHO; i++)
-        rho[i] = sweep_value(0.05, 1.5, NRHO, i);
-    int failed = 0;
+    double T = period_ps1(c);
+    fputs("## The paper's numerics and its Eq. 18\n\n"
+          "The paper integrated its Eq. 18 with Euler-Cromer and a smoothed Sign() (zero at "
+          "zero), without stick events (Sect. 3; RK4 for Fig. 14). Fig. 3's four extrema made "
+          "again every way the paper's numbers could differ from ours: the program's "
+          "continuation locates them; a fixed-step sweep over Fig. 3's range gives them at its "
+          "grid values.\n\n"
+          "The paper: minimum 0.25, local maximum 0.65, local minimum 0.75, maximum 0.9.\n\n"
+          "| how | minimum | local maximum | local minimum | maximum | command |\n"
+          "|---|---|---|---|---|---|\n",
+          f);
+    int bad = 0;
     for (int k = 0; k < NVAR; k++) {
-        if (curve(c, k, rho, v[k]) != 0) {
-            failed = 1;
-            rd[k].ok = 0;
+        const variant *w = &variants[k];
+        const report_out *o;
+        if (strcmp(w->cmd, "continue") == 0)
+            o = report_exec(c, "continue", "table2-ps1", "%s%s--param rho --from 0.05 --to 1.5",
+                            w->extra, *w->extra ? " " : "");
+        else
+            o = report_exec(c, "sweep", "table2-ps1",
+                            "%s --dt %.17g --param rho --from 0.05 --to 1.5 --steps %d", w->extra,
+                            T / 1000, NRHO);
+        double x[NRHO], v[NRHO];
+        int n = curve_of(o, w, x, v, NRHO);
+        reading r;
+        read_curve(x, v, n, &r);
+        char q[REPORT_CMD + 16];
+        report_q(q, sizeof q, o);
+        if (!r.ok) {
+            fprintf(f, "| %s | (failed) | | | | %s |\n", w->label, q);
+            bad = 1;
             continue;
         }
-        read_curve(rho, v[k], &rd[k]);
+        const char *fmt = strcmp(w->cmd, "continue") == 0 ? "%.4f" : "%.2f";
+        char e[4][32];
+        for (int i = 0; i < 4; i++)
+            if (i == 0 || i == 3 || r.have_inner)
+                snprintf(e[i], sizeof e[i], fmt, r.x[i]);
+            else
+                snprintf(e[i], sizeof e[i], "none");
+        fprintf(f, "| %s | %s | %s | %s | %s | %s |\n", w->label, e[0], e[1], e[2], e[3], q);
     }
-    numerics_table(rd, &p, f);
-    int worst;
-    double shift = numerics_shift(rd, &worst);
-    double big = 0, ref = 0;
-    for (int i = 0; i < NRHO; i++) {
-        if (isfinite(v[ROW_EQ18][i]))
-            big = fmax(big, fabs(v[ROW_EQ18][i]));
-        if (isfinite(v[ROW_PROGRAM][i]))
-            ref = fmax(ref, fabs(v[ROW_PROGRAM][i]));
-    }
-    char b1[48], b2[48], b3[48];
-    fprintf(f,
-            "- Integrator, step and Sign(): the rows that change only the numerics put the four "
-            "extrema within %.3f in rho of the program's (the most: %s); none "
-            "moves the inner pair from about 0.44 and 0.55 towards the paper's 0.65 and 0.75. "
-            "What Sign() does change is rho > 1: "
-            "without stick events the capsule creeps (up to %s per period with the paper's "
-            "method, %s with dt = 0.05) where the exact model's symmetric motion stands still "
-            "(%s): that creep, not a real drift, is what the paper's Figs. 6 and 7 can show "
-            "for rho = 1.5 and 5.\n",
-            shift, variants[worst].label, report_cm(b1, sizeof b1, &p, rd[ROW_PAPER].stiff),
-            report_cm(b2, sizeof b2, &p, rd[ROW_COARSE].stiff),
-            report_cm(b3, sizeof b3, &p, rd[ROW_PROGRAM].stiff));
-    fputs("- Eq. 18 with its one wrong term corrected (A42 with +mu nu sin(y1) Sign(y4)) is the "
-          "program's slip field (docs/MODEL.md 2.1) written another way, equal to rounding "
-          "(tests/test_model.c): the paper's method above is Eq. 18 as derived.\n",
+    fputs("\nThe integrator, the step and Sign() move the extrema by a few hundredths in ρ at "
+          "most and the inner pair not towards the paper's; Eq. 18 as printed (one term with "
+          "−ν sin θ Sign(θ′) where the derivation gives +μν sin θ Sign(θ′): docs/MODEL.md 2.6) "
+          "gives a curve of another shape, so the misprint is in the typesetting, not in "
+          "the paper's code; the other normal force, the paper's masses and the printed "
+          "parameters changed by a quarter move the extrema, none towards the paper's four "
+          "values. Beyond the pitchfork the fixed-step rows creep (section \"Progression for "
+          "ρ > 1\").\n\n",
           f);
-    fprintf(f,
-            "- Eq. 18 as printed (A42 with -nu sin(y1) Sign(y4)) adds -(1 + mu) nu Sign(X') "
-            "sin(theta) theta' / Delta to X'', of the size of X'' itself: the progression "
-            "reaches %s per period (%.0f times the program's largest, %s) and the curve has "
-            "none of the paper's features: no local maximum and minimum, its maximum at the "
-            "start of the range (row above). Whatever the paper's code integrated, it was not "
-            "this: the misprint is in the typesetting and explains nothing. Each value of its "
-            "row is the cm per period of `",
-            report_cm(b1, sizeof b1, &p, big), ref > 0 ? big / ref : NAN,
-            report_cm(b2, sizeof b2, &p, ref));
-    eq18_command(c, f);
-    fputs("` at that rho (the program's model variant equations=eq18).\n", f);
-    numerics_ruled_out(rd, f);
-    if (rd[ROW_PROGRAM].ok && rd[ROW_PAPER].ok) {
-        char ours[200], why[240];
-        snprintf(ours, sizeof ours,
-                 "extrema within %.3f of the exact model's; creep up to %s "
-                 "per period for rho > 1",
-                 shift, report_cm(b1, sizeof b1, &p, rd[ROW_PAPER].stiff));
-        snprintf(why, sizeof why,
-                 "Sign() creeps where the model rests; Eq. 18 as printed gives %.0f times the "
-                 "speed and another curve: a misprint only",
-                 ref > 0 ? big / ref : NAN);
-        report_row_add(c, "numerics", "the paper's numerics (Euler-Cromer, Sign()) and Eq. 18",
-                       "(the method of its figures)", ours, why);
-    }
-    return failed ? -1 : 0;
+    return bad ? -1 : 0;
 }

@@ -111,6 +111,14 @@ static int eq36_agreement(const capsule_params *p, const run_config *rc0, int tr
     return st == CAP_OK ? 0 : -1;
 }
 
+/* "1.069 cm" for a progression of l per period of p; returns buf. */
+static const char *report_cm(char *buf, size_t len, const capsule_params *p, double l_per_period)
+{
+    char b[32];
+    snprintf(buf, len, "%s cm", report_num(b, sizeof b, analysis_cm_per_period(p, l_per_period)));
+    return buf;
+}
+
 /* The search with symmetric friction: the steady map, the census, the first cycle. */
 static int search(report_ctx *ctx, const cli_run *r, FILE *f, double *first_best)
 {
@@ -197,7 +205,7 @@ static int search(report_ctx *ctx, const cli_run *r, FILE *f, double *first_best
             "period, %zu lift off. The largest steady drift of any of them is %.1e l per "
             "period: none crawls. A census of 10 x 10 of those points with 4 x 4 starts each "
             "(theta0 in [-pi, pi], theta'0 in [-3, 3]) finds the kinds %s%s: no asymmetric "
-            "motion, so no mirror pair that could travel, exists for rho = 1.2 in that "
+            "motion, so no mirror pair that could travel, was found for rho = 1.2 in that "
             "range.\n",
             nsym + nasym, nsym, nasym, nnop, nstop, worst, cst == CAP_OK ? kinds : "(failed)",
             cst == CAP_OK ? "" : "");
@@ -208,7 +216,7 @@ static int search(report_ctx *ctx, const cli_run *r, FILE *f, double *first_best
             best, bh, bw, isfinite(sh) ? "" : " nowhere.\n");
     if (isfinite(sh))
         fprintf(f,
-                " at slowest at h = %.2g, omega = %.2g (%.2f cm in a cycle of %.2f s, "
+                " at the lowest speed at h = %.2g, omega = %.2g (%.2f cm in a cycle of %.2f s, "
                 "%.2f cm/s), and there the first 10 cycles average %.2f cm per cycle, the "
                 "steady state 0: the paper's 4.2 cm and 1.2 cm/s cannot both hold even for the "
                 "first cycle (1.2 cm/s at 4.2 cm per cycle needs a 3.5 s cycle, omega = "
@@ -253,7 +261,7 @@ int report_ps3(report_ctx *ctx, FILE *f)
 {
     report_say(ctx, "Table 2 PS3: the search over (h, omega), anisotropic friction");
     cli_run r;
-    if (report_run_of(ctx, "table2-ps3", &r) != 0)
+    if (report_run_of(ctx, "table2-ps3", CLI_TASK_RUN, &r) != 0)
         return -1;
     const capsule_params *p = &r.p;
     double first = from_rest(p, &r.rc, 1), ten = from_rest(p, &r.rc, 10), drift, stick;
@@ -337,7 +345,8 @@ int report_ps3(report_ctx *ctx, FILE *f)
              "the symmetry forbids a steady drift; mu- = 3 mu+ with h = %.3f gives the paper's "
              "numbers",
              hs);
-    report_row_add(ctx, "ps3", "4.2 cm per cycle, 1.2 cm/s (Fig. 14)", "4.2 cm, 1.2 cm/s", s, why);
+    report_row_add(ctx, "PS3 moves 4.2 cm per cycle at 1.2 cm/s (Fig. 14)", "4.2 cm, 1.2 cm/s", s,
+                   why, "fig14-stickslip.png", "`capsule run --preset table2-ps3`");
     cli_run_free(&r);
     return bad;
 }

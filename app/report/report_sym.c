@@ -1,10 +1,9 @@
 /*
- * The symmetry theta -> -theta, X -> -X, tau -> tau + T/2 (docs/MODEL.md 3.1) with its evidence,
- * and the paper's claim it decides: progression for rho > 1 (Figs. 6 and 7). The evidence is
- * computed here: the attractors a grid of starts reaches at Table 2 PS2 (nu = 1.3 and 0.1, by
- * orbit: core/basins.c), their speeds and mirror links; which of them the paper's start
- * reaches; the census over rho at nu = 0.8 (how many attractors coexist, of which kinds); and
- * the steady drift for rho > 1 with the exact model and with the paper's numerics.
+ * The model as report.md states it (its document, installed beside the binary; the attractor
+ * ids; the averages), and the symmetry theta -> -theta, X -> -X, tau -> tau + T/2 (docs/MODEL.md
+ * 3.1) with its evidence: the basins of Table 2 PS2 at nu = 1.3 and 0.1, as their figures'
+ * commands print them (the attractors, their shares and speeds, the one the paper's start
+ * reaches).
  */
 #include "report.h"
 
@@ -12,247 +11,125 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "basins.h"
-#include "status.h"
+#include "preset.h"
 
-/* The attractor the preset's own start reaches, its kind into id; its drift. */
-static double start_attractor(const cli_run *r, char *id, size_t len)
+int report_model(report_ctx *c, FILE *f)
 {
-    steady_summary s;
-    run_config rc = r->rc;
-    rc.samples = 0;
-    analysis_run(&r->p, &rc, NULL, &s, NULL);
-    attractor_brief b;
-    memset(&b, 0, sizeof b);
-    if (s.status == CAP_OK)
-        attractor_brief_of(&r->p, &rc.opt, &s, &b);
-    snprintf(id, len, "%s", b.id[0] ? b.id : "none");
-    double v = s.status == CAP_OK ? s.avg_progression : NAN;
-    analysis_summary_free(&s);
-    return v;
-}
-
-/* The basins of Table 2 PS2 at nu over theta0 x dtheta0 (n x n); writes one paragraph. */
-static int basin_text(report_ctx *ctx, double nu, int n, FILE *f, report_row *row)
-{
-    cli_run r;
-    if (report_run_of(ctx, "table2-ps2", &r) != 0)
-        return -1;
-    r.p.nu_p = r.p.nu_m = nu;
-    basins_config c;
-    basins_config_default(&c);
-    c.x = (map_axis){params_find("theta0"), -M_PI, M_PI, n};
-    c.y = (map_axis){params_find("dtheta0"), -3, 3, n};
-    c.threads = ctx->threads;
-    c.run = r.rc;
-    c.run.samples = 0;
-    c.run.periods = 50;
-    c.attr.opt = r.rc.opt;
-    basins_result b;
-    int st = basins_run(&r.p, &c, &b, NULL, NULL);
-    char id[ATTRACTOR_ID_LEN + 8], c1[48];
-    double v0 = start_attractor(&r, id, sizeof id);
-    if (st != CAP_OK) {
-        fprintf(f, "- nu = %g: **the basins failed (%s)**.\n", nu, cap_status_str(st));
-        basins_result_free(&b);
-        cli_run_free(&r);
-        return -1;
-    }
-    const attractor_catalogue *cat = &b.cat;
-    fprintf(f, "- nu = %g, %d x %d starts: ", nu, n, n);
-    double worst = 0;
-    for (int k = 0; k < cat->n; k++) {
-        const attractor_entry *e = &cat->e[k];
-        const attractor_orbit *o = &e->orbit;
-        fprintf(f, "%s%s (%s per period, %.1f%% of the starts, %s%s%s)", k ? "; " : "", e->id,
-                report_cm(c1, sizeof c1, &r.p, o->drift),
-                100.0 * (double)e->count / (double)(cat->runs ? cat->runs : 1),
-                o->stable ? "stable" : "unstable",
-                o->symmetric                       ? ", its own mirror image"
-                : e->mirror >= 0 && e->mirror != k ? ", mirror of "
-                                                   : "",
-                !o->symmetric && e->mirror >= 0 && e->mirror != k ? cat->e[e->mirror].id : "");
-        if (!o->symmetric && e->mirror > k) {
-            worst = fmax(worst, fabs(o->drift + cat->e[e->mirror].orbit.drift));
-        }
-    }
+    char doc[4200];
+    int have = preset_doc_find("MODEL.md", doc, sizeof doc) == 0;
+    const report_out *help = report_exec(c, "run --help", NULL, NULL);
+    char q[REPORT_CMD + 16];
+    fputs("## The model, its attractors and its numbers\n\n"
+          "The model (the equations as integrated, the stick-slip switching rules, the normal "
+          "force N and its two variants, and the table of every parameter with its default, "
+          "range and unit) is docs/MODEL.md in the source tree, installed as "
+          "PREFIX/share/doc/capsule/MODEL.md",
+          f);
+    if (have)
+        fprintf(f, " (for the program that made this report: %s)", doc);
+    fputs("; the sections cited below are its sections (equations 2, switching 2.2, N 2.3, "
+          "parameters 1.1, attractor ids 5.7). The paper's parameter sets are the shipped "
+          "presets (`capsule presets`).\n\n"
+          "Attractors are named by their period and direction of travel (docs/MODEL.md 5.7): "
+          "P1+ is a motion of period one forcing period that travels forward, P1− its mirror "
+          "image (θ → −θ, X → −X, half a period later), which travels backward at the same "
+          "speed; P1+ and P1− always name such a pair of coexisting attractors. A motion that "
+          "is its own mirror image is marked s (P1s, P3s, P5s) and travels nowhere. A branch "
+          "whose progression changes sign is one motion; its stretches are named by the way "
+          "they travel, forward or backward, never by these ids.\n\n",
+          f);
     fprintf(f,
-            "; %.1f%% lift off. The mirror pairs' speeds agree to %.1e l per period. The "
-            "paper's start (pi/3, 0) reaches %s (%s per period).\n",
-            100.0 * (double)cat->stopped / (double)(cat->runs ? cat->runs : 1), worst, id,
-            report_cm(c1, sizeof c1, &r.p, v0));
-    if (row && cat->n >= 2) {
-        char c2[48];
-        snprintf(row->ours, sizeof row->ours,
-                 "at nu = %g %s and %s at %s and %s per period (%.0f%% and %.0f%% of the "
-                 "starts); ",
-                 nu, cat->e[0].id, cat->e[1].id,
-                 report_cm(c1, sizeof c1, &r.p, cat->e[0].orbit.drift),
-                 report_cm(c2, sizeof c2, &r.p, cat->e[1].orbit.drift),
-                 100.0 * (double)cat->e[0].count / (double)(cat->runs ? cat->runs : 1),
-                 100.0 * (double)cat->e[1].count / (double)(cat->runs ? cat->runs : 1));
-    }
-    basins_result_free(&b);
-    cli_run_free(&r);
-    return 0;
+            "Numbers: progression in cm per forcing period, angles in rad (θ = 0 upright), "
+            "time τ = ω_n t. An average is over the recorded periods after the transient, and "
+            "the transient ends when the stroboscopic map has converged, unless a command "
+            "fixes it with --transient N (%s); each figure's footer says which.\n\n",
+            report_q(q, sizeof q, help));
+    return have ? 0 : -1;
 }
 
-/* The census over rho (Table 2 PS1, nu = 0.8): a line per value with the kinds its starts
- * reach; the smallest rho from which only self-symmetric motions are found into *sym_from. */
-static int census_text(report_ctx *ctx, FILE *f, double *sym_from)
+/* The basins figure of file: its note read (the attractors in it, their shares and speeds,
+ * the start's attractor) into one sentence of f; the first two entries into ids, cm, share. */
+typedef struct basin_read {
+    int n;
+    char id[8][16];
+    double share[8], cm[8], stopped;
+    char start[16];
+    const report_out *o;
+} basin_read;
+
+static int read_basins(report_ctx *c, const char *file, basin_read *b)
 {
-    cli_run r;
-    if (report_run_of(ctx, "table2-ps1", &r) != 0)
+    memset(b, 0, sizeof *b);
+    long k = report_figure_find(file);
+    b->o = k >= 0 ? report_figure_out(c, (size_t)k) : NULL;
+    if (!b->o || b->o->status != 0)
         return -1;
-    basins_config c;
-    basins_config_default(&c);
-    c.x = (map_axis){params_find("rho"), 0.1, 2.5, 13};
-    c.y = (map_axis){params_find("nu"), r.p.nu_p, r.p.nu_p, 1};
-    c.threads = ctx->threads;
-    c.run = r.rc;
-    c.run.samples = 0;
-    c.run.periods = 40;
-    c.attr.opt = r.rc.opt;
-    c.starts = 6;
-    basins_result b;
-    int st = basins_run(&r.p, &c, &b, NULL, NULL);
-    *sym_from = NAN;
-    if (st != CAP_OK) {
-        fprintf(f, "**The census failed (%s).**\n\n", cap_status_str(st));
-        basins_result_free(&b);
-        cli_run_free(&r);
+    const char *t = strstr(b->o->text, "stopped;");
+    if (report_scan(b->o, 0, 1,
+                    "capsule: figure basins: %*d attractors, %*g%% of %*d starts go "
+                    "forward, %*g%% without a period, %lf%%",
+                    &b->stopped) != 0 ||
+        !t)
         return -1;
+    for (t += 8; b->n < 8 && t && *t == ' ';) {
+        if (sscanf(t, " %15s %lf%% at %lf cm per period", b->id[b->n], &b->share[b->n],
+                   &b->cm[b->n]) != 3)
+            break;
+        b->n++;
+        t = strchr(t, ',');
+        t = t ? t + 1 : NULL;
     }
-    fputs("| rho | attractors from 6 x 6 starts | going forward | lift-off |\n|---|---|---|---|\n",
-          f);
-    for (int i = 0; i < b.nx; i++) {
-        const basins_cell *cl = &b.cells[i];
-        fprintf(f, "| %.1f | %s | %.0f%% | %.0f%% |\n", cl->x, cl->kinds[0] ? cl->kinds : "none",
-                100 * cl->forward, 100 * cl->stopped);
-        int only_sym = cl->kinds[0] && !strchr(cl->kinds, '+') && !strchr(cl->kinds, '-');
-        if (only_sym && isnan(*sym_from))
-            *sym_from = cl->x;
-        else if (!only_sym)
-            *sym_from = NAN;
-    }
-    fputc('\n', f);
-    basins_result_free(&b);
-    cli_run_free(&r);
-    return 0;
+    const char *s = strstr(b->o->text, "the cell of the start");
+    if (s)
+        sscanf(strstr(s, ": ") ? strstr(s, ": ") + 2 : "", "%15s", b->start);
+    return b->n > 0 ? 0 : -1;
 }
 
-int report_symmetry(report_ctx *ctx, FILE *f)
+static void basins_sentence(const basin_read *b, FILE *f)
 {
-    report_say(ctx, "the symmetry: basins and the census");
-    fputs("## The symmetry theta -> -theta, X -> -X, tau -> tau + T/2\n\n"
-          "With symmetric friction and damping (mu+ = mu-, nu+ = nu-, the paper's Sect. 2.2 "
-          "assumption) Eqs. 14-15 do not change when theta and X change sign and time moves "
-          "by half a forcing period, because cos(omega (tau + T/2)) = -cos(omega tau) "
-          "(docs/MODEL.md 3.1). Two consequences the paper does not draw: every periodic motion "
-          "that is not its own image has a mirror image that travels the other way at the "
-          "same speed and coexists with it, so which one a run reaches depends on its start; "
-          "and a motion that is its own image has X(tau + T/2) - X(tau) = -(X(tau + T) - "
-          "X(tau + T/2)) over every half period, so its net progression is exactly zero. The "
-          "evidence, computed by this run (catalogue of attractors by orbit, "
-          "core/attractor.c):\n\n",
+    for (int i = 0; i < b->n; i++) {
+        char v[32];
+        fprintf(f, "%s %s %.1f%% (%s cm per period)", i ? (i + 1 == b->n ? " and" : ",") : "",
+                b->id[i], b->share[i], report_num(v, sizeof v, b->cm[i]));
+    }
+    fprintf(f, "; %.1f%% lift off", b->stopped);
+}
+
+int report_symmetry(report_ctx *c, FILE *f)
+{
+    fputs("## The mirror symmetry (not in the paper)\n\n"
+          "With symmetric friction and damping (μ+ = μ−, ν+ = ν−, the paper's Sect. 2.2) Eqs. "
+          "14-15 do not change when θ and X change sign and time moves by half a forcing "
+          "period (docs/MODEL.md 3.1). So every motion that is not its own mirror image has a "
+          "mirror image that travels the other way at the same speed, and which of the two a "
+          "run reaches depends on its start; a motion that is its own image travels nowhere, "
+          "each half period undoing the progression of the one before.\n\n",
           f);
-    int bad = 0;
-    report_row row;
-    memset(&row, 0, sizeof row);
-    bad |= basin_text(ctx, 1.3, 21, f, &row);
-    bad |= basin_text(ctx, 0.1, 21, f, NULL);
-    fputs("- The continuation's mirror branches (fig03-continuation-rho.png, "
-          "fig08-continuation-nu.png, purple) are the images of the followed ones, stable where "
-          "they are; fig-basins-nu13.png and fig-basins-nu01.png show the basins (the paper's "
-          "start marked).\n"
-          "- The census of Table 2 PS1 over rho (nu = 0.8; every value a coarse basin of 6 x 6 "
-          "starts over theta0 in [-pi, pi] x theta'0 in [-3, 3]):\n\n",
-          f);
-    double sym_from = NAN;
-    bad |= census_text(ctx, f, &sym_from);
+    basin_read b13, b01;
+    char q[2][REPORT_CMD + 16];
+    if (read_basins(c, "fig-basins-nu13.png", &b13) ||
+        read_basins(c, "fig-basins-nu01.png", &b01)) {
+        report_failed(f, b13.o ? b01.o : b13.o);
+        return -1;
+    }
+    fputs("Ours: at ν = 1.3 the starts (θ0, θ′0) of a grid over the plane reach", f);
+    basins_sentence(&b13, f);
     fprintf(f,
-            "Below rho = 1 the starts reach a forward motion and its mirror image (P1+ and "
-            "P1-), each from a good share of them; from rho = %.1f on only self-symmetric "
-            "motions (P1s) are found: the single well of rho > 1 holds one symmetric motion, "
-            "and that one cannot travel. Anisotropic friction (mu+ != mu-) breaks the "
-            "symmetry: section on Table 2 PS3.\n\n",
-            sym_from);
-    size_t len = strlen(row.ours);
-    snprintf(row.ours + len, sizeof row.ours - len, "only P1s for rho >= %.1f", sym_from);
-    report_row_add(ctx, "symmetry", "(not in the paper) the mirror symmetry", "-", row.ours,
-                   "every asymmetric motion has a mirror image going the other way; a "
-                   "self-symmetric one stands still");
-    return bad ? -1 : 0;
-}
-
-/* The steady drift of p's run (l per period), the attractor's kind into id. */
-static double drift_of(const capsule_params *p, const run_config *rc, char *id, size_t len)
-{
-    cli_run r;
-    memset(&r, 0, sizeof r);
-    r.p = *p;
-    r.rc = *rc;
-    return start_attractor(&r, id, len);
-}
-
-int report_stiff(report_ctx *ctx, FILE *f)
-{
-    report_say(ctx, "rho > 1 (Figs. 6, 7)");
-    cli_run r;
-    if (report_run_of(ctx, "table2-ps1", &r) != 0)
-        return -1;
-    fputs("## Progression for rho > 1 (Figs. 6 and 7)\n\n"
-          "The paper: the travelling distance increases and then decreases with the stiffness, "
-          "its Fig. 6 showing the capsule travel for rho = 0.9, 1.5 and 5.0.\n\n"
-          "| rho | steady drift, exact model (periods 101-200) | attractor | first 40 periods "
-          "from the start | the paper's method (Euler-Cromer, Sign(), T/1000), steady | "
-          "Euler-Cromer, Sign(), dt = 0.05 |\n|---|---|---|---|---|---|\n",
-          f);
-    static const double rhos[] = {0.9, 1.5, 5.0};
-    double worst = 0, creep = 0;
-    for (int i = 0; i < 3; i++) {
-        capsule_params p = r.p;
-        p.rho = rhos[i];
-        char id[ATTRACTOR_ID_LEN + 8], id2[ATTRACTOR_ID_LEN + 8], b[4][48];
-        run_config rc = r.rc;
-        double v = drift_of(&p, &rc, id, sizeof id);
-        run_config r40 = rc;
-        r40.transient = 0;
-        r40.periods = 40;
-        double v40 = drift_of(&p, &r40, id2, sizeof id2);
-        capsule_params ps = p;
-        ps.friction = FRICTION_SIGN;
-        run_config re = rc;
-        re.opt.method = stepper_find("euler-cromer");
-        double ve = drift_of(&ps, &re, id2, sizeof id2);
-        re.opt.dt = 0.05;
-        double vc = drift_of(&ps, &re, id2, sizeof id2);
-        fprintf(f, "| %.1f | %.2e l = %s | %s | %s | %s | %s |\n", rhos[i], v,
-                report_cm(b[0], 48, &p, v), id, report_cm(b[1], 48, &p, v40),
-                report_cm(b[2], 48, &p, ve), report_cm(b[3], 48, &p, vc));
-        if (rhos[i] > 1) {
-            worst = fmax(worst, fabs(v));
-            creep = fmax(creep, fmax(fabs(ve), fabs(vc)));
-        }
-    }
-    char c1[48], c2[48], s[200];
-    fprintf(
-        f,
-        "\n(cm per period.) Ours: for rho > 1 the steady motion is self-symmetric and its "
-        "drift is zero to %.0e l per period, rounding: the capsule shuttles in place. The "
-        "first 40 periods move it a little while the start's asymmetry dies out (what "
-        "Fig. 6's curves show), and the paper's method creeps by up to %s per period "
-        "because Sign() never lets the capsule rest. Why: the symmetry (above); Sign()'s "
-        "creep is an artefact of the smoothed friction (docs/MODEL.md 2.2). Neither is a steady "
-        "progression, so the paper's \"increases then decreases\" over 0.9, 1.5, 5 is, in "
-        "the exact model, 1 cm per period at 0.9 and nothing beyond rho = 1.006 (the "
-        "pitchfork).\n\n",
-        fmax(worst, 1e-16), report_cm(c1, sizeof c1, &r.p, creep));
-    snprintf(s, sizeof s, "zero to %.0e l per period; Sign() creeps up to %s", fmax(worst, 1e-16),
-             report_cm(c2, sizeof c2, &r.p, creep));
-    report_row_add(ctx, "stiff", "the capsule travels for rho = 1.5, 5 (Figs. 6, 7)",
-                   "progression, decreasing", s,
-                   "the symmetry: a self-symmetric motion cannot travel");
-    cli_run_free(&r);
+            ", and the paper's start lies in the basin of %s (%s). At ν = 0.1 the basins "
+            "interleave finely:",
+            b13.start[0] ? b13.start : "(none)", report_q(q[0], sizeof q[0], b13.o));
+    basins_sentence(&b01, f);
+    fprintf(f,
+            "; there the paper's start reaches %s (%s), which is why Fig. 8's sweep from the "
+            "paper's start goes backward at some light dampings, and why a sweep that follows "
+            "the attractor does not. The mirror pair goes at the same speed in both.\n\n"
+            "Figure: fig-basins-nu13.png, fig-basins-nu01.png.\n\n",
+            b01.start[0] ? b01.start : "(none)", report_q(q[1], sizeof q[1], b01.o));
+    char ours[240];
+    snprintf(ours, sizeof ours, "at ν = 1.3 %s and %s, %.1f%% and %.1f%% of the starts", b13.id[0],
+             b13.n > 1 ? b13.id[1] : "-", b13.share[0], b13.n > 1 ? b13.share[1] : 0);
+    report_row_add(c, "(not in the paper) the mirror symmetry", "-", ours,
+                   "a motion and its mirror image coexist; a self-symmetric one stands still",
+                   "fig-basins-nu13.png", q[0]);
     return 0;
 }

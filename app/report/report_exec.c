@@ -1,0 +1,248 @@
+/*
+ * The commands report.md quotes, run as they are quoted (report.h): every number a section
+ * gives is read from the output of the command printed beside it, run by this binary as a child
+ * process (/proc/self/exe, so the same program and the same presets), its standard output and
+ * error captured through a pipe. A command run twice is run once: the outputs are kept in the
+ * report's context by the command's text. The scanners read a value from the first (or the
+ * k-th) line of an output that matches a scanf format, so a section names what it reads by the
+ * words the command prints beside it.
+ */
+#include "report.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <spawn.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char **environ;
+
+/* Split a command line into words as a POSIX shell splits words of single quotes, backslashes
+ * and plain characters (fig_spec_command's quoting); argv is argv0 and the words, NULL-ended,
+ * all in one malloc'd block; the number of words, or -1. */
+static int split_words(const char *argv0, const char *line, char ***out)
+{
+    size_t n = strlen(line), cap = n / 2 + 3;
+    char **argv = malloc(cap * sizeof *argv + strlen(argv0) + n + 2 + n);
+    if (!argv)
+        return -1;
+    char *w = (char *)(argv + cap);
+    strcpy(w, argv0);
+    int argc = 0;
+    argv[argc++] = w;
+    w += strlen(argv0) + 1;
+    const char *p = line;
+    while (*p) {
+        while (*p == ' ')
+            p++;
+        if (!*p)
+            break;
+        argv[argc++] = w;
+        while (*p && *p != ' ') {
+            if (*p == '\'') {
+                for (p++; *p && *p != '\''; p++)
+                    *w++ = *p;
+                if (*p)
+                    p++;
+            } else if (*p == '\\' && p[1]) {
+                *w++ = p[1];
+                p += 2;
+            } else {
+                *w++ = *p++;
+            }
+        }
+        *w++ = '\0';
+    }
+    argv[argc] = NULL;
+    *out = argv;
+    return argc;
+}
+
+/* Run the binary with args, its output into *text (malloc'd); the exit status, or -1. */
+static int spawn_capture(const char *args, char **text)
+{
+    char self[4096];
+    ssize_t k = readlink("/proc/self/exe", self, sizeof self - 1);
+    char **argv = NULL;
+    int fd[2];
+    *text = NULL;
+    if (k <= 0 || split_words("capsule", args, &argv) < 0)
+        return -1;
+    self[k] = '\0';
+    if (pipe(fd) != 0) {
+        free(argv);
+        return -1;
+    }
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_adddup2(&fa, fd[1], 1);
+    posix_spawn_file_actions_adddup2(&fa, fd[1], 2);
+    posix_spawn_file_actions_addclose(&fa, fd[0]);
+    posix_spawn_file_actions_addclose(&fa, fd[1]);
+    pid_t pid;
+    int e = posix_spawn(&pid, self, &fa, NULL, argv, environ);
+    posix_spawn_file_actions_destroy(&fa);
+    free(argv);
+    close(fd[1]);
+    if (e != 0) {
+        close(fd[0]);
+        return -1;
+    }
+    size_t len = 0, cap = 4096;
+    char *buf = malloc(cap);
+    for (ssize_t r = 1; buf && r > 0;) {
+        if (cap - len < 2048) {
+            char *nb = realloc(buf, cap *= 2);
+            if (!nb) {
+                free(buf);
+                buf = NULL;
+                break;
+            }
+            buf = nb;
+        }
+        r = read(fd[0], buf + len, cap - len - 1);
+        if (r > 0)
+            len += (size_t)r;
+        else if (r < 0 && errno == EINTR)
+            r = 1;
+    }
+    close(fd[0]);
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+        ;
+    if (!buf)
+        return -1;
+    buf[len] = '\0';
+    *text = buf;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/* The line quoted: "capsule CMD --preset P[ the user's --set] EXTRA". */
+static int command_line(const report_ctx *c, char *buf, size_t len, const char *cmd,
+                        const char *preset, const char *extra)
+{
+    int n = snprintf(buf, len, "%s", cmd);
+    if (preset)
+        n += snprintf(buf + n, len > (size_t)n ? len - (size_t)n : 0, " --preset %s", preset);
+    for (int k = 0; k < c->nsets && preset; k++)
+        n += snprintf(buf + n, len > (size_t)n ? len - (size_t)n : 0, " --set %s", c->sets[k]);
+    if (extra && *extra)
+        n += snprintf(buf + n, len > (size_t)n ? len - (size_t)n : 0, " %s", extra);
+    return n > 0 && (size_t)n < len ? 0 : -1;
+}
+
+const report_out *report_run_line(report_ctx *c, const char *line, const char *out_dir)
+{
+    for (int i = 0; i < c->nouts; i++)
+        if (strcmp(c->outs[i].cmd, line) == 0)
+            return &c->outs[i];
+    if (c->nouts >= REPORT_OUTS)
+        return NULL;
+    report_out *o = &c->outs[c->nouts];
+    memset(o, 0, sizeof *o);
+    snprintf(o->cmd, sizeof o->cmd, "%s", line);
+    char run[sizeof o->cmd + 4200];
+    /* a figure's -o FILE is written into the report's directory */
+    const char *dash_o = strstr(line, " -o ");
+    if (out_dir && dash_o)
+        snprintf(run, sizeof run, "%.*s -o '%s/%s'", (int)(dash_o - line), line, out_dir,
+                 dash_o + 4);
+    else
+        snprintf(run, sizeof run, "%s", line);
+    char say[sizeof o->cmd + 16];
+    snprintf(say, sizeof say, "capsule %s", line);
+    report_say(c, say);
+    o->status = spawn_capture(run, &o->text);
+    if (!o->text)
+        o->text = strdup("");
+    c->nouts++;
+    return o;
+}
+
+const report_out *report_exec(report_ctx *c, const char *cmd, const char *preset, const char *fmt,
+                              ...)
+{
+    char extra[2048] = "", line[REPORT_CMD];
+    if (fmt) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(extra, sizeof extra, fmt, ap);
+        va_end(ap);
+    }
+    if (command_line(c, line, sizeof line, cmd, preset, extra) != 0)
+        return NULL;
+    return report_run_line(c, line, NULL);
+}
+
+/* Line k (from 0) of text that vsscanf(fmt) reads n values from; 0, or -1. */
+static int scan_lines(const char *text, int k, int n, const char *fmt, va_list ap)
+{
+    for (const char *p = text; p && *p;) {
+        const char *e = strchr(p, '\n');
+        size_t len = e ? (size_t)(e - p) : strlen(p);
+        char line[4096];
+        snprintf(line, sizeof line, "%.*s", (int)(len < sizeof line ? len : sizeof line - 1), p);
+        va_list aq;
+        va_copy(aq, ap);
+        int got = vsscanf(line, fmt, aq);
+        va_end(aq);
+        if (got == n && k-- == 0)
+            return 0;
+        p = e ? e + 1 : NULL;
+    }
+    return -1;
+}
+
+int report_scan(const report_out *o, int k, int n, const char *fmt, ...)
+{
+    if (!o || o->status != 0)
+        return -1;
+    va_list ap;
+    va_start(ap, fmt);
+    int st = scan_lines(o->text, k, n, fmt, ap);
+    va_end(ap);
+    return st;
+}
+
+int report_specials(const report_out *o, const char *param, report_special *sp, int max)
+{
+    char fmt[96];
+    snprintf(fmt, sizeof fmt, " %%31s %s = %%lf %%399[^\n]", param);
+    int n = 0;
+    for (int k = 0; n < max; k++) {
+        report_special *s = &sp[n];
+        if (report_scan(o, k, 3, fmt, s->kind, &s->value, s->text) != 0)
+            break;
+        const char *c = strstr(s->text, " l/period, ");
+        s->cm = c ? strtod(c + 11, NULL) : NAN;
+        n++;
+    }
+    return n;
+}
+
+int report_special_find(const report_special *sp, int n, const char *kind, int from)
+{
+    for (int i = from < 0 ? 0 : from; i < n; i++)
+        if (strcmp(sp[i].kind, kind) == 0)
+            return i;
+    return -1;
+}
+
+int report_count(const report_out *o, const char *word)
+{
+    int n = 0;
+    for (const char *p = o && o->status == 0 ? o->text : ""; (p = strstr(p, word)); p++)
+        n++;
+    return n;
+}
+
+void report_outs_free(report_ctx *c)
+{
+    for (int i = 0; i < c->nouts; i++)
+        free(c->outs[i].text);
+    c->nouts = 0;
+}
