@@ -155,6 +155,7 @@ int analysis_run(const capsule_params *p, const run_config *rc, const double *y0
     observe_init(&ob);
     ob.on_progress = rc->progress;
     ob.progress_user = rc->progress_user;
+    ob.energy_on = 1;
     int sampling = traj && rc->samples > 0;
     double dts = sampling ? T / rc->samples : 0;
     int traj_on = sampling && (rc->record_transient || rc->transient == 0);
@@ -205,6 +206,8 @@ int analysis_run(const capsule_params *p, const run_config *rc, const double *y0
     out->stick_fraction = span > 0 ? ob.stuck / span : NAN;
     out->theta_min = ob.theta_min;
     out->theta_max = ob.theta_max;
+    energy_per_period(p, &ob.energy, &out->energy);
+    out->energy.valid &= st == CAP_OK;
     if (cyc && st == CAP_OK && done == K) {
         /* the window as the cycle repeated: point n is point n mod K, X advanced by the
          * progression of the cycles before it */

@@ -8,6 +8,7 @@
 
 #include <stddef.h>
 
+#include "energy.h"
 #include "params.h"
 #include "sim.h"
 #include "traj.h"
@@ -65,10 +66,12 @@ typedef struct steady_summary {
     double (*poincare)[4]; /* state at tau = nT for n = transient+1 .. transient+periods */
     double final_state[4];
     long steps, rejected, evals, events;
-    int transient_used; /* transient periods integrated (rc->transient unless converging) */
-    int cycle;          /* converge: the K-cycle the transient converged to, 0 if it did not */
-    double residual;    /* converge: the residual reached (converge.h; NaN: no estimate) */
-    int from_cycle;     /* the summary was computed from one integrated cycle */
+    int transient_used;   /* transient periods integrated (rc->transient unless converging) */
+    int cycle;            /* converge: the K-cycle the transient converged to, 0 if it did not */
+    double residual;      /* converge: the residual reached (converge.h; NaN: no estimate) */
+    int from_cycle;       /* the summary was computed from one integrated cycle */
+    energy_period energy; /* per period of the window integrated (the cycle when from_cycle);
+                           * not valid when the run stopped (docs/MODEL.md 3.0) */
 } steady_summary;
 
 /*

@@ -34,7 +34,7 @@
 /* A run without a period is chaotic when its largest exponent (per unit tau) is above this. */
 #define ATTRACTOR_CHAOS 0.005
 /* |drift| below this (l per period) is no net progression. */
-#define ATTRACTOR_NO_DRIFT 1e-9
+#define ATTRACTOR_NO_DRIFT ENERGY_NO_TRAVEL /* 1e-9, energy.h */
 
 /* What a run settled on. */
 enum attractor_class {

@@ -18,6 +18,7 @@ void observe_init(observe *o)
     o->tau_w = HUGE_VAL;
     o->theta_min = HUGE_VAL;
     o->theta_max = -HUGE_VAL;
+    energy_init(&o->energy);
 }
 
 void observe_samples(observe *o, trajectory *traj, double origin, double dts, long next)
@@ -39,6 +40,7 @@ void observe_window(observe *o, double tau_w)
 {
     o->tau_w = tau_w;
     o->have_start = 0;
+    energy_init(&o->energy);
 }
 
 void observe_extend(observe *o, double theta)
@@ -101,8 +103,6 @@ static int take_points(observe *o, const sim *s, int stuck, double t0, double t1
     return 0;
 }
 
-static double extremum(const sim *s, double a, double b, double ga, double gb);
-
 static void watch_window(observe *o, const sim *s, int stuck, double t0, double t1)
 {
     if (t1 < o->tau_w)
@@ -115,47 +115,16 @@ static void watch_window(observe *o, const sim *s, int stuck, double t0, double 
     }
     if (stuck)
         o->stuck += b - a;
+    if (o->energy_on)
+        energy_add(&o->energy, s, a, b);
     sim_dense(s, b, yb);
     observe_extend(o, ya[0]);
     observe_extend(o, yb[0]);
-    if ((ya[1] > 0) != (yb[1] > 0)) /* an extremum of theta inside: the root of theta' */
-        observe_extend(o, extremum(s, a, b, ya[1], yb[1]));
-}
-
-/*
- * theta at the root of theta' in [a, b] (theta'(a), theta'(b) of opposite signs), on the dense
- * output. theta is flat there, so an instant off by dt changes it by |theta''| dt^2 / 2:
- * locating the root to 1e-9 in tau leaves theta exact to rounding. Illinois regula falsi
- * (halving the weight of an end kept twice) gets there in a handful of evaluations, where
- * bisection to 1e-13 took 60.
- */
-static double extremum(const sim *s, double a, double b, double ga, double gb)
-{
-    double y[4], t = 0.5 * (a + b);
-    int side = 0;
-    for (int i = 0; i < 40 && b - a > 1e-9; i++) {
-        t = (ga - gb) != 0 ? b - gb * (b - a) / (gb - ga) : 0.5 * (a + b);
-        if (!(t > a && t < b))
-            t = 0.5 * (a + b);
-        sim_dense(s, t, y);
-        if ((y[1] > 0) == (ga > 0)) {
-            a = t;
-            ga = y[1];
-            if (side == 1)
-                gb *= 0.5;
-            side = 1;
-        } else {
-            b = t;
-            gb = y[1];
-            if (side == -1)
-                ga *= 0.5;
-            side = -1;
-        }
-        if (fabs(y[1]) < 1e-14) /* theta is then off by theta'^2 / (2 theta''): nothing */
-            break;
+    if ((ya[1] > 0) != (yb[1] > 0)) { /* an extremum of theta inside: the root of theta' */
+        double yt[4];
+        sim_dense(s, sim_dense_turn(s, a, b, ya[1], yb[1]), yt);
+        observe_extend(o, yt[0]);
     }
-    sim_dense(s, t, y);
-    return y[0];
 }
 
 int observe_on_step(void *user, const sim *s, double t0, double t1)

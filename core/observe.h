@@ -6,13 +6,15 @@
  *             trajectory (with the phase switches) and/or a callback;
  *   points    the Poincare points at tau = n T, each with the time stuck since the last one;
  *   window    from tau_w on: the time stuck, the theta range (an extremum inside a step is
- *             found on the dense output where theta' changes sign) and X at tau_w.
+ *             found on the dense output where theta' changes sign) and X at tau_w;
+ *   energy    with energy_on, the window's work and dissipation (energy.h).
  *
  * The observer only reads the sim (sim_dense), so it never changes the run it watches.
  */
 #ifndef CAPSULE_OBSERVE_H
 #define CAPSULE_OBSERVE_H
 
+#include "energy.h"
 #include "sim.h"
 #include "traj.h"
 
@@ -39,6 +41,8 @@ typedef struct observe {
     double X_start;              /* X at tau_w */
     double stuck;                /* time stuck in the window (friction = exact) */
     double theta_min, theta_max; /* theta range in the window */
+    int energy_on;               /* integrate the window's energy into `energy` */
+    energy_acc energy;           /* from tau_w on (observe_window starts it afresh) */
     int err; /* what stopped the run: CAP_ENOMEM, a callback's value or CAP_CANCELLED */
     /* after every step, with its end tau (NULL: none); non-zero stops the run (CAP_CANCELLED):
      * progress display and Ctrl-C for long work */
@@ -52,7 +56,7 @@ void observe_init(observe *o);
 void observe_samples(observe *o, trajectory *traj, double origin, double dts, long next);
 /* Poincare points at n T from n = next_pc on; the stuck time starts at 0. */
 void observe_points(observe *o, double T, long next_pc);
-/* The window starts at tau_w. */
+/* The window starts at tau_w (and its energy account, when energy_on). */
 void observe_window(observe *o, double tau_w);
 /* Widen the window's theta range to include theta. */
 void observe_extend(observe *o, double theta);

@@ -568,6 +568,41 @@ void sim_dense(const sim *s, double t, double y[4])
     sim_dense_ready((sim *)s);
     sim_dense4(s, u, y);
 }
+/*
+ * The root of theta' in [a, b] on the dense output (theta'(a), theta'(b) of opposite signs).
+ * theta is flat there, so an instant off by dt changes it by |theta''| dt^2 / 2: locating the
+ * root to 1e-9 in tau leaves theta exact to rounding, and so does an integral split there.
+ * Illinois regula falsi (halving the weight of an end kept twice) gets there in a handful of
+ * evaluations, where bisection to 1e-13 took 60.
+ */
+double sim_dense_turn(const sim *s, double a, double b, double ga, double gb)
+{
+    double y[4], t = 0.5 * (a + b);
+    int side = 0;
+    for (int i = 0; i < 40 && b - a > 1e-9; i++) {
+        t = (ga - gb) != 0 ? b - gb * (b - a) / (gb - ga) : 0.5 * (a + b);
+        if (!(t > a && t < b))
+            t = 0.5 * (a + b);
+        sim_dense(s, t, y);
+        if ((y[1] > 0) == (ga > 0)) {
+            a = t;
+            ga = y[1];
+            if (side == 1)
+                gb *= 0.5;
+            side = 1;
+        } else {
+            b = t;
+            gb = y[1];
+            if (side == -1)
+                ga *= 0.5;
+            side = -1;
+        }
+        if (fabs(y[1]) < 1e-14) /* theta is then off by theta'^2 / (2 theta''): nothing */
+            break;
+    }
+    return t;
+}
+
 long sim_steps(const sim *s)
 {
     return s->steps;

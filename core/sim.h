@@ -93,6 +93,9 @@ const capsule_params *sim_params(const sim *s);
 const sim_options *sim_opts(const sim *s);
 /* Dense output inside the last step reported through on_step. */
 void sim_dense(const sim *s, double t, double y[4]);
+/* The tau in [a, b] inside that step where theta' (ga at a, gb at b, opposite signs) is 0, to
+ * 1e-9: an extremum of theta, where the damping nu_+/nu_- changes side. */
+double sim_dense_turn(const sim *s, double a, double b, double ga, double gb);
 /* Counters since creation or reset. */
 long sim_steps(const sim *s);
 long sim_rejected(const sim *s);

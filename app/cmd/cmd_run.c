@@ -4,6 +4,7 @@
  */
 #include "analytic.h"
 #include "cli.h"
+#include "cli_energy.h"
 #include "commands.h"
 #include "fileio.h"
 #include "status.h"
@@ -65,6 +66,7 @@ static void print_text(const cli_run *r, const steady_summary *s)
         const double *q = s->poincare[s->npoincare - 1];
         printf("poincare     last (theta, theta', X, X') = (%.10g, %.10g, %.10g, %.10g)\n", q[0],
                q[1], q[2], q[3]);
+        cli_energy_text(stdout, &s->energy);
     }
     printf("work         %ld steps (%ld rejected), %ld rhs evaluations, %ld events\n", s->steps,
            s->rejected, s->evals, s->events);
@@ -85,6 +87,7 @@ static void print_json(const cli_run *r, const steady_summary *s)
     json_num(&w, "theta_max", s->npoincare ? s->theta_max : NAN);
     json_num(&w, "stick_fraction", s->stick_fraction);
     json_int(&w, "period", s->period);
+    cli_json_energy(&w, "energy", &s->energy);
     json_num(&w, "tau_start", s->tau_start);
     json_num(&w, "tau_end", s->tau_end);
     json_nums(&w, "final_state", s->final_state, 4);
@@ -177,10 +180,12 @@ const cmd_entry cmd_run_entry = {
     .usage = "run [run options] [--csv FILE] [--record-transient] [--json]",
     .about = "Integrate from the initial state, discard the transient, record the steady state\n"
              "and print it: average progression per period (l, cm, cm/s), theta range, stick\n"
-             "fraction, detected period and the Poincare points at tau = nT. The transient ends\n"
-             "when the Poincare map has converged to a cycle (residual below 10 x --tol, at\n"
-             "most 1000 periods; 100 where nothing contracts), unless --transient N fixes it;\n"
-             "the recorded periods are always integrated.",
+             "fraction, detected period, the Poincare points at tau = nT and the energy per\n"
+             "period (input, damping, friction, their balance, power, cost of transport;\n"
+             "docs/MODEL.md 3.0). The transient ends when the Poincare map has converged to a\n"
+             "cycle (residual below 10 x --tol, at most 1000 periods; 100 where nothing\n"
+             "contracts), unless --transient N fixes it; the recorded periods are always\n"
+             "integrated.",
     .groups = run_groups,
     .exec = cmd_run,
 };
