@@ -6,7 +6,10 @@
  */
 #include "cli_energy.h"
 
+#include "status.h"
+
 #include <math.h>
+#include <stdlib.h>
 
 void cli_energy_text(FILE *f, const energy_period *e)
 {
@@ -73,4 +76,25 @@ const char *cli_energy_brief(char *buf, size_t len, const energy_period *e, int 
     else
         snprintf(buf, len, "%.3g W%sCOT inf", e->power_W, dot);
     return buf;
+}
+
+int cli_cont_energy(const capsule_params *base, int param, const sim_options *opt,
+                    const cont_result *res, energy_period **out)
+{
+    size_t n = 0;
+    for (size_t k = 0; k < res->nbr; k++)
+        n += res->br[k].npts;
+    *out = calloc(n ? n : 1, sizeof **out);
+    if (!*out)
+        return CAP_ENOMEM;
+    energy_period *e = *out;
+    for (size_t k = 0; k < res->nbr; k++) {
+        const cont_branch *b = &res->br[k];
+        for (size_t i = 0; i < b->npts; i++, e++) {
+            capsule_params q = *base;
+            if (params_set(&q, param, b->pts[i].param) == CAP_OK)
+                energy_orbit(&q, opt, b->pts[i].state, b->period, e);
+        }
+    }
+    return CAP_OK;
 }

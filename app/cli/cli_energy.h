@@ -9,6 +9,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "continue.h"
 #include "energy.h"
 #include "json.h"
 
@@ -26,5 +27,10 @@ void cli_json_energy(json_writer *w, const char *key, const energy_period *e);
 void cli_energy_csv(FILE *f, const energy_period *e);
 /* "0.414 W · COT 3.78" (or "COT inf" / "no energy account"), for a status line; returns buf. */
 const char *cli_energy_brief(char *buf, size_t len, const energy_period *e, int utf8);
+/* The energy per period of every point of res's branches, one plain pass of its period along
+ * each orbit (energy_orbit) at base with parameter `param` at the point's value: *out gets
+ * them in branch order, branch after branch (free it). CAP_OK or CAP_ENOMEM. */
+int cli_cont_energy(const capsule_params *base, int param, const sim_options *opt,
+                    const cont_result *res, energy_period **out);
 
 #endif

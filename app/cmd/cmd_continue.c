@@ -8,6 +8,7 @@
  * branch ends. Printed as a table per branch, JSON or CSV.
  */
 #include "cli.h"
+#include "cli_energy.h"
 #include "commands.h"
 #include "cont_cli.h"
 #include "fileio.h"
@@ -16,6 +17,7 @@
 #include <errno.h>
 #include <math.h>
 #include <stddef.h>
+#include <stdlib.h>
 #include <string.h>
 
 typedef struct continue_args {
@@ -143,7 +145,9 @@ const cmd_entry cmd_continue_entry = {
              "to B by pseudo-arclength continuation (Newton on the stroboscopic map with the\n"
              "monodromy matrix), stable or not, with the stability of every point; locate its\n"
              "folds, pitchforks, period doublings (then follow the 2K branch), tori, the changes\n"
-             "of its event sequence and the optima of its average progression to 1e-8 in NAME.",
+             "of its event sequence and the optima of its average progression to 1e-8 in NAME.\n"
+             "Each point has its energy per period from one pass along its orbit: average input\n"
+             "power and cost of transport (docs/MODEL.md 3.0).",
     .groups = continue_groups,
     .help_tail = continue_help_tail,
     .exec = cmd_continue,
@@ -211,7 +215,8 @@ static void print_special(const continue_args *a, const cont_result *res, const 
     printf("\n");
 }
 
-static void print_text(const continue_args *a, const cont_result *res, const cont_cli_start *st)
+static void print_text(const continue_args *a, const cont_result *res, const cont_cli_start *st,
+                       const energy_period *en)
 {
     const capsule_params *p = &a->r.p;
     const param_info *e = params_info((size_t)a->r.sw.param);
@@ -251,14 +256,16 @@ static void print_text(const continue_args *a, const cont_result *res, const con
             print_special(a, res, b, &b->sp[i]);
         if (a->summary)
             continue;
-        printf("             %14s %13s %13s %13s %6s %11s %16s %7s  %s\n", e->name, "theta",
-               "theta'", "X'", "stable", "max|mu|", "avg (l/period)", "stuck", "sequence");
-        for (size_t i = 0; i < b->npts; i++) {
+        printf("             %14s %13s %13s %13s %6s %11s %16s %7s %10s %9s  %s\n", e->name,
+               "theta", "theta'", "X'", "stable", "max|mu|", "avg (l/period)", "stuck", "power (W)",
+               "COT", "sequence");
+        for (size_t i = 0; i < b->npts; i++, en++) {
             const cont_point *pt = &b->pts[i];
-            printf("             %14.10f %13.9f %13.9f %13.9f %6s %11.8f %16.10g %7.4f  %s%s%s\n",
+            printf("             %14.10f %13.9f %13.9f %13.9f %6s %11.8f %16.10g %7.4f %10.6f "
+                   "%9.5g  %s%s%s\n",
                    pt->param, pt->state[0], pt->state[1], pt->state[3], pt->stable ? "yes" : "no",
-                   pt->mod[0], pt->progression, pt->stick_fraction, pt->seq,
-                   pt->special >= 0 ? "  " : "",
+                   pt->mod[0], pt->progression, pt->stick_fraction, en->valid ? en->power_W : NAN,
+                   en->valid ? en->cost : NAN, pt->seq, pt->special >= 0 ? "  " : "",
                    pt->special >= 0 ? cont_kind_name(b->sp[pt->special].kind) : "");
         }
     }
@@ -288,7 +295,8 @@ static void print_json_special(json_writer *w, const cont_special *s)
     json_end(w);
 }
 
-static void print_json_point(json_writer *w, const cont_branch *b, const cont_point *pt)
+static void print_json_point(json_writer *w, const cont_branch *b, const cont_point *pt,
+                             const energy_period *en)
 {
     json_object(w, NULL, JSON_INLINE);
     json_num(w, "param", pt->param);
@@ -300,10 +308,12 @@ static void print_json_point(json_writer *w, const cont_branch *b, const cont_po
     json_str(w, "sequence", pt->seq);
     json_num(w, "residual", pt->residual);
     json_str(w, "special", pt->special >= 0 ? cont_kind_name(b->sp[pt->special].kind) : NULL);
+    cli_json_energy(w, "energy", en);
     json_end(w);
 }
 
-static void print_json_branch(json_writer *w, size_t id, const cont_branch *b)
+static void print_json_branch(json_writer *w, size_t id, const cont_branch *b,
+                              const energy_period *en)
 {
     json_object(w, NULL, JSON_LINES);
     json_int(w, "id", (long long)id);
@@ -323,12 +333,13 @@ static void print_json_branch(json_writer *w, size_t id, const cont_branch *b)
     json_end(w);
     json_array(w, "points", JSON_LINES);
     for (size_t i = 0; i < b->npts; i++)
-        print_json_point(w, b, &b->pts[i]);
+        print_json_point(w, b, &b->pts[i], en + i);
     json_end(w);
     json_end(w);
 }
 
-static void print_json(const continue_args *a, const cont_result *res, const cont_cli_start *st)
+static void print_json(const continue_args *a, const cont_result *res, const cont_cli_start *st,
+                       const energy_period *en)
 {
     json_writer w;
     json_begin(&w, stdout);
@@ -346,14 +357,16 @@ static void print_json(const continue_args *a, const cont_result *res, const con
     json_int(&w, "passes", res->passes);
     cli_json_preset_params(&w, &a->r);
     json_array(&w, "branches", JSON_LINES);
-    for (size_t k = 0; k < res->nbr; k++)
-        print_json_branch(&w, k, &res->br[k]);
+    for (size_t k = 0; k < res->nbr; k++) {
+        print_json_branch(&w, k, &res->br[k], en);
+        en += res->br[k].npts;
+    }
     json_end(&w);
     json_end(&w);
     json_finish(&w);
 }
 
-static int write_csv(const continue_args *a, const cont_result *res)
+static int write_csv(const continue_args *a, const cont_result *res, const energy_period *en)
 {
     fileio_file af;
     if (fileio_open(&af, a->csv) != 0) {
@@ -361,21 +374,24 @@ static int write_csv(const continue_args *a, const cont_result *res)
         return -1;
     }
     FILE *f = af.f;
-    fprintf(f,
-            "branch,period,%s,theta,dtheta,X,dX,stable,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,"
-            "mu3_im,max_abs_mu,avg_progression,stick_fraction,sequence,special\n",
-            params_info((size_t)a->r.sw.param)->name);
+    fprintf(
+        f,
+        "branch,period,%s,theta,dtheta,X,dX,stable,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,"
+        "mu3_im,max_abs_mu,avg_progression,stick_fraction,sequence,special," CLI_ENERGY_CSV_HEADER
+        "\n",
+        params_info((size_t)a->r.sw.param)->name);
     for (size_t k = 0; k < res->nbr; k++) {
         const cont_branch *b = &res->br[k];
-        for (size_t i = 0; i < b->npts; i++) {
+        for (size_t i = 0; i < b->npts; i++, en++) {
             const cont_point *pt = &b->pts[i];
             fprintf(f, "%zu,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%d", k, b->period, pt->param,
                     pt->state[0], pt->state[1], pt->state[2], pt->state[3], pt->stable);
             for (int j = 0; j < 3; j++)
                 fprintf(f, ",%.17g,%.17g", pt->re[j], pt->im[j]);
-            fprintf(f, ",%.17g,%.17g,%.17g,%s,%s\n", pt->mod[0], pt->progression,
-                    pt->stick_fraction, pt->seq,
-                    pt->special >= 0 ? cont_kind_name(b->sp[pt->special].kind) : "");
+            fprintf(f, ",%.17g,%.17g,%.17g,%s,%s,", pt->mod[0], pt->progression, pt->stick_fraction,
+                    pt->seq, pt->special >= 0 ? cont_kind_name(b->sp[pt->special].kind) : "");
+            cli_energy_csv(f, en);
+            fputc('\n', f);
         }
     }
     if (fileio_commit(&af) != 0) {
@@ -421,11 +437,18 @@ static int continue_body(void *args)
         cont_result_free(&res);
         return EXIT_FAIL;
     }
+    energy_period *en;
+    if (cli_cont_energy(&a->r.p, a->r.sw.param, &a->r.rc.opt, &res, &en) != CAP_OK) {
+        cli_error("continue: out of memory");
+        cont_result_free(&res);
+        return EXIT_FAIL;
+    }
     if (a->json)
-        print_json(a, &res, &st);
+        print_json(a, &res, &st, en);
     else
-        print_text(a, &res, &st);
-    int rc = a->csv && write_csv(a, &res) ? EXIT_FAIL : EXIT_OK;
+        print_text(a, &res, &st, en);
+    int rc = a->csv && write_csv(a, &res, en) ? EXIT_FAIL : EXIT_OK;
+    free(en);
     cont_result_free(&res);
     return rc;
 }
