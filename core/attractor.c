@@ -39,6 +39,7 @@ typedef struct pass {
     int nsw;
     double sw_tau[MAX_SWITCHES];
     int sw_to[MAX_SWITCHES];
+    energy_acc energy;
 } pass;
 
 static int pass_step(void *user, const sim *s, double t0, double t1)
@@ -46,6 +47,7 @@ static int pass_step(void *user, const sim *s, double t0, double t1)
     pass *w = user;
     if (sim_phase(s) == PHASE_STICK && sim_params(s)->friction == FRICTION_EXACT)
         w->stuck += t1 - t0;
+    energy_add(&w->energy, s, t0, t1);
     return w->c->cancel && w->c->cancel(w->c->cancel_user);
 }
 
@@ -97,6 +99,7 @@ static int trace(const capsule_params *p, const attractor_config *c, const doubl
     int phase_at[ATTRACTOR_MAX_PERIOD + 1];
     sim_set_state(s, 0.0, y);
     pass w = {.c = c};
+    energy_init(&w.energy);
     sim_observer obs = {&w, pass_step, pass_event};
     sec[0][0] = y[0];
     sec[0][1] = y[1];
@@ -128,6 +131,7 @@ static int trace(const capsule_params *p, const attractor_config *c, const doubl
     double tol = tol_of(o, c->tol);
     if (!(dist3(sec[d], sec[0]) <= tol))
         return CAP_NOCONV;
+    energy_per_period(p, &w.energy, &o->energy);
     int ci = 0;
     for (int n = 1; n < d; n++)
         if (before(sec[n], sec[ci], tol))
@@ -204,6 +208,7 @@ int attractor_identify(const capsule_params *p, const attractor_config *c, const
     for (int k = 0; k < 3; k++)
         o->re[k] = o->im[k] = o->mod[k] = NAN;
     o->has_mirror = p->mu_p == p->mu_m && p->nu_p == p->nu_m;
+    o->energy = s->energy; /* the run's window, until a pass along the orbit accounts it */
     if (s->status != CAP_OK) {
         o->cls = ATTR_STOPPED;
         return CAP_OK;

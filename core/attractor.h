@@ -76,6 +76,8 @@ typedef struct attractor_orbit {
     double pts[ATTRACTOR_MAX_PERIOD][3]; /* (theta, theta', X') at tau = nT, pts[0] canonical */
     double mirror[3];   /* -(theta, theta', X') at T/2 after pts[0]: on the mirror orbit */
     char sequence[128]; /* the phases of one pass from pts[0]: "slip+, stick, slip+" */
+    energy_period energy; /* per period of the pass along the orbit (docs/MODEL.md 3.0); the
+                           * run's window for a run without an orbit (not valid: stopped) */
 } attractor_orbit;
 
 /*

@@ -69,6 +69,11 @@ check replay 0 "final_state changes" replay table1-ps1 --json --change 10 rho=0.
 check replay-liftoff 1 "status status_message status_tau" replay table1-ps1 --json --change 10 h=3.5 --tau-end 40 $short
 grep -q '"status": "liftoff"' "$tmp/replay-liftoff.json" || no "replay-liftoff: status is not the name liftoff"
 check info 0 "params equilibria hb_amplitudes" info --json
+check optimize 0 "optimum unconstrained ranges constraints search pareto" optimize --json \
+    --param nu:1:2 --grid 4 --starts 1 --pareto speed,cost
+check optimize-none 0 "optimum unconstrained" optimize --json --param nu:1:2 --grid 3 --starts 1 \
+    --theta-range 0:0.1
+grep -q '"optimum": null' "$tmp/optimize-none.json" || no "optimize-none: an optimum that meets no bound"
 
 # every command with a --json option was checked above
 for c in $("$CAPSULE" --help | awk '/^  [a-z]/ { print $1 }'); do

@@ -5,7 +5,8 @@
  * balance against the change of the mechanical energy E of docs/MODEL.md 3 (evaluated from
  * the states alone); over a converged cycle, the balance to 1e-9 relative; the linear stuck
  * pendulum's dissipation pi nu omega a^2 per period; the physical bound on friction work; and
- * the account of a periodic orbit's pass (energy_orbit) against the run that found it.
+ * the account of a periodic orbit's pass (energy_orbit, and the attractor's) against the run
+ * that found it.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -18,6 +19,7 @@
 #include <stdlib.h>
 
 #include "analysis.h"
+#include "attractor.h"
 #include "energy.h"
 #include "model.h"
 #include "status.h"
@@ -244,6 +246,15 @@ static void orbit_pass_matches_run(void **state)
     assert_true(fabs(e.W_fric - s.energy.W_fric) < 1e-8 * e.W_in);
     assert_true(fabs(e.progression - s.avg_progression) < 1e-9);
     assert_true(fabs(e.balance_rel) < 1e-9);
+    /* the attractor's pass along its orbit (attractor.h) accounts the same */
+    attractor_config ac;
+    attractor_config_default(&ac);
+    ac.opt = rc.opt;
+    attractor_orbit o;
+    assert_int_equal(attractor_identify(&p, &ac, &s, &o), CAP_OK);
+    assert_true(o.cls == ATTR_PERIODIC && o.energy.valid);
+    assert_true(fabs(o.energy.W_fric - s.energy.W_fric) < 1e-8 * e.W_in);
+    assert_true(fabs(o.energy.balance_rel) < 1e-9);
     assert_int_equal(energy_orbit(&p, &rc.opt, y, 0, &e), CAP_EINVAL);
     assert_false(e.valid);
     analysis_summary_free(&s);

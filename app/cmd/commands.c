@@ -16,10 +16,10 @@
 #include <unistd.h>
 
 static const cmd_entry *const listed[] = {
-    &cmd_run_entry,    &cmd_sweep_entry,     &cmd_presets_entry,  &cmd_replay_entry,
-    &cmd_info_entry,   &cmd_stability_entry, &cmd_lyapunov_entry, &cmd_continue_entry,
-    &cmd_figure_entry, &cmd_report_entry,    &cmd_map_entry,      &cmd_basins_entry,
-    &cmd_bench_entry,  &cmd_tui_entry,       &cmd_version_entry,
+    &cmd_run_entry,      &cmd_sweep_entry,     &cmd_presets_entry,  &cmd_replay_entry,
+    &cmd_info_entry,     &cmd_stability_entry, &cmd_lyapunov_entry, &cmd_continue_entry,
+    &cmd_figure_entry,   &cmd_report_entry,    &cmd_map_entry,      &cmd_basins_entry,
+    &cmd_optimize_entry, &cmd_bench_entry,     &cmd_tui_entry,      &cmd_version_entry,
 };
 
 #define NLISTED (sizeof listed / sizeof listed[0])

@@ -21,6 +21,7 @@ extern const cmd_entry cmd_figure_entry;
 extern const cmd_entry cmd_report_entry;
 extern const cmd_entry cmd_map_entry;
 extern const cmd_entry cmd_basins_entry;
+extern const cmd_entry cmd_optimize_entry;
 extern const cmd_entry cmd_bench_entry;
 extern const cmd_entry cmd_tui_entry;
 extern const cmd_entry cmd_version_entry;
@@ -61,6 +62,7 @@ int cmd_bench(int argc, char **argv);
 int cmd_tui(int argc, char **argv);
 int cmd_map(int argc, char **argv);
 int cmd_basins(int argc, char **argv);
+int cmd_optimize(int argc, char **argv);
 int cmd_version(int argc, char **argv);
 
 #endif
