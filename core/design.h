@@ -55,7 +55,8 @@ typedef struct design_config {
     int nparams; /* 1..DESIGN_MAX_PARAMS */
     design_axis ax[DESIGN_MAX_PARAMS];
     int objective;             /* enum design_objective */
-    int grid;                  /* values per axis of the coarse map (>= 2) */
+    int grid;                  /* values per axis of the coarse map (>= 2) ... */
+    int n[DESIGN_MAX_PARAMS];  /* ... unless given per axis here (0: grid) */
     double max_power;          /* W; +inf: no bound */
     double theta_lo, theta_hi; /* the allowed swing (rad); -inf, +inf: no bound */
     double min_share;          /* 0: no bound; else the census decides */
@@ -65,6 +66,8 @@ typedef struct design_config {
     int max_evals;             /* candidates per refinement */
     double xtol;               /* a refinement ends when its simplex is this small (scaled) */
     int threads;               /* the census's threads */
+    int pareto; /* also refine the other objective (into design_result.other): the front's
+                 * other end */
     run_config run;            /* each candidate's run (converging transient, from_cycle) */
     attractor_config attr;
     /* after every candidate: non-zero stops the search (CAP_CANCELLED) */
@@ -92,7 +95,8 @@ typedef struct design_result {
     int n[DESIGN_MAX_PARAMS]; /* values per axis */
     design_point best;        /* with every constraint (have_best) */
     design_point free_best;   /* with the built-in constraints only (have_free) */
-    int have_best, have_free;
+    design_point other;       /* with c->pareto: the other objective's optimum, every bound */
+    int have_best, have_free, have_other;
     size_t evals_grid, evals_refine; /* candidates run: the map's, the refinements' */
     int refinements, best_from;      /* refinements for best; which one found it (0 first) */
     int refinements_free, free_from; /* the same for free_best (a search of its own when the

@@ -199,7 +199,7 @@ static int refine(const capsule_params *base, const design_config *c, design_res
             opt[j] = opt[j - 1];
             opt[j - 1] = t;
         }
-    double best_v = HUGE_VAL, h = 0.5 / (c->grid - 1);
+    double best_v = HUGE_VAL;
     int st = CAP_OK, runs = 0;
     for (size_t m = 0; m < nopt && runs < c->starts && st == CAP_OK; m++) {
         const design_point *g = &r->grid[opt[m]];
@@ -213,9 +213,11 @@ static int refine(const capsule_params *base, const design_config *c, design_res
                 continue;
         }
         w.best_v = design_value(c, g, bounded);
-        double u[DESIGN_MAX_PARAMS];
-        for (int k = 0; k < c->nparams; k++)
+        double u[DESIGN_MAX_PARAMS], h = 1.0;
+        for (int k = 0; k < c->nparams; k++) {
             u[k] = (g->x[k] - c->ax[k].from) / (c->ax[k].to - c->ax[k].from);
+            h = fmin(h, 0.5 / (r->n[k] - 1));
+        }
         st = nelder_mead(&w, u, h);
         r->evals_refine += w.evals;
         if (w.best_v < best_v) {
@@ -233,6 +235,9 @@ static int refine(const capsule_params *base, const design_config *c, design_res
 
 static int check(const design_config *c)
 {
+    for (int k = 0; k < c->nparams && k < DESIGN_MAX_PARAMS; k++)
+        if (c->n[k] == 1 || c->n[k] < 0)
+            return CAP_EINVAL;
     if (c->nparams < 1 || c->nparams > DESIGN_MAX_PARAMS || c->grid < 2 || c->starts < 1 ||
         c->max_evals < 1 || !(c->xtol > 0) || c->census < 1 || c->threads < 1)
         return CAP_EINVAL;
@@ -270,8 +275,8 @@ int design_run(const capsule_params *base, const design_config *c, design_result
         return CAP_EINVAL;
     out->ngrid = 1;
     for (int k = 0; k < c->nparams; k++) {
-        out->n[k] = c->grid;
-        out->ngrid *= (size_t)c->grid;
+        out->n[k] = c->n[k] ? c->n[k] : c->grid;
+        out->ngrid *= (size_t)out->n[k];
     }
     out->grid = calloc(out->ngrid, sizeof *out->grid);
     if (!out->grid)
@@ -292,10 +297,16 @@ int design_run(const capsule_params *base, const design_config *c, design_result
         out->refinements = out->refinements_free;
         out->best_from = out->free_from;
     }
+    if (st == CAP_OK && c->pareto) {
+        design_config o = *c;
+        o.objective = c->objective == DESIGN_COST ? DESIGN_SPEED : DESIGN_COST;
+        int nr, from;
+        st = refine(base, &o, out, 1, &out->other, &out->have_other, &nr, &from);
+    }
     /* the optima's share of starts, for the record */
-    design_point *opt[2] = {&out->best, &out->free_best};
-    int have[2] = {out->have_best, out->have_free};
-    for (int k = 0; k < 2 && st == CAP_OK; k++)
+    design_point *opt[3] = {&out->best, &out->free_best, &out->other};
+    int have[3] = {out->have_best, out->have_free, out->have_other};
+    for (int k = 0; k < 3 && st == CAP_OK; k++)
         if (have[k] && isnan(opt[k]->share)) {
             opt[k]->share = design_share(base, c, opt[k]);
             if (isnan(opt[k]->share))

@@ -32,7 +32,8 @@ for h in "## The symmetry theta -> -theta" "### Grazing of the angular displacem
     "### The extrema of the average progression" "### No net progress at rho = 0.5 and 0.7" \
     "## Progression for rho > 1" "### Period-1 throughout" \
     "### The angular amplitude falls monotonically" "### Optimum at nu = 1.3" \
-    "## Table 2 PS3 (Fig. 14)" "## What the integrator, Sign() and the misprinted Eq. 18 explain"; do
+    "## Table 2 PS3 (Fig. 14)" "## What the integrator, Sign() and the misprinted Eq. 18 explain" \
+    "## Optimal viscoelastic parameters: speed, energy and cost"; do
     grep -qF "$h" "$r" || { echo "report: no section \"$h\""; fail=1; }
 done
 grep -q "^| claim | the paper | ours | why |" "$r" || { echo "report: no summary table"; fail=1; }

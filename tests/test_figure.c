@@ -95,6 +95,7 @@ static void test_kinds(void **state)
          "omega=1", NULL},
         {"figure", "response", "--param", "omega", "--from", "0.5", "--to", "2.5", "--steps", "6",
          "--transient", "10", "--periods", "5", NULL},
+        {"figure", "pareto", "--x", "rho:0.6:1.2:4", "--y", "nu:0.5:2:4", NULL},
     };
     for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++) {
         const char *a[32];

@@ -264,6 +264,11 @@ static const fig_kind kinds[] = {
     {"basins", fig_basins, FIG_GRID, 100, 100, FIG_PAGE_CM, 13, NULL, 0, 0, grid_specs,
      "the attractor each start reaches over --x NAME:FROM:TO:N and --y NAME:FROM:TO:N\n"
      "(initial-state values or parameters; default theta0 -pi..pi x dtheta0 -3..3, 41 x 41)"},
+    {"pareto", fig_pareto, FIG_GRID, 100, 100, FIG_PAGE_CM, 14, NULL, 0, 0, grid_specs,
+     "average speed against cost of transport of every design (stable periodic\n"
+     "forward motion) of a map over --x and --y, coloured by attractor, the Pareto\n"
+     "front and the fastest and cheapest designs marked (default: rho 0.05..1.5 x\n"
+     "nu 0.01..5.1, 21 x 21)"},
     {"continuation", fig_continuation, FIG_SWEEP, 100, 100, FIG_PAGE_CM, 14, NULL, 0, 0,
      continuation_specs,
      "the branches of capsule continue over the sweeps following the attractor up\n"
@@ -398,6 +403,12 @@ static void kind_defaults(const fig_kind *k, fig_args *a)
             memcpy(q->values, vals, sizeof vals);
             q->nvalues = 3;
         }
+    }
+    if (k->build == fig_pareto) {
+        if (!a->xspec)
+            a->xspec = "rho:0.05:1.5:21";
+        if (!a->yspec)
+            a->yspec = "nu:0.01:5.1:21";
     }
     if (k->build == fig_basins) {
         if (!a->xspec)

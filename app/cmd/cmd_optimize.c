@@ -99,7 +99,8 @@ static const opt_spec optimize_specs[] = {
      .nvalues = 1,
      .arg = "speed,cost",
      .offset = ARG(pareto),
-     .help = "also the non-dominated designs of speed and cost over the\nmap and the optima"},
+     .help = "also the non-dominated designs of speed and cost over the\nmap and the optima "
+             "of both (the other refined too)"},
     {.name = "max-power",
      .type = OPT_DOUBLE,
      .arg = "W",
@@ -215,6 +216,7 @@ static int optimize_check(void *args)
     }
     if (a->census)
         c->census = a->census;
+    c->pareto = a->pareto;
     if (a->have_theta) {
         c->theta_lo = a->theta[0];
         c->theta_hi = a->theta[1];
@@ -237,8 +239,8 @@ static int optimize_prepare(void *args)
 static size_t front_of(const design_result *res, design_point **pts, size_t **idx)
 {
     size_t n = res->ngrid;
-    *pts = malloc((n + 2) * sizeof **pts);
-    *idx = malloc((n + 2) * sizeof **idx);
+    *pts = malloc((n + 3) * sizeof **pts);
+    *idx = malloc((n + 3) * sizeof **idx);
     if (!*pts || !*idx)
         return 0;
     memcpy(*pts, res->grid, n * sizeof **pts);
@@ -246,6 +248,8 @@ static size_t front_of(const design_result *res, design_point **pts, size_t **id
         (*pts)[n++] = res->best;
     if (res->have_free && !res->free_same && res->free_best.ok == DESIGN_OK)
         (*pts)[n++] = res->free_best;
+    if (res->have_other)
+        (*pts)[n++] = res->other;
     return design_pareto(*pts, n, *idx);
 }
 

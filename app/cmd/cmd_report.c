@@ -148,7 +148,8 @@ const cmd_entry cmd_report_entry = {
 
 /* The sections of report.md in their order. */
 static int (*const sections[])(report_ctx *, FILE *) = {
-    report_symmetry, report_rho, report_stiff, report_nu, report_ps3, report_numerics};
+    report_symmetry, report_rho,      report_stiff,  report_nu,
+    report_ps3,      report_numerics, report_optimum};
 enum { NSECTIONS = sizeof sections / sizeof sections[0] };
 
 /*

@@ -12,6 +12,7 @@
 
 #include "basins.h"
 #include "cli.h"
+#include "design.h"
 #include "fig3d.h"
 #include "opt.h"
 #include "plot.h"
@@ -126,6 +127,29 @@ int fig_mechanism(fig_request *q, fig_result *out);
 int fig_basins(fig_request *q, fig_result *out);
 int fig_basins_draw(const fig_request *q, const basins_config *c, const basins_result *b,
                     fig_result *out);
+/* fig_design.c: speed against cost of transport of the designs of the grid q->x x q->y
+ * (core/design.h), coloured by attractor, with the Pareto front. */
+int fig_pareto(fig_request *q, fig_result *out);
+
+/* fig_optimum.c: the paper's "optimal viscoelastic parameters" by the design search over
+ * (rho, nu) in the ranges of Figs. 3 and 8 at r's other values (Table 2's): the fastest and the
+ * cheapest designs with the rod above the horizontal, the fastest without that bound, the
+ * paper's rho = 0.9, nu = 1.3 as a design, and a check_n x check_n map around the optimum. */
+typedef struct fig_optimum {
+    capsule_params base;
+    design_config c;
+    design_result res;  /* best: fastest bounded; other: cheapest bounded; free_best */
+    design_point paper; /* rho = 0.9, nu = 1.3 */
+    int check_n, check_designs, check_beaten; /* the map around: runs that are designs, faster */
+    double check_drho, check_dnu, check_best; /* its half-widths; the fastest design in it */
+} fig_optimum;
+/* The search's configuration (r's run options, threads for the census). */
+void fig_optimum_config(const cli_run *r, int threads, design_config *c);
+/* Run it all; CAP_OK or the search's status (CAP_CANCELLED). Free with fig_optimum_free. */
+int fig_optimum_run(const cli_run *r, int threads, int check_n, fig_optimum *o);
+void fig_optimum_free(fig_optimum *o);
+/* The report's section: "## Optimal viscoelastic parameters ..." with a table and sentences. */
+void fig_optimum_markdown(FILE *f, const fig_optimum *o);
 
 /*
  * May a figure join two neighbouring runs (their periods and theta ranges) as one motion? Only

@@ -65,6 +65,8 @@ int report_nu(report_ctx *c, FILE *f);
 int report_stiff(report_ctx *c, FILE *f);
 int report_ps3(report_ctx *c, FILE *f);
 int report_numerics(report_ctx *c, FILE *f);
+/* report_energy.c: the optimum over (rho, nu) against the paper's (app/fig/fig_optimum.c). */
+int report_optimum(report_ctx *c, FILE *f);
 
 /* The form of A42 in the paper's Eq. 18. */
 enum report_a42 {
