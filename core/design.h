@@ -1,7 +1,7 @@
 /*
- * Design search (issue 25): the parameters, among one to four chosen by the caller inside
- * given ranges, that give the fastest forward motion, or the cheapest (the least cost of
- * transport, docs/MODEL.md 3.0), subject to: a stable periodic orbit (every Floquet multiplier
+ * Design search (issue 25, docs/MODEL.md 5.9): the parameters, among one to four chosen by the
+ * caller inside given ranges, that give the fastest forward motion, or the cheapest (the least cost
+ * of transport, docs/MODEL.md 3.0), subject to: a stable periodic orbit (every Floquet multiplier
  * inside the unit circle, docs/MODEL.md 5.4), no lift-off, forward travel, and optionally a
  * maximum average input power, a range for the pendulum's swing theta, and a minimum share of
  * starts that reach the motion (a basin census at the candidate, basins.h).
@@ -66,9 +66,9 @@ typedef struct design_config {
     int max_evals;             /* candidates per refinement */
     double xtol;               /* a refinement ends when its simplex is this small (scaled) */
     int threads;               /* the census's threads */
-    int pareto; /* also refine the other objective (into design_result.other): the front's
-                 * other end */
-    run_config run;            /* each candidate's run (converging transient, from_cycle) */
+    int pareto;     /* also refine the other objective (into design_result.other): the front's
+                     * other end */
+    run_config run; /* each candidate's run (converging transient, from_cycle) */
     attractor_config attr;
     /* after every candidate: non-zero stops the search (CAP_CANCELLED) */
     int (*progress)(void *user, size_t evals);
