@@ -32,6 +32,14 @@ static void config(design_config *c, int n)
     c->threads = 2;
 }
 
+/* Over (rho, nu) in the given ranges. */
+static void rho_nu(design_config *c, double r0, double r1, double n0, double n1)
+{
+    config(c, 2);
+    c->ax[0] = (design_axis){params_find("rho"), r0, r1};
+    c->ax[1] = (design_axis){params_find("nu"), n0, n1};
+}
+
 /* The continuation's optimum of the progression along nu in [from, to] (Table 2 PS2). */
 static double cont_optimum(double from, double to)
 {
@@ -95,9 +103,7 @@ static void two_parameters_beat_the_map_around(void **state)
     capsule_params p;
     params_default(&p);
     design_config c;
-    config(&c, 2);
-    c.ax[0] = (design_axis){params_find("rho"), 0.5, 1.3};
-    c.ax[1] = (design_axis){params_find("nu"), 0.5, 2.5};
+    rho_nu(&c, 0.5, 1.3, 0.5, 2.5);
     c.grid = 7;
     c.theta_lo = -M_PI / 2;
     c.theta_hi = M_PI / 2;
@@ -133,9 +139,7 @@ static void pareto_front_by_definition(void **state)
     capsule_params p;
     params_default(&p);
     design_config c;
-    config(&c, 2);
-    c.ax[0] = (design_axis){params_find("rho"), 0.5, 1.3};
-    c.ax[1] = (design_axis){params_find("nu"), 0.01, 3};
+    rho_nu(&c, 0.5, 1.3, 0.01, 3);
     c.grid = 6;
     c.starts = 1;
     c.max_evals = 1;
@@ -173,9 +177,7 @@ static void backward_motion_gives_its_mirror(void **state)
     capsule_params p;
     params_default(&p);
     design_config c;
-    config(&c, 2);
-    c.ax[0] = (design_axis){params_find("rho"), 0.05, 1.5};
-    c.ax[1] = (design_axis){params_find("nu"), 0.01, 5.1};
+    rho_nu(&c, 0.05, 1.5, 0.01, 5.1);
     double x[2] = {0.2, 2.0};
     design_point q;
     assert_int_equal(design_eval(&p, &c, x, NULL, 0, &q), CAP_OK);
