@@ -189,7 +189,7 @@ void fig_optimum_markdown(FILE *f, const fig_optimum *o)
                 "(the fastest of them %.9g m/s, the optimum %.9g m/s).",
                 o->check_n, o->check_n, o->check_drho, o->check_dnu, o->check_designs,
                 o->check_beaten ? "some are" : "none is", o->check_best, b->speed);
-    fputs(" The figure `capsule figure pareto --preset table2-ps2 --set nu=1.3` shows every "
-          "design's speed against its cost with the Pareto front.\n\n",
+    fputs(" pareto-rho-nu.png shows every design's speed against its cost with the Pareto "
+          "front.\n\n",
           f);
 }
