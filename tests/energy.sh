@@ -3,7 +3,8 @@
 # balance; a motion that does not travel has an infinite cost (JSON null and "travels":
 # false); continue's points carry the same numbers as a run at the same parameters (an orbit's
 # pass against a run's window); optimize's map CSV has a row per point with the energy columns,
-# and its optimum is not slower than the map's best design.
+# and its optimum is not slower than the map's best design; the basins' catalogue gives a
+# mirror pair (P1+, P1-) the same energy (docs/MODEL.md 3.1), the run's.
 CAPSULE=${CAPSULE:-build/capsule}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -16,6 +17,8 @@ no() { echo "energy: $*"; fail=1; }
     >/dev/null || no "continue failed"
 "$CAPSULE" optimize --preset table2-ps2 --param nu:0.5:2.5 --grid 6 --starts 1 --csv "$tmp/o.csv" \
     --json >"$tmp/o.json" || no "optimize failed"
+"$CAPSULE" basins --preset table2-ps2 --set nu=1.3 --x theta0:-3:3:3 --y dtheta0:-2:2:3 \
+    --csv "$tmp/b.csv" --json >"$tmp/b.json" || no "basins failed"
 python3 - "$tmp" <<'PY' || fail=1
 import csv, json, math, sys
 d = sys.argv[1]
@@ -60,6 +63,14 @@ if not o["optimum"]["speed_m_s"] >= best:
     bad.append("optimize: optimum %g slower than the map's %g" % (o["optimum"]["speed_m_s"], best))
 if not abs(o["optimum"]["params"]["nu"] - 1.39007) < 1e-4:
     bad.append("optimize: optimum at nu = %g" % o["optimum"]["params"]["nu"])
+cat = {a["id"]: a["energy"] for a in json.load(open(d + "/b.json"))["attractors"]}
+if set(cat) != {"P1+", "P1-"}:
+    bad.append("basins: attractors %s" % sorted(cat))
+else:
+    for k in ("W_in_mgl", "W_damp_mgl", "W_fric_mgl", "power_W", "cost_of_transport"):
+        a, b, r = cat["P1+"][k], cat["P1-"][k], e[k]
+        if not (abs(a - b) < 1e-8 * abs(a) and abs(a - r) < 1e-7 * abs(a)):
+            bad.append("basins: %s of P1+ %r, P1- %r, run %r" % (k, a, b, r))
 for b in bad:
     print("energy: " + b)
 sys.exit(1 if bad else 0)

@@ -7,6 +7,7 @@
  * basins figure (app/fig/fig_basins.c). Progress with the time left goes to stderr on a terminal.
  */
 #include "cli.h"
+#include "cli_energy.h"
 #include "commands.h"
 #include "fig.h"
 #include "fileio.h"
@@ -229,6 +230,7 @@ static void print_attractor(json_writer *w, const basins_result *b, const capsul
     json_str(w, "events", o->sequence);
     cli_json_multipliers(w, "multipliers", o->re, o->im, o->mod, 3);
     json_bool(w, "stable", o->stable);
+    cli_json_energy(w, "energy", &o->energy);
     json_end(w);
 }
 
@@ -302,15 +304,17 @@ static void print_text(const basins_args *a, const basins_result *b)
                                "reached it); each cell counts its own by orbit"
            : b->cat.by_state ? "attractors told apart by their periodic orbits"
                              : "parameters vary: attractors grouped by period and direction");
-    printf("%-8s %6s %-9s %12s %15s %7s %7s %-7s %9s  %s\n", "id", "period", "direction",
-           "cm/period", "l/period", "stuck", "share", "mirror", "max |mu|", "events");
+    printf("%-8s %6s %-9s %12s %15s %7s %7s %-7s %9s %10s %9s  %s\n", "id", "period", "direction",
+           "cm/period", "l/period", "stuck", "share", "mirror", "max |mu|", "power (W)", "COT",
+           "events");
     for (int k = 0; k < b->cat.n; k++) {
         const attractor_entry *e = &b->cat.e[k];
         const attractor_orbit *o = &e->orbit;
         /* a drift that is zero to rounding (a self-symmetric orbit) printed as 0, not -0.000000;
          * the JSON keeps its digits */
         double drift = o->direction == 0 && fabs(o->drift) < ATTRACTOR_NO_DRIFT ? 0.0 : o->drift;
-        printf("%-8s %6d %-9s %12.6f %15.10f %7.4f %6.2f%% %-7s %9.6f  %s\n", e->id, o->period,
+        printf("%-8s %6d %-9s %12.6f %15.10f %7.4f %6.2f%% %-7s %9.6f %10.6f %9.5g  %s\n", e->id,
+               o->period,
                o->direction > 0   ? "forward"
                : o->direction < 0 ? "backward"
                                   : "none",
@@ -319,7 +323,8 @@ static void print_text(const basins_args *a, const basins_result *b)
                e->mirror == k   ? "self"
                : e->mirror >= 0 ? b->cat.e[e->mirror].id
                                 : "-",
-               o->mod[0], o->sequence);
+               o->mod[0], o->energy.valid ? o->energy.power_W : NAN,
+               o->energy.valid ? o->energy.cost : NAN, o->sequence);
     }
     printf("no period %.2f%% (chaotic %.2f%%), stopped %.2f%%; forward %.2f%% of the starts\n",
            100 * share(b->cat.noperiod + b->cat.chaotic, b), 100 * share(b->cat.chaotic, b),
