@@ -123,6 +123,18 @@ void energy_per_period(const capsule_params *p, const energy_acc *a, energy_peri
     e->N_min = a->N_min;
 }
 
+int energy_period_step(energy_acc *a, const sim *s, double t0, double t1, energy_period *last)
+{
+    energy_add(a, s, t0, t1);
+    const capsule_params *p = sim_params(s);
+    double T = params_period(p), n = round(t1 / T);
+    if (!(fabs(t1 - n * T) <= 1e-9 * T * (1 + fabs(n))) || !(a->tau1 - a->tau0 > 0.5 * T))
+        return 0;
+    energy_per_period(p, a, last);
+    energy_init(a);
+    return 1;
+}
+
 static int orbit_step(void *user, const sim *s, double t0, double t1)
 {
     energy_add(user, s, t0, t1);

@@ -55,6 +55,10 @@ typedef struct energy_period {
 
 /* The per-period figures of a's span for parameters p (valid 0 when a is empty or failed). */
 void energy_per_period(const capsule_params *p, const energy_acc *a, energy_period *e);
+/* For a live run (the explorer): add the step [t0, t1] and, when t1 is a section tau = nT and
+ * a whole period has been added since the last one, put that period's account in *last, start
+ * the next and return 1; else 0. Reset a (energy_init) when the run is changed or restarted. */
+int energy_period_step(energy_acc *a, const sim *s, double t0, double t1, energy_period *last);
 /* Integrate K forcing periods from y at tau = 0 (a point of a periodic orbit at a section)
  * with plain steps of opt (variational off) and account them into e. CAP_OK or the run's
  * status (e then not valid). */

@@ -260,6 +260,47 @@ static void orbit_pass_matches_run(void **state)
     analysis_summary_free(&s);
 }
 
+/* The explorer's account, period by period of a live run, against the steady state's. */
+typedef struct live {
+    energy_acc acc;
+    energy_period last;
+    int periods;
+} live;
+
+static int live_step(void *user, const sim *s, double t0, double t1)
+{
+    live *l = user;
+    l->periods += energy_period_step(&l->acc, s, t0, t1, &l->last);
+    return 0;
+}
+
+static void live_run_period_by_period(void **state)
+{
+    (void)state;
+    capsule_params p;
+    params_case(&p, CASE_STICK);
+    run_config rc;
+    config(&rc, 1, 0);
+    steady_summary st;
+    assert_int_equal(analysis_run(&p, &rc, NULL, &st, NULL), CAP_OK);
+    sim *s = sim_new(&p, &rc.opt);
+    double y[4] = {st.final_state[0], st.final_state[1], 0, st.final_state[3]};
+    sim_set_state(s, 0, y);
+    live l = {.periods = 0};
+    energy_init(&l.acc);
+    sim_observer obs = {&l, live_step, NULL};
+    double T = params_period(&p);
+    for (int q = 1; q <= 3 * SIM_QUANTA_PER_PERIOD; q++) /* by quanta, as the explorer runs */
+        assert_int_equal(sim_advance_quantum(s, &obs), CAP_OK);
+    assert_int_equal(l.periods, 3);
+    assert_true(l.last.valid && l.last.periods == 1);
+    assert_true(fabs(l.last.W_in - st.energy.W_in) < 1e-8 * st.energy.W_in);
+    assert_true(fabs(l.last.W_fric - st.energy.W_fric) < 1e-8 * st.energy.W_in);
+    assert_true(fabs(sim_tau(s) - 3 * T) < 1e-9);
+    sim_free(s);
+    analysis_summary_free(&st);
+}
+
 /* A run that stops has no account; a start at rest with no drive has no input. */
 static void stopped_and_idle_runs(void **state)
 {
@@ -288,7 +329,7 @@ int main(void)
         cmocka_unit_test(integrals_against_simpson), cmocka_unit_test(balance_over_cycle),
         cmocka_unit_test(transient_closes_on_E),     cmocka_unit_test(linear_stuck_pendulum),
         cmocka_unit_test(physical_sanity),           cmocka_unit_test(orbit_pass_matches_run),
-        cmocka_unit_test(stopped_and_idle_runs),
+        cmocka_unit_test(stopped_and_idle_runs),     cmocka_unit_test(live_run_period_by_period),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
