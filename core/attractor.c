@@ -423,9 +423,17 @@ void attractor_brief_of(const capsule_params *p, const sim_options *opt, const s
     attractor_config c;
     attractor_config_default(&c);
     c.opt = *opt;
+    attractor_brief_run(p, &c, s, b);
+}
+
+int attractor_brief_run(const capsule_params *p, const attractor_config *c, const steady_summary *s,
+                        attractor_brief *b)
+{
     attractor_orbit o;
-    attractor_identify(p, &c, s, &o);
+    int st = attractor_identify(p, c, s, &o);
     memset(b, 0, sizeof *b);
+    if (st == CAP_CANCELLED)
+        return st;
     attractor_kind(&o, b->id, sizeof b->id);
     b->cls = o.cls;
     b->period = o.period;
@@ -435,4 +443,5 @@ void attractor_brief_of(const capsule_params *p, const sim_options *opt, const s
     b->drift = o.drift;
     b->max_multiplier = o.mod[0];
     b->lyapunov = o.lyapunov;
+    return CAP_OK;
 }

@@ -132,5 +132,9 @@ typedef struct attractor_brief {
  * period) with the integration opt into b. */
 void attractor_brief_of(const capsule_params *p, const sim_options *opt, const steady_summary *s,
                         attractor_brief *b);
+/* The same with the identification's configuration c (its opt, tolerance and cancel hook):
+ * CAP_OK, or CAP_CANCELLED (b zeroed) when c's cancel stopped it. */
+int attractor_brief_run(const capsule_params *p, const attractor_config *c, const steady_summary *s,
+                        attractor_brief *b);
 
 #endif

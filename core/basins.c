@@ -1,36 +1,38 @@
 /*
- * The basins engine (basins.h). The runs are numbered cell by cell (one per cell, or the
- * census's starts x starts); worker threads (pool.h) take the next run from an atomic counter,
- * set the cell's two values on the parameters (an initial-state value is a parameter too) and,
- * in the census, the start's theta0 and dtheta0, run to the steady state and identify the
- * attractor into the run's own slot. When every run is done, the catalogues are built from the
- * slots in run order, so they do not depend on which thread ran which run: the grid's (by state
- * or by kind), and in the census one per cell, by state, whose size is the cell's count.
+ * The basins engine (basins.h): a layout, an item function and a finish over the runner
+ * (runner.h). The runs are numbered cell by cell (one per cell, or the census's starts x
+ * starts) and each is an item: it sets the cell's two values on the parameters (an
+ * initial-state value is a parameter too) and, in the census, the start's theta0 and dtheta0,
+ * runs to the steady state and identifies the attractor into the run's own slot. When the
+ * runs are done, the catalogues are built from the slots in run order, so they do not depend on
+ * which thread or process ran which run: the grid's (by state or by kind), and in the census
+ * one per cell, by state, whose size is the cell's count. A stopped grid is finished over the
+ * runs done: a cell (a census cell: all its starts) not done keeps status CAP_CANCELLED.
+ *
+ * An item's bytes (a backend without shared memory) are its slot, plain data, when its run
+ * is done; unpack checks every count, class and text in it before it stores it.
  */
 #include "basins.h"
-#include "pool.h"
 #include "status.h"
 #include "sweep.h"
 
 #include <math.h>
-#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <threads.h>
+
+/* What one run of the grid reached: its attractor and its own average progression. */
+typedef struct slot {
+    attractor_orbit orbit;
+    double avg;
+    int done;
+} slot;
 
 typedef struct job {
     const capsule_params *base;
     const basins_config *c;
     basins_result *r;
-    basins_slot *slots; /* one per run */
-    int per;            /* runs per cell */
-    map_progress cb;
-    void *user;
-    atomic_size_t next;
-    atomic_int cancel;
-    size_t done, total;
-    mtx_t lock;
+    slot *slots; /* one per run */
 } job;
 
 void basins_config_default(basins_config *c)
@@ -52,78 +54,99 @@ int basins_by_state(const basins_config *c)
     return x && y && x->kind == PK_INITIAL && y->kind == PK_INITIAL;
 }
 
-static int job_cancelled(void *user)
+static int item_run(void *user, size_t k, runner_ctx *x)
 {
-    return atomic_load(&((job *)user)->cancel);
-}
-
-void basins_slot_run(const capsule_params *base, const basins_config *c, const basins_result *r,
-                     size_t k, basins_slot *slot, int (*cancel)(void *), void *cancel_user)
-{
-    int per = r->starts > 0 ? r->starts : 1;
-    const basins_cell *cell = &r->cells[k / (size_t)per];
-    attractor_orbit *o = &slot->orbit;
-    capsule_params p = *base;
-    int st = params_set(&p, c->x.param, cell->x) == CAP_OK &&
+    job *j = user;
+    const basins_config *c = j->c;
+    slot *sl = &j->slots[k];
+    int per = j->r->starts > 0 ? j->r->starts : 1;
+    const basins_cell *cell = &j->r->cells[k / (size_t)per];
+    attractor_orbit *o = &sl->orbit;
+    capsule_params p = *j->base;
+    int ok = params_set(&p, c->x.param, cell->x) == CAP_OK &&
              params_set(&p, c->y.param, cell->y) == CAP_OK;
-    if (st && per > 1) {
+    if (ok && per > 1) {
         int n = c->starts, s = (int)(k % (size_t)per);
-        st = params_set(&p, params_find("theta0"), sweep_value(c->box[0], c->box[1], n, s % n)) ==
+        ok = params_set(&p, params_find("theta0"), sweep_value(c->box[0], c->box[1], n, s % n)) ==
                  CAP_OK &&
              params_set(&p, params_find("dtheta0"), sweep_value(c->box[2], c->box[3], n, s / n)) ==
                  CAP_OK;
     }
-    slot->avg = NAN;
-    if (!st) {
+    sl->avg = NAN;
+    if (!ok) {
         memset(o, 0, sizeof *o);
         o->cls = ATTR_STOPPED;
         o->status = CAP_EINVAL;
-    } else {
-        steady_summary s;
-        analysis_run(&p, &c->run, NULL, &s, NULL);
-        attractor_config ac = c->attr;
-        ac.cancel = cancel;
-        ac.cancel_user = cancel_user;
-        if (attractor_identify(&p, &ac, &s, o) != CAP_OK) {
-            memset(o, 0, sizeof *o);
-            o->cls = ATTR_STOPPED;
-            o->status = CAP_CANCELLED;
-        }
-        slot->avg = s.avg_progression;
-        analysis_summary_free(&s);
+        sl->done = 1;
+        return CAP_OK;
     }
-}
-
-static void run_one(job *j, size_t k)
-{
-    basins_slot_run(j->base, j->c, j->r, k, &j->slots[k], job_cancelled, j);
-    mtx_lock(&j->lock);
-    j->done++;
-    if (j->cb && j->cb(j->user, j->done, j->total))
-        atomic_store(&j->cancel, 1);
-    mtx_unlock(&j->lock);
-}
-
-static int worker(void *arg)
-{
-    job *j = arg;
-    while (!atomic_load(&j->cancel)) {
-        size_t k = atomic_fetch_add(&j->next, 1);
-        if (k >= j->total)
-            break;
-        run_one(j, k);
+    run_config rc = c->run;
+    rc.progress = runner_tau_hook;
+    rc.progress_user = x;
+    steady_summary s;
+    analysis_run(&p, &rc, NULL, &s, NULL);
+    attractor_config ac = c->attr;
+    ac.cancel = runner_cancel_hook;
+    ac.cancel_user = x;
+    int st = s.status == CAP_CANCELLED ? CAP_CANCELLED : attractor_identify(&p, &ac, &s, o);
+    sl->avg = s.avg_progression;
+    analysis_summary_free(&s);
+    if (st != CAP_OK) {
+        memset(sl, 0, sizeof *sl);
+        return CAP_CANCELLED;
     }
-    return 0;
+    sl->done = 1;
+    return CAP_OK;
 }
 
-/* A cell of the census: its own catalogue of its starts, by state. */
-static int census_cell(const basins_config *c, basins_result *r, const basins_slot *slots, size_t k,
+static size_t item_pack(void *user, size_t k, unsigned char *buf, size_t cap)
+{
+    const job *j = user;
+    const slot *sl = &j->slots[k];
+    if (!sl->done)
+        return 0;
+    if (buf && cap >= sizeof *sl)
+        memcpy(buf, sl, sizeof *sl);
+    return sizeof *sl;
+}
+
+/* An orbit from another process: every class, count and text in range. */
+static int orbit_valid(const attractor_orbit *o)
+{
+    return o->cls >= ATTR_PERIODIC && o->cls <= ATTR_STOPPED && o->status >= 0 &&
+           o->status <= CAP_EREMOTE && o->status != CAP_CANCELLED && o->newton >= 0 &&
+           o->newton <= CAP_EREMOTE && o->period >= 0 && o->period <= ATTRACTOR_MAX_PERIOD &&
+           (o->cls != ATTR_PERIODIC || o->period >= 1) && o->direction >= -1 && o->direction <= 1 &&
+           (o->symmetric == 0 || o->symmetric == 1) && (o->has_mirror == 0 || o->has_mirror == 1) &&
+           (o->stable == 0 || o->stable == 1) && memchr(o->sequence, '\0', sizeof o->sequence);
+}
+
+static int item_unpack(void *user, size_t k, const unsigned char *buf, size_t len)
+{
+    job *j = user;
+    slot got;
+    if (len == 0)
+        return CAP_OK;
+    if (len != sizeof got)
+        return CAP_EINVAL;
+    memcpy(&got, buf, sizeof got);
+    if (got.done != 1 || !orbit_valid(&got.orbit))
+        return CAP_EINVAL;
+    j->slots[k] = got;
+    return CAP_OK;
+}
+
+/* A cell of the census: its own catalogue of its starts, by state (when they are all done). */
+static int census_cell(const basins_config *c, basins_result *r, const slot *slots, size_t k,
                        const attractor_orbit **ptr)
 {
     basins_cell *cell = &r->cells[k];
     size_t per = (size_t)r->starts, first = k * per, n = per;
-    for (size_t s = 0; s < n; s++)
+    for (size_t s = 0; s < n; s++) {
+        if (!slots[first + s].done)
+            return CAP_OK;
         ptr[s] = &slots[first + s].orbit;
+    }
     attractor_catalogue cat;
     int st = attractor_catalogue_build(ptr, n, 1, c->attr.tol, &cat, NULL);
     if (st != CAP_OK)
@@ -149,7 +172,8 @@ static int census_cell(const basins_config *c, basins_result *r, const basins_sl
     return CAP_OK;
 }
 
-int basins_layout(const basins_config *c, basins_result *out, basins_slot **slots, size_t *total)
+/* Lay out the cells and the slots of their runs (nothing run). CAP_EINVAL / CAP_ENOMEM. */
+static int layout(const basins_config *c, basins_result *out, slot **slots, size_t *total)
 {
     memset(out, 0, sizeof *out);
     *slots = NULL;
@@ -185,11 +209,13 @@ int basins_layout(const basins_config *c, basins_result *out, basins_slot **slot
             cell->cls = ATTR_STOPPED;
             cell->status = CAP_CANCELLED;
             cell->avg_progression = cell->lyapunov = NAN;
+            cell->forward = cell->noperiod = cell->stopped = NAN;
         }
     return CAP_OK;
 }
 
-int basins_finish(const basins_config *c, basins_result *out, const basins_slot *slots)
+/* The catalogue and the cells from the slots done, in run order. */
+static int finish(const basins_config *c, basins_result *out, const slot *slots)
 {
     int census = c->starts >= 2;
     size_t cells = (size_t)out->nx * (size_t)out->ny, total = cells * (size_t)out->starts;
@@ -197,7 +223,7 @@ int basins_finish(const basins_config *c, basins_result *out, const basins_slot 
     int *index = malloc((total ? total : 1) * sizeof *index);
     int st = ptr && index ? CAP_OK : CAP_ENOMEM;
     for (size_t k = 0; st == CAP_OK && k < total; k++)
-        ptr[k] = &slots[k].orbit;
+        ptr[k] = slots[k].done ? &slots[k].orbit : NULL;
     if (st == CAP_OK)
         st = attractor_catalogue_build(ptr, total, !census && basins_by_state(c), c->attr.tol,
                                        &out->cat, index);
@@ -207,6 +233,8 @@ int basins_finish(const basins_config *c, basins_result *out, const basins_slot 
             st = census_cell(c, out, slots, k, ptr);
             continue;
         }
+        if (!slots[k].done)
+            continue;
         const attractor_orbit *o = &slots[k].orbit;
         cell->entry = index[k];
         cell->status = o->status;
@@ -226,37 +254,58 @@ int basins_finish(const basins_config *c, basins_result *out, const basins_slot 
     return st;
 }
 
-int basins_run(const capsule_params *base, const basins_config *c, basins_result *out,
-               map_progress cb, void *user)
+static uint64_t hash_axis(uint64_t h, const map_axis *a)
 {
-    basins_slot *slots;
+    h = runner_hash_int(h, a->param);
+    h = runner_hash_int(h, a->n);
+    h = runner_hash_double(h, a->from);
+    return runner_hash_double(h, a->to);
+}
+
+/* Everything the runs depend on, for the backend's agreement between processes. */
+static uint64_t config_hash(const capsule_params *base, const basins_config *c)
+{
+    uint64_t h = runner_hash_text(RUNNER_HASH0, "basins");
+    h = runner_hash_params(h, base);
+    h = runner_hash_run(h, &c->run);
+    h = hash_axis(hash_axis(h, &c->x), &c->y);
+    h = runner_hash_double(h, c->attr.tol);
+    h = runner_hash_int(h, c->attr.chaos_periods);
+    run_config ro = c->run;
+    ro.opt = c->attr.opt;
+    h = runner_hash_run(h, &ro);
+    h = runner_hash_int(h, c->starts);
+    for (int k = 0; k < 4; k++)
+        h = runner_hash_double(h, c->box[k]);
+    return h;
+}
+
+int basins_run(const capsule_params *base, const basins_config *c, basins_result *out,
+               runner_progress cb, void *user)
+{
+    slot *slots;
     size_t total;
-    int st = basins_layout(c, out, &slots, &total);
+    int st = layout(c, out, &slots, &total);
     if (st != CAP_OK)
         return st;
-    job j = {.base = base,
-             .c = c,
-             .r = out,
-             .slots = slots,
-             .per = out->starts,
-             .cb = cb,
-             .user = user,
-             .total = total};
-    if (mtx_init(&j.lock, mtx_plain) != thrd_success) {
-        free(slots);
-        basins_result_free(out);
-        return CAP_ENOMEM;
+    job j = {base, c, out, slots};
+    runner_job rj = {.n = total,
+                     .threads = c->threads,
+                     .run = item_run,
+                     .pack = item_pack,
+                     .unpack = item_unpack,
+                     .user = &j,
+                     .kind = "basins",
+                     .config = config_hash(base, c),
+                     .progress = cb,
+                     .progress_user = user};
+    st = runner_run(c->backend, &rj);
+    /* the catalogue where the runs are: here, unless they were gathered elsewhere */
+    if ((st == CAP_OK || st == CAP_CANCELLED) && !rj.elsewhere) {
+        int fst = finish(c, out, slots);
+        if (fst != CAP_OK)
+            st = fst;
     }
-    atomic_init(&j.next, 0);
-    atomic_init(&j.cancel, 0);
-    int nt = c->threads;
-    if ((size_t)nt > total)
-        nt = (int)total;
-    pool_run(nt, worker, &j);
-    mtx_destroy(&j.lock);
-    st = atomic_load(&j.cancel) ? CAP_CANCELLED : CAP_OK;
-    if (st == CAP_OK)
-        st = basins_finish(c, out, slots);
     free(slots);
     return st;
 }

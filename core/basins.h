@@ -9,7 +9,8 @@
  * starts initial states over theta0 x dtheta0 (the box), whose attractors are told apart by
  * their orbits and counted: how many coexist at those parameters, and of which kinds.
  *
- * Cells are spread over threads; the result does not depend on the thread count.
+ * Every run is an item of the runner (runner.h); the result does not depend on the thread
+ * count or the backend.
  */
 #ifndef CAPSULE_BASINS_H
 #define CAPSULE_BASINS_H
@@ -20,6 +21,7 @@
 #include "attractor.h"
 #include "map.h"
 #include "params.h"
+#include "runner.h"
 
 #define BASINS_KINDS_LEN 64
 
@@ -31,12 +33,14 @@ typedef struct basins_config {
     int starts;    /* 0 or 1: a run per cell; >= 2: the census, starts x starts per cell */
     double box[4]; /* the census's starts: theta0 from box[0] to box[1], dtheta0 from box[2]
                     * to box[3] (both ends in) */
+    const runner_backend *backend; /* where the runs run (runner.h); NULL: threads */
 } basins_config;
 
 /* One cell: its start and what its run reached (the census: what its starts reached). */
 typedef struct basins_cell {
     double x, y;
-    int status;             /* the run's status (the census: of its first start) */
+    int status;             /* the run's status (the census: of its first start); CAP_CANCELLED:
+                             * not finished (stopped before), no attractor, values NAN */
     int cls;                /* enum attractor_class (the census: periodic when any is) */
     int entry;              /* its attractor in the catalogue, -1 none (the census: -1) */
     int period;             /* the attractor's least period, 0 none */
@@ -61,25 +65,13 @@ typedef struct basins_result {
 void basins_config_default(basins_config *c);
 /* 1 when both axes are initial-state values (the catalogue is by state), else 0. */
 int basins_by_state(const basins_config *c);
-/* What one run of the grid reached: its attractor and its own average progression. Plain
- * data, so a distributed runner can move it as bytes. */
-typedef struct basins_slot {
-    attractor_orbit orbit;
-    double avg;
-} basins_slot;
-/* The parts of basins_run, for a runner of its own (build/capsule-mpi): lay out the cells and
- * the *total run slots (nothing run; CAP_EINVAL, CAP_ENOMEM); run slot k of r (cancel, may be
- * NULL, stops an attractor's identification); build the catalogue and the cells from every
- * slot. */
-int basins_layout(const basins_config *c, basins_result *out, basins_slot **slots, size_t *total);
-void basins_slot_run(const capsule_params *base, const basins_config *c, const basins_result *r,
-                     size_t k, basins_slot *slot, int (*cancel)(void *), void *cancel_user);
-int basins_finish(const basins_config *c, basins_result *out, const basins_slot *slots);
-/* Run the grid (cb as in map.h, after each run, serialised; non-zero cancels) and build the
- * catalogue. Returns CAP_OK, CAP_EINVAL (also: a census with an axis theta0 or dtheta0),
- * CAP_ENOMEM or CAP_CANCELLED (out holds what was done, no catalogue). */
+/* Run the grid on c->backend (cb as in sweep.h, after each run and on the runner's ticks;
+ * non-zero stops it) and build the catalogue. Returns CAP_OK, CAP_EINVAL (also: a census with
+ * an axis theta0 or dtheta0), CAP_ENOMEM, CAP_EREMOTE or CAP_CANCELLED: out then holds the
+ * cells finished (a census cell: all its starts) and the catalogue of their runs; the others
+ * have status CAP_CANCELLED. */
 int basins_run(const capsule_params *base, const basins_config *c, basins_result *out,
-               map_progress cb, void *user);
+               runner_progress cb, void *user);
 void basins_result_free(basins_result *r);
 
 #endif

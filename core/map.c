@@ -1,42 +1,57 @@
 /*
- * The map engine: nx * ny independent runs. Worker threads (C11) take the next point index
- * from an atomic counter; each point's numbers depend only on its own parameters, so the
- * result is bit-identical whatever the thread count.
+ * The map engine: nx * ny independent runs, each an item of the runner (runner.h). Each
+ * point's numbers depend only on its own parameters, so the result is bit-identical whatever
+ * the thread count or the backend. A point not finished keeps the layout's marks (status
+ * CAP_CANCELLED, every value NAN). An item's bytes (a backend without shared memory) are its
+ * map_point, plain data; unpack checks that it is the layout's point (x, y) and that its
+ * status, period and attractor are in range before it stores it.
  */
 #include "map.h"
-#include "pool.h"
 #include "stability.h"
 #include "status.h"
 #include "sweep.h"
 
 #include <math.h>
-#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
-#include <threads.h>
 
 typedef struct job {
     const capsule_params *base;
     const map_config *c;
     map_result *r;
-    map_progress cb;
-    void *user;
-    atomic_size_t next;
-    atomic_int cancel;
-    size_t done, total;
-    mtx_t lock;
 } job;
 
-void map_point_run(const capsule_params *base, const map_config *c, map_point *pt)
+/* A point as laid out: its (x, y), not run. */
+static void point_blank(map_point *pt)
 {
-    capsule_params p = *base;
+    double x = pt->x, y = pt->y;
+    memset(pt, 0, sizeof *pt);
+    pt->x = x;
+    pt->y = y;
+    pt->status = CAP_CANCELLED;
+    pt->avg_progression = pt->stick_fraction = pt->theta_min = pt->theta_max = NAN;
+    pt->max_multiplier = pt->lyapunov_max = pt->residual = NAN;
+}
+
+/* Run one point at its (x, y) from the initial state, filling every result field of pt: the
+ * one place a summary becomes a point, so a new column is one line here. */
+static int item_run(void *user, size_t k, runner_ctx *x)
+{
+    const job *j = user;
+    const map_config *c = j->c;
+    map_point *pt = &j->r->pts[k];
+    capsule_params p = *j->base;
     if (params_set(&p, c->x.param, pt->x) != CAP_OK ||
         params_set(&p, c->y.param, pt->y) != CAP_OK) {
         pt->status = CAP_EINVAL;
-        return;
+        return CAP_OK;
     }
+    run_config rc = c->run;
+    rc.progress = runner_tau_hook;
+    rc.progress_user = x;
     steady_summary s;
-    analysis_run(&p, &c->run, NULL, &s, NULL);
+    analysis_run(&p, &rc, NULL, &s, NULL);
+    int st = s.status == CAP_CANCELLED ? CAP_CANCELLED : CAP_OK;
     pt->status = s.status;
     pt->avg_progression = s.avg_progression;
     pt->stick_fraction = s.stick_fraction;
@@ -47,38 +62,55 @@ void map_point_run(const capsule_params *base, const map_config *c, map_point *p
     pt->transient_used = s.transient_used;
     pt->cycle = s.cycle;
     pt->residual = s.residual;
-    if (c->stability)
-        stability_columns(&p, &c->run, &s, &pt->max_multiplier, &pt->lyapunov_max);
-    if (c->attractors)
-        attractor_brief_of(&p, &c->run.opt, &s, &pt->attractor);
+    if (st == CAP_OK && c->stability)
+        st = stability_columns(&p, &c->run, &s, runner_cancel_hook, x, &pt->max_multiplier,
+                               &pt->lyapunov_max);
+    if (st == CAP_OK && c->attractors) {
+        attractor_config ac;
+        attractor_config_default(&ac);
+        ac.opt = c->run.opt;
+        ac.cancel = runner_cancel_hook;
+        ac.cancel_user = x;
+        st = attractor_brief_run(&p, &ac, &s, &pt->attractor);
+    }
     analysis_summary_free(&s);
+    if (st != CAP_OK)
+        point_blank(pt);
+    return st;
 }
 
-static void run_point(job *j, size_t k)
+static size_t item_pack(void *user, size_t k, unsigned char *buf, size_t cap)
 {
-    map_point_run(j->base, j->c, &j->r->pts[k]);
-    if (j->cb) {
-        mtx_lock(&j->lock);
-        j->done++;
-        if (j->cb(j->user, j->done, j->total))
-            atomic_store(&j->cancel, 1);
-        mtx_unlock(&j->lock);
-    }
+    const job *j = user;
+    const map_point *pt = &j->r->pts[k];
+    if (pt->status == CAP_CANCELLED)
+        return 0;
+    if (buf && cap >= sizeof *pt)
+        memcpy(buf, pt, sizeof *pt);
+    return sizeof *pt;
 }
 
-static int worker(void *arg)
+static int item_unpack(void *user, size_t k, const unsigned char *buf, size_t len)
 {
-    job *j = arg;
-    while (!atomic_load(&j->cancel)) {
-        size_t k = atomic_fetch_add(&j->next, 1);
-        if (k >= j->total)
-            break;
-        run_point(j, k);
-    }
-    return 0;
+    job *j = user;
+    map_point got, *pt = &j->r->pts[k];
+    if (len == 0)
+        return CAP_OK;
+    if (len != sizeof got)
+        return CAP_EINVAL;
+    memcpy(&got, buf, sizeof got);
+    const attractor_brief *a = &got.attractor;
+    if (got.x != pt->x || got.y != pt->y || got.status < 0 || got.status > CAP_EREMOTE ||
+        got.status == CAP_CANCELLED || got.period < 0 || got.period > ANALYSIS_MAX_PERIOD ||
+        !memchr(a->id, '\0', sizeof a->id) || a->cls < ATTR_PERIODIC || a->cls > ATTR_STOPPED ||
+        a->period < 0 || a->period > ATTRACTOR_MAX_PERIOD)
+        return CAP_EINVAL;
+    *pt = got;
+    return CAP_OK;
 }
 
-int map_layout(const map_config *c, map_result *out)
+/* Lay out the grid (x, y of every point, nothing run). CAP_EINVAL / CAP_ENOMEM. */
+static int layout(const map_config *c, map_result *out)
 {
     memset(out, 0, sizeof *out);
     if (c->x.n < 1 || c->y.n < 1 || c->threads < 1 || !params_info((size_t)c->x.param) ||
@@ -96,29 +128,42 @@ int map_layout(const map_config *c, map_result *out)
             map_point *pt = &out->pts[(size_t)jy * c->x.n + ix];
             pt->x = sweep_value(c->x.from, c->x.to, c->x.n, ix);
             pt->y = sweep_value(c->y.from, c->y.to, c->y.n, jy);
-            pt->avg_progression = pt->max_multiplier = pt->lyapunov_max = NAN;
+            point_blank(pt);
         }
     return CAP_OK;
 }
 
-int map_run(const capsule_params *base, const map_config *c, map_result *out, map_progress cb,
+static uint64_t hash_axis(uint64_t h, const map_axis *a)
+{
+    h = runner_hash_int(h, a->param);
+    h = runner_hash_int(h, a->n);
+    h = runner_hash_double(h, a->from);
+    return runner_hash_double(h, a->to);
+}
+
+int map_run(const capsule_params *base, const map_config *c, map_result *out, runner_progress cb,
             void *user)
 {
-    int lst = map_layout(c, out);
-    if (lst != CAP_OK)
-        return lst;
-    size_t total = (size_t)out->nx * (size_t)out->ny;
-    job j = {.base = base, .c = c, .r = out, .cb = cb, .user = user, .total = total};
-    atomic_init(&j.next, 0);
-    atomic_init(&j.cancel, 0);
-    if (mtx_init(&j.lock, mtx_plain) != thrd_success)
-        return CAP_ENOMEM;
-    int nt = c->threads;
-    if ((size_t)nt > total)
-        nt = (int)total;
-    pool_run(nt, worker, &j);
-    mtx_destroy(&j.lock);
-    return atomic_load(&j.cancel) ? CAP_CANCELLED : CAP_OK;
+    int st = layout(c, out);
+    if (st != CAP_OK)
+        return st;
+    uint64_t h = runner_hash_text(RUNNER_HASH0, "map");
+    h = runner_hash_params(h, base);
+    h = runner_hash_run(h, &c->run);
+    h = hash_axis(hash_axis(h, &c->x), &c->y);
+    h = runner_hash_int(runner_hash_int(h, c->stability), c->attractors);
+    job j = {base, c, out};
+    runner_job rj = {.n = (size_t)out->nx * (size_t)out->ny,
+                     .threads = c->threads,
+                     .run = item_run,
+                     .pack = item_pack,
+                     .unpack = item_unpack,
+                     .user = &j,
+                     .kind = "map",
+                     .config = h,
+                     .progress = cb,
+                     .progress_user = user};
+    return runner_run(c->backend, &rj);
 }
 
 void map_result_free(map_result *r)

@@ -1,7 +1,7 @@
 /*
  * Two-parameter maps: the steady state (average progression per period and friends) on an
- * nx x ny grid of two parameters, every point an independent run from the initial state,
- * spread over threads. Results do not depend on the thread count.
+ * nx x ny grid of two parameters, every point an independent run from the initial state, an
+ * item of the runner (runner.h). Results do not depend on the thread count or the backend.
  */
 #ifndef CAPSULE_MAP_H
 #define CAPSULE_MAP_H
@@ -11,6 +11,7 @@
 #include "analysis.h"
 #include "attractor.h"
 #include "params.h"
+#include "runner.h"
 
 typedef struct map_axis {
     int param; /* index in the parameter table */
@@ -24,11 +25,12 @@ typedef struct map_config {
     int stability;  /* 1: also each point's max_multiplier and lyapunov_max (stability.h) */
     int attractors; /* 1: also each point's attractor (attractor.h: its kind, P1+, ...) */
     run_config run;
+    const runner_backend *backend; /* where the points run (runner.h); NULL: threads */
 } map_config;
 
 typedef struct map_point {
     double x, y;
-    int status;
+    int status; /* the run's; CAP_CANCELLED: not run (stopped before), every value NAN */
     double avg_progression, stick_fraction, theta_min, theta_max;
     int period;
     long evals;
@@ -44,17 +46,10 @@ typedef struct map_result {
     int nx, ny;
 } map_result;
 
-/* Called (serialised) after each point; return non-zero to cancel. */
-typedef int (*map_progress)(void *user, size_t done, size_t total);
-
-/* Lay out the grid (x, y of every point, nothing run): what map_run starts from and what a
- * distributed runner shares between its processes. CAP_EINVAL / CAP_ENOMEM. */
-int map_layout(const map_config *c, map_result *out);
-/* Run one point at its (x, y) from the initial state, filling every result field of pt: the
- * one place a summary becomes a point, so a new column is one line here. */
-void map_point_run(const capsule_params *base, const map_config *c, map_point *pt);
-/* Run the map; out is filled even on cancel (returns CAP_CANCELLED). */
-int map_run(const capsule_params *base, const map_config *c, map_result *out, map_progress cb,
+/* Run the map on c->backend (cb as in sweep.h: after each point, index row-major, and on the
+ * runner's ticks; non-zero stops it). out is filled even on cancel (CAP_CANCELLED: the points
+ * not finished have status CAP_CANCELLED). CAP_EINVAL, CAP_ENOMEM, CAP_EREMOTE. */
+int map_run(const capsule_params *base, const map_config *c, map_result *out, runner_progress cb,
             void *user);
 void map_result_free(map_result *r);
 

@@ -12,12 +12,13 @@
 #include <math.h>
 #include <string.h>
 
-void stability_columns(const capsule_params *p, const run_config *rc, const steady_summary *s,
-                       double *max_multiplier, double *lyapunov_max)
+int stability_columns(const capsule_params *p, const run_config *rc, const steady_summary *s,
+                      int (*cancel)(void *user), void *cancel_user, double *max_multiplier,
+                      double *lyapunov_max)
 {
     *max_multiplier = *lyapunov_max = NAN;
     if (s->status != CAP_OK || p->friction == FRICTION_SIGN)
-        return;
+        return CAP_OK;
     double y0[4];
     memcpy(y0, s->final_state, sizeof y0);
     y0[2] = 0.0;
@@ -26,9 +27,14 @@ void stability_columns(const capsule_params *p, const run_config *rc, const stea
         floquet_config_default(&fc);
         fc.period = s->period;
         fc.opt = rc->opt;
+        fc.cancel = cancel;
+        fc.cancel_user = cancel_user;
         floquet_result f;
         /* of the s->period-period map, also when the orbit's least period divides it */
-        if (floquet_solve(p, &fc, y0, &f) == CAP_OK)
+        int st = floquet_solve(p, &fc, y0, &f);
+        if (st == CAP_CANCELLED)
+            return st;
+        if (st == CAP_OK)
             *max_multiplier = pow(f.mod[0], (double)s->period / f.period);
     }
     lyapunov_config lc;
@@ -36,7 +42,15 @@ void stability_columns(const capsule_params *p, const run_config *rc, const stea
     lc.transient = 0;
     lc.periods = rc->periods;
     lc.opt = rc->opt;
+    lc.cancel = cancel;
+    lc.cancel_user = cancel_user;
     lyapunov_result l;
-    if (lyapunov_run(p, &lc, y0, &l) == CAP_OK)
+    int st = lyapunov_run(p, &lc, y0, &l);
+    if (st == CAP_CANCELLED) {
+        *max_multiplier = NAN;
+        return st;
+    }
+    if (st == CAP_OK)
         *lyapunov_max = l.exponent[0];
+    return CAP_OK;
 }

@@ -15,9 +15,11 @@
  * modulus of the multipliers of the s->period-period map at the orbit found by Newton's method
  * (floquet.h; NAN when the run found no period or Newton does not converge), and
  * *lyapunov_max, the largest exponent per unit tau over rc->periods more periods (lyapunov.h;
- * NAN when that run stops). Both NAN for a run that stopped or friction = sign.
+ * NAN when that run stops). Both NAN for a run that stopped or friction = sign. cancel (may
+ * be NULL) is asked after every step: non-zero stops with CAP_CANCELLED (both NAN); else CAP_OK.
  */
-void stability_columns(const capsule_params *p, const run_config *rc, const steady_summary *s,
-                       double *max_multiplier, double *lyapunov_max);
+int stability_columns(const capsule_params *p, const run_config *rc, const steady_summary *s,
+                      int (*cancel)(void *user), void *cancel_user, double *max_multiplier,
+                      double *lyapunov_max);
 
 #endif

@@ -28,14 +28,16 @@ const char *cap_status_str(int status)
         return "paused";
     case CAP_NOCONV:
         return "Newton's method did not converge to a periodic orbit";
+    case CAP_EREMOTE:
+        return "another process of the distributed run failed";
     }
     return "unknown status";
 }
 
 const char *cap_status_name(int status)
 {
-    static const char *names[] = {"ok",      "invalid",   "nomem",    "liftoff",
-                                  "delta",   "nonfinite", "stepsize", "cancelled",
-                                  "grazing", "singular",  "paused",   "noconv"};
-    return status >= 0 && status <= CAP_NOCONV ? names[status] : "unknown";
+    static const char *names[] = {"ok",        "invalid",  "nomem",     "liftoff", "delta",
+                                  "nonfinite", "stepsize", "cancelled", "grazing", "singular",
+                                  "paused",    "noconv",   "remote"};
+    return status >= 0 && status <= CAP_EREMOTE ? names[status] : "unknown";
 }

@@ -14,7 +14,8 @@ enum cap_status {
     CAP_GRAZING,   /* an event met its switching surface tangentially (no saltation matrix) */
     CAP_SINGULAR,  /* a linear system is singular to working precision */
     CAP_PAUSED,    /* a step observer asked for a pause (sim.h): not an error, not sticky */
-    CAP_NOCONV     /* an iteration (Newton's method for a periodic orbit) did not converge */
+    CAP_NOCONV,    /* an iteration (Newton's method for a periodic orbit) did not converge */
+    CAP_EREMOTE    /* another process of a distributed run failed or disagreed (it said why) */
 };
 
 /* A one-word name for a status ("ok", "liftoff", "delta", "nonfinite", ...). */

@@ -1,20 +1,22 @@
 /*
- * The sweep engine. Points are laid out in one array (upward pass, then downward pass). In
- * fresh mode every point is an independent run and worker threads take the next undone index
- * from an atomic counter; in follow mode each pass is one chain run in order, and the two
- * passes run on two threads. Each point's numbers depend only on its own inputs, so the
- * result is bit-identical whatever the thread count. C11 threads keep core free of POSIX.
+ * The sweep engine: a layout, an item function and the bytes of an item, over the runner
+ * (runner.h). Points are laid out in one array (upward pass, then downward pass). In fresh
+ * mode every point is an item; in follow mode every non-empty pass is one, a chain run in
+ * order. Each point's numbers depend only on its own inputs (and in a chain on the point
+ * before), so the result is bit-identical whatever the thread count or the backend.
+ *
+ * An item's bytes (for a backend without shared memory) are, for each of its finished points
+ * in order, the point's struct with theta_poincare zeroed, then its npoincare thetas; unpack
+ * checks that each point is the one the layout has there (value and direction), and every
+ * count and name in it, before it stores anything.
  */
 #include "sweep.h"
-#include "pool.h"
 #include "stability.h"
 #include "status.h"
 
 #include <math.h>
-#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
-#include <threads.h>
 
 double sweep_value(double from, double to, int steps, int i)
 {
@@ -29,119 +31,174 @@ typedef struct job {
     const capsule_params *base;
     const sweep_config *c;
     sweep_result *r;
-    sweep_progress cb;
-    void *user;
-    atomic_size_t next;
-    atomic_int cancel;
-    size_t done;
-    mtx_t lock;
-    int status;
+    int follow;
+    size_t first[2], count[2]; /* follow mode: item k is the pass of count[k] points */
 } job;
 
-void sweep_point_run(const capsule_params *base, const sweep_config *c, sweep_point *pt,
-                     const double *y0)
+/* A point as laid out: its value and direction, nothing run. */
+static void point_blank(sweep_point *pt)
 {
-    capsule_params p = *base;
-    steady_summary s;
+    double value = pt->value;
+    int dir = pt->dir;
+    free(pt->theta_poincare);
+    memset(pt, 0, sizeof *pt);
+    pt->value = value;
+    pt->dir = dir;
+    pt->max_multiplier = pt->lyapunov_max = NAN;
+}
+
+/*
+ * Run one point from the parameters' initial state or y0 (follow mode), filling every result
+ * field of pt and done = 1: the one place a summary becomes a point, so a new column is one
+ * line here. A run the context stops leaves the point blank (CAP_CANCELLED).
+ */
+static int point_run(const job *j, sweep_point *pt, const double *y0, runner_ctx *x)
+{
+    const sweep_config *c = j->c;
+    capsule_params p = *j->base;
     pt->max_multiplier = pt->lyapunov_max = NAN;
     if (params_set(&p, c->param, pt->value) != CAP_OK) {
         pt->status = CAP_EINVAL;
-    } else {
-        analysis_run(&p, &c->run, y0, &s, NULL);
-        pt->status = s.status;
-        pt->status_tau = s.status_tau;
-        pt->avg_progression = s.avg_progression;
-        pt->theta_min = s.theta_min;
-        pt->theta_max = s.theta_max;
-        pt->stick_fraction = s.stick_fraction;
-        pt->period = s.period;
-        pt->npoincare = s.npoincare;
-        pt->transient_used = s.transient_used;
-        pt->cycle = s.cycle;
-        pt->residual = s.residual;
-        pt->evals = s.evals;
-        memcpy(pt->final_state, s.final_state, sizeof pt->final_state);
-        pt->theta_poincare = malloc((size_t)(s.npoincare > 0 ? s.npoincare : 1) * sizeof(double));
-        if (pt->theta_poincare)
-            for (int k = 0; k < s.npoincare; k++)
-                pt->theta_poincare[k] = s.poincare[k][0];
-        else
-            pt->npoincare = 0;
-        if (c->stability)
-            stability_columns(&p, &c->run, &s, &pt->max_multiplier, &pt->lyapunov_max);
-        if (c->attractors)
-            attractor_brief_of(&p, &c->run.opt, &s, &pt->attractor);
-        analysis_summary_free(&s);
+        pt->done = 1;
+        return CAP_OK;
+    }
+    run_config rc = c->run;
+    rc.progress = runner_tau_hook;
+    rc.progress_user = x;
+    steady_summary s;
+    analysis_run(&p, &rc, y0, &s, NULL);
+    int st = s.status == CAP_CANCELLED ? CAP_CANCELLED : CAP_OK;
+    pt->status = s.status;
+    pt->status_tau = s.status_tau;
+    pt->avg_progression = s.avg_progression;
+    pt->theta_min = s.theta_min;
+    pt->theta_max = s.theta_max;
+    pt->stick_fraction = s.stick_fraction;
+    pt->period = s.period;
+    pt->npoincare = s.npoincare;
+    pt->transient_used = s.transient_used;
+    pt->cycle = s.cycle;
+    pt->residual = s.residual;
+    pt->evals = s.evals;
+    memcpy(pt->final_state, s.final_state, sizeof pt->final_state);
+    pt->theta_poincare = malloc((size_t)(s.npoincare > 0 ? s.npoincare : 1) * sizeof(double));
+    if (pt->theta_poincare)
+        for (int k = 0; k < s.npoincare; k++)
+            pt->theta_poincare[k] = s.poincare[k][0];
+    else
+        pt->npoincare = 0;
+    if (st == CAP_OK && c->stability)
+        st = stability_columns(&p, &c->run, &s, runner_cancel_hook, x, &pt->max_multiplier,
+                               &pt->lyapunov_max);
+    if (st == CAP_OK && c->attractors) {
+        attractor_config ac;
+        attractor_config_default(&ac);
+        ac.opt = c->run.opt;
+        ac.cancel = runner_cancel_hook;
+        ac.cancel_user = x;
+        st = attractor_brief_run(&p, &ac, &s, &pt->attractor);
+    }
+    analysis_summary_free(&s);
+    if (st != CAP_OK) {
+        point_blank(pt);
+        return st;
     }
     pt->done = 1;
+    return CAP_OK;
 }
 
-static void run_point(job *j, size_t i, const double *y0)
+static int item_run(void *user, size_t i, runner_ctx *x)
 {
-    sweep_point_run(j->base, j->c, &j->r->pts[i], y0);
-    mtx_lock(&j->lock);
-    j->done++;
-    if (j->cb && j->cb(j->user, j->r, i, j->done, j->r->n))
-        atomic_store(&j->cancel, 1);
-    mtx_unlock(&j->lock);
-}
-
-static int fresh_worker(void *arg)
-{
-    job *j = arg;
-    for (;;) {
-        if (atomic_load(&j->cancel))
-            break;
-        size_t i = atomic_fetch_add(&j->next, 1);
-        if (i >= j->r->n)
-            break;
-        run_point(j, i, NULL);
-    }
-    return 0;
-}
-
-typedef struct chain {
-    job *j;
-    size_t first, count;
-} chain;
-
-static int chain_worker(void *arg)
-{
-    chain *ch = arg;
+    job *j = user;
+    if (!j->follow)
+        return point_run(j, &j->r->pts[i], NULL, x);
     const double *prev = NULL;
-    for (size_t k = 0; k < ch->count; k++) {
-        if (atomic_load(&ch->j->cancel))
-            break;
-        size_t i = ch->first + k;
-        run_point(ch->j, i, prev);
-        sweep_point *pt = &ch->j->r->pts[i];
+    for (size_t k = 0; k < j->count[i]; k++) {
+        size_t q = j->first[i] + k;
+        sweep_point *pt = &j->r->pts[q];
+        if (point_run(j, pt, prev, x) != CAP_OK)
+            return CAP_CANCELLED;
+        runner_point(x, q);
         /* a failed run hands no state on: the next value starts fresh */
         prev = pt->status == CAP_OK ? pt->final_state : NULL;
     }
-    return 0;
+    return CAP_OK;
 }
 
-void sweep_chain_run(const capsule_params *base, const sweep_config *c, sweep_point *pts,
-                     size_t count)
+/* The points of item i: first and count. */
+static size_t item_points(const job *j, size_t i, size_t *first)
 {
-    const double *prev = NULL;
-    for (size_t k = 0; k < count; k++) {
-        sweep_point_run(base, c, &pts[k], prev);
-        prev = pts[k].status == CAP_OK ? pts[k].final_state : NULL;
+    *first = j->follow ? j->first[i] : i;
+    return j->follow ? j->count[i] : 1;
+}
+
+static size_t item_pack(void *user, size_t i, unsigned char *buf, size_t cap)
+{
+    const job *j = user;
+    size_t first, n = item_points(j, i, &first), at = 0;
+    for (size_t k = 0; k < n; k++) {
+        const sweep_point *pt = &j->r->pts[first + k];
+        if (!pt->done)
+            break;
+        size_t th = (size_t)pt->npoincare * sizeof(double);
+        if (buf && at + sizeof *pt + th <= cap) {
+            sweep_point plain;
+            memcpy(&plain, pt, sizeof plain);
+            plain.theta_poincare = NULL;
+            memcpy(buf + at, &plain, sizeof plain);
+            if (th)
+                memcpy(buf + at + sizeof plain, pt->theta_poincare, th);
+        }
+        at += sizeof *pt + th;
     }
+    return at;
 }
 
-size_t sweep_passes(const sweep_config *c, size_t first[2], size_t count[2])
+/* A point from another process: the layout's own, with counts and names in range. */
+static int point_valid(const job *j, const sweep_point *got, const sweep_point *mine)
 {
-    size_t n = (size_t)c->steps;
-    first[0] = 0;
-    count[0] = (c->direction & SWEEP_UP) ? n : 0;
-    first[1] = count[0];
-    count[1] = (c->direction & SWEEP_DOWN) ? n : 0;
-    return (count[0] > 0) + (count[1] > 0);
+    const attractor_brief *a = &got->attractor;
+    return got->value == mine->value && got->dir == mine->dir && got->done == 1 &&
+           got->npoincare >= 0 && got->npoincare <= j->c->run.periods && got->status >= 0 &&
+           got->status <= CAP_EREMOTE && got->status != CAP_CANCELLED && got->period >= 0 &&
+           got->period <= ANALYSIS_MAX_PERIOD && memchr(a->id, '\0', sizeof a->id) &&
+           a->cls >= ATTR_PERIODIC && a->cls <= ATTR_STOPPED && a->period >= 0 &&
+           a->period <= ATTRACTOR_MAX_PERIOD;
 }
 
-int sweep_layout(const sweep_config *c, sweep_result *out)
+static int item_unpack(void *user, size_t i, const unsigned char *buf, size_t len)
+{
+    job *j = user;
+    size_t first, n = item_points(j, i, &first), at = 0, k = 0;
+    /* check everything before storing anything */
+    for (; at < len; k++) {
+        sweep_point got;
+        if (k >= n || len - at < sizeof got)
+            return CAP_EINVAL;
+        memcpy(&got, buf + at, sizeof got);
+        if (!point_valid(j, &got, &j->r->pts[first + k]) ||
+            (len - at - sizeof got) / sizeof(double) < (size_t)got.npoincare)
+            return CAP_EINVAL;
+        at += sizeof got + (size_t)got.npoincare * sizeof(double);
+    }
+    at = 0;
+    for (size_t q = 0; q < k; q++) {
+        sweep_point *pt = &j->r->pts[first + q];
+        memcpy(pt, buf + at, sizeof *pt);
+        at += sizeof *pt;
+        double *th = malloc(sizeof *th * (size_t)(pt->npoincare > 0 ? pt->npoincare : 1));
+        pt->theta_poincare = th;
+        if (th)
+            memcpy(th, buf + at, (size_t)pt->npoincare * sizeof *th);
+        at += (size_t)pt->npoincare * sizeof *th;
+        if (!th)
+            pt->npoincare = 0;
+    }
+    return CAP_OK;
+}
+
+/* Lay the points out (values and directions, nothing run). CAP_EINVAL / CAP_ENOMEM. */
+static int layout(const sweep_config *c, sweep_result *out)
 {
     memset(out, 0, sizeof *out);
     if (c->steps < 1 || c->threads < 1 || c->direction < SWEEP_UP || c->direction > SWEEP_BOTH ||
@@ -157,48 +214,62 @@ int sweep_layout(const sweep_config *c, sweep_result *out)
         for (size_t i = 0; i < n; i++, k++) {
             out->pts[k].value = sweep_value(c->from, c->to, c->steps, (int)i);
             out->pts[k].dir = 1;
-            out->pts[k].max_multiplier = out->pts[k].lyapunov_max = NAN;
+            point_blank(&out->pts[k]);
         }
     if (c->direction & SWEEP_DOWN)
         for (size_t i = 0; i < n; i++, k++) {
             out->pts[k].value = sweep_value(c->from, c->to, c->steps, (int)(n - 1 - i));
             out->pts[k].dir = -1;
-            out->pts[k].max_multiplier = out->pts[k].lyapunov_max = NAN;
+            point_blank(&out->pts[k]);
         }
     return CAP_OK;
 }
 
-int sweep_run(const capsule_params *base, const sweep_config *c, sweep_result *out,
-              sweep_progress cb, void *user)
+/* Everything the points depend on, for the backend's agreement between processes. */
+static uint64_t config_hash(const capsule_params *base, const sweep_config *c)
 {
-    int lst = sweep_layout(c, out);
-    if (lst != CAP_OK)
-        return lst;
-    size_t n = (size_t)c->steps, total = out->n;
-    job j = {.base = base, .c = c, .r = out, .cb = cb, .user = user};
-    atomic_init(&j.next, 0);
-    atomic_init(&j.cancel, 0);
-    if (mtx_init(&j.lock, mtx_plain) != thrd_success)
-        return CAP_ENOMEM;
-    if (c->ic == SWEEP_FRESH) {
-        int nt = c->threads;
-        if ((size_t)nt > total)
-            nt = (int)total;
-        pool_run(nt, fresh_worker, &j);
-    } else {
-        chain up = {&j, 0, (c->direction & SWEEP_UP) ? n : 0};
-        chain down = {&j, up.count, (c->direction & SWEEP_DOWN) ? n : 0};
-        thrd_t t;
-        int two = c->threads > 1 && up.count && down.count &&
-                  thrd_create(&t, chain_worker, &down) == thrd_success;
-        chain_worker(&up);
-        if (two)
-            thrd_join(t, NULL);
-        else if (down.count)
-            chain_worker(&down);
+    uint64_t h = runner_hash_text(RUNNER_HASH0, "sweep");
+    h = runner_hash_params(h, base);
+    h = runner_hash_run(h, &c->run);
+    const long long ints[] = {c->param, c->steps, c->ic, c->direction, c->stability, c->attractors};
+    for (size_t k = 0; k < sizeof ints / sizeof ints[0]; k++)
+        h = runner_hash_int(h, ints[k]);
+    h = runner_hash_double(h, c->from);
+    return runner_hash_double(h, c->to);
+}
+
+int sweep_run(const capsule_params *base, const sweep_config *c, sweep_result *out,
+              runner_progress cb, void *user)
+{
+    int st = layout(c, out);
+    if (st != CAP_OK)
+        return st;
+    job j = {.base = base, .c = c, .r = out, .follow = c->ic == SWEEP_FOLLOW};
+    size_t items = out->n;
+    if (j.follow) {
+        size_t n = (size_t)c->steps;
+        items = 0;
+        if (c->direction & SWEEP_UP) {
+            j.first[items] = 0;
+            j.count[items++] = n;
+        }
+        if (c->direction & SWEEP_DOWN) {
+            j.first[items] = (c->direction & SWEEP_UP) ? n : 0;
+            j.count[items++] = n;
+        }
     }
-    mtx_destroy(&j.lock);
-    return atomic_load(&j.cancel) ? CAP_CANCELLED : CAP_OK;
+    runner_job rj = {.n = items,
+                     .points = j.follow ? out->n : 0,
+                     .threads = c->threads,
+                     .run = item_run,
+                     .pack = item_pack,
+                     .unpack = item_unpack,
+                     .user = &j,
+                     .kind = "sweep",
+                     .config = config_hash(base, c),
+                     .progress = cb,
+                     .progress_user = user};
+    return runner_run(c->backend, &rj);
 }
 
 void sweep_result_free(sweep_result *r)

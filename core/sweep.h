@@ -12,6 +12,7 @@
 #include "analysis.h"
 #include "attractor.h"
 #include "params.h"
+#include "runner.h"
 
 enum sweep_ic { SWEEP_FRESH = 0, SWEEP_FOLLOW = 1 };
 enum sweep_dir { SWEEP_UP = 1, SWEEP_DOWN = 2, SWEEP_BOTH = 3 };
@@ -26,6 +27,7 @@ typedef struct sweep_config {
     int stability;  /* 1: also each point's max_multiplier and lyapunov_max (stability.h) */
     int attractors; /* 1: also each point's attractor (attractor.h: its kind, P1+, ...) */
     run_config run;
+    const runner_backend *backend; /* where the points run (runner.h); NULL: threads */
 } sweep_config;
 
 typedef struct sweep_point {
@@ -36,7 +38,7 @@ typedef struct sweep_point {
     double avg_progression, theta_min, theta_max, stick_fraction;
     int period;
     int npoincare;
-    double *theta_poincare; /* theta at each recorded tau = nT */
+    double *theta_poincare; /* theta at each recorded tau = nT (npoincare of them) */
     double final_state[4];
     double max_multiplier, lyapunov_max; /* with sweep_config.stability, else NAN */
     attractor_brief attractor;           /* with sweep_config.attractors, else zero */
@@ -53,32 +55,18 @@ typedef struct sweep_result {
     size_t n;
 } sweep_result;
 
-/* Called (serialised) after point `index` is finished; return non-zero to cancel. */
-typedef int (*sweep_progress)(void *user, const sweep_result *r, size_t index, size_t done,
-                              size_t total);
-
 /* Value i of n from `from` to `to`, ends exact. */
 double sweep_value(double from, double to, int steps, int i);
-/* Lay the points out (values and directions, nothing run): what sweep_run starts from and
- * what a distributed runner shares between its processes. CAP_EINVAL / CAP_ENOMEM. */
-int sweep_layout(const sweep_config *c, sweep_result *out);
 /*
- * Run one point: its value from pt, from the parameters' initial state or y0 (follow mode),
- * filling every result field of pt (and done = 1). The one place a summary becomes a point,
- * so a new column is one line here.
+ * Run the sweep on c->backend: in fresh mode every point is an item, in follow mode every pass
+ * (up, down) is one, a chain whose points start from the previous point's final state (a
+ * failed run hands no state on: the next starts fresh). cb (may be NULL) is called after each
+ * point (index into out->pts) and on the runner's ticks; non-zero stops the sweep within a
+ * step of each run in progress. Returns CAP_OK, CAP_EINVAL, CAP_ENOMEM, CAP_CANCELLED (out
+ * holds the points done, the others have done = 0) or the backend's CAP_EREMOTE.
  */
-void sweep_point_run(const capsule_params *base, const sweep_config *c, sweep_point *pt,
-                     const double *y0);
-/* Follow mode: run pts[0..count-1] in order, each from the previous point's final state (a
- * failed run hands no state on: the next starts fresh). */
-void sweep_chain_run(const capsule_params *base, const sweep_config *c, sweep_point *pts,
-                     size_t count);
-/* The passes of the layout: pass 0 (up) and 1 (down) start at first[] and hold count[]
- * points (0 when the direction has no such pass). Returns how many passes are non-empty. */
-size_t sweep_passes(const sweep_config *c, size_t first[2], size_t count[2]);
-/* Run the sweep; out is filled even on cancel (points not done have done = 0). */
 int sweep_run(const capsule_params *base, const sweep_config *c, sweep_result *out,
-              sweep_progress cb, void *user);
+              runner_progress cb, void *user);
 void sweep_result_free(sweep_result *r);
 
 #endif

@@ -7,8 +7,8 @@
 #  - at nu = 1.3 the forward attractor P1+ (1.14 cm per period) and its mirror P1- (-1.14),
 #    each the other's mirror_of; a cell of the CSV against capsule run from that start;
 #  - rho = 1.2: one self-symmetric attractor with no drift;
-#  - --png and figure basins write a PNG that is not tiny; bad axes are refused (exit 2);
-#    SIGTERM stops a long one with exit 143 and no CSV;
+#  - --png and figure basins write a PNG that is not tiny; bad axes are refused (exit 2)
+#    (Ctrl-C and SIGTERM: tests/cancel.sh);
 #  - the census (--starts): counts and kinds per cell in the CSV, the histogram in the JSON;
 #  - sweep --csv and --json, and map --csv, have the attractor column; a sweep of nu across
 #    0.27 (fresh starts) changes from P1- to P1+.
@@ -68,16 +68,6 @@ awk -v d="$d" 'BEGIN { if (d < 0) d = -d; exit !(d < 1e-11) }' || no "self-symme
     --periods 20 -o "$tmp/f.png" 2>"$tmp/f.err" || no "figure basins failed: $(cat "$tmp/f.err")"
 [ "$(wc -c <"$tmp/f.png")" -gt 20000 ] || no "figure basins PNG too small"
 grep -q 'go forward' "$tmp/f.err" || no "figure basins note: $(cat "$tmp/f.err")"
-# SIGTERM stops it: exit 143, no CSV (a background job of sh ignores SIGINT)
-"$CAPSULE" basins --x theta0:-3:3:60 --y dtheta0:-3:3:60 --threads 1 --csv "$tmp/i.csv" \
-    >/dev/null 2>"$tmp/i.err" &
-pid=$!
-sleep 1
-kill -TERM $pid
-wait $pid
-rc=$?
-[ $rc -eq 143 ] && [ ! -e "$tmp/i.csv" ] && grep -q interrupted "$tmp/i.err" ||
-    no "SIGTERM: exit $rc, $(cat "$tmp/i.err")"
 "$CAPSULE" basins --x theta0:0:1:2 --y theta0:0:1:2 --csv "$tmp/x.csv" 2>/dev/null
 [ $? -eq 2 ] || no "the same axis twice is not refused"
 "$CAPSULE" basins --x theta0:0:1:2 --csv "$tmp/x.csv" 2>/dev/null

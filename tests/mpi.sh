@@ -1,8 +1,9 @@
 #!/bin/sh
 # build/capsule-mpi under mpirun -np 2 writes what the threaded capsule writes, byte for byte:
 # a map (CSV and PNG), basins and a census, sweeps fresh and following in both directions (JSON
-# and CSV); a rank 0 that cannot write its output stops every rank (exit 2, no hang); the plain
-# binary does not link MPI.
+# and CSV); so do 1 and 3 ranks and 1 thread (a map, basins, a following sweep both ways); a
+# rank 0 that cannot write its output stops every rank (exit 2, no hang); the plain binary does
+# not link MPI. The ranks that disagree or fail: tests/mpi_robust.sh.
 set -u
 C=${CAPSULE:-build/capsule}
 M=$(dirname "$C")/capsule-mpi
@@ -55,6 +56,27 @@ for ic in "fresh --direction up" "follow --direction both" "fresh --direction bo
     mpi sweep $sw --csv "$tmp/m2.csv" 2>"$tmp/e" || no "mpi sweep $ic csv failed: $(cat "$tmp/e")"
     cmp -s "$tmp/t2.csv" "$tmp/m2.csv" || no "sweep --ic $ic CSV differs"
     grep -q '"avg_progression": 0.0' "$tmp/m.json" || no "sweep --ic $ic: no progression in the output"
+done
+# 1 and 3 ranks, 1 thread: the same bytes as 2 threads
+for np in 1 3; do
+    mpin() { timeout 300 mpirun $root --oversubscribe -np $np "$M" "$@"; }
+    mpin map $map --csv "$tmp/n.csv" --png "$tmp/n.png" 2>/dev/null &&
+        cmp -s "$tmp/t.csv" "$tmp/n.csv" && cmp -s "$tmp/t.png" "$tmp/n.png" ||
+        no "map on $np ranks differs"
+    mpin basins $bs --csv "$tmp/nb.csv" --json >"$tmp/nb.json" 2>/dev/null &&
+        cmp -s "$tmp/tb.csv" "$tmp/nb.csv" && cmp -s "$tmp/tb.json" "$tmp/nb.json" ||
+        no "basins on $np ranks differ"
+    mpin basins $cs --csv "$tmp/nc.csv" >/dev/null 2>&1 && cmp -s "$tmp/tc.csv" "$tmp/nc.csv" ||
+        no "census on $np ranks differs"
+done
+"$C" map $map --threads 1 --csv "$tmp/t1.csv" 2>/dev/null && cmp -s "$tmp/t.csv" "$tmp/t1.csv" ||
+    no "map on 1 thread differs from 2"
+sw="--preset table2-ps2 --param nu --from 0.1 --to 3 --steps 7 --ic follow --direction both --json"
+"$C" sweep $sw --threads 2 >"$tmp/f2.json" && "$C" sweep $sw --threads 1 >"$tmp/f1.json" &&
+    cmp -s "$tmp/f1.json" "$tmp/f2.json" || no "follow sweep on 1 thread differs from 2"
+for np in 1 3; do
+    timeout 300 mpirun $root --oversubscribe -np $np "$M" sweep $sw >"$tmp/fn.json" 2>/dev/null &&
+        cmp -s "$tmp/f2.json" "$tmp/fn.json" || no "follow sweep on $np ranks differs"
 done
 mpi map --x rho:0.5:1.2:3 --y nu:0.1:3:4 --csv "$tmp/no/such/dir/x.csv" >/dev/null 2>"$tmp/e"
 rc=$?

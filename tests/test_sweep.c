@@ -112,11 +112,9 @@ static void follow_starts_from_previous_state(void **state)
     sweep_result_free(&r);
 }
 
-static int cancel_after_two(void *user, const sweep_result *r, size_t index, size_t done,
-                            size_t total)
+static int cancel_after_two(void *user, size_t index, size_t done, size_t total)
 {
     (void)user;
-    (void)r;
     (void)index;
     (void)total;
     return done >= 2;

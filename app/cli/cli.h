@@ -124,21 +124,26 @@ typedef struct cli_progress {
 } cli_progress;
 void cli_progress_begin(cli_progress *pg, const char *what, double total);
 int cli_progress_tau(void *user, double tau);
-/* The engines' progress callback for sweeps, maps and basins (user = the cli_progress):
+/* The progress callback of sweeps, maps and basins (runner.h; user = the cli_progress):
  * "what: done/total  P%  S s elapsed, about L s left" at most 4 times a second once the work
- * has lasted a second, cleared at the end; 1 once interrupted, which stops the engine.
- * cli_progress_values has the sweep engine's signature, cli_progress_points the others'. */
-int cli_progress_points(void *user, size_t done, size_t total);
-int cli_progress_values(void *user, const sweep_result *r, size_t index, size_t done, size_t total);
-/* After a map or basins engine run of `what` with status st: 0 when it succeeded; else prints
- * "what interrupted: nothing written" or "what failed: ..." and returns the exit code
- * (128 + the signal, or 1). */
-int cli_engine_verdict(const char *what, int st);
+ * has lasted a second, cleared at the end; 1 once interrupted, which stops the engine within a
+ * step of every run in progress. */
+int cli_progress_points(void *user, size_t index, size_t done, size_t total);
+/* After a sweep, map or basins engine run of `what` with status st: 0 to write the results,
+ * when the run succeeded or a signal stopped it (then *stopped = 128 + the signal: the exit
+ * code once the finished points are written); else prints "what failed: ..." (nothing for
+ * CAP_EREMOTE: the distributed backend said why) and returns the exit code (1). */
+int cli_engine_verdict(const char *what, int st, int *stopped);
 /* The signal (SIGINT or SIGTERM) that came since cli_progress_begin, or 0; a command stopped
  * by it exits with 128 + that signal (130 for Ctrl-C), as a shell reports a killed one. */
 int cli_interrupted(void);
 /* Clear the progress line and restore the signal handlers. */
 void cli_progress_end(cli_progress *pg);
+/* Take signal sig as if it had come here (a distributed run stopped by it on another process). */
+void cli_interrupt(int sig);
+/* Flush and close stdout at the end of a command: a write that failed on the way (a full disk,
+ * a closed pipe) is reported and turns an exit code rc of 0 into 1. Returns the exit code. */
+int cli_close_stdout(int rc);
 
 /* Print "capsule: " + message + newline on stderr. */
 void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
@@ -148,19 +153,14 @@ void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 int cli_write_trajectory_csv(const char *path, const capsule_params *p, const trajectory *t);
 
 /*
- * The engines the commands run their points on: the threaded sweep_run and map_run unless a
- * distributed program (app/mpi/mpi_main.c, build/capsule-mpi) installs its own before running a
- * command. A process that is not the writer computes its share and prints and writes nothing:
- * the commands skip their output (and the checks of output paths) there.
+ * Where the commands run their points (runner.h): the threads of this process unless a
+ * distributed program (app/mpi/mpi_main.c, build/capsule-mpi) installs its backend before
+ * running a command. A process that is not the writer computes its share and prints and writes
+ * nothing: the commands skip their output (and the checks of output paths) there.
  */
 typedef struct cli_engine {
-    int (*sweep)(const capsule_params *base, const sweep_config *c, sweep_result *out,
-                 sweep_progress cb, void *user);
-    int (*map)(const capsule_params *base, const map_config *c, map_result *out, map_progress cb,
-               void *user);
-    int (*basins)(const capsule_params *base, const basins_config *c, basins_result *out,
-                  map_progress cb, void *user);
-    int writer; /* 1: this process prints and writes the files */
+    const runner_backend *backend; /* NULL: runner_threads */
+    int writer;                    /* 1: this process prints and writes the files */
 } cli_engine;
 extern cli_engine cli_engines;
 

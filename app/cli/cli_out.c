@@ -93,8 +93,15 @@ void cli_progress_end(cli_progress *pg)
     }
 }
 
-int cli_progress_points(void *user, size_t done, size_t total)
+void cli_interrupt(int sig)
 {
+    if (!interrupted)
+        interrupted = sig;
+}
+
+int cli_progress_points(void *user, size_t index, size_t done, size_t total)
+{
+    (void)index;
     cli_progress *pg = user;
     if (interrupted)
         return 1;
@@ -111,24 +118,23 @@ int cli_progress_points(void *user, size_t done, size_t total)
         return 0;
     pg->shown = t;
     double el = t - pg->t0, left = done ? el * (double)(total - done) / (double)done : 0;
-    fprintf(stderr, "\r%s %zu/%zu  %.0f%%  %.1f s elapsed, about %.1f s left (Ctrl-C stops)   ",
-            pg->what, done, total, 100.0 * (double)done / (double)total, el, left);
+    if (done)
+        fprintf(stderr, "\r%s %zu/%zu  %.0f%%  %.1f s elapsed, about %.1f s left (Ctrl-C stops)   ",
+                pg->what, done, total, 100.0 * (double)done / (double)total, el, left);
+    else
+        fprintf(stderr, "\r%s 0/%zu  %.1f s elapsed (Ctrl-C stops)   ", pg->what, total, el);
     return 0;
 }
 
-int cli_progress_values(void *user, const sweep_result *r, size_t index, size_t done, size_t total)
+int cli_engine_verdict(const char *what, int st, int *stopped)
 {
-    (void)r;
-    (void)index;
-    return cli_progress_points(user, done, total);
-}
-
-int cli_engine_verdict(const char *what, int st)
-{
+    *stopped = 0;
     if (st == CAP_CANCELLED && cli_interrupted()) {
-        cli_error("%s interrupted: nothing written", what);
-        return 128 + cli_interrupted();
+        *stopped = 128 + cli_interrupted();
+        return 0;
     }
+    if (st == CAP_EREMOTE)
+        return EXIT_FAIL;
     if (st != CAP_OK) {
         cli_error("%s failed: %s", what, cap_status_str(st));
         return EXIT_FAIL;
@@ -136,7 +142,7 @@ int cli_engine_verdict(const char *what, int st)
     return 0;
 }
 
-cli_engine cli_engines = {sweep_run, map_run, basins_run, 1};
+cli_engine cli_engines = {NULL, 1};
 
 /* Shared by figure code: run a sweep with terminal progress. */
 int cli_sweep_run(const cli_run *r, sweep_result *out)
@@ -144,9 +150,28 @@ int cli_sweep_run(const cli_run *r, sweep_result *out)
     cli_progress cp;
     cli_progress_begin(&cp, "sweep", 0);
     cp.tty = cp.tty && cli_engines.writer;
-    int st = cli_engines.sweep(&r->p, &r->sw, out, cli_progress_values, &cp);
+    sweep_config c = r->sw;
+    c.backend = cli_engines.backend;
+    int st = sweep_run(&r->p, &c, out, cli_progress_points, &cp);
     cli_progress_end(&cp);
     return st;
+}
+
+int cli_close_stdout(int rc)
+{
+    int bad = ferror(stdout), e = 0;
+    if (fflush(stdout) != 0) {
+        bad = 1;
+        e = errno;
+    }
+    if (fclose(stdout) != 0 && !bad) {
+        bad = 1;
+        e = errno;
+    }
+    if (!bad)
+        return rc;
+    cli_error("cannot write to standard output: %s", strerror(e ? e : EIO));
+    return rc == EXIT_OK ? EXIT_FAIL : rc;
 }
 
 int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *res)

@@ -161,6 +161,10 @@ static int write_csv(const char *path, const cli_run *r, const basins_config *c,
         fprintf(f, "%s,%s,attractor,status,period,avg_progression\n", xn, yn);
     for (size_t k = 0; k < (size_t)b->nx * b->ny; k++) {
         const basins_cell *cell = &b->cells[k];
+        if (b->starts > 1 && cell->status == CAP_CANCELLED) {
+            fprintf(f, "%.17g,%.17g,nan,cancelled,nan,nan,nan\n", cell->x, cell->y);
+            continue;
+        }
         if (b->starts > 1) {
             fprintf(f, "%.17g,%.17g,%d,%s,%.17g,%.17g,%.17g\n", cell->x, cell->y, cell->coexist,
                     cell->kinds, cell->forward, cell->noperiod, cell->stopped);
@@ -461,15 +465,24 @@ int cmd_basins(int argc, char **argv)
     c->run.samples = 0;
     c->attr.opt = r->rc.opt;
     c->attr.chaos_periods = r->p.friction == FRICTION_SIGN ? 0 : a.lyap;
+    c->backend = cli_engines.backend;
     basins_result b;
     cli_progress cp;
     cli_progress_begin(&cp, "basins", 0);
     cp.tty = cp.tty && cli_engines.writer;
-    int st = cli_engines.basins(&r->p, c, &b, cli_progress_points, &cp);
+    int st = basins_run(&r->p, c, &b, cli_progress_points, &cp), stopped;
     cli_progress_end(&cp);
-    if ((rc = cli_engine_verdict("basins", st)) != 0) {
+    if ((rc = cli_engine_verdict("basins", st, &stopped)) != 0) {
         basins_result_free(&b);
         goto out;
+    }
+    if (stopped) {
+        size_t n = (size_t)b.nx * b.ny, done = 0;
+        for (size_t k = 0; k < n; k++)
+            done += b.cells[k].status != CAP_CANCELLED;
+        cli_error("basins interrupted: %zu of %zu cells done, written with the attractors they "
+                  "reached (the others: status cancelled)",
+                  done, n);
     }
     rc = EXIT_OK;
     if (!cli_engines.writer) {
@@ -484,6 +497,8 @@ int cmd_basins(int argc, char **argv)
         print_text(&a, &b);
     if (a.png && write_png(&a, &b))
         rc = EXIT_FAIL;
+    if (stopped)
+        rc = stopped;
     basins_result_free(&b);
 out:
     cli_run_free(r);

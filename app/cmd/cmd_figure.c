@@ -532,8 +532,9 @@ static int check_request(const fig_kind *k, fig_args *a)
 }
 
 /* Progress of a map on a terminal (user: whether stderr is one). */
-static int map_progress_tty(void *user, size_t done, size_t total)
+static int map_progress_tty(void *user, size_t index, size_t done, size_t total)
 {
+    (void)index;
     if (*(const int *)user && (done % 16 == 0 || done == total))
         fprintf(stderr, "\rsurface %zu/%zu%s", done, total, done == total ? "\r\033[K" : "");
     return 0;

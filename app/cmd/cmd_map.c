@@ -203,16 +203,26 @@ int cmd_map(int argc, char **argv)
     c->run = r->rc;
     c->run.samples = 0;
     c->attractors = 1;
+    c->backend = cli_engines.backend;
     map_result m;
     cli_progress cp;
     cli_progress_begin(&cp, "map", 0);
     cp.tty = cp.tty && cli_engines.writer;
-    int st = cli_engines.map(&r->p, c, &m, cli_progress_points, &cp);
+    int st = map_run(&r->p, c, &m, cli_progress_points, &cp), stopped;
     cli_progress_end(&cp);
-    if ((rc = cli_engine_verdict("map", st)) != 0) {
+    if ((rc = cli_engine_verdict("map", st, &stopped)) != 0) {
         map_result_free(&m);
         goto out;
     }
+    size_t n = (size_t)m.nx * m.ny, done = 0, failed = 0;
+    for (size_t k = 0; k < n; k++) {
+        done += m.pts[k].status != CAP_CANCELLED;
+        failed += m.pts[k].status != CAP_OK && m.pts[k].status != CAP_CANCELLED;
+    }
+    if (stopped)
+        cli_error("map interrupted: %zu of %zu points done, written (the others: status "
+                  "cancelled, values nan)",
+                  done, n);
     rc = EXIT_OK;
     if (!cli_engines.writer) {
         map_result_free(&m);
@@ -221,7 +231,6 @@ int cmd_map(int argc, char **argv)
     if (write_csv(csv, r, c, &m))
         rc = EXIT_FAIL;
     if (png) {
-        size_t n = (size_t)m.nx * m.ny;
         double *z = malloc(n * sizeof *z);
         char err[512], xl[96], yl[96], title[320];
         const param_info *px = params_info((size_t)c->x.param),
@@ -250,12 +259,11 @@ int cmd_map(int argc, char **argv)
         }
         free(z);
     }
-    size_t failed = 0;
-    for (size_t k = 0; k < (size_t)m.nx * m.ny; k++)
-        failed += m.pts[k].status != CAP_OK;
     if (failed)
         fprintf(stderr, "capsule: map: %zu of %d points stopped early (status in the CSV)\n",
                 failed, m.nx * m.ny);
+    if (stopped)
+        rc = stopped;
     map_result_free(&m);
 out:
     cli_run_free(r);

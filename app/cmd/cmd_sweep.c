@@ -197,8 +197,11 @@ int cmd_sweep(int argc, char **argv)
         goto out;
     }
     sweep_result res;
-    int st = cli_sweep_run(r, &res);
-    int stopped = st == CAP_CANCELLED && cli_interrupted();
+    int st = cli_sweep_run(r, &res), stopped;
+    if ((rc = cli_engine_verdict("sweep", st, &stopped)) != 0) {
+        sweep_result_free(&res);
+        goto out;
+    }
     if (stopped) { /* Ctrl-C: what was done, in value order of the done points */
         size_t k = 0;
         for (size_t i = 0; i < res.n; i++) {
@@ -209,13 +212,6 @@ int cmd_sweep(int argc, char **argv)
         }
         res.n = k;
         cli_error("sweep interrupted: %zu values done, written below", k);
-        st = CAP_OK;
-    }
-    if (st != CAP_OK) {
-        cli_error("sweep failed: %s", cap_status_str(st));
-        sweep_result_free(&res);
-        rc = EXIT_FAIL;
-        goto out;
     }
     rc = EXIT_OK;
     if (!cli_engines.writer) {
@@ -229,7 +225,7 @@ int cmd_sweep(int argc, char **argv)
     if (csv && cli_write_sweep_csv(csv, r, &res))
         rc = EXIT_FAIL;
     if (stopped)
-        rc = 128 + cli_interrupted();
+        rc = stopped;
     sweep_result_free(&res);
 out:
     cli_run_free(r);

@@ -9,31 +9,12 @@
 #include "cli.h"
 #include "commands.h"
 
-#include <errno.h>
 #include <locale.h>
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>
 
 static const cmd_entry *const hidden[] = {&cmd_manpage_entry, &cmd_complete_entry};
-
-/* Flush and close stdout; a write that failed on the way is reported now. */
-static int finish_stdout(int rc)
-{
-    int bad = ferror(stdout), e = 0;
-    if (fflush(stdout) != 0) {
-        bad = 1;
-        e = errno;
-    }
-    if (fclose(stdout) != 0 && !bad) {
-        bad = 1;
-        e = errno;
-    }
-    if (!bad)
-        return rc;
-    cli_error("cannot write to standard output: %s", strerror(e ? e : EIO));
-    return rc == EXIT_OK ? EXIT_FAIL : rc;
-}
 
 static int dispatch(int argc, char **argv)
 {
@@ -65,5 +46,5 @@ static int dispatch(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
-    return finish_stdout(dispatch(argc, argv));
+    return cli_close_stdout(dispatch(argc, argv));
 }

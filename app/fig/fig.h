@@ -39,7 +39,7 @@ enum fig_need {
 /* What the command lends the builders: how to run a sweep and show a map's progress. */
 typedef struct fig_hooks {
     int (*sweep)(const cli_run *r, sweep_result *out);
-    map_progress map_progress;
+    runner_progress progress; /* a map's or basins' (runner.h) */
     void *user;
 } fig_hooks;
 

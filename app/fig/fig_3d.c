@@ -143,7 +143,7 @@ int fig_surface(fig_request *q, fig_result *out)
     c.run = q->r.rc;
     c.run.samples = 0;
     map_result m;
-    int st = map_run(&q->r.p, &c, &m, q->hooks->map_progress, q->hooks->user);
+    int st = map_run(&q->r.p, &c, &m, q->hooks->progress, q->hooks->user);
     if (st != CAP_OK) {
         map_result_free(&m);
         return fig_fail(out, FIG_EFAIL, "figure surface: the map failed: %s", cap_status_str(st));

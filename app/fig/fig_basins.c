@@ -245,7 +245,9 @@ int fig_basins_draw(const fig_request *q, const basins_config *c, const basins_r
             continue;
         plot_style s = plot_style_points(0x444444u, 1, 1);
         s.width = 0.6;
-        snprintf(lab, sizeof lab, "run stopped: %s · %.1f%%", cap_status_str(st),
+        /* a grid stopped part way (Ctrl-C): the cells it did not finish */
+        snprintf(lab, sizeof lab, "%s%s · %.1f%%", st == CAP_CANCELLED ? "" : "run stopped: ",
+                 st == CAP_CANCELLED ? "not run (interrupted)" : cap_status_str(st),
                  100.0 * (double)m / (double)n);
         plot_tiles(pp, x, y, m, fabs(dx), fabs(dy), &s, PLOT_HATCH_HORIZ, lab);
     }
@@ -288,7 +290,7 @@ int fig_basins(fig_request *q, fig_result *out)
     c.attr.opt = q->r.rc.opt;
     c.attr.chaos_periods = q->r.p.friction == FRICTION_SIGN ? 0 : 100;
     basins_result b;
-    int st = basins_run(&q->r.p, &c, &b, q->hooks->map_progress, q->hooks->user);
+    int st = basins_run(&q->r.p, &c, &b, q->hooks->progress, q->hooks->user);
     if (st != CAP_OK) {
         basins_result_free(&b);
         return fig_fail(out, FIG_EFAIL, "figure %s: the basins failed: %s", q->kind,

@@ -164,7 +164,7 @@ int fig_lyapunov_map(fig_request *q, fig_result *out)
     c.run.samples = 0;
     c.stability = 1;
     map_result mr;
-    int st = map_run(&q->r.p, &c, &mr, q->hooks->map_progress, q->hooks->user);
+    int st = map_run(&q->r.p, &c, &mr, q->hooks->progress, q->hooks->user);
     if (st != CAP_OK) {
         map_result_free(&mr);
         return fig_fail(out, FIG_EFAIL, "figure %s: the map failed: %s", q->kind,

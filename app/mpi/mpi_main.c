@@ -1,19 +1,20 @@
 /*
- * build/capsule-mpi: the capsule command for sweeps and maps over MPI ranks (make mpi).
+ * build/capsule-mpi: the capsule command for sweeps, maps and basins over MPI ranks (make mpi).
  *
  *     mpirun -np N build/capsule-mpi sweep|map|basins [the same options as capsule]
  *
- * Every rank runs the same command with the same arguments; the sweep and map engines are
- * the MPI ones of app/mpi/mpi_run.c, which spread the points over the ranks and gather them on
- * rank 0. Rank 0 alone prints and writes files, so the output is that of `capsule sweep|map`
- * to the byte; the other ranks' stdout and stderr go to /dev/null (CAPSULE_MPI_VERBOSE=1
- * keeps them). Every rank exits with rank 0's status. CAPSULE_MPI_TIMING=1 has rank 0 say on
- * stderr how long the command took from MPI_Init on (what mpirun's own start-up adds is
- * outside it), for make bench.
+ * Every rank runs the same command with the same arguments; the engines run on the MPI backend
+ * of the runner (app/mpi/mpi_run.c), which spreads the items over the ranks and gathers their
+ * results on rank 0. Rank 0 alone prints and writes files, so the output is that of `capsule
+ * sweep|map|basins` to the byte; the other ranks' stdout goes to /dev/null and their stderr is
+ * kept aside, its first line reaching rank 0 if the rank stops before the engine
+ * (CAPSULE_MPI_VERBOSE=1 keeps both). Every rank exits with the job's code (mpi_finish).
+ * CAPSULE_MPI_TIMING=1 has rank 0 say on stderr how long the command took from MPI_Init on
+ * (what mpirun's own start-up adds is outside it), for make bench.
  */
 #include "cli.h"
 #include "commands.h"
-#include "mpi_engine.h"
+#include "mpi_backend.h"
 
 #include <locale.h>
 #include <mpi.h>
@@ -23,15 +24,6 @@
 
 static const char *const distributed[] = {"sweep", "map", "basins"};
 
-static void quiet(void)
-{
-    const char *v = getenv("CAPSULE_MPI_VERBOSE");
-    if (v && *v && strcmp(v, "0") != 0)
-        return;
-    if (!freopen("/dev/null", "w", stdout) || !freopen("/dev/null", "w", stderr))
-        return;
-}
-
 int main(int argc, char **argv)
 {
     setlocale(LC_CTYPE, "");
@@ -40,10 +32,10 @@ int main(int argc, char **argv)
     int rank = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     if (rank != 0)
-        quiet();
-    cli_engines.sweep = mpi_sweep_run;
-    cli_engines.map = mpi_map_run;
-    cli_engines.basins = mpi_basins_run;
+        mpi_quiet();
+    else
+        mpi_direct_stdout();
+    cli_engines.backend = &mpi_backend;
     cli_engines.writer = rank == 0;
     const cmd_entry *c = NULL;
     for (size_t i = 0; argc >= 2 && i < sizeof distributed / sizeof distributed[0]; i++)
@@ -58,8 +50,7 @@ int main(int argc, char **argv)
                   distributed[0], distributed[1], distributed[2]);
         rc = EXIT_USAGE;
     }
-    mpi_engine_settle();
-    MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    rc = mpi_finish(cli_close_stdout(rc));
     const char *tv = getenv("CAPSULE_MPI_TIMING");
     if (rank == 0 && tv && *tv && strcmp(tv, "0") != 0) {
         int np = 1;

@@ -1,386 +1,370 @@
 /*
- * Sweeps, maps and basins over MPI ranks (mpi_engine.h). Every rank parses the same command line,
- * so every rank holds the same configuration and lays out the same points. The work is handed out
- * one unit at a time (a point; in follow mode a whole pass, since each point starts from the one
- * before) from a counter on rank 0 that every rank, rank 0 included, advances with an atomic
- * MPI_Fetch_and_op: whoever is free takes the next units (a chunk that shrinks to one as the
- * work runs out), so points that cost twice as much as others balance out, and no rank sits
- * idle as a coordinator. At the end rank 0 gathers each
- * rank's points (their structs as bytes, the Poincare thetas of sweeps as doubles) into its
- * own result, which the command then writes exactly as the threaded program does.
+ * The MPI backend (mpi_backend.h). Every rank parses its own command line, so before any work
+ * the ranks meet: each sends every other its hello (mpi_wire.h: the engine, the number of items
+ * and the hash of its whole configuration), or, a rank that stopped before its engine, its exit
+ * code and first message (mpi_finish), and every rank reads the same verdict from the same
+ * bytes: they all go on, or they all stop, rank 0 naming the rank that differs or failed.
  *
- * A new fixed-size field of sweep_point or map_point (a column) needs nothing here: the
- * structs travel as bytes. Only variable-length arrays (the Poincare thetas) travel apart.
+ * The items are handed out from counters on rank 0 that every rank, rank 0 included, advances
+ * with MPI_Fetch_and_op: whoever is free takes the next chunk of items (a chunk that shrinks to
+ * one as the work runs out), so items that cost twice as much as others balance out. The same
+ * window holds the points done (for rank 0's progress line), a stop flag and the ranks that
+ * have finished. The runner's ticks (every 10 ms inside a run) read the stop flag, so a stop
+ * from anywhere (a signal to mpirun reaches every rank; one to a single rank reaches the
+ * others through the flag) ends every run in progress within a step; rank 0, once out of
+ * work, keeps ticking until every rank has finished, showing progress and passing on a stop.
  *
- * Before any work, rank 0 broadcasts "go"; a rank 0 that stops before its engine (an output
- * path it cannot write) broadcasts "no" from mpi_engine_settle, so no rank waits forever.
+ * Then each rank sends rank 0 what its items finished as bytes (runner_job.pack; no pointer
+ * travels), which rank 0 checks item by item (mpi_results_take) and stores; rank 0 decides the
+ * status (a fault, out of memory, stopped, or done) and sends it, with the signal that stopped
+ * the work, to every rank, so that every rank's command ends the same way. Rank 0 alone writes.
  */
-#include "mpi_engine.h"
+#include "cli.h"
+#include "mpi_backend.h"
+#include "mpi_wire.h"
 #include "status.h"
 
+#include <fcntl.h>
 #include <mpi.h>
-#include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
 
-static int entered;
+enum { NEXT, DONE, STOP, FINISHED, NCOUNTERS };
+enum { TAG_SIZE = 11, TAG_DATA = 12 };
+#define CHUNK (1u << 30) /* bytes per message of a rank's results */
 
-static int rank_of(void)
-{
-    int r = 0;
-    MPI_Comm_rank(MPI_COMM_WORLD, &r);
-    return r;
-}
+static int entered; /* this rank ran an engine */
+static int job_rc;  /* the exit code a failed meeting gives the job, 0 none */
+static FILE *aside; /* this rank's standard error, kept (mpi_quiet) */
 
-/* The go/no-go broadcast that starts every engine. */
-static int start(void)
-{
-    int go = 1;
-    entered = 1;
-    MPI_Bcast(&go, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    return go;
-}
-
-void mpi_engine_settle(void)
-{
-    if (entered)
-        return;
-    int go = 0;
-    MPI_Bcast(&go, 1, MPI_INT, 0, MPI_COMM_WORLD);
-}
-
-typedef void (*unit_fn)(void *user, size_t unit);
-
-/*
- * Units 0..n-1 over all ranks, each once; *mine (malloc'ed) lists the units run here. Each
- * fetch takes a chunk of c units, c = (units left, as last seen) / (4 ranks), at least 1:
- * guided self-scheduling, so that over a network, where rank 0 answers a fetch only when it
- * is itself between points, there are a few fetches per rank and not one per point, and the
- * chunks shrink to single points towards the end, where the balance is made.
- */
-static int distribute(size_t n, unit_fn run, void *user, size_t **mine, size_t *nmine)
-{
-    long *counter = NULL;
+typedef struct rank {
+    runner_job *job;
     MPI_Win win;
-    int me = rank_of(), np = 1;
-    MPI_Comm_size(MPI_COMM_WORLD, &np);
-    if (MPI_Win_allocate(me == 0 ? (MPI_Aint)sizeof(long) : 0, sizeof(long), MPI_INFO_NULL,
-                         MPI_COMM_WORLD, &counter, &win) != MPI_SUCCESS)
-        return CAP_ENOMEM;
-    if (me == 0)
-        *counter = 0;
-    MPI_Barrier(MPI_COMM_WORLD);
-    size_t cap = 64, k = 0;
+    long *counters; /* rank 0's NCOUNTERS, the others' none */
+    int me, np;
+    atomic_int stop;
+    size_t total; /* points */
+} rank;
+
+/* Counter `what` on rank 0: add v with op (MPI_NO_OP: read it), returning what it held. */
+static long counter(rank *k, int what, long v, MPI_Op op)
+{
+    long got = 0;
+    MPI_Fetch_and_op(&v, &got, MPI_LONG, 0, what, op, k->win);
+    MPI_Win_flush(0, k->win);
+    return got;
+}
+
+/* The runner's tick: rank 0's progress line; a stop asked here (a signal) set for all, one
+ * set elsewhere seen. On the other ranks the callback is asked only whether to stop. */
+static int tick(runner_ctx *x)
+{
+    rank *k = x->backend;
+    runner_job *j = k->job;
+    size_t done = k->me == 0 ? (size_t)counter(k, DONE, 0, MPI_NO_OP) : 0;
+    if (j->progress && j->progress(j->progress_user, RUNNER_NONE, done, k->total)) {
+        counter(k, STOP, 1, MPI_REPLACE);
+        return 1;
+    }
+    return counter(k, STOP, 0, MPI_NO_OP) != 0;
+}
+
+static void point(runner_ctx *x, size_t index)
+{
+    (void)index;
+    counter(x->backend, DONE, 1, MPI_SUM);
+}
+
+/* This rank's share of the items: *mine (malloc'ed) lists those it ran. CAP_OK or CAP_ENOMEM
+ * (the list could not grow: the work stops everywhere). */
+static int work(rank *k, size_t **mine, size_t *nmine)
+{
+    runner_job *j = k->job;
+    runner_ctx x = {.stop = &k->stop, .tick = tick, .point = point, .backend = k};
+    x.next = runner_now() + RUNNER_TICK;
+    size_t cap = 64, n = 0;
     size_t *list = malloc(cap * sizeof *list);
     int st = list ? CAP_OK : CAP_ENOMEM;
-    long seen = 0;
-    MPI_Win_lock_all(0, win);
-    for (;;) {
-        long left = (long)n - seen, chunk = left / (4L * np), next = 0;
+    long seen = 0, items = (long)j->n;
+    /* guided self-scheduling: a chunk of (items left, as last seen) / (4 ranks), at least 1 */
+    while (st == CAP_OK && !runner_stopped(&x)) {
+        long chunk = (items - seen) / (4L * k->np);
         if (chunk < 1)
             chunk = 1;
-        MPI_Fetch_and_op(&chunk, &next, MPI_LONG, 0, 0, MPI_SUM, win);
-        MPI_Win_flush(0, win);
-        if (next < 0 || (size_t)next >= n)
+        long first = counter(k, NEXT, chunk, MPI_SUM);
+        if (first < 0 || first >= items)
             break;
-        seen = next + chunk;
-        for (long u = next; u < seen && (size_t)u < n; u++) {
-            if (st == CAP_OK && k == cap) {
+        seen = first + chunk;
+        for (long u = first; u < seen && u < items && !atomic_load(&k->stop); u++) {
+            if (n == cap) {
                 size_t *nl = realloc(list, 2 * cap * sizeof *list);
-                if (nl) {
-                    list = nl;
-                    cap *= 2;
-                } else {
+                if (!nl) {
                     st = CAP_ENOMEM;
+                    counter(k, STOP, 1, MPI_REPLACE);
+                    break;
                 }
+                list = nl;
+                cap *= 2;
             }
-            /* a unit taken is always run, so none is lost; only unlisted without memory */
-            run(user, (size_t)u);
-            if (st == CAP_OK)
-                list[k++] = (size_t)u;
+            list[n++] = (size_t)u;
+            if (j->run(j->user, (size_t)u, &x) == CAP_OK && j->points == 0)
+                point(&x, (size_t)u);
         }
     }
-    MPI_Win_unlock_all(win);
-    MPI_Win_free(&win);
+    counter(k, FINISHED, 1, MPI_SUM);
+    if (k->me == 0) {
+        /* out of work: the progress line and a stop go on until every rank has finished */
+        struct timespec nap = {0, 5000000};
+        while (counter(k, FINISHED, 0, MPI_NO_OP) < k->np) {
+            if (!atomic_load(&k->stop) && tick(&x))
+                atomic_store(&k->stop, 1);
+            nanosleep(&nap, NULL);
+        }
+        if (j->progress && !counter(k, STOP, 0, MPI_NO_OP))
+            j->progress(j->progress_user, RUNNER_NONE, (size_t)counter(k, DONE, 0, MPI_NO_OP),
+                        k->total);
+    }
+    if (counter(k, STOP, 0, MPI_NO_OP))
+        atomic_store(&k->stop, 1);
     *mine = list;
-    *nmine = k;
+    *nmine = n;
     return st;
 }
 
-/* Gather the points listed in idx (nidx of them, each `size` bytes at base + i size) from
- * every rank into rank 0's array. The rank's counts and displacements are ints, as MPI's. */
-static int gather_points(void *base, size_t size, const size_t *idx, size_t nidx, int **counts_out,
-                         int **displs_out, uint64_t **all_idx_out)
+/* Every rank's hello to every rank; the verdict, the same everywhere: -1 go on, else the rank
+ * at fault (rank 0 prints why, unless it is itself: it has said so). */
+static int meet(const mpi_hello *h)
 {
-    int me = rank_of(), np = 1;
+    int me = 0, np = 1;
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
     MPI_Comm_size(MPI_COMM_WORLD, &np);
-    int mine = (int)nidx, *counts = NULL, *displs = NULL, *bcounts = NULL, *bdispls = NULL;
-    uint64_t *sidx = malloc((nidx ? nidx : 1) * sizeof *sidx), *all = NULL;
-    unsigned char *sbuf = malloc((nidx ? nidx : 1) * size), *rbuf = NULL;
-    int ok = sidx && sbuf;
-    for (size_t i = 0; ok && i < nidx; i++) {
-        sidx[i] = idx[i];
-        memcpy(sbuf + i * size, (unsigned char *)base + idx[i] * size, size);
+    unsigned char mine[MPI_HELLO_LEN], *all = malloc((size_t)np * MPI_HELLO_LEN);
+    if (!all) {
+        fprintf(stderr, "capsule-mpi: out of memory for %d ranks' hellos\n", np);
+        MPI_Abort(MPI_COMM_WORLD, EXIT_FAIL);
     }
-    if (me == 0) {
-        counts = calloc((size_t)np, sizeof *counts);
-        displs = calloc((size_t)np, sizeof *displs);
-        bcounts = calloc((size_t)np, sizeof *bcounts);
-        bdispls = calloc((size_t)np, sizeof *bdispls);
-        ok = ok && counts && displs && bcounts && bdispls;
-    }
-    MPI_Gather(&mine, 1, MPI_INT, counts, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    size_t total = 0;
-    if (me == 0 && ok) {
-        for (int r = 0; r < np; r++) {
-            displs[r] = (int)total;
-            bcounts[r] = (int)((size_t)counts[r] * size);
-            bdispls[r] = (int)(total * size);
-            total += (size_t)counts[r];
-        }
-        all = malloc((total ? total : 1) * sizeof *all);
-        rbuf = malloc((total ? total : 1) * size);
-        ok = all && rbuf;
-    }
-    int bsize = (int)((size_t)mine * size);
-    MPI_Gatherv(sidx, mine, MPI_UINT64_T, all, counts, displs, MPI_UINT64_T, 0, MPI_COMM_WORLD);
-    MPI_Gatherv(sbuf, bsize, MPI_BYTE, rbuf, bcounts, bdispls, MPI_BYTE, 0, MPI_COMM_WORLD);
-    if (me == 0 && ok)
-        for (size_t i = 0; i < total; i++)
-            memcpy((unsigned char *)base + all[i] * size, rbuf + i * size, size);
-    free(sidx);
-    free(sbuf);
-    free(rbuf);
-    free(bcounts);
-    free(bdispls);
-    *counts_out = counts;
-    *displs_out = displs;
-    *all_idx_out = all;
-    return ok ? CAP_OK : CAP_ENOMEM;
-}
-
-/* ---- maps ---- */
-
-typedef struct map_job {
-    const capsule_params *base;
-    const map_config *c;
-    map_result *r;
-} map_job;
-
-static void map_unit(void *user, size_t k)
-{
-    map_job *j = user;
-    map_point_run(j->base, j->c, &j->r->pts[k]);
-}
-
-int mpi_map_run(const capsule_params *base, const map_config *c, map_result *out, map_progress cb,
-                void *user)
-{
-    (void)cb;
-    (void)user;
-    memset(out, 0, sizeof *out);
-    if (!start())
-        return CAP_CANCELLED;
-    int st = map_layout(c, out);
-    if (st != CAP_OK)
-        return st;
-    map_job j = {base, c, out};
-    size_t *mine = NULL, nmine = 0, total = (size_t)out->nx * (size_t)out->ny;
-    int st1 = distribute(total, map_unit, &j, &mine, &nmine);
-    int *counts = NULL, *displs = NULL;
-    uint64_t *all = NULL;
-    int st2 = gather_points(out->pts, sizeof *out->pts, mine, nmine, &counts, &displs, &all);
-    free(mine);
-    free(counts);
-    free(displs);
+    mpi_hello_encode(h, mine);
+    MPI_Allgather(mine, MPI_HELLO_LEN, MPI_BYTE, all, MPI_HELLO_LEN, MPI_BYTE, MPI_COMM_WORLD);
+    char msg[600];
+    int rc = 0, bad = mpi_hello_agree(all, (size_t)np * MPI_HELLO_LEN, np, msg, sizeof msg, &rc);
     free(all);
-    return st1 != CAP_OK ? st1 : st2;
+    if (bad >= 0) {
+        job_rc = rc;
+        if (me == 0 && bad != 0)
+            cli_error("%s", msg);
+    }
+    return bad;
 }
 
-/* ---- basins: each run's slot (its attractor, plain data) travels; rank 0 finishes ---- */
-
-typedef struct basins_job {
-    const capsule_params *base;
-    const basins_config *c;
-    basins_result *r;
-    basins_slot *slots;
-} basins_job;
-
-static void basins_unit(void *user, size_t k)
+/* Rank r > 0: its results to rank 0, in chunks. */
+static void send_results(rank *k, const size_t *mine, size_t n, int st)
 {
-    basins_job *j = user;
-    basins_slot_run(j->base, j->c, j->r, k, &j->slots[k], NULL, NULL);
+    int sig = cli_interrupted();
+    size_t size = mpi_results_encode(k->job, mine, n, st, sig, NULL, 0);
+    unsigned char head[64], *buf = size ? malloc(size) : NULL;
+    if (buf) {
+        mpi_results_encode(k->job, mine, n, st, sig, buf, size);
+    } else { /* no memory for them: say so, with nothing */
+        size = mpi_results_encode(k->job, NULL, 0, CAP_ENOMEM, sig, head, sizeof head);
+    }
+    uint64_t sz = size;
+    MPI_Send(&sz, 1, MPI_UINT64_T, 0, TAG_SIZE, MPI_COMM_WORLD);
+    const unsigned char *p = buf ? buf : head;
+    for (size_t at = 0; at < size; at += CHUNK)
+        MPI_Send(p + at, (int)(size - at < CHUNK ? size - at : CHUNK), MPI_BYTE, 0, TAG_DATA,
+                 MPI_COMM_WORLD);
+    free(buf);
 }
 
-int mpi_basins_run(const capsule_params *base, const basins_config *c, basins_result *out,
-                   map_progress cb, void *user)
+/* Rank 0: every other rank's results, checked and stored; the job's status. */
+static int take_results(rank *k, const size_t *mine, size_t n, int st)
 {
-    (void)cb;
-    (void)user;
-    memset(out, 0, sizeof *out);
-    if (!start())
-        return CAP_CANCELLED;
-    basins_slot *slots;
-    size_t total;
-    int st = basins_layout(c, out, &slots, &total);
-    if (st != CAP_OK)
-        return st;
-    basins_job j = {base, c, out, slots};
-    size_t *mine = NULL, nmine = 0;
-    int st1 = distribute(total, basins_unit, &j, &mine, &nmine);
-    int *counts = NULL, *displs = NULL;
-    uint64_t *all = NULL;
-    int st2 = gather_points(slots, sizeof *slots, mine, nmine, &counts, &displs, &all);
+    runner_job *j = k->job;
+    unsigned char *seen = calloc(j->n ? j->n : 1, 1);
+    if (!seen) {
+        cli_error("out of memory for the ranks' results");
+        MPI_Abort(MPI_COMM_WORLD, EXIT_FAIL);
+    }
+    for (size_t i = 0; i < n; i++)
+        seen[mine[i]] = 1;
+    int bad = 0, sig = 0;
+    char msg[300];
+    for (int r = 1; r < k->np; r++) {
+        uint64_t sz = 0;
+        MPI_Recv(&sz, 1, MPI_UINT64_T, r, TAG_SIZE, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        unsigned char *buf = malloc(sz ? (size_t)sz : 1);
+        if (!buf || sz > SIZE_MAX / 2) {
+            cli_error("out of memory for rank %d's results (%llu bytes)", r,
+                      (unsigned long long)sz);
+            MPI_Abort(MPI_COMM_WORLD, EXIT_FAIL);
+        }
+        for (size_t at = 0; at < sz; at += CHUNK)
+            MPI_Recv(buf + at, (int)(sz - at < CHUNK ? sz - at : CHUNK), MPI_BYTE, r, TAG_DATA,
+                     MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        int rst = CAP_OK, rsig = 0;
+        if (!bad && mpi_results_take(j, buf, (size_t)sz, seen, &rst, &rsig, msg, sizeof msg)) {
+            cli_error("rank %d's results are not valid: %s (is every rank the same program?)", r,
+                      msg);
+            bad = 1;
+        }
+        free(buf);
+        if (rst == CAP_ENOMEM)
+            st = CAP_ENOMEM;
+        if (!sig)
+            sig = rsig;
+    }
+    size_t missing = 0;
+    for (size_t i = 0; i < j->n; i++)
+        missing += !seen[i];
+    free(seen);
+    if (sig && !cli_interrupted())
+        cli_interrupt(sig);
+    if (bad)
+        return CAP_EREMOTE;
+    if (st == CAP_ENOMEM || atomic_load(&k->stop))
+        return st == CAP_ENOMEM ? st : CAP_CANCELLED;
+    if (missing) {
+        cli_error("%zu of the %s's %zu items were run nowhere", missing, j->kind, j->n);
+        return CAP_EREMOTE;
+    }
+    return CAP_OK;
+}
+
+static int backend_run(const runner_backend *b, runner_job *job)
+{
+    (void)b;
+    entered = 1;
+    mpi_hello h = {.state = MPI_WIRE_ENTER, .items = job->n, .config = job->config};
+    snprintf(h.kind, sizeof h.kind, "%s", job->kind ? job->kind : "");
+    if (meet(&h) >= 0)
+        return CAP_EREMOTE;
+    rank k = {.job = job, .total = job->points ? job->points : job->n};
+    atomic_init(&k.stop, 0);
+    MPI_Comm_rank(MPI_COMM_WORLD, &k.me);
+    MPI_Comm_size(MPI_COMM_WORLD, &k.np);
+    if (MPI_Win_allocate(k.me == 0 ? (MPI_Aint)(NCOUNTERS * sizeof(long)) : 0, sizeof(long),
+                         MPI_INFO_NULL, MPI_COMM_WORLD, &k.counters, &k.win) != MPI_SUCCESS)
+        MPI_Abort(MPI_COMM_WORLD, EXIT_FAIL);
+    if (k.me == 0)
+        memset(k.counters, 0, NCOUNTERS * sizeof(long));
+    MPI_Barrier(MPI_COMM_WORLD);
+    MPI_Win_lock_all(0, k.win);
+    size_t *mine = NULL, n = 0;
+    int st = work(&k, &mine, &n);
+    MPI_Win_unlock_all(k.win);
+    MPI_Win_free(&k.win);
+    if (st == CAP_OK && atomic_load(&k.stop))
+        st = CAP_CANCELLED;
+    int verdict[2] = {st, 0};
+    if (k.me == 0) {
+        verdict[0] = take_results(&k, mine, n, st);
+        verdict[1] = cli_interrupted();
+    } else {
+        send_results(&k, mine, n, st);
+    }
     free(mine);
-    free(counts);
-    free(displs);
-    free(all);
-    st = st1 != CAP_OK ? st1 : st2;
-    /* the catalogue and the cells from every slot, where they are: on rank 0 */
-    if (st == CAP_OK && rank_of() == 0)
-        st = basins_finish(c, out, slots);
-    free(slots);
-    return st;
+    MPI_Bcast(verdict, 2, MPI_INT, 0, MPI_COMM_WORLD);
+    if (verdict[1] && !cli_interrupted())
+        cli_interrupt(verdict[1]);
+    job->elsewhere = k.me != 0;
+    return verdict[0];
 }
 
-/* ---- sweeps ---- */
+const runner_backend mpi_backend = {"mpi", backend_run, NULL};
 
-typedef struct sweep_job {
-    const capsule_params *base;
-    const sweep_config *c;
-    sweep_result *r;
-    size_t first[2], count[2]; /* follow mode: the passes */
-    int follow;
-} sweep_job;
-
-static void sweep_unit(void *user, size_t u)
+void mpi_quiet(void)
 {
-    sweep_job *j = user;
-    if (j->follow)
-        sweep_chain_run(j->base, j->c, j->r->pts + j->first[u], j->count[u]);
-    else
-        sweep_point_run(j->base, j->c, &j->r->pts[u], NULL);
+    const char *v = getenv("CAPSULE_MPI_VERBOSE");
+    if (v && *v && strcmp(v, "0") != 0)
+        return;
+    if (!freopen("/dev/null", "w", stdout))
+        return;
+    fflush(stderr);
+    aside = tmpfile();
+    if (!aside || dup2(fileno(aside), STDERR_FILENO) < 0) {
+        if (aside)
+            fclose(aside);
+        aside = NULL;
+        if (!freopen("/dev/null", "w", stderr))
+            return;
+    }
 }
 
-int mpi_sweep_run(const capsule_params *base, const sweep_config *c, sweep_result *out,
-                  sweep_progress cb, void *user)
+void mpi_direct_stdout(void)
 {
-    (void)cb;
-    (void)user;
-    memset(out, 0, sizeof *out);
-    if (!start())
-        return CAP_CANCELLED;
-    int st = sweep_layout(c, out);
-    if (st != CAP_OK)
-        return st;
-    sweep_job j = {.base = base, .c = c, .r = out, .follow = c->ic == SWEEP_FOLLOW};
-    size_t units = out->n;
-    if (j.follow) {
-        sweep_passes(c, j.first, j.count);
-        if (!j.count[0]) { /* down only: its pass is unit 0 */
-            j.first[0] = j.first[1];
-            j.count[0] = j.count[1];
-            j.count[1] = 0;
-        }
-        units = (j.count[0] > 0) + (j.count[1] > 0);
+    static const char *const launchers[] = {"mpirun", "mpiexec", "orterun", "prterun"};
+    long pp = (long)getppid();
+    char path[64], comm[32] = "";
+    snprintf(path, sizeof path, "/proc/%ld/comm", pp);
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return;
+    if (!fgets(comm, sizeof comm, f))
+        comm[0] = '\0';
+    fclose(f);
+    comm[strcspn(comm, "\n")] = '\0';
+    int ours = 0;
+    for (size_t i = 0; i < sizeof launchers / sizeof launchers[0]; i++)
+        ours |= strcmp(comm, launchers[i]) == 0;
+    snprintf(path, sizeof path, "/proc/%ld/fd/1", pp);
+    struct stat st;
+    if (!ours || stat(path, &st) != 0 || S_ISREG(st.st_mode))
+        return;
+    int fd = open(path, O_WRONLY | O_NOCTTY);
+    if (fd < 0)
+        return;
+    fflush(stdout);
+    if (fd != STDOUT_FILENO) {
+        dup2(fd, STDOUT_FILENO);
+        close(fd);
     }
-    size_t *mine = NULL, nmine = 0;
-    int st1 = distribute(units, sweep_unit, &j, &mine, &nmine);
-    /* the points this rank ran */
-    size_t *pts = mine;
-    if (j.follow && st1 == CAP_OK) {
-        size_t np = 0;
-        for (size_t k = 0; k < nmine; k++)
-            np += j.count[mine[k]];
-        pts = malloc((np ? np : 1) * sizeof *pts);
-        if (pts) {
-            size_t q = 0;
-            for (size_t k = 0; k < nmine; k++)
-                for (size_t i = 0; i < j.count[mine[k]]; i++)
-                    pts[q++] = j.first[mine[k]] + i;
-            nmine = np;
-        } else {
-            st1 = CAP_ENOMEM;
-            nmine = 0;
-        }
-        free(mine);
-    }
-    /* the Poincare thetas travel apart from the structs; their pointers are remade below */
-    int me = rank_of(), np = 1;
+}
+
+/* The first line this rank wrote on its standard error (kept by mpi_quiet), less "capsule: ". */
+static void first_message(char *buf, size_t len)
+{
+    buf[0] = '\0';
+    if (!aside || len < 2)
+        return;
+    fflush(stderr);
+    ssize_t got = pread(fileno(aside), buf, len - 1, 0);
+    buf[got > 0 ? got : 0] = '\0';
+    buf[strcspn(buf, "\n")] = '\0';
+    const char *pre = "capsule: ";
+    if (strncmp(buf, pre, strlen(pre)) == 0)
+        memmove(buf, buf + strlen(pre), strlen(buf + strlen(pre)) + 1);
+}
+
+int mpi_finish(int rc)
+{
+    int me = 0, np = 1;
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
     MPI_Comm_size(MPI_COMM_WORLD, &np);
-    size_t nth = 0;
-    for (size_t k = 0; k < nmine; k++)
-        nth += (size_t)out->pts[pts[k]].npoincare;
-    double *th = malloc((nth ? nth : 1) * sizeof *th);
-    if (th) {
-        size_t q = 0;
-        for (size_t k = 0; k < nmine; k++) {
-            const sweep_point *pt = &out->pts[pts[k]];
-            memcpy(th + q, pt->theta_poincare, (size_t)pt->npoincare * sizeof *th);
-            q += (size_t)pt->npoincare;
-        }
-    } else {
-        st1 = CAP_ENOMEM;
+    if (!entered) {
+        mpi_hello h = {.state = MPI_WIRE_STOPPED, .rc = rc < 0 || rc > 255 ? 255 : rc};
+        first_message(h.msg, sizeof h.msg);
+        meet(&h);
     }
-    int *counts = NULL, *displs = NULL;
-    uint64_t *all = NULL;
-    int st2 = gather_points(out->pts, sizeof *out->pts, pts, nmine, &counts, &displs, &all);
-    /* the thetas: counts per rank in doubles, in the order of `all` */
-    int mth = (int)nth, *tc = NULL, *td = NULL;
-    if (me == 0) {
-        tc = calloc((size_t)np, sizeof *tc);
-        td = calloc((size_t)np, sizeof *td);
-    }
-    MPI_Gather(&mth, 1, MPI_INT, tc, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    double *rth = NULL;
-    size_t tot = 0;
-    if (me == 0 && tc && td) {
-        for (int r = 0; r < np; r++) {
-            td[r] = (int)tot;
-            tot += (size_t)tc[r];
+    int mine[2] = {rc, job_rc}, *all = malloc(2 * (size_t)np * sizeof *all);
+    if (!all)
+        MPI_Abort(MPI_COMM_WORLD, EXIT_FAIL);
+    MPI_Allgather(mine, 2, MPI_INT, all, 2, MPI_INT, MPI_COMM_WORLD);
+    int out = 0, from = -1;
+    for (int r = 0; r < np && !out; r++)
+        out = all[2 * r + 1];
+    if (!out)
+        out = all[0];
+    for (int r = 1; r < np && !out; r++)
+        if (all[2 * r]) {
+            out = all[2 * r];
+            from = r;
         }
-        rth = malloc((tot ? tot : 1) * sizeof *rth);
-    }
-    MPI_Gatherv(th, mth, MPI_DOUBLE, rth, tc, td, MPI_DOUBLE, 0, MPI_COMM_WORLD);
-    if (me == 0) {
-        int ok = rth && all && st2 == CAP_OK;
-        size_t q = 0, got = 0;
-        for (int r = 0; ok && r < np; r++)
-            got += (size_t)counts[r];
-        for (size_t k = 0; k < got; k++) {
-            sweep_point *pt = &out->pts[all[k]];
-            /* rank 0's own points kept their arrays: skip its thetas in the stream */
-            double *a = malloc((size_t)(pt->npoincare > 0 ? pt->npoincare : 1) * sizeof *a);
-            if (a && ok)
-                memcpy(a, rth + q, (size_t)pt->npoincare * sizeof *a);
-            q += (size_t)pt->npoincare;
-            if (k < (size_t)counts[0]) { /* rank 0's own: its pointer is still valid */
-                free(a);
-                continue;
-            }
-            pt->theta_poincare = a;
-            if (!a)
-                pt->npoincare = 0;
-        }
-        if (!ok)
-            st2 = CAP_ENOMEM;
-    } else {
-        /* the structs were sent; this rank's arrays are its own to free */
-        for (size_t i = 0; i < out->n; i++) {
-            free(out->pts[i].theta_poincare);
-            out->pts[i].theta_poincare = NULL;
-        }
-    }
-    free(th);
-    free(rth);
-    free(tc);
-    free(td);
-    free(counts);
-    free(displs);
     free(all);
-    if (pts != mine)
-        free(pts);
-    else
-        free(mine);
-    return st1 != CAP_OK ? st1 : st2;
+    if (from > 0 && me == 0)
+        cli_error("rank %d ended with exit code %d", from, out);
+    return out;
 }

@@ -3,7 +3,8 @@
  * progress callback copies each finished point (the value and theta at the recorded tau = nT)
  * into arrays the drawing reads under the same mutex, with whether the point's periodic orbit
  * is stable (every |multiplier| < 1, from the sweep's attractor column), and returns the cancel
- * flag, so Esc stops the sweep after the points in progress.
+ * flag, also on the runner's ticks, so Esc stops the sweep within a step of the points in
+ * progress.
  */
 #include "tui_sweep.h"
 #include "tui_clock.h"
@@ -13,12 +14,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int sweep_cb(void *user, const sweep_result *r, size_t index, size_t done, size_t total)
+static int sweep_cb(void *user, size_t index, size_t done, size_t total)
 {
     tui_sweep *w = user;
     (void)done;
     (void)total;
-    const sweep_point *pt = &r->pts[index];
+    if (index == RUNNER_NONE) /* a tick while points run */
+        return atomic_load(&w->job.cancel);
+    const sweep_point *pt = &w->res->pts[index];
     pthread_mutex_lock(&w->mx);
     if ((int)index < w->npts) {
         w->value[index] = pt->value;
@@ -49,7 +52,9 @@ static void *sweep_thread(void *arg)
     tui_sweep *w = arg;
     sweep_result res;
     memset(&res, 0, sizeof res);
+    w->res = &res;
     sweep_run(&w->base, &w->cfg, &res, sweep_cb, w);
+    w->res = NULL;
     sweep_result_free(&res);
     w->t_end = tui_now();
     tui_job_finish(&w->job);

@@ -15,10 +15,11 @@
 #include "tui_job.h"
 
 typedef struct tui_sweep {
-    tui_job job; /* the thread; job.cancel stops it after the values in progress */
+    tui_job job; /* the thread; job.cancel stops it, within a step of the values in progress */
     pthread_mutex_t mx;
     capsule_params base;
     sweep_config cfg;
+    const sweep_result *res; /* the sweep's points while it runs (the thread's) */
     int param;
     double from, to;
     int npts; /* points: cfg.steps, twice that for both directions (up, then down) */
