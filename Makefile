@@ -147,6 +147,14 @@ $(BUILD)/capsule.1: $(BUILD)/capsule
 $(BUILD)/tests/%: $(BUILD)/tests/%.o $(SAN_OBJ) $(LIBS_INT)
 	$(CC) $(LDFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(LIBS_ALL)
 
+# What an MPI rank receives (app/mpi/mpi_wire.c) is plain C: its unit test (and fuzz harness)
+# build it with the plain compiler, without MPI.
+$(BUILD)/wire/mpi_wire.o: app/mpi/mpi_wire.c | $(BUILD)/.deps
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -Iapp/mpi -Icore -MMD -MP -c $< -o $@
+$(BUILD)/tests/test_mpi_wire.o: CFLAGS += -Iapp/mpi
+$(BUILD)/tests/test_mpi_wire: $(BUILD)/wire/mpi_wire.o
+
 run: all
 	$(BUILD)/capsule tui --preset table1-ps1
 
@@ -163,12 +171,14 @@ asan:
 	  SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined" test
 
 # Fuzzing (libFuzzer from Debian's clang and libclang-rt): the preset reader with the round trip,
-# --set with the derived-value checks, the option parser. The libraries are built again with
-# clang in build-fuzz; fuzz-run runs each harness FUZZ_TIME seconds from the committed seeds
-# in fuzz/corpus (new inputs go to build-fuzz/corpus, the committed ones stay as they are).
+# --set with the derived-value checks, the option parser, and what an MPI rank receives (the
+# hellos and the results of each engine, app/mpi/mpi_wire.c, which needs no MPI). The libraries
+# are built again with clang in build-fuzz; fuzz-run runs each harness FUZZ_TIME seconds from
+# the committed seeds in fuzz/corpus (new inputs go to build-fuzz/corpus, the committed ones
+# stay as they are); a basins rank's results are larger than the other inputs: 16 kB for mpi.
 FUZZ_CC    ?= clang
 FUZZ_TIME  ?= 60
-FUZZ_NAMES := preset set opt
+FUZZ_NAMES := preset set opt mpi
 FUZZ_BIN   := $(FUZZ_NAMES:%=build-fuzz/fuzz_%)
 FUZZ_LIBS  := $(foreach l,cmd tui report fig cli preset render core,build-fuzz/lib$(l).a)
 fuzz:
@@ -177,16 +187,20 @@ fuzz:
 	  SAN="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
 	  $(FUZZ_LIBS)
 	$(MAKE) BUILD=build-fuzz CC=$(FUZZ_CC) $(FUZZ_BIN)
+FUZZ_LINK   = $(FUZZ_CC) -O1 -g -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra \
+  $(WERROR) -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined $(ALL_INC) \
+  $(APP_CFLAGS) $(RENDER_CFLAGS)
 build-fuzz/fuzz_%: fuzz/fuzz_%.c $(FUZZ_LIBS)
-	$(FUZZ_CC) -O1 -g -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra $(WERROR) \
-	  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined $(ALL_INC) \
-	  $(APP_CFLAGS) $(RENDER_CFLAGS) $< $(FUZZ_LIBS) $(LIBS_ALL) -o $@
+	$(FUZZ_LINK) $< $(FUZZ_LIBS) $(LIBS_ALL) -o $@
+build-fuzz/fuzz_mpi: fuzz/fuzz_mpi.c app/mpi/mpi_wire.c $(FUZZ_LIBS)
+	$(FUZZ_LINK) -Iapp/mpi $(filter %.c,$^) $(FUZZ_LIBS) $(LIBS_ALL) -o $@
 fuzz-run: fuzz
 	@for n in $(FUZZ_NAMES); do \
 	  mkdir -p build-fuzz/corpus/$$n && \
 	  echo "fuzz $$n: $(FUZZ_TIME) s" && \
+	  case $$n in mpi) len=16384 ;; *) len=4096 ;; esac && \
 	  CAPSULE_PRESET_DIR=$(CURDIR)/presets build-fuzz/fuzz_$$n -max_total_time=$(FUZZ_TIME) \
-	    -close_fd_mask=3 -max_len=4096 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+	    -close_fd_mask=3 -max_len=$$len -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
 	    build-fuzz/corpus/$$n fuzz/corpus/$$n 2>build-fuzz/fuzz_$$n.log || \
 	    { tail -60 build-fuzz/fuzz_$$n.log; echo "fuzz $$n: FAILED"; exit 1; }; \
 	  grep -E "^stat::number_of_executed_units|^Done" build-fuzz/fuzz_$$n.log; \

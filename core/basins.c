@@ -80,15 +80,13 @@ static int item_run(void *user, size_t k, runner_ctx *x)
         sl->done = 1;
         return CAP_OK;
     }
-    run_config rc = c->run;
-    rc.progress = runner_tau_hook;
-    rc.progress_user = x;
     steady_summary s;
-    analysis_run(&p, &rc, NULL, &s, NULL);
     attractor_config ac = c->attr;
     ac.cancel = runner_cancel_hook;
     ac.cancel_user = x;
-    int st = s.status == CAP_CANCELLED ? CAP_CANCELLED : attractor_identify(&p, &ac, &s, o);
+    int st = runner_steady(&p, &c->run, NULL, x, &s);
+    if (st == CAP_OK)
+        st = attractor_identify(&p, &ac, &s, o);
     sl->avg = s.avg_progression;
     analysis_summary_free(&s);
     if (st != CAP_OK) {

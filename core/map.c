@@ -46,12 +46,8 @@ static int item_run(void *user, size_t k, runner_ctx *x)
         pt->status = CAP_EINVAL;
         return CAP_OK;
     }
-    run_config rc = c->run;
-    rc.progress = runner_tau_hook;
-    rc.progress_user = x;
     steady_summary s;
-    analysis_run(&p, &rc, NULL, &s, NULL);
-    int st = s.status == CAP_CANCELLED ? CAP_CANCELLED : CAP_OK;
+    int st = runner_steady(&p, &c->run, NULL, x, &s);
     pt->status = s.status;
     pt->avg_progression = s.avg_progression;
     pt->stick_fraction = s.stick_fraction;
@@ -62,17 +58,9 @@ static int item_run(void *user, size_t k, runner_ctx *x)
     pt->transient_used = s.transient_used;
     pt->cycle = s.cycle;
     pt->residual = s.residual;
-    if (st == CAP_OK && c->stability)
-        st = stability_columns(&p, &c->run, &s, runner_cancel_hook, x, &pt->max_multiplier,
-                               &pt->lyapunov_max);
-    if (st == CAP_OK && c->attractors) {
-        attractor_config ac;
-        attractor_config_default(&ac);
-        ac.opt = c->run.opt;
-        ac.cancel = runner_cancel_hook;
-        ac.cancel_user = x;
-        st = attractor_brief_run(&p, &ac, &s, &pt->attractor);
-    }
+    if (st == CAP_OK)
+        st = stability_point(&p, &c->run, &s, c->stability, c->attractors, runner_cancel_hook, x,
+                             &pt->max_multiplier, &pt->lyapunov_max, &pt->attractor);
     analysis_summary_free(&s);
     if (st != CAP_OK)
         point_blank(pt);

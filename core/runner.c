@@ -56,6 +56,16 @@ int runner_cancel_hook(void *x)
     return runner_stopped(x);
 }
 
+int runner_steady(const capsule_params *p, const run_config *rc, const double *y0, runner_ctx *x,
+                  steady_summary *s)
+{
+    run_config own = *rc;
+    own.progress = runner_tau_hook;
+    own.progress_user = x;
+    analysis_run(p, &own, y0, s, NULL);
+    return s->status == CAP_CANCELLED ? CAP_CANCELLED : CAP_OK;
+}
+
 void runner_point(runner_ctx *x, size_t index)
 {
     if (x->point)

@@ -95,6 +95,11 @@ int runner_stopped(runner_ctx *x);
 /* runner_stopped as a run_config progress hook and as a cancel hook (user = the context). */
 int runner_tau_hook(void *x, double tau);
 int runner_cancel_hook(void *x);
+/* Inside an item: analysis_run of p from y0 (NULL: p's initial state) with rc's progress hook
+ * replaced by x's, into s (analysis_summary_free it). CAP_CANCELLED when x stopped the run,
+ * else CAP_OK (the run's own status is s->status). */
+int runner_steady(const capsule_params *p, const run_config *rc, const double *y0, runner_ctx *x,
+                  steady_summary *s);
 /* Inside an item of a job with points: point `index` is finished. */
 void runner_point(runner_ctx *x, size_t index);
 /* Seconds on a clock that only goes forward between calls in one run (C11 timespec_get). */

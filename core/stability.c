@@ -54,3 +54,21 @@ int stability_columns(const capsule_params *p, const run_config *rc, const stead
         *lyapunov_max = l.exponent[0];
     return CAP_OK;
 }
+
+int stability_point(const capsule_params *p, const run_config *rc, const steady_summary *s,
+                    int stability, int attractors, int (*cancel)(void *user), void *cancel_user,
+                    double *max_multiplier, double *lyapunov_max, attractor_brief *b)
+{
+    int st = CAP_OK;
+    if (stability)
+        st = stability_columns(p, rc, s, cancel, cancel_user, max_multiplier, lyapunov_max);
+    if (st == CAP_OK && attractors) {
+        attractor_config ac;
+        attractor_config_default(&ac);
+        ac.opt = rc->opt;
+        ac.cancel = cancel;
+        ac.cancel_user = cancel_user;
+        st = attractor_brief_run(p, &ac, s, b);
+    }
+    return st;
+}

@@ -8,6 +8,7 @@
 #define CAPSULE_STABILITY_H
 
 #include "analysis.h"
+#include "attractor.h"
 #include "params.h"
 
 /*
@@ -21,5 +22,12 @@
 int stability_columns(const capsule_params *p, const run_config *rc, const steady_summary *s,
                       int (*cancel)(void *user), void *cancel_user, double *max_multiplier,
                       double *lyapunov_max);
+
+/* The columns a sweep or map point asks for after its run s: with `stability` the two above,
+ * with `attractors` its attractor (attractor_brief_run with rc's integration); cancel as above.
+ * CAP_OK or CAP_CANCELLED. */
+int stability_point(const capsule_params *p, const run_config *rc, const steady_summary *s,
+                    int stability, int attractors, int (*cancel)(void *user), void *cancel_user,
+                    double *max_multiplier, double *lyapunov_max, attractor_brief *b);
 
 #endif

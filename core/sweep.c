@@ -62,12 +62,8 @@ static int point_run(const job *j, sweep_point *pt, const double *y0, runner_ctx
         pt->done = 1;
         return CAP_OK;
     }
-    run_config rc = c->run;
-    rc.progress = runner_tau_hook;
-    rc.progress_user = x;
     steady_summary s;
-    analysis_run(&p, &rc, y0, &s, NULL);
-    int st = s.status == CAP_CANCELLED ? CAP_CANCELLED : CAP_OK;
+    int st = runner_steady(&p, &c->run, y0, x, &s);
     pt->status = s.status;
     pt->status_tau = s.status_tau;
     pt->avg_progression = s.avg_progression;
@@ -87,17 +83,9 @@ static int point_run(const job *j, sweep_point *pt, const double *y0, runner_ctx
             pt->theta_poincare[k] = s.poincare[k][0];
     else
         pt->npoincare = 0;
-    if (st == CAP_OK && c->stability)
-        st = stability_columns(&p, &c->run, &s, runner_cancel_hook, x, &pt->max_multiplier,
-                               &pt->lyapunov_max);
-    if (st == CAP_OK && c->attractors) {
-        attractor_config ac;
-        attractor_config_default(&ac);
-        ac.opt = c->run.opt;
-        ac.cancel = runner_cancel_hook;
-        ac.cancel_user = x;
-        st = attractor_brief_run(&p, &ac, &s, &pt->attractor);
-    }
+    if (st == CAP_OK)
+        st = stability_point(&p, &c->run, &s, c->stability, c->attractors, runner_cancel_hook, x,
+                             &pt->max_multiplier, &pt->lyapunov_max, &pt->attractor);
     analysis_summary_free(&s);
     if (st != CAP_OK) {
         point_blank(pt);

@@ -21,7 +21,7 @@ root=""
 export OMPI_MCA_btl_vader_single_copy_mechanism=none
 # Under make asan: OpenMPI's components leak at MPI_Finalize from libraries it has already
 # unloaded, which LeakSanitizer can neither name nor suppress; the sanitizers still check
-# every access (and the engines' points are the threaded tests' sweep_point_run/map_point_run)
+# every access (and the engines' items are the threaded tests' own, core/runner.c)
 export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 mpi() { timeout 300 mpirun $root --oversubscribe -np 2 "$M" "$@"; }
 map="--preset table2-ps2 --x rho:0.5:1.2:5 --y nu:0.01:5.1:6"

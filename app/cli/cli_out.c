@@ -2,8 +2,9 @@
  * What several commands run and write: a sweep with progress on a terminal, the sweep and
  * trajectory CSV files (render/fileio.c: a temporary renamed over a regular file, written
  * through into a FIFO or device), the trajectory CSV streamed row by row as the run makes it,
- * the work check before long runs, their progress line and Ctrl-C, and how a run's transient
- * ended, as text and JSON.
+ * the work check before long runs, their progress line and Ctrl-C (the engines' progress
+ * callback, core/runner.h, and the verdict on how they ended), how a run's transient ended, as
+ * text and JSON, and the close of standard output that reports a write that failed.
  */
 #include "analytic.h"
 #include "cli.h"
