@@ -172,6 +172,7 @@ static int item_unpack(void *user, size_t i, const unsigned char *buf, size_t le
     at = 0;
     for (size_t q = 0; q < k; q++) {
         sweep_point *pt = &j->r->pts[first + q];
+        free(pt->theta_poincare);
         memcpy(pt, buf + at, sizeof *pt);
         at += sizeof *pt;
         double *th = malloc(sizeof *th * (size_t)(pt->npoincare > 0 ? pt->npoincare : 1));

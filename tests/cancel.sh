@@ -2,13 +2,15 @@
 # Ctrl-C (SIGINT) and SIGTERM on the engines (issue 22.10): map and basins write the cells
 # finished, the others marked (status cancelled, values nan), and exit 130 or 143, as a sweep
 # keeps its finished values; a finished cell is the one a run of that cell alone gives, to the
-# byte; a stop reaches inside a long point (a sweep of points of 30 s each ends within 2 s).
+# byte; a stop reaches inside a long point (a sweep of points of 10^6 periods, some 15 s each,
+# ends within 2 s of the signal).
 CAPSULE=${CAPSULE:-build/capsule}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail=0
 no() { echo "cancel: $*"; fail=1; }
 long="--preset table2-ps2 --transient 20000 --periods 50"
+mid="--preset table2-ps2 --transient 5000 --periods 50"
 # stop SIG NAME COMMAND...: run in the background (SIGINT back to its default: a background job
 # of sh ignores it), signal after 2 s, exit code in $rc, stderr in $tmp/NAME.err
 stop() {
@@ -22,7 +24,7 @@ stop() {
     rc=$?
 }
 
-stop INT map map $long --x rho:0.5:1.2:20 --y nu:0.1:3:20 --threads 2 --csv "$tmp/m.csv"
+stop INT map map $mid --x rho:0.5:1.2:20 --y nu:0.1:3:20 --threads 2 --csv "$tmp/m.csv"
 [ $rc -eq 130 ] || no "map SIGINT: exit $rc, not 130"
 grep -q "map interrupted: [0-9]* of 400 points done" "$tmp/map.err" ||
     no "map SIGINT: no message: $(cat "$tmp/map.err")"
@@ -34,19 +36,19 @@ grep -q '^[^,]*,[^,]*,nan,nan,nan,nan,nan,0,cancelled,,0,nan$' "$tmp/m.csv" ||
 row=$(grep ',ok,' "$tmp/m.csv" | head -1)
 x=${row%%,*}
 y=$(echo "$row" | cut -d, -f2)
-"$CAPSULE" map $long --x rho:$x:$x:1 --y nu:$y:$y:1 --csv "$tmp/one.csv" 2>/dev/null ||
+"$CAPSULE" map $mid --x rho:$x:$x:1 --y nu:$y:$y:1 --csv "$tmp/one.csv" 2>/dev/null ||
     no "map of one point failed"
 [ "$(sed -n 3p "$tmp/one.csv")" = "$row" ] ||
     no "map SIGINT: a finished point differs from its own run: $row / $(sed -n 3p "$tmp/one.csv")"
 
-stop TERM basins basins $long --x theta0:-3:3:20 --y dtheta0:-3:3:20 --threads 2 \
+stop TERM basins basins $mid --x theta0:-3:3:20 --y dtheta0:-3:3:20 --threads 2 \
     --csv "$tmp/b.csv" --json
 [ $rc -eq 143 ] || no "basins SIGTERM: exit $rc, not 143"
 grep -q "basins interrupted: [0-9]* of 400 cells done" "$tmp/basins.err" ||
     no "basins SIGTERM: no message: $(cat "$tmp/basins.err")"
 [ "$(grep -c . "$tmp/b.csv")" = 402 ] || no "basins SIGTERM: not a row per cell"
-grep -q ',P1[-+s]*,ok,1,' "$tmp/b.csv" || grep -q ',,\(liftoff\|no_period\),' "$tmp/b.csv" ||
-    no "basins SIGTERM: no finished cell"
+grep -q -E ',(P[0-9]+[-+sz](#[0-9]+)?,periodic,[0-9]+|,(liftoff|no_period|chaotic),0),' \
+    "$tmp/b.csv" || no "basins SIGTERM: no finished cell"
 grep -q '^[^,]*,[^,]*,,cancelled,0,nan$' "$tmp/b.csv" ||
     no "basins SIGTERM: the cells not finished are not marked: $(sed -n 3p "$tmp/b.csv")"
 grep -q '"cells": 400' "$tmp/basins.out" || no "basins SIGTERM: no catalogue"

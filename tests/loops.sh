@@ -85,7 +85,12 @@ mkdir -p "$tmp/core" "$tmp/render"
 cp "$BUILD/libcore.a" "$BUILD/librender.a" "$tmp/"
 printf '#include "../render/fileio.h"\nconst char *loops_bad(int e) { return fileio_strerror(e); }\n' >"$tmp/core/zz_bad.c"
 cc -c -I"$SRC/render" -o "$tmp/zz_bad.o" "$tmp/core/zz_bad.c" && ar rs "$tmp/libcore.a" "$tmp/zz_bad.o" 2>/dev/null
-if (cd "$tmp" && "$SRC/scripts/layers.sh" . cc "" "$(pkg-config --libs cairo) -ldl -lpthread -lm" core:core: render:render:core) >"$tmp/out" 2>&1; then
+# archives built with the sanitizers (make asan) link with them
+san=""
+if nm "$BUILD/libcore.a" 2>/dev/null | grep -q " U __asan_"; then
+    san="-fsanitize=address,undefined"
+fi
+if (cd "$tmp" && "$SRC/scripts/layers.sh" . cc "$san" "$(pkg-config --libs cairo) -ldl -lpthread -lm" core:core: render:render:core) >"$tmp/out" 2>&1; then
     echo "loops: scripts/layers.sh let core call render"
     cat "$tmp/out"
     exit 1

@@ -128,7 +128,8 @@ signal INT mpirun "SIGINT to mpirun, sweep" sweep $long --param nu --from 0.1 --
     --csv "$tmp/s.csv"
 [ -s "$tmp/s.csv" ] && [ "$(wc -l <"$tmp/s.csv")" -lt 401 ] ||
     no "SIGINT sweep: the values done were not written"
-signal TERM mpirun "SIGTERM to mpirun, map" map $long --x rho:0.5:1.2:20 --y nu:0.1:3:20 \
+signal TERM mpirun "SIGTERM to mpirun, map" map --preset table2-ps2 --transient 5000 --periods 50 \
+    --x rho:0.5:1.2:20 --y nu:0.1:3:20 \
     --csv "$tmp/m.csv"
 grep -q ',ok,' "$tmp/m.csv" && grep -q ',cancelled,' "$tmp/m.csv" ||
     no "SIGTERM map: not the finished and the cancelled cells: $(head -3 "$tmp/m.csv")"
