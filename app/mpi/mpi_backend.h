@@ -17,12 +17,13 @@ extern const runner_backend mpi_backend;
  * first message can reach rank 0 if it stops before the engine (CAPSULE_MPI_VERBOSE=1 keeps
  * both as they are). */
 void mpi_quiet(void);
-/* Rank 0: standard output straight into mpirun's when that is not a regular file (a device
- * such as /dev/full, a pipe, a terminal), so that a failed write is seen as in the threaded
- * program: mpirun relays a rank's output without telling it of a write that failed. A regular
- * file keeps the relay (a second description of it would not share its offset), and so does a
- * parent that is not mpirun on this host. Linux (/proc); elsewhere nothing changes. */
-void mpi_direct_stdout(void);
+/* Rank 0: standard output and error straight into mpirun's when they are not regular files (a
+ * device such as /dev/full, a pipe, a terminal), so that a failed write is seen as in the
+ * threaded program (mpirun relays a rank's output without telling it of a write that failed)
+ * and the progress line finds the terminal. A regular file keeps the relay (a second
+ * description of it would not share its offset), and so does a parent that is not mpirun on
+ * this host. Linux (/proc); elsewhere nothing changes. */
+void mpi_direct_output(void);
 /*
  * After the command, on every rank, with its exit code rc: a rank that ran no engine says so
  * to the ranks waiting in one (with rc and its first message), then every rank learns the

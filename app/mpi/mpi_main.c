@@ -34,7 +34,7 @@ int main(int argc, char **argv)
     if (rank != 0)
         mpi_quiet();
     else
-        mpi_direct_stdout();
+        mpi_direct_output();
     cli_engines.backend = &mpi_backend;
     cli_engines.writer = rank == 0;
     const cmd_entry *c = NULL;

@@ -294,7 +294,7 @@ void mpi_quiet(void)
     }
 }
 
-void mpi_direct_stdout(void)
+void mpi_direct_output(void)
 {
     static const char *const launchers[] = {"mpirun", "mpiexec", "orterun", "prterun"};
     long pp = (long)getppid();
@@ -310,17 +310,19 @@ void mpi_direct_stdout(void)
     int ours = 0;
     for (size_t i = 0; i < sizeof launchers / sizeof launchers[0]; i++)
         ours |= strcmp(comm, launchers[i]) == 0;
-    snprintf(path, sizeof path, "/proc/%ld/fd/1", pp);
-    struct stat st;
-    if (!ours || stat(path, &st) != 0 || S_ISREG(st.st_mode))
-        return;
-    int fd = open(path, O_WRONLY | O_NOCTTY);
-    if (fd < 0)
-        return;
-    fflush(stdout);
-    if (fd != STDOUT_FILENO) {
-        dup2(fd, STDOUT_FILENO);
-        close(fd);
+    for (int fd = STDOUT_FILENO; ours && fd <= STDERR_FILENO; fd++) {
+        snprintf(path, sizeof path, "/proc/%ld/fd/%d", pp, fd);
+        struct stat st;
+        if (stat(path, &st) != 0 || S_ISREG(st.st_mode))
+            continue;
+        int to = open(path, O_WRONLY | O_NOCTTY);
+        if (to < 0)
+            continue;
+        fflush(fd == STDOUT_FILENO ? stdout : stderr);
+        if (to != fd) {
+            dup2(to, fd);
+            close(to);
+        }
     }
 }
 
