@@ -10,7 +10,8 @@ trap 'rm -rf "$tmp"' EXIT
 fail=0
 no() { echo "cancel: $*"; fail=1; }
 long="--preset table2-ps2 --transient 20000 --periods 50"
-mid="--preset table2-ps2 --transient 5000 --periods 50"
+# cells of a few ms each (a second under the sanitizers on a loaded machine), 2025 of them
+mid="--preset table2-ps2 --transient 600 --periods 50"
 # stop SIG NAME COMMAND...: run in the background (SIGINT back to its default: a background job
 # of sh ignores it), signal after 2 s, exit code in $rc, stderr in $tmp/NAME.err
 stop() {
@@ -24,11 +25,11 @@ stop() {
     rc=$?
 }
 
-stop INT map map $mid --x rho:0.5:1.2:20 --y nu:0.1:3:20 --threads 2 --csv "$tmp/m.csv"
+stop INT map map $mid --x rho:0.5:1.2:45 --y nu:0.1:3:45 --threads 2 --csv "$tmp/m.csv"
 [ $rc -eq 130 ] || no "map SIGINT: exit $rc, not 130"
-grep -q "map interrupted: [0-9]* of 400 points done" "$tmp/map.err" ||
+grep -q "map interrupted: [0-9]* of 2025 points done" "$tmp/map.err" ||
     no "map SIGINT: no message: $(cat "$tmp/map.err")"
-[ "$(grep -c . "$tmp/m.csv")" = 402 ] || no "map SIGINT: not a row per point"
+[ "$(grep -c . "$tmp/m.csv")" = 2027 ] || no "map SIGINT: not a row per point"
 grep -q ',ok,' "$tmp/m.csv" || no "map SIGINT: no finished point"
 grep -q '^[^,]*,[^,]*,nan,nan,nan,nan,nan,0,cancelled,,0,nan$' "$tmp/m.csv" ||
     no "map SIGINT: the points not finished are not marked: $(grep cancelled "$tmp/m.csv" | head -1)"
@@ -41,17 +42,17 @@ y=$(echo "$row" | cut -d, -f2)
 [ "$(sed -n 3p "$tmp/one.csv")" = "$row" ] ||
     no "map SIGINT: a finished point differs from its own run: $row / $(sed -n 3p "$tmp/one.csv")"
 
-stop TERM basins basins $mid --x theta0:-3:3:20 --y dtheta0:-3:3:20 --threads 2 \
+stop TERM basins basins $mid --x theta0:-3:3:45 --y dtheta0:-3:3:45 --threads 2 \
     --csv "$tmp/b.csv" --json
 [ $rc -eq 143 ] || no "basins SIGTERM: exit $rc, not 143"
-grep -q "basins interrupted: [0-9]* of 400 cells done" "$tmp/basins.err" ||
+grep -q "basins interrupted: [0-9]* of 2025 cells done" "$tmp/basins.err" ||
     no "basins SIGTERM: no message: $(cat "$tmp/basins.err")"
-[ "$(grep -c . "$tmp/b.csv")" = 402 ] || no "basins SIGTERM: not a row per cell"
+[ "$(grep -c . "$tmp/b.csv")" = 2027 ] || no "basins SIGTERM: not a row per cell"
 grep -q -E ',(P[0-9]+[-+sz](#[0-9]+)?,periodic,[0-9]+|,(liftoff|no_period|chaotic),0),' \
     "$tmp/b.csv" || no "basins SIGTERM: no finished cell"
 grep -q '^[^,]*,[^,]*,,cancelled,0,nan$' "$tmp/b.csv" ||
     no "basins SIGTERM: the cells not finished are not marked: $(sed -n 3p "$tmp/b.csv")"
-grep -q '"cells": 400' "$tmp/basins.out" || no "basins SIGTERM: no catalogue"
+grep -q '"cells": 2025' "$tmp/basins.out" || no "basins SIGTERM: no catalogue"
 
 stop INT census basins $long --x rho:0.6:1.2:6 --y nu:0.5:1.3:6 --starts 4 --threads 2 \
     --csv "$tmp/c.csv"

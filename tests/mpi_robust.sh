@@ -128,12 +128,11 @@ signal INT mpirun "SIGINT to mpirun, sweep" sweep $long --param nu --from 0.1 --
     --csv "$tmp/s.csv"
 [ -s "$tmp/s.csv" ] && [ "$(wc -l <"$tmp/s.csv")" -lt 401 ] ||
     no "SIGINT sweep: the values done were not written"
-signal TERM mpirun "SIGTERM to mpirun, map" map --preset table2-ps2 --transient 5000 --periods 50 \
-    --x rho:0.5:1.2:20 --y nu:0.1:3:20 \
-    --csv "$tmp/m.csv"
+signal TERM mpirun "SIGTERM to mpirun, map" map --preset table2-ps2 --transient 600 --periods 50 \
+    --x rho:0.5:1.2:45 --y nu:0.1:3:45 --csv "$tmp/m.csv"
 grep -q ',ok,' "$tmp/m.csv" && grep -q ',cancelled,' "$tmp/m.csv" ||
     no "SIGTERM map: not the finished and the cancelled cells: $(head -3 "$tmp/m.csv")"
-[ "$(grep -c . "$tmp/m.csv")" = 402 ] || no "SIGTERM map: not a row per cell"
+[ "$(grep -c . "$tmp/m.csv")" = 2027 ] || no "SIGTERM map: not a row per cell"
 signal TERM rank1 "SIGTERM to rank 1, basins" basins $long --x theta0:-3:3:20 --y dtheta0:-3:3:20 \
     --csv "$tmp/b.csv"
 [ "$rc" = 143 ] || no "SIGTERM to rank 1: exit $rc, not 143"
