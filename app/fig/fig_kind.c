@@ -502,8 +502,9 @@ static const cli_output figure_outputs[] = {
     {"-o", ARG(out), CLI_IMAGE, 1}, {"--data", ARG(data), 0, 0}, {0}};
 
 /* Progress of a map on a terminal, when stderr is one. */
-static int map_progress_tty(void *user, size_t done, size_t total)
+static int map_progress_tty(void *user, size_t index, size_t done, size_t total)
 {
+    (void)index;
     (void)user;
     if ((done % 16 == 0 || done == total) && isatty(2))
         fprintf(stderr, "\rsurface %zu/%zu%s", done, total, done == total ? "\r\033[K" : "");
