@@ -68,6 +68,6 @@ end=$(date +%s.%N)
 [ $rc -eq 130 ] || no "sweep SIGINT: exit $rc, not 130"
 awk -v s="$start" -v e="$end" 'BEGIN { exit !(e - s < 4) }' ||
     no "sweep SIGINT inside a point: it took $(awk -v s="$start" -v e="$end" 'BEGIN { print e - s }') s"
-grep -q '"points": \[$' "$tmp/sweep.out" || no "sweep SIGINT: no JSON: $(head -c 200 "$tmp/sweep.out")"
+grep -q '"points": \[\]$' "$tmp/sweep.out" || no "sweep SIGINT: no JSON: $(head -c 200 "$tmp/sweep.out")"
 [ $fail -eq 0 ] && echo "cancel.sh: ok"
 exit $fail
