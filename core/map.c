@@ -58,6 +58,7 @@ static int item_run(void *user, size_t k, runner_ctx *x)
     pt->transient_used = s.transient_used;
     pt->cycle = s.cycle;
     pt->residual = s.residual;
+    pt->energy = s.energy;
     if (st == CAP_OK)
         st = stability_point(&p, &c->run, &s, c->stability, c->attractors, runner_cancel_hook, x,
                              &pt->max_multiplier, &pt->lyapunov_max, &pt->attractor);

@@ -39,6 +39,7 @@ typedef struct map_point {
     /* the transient (steady_summary): periods used, converged cycle (0: none), residual */
     int transient_used, cycle;
     double residual;
+    energy_period energy; /* per period of the recorded window (docs/MODEL.md 3.0) */
 } map_point;
 
 typedef struct map_result {

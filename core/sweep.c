@@ -76,6 +76,7 @@ static int point_run(const job *j, sweep_point *pt, const double *y0, runner_ctx
     pt->cycle = s.cycle;
     pt->residual = s.residual;
     pt->evals = s.evals;
+    pt->energy = s.energy;
     memcpy(pt->final_state, s.final_state, sizeof pt->final_state);
     pt->theta_poincare = malloc((size_t)(s.npoincare > 0 ? s.npoincare : 1) * sizeof(double));
     if (pt->theta_poincare)

@@ -48,6 +48,7 @@ typedef struct sweep_point {
     int transient_used, cycle;
     double residual;
     long evals;
+    energy_period energy; /* per period of the recorded window (docs/MODEL.md 3.0) */
 } sweep_point;
 
 typedef struct sweep_result {

@@ -31,7 +31,7 @@ grep -q "map interrupted: [0-9]* of 2025 points done" "$tmp/map.err" ||
     no "map SIGINT: no message: $(cat "$tmp/map.err")"
 [ "$(grep -c . "$tmp/m.csv")" = 2027 ] || no "map SIGINT: not a row per point"
 grep -q ',ok,' "$tmp/m.csv" || no "map SIGINT: no finished point"
-grep -q '^[^,]*,[^,]*,nan,nan,nan,nan,nan,0,cancelled,,0,nan$' "$tmp/m.csv" ||
+grep -qE '^[^,]*,[^,]*,nan,nan,nan,nan,nan,0,cancelled,,0,nan(,nan)*$' "$tmp/m.csv" ||
     no "map SIGINT: the points not finished are not marked: $(grep cancelled "$tmp/m.csv" | head -1)"
 # a finished point is the point itself
 row=$(grep ',ok,' "$tmp/m.csv" | head -1)

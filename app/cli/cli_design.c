@@ -61,7 +61,7 @@ static int on_candidate(void *user, size_t evals)
     design_progress *d = user;
     if (evals >= d->total)
         d->total = 2 * evals;
-    return cli_progress_points(&d->pg, evals, d->total);
+    return cli_progress_points(&d->pg, RUNNER_NONE, evals, d->total);
 }
 
 int cli_design_run(const cli_run *r, design_config *c, design_result *out)

@@ -8,6 +8,7 @@
  */
 #include "analytic.h"
 #include "cli.h"
+#include "cli_energy.h"
 #include "fileio.h"
 #include "status.h"
 
@@ -186,7 +187,7 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
             "%s,direction,status,avg_progression,theta_min,theta_max,stick_fraction,period,%s%s",
             params_info((size_t)r->sw.param)->name, r->sw.attractors ? "attractor," : "",
             r->sw.stability ? "max_multiplier,lyapunov_max," : "");
-    fputs("transient,residual,theta_poincare\n", af.f);
+    fputs("transient,residual," CLI_ENERGY_CSV_HEADER ",theta_poincare\n", af.f);
     for (size_t i = 0; i < res->n; i++) {
         const sweep_point *pt = &res->pts[i];
         if (!pt->done)
@@ -199,6 +200,8 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
         if (r->sw.stability)
             fprintf(af.f, "%.17g,%.17g,", pt->max_multiplier, pt->lyapunov_max);
         fprintf(af.f, "%d,%.3g,", pt->transient_used, pt->residual);
+        cli_energy_csv(af.f, &pt->energy);
+        fputc(',', af.f);
         for (int k = 0; k < pt->npoincare; k++)
             fprintf(af.f, "%s%.17g", k ? " " : "", pt->theta_poincare[k]);
         fputc('\n', af.f);

@@ -5,6 +5,7 @@
  * each point also gets the largest |Floquet multiplier| and Lyapunov exponent (core/stability.c).
  */
 #include "cli.h"
+#include "cli_energy.h"
 #include "commands.h"
 #include "fileio.h"
 #include "heatmap.h"
@@ -40,7 +41,7 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
                 r->rc.transient, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol);
     fprintf(f,
             "%s,%s,avg_progression,avg_progression_cm,stick_fraction,theta_min,theta_max,"
-            "period,status,attractor%s,transient,residual\n",
+            "period,status,attractor%s,transient,residual," CLI_ENERGY_CSV_HEADER "\n",
             params_info((size_t)c->x.param)->name, params_info((size_t)c->y.param)->name,
             c->stability ? ",max_multiplier,lyapunov_max" : "");
     for (size_t k = 0; k < (size_t)m->nx * m->ny; k++) {
@@ -54,7 +55,9 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
                 cap_status_name(pt->status), pt->attractor.id);
         if (c->stability)
             fprintf(f, ",%.17g,%.17g", pt->max_multiplier, pt->lyapunov_max);
-        fprintf(f, ",%d,%.3g\n", pt->transient_used, pt->residual);
+        fprintf(f, ",%d,%.3g,", pt->transient_used, pt->residual);
+        cli_energy_csv(f, &pt->energy);
+        fputc('\n', f);
     }
     if (fileio_commit(&af) != 0) {
         cli_error("--csv %s: write failed: %s", path, fileio_strerror(errno));
@@ -86,7 +89,10 @@ static const opt_spec map_specs[] = {
      .offset = offsetof(map_args, csv),
      .help = "one row per point: x, y, average progression (l and cm),\nstick fraction, theta "
              "range, period, status, attractor (its\nkind: P1+ forward, P1- backward, P1s "
-             "self-symmetric), transient\nperiods used, residual reached (nan: none estimated)"},
+             "self-symmetric), transient\nperiods used, residual reached (nan: none estimated), "
+             "the energy\nper period: W_in_mgl, W_damp_mgl, W_fric_mgl, energy_balance_rel,\n"
+             "W_in_J, power_W, cost_of_transport (inf: no travel),\nspeed_per_watt_m_s_W "
+             "(docs/MODEL.md 3.0)"},
     {.name = "png",
      .type = OPT_STRING,
      .arg = "FILE",

@@ -427,10 +427,12 @@ static int optimize_body(void *args)
     optimize_args *a = args;
     design_result res;
     int st = cli_design_run(&a->r, &a->c, &res);
-    int rc = cli_engine_verdict("optimize", st);
-    if (rc) {
+    int stopped, rc = cli_engine_verdict("optimize", st, &stopped);
+    if (rc || stopped) {
+        if (stopped)
+            cli_error("optimize interrupted: nothing written");
         design_result_free(&res);
-        return rc;
+        return rc ? rc : stopped;
     }
     design_point *fp = NULL;
     size_t *front = NULL, nfront = front_of(&res, &fp, &front);

@@ -5,6 +5,7 @@
  * |Floquet multiplier| of its orbit and its largest Lyapunov exponent (core/stability.c).
  */
 #include "cli.h"
+#include "cli_energy.h"
 #include "commands.h"
 #include "fileio.h"
 #include "status.h"
@@ -40,6 +41,7 @@ static void print_json_point(json_writer *w, const cli_run *r, const sweep_point
     json_int(w, "transient", pt->transient_used);
     json_int(w, "cycle", pt->cycle);
     json_num(w, "residual", pt->residual);
+    cli_json_energy(w, "energy", &pt->energy);
     json_nums(w, "theta_poincare", pt->theta_poincare, (size_t)pt->npoincare);
     json_end(w);
 }
@@ -93,7 +95,7 @@ static void print_text(const cli_run *r, const sweep_result *res)
            "theta_max", "stuck", "period", "attractor");
     if (r->sw.stability)
         printf(" %10s %11s", "max |mu|", "lambda_max");
-    printf("  %s\n", "status");
+    printf(" %10s %9s  %s\n", "power (W)", "COT", "status");
     for (size_t i = 0; i < res->n; i++) {
         const sweep_point *pt = &res->pts[i];
         char per[16];
@@ -106,7 +108,9 @@ static void print_text(const cli_run *r, const sweep_result *res)
         printf(" %-9s", pt->attractor.id[0] ? pt->attractor.id : "-");
         if (r->sw.stability)
             printf(" %10.6f %+11.6f", pt->max_multiplier, pt->lyapunov_max);
-        printf("  %s\n", pt->status ? cap_status_str(pt->status) : "ok");
+        const energy_period *e = &pt->energy;
+        printf(" %10.6f %9.5g  %s\n", e->valid ? e->power_W : NAN, e->valid ? e->cost : NAN,
+               pt->status ? cap_status_str(pt->status) : "ok");
     }
 }
 
@@ -121,7 +125,8 @@ static const opt_spec sweep_specs[] = {
      .type = OPT_STRING,
      .arg = "FILE",
      .offset = offsetof(sweep_args, csv),
-     .help = "write one row per value (Poincare thetas space-separated)"},
+     .help = "write one row per value (energy columns as capsule map's;\nPoincare thetas "
+             "space-separated, last)"},
     {.name = "json",
      .type = OPT_FLAG,
      .offset = offsetof(sweep_args, json),
