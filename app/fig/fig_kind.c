@@ -270,6 +270,11 @@ static const fig_kind kinds[] = {
     {"basins", fig_basins, FIG_GRID, 100, 100, FIG_PAGE_CM, 13, NULL, 0, 0, grid_specs,
      "the attractor each start reaches over --x NAME:FROM:TO:N and --y NAME:FROM:TO:N\n"
      "(initial-state values or parameters; default theta0 -pi..pi x dtheta0 -3..3, 41 x 41)"},
+    {"pareto", fig_pareto, FIG_GRID, 100, 100, FIG_PAGE_CM, 14, NULL, 0, 0, grid_specs,
+     "average speed against cost of transport of every design (stable periodic\n"
+     "forward motion) of a map over --x and --y, coloured by attractor, the Pareto\n"
+     "front and the fastest and cheapest designs marked (default: rho 0.05..1.5 x\n"
+     "nu 0.01..5.1, 21 x 21)"},
     {"continuation", fig_continuation, FIG_SWEEP, 100, 100, FIG_PAGE_CM, 14, NULL, 0, 0,
      continuation_specs,
      "the branches of capsule continue over the sweeps following the attractor up\n"
@@ -386,6 +391,12 @@ static void kind_defaults(const fig_kind *k, fig_options *a)
         }
     }
     int by_value = q->x.n > 0 && q->y.n > 0; /* the grid set as map axes (fig_spec) */
+    if (k->build == fig_pareto && !by_value) {
+        if (!a->xspec)
+            a->xspec = "rho:0.05:1.5:21";
+        if (!a->yspec)
+            a->yspec = "nu:0.01:5.1:21";
+    }
     if (k->build == fig_basins && !by_value) {
         if (!a->xspec)
             a->xspec = "theta0:-3.141592653589793:3.141592653589793:41";
