@@ -48,8 +48,5 @@ STEPPER_FLATTEN void hermite_n(const stepper_work *w, double u, double *y, const
 void stepper_hermite(const stepper_work *w, double u, double *y)
 {
     const int n = stepper_dim(w);
-    if (n == STEPPER_DIM)
-        hermite_n(w, u, y, STEPPER_DIM);
-    else
-        hermite_n(w, u, y, n);
+    STEPPER_BY_DIM(n, hermite_n, w, u, y);
 }

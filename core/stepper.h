@@ -109,6 +109,28 @@ static inline int stepper_dim(const stepper_work *w)
 #define STEPPER_FLATTEN static inline
 #endif
 
+/*
+ * FN(..., n) with the dimension n of a step function's work: the call with n = STEPPER_DIM
+ * passes the constant, so that STEPPER_FLATTEN expands it with the dimension known; any other
+ * n is passed as it is. Both calls have FN's type (void included).
+ */
+#define STEPPER_BY_DIM(n, FN, ...)                                                                 \
+    ((n) == STEPPER_DIM ? FN(__VA_ARGS__, STEPPER_DIM) : FN(__VA_ARGS__, (n)))
+
+/*
+ * Component i at u = (t - t0)/dt of the Dormand-Prince dense output on the last step: the
+ * Hermite part from y0, y1, f0, f1 with the method's own highest-order term tail (docs of
+ * Hairer, Norsett & Wanner's DOPRI5 and DOP853 contd5/contd8).
+ */
+STEPPER_FLATTEN double stepper_dense_dp(const stepper_work *w, int i, double u, double tail)
+{
+    double h = w->dt, u1 = 1.0 - u;
+    double ydiff = w->y1[i] - w->y0[i];
+    double bspl = h * w->f0[i] - ydiff;
+    double r4 = ydiff - h * w->f1[i] - bspl;
+    return w->y0[i] + u * (ydiff + u1 * (bspl + u * (r4 + u1 * tail)));
+}
+
 /* Cubic Hermite interpolation on the last step (needs y0, y1, f0, f1 of w). */
 void stepper_hermite(const stepper_work *w, double u, double *y);
 

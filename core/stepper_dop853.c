@@ -241,9 +241,7 @@ static int step(stepper_work *w, stepper_rhs f, void *ctx, double t, const doubl
                 const double *f0, double h, double *y1, double *err)
 {
     const int n = stepper_dim(w);
-    if (n == STEPPER_DIM)
-        return step_n(w, f, ctx, t, y, f0, h, y1, err, STEPPER_DIM);
-    return n ? step_n(w, f, ctx, t, y, f0, h, y1, err, n) : CAP_EINVAL;
+    return n ? STEPPER_BY_DIM(n, step_n, w, f, ctx, t, y, f0, h, y1, err) : CAP_EINVAL;
 }
 
 STEPPER_FLATTEN int dense_prep_n(stepper_work *w, stepper_rhs f, void *ctx, const int n)
@@ -274,31 +272,23 @@ STEPPER_FLATTEN int dense_prep_n(stepper_work *w, stepper_rhs f, void *ctx, cons
 static int dense_prep(stepper_work *w, stepper_rhs f, void *ctx)
 {
     const int n = stepper_dim(w);
-    if (n == STEPPER_DIM)
-        return dense_prep_n(w, f, ctx, STEPPER_DIM);
-    return n ? dense_prep_n(w, f, ctx, n) : CAP_EINVAL;
+    return n ? STEPPER_BY_DIM(n, dense_prep_n, w, f, ctx) : CAP_EINVAL;
 }
 
 STEPPER_FLATTEN void dense_n(const stepper_work *w, double u, double *y, const int n)
 {
-    double h = w->dt, u1 = 1.0 - u;
+    double u1 = 1.0 - u;
     for (int i = 0; i < n; i++) {
-        double ydiff = w->y1[i] - w->y0[i];
-        double bspl = h * w->f0[i] - ydiff;
-        double r4 = ydiff - h * w->f1[i] - bspl;
         const double *dc = w->own.dop853.dc + i;
         double par = dc[0] + u * (dc[n] + u1 * (dc[2 * n] + u * dc[3 * n]));
-        y[i] = w->y0[i] + u * (ydiff + u1 * (bspl + u * (r4 + u1 * par)));
+        y[i] = stepper_dense_dp(w, i, u, par);
     }
 }
 
 static void dense(const stepper_work *w, double u, double *y)
 {
     const int n = stepper_dim(w);
-    if (n == STEPPER_DIM)
-        dense_n(w, u, y, STEPPER_DIM);
-    else
-        dense_n(w, u, y, n);
+    STEPPER_BY_DIM(n, dense_n, w, u, y);
 }
 
 static int dense_prepared(const stepper_work *w)

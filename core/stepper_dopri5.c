@@ -75,33 +75,25 @@ static int step(stepper_work *w, stepper_rhs f, void *ctx, double t, const doubl
                 const double *f0, double h, double *y1, double *err)
 {
     const int n = stepper_dim(w);
-    if (n == STEPPER_DIM)
-        return step_n(w, f, ctx, t, y, f0, h, y1, err, STEPPER_DIM);
-    return n ? step_n(w, f, ctx, t, y, f0, h, y1, err, n) : CAP_EINVAL;
+    return n ? STEPPER_BY_DIM(n, step_n, w, f, ctx, t, y, f0, h, y1, err) : CAP_EINVAL;
 }
 
 STEPPER_FLATTEN void dense_n(const stepper_work *w, double u, double *y, const int n)
 {
-    double h = w->dt, u1 = 1.0 - u;
+    double h = w->dt;
     const double *k0 = w->k, *k2 = k0 + 2 * n, *k3 = k2 + n, *k4 = k3 + n, *k5 = k4 + n,
                  *k6 = k5 + n;
     for (int i = 0; i < n; i++) {
-        double ydiff = w->y1[i] - w->y0[i];
-        double bspl = h * w->f0[i] - ydiff;
-        double r4 = ydiff - h * w->f1[i] - bspl;
         double r5 =
             h * (d1 * k0[i] + d3 * k2[i] + d4 * k3[i] + d5 * k4[i] + d6 * k5[i] + d7 * k6[i]);
-        y[i] = w->y0[i] + u * (ydiff + u1 * (bspl + u * (r4 + u1 * r5)));
+        y[i] = stepper_dense_dp(w, i, u, r5);
     }
 }
 
 static void dense(const stepper_work *w, double u, double *y)
 {
     const int n = stepper_dim(w);
-    if (n == STEPPER_DIM)
-        dense_n(w, u, y, STEPPER_DIM);
-    else
-        dense_n(w, u, y, n);
+    STEPPER_BY_DIM(n, dense_n, w, u, y);
 }
 
 const stepper_type stepper_dopri5 = {

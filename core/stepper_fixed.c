@@ -57,9 +57,7 @@ static int rk4_step(stepper_work *w, stepper_rhs f, void *ctx, double t, const d
                     const double *f0, double h, double *y1, double *err)
 {
     const int n = stepper_dim(w);
-    if (n == STEPPER_DIM)
-        return rk4_n(w, f, ctx, t, y, f0, h, y1, err, STEPPER_DIM);
-    return n ? rk4_n(w, f, ctx, t, y, f0, h, y1, err, n) : CAP_EINVAL;
+    return n ? STEPPER_BY_DIM(n, rk4_n, w, f, ctx, t, y, f0, h, y1, err) : CAP_EINVAL;
 }
 
 /* One Euler-Cromer step of n = 4 + 3 m components (expanded twice in ec_step). */
