@@ -65,6 +65,11 @@ int fig3d_open_rendered(gl3d_scene *sc, const char *path, int W, int H, double d
 
 /* Data point d to world coordinates. */
 void fig3d_world(const axes3d *a, const double d[3], double w[3]);
+/* An empty set of axes with the world extents (ex, ey, ez), the labels of the figure f (a
+ * fig3d_phase_spec or fig3d_surface_spec: xlabel, ylabel, zlabel) and line width lw. */
+#define FIG3D_AXES(ex, ey, ez, f, lw_)                                                             \
+    ((axes3d){                                                                                     \
+        .E = {(ex), (ey), (ez)}, .label = {(f)->xlabel, (f)->ylabel, (f)->zlabel}, .lw = (lw_)})
 /* Axis k's range [lo, hi] widened by margin (a degenerate range opened up), and its ticks. */
 void fig3d_axes_range(axes3d *a, int k, double lo, double hi, double margin);
 /* The world box [-E/2, E/2]. */

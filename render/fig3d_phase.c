@@ -43,15 +43,7 @@ int fig3d_phase(const fig3d_phase_spec *s, const char *path, char *err, size_t e
         const fig3d_panel *P = &s->panels[pi];
         double px0 = (pi % cols) * pw, py0 = (pi / cols) * ph;
         int iw = (int)floor(pw), ih = (int)floor(ph);
-        axes3d A;
-        memset(&A, 0, sizeof A);
-        A.E[0] = 1.75;
-        A.E[1] = 1.0;
-        A.E[2] = 0.8;
-        A.label[0] = s->xlabel;
-        A.label[1] = s->ylabel;
-        A.label[2] = s->zlabel;
-        A.lw = U.lw;
+        axes3d A = FIG3D_AXES(1.75, 1.0, 0.8, s, U.lw);
         for (int k = 0; k < 3; k++) {
             double lo = HUGE_VAL, hi = -HUGE_VAL;
             for (int c = 0; c < P->ncurves; c++)

@@ -128,15 +128,7 @@ int fig3d_surface(const fig3d_surface_spec *s, const char *path, char *err, size
         fig3d_set_err(err, errlen, "%s: no point of the grid has a value%s", path, "");
         return -1;
     }
-    axes3d A;
-    memset(&A, 0, sizeof A);
-    A.E[0] = 1.3;
-    A.E[1] = 1.3;
-    A.E[2] = 0.75;
-    A.label[0] = s->xlabel;
-    A.label[1] = s->ylabel;
-    A.label[2] = s->zlabel;
-    A.lw = U.lw;
+    axes3d A = FIG3D_AXES(1.3, 1.3, 0.75, s, U.lw);
     fig3d_axes_range(&A, 0, fmin(s->x0, s->x1), fmax(s->x0, s->x1), 0);
     fig3d_axes_range(&A, 1, fmin(s->y0, s->y1), fmax(s->y0, s->y1), 0);
     fig3d_axes_range(&A, 2, zlo, zhi, 0.04);
