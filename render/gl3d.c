@@ -60,6 +60,18 @@ static int norm3(double *a)
     return 0;
 }
 
+/* A unit vector perpendicular to the unit vector d: d x z, or d x x when d is near z. */
+static void perpendicular3(const double *d, double *u)
+{
+    double ref[3] = {0, 0, 1};
+    if (fabs(d[2]) > 0.9) {
+        ref[0] = 1;
+        ref[2] = 0;
+    }
+    cross3(d, ref, u);
+    norm3(u);
+}
+
 gl3d_scene *gl3d_new(int w, int h, int *st, char *err, size_t errlen)
 {
     int dummy;
@@ -251,13 +263,7 @@ static void tube_run(const double (*p)[3], size_t n, double r)
         if (norm3(d))
             continue;
         if (!have) {
-            double ref[3] = {0, 0, 1};
-            if (fabs(d[2]) > 0.9) {
-                ref[0] = 1;
-                ref[2] = 0;
-            }
-            cross3(d, ref, nrm);
-            norm3(nrm);
+            perpendicular3(d, nrm);
         } else {
             /* transport: remove the new tangent's component from the old normal */
             double c = dot3(nrm, d);
@@ -374,13 +380,7 @@ void gl3d_cylinder(gl3d_scene *s, const double a[3], const double b[3], double r
     double d[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, u[3], v[3];
     if (norm3(d))
         return;
-    double ref[3] = {0, 0, 1};
-    if (fabs(d[2]) > 0.9) {
-        ref[0] = 1;
-        ref[2] = 0;
-    }
-    cross3(d, ref, u);
-    norm3(u);
+    perpendicular3(d, u);
     cross3(d, u, v);
     begin_prim(s, 1);
     glBegin(GL_QUAD_STRIP);

@@ -134,6 +134,19 @@ static void data_range(const plot_panel *p, int want_y, int log, double headroom
     *hi = b;
 }
 
+/* The widest of a's tick labels, px. */
+static double tick_label_width(cairo_t *cr, const fonts *F, const axis *a)
+{
+    double w = 0;
+    char b[64];
+    plot_text_font(cr, 0);
+    for (int i = 0; i < a->nt; i++) {
+        plot_tickfmt_text(&a->fmt, a->t[i], b, sizeof b);
+        w = fmax(w, plot_text_width(cr, b, F->tick));
+    }
+    return w;
+}
+
 /* Ticks for an axis of `pixels` length that do not collide: min_gap(label) px between labels. */
 static void axis_ticks(cairo_t *cr, const fonts *F, axis *a, double pixels, int horizontal)
 {
@@ -147,35 +160,13 @@ static void axis_ticks(cairo_t *cr, const fonts *F, axis *a, double pixels, int 
         }
         if (a->nt < 2)
             return;
-        double need, gap = HUGE_VAL;
+        double gap = HUGE_VAL;
         for (int i = 1; i < a->nt; i++)
             gap = fmin(gap, (a->t[i] - a->t[i - 1]) / (a->hi - a->lo) * pixels);
-        if (horizontal) {
-            double wmax = 0;
-            char b[64];
-            plot_text_font(cr, 0);
-            for (int i = 0; i < a->nt; i++) {
-                plot_tickfmt_text(&a->fmt, a->t[i], b, sizeof b);
-                wmax = fmax(wmax, plot_text_width(cr, b, F->tick));
-            }
-            need = wmax + 0.8 * F->tick;
-        } else
-            need = 1.8 * F->tick;
+        double need = horizontal ? tick_label_width(cr, F, a) + 0.8 * F->tick : 1.8 * F->tick;
         if (gap >= need)
             return;
     }
-}
-
-static double ytick_width(cairo_t *cr, const fonts *F, const axis *a)
-{
-    double w = 0;
-    char b[64];
-    plot_text_font(cr, 0);
-    for (int i = 0; i < a->nt; i++) {
-        plot_tickfmt_text(&a->fmt, a->t[i], b, sizeof b);
-        w = fmax(w, plot_text_width(cr, b, F->tick));
-    }
-    return w;
 }
 
 /* Does the axis show a note (exponent or offset) beside it? */
@@ -263,7 +254,7 @@ static void layout_once(cairo_t *cr, const plot_figure *f, const fonts *F, layou
             }
             axis_ticks(cr, F, &l->xa, l->bw, 1);
             axis_ticks(cr, F, &l->ya, l->bh, 0);
-            l->ytickw = ytick_width(cr, F, &l->ya);
+            l->ytickw = tick_label_width(cr, F, &l->ya);
             left[i] = 0.5 * F->label + (p->ylabel ? 1.3 * F->label : 0) + l->ytickw + 0.5 * F->tick;
             bottom[i] = 0.5 * F->tick + 1.2 * F->tick + (p->xlabel ? 1.5 * F->label : 0) +
                         0.4 * F->label + (has_note(&l->xa) ? 1.3 * F->tick : 0);
