@@ -131,6 +131,20 @@ STEPPER_FLATTEN double stepper_dense_dp(const stepper_work *w, int i, double u, 
     return w->y0[i] + u * (ydiff + u1 * (bspl + u * (r4 + u1 * tail)));
 }
 
+/* The step from (t, y) with slope f0 over h to y1 as w's last step (f1 not yet known). */
+STEPPER_FLATTEN void stepper_keep(stepper_work *w, double t, const double *y, const double *f0,
+                                  double h, const double *y1, int n)
+{
+    for (int i = 0; i < n; i++) {
+        w->y0[i] = y[i];
+        w->y1[i] = y1[i];
+        w->f0[i] = f0[i];
+    }
+    w->t0 = t;
+    w->dt = h;
+    w->f1_valid = 0;
+}
+
 /* Cubic Hermite interpolation on the last step (needs y0, y1, f0, f1 of w). */
 void stepper_hermite(const stepper_work *w, double u, double *y);
 

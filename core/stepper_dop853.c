@@ -226,13 +226,8 @@ STEPPER_FLATTEN int step_n(stepper_work *w, stepper_rhs f, void *ctx, double t, 
         y1[i] = y[i] + h * b;
         err[i] = h * e5;
         w->own.dop853.err3[i] = h * (b - BHH1 * k[i] - BHH2 * k[8 * n + i] - BHH3 * k[11 * n + i]);
-        w->y0[i] = y[i];
-        w->y1[i] = y1[i];
-        w->f0[i] = f0[i];
     }
-    w->t0 = t;
-    w->dt = h;
-    w->f1_valid = 0;
+    stepper_keep(w, t, y, f0, h, y1, n);
     w->own.dop853.dense_ready = 0;
     return 0;
 }

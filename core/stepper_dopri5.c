@@ -60,14 +60,10 @@ STEPPER_FLATTEN int step_n(stepper_work *w, stepper_rhs f, void *ctx, double t, 
     w->evals += 6;
     for (i = 0; i < n; i++) {
         err[i] = h * (e1 * k0[i] + e3 * k2[i] + e4 * k3[i] + e5 * k4[i] + e6 * k5[i] + e7 * k6[i]);
-        w->y0[i] = y[i];
-        w->y1[i] = y1[i];
-        w->f0[i] = f0[i];
         w->f1[i] = k6[i];
     }
-    w->t0 = t;
-    w->dt = h;
-    w->f1_valid = 1;
+    stepper_keep(w, t, y, f0, h, y1, n);
+    w->f1_valid = 1; /* FSAL: the last stage is the slope at the end */
     return 0;
 }
 

@@ -12,19 +12,6 @@
 
 #define N STEPPER_MAX_DIM
 
-STEPPER_FLATTEN void keep(stepper_work *w, double t, const double *y, const double *f0, double h,
-                          const double *y1, int n)
-{
-    for (int i = 0; i < n; i++) {
-        w->y0[i] = y[i];
-        w->y1[i] = y1[i];
-        w->f0[i] = f0[i];
-    }
-    w->t0 = t;
-    w->dt = h;
-    w->f1_valid = 0;
-}
-
 /* One RK4 step of n components; expanded twice in rk4_step, once with n = 4 known. */
 STEPPER_FLATTEN int rk4_n(stepper_work *w, stepper_rhs f, void *ctx, double t, const double *y,
                           const double *f0, double h, double *y1, double *err, const int n)
@@ -49,7 +36,7 @@ STEPPER_FLATTEN int rk4_n(stepper_work *w, stepper_rhs f, void *ctx, double t, c
         y1[i] = y[i] + h / 6.0 * (f0[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         err[i] = 0.0;
     }
-    keep(w, t, y, f0, h, y1, n);
+    stepper_keep(w, t, y, f0, h, y1, n);
     return 0;
 }
 
@@ -77,7 +64,7 @@ STEPPER_FLATTEN void ec_n(stepper_work *w, double t, const double *y, const doub
     }
     for (int i = 0; i < n; i++)
         err[i] = 0.0;
-    keep(w, t, y, f0, h, y1, n);
+    stepper_keep(w, t, y, f0, h, y1, n);
 }
 
 static int ec_step(stepper_work *w, stepper_rhs f, void *ctx, double t, const double *y,
