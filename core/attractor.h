@@ -34,7 +34,7 @@
 /* A run without a period is chaotic when its largest exponent (per unit tau) is above this. */
 #define ATTRACTOR_CHAOS 0.005
 /* |drift| below this (l per period) is no net progression. */
-#define ATTRACTOR_NO_DRIFT 1e-9
+#define ATTRACTOR_NO_DRIFT ENERGY_NO_TRAVEL /* 1e-9, energy.h */
 
 /* What a run settled on. */
 enum attractor_class {
@@ -76,6 +76,8 @@ typedef struct attractor_orbit {
     double pts[ATTRACTOR_MAX_PERIOD][3]; /* (theta, theta', X') at tau = nT, pts[0] canonical */
     double mirror[3];   /* -(theta, theta', X') at T/2 after pts[0]: on the mirror orbit */
     char sequence[128]; /* the phases of one pass from pts[0]: "slip+, stick, slip+" */
+    energy_period energy; /* per period of the pass along the orbit (docs/MODEL.md 3.0); the
+                           * run's window for a run without an orbit (not valid: stopped) */
 } attractor_orbit;
 
 /*
@@ -129,6 +131,10 @@ typedef struct attractor_brief {
 /* Identify s's attractor (attractor_identify, default tolerance, not classing runs without a
  * period) with the integration opt into b. */
 void attractor_brief_of(const capsule_params *p, const sim_options *opt, const steady_summary *s,
+                        attractor_brief *b);
+/* The same with the identification's configuration c (its opt, tolerance and cancel hook):
+ * CAP_OK, or CAP_CANCELLED (b zeroed) when c's cancel stopped it. */
+int attractor_brief_run(const capsule_params *p, const attractor_config *c, const steady_summary *s,
                         attractor_brief *b);
 
 #endif

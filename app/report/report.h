@@ -134,5 +134,7 @@ int report_nu(report_ctx *c, FILE *f);
 int report_plane(report_ctx *c, FILE *f);
 int report_ps3(report_ctx *c, FILE *f);
 int report_numerics(report_ctx *c, FILE *f);
+/* report_energy.c: the optimum over (rho, nu) against the paper's (app/fig/fig_optimum.c). */
+int report_optimum(report_ctx *c, FILE *f);
 
 #endif

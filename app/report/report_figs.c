@@ -354,6 +354,22 @@ const report_figure report_figures[] = {
      "image): the gaps are where the fresh start jumps between a motion and its mirror image "
      "(low nu, below rho = 1) or finds no period (near the pitchfork), and the plateau "
      "beyond rho = 1 is the symmetric motion's zero drift."},
+    {"pareto-rho-nu.png",
+     "(no paper figure: the optimal viscoelastic parameters)",
+     {.kind = "pareto",
+      .preset = "table2-ps2",
+      .set = {"nu=1.3"},
+      .x = {"rho", 0.05, 1.5, 21},
+      .y = {"nu", 0.01, 5.1, 21}},
+     "Table 2 PS2's other values with rho and nu both varied over the ranges of Figs. 3 and 8, "
+     "21 x 21 points from the initial state, the fastest and cheapest designs refined",
+     "Every stable periodic forward motion of the map (a design: no lift-off, every |mu| < 1, "
+     "docs/MODEL.md 5.9) by its average speed and cost of transport, coloured by attractor, "
+     "hollow where the rod swings below the horizontal (a real capsule's body would stop it). "
+     "The Pareto front (black) runs from the cheapest design, at the least damping, to the "
+     "fastest, whose rod swings past the horizontal; the front of the motions a capsule could "
+     "make (green, dashed) ends at the fastest of those. The cross is the paper's rho = 0.9, "
+     "nu = 1.3, just below that end (section \"Optimal viscoelastic parameters\")."},
     {"mechanism.png",
      "(no paper figure)",
      {.kind = "mechanism", .preset = "table1-ps1", .run = 1, .transient = 100, .periods = 1},
