@@ -47,12 +47,28 @@ typedef struct bif_column {
     char (*ids)[ATTRACTOR_ID_LEN];
     int *nids;
     double ylo, yhi; /* the progression panels' range: labels stay inside it */
+    int log_grid;    /* the values are evenly spaced in log: a band's step is in ln */
 } bif_column;
 
-#define BIF_MAX_IDS 16
+#define BIF_MAX_IDS  16
+#define BIF_MAX_SEGS 64
+
+/* A stretch of one attractor id on a line of the progression: x[from..to-1], line its line. */
+typedef struct bif_segment {
+    const sweep_point *first;
+    size_t from, to;
+    int line;
+} bif_segment;
 
 /* The figure legend's entries, each made once. */
-enum bif_entry { BIF_UP = 1, BIF_DOWN = 2, BIF_NOPERIOD = 4, BIF_STOPPED = 8 };
+enum bif_entry {
+    BIF_UP = 1,
+    BIF_DOWN = 2,
+    BIF_NOPERIOD = 4,
+    BIF_STOPPED = 8,
+    BIF_ENVELOPE = 16,
+    BIF_POINCARE = 32
+};
 
 /* A legend entry without data in the legend panel, once per figure. */
 static void legend_entry(const bif_column *c, int entry, int kind, const plot_style *st,
@@ -80,8 +96,11 @@ static void stopped_bands(const bif_column *c, double step)
         char lab[96];
         snprintf(lab, sizeof lab, "run stopped: %s",
                  pt->status == CAP_LIFTOFF ? "lift-off, N ≤ 0" : cap_status_name(pt->status));
-        plot_band(c->a, pt->value - 0.5 * step, pt->value + 0.5 * step, PLOT_GREY, 0.35, NULL);
-        plot_band(c->b, pt->value - 0.5 * step, pt->value + 0.5 * step, PLOT_GREY, 0.35, NULL);
+        double v = pt->value;
+        double a = c->log_grid ? v * exp(-0.5 * step) : v - 0.5 * step;
+        double b = c->log_grid ? v * exp(0.5 * step) : v + 0.5 * step;
+        plot_band(c->a, a, b, PLOT_GREY, 0.35, NULL);
+        plot_band(c->b, a, b, PLOT_GREY, 0.35, NULL);
         legend_entry(c, BIF_STOPPED, 2, NULL, lab);
     }
 }
@@ -90,16 +109,22 @@ static void stopped_bands(const bif_column *c, double step)
  * the value nearest the middle of its range on the axis, above the line for the upward pass and
  * below it for the downward one (the other way in the top or bottom fifth of the panel, so it
  * stays inside the box); once per id and column. */
-static void segment_label(const bif_column *c, int dir, const sweep_point *first, const double *x,
-                          const double *y, size_t from, size_t to)
+static void segment_label(const bif_column *c, int dir, const sweep_point *first, int by_direction,
+                          const double *x, const double *y, size_t from, size_t to)
 {
     if (!first || !first->attractor.id[0] || to < from + 3)
         return;
+    /* a stretch of a line that changes direction of travel is named by that direction: P1+ and
+     * P1- name mirror partners, never two stretches of one branch */
+    const char *dirword = strchr(first->attractor.id, '+')   ? "forward"
+                          : strchr(first->attractor.id, '-') ? "backward"
+                                                             : NULL;
+    const char *name = by_direction && dirword ? dirword : first->attractor.id;
     for (int k = 0; k < *c->nids; k++)
-        if (!strcmp(c->ids[k], first->attractor.id))
+        if (!strcmp(c->ids[k], name))
             return;
     if (*c->nids < BIF_MAX_IDS)
-        snprintf(c->ids[(*c->nids)++], ATTRACTOR_ID_LEN, "%s", first->attractor.id);
+        snprintf(c->ids[(*c->nids)++], ATTRACTOR_ID_LEN, "%s", name);
     double a = x[from], b = x[to - 1];
     double want = c->logx && a > 0 && b > 0 ? sqrt(a * b) : 0.5 * (a + b);
     size_t mid = from;
@@ -108,12 +133,11 @@ static void segment_label(const bif_column *c, int dir, const sweep_point *first
             mid = k;
     char lab[2 * ATTRACTOR_ID_LEN];
     /* a true minus sign for a backward motion */
-    const char *minus = strchr(first->attractor.id, '-');
+    const char *minus = strchr(name, '-');
     if (minus)
-        snprintf(lab, sizeof lab, "%.*s−%s", (int)(minus - first->attractor.id),
-                 first->attractor.id, minus + 1);
+        snprintf(lab, sizeof lab, "%.*s−%s", (int)(minus - name), name, minus + 1);
     else
-        snprintf(lab, sizeof lab, "%s", first->attractor.id);
+        snprintf(lab, sizeof lab, "%s", name);
     int above = dir > 0;
     if (c->yhi > c->ylo) {
         double f = (y[mid] - c->ylo) / (c->yhi - c->ylo);
@@ -131,7 +155,7 @@ static void segment_label(const bif_column *c, int dir, const sweep_point *first
  * among them, are never joined), a marker where a value has no neighbour of its kind, and open
  * grey circles for the values where no period was found.
  */
-static void progression_series(const bif_column *c, int dir, const plot_style *ls, int recorded)
+static void progression_series(const bif_column *c, int dir, const plot_style *ls)
 {
     const sweep_result *res = c->res;
     size_t n = 0;
@@ -141,7 +165,9 @@ static void progression_series(const bif_column *c, int dir, const plot_style *l
     double *px = malloc((n + 1) * sizeof *px), *py = malloc((n + 1) * sizeof *py);
     double *nx = malloc((n + 1) * sizeof *nx), *ny = malloc((n + 1) * sizeof *ny);
     if (x && y && px && py && nx && ny) {
-        size_t m = 0, np = 0, nn = 0, seg = 0;
+        size_t m = 0, np = 0, nn = 0, seg = 0, nseg = 0;
+        bif_segment segs[BIF_MAX_SEGS];
+        int line = 0;
         const sweep_point *prev = NULL, *first = NULL;
         for (size_t i = 0; i < res->n; i++) {
             const sweep_point *pt = &res->pts[i];
@@ -161,12 +187,14 @@ static void progression_series(const bif_column *c, int dir, const plot_style *l
             /* a new run of one id: where the line breaks, or where its id changes on it (a
              * branch whose progression passes through zero) */
             if (m > 0 && (!joined || strcmp(first->attractor.id, pt->attractor.id))) {
-                segment_label(c, dir, first, x, y, seg, m);
+                if (nseg < BIF_MAX_SEGS)
+                    segs[nseg++] = (bif_segment){first, seg, m, line};
                 first = NULL;
             }
             if (!joined && m > 0) {
                 x[m] = y[m] = NAN; /* break the line */
                 m++;
+                line++;
             }
             if (!first) {
                 seg = m;
@@ -176,8 +204,14 @@ static void progression_series(const bif_column *c, int dir, const plot_style *l
             y[m++] = pt->avg_progression;
             prev = pt;
         }
-        if (m > 0)
-            segment_label(c, dir, first, x, y, seg, m);
+        if (m > 0 && nseg < BIF_MAX_SEGS)
+            segs[nseg++] = (bif_segment){first, seg, m, line};
+        for (size_t k = 0; k < nseg; k++) {
+            int many = 0; /* its line has stretches of other ids */
+            for (size_t j = 0; j < nseg; j++)
+                many |= segs[j].line == segs[k].line && j != k;
+            segment_label(c, dir, segs[k].first, many, x, y, segs[k].from, segs[k].to);
+        }
         /* values alone between breaks get a marker */
         for (size_t k = 0; k < m; k++) {
             int alone = isfinite(x[k]) && (k == 0 || !isfinite(x[k - 1])) &&
@@ -195,8 +229,7 @@ static void progression_series(const bif_column *c, int dir, const plot_style *l
         plot_points(c->b, px, py, np, &ps, NULL);
         if (nn) {
             char lab[96];
-            snprintf(lab, sizeof lab, "no period ≤ %d within %d periods", ANALYSIS_MAX_PERIOD,
-                     recorded);
+            snprintf(lab, sizeof lab, "no period ≤ %d found", ANALYSIS_MAX_PERIOD);
             plot_style os = plot_style_points(0x555555, 6, 1);
             os.open = 1;
             plot_points(c->b, nx, ny, nn, &os, NULL);
@@ -209,6 +242,43 @@ static void progression_series(const bif_column *c, int dir, const plot_style *l
     free(py);
     free(nx);
     free(ny);
+}
+
+/* The swing's envelope of one direction of a sweep in the Poincare panel: theta_min and
+ * theta_max over the steady window, thin lines broken where the motion changes. */
+static void envelope_series(const bif_column *c, int dir, unsigned color)
+{
+    const sweep_result *res = c->res;
+    double *x = malloc((2 * res->n + 1) * sizeof *x);
+    double *y0 = malloc((2 * res->n + 1) * sizeof *y0), *y1 = malloc((2 * res->n + 1) * sizeof *y1);
+    if (x && y0 && y1) {
+        size_t m = 0;
+        const sweep_point *prev = NULL;
+        for (size_t i = 0; i < res->n; i++) {
+            const sweep_point *pt = &res->pts[i];
+            if (pt->dir != dir)
+                continue;
+            if (pt->status != CAP_OK || !isfinite(pt->theta_min)) {
+                prev = NULL;
+                continue;
+            }
+            if (m > 0 && !(prev && fig_same_attractor(prev, pt))) {
+                x[m] = y0[m] = y1[m] = NAN;
+                m++;
+            }
+            x[m] = pt->value;
+            y0[m] = pt->theta_min;
+            y1[m++] = pt->theta_max;
+            prev = pt;
+        }
+        plot_style es = plot_style_line(color, 1.0);
+        plot_line(c->a, x, y0, m, &es, NULL);
+        plot_line(c->a, x, y1, m, &es, NULL);
+        legend_entry(c, BIF_ENVELOPE, 0, &es, "θ_{min}, θ_{max} over the steady window");
+    }
+    free(x);
+    free(y0);
+    free(y1);
 }
 
 /* One column: the Poincare theta of every value and the progression under it, coloured by
@@ -251,13 +321,16 @@ static int bif_draw(const fig_request *q, const bif_column *c, double step)
             ps.size = 2.6;
         }
         plot_points(c->a, bx, by, nb, &ps, NULL);
+        if (!both)
+            legend_entry(c, BIF_POINCARE, 1, &ps, "Poincaré θ (τ = nT)");
         plot_style ls = plot_style_series(dir > 0 ? 0 : 1);
         ls.width = 2.2;
         ls.marker = PLOT_MARK_NONE;
-        progression_series(c, dir, &ls, q->r.rc.periods);
+        progression_series(c, dir, &ls);
+        envelope_series(c, dir, dir > 0 ? 0x404040 : PLOT_VERMILION);
         if (both) {
             char lab[64];
-            snprintf(lab, sizeof lab, "%s %s (dots and line)",
+            snprintf(lab, sizeof lab, "%s %s (Poincaré θ above, progression below)",
                      dir > 0 ? "increasing" : "decreasing",
                      params_info((size_t)q->r.sw.param)->symbol);
             plot_style es = ls;
@@ -272,9 +345,9 @@ static int bif_draw(const fig_request *q, const bif_column *c, double step)
     plot_hline(c->b, 0, &z, NULL);
     char xl[96], t[160];
     fig_param_axis(q->r.sw.param, xl, sizeof xl);
-    plot_labels(c->a, xl, "Poincaré θ (rad)");
+    plot_labels(c->a, xl, "θ (rad)");
     plot_labels(c->b, xl, "ΔX per period (l)");
-    snprintf(t, sizeof t, "θ at τ = nT, %s", c->how);
+    snprintf(t, sizeof t, "θ at τ = nT and its range, %s", c->how);
     plot_title(c->a, t);
     snprintf(t, sizeof t, "average progression, %s", c->how);
     plot_title(c->b, t);
@@ -291,11 +364,16 @@ static void sweep_range(const sweep_result *r, int what, double *lo, double *hi)
         if (what) {
             *lo = fmin(*lo, pt->avg_progression);
             *hi = fmax(*hi, pt->avg_progression);
-        } else
+        } else {
             for (int k = 0; k < pt->npoincare; k++) {
                 *lo = fmin(*lo, pt->theta_poincare[k]);
                 *hi = fmax(*hi, pt->theta_poincare[k]);
             }
+            if (isfinite(pt->theta_min)) {
+                *lo = fmin(*lo, pt->theta_min);
+                *hi = fmax(*hi, pt->theta_max);
+            }
+        }
     }
 }
 
@@ -327,7 +405,9 @@ int fig_bifurcation(fig_request *q, fig_result *out)
         return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
     }
     double lo = fmin(q->r.sw.from, q->r.sw.to), hi = fmax(q->r.sw.from, q->r.sw.to);
-    double step = q->r.sw.steps > 1 ? (hi - lo) / (q->r.sw.steps - 1) : fmax(0.01 * hi, 1e-6);
+    int log_grid = q->r.sw.spacing == SWEEP_LOG && lo > 0;
+    double step = q->r.sw.steps > 1 ? (log_grid ? log(hi / lo) : hi - lo) / (q->r.sw.steps - 1)
+                                    : fmax(0.01 * hi, 1e-6);
     int logx =
         q->xscale == FIG_XSCALE_LOG || (q->xscale == FIG_XSCALE_AUTO && lo > 0 && hi >= 50 * lo);
     if (logx && !(lo > 0)) {
@@ -357,7 +437,8 @@ int fig_bifurcation(fig_request *q, fig_result *out)
                           ids,
                           &nids,
                           ylo[1],
-                          yhi[1]};
+                          yhi[1],
+                          log_grid};
         if (!c && q->r.sw.ic == SWEEP_FOLLOW)
             col.how = "following the attractor";
         if (bif_draw(q, &col, step) != PLOT_OK) {
