@@ -8,6 +8,10 @@
 
 #include "status.h"
 
+#define OPT_CMD                                                                                    \
+    "capsule optimize --preset table2-ps2 --param rho:0.05:1.5 --param nu:0.01:5.1 "               \
+    "--theta-range -1.5707963267948966:1.5707963267948966 --grid 21 --pareto speed,cost"
+
 int report_optimum(report_ctx *c, FILE *f)
 {
     cli_run r;
@@ -28,6 +32,11 @@ int report_optimum(report_ctx *c, FILE *f)
         return -1;
     }
     fig_optimum_markdown(f, &o);
+    fputs("Commands: `" OPT_CMD "` prints the fastest and the cheapest design with the rod "
+          "above the horizontal and the Pareto front (its search without that bound starts "
+          "elsewhere and may end at another fastest motion); `capsule run --preset table2-ps2 "
+          "--set nu=1.3` the paper's point.\n\n",
+          f);
     const design_point *b = &o.res.best, *p = &o.paper;
     if (o.res.have_best && p->verdict == DESIGN_OK) {
         char ours[200];
@@ -39,7 +48,7 @@ int report_optimum(report_ctx *c, FILE *f)
                        "rho = 0.9, nu = 1.3", ours,
                        "both searched at once (the paper swept one with the other fixed), the rod "
                        "kept above the horizontal",
-                       "pareto-rho-nu.png", "`capsule optimize --preset table2-ps2`");
+                       "pareto-rho-nu.png", "`" OPT_CMD "`");
     }
     fig_optimum_free(&o);
     cli_run_free(&r);

@@ -141,7 +141,8 @@ const report_figure report_figures[] = {
       .steps = 103,
       .spacing = 1,
       .follow = 1},
-     "Table 2 PS2, nu swept 0.01..5.1 in 103 values evenly spaced in log, each run's transient until its Poincare "
+     "Table 2 PS2, nu swept 0.01..5.1 in 103 values evenly spaced in log, each run's transient "
+     "until its Poincare "
      "map has converged, then 100 periods: (a, c) fresh start "
      "at each value, (b, d) following the attractor up and down; nu on a log axis",
      "From the fresh start, nu below about 0.27 lands on the mirror image of the forward "

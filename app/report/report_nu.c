@@ -108,12 +108,13 @@ static int nu_amplitude(report_ctx *c, FILE *f)
             "The paper: \"as ν increases, the angular displacement decreases monotonously\" "
             "(Fig. 8a).\n\n"
             "Ours: the swing narrows from both ends: θ runs from %.4f to %.4f rad at ν = 0.01 "
-            "and from %.4f to %.4f at 5.1 (%s, %s), and along the sweep that follows the "
-            "forward orbit its width grows at %d and its upper end rises at %d of its %d steps "
-            "(%s). The Poincaré θ (θ at τ = nT, the points of Fig. 8a) rises meanwhile, from "
+            "and from %.4f to %.4f at 5.1 (%s, %s); along the sweep that follows the "
+            "forward orbit, of its %d steps in ν the width grows at %d and the upper end "
+            "rises at %d (%s). The Poincaré θ (θ at τ = nT, the points of Fig. 8a) rises "
+            "meanwhile, from "
             "%.4f to %.4f rad.\n\n",
             th[0][0], th[0][1], th[1][0], th[1][1], report_q(q[0], sizeof q[0], o[0]),
-            report_q(q[1], sizeof q[1], o[1]), widen, maxrise, pts > 0 ? pts - 1 : 0,
+            report_q(q[1], sizeof q[1], o[1]), pts > 0 ? pts - 1 : 0, widen, maxrise,
             report_q(q[2], sizeof q[2], fo), pc[0], pc[1]);
     fputs("Why: the two are different things. A curve of θ that falls with ν is the swing's "
           "upper end θ_max or its width, not the Poincaré section, which rises; the paper's "

@@ -49,11 +49,11 @@ int report_plane(report_ctx *c, FILE *f)
     else
         fputs("\n\n", f);
     fprintf(f,
-            "Why: %s. The chaotic cells lie at light damping (ν below about 0.2), where "
-            "the basins interleave (fig-basins-nu01.png). Panel (a) of the figure shows the "
-            "regions of the map with the curves of the continuation across them (folds, "
-            "period doublings, the pitchfork, the onset of sticking, zero progression), "
-            "panel (b) the exponent.\n\n"
+            "Why: %s. The chaotic cells lie at light damping, next to the lift-off region "
+            "(panel b), where the basins interleave "
+            "(fig-basins-nu01.png). Panel (a) shows what each cell's run does and the zero "
+            "curve of the progression; `capsule figure curves` without --curve adds the "
+            "curves of every special point (folds, the pitchfork, the onsets of sticking).\n\n"
             "Figure: fig-plane-rho-nu.png.\n\n",
             chaos < 10 ? "agrees: chaos is rare, periodic motion the rule"
                        : "chaos is not rare on this plane");

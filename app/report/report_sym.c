@@ -19,30 +19,50 @@ int report_model(report_ctx *c, FILE *f)
     int have = preset_doc_find("MODEL.md", doc, sizeof doc) == 0;
     const report_out *help = report_exec(c, "run --help", NULL, NULL);
     char q[REPORT_CMD + 16];
-    fputs("## The model, its attractors and its numbers\n\n"
-          "The model (the equations as integrated, the stick-slip switching rules, the normal "
-          "force N and its two variants, and the table of every parameter with its default, "
-          "range and unit) is docs/MODEL.md in the source tree, installed as "
-          "PREFIX/share/doc/capsule/MODEL.md",
+    fputs("## The model\n\n"
+          "The full statement is docs/MODEL.md, installed as PREFIX/share/doc/capsule/MODEL.md",
           f);
     if (have)
         fprintf(f, " (for the program that made this report: %s)", doc);
-    fputs("; the sections cited below are its sections (equations 2, switching 2.2, N 2.3, "
-          "parameters 1.1, attractor ids 5.7). The paper's parameter sets are the shipped "
-          "presets (`capsule presets`).\n\n"
-          "Attractors are named by their period and direction of travel (docs/MODEL.md 5.7): "
-          "P1+ is a motion of period one forcing period that travels forward, P1− its mirror "
-          "image (θ → −θ, X → −X, half a period later), which travels backward at the same "
-          "speed; P1+ and P1− always name such a pair of coexisting attractors. A motion that "
-          "is its own mirror image is marked s (P1s, P3s, P5s) and travels nowhere. A branch "
-          "whose progression changes sign is one motion; its stretches are named by the way "
-          "they travel, forward or backward, never by these ids.\n\n",
+    fputs(". In short, with τ = ω_n t, X = x/l and θ = 0 the pendulum upright (docs/MODEL.md 1), "
+          "the program integrates Eqs. 14-15 as the paper derives them (docs/MODEL.md 2):\n\n"
+          "    θ'' − cos θ X'' − sin θ + ρ θ + ν θ' = h cos ωτ\n"
+          "    (λ+1) X'' − cos θ θ'' + sin θ θ'² + F = 0\n\n"
+          "with the holding force D = cos θ θ'' − sin θ θ'² and the normal force "
+          "N = (λ+1) − sin θ θ'' − cos θ θ'² − (ρθ + νθ') sin θ (the paper's Eq. 4; "
+          "`normal_force=rigid` drops the last term, docs/MODEL.md 2.3). Coulomb friction: "
+          "F = +μ+ N sliding forward, −μ− N sliding backward, and F = D while stuck "
+          "(X' = 0, X'' = 0). Switching (docs/MODEL.md 2.2): the capsule stays stuck while "
+          "−μ− N ≤ D ≤ μ+ N, starts to slide the instant D leaves that band, and when a slide "
+          "stops (X' = 0) sticks if D is inside the band, else slides the other way; N ≤ 0 is "
+          "lift-off and ends the run. Every switch is an event located to 1e-12 in τ on an "
+          "adaptive integrator's dense output (DOP853, tolerance 1e-10 to 1e-11; "
+          "docs/MODEL.md 2.7-2.8). Two variants reproduce the paper's numerics: "
+          "`friction=sign` (its smoothed Sign(), no stick events, docs/MODEL.md 2.5) and "
+          "`equations=eq18` (its Eq. 18 as printed, 2.6).\n\n"
+          "| parameter | meaning | Table 2 PS1 / PS2 / PS3 |\n|---|---|---|\n"
+          "| ρ = k/(m g l) | torsion stiffness | swept / 0.9 / 1.2 |\n"
+          "| ν = c/(m l² ω_n) | pivot damping | 0.8 / swept / 0.6 |\n"
+          "| h = A/(m g l) | torque amplitude | 1 / 1 / 0.5 (assumed) |\n"
+          "| ω = Ω/ω_n | forcing frequency | 1.7 / 1.7 / 0.314 (assumed) |\n"
+          "| λ = M/m | mass ratio | 3.6 / 3.6 / 10 |\n"
+          "| μ+ = μ− | Coulomb friction | 0.01 / 0.01 / 0.01 |\n\n"
+          "with m = 0.138 kg, l = 0.3 m, g = 9.81 m/s² and the start (θ, θ', X, X')(0) = "
+          "(π/3, 0, 0, 0); every parameter with its range and unit is docs/MODEL.md 1.1, the "
+          "sets are the shipped presets (`capsule presets`, docs/MODEL.md 6).\n\n",
+          f);
+    fputs("Attractor ids (docs/MODEL.md 5.7): P1+ is a motion of one forcing period that "
+          "travels forward, P1− its mirror image (θ → −θ, X → −X, half a period later), "
+          "which travels backward at the same speed; P1+ and P1− always name such a pair. A "
+          "motion that is its own mirror image is marked s (P1s, P3s, P5s: period 1, 3, 5) "
+          "and travels nowhere. One branch whose progression changes sign is one motion; its "
+          "stretches are named forward and backward, never by these ids.\n\n",
           f);
     fprintf(f,
-            "Numbers: progression in cm per forcing period, angles in rad (θ = 0 upright), "
-            "time τ = ω_n t. An average is over the recorded periods after the transient, and "
-            "the transient ends when the stroboscopic map has converged, unless a command "
-            "fixes it with --transient N (%s); each figure's footer says which.\n\n",
+            "Numbers: progression in cm per forcing period, angles in rad, time in τ. An "
+            "average is over the recorded periods after the transient; the transient ends "
+            "when the stroboscopic map has converged unless a command fixes it with "
+            "--transient N (%s); each figure's footer says which.\n\n",
             report_q(q, sizeof q, help));
     return have ? 0 : -1;
 }
