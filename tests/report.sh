@@ -1,11 +1,17 @@
 #!/bin/sh
 # capsule report: every figure it lists is written (a non-trivial PNG), report.md names each
 # file with the command that makes it alone, and that command run alone gives the same image
-# byte for byte. A bad --preset is one error and exit 2, before any figure is made. A report
-# from a preset whose path has spaces in it (made beside the first) works, and its commands
-# quote the path so that a shell runs them as they are.
+# byte for byte. Every number of its sections comes with the command that prints it
+# (tests/report_nocmd.awk lists the paragraphs and table rows that give a number without one),
+# and the cheap commands (run, stability, lyapunov, info, continue), run alone, print every
+# number the text gives just before them (tests/report_pairs.awk pairs them,
+# tests/report_has.awk compares to the precision written). A bad --preset is one error and
+# exit 2, before any figure is made. A report from a preset whose path has spaces in it (made
+# beside the first) works, and its commands quote the path so that a shell runs them as they
+# are.
 set -u
 CAPSULE=${CAPSULE:-build/capsule}
+t=$(dirname "$0")
 d=$(mktemp -d)
 trap 'rm -rf "$d"' EXIT
 fail=0
@@ -19,68 +25,70 @@ if ! "$CAPSULE" report -o "$d/r" >/dev/null 2>"$d/err"; then
     cat "$d/err"
     exit 1
 fi
+r="$d/r/report.md"
 n=0
-for f in $(sed -n 's/^##* .*: \([a-z0-9-]*\.png\)$/\1/p' "$d/r/report.md"); do
+for f in $(sed -n 's/^##* .*: \([a-z0-9-]*\.png\)$/\1/p' "$r"); do
     n=$((n + 1))
     if [ ! -s "$d/r/$f" ] || [ "$(wc -c <"$d/r/$f")" -lt 20000 ]; then
         echo "report: $f missing or too small"
         fail=1
     fi
-    grep -q "^- Command: \`capsule figure .* -o $f\`" "$d/r/report.md" || {
+    grep -q "^- Command: \`capsule figure .* -o $f\`" "$r" || {
         echo "report: no command for $f"
         fail=1
     }
 done
-[ "$n" -ge 17 ] || { echo "report: only $n figures listed"; fail=1; }
+[ "$n" -ge 20 ] || { echo "report: only $n figures listed"; fail=1; }
 [ "$(ls "$d/r"/*.png | wc -l)" -eq "$n" ] || { echo "report: files and index disagree"; fail=1; }
-# one section per paper claim (docs/MODEL.md 7), and the evidence sections
-r="$d/r/report.md"
-for h in "## The symmetry theta -> -theta" "### Grazing of the angular displacement at rho = 0.25" \
-    "### The extrema of the average progression" "### No net progress at rho = 0.5 and 0.7" \
-    "## Progression for rho > 1" "### Period-1 throughout" \
-    "### The angular amplitude falls monotonically" "### Optimum at nu = 1.3" \
-    "## Table 2 PS3 (Fig. 14)" "## What the integrator, Sign() and the misprinted Eq. 18 explain" \
-    "## Optimal viscoelastic parameters: speed, energy and cost"; do
+# the model stated, one section per paper claim (docs/MODEL.md 7), and the evidence sections
+for h in "## The model" "## The mirror symmetry" "### Grazing at ρ = 0.25" \
+    "### The extrema of the progression" "### No net progress at ρ = 0.5 and 0.7" \
+    "### Progression for ρ > 1" "### Period one throughout" \
+    "### The angular displacement decreases monotonically" "### The optimum at ν = 1.3" \
+    "## Mainly periodic?" "## Table 2 PS3 (Fig. 14)" "## The paper's numerics" \
+    "## Optimal viscoelastic parameters"; do
     grep -qF "$h" "$r" || { echo "report: no section \"$h\""; fail=1; }
 done
-grep -q "^| claim | the paper | ours | why |" "$r" || { echo "report: no summary table"; fail=1; }
+grep -q "θ'' − cos θ X'' − sin θ + ρ θ + ν θ' = h cos ωτ" "$r" ||
+    { echo "report: Eq. 14 not stated"; fail=1; }
+grep -q "^| claim | the paper | ours | why | figure | command |" "$r" ||
+    { echo "report: no summary table"; fail=1; }
+rows=$(sed -n '/^## Summary/,/^## /p' "$r" | grep -c '^| .* | `capsule [^`]*` |$')
+[ "$rows" -ge 9 ] || { echo "report: $rows summary rows with a command"; fail=1; }
 grep -q "incomplete" "$r" && { echo "report: still marked incomplete"; fail=1; }
 grep -q "failed" "$r" && { echo "report: a computation failed: $(grep failed "$r" | head -1)"; fail=1; }
-# the numbers are the report run's own: the optimum it states is the one capsule continue finds
-rep=$(sed -n 's/.*the maximum is at nu = \([0-9.]*\) .*/\1/p' "$r")
-cont=$("$CAPSULE" continue --preset table2-ps2 --from 5.1 --to 0.01 |
-    sed -n 's/^ *optimum *nu = \([0-9.]*\) .*/\1/p' | head -1)
-if [ -z "$rep" ] || [ -z "$cont" ] ||
-    ! awk -v a="$rep" -v b="$cont" 'BEGIN { exit !(a - b < 1e-6 && b - a < 1e-6) }'; then
-    echo "report: optimum nu '$rep' against capsule continue's '$cont'"
-    fail=1
-fi
-# a motion and its mirror image go at the same speed
-pat="The mirror pairs' speeds agree to \([0-9.e+-]*\) l"
-v=$(sed -n "s/.*$pat.*/\1/p" "$r" | head -1)
-if [ -z "$v" ] || ! awk -v v="$v" 'BEGIN { exit !(v < 1e-8) }'; then
-    echo "report: '$pat' gave '$v', not below 1e-8"
-    fail=1
-fi
-# Eq. 18 as printed is core's model variant: the command the report gives for its row, run at
-# rho = 0.5 and 0.7, prints the row's values there (cm per period, 4 digits)
-row=$(grep '^| Eq. 18 as printed' "$r")
-eqcmd=$(sed -n 's/.*Each value of its row is the cm per period of `capsule \(run [^`]*\)` at that rho.*/\1/p' "$r")
-[ -n "$row" ] && [ -n "$eqcmd" ] || { echo "report: no Eq. 18 row or command"; fail=1; }
-for k in 0.5:7 0.7:8; do
-    rho=${k%:*}
-    want=$(echo "$row" | awk -F'|' -v c="${k#*:}" '{ print $c }' | sed 's/^ *//; s/ cm *$//; s/−/-/')
-    # shellcheck disable=SC2046
-    got=$("$CAPSULE" $(echo "$eqcmd" | sed "s/rho=R/rho=$rho/") --json |
-        sed -n 's/.*"avg_progression_cm": \([^,]*\),.*/\1/p')
-    got=$(awk -v v="$got" 'BEGIN { printf "%.4g", v }')
-    if [ -z "$want" ] || [ "$got" != "$want" ]; then
-        echo "report: Eq. 18 at rho = $rho: the report says '$want' cm, capsule $eqcmd gives '$got'"
-        fail=1
-    fi
-done
+# every number with its command
+awk -f "$t/report_nocmd.awk" "$r" >"$d/nocmd"
+[ -s "$d/nocmd" ] && { echo "report: numbers without a command:"; cat "$d/nocmd"; fail=1; }
+# the creep table: each row's command run alone prints its drift
+sed -n '/^| method | step | drift/,/^$/p' "$r" | sed '1,2d;/^$/d' >"$d/creep"
+[ "$(wc -l <"$d/creep")" -ge 6 ] || { echo "report: no creep table"; fail=1; }
+while IFS='|' read -r _ _ _ drift _ cmd _; do
+    cmd=$(echo "$cmd" | sed 's/^ *`capsule //; s/` *$//')
+    drift=$(echo "$drift" | sed 's/ //g; s/−/-/')
+    # shellcheck disable=SC2086
+    miss=$("$CAPSULE" $cmd 2>&1 | awk -v want="$drift" -f "$t/report_has.awk")
+    [ -z "$miss" ] || { echo "report: capsule $cmd does not print $drift"; fail=1; }
+done <"$d/creep"
+# the numbers the prose gives before the cheap commands, printed by those commands run alone
+awk -f "$t/report_pairs.awk" "$r" >"$d/pairs"
+checked=0
+tab=$(printf '\t')
+while IFS="$tab" read -r nums c1 c2 c3; do
+    case "$c1" in run* | stability* | lyapunov* | info* | continue*) ;; *) continue ;; esac
+    checked=$((checked + 1))
+    # shellcheck disable=SC2086
+    miss=$({
+        echo "$c1 $c2 $c3"
+        "$CAPSULE" $c1 2>&1
+        [ -z "$c2" ] || "$CAPSULE" $c2 2>&1
+        [ -z "$c3" ] || "$CAPSULE" $c3 2>&1
+    } | awk -v want="$nums" -f "$t/report_has.awk")
+    [ -z "$miss" ] || { echo "report: '$miss' not printed by capsule $c1 ${c2:+/ $c2}"; fail=1; }
+done <"$d/pairs"
+[ "$checked" -ge 20 ] || { echo "report: only $checked commands checked"; fail=1; }
 # the listed command of one figure, run alone, reproduces it
-cmd=$(sed -n 's/^- Command: `capsule \(figure well .*\) -o fig12-well.png`$/\1/p' "$d/r/report.md")
+cmd=$(sed -n 's/^- Command: `capsule \(figure well .*\) -o fig12-well.png`$/\1/p' "$r")
 # shellcheck disable=SC2086
 "$CAPSULE" $cmd -o "$d/alone.png" || fail=1
 cmp -s "$d/alone.png" "$d/r/fig12-well.png" || { echo "report: fig12 alone differs"; fail=1; }
@@ -95,7 +103,7 @@ rs="$d/with space/report.md"
 grep -q "incomplete" "$rs" && { echo "report (space): still marked incomplete"; fail=1; }
 [ "$(ls "$d/with space"/*.png | wc -l)" -eq "$n" ] || { echo "report (space): figures missing"; fail=1; }
 np=$(grep -c "^- Command: .* --preset '$d/my presets/ps 1.ini' " "$rs")
-[ "$np" -eq "$(grep -c '^- Command: .* --preset ' "$d/r/report.md")" ] && [ "$np" -ge 15 ] ||
+[ "$np" -eq "$(grep -c '^- Command: .* --preset ' "$r")" ] && [ "$np" -ge 15 ] ||
     { echo "report (space): $np commands quote the preset"; fail=1; }
 cmd=$(sed -n 's/^- Command: `capsule \(figure time .*\) -o fig02-time.png`$/\1/p' "$rs")
 eval "\"\$CAPSULE\" $cmd -o \"\$d/alone-space.png\"" || fail=1
@@ -115,5 +123,5 @@ if [ "$rc" -ne 2 ] || [ "$(wc -l <"$d/err3")" -ne 1 ] || [ -e "$d/bad2/report.md
     echo "report: --set equations=eq18 gave exit $rc: $(cat "$d/err3")"
     fail=1
 fi
-[ "$fail" = 0 ] && echo "report.sh: ok ($n figures)"
+[ "$fail" = 0 ] && echo "report.sh: ok ($n figures, $checked commands re-run)"
 exit $fail

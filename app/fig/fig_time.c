@@ -113,7 +113,7 @@ void fig_phase_size(int nvalues, double *wcm, double *hcm)
 {
     (void)wcm;
     if (nvalues > 1)
-        *hcm = 1.6 + 5.2 * nvalues;
+        *hcm = 1.6 + 4.4 * nvalues; /* four rows and a caption fit a page (19.2 cm) */
 }
 
 int fig_phase(fig_request *q, fig_result *out)

@@ -111,14 +111,6 @@ static int eq36_agreement(const capsule_params *p, const run_config *rc0, int tr
     return st == CAP_OK ? 0 : -1;
 }
 
-/* "1.069 cm" for a progression of l per period of p; returns buf. */
-static const char *report_cm(char *buf, size_t len, const capsule_params *p, double l_per_period)
-{
-    char b[32];
-    snprintf(buf, len, "%s cm", report_num(b, sizeof b, analysis_cm_per_period(p, l_per_period)));
-    return buf;
-}
-
 /* The search with symmetric friction: the steady map, the census, the first cycle. */
 static int search(report_ctx *ctx, const cli_run *r, FILE *f, double *first_best)
 {
@@ -199,7 +191,7 @@ static int search(report_ctx *ctx, const cli_run *r, FILE *f, double *first_best
         snprintf(kinds + strlen(kinds), sizeof kinds - strlen(kinds), "%s%s", k ? ", " : "",
                  b.cat.e[k].id);
     fprintf(f,
-            "- The search, symmetric friction (mu+ = mu- = 0.01): h and omega each over "
+            "- Symmetric friction (mu+ = mu- = 0.01): h and omega each over "
             "[0.1, 3] in 30 values, every point from the paper's start, 100 + 50 periods. "
             "Periodic at %zu points, %zu of them self-symmetric and %zu not; %zu without a "
             "period, %zu lift off. The largest steady drift of any of them is %.1e l per "
@@ -257,6 +249,76 @@ static double h_for(const capsule_params *p0, const run_config *rc, double targe
     return 0.5 * (lo + hi);
 }
 
+/* "cm per period" and the stuck share of `capsule run --preset table2-ps3 EXTRA`; 0 or -1. */
+static const report_out *ps3_run(report_ctx *ctx, const char *extra, double *cm, double *stuck)
+{
+    const report_out *o = report_exec(ctx, "run", "table2-ps3", "%s", extra);
+    *cm = *stuck = NAN;
+    if (report_scan(o, 0, 1, "average %*g l/period = %lf cm/period", cm) != 0)
+        return NULL;
+    report_scan(o, 0, 1, "stuck %lf of the time", stuck);
+    return o;
+}
+
+#define PS3_STEADY "--transient 100 --periods 100"
+
+/* The anisotropic friction: the steady drift against mu-/mu+, and the h that gives the paper's
+ * 4.2 cm per cycle with mu- = 3 mu+ (bisection here, then quoted as the run at it). */
+static int ps3_aniso(report_ctx *ctx, const cli_run *r, FILE *f, double *hs)
+{
+    const capsule_params *p = &r->p;
+    static const double ratio[] = {0.25, 0.5, 1, 1.5, 2, 3, 4};
+    fputs("Anisotropic friction breaks the symmetry (docs/MODEL.md 3.1), and the steady motion "
+          "then travels (fig14-anisotropic.png):\n\n"
+          "| μ−/μ+ | steady drift (cm per cycle) | stuck share | command |\n|---|---|---|---|\n",
+          f);
+    int bad = 0;
+    for (size_t i = 0; i < sizeof ratio / sizeof ratio[0]; i++) {
+        char extra[160], q[REPORT_CMD + 16], b[32];
+        snprintf(extra, sizeof extra, "--set mu_m=%g " PS3_STEADY, ratio[i] * p->mu_p);
+        double cm, st;
+        const report_out *o = ps3_run(ctx, extra, &cm, &st);
+        if (!o) {
+            bad = 1;
+            continue;
+        }
+        fprintf(f, "| %g | %s | %.4f | %s |\n", ratio[i], report_num(b, sizeof b, cm), st,
+                report_q(q, sizeof q, o));
+    }
+    capsule_params qp = *p;
+    qp.mu_m = 3 * qp.mu_p;
+    *hs = h_for(&qp, &r->rc, 4.2 / (100 * qp.l), 0.5, 1.0);
+    if (!isfinite(*hs)) {
+        fputs("\n(no h in [0.5, 1] gives 4.2 cm per cycle with μ− = 3 μ+)\n\n", f);
+        return bad;
+    }
+    qp.h = *hs;
+    double drift, stick;
+    char seq[200], extra[160], q[REPORT_CMD + 16], b[32];
+    steady(&qp, &r->rc, &drift, &stick, seq, sizeof seq);
+    snprintf(extra, sizeof extra, "--set mu_m=%g --set h=%.4f " PS3_STEADY, qp.mu_m, *hs);
+    const report_out *o = report_exec(ctx, "run", "table2-ps3", "%s", extra);
+    double cm = NAN, vel = NAN, st = NAN;
+    if (report_scan(o, 0, 2, "average %*g l/period = %lf cm/period, mean velocity %lf cm/s", &cm,
+                    &vel) ||
+        report_scan(o, 0, 1, "stuck %lf of the time", &st)) {
+        report_failed(f, o);
+        return -1;
+    }
+    fprintf(f,
+            "\nThe capsule goes the way its friction is weaker, and once μ− is about twice μ+ it "
+            "never slides backward: each cycle is a forward slip and a stuck rest, the "
+            "always-forward stick-slip motion of the paper's Sect. 4.2. With μ− = %g, three "
+            "times μ+, "
+            "h = %.4f gives the paper's numbers in the steady state: %s cm per cycle at %.3f "
+            "cm/s, stuck %.4f of the time (%s; %s). That is a fit of two free values (h and "
+            "μ−/μ+) to one number, not evidence that the paper's friction was anisotropic; it "
+            "shows what Fig. 14 needs.\n\n",
+            qp.mu_m, *hs, report_num(b, sizeof b, cm), vel, st, seq[0] ? seq : "no period",
+            report_q(q, sizeof q, o));
+    return bad;
+}
+
 int report_ps3(report_ctx *ctx, FILE *f)
 {
     report_say(ctx, "Table 2 PS3: the search over (h, omega), anisotropic friction");
@@ -264,89 +326,64 @@ int report_ps3(report_ctx *ctx, FILE *f)
     if (report_run_of(ctx, "table2-ps3", CLI_TASK_RUN, &r) != 0)
         return -1;
     const capsule_params *p = &r.p;
-    double first = from_rest(p, &r.rc, 1), ten = from_rest(p, &r.rc, 10), drift, stick;
-    char seq[200], c1[48], c2[48], c3[48], s[200];
+    double drift, stick, c1, c10, cs, st, Ts = NAN;
+    char seq[200], s[200], q[4][REPORT_CMD + 16], b[3][32];
     steady(p, &r.rc, &drift, &stick, seq, sizeof seq);
+    const report_out *oi = report_exec(ctx, "info", "table2-ps3", NULL);
+    const report_out *o1 = ps3_run(ctx, "--periods 1", &c1, &st);
+    const report_out *o10 = ps3_run(ctx, "", &c10, &st);
+    const report_out *os = ps3_run(ctx, PS3_STEADY, &cs, &st);
+    fputs("## Table 2 PS3 (Fig. 14): about 4.2 cm per cycle at 1.2 cm/s\n\n", f);
+    if (!o1 || !o10 || !os || report_scan(oi, 0, 1, "period T = %*g (tau) = %lf s", &Ts)) {
+        report_failed(f, !o1 ? o1 : !o10 ? o10 : !os ? os : oi);
+        cli_run_free(&r);
+        return -1;
+    }
     fprintf(f,
-            "## Table 2 PS3 (Fig. 14): about 4.2 cm per cycle at 1.2 cm/s\n\n"
-            "The paper's h and omega are illegible; the preset assumes omega = %.3g (a cycle "
-            "of %.2f s, from the paper's own 4.2 cm at 1.2 cm/s) and h = %.3g (a clear "
-            "stick-slip motion; presets/table2-ps3.ini). From rest the capsule moves %s in "
-            "the first cycle, %s per cycle over the first ten, and %s per cycle in the steady "
-            "state (%s, stuck %.0f%% of the time): only the first cycle moves it (Fig. 14a), "
+            "The paper's h and ω are illegible; the preset assumes ω = %.3g (a cycle of %.4g "
+            "s, %s, from the paper's own 4.2 cm at 1.2 cm/s) and h = %.3g (a clear stick-slip "
+            "motion). From rest the capsule moves %s cm in the first cycle (%s), %s cm per "
+            "cycle over the first ten (%s), and %s cm per cycle in the steady state, stuck "
+            "%.4f of the time (%s; the motion %s): only the first cycle moves it (Fig. 14a), "
             "then it shuttles in place (Fig. 14b).\n\n",
-            p->omega, 2 * M_PI / (p->omega * params_omega_n(p)), p->h,
-            report_cm(c1, sizeof c1, p, first), report_cm(c2, sizeof c2, p, ten),
-            report_cm(c3, sizeof c3, p, drift), seq[0] ? seq : "no period", 100 * stick);
-    double first_best = NAN;
+            p->omega, Ts, report_q(q[0], sizeof q[0], oi), p->h, report_num(b[0], 32, c1),
+            report_q(q[1], sizeof q[1], o1), report_num(b[1], 32, c10),
+            report_q(q[2], sizeof q[2], o10), report_num(b[2], 32, cs), st,
+            report_q(q[3], sizeof q[3], os), seq[0] ? seq : "has no period");
+    double first_best = NAN, hs = NAN;
+    fputs("The search (computed in the report run; no single command prints these numbers):\n", f);
     int bad = search(ctx, &r, f, &first_best);
-    /* anisotropic friction */
-    static const double ratio[] = {0.25, 0.5, 0.75, 1, 1.5, 2, 3, 4};
-    fprintf(f,
-            "- Anisotropic friction breaks the symmetry (docs/MODEL.md 3.1), and the steady motion "
-            "then travels (fig14-anisotropic.png): at the preset's h = %.3g, omega = %.3g, "
-            "mu+ = %.3g, the steady drift per cycle against mu-/mu+ is\n\n"
-            "| mu-/mu+ |",
-            p->h, p->omega, p->mu_p);
-    for (size_t i = 0; i < sizeof ratio / sizeof ratio[0]; i++)
-        fprintf(f, " %g |", ratio[i]);
-    fputs("\n|---|", f);
-    for (size_t i = 0; i < sizeof ratio / sizeof ratio[0]; i++)
-        fputs("---|", f);
-    fputs("\n| cm per cycle |", f);
-    for (size_t i = 0; i < sizeof ratio / sizeof ratio[0]; i++) {
-        capsule_params q = *p;
-        q.mu_m = ratio[i] * q.mu_p;
-        double d, st;
-        steady(&q, &r.rc, &d, &st, NULL, 0);
-        fprintf(f, " %s |", report_cm(c1, sizeof c1, &q, d));
-    }
-    capsule_params q = *p;
-    q.mu_m = 3 * q.mu_p;
-    double target = 4.2 / (100 * q.l), hs = h_for(&q, &r.rc, target, 0.5, 1.0);
-    fputs("\n\n", f);
-    if (isfinite(hs)) {
-        q.h = hs;
-        steady(&q, &r.rc, &drift, &stick, seq, sizeof seq);
-        fprintf(f,
-                "  The capsule goes the way its friction is weaker, and once mu- is about twice "
-                "mu+ it never slides backward: each cycle is a forward slip and a stuck rest, "
-                "the always-forward stick-slip motion of the paper's Sect. 4.2. With mu- = "
-                "3 mu+ = %.3g at the preset's omega, h = %.4f gives the paper's numbers in the "
-                "steady state: %s per cycle, %.2f cm/s, stuck %.0f%% of the time (%s). That is "
-                "a fit of two free values (h and mu-/mu+) to one number, not evidence that the "
-                "paper's friction was anisotropic; it shows what Fig. 14 needs.\n\n",
-                q.mu_m, hs, report_cm(c1, sizeof c1, &q, drift), analysis_velocity_cm_s(&q, drift),
-                100 * stick, seq[0] ? seq : "no period");
-    } else {
-        fputs("  (no h in [0.5, 1] gives 4.2 cm per cycle with mu- = 3 mu+)\n\n", f);
-    }
+    fputc('\n', f);
+    bad |= ps3_aniso(ctx, &r, f, &hs);
+    capsule_params qp = *p;
+    qp.mu_m = 3 * qp.mu_p;
+    qp.h = hs;
     double okst = NAN, oksl = NAN, okst3 = NAN, oksl3 = NAN;
     eq36_agreement(p, &r.rc, 100, 10, &okst, &oksl);
     if (isfinite(hs))
-        eq36_agreement(&q, &r.rc, 100, 10, &okst3, &oksl3);
+        eq36_agreement(&qp, &r.rc, 100, 10, &okst3, &oksl3);
     fprintf(f,
-            "- The paper's stick criterion, Eq. 36, drawn under Fig. 14's panels: over 10 steady "
-            "cycles its margin is >= 0 (\"no sliding\") in %.0f%% of the time the capsule is "
-            "stuck and in %.0f%% of the time it slides (with mu- = 3 mu+ and h = %.3f: %.0f%% "
-            "and %.0f%%). Eq. 36 is not the model's stick condition: its horizontal force has "
-            "a rho theta cos(theta) term that Eq. 15 does not (the spring torque acts between "
-            "the pendulum and the capsule, inside the system), and its normal force lacks the "
-            "damping term of Eq. 4 (docs/MODEL.md 2.2, 4). The program's stick test is the band "
-            "-mu- N <= D <= mu+ N of Eqs. 14-15, which holds by construction while stuck; the "
-            "margin is drawn as the paper's diagnostic, and it cannot predict where this motion "
-            "sticks.\n\n",
+            "The paper's stick criterion, Eq. 36, drawn under Fig. 14's panels (computed in the "
+            "report run; no single command prints these numbers): over 10 steady cycles its "
+            "margin is >= 0 (\"no sliding\") in %.0f%% of the time the capsule is stuck and in "
+            "%.0f%% of the time it slides (with μ− = 3 μ+ and h = %.4f: %.0f%% and %.0f%%). Eq. "
+            "36 is not the model's stick condition: its horizontal force has a ρ θ cos θ term "
+            "that Eq. 15 does not (the spring torque acts inside the system), and its normal "
+            "force lacks the damping term of Eq. 4 (docs/MODEL.md 2.2, 4). The program's stick "
+            "test is the band of Eqs. 14-15, which holds by construction while stuck.\n\n"
+            "Figure: fig14-stickslip.png, fig14-anisotropic.png, "
+            "fig14-stickslip-anisotropic.png.\n\n",
             100 * okst, 100 * oksl, hs, 100 * okst3, 100 * oksl3);
     snprintf(s, sizeof s,
-             "steady drift 0 at every (h, omega); the first cycle from rest reaches %.2f cm",
+             "steady drift 0 at every (h, ω) searched; the first cycle from rest reaches %.2f cm",
              first_best);
     char why[240];
     snprintf(why, sizeof why,
-             "the symmetry forbids a steady drift; mu- = 3 mu+ with h = %.3f gives the paper's "
+             "the symmetry forbids a steady drift; μ− = 3 μ+ with h = %.4f gives the paper's "
              "numbers",
              hs);
     report_row_add(ctx, "PS3 moves 4.2 cm per cycle at 1.2 cm/s (Fig. 14)", "4.2 cm, 1.2 cm/s", s,
-                   why, "fig14-stickslip.png", "`capsule run --preset table2-ps3`");
+                   why, "fig14-stickslip.png", q[1]);
     cli_run_free(&r);
     return bad;
 }

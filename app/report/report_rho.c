@@ -103,23 +103,24 @@ static int rho_grazing(report_ctx *c, const report_out *cont, const report_speci
         fputs("**The swing's crossings could not be computed.**\n\n", f);
         return -1;
     }
-    fprintf(f,
-            "Why, and what the paper leaves out: the one thing that changes near 0.25 is where "
-            "the pendulum swings (θ = 0 upright, π/2 horizontal, π hanging: docs/MODEL.md 1). "
-            "As the spring softens the swing sinks: its lower end passes the horizontal at "
-            "ρ = %.4f (θ from %.4f to %.4f rad, %s), the whole swing lies below the horizontal "
-            "from ρ = %.4f down (θ from %.4f, %s), and its lower end passes the hanging "
-            "position at ρ = %.4f (θ up to %.4f, %s). The onset of sticking at ρ = %.8f comes "
-            "where the upper turning point reaches the horizontal: θ from %.4f rad there "
-            "(%s). Below ρ = %.4f the rod swings through the hanging position; a real capsule "
-            "needs room for that below the pivot, which the model does not ask for, and the "
-            "paper's \"grazing\" may be this swing reaching the bottom: the model has no event "
-            "there, so neither has the branch.\n\n"
-            "Figure: fig03-continuation-rho.png (the branch and its special points), "
-            "fig03-bifurcation-rho.png (the swing's envelope, panel a).\n\n",
-            r_half_max, a[0], a[1], report_q(q1, sizeof q1, oa), r_half_min, b[0],
-            report_q(q2, sizeof q2, ob), r_pi, d[1], report_q(q3, sizeof q3, od), sp[ist].value,
-            e[0], report_q(q4, sizeof q4, oe), r_pi);
+    fprintf(
+        f,
+        "Why, and what the paper leaves out: what changes in that range of ρ is where "
+        "the pendulum swings (θ = 0 upright, π/2 horizontal, π hanging: docs/MODEL.md 1). "
+        "As the spring softens the swing sinks: its lower end passes the horizontal at "
+        "ρ = %.4f (θ from %.4f to %.4f rad, %s), the whole swing lies below the horizontal "
+        "from ρ = %.4f down (θ from %.4f, %s), and its lower end passes the hanging "
+        "position at ρ = %.4f (θ up to %.4f, %s). The onset of sticking comes "
+        "where the upper turning point reaches the horizontal: θ from %.4f rad at "
+        "ρ = %.4f (%s). Below ρ = %.4f the rod swings through the hanging position; a real capsule "
+        "needs room for that below the pivot, which the model does not ask for, and the "
+        "paper's \"grazing\" may be this swing reaching the bottom: the model has no event "
+        "there, so neither has the branch.\n\n"
+        "Figure: fig03-continuation-rho.png (the branch and its special points), "
+        "fig03-bifurcation-rho.png (the swing's envelope, panel a).\n\n",
+        r_half_max, a[0], a[1], report_q(q1, sizeof q1, oa), r_half_min, b[0],
+        report_q(q2, sizeof q2, ob), r_pi, d[1], report_q(q3, sizeof q3, od), e[0], sp[ist].value,
+        report_q(q4, sizeof q4, oe), r_pi);
     char ours[240];
     snprintf(ours, sizeof ours, "no event at 0.25; the first, sticking, at %.4f", sp[ist].value);
     report_q(q1, sizeof q1, cont);
@@ -210,9 +211,10 @@ static int rho_zeros(report_ctx *c, FILE *f)
                 z0, zr, zn, report_q(qz, sizeof qz, zo));
     else
         fputs("\n\n", f);
-    fputs("Why: 0.5 lies next to a zero of our curve, so it agrees; 0.7 lies past our last "
-          "zero, on the climb to the maximum, so it crawls forward: the shift of the whole "
-          "curve (above).\n\nFigure: fig07-displacement-rho-low.png, fig-plane-rho-nu.png.\n\n",
+    fputs("Why: the paper's first value lies near a zero of our curve, so it nearly agrees; "
+          "its second lies past our last zero, on the climb to the maximum, so the capsule "
+          "crawls forward there: the shift of the whole curve (above).\n\nFigure: "
+          "fig07-displacement-rho-low.png, fig-plane-rho-nu.png.\n\n",
           f);
     char ours[240];
     snprintf(ours, sizeof ours, "%s cm per period at 0.5, %s at 0.7", b[0], b[1]);
