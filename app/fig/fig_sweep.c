@@ -406,6 +406,7 @@ int fig_bifurcation(fig_request *q, fig_result *out)
     }
     double lo = fmin(q->r.sw.from, q->r.sw.to), hi = fmax(q->r.sw.from, q->r.sw.to);
     int log_grid = q->r.sw.spacing == SWEEP_LOG && lo > 0;
+    double lstep = q->r.sw.steps > 1 && lo > 0 ? log(hi / lo) / (q->r.sw.steps - 1) : 0.01;
     double step = q->r.sw.steps > 1 ? (log_grid ? log(hi / lo) : hi - lo) / (q->r.sw.steps - 1)
                                     : fmax(0.01 * hi, 1e-6);
     int logx =
@@ -450,8 +451,9 @@ int fig_bifurcation(fig_request *q, fig_result *out)
     for (int i = 0; i < 2 * cols; i++) {
         plot_panel *pp = plot_get_panel(f, i);
         plot_legend(pp, pp == leg ? PLOT_LEGEND_BELOW : PLOT_LEGEND_NONE);
-        if (hi > lo)
-            plot_xlim(pp, lo, hi);
+        if (hi > lo) /* half a step beyond the ends: their markers whole inside the box */
+            plot_xlim(pp, log_grid || logx ? lo * exp(-0.5 * lstep) : lo - 0.5 * step,
+                      log_grid || logx ? hi * exp(0.5 * lstep) : hi + 0.5 * step);
         plot_xlog(pp, logx);
         int w = i >= cols;
         if (cols > 1 && yhi[w] > ylo[w]) /* the same scale side by side */

@@ -41,9 +41,11 @@ const report_figure report_figures[] = {
      "down",
      "Exact stick-slip events and an adaptive integrator instead of the paper's Euler-Cromer "
      "with Sign(). A line joins only values on one motion (the same period, never a motion "
-     "and its mirror image); the ids name each stretch: the one branch below the pitchfork is "
-     "P1- where it goes backward and P1+ where it goes forward, and P1s (its own mirror "
-     "image, no progression) beyond. The extrema and zeros of the progression sit at other "
+     "and its mirror image); the one branch below the pitchfork is named by its direction of "
+     "travel, backward and forward, and P1s (its own mirror image, no progression) beyond. "
+     "Panels (a, b) draw the swing's range, theta_min and theta_max, beside the Poincare "
+     "points: the Poincare theta is one instant of the swing, not its amplitude. The extrema and "
+     "zeros of the progression sit at other "
      "rho than the paper's (section \"The elasticity sweep\"), and for rho > 1 the steady "
      "drift is zero (section \"Progression for rho > 1\"). Open circles: no period found, "
      "at the pitchfork near rho = 1 where the orbit's multiplier is near 1 and the transient "
@@ -145,16 +147,13 @@ const report_figure report_figures[] = {
      "until its Poincare "
      "map has converged, then 100 periods: (a, c) fresh start "
      "at each value, (b, d) following the attractor up and down; nu on a log axis",
-     "From the fresh start, nu below about 0.27 lands on the mirror image of the forward "
-     "attractor (P1-) and goes backward at the same speed: the start (pi/3, 0) lies in the "
-     "mirror's basin there (fig-basins-nu01.png), and the line is broken, never joined, "
-     "between the two. The sweep that follows the attractor (b, d) stays forward throughout, "
-     "as the paper's Fig. 8 does. For nu <= 0.05 the lightly damped transient is long (a "
-     "fixed 100 + 100 periods finds no period there) and the fresh start lands, value by "
-     "value, on the forward motion, its mirror image or another, self-symmetric motion that "
-     "coexists at so little damping (section \"The viscosity sweep\" names them; the forward "
-     "orbit is there throughout, stable, period 1). The log axis gives nu < 0.27 "
-     "half the width instead of 5%. The maximum is flat near nu = 1.39 (section)."},
+     "From the paper's start, light damping (nu below about 0.27) lands on the mirror image "
+     "of the forward attractor (P1-, backward at the same speed; the basins of "
+     "fig-basins-nu01.png) and, below about 0.05, value by value on the forward motion, its "
+     "mirror image or a self-symmetric one; the sweep that follows the attractor (b, d) stays "
+     "forward throughout, as the paper's Fig. 8 does. Panels (a, b) draw the swing's range "
+     "theta_min, theta_max beside the Poincare points: the swing narrows with nu while the "
+     "Poincare theta rises (section \"The angular displacement\")."},
     {"fig08-continuation-nu.png",
      "Fig. 8 (continuation)",
      {.kind = "continuation",
@@ -281,15 +280,16 @@ const report_figure report_figures[] = {
       .from = 0.0025,
       .to = 0.04,
       .steps = 61,
+      .spacing = 1,
       .run = 1,
       .transient = 100,
       .periods = 100,
       .xscale = FIG_XSCALE_LOG},
-     "Table 2 PS3 as in Fig. 14, mu+ = 0.01, mu- swept 0.0025..0.04 (mu-/mu+ 0.25..4) on a log "
-     "axis, a fresh start at each value, 100 + 100 periods",
+     "Table 2 PS3 as in Fig. 14, mu+ = 0.01, mu- swept 0.0025..0.04 (mu-/mu+ 0.25..4) in 61 "
+     "values evenly in log, a fresh start at each value, 100 + 100 periods",
      "Not in the paper, which assumes mu+ = mu- (its Sect. 2.2): what anisotropic friction "
      "does. At mu- = mu+ the motion is its own mirror image and stands (P1s); on either side "
-     "it travels the way the friction is weaker (P1+ for mu- > mu+), and from mu- of about "
+     "it travels the way the friction is weaker (forward for mu- > mu+), and from mu- of about "
      "2 mu+ on it never slides backward and the speed stops growing. Steady values per "
      "mu-/mu+ in the section \"Table 2 PS3\"."},
     {"fig14-stickslip-anisotropic.png",
