@@ -157,20 +157,19 @@ int cli_axis_parse_spaced(const char *opt, const char *text, map_axis *a, int *s
 {
     char part[5][64], label[96];
     int n = axis_parts(text, part);
-    if (n < 4 || n > 5 || !part[0][0] || (n == 5 && strcmp(part[4], "log") != 0)) {
-        cli_error("%s: '%s' is not NAME:FROM:TO:N or NAME:FROM:TO:N:log (%s)", opt, text,
-                  n < 0                                   ? "a part is too long"
-                  : n < 4                                 ? "too few parts"
-                  : n > 5                                 ? "too many parts"
-                  : n == 5 && strcmp(part[4], "log") != 0 ? "the fifth part is not log"
-                                                          : "no NAME");
+    int many = n > 5 || (n == 5 && !spaced); /* :log only where a log grid is taken */
+    int notlog = !many && n == 5 && strcmp(part[4], "log") != 0;
+    if (n < 4 || many || notlog || !part[0][0]) {
+        cli_error("%s: '%s' is not NAME:FROM:TO:N%s (%s)", opt, text,
+                  spaced ? " or NAME:FROM:TO:N:log" : "",
+                  n < 0    ? "a part is too long"
+                  : n < 4  ? "too few parts"
+                  : many   ? "too many parts"
+                  : notlog ? "the fifth part is not log"
+                           : "no NAME");
         return -1;
     }
     int spacing = n == 5 ? SWEEP_LOG : SWEEP_LINEAR;
-    if (spacing == SWEEP_LOG && !spaced) {
-        cli_error("%s: '%s': a log grid (:log) is not taken here", opt, text);
-        return -1;
-    }
     if (spaced)
         *spaced = spacing;
     int i = params_find(part[0]);

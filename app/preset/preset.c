@@ -97,10 +97,11 @@ int preset_doc_find(const char *file, char *path, size_t len)
             return PRESET_ENOTFOUND;
         *s = '\0';
     }
-    /* the source tree (build/capsule: docs/FILE), else the installed share/doc/capsule/FILE */
-    static const char *const where[] = {"%s/docs/%s", "%s/share/doc/capsule/%s"};
+    /* the source tree (build/capsule: PATH), else the installed share/doc/capsule/BASENAME */
+    const char *base = strrchr(file, '/') ? strrchr(file, '/') + 1 : file;
+    static const char *const where[] = {"%s/%s", "%s/share/doc/capsule/%s"};
     for (size_t i = 0; i < sizeof where / sizeof where[0]; i++) {
-        int w = snprintf(path, len, where[i], exe, file);
+        int w = snprintf(path, len, where[i], exe, i ? base : file);
         if (w >= 0 && (size_t)w < len && access(path, R_OK) == 0)
             return 0;
     }

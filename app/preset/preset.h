@@ -80,9 +80,9 @@ int preset_write(FILE *f, const preset *ps);
  * the binary (else ../share/capsule/presets, where make install puts them), the configured
  * PRESET_DIR, the user's directory. Returns how many (<= max). */
 int preset_search_dirs(char dirs[][4096], int max);
-/* The installed document FILE (MODEL.md) found from this binary's own path as the presets are:
- * PREFIX/bin/capsule reads PREFIX/docs/FILE (the source tree) or PREFIX/share/doc/capsule/FILE;
- * 0 with the path, or PRESET_ENOTFOUND. */
+/* A document of the source tree (PATH, as docs/MODEL.md) found from this binary's own path as
+ * the presets are: PREFIX/bin/capsule reads PREFIX/PATH (the source tree) or the installed
+ * PREFIX/share/doc/capsule/BASENAME; 0 with the path, or PRESET_ENOTFOUND. */
 int preset_doc_find(const char *file, char *path, size_t len);
 /* Find NAME.ini in those directories: 0 and the path, or PRESET_ENOTFOUND. */
 int preset_find(const char *name, char *path, size_t len);

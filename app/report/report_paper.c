@@ -125,11 +125,13 @@ int report_stiff(report_ctx *c, FILE *f)
     char ours[240];
     snprintf(ours, sizeof ours, "no drift past the pitchfork at %.4f (%s cm per period at 1.5)",
              sp[ip].value, b[0]);
+    char why[240], bw[32];
+    snprintf(why, sizeof why,
+             "a self-symmetric motion cannot travel; a fixed step with Sign() creeps (up to %s "
+             "cm per period at T/1000, the creep table), less with a smaller step",
+             report_num(bw, sizeof bw, worst));
     report_row_add(c, "the capsule travels for ρ = 1.5, 5 (Fig. 6)", "progression, decreasing",
-                   ours,
-                   "a self-symmetric motion cannot travel; a fixed step with Sign() creeps, "
-                   "less with a smaller step",
-                   "fig06-displacement-rho.png", q[1]);
+                   ours, why, "fig06-displacement-rho.png", q[1]);
     return bad ? -1 : 0;
 }
 

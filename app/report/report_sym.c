@@ -16,7 +16,7 @@
 int report_model(report_ctx *c, FILE *f)
 {
     char doc[4200];
-    int have = preset_doc_find("MODEL.md", doc, sizeof doc) == 0;
+    int have = preset_doc_find("docs/MODEL.md", doc, sizeof doc) == 0;
     const report_out *help = report_exec(c, "run --help", NULL, NULL);
     char q[REPORT_CMD + 16];
     fputs("## The model\n\n"
