@@ -111,7 +111,14 @@ awk '/"value"/ { n++; split($0, a, "\"lyapunov_max\": "); split(a[2], b, ","); l
 "$CAPSULE" stability --set nu=$NU --set rho=0.6 --json >"$tmp/p6.json"
 m2=$(sed -n 's/.*"value": 0.59999999999999998.*"max_multiplier": \([^,]*\),.*/\1/p' "$tmp/sw.json")
 set -- $(list multipliers "$tmp/p6.json")
-[ -n "$m2" ] && [ "$m2" = "$3" ] || no "sweep's max_multiplier $m2 is not stability's |mu1| $3"
+# the sweep's own runs (converged transient, tol 1e-10) reach the same orbit; with stability's
+# run options (100 fixed transient periods, tol 1e-11) they are stability's run
+awk -v a="$m2" -v b="$3" 'BEGIN { d = a - b; exit !(a != "" && d * d < 1e-18) }' ||
+    no "sweep's max_multiplier $m2 is not stability's |mu1| $3"
+"$CAPSULE" sweep --set nu=$NU --param rho --from 0.542857142857143 --to 0.6 --steps 2 --stability \
+    --transient 100 --tol 1e-11 --json >"$tmp/sw11.json" 2>/dev/null || no "sweep --stability failed"
+m2=$(sed -n 's/.*"value": 0.59999999999999998.*"max_multiplier": \([^,]*\),.*/\1/p' "$tmp/sw11.json")
+[ -n "$m2" ] && [ "$m2" = "$3" ] || no "with its run options, sweep's max_multiplier $m2 is not stability's |mu1| $3"
 "$CAPSULE" sweep --set nu=1.3 --param rho --from 0.9 --to 0.9 --steps 1 --stability --csv "$tmp/sw.csv" ||
     no "sweep --stability --csv failed"
 head -1 "$tmp/sw.csv" | grep -q ',period,attractor,max_multiplier,lyapunov_max,transient,residual,theta_poincare$' || no "sweep CSV header: $(head -1 "$tmp/sw.csv")"

@@ -416,6 +416,7 @@ static const cli_command basins_command = {
     .entry = &cmd_basins_entry,
     .run = offsetof(basins_args, r),
     .task = CLI_TASK_TRAJ,
+    .flags = CLI_EXACT, /* the attractors' multipliers: stability's rule */
     .defaults = basins_defaults,
     .check = basins_check,
     .prepare = basins_prepare,
@@ -434,7 +435,7 @@ int cmd_basins(int argc, char **argv)
     c->run = r->rc;
     c->run.samples = 0;
     c->attr.opt = r->rc.opt;
-    c->attr.chaos_periods = r->p.friction == FRICTION_SIGN ? 0 : a.lyap;
+    c->attr.chaos_periods = a.lyap;
     basins_result b;
     cli_progress cp;
     cli_progress_begin(&cp, "basins", 0);

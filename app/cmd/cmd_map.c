@@ -96,8 +96,8 @@ static const opt_spec map_specs[] = {
      .type = OPT_FLAG,
      .offset = offsetof(map_args, c.stability),
      .help = "also the columns max_multiplier and lyapunov_max, of the\nreduced state "
-             "(theta, theta', X'), as capsule sweep --stability (with the\nrun settings of "
-             "capsule stability)"},
+             "(theta, theta', X'), as capsule sweep\n--stability, of the runs "
+             "the other columns describe"},
     {0}};
 
 static const opt_group map_groups[] = {
@@ -126,15 +126,11 @@ static void map_defaults(void *args)
     ((map_args *)args)->c.threads = cli_cores();
 }
 
-/* The grid; the columns of --stability are capsule stability's: its run settings too. */
+/* The grid; the columns of --stability describe the map's own runs (its transient and tol). */
 static int map_check(void *args)
 {
     map_args *a = args;
-    if (cli_grid_check("map", a->r.given, &a->c.x, &a->c.y, 1))
-        return -1;
-    if (a->c.stability)
-        a->r.task = CLI_TASK_TRAJ;
-    return 0;
+    return cli_grid_check("map", a->r.given, &a->c.x, &a->c.y, 1);
 }
 
 /* The work at the costliest corner, for every point. */

@@ -131,8 +131,8 @@ static const opt_spec sweep_specs[] = {
      .offset = offsetof(sweep_args, r.sw.stability),
      .help = "also max_multiplier (largest |Floquet multiplier| of the\nperiodic orbit, none "
              "without a period) and lyapunov_max (largest\nexponent per unit tau over --periods "
-             "more periods), both of\nthe reduced state (theta, theta', X'); friction=exact;\n"
-             "with the run settings of capsule stability (tol 1e-11, a\nfixed transient)"},
+             "more periods), both of\nthe reduced state (theta, theta', X'), of the runs "
+             "the\nother columns describe; friction=exact"},
     {0}};
 
 static const opt_group sweep_groups[] = {
@@ -157,15 +157,6 @@ const cmd_entry cmd_sweep_entry = {
     .exec = cmd_sweep,
 };
 
-/* The columns of --stability are capsule stability's: its run settings too. */
-static int sweep_check(void *args)
-{
-    sweep_args *a = args;
-    if (a->r.sw.stability)
-        a->r.task = CLI_TASK_TRAJ;
-    return 0;
-}
-
 static int sweep_prepare(void *args)
 {
     sweep_args *a = args;
@@ -179,7 +170,6 @@ static const cli_command sweep_command = {
     .run = offsetof(sweep_args, r),
     .task = CLI_TASK_SWEEP,
     .flags = CLI_SWEEP,
-    .check = sweep_check,
     .prepare = sweep_prepare,
     .outputs = sweep_outputs,
 };

@@ -278,6 +278,8 @@ int fig_basins_draw(const fig_request *q, const basins_config *c, const basins_r
 
 int fig_basins(fig_request *q, fig_result *out)
 {
+    if (q->r.p.friction == FRICTION_SIGN) /* the attractors' multipliers: stability's rule */
+        return fig_fail(out, FIG_EUSAGE, "figure %s: needs friction=exact", q->kind);
     basins_config c;
     basins_config_default(&c);
     c.x = q->x;
@@ -286,7 +288,7 @@ int fig_basins(fig_request *q, fig_result *out)
     c.run = q->r.rc;
     c.run.samples = 0;
     c.attr.opt = q->r.rc.opt;
-    c.attr.chaos_periods = q->r.p.friction == FRICTION_SIGN ? 0 : 100;
+    c.attr.chaos_periods = 100;
     basins_result b;
     int st = basins_run(&q->r.p, &c, &b, q->hooks->map_progress, q->hooks->user);
     if (st != CAP_OK) {
