@@ -99,9 +99,13 @@ static void section(sim *s, benettin *bn, int b, int annihilated)
     sim_tangent_set(s, P);
 }
 
-static void finish(const benettin *bn, int N, double T, lyapunov_result *out)
+/* The exponents over the first n of the N periods of the batches (n < N: a run stopped on the
+ * way), the error from the batches complete by then. */
+static void finish(const benettin *bn, int n, int N, double T, lyapunov_result *out)
 {
-    int nb = bn->nb;
+    int nb = 0;
+    while (nb < bn->nb && (long)N * (nb + 1) / bn->nb <= n)
+        nb++;
     for (int j = 0; j < 3; j++) {
         if (bn->dead[j]) {
             out->exponent[j] = -INFINITY;
@@ -109,11 +113,11 @@ static void finish(const benettin *bn, int N, double T, lyapunov_result *out)
             continue;
         }
         double tot = 0.0, sq = 0.0;
-        for (int b = 0; b < nb; b++)
+        for (int b = 0; b < bn->nb; b++)
             tot += bn->bsum[b][j];
-        double mean = tot / (N * T);
+        double mean = tot / (n * T);
         for (int b = 0; b < nb; b++) {
-            int len = (int)((long)N * (b + 1) / nb - (long)N * b / nb);
+            int len = (int)((long)N * (b + 1) / bn->nb - (long)N * b / bn->nb);
             double eb = bn->bsum[b][j] / (len * T);
             sq += (eb - mean) * (eb - mean);
         }
@@ -177,8 +181,8 @@ int lyapunov_run(const capsule_params *p, const lyapunov_config *c, const double
     }
     out->sticks = w.sticks;
     sim_state(s, out->final_state);
-    if (st == CAP_OK)
-        finish(&bn, N, T, out);
+    if (st == CAP_OK || (st == CAP_CANCELLED && out->periods > 0))
+        finish(&bn, out->periods, N, T, out);
     sim_free(s);
     free(bn.bsum);
     return out->status = st;

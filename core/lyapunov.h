@@ -44,7 +44,9 @@ typedef struct lyapunov_result {
 /*
  * Run c->transient periods from y0 (the state at tau = 0, or the parameters' initial state
  * when NULL), then c->align + c->periods periods of Benettin's method, the last c->periods
- * counted. Returns out->status.
+ * counted. Returns out->status. Cancelled (CAP_CANCELLED) after out->periods >= 1 measured
+ * periods, the exponents are those of these periods and the errors those of the batches
+ * complete by then (NAN with fewer than two).
  */
 int lyapunov_run(const capsule_params *p, const lyapunov_config *c, const double *y0,
                  lyapunov_result *out);

@@ -341,6 +341,11 @@ int params_parse(int i, const char *text, double *v, char *err, size_t errlen)
         x = c;
     } else {
         int st = parse_number(full, &x);
+        if (st == PARSE_EUNDERFLOW) {
+            snprintf(err, errlen, "parameter '%s': %s is refused: too small to hold (%s)", e->name,
+                     text, PARSE_TINY);
+            return CAP_EINVAL;
+        }
         if (st != PARSE_OK) {
             snprintf(err, errlen, "parameter '%s': '%s' is not %s", e->name, text,
                      st == PARSE_ESYNTAX ? "a number" : "finite");

@@ -7,6 +7,7 @@
 #include "parse.h"
 
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,11 +16,15 @@
 int parse_number(const char *text, double *v)
 {
     char *end = NULL;
+    errno = 0;
     double x = strtod(text, &end);
     if (end == text || *end != '\0')
         return PARSE_ESYNTAX;
     if (!isfinite(x))
         return PARSE_ENONFINITE;
+    /* a number written non-zero that would be read as 0 or a subnormal (losing digits) */
+    if (errno == ERANGE && fabs(x) < DBL_MIN)
+        return PARSE_EUNDERFLOW;
     *v = x;
     return PARSE_OK;
 }
@@ -48,6 +53,10 @@ int parse_double_in(const char *label, const char *text, double lo, int lo_open,
     }
     if (st == PARSE_ENONFINITE) {
         snprintf(err, errlen, "%s: '%s' is not a finite number", label, text);
+        return st;
+    }
+    if (st == PARSE_EUNDERFLOW) {
+        snprintf(err, errlen, "%s: '%s' is too small to hold (%s)", label, text, PARSE_TINY);
         return st;
     }
     int below = lo_open ? !(x > lo) : !(x >= lo);

@@ -10,17 +10,22 @@
 #include <stddef.h>
 
 /* What parse_number / parse_whole found wrong (0 = ok). */
-enum { PARSE_OK = 0, PARSE_ESYNTAX, PARSE_ENONFINITE, PARSE_ERANGE };
+enum { PARSE_OK = 0, PARSE_ESYNTAX, PARSE_ENONFINITE, PARSE_ERANGE, PARSE_EUNDERFLOW };
+/* Why PARSE_EUNDERFLOW, for messages. */
+#define PARSE_TINY "under 2.2e-308, the least normal double: read as 0 or losing digits"
 
-/* The whole text as a finite double (strtod): PARSE_OK, PARSE_ESYNTAX or PARSE_ENONFINITE. */
+/* The whole text as a finite double (strtod): PARSE_OK, PARSE_ESYNTAX, PARSE_ENONFINITE, or
+ * PARSE_EUNDERFLOW for a number that is not 0 but would be read as 0 or a subnormal (1e-400,
+ * 1e-310). */
 int parse_number(const char *text, double *v);
 /* The whole text as a base-10 long (strtol): PARSE_OK or PARSE_ESYNTAX (also on overflow). */
 int parse_whole(const char *text, long *v);
 
 /*
  * A finite double in [lo, hi] (lo excluded when lo_open). On error returns the PARSE_E* code
- * and writes "LABEL: 'TEXT' is not a number", "... is not a finite number" or "LABEL: TEXT is
- * out of range (must be in [lo, hi])" (or "must be >= lo", "must be > lo and <= hi").
+ * and writes "LABEL: 'TEXT' is not a number", "... is not a finite number", "... is too small to
+ * hold (...)" or "LABEL: TEXT is out of range (must be in [lo, hi])" (or "must be >= lo", "must
+ * be > lo and <= hi").
  */
 int parse_double_in(const char *label, const char *text, double lo, int lo_open, double hi,
                     double *v, char *err, size_t errlen);

@@ -4,14 +4,19 @@
  * target's type decides. A regular file or a new name gets a temporary beside it that is
  * renamed over it at the end, with the old file's permissions; a FIFO or a character device
  * is opened directly (a FIFO without O_NONBLOCK would block until a reader comes: with it,
- * no reader is an error), so /dev/null stays a device even for root. The temporary's name,
- * ".NAME.capsule-tmp.PID", lets a later writer find those of dead processes and remove them.
+ * no reader is an error), so /dev/null stays a device even for root. A path that is the
+ * process's own standard output or error (/dev/stdout, /proc/self/fd/2, the log that stdout
+ * appends to: the same device and inode) is written through that stream, in order with what
+ * else goes there and at its offset. The temporary's name, ".NAME.capsule-tmp.PID" (cut, with
+ * a hash, where that would be too long a name), lets a later writer find those of dead
+ * processes and remove them.
  */
 #include "fileio.h"
 
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -36,6 +41,19 @@ const char *fileio_strerror(int err)
     default:
         return strerror(err);
     }
+}
+
+/* The process's own standard output (1) or error (2) when PATH names it (/dev/stdout,
+ * /proc/self/fd/2, or the file or pipe it is: the same device and inode), else 0. */
+static int std_stream(const char *path)
+{
+    struct stat st, fs;
+    if (!path || !*path || stat(path, &st) != 0)
+        return 0;
+    for (int fd = 1; fd <= 2; fd++)
+        if (fstat(fd, &fs) == 0 && fs.st_dev == st.st_dev && fs.st_ino == st.st_ino)
+            return fd;
+    return 0;
 }
 
 /* PATH with its symlinks followed (a dangling one gives the name it points to) into out. */
@@ -116,17 +134,39 @@ static void remove_stale(const char *dir)
     closedir(d);
 }
 
+/* ".NAME.capsule-tmp.PID" beside target; when that is longer than a file name may be
+ * (NAME_MAX, 255 bytes), NAME is cut and a hash of it added, ".NAM~1a2b3c4d.capsule-tmp.PID",
+ * so that every name that fits has a temporary that fits. */
 static void tmp_for(const char *target, char *tmp, size_t len)
 {
     const char *slash = strrchr(target, '/');
     const char *base = slash ? slash + 1 : target;
     int dl = slash ? (int)(slash - target) + 1 : 0;
-    snprintf(tmp, len, "%.*s.%s" TMP_TAG "%ld", dl, target, base, (long)getpid());
+    char tag[32];
+    int tl = snprintf(tag, sizeof tag, TMP_TAG "%ld", (long)getpid());
+    size_t bl = strlen(base);
+    if (1 + bl + (size_t)tl <= NAME_MAX) {
+        snprintf(tmp, len, "%.*s.%s%s", dl, target, base, tag);
+        return;
+    }
+    unsigned long h = 2166136261u; /* FNV-1a */
+    for (const char *c = base; *c; c++)
+        h = ((h ^ (unsigned char)*c) * 16777619u) & 0xffffffffu;
+    int keep = NAME_MAX - 1 - 9 - tl;
+    snprintf(tmp, len, "%.*s.%.*s~%08lx%s", dl, target, keep, base, h, tag);
 }
 
 void fileio_tmpname(const char *path, char *tmp, size_t len)
 {
     char target[4096], dir[4096];
+    if (std_stream(path)) { /* copied into the stream by fileio_place */
+        const char *d = getenv("TMPDIR");
+        snprintf(target, sizeof target, "%s/capsule-stream", d && *d ? d : "/tmp");
+        dir_of(target, dir, sizeof dir);
+        remove_stale(dir);
+        tmp_for(target, tmp, len);
+        return;
+    }
     if (resolve(path, target, sizeof target) != 0)
         snprintf(target, sizeof target, "%s", path ? path : "");
     dir_of(target, dir, sizeof dir);
@@ -162,6 +202,12 @@ static int open_direct(const char *target)
 int fileio_open(fileio_file *af, const char *path)
 {
     memset(af, 0, sizeof *af);
+    if ((af->stream = std_stream(path)) != 0) {
+        snprintf(af->path, sizeof af->path, "%s", path);
+        af->direct = 1;
+        af->f = af->stream == 1 ? stdout : stderr;
+        return 0;
+    }
     if (resolve(path, af->path, sizeof af->path) != 0)
         return -1;
     struct stat st;
@@ -232,6 +278,14 @@ int fileio_place(const char *tmp, const char *path)
 {
     char target[4096];
     struct stat st;
+    int fd = std_stream(path);
+    if (fd) { /* after what the stream holds, at its own offset (a log opened >> stays) */
+        fflush(fd == 1 ? stdout : stderr);
+        int r = copy_into(tmp, fd), e = errno;
+        unlink(tmp);
+        errno = e;
+        return r;
+    }
     int st_ok = resolve(path, target, sizeof target) == 0;
     int kind = st_ok ? target_kind(target, &st) : -1;
     int e = errno, r = -1;
@@ -273,6 +327,13 @@ int fileio_commit(fileio_file *af)
         bad = 1;
         e = e ? e : errno;
     }
+    if (af->stream) { /* the process's own stream stays open */
+        af->f = NULL;
+        if (!bad)
+            return 0;
+        errno = e ? e : EIO;
+        return -1;
+    }
     if (fclose(af->f) != 0 && !bad) {
         bad = 1;
         e = errno;
@@ -297,16 +358,52 @@ int fileio_commit(fileio_file *af)
 
 void fileio_abort(fileio_file *af)
 {
-    if (af->f)
+    if (af->f && !af->stream)
         fclose(af->f);
     af->f = NULL;
     if (!af->direct && af->tmp[0])
         unlink(af->tmp);
 }
 
+/* target's canonical name: its directory through realpath, then its last part (lexically
+ * when the directory does not exist either). */
+static void canonical(const char *target, char *out, size_t len)
+{
+    char dir[4096], real[PATH_MAX];
+    const char *slash = strrchr(target, '/');
+    const char *base = slash ? slash + 1 : target;
+    dir_of(target, dir, sizeof dir);
+    if (realpath(dir, real))
+        snprintf(out, len, "%s/%s", strcmp(real, "/") ? real : "", base);
+    else
+        snprintf(out, len, "%s", target);
+}
+
+int fileio_same_file(const char *a, const char *b)
+{
+    char ta[4096], tb[4096], ca[4200], cb[4200];
+    struct stat sa, sb;
+    int ea = stat(a, &sa) == 0, eb = stat(b, &sb) == 0;
+    if (ea || eb)
+        return ea && eb && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+    if (resolve(a, ta, sizeof ta) != 0 || resolve(b, tb, sizeof tb) != 0)
+        return 0;
+    canonical(ta, ca, sizeof ca);
+    canonical(tb, cb, sizeof cb);
+    return strcmp(ca, cb) == 0;
+}
+
 int fileio_check_writable(const char *path)
 {
     char target[4096], dir[4096];
+    int fd = std_stream(path);
+    if (fd) {
+        int fl = fcntl(fd, F_GETFL);
+        if (fl != -1 && (fl & O_ACCMODE) != O_RDONLY)
+            return 0;
+        errno = EBADF;
+        return -1;
+    }
     if (resolve(path, target, sizeof target) != 0)
         return -1;
     struct stat st;

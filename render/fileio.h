@@ -5,7 +5,10 @@
  * same directory, ".NAME.capsule-tmp.PID", and renamed over the target when complete; a failed
  * or interrupted write leaves the old file as it was. A symlink is followed: its target is
  * written, the link stays. A FIFO or a character device (/dev/null, a terminal) is written
- * through directly, never replaced; a directory, a block device or a socket is refused.
+ * through directly, never replaced; a directory, a block device or a socket is refused. A
+ * path that is the process's own standard output or error (/dev/stdout, /proc/self/fd/1, or
+ * the very file or pipe it is) is written through that stream: never renamed over, so a log
+ * that stdout appends to keeps what it held, and a pipe works.
  * Temporaries left by a process that was killed inside the rename window are recognised by
  * their name and removed the next time a file is written in that directory.
  */
@@ -17,6 +20,7 @@
 typedef struct fileio_file {
     FILE *f;
     int direct;      /* writing straight into a FIFO or device: no temporary, no rename */
+    int stream;      /* 1 or 2: f is stdout or stderr itself (kept open), else 0 */
     int err;         /* errno of the first failed write (fileio_failed), or 0 */
     char path[4096]; /* the target, symlinks resolved */
     char tmp[4200];
@@ -41,6 +45,9 @@ void fileio_abort(fileio_file *af);
 /* Could PATH be written: not "", its directory exists and is writable, and it is not a
  * directory, block device or socket. 0, or -1 with errno set. Call it before long work. */
 int fileio_check_writable(const char *path);
+/* 1 when paths a and b name one file: the same device and inode where both exist (symlinks
+ * followed), else the same directory (realpath) and name; 0 otherwise. */
+int fileio_same_file(const char *a, const char *b);
 /* strerror, with the reasons of this module in words: "it is a directory", "it is not a
  * regular file, FIFO or character device", "the FIFO has no reader", "the name is empty". */
 const char *fileio_strerror(int err);

@@ -74,5 +74,153 @@ mu=$(tr -d ' \n' <cell.json | sed -n 's/.*"multipliers":\[{[^}]*"abs":\([^,}]*\)
 awk -v a="${mm#* }" -v b="$mu" 'BEGIN { d = a - b; exit !(b != "" && d * d < 1e-22) }' &&
     [ "${mm% *}" = 3 ] && ok || bad "map --stability --transient 1000: '$mm', stability '$mu'"
 
+# 22.4 the work limit of stability, lyapunov and continue is run's; continue's run at --from too
+for c in stability lyapunov "continue --param rho --from 0.8 --to 0.9"; do
+    n=$(echo "$c" | cut -d' ' -f1)
+    expect "$n-transient" 2 "far above the limit" $c --transient 100000000
+    expect "$n-dt" 2 "far above the limit" $c --method rk4 --dt 1e-9
+    expect "$n-dt-300" 2 "is too small for tau up to" $c --method rk4 --dt 1e-300
+    expect "$n-omega" 2 "far above the limit" $c --set omega=1e-6
+    expect "$n-nu" 2 "far above the limit" $c --set nu=1e6
+done
+expect lyapunov-periods 2 "far above the limit" lyapunov --periods 100000000
+
+# 22.4 SIGTERM (as Ctrl-C, which a background job ignores) stops them with what was done, exit 143
+# stopped NAME 'TEXT IN STDERR' ARGS...: TERM after 2 s
+stopped() {
+    name=$1
+    text=$2
+    shift 2
+    "$CAPSULE" "$@" >"$name.out" 2>"$name.err" </dev/null &
+    pid=$!
+    sleep 2
+    kill -TERM $pid
+    wait $pid
+    got=$?
+    [ "$got" = 143 ] && grep -qF -- "$text" "$name.err" && ok ||
+        bad "$name: exit $got, expected 143 and '$text': $(head -c 300 "$name.err")"
+}
+stopped stability-term "stability interrupted at tau = " stability --transient 2000000 --json
+grep -q '"status": "cancelled"' stability-term.out && ok || bad "stability-term: no status object"
+stopped lyapunov-term "measured periods: the exponents are those of these periods" \
+    lyapunov --periods 1000000 --transient 10
+grep -q "^interrupted  after [0-9]* of the 1000000 measured periods" lyapunov-term.out &&
+    grep -q "^  lambda1    -0.0798" lyapunov-term.out && ok || bad "lyapunov-term: $(cat lyapunov-term.out)"
+stopped lyapunov-term-json "lyapunov interrupted" lyapunov --periods 1000000 --transient 10 --json
+grep -q '"status": "cancelled"' lyapunov-term-json.out && grep -q '"exponents": \[-0.0798' \
+    lyapunov-term-json.out && ok || bad "lyapunov-term-json: $(head -c 300 lyapunov-term-json.out)"
+stopped continue-term "continue interrupted: the 1 branch" continue --param nu --from 0.5 --to 5 \
+    --step-max 1e-5 --max-points 1000000 --summary --csv cont.csv
+grep -q "^branch 0 .*: cancelled" continue-term.out && [ "$(wc -l <cont.csv)" -gt 10 ] && ok ||
+    bad "continue-term: $(cat continue-term.out)"
+stopped continue-term-run "continue interrupted in the run at nu = 0.5" continue --param nu \
+    --from 0.5 --to 1 --transient 2000000
+
+# 22.10 continue --json on lift-off prints its status object, as stability and lyapunov do
+expect continue-liftoff 1 "lift off" continue --param nu --from 0.5 --to 1 --set h=3.5 --json
+grep -q '"status": "liftoff"' continue-liftoff.out && grep -q '"branches": null' continue-liftoff.out &&
+    ok || bad "continue-liftoff: $(head -c 200 continue-liftoff.out)"
+# 22.10 a range whose ends are (numerically) the same: one clear message, exit 2 before any work
+expect continue-same 2 "are numerically the same value" continue --param nu --from 1.3 \
+    --to 1.2999999999999999
+expect continue-equal 2 "--from 1 and --to 1 are the same value" continue --param nu --from 1 --to 1
+expect figure-cont-same 2 "--from 1 and --to 1 are the same value" figure continuation \
+    --param nu --from 1 --to 1 -o c.png
+
+# 22.3 the process's own standard stream as an output: written through, never renamed over
+echo "old line" >log.txt
+timeout 60 "$CAPSULE" run $short --csv /dev/stdout >>log.txt 2>stdout.err
+st=$?
+[ $st = 0 ] && [ "$(head -1 log.txt)" = "old line" ] && sed -n 2p log.txt | grep -q '^tau,theta,' &&
+    grep -q '^average ' log.txt && ok || bad "--csv /dev/stdout >>log: exit $st: $(head -3 log.txt)"
+{ timeout 60 "$CAPSULE" run $short --csv /dev/stdout 2>pipe.err; echo $? >pipe.st; } | cat >pipe.out
+[ "$(cat pipe.st)" = 0 ] && head -1 pipe.out | grep -q '^tau,theta,' && grep -q '^average ' pipe.out &&
+    ok || bad "--csv /dev/stdout into a pipe: exit $(cat pipe.st): $(cat pipe.err)"
+{ timeout 60 "$CAPSULE" sweep --param rho --from 0.8 --to 0.9 --steps 2 $short \
+    --csv /proc/self/fd/1 2>/dev/null; echo $? >pipe.st; } | cat >sweep-pipe.out
+[ "$(cat pipe.st)" = 0 ] && [ "$(grep -c '^0\.[89][0-9]*,up,ok,' sweep-pipe.out)" = 2 ] && ok ||
+    bad "sweep --csv /proc/self/fd/1 into a pipe: $(head -3 sweep-pipe.out)"
+echo "err line" >err.log
+timeout 60 "$CAPSULE" run $short --csv /dev/stderr >/dev/null 2>>err.log
+[ "$(head -1 err.log)" = "err line" ] && sed -n 2p err.log | grep -q '^tau,' && ok ||
+    bad "--csv /dev/stderr 2>>log: $(head -2 err.log)"
+ln -s /dev/stdout so.png
+echo "x" >img.log
+timeout 60 "$CAPSULE" figure time $short --size 400x300 -o so.png >>img.log 2>/dev/null
+[ "$(head -1 img.log)" = x ] && [ "$(sed -n 2p img.log | head -c 4 | od -An -c | tr -d ' ')" = "211PNG" ] &&
+    [ -L so.png ] && ok || bad "figure -o a link to /dev/stdout: $(file img.log)"
+ls -a /tmp | grep -q "capsule-stream.capsule-tmp.$$" && bad "a stream's temporary was left" || ok
+
+# 22.8 two outputs on one file, an output on the preset being read: refused before the run
+expect same-png 2 "are the same file" basins --x rho:0.5:1:2 --y nu:1:2:2 --csv same.png \
+    --png same.png $short
+[ ! -e same.png ] && ok || bad "same-png: a file was written"
+expect same-png-dot 2 "are the same file" basins --x rho:0.5:1:2 --y nu:1:2:2 --csv same.png \
+    --png ./same.png $short
+expect same-ini 2 "are the same file" run $short --csv both.ini --save-preset ./both.ini --force
+[ ! -e both.ini ] && ok || bad "same-ini: a file was written"
+echo old >exists.png
+ln -s exists.png alias.png
+expect same-link 2 "are the same file" map --x rho:0.5:1:2 --y nu:1:2:2 --csv exists.png \
+    --png alias.png $short
+[ "$(cat exists.png)" = old ] && ok || bad "same-link: the file was replaced"
+cp "$CAPSULE_PRESET_DIR/table1-ps1.ini" mine.ini
+expect replay-on-input 2 "that is the preset being read" replay ./mine.ini --csv mine.ini
+expect run-on-input 2 "that is the preset being read" run --preset ./mine.ini $short --csv ./mine.ini
+cmp -s mine.ini "$CAPSULE_PRESET_DIR/table1-ps1.ini" && ok || bad "the input preset was changed"
+expect save-on-input 2 "exists; not overwriting it" run --preset ./mine.ini $short --save-preset mine.ini
+expect save-on-input-force 0 "saved preset" run --preset ./mine.ini $short --save-preset mine.ini --force
+expect two-devnull 0 "" run $short --csv /dev/null --save-preset /dev/null --force
+
+# 22.10 a preset name whose NAME.ini fits saves (its temporary is cut to fit); one longer is
+# refused before the run
+for n in 233 251; do
+    pn=$(printf "%0${n}d" 0 | tr 0 p)
+    expect "name-$n" 0 "saved preset" run $short --save-preset "$pn"
+    [ -f "xdg/capsule/presets/$pn.ini" ] && ok || bad "name-$n: no file"
+    expect "load-$n" 0 "" run $short --preset "$pn"
+done
+expect name-252 2 "File name too long" run $short --save-preset "$(printf '%0252d' 0)"
+ls -a xdg/capsule/presets | grep -q capsule-tmp && bad "a temporary was left" || ok
+# capsule presets shows names and descriptions with their control characters escaped
+evil=$(printf 'evil\033[31mred\nline\302\233x\377')
+printf '[preset]\ndescription = d\033]0;title\007\n[model]\nrho = 1\n' >"xdg/capsule/presets/$evil.ini"
+expect presets-escaped 0 "" presets --paths
+grep -qF 'evil\x1b[31mred\nline\u009bx\xff' presets-escaped.out && grep -qF 'd\x1b]0;title\x07' \
+    presets-escaped.out && ! tr -d '\n' <presets-escaped.out | grep -q "$(printf '\033')" && ok ||
+    bad "presets: control characters reach the terminal: $(tail -3 presets-escaped.out | od -c | head -3)"
+rm -f "xdg/capsule/presets/$evil.ini"
+# a parameter written non-zero that would be read as 0 (or a subnormal) is refused
+expect underflow-400 2 "parameter 'rho': 1e-400 is refused: too small to hold" run --set rho=1e-400
+expect underflow-neg 2 "too small to hold" run --set nu=-1e-400
+expect underflow-310 2 "parameter 'rho'" run --set rho=1e-310
+expect underflow-from 2 "too small to hold" sweep --param rho --from 1e-400 --to 1 --steps 2
+# HOME unset or empty: no presets under ./.local/share; a read-only HOME: exit 2, named
+mkdir home-cwd && cd home-cwd || exit 1
+for h in unset empty; do
+    if [ $h = unset ]; then
+        env -u HOME -u XDG_DATA_HOME "$CAPSULE" run $short --save-preset mine >../home.out 2>../home.err
+    else
+        HOME= env -u XDG_DATA_HOME "$CAPSULE" run $short --save-preset mine >../home.out 2>../home.err
+    fi
+    st=$?
+    [ $st = 2 ] && grep -q "neither HOME nor XDG_DATA_HOME is set" ../home.err && [ ! -e .local ] &&
+        ok || bad "HOME $h: exit $st, $(ls -A): $(cat ../home.err)"
+done
+cd .. || exit 1
+mkdir rohome
+if [ "$(id -u)" = 0 ]; then
+    mount -t tmpfs -o ro,size=1m tmpfs rohome 2>/dev/null || rmdir rohome
+else
+    chmod 555 rohome
+fi
+if [ -d rohome ]; then
+    HOME="$PWD/rohome" env -u XDG_DATA_HOME "$CAPSULE" run $short --save-preset mine >ro.out 2>ro.err
+    st=$?
+    [ $st = 2 ] && grep -q "rohome/.local/share/capsule/presets: cannot create or write" ro.err &&
+        [ ! -s ro.out ] && ok || bad "read-only HOME: exit $st: $(cat ro.err)"
+    umount rohome 2>/dev/null || chmod 755 rohome
+fi
+
 echo "robust2: $pass passed, $fail failed"
 [ "$fail" = 0 ]

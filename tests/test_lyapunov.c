@@ -13,6 +13,8 @@
  *   the 50 x 50 rho x nu map over [0.5, 1.2] x [0.01, 5.1]) has a positive largest exponent,
  *   many batch errors above zero, and two trajectories started 1e-10 apart separate at about
  *   that rate, while on the periodic orbit they close up;
+ * - stopped on the way, the exponents are those of the periods measured by then (a run of
+ *   just those periods gives them);
  * - friction = sign is refused.
  */
 #include <setjmp.h>
@@ -155,6 +157,55 @@ static void chaos(void **state)
     assert_true(rate < -0.05);
 }
 
+/* Cancel after a number of steps (the hook is asked after every step); counting down from 0,
+ * it counts the steps of a run that is not cancelled. */
+static int after_steps(void *user)
+{
+    return --*(long *)user == 0;
+}
+
+/* Stopped on the way (Ctrl-C), the exponents are those of the periods measured by then: the
+ * same as a run that measures only those periods (to rounding: the batches group the sums
+ * differently), with the errors of the batches complete by then. */
+static void cancelled(void **state)
+{
+    (void)state;
+    capsule_params p;
+    ps2(&p, 0.542857142857143, 0.113877551020408, 0.01);
+    lyapunov_config lc;
+    lyapunov_config_default(&lc);
+    lc.transient = 10;
+    lc.periods = 400;
+    long steps = 0;
+    lc.cancel = after_steps;
+    lc.cancel_user = &steps;
+    lyapunov_result l, full;
+    assert_int_equal(lyapunov_run(&p, &lc, NULL, &l), CAP_OK);
+    steps = -steps / 2; /* half way through */
+    assert_int_equal(lyapunov_run(&p, &lc, NULL, &l), CAP_CANCELLED);
+    print_message("cancelled after %d of 400 measured periods: lambda1 %+.6f +- %.2g\n", l.periods,
+                  l.exponent[0], l.error[0]);
+    assert_true(l.periods >= 40 && l.periods < 400);
+    lc.cancel = NULL;
+    lc.periods = l.periods;
+    lc.batches = 1;
+    assert_int_equal(lyapunov_run(&p, &lc, NULL, &full), CAP_OK);
+    for (int j = 0; j < 3; j++) {
+        print_message("  lambda%d %.17g, measured alone %.17g\n", j + 1, l.exponent[j],
+                      full.exponent[j]);
+        assert_true(l.exponent[j] == full.exponent[j] ||
+                    fabs(l.exponent[j] - full.exponent[j]) <= 1e-12 * fabs(full.exponent[j]));
+    }
+    /* 10 batches of 40 periods: those complete give the error */
+    assert_true(isfinite(l.error[0]) && l.error[0] > 0);
+    /* cancelled before any measured period: no exponents */
+    steps = 10;
+    lc.cancel = after_steps;
+    assert_int_equal(lyapunov_run(&p, &lc, NULL, &l), CAP_CANCELLED);
+    assert_int_equal(l.periods, 0);
+    assert_true(isnan(l.exponent[0]));
+}
+
 static void refused(void **state)
 {
     (void)state;
@@ -175,6 +226,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(periodic_orbits),
         cmocka_unit_test(chaos),
+        cmocka_unit_test(cancelled),
         cmocka_unit_test(refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -160,10 +160,14 @@ static void test_derived_overflow_refused(void **state)
         {{{"g", "1e300"}, {"m", "1e10"}, {NULL, NULL}}, "m g l = inf"},
         {{{"l", "1e200"}, {NULL, NULL}, {NULL, NULL}}, "m l^2 omega_n = inf"},
         {{{"l", "1e-200"}, {NULL, NULL}, {NULL, NULL}}, "m l^2 omega_n = 0"},
-        {{{"l", "1e-310"}, {NULL, NULL}, {NULL, NULL}}, "m g l"},
-        {{{"h", "5e-324"}, {NULL, NULL}, {NULL, NULL}}, "A = h m g l"},
-        {{{"omega", "1e-310"}, {NULL, NULL}, {NULL, NULL}}, "period in seconds"},
-        {{{"k", "1e-320"}, {NULL, NULL}, {NULL, NULL}}, "k"},
+        {{{"g", "1e-300"}, {"l", "1e-10"}, {NULL, NULL}}, "m g l"},
+        {{{"m", "1e-150"}, {"h", "1e-160"}, {NULL, NULL}}, "A = h m g l"},
+        {{{"omega", "1e-300"}, {"g", "1e-300"}, {NULL, NULL}}, "period in seconds"},
+        /* a value itself under the least normal double is refused as it is read */
+        {{{"l", "1e-310"}, {NULL, NULL}, {NULL, NULL}}, "too small to hold"},
+        {{{"h", "5e-324"}, {NULL, NULL}, {NULL, NULL}}, "too small to hold"},
+        {{{"k", "1e-400"}, {NULL, NULL}, {NULL, NULL}}, "too small to hold"},
+        {{{"mu", "1e-310"}, {NULL, NULL}, {NULL, NULL}}, "too small to hold"},
     };
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         capsule_params p, before;

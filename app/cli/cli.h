@@ -136,11 +136,19 @@ int cli_progress_values(void *user, const sweep_result *r, size_t index, size_t 
  * "what interrupted: nothing written" or "what failed: ..." and returns the exit code
  * (128 + the signal, or 1). */
 int cli_engine_verdict(const char *what, int st);
-/* The signal (SIGINT or SIGTERM) that came since cli_progress_begin, or 0; a command stopped
- * by it exits with 128 + that signal (130 for Ctrl-C), as a shell reports a killed one. */
+/* The signal (SIGINT or SIGTERM) that came since the outermost cli_progress_begin, or 0; a
+ * command stopped by it exits with 128 + that signal (130 for Ctrl-C), as a shell reports a
+ * killed one. */
 int cli_interrupted(void);
 /* Clear the progress line and restore the signal handlers. */
 void cli_progress_end(cli_progress *pg);
+/* The SIGINT/SIGTERM handling alone, as cli_progress_begin and _end install and restore it;
+ * they nest (cli_main holds it over every command's body, a progress line inside keeps the
+ * signal that came before it). cli_cancel is the cancel hook of the analyses (floquet.h,
+ * lyapunov.h; user unused): 1 once interrupted. */
+void cli_interrupt_begin(void);
+void cli_interrupt_end(void);
+int cli_cancel(void *user);
 
 /* Print "capsule: " + message + newline on stderr. */
 void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
@@ -211,16 +219,22 @@ void cli_json_reduced(json_writer *w, const char *note);
  * refuses a missing required output, applies the preset and every --set (cli_run_finish),
  * refuses friction=sign with CLI_EXACT, checks the sweep options and their work with
  * CLI_SWEEP, calls prepare (checks of the final parameters, the work estimate), checks one
- * run's work with CLI_WORK_RUN and every output's image format and directory. It returns
+ * run's work with CLI_WORK_RUN and every output's image format and directory, and refuses two
+ * outputs on one file and an output on the preset being read (a CLI_PRESET output may replace
+ * it with --force, as any file it would replace). It returns
  * OPT_GO when the work may start, else the exit code (0 after --help, 2 for bad input); the
- * caller frees the cli_run in either case. cli_main is cli_start, then body when it may run,
- * then cleanup and cli_run_free whatever happened; it returns the exit code. A hook returns 0,
- * or -1 with the error printed (exit 2); body returns the exit code.
+ * caller frees the cli_run in either case. cli_main is cli_start, then body when it may run
+ * (with SIGINT and SIGTERM caught: cli_interrupt_begin), then cleanup and cli_run_free whatever
+ * happened; it returns the exit code. A hook returns 0, or -1 with the error printed (exit 2);
+ * body returns the exit code (128 + the signal when one stopped its work).
  */
 enum { CLI_EXACT = 1u << 0, CLI_SWEEP = 1u << 1, CLI_WORK_RUN = 1u << 2 };
-/* The image formats an output takes (bits of enum plot_format); 0: any file. */
-#define CLI_PNG   1u
-#define CLI_IMAGE 7u
+/* The image formats an output takes (bits of enum plot_format); 0: any file. CLI_PRESET: a
+ * preset name or file (--save-preset), checked by preset_save_check with the command's --force
+ * and compared with the other outputs by the file it saves to. */
+#define CLI_PNG    1u
+#define CLI_IMAGE  7u
+#define CLI_PRESET 0x100u
 typedef struct cli_output {
     const char *opt; /* "--csv", "-o" */
     size_t offset;   /* of its path (const char *, NULL when not given) in the arguments */
@@ -238,6 +252,7 @@ typedef struct cli_command {
     int (*body)(void *args);
     void (*cleanup)(void *args);
     const cli_output *outputs; /* ends with opt NULL; may be NULL */
+    size_t force;              /* offset of the --force flag (int) of a CLI_PRESET output */
 } cli_command;
 int cli_start(const cli_command *c, int argc, char **argv, void *args);
 int cli_main(const cli_command *c, int argc, char **argv, void *args);

@@ -42,8 +42,13 @@ void cli_progress_begin(cli_progress *pg, const char *what, double total)
     pg->total = total;
     pg->t0 = pg->shown = now_s();
     pg->tty = isatty(2);
-    interrupted = 0;
-    if (!handlers_on) {
+    cli_interrupt_begin();
+}
+
+void cli_interrupt_begin(void)
+{
+    if (handlers_on++ == 0) {
+        interrupted = 0;
         struct sigaction sa;
         memset(&sa, 0, sizeof sa);
         sa.sa_handler = on_signal;
@@ -55,8 +60,21 @@ void cli_progress_begin(cli_progress *pg, const char *what, double total)
             sigaction(SIGINT, &old_int, NULL);
         if (old_term.sa_handler == SIG_IGN)
             sigaction(SIGTERM, &old_term, NULL);
-        handlers_on = 1;
     }
+}
+
+void cli_interrupt_end(void)
+{
+    if (handlers_on > 0 && --handlers_on == 0) {
+        sigaction(SIGINT, &old_int, NULL);
+        sigaction(SIGTERM, &old_term, NULL);
+    }
+}
+
+int cli_cancel(void *user)
+{
+    (void)user;
+    return interrupted != 0;
 }
 
 int cli_interrupted(void)
@@ -86,11 +104,7 @@ void cli_progress_end(cli_progress *pg)
 {
     if (pg && pg->tty && pg->shown > pg->t0)
         fputs("\r\033[K", stderr);
-    if (handlers_on) {
-        sigaction(SIGINT, &old_int, NULL);
-        sigaction(SIGTERM, &old_term, NULL);
-        handlers_on = 0;
-    }
+    cli_interrupt_end();
 }
 
 int cli_progress_points(void *user, size_t done, size_t total)

@@ -4,8 +4,10 @@
  * each in the same order: initialise the run options, parse, the command's checks of its
  * options, the required outputs, the preset and every --set (cli_run_finish), friction=exact
  * where the command linearises, the sweep options, the command's checks of the final
- * parameters and its work estimate, and every output file's format and directory, all before
- * any work; then the command's body, and the cleanup whatever happened.
+ * parameters and its work estimate, and every output file's format and directory, no two
+ * outputs on one file and none on the preset being read, all before any work; then the command's
+ * body, under the one SIGINT/SIGTERM handling (cli_interrupted: the body stops its work and says
+ * what was done, exit 128 + the signal), and the cleanup whatever happened.
  *
  * The grid axes of map, basins and the surface and basins figures (NAME:FROM:TO:N) are read by
  * one parser here too, with errors that name the option and the part that is wrong.
@@ -17,6 +19,7 @@
 #include <errno.h>
 #include <math.h>
 #include <string.h>
+#include <sys/stat.h>
 
 int cli_require_exact(const cli_run *r, const char *what)
 {
@@ -81,6 +84,61 @@ static const char *output_path(const cli_output *o, void *args)
     return *(const char **)(void *)((char *)args + o->offset);
 }
 
+/* A preset output: what preset_save will check, before the work. */
+static int check_preset_output(const cli_command *c, const cli_output *o, const char *v, void *args)
+{
+    char err[4400];
+    int force = *(const int *)(const void *)((const char *)args + c->force);
+    if (preset_save_check(v, force, err, sizeof err) != 0) {
+        cli_error("%s: %s", o->opt, err);
+        return -1;
+    }
+    return 0;
+}
+
+/* The file an output writes (a preset output's name: the file it saves to) into buf; 0 or -1. */
+static int output_file(const cli_output *o, const char *v, char *buf, size_t len)
+{
+    if (o->formats == CLI_PRESET)
+        return preset_save_path(v, buf, len) == 0 ? 0 : -1;
+    snprintf(buf, len, "%s", v);
+    return 0;
+}
+
+/* Two outputs into one character device (/dev/null, a terminal) do not clash. */
+static int is_device(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && S_ISCHR(st.st_mode);
+}
+
+/* No two outputs on one file, no output on the preset being read: 0, or -1 with the error. */
+static int check_clashes(const cli_output *outs, void *args, const cli_run *r)
+{
+    char f1[4200], f2[4200];
+    const char *in = r->have_preset && r->ps.path[0] ? r->ps.path : NULL;
+    for (const cli_output *o = outs; o && o->opt; o++) {
+        const char *v = output_path(o, args);
+        if (!v || output_file(o, v, f1, sizeof f1) != 0)
+            continue;
+        if (in && o->formats != CLI_PRESET && fileio_same_file(f1, in)) {
+            cli_error("%s %s: that is the preset being read (%s): write the output elsewhere",
+                      o->opt, v, in);
+            return -1;
+        }
+        for (const cli_output *q = o + 1; q->opt; q++) {
+            const char *w = output_path(q, args);
+            if (w && output_file(q, w, f2, sizeof f2) == 0 && fileio_same_file(f1, f2) &&
+                !is_device(f1)) {
+                cli_error("%s %s and %s %s are the same file: give each output its own", o->opt, v,
+                          q->opt, w);
+                return -1;
+            }
+        }
+    }
+    return 0;
+}
+
 static int steps(const cli_command *c, int argc, char **argv, void *args, cli_run *r)
 {
     int rc = opt_parse(c->entry, argc, argv, args, &r->given);
@@ -103,9 +161,14 @@ static int steps(const cli_command *c, int argc, char **argv, void *args, cli_ru
         return EXIT_USAGE;
     if ((c->flags & CLI_WORK_RUN) && cli_run_work(r, 1))
         return EXIT_USAGE;
-    for (const cli_output *o = c->outputs; o && o->opt; o++)
-        if (output_path(o, args) && check_output(o, output_path(o, args)))
+    for (const cli_output *o = c->outputs; o && o->opt; o++) {
+        const char *v = output_path(o, args);
+        if (v &&
+            (o->formats == CLI_PRESET ? check_preset_output(c, o, v, args) : check_output(o, v)))
             return EXIT_USAGE;
+    }
+    if (check_clashes(c->outputs, args, r))
+        return EXIT_USAGE;
     return OPT_GO;
 }
 
@@ -122,8 +185,11 @@ int cli_start(const cli_command *c, int argc, char **argv, void *args)
 int cli_main(const cli_command *c, int argc, char **argv, void *args)
 {
     int rc = cli_start(c, argc, argv, args);
-    if (rc == OPT_GO)
+    if (rc == OPT_GO) {
+        cli_interrupt_begin(); /* Ctrl-C stops the work: the body says what was done */
         rc = c->body(args);
+        cli_interrupt_end();
+    }
     if (c->cleanup)
         c->cleanup(args);
     cli_run_free((cli_run *)(void *)((char *)args + c->run));

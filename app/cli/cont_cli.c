@@ -10,6 +10,31 @@
 #include <stdio.h>
 #include <string.h>
 
+int cont_cli_range_check(const cli_run *r, char *err, size_t len)
+{
+    double a = r->sw.from, b = r->sw.to, d = fabs(b - a);
+    if (a == b)
+        snprintf(err, len, "--from %.17g and --to %.17g are the same value", a, b);
+    else if (d < CONT_CLI_SAME * fmax(fabs(a), fabs(b)))
+        snprintf(err, len,
+                 "--from %.17g and --to %.17g are numerically the same value (%.2g apart, under "
+                 "%g of their size: the continuation steps in fractions of the range)",
+                 a, b, d, CONT_CLI_SAME);
+    else
+        return 0;
+    return -1;
+}
+
+int cont_cli_work_check(const cli_run *r, const cont_cli_opts *o)
+{
+    (void)o;
+    capsule_params q = r->p;
+    if (params_set(&q, r->sw.param, r->sw.from) != CAP_OK)
+        return 0; /* the caller says what is wrong with the value */
+    double span = (r->rc.transient + (double)r->rc.periods) * params_period(&q);
+    return cli_work_check(r, &q, 1, span, 0);
+}
+
 int cont_cli_run(const cli_run *r, const cont_cli_opts *o, cont_result *res, cont_cli_start *start,
                  char *err, size_t errlen)
 {
@@ -46,6 +71,8 @@ int cont_cli_run(const cli_run *r, const cont_cli_opts *o, cont_result *res, con
         c.ds0 = fmin(c.ds0, c.ds_max);
     }
     c.opt = r->rc.opt;
+    c.progress = o->progress;
+    c.user = o->user;
     start->run_period = s.period;
     start->period = c.period;
     int st = cont_run(&r->p, &c, s.final_state, res);

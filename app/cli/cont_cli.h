@@ -13,11 +13,13 @@
 
 /* What the continuation options set beyond the run options. */
 typedef struct cont_cli_opts {
-    int period;      /* --period K; 0: the run's detected period, else 1 */
-    int mirror;      /* --mirror: also the mirror image of every asymmetric branch */
-    int no_switch;   /* --no-switch: do not follow the branches born on the way */
-    int max_points;  /* --max-points N; 0: the default */
-    double step_max; /* --step-max X; 0: the default */
+    int period;             /* --period K; 0: the run's detected period, else 1 */
+    int mirror;             /* --mirror: also the mirror image of every asymmetric branch */
+    int no_switch;          /* --no-switch: do not follow the branches born on the way */
+    int max_points;         /* --max-points N; 0: the default */
+    double step_max;        /* --step-max X; 0: the default */
+    cont_progress progress; /* asked after each point (continue.h; NULL: never) */
+    void *user;
 } cont_cli_opts;
 
 /* What the start was. */
@@ -26,10 +28,21 @@ typedef struct cont_cli_start {
     int period;     /* K searched */
 } cont_cli_start;
 
+/* The range's ends are apart: "--from A and --to B are the same value" (or numerically the
+ * same: under CONT_CLI_SAME of their size apart, where the continuation, which steps in
+ * fractions of the range, cannot tell its points apart) in err and -1; else 0. */
+#define CONT_CLI_SAME 1e-13
+int cont_cli_range_check(const cli_run *r, char *err, size_t len);
+
+/* The work limit (cli_work_check) of the run at --from that the continuation starts from: 0, or
+ * -1 with the message printed. */
+int cont_cli_work_check(const cli_run *r, const cont_cli_opts *o);
+
 /*
  * Run r->p's steady state at --param = --from (r's run options; --transient 0 starts from the
- * initial values themselves), then the continuation from --from to --to. Returns CAP_OK, or a
- * status with one sentence in err ("the run at nu = 5.1 stopped at tau = ...: ...").
+ * initial values themselves; r->rc.progress is asked), then the continuation from --from to
+ * --to. Returns CAP_OK, or a status with one sentence in err ("the run at nu = 5.1 stopped at tau =
+ * ...: ...").
  */
 int cont_cli_run(const cli_run *r, const cont_cli_opts *o, cont_result *res, cont_cli_start *start,
                  char *err, size_t errlen);

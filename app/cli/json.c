@@ -31,9 +31,7 @@ static void indent(json_writer *w)
         fputs("  ", w->f);
 }
 
-/* The length of the UTF-8 sequence at s (1 to 4), or 0 if it is not one: a bad lead or
- * continuation byte, an overlong form, a surrogate or a code point above U+10FFFF. */
-static int utf8_length(const unsigned char *s)
+int json_utf8_length(const unsigned char *s)
 {
     static const unsigned min[5] = {0, 0, 0x80, 0x800, 0x10000};
     int n = s[0] < 0x80             ? 1
@@ -59,7 +57,7 @@ static void write_string(FILE *f, const char *text)
     const unsigned char *s = (const unsigned char *)text;
     fputc('"', f);
     while (*s) {
-        int n = utf8_length(s);
+        int n = json_utf8_length(s);
         if (n == 0) {
             fputs("\\ufffd", f);
             s++;

@@ -54,4 +54,8 @@ void json_nums(json_writer *w, const char *key, const double *v, size_t n);
  * period in tau. */
 void json_params(json_writer *w, const char *key, const capsule_params *p);
 
+/* The length of the UTF-8 sequence at s (1 to 4), or 0 if it is not one: a bad lead or
+ * continuation byte, an overlong form, a surrogate or a code point above U+10FFFF. */
+int json_utf8_length(const unsigned char *s);
+
 #endif

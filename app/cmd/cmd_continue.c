@@ -395,8 +395,9 @@ static int continue_prepare(void *args)
                   "with a [sweep])");
         return -1;
     }
-    if (r->sw.from == r->sw.to) {
-        cli_error("continue: --from and --to are the same value");
+    char err[256];
+    if (cont_cli_range_check(r, err, sizeof err)) {
+        cli_error("continue: %s", err);
         return -1;
     }
     capsule_params q = r->p;
@@ -407,7 +408,36 @@ static int continue_prepare(void *args)
                   r->sw.to, name);
         return -1;
     }
-    return 0;
+    return cont_cli_work_check(r, &a->o);
+}
+
+/* After each point: stop (the branch ends "cancelled") once a signal came. */
+static int on_point(void *user, const cont_result *res, size_t branch)
+{
+    (void)res;
+    (void)branch;
+    return cli_cancel(user);
+}
+
+/* The JSON of a continuation that could not start: the status of the run or of Newton's method
+ * at --from, its sentence, and no branches. */
+static void print_json_failed(const continue_args *a, int status, const char *err)
+{
+    json_writer w;
+    json_begin(&w, stdout);
+    json_object(&w, NULL, JSON_LINES);
+    cli_json_status(&w, status);
+    json_str(&w, "error", err);
+    json_str(&w, "param", params_info((size_t)a->r.sw.param)->name);
+    json_num(&w, "from", a->r.sw.from);
+    json_num(&w, "to", a->r.sw.to);
+    cli_json_method(&w, &a->r.rc);
+    json_int(&w, "transient", a->r.rc.transient);
+    json_int(&w, "periods", a->r.rc.periods);
+    cli_json_preset_params(&w, &a->r);
+    json_null(&w, "branches");
+    json_end(&w);
+    json_finish(&w);
 }
 
 static int continue_body(void *args)
@@ -416,9 +446,24 @@ static int continue_body(void *args)
     cont_result res;
     cont_cli_start st;
     char err[400];
-    if (cont_cli_run(&a->r, &a->o, &res, &st, err, sizeof err) != CAP_OK) {
-        cli_error("continue: %s", err);
+    cli_progress pg;
+    cli_progress_begin(&pg, "continue: the run at the start",
+                       (a->r.rc.transient + (double)a->r.rc.periods) * params_period(&a->r.p));
+    a->r.rc.progress = cli_progress_tau;
+    a->r.rc.progress_user = &pg;
+    a->o.progress = on_point;
+    int status = cont_cli_run(&a->r, &a->o, &res, &st, err, sizeof err);
+    cli_progress_end(&pg);
+    if (status != CAP_OK) {
+        if (a->json)
+            print_json_failed(a, status, err);
         cont_result_free(&res);
+        if (status == CAP_CANCELLED && cli_interrupted()) {
+            cli_error("continue interrupted in the run at %s = %g: no branch",
+                      params_info((size_t)a->r.sw.param)->name, a->r.sw.from);
+            return 128 + cli_interrupted();
+        }
+        cli_error("continue: %s", err);
         return EXIT_FAIL;
     }
     if (a->json)
@@ -426,6 +471,14 @@ static int continue_body(void *args)
     else
         print_text(a, &res, &st);
     int rc = a->csv && write_csv(a, &res) ? EXIT_FAIL : EXIT_OK;
+    if (cli_interrupted()) {
+        size_t n = 0;
+        for (size_t k = 0; k < res.nbr; k++)
+            n += res.br[k].npts;
+        cli_error("continue interrupted: the %zu branch%s (%zu points) above%s hold what was done",
+                  res.nbr, res.nbr == 1 ? "" : "es", n, a->csv ? " and in the CSV" : "");
+        rc = 128 + cli_interrupted();
+    }
     cont_result_free(&res);
     return rc;
 }

@@ -83,7 +83,11 @@ static void print_text(const lyap_args *a, const lyapunov_config *c, const lyapu
            p->nu_p, p->h, p->omega, p->lambda, p->mu_p);
     printf("method       %s, tol %g; %d transient + %d measured periods, Gram-Schmidt at every "
            "tau = nT, %d batches\n",
-           c->opt.method->name, c->opt.tol, c->transient, c->periods, c->batches);
+           c->opt.method->name, c->opt.tol, c->transient, l->periods, c->batches);
+    if (l->status == CAP_CANCELLED)
+        printf("interrupted  after %d of the %d measured periods: the exponents are of these, "
+               "the errors of the batches complete\n",
+               l->periods, c->periods);
     printf("exponents    of the reduced state (theta, theta', X'); X excluded by translation "
            "invariance\n");
     printf("             %-26s per period (T = %.6g)\n", "per unit tau", l->T);
@@ -127,6 +131,7 @@ static void print_json(const lyap_args *a, const lyapunov_config *c, const lyapu
     json_int(&w, "batches", c->batches);
     json_int(&w, "sticks", l->sticks);
     json_bool(&w, "grazing", l->tangent_status != CAP_OK);
+    json_int(&w, "periods_asked", c->periods);
     json_str(&w, "verdict", l->status == CAP_OK ? verdict(l) : "");
     cli_json_method(&w, &a->r.rc);
     cli_json_preset_params(&w, &a->r);
@@ -156,12 +161,20 @@ static int lyap_body(void *args)
     if (c.batches > c.periods)
         c.batches = c.periods;
     c.opt = a->r.rc.opt;
+    c.cancel = cli_cancel;
     lyapunov_result l;
     lyapunov_run(&a->r.p, &c, NULL, &l);
+    int stopped = l.status == CAP_CANCELLED && cli_interrupted();
     if (a->json)
         print_json(a, &c, &l);
-    else if (l.status == CAP_OK)
+    else if (l.status == CAP_OK || (stopped && l.periods > 0))
         print_text(a, &c, &l);
+    if (stopped) {
+        cli_error("lyapunov interrupted after %d of %d measured periods%s", l.periods, c.periods,
+                  l.periods > 0 ? ": the exponents are those of these periods"
+                                : " (in the transient): no exponents");
+        return 128 + cli_interrupted();
+    }
     if (l.status != CAP_OK) {
         cli_error("lyapunov: the run stopped: %s", cap_status_str(l.status));
         return EXIT_FAIL;

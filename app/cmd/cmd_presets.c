@@ -1,6 +1,8 @@
 /*
  * capsule presets: list the shipped presets and the user's own, each with its description
- * (wrapped to the terminal's usual 100 columns) and, with --paths, the file it comes from.
+ * (wrapped to the terminal's usual 100 columns) and, with --paths, the file it comes from;
+ * control characters in them (a file name may hold any byte) are shown escaped, never sent to
+ * the terminal.
  */
 #include "cli.h"
 #include "commands.h"
@@ -38,9 +40,37 @@ static void print_wrapped(const char *text, int indent, int width)
     putchar('\n');
 }
 
-static void one(void *user, const char *name, const char *description, const char *path)
+/* in as a terminal may show it: control characters (newlines, escape sequences, the C1 range)
+ * and bytes that are not UTF-8 written as \n, \t, \xNN or \uNNNN, the rest as it is. */
+static void safe(const char *in, char *out, size_t len)
+{
+    const unsigned char *s = (const unsigned char *)in;
+    size_t k = 0;
+    while (*s && k + 8 < len) {
+        int n = json_utf8_length(s);
+        unsigned c1 = n == 2 && s[0] == 0xC2 && s[1] < 0xA0 ? s[1] : 0;
+        if (n == 1 && (*s < 0x20 || *s == 0x7f))
+            k += (size_t)snprintf(out + k, len - k,
+                                  *s == '\n'   ? "\\n"
+                                  : *s == '\t' ? "\\t"
+                                               : "\\x%02x",
+                                  *s);
+        else if (n == 0 || c1)
+            k += (size_t)snprintf(out + k, len - k, c1 ? "\\u%04x" : "\\x%02x", c1 ? c1 : *s);
+        else {
+            memcpy(out + k, s, (size_t)n);
+            k += (size_t)n;
+        }
+        s += n ? n : 1;
+    }
+    out[k] = '\0';
+}
+
+static void one(void *user, const char *raw, const char *description, const char *path)
 {
     lister *l = user;
+    char name[1200];
+    safe(raw, name, sizeof name);
     printf("%-14s", name);
     if (strlen(name) >= 14)
         printf("\n%14s", "");
@@ -53,17 +83,23 @@ static void one(void *user, const char *name, const char *description, const cha
         snprintf(text, sizeof text, "%s",
                  description && *description ? description : "(no description)");
     preset_free(&ps);
-    print_wrapped(text, 14, 100);
-    if (l->paths)
-        printf("%14s%s\n", "", path);
+    char shown[4096];
+    safe(text, shown, sizeof shown);
+    print_wrapped(shown, 14, 100);
+    if (l->paths) {
+        safe(path, shown, sizeof shown);
+        printf("%14s%s\n", "", shown);
+    }
     l->n++;
 }
 
 static void help_tail(FILE *f)
 {
     char user[4096];
-    preset_user_dir(user, sizeof user);
-    fprintf(f, "Your own presets are saved in %s\n(capsule run --save-preset NAME).\n", user);
+    if (preset_user_dir(user, sizeof user) == 0)
+        fprintf(f, "Your own presets are saved in %s\n(capsule run --save-preset NAME).\n", user);
+    else
+        fprintf(f, "Your own presets have no directory: %s.\n", PRESET_NO_USER_DIR);
 }
 
 static const opt_spec presets_specs[] = {{.name = "paths",

@@ -569,9 +569,11 @@ static void replay_cleanup(void *args)
     free(((replay_args *)args)->changes);
 }
 
-static const cli_output replay_outputs[] = {{"-o", offsetof(replay_args, figout), CLI_IMAGE, 0},
-                                            {"--csv", offsetof(replay_args, csv), 0, 0},
-                                            {0}};
+static const cli_output replay_outputs[] = {
+    {"-o", offsetof(replay_args, figout), CLI_IMAGE, 0},
+    {"--csv", offsetof(replay_args, csv), 0, 0},
+    {"--save-preset", offsetof(replay_args, save), CLI_PRESET, 0},
+    {0}};
 
 static const cli_command replay_command = {
     .entry = &cmd_replay_entry,
@@ -582,6 +584,7 @@ static const cli_command replay_command = {
     .body = replay_body,
     .cleanup = replay_cleanup,
     .outputs = replay_outputs,
+    .force = offsetof(replay_args, force),
 };
 
 int cmd_replay(int argc, char **argv)

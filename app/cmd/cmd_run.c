@@ -185,7 +185,7 @@ const cmd_entry cmd_run_entry = {
     .exec = cmd_run,
 };
 
-/* The checks of the outputs beyond their directory: the CSV's size, the preset's name. */
+/* The check of the CSV beyond its directory: its size. */
 static int run_prepare(void *args)
 {
     run_args *a = args;
@@ -194,17 +194,6 @@ static int run_prepare(void *args)
         double recorded = a->r.rc.periods + (a->r.rc.record_transient ? a->r.rc.transient : 0);
         if (cli_csv_size_check(&a->r, "--csv", a->csv, per * recorded + 1))
             return -1;
-    }
-    if (a->save) {
-        char path[4200];
-        if (preset_save_path(a->save, path, sizeof path) != 0) {
-            cli_error("--save-preset: '%s' is not a preset name or file", a->save);
-            return -1;
-        }
-        if (preset_is_path(a->save) && fileio_check_writable(path) != 0) {
-            cli_error("--save-preset %s: cannot write there: %s", path, fileio_strerror(errno));
-            return -1;
-        }
     }
     return 0;
 }
@@ -248,7 +237,9 @@ static int run_body(void *args)
     return rc;
 }
 
-static const cli_output run_outputs[] = {{"--csv", offsetof(run_args, csv), 0, 0}, {0}};
+static const cli_output run_outputs[] = {{"--csv", offsetof(run_args, csv), 0, 0},
+                                         {"--save-preset", offsetof(run_args, save), CLI_PRESET, 0},
+                                         {0}};
 
 static const cli_command run_command = {
     .entry = &cmd_run_entry,
@@ -258,6 +249,7 @@ static const cli_command run_command = {
     .prepare = run_prepare,
     .body = run_body,
     .outputs = run_outputs,
+    .force = offsetof(run_args, force),
 };
 
 int cmd_run(int argc, char **argv)

@@ -188,6 +188,8 @@ static void print_json(const stability_args *a, const steady_summary *s, int K,
     json_begin(&w, stdout);
     json_object(&w, NULL, JSON_LINES);
     cli_json_status(&w, f->status);
+    if (s->status != CAP_OK)
+        json_num(&w, "status_tau", s->status_tau);
     json_int(&w, "period", f->status == CAP_OK ? f->period : K);
     json_int(&w, "period_searched", K);
     json_int(&w, "run_period", s->period);
@@ -212,20 +214,40 @@ static void print_json(const stability_args *a, const steady_summary *s, int K,
     json_finish(&w);
 }
 
+/* The JSON of a run that stopped before the orbit was searched: its status, no orbit. */
+static void print_stopped(const stability_args *a, const steady_summary *s)
+{
+    floquet_result none;
+    memset(&none, 0, sizeof none);
+    none.status = s->status;
+    none.residual = NAN;
+    print_json(a, s, a->period ? a->period : 1, &none);
+}
+
 static int stability_body(void *args)
 {
     stability_args *a = args;
     steady_summary s;
     a->r.rc.samples = 0;
+    cli_progress pg;
+    cli_progress_begin(&pg, "stability",
+                       (a->r.rc.transient + (double)a->r.rc.periods) * params_period(&a->r.p));
+    a->r.rc.progress = cli_progress_tau;
+    a->r.rc.progress_user = &pg;
     analysis_run(&a->r.p, &a->r.rc, NULL, &s, NULL);
+    cli_progress_end(&pg);
+    if (s.status == CAP_CANCELLED && cli_interrupted()) {
+        cli_error("stability interrupted at tau = %.10g, in the run to the steady state: no orbit "
+                  "searched",
+                  s.status_tau);
+        if (a->json)
+            print_stopped(a, &s);
+        analysis_summary_free(&s);
+        return 128 + cli_interrupted();
+    }
     if (s.status != CAP_OK) {
-        if (a->json) { /* the run's status, and no orbit searched */
-            floquet_result none;
-            memset(&none, 0, sizeof none);
-            none.status = s.status;
-            none.residual = NAN;
-            print_json(a, &s, a->period ? a->period : 1, &none);
-        }
+        if (a->json)
+            print_stopped(a, &s);
         cli_error("stability: the run stopped at tau = %.10g: %s", s.status_tau,
                   cap_status_str(s.status));
         analysis_summary_free(&s);
@@ -235,6 +257,7 @@ static int stability_body(void *args)
     floquet_config_default(&fc);
     fc.period = a->period ? a->period : s.period ? s.period : 1;
     fc.opt = a->r.rc.opt;
+    fc.cancel = cli_cancel;
     floquet_result f;
     floquet_solve(&a->r.p, &fc, s.final_state, &f);
     f.orbit[2] = s.final_state[2]; /* X where the run stopped: immaterial, kept for the record */
@@ -245,7 +268,12 @@ static int stability_body(void *args)
     int rc = EXIT_FAIL;
     if (f.status == CAP_OK)
         rc = EXIT_OK;
-    else if (f.status == CAP_NOCONV)
+    else if (f.status == CAP_CANCELLED && cli_interrupted()) {
+        cli_error("stability interrupted in Newton's method after %d steps (residual %.3g): no "
+                  "orbit",
+                  f.iterations, f.residual);
+        rc = 128 + cli_interrupted();
+    } else if (f.status == CAP_NOCONV)
         cli_error("stability: Newton's method did not converge to a period-%d orbit from the "
                   "run's steady state (residual %.3g)%s",
                   fc.period, f.residual,

@@ -168,6 +168,9 @@ int fig_continuation(fig_request *q, fig_result *out)
 {
     if (q->r.p.friction == FRICTION_SIGN)
         return fig_fail(out, FIG_EUSAGE, "figure %s: needs friction=exact", q->kind);
+    char err[400];
+    if (cont_cli_range_check(&q->r, err, sizeof err))
+        return fig_fail(out, FIG_EUSAGE, "figure %s: %s", q->kind, err);
     cli_run r = q->r;
     r.sw.ic = SWEEP_FOLLOW;
     r.sw.direction = SWEEP_BOTH;
@@ -179,7 +182,6 @@ int fig_continuation(fig_request *q, fig_result *out)
     cont_cli_opts o = {.period = q->cont_period, .mirror = q->cont_mirror};
     cont_result res;
     cont_cli_start start;
-    char err[400];
     if (cont_cli_run(&q->r, &o, &res, &start, err, sizeof err) != CAP_OK) {
         cont_result_free(&res);
         return fig_fail(out, FIG_EFAIL, "figure %s: %s", q->kind, err);

@@ -39,15 +39,21 @@ int preset_is_path(const char *s)
     return strchr(s, '/') != NULL || (n >= 4 && strcmp(s + n - 4, ".ini") == 0);
 }
 
-void preset_user_dir(char *buf, size_t len)
+int preset_user_dir(char *buf, size_t len)
 {
     const char *x = getenv("XDG_DATA_HOME");
     if (x && x[0] == '/') {
         snprintf(buf, len, "%s/capsule/presets", x);
-        return;
+        return 0;
     }
+    /* never a directory relative to wherever the command runs */
     const char *home = getenv("HOME");
-    snprintf(buf, len, "%s/.local/share/capsule/presets", home && *home ? home : ".");
+    if (!home || home[0] != '/') {
+        snprintf(buf, len, "%s", "");
+        return PRESET_ENOTFOUND;
+    }
+    snprintf(buf, len, "%s/.local/share/capsule/presets", home);
+    return 0;
 }
 
 int preset_search_dirs(char dirs[][4096], int max)
@@ -79,8 +85,8 @@ int preset_search_dirs(char dirs[][4096], int max)
     }
     if (n < max)
         snprintf(dirs[n++], sizeof dirs[0], "%s", PRESET_DIR);
-    if (n < max)
-        preset_user_dir(dirs[n++], sizeof dirs[0]);
+    if (n < max && preset_user_dir(dirs[n], sizeof dirs[0]) == 0)
+        n++;
     return n;
 }
 

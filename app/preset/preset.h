@@ -71,8 +71,14 @@ int preset_parse(const char *file, const char *text, size_t len, preset *ps, cha
 int preset_save(const preset *ps, const char *name_or_path, int force, char *err, size_t errlen);
 /* 1 if s names a file (it has a '/' or ends in .ini), 0 if it is a preset name. */
 int preset_is_path(const char *s);
-/* The file preset_save would write for name_or_path. */
+/* The file preset_save would write for name_or_path; 0, PRESET_EINVAL for "" or
+ * PRESET_ENOTFOUND for a name without a user directory (preset_user_dir). */
 int preset_save_path(const char *name_or_path, char *path, size_t len);
+/* What preset_save checks before it writes, for a command to refuse before its work: a name
+ * or path, a user directory for a name (not a shipped preset's name), a place that can be
+ * written (the directory, or where it would be created), and with force 0 no file there yet.
+ * 0, or a PRESET_E* code with one sentence in err. */
+int preset_save_check(const char *name_or_path, int force, char *err, size_t errlen);
 /* Write the preset as INI text to f (what preset_save puts in the file). */
 int preset_write(FILE *f, const preset *ps);
 
@@ -95,7 +101,11 @@ int preset_capture(preset *out, const preset *base, const capsule_params *p, con
 void preset_list(void (*fn)(void *user, const char *name, const char *description,
                             const char *path),
                  void *user);
-/* The directory for the user's own presets (created on demand by preset_save). */
-void preset_user_dir(char *buf, size_t len);
+/* The directory for the user's own presets (created on demand by preset_save):
+ * $XDG_DATA_HOME/capsule/presets, else $HOME/.local/share/capsule/presets; 0, or
+ * PRESET_ENOTFOUND and "" when neither is set to an absolute path. */
+int preset_user_dir(char *buf, size_t len);
+/* Why there is no user directory, for messages. */
+#define PRESET_NO_USER_DIR "neither HOME nor XDG_DATA_HOME is set to an absolute path"
 
 #endif

@@ -116,7 +116,8 @@ int preset_load(const char *name_or_path, preset *ps, char *err, size_t errlen)
     char path[4200];
     if (!*name_or_path || preset_find(name_or_path, path, sizeof path) != 0) {
         char user[4096];
-        preset_user_dir(user, sizeof user);
+        if (preset_user_dir(user, sizeof user) != 0)
+            snprintf(user, sizeof user, "no user presets: %s", PRESET_NO_USER_DIR);
         snprintf(err, errlen,
                  "no preset named '%s' (shipped presets or %s; `capsule presets` lists them)",
                  name_or_path, user);

@@ -234,15 +234,49 @@ int preset_save_path(const char *name_or_path, char *path, size_t len)
     if (!*name_or_path)
         return PRESET_EINVAL;
     char user[4096];
-    preset_user_dir(user, sizeof user);
+    if (preset_user_dir(user, sizeof user) != 0)
+        return PRESET_ENOTFOUND;
     snprintf(path, len, "%s/%s.ini", user, name_or_path);
     return 0;
 }
 
-int preset_save(const preset *ps, const char *name_or_path, int force, char *err, size_t errlen)
+/* Could dir be made (mkdir -p) and written: its nearest existing ancestor is a directory this
+ * process may write in. 0, or -1 with errno. */
+static int dir_writable(const char *dir)
+{
+    char b[4096];
+    snprintf(b, sizeof b, "%s", dir);
+    for (;;) {
+        struct stat st;
+        if (stat(b, &st) == 0) {
+            if (!S_ISDIR(st.st_mode)) {
+                errno = ENOTDIR;
+                return -1;
+            }
+            return access(b, W_OK | X_OK);
+        }
+        if (errno != ENOENT)
+            return -1;
+        char *s = strrchr(b, '/');
+        if (!s || s == b) {
+            errno = ENOENT;
+            return -1;
+        }
+        *s = '\0';
+    }
+}
+
+int preset_save_check(const char *name_or_path, int force, char *err, size_t errlen)
 {
     char path[4200];
-    if (preset_save_path(name_or_path, path, sizeof path) != 0) {
+    int st = preset_save_path(name_or_path, path, sizeof path);
+    if (st == PRESET_ENOTFOUND) {
+        snprintf(err, errlen,
+                 "'%s': no directory for your own presets: %s (set one, or give a file path)",
+                 name_or_path, PRESET_NO_USER_DIR);
+        return PRESET_EINVAL;
+    }
+    if (st != 0) {
         snprintf(err, errlen, "'%s' is not a preset name or file", name_or_path);
         return PRESET_EINVAL;
     }
@@ -258,15 +292,38 @@ int preset_save(const preset *ps, const char *name_or_path, int force, char *err
                      name_or_path, found);
             return PRESET_EEXIST;
         }
-        if (mkdir_p(user) != 0) {
-            snprintf(err, errlen, "%s: cannot create the directory: %s", user,
-                     fileio_strerror(errno));
+        if (dir_writable(user) != 0) {
+            snprintf(err, errlen, "%s: cannot create or write the directory of your presets: %s",
+                     user, fileio_strerror(errno));
             return PRESET_EIO;
         }
+    }
+    struct stat sd;
+    char user[4096];
+    int made = preset_is_path(name_or_path) ||
+               (preset_user_dir(user, sizeof user) == 0 && stat(user, &sd) == 0);
+    if (made && fileio_check_writable(path) != 0) { /* else the directory is yet to be made */
+        snprintf(err, errlen, "%s: cannot write there: %s", path, fileio_strerror(errno));
+        return errno == ENOENT || errno == ENOTDIR ? PRESET_EINVAL : PRESET_EIO;
     }
     if (!force && access(path, F_OK) == 0) {
         snprintf(err, errlen, "%s exists; not overwriting it (use --force to replace it)", path);
         return PRESET_EEXIST;
+    }
+    return 0;
+}
+
+int preset_save(const preset *ps, const char *name_or_path, int force, char *err, size_t errlen)
+{
+    char path[4200], user[4096];
+    int st = preset_save_check(name_or_path, force, err, errlen);
+    if (st != 0)
+        return st;
+    preset_save_path(name_or_path, path, sizeof path);
+    if (!preset_is_path(name_or_path) && preset_user_dir(user, sizeof user) == 0 &&
+        mkdir_p(user) != 0) {
+        snprintf(err, errlen, "%s: cannot create the directory: %s", user, fileio_strerror(errno));
+        return PRESET_EIO;
     }
     fileio_file af;
     if (fileio_open(&af, path) != 0) {
