@@ -163,12 +163,13 @@ asan:
 	  SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined" test
 
 # Fuzzing (libFuzzer from Debian's clang and libclang-rt): the preset reader with the round trip,
-# --set with the derived-value checks, the option parser. The libraries are built again with
+# --set with the derived-value checks, the option parser, the grid axes NAME:FROM:TO:N and the
+# continuation options (capsule continue's prologue). The libraries are built again with
 # clang in build-fuzz; fuzz-run runs each harness FUZZ_TIME seconds from the committed seeds
 # in fuzz/corpus (new inputs go to build-fuzz/corpus, the committed ones stay as they are).
 FUZZ_CC    ?= clang
 FUZZ_TIME  ?= 60
-FUZZ_NAMES := preset set opt
+FUZZ_NAMES := preset set opt axis cont
 FUZZ_BIN   := $(FUZZ_NAMES:%=build-fuzz/fuzz_%)
 FUZZ_LIBS  := $(foreach l,cmd tui report fig cli preset render core,build-fuzz/lib$(l).a)
 fuzz:

@@ -501,3 +501,17 @@ int cmd_continue(int argc, char **argv)
     memset(&a, 0, sizeof a);
     return cli_main(&continue_command, argc, argv, &a);
 }
+
+int cmd_continue_check(int argc, char **argv, capsule_params *p, sweep_config *sw, cont_cli_opts *o)
+{
+    continue_args a;
+    memset(&a, 0, sizeof a);
+    int rc = cli_start(&continue_command, argc, argv, &a);
+    if (rc == OPT_GO) {
+        *p = a.r.p;
+        *sw = a.r.sw;
+        *o = a.o;
+    }
+    cli_run_free(&a.r);
+    return rc;
+}

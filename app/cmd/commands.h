@@ -5,6 +5,7 @@
 #ifndef CAPSULE_COMMANDS_H
 #define CAPSULE_COMMANDS_H
 
+#include "cont_cli.h"
 #include "opt.h"
 
 #include <stdio.h>
@@ -55,6 +56,11 @@ int cmd_info(int argc, char **argv);
 int cmd_stability(int argc, char **argv);
 int cmd_lyapunov(int argc, char **argv);
 int cmd_continue(int argc, char **argv);
+/* capsule continue's prologue alone (the options, preset, --set and every check; no run), for
+ * its fuzzer: OPT_GO with the final parameters, range and continuation options, else the exit
+ * code. */
+int cmd_continue_check(int argc, char **argv, capsule_params *p, sweep_config *sw,
+                       cont_cli_opts *o);
 int cmd_figure(int argc, char **argv);
 int cmd_report(int argc, char **argv);
 int cmd_bench(int argc, char **argv);
