@@ -18,13 +18,13 @@ ok() { pass=$((pass + 1)); }
 bad() { echo "robust2: $*"; fail=$((fail + 1)); }
 short="--transient 1 --periods 2"
 
-# expect NAME STATUS 'TEXT IN STDERR' ARGS...: run with a 60 s limit (a hang fails)
+# expect NAME STATUS 'TEXT IN STDERR' ARGS...: run with a 60 s limit (a hang fails; ROBUST2_TIMEOUT)
 expect() {
     name=$1
     want=$2
     text=$3
     shift 3
-    timeout 60 "$CAPSULE" "$@" >"$name.out" 2>"$name.err" </dev/null
+    timeout "${ROBUST2_TIMEOUT:-60}" "$CAPSULE" "$@" >"$name.out" 2>"$name.err" </dev/null
     got=$?
     if [ "$got" != "$want" ]; then
         bad "$name: exit $got, expected $want: $(head -c 300 "$name.err")"
