@@ -197,6 +197,23 @@ static const opt_spec continuation_specs[] = {
      .help = "also the mirror image of every asymmetric branch"},
     XSCALE_SPEC("the parameter's axis (auto: log when it spans 50 times)"),
     {0}};
+static const opt_spec curves_specs[] = {
+    {.name = "x",
+     .type = OPT_STRING,
+     .arg = "NAME:FROM:TO:N",
+     .offset = ARG(xspec),
+     .help = "P across: the branch is followed in it"},
+    {.name = "y",
+     .type = OPT_STRING,
+     .arg = "NAME:FROM:TO:N",
+     .offset = ARG(yspec),
+     .help = "Q along (the branch at the run's Q if in range, else at FROM)"},
+    {.name = "curve",
+     .type = OPT_STRING,
+     .arg = "KIND",
+     .offset = ARG(q.cont_curve_name),
+     .help = "only the curve of the first point of KIND"},
+    {0}};
 static const opt_spec phase3d_specs[] = {
     {.name = "raw-x",
      .type = OPT_FLAG,
@@ -269,6 +286,9 @@ static const fig_kind kinds[] = {
      "the branches of capsule continue over the sweeps following the attractor up\n"
      "and down: theta at tau = nT and the progression, stable solid, unstable dashed,\n"
      "special points marked (continue --param NAME from --from to --to)"},
+    {"curves", fig_curves, FIG_GRID, 100, 100, FIG_PAGE_CM, 24, NULL, 0, 0, curves_specs,
+     "the curves of capsule continue --param2 over the map of --x and --y: its regions\n"
+     "and largest Lyapunov exponent, codimension-two points marked"},
     {"phase3d", fig_phase3d, FIG_VALUES | FIG_3D, 30, 20, FIG_PAGE_CM, 9, fig_phase3d_size, -40, 22,
      phase3d_specs,
      "X' against X (less the steady drift) and tau, transient lighter (Figs. 5, 10)"},
