@@ -178,7 +178,7 @@ fuzz:
 	  SAN="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
 	  $(FUZZ_LIBS)
 	$(MAKE) BUILD=build-fuzz CC=$(FUZZ_CC) $(FUZZ_BIN)
-build-fuzz/fuzz_%: fuzz/fuzz_%.c $(FUZZ_LIBS)
+build-fuzz/fuzz_%: fuzz/fuzz_%.c fuzz/fuzz_input.h $(FUZZ_LIBS)
 	$(FUZZ_CC) -O1 -g -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra $(WERROR) \
 	  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined $(ALL_INC) \
 	  $(APP_CFLAGS) $(RENDER_CFLAGS) $< $(FUZZ_LIBS) $(LIBS_ALL) -o $@

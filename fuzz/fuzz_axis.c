@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "fuzz_input.h"
 #include "status.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -51,11 +52,9 @@ static void check(const char *text, const map_axis *a)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    char *buf = malloc(size + 1);
+    char *buf = fuzz_text(data, size);
     if (!buf)
         return 0;
-    memcpy(buf, data, size);
-    buf[size] = '\0';
     char *y = strchr(buf, '\n');
     if (y)
         *y++ = '\0';

@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "commands.h"
+#include "fuzz_input.h"
 #include "status.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -49,19 +50,10 @@ static void check(const capsule_params *p, const sweep_config *sw, const cont_cl
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    char *buf = malloc(size + 1);
-    char *argv[66];
-    if (!buf)
+    char *buf, *argv[FUZZ_MAXARGS + 2];
+    int argc = fuzz_argv(data, size, "continue", &buf, argv);
+    if (!argc)
         return 0;
-    memcpy(buf, data, size);
-    buf[size] = '\0';
-    int argc = 0;
-    argv[argc++] = "continue";
-    for (size_t k = 0; k < size && argc < 65;) {
-        argv[argc++] = buf + k;
-        k += strlen(buf + k) + 1;
-    }
-    argv[argc] = NULL;
     capsule_params p;
     sweep_config sw;
     cont_cli_opts o;

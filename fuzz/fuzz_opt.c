@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "fuzz_input.h"
 #include "status.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -69,19 +70,10 @@ static const cmd_entry entry = {
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    char *buf = malloc(size + 1);
-    char *argv[66];
-    if (!buf)
+    char *buf, *argv[FUZZ_MAXARGS + 2];
+    int argc = fuzz_argv(data, size, "fuzz", &buf, argv);
+    if (!argc)
         return 0;
-    memcpy(buf, data, size);
-    buf[size] = '\0';
-    int argc = 0;
-    argv[argc++] = "fuzz";
-    for (size_t k = 0; k < size && argc < 65;) {
-        argv[argc++] = buf + k;
-        k += strlen(buf + k) + 1;
-    }
-    argv[argc] = NULL;
     fuzz_args a;
     memset(&a, 0, sizeof a);
     cli_run_init(&a.r);

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "analysis.h"
+#include "fuzz_input.h"
 #include "params.h"
 #include "status.h"
 
@@ -52,11 +53,9 @@ static void check(const capsule_params *p)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    char *buf = malloc(size + 1);
+    char *buf = fuzz_text(data, size);
     if (!buf)
         return 0;
-    memcpy(buf, data, size);
-    buf[size] = '\0';
     capsule_params p;
     params_default(&p);
     char *save = NULL;

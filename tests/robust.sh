@@ -6,35 +6,9 @@
 # finish is refused, a long run streams its CSV in bounded memory and stops on Ctrl-C with
 # what it has; a FIFO as a preset does not hang. Numbers: a derived value that overflows is
 # refused by name; any description survives save and load; a huge argument is echoed cut.
-CAPSULE=${CAPSULE:-build/capsule}
-case "$CAPSULE" in /*) ;; *) CAPSULE="$PWD/$CAPSULE" ;; esac
-export CAPSULE_PRESET_DIR="$PWD/presets"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-export XDG_DATA_HOME="$tmp/xdg"
-cd "$tmp" || exit 1
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() { echo "robust: $*"; fail=$((fail + 1)); }
-short="--transient 1 --periods 2"
-
-# expect NAME STATUS 'TEXT IN STDERR' ARGS...: run with a 20 s limit (a hang fails)
-expect() {
-    name=$1
-    want=$2
-    text=$3
-    shift 3
-    timeout 20 "$CAPSULE" "$@" >"$name.out" 2>"$name.err" </dev/null
-    got=$?
-    if [ "$got" != "$want" ]; then
-        bad "$name: exit $got, expected $want: $(head -c 300 "$name.err")"
-    elif [ -n "$text" ] && ! grep -qF -- "$text" "$name.err"; then
-        bad "$name: stderr lacks '$text': $(head -c 300 "$name.err")"
-    else
-        ok
-    fi
-}
+TEST=robust
+LIMIT=20
+. "$(dirname "$0")/lib/expect.sh"
 
 # Output files:
 mkdir dev

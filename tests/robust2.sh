@@ -5,35 +5,9 @@
 # or an output on an input, map --stability describing the map's own runs, preset names at the
 # length limit and with control characters, underflowing values, a missing or read-only HOME,
 # and ranges whose ends are the same number.
-CAPSULE=${CAPSULE:-build/capsule}
-case "$CAPSULE" in /*) ;; *) CAPSULE="$PWD/$CAPSULE" ;; esac
-export CAPSULE_PRESET_DIR="$PWD/presets"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-export XDG_DATA_HOME="$tmp/xdg"
-cd "$tmp" || exit 1
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() { echo "robust2: $*"; fail=$((fail + 1)); }
-short="--transient 1 --periods 2"
-
-# expect NAME STATUS 'TEXT IN STDERR' ARGS...: run with a 60 s limit (a hang fails; ROBUST2_TIMEOUT)
-expect() {
-    name=$1
-    want=$2
-    text=$3
-    shift 3
-    timeout "${ROBUST2_TIMEOUT:-60}" "$CAPSULE" "$@" >"$name.out" 2>"$name.err" </dev/null
-    got=$?
-    if [ "$got" != "$want" ]; then
-        bad "$name: exit $got, expected $want: $(head -c 300 "$name.err")"
-    elif [ -n "$text" ] && ! grep -qF -- "$text" "$name.err"; then
-        bad "$name: stderr lacks '$text': $(head -c 300 "$name.err")"
-    else
-        ok
-    fi
-}
+TEST=robust2
+LIMIT=${ROBUST2_TIMEOUT:-60}
+. "$(dirname "$0")/lib/expect.sh"
 
 # 22.7 one rule for friction=sign: what linearises (the attractors' multipliers) refuses it
 expect basins-sign 2 "friction=sign" basins --x rho:0.5:1:2 --y nu:1:2:2 --set friction=sign \
