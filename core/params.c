@@ -425,6 +425,19 @@ int params_validate(const capsule_params *p, char *err, size_t errlen)
             return CAP_EINVAL;
         }
     }
+    /* Eq. 18 as printed has Sign(X') in every term and the paper's normal force built in */
+    if (p->equations == EQUATIONS_EQ18 && p->friction != FRICTION_SIGN) {
+        snprintf(err, errlen,
+                 "equations=eq18 is the paper's Eq. 18 as printed, with Sign(X') and no stick "
+                 "phase: it needs friction=sign, not exact");
+        return CAP_EINVAL;
+    }
+    if (p->equations == EQUATIONS_EQ18 && p->normal_force != NORMAL_PAPER) {
+        snprintf(err, errlen,
+                 "equations=eq18 is written with the paper's normal force (Eq. 4): it needs "
+                 "normal_force=paper, not rigid");
+        return CAP_EINVAL;
+    }
     char what[160];
     if (derived_bad(p, what, sizeof what)) {
         snprintf(err, errlen,

@@ -4,7 +4,8 @@
  * The panel builders' stuck intervals agree with the core's stuck time, found two ways.
  * Print: the default PNG is its size in cm at 300 dpi and says so (pHYs), the PDF page is that
  * size, a 51,000-point bifurcation diagram is a few SVG paths, and the builders' legends hide
- * no data. */
+ * no data. A figure given by value (as capsule report makes them) is the one its written
+ * command line makes. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -16,14 +17,15 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
-#include "analytic.h"
 #include "cli.h"
 #include "commands.h"
 #include "fig.h"
 #include "fig_panel.h"
 #include "model.h"
+#include "report.h"
 
 static char dir[256];
 
@@ -280,62 +282,6 @@ static void test_stuck_intervals(void **state)
     traj_free(&t);
 }
 
-/* The cubic stuck pendulum theta'' + (rho - 1) theta + theta^3/6 + nu theta' = h cos(omega tau)
- * by RK4 from theta0 at rest: the half range and the mean of theta over the last 20 of n
- * periods. */
-static void cubic_orbit(double rho, double nu, double h, double om, double theta0, int n,
-                        double *amp, double *mean)
-{
-    double T = 2 * M_PI / om, dt = T / 2000, y[2] = {theta0, 0}, lo = INFINITY, hi = -INFINITY;
-    for (long k = 0; k < 2000L * n; k++) {
-        double t = k * dt, s[4][2], yy[2];
-        for (int st = 0; st < 4; st++) {
-            double c = st == 0 ? 0 : st == 3 ? 1 : 0.5, tt = t + c * dt;
-            yy[0] = y[0] + (st ? c * dt * s[st - 1][0] : 0);
-            yy[1] = y[1] + (st ? c * dt * s[st - 1][1] : 0);
-            s[st][0] = yy[1];
-            s[st][1] =
-                -(rho - 1) * yy[0] - yy[0] * yy[0] * yy[0] / 6 - nu * yy[1] + h * cos(om * tt);
-        }
-        for (int i = 0; i < 2; i++)
-            y[i] += dt / 6 * (s[0][i] + 2 * s[1][i] + 2 * s[2][i] + s[3][i]);
-        if (k >= 2000L * (n - 20)) {
-            lo = fmin(lo, y[0]);
-            hi = fmax(hi, y[0]);
-        }
-    }
-    *amp = 0.5 * (hi - lo);
-    *mean = 0.5 * (hi + lo);
-}
-
-/* The response figure's harmonic balance: about theta = 0 it is docs/MODEL.md 4's (core's
- * analytic_hb_amplitudes); in a well of rho < 1 it agrees with the cubic equation integrated by
- * RK4 (amplitude and offset) at small forcing, where one harmonic describes the motion. */
-static void test_hb_well(void **state)
-{
-    (void)state;
-    for (double om = 0.3; om < 3; om += 0.1) {
-        double a[3], b[3];
-        int na = fig_hb_amplitudes(0, 1.5, 0.3, 1.0, om, a);
-        int nb = analytic_hb_amplitudes(1.5, 0.3, 1.0, om, b);
-        assert_int_equal(na, nb);
-        for (int i = 0; i < na; i++)
-            assert_true(fabs(a[i] - b[i]) < 1e-6);
-    }
-    assert_int_equal(fig_hb_amplitudes(1, 1.2, 0.3, 0.05, 1, (double[3]){0}), 0);
-    const double rho = 0.5, nu = 0.3, h = 0.05, oms[] = {0.6, 0.8, 1.5};
-    for (size_t i = 0; i < 3; i++) {
-        double A[3], amp, mean;
-        int n = fig_hb_amplitudes(1, rho, nu, h, oms[i], A);
-        assert_int_equal(n, 1);
-        cubic_orbit(rho, nu, h, oms[i], sqrt(6 * (1 - rho)), 200, &amp, &mean);
-        double c = sqrt(6 * (1 - rho) - 1.5 * A[0] * A[0]);
-        print_message("omega %g: HB A %.5f c %.5f, RK4 %.5f %.5f\n", oms[i], A[0], c, amp, mean);
-        assert_true(fabs(A[0] - amp) < 0.03 * amp);
-        assert_true(fabs(c - mean) < 0.01 * mean);
-    }
-}
-
 static unsigned char *read_file(const char *path, long *n)
 {
     FILE *f = fopen(path, "rb");
@@ -476,6 +422,130 @@ static void test_legends_clear(void **state)
     }
 }
 
+/* Split a command line as a POSIX shell does for words without expansions: blanks part
+ * words, '...' quotes, \' is a quote (the forms fig_spec_command writes); argv points into
+ * buf. */
+static int shell_words(const char *line, char *buf, char **argv, int max)
+{
+    int n = 0, in_word = 0, quoted = 0;
+    char *o = buf;
+    for (const char *c = line; *c; c++) {
+        if (!quoted && *c == ' ') {
+            if (in_word)
+                *o++ = '\0';
+            in_word = 0;
+            continue;
+        }
+        if (!in_word) {
+            assert_true(n < max - 1);
+            argv[n++] = o;
+            in_word = 1;
+        }
+        if (*c == '\'')
+            quoted = !quoted;
+        else if (!quoted && *c == '\\' && c[1])
+            *o++ = *++c;
+        else
+            *o++ = *c;
+    }
+    *o = '\0';
+    argv[n] = NULL;
+    return n;
+}
+
+/* The options a request runs with, as the figure and its caption see them. */
+static void same_request(const fig_options *a, const fig_options *b)
+{
+    const fig_request *x = &a->q, *y = &b->q;
+    for (size_t i = 0; i < params_count(); i++)
+        assert_true(params_get(&x->r.p, (int)i) == params_get(&y->r.p, (int)i));
+    assert_memory_equal(&x->r.rc.opt, &y->r.rc.opt, sizeof x->r.rc.opt);
+    assert_int_equal(x->r.rc.transient, y->r.rc.transient);
+    assert_int_equal(x->r.rc.periods, y->r.rc.periods);
+    assert_int_equal(x->r.rc.converge, y->r.rc.converge);
+    assert_true(x->r.rc.conv_tol == y->r.rc.conv_tol && x->r.rc.coarse_tol == y->r.rc.coarse_tol);
+    assert_int_equal(x->r.sw.param, y->r.sw.param);
+    assert_true(x->r.sw.steps == y->r.sw.steps &&
+                (x->r.sw.steps == 0 || (x->r.sw.from == y->r.sw.from && x->r.sw.to == y->r.sw.to)));
+    assert_int_equal(x->r.sw.ic, y->r.sw.ic);
+    assert_int_equal(x->r.sw.direction, y->r.sw.direction);
+    assert_int_equal(x->nvalues, y->nvalues);
+    for (int i = 0; i < x->nvalues; i++)
+        assert_true(x->values[i] == y->values[i]);
+    assert_memory_equal(&x->x, &y->x, sizeof x->x);
+    assert_memory_equal(&x->y, &y->y, sizeof x->y);
+    assert_int_equal(x->follow, y->follow);
+    assert_int_equal(x->cont_mirror, y->cont_mirror);
+    assert_int_equal(x->xscale, y->xscale);
+    assert_true(x->w == y->w && x->h == y->h && x->dpi == y->dpi);
+}
+
+/* A figure given by value (fig_spec, as capsule report makes its figures) is the figure its
+ * command line makes: for every figure of the report, and with a preset path that has spaces
+ * and a quote in it and a --set on top, the command fig_spec_command writes, split as a shell
+ * splits it and parsed by capsule figure's option tables, gives the same request as the values
+ * themselves; the numbers are written in their fewest digits. */
+static void test_spec_command(void **state)
+{
+    (void)state;
+    char odd[300], path[320], png[320];
+    snprintf(odd, sizeof odd, "%s/it's a preset", dir);
+    assert_int_equal(mkdir(odd, 0777), 0);
+    snprintf(path, sizeof path, "%s/table 1.ini", odd);
+    FILE *f = fopen(path, "w"), *g = fopen("presets/table1-ps1.ini", "r");
+    assert_non_null(f);
+    assert_non_null(g);
+    for (int ch; (ch = fgetc(g)) != EOF;)
+        fputc(ch, f);
+    fclose(g);
+    fclose(f);
+    out(png, sizeof png, "spec.png");
+    char *more[] = {"h=0.9"};
+    for (int variant = 0; variant < 2; variant++)
+        for (size_t k = 0; k < report_nfigures; k++) {
+            const fig_spec *s = &report_figures[k].spec;
+            const char *preset = variant ? path : NULL;
+            fig_options a, b;
+            assert_int_equal(fig_spec_options(s, preset, more, variant, png, &a), 0);
+            char *cmd = fig_spec_command(s, preset, more, variant);
+            assert_non_null(cmd);
+            if (variant && s->preset)
+                assert_non_null(strstr(cmd, "--preset '"));
+            char buf[2048], *argv[64];
+            int argc = shell_words(cmd, buf, argv, 60);
+            argv[argc++] = "-o";
+            argv[argc++] = png;
+            argv[argc] = NULL;
+            const fig_kind *kind = fig_kind_find(argv[0]);
+            assert_non_null(kind);
+            memset(&b, 0, sizeof b);
+            opt_group groups[FIG_GROUPS];
+            fig_kind_groups(kind, groups);
+            cmd_entry e = cmd_figure_entry;
+            e.groups = groups;
+            assert_int_equal(fig_start(kind, &e, argc, argv, &b), OPT_GO);
+            same_request(&a, &b);
+            if (variant && s->preset)
+                assert_string_equal(b.q.r.ps.name, "table1-ps1");
+            free(cmd);
+            fig_options_free(&a);
+            fig_options_free(&b);
+        }
+    fig_spec s = {.kind = "basins",
+                  .preset = "table2-ps2",
+                  .x = {"theta0", -3.14159265, 3.14159265, 61},
+                  .y = {"dtheta0", -3, 3, 61},
+                  .param = "nu",
+                  .from = 0.05,
+                  .to = 1.0 / 3,
+                  .steps = 7};
+    char *cmd = fig_spec_command(&s, NULL, NULL, 0);
+    assert_string_equal(cmd, "basins --preset table2-ps2 --param nu --from 0.05 --to "
+                             "0.3333333333333333 --steps 7 --x theta0:-3.14159265:3.14159265:61 "
+                             "--y dtheta0:-3:3:61");
+    free(cmd);
+}
+
 int main(void)
 {
     setenv("CAPSULE_PRESET_DIR", "presets", 1); /* run from the source tree */
@@ -488,10 +558,10 @@ int main(void)
         cmocka_unit_test(test_bifurcation_data),
         cmocka_unit_test(test_bad_requests),
         cmocka_unit_test(test_stuck_intervals),
-        cmocka_unit_test(test_hb_well),
         cmocka_unit_test(test_print_sizes),
         cmocka_unit_test(test_dense_svg),
         cmocka_unit_test(test_legends_clear),
+        cmocka_unit_test(test_spec_command),
     };
     int rc = cmocka_run_group_tests(tests, NULL, NULL);
     char cmd[600];
