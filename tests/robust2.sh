@@ -60,14 +60,14 @@ done
 expect lyapunov-periods 2 "far above the limit" lyapunov --periods 100000000
 
 # 22.4 SIGTERM (as Ctrl-C, which a background job ignores) stops them with what was done, exit 143
-# stopped NAME 'TEXT IN STDERR' ARGS...: TERM after 2 s
+# stopped NAME 'TEXT IN STDERR' ARGS...: TERM after 3 s (each would run a minute or more)
 stopped() {
     name=$1
     text=$2
     shift 2
     "$CAPSULE" "$@" >"$name.out" 2>"$name.err" </dev/null &
     pid=$!
-    sleep 2
+    sleep 3
     kill -TERM $pid
     wait $pid
     got=$?
