@@ -146,9 +146,9 @@ expect save-on-input 2 "exists; not overwriting it" run --preset ./mine.ini $sho
 expect save-on-input-force 0 "saved preset" run --preset ./mine.ini $short --save-preset mine.ini --force
 expect two-devnull 0 "" run $short --csv /dev/null --save-preset /dev/null --force
 
-# 22.10 a preset name whose NAME.ini fits saves (its temporary is cut to fit); one longer is
-# refused before the run
-for n in 233 251; do
+# 22.10 a preset name whose NAME.ini fits saves (its temporary is cut to fit; 240 and 251 bytes
+# failed on 9f161eb whatever the PID's digits); one longer is refused before the run
+for n in 240 251; do
     pn=$(printf "%0${n}d" 0 | tr 0 p)
     expect "name-$n" 0 "saved preset" run $short --save-preset "$pn"
     [ -f "xdg/capsule/presets/$pn.ini" ] && ok || bad "name-$n: no file"
