@@ -5,6 +5,7 @@
  * |Floquet multiplier| of its orbit and its largest Lyapunov exponent (core/stability.c).
  */
 #include "cli.h"
+#include "cli_energy.h"
 #include "commands.h"
 #include "fileio.h"
 #include "status.h"
@@ -40,6 +41,7 @@ static void print_json_point(json_writer *w, const cli_run *r, const sweep_point
     json_int(w, "transient", pt->transient_used);
     json_int(w, "cycle", pt->cycle);
     json_num(w, "residual", pt->residual);
+    cli_json_energy(w, "energy", &pt->energy);
     json_nums(w, "theta_poincare", pt->theta_poincare, (size_t)pt->npoincare);
     json_end(w);
 }
@@ -93,7 +95,7 @@ static void print_text(const cli_run *r, const sweep_result *res)
            "theta_max", "stuck", "period", "attractor");
     if (r->sw.stability)
         printf(" %10s %11s", "max |mu|", "lambda_max");
-    printf("  %s\n", "status");
+    printf(" %10s %9s  %s\n", "power (W)", "COT", "status");
     for (size_t i = 0; i < res->n; i++) {
         const sweep_point *pt = &res->pts[i];
         char per[16];
@@ -106,7 +108,9 @@ static void print_text(const cli_run *r, const sweep_result *res)
         printf(" %-9s", pt->attractor.id[0] ? pt->attractor.id : "-");
         if (r->sw.stability)
             printf(" %10.6f %+11.6f", pt->max_multiplier, pt->lyapunov_max);
-        printf("  %s\n", pt->status ? cap_status_str(pt->status) : "ok");
+        const energy_period *e = &pt->energy;
+        printf(" %10.6f %9.5g  %s\n", e->valid ? e->power_W : NAN, e->valid ? e->cost : NAN,
+               pt->status ? cap_status_str(pt->status) : "ok");
     }
 }
 
@@ -121,7 +125,8 @@ static const opt_spec sweep_specs[] = {
      .type = OPT_STRING,
      .arg = "FILE",
      .offset = offsetof(sweep_args, csv),
-     .help = "write one row per value (Poincare thetas space-separated)"},
+     .help = "write one row per value (energy columns as capsule map's;\nPoincare thetas "
+             "space-separated, last)"},
     {.name = "json",
      .type = OPT_FLAG,
      .offset = offsetof(sweep_args, json),
@@ -183,8 +188,11 @@ int cmd_sweep(int argc, char **argv)
         goto out;
     const char *csv = a.csv;
     sweep_result res;
-    int st = cli_sweep_run(r, &res);
-    int stopped = st == CAP_CANCELLED && cli_interrupted();
+    int st = cli_sweep_run(r, &res), stopped;
+    if ((rc = cli_engine_verdict("sweep", st, &stopped)) != 0) {
+        sweep_result_free(&res);
+        goto out;
+    }
     if (stopped) { /* Ctrl-C: what was done, in value order of the done points */
         size_t k = 0;
         for (size_t i = 0; i < res.n; i++) {
@@ -195,13 +203,6 @@ int cmd_sweep(int argc, char **argv)
         }
         res.n = k;
         cli_error("sweep interrupted: %zu values done, written below", k);
-        st = CAP_OK;
-    }
-    if (st != CAP_OK) {
-        cli_error("sweep failed: %s", cap_status_str(st));
-        sweep_result_free(&res);
-        rc = EXIT_FAIL;
-        goto out;
     }
     rc = EXIT_OK;
     if (!cli_engines.writer) {
@@ -215,7 +216,7 @@ int cmd_sweep(int argc, char **argv)
     if (csv && cli_write_sweep_csv(csv, r, &res))
         rc = EXIT_FAIL;
     if (stopped)
-        rc = 128 + cli_interrupted();
+        rc = stopped;
     sweep_result_free(&res);
 out:
     cli_run_free(r);
