@@ -59,20 +59,24 @@ for c in stability lyapunov "continue --param rho --from 0.8 --to 0.9"; do
 done
 expect lyapunov-periods 2 "far above the limit" lyapunov --periods 100000000
 
-# 22.4 SIGTERM (as Ctrl-C, which a background job ignores) stops them with what was done, exit 143
-# stopped NAME 'TEXT IN STDERR' ARGS...: TERM after 3 s (each would run a minute or more)
+# 22.4 SIGTERM and SIGINT (Ctrl-C; a background job of sh ignores it, so it is set back to its
+# default) stop them with what was done, exit 143 or 130
+# stopped NAME 'TEXT IN STDERR' ARGS...: TERM after 3 s (each would run a minute or more); INT
+# instead when NAME ends in -int
 stopped() {
     name=$1
     text=$2
     shift 2
-    "$CAPSULE" "$@" >"$name.out" 2>"$name.err" </dev/null &
+    sig=TERM want=143
+    case $name in *-int) sig=INT want=130 ;; esac
+    env --default-signal=INT "$CAPSULE" "$@" >"$name.out" 2>"$name.err" </dev/null &
     pid=$!
     sleep 3
-    kill -TERM $pid
+    kill -$sig $pid
     wait $pid
     got=$?
-    [ "$got" = 143 ] && grep -qF -- "$text" "$name.err" && ok ||
-        bad "$name: exit $got, expected 143 and '$text': $(head -c 300 "$name.err")"
+    [ "$got" = $want ] && grep -qF -- "$text" "$name.err" && ok ||
+        bad "$name: exit $got, expected $want and '$text': $(head -c 300 "$name.err")"
 }
 stopped stability-term "stability interrupted at tau = " stability --transient 2000000 --json
 grep -q '"status": "cancelled"' stability-term.out && ok || bad "stability-term: no status object"
@@ -89,6 +93,12 @@ grep -q "^branch 0 .*: cancelled" continue-term.out && [ "$(wc -l <cont.csv)" -g
     bad "continue-term: $(cat continue-term.out)"
 stopped continue-term-run "continue interrupted in the run at nu = 0.5" continue --param nu \
     --from 0.5 --to 1 --transient 2000000
+stopped stability-int "stability interrupted at tau = " stability --transient 2000000
+stopped lyapunov-int "lyapunov interrupted after" lyapunov --periods 1000000 --transient 10
+grep -q "^interrupted  after [0-9]* of the 1000000 measured periods" lyapunov-int.out && ok ||
+    bad "lyapunov-int: $(cat lyapunov-int.out)"
+stopped continue-int "continue interrupted: the 1 branch" continue --param nu --from 0.5 --to 5 \
+    --step-max 1e-5 --max-points 1000000 --summary
 
 # 22.10 continue --json on lift-off prints its status object, as stability and lyapunov do
 expect continue-liftoff 1 "lift off" continue --param nu --from 0.5 --to 1 --set h=3.5 --json
@@ -118,6 +128,13 @@ echo "err line" >err.log
 timeout 60 "$CAPSULE" run $short --csv /dev/stderr >/dev/null 2>>err.log
 [ "$(head -1 err.log)" = "err line" ] && sed -n 2p err.log | grep -q '^tau,' && ok ||
     bad "--csv /dev/stderr 2>>log: $(head -2 err.log)"
+# another descriptor's file (fd 5 here) is written as that file, its free space checked on its
+# own file system (the directory /proc/self/fd has none: it was refused)
+echo "fd line" >fd5.csv
+timeout 60 "$CAPSULE" run $short --csv /proc/self/fd/5 5>>fd5.csv >/dev/null 2>fd5.err
+st=$?
+[ $st = 0 ] && head -1 fd5.csv | grep -q '^tau,theta,' && ok ||
+    bad "--csv /proc/self/fd/5: exit $st: $(cat fd5.err)"
 ln -s /dev/stdout so.png
 echo "x" >img.log
 timeout 60 "$CAPSULE" figure time $short --size 400x300 -o so.png >>img.log 2>/dev/null

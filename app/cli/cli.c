@@ -438,9 +438,14 @@ int cli_csv_size_check(const cli_run *r, const char *opt, const char *path, doub
     struct stat st;
     if (stat(path, &st) == 0 && !S_ISREG(st.st_mode))
         return 0; /* written through (fileio): a device or FIFO keeps nothing */
+    /* an existing file: its own file system (a link such as /dev/stdout or /proc/self/fd/N
+     * leads elsewhere than its directory), else the directory's */
     char dir[4096];
     const char *slash = strrchr(path, '/');
-    if (!slash)
+    int exists = stat(path, &st) == 0;
+    if (exists)
+        snprintf(dir, sizeof dir, "%s", path);
+    else if (!slash)
         snprintf(dir, sizeof dir, ".");
     else if (slash == path)
         snprintf(dir, sizeof dir, "/");
@@ -449,7 +454,7 @@ int cli_csv_size_check(const cli_run *r, const char *opt, const char *path, doub
     struct statvfs fs;
     if (statvfs(dir, &fs) == 0) {
         double have = (double)fs.f_bavail * (double)fs.f_frsize;
-        if (stat(path, &st) == 0) /* the file it replaces is freed when the new one is in */
+        if (exists) /* the file it replaces is freed when the new one is in */
             have += (double)st.st_size;
         if (bytes > have) {
             cli_error("%s %s: the trajectory would be about %.3g GB (%.3g rows), more than the "
