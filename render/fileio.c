@@ -43,9 +43,7 @@ const char *fileio_strerror(int err)
     }
 }
 
-/* The process's own standard output (1) or error (2) when PATH names it (/dev/stdout,
- * /proc/self/fd/2, or the file or pipe it is: the same device and inode), else 0. */
-static int std_stream(const char *path)
+int fileio_std_stream(const char *path)
 {
     struct stat st, fs;
     if (!path || !*path || stat(path, &st) != 0)
@@ -159,7 +157,7 @@ static void tmp_for(const char *target, char *tmp, size_t len)
 void fileio_tmpname(const char *path, char *tmp, size_t len)
 {
     char target[4096], dir[4096];
-    if (std_stream(path)) { /* copied into the stream by fileio_place */
+    if (fileio_std_stream(path)) { /* copied into the stream by fileio_place */
         const char *d = getenv("TMPDIR");
         snprintf(target, sizeof target, "%s/capsule-stream", d && *d ? d : "/tmp");
         dir_of(target, dir, sizeof dir);
@@ -202,7 +200,7 @@ static int open_direct(const char *target)
 int fileio_open(fileio_file *af, const char *path)
 {
     memset(af, 0, sizeof *af);
-    if ((af->stream = std_stream(path)) != 0) {
+    if ((af->stream = fileio_std_stream(path)) != 0) {
         snprintf(af->path, sizeof af->path, "%s", path);
         af->direct = 1;
         af->f = af->stream == 1 ? stdout : stderr;
@@ -278,7 +276,7 @@ int fileio_place(const char *tmp, const char *path)
 {
     char target[4096];
     struct stat st;
-    int fd = std_stream(path);
+    int fd = fileio_std_stream(path);
     if (fd) { /* after what the stream holds, at its own offset (a log opened >> stays) */
         fflush(fd == 1 ? stdout : stderr);
         int r = copy_into(tmp, fd), e = errno;
@@ -396,7 +394,7 @@ int fileio_same_file(const char *a, const char *b)
 int fileio_check_writable(const char *path)
 {
     char target[4096], dir[4096];
-    int fd = std_stream(path);
+    int fd = fileio_std_stream(path);
     if (fd) {
         int fl = fcntl(fd, F_GETFL);
         if (fl != -1 && (fl & O_ACCMODE) != O_RDONLY)

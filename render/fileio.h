@@ -48,6 +48,9 @@ int fileio_check_writable(const char *path);
 /* 1 when paths a and b name one file: the same device and inode where both exist (symlinks
  * followed), else the same directory (realpath) and name; 0 otherwise. */
 int fileio_same_file(const char *a, const char *b);
+/* The process's own standard output (1) or error (2) when PATH names it (/dev/stdout,
+ * /proc/self/fd/2, or the file or pipe it is: the same device and inode), else 0. */
+int fileio_std_stream(const char *path);
 /* strerror, with the reasons of this module in words: "it is a directory", "it is not a
  * regular file, FIFO or character device", "the FIFO has no reader", "the name is empty". */
 const char *fileio_strerror(int err);

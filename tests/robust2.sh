@@ -162,6 +162,18 @@ cmp -s mine.ini "$CAPSULE_PRESET_DIR/table1-ps1.ini" && ok || bad "the input pre
 expect save-on-input 2 "exists; not overwriting it" run --preset ./mine.ini $short --save-preset mine.ini
 expect save-on-input-force 0 "saved preset" run --preset ./mine.ini $short --save-preset mine.ini --force
 expect two-devnull 0 "" run $short --csv /dev/null --save-preset /dev/null --force
+# an output on standard output while --json writes there would break the JSON (a file or pipe
+# keeps both): refused before the run; into /dev/null or without --json it is written through
+timeout 60 "$CAPSULE" run $short --csv /dev/stdout --json >json-csv.out 2>json-csv.err
+st=$?
+[ $st = 2 ] && grep -qF "is standard output, where --json writes" json-csv.err && [ ! -s json-csv.out ] &&
+    ok || bad "--csv /dev/stdout --json >file: exit $st: $(head -c 200 json-csv.err)"
+{ timeout 60 "$CAPSULE" sweep --param nu --from 0.5 --to 1 --steps 2 $short --csv /proc/self/fd/1 \
+    --json 2>json-pipe.err; echo $? >pipe.st; } | cat >/dev/null
+[ "$(cat pipe.st)" = 2 ] && grep -qF "where --json writes" json-pipe.err && ok ||
+    bad "sweep --csv /proc/self/fd/1 --json | cat: exit $(cat pipe.st): $(cat json-pipe.err)"
+timeout 60 "$CAPSULE" run $short --csv /dev/stdout --json >/dev/null 2>&1 && ok ||
+    bad "--csv /dev/stdout --json >/dev/null was refused"
 
 # 22.10 a preset name whose NAME.ini fits saves (its temporary is cut to fit; 240 and 251 bytes
 # failed on 9f161eb whatever the PID's digits); one longer is refused before the run

@@ -227,14 +227,15 @@ void cli_json_reduced(json_writer *w, const char *note);
  * CLI_SWEEP, calls prepare (checks of the final parameters, the work estimate), checks one
  * run's work with CLI_WORK_RUN and every output's image format and directory, and refuses two
  * outputs on one file and an output on the preset being read (a CLI_PRESET output may replace
- * it with --force, as any file it would replace). It returns
+ * it with --force, as any file it would replace), and with CLI_JSON an output on standard
+ * output when --json writes there and it keeps what it gets (a file or pipe). It returns
  * OPT_GO when the work may start, else the exit code (0 after --help, 2 for bad input); the
  * caller frees the cli_run in either case. cli_main is cli_start, then body when it may run
  * (with SIGINT and SIGTERM caught: cli_interrupt_begin), then cleanup and cli_run_free whatever
  * happened; it returns the exit code. A hook returns 0, or -1 with the error printed (exit 2);
  * body returns the exit code (128 + the signal when one stopped its work).
  */
-enum { CLI_EXACT = 1u << 0, CLI_SWEEP = 1u << 1, CLI_WORK_RUN = 1u << 2 };
+enum { CLI_EXACT = 1u << 0, CLI_SWEEP = 1u << 1, CLI_WORK_RUN = 1u << 2, CLI_JSON = 1u << 3 };
 /* The image formats an output takes (bits of enum plot_format); 0: any file. CLI_PRESET: a
  * preset name or file (--save-preset), checked by preset_save_check with the command's --force
  * and compared with the other outputs by the file it saves to. */
@@ -259,6 +260,7 @@ typedef struct cli_command {
     void (*cleanup)(void *args);
     const cli_output *outputs; /* ends with opt NULL; may be NULL */
     size_t force;              /* offset of the --force flag (int) of a CLI_PRESET output */
+    size_t json;               /* with CLI_JSON: offset of the --json flag (int) */
 } cli_command;
 int cli_start(const cli_command *c, int argc, char **argv, void *args);
 int cli_main(const cli_command *c, int argc, char **argv, void *args);

@@ -112,15 +112,32 @@ static int is_device(const char *path)
     return stat(path, &st) == 0 && S_ISCHR(st.st_mode);
 }
 
-/* No two outputs on one file, no output on the preset being read: 0, or -1 with the error. */
-static int check_clashes(const cli_output *outs, void *args, const cli_run *r)
+/* With --json on a standard output that keeps what it gets (a file or a pipe, not a terminal
+ * or /dev/null), an output written through it would break the JSON. */
+static int json_clash(const cli_command *c, const cli_output *o, const char *path, void *args)
+{
+    struct stat st;
+    if (!(c->flags & CLI_JSON) || !*(const int *)(const void *)((const char *)args + c->json) ||
+        !cli_engines.writer || fileio_std_stream(path) != 1 || fstat(1, &st) != 0 ||
+        S_ISCHR(st.st_mode))
+        return 0;
+    cli_error("%s %s is standard output, where --json writes: give the output its own file", o->opt,
+              path);
+    return -1;
+}
+
+/* No two outputs on one file, no output on the preset being read, none into the JSON on
+ * standard output: 0, or -1 with the error. */
+static int check_clashes(const cli_command *c, void *args, const cli_run *r)
 {
     char f1[4200], f2[4200];
     const char *in = r->have_preset && r->ps.path[0] ? r->ps.path : NULL;
-    for (const cli_output *o = outs; o && o->opt; o++) {
+    for (const cli_output *o = c->outputs; o && o->opt; o++) {
         const char *v = output_path(o, args);
         if (!v || output_file(o, v, f1, sizeof f1) != 0)
             continue;
+        if (json_clash(c, o, f1, args))
+            return -1;
         if (in && o->formats != CLI_PRESET && fileio_same_file(f1, in)) {
             cli_error("%s %s: that is the preset being read (%s): write the output elsewhere",
                       o->opt, v, in);
@@ -167,7 +184,7 @@ static int steps(const cli_command *c, int argc, char **argv, void *args, cli_ru
             (o->formats == CLI_PRESET ? check_preset_output(c, o, v, args) : check_output(o, v)))
             return EXIT_USAGE;
     }
-    if (check_clashes(c->outputs, args, r))
+    if (check_clashes(c, args, r))
         return EXIT_USAGE;
     return OPT_GO;
 }

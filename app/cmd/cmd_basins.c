@@ -425,11 +425,12 @@ static const cli_command basins_command = {
     .entry = &cmd_basins_entry,
     .run = offsetof(basins_args, r),
     .task = CLI_TASK_TRAJ,
-    .flags = CLI_EXACT, /* the attractors' multipliers: stability's rule */
+    .flags = CLI_EXACT | CLI_JSON, /* the attractors' multipliers: stability's rule */
     .defaults = basins_defaults,
     .check = basins_check,
     .prepare = basins_prepare,
     .outputs = basins_outputs,
+    .json = offsetof(basins_args, json),
 };
 
 int cmd_basins(int argc, char **argv)

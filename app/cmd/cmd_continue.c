@@ -592,10 +592,11 @@ static const cli_command continue_command = {
     .defaults = continue_defaults,
     .run = offsetof(continue_args, r),
     .task = CLI_TASK_TRAJ,
-    .flags = CLI_EXACT,
+    .flags = CLI_EXACT | CLI_JSON,
     .prepare = continue_prepare,
     .body = continue_body,
     .outputs = continue_outputs,
+    .json = offsetof(continue_args, json),
 };
 
 int cmd_continue(int argc, char **argv)

@@ -463,7 +463,9 @@ static const cli_command optimize_command = {
     .check = optimize_check,
     .prepare = optimize_prepare,
     .body = optimize_body,
+    .flags = CLI_JSON,
     .outputs = optimize_outputs,
+    .json = ARG(json),
 };
 
 int cmd_optimize(int argc, char **argv)

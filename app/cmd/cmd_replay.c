@@ -583,8 +583,10 @@ static const cli_command replay_command = {
     .prepare = replay_prepare,
     .body = replay_body,
     .cleanup = replay_cleanup,
+    .flags = CLI_JSON,
     .outputs = replay_outputs,
     .force = offsetof(replay_args, force),
+    .json = offsetof(replay_args, json),
 };
 
 int cmd_replay(int argc, char **argv)

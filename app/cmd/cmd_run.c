@@ -251,11 +251,12 @@ static const cli_command run_command = {
     .entry = &cmd_run_entry,
     .run = offsetof(run_args, r),
     .task = CLI_TASK_RUN,
-    .flags = CLI_WORK_RUN,
+    .flags = CLI_WORK_RUN | CLI_JSON,
     .prepare = run_prepare,
     .body = run_body,
     .outputs = run_outputs,
     .force = offsetof(run_args, force),
+    .json = offsetof(run_args, json),
 };
 
 int cmd_run(int argc, char **argv)

@@ -174,9 +174,10 @@ static const cli_command sweep_command = {
     .entry = &cmd_sweep_entry,
     .run = offsetof(sweep_args, r),
     .task = CLI_TASK_SWEEP,
-    .flags = CLI_SWEEP,
+    .flags = CLI_SWEEP | CLI_JSON,
     .prepare = sweep_prepare,
     .outputs = sweep_outputs,
+    .json = offsetof(sweep_args, json),
 };
 
 int cmd_sweep(int argc, char **argv)
