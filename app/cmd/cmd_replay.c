@@ -569,9 +569,11 @@ static void replay_cleanup(void *args)
     free(((replay_args *)args)->changes);
 }
 
-static const cli_output replay_outputs[] = {{"-o", offsetof(replay_args, figout), CLI_IMAGE, 0},
-                                            {"--csv", offsetof(replay_args, csv), 0, 0},
-                                            {0}};
+static const cli_output replay_outputs[] = {
+    {"-o", offsetof(replay_args, figout), CLI_IMAGE, 0},
+    {"--csv", offsetof(replay_args, csv), 0, 0},
+    {"--save-preset", offsetof(replay_args, save), CLI_PRESET, 0},
+    {0}};
 
 static const cli_command replay_command = {
     .entry = &cmd_replay_entry,
@@ -581,7 +583,10 @@ static const cli_command replay_command = {
     .prepare = replay_prepare,
     .body = replay_body,
     .cleanup = replay_cleanup,
+    .flags = CLI_JSON,
     .outputs = replay_outputs,
+    .force = offsetof(replay_args, force),
+    .json = offsetof(replay_args, json),
 };
 
 int cmd_replay(int argc, char **argv)
