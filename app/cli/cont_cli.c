@@ -11,6 +11,21 @@
 #include <stdio.h>
 #include <string.h>
 
+int cont_cli_range_check(const cli_run *r, char *err, size_t len)
+{
+    double a = r->sw.from, b = r->sw.to, d = fabs(b - a);
+    if (a == b)
+        snprintf(err, len, "--from %.17g and --to %.17g are the same value", a, b);
+    else if (d < CONT_CLI_SAME * fmax(fabs(a), fabs(b)))
+        snprintf(err, len,
+                 "--from %.17g and --to %.17g are numerically the same value (%.2g apart, under "
+                 "%g of their size: the continuation steps in fractions of the range)",
+                 a, b, d, CONT_CLI_SAME);
+    else
+        return 0;
+    return -1;
+}
+
 void cont_cli_csv_orbit(FILE *f, const double state[4], int stable, const double re[3],
                         const double im[3], const double mod[3], double progression, double stick,
                         const char *seq)
@@ -116,6 +131,8 @@ int cont_cli_run(const cli_run *r, const cont_cli_opts *o, cont_result *res, con
         return st;
     cont_config c;
     cont_cli_config(r, o, o->period ? o->period : s.period ? s.period : 1, &c);
+    c.progress = o->progress;
+    c.user = o->user;
     start->run_period = s.period;
     start->period = c.period;
     st = cont_run(&r->p, &c, s.final_state, res);

@@ -180,6 +180,9 @@ int fig_continuation(fig_request *q, fig_result *out)
 {
     if (q->r.p.friction == FRICTION_SIGN)
         return fig_fail(out, FIG_EUSAGE, "figure %s: needs friction=exact", q->kind);
+    char err[400];
+    if (cont_cli_range_check(&q->r, err, sizeof err))
+        return fig_fail(out, FIG_EUSAGE, "figure %s: %s", q->kind, err);
     if (!(q->given && q->given->cont)) {
         cont_cli_opts o = {.period = q->cont_period, .mirror = q->cont_mirror};
         char msg[400];
