@@ -16,11 +16,14 @@
 
 enum sweep_ic { SWEEP_FRESH = 0, SWEEP_FOLLOW = 1 };
 enum sweep_dir { SWEEP_UP = 1, SWEEP_DOWN = 2, SWEEP_BOTH = 3 };
+/* How the values lie between from and to: evenly, or evenly in log (from, to > 0). */
+enum sweep_spacing { SWEEP_LINEAR = 0, SWEEP_LOG = 1 };
 
 typedef struct sweep_config {
     int param; /* index in the parameter table */
     double from, to;
     int steps;      /* number of values, >= 1 */
+    int spacing;    /* enum sweep_spacing */
     int ic;         /* enum sweep_ic */
     int direction;  /* enum sweep_dir */
     int threads;    /* >= 1 */
@@ -58,6 +61,10 @@ typedef struct sweep_result {
 
 /* Value i of n from `from` to `to`, ends exact. */
 double sweep_value(double from, double to, int steps, int i);
+/* The same, spaced by enum sweep_spacing (SWEEP_LOG: from * (to/from)^(i/(n-1))). */
+double sweep_value_spaced(double from, double to, int steps, int i, int spacing);
+/* Can from..to be spaced so (log: both > 0)? */
+int sweep_spacing_ok(double from, double to, int spacing);
 /*
  * Run the sweep on c->backend: in fresh mode every point is an item, in follow mode every pass
  * (up, down) is one, a chain whose points start from the previous point's final state (a

@@ -270,6 +270,11 @@ const opt_spec cli_sweep_specs[] = {
      .offset = RUN(sw.direction),
      .given = CLI_GIVEN_DIR,
      .help = "sweep order (default up); both shows hysteresis"},
+    {.name = "spacing",
+     .type = OPT_CHOICE,
+     .choices = "linear|log",
+     .offset = RUN(sw.spacing),
+     .help = "values evenly spaced (default), or evenly in log (FROM, TO > 0)"},
     {.name = "threads",
      .type = OPT_INT,
      .arg = "N",
@@ -360,8 +365,10 @@ int cli_run_finish(cli_run *r)
     }
     if (r->task != CLI_TASK_TRAJ && !(r->given & CLI_GIVEN_TOL) && !(r->ps.tol > 0))
         r->rc.opt.tol = r->task == CLI_TASK_SWEEP ? CLI_SWEEP_TOL : CLI_RUN_TOL;
+    /* a preset's converge = no, or its transient = 0 (record from the initial state), fixes
+     * the transient as --transient N does */
     if (r->task != CLI_TASK_TRAJ && !(r->given & CLI_GIVEN_TRANSIENT) &&
-        !(r->have_preset && r->ps.converge == 0)) {
+        !(r->have_preset && (r->ps.converge == 0 || r->ps.transient == 0))) {
         r->rc.converge = 1;
         char b[32]; /* 10 x tol, with the digits tol was given with (1e-10, not 9.99...e-11) */
         snprintf(b, sizeof b, "%.12g", 10 * r->rc.opt.tol);
@@ -484,6 +491,10 @@ int cli_sweep_check(cli_run *r)
     }
     if (r->sw.steps < 1) {
         cli_error("sweep: --steps N is required (N >= 1)");
+        return -1;
+    }
+    if (!sweep_spacing_ok(r->sw.from, r->sw.to, r->sw.spacing)) {
+        cli_error("sweep: --spacing log needs --from and --to both > 0");
         return -1;
     }
     /* check both ends are valid values of the parameter */

@@ -118,8 +118,8 @@ const cmd_entry cmd_report_entry = {
 
 /* The sections of report.md in their order. */
 static int (*const sections[])(report_ctx *, FILE *) = {
-    report_symmetry, report_rho,      report_stiff,  report_nu,
-    report_ps3,      report_numerics, report_optimum};
+    report_model, report_symmetry, report_rho,      report_stiff,  report_nu,
+    report_plane, report_ps3,      report_numerics, report_optimum};
 enum { NSECTIONS = sizeof sections / sizeof sections[0] };
 
 /*
@@ -141,34 +141,21 @@ static int write_index(const char *probe, const char *sets, const int *ok, const
     FILE *f = af.f;
     fputs("# capsule report: the paper's claims, our numbers, and the figures of Liu, Yu & "
           "Cang (2018)\n\n"
-          "Made by `capsule report`. Each of the paper's claims (docs/MODEL.md 7) is set against "
-          "the number this program computes for it, in this same run, with why the two differ "
-          "and the evidence; then every figure is listed with the command that makes it alone "
-          "(run from the source tree, or anywhere the presets are found) and how it differs "
-          "from the paper's. The parameter sets are the shipped presets (`capsule presets`), "
-          "docs/MODEL.md section 6. All runs use the exact event-driven stick-slip model with the "
-          "program's default integrator and tolerance (named in each caption); the paper used "
-          "Euler-Cromer (RK4 for Fig. 14) with a smoothed Sign(), which the section on the "
-          "numerics emulates.\n\n"
+          "Made by `capsule report`. Each claim of the paper (docs/MODEL.md 7) is set against "
+          "the number this program computes for it in this run, with why the two differ, the "
+          "figure that shows it and the command that prints it: every number below is read "
+          "from the output of the command quoted beside it, which prints it when run alone "
+          "(from the source tree, or anywhere the presets are found). Then every figure is "
+          "listed with the command that makes it alone and how it differs from the paper's.\n\n"
           "Print: each figure is a journal column (8.5 cm) or a page (17.5 cm) wide at 300 dpi "
-          "(the PNG says so in its pHYs chunk), with 8-9 pt type; `-o FILE.pdf` or `.svg` gives "
-          "the same figure as vectors on a page of that size. The PDF keeps its text as text; "
-          "the SVG has it as glyph outlines, because Cairo's SVG surface writes no <text> "
-          "elements.\n\n"
-          "Averages: every average progression in a legend, title or section is the steady "
-          "state over periods 101-200 of a run from the initial state (the bifurcation "
-          "diagrams' window, docs/MODEL.md 5) unless it says otherwise (the first cycle, the first "
-          "40 periods), whatever stretch of the run a figure draws. The sweeps drawn in "
-          "Figs. 3, 8 and 14 and the surface end each run's transient instead when its "
-          "Poincare map has converged (at tol 1e-10, the sweeps' default) and average the "
-          "100 periods after it: where both settle the two agree to 6 significant digits (make "
-          "bench measures it); "
-          "where 100 periods are too few (the lightest damping, the pitchfork) the converged "
-          "transient finds a period the fixed one misses.\n\n"
-          "Mass ratio: lambda is the paper's printed 3.6 (5.0, 10), which its dimensionless "
-          "equations use; with m = 0.138 kg kept, M = lambda m = 0.4968 kg (the paper's "
-          "M = 0.5 kg would give M/m = 3.623). Against M/m = 3.623 this moves the Table 2 PS2 "
-          "average progression at nu = 1.3 by +0.8% (1.127 -> 1.136 cm per period).\n\n",
+          "with 8-9 pt type; `-o FILE.pdf` or `.svg` gives the same figure as vectors.\n\n"
+          "Averages: an average progression is the steady state of a run from the paper's "
+          "start, over the recorded periods after its transient; each command's output and "
+          "each figure's footer say how long that transient was, a fixed count or until the "
+          "stroboscopic map converged (docs/MODEL.md 5.2).\n\n"
+          "Mass ratio: λ is the paper's printed 3.6 (5.0, 10), which its dimensionless "
+          "equations use (m = 0.138 kg kept, so M = λ m); the paper's M = 0.5 kg would give "
+          "3.623, a row of the numerics table below.\n\n",
           f);
     if (user_preset || sets[0])
         fprintf(f,
@@ -183,11 +170,14 @@ static int write_index(const char *probe, const char *sets, const int *ok, const
               f);
     if (ok && ctx->nrows) {
         fputs("## Summary: the paper's claims and ours\n\n"
-              "| claim | the paper | ours | why |\n|---|---|---|---|\n",
+              "| claim | the paper | ours | why | figure | command |\n"
+              "|---|---|---|---|---|---|\n",
               f);
-        for (int i = 0; i < ctx->nrows; i++)
-            fprintf(f, "| %s | %s | %s | %s |\n", ctx->rows[i].claim, ctx->rows[i].paper,
-                    ctx->rows[i].ours, ctx->rows[i].why);
+        for (int i = 0; i < ctx->nrows; i++) {
+            const report_row *w = &ctx->rows[i];
+            fprintf(f, "| %s | %s | %s | %s | %s | %s |\n", w->claim, w->paper, w->ours, w->why,
+                    w->figure, w->cmd);
+        }
         fputs("\nThe sections below give each number with how it was computed and the "
               "evidence; the figures after them show it.\n\n",
               f);
@@ -216,7 +206,7 @@ static int write_index(const char *probe, const char *sets, const int *ok, const
                     sets, e->params);
         else
             fprintf(f, "- Parameters: %s\n", e->params);
-        fprintf(f, "- Command: `capsule figure %s -o %s`\n", cmd, e->file);
+        fprintf(f, "- Command: `capsule %s`\n", cmd);
         free(cmd);
         fprintf(f, "- Compared with the paper: %s\n\n", e->notes);
     }
