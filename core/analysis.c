@@ -8,6 +8,7 @@
  */
 #include "analysis.h"
 #include "converge.h"
+#include "landing.h"
 #include "observe.h"
 #include "status.h"
 
@@ -69,11 +70,99 @@ double analysis_velocity_cm_s(const capsule_params *p, double avg_l)
 }
 
 /*
- * The transient: a fixed count, or (rc->converge) until the detector sees a converged cycle.
- * Returns the status; *used is the number of periods integrated.
+ * The transient's way to the attractor: the run's last Poincare points (landing.h reads them),
+ * the residual below which the next landing is tried, and where the run was when it landed
+ * (to go on from there if the landing is declined after all).
  */
-static int run_transient(sim *s, const run_config *rc, double T, const sim_observer *obs,
-                         steady_summary *out)
+typedef struct way {
+    double hist[LANDING_HISTORY][4];
+    int nh;
+    int allowed;     /* landing may be tried */
+    double next_try; /* when the detector's residual is below this */
+    int n_before;    /* the period and point of the run where it landed */
+    double before[4];
+    long newton_evals; /* rhs evaluations of every landing tried */
+} way;
+
+static void way_push(way *w, const double y[4])
+{
+    if (w->nh == LANDING_HISTORY) {
+        memmove(w->hist, w->hist + 1, (LANDING_HISTORY - 1) * sizeof w->hist[0]);
+        w->nh--;
+    }
+    memcpy(w->hist[w->nh++], y, sizeof w->hist[0]);
+}
+
+/* Newton's runs ask the run's progress callback (at the tau the run is at) whether to stop. */
+typedef struct ask {
+    const run_config *rc;
+    double tau;
+} ask;
+
+static int ask_cancel(void *user)
+{
+    const ask *a = user;
+    return a->rc->progress && a->rc->progress(a->rc->progress_user, a->tau);
+}
+
+/* The tolerance of a landed orbit and of its recorded cycle: cycle_tol, else the run's. */
+static double land_tol(const run_config *rc)
+{
+    return rc->cycle_tol > 0 && rc->cycle_tol < rc->opt.tol ? rc->cycle_tol : rc->opt.tol;
+}
+
+/* The detector approaches a cycle closely enough: try to land (landing.h) from the run's point
+ * at tau = n T. *landed = 1 when the run now stands on Newton's orbit at the recording's
+ * tolerance. Returns CAP_OK or the status that stopped Newton's runs. */
+static int try_land(sim *s, const run_config *rc, const converge *cv, way *w, int n, double T,
+                    steady_summary *out, int *landed)
+{
+    *landed = 0;
+    int K = w->allowed ? converge_smallest(cv, w->next_try) : 0;
+    if (K < 1 || w->nh < 2 * K + 1)
+        return CAP_OK;
+    ask a = {rc, n * T};
+    landing_config lc = {.K = K,
+                         .residual = cv->res_k[K],
+                         .near = ANALYSIS_LAND_NEAR,
+                         .fine_tol = land_tol(rc),
+                         .drift_tol = 1e-9 / ANALYSIS_DRIFT_ERR,
+                         .drift_abs = 1e-12 / ANALYSIS_DRIFT_ERR,
+                         .noise = ANALYSIS_LAND_NOISE * sim_opts(s)->tol,
+                         .max_iter = ANALYSIS_LAND_ITER,
+                         .opt = *sim_opts(s),
+                         .cancel = ask_cancel,
+                         .cancel_user = &a};
+    out->land_tries++;
+    int v = landing_try(sim_params(s), &lc, (const double(*)[4])w->hist, w->nh, &out->land);
+    out->newton_periods += out->land.evaluations * K;
+    w->newton_evals += out->land.evals;
+    if (v == LANDING_STOPPED)
+        return out->land.status;
+    if (v != LANDING_OK) {
+        out->land_declined++;
+        w->next_try = ANALYSIS_LAND_BACKOFF * cv->res_k[K];
+        w->allowed = out->land_tries < ANALYSIS_LAND_TRIES;
+        return CAP_OK;
+    }
+    w->n_before = n;
+    memcpy(w->before, w->hist[w->nh - 1], sizeof w->before);
+    sim_options o = *sim_opts(s);
+    o.tol = rc->opt.tol;
+    sim_set_options(s, &o);
+    sim_set_state(s, n * T, out->land.y);
+    out->landed = 1;
+    *landed = 1;
+    return CAP_OK;
+}
+
+/*
+ * The transient from period n0 on (the run stands at tau = n0 T): a fixed count, or
+ * (rc->converge) until the detector sees a converged cycle, or the run lands on one
+ * (rc->land). Returns the status; out->transient_used is the number of periods integrated.
+ */
+static int run_transient(sim *s, const run_config *rc, double T, const sim_observer *obs, int n0,
+                         way *w, steady_summary *out)
 {
     int st = sim_status(s);
     if (!rc->converge) {
@@ -95,8 +184,8 @@ static int run_transient(sim *s, const run_config *rc, double T, const sim_obser
     int coarse = rc->coarse_tol > rc->opt.tol && rc->opt.method->adaptive;
     converge cv;
     double y[4];
-    int n = 0;
-    for (int stage = coarse ? 0 : 1; stage < 2 && st == CAP_OK; stage++) {
+    int n = n0, landed = 0;
+    for (int stage = coarse ? 0 : 1; stage < 2 && st == CAP_OK && !landed; stage++) {
         sim_options o = *sim_opts(s);
         o.tol = stage == 0 ? rc->coarse_tol : rc->opt.tol;
         if (coarse)
@@ -104,6 +193,8 @@ static int run_transient(sim *s, const run_config *rc, double T, const sim_obser
         converge_init(&cv, stage == 0 ? 10 * rc->coarse_tol : tol, ANALYSIS_MAX_PERIOD);
         sim_state(s, y);
         converge_push(&cv, y);
+        if (n == n0)
+            way_push(w, y);
         int stop = 0, m = 0;
         while (st == CAP_OK && n < nmax) {
             st = sim_advance_to(s, (n + 1) * T, obs);
@@ -112,7 +203,12 @@ static int run_transient(sim *s, const run_config *rc, double T, const sim_obser
             n++;
             m++;
             sim_state(s, y);
-            if (converge_push(&cv, y))
+            way_push(w, y);
+            /* converged by waiting or not: land from here when the detector allows it (a
+             * converged run then stands on its orbit at the recording's tolerance) */
+            int conv = converge_push(&cv, y);
+            st = try_land(s, rc, &cv, w, n, T, out, &landed);
+            if (st != CAP_OK || landed || conv)
                 break;
             /* past the fixed count, wait on only while the contraction says the tolerance
              * is in reach within nmax */
@@ -129,8 +225,57 @@ static int run_transient(sim *s, const run_config *rc, double T, const sim_obser
         }
     }
     out->transient_used = n;
-    out->cycle = cv.cycle;
-    out->residual = cv.residual;
+    if (!landed) {
+        out->cycle = cv.cycle;
+        out->residual = cv.residual;
+    } else {
+        out->cycle = out->land.period;
+        out->residual = NAN; /* until its first pass has come back (analysis_run) */
+    }
+    return st;
+}
+
+/* The detector's distance (converge.h) of two points over the reduced state. */
+static double reduced_dist(const double *a, const double *b)
+{
+    static const int comp[3] = {0, 1, 3};
+    double m = 0;
+    for (int c = 0; c < 3; c++) {
+        int k = comp[c];
+        double e = fabs(a[k] - b[k]) / (1.0 + fabs(a[k]));
+        if (!(e <= m))
+            m = e;
+    }
+    return m;
+}
+
+/* The recorded window: nrec periods from n0 on, into out (status, counts, summary). */
+static int record(sim *s, const run_config *rc, double T, observe *ob, const sim_observer *obs,
+                  trajectory *traj, int n0, int nrec, steady_summary *out)
+{
+    const capsule_params *p = sim_params(s);
+    int sampling = traj && rc->samples > 0;
+    double dts = sampling ? T / rc->samples : 0;
+    int traj_on = sampling && (rc->record_transient || rc->transient == 0);
+    observe_window(ob, n0 * T);
+    double y[4];
+    sim_state(s, y);
+    out->tau_start = sim_tau(s);
+    out->X_start = y[2];
+    int st = sim_status(s);
+    if (st == CAP_OK && sampling && !traj_on) {
+        traj_push(traj, p, sim_tau(s), y, sim_phase(s));
+        observe_samples(ob, traj, 0.0, dts, (long)n0 * rc->samples + 1);
+    }
+    observe_extend(ob, y[0]);
+    out->npoincare = 0;
+    for (int n = 1; st == CAP_OK && n <= nrec; n++) {
+        st = sim_advance_to(s, (n0 + n) * T, obs);
+        if (st == CAP_OK) {
+            sim_state(s, out->poincare[n - 1]);
+            out->npoincare = n;
+        }
+    }
     return st;
 }
 
@@ -166,33 +311,47 @@ int analysis_run(const capsule_params *p, const run_config *rc, const double *y0
         traj_push(traj, p, 0.0, y, sim_phase(s));
         observe_samples(&ob, traj, 0.0, dts, 1);
     }
-    if (st == CAP_OK)
-        st = run_transient(s, rc, T, &obs, out);
-    int n0 = out->transient_used;
-    observe_window(&ob, n0 * T);
-    double y[4];
-    sim_state(s, y);
-    out->tau_start = sim_tau(s);
-    out->X_start = y[2];
-    if (st == CAP_OK && sampling && !traj_on) {
-        traj_push(traj, p, sim_tau(s), y, sim_phase(s));
-        observe_samples(&ob, traj, 0.0, dts, (long)n0 * rc->samples + 1);
-    }
-    observe_extend(&ob, y[0]);
-    /* one cycle stands for the recorded window when the transient converged and nothing
-     * samples the trajectory */
-    int K = out->cycle;
-    int cyc = rc->from_cycle && K > 0 && K <= rc->periods && !sampling;
-    int nrec = cyc ? K : rc->periods;
-    for (int n = 1; st == CAP_OK && n <= nrec; n++) {
-        st = sim_advance_to(s, (n0 + n) * T, &obs);
-        if (st == CAP_OK) {
-            sim_state(s, out->poincare[n - 1]);
-            out->npoincare = n;
+    way w;
+    memset(&w, 0, sizeof w);
+    w.allowed =
+        rc->converge && rc->land && !sampling && rc->transient > 0 && p->friction == FRICTION_EXACT;
+    w.next_try = rc->land_from > 0 ? rc->land_from : ANALYSIS_LAND_FROM;
+    int n0 = 0, K = 0, cyc = 0, nrec = rc->periods;
+    for (;;) {
+        if (st == CAP_OK)
+            st = run_transient(s, rc, T, &obs, n0, &w, out);
+        n0 = out->transient_used;
+        /* one cycle stands for the recorded window when the transient converged and nothing
+         * samples the trajectory */
+        K = out->cycle;
+        cyc = rc->from_cycle && K > 0 && K <= rc->periods && !sampling;
+        nrec = cyc ? K : rc->periods;
+        if (cyc && rc->opt.method->adaptive) { /* a landed orbit's own tolerance (landing.h) */
+            sim_options o = *sim_opts(s);
+            o.tol = out->landed ? out->land.tol : land_tol(rc);
+            sim_set_options(s, &o);
         }
+        st = record(s, rc, T, &ob, &obs, traj, n0, nrec, out);
+        if (!out->landed || st != CAP_OK || out->npoincare < K)
+            break;
+        /* the landing holds when its first plain pass comes back to the orbit */
+        double tol = rc->conv_tol > 0 ? rc->conv_tol : ANALYSIS_CONV_TOL;
+        out->residual = reduced_dist(out->poincare[K - 1], out->land.y);
+        if (out->residual <= tol)
+            break;
+        /* declined after all: on from the run's own point, without landing */
+        out->landed = 0;
+        out->land_declined++;
+        w.allowed = 0;
+        observe_init(&ob);
+        ob.on_progress = rc->progress;
+        ob.progress_user = rc->progress_user;
+        n0 = w.n_before;
+        sim_set_state(s, n0 * T, w.before);
     }
     if (ob.err)
         st = ob.err;
+    double y[4];
     sim_state(s, y);
     memcpy(out->final_state, y, sizeof y);
     out->tau_end = sim_tau(s);
@@ -220,7 +379,7 @@ int analysis_run(const capsule_params *p, const run_config *rc, const double *y0
         st == CAP_OK ? analysis_detect_period((const double(*)[4])out->poincare, done) : 0;
     out->steps = sim_steps(s);
     out->rejected = sim_rejected(s);
-    out->evals = sim_evals(s);
+    out->evals = sim_evals(s) + w.newton_evals;
     out->events = sim_events(s);
     sim_free(s);
     return st;

@@ -8,6 +8,7 @@
 
 #include <stddef.h>
 
+#include "landing.h"
 #include "params.h"
 #include "sim.h"
 #include "traj.h"
@@ -38,6 +39,17 @@ typedef struct run_config {
      * the map has converged to 10 x coarse_tol, then goes on at opt.tol until converged to
      * conv_tol; the way to the attractor needs no more accuracy than that (sweeps, maps) */
     double coarse_tol;
+    /* < opt.tol (adaptive methods): the one cycle integrated for from_cycle is at this
+     * tolerance (one cycle's drift at opt.tol carries the error of every step of it, which a
+     * long window would average out) */
+    double cycle_tol;
+    /* with converge, when nothing samples the trajectory: once the detector's residual to a
+     * contracting cycle is below land_from (<= 0: ANALYSIS_LAND_FROM), land on the orbit by
+     * Newton's method (landing.h) at opt.tol instead of waiting; an orbit that fails the
+     * checks, or whose first plain pass does not return to it within conv_tol, is declined
+     * and the run goes on from its own point */
+    int land;
+    double land_from;
     sim_options opt;
     /* called after every step with its end tau (may be NULL); non-zero stops the run with
      * CAP_CANCELLED and the summary of what was done (observe.h on_progress) */
@@ -47,6 +59,23 @@ typedef struct run_config {
 
 #define ANALYSIS_CONV_TOL      1e-10
 #define ANALYSIS_TRANSIENT_MAX 1000
+/* Landing (run_config.land, landing.h), measured on Table 2 PS1 and PS2 (scripts/bench.sh):
+ * tried once the detector's residual to a cycle is below ANALYSIS_LAND_FROM (the first
+ * estimate, 12 periods in, mostly is), with ANALYSIS_LAND_ITER map evaluations; a declined
+ * try is tried again once the residual has fallen ANALYSIS_LAND_BACKOFF times, up to
+ * ANALYSIS_LAND_TRIES tries; Newton's last evaluation (at cycle_tol) is made once its step is
+ * below ANALYSIS_LAND_NEAR; the run's points are compared with the orbit down to
+ * ANALYSIS_LAND_NOISE times the tolerance they were integrated at. */
+#define ANALYSIS_LAND_FROM    0.1
+#define ANALYSIS_LAND_ITER    4
+#define ANALYSIS_LAND_BACKOFF 0.1
+#define ANALYSIS_LAND_TRIES   6
+#define ANALYSIS_LAND_NEAR    1e-3
+#define ANALYSIS_LAND_NOISE   1e3
+/* a recorded cycle's drift (l per period) is good to about this many times its tolerance: a
+ * landed orbit and its cycle are integrated at a tolerance that keeps it within 1e-9 of the
+ * drift, or 1e-12 absolute (landing.h drift_tol) */
+#define ANALYSIS_DRIFT_ERR 30.0
 
 /* Defaults: 100 + 100 periods (fixed: converge off), 100 samples per period, default sim
  * options; conv_tol and transient_max at their defaults for when converge is turned on. */
@@ -69,6 +98,12 @@ typedef struct steady_summary {
     int cycle;          /* converge: the K-cycle the transient converged to, 0 if it did not */
     double residual;    /* converge: the residual reached (converge.h; NaN: no estimate) */
     int from_cycle;     /* the summary was computed from one integrated cycle */
+    /* land: the transient ended on Newton's orbit (its point, least period and multipliers
+     * in land; cycle is its period, residual the distance its first pass came back to);
+     * tries and declines of landing; Newton's map evaluations in periods (variational runs,
+     * not part of transient_used; their rhs evaluations are in evals) */
+    int landed, land_tries, land_declined, newton_periods;
+    landing_result land;
 } steady_summary;
 
 /*

@@ -217,6 +217,19 @@ int attractor_identify(const capsule_params *p, const attractor_config *c, const
     if (p->friction == FRICTION_SIGN) {
         o->newton = CAP_EINVAL;
         f.period = s->period;
+    } else if (s->landed && s->land.period == s->period) {
+        /* the run landed on this orbit by Newton's method (landing.h): its point and
+         * multipliers are the ones Newton's method would find again here */
+        o->newton = CAP_OK;
+        memcpy(y0, s->land.y, sizeof y0);
+        y0[2] = 0.0;
+        f.period = s->period;
+        for (int k = 0; k < 3; k++) {
+            o->re[k] = s->land.re[k];
+            o->im[k] = s->land.im[k];
+            o->mod[k] = s->land.mod[k];
+        }
+        o->stable = s->land.stable;
     } else {
         floquet_config fc;
         floquet_config_default(&fc);

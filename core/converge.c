@@ -49,6 +49,8 @@ int converge_push(converge *c, const double y[4])
     c->residual = NAN;
     c->q = NAN;
     double best = HUGE_VAL, rc = 0, qc = 0;
+    for (int k = 1; k <= c->kmax; k++)
+        c->res_k[k] = c->q_k[k] = HUGE_VAL;
     for (int k = 1; k <= c->kmax && k <= n; k++) {
         int w = window(k), len = 3 * w;
         double dk = dist(pn, c->p[(n - k) % ring]);
@@ -86,6 +88,8 @@ int converge_push(converge *c, const double y[4])
             r = 0;
         if (q < 1)
             c->contracting = 1;
+        c->res_k[k] = r;
+        c->q_k[k] = q;
         if (r < best || c->best_k == 0) {
             best = r;
             c->best_k = k;
@@ -104,6 +108,14 @@ int converge_push(converge *c, const double y[4])
         c->q = qc;
     }
     return c->cycle;
+}
+
+int converge_smallest(const converge *c, double r)
+{
+    for (int k = 1; k <= c->kmax; k++)
+        if (c->res_k[k] <= r && c->q_k[k] < 1)
+            return k;
+    return 0;
 }
 
 double converge_eta(const converge *c)

@@ -32,6 +32,9 @@ typedef struct converge {
                       * before any estimate */
     double q;        /* its contraction per cycle */
     int best_k;      /* the K those two describe */
+    /* each K's own estimate after the last push (HUGE_VAL when it has none or does not
+     * contract), as above */
+    double res_k[CONVERGE_MAX_K + 1], q_k[CONVERGE_MAX_K + 1];
 } converge;
 
 /* A detector for cycles of length 1..kmax (clamped to CONVERGE_MAX_K) to residual tol. */
@@ -39,6 +42,9 @@ void converge_init(converge *c, double tol, int kmax);
 /* Push the next Poincare point y = (theta, theta', X, X') (X is ignored: it drifts). Returns
  * the converged cycle length K, or 0. */
 int converge_push(converge *c, const double y[4]);
+/* The smallest K whose own residual is at most r (0: none). A cycle approached slowly is
+ * best_k = a multiple of it (a longer cycle's residual is smaller); this is the cycle itself. */
+int converge_smallest(const converge *c, double r);
 /* Periods still needed, by the estimate, to bring the residual to tol (0 when converged; a
  * huge value when nothing contracts). */
 double converge_eta(const converge *c);

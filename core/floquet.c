@@ -86,22 +86,44 @@ static int evaluate(sim *s, int K, double T, strobe *b)
     return isfinite(b->r) ? CAP_OK : CAP_NONFINITE;
 }
 
-/* The damped Newton step from cur: CAP_OK with cur replaced by a point of smaller residual,
- * or CAP_NOCONV / CAP_SINGULAR when none was found. */
-static int newton_step(sim *s, int K, double T, strobe *cur, strobe *try)
+int floquet_newton_dir(const double y[4], const double y1[4], const double M[9], double dz[3])
 {
-    double A[9], dz[3];
-    memcpy(A, cur->M, sizeof A);
+    double A[9];
+    memcpy(A, M, sizeof A);
     for (int i = 0; i < 3; i++)
         A[4 * i] -= 1.0;
-    for (int i = 0; i < 3; i++)
-        dz[i] = -cur->F[i];
+    dz[0] = -(y1[0] - y[0]);
+    dz[1] = -(y1[1] - y[1]);
+    dz[2] = -(y1[3] - y[3]);
     int st = linalg_solve(3, A, dz, dz);
     if (st != CAP_OK)
         return st;
     /* stuck at the section and still stuck K periods on: X' stays 0 */
-    if (cur->y[3] == 0.0 && cur->M[6] == 0.0 && cur->M[7] == 0.0 && cur->M[8] == 0.0)
+    if (y[3] == 0.0 && M[6] == 0.0 && M[7] == 0.0 && M[8] == 0.0)
         dz[2] = 0.0;
+    return CAP_OK;
+}
+
+int floquet_map(sim *s, const floquet_config *c, const double y[4], double y1[4], double M[9])
+{
+    strobe b;
+    memset(&b, 0, sizeof b);
+    b.c = c;
+    memcpy(b.y, y, sizeof b.y);
+    int st = evaluate(s, c->period, params_period(sim_params(s)), &b);
+    memcpy(y1, b.y1, sizeof b.y1);
+    memcpy(M, b.M, sizeof b.M);
+    return st;
+}
+
+/* The damped Newton step from cur: CAP_OK with cur replaced by a point of smaller residual,
+ * or CAP_NOCONV / CAP_SINGULAR when none was found. */
+static int newton_step(sim *s, int K, double T, strobe *cur, strobe *try)
+{
+    double dz[3];
+    int st = floquet_newton_dir(cur->y, cur->y1, cur->M, dz);
+    if (st != CAP_OK)
+        return st;
     double lam = 1.0;
     for (int h = 0; h < 12; h++, lam *= 0.5) {
         memcpy(try->y, cur->y, sizeof try->y);

@@ -69,7 +69,7 @@ awk -v d="$d" 'BEGIN { if (d < 0) d = -d; exit !(d < 1e-11) }' || no "self-symme
 [ "$(wc -c <"$tmp/f.png")" -gt 20000 ] || no "figure basins PNG too small"
 grep -q 'go forward' "$tmp/f.err" || no "figure basins note: $(cat "$tmp/f.err")"
 # SIGTERM stops it: exit 143, no CSV (a background job of sh ignores SIGINT)
-"$CAPSULE" basins --x theta0:-3:3:60 --y dtheta0:-3:3:60 --threads 1 --csv "$tmp/i.csv" \
+"$CAPSULE" basins --x theta0:-3:3:150 --y dtheta0:-3:3:150 --threads 1 --csv "$tmp/i.csv" \
     >/dev/null 2>"$tmp/i.err" &
 pid=$!
 sleep 1

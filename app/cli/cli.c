@@ -57,6 +57,7 @@ void cli_run_init(cli_run *r)
     r->sw.direction = SWEEP_UP;
     r->sw.threads = cli_cores();
     r->sw.attractors = 1;
+    r->land = -1;
 }
 
 void cli_run_free(cli_run *r)
@@ -165,7 +166,7 @@ const opt_spec cli_run_specs[] = {
      .hi = 100000000,
      .given = CLI_GIVEN_TRANSIENT,
      .help = "periods discarded before recording, a fixed count; without it run,\n"
-             "bench, sweep, map and the bifurcation, response and surface figures\n"
+             "bench, sweep, map, basins and the bifurcation, response and surface figures\n"
              "end the transient once the Poincare map has converged to a cycle (to\n"
              "10 x --tol; up to 1000 periods where it contracts slowly, 100 where\n"
              "nothing contracts); other figures, replay, the explorer and the\n"
@@ -194,8 +195,8 @@ const opt_spec cli_run_specs[] = {
      .given = CLI_GIVEN_TOL,
      .help = "adaptive tolerance, relative and absolute (default: run and\n"
              "bench 5e-12, average progression to 9 digits; sweep and map\n"
-             "1e-10, measured to keep 6 significant digits; figures, replay,\n"
-             "the explorer and the stability commands 1e-11)"},
+             "1e-10, measured to keep 6 significant digits; basins, figures,\n"
+             "replay, the explorer and the stability commands 1e-11)"},
     {.name = "dt",
      .type = OPT_DOUBLE,
      .arg = "X",
@@ -217,6 +218,14 @@ const opt_spec cli_run_specs[] = {
      .lo = 1,
      .hi = 100000,
      .help = "trajectory samples per period (default 100)"},
+    {.name = "land",
+     .type = OPT_CHOICE,
+     .choices = "no|yes",
+     .offset = RUN(land),
+     .help = "where the transient ends once converged: land on the attractor by\n"
+             "Newton's method as soon as the run is near it and its own periods\n"
+             "confirm it (yes, the default of sweep, map and basins), or wait\n"
+             "for the map to contract (no, the default elsewhere)"},
     {.name = "no-work-limit",
      .type = OPT_FLAG,
      .offset = RUN(no_work_limit),
@@ -355,17 +364,23 @@ int cli_run_finish(cli_run *r)
         cli_error("%s", err);
         return -1;
     }
+    int many = r->task == CLI_TASK_SWEEP || r->task == CLI_TASK_BASINS;
     if (r->task != CLI_TASK_TRAJ && !(r->given & CLI_GIVEN_TOL) && !(r->ps.tol > 0))
-        r->rc.opt.tol = r->task == CLI_TASK_SWEEP ? CLI_SWEEP_TOL : CLI_RUN_TOL;
+        r->rc.opt.tol = r->task == CLI_TASK_SWEEP    ? CLI_SWEEP_TOL
+                        : r->task == CLI_TASK_BASINS ? CLI_BASINS_TOL
+                                                     : CLI_RUN_TOL;
     if (r->task != CLI_TASK_TRAJ && !(r->given & CLI_GIVEN_TRANSIENT) &&
         !(r->have_preset && r->ps.converge == 0)) {
         r->rc.converge = 1;
         char b[32]; /* 10 x tol, with the digits tol was given with (1e-10, not 9.99...e-11) */
         snprintf(b, sizeof b, "%.12g", 10 * r->rc.opt.tol);
         r->rc.conv_tol = strtod(b, NULL);
-        r->rc.from_cycle = r->task == CLI_TASK_SWEEP;
-        if (r->task == CLI_TASK_SWEEP)
+        r->rc.from_cycle = many;
+        if (many) {
             r->rc.coarse_tol = CLI_SWEEP_COARSE_TOL;
+            r->rc.cycle_tol = CLI_CYCLE_TOL * r->rc.opt.tol;
+        }
+        r->rc.land = r->land >= 0 ? r->land : many;
     }
     return 0;
 }

@@ -35,6 +35,7 @@ typedef struct cli_run {
     unsigned given;    /* CLI_GIVEN_* bits: options given on the command line */
     int no_work_limit; /* --no-work-limit: run even when the work estimate is far too high */
     int task;          /* enum cli_task: which defaults cli_run_finish applies */
+    int land;          /* --land: 1 yes, 0 no, -1 the task's default (run_config.land) */
 } cli_run;
 
 /*
@@ -43,15 +44,22 @@ typedef struct cli_run {
  *   CLI_TASK_RUN    the transient ends when the Poincare map has converged to 10 x --tol
  *                   (run_config.converge), unless --transient N is given: run, bench;
  *   CLI_TASK_SWEEP  as CLI_TASK_RUN, at the looser default --tol CLI_SWEEP_TOL, with the way
- *                   to the attractor at CLI_SWEEP_COARSE_TOL (run_config.coarse_tol), and
- *                   the summary of a converged point from one cycle (from_cycle): sweep, map.
+ *                   to the attractor at CLI_SWEEP_COARSE_TOL (run_config.coarse_tol), landing
+ *                   on it by Newton's method (run_config.land), and the summary of a
+ *                   converged point from one cycle (from_cycle) integrated at CLI_CYCLE_TOL
+ *                   times --tol: sweep, map;
+ *   CLI_TASK_BASINS as CLI_TASK_SWEEP at the default --tol CLI_BASINS_TOL: basins.
  */
-enum cli_task { CLI_TASK_TRAJ = 0, CLI_TASK_RUN, CLI_TASK_SWEEP };
+enum cli_task { CLI_TASK_TRAJ = 0, CLI_TASK_RUN, CLI_TASK_SWEEP, CLI_TASK_BASINS };
 /* run and bench: avg_progression of Table 2 PS1 and PS2 within 1e-9 relative of tol 1e-13
  * (1.4e-10 and 5.2e-11 at nu = 0.8 and 1.3; the drivers' 1e-11 gives 1.2e-9 and 5.9e-10) */
 #define CLI_RUN_TOL          5e-12
 #define CLI_SWEEP_TOL        1e-10
 #define CLI_SWEEP_COARSE_TOL 1e-8
+#define CLI_BASINS_TOL       1e-11
+/* a sweep point's one recorded cycle (and the orbit it lands on) at this times --tol: its
+ * average progression within 1e-9 of a brute-force run at tol 1e-13 (scripts/bench.sh) */
+#define CLI_CYCLE_TOL 1e-2
 
 enum {
     CLI_GIVEN_METHOD = 1u << 0,
@@ -190,6 +198,10 @@ void cli_transient_text(char *buf, size_t len, const run_config *rc, const stead
  * followed by a "transient_converge" member (converged, cycle, residual, tol, max, fallback,
  * from_cycle). */
 void cli_json_transient(FILE *f, const run_config *rc, const steady_summary *s);
+/* How the runs of a sweep, map or basins end their transient, for a header: "100 + 100
+ * periods", or "transient until converged to 1e-09 or landed on by Newton's method (else 100)
+ * + 100 periods (a converged point: its cycle)". */
+void cli_transient_policy(char *buf, size_t len, const run_config *rc);
 
 /* Parse a map axis NAME:FROM:TO:N (capsule map, capsule figure surface); one-line error naming
  * the option and the text on failure. */

@@ -252,12 +252,27 @@ void cli_transient_text(char *buf, size_t len, const run_config *rc, const stead
 {
     if (!rc->converge || rc->transient == 0)
         snprintf(buf, len, "%d transient", rc->transient);
+    else if (s->landed)
+        snprintf(buf, len,
+                 "%d transient (landed on a %d-cycle by Newton's method, %d map evaluations; "
+                 "its first pass came back to %.2g)",
+                 s->transient_used, s->cycle, s->land.evaluations, s->residual);
     else if (s->cycle)
         snprintf(buf, len, "%d transient (converged to a %d-cycle, residual %.2g)",
                  s->transient_used, s->cycle, s->residual);
     else
         snprintf(buf, len, "%d transient (not converged to 10 x tol, residual %.2g)",
                  s->transient_used, s->residual);
+}
+
+void cli_transient_policy(char *buf, size_t len, const run_config *rc)
+{
+    if (!rc->converge || rc->transient == 0)
+        snprintf(buf, len, "%d + %d periods", rc->transient, rc->periods);
+    else
+        snprintf(buf, len, "transient until converged to %g%s (else %d) + %d periods%s",
+                 rc->conv_tol, rc->land ? " or landed on by Newton's method" : "", rc->transient,
+                 rc->periods, rc->from_cycle ? " (a converged point: its cycle)" : "");
 }
 
 void cli_json_transient(FILE *f, const run_config *rc, const steady_summary *s)
@@ -271,7 +286,9 @@ void cli_json_transient(FILE *f, const run_config *rc, const steady_summary *s)
     json_number(f, s->residual);
     fputs(", \"tol\": ", f);
     json_number(f, rc->conv_tol);
-    fprintf(f, ", \"max\": %d, \"fallback\": %d, \"from_cycle\": %s}",
+    fprintf(f, ", \"max\": %d, \"fallback\": %d, \"from_cycle\": %s",
             rc->transient_max > 0 ? rc->transient_max : ANALYSIS_TRANSIENT_MAX, rc->transient,
             s->from_cycle ? "true" : "false");
+    fprintf(f, ", \"landed\": %s, \"land_tries\": %d, \"newton_evaluations\": %d}",
+            s->landed ? "true" : "false", s->land_tries, s->landed ? s->land.evaluations : 0);
 }

@@ -148,8 +148,10 @@ static int write_csv(const char *path, const cli_run *r, const basins_config *c,
         return -1;
     }
     FILE *f = af.f;
-    fprintf(f, "# capsule basins: %d x %d, %d + %d periods, %s tol %g; attractors %s\n", b->nx,
-            b->ny, r->rc.transient, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol,
+    char tr[192];
+    cli_transient_policy(tr, sizeof tr, &r->rc);
+    fprintf(f, "# capsule basins: %d x %d, %s, %s tol %g; attractors %s\n", b->nx, b->ny, tr,
+            r->rc.opt.method->name, r->rc.opt.tol,
             b->starts > 1     ? "counted per cell by orbit over its starts"
             : b->cat.by_state ? "by orbit"
                               : "by kind");
@@ -239,8 +241,11 @@ static void print_json(const basins_args *a, const basins_result *b)
     print_axis(f, &a->c.x);
     fputs(", \"y\": ", f);
     print_axis(f, &a->c.y);
-    fprintf(f, ", \"by_state\": %s, \"transient\": %d, \"periods\": %d, \"method\": ",
-            b->cat.by_state ? "true" : "false", r->rc.transient, r->rc.periods);
+    fprintf(f,
+            ", \"by_state\": %s, \"transient\": %d, \"converge\": %s, \"land\": %s, "
+            "\"periods\": %d, \"method\": ",
+            b->cat.by_state ? "true" : "false", r->rc.transient, r->rc.converge ? "true" : "false",
+            r->rc.converge && r->rc.land ? "true" : "false", r->rc.periods);
     json_string(f, r->rc.opt.method->name);
     fputs(", \"tol\": ", f);
     json_number(f, r->rc.opt.tol);
@@ -321,9 +326,11 @@ static void print_text(const basins_args *a, const basins_result *b)
     char each[64] = "starts";
     if (b->starts > 1)
         snprintf(each, sizeof each, "cells of %d starts each", b->starts);
-    printf("# basins over %s x %s, %d x %d %s, %d + %d periods, %s tol %g\n",
+    char tr[192];
+    cli_transient_policy(tr, sizeof tr, &r->rc);
+    printf("# basins over %s x %s, %d x %d %s, %s, %s tol %g\n",
            params_info((size_t)a->c.x.param)->name, params_info((size_t)a->c.y.param)->name, b->nx,
-           b->ny, each, r->rc.transient, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol);
+           b->ny, each, tr, r->rc.opt.method->name, r->rc.opt.tol);
     printf("# %s; multipliers of the reduced state (theta, theta', X')\n",
            b->starts > 1     ? "census: grouped by kind (speed, multipliers: the first run that "
                                "reached it); each cell counts its own by orbit"
@@ -402,6 +409,7 @@ int cmd_basins(int argc, char **argv)
     basins_args a;
     memset(&a, 0, sizeof a);
     cli_run_init(&a.r);
+    a.r.task = CLI_TASK_BASINS;
     basins_config_default(&a.c);
     a.c.threads = cli_cores();
     a.lyap = 100;

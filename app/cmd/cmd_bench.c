@@ -129,6 +129,7 @@ int cmd_bench(int argc, char **argv)
     printf("periods %d\n", periods);
     printf("transient %d\n", s.transient_used);
     printf("transient_mode %s\n", !r->rc.converge ? "fixed"
+                                  : s.landed      ? "landed"
                                   : s.cycle       ? "converged"
                                                   : "not-converged");
     printf("residual %.3g\n", s.residual);

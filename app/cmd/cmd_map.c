@@ -28,16 +28,10 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
         return -1;
     }
     FILE *f = af.f;
-    if (r->rc.converge)
-        fprintf(f,
-                "# capsule map: %d x %d, transient until converged to %g (else %d) + %d periods"
-                "%s, %s tol %g\n",
-                m->nx, m->ny, r->rc.conv_tol, r->rc.transient, r->rc.periods,
-                r->rc.from_cycle ? " (a converged point: its cycle)" : "", r->rc.opt.method->name,
-                r->rc.opt.tol);
-    else
-        fprintf(f, "# capsule map: %d x %d, %d + %d periods, %s tol %g\n", m->nx, m->ny,
-                r->rc.transient, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol);
+    char tr[192];
+    cli_transient_policy(tr, sizeof tr, &r->rc);
+    fprintf(f, "# capsule map: %d x %d, %s, %s tol %g\n", m->nx, m->ny, tr, r->rc.opt.method->name,
+            r->rc.opt.tol);
     fprintf(f,
             "%s,%s,avg_progression,avg_progression_cm,stick_fraction,theta_min,theta_max,"
             "period,status,attractor%s,transient,residual\n",

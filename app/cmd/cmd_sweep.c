@@ -28,12 +28,13 @@ static void print_json(const cli_run *r, const sweep_result *res)
     json_number(f, r->sw.to);
     fprintf(f,
             ", \"steps\": %d, \"ic\": \"%s\", \"direction\": \"%s\", \"transient\": %d, "
-            "\"converge\": %s, \"periods\": %d, \"method\": ",
+            "\"converge\": %s, \"land\": %s, \"periods\": %d, \"method\": ",
             r->sw.steps, r->sw.ic == SWEEP_FOLLOW ? "follow" : "fresh",
             r->sw.direction == SWEEP_BOTH   ? "both"
             : r->sw.direction == SWEEP_DOWN ? "down"
                                             : "up",
-            r->rc.transient, r->rc.converge ? "true" : "false", r->rc.periods);
+            r->rc.transient, r->rc.converge ? "true" : "false",
+            r->rc.converge && r->rc.land ? "true" : "false", r->rc.periods);
     json_string(f, r->rc.opt.method->name);
     fputs(", \"tol\": ", f);
     json_number(f, r->rc.opt.tol);
@@ -89,18 +90,14 @@ static void print_json(const cli_run *r, const sweep_result *res)
 static void print_text(const cli_run *r, const sweep_result *res)
 {
     const char *name = params_info((size_t)r->sw.param)->name;
-    char tr[96];
-    if (r->rc.converge)
-        snprintf(tr, sizeof tr, "transient until converged to %g (else %d)", r->rc.conv_tol,
-                 r->rc.transient);
-    else
-        snprintf(tr, sizeof tr, "%d", r->rc.transient);
-    printf("# sweep of %s from %g to %g, %d values, %s, %s; %s + %d periods, %s tol %g\n", name,
-           r->sw.from, r->sw.to, r->sw.steps, r->sw.ic == SWEEP_FOLLOW ? "follow" : "fresh",
+    char tr[192];
+    cli_transient_policy(tr, sizeof tr, &r->rc);
+    printf("# sweep of %s from %g to %g, %d values, %s, %s; %s, %s tol %g\n", name, r->sw.from,
+           r->sw.to, r->sw.steps, r->sw.ic == SWEEP_FOLLOW ? "follow" : "fresh",
            r->sw.direction == SWEEP_BOTH   ? "up and down"
            : r->sw.direction == SWEEP_DOWN ? "down"
                                            : "up",
-           tr, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol);
+           tr, r->rc.opt.method->name, r->rc.opt.tol);
     if (r->sw.stability)
         printf("# max |mu|, lambda_max (per unit tau): of the reduced state (theta, theta', X'), X "
                "excluded by translation invariance\n");

@@ -1,0 +1,180 @@
+/*
+ * Landing on the attractor (landing.h). Newton's method here is its own short loop over
+ * floquet_map (no damping, no fallback: a start it cannot reach in a few plain steps is left
+ * to the run, which goes on waiting). The last evaluation is at the fine tolerance, chosen from
+ * the drift the coarse ones measured: a small drift needs a small absolute error. The checks
+ * read the run's history backwards in steps of K, comparing delta_j = P_{n-jK} - y* in the max
+ * norm with what M predicts; only points within LANDING_NEAR of y* are compared (farther back
+ * the run was not yet in the linear regime), and at least two of them are needed.
+ */
+#include "landing.h"
+#include "floquet.h"
+#include "linalg.h"
+#include "status.h"
+
+#include <math.h>
+#include <string.h>
+
+/* points farther than this from y* (max norm over the reduced state) are not compared */
+#define LANDING_NEAR 5e-2
+
+const char *landing_verdict_name(int verdict)
+{
+    static const char *names[] = {"ok", "newton", "unstable", "away", "faraway", "stopped"};
+    return verdict >= 0 && verdict <= LANDING_STOPPED ? names[verdict] : "?";
+}
+
+static void reduced_delta(const double *y, const double *ys, double d[3])
+{
+    d[0] = y[0] - ys[0];
+    d[1] = y[1] - ys[1];
+    d[2] = y[3] - ys[3];
+}
+
+static double norm3(const double d[3])
+{
+    return fmax(fabs(d[0]), fmax(fabs(d[1]), fabs(d[2])));
+}
+
+/* The linear check: the worst |delta_{j-1} - M_K delta_j| / |delta_j| over the history, and
+ * of delta_0 against M_K^J delta_J; 1 when every one is within LANDING_LINEAR (+ noise). */
+static int follows(const double MK[9], const double (*hist)[4], int n, int K, const double *ys,
+                   double eta, double noise, double *worst)
+{
+    double d0[3], dj[3], prev[3], v[3], t[3];
+    reduced_delta(hist[n - 1], ys, d0);
+    memcpy(prev, d0, sizeof prev);
+    int span = n < LANDING_HISTORY ? n : LANDING_HISTORY;
+    int ok = 1, J = 0;
+    *worst = 0.0;
+    for (int j = 1; j * K < span; j++) {
+        reduced_delta(hist[n - 1 - j * K], ys, dj);
+        double a = norm3(dj);
+        if (!(a <= LANDING_NEAR))
+            break;
+        linalg_mul_vec(3, MK, dj, t);
+        for (int i = 0; i < 3; i++)
+            t[i] -= prev[i];
+        double e = norm3(t);
+        *worst = fmax(*worst, e / (a + noise));
+        ok = ok && e <= eta * a + noise;
+        memcpy(prev, dj, sizeof prev);
+        J = j;
+    }
+    if (J < 2)
+        return 0; /* too little of the run near y* to judge */
+    memcpy(v, prev, sizeof v);
+    double a = norm3(v);
+    for (int j = 0; j < J; j++) {
+        linalg_mul_vec(3, MK, v, t);
+        memcpy(v, t, sizeof v);
+    }
+    for (int i = 0; i < 3; i++)
+        v[i] -= d0[i];
+    double e = norm3(v);
+    *worst = fmax(*worst, e / (a + noise));
+    return ok && e <= eta * a + noise;
+}
+
+/* The last evaluation's tolerance from the drift the ones before measured. */
+static double fine_tol(const landing_config *c, double drift, double tol)
+{
+    double t = c->fine_tol > 0 ? c->fine_tol : tol;
+    if (c->drift_tol > 0)
+        t = fmin(t, fmax(fmax(c->drift_tol * fabs(drift), c->drift_abs), LANDING_TOL_FLOOR));
+    return t;
+}
+
+/* Newton's method from z (X = 0): evaluations at the run's tolerance (c->opt) while the step
+ * is longer than c->near, then one at c->fine_tol, whose step gives the orbit's point (checked
+ * by the caller's plain pass, not evaluated again). Each step must be under half the one
+ * before (Newton's method converging as it does near a regular fixed point), and the fine
+ * one under c->near. CAP_OK with z the orbit and M the monodromy of the fine evaluation. */
+static int newton(sim *s, const landing_config *c, double z[4], double M[9], landing_result *out)
+{
+    floquet_config fc;
+    floquet_config_default(&fc);
+    fc.period = c->K;
+    fc.cancel = c->cancel;
+    fc.cancel_user = c->cancel_user;
+    double prev = HUGE_VAL, z1[4], dz[3];
+    int fine = 0;
+    for (int it = 0;; it++) {
+        int st = floquet_map(s, &fc, z, z1, M);
+        out->evaluations++;
+        if (st == CAP_CANCELLED)
+            return st;
+        if (st != CAP_OK || floquet_newton_dir(z, z1, M, dz) != CAP_OK)
+            return CAP_NOCONV;
+        out->residual = fmax(fabs(z1[0] - z[0]), fmax(fabs(z1[1] - z[1]), fabs(z1[3] - z[3])));
+        double step = norm3(dz);
+        if (!(fine ? step <= c->near : step < LANDING_SHRINK * prev))
+            return CAP_NOCONV;
+        z[0] += dz[0];
+        z[1] += dz[1];
+        z[3] += dz[2];
+        out->drift = (z1[2] - z[2]) / c->K;
+        out->tol = sim_opts(s)->tol;
+        if (fine)
+            return CAP_OK;
+        out->iterations++;
+        if (step <= c->near) {
+            fine = 1;
+            sim_options o = *sim_opts(s);
+            o.tol = fine_tol(c, out->drift, o.tol);
+            sim_set_options(s, &o);
+        } else if (it + 2 >= c->max_iter) {
+            return CAP_NOCONV;
+        }
+        prev = step;
+    }
+}
+
+int landing_try(const capsule_params *p, const landing_config *c, const double (*hist)[4], int n,
+                landing_result *out)
+{
+    memset(out, 0, sizeof *out);
+    out->distance = out->linear = out->residual = NAN;
+    out->verdict = LANDING_NEWTON;
+    int K = c->K;
+    if (K < 1 || K > LANDING_MAX_K || n < 2 * K + 1 || p->friction != FRICTION_EXACT)
+        return out->verdict;
+    sim_options o = c->opt;
+    o.variational = 1;
+    sim *s = sim_new(p, &o);
+    if (!s)
+        return out->verdict;
+    double z[4], M[9];
+    memcpy(z, hist[n - 1], sizeof z);
+    z[2] = 0.0;
+    int st = newton(s, c, z, M, out);
+    out->evals = sim_evals(s);
+    sim_free(s);
+    out->status = st;
+    if (st != CAP_OK)
+        return out->verdict = st == CAP_CANCELLED ? LANDING_STOPPED : LANDING_NEWTON;
+    out->period = K;
+    memcpy(out->y, z, sizeof out->y);
+    out->y[2] = hist[n - 1][2];
+    floquet_result f;
+    if (floquet_multipliers(M, &f) != CAP_OK)
+        return out->verdict = LANDING_NEWTON;
+    memcpy(out->re, f.re, sizeof out->re);
+    memcpy(out->im, f.im, sizeof out->im);
+    memcpy(out->mod, f.mod, sizeof out->mod);
+    out->stable = f.stable;
+    double d0[3];
+    reduced_delta(hist[n - 1], out->y, d0);
+    out->distance = norm3(d0);
+    /* within a contraction's margin: a point that M moves by less than 1 - |mu| stands still */
+    double eta = fmin(LANDING_LINEAR, 0.5 * (1.0 - f.mod[0]));
+    int lin = follows(M, hist, n, K, out->y, eta, c->noise, &out->linear);
+    if (!f.stable)
+        return out->verdict = LANDING_UNSTABLE;
+    if (!lin)
+        return out->verdict = LANDING_AWAY;
+    double scale = 1.0 + fmax(fabs(out->y[0]), fmax(fabs(out->y[1]), fabs(out->y[3])));
+    if (!(out->distance <= LANDING_FAR * c->residual * scale + c->noise))
+        return out->verdict = LANDING_FARAWAY;
+    return out->verdict = LANDING_OK;
+}
