@@ -154,7 +154,7 @@ run: all
 test: all $(BUILD)/capsule-mpi $(TEST_BIN)
 	@scripts/run-tests.sh $(BUILD)
 
-bench: all $(BUILD)/capsule-mpi
+bench: all $(BUILD)/capsule-mpi $(BUILD)/tests/test_landing
 	@scripts/bench.sh $(BUILD)
 
 # fontconfig (through cairo's text) keeps process-wide caches that LeakSanitizer reports

@@ -123,11 +123,12 @@ static int try_land(sim *s, const run_config *rc, const converge *cv, way *w, in
         return CAP_OK;
     ask a = {rc, n * T};
     landing_config lc = {.K = K,
+                         .tau0 = n * T,
                          .residual = cv->res_k[K],
                          .near = ANALYSIS_LAND_NEAR,
                          .fine_tol = land_tol(rc),
-                         .drift_tol = 1e-9 / ANALYSIS_DRIFT_ERR,
-                         .drift_abs = 1e-12 / ANALYSIS_DRIFT_ERR,
+                         .drift_tol = 1e-9 / ANALYSIS_DRIFT_REL,
+                         .drift_abs = 1e-12 / ANALYSIS_DRIFT_ABS,
                          .noise = ANALYSIS_LAND_NOISE * sim_opts(s)->tol,
                          .max_iter = ANALYSIS_LAND_ITER,
                          .opt = *sim_opts(s),
@@ -211,9 +212,9 @@ static int run_transient(sim *s, const run_config *rc, double T, const sim_obser
             if (st != CAP_OK || landed || conv)
                 break;
             /* past the fixed count, wait on only while the contraction says the tolerance
-             * is in reach within nmax */
-            if (n >= rc->transient && m > 16 &&
-                !(cv.contracting && n + converge_eta(&cv) <= nmax)) {
+             * (landing: a residual from which a slow approach lands) is in reach within nmax */
+            double eta = w->allowed ? converge_eta_to(&cv, ANALYSIS_LAND_REACH) : converge_eta(&cv);
+            if (n >= rc->transient && m > 16 && !(cv.contracting && n + eta <= nmax)) {
                 stop = 1;
                 break;
             }
@@ -329,6 +330,8 @@ int analysis_run(const capsule_params *p, const run_config *rc, const double *y0
         if (cyc && rc->opt.method->adaptive) { /* a landed orbit's own tolerance (landing.h) */
             sim_options o = *sim_opts(s);
             o.tol = out->landed ? out->land.tol : land_tol(rc);
+            if (out->landed)
+                o.event_tol = out->land.event_tol;
             sim_set_options(s, &o);
         }
         st = record(s, rc, T, &ob, &obs, traj, n0, nrec, out);

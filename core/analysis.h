@@ -70,12 +70,17 @@ typedef struct run_config {
 #define ANALYSIS_LAND_ITER    4
 #define ANALYSIS_LAND_BACKOFF 0.1
 #define ANALYSIS_LAND_TRIES   6
-#define ANALYSIS_LAND_NEAR    1e-3
+#define ANALYSIS_LAND_NEAR    1e-5
 #define ANALYSIS_LAND_NOISE   1e3
-/* a recorded cycle's drift (l per period) is good to about this many times its tolerance: a
- * landed orbit and its cycle are integrated at a tolerance that keeps it within 1e-9 of the
- * drift, or 1e-12 absolute (landing.h drift_tol) */
-#define ANALYSIS_DRIFT_ERR 30.0
+/* a run still contracting past its fixed count waits on (up to transient_max) while this
+ * residual, from which a slowly contracting run lands, is in reach */
+#define ANALYSIS_LAND_REACH 1e-4
+/* A landed orbit and its recorded cycle are integrated at a tolerance that keeps the cycle's
+ * drift (l per period) within 1e-9 of it, or 1e-12 absolute near zero (landing.h drift_tol,
+ * drift_abs): measured on Table 2 PS1 and PS2, its error is about ANALYSIS_DRIFT_REL times
+ * the tolerance, and near zero ANALYSIS_DRIFT_ABS times it (events located to it too). */
+#define ANALYSIS_DRIFT_REL 30.0
+#define ANALYSIS_DRIFT_ABS 100.0
 
 /* Defaults: 100 + 100 periods (fixed: converge off), 100 samples per period, default sim
  * options; conv_tol and transient_max at their defaults for when converge is turned on. */

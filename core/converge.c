@@ -122,9 +122,16 @@ double converge_eta(const converge *c)
 {
     if (c->cycle)
         return 0;
+    return converge_eta_to(c, c->tol);
+}
+
+double converge_eta_to(const converge *c, double r)
+{
     if (!(c->q < 1) || !(c->residual > 0) || !(c->residual < HUGE_VAL))
         return HUGE_VAL;
+    if (c->residual <= r)
+        return 0;
     if (c->q <= 0)
         return c->best_k;
-    return c->best_k * log(c->tol / c->residual) / log(c->q);
+    return c->best_k * log(r / c->residual) / log(c->q);
 }

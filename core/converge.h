@@ -48,5 +48,7 @@ int converge_smallest(const converge *c, double r);
 /* Periods still needed, by the estimate, to bring the residual to tol (0 when converged; a
  * huge value when nothing contracts). */
 double converge_eta(const converge *c);
+/* The same to bring the residual to r instead (0 when already below it). */
+double converge_eta_to(const converge *c, double r);
 
 #endif

@@ -67,13 +67,15 @@ static int on_event(void *user, const sim *s, double tau, int from, int to)
     return 0;
 }
 
-static int evaluate(sim *s, int K, double T, strobe *b)
+/* The map from the section tau0 (= nT: any one is the same section, but the integration's
+ * rounding and steps follow tau0). */
+static int evaluate_at(sim *s, double tau0, int K, double T, strobe *b)
 {
     sim_observer obs = {b, on_step, on_event};
     b->nev = 0;
-    sim_set_state(s, 0.0, b->y);
+    sim_set_state(s, tau0, b->y);
     b->start_phase = sim_phase(s);
-    int st = sim_advance_to(s, K * T, &obs);
+    int st = sim_advance_to(s, tau0 + K * T, &obs);
     if (st != CAP_OK)
         return st;
     sim_state(s, b->y1);
@@ -84,6 +86,11 @@ static int evaluate(sim *s, int K, double T, strobe *b)
     b->F[2] = b->y1[3] - b->y[3];
     b->r = fmax(fabs(b->F[0]), fmax(fabs(b->F[1]), fabs(b->F[2])));
     return isfinite(b->r) ? CAP_OK : CAP_NONFINITE;
+}
+
+static int evaluate(sim *s, int K, double T, strobe *b)
+{
+    return evaluate_at(s, 0.0, K, T, b);
 }
 
 int floquet_newton_dir(const double y[4], const double y1[4], const double M[9], double dz[3])
@@ -104,13 +111,14 @@ int floquet_newton_dir(const double y[4], const double y1[4], const double M[9],
     return CAP_OK;
 }
 
-int floquet_map(sim *s, const floquet_config *c, const double y[4], double y1[4], double M[9])
+int floquet_map(sim *s, const floquet_config *c, double tau0, const double y[4], double y1[4],
+                double M[9])
 {
     strobe b;
     memset(&b, 0, sizeof b);
     b.c = c;
     memcpy(b.y, y, sizeof b.y);
-    int st = evaluate(s, c->period, params_period(sim_params(s)), &b);
+    int st = evaluate_at(s, tau0, c->period, params_period(sim_params(s)), &b);
     memcpy(y1, b.y1, sizeof b.y1);
     memcpy(M, b.M, sizeof b.M);
     return st;

@@ -73,10 +73,12 @@ int floquet_solve(const capsule_params *p, const floquet_config *c, const double
                   floquet_result *out);
 
 /* The parts of Newton's method, for a solver of its own (landing.h). One evaluation of the
- * c->period-period map from y (a section; the variational sim s starts it at tau = 0): y1 =
- * P(y) and M = dP/dy over the reduced state (c gives its cancel hook). CAP_OK, CAP_NONFINITE
- * or the run's status. */
-int floquet_map(sim *s, const floquet_config *c, const double y[4], double y1[4], double M[9]);
+ * c->period-period map from y at the section tau0 = nT (the variational sim s starts there:
+ * a plain run from the same tau0, y and tolerance takes the same steps): y1 = P(y) and M =
+ * dP/dy over the reduced state (c gives its cancel hook). CAP_OK, CAP_NONFINITE or the run's
+ * status. */
+int floquet_map(sim *s, const floquet_config *c, double tau0, const double y[4], double y1[4],
+                double M[9]);
 /* The Newton step over (theta, theta', X') from y: (M - I) dz = -(P(y) - y), X' kept for a point
  * stuck at the section that is still stuck after the pass. CAP_OK or CAP_SINGULAR. */
 int floquet_newton_dir(const double y[4], const double y1[4], const double M[9], double dz[3]);

@@ -85,11 +85,13 @@ static double fine_tol(const landing_config *c, double drift, double tol)
     return t;
 }
 
-/* Newton's method from z (X = 0): evaluations at the run's tolerance (c->opt) while the step
- * is longer than c->near, then one at c->fine_tol, whose step gives the orbit's point (checked
- * by the caller's plain pass, not evaluated again). Each step must be under half the one
- * before (Newton's method converging as it does near a regular fixed point), and the fine
- * one under c->near. CAP_OK with z the orbit and M the monodromy of the fine evaluation. */
+/* Newton's method from z: evaluations at the run's tolerance (c->opt) while the step is longer
+ * than c->near, then at the fine tolerance, whose step gives the orbit's point (checked by the
+ * caller's plain pass, not evaluated again). Each step must be under LANDING_SHRINK of the one
+ * before (Newton's method converging as it does near a regular fixed point), the fine one
+ * under c->near. Where a small drift asked for a finer tolerance its absolute error matters:
+ * a fine step above LANDING_EXACT (the coarse fixed point was that far) is followed by a
+ * second fine evaluation. CAP_OK with z the orbit and M the last evaluation's monodromy. */
 static int newton(sim *s, const landing_config *c, double z[4], double M[9], landing_result *out)
 {
     floquet_config fc;
@@ -98,9 +100,9 @@ static int newton(sim *s, const landing_config *c, double z[4], double M[9], lan
     fc.cancel = c->cancel;
     fc.cancel_user = c->cancel_user;
     double prev = HUGE_VAL, z1[4], dz[3];
-    int fine = 0;
+    int fine = 0, exact = 0;
     for (int it = 0;; it++) {
-        int st = floquet_map(s, &fc, z, z1, M);
+        int st = floquet_map(s, &fc, c->tau0, z, z1, M);
         out->evaluations++;
         if (st == CAP_CANCELLED)
             return st;
@@ -115,13 +117,22 @@ static int newton(sim *s, const landing_config *c, double z[4], double M[9], lan
         z[3] += dz[2];
         out->drift = (z1[2] - z[2]) / c->K;
         out->tol = sim_opts(s)->tol;
-        if (fine)
+        out->event_tol = sim_opts(s)->event_tol;
+        if (fine && !(exact && fine == 1 && step > LANDING_EXACT))
             return CAP_OK;
+        if (fine) {
+            fine++;
+            continue;
+        }
         out->iterations++;
         if (step <= c->near) {
             fine = 1;
             sim_options o = *sim_opts(s);
+            double t = c->fine_tol > 0 ? c->fine_tol : o.tol;
             o.tol = fine_tol(c, out->drift, o.tol);
+            exact = o.tol < t && c->drift_tol * fabs(out->drift) < c->drift_abs;
+            if (exact)
+                o.event_tol = fmin(o.event_tol > 0 ? o.event_tol : 1e-12, o.tol);
             sim_set_options(s, &o);
         } else if (it + 2 >= c->max_iter) {
             return CAP_NOCONV;
@@ -146,7 +157,6 @@ int landing_try(const capsule_params *p, const landing_config *c, const double (
         return out->verdict;
     double z[4], M[9];
     memcpy(z, hist[n - 1], sizeof z);
-    z[2] = 0.0;
     int st = newton(s, c, z, M, out);
     out->evals = sim_evals(s);
     sim_free(s);
@@ -155,7 +165,6 @@ int landing_try(const capsule_params *p, const landing_config *c, const double (
         return out->verdict = st == CAP_CANCELLED ? LANDING_STOPPED : LANDING_NEWTON;
     out->period = K;
     memcpy(out->y, z, sizeof out->y);
-    out->y[2] = hist[n - 1][2];
     floquet_result f;
     if (floquet_multipliers(M, &f) != CAP_OK)
         return out->verdict = LANDING_NEWTON;

@@ -33,6 +33,7 @@
 #define LANDING_FAR       8.0
 #define LANDING_SHRINK    0.5
 #define LANDING_TOL_FLOOR 1e-14
+#define LANDING_EXACT     1e-9
 
 /* Why an orbit was declined (or LANDING_OK). */
 enum landing_verdict {
@@ -46,11 +47,16 @@ enum landing_verdict {
 
 typedef struct landing_config {
     int K;            /* the cycle the detector sees, 1..32 */
+    double tau0;      /* the section of the newest point (nT): Newton's runs start there, at
+                       * its X, so that the caller's plain pass from y* at fine_tol takes the
+                       * steps of Newton's last evaluation and y* is that pass's fixed point */
     double residual;  /* the detector's distance of the newest point to that cycle */
     double near;      /* Newton's step (max norm) from which one more evaluation lands */
     double fine_tol;  /* the tolerance of that last evaluation (and of the caller's pass), */
     double drift_tol; /* or smaller: the drift measured times drift_tol, floored at drift_abs */
-    double drift_abs; /* (and at LANDING_TOL_FLOOR), where a small drift needs it */
+    double drift_abs; /* (and at LANDING_TOL_FLOOR), where a small drift needs it; where the
+                       * floor rules, events are located to that tolerance too and a fine
+                       * step above LANDING_EXACT is followed by a second */
     double noise;     /* distances below this are the integration's noise (absolute) */
     int max_iter;     /* Newton's map evaluations, the last one included */
     sim_options opt;  /* Newton's integration, at the run's tolerance but for the last */
@@ -65,7 +71,7 @@ typedef struct landing_result {
     double y[4];                 /* its point (theta, theta', X, X'), X the run's */
     double residual;             /* max |P(z) - z| at the last point z evaluated */
     double drift;                /* X gained per period over that evaluation (l per period) */
-    double tol;                  /* the tolerance of that evaluation */
+    double tol, event_tol;       /* the tolerances of that evaluation (sim_options) */
     double re[3], im[3], mod[3]; /* multipliers of the K-period map, largest |mu| first */
     int stable;
     int iterations, evaluations; /* Newton's steps at the run's tolerance, map evaluations */

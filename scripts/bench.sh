@@ -10,7 +10,10 @@
 #  (e) the same 200-period trajectory in XPPAUT and in SciPy's solve_ivp (DOP853 with events);
 #  (f) the explorer's headless frame-rate benchmark;
 #  (g) the variational flow (issue 11: capsule stability, lyapunov) against a plain run: the
-#      same run with Phi carried along (target: at most about 3x), the state's bits unchanged.
+#      same run with Phi carried along (target: at most about 3x), the state's bits unchanged;
+#  (h) issue 24, whole analyses landing on their attractors by Newton's method: the sweep of
+#      (c), the map of (d), 100 x 100 basins and capsule report against their targets, and the
+#      accuracy rule on 300 random points of each engine (build/tests/test_landing).
 # Usage: scripts/bench.sh [BUILD_DIR]   (BENCH_MAP_N=200 sets the map size)
 set -u
 B=${1:-build}
@@ -186,9 +189,9 @@ drel=$(paste -d, "$tmp/s_def.csv" "$tmp/s_ref.csv" | awk -F, -v nf="$(head -1 "$
 target "sweep defaults, 6 significant digits" "$drel" "" 5e-7 le
 
 echo
-echo "== (d) map: rho 0.5..1.2 x nu 0.01..5.1, $MAPN x $MAPN, default settings (target: under 45 s)"
+echo "== (d) map: Table 2 PS1, rho 0.5..1.2 x nu 0.01..5.1, $MAPN x $MAPN, default settings (target: under 45 s)"
 t0=$(now)
-"$C" map --preset table2-ps2 --x rho:0.5:1.2:$MAPN --y nu:0.01:5.1:$MAPN --threads "$cores" \
+"$C" map --preset table2-ps1 --x rho:0.5:1.2:$MAPN --y nu:0.01:5.1:$MAPN --threads "$cores" \
     --csv "$tmp/map.csv" --png "$tmp/map.png" 2>"$tmp/map.err" || echo "   map failed: $(cat "$tmp/map.err")"
 t1=$(now)
 map_s=$(elapsed "$t0" "$t1")
@@ -316,5 +319,44 @@ printf "   nu- = 0.9 (tangents cut at theta' = 0): plain %s ms, variational %s m
     "$(ratio "$(key time_ms_best "$tmp/v9")" "$(key time_ms_best "$tmp/p9")")"
 
 echo
-echo "== summary (issue 14 targets); load average now $(loadavg)"
+echo "== (h) issue 24: sweeps, maps, basins and the report landing on the attractor by Newton's method"
+echo "   load average $(loadavg) (other work inflates the times)"
+t0=$(now)
+"$C" basins $PS2 --x theta0:-3.14159265:3.14159265:100 --y dtheta0:-3:3:100 --threads "$cores" \
+    --csv "$tmp/basins.csv" 2>"$tmp/basins.err" || echo "   basins failed: $(cat "$tmp/basins.err")"
+t1=$(now)
+basins_s=$(elapsed "$t0" "$t1")
+printf "   100 x 100 basins, Table 2 PS2 nu = 1.3, theta0 x dtheta0: %s s wall on %s threads\n" \
+    "$basins_s" "$cores"
+t0=$(now)
+"$C" report -o "$tmp/report" >"$tmp/report.log" 2>&1 || echo "   report failed: $(tail -3 "$tmp/report.log")"
+t1=$(now)
+report_s=$(elapsed "$t0" "$t1")
+printf "   capsule report: %s s wall\n" "$report_s"
+for f in sweep2 map; do
+    csv="$tmp/$f.csv"
+    [ -f "$csv" ] || continue
+    awk -F, '/^#/ { next } !h { for (i = 1; i <= NF; i++) if ($i == "transient") ct = i; h = 1; next }
+        { n++; t += $ct } END { if (n) printf "   %s: %.1f transient periods a point on average (Newton evaluations not counted)\n", FILENAME, t / n }' \
+        "$csv" | sed "s|$tmp/||"
+done
+acc=""
+if [ -x "$B/tests/test_landing" ]; then
+    echo "   the accuracy rule (300 random points of each engine against a brute-force run of 1000"
+    echo "   periods at tol 1e-14: same attractor and period, average within 1e-9 relative, 1e-12 absolute):"
+    CAPSULE_ACCURACY_POINTS=300 "$B/tests/test_landing" >"$tmp/acc" 2>&1
+    grep '^accuracy rule' "$tmp/acc" | sed 's/^accuracy rule, /     /'
+    acc=$(awk '/^accuracy rule, .*: [0-9]+ points, [0-9]+ agree/ { for (i = 1; i <= NF; i++) { if ($(i + 1) == "points,") p += $i; if ($(i + 1) == "agree") a += $i } }
+        END { if (p) print p - a }' "$tmp/acc")
+else
+    echo "   $B/tests/test_landing not built (make test): the accuracy rule not checked"
+fi
+target "issue 24: 1000-value sweep, 2 threads" "$sweep2" s 0.25 le
+[ "$MAPN" = 200 ] && target "issue 24: 200 x 200 map (PS1)" "$map_s" s 10 le
+target "issue 24: 100 x 100 basins (PS2 nu = 1.3)" "$basins_s" s 4 le
+target "issue 24: capsule report" "$report_s" s 10 le
+target "issue 24: accuracy rule, points disagreeing" "$acc" "" 0 le
+
+echo
+echo "== summary (issues 14 and 24); load average now $(loadavg)"
 cat "$summary"
