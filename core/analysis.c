@@ -81,7 +81,8 @@ typedef struct way {
     double next_try; /* when the detector's residual is below this */
     int n_before;    /* the period and point of the run where it landed */
     double before[4];
-    long newton_evals; /* rhs evaluations of every landing tried */
+    long newton_evals;         /* rhs evaluations of every landing tried */
+    const analysis_hint *hint; /* a warm start, until its landing has been tried */
 } way;
 
 static void way_push(way *w, const double y[4])
@@ -111,20 +112,29 @@ static double land_tol(const run_config *rc)
     return rc->cycle_tol > 0 && rc->cycle_tol < rc->opt.tol ? rc->cycle_tol : rc->opt.tol;
 }
 
-/* The detector approaches a cycle closely enough: try to land (landing.h) from the run's point
- * at tau = n T. *landed = 1 when the run now stands on Newton's orbit at the recording's
- * tolerance. Returns CAP_OK or the status that stopped Newton's runs. */
+/* The detector approaches a cycle closely enough, or a warm start has its periods: try to
+ * land (landing.h) from the run's point at tau = n T. *landed = 1 when the run now stands on
+ * Newton's orbit at the recording's tolerance. Returns CAP_OK or the status that stopped
+ * Newton's runs. */
 static int try_land(sim *s, const run_config *rc, const converge *cv, way *w, int n, double T,
                     steady_summary *out, int *landed)
 {
     *landed = 0;
-    int K = w->allowed ? converge_smallest(cv, w->next_try) : 0;
+    /* a warm start's cycle once the run has two of it; else the detector's, a divisor of it
+     * first until a try is declined */
+    const analysis_hint *h =
+        w->allowed && w->hint && w->nh >= 2 * w->hint->period + 1 ? w->hint : NULL;
+    int K = h            ? h->period
+            : w->allowed ? converge_smallest(cv, w->next_try, out->land_declined == 0)
+                         : 0;
     if (K < 1 || w->nh < 2 * K + 1)
         return CAP_OK;
+    w->hint = NULL;
     ask a = {rc, n * T};
     landing_config lc = {.K = K,
                          .tau0 = n * T,
-                         .residual = cv->res_k[K],
+                         .residual = h ? HUGE_VAL : cv->res_k[K],
+                         .guess = h ? h->y : NULL,
                          .near = ANALYSIS_LAND_NEAR,
                          .fine_tol = land_tol(rc),
                          .drift_tol = 1e-9 / ANALYSIS_DRIFT_REL,
@@ -142,7 +152,8 @@ static int try_land(sim *s, const run_config *rc, const converge *cv, way *w, in
         return out->land.status;
     if (v != LANDING_OK) {
         out->land_declined++;
-        w->next_try = ANALYSIS_LAND_BACKOFF * cv->res_k[K];
+        if (!h)
+            w->next_try = ANALYSIS_LAND_BACKOFF * cv->res_k[K];
         w->allowed = out->land_tries < ANALYSIS_LAND_TRIES;
         return CAP_OK;
     }
@@ -283,6 +294,12 @@ static int record(sim *s, const run_config *rc, double T, observe *ob, const sim
 int analysis_run(const capsule_params *p, const run_config *rc, const double *y0,
                  steady_summary *out, trajectory *traj)
 {
+    return analysis_run_hint(p, rc, y0, NULL, out, traj);
+}
+
+int analysis_run_hint(const capsule_params *p, const run_config *rc, const double *y0,
+                      const analysis_hint *hint, steady_summary *out, trajectory *traj)
+{
     memset(out, 0, sizeof *out);
     if (rc->transient < 0 || rc->periods < 1)
         return out->status = CAP_EINVAL;
@@ -317,6 +334,7 @@ int analysis_run(const capsule_params *p, const run_config *rc, const double *y0
     w.allowed =
         rc->converge && rc->land && !sampling && rc->transient > 0 && p->friction == FRICTION_EXACT;
     w.next_try = rc->land_from > 0 ? rc->land_from : ANALYSIS_LAND_FROM;
+    w.hint = hint && hint->period >= 1 && hint->period <= ANALYSIS_MAX_PERIOD ? hint : NULL;
     int n0 = 0, K = 0, cyc = 0, nrec = rc->periods;
     for (;;) {
         if (st == CAP_OK)

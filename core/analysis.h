@@ -66,7 +66,7 @@ typedef struct run_config {
  * ANALYSIS_LAND_TRIES tries; Newton's last evaluation (at cycle_tol) is made once its step is
  * below ANALYSIS_LAND_NEAR; the run's points are compared with the orbit down to
  * ANALYSIS_LAND_NOISE times the tolerance they were integrated at. */
-#define ANALYSIS_LAND_FROM    0.1
+#define ANALYSIS_LAND_FROM    0.01
 #define ANALYSIS_LAND_ITER    4
 #define ANALYSIS_LAND_BACKOFF 0.1
 #define ANALYSIS_LAND_TRIES   6
@@ -118,6 +118,17 @@ typedef struct steady_summary {
  */
 int analysis_run(const capsule_params *p, const run_config *rc, const double *y0,
                  steady_summary *out, trajectory *traj);
+/* A warm start: where the run's orbit is expected, from the orbits of the points before it (a
+ * follow sweep). With rc->land, once the run has integrated 2 period periods from its own
+ * start, Newton's method on the period-period map starts from y (theta, theta', X') and its
+ * orbit is taken as a landing's is (landing.h: the run's own points must follow it). */
+typedef struct analysis_hint {
+    int period;
+    double y[4];
+} analysis_hint;
+/* analysis_run with a warm start (hint may be NULL). */
+int analysis_run_hint(const capsule_params *p, const run_config *rc, const double *y0,
+                      const analysis_hint *hint, steady_summary *out, trajectory *traj);
 void analysis_summary_free(steady_summary *s);
 
 /* Smallest p in 1..32 for which the points repeat after p periods (within a relative 1e-6

@@ -24,6 +24,8 @@
 #include <string.h>
 
 #define MAX_SWITCHES 64
+/* a landed run's monodromy taken within this of its orbit's point gives its multipliers */
+#define ATTRACTOR_EXACT_M 1e-9
 
 void attractor_config_default(attractor_config *c)
 {
@@ -218,18 +220,36 @@ int attractor_identify(const capsule_params *p, const attractor_config *c, const
         o->newton = CAP_EINVAL;
         f.period = s->period;
     } else if (s->landed && s->land.period == s->period) {
-        /* the run landed on this orbit by Newton's method (landing.h): its point and
-         * multipliers are the ones Newton's method would find again here */
+        /* the run landed on this orbit by Newton's method (landing.h): its point is the one
+         * Newton's method would find again here; its multipliers where they are close enough,
+         * else from one pass at the point */
         o->newton = CAP_OK;
         memcpy(y0, s->land.y, sizeof y0);
         y0[2] = 0.0;
         f.period = s->period;
-        for (int k = 0; k < 3; k++) {
-            o->re[k] = s->land.re[k];
-            o->im[k] = s->land.im[k];
-            o->mod[k] = s->land.mod[k];
+        memcpy(f.re, s->land.re, sizeof f.re);
+        memcpy(f.im, s->land.im, sizeof f.im);
+        memcpy(f.mod, s->land.mod, sizeof f.mod);
+        f.stable = s->land.stable;
+        if (!c->rough_multipliers && !(s->land.m_off <= ATTRACTOR_EXACT_M)) {
+            floquet_config fc;
+            floquet_config_default(&fc);
+            fc.period = s->period;
+            fc.opt = c->opt;
+            fc.cancel = c->cancel;
+            fc.cancel_user = c->cancel_user;
+            o->newton = floquet_monodromy(p, &fc, y0, &f);
+            if (o->newton == CAP_CANCELLED)
+                return CAP_CANCELLED;
+            if (o->newton != CAP_OK)
+                return no_period(p, c, s, o);
         }
-        o->stable = s->land.stable;
+        for (int k = 0; k < 3; k++) {
+            o->re[k] = f.re[k];
+            o->im[k] = f.im[k];
+            o->mod[k] = f.mod[k];
+        }
+        o->stable = f.stable;
     } else {
         floquet_config fc;
         floquet_config_default(&fc);
@@ -436,6 +456,7 @@ void attractor_brief_of(const capsule_params *p, const sim_options *opt, const s
     attractor_config c;
     attractor_config_default(&c);
     c.opt = *opt;
+    c.rough_multipliers = 1;
     attractor_orbit o;
     attractor_identify(p, &c, s, &o);
     memset(b, 0, sizeof *b);

@@ -49,6 +49,10 @@ typedef struct attractor_config {
     int chaos_periods; /* no period: periods of Benettin's method to class the run chaotic or
                         * not (default 0: not classed) */
     sim_options opt;   /* the integration (Newton's, the pass along the orbit, Benettin's) */
+    /* a run that landed on its orbit (landing.h) gives its point; its multipliers too when
+     * rough_multipliers is set (their monodromy was taken up to 1e-5 off the orbit: enough
+     * for stable and the kind), else they are computed at the point (default 0) */
+    int rough_multipliers;
     /* asked after every step: non-zero stops with CAP_CANCELLED (NULL: never) */
     int (*cancel)(void *user);
     void *cancel_user;
@@ -129,7 +133,8 @@ typedef struct attractor_brief {
 } attractor_brief;
 
 /* Identify s's attractor (attractor_identify, default tolerance, not classing runs without a
- * period) with the integration opt into b. */
+ * period, a landed run's rough multipliers: max_multiplier within about 1e-5) with the
+ * integration opt into b. */
 void attractor_brief_of(const capsule_params *p, const sim_options *opt, const steady_summary *s,
                         attractor_brief *b);
 

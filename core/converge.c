@@ -35,6 +35,20 @@ static double dist(const double *a, const double *b)
     return m;
 }
 
+/* Before its three windows, the 1-cycle's own estimate from its last three distances alone
+ * (the slower of the two ratios), kept in res_k[1] and q_k[1] only when under CONVERGE_EARLY:
+ * a landing may be tried on it (landing.h checks what it finds), nothing else reads it. */
+static void early(converge *c, long n, int len)
+{
+    const double *d = c->d[1];
+    double a = d[n % len], b = d[(n - 1) % len], e = d[(n - 2) % len];
+    double q = fmax(b > 0 ? a / b : HUGE_VAL, e > 0 ? b / e : HUGE_VAL);
+    if (q < 1 && a * q / (1 - q) <= CONVERGE_EARLY) {
+        c->res_k[1] = a * q / (1 - q);
+        c->q_k[1] = q;
+    }
+}
+
 int converge_push(converge *c, const double y[4])
 {
     const int ring = c->kmax + 1;
@@ -55,8 +69,11 @@ int converge_push(converge *c, const double y[4])
         int w = window(k), len = 3 * w;
         double dk = dist(pn, c->p[(n - k) % ring]);
         c->d[k][n % len] = dk;
-        if (n < k + len - 1) /* d_n(K) exists from n = K on: three windows are needed */
+        if (n < k + len - 1) { /* d_n(K) exists from n = K on: three windows are needed */
+            if (k == 1 && n >= CONVERGE_EARLY_N)
+                early(c, n, len);
             continue;
+        }
         double now = 0, before = 0, before2 = 0;
         const double *dk3 = c->d[k];
         /* the three windows end at n, n - W and n - 2W: walk the ring back without a modulo
@@ -110,11 +127,18 @@ int converge_push(converge *c, const double y[4])
     return c->cycle;
 }
 
-int converge_smallest(const converge *c, double r)
+int converge_smallest(const converge *c, double r, int divisors)
 {
-    for (int k = 1; k <= c->kmax; k++)
-        if (c->res_k[k] <= r && c->q_k[k] < 1)
-            return k;
+    for (int k = 1; k <= c->kmax; k++) {
+        if (!(c->res_k[k] <= r && c->q_k[k] < 1))
+            continue;
+        /* a divisor of it that contracts too, if its residual is not far above: a longer
+         * cycle's estimate is smaller by its contraction, and its cycle costs more */
+        for (int d = 1; divisors && d < k; d++)
+            if (k % d == 0 && c->q_k[d] < 1 && c->res_k[d] <= CONVERGE_DIVISOR * r)
+                return d;
+        return k;
+    }
     return 0;
 }
 

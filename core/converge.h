@@ -42,9 +42,15 @@ void converge_init(converge *c, double tol, int kmax);
 /* Push the next Poincare point y = (theta, theta', X, X') (X is ignored: it drifts). Returns
  * the converged cycle length K, or 0. */
 int converge_push(converge *c, const double y[4]);
-/* The smallest K whose own residual is at most r (0: none). A cycle approached slowly is
- * best_k = a multiple of it (a longer cycle's residual is smaller); this is the cycle itself. */
-int converge_smallest(const converge *c, double r);
+/* The smallest K whose own residual is at most r, or (divisors) a divisor of it that
+ * contracts with a residual up to CONVERGE_DIVISOR r (0: none). A cycle approached slowly is best_k
+ * = a multiple of it (a longer cycle's residual is smaller); this is the cycle itself. The
+ * 1-cycle's residual here is estimated from the CONVERGE_EARLY_N-th point on, before its
+ * three windows, when under CONVERGE_EARLY (for landing, landing.h, alone). */
+#define CONVERGE_DIVISOR 10.0
+#define CONVERGE_EARLY   1e-2
+#define CONVERGE_EARLY_N 5
+int converge_smallest(const converge *c, double r, int divisors);
 /* Periods still needed, by the estimate, to bring the residual to tol (0 when converged; a
  * huge value when nothing contracts). */
 double converge_eta(const converge *c);

@@ -124,6 +124,27 @@ int floquet_map(sim *s, const floquet_config *c, double tau0, const double y[4],
     return st;
 }
 
+int floquet_monodromy(const capsule_params *p, const floquet_config *c, const double y[4],
+                      floquet_result *out)
+{
+    memset(out, 0, sizeof *out);
+    sim_options o = c->opt;
+    o.variational = 1;
+    sim *s = c->period >= 1 ? sim_new(p, &o) : NULL;
+    if (!s)
+        return out->status = CAP_EINVAL;
+    double y1[4];
+    int st = floquet_map(s, c, 0.0, y, y1, out->M);
+    sim_free(s);
+    out->period = c->period;
+    memcpy(out->orbit, y, sizeof out->orbit);
+    out->residual = fmax(fabs(y1[0] - y[0]), fmax(fabs(y1[1] - y[1]), fabs(y1[3] - y[3])));
+    out->progression = (y1[2] - y[2]) / c->period;
+    if (st != CAP_OK)
+        return out->status = st;
+    return out->status = floquet_multipliers(out->M, out);
+}
+
 /* The damped Newton step from cur: CAP_OK with cur replaced by a point of smaller residual,
  * or CAP_NOCONV / CAP_SINGULAR when none was found. */
 static int newton_step(sim *s, int K, double T, strobe *cur, strobe *try)

@@ -83,6 +83,12 @@ int floquet_map(sim *s, const floquet_config *c, double tau0, const double y[4],
  * stuck at the section that is still stuck after the pass. CAP_OK or CAP_SINGULAR. */
 int floquet_newton_dir(const double y[4], const double y1[4], const double M[9], double dz[3]);
 
+/* The monodromy M and multipliers (into out: M, re, im, mod, stable, kind, period, orbit,
+ * residual) of the c->period-period map at y, taken as the orbit's point as it is (no Newton
+ * step): one variational pass. Returns out->status. */
+int floquet_monodromy(const capsule_params *p, const floquet_config *c, const double y[4],
+                      floquet_result *out);
+
 /* Multipliers of a 3x3 monodromy matrix into out (re, im, mod, stable, kind); CAP_OK or
  * linalg_eig's status. */
 int floquet_multipliers(const double M[9], floquet_result *out);

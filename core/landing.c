@@ -36,17 +36,23 @@ static double norm3(const double d[3])
     return fmax(fabs(d[0]), fmax(fabs(d[1]), fabs(d[2])));
 }
 
-/* The linear check: the worst |delta_{j-1} - M_K delta_j| / |delta_j| over the history, and
- * of delta_0 against M_K^J delta_J; 1 when every one is within LANDING_LINEAR (+ noise). */
-static int follows(const double MK[9], const double (*hist)[4], int n, int K, const double *ys,
-                   double eta, double noise, double *worst)
+/*
+ * The linear check over the history: each delta_{j-1} against M delta_j, and delta_0 against
+ * M^J delta_J over the J K-steps back to the farthest point within LANDING_NEAR. A run that
+ * stands still (heading elsewhere) moves by (1 - M^J) delta_J where the orbit's pull says it
+ * should: over a history with |mu1|^J <= 1/2 the whole-history comparison tells the two apart
+ * (bound (1 - |mu1|^J)/2), and each step needs only to follow M to LANDING_LINEAR; over a
+ * shorter one every step must (bound (1 - |mu1|)/2). Returns 1 when the run follows; *worst
+ * is the largest relative error seen.
+ */
+static int follows(const double MK[9], double mu1, const double (*hist)[4], int n, int K,
+                   const double *ys, double noise, double *worst)
 {
-    double d0[3], dj[3], prev[3], v[3], t[3];
+    double d0[3], dj[3], prev[3], v[3], t[3], step = 0.0;
     reduced_delta(hist[n - 1], ys, d0);
     memcpy(prev, d0, sizeof prev);
     int span = n < LANDING_HISTORY ? n : LANDING_HISTORY;
-    int ok = 1, J = 0;
-    *worst = 0.0;
+    int J = 0;
     for (int j = 1; j * K < span; j++) {
         reduced_delta(hist[n - 1 - j * K], ys, dj);
         double a = norm3(dj);
@@ -55,12 +61,11 @@ static int follows(const double MK[9], const double (*hist)[4], int n, int K, co
         linalg_mul_vec(3, MK, dj, t);
         for (int i = 0; i < 3; i++)
             t[i] -= prev[i];
-        double e = norm3(t);
-        *worst = fmax(*worst, e / (a + noise));
-        ok = ok && e <= eta * a + noise;
+        step = fmax(step, norm3(t) / (a + noise / LANDING_LINEAR));
         memcpy(prev, dj, sizeof prev);
         J = j;
     }
+    *worst = step;
     if (J < 2)
         return 0; /* too little of the run near y* to judge */
     memcpy(v, prev, sizeof v);
@@ -71,9 +76,13 @@ static int follows(const double MK[9], const double (*hist)[4], int n, int K, co
     }
     for (int i = 0; i < 3; i++)
         v[i] -= d0[i];
-    double e = norm3(v);
-    *worst = fmax(*worst, e / (a + noise));
-    return ok && e <= eta * a + noise;
+    double whole = norm3(v) / (a + noise / LANDING_LINEAR);
+    *worst = fmax(*worst, whole);
+    double pull = pow(mu1, J);
+    if (pull <= 0.5)
+        return step <= LANDING_LINEAR && whole <= fmin(LANDING_LINEAR, 0.5 * (1.0 - pull));
+    double eta = fmin(LANDING_LINEAR, 0.5 * (1.0 - mu1));
+    return step <= eta && whole <= eta;
 }
 
 /* The last evaluation's tolerance from the drift the ones before measured. */
@@ -89,20 +98,25 @@ static double fine_tol(const landing_config *c, double drift, double tol)
  * than c->near, then at the fine tolerance, whose step gives the orbit's point (checked by the
  * caller's plain pass, not evaluated again). Each step must be under LANDING_SHRINK of the one
  * before (Newton's method converging as it does near a regular fixed point), the fine one
- * under c->near. Where a small drift asked for a finer tolerance its absolute error matters:
- * a fine step above LANDING_EXACT (the coarse fixed point was that far) is followed by a
- * second fine evaluation. CAP_OK with z the orbit and M the last evaluation's monodromy. */
-static int newton(sim *s, const landing_config *c, double z[4], double M[9], landing_result *out)
+ * under c->near. The fine evaluation is a plain run taking the last monodromy for its step
+ * (a chord step: its error is that monodromy's, about c->near, times the step, itself about
+ * the distance of the coarse map's fixed point from the fine one's). Where a small drift
+ * asked for a finer tolerance its absolute error matters: there the fine evaluation carries
+ * the monodromy too, and a fine step above LANDING_EXACT is followed by a second one.
+ * CAP_OK with z the orbit, M the last monodromy and *m_off how far from z it was taken. */
+static int newton(sim *s, const landing_config *c, double z[4], double M[9], double *m_off,
+                  landing_result *out)
 {
     floquet_config fc;
     floquet_config_default(&fc);
     fc.period = c->K;
     fc.cancel = c->cancel;
     fc.cancel_user = c->cancel_user;
-    double prev = HUGE_VAL, z1[4], dz[3];
+    double prev = HUGE_VAL, z1[4], dz[3], Mp[9];
     int fine = 0, exact = 0;
     for (int it = 0;; it++) {
-        int st = floquet_map(s, &fc, c->tau0, z, z1, M);
+        int chord = fine && !exact; /* a plain evaluation: M stays the last one's */
+        int st = floquet_map(s, &fc, c->tau0, z, z1, chord ? Mp : M);
         out->evaluations++;
         if (st == CAP_CANCELLED)
             return st;
@@ -112,6 +126,7 @@ static int newton(sim *s, const landing_config *c, double z[4], double M[9], lan
         double step = norm3(dz);
         if (!(fine ? step <= c->near : step < LANDING_SHRINK * prev))
             return CAP_NOCONV;
+        *m_off = chord ? *m_off + step : step;
         z[0] += dz[0];
         z[1] += dz[1];
         z[3] += dz[2];
@@ -133,6 +148,7 @@ static int newton(sim *s, const landing_config *c, double z[4], double M[9], lan
             exact = o.tol < t && c->drift_tol * fabs(out->drift) < c->drift_abs;
             if (exact)
                 o.event_tol = fmin(o.event_tol > 0 ? o.event_tol : 1e-12, o.tol);
+            o.variational = exact;
             sim_set_options(s, &o);
         } else if (it + 2 >= c->max_iter) {
             return CAP_NOCONV;
@@ -157,7 +173,12 @@ int landing_try(const capsule_params *p, const landing_config *c, const double (
         return out->verdict;
     double z[4], M[9];
     memcpy(z, hist[n - 1], sizeof z);
-    int st = newton(s, c, z, M, out);
+    if (c->guess) {
+        z[0] = c->guess[0];
+        z[1] = c->guess[1];
+        z[3] = c->guess[3];
+    }
+    int st = newton(s, c, z, M, &out->m_off, out);
     out->evals = sim_evals(s);
     sim_free(s);
     out->status = st;
@@ -175,9 +196,7 @@ int landing_try(const capsule_params *p, const landing_config *c, const double (
     double d0[3];
     reduced_delta(hist[n - 1], out->y, d0);
     out->distance = norm3(d0);
-    /* within a contraction's margin: a point that M moves by less than 1 - |mu| stands still */
-    double eta = fmin(LANDING_LINEAR, 0.5 * (1.0 - f.mod[0]));
-    int lin = follows(M, hist, n, K, out->y, eta, c->noise, &out->linear);
+    int lin = follows(M, f.mod[0], hist, n, K, out->y, c->noise, &out->linear);
     if (!f.stable)
         return out->verdict = LANDING_UNSTABLE;
     if (!lin)

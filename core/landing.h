@@ -46,20 +46,23 @@ enum landing_verdict {
 };
 
 typedef struct landing_config {
-    int K;            /* the cycle the detector sees, 1..32 */
-    double tau0;      /* the section of the newest point (nT): Newton's runs start there, at
-                       * its X, so that the caller's plain pass from y* at fine_tol takes the
-                       * steps of Newton's last evaluation and y* is that pass's fixed point */
-    double residual;  /* the detector's distance of the newest point to that cycle */
-    double near;      /* Newton's step (max norm) from which one more evaluation lands */
-    double fine_tol;  /* the tolerance of that last evaluation (and of the caller's pass), */
-    double drift_tol; /* or smaller: the drift measured times drift_tol, floored at drift_abs */
-    double drift_abs; /* (and at LANDING_TOL_FLOOR), where a small drift needs it; where the
-                       * floor rules, events are located to that tolerance too and a fine
-                       * step above LANDING_EXACT is followed by a second */
-    double noise;     /* distances below this are the integration's noise (absolute) */
-    int max_iter;     /* Newton's map evaluations, the last one included */
-    sim_options opt;  /* Newton's integration, at the run's tolerance but for the last */
+    int K;               /* the cycle the detector sees, 1..32 */
+    double tau0;         /* the section of the newest point (nT): Newton's runs start there, at
+                          * its X, so that the caller's plain pass from y* at fine_tol takes the
+                          * steps of Newton's last evaluation and y* is that pass's fixed point */
+    double residual;     /* the detector's distance of the newest point to that cycle (HUGE_VAL:
+                          * none, a warm start's) */
+    const double *guess; /* Newton's start (theta, theta', X') in guess[0, 1, 3], or NULL: the
+                          * newest point (a warm start: the point its orbit is predicted at) */
+    double near;         /* Newton's step (max norm) from which one more evaluation lands */
+    double fine_tol;     /* the tolerance of that last evaluation (and of the caller's pass), */
+    double drift_tol;    /* or smaller: the drift measured times drift_tol, floored at drift_abs */
+    double drift_abs;    /* (and at LANDING_TOL_FLOOR), where a small drift needs it; where the
+                          * floor rules, events are located to that tolerance too and a fine
+                          * step above LANDING_EXACT is followed by a second */
+    double noise;        /* distances below this are the integration's noise (absolute) */
+    int max_iter;        /* Newton's map evaluations, the last one included */
+    sim_options opt;     /* Newton's integration, at the run's tolerance but for the last */
     int (*cancel)(void *user); /* asked after every step (NULL: never) */
     void *cancel_user;
 } landing_config;
@@ -72,7 +75,8 @@ typedef struct landing_result {
     double residual;             /* max |P(z) - z| at the last point z evaluated */
     double drift;                /* X gained per period over that evaluation (l per period) */
     double tol, event_tol;       /* the tolerances of that evaluation (sim_options) */
-    double re[3], im[3], mod[3]; /* multipliers of the K-period map, largest |mu| first */
+    double re[3], im[3], mod[3]; /* multipliers of the K-period map, largest |mu| first, */
+    double m_off;                /* of its monodromy taken this far (max norm) from y* */
     int stable;
     int iterations, evaluations; /* Newton's steps at the run's tolerance, map evaluations */
     long evals;                  /* their right-hand-side evaluations */

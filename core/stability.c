@@ -21,7 +21,7 @@ void stability_columns(const capsule_params *p, const run_config *rc, const stea
     double y0[4];
     memcpy(y0, s->final_state, sizeof y0);
     y0[2] = 0.0;
-    if (s->landed && s->land.period == s->period) {
+    if (s->landed && s->land.period == s->period && s->land.m_off <= 1e-9) {
         *max_multiplier = s->land.mod[0]; /* the orbit the run landed on (landing.h) */
     } else if (s->period > 0) {
         floquet_config fc;

@@ -41,13 +41,19 @@ typedef struct job {
 void sweep_point_run(const capsule_params *base, const sweep_config *c, sweep_point *pt,
                      const double *y0)
 {
+    sweep_point_run_hint(base, c, pt, y0, NULL);
+}
+
+void sweep_point_run_hint(const capsule_params *base, const sweep_config *c, sweep_point *pt,
+                          const double *y0, const analysis_hint *hint)
+{
     capsule_params p = *base;
     steady_summary s;
     pt->max_multiplier = pt->lyapunov_max = NAN;
     if (params_set(&p, c->param, pt->value) != CAP_OK) {
         pt->status = CAP_EINVAL;
     } else {
-        analysis_run(&p, &c->run, y0, &s, NULL);
+        analysis_run_hint(&p, &c->run, y0, hint, &s, NULL);
         pt->status = s.status;
         pt->status_tau = s.status_tau;
         pt->avg_progression = s.avg_progression;
@@ -76,9 +82,9 @@ void sweep_point_run(const capsule_params *base, const sweep_config *c, sweep_po
     pt->done = 1;
 }
 
-static void run_point(job *j, size_t i, const double *y0)
+static void run_point(job *j, size_t i, const double *y0, const analysis_hint *hint)
 {
-    sweep_point_run(j->base, j->c, &j->r->pts[i], y0);
+    sweep_point_run_hint(j->base, j->c, &j->r->pts[i], y0, hint);
     mtx_lock(&j->lock);
     j->done++;
     if (j->cb && j->cb(j->user, j->r, i, j->done, j->r->n))
@@ -95,7 +101,7 @@ static int fresh_worker(void *arg)
         size_t i = atomic_fetch_add(&j->next, 1);
         if (i >= j->r->n)
             break;
-        run_point(j, i, NULL);
+        run_point(j, i, NULL, NULL);
     }
     return 0;
 }
@@ -105,6 +111,29 @@ typedef struct chain {
     size_t first, count;
 } chain;
 
+/*
+ * Follow mode's warm start (analysis_hint): the orbit of point k predicted from the points
+ * before it, whose final states lie on their orbits when their runs converged. A 1-cycle's
+ * point is the secant through the last two; a longer cycle's the last one's (the next run
+ * starts there, so its point two cycles on has the same phase). NULL: no prediction.
+ */
+static const analysis_hint *follow_hint(const sweep_point *pts, size_t k, analysis_hint *h)
+{
+    const sweep_point *a = k >= 1 ? &pts[k - 1] : NULL, *b = k >= 2 ? &pts[k - 2] : NULL;
+    if (!a || a->status != CAP_OK || a->cycle <= 0 || a->period <= 0)
+        return NULL;
+    h->period = a->period;
+    memcpy(h->y, a->final_state, sizeof h->y);
+    if (a->period == 1 && b && b->status == CAP_OK && b->cycle > 0 && b->period == 1 &&
+        b->value != a->value) {
+        double t = (pts[k].value - a->value) / (a->value - b->value);
+        for (int i = 0; i < 4; i++)
+            if (i != 2)
+                h->y[i] += t * (a->final_state[i] - b->final_state[i]);
+    }
+    return h;
+}
+
 static int chain_worker(void *arg)
 {
     chain *ch = arg;
@@ -113,7 +142,8 @@ static int chain_worker(void *arg)
         if (atomic_load(&ch->j->cancel))
             break;
         size_t i = ch->first + k;
-        run_point(ch->j, i, prev);
+        analysis_hint h;
+        run_point(ch->j, i, prev, prev ? follow_hint(ch->j->r->pts + ch->first, k, &h) : NULL);
         sweep_point *pt = &ch->j->r->pts[i];
         /* a failed run hands no state on: the next value starts fresh */
         prev = pt->status == CAP_OK ? pt->final_state : NULL;
@@ -126,7 +156,8 @@ void sweep_chain_run(const capsule_params *base, const sweep_config *c, sweep_po
 {
     const double *prev = NULL;
     for (size_t k = 0; k < count; k++) {
-        sweep_point_run(base, c, &pts[k], prev);
+        analysis_hint h;
+        sweep_point_run_hint(base, c, &pts[k], prev, prev ? follow_hint(pts, k, &h) : NULL);
         prev = pts[k].status == CAP_OK ? pts[k].final_state : NULL;
     }
 }

@@ -69,8 +69,13 @@ int sweep_layout(const sweep_config *c, sweep_result *out);
  */
 void sweep_point_run(const capsule_params *base, const sweep_config *c, sweep_point *pt,
                      const double *y0);
+/* The same with a warm start (analysis_hint; NULL: none), as follow mode gives each point from
+ * the orbits of the points before it. */
+void sweep_point_run_hint(const capsule_params *base, const sweep_config *c, sweep_point *pt,
+                          const double *y0, const analysis_hint *hint);
 /* Follow mode: run pts[0..count-1] in order, each from the previous point's final state (a
- * failed run hands no state on: the next starts fresh). */
+ * failed run hands no state on: the next starts fresh), with its orbit predicted from theirs
+ * (a warm start). */
 void sweep_chain_run(const capsule_params *base, const sweep_config *c, sweep_point *pts,
                      size_t count);
 /* The passes of the layout: pass 0 (up) and 1 (down) start at first[] and hold count[]

@@ -75,7 +75,16 @@ static void lands_on_the_orbit(void **state)
         if (k != 2)
             assert_true(fabs(s.land.y[k] - f.orbit[k]) < 1e-9);
     for (int k = 0; k < 3; k++)
-        assert_true(fabs(s.land.mod[k] - f.mod[k]) < 1e-6);
+        assert_true(fabs(s.land.mod[k] - f.mod[k]) < 1e-5); /* taken near the orbit */
+    /* the attractor's multipliers (basins prints them) are taken at the orbit itself */
+    attractor_config ac;
+    attractor_config_default(&ac);
+    ac.opt = rc.opt;
+    attractor_orbit o;
+    assert_int_equal(attractor_identify(&p, &ac, &s, &o), CAP_OK);
+    assert_int_equal(o.cls, ATTR_PERIODIC);
+    for (int k = 0; k < 3; k++)
+        assert_true(fabs(o.mod[k] - f.mod[k]) < 1e-8);
     assert_true(fabs(s.avg_progression - f.progression) < 1e-10 * fabs(f.progression));
     analysis_summary_free(&s);
     analysis_summary_free(&w);
@@ -174,6 +183,53 @@ static void declines_an_unstable_orbit(void **state)
     assert_true(fabs(s.avg_progression - b.avg_progression) < 1e-8 * fabs(b.avg_progression));
     analysis_summary_free(&s);
     analysis_summary_free(&b);
+}
+
+/* A follow sweep (each value from the last one's final state) lands on every point after
+ * two periods of its own (the warm start: the secant through the last two orbits), on the
+ * attractor and to the average a follow sweep of brute-force runs (1000 periods at tol 1e-13
+ * each) reaches; and the result is the same bit for bit on 1 and 2 threads. */
+static void follow_sweep_warm_starts(void **state)
+{
+    (void)state;
+    capsule_params p = ps2(0.8);
+    sweep_config c;
+    memset(&c, 0, sizeof c);
+    c.param = params_find("nu");
+    c.from = 0.5;
+    c.to = 1.5;
+    c.steps = 11;
+    c.ic = SWEEP_FOLLOW;
+    c.direction = SWEEP_BOTH;
+    c.threads = 1;
+    c.attractors = 1;
+    c.run = task_run(CLI_TASK_SWEEP);
+    sweep_config b = c, two = c;
+    two.threads = 2;
+    b.run.converge = b.run.land = b.run.from_cycle = 0;
+    b.run.coarse_tol = b.run.cycle_tol = 0;
+    b.run.transient = 1000;
+    b.run.opt.tol = 1e-13;
+    sweep_result r, r2, rb;
+    assert_int_equal(sweep_run(&p, &c, &r, NULL, NULL), CAP_OK);
+    assert_int_equal(sweep_run(&p, &two, &r2, NULL, NULL), CAP_OK);
+    assert_int_equal(sweep_run(&p, &b, &rb, NULL, NULL), CAP_OK);
+    int warm = 0;
+    for (size_t i = 0; i < r.n; i++) {
+        const sweep_point *a = &r.pts[i], *q = &rb.pts[i];
+        assert_int_equal(a->status, CAP_OK);
+        assert_memory_equal(&a->avg_progression, &r2.pts[i].avg_progression, sizeof(double));
+        assert_int_equal(a->transient_used, r2.pts[i].transient_used);
+        assert_string_equal(a->attractor.id, q->attractor.id);
+        assert_int_equal(a->period, q->period);
+        assert_true(fabs(a->avg_progression - q->avg_progression) <=
+                    1e-9 * fabs(q->avg_progression));
+        warm += a->transient_used <= 2 * a->period;
+    }
+    assert_true(warm >= (int)r.n - 2); /* the first of each pass starts cold */
+    sweep_result_free(&r);
+    sweep_result_free(&r2);
+    sweep_result_free(&rb);
 }
 
 /* ---- the accuracy rule ---- */
@@ -409,6 +465,7 @@ int main(void)
         cmocka_unit_test(lands_on_the_orbit),
         cmocka_unit_test(declines_the_other_attractor),
         cmocka_unit_test(declines_an_unstable_orbit),
+        cmocka_unit_test(follow_sweep_warm_starts),
         cmocka_unit_test(accuracy_rule),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
