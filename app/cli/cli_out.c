@@ -3,7 +3,7 @@
  * trajectory CSV files (render/fileio.c: a temporary renamed over a regular file, written
  * through into a FIFO or device), the trajectory CSV streamed row by row as the run makes it,
  * the work check before long runs, their progress line and Ctrl-C, and how a run's transient
- * ended, as text and JSON.
+ * ended, as text.
  */
 #include "analytic.h"
 #include "cli.h"
@@ -273,22 +273,4 @@ void cli_transient_policy(char *buf, size_t len, const run_config *rc)
         snprintf(buf, len, "transient until converged to %g%s (else %d) + %d periods%s",
                  rc->conv_tol, rc->land ? " or landed on by Newton's method" : "", rc->transient,
                  rc->periods, rc->from_cycle ? " (a converged point: its cycle)" : "");
-}
-
-void cli_json_transient(FILE *f, const run_config *rc, const steady_summary *s)
-{
-    if (!rc->converge || rc->transient == 0) {
-        fprintf(f, "%d", rc->transient);
-        return;
-    }
-    fprintf(f, "%d,\n  \"transient_converge\": {\"converged\": %s, \"cycle\": %d, \"residual\": ",
-            s->transient_used, s->cycle ? "true" : "false", s->cycle);
-    json_number(f, s->residual);
-    fputs(", \"tol\": ", f);
-    json_number(f, rc->conv_tol);
-    fprintf(f, ", \"max\": %d, \"fallback\": %d, \"from_cycle\": %s",
-            rc->transient_max > 0 ? rc->transient_max : ANALYSIS_TRANSIENT_MAX, rc->transient,
-            s->from_cycle ? "true" : "false");
-    fprintf(f, ", \"landed\": %s, \"land_tries\": %d, \"newton_evaluations\": %d}",
-            s->landed ? "true" : "false", s->land_tries, s->landed ? s->land.evaluations : 0);
 }

@@ -17,74 +17,59 @@
 #include <time.h>
 #include <unistd.h>
 
+static void print_json_point(json_writer *w, const cli_run *r, const sweep_point *pt)
+{
+    capsule_params q = r->p;
+    params_set(&q, r->sw.param, pt->value);
+    json_object(w, NULL, JSON_INLINE);
+    json_num(w, "value", pt->value);
+    json_str(w, "direction", pt->dir > 0 ? "up" : "down");
+    json_str(w, "status", cap_status_name(pt->status));
+    json_num(w, "avg_progression", pt->avg_progression);
+    json_num(w, "avg_progression_cm", analysis_cm_per_period(&q, pt->avg_progression));
+    json_num(w, "theta_min", pt->npoincare ? pt->theta_min : NAN);
+    json_num(w, "theta_max", pt->npoincare ? pt->theta_max : NAN);
+    json_num(w, "stick_fraction", pt->stick_fraction);
+    if (r->sw.stability) {
+        json_num(w, "max_multiplier", pt->max_multiplier);
+        json_num(w, "lyapunov_max", pt->lyapunov_max);
+    }
+    if (r->sw.attractors)
+        json_str(w, "attractor", pt->attractor.id[0] ? pt->attractor.id : NULL);
+    json_int(w, "period", pt->period);
+    json_int(w, "transient", pt->transient_used);
+    json_int(w, "cycle", pt->cycle);
+    json_num(w, "residual", pt->residual);
+    json_nums(w, "theta_poincare", pt->theta_poincare, (size_t)pt->npoincare);
+    json_end(w);
+}
+
 static void print_json(const cli_run *r, const sweep_result *res)
 {
-    FILE *f = stdout;
-    fputs("{\"param\": ", f);
-    json_string(f, params_info((size_t)r->sw.param)->name);
-    fprintf(f, ", \"from\": ");
-    json_number(f, r->sw.from);
-    fprintf(f, ", \"to\": ");
-    json_number(f, r->sw.to);
-    fprintf(f,
-            ", \"steps\": %d, \"ic\": \"%s\", \"direction\": \"%s\", \"transient\": %d, "
-            "\"converge\": %s, \"land\": %s, \"periods\": %d, \"method\": ",
-            r->sw.steps, r->sw.ic == SWEEP_FOLLOW ? "follow" : "fresh",
-            r->sw.direction == SWEEP_BOTH   ? "both"
-            : r->sw.direction == SWEEP_DOWN ? "down"
-                                            : "up",
-            r->rc.transient, r->rc.converge ? "true" : "false",
-            r->rc.converge && r->rc.land ? "true" : "false", r->rc.periods);
-    json_string(f, r->rc.opt.method->name);
-    fputs(", \"tol\": ", f);
-    json_number(f, r->rc.opt.tol);
-    fputs(",\n \"params\": ", f);
-    json_params(f, &r->p);
-    fputs(",\n \"points\": [", f);
-    for (size_t i = 0; i < res->n; i++) {
-        const sweep_point *pt = &res->pts[i];
-        fputs(i ? ",\n  {" : "\n  {", f);
-        fputs("\"value\": ", f);
-        json_number(f, pt->value);
-        fprintf(f, ", \"direction\": \"%s\", \"status\": ", pt->dir > 0 ? "up" : "down");
-        json_string(f, cap_status_name(pt->status));
-        fputs(", \"avg_progression\": ", f);
-        json_number(f, pt->avg_progression);
-        fputs(", \"avg_progression_cm\": ", f);
-        capsule_params q = r->p;
-        params_set(&q, r->sw.param, pt->value);
-        json_number(f, analysis_cm_per_period(&q, pt->avg_progression));
-        fputs(", \"theta_min\": ", f);
-        json_number(f, pt->npoincare ? pt->theta_min : NAN);
-        fputs(", \"theta_max\": ", f);
-        json_number(f, pt->npoincare ? pt->theta_max : NAN);
-        fputs(", \"stick_fraction\": ", f);
-        json_number(f, pt->stick_fraction);
-        if (r->sw.stability) {
-            fputs(", \"max_multiplier\": ", f);
-            json_number(f, pt->max_multiplier);
-            fputs(", \"lyapunov_max\": ", f);
-            json_number(f, pt->lyapunov_max);
-        }
-        if (r->sw.attractors) {
-            fputs(", \"attractor\": ", f);
-            if (pt->attractor.id[0])
-                json_string(f, pt->attractor.id);
-            else
-                fputs("null", f);
-        }
-        fprintf(f, ", \"period\": %d, \"transient\": %d, \"cycle\": %d, \"residual\": ", pt->period,
-                pt->transient_used, pt->cycle);
-        json_number(f, pt->residual);
-        fputs(", \"theta_poincare\": [", f);
-        for (int k = 0; k < pt->npoincare; k++) {
-            if (k)
-                fputs(", ", f);
-            json_number(f, pt->theta_poincare[k]);
-        }
-        fputs("]}", f);
-    }
-    fputs("\n]}\n", f);
+    json_writer w;
+    json_begin(&w, stdout);
+    json_object(&w, NULL, JSON_LINES);
+    json_str(&w, "param", params_info((size_t)r->sw.param)->name);
+    json_num(&w, "from", r->sw.from);
+    json_num(&w, "to", r->sw.to);
+    json_int(&w, "steps", r->sw.steps);
+    json_str(&w, "ic", r->sw.ic == SWEEP_FOLLOW ? "follow" : "fresh");
+    json_str(&w, "direction",
+             r->sw.direction == SWEEP_BOTH   ? "both"
+             : r->sw.direction == SWEEP_DOWN ? "down"
+                                             : "up");
+    json_int(&w, "transient", r->rc.transient);
+    json_bool(&w, "converge", r->rc.converge);
+    json_bool(&w, "land", r->rc.converge && r->rc.land);
+    json_int(&w, "periods", r->rc.periods);
+    cli_json_method(&w, &r->rc);
+    json_params(&w, "params", &r->p);
+    json_array(&w, "points", JSON_LINES);
+    for (size_t i = 0; i < res->n; i++)
+        print_json_point(&w, r, &res->pts[i]);
+    json_end(&w);
+    json_end(&w);
+    json_finish(&w);
 }
 
 static void print_text(const cli_run *r, const sweep_result *res)
@@ -169,30 +154,41 @@ const cmd_entry cmd_sweep_entry = {
     .exec = cmd_sweep,
 };
 
+/* The columns of --stability are capsule stability's: its run settings too. */
+static int sweep_check(void *args)
+{
+    sweep_args *a = args;
+    if (a->r.sw.stability)
+        a->r.task = CLI_TASK_TRAJ;
+    return 0;
+}
+
+static int sweep_prepare(void *args)
+{
+    sweep_args *a = args;
+    return a->r.sw.stability ? cli_require_exact(&a->r, "sweep --stability") : 0;
+}
+
+static const cli_output sweep_outputs[] = {{"--csv", offsetof(sweep_args, csv), 0, 0}, {0}};
+
+static const cli_command sweep_command = {
+    .entry = &cmd_sweep_entry,
+    .run = offsetof(sweep_args, r),
+    .task = CLI_TASK_SWEEP,
+    .flags = CLI_SWEEP,
+    .check = sweep_check,
+    .prepare = sweep_prepare,
+    .outputs = sweep_outputs,
+};
+
 int cmd_sweep(int argc, char **argv)
 {
     sweep_args a = {0};
-    cli_run_init(&a.r);
-    a.r.task = CLI_TASK_SWEEP;
     cli_run *r = &a.r;
-    int rc = opt_parse(&cmd_sweep_entry, argc, argv, &a, &r->given);
+    int rc = cli_start(&sweep_command, argc, argv, &a);
     if (rc != OPT_GO)
         goto out;
-    rc = EXIT_USAGE;
     const char *csv = a.csv;
-    /* the columns of --stability are capsule stability's: its run settings too */
-    if (r->sw.stability)
-        r->task = CLI_TASK_TRAJ;
-    if (cli_run_finish(r) || cli_sweep_check(r))
-        goto out;
-    if (r->sw.stability && r->p.friction == FRICTION_SIGN) {
-        cli_error("sweep: --stability needs friction=exact (Sign mode has no stick events)");
-        goto out;
-    }
-    if (csv && cli_engines.writer && fileio_check_writable(csv) != 0) {
-        cli_error("--csv %s: cannot write there: %s", csv, fileio_strerror(errno));
-        goto out;
-    }
     sweep_result res;
     int st = cli_sweep_run(r, &res);
     int stopped = st == CAP_CANCELLED && cli_interrupted();
