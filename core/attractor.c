@@ -219,45 +219,31 @@ int attractor_identify(const capsule_params *p, const attractor_config *c, const
     if (p->friction == FRICTION_SIGN) {
         o->newton = CAP_EINVAL;
         f.period = s->period;
-    } else if (s->landed && s->land.period == s->period) {
-        /* the run landed on this orbit by Newton's method (landing.h): its point is the one
-         * Newton's method would find again here; its multipliers where they are close enough,
-         * else from one pass at the point */
-        o->newton = CAP_OK;
-        memcpy(y0, s->land.y, sizeof y0);
-        y0[2] = 0.0;
-        f.period = s->period;
-        memcpy(f.re, s->land.re, sizeof f.re);
-        memcpy(f.im, s->land.im, sizeof f.im);
-        memcpy(f.mod, s->land.mod, sizeof f.mod);
-        f.stable = s->land.stable;
-        if (!c->rough_multipliers && !(s->land.m_off <= ATTRACTOR_EXACT_M)) {
-            floquet_config fc;
-            floquet_config_default(&fc);
-            fc.period = s->period;
-            fc.opt = c->opt;
-            fc.cancel = c->cancel;
-            fc.cancel_user = c->cancel_user;
-            o->newton = floquet_monodromy(p, &fc, y0, &f);
-            if (o->newton == CAP_CANCELLED)
-                return CAP_CANCELLED;
-            if (o->newton != CAP_OK)
-                return no_period(p, c, s, o);
-        }
-        for (int k = 0; k < 3; k++) {
-            o->re[k] = f.re[k];
-            o->im[k] = f.im[k];
-            o->mod[k] = f.mod[k];
-        }
-        o->stable = f.stable;
     } else {
+        /* a run that landed on this orbit by Newton's method (landing.h) gives its point, the
+         * one Newton's method would find again here, and its multipliers where their
+         * monodromy was taken close enough (else one pass at the point gives them) */
+        int landed = s->landed && s->land.period == s->period;
         floquet_config fc;
         floquet_config_default(&fc);
         fc.period = s->period;
         fc.opt = c->opt;
         fc.cancel = c->cancel;
         fc.cancel_user = c->cancel_user;
-        o->newton = floquet_solve(p, &fc, y0, &f);
+        if (landed) {
+            memcpy(y0, s->land.y, sizeof y0);
+            y0[2] = 0.0;
+            f.period = s->period;
+            memcpy(f.orbit, y0, sizeof f.orbit);
+            memcpy(f.re, s->land.re, sizeof f.re);
+            memcpy(f.im, s->land.im, sizeof f.im);
+            memcpy(f.mod, s->land.mod, sizeof f.mod);
+            f.stable = s->land.stable;
+        }
+        o->newton = !landed ? floquet_solve(p, &fc, y0, &f)
+                    : c->rough_multipliers || s->land.m_off <= ATTRACTOR_EXACT_M
+                        ? CAP_OK
+                        : floquet_monodromy(p, &fc, y0, &f);
         if (o->newton == CAP_CANCELLED)
             return CAP_CANCELLED;
         if (o->newton != CAP_OK)

@@ -272,6 +272,16 @@ static int fell_back(const engine *e, const capsule_params *base, const run_conf
     return f;
 }
 
+/* A sweep's or map's point as an outcome. */
+static void point_outcome(const attractor_brief *b, int period, double avg, outcome *o)
+{
+    snprintf(o->id, sizeof o->id, "%s", b->id);
+    o->period = period;
+    o->periodic = b->cls == ATTR_PERIODIC;
+    o->avg = avg;
+    o->mu1 = b->max_multiplier;
+}
+
 static void sweep_one(const engine *e, const capsule_params *base, const run_config *rc,
                       const double *v, outcome *o)
 {
@@ -284,11 +294,7 @@ static void sweep_one(const engine *e, const capsule_params *base, const run_con
     sweep_point pt = {.value = v[0]};
     sweep_point_run(base, &c, &pt, NULL);
     free(pt.theta_poincare);
-    snprintf(o->id, sizeof o->id, "%s", pt.attractor.id);
-    o->period = pt.period;
-    o->periodic = pt.attractor.cls == ATTR_PERIODIC;
-    o->avg = pt.avg_progression;
-    o->mu1 = pt.attractor.max_multiplier;
+    point_outcome(&pt.attractor, pt.period, pt.avg_progression, o);
     o->fell_back = fell_back(e, base, rc, v);
 }
 
@@ -304,11 +310,7 @@ static void map_one(const engine *e, const capsule_params *base, const run_confi
     c.run = *rc;
     map_point pt = {.x = v[0], .y = v[1]};
     map_point_run(base, &c, &pt);
-    snprintf(o->id, sizeof o->id, "%s", pt.attractor.id);
-    o->period = pt.period;
-    o->periodic = pt.attractor.cls == ATTR_PERIODIC;
-    o->avg = pt.avg_progression;
-    o->mu1 = pt.attractor.max_multiplier;
+    point_outcome(&pt.attractor, pt.period, pt.avg_progression, o);
     o->fell_back = fell_back(e, base, rc, v);
 }
 
