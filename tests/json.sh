@@ -58,6 +58,8 @@ check basins 0 "x y attractors cells" basins --json --x theta0:-3:3:3 --y dtheta
 check basins-census 0 "coexistence combinations" basins --json --x rho:0.5:1.2:2 --y nu:0.5:1.5:2 \
     --starts 2 --csv "$tmp/c.csv" --transient 10 --periods 6
 check continue 0 "branches param" continue --json --param h --from 1 --to 4 --max-points 100
+check curves 0 "curves param param2 start2" continue --json --preset table2-ps1 --param rho --from 0.95 \
+    --to 1.1 --param2 nu --from2 0.6 --to2 1.0
 check stability 0 "status orbit multipliers monodromy" stability --json
 check stability-noconv 1 "status orbit" stability --json --set rho=0.6 --set nu=0.113877551020408 --period 1
 check stability-liftoff 1 "status status_message orbit" stability --json --set h=3.5

@@ -8,6 +8,7 @@
  * branch ends. Printed as a table per branch, JSON or CSV.
  */
 #include "cli.h"
+#include "cmd_curves.h"
 #include "commands.h"
 #include "cont_cli.h"
 #include "fileio.h"
@@ -21,6 +22,7 @@
 typedef struct continue_args {
     cli_run r;
     cont_cli_opts o;
+    curve_cli_opts co;
     int json, summary;
     const char *csv;
 } continue_args;
@@ -39,6 +41,33 @@ static int on_param(void *target, const char *opt, const char *const *v, char *e
     }
     r->sw.param = k;
     r->have_sweep_param = 1;
+    return 0;
+}
+
+static int on_param2(void *target, const char *opt, const char *const *v, char *err, size_t len)
+{
+    curve_cli_opts *co = &((continue_args *)target)->co;
+    int k = params_find(v[0]);
+    if (k < 0 || params_info((size_t)k)->kind == PK_CHOICE ||
+        params_info((size_t)k)->kind == PK_INITIAL) {
+        snprintf(err, len, "%s: '%s' is not a model parameter that can be followed", opt, v[0]);
+        return -1;
+    }
+    co->param2 = k;
+    return 0;
+}
+
+static int on_curve(void *target, const char *opt, const char *const *v, char *err, size_t len)
+{
+    curve_cli_opts *co = &((continue_args *)target)->co;
+    co->curve = curve_kind_find(v[0]);
+    if (co->curve < 0) {
+        snprintf(err, len,
+                 "%s: '%s' is not a kind of curve (fold, period-doubling, pitchfork, torus, "
+                 "stick-onset, graze, reversal, lift-off, zero, optimum)",
+                 opt, v[0]);
+        return -1;
+    }
     return 0;
 }
 
@@ -97,6 +126,36 @@ static const opt_spec continue_specs[] = {
      .lo = 1e-5,
      .hi = 1,
      .help = "the largest arclength step, in (theta, theta', X', p / |B - A|)\n(default 0.02)"},
+    {.name = "param2",
+     .type = OPT_CALL,
+     .fn = on_param2,
+     .nvalues = 1,
+     .arg = "NAME",
+     .help = "a second parameter: follow each special point of the branch\nas a curve in the "
+             "plane of the two (two-parameter continuation)"},
+    {.name = "from2",
+     .type = OPT_DOUBLE,
+     .arg = "C",
+     .offset = ARG(co.from2),
+     .lo = -HUGE_VAL,
+     .hi = HUGE_VAL,
+     .help = "the second parameter's range, C to D: the branch is followed\nat the run's own "
+             "value of it when that lies in the range, else at C"},
+    {.name = "to2",
+     .type = OPT_DOUBLE,
+     .arg = "D",
+     .offset = ARG(co.to2),
+     .lo = -HUGE_VAL,
+     .hi = HUGE_VAL,
+     .help = "(see --from2)"},
+    {.name = "curve",
+     .type = OPT_CALL,
+     .fn = on_curve,
+     .nvalues = 1,
+     .arg = "KIND",
+     .help = "with --param2: only the curve of the first point of KIND from\n--from (fold, "
+             "period-doubling, pitchfork, torus, stick-onset,\ngraze, reversal, lift-off, zero, "
+             "optimum)"},
     {.name = "json", .type = OPT_FLAG, .offset = ARG(json), .help = "print as JSON"},
     {.name = "csv",
      .type = OPT_STRING,
@@ -130,7 +189,14 @@ static void continue_help_tail(FILE *f)
           "delta: outside the model), or where Newton's method fails. Multipliers are those of\n"
           "the reduced state (theta, theta', X'): X never enters the equations. Sequences: the\n"
           "phases of one pass in order, S stuck, + slipping forward, - backward, cyclic.\n"
-          "Needs friction=exact.\n",
+          "Needs friction=exact.\n"
+          "With --param2 NAME2 --from2 C --to2 D each special point of the branch (and each\n"
+          "zero of its progression) is followed as a curve in the plane (NAME, NAME2): fold,\n"
+          "period-doubling, pitchfork, torus, stick-onset, graze, reversal, lift-off, zero,\n"
+          "optimum, each to the edge of the box, lift-off or where its condition degenerates,\n"
+          "with the codimension-two points met on the way (cusp, fold-flip, resonances, meets:\n"
+          "where it meets a curve of another kind, double-zero, double-optimum, degenerate).\n"
+          "The branch is taken at the run's own NAME2 when it lies between C and D, else at C.\n",
           f);
 }
 
@@ -138,6 +204,7 @@ const cmd_entry cmd_continue_entry = {
     .name = "continue",
     .summary = "follow a periodic orbit in a parameter: branches and bifurcations",
     .usage = "continue --param NAME --from A --to B [run options] [--period K] [--mirror]\n"
+             "                        [--param2 NAME2 --from2 C --to2 D [--curve KIND]]\n"
              "                        [--json] [--csv FILE]",
     .about = "Run to the steady state at NAME = A, converge to its K-periodic orbit and follow it\n"
              "to B by pseudo-arclength continuation (Newton on the stroboscopic map with the\n"
@@ -361,21 +428,16 @@ static int write_csv(const continue_args *a, const cont_result *res)
         return -1;
     }
     FILE *f = af.f;
-    fprintf(f,
-            "branch,period,%s,theta,dtheta,X,dX,stable,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,"
-            "mu3_im,max_abs_mu,avg_progression,stick_fraction,sequence,special\n",
+    fprintf(f, "branch,period,%s," CONT_CLI_CSV_ORBIT ",special\n",
             params_info((size_t)a->r.sw.param)->name);
     for (size_t k = 0; k < res->nbr; k++) {
         const cont_branch *b = &res->br[k];
         for (size_t i = 0; i < b->npts; i++) {
             const cont_point *pt = &b->pts[i];
-            fprintf(f, "%zu,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%d", k, b->period, pt->param,
-                    pt->state[0], pt->state[1], pt->state[2], pt->state[3], pt->stable);
-            for (int j = 0; j < 3; j++)
-                fprintf(f, ",%.17g,%.17g", pt->re[j], pt->im[j]);
-            fprintf(f, ",%.17g,%.17g,%.17g,%s,%s\n", pt->mod[0], pt->progression,
-                    pt->stick_fraction, pt->seq,
-                    pt->special >= 0 ? cont_kind_name(b->sp[pt->special].kind) : "");
+            fprintf(f, "%zu,%d,%.17g,", k, b->period, pt->param);
+            cont_cli_csv_orbit(f, pt->state, pt->stable, pt->re, pt->im, pt->mod, pt->progression,
+                               pt->stick_fraction, pt->seq);
+            fprintf(f, ",%s\n", pt->special >= 0 ? cont_kind_name(b->sp[pt->special].kind) : "");
         }
     }
     if (fileio_commit(&af) != 0) {
@@ -407,12 +469,23 @@ static int continue_prepare(void *args)
                   r->sw.to, name);
         return -1;
     }
-    return 0;
+    cmd_curves_args ca = {&a->r, &a->o, &a->co, a->json, a->summary, a->csv};
+    if (a->co.param2 >= 0)
+        return cmd_curves_prepare(&ca);
+    if (a->co.curve >= 0 || !isnan(a->co.from2) || !isnan(a->co.to2)) {
+        cli_error("continue: --from2, --to2 and --curve go with --param2 NAME");
+        return -1;
+    }
+    return cont_cli_work_check(&a->r, &a->o);
 }
 
 static int continue_body(void *args)
 {
     continue_args *a = args;
+    if (a->co.param2 >= 0) {
+        cmd_curves_args ca = {&a->r, &a->o, &a->co, a->json, a->summary, a->csv};
+        return cmd_curves_body(&ca);
+    }
     cont_result res;
     cont_cli_start st;
     char err[400];
@@ -432,8 +505,16 @@ static int continue_body(void *args)
 
 static const cli_output continue_outputs[] = {{"--csv", offsetof(continue_args, csv), 0, 0}, {0}};
 
+static void continue_defaults(void *args)
+{
+    continue_args *a = args;
+    a->co.param2 = a->co.curve = -1;
+    a->co.from2 = a->co.to2 = NAN;
+}
+
 static const cli_command continue_command = {
     .entry = &cmd_continue_entry,
+    .defaults = continue_defaults,
     .run = offsetof(continue_args, r),
     .task = CLI_TASK_TRAJ,
     .flags = CLI_EXACT,

@@ -110,6 +110,15 @@ int fig_sweep(const fig_request *q, fig_result *out)
     return st;
 }
 
+int fig_follow_sweep(const fig_request *q, sweep_result *res, fig_result *out)
+{
+    cli_run r = q->r;
+    r.sw.ic = SWEEP_FOLLOW;
+    r.sw.direction = SWEEP_BOTH;
+    r.sw.run = r.rc;
+    return fig_sweep_of(q, &r, res, out);
+}
+
 int fig_steady_of(const fig_request *q, const capsule_params *p, fig_steady *s, fig_result *out)
 {
     run_config rc = q->r.rc;
@@ -233,7 +242,10 @@ void fig_caption(const capsule_params *p, const run_config *rc, int skip, int sk
              "λ = %.4g%s; (θ, θ′, X, X′)(0) = (%.4g, %g, %g, %g); %s%s, tol %g; %s + %d periods",
              p->lambda, list, p->theta0, p->dtheta0, p->X0, p->dX0,
              rc->opt.method ? rc->opt.method->name : "dop853",
-             p->friction == FRICTION_SIGN ? " (Sign mode)" : "", rc->opt.tol, tr, rc->periods);
+             p->equations == EQUATIONS_EQ18 ? " (Eq. 18 as printed, Sign mode)"
+             : p->friction == FRICTION_SIGN ? " (Sign mode)"
+                                            : "",
+             rc->opt.tol, tr, rc->periods);
 }
 
 const char *fig_window(const run_config *rc, char *buf, size_t len)
@@ -251,4 +263,21 @@ void fig_set_caption(const fig_request *q, plot_figure *f, int skip)
     char c[512];
     fig_caption(&q->r.p, &q->r.rc, skip, -1, c, sizeof c);
     plot_caption(f, c);
+}
+
+int fig_map_of(const fig_request *q, int stability, map_result *mr, fig_result *out)
+{
+    map_config c;
+    memset(&c, 0, sizeof c);
+    c.x = q->x;
+    c.y = q->y;
+    c.threads = q->r.sw.threads > 0 ? q->r.sw.threads : cli_cores();
+    c.run = q->r.rc;
+    c.run.samples = 0;
+    c.stability = stability;
+    int st = map_run(&q->r.p, &c, mr, q->hooks->map_progress, q->hooks->user);
+    if (st == CAP_OK)
+        return FIG_OK;
+    map_result_free(mr);
+    return fig_fail(out, FIG_EFAIL, "figure %s: the map failed: %s", q->kind, cap_status_str(st));
 }
