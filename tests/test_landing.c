@@ -288,13 +288,17 @@ static void sweep_one(const engine *e, const capsule_params *base, const run_con
     sweep_config c;
     memset(&c, 0, sizeof c);
     c.param = e->axis[0];
+    c.from = c.to = v[0];
+    c.steps = 1;
+    c.ic = SWEEP_FRESH;
+    c.direction = SWEEP_UP;
     c.threads = 1;
     c.attractors = 1;
     c.run = *rc;
-    sweep_point pt = {.value = v[0]};
-    sweep_point_run(base, &c, &pt, NULL);
-    free(pt.theta_poincare);
-    point_outcome(&pt.attractor, pt.period, pt.avg_progression, o);
+    sweep_result r;
+    assert_int_equal(sweep_run(base, &c, &r, NULL, NULL), CAP_OK);
+    point_outcome(&r.pts[0].attractor, r.pts[0].period, r.pts[0].avg_progression, o);
+    sweep_result_free(&r);
     o->fell_back = fell_back(e, base, rc, v);
 }
 
@@ -303,18 +307,19 @@ static void map_one(const engine *e, const capsule_params *base, const run_confi
 {
     map_config c;
     memset(&c, 0, sizeof c);
-    c.x.param = e->axis[0];
-    c.y.param = e->axis[1];
+    c.x = (map_axis){e->axis[0], v[0], v[0], 1};
+    c.y = (map_axis){e->axis[1], v[1], v[1], 1};
     c.threads = 1;
     c.attractors = 1;
     c.run = *rc;
-    map_point pt = {.x = v[0], .y = v[1]};
-    map_point_run(base, &c, &pt);
-    point_outcome(&pt.attractor, pt.period, pt.avg_progression, o);
+    map_result r;
+    assert_int_equal(map_run(base, &c, &r, NULL, NULL), CAP_OK);
+    point_outcome(&r.pts[0].attractor, r.pts[0].period, r.pts[0].avg_progression, o);
+    map_result_free(&r);
     o->fell_back = fell_back(e, base, rc, v);
 }
 
-/* A basins grid of one cell: its slot, the orbit's kind and canonical point. */
+/* A basins grid of one cell: its orbit (the catalogue's one entry), kind and canonical point. */
 static void basins_one(const engine *e, const capsule_params *base, const run_config *rc,
                        const double *v, outcome *o)
 {
@@ -325,18 +330,21 @@ static void basins_one(const engine *e, const capsule_params *base, const run_co
     c.run = *rc;
     c.attr.opt = rc->opt;
     basins_result r;
-    basins_slot *slots;
-    size_t total;
-    assert_int_equal(basins_layout(&c, &r, &slots, &total), CAP_OK);
-    basins_slot_run(base, &c, &r, 0, &slots[0], NULL, NULL);
-    const attractor_orbit *a = &slots[0].orbit;
-    attractor_kind(a, o->id, sizeof o->id);
-    o->period = a->period;
-    o->periodic = a->cls == ATTR_PERIODIC;
-    o->avg = slots[0].avg;
-    o->mu1 = a->mod[0];
-    memcpy(o->pt, a->pts[0], sizeof o->pt);
-    free(slots);
+    assert_int_equal(basins_run(base, &c, &r, NULL, NULL), CAP_OK);
+    const basins_cell *cell = &r.cells[0];
+    memset(o, 0, sizeof *o);
+    o->period = cell->period;
+    o->periodic = cell->cls == ATTR_PERIODIC;
+    o->avg = cell->avg_progression;
+    if (cell->entry >= 0) {
+        const attractor_orbit *a = &r.cat.e[cell->entry].orbit;
+        attractor_kind(a, o->id, sizeof o->id);
+        o->mu1 = a->mod[0];
+        memcpy(o->pt, a->pts[0], sizeof o->pt);
+    } else {
+        snprintf(o->id, sizeof o->id, "%s", cell->cls == ATTR_STOPPED ? "stopped" : "none");
+        o->mu1 = NAN;
+    }
     basins_result_free(&r);
     o->fell_back = fell_back(e, base, rc, v);
 }

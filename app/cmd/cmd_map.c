@@ -5,6 +5,7 @@
  * each point also gets the largest |Floquet multiplier| and Lyapunov exponent (core/stability.c).
  */
 #include "cli.h"
+#include "cli_energy.h"
 #include "commands.h"
 #include "fileio.h"
 #include "heatmap.h"
@@ -34,7 +35,7 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
             r->rc.opt.tol);
     fprintf(f,
             "%s,%s,avg_progression,avg_progression_cm,stick_fraction,theta_min,theta_max,"
-            "period,status,attractor%s,transient,residual\n",
+            "period,status,attractor%s,transient,residual," CLI_ENERGY_CSV_HEADER "\n",
             params_info((size_t)c->x.param)->name, params_info((size_t)c->y.param)->name,
             c->stability ? ",max_multiplier,lyapunov_max" : "");
     for (size_t k = 0; k < (size_t)m->nx * m->ny; k++) {
@@ -48,7 +49,9 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
                 cap_status_name(pt->status), pt->attractor.id);
         if (c->stability)
             fprintf(f, ",%.17g,%.17g", pt->max_multiplier, pt->lyapunov_max);
-        fprintf(f, ",%d,%.3g\n", pt->transient_used, pt->residual);
+        fprintf(f, ",%d,%.3g,", pt->transient_used, pt->residual);
+        cli_energy_csv(f, &pt->energy);
+        fputc('\n', f);
     }
     if (fileio_commit(&af) != 0) {
         cli_error("--csv %s: write failed: %s", path, fileio_strerror(errno));
@@ -80,7 +83,10 @@ static const opt_spec map_specs[] = {
      .offset = offsetof(map_args, csv),
      .help = "one row per point: x, y, average progression (l and cm),\nstick fraction, theta "
              "range, period, status, attractor (its\nkind: P1+ forward, P1- backward, P1s "
-             "self-symmetric), transient\nperiods used, residual reached (nan: none estimated)"},
+             "self-symmetric), transient\nperiods used, residual reached (nan: none estimated), "
+             "the energy\nper period: W_in_mgl, W_damp_mgl, W_fric_mgl, energy_balance_rel,\n"
+             "W_in_J, power_W, cost_of_transport (inf: no travel),\nspeed_per_watt_m_s_W "
+             "(docs/MODEL.md 3.0)"},
     {.name = "png",
      .type = OPT_STRING,
      .arg = "FILE",
@@ -168,16 +174,26 @@ int cmd_map(int argc, char **argv)
     c->run = r->rc;
     c->run.samples = 0;
     c->attractors = 1;
+    c->backend = cli_engines.backend;
     map_result m;
     cli_progress cp;
     cli_progress_begin(&cp, "map", 0);
     cp.tty = cp.tty && cli_engines.writer;
-    int st = cli_engines.map(&r->p, c, &m, cli_progress_points, &cp);
+    int st = map_run(&r->p, c, &m, cli_progress_points, &cp), stopped;
     cli_progress_end(&cp);
-    if ((rc = cli_engine_verdict("map", st)) != 0) {
+    if ((rc = cli_engine_verdict("map", st, &stopped)) != 0) {
         map_result_free(&m);
         goto out;
     }
+    size_t n = (size_t)m.nx * m.ny, done = 0, failed = 0;
+    for (size_t k = 0; k < n; k++) {
+        done += m.pts[k].status != CAP_CANCELLED;
+        failed += m.pts[k].status != CAP_OK && m.pts[k].status != CAP_CANCELLED;
+    }
+    if (stopped)
+        cli_error("map interrupted: %zu of %zu points done, written (the others: status "
+                  "cancelled, values nan)",
+                  done, n);
     rc = EXIT_OK;
     if (!cli_engines.writer) {
         map_result_free(&m);
@@ -186,7 +202,6 @@ int cmd_map(int argc, char **argv)
     if (write_csv(csv, r, c, &m))
         rc = EXIT_FAIL;
     if (png) {
-        size_t n = (size_t)m.nx * m.ny;
         double *z = malloc(n * sizeof *z);
         char err[512], xl[96], yl[96], title[320];
         const param_info *px = params_info((size_t)c->x.param),
@@ -215,12 +230,11 @@ int cmd_map(int argc, char **argv)
         }
         free(z);
     }
-    size_t failed = 0;
-    for (size_t k = 0; k < (size_t)m.nx * m.ny; k++)
-        failed += m.pts[k].status != CAP_OK;
     if (failed)
         fprintf(stderr, "capsule: map: %zu of %d points stopped early (status in the CSV)\n",
                 failed, m.nx * m.ny);
+    if (stopped)
+        rc = stopped;
     map_result_free(&m);
 out:
     cli_run_free(r);
