@@ -29,6 +29,11 @@ key() { awk -v k="$1" '$1 == k { print $2 }' "$2"; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b > 0) printf "%.1f", a / b; else print "n/a" }'; }
 relerr() { awk -v a="$1" -v b="$2" 'BEGIN { d = a - b; if (d < 0) d = -d; printf "%.2g", d / (b < 0 ? -b : b) }'; }
 loadavg() { cut -d' ' -f1-3 /proc/loadavg 2>/dev/null; }
+# timed COMMAND...: run it with its CPU time (user + system) in $tmp/cpu; cpu_s prints that time
+# and idle_s that over the cores (an idle machine keeping them all busy: what a loaded one allows)
+timed() { /usr/bin/time -f '%U %S' -o "$tmp/cpu" "$@"; }
+cpu_s() { awk '{ printf "%.2f", $1 + $2 }' "$tmp/cpu"; }
+idle_s() { awk -v c="$cores" '{ printf "%.2f", ($1 + $2) / c }' "$tmp/cpu"; }
 # the closing table: one line per target
 summary=$tmp/summary
 : >"$summary"
@@ -132,12 +137,13 @@ echo "== (c) sweep: nu from 0.01 to 5.1, 1000 values, default settings (target: 
 SW="--preset table2-ps2 --param nu --from 0.01 --to 5.1 --steps 1000 --ic fresh"
 for th in 1 2; do
     t0=$(now)
-    "$C" sweep $SW --threads $th --csv "$tmp/sweep$th.csv" 2>/dev/null || echo "   sweep with $th threads failed"
+    timed "$C" sweep $SW --threads $th --csv "$tmp/sweep$th.csv" 2>/dev/null || echo "   sweep with $th threads failed"
     t1=$(now)
     s=$(elapsed "$t0" "$t1")
     eval "sweep$th=$s"
-    printf "   %d thread(s): %s s wall, %s runs/s\n" $th "$s" \
-        "$(awk -v s="$s" 'BEGIN { printf "%.0f", 1000 / s }')"
+    printf "   %d thread(s): %s s wall, %s runs/s; %s CPU s\n" $th "$s" \
+        "$(awk -v s="$s" 'BEGIN { printf "%.0f", 1000 / s }')" "$(cpu_s)"
+    [ $th = 2 ] && sweep2_idle=$(idle_s)
 done
 if cmp -s "$tmp/sweep1.csv" "$tmp/sweep2.csv"; then same=identical; else same=DIFFERENT; fi
 thr_up=$(ratio "$sweep1" "$sweep2")
@@ -191,13 +197,15 @@ target "sweep defaults, 6 significant digits" "$drel" "" 5e-7 le
 echo
 echo "== (d) map: Table 2 PS1, rho 0.5..1.2 x nu 0.01..5.1, $MAPN x $MAPN, default settings (target: under 45 s)"
 t0=$(now)
-"$C" map --preset table2-ps1 --x rho:0.5:1.2:$MAPN --y nu:0.01:5.1:$MAPN --threads "$cores" \
+timed "$C" map --preset table2-ps1 --x rho:0.5:1.2:$MAPN --y nu:0.01:5.1:$MAPN --threads "$cores" \
     --csv "$tmp/map.csv" --png "$tmp/map.png" 2>"$tmp/map.err" || echo "   map failed: $(cat "$tmp/map.err")"
 t1=$(now)
 map_s=$(elapsed "$t0" "$t1")
 pts=$((MAPN * MAPN))
-printf "   %s s wall on %s threads, %s points/s; %s\n" "$map_s" "$cores" \
-    "$(awk -v s="$map_s" -v n=$pts 'BEGIN { printf "%.0f", n / s }')" "$(head -c 200 "$tmp/map.err")"
+map_idle=$(idle_s)
+printf "   %s s wall on %s threads, %s points/s; %s CPU s (%s s on %s idle cores); %s\n" "$map_s" \
+    "$cores" "$(awk -v s="$map_s" -v n=$pts 'BEGIN { printf "%.0f", n / s }')" "$(cpu_s)" "$map_idle" \
+    "$cores" "$(head -c 200 "$tmp/map.err")"
 awk -F, 'NR == 2 { for (i = 1; i <= NF; i++) { if ($i == "transient") ct = i; if ($i == "residual") cr = i }; next }
     NR > 2 { n++; t += $ct; if ($cr == "nan" || $cr + 0 > 1e-9) u++ }
     END { printf "   transient periods: mean %.0f; %d of %d points did not converge to 1e-9\n", t / n, u, n }' "$tmp/map.csv"
@@ -322,17 +330,19 @@ echo
 echo "== (h) issue 24: sweeps, maps, basins and the report landing on the attractor by Newton's method"
 echo "   load average $(loadavg) (other work inflates the times)"
 t0=$(now)
-"$C" basins $PS2 --x theta0:-3.14159265:3.14159265:100 --y dtheta0:-3:3:100 --threads "$cores" \
-    --csv "$tmp/basins.csv" 2>"$tmp/basins.err" || echo "   basins failed: $(cat "$tmp/basins.err")"
+timed "$C" basins $PS2 --x theta0:-3.14159265:3.14159265:100 --y dtheta0:-3:3:100 --threads "$cores" \
+    --csv "$tmp/basins.csv" >/dev/null 2>"$tmp/basins.err" || echo "   basins failed: $(cat "$tmp/basins.err")"
 t1=$(now)
 basins_s=$(elapsed "$t0" "$t1")
-printf "   100 x 100 basins, Table 2 PS2 nu = 1.3, theta0 x dtheta0: %s s wall on %s threads\n" \
-    "$basins_s" "$cores"
+basins_idle=$(idle_s)
+printf "   100 x 100 basins, Table 2 PS2 nu = 1.3, theta0 x dtheta0: %s s wall on %s threads, %s CPU s\n" \
+    "$basins_s" "$cores" "$(cpu_s)"
 t0=$(now)
-"$C" report -o "$tmp/report" >"$tmp/report.log" 2>&1 || echo "   report failed: $(tail -3 "$tmp/report.log")"
+timed "$C" report -o "$tmp/report" >"$tmp/report.log" 2>&1 || echo "   report failed: $(tail -3 "$tmp/report.log")"
 t1=$(now)
 report_s=$(elapsed "$t0" "$t1")
-printf "   capsule report: %s s wall\n" "$report_s"
+report_idle=$(idle_s)
+printf "   capsule report: %s s wall, %s CPU s\n" "$report_s" "$(cpu_s)"
 for f in sweep2 map; do
     csv="$tmp/$f.csv"
     [ -f "$csv" ] || continue
@@ -348,6 +358,8 @@ if [ -x "$B/tests/test_landing" ]; then
     grep '^accuracy rule' "$tmp/acc" | sed 's/^accuracy rule, /     /'
     acc=$(awk '/^accuracy rule, .*: [0-9]+ points, [0-9]+ agree/ { for (i = 1; i <= NF; i++) { if ($(i + 1) == "points,") p += $i; if ($(i + 1) == "agree") a += $i } }
         END { if (p) print p - a }' "$tmp/acc")
+    fell=$(awk '/^accuracy rule, .*: [0-9]+ points, [0-9]+ agree/ { for (i = 1; i <= NF; i++) { if ($(i + 1) == "points,") p += $i; if ($(i + 1) == "fell") f += $i } }
+        END { if (p) printf "%d of %d", f, p }' "$tmp/acc")
 else
     echo "   $B/tests/test_landing not built (make test): the accuracy rule not checked"
 fi
@@ -355,7 +367,11 @@ target "issue 24: 1000-value sweep, 2 threads" "$sweep2" s 0.25 le
 [ "$MAPN" = 200 ] && target "issue 24: 200 x 200 map (PS1)" "$map_s" s 10 le
 target "issue 24: 100 x 100 basins (PS2 nu = 1.3)" "$basins_s" s 4 le
 target "issue 24: capsule report" "$report_s" s 10 le
+echo "   (CPU time over the $cores cores, the wall time of an idle machine that keeps every core busy:" >>"$summary"
+echo "    sweep ${sweep2_idle:-?} s, map ${map_idle:-?} s, basins ${basins_idle:-?} s, report ${report_idle:-?} s)" >>"$summary"
 target "issue 24: accuracy rule, points disagreeing" "$acc" "" 0 le
+[ -n "${fell:-}" ] && printf "   %-44s %12s (counted, no target)\n" "issue 24: accuracy rule, points fell back" \
+    "$fell" >>"$summary"
 
 echo
 echo "== summary (issues 14 and 24); load average now $(loadavg)"
