@@ -472,8 +472,9 @@ static int continue_prepare(void *args)
                   "with a [sweep])");
         return -1;
     }
-    if (r->sw.from == r->sw.to) {
-        cli_error("continue: --from and --to are the same value");
+    char err[256];
+    if (cont_cli_range_check(r, err, sizeof err)) {
+        cli_error("continue: %s", err);
         return -1;
     }
     capsule_params q = r->p;
@@ -494,6 +495,35 @@ static int continue_prepare(void *args)
     return cont_cli_work_check(&a->r, &a->o);
 }
 
+/* After each point: stop (the branch ends "cancelled") once a signal came. */
+static int on_point(void *user, const cont_result *res, size_t branch)
+{
+    (void)res;
+    (void)branch;
+    return cli_cancel(user);
+}
+
+/* The JSON of a continuation that could not start: the status of the run or of Newton's method
+ * at --from, its sentence, and no branches. */
+static void print_json_failed(const continue_args *a, int status, const char *err)
+{
+    json_writer w;
+    json_begin(&w, stdout);
+    json_object(&w, NULL, JSON_LINES);
+    cli_json_status(&w, status);
+    json_str(&w, "error", err);
+    json_str(&w, "param", params_info((size_t)a->r.sw.param)->name);
+    json_num(&w, "from", a->r.sw.from);
+    json_num(&w, "to", a->r.sw.to);
+    cli_json_method(&w, &a->r.rc);
+    json_int(&w, "transient", a->r.rc.transient);
+    json_int(&w, "periods", a->r.rc.periods);
+    cli_json_preset_params(&w, &a->r);
+    json_null(&w, "branches");
+    json_end(&w);
+    json_finish(&w);
+}
+
 static int continue_body(void *args)
 {
     continue_args *a = args;
@@ -504,9 +534,24 @@ static int continue_body(void *args)
     cont_result res;
     cont_cli_start st;
     char err[400];
-    if (cont_cli_run(&a->r, &a->o, &res, &st, err, sizeof err) != CAP_OK) {
-        cli_error("continue: %s", err);
+    cli_progress pg;
+    cli_progress_begin(&pg, "continue: the run at the start",
+                       (a->r.rc.transient + (double)a->r.rc.periods) * params_period(&a->r.p));
+    a->r.rc.progress = cli_progress_tau;
+    a->r.rc.progress_user = &pg;
+    a->o.progress = on_point;
+    int status = cont_cli_run(&a->r, &a->o, &res, &st, err, sizeof err);
+    cli_progress_end(&pg);
+    if (status != CAP_OK) {
+        if (a->json)
+            print_json_failed(a, status, err);
         cont_result_free(&res);
+        if (status == CAP_CANCELLED && cli_interrupted()) {
+            cli_error("continue interrupted in the run at %s = %g: no branch",
+                      params_info((size_t)a->r.sw.param)->name, a->r.sw.from);
+            return 128 + cli_interrupted();
+        }
+        cli_error("continue: %s", err);
         return EXIT_FAIL;
     }
     energy_period *en;
@@ -521,6 +566,14 @@ static int continue_body(void *args)
         print_text(a, &res, &st, en);
     int rc = a->csv && write_csv(a, &res, en) ? EXIT_FAIL : EXIT_OK;
     free(en);
+    if (cli_interrupted()) {
+        size_t n = 0;
+        for (size_t k = 0; k < res.nbr; k++)
+            n += res.br[k].npts;
+        cli_error("continue interrupted: the %zu branch%s (%zu points) above%s hold what was done",
+                  res.nbr, res.nbr == 1 ? "" : "es", n, a->csv ? " and in the CSV" : "");
+        rc = 128 + cli_interrupted();
+    }
     cont_result_free(&res);
     return rc;
 }
@@ -539,10 +592,11 @@ static const cli_command continue_command = {
     .defaults = continue_defaults,
     .run = offsetof(continue_args, r),
     .task = CLI_TASK_TRAJ,
-    .flags = CLI_EXACT,
+    .flags = CLI_EXACT | CLI_JSON,
     .prepare = continue_prepare,
     .body = continue_body,
     .outputs = continue_outputs,
+    .json = offsetof(continue_args, json),
 };
 
 int cmd_continue(int argc, char **argv)
@@ -550,4 +604,18 @@ int cmd_continue(int argc, char **argv)
     continue_args a;
     memset(&a, 0, sizeof a);
     return cli_main(&continue_command, argc, argv, &a);
+}
+
+int cmd_continue_check(int argc, char **argv, capsule_params *p, sweep_config *sw, cont_cli_opts *o)
+{
+    continue_args a;
+    memset(&a, 0, sizeof a);
+    int rc = cli_start(&continue_command, argc, argv, &a);
+    if (rc == OPT_GO) {
+        *p = a.r.p;
+        *sw = a.r.sw;
+        *o = a.o;
+    }
+    cli_run_free(&a.r);
+    return rc;
 }
