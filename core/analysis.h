@@ -9,6 +9,7 @@
 #include <stddef.h>
 
 #include "energy.h"
+#include "landing.h"
 #include "params.h"
 #include "sim.h"
 #include "traj.h"
@@ -39,6 +40,17 @@ typedef struct run_config {
      * the map has converged to 10 x coarse_tol, then goes on at opt.tol until converged to
      * conv_tol; the way to the attractor needs no more accuracy than that (sweeps, maps) */
     double coarse_tol;
+    /* < opt.tol (adaptive methods): the one cycle integrated for from_cycle is at this
+     * tolerance (one cycle's drift at opt.tol carries the error of every step of it, which a
+     * long window would average out) */
+    double cycle_tol;
+    /* with converge, when nothing samples the trajectory: once the detector's residual to a
+     * contracting cycle is below land_from (<= 0: ANALYSIS_LAND_FROM), land on the orbit by
+     * Newton's method (landing.h) at opt.tol instead of waiting; an orbit that fails the
+     * checks, or whose first plain pass does not return to it within conv_tol, is declined
+     * and the run goes on from its own point */
+    int land;
+    double land_from;
     sim_options opt;
     /* called after every step with its end tau (may be NULL); non-zero stops the run with
      * CAP_CANCELLED and the summary of what was done (observe.h on_progress) */
@@ -48,6 +60,28 @@ typedef struct run_config {
 
 #define ANALYSIS_CONV_TOL      1e-10
 #define ANALYSIS_TRANSIENT_MAX 1000
+/* Landing (run_config.land, landing.h), measured on Table 2 PS1 and PS2 (scripts/bench.sh):
+ * tried once the detector's residual to a cycle is below ANALYSIS_LAND_FROM (the first
+ * estimate, 12 periods in, mostly is), with ANALYSIS_LAND_ITER map evaluations; a declined
+ * try is tried again once the residual has fallen ANALYSIS_LAND_BACKOFF times, up to
+ * ANALYSIS_LAND_TRIES tries; Newton's last evaluation (at cycle_tol) is made once its step is
+ * below ANALYSIS_LAND_NEAR; the run's points are compared with the orbit down to
+ * ANALYSIS_LAND_NOISE times the tolerance they were integrated at. */
+#define ANALYSIS_LAND_FROM    0.01
+#define ANALYSIS_LAND_ITER    4
+#define ANALYSIS_LAND_BACKOFF 0.1
+#define ANALYSIS_LAND_TRIES   6
+#define ANALYSIS_LAND_NEAR    1e-5
+#define ANALYSIS_LAND_NOISE   1e3
+/* a run still contracting past its fixed count waits on (up to transient_max) while this
+ * residual, from which a slowly contracting run lands, is in reach */
+#define ANALYSIS_LAND_REACH 1e-4
+/* A landed orbit and its recorded cycle are integrated at a tolerance that keeps the cycle's
+ * drift (l per period) within 1e-9 of it, or 1e-12 absolute near zero (landing.h drift_tol,
+ * drift_abs): measured on Table 2 PS1 and PS2, its error is about ANALYSIS_DRIFT_REL times
+ * the tolerance, and near zero ANALYSIS_DRIFT_ABS times it (events located to it too). */
+#define ANALYSIS_DRIFT_REL 30.0
+#define ANALYSIS_DRIFT_ABS 100.0
 
 /* Defaults: 100 + 100 periods (fixed: converge off), 100 samples per period, default sim
  * options; conv_tol and transient_max at their defaults for when converge is turned on. */
@@ -72,6 +106,12 @@ typedef struct steady_summary {
     int from_cycle;       /* the summary was computed from one integrated cycle */
     energy_period energy; /* per period of the window integrated (the cycle when from_cycle);
                            * not valid when the run stopped (docs/MODEL.md 3.0) */
+    /* land: the transient ended on Newton's orbit (its point, least period and multipliers
+     * in land; cycle is its period, residual the distance its first pass came back to);
+     * tries and declines of landing; Newton's map evaluations in periods (variational runs,
+     * not part of transient_used; their rhs evaluations are in evals) */
+    int landed, land_tries, land_declined, newton_periods;
+    landing_result land;
 } steady_summary;
 
 /*
@@ -81,6 +121,17 @@ typedef struct steady_summary {
  */
 int analysis_run(const capsule_params *p, const run_config *rc, const double *y0,
                  steady_summary *out, trajectory *traj);
+/* A warm start: where the run's orbit is expected, from the orbits of the points before it (a
+ * follow sweep). With rc->land, once the run has integrated 2 period periods from its own
+ * start, Newton's method on the period-period map starts from y (theta, theta', X') and its
+ * orbit is taken as a landing's is (landing.h: the run's own points must follow it). */
+typedef struct analysis_hint {
+    int period;
+    double y[4];
+} analysis_hint;
+/* analysis_run with a warm start (hint may be NULL). */
+int analysis_run_hint(const capsule_params *p, const run_config *rc, const double *y0,
+                      const analysis_hint *hint, steady_summary *out, trajectory *traj);
 void analysis_summary_free(steady_summary *s);
 
 /* Smallest p in 1..32 for which the points repeat after p periods (within a relative 1e-6

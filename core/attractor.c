@@ -24,6 +24,8 @@
 #include <string.h>
 
 #define MAX_SWITCHES 64
+/* a landed run's monodromy taken within this of its orbit's point gives its multipliers */
+#define ATTRACTOR_EXACT_M 1e-9
 
 void attractor_config_default(attractor_config *c)
 {
@@ -223,13 +225,30 @@ int attractor_identify(const capsule_params *p, const attractor_config *c, const
         o->newton = CAP_EINVAL;
         f.period = s->period;
     } else {
+        /* a run that landed on this orbit by Newton's method (landing.h) gives its point, the
+         * one Newton's method would find again here, and its multipliers where their
+         * monodromy was taken close enough (else one pass at the point gives them) */
+        int landed = s->landed && s->land.period == s->period;
         floquet_config fc;
         floquet_config_default(&fc);
         fc.period = s->period;
         fc.opt = c->opt;
         fc.cancel = c->cancel;
         fc.cancel_user = c->cancel_user;
-        o->newton = floquet_solve(p, &fc, y0, &f);
+        if (landed) {
+            memcpy(y0, s->land.y, sizeof y0);
+            y0[2] = 0.0;
+            f.period = s->period;
+            memcpy(f.orbit, y0, sizeof f.orbit);
+            memcpy(f.re, s->land.re, sizeof f.re);
+            memcpy(f.im, s->land.im, sizeof f.im);
+            memcpy(f.mod, s->land.mod, sizeof f.mod);
+            f.stable = s->land.stable;
+        }
+        o->newton = !landed ? floquet_solve(p, &fc, y0, &f)
+                    : c->rough_multipliers || s->land.m_off <= ATTRACTOR_EXACT_M
+                        ? CAP_OK
+                        : floquet_monodromy(p, &fc, y0, &f);
         if (o->newton == CAP_CANCELLED)
             return CAP_CANCELLED;
         if (o->newton != CAP_OK)
@@ -420,6 +439,7 @@ void attractor_brief_of(const capsule_params *p, const sim_options *opt, const s
     attractor_config c;
     attractor_config_default(&c);
     c.opt = *opt;
+    c.rough_multipliers = 1;
     attractor_brief_run(p, &c, s, b);
 }
 

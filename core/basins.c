@@ -84,7 +84,7 @@ static int item_run(void *user, size_t k, runner_ctx *x)
     attractor_config ac = c->attr;
     ac.cancel = runner_cancel_hook;
     ac.cancel_user = x;
-    int st = runner_steady(&p, &c->run, NULL, x, &s);
+    int st = runner_steady(&p, &c->run, NULL, NULL, x, &s);
     if (st == CAP_OK)
         st = attractor_identify(&p, &ac, &s, o);
     sl->avg = s.avg_progression;

@@ -35,6 +35,20 @@ static double dist(const double *a, const double *b)
     return m;
 }
 
+/* Before its three windows, the 1-cycle's own estimate from its last three distances alone
+ * (the slower of the two ratios), kept in res_k[1] and q_k[1] only when under CONVERGE_EARLY:
+ * a landing may be tried on it (landing.h checks what it finds), nothing else reads it. */
+static void early(converge *c, long n, int len)
+{
+    const double *d = c->d[1];
+    double a = d[n % len], b = d[(n - 1) % len], e = d[(n - 2) % len];
+    double q = fmax(b > 0 ? a / b : HUGE_VAL, e > 0 ? b / e : HUGE_VAL);
+    if (q < 1 && a * q / (1 - q) <= CONVERGE_EARLY) {
+        c->res_k[1] = a * q / (1 - q);
+        c->q_k[1] = q;
+    }
+}
+
 int converge_push(converge *c, const double y[4])
 {
     const int ring = c->kmax + 1;
@@ -49,12 +63,17 @@ int converge_push(converge *c, const double y[4])
     c->residual = NAN;
     c->q = NAN;
     double best = HUGE_VAL, rc = 0, qc = 0;
+    for (int k = 1; k <= c->kmax; k++)
+        c->res_k[k] = c->q_k[k] = HUGE_VAL;
     for (int k = 1; k <= c->kmax && k <= n; k++) {
         int w = window(k), len = 3 * w;
         double dk = dist(pn, c->p[(n - k) % ring]);
         c->d[k][n % len] = dk;
-        if (n < k + len - 1) /* d_n(K) exists from n = K on: three windows are needed */
+        if (n < k + len - 1) { /* d_n(K) exists from n = K on: three windows are needed */
+            if (k == 1 && n >= CONVERGE_EARLY_N)
+                early(c, n, len);
             continue;
+        }
         double now = 0, before = 0, before2 = 0;
         const double *dk3 = c->d[k];
         /* the three windows end at n, n - W and n - 2W: walk the ring back without a modulo
@@ -86,6 +105,8 @@ int converge_push(converge *c, const double y[4])
             r = 0;
         if (q < 1)
             c->contracting = 1;
+        c->res_k[k] = r;
+        c->q_k[k] = q;
         if (r < best || c->best_k == 0) {
             best = r;
             c->best_k = k;
@@ -106,13 +127,35 @@ int converge_push(converge *c, const double y[4])
     return c->cycle;
 }
 
+int converge_smallest(const converge *c, double r, int divisors)
+{
+    for (int k = 1; k <= c->kmax; k++) {
+        if (!(c->res_k[k] <= r && c->q_k[k] < 1))
+            continue;
+        /* a divisor of it that contracts too, if its residual is not far above: a longer
+         * cycle's estimate is smaller by its contraction, and its cycle costs more */
+        for (int d = 1; divisors && d < k; d++)
+            if (k % d == 0 && c->q_k[d] < 1 && c->res_k[d] <= CONVERGE_DIVISOR * r)
+                return d;
+        return k;
+    }
+    return 0;
+}
+
 double converge_eta(const converge *c)
 {
     if (c->cycle)
         return 0;
+    return converge_eta_to(c, c->tol);
+}
+
+double converge_eta_to(const converge *c, double r)
+{
     if (!(c->q < 1) || !(c->residual > 0) || !(c->residual < HUGE_VAL))
         return HUGE_VAL;
+    if (c->residual <= r)
+        return 0;
     if (c->q <= 0)
         return c->best_k;
-    return c->best_k * log(c->tol / c->residual) / log(c->q);
+    return c->best_k * log(r / c->residual) / log(c->q);
 }

@@ -67,13 +67,15 @@ static int on_event(void *user, const sim *s, double tau, int from, int to)
     return 0;
 }
 
-static int evaluate(sim *s, int K, double T, strobe *b)
+/* The map from the section tau0 (= nT: any one is the same section, but the integration's
+ * rounding and steps follow tau0). */
+static int evaluate_at(sim *s, double tau0, int K, double T, strobe *b)
 {
     sim_observer obs = {b, on_step, on_event};
     b->nev = 0;
-    sim_set_state(s, 0.0, b->y);
+    sim_set_state(s, tau0, b->y);
     b->start_phase = sim_phase(s);
-    int st = sim_advance_to(s, K * T, &obs);
+    int st = sim_advance_to(s, tau0 + K * T, &obs);
     if (st != CAP_OK)
         return st;
     sim_state(s, b->y1);
@@ -86,22 +88,71 @@ static int evaluate(sim *s, int K, double T, strobe *b)
     return isfinite(b->r) ? CAP_OK : CAP_NONFINITE;
 }
 
-/* The damped Newton step from cur: CAP_OK with cur replaced by a point of smaller residual,
- * or CAP_NOCONV / CAP_SINGULAR when none was found. */
-static int newton_step(sim *s, int K, double T, strobe *cur, strobe *try)
+static int evaluate(sim *s, int K, double T, strobe *b)
 {
-    double A[9], dz[3];
-    memcpy(A, cur->M, sizeof A);
+    return evaluate_at(s, 0.0, K, T, b);
+}
+
+int floquet_newton_dir(const double y[4], const double y1[4], const double M[9], double dz[3])
+{
+    double A[9];
+    memcpy(A, M, sizeof A);
     for (int i = 0; i < 3; i++)
         A[4 * i] -= 1.0;
-    for (int i = 0; i < 3; i++)
-        dz[i] = -cur->F[i];
+    dz[0] = -(y1[0] - y[0]);
+    dz[1] = -(y1[1] - y[1]);
+    dz[2] = -(y1[3] - y[3]);
     int st = linalg_solve(3, A, dz, dz);
     if (st != CAP_OK)
         return st;
     /* stuck at the section and still stuck K periods on: X' stays 0 */
-    if (cur->y[3] == 0.0 && cur->M[6] == 0.0 && cur->M[7] == 0.0 && cur->M[8] == 0.0)
+    if (y[3] == 0.0 && M[6] == 0.0 && M[7] == 0.0 && M[8] == 0.0)
         dz[2] = 0.0;
+    return CAP_OK;
+}
+
+int floquet_map(sim *s, const floquet_config *c, double tau0, const double y[4], double y1[4],
+                double M[9])
+{
+    strobe b;
+    memset(&b, 0, sizeof b);
+    b.c = c;
+    memcpy(b.y, y, sizeof b.y);
+    int st = evaluate_at(s, tau0, c->period, params_period(sim_params(s)), &b);
+    memcpy(y1, b.y1, sizeof b.y1);
+    memcpy(M, b.M, sizeof b.M);
+    return st;
+}
+
+int floquet_monodromy(const capsule_params *p, const floquet_config *c, const double y[4],
+                      floquet_result *out)
+{
+    memset(out, 0, sizeof *out);
+    sim_options o = c->opt;
+    o.variational = 1;
+    sim *s = c->period >= 1 ? sim_new(p, &o) : NULL;
+    if (!s)
+        return out->status = CAP_EINVAL;
+    double y1[4];
+    int st = floquet_map(s, c, 0.0, y, y1, out->M);
+    sim_free(s);
+    out->period = c->period;
+    memcpy(out->orbit, y, sizeof out->orbit);
+    out->residual = fmax(fabs(y1[0] - y[0]), fmax(fabs(y1[1] - y[1]), fabs(y1[3] - y[3])));
+    out->progression = (y1[2] - y[2]) / c->period;
+    if (st != CAP_OK)
+        return out->status = st;
+    return out->status = floquet_multipliers(out->M, out);
+}
+
+/* The damped Newton step from cur: CAP_OK with cur replaced by a point of smaller residual,
+ * or CAP_NOCONV / CAP_SINGULAR when none was found. */
+static int newton_step(sim *s, int K, double T, strobe *cur, strobe *try)
+{
+    double dz[3];
+    int st = floquet_newton_dir(cur->y, cur->y1, cur->M, dz);
+    if (st != CAP_OK)
+        return st;
     double lam = 1.0;
     for (int h = 0; h < 12; h++, lam *= 0.5) {
         memcpy(try->y, cur->y, sizeof try->y);

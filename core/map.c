@@ -47,7 +47,7 @@ static int item_run(void *user, size_t k, runner_ctx *x)
         return CAP_OK;
     }
     steady_summary s;
-    int st = runner_steady(&p, &c->run, NULL, x, &s);
+    int st = runner_steady(&p, &c->run, NULL, NULL, x, &s);
     pt->status = s.status;
     pt->avg_progression = s.avg_progression;
     pt->stick_fraction = s.stick_fraction;

@@ -56,13 +56,13 @@ int runner_cancel_hook(void *x)
     return runner_stopped(x);
 }
 
-int runner_steady(const capsule_params *p, const run_config *rc, const double *y0, runner_ctx *x,
-                  steady_summary *s)
+int runner_steady(const capsule_params *p, const run_config *rc, const double *y0,
+                  const analysis_hint *hint, runner_ctx *x, steady_summary *s)
 {
     run_config own = *rc;
     own.progress = runner_tau_hook;
     own.progress_user = x;
-    analysis_run(p, &own, y0, s, NULL);
+    analysis_run_hint(p, &own, y0, hint, s, NULL);
     return s->status == CAP_CANCELLED ? CAP_CANCELLED : CAP_OK;
 }
 

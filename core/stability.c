@@ -22,7 +22,9 @@ int stability_columns(const capsule_params *p, const run_config *rc, const stead
     double y0[4];
     memcpy(y0, s->final_state, sizeof y0);
     y0[2] = 0.0;
-    if (s->period > 0) {
+    if (s->landed && s->land.period == s->period && s->land.m_off <= 1e-9) {
+        *max_multiplier = s->land.mod[0]; /* the orbit the run landed on (landing.h) */
+    } else if (s->period > 0) {
         floquet_config fc;
         floquet_config_default(&fc);
         fc.period = s->period;
@@ -68,6 +70,7 @@ int stability_point(const capsule_params *p, const run_config *rc, const steady_
         ac.opt = rc->opt;
         ac.cancel = cancel;
         ac.cancel_user = cancel_user;
+        ac.rough_multipliers = 1; /* a brief's max_multiplier: within about 1e-5 is enough */
         st = attractor_brief_run(p, &ac, s, b);
     }
     return st;

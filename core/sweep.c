@@ -64,7 +64,8 @@ static void point_blank(sweep_point *pt)
  * field of pt and done = 1: the one place a summary becomes a point, so a new column is one
  * line here. A run the context stops leaves the point blank (CAP_CANCELLED).
  */
-static int point_run(const job *j, sweep_point *pt, const double *y0, runner_ctx *x)
+static int point_run(const job *j, sweep_point *pt, const double *y0, const analysis_hint *hint,
+                     runner_ctx *x)
 {
     const sweep_config *c = j->c;
     capsule_params p = *j->base;
@@ -75,7 +76,7 @@ static int point_run(const job *j, sweep_point *pt, const double *y0, runner_ctx
         return CAP_OK;
     }
     steady_summary s;
-    int st = runner_steady(&p, &c->run, y0, x, &s);
+    int st = runner_steady(&p, &c->run, y0, hint, x, &s);
     pt->status = s.status;
     pt->status_tau = s.status_tau;
     pt->avg_progression = s.avg_progression;
@@ -108,16 +109,41 @@ static int point_run(const job *j, sweep_point *pt, const double *y0, runner_ctx
     return CAP_OK;
 }
 
+/*
+ * Follow mode's warm start (analysis_hint): the orbit of point k predicted from the points
+ * before it, whose final states lie on their orbits when their runs converged. A 1-cycle's
+ * point is the secant through the last two; a longer cycle's the last one's (the next run
+ * starts there, so its point two cycles on has the same phase). NULL: no prediction.
+ */
+static const analysis_hint *follow_hint(const sweep_point *pts, size_t k, analysis_hint *h)
+{
+    const sweep_point *a = k >= 1 ? &pts[k - 1] : NULL, *b = k >= 2 ? &pts[k - 2] : NULL;
+    if (!a || a->status != CAP_OK || a->cycle <= 0 || a->period <= 0)
+        return NULL;
+    h->period = a->period;
+    memcpy(h->y, a->final_state, sizeof h->y);
+    if (a->period == 1 && b && b->status == CAP_OK && b->cycle > 0 && b->period == 1 &&
+        b->value != a->value) {
+        double t = (pts[k].value - a->value) / (a->value - b->value);
+        for (int i = 0; i < 4; i++)
+            if (i != 2)
+                h->y[i] += t * (a->final_state[i] - b->final_state[i]);
+    }
+    return h;
+}
+
 static int item_run(void *user, size_t i, runner_ctx *x)
 {
     job *j = user;
     if (!j->follow)
-        return point_run(j, &j->r->pts[i], NULL, x);
+        return point_run(j, &j->r->pts[i], NULL, NULL, x);
     const double *prev = NULL;
     for (size_t k = 0; k < j->count[i]; k++) {
         size_t q = j->first[i] + k;
         sweep_point *pt = &j->r->pts[q];
-        if (point_run(j, pt, prev, x) != CAP_OK)
+        analysis_hint h;
+        if (point_run(j, pt, prev, prev ? follow_hint(j->r->pts + j->first[i], k, &h) : NULL, x) !=
+            CAP_OK)
             return CAP_CANCELLED;
         runner_point(x, q);
         /* a failed run hands no state on: the next value starts fresh */

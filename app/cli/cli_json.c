@@ -22,6 +22,9 @@ void cli_json_transient(json_writer *w, const run_config *rc, const steady_summa
     json_int(w, "max", rc->transient_max > 0 ? rc->transient_max : ANALYSIS_TRANSIENT_MAX);
     json_int(w, "fallback", rc->transient);
     json_bool(w, "from_cycle", s->from_cycle);
+    json_bool(w, "landed", s->landed);
+    json_int(w, "land_tries", s->land_tries);
+    json_int(w, "newton_evaluations", s->landed ? s->land.evaluations : 0);
     json_end(w);
 }
 

@@ -128,8 +128,10 @@ static int write_csv(const char *path, const cli_run *r, const basins_config *c,
         return -1;
     }
     FILE *f = af.f;
-    fprintf(f, "# capsule basins: %d x %d, %d + %d periods, %s tol %g; attractors %s\n", b->nx,
-            b->ny, r->rc.transient, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol,
+    char tr[192];
+    cli_transient_policy(tr, sizeof tr, &r->rc);
+    fprintf(f, "# capsule basins: %d x %d, %s, %s tol %g; attractors %s\n", b->nx, b->ny, tr,
+            r->rc.opt.method->name, r->rc.opt.tol,
             b->starts > 1     ? "counted per cell by orbit over its starts"
             : b->cat.by_state ? "by orbit"
                               : "by kind");
@@ -275,6 +277,8 @@ static void print_json(const basins_args *a, const basins_result *b)
     print_axis(&w, "y", &a->c.y);
     json_bool(&w, "by_state", b->cat.by_state);
     json_int(&w, "transient", r->rc.transient);
+    json_bool(&w, "converge", r->rc.converge);
+    json_bool(&w, "land", r->rc.converge && r->rc.land);
     json_int(&w, "periods", r->rc.periods);
     cli_json_method(&w, &r->rc);
     json_params(&w, "params", &r->p);
@@ -300,9 +304,11 @@ static void print_text(const basins_args *a, const basins_result *b)
     char each[64] = "starts";
     if (b->starts > 1)
         snprintf(each, sizeof each, "cells of %d starts each", b->starts);
-    printf("# basins over %s x %s, %d x %d %s, %d + %d periods, %s tol %g\n",
+    char tr[192];
+    cli_transient_policy(tr, sizeof tr, &r->rc);
+    printf("# basins over %s x %s, %d x %d %s, %s, %s tol %g\n",
            params_info((size_t)a->c.x.param)->name, params_info((size_t)a->c.y.param)->name, b->nx,
-           b->ny, each, r->rc.transient, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol);
+           b->ny, each, tr, r->rc.opt.method->name, r->rc.opt.tol);
     printf("# %s; multipliers of the reduced state (theta, theta', X')\n",
            b->starts > 1     ? "census: grouped by kind (speed, multipliers: the first run that "
                                "reached it); each cell counts its own by orbit"
@@ -424,7 +430,7 @@ static const cli_output basins_outputs[] = {{"--csv", offsetof(basins_args, csv)
 static const cli_command basins_command = {
     .entry = &cmd_basins_entry,
     .run = offsetof(basins_args, r),
-    .task = CLI_TASK_TRAJ,
+    .task = CLI_TASK_BASINS,
     .flags = CLI_EXACT | CLI_JSON, /* the attractors' multipliers: stability's rule */
     .defaults = basins_defaults,
     .check = basins_check,
