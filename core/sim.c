@@ -271,14 +271,6 @@ static int trial_step(sim *s, sim_rhs_ctx *c, stepper_rhs fn, double tau_end, do
     const stepper_type *m = s->o.method;
     double rem = tau_end - s->tau;
     double dt = m->adaptive ? fmin(s->h, s->o.max_step) : s->o.dt;
-    *clipped = 0;
-    if (dt >= rem * (1.0 - 1e-12) || rem - dt < 1e-9 * dt) {
-        dt = rem;
-        *clipped = 1;
-    }
-    *dtp = dt;
-    if (!(s->tau + dt > s->tau)) /* a step below tau's rounding: tau would never advance */
-        return fail(s, CAP_STEPSIZE, s->tau);
     c->phase = s->phase;
     if (s->n > STEPPER_DIM) {
         c->damp = s->damp = sim_side_at(s, s->tau, s->y);
@@ -287,7 +279,17 @@ static int trial_step(sim *s, sim_rhs_ctx *c, stepper_rhs fn, double tau_end, do
                 return fail(s, CAP_DELTA, s->tau);
             s->fside = s->damp;
         }
+        if (m->adaptive) /* the tangents' stability, which the control does not see */
+            dt = fmin(dt, sim_tangent_max_step(s));
     }
+    *clipped = 0;
+    if (dt >= rem * (1.0 - 1e-12) || rem - dt < 1e-9 * dt) {
+        dt = rem;
+        *clipped = 1;
+    }
+    *dtp = dt;
+    if (!(s->tau + dt > s->tau)) /* a step below tau's rounding: tau would never advance */
+        return fail(s, CAP_STEPSIZE, s->tau);
     long before = s->w.evals;
     int st = m->step(&s->w, fn, c, s->tau, s->y, s->f, dt, y1, err);
     s->evals += s->w.evals - before;

@@ -73,6 +73,8 @@ void sim_tangent_switch(sim *s, int from, int to);
 void sim_tangent_project(sim *s);
 /* The tangent rows of f = J v at (t, y) in the current phase with damping side damp. */
 int sim_tangent_f(sim *s, double t, const double *y, int damp, double *f);
+/* The longest step the tangents take stably from the current state (HUGE_VAL: no bound). */
+double sim_tangent_max_step(const sim *s);
 /* After a variational step of dt to y1 (f1 valid in the work): the tangents cut at theta' = 0
  * when the step crossed it, f1's tangent rows of the side it ends on (*fside). */
 int sim_tangent_step_end(sim *s, double dt, double *y1, int *fside);

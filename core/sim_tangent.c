@@ -10,6 +10,8 @@
  * there). Each step's tangents use the damping of the side the step starts on, and a step that
  * crosses theta' = 0 has its tangent rows taken again in two pieces cut at the crossing, each
  * with its own side's damping; the state keeps the step's values, so its bits do not change.
+ * Steps are capped where the Jacobian is stiff (sim_tangent_max_step): the control sees only the
+ * state, and a state at rest would let them grow past what the tangents take stably.
  */
 #include "jacobian.h"
 #include "model.h"
@@ -17,6 +19,7 @@
 #include "sim_impl.h"
 #include "status.h"
 
+#include <math.h>
 #include <string.h>
 
 /* The damping side of a step from (tau, y) in the current phase: fixed for equal nu. */
@@ -119,6 +122,27 @@ int sim_tangent_f(sim *s, double t, const double *y, int damp, double *f)
             f[4 + 3 * j + r] =
                 J[r][0] * y[4 + 3 * j] + J[r][1] * y[5 + 3 * j] + J[r][2] * y[6 + 3 * j];
     return st;
+}
+
+/*
+ * The longest step the tangents can take from the current state: 0.8 of the method's stability
+ * interval (stepper.h stab_real) over the Jacobian's infinity norm, a bound on its spectral
+ * radius. The step-size control looks at the state alone (so that the state keeps a plain run's
+ * bits); with stiff damping (nu = 1e5: an eigenvalue near -nu) a state at rest on its slow
+ * manifold lets the steps grow to the edge of the stability interval, where the explicit method
+ * multiplies the fast tangent by |R| >= 1 each step instead of damping it (one period at
+ * nu = 1e6 made the multiplier exp(-nu T) = 0 into -2014). Below that edge this cap never binds.
+ */
+double sim_tangent_max_step(const sim *s)
+{
+    double x = s->o.method->stab_real, f[3], J[3][3];
+    if (s->n == STEPPER_DIM || !(x > 0) ||
+        jacobian_field(&s->p, s->tau, s->y, s->phase, s->damp, f, J, NULL) != CAP_OK)
+        return HUGE_VAL;
+    double norm = 0;
+    for (int r = 0; r < 3; r++)
+        norm = fmax(norm, fabs(J[r][0]) + fabs(J[r][1]) + fabs(J[r][2]));
+    return norm > 0 ? 0.8 * x / norm : HUGE_VAL;
 }
 
 /* After a variational step of dt to y1 (f1 valid in the work): cut its tangents at theta' = 0

@@ -54,6 +54,11 @@ typedef struct stepper_type {
     const char *help;
     int order;    /* order of the solution */
     int adaptive; /* 1: step() returns an error estimate for step-size control */
+    /* adaptive: the method's stability interval on the negative real axis, |R(-x)| <= 1 for
+     * 0 <= x <= stab_real (R its stability polynomial); 0: not given. The step-size control
+     * keeps a stiff state inside it, not its tangents: a variational run caps its steps by it
+     * (sim_tangent_max_step) */
+    double stab_real;
     /*
      * One step of the work's n components from (t, y) with derivative f0 = f(t, y) to
      * y1 = y(t + dt). Adaptive methods write the local error estimate into err. Returns 0,

@@ -316,6 +316,7 @@ const stepper_type stepper_dop853 = {
     .help = "Dormand-Prince 8(5,3), adaptive, 7th-order dense output (default)",
     .order = 8,
     .adaptive = 1,
+    .stab_real = 6.39, /* measured: |R(-x)| first exceeds 1 there */
     .step = step,
     .dense = dense,
     .dense_prep = dense_prep,

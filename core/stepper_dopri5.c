@@ -109,6 +109,7 @@ const stepper_type stepper_dopri5 = {
     .help = "Dormand-Prince 5(4), adaptive, 4th-order dense output",
     .order = 5,
     .adaptive = 1,
+    .stab_real = 3.31, /* measured: |R(-x)| first exceeds 1 there */
     .step = step,
     .dense = dense,
 };

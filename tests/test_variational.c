@@ -7,7 +7,8 @@
  * where the tangents are cut at theta' = 0) and with the rigid normal force. At a stuck start
  * X' is annihilated: Phi's X' row is zero and its X' column is (0, -cos theta, 0), which the
  * finite differences of a kick in X' (a slip that ends at once) confirm. friction = sign is
- * refused.
+ * refused. With stiff damping (nu = 1e5) Phi stays the map's derivative: the fast tangent is not
+ * amplified by steps the state's control lets grow past the method's stability interval.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -231,6 +232,50 @@ static void stuck_start(void **state)
     assert_true(fabs(Phi[6]) + fabs(Phi[7]) + fabs(Phi[8]) == 0.0); /* stuck again at T */
 }
 
+/* Stiff damping (nu = 1e4, 1e5): a pendulum held at rest by its damping, the capsule stuck.
+ * Its multipliers are 1 - O(rho T/nu) (the slow creep of theta), exp(-nu T) = 0 (theta') and
+ * 0 (X', stuck). The step-size control sees the state, which sits on its slow manifold, so the
+ * steps grow to the edge of the method's stability interval; the tangents' fast column must
+ * not be amplified there (sim_tangent_max_step): before, one period at nu = 1e5 gave Phi a
+ * theta' column of 52 and the stability command |mu_1| = 52. */
+static void stiff_damping(void **state)
+{
+    (void)state;
+    const double nus[2] = {1e4, 1e5};
+    const stepper_type *methods[2] = {&stepper_dop853, &stepper_dopri5};
+    for (int k = 0; k < 2; k++)
+        for (int m = 0; m < 2; m++) {
+            capsule_params p;
+            ps2(&p, nus[k], 0.01);
+            double T = params_period(&p), Phi[9];
+            /* the rest angle where rho theta = sin theta + h cos(omega tau) averages out, near
+             * the state capsule stability finds (0.78668, 1e-6 nu / 1e6, 0) */
+            double y[4] = {0.7866830714, 1.0 / nus[k], 0, 0};
+            var_phi(&p, methods[m], 0.0, y, T, Phi);
+            double err = 0, amax = 0;
+            for (int j = 0; j < 3; j++) {
+                double col[3];
+                fd_column(&p, 0.0, y, T, j, j < 2 ? 1e-6 : 1e-7, j < 2, col);
+                for (int r = 0; r < 3; r++) {
+                    err = fmax(err, fabs(col[r] - Phi[3 * r + j]) / fmax(1.0, fabs(col[r])));
+                    amax = fmax(amax, fabs(Phi[3 * r + j]));
+                }
+            }
+            print_message("nu %g %s: |Phi - FD| %.2g, max |Phi| %.4f, Phi_00 %.9f\n", nus[k],
+                          methods[m]->name, err, amax, Phi[0]);
+            assert_true(err <= 1e-5);
+            assert_true(amax < 1.5);
+            /* the slow multiplier creeps just below 1; a kick of theta' leaves theta moved by
+             * about 1/nu and theta' back at rest, so the (theta, theta') block's determinant,
+             * the product of the two multipliers, is 0 to rounding; stuck: the X' row is 0 */
+            double det = Phi[0] * Phi[4] - Phi[1] * Phi[3];
+            print_message("  Phi_01 %.3g Phi_11 %.3g det %.3g\n", Phi[1], Phi[4], det);
+            assert_true(Phi[0] < 1 && Phi[0] > 1 - 10 * p.rho * T / nus[k]);
+            assert_true(fabs(Phi[1]) < 2 / nus[k] && fabs(Phi[4]) < 1e-6 && fabs(det) < 1e-9);
+            assert_true(Phi[6] == 0 && Phi[7] == 0 && Phi[8] == 0);
+        }
+}
+
 static void refused_and_toggled(void **state)
 {
     (void)state;
@@ -266,9 +311,8 @@ static void refused_and_toggled(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(same_bits),
-        cmocka_unit_test(phi_against_differences),
-        cmocka_unit_test(stuck_start),
+        cmocka_unit_test(same_bits),           cmocka_unit_test(phi_against_differences),
+        cmocka_unit_test(stuck_start),         cmocka_unit_test(stiff_damping),
         cmocka_unit_test(refused_and_toggled),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
