@@ -344,19 +344,25 @@ int cli_run_finish(cli_run *r)
         cli_error("%s", err);
         return -1;
     }
-    if (r->task != CLI_TASK_TRAJ && !(r->given & CLI_GIVEN_TOL) && !(r->ps.tol > 0))
-        r->rc.opt.tol = r->task == CLI_TASK_SWEEP ? CLI_SWEEP_TOL : CLI_RUN_TOL;
-    if (r->task != CLI_TASK_TRAJ && !(r->given & CLI_GIVEN_TRANSIENT) &&
-        !(r->have_preset && r->ps.converge == 0)) {
-        r->rc.converge = 1;
-        char b[32]; /* 10 x tol, with the digits tol was given with (1e-10, not 9.99...e-11) */
-        snprintf(b, sizeof b, "%.12g", 10 * r->rc.opt.tol);
-        r->rc.conv_tol = strtod(b, NULL);
-        r->rc.from_cycle = r->task == CLI_TASK_SWEEP;
-        if (r->task == CLI_TASK_SWEEP)
-            r->rc.coarse_tol = CLI_SWEEP_COARSE_TOL;
-    }
+    cli_task_config(&r->rc, r->task, r->given, r->have_preset ? &r->ps : NULL);
     return 0;
+}
+
+void cli_task_config(run_config *rc, int task, unsigned given, const preset *ps)
+{
+    if (task == CLI_TASK_TRAJ)
+        return;
+    if (!(given & CLI_GIVEN_TOL) && !(ps && ps->tol > 0))
+        rc->opt.tol = task == CLI_TASK_SWEEP ? CLI_SWEEP_TOL : CLI_RUN_TOL;
+    if (!(given & CLI_GIVEN_TRANSIENT) && !(ps && ps->converge == 0)) {
+        rc->converge = 1;
+        char b[32]; /* 10 x tol, with the digits tol was given with (1e-10, not 9.99...e-11) */
+        snprintf(b, sizeof b, "%.12g", 10 * rc->opt.tol);
+        rc->conv_tol = strtod(b, NULL);
+        rc->from_cycle = task == CLI_TASK_SWEEP;
+        if (task == CLI_TASK_SWEEP)
+            rc->coarse_tol = CLI_SWEEP_COARSE_TOL;
+    }
 }
 
 int cli_run_work(const cli_run *r, double runs)
@@ -380,39 +386,53 @@ static void duration(double s, char *buf, size_t len)
         snprintf(buf, len, "longer than anyone can wait");
 }
 
-int cli_work_check(const cli_run *r, const capsule_params *p, double runs, double tau_span,
-                   double bytes)
+int cli_work_text(const sim_options *o, int no_work_limit, const capsule_params *p, double runs,
+                  double tau_span, double bytes, char *msg, size_t len)
 {
-    const sim_options *o = &r->rc.opt;
     if (!work_step_advances(p, o, tau_span)) {
         if (o->method && !o->method->adaptive)
-            cli_error("the step dt = %g is too small for tau up to %.6g, where tau's rounding is "
-                      "%.3g (it would not advance, or only by a few roundings): use a larger "
-                      "--dt or a shorter run",
-                      o->dt > 0 ? o->dt : params_period(p) / 1000, tau_span,
-                      work_tau_rounding(tau_span));
+            snprintf(msg, len,
+                     "the step dt = %g is too small for tau up to %.6g, where tau's rounding is "
+                     "%.3g (it would not advance, or only by a few roundings): use a larger "
+                     "--dt or a shorter run",
+                     o->dt > 0 ? o->dt : params_period(p) / 1000, tau_span,
+                     work_tau_rounding(tau_span));
         else
-            cli_error("the run ends at tau = %.3g (T = 2 pi/omega = %.3g), where tau's rounding "
-                      "%.3g is too coarse for the motion's steps: a larger omega or fewer periods",
-                      tau_span, params_period(p), work_tau_rounding(tau_span));
+            snprintf(msg, len,
+                     "the run ends at tau = %.3g (T = 2 pi/omega = %.3g), where tau's rounding "
+                     "%.3g is too coarse for the motion's steps: a larger omega or fewer periods",
+                     tau_span, params_period(p), work_tau_rounding(tau_span));
         return -1;
     }
-    if (r->no_work_limit)
+    if (no_work_limit)
         return 0;
     double evals = runs * work_estimate(p, o, tau_span);
     if (!(evals <= WORK_LIMIT_EVALS)) {
         char d[64];
         duration(evals / 1.5e7, d, sizeof d);
-        cli_error("this needs about %.2g rhs evaluations (%s on one core), far above the limit "
-                  "of %.0e: shorten it (--periods, --transient, --steps, a larger --dt or --tol) "
-                  "or give --no-work-limit",
-                  evals, d, WORK_LIMIT_EVALS);
+        snprintf(msg, len,
+                 "this needs about %.2g rhs evaluations (%s on one core), far above the limit "
+                 "of %.0e: shorten it (--periods, --transient, --steps, a larger --dt or --tol) "
+                 "or give --no-work-limit",
+                 evals, d, WORK_LIMIT_EVALS);
         return -1;
     }
     if (!(bytes <= CLI_MEMORY_LIMIT)) {
-        cli_error("this would hold about %.2g GB of results in memory, above the limit of %.0f "
-                  "GB: record fewer periods or values, or give --no-work-limit",
-                  bytes / 1e9, CLI_MEMORY_LIMIT / 1e9);
+        snprintf(msg, len,
+                 "this would hold about %.2g GB of results in memory, above the limit of %.0f "
+                 "GB: record fewer periods or values, or give --no-work-limit",
+                 bytes / 1e9, CLI_MEMORY_LIMIT / 1e9);
+        return -1;
+    }
+    return 0;
+}
+
+int cli_work_check(const cli_run *r, const capsule_params *p, double runs, double tau_span,
+                   double bytes)
+{
+    char msg[512];
+    if (cli_work_text(&r->rc.opt, r->no_work_limit, p, runs, tau_span, bytes, msg, sizeof msg)) {
+        cli_error("%s", msg);
         return -1;
     }
     return 0;

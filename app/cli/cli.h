@@ -86,6 +86,12 @@ int cli_sweep_check(cli_run *r);
  */
 int cli_run_finish(cli_run *r);
 
+/* The defaults of task for run options rc as parsed (the preset's and the command line's
+ * settings applied; given: CLI_GIVEN_* bits; ps: the preset, NULL without one): what
+ * cli_run_finish applies to a command's own task, and what the explorer (a CLI_TASK_TRAJ
+ * command) gives its sweeps, so they run as capsule sweep would with the same options. */
+void cli_task_config(run_config *rc, int task, unsigned given, const preset *ps);
+
 /*
  * Refuse work that cannot finish or would take far too long: `runs` integrations of tau_span
  * each at parameters p (the worst end of a sweep or map) holding `bytes` of results. A step
@@ -95,6 +101,10 @@ int cli_run_finish(cli_run *r);
  */
 int cli_work_check(const cli_run *r, const capsule_params *p, double runs, double tau_span,
                    double bytes);
+/* cli_work_check's test with integration o, without printing: 0, or -1 with the sentence it
+ * prints in msg (the explorer shows it for a value it refuses). */
+int cli_work_text(const sim_options *o, int no_work_limit, const capsule_params *p, double runs,
+                  double tau_span, double bytes, char *msg, size_t len);
 /* cli_work_check for `runs` runs of r's transient + periods at r's parameters. */
 int cli_run_work(const cli_run *r, double runs);
 #define CLI_MEMORY_LIMIT (2.0 * 1024 * 1024 * 1024)

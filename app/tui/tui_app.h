@@ -18,6 +18,7 @@
 #include "tui_model.h"
 #include "tui_msg.h"
 #include "tui_record.h"
+#include "tui_motion.h"
 #include "tui_stab.h"
 #include "tui_sweep.h"
 
@@ -96,7 +97,8 @@ typedef struct explorer_jobs {
     int ps_sweep_param;
     double ps_sweep_from, ps_sweep_to;
     int ps_sweep_ic, ps_sweep_steps, ps_sweep_dir;
-    tui_stability stab; /* the status line's stability slot (tui_stab.h fills it) */
+    tui_stability stab; /* the stability job's answer for the run now (tui_stab.h) */
+    tui_motion motion;  /* what the status line says of the motion (tui_motion.h) */
     tui_stab stabw;     /* the background job that finds it */
 } explorer_jobs;
 

@@ -9,6 +9,7 @@
 #define _XOPEN_SOURCE_EXTENDED 1
 #include "analysis.h"
 #include "tui_clock.h"
+#include "tui_motion.h"
 #include "tui_draw.h"
 #include "tui_paint.h"
 #include "tui_panes.h"
@@ -206,98 +207,71 @@ static void draw_panel(explorer *ex)
     }
 }
 
-/* The stability slot of the status line (tui_stab.h fills ex->jobs.stab): the largest |Floquet
- * multiplier| of the orbit when a period is found, else the largest Lyapunov exponent; the
- * attractor's id and its direction of travel. Empty while nothing is known. */
-static void stability_piece(const explorer *ex, int compact, char *out, size_t len)
+/* piece padded on the right to `cols` display columns */
+static void pad_to(const explorer *ex, char *piece, size_t len, int cols)
 {
-    const tui_stability *b = &ex->jobs.stab;
-    out[0] = '\0';
-    char at[64] = "";
-    if (b->attractor[0])
-        snprintf(at, sizeof at, compact ? " %s%s" : " · %s %s", b->attractor,
-                 b->direction > 0   ? (ex->view.utf8 ? "→" : ">")
-                 : b->direction < 0 ? (ex->view.utf8 ? "←" : "<")
-                                    : (compact ? "" : "standing"));
-    const char *mu = ex->view.utf8 ? "|μ₁|" : "|mu1|", *la = ex->view.utf8 ? "λ₁" : "lambda1";
-    if (isfinite(b->multiplier))
-        snprintf(out, len, compact ? "%s %.3f%s%s" : "%s %.4f %s%s", mu, b->multiplier,
-                 compact ? "" : (b->multiplier < 1 ? "stable" : "unstable"), at);
-    else if (isfinite(b->lyapunov))
-        snprintf(out, len, compact ? "%s %+.3f%s" : "%s %+.4f%s", la, b->lyapunov,
-                 compact ? (b->chaotic ? " chaos" : "")
-                         : (b->chaotic ? " chaotic" : " (no period)"));
+    int w = tui_shown_width(ex, piece);
+    size_t n = strlen(piece);
+    while (w < cols && n + 1 < len) {
+        piece[n++] = ' ';
+        w++;
+    }
+    piece[n] = '\0';
 }
 
-/* Status text: pieces by priority, joined and cut to width. The detected period is "period-1
- * orbit" (the period elapsed count is the title's "cycle"). */
+/*
+ * Status text: the average progression, the stuck share, the motion (tui_motion.h: settling, or
+ * what it settled on), the method and the frame rate. The form depends on the width alone and
+ * every piece keeps a fixed width, so the line never switches between layouts as the numbers
+ * change (issue 23.8); pieces are dropped from the end when even the form is too wide.
+ */
 void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, size_t len)
 {
-    char piece[7][160];
+    int form = width >= 112 ? 0 : width >= 96 ? 1 : 2;
+    char piece[5][160];
     int np = 0;
-    if (st->n >= 1) {
-        snprintf(piece[np++], sizeof piece[0],
-                 "avg %+.5f l/period · %+.3f cm/period · %+.3f cm/s (%d T)", st->avg,
-                 analysis_cm_per_period(&ex->run.p, st->avg),
-                 analysis_velocity_cm_s(&ex->run.p, st->avg), st->n);
-        snprintf(piece[np++], sizeof piece[0], "stuck %5.1f%%", 100 * st->stick);
-    } else {
-        snprintf(piece[np++], sizeof piece[0], "avg —  (after the first whole period)");
-        snprintf(piece[np++], sizeof piece[0], "stuck   —");
+    const capsule_params *p = &ex->run.p;
+    double cms = st->n >= 1 ? analysis_velocity_cm_s(p, st->avg) : NAN;
+    double cmT = st->n >= 1 ? analysis_cm_per_period(p, st->avg) : NAN;
+    const char *dash = ex->view.utf8 ? "—" : "-";
+    char a[40], b[40], c[40];
+    tui_fmt_fixed(a, sizeof a, st->avg, 9, 5);
+    tui_fmt_fixed(b, sizeof b, cmT, 7, 3);
+    tui_fmt_fixed(c, sizeof c, cms, 7, 3);
+    if (st->n < 1) {
+        snprintf(a, sizeof a, "%9s", dash);
+        snprintf(b, sizeof b, "%7s", dash);
+        snprintf(c, sizeof c, "%7s", dash);
     }
-    if (st->period > 0)
-        snprintf(piece[np++], sizeof piece[0], "period-%d orbit", st->period);
-    else if (st->period == 0)
-        snprintf(piece[np++], sizeof piece[0], "no period ≤ %d", ANALYSIS_MAX_PERIOD);
+    if (form == 0)
+        snprintf(piece[np++], sizeof piece[0], "avg %s l/T · %s cm/T · %s cm/s", a, b, c);
+    else if (form == 1)
+        snprintf(piece[np++], sizeof piece[0], "avg %s l/T · %s cm/s", a, c);
     else
-        snprintf(piece[np++], sizeof piece[0], "period …");
-    stability_piece(ex, 0, piece[np], sizeof piece[0]);
-    if (piece[np][0])
-        np++;
-    snprintf(piece[np++], sizeof piece[0], "%s", ex->run.method);
-    snprintf(piece[np++], sizeof piece[0], "%3.0f fps", ex->run.fps);
-    /* All pieces; a medium form; the compact one, dropping pieces from the end. */
-    for (int pass = 0; pass < 3; pass++) {
-        if (pass == 1 && st->n >= 1) {
-            snprintf(piece[0], sizeof piece[0], "avg %+.5f l/T · %+.3f cm/T · %+.3f cm/s", st->avg,
-                     analysis_cm_per_period(&ex->run.p, st->avg),
-                     analysis_velocity_cm_s(&ex->run.p, st->avg));
-            snprintf(piece[1], sizeof piece[0], "stuck %4.1f%%", 100 * st->stick);
+        snprintf(piece[np++], sizeof piece[0], "avg %s %scm/s", a, c);
+    if (st->n >= 1)
+        snprintf(piece[np++], sizeof piece[0], form < 2 ? "stuck %5.1f%%" : "stuck %3.0f%%",
+                 100 * st->stick);
+    else
+        snprintf(piece[np++], sizeof piece[0], form < 2 ? "stuck %5s " : "stuck %3s ", dash);
+    tui_motion_text(&ex->jobs.motion, form == 2, ex->view.utf8, piece[np], sizeof piece[0]);
+    pad_to(ex, piece[np++], sizeof piece[0], form == 2 ? TUI_MOTION_COMPACT : TUI_MOTION_WIDTH);
+    snprintf(piece[np++], sizeof piece[0], "%s",
+             form < 2             ? ex->run.method
+             : ex->run.opt.method ? ex->run.opt.method->name
+                                  : "dop853");
+    if (form == 0)
+        snprintf(piece[np++], sizeof piece[0], "%3.0f fps", ex->run.fps);
+    for (int keep = np; keep >= 1; keep--) {
+        char buf[1024] = "";
+        for (int i = 0; i < keep; i++) {
+            if (i)
+                strcat(buf, " │ ");
+            strcat(buf, piece[i]);
         }
-        if (pass == 2) {
-            /* The compact form, for 80 columns. */
-            int k = 0;
-            if (st->n >= 1) {
-                snprintf(piece[k++], sizeof piece[0], "avg %+.5f l/T %+.3f cm/s", st->avg,
-                         analysis_velocity_cm_s(&ex->run.p, st->avg));
-                snprintf(piece[k++], sizeof piece[0], "stuck %3.0f%%", 100 * st->stick);
-            } else {
-                k = 2;
-            }
-            if (st->period > 0)
-                snprintf(piece[k++], sizeof piece[0], "period-%d", st->period);
-            else
-                snprintf(piece[k++], sizeof piece[0], "%s",
-                         st->period == 0 ? "no period" : "period …");
-            stability_piece(ex, 1, piece[k], sizeof piece[0]);
-            if (piece[k][0])
-                k++;
-            snprintf(piece[k++], sizeof piece[0], "%s",
-                     ex->run.opt.method ? ex->run.opt.method->name : "dop853");
-            snprintf(piece[k++], sizeof piece[0], "%.0ffps", ex->run.fps);
-            np = k;
-        }
-        for (int keep = np; keep >= (pass < 2 ? np - 1 : 1); keep--) {
-            char buf[1024] = "";
-            for (int i = 0; i < keep; i++) {
-                if (i)
-                    strcat(buf, " │ ");
-                strcat(buf, piece[i]);
-            }
-            if (tui_shown_width(ex, buf) <= width || keep == 1) {
-                snprintf(out, len, " %s", buf);
-                return;
-            }
+        if (tui_shown_width(ex, buf) <= width || keep == 1) {
+            snprintf(out, len, " %s", buf);
+            return;
         }
     }
 }

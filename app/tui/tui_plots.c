@@ -72,7 +72,9 @@ void tui_draw_phase(explorer *ex, const tui_stats *st)
         ex->view.rx.valid = ex->view.ry.valid = 0;
         ex->view.range_mode = ex->view.ui.plot;
     }
-    double periods = st->period > 0 ? 2.0 * st->period : 4.0;
+    (void)st;
+    int per = ex->jobs.motion.period;
+    double periods = per > 0 ? 2.0 * per : 4.0;
     if (periods < 4)
         periods = 4;
     if (periods > 32)

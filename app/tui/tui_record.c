@@ -3,7 +3,8 @@
  * step: it hands over the samples and the Poincare points (each with the time stuck since the
  * previous one) that fall inside it; here they go into rings that keep the newest ones.
  * Averages use only points since the last change, so a new parameter value starts its own
- * statistics.
+ * statistics; so does the convergence test (core/converge.c), which says, as it does for the
+ * transient of capsule run, whether the run has settled.
  */
 #include "tui_record.h"
 #include "analysis.h"
@@ -24,6 +25,35 @@ static int push_sample(void *user, double tau, const double y[4], int phase)
     return 0;
 }
 
+/* The convergence test's verdict after each point, by analysis_run's rule for its transient,
+ * kept once given: converged; or still settling while fewer than settle_min periods have passed
+ * (and 16 at least), or while the map contracts and its estimate says the tolerance is in reach
+ * within settle_max; else given up. */
+static void judge(tui_record *r)
+{
+    if (r->cycle || r->gave_up)
+        return;
+    if (r->cv.cycle) {
+        r->cycle = r->cv.cycle;
+        return;
+    }
+    int nmin = r->settle_min > 0 ? r->settle_min : 100;
+    int nmax = r->settle_max > 0 ? r->settle_max : ANALYSIS_TRANSIENT_MAX;
+    long n = r->pc_since - 1; /* periods since the change (its first point is its start) */
+    if (n >= nmax ||
+        (n >= nmin && n > 16 && !(r->cv.contracting && n + converge_eta(&r->cv) <= nmax)))
+        r->gave_up = 1;
+}
+
+/* The convergence test starts again (a reset or a change: the points before are another
+ * motion's). */
+static void settle_reset(tui_record *r)
+{
+    converge_init(&r->cv, r->conv_tol > 0 ? r->conv_tol : ANALYSIS_CONV_TOL, ANALYSIS_MAX_PERIOD);
+    r->cycle = 0;
+    r->gave_up = 0;
+}
+
 static int push_pc(void *user, double tau, const double y[4], double stick)
 {
     tui_record *r = user;
@@ -34,6 +64,8 @@ static int push_pc(void *user, double tau, const double y[4], double stick)
     if (r->pcn < TUI_NPC)
         r->pcn++;
     r->pc_since++;
+    converge_push(&r->cv, y);
+    judge(r);
     return 0;
 }
 
@@ -71,6 +103,7 @@ void tui_record_reset(tui_record *r, const capsule_params *p, double tau, const 
     r->pcn = r->pchead = 0;
     r->pc_since = 0;
     r->T = params_period(p);
+    settle_reset(r);
     push_sample(r, tau, y, phase);
     push_pc(r, tau, y, 0.0);
     observe_init(&r->obs);
@@ -94,12 +127,26 @@ void tui_record_retime(tui_record *r, const capsule_params *p, double tau)
         next = tau + dts;
     observe_samples(&r->obs, NULL, next, dts, 0);
     r->pc_since = 0;
+    settle_reset(r);
 }
 
 int tui_record_on_step(void *user, const sim *s, double t0, double t1)
 {
     tui_record *r = user;
     return observe_on_step(&r->obs, s, t0, t1);
+}
+
+/* The convergence test's verdict and estimates into st. */
+static void settled(const tui_record *r, tui_stats *st)
+{
+    st->since = r->pc_since;
+    st->residual = r->cv.residual;
+    st->q = r->cv.q;
+    st->eta = r->cycle ? 0 : converge_eta(&r->cv);
+    st->converged = r->cycle > 0;
+    st->settling = !r->cycle && !r->gave_up;
+    if (st->converged)
+        st->period = r->cycle;
 }
 
 void tui_record_stats(const tui_record *r, tui_stats *st)
@@ -119,11 +166,13 @@ void tui_record_stats(const tui_record *r, tui_stats *st)
             s += pc_stick_back(r, (size_t)k);
         st->stick = s / (n * r->T);
     }
-    /* The period from the newest points only, so the transient's first points do not hide a
-     * settled orbit. */
+    settled(r, st);
+    if (st->settling || st->converged)
+        return;
+    /* given up: the period from the newest points only, so the transient's first points do
+     * not hide a settled orbit */
     int navail = (int)tui_record_npc(r, (size_t)TUI_NPC);
-    if (navail >= 4)
-        st->period = 0;
+    st->period = 0;
     for (int m = 8; m <= 2 * ANALYSIS_MAX_PERIOD; m *= 2) {
         int mm = m < navail ? m : navail;
         if (mm < 4)

@@ -11,6 +11,7 @@
 
 #include <stddef.h>
 
+#include "converge.h"
 #include "observe.h"
 #include "params.h"
 #include "sim.h"
@@ -29,13 +30,31 @@ typedef struct tui_record {
     double pc[TUI_NPC][4], pc_tau[TUI_NPC], pc_stick[TUI_NPC];
     size_t pchead, pcn;
     long pc_since; /* Poincare points since the last change or reset */
+    /* has the run settled? core/converge.c on the Poincare points since the change, as the
+     * transient of capsule run ends (docs/MODEL.md 5): conv_tol (0: ANALYSIS_CONV_TOL), and
+     * the fixed count and the longest wait of analysis_run (0: 100 and ANALYSIS_TRANSIENT_MAX) */
+    converge cv;
+    double conv_tol;
+    int settle_min, settle_max;
+    int cycle;   /* the cycle it converged to since the change (kept once found), 0: not yet */
+    int gave_up; /* the test gave up (kept until the next change) */
 } tui_record;
 
 typedef struct tui_stats {
     int n;        /* periods averaged (0: not one yet) */
     double avg;   /* average progression, l per period (NAN when n = 0) */
     double stick; /* share of those periods spent stuck */
-    int period;   /* detected period 1..32; 0 none; -1 too early to say */
+    /* the period: the cycle the Poincare map converged to; once the convergence test has given
+     * up as analysis_run does (nothing contracts after settle_min periods, or the tolerance is
+     * out of reach within settle_max) the period the newest points repeat with (0: none);
+     * -1 while it settles */
+    int period;
+    int settling;    /* 1: the convergence test has not decided yet */
+    int converged;   /* 1: period is a converged cycle */
+    double residual; /* its estimated distance to the cycle (converge.h; NAN: no estimate) */
+    double q;        /* the contraction per cycle of that estimate (NAN: none) */
+    double eta;      /* periods it still expects to need (HUGE_VAL: nothing contracts) */
+    long since;      /* Poincare points since the change */
 } tui_stats;
 
 /* Start afresh at (tau, y) in `phase` (tau should be a multiple of T, as after a reset). */
@@ -51,8 +70,9 @@ const double *tui_record_pc(const tui_record *r, size_t k);
 /* Samples covering the last `periods` periods; Poincare points since the change, at most max. */
 size_t tui_record_trail(const tui_record *r, double periods);
 size_t tui_record_npc(const tui_record *r, size_t max);
-/* Averages over the last TUI_WIN periods since the change, and the period of the newest
- * Poincare points (windows of 8, 16, 32, 64, smallest first). */
+/* Averages over the last TUI_WIN periods since the change, and whether the run has settled:
+ * the converged cycle, or once the test gave up the period of the newest Poincare points
+ * (windows of 8, 16, 32, 64, smallest first). */
 void tui_record_stats(const tui_record *r, tui_stats *st);
 
 #endif

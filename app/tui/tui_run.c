@@ -13,6 +13,7 @@
 #include "tui_draw.h"
 
 #include <curses.h>
+#include <term.h>
 #include <fcntl.h>
 #include <langinfo.h>
 #include <math.h>
@@ -236,6 +237,8 @@ static void explorer_loop(explorer *ex, double fps_target, double bench_secs, tu
         tui_strip_update(&ex->run.strip, st.avg, st.n);
         tui_stab_frame(&ex->jobs.stabw, &ex->run.p, &ex->run.opt, &ex->run.rec, &st,
                        ex->run.status != 0, &ex->jobs.stab);
+        tui_motion_of(&st, &ex->jobs.stab, ex->run.p.friction, ex->run.status != 0,
+                      &ex->jobs.motion);
         if (ex->jobs.sweep_live && tui_sweep_reap(&ex->jobs.sw) &&
             !atomic_load(&ex->jobs.sw.job.cancel))
             tui_msg(&ex->view.msg, 0, 6, "sweep done: %d values in %.1f s", ex->jobs.sw.ndone,
@@ -300,6 +303,10 @@ static explorer *explorer_new(const tui_config *c, char *err, size_t errlen)
                  ex->run.opt.dt > 0 ? ex->run.opt.dt : params_period(&ex->run.p) / 1000);
     else
         snprintf(ex->run.method, sizeof ex->run.method, "dop853");
+    /* the run has settled when its Poincare map has converged to 10 x tol, as capsule run's
+     * transient ends (its fixed count the one it falls back to) */
+    ex->run.rec.conv_tol = 10 * (ex->run.opt.tol > 0 ? ex->run.opt.tol : 1e-11);
+    ex->run.rec.settle_min = c->transient > 0 ? c->transient : 100;
     ex->jobs.sweep_transient = c->transient;
     ex->jobs.sweep_periods = c->periods;
     ex->jobs.ps_sweep_param = -1;
@@ -403,9 +410,33 @@ static SCREEN *open_screen(int bench, FILE **bout, FILE **bin)
     return scr;
 }
 
+/* 0 when the terminal TERM names can move the cursor (terminfo's cup), else -1 with why: a
+ * dumb terminal would take keys on a blank screen and leave borders behind (issue 23.4). */
+static int terminal_usable(char *err, size_t errlen)
+{
+    const char *term = getenv("TERM");
+    int e = 0;
+    TERMINAL *saved = cur_term;
+    int ok = term && term[0] && setupterm(term, STDOUT_FILENO, &e) == OK;
+    if (ok) {
+        const char *cup = tigetstr("cup");
+        ok = cup && cup != (char *)-1;
+        del_curterm(cur_term);
+    }
+    set_curterm(saved);
+    if (!ok)
+        snprintf(err, errlen,
+                 "the terminal (TERM=%s) cannot move the cursor, which the explorer needs; run "
+                 "it in one that can (xterm, tmux, screen), or use `capsule run` for text output",
+                 term && term[0] ? term : "unset");
+    return ok ? 0 : -1;
+}
+
 int tui_run(const tui_config *c, tui_outcome *out, char *err, size_t errlen)
 {
     memset(out, 0, sizeof *out);
+    if (c->bench <= 0 && terminal_usable(err, errlen) != 0)
+        return -1;
     explorer *ex = explorer_new(c, err, errlen);
     if (!ex)
         return -1;

@@ -32,8 +32,10 @@ void tui_stab_compute(const capsule_params *p, const sim_options *opt, const dou
                       int period, int (*cancel)(void *), void *user, tui_stability *out)
 {
     unknown(out);
-    if (p->friction == FRICTION_SIGN)
-        return; /* no stick events to linearise */
+    if (p->friction == FRICTION_SIGN) {
+        out->known = 1; /* nothing to know: no stick events to linearise */
+        return;
+    }
     attractor_config c;
     attractor_config_default(&c);
     c.opt = *opt;
@@ -50,6 +52,7 @@ void tui_stab_compute(const capsule_params *p, const sim_options *opt, const dou
     attractor_orbit o;
     if (attractor_identify(p, &c, &s, &o) != CAP_OK)
         return;
+    out->known = 1;
     if (o.cls == ATTR_PERIODIC) {
         out->multiplier = o.mod[0];
         attractor_kind(&o, out->attractor, sizeof out->attractor);

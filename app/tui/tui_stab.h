@@ -21,6 +21,7 @@
 
 /* What the status line says of the motion's stability (NAN / "" / 0 while not known). */
 typedef struct tui_stability {
+    int known;                        /* the job answered (for the run and period asked) */
     double multiplier;                /* largest |Floquet multiplier| of the orbit (NAN: none) */
     double lyapunov;                  /* largest exponent per unit tau, no period (NAN: none) */
     char attractor[ATTRACTOR_ID_LEN]; /* the attractor's id, its kind ("P1+"); "" unknown */
