@@ -14,6 +14,10 @@
 
 int parse_number(const char *text, double *v)
 {
+    /* decimal only: strtod also reads C's hexadecimal floats, which nobody types as a value
+     * (0x1p3 would be 8) */
+    if (strpbrk(text, "xX"))
+        return PARSE_ESYNTAX;
     char *end = NULL;
     double x = strtod(text, &end);
     if (end == text || *end != '\0')

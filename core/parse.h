@@ -12,7 +12,8 @@
 /* What parse_number / parse_whole found wrong (0 = ok). */
 enum { PARSE_OK = 0, PARSE_ESYNTAX, PARSE_ENONFINITE, PARSE_ERANGE };
 
-/* The whole text as a finite double (strtod): PARSE_OK, PARSE_ESYNTAX or PARSE_ENONFINITE. */
+/* The whole text as a finite decimal double (strtod, hexadecimal refused): PARSE_OK,
+ * PARSE_ESYNTAX or PARSE_ENONFINITE. */
 int parse_number(const char *text, double *v);
 /* The whole text as a base-10 long (strtol): PARSE_OK or PARSE_ESYNTAX (also on overflow). */
 int parse_whole(const char *text, long *v);

@@ -415,18 +415,21 @@ static void modes_and_speed(void **state)
     assert_int_equal(u.paused, 0);
     assert_true(tui_ui_key(&u, &p, 'r') & TE_RESET);
     assert_true(tui_ui_key(&u, &p, 'q') & TE_QUIT);
-    /* Speeds: from real time (1x) to max, clamped at both ends. */
+    /* Speeds: from 1/8 of real time to max, clamped at both ends. */
     for (int k = 0; k < 30; k++)
         tui_ui_key(&u, &p, 's');
-    assert_true(tui_speed_factor(u.speed) == 1.0);
+    assert_true(tui_speed_factor(u.speed) == 0.125);
     for (int k = 0; k < 30; k++)
         tui_ui_key(&u, &p, 'f');
     assert_true(tui_speed_factor(u.speed) == 0.0);
     char lab[16];
     tui_speed_label(u.speed, lab, sizeof lab);
     assert_string_equal(lab, "max");
-    tui_speed_label(3, lab, sizeof lab);
+    tui_speed_label(tui_speed_index(8), lab, sizeof lab);
     assert_string_equal(lab, "8x");
+    tui_speed_label(tui_speed_index(0.25), lab, sizeof lab);
+    assert_string_equal(lab, "1/4x");
+    assert_int_equal(tui_speed_index(3), -1);
     /* Plots. */
     tui_ui_key(&u, &p, '2');
     assert_int_equal(u.plot, 1);
@@ -451,7 +454,7 @@ static void modes_and_speed(void **state)
         int fx = tui_ui_key(&u, &p, keys[k]);
         assert_int_equal(u.help, 0);
         assert_int_equal(fx, TE_REDRAW);
-        assert_false(u.editing || u.sweeping || u.prompt);
+        assert_false(u.editing || u.plot == TP_SWEEP || u.prompt);
         assert_int_equal(u.sel, sel);
         assert_memory_equal(&p, &before, sizeof p);
     }
@@ -466,10 +469,17 @@ static void modes_and_speed(void **state)
     assert_true(tui_ui_key(&u, &p, TK_ENTER) & TE_SWEEP);
     assert_false(u.form.open);
     assert_int_equal(u.sweep_req.steps, 81);
-    assert_int_equal(u.sweeping, 1);
+    assert_int_equal(u.plot, TP_SWEEP);
+    /* Esc on the sweep's view asks the explorer to stop it or close the view (tui_act_cancel);
+     * elsewhere it does nothing */
     assert_true(tui_ui_key(&u, &p, TK_ESC) & TE_CANCEL);
-    assert_int_equal(u.sweeping, 0);
+    assert_true(tui_ui_key(&u, &p, '1') & TE_VIEW);
+    assert_int_equal(u.plot, TP_THETA);
     assert_int_equal(tui_ui_key(&u, &p, TK_ESC), TE_NONE);
+    /* 8 asks for the sweep's view again */
+    assert_true(tui_ui_key(&u, &p, '8') & TE_VIEW);
+    assert_int_equal(u.plot, TP_SWEEP);
+    assert_int_equal(u.plot_before, TP_THETA);
 }
 
 static void mouse(void **state)

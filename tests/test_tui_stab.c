@@ -118,6 +118,7 @@ static void live_stability(void **state)
     sc.steps = 5;
     sc.direction = SWEEP_UP;
     sc.threads = 2;
+    sc.attractors = 1;
     analysis_config_default(&sc.run);
     sc.run.transient = 80;
     sc.run.periods = 20;
@@ -131,8 +132,8 @@ static void live_stability(void **state)
     }
     static const char *ids[] = {"P1-", "P1-", "P1+", "P1+", "P1+"};
     for (int k = 0; k < 5; k++) {
-        assert_int_equal(sw.stable[k], 1);
-        assert_string_equal(sw.attr[k], ids[k]);
+        assert_int_equal(sw.pt[k].attractor.stable, 1);
+        assert_string_equal(sw.pt[k].attractor.id, ids[k]);
     }
     assert_int_equal(tui_sweep_free(&sw, 1.0), 0);
 }

@@ -499,13 +499,28 @@ int cli_sweep_check(cli_run *r)
         }
     }
     r->sw.run = r->rc;
+    char msg[512];
+    if (cli_sweep_work_text(&r->p, &r->sw, r->no_work_limit, msg, sizeof msg)) {
+        cli_error("%s", msg);
+        return -1;
+    }
+    return 0;
+}
+
+int cli_sweep_work_text(const capsule_params *base, const sweep_config *sw, int no_work_limit,
+                        char *msg, size_t len)
+{
     /* the work at the costlier end, for every value (twice for both directions) */
-    double runs = (double)r->sw.steps * (r->sw.direction == SWEEP_BOTH ? 2 : 1);
-    double span = (r->rc.transient + (double)r->rc.periods);
+    double runs = (double)sw->steps * (sw->direction == SWEEP_BOTH ? 2 : 1);
+    double span = (sw->run.transient + (double)sw->run.periods);
+    double ends[2] = {sw->from, sw->to};
+    capsule_params q = *base;
     for (int k = 0; k < 2; k++) {
-        params_set(&q, r->sw.param, ends[k]);
-        double bytes = runs * (sizeof(sweep_point) + 8.0 * r->rc.periods);
-        if (cli_work_check(r, &q, runs, span * params_period(&q), bytes))
+        if (params_set(&q, sw->param, ends[k]) != CAP_OK)
+            continue; /* the caller checked the range */
+        double bytes = runs * (sizeof(sweep_point) + 8.0 * sw->run.periods);
+        if (cli_work_text(&sw->run.opt, no_work_limit, &q, runs, span * params_period(&q), bytes,
+                          msg, len))
             return -1;
     }
     return 0;

@@ -105,6 +105,9 @@ int cli_work_check(const cli_run *r, const capsule_params *p, double runs, doubl
  * prints in msg (the explorer shows it for a value it refuses). */
 int cli_work_text(const sim_options *o, int no_work_limit, const capsule_params *p, double runs,
                   double tau_span, double bytes, char *msg, size_t len);
+/* The same for sweep sw from base (cli_sweep_check's: every value, both ends' cost). */
+int cli_sweep_work_text(const capsule_params *base, const sweep_config *sw, int no_work_limit,
+                        char *msg, size_t len);
 /* cli_work_check for `runs` runs of r's transient + periods at r's parameters. */
 int cli_run_work(const cli_run *r, double runs);
 #define CLI_MEMORY_LIMIT (2.0 * 1024 * 1024 * 1024)
@@ -192,6 +195,10 @@ int cli_csv_stream_close(cli_csv_stream *cs);
 /* Run r->sw with progress on stderr when it is a terminal (capsule sweep's engine); Ctrl-C
  * stops it with the values done so far (CAP_CANCELLED, the rest have done = 0). */
 int cli_sweep_run(const cli_run *r, sweep_result *out);
+/* Write the done points of sweep sw as CSV atomically, one row per value (what capsule sweep
+ * --csv writes): 0, or -1 with why in err ("cannot write: ...", "write failed: ..."). */
+int cli_sweep_csv_write(const char *path, const sweep_config *sw, const sweep_result *res,
+                        char *err, size_t errlen);
 /* Write a sweep as CSV atomically, one row per value; error printed. */
 int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *res);
 

@@ -149,17 +149,18 @@ int cli_sweep_run(const cli_run *r, sweep_result *out)
     return st;
 }
 
-int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *res)
+int cli_sweep_csv_write(const char *path, const sweep_config *sw, const sweep_result *res,
+                        char *err, size_t errlen)
 {
     fileio_file af;
     if (fileio_open(&af, path) != 0) {
-        cli_error("--csv %s: cannot write: %s", path, fileio_strerror(errno));
+        snprintf(err, errlen, "cannot write: %s", fileio_strerror(errno));
         return -1;
     }
     fprintf(af.f,
             "%s,direction,status,avg_progression,theta_min,theta_max,stick_fraction,period,%s%s",
-            params_info((size_t)r->sw.param)->name, r->sw.attractors ? "attractor," : "",
-            r->sw.stability ? "max_multiplier,lyapunov_max," : "");
+            params_info((size_t)sw->param)->name, sw->attractors ? "attractor," : "",
+            sw->stability ? "max_multiplier,lyapunov_max," : "");
     fputs("transient,residual,theta_poincare\n", af.f);
     for (size_t i = 0; i < res->n; i++) {
         const sweep_point *pt = &res->pts[i];
@@ -168,9 +169,9 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
         fprintf(af.f, "%.17g,%s,%s,%.17g,%.17g,%.17g,%.17g,%d,", pt->value,
                 pt->dir > 0 ? "up" : "down", cap_status_name(pt->status), pt->avg_progression,
                 pt->theta_min, pt->theta_max, pt->stick_fraction, pt->period);
-        if (r->sw.attractors)
+        if (sw->attractors)
             fprintf(af.f, "%s,", pt->attractor.id);
-        if (r->sw.stability)
+        if (sw->stability)
             fprintf(af.f, "%.17g,%.17g,", pt->max_multiplier, pt->lyapunov_max);
         fprintf(af.f, "%d,%.3g,", pt->transient_used, pt->residual);
         for (int k = 0; k < pt->npoincare; k++)
@@ -178,7 +179,17 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
         fputc('\n', af.f);
     }
     if (fileio_commit(&af) != 0) {
-        cli_error("--csv %s: write failed: %s", path, fileio_strerror(errno));
+        snprintf(err, errlen, "write failed: %s", fileio_strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *res)
+{
+    char err[300];
+    if (cli_sweep_csv_write(path, &r->sw, res, err, sizeof err) != 0) {
+        cli_error("--csv %s: %s", path, err);
         return -1;
     }
     return 0;

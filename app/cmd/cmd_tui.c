@@ -44,7 +44,8 @@ static int opt_speed(void *target, const char *opt, const char *const *values, c
     tui_args *a = target;
     a->speed = parse_speed(values[0]);
     if (a->speed < 0) {
-        snprintf(err, errlen, "%s: '%s' is not one of 1 2 4 ... 1024 max", opt, values[0]);
+        snprintf(err, errlen, "%s: '%s' is not one of 1/8 1/4 1/2 1 2 4 ... 1024 max", opt,
+                 values[0]);
         return -1;
     }
     return 0;
@@ -111,6 +112,7 @@ static const cli_command tui_command = {
     .entry = &cmd_tui_entry,
     .run = offsetof(tui_args, r),
     .task = CLI_TASK_TRAJ,
+    .flags = CLI_WORK_RUN, /* what capsule run refuses (nu = 1e6) is refused at the start too */
 };
 
 int cmd_tui(int argc, char **argv)
@@ -129,13 +131,10 @@ int cmd_tui(int argc, char **argv)
     tui_config c;
     memset(&c, 0, sizeof c);
     c.p = r->p;
-    c.opt = r->rc.opt;
+    int cores = cli_cores();
+    tui_opts_from_cli(r, cores > 1 ? cores - 1 : 1, &c.opts);
     c.name = r->have_preset ? r->ps.name : r->nsets ? "custom" : "table1-ps1";
     c.ps = r->have_preset ? &r->ps : NULL;
-    c.transient = r->rc.transient;
-    c.periods = r->rc.periods;
-    int cores = cli_cores();
-    c.threads = cores > 1 ? cores - 1 : 1;
     c.speed = a.speed;
     c.fps = a.fps;
     c.bench = a.bench;

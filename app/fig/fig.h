@@ -12,6 +12,7 @@
 
 #include "basins.h"
 #include "cli.h"
+#include "continue.h"
 #include "fig3d.h"
 #include "opt.h"
 #include "plot.h"
@@ -118,6 +119,11 @@ int fig_response(fig_request *q, fig_result *out);
 int fig_lyapunov(fig_request *q, fig_result *out);
 int fig_lyapunov_map(fig_request *q, fig_result *out);
 int fig_continuation(fig_request *q, fig_result *out);
+/* The continuation figure of branches res (from the orbit at param = start) over the sweep
+ * out->sweep (of sw: its initial states name its dots; it may hold no points): what
+ * fig_continuation draws, for a continuation made elsewhere (the explorer's). */
+int fig_continuation_draw(const fig_request *q, const sweep_config *sw, const cont_result *res,
+                          double start, fig_result *out);
 int fig_phase3d(fig_request *q, fig_result *out);
 int fig_surface(fig_request *q, fig_result *out);
 int fig_mechanism(fig_request *q, fig_result *out);

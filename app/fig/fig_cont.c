@@ -184,19 +184,27 @@ int fig_continuation(fig_request *q, fig_result *out)
         cont_result_free(&res);
         return fig_fail(out, FIG_EFAIL, "figure %s: %s", q->kind, err);
     }
+    st = fig_continuation_draw(q, &r.sw, &res, q->r.sw.from, out);
+    cont_result_free(&res);
+    return st;
+}
+
+int fig_continuation_draw(const fig_request *q, const sweep_config *sw, const cont_result *resp,
+                          double start, fig_result *out)
+{
+    const cont_result res = *resp;
     plot_figure *f = fig_plot_new(q, 2, 1);
-    if (!f) {
-        cont_result_free(&res);
+    if (!f)
         return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
-    }
     plot_panel *a = plot_get_panel(f, 0), *b = plot_get_panel(f, 1);
     double lo = fmin(q->r.sw.from, q->r.sw.to), hi = fmax(q->r.sw.from, q->r.sw.to);
     int logx =
         q->xscale == FIG_XSCALE_LOG || (q->xscale == FIG_XSCALE_AUTO && lo > 0 && hi >= 50 * lo);
     const char *sym = params_info((size_t)q->r.sw.param)->symbol;
     char lab1[96], lab2[96];
-    snprintf(lab1, sizeof lab1, "sweep following the attractor, increasing %s", sym);
-    snprintf(lab2, sizeof lab2, "sweep following the attractor, decreasing %s", sym);
+    const char *how = sw->ic == SWEEP_FOLLOW ? "following the attractor" : "from the initial state";
+    snprintf(lab1, sizeof lab1, "sweep %s, increasing %s", how, sym);
+    snprintf(lab2, sizeof lab2, "sweep %s, decreasing %s", how, sym);
     int bad = 0;
     for (int w = 0; w < 2; w++) {
         bad |= sweep_dots(w ? b : a, &out->sweep, 1, w, w ? NULL : lab1);
@@ -230,7 +238,6 @@ int fig_continuation(fig_request *q, fig_result *out)
     special_marks(a, b, &res, q->r.sw.param);
     if (bad) {
         plot_free(f);
-        cont_result_free(&res);
         return fig_fail(out, FIG_EFAIL, "figure: out of memory");
     }
     plot_style z = plot_style_line(PLOT_GREY, 1.0);
@@ -260,14 +267,13 @@ int fig_continuation(fig_request *q, fig_result *out)
     snprintf(cap2, sizeof cap2,
              "%s; continuation from %s = %g (the state after %s), %zu branch%s; sweeps: %d "
              "values each way, %s",
-             cap, params_info((size_t)q->r.sw.param)->symbol, q->r.sw.from, runs, res.nbr,
-             res.nbr == 1 ? "" : "es", q->r.sw.steps, runs);
+             cap, params_info((size_t)q->r.sw.param)->symbol, start, runs, res.nbr,
+             res.nbr == 1 ? "" : "es", sw->steps, runs);
     plot_caption(f, cap2);
     size_t nsp = 0;
     for (size_t k = 0; k < res.nbr; k++)
         nsp += res.br[k].mirror_of < 0 ? res.br[k].nsp : 0;
     snprintf(out->note, sizeof out->note, "figure %s: %zu branch%s, %zu special point%s", q->kind,
              res.nbr, res.nbr == 1 ? "" : "es", nsp, nsp == 1 ? "" : "s");
-    cont_result_free(&res);
     return fig_add_plot(out, f);
 }

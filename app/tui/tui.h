@@ -1,6 +1,6 @@
 /*
- * Internals shared by the explorer's files: the recorded run the screen shows and the PNG
- * export of it (tui_export.c). The command itself is cmd_tui (commands.h).
+ * Internals shared by the explorer's files: the recorded run the screen shows and the figures
+ * of it (tui_export.c). The command itself is cmd_tui (commands.h).
  */
 #ifndef CAPSULE_TUI_H
 #define CAPSULE_TUI_H
@@ -30,14 +30,6 @@ typedef struct tui_view {
     double periods;     /* periods shown in the time plot */
     const char *method; /* "dopri5 1e-10" */
     const char *stats;  /* the status line text */
-    /* a bifurcation diagram instead of the phase plot when nsweep > 0 */
-    const double *sweep_x, *sweep_y;
-    size_t nsweep;
-    const char *sweep_label;           /* the swept parameter, e.g. "ρ" */
-    const signed char *sweep_d;        /* per sweep point: +1 upward pass, -1 downward */
-    const double *sweep_v, *sweep_avg; /* average progression at each finished value */
-    const signed char *sweep_avg_d;    /* per average: its pass */
-    size_t nsweep_avg;
     /* the last change inside the trail (NAN: none): the trail before it is drawn apart and
      * the time plot marks it, so old and new motion are not mixed unmarked */
     double change_tau;
@@ -47,12 +39,15 @@ typedef struct tui_view {
 } tui_view;
 
 /*
- * Write the view as a PNG through the shared plot layer (render/plot.h): the phase plot with
- * its Poincare points (or the bifurcation diagram) above the time plot X(tau) with the stuck
- * intervals shaded (or, with a sweep, the average progression against the parameter).
- * Returns 0, or -1 with a sentence in err.
+ * Write the view through the shared plot layer (render/plot.h), PNG, SVG or PDF by path's
+ * extension: the phase plot with its Poincare points above the time plot X(tau) with the
+ * stuck intervals shaded. Returns 0, or -1 with a sentence in err.
  */
-int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen);
+int tui_export_view(const tui_view *v, const char *path, char *err, size_t errlen);
+/* The Poincare section's points (n of them, theta and theta', each with its attractor's id, ""
+ * for a transient) in the attractors' colours, with caption; 0, or -1 with a sentence. */
+int tui_export_section(const double *th, const double *dth, const char *const *id, size_t n,
+                       const char *caption, const char *path, char *err, size_t errlen);
 /* Release Cairo's font caches at exit (after an export), so leak checkers stay quiet. */
 void tui_export_cleanup(void);
 

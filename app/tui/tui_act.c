@@ -11,6 +11,7 @@
 #include "tui_app.h"
 #include "tui_clock.h"
 #include "tui_draw.h"
+#include "tui_ui.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -55,6 +56,13 @@ void tui_act_reset(explorer *ex)
     ex->run.goal = 0;
     ex->view.rx.valid = ex->view.ry.valid = ex->view.rtx.valid = ex->view.rty.valid = 0;
     tui_strip_begin(&ex->run.strip, 0.0, ex->run.strip.n ? "reset" : "start");
+    tui_strobe_new_run(&ex->jobs.strobe);
+    ex->run.step_to = 0;
+    /* the speed is measured from here: tau went back (no "(-20x)") */
+    ex->run.t_meas = tui_now();
+    ex->run.tau_meas = sim_tau(ex->run.s);
+    ex->run.frames_meas = 0;
+    ex->run.speed_now = tui_speed_factor(ex->view.ui.speed);
     ex->run.status = sim_status(ex->run.s);
     if (ex->run.status)
         stopped(ex, ex->run.status);
@@ -68,17 +76,44 @@ void tui_act_change_label(const explorer *ex, char *out, size_t len)
         return;
     }
     const param_info *e = params_info((size_t)u->chg[0].param);
+    int n = u->nchg;
+    /* nu_p and nu_m (mu_p and mu_m) set alike: a change of nu (mu), as the user made it */
+    if (n == 2 && u->chg[0].value == u->chg[1].value) {
+        const char *a = e->name, *b = params_info((size_t)u->chg[1].param)->name;
+        const char *both = !strcmp(a, "nu_p") && !strcmp(b, "nu_m")   ? "nu"
+                           : !strcmp(a, "mu_p") && !strcmp(b, "mu_m") ? "mu"
+                                                                      : NULL;
+        if (both) {
+            e = params_info((size_t)params_find(both));
+            n = 1;
+        }
+    }
     char v[32];
     if (e->kind == PK_CHOICE)
         params_format(&ex->run.p, u->chg[0].param, v, sizeof v);
     else
         snprintf(v, sizeof v, "%.4g", u->chg[0].value);
-    snprintf(out, len, "%s %s%s", ex->view.utf8 ? e->symbol : e->ascii, v, u->nchg > 1 ? " …" : "");
+    snprintf(out, len, "%s %s%s", ex->view.utf8 ? e->symbol : e->ascii, v, n > 1 ? " …" : "");
+}
+
+int tui_act_refuse_work(explorer *ex, const capsule_params *before)
+{
+    char msg[512];
+    if (tui_opts_run_work(&ex->run.opts, &ex->run.p, msg, sizeof msg) == 0)
+        return 0;
+    tui_hist_pop(&ex->view.ui.hist, &ex->run.p);
+    ex->run.p = *before;
+    ex->view.ui.nchg = 0;
+    tui_msg(&ex->view.msg, 1, 12, "%s", msg);
+    return 1;
 }
 
 void tui_act_params_changed(explorer *ex)
 {
-    ex->run.changed = 1;
+    /* what capsule run would refuse (nu = 1e6, omega = 1e-9) is refused with its sentence */
+    if (tui_act_refuse_work(ex, sim_params(ex->run.s)))
+        return;
+    ex->run.changed = memcmp(&ex->run.p, &ex->view.ui.origin, sizeof ex->run.p) != 0;
     if (ex->run.playing) {
         ex->run.playing = 0;
         tui_msg(&ex->view.msg, 0, 5,
@@ -248,6 +283,18 @@ void tui_act_save(explorer *ex)
         tui_msg(&ex->view.msg, 1, 6, "cannot save: out of memory");
         return;
     }
+    /* the sweep made here (else the source preset's) goes with it, as [sweep] (issue 23.6) */
+    const tui_sweep_req *q = &ex->jobs.last_req;
+    if (ex->jobs.have_req || ex->jobs.ps_sweep_param >= 0) {
+        out.has_sweep = 1;
+        snprintf(out.sweep_param, sizeof out.sweep_param, "%s",
+                 params_info((size_t)(ex->jobs.have_req ? q->param : ex->jobs.ps_sweep_param))->name);
+        out.sweep_from = ex->jobs.have_req ? q->from : ex->jobs.ps_sweep_from;
+        out.sweep_to = ex->jobs.have_req ? q->to : ex->jobs.ps_sweep_to;
+        out.sweep_steps = ex->jobs.have_req ? q->steps : ex->jobs.ps_sweep_steps;
+        out.sweep_ic = ex->jobs.have_req ? q->ic : ex->jobs.ps_sweep_ic;
+        out.sweep_direction = ex->jobs.have_req ? q->direction : ex->jobs.ps_sweep_dir;
+    }
     if (ex->run.opt.method)
         snprintf(out.method, sizeof out.method, "%s", ex->run.opt.method->name);
     out.tol = ex->run.opt.tol;
@@ -288,263 +335,92 @@ void tui_act_save(explorer *ex)
                      : "");
 }
 
-/* The step of parameter i: its panel row's, else a tenth of its magnitude. */
-static double param_step(const explorer *ex, int i)
+
+void tui_act_step(explorer *ex)
 {
-    for (int r = 0; r < ex->view.ui.nrows; r++)
-        if (ex->view.ui.rows[r].param == i)
-            return tui_ui_step(&ex->view.ui, r);
-    double v = fabs(params_get(&ex->run.p, i));
-    return v > 0 ? pow(10.0, floor(log10(v)) - 1) : 0.01;
+    double T = ex->run.rec.T, tau = sim_tau(ex->run.s);
+    ex->run.step_to = (floor(tau / T + 1e-9) + 1) * T; /* the next tau = nT */
+    if (ex->run.status)
+        ex->run.step_to = 0;
 }
 
-/* The sweep form's defaults for parameter i (tui_form.h): the zoomed range of the sweep of i
- * on screen at the same number of values (so finer), else the preset's [sweep] for its
- * parameter, else the value +- 40 steps; clamped to the parameter's range. */
-static void sweep_defaults(void *user, int i, tui_sweep_req *r)
+void tui_act_settings_now(const explorer *ex, tui_settings *s)
 {
-    explorer *ex = user;
-    const param_info *e = params_info((size_t)i);
-    double v = params_get(&ex->run.p, i), step = param_step(ex, i);
-    r->param = i;
-    r->from = v - 40 * step;
-    r->to = v + 40 * step;
-    r->steps = 81;
-    r->direction = SWEEP_UP;
-    r->ic = SWEEP_FRESH;
-    const tui_zoom *z = &ex->view.ui.zsweep;
-    if (i == ex->jobs.ps_sweep_param) {
-        r->from = ex->jobs.ps_sweep_from;
-        r->to = ex->jobs.ps_sweep_to;
-        if (ex->jobs.ps_sweep_steps >= 2)
-            r->steps = ex->jobs.ps_sweep_steps;
-        r->ic = ex->jobs.ps_sweep_ic;
-        r->direction = ex->jobs.ps_sweep_dir ? ex->jobs.ps_sweep_dir : SWEEP_UP;
+    const run_config *rc = &ex->run.opts.rc;
+    s->method = ex->run.opt.method ? ex->run.opt.method : &stepper_dop853;
+    s->tol = ex->run.opt.tol;
+    s->dt = s->method->adaptive ? 0 : ex->run.opt.dt;
+    s->transient = ex->run.opts.given & CLI_GIVEN_TRANSIENT ? rc->transient : -1;
+    s->periods = rc->periods;
+}
+
+/* "dop853 1e-11", "rk4 dt 0.0037": the method on the status line */
+static void method_label(explorer *ex)
+{
+    const sim_options *o = &ex->run.opt;
+    if (o->method && o->method->adaptive)
+        snprintf(ex->run.method, sizeof ex->run.method, "%s %.0e", o->method->name,
+                 o->tol > 0 ? o->tol : 1e-10);
+    else if (o->method)
+        snprintf(ex->run.method, sizeof ex->run.method, "%s dt %.2g", o->method->name,
+                 o->dt > 0 ? o->dt : params_period(&ex->run.p) / 1000);
+}
+
+void tui_act_settings(explorer *ex)
+{
+    tui_ui *u = &ex->view.ui;
+    tui_settings now;
+    tui_act_settings_now(ex, &now);
+    if (!u->setf.open && u->set_req.method == NULL) {
+        tui_setform_open(&u->setf, &now);
+        return;
     }
-    if (ex->jobs.sweep_live && ex->view.ui.sweeping && ex->jobs.sw.param == i) {
-        r->steps = ex->jobs.sw.cfg.steps;
-        r->direction = ex->jobs.sw.cfg.direction;
-        r->ic = ex->jobs.sw.cfg.ic;
-        r->from = ex->jobs.sw.from;
-        r->to = ex->jobs.sw.to;
-        if (z->on) {
-            r->from = z->x0;
-            r->to = z->x1;
-        }
+    if (u->setf.open)
+        return;
+    tui_settings q = u->set_req;
+    u->set_req.method = NULL;
+    sim_options o = ex->run.opt;
+    o.method = q.method;
+    if (q.method->adaptive)
+        o.tol = q.tol;
+    else
+        o.dt = q.dt;
+    tui_opts *opts = &ex->run.opts;
+    /* what was set counts as given on the command line (sweeps take it too) */
+    if (q.method != now.method)
+        opts->given |= CLI_GIVEN_METHOD;
+    if (q.method->adaptive && q.tol != now.tol)
+        opts->given |= CLI_GIVEN_TOL;
+    if (!q.method->adaptive && q.dt != now.dt)
+        opts->given |= CLI_GIVEN_DT;
+    if (q.transient >= 0) {
+        opts->given |= CLI_GIVEN_TRANSIENT;
+        opts->rc.transient = q.transient;
+    } else {
+        opts->given &= ~(unsigned)CLI_GIVEN_TRANSIENT;
     }
-    if (r->from < e->min || (e->min_open && r->from <= e->min))
-        r->from = e->min_open ? e->min + step : e->min;
-    if (r->to > e->max)
-        r->to = e->max;
-    /* four significant digits of the range are enough to type and read */
-    double q = pow(10.0, floor(log10(fabs(r->to - r->from) > 0 ? fabs(r->to - r->from) : 1)) - 3);
-    r->from = ceil(r->from / q - 1e-9) * q;
-    r->to = floor(r->to / q + 1e-9) * q;
-}
-
-void tui_act_sweep_form(explorer *ex)
-{
-    int i = tui_ui_param(&ex->view.ui);
-    if (i < 0 || params_info((size_t)i)->kind == PK_CHOICE)
-        i = ex->jobs.ps_sweep_param >= 0 ? ex->jobs.ps_sweep_param : params_find("rho");
-    if (ex->jobs.sweep_live && ex->view.ui.sweeping)
-        i = ex->jobs.sw.param; /* b on a sweep: the same parameter, the range on screen */
-    tui_sweep_req r;
-    sweep_defaults(ex, i, &r);
-    ex->view.ui.form.defaults = sweep_defaults;
-    ex->view.ui.form.user = ex;
-    tui_form_open(&ex->view.ui.form, &r);
-}
-
-/* TE_SWEEP: run the sweep the form asked for (ex->view.ui.sweep_req), replacing one. */
-void tui_act_sweep(explorer *ex)
-{
-    tui_sweep *w = &ex->jobs.sw;
-    const tui_sweep_req *q = &ex->view.ui.sweep_req;
-    if (ex->jobs.sweep_live) {
-        if (tui_sweep_free(w, 0.2) != 0) {
-            tui_msg(&ex->view.msg, 1, 5, "the last sweep is still finishing a value; try again");
+    opts->rc.periods = q.periods;
+    int changed = o.method != ex->run.opt.method || o.tol != ex->run.opt.tol || o.dt != ex->run.opt.dt;
+    opts->rc.opt = o;
+    if (changed) {
+        if (sim_set_options(ex->run.s, &o) != CAP_OK) {
+            tui_msg(&ex->view.msg, 1, 6, "these settings cannot run: %s %g", o.method->name, o.tol);
             return;
         }
-        ex->jobs.sweep_live = 0;
+        ex->run.opt = o;
+        ex->run.rec.conv_tol = 10 * (o.tol > 0 ? o.tol : 1e-11);
+        method_label(ex);
+        tui_act_reset(ex); /* a recording of one integration, so that w replays it */
     }
-    const param_info *e = params_info((size_t)q->param);
-    int per = ex->jobs.sweep_periods < 100
-                  ? (ex->jobs.sweep_periods > 0 ? ex->jobs.sweep_periods : 1)
-                  : 100;
-    sweep_config cfg;
-    memset(&cfg, 0, sizeof cfg);
-    cfg.param = q->param;
-    cfg.from = q->from;
-    cfg.to = q->to;
-    cfg.steps = q->steps;
-    cfg.ic = q->ic;
-    cfg.direction = q->direction;
-    cfg.threads = ex->jobs.sweep_threads;
-    analysis_config_default(&cfg.run);
-    cfg.run.transient = ex->jobs.sweep_transient;
-    cfg.run.periods = ex->jobs.sweep_periods;
-    cfg.run.samples = 0;
-    cfg.run.opt = ex->run.opt;
-    ex->view.rsy.valid = 0;
-    tui_zoom_fit(&ex->view.ui.zsweep);
-    ex->view.ui.zsweep.cursor = 0;
-    int st = tui_sweep_start(w, &ex->run.p, &cfg, per);
-    if (st == TUI_SWEEP_ENOMEM) {
-        tui_msg(&ex->view.msg, 1, 5, "out of memory for the sweep");
-        ex->view.ui.sweeping = 0;
-        return;
-    }
-    ex->jobs.sweep_live = 1;
-    if (st == TUI_SWEEP_ETHREAD) {
-        tui_msg(&ex->view.msg, 1, 5, "could not start the sweep thread");
-        return;
-    }
-    static const char *const dirs[] = {"", "up", "down", "up and down"};
-    tui_msg(&ex->view.msg, 0, 6,
-            "sweeping %s from %g to %g: %d values %s, %s, %d + %d periods each", e->name, q->from,
-            q->to, q->steps, dirs[q->direction & 3],
-            q->ic == SWEEP_FOLLOW ? "following the attractor" : "each from the initial state",
-            ex->jobs.sweep_transient, ex->jobs.sweep_periods);
-}
-
-void tui_act_cancel_sweep(explorer *ex)
-{
-    if (ex->jobs.sweep_live && !atomic_load(&ex->jobs.sw.job.finished)) {
-        if (tui_sweep_stop(&ex->jobs.sw, 0.05) == 0)
-            tui_msg(&ex->view.msg, 0, 4, "sweep cancelled after %d of %d values", ex->jobs.sw.ndone,
-                    ex->jobs.sw.npts);
-        else
-            tui_msg(&ex->view.msg, 0, 4,
-                    "sweep cancelled: %d of %d values; the ones in progress end "
-                    "in the background",
-                    ex->jobs.sw.ndone, ex->jobs.sw.npts);
-    }
-}
-
-int tui_act_export(explorer *ex)
-{
-    size_t ntime = tui_record_trail(&ex->run.rec, TIME_PERS);
-    size_t npc = tui_record_npc(&ex->run.rec, NPC_SHOWN);
-    size_t nsw = 0;
-    tui_sweep *w = &ex->jobs.sw;
-    int sweep = ex->view.ui.sweeping && ex->jobs.sweep_live;
-    if (sweep) {
-        pthread_mutex_lock(&w->mx);
-        for (int i = 0; i < w->npts; i++)
-            nsw += (size_t)(w->count[i] > 0 ? w->count[i] : 0);
-        pthread_mutex_unlock(&w->mx);
-    }
-    size_t nav = sweep ? 2 * (size_t)w->npts : 0, jav = 0; /* with a break between attractors */
-    tui_sample *tt = malloc((ntime ? ntime : 1) * sizeof *tt);
-    double(*pc)[4] = malloc((npc ? npc : 1) * sizeof *pc);
-    double *sx = malloc((nsw ? nsw : 1) * sizeof *sx), *sy = malloc((nsw ? nsw : 1) * sizeof *sy);
-    double *av = malloc((nav ? nav : 1) * sizeof *av), *avv = malloc((nav ? nav : 1) * sizeof *avv);
-    signed char *sd = malloc(nsw ? nsw : 1), *ad = malloc(nav ? nav : 1);
-    int rc = -1;
-    if (!tt || !pc || !sx || !sy || !av || !avv || !sd || !ad) {
-        tui_msg(&ex->view.msg, 1, 6, "export: out of memory");
-        goto out;
-    }
-    for (size_t k = 0; k < ntime; k++)
-        tt[k] = *tui_record_sample(&ex->run.rec, ntime - 1 - k);
-    for (size_t k = 0; k < npc; k++)
-        memcpy(pc[k], tui_record_pc(&ex->run.rec, k), sizeof pc[0]);
-    if (sweep) {
-        size_t j = 0;
-        pthread_mutex_lock(&w->mx);
-        for (int i = 0; i < w->npts; i++)
-            for (int k = 0; k < w->count[i] && j < nsw; k++, j++) {
-                sx[j] = w->value[i];
-                sy[j] = w->theta[i * w->per + k];
-                sd[j] = w->dir[i];
-            }
-        for (int i = 0, last = -1; i < w->npts && jav + 1 < nav; i++)
-            if (isfinite(w->avg[i])) {
-                /* no line from one attractor to another, nor from a value without one: a break
-                 * (NAN) between them */
-                if (last >= 0 && w->dir[last] == w->dir[i] &&
-                    (!w->attr[i][0] || strcmp(w->attr[last], w->attr[i]))) {
-                    avv[jav] = NAN;
-                    ad[jav] = w->dir[i];
-                    av[jav++] = NAN;
-                }
-                last = i;
-                avv[jav] = w->value[i];
-                ad[jav] = w->dir[i];
-                av[jav++] = w->avg[i];
-            }
-        pthread_mutex_unlock(&w->mx);
-        nsw = j;
-    }
-    tui_stats st;
-    tui_record_stats(&ex->run.rec, &st);
-    char stat[512];
-    tui_status_text(ex, &st, 400, stat, sizeof stat);
-    const char *sym = sweep ? params_info((size_t)w->param)->symbol : NULL;
-    tui_view v = {0};
-    v.p = &ex->run.p;
-    v.preset = ex->run.preset;
-    v.trail = tt;
-    v.ntrail = ntime;
-    v.pc = (const double(*)[4])pc;
-    v.npc = npc;
-    v.plot = ex->view.ui.plot;
-    v.timeplot = ex->view.ui.timeplot == 1;
-    v.tau = sim_tau(ex->run.s);
-    v.periods = TIME_PERS;
-    v.method = ex->run.method;
-    v.stats = stat;
-    v.sweep_x = sx;
-    v.sweep_y = sy;
-    v.sweep_d = sd;
-    v.nsweep = nsw;
-    v.sweep_label = sym;
-    v.sweep_v = avv;
-    v.sweep_avg = av;
-    v.sweep_avg_d = ad;
-    v.nsweep_avg = jav;
-    /* the last change, when the exported trail reaches back before it */
-    v.change_tau = NAN;
-    const tui_segment *g = ex->run.strip.n ? &ex->run.strip.seg[ex->run.strip.n - 1] : NULL;
-    if (g && g->tau > 0 && ntime > 0 && tt[0].tau < g->tau) {
-        v.change_tau = g->tau;
-        v.change_label = g->what;
-    }
-    /* what the screen shows of the upper plot: the zoomed window */
-    const tui_zoom *z = sweep ? &ex->view.ui.zsweep : &ex->view.ui.zphase;
-    v.xlim[0] = v.xlim[1] = v.ylim[0] = v.ylim[1] = NAN;
-    if (z->on) {
-        v.xlim[0] = z->x0;
-        v.xlim[1] = z->x1;
-        if (!z->x_only) {
-            v.ylim[0] = z->y0;
-            v.ylim[1] = z->y1;
-        }
-    }
-    char path[256], err[256];
-    for (int k = 1; k < 1000; k++) {
-        snprintf(path, sizeof path, "capsule-%s%s-tau%.0f%s%.0d.png", ex->run.preset,
-                 sweep ? "-sweep" : "", sim_tau(ex->run.s), k > 1 ? "-" : "", k > 1 ? k : 0);
-        if (access(path, F_OK) != 0)
-            break;
-    }
-    rc = tui_export_png(&v, path, err, sizeof err);
-    ex->view.exported = 1;
-    if (rc == 0) {
-        char cwd[4096];
-        tui_msg(&ex->view.msg, 0, 10, "exported %s/%s", getcwd(cwd, sizeof cwd) ? cwd : ".", path);
-    } else {
-        tui_msg(&ex->view.msg, 1, 10, "export failed: %s", err);
-    }
-out:
-    free(tt);
-    free(pc);
-    free(sx);
-    free(sy);
-    free(av);
-    free(avv);
-    free(sd);
-    free(ad);
-    return rc;
+    ex->run.rec.settle_min = opts->rc.transient > 0 ? opts->rc.transient : 100;
+    run_config sr;
+    tui_opts_sweep_rc(opts, &sr);
+    char tr[64];
+    if (sr.converge)
+        snprintf(tr, sizeof tr, "until converged to %g", sr.conv_tol);
+    else
+        snprintf(tr, sizeof tr, "%d periods", sr.transient);
+    tui_msg(&ex->view.msg, 0, 8, "settings: %s%s; sweeps: transient %s + %d periods at tol %g",
+            ex->run.method, changed ? " (the run starts again)" : "", tr, sr.periods,
+            sr.opt.tol);
 }

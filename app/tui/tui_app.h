@@ -15,11 +15,16 @@
 #include "preset.h"
 #include "sim.h"
 #include "tui.h"
+#include "tui_basin.h"
+#include "tui_colour.h"
+#include "tui_cont.h"
 #include "tui_model.h"
-#include "tui_msg.h"
-#include "tui_record.h"
 #include "tui_motion.h"
+#include "tui_msg.h"
+#include "tui_opts.h"
+#include "tui_record.h"
 #include "tui_stab.h"
+#include "tui_strobe.h"
 #include "tui_sweep.h"
 
 #define TIME_PERS 10 /* periods in the time plot */
@@ -39,13 +44,16 @@ enum {
     CP_SWEEP,
     CP_BALL,
     CP_TITLE,
-    CP_COUNT
+    CP_ATTR, /* CP_ATTR + k: attractor colour k (tui_colour.h), TC_COUNT of them */
+    CP_COUNT = CP_ATTR + TC_COUNT
 };
 
 /* The run: the model, its integration toward the goal, what it records and plays back. */
 typedef struct explorer_run {
     capsule_params p;
     sim_options opt;
+    tui_opts opts; /* the options as given, and the settings' changes (opts.rc.opt = opt) */
+    double step_to; /* n: the tau a one-period step goes to while paused (0: none) */
     sim *s;
     char preset[128];
     char method[48];
@@ -80,23 +88,30 @@ typedef struct explorer_view {
     tui_ui ui;
     tui_layout L;
     tui_canvas cv_plot, cv_cap, cv_time;
-    tui_range rx, ry, rtx, rty, rsy;
+    tui_range rx, ry, rtx, rty, rsy, rpx, rpy; /* rpx, rpy: the Poincare section's */
     int range_mode;    /* plot mode the ranges were made for */
     double rsy_win[2]; /* the sweep's parameter window its theta range was made for */
     int time_mode;     /* time plot mode its range was made for */
     tui_msgline msg;   /* the status line's message */
 } explorer_view;
 
-/* The background jobs: the live sweep and the stability of the run. */
+/* The background jobs: the live sweep, the continuation, the basins and the stability of the
+ * run; and the Poincare section's points. */
 typedef struct explorer_jobs {
     tui_sweep sw;
-    int sweep_live;                     /* sw holds data */
-    int sweep_threads;                  /* threads of a live sweep */
-    int sweep_transient, sweep_periods; /* periods per swept value (--transient, --periods) */
+    int sweep_live;         /* sw holds data (kept when its view is left) */
+    tui_sweep_req last_req; /* the last sweep asked for (its settings for the next form) */
+    int have_req;
+    tui_cont cont;
+    int cont_live; /* cont holds branches */
+    tui_basin basin;
+    int basin_live; /* basin holds a job (of basin.p) */
     /* the preset's own sweep (used by `b` on that parameter) */
     int ps_sweep_param;
     double ps_sweep_from, ps_sweep_to;
     int ps_sweep_ic, ps_sweep_steps, ps_sweep_dir;
+    tui_strobe strobe;      /* the Poincare section (view 6) */
+    capsule_params strobe_p; /* the parameters its points are of */
     tui_stability stab; /* the stability job's answer for the run now (tui_stab.h) */
     tui_motion motion;  /* what the status line says of the motion (tui_motion.h) */
     tui_stab stabw;     /* the background job that finds it */
@@ -125,13 +140,51 @@ void tui_act_integrate(explorer *ex, double deadline);
 int tui_act_finish_quantum(explorer *ex, double secs);
 /* Save the run as preset ex->view.ui.pname (asks first when it exists). */
 void tui_act_save(explorer *ex);
-/* Open the sweep form with its defaults (the preset's [sweep], the zoomed range on screen). */
+/* TE_START_AT: start from (theta0, theta0') = the UI's start (a click, the cursor's Enter). */
+void tui_act_start_at(explorer *ex);
+/* TE_STATE_INIT: the state at the last tau = nT becomes the initial state (X0 = 0). */
+void tui_act_state_init(explorer *ex);
+/* TE_STEP: one forcing period on from the run's tau, then paused. */
+void tui_act_step(explorer *ex);
+/* TE_SETTINGS: open the settings form on the run's settings, or (when it asked) apply them:
+ * the run starts again with the new method and tolerance, the sweeps take the transient. */
+void tui_act_settings(explorer *ex);
+/* The settings of the run now (for the form, a saved preset). */
+void tui_act_settings_now(const explorer *ex, tui_settings *s);
+/* Would capsule run refuse the parameters now? 1 with its sentence on the status line (the
+ * change is taken back: the UI's last change undone), else 0. */
+int tui_act_refuse_work(explorer *ex, const capsule_params *before);
+
+/* The jobs (tui_act_jobs.c). Open the sweep form with its defaults (the last sweep's settings,
+ * the preset's [sweep], the zoomed range on screen). */
 void tui_act_sweep_form(explorer *ex);
 /* Start the live sweep the form asked for (ex->view.ui.sweep_req), replacing one. */
 void tui_act_sweep(explorer *ex);
-/* Stop a running sweep after the values in progress, saying how far it got. */
-void tui_act_cancel_sweep(explorer *ex);
-/* Write the view as a PNG in the working directory, named on the status line. */
+/* Esc on the sweep's or basins' view: stop what runs there (what was done stays), or close. */
+void tui_act_cancel(explorer *ex);
+/* The upper pane's view changed (TE_VIEW): what it needs (the basins' job, a sweep to show). */
+void tui_act_view(explorer *ex);
+/* The sweep cursor moved or snaps (TE_SCURSOR); Enter on it (TE_SCURSOR_RUN). */
+void tui_act_scursor(explorer *ex);
+void tui_act_scursor_run(explorer *ex);
+/* TE_CONTINUE: follow the run's orbit in the sweep's or the selected parameter. */
+void tui_act_continue(explorer *ex);
+/* Once a frame: reap finished jobs and say so, keep the basins of the parameters now, feed
+ * the Poincare section. */
+void tui_act_jobs_frame(explorer *ex);
+/* The range the sweep form would offer for parameter i (r->from, r->to). */
+void tui_act_sweep_range(explorer *ex, int i, tui_sweep_req *r);
+/* The sweep view's parameter: the continuation's when it has branches, else the sweep's;
+ * -1 when there is neither. */
+int tui_act_view_param(const explorer *ex);
+/* 1 when a and b differ at most in the initial state (the same attractors and basins). */
+int tui_act_same_dynamics(const capsule_params *a, const capsule_params *b);
+/* Stop every job (at exit): 0, or -1 when one does not end within secs. */
+int tui_act_jobs_stop(explorer *ex, double secs);
+
+/* The export (tui_act_export.c): TE_EXPORT_BEGIN offers a file name for the view; TE_EXPORT
+ * writes ex->view.ui.epath: .png, .svg or .pdf the view as a figure, .csv the sweep. */
+void tui_act_export_begin(explorer *ex);
 int tui_act_export(explorer *ex);
 
 #endif

@@ -60,6 +60,13 @@ void tui_canvas_set(tui_canvas *c, int px, int py, int layer)
 
 void tui_canvas_line(tui_canvas *c, int x0, int y0, int x1, int y1, int layer)
 {
+    tui_canvas_dashed(c, x0, y0, x1, y1, layer, 0, NULL);
+}
+
+void tui_canvas_dashed(tui_canvas *c, int x0, int y0, int x1, int y1, int layer, int dash,
+                       int *phase)
+{
+    int ph = phase ? *phase : 0;
     int dx = abs(x1 - x0), dy = -abs(y1 - y0);
     int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
     int err = dx + dy;
@@ -67,7 +74,8 @@ void tui_canvas_line(tui_canvas *c, int x0, int y0, int x1, int y1, int layer)
     if (dx > 8 * (2 * c->w + 4 * c->h) || -dy > 8 * (2 * c->w + 4 * c->h))
         return;
     for (;;) {
-        tui_canvas_set(c, x0, y0, layer);
+        if (!dash || ph++ % (2 * dash) < dash)
+            tui_canvas_set(c, x0, y0, layer);
         if (x0 == x1 && y0 == y1)
             break;
         int e2 = 2 * err;
@@ -80,6 +88,8 @@ void tui_canvas_line(tui_canvas *c, int x0, int y0, int x1, int y1, int layer)
             y0 += sy;
         }
     }
+    if (phase)
+        *phase = ph - 1; /* the end dot starts the next segment */
 }
 
 unsigned tui_canvas_cell(const tui_canvas *c, int cx, int cy, int *layer)

@@ -29,6 +29,10 @@ void tui_canvas_clear(tui_canvas *c);
 void tui_canvas_set(tui_canvas *c, int px, int py, int layer);
 /* A straight line of dots (Bresenham), clipped to the canvas. */
 void tui_canvas_line(tui_canvas *c, int x0, int y0, int x1, int y1, int layer);
+/* The same line dashed: dash dots on, dash off (0: solid), the pattern going on from *phase
+ * (NULL: from the start) and left there for the next segment of a polyline. */
+void tui_canvas_dashed(tui_canvas *c, int x0, int y0, int x1, int y1, int layer, int dash,
+                       int *phase);
 /* Dot bits of cell (cx, cy) in braille order (U+2800 + bits) and its highest layer. */
 unsigned tui_canvas_cell(const tui_canvas *c, int cx, int cy, int *layer);
 /* UTF-8 of the braille character with these dot bits (3 bytes + NUL). */

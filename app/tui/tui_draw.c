@@ -199,6 +199,8 @@ static void draw_panel(explorer *ex)
         tui_fmt_short(st, sizeof st, tui_ui_step(u, u->sel), 8);
         if (e->kind == PK_CHOICE)
             snprintf(b, sizeof b, " %s: ", e->choices);
+        else if (u->step_log[u->sel])
+            snprintf(b, sizeof b, " step ×10^%s · ", st);
         else
             snprintf(b, sizeof b, " step %s · ", st);
         word_clip(e->help, r->w - tui_shown_width(ex, b), h, sizeof h);
@@ -339,19 +341,44 @@ static void draw_line(explorer *ex, int row, int col, int maxw, const char *labe
     tui_put(ex, row, x + 1, end - x - 1, dim, hint);
 }
 
+/* The find prompt's hint: the parameter that matches so far. */
+static void find_hint(const explorer *ex, char *b, size_t len)
+{
+    const tui_ui *u = &ex->view.ui;
+    if (u->find_hit < 0) {
+        snprintf(b, len, u->pl.len ? "no match · Esc" : "a name, a symbol or a word of its help");
+        return;
+    }
+    const param_info *e = params_info((size_t)u->rows[u->find_hit].param);
+    snprintf(b, len, "→ %s %s: %s · ⏎ selects", ex->view.utf8 ? e->symbol : e->ascii, e->name,
+             e->help);
+}
+
 static void draw_keys(explorer *ex)
 {
     const tui_rect *r = &ex->view.L.keys;
     tui_ui *u = &ex->view.ui;
-    if (u->prompt == 2) {
-        char b[256];
-        snprintf(b, sizeof b, " %s exists: overwrite it? y / n", u->pname);
+    if (u->prompt == TPR_OVERWRITE || u->prompt == TPR_EXPORT_OVER) {
+        char b[400];
+        snprintf(b, sizeof b, " %s exists: overwrite it? y / n",
+                 u->prompt == TPR_OVERWRITE ? u->pname : u->epath);
         tui_put(ex, r->y, r->x, r->w, A_BOLD, b);
         return;
     }
-    if (u->prompt) {
+    if (u->prompt == TPR_SAVE) {
         draw_line(ex, r->y, r->x, r->w, " save preset as: ", &u->pl,
                   "a name (your presets) or a path · ⏎ saves · Esc cancels");
+        return;
+    }
+    if (u->prompt == TPR_EXPORT) {
+        draw_line(ex, r->y, r->x, r->w, " export as: ", &u->pl,
+                  ".png .svg .pdf: the view · .csv: the sweep · ⏎ · Esc");
+        return;
+    }
+    if (u->prompt == TPR_FIND) {
+        char h[300];
+        find_hint(ex, h, sizeof h);
+        draw_line(ex, r->y, r->x, r->w, " find parameter: ", &u->pl, h);
         return;
     }
     if (u->editing) {
@@ -451,6 +478,53 @@ static void draw_form(explorer *ex)
             "↑↓ field · ←→ choose · type a number · ⏎ runs · Esc");
 }
 
+/* The settings form (tui_setform.h), over the plot pane. */
+static void draw_setform(explorer *ex)
+{
+    const tui_setform *f = &ex->view.ui.setf;
+    int w = 60, h = TS_COUNT + 4;
+    if (w > ex->view.L.cols - 4)
+        w = ex->view.L.cols - 4;
+    int x0 = ex->view.L.plot.x + (ex->view.L.plot.w - w) / 2, y0 = ex->view.L.plot.y + 1;
+    if (x0 < 1)
+        x0 = 1;
+    if (x0 + w > ex->view.L.cols - 1)
+        x0 = ex->view.L.cols - 1 - w;
+    draw_box(ex, x0, y0, w, h, " settings ");
+    static const char *const names[TS_COUNT] = {"method", "tolerance", "step dt", "transient",
+                                                "periods"};
+    static const char *const hints[TS_COUNT] = {
+        "", "adaptive methods", "fixed-step methods",
+        "per swept value; auto: until converged", "recorded per swept value"};
+    attr_t dim = tui_attr(ex, CP_DIM, 0);
+    const stepper_type *m = stepper_at((size_t)f->method);
+    for (int k = 0; k < TS_COUNT; k++) {
+        int y = y0 + 1 + k, sel = k == f->field;
+        char lab[32];
+        snprintf(lab, sizeof lab, "%s%-12s", sel ? (ex->view.utf8 ? "▸" : ">") : " ", names[k]);
+        tui_put(ex, y, x0 + 2, 14, sel ? A_BOLD : A_NORMAL, lab);
+        int vx = x0 + 16, vw = w - 18;
+        const tui_line *l = tui_setform_line(f, k);
+        if (!l) {
+            char v[96];
+            snprintf(v, sizeof v, "%s%s%s", sel ? "‹ " : "", m->name, sel ? " ›" : "");
+            tui_put(ex, y, vx, vw, sel ? A_BOLD : A_NORMAL, v);
+            continue;
+        }
+        if (sel && l->selected)
+            tui_put(ex, y, vx, vw, A_REVERSE, l->text);
+        else if (sel) {
+            tui_put(ex, y, vx, vw, A_BOLD, l->text);
+            char cch[2] = {l->cur < l->len ? l->text[l->cur] : ' ', 0};
+            tui_put(ex, y, vx + l->cur, 1, A_REVERSE, cch);
+        } else
+            tui_put(ex, y, vx, vw, A_NORMAL, l->text);
+        tui_put(ex, y, vx + l->len + 2, vw - l->len - 2, dim, hints[k]);
+    }
+    tui_put(ex, y0 + h - 2, x0 + 2, w - 4, dim,
+            "↑↓ field · ←→ method · ⏎ applies (the run restarts) · Esc");
+}
+
 void tui_draw(explorer *ex)
 {
     erase();
@@ -468,12 +542,17 @@ void tui_draw(explorer *ex)
     tui_record_stats(&ex->run.rec, &st);
     draw_frame(ex, &st);
     draw_panel(ex);
-    if (ex->view.ui.sweeping && ex->jobs.sweep_live)
+    int sweep = ex->view.ui.plot == TP_SWEEP;
+    if (sweep)
         tui_draw_sweep(ex);
+    else if (ex->view.ui.plot == TP_BASINS)
+        tui_draw_basins(ex);
+    else if (ex->view.ui.plot == TP_POINCARE)
+        tui_draw_strobe(ex);
     else
         tui_draw_phase(ex, &st);
     tui_draw_capsule(ex);
-    if (ex->view.ui.sweeping && ex->jobs.sweep_live)
+    if (sweep)
         tui_draw_sweep_progress(ex);
     else if (ex->view.ui.timeplot == 2)
         tui_draw_strip(ex);
@@ -483,6 +562,8 @@ void tui_draw(explorer *ex)
     draw_keys(ex);
     if (ex->view.ui.form.open)
         draw_form(ex);
+    if (ex->view.ui.setf.open)
+        draw_setform(ex);
     if (ex->view.ui.help)
         draw_help(ex);
     refresh();
@@ -510,4 +591,10 @@ void tui_init_colors(explorer *ex)
     init_pair(CP_SWEEP, fg, bg);
     init_pair(CP_BALL, rich ? 32 : COLOR_CYAN, bg);
     init_pair(CP_TITLE, fg, bg);
+    /* the attractors' colours (tui_colour.h): Okabe-Ito, the nearest of the 8 basic ones */
+    static const short rich_c[TC_COUNT] = {25, 166, 36, 74, 214, 175, 246, 240};
+    static const short basic[TC_COUNT] = {COLOR_BLUE,   COLOR_RED,     COLOR_GREEN, COLOR_CYAN,
+                                          COLOR_YELLOW, COLOR_MAGENTA, COLOR_WHITE, COLOR_WHITE};
+    for (int k = 0; k < TC_COUNT; k++)
+        init_pair((short)(CP_ATTR + k), rich ? rich_c[k] : basic[k], bg);
 }

@@ -14,6 +14,7 @@ void tui_line_set(tui_line *l, const char *s, int select)
     l->len = (int)strlen(l->text);
     l->cur = l->len;
     l->selected = select && l->len > 0;
+    l->overflow = s && strlen(s) >= sizeof l->text;
 }
 
 static void erase(tui_line *l, int from, int to)
@@ -85,6 +86,8 @@ int tui_line_key(tui_line *l, int key, const tui_line_keys *k, int (*ok)(int ch)
             memmove(l->text + l->cur + 1, l->text + l->cur, (size_t)(l->len - l->cur + 1));
             l->text[l->cur++] = (char)key;
             l->len++;
+        } else {
+            l->overflow = 1;
         }
         return 1;
     }

@@ -10,13 +10,14 @@
 
 #include <stddef.h>
 
-#define TUI_LINELEN 64
+#define TUI_LINELEN 400
 
 typedef struct tui_line {
     char text[TUI_LINELEN];
     int len;      /* bytes (the editor takes ASCII only) */
     int cur;      /* cursor: 0..len */
     int selected; /* the whole text is selected: a character replaces it, Backspace clears it */
+    int overflow; /* a character was typed that did not fit: the text is not what was typed */
 } tui_line;
 
 /* Control keys the editor knows (their code points). */

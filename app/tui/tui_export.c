@@ -1,14 +1,16 @@
 /*
- * The explorer's `e` key: the current view as a PNG through the shared plot layer and the
- * panel builders of `capsule figure` (fig_panel.h): (a) the phase plot of the last periods
- * with the Poincare points in vermilion (the motion before the last change apart, in grey), or
- * the live sweep's bifurcation diagram, a colour per pass; (b) X(tau) or theta(tau), as on
- * screen, over the time plot's periods with the stuck intervals as amber bands and the last
- * change marked, or the sweep's average progression; a caption with the parameters.
+ * The explorer's figures of its run (tui.h), through the shared plot layer and the panel
+ * builders of `capsule figure` (fig_panel.h), PNG, SVG or PDF by the file's extension: (a) the
+ * phase plot of the last periods with the Poincare points in vermilion (the motion before the
+ * last change apart, in grey); (b) X(tau) or theta(tau), as on screen, over the time plot's
+ * periods with the stuck intervals as amber bands and the last change marked; a caption with
+ * the parameters. The Poincare section alone, a colour per attractor. (The sweep, the branches
+ * and the basins are `capsule figure`'s own kinds: tui_act_export.c hands them over.)
  */
 #include "fig_panel.h"
 #include "plot.h"
 #include "tui.h"
+#include "tui_colour.h"
 
 #include <cairo.h>
 
@@ -60,70 +62,6 @@ static int fill_phase(plot_panel *a, const tui_view *v, const fig_track *k)
     return st;
 }
 
-/* The points of pass d (+1 up, -1 down) of x, y with passes pd, into ox, oy: how many. */
-static size_t pass_of(const double *x, const double *y, const signed char *pd, size_t n, int d,
-                      double *ox, double *oy)
-{
-    size_t m = 0;
-    for (size_t k = 0; k < n; k++)
-        if ((pd ? (pd[k] < 0 ? -1 : 1) : 1) == d) {
-            ox[m] = x[k];
-            oy[m++] = y[k];
-        }
-    return m;
-}
-
-/* (a) with a sweep: theta at tau = nT against the parameter, each pass its colour. */
-static int fill_sweep(plot_panel *a, const tui_view *v)
-{
-    double *x = malloc(v->nsweep * sizeof *x), *y = malloc(v->nsweep * sizeof *y);
-    int st = PLOT_ENOMEM;
-    if (x && y) {
-        size_t nu = pass_of(v->sweep_x, v->sweep_y, v->sweep_d, v->nsweep, 1, x, y);
-        plot_style ps = plot_style_points(PLOT_BLACK, 3, 0.5);
-        int both = nu < v->nsweep;
-        st = plot_points(a, x, y, nu, &ps, both ? "upward pass" : NULL);
-        if (!st && both) {
-            size_t nd = pass_of(v->sweep_x, v->sweep_y, v->sweep_d, v->nsweep, -1, x, y);
-            plot_style pd = plot_style_points(PLOT_VERMILION, 3, 0.5);
-            st = plot_points(a, x, y, nd, &pd, "downward pass");
-        }
-    }
-    free(x);
-    free(y);
-    char xl[64];
-    snprintf(xl, sizeof xl, "%s", v->sweep_label ? v->sweep_label : "parameter");
-    plot_labels(a, xl, "θ at τ = nT (rad)");
-    plot_title(a, "bifurcation diagram");
-    return st;
-}
-
-/* (b) with a sweep: the average progression against the swept parameter, per pass. */
-static int fill_progress(plot_panel *b, const tui_view *v)
-{
-    plot_style zs = plot_style_line(PLOT_GREY, 1);
-    double *x = malloc(v->nsweep_avg * sizeof *x), *y = malloc(v->nsweep_avg * sizeof *y);
-    int st = x && y ? PLOT_OK : PLOT_ENOMEM;
-    for (int d = 1; d >= -1 && !st; d -= 2) {
-        size_t n = pass_of(v->sweep_v, v->sweep_avg, v->sweep_avg_d, v->nsweep_avg, d, x, y);
-        if (n == 0)
-            continue;
-        unsigned col = d > 0 ? PLOT_BLUE : PLOT_VERMILION;
-        plot_style ls = plot_style_line(col, 2);
-        plot_style ps = plot_style_points(col, 7, 1);
-        st = plot_line(b, x, y, n, &ls, d > 0 ? (n < v->nsweep_avg ? "upward" : NULL) : "downward");
-        if (!st)
-            st = plot_points(b, x, y, n, &ps, NULL);
-    }
-    free(x);
-    free(y);
-    if (!st)
-        st = plot_hline(b, 0, &zs, NULL);
-    plot_labels(b, v->sweep_label ? v->sweep_label : "parameter",
-                "average progression (l per period)");
-    return st;
-}
-
 /* (b) X(tau) or theta(tau) over the trail, the stuck intervals as amber bands, the last
  * change (when it is in the trail) as a vermilion line. */
 static int fill_time(plot_panel *b, const tui_view *v, const fig_track *k)
@@ -143,9 +81,9 @@ static int fill_time(plot_panel *b, const tui_view *v, const fig_track *k)
     return st;
 }
 
-int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen)
+int tui_export_view(const tui_view *v, const char *path, char *err, size_t errlen)
 {
-    if (v->ntrail < 2 && v->nsweep == 0) {
+    if (v->ntrail < 2) {
         snprintf(err, errlen, "nothing to export yet (run for a moment first)");
         return -1;
     }
@@ -157,19 +95,13 @@ int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen
         return -1;
     }
     plot_panel *a = plot_get_panel(f, 0), *b = plot_get_panel(f, 1);
-    int st;
-    if (v->nsweep > 0)
-        st = fill_sweep(a, v);
-    else
-        st = fill_phase(a, v, &k);
+    int st = fill_phase(a, v, &k);
     /* what the screen shows of the upper plot: the zoomed window */
     if (isfinite(v->xlim[0]) && isfinite(v->xlim[1]) && v->xlim[1] > v->xlim[0])
         plot_xlim(a, v->xlim[0], v->xlim[1]);
     if (isfinite(v->ylim[0]) && isfinite(v->ylim[1]) && v->ylim[1] > v->ylim[0])
         plot_ylim(a, v->ylim[0], v->ylim[1]);
-    if (!st && v->nsweep > 0 && v->nsweep_avg > 0)
-        st = fill_progress(b, v);
-    else if (!st)
+    if (!st)
         st = fill_time(b, v, &k);
     char cap[768];
     snprintf(cap, sizeof cap, "%s: ρ = %g, ν = %g, h = %g, ω = %g, λ = %g, μ = %g; %s; τ = %.2f",
@@ -182,6 +114,51 @@ int tui_export_png(const tui_view *v, const char *path, char *err, size_t errlen
         plot_free(f);
         return -1;
     }
+    st = plot_save(f, path, err, errlen);
+    plot_free(f);
+    return st ? -1 : 0;
+}
+
+int tui_export_section(const double *th, const double *dth, const char *const *id, size_t n,
+                       const char *caption, const char *path, char *err, size_t errlen)
+{
+    if (n == 0) {
+        snprintf(err, errlen, "nothing to export yet (no Poincaré points)");
+        return -1;
+    }
+    plot_figure *f = plot_new(1200, 900, 1, 1);
+    double *x = malloc(n * sizeof *x), *y = malloc(n * sizeof *y);
+    int st = f && x && y ? PLOT_OK : PLOT_ENOMEM;
+    plot_panel *a = f ? plot_get_panel(f, 0) : NULL;
+    /* the transients (grey) first, then each attractor in its colour, named in the legend */
+    for (int c = -1; !st && c < TC_COUNT; c++) {
+        size_t m = 0;
+        const char *name = NULL;
+        for (size_t k = 0; k < n; k++) {
+            int ck = id[k][0] ? tui_attractor_colour(id[k]) : -1;
+            if (ck != c)
+                continue;
+            x[m] = th[k];
+            y[m++] = dth[k];
+            name = id[k][0] ? id[k] : "settling";
+        }
+        if (m == 0)
+            continue;
+        plot_style ps = plot_style_points(c < 0 ? PLOT_GREY : tui_colour_rgb(c), c < 0 ? 4 : 7,
+                                          c < 0 ? 0.5 : 0.9);
+        st = plot_points(a, x, y, m, &ps, name);
+    }
+    free(x);
+    free(y);
+    if (st) {
+        plot_free(f);
+        snprintf(err, errlen, "could not build the figure (plot status %d)", st);
+        return -1;
+    }
+    plot_labels(a, FIG_LABEL_THETA, FIG_LABEL_DTHETA);
+    plot_title(a, "Poincaré section τ = nT, coloured by attractor");
+    plot_legend(a, PLOT_LEGEND_BELOW);
+    plot_caption(f, caption);
     st = plot_save(f, path, err, errlen);
     plot_free(f);
     return st ? -1 : 0;

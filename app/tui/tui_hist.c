@@ -58,6 +58,12 @@ void tui_hist_push(tui_hist *h, const capsule_params *before, const capsule_para
     h->pos = ++h->n;
 }
 
+void tui_hist_pop(tui_hist *h, const capsule_params *after)
+{
+    if (h->pos > 0 && h->pos == h->n && !memcmp(&h->after[h->pos - 1], after, sizeof *after))
+        h->n = --h->pos;
+}
+
 int tui_hist_undo(tui_hist *h, capsule_params *target)
 {
     if (h->pos == 0)

@@ -36,6 +36,8 @@ typedef struct tui_hist {
 
 /* A new step (drops the steps that could be redone; the oldest go when full). */
 void tui_hist_push(tui_hist *h, const capsule_params *before, const capsule_params *after);
+/* Take back the last step when it ended at `after` (a change that was refused). */
+void tui_hist_pop(tui_hist *h, const capsule_params *after);
 /* The parameters to go back to (undo) or forward to (redo): 0, or -1 with nothing to do. */
 int tui_hist_undo(tui_hist *h, capsule_params *target);
 int tui_hist_redo(tui_hist *h, capsule_params *target);

@@ -51,7 +51,17 @@ enum tui_action {
     TA_PAN_UP,
     TA_PAN_RIGHT,
     TA_CURSOR,
-    TA_TIME_STRIP
+    TA_TIME_STRIP,
+    TA_FIND,
+    TA_LOG_STEP,
+    TA_STEP_PERIOD,
+    TA_VIEW_POINCARE,
+    TA_VIEW_BASINS,
+    TA_VIEW_SWEEP,
+    TA_CONTINUE,
+    TA_STATE_INIT,
+    TA_CLEAR,
+    TA_SETTINGS
 };
 
 /* A command: changes u (and p), returns a set of tui_effect. */
@@ -82,15 +92,17 @@ const tui_binding *tui_binding_of(int key);
 /* The action bound to a key (TA_NONE for unbound keys). */
 int tui_key_action(int key);
 /*
- * Handle one key: the value editor, the prompt or the sweep form when open; the cursor's keys
- * while it is on (arrows and hjkl move it, Enter on a sweep takes its value, Esc or c hide
- * it); else the key table. Changes u and
- * p, returns a set of tui_effect. Errors (a value out of range, text that is not a number)
- * leave p unchanged and set TE_MESSAGE with u->msg saying why.
+ * Handle one key (tui_keys_modes.c): the value editor, a prompt or a form when open; the
+ * cursor's keys while it is on (arrows and hjkl move it; on the sweep's view it goes from
+ * point to point, PgUp PgDn ten at a time, Enter runs there; on the theta-theta' plane and the
+ * basins Enter starts from it; Esc or c hide it); else the key table. Changes u and p, returns
+ * a set of tui_effect. Errors (a value out of range, text that is not a number) leave p
+ * unchanged and set TE_MESSAGE with u->msg saying why.
  */
 int tui_ui_key(tui_ui *u, capsule_params *p, int key);
 
-/* The help text: a title, every key and what it does, notes (the ? overlay and --help). */
+/* The help text (tui_help.c): a title, every key and what it does, notes (the ? overlay and
+ * --help). */
 const char *const *tui_help_lines(size_t *n);
 /* The key bar for `width` columns: the table's items in order while they fit, then the
  * right-end ones; widths measured as shown (ascii: after tui_ascii). */

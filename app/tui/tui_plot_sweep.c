@@ -1,48 +1,277 @@
 /*
- * The live sweep's panes (tui_panes.h): the bifurcation diagram (theta at tau = nT against the
+ * The sweep view's panes (tui_panes.h): the bifurcation diagram (theta at tau = nT against the
  * parameter) in the phase plot's place and the average progression against the parameter in
- * the time plot's, both read from the sweep's arrays under its mutex. With both directions the
- * upward pass is drawn blue and the downward one vermilion over it, so hysteresis shows; a
- * dotted column marks the parameter's value in the run; values whose periodic orbit is unstable
- * (tui_sweep.h) are drawn red, and the title says how many. The diagram zooms, pans and has a
- * cursor (tui_zoom.h); the progress plot follows its parameter range.
+ * the time plot's, from the live sweep's arrays and the continuation's branches, each read
+ * under its mutex. Every point takes its attractor's colour (tui_colour.h), as every view does;
+ * with both directions the upward pass is drawn on the left dot of a cell's pair and the
+ * downward one on the right, so hysteresis shows where the passes differ. Points of two
+ * attractors are never joined. The branches are drawn over them, solid where the orbit is
+ * stable and dashed where it is not, their special points marked by a letter. The cursor goes
+ * from point to point (tui_act_cursor.c) and reads the point out on the title row.
  */
 #define _XOPEN_SOURCE_EXTENDED 1
 #include "status.h"
-#include "tui_panes.h"
 #include "tui_paint.h"
+#include "tui_panes.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-/* Layer of point i: the pass it belongs to (1 up, 2 down); unstable points (when known) 3. */
-static int layer_of(const tui_sweep *w, int i)
+enum { L_BRANCH = TC_COUNT + 1, L_NOW, L_LAYERS }; /* canvas layers after the colours' */
+
+/* The canvas colour pairs of the layers: the attractors', the branches', the marker's. */
+static void layer_pairs(int *pairs)
 {
-    if (w->stable[i] == 0)
-        return 3;
-    return w->dir[i] < 0 ? 2 : 1;
+    pairs[0] = 0;
+    for (int k = 0; k < TC_COUNT; k++)
+        pairs[1 + k] = CP_ATTR + k;
+    pairs[L_BRANCH] = CP_CUR;
+    pairs[L_NOW] = CP_DIM;
+}
+
+/* The letter marking a special point's kind on the plots. */
+static char special_letter(int kind)
+{
+    switch (kind) {
+    case CONT_FOLD:
+        return 'F';
+    case CONT_PD:
+        return 'D';
+    case CONT_TORUS:
+        return 'T';
+    case CONT_PITCHFORK:
+        return 'P';
+    case CONT_BRANCH_POINT:
+        return 'B';
+    case CONT_OPTIMUM:
+        return 'O';
+    case CONT_LIFTOFF:
+    case CONT_DELTA:
+        return 'X';
+    default:
+        return 'e'; /* a change of the event sequence */
+    }
+}
+
+/* The view's parameter range and what shows of it. */
+typedef struct sweep_view {
+    int param;
+    int have_sweep; /* the sweep is of this parameter */
+    int both;       /* both passes */
+    double x0, x1;  /* the range (the sweep's, else the continuation's) */
+} sweep_view;
+
+static int view_of(explorer *ex, sweep_view *v)
+{
+    v->param = tui_act_view_param(ex);
+    if (v->param < 0)
+        return 0;
+    v->have_sweep = ex->jobs.sweep_live && ex->jobs.sw.param == v->param;
+    v->both = v->have_sweep && ex->jobs.sw.cfg.direction == SWEEP_BOTH;
+    v->x0 = v->have_sweep ? ex->jobs.sw.from : ex->jobs.cont.lo;
+    v->x1 = v->have_sweep ? ex->jobs.sw.to : ex->jobs.cont.hi;
+    if (ex->jobs.cont_live && v->have_sweep) {
+        v->x0 = fmin(v->x0, ex->jobs.cont.lo);
+        v->x1 = fmax(v->x1, ex->jobs.cont.hi);
+    }
+    return v->x1 > v->x0;
+}
+
+/* Lock what the view reads (the sweep's, then the continuation's mutex). */
+static void lock(explorer *ex, const sweep_view *v, int on)
+{
+    if (on) {
+        if (v->have_sweep)
+            pthread_mutex_lock(&ex->jobs.sw.mx);
+        if (ex->jobs.cont_live)
+            pthread_mutex_lock(&ex->jobs.cont.mx);
+    } else {
+        if (ex->jobs.cont_live)
+            pthread_mutex_unlock(&ex->jobs.cont.mx);
+        if (v->have_sweep)
+            pthread_mutex_unlock(&ex->jobs.sw.mx);
+    }
+}
+
+/* A point's dot with its pass's offset: the left dot of the pair up, the right one down. */
+static int pass_dot(const tui_map *m, const sweep_view *v, double x, double y, int dir, int *px,
+                    int *py)
+{
+    int in = tui_map_dot(m, x, y, px, py);
+    if (v->both)
+        *px = (*px & ~1) | (dir < 0);
+    return in && *px < m->pw;
+}
+
+/* One quantity along every branch (what >= 0: theta at section what; -1: the progression),
+ * solid between stable points and dashed elsewhere. */
+static void draw_branches(explorer *ex, tui_canvas *c, const tui_map *m, int what)
+{
+    const cont_result *r = &ex->jobs.cont.shown;
+    for (size_t k = 0; ex->jobs.cont_live && k < r->nbr; k++) {
+        const cont_branch *b = &r->br[k];
+        for (int j = what < 0 ? 0 : 0; j < (what < 0 ? 1 : b->period) && j < CONT_MAX_PERIOD; j++) {
+            int ox = 0, oy = 0, phase = 0;
+            for (size_t i = 0; i < b->npts; i++) {
+                const cont_point *p = &b->pts[i];
+                int px, py;
+                tui_map_dot(m, p->param, what < 0 ? p->progression : p->theta_sec[j], &px, &py);
+                if (i > 0) {
+                    int stable = p->stable && b->pts[i - 1].stable;
+                    tui_canvas_dashed(c, ox, oy, px, py, L_BRANCH, stable ? 0 : 2, &phase);
+                }
+                ox = px;
+                oy = py;
+            }
+        }
+    }
+}
+
+/* The letters of the special points, over the canvas at (row, col). */
+static void draw_specials(explorer *ex, const tui_map *m, int row, int col, int what)
+{
+    const cont_result *r = &ex->jobs.cont.shown;
+    for (size_t k = 0; ex->jobs.cont_live && k < r->nbr; k++)
+        for (size_t i = 0; i < r->br[k].nsp; i++) {
+            const cont_special *sp = &r->br[k].sp[i];
+            if (sp->point < 0 || (size_t)sp->point >= r->br[k].npts)
+                continue;
+            const cont_point *p = &r->br[k].pts[sp->point];
+            int px, py;
+            if (tui_map_dot(m, sp->param, what < 0 ? p->progression : p->theta_sec[0], &px, &py)) {
+                char t[2] = {special_letter(sp->kind), 0};
+                tui_put(ex, row + py / 4, col + px / 2, 1, tui_attr(ex, CP_TITLE, A_BOLD), t);
+            }
+        }
+}
+
+/* theta's range over the points in [x0, x1] (the sweep's and the branches'). */
+static void theta_range(explorer *ex, const sweep_view *v, double x0, double x1, double *lo,
+                        double *hi)
+{
+    *lo = HUGE_VAL;
+    *hi = -HUGE_VAL;
+    const tui_sweep *w = &ex->jobs.sw;
+    for (int i = 0; v->have_sweep && i < w->npts; i++)
+        for (int k = 0; k < w->count[i] && w->pt[i].value >= x0 && w->pt[i].value <= x1; k++) {
+            *lo = fmin(*lo, w->theta[i * w->per + k]);
+            *hi = fmax(*hi, w->theta[i * w->per + k]);
+        }
+    const cont_result *r = &ex->jobs.cont.shown;
+    for (size_t k = 0; ex->jobs.cont_live && k < r->nbr; k++)
+        for (size_t i = 0; i < r->br[k].npts; i++)
+            for (int j = 0; j < r->br[k].period && j < CONT_MAX_PERIOD; j++)
+                if (r->br[k].pts[i].param >= x0 && r->br[k].pts[i].param <= x1) {
+                    *lo = fmin(*lo, r->br[k].pts[i].theta_sec[j]);
+                    *hi = fmax(*hi, r->br[k].pts[i].theta_sec[j]);
+                }
+}
+
+/* The cursor's point: its screen position on the diagram (what >= 0) or the progress plot
+ * (-1), and its read-out. 0 when the cursor is not on a point. */
+static int cursor_point(explorer *ex, const sweep_view *v, int what, double *x, double *y,
+                        char *out, size_t len, int width)
+{
+    const tui_scursor *c = &ex->view.ui.scur;
+    if (!c->on)
+        return 0;
+    const param_info *e = params_info((size_t)v->param);
+    const char *sym = ex->view.utf8 ? e->symbol : e->ascii, *mu = ex->view.utf8 ? "|μ₁|" : "|mu1|";
+    int np = v->have_sweep ? (v->both ? 2 : 1) : 0;
+    if (c->row < np) {
+        const tui_sweep *w = &ex->jobs.sw;
+        int dir = c->row == 1 || w->cfg.direction == SWEEP_DOWN ? -1 : 1;
+        int i = tui_sweep_step(w, dir, c->value, 0);
+        if (i < 0)
+            return 0;
+        const sweep_point *p = &w->pt[i];
+        *x = p->value;
+        *y = what < 0 ? p->avg_progression : w->count[i] > 0 ? w->theta[i * w->per] : NAN;
+        const char *arrow = dir > 0 ? "↑" : "↓", *id = p->attractor.id[0] ? p->attractor.id : "-";
+        if (p->status != CAP_OK)
+            snprintf(out, len, " %s %.6g %s: stopped (%s) ", sym, p->value, arrow,
+                     cap_status_name(p->status));
+        else {
+            snprintf(out, len, " %s %.6g %s: %s period-%d %s %.4f avg %+.5f l/T stuck %.1f%% ",
+                     sym, p->value, arrow, id, p->period, mu, p->attractor.max_multiplier,
+                     p->avg_progression, 100 * p->stick_fraction);
+            if (tui_shown_width(ex, out) > width) /* the id says the period */
+                snprintf(out, len, " %s %.5g%s %s %s%.3f %+.5f stuck %.0f%% ", sym, p->value, arrow,
+                         id, mu, p->attractor.max_multiplier, p->avg_progression,
+                         100 * p->stick_fraction);
+        }
+        return 1;
+    }
+    const cont_result *r = &ex->jobs.cont.shown;
+    int b = c->row - np;
+    if (!ex->jobs.cont_live || b >= (int)r->nbr || c->idx >= (int)r->br[b].npts)
+        return 0;
+    const cont_point *p = &r->br[b].pts[c->idx];
+    *x = p->param;
+    *y = what < 0 ? p->progression : p->theta_sec[0];
+    snprintf(out, len, " %s %.8g branch %d (P%d, %s) %s %.4f avg %+.5f l/T stuck %.1f%% ", sym,
+             p->param, b, r->br[b].period, p->stable ? "stable" : "unstable", mu, p->mod[0],
+             p->progression, 100 * p->stick_fraction);
+    if (tui_shown_width(ex, out) > width)
+        snprintf(out, len, " %s %.7g br%d P%d %s %s%.3f %+.5f ", sym, p->param, b, r->br[b].period,
+                 p->stable ? "st" : "unst", mu, p->mod[0], p->progression);
+    return 1;
+}
+
+/* The diagram's title: what is swept and how far it got, shortened to fit w columns. */
+static void diagram_title(explorer *ex, const sweep_view *v, int w, char *t, size_t len)
+{
+    const param_info *e = params_info((size_t)v->param);
+    const char *sym = ex->view.utf8 ? e->symbol : e->ascii;
+    static const char *const arrows[] = {"", " ↑", " ↓", " ↑↓"};
+    char p0[128] = "", p1[96] = "", p2[64], p3[64];
+    int running = 0;
+    if (v->have_sweep) {
+        const tui_sweep *sw = &ex->jobs.sw;
+        int fin = atomic_load(&sw->job.finished);
+        running |= !fin;
+        snprintf(p0, sizeof p0, "sweep %s %g–%g%s %d/%d%s", sym, sw->from, sw->to,
+                 arrows[sw->cfg.direction & 3], sw->ndone, sw->npts,
+                 fin ? (sw->ndone < sw->npts ? " stopped" : " done") : "");
+    }
+    if (ex->jobs.cont_live) {
+        int fin = atomic_load(&ex->jobs.cont.job.finished);
+        running |= !fin;
+        snprintf(p1, sizeof p1, "branch%s: solid stable, dashed unstable", fin ? "" : " …");
+    }
+    char val[32];
+    tui_fmt_short(val, sizeof val, params_get(&ex->run.p, v->param), 8);
+    snprintf(p2, sizeof p2, "%s = %s now", sym, val);
+    snprintf(p3, sizeof p3, "%s", running ? "Esc stops" : "Esc closes");
+    const char *pieces[6] = {p0, p1, v->both ? "←dot ↑ →dot ↓" : "", p2, "c cursor", p3};
+    t[0] = '\0';
+    for (int k = 0; k < 6; k++) {
+        if (!pieces[k][0])
+            continue;
+        char n2[400];
+        snprintf(n2, sizeof n2, "%.300s%s%.90s", t, t[0] ? " · " : "", pieces[k]);
+        if (tui_shown_width(ex, n2) > w)
+            continue; /* this one does not fit: the next, shorter, may */
+        snprintf(t, len, "%s", n2);
+    }
 }
 
 void tui_draw_sweep(explorer *ex)
 {
     const tui_rect *r = &ex->view.L.plot;
-    tui_sweep *w = &ex->jobs.sw;
     tui_plot_box b;
     tui_canvas *c = &ex->view.cv_plot;
-    if (!ex->jobs.sweep_live || !tui_plot_begin(r, 6, 4, 2, c, &b))
+    sweep_view v;
+    if (!view_of(ex, &v) || !tui_plot_begin(r, 6, 4, 2, c, &b))
         return;
     tui_zoom *z = &ex->view.ui.zsweep;
-    double x0 = w->from, x1 = w->to, y0 = 0, y1 = 0;
+    tui_zoom_clamp_x(z, v.x0, v.x1); /* never wider than what was computed (issue 23.7) */
+    double x0 = v.x0, x1 = v.x1, y0 = 0, y1 = 0;
     tui_zoom_window(z, &x0, &x1, &y0, &y1);
-    pthread_mutex_lock(&w->mx);
-    /* theta's range over the values in view, so a zoomed diagram fills its height */
-    double lo = HUGE_VAL, hi = -HUGE_VAL;
-    for (int i = 0; i < w->npts; i++)
-        for (int k = 0; k < w->count[i] && w->value[i] >= x0 && w->value[i] <= x1; k++) {
-            lo = fmin(lo, w->theta[i * w->per + k]);
-            hi = fmax(hi, w->theta[i * w->per + k]);
-        }
+    lock(ex, &v, 1);
+    double lo, hi;
+    theta_range(ex, &v, x0, x1, &lo, &hi);
     if (ex->view.rsy_win[0] != x0 || ex->view.rsy_win[1] != x1) /* a new window: fit it at once */
         ex->view.rsy.valid = 0;
     ex->view.rsy_win[0] = x0;
@@ -54,78 +283,43 @@ void tui_draw_sweep(explorer *ex)
     tui_map m = {x0, x1, ex->view.rsy.lo, ex->view.rsy.hi, 2 * b.cw, 4 * b.ch};
     tui_zoom_window(z, &m.x0, &m.x1, &m.y0, &m.y1);
     tui_zoom_shown(z, &m, b.col, b.row);
-    int both = w->cfg.direction == SWEEP_BOTH;
-    for (int pass = 0; pass < 2; pass++) /* the down pass over the up pass */
-        for (int i = 0; i < w->npts; i++) {
-            if ((w->dir[i] < 0) != pass)
-                continue;
-            for (int k = 0; k < w->count[i]; k++) {
-                int px, py;
-                if (tui_map_dot(&m, w->value[i], w->theta[i * w->per + k], &px, &py))
-                    tui_canvas_set(c, px, py, layer_of(w, i));
-            }
+    const tui_sweep *w = &ex->jobs.sw;
+    for (int i = 0; v.have_sweep && i < w->npts; i++) {
+        int layer = 1 + tui_attractor_colour(w->pt[i].attractor.id);
+        for (int k = 0; k < w->count[i]; k++) {
+            int px, py;
+            if (pass_dot(&m, &v, w->pt[i].value, w->theta[i * w->per + k], w->pt[i].dir, &px, &py))
+                tui_canvas_set(c, px, py, layer);
         }
-    int ndone = w->ndone, nfailed = w->nfailed, npts = w->npts, nstable = 0, nunstable = 0;
-    for (int i = 0; i < w->npts; i++) {
-        nstable += w->stable[i] == 1;
-        nunstable += w->stable[i] == 0;
     }
-    pthread_mutex_unlock(&w->mx);
-    /* the parameter's value in the run, as a dotted column labelled at its top */
-    int px, py, marker = tui_map_dot(&m, params_get(&ex->run.p, w->param), m.y0, &px, &py);
-    if (marker)
+    draw_branches(ex, c, &m, 0);
+    /* the parameter's value in the run, as a dotted column */
+    int px, py;
+    if (tui_map_dot(&m, params_get(&ex->run.p, v.param), m.y0, &px, &py))
         for (int y = 0; y < 4 * b.ch; y += 3)
-            tui_canvas_set(c, px, y, 4);
-    /* one pass in the plain colour; two: the upward blue, the downward vermilion */
-    const int pairs[] = {0, both ? CP_NEW : CP_SWEEP, CP_PC, CP_ERR, CP_DIM};
-    tui_draw_canvas(ex, c, b.row, b.col, pairs, 5, 0);
-    const param_info *e = params_info((size_t)w->param);
+            tui_canvas_set(c, px, y, L_NOW);
+    int pairs[L_LAYERS];
+    layer_pairs(pairs);
+    tui_draw_canvas(ex, c, b.row, b.col, pairs, L_LAYERS, 0);
+    draw_specials(ex, &m, b.row, b.col, 0);
+    const param_info *e = params_info((size_t)v.param);
     const char *sym = ex->view.utf8 ? e->symbol : e->ascii;
-    if (marker) {
-        char lab[48];
-        int mc = b.col + px / 2;
-        snprintf(lab, sizeof lab, "← %s now", sym);
-        int lw = tui_shown_width(ex, lab);
-        if (mc + 1 + lw > b.col + b.cw) {
-            snprintf(lab, sizeof lab, "%s now →", sym);
-            mc -= lw + 1;
-        }
-        tui_put(ex, b.row, mc + 1, lw, tui_attr(ex, CP_DIM, A_BOLD), lab);
-    }
     tui_draw_axes(ex, b.row, b.col, b.cw, b.ch, b.lw, &m, 1, sym);
-    int fin = atomic_load(&w->job.finished);
-    static const char *const arrows[] = {"", " ↑", " ↓", " ↑↓"};
-    char p0[96], p2[64], p4[64], p5[64] = "";
-    if (nunstable)
-        snprintf(p5, sizeof p5, "%d unstable (%s)", nunstable, ex->view.color ? "red" : "bold");
-    else if (nstable)
-        snprintf(p5, sizeof p5, "orbits stable");
-    snprintf(p0, sizeof p0, "sweep %s%s %d/%d%s", sym, arrows[w->cfg.direction & 3], ndone, npts,
-             fin ? (atomic_load(&w->job.cancel) ? " cancelled" : " done") : "");
-    char val[32];
-    tui_fmt_short(val, sizeof val, params_get(&ex->run.p, w->param), 8);
-    snprintf(p2, sizeof p2, "%s = %s now", sym, val);
-    snprintf(p4, sizeof p4, "%s", fin ? "Esc closes" : "Esc stops");
-    const char *pieces[7] = {p0,
-                             "θ at τ=nT (rad)",
-                             both ? "blue ↑, vermilion ↓" : "",
-                             p5,
-                             z->on ? "zoomed: b sweeps it" : "",
-                             p2,
-                             p4};
-    char t[400] = "";
-    for (int k = 0; k < 7; k++) {
-        if (!pieces[k][0])
-            continue;
-        char n2[400];
-        snprintf(n2, sizeof n2, "%.300s%s%.90s", t, t[0] ? " · " : "", pieces[k]);
-        if (k > 0 && tui_shown_width(ex, n2) > r->w - 2)
-            continue; /* this one does not fit: the next, shorter, may */
-        snprintf(t, sizeof t, "%s", n2);
+    char t[400], cur[300];
+    double cx, cy;
+    int have_cur = cursor_point(ex, &v, 0, &cx, &cy, cur, sizeof cur, r->w - 1);
+    int nfailed = v.have_sweep ? w->nfailed : 0;
+    lock(ex, &v, 0);
+    if (have_cur) {
+        /* the cursor's read-out takes the title row: nothing to collide with */
+        tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_CUR, A_REVERSE), cur);
+        if (tui_map_dot(&m, cx, isfinite(cy) ? cy : m.y0, &px, &py))
+            tui_glyph(ex, b.row + py / 4, b.col + px / 2, ex->view.utf8 ? "┼" : "+",
+                      tui_attr(ex, CP_CUR, A_BOLD));
+    } else {
+        diagram_title(ex, &v, r->w - 2, t, sizeof t);
+        tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_TITLE, 0), t);
     }
-    tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_TITLE, 0), t);
-    if (z->cursor)
-        tui_draw_cursor(ex, z, &b, sym, "θ", r->y, r->x + r->w);
     if (nfailed) {
         char f[64];
         snprintf(f, sizeof f, " %d stopped (lift-off, divergence) ", nfailed);
@@ -134,106 +328,152 @@ void tui_draw_sweep(explorer *ex)
     }
 }
 
+/* A run of consecutive values of one pass with the same attractor. */
+typedef struct att_run {
+    char id[ATTRACTOR_ID_LEN];
+    double lo, hi;
+} att_run;
+
+#define MAX_RUNS 24
+
+/* The runs of pass dir in value order, within [x0, x1]; how many. */
+static int pass_runs(const tui_sweep *w, int dir, double x0, double x1, att_run *out)
+{
+    int n = 0, start = dir > 0 ? 0 : w->npts - 1, step = dir > 0 ? 1 : -1;
+    for (int i = start; i >= 0 && i < w->npts; i += step) {
+        const sweep_point *p = &w->pt[i];
+        if (p->dir != dir || w->count[i] < 0 || p->value < x0 || p->value > x1)
+            continue;
+        const char *id = p->status ? "stopped" : p->attractor.id[0] ? p->attractor.id : "-";
+        if (n > 0 && strcmp(out[n - 1].id, id) == 0) {
+            out[n - 1].lo = fmin(out[n - 1].lo, p->value);
+            out[n - 1].hi = fmax(out[n - 1].hi, p->value);
+        } else if (n < MAX_RUNS) {
+            snprintf(out[n].id, sizeof out[n].id, "%s", id);
+            out[n].lo = out[n].hi = p->value;
+            n++;
+        }
+    }
+    return n;
+}
+
+/* The legend of one pass at (row, col) in at most w columns, each attractor in its colour:
+ * "↑ P1+ 0.01 · P5s 0.02 · P1- 0.03–0.04 ..."; returns the columns used. */
+static int draw_runs(explorer *ex, int row, int col, int w, const char *head, const att_run *a,
+                     int n)
+{
+    int x = col;
+    tui_put(ex, row, x, w, tui_attr(ex, CP_TITLE, 0), head);
+    x += tui_shown_width(ex, head);
+    for (int k = 0; k < n; k++) {
+        char one[96];
+        if (a[k].lo == a[k].hi)
+            snprintf(one, sizeof one, "%s%s %.3g", k ? " · " : " ", a[k].id, a[k].lo);
+        else
+            snprintf(one, sizeof one, "%s%s %.3g–%.3g", k ? " · " : " ", a[k].id, a[k].lo, a[k].hi);
+        int ow = tui_shown_width(ex, one);
+        if (x + ow + (k + 1 < n ? 2 : 0) > col + w) {
+            tui_put(ex, row, x, col + w - x, tui_attr(ex, CP_DIM, 0), " …");
+            return x + 2 - col;
+        }
+        int colour = strcmp(a[k].id, "stopped") ? tui_attractor_colour(a[k].id) : TC_BLACK;
+        tui_put(ex, row, x, ow, tui_attr(ex, CP_ATTR + colour, A_BOLD), one);
+        x += ow;
+    }
+    return x - col;
+}
+
+/* The progress pane's title: the attractors of each pass and where. */
+static void progress_legend(explorer *ex, const sweep_view *v, const tui_rect *r, double x0,
+                            double x1)
+{
+    if (!v->have_sweep) {
+        tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_TITLE, 0),
+                "average progression (l/period) along the branches · O: its optimum");
+        return;
+    }
+    att_run up[MAX_RUNS], dn[MAX_RUNS];
+    const tui_sweep *w = &ex->jobs.sw;
+    int dir = w->cfg.direction == SWEEP_DOWN ? -1 : 1;
+    int nu = pass_runs(w, dir, x0, x1, up), nd = v->both ? pass_runs(w, -1, x0, x1, dn) : 0;
+    int same = nd == nu;
+    for (int k = 0; same && k < nu; k++)
+        same = !strcmp(up[k].id, dn[k].id) && up[k].lo == dn[k].lo && up[k].hi == dn[k].hi;
+    int used = draw_runs(ex, r->y, r->x + 1, r->w - 2, v->both ? "↑" : "avg:", up, nu);
+    if (v->both && same && used + 14 < r->w - 2)
+        tui_put(ex, r->y, r->x + 2 + used, r->w - 3 - used, tui_attr(ex, CP_DIM, 0),
+                " · ↓ the same");
+    else if (v->both && used + 10 < r->w - 2)
+        draw_runs(ex, r->y, r->x + 2 + used, r->w - 3 - used, " · ↓", dn, nd);
+}
+
 /* While a sweep is shown: its average progression against the parameter, in the time plot's
- * place (the paper's Figs. 7 and 11), over the diagram's parameter range. */
+ * place (the paper's Figs. 7 and 11), over the diagram's parameter range; the branches'. */
 void tui_draw_sweep_progress(explorer *ex)
 {
     const tui_rect *r = &ex->view.L.timeplot;
-    tui_sweep *w = &ex->jobs.sw;
     tui_plot_box b;
     tui_canvas *c = &ex->view.cv_time;
-    if (!tui_plot_begin(r, 8, 4, 1, c, &b))
+    sweep_view v;
+    if (!view_of(ex, &v) || !tui_plot_begin(r, 8, 4, 1, c, &b))
         return;
-    double x0 = w->from, x1 = w->to, y0 = 0, y1 = 0;
+    double x0 = v.x0, x1 = v.x1, y0 = 0, y1 = 0;
     tui_zoom_window(&ex->view.ui.zsweep, &x0, &x1, &y0, &y1);
-    pthread_mutex_lock(&w->mx);
-    double lo = HUGE_VAL, hi = -HUGE_VAL, best = -HUGE_VAL, at = NAN;
-    /* the attractors in view and the parameter range of each */
-    enum { NA = 4 };
-    char ids[NA][ATTRACTOR_ID_LEN];
-    double alo[NA], ahi[NA];
-    int na = 0;
-    for (int i = 0; i < w->npts; i++)
-        if (w->count[i] >= 0 && w->attr[i][0] && w->value[i] >= x0 && w->value[i] <= x1) {
-            int k = 0;
-            while (k < na && strcmp(ids[k], w->attr[i]))
-                k++;
-            if (k == na && na < NA) {
-                snprintf(ids[na], sizeof ids[na], "%s", w->attr[i]);
-                alo[na] = ahi[na] = w->value[i];
-                na++;
-            } else if (k < na) {
-                alo[k] = fmin(alo[k], w->value[i]);
-                ahi[k] = fmax(ahi[k], w->value[i]);
-            }
+    lock(ex, &v, 1);
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    const tui_sweep *w = &ex->jobs.sw;
+    for (int i = 0; v.have_sweep && i < w->npts; i++)
+        if (w->count[i] > 0 && w->pt[i].value >= x0 && w->pt[i].value <= x1) {
+            lo = fmin(lo, w->pt[i].avg_progression);
+            hi = fmax(hi, w->pt[i].avg_progression);
         }
-    for (int i = 0; i < w->npts; i++)
-        if (isfinite(w->avg[i]) && w->value[i] >= x0 && w->value[i] <= x1) {
-            lo = fmin(lo, w->avg[i]);
-            hi = fmax(hi, w->avg[i]);
-            if (w->avg[i] > best) {
-                best = w->avg[i];
-                at = w->value[i];
+    const cont_result *cr = &ex->jobs.cont.shown;
+    for (size_t k = 0; ex->jobs.cont_live && k < cr->nbr; k++)
+        for (size_t i = 0; i < cr->br[k].npts; i++)
+            if (cr->br[k].pts[i].param >= x0 && cr->br[k].pts[i].param <= x1) {
+                lo = fmin(lo, cr->br[k].pts[i].progression);
+                hi = fmax(hi, cr->br[k].pts[i].progression);
             }
-        }
     if (lo > hi)
         lo = -1e-3, hi = 1e-3;
-    if (lo > 0)
-        lo = 0; /* keep zero progression in view */
-    if (hi < 0)
-        hi = 0;
+    lo = fmin(lo, 0); /* keep zero progression in view */
+    hi = fmax(hi, 0);
     double pad = 0.06 * (hi - lo > 0 ? hi - lo : 1e-3);
     tui_map m = {x0, x1, lo - pad, hi + pad, 2 * b.cw, 4 * b.ch};
     int px, py;
     for (int x = 0; x < 2 * b.cw; x += 2)
         if (tui_map_dot(&m, x0 + (x1 - x0) * x / (2.0 * b.cw - 1), 0, &px, &py))
-            tui_canvas_set(c, px, py, 1);
-    for (int pass = 0; pass < 2; pass++) {
-        int ox = 0, oy = 0, have = 0, last = -1;
+            tui_canvas_set(c, px, py, L_NOW);
+    for (int pass = 1; v.have_sweep && pass >= -1; pass -= 2) {
+        int ox = 0, oy = 0, last = -1;
         for (int i = 0; i < w->npts; i++) {
-            if ((w->dir[i] < 0) != pass || w->count[i] < 0)
+            if (w->pt[i].dir != pass || w->count[i] <= 0)
                 continue;
-            if (!isfinite(w->avg[i])) {
-                have = 0;
-                continue;
-            }
-            tui_map_dot(&m, w->value[i], w->avg[i], &px, &py);
-            /* no line from one attractor to another (a motion and its mirror image), nor
-             * from a value without one */
-            if (have && w->attr[i][0] && strcmp(w->attr[i], w->attr[last]) == 0)
-                tui_canvas_line(c, ox, oy, px, py, 2 + pass);
+            int layer = 1 + tui_attractor_colour(w->pt[i].attractor.id);
+            pass_dot(&m, &v, w->pt[i].value, w->pt[i].avg_progression, pass, &px, &py);
+            /* no line from one attractor to another (a motion and its mirror image) */
+            if (last >= 0 && w->pt[i].attractor.id[0] &&
+                !strcmp(w->pt[i].attractor.id, w->pt[last].attractor.id))
+                tui_canvas_line(c, ox, oy, px, py, layer);
+            tui_canvas_set(c, px, py, layer);
             last = i;
-            tui_canvas_set(c, px, py, 2 + pass);
             ox = px;
             oy = py;
-            have = 1;
         }
     }
-    pthread_mutex_unlock(&w->mx);
-    static const int pairs[] = {0, CP_DIM, CP_NEW, CP_PC};
-    tui_draw_canvas(ex, c, b.row, b.col, pairs, 4, 0);
-    const param_info *e = params_info((size_t)w->param);
-    const char *sym = ex->view.utf8 ? e->symbol : e->ascii;
-    tui_draw_axes(ex, b.row, b.col, b.cw, b.ch, b.lw, &m, 1, sym);
-    char t[400], list[200] = "";
-    for (int k = 0; k < na; k++) {
-        char one[80];
-        snprintf(one, sizeof one, "%s%s %s %.3g–%.3g", k ? ", " : " · ", ids[k], sym, alo[k],
-                 ahi[k]);
-        if (!ex->view.utf8)
-            snprintf(one, sizeof one, "%s%s %s %.3g-%.3g", k ? ", " : " . ", ids[k], sym, alo[k],
-                     ahi[k]);
-        strncat(list, one, sizeof list - strlen(list) - 1);
-    }
-    if (isfinite(at))
-        snprintf(t, sizeof t, "average progression (l/period)%s · largest %+.5f at %s = %g", list,
-                 best, sym, at);
-    else
-        snprintf(t, sizeof t, "average progression (l/period) against %s%s", sym, list);
-    const char *leg = ex->view.color ? " ↑ blue  ↓ vermilion" : " ↑ and ↓ overlaid";
-    int both_ways = w->cfg.direction == SWEEP_BOTH, lg = both_ways ? tui_shown_width(ex, leg) : 0;
-    /* the title stops short of the legend */
-    tui_put(ex, r->y, r->x + 1, r->w - 1 - (lg ? lg + 1 : 0), tui_attr(ex, CP_TITLE, 0), t);
-    if (both_ways) /* which pass is which, at the right end */
-        tui_put(ex, r->y, r->x + r->w - lg, lg, tui_attr(ex, CP_DIM, A_BOLD), leg);
+    draw_branches(ex, c, &m, -1);
+    int pairs[L_LAYERS];
+    layer_pairs(pairs);
+    tui_draw_canvas(ex, c, b.row, b.col, pairs, L_LAYERS, 0);
+    draw_specials(ex, &m, b.row, b.col, -1);
+    const param_info *e = params_info((size_t)v.param);
+    tui_draw_axes(ex, b.row, b.col, b.cw, b.ch, b.lw, &m, 1, ex->view.utf8 ? e->symbol : e->ascii);
+    progress_legend(ex, &v, r, x0, x1);
+    double cx, cy;
+    char cur[300];
+    if (cursor_point(ex, &v, -1, &cx, &cy, cur, sizeof cur, r->w) &&
+        tui_map_dot(&m, cx, cy, &px, &py))
+        tui_glyph(ex, b.row + py / 4, b.col + px / 2, ex->view.utf8 ? "┼" : "+",
+                  tui_attr(ex, CP_CUR, A_BOLD));
+    lock(ex, &v, 0);
 }

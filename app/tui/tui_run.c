@@ -126,11 +126,33 @@ static int apply_effects(explorer *ex, int fx)
     if (fx & TE_PAUSE)
         tui_act_pause(ex);
     if (fx & TE_CANCEL)
-        tui_act_cancel_sweep(ex);
+        tui_act_cancel(ex);
     if (fx & TE_SWEEP_FORM)
         tui_act_sweep_form(ex);
     if (fx & TE_SWEEP)
         tui_act_sweep(ex);
+    if (fx & TE_VIEW)
+        tui_act_view(ex);
+    if (fx & TE_SCURSOR)
+        tui_act_scursor(ex);
+    if (fx & TE_SCURSOR_RUN)
+        tui_act_scursor_run(ex);
+    if (fx & TE_CONTINUE)
+        tui_act_continue(ex);
+    if (fx & TE_START_AT)
+        tui_act_start_at(ex);
+    if (fx & TE_STATE_INIT)
+        tui_act_state_init(ex);
+    if (fx & TE_STEP)
+        tui_act_step(ex);
+    if (fx & TE_SETTINGS)
+        tui_act_settings(ex);
+    if (fx & TE_CLEAR) {
+        tui_strobe_clear(&ex->jobs.strobe);
+        tui_msg(&ex->view.msg, 0, 3, "the Poincaré section is cleared");
+    }
+    if (fx & TE_EXPORT_BEGIN)
+        tui_act_export_begin(ex);
     if (fx & TE_EXPORT)
         tui_act_export(ex);
     if (fx & TE_SAVE)
@@ -229,6 +251,12 @@ static void explorer_loop(explorer *ex, double fps_target, double bench_secs, tu
             tui_act_integrate(ex, t0 + 0.6 * frame);
             if (f == 0)
                 ex->run.goal = sim_tau(ex->run.s);
+        } else if (ex->run.step_to > sim_tau(ex->run.s) && !ex->run.status) {
+            /* n: one period on while paused, in frame-sized slices */
+            ex->run.goal = ex->run.step_to;
+            tui_act_integrate(ex, t0 + 0.6 * frame);
+            if (sim_tau(ex->run.s) >= ex->run.step_to)
+                ex->run.step_to = 0;
         } else {
             ex->run.goal = sim_tau(ex->run.s);
         }
@@ -239,10 +267,7 @@ static void explorer_loop(explorer *ex, double fps_target, double bench_secs, tu
                        ex->run.status != 0, &ex->jobs.stab);
         tui_motion_of(&st, &ex->jobs.stab, ex->run.p.friction, ex->run.status != 0,
                       &ex->jobs.motion);
-        if (ex->jobs.sweep_live && tui_sweep_reap(&ex->jobs.sw) &&
-            !atomic_load(&ex->jobs.sw.job.cancel))
-            tui_msg(&ex->view.msg, 0, 6, "sweep done: %d values in %.1f s", ex->jobs.sw.ndone,
-                    ex->jobs.sw.t_end - ex->jobs.sw.t_start);
+        tui_act_jobs_frame(ex);
         tui_draw(ex);
         frames++;
         ex->run.frames_meas++;
@@ -291,24 +316,24 @@ static explorer *explorer_new(const tui_config *c, char *err, size_t errlen)
     ex->run.p = c->p;
     ex->jobs.stab.multiplier = ex->jobs.stab.lyapunov = NAN;
     tui_stab_init(&ex->jobs.stabw);
-    ex->run.opt = c->opt;
+    ex->run.opts = c->opts;
+    ex->run.opt = c->opts.rc.opt;
     ex->view.bench = c->bench > 0;
-    ex->jobs.sweep_threads = c->threads > 0 ? c->threads : 1;
     snprintf(ex->run.preset, sizeof ex->run.preset, "%s", c->name);
-    if (ex->run.opt.method && ex->run.opt.method->adaptive)
-        snprintf(ex->run.method, sizeof ex->run.method, "%s %.0e", ex->run.opt.method->name,
-                 ex->run.opt.tol > 0 ? ex->run.opt.tol : 1e-10);
-    else if (ex->run.opt.method)
-        snprintf(ex->run.method, sizeof ex->run.method, "%s dt %.2g", ex->run.opt.method->name,
-                 ex->run.opt.dt > 0 ? ex->run.opt.dt : params_period(&ex->run.p) / 1000);
+    const sim_options *o = &ex->run.opt;
+    if (o->method && o->method->adaptive)
+        snprintf(ex->run.method, sizeof ex->run.method, "%s %.0e", o->method->name,
+                 o->tol > 0 ? o->tol : 1e-10);
+    else if (o->method)
+        snprintf(ex->run.method, sizeof ex->run.method, "%s dt %.2g", o->method->name,
+                 o->dt > 0 ? o->dt : params_period(&ex->run.p) / 1000);
     else
         snprintf(ex->run.method, sizeof ex->run.method, "dop853");
     /* the run has settled when its Poincare map has converged to 10 x tol, as capsule run's
      * transient ends (its fixed count the one it falls back to) */
-    ex->run.rec.conv_tol = 10 * (ex->run.opt.tol > 0 ? ex->run.opt.tol : 1e-11);
-    ex->run.rec.settle_min = c->transient > 0 ? c->transient : 100;
-    ex->jobs.sweep_transient = c->transient;
-    ex->jobs.sweep_periods = c->periods;
+    ex->run.rec.conv_tol = 10 * (o->tol > 0 ? o->tol : 1e-11);
+    ex->run.rec.settle_min = c->opts.rc.transient > 0 ? c->opts.rc.transient : 100;
+    ex->jobs.strobe_p = ex->run.p;
     ex->jobs.ps_sweep_param = -1;
     if (c->ps && c->ps->has_sweep) {
         ex->jobs.ps_sweep_param = params_find(c->ps->sweep_param);
@@ -346,10 +371,8 @@ static explorer *explorer_new(const tui_config *c, char *err, size_t errlen)
 
 static void explorer_free(explorer *ex)
 {
-    /* a sweep value that does not end in a moment is left to the process's exit */
-    if (ex->jobs.sweep_live && tui_sweep_free(&ex->jobs.sw, 1.0) != 0)
-        return;
-    if (tui_stab_stop(&ex->jobs.stabw, 1.0) != 0)
+    /* a job's step that does not end in a moment is left to the process's exit */
+    if (tui_act_jobs_stop(ex, 1.0) != 0)
         return;
     if (ex->view.exported)
         tui_export_cleanup();
@@ -471,7 +494,7 @@ int tui_run(const tui_config *c, tui_outcome *out, char *err, size_t errlen)
     if (c->speed >= 0)
         ex->view.ui.speed = c->speed;
     else if (ex->view.bench)
-        ex->view.ui.speed = 0; /* real time: 1x */
+        ex->view.ui.speed = tui_speed_index(1); /* real time */
     tui_canvas_init(&ex->view.cv_plot, 1, 1);
     tui_canvas_init(&ex->view.cv_cap, 1, 1);
     tui_canvas_init(&ex->view.cv_time, 1, 1);

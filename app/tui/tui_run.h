@@ -10,15 +10,14 @@
 #include "params.h"
 #include "preset.h"
 #include "sim.h"
+#include "tui_opts.h"
 
 /* How to start the explorer. */
 typedef struct tui_config {
     capsule_params p;       /* the parameters to start from */
-    sim_options opt;        /* method, tolerance, step, event location */
+    tui_opts opts;          /* the run options as given (method, tolerance, transient, ...) */
     const char *name;       /* shown in the title: the preset's name, "custom", ... */
     const preset *ps;       /* the preset given (its sweep range, its timeline), or NULL */
-    int transient, periods; /* per value of a live sweep */
-    int threads;            /* threads of a live sweep */
     int speed;              /* index into the speed table (tui_ui.h), -1 for the default */
     double fps;             /* frames per second */
     double bench;           /* > 0: headless on a virtual 120x36 screen for this many seconds */

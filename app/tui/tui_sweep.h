@@ -1,7 +1,9 @@
 /*
  * The explorer's live bifurcation sweep (`b`): sweep_run (core/sweep.h) on a background thread,
- * each finished value copied into arrays the drawing reads under the sweep's mutex. Knows
- * nothing of the explorer: the caller chooses the range and says what happened.
+ * each finished value copied, as the engine made it, into arrays the drawing, the cursor, the
+ * export and the CSV read under the sweep's mutex. The configuration is the caller's
+ * (tui_opts_sweep: capsule sweep's with the same options), so each value's attractor is the one
+ * capsule sweep finds. Knows nothing of the explorer's screen.
  */
 #ifndef CAPSULE_TUI_SWEEP_H
 #define CAPSULE_TUI_SWEEP_H
@@ -23,15 +25,12 @@ typedef struct tui_sweep {
     double from, to;
     int npts; /* points: cfg.steps, twice that for both directions (up, then down) */
     int per;  /* Poincare values kept per point */
-    double *value;
-    signed char *dir; /* +1 computed on the upward pass, -1 on the downward one */
-    /* the point's stability: 1 its periodic orbit is stable (every Floquet multiplier inside
-     * the unit circle), 0 unstable, -1 not known (no period, or Newton's method failed) */
-    signed char *stable;
-    char (*attr)[ATTRACTOR_ID_LEN]; /* the point's attractor (its kind, "P1+"); "" none */
-    double *avg;   /* average progression per point, l per period (NAN: not done or failed) */
-    double *theta; /* npts x per */
-    int *count;    /* values stored per point; -1 not done; -2 failed */
+    /* point i as sweep_run made it (its value, pass, status, progression, stick share,
+     * period, attractor and multiplier), its theta_poincare pointing into theta (npts x per,
+     * at most per of them); count[i]: values kept, -1 not done yet, 0 when the run stopped */
+    sweep_point *pt;
+    double *theta;
+    int *count;
     int ndone, nfailed;
     double t_start, t_end; /* tui_now() at the start and the end */
 } tui_sweep;
@@ -53,5 +52,13 @@ int tui_sweep_stop(tui_sweep *w, double secs);
 /* Stop as above, then release the arrays and the mutex; -1 (nothing released) when the thread
  * is still busy. */
 int tui_sweep_free(tui_sweep *w, double secs);
+/* The finished points, in the engine's order, as a sweep_result of their own (free with
+ * sweep_result_free; points not done have done = 0): what the CSV and the figure take. 0, or
+ * CAP_ENOMEM. Takes the mutex. */
+int tui_sweep_result(tui_sweep *w, sweep_result *out);
+/* Among the done points of pass dir (+1 up, -1 down, 0 either) the one whose value is the k-th
+ * after (k > 0) or before (k < 0) value v in value order, stopping at the ends; k = 0: the
+ * nearest to v. -1 when the pass has no done point. Call with the mutex held. */
+int tui_sweep_step(const tui_sweep *w, int dir, double v, int k);
 
 #endif

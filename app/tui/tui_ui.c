@@ -19,11 +19,20 @@ static int clampi(int v, int lo, int hi)
     return v < lo ? lo : v > hi ? hi : v;
 }
 
-static const double speeds[TUI_NSPEEDS] = {1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1024, 0};
+static const double speeds[TUI_NSPEEDS] = {0.125, 0.25, 0.5, 1,   2,   4,    8, 16,
+                                           32,    64,   128, 256, 512, 1024, 0};
 
 double tui_speed_factor(int i)
 {
     return speeds[clampi(i, 0, TUI_NSPEEDS - 1)];
+}
+
+int tui_speed_index(double f)
+{
+    for (int i = 0; i < TUI_NSPEEDS; i++)
+        if (speeds[i] == f)
+            return i;
+    return -1;
 }
 
 void tui_speed_label(int i, char *buf, size_t len)
@@ -31,6 +40,8 @@ void tui_speed_label(int i, char *buf, size_t len)
     double f = tui_speed_factor(i);
     if (f == 0)
         snprintf(buf, len, "max");
+    else if (f < 1)
+        snprintf(buf, len, "1/%gx", 1 / f);
     else
         snprintf(buf, len, "%gx", f);
 }
@@ -72,7 +83,7 @@ void tui_ui_init(tui_ui *u, const capsule_params *p)
     u->last_param = -1;
     u->origin = *p;
     u->chg_what = "";
-    u->zsweep.x_only = 1; /* a bifurcation diagram zooms in the parameter; theta fits itself */
+    u->find_hit = -1;
     for (int g = 0; g < G_COUNT; g++) {
         int first = 1;
         for (size_t i = 0; i < params_count() && u->nrows < TUI_MAXROWS; i++) {
@@ -96,7 +107,7 @@ void tui_ui_init(tui_ui *u, const capsule_params *p)
     u->sel = 0;
     while (u->sel < u->nrows && u->rows[u->sel].param < 0)
         u->sel++;
-    u->speed = 2;
+    u->speed = tui_speed_index(4);
 }
 
 int tui_ui_param(const tui_ui *u)
@@ -145,12 +156,36 @@ void tui_ui_move(tui_ui *u, int dir)
     }
 }
 
-/* Round v to a multiple of step when it is within rounding noise of one (keeps 0.9 + 0.01
- * from showing 0.9100000000000001). */
-static double snap(double v, double step)
+/* Round v to a multiple of the step 10^e when it is within rounding noise of one (keeps
+ * 0.9 + 0.01 from showing 0.9100000000000001); a negative e divides by the power of ten, since
+ * 82 * 0.01 is 0.8200000000000001 but 82 / 100 is 0.82 (issue 23.8). */
+static double snap(double v, int e)
 {
-    double q = v / step, r = round(q);
-    return fabs(q - r) < 1e-6 ? r * step : v;
+    double step = pow(10.0, e), q = v / step, r = round(q);
+    if (!(fabs(q - r) < 1e-6))
+        return v;
+    return e < 0 ? r / pow(10.0, -e) : r * step;
+}
+
+/* v times 10^(dir 10^e) (log steps), rounded to 3 significant digits (4 below a tenth of a
+ * decade) so values stay readable; 0 when v is not above 0. */
+static double log_step(double v, int dir, int e)
+{
+    if (!(v > 0))
+        return 0;
+    char b[32];
+    snprintf(b, sizeof b, "%.*g", e < -1 ? 4 : 3, v * pow(10.0, dir * pow(10.0, e)));
+    return strtod(b, NULL);
+}
+
+int tui_ui_toggle_log(tui_ui *u)
+{
+    int i = tui_ui_param(u);
+    if (i < 0 || params_info((size_t)i)->kind == PK_CHOICE)
+        return TE_NONE;
+    u->step_log[u->sel] = !u->step_log[u->sel];
+    u->step_exp[u->sel] = u->step_log[u->sel] ? -1 : default_exp(params_get(&u->origin, i));
+    return TE_REDRAW;
 }
 
 int tui_ui_one_change(tui_ui *u, const capsule_params *before, const capsule_params *p, int i,
@@ -178,8 +213,15 @@ int tui_ui_change(tui_ui *u, capsule_params *p, int dir)
         for (const char *c = e->choices; *c; c++)
             n += *c == '|';
         nv = fmod(v + dir + n, n);
+    } else if (u->step_log[u->sel]) {
+        nv = log_step(v, dir, u->step_exp[u->sel]);
+        if (!(nv > 0)) {
+            snprintf(u->msg, sizeof u->msg,
+                     "%s = %g: log steps need a value above 0 (* for linear steps)", e->name, v);
+            return TE_MESSAGE;
+        }
     } else {
-        nv = snap(v + dir * tui_ui_step(u, u->sel), tui_ui_step(u, u->sel));
+        nv = snap(v + dir * tui_ui_step(u, u->sel), u->step_exp[u->sel]);
     }
     capsule_params before = *p;
     if (params_set(p, i, nv) != CAP_OK) {
@@ -242,8 +284,22 @@ const tui_line_keys tui_ui_line_keys = {TK_LEFT, TK_RIGHT,     TK_HOME,
 int tui_ui_prompt_begin(tui_ui *u)
 {
     /* offer the last name saved: Enter saves there again (and asks before overwriting) */
-    u->prompt = 1;
+    u->prompt = TPR_SAVE;
     tui_line_set(&u->pl, u->pname, 1);
+    return TE_REDRAW;
+}
+
+void tui_ui_export_begin(tui_ui *u, const char *name)
+{
+    u->prompt = TPR_EXPORT;
+    tui_line_set(&u->pl, name, 1);
+}
+
+int tui_ui_find_begin(tui_ui *u)
+{
+    u->prompt = TPR_FIND;
+    u->find_hit = -1;
+    tui_line_set(&u->pl, "", 0);
     return TE_REDRAW;
 }
 
@@ -254,44 +310,128 @@ static int name_char(int key)
            key == '.' || key == '_' || key == '-' || key == '/' || key == '~';
 }
 
-/* Typing a preset's name (prompt 1), or answering whether to overwrite it (prompt 2). */
-int tui_ui_prompt_key(tui_ui *u, int key)
+static int lower(int c)
 {
-    if (u->prompt == 2) {
-        u->prompt = 0;
-        if (key == 'y' || key == 'Y') {
-            u->save_force = 1;
-            return TE_SAVE | TE_REDRAW;
-        }
-        snprintf(u->msg, sizeof u->msg, "not saved: %s is kept as it was", u->pname);
-        return TE_MESSAGE | TE_REDRAW;
+    return c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c;
+}
+
+/* Where text occurs in s, case-insensitive: its offset, or -1. */
+static int find_in(const char *s, const char *text)
+{
+    size_t n = strlen(text);
+    for (size_t i = 0; s[i]; i++) {
+        size_t k = 0;
+        while (k < n && s[i + k] && lower((unsigned char)s[i + k]) == lower((unsigned char)text[k]))
+            k++;
+        if (k == n)
+            return (int)i;
     }
-    if (key == TK_ESC || key == TK_CTRL_C) {
-        u->prompt = 0;
+    return -1;
+}
+
+int tui_ui_find(const tui_ui *u, const char *text)
+{
+    if (!text[0])
+        return -1;
+    /* a name or symbol that starts with it, then one that contains it, then the description */
+    for (int pass = 0; pass < 3; pass++)
+        for (int r = 0; r < u->nrows; r++) {
+            if (u->rows[r].param < 0)
+                continue;
+            const param_info *e = params_info((size_t)u->rows[r].param);
+            int a = find_in(e->name, text), b = find_in(e->ascii, text), c = find_in(e->symbol, text);
+            int hit = pass == 0   ? a == 0 || b == 0 || c == 0
+                      : pass == 1 ? a >= 0 || b >= 0 || c >= 0
+                                  : find_in(e->help, text) >= 0;
+            if (hit)
+                return r;
+        }
+    return -1;
+}
+
+/* Answering y / n to overwrite a preset (TPR_OVERWRITE) or an export (TPR_EXPORT_OVER). */
+static int overwrite_key(tui_ui *u, int key)
+{
+    int save = u->prompt == TPR_OVERWRITE;
+    u->prompt = TPR_NONE;
+    if (key == 'y' || key == 'Y') {
+        if (save)
+            u->save_force = 1;
+        else
+            u->export_force = 1;
+        return (save ? TE_SAVE : TE_EXPORT) | TE_REDRAW;
+    }
+    snprintf(u->msg, sizeof u->msg, "not %s: %.200s is kept as it was", save ? "saved" : "exported",
+             save ? u->pname : u->epath);
+    return TE_MESSAGE | TE_REDRAW;
+}
+
+/* Enter on a prompt's text: save, export or select the match. */
+static int prompt_enter(tui_ui *u)
+{
+    char name[TUI_LINELEN];
+    tui_line_trimmed(&u->pl, name, sizeof name);
+    int kind = u->prompt;
+    u->prompt = TPR_NONE;
+    if (kind == TPR_FIND) {
+        int r = tui_ui_find(u, name);
+        if (r >= 0)
+            u->sel = r;
+        else if (name[0]) {
+            snprintf(u->msg, sizeof u->msg, "no parameter matches '%.60s'", name);
+            return TE_MESSAGE | TE_REDRAW;
+        }
         return TE_REDRAW;
     }
-    if (key == TK_ENTER || key == '\n' || key == '\r') {
-        char name[TUI_EDITLEN];
-        tui_line_trimmed(&u->pl, name, sizeof name);
-        u->prompt = 0;
-        if (!name[0])
-            return TE_REDRAW;
-        snprintf(u->pname, sizeof u->pname, "%s", name);
-        u->save_force = 0;
-        return TE_SAVE | TE_REDRAW;
+    if (!name[0])
+        return TE_REDRAW;
+    if (strlen(name) >= TUI_EDITLEN) {
+        snprintf(u->msg, sizeof u->msg, "the name is longer than %d characters", TUI_EDITLEN - 1);
+        return TE_MESSAGE | TE_REDRAW;
     }
-    tui_line_key(&u->pl, key, &tui_ui_line_keys, name_char);
-    return TE_NONE;
+    if (kind == TPR_EXPORT) {
+        snprintf(u->epath, sizeof u->epath, "%s", name);
+        u->export_force = 0;
+        return TE_EXPORT | TE_REDRAW;
+    }
+    snprintf(u->pname, sizeof u->pname, "%s", name);
+    u->save_force = 0;
+    return TE_SAVE | TE_REDRAW;
+}
+
+/* A key while a prompt is open: the text, Enter, Esc; or y / n to overwrite. */
+int tui_ui_prompt_key(tui_ui *u, int key)
+{
+    if (u->prompt == TPR_OVERWRITE || u->prompt == TPR_EXPORT_OVER)
+        return overwrite_key(u, key);
+    if (key == TK_ESC || key == TK_CTRL_C) {
+        u->prompt = TPR_NONE;
+        return TE_REDRAW;
+    }
+    if (key == TK_ENTER || key == '\n' || key == '\r')
+        return prompt_enter(u);
+    tui_line_key(&u->pl, key, &tui_ui_line_keys, u->prompt == TPR_FIND ? NULL : name_char);
+    if (u->prompt == TPR_FIND) {
+        char t[TUI_LINELEN];
+        tui_line_trimmed(&u->pl, t, sizeof t);
+        u->find_hit = tui_ui_find(u, t);
+    }
+    return TE_REDRAW;
 }
 
 void tui_ui_ask_overwrite(tui_ui *u)
 {
-    u->prompt = 2;
+    u->prompt = TPR_OVERWRITE;
+}
+
+void tui_ui_ask_export_overwrite(tui_ui *u)
+{
+    u->prompt = TPR_EXPORT_OVER;
 }
 
 void tui_ui_ask_another_name(tui_ui *u)
 {
-    u->prompt = 1;
+    u->prompt = TPR_SAVE;
     tui_line_set(&u->pl, u->pname, 1);
 }
 
@@ -325,9 +465,14 @@ int tui_ui_edit_key(tui_ui *u, capsule_params *p, int key)
     }
     if (key == TK_ENTER || key == '\n' || key == '\r') {
         int i = tui_ui_param(u);
-        char text[TUI_EDITLEN];
+        char text[TUI_LINELEN];
         tui_line_trimmed(&u->ed, text, sizeof text);
         u->editing = 0;
+        if (u->ed.overflow) { /* never a value cut to what fitted (a 300-digit entry) */
+            snprintf(u->msg, sizeof u->msg, "%s: the text is longer than %d characters",
+                     params_info((size_t)i)->name, TUI_LINELEN - 1);
+            return TE_MESSAGE | TE_REDRAW;
+        }
         if (i < 0 || !text[0])
             return TE_REDRAW;
         char err[200];
@@ -348,7 +493,31 @@ int tui_ui_edit_key(tui_ui *u, capsule_params *p, int key)
 
 tui_zoom *tui_ui_zoom(tui_ui *u)
 {
-    return u->sweeping ? &u->zsweep : &u->zphase;
+    return u->plot == TP_SWEEP ? &u->zsweep : u->plot == TP_BASINS ? &u->zbasin : &u->zphase;
+}
+
+/* A click on the plot: the cursor there; on the sweep's view the explorer snaps it to the
+ * nearest point; on the basins it also starts the run there. */
+static int plot_click(tui_ui *u, tui_zoom *z, int col, int row)
+{
+    u->drag = 0;
+    if (u->plot == TP_SWEEP) {
+        u->scur.on = 1;
+        u->scur.click = 1;
+        u->scur.nearest = 1;
+        u->scur.move = 0;
+        u->scur.ccol = col;
+        u->scur.crow = row;
+        return TE_SCURSOR | TE_REDRAW;
+    }
+    if (!tui_zoom_cursor_at(z, col, row))
+        return TE_NONE;
+    if (u->plot == TP_BASINS) {
+        u->start_theta = z->cx;
+        u->start_dtheta = z->cy;
+        return TE_START_AT | TE_REDRAW;
+    }
+    return TE_REDRAW;
 }
 
 /* The mouse on the plot pane: wheel zooms, drag pans, click sets the cursor. */
@@ -383,7 +552,7 @@ static int plot_mouse(tui_ui *u, int col, int row, int what)
             u->dragged = 1;
         }
         if (!(u->drag && u->dragged))
-            tui_zoom_cursor_at(z, col, row);
+            return plot_click(u, z, col, row);
         u->drag = 0;
         return TE_REDRAW;
     }

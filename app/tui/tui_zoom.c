@@ -165,3 +165,20 @@ void tui_zoom_shown(tui_zoom *z, const tui_map *m, int col, int row)
     z->col = col;
     z->row = row;
 }
+
+void tui_zoom_clamp_x(tui_zoom *z, double lo, double hi)
+{
+    if (!z->on || !(hi > lo))
+        return;
+    double w = z->x1 - z->x0;
+    if (w >= hi - lo) {
+        z->x0 = lo;
+        z->x1 = hi;
+    } else if (z->x0 < lo) {
+        z->x0 = lo;
+        z->x1 = lo + w;
+    } else if (z->x1 > hi) {
+        z->x1 = hi;
+        z->x0 = hi - w;
+    }
+}

@@ -36,6 +36,8 @@ void tui_zoom_cursor_toggle(tui_zoom *z);
 void tui_zoom_cursor_move(tui_zoom *z, int dx, int dy);
 /* Put the cursor on the screen cell (col, row); 0 if the cell is not on the plot. */
 int tui_zoom_cursor_at(tui_zoom *z, int col, int row);
+/* Keep the window's x inside [lo, hi] (never wider: zooming out stops at the whole range). */
+void tui_zoom_clamp_x(tui_zoom *z, double lo, double hi);
 /* The window to draw: the zoomed one, or the automatic one given (y always, with x_only). */
 void tui_zoom_window(const tui_zoom *z, double *x0, double *x1, double *y0, double *y1);
 /* The drawing's map and the canvas's top-left screen cell, for the next keys and clicks. */
