@@ -575,8 +575,9 @@ static void key_table(void **state)
     /* the key bar of a 100-column terminal */
     char bar[512];
     tui_keys_bar(98, 0, bar, sizeof bar);
-    assert_string_equal(bar, " ↑↓ select  ←→ change  ⏎ type  ␣ pause  r reset  f/s speed  1-8 views  "
-                             "b sweep  ? help  q quit");
+    assert_string_equal(bar,
+                        " ↑↓ select  ←→ change  ⏎ type  ␣ pause  r reset  f/s speed  1-8 views  "
+                        "b sweep  ? help  q quit");
     /* wider: every item; narrow: fewer, and always help and quit at the end */
     tui_keys_bar(200, 0, bar, sizeof bar);
     assert_non_null(strstr(bar, "b sweep  C branch  c cursor  e export  ? help  q quit"));
@@ -592,9 +593,10 @@ static void key_table(void **state)
     /* the help starts with the table's first line */
     const char *const *l = tui_help_lines(&n);
     assert_string_equal(l[0], "KEYS");
-    assert_string_equal(l[1],
-                        "↑ ↓  k j  g G   select a parameter (g G: the first, the last) · / find one");
-    assert_string_equal(l[11], "                PgDn ten, ↑↓ pass or branch), ⏎ runs there; on θ–θ′ and");
+    assert_string_equal(
+        l[1], "↑ ↓  k j  g G   select a parameter (g G: the first, the last) · / find one");
+    assert_string_equal(l[11],
+                        "                PgDn ten, ↑↓ pass or branch), ⏎ runs there; on θ–θ′ and");
 }
 
 /* The help overlay fits an 80x24 terminal (a border and a margin each side) and names the
@@ -611,10 +613,11 @@ static void help_fits(void **state)
         strncat(all, l[i], sizeof all - strlen(all) - 1);
     }
     static const char *const keys[] = {
-        "Enter", "space", "Esc",    "export", "sweep", "mouse",  "reset",           "faster",
-        "quit",  "step",  "undo",   "zoom",   "pan",   "cursor", "preset's values", "branch",
-        "basins", "Poincaré", "log steps", "one period", "initial state", "tolerance", "find",
-        "csv"};
+        "Enter",         "space",     "Esc",      "export",    "sweep",
+        "mouse",         "reset",     "faster",   "quit",      "step",
+        "undo",          "zoom",      "pan",      "cursor",    "preset's values",
+        "branch",        "basins",    "Poincaré", "log steps", "one period",
+        "initial state", "tolerance", "find",     "csv"};
     for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++)
         assert_non_null(strstr(all, keys[k]));
 }

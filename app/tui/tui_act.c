@@ -287,8 +287,9 @@ void tui_act_save(explorer *ex)
     const tui_sweep_req *q = &ex->jobs.last_req;
     if (ex->jobs.have_req || ex->jobs.ps_sweep_param >= 0) {
         out.has_sweep = 1;
-        snprintf(out.sweep_param, sizeof out.sweep_param, "%s",
-                 params_info((size_t)(ex->jobs.have_req ? q->param : ex->jobs.ps_sweep_param))->name);
+        snprintf(
+            out.sweep_param, sizeof out.sweep_param, "%s",
+            params_info((size_t)(ex->jobs.have_req ? q->param : ex->jobs.ps_sweep_param))->name);
         out.sweep_from = ex->jobs.have_req ? q->from : ex->jobs.ps_sweep_from;
         out.sweep_to = ex->jobs.have_req ? q->to : ex->jobs.ps_sweep_to;
         out.sweep_steps = ex->jobs.have_req ? q->steps : ex->jobs.ps_sweep_steps;
@@ -334,7 +335,6 @@ void tui_act_save(explorer *ex)
             : approx ? " (cut between stop-grid points: replays to rounding, not bit for bit)"
                      : "");
 }
-
 
 void tui_act_step(explorer *ex)
 {
@@ -400,7 +400,8 @@ void tui_act_settings(explorer *ex)
         opts->given &= ~(unsigned)CLI_GIVEN_TRANSIENT;
     }
     opts->rc.periods = q.periods;
-    int changed = o.method != ex->run.opt.method || o.tol != ex->run.opt.tol || o.dt != ex->run.opt.dt;
+    int changed =
+        o.method != ex->run.opt.method || o.tol != ex->run.opt.tol || o.dt != ex->run.opt.dt;
     opts->rc.opt = o;
     if (changed) {
         if (sim_set_options(ex->run.s, &o) != CAP_OK) {
@@ -421,6 +422,5 @@ void tui_act_settings(explorer *ex)
     else
         snprintf(tr, sizeof tr, "%d periods", sr.transient);
     tui_msg(&ex->view.msg, 0, 8, "settings: %s%s; sweeps: transient %s + %d periods at tol %g",
-            ex->run.method, changed ? " (the run starts again)" : "", tr, sr.periods,
-            sr.opt.tol);
+            ex->run.method, changed ? " (the run starts again)" : "", tr, sr.periods, sr.opt.tol);
 }

@@ -186,8 +186,8 @@ void tui_act_start_at(explorer *ex)
     capsule_params q = ex->run.p;
     if (params_set(&q, params_find("theta0"), u->start_theta) != CAP_OK ||
         params_set(&q, params_find("dtheta0"), u->start_dtheta) != CAP_OK) {
-        tui_msg(&ex->view.msg, 1, 6, "cannot start at θ₀ %g θ′₀ %g (out of range)",
-                u->start_theta, u->start_dtheta);
+        tui_msg(&ex->view.msg, 1, 6, "cannot start at θ₀ %g θ′₀ %g (out of range)", u->start_theta,
+                u->start_dtheta);
         return;
     }
     q.X0 = 0;
@@ -214,8 +214,8 @@ void tui_act_state_init(explorer *ex)
     }
     if (go_to(ex, &q, "the state at the last τ = nT", 0) == 0)
         tui_msg(&ex->view.msg, 0, 8,
-                "initial state (%.6g, %.6g, 0, %.6g) from the last τ = nT: r starts from it",
-                y[0], y[1], y[3]);
+                "initial state (%.6g, %.6g, 0, %.6g) from the last τ = nT: r starts from it", y[0],
+                y[1], y[3]);
 }
 
 void tui_act_continue(explorer *ex)
@@ -232,7 +232,7 @@ void tui_act_continue(explorer *ex)
         return;
     }
     int i = u->plot == TP_SWEEP && tui_act_view_param(ex) >= 0 ? tui_act_view_param(ex)
-                                                                : tui_ui_param(u);
+                                                               : tui_ui_param(u);
     const param_info *e = i >= 0 ? params_info((size_t)i) : NULL;
     if (!e || e->kind == PK_CHOICE || e->kind == PK_INITIAL) {
         tui_msg(&ex->view.msg, 1, 6, "C follows the orbit in a parameter: select one (not %s)",

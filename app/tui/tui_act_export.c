@@ -276,9 +276,11 @@ int tui_act_export(explorer *ex)
     if (csv)
         rc = sweep_csv(ex, path, err, sizeof err);
     else if (u->plot == TP_SWEEP)
-        rc = sweep_figure(ex, &res, err, sizeof err) ? -1 : write_result(&res, path, err, sizeof err);
+        rc = sweep_figure(ex, &res, err, sizeof err) ? -1
+                                                     : write_result(&res, path, err, sizeof err);
     else if (u->plot == TP_BASINS)
-        rc = basins_figure(ex, &res, err, sizeof err) ? -1 : write_result(&res, path, err, sizeof err);
+        rc = basins_figure(ex, &res, err, sizeof err) ? -1
+                                                      : write_result(&res, path, err, sizeof err);
     else if (u->plot == TP_POINCARE)
         rc = section_figure(ex, path, err, sizeof err);
     else
@@ -287,8 +289,12 @@ int tui_act_export(explorer *ex)
     ex->view.exported = 1;
     if (rc == 0) {
         char cwd[4096];
-        tui_msg(&ex->view.msg, 0, 10, "exported %s%s%s%s", path[0] == '/' ? "" : getcwd(cwd, sizeof cwd) ? cwd : ".",
-                path[0] == '/' ? "" : "/", path, csv ? " (the columns of capsule sweep --csv)" : "");
+        tui_msg(&ex->view.msg, 0, 10, "exported %s%s%s%s",
+                path[0] == '/'            ? ""
+                : getcwd(cwd, sizeof cwd) ? cwd
+                                          : ".",
+                path[0] == '/' ? "" : "/", path,
+                csv ? " (the columns of capsule sweep --csv)" : "");
     } else {
         tui_msg(&ex->view.msg, 1, 10, "export failed: %s", err);
     }

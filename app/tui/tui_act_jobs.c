@@ -127,7 +127,8 @@ void tui_act_sweep(explorer *ex)
         }
         ex->jobs.sweep_live = 0;
     }
-    if (ex->jobs.cont_live && ex->jobs.cont.param != q->param && tui_cont_free(&ex->jobs.cont, 0.2) == 0)
+    if (ex->jobs.cont_live && ex->jobs.cont.param != q->param &&
+        tui_cont_free(&ex->jobs.cont, 0.2) == 0)
         ex->jobs.cont_live = 0; /* branches in another parameter */
     ex->jobs.last_req = *q;
     ex->jobs.have_req = 1;
@@ -152,7 +153,7 @@ void tui_act_sweep(explorer *ex)
         snprintf(tr, sizeof tr, "to convergence + %d periods", cfg.run.periods);
     else
         snprintf(tr, sizeof tr, "%d + %d periods", cfg.run.transient, cfg.run.periods);
-    tui_msg(&ex->view.msg, 0, 6, "sweeping %s %g to %g: %d values %s, %s, %s", 
+    tui_msg(&ex->view.msg, 0, 6, "sweeping %s %g to %g: %d values %s, %s, %s",
             params_info((size_t)q->param)->name, q->from, q->to, q->steps, dirs[q->direction & 3],
             q->ic == SWEEP_FOLLOW ? "following" : "fresh starts", tr);
 }
@@ -185,7 +186,8 @@ void tui_act_cancel(explorer *ex)
                 "background) · Esc again closes, 8 shows it again",
                 ex->jobs.sw.ndone, ex->jobs.sw.npts);
     else
-        tui_msg(&ex->view.msg, 0, 6, "continuation stopped (its branches are kept) · Esc again closes");
+        tui_msg(&ex->view.msg, 0, 6,
+                "continuation stopped (its branches are kept) · Esc again closes");
 }
 
 /* The parameters of p that shape its motion, the initial state left out (it only chooses
@@ -211,8 +213,9 @@ static void basins_ensure(explorer *ex)
     if (ex->jobs.basin_live && tui_act_same_dynamics(&w->p, &ex->run.p))
         return;
     if (ex->run.p.friction == FRICTION_SIGN) {
-        tui_msg(&ex->view.msg, 1, 6, "basins need friction = exact (attractors are told apart "
-                                     "by their orbits)");
+        tui_msg(&ex->view.msg, 1, 6,
+                "basins need friction = exact (attractors are told apart "
+                "by their orbits)");
         return;
     }
     if (ex->jobs.basin_live) {
@@ -300,8 +303,8 @@ void tui_act_jobs_frame(explorer *ex)
         j->basin.have) {
         char s[200];
         basin_shares(&j->basin.shown, s, sizeof s);
-        tui_msg(&ex->view.msg, 0, 8, "basins done: %d x %d starts in %.1f s: %s",
-                j->basin.shown.nx, j->basin.shown.ny, j->basin.t_end - j->basin.t_start, s);
+        tui_msg(&ex->view.msg, 0, 8, "basins done: %d x %d starts in %.1f s: %s", j->basin.shown.nx,
+                j->basin.shown.ny, j->basin.t_end - j->basin.t_start, s);
     }
     /* the Poincare section: a change of the dynamics clears it; starts and resets add runs */
     if (!tui_act_same_dynamics(&j->strobe_p, &ex->run.p)) {

@@ -52,7 +52,7 @@ enum {
 typedef struct explorer_run {
     capsule_params p;
     sim_options opt;
-    tui_opts opts; /* the options as given, and the settings' changes (opts.rc.opt = opt) */
+    tui_opts opts;  /* the options as given, and the settings' changes (opts.rc.opt = opt) */
     double step_to; /* n: the tau a one-period step goes to while paused (0: none) */
     sim *s;
     char preset[128];
@@ -89,7 +89,7 @@ typedef struct explorer_view {
     tui_layout L;
     tui_canvas cv_plot, cv_cap, cv_time;
     tui_range rx, ry, rtx, rty, rsy, rpx, rpy; /* rpx, rpy: the Poincare section's */
-    int range_mode;    /* plot mode the ranges were made for */
+    int range_mode;                            /* plot mode the ranges were made for */
     double rsy_win[2]; /* the sweep's parameter window its theta range was made for */
     int time_mode;     /* time plot mode its range was made for */
     tui_msgline msg;   /* the status line's message */
@@ -110,11 +110,11 @@ typedef struct explorer_jobs {
     int ps_sweep_param;
     double ps_sweep_from, ps_sweep_to;
     int ps_sweep_ic, ps_sweep_steps, ps_sweep_dir;
-    tui_strobe strobe;      /* the Poincare section (view 6) */
+    tui_strobe strobe;       /* the Poincare section (view 6) */
     capsule_params strobe_p; /* the parameters its points are of */
-    tui_stability stab; /* the stability job's answer for the run now (tui_stab.h) */
-    tui_motion motion;  /* what the status line says of the motion (tui_motion.h) */
-    tui_stab stabw;     /* the background job that finds it */
+    tui_stability stab;      /* the stability job's answer for the run now (tui_stab.h) */
+    tui_motion motion;       /* what the status line says of the motion (tui_motion.h) */
+    tui_stab stabw;          /* the background job that finds it */
 } explorer_jobs;
 
 typedef struct explorer {

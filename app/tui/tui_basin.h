@@ -23,7 +23,7 @@ typedef struct tui_basin {
     capsule_params p; /* the parameters it is of */
     basins_config cfg;
     int nx[TUI_BASIN_LEVELS], ny[TUI_BASIN_LEVELS]; /* the grids, coarse to fine */
-    int level;          /* the grid being computed (TUI_BASIN_LEVELS: all done) */
+    int level;           /* the grid being computed (TUI_BASIN_LEVELS: all done) */
     basins_result shown; /* the finest grid finished, when have */
     int have;
     size_t done, total; /* runs of the grid in progress */

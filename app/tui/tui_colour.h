@@ -8,7 +8,7 @@
 #define CAPSULE_TUI_COLOUR_H
 
 enum tui_colour {
-    TC_BLUE = 0, /* period 1 forward */
+    TC_BLUE = 0,  /* period 1 forward */
     TC_VERMILION, /* period 1 backward */
     TC_GREEN,     /* period 1 without drift (self-symmetric or not) */
     TC_SKY,       /* a longer period forward */

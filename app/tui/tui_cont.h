@@ -20,14 +20,14 @@ typedef struct tui_cont {
     tui_job job;
     pthread_mutex_t mx;
     capsule_params base;
-    cont_config cfg;         /* the upward half's (the downward one differs in from, to) */
-    double y0[4];            /* the orbit's point at tau = nT at the value now */
-    double v0, lo, hi;       /* the value now and the range */
+    cont_config cfg;   /* the upward half's (the downward one differs in from, to) */
+    double y0[4];      /* the orbit's point at tau = nT at the value now */
+    double v0, lo, hi; /* the value now and the range */
     int param, period;
-    cont_result shown;       /* the upward half's branches, then the downward half's */
-    int nup;                 /* branches of the upward half in shown */
-    int half;                /* the half running: 0 up, 1 down, 2 done */
-    int status;              /* CAP_OK, or why neither half found the orbit (cont_run's) */
+    cont_result shown; /* the upward half's branches, then the downward half's */
+    int nup;           /* branches of the upward half in shown */
+    int half;          /* the half running: 0 up, 1 down, 2 done */
+    int status;        /* CAP_OK, or why neither half found the orbit (cont_run's) */
     double t_start, t_end;
 } tui_cont;
 

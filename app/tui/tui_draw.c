@@ -493,9 +493,9 @@ static void draw_setform(explorer *ex)
     draw_box(ex, x0, y0, w, h, " settings ");
     static const char *const names[TS_COUNT] = {"method", "tolerance", "step dt", "transient",
                                                 "periods"};
-    static const char *const hints[TS_COUNT] = {
-        "", "adaptive methods", "fixed-step methods",
-        "per swept value; auto: until converged", "recorded per swept value"};
+    static const char *const hints[TS_COUNT] = {"", "adaptive methods", "fixed-step methods",
+                                                "per swept value; auto: until converged",
+                                                "recorded per swept value"};
     attr_t dim = tui_attr(ex, CP_DIM, 0);
     const stepper_type *m = stepper_at((size_t)f->method);
     for (int k = 0; k < TS_COUNT; k++) {

@@ -503,4 +503,3 @@ int tui_key_action(int key)
     const tui_binding *b = tui_binding_of(key);
     return b ? b->action : TA_NONE;
 }
-

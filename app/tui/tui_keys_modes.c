@@ -12,7 +12,11 @@
 #include <string.h>
 
 static const tui_form_keys form_keys = {
-    TK_UP, TK_DOWN, TK_ENTER, TK_ESC, {TK_LEFT, TK_RIGHT, TK_HOME, TK_END, TK_BACKSPACE, TK_DELETE}};
+    TK_UP,
+    TK_DOWN,
+    TK_ENTER,
+    TK_ESC,
+    {TK_LEFT, TK_RIGHT, TK_HOME, TK_END, TK_BACKSPACE, TK_DELETE}};
 
 static int enter_esc(int key)
 {

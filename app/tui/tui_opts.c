@@ -42,8 +42,7 @@ void tui_opts_sweep(const tui_opts *o, const tui_sweep_req *q, sweep_config *c)
 int tui_opts_run_work(const tui_opts *o, const capsule_params *p, char *msg, size_t len)
 {
     double span = (o->rc.transient + (double)o->rc.periods) * params_period(p);
-    return cli_work_text(&o->rc.opt, o->no_work_limit, p, 1, span, o->rc.periods * 32.0, msg,
-                         len);
+    return cli_work_text(&o->rc.opt, o->no_work_limit, p, 1, span, o->rc.periods * 32.0, msg, len);
 }
 
 int tui_opts_sweep_work(const tui_opts *o, const capsule_params *base, const sweep_config *c,

@@ -193,8 +193,8 @@ static int cursor_point(explorer *ex, const sweep_view *v, int what, double *x, 
             snprintf(out, len, " %s %.6g %s: stopped (%s) ", sym, p->value, arrow,
                      cap_status_name(p->status));
         else {
-            snprintf(out, len, " %s %.6g %s: %s period-%d %s %.4f avg %+.5f l/T stuck %.1f%% ",
-                     sym, p->value, arrow, id, p->period, mu, p->attractor.max_multiplier,
+            snprintf(out, len, " %s %.6g %s: %s period-%d %s %.4f avg %+.5f l/T stuck %.1f%% ", sym,
+                     p->value, arrow, id, p->period, mu, p->attractor.max_multiplier,
                      p->avg_progression, 100 * p->stick_fraction);
             if (tui_shown_width(ex, out) > width) /* the id says the period */
                 snprintf(out, len, " %s %.5g%s %s %s%.3f %+.5f stuck %.0f%% ", sym, p->value, arrow,

@@ -49,7 +49,8 @@ static void basins_legend(explorer *ex, const basins_result *b, int row, int x, 
         } else {
             if (!b->cat.stopped)
                 break;
-            snprintf(one, sizeof one, " stopped %.0f%%", 100.0 * (double)b->cat.stopped / (double)n);
+            snprintf(one, sizeof one, " stopped %.0f%%",
+                     100.0 * (double)b->cat.stopped / (double)n);
             colour = TC_BLACK;
         }
         int w = tui_shown_width(ex, one);
@@ -131,7 +132,9 @@ void tui_draw_basins(explorer *ex)
         }
         char ys[64];
         snprintf(ys, sizeof ys, "θ′₀ %.4g → %s · ⏎", z->cy,
-                 e >= 0 ? w->shown.cat.e[e].id : cell >= 0 ? "none" : "?");
+                 e >= 0      ? w->shown.cat.e[e].id
+                 : cell >= 0 ? "none"
+                             : "?");
         tui_draw_cursor(ex, z, &bx, "θ₀", ys, r->y, r->x + r->w);
     }
 }
@@ -157,8 +160,8 @@ void tui_draw_strobe(explorer *ex)
         ex->view.rpx = (tui_range){-1, 1, 0};
         ex->view.rpy = (tui_range){-1, 1, 0};
     }
-    tui_map m = {ex->view.rpx.lo, ex->view.rpx.hi, ex->view.rpy.lo, ex->view.rpy.hi,
-                 2 * b.cw,        4 * b.ch};
+    tui_map m = {ex->view.rpx.lo, ex->view.rpx.hi, ex->view.rpy.lo,
+                 ex->view.rpy.hi, 2 * b.cw,        4 * b.ch};
     tui_zoom *z = &ex->view.ui.zphase;
     tui_zoom_window(z, &m.x0, &m.x1, &m.y0, &m.y1);
     tui_zoom_shown(z, &m, b.col, b.row);

@@ -14,14 +14,14 @@
 
 /* How to start the explorer. */
 typedef struct tui_config {
-    capsule_params p;       /* the parameters to start from */
-    tui_opts opts;          /* the run options as given (method, tolerance, transient, ...) */
-    const char *name;       /* shown in the title: the preset's name, "custom", ... */
-    const preset *ps;       /* the preset given (its sweep range, its timeline), or NULL */
-    int speed;              /* index into the speed table (tui_ui.h), -1 for the default */
-    double fps;             /* frames per second */
-    double bench;           /* > 0: headless on a virtual 120x36 screen for this many seconds */
-    int ascii, mono;        /* ASCII even in a UTF-8 locale; no colours */
+    capsule_params p; /* the parameters to start from */
+    tui_opts opts;    /* the run options as given (method, tolerance, transient, ...) */
+    const char *name; /* shown in the title: the preset's name, "custom", ... */
+    const preset *ps; /* the preset given (its sweep range, its timeline), or NULL */
+    int speed;        /* index into the speed table (tui_ui.h), -1 for the default */
+    double fps;       /* frames per second */
+    double bench;     /* > 0: headless on a virtual 120x36 screen for this many seconds */
+    int ascii, mono;  /* ASCII even in a UTF-8 locale; no colours */
 } tui_config;
 
 /* What the session ended with. */

@@ -339,7 +339,8 @@ int tui_ui_find(const tui_ui *u, const char *text)
             if (u->rows[r].param < 0)
                 continue;
             const param_info *e = params_info((size_t)u->rows[r].param);
-            int a = find_in(e->name, text), b = find_in(e->ascii, text), c = find_in(e->symbol, text);
+            int a = find_in(e->name, text), b = find_in(e->ascii, text),
+                c = find_in(e->symbol, text);
             int hit = pass == 0   ? a == 0 || b == 0 || c == 0
                       : pass == 1 ? a >= 0 || b >= 0 || c >= 0
                                   : find_in(e->help, text) >= 0;

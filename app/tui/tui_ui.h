@@ -90,10 +90,10 @@ typedef struct tui_scursor {
     int on;
     int row;
     double value;
-    int idx;           /* a branch row: the point's index along the branch */
-    int move;          /* points to move by (+-1, +-10; 0 with `nearest`: snap) */
-    int nearest;       /* snap to the point nearest (value, or the click) */
-    int click;         /* the mouse put it at (ccol, crow) */
+    int idx;     /* a branch row: the point's index along the branch */
+    int move;    /* points to move by (+-1, +-10; 0 with `nearest`: snap) */
+    int nearest; /* snap to the point nearest (value, or the click) */
+    int click;   /* the mouse put it at (ccol, crow) */
     int ccol, crow;
 } tui_scursor;
 
@@ -116,9 +116,9 @@ typedef struct tui_ui {
     int step_log[TUI_MAXROWS]; /* per row: the step multiplies (spans decades: nu, omega) */
     int speed;                 /* index into the speed table */
     int paused;
-    int plot;     /* the upper pane's view: enum tui_plot_mode */
+    int plot;        /* the upper pane's view: enum tui_plot_mode */
     int plot_before; /* the view to go back to from the sweep's (TP_THETA or another) */
-    int timeplot; /* 0: X(tau), 1: theta(tau) */
+    int timeplot;    /* 0: X(tau), 1: theta(tau) */
     int help;
     tui_form form;           /* the sweep's set-up form (b), while open */
     tui_sweep_req sweep_req; /* the sweep asked for (TE_SWEEP), or the one on screen */
@@ -127,7 +127,7 @@ typedef struct tui_ui {
     /* zoom, pan and cursor of the phase plot, the sweep's diagram and the basins */
     tui_zoom zphase, zsweep, zbasin;
     tui_scursor scur;
-    double start_theta, start_dtheta; /* TE_START_AT */
+    double start_theta, start_dtheta;      /* TE_START_AT */
     int drag, drag_col, drag_row, dragged; /* a mouse drag on a plot */
     int editing;
     tui_line ed; /* the value being typed */
@@ -155,11 +155,11 @@ typedef struct tui_ui {
 /* What the key line is asking for. */
 enum tui_prompt {
     TPR_NONE = 0,
-    TPR_SAVE,       /* the preset's name (w) */
-    TPR_OVERWRITE,  /* the preset exists: y / n */
-    TPR_EXPORT,     /* the export's file name (e) */
+    TPR_SAVE,        /* the preset's name (w) */
+    TPR_OVERWRITE,   /* the preset exists: y / n */
+    TPR_EXPORT,      /* the export's file name (e) */
     TPR_EXPORT_OVER, /* the file exists: y / n */
-    TPR_FIND        /* a parameter's name (/) */
+    TPR_FIND         /* a parameter's name (/) */
 };
 
 /* Initial UI state for parameters p: first parameter selected, steps from the values. */
