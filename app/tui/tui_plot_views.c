@@ -110,9 +110,11 @@ void tui_draw_basins(explorer *ex)
         else if (w->have)
             snprintf(t, sizeof t, "basins θ₀–θ′₀ %dx%d", w->shown.nx, w->shown.ny);
         int tw = tui_shown_width(ex, t);
-        tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_TITLE, 0), t);
-        if (w->have && !z->cursor)
-            basins_legend(ex, &w->shown, r->y, r->x + 2 + tw, r->x + r->w - 1);
+        if (!z->cursor) {
+            tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_TITLE, 0), t);
+            if (w->have)
+                basins_legend(ex, &w->shown, r->y, r->x + 2 + tw, r->x + r->w - 1);
+        }
         pthread_mutex_unlock(&w->mx);
     } else {
         tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_TITLE, 0), t);
@@ -123,19 +125,25 @@ void tui_draw_basins(explorer *ex)
         tui_glyph(ex, bx.row + py / 4, bx.col + px / 2, ex->view.utf8 ? "◆" : "@",
                   tui_attr(ex, CP_CUR, A_BOLD | A_REVERSE));
     tui_draw_axes(ex, bx.row, bx.col, bx.cw, bx.ch, bx.lw, &m, 1, "θ₀");
-    if (z->cursor) {
+    if (z->cursor) { /* the read-out takes the title row */
         int cell = -1, e = -1;
+        char id[ATTRACTOR_ID_LEN] = "?";
         if (ex->jobs.basin_live) {
             pthread_mutex_lock(&w->mx);
             e = tui_basin_at(w, z->cx, z->cy, &cell);
+            if (cell >= 0)
+                snprintf(id, sizeof id, "%s",
+                         e >= 0                                     ? w->shown.cat.e[e].id
+                         : w->shown.cells[cell].cls == ATTR_STOPPED ? "stopped"
+                                                                    : "no period");
             pthread_mutex_unlock(&w->mx);
         }
-        char ys[64];
-        snprintf(ys, sizeof ys, "θ′₀ %.4g → %s · ⏎", z->cy,
-                 e >= 0      ? w->shown.cat.e[e].id
-                 : cell >= 0 ? "none"
-                             : "?");
-        tui_draw_cursor(ex, z, &bx, "θ₀", ys, r->y, r->x + r->w);
+        char c[160];
+        snprintf(c, sizeof c, " cursor θ₀ %.4f θ′₀ %.4f → %s · ⏎ starts there ", z->cx, z->cy, id);
+        tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_CUR, A_REVERSE), c);
+        if (tui_map_dot(&m, z->cx, z->cy, &px, &py))
+            tui_glyph(ex, bx.row + py / 4, bx.col + px / 2, ex->view.utf8 ? "┼" : "+",
+                      tui_attr(ex, CP_CUR, A_BOLD));
     }
 }
 
@@ -182,8 +190,8 @@ void tui_draw_strobe(explorer *ex)
     tui_draw_canvas(ex, c, b.row, b.col, pairs, 2 + TC_COUNT, 0);
     tui_draw_axes(ex, b.row, b.col, b.cw, b.ch, b.lw, &m, 1, "θ (rad)");
     char t[200];
-    snprintf(t, sizeof t, "Poincaré section θ′ against θ at τ = nT: %d points, %d run%s", s->n,
-             s->run, s->run == 1 ? "" : "s");
+    snprintf(t, sizeof t, "Poincaré θ–θ′ at τ = nT: %d points, %d run%s", s->n, s->run,
+             s->run == 1 ? "" : "s");
     int x = r->x + 1, x_end = r->x + r->w - 1;
     tui_put(ex, r->y, x, x_end - x, tui_attr(ex, CP_TITLE, 0), t);
     x += tui_shown_width(ex, t);
@@ -195,7 +203,7 @@ void tui_draw_strobe(explorer *ex)
             tui_put(ex, r->y, x, x_end - x, tui_attr(ex, CP_ATTR + k, A_BOLD), one);
             x += w;
         }
-    const char *tail = " · grey: settling · x clears";
+    const char *tail = " · grey settling · x clears";
     if (x + tui_shown_width(ex, tail) < x_end)
         tui_put(ex, r->y, x, x_end - x, tui_attr(ex, CP_DIM, 0), tail);
     if (z->cursor)

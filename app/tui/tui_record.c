@@ -102,6 +102,7 @@ void tui_record_reset(tui_record *r, const capsule_params *p, double tau, const 
     r->rn = r->rhead = 0;
     r->pcn = r->pchead = 0;
     r->pc_since = 0;
+    r->gen++;
     r->T = params_period(p);
     settle_reset(r);
     push_sample(r, tau, y, phase);
@@ -127,6 +128,7 @@ void tui_record_retime(tui_record *r, const capsule_params *p, double tau)
         next = tau + dts;
     observe_samples(&r->obs, NULL, next, dts, 0);
     r->pc_since = 0;
+    r->gen++;
     settle_reset(r);
 }
 

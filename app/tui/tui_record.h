@@ -30,6 +30,7 @@ typedef struct tui_record {
     double pc[TUI_NPC][4], pc_tau[TUI_NPC], pc_stick[TUI_NPC];
     size_t pchead, pcn;
     long pc_since; /* Poincare points since the last change or reset */
+    long gen;      /* resets and changes so far (a new count of pc_since each) */
     /* has the run settled? core/converge.c on the Poincare points since the change, as the
      * transient of capsule run ends (docs/MODEL.md 5): conv_tol (0: ANALYSIS_CONV_TOL), and
      * the fixed count and the longest wait of analysis_run (0: 100 and ANALYSIS_TRANSIENT_MAX) */

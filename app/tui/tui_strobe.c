@@ -24,8 +24,10 @@ void tui_strobe_new_run(tui_strobe *s)
 
 void tui_strobe_feed(tui_strobe *s, const tui_record *r, int settled)
 {
-    if (r->pc_since < s->seen)
+    if (r->gen != s->seen_gen || r->pc_since < s->seen) {
         s->seen = 0; /* the record started again (a change): all its points are new */
+        s->seen_gen = r->gen;
+    }
     long fresh = r->pc_since - s->seen;
     long have = (long)tui_record_npc(r, TUI_NPC);
     if (fresh > have)

@@ -18,8 +18,8 @@ typedef struct tui_strobe {
     float th[TUI_STROBE_MAX], dth[TUI_STROBE_MAX];
     int tag[TUI_STROBE_MAX]; /* run * 2, + 1 when the run had settled */
     int n, head;
-    long seen;                                  /* the record's points taken (its pc_since) */
-    int run;                                    /* the run now */
+    long seen, seen_gen; /* the record's points taken (its pc_since) of its count gen */
+    int run;             /* the run now */
     char id[TUI_STROBE_RUNS][ATTRACTOR_ID_LEN]; /* run k's attractor (k mod TUI_STROBE_RUNS) */
 } tui_strobe;
 
