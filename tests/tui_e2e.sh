@@ -185,7 +185,7 @@ $T send-keys -t e2e " "
 
 # 4. help
 $T send-keys -t e2e "?"
-if wait_for "KEYS" 2 && screen | grep -q "set up a live sweep"; then ok "help shows"; else
+if wait_for "KEYS" 2 && screen | grep -q "live sweep set-up"; then ok "help shows"; else
     fail "help did not show"
 fi
 $T send-keys -t e2e Escape
@@ -231,8 +231,10 @@ $T send-keys -t e2e Escape
 sleep 0.5
 if screen | grep -q "phase: θ′"; then ok "Esc closes the sweep"; else fail "Esc: no phase plot"; fi
 
-# 5c. e exports a PNG and names it on the status line
+# 5c. e offers a file name for the view; Enter exports a PNG and names it on the status line
 $T send-keys -t e2e e
+wait_for "export as: capsule-table1-ps1-phase-tau" 3 || fail "e: no name offered"
+$T send-keys -t e2e Enter
 if wait_for "exported" 5; then
     f=$(ls "$TMPD"/*.png 2>/dev/null | head -1)
     if [ -n "$f" ] && [ "$(wc -c <"$f")" -gt 10000 ] && screen | grep -q "$(basename "$f")"; then
@@ -296,11 +298,12 @@ $T send-keys -t e2e C-u "$TMPD/avg.ini" Enter
 wait_for "saved $TMPD/avg.ini" 3
 $T send-keys -t e2e C-l
 sleep 0.4
-shown=$(screen | grep -o 'avg [+-][0-9.]*' | head -1 | sed 's/avg //')
+shown=$(screen | grep -o 'avg  *-\{0,1\}[0-9][0-9.]*' | head -1 | sed 's/avg  *//')
 ravg=$("$CAPSULE" replay "$TMPD/avg.ini" --json 2>&1 | sed -n 's/.*"avg_progression": \([-0-9.e]*\).*/\1/p')
-rshown=$(awk "BEGIN{printf \"%+.5f\", $ravg}" 2>/dev/null)
+rshown=$(awk "BEGIN{printf \"%.5f\", $ravg}" 2>/dev/null)
 if [ -n "$shown" ] && [ "$shown" = "$rshown" ]; then ok "replay average $ravg = the screen's $shown"; else
     fail "replay average '$ravg' ($rshown) against the screen's '$shown'"
+    screen | tail -4
 fi
 $T send-keys -t e2e " "
 
@@ -457,7 +460,7 @@ sleep 0.3
 $T send-keys -t e2e "0.1" Enter
 sleep 0.3
 $T send-keys -t e2e r
-if wait_for "|μ₁| 0.80[0-9]* .*P1- *←" 15; then ok "nu = 0.1 from the start: the mirror image P1-"; else
+if wait_for "P1- ← · period-1 · |μ₁| 0.80[0-9]*" 15; then ok "nu = 0.1 from the start: the mirror image P1-"; else
     fail "nu = 0.1 reset: $(screen | grep stuck | tail -1)"
 fi
 $T send-keys -t e2e q

@@ -229,7 +229,12 @@ static void pad_to(const explorer *ex, char *piece, size_t len, int cols)
  */
 void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, size_t len)
 {
-    int form = width >= 112 ? 0 : width >= 96 ? 1 : 2;
+    /* the forms' widths: the average 46, 31 or 25 columns, the stuck share 12 or 10, the
+     * motion TUI_MOTION_WIDTH or _COMPACT, 3 between pieces; the method after them when it
+     * fits, the frame rate last */
+    int form = width >= 46 + 3 + 12 + 3 + TUI_MOTION_WIDTH + 15 ? 0
+               : width >= 31 + 3 + 12 + 3 + TUI_MOTION_WIDTH ? 1
+                                                             : 2;
     char piece[5][160];
     int np = 0;
     const capsule_params *p = &ex->run.p;
@@ -264,18 +269,15 @@ void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, si
                                   : "dop853");
     if (form == 0)
         snprintf(piece[np++], sizeof piece[0], "%3.0f fps", ex->run.fps);
-    for (int keep = np; keep >= 1; keep--) {
-        char buf[1024] = "";
-        for (int i = 0; i < keep; i++) {
-            if (i)
-                strcat(buf, " │ ");
-            strcat(buf, piece[i]);
-        }
-        if (tui_shown_width(ex, buf) <= width || keep == 1) {
-            snprintf(out, len, " %s", buf);
-            return;
-        }
+    char buf[1024] = "";
+    for (int i = 0; i < np; i++) {
+        char next[1024];
+        snprintf(next, sizeof next, "%s%s%s", buf, i ? " │ " : "", piece[i]);
+        if (i >= 3 && tui_shown_width(ex, next) > width)
+            break; /* the method, the frame rate: only when they fit */
+        snprintf(buf, sizeof buf, "%s", next);
     }
+    snprintf(out, len, " %s", buf);
 }
 
 static void draw_status(explorer *ex, const tui_stats *st)

@@ -6,6 +6,7 @@
  */
 #include "tui_motion.h"
 #include "params.h"
+#include "tui_text.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -61,12 +62,12 @@ static void num_or_dash(char *buf, size_t len, double v, int utf8)
 
 static void settling_text(const tui_motion *m, int compact, int utf8, char *out, size_t len)
 {
-    char r[32], eta[32] = "";
+    char r[32], eta[48] = "";
     num_or_dash(r, sizeof r, m->residual, utf8);
-    if (isfinite(m->eta) && m->eta < (compact ? 999.5 : 1e4))
-        snprintf(eta, sizeof eta, compact ? " ~%.0fT" : ", ~%.0f T to go", ceil(m->eta));
+    if (isfinite(m->eta) && m->eta < 999.5)
+        snprintf(eta, sizeof eta, compact ? " ~%.0fT" : " ~%.0f T", ceil(m->eta));
     else if (!isfinite(m->q))
-        snprintf(eta, sizeof eta, compact ? "" : ", %ld T so far", m->since > 0 ? m->since - 1 : 0);
+        snprintf(eta, sizeof eta, compact ? "" : " · %ld T so far", m->since > 0 ? m->since - 1 : 0);
     if (compact) {
         snprintf(out, len, "settling %s%s", r, eta);
         return;
@@ -140,4 +141,7 @@ void tui_motion_text(const tui_motion *m, int compact, int utf8, char *out, size
             p[1] = '=';
         }
     }
+    char cut[256];
+    tui_utf8_clip(out, compact ? TUI_MOTION_COMPACT : TUI_MOTION_WIDTH, cut, sizeof cut);
+    snprintf(out, len, "%s", cut);
 }

@@ -39,8 +39,9 @@ typedef struct tui_motion {
 void tui_motion_of(const tui_stats *st, const tui_stability *b, int friction, int stopped,
                    tui_motion *m);
 /* The status line's piece: compact for 80 columns (else the full sentence), UTF-8 symbols or
- * ASCII; always within TUI_MOTION_WIDTH (compact: TUI_MOTION_COMPACT) columns. */
-#define TUI_MOTION_WIDTH   46
+ * ASCII; cut to TUI_MOTION_WIDTH (compact: TUI_MOTION_COMPACT) columns, which every text but
+ * an unusual one (a period over 99) fits. */
+#define TUI_MOTION_WIDTH   42
 #define TUI_MOTION_COMPACT 22
 void tui_motion_text(const tui_motion *m, int compact, int utf8, char *out, size_t len);
 
