@@ -197,8 +197,8 @@ static int cursor_point(explorer *ex, const sweep_view *v, int what, double *x, 
                      p->value, arrow, id, p->period, mu, p->attractor.max_multiplier,
                      p->avg_progression, 100 * p->stick_fraction);
             if (tui_shown_width(ex, out) > width) /* the id says the period */
-                snprintf(out, len, " %s %.5g%s %s %s%.3f %+.5f stuck %.0f%% ", sym, p->value, arrow,
-                         id, mu, p->attractor.max_multiplier, p->avg_progression,
+                snprintf(out, len, " %s %.5g %s %s %s%.3f %+.5f stuck %.0f%% ", sym, p->value,
+                         arrow, id, mu, p->attractor.max_multiplier, p->avg_progression,
                          100 * p->stick_fraction);
         }
         return 1;
@@ -214,8 +214,8 @@ static int cursor_point(explorer *ex, const sweep_view *v, int what, double *x, 
              p->param, b, r->br[b].period, p->stable ? "stable" : "unstable", mu, p->mod[0],
              p->progression, 100 * p->stick_fraction);
     if (tui_shown_width(ex, out) > width)
-        snprintf(out, len, " %s %.7g br%d P%d %s %s%.3f %+.5f ", sym, p->param, b, r->br[b].period,
-                 p->stable ? "st" : "unst", mu, p->mod[0], p->progression);
+        snprintf(out, len, " %s %.7g branch %d P%d %s %s%.3f %+.5f ", sym, p->param, b,
+                 r->br[b].period, p->stable ? "stable" : "unstable", mu, p->mod[0], p->progression);
     return 1;
 }
 
@@ -231,14 +231,16 @@ static void diagram_title(explorer *ex, const sweep_view *v, int w, char *t, siz
         const tui_sweep *sw = &ex->jobs.sw;
         int fin = atomic_load(&sw->job.finished);
         running |= !fin;
-        snprintf(p0, sizeof p0, "sweep %s %g–%g%s %d/%d%s", sym, sw->from, sw->to,
-                 arrows[sw->cfg.direction & 3], sw->ndone, sw->npts,
-                 fin ? (sw->ndone < sw->npts ? " stopped" : " done") : "");
+        char range[64] = ""; /* the axis shows it: left out to make room for the branch */
+        if (!ex->jobs.cont_live)
+            snprintf(range, sizeof range, " %g–%g", sw->from, sw->to);
+        snprintf(p0, sizeof p0, "sweep %s%s%s %d/%d%s", sym, range, arrows[sw->cfg.direction & 3],
+                 sw->ndone, sw->npts, fin ? (sw->ndone < sw->npts ? " stopped" : " done") : "");
     }
     if (ex->jobs.cont_live) {
         int fin = atomic_load(&ex->jobs.cont.job.finished);
         running |= !fin;
-        snprintf(p1, sizeof p1, "branch%s: solid stable, dashed unstable", fin ? "" : " …");
+        snprintf(p1, sizeof p1, "branch%s ─ stable ┄ unstable", fin ? "" : " …");
     }
     char val[32];
     tui_fmt_short(val, sizeof val, params_get(&ex->run.p, v->param), 8);
@@ -399,11 +401,13 @@ static void progress_legend(explorer *ex, const sweep_view *v, const tui_rect *r
     int same = nd == nu;
     for (int k = 0; same && k < nu; k++)
         same = !strcmp(up[k].id, dn[k].id) && up[k].lo == dn[k].lo && up[k].hi == dn[k].hi;
-    int used = draw_runs(ex, r->y, r->x + 1, r->w - 2, v->both ? "↑" : "avg:", up, nu);
-    if (v->both && same && used + 14 < r->w - 2)
-        tui_put(ex, r->y, r->x + 2 + used, r->w - 3 - used, tui_attr(ex, CP_DIM, 0),
-                " · ↓ the same");
-    else if (v->both && used + 10 < r->w - 2)
+    /* both passes alike (no hysteresis): one list for both */
+    int used = draw_runs(ex, r->y, r->x + 1, r->w - 2,
+                         !v->both ? "avg:"
+                         : same   ? "↑↓"
+                                  : "↑",
+                         up, nu);
+    if (v->both && !same && used + 10 < r->w - 2)
         draw_runs(ex, r->y, r->x + 2 + used, r->w - 3 - used, " · ↓", dn, nd);
 }
 
