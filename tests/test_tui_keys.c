@@ -233,6 +233,20 @@ static void sweep_view_keys(void **state)
     assert_true(tui_ui_key(&u, &p, 'x') & TE_CLEAR);
 }
 
+/* Numbers as the panel and the strip print them: no -0, exponents without zeros. */
+static void numbers(void **state)
+{
+    (void)state;
+    char b[64];
+    assert_string_equal(tui_fmt_fixed(b, sizeof b, -0.0, 9, 4), "   0.0000");
+    assert_string_equal(tui_fmt_fixed(b, sizeof b, -0.25, 9, 4), "  -0.2500");
+    assert_string_equal(tui_fmt_compact(b, sizeof b, 1e-9), "1e-9");
+    assert_string_equal(tui_fmt_compact(b, sizeof b, 2.5e6), "2.5e6");
+    assert_string_equal(tui_fmt_compact(b, sizeof b, 0.82), "0.82");
+    assert_string_equal(tui_fmt_compact(b, sizeof b, -1.5e-12), "-1.5e-12");
+    assert_string_equal(tui_fmt_compact(b, sizeof b, -0.0), "0");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -240,7 +254,7 @@ int main(void)
         cmocka_unit_test(find_and_prompts),
         cmocka_unit_test(long_and_hex_values),
         cmocka_unit_test(settings_form),
-        cmocka_unit_test(sweep_view_keys),
+        cmocka_unit_test(sweep_view_keys), cmocka_unit_test(numbers),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -7,8 +7,9 @@
 # layout, and that without a terminal the command fails with a message; the sweep form and its
 # preset defaults; w saves the run as a preset that replays bit for bit, to the average the
 # screen showed, and plays back on screen; a shipped name is refused; omega = 1e-9 does not
-# freeze it (issue 16); the status line names the attractor and its multiplier, or the
-# exponent of a chaotic run (issue 13).
+# freeze it (issue 16) and is refused without --no-work-limit as capsule run refuses it (issue
+# 23); the status line names the attractor and its multiplier, or the exponent of a chaotic
+# run (issue 13).
 set -u
 CAPSULE=${CAPSULE:-build/capsule}
 case "$CAPSULE" in /*) ;; *) CAPSULE="$(pwd)/$CAPSULE" ;; esac
@@ -360,9 +361,22 @@ $T send-keys -t e2e q
 wait_for "exit=0" 2 || fail "q on table2-ps2"
 $T resize-window -t e2e -x 100 -y 30
 
-# 6b. omega = 1e-9 (a quantum of 1e9 steps) does not freeze the screen: the clock stays
-# real time, help opens at once, q quits (issue 16)
+# 6b. omega = 1e-9: refused as capsule run refuses it (its work estimate, its sentence; issue
+# 23.5); with --no-work-limit (a quantum of 1e9 steps) it does not freeze the screen: the clock
+# stays real time, help opens at once, q quits (issue 16)
 $T send-keys -t e2e "clear; $CAPSULE tui --speed 1; echo exit=\$?" Enter
+wait_for "PARAMETERS" 5 || fail "start for omega = 1e-9"
+$T send-keys -t e2e j j j Enter
+sleep 0.3
+$T send-keys -t e2e "1e-9" Enter
+if wait_for "far above the limit of 5e+09" 3 && screen | grep -q "ω  *1.7000"; then
+    ok "omega = 1e-9 refused: $(screen | grep -o 'this needs about [^(]*' | head -1)"
+else
+    fail "omega = 1e-9 not refused: $(screen | tail -3 | head -1)"
+fi
+$T send-keys -t e2e q
+wait_for "exit=0" 3 || fail "q after the refusal"
+$T send-keys -t e2e "clear; $CAPSULE tui --speed 1 --no-work-limit; echo exit=\$?" Enter
 wait_for "PARAMETERS" 5 || fail "start for omega = 1e-9"
 $T send-keys -t e2e j j j Enter
 sleep 0.3

@@ -92,7 +92,7 @@ void tui_act_change_label(const explorer *ex, char *out, size_t len)
     if (e->kind == PK_CHOICE)
         params_format(&ex->run.p, u->chg[0].param, v, sizeof v);
     else
-        snprintf(v, sizeof v, "%.4g", u->chg[0].value);
+        tui_fmt_compact(v, sizeof v, u->chg[0].value);
     snprintf(out, len, "%s %s%s", ex->view.utf8 ? e->symbol : e->ascii, v, n > 1 ? " …" : "");
 }
 
@@ -166,14 +166,14 @@ static void played_change(explorer *ex)
 {
     const timeline_entry *e = &ex->run.playps.timeline.entries[ex->run.play_next - 1];
     ex->run.p = *sim_params(ex->run.s);
-    ex->run.changed = 1;
+    ex->run.changed = memcmp(&ex->run.p, &ex->view.ui.origin, sizeof ex->run.p) != 0;
     timeline_add(&ex->run.recp.timeline, e->tau, e->param, e->value);
     tui_record_retime(&ex->run.rec, &ex->run.p, sim_tau(ex->run.s));
-    char what[64];
-    snprintf(what, sizeof what, "%s %.4g",
+    char what[64], num[32];
+    snprintf(what, sizeof what, "%s %s",
              ex->view.utf8 ? params_info((size_t)e->param)->symbol
                            : params_info((size_t)e->param)->ascii,
-             e->value);
+             tui_fmt_compact(num, sizeof num, e->value));
     tui_strip_begin(&ex->run.strip, sim_tau(ex->run.s), what);
     char v[64];
     params_format(&ex->run.p, e->param, v, sizeof v);

@@ -247,6 +247,7 @@ static int k_zoom_fit(tui_ui *u, capsule_params *p)
 {
     (void)p;
     tui_zoom_fit(tui_ui_zoom(u));
+    u->refit = 1; /* the automatic ranges fit the data at once, not shrinking slowly */
     return TE_REDRAW;
 }
 

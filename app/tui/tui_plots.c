@@ -80,6 +80,16 @@ void tui_draw_phase(explorer *ex, const tui_stats *st)
     if (periods > 32)
         periods = 32;
     size_t n = tui_record_trail(&ex->run.rec, periods);
+    /* the motion since the last change only (the old orbit is another motion's) */
+    const tui_strip *sp = &ex->run.strip;
+    double since = sp->n ? sp->seg[sp->n - 1].tau : -HUGE_VAL;
+    while (n > 1 && tui_record_sample(&ex->run.rec, n - 1)->tau < since)
+        n--;
+    if (ex->view.ui.refit) {
+        ex->view.rx.valid = ex->view.ry.valid = ex->view.rty.valid = ex->view.rsy.valid = 0;
+        ex->view.rpx.valid = ex->view.rpy.valid = 0;
+        ex->view.ui.refit = 0;
+    }
     double xlo = HUGE_VAL, xhi = -HUGE_VAL, ylo = HUGE_VAL, yhi = -HUGE_VAL;
     for (size_t k = 0; k < n; k++) {
         double x, y;
@@ -181,9 +191,13 @@ void tui_draw_time(explorer *ex)
         tui_range_page(&ex->view.rty, lo, hi);
     else if (n > 0)
         tui_range_update(&ex->view.rty, lo, hi);
-    double tau = sim_tau(ex->run.s);
-    tui_map m = {
-        tau - TIME_PERS * ex->run.rec.T, tau, ex->view.rty.lo, ex->view.rty.hi, 2 * b.cw, 4 * b.ch};
+    double tau = sim_tau(ex->run.s), t0 = tau - TIME_PERS * ex->run.rec.T;
+    /* never before the first sample kept (omega -> 0: ten periods reach back before tau = 0) */
+    if (n > 0 && tui_record_sample(&ex->run.rec, n - 1)->tau > t0)
+        t0 = tui_record_sample(&ex->run.rec, n - 1)->tau;
+    if (!(tau > t0))
+        t0 = tau - 1;
+    tui_map m = {t0, tau, ex->view.rty.lo, ex->view.rty.hi, 2 * b.cw, 4 * b.ch};
     int ox = 0, oy = 0;
     for (size_t k = n; k-- > 0;) {
         const tui_sample *sm = tui_record_sample(&ex->run.rec, k);
@@ -220,8 +234,8 @@ void tui_draw_strip(explorer *ex)
     tui_canvas *c = &ex->view.cv_time;
     if (!tui_plot_begin(r, 8, 8, 1, c, &b))
         return;
-    /* as many stretches as fit at 7 columns each, the newest */
-    int fit = b.cw / 7, first = s->n > fit ? s->n - fit : 0, shown = s->n - first;
+    /* as many stretches as fit at 8 columns each (a label of 7: "ω 1e-9"), the newest */
+    int fit = b.cw / 8, first = s->n > fit ? s->n - fit : 0, shown = s->n - first;
     double lo = 0, hi = 0;
     for (int k = first; k < s->n; k++)
         if (isfinite(s->seg[k].avg)) {

@@ -15,6 +15,8 @@ char *tui_fmt_fixed(char *buf, size_t len, double v, int width, int decimals)
         snprintf(buf, len, "%*s", width, isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
         return buf;
     }
+    if (v == 0)
+        v = 0; /* -0 prints as 0 (issue 23.8: -0.0000); small values go to %e below */
     for (int d = decimals; d >= 0; d--) {
         int n = snprintf(buf, len, "%*.*f", width, d, v);
         /* Too many digits before the point, or a small value that shows as zero. */
@@ -41,6 +43,25 @@ char *tui_fmt_short(char *buf, size_t len, double v, int width)
             return buf;
     }
     snprintf(buf, len, "%.0e", v);
+    return buf;
+}
+
+char *tui_fmt_compact(char *buf, size_t len, double v)
+{
+    char t[40];
+    snprintf(t, sizeof t, "%.4g", v == 0 ? 0.0 : v);
+    char *e = strchr(t, 'e');
+    if (e) { /* e-09 -> e-9, e+06 -> e6 */
+        char *d = e + 1, sign = *d == '-' ? '-' : 0;
+        if (*d == '-' || *d == '+')
+            d++;
+        while (*d == '0' && d[1])
+            d++;
+        char digits[8];
+        snprintf(digits, sizeof digits, "%s", d);
+        snprintf(e + 1, sizeof t - (size_t)(e + 1 - t), "%s%s", sign ? "-" : "", digits);
+    }
+    snprintf(buf, len, "%s", t);
     return buf;
 }
 

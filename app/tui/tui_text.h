@@ -17,6 +17,9 @@ char *tui_fmt_fixed(char *buf, size_t len, double v, int width, int decimals);
 /* Format v with sig significant digits in at most width columns (%g style, no jitter of width
  * in the common range). */
 char *tui_fmt_short(char *buf, size_t len, double v, int width);
+/* v in at most 4 significant digits, an exponent without its zeros ("1e-9", "2.5e6", "0.82"):
+ * a label under a narrow bar (issue 23.8: "ω 1e-0" for 1e-09). Returns buf. */
+char *tui_fmt_compact(char *buf, size_t len, double v);
 /* Display width of a UTF-8 string (every code point one column, combining marks none). */
 int tui_utf8_width(const char *s);
 /* Copy s into out, replacing the non-ASCII characters the program uses by ASCII ones. */
