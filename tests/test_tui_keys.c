@@ -254,7 +254,8 @@ int main(void)
         cmocka_unit_test(find_and_prompts),
         cmocka_unit_test(long_and_hex_values),
         cmocka_unit_test(settings_form),
-        cmocka_unit_test(sweep_view_keys), cmocka_unit_test(numbers),
+        cmocka_unit_test(sweep_view_keys),
+        cmocka_unit_test(numbers),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

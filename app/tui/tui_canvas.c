@@ -267,3 +267,15 @@ void tui_range_page(tui_range *r, double lo, double hi)
     r->hi = a + width;
     r->valid = 1;
 }
+
+int tui_tick_labels_width(double lo, double hi, int max)
+{
+    double t[12];
+    int n = tui_nice_ticks(lo, hi, max > 12 ? 12 : max, t), w = 0;
+    for (int i = 0; i < n; i++) {
+        char lab[32];
+        tui_tick_label(lab, sizeof lab, t[i], hi - lo);
+        w = (int)strlen(lab) > w ? (int)strlen(lab) : w;
+    }
+    return w;
+}

@@ -61,6 +61,8 @@ int tui_nice_ticks(double lo, double hi, int max, double *ticks);
 /* A tick's label: as many decimals as the axis's span needs (0.25, 1.5, 412), %e for very
  * large or small values. */
 void tui_tick_label(char *buf, size_t len, double v, double span);
+/* The widest label of the nice ticks (at most max) of [lo, hi]: the gutter a y axis needs. */
+int tui_tick_labels_width(double lo, double hi, int max);
 /* An axis range for data that drifts (X): a window about 2.5 times the data's span, a nice
  * width on nice quarters, that stays put while the data is inside and jumps when it leaves
  * (the data then at the end it came from), so the ticks do not slide. */

@@ -233,8 +233,8 @@ void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, si
      * motion TUI_MOTION_WIDTH or _COMPACT, 3 between pieces; the method after them when it
      * fits, the frame rate last */
     int form = width >= 46 + 3 + 12 + 3 + TUI_MOTION_WIDTH + 15 ? 0
-               : width >= 31 + 3 + 12 + 3 + TUI_MOTION_WIDTH ? 1
-                                                             : 2;
+               : width >= 31 + 3 + 12 + 3 + TUI_MOTION_WIDTH    ? 1
+                                                                : 2;
     char piece[5][160];
     int np = 0;
     const capsule_params *p = &ex->run.p;

@@ -67,7 +67,8 @@ static void settling_text(const tui_motion *m, int compact, int utf8, char *out,
     if (isfinite(m->eta) && m->eta < 999.5)
         snprintf(eta, sizeof eta, compact ? " ~%.0fT" : " ~%.0f T", ceil(m->eta));
     else if (!isfinite(m->q))
-        snprintf(eta, sizeof eta, compact ? "" : " · %ld T so far", m->since > 0 ? m->since - 1 : 0);
+        snprintf(eta, sizeof eta, compact ? "" : " · %ld T so far",
+                 m->since > 0 ? m->since - 1 : 0);
     if (compact) {
         snprintf(out, len, "settling %s%s", r, eta);
         return;

@@ -66,8 +66,6 @@ void tui_draw_phase(explorer *ex, const tui_stats *st)
     const tui_rect *r = &ex->view.L.plot;
     tui_plot_box b;
     tui_canvas *c = &ex->view.cv_plot;
-    if (!tui_plot_begin(r, 6, 4, 2, c, &b))
-        return;
     if (ex->view.range_mode != ex->view.ui.plot) {
         ex->view.rx.valid = ex->view.ry.valid = 0;
         ex->view.range_mode = ex->view.ui.plot;
@@ -107,10 +105,15 @@ void tui_draw_phase(explorer *ex, const tui_stats *st)
             tui_range_update(&ex->view.rx, xlo, xhi);
         tui_range_update(&ex->view.ry, ylo, yhi);
     }
-    tui_map m = {ex->view.rx.lo, ex->view.rx.hi, ex->view.ry.lo,
-                 ex->view.ry.hi, 2 * b.cw,       4 * b.ch};
+    tui_map m = {ex->view.rx.lo, ex->view.rx.hi, ex->view.ry.lo, ex->view.ry.hi, 0, 0};
     tui_zoom *z = &ex->view.ui.zphase;
     tui_zoom_window(z, &m.x0, &m.x1, &m.y0, &m.y1);
+    /* a gutter as wide as the y labels need (a motion at rest: 8.2345e-06) */
+    int lw = tui_tick_labels_width(m.y0, m.y1, 5);
+    if (!tui_plot_begin(r, lw > 6 ? (lw < 12 ? lw : 12) : 6, 4, 2, c, &b))
+        return;
+    m.pw = 2 * b.cw;
+    m.ph = 4 * b.ch;
     tui_zoom_shown(z, &m, b.col, b.row);
     int ox = 0, oy = 0;
     for (size_t k = n; k-- > 0;) {

@@ -127,8 +127,8 @@ typedef struct tui_ui {
     /* zoom, pan and cursor of the phase plot, the sweep's diagram and the basins */
     tui_zoom zphase, zsweep, zbasin;
     tui_scursor scur;
-    int refit; /* 0 was pressed: the plots' automatic ranges start afresh */
-    double start_theta, start_dtheta;      /* TE_START_AT */
+    int refit;                        /* 0 was pressed: the plots' automatic ranges start afresh */
+    double start_theta, start_dtheta; /* TE_START_AT */
     int drag, drag_col, drag_row, dragged; /* a mouse drag on a plot */
     int editing;
     tui_line ed; /* the value being typed */
