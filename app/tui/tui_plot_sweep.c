@@ -247,6 +247,12 @@ static void diagram_title(explorer *ex, const sweep_view *v, int w, char *t, siz
     snprintf(p2, sizeof p2, "%s = %s now", sym, val);
     snprintf(p3, sizeof p3, "%s", running ? "Esc stops" : "Esc closes");
     const char *pieces[6] = {p0, p1, v->both ? "←dot ↑ →dot ↓" : "", p2, "c cursor", p3};
+    char p0s[64];
+    if (v->have_sweep && tui_shown_width(ex, p0) > w) { /* 80 columns: the count at least */
+        snprintf(p0s, sizeof p0s, "%s%s %d/%d", sym, arrows[ex->jobs.sw.cfg.direction & 3],
+                 ex->jobs.sw.ndone, ex->jobs.sw.npts);
+        pieces[0] = p0s;
+    }
     t[0] = '\0';
     for (int k = 0; k < 6; k++) {
         if (!pieces[k][0])
