@@ -20,7 +20,8 @@ fi
 SOCK="capsule-e2e-$$"
 T="tmux -L $SOCK -f /dev/null"
 PROMPT='e2e-ready$ '
-fails=0
+PANE=e2e
+. "$(dirname "$0")/lib/tmux.sh"
 TMPD=""
 cleanup() {
     $T kill-server 2>/dev/null
@@ -29,19 +30,6 @@ cleanup() {
 }
 trap cleanup EXIT INT TERM
 
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-ok() { echo "ok: $*"; }
-screen() { $T capture-pane -p -t e2e; }
-# wait_for PATTERN SECONDS: poll the screen until grep finds PATTERN.
-wait_for() {
-    i=0
-    while [ "$i" -lt $(($2 * 10)) ]; do
-        screen | grep -q -- "$1" && return 0
-        sleep 0.1
-        i=$((i + 1))
-    done
-    return 1
-}
 tau() { screen | head -1 | sed -n 's/.*τ *\([0-9][0-9.]*\).*/\1/p'; }
 rho() { screen | grep -o 'ρ  *[0-9][0-9.]*' | head -1 | sed 's/ρ  *//'; }
 nu() { screen | grep -o 'ν  *[0-9][0-9.]*' | head -1 | sed 's/ν  *//'; }

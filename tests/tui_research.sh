@@ -19,7 +19,8 @@ if ! command -v tmux >/dev/null 2>&1; then
 fi
 SOCK="capsule-research-$$"
 T="tmux -L $SOCK -f /dev/null"
-fails=0
+PANE=r
+. "$(dirname "$0")/lib/tmux.sh"
 TMPD=$(mktemp -d)
 cleanup() {
     $T kill-server 2>/dev/null
@@ -27,19 +28,7 @@ cleanup() {
     rm -rf "$TMPD"
 }
 trap cleanup EXIT INT TERM
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-ok() { echo "ok: $*"; }
-screen() { $T capture-pane -p -t r; }
 capture() { [ -n "$CAPTURES" ] && mkdir -p "$CAPTURES" && screen >"$CAPTURES/$1.txt"; }
-wait_for() {
-    i=0
-    while [ "$i" -lt $(($2 * 10)) ]; do
-        screen | grep -q -- "$1" && return 0
-        sleep 0.1
-        i=$((i + 1))
-    done
-    return 1
-}
 # click COL ROW: a left click at a 0-based screen cell (X10 mouse encoding, as tmux passes it)
 click() {
     c=$(printf '%x' $(($1 + 33)))

@@ -354,8 +354,7 @@ void tui_act_settings_now(const explorer *ex, tui_settings *s)
     s->periods = rc->periods;
 }
 
-/* "dop853 1e-11", "rk4 dt 0.0037": the method on the status line */
-static void method_label(explorer *ex)
+void tui_act_method_label(explorer *ex)
 {
     const sim_options *o = &ex->run.opt;
     if (o->method && o->method->adaptive)
@@ -410,7 +409,7 @@ void tui_act_settings(explorer *ex)
         }
         ex->run.opt = o;
         ex->run.rec.conv_tol = 10 * (o.tol > 0 ? o.tol : 1e-11);
-        method_label(ex);
+        tui_act_method_label(ex);
         tui_act_reset(ex); /* a recording of one integration, so that w replays it */
     }
     ex->run.rec.settle_min = opts->rc.transient > 0 ? opts->rc.transient : 100;

@@ -149,6 +149,8 @@ void tui_act_step(explorer *ex);
 /* TE_SETTINGS: open the settings form on the run's settings, or (when it asked) apply them:
  * the run starts again with the new method and tolerance, the sweeps take the transient. */
 void tui_act_settings(explorer *ex);
+/* The method as the status line names it: "dop853 1e-11", "rk4 dt 0.0037". */
+void tui_act_method_label(explorer *ex);
 /* The settings of the run now (for the form, a saved preset). */
 void tui_act_settings_now(const explorer *ex, tui_settings *s);
 /* Would capsule run refuse the parameters now? 1 with its sentence on the status line (the

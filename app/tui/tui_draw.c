@@ -421,19 +421,40 @@ static void draw_help(explorer *ex)
         tui_put(ex, y0 + 1 + i, x0 + 2, w - 4, i == 0 ? a : A_NORMAL, lines[i]);
 }
 
+/* A form's box of w x h over the plot pane (narrower on a small screen): its top left. */
+static void form_box(explorer *ex, int w, int h, const char *title, int *x0, int *y0)
+{
+    if (w > ex->view.L.cols - 4)
+        w = ex->view.L.cols - 4;
+    *x0 = ex->view.L.plot.x + (ex->view.L.plot.w - w) / 2;
+    *y0 = ex->view.L.plot.y + 1;
+    if (*x0 < 1)
+        *x0 = 1;
+    if (*x0 + w > ex->view.L.cols - 1)
+        *x0 = ex->view.L.cols - 1 - w;
+    draw_box(ex, *x0, *y0, w, h, title);
+}
+
+/* A form's text field at (y, x), w columns: reverse while all selected, else the cursor. */
+static void form_field(explorer *ex, int y, int x, int w, int sel, const tui_line *l)
+{
+    if (sel && l->selected) {
+        tui_put(ex, y, x, w, A_REVERSE, l->text);
+    } else if (sel) {
+        tui_put(ex, y, x, w, A_BOLD, l->text);
+        char cch[2] = {l->cur < l->len ? l->text[l->cur] : ' ', 0};
+        tui_put(ex, y, x + l->cur, 1, A_REVERSE, cch);
+    } else {
+        tui_put(ex, y, x, w, A_NORMAL, l->text);
+    }
+}
+
 /* The sweep's set-up form (tui_form.h), over the plot pane. */
 static void draw_form(explorer *ex)
 {
     const tui_form *f = &ex->view.ui.form;
-    int w = 58, h = TF_COUNT + 4;
-    if (w > ex->view.L.cols - 4)
-        w = ex->view.L.cols - 4;
-    int x0 = ex->view.L.plot.x + (ex->view.L.plot.w - w) / 2, y0 = ex->view.L.plot.y + 1;
-    if (x0 < 1)
-        x0 = 1;
-    if (x0 + w > ex->view.L.cols - 1)
-        x0 = ex->view.L.cols - 1 - w;
-    draw_box(ex, x0, y0, w, h, " live sweep ");
+    int w = 58 > ex->view.L.cols - 4 ? ex->view.L.cols - 4 : 58, h = TF_COUNT + 4, x0, y0;
+    form_box(ex, w, h, " live sweep ", &x0, &y0);
     const param_info *e = params_info((size_t)f->param);
     static const char *const names[TF_COUNT] = {"parameter", "from",      "to",
                                                 "steps",     "direction", "initial state"};
@@ -450,14 +471,7 @@ static void draw_form(explorer *ex)
                             : k == TF_STEPS ? &f->steps
                                             : NULL;
         if (l) {
-            if (sel && l->selected)
-                tui_put(ex, y, vx, vw, A_REVERSE, l->text);
-            else if (sel) {
-                tui_put(ex, y, vx, vw, A_BOLD, l->text);
-                char cch[2] = {l->cur < l->len ? l->text[l->cur] : ' ', 0};
-                tui_put(ex, y, vx + l->cur, 1, A_REVERSE, cch);
-            } else
-                tui_put(ex, y, vx, vw, A_NORMAL, l->text);
+            form_field(ex, y, vx, vw, sel, l);
             if (k == TF_STEPS)
                 tui_put(ex, y, vx + l->len + 2, vw - l->len - 2, dim, "values per pass");
             continue;
@@ -484,15 +498,8 @@ static void draw_form(explorer *ex)
 static void draw_setform(explorer *ex)
 {
     const tui_setform *f = &ex->view.ui.setf;
-    int w = 60, h = TS_COUNT + 4;
-    if (w > ex->view.L.cols - 4)
-        w = ex->view.L.cols - 4;
-    int x0 = ex->view.L.plot.x + (ex->view.L.plot.w - w) / 2, y0 = ex->view.L.plot.y + 1;
-    if (x0 < 1)
-        x0 = 1;
-    if (x0 + w > ex->view.L.cols - 1)
-        x0 = ex->view.L.cols - 1 - w;
-    draw_box(ex, x0, y0, w, h, " settings ");
+    int w = 60 > ex->view.L.cols - 4 ? ex->view.L.cols - 4 : 60, h = TS_COUNT + 4, x0, y0;
+    form_box(ex, w, h, " settings ", &x0, &y0);
     static const char *const names[TS_COUNT] = {"method", "tolerance", "step dt", "transient",
                                                 "periods"};
     static const char *const hints[TS_COUNT] = {"", "adaptive methods", "fixed-step methods",
@@ -513,14 +520,7 @@ static void draw_setform(explorer *ex)
             tui_put(ex, y, vx, vw, sel ? A_BOLD : A_NORMAL, v);
             continue;
         }
-        if (sel && l->selected)
-            tui_put(ex, y, vx, vw, A_REVERSE, l->text);
-        else if (sel) {
-            tui_put(ex, y, vx, vw, A_BOLD, l->text);
-            char cch[2] = {l->cur < l->len ? l->text[l->cur] : ' ', 0};
-            tui_put(ex, y, vx + l->cur, 1, A_REVERSE, cch);
-        } else
-            tui_put(ex, y, vx, vw, A_NORMAL, l->text);
+        form_field(ex, y, vx, vw, sel, l);
         tui_put(ex, y, vx + l->len + 2, vw - l->len - 2, dim, hints[k]);
     }
     tui_put(ex, y0 + h - 2, x0 + 2, w - 4, dim,

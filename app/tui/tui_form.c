@@ -112,29 +112,51 @@ static int check(tui_form *f, tui_sweep_req *out, char *msg, size_t len)
     return 1;
 }
 
-int tui_form_key(tui_form *f, int key, const tui_form_keys *k, tui_sweep_req *out, char *msg,
-                 size_t len)
+int tui_form_common(int *open, int *field, int count, int key, const tui_form_keys *k,
+                    tui_form_check check, tui_line *(*line)(void *form, int field), void *form,
+                    void *out, char *msg, size_t len)
 {
     if (key == k->esc) {
-        f->open = 0;
+        *open = 0;
         return 2;
     }
     if (key == k->enter) {
-        int r = check(f, out, msg, len);
+        int r = check(form, out, msg, len);
         if (r == 1)
-            f->open = 0;
+            *open = 0;
         return r;
     }
     if (key == k->up || key == k->down || key == '\t') {
-        int d = key == k->up ? -1 : 1;
-        f->field = (f->field + d + TF_COUNT) % TF_COUNT;
-        tui_line *l = line_of(f);
+        *field = (*field + (key == k->up ? -1 : 1) + count) % count;
+        tui_line *l = line(form, *field);
         if (l) {
             l->selected = l->len > 0;
             l->cur = l->len;
         }
         return 0;
     }
+    return -3;
+}
+
+static int check_of(void *form, void *out, char *msg, size_t len)
+{
+    return check(form, out, msg, len);
+}
+
+static tui_line *line_at(void *form, int field)
+{
+    tui_form *f = form;
+    (void)field;
+    return line_of(f);
+}
+
+int tui_form_key(tui_form *f, int key, const tui_form_keys *k, tui_sweep_req *out, char *msg,
+                 size_t len)
+{
+    int r =
+        tui_form_common(&f->open, &f->field, TF_COUNT, key, k, check_of, line_at, f, out, msg, len);
+    if (r != -3)
+        return r;
     int lr = key == k->line.left ? -1 : key == k->line.right ? 1 : 0;
     if (f->field == TF_PARAM && lr) {
         f->param = next_param(f->param, lr);

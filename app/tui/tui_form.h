@@ -52,4 +52,13 @@ typedef struct tui_form_keys {
 int tui_form_key(tui_form *f, int key, const tui_form_keys *k, tui_sweep_req *out, char *msg,
                  size_t len);
 
+/* The keys every form shares (this one and the settings', tui_setform.h), for a form of count
+ * fields: Esc closes (2); Enter runs check(form, out, msg, len), which closes it on 1 (its
+ * result); up, down and Tab move between the fields, a text field (line(form, field), NULL for
+ * a choice) opening with its text selected (0). -3 when key is none of these. */
+typedef int (*tui_form_check)(void *form, void *out, char *msg, size_t len);
+int tui_form_common(int *open, int *field, int count, int key, const tui_form_keys *k,
+                    tui_form_check check, tui_line *(*line)(void *form, int field), void *form,
+                    void *out, char *msg, size_t len);
+
 #endif

@@ -190,8 +190,9 @@ void tui_draw_strobe(explorer *ex)
     tui_draw_canvas(ex, c, b.row, b.col, pairs, 2 + TC_COUNT, 0);
     tui_draw_axes(ex, b.row, b.col, b.cw, b.ch, b.lw, &m, 1, "θ (rad)");
     char t[200];
-    snprintf(t, sizeof t, r->w >= 60 ? "Poincaré θ–θ′ at τ = nT: %d points, %d run%s"
-                                      : "section: %d pts, %d run%s",
+    snprintf(t, sizeof t,
+             r->w >= 52 ? "Poincaré θ–θ′ at τ = nT: %d points, %d run%s"
+                        : "section: %d pts, %d run%s",
              s->n, s->run, s->run == 1 ? "" : "s");
     int x = r->x + 1, x_end = r->x + r->w - 1;
     tui_put(ex, r->y, x, x_end - x, tui_attr(ex, CP_TITLE, 0), t);

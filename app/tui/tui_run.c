@@ -321,14 +321,8 @@ static explorer *explorer_new(const tui_config *c, char *err, size_t errlen)
     ex->view.bench = c->bench > 0;
     snprintf(ex->run.preset, sizeof ex->run.preset, "%s", c->name);
     const sim_options *o = &ex->run.opt;
-    if (o->method && o->method->adaptive)
-        snprintf(ex->run.method, sizeof ex->run.method, "%s %.0e", o->method->name,
-                 o->tol > 0 ? o->tol : 1e-10);
-    else if (o->method)
-        snprintf(ex->run.method, sizeof ex->run.method, "%s dt %.2g", o->method->name,
-                 o->dt > 0 ? o->dt : params_period(&ex->run.p) / 1000);
-    else
-        snprintf(ex->run.method, sizeof ex->run.method, "dop853");
+    snprintf(ex->run.method, sizeof ex->run.method, "dop853");
+    tui_act_method_label(ex);
     /* the run has settled when its Poincare map has converged to 10 x tol, as capsule run's
      * transient ends (its fixed count the one it falls back to) */
     ex->run.rec.conv_tol = 10 * (o->tol > 0 ? o->tol : 1e-11);

@@ -100,28 +100,23 @@ static int number_char(int ch)
            ch == 'E' || ch == ' ' || (ch >= 'a' && ch <= 'z') || ch == '/' || ch == 'T';
 }
 
+static int check_of(void *form, void *out, char *msg, size_t len)
+{
+    return check(form, out, msg, len);
+}
+
+static tui_line *line_at(void *form, int field)
+{
+    return (tui_line *)tui_setform_line(form, field);
+}
+
 int tui_setform_key(tui_setform *f, int key, const tui_form_keys *k, tui_settings *out, char *msg,
                     size_t len)
 {
-    if (key == k->esc) {
-        f->open = 0;
-        return 2;
-    }
-    if (key == k->enter) {
-        int r = check(f, out, msg, len);
-        if (r == 1)
-            f->open = 0;
+    int r =
+        tui_form_common(&f->open, &f->field, TS_COUNT, key, k, check_of, line_at, f, out, msg, len);
+    if (r != -3)
         return r;
-    }
-    if (key == k->up || key == k->down || key == '\t') {
-        f->field = (f->field + (key == k->up ? -1 : 1) + TS_COUNT) % TS_COUNT;
-        tui_line *l = (tui_line *)tui_setform_line(f, f->field);
-        if (l) {
-            l->selected = l->len > 0;
-            l->cur = l->len;
-        }
-        return 0;
-    }
     int lr = key == k->line.left ? -1 : key == k->line.right ? 1 : 0;
     if (f->field == TS_METHOD && (lr || key == ' ')) {
         int n = (int)stepper_count();
