@@ -201,13 +201,18 @@ wait_for "exit=0" 3
 start 80 24 C.UTF-8 --preset table2-ps2
 for k in 1 2 3 4 5; do $T send-keys -t r s; done
 if wait_for "▶ 1/8x" 2; then ok "s below 1x: 1/8x"; else fail "speed: $(screen | head -1)"; fi
+# n pauses at the next tau = nT; n again goes exactly one period T = 2 pi/1.7 on
 $T send-keys -t r n
 sleep 1.5
 t1=$(screen | head -1 | sed -n 's/.*τ *\([0-9.]*\).*/\1/p')
-if screen | head -1 | grep -q paused && awk "BEGIN{T = 2 * 3.14159265358979 / 1.7; exit !($t1 > T - 0.01 && $t1 < T + 0.01)}"; then
-    ok "n: one period, then paused at τ = $t1"
+$T send-keys -t r n
+sleep 1.5
+t2=$(screen | head -1 | sed -n 's/.*τ *\([0-9.]*\).*/\1/p')
+if screen | head -1 | grep -q paused && awk "BEGIN{T = 2 * 3.14159265358979 / 1.7; k = $t1 / T;
+    exit !(k - int(k + 0.5) < 0.01 && int(k + 0.5) - k < 0.01 && $t2 - $t1 > T - 0.01 && $t2 - $t1 < T + 0.01)}"; then
+    ok "n: paused at τ = $t1, n again: τ = $t2 (one period on)"
 else
-    fail "n: '$(screen | head -1)'"
+    fail "n: '$t1' then '$t2': $(screen | head -1)"
 fi
 capture 10-step-80x24
 $T send-keys -t r "*" "+"
