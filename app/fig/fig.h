@@ -1,9 +1,10 @@
 /*
  * The figure kinds of `capsule figure`: what a request holds, what a builder hands back, the
- * kind descriptor (cmd_figure.c holds the one table of them), and the helpers the builders in
- * app/fig/fig_*.c share. A builder runs the core, fills plot or 3D figures and returns them with a
- * status and, on failure, one sentence; it never prints, exits or writes a file: the command
- * prints the sentence, picks the exit code and writes the images.
+ * kind descriptor and the one table of them (fig_kind.c), the options of a figure as typed
+ * values (fig_options, filled by the command's parse or set by value as the report does), and
+ * the helpers the builders in app/fig/fig_*.c share. A builder runs the core, fills plot or 3D
+ * figures and returns them with a status and, on failure, one sentence; it never prints, exits
+ * or writes a file: fig_make prints the sentence, picks the exit code and writes the images.
  */
 #ifndef CAPSULE_FIG_H
 #define CAPSULE_FIG_H
@@ -13,12 +14,15 @@
 #include "basins.h"
 #include "cli.h"
 #include "continue.h"
+#include "curve.h"
 #include "fig3d.h"
 #include "opt.h"
 #include "plot.h"
 
 #define FIG_MAX_VALUES 8
 #define FIG_MSG        600
+/* lambda within this of 0 (per unit tau) counts as zero: the error of a few hundred periods */
+#define FIG_LYAP_ZERO 0.005
 
 /* What a builder returns. */
 enum fig_status {
@@ -44,6 +48,21 @@ typedef struct fig_hooks {
     void *user;
 } fig_hooks;
 
+/* What a caller already has for a request, used by the builder instead of computing it again
+ * (capsule report computes each once for the figure and the section that cites it); a NULL
+ * member is computed. */
+typedef struct fig_given {
+    const sweep_result *sweep;  /* fig_sweep of the request: bifurcation */
+    const sweep_result *follow; /* fig_follow_sweep of the request: bifurcation --follow,
+                                 * continuation */
+    const cont_result *cont;    /* fig_cont_run of the request: continuation */
+    /* continuation, when given: how the given follow sweep was made (its legend's words;
+     * NULL: "following the attractor") and where the branches started (NULL: q->r.sw.from),
+     * for a sweep and branches made elsewhere (the explorer's) */
+    const char *follow_how;
+    const double *cont_start;
+} fig_given;
+
 /* A request, checked by the command against the kind's needs before the builder sees it. */
 typedef struct fig_request {
     cli_run r;        /* parameters, run and sweep options */
@@ -61,7 +80,9 @@ typedef struct fig_request {
     int xscale;    /* bifurcation: enum fig_xscale */
     int raw_x;     /* phase3d: X itself, not X less the steady drift */
     int cont_period, cont_mirror; /* continuation: --period K (0: the run's), --mirror */
+    const char *cont_curve_name;  /* curves: --curve KIND, NULL: every kind */
     const fig_hooks *hooks;
+    const fig_given *given; /* NULL: nothing given */
 } fig_request;
 
 /* The swept parameter's axis of a bifurcation diagram. */
@@ -106,6 +127,96 @@ typedef struct fig_kind {
     const char *help;
 } fig_kind;
 
+/* The kinds, in the order of capsule figure --help; a kind by name, or NULL. */
+size_t fig_kind_count(void);
+const fig_kind *fig_kind_at(size_t i);
+const fig_kind *fig_kind_find(const char *name);
+
+struct fig_spec;
+
+/* The options of one figure (capsule figure KIND ...) as typed values: the request, and what
+ * becomes of it (the files, the grid and size as given). */
+typedef struct fig_options {
+    fig_request q;
+    const fig_kind *kind;
+    const char *out;           /* -o FILE: the image */
+    const char *data;          /* --data FILE: also the sweep as CSV, or NULL */
+    const char *xspec, *yspec; /* --x, --y NAME:FROM:TO:N, or NULL: the kind's default, unless
+                                * q.x, q.y are set by value (n > 0) */
+    int size_kind;             /* how --size was given (fig_kind.c) */
+    double size_w, size_h;     /* px or cm, as size_kind says */
+    /* options set by value (fig_spec_options): apply puts them in where the parse would have
+     * set them (after it, before the preset and --set are applied); 0, or -1 with the error
+     * printed */
+    int (*apply)(struct fig_options *o);
+    const struct fig_spec *spec;
+    const char *spec_preset;
+    char *const *spec_sets;
+    int spec_nsets;
+} fig_options;
+
+/* The option tables of every kind (-o, --size, --dpi), of the kinds that take --values, and
+ * of the view of the 3D kinds. */
+extern const opt_spec fig_figure_specs[];
+extern const opt_spec fig_values_specs[];
+extern const opt_spec fig_view_specs[];
+/* The option groups of kind k for opt_parse into a fig_options: every kind's, --values, the
+ * kind's own, the view of a 3D kind, the sweep and the run options; how many (the array ends
+ * with an empty group). */
+#define FIG_GROUPS 7
+int fig_kind_groups(const fig_kind *k, opt_group groups[FIG_GROUPS]);
+/* The prologue of a figure of kind k (cli_start, cli.h): its run length, the options of argv
+ * parsed with entry e (a fig_kind_groups entry; argv[0] its name), those o->apply sets,
+ * --values' parameter, the preset and --set, what k needs and was not given (a sweep from the
+ * preset or the paper's range, the values, the grid), the run's work, the size, and the output
+ * files; o must be zero but for apply and the spec fields. OPT_GO when the figure may be made, else
+ * the exit code with the error printed; free o with fig_options_free either way. */
+int fig_start(const fig_kind *k, const cmd_entry *e, int argc, char **argv, fig_options *o);
+void fig_options_free(fig_options *o);
+/* Build the figure of started options and write it (and --data); an exit code (EXIT_OK,
+ * EXIT_USAGE, EXIT_FAIL), errors and the builder's note printed. */
+int fig_make(const fig_kind *k, fig_options *o);
+
+/* A map axis asked for by value (--x, --y NAME:FROM:TO:N). */
+typedef struct fig_spec_axis {
+    const char *param; /* NULL: not given */
+    double from, to;
+    int n;
+} fig_spec_axis;
+
+#define FIG_SPEC_SETS 4
+
+/* A figure asked for by value: capsule figure KIND with these options and no others (what
+ * capsule report makes; fig_spec_command writes the command line that makes it alone). */
+typedef struct fig_spec {
+    const char *kind;
+    const char *preset;             /* --preset NAME|FILE, NULL: none */
+    const char *set[FIG_SPEC_SETS]; /* --set NAME=VALUE, up to the first NULL */
+    const char *param;              /* --param NAME, NULL: none */
+    double from, to;                /* --from, --to, given with --steps */
+    int steps;                      /* --steps N, 0: no range given */
+    int direction;                  /* --direction: enum sweep_dir, 0: not given */
+    int ic_follow;                  /* --ic follow */
+    double values[FIG_MAX_VALUES];  /* --values, nvalues of them */
+    int nvalues;
+    fig_spec_axis x, y;          /* --x, --y */
+    int run, transient, periods; /* with run: --transient and --periods */
+    int follow, mirror;          /* --follow (bifurcation), --mirror (continuation) */
+    int xscale;                  /* --xscale: enum fig_xscale, FIG_XSCALE_AUTO: not given */
+} fig_spec;
+
+/* The options of spec s into o through the figure's prologue (fig_start, no command line),
+ * set as capsule figure's parse would set them, with preset in place of s's own when both are
+ * given (a spec without a preset keeps none), the nsets NAME=VALUE of sets after s's own --set,
+ * and out as -o. 0, or -1 with the error printed (free o with fig_options_free either way). */
+int fig_spec_options(const fig_spec *s, const char *preset, char *const *sets, int nsets,
+                     const char *out, fig_options *o);
+
+/* The arguments of capsule figure that make s (the same preset and sets), without -o: its
+ * options in a fixed order, numbers in the fewest digits that read back the same, words quoted
+ * for a POSIX shell where they must be. malloc'd, NULL when out of memory. */
+char *fig_spec_command(const fig_spec *s, const char *preset, char *const *sets, int nsets);
+
 /* The builders, by family: fig_time.c, fig_analytic.c, fig_sweep.c, fig_response.c,
  * fig_stability.c, fig_cont.c, fig_3d.c, fig_basins.c. */
 int fig_time(fig_request *q, fig_result *out);
@@ -119,11 +230,12 @@ int fig_response(fig_request *q, fig_result *out);
 int fig_lyapunov(fig_request *q, fig_result *out);
 int fig_lyapunov_map(fig_request *q, fig_result *out);
 int fig_continuation(fig_request *q, fig_result *out);
-/* The continuation figure of branches res (from the orbit at param = start) over the sweep
- * out->sweep (of sw: its initial states name its dots; it may hold no points): what
- * fig_continuation draws, for a continuation made elsewhere (the explorer's). */
-int fig_continuation_draw(const fig_request *q, const sweep_config *sw, const cont_result *res,
-                          double start, fig_result *out);
+/* fig_curves.c: the two-parameter continuation's curves over q->x x q->y (P across, Q along)
+ * on a map of the plane; fig_curves_draw draws given results (the map, the curves, the Q the
+ * branch was followed at) into a figure of q's size and grid, for the report and the explorer. */
+int fig_curves(fig_request *q, fig_result *out);
+int fig_curves_draw(const fig_request *q, const map_result *mr, const curve_result *cr,
+                    double start2, fig_result *out);
 int fig_phase3d(fig_request *q, fig_result *out);
 int fig_surface(fig_request *q, fig_result *out);
 int fig_mechanism(fig_request *q, fig_result *out);
@@ -148,15 +260,6 @@ int fig_same_attractor(const sweep_point *a, const sweep_point *b);
 /* Print widths, cm: a journal column and a page. */
 #define FIG_COLUMN_CM 8.5
 #define FIG_PAGE_CM   17.5
-
-/*
- * Harmonic balance of the cubic stuck pendulum (fig_response.c): the amplitudes A of
- * theta = c + A cos(omega tau + phi), ascending (how many, 0..3). in_well: about one of the
- * wells of rho < 1, c^2 = 6 (1 - rho) - 3 A^2 / 2 > 0, [(2 (1 - rho) - 5 A^2/8 - omega^2) A]^2
- * + (nu omega A)^2 = h^2; else about theta = 0 (c = 0, docs/MODEL.md 4), for rho < 1 only the
- * amplitudes that span both wells, A >= 2 sqrt(1 - rho).
- */
-int fig_hb_amplitudes(int in_well, double rho, double nu, double h, double omega, double A[3]);
 
 /* Default sizes (cm) that grow with the number of --values (phase: a row each; phase3d: 2 a
  * row). */
@@ -184,8 +287,18 @@ int fig_run(const fig_request *q, const capsule_params *p, const run_config *rc,
             int record_transient, steady_summary *s, trajectory *t, fig_result *out);
 /* Run sweep r through the command's hooks into res; FIG_EFAIL with the reason (res freed). */
 int fig_sweep_of(const fig_request *q, const cli_run *r, sweep_result *res, fig_result *out);
+/* The map of q->x x q->y with the run options (and the stability columns when stability),
+ * through the command's progress hook; FIG_EFAIL with the reason (mr freed). */
+int fig_map_of(const fig_request *q, int stability, map_result *mr, fig_result *out);
 /* The request's own sweep into out->sweep (kept for --data, have_sweep set). */
 int fig_sweep(const fig_request *q, fig_result *out);
+/* The sweep of the request that follows the attractor up and down (--ic follow --direction
+ * both, the request's run), as bifurcation --follow and continuation draw it; res freed on
+ * failure. */
+int fig_follow_sweep(const fig_request *q, sweep_result *res, fig_result *out);
+/* The continuation of the continuation figure: capsule continue's (cont_cli_run) from the
+ * request's run at --from, with its --period and --mirror; res freed on failure. */
+int fig_cont_run(const fig_request *q, cont_result *res, fig_result *out);
 
 /* A run's steady state as every legend and title quotes it (issue 17: the same window
  * everywhere, and said): the average progression over periods from..to. */

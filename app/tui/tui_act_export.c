@@ -3,8 +3,9 @@
  * taken), and the view written in the format its extension names: .png, .svg or .pdf the view
  * as a figure, .csv the live sweep with capsule sweep's columns. The sweep, the branches and
  * the basins are drawn by `capsule figure`'s own builders (bifurcation, continuation, basins:
- * app/fig), handed the explorer's results instead of computing them, so the figure is the one
- * the command line makes of the same data, with its caption of the swept range; the phase plot
+ * app/fig), handed the explorer's results (fig_given) instead of computing them, so the figure
+ * is the one the command line makes of the same data, with its caption of the swept range; the
+ * phase plot
  * and the Poincare section by tui_export.c. An existing file is replaced only after a y.
  */
 #include "fig.h"
@@ -48,7 +49,7 @@ void tui_act_export_begin(explorer *ex)
 /* The request capsule figure KIND would make of the explorer's parameters and sweep options:
  * the kind's default size (page wide) at 300 dpi. */
 static void request(const explorer *ex, const char *kind, double hcm, fig_request *q,
-                    fig_hooks *hooks)
+                    const fig_hooks *hooks)
 {
     memset(q, 0, sizeof *q);
     cli_run_init(&q->r);
@@ -63,31 +64,23 @@ static void request(const explorer *ex, const char *kind, double hcm, fig_reques
     q->hooks = hooks;
 }
 
-/* The sweep the figure builders run: the live sweep's results instead (fig_hooks has no user
- * pointer, so it is found here, set for the one call that needs it). */
-static tui_sweep *g_sweep;
-
-static int live_sweep(const cli_run *r, sweep_result *out)
+/* The live sweep's done points (those not done marked so that no figure draws them). */
+static int live_sweep(tui_sweep *w, sweep_result *out)
 {
-    (void)r;
-    if (!g_sweep) {
-        memset(out, 0, sizeof *out);
-        return CAP_OK;
-    }
-    int st = tui_sweep_result(g_sweep, out);
+    int st = tui_sweep_result(w, out);
     for (size_t i = 0; st == CAP_OK && i < out->n; i++)
         if (!out->pts[i].done)
-            out->pts[i].status = CAP_CANCELLED; /* not drawn */
+            out->pts[i].status = CAP_CANCELLED;
     return st;
 }
 
-/* The sweep view as capsule figure bifurcation, or continuation when it has branches. */
+/* The sweep view as capsule figure bifurcation, or continuation when it has branches, handed
+ * the explorer's sweep and branches (fig_given) instead of computing them. */
 static int sweep_figure(explorer *ex, fig_result *res, char *err, size_t len)
 {
-    fig_hooks hooks = {live_sweep, NULL, NULL};
     fig_request q;
     int cont = ex->jobs.cont_live, param = tui_act_view_param(ex);
-    request(ex, cont ? "continuation" : "bifurcation", cont ? 14 : 12, &q, &hooks);
+    request(ex, cont ? "continuation" : "bifurcation", cont ? 14 : 12, &q, NULL);
     int have = ex->jobs.sweep_live && ex->jobs.sw.param == param;
     if (have) {
         q.r.sw = ex->jobs.sw.cfg;
@@ -97,25 +90,31 @@ static int sweep_figure(explorer *ex, fig_result *res, char *err, size_t len)
         q.r.sw.to = ex->jobs.cont.hi;
         q.r.sw.steps = 1;
     }
-    q.r.have_sweep_param = 1;
-    g_sweep = have ? &ex->jobs.sw : NULL;
-    int st;
-    if (!cont) {
-        st = fig_bifurcation(&q, res);
-    } else {
-        cont_result cr;
-        st = live_sweep(&q.r, &res->sweep) == CAP_OK && tui_cont_copy(&ex->jobs.cont, &cr) == CAP_OK
-                 ? FIG_OK
-                 : FIG_EFAIL;
-        res->have_sweep = st == FIG_OK;
-        if (st == FIG_OK) {
-            st = fig_continuation_draw(&q, &q.r.sw, &cr, ex->jobs.cont.v0, res);
-            cont_result_free(&cr);
-        } else {
-            snprintf(res->msg, sizeof res->msg, "out of memory");
-        }
+    if (cont) { /* the axis spans the branches' range and the sweep's */
+        q.r.sw.from = fmin(q.r.sw.from, ex->jobs.cont.lo);
+        q.r.sw.to = fmax(q.r.sw.to, ex->jobs.cont.hi);
     }
-    g_sweep = NULL;
+    q.r.have_sweep_param = 1;
+    sweep_result sw = {0};
+    cont_result cr = {0};
+    int st = have && live_sweep(&ex->jobs.sw, &sw) != CAP_OK ? FIG_EFAIL : FIG_OK;
+    if (st == FIG_OK && cont && tui_cont_copy(&ex->jobs.cont, &cr) != CAP_OK)
+        st = FIG_EFAIL;
+    double start = ex->jobs.cont.v0;
+    fig_given g = {0};
+    g.sweep = &sw;
+    g.follow = &sw;
+    g.cont = cont ? &cr : NULL;
+    g.follow_how =
+        ex->jobs.sw.cfg.ic == SWEEP_FOLLOW ? "following the attractor" : "from the initial state";
+    g.cont_start = &start;
+    q.given = &g;
+    if (st == FIG_OK)
+        st = cont ? fig_continuation(&q, res) : fig_bifurcation(&q, res);
+    else
+        snprintf(res->msg, sizeof res->msg, "out of memory");
+    sweep_result_free(&sw);
+    cont_result_free(&cr);
     cli_run_free(&q.r);
     if (st != FIG_OK)
         snprintf(err, len, "%s", res->msg);
