@@ -6,6 +6,7 @@
  * made as a key's would be (undo, the timeline w saves), after the command line's work check.
  */
 #include "status.h"
+#include "cont_cli.h"
 #include "tui_app.h"
 
 #include <math.h>
@@ -218,18 +219,21 @@ void tui_act_state_init(explorer *ex)
                 y[1], y[3]);
 }
 
-void tui_act_continue(explorer *ex)
+/* The branch C follows: the orbit the run settled on, in the sweep view's parameter or
+ * the selected one, over the sweep's range (else the form's) widened to the value now; the
+ * command line's work limit of a continuation over each half. 0, or -1 with why said. */
+static int branch_setup(explorer *ex, int *param, double *lo, double *hi)
 {
     const tui_motion *m = &ex->jobs.motion;
     tui_ui *u = &ex->view.ui;
     if (ex->run.p.friction == FRICTION_SIGN) {
         tui_msg(&ex->view.msg, 1, 6, "continuation needs friction = exact");
-        return;
+        return -1;
     }
     if (m->state != TMO_PERIODIC) {
         tui_msg(&ex->view.msg, 1, 6, "C follows a periodic orbit: the run has not settled on one%s",
                 m->state == TMO_SETTLING ? " yet (it is settling)" : "");
-        return;
+        return -1;
     }
     int i = u->plot == TP_SWEEP && tui_act_view_param(ex) >= 0 ? tui_act_view_param(ex)
                                                                : tui_ui_param(u);
@@ -237,7 +241,7 @@ void tui_act_continue(explorer *ex)
     if (!e || e->kind == PK_CHOICE || e->kind == PK_INITIAL) {
         tui_msg(&ex->view.msg, 1, 6, "C follows the orbit in a parameter: select one (not %s)",
                 e ? e->name : "none");
-        return;
+        return -1;
     }
     tui_sweep_req r = {i, 0, 1, 2, 0, 0};
     if (ex->jobs.sweep_live && ex->jobs.sw.param == i) {
@@ -247,7 +251,38 @@ void tui_act_continue(explorer *ex)
         tui_act_sweep_range(ex, i, &r);
     }
     double v = params_get(&ex->run.p, i);
-    double lo = fmin(r.from, v), hi = fmax(r.to, v);
+    *param = i;
+    *lo = fmin(r.from, v);
+    *hi = fmax(r.to, v);
+    char msg[512];
+    int refused = 0;
+    for (int h = 0; h < 2 && !refused; h++) {
+        cli_run cr;
+        tui_opts_cli_run(&ex->run.opts, &ex->run.p, i, v, h ? *lo : *hi, &cr);
+        cont_cli_opts o = {.period = m->period};
+        refused = v != (h ? *lo : *hi) && cont_cli_work_text(&cr, &o, msg, sizeof msg) != 0;
+        cli_run_free(&cr);
+    }
+    if (refused)
+        tui_msg(&ex->view.msg, 1, 12, "C refused: %s", msg);
+    return refused ? -1 : 0;
+}
+
+/* Show the sweep's view (from the view the user was in). */
+static void to_sweep_view(tui_ui *u)
+{
+    if (u->plot != TP_SWEEP && u->plot != TP_BASINS)
+        u->plot_before = u->plot;
+    u->plot = TP_SWEEP;
+    u->scur.on = 0;
+}
+
+void tui_act_continue(explorer *ex)
+{
+    int i;
+    double lo, hi;
+    if (branch_setup(ex, &i, &lo, &hi) != 0)
+        return;
     if (ex->jobs.cont_live) {
         if (tui_cont_free(&ex->jobs.cont, 0.2) != 0) {
             tui_msg(&ex->view.msg, 1, 5, "the last continuation is still finishing; try again");
@@ -257,16 +292,14 @@ void tui_act_continue(explorer *ex)
     }
     if (ex->jobs.sweep_live && ex->jobs.sw.param != i && tui_sweep_free(&ex->jobs.sw, 0.2) == 0)
         ex->jobs.sweep_live = 0; /* a sweep in another parameter */
+    const tui_motion *m = &ex->jobs.motion;
     if (tui_cont_start(&ex->jobs.cont, &ex->run.p, i, lo, hi, tui_record_pc(&ex->run.rec, 0),
                        m->period, &ex->run.opt) != 0) {
         tui_msg(&ex->view.msg, 1, 5, "could not start the continuation");
         return;
     }
     ex->jobs.cont_live = 1;
-    if (u->plot != TP_SWEEP && u->plot != TP_BASINS)
-        u->plot_before = u->plot;
-    u->plot = TP_SWEEP;
-    u->scur.on = 0;
+    to_sweep_view(&ex->view.ui);
     tui_msg(&ex->view.msg, 0, 8, "following %s in %s from %g to %g and to %g (continuation)",
-            m->attractor, e->name, v, hi, lo);
+            m->attractor, params_info((size_t)i)->name, params_get(&ex->run.p, i), hi, lo);
 }

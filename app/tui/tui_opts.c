@@ -50,3 +50,17 @@ int tui_opts_sweep_work(const tui_opts *o, const capsule_params *base, const swe
 {
     return cli_sweep_work_text(base, c, o->no_work_limit, msg, len);
 }
+
+void tui_opts_cli_run(const tui_opts *o, const capsule_params *p, int param, double from, double to,
+                      cli_run *r)
+{
+    cli_run_init(r);
+    r->p = *p;
+    r->rc = o->rc;
+    r->given = o->given;
+    r->no_work_limit = o->no_work_limit;
+    r->sw.param = param;
+    r->sw.from = from;
+    r->sw.to = to;
+    r->have_sweep_param = 1;
+}

@@ -29,6 +29,11 @@ void tui_opts_sweep_rc(const tui_opts *o, run_config *rc);
 /* The live sweep of request q: capsule sweep's configuration with these options (its run
  * options from tui_opts_sweep_rc, every value's attractor), on o->threads threads. */
 void tui_opts_sweep(const tui_opts *o, const tui_sweep_req *q, sweep_config *c);
+/* The command line's view of the run options with parameters p and the sweep range param
+ * from..to (for the continuation's and curves' own configurations and work limits in
+ * app/cli): cli_run_init'd, free with cli_run_free. */
+void tui_opts_cli_run(const tui_opts *o, const capsule_params *p, int param, double from, double to,
+                      cli_run *r);
 /* Would capsule run with these options refuse parameters p (its work estimate, its step
  * check)? 0, or -1 with its sentence in msg. */
 int tui_opts_run_work(const tui_opts *o, const capsule_params *p, char *msg, size_t len);
