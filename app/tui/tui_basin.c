@@ -1,7 +1,8 @@
 /*
  * The basins job (tui_basin.h): basins_run on each grid in turn; its progress callback counts
- * the runs and returns the cancel flag, and a finished grid's result is handed to `shown` under
- * the mutex (the old one freed), so the view refines in place.
+ * the runs and returns the cancel flag (also on the runner's ticks, so Esc stops within a step),
+ * and a finished grid's result is handed to `shown` under the mutex (the old one freed), so the
+ * view refines in place.
  */
 #include "tui_basin.h"
 #include "status.h"
@@ -10,9 +11,10 @@
 #include <math.h>
 #include <string.h>
 
-static int progress(void *user, size_t done, size_t total)
+static int progress(void *user, size_t index, size_t done, size_t total)
 {
     tui_basin *w = user;
+    (void)index; /* a finished run or the runner's tick: the count is all it shows */
     pthread_mutex_lock(&w->mx);
     w->done = done;
     w->total = total;
