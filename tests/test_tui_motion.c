@@ -5,7 +5,8 @@
  * and the same cycle as analysis_run), a run that is settling says "settling" with its
  * residual and never "no period", the period, multiplier and attractor come from the stability
  * job's one answer (capsule stability's |mu_1|), a chaotic run says "no period" only once the
- * test has given up, and friction = sign says why it has no multiplier.
+ * test has given up, and friction = sign gives capsule run's least period and says why it has
+ * no multiplier.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -76,20 +77,28 @@ static int settle(const capsule_params *p, int periods, tui_record *r, sim **sp,
     return at;
 }
 
-/* capsule run's transient on the same Poincare points (its detector at the record's tol) */
-static void cli_transient(const capsule_params *p, double tol, int *used, int *cycle)
+/* capsule run's transient on the same Poincare points (its detector at the record's tol), and
+ * the least period of the `periods` recorded after it */
+static int cli_run_period(const capsule_params *p, double tol, int periods, int *used, int *cycle)
 {
     run_config rc;
     analysis_config_default(&rc);
     rc.converge = 1;
     rc.conv_tol = tol;
     rc.samples = 0;
-    rc.periods = 1;
+    rc.periods = periods;
     steady_summary sum;
     assert_int_equal(analysis_run(p, &rc, NULL, &sum, NULL), CAP_OK);
     *used = sum.transient_used;
     *cycle = sum.cycle;
+    int per = sum.period;
     analysis_summary_free(&sum);
+    return per;
+}
+
+static void cli_transient(const capsule_params *p, double tol, int *used, int *cycle)
+{
+    cli_run_period(p, tol, 1, used, cycle);
 }
 
 static void settling_then_settled(void **state)
@@ -162,19 +171,29 @@ static void chaotic_and_sign(void **state)
     tui_motion_text(&m, 0, 0, full, sizeof full);
     assert_string_equal(full, "no period <= 32 · lambda1 +0.0300 chaotic");
     sim_free(s);
-    /* friction = sign: a period, and why there is no multiplier */
-    params_default(&p);
-    set(&p, "nu", 1.3);
-    p.friction = FRICTION_SIGN;
-    at = settle(&p, 200, &r, &s, &st);
-    assert_true(at > 0);
-    none.known = 1;
-    tui_motion_of(&st, &none, p.friction, 0, &m);
-    tui_motion_text(&m, 0, 1, full, sizeof full);
-    print_message("sign: %s\n", full);
-    assert_int_equal(m.state, TMO_NOLIN);
-    assert_non_null(strstr(full, "friction = sign"));
-    sim_free(s);
+    /* friction = sign: the least period, as capsule run names it (not the cycle the map
+     * converged to: at nu = 0.8 a 7-cycle or 9-cycle of a period-1 orbit), and why there is
+     * no multiplier */
+    static const double nus[] = {1.3, 0.8};
+    for (int i = 0; i < 2; i++) {
+        params_default(&p);
+        set(&p, "nu", nus[i]);
+        p.friction = FRICTION_SIGN;
+        at = settle(&p, 200, &r, &s, &st);
+        assert_true(at > 0);
+        int least = cli_run_period(&p, r.conv_tol, 100, &used, &cycle);
+        none.known = 1;
+        tui_motion_of(&st, &none, p.friction, 0, &m);
+        tui_motion_text(&m, 0, 1, full, sizeof full);
+        print_message(
+            "sign, nu = %g: %s (the record's cycle %d; capsule run: %d-cycle, period %d)\n", nus[i],
+            full, st.period, cycle, least);
+        assert_int_equal(m.state, TMO_NOLIN);
+        assert_int_equal(least, 1);
+        assert_int_equal(m.period, least);
+        assert_non_null(strstr(full, "period-1 · no |μ₁|: friction = sign"));
+        sim_free(s);
+    }
 }
 
 int main(void)

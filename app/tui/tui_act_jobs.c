@@ -264,21 +264,28 @@ static void basin_shares(const basins_result *b, char *out, size_t len)
                  100.0 * (double)b->cat.stopped / (double)n);
 }
 
-/* What the continuation found, in a sentence: its branches and special points. */
+/* What the continuation found, in a sentence that fits a line: its branches, then each kind of
+ * special point once with its values (bifurcations first; event changes are on the plot). */
 static void cont_summary(tui_cont *w, char *out, size_t len)
 {
+    static const int order[] = {CONT_PITCHFORK,    CONT_FOLD,    CONT_PD,      CONT_TORUS,
+                                CONT_BRANCH_POINT, CONT_OPTIMUM, CONT_LIFTOFF, CONT_DELTA};
     pthread_mutex_lock(&w->mx);
     size_t used = (size_t)snprintf(out, len, "branch done: %zu branch%s, %zu points", w->shown.nbr,
                                    w->shown.nbr == 1 ? "" : "es", tui_cont_points(w));
     const char *sym = params_info((size_t)w->param)->name;
-    for (size_t k = 0; k < w->shown.nbr; k++)
-        for (size_t i = 0; i < w->shown.br[k].nsp && used + 48 < len; i++) {
-            const cont_special *sp = &w->shown.br[k].sp[i];
-            if (sp->kind >= CONT_STICK && sp->kind <= CONT_SEQUENCE)
-                continue; /* event changes: on the plot, not in the sentence */
-            used += (size_t)snprintf(out + used, len - used, "; %s %s = %.6g",
-                                     cont_kind_name(sp->kind), sym, sp->param);
-        }
+    for (size_t o = 0; o < sizeof order / sizeof order[0]; o++) {
+        int n = 0;
+        for (size_t k = 0; k < w->shown.nbr; k++)
+            for (size_t i = 0; i < w->shown.br[k].nsp && used + 16 < len; i++) {
+                const cont_special *sp = &w->shown.br[k].sp[i];
+                if (sp->kind != order[o])
+                    continue;
+                used += (size_t)(n++ ? snprintf(out + used, len - used, ", %.6g", sp->param)
+                                     : snprintf(out + used, len - used, "; %s %s = %.6g",
+                                                cont_kind_name(sp->kind), sym, sp->param));
+            }
+    }
     pthread_mutex_unlock(&w->mx);
 }
 

@@ -31,7 +31,9 @@ void tui_motion_of(const tui_stats *st, const tui_stability *b, int friction, in
         return;
     }
     if (friction == FRICTION_SIGN) {
+        /* no Newton's method: the least period the points repeat with, as capsule run says */
         m->state = st->period > 0 ? TMO_NOLIN : TMO_NOPERIOD;
+        m->period = st->least > 0 ? st->least : m->period;
         return;
     }
     if (!b->known) {
@@ -125,9 +127,9 @@ void tui_motion_text(const tui_motion *m, int compact, int utf8, char *out, size
                      m->chaotic ? "chaotic" : "not chaotic");
         break;
     case TMO_NOLIN:
-        /* no Newton's method here: the cycle the map converged to is all that is known */
-        snprintf(out, len, compact ? "cycle %dT, no %s" : "cycle of %d T · no %s: friction = sign",
-                 m->period, mu);
+        /* no Newton's method here: the period the points repeat with is all that is known */
+        snprintf(out, len, compact ? "P%d, no %s" : "period-%d · no %s: friction = sign", m->period,
+                 mu);
         break;
     default:
         snprintf(out, len, "stopped");

@@ -7,6 +7,7 @@
  * (tui_ui.c); the cursor reads out the basin under it.
  */
 #define _XOPEN_SOURCE_EXTENDED 1
+#include "status.h"
 #include "tui_paint.h"
 #include "tui_panes.h"
 
@@ -127,15 +128,17 @@ void tui_draw_basins(explorer *ex)
     tui_draw_axes(ex, bx.row, bx.col, bx.cw, bx.ch, bx.lw, &m, 1, "θ₀");
     if (z->cursor) { /* the read-out takes the title row */
         int cell = -1, e = -1;
-        char id[ATTRACTOR_ID_LEN] = "?";
+        char id[48] = "?";
         if (ex->jobs.basin_live) {
             pthread_mutex_lock(&w->mx);
             e = tui_basin_at(w, z->cx, z->cy, &cell);
-            if (cell >= 0)
-                snprintf(id, sizeof id, "%s",
-                         e >= 0                                     ? w->shown.cat.e[e].id
-                         : w->shown.cells[cell].cls == ATTR_STOPPED ? "stopped"
-                                                                    : "no period");
+            if (cell >= 0 && e >= 0)
+                snprintf(id, sizeof id, "%s", w->shown.cat.e[e].id);
+            else if (cell >= 0 && w->shown.cells[cell].cls == ATTR_STOPPED)
+                snprintf(id, sizeof id, "stopped (%s)",
+                         cap_status_name(w->shown.cells[cell].status)); /* as capsule basins */
+            else if (cell >= 0)
+                snprintf(id, sizeof id, "no period");
             pthread_mutex_unlock(&w->mx);
         }
         char c[160];

@@ -151,6 +151,27 @@ static void settled(const tui_record *r, tui_stats *st)
         st->period = r->cycle;
 }
 
+/* The period the newest Poincare points repeat with, in windows of 8, 16, ... points (so the
+ * transient's first points do not hide a settled orbit); 0 none. */
+static int newest_period(const tui_record *r)
+{
+    int navail = (int)tui_record_npc(r, (size_t)TUI_NPC);
+    for (int m = 8; m <= 2 * ANALYSIS_MAX_PERIOD; m *= 2) {
+        int mm = m < navail ? m : navail;
+        if (mm < 4)
+            break;
+        double pts[2 * ANALYSIS_MAX_PERIOD][4];
+        for (int k = 0; k < mm; k++)
+            memcpy(pts[k], tui_record_pc(r, (size_t)(mm - 1 - k)), sizeof pts[0]);
+        int per = analysis_detect_period((const double(*)[4])pts, mm);
+        if (per > 0)
+            return per;
+        if (mm < m)
+            break;
+    }
+    return 0;
+}
+
 void tui_record_stats(const tui_record *r, tui_stats *st)
 {
     long avail = r->pc_since - 1;
@@ -161,6 +182,7 @@ void tui_record_stats(const tui_record *r, tui_stats *st)
     st->avg = NAN;
     st->stick = NAN;
     st->period = -1;
+    st->least = 0;
     if (n >= 1) {
         st->avg = (tui_record_pc(r, 0)[2] - tui_record_pc(r, (size_t)n)[2]) / n;
         double s = 0;
@@ -169,25 +191,9 @@ void tui_record_stats(const tui_record *r, tui_stats *st)
         st->stick = s / (n * r->T);
     }
     settled(r, st);
-    if (st->settling || st->converged)
+    if (st->settling)
         return;
-    /* given up: the period from the newest points only, so the transient's first points do
-     * not hide a settled orbit */
-    int navail = (int)tui_record_npc(r, (size_t)TUI_NPC);
-    st->period = 0;
-    for (int m = 8; m <= 2 * ANALYSIS_MAX_PERIOD; m *= 2) {
-        int mm = m < navail ? m : navail;
-        if (mm < 4)
-            break;
-        double pts[2 * ANALYSIS_MAX_PERIOD][4];
-        for (int k = 0; k < mm; k++)
-            memcpy(pts[k], tui_record_pc(r, (size_t)(mm - 1 - k)), sizeof pts[0]);
-        int per = analysis_detect_period((const double(*)[4])pts, mm);
-        if (per > 0) {
-            st->period = per;
-            break;
-        }
-        if (mm < m)
-            break;
-    }
+    st->least = newest_period(r);
+    if (!st->converged)
+        st->period = st->least; /* given up: the newest points' period, 0 none */
 }

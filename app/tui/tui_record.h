@@ -50,6 +50,10 @@ typedef struct tui_stats {
      * out of reach within settle_max) the period the newest points repeat with (0: none);
      * -1 while it settles */
     int period;
+    /* the least period the newest points repeat with (analysis_detect_period, as capsule run
+     * names the period of a converged cycle: a 7-cycle of a period-1 orbit is period 1); 0:
+     * none or still settling */
+    int least;
     int settling;    /* 1: the convergence test has not decided yet */
     int converged;   /* 1: period is a converged cycle */
     double residual; /* its estimated distance to the cycle (converge.h; NAN: no estimate) */
