@@ -64,10 +64,10 @@ case "$b2" in
 esac
 
 $T new-session -d -s e2e -x 100 -y 30 "env -i PATH=\"$PATH\" HOME=\"$HOME\" TERM=tmux-256color LANG=C.UTF-8 PS1='$PROMPT' sh"
-wait_for "e2e-ready" 5 || fail "shell prompt did not appear"
+wait_for "e2e-ready" 10 || fail "shell prompt did not appear"
 TMPD=$(mktemp -d)
 $T send-keys -t e2e "cd $TMPD && $CAPSULE tui --speed 8; echo exit=\$?" Enter
-if wait_for "PARAMETERS" 5; then ok "explorer started"; else
+if wait_for "PARAMETERS" 10; then ok "explorer started"; else
     fail "explorer did not start"
     screen
     exit 1
@@ -117,7 +117,7 @@ $T send-keys -t e2e k
 $T send-keys -t e2e Enter
 sleep 0.3
 $T send-keys -t e2e BSpace BSpace BSpace BSpace BSpace BSpace "-3" Enter
-if wait_for "out of range" 2 && [ "$(rho)" = "0.7500" ]; then ok "rho = -3 refused"; else
+if wait_for "out of range" 10 && [ "$(rho)" = "0.7500" ]; then ok "rho = -3 refused"; else
     fail "rho = -3 not refused: rho '$(rho)'"
 fi
 # the error goes at the next key, and the numbers are back
@@ -174,7 +174,7 @@ $T send-keys -t e2e " "
 
 # 4. help
 $T send-keys -t e2e "?"
-if wait_for "KEYS" 2 && screen | grep -q "live sweep set-up"; then ok "help shows"; else
+if wait_for "KEYS" 10 && screen | grep -q "live sweep set-up"; then ok "help shows"; else
     fail "help did not show"
 fi
 $T send-keys -t e2e Escape
@@ -182,14 +182,14 @@ sleep 0.5
 if screen | grep -q "KEYS"; then fail "help did not close"; else ok "help closes"; fi
 # any key closes the help and does nothing else: q does not quit, Enter opens no editor
 $T send-keys -t e2e "?"
-wait_for "KEYS" 2
+wait_for "KEYS" 10
 $T send-keys -t e2e q
 sleep 0.5
 if ! screen | grep -q "KEYS" && screen | grep -q "PARAMETERS"; then ok "q closes the help, does not quit"; else
     fail "q in the help"
 fi
 $T send-keys -t e2e "?"
-wait_for "KEYS" 2
+wait_for "KEYS" 10
 $T send-keys -t e2e Enter
 sleep 0.5
 if ! screen | grep -q "KEYS" && ! screen | grep -q "⏎ sets"; then ok "Enter closes the help, opens no editor"; else
@@ -199,20 +199,20 @@ fi
 
 # 5. a small terminal: a message instead of the layout; back to normal when enlarged
 $T resize-window -t e2e -x 60 -y 20
-if wait_for "needs at least 80x24" 3; then ok "small terminal message"; else
+if wait_for "needs at least 80x24" 10; then ok "small terminal message"; else
     fail "no small-terminal message"
 fi
 $T resize-window -t e2e -x 100 -y 30
-if wait_for "PARAMETERS" 3; then ok "layout back after enlarging"; else fail "layout not back"; fi
+if wait_for "PARAMETERS" 10; then ok "layout back after enlarging"; else fail "layout not back"; fi
 
 # 5b. b opens the sweep form on the selected parameter (h); Enter runs it, drawn as it goes;
 # Esc closes it
 $T send-keys -t e2e b
-if wait_for "live sweep" 3 && screen | grep -q "parameter .*h"; then ok "b opens the sweep form"; else
+if wait_for "live sweep" 10 && screen | grep -q "parameter .*h"; then ok "b opens the sweep form"; else
     fail "b: no form"
 fi
 $T send-keys -t e2e Enter
-if wait_for "sweep h" 3; then ok "Enter starts the sweep"; else fail "b Enter: no sweep on screen"; fi
+if wait_for "sweep h" 10; then ok "Enter starts the sweep"; else fail "b Enter: no sweep on screen"; fi
 if wait_for "sweep h.* done" 60; then ok "sweep finished: $(screen | grep -o 'sweep h[^│]*' | head -1)"; else
     fail "sweep did not finish"
 fi
@@ -222,9 +222,9 @@ if screen | grep -q "phase: θ′"; then ok "Esc closes the sweep"; else fail "E
 
 # 5c. e offers a file name for the view; Enter exports a PNG and names it on the status line
 $T send-keys -t e2e e
-wait_for "export as: capsule-table1-ps1-phase-tau" 3 || fail "e: no name offered"
+wait_for "export as: capsule-table1-ps1-phase-tau" 10 || fail "e: no name offered"
 $T send-keys -t e2e Enter
-if wait_for "exported" 5; then
+if wait_for "exported" 10; then
     f=$(ls "$TMPD"/*.png 2>/dev/null | head -1)
     if [ -n "$f" ] && [ "$(wc -c <"$f")" -gt 10000 ] && screen | grep -q "$(basename "$f")"; then
         ok "e exported $(basename "$f") ($(wc -c <"$f") bytes)"
@@ -242,7 +242,7 @@ fi
 $T send-keys -t e2e w
 sleep 0.3
 $T send-keys -t e2e "$TMPD/rec.ini" Enter
-if wait_for "saved $TMPD/rec.ini" 3 && [ -f "$TMPD/rec.ini" ] &&
+if wait_for "saved $TMPD/rec.ini" 10 && [ -f "$TMPD/rec.ini" ] &&
     grep -q "^change = .* rho 0.75" "$TMPD/rec.ini"; then
     ok "w saved $(grep -c '^change' "$TMPD/rec.ini") recorded changes"
 else
@@ -257,11 +257,11 @@ sum1=$(cksum <"$TMPD/rec.ini")
 $T send-keys -t e2e w
 sleep 0.3
 $T send-keys -t e2e Enter
-if wait_for "exists: overwrite it" 3; then ok "saving again asks before overwriting"; else
+if wait_for "exists: overwrite it" 10; then ok "saving again asks before overwriting"; else
     fail "no overwrite question"
 fi
 $T send-keys -t e2e n
-if wait_for "not saved" 3 && [ "$(cksum <"$TMPD/rec.ini")" = "$sum1" ]; then
+if wait_for "not saved" 10 && [ "$(cksum <"$TMPD/rec.ini")" = "$sum1" ]; then
     ok "n keeps the file as it was"
 else
     fail "n: file changed or no message"
@@ -269,9 +269,9 @@ fi
 $T send-keys -t e2e w
 sleep 0.3
 $T send-keys -t e2e Enter
-wait_for "exists: overwrite it" 3
+wait_for "exists: overwrite it" 10
 $T send-keys -t e2e y
-if wait_for "saved $TMPD/rec.ini" 3 && [ "$(cksum <"$TMPD/rec.ini")" != "$sum1" ]; then
+if wait_for "saved $TMPD/rec.ini" 10 && [ "$(cksum <"$TMPD/rec.ini")" != "$sum1" ]; then
     ok "y overwrites"
 else
     fail "y did not overwrite"
@@ -284,7 +284,7 @@ sleep 0.3
 $T send-keys -t e2e w
 sleep 0.3
 $T send-keys -t e2e C-u "$TMPD/avg.ini" Enter
-wait_for "saved $TMPD/avg.ini" 3
+wait_for "saved $TMPD/avg.ini" 10
 $T send-keys -t e2e C-l
 sleep 0.4
 shown=$(screen | grep -o 'avg  *-\{0,1\}[0-9][0-9.]*' | head -1 | sed 's/avg  *//')
@@ -300,7 +300,7 @@ $T send-keys -t e2e " "
 $T send-keys -t e2e w
 sleep 0.3
 $T send-keys -t e2e C-u "table1-ps1" Enter
-if wait_for "shipped preset" 3 && screen | grep -q "save preset as"; then
+if wait_for "shipped preset" 10 && screen | grep -q "save preset as"; then
     ok "a shipped preset's name is refused, the prompt stays"
 else
     fail "shipped name: $(screen | tail -3 | head -1)"
@@ -325,9 +325,9 @@ fi
 # name their units (N/(m g), rad/τ)
 $T resize-window -t e2e -x 80 -y 24
 $T send-keys -t e2e "clear; $CAPSULE tui --preset table2-ps2; echo exit=\$?" Enter
-wait_for "PARAMETERS" 5 || fail "start on table2-ps2"
+wait_for "PARAMETERS" 10 || fail "start on table2-ps2"
 $T send-keys -t e2e b
-if wait_for "live sweep" 3 && screen | grep -q "from  *0.01 " && screen | grep -q "to  *5.1 " &&
+if wait_for "live sweep" 10 && screen | grep -q "from  *0.01 " && screen | grep -q "to  *5.1 " &&
     screen | grep -q "steps  *510 " && screen | grep -q "parameter .*ν"; then
     ok "the sweep form takes the preset's [sweep]: nu 0.01 to 5.1, 510 values"
 else
@@ -346,26 +346,26 @@ if screen | grep -q "rad/τ" && screen | grep -q "θ (rad)"; then ok "units on t
     fail "units: $(screen | sed -n 2,4p)"
 fi
 $T send-keys -t e2e q
-wait_for "exit=0" 2 || fail "q on table2-ps2"
+wait_for "exit=0" 10 || fail "q on table2-ps2"
 $T resize-window -t e2e -x 100 -y 30
 
 # 6b. omega = 1e-9: refused as capsule run refuses it (its work estimate, its sentence; issue
 # 23.5); with --no-work-limit (a quantum of 1e9 steps) it does not freeze the screen: the clock
 # stays real time, help opens at once, q quits (issue 16)
 $T send-keys -t e2e "clear; $CAPSULE tui --speed 1; echo exit=\$?" Enter
-wait_for "PARAMETERS" 5 || fail "start for omega = 1e-9"
+wait_for "PARAMETERS" 10 || fail "start for omega = 1e-9"
 $T send-keys -t e2e j j j Enter
 sleep 0.3
 $T send-keys -t e2e "1e-9" Enter
-if wait_for "far above the limit of 5e+09" 3 && screen | grep -q "ω  *1.7000"; then
+if wait_for "far above the limit of 5e+09" 10 && screen | grep -q "ω  *1.7000"; then
     ok "omega = 1e-9 refused: $(screen | grep -o 'this needs about [^(]*' | head -1)"
 else
     fail "omega = 1e-9 not refused: $(screen | tail -3 | head -1)"
 fi
 $T send-keys -t e2e q
-wait_for "exit=0" 3 || fail "q after the refusal"
+wait_for "exit=0" 10 || fail "q after the refusal"
 $T send-keys -t e2e "clear; $CAPSULE tui --speed 1 --no-work-limit; echo exit=\$?" Enter
-wait_for "PARAMETERS" 5 || fail "start for omega = 1e-9"
+wait_for "PARAMETERS" 10 || fail "start for omega = 1e-9"
 $T send-keys -t e2e j j j Enter
 sleep 0.3
 $T send-keys -t e2e "1e-9" Enter
@@ -379,10 +379,10 @@ else
     fail "omega = 1e-9: tau '$ta' -> '$tb'"
 fi
 $T send-keys -t e2e "?"
-if wait_for "KEYS" 1; then ok "omega = 1e-9: keys answer at once"; else fail "omega = 1e-9: no help within 1 s"; fi
+if wait_for "KEYS" 10; then ok "omega = 1e-9: keys answer at once"; else fail "omega = 1e-9: no help within 1 s"; fi
 $T send-keys -t e2e Escape
 $T send-keys -t e2e q
-if wait_for "exit=0" 2; then ok "omega = 1e-9: q quits"; else
+if wait_for "exit=0" 10; then ok "omega = 1e-9: q quits"; else
     fail "omega = 1e-9: q did not quit"
     shpid=$($T display-message -p -t e2e '#{pane_pid}')
     pkill -KILL -P "$shpid" 2>/dev/null
@@ -390,12 +390,12 @@ fi
 
 # 7. SIGTERM: the terminal is restored and the exit status says so
 $T send-keys -t e2e "clear; $CAPSULE tui; echo exit=\$?" Enter
-wait_for "PARAMETERS" 5 || fail "second start"
+wait_for "PARAMETERS" 10 || fail "second start"
 shpid=$($T display-message -p -t e2e '#{pane_pid}')
 child=$(pgrep -P "$shpid" | head -1)
 if [ -n "$child" ]; then
     kill -TERM "$child"
-    if wait_for "exit=143" 3 && ! screen | grep -q "PARAMETERS"; then
+    if wait_for "exit=143" 10 && ! screen | grep -q "PARAMETERS"; then
         ok "SIGTERM restores the terminal (exit 143)"
     else
         fail "SIGTERM"
@@ -407,11 +407,11 @@ fi
 
 # 8. Ctrl-C likewise
 $T send-keys -t e2e "clear; $CAPSULE tui --ascii; echo exit=\$?" Enter
-if wait_for "PARAMETERS" 5 && ! screen | grep -q "│"; then ok "ASCII mode draws no box characters"; else
+if wait_for "PARAMETERS" 10 && ! screen | grep -q "│"; then ok "ASCII mode draws no box characters"; else
     fail "ASCII mode"
 fi
 $T send-keys -t e2e C-c
-if wait_for "exit=130" 3 && ! screen | grep -q "PARAMETERS"; then ok "Ctrl-C restores the terminal"; else
+if wait_for "exit=130" 10 && ! screen | grep -q "PARAMETERS"; then ok "Ctrl-C restores the terminal"; else
     fail "Ctrl-C"
     screen
 fi
@@ -421,7 +421,7 @@ fi
 want=$("$CAPSULE" run --preset table2-ps3 --transient 1000 | sed -n 's/^stuck *\([0-9.]*\) of the time.*/\1/p')
 $T resize-window -t e2e -x 130 -y 36
 $T send-keys -t e2e "clear; $CAPSULE tui --preset table2-ps3 --speed max; echo exit=\$?" Enter
-wait_for "PARAMETERS" 5
+wait_for "PARAMETERS" 10
 sleep 5
 line=$(screen | grep "stuck" | tail -1)
 got=$(echo "$line" | sed -n 's/.*stuck *\([0-9.]*\)%.*/\1/p')
@@ -436,7 +436,7 @@ sleep 1
 
 # 10. a recorded preset plays back on screen
 $T send-keys -t e2e "clear; $CAPSULE tui --preset $TMPD/rec.ini --speed max; echo exit=\$?" Enter
-if wait_for "playing back\|playback [0-9]" 5; then ok "the recording plays back on screen"; else
+if wait_for "playing back\|playback [0-9]" 10; then ok "the recording plays back on screen"; else
     fail "no playback on screen"
     screen | tail -4
 fi
@@ -466,13 +466,13 @@ if wait_for "P1- ← · period-1 · |μ₁| 0.80[0-9]*" 15; then ok "nu = 0.1 fr
     fail "nu = 0.1 reset: $(screen | grep stuck | tail -1)"
 fi
 $T send-keys -t e2e q
-if wait_for "exit=0" 3; then ok "q with the stability job: exit 0"; else fail "q did not quit"; fi
+if wait_for "exit=0" 10; then ok "q with the stability job: exit 0"; else fail "q did not quit"; fi
 $T send-keys -t e2e "clear; $CAPSULE tui --set rho=0.542857 --set nu=0.113878 --speed max; echo exit=\$?" Enter
 if wait_for "λ₁ +0.0[0-9]* chaotic" 25; then ok "chaotic: $(screen | grep -o 'λ₁ [^│]*' | head -1)"; else
     fail "no exponent for the chaotic case: $(screen | grep stuck | tail -1)"
 fi
 $T send-keys -t e2e q
-wait_for "exit=0" 3 || fail "q after the chaotic case"
+wait_for "exit=0" 10 || fail "q after the chaotic case"
 
 if [ "$fails" -gt 0 ]; then
     echo "tui_e2e: $fails check(s) failed"

@@ -44,7 +44,7 @@ start() {
     $T new-session -d -s r -x "$w" -y "$h" "env -i PATH=\"$PATH\" HOME=\"$TMPD\" TERM=tmux-256color LANG=$lang sh"
     sleep 0.3
     $T send-keys -t r "cd $TMPD && $CAPSULE tui $*; echo exit=\$?" Enter
-    wait_for "PARAMETERS" 5 || fail "start: $*"
+    wait_for "PARAMETERS" 10 || fail "start: $*"
 }
 
 # 1. Table 2 PS2 at 120x36; b on nu takes the preset's [sweep] (0.01 to 5.1, 510 values);
@@ -56,9 +56,9 @@ want=$(awk -F, 'NR > 1 && $2 == "up" {
     hi = v } END { print out " · " id " " lo (hi != lo ? "–" hi : "") }' "$TMPD/cli.csv")
 start 120 36 C.UTF-8 --preset table2-ps2 --speed 64
 $T send-keys -t r b
-wait_for "live sweep" 3 || fail "b: no form"
+wait_for "live sweep" 10 || fail "b: no form"
 $T send-keys -t r Down Down Down Down Right Right
-if wait_for "both: up, then down" 2 && screen | grep -q "from  *0.01 " && screen | grep -q "steps  *510 "; then
+if wait_for "both: up, then down" 10 && screen | grep -q "from  *0.01 " && screen | grep -q "steps  *510 "; then
     ok "the sweep form: the preset's nu 0.01 to 5.1, 510 values, both ways"
 else
     fail "sweep form"
@@ -75,16 +75,16 @@ if [ "$legend" = "↑↓ $want" ]; then ok "its attractors, as capsule sweep's: 
 fi
 # e on the sweep: its CSV is capsule sweep's, byte for byte
 $T send-keys -t r e
-wait_for "export as:" 3 || fail "e: no prompt"
+wait_for "export as:" 10 || fail "e: no prompt"
 $T send-keys -t r C-u "sweep.csv" Enter
-if wait_for "exported .*sweep.csv" 5 && cmp -s "$TMPD/sweep.csv" "$TMPD/cli.csv"; then
+if wait_for "exported .*sweep.csv" 10 && cmp -s "$TMPD/sweep.csv" "$TMPD/cli.csv"; then
     ok "e sweep.csv: the same bytes as capsule sweep --csv ($(wc -l <"$TMPD/sweep.csv") lines)"
 else
     fail "the exported CSV differs from capsule sweep's: $(cmp "$TMPD/sweep.csv" "$TMPD/cli.csv" 2>&1)"
 fi
 # and as a figure (capsule figure bifurcation's builder): a PDF
 $T send-keys -t r e
-wait_for "export as:" 3
+wait_for "export as:" 10
 $T send-keys -t r C-u "sweep.pdf" Enter
 if wait_for "exported .*sweep.pdf" 10 && head -c 4 "$TMPD/sweep.pdf" | grep -q "%PDF"; then
     ok "e sweep.pdf: the bifurcation figure ($(wc -c <"$TMPD/sweep.pdf") bytes)"
@@ -95,16 +95,16 @@ fi
 $T send-keys -t r c
 sleep 0.3
 $T send-keys -t r Right
-if wait_for "ν 0.81 ↑ P1+ |μ₁|0.7[0-9]* +0.03[0-9]* stuck 0%" 3; then
+if wait_for "ν 0.81 ↑ P1+ |μ₁|0.7[0-9]* +0.03[0-9]* stuck 0%" 10; then
     ok "the cursor on a value: $(screen | sed -n 2p | cut -c33-88)"
 else
     fail "cursor: $(screen | sed -n 2p)"
 fi
 capture 03-sweep-cursor
 $T send-keys -t r Escape Escape
-if wait_for "phase: θ′" 3; then ok "Esc Esc: cursor off, back to the phase plot"; else fail "Esc on the sweep"; fi
+if wait_for "phase: θ′" 10; then ok "Esc Esc: cursor off, back to the phase plot"; else fail "Esc on the sweep"; fi
 $T send-keys -t r 8
-if wait_for "sweep ν 0.01–5.1 ↑↓ 1020/1020 done" 3; then ok "8 shows the kept sweep again"; else
+if wait_for "sweep ν 0.01–5.1 ↑↓ 1020/1020 done" 10; then ok "8 shows the kept sweep again"; else
     fail "8: $(screen | sed -n 2p)"
 fi
 
@@ -136,7 +136,7 @@ capture 05-branch-1.3
 $T send-keys -t r c
 sleep 0.3
 $T send-keys -t r Up
-if wait_for "branch [0-9] P1 stable |μ₁|0.7" 3; then ok "the cursor on the branch: $(screen | sed -n 2p | cut -c33-88)"; else
+if wait_for "branch [0-9] P1 stable |μ₁|0.7" 10; then ok "the cursor on the branch: $(screen | sed -n 2p | cut -c33-88)"; else
     fail "branch cursor: $(screen | sed -n 2p)"
 fi
 $T send-keys -t r Escape
@@ -152,13 +152,13 @@ else
 fi
 capture 06-basins
 click 40 10
-if wait_for "started at θ₀ = -2.9762, θ′₀ = 0.0000" 3; then ok "a click starts there"; else
+if wait_for "started at θ₀ = -2.9762, θ′₀ = 0.0000" 10; then ok "a click starts there"; else
     fail "click: $(screen | sed -n 34p)"
 fi
 $T send-keys -t r c
 sleep 0.2
 click 40 10
-if wait_for "cursor θ₀ -2.9762 θ′₀ 0.0000 → P1-" 3; then ok "the cursor names the basin: P1-"; else
+if wait_for "cursor θ₀ -2.9762 θ′₀ 0.0000 → P1-" 10; then ok "the cursor names the basin: P1-"; else
     fail "basin cursor: $(screen | sed -n 2p)"
 fi
 $T send-keys -t r Escape
@@ -168,20 +168,20 @@ fi
 capture 07-basin-start
 # the Poincare section has both runs: P1+ and P1-
 $T send-keys -t r 6
-if wait_for "Poincaré θ–θ′ at τ = nT: [0-9]* points, [0-9] runs P1+ P1-" 5; then
+if wait_for "Poincaré θ–θ′ at τ = nT: [0-9]* points, [0-9] runs P1+ P1-" 10; then
     ok "the section: $(screen | sed -n 2p | grep -o 'Poincaré[^│]*' | sed 's/ *$//')"
 else
     fail "section: $(screen | sed -n 2p)"
 fi
 capture 08-section
 $T send-keys -t r e
-wait_for "export as:" 3
+wait_for "export as:" 10
 $T send-keys -t r C-u "section.svg" Enter
-if wait_for "exported .*section.svg" 5 && grep -q "<svg" "$TMPD/section.svg"; then ok "e section.svg"; else
+if wait_for "exported .*section.svg" 10 && grep -q "<svg" "$TMPD/section.svg"; then ok "e section.svg"; else
     fail "section.svg"
 fi
 $T send-keys -t r q
-wait_for "exit=0" 3 || fail "q"
+wait_for "exit=0" 10 || fail "q"
 
 # 4. Table 2 PS1: C on rho (the preset's swept parameter) follows P1+ to the pitchfork
 start 120 36 C.UTF-8 --preset table2-ps1 --speed 64
@@ -195,19 +195,32 @@ fi
 if screen | sed -n 3,20p | grep -q "P"; then ok "the pitchfork marked P"; else fail "no P on the branch"; fi
 capture 09-ps1-pitchfork
 $T send-keys -t r q
-wait_for "exit=0" 3
+wait_for "exit=0" 10
 
 # 5. at 80x24: speeds below 1x, the one-period step, log steps, /, the settings
 start 80 24 C.UTF-8 --preset table2-ps2
 for k in 1 2 3 4 5; do $T send-keys -t r s; done
-if wait_for "▶ 1/8x" 2; then ok "s below 1x: 1/8x"; else fail "speed: $(screen | head -1)"; fi
+if wait_for "▶ 1/8x" 10; then ok "s below 1x: 1/8x"; else fail "speed: $(screen | head -1)"; fi
 # n pauses at the next tau = nT; n again goes exactly one period T = 2 pi/1.7 on
+tau() { screen | head -1 | sed -n 's/.*τ *\([0-9.]*\).*/\1/p'; }
+# until_moved T0 SECONDS: poll until the run is paused at a tau other than T0 (a loaded machine
+# takes its time to get there)
+until_moved() {
+    i=0
+    while [ "$i" -lt $(($2 * 10)) ]; do
+        if screen | head -1 | grep -q paused && [ "$(tau)" != "$1" ]; then return 0; fi
+        sleep 0.1
+        i=$((i + 1))
+    done
+    return 1
+}
+t0=$(tau)
 $T send-keys -t r n
-sleep 1.5
-t1=$(screen | head -1 | sed -n 's/.*τ *\([0-9.]*\).*/\1/p')
+until_moved "$t0" 20
+t1=$(tau)
 $T send-keys -t r n
-sleep 1.5
-t2=$(screen | head -1 | sed -n 's/.*τ *\([0-9.]*\).*/\1/p')
+until_moved "$t1" 20
+t2=$(tau)
 if screen | head -1 | grep -q paused && awk "BEGIN{T = 2 * 3.14159265358979 / 1.7; k = $t1 / T;
     exit !(k - int(k + 0.5) < 0.01 && int(k + 0.5) - k < 0.01 && $t2 - $t1 > T - 0.01 && $t2 - $t1 < T + 0.01)}"; then
     ok "n: paused at τ = $t1, n again: τ = $t2 (one period on)"
@@ -216,42 +229,68 @@ else
 fi
 capture 10-step-80x24
 $T send-keys -t r "*" "+"
-if wait_for "▸ν      1.0100" 2 && screen | grep -q "step ×10^0.1"; then ok "* log steps: nu 0.8 -> 1.01"; else
+if wait_for "▸ν      1.0100" 10 && screen | grep -q "step ×10^0.1"; then ok "* log steps: nu 0.8 -> 1.01"; else
     fail "log step: $(screen | grep '▸')"
 fi
 $T send-keys -t r "/"
 $T send-keys -t r "freq"
-if wait_for "→ ω omega" 2; then ok "/ freq finds omega"; else fail "/: $(screen | tail -3 | head -1)"; fi
+if wait_for "→ ω omega" 10; then ok "/ freq finds omega"; else fail "/: $(screen | tail -3 | head -1)"; fi
 $T send-keys -t r Enter
-if wait_for "▸ω" 2; then ok "Enter selects it"; else fail "find Enter"; fi
+if wait_for "▸ω" 10; then ok "Enter selects it"; else fail "find Enter"; fi
 $T send-keys -t r m
-wait_for "settings" 2 || fail "m: no form"
+wait_for "settings" 10 || fail "m: no form"
 $T send-keys -t r Down "1e-30" Enter
-if wait_for "--tol: 1e-30 is out of range" 2; then ok "settings refuse --tol 1e-30 as the command line does"; else
+if wait_for "--tol: 1e-30 is out of range" 10; then ok "settings refuse --tol 1e-30 as the command line does"; else
     fail "settings tol: $(screen | tail -3 | head -1)"
 fi
 capture 11-settings
 $T send-keys -t r C-u "1e-9" Enter
-if wait_for "settings: dop853 1e-09 (the run starts again)" 3; then ok "tol 1e-9 applied"; else
+if wait_for "settings: dop853 1e-09 (the run starts again)" 10; then ok "tol 1e-9 applied"; else
     fail "settings: $(screen | tail -3 | head -1)"
 fi
 # nu = 1e6: refused with the command line's own sentence (its work estimate with these run
 # options: capsule tui refuses the same parameters at its start)
 cli=$("$CAPSULE" tui --preset table2-ps2 --tol 1e-9 --set nu=1e6 2>&1 </dev/null | sed 's/^capsule: //')
 $T send-keys -t r "/" "nu" Enter Enter "1e6" Enter
-sleep 0.5
+wait_for "this needs about" 10
 shown=$(screen | tail -3 | head -1 | sed 's/^│ //; s/ *│$//')
 case "$cli" in "$shown"*) ok "nu = 1e6 refused: $shown" ;; *) fail "nu = 1e6: '$shown' against '$cli'" ;; esac
 capture 12-nu-1e6
 # w keeps the preset's [sweep]
 $T send-keys -t r w C-u "$TMPD/mine.ini" Enter
-if wait_for "saved $TMPD/mine.ini" 3 && grep -q "^\[sweep\]" "$TMPD/mine.ini" && grep -q "^to = 5.1" "$TMPD/mine.ini"; then
+if wait_for "saved $TMPD/mine.ini" 10 && grep -q "^\[sweep\]" "$TMPD/mine.ini" && grep -q "^to = 5.1" "$TMPD/mine.ini"; then
     ok "w saves the [sweep] section"
 else
     fail "saved preset: $(sed -n '/sweep/,$p' "$TMPD/mine.ini" 2>&1 | head -3)"
 fi
 $T send-keys -t r q
-wait_for "exit=0" 3
+wait_for "exit=0" 10
+
+# 5b. at 80x24 the sweep's legend takes two rows (capsule sweep's attractors, none cut), and
+# the cursor's read-out the progress pane's title row
+start 80 24 C.UTF-8 --preset table2-ps2 --speed 64
+$T send-keys -t r b
+wait_for "live sweep" 10 || fail "80x24 b: no form"
+$T send-keys -t r Down Down Down Down Right Right
+wait_for "both: up, then down" 10 || fail "80x24 sweep form"
+$T send-keys -t r Enter
+wait_for "1020/1020" 120 || fail "80x24 sweep: $(screen | sed -n 2p)"
+legend=$(screen | sed -n 15,16p | sed 's/^[^│]*│[^│]*│ //; s/ *│$//' | tr '\n' '@' |
+    sed 's/ *@$//; s/ *@/ · /')
+if [ "$legend" = "↑↓ $want" ]; then ok "80x24: the legend in two rows, as capsule sweep's"; else
+    fail "80x24 legend '$legend' against '↑↓ $want'"
+fi
+capture 12b-sweep-80x24
+$T send-keys -t r c
+sleep 0.3
+$T send-keys -t r Right
+if wait_for "ν 0.81 ↑ P1+ |μ₁|0.744 +0.03[0-9]* stuck 0%" 10; then
+    ok "80x24: the cursor's read-out whole: $(screen | sed -n 15p | cut -c27-70)"
+else
+    fail "80x24 cursor: $(screen | sed -n 15p)"
+fi
+$T send-keys -t r q
+wait_for "exit=0" 10
 
 # 6. LANG=C: ASCII throughout; TERM=dumb: refused, naming capsule run
 start 80 24 C --preset table2-ps2 --set nu=1.3 --speed 64
@@ -260,9 +299,9 @@ if wait_for "P1+> |mu1| 0.721" 60 && ! screen | grep -q "│"; then ok "LANG=C: 
 fi
 capture 13-lang-c
 $T send-keys -t r q
-wait_for "exit=0" 3
+wait_for "exit=0" 10
 $T send-keys -t r "clear; TERM=dumb $CAPSULE tui; echo exit=\$?" Enter
-if wait_for "exit=1" 3 && screen | grep -q "cannot move the cursor" && screen | grep -q "capsule run"; then
+if wait_for "exit=1" 10 && screen | grep -q "cannot move the cursor" && screen | grep -q "capsule run"; then
     ok "TERM=dumb refused: $(screen | grep -o 'the terminal (TERM=dumb)[^.]*' | head -1)"
 else
     fail "TERM=dumb: $(screen | head -4)"

@@ -219,6 +219,13 @@ static int cursor_point(explorer *ex, const sweep_view *v, int what, double *x, 
     return 1;
 }
 
+/* A read-out that does not fit the diagram's title row (w columns, 80 columns) goes on the
+ * wider progress pane's title row instead. */
+static int readout_below(explorer *ex, const char *cur, int w)
+{
+    return tui_shown_width(ex, cur) > w && ex->view.L.timeplot.w - 1 > w;
+}
+
 /* The diagram's title: what is swept and how far it got, shortened to fit w columns. */
 static void diagram_title(explorer *ex, const sweep_view *v, int w, char *t, size_t len)
 {
@@ -318,7 +325,13 @@ void tui_draw_sweep(explorer *ex)
     int have_cur = cursor_point(ex, &v, 0, &cx, &cy, cur, sizeof cur, r->w - 1);
     int nfailed = v.have_sweep ? w->nfailed : 0;
     lock(ex, &v, 0);
-    if (have_cur) {
+    if (have_cur && readout_below(ex, cur, r->w - 1)) {
+        diagram_title(ex, &v, r->w - 2, t, sizeof t);
+        tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_TITLE, 0), t);
+        if (tui_map_dot(&m, cx, isfinite(cy) ? cy : m.y0, &px, &py))
+            tui_glyph(ex, b.row + py / 4, b.col + px / 2, ex->view.utf8 ? "┼" : "+",
+                      tui_attr(ex, CP_CUR, A_BOLD));
+    } else if (have_cur) {
         /* the cursor's read-out takes the title row: nothing to collide with */
         tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_CUR, A_REVERSE), cur);
         if (tui_map_dot(&m, cx, isfinite(cy) ? cy : m.y0, &px, &py))
@@ -365,41 +378,34 @@ static int pass_runs(const tui_sweep *w, int dir, double x0, double x1, att_run 
     return n;
 }
 
-/* The legend of one pass at (row, col) in at most w columns, each attractor in its colour:
- * "↑ P1+ 0.01 · P5s 0.02 · P1- 0.03–0.04 ..."; returns the columns used. */
-static int draw_runs(explorer *ex, int row, int col, int w, const char *head, const att_run *a,
-                     int n)
+/* The progress pane's legend: the attractors of each pass and where ("↑↓ P1+ 0.01 · P5s 0.02 ·
+ * P1- 0.03–0.04 ..."), as pieces of text in their attractor's colour (-1: the title's). */
+typedef struct legend_piece {
+    char text[96];
+    int colour;
+} legend_piece;
+
+#define MAX_PIECES (2 * MAX_RUNS + 2)
+
+static int add_runs(legend_piece *pc, int n, const char *head, const att_run *a, int na)
 {
-    int x = col;
-    tui_put(ex, row, x, w, tui_attr(ex, CP_TITLE, 0), head);
-    x += tui_shown_width(ex, head);
-    for (int k = 0; k < n; k++) {
-        char one[96];
+    snprintf(pc[n].text, sizeof pc[n].text, "%s", head);
+    pc[n++].colour = -1;
+    for (int k = 0; k < na && n < MAX_PIECES; k++, n++) {
         if (a[k].lo == a[k].hi)
-            snprintf(one, sizeof one, "%s%s %.3g", k ? " · " : " ", a[k].id, a[k].lo);
+            snprintf(pc[n].text, sizeof pc[n].text, "%s%s %.3g", k ? " · " : " ", a[k].id, a[k].lo);
         else
-            snprintf(one, sizeof one, "%s%s %.3g–%.3g", k ? " · " : " ", a[k].id, a[k].lo, a[k].hi);
-        int ow = tui_shown_width(ex, one);
-        if (x + ow + (k + 1 < n ? 2 : 0) > col + w) {
-            tui_put(ex, row, x, col + w - x, tui_attr(ex, CP_DIM, 0), " …");
-            return x + 2 - col;
-        }
-        int colour = strcmp(a[k].id, "stopped") ? tui_attractor_colour(a[k].id) : TC_BLACK;
-        tui_put(ex, row, x, ow, tui_attr(ex, CP_ATTR + colour, A_BOLD), one);
-        x += ow;
+            snprintf(pc[n].text, sizeof pc[n].text, "%s%s %.3g–%.3g", k ? " · " : " ", a[k].id,
+                     a[k].lo, a[k].hi);
+        pc[n].colour = strcmp(a[k].id, "stopped") ? tui_attractor_colour(a[k].id) : TC_BLACK;
     }
-    return x - col;
+    return n;
 }
 
-/* The progress pane's title: the attractors of each pass and where. */
-static void progress_legend(explorer *ex, const sweep_view *v, const tui_rect *r, double x0,
-                            double x1)
+/* The legend's pieces over [x0, x1] (under the sweep's mutex); how many. */
+static int legend_pieces(const explorer *ex, const sweep_view *v, double x0, double x1,
+                         legend_piece *pc)
 {
-    if (!v->have_sweep) {
-        tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_TITLE, 0),
-                "average progression (l/period) along the branches · O: its optimum");
-        return;
-    }
     att_run up[MAX_RUNS], dn[MAX_RUNS];
     const tui_sweep *w = &ex->jobs.sw;
     int dir = w->cfg.direction == SWEEP_DOWN ? -1 : 1;
@@ -408,13 +414,40 @@ static void progress_legend(explorer *ex, const sweep_view *v, const tui_rect *r
     for (int k = 0; same && k < nu; k++)
         same = !strcmp(up[k].id, dn[k].id) && up[k].lo == dn[k].lo && up[k].hi == dn[k].hi;
     /* both passes alike (no hysteresis): one list for both */
-    int used = draw_runs(ex, r->y, r->x + 1, r->w - 2,
-                         !v->both ? "avg:"
-                         : same   ? "↑↓"
-                                  : "↑",
-                         up, nu);
-    if (v->both && !same && used + 10 < r->w - 2)
-        draw_runs(ex, r->y, r->x + 2 + used, r->w - 3 - used, " · ↓", dn, nd);
+    int n = add_runs(pc, 0, !v->both ? "avg:" : same ? "↑↓" : "↑", up, nu);
+    return v->both && !same ? add_runs(pc, n, " · ↓", dn, nd) : n;
+}
+
+/* Lay the pieces out from (row, col) in w columns, a piece that does not fit going on to the
+ * next of at most `rows` rows, " …" where they run out; drawn when draw. The rows used. */
+static int legend_layout(explorer *ex, const legend_piece *pc, int n, int row, int col, int w,
+                         int rows, int draw)
+{
+    int x = col, r = 0;
+    for (int k = 0; k < n; k++) {
+        const char *t = pc[k].text;
+        int tw = tui_shown_width(ex, t);
+        if (x + tw > col + w && x > col) {
+            if (r + 1 >= rows) {
+                if (draw)
+                    tui_put(ex, row + r, x, col + w - x, tui_attr(ex, CP_DIM, 0), " …");
+                return r + 1;
+            }
+            r++;
+            x = col;
+            if (!strncmp(t, " · ", strlen(" · "))) { /* a new row starts without its separator */
+                t += strlen(" · ");
+                tw = tui_shown_width(ex, t);
+            }
+        }
+        if (draw)
+            tui_put(ex, row + r, x, col + w - x,
+                    pc[k].colour < 0 ? tui_attr(ex, CP_TITLE, 0)
+                                     : tui_attr(ex, CP_ATTR + pc[k].colour, A_BOLD),
+                    t);
+        x += tw;
+    }
+    return r + 1;
 }
 
 /* While a sweep is shown: its average progression against the parameter, in the time plot's
@@ -425,11 +458,23 @@ void tui_draw_sweep_progress(explorer *ex)
     tui_plot_box b;
     tui_canvas *c = &ex->view.cv_time;
     sweep_view v;
-    if (!view_of(ex, &v) || !tui_plot_begin(r, 8, 4, 1, c, &b))
+    if (!view_of(ex, &v))
         return;
     double x0 = v.x0, x1 = v.x1, y0 = 0, y1 = 0;
     tui_zoom_window(&ex->view.ui.zsweep, &x0, &x1, &y0, &y1);
     lock(ex, &v, 1);
+    /* the legend takes a second row (from the plot) when it does not fit one and the plot
+     * keeps two rows */
+    legend_piece pc[MAX_PIECES];
+    int npc = v.have_sweep ? legend_pieces(ex, &v, x0, x1, pc) : 0;
+    int lrows = npc && r->h >= 6 ? legend_layout(ex, pc, npc, 0, 0, r->w - 2, 2, 0) : 1;
+    tui_rect pr = *r;
+    pr.y += lrows - 1;
+    pr.h -= lrows - 1;
+    if (!tui_plot_begin(&pr, 8, 4, 1, c, &b)) {
+        lock(ex, &v, 0);
+        return;
+    }
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     const tui_sweep *w = &ex->jobs.sw;
     for (int i = 0; v.have_sweep && i < w->npts; i++)
@@ -478,11 +523,21 @@ void tui_draw_sweep_progress(explorer *ex)
     draw_specials(ex, &m, b.row, b.col, -1);
     const param_info *e = params_info((size_t)v.param);
     tui_draw_axes(ex, b.row, b.col, b.cw, b.ch, b.lw, &m, 1, ex->view.utf8 ? e->symbol : e->ascii);
-    progress_legend(ex, &v, r, x0, x1);
-    double cx, cy;
-    char cur[300];
-    if (cursor_point(ex, &v, -1, &cx, &cy, cur, sizeof cur, r->w) &&
-        tui_map_dot(&m, cx, cy, &px, &py))
+    double cx, cy, ux, uy;
+    char cur[300], above[300];
+    const tui_rect *up = &ex->view.L.plot;
+    int have_cur = cursor_point(ex, &v, -1, &cx, &cy, cur, sizeof cur, r->w - 1);
+    /* the diagram's read-out, when it did not fit there, takes the legend's first row */
+    int below = have_cur && cursor_point(ex, &v, 0, &ux, &uy, above, sizeof above, up->w - 1) &&
+                readout_below(ex, above, up->w - 1);
+    if (below)
+        tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_CUR, A_REVERSE), cur);
+    if (npc && lrows > below)
+        legend_layout(ex, pc, npc, r->y + below, r->x + 1, r->w - 2, lrows - below, 1);
+    else if (!npc && !below)
+        tui_put(ex, r->y, r->x + 1, r->w - 1, tui_attr(ex, CP_TITLE, 0),
+                "average progression (l/period) along the branches · O: its optimum");
+    if (have_cur && tui_map_dot(&m, cx, cy, &px, &py))
         tui_glyph(ex, b.row + py / 4, b.col + px / 2, ex->view.utf8 ? "┼" : "+",
                   tui_attr(ex, CP_CUR, A_BOLD));
     lock(ex, &v, 0);
