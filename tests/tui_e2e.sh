@@ -86,7 +86,7 @@ fi
 # 2. a parameter changes by its step, and by a typed value
 r0=$(rho)
 $T send-keys -t e2e "+" "+"
-sleep 0.5
+until_true '[ "$(rho)" = "0.9200" ]' 10
 r1=$(rho)
 if [ "$r0" = "0.9000" ] && [ "$r1" = "0.9200" ]; then ok "rho + + : $r0 -> $r1"; else
     fail "rho + + : '$r0' -> '$r1' (expected 0.9000 -> 0.9200)"
@@ -94,7 +94,7 @@ fi
 $T send-keys -t e2e Enter
 sleep 0.3
 $T send-keys -t e2e BSpace BSpace BSpace BSpace BSpace BSpace "0.75" Enter
-sleep 0.5
+until_true '[ "$(rho)" = "0.7500" ]' 10
 r2=$(rho)
 if [ "$r2" = "0.7500" ]; then ok "typed rho = $r2"; else fail "typed rho: '$r2' (expected 0.7500)"; fi
 # the field opens with the old value selected: typing replaces it (nu 0.8, Enter, 5 gives 5,
@@ -102,7 +102,7 @@ if [ "$r2" = "0.7500" ]; then ok "typed rho = $r2"; else fail "typed rho: '$r2' 
 $T send-keys -t e2e j Enter
 sleep 0.3
 $T send-keys -t e2e "5" Enter
-sleep 0.5
+until_true '[ "$(nu)" = "5.0000" ]' 10
 if [ "$(nu)" = "5.0000" ]; then ok "typing replaces the old value: nu = 5"; else
     fail "typing over 0.8: nu '$(nu)' (expected 5.0000, not 0.85)"
 fi
@@ -110,7 +110,7 @@ fi
 $T send-keys -t e2e Enter
 sleep 0.3
 $T send-keys -t e2e Home Delete "0.7" End C-u "0.8" Enter
-sleep 0.5
+until_true '[ "$(nu)" = "0.8000" ]' 10
 if [ "$(nu)" = "0.8000" ]; then ok "line editing: nu = 0.8"; else fail "line editing: nu '$(nu)'"; fi
 $T send-keys -t e2e k
 # a value out of range is refused with a message and leaves rho as it was
@@ -140,7 +140,7 @@ fi
 $T send-keys -t e2e -H 1b 5b 4d 20 24 25 1b 5b 4d 23 24 25
 sleep 0.3
 $T send-keys -t e2e -H 1b 5b 4d 60 24 25
-sleep 0.5
+until_true 'screen | grep -q "▸h      1.1000"' 10
 hrow=$(screen | grep -o '▸h  *[0-9][0-9.]*' | head -1)
 if [ "$hrow" = "▸h      1.1000" ]; then ok "mouse: click selects h, wheel raises it"; else
     fail "mouse: '$hrow' (expected ▸h      1.1000)"
@@ -149,16 +149,13 @@ fi
 # 2c. the mouse on the phase plot: the wheel zooms (the title says so), 0 fits again; a drag
 # (press, moves with the button down, release) pans
 $T send-keys -t e2e -H 1b 5b 4d 60 53 2b
-sleep 0.4
-if screen | grep -q "zoomed, 0 fits"; then ok "the wheel zooms the phase plot"; else fail "wheel on the plot"; fi
+if wait_for "zoomed, 0 fits" 10; then ok "the wheel zooms the phase plot"; else fail "wheel on the plot"; fi
 $T send-keys -t e2e 0
-sleep 0.4
-if ! screen | grep -q "zoomed"; then ok "0 fits the plot again"; else fail "0 did not fit"; fi
+if until_true '! screen | grep -q "zoomed"' 10; then ok "0 fits the plot again"; else fail "0 did not fit"; fi
 $T send-keys -t e2e -H 1b 5b 4d 20 53 2b
 $T send-keys -t e2e -H 1b 5b 4d 40 4f 2b 1b 5b 4d 40 4b 2b
 $T send-keys -t e2e -H 1b 5b 4d 23 4b 2b
-sleep 0.4
-if screen | grep -q "zoomed, 0 fits"; then ok "a drag pans the phase plot"; else fail "drag on the plot"; fi
+if wait_for "zoomed, 0 fits" 10; then ok "a drag pans the phase plot"; else fail "drag on the plot"; fi
 $T send-keys -t e2e 0
 
 # 3. pause stops the clock, space resumes
@@ -178,13 +175,13 @@ if wait_for "KEYS" 10 && screen | grep -q "live sweep set-up"; then ok "help sho
     fail "help did not show"
 fi
 $T send-keys -t e2e Escape
-sleep 0.5
-if screen | grep -q "KEYS"; then fail "help did not close"; else ok "help closes"; fi
+if until_true '! screen | grep -q "KEYS"' 10; then ok "help closes"; else fail "help did not close"; fi
 # any key closes the help and does nothing else: q does not quit, Enter opens no editor
 $T send-keys -t e2e "?"
 wait_for "KEYS" 10
 $T send-keys -t e2e q
-sleep 0.5
+until_true '! screen | grep -q "KEYS"' 10
+sleep 0.3
 if ! screen | grep -q "KEYS" && screen | grep -q "PARAMETERS"; then ok "q closes the help, does not quit"; else
     fail "q in the help"
 fi
@@ -217,8 +214,7 @@ if wait_for "sweep h.* done" 60; then ok "sweep finished: $(screen | grep -o 'sw
     fail "sweep did not finish"
 fi
 $T send-keys -t e2e Escape
-sleep 0.5
-if screen | grep -q "phase: θ′"; then ok "Esc closes the sweep"; else fail "Esc: no phase plot"; fi
+if wait_for "phase: θ′" 10; then ok "Esc closes the sweep"; else fail "Esc: no phase plot"; fi
 
 # 5c. e offers a file name for the view; Enter exports a PNG and names it on the status line
 $T send-keys -t e2e e
@@ -337,7 +333,7 @@ fi
 $T send-keys -t e2e Escape
 sleep 0.3
 $T send-keys -t e2e "+"
-sleep 0.6
+wait_for "changed" 10
 joints=$(screen | head -1 | grep -o "┬" | wc -l)
 if [ "$joints" -eq 2 ] && screen | grep -q "changed"; then ok "the title keeps its joints after a change"; else
     fail "title joints: $joints ($(screen | head -1))"
@@ -422,7 +418,10 @@ want=$("$CAPSULE" run --preset table2-ps3 --transient 1000 | sed -n 's/^stuck *\
 $T resize-window -t e2e -x 130 -y 36
 $T send-keys -t e2e "clear; $CAPSULE tui --preset table2-ps3 --speed max; echo exit=\$?" Enter
 wait_for "PARAMETERS" 10
-sleep 5
+# until it has settled on its period-1 orbit and the share is within reach (at most 60 s)
+until_true 'l=$(screen | grep "stuck" | tail -1); g=$(echo "$l" | sed -n "s/.*stuck *\([0-9.]*\)%.*/\1/p");
+    [ -n "$g" ] && [ -n "$want" ] && echo "$l" | grep -q "period-1" &&
+    awk "BEGIN{d = $g - 100 * $want; exit !(d < 0.2 && d > -0.2)}"' 60
 line=$(screen | grep "stuck" | tail -1)
 got=$(echo "$line" | sed -n 's/.*stuck *\([0-9.]*\)%.*/\1/p')
 if [ -n "$want" ] && [ -n "$got" ] && awk "BEGIN{d = $got - 100 * $want; exit !(d < 0.2 && d > -0.2)}" &&

@@ -15,3 +15,14 @@ wait_for() {
     done
     return 1
 }
+# until_true CONDITION SECONDS: poll until the shell condition (eval'd) holds, so that a loaded
+# machine gets the time it needs and an idle one does not wait.
+until_true() {
+    i=0
+    while [ "$i" -lt $(($2 * 10)) ]; do
+        eval "$1" && return 0
+        sleep 0.1
+        i=$((i + 1))
+    done
+    return 1
+}
