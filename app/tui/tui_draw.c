@@ -270,12 +270,19 @@ void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, si
     if (form == 0)
         snprintf(piece[np++], sizeof piece[0], "%3.0f fps", ex->run.fps);
     char buf[1024] = "";
+    size_t used = 0;
     for (int i = 0; i < np; i++) {
-        char next[1024];
-        snprintf(next, sizeof next, "%s%s%s", buf, i ? " │ " : "", piece[i]);
-        if (i >= 3 && tui_shown_width(ex, next) > width)
-            break; /* the method, the frame rate: only when they fit */
-        snprintf(buf, sizeof buf, "%s", next);
+        const char *sep = i ? " │ " : "";
+        size_t ls = strlen(sep), lp = strlen(piece[i]);
+        if (used + ls + lp >= sizeof buf)
+            break;
+        memcpy(buf + used, sep, ls);
+        memcpy(buf + used + ls, piece[i], lp + 1);
+        if (i >= 3 && tui_shown_width(ex, buf) > width) {
+            buf[used] = '\0'; /* the method, the frame rate: only when they fit */
+            break;
+        }
+        used += ls + lp;
     }
     snprintf(out, len, " %s", buf);
 }

@@ -386,16 +386,17 @@ static int prompt_enter(tui_ui *u)
     }
     if (!name[0])
         return TE_REDRAW;
-    if (strlen(name) >= TUI_EDITLEN) {
+    size_t n = strlen(name);
+    if (n >= TUI_EDITLEN) {
         snprintf(u->msg, sizeof u->msg, "the name is longer than %d characters", TUI_EDITLEN - 1);
         return TE_MESSAGE | TE_REDRAW;
     }
     if (kind == TPR_EXPORT) {
-        snprintf(u->epath, sizeof u->epath, "%s", name);
+        memcpy(u->epath, name, n + 1); /* it fits: n < TUI_EDITLEN */
         u->export_force = 0;
         return TE_EXPORT | TE_REDRAW;
     }
-    snprintf(u->pname, sizeof u->pname, "%s", name);
+    memcpy(u->pname, name, n + 1);
     u->save_force = 0;
     return TE_SAVE | TE_REDRAW;
 }
