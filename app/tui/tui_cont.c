@@ -34,8 +34,10 @@ static int copy_branch(cont_branch *dst, const cont_branch *src, int off)
         dst->npts = dst->nsp = 0;
         return -1;
     }
-    memcpy(dst->pts, src->pts, src->npts * sizeof *dst->pts);
-    memcpy(dst->sp, src->sp, src->nsp * sizeof *dst->sp);
+    if (src->npts) /* a branch without special points has no array: memcpy wants one */
+        memcpy(dst->pts, src->pts, src->npts * sizeof *dst->pts);
+    if (src->nsp)
+        memcpy(dst->sp, src->sp, src->nsp * sizeof *dst->sp);
     dst->cap = src->npts;
     dst->spcap = src->nsp;
     if (dst->parent >= 0)
