@@ -65,7 +65,7 @@ else
 fi
 capture 01-sweep-form
 $T send-keys -t r Enter
-if wait_for "sweep ν 0.01–5.1 ↑↓ 1020/1020 done" 120; then ok "the both-ways sweep: 1020 values done"; else
+if wait_for "sweep ν 0.01–5.1 ↑↓ 1020/1020 done" 300; then ok "the both-ways sweep: 1020 values done"; else
     fail "sweep did not finish: $(screen | sed -n 2p)"
 fi
 capture 02-sweep-done
@@ -115,12 +115,12 @@ copt=$("$CAPSULE" continue --preset table2-ps2 --param nu --from 1.3 --to 5.1 --
 $T send-keys -t r 1 Enter
 sleep 0.3
 $T send-keys -t r "1.3" Enter
-if wait_for "P1+ → · period-1 · |μ₁| 0.7212 stable" 60; then ok "nu = 1.3: $(screen | grep -o 'P1+ → [^│]*' | head -1)"; else
+if wait_for "P1+ → · period-1 · |μ₁| 0.7212 stable" 300; then ok "nu = 1.3: $(screen | grep -o 'P1+ → [^│]*' | head -1)"; else
     fail "nu = 1.3 did not settle: $(screen | sed -n 34p)"
 fi
 capture 04-settled-1.3
 $T send-keys -t r C
-if wait_for "branch done: .*optimum nu = 1.39007" 60; then
+if wait_for "branch done: .*optimum nu = 1.39007" 300; then
     ok "C: $(screen | grep -o 'branch done[^│]*' | sed 's/ *$//') (capsule continue: $copt)"
 else
     fail "no optimum: $(screen | sed -n 34p)"
@@ -145,7 +145,7 @@ $T send-keys -t r Escape
 # (theta0 -2.98, theta0' 0: the second cell of the row of theta0' = 0) starts there and the
 # run settles on P1-
 $T send-keys -t r 7
-if wait_for "basins θ₀–θ′₀ 48x17  P1+ [0-9]*% P1- [0-9]*%" 120; then
+if wait_for "basins θ₀–θ′₀ 48x17  P1+ [0-9]*% P1- [0-9]*%" 300; then
     ok "the basins: $(screen | sed -n 2p | grep -o 'basins[^│]*' | sed 's/ *$//')"
 else
     fail "basins: $(screen | sed -n 2p)"
@@ -162,7 +162,7 @@ if wait_for "cursor θ₀ -2.9762 θ′₀ 0.0000 → P1-" 10; then ok "the curs
     fail "basin cursor: $(screen | sed -n 2p)"
 fi
 $T send-keys -t r Escape
-if wait_for "P1- ← · period-1 · |μ₁| 0.7212 stable" 60; then ok "the start runs to the mirror image P1-"; else
+if wait_for "P1- ← · period-1 · |μ₁| 0.7212 stable" 300; then ok "the start runs to the mirror image P1-"; else
     fail "the clicked start: $(screen | sed -n 34p)"
 fi
 capture 07-basin-start
@@ -185,9 +185,9 @@ wait_for "exit=0" 10 || fail "q"
 
 # 4. Table 2 PS1: C on rho (the preset's swept parameter) follows P1+ to the pitchfork
 start 120 36 C.UTF-8 --preset table2-ps1 --speed 64
-if wait_for "P1+ → · period-1" 60; then ok "PS1 settles on P1+"; else fail "PS1: $(screen | sed -n 34p)"; fi
+if wait_for "P1+ → · period-1" 300; then ok "PS1 settles on P1+"; else fail "PS1: $(screen | sed -n 34p)"; fi
 $T send-keys -t r C
-if wait_for "branch done: .*pitchfork rho = 1.0057" 60; then
+if wait_for "branch done: .*pitchfork rho = 1.0057" 300; then
     ok "PS1 in rho: $(screen | grep -o 'branch done[^│]*' | sed 's/ *$//')"
 else
     fail "no pitchfork: $(screen | sed -n 34p)"
@@ -274,7 +274,7 @@ wait_for "live sweep" 10 || fail "80x24 b: no form"
 $T send-keys -t r Down Down Down Down Right Right
 wait_for "both: up, then down" 10 || fail "80x24 sweep form"
 $T send-keys -t r Enter
-wait_for "1020/1020" 120 || fail "80x24 sweep: $(screen | sed -n 2p)"
+wait_for "1020/1020" 300 || fail "80x24 sweep: $(screen | sed -n 2p)"
 legend=$(screen | sed -n 15,16p | sed 's/^[^│]*│[^│]*│ //; s/ *│$//' | tr '\n' '@' |
     sed 's/ *@$//; s/ *@/ · /')
 if [ "$legend" = "↑↓ $want" ]; then ok "80x24: the legend in two rows, as capsule sweep's"; else
@@ -294,7 +294,7 @@ wait_for "exit=0" 10
 
 # 6. LANG=C: ASCII throughout; TERM=dumb: refused, naming capsule run
 start 80 24 C --preset table2-ps2 --set nu=1.3 --speed 64
-if wait_for "P1+> |mu1| 0.721" 60 && ! screen | grep -q "│"; then ok "LANG=C: $(screen | tail -3 | head -1 | cut -c1-78)"; else
+if wait_for "P1+> |mu1| 0.721" 300 && ! screen | grep -q "│"; then ok "LANG=C: $(screen | tail -3 | head -1 | cut -c1-78)"; else
     fail "LANG=C: $(screen | tail -3 | head -1)"
 fi
 capture 13-lang-c

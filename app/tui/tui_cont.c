@@ -63,7 +63,8 @@ static void publish(tui_cont *w, const cont_result *r)
         if (copy_branch(&nb[keep + ok], &r->br[k], off) == 0)
             ok++;
     pthread_mutex_lock(&w->mx);
-    memcpy(nb, w->shown.br, keep * sizeof *nb);
+    if (keep) /* the first half's branches (none yet in the first half) */
+        memcpy(nb, w->shown.br, keep * sizeof *nb);
     free_branches(w->shown.br + keep, w->shown.nbr - keep);
     free(w->shown.br);
     w->shown.br = nb;
