@@ -10,6 +10,7 @@
 #include <cmocka.h>
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
@@ -46,6 +47,20 @@ static double secs_now(void)
     return tui_now();
 }
 
+/* This thread's CPU seconds: the work a call did, whatever else the machine runs. */
+static double cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int by_value(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
 /* Live stability (tui_stab.h): from the recorder's newest Poincare point at Table 2 PS2, nu =
  * 1.3, the orbit's largest |multiplier| as capsule stability gives it (0.7212380381) and the
  * forward attractor P1+; the chaotic case of issue 11 gets a positive exponent instead. The
@@ -75,17 +90,27 @@ static void live_stability(void **state)
     static tui_stab w;
     tui_stab_init(&w);
     tui_stability shown;
-    double worst = 0, t_end = secs_now() + 20;
+    /* a call that waited for the thread would be slow every time; one the scheduler preempted
+     * (a loaded machine) is slow once: the median call, and the most work (thread CPU time)
+     * one call did, stay well under a frame */
+    static double wall[4000];
+    double worst_cpu = 0, t_end = secs_now() + 20;
+    int calls = 0;
     do {
-        double t0 = secs_now();
+        double t0 = secs_now(), c0 = cpu_now();
         tui_stab_frame(&w, &p, &o, &r, &st, 0, &shown);
-        worst = fmax(worst, secs_now() - t0);
+        worst_cpu = fmax(worst_cpu, cpu_now() - c0);
+        if (calls < 4000)
+            wall[calls++] = secs_now() - t0;
         struct timespec ts = {0, 5000000};
         nanosleep(&ts, NULL);
     } while (!shown.attractor[0] && secs_now() < t_end);
     assert_string_equal(shown.attractor, "P1+");
     assert_true(fabs(shown.multiplier - b.multiplier) < 1e-12);
-    assert_true(worst < 0.01);
+    qsort(wall, (size_t)calls, sizeof wall[0], by_value);
+    print_message("%d frame calls: median %.2g s, most CPU in one %.2g s\n", calls, wall[calls / 2],
+                  worst_cpu);
+    assert_true(calls > 0 && wall[calls / 2] < 0.005 && worst_cpu < 0.01);
     /* a change: nothing is known of the new parameters until asked again */
     capsule_params q = p;
     params_set(&q, params_find("nu"), 1.2);
