@@ -171,14 +171,15 @@ asan:
 	  SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined" test
 
 # Fuzzing (libFuzzer from Debian's clang and libclang-rt): the preset reader with the round trip,
-# --set with the derived-value checks, the option parser, and what an MPI rank receives (the
-# hellos and the results of each engine, app/mpi/mpi_wire.c, which needs no MPI). The libraries
-# are built again with clang in build-fuzz; fuzz-run runs each harness FUZZ_TIME seconds from
-# the committed seeds in fuzz/corpus (new inputs go to build-fuzz/corpus, the committed ones
-# stay as they are); a basins rank's results are larger than the other inputs: 16 kB for mpi.
+# --set with the derived-value checks, the option parser, the grid axes NAME:FROM:TO:N, the
+# continuation options (capsule continue's prologue) and what an MPI rank receives (the hellos
+# and the results of each engine, app/mpi/mpi_wire.c, which needs no MPI). The libraries are
+# built again with clang in build-fuzz; fuzz-run runs each harness FUZZ_TIME seconds from the
+# committed seeds in fuzz/corpus (new inputs go to build-fuzz/corpus, the committed ones stay as
+# they are); a basins rank's results are larger than the other inputs: 16 kB for mpi.
 FUZZ_CC    ?= clang
 FUZZ_TIME  ?= 60
-FUZZ_NAMES := preset set opt mpi
+FUZZ_NAMES := preset set opt axis cont mpi
 FUZZ_BIN   := $(FUZZ_NAMES:%=build-fuzz/fuzz_%)
 FUZZ_LIBS  := $(foreach l,cmd tui report fig cli preset render core,build-fuzz/lib$(l).a)
 fuzz:
@@ -190,7 +191,7 @@ fuzz:
 FUZZ_LINK   = $(FUZZ_CC) -O1 -g -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra \
   $(WERROR) -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined $(ALL_INC) \
   $(APP_CFLAGS) $(RENDER_CFLAGS)
-build-fuzz/fuzz_%: fuzz/fuzz_%.c $(FUZZ_LIBS)
+build-fuzz/fuzz_%: fuzz/fuzz_%.c fuzz/fuzz_input.h $(FUZZ_LIBS)
 	$(FUZZ_LINK) $< $(FUZZ_LIBS) $(LIBS_ALL) -o $@
 build-fuzz/fuzz_mpi: fuzz/fuzz_mpi.c app/mpi/mpi_wire.c $(FUZZ_LIBS)
 	$(FUZZ_LINK) -Iapp/mpi $(filter %.c,$^) $(FUZZ_LIBS) $(LIBS_ALL) -o $@
