@@ -14,9 +14,9 @@ enum { PARSE_OK = 0, PARSE_ESYNTAX, PARSE_ENONFINITE, PARSE_ERANGE, PARSE_EUNDER
 /* Why PARSE_EUNDERFLOW, for messages. */
 #define PARSE_TINY "under 2.2e-308, the least normal double: read as 0 or losing digits"
 
-/* The whole text as a finite double (strtod): PARSE_OK, PARSE_ESYNTAX, PARSE_ENONFINITE, or
- * PARSE_EUNDERFLOW for a number that is not 0 but would be read as 0 or a subnormal (1e-400,
- * 1e-310). */
+/* The whole text as a finite decimal double (strtod, hexadecimal refused): PARSE_OK,
+ * PARSE_ESYNTAX, PARSE_ENONFINITE, or PARSE_EUNDERFLOW for a number that is not 0 but would be
+ * read as 0 or a subnormal (1e-400, 1e-310). */
 int parse_number(const char *text, double *v);
 /* The whole text as a base-10 long (strtol): PARSE_OK or PARSE_ESYNTAX (also on overflow). */
 int parse_whole(const char *text, long *v);

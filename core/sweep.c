@@ -225,8 +225,7 @@ static int item_unpack(void *user, size_t i, const unsigned char *buf, size_t le
     return CAP_OK;
 }
 
-/* Lay the points out (values and directions, nothing run). CAP_EINVAL / CAP_ENOMEM. */
-static int layout(const sweep_config *c, sweep_result *out)
+int sweep_layout(const sweep_config *c, sweep_result *out)
 {
     memset(out, 0, sizeof *out);
     if (c->steps < 1 || c->threads < 1 || c->direction < SWEEP_UP || c->direction > SWEEP_BOTH ||
@@ -271,7 +270,7 @@ static uint64_t config_hash(const capsule_params *base, const sweep_config *c)
 int sweep_run(const capsule_params *base, const sweep_config *c, sweep_result *out,
               runner_progress cb, void *user)
 {
-    int st = layout(c, out);
+    int st = sweep_layout(c, out);
     if (st != CAP_OK)
         return st;
     job j = {.base = base, .c = c, .r = out, .follow = c->ic == SWEEP_FOLLOW};

@@ -65,6 +65,9 @@ double sweep_value(double from, double to, int steps, int i);
 double sweep_value_spaced(double from, double to, int steps, int i, int spacing);
 /* Can from..to be spaced so (log: both > 0)? */
 int sweep_spacing_ok(double from, double to, int spacing);
+/* Lay the points out (values and directions, nothing run): what sweep_run starts from and
+ * what the explorer draws before any is done. CAP_EINVAL / CAP_ENOMEM. */
+int sweep_layout(const sweep_config *c, sweep_result *out);
 /*
  * Run the sweep on c->backend: in fresh mode every point is an item, in follow mode every pass
  * (up, down) is one, a chain whose points start from the previous point's final state (a

@@ -372,27 +372,33 @@ int cli_run_finish(cli_run *r)
         cli_error("%s", err);
         return -1;
     }
-    int many = r->task == CLI_TASK_SWEEP || r->task == CLI_TASK_BASINS;
-    if (r->task != CLI_TASK_TRAJ && !(r->given & CLI_GIVEN_TOL) && !(r->ps.tol > 0))
-        r->rc.opt.tol = r->task == CLI_TASK_SWEEP    ? CLI_SWEEP_TOL
-                        : r->task == CLI_TASK_BASINS ? CLI_BASINS_TOL
-                                                     : CLI_RUN_TOL;
+    cli_task_config(&r->rc, r->task, r->given, r->have_preset ? &r->ps : NULL, r->land);
+    return 0;
+}
+
+void cli_task_config(run_config *rc, int task, unsigned given, const preset *ps, int land)
+{
+    if (task == CLI_TASK_TRAJ)
+        return;
+    int many = task == CLI_TASK_SWEEP || task == CLI_TASK_BASINS;
+    if (!(given & CLI_GIVEN_TOL) && !(ps && ps->tol > 0))
+        rc->opt.tol = task == CLI_TASK_SWEEP    ? CLI_SWEEP_TOL
+                      : task == CLI_TASK_BASINS ? CLI_BASINS_TOL
+                                                : CLI_RUN_TOL;
     /* a preset's converge = no, or its transient = 0 (record from the initial state), fixes
      * the transient as --transient N does */
-    if (r->task != CLI_TASK_TRAJ && !(r->given & CLI_GIVEN_TRANSIENT) &&
-        !(r->have_preset && (r->ps.converge == 0 || r->ps.transient == 0))) {
-        r->rc.converge = 1;
+    if (!(given & CLI_GIVEN_TRANSIENT) && !(ps && (ps->converge == 0 || ps->transient == 0))) {
+        rc->converge = 1;
         char b[32]; /* 10 x tol, with the digits tol was given with (1e-10, not 9.99...e-11) */
-        snprintf(b, sizeof b, "%.12g", 10 * r->rc.opt.tol);
-        r->rc.conv_tol = strtod(b, NULL);
-        r->rc.from_cycle = many;
+        snprintf(b, sizeof b, "%.12g", 10 * rc->opt.tol);
+        rc->conv_tol = strtod(b, NULL);
+        rc->from_cycle = many;
         if (many) {
-            r->rc.coarse_tol = CLI_SWEEP_COARSE_TOL;
-            r->rc.cycle_tol = CLI_CYCLE_TOL * r->rc.opt.tol;
+            rc->coarse_tol = CLI_SWEEP_COARSE_TOL;
+            rc->cycle_tol = CLI_CYCLE_TOL * rc->opt.tol;
         }
-        r->rc.land = r->land >= 0 ? r->land : many;
+        rc->land = land >= 0 ? land : many;
     }
-    return 0;
 }
 
 int cli_run_work(const cli_run *r, double runs)
@@ -416,39 +422,53 @@ static void duration(double s, char *buf, size_t len)
         snprintf(buf, len, "longer than anyone can wait");
 }
 
-int cli_work_check(const cli_run *r, const capsule_params *p, double runs, double tau_span,
-                   double bytes)
+int cli_work_text(const sim_options *o, int no_work_limit, const capsule_params *p, double runs,
+                  double tau_span, double bytes, char *msg, size_t len)
 {
-    const sim_options *o = &r->rc.opt;
     if (!work_step_advances(p, o, tau_span)) {
         if (o->method && !o->method->adaptive)
-            cli_error("the step dt = %g is too small for tau up to %.6g, where tau's rounding is "
-                      "%.3g (it would not advance, or only by a few roundings): use a larger "
-                      "--dt or a shorter run",
-                      o->dt > 0 ? o->dt : params_period(p) / 1000, tau_span,
-                      work_tau_rounding(tau_span));
+            snprintf(msg, len,
+                     "the step dt = %g is too small for tau up to %.6g, where tau's rounding is "
+                     "%.3g (it would not advance, or only by a few roundings): use a larger "
+                     "--dt or a shorter run",
+                     o->dt > 0 ? o->dt : params_period(p) / 1000, tau_span,
+                     work_tau_rounding(tau_span));
         else
-            cli_error("the run ends at tau = %.3g (T = 2 pi/omega = %.3g), where tau's rounding "
-                      "%.3g is too coarse for the motion's steps: a larger omega or fewer periods",
-                      tau_span, params_period(p), work_tau_rounding(tau_span));
+            snprintf(msg, len,
+                     "the run ends at tau = %.3g (T = 2 pi/omega = %.3g), where tau's rounding "
+                     "%.3g is too coarse for the motion's steps: a larger omega or fewer periods",
+                     tau_span, params_period(p), work_tau_rounding(tau_span));
         return -1;
     }
-    if (r->no_work_limit)
+    if (no_work_limit)
         return 0;
     double evals = runs * work_estimate(p, o, tau_span);
     if (!(evals <= WORK_LIMIT_EVALS)) {
         char d[64];
         duration(evals / 1.5e7, d, sizeof d);
-        cli_error("this needs about %.2g rhs evaluations (%s on one core), far above the limit "
-                  "of %.0e: shorten it (--periods, --transient, --steps, a larger --dt or --tol) "
-                  "or give --no-work-limit",
-                  evals, d, WORK_LIMIT_EVALS);
+        snprintf(msg, len,
+                 "this needs about %.2g rhs evaluations (%s on one core), far above the limit "
+                 "of %.0e: shorten it (--periods, --transient, --steps, a larger --dt or --tol) "
+                 "or give --no-work-limit",
+                 evals, d, WORK_LIMIT_EVALS);
         return -1;
     }
     if (!(bytes <= CLI_MEMORY_LIMIT)) {
-        cli_error("this would hold about %.2g GB of results in memory, above the limit of %.0f "
-                  "GB: record fewer periods or values, or give --no-work-limit",
-                  bytes / 1e9, CLI_MEMORY_LIMIT / 1e9);
+        snprintf(msg, len,
+                 "this would hold about %.2g GB of results in memory, above the limit of %.0f "
+                 "GB: record fewer periods or values, or give --no-work-limit",
+                 bytes / 1e9, CLI_MEMORY_LIMIT / 1e9);
+        return -1;
+    }
+    return 0;
+}
+
+int cli_work_check(const cli_run *r, const capsule_params *p, double runs, double tau_span,
+                   double bytes)
+{
+    char msg[512];
+    if (cli_work_text(&r->rc.opt, r->no_work_limit, p, runs, tau_span, bytes, msg, sizeof msg)) {
+        cli_error("%s", msg);
         return -1;
     }
     return 0;
@@ -524,13 +544,28 @@ int cli_sweep_check(cli_run *r)
         }
     }
     r->sw.run = r->rc;
+    char msg[512];
+    if (cli_sweep_work_text(&r->p, &r->sw, r->no_work_limit, msg, sizeof msg)) {
+        cli_error("%s", msg);
+        return -1;
+    }
+    return 0;
+}
+
+int cli_sweep_work_text(const capsule_params *base, const sweep_config *sw, int no_work_limit,
+                        char *msg, size_t len)
+{
     /* the work at the costlier end, for every value (twice for both directions) */
-    double runs = (double)r->sw.steps * (r->sw.direction == SWEEP_BOTH ? 2 : 1);
-    double span = (r->rc.transient + (double)r->rc.periods);
+    double runs = (double)sw->steps * (sw->direction == SWEEP_BOTH ? 2 : 1);
+    double span = (sw->run.transient + (double)sw->run.periods);
+    double ends[2] = {sw->from, sw->to};
+    capsule_params q = *base;
     for (int k = 0; k < 2; k++) {
-        params_set(&q, r->sw.param, ends[k]);
-        double bytes = runs * (sizeof(sweep_point) + 8.0 * r->rc.periods);
-        if (cli_work_check(r, &q, runs, span * params_period(&q), bytes))
+        if (params_set(&q, sw->param, ends[k]) != CAP_OK)
+            continue; /* the caller checked the range */
+        double bytes = runs * (sizeof(sweep_point) + 8.0 * sw->run.periods);
+        if (cli_work_text(&sw->run.opt, no_work_limit, &q, runs, span * params_period(&q), bytes,
+                          msg, len))
             return -1;
     }
     return 0;

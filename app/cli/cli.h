@@ -100,6 +100,13 @@ int cli_sweep_check(cli_run *r);
  */
 int cli_run_finish(cli_run *r);
 
+/* The defaults of task for run options rc as parsed (the preset's and the command line's
+ * settings applied; given: CLI_GIVEN_* bits; ps: the preset, NULL without one): what
+ * cli_run_finish applies to a command's own task, and what the explorer (a CLI_TASK_TRAJ
+ * command) gives its sweeps, so they run as capsule sweep would with the same options; land:
+ * --land's 1 or 0, -1 for the task's default (sweeps and basins land by Newton's method). */
+void cli_task_config(run_config *rc, int task, unsigned given, const preset *ps, int land);
+
 /*
  * Refuse work that cannot finish or would take far too long: `runs` integrations of tau_span
  * each at parameters p (the worst end of a sweep or map) holding `bytes` of results. A step
@@ -109,6 +116,13 @@ int cli_run_finish(cli_run *r);
  */
 int cli_work_check(const cli_run *r, const capsule_params *p, double runs, double tau_span,
                    double bytes);
+/* cli_work_check's test with integration o, without printing: 0, or -1 with the sentence it
+ * prints in msg (the explorer shows it for a value it refuses). */
+int cli_work_text(const sim_options *o, int no_work_limit, const capsule_params *p, double runs,
+                  double tau_span, double bytes, char *msg, size_t len);
+/* The same for sweep sw from base (cli_sweep_check's: every value, both ends' cost). */
+int cli_sweep_work_text(const capsule_params *base, const sweep_config *sw, int no_work_limit,
+                        char *msg, size_t len);
 /* cli_work_check for `runs` runs of r's transient + periods at r's parameters. */
 int cli_run_work(const cli_run *r, double runs);
 #define CLI_MEMORY_LIMIT (2.0 * 1024 * 1024 * 1024)
@@ -204,6 +218,10 @@ int cli_csv_stream_close(cli_csv_stream *cs);
 /* Run r->sw with progress on stderr when it is a terminal (capsule sweep's engine); Ctrl-C
  * stops it with the values done so far (CAP_CANCELLED, the rest have done = 0). */
 int cli_sweep_run(const cli_run *r, sweep_result *out);
+/* Write the done points of sweep sw as CSV atomically, one row per value (what capsule sweep
+ * --csv writes): 0, or -1 with why in err ("cannot write: ...", "write failed: ..."). */
+int cli_sweep_csv_write(const char *path, const sweep_config *sw, const sweep_result *res,
+                        char *err, size_t errlen);
 /* Write a sweep as CSV atomically, one row per value; error printed. */
 int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *res);
 

@@ -57,6 +57,11 @@ typedef struct fig_given {
     const sweep_result *follow; /* fig_follow_sweep of the request: bifurcation --follow,
                                  * continuation */
     const cont_result *cont;    /* fig_cont_run of the request: continuation */
+    /* continuation, when given: how the given follow sweep was made (its legend's words;
+     * NULL: "following the attractor") and where the branches started (NULL: q->r.sw.from),
+     * for a sweep and branches made elsewhere (the explorer's) */
+    const char *follow_how;
+    const double *cont_start;
 } fig_given;
 
 /* A request, checked by the command against the kind's needs before the builder sees it. */

@@ -215,8 +215,10 @@ int fig_continuation(fig_request *q, fig_result *out)
         q->xscale == FIG_XSCALE_LOG || (q->xscale == FIG_XSCALE_AUTO && lo > 0 && hi >= 50 * lo);
     const char *sym = params_info((size_t)q->r.sw.param)->symbol;
     char lab1[96], lab2[96];
-    snprintf(lab1, sizeof lab1, "sweep following the attractor, increasing %s", sym);
-    snprintf(lab2, sizeof lab2, "sweep following the attractor, decreasing %s", sym);
+    const char *how =
+        q->given && q->given->follow_how ? q->given->follow_how : "following the attractor";
+    snprintf(lab1, sizeof lab1, "sweep %s, increasing %s", how, sym);
+    snprintf(lab2, sizeof lab2, "sweep %s, decreasing %s", how, sym);
     int bad = 0;
     for (int w = 0; w < 2; w++) {
         bad |= sweep_dots(w ? b : a, fol, 1, w, w ? NULL : lab1);
@@ -280,8 +282,9 @@ int fig_continuation(fig_request *q, fig_result *out)
     snprintf(cap2, sizeof cap2,
              "%s; continuation from %s = %g (the state after %s), %zu branch%s; sweeps: %d "
              "values each way, %s",
-             cap, params_info((size_t)q->r.sw.param)->symbol, q->r.sw.from, runs, res->nbr,
-             res->nbr == 1 ? "" : "es", q->r.sw.steps, runs);
+             cap, params_info((size_t)q->r.sw.param)->symbol,
+             q->given && q->given->cont_start ? *q->given->cont_start : q->r.sw.from, runs,
+             res->nbr, res->nbr == 1 ? "" : "es", q->r.sw.steps, runs);
     plot_caption(f, cap2);
     size_t nsp = 0;
     for (size_t k = 0; k < res->nbr; k++)

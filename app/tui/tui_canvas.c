@@ -60,6 +60,13 @@ void tui_canvas_set(tui_canvas *c, int px, int py, int layer)
 
 void tui_canvas_line(tui_canvas *c, int x0, int y0, int x1, int y1, int layer)
 {
+    tui_canvas_dashed(c, x0, y0, x1, y1, layer, 0, NULL);
+}
+
+void tui_canvas_dashed(tui_canvas *c, int x0, int y0, int x1, int y1, int layer, int dash,
+                       int *phase)
+{
+    int ph = phase ? *phase : 0;
     int dx = abs(x1 - x0), dy = -abs(y1 - y0);
     int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
     int err = dx + dy;
@@ -67,7 +74,8 @@ void tui_canvas_line(tui_canvas *c, int x0, int y0, int x1, int y1, int layer)
     if (dx > 8 * (2 * c->w + 4 * c->h) || -dy > 8 * (2 * c->w + 4 * c->h))
         return;
     for (;;) {
-        tui_canvas_set(c, x0, y0, layer);
+        if (!dash || ph++ % (2 * dash) < dash)
+            tui_canvas_set(c, x0, y0, layer);
         if (x0 == x1 && y0 == y1)
             break;
         int e2 = 2 * err;
@@ -80,6 +88,8 @@ void tui_canvas_line(tui_canvas *c, int x0, int y0, int x1, int y1, int layer)
             y0 += sy;
         }
     }
+    if (phase)
+        *phase = ph - 1; /* the end dot starts the next segment */
 }
 
 unsigned tui_canvas_cell(const tui_canvas *c, int cx, int cy, int *layer)
@@ -256,4 +266,16 @@ void tui_range_page(tui_range *r, double lo, double hi)
     r->lo = a;
     r->hi = a + width;
     r->valid = 1;
+}
+
+int tui_tick_labels_width(double lo, double hi, int max)
+{
+    double t[12];
+    int n = tui_nice_ticks(lo, hi, max > 12 ? 12 : max, t), w = 0;
+    for (int i = 0; i < n; i++) {
+        char lab[32];
+        tui_tick_label(lab, sizeof lab, t[i], hi - lo);
+        w = (int)strlen(lab) > w ? (int)strlen(lab) : w;
+    }
+    return w;
 }

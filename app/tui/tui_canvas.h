@@ -29,6 +29,10 @@ void tui_canvas_clear(tui_canvas *c);
 void tui_canvas_set(tui_canvas *c, int px, int py, int layer);
 /* A straight line of dots (Bresenham), clipped to the canvas. */
 void tui_canvas_line(tui_canvas *c, int x0, int y0, int x1, int y1, int layer);
+/* The same line dashed: dash dots on, dash off (0: solid), the pattern going on from *phase
+ * (NULL: from the start) and left there for the next segment of a polyline. */
+void tui_canvas_dashed(tui_canvas *c, int x0, int y0, int x1, int y1, int layer, int dash,
+                       int *phase);
 /* Dot bits of cell (cx, cy) in braille order (U+2800 + bits) and its highest layer. */
 unsigned tui_canvas_cell(const tui_canvas *c, int cx, int cy, int *layer);
 /* UTF-8 of the braille character with these dot bits (3 bytes + NUL). */
@@ -57,6 +61,8 @@ int tui_nice_ticks(double lo, double hi, int max, double *ticks);
 /* A tick's label: as many decimals as the axis's span needs (0.25, 1.5, 412), %e for very
  * large or small values. */
 void tui_tick_label(char *buf, size_t len, double v, double span);
+/* The widest label of the nice ticks (at most max) of [lo, hi]: the gutter a y axis needs. */
+int tui_tick_labels_width(double lo, double hi, int max);
 /* An axis range for data that drifts (X): a window about 2.5 times the data's span, a nice
  * width on nice quarters, that stays put while the data is inside and jumps when it leaves
  * (the data then at the end it came from), so the ticks do not slide. */

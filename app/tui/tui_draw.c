@@ -9,6 +9,7 @@
 #define _XOPEN_SOURCE_EXTENDED 1
 #include "analysis.h"
 #include "tui_clock.h"
+#include "tui_motion.h"
 #include "tui_draw.h"
 #include "tui_paint.h"
 #include "tui_panes.h"
@@ -198,6 +199,8 @@ static void draw_panel(explorer *ex)
         tui_fmt_short(st, sizeof st, tui_ui_step(u, u->sel), 8);
         if (e->kind == PK_CHOICE)
             snprintf(b, sizeof b, " %s: ", e->choices);
+        else if (u->step_log[u->sel])
+            snprintf(b, sizeof b, " step ×10^%s · ", st);
         else
             snprintf(b, sizeof b, " step %s · ", st);
         word_clip(e->help, r->w - tui_shown_width(ex, b), h, sizeof h);
@@ -206,100 +209,82 @@ static void draw_panel(explorer *ex)
     }
 }
 
-/* The stability slot of the status line (tui_stab.h fills ex->jobs.stab): the largest |Floquet
- * multiplier| of the orbit when a period is found, else the largest Lyapunov exponent; the
- * attractor's id and its direction of travel. Empty while nothing is known. */
-static void stability_piece(const explorer *ex, int compact, char *out, size_t len)
+/* piece padded on the right to `cols` display columns */
+static void pad_to(const explorer *ex, char *piece, size_t len, int cols)
 {
-    const tui_stability *b = &ex->jobs.stab;
-    out[0] = '\0';
-    char at[64] = "";
-    if (b->attractor[0])
-        snprintf(at, sizeof at, compact ? " %s%s" : " · %s %s", b->attractor,
-                 b->direction > 0   ? (ex->view.utf8 ? "→" : ">")
-                 : b->direction < 0 ? (ex->view.utf8 ? "←" : "<")
-                                    : (compact ? "" : "standing"));
-    const char *mu = ex->view.utf8 ? "|μ₁|" : "|mu1|", *la = ex->view.utf8 ? "λ₁" : "lambda1";
-    if (isfinite(b->multiplier))
-        snprintf(out, len, compact ? "%s %.3f%s%s" : "%s %.4f %s%s", mu, b->multiplier,
-                 compact ? "" : (b->multiplier < 1 ? "stable" : "unstable"), at);
-    else if (isfinite(b->lyapunov))
-        snprintf(out, len, compact ? "%s %+.3f%s" : "%s %+.4f%s", la, b->lyapunov,
-                 compact ? (b->chaotic ? " chaos" : "")
-                         : (b->chaotic ? " chaotic" : " (no period)"));
+    int w = tui_shown_width(ex, piece);
+    size_t n = strlen(piece);
+    while (w < cols && n + 1 < len) {
+        piece[n++] = ' ';
+        w++;
+    }
+    piece[n] = '\0';
 }
 
-/* Status text: pieces by priority, joined and cut to width. The detected period is "period-1
- * orbit" (the period elapsed count is the title's "cycle"). */
+/*
+ * Status text: the average progression, the stuck share, the motion (tui_motion.h: settling, or
+ * what it settled on), the method and the frame rate. The form depends on the width alone and
+ * every piece keeps a fixed width, so the line never switches between layouts as the numbers
+ * change (issue 23.8); pieces are dropped from the end when even the form is too wide.
+ */
 void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, size_t len)
 {
-    char piece[7][160];
+    /* the forms' widths: the average 46, 31 or 25 columns, the stuck share 12 or 10, the
+     * motion TUI_MOTION_WIDTH or _COMPACT, 3 between pieces; the method after them when it
+     * fits, the frame rate last */
+    int form = width >= 46 + 3 + 12 + 3 + TUI_MOTION_WIDTH + 15 ? 0
+               : width >= 31 + 3 + 12 + 3 + TUI_MOTION_WIDTH    ? 1
+                                                                : 2;
+    char piece[5][160];
     int np = 0;
-    if (st->n >= 1) {
-        snprintf(piece[np++], sizeof piece[0],
-                 "avg %+.5f l/period · %+.3f cm/period · %+.3f cm/s (%d T)", st->avg,
-                 analysis_cm_per_period(&ex->run.p, st->avg),
-                 analysis_velocity_cm_s(&ex->run.p, st->avg), st->n);
-        snprintf(piece[np++], sizeof piece[0], "stuck %5.1f%%", 100 * st->stick);
-    } else {
-        snprintf(piece[np++], sizeof piece[0], "avg —  (after the first whole period)");
-        snprintf(piece[np++], sizeof piece[0], "stuck   —");
+    const capsule_params *p = &ex->run.p;
+    double cms = st->n >= 1 ? analysis_velocity_cm_s(p, st->avg) : NAN;
+    double cmT = st->n >= 1 ? analysis_cm_per_period(p, st->avg) : NAN;
+    const char *dash = ex->view.utf8 ? "—" : "-";
+    char a[40], b[40], c[40];
+    tui_fmt_fixed(a, sizeof a, st->avg, 9, 5);
+    tui_fmt_fixed(b, sizeof b, cmT, 7, 3);
+    tui_fmt_fixed(c, sizeof c, cms, 7, 3);
+    if (st->n < 1) {
+        snprintf(a, sizeof a, "%9s", dash);
+        snprintf(b, sizeof b, "%7s", dash);
+        snprintf(c, sizeof c, "%7s", dash);
     }
-    if (st->period > 0)
-        snprintf(piece[np++], sizeof piece[0], "period-%d orbit", st->period);
-    else if (st->period == 0)
-        snprintf(piece[np++], sizeof piece[0], "no period ≤ %d", ANALYSIS_MAX_PERIOD);
+    if (form == 0)
+        snprintf(piece[np++], sizeof piece[0], "avg %s l/T · %s cm/T · %s cm/s", a, b, c);
+    else if (form == 1)
+        snprintf(piece[np++], sizeof piece[0], "avg %s l/T · %s cm/s", a, c);
     else
-        snprintf(piece[np++], sizeof piece[0], "period …");
-    stability_piece(ex, 0, piece[np], sizeof piece[0]);
-    if (piece[np][0])
-        np++;
-    snprintf(piece[np++], sizeof piece[0], "%s", ex->run.method);
-    snprintf(piece[np++], sizeof piece[0], "%3.0f fps", ex->run.fps);
-    /* All pieces; a medium form; the compact one, dropping pieces from the end. */
-    for (int pass = 0; pass < 3; pass++) {
-        if (pass == 1 && st->n >= 1) {
-            snprintf(piece[0], sizeof piece[0], "avg %+.5f l/T · %+.3f cm/T · %+.3f cm/s", st->avg,
-                     analysis_cm_per_period(&ex->run.p, st->avg),
-                     analysis_velocity_cm_s(&ex->run.p, st->avg));
-            snprintf(piece[1], sizeof piece[0], "stuck %4.1f%%", 100 * st->stick);
+        snprintf(piece[np++], sizeof piece[0], "avg %s %scm/s", a, c);
+    if (st->n >= 1)
+        snprintf(piece[np++], sizeof piece[0], form < 2 ? "stuck %5.1f%%" : "stuck %3.0f%%",
+                 100 * st->stick);
+    else
+        snprintf(piece[np++], sizeof piece[0], form < 2 ? "stuck %5s " : "stuck %3s ", dash);
+    tui_motion_text(&ex->jobs.motion, form == 2, ex->view.utf8, piece[np], sizeof piece[0]);
+    pad_to(ex, piece[np++], sizeof piece[0], form == 2 ? TUI_MOTION_COMPACT : TUI_MOTION_WIDTH);
+    snprintf(piece[np++], sizeof piece[0], "%s",
+             form < 2             ? ex->run.method
+             : ex->run.opt.method ? ex->run.opt.method->name
+                                  : "dop853");
+    if (form == 0)
+        snprintf(piece[np++], sizeof piece[0], "%3.0f fps", ex->run.fps);
+    char buf[1024] = "";
+    size_t used = 0;
+    for (int i = 0; i < np; i++) {
+        const char *sep = i ? " │ " : "";
+        size_t ls = strlen(sep), lp = strlen(piece[i]);
+        if (used + ls + lp >= sizeof buf)
+            break;
+        memcpy(buf + used, sep, ls);
+        memcpy(buf + used + ls, piece[i], lp + 1);
+        if (i >= 3 && tui_shown_width(ex, buf) > width) {
+            buf[used] = '\0'; /* the method, the frame rate: only when they fit */
+            break;
         }
-        if (pass == 2) {
-            /* The compact form, for 80 columns. */
-            int k = 0;
-            if (st->n >= 1) {
-                snprintf(piece[k++], sizeof piece[0], "avg %+.5f l/T %+.3f cm/s", st->avg,
-                         analysis_velocity_cm_s(&ex->run.p, st->avg));
-                snprintf(piece[k++], sizeof piece[0], "stuck %3.0f%%", 100 * st->stick);
-            } else {
-                k = 2;
-            }
-            if (st->period > 0)
-                snprintf(piece[k++], sizeof piece[0], "period-%d", st->period);
-            else
-                snprintf(piece[k++], sizeof piece[0], "%s",
-                         st->period == 0 ? "no period" : "period …");
-            stability_piece(ex, 1, piece[k], sizeof piece[0]);
-            if (piece[k][0])
-                k++;
-            snprintf(piece[k++], sizeof piece[0], "%s",
-                     ex->run.opt.method ? ex->run.opt.method->name : "dop853");
-            snprintf(piece[k++], sizeof piece[0], "%.0ffps", ex->run.fps);
-            np = k;
-        }
-        for (int keep = np; keep >= (pass < 2 ? np - 1 : 1); keep--) {
-            char buf[1024] = "";
-            for (int i = 0; i < keep; i++) {
-                if (i)
-                    strcat(buf, " │ ");
-                strcat(buf, piece[i]);
-            }
-            if (tui_shown_width(ex, buf) <= width || keep == 1) {
-                snprintf(out, len, " %s", buf);
-                return;
-            }
-        }
+        used += ls + lp;
     }
+    snprintf(out, len, " %s", buf);
 }
 
 static void draw_status(explorer *ex, const tui_stats *st)
@@ -365,19 +350,44 @@ static void draw_line(explorer *ex, int row, int col, int maxw, const char *labe
     tui_put(ex, row, x + 1, end - x - 1, dim, hint);
 }
 
+/* The find prompt's hint: the parameter that matches so far. */
+static void find_hint(const explorer *ex, char *b, size_t len)
+{
+    const tui_ui *u = &ex->view.ui;
+    if (u->find_hit < 0) {
+        snprintf(b, len, u->pl.len ? "no match · Esc" : "a name, a symbol or a word of its help");
+        return;
+    }
+    const param_info *e = params_info((size_t)u->rows[u->find_hit].param);
+    snprintf(b, len, "→ %s %s: %s · ⏎ selects", ex->view.utf8 ? e->symbol : e->ascii, e->name,
+             e->help);
+}
+
 static void draw_keys(explorer *ex)
 {
     const tui_rect *r = &ex->view.L.keys;
     tui_ui *u = &ex->view.ui;
-    if (u->prompt == 2) {
-        char b[256];
-        snprintf(b, sizeof b, " %s exists: overwrite it? y / n", u->pname);
+    if (u->prompt == TPR_OVERWRITE || u->prompt == TPR_EXPORT_OVER) {
+        char b[400];
+        snprintf(b, sizeof b, " %s exists: overwrite it? y / n",
+                 u->prompt == TPR_OVERWRITE ? u->pname : u->epath);
         tui_put(ex, r->y, r->x, r->w, A_BOLD, b);
         return;
     }
-    if (u->prompt) {
+    if (u->prompt == TPR_SAVE) {
         draw_line(ex, r->y, r->x, r->w, " save preset as: ", &u->pl,
                   "a name (your presets) or a path · ⏎ saves · Esc cancels");
+        return;
+    }
+    if (u->prompt == TPR_EXPORT) {
+        draw_line(ex, r->y, r->x, r->w, " export as: ", &u->pl,
+                  ".png .svg .pdf: the view · .csv: the sweep · ⏎ · Esc");
+        return;
+    }
+    if (u->prompt == TPR_FIND) {
+        char h[300];
+        find_hint(ex, h, sizeof h);
+        draw_line(ex, r->y, r->x, r->w, " find parameter: ", &u->pl, h);
         return;
     }
     if (u->editing) {
@@ -418,19 +428,40 @@ static void draw_help(explorer *ex)
         tui_put(ex, y0 + 1 + i, x0 + 2, w - 4, i == 0 ? a : A_NORMAL, lines[i]);
 }
 
+/* A form's box of w x h over the plot pane (narrower on a small screen): its top left. */
+static void form_box(explorer *ex, int w, int h, const char *title, int *x0, int *y0)
+{
+    if (w > ex->view.L.cols - 4)
+        w = ex->view.L.cols - 4;
+    *x0 = ex->view.L.plot.x + (ex->view.L.plot.w - w) / 2;
+    *y0 = ex->view.L.plot.y + 1;
+    if (*x0 < 1)
+        *x0 = 1;
+    if (*x0 + w > ex->view.L.cols - 1)
+        *x0 = ex->view.L.cols - 1 - w;
+    draw_box(ex, *x0, *y0, w, h, title);
+}
+
+/* A form's text field at (y, x), w columns: reverse while all selected, else the cursor. */
+static void form_field(explorer *ex, int y, int x, int w, int sel, const tui_line *l)
+{
+    if (sel && l->selected) {
+        tui_put(ex, y, x, w, A_REVERSE, l->text);
+    } else if (sel) {
+        tui_put(ex, y, x, w, A_BOLD, l->text);
+        char cch[2] = {l->cur < l->len ? l->text[l->cur] : ' ', 0};
+        tui_put(ex, y, x + l->cur, 1, A_REVERSE, cch);
+    } else {
+        tui_put(ex, y, x, w, A_NORMAL, l->text);
+    }
+}
+
 /* The sweep's set-up form (tui_form.h), over the plot pane. */
 static void draw_form(explorer *ex)
 {
     const tui_form *f = &ex->view.ui.form;
-    int w = 58, h = TF_COUNT + 4;
-    if (w > ex->view.L.cols - 4)
-        w = ex->view.L.cols - 4;
-    int x0 = ex->view.L.plot.x + (ex->view.L.plot.w - w) / 2, y0 = ex->view.L.plot.y + 1;
-    if (x0 < 1)
-        x0 = 1;
-    if (x0 + w > ex->view.L.cols - 1)
-        x0 = ex->view.L.cols - 1 - w;
-    draw_box(ex, x0, y0, w, h, " live sweep ");
+    int w = 58 > ex->view.L.cols - 4 ? ex->view.L.cols - 4 : 58, h = TF_COUNT + 4, x0, y0;
+    form_box(ex, w, h, " live sweep ", &x0, &y0);
     const param_info *e = params_info((size_t)f->param);
     static const char *const names[TF_COUNT] = {"parameter", "from",      "to",
                                                 "steps",     "direction", "initial state"};
@@ -447,14 +478,7 @@ static void draw_form(explorer *ex)
                             : k == TF_STEPS ? &f->steps
                                             : NULL;
         if (l) {
-            if (sel && l->selected)
-                tui_put(ex, y, vx, vw, A_REVERSE, l->text);
-            else if (sel) {
-                tui_put(ex, y, vx, vw, A_BOLD, l->text);
-                char cch[2] = {l->cur < l->len ? l->text[l->cur] : ' ', 0};
-                tui_put(ex, y, vx + l->cur, 1, A_REVERSE, cch);
-            } else
-                tui_put(ex, y, vx, vw, A_NORMAL, l->text);
+            form_field(ex, y, vx, vw, sel, l);
             if (k == TF_STEPS)
                 tui_put(ex, y, vx + l->len + 2, vw - l->len - 2, dim, "values per pass");
             continue;
@@ -477,6 +501,39 @@ static void draw_form(explorer *ex)
             "↑↓ field · ←→ choose · type a number · ⏎ runs · Esc");
 }
 
+/* The settings form (tui_setform.h), over the plot pane. */
+static void draw_setform(explorer *ex)
+{
+    const tui_setform *f = &ex->view.ui.setf;
+    int w = 60 > ex->view.L.cols - 4 ? ex->view.L.cols - 4 : 60, h = TS_COUNT + 4, x0, y0;
+    form_box(ex, w, h, " settings ", &x0, &y0);
+    static const char *const names[TS_COUNT] = {"method", "tolerance", "step dt", "transient",
+                                                "periods"};
+    static const char *const hints[TS_COUNT] = {"", "adaptive methods", "fixed-step methods",
+                                                "per swept value; auto: until converged",
+                                                "recorded per swept value"};
+    attr_t dim = tui_attr(ex, CP_DIM, 0);
+    const stepper_type *m = stepper_at((size_t)f->method);
+    for (int k = 0; k < TS_COUNT; k++) {
+        int y = y0 + 1 + k, sel = k == f->field;
+        char lab[32];
+        snprintf(lab, sizeof lab, "%s%-12s", sel ? (ex->view.utf8 ? "▸" : ">") : " ", names[k]);
+        tui_put(ex, y, x0 + 2, 14, sel ? A_BOLD : A_NORMAL, lab);
+        int vx = x0 + 16, vw = w - 18;
+        const tui_line *l = tui_setform_line(f, k);
+        if (!l) {
+            char v[96];
+            snprintf(v, sizeof v, "%s%s%s", sel ? "‹ " : "", m->name, sel ? " ›" : "");
+            tui_put(ex, y, vx, vw, sel ? A_BOLD : A_NORMAL, v);
+            continue;
+        }
+        form_field(ex, y, vx, vw, sel, l);
+        tui_put(ex, y, vx + l->len + 2, vw - l->len - 2, dim, hints[k]);
+    }
+    tui_put(ex, y0 + h - 2, x0 + 2, w - 4, dim,
+            "↑↓ field · ←→ method · ⏎ applies (the run restarts) · Esc");
+}
+
 void tui_draw(explorer *ex)
 {
     erase();
@@ -494,12 +551,17 @@ void tui_draw(explorer *ex)
     tui_record_stats(&ex->run.rec, &st);
     draw_frame(ex, &st);
     draw_panel(ex);
-    if (ex->view.ui.sweeping && ex->jobs.sweep_live)
+    int sweep = ex->view.ui.plot == TP_SWEEP;
+    if (sweep)
         tui_draw_sweep(ex);
+    else if (ex->view.ui.plot == TP_BASINS)
+        tui_draw_basins(ex);
+    else if (ex->view.ui.plot == TP_POINCARE)
+        tui_draw_strobe(ex);
     else
         tui_draw_phase(ex, &st);
     tui_draw_capsule(ex);
-    if (ex->view.ui.sweeping && ex->jobs.sweep_live)
+    if (sweep)
         tui_draw_sweep_progress(ex);
     else if (ex->view.ui.timeplot == 2)
         tui_draw_strip(ex);
@@ -509,6 +571,8 @@ void tui_draw(explorer *ex)
     draw_keys(ex);
     if (ex->view.ui.form.open)
         draw_form(ex);
+    if (ex->view.ui.setf.open)
+        draw_setform(ex);
     if (ex->view.ui.help)
         draw_help(ex);
     refresh();
@@ -536,4 +600,10 @@ void tui_init_colors(explorer *ex)
     init_pair(CP_SWEEP, fg, bg);
     init_pair(CP_BALL, rich ? 32 : COLOR_CYAN, bg);
     init_pair(CP_TITLE, fg, bg);
+    /* the attractors' colours (tui_colour.h): Okabe-Ito, the nearest of the 8 basic ones */
+    static const short rich_c[TC_COUNT] = {25, 166, 36, 74, 214, 175, 246, 240};
+    static const short basic[TC_COUNT] = {COLOR_BLUE,   COLOR_RED,     COLOR_GREEN, COLOR_CYAN,
+                                          COLOR_YELLOW, COLOR_MAGENTA, COLOR_WHITE, COLOR_WHITE};
+    for (int k = 0; k < TC_COUNT; k++)
+        init_pair((short)(CP_ATTR + k), rich ? rich_c[k] : basic[k], bg);
 }
