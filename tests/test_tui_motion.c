@@ -196,9 +196,47 @@ static void chaotic_and_sign(void **state)
     }
 }
 
+/* The status line's power and cost of transport (issue 25: the explorer's status): once the run
+ * has settled, the record's account of its last whole period is capsule run's energy per period
+ * of the steady state (Table 1 PS1 at nu = 1.3: 0.414 W, COT 3.78), and there is none before a
+ * whole period since the start. */
+static void energy_of_the_last_period(void **state)
+{
+    (void)state;
+    capsule_params p;
+    params_default(&p);
+    set(&p, "nu", 1.3);
+    static tui_record r;
+    sim *s;
+    tui_stats st;
+    int at = settle(&p, 1, &r, &s, &st);
+    (void)at;
+    assert_false(st.energy.valid); /* one period closed: it may be part of one after a change */
+    sim_free(s);
+    settle(&p, 150, &r, &s, &st);
+    assert_true(st.energy.valid && st.energy.periods == 1);
+    run_config rc;
+    analysis_config_default(&rc);
+    rc.converge = 1;
+    rc.conv_tol = r.conv_tol;
+    rc.samples = 0;
+    rc.periods = 1;
+    steady_summary sum;
+    assert_int_equal(analysis_run(&p, &rc, NULL, &sum, NULL), CAP_OK);
+    assert_true(sum.energy.valid);
+    print_message("record: %.10g W, COT %.10g; capsule run: %.10g W, COT %.10g\n",
+                  st.energy.power_W, st.energy.cost, sum.energy.power_W, sum.energy.cost);
+    assert_true(fabs(st.energy.W_in - sum.energy.W_in) < 1e-7 * sum.energy.W_in);
+    assert_true(fabs(st.energy.W_fric - sum.energy.W_fric) < 1e-7 * sum.energy.W_in);
+    assert_true(fabs(st.energy.cost - sum.energy.cost) < 1e-6 * sum.energy.cost);
+    analysis_summary_free(&sum);
+    sim_free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(energy_of_the_last_period),
         cmocka_unit_test(settling_then_settled),
         cmocka_unit_test(chaotic_and_sign),
     };

@@ -8,6 +8,7 @@
  */
 #define _XOPEN_SOURCE_EXTENDED 1
 #include "analysis.h"
+#include "cli_energy.h"
 #include "tui_clock.h"
 #include "tui_motion.h"
 #include "tui_draw.h"
@@ -221,21 +222,24 @@ static void pad_to(const explorer *ex, char *piece, size_t len, int cols)
     piece[n] = '\0';
 }
 
+#define TUI_ENERGY_WIDTH 20 /* "0.415 W · COT 3.78", padded */
+
 /*
  * Status text: the average progression, the stuck share, the motion (tui_motion.h: settling, or
- * what it settled on), the method and the frame rate. The form depends on the width alone and
+ * what it settled on), the input power and cost of transport of the last whole period, the
+ * method and the frame rate. The form depends on the width alone and
  * every piece keeps a fixed width, so the line never switches between layouts as the numbers
  * change (issue 23.8); pieces are dropped from the end when even the form is too wide.
  */
 void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, size_t len)
 {
     /* the forms' widths: the average 46, 31 or 25 columns, the stuck share 12 or 10, the
-     * motion TUI_MOTION_WIDTH or _COMPACT, 3 between pieces; the method after them when it
-     * fits, the frame rate last */
-    int form = width >= 46 + 3 + 12 + 3 + TUI_MOTION_WIDTH + 15 ? 0
-               : width >= 31 + 3 + 12 + 3 + TUI_MOTION_WIDTH    ? 1
-                                                                : 2;
-    char piece[5][160];
+     * motion TUI_MOTION_WIDTH or _COMPACT, 3 between pieces; the power and cost of transport,
+     * the method after them when they fit, the frame rate last */
+    int form = width >= 46 + 3 + 12 + 3 + TUI_MOTION_WIDTH + 3 + TUI_ENERGY_WIDTH + 1 ? 0
+               : width >= 31 + 3 + 12 + 3 + TUI_MOTION_WIDTH                          ? 1
+                                                                                      : 2;
+    char piece[6][160];
     int np = 0;
     const capsule_params *p = &ex->run.p;
     double cms = st->n >= 1 ? analysis_velocity_cm_s(p, st->avg) : NAN;
@@ -263,6 +267,12 @@ void tui_status_text(explorer *ex, const tui_stats *st, int width, char *out, si
         snprintf(piece[np++], sizeof piece[0], form < 2 ? "stuck %5s " : "stuck %3s ", dash);
     tui_motion_text(&ex->jobs.motion, form == 2, ex->view.utf8, piece[np], sizeof piece[0]);
     pad_to(ex, piece[np++], sizeof piece[0], form == 2 ? TUI_MOTION_COMPACT : TUI_MOTION_WIDTH);
+    /* the last whole period's energy (core/energy.c), as capsule run's power and cost line */
+    if (st->energy.valid)
+        cli_energy_brief(piece[np], sizeof piece[0], &st->energy, ex->view.utf8);
+    else
+        snprintf(piece[np], sizeof piece[0], "%s W %s COT", dash, dash);
+    pad_to(ex, piece[np++], sizeof piece[0], TUI_ENERGY_WIDTH);
     snprintf(piece[np++], sizeof piece[0], "%s",
              form < 2             ? ex->run.method
              : ex->run.opt.method ? ex->run.opt.method->name

@@ -49,6 +49,9 @@ static void judge(tui_record *r)
  * motion's). */
 static void settle_reset(tui_record *r)
 {
+    energy_init(&r->en);
+    r->last.valid = 0;
+    r->en_n = 0;
     converge_init(&r->cv, r->conv_tol > 0 ? r->conv_tol : ANALYSIS_CONV_TOL, ANALYSIS_MAX_PERIOD);
     r->cycle = 0;
     r->gave_up = 0;
@@ -135,6 +138,7 @@ void tui_record_retime(tui_record *r, const capsule_params *p, double tau)
 int tui_record_on_step(void *user, const sim *s, double t0, double t1)
 {
     tui_record *r = user;
+    r->en_n += energy_period_step(&r->en, s, t0, t1, &r->last);
     return observe_on_step(&r->obs, s, t0, t1);
 }
 
@@ -190,6 +194,8 @@ void tui_record_stats(const tui_record *r, tui_stats *st)
             s += pc_stick_back(r, (size_t)k);
         st->stick = s / (n * r->T);
     }
+    st->energy = r->last;
+    st->energy.valid = r->last.valid && r->en_n >= 2; /* a whole period, not the change's part */
     settled(r, st);
     if (st->settling)
         return;

@@ -12,6 +12,7 @@
 #include <stddef.h>
 
 #include "converge.h"
+#include "energy.h"
 #include "observe.h"
 #include "params.h"
 #include "sim.h"
@@ -37,8 +38,11 @@ typedef struct tui_record {
     converge cv;
     double conv_tol;
     int settle_min, settle_max;
-    int cycle;   /* the cycle it converged to since the change (kept once found), 0: not yet */
-    int gave_up; /* the test gave up (kept until the next change) */
+    int cycle;     /* the cycle it converged to since the change (kept once found), 0: not yet */
+    int gave_up;   /* the test gave up (kept until the next change) */
+    energy_acc en; /* the energy integrals of the period under way (core/energy.c) */
+    energy_period last; /* the last period's account since the change (valid 0: none) */
+    int en_n;           /* periods closed since the change: the first may be part of one */
 } tui_record;
 
 typedef struct tui_stats {
@@ -54,12 +58,13 @@ typedef struct tui_stats {
      * names the period of a converged cycle: a 7-cycle of a period-1 orbit is period 1); 0:
      * none or still settling */
     int least;
-    int settling;    /* 1: the convergence test has not decided yet */
-    int converged;   /* 1: period is a converged cycle */
-    double residual; /* its estimated distance to the cycle (converge.h; NAN: no estimate) */
-    double q;        /* the contraction per cycle of that estimate (NAN: none) */
-    double eta;      /* periods it still expects to need (HUGE_VAL: nothing contracts) */
-    long since;      /* Poincare points since the change */
+    int settling;         /* 1: the convergence test has not decided yet */
+    int converged;        /* 1: period is a converged cycle */
+    double residual;      /* its estimated distance to the cycle (converge.h; NAN: no estimate) */
+    double q;             /* the contraction per cycle of that estimate (NAN: none) */
+    double eta;           /* periods it still expects to need (HUGE_VAL: nothing contracts) */
+    long since;           /* Poincare points since the change */
+    energy_period energy; /* the last whole period's energy account (valid 0: none yet) */
 } tui_stats;
 
 /* Start afresh at (tau, y) in `phase` (tau should be a multiple of T, as after a reset). */
