@@ -1,5 +1,5 @@
 # capsule: one plain Makefile. Flags per back end come from pkg-config.
-# Targets: all run test bench asan fuzz fuzz-run valgrind install uninstall clean deps
+# Targets: all lib run test bench asan fuzz fuzz-run valgrind install uninstall clean deps
 CC      ?= cc
 BUILD   ?= build
 PREFIX  ?= /usr/local
@@ -43,11 +43,12 @@ endif
 # scripts/layers.sh links each layer's archive with only the layers below it, so a call upward
 # fails `make` at link level too. app/cmd holds the commands, main and the command table;
 # app/mpi is build/capsule-mpi's alone (make mpi).
-LAYERS      := core render preset cli fig report tui cmd
+LAYERS      := core render preset cli lib fig report tui cmd
 DIR_core    := core
 DIR_render  := render
 DIR_preset  := app/preset
 DIR_cli     := app/cli
+DIR_lib     := lib
 DIR_fig     := app/fig
 DIR_report  := app/report
 DIR_tui     := app/tui
@@ -56,6 +57,7 @@ BELOW_core   :=
 BELOW_render := core
 BELOW_preset := render core
 BELOW_cli    := preset render core
+BELOW_lib    := cli preset render core
 BELOW_fig    := cli preset render core
 BELOW_report := fig cli preset render core
 BELOW_tui    := fig cli preset render core
@@ -85,7 +87,7 @@ LIBS_ALL    = $(APP_LIBS) $(RENDER_LIBS) -lpthread -lm
 # into every binary, for runs that do not see LSAN_OPTIONS (the e2e test's env -i).
 SAN_OBJ    := $(if $(SAN),$(BUILD)/tests/lsan_hook.o)
 
-.PHONY: all run test unit golden e2e bench asan fuzz fuzz-run valgrind install uninstall clean deps mpi layers FORCE
+.PHONY: all lib run test unit golden e2e bench asan fuzz fuzz-run valgrind install uninstall clean deps mpi layers FORCE
 all: $(BUILD)/.deps $(BUILD)/capsule $(BUILD)/capsule.1 $(BUILD)/layers.ok
 
 $(BUILD)/.deps: scripts/deps.sh
@@ -95,17 +97,56 @@ $(BUILD)/.deps: scripts/deps.sh
 deps:
 	@scripts/deps.sh
 
-# one compile rule and one archive per layer
+# one compile rule and one archive per layer; the library's layers (PIC_LAYERS) also compiled
+# position-independent with hidden symbols into $(BUILD)/pic, without the sanitizers (a program
+# or Python loading libcapsule.so has no sanitizer runtime)
+LAYER_FLAGS = $(call INC_OF,$(1)) $(if $(filter core,$(1)),,$(if $(filter render,$(1)),$(RENDER_CFLAGS),$(APP_CFLAGS) $(RENDER_CFLAGS)))
+PIC_CFLAGS  = $(filter-out -fsanitize%,$(CFLAGS)) -fPIC -fvisibility=hidden
 define LAYER_RULES
 $(BUILD)/$(DIR_$(1))/%.o: $(DIR_$(1))/%.c | $(BUILD)/.deps
 	@mkdir -p $$(dir $$@)
-	$$(CC) $$(CFLAGS) $(call INC_OF,$(1)) $$(if $$(filter core,$(1)),,$$(if $$(filter render,$(1)),$$(RENDER_CFLAGS),$$(APP_CFLAGS) $$(RENDER_CFLAGS))) -MMD -MP -c $$< -o $$@
+	$$(CC) $$(CFLAGS) $$(call LAYER_FLAGS,$(1)) -MMD -MP -c $$< -o $$@
+$(BUILD)/pic/$(DIR_$(1))/%.o: $(DIR_$(1))/%.c | $(BUILD)/.deps
+	@mkdir -p $$(dir $$@)
+	$$(CC) $$(PIC_CFLAGS) $$(call LAYER_FLAGS,$(1)) -MMD -MP -c $$< -o $$@
 $(call LIB_OF,$(1)): $(call LAYER_OBJ,$(1)) $(DIR_$(1))
 	@rm -f $$@
 	ar rcs $$@ $$(filter %.o,$$^)
+$(BUILD)/pic/lib$(1).a: $(patsubst %.c,$(BUILD)/pic/%.o,$(call SRC_OF,$(1)))
+	@rm -f $$@
+	ar rcs $$@ $$^
 endef
 $(foreach l,$(LAYERS),$(eval $(call LAYER_RULES,$(l))))
-$(BUILD)/app/preset/preset.o $(BUILD)/app/cmd/manpage.o: CFLAGS += -DPRESET_DIR='"$(PREFIX)/share/capsule/presets"'
+$(BUILD)/app/preset/preset.o $(BUILD)/pic/app/preset/preset.o $(BUILD)/app/cmd/manpage.o: CFLAGS += -DPRESET_DIR='"$(PREFIX)/share/capsule/presets"'
+
+# libcapsule (include/capsule/capsule.h, lib/): the layers below it linked into one object whose
+# only global symbols are the public API (ld -r pulls what lib/ uses from the PIC archives,
+# objcopy makes the hidden symbols local), then the shared library with its SONAME (the major
+# version) and the static archive, both of that object, and capsule.pc for pkg-config.
+LIB_VERSION := $(shell tr -d ' \n' <VERSION)
+LIB_MAJOR   := $(firstword $(subst ., ,$(LIB_VERSION)))
+LIB_SO      := libcapsule.so.$(LIB_VERSION)
+PIC_LIBS    := $(foreach l,cli preset render core,$(BUILD)/pic/lib$(l).a)
+LIB_SRC     := $(call SRC_OF,lib)
+$(BUILD)/lib/%.o $(BUILD)/pic/lib/%.o: CFLAGS += -Iinclude -DCAPSULE_LIB_VERSION='"$(LIB_VERSION)"'
+$(BUILD)/pic/capsule.o: $(LIB_SRC:%.c=$(BUILD)/pic/%.o) $(PIC_LIBS)
+	$(CC) -r -nostdlib -o $@.tmp $^
+	objcopy --localize-hidden $@.tmp $@ && rm -f $@.tmp
+$(BUILD)/$(LIB_SO): $(BUILD)/pic/capsule.o
+	$(CC) -shared -Wl,-soname,libcapsule.so.$(LIB_MAJOR) -Wl,-z,defs -o $@ $< -Wl,--as-needed \
+	  $(filter-out -fsanitize%,$(LDFLAGS)) $(LIBS_ALL)
+	ln -sf $(LIB_SO) $(BUILD)/libcapsule.so.$(LIB_MAJOR)
+	ln -sf $(LIB_SO) $(BUILD)/libcapsule.so
+$(BUILD)/libcapsule.a: $(BUILD)/pic/capsule.o
+	@rm -f $@
+	ar rcs $@ $<
+# Requires.private: the libraries the object uses (readelf on the shared library)
+$(BUILD)/capsule.pc: scripts/capsule.pc.in $(BUILD)/$(LIB_SO) Makefile
+	@req=""; for m in cairo inih; do \
+	  readelf -d $(BUILD)/$(LIB_SO) | grep -q "NEEDED.*lib$$m" && req="$$req $$m"; done; \
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(LIB_VERSION)|' -e "s|@REQUIRES@|$$req|" \
+	  scripts/capsule.pc.in >$@
+lib: $(BUILD)/$(LIB_SO) $(BUILD)/libcapsule.a $(BUILD)/capsule.pc
 
 # The layering, checked on every build: includes (scripts/layers.sh reads them) and links (each
 # layer's archive whole, with only the layers below it: an upward call is an undefined symbol).
@@ -159,7 +200,7 @@ run: all
 	$(BUILD)/capsule tui --preset table1-ps1
 
 # unit tests (cmocka), golden CLI tests, the terminal end-to-end test
-test: all $(BUILD)/capsule-mpi $(TEST_BIN)
+test: all lib $(BUILD)/capsule-mpi $(TEST_BIN)
 	@scripts/run-tests.sh $(BUILD)
 
 bench: all $(BUILD)/capsule-mpi
@@ -213,9 +254,18 @@ valgrind: all
 
 # The binary finds its presets from its own path (PREFIX/bin/../share/capsule/presets), so a
 # PREFIX given only here, or a DESTDIR staging, needs no rebuild.
-install: all
+PYDIR   ?= $(PREFIX)/lib/python3/dist-packages
+install: all lib
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/capsule/presets \
-	  $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(BASHCOMPDIR)
+	  $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(BASHCOMPDIR) $(DESTDIR)$(PREFIX)/include/capsule \
+	  $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PYDIR)/capsule
+	install -m 644 include/capsule/*.h $(DESTDIR)$(PREFIX)/include/capsule/
+	install -m 755 $(BUILD)/$(LIB_SO) $(DESTDIR)$(PREFIX)/lib/$(LIB_SO)
+	ln -sf $(LIB_SO) $(DESTDIR)$(PREFIX)/lib/libcapsule.so.$(LIB_MAJOR)
+	ln -sf $(LIB_SO) $(DESTDIR)$(PREFIX)/lib/libcapsule.so
+	install -m 644 $(BUILD)/libcapsule.a $(DESTDIR)$(PREFIX)/lib/libcapsule.a
+	install -m 644 $(BUILD)/capsule.pc $(DESTDIR)$(PREFIX)/lib/pkgconfig/capsule.pc
+	install -m 644 python/capsule/*.py $(DESTDIR)$(PYDIR)/capsule/
 	install -m 755 $(BUILD)/capsule $(DESTDIR)$(PREFIX)/bin/capsule
 	install -m 644 presets/*.ini $(DESTDIR)$(PREFIX)/share/capsule/presets/
 	install -m 644 $(BUILD)/capsule.1 $(DESTDIR)$(MANDIR)/man1/capsule.1
@@ -227,9 +277,15 @@ install: all
 uninstall:
 	rm -f $(DESTDIR)$(PREFIX)/bin/capsule $(DESTDIR)$(MANDIR)/man1/capsule.1 \
 	  $(DESTDIR)$(BASHCOMPDIR)/capsule $(DESTDIR)$(DOCDIR)/MODEL.md \
-	  $(addprefix $(DESTDIR)$(PREFIX)/share/capsule/presets/,$(notdir $(wildcard presets/*.ini)))
+	  $(addprefix $(DESTDIR)$(PREFIX)/share/capsule/presets/,$(notdir $(wildcard presets/*.ini))) \
+	  $(addprefix $(DESTDIR)$(PREFIX)/include/capsule/,$(notdir $(wildcard include/capsule/*.h))) \
+	  $(addprefix $(DESTDIR)$(PREFIX)/lib/,libcapsule.so libcapsule.so.$(LIB_MAJOR) $(LIB_SO) \
+	    libcapsule.a pkgconfig/capsule.pc) \
+	  $(addprefix $(DESTDIR)$(PYDIR)/capsule/,$(notdir $(wildcard python/capsule/*.py)))
+	rm -rf $(DESTDIR)$(PYDIR)/capsule/__pycache__
 	rmdir $(DESTDIR)$(PREFIX)/share/capsule/presets $(DESTDIR)$(PREFIX)/share/capsule \
-	  $(DESTDIR)$(DOCDIR) 2>/dev/null || true
+	  $(DESTDIR)$(DOCDIR) $(DESTDIR)$(PREFIX)/include/capsule $(DESTDIR)$(PYDIR)/capsule \
+	  2>/dev/null || true
 
 clean:
 	rm -rf build build-asan build-fuzz
@@ -237,4 +293,4 @@ clean:
 # a change of flags in this file rebuilds everything (objects do not go stale at -O2 under -O3)
 $(ALL_OBJ): Makefile
 
--include $(wildcard $(BUILD)/*/*.d $(BUILD)/*/*/*.d $(BUILD)/mpi/*/*/*.d)
+-include $(wildcard $(BUILD)/*/*.d $(BUILD)/*/*/*.d $(BUILD)/mpi/*/*/*.d $(BUILD)/pic/*/*/*.d)

@@ -32,6 +32,10 @@ command -v mpirun >/dev/null 2>&1 || need="$need openmpi-bin"
 # the tests read the man page with groff (warnings on) and man -l
 command -v groff >/dev/null 2>&1 || need="$need groff-base"
 command -v man >/dev/null 2>&1 || need="$need man-db"
+# the Python module over libcapsule (python/capsule) and its test: Debian's python3 and numpy
+for p in python3 python3-numpy; do
+    dpkg -s "$p" >/dev/null 2>&1 || need="$need $p"
+done
 for p in "$@"; do
     dpkg -s "$p" >/dev/null 2>&1 || need="$need $p"
 done

@@ -204,6 +204,8 @@ void cli_json_status(json_writer *w, int status);
 void cli_json_method(json_writer *w, const run_config *rc);
 /* "preset": its name or null, "params": the parameters (json_params). */
 void cli_json_preset_params(json_writer *w, const cli_run *r);
+/* capsule run --json of run s with r's settings, to f (the command and libcapsule). */
+void cli_run_json(FILE *f, const cli_run *r, const steady_summary *s);
 /* An inline array of n multipliers, each {"re", "im", "abs"}. */
 void cli_json_multipliers(json_writer *w, const char *key, const double *re, const double *im,
                           const double *mod, int n);

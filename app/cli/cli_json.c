@@ -1,11 +1,15 @@
 /*
  * The JSON members that several commands write alike (cli.h): the transient and how it ended,
- * a status, the method, the preset and parameters, multipliers, the reduced state. Each is a
+ * a status, the method, the preset and parameters, multipliers, the reduced state; and the
+ * whole of capsule run --json, which libcapsule returns too. Each is a
  * few calls of the writer (json.c), so every command's --json has the same keys for the same
  * things.
  */
 #include "cli.h"
+#include "cli_energy.h"
 #include "status.h"
+
+#include <math.h>
 
 void cli_json_transient(json_writer *w, const run_config *rc, const steady_summary *s)
 {
@@ -65,4 +69,38 @@ void cli_json_reduced(json_writer *w, const char *note)
         json_str(w, NULL, names[k]);
     json_end(w);
     json_str(w, "note", note);
+}
+
+void cli_run_json(FILE *f, const cli_run *r, const steady_summary *s)
+{
+    const capsule_params *p = &r->p;
+    json_writer w;
+    json_begin(&w, f);
+    json_object(&w, NULL, JSON_LINES);
+    cli_json_status(&w, s->status);
+    json_num(&w, "status_tau", s->status ? s->status_tau : NAN);
+    json_num(&w, "avg_progression", s->avg_progression);
+    json_num(&w, "avg_progression_cm", analysis_cm_per_period(p, s->avg_progression));
+    json_num(&w, "mean_velocity_cm_s", analysis_velocity_cm_s(p, s->avg_progression));
+    json_num(&w, "theta_min", s->npoincare ? s->theta_min : NAN);
+    json_num(&w, "theta_max", s->npoincare ? s->theta_max : NAN);
+    json_num(&w, "stick_fraction", s->stick_fraction);
+    json_int(&w, "period", s->period);
+    cli_json_energy(&w, "energy", &s->energy);
+    json_num(&w, "tau_start", s->tau_start);
+    json_num(&w, "tau_end", s->tau_end);
+    json_nums(&w, "final_state", s->final_state, 4);
+    json_array(&w, "poincare", JSON_LINES);
+    for (int n = 0; n < s->npoincare; n++)
+        json_nums(&w, NULL, s->poincare[n], 4);
+    json_end(&w);
+    cli_json_method(&w, &r->rc);
+    cli_json_transient(&w, &r->rc, s);
+    json_int(&w, "periods", r->rc.periods);
+    json_int(&w, "steps", s->steps);
+    json_int(&w, "rhs_evals", s->evals);
+    json_int(&w, "events", s->events);
+    cli_json_preset_params(&w, r);
+    json_end(&w);
+    json_finish(&w);
 }

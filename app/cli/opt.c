@@ -18,6 +18,16 @@
 
 #define CODE0 256
 
+/* Where this thread's errors go instead of stderr (opt_error_sink). */
+static _Thread_local void (*sink_fn)(void *user, const char *msg);
+static _Thread_local void *sink_user;
+
+void opt_error_sink(void (*fn)(void *user, const char *msg), void *user)
+{
+    sink_fn = fn;
+    sink_user = user;
+}
+
 void opt_verror(const char *fmt, va_list ap)
 {
     va_list again;
@@ -32,7 +42,10 @@ void opt_verror(const char *fmt, va_list ap)
     vsnprintf(msg, (size_t)n + 1, fmt, again);
     va_end(again);
     parse_shorten(msg);
-    fprintf(stderr, "capsule: %s\n", msg);
+    if (sink_fn)
+        sink_fn(sink_user, msg);
+    else
+        fprintf(stderr, "capsule: %s\n", msg);
     free(msg);
 }
 

@@ -85,6 +85,9 @@ int opt_double(const char *opt, const char *text, double lo, int lo_open, double
 /* Print "capsule: " + the message + newline on stderr, every huge word in it cut
  * (parse_shorten), so an argument of any length is echoed in a line (cli_error is this). */
 void opt_verror(const char *fmt, va_list ap);
+/* Send this thread's error messages (without "capsule: ") to fn(user, message) instead of
+ * stderr, until opt_error_sink(NULL, NULL): libcapsule keeps them as the call's error. */
+void opt_error_sink(void (*fn)(void *user, const char *msg), void *user);
 /* Only the option groups of that text. */
 void opt_help_groups(FILE *f, const cmd_entry *c);
 /* "--name ARG" as --help shows it, into buf. */

@@ -73,40 +73,6 @@ static void print_text(const cli_run *r, const steady_summary *s)
            s->rejected, s->evals, s->events);
 }
 
-static void print_json(const cli_run *r, const steady_summary *s)
-{
-    const capsule_params *p = &r->p;
-    json_writer w;
-    json_begin(&w, stdout);
-    json_object(&w, NULL, JSON_LINES);
-    cli_json_status(&w, s->status);
-    json_num(&w, "status_tau", s->status ? s->status_tau : NAN);
-    json_num(&w, "avg_progression", s->avg_progression);
-    json_num(&w, "avg_progression_cm", analysis_cm_per_period(p, s->avg_progression));
-    json_num(&w, "mean_velocity_cm_s", analysis_velocity_cm_s(p, s->avg_progression));
-    json_num(&w, "theta_min", s->npoincare ? s->theta_min : NAN);
-    json_num(&w, "theta_max", s->npoincare ? s->theta_max : NAN);
-    json_num(&w, "stick_fraction", s->stick_fraction);
-    json_int(&w, "period", s->period);
-    cli_json_energy(&w, "energy", &s->energy);
-    json_num(&w, "tau_start", s->tau_start);
-    json_num(&w, "tau_end", s->tau_end);
-    json_nums(&w, "final_state", s->final_state, 4);
-    json_array(&w, "poincare", JSON_LINES);
-    for (int n = 0; n < s->npoincare; n++)
-        json_nums(&w, NULL, s->poincare[n], 4);
-    json_end(&w);
-    cli_json_method(&w, &r->rc);
-    cli_json_transient(&w, &r->rc, s);
-    json_int(&w, "periods", r->rc.periods);
-    json_int(&w, "steps", s->steps);
-    json_int(&w, "rhs_evals", s->evals);
-    json_int(&w, "events", s->events);
-    cli_json_preset_params(&w, r);
-    json_end(&w);
-    json_finish(&w);
-}
-
 /* --save-preset: the parameters after the preset and every --set, and the run settings. */
 static int save_preset(const cli_run *r, const char *file, int force)
 {
@@ -236,7 +202,7 @@ static int run_body(void *args)
     cli_progress_end(&pg);
     int rc = EXIT_OK;
     if (a->json)
-        print_json(&a->r, &s);
+        cli_run_json(stdout, &a->r, &s);
     else
         print_text(&a->r, &s);
     if (a->csv && (cli_csv_stream_close(&cs) || cs.failed))

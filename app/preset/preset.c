@@ -50,6 +50,15 @@ void preset_user_dir(char *buf, size_t len)
     snprintf(buf, len, "%s/.local/share/capsule/presets", home && *home ? home : ".");
 }
 
+/* The file whose place the presets are found from (preset_origin); NULL: the program. */
+static char *origin;
+
+void preset_origin(const char *file)
+{
+    free(origin);
+    origin = file ? strdup(file) : NULL;
+}
+
 int preset_search_dirs(char dirs[][4096], int max)
 {
     int n = 0;
@@ -57,8 +66,9 @@ int preset_search_dirs(char dirs[][4096], int max)
     if (env && *env && n < max)
         snprintf(dirs[n++], sizeof dirs[0], "%s", env);
     char exe[4096];
-    ssize_t k = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (k > 0 && n < max) {
+    ssize_t k = origin ? (ssize_t)snprintf(exe, sizeof exe, "%s", origin)
+                       : readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (k > 0 && k < (ssize_t)sizeof exe && n < max) {
         exe[k] = '\0';
         char *s = strrchr(exe, '/');
         if (s) {

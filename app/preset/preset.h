@@ -80,6 +80,9 @@ int preset_write(FILE *f, const preset *ps);
  * the binary (else ../share/capsule/presets, where make install puts them), the configured
  * PRESET_DIR, the user's directory. Returns how many (<= max). */
 int preset_search_dirs(char dirs[][4096], int max);
+/* Find the presets from file's place instead of the program's (libcapsule: from PREFIX/lib/
+ * libcapsule.so.0 as the program does from PREFIX/bin/capsule); NULL: the program's again. */
+void preset_origin(const char *file);
 /* Find NAME.ini in those directories: 0 and the path, or PRESET_ENOTFOUND. */
 int preset_find(const char *name, char *path, size_t len);
 
