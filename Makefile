@@ -140,13 +140,9 @@ $(BUILD)/$(LIB_SO): $(BUILD)/pic/capsule.o
 $(BUILD)/libcapsule.a: $(BUILD)/pic/capsule.o
 	@rm -f $@
 	ar rcs $@ $<
-# Requires.private: the libraries the object uses (readelf on the shared library)
-$(BUILD)/capsule.pc: scripts/capsule.pc.in $(BUILD)/$(LIB_SO) Makefile
-	@req=""; for m in cairo inih; do \
-	  readelf -d $(BUILD)/$(LIB_SO) | grep -q "NEEDED.*lib$$m" && req="$$req $$m"; done; \
-	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(LIB_VERSION)|' -e "s|@REQUIRES@|$$req|" \
-	  scripts/capsule.pc.in >$@
-lib: $(BUILD)/$(LIB_SO) $(BUILD)/libcapsule.a $(BUILD)/capsule.pc
+lib: $(BUILD)/$(LIB_SO) $(BUILD)/libcapsule.a
+# capsule.pc for the PREFIX of make install; Requires.private: the libraries libcapsule.so uses
+PC_REQUIRES = $(foreach m,cairo inih,$(if $(shell readelf -d $(BUILD)/$(LIB_SO) | grep "NEEDED.*lib$(m)"),$(m)))
 
 # The layering, checked on every build: includes (scripts/layers.sh reads them) and links (each
 # layer's archive whole, with only the layers below it: an upward call is an undefined symbol).
@@ -264,7 +260,8 @@ install: all lib
 	ln -sf $(LIB_SO) $(DESTDIR)$(PREFIX)/lib/libcapsule.so.$(LIB_MAJOR)
 	ln -sf $(LIB_SO) $(DESTDIR)$(PREFIX)/lib/libcapsule.so
 	install -m 644 $(BUILD)/libcapsule.a $(DESTDIR)$(PREFIX)/lib/libcapsule.a
-	install -m 644 $(BUILD)/capsule.pc $(DESTDIR)$(PREFIX)/lib/pkgconfig/capsule.pc
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(LIB_VERSION)|' -e 's|@REQUIRES@| $(PC_REQUIRES)|' \
+	  scripts/capsule.pc.in >$(DESTDIR)$(PREFIX)/lib/pkgconfig/capsule.pc
 	install -m 644 python/capsule/*.py $(DESTDIR)$(PYDIR)/capsule/
 	install -m 755 $(BUILD)/capsule $(DESTDIR)$(PREFIX)/bin/capsule
 	install -m 644 presets/*.ini $(DESTDIR)$(PREFIX)/share/capsule/presets/
