@@ -13,11 +13,7 @@
  * source tree's presets/), as the program finds them from its own.
  */
 #define _GNU_SOURCE /* dladdr */
-#include <capsule/capsule.h>
-
-#include "cli.h"
-#include "cli_energy.h"
-#include "floquet.h"
+#include "lib.h"
 #include "status.h"
 
 #include <dlfcn.h>
@@ -27,35 +23,19 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define LIB_ERR_LEN 1024
-
-struct capsule {
-    char **argv; /* argv[0] "capsule", then the options in order */
-    int argc, cap;
-    char err[LIB_ERR_LEN];
-};
-
-/* The arguments of every call: the run options, and the grid axes of map and basins. */
-typedef struct lib_args {
-    cli_run r;
-    map_axis x, y;
-} lib_args;
-
 static const opt_spec lib_grid_specs[] = {
     CLI_AXIS_SPEC("x", offsetof(lib_args, x), CLI_GIVEN_X, "the first axis"),
     CLI_AXIS_SPEC("y", offsetof(lib_args, y), CLI_GIVEN_Y, "the second axis"),
     {0}};
 /* every call takes the sweep options too (--ic, --direction, --threads: capsule_option) */
-static const opt_group run_groups[] = {
-    {"Sweep options", cli_sweep_specs, offsetof(lib_args, r), NULL},
-    {"Run options", cli_run_specs, offsetof(lib_args, r), NULL},
-    {0}};
+const opt_group lib_run_groups[] = {{"Sweep options", cli_sweep_specs, offsetof(lib_args, r), NULL},
+                                    {"Run options", cli_run_specs, offsetof(lib_args, r), NULL},
+                                    {0}};
 static const opt_group grid_groups[] = {{NULL, lib_grid_specs, 0, NULL},
                                         {"Run options", cli_run_specs, offsetof(lib_args, r), NULL},
                                         {0}};
-static const cmd_entry run_entry = {.name = "run", .groups = run_groups};
-static const cmd_entry traj_entry = {.name = "stability", .groups = run_groups};
-static const cmd_entry sweep_entry = {.name = "sweep", .groups = run_groups};
+static const cmd_entry run_entry = {.name = "run", .groups = lib_run_groups};
+static const cmd_entry sweep_entry = {.name = "sweep", .groups = lib_run_groups};
 static const cmd_entry map_entry = {.name = "map", .groups = grid_groups};
 static const cmd_entry basins_entry = {.name = "basins", .groups = grid_groups};
 
@@ -91,8 +71,6 @@ static int basins_prepare(void *args)
 
 static const cli_command run_command = {
     .entry = &run_entry, .task = CLI_TASK_RUN, .flags = CLI_WORK_RUN};
-static const cli_command stability_command = {
-    .entry = &traj_entry, .task = CLI_TASK_TRAJ, .flags = CLI_EXACT | CLI_WORK_RUN};
 static const cli_command sweep_command = {
     .entry = &sweep_entry, .task = CLI_TASK_SWEEP, .flags = CLI_SWEEP};
 static const cli_command map_command = {
@@ -102,8 +80,7 @@ static const cli_command basins_command = {.entry = &basins_entry,
                                            .check = basins_check,
                                            .prepare = basins_prepare};
 
-static void fail(capsule *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-static void fail(capsule *c, const char *fmt, ...)
+void lib_fail(capsule *c, const char *fmt, ...)
 {
     if (c->err[0])
         return; /* the first message is the one that names the cause */
@@ -115,7 +92,7 @@ static void fail(capsule *c, const char *fmt, ...)
 
 static void catch_error(void *user, const char *msg)
 {
-    fail(user, "%s", msg);
+    lib_fail(user, "%s", msg);
 }
 
 const char *capsule_version(void)
@@ -167,7 +144,7 @@ void capsule_release(void *p)
 }
 
 /* Start a call: clear the error and catch the commands' messages. */
-static capsule *enter(capsule *c)
+capsule *lib_enter(capsule *c)
 {
     if (!c)
         return NULL;
@@ -176,11 +153,11 @@ static capsule *enter(capsule *c)
     return c;
 }
 
-static int leave(capsule *c, int rc)
+int lib_leave(capsule *c, int rc)
 {
     opt_error_sink(NULL, NULL);
     if (rc != 0 && !c->err[0])
-        fail(c, "failed");
+        lib_fail(c, "failed");
     if (rc == 0)
         c->err[0] = '\0';
     return rc;
@@ -190,13 +167,13 @@ static int leave(capsule *c, int rc)
  * Parse the handle's options and n more (extra) as command cmd into a: 0 when the work may
  * start, else -1 with the error kept. The caller frees a->r (cli_run_free) in either case.
  */
-static int start(capsule *c, const cli_command *cmd, lib_args *a, const char *const *extra, int n)
+int lib_start(capsule *c, const cli_command *cmd, lib_args *a, const char *const *extra, int n)
 {
     char **argv = malloc(((size_t)c->argc + (size_t)n + 1) * sizeof *argv);
     memset(a, 0, sizeof *a);
     if (!argv) {
         cli_run_init(&a->r);
-        fail(c, "out of memory");
+        lib_fail(c, "out of memory");
         return -1;
     }
     memcpy(argv, c->argv, (size_t)c->argc * sizeof *argv);
@@ -208,7 +185,7 @@ static int start(capsule *c, const cli_command *cmd, lib_args *a, const char *co
     int rc = cli_start(&run, c->argc + n, argv, a);
     free(argv);
     if (rc != OPT_GO) {
-        fail(c, "invalid options");
+        lib_fail(c, "invalid options");
         return -1;
     }
     a->r.sw.backend = NULL;
@@ -222,7 +199,7 @@ static int add(capsule *c, const char *a0, const char *a1)
     if (c->argc + n > c->cap) {
         char **v = realloc(c->argv, (size_t)(c->cap * 2 + n) * sizeof *v);
         if (!v) {
-            fail(c, "out of memory");
+            lib_fail(c, "out of memory");
             return -1;
         }
         c->argv = v;
@@ -233,12 +210,12 @@ static int add(capsule *c, const char *a0, const char *a1)
         if (!(c->argv[c->argc + k] = strdup(in[k]))) {
             while (k-- > 0)
                 free(c->argv[c->argc + k]);
-            fail(c, "out of memory");
+            lib_fail(c, "out of memory");
             return -1;
         }
     c->argc += n;
     lib_args a;
-    int rc = start(c, &run_command, &a, NULL, 0);
+    int rc = lib_start(c, &run_command, &a, NULL, 0);
     cli_run_free(&a.r);
     if (rc != 0) {
         c->argc -= n;
@@ -250,31 +227,31 @@ static int add(capsule *c, const char *a0, const char *a1)
 
 int capsule_preset(capsule *c, const char *name)
 {
-    if (!enter(c))
+    if (!lib_enter(c))
         return -1;
     if (!name)
-        fail(c, "capsule_preset: no preset name");
-    return leave(c, name ? add(c, "--preset", name) : -1);
+        lib_fail(c, "capsule_preset: no preset name");
+    return lib_leave(c, name ? add(c, "--preset", name) : -1);
 }
 
 int capsule_set(capsule *c, const char *name, const char *value)
 {
-    if (!enter(c))
+    if (!lib_enter(c))
         return -1;
     if (!name || !value || strchr(name, '=')) {
-        fail(c, "capsule_set: give a parameter name and a value");
-        return leave(c, -1);
+        lib_fail(c, "capsule_set: give a parameter name and a value");
+        return lib_leave(c, -1);
     }
     size_t len = strlen(name) + strlen(value) + 2;
     char *s = malloc(len);
     if (!s) {
-        fail(c, "out of memory");
-        return leave(c, -1);
+        lib_fail(c, "out of memory");
+        return lib_leave(c, -1);
     }
     snprintf(s, len, "%s=%s", name, value);
     int rc = add(c, "--set", s);
     free(s);
-    return leave(c, rc);
+    return lib_leave(c, rc);
 }
 
 int capsule_set_num(capsule *c, const char *name, double value)
@@ -286,7 +263,7 @@ int capsule_set_num(capsule *c, const char *name, double value)
 
 int capsule_option(capsule *c, const char *name, const char *value)
 {
-    if (!enter(c))
+    if (!lib_enter(c))
         return -1;
     static const char *const not_here[] = {"help", "preset", "set",   "param",
                                            "from", "to",     "steps", NULL};
@@ -294,38 +271,38 @@ int capsule_option(capsule *c, const char *name, const char *value)
     for (int k = 0; name && not_here[k]; k++)
         taken |= !strcmp(name, not_here[k]);
     if (!name || !name[0] || name[0] == '-' || taken) {
-        fail(c,
-             "capsule_option: '%s' is not a run option (without dashes; presets, parameters "
-             "and a sweep's range through capsule_preset, capsule_set and capsule_sweep)",
-             name ? name : "(null)");
-        return leave(c, -1);
+        lib_fail(c,
+                 "capsule_option: '%s' is not a run option (without dashes; presets, parameters "
+                 "and a sweep's range through capsule_preset, capsule_set and capsule_sweep)",
+                 name ? name : "(null)");
+        return lib_leave(c, -1);
     }
     char opt[80];
     if (snprintf(opt, sizeof opt, "--%s", name) >= (int)sizeof opt) {
-        fail(c, "capsule_option: '%s' is not a run option", name);
-        return leave(c, -1);
+        lib_fail(c, "capsule_option: '%s' is not a run option", name);
+        return lib_leave(c, -1);
     }
-    return leave(c, add(c, opt, value));
+    return lib_leave(c, add(c, opt, value));
 }
 
 int capsule_get(capsule *c, const char *name, double *value)
 {
-    if (!enter(c))
+    if (!lib_enter(c))
         return -1;
     int i = name ? params_find(name) : -1;
     if (i < 0) {
-        fail(c, "capsule_get: unknown parameter '%s'", name ? name : "(null)");
-        return leave(c, -1);
+        lib_fail(c, "capsule_get: unknown parameter '%s'", name ? name : "(null)");
+        return lib_leave(c, -1);
     }
     lib_args a;
-    int rc = start(c, &run_command, &a, NULL, 0);
+    int rc = lib_start(c, &run_command, &a, NULL, 0);
     if (rc == 0)
         *value = params_get(&a.r.p, i);
     cli_run_free(&a.r);
-    return leave(c, rc);
+    return lib_leave(c, rc);
 }
 
-static void energy_out(const energy_period *e, capsule_energy *o)
+void lib_energy(const energy_period *e, capsule_energy *o)
 {
     o->valid = e->valid;
     o->W_in = e->valid ? e->W_in : NAN;
@@ -355,15 +332,15 @@ static void steady_out(const capsule_params *p, const steady_summary *s, capsule
     o->steps = s->steps;
     o->rhs_evals = s->evals;
     o->events = s->events;
-    energy_out(&s->energy, &o->energy);
+    lib_energy(&s->energy, &o->energy);
 }
 
 int capsule_run(capsule *c, capsule_steady *out)
 {
-    if (!enter(c))
+    if (!lib_enter(c))
         return -1;
     lib_args a;
-    int rc = start(c, &run_command, &a, NULL, 0);
+    int rc = lib_start(c, &run_command, &a, NULL, 0);
     if (rc == 0) {
         steady_summary s;
         analysis_run(&a.r.p, &a.r.rc, NULL, &s, NULL);
@@ -371,17 +348,17 @@ int capsule_run(capsule *c, capsule_steady *out)
         analysis_summary_free(&s);
     }
     cli_run_free(&a.r);
-    return leave(c, rc);
+    return lib_leave(c, rc);
 }
 
 char *capsule_run_json(capsule *c)
 {
-    if (!enter(c))
+    if (!lib_enter(c))
         return NULL;
     lib_args a;
     char *text = NULL;
     size_t len = 0;
-    int rc = start(c, &run_command, &a, NULL, 0);
+    int rc = lib_start(c, &run_command, &a, NULL, 0);
     if (rc == 0) {
         steady_summary s;
         analysis_run(&a.r.p, &a.r.rc, NULL, &s, NULL);
@@ -394,33 +371,33 @@ char *capsule_run_json(capsule *c)
             }
         }
         if (!text) {
-            fail(c, "out of memory");
+            lib_fail(c, "out of memory");
             rc = -1;
         }
         analysis_summary_free(&s);
     }
     cli_run_free(&a.r);
-    leave(c, rc);
+    lib_leave(c, rc);
     return text;
 }
 
 int capsule_trajectory(capsule *c, capsule_sample **samples, size_t *n, capsule_event **events,
                        size_t *nevents)
 {
-    if (!enter(c))
+    if (!lib_enter(c))
         return -1;
     *samples = NULL;
     *events = NULL;
     *n = *nevents = 0;
     lib_args a;
-    int rc = start(c, &run_command, &a, NULL, 0);
+    int rc = lib_start(c, &run_command, &a, NULL, 0);
     double rows = (a.r.rc.samples > 0 ? a.r.rc.samples : 100) *
                   (a.r.rc.periods + (a.r.rc.record_transient ? a.r.rc.transient : 0.0));
     if (rc == 0 && rows + 1 > (double)TRAJ_MAX_HELD) {
-        fail(c,
-             "the trajectory would be %.3g samples, more than the %zu held in memory: record "
-             "fewer periods or samples",
-             rows + 1, TRAJ_MAX_HELD);
+        lib_fail(c,
+                 "the trajectory would be %.3g samples, more than the %zu held in memory: record "
+                 "fewer periods or samples",
+                 rows + 1, TRAJ_MAX_HELD);
         rc = -1;
     }
     if (rc == 0) {
@@ -437,7 +414,7 @@ int capsule_trajectory(capsule *c, capsule_sample **samples, size_t *n, capsule_
             free(*events);
             *samples = NULL;
             *events = NULL;
-            fail(c, "out of memory");
+            lib_fail(c, "out of memory");
             rc = -1;
         } else {
             for (size_t k = 0; k < t.n; k++) {
@@ -451,14 +428,14 @@ int capsule_trajectory(capsule *c, capsule_sample **samples, size_t *n, capsule_
             *nevents = t.nev;
         }
         if (rc == 0 && s.status != CAP_OK) {
-            fail(c, "run stopped at tau = %.10g: %s", s.status_tau, cap_status_str(s.status));
+            lib_fail(c, "run stopped at tau = %.10g: %s", s.status_tau, cap_status_str(s.status));
             rc = -1;
         }
         analysis_summary_free(&s);
         traj_free(&t);
     }
     cli_run_free(&a.r);
-    return leave(c, rc);
+    return lib_leave(c, rc);
 }
 
 /* An engine's status as the command takes it (cli_engine_verdict without the signals). */
@@ -466,14 +443,14 @@ static int engine_status(capsule *c, const char *what, int st)
 {
     if (st == CAP_OK)
         return 0;
-    fail(c, "%s failed: %s", what, cap_status_str(st));
+    lib_fail(c, "%s failed: %s", what, cap_status_str(st));
     return -1;
 }
 
 int capsule_sweep(capsule *c, const char *param, double from, double to, int steps,
                   capsule_point **pts, size_t *n)
 {
-    if (!enter(c))
+    if (!lib_enter(c))
         return -1;
     *pts = NULL;
     *n = 0;
@@ -483,12 +460,12 @@ int capsule_sweep(capsule *c, const char *param, double from, double to, int ste
     snprintf(k, sizeof k, "%d", steps);
     const char *extra[8] = {"--param", param ? param : "", "--from", f, "--to", t, "--steps", k};
     lib_args a;
-    int rc = start(c, &sweep_command, &a, extra, 8);
+    int rc = lib_start(c, &sweep_command, &a, extra, 8);
     if (rc == 0) {
         sweep_result res = {0};
         rc = engine_status(c, "sweep", sweep_run(&a.r.p, &a.r.sw, &res, NULL, NULL));
         if (rc == 0 && !(*pts = malloc((res.n ? res.n : 1) * sizeof **pts))) {
-            fail(c, "out of memory");
+            lib_fail(c, "out of memory");
             rc = -1;
         }
         for (size_t i = 0; rc == 0 && i < res.n; i++) {
@@ -510,25 +487,25 @@ int capsule_sweep(capsule *c, const char *param, double from, double to, int ste
                                  .transient = q->transient_used,
                                  .cycle = q->cycle,
                                  .residual = q->residual};
-            energy_out(&q->energy, &o->energy);
+            lib_energy(&q->energy, &o->energy);
         }
         if (rc == 0)
             *n = res.n;
         sweep_result_free(&res);
     }
     cli_run_free(&a.r);
-    return leave(c, rc);
+    return lib_leave(c, rc);
 }
 
 int capsule_map(capsule *c, const char *x, const char *y, capsule_point **pts, size_t *n)
 {
-    if (!enter(c))
+    if (!lib_enter(c))
         return -1;
     *pts = NULL;
     *n = 0;
     const char *extra[4] = {"--x", x ? x : "", "--y", y ? y : ""};
     lib_args a;
-    int rc = start(c, &map_command, &a, extra, 4);
+    int rc = lib_start(c, &map_command, &a, extra, 4);
     if (rc == 0) {
         map_config mc = {.x = a.x, .y = a.y, .threads = a.r.sw.threads, .attractors = 1};
         mc.run = a.r.rc;
@@ -537,7 +514,7 @@ int capsule_map(capsule *c, const char *x, const char *y, capsule_point **pts, s
         rc = engine_status(c, "map", map_run(&a.r.p, &mc, &m, NULL, NULL));
         size_t total = rc == 0 ? (size_t)m.nx * m.ny : 0;
         if (rc == 0 && !(*pts = malloc((total ? total : 1) * sizeof **pts))) {
-            fail(c, "out of memory");
+            lib_fail(c, "out of memory");
             rc = -1;
         }
         for (size_t i = 0; rc == 0 && i < total; i++) {
@@ -559,27 +536,27 @@ int capsule_map(capsule *c, const char *x, const char *y, capsule_point **pts, s
                                  .transient = q->transient_used,
                                  .cycle = q->cycle,
                                  .residual = q->residual};
-            energy_out(&q->energy, &o->energy);
+            lib_energy(&q->energy, &o->energy);
         }
         if (rc == 0)
             *n = total;
         map_result_free(&m);
     }
     cli_run_free(&a.r);
-    return leave(c, rc);
+    return lib_leave(c, rc);
 }
 
 int capsule_basins(capsule *c, const char *x, const char *y, capsule_cell **cells, size_t *n,
                    int *nattractors)
 {
-    if (!enter(c))
+    if (!lib_enter(c))
         return -1;
     *cells = NULL;
     *n = 0;
     *nattractors = 0;
     const char *extra[4] = {"--x", x ? x : "", "--y", y ? y : ""};
     lib_args a;
-    int rc = start(c, &basins_command, &a, extra, 4);
+    int rc = lib_start(c, &basins_command, &a, extra, 4);
     if (rc == 0) {
         basins_config bc;
         basins_config_default(&bc);
@@ -595,7 +572,7 @@ int capsule_basins(capsule *c, const char *x, const char *y, capsule_cell **cell
         rc = engine_status(c, "basins", basins_run(&a.r.p, &bc, &b, NULL, NULL));
         size_t total = rc == 0 ? (size_t)b.nx * b.ny : 0;
         if (rc == 0 && !(*cells = malloc((total ? total : 1) * sizeof **cells))) {
-            fail(c, "out of memory");
+            lib_fail(c, "out of memory");
             rc = -1;
         }
         for (size_t i = 0; rc == 0 && i < total; i++) {
@@ -610,61 +587,5 @@ int capsule_basins(capsule *c, const char *x, const char *y, capsule_cell **cell
         basins_result_free(&b);
     }
     cli_run_free(&a.r);
-    return leave(c, rc);
-}
-
-int capsule_stability(capsule *c, int period, capsule_floquet *out)
-{
-    if (!enter(c))
-        return -1;
-    memset(out, 0, sizeof *out);
-    out->residual = NAN;
-    if (period < 0 || period > ANALYSIS_MAX_PERIOD) {
-        fail(c, "capsule_stability: period %d is not 0 (the run's) or 1 to %d", period,
-             ANALYSIS_MAX_PERIOD);
-        return leave(c, -1);
-    }
-    lib_args a;
-    int rc = start(c, &stability_command, &a, NULL, 0);
-    if (rc == 0) {
-        steady_summary s;
-        a.r.rc.samples = 0;
-        analysis_run(&a.r.p, &a.r.rc, NULL, &s, NULL);
-        if (s.status != CAP_OK) {
-            out->status = s.status;
-            fail(c, "stability: the run stopped at tau = %.10g: %s", s.status_tau,
-                 cap_status_str(s.status));
-            rc = -1;
-        } else {
-            floquet_config fc;
-            floquet_config_default(&fc);
-            fc.period = period ? period : s.period ? s.period : 1;
-            fc.opt = a.r.rc.opt;
-            floquet_result f;
-            floquet_solve(&a.r.p, &fc, s.final_state, &f);
-            f.orbit[2] = s.final_state[2];
-            out->status = f.status;
-            out->period = f.period;
-            memcpy(out->orbit, f.orbit, sizeof out->orbit);
-            out->residual = f.residual;
-            memcpy(out->re, f.re, sizeof out->re);
-            memcpy(out->im, f.im, sizeof out->im);
-            memcpy(out->mod, f.mod, sizeof out->mod);
-            out->stable = f.stable;
-            out->progression = f.progression;
-            if (f.status == CAP_NOCONV) {
-                fail(c,
-                     "stability: Newton's method did not converge to a period-%d orbit from "
-                     "the run's steady state (residual %.3g)",
-                     fc.period, f.residual);
-                rc = -1;
-            } else if (f.status != CAP_OK) {
-                fail(c, "stability: %s", cap_status_str(f.status));
-                rc = -1;
-            }
-        }
-        analysis_summary_free(&s);
-    }
-    cli_run_free(&a.r);
-    return leave(c, rc);
+    return lib_leave(c, rc);
 }

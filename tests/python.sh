@@ -3,7 +3,7 @@
 # CAPSULE_LIB=BUILD/libcapsule.so.0) with Debian's python3 and numpy: capsule.run equals
 # `capsule run --json` key for key and number for number (avg_progression to the last digit),
 # at a preset and with a parameter and an option set; a sweep equals `capsule sweep --csv`
-# column for column, a map `capsule map --csv`; a trajectory's phase switches are the
+# column for column, a map `capsule map --csv`, a continuation `capsule continue --csv`; a trajectory's phase switches are the
 # sample phases' changes; stability's multipliers are `capsule stability --json`'s; bad input
 # raises capsule.CapsuleError with the command's message. Skipped (exit 0, said so) only when
 # python3-numpy is not installed.
@@ -143,7 +143,29 @@ elif st['period'] != want['period']:
 else:
     print('ok: stability: |multipliers| %s, as capsule stability --json' % mods)
 
-# 6. errors: the command's message, as an exception
+# 6. continuation against capsule continue --csv
+c = capsule.continuation('nu', 1.0, 1.4, preset='table2-ps2')
+path = os.path.join(TMP, 'cont.csv')
+cli('continue', '--preset', 'table2-ps2', '--param', 'nu', '--from', '1.0', '--to', '1.4',
+    '--csv', path)
+with open(path, newline='') as f:
+    rows = list(csv.DictReader(f))
+pairs = {'branch': c['branch'], 'period': c['period'], 'nu': c['value'],
+         'theta': c['state'][:, 0], 'dX': c['state'][:, 3], 'max_abs_mu': c['mod'][:, 0],
+         'avg_progression': c['progression'], 'power_W': c['power_W']}
+bad = [] if len(rows) == len(c['value']) and rows else ['%d rows, %d points'
+                                                         % (len(rows), len(c['value']))]
+for i, row in enumerate(rows[:len(c['value'])]):
+    for col, v in pairs.items():
+        if not same(float(row[col]), float(v[i])):
+            bad.append('%s row %d: %s != %r' % (col, i, row[col], v[i]))
+if bad:
+    no('continuation differs from capsule continue --csv: ' + '; '.join(bad[:4]))
+else:
+    print('ok: continuation == capsule continue --csv (%d points, %d columns)'
+          % (len(rows), len(pairs)))
+
+# 7. errors: the command's message, as an exception
 for kw, args in (({'nu': -1}, ['--set', 'nu=-1']), ({'tol': 'x'}, ['--tol', 'x']),
                  ({'preset': 'no-such'}, ['--preset', 'no-such']),
                  ({'bogus': 1}, ['--set', 'bogus=1'])):

@@ -107,6 +107,19 @@ typedef struct capsule_floquet {
     double progression;          /* l per period along the orbit */
 } capsule_floquet;
 
+/* A point of a branch of periodic orbits (capsule continue). */
+typedef struct capsule_orbit_point {
+    int branch;                  /* its branch, in the order they were found */
+    int period;                  /* the branch's period K */
+    double value;                /* the parameter */
+    double state[4];             /* (theta, theta', X = 0, X') at tau = nT on the orbit */
+    double re[3], im[3], mod[3]; /* multipliers of the K-period map, largest modulus first */
+    int stable;
+    double progression;    /* l per period */
+    double stick_fraction; /* over one pass */
+    capsule_energy energy;
+} capsule_orbit_point;
+
 /* The library's version ("0.1.0"). */
 CAPSULE_API const char *capsule_version(void);
 /* The short name of a status ("ok", "liftoff", ...). */
@@ -153,6 +166,12 @@ CAPSULE_API int capsule_basins(capsule *c, const char *x, const char *y, capsule
 /* capsule stability: the orbit of the steady state and its multipliers (period 0: the one
  * the run detected). -1 also when Newton's method does not converge (out->status says so). */
 CAPSULE_API int capsule_stability(capsule *c, int period, capsule_floquet *out);
+
+/* capsule continue --param PARAM --from FROM --to TO: the periodic orbits from the steady
+ * state at FROM through the range, every branch met (period doublings, pitchforks) after the
+ * first; *n points in branch order. */
+CAPSULE_API int capsule_continue(capsule *c, const char *param, double from, double to,
+                                 capsule_orbit_point **pts, size_t *n);
 
 /* Release an array or text the library returned (NULL is fine). */
 CAPSULE_API void capsule_release(void *p);

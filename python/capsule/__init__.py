@@ -27,7 +27,7 @@ import os
 import numpy as np
 
 __all__ = ['CapsuleError', 'run', 'trajectory', 'sweep', 'map', 'basins', 'stability',
-           'version']
+           'continuation', 'version']
 
 OPTIONS = ('method', 'tol', 'dt', 'transient', 'periods', 'samples', 'locate', 'ic',
            'direction', 'threads', 'no_work_limit')
@@ -79,6 +79,14 @@ class _Floquet(ctypes.Structure):
                 ('progression', ctypes.c_double)]
 
 
+class _OrbitPoint(ctypes.Structure):
+    _fields_ = [('branch', ctypes.c_int), ('period', ctypes.c_int), ('value', ctypes.c_double),
+                ('state', ctypes.c_double * 4), ('re', ctypes.c_double * 3),
+                ('im', ctypes.c_double * 3), ('mod', ctypes.c_double * 3),
+                ('stable', ctypes.c_int), ('progression', ctypes.c_double),
+                ('stick_fraction', ctypes.c_double), ('energy', _Energy)]
+
+
 def _find_library():
     env = os.environ.get('CAPSULE_LIB')
     if env:
@@ -111,6 +119,8 @@ def _load():
         'capsule_basins': (I, [P, S, S, ctypes.POINTER(ctypes.POINTER(_Cell)),
                                ctypes.POINTER(size), ctypes.POINTER(I)]),
         'capsule_stability': (I, [P, I, ctypes.POINTER(_Floquet)]),
+        'capsule_continue': (I, [P, S, D, D, ctypes.POINTER(ctypes.POINTER(_OrbitPoint)),
+                                 ctypes.POINTER(size)]),
         'capsule_release': (None, [P]),
     }
     for name, (res, args) in sigs.items():
@@ -307,3 +317,20 @@ def stability(preset=None, period=0, **kw):
     return {'period': f.period, 'orbit': np.array(f.orbit[:]),
             'multipliers': np.array(f.re[:]) + 1j * np.array(f.im[:]),
             'stable': bool(f.stable), 'residual': f.residual, 'progression': f.progression}
+
+
+def continuation(param, start, stop, preset=None, **kw):
+    """capsule continue --param PARAM --from START --to STOP: the branches of periodic orbits
+    from the steady state at START, a dict of arrays, one per point in branch order: branch,
+    period, value, state (n x 4: theta, theta', X = 0, X' at tau = nT), mod and multipliers (n x 3,
+    complex, largest modulus first), stable, progression, stick_fraction and the energy per
+    period (W_in, ..., power_W, cost, speed_m_s)."""
+    with _Handle(preset, kw) as h:
+        ptr, n = ctypes.POINTER(_OrbitPoint)(), ctypes.c_size_t()
+        h.check(_lib.capsule_continue(h.h, str(param).encode(), float(start), float(stop),
+                                      ctypes.byref(ptr), ctypes.byref(n)))
+        a = _array(ptr, n.value, _OrbitPoint)
+    out = _columns(a, skip=('re', 'im'))
+    out['multipliers'] = a['re'] + 1j * a['im']
+    out['stable'] = a['stable'].astype(bool)
+    return out
