@@ -25,16 +25,16 @@ grid="--x theta0:-3.1416:3.1416:7 --y dtheta0:-3:3:6 --transient 80 --periods 30
     2>"$tmp/b.err" || no "basins (3 threads) failed: $(cat "$tmp/b.err")"
 cmp -s "$tmp/a.csv" "$tmp/b.csv" || no "the CSV depends on the thread count"
 cmp -s "$tmp/a.json" "$tmp/b.json" || no "the JSON depends on the thread count"
-[ "$(sed -n 2p "$tmp/a.csv")" = "theta0,dtheta0,attractor,status,period,avg_progression" ] ||
-    no "CSV header: $(sed -n 2p "$tmp/a.csv")"
-[ "$(grep -vc '^#' "$tmp/a.csv")" -eq 43 ] || no "not 42 rows in the CSV"
+[ "$(head -1 "$tmp/a.csv")" = "theta0,dtheta0,attractor,status,period,avg_progression" ] ||
+    no "CSV header: $(head -1 "$tmp/a.csv")"
+[ "$(grep -c . "$tmp/a.csv")" -eq 43 ] || no "not 42 rows in the CSV"
 for k in '"attractors": \[' '"id": "P1+"' '"id": "P1-"' '"period": 1' '"avg_progression": ' \
     '"stick_fraction": ' '"share": ' '"mirror_of": "P1-"' '"mirror_of": "P1+"' '"state": \[' \
     '"forward_share": ' '"by_state": true'; do
     grep -q "$k" "$tmp/a.json" || no "no $k in the JSON"
 done
-# every id of the CSV is in the catalogue
-for id in $(grep -v '^#' "$tmp/a.csv" | sed 1d | cut -d, -f3 | sort -u); do
+# every id of the CSV is in the catalogue (nan: a cell with no attractor)
+for id in $(sed 1d "$tmp/a.csv" | cut -d, -f3 | grep -vx nan | sort -u); do
     grep -q "\"id\": \"$id\"" "$tmp/a.json" || no "CSV id $id not in the JSON"
 done
 # speeds: P1+ 1.14 cm per period, P1- the same backwards
@@ -76,8 +76,8 @@ grep -q 'go forward' "$tmp/f.err" || no "figure basins note: $(cat "$tmp/f.err")
 # the census: a cell per parameter pair, counting the attractors of its starts
 "$CAPSULE" basins --x rho:0.9:1.2:2 --y nu:1.3:1.3:1 --starts 3 --transient 80 --periods 20 \
     --csv "$tmp/c.csv" --json >"$tmp/c.json" || no "basins --starts failed"
-[ "$(sed -n 2p "$tmp/c.csv")" = "rho,nu,attractors,kinds,forward_share,no_period_share,stopped_share" ] ||
-    no "census CSV header: $(sed -n 2p "$tmp/c.csv")"
+[ "$(head -1 "$tmp/c.csv")" = "rho,nu,attractors,kinds,forward_share,no_period_share,stopped_share" ] ||
+    no "census CSV header: $(head -1 "$tmp/c.csv")"
 grep -q '^0.9[0-9]*,1.3[0-9]*,2,P1+ P1-,' "$tmp/c.csv" || no "census rho 0.9: $(sed -n 3p "$tmp/c.csv")"
 grep -q '^1.2[0-9]*,1.3[0-9]*,1,P1s,0,' "$tmp/c.csv" || no "census rho 1.2: $(sed -n 4p "$tmp/c.csv")"
 grep -q '"coexistence": \[{"attractors": 1, "cells": 1}, {"attractors": 2, "cells": 1}\]' "$tmp/c.json" ||
@@ -94,6 +94,6 @@ ids=$(sed 1d "$tmp/w.csv" | cut -d, -f9 | tr '\n' ' ')
     grep -q '"attractor": "P1-"' || no "sweep JSON has no attractor"
 "$CAPSULE" map --x rho:0.8:1.2:2 --y nu:1:1.3:2 --transient 50 --periods 20 --csv "$tmp/m.csv" ||
     no "map failed"
-grep -v '^#' "$tmp/m.csv" | head -1 | grep -q ',status,attractor' || no "map CSV has no attractor column"
+head -1 "$tmp/m.csv" | grep -q ',status,attractor' || no "map CSV has no attractor column"
 grep -q ',P1s,' "$tmp/m.csv" || no "map: rho = 1.2 is not P1s"
 exit $fail

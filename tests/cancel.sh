@@ -29,9 +29,9 @@ stop INT map map $mid --x rho:0.5:1.2:45 --y nu:0.1:3:45 --threads 2 --csv "$tmp
 [ $rc -eq 130 ] || no "map SIGINT: exit $rc, not 130"
 grep -q "map interrupted: [0-9]* of 2025 points done" "$tmp/map.err" ||
     no "map SIGINT: no message: $(cat "$tmp/map.err")"
-[ "$(grep -c . "$tmp/m.csv")" = 2027 ] || no "map SIGINT: not a row per point"
+[ "$(grep -c . "$tmp/m.csv")" = 2026 ] || no "map SIGINT: not a row per point"
 grep -q ',ok,' "$tmp/m.csv" || no "map SIGINT: no finished point"
-grep -qE '^[^,]*,[^,]*,nan,nan,nan,nan,nan,0,cancelled,,0,nan(,nan)*$' "$tmp/m.csv" ||
+grep -qE '^[^,]*,[^,]*,nan,nan,nan,nan,nan,0,cancelled,nan,0,nan(,nan)*$' "$tmp/m.csv" ||
     no "map SIGINT: the points not finished are not marked: $(grep cancelled "$tmp/m.csv" | head -1)"
 # a finished point is the point itself
 row=$(grep ',ok,' "$tmp/m.csv" | head -1)
@@ -39,26 +39,26 @@ x=${row%%,*}
 y=$(echo "$row" | cut -d, -f2)
 "$CAPSULE" map $mid --x rho:$x:$x:1 --y nu:$y:$y:1 --csv "$tmp/one.csv" 2>/dev/null ||
     no "map of one point failed"
-[ "$(sed -n 3p "$tmp/one.csv")" = "$row" ] ||
-    no "map SIGINT: a finished point differs from its own run: $row / $(sed -n 3p "$tmp/one.csv")"
+[ "$(sed -n 2p "$tmp/one.csv")" = "$row" ] ||
+    no "map SIGINT: a finished point differs from its own run: $row / $(sed -n 2p "$tmp/one.csv")"
 
 stop TERM basins basins $mid --x theta0:-3:3:45 --y dtheta0:-3:3:45 --threads 2 \
     --csv "$tmp/b.csv" --json
 [ $rc -eq 143 ] || no "basins SIGTERM: exit $rc, not 143"
 grep -q "basins interrupted: [0-9]* of 2025 cells done" "$tmp/basins.err" ||
     no "basins SIGTERM: no message: $(cat "$tmp/basins.err")"
-[ "$(grep -c . "$tmp/b.csv")" = 2027 ] || no "basins SIGTERM: not a row per cell"
+[ "$(grep -c . "$tmp/b.csv")" = 2026 ] || no "basins SIGTERM: not a row per cell"
 grep -q -E ',(P[0-9]+[-+sz](#[0-9]+)?,periodic,[0-9]+|,(liftoff|no_period|chaotic),0),' \
     "$tmp/b.csv" || no "basins SIGTERM: no finished cell"
-grep -q '^[^,]*,[^,]*,,cancelled,0,nan$' "$tmp/b.csv" ||
-    no "basins SIGTERM: the cells not finished are not marked: $(sed -n 3p "$tmp/b.csv")"
+grep -q '^[^,]*,[^,]*,nan,cancelled,0,nan$' "$tmp/b.csv" ||
+    no "basins SIGTERM: the cells not finished are not marked: $(sed -n 2p "$tmp/b.csv")"
 grep -q '"cells": 2025' "$tmp/basins.out" || no "basins SIGTERM: no catalogue"
 
 stop INT census basins $long --x rho:0.6:1.2:6 --y nu:0.5:1.3:6 --starts 4 --threads 2 \
     --csv "$tmp/c.csv"
 [ $rc -eq 130 ] || no "census SIGINT: exit $rc, not 130"
 grep -q '^[^,]*,[^,]*,nan,cancelled,nan,nan,nan$' "$tmp/c.csv" ||
-    no "census SIGINT: the cells not finished are not marked: $(sed -n 3p "$tmp/c.csv")"
+    no "census SIGINT: the cells not finished are not marked: $(sed -n 2p "$tmp/c.csv")"
 
 # a stop inside a point: each point runs 10^6 periods (about 15 s), the sweep ends at once
 start=$(date +%s.%N)

@@ -119,8 +119,8 @@ head -1 "$tmp/sw.csv" | grep -q ',period,attractor,max_multiplier,lyapunov_max,t
 grep -q max_multiplier "$tmp/sw0.csv" && no "the columns without --stability"
 "$CAPSULE" map --set nu=1.3 --x rho:0.85:0.9:2 --y mu:0.01:0.1:2 --stability --csv "$tmp/m.csv" 2>/dev/null ||
     no "map --stability failed"
-sed -n 2p "$tmp/m.csv" | grep -q ',status,attractor,max_multiplier,lyapunov_max,transient,residual,W_in_mgl,' || no "map CSV header: $(sed -n 2p "$tmp/m.csv")"
-awk -F, 'NR > 2 { if (!($11 > 0 && $11 < 1) || !($12 < 0) || $10 != "P1+") bad++ } END { exit bad > 0 || NR != 6 }' "$tmp/m.csv" ||
+head -1 "$tmp/m.csv" | grep -q ',status,attractor,max_multiplier,lyapunov_max,transient,residual,W_in_mgl,' || no "map CSV header: $(head -1 "$tmp/m.csv")"
+awk -F, 'NR > 1 { if (!($11 > 0 && $11 < 1) || !($12 < 0) || $10 != "P1+") bad++ } END { exit bad > 0 || NR != 5 }' "$tmp/m.csv" ||
     no "map --stability values: $(cat "$tmp/m.csv")"
 "$CAPSULE" map --set friction=sign --x rho:0.85:0.9:2 --y mu:0.01:0.1:2 --stability --csv "$tmp/m2.csv" 2>/dev/null
 [ $? = 2 ] || no "map --stability with friction=sign should be refused"

@@ -274,6 +274,27 @@ int cli_grid_check(const char *what, unsigned given, const map_axis *x, const ma
 int cli_grid_work(const cli_run *r, const map_axis *x, const map_axis *y, double runs,
                   double periods, double bytes);
 
+/*
+ * The settings of a CSV beside it (app/cli/cli_sidecar.c): FILE.csv (or FILE) gets FILE.json
+ * with the command line, the version, the method, tol, transient rule, periods, preset and
+ * parameters, what more() adds, and every column of the header row with its unit. Nothing for
+ * a CSV that is not a regular file (a FIFO, /dev/null). 0, or -1 with the error printed.
+ */
+typedef struct cli_sidecar_info {
+    int argc;
+    char **argv; /* the command's arguments, argv[0] its name */
+    const char *version;
+    const cli_run *r;
+    const char *header; /* the CSV's header row */
+    void (*more)(json_writer *w, const void *user);
+    const void *user;
+} cli_sidecar_info;
+int cli_sidecar(const char *csv, const cli_sidecar_info *si);
+/* FILE.csv's sidecar FILE.json (FILE: FILE.json). */
+void cli_sidecar_path(const char *csv, char *buf, size_t len);
+/* "grid": {"x": {"param", "from", "to", "n"}, "y": ...}, for a more() of map and basins. */
+void cli_sidecar_axes(json_writer *w, const map_axis *x, const map_axis *y);
+
 /* Number of online processors (>= 1). */
 int cli_cores(void);
 

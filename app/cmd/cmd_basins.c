@@ -61,9 +61,11 @@ static const opt_spec basins_specs[] = {
      .type = OPT_STRING,
      .arg = "FILE",
      .offset = offsetof(basins_args, csv),
-     .help = "one row per cell: the two axes, attractor (its id, empty\nwhen none), status, "
+     .help = "one row per cell: the two axes, attractor (its id, nan\nwhen none), status, "
              "period, avg_progression (l per period); the census:\nattractors (how many), "
-             "kinds, forward_share, no_period_share,\nstopped_share"},
+             "kinds, forward_share, no_period_share,\nstopped_share. The settings and the "
+             "columns' units go to FILE.json\nbeside it (FILE.csv: FILE.json), or with --json "
+             "to its output"},
     {.name = "png",
      .type = OPT_STRING,
      .arg = "FILE",
@@ -119,26 +121,42 @@ static const char *cell_status(const basins_cell *c)
     return attractor_class_name(&o);
 }
 
-static int write_csv(const char *path, const cli_run *r, const basins_config *c,
-                     const basins_result *b)
+/* What the sidecar adds: the grid, the census's starts and how attractors are told apart. */
+typedef struct sidecar_extra {
+    const basins_config *c;
+    const basins_result *b;
+} sidecar_extra;
+
+static void sidecar_more(json_writer *w, const void *user)
 {
+    const sidecar_extra *x = user;
+    cli_sidecar_axes(w, &x->c->x, &x->c->y);
+    json_int(w, "rows", (long long)x->b->nx * x->b->ny);
+    json_int(w, "starts", x->b->starts);
+    json_str(w, "attractors",
+             x->b->starts > 1     ? "counted per cell by orbit over its starts"
+             : x->b->cat.by_state ? "by orbit"
+                                  : "by kind");
+}
+
+static int write_csv(const char *path, const cli_run *r, const basins_config *c,
+                     const basins_result *b, int sidecar, int argc, char **argv)
+{
+    char header[256];
+    const char *xn = params_info((size_t)c->x.param)->name,
+               *yn = params_info((size_t)c->y.param)->name;
+    if (b->starts > 1)
+        snprintf(header, sizeof header,
+                 "%s,%s,attractors,kinds,forward_share,no_period_share,stopped_share\n", xn, yn);
+    else
+        snprintf(header, sizeof header, "%s,%s,attractor,status,period,avg_progression\n", xn, yn);
     fileio_file af;
     if (fileio_open(&af, path) != 0) {
         cli_error("--csv %s: cannot write: %s", path, fileio_strerror(errno));
         return -1;
     }
     FILE *f = af.f;
-    fprintf(f, "# capsule basins: %d x %d, %d + %d periods, %s tol %g; attractors %s\n", b->nx,
-            b->ny, r->rc.transient, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol,
-            b->starts > 1     ? "counted per cell by orbit over its starts"
-            : b->cat.by_state ? "by orbit"
-                              : "by kind");
-    const char *xn = params_info((size_t)c->x.param)->name,
-               *yn = params_info((size_t)c->y.param)->name;
-    if (b->starts > 1)
-        fprintf(f, "%s,%s,attractors,kinds,forward_share,no_period_share,stopped_share\n", xn, yn);
-    else
-        fprintf(f, "%s,%s,attractor,status,period,avg_progression\n", xn, yn);
+    fputs(header, f);
     for (size_t k = 0; k < (size_t)b->nx * b->ny; k++) {
         const basins_cell *cell = &b->cells[k];
         if (b->starts > 1 && cell->status == CAP_CANCELLED) {
@@ -147,18 +165,23 @@ static int write_csv(const char *path, const cli_run *r, const basins_config *c,
         }
         if (b->starts > 1) {
             fprintf(f, "%.17g,%.17g,%d,%s,%.17g,%.17g,%.17g\n", cell->x, cell->y, cell->coexist,
-                    cell->kinds, cell->forward, cell->noperiod, cell->stopped);
+                    cell->kinds[0] ? cell->kinds : "nan", cell->forward, cell->noperiod,
+                    cell->stopped);
             continue;
         }
         fprintf(f, "%.17g,%.17g,%s,%s,%d,%.17g\n", cell->x, cell->y,
-                cell->entry >= 0 ? b->cat.e[cell->entry].id : "", cell_status(cell), cell->period,
-                cell->avg_progression);
+                cell->entry >= 0 ? b->cat.e[cell->entry].id : "nan", cell_status(cell),
+                cell->period, cell->avg_progression);
     }
     if (fileio_commit(&af) != 0) {
         cli_error("--csv %s: write failed: %s", path, fileio_strerror(errno));
         return -1;
     }
-    return 0;
+    if (!sidecar)
+        return 0;
+    sidecar_extra x = {c, b};
+    cli_sidecar_info si = {argc, argv, version_string(), r, header, sidecar_more, &x};
+    return cli_sidecar(path, &si);
 }
 
 /* A share of every run (the census: of every start of every cell). */
@@ -468,7 +491,7 @@ int cmd_basins(int argc, char **argv)
         basins_result_free(&b);
         goto out;
     }
-    if (write_csv(a.csv, r, c, &b))
+    if (write_csv(a.csv, r, c, &b, !a.json, argc, argv))
         rc = EXIT_FAIL;
     if (a.json)
         print_json(&a, &b);

@@ -21,29 +21,35 @@
 #include <time.h>
 #include <unistd.h>
 
-static int write_csv(const char *path, const cli_run *r, const map_config *c, const map_result *m)
+/* The CSV's header row (one line, no comment before it: the settings go to the sidecar). */
+static void csv_header(char *buf, size_t len, const map_config *c)
 {
+    snprintf(buf, len,
+             "%s,%s,avg_progression,avg_progression_cm,stick_fraction,theta_min,theta_max,"
+             "period,status,attractor%s,transient,residual," CLI_ENERGY_CSV_HEADER "\n",
+             params_info((size_t)c->x.param)->name, params_info((size_t)c->y.param)->name,
+             c->stability ? ",max_multiplier,lyapunov_max" : "");
+}
+
+static void sidecar_more(json_writer *w, const void *user)
+{
+    const map_config *c = user;
+    cli_sidecar_axes(w, &c->x, &c->y);
+    json_int(w, "rows", (long long)c->x.n * c->y.n);
+}
+
+static int write_csv(const char *path, const cli_run *r, const map_config *c, const map_result *m,
+                     int argc, char **argv)
+{
+    char header[512];
+    csv_header(header, sizeof header, c);
     fileio_file af;
     if (fileio_open(&af, path) != 0) {
         cli_error("--csv %s: cannot write: %s", path, fileio_strerror(errno));
         return -1;
     }
     FILE *f = af.f;
-    if (r->rc.converge)
-        fprintf(f,
-                "# capsule map: %d x %d, transient until converged to %g (else %d) + %d periods"
-                "%s, %s tol %g\n",
-                m->nx, m->ny, r->rc.conv_tol, r->rc.transient, r->rc.periods,
-                r->rc.from_cycle ? " (a converged point: its cycle)" : "", r->rc.opt.method->name,
-                r->rc.opt.tol);
-    else
-        fprintf(f, "# capsule map: %d x %d, %d + %d periods, %s tol %g\n", m->nx, m->ny,
-                r->rc.transient, r->rc.periods, r->rc.opt.method->name, r->rc.opt.tol);
-    fprintf(f,
-            "%s,%s,avg_progression,avg_progression_cm,stick_fraction,theta_min,theta_max,"
-            "period,status,attractor%s,transient,residual," CLI_ENERGY_CSV_HEADER "\n",
-            params_info((size_t)c->x.param)->name, params_info((size_t)c->y.param)->name,
-            c->stability ? ",max_multiplier,lyapunov_max" : "");
+    fputs(header, f);
     for (size_t k = 0; k < (size_t)m->nx * m->ny; k++) {
         const map_point *pt = &m->pts[k];
         capsule_params p = r->p;
@@ -52,7 +58,7 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
         fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%s,%s", pt->x, pt->y,
                 pt->avg_progression, analysis_cm_per_period(&p, pt->avg_progression),
                 pt->stick_fraction, pt->theta_min, pt->theta_max, pt->period,
-                cap_status_name(pt->status), pt->attractor.id);
+                cap_status_name(pt->status), pt->attractor.id[0] ? pt->attractor.id : "nan");
         if (c->stability)
             fprintf(f, ",%.17g,%.17g", pt->max_multiplier, pt->lyapunov_max);
         fprintf(f, ",%d,%.3g,", pt->transient_used, pt->residual);
@@ -63,7 +69,8 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
         cli_error("--csv %s: write failed: %s", path, fileio_strerror(errno));
         return -1;
     }
-    return 0;
+    cli_sidecar_info si = {argc, argv, version_string(), r, header, sidecar_more, c};
+    return cli_sidecar(path, &si);
 }
 
 typedef struct map_args {
@@ -92,7 +99,8 @@ static const opt_spec map_specs[] = {
              "self-symmetric), transient\nperiods used, residual reached (nan: none estimated), "
              "the energy\nper period: W_in_mgl, W_damp_mgl, W_fric_mgl, energy_balance_rel,\n"
              "W_in_J, power_W, cost_of_transport (inf: no travel),\nspeed_per_watt_m_s_W "
-             "(docs/MODEL.md 3.0)"},
+             "(docs/MODEL.md 3.0). The settings and the columns'\nunits go to FILE.json beside "
+             "it (FILE.csv: FILE.json)"},
     {.name = "png",
      .type = OPT_STRING,
      .arg = "FILE",
@@ -205,7 +213,7 @@ int cmd_map(int argc, char **argv)
         map_result_free(&m);
         goto out;
     }
-    if (write_csv(csv, r, c, &m))
+    if (write_csv(csv, r, c, &m, argc, argv))
         rc = EXIT_FAIL;
     if (png) {
         double *z = malloc(n * sizeof *z);
