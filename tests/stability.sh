@@ -114,7 +114,7 @@ set -- $(list multipliers "$tmp/p6.json")
 [ -n "$m2" ] && [ "$m2" = "$3" ] || no "sweep's max_multiplier $m2 is not stability's |mu1| $3"
 "$CAPSULE" sweep --set nu=1.3 --param rho --from 0.9 --to 0.9 --steps 1 --stability --csv "$tmp/sw.csv" ||
     no "sweep --stability --csv failed"
-head -1 "$tmp/sw.csv" | grep -q ',period,attractor,max_multiplier,lyapunov_max,transient,residual,W_in_mgl,.*,theta_poincare$' || no "sweep CSV header: $(head -1 "$tmp/sw.csv")"
+head -1 "$tmp/sw.csv" | grep -q ',period,attractor,max_multiplier,lyapunov_max,transient,residual,W_in_mgl,.*,speed_per_watt_m_s_W$' || no "sweep CSV header: $(head -1 "$tmp/sw.csv")"
 "$CAPSULE" sweep --set nu=1.3 --param rho --from 0.9 --to 0.9 --steps 1 --csv "$tmp/sw0.csv"
 grep -q max_multiplier "$tmp/sw0.csv" && no "the columns without --stability"
 "$CAPSULE" map --set nu=1.3 --x rho:0.85:0.9:2 --y mu:0.01:0.1:2 --stability --csv "$tmp/m.csv" 2>/dev/null ||

@@ -190,6 +190,10 @@ int cli_csv_stream_close(cli_csv_stream *cs);
 int cli_sweep_run(const cli_run *r, sweep_result *out);
 /* Write a sweep as CSV atomically, one row per value; error printed. */
 int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *res);
+/* The sweep's Poincare points in long form, atomically: one row per distinct point of each
+ * value's cycle (value, direction, period, k, theta; with no period, every recorded point);
+ * error printed. */
+int cli_write_poincare_csv(const char *path, const cli_run *r, const sweep_result *res);
 
 /* How the transient of run s ended: "100 transient", or with rc->converge "58 transient
  * (converged to a 1-cycle, residual 7.4e-11)" / "(not converged ...)". */

@@ -187,7 +187,7 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
             "%s,direction,status,avg_progression,theta_min,theta_max,stick_fraction,period,%s%s",
             params_info((size_t)r->sw.param)->name, r->sw.attractors ? "attractor," : "",
             r->sw.stability ? "max_multiplier,lyapunov_max," : "");
-    fputs("transient,residual," CLI_ENERGY_CSV_HEADER ",theta_poincare\n", af.f);
+    fputs("transient,residual," CLI_ENERGY_CSV_HEADER "\n", af.f);
     for (size_t i = 0; i < res->n; i++) {
         const sweep_point *pt = &res->pts[i];
         if (!pt->done)
@@ -196,18 +196,40 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
                 pt->dir > 0 ? "up" : "down", cap_status_name(pt->status), pt->avg_progression,
                 pt->theta_min, pt->theta_max, pt->stick_fraction, pt->period);
         if (r->sw.attractors)
-            fprintf(af.f, "%s,", pt->attractor.id);
+            fprintf(af.f, "%s,", pt->attractor.id[0] ? pt->attractor.id : "nan");
         if (r->sw.stability)
             fprintf(af.f, "%.17g,%.17g,", pt->max_multiplier, pt->lyapunov_max);
         fprintf(af.f, "%d,%.3g,", pt->transient_used, pt->residual);
         cli_energy_csv(af.f, &pt->energy);
-        fputc(',', af.f);
-        for (int k = 0; k < pt->npoincare; k++)
-            fprintf(af.f, "%s%.17g", k ? " " : "", pt->theta_poincare[k]);
         fputc('\n', af.f);
     }
     if (fileio_commit(&af) != 0) {
         cli_error("--csv %s: write failed: %s", path, fileio_strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+int cli_write_poincare_csv(const char *path, const cli_run *r, const sweep_result *res)
+{
+    fileio_file af;
+    if (fileio_open(&af, path) != 0) {
+        cli_error("--poincare %s: cannot write: %s", path, fileio_strerror(errno));
+        return -1;
+    }
+    fprintf(af.f, "%s,direction,period,k,theta\n", params_info((size_t)r->sw.param)->name);
+    for (size_t i = 0; i < res->n && !fileio_failed(&af); i++) {
+        const sweep_point *pt = &res->pts[i];
+        if (!pt->done)
+            continue;
+        /* a K-cycle's points are the first K of the recorded ones, which repeat them */
+        int n = pt->period > 0 && pt->period < pt->npoincare ? pt->period : pt->npoincare;
+        for (int k = 0; k < n; k++)
+            fprintf(af.f, "%.17g,%s,%d,%d,%.17g\n", pt->value, pt->dir > 0 ? "up" : "down",
+                    pt->period, k, pt->theta_poincare[k]);
+    }
+    if (fileio_commit(&af) != 0) {
+        cli_error("--poincare %s: write failed: %s", path, fileio_strerror(errno));
         return -1;
     }
     return 0;

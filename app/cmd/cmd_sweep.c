@@ -116,7 +116,7 @@ static void print_text(const cli_run *r, const sweep_result *res)
 
 typedef struct sweep_args {
     cli_run r;
-    const char *csv;
+    const char *csv, *poincare;
     int json;
 } sweep_args;
 
@@ -125,8 +125,14 @@ static const opt_spec sweep_specs[] = {
      .type = OPT_STRING,
      .arg = "FILE",
      .offset = offsetof(sweep_args, csv),
-     .help = "write one row per value (energy columns as capsule map's;\nPoincare thetas "
-             "space-separated, last)"},
+     .help = "write one row per value (energy columns as capsule map's)"},
+    {.name = "poincare",
+     .type = OPT_STRING,
+     .arg = "FILE",
+     .offset = offsetof(sweep_args, poincare),
+     .help = "write the Poincare points as a long table: one row per\ndistinct point of each "
+             "value's cycle (value, direction,\nperiod, k, theta at tau = (n + k) T; every "
+             "recorded point\nwhen no period is found)"},
     {.name = "json",
      .type = OPT_FLAG,
      .offset = offsetof(sweep_args, json),
@@ -150,7 +156,8 @@ const cmd_entry cmd_sweep_entry = {
     .name = "sweep",
     .summary = "steady states over a range of one parameter",
     .usage = "sweep --param NAME --from A --to B --steps N [sweep options]\n"
-             "                     [run options] [--csv FILE] [--json] [--stability]",
+             "                     [run options] [--csv FILE] [--poincare FILE] [--json]\n"
+             "                     [--stability]",
     .about = "Run each value to its steady state and print average progression per period,\n"
              "Poincare theta, theta range, stick fraction and period. Defaults for sweeps:\n"
              "--tol 1e-10 (measured to keep 6 significant digits of the average\n"
@@ -177,7 +184,9 @@ static int sweep_prepare(void *args)
     return a->r.sw.stability ? cli_require_exact(&a->r, "sweep --stability") : 0;
 }
 
-static const cli_output sweep_outputs[] = {{"--csv", offsetof(sweep_args, csv), 0, 0}, {0}};
+static const cli_output sweep_outputs[] = {{"--csv", offsetof(sweep_args, csv), 0, 0},
+                                           {"--poincare", offsetof(sweep_args, poincare), 0, 0},
+                                           {0}};
 
 static const cli_command sweep_command = {
     .entry = &cmd_sweep_entry,
@@ -221,9 +230,11 @@ int cmd_sweep(int argc, char **argv)
     }
     if (a.json)
         print_json(r, &res);
-    else if (!csv)
+    else if (!csv && !a.poincare)
         print_text(r, &res);
     if (csv && cli_write_sweep_csv(csv, r, &res))
+        rc = EXIT_FAIL;
+    if (a.poincare && cli_write_poincare_csv(a.poincare, r, &res))
         rc = EXIT_FAIL;
     if (stopped)
         rc = stopped;
