@@ -25,7 +25,7 @@ grid="--x theta0:-3.1416:3.1416:7 --y dtheta0:-3:3:6 --transient 80 --periods 30
     2>"$tmp/b.err" || no "basins (3 threads) failed: $(cat "$tmp/b.err")"
 cmp -s "$tmp/a.csv" "$tmp/b.csv" || no "the CSV depends on the thread count"
 cmp -s "$tmp/a.json" "$tmp/b.json" || no "the JSON depends on the thread count"
-[ "$(head -1 "$tmp/a.csv")" = "theta0,dtheta0,attractor,status,period,avg_progression" ] ||
+[ "$(head -1 "$tmp/a.csv")" = "theta0,dtheta0,attractor,status,period,avg_progression_l,avg_progression_cm" ] ||
     no "CSV header: $(head -1 "$tmp/a.csv")"
 [ "$(grep -c . "$tmp/a.csv")" -eq 43 ] || no "not 42 rows in the CSV"
 for k in '"attractors": \[' '"id": "P1+"' '"id": "P1-"' '"period": 1' '"avg_progression": ' \
@@ -88,7 +88,7 @@ grep -q '"coexistence": \[{"attractors": 1, "cells": 1}, {"attractors": 2, "cell
 "$CAPSULE" sweep --param nu --from 0.2 --to 0.4 --steps 5 --transient 80 --periods 20 \
     --csv "$tmp/w.csv" || no "sweep failed"
 head -1 "$tmp/w.csv" | grep -q ',period,attractor,' || no "sweep CSV has no attractor column"
-ids=$(sed 1d "$tmp/w.csv" | cut -d, -f9 | tr '\n' ' ')
+ids=$(sed 1d "$tmp/w.csv" | cut -d, -f10 | tr '\n' ' ')
 [ "$ids" = "P1- P1- P1+ P1+ P1+ " ] || no "nu 0.2..0.4 attractors: $ids"
 "$CAPSULE" sweep --param nu --from 0.2 --to 0.4 --steps 2 --transient 80 --periods 20 --json |
     grep -q '"attractor": "P1-"' || no "sweep JSON has no attractor"

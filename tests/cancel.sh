@@ -50,7 +50,7 @@ grep -q "basins interrupted: [0-9]* of 2025 cells done" "$tmp/basins.err" ||
 [ "$(grep -c . "$tmp/b.csv")" = 2026 ] || no "basins SIGTERM: not a row per cell"
 grep -q -E ',(P[0-9]+[-+sz](#[0-9]+)?,periodic,[0-9]+|,(liftoff|no_period|chaotic),0),' \
     "$tmp/b.csv" || no "basins SIGTERM: no finished cell"
-grep -q '^[^,]*,[^,]*,nan,cancelled,0,nan$' "$tmp/b.csv" ||
+grep -q '^[^,]*,[^,]*,nan,cancelled,0,nan,nan$' "$tmp/b.csv" ||
     no "basins SIGTERM: the cells not finished are not marked: $(sed -n 2p "$tmp/b.csv")"
 grep -q '"cells": 2025' "$tmp/basins.out" || no "basins SIGTERM: no catalogue"
 

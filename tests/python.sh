@@ -72,7 +72,8 @@ r = cli('sweep', '--preset', 'table2-ps2', '--param', 'nu', '--from', '0.4', '--
         '--steps', '7', '--direction', 'both', '--csv', path)
 with open(path, newline='') as f:
     rows = list(csv.DictReader(f))
-pairs = {'nu': 'value', 'avg_progression': 'avg_progression', 'theta_min': 'theta_min',
+pairs = {'nu': 'value', 'avg_progression_l': 'avg_progression',
+         'avg_progression_cm': 'avg_progression_cm', 'theta_min': 'theta_min',
          'theta_max': 'theta_max', 'stick_fraction': 'stick_fraction', 'period': 'period',
          'transient': 'transient', 'power_W': 'power_W', 'W_in_mgl': 'W_in'}
 bad = []
@@ -104,8 +105,8 @@ if m['avg_progression'].shape != (2, 3) or len(rows) != 6:
 for row in rows:
     i = int(np.argmin(abs(m['x'] - float(row['nu']))))
     j = int(np.argmin(abs(m['y'] - float(row['omega']))))
-    if not same(float(row['avg_progression']), float(m['avg_progression'][j, i])):
-        bad.append('(%s, %s): %s != %r' % (row['nu'], row['omega'], row['avg_progression'],
+    if not same(float(row['avg_progression_l']), float(m['avg_progression'][j, i])):
+        bad.append('(%s, %s): %s != %r' % (row['nu'], row['omega'], row['avg_progression_l'],
                                              m['avg_progression'][j, i]))
 if bad:
     no('map differs from capsule map --csv: ' + '; '.join(bad[:4]))
@@ -152,7 +153,7 @@ with open(path, newline='') as f:
     rows = list(csv.DictReader(f))
 pairs = {'branch': c['branch'], 'period': c['period'], 'nu': c['value'],
          'theta': c['state'][:, 0], 'dX': c['state'][:, 3], 'max_abs_mu': c['mod'][:, 0],
-         'avg_progression': c['progression'], 'power_W': c['power_W']}
+         'avg_progression_l': c['progression'], 'power_W': c['power_W']}
 bad = [] if len(rows) == len(c['value']) and rows else ['%d rows, %d points'
                                                          % (len(rows), len(c['value']))]
 for i, row in enumerate(rows[:len(c['value'])]):

@@ -184,7 +184,8 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
         return -1;
     }
     fprintf(af.f,
-            "%s,direction,status,avg_progression,theta_min,theta_max,stick_fraction,period,%s%s",
+            "%s,direction,status,avg_progression_l,avg_progression_cm,theta_min,theta_max,stick_"
+            "fraction,period,%s%s",
             params_info((size_t)r->sw.param)->name, r->sw.attractors ? "attractor," : "",
             r->sw.stability ? "max_multiplier,lyapunov_max," : "");
     fputs("transient,residual," CLI_ENERGY_CSV_HEADER "\n", af.f);
@@ -192,9 +193,12 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
         const sweep_point *pt = &res->pts[i];
         if (!pt->done)
             continue; /* stopped by Ctrl-C before this value */
-        fprintf(af.f, "%.17g,%s,%s,%.17g,%.17g,%.17g,%.17g,%d,", pt->value,
+        capsule_params q = r->p;
+        params_set(&q, r->sw.param, pt->value);
+        fprintf(af.f, "%.17g,%s,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%d,", pt->value,
                 pt->dir > 0 ? "up" : "down", cap_status_name(pt->status), pt->avg_progression,
-                pt->theta_min, pt->theta_max, pt->stick_fraction, pt->period);
+                analysis_cm_per_period(&q, pt->avg_progression), pt->theta_min, pt->theta_max,
+                pt->stick_fraction, pt->period);
         if (r->sw.attractors)
             fprintf(af.f, "%s,", pt->attractor.id[0] ? pt->attractor.id : "nan");
         if (r->sw.stability)

@@ -30,7 +30,7 @@ static const char *const units[][2] = {
     {"lemma1_margin", "m g"},
     {"direction", "up or down: the sweep's pass"},
     {"status", "ok, or what stopped the run"},
-    {"avg_progression", "l per period"},
+    {"avg_progression_l", "l per period"},
     {"avg_progression_cm", "cm per period"},
     {"theta_min", "rad"},
     {"theta_max", "rad"},

@@ -12,13 +12,13 @@
 #include <string.h>
 
 void cont_cli_csv_orbit(FILE *f, const double state[4], int stable, const double re[3],
-                        const double im[3], const double mod[3], double progression, double stick,
-                        const char *seq)
+                        const double im[3], const double mod[3], double progression, double cm,
+                        double stick, const char *seq)
 {
     fprintf(f, "%.17g,%.17g,%.17g,%.17g,%d", state[0], state[1], state[2], state[3], stable);
     for (int j = 0; j < 3; j++)
         fprintf(f, ",%.17g,%.17g", re[j], im[j]);
-    fprintf(f, ",%.17g,%.17g,%.17g,%s", mod[0], progression, stick, seq);
+    fprintf(f, ",%.17g,%.17g,%.17g,%.17g,%s", mod[0], progression, cm, stick, seq[0] ? seq : "nan");
 }
 
 void cont_cli_config(const cli_run *r, const cont_cli_opts *o, int K, cont_config *c)

@@ -31,10 +31,10 @@ typedef struct cont_cli_start {
  * stick share, sequence. */
 #define CONT_CLI_CSV_ORBIT                                                                         \
     "theta,dtheta,X,dX,stable,mu1_re,mu1_im,mu2_re,mu2_im,mu3_re,mu3_im,max_abs_mu,"               \
-    "avg_progression,stick_fraction,sequence"
+    "avg_progression_l,avg_progression_cm,stick_fraction,sequence"
 void cont_cli_csv_orbit(FILE *f, const double state[4], int stable, const double re[3],
-                        const double im[3], const double mod[3], double progression, double stick,
-                        const char *seq);
+                        const double im[3], const double mod[3], double progression, double cm,
+                        double stick, const char *seq);
 
 /* The continuation's configuration from the run and continuation options, for period K. */
 void cont_cli_config(const cli_run *r, const cont_cli_opts *o, int K, cont_config *c);

@@ -149,7 +149,8 @@ static int write_csv(const char *path, const cli_run *r, const basins_config *c,
         snprintf(header, sizeof header,
                  "%s,%s,attractors,kinds,forward_share,no_period_share,stopped_share\n", xn, yn);
     else
-        snprintf(header, sizeof header, "%s,%s,attractor,status,period,avg_progression\n", xn, yn);
+        snprintf(header, sizeof header,
+                 "%s,%s,attractor,status,period,avg_progression_l,avg_progression_cm\n", xn, yn);
     fileio_file af;
     if (fileio_open(&af, path) != 0) {
         cli_error("--csv %s: cannot write: %s", path, fileio_strerror(errno));
@@ -169,9 +170,13 @@ static int write_csv(const char *path, const cli_run *r, const basins_config *c,
                     cell->stopped);
             continue;
         }
-        fprintf(f, "%.17g,%.17g,%s,%s,%d,%.17g\n", cell->x, cell->y,
+        capsule_params q = r->p;
+        params_set(&q, c->x.param, cell->x);
+        params_set(&q, c->y.param, cell->y);
+        fprintf(f, "%.17g,%.17g,%s,%s,%d,%.17g,%.17g\n", cell->x, cell->y,
                 cell->entry >= 0 ? b->cat.e[cell->entry].id : "nan", cell_status(cell),
-                cell->period, cell->avg_progression);
+                cell->period, cell->avg_progression,
+                analysis_cm_per_period(&q, cell->avg_progression));
     }
     if (fileio_commit(&af) != 0) {
         cli_error("--csv %s: write failed: %s", path, fileio_strerror(errno));

@@ -447,10 +447,13 @@ static int write_csv(const continue_args *a, const cont_result *res, const energ
         const cont_branch *b = &res->br[k];
         for (size_t i = 0; i < b->npts; i++, en++) {
             const cont_point *pt = &b->pts[i];
+            capsule_params q = a->r.p;
+            params_set(&q, a->r.sw.param, pt->param);
             fprintf(f, "%zu,%d,%.17g,", k, b->period, pt->param);
             cont_cli_csv_orbit(f, pt->state, pt->stable, pt->re, pt->im, pt->mod, pt->progression,
-                               pt->stick_fraction, pt->seq);
-            fprintf(f, ",%s,", pt->special >= 0 ? cont_kind_name(b->sp[pt->special].kind) : "");
+                               analysis_cm_per_period(&q, pt->progression), pt->stick_fraction,
+                               pt->seq);
+            fprintf(f, ",%s,", pt->special >= 0 ? cont_kind_name(b->sp[pt->special].kind) : "nan");
             cli_energy_csv(f, en);
             fputc('\n', f);
         }

@@ -210,10 +210,14 @@ static int write_csv(const cmd_curves_args *a, const curve_result *res)
             const curve_point *pt = &cv->pts[i];
             fprintf(f, "%zu,%s,%d,%.17g,%.17g,", k, curve_kind_name(cv->kind), cv->period, pt->p,
                     pt->q);
+            capsule_params q = a->r->p;
+            params_set(&q, a->r->sw.param, pt->p);
+            params_set(&q, a->co->param2, pt->q);
             cont_cli_csv_orbit(f, pt->state, pt->stable, pt->re, pt->im, pt->mod, pt->progression,
-                               pt->stick_fraction, pt->seq);
+                               analysis_cm_per_period(&q, pt->progression), pt->stick_fraction,
+                               pt->seq);
             fprintf(f, ",%.17g,%s\n", pt->test,
-                    pt->special >= 0 ? curve_cd2_name(cv->sp[pt->special].kind) : "");
+                    pt->special >= 0 ? curve_cd2_name(cv->sp[pt->special].kind) : "nan");
         }
     }
     if (fileio_commit(&af) != 0) {

@@ -25,7 +25,7 @@
 static void csv_header(char *buf, size_t len, const map_config *c)
 {
     snprintf(buf, len,
-             "%s,%s,avg_progression,avg_progression_cm,stick_fraction,theta_min,theta_max,"
+             "%s,%s,avg_progression_l,avg_progression_cm,stick_fraction,theta_min,theta_max,"
              "period,status,attractor%s,transient,residual," CLI_ENERGY_CSV_HEADER "\n",
              params_info((size_t)c->x.param)->name, params_info((size_t)c->y.param)->name,
              c->stability ? ",max_multiplier,lyapunov_max" : "");

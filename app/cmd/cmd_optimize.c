@@ -398,7 +398,7 @@ static int write_csv(const optimize_args *a, const design_result *res, const siz
     for (int k = 0; k < c->nparams; k++)
         fprintf(f, "%s,", params_info((size_t)c->ax[k].param)->name);
     fprintf(f,
-            "verdict,attractor,speed_m_s,avg_progression,theta_min,theta_max,max_abs_mu,%s,"
+            "verdict,attractor,speed_m_s,avg_progression_l,theta_min,theta_max,max_abs_mu,%s,"
             "pareto\n",
             CLI_ENERGY_CSV_HEADER);
     for (size_t i = 0; i < res->ngrid; i++) {
