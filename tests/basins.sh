@@ -78,8 +78,8 @@ grep -q 'go forward' "$tmp/f.err" || no "figure basins note: $(cat "$tmp/f.err")
     --csv "$tmp/c.csv" --json >"$tmp/c.json" || no "basins --starts failed"
 [ "$(head -1 "$tmp/c.csv")" = "rho,nu,attractors,kinds,forward_share,no_period_share,stopped_share" ] ||
     no "census CSV header: $(head -1 "$tmp/c.csv")"
-grep -q '^0.9[0-9]*,1.3[0-9]*,2,P1+ P1-,' "$tmp/c.csv" || no "census rho 0.9: $(sed -n 3p "$tmp/c.csv")"
-grep -q '^1.2[0-9]*,1.3[0-9]*,1,P1s,0,' "$tmp/c.csv" || no "census rho 1.2: $(sed -n 4p "$tmp/c.csv")"
+grep -q '^0.9[0-9]*,1.3[0-9]*,2,P1+ P1-,' "$tmp/c.csv" || no "census rho 0.9: $(sed -n 2p "$tmp/c.csv")"
+grep -q '^1.2[0-9]*,1.3[0-9]*,1,P1s,0,' "$tmp/c.csv" || no "census rho 1.2: $(sed -n 3p "$tmp/c.csv")"
 grep -q '"coexistence": \[{"attractors": 1, "cells": 1}, {"attractors": 2, "cells": 1}\]' "$tmp/c.json" ||
     no "census JSON: $(grep coexistence "$tmp/c.json")"
 "$CAPSULE" basins --x theta0:0:1:2 --y nu:1:2:2 --starts 3 --csv "$tmp/x.csv" 2>/dev/null

@@ -132,7 +132,7 @@ signal TERM mpirun "SIGTERM to mpirun, map" map --preset table2-ps2 --transient 
     --x rho:0.5:1.2:45 --y nu:0.1:3:45 --csv "$tmp/m.csv"
 grep -q ',ok,' "$tmp/m.csv" && grep -q ',cancelled,' "$tmp/m.csv" ||
     no "SIGTERM map: not the finished and the cancelled cells: $(head -3 "$tmp/m.csv")"
-[ "$(grep -c . "$tmp/m.csv")" = 2027 ] || no "SIGTERM map: not a row per cell"
+[ "$(grep -c . "$tmp/m.csv")" = 2026 ] || no "SIGTERM map: not a row per cell"
 signal TERM rank1 "SIGTERM to rank 1, basins" basins $long --x theta0:-3:3:20 --y dtheta0:-3:3:20 \
     --csv "$tmp/b.csv"
 [ "$rc" = 143 ] || no "SIGTERM to rank 1: exit $rc, not 143"
