@@ -29,7 +29,7 @@ grep -q '^1.06[0-9]*,0.0099[0-9]*,.*,3,ok,P3s,' m1.csv && ok || bad "map --stabi
 for cell in 1.06:0.01 1.07:0.01 1.06:0.015; do
     rho=${cell%:*}
     nu=${cell#*:}
-    mm=$(awk -F, -v r="$rho" -v n="$nu" 'NR > 2 && ($1 - r) ^ 2 + ($2 - n) ^ 2 < 1e-18 { print $11 }' m1.csv)
+    mm=$(awk -F, -v r="$rho" -v n="$nu" 'NR > 1 && ($1 - r) ^ 2 + ($2 - n) ^ 2 < 1e-18 { print $11 }' m1.csv)
     timeout 60 "$CAPSULE" stability --set rho="$rho" --set nu="$nu" --transient 1000 --json \
         >cell.json 2>/dev/null
     mu=$(tr -d ' \n' <cell.json | sed -n 's/.*"multipliers":\[{[^}]*"abs":\([^,}]*\)}.*/\1/p')
@@ -41,7 +41,7 @@ done
 # multiplier to the last digits
 expect map-stab-opts 0 "" map --x rho:1.06:1.06:1 --y nu:0.01:0.01:1 --stability \
     --transient 1000 --tol 1e-11 --csv m2.csv
-mm=$(awk -F, 'NR == 3 { print $8 " " $11 }' m2.csv)
+mm=$(awk -F, 'NR == 2 { print $8 " " $11 }' m2.csv)
 timeout 60 "$CAPSULE" stability --set rho=1.06 --set nu=0.01 --transient 1000 --tol 1e-11 \
     --json >cell.json 2>/dev/null
 mu=$(tr -d ' \n' <cell.json | sed -n 's/.*"multipliers":\[{[^}]*"abs":\([^,}]*\)}.*/\1/p')
