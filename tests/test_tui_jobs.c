@@ -149,7 +149,7 @@ static void sweep_as_capsule_sweep(void **state)
     sweep_result res;
     assert_int_equal(tui_sweep_result(&w, &res), CAP_OK);
     char err[200];
-    assert_int_equal(cli_sweep_csv_write(csv, &w.cfg, &res, err, sizeof err), 0);
+    assert_int_equal(cli_sweep_csv_write(csv, &w.base, &w.cfg, &res, err, sizeof err), 0);
     static csv_row back[1020];
     assert_int_equal(read_csv(csv, back, 1020), 1020);
     unlink(csv);

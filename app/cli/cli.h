@@ -218,12 +218,17 @@ int cli_csv_stream_close(cli_csv_stream *cs);
 /* Run r->sw with progress on stderr when it is a terminal (capsule sweep's engine); Ctrl-C
  * stops it with the values done so far (CAP_CANCELLED, the rest have done = 0). */
 int cli_sweep_run(const cli_run *r, sweep_result *out);
-/* Write the done points of sweep sw as CSV atomically, one row per value (what capsule sweep
- * --csv writes): 0, or -1 with why in err ("cannot write: ...", "write failed: ..."). */
-int cli_sweep_csv_write(const char *path, const sweep_config *sw, const sweep_result *res,
-                        char *err, size_t errlen);
+/* Write the done points of sweep sw from parameters base as CSV atomically, one row per value
+ * (what capsule sweep --csv writes): 0, or -1 with why in err ("cannot write: ...", "write
+ * failed: ..."). */
+int cli_sweep_csv_write(const char *path, const capsule_params *base, const sweep_config *sw,
+                        const sweep_result *res, char *err, size_t errlen);
 /* Write a sweep as CSV atomically, one row per value; error printed. */
 int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *res);
+/* The sweep's Poincare points in long form, atomically: one row per distinct point of each
+ * value's cycle (value, direction, period, k, theta; with no period, every recorded point);
+ * error printed. */
+int cli_write_poincare_csv(const char *path, const cli_run *r, const sweep_result *res);
 
 /* How the transient of run s ended: "100 transient", or with rc->converge "58 transient
  * (converged to a 1-cycle, residual 7.4e-11)" / "(not converged ...)". */
@@ -243,6 +248,8 @@ void cli_json_status(json_writer *w, int status);
 void cli_json_method(json_writer *w, const run_config *rc);
 /* "preset": its name or null, "params": the parameters (json_params). */
 void cli_json_preset_params(json_writer *w, const cli_run *r);
+/* capsule run --json of run s with r's settings, to f (the command and libcapsule). */
+void cli_run_json(FILE *f, const cli_run *r, const steady_summary *s);
 /* An inline array of n multipliers, each {"re", "im", "abs"}. */
 void cli_json_multipliers(json_writer *w, const char *key, const double *re, const double *im,
                           const double *mod, int n);
@@ -321,6 +328,27 @@ int cli_grid_check(const char *what, unsigned given, const map_axis *x, const ma
 /* cli_work_check of `runs` runs of `periods` periods each, at every corner of the grid. */
 int cli_grid_work(const cli_run *r, const map_axis *x, const map_axis *y, double runs,
                   double periods, double bytes);
+
+/*
+ * The settings of a CSV beside it (app/cli/cli_sidecar.c): FILE.csv (or FILE) gets FILE.json
+ * with the command line, the version, the method, tol, transient rule, periods, preset and
+ * parameters, what more() adds, and every column of the header row with its unit. Nothing for
+ * a CSV that is not a regular file (a FIFO, /dev/null). 0, or -1 with the error printed.
+ */
+typedef struct cli_sidecar_info {
+    int argc;
+    char **argv; /* the command's arguments, argv[0] its name */
+    const char *version;
+    const cli_run *r;
+    const char *header; /* the CSV's header row */
+    void (*more)(json_writer *w, const void *user);
+    const void *user;
+} cli_sidecar_info;
+int cli_sidecar(const char *csv, const cli_sidecar_info *si);
+/* FILE.csv's sidecar FILE.json (FILE: FILE.json). */
+void cli_sidecar_path(const char *csv, char *buf, size_t len);
+/* "grid": {"x": {"param", "from", "to", "n"}, "y": ...}, for a more() of map and basins. */
+void cli_sidecar_axes(json_writer *w, const map_axis *x, const map_axis *y);
 
 /* Number of online processors (>= 1). */
 int cli_cores(void);

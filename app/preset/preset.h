@@ -90,6 +90,9 @@ int preset_search_dirs(char dirs[][4096], int max);
  * the presets are: PREFIX/bin/capsule reads PREFIX/PATH (the source tree) or the installed
  * PREFIX/share/doc/capsule/BASENAME; 0 with the path, or PRESET_ENOTFOUND. */
 int preset_doc_find(const char *file, char *path, size_t len);
+/* Find the presets from file's place instead of the program's (libcapsule: from PREFIX/lib/
+ * libcapsule.so.0 as the program does from PREFIX/bin/capsule); NULL: the program's again. */
+void preset_origin(const char *file);
 /* Find NAME.ini in those directories: 0 and the path, or PRESET_ENOTFOUND. */
 int preset_find(const char *name, char *path, size_t len);
 

@@ -236,7 +236,7 @@ static int sweep_csv(explorer *ex, const char *path, char *err, size_t len)
         snprintf(err, len, "out of memory");
         return -1;
     }
-    int rc = cli_sweep_csv_write(path, &ex->jobs.sw.cfg, &res, err, len);
+    int rc = cli_sweep_csv_write(path, &ex->jobs.sw.base, &ex->jobs.sw.cfg, &res, err, len);
     sweep_result_free(&res);
     return rc;
 }
