@@ -73,23 +73,29 @@ static int read_csv(const char *path, csv_row *rows, int max)
     assert_non_null(f);
     char line[65536];
     int n = 0;
-    assert_non_null(fgets(line, sizeof line, f)); /* the header */
-    assert_non_null(strstr(line, "attractor"));
+    assert_non_null(fgets(line, sizeof line, f)); /* the header: the columns by name */
+    int iavg = -1, iper = -1, iid = -1, k = 0;
+    for (char *p = strtok(line, ",\n"); p; p = strtok(NULL, ",\n"), k++) {
+        iavg = strcmp(p, "avg_progression_l") == 0 ? k : iavg;
+        iper = strcmp(p, "period") == 0 ? k : iper;
+        iid = strcmp(p, "attractor") == 0 ? k : iid;
+    }
+    assert_true(iavg > 1 && iper > 1 && iid > 1);
     while (n < max && fgets(line, sizeof line, f)) {
-        char *col[12];
-        int k = 0;
-        for (char *p = line; k < 12 && p; k++) {
+        char *col[40];
+        k = 0;
+        for (char *p = line; k < 40 && p; k++) {
             col[k] = p;
             p = strchr(p, ',');
             if (p)
                 *p++ = '\0';
         }
-        assert_true(k >= 9);
+        assert_true(k > iid && k > iper && k > iavg);
         rows[n].value = strtod(col[0], NULL);
         rows[n].dir = strcmp(col[1], "up") == 0 ? 1 : -1;
-        rows[n].avg = strtod(col[3], NULL);
-        rows[n].period = atoi(col[7]);
-        snprintf(rows[n].id, sizeof rows[n].id, "%s", col[8]);
+        rows[n].avg = strtod(col[iavg], NULL);
+        rows[n].period = atoi(col[iper]);
+        snprintf(rows[n].id, sizeof rows[n].id, "%s", col[iid]);
         n++;
     }
     fclose(f);

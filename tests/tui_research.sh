@@ -51,8 +51,9 @@ start() {
 # both directions; the legend lists capsule sweep's attractors value by value
 "$CAPSULE" sweep --preset table2-ps2 --param nu --from 0.01 --to 5.1 --steps 510 --direction both \
     --csv "$TMPD/cli.csv" >/dev/null || fail "capsule sweep"
-want=$(awk -F, 'NR > 1 && $2 == "up" {
-    v = $1 + 0; if ($9 != id) { if (id != "") out = out (out != "" ? " · " : "") id " " lo (hi != lo ? "–" hi : ""); id = $9; lo = v }
+want=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "attractor") a = i }
+    NR > 1 && $2 == "up" {
+    v = $1 + 0; if ($a != id) { if (id != "") out = out (out != "" ? " · " : "") id " " lo (hi != lo ? "–" hi : ""); id = $a; lo = v }
     hi = v } END { print out " · " id " " lo (hi != lo ? "–" hi : "") }' "$TMPD/cli.csv")
 start 120 36 C.UTF-8 --preset table2-ps2 --speed 64
 $T send-keys -t r b
