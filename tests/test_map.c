@@ -144,7 +144,8 @@ static void threads_do_not_change_results(void **state)
     int fd = mkstemps(path, 4);
     assert_true(fd >= 0);
     close(fd);
-    heatmap_spec hs = {z, 4, 3, 0.8, 1.0, 0.5, 1.5, "rho", "nu", "avg", "t", 200, 160, 0, 1};
+    heatmap_spec hs = {z,     4,   3,   0.8, 1.0, 0.5, 1.5, "rho", "nu",
+                       "avg", "t", 200, 160, 0,   1,   0,   NULL};
     assert_int_equal(heatmap_png(&hs, path, err, sizeof err), 0);
     heatmap_cells_shown(path, z, 4, 3);
     remove(path);

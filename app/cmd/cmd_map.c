@@ -77,7 +77,74 @@ typedef struct map_args {
     cli_run r;
     map_config c;
     const char *csv, *png;
+    int value; /* --value: enum map_value, 0: not given */
 } map_args;
+
+/* What --png colours each point by. */
+enum map_value { MAP_PROGRESSION = 1, MAP_COST, MAP_POWER };
+static const int value_values[] = {MAP_PROGRESSION, MAP_COST, MAP_POWER};
+
+/* The heat map of --png: the progression (cm per period), the cost of transport (+inf where it
+ * does not travel, hatched) or the input power (W) of every point; failed runs grey. */
+static int write_png(const char *png, const cli_run *r, const map_config *c, const map_result *m,
+                     int value)
+{
+    size_t n = (size_t)m->nx * m->ny;
+    double *z = malloc(n * sizeof *z);
+    char err[512], xl[96], yl[96], title[320];
+    const param_info *px = params_info((size_t)c->x.param), *py = params_info((size_t)c->y.param);
+    snprintf(xl, sizeof xl, "%s [%s]", px->name, px->unit);
+    snprintf(yl, sizeof yl, "%s [%s]", py->name, py->unit);
+    const char *what = value == MAP_COST    ? "cost of transport"
+                       : value == MAP_POWER ? "average input power"
+                                            : "average progression";
+    const char *unit = value == MAP_COST    ? "cost of transport W_in / ((M + m) g Δx)"
+                       : value == MAP_POWER ? "input power (W)"
+                                            : "cm per period";
+    const char *who = r->have_preset ? r->ps.name : "defaults";
+    if (r->rc.converge)
+        snprintf(title, sizeof title, "%s, converged steady states (%s)", what, who);
+    else
+        snprintf(title, sizeof title, "%s, %d + %d periods (%s)", what, r->rc.transient,
+                 r->rc.periods, who);
+    for (size_t k = 0; z && k < n; k++) {
+        const map_point *pt = &m->pts[k];
+        capsule_params p = r->p;
+        params_set(&p, c->x.param, pt->x);
+        params_set(&p, c->y.param, pt->y);
+        z[k] = NAN;
+        if (pt->status != CAP_OK)
+            continue;
+        if (value == MAP_PROGRESSION)
+            z[k] = analysis_cm_per_period(&p, pt->avg_progression);
+        else if (pt->energy.valid)
+            z[k] = value == MAP_POWER   ? pt->energy.power_W
+                   : pt->energy.travels ? pt->energy.cost
+                                        : HUGE_VAL;
+    }
+    heatmap_spec hs = {z,
+                       m->nx,
+                       m->ny,
+                       c->x.from,
+                       c->x.to,
+                       c->y.from,
+                       c->y.to,
+                       xl,
+                       yl,
+                       unit,
+                       title,
+                       0,
+                       0,
+                       0,
+                       value == MAP_PROGRESSION,
+                       value == MAP_COST,
+                       value != MAP_PROGRESSION ? "does not travel" : NULL};
+    int bad = !z || heatmap_png(&hs, png, err, sizeof err);
+    if (bad)
+        cli_error("--png %s", z ? err : "out of memory");
+    free(z);
+    return bad ? -1 : 0;
+}
 
 static const opt_spec map_specs[] = {
     CLI_AXIS_SPEC("x", offsetof(map_args, c.x), CLI_GIVEN_X,
@@ -105,7 +172,16 @@ static const opt_spec map_specs[] = {
      .type = OPT_STRING,
      .arg = "FILE",
      .offset = offsetof(map_args, png),
-     .help = "heat map of the average progression (cm per period)"},
+     .help = "heat map of the average progression (cm per period), or\nof --value"},
+    {.name = "value",
+     .type = OPT_CHOICE,
+     .arg = "progression|cost|power",
+     .offset = offsetof(map_args, value),
+     .choices = "progression|cost|power",
+     .choice_values = value_values,
+     .help = "what --png colours: the average progression (default), the\ncost of transport "
+             "(log scale over a decade; hatched: does not\ntravel) or the average input power "
+             "(W)"},
     {.name = "stability",
      .type = OPT_FLAG,
      .offset = offsetof(map_args, c.stability),
@@ -123,7 +199,8 @@ const cmd_entry cmd_map_entry = {
     .name = "map",
     .summary = "average progression over a grid of two parameters (CSV, PNG)",
     .usage = "map --x NAME:FROM:TO:N --y NAME:FROM:TO:N [run options]\n"
-             "                   [--threads N] --csv FILE [--png FILE] [--stability]",
+             "                   [--threads N] --csv FILE [--png FILE [--value WHAT]]\n"
+             "                   [--stability]",
     .about = "Average progression per period on an N x N grid of two parameters (both ends\n"
              "included), each point run from the initial state; parallel over all points.\n"
              "Defaults for maps: --tol 1e-10 (measured to keep 6 significant digits of the\n"
@@ -144,6 +221,10 @@ static void map_defaults(void *args)
 static int map_check(void *args)
 {
     map_args *a = args;
+    if (a->value && !a->png) {
+        cli_error("--value needs --png FILE (the CSV has every column)");
+        return -1;
+    }
     return cli_grid_check("map", a->r.given, &a->c.x, &a->c.y, 1);
 }
 
@@ -211,35 +292,8 @@ int cmd_map(int argc, char **argv)
     }
     if (write_csv(csv, r, c, &m, argc, argv))
         rc = EXIT_FAIL;
-    if (png) {
-        double *z = malloc(n * sizeof *z);
-        char err[512], xl[96], yl[96], title[320];
-        const param_info *px = params_info((size_t)c->x.param),
-                         *py = params_info((size_t)c->y.param);
-        snprintf(xl, sizeof xl, "%s [%s]", px->name, px->unit);
-        snprintf(yl, sizeof yl, "%s [%s]", py->name, py->unit);
-        if (r->rc.converge)
-            snprintf(title, sizeof title, "average progression, converged steady states (%s)",
-                     r->have_preset ? r->ps.name : "defaults");
-        else
-            snprintf(title, sizeof title, "average progression, %d + %d periods (%s)",
-                     r->rc.transient, r->rc.periods, r->have_preset ? r->ps.name : "defaults");
-        for (size_t k = 0; z && k < n; k++) {
-            capsule_params p = r->p;
-            params_set(&p, c->x.param, m.pts[k].x);
-            params_set(&p, c->y.param, m.pts[k].y);
-            z[k] = m.pts[k].status == CAP_OK ? analysis_cm_per_period(&p, m.pts[k].avg_progression)
-                                             : NAN;
-        }
-        heatmap_spec hs = {z,         m.nx,    m.ny, c->x.from, c->x.to,
-                           c->y.from, c->y.to, xl,   yl,        "cm per period",
-                           title,     0,       0,    0,         1};
-        if (!z || heatmap_png(&hs, png, err, sizeof err)) {
-            cli_error("--png %s", z ? err : "out of memory");
-            rc = EXIT_FAIL;
-        }
-        free(z);
-    }
+    if (png && write_png(png, r, c, &m, a.value ? a.value : MAP_PROGRESSION))
+        rc = EXIT_FAIL;
     if (failed)
         fprintf(stderr, "capsule: map: %zu of %d points stopped early (status in the CSV)\n",
                 failed, m.nx * m.ny);

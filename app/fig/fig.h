@@ -254,6 +254,12 @@ int fig_basins_draw(const fig_request *q, const basins_config *c, const basins_r
 /* fig_design.c: speed against cost of transport of the designs of the grid q->x x q->y
  * (core/design.h), coloured by attractor, with the Pareto front. */
 int fig_pareto(fig_request *q, fig_result *out);
+/* fig_energy.c: the average input power and the cost of transport against the swept parameter,
+ * coloured by attractor; fig_energy_value is what a point of it plots (power in W, or cost of
+ * transport), 0 when it is left out (a stopped run, a motion that does not travel). */
+enum fig_energy_what { FIG_ENERGY_POWER, FIG_ENERGY_COST };
+int fig_energy(fig_request *q, fig_result *out);
+int fig_energy_value(const sweep_point *pt, int what, double *v);
 
 /* fig_optimum.c: the paper's "optimal viscoelastic parameters" by the design search over
  * (rho, nu) in the ranges of Figs. 3 and 8 at r's other values (Table 2's): the fastest and the

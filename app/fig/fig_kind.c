@@ -171,6 +171,10 @@ static const opt_spec bifurcation_specs[] = {
              "the requested sweep"},
     XSCALE_SPEC("the swept parameter's axis (auto: log when it spans 50 times)"),
     {0}};
+static const opt_spec energy_specs[] = {
+    DATA_SPEC("also write the sweep as capsule sweep --csv does (power_W,\ncost_of_transport)"),
+    XSCALE_SPEC("the swept parameter's axis (auto: log when it spans 50 times)"),
+    {0}};
 static const opt_spec continuation_specs[] = {
     DATA_SPEC("also write the follow sweeps as capsule sweep --csv does"),
     {.name = "period",
@@ -284,6 +288,10 @@ static const fig_kind kinds[] = {
      "forward motion) of a map over --x and --y, coloured by attractor, the Pareto\n"
      "front and the fastest and cheapest designs marked (default: rho 0.05..1.5 x\n"
      "nu 0.01..5.1, 21 x 21)"},
+    {"energy", fig_energy, FIG_SWEEP, 100, 100, FIG_PAGE_CM, 13, NULL, 0, 0, energy_specs,
+     "average input power (W) and cost of transport against a swept parameter,\n"
+     "coloured by attractor; motions that do not travel left out of the cost panel\n"
+     "(default: the preset's [sweep], else nu 0.01..5.1)"},
     {"continuation", fig_continuation, FIG_SWEEP, 100, 100, FIG_PAGE_CM, 14, NULL, 0, 0,
      continuation_specs,
      "the branches of capsule continue over the sweeps following the attractor up\n"
@@ -361,7 +369,7 @@ static void kind_defaults(const fig_kind *k, fig_options *a)
     cli_run *r = &q->r;
     int response = k->build == fig_response;
     if ((k->needs & FIG_SWEEP) && !r->have_sweep_param) {
-        r->sw.param = params_find(response ? "omega" : "rho");
+        r->sw.param = params_find(response ? "omega" : k->build == fig_energy ? "nu" : "rho");
         r->have_sweep_param = 1;
         if (response) {
             if (!(r->given & CLI_GIVEN_DIR))
