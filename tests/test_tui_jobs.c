@@ -6,7 +6,12 @@
  * from nu = 1.3 where capsule continue does and where a fine sweep has its largest
  * progression, and the Table 2 PS1 pitchfork between the sweep's last asymmetric and first
  * symmetric value; the basins job names each cell as capsule basins does, and a run from a
- * cell's start reaches that cell's attractor; the Poincare section keeps runs apart.
+ * cell's start reaches that cell's attractor; the Poincare section keeps runs apart. The curves
+ * job (V, issue 26) from PS1 at rho = 0.95 follows the rho branch's pitchfork near 1.0057 in nu
+ * point for point where `capsule continue --param rho --from 0.95 --to 1.1 --param2 nu --from2
+ * 0.6 --to2 1.0 --curve pitchfork` puts it (to 1e-8), its ends where the one-parameter locator
+ * at that nu finds the pitchfork (1e-7) and between a run that moves and one that does not; a
+ * stop asked halfway ends it within a second.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -25,11 +30,13 @@
 #include "cli.h"
 #include "commands.h"
 #include "cont_cli.h"
+#include "curve_cli.h"
 #include "params.h"
 #include "status.h"
 #include "tui_basin.h"
 #include "tui_clock.h"
 #include "tui_cont.h"
+#include "tui_curve.h"
 #include "tui_opts.h"
 #include "tui_strobe.h"
 #include "tui_sweep.h"
@@ -259,6 +266,125 @@ static void continuation_job(void **state)
     cli_run_free(&b.r);
 }
 
+static const curve_curve *pitchfork_of(const curve_curve *cv, size_t n)
+{
+    for (size_t k = 0; k < n; k++)
+        if (cv[k].kind == CURVE_PITCHFORK)
+            return &cv[k];
+    return NULL;
+}
+
+/* The average progression (its size) of the run at (rho, nu): 0 on the self-symmetric orbit,
+ * not on the asymmetric pair. */
+static double drift(const capsule_params *base, const tui_opts *o, double rho, double nu)
+{
+    capsule_params q = *base;
+    params_set(&q, params_find("rho"), rho);
+    params_set(&q, params_find("nu"), nu);
+    run_config rc = o->rc;
+    rc.samples = 0;
+    rc.transient = 3000; /* near the pitchfork a multiplier is near 1: the runs settle slowly */
+    steady_summary s;
+    assert_int_equal(analysis_run(&q, &rc, NULL, &s, NULL), CAP_OK);
+    double a = fabs(s.avg_progression);
+    analysis_summary_free(&s);
+    return a;
+}
+
+/* The curves job (V) against capsule continue --param2, the one-parameter locator and runs. */
+static void curves_job(void **state)
+{
+    (void)state;
+    static tui_like a;
+    tui_opts o;
+    char *targv[] = {"tui", "--preset", "table2-ps1", "--set", "rho=0.95"};
+    parse_tui(&a, 5, targv, &o);
+    int rho = params_find("rho"), nu = params_find("nu");
+    double y[4];
+    int per;
+    settled(&a.r.p, &o, y, &per);
+    assert_int_equal(per, 1);
+    /* the explorer: V on the branch C followed in rho over [0.95, 1.1], nu from 0.6 to 1.0 */
+    tui_sweep_req q = {nu, 0.6, 1.0, 2, 0, 0};
+    curve_config c;
+    char msg[512];
+    assert_int_equal(tui_curves_config(&o, &a.r.p, rho, 1.1, per, &q, &c, msg, sizeof msg), 0);
+    static tui_curves w;
+    assert_int_equal(tui_curves_start(&w, &a.r.p, &c, 0.95, 1.1, y), 0);
+    wait_for(&w.job.finished, 300);
+    tui_curves_reap(&w);
+    assert_int_equal(w.status, CAP_OK);
+    const curve_curve *pe = pitchfork_of(w.cv, w.ncv);
+    assert_non_null(pe);
+    /* capsule continue ... --curve pitchfork */
+    static cli_run r;
+    r = a.r;
+    r.sw.param = rho;
+    r.sw.from = 0.95;
+    r.sw.to = 1.1;
+    cont_cli_opts co = {0};
+    curve_cli_opts cc = {nu, 0.6, 1.0, CURVE_PITCHFORK};
+    curve_result cr;
+    cont_cli_start cs;
+    char err[400];
+    assert_int_equal(curve_cli_run(&r, &co, &cc, NULL, NULL, &cr, &cs, err, sizeof err), CAP_OK);
+    const curve_curve *pc = pitchfork_of(cr.cv, cr.ncv);
+    assert_non_null(pc);
+    print_message("explorer: %zu points from rho = %.10f; capsule continue: %zu from %.10f\n",
+                  pe->npts, pe->p0, pc->npts, pc->p0);
+    assert_true(fabs(pe->p0 - 1.0057) < 1e-4);
+    assert_int_equal(pe->npts, pc->npts);
+    double worst = 0;
+    for (size_t i = 0; i < pe->npts; i++) {
+        worst = fmax(worst, fabs(pe->pts[i].p - pc->pts[i].p));
+        worst = fmax(worst, fabs(pe->pts[i].q - pc->pts[i].q));
+    }
+    print_message("largest difference of a point: %.3g\n", worst);
+    assert_true(worst < 1e-8);
+    /* independently, at each end (nu = 0.6, 1.0): the one-parameter locator's pitchfork of
+     * the branch in rho at that nu, and plain runs moving (the asymmetric pair) 0.002 below the
+     * curve's rho and not moving (the self-symmetric orbit) 0.005 above it (nearer, the runs
+     * settle too slowly: a multiplier is near 1) */
+    const curve_point *ends[2] = {&pe->pts[0], &pe->pts[pe->npts - 1]};
+    for (int k = 0; k < 2; k++) {
+        static cli_run r1;
+        r1 = r;
+        params_set(&r1.p, nu, ends[k]->q);
+        cont_result br;
+        assert_int_equal(cont_cli_run(&r1, &co, &br, &cs, err, sizeof err), CAP_OK);
+        double located = NAN;
+        for (size_t b = 0; b < br.nbr; b++)
+            for (size_t i = 0; i < br.br[b].nsp; i++)
+                if (br.br[b].sp[i].kind == CONT_PITCHFORK && isnan(located))
+                    located = br.br[b].sp[i].param;
+        cont_result_free(&br);
+        double below = drift(&a.r.p, &o, ends[k]->p - 0.002, ends[k]->q);
+        double above = drift(&a.r.p, &o, ends[k]->p + 0.005, ends[k]->q);
+        print_message("nu = %.2f: rho = %.10f (located %.10f), progression %.3g below, %.3g "
+                      "above\n",
+                      ends[k]->q, ends[k]->p, located, below, above);
+        assert_true(fabs(located - ends[k]->p) < 1e-7);
+        assert_true(below > 1e-3 && above < 1e-9);
+    }
+    curve_result_free(&cr);
+    assert_int_equal(tui_curves_free(&w, 1.0), 0);
+    /* a stop halfway (the wide box of the explorer's defaults) ends it within a second */
+    tui_sweep_req wide = {nu, 0.05, 2.0, 2, 0, 0};
+    assert_int_equal(tui_curves_config(&o, &a.r.p, rho, 1.5, per, &wide, &c, msg, sizeof msg), 0);
+    assert_int_equal(tui_curves_start(&w, &a.r.p, &c, 0.05, 1.5, y), 0);
+    struct timespec ts = {0, 300000000};
+    nanosleep(&ts, NULL);
+    double t0 = tui_now();
+    assert_int_equal(tui_curves_stop(&w, 1.0), 0);
+    print_message("stopped in %.3f s\n", tui_now() - t0);
+    assert_int_equal(tui_curves_free(&w, 1.0), 0);
+    /* Q now outside the range typed: refused with a sentence */
+    tui_sweep_req off = {nu, 0.9, 1.0, 2, 0, 0};
+    assert_int_equal(tui_curves_config(&o, &a.r.p, rho, 1.1, per, &off, &c, msg, sizeof msg), -1);
+    assert_non_null(strstr(msg, "nu = 0.8"));
+    cli_run_free(&a.r);
+}
+
 /* The basins job against capsule basins, and a run from cells' starts. */
 static void basins_job(void **state)
 {
@@ -403,6 +529,7 @@ int main(void)
         cmocka_unit_test(section_store),
         cmocka_unit_test(sweep_as_capsule_sweep),
         cmocka_unit_test(continuation_job),
+        cmocka_unit_test(curves_job),
         cmocka_unit_test(basins_job),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -6,7 +6,9 @@
 # against capsule sweep --csv); Esc keeps it, 8 shows it again; the branch followed from
 # nu = 1.3 with its optimum (capsule continue: 1.3900711664); the basins, and a start clicked
 # in the mirror's basin that runs to P1-; the Poincare section; a Table 2 PS1 rho branch with
-# its pitchfork near 1.006; then speeds below 1x and the one-period step, log steps, /, the
+# its pitchfork near 1.006, and V: its special points as curves in (rho, nu), the near-vertical
+# pitchfork curve drawn over many rows (not flat), labelled, the parameters now marked, and q
+# quitting while the curves run; then speeds below 1x and the one-period step, log steps, /, the
 # settings, the exports, nu = 1e6 refused with capsule run's sentence, a saved preset with its
 # [sweep]. With CAPTURES=DIR every step's screen is saved there (capture-pane -p).
 set -u
@@ -194,8 +196,40 @@ else
 fi
 if screen | sed -n 3,20p | grep -q "P"; then ok "the pitchfork marked P"; else fail "no P on the branch"; fi
 capture 09-ps1-pitchfork
+# V: the curves' form names nu (rho is swept); nu from 0.6 to 1.0 typed; the branch's special
+# points followed in nu, drawn in the plane (rho across, nu up): the pitchfork curve is
+# near-vertical (rho 1.0053 to 1.0061), so its braille dots fill many rows of the plot, not one
+$T send-keys -t r V
+if wait_for "curves: the 2nd parameter" 10 && screen | grep -q "parameter *‹ ν ›"; then
+    ok "V opens the curves' form on nu"
+else
+    fail "V: no form: $(screen | sed -n 34p)"
+fi
+$T send-keys -t r Down "0.6" Down "1.0" Enter
+if wait_for "curves done: " 300; then ok "V: $(screen | grep -o 'curves done[^│]*' | sed 's/ *$//')"; else
+    fail "V: the curves did not finish: $(screen | sed -n 34p)"
+fi
+# the plot pane's rows (between the panel and the capsule: the fields from the third to the
+# one before the last; the plot's own axis line │ splits them too), braille dots counted
+screen | sed -n 3,20p | awk -F'│' '{ s = ""; for (i = 3; i < NF - 1; i++) s = s $i; print s }' >"$TMPD/plane.txt"
+dots=$(printf '\342[\240-\243]')
+rows=$(LC_ALL=C grep -c "$dots" "$TMPD/plane.txt")
+if [ "$rows" -gt 10 ]; then ok "the curves' plane: dots on $rows of 18 rows"; else fail "the curves drawn on $rows rows"; fi
+if screen | sed -n 2p | grep -q "curves in (ρ, ν): .* P pitchfork" && grep -q "P" "$TMPD/plane.txt" &&
+    grep -q "◆" "$TMPD/plane.txt"; then
+    ok "the pitchfork curve labelled P, the parameters now marked ◆"
+else
+    fail "the curves' plane: no P label or no ◆: $(screen | sed -n 2p)"
+fi
+capture 09b-ps1-curves
+# V again on the wide default range, q at once while it runs: the explorer quits promptly
+$T send-keys -t r 8
+$T send-keys -t r V
+wait_for "curves: the 2nd parameter" 10
+$T send-keys -t r Enter
+sleep 1
 $T send-keys -t r q
-wait_for "exit=0" 10
+if wait_for "exit=0" 5; then ok "q quits while the curves run"; else fail "q while the curves run"; fi
 
 # 5. at 80x24: speeds below 1x, the one-period step, log steps, /, the settings
 start 80 24 C.UTF-8 --preset table2-ps2

@@ -18,9 +18,8 @@ double curve_cli_start2(const cli_run *r, const curve_cli_opts *co)
     return v >= lo && v <= hi ? v : co->from2;
 }
 
-/* The configuration of the whole continuation for period K. */
-static void make_config(const cli_run *r, const cont_cli_opts *o, const curve_cli_opts *co, int K,
-                        curve_config *c)
+void curve_cli_config(const cli_run *r, const cont_cli_opts *o, const curve_cli_opts *co, int K,
+                      curve_config *c)
 {
     curve_config_default(c);
     cont_cli_config(r, o, K, &c->cont);
@@ -35,7 +34,7 @@ int curve_cli_work_text(const cli_run *r, const cont_cli_opts *o, const curve_cl
                         char *msg, size_t len)
 {
     curve_config c;
-    make_config(r, o, co, o->period ? o->period : 1, &c);
+    curve_cli_config(r, o, co, o->period ? o->period : 1, &c);
     return cont_cli_work_limit(r, curve_work_estimate(&r->p, &c),
                                "smaller ranges, or one curve (--curve KIND)", msg, len);
 }
@@ -75,7 +74,7 @@ int curve_cli_run(const cli_run *r, const cont_cli_opts *o, const curve_cli_opts
     if (st != CAP_OK)
         return st;
     curve_config c;
-    make_config(r, o, co, o->period ? o->period : s.period ? s.period : 1, &c);
+    curve_cli_config(r, o, co, o->period ? o->period : s.period ? s.period : 1, &c);
     c.progress = cancel;
     c.user = user;
     start->run_period = s.period;

@@ -22,6 +22,9 @@ typedef struct curve_cli_opts {
 /* The value of Q the branch in P is followed at: r's own value of Q (the preset's or --set's)
  * when it lies between from2 and to2, else from2. */
 double curve_cli_start2(const cli_run *r, const curve_cli_opts *co);
+/* The configuration of the whole continuation for period K (the explorer's curves use it). */
+void curve_cli_config(const cli_run *r, const cont_cli_opts *o, const curve_cli_opts *co, int K,
+                      curve_config *c);
 
 /* The work limit for the whole of it (curve_work_estimate): 0, or -1 with the message in msg
  * (curve_cli_work_text) or printed, the run at the start checked too (curve_cli_work_check). */

@@ -7,6 +7,7 @@
  */
 #include "status.h"
 #include "cont_cli.h"
+#include "curve_cli.h"
 #include "tui_app.h"
 
 #include <math.h>
@@ -219,19 +220,20 @@ void tui_act_state_init(explorer *ex)
                 y[1], y[3]);
 }
 
-/* The branch C follows: the orbit the run settled on, in the sweep view's parameter or
+/* The branch C (and V) follow: the orbit the run settled on, in the sweep view's parameter or
  * the selected one, over the sweep's range (else the form's) widened to the value now; the
  * command line's work limit of a continuation over each half. 0, or -1 with why said. */
-static int branch_setup(explorer *ex, int *param, double *lo, double *hi)
+static int branch_setup(explorer *ex, const char *what, int *param, double *lo, double *hi)
 {
     const tui_motion *m = &ex->jobs.motion;
     tui_ui *u = &ex->view.ui;
     if (ex->run.p.friction == FRICTION_SIGN) {
-        tui_msg(&ex->view.msg, 1, 6, "continuation needs friction = exact");
+        tui_msg(&ex->view.msg, 1, 6, "%s needs friction = exact", what);
         return -1;
     }
     if (m->state != TMO_PERIODIC) {
-        tui_msg(&ex->view.msg, 1, 6, "C follows a periodic orbit: the run has not settled on one%s",
+        tui_msg(&ex->view.msg, 1, 6,
+                "%s follows a periodic orbit: the run has not settled on one%s", what,
                 m->state == TMO_SETTLING ? " yet (it is settling)" : "");
         return -1;
     }
@@ -239,8 +241,8 @@ static int branch_setup(explorer *ex, int *param, double *lo, double *hi)
                                                                : tui_ui_param(u);
     const param_info *e = i >= 0 ? params_info((size_t)i) : NULL;
     if (!e || e->kind == PK_CHOICE || e->kind == PK_INITIAL) {
-        tui_msg(&ex->view.msg, 1, 6, "C follows the orbit in a parameter: select one (not %s)",
-                e ? e->name : "none");
+        tui_msg(&ex->view.msg, 1, 6, "%s follows the orbit in a parameter: select one (not %s)",
+                what, e ? e->name : "none");
         return -1;
     }
     tui_sweep_req r = {i, 0, 1, 2, 0, 0};
@@ -264,16 +266,17 @@ static int branch_setup(explorer *ex, int *param, double *lo, double *hi)
         cli_run_free(&cr);
     }
     if (refused)
-        tui_msg(&ex->view.msg, 1, 12, "C refused: %s", msg);
+        tui_msg(&ex->view.msg, 1, 12, "%s refused: %s", what, msg);
     return refused ? -1 : 0;
 }
 
 /* Show the sweep's view (from the view the user was in). */
-static void to_sweep_view(tui_ui *u)
+static void to_sweep_view(tui_ui *u, int plane)
 {
     if (u->plot != TP_SWEEP && u->plot != TP_BASINS)
         u->plot_before = u->plot;
     u->plot = TP_SWEEP;
+    u->plane = plane;
     u->scur.on = 0;
 }
 
@@ -281,7 +284,7 @@ void tui_act_continue(explorer *ex)
 {
     int i;
     double lo, hi;
-    if (branch_setup(ex, &i, &lo, &hi) != 0)
+    if (branch_setup(ex, "C", &i, &lo, &hi) != 0)
         return;
     if (ex->jobs.cont_live) {
         if (tui_cont_free(&ex->jobs.cont, 0.2) != 0) {
@@ -299,7 +302,96 @@ void tui_act_continue(explorer *ex)
         return;
     }
     ex->jobs.cont_live = 1;
-    to_sweep_view(&ex->view.ui);
+    to_sweep_view(&ex->view.ui, 0);
     tui_msg(&ex->view.msg, 0, 8, "following %s in %s from %g to %g and to %g (continuation)",
             m->attractor, params_info((size_t)i)->name, params_get(&ex->run.p, i), hi, lo);
+}
+
+/* Has C found a special point a curve starts from (its job done)? */
+static int branch_has_curves(tui_cont *w)
+{
+    int n = 0;
+    pthread_mutex_lock(&w->mx);
+    for (size_t k = 0; k < w->shown.nbr; k++)
+        for (size_t i = 0; i < w->shown.br[k].nsp; i++)
+            n += curve_kind_of(&w->shown.br[k].sp[i]) >= 0;
+    pthread_mutex_unlock(&w->mx);
+    return n;
+}
+
+/* The curves' form's defaults for Q = param: the sweep form's range, widened to Q now. */
+static void curves_defaults(void *user, int param, tui_sweep_req *r)
+{
+    explorer *ex = user;
+    tui_act_sweep_range(ex, param, r);
+    double w = params_get(&ex->run.p, param);
+    r->from = fmin(r->from, w);
+    r->to = fmax(r->to, w);
+}
+
+void tui_act_curves_form(explorer *ex)
+{
+    explorer_jobs *j = &ex->jobs;
+    if (ex->view.ui.plot != TP_SWEEP || !j->cont_live || !atomic_load(&j->cont.job.finished) ||
+        !branch_has_curves(&j->cont)) {
+        tui_msg(&ex->view.msg, 1, 6,
+                "V follows the special points of C's branch in a 2nd parameter: %s",
+                !j->cont_live ? "press C first (in the sweep view)"
+                : !atomic_load(&j->cont.job.finished)
+                    ? "wait for C to finish"
+                    : "C found no fold, pitchfork, ... to follow");
+        return;
+    }
+    int p = j->cont.param, q = ex->view.ui.curves_req.param;
+    const param_info *e = q >= 0 && q < (int)params_count() ? params_info((size_t)q) : NULL;
+    if (!ex->view.ui.curves_req.steps || !e || q == p || e->kind == PK_CHOICE ||
+        e->kind == PK_INITIAL) /* steps = 0: no curves' form was run yet */
+        q = params_find(p == params_find("nu") ? "rho" : "nu");
+    tui_sweep_req r = {q, 0, 1, 2, 0, 0};
+    curves_defaults(ex, q, &r);
+    ex->view.ui.form.defaults = curves_defaults;
+    ex->view.ui.form.user = ex;
+    tui_form_open_curves(&ex->view.ui.form, &r);
+}
+
+void tui_act_curves(explorer *ex)
+{
+    int i;
+    double lo, hi;
+    if (branch_setup(ex, "V", &i, &lo, &hi) != 0)
+        return;
+    const tui_sweep_req *q = &ex->view.ui.curves_req;
+    const param_info *e2 = params_info((size_t)q->param);
+    if (q->param == i || e2->kind == PK_CHOICE || e2->kind == PK_INITIAL) {
+        tui_msg(&ex->view.msg, 1, 6, "V: the curves need a second parameter other than %s (not %s)",
+                params_info((size_t)i)->name, e2->name);
+        return;
+    }
+    const tui_motion *m = &ex->jobs.motion;
+    curve_config c;
+    char msg[512];
+    if (tui_curves_config(&ex->run.opts, &ex->run.p, i, hi, m->period, q, &c, msg, sizeof msg) !=
+        0) {
+        tui_msg(&ex->view.msg, 1, 12, "V refused: %s", msg);
+        return;
+    }
+    if (ex->jobs.curves_live) {
+        if (tui_curves_free(&ex->jobs.curves, 0.2) != 0) {
+            tui_msg(&ex->view.msg, 1, 5, "the last curves are still finishing; try again");
+            return;
+        }
+        ex->jobs.curves_live = 0;
+    }
+    if (tui_curves_start(&ex->jobs.curves, &ex->run.p, &c, lo, hi,
+                         tui_record_pc(&ex->run.rec, 0)) != 0) {
+        tui_msg(&ex->view.msg, 1, 5, "could not start the curves");
+        return;
+    }
+    ex->jobs.curves_live = 1;
+    to_sweep_view(&ex->view.ui, 1);
+    tui_msg(&ex->view.msg, 0, 8,
+            "following the special points of %s's branch in %s as curves in "
+            "(%s, %s), %s from %g to %g",
+            m->attractor, params_info((size_t)i)->name, params_info((size_t)i)->name, e2->name,
+            e2->name, q->from, q->to);
 }

@@ -96,7 +96,11 @@ void tui_act_sweep_form(explorer *ex)
 /* The sweep view's parameter: the continuation's when it has one, else the sweep's; -1. */
 int tui_act_view_param(const explorer *ex)
 {
-    return ex->jobs.cont_live ? ex->jobs.cont.param : ex->jobs.sweep_live ? ex->jobs.sw.param : -1;
+    const explorer_jobs *j = &ex->jobs;
+    return j->cont_live     ? j->cont.param
+           : j->curves_live ? j->curves.cfg.cont.param
+           : j->sweep_live  ? j->sw.param
+                            : -1;
 }
 
 /* Back from the sweep's or basins' view to the one it came from. */
@@ -172,6 +176,11 @@ void tui_act_cancel(explorer *ex)
     }
     int sw = ex->jobs.sweep_live && !atomic_load(&ex->jobs.sw.job.finished);
     int co = ex->jobs.cont_live && !atomic_load(&ex->jobs.cont.job.finished);
+    if (ex->jobs.curves_live && !atomic_load(&ex->jobs.curves.job.finished)) {
+        tui_curves_stop(&ex->jobs.curves, 0.05);
+        tui_msg(&ex->view.msg, 0, 6, "curves stopped (those found are kept) · Esc again closes");
+        return;
+    }
     if (!sw && !co) {
         close_view(ex); /* what it shows is kept: 8 shows it again */
         return;
@@ -242,7 +251,8 @@ static void basins_ensure(explorer *ex)
 void tui_act_view(explorer *ex)
 {
     tui_ui *u = &ex->view.ui;
-    if (u->plot == TP_SWEEP && !ex->jobs.sweep_live && !ex->jobs.cont_live) {
+    if (u->plot == TP_SWEEP && !ex->jobs.sweep_live && !ex->jobs.cont_live &&
+        !ex->jobs.curves_live) {
         tui_msg(&ex->view.msg, 0, 6,
                 "no sweep or branch to show yet: b sets up a sweep, C follows the orbit");
         u->plot = u->plot_before;
@@ -289,6 +299,25 @@ static void cont_summary(tui_cont *w, char *out, size_t len)
     pthread_mutex_unlock(&w->mx);
 }
 
+/* What the curves job found, in a sentence: each curve's kind and its codimension-two points. */
+static void curves_summary(tui_curves *w, char *out, size_t len)
+{
+    if (w->status != CAP_OK) {
+        snprintf(out, len, "curves: no branch to start from: %s", cap_status_str(w->status));
+        return;
+    }
+    pthread_mutex_lock(&w->mx);
+    size_t used = (size_t)snprintf(out, len, "curves done: %zu", w->ncv);
+    for (size_t k = 0; k < w->ncv && used + 40 < len; k++) {
+        used += (size_t)snprintf(out + used, len - used, "%s%s", k ? ", " : ": ",
+                                 curve_kind_name(w->cv[k].kind));
+        for (size_t i = 0; i < w->cv[k].nsp && used + 40 < len; i++)
+            used += (size_t)snprintf(out + used, len - used, " (%s)",
+                                     curve_cd2_name(w->cv[k].sp[i].kind));
+    }
+    pthread_mutex_unlock(&w->mx);
+}
+
 void tui_act_jobs_frame(explorer *ex)
 {
     explorer_jobs *j = &ex->jobs;
@@ -303,6 +332,11 @@ void tui_act_jobs_frame(explorer *ex)
         else
             cont_summary(&j->cont, s, sizeof s);
         tui_msg(&ex->view.msg, j->cont.status != CAP_OK, 10, "%s", s);
+    }
+    if (j->curves_live && tui_curves_reap(&j->curves) && !atomic_load(&j->curves.job.cancel)) {
+        char s[400];
+        curves_summary(&j->curves, s, sizeof s);
+        tui_msg(&ex->view.msg, j->curves.status != CAP_OK, 10, "%s", s);
     }
     if (ex->view.ui.plot == TP_BASINS)
         basins_ensure(ex);
@@ -335,5 +369,8 @@ int tui_act_jobs_stop(explorer *ex, double secs)
     if (j->basin_live && tui_basin_free(&j->basin, secs) != 0)
         return -1;
     j->basin_live = 0;
+    if (j->curves_live && tui_curves_free(&j->curves, secs) != 0)
+        return -1;
+    j->curves_live = 0;
     return tui_stab_stop(&j->stabw, secs);
 }

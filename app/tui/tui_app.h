@@ -18,6 +18,7 @@
 #include "tui_basin.h"
 #include "tui_colour.h"
 #include "tui_cont.h"
+#include "tui_curve.h"
 #include "tui_model.h"
 #include "tui_motion.h"
 #include "tui_msg.h"
@@ -106,6 +107,8 @@ typedef struct explorer_jobs {
     int cont_live; /* cont holds branches */
     tui_basin basin;
     int basin_live; /* basin holds a job (of basin.p) */
+    tui_curves curves;
+    int curves_live; /* curves holds curves (in cont's parameter P and curves.cfg.param2) */
     /* the preset's own sweep (used by `b` on that parameter) */
     int ps_sweep_param;
     double ps_sweep_from, ps_sweep_to;
@@ -171,6 +174,10 @@ void tui_act_scursor(explorer *ex);
 void tui_act_scursor_run(explorer *ex);
 /* TE_CONTINUE: follow the run's orbit in the sweep's or the selected parameter. */
 void tui_act_continue(explorer *ex);
+/* TE_CURVES_FORM (V): the curves' form, once C's branch has special points to follow. */
+void tui_act_curves_form(explorer *ex);
+/* TE_CURVES: the special points of that branch as curves against ui.curves_req's parameter. */
+void tui_act_curves(explorer *ex);
 /* Once a frame: reap finished jobs and say so, keep the basins of the parameters now, feed
  * the Poincare section. */
 void tui_act_jobs_frame(explorer *ex);

@@ -456,17 +456,19 @@ static void form_field(explorer *ex, int y, int x, int w, int sel, const tui_lin
     }
 }
 
-/* The sweep's set-up form (tui_form.h), over the plot pane. */
+/* The sweep's set-up form (tui_form.h), or the curves' (its first three fields), over the plot
+ * pane. */
 static void draw_form(explorer *ex)
 {
     const tui_form *f = &ex->view.ui.form;
-    int w = 58 > ex->view.L.cols - 4 ? ex->view.L.cols - 4 : 58, h = TF_COUNT + 4, x0, y0;
-    form_box(ex, w, h, " live sweep ", &x0, &y0);
+    int nf = f->curves ? TF_STEPS : TF_COUNT;
+    int w = 58 > ex->view.L.cols - 4 ? ex->view.L.cols - 4 : 58, h = nf + 4 + f->curves, x0, y0;
+    form_box(ex, w, h, f->curves ? " curves: the 2nd parameter " : " live sweep ", &x0, &y0);
     const param_info *e = params_info((size_t)f->param);
     static const char *const names[TF_COUNT] = {"parameter", "from",      "to",
                                                 "steps",     "direction", "initial state"};
     attr_t dim = tui_attr(ex, CP_DIM, 0);
-    for (int k = 0; k < TF_COUNT; k++) {
+    for (int k = 0; k < nf; k++) {
         int y = y0 + 1 + k, sel = k == f->field;
         char lab[32];
         snprintf(lab, sizeof lab, "%s%-14s", sel ? (ex->view.utf8 ? "▸" : ">") : " ", names[k]);
@@ -497,6 +499,9 @@ static void draw_form(explorer *ex)
                                            : "fresh (each from the initial state)");
         tui_put(ex, y, vx, vw, sel ? A_BOLD : A_NORMAL, v);
     }
+    if (f->curves)
+        tui_put(ex, y0 + h - 3, x0 + 2, w - 4, dim,
+                "the branch's special points followed in it, as curves");
     tui_put(ex, y0 + h - 2, x0 + 2, w - 4, dim,
             "↑↓ field · ←→ choose · type a number · ⏎ runs · Esc");
 }
@@ -552,7 +557,9 @@ void tui_draw(explorer *ex)
     draw_frame(ex, &st);
     draw_panel(ex);
     int sweep = ex->view.ui.plot == TP_SWEEP;
-    if (sweep)
+    if (sweep && ex->view.ui.plane && ex->jobs.curves_live)
+        tui_draw_plane(ex);
+    else if (sweep)
         tui_draw_sweep(ex);
     else if (ex->view.ui.plot == TP_BASINS)
         tui_draw_basins(ex);

@@ -2,7 +2,8 @@
  * The sweep set-up form (tui_form.h). Choice fields cycle; number fields are line editors
  * (tui_edit.h) opened with their text selected, so typing replaces a value. Changing the
  * parameter takes that parameter's defaults for the range and steps. Enter reads the
- * numbers (blanks around them ignored) and checks them against the parameter's range.
+ * numbers (blanks around them ignored) and checks them against the parameter's range. The
+ * curves' form (V) is the same form cut after `to`: the second parameter and its range.
  */
 #include "tui_form.h"
 #include "params.h"
@@ -31,7 +32,20 @@ void tui_form_open(tui_form *f, const tui_sweep_req *r)
     f->param = r->param;
     f->direction = r->direction;
     f->ic = r->ic;
+    f->curves = 0;
     fill_text(f, r);
+}
+
+void tui_form_open_curves(tui_form *f, const tui_sweep_req *r)
+{
+    tui_form_open(f, r);
+    f->curves = 1;
+}
+
+/* The fields the form shows. */
+static int field_count(const tui_form *f)
+{
+    return f->curves ? TF_STEPS : TF_COUNT;
 }
 
 static tui_line *line_of(tui_form *f)
@@ -42,13 +56,14 @@ static tui_line *line_of(tui_form *f)
                                   : NULL;
 }
 
-/* The next numeric (not choice) parameter after `from` in direction dir. */
-static int next_param(int from, int dir)
+/* The next numeric (not choice) parameter after `from` in direction dir; a model parameter
+ * (not an initial value) for the curves. */
+static int next_param(int from, int dir, int curves)
 {
     int n = (int)params_count();
     for (int k = 1; k <= n; k++) {
-        int i = ((from + dir * k) % n + n) % n;
-        if (params_info((size_t)i)->kind != PK_CHOICE)
+        int i = ((from + dir * k) % n + n) % n, kind = params_info((size_t)i)->kind;
+        if (kind != PK_CHOICE && !(curves && kind == PK_INITIAL))
             return i;
     }
     return from;
@@ -72,26 +87,28 @@ static int read_number(const tui_line *l, double *v)
 static int check(tui_form *f, tui_sweep_req *out, char *msg, size_t len)
 {
     const param_info *e = params_info((size_t)f->param);
-    double from, to, steps;
+    const char *what = f->curves ? "curves" : "sweep";
+    double from, to, steps = 2;
     if (read_number(&f->from, &from) != 0) {
         f->field = TF_FROM;
-        snprintf(msg, len, "sweep: 'from' is not a number");
+        snprintf(msg, len, "%s: 'from' is not a number", what);
         return -1;
     }
     if (read_number(&f->to, &to) != 0) {
         f->field = TF_TO;
-        snprintf(msg, len, "sweep: 'to' is not a number");
+        snprintf(msg, len, "%s: 'to' is not a number", what);
         return -1;
     }
-    if (read_number(&f->steps, &steps) != 0 || steps != floor(steps) || steps < 2 ||
-        steps > TUI_FORM_MAXSTEPS) {
+    if (!f->curves && (read_number(&f->steps, &steps) != 0 || steps != floor(steps) || steps < 2 ||
+                       steps > TUI_FORM_MAXSTEPS)) {
         f->field = TF_STEPS;
         snprintf(msg, len, "sweep: steps must be a whole number from 2 to %d", TUI_FORM_MAXSTEPS);
         return -1;
     }
     if (!(to > from)) {
         f->field = TF_TO;
-        snprintf(msg, len, "sweep: 'to' must be above 'from' (the direction says which way)");
+        snprintf(msg, len, "%s: 'to' must be above 'from'%s", what,
+                 f->curves ? "" : " (the direction says which way)");
         return -1;
     }
     capsule_params q;
@@ -100,7 +117,7 @@ static int check(tui_form *f, tui_sweep_req *out, char *msg, size_t len)
     for (int k = 0; k < 2; k++)
         if (params_set(&q, f->param, ends[k]) != CAP_OK) {
             f->field = k ? TF_TO : TF_FROM;
-            snprintf(msg, len, "sweep: %s cannot be %g (out of its range)", e->name, ends[k]);
+            snprintf(msg, len, "%s: %s cannot be %g (out of its range)", what, e->name, ends[k]);
             return -1;
         }
     out->param = f->param;
@@ -153,13 +170,13 @@ static tui_line *line_at(void *form, int field)
 int tui_form_key(tui_form *f, int key, const tui_form_keys *k, tui_sweep_req *out, char *msg,
                  size_t len)
 {
-    int r =
-        tui_form_common(&f->open, &f->field, TF_COUNT, key, k, check_of, line_at, f, out, msg, len);
+    int r = tui_form_common(&f->open, &f->field, field_count(f), key, k, check_of, line_at, f, out,
+                            msg, len);
     if (r != -3)
         return r;
     int lr = key == k->line.left ? -1 : key == k->line.right ? 1 : 0;
     if (f->field == TF_PARAM && lr) {
-        f->param = next_param(f->param, lr);
+        f->param = next_param(f->param, lr, f->curves);
         if (f->defaults) {
             tui_sweep_req r = {f->param, 0, 1, 2, f->direction, f->ic};
             f->defaults(f->user, f->param, &r);

@@ -32,6 +32,7 @@ typedef struct tui_form {
     int open;
     int field; /* enum tui_form_field */
     int param, direction, ic;
+    int curves; /* the curves' form (V): the second parameter and its range, no steps */
     tui_line from, to, steps;
     tui_form_defaults defaults;
     void *user;
@@ -39,6 +40,9 @@ typedef struct tui_form {
 
 /* Open the form on req's values (the text fields selected). */
 void tui_form_open(tui_form *f, const tui_sweep_req *req);
+/* Open it as the curves' form (V): the fields parameter, from and to only (TF_TO is the last),
+ * for the second parameter Q of the curves and its range. */
+void tui_form_open_curves(tui_form *f, const tui_sweep_req *req);
 /*
  * A key while the form is open. ↑ ↓ Tab move between fields; ← → choose on the parameter,
  * direction and initial-state fields and edit on the others; typing edits a number. Enter

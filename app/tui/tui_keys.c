@@ -149,6 +149,8 @@ static int k_view_basins(tui_ui *u, capsule_params *p)
 static int k_view_sweep(tui_ui *u, capsule_params *p)
 {
     (void)p;
+    if (u->plot == TP_SWEEP)
+        u->plane = !u->plane; /* 8 in the sweep view: the diagram or the curves' plane (V) */
     return view(u, TP_SWEEP);
 }
 
@@ -220,6 +222,13 @@ static int k_find(tui_ui *u, capsule_params *p)
 {
     (void)p;
     return tui_ui_find_begin(u);
+}
+
+static int k_curves(tui_ui *u, capsule_params *p)
+{
+    (void)p;
+    (void)u;
+    return TE_CURVES_FORM | TE_REDRAW;
 }
 
 static int k_settings(tui_ui *u, capsule_params *p)
@@ -414,12 +423,13 @@ static const tui_binding bindings[] = {
     {TA_SWEEP,
      {'b'},
      k_sweep,
-     "b  C  Esc",
-     "live sweep set-up (⏎ runs it) · follow the orbit's branch\n"
-     "· Esc stops them, again closes the view (8 shows it again)",
+     "b  C  V  Esc",
+     "live sweep set-up (⏎ runs it) · C its branch · V its\n"
+     "special points as curves in a 2nd parameter · Esc stops",
      "b sweep",
      0},
     {TA_CONTINUE, {'C'}, k_continue, NULL, NULL, "C branch", 0},
+    {TA_CURVES, {'V'}, k_curves, NULL, NULL, NULL, 0},
     {TA_CANCEL, {TK_ESC}, k_cancel, NULL, NULL, NULL, 0},
     {TA_ZOOM_IN,
      {'z'},

@@ -61,7 +61,8 @@ enum tui_action {
     TA_CONTINUE,
     TA_STATE_INIT,
     TA_CLEAR,
-    TA_SETTINGS
+    TA_SETTINGS,
+    TA_CURVES
 };
 
 /* A command: changes u (and p), returns a set of tui_effect. */

@@ -25,11 +25,16 @@ static int enter_esc(int key)
     return key == TK_CTRL_C ? TK_ESC : key;
 }
 
-/* The sweep form's keys (tui_form.h): Enter starts the sweep it describes, on its view. */
+/* The sweep form's keys (tui_form.h): Enter starts the sweep it describes, on its view; the
+ * curves' form's Enter starts the curves in the second parameter it names. */
 static int form_key(tui_ui *u, int key)
 {
     tui_sweep_req r;
     int st = tui_form_key(&u->form, enter_esc(key), &form_keys, &r, u->msg, sizeof u->msg);
+    if (st == 1 && u->form.curves) {
+        u->curves_req = r;
+        return TE_CURVES | TE_REDRAW;
+    }
     if (st == 1) {
         u->sweep_req = r;
         if (u->plot != TP_SWEEP && u->plot != TP_BASINS)

@@ -31,6 +31,8 @@ void tui_draw_strip(explorer *ex);
 void tui_draw_sweep(explorer *ex);
 /* The live sweep's average progression against the parameter, in the time plot's place. */
 void tui_draw_sweep_progress(explorer *ex);
+/* The curves' plane (P, Q) of the special points of the branch (V). */
+void tui_draw_plane(explorer *ex);
 /* The basins of the parameters now over (theta0, theta0'), the start marked (view 7). */
 void tui_draw_basins(explorer *ex);
 /* The Poincare section's points, a colour per attractor (view 6). */

@@ -69,8 +69,9 @@ static int view_of(explorer *ex, sweep_view *v)
         return 0;
     v->have_sweep = ex->jobs.sweep_live && ex->jobs.sw.param == v->param;
     v->both = v->have_sweep && ex->jobs.sw.cfg.direction == SWEEP_BOTH;
-    v->x0 = v->have_sweep ? ex->jobs.sw.from : ex->jobs.cont.lo;
-    v->x1 = v->have_sweep ? ex->jobs.sw.to : ex->jobs.cont.hi;
+    const explorer_jobs *j = &ex->jobs;
+    v->x0 = v->have_sweep ? j->sw.from : j->cont_live ? j->cont.lo : j->curves.lo;
+    v->x1 = v->have_sweep ? j->sw.to : j->cont_live ? j->cont.hi : j->curves.hi;
     if (ex->jobs.cont_live && v->have_sweep) {
         v->x0 = fmin(v->x0, ex->jobs.cont.lo);
         v->x1 = fmax(v->x1, ex->jobs.cont.hi);

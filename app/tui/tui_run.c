@@ -139,6 +139,10 @@ static int apply_effects(explorer *ex, int fx)
         tui_act_scursor_run(ex);
     if (fx & TE_CONTINUE)
         tui_act_continue(ex);
+    if (fx & TE_CURVES_FORM)
+        tui_act_curves_form(ex);
+    if (fx & TE_CURVES)
+        tui_act_curves(ex);
     if (fx & TE_START_AT)
         tui_act_start_at(ex);
     if (fx & TE_STATE_INIT)

@@ -49,19 +49,21 @@ enum tui_effect {
     TE_REDRAW = 1 << 6, /* repaint everything (layout, plot mode, help) */
     TE_PAUSE = 1 << 7,  /* pause state toggled */
     TE_SPEED = 1 << 8,
-    TE_MESSAGE = 1 << 9,      /* ui->msg has something to say */
-    TE_SAVE = 1 << 10,        /* save the run as preset ui->pname (ui->save_force: overwrite) */
-    TE_SWEEP_FORM = 1 << 11,  /* open the sweep form (the explorer gives its defaults) */
-    TE_VIEW = 1 << 12,        /* the upper pane's view changed to ui->plot (jobs it needs) */
-    TE_SCURSOR = 1 << 13,     /* the sweep cursor moved: ui->scur.move, .click */
-    TE_SCURSOR_RUN = 1 << 14, /* run at the sweep cursor's point */
-    TE_CONTINUE = 1 << 15,    /* follow the run's orbit in a parameter (continuation) */
-    TE_START_AT = 1 << 16,    /* start from (ui->start_theta, ui->start_dtheta) */
-    TE_STATE_INIT = 1 << 17,  /* the state at the last tau = nT becomes the initial state */
-    TE_STEP = 1 << 18,        /* advance one forcing period, then pause */
-    TE_SETTINGS = 1 << 19,    /* apply the settings form's ui->set_req */
-    TE_CLEAR = 1 << 20,       /* clear the Poincare section's points */
-    TE_EXPORT_BEGIN = 1 << 21 /* open the export prompt (the explorer offers a name) */
+    TE_MESSAGE = 1 << 9,       /* ui->msg has something to say */
+    TE_SAVE = 1 << 10,         /* save the run as preset ui->pname (ui->save_force: overwrite) */
+    TE_SWEEP_FORM = 1 << 11,   /* open the sweep form (the explorer gives its defaults) */
+    TE_VIEW = 1 << 12,         /* the upper pane's view changed to ui->plot (jobs it needs) */
+    TE_SCURSOR = 1 << 13,      /* the sweep cursor moved: ui->scur.move, .click */
+    TE_SCURSOR_RUN = 1 << 14,  /* run at the sweep cursor's point */
+    TE_CONTINUE = 1 << 15,     /* follow the run's orbit in a parameter (continuation) */
+    TE_START_AT = 1 << 16,     /* start from (ui->start_theta, ui->start_dtheta) */
+    TE_STATE_INIT = 1 << 17,   /* the state at the last tau = nT becomes the initial state */
+    TE_STEP = 1 << 18,         /* advance one forcing period, then pause */
+    TE_SETTINGS = 1 << 19,     /* apply the settings form's ui->set_req */
+    TE_CLEAR = 1 << 20,        /* clear the Poincare section's points */
+    TE_EXPORT_BEGIN = 1 << 21, /* open the export prompt (the explorer offers a name) */
+    TE_CURVES_FORM = 1 << 22,  /* open the curves' form (V; the explorer gives its defaults) */
+    TE_CURVES = 1 << 23        /* follow the branch's special points in ui->curves_req */
 };
 
 #define TUI_NSPEEDS 15
@@ -127,8 +129,10 @@ typedef struct tui_ui {
     /* zoom, pan and cursor of the phase plot, the sweep's diagram and the basins */
     tui_zoom zphase, zsweep, zbasin;
     tui_scursor scur;
-    int refit;                        /* 0 was pressed: the plots' automatic ranges start afresh */
-    double start_theta, start_dtheta; /* TE_START_AT */
+    int refit;                /* 0 was pressed: the plots' automatic ranges start afresh */
+    int plane;                /* the sweep's view shows the curves' plane (P, Q), not the diagram */
+    tui_sweep_req curves_req; /* TE_CURVES: Q, the second parameter, and its range */
+    double start_theta, start_dtheta;      /* TE_START_AT */
     int drag, drag_col, drag_row, dragged; /* a mouse drag on a plot */
     int editing;
     tui_line ed; /* the value being typed */
