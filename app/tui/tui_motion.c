@@ -68,9 +68,8 @@ static void settling_text(const tui_motion *m, int compact, int utf8, char *out,
     num_or_dash(r, sizeof r, m->residual, utf8);
     if (isfinite(m->eta) && m->eta < 999.5)
         snprintf(eta, sizeof eta, compact ? " ~%.0fT" : " ~%.0f T", ceil(m->eta));
-    else if (!isfinite(m->q))
-        snprintf(eta, sizeof eta, compact ? "" : " · %ld T so far",
-                 m->since > 0 ? m->since - 1 : 0);
+    else if (!isfinite(m->q) && !compact)
+        snprintf(eta, sizeof eta, " · %ld T so far", m->since > 0 ? m->since - 1 : 0);
     if (compact) {
         snprintf(out, len, "settling %s%s", r, eta);
         return;
