@@ -78,14 +78,8 @@ int tui_basin_start(tui_basin *w, const capsule_params *p, const run_config *rc,
         w->nx[lv] = nx / d < 4 ? 4 : nx / d;
         w->ny[lv] = ny / d < 3 ? 3 : ny / d;
     }
-    pthread_mutex_init(&w->mx, NULL);
     w->t_start = tui_now();
-    tui_job_init(&w->job);
-    if (tui_job_start(&w->job, basin_thread, w) != 0) {
-        pthread_mutex_destroy(&w->mx);
-        return -1;
-    }
-    return 0;
+    return tui_job_launch(&w->job, &w->mx, basin_thread, w);
 }
 
 int tui_basin_reap(tui_basin *w)

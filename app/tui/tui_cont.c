@@ -136,14 +136,8 @@ int tui_cont_start(tui_cont *w, const capsule_params *base, int param, double lo
     w->cfg.opt.variational = 0;
     w->cfg.progress = progress;
     w->cfg.user = w;
-    pthread_mutex_init(&w->mx, NULL);
     w->t_start = tui_now();
-    tui_job_init(&w->job);
-    if (tui_job_start(&w->job, cont_thread, w) != 0) {
-        pthread_mutex_destroy(&w->mx);
-        return -1;
-    }
-    return 0;
+    return tui_job_launch(&w->job, &w->mx, cont_thread, w);
 }
 
 int tui_cont_reap(tui_cont *w)

@@ -151,14 +151,8 @@ int tui_curves_start(tui_curves *w, const capsule_params *base, const curve_conf
     w->lo = lo;
     w->hi = hi;
     memcpy(w->y0, y0, sizeof w->y0);
-    pthread_mutex_init(&w->mx, NULL);
     w->t_start = tui_now();
-    tui_job_init(&w->job);
-    if (tui_job_start(&w->job, curves_thread, w) != 0) {
-        pthread_mutex_destroy(&w->mx);
-        return -1;
-    }
-    return 0;
+    return tui_job_launch(&w->job, &w->mx, curves_thread, w);
 }
 
 int tui_curves_reap(tui_curves *w)

@@ -14,6 +14,17 @@ void tui_job_init(tui_job *j)
     atomic_init(&j->finished, 0);
 }
 
+int tui_job_launch(tui_job *j, pthread_mutex_t *mx, void *(*fn)(void *), void *arg)
+{
+    pthread_mutex_init(mx, NULL);
+    tui_job_init(j);
+    if (tui_job_start(j, fn, arg) != 0) {
+        pthread_mutex_destroy(mx);
+        return -1;
+    }
+    return 0;
+}
+
 int tui_job_start(tui_job *j, void *(*fn)(void *), void *arg)
 {
     if (j->started)

@@ -22,6 +22,9 @@ void tui_job_init(tui_job *j);
  * tui_job_finish. 0, or -1 when one is still to be joined or the thread did not start (then
  * finished is set, as for a job that ended at once). */
 int tui_job_start(tui_job *j, void *(*fn)(void *), void *arg);
+/* A new job on fn(arg) with its results' lock mx: mx initialised, the job initialised and
+ * started; 0, or -1 (mx destroyed again) when the thread did not start. */
+int tui_job_launch(tui_job *j, pthread_mutex_t *mx, void *(*fn)(void *), void *arg);
 /* Said by the job's thread as its last act. */
 void tui_job_finish(tui_job *j);
 /* If the thread has finished, join it; returns 1 just that once. */
