@@ -144,6 +144,11 @@ static int try_land(sim *s, const run_config *rc, const converge *cv, way *w, in
                          .opt = *sim_opts(s),
                          .cancel = ask_cancel,
                          .cancel_user = &a};
+    /* a coarse transient only finds the way: Newton's runs are no coarser than
+     * ANALYSIS_LAND_TOL times the run's tolerance (the coarse map's fixed point is off by
+     * about its tolerance, which the last evaluation's chord step would carry) */
+    if (lc.opt.tol > ANALYSIS_LAND_TOL * rc->opt.tol)
+        lc.opt.tol = ANALYSIS_LAND_TOL * rc->opt.tol;
     out->land_tries++;
     int v = landing_try(sim_params(s), &lc, (const double(*)[4])w->hist, w->nh, &out->land);
     out->newton_periods += out->land.evaluations * K;

@@ -73,6 +73,9 @@ typedef struct run_config {
 #define ANALYSIS_LAND_TRIES   6
 #define ANALYSIS_LAND_NEAR    1e-5
 #define ANALYSIS_LAND_NOISE   1e3
+/* Newton's map evaluations at most this times the run's tolerance (a coarse_tol transient
+ * hands its points over at its own, coarser one) */
+#define ANALYSIS_LAND_TOL 100.0
 /* a run still contracting past its fixed count waits on (up to transient_max) while this
  * residual, from which a slowly contracting run lands, is in reach */
 #define ANALYSIS_LAND_REACH 1e-4

@@ -55,7 +55,7 @@ enum cli_task { CLI_TASK_TRAJ = 0, CLI_TASK_RUN, CLI_TASK_SWEEP, CLI_TASK_BASINS
  * (1.4e-10 and 5.2e-11 at nu = 0.8 and 1.3; the drivers' 1e-11 gives 1.2e-9 and 5.9e-10) */
 #define CLI_RUN_TOL          5e-12
 #define CLI_SWEEP_TOL        1e-10
-#define CLI_SWEEP_COARSE_TOL 1e-8
+#define CLI_SWEEP_COARSE_TOL 1e-6
 #define CLI_BASINS_TOL       1e-11
 /* a sweep point's one recorded cycle (and the orbit it lands on) at this times --tol: its
  * average progression within 1e-9 of a brute-force run at tol 1e-13 (scripts/bench.sh) */
