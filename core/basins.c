@@ -252,21 +252,13 @@ static int finish(const basins_config *c, basins_result *out, const slot *slots)
     return st;
 }
 
-static uint64_t hash_axis(uint64_t h, const map_axis *a)
-{
-    h = runner_hash_int(h, a->param);
-    h = runner_hash_int(h, a->n);
-    h = runner_hash_double(h, a->from);
-    return runner_hash_double(h, a->to);
-}
-
 /* Everything the runs depend on, for the backend's agreement between processes. */
 static uint64_t config_hash(const capsule_params *base, const basins_config *c)
 {
     uint64_t h = runner_hash_text(RUNNER_HASH0, "basins");
     h = runner_hash_params(h, base);
     h = runner_hash_run(h, &c->run);
-    h = hash_axis(hash_axis(h, &c->x), &c->y);
+    h = map_axis_hash(map_axis_hash(h, &c->x), &c->y);
     h = runner_hash_double(h, c->attr.tol);
     h = runner_hash_int(h, c->attr.chaos_periods);
     run_config ro = c->run;

@@ -124,7 +124,7 @@ static int layout(const map_config *c, map_result *out)
     return CAP_OK;
 }
 
-static uint64_t hash_axis(uint64_t h, const map_axis *a)
+uint64_t map_axis_hash(uint64_t h, const map_axis *a)
 {
     h = runner_hash_int(h, a->param);
     h = runner_hash_int(h, a->n);
@@ -141,7 +141,7 @@ int map_run(const capsule_params *base, const map_config *c, map_result *out, ru
     uint64_t h = runner_hash_text(RUNNER_HASH0, "map");
     h = runner_hash_params(h, base);
     h = runner_hash_run(h, &c->run);
-    h = hash_axis(hash_axis(h, &c->x), &c->y);
+    h = map_axis_hash(map_axis_hash(h, &c->x), &c->y);
     h = runner_hash_int(runner_hash_int(h, c->stability), c->attractors);
     job j = {base, c, out};
     runner_job rj = {.n = (size_t)out->nx * (size_t)out->ny,

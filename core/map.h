@@ -54,5 +54,7 @@ typedef struct map_result {
 int map_run(const capsule_params *base, const map_config *c, map_result *out, runner_progress cb,
             void *user);
 void map_result_free(map_result *r);
+/* h with the axis folded in (runner_hash_*): for a backend's configuration hash. */
+uint64_t map_axis_hash(uint64_t h, const map_axis *a);
 
 #endif
