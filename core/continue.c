@@ -307,7 +307,7 @@ static int start_switch(cwork *w, const cont_switch *s, csol *x, cont_point *fir
         if (cont_correct(w, s->K, row, dot4(row, sa) + a, 1, x) != CAP_OK)
             continue;
         if (s->type == 1) {
-            cpass b;
+            floquet_pass b;
             if (cont_pass(w, w->plain, s->K / 2, x->u, &b) != CAP_OK || b.r < 1e3 * w->c->ftol)
                 continue; /* that is the K-periodic orbit again */
         } else {

@@ -35,26 +35,16 @@ typedef struct cwork {
     const cprobe *probe; /* told of every pass, or NULL */
 } cwork;
 
-/* One pass of the K-period map from a section: where it went, the residual, the monodromy
- * (the identity for a plain run) and the switches on the way. */
-typedef struct cpass {
-    double y[4];  /* the start (theta, theta', X = 0, X') */
-    double y1[4]; /* the state after K periods */
-    double F[3];  /* P(z) - z over the reduced state */
-    double r;     /* max |F| */
-    double M[9];
-    int start_phase, nev, vstatus; /* nev counts every switch; ev holds the first ones */
-    double vtau;
-    floquet_event ev[CONT_SEQ_LEN];
-} cpass;
+/* A pass (floquet_pass) keeps every switch of a sequence. */
+_Static_assert(FLOQUET_PASS_EVENTS == CONT_SEQ_LEN, "a pass holds a sequence's switches");
 
 /* A solution u = (theta, theta', X', p) with the map evaluated there. */
 typedef struct csol {
     double u[4];
     int K;
-    cpass pass;   /* of the variational run at u */
-    double Gp[3]; /* dP/dp at u (central differences) */
-    double t[4];  /* unit tangent in scaled coordinates */
+    floquet_pass pass; /* of the variational run at u */
+    double Gp[3];      /* dP/dp at u (central differences) */
+    double t[4];       /* unit tangent in scaled coordinates */
     int iters;
 } csol;
 
@@ -72,9 +62,9 @@ void cont_rescale(cwork *w, double p, double t[4]);
 int cont_param(cwork *w, double p);
 /* One pass of the K-period map from u with run s (w->var or w->plain), with the switches
  * the driver's end-of-step test misses found and taken (continue_orbit.c). */
-int cont_pass(cwork *w, sim *s, int K, const double u[4], cpass *b);
+int cont_pass(cwork *w, sim *s, int K, const double u[4], floquet_pass *b);
 /* The same over any number of periods (half a period: the symmetric orbits' map). */
-int cont_pass_span(cwork *w, sim *s, double periods, const double u[4], cpass *b);
+int cont_pass_span(cwork *w, sim *s, double periods, const double u[4], floquet_pass *b);
 /* dP/dp at u by central differences (one-sided at the end of the parameter's range). */
 int cont_gp(cwork *w, int K, const double u[4], double Gp[3]);
 /*
@@ -92,7 +82,7 @@ int cont_fill(cwork *w, const csol *x, cont_point *pt);
 int cont_mirror_state(cwork *w, const double u[4], double m[4]);
 /* Durations of the phases of the cyclic sequence of a pass (in seq's order); how many, or -1
  * when the pass had too many switches. */
-int cont_sequence(const cpass *b, double KT, char seq[CONT_SEQ_LEN + 1], double *dur);
+int cont_sequence(const floquet_pass *b, double KT, char seq[CONT_SEQ_LEN + 1], double *dur);
 /* The kind of a change of sequence from s1 (phase durations d1) to s2, from the phase born
  * there: the shortest of the side with more phases. A stuck one: CONT_STICK; a slip between
  * two stuck ones: CONT_GRAZE_BAND; a slip next to one of the other direction: CONT_REVERSAL;

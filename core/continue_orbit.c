@@ -2,10 +2,10 @@
  * The continuation's work on one orbit (continue_impl.h): the map and its derivatives at
  * u = (theta, theta', X', p), Newton's corrector, the tangent, and what a branch point records.
  *
- * The map and M come from one variational pass (cpass_eval). dP/dp is taken by central
- * differences of two plain passes at p +- h with h = 1e-4 max(|p|, 0.1 s), s the scale of p
- * (cont_pscale: at most |to - from|, so a range of decades does not widen it): the map is
- * computed to about 1e-12 (tol 1e-11) and its third derivative in p is of order one, so the
+ * The map and M come from one variational pass (cont_pass, its end floquet_pass_end). dP/dp is
+ * taken by central differences of two plain passes at p +- h with h = 1e-4 max(|p|, 0.1 s), s the
+ * scale of p (cont_pscale: at most |to - from|, so a range of decades does not widen it): the map
+ * is computed to about 1e-12 (tol 1e-11) and its third derivative in p is of order one, so the
  * truncation h^2/6 and the noise 1e-12/h balance near h = 1e-4 and dP/dp is good to about
  * 1e-8 (measured in tests/test_continue.c against a Richardson extrapolation). Its error only
  * slows Newton and tilts the tangent: the points themselves solve G = 0 to ftol.
@@ -71,22 +71,17 @@ int cont_param(cwork *w, double p)
 typedef struct watch {
     int n;
     double ta[CW_DIPS], tb[CW_DIPS];
-    cpass *b;
+    floquet_pass *b;
     const cprobe *probe; /* the caller's own observer, or NULL */
 } watch;
 
 static int on_event(void *user, const sim *s, double tau, int from, int to)
 {
     const watch *wt = user;
-    cpass *b = wt->b;
+    floquet_pass *b = wt->b;
     if (wt->probe)
         wt->probe->event(wt->probe->user, s, tau, from, to);
-    if (b->nev < CONT_SEQ_LEN) {
-        b->ev[b->nev].tau = tau;
-        b->ev[b->nev].from = from;
-        b->ev[b->nev].to = to;
-    }
-    b->nev++;
+    floquet_pass_event(b, tau, from, to);
     return 0;
 }
 
@@ -227,7 +222,7 @@ static int merge_windows(const watch *fine, double *ta, double *tb)
  * dip over each window. b gets the end state, M, the residual over K-period terms and the
  * switches.
  */
-static int pass_run(sim *s, double tau_end, cpass *b, const watch *fine, watch *seen,
+static int pass_run(sim *s, double tau_end, floquet_pass *b, const watch *fine, watch *seen,
                     const double *stops, int nstops, double (*ys)[4])
 {
     sim_observer obs = {seen, watch_step, on_event};
@@ -268,16 +263,7 @@ static int pass_run(sim *s, double tau_end, cpass *b, const watch *fine, watch *
     }
     if (inside)
         sim_set_options(s, &keep);
-    if (st != CAP_OK)
-        return st;
-    sim_state(s, b->y1);
-    sim_tangent(s, b->M);
-    b->vstatus = sim_tangent_status(s, &b->vtau);
-    b->F[0] = b->y1[0] - b->y[0];
-    b->F[1] = b->y1[1] - b->y[1];
-    b->F[2] = b->y1[3] - b->y[3];
-    b->r = fmax(fabs(b->F[0]), fmax(fabs(b->F[1]), fabs(b->F[2])));
-    return isfinite(b->r) ? CAP_OK : CAP_NONFINITE;
+    return st != CAP_OK ? st : floquet_pass_end(s, b);
 }
 
 /*
@@ -285,7 +271,7 @@ static int pass_run(sim *s, double tau_end, cpass *b, const watch *fine, watch *
  * steps, the run is taken again with fine steps over their windows (the driver then lands
  * step ends inside each dip and switches there), up to three times, every window kept.
  */
-static int run_watched(cwork *w, sim *s, const double u[4], double tau_end, cpass *b,
+static int run_watched(cwork *w, sim *s, const double u[4], double tau_end, floquet_pass *b,
                        const double *stops, int nstops, double (*ys)[4])
 {
     b->y[0] = u[0];
@@ -308,12 +294,12 @@ static int run_watched(cwork *w, sim *s, const double u[4], double tau_end, cpas
     return st;
 }
 
-int cont_pass(cwork *w, sim *s, int K, const double u[4], cpass *b)
+int cont_pass(cwork *w, sim *s, int K, const double u[4], floquet_pass *b)
 {
     return cont_pass_span(w, s, K, u, b);
 }
 
-int cont_pass_span(cwork *w, sim *s, double periods, const double u[4], cpass *b)
+int cont_pass_span(cwork *w, sim *s, double periods, const double u[4], floquet_pass *b)
 {
     int st = cont_param(w, u[3]);
     if (st != CAP_OK)
@@ -325,7 +311,7 @@ int cont_pass_span(cwork *w, sim *s, double periods, const double u[4], cpass *b
 static int plain_at(cwork *w, int K, const double u[4], double p, double out[3])
 {
     double v[4] = {u[0], u[1], u[2], p};
-    cpass b;
+    floquet_pass b;
     int st = cont_pass(w, w->plain, K, v, &b);
     out[0] = b.y1[0];
     out[1] = b.y1[1];
@@ -371,7 +357,7 @@ int cont_gp(cwork *w, int K, const double u[4], double Gp[3])
 }
 
 /* Stuck at the section and still stuck K periods on: P's X' row is zero, so is the orbit's X'. */
-static int stuck_row(const cpass *b)
+static int stuck_row(const floquet_pass *b)
 {
     return b->M[6] == 0.0 && b->M[7] == 0.0 && b->M[8] == 0.0;
 }
@@ -472,7 +458,7 @@ static char phase_char(int ph)
     return ph == PHASE_STICK ? 'S' : ph > 0 ? '+' : '-';
 }
 
-int cont_sequence(const cpass *b, double KT, char seq[CONT_SEQ_LEN + 1], double *dur)
+int cont_sequence(const floquet_pass *b, double KT, char seq[CONT_SEQ_LEN + 1], double *dur)
 {
     int n = b->nev;
     if (n + 1 > CONT_SEQ_LEN) {
@@ -546,7 +532,7 @@ int cont_mirror_state(cwork *w, const double u[4], double m[4])
     int st = cont_param(w, u[3]);
     if (st != CAP_OK)
         return st;
-    cpass b;
+    floquet_pass b;
     if ((st = run_watched(w, w->plain, u, 0.5 * params_period(&w->p), &b, NULL, 0, NULL)))
         return st;
     m[0] = -b.y1[0];
@@ -566,7 +552,7 @@ static int sections(cwork *w, int K, const double u[4], cont_point *pt)
     double T = params_period(&w->p), stops[2 * CONT_MAX_PERIOD], ys[2 * CONT_MAX_PERIOD][4];
     for (int j = 0; j < 2 * K - 1; j++)
         stops[j] = 0.5 * (j + 1) * T;
-    cpass b;
+    floquet_pass b;
     if ((st = run_watched(w, w->plain, u, K * T, &b, stops, 2 * K - 1, ys)) != CAP_OK)
         return st;
     pt->asym = w->sym ? HUGE_VAL : NAN;
@@ -583,7 +569,7 @@ static int sections(cwork *w, int K, const double u[4], cont_point *pt)
 int cont_fill(cwork *w, const csol *x, cont_point *pt)
 {
     memset(pt, 0, sizeof *pt);
-    const cpass *b = &x->pass;
+    const floquet_pass *b = &x->pass;
     int K = x->K;
     pt->param = x->u[3];
     pt->state[0] = x->u[0];

@@ -99,8 +99,8 @@ static int sign_change(double fa, double fb)
 /* The sequence of x's orbit over K periods with its phases' durations. */
 static void seq_dur(cvwork *cw, const cvsol *x, char seq[CONT_SEQ_LEN + 1], double *dur)
 {
-    cpass full;
-    const cpass *b = &x->pass;
+    floquet_pass full;
+    const floquet_pass *b = &x->pass;
     strcpy(seq, "?");
     if (cv_setq(cw, x->u[4]) != CAP_OK || cont_param(&cw->w, x->u[3]) != CAP_OK)
         return;

@@ -95,7 +95,7 @@ double cv_cond_tol(int kind, double tol)
 }
 
 /* The progression's derivative in P at fixed Q from the stencil around u (see the top). */
-static int optimum_cond(cvwork *cw, const double u[5], const cpass *b, double *phi)
+static int optimum_cond(cvwork *cw, const double u[5], const floquet_pass *b, double *phi)
 {
     char s0[CONT_SEQ_LEN + 1], sk[CONT_SEQ_LEN + 1];
     int st = cont_param(&cw->w, u[3]);
@@ -138,7 +138,7 @@ static int optimum_cond(cvwork *cw, const double u[5], const cpass *b, double *p
     return st;
 }
 
-int cv_condition(cvwork *cw, const double u[5], const cpass *b, double *phi)
+int cv_condition(cvwork *cw, const double u[5], const floquet_pass *b, double *phi)
 {
     double angle;
     cw->t_last = NAN;
@@ -188,7 +188,7 @@ int cv_cond_start(cvwork *cw, const double u[5])
 {
     if (cw->kind < CURVE_STICK || cw->kind > CURVE_LIFTOFF)
         return CAP_OK;
-    cpass b;
+    floquet_pass b;
     double G[3];
     int st = cv_pass(cw, 0, u, &b, G);
     if (st != CAP_OK)
@@ -234,7 +234,8 @@ double cv_asym(cvwork *cw, const double u[5])
     return fmax(fabs(m[0] - u[0]), fmax(fabs(m[1] - u[1]), fabs(m[2] - u[2])));
 }
 
-void cv_tests(cvwork *cw, const cvsol *x, const cpass *full, double asym, double tests[CVT_N])
+void cv_tests(cvwork *cw, const cvsol *x, const floquet_pass *full, double asym,
+              double tests[CVT_N])
 {
     double angle;
     /* a symmetric orbit does not travel: its progression is zero to rounding */

@@ -108,13 +108,13 @@ typedef struct cvwork {
 /* A solution u = (theta, theta', X', P, Q) of the extended system with what was computed there. */
 typedef struct cvsol {
     double u[5];
-    cpass pass;   /* the variational pass (the half-period one for the pitchfork) at u */
-    double G[3];  /* the orbit equations */
-    double phi;   /* the condition */
-    double J[20]; /* rows G and phi over (z, P, Q), unscaled */
-    double t[5];  /* unit tangent in (z, P / sp, Q / sq) */
-    double tg;    /* the non-smooth kinds: the candidate's instant at u */
-    int side;     /* ... and its side */
+    floquet_pass pass; /* the variational pass (the half-period one for the pitchfork) at u */
+    double G[3];       /* the orbit equations */
+    double phi;        /* the condition */
+    double J[20];      /* rows G and phi over (z, P, Q), unscaled */
+    double t[5];       /* unit tangent in (z, P / sp, Q / sq) */
+    double tg;         /* the non-smooth kinds: the candidate's instant at u */
+    int side;          /* ... and its side */
     int iters;
 } cvsol;
 
@@ -136,7 +136,7 @@ int cv_setq(cvwork *cw, double q);
 void cv_scaled(const cvwork *cw, const double u[5], double s[5]);
 void cv_rescale(cvwork *cw, const double u[5], double t[5]);
 /* A pass at u (variational or plain; the half-period map for the pitchfork) and its G. */
-int cv_pass(cvwork *cw, int var, const double u[5], cpass *b, double G[3]);
+int cv_pass(cvwork *cw, int var, const double u[5], floquet_pass *b, double G[3]);
 /* curve_sys.c: Newton's method on (G, phi) bordered by row . s(u) = rhs (row NULL: u[fix] =
  * fixval). CAP_OK with x->J at the solution, CAP_NOCONV, or a pass's status. */
 int cv_correct(cvwork *cw, const double *row, double rhs, int fix, double fixval, cvsol *x);
@@ -148,7 +148,7 @@ int cv_fill(cvwork *cw, const cvsol *x, curve_point *pt, double tests[CVT_N]);
 
 /* curve_cond.c */
 /* The kind's condition at u from the pass b just made there (the probe's record of it). */
-int cv_condition(cvwork *cw, const double u[5], const cpass *b, double *phi);
+int cv_condition(cvwork *cw, const double u[5], const floquet_pass *b, double *phi);
 /* Whether the condition needs the monodromy (its differences in z are variational passes),
  * whether it depends on z at all, and the tolerance it is solved to with runs at tol. */
 int cv_cond_variational(int kind);
@@ -167,7 +167,8 @@ void cv_cond_accept(cvwork *cw, const cvsol *x);
  * the symmetry. */
 double cv_asym(cvwork *cw, const double u[5]);
 /* The test functions at x (its full-period pass, its distance to its mirror image). */
-void cv_tests(cvwork *cw, const cvsol *x, const cpass *full, double asym, double tests[CVT_N]);
+void cv_tests(cvwork *cw, const cvsol *x, const floquet_pass *full, double asym,
+              double tests[CVT_N]);
 
 /* What the driver keeps of a curve: its condition (kind, period, map, mechanism) and where it
  * crosses Q = start2 (to skip starts that lie on it). */

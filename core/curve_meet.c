@@ -41,7 +41,7 @@ static int residual(cvwork *cw, const cv_track *t[2], const double tau[2], const
     int var = cv_cond_variational(t[0]->kind) || cv_cond_variational(t[1]->kind);
     cw->w.probe = smooth(t[0]->kind) && smooth(t[1]->kind) ? NULL : &cw->probe;
     use(cw, t[0], tau[0]);
-    cpass b;
+    floquet_pass b;
     int st = cv_pass(cw, var, u, &b, F);
     for (int n = 0; n < 2 && st == CAP_OK; n++) {
         int k = t[0]->kind == CURVE_OPTIMUM ? 1 - n : n;

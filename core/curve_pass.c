@@ -100,7 +100,7 @@ void cv_rescale(cvwork *cw, const double u[5], double t[5])
     cw->sq = sq;
 }
 
-int cv_pass(cvwork *cw, int var, const double u[5], cpass *b, double G[3])
+int cv_pass(cvwork *cw, int var, const double u[5], floquet_pass *b, double G[3])
 {
     int st = cv_setq(cw, u[4]);
     if (st != CAP_OK)

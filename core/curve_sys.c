@@ -29,7 +29,7 @@ static int outside(int st)
 /* G and phi at u (a variational pass when the condition needs M) and phi's side. */
 static int eval(cvwork *cw, const double u[5], double Gphi[4], int *side)
 {
-    cpass b;
+    floquet_pass b;
     int st = cv_pass(cw, cv_cond_variational(cw->kind), u, &b, Gphi);
     if (st == CAP_OK)
         st = cv_condition(cw, u, &b, &Gphi[3]);
@@ -257,13 +257,13 @@ static int stable_but_critical(int kind, const floquet_result *fr)
 int cv_fill(cvwork *cw, const cvsol *x, curve_point *pt, double tests[CVT_N])
 {
     memset(pt, 0, sizeof *pt);
-    cpass full;
+    floquet_pass full;
     int st = cv_setq(cw, x->u[4]);
     if (st == CAP_OK)
         st = cw->half ? cont_pass(&cw->w, cw->w.var, cw->K, x->u, &full) : CAP_OK;
     if (st != CAP_OK)
         return st;
-    const cpass *b = cw->half ? &full : &x->pass;
+    const floquet_pass *b = cw->half ? &full : &x->pass;
     pt->p = x->u[3];
     pt->q = x->u[4];
     pt->state[0] = x->u[0];

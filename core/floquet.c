@@ -31,18 +31,12 @@ const char *floquet_phase_name(int phase)
     return phase == PHASE_STICK ? "stick" : phase > 0 ? "slip+" : "slip-";
 }
 
-/* One evaluation of the map: where it went, its residual and Jacobian, the switches. */
-typedef struct strobe {
-    double y[4];  /* the start (theta, theta', X, X') */
-    double y1[4]; /* the state after K periods */
-    double F[3];  /* P(y) - y over the reduced state */
-    double r;     /* max |F| */
-    double M[9];
-    int start_phase, nev, vstatus;
-    double vtau;
-    floquet_event ev[FLOQUET_MAX_EVENTS];
-    const floquet_config *c; /* for its cancel hook */
-} strobe;
+/* What a run's observer is told of: the pass its switches go to (NULL: none) and the
+ * configuration whose cancel hook it asks. */
+typedef struct strobe_run {
+    floquet_pass *b;
+    const floquet_config *c;
+} strobe_run;
 
 /* The caller's cancel hook, asked after every step. */
 static int on_step(void *user, const sim *s, double t0, double t1)
@@ -50,34 +44,29 @@ static int on_step(void *user, const sim *s, double t0, double t1)
     (void)s;
     (void)t0;
     (void)t1;
-    const floquet_config *c = ((const strobe *)user)->c;
+    const floquet_config *c = ((const strobe_run *)user)->c;
     return c->cancel && c->cancel(c->cancel_user);
 }
 
 static int on_event(void *user, const sim *s, double tau, int from, int to)
 {
     (void)s;
-    strobe *b = user;
-    if (b->nev < FLOQUET_MAX_EVENTS) {
+    floquet_pass_event(((strobe_run *)user)->b, tau, from, to);
+    return 0;
+}
+
+void floquet_pass_event(floquet_pass *b, double tau, int from, int to)
+{
+    if (b->nev < FLOQUET_PASS_EVENTS) {
         b->ev[b->nev].tau = tau;
         b->ev[b->nev].from = from;
         b->ev[b->nev].to = to;
     }
     b->nev++;
-    return 0;
 }
 
-/* The map from the section tau0 (= nT: any one is the same section, but the integration's
- * rounding and steps follow tau0). */
-static int evaluate_at(sim *s, double tau0, int K, double T, strobe *b)
+int floquet_pass_end(const sim *s, floquet_pass *b)
 {
-    sim_observer obs = {b, on_step, on_event};
-    b->nev = 0;
-    sim_set_state(s, tau0, b->y);
-    b->start_phase = sim_phase(s);
-    int st = sim_advance_to(s, tau0 + K * T, &obs);
-    if (st != CAP_OK)
-        return st;
     sim_state(s, b->y1);
     sim_tangent(s, b->M);
     b->vstatus = sim_tangent_status(s, &b->vtau);
@@ -88,9 +77,23 @@ static int evaluate_at(sim *s, double tau0, int K, double T, strobe *b)
     return isfinite(b->r) ? CAP_OK : CAP_NONFINITE;
 }
 
-static int evaluate(sim *s, int K, double T, strobe *b)
+/* The map from the section tau0 (= nT: any one is the same section, but the integration's
+ * rounding and steps follow tau0). */
+static int evaluate_at(sim *s, const floquet_config *c, double tau0, int K, double T,
+                       floquet_pass *b)
 {
-    return evaluate_at(s, 0.0, K, T, b);
+    strobe_run h = {b, c};
+    sim_observer obs = {&h, on_step, on_event};
+    b->nev = 0;
+    sim_set_state(s, tau0, b->y);
+    b->start_phase = sim_phase(s);
+    int st = sim_advance_to(s, tau0 + K * T, &obs);
+    return st != CAP_OK ? st : floquet_pass_end(s, b);
+}
+
+static int evaluate(sim *s, const floquet_config *c, int K, double T, floquet_pass *b)
+{
+    return evaluate_at(s, c, 0.0, K, T, b);
 }
 
 int floquet_newton_dir(const double y[4], const double y1[4], const double M[9], double dz[3])
@@ -114,11 +117,10 @@ int floquet_newton_dir(const double y[4], const double y1[4], const double M[9],
 int floquet_map(sim *s, const floquet_config *c, double tau0, const double y[4], double y1[4],
                 double M[9])
 {
-    strobe b;
+    floquet_pass b;
     memset(&b, 0, sizeof b);
-    b.c = c;
     memcpy(b.y, y, sizeof b.y);
-    int st = evaluate_at(s, tau0, c->period, params_period(sim_params(s)), &b);
+    int st = evaluate_at(s, c, tau0, c->period, params_period(sim_params(s)), &b);
     memcpy(y1, b.y1, sizeof b.y1);
     memcpy(M, b.M, sizeof b.M);
     return st;
@@ -147,7 +149,8 @@ int floquet_monodromy(const capsule_params *p, const floquet_config *c, const do
 
 /* The damped Newton step from cur: CAP_OK with cur replaced by a point of smaller residual,
  * or CAP_NOCONV / CAP_SINGULAR when none was found. */
-static int newton_step(sim *s, int K, double T, strobe *cur, strobe *try)
+static int newton_step(sim *s, const floquet_config *c, int K, double T, floquet_pass *cur,
+                       floquet_pass *try)
 {
     double dz[3];
     int st = floquet_newton_dir(cur->y, cur->y1, cur->M, dz);
@@ -156,11 +159,10 @@ static int newton_step(sim *s, int K, double T, strobe *cur, strobe *try)
     double lam = 1.0;
     for (int h = 0; h < 12; h++, lam *= 0.5) {
         memcpy(try->y, cur->y, sizeof try->y);
-        try->c = cur->c;
         try->y[0] += lam * dz[0];
         try->y[1] += lam * dz[1];
         try->y[3] += lam * dz[2];
-        int est = evaluate(s, K, T, try);
+        int est = evaluate(s, c, K, T, try);
         if (est == CAP_OK && try->r < cur->r) {
             *cur = *try;
             return CAP_OK;
@@ -201,8 +203,8 @@ static int start_point(const capsule_params *p, const floquet_config *c, const d
     sim *s = sim_new(p, &o);
     if (!s)
         return CAP_EINVAL;
-    strobe hook = {.c = c};
-    sim_observer obs = {&hook, on_step, NULL};
+    strobe_run h = {NULL, c};
+    sim_observer obs = {&h, on_step, NULL};
     int st = sim_advance_to(s, c->transient * params_period(p), &obs);
     sim_state(s, y);
     sim_free(s);
@@ -215,9 +217,8 @@ int floquet_solve(const capsule_params *p, const floquet_config *c, const double
     memset(out, 0, sizeof *out);
     if (c->period < 1 || c->max_iter < 1 || !(c->ftol > 0) || p->friction == FRICTION_SIGN)
         return out->status = CAP_EINVAL;
-    strobe cur, try;
+    floquet_pass cur, try;
     memset(&cur, 0, sizeof cur);
-    cur.c = c;
     int st = start_point(p, c, y0, cur.y);
     if (st != CAP_OK)
         return out->status = st;
@@ -229,11 +230,11 @@ int floquet_solve(const capsule_params *p, const floquet_config *c, const double
     const int K = c->period;
     const double T = params_period(p);
     cur.y[2] = 0.0; /* X is immaterial: translation invariance */
-    st = evaluate(s, K, T, &cur);
+    st = evaluate(s, c, K, T, &cur);
     for (int attempt = 0; st == CAP_OK && cur.r > c->ftol; attempt++) {
         int it;
         for (it = 0; it < c->max_iter && cur.r > c->ftol; it++) {
-            int nst = newton_step(s, K, T, &cur, &try);
+            int nst = newton_step(s, c, K, T, &cur, &try);
             if (nst == CAP_CANCELLED)
                 st = nst;
             if (nst != CAP_OK)
@@ -247,17 +248,18 @@ int floquet_solve(const capsule_params *p, const floquet_config *c, const double
         /* fallback: let the map pull the point for 20 K periods, then Newton again */
         out->restarts++;
         sim_set_state(s, 0.0, cur.y);
-        sim_observer obs = {&cur, on_step, NULL};
+        strobe_run h = {NULL, c};
+        sim_observer obs = {&h, on_step, NULL};
         st = sim_advance_to(s, 20.0 * K * T, &obs);
         if (st == CAP_OK) {
             sim_state(s, cur.y);
             cur.y[2] = 0.0;
-            st = evaluate(s, K, T, &cur);
+            st = evaluate(s, c, K, T, &cur);
         }
     }
     /* one more step where it still helps: the residual to the integration's noise */
     if (st == CAP_OK && cur.r <= c->ftol && cur.r > 1e-3 * c->ftol &&
-        newton_step(s, K, T, &cur, &try) == CAP_OK)
+        newton_step(s, c, K, T, &cur, &try) == CAP_OK)
         out->iterations++;
     /* the least period: the first divisor d of K whose map returns to the point */
     out->period = K;
@@ -265,7 +267,7 @@ int floquet_solve(const capsule_params *p, const floquet_config *c, const double
         if (K % d)
             continue;
         try = cur;
-        if (evaluate(s, d, T, &try) == CAP_OK && try.r <= 10 * c->ftol) {
+        if (evaluate(s, c, d, T, &try) == CAP_OK && try.r <= 10 * c->ftol) {
             cur = try;
             out->period = d;
             break;

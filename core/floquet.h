@@ -79,6 +79,28 @@ int floquet_solve(const capsule_params *p, const floquet_config *c, const double
  * status. */
 int floquet_map(sim *s, const floquet_config *c, double tau0, const double y[4], double y1[4],
                 double M[9]);
+
+/* The switches one pass keeps: as many as a continuation's sequence (CONT_SEQ_LEN). */
+#define FLOQUET_PASS_EVENTS 160
+
+/* One evaluation of the K-period map from a section, a pass along the orbit: where it went,
+ * the residual, the monodromy (the identity for a plain run) and the switches on the way. */
+typedef struct floquet_pass {
+    double y[4];  /* the start (theta, theta', X, X') */
+    double y1[4]; /* the state after K periods */
+    double F[3];  /* P(y) - y over the reduced state */
+    double r;     /* max |F| */
+    double M[9];
+    int start_phase, nev, vstatus; /* nev counts every switch; ev holds the first ones */
+    double vtau;
+    floquet_event ev[FLOQUET_PASS_EVENTS];
+} floquet_pass;
+
+/* A switch at tau from phase `from` to `to` on the pass: counted, and kept while there is room. */
+void floquet_pass_event(floquet_pass *b, double tau, int from, int to);
+/* The end of a pass run from b->y with s: y1, M and the tangent status from s, F = P(y) - y and
+ * r = max |F|. CAP_OK, or CAP_NONFINITE when r is not finite. */
+int floquet_pass_end(const sim *s, floquet_pass *b);
 /* The Newton step over (theta, theta', X') from y: (M - I) dz = -(P(y) - y), X' kept for a point
  * stuck at the section that is still stuck after the pass. CAP_OK or CAP_SINGULAR. */
 int floquet_newton_dir(const double y[4], const double y1[4], const double M[9], double dz[3]);
