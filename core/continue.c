@@ -113,6 +113,27 @@ static void work_free(cwork *w)
     sim_free(w->plain);
 }
 
+double cont_step_next(double ds, int iters, double ds_min, double ds_max)
+{
+    if (iters <= 3)
+        return fmin(1.5 * ds, ds_max);
+    if (iters <= 5)
+        return fmin(1.1 * ds, ds_max);
+    if (iters >= 8)
+        return fmax(0.6 * ds, ds_min);
+    return ds;
+}
+
+int cont_step_halve(int st, int *fail, double *ds, double ds_min)
+{
+    if (st == CAP_LIFTOFF || st == CAP_DELTA)
+        *fail = st;
+    if (!(*ds > ds_min))
+        return 0;
+    *ds = fmax(0.5 * *ds, ds_min);
+    return 1;
+}
+
 static double dot4(const double a[4], const double b[4])
 {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
@@ -173,12 +194,8 @@ static void follow(cwork *w, int bi, csol *x, cont_switch **q, size_t *nq, size_
         if (st == CAP_OK)
             st = cont_fill(w, &y, &pb);
         if (st != CAP_OK) {
-            if (st == CAP_LIFTOFF || st == CAP_DELTA)
-                fail = st;
-            if (ds > c->ds_min) {
-                ds = fmax(0.5 * ds, c->ds_min);
+            if (cont_step_halve(st, &fail, &ds, c->ds_min))
                 continue;
-            }
             if (fail == CAP_LIFTOFF || fail == CAP_DELTA) {
                 csol e;
                 b->stop = fail == CAP_LIFTOFF ? CONT_STOP_LIFTOFF : CONT_STOP_DELTA;
@@ -252,12 +269,7 @@ static void follow(cwork *w, int bi, csol *x, cont_switch **q, size_t *nq, size_
             b->stop = CONT_STOP_CLOSED;
             return;
         }
-        if (y.iters <= 3)
-            ds = fmin(1.5 * ds, c->ds_max);
-        else if (y.iters <= 5)
-            ds = fmin(1.1 * ds, c->ds_max);
-        else if (y.iters >= 8)
-            ds = fmax(0.6 * ds, c->ds_min);
+        ds = cont_step_next(ds, y.iters, c->ds_min, c->ds_max);
         *x = y;
     }
 }

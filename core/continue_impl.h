@@ -65,6 +65,12 @@ int cont_param(cwork *w, double p);
 int cont_pass(cwork *w, sim *s, int K, const double u[4], floquet_pass *b);
 /* The same over any number of periods (half a period: the symmetric orbits' map). */
 int cont_pass_span(cwork *w, sim *s, double periods, const double u[4], floquet_pass *b);
+/* The next step after a point that took iters Newton iterations: 1.5 ds within 3, 1.1 ds
+ * within 5, 0.6 ds from 8, ds otherwise, kept in [ds_min, ds_max]. */
+double cont_step_next(double ds, int iters, double ds_min, double ds_max);
+/* After a failed step of status st (a lift-off or Delta kept in *fail): 1 with *ds halved,
+ * not below ds_min, when a smaller step is left to try; 0 when *ds is ds_min already. */
+int cont_step_halve(int st, int *fail, double *ds, double ds_min);
 /* dP/dp at u by central differences (one-sided at the end of the parameter's range). */
 int cont_gp(cwork *w, int K, const double u[4], double Gp[3]);
 /*

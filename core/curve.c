@@ -337,12 +337,8 @@ static int follow_half(cvwork *cw, curve_curve *cv, const cvsol *x0, int dir, cv
         if (st == CAP_OK)
             st = cv_fill(cw, &y, &pt, ty);
         if (st != CAP_OK) {
-            if (st == CAP_LIFTOFF || st == CAP_DELTA)
-                fail = st;
-            if (ds > c->ds_min) {
-                ds = fmax(0.5 * ds, c->ds_min);
+            if (cont_step_halve(st, &fail, &ds, c->ds_min))
                 continue;
-            }
             return end_at_failure(cw, cv, &x, fail);
         }
         fail = CAP_NOCONV;
@@ -364,12 +360,7 @@ static int follow_half(cvwork *cw, curve_curve *cv, const cvsol *x0, int dir, cv
             dist += (s1[i] - s0[i]) * (s1[i] - s0[i]);
         if (cv->npts > 20 && sqrt(dist) < 0.5 * ds && dir * dot5(y.t, x0->t) > 0.9)
             return CURVE_END_CLOSED;
-        if (y.iters <= 3)
-            ds = fmin(1.5 * ds, c->ds_max);
-        else if (y.iters <= 5)
-            ds = fmin(1.1 * ds, c->ds_max);
-        else if (y.iters >= 8)
-            ds = fmax(0.6 * ds, c->ds_min);
+        ds = cont_step_next(ds, y.iters, c->ds_min, c->ds_max);
         x = y;
         memcpy(tx, ty, sizeof tx);
         strcpy(seqx, pt.seq);
