@@ -452,6 +452,15 @@ static void form_box(explorer *ex, int w, int h, const char *title, int *x0, int
     draw_box(ex, *x0, *y0, w, h, title);
 }
 
+/* A form's row label at (y, x), w columns: the marker when selected, the name padded to
+ * w - 2, bold when selected. */
+static void form_label(explorer *ex, int y, int x, int w, int sel, const char *name)
+{
+    char lab[32];
+    snprintf(lab, sizeof lab, "%s%-*s", sel ? (ex->view.utf8 ? "▸" : ">") : " ", w - 2, name);
+    tui_put(ex, y, x, w, sel ? A_BOLD : A_NORMAL, lab);
+}
+
 /* A form's text field at (y, x), w columns: reverse while all selected, else the cursor. */
 static void form_field(explorer *ex, int y, int x, int w, int sel, const tui_line *l)
 {
@@ -480,9 +489,7 @@ static void draw_form(explorer *ex)
     attr_t dim = tui_attr(ex, CP_DIM, 0);
     for (int k = 0; k < nf; k++) {
         int y = y0 + 1 + k, sel = k == f->field;
-        char lab[32];
-        snprintf(lab, sizeof lab, "%s%-14s", sel ? (ex->view.utf8 ? "▸" : ">") : " ", names[k]);
-        tui_put(ex, y, x0 + 2, 16, sel ? A_BOLD : A_NORMAL, lab);
+        form_label(ex, y, x0 + 2, 16, sel, names[k]);
         int vx = x0 + 18, vw = w - 20;
         char v[160];
         const tui_line *l = k == TF_FROM    ? &f->from
@@ -531,9 +538,7 @@ static void draw_setform(explorer *ex)
     const stepper_type *m = stepper_at((size_t)f->method);
     for (int k = 0; k < TS_COUNT; k++) {
         int y = y0 + 1 + k, sel = k == f->field;
-        char lab[32];
-        snprintf(lab, sizeof lab, "%s%-12s", sel ? (ex->view.utf8 ? "▸" : ">") : " ", names[k]);
-        tui_put(ex, y, x0 + 2, 14, sel ? A_BOLD : A_NORMAL, lab);
+        form_label(ex, y, x0 + 2, 14, sel, names[k]);
         int vx = x0 + 16, vw = w - 18;
         const tui_line *l = tui_setform_line(f, k);
         if (!l) {
