@@ -284,13 +284,7 @@ const opt_spec cli_sweep_specs[] = {
      .choices = "linear|log",
      .offset = RUN(sw.spacing),
      .help = "values evenly spaced (default), or evenly in log (FROM, TO > 0)"},
-    {.name = "threads",
-     .type = OPT_INT,
-     .arg = "N",
-     .offset = RUN(sw.threads),
-     .lo = 1,
-     .hi = 1024,
-     .help = "worker threads (default: all cores); results do not\ndepend on it"},
+    CLI_THREADS_SPEC(RUN(sw.threads)),
     {0}};
 #undef RUN
 

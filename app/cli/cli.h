@@ -186,6 +186,12 @@ int cli_close_stdout(int rc);
 /* Print "capsule: " + message + newline on stderr. */
 void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
+/* Open the output file path of option opt (fileio_open: a temporary name): 0, or -1 with
+ * "OPT PATH: cannot write: why" printed. */
+int cli_file_open(fileio_file *af, const char *opt, const char *path);
+/* Commit it (renamed into place): 0, or -1 with "OPT PATH: write failed: why" printed. */
+int cli_file_commit(fileio_file *af, const char *opt, const char *path);
+
 /* Write a trajectory as CSV atomically (tau, states, phase, forces, Eq. 36 and Lemma 1
  * margins); error printed. */
 int cli_write_trajectory_csv(const char *path, const capsule_params *p, const trajectory *t);
@@ -320,6 +326,12 @@ int cli_axis_option(void *axis, const char *opt, const char *const *v, char *err
     {                                                                                              \
         .name = opt, .type = OPT_CALL, .fn = cli_axis_option, .nvalues = 1,                        \
         .arg = "NAME:FROM:TO:N", .offset = off, .given = bit, .help = text                         \
+    }
+/* --threads N of the parallel engines (sweep, map, basins), into the int at off. */
+#define CLI_THREADS_SPEC(off)                                                                      \
+    {                                                                                              \
+        .name = "threads", .type = OPT_INT, .arg = "N", .offset = off, .lo = 1, .hi = 1024,        \
+        .help = "worker threads (default: all cores); results do not\ndepend on it"                \
     }
 /* The two axes of a grid: both given (CLI_GIVEN_X, CLI_GIVEN_Y in given), of different
  * parameters, at least min_n values each; 0, or -1 with "what: ..." printed. */

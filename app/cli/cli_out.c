@@ -242,10 +242,8 @@ int cli_write_sweep_csv(const char *path, const cli_run *r, const sweep_result *
 int cli_write_poincare_csv(const char *path, const cli_run *r, const sweep_result *res)
 {
     fileio_file af;
-    if (fileio_open(&af, path) != 0) {
-        cli_error("--poincare %s: cannot write: %s", path, fileio_strerror(errno));
+    if (cli_file_open(&af, "--poincare", path) != 0)
         return -1;
-    }
     fprintf(af.f, "%s,direction,period,k,theta\n", params_info((size_t)r->sw.param)->name);
     for (size_t i = 0; i < res->n && !fileio_failed(&af); i++) {
         const sweep_point *pt = &res->pts[i];
@@ -257,10 +255,8 @@ int cli_write_poincare_csv(const char *path, const cli_run *r, const sweep_resul
             fprintf(af.f, "%.17g,%s,%d,%d,%.17g\n", pt->value, pt->dir > 0 ? "up" : "down",
                     pt->period, k, pt->theta_poincare[k]);
     }
-    if (fileio_commit(&af) != 0) {
-        cli_error("--poincare %s: write failed: %s", path, fileio_strerror(errno));
+    if (cli_file_commit(&af, "--poincare", path) != 0)
         return -1;
-    }
     return 0;
 }
 
@@ -271,23 +267,35 @@ static void csv_row(FILE *f, const capsule_params *p, const traj_sample *s)
             analytic_eq36_margin(p, s->y, s->thdd), analytic_lemma1_margin(p, s->y, s->thdd));
 }
 
+int cli_file_open(fileio_file *af, const char *opt, const char *path)
+{
+    if (fileio_open(af, path) == 0)
+        return 0;
+    cli_error("%s %s: cannot write: %s", opt, path, fileio_strerror(errno));
+    return -1;
+}
+
+int cli_file_commit(fileio_file *af, const char *opt, const char *path)
+{
+    if (fileio_commit(af) == 0)
+        return 0;
+    cli_error("%s %s: write failed: %s", opt, path, fileio_strerror(errno));
+    return -1;
+}
+
 static const char csv_header[] =
     "tau,theta,dtheta,X,dX,phase,N,D,F,ddtheta,eq36_margin,lemma1_margin\n";
 
 int cli_write_trajectory_csv(const char *path, const capsule_params *p, const trajectory *t)
 {
     fileio_file af;
-    if (fileio_open(&af, path) != 0) {
-        cli_error("--csv %s: cannot write: %s", path, fileio_strerror(errno));
+    if (cli_file_open(&af, "--csv", path) != 0)
         return -1;
-    }
     fputs(csv_header, af.f);
     for (size_t i = 0; i < t->n && !fileio_failed(&af); i++)
         csv_row(af.f, p, &t->s[i]);
-    if (fileio_commit(&af) != 0) {
-        cli_error("--csv %s: write failed: %s", path, fileio_strerror(errno));
+    if (cli_file_commit(&af, "--csv", path) != 0)
         return -1;
-    }
     return 0;
 }
 
@@ -309,10 +317,8 @@ int cli_csv_stream_open(cli_csv_stream *cs, const char *path, const capsule_para
     memset(cs, 0, sizeof *cs);
     cs->path = path;
     cs->p = p;
-    if (fileio_open(&cs->af, path) != 0) {
-        cli_error("--csv %s: cannot write: %s", path, fileio_strerror(errno));
+    if (cli_file_open(&cs->af, "--csv", path) != 0)
         return -1;
-    }
     fputs(csv_header, cs->af.f);
     traj_init(t);
     traj_stream(t, csv_sink, cs);
@@ -321,10 +327,8 @@ int cli_csv_stream_open(cli_csv_stream *cs, const char *path, const capsule_para
 
 int cli_csv_stream_close(cli_csv_stream *cs)
 {
-    if (fileio_commit(&cs->af) != 0) {
-        cli_error("--csv %s: write failed: %s", cs->path, fileio_strerror(errno));
+    if (cli_file_commit(&cs->af, "--csv", cs->path) != 0)
         return -1;
-    }
     return 0;
 }
 

@@ -13,7 +13,6 @@
 #include "fileio.h"
 #include "status.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdlib.h>
@@ -33,13 +32,7 @@ static const opt_spec basins_specs[] = {
                   "the first axis: an initial-state value (theta0, dtheta0,\nX0, dX0) or a "
                   "parameter, its range and number of values"),
     CLI_AXIS_SPEC("y", offsetof(basins_args, c.y), CLI_GIVEN_Y, "the second axis, likewise"),
-    {.name = "threads",
-     .type = OPT_INT,
-     .arg = "N",
-     .offset = offsetof(basins_args, c.threads),
-     .lo = 1,
-     .hi = 1024,
-     .help = "worker threads (default: all cores); results do not\ndepend on it"},
+    CLI_THREADS_SPEC(offsetof(basins_args, c.threads)),
     {.name = "lyapunov-periods",
      .type = OPT_INT,
      .arg = "N",
@@ -152,10 +145,8 @@ static int write_csv(const char *path, const cli_run *r, const basins_config *c,
         snprintf(header, sizeof header,
                  "%s,%s,attractor,status,period,avg_progression_l,avg_progression_cm\n", xn, yn);
     fileio_file af;
-    if (fileio_open(&af, path) != 0) {
-        cli_error("--csv %s: cannot write: %s", path, fileio_strerror(errno));
+    if (cli_file_open(&af, "--csv", path) != 0)
         return -1;
-    }
     FILE *f = af.f;
     fputs(header, f);
     for (size_t k = 0; k < (size_t)b->nx * b->ny; k++) {
@@ -178,10 +169,8 @@ static int write_csv(const char *path, const cli_run *r, const basins_config *c,
                 cell->period, cell->avg_progression,
                 analysis_cm_per_period(&q, cell->avg_progression));
     }
-    if (fileio_commit(&af) != 0) {
-        cli_error("--csv %s: write failed: %s", path, fileio_strerror(errno));
+    if (cli_file_commit(&af, "--csv", path) != 0)
         return -1;
-    }
     if (!sidecar)
         return 0;
     sidecar_extra x = {c, b};

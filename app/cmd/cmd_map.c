@@ -13,7 +13,6 @@
 #include "plot.h"
 #include "status.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdlib.h>
@@ -44,10 +43,8 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
     char header[512];
     csv_header(header, sizeof header, c);
     fileio_file af;
-    if (fileio_open(&af, path) != 0) {
-        cli_error("--csv %s: cannot write: %s", path, fileio_strerror(errno));
+    if (cli_file_open(&af, "--csv", path) != 0)
         return -1;
-    }
     FILE *f = af.f;
     fputs(header, f);
     for (size_t k = 0; k < (size_t)m->nx * m->ny; k++) {
@@ -65,10 +62,8 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
         cli_energy_csv(f, &pt->energy);
         fputc('\n', f);
     }
-    if (fileio_commit(&af) != 0) {
-        cli_error("--csv %s: write failed: %s", path, fileio_strerror(errno));
+    if (cli_file_commit(&af, "--csv", path) != 0)
         return -1;
-    }
     cli_sidecar_info si = {argc, argv, version_string(), r, header, sidecar_more, c};
     return cli_sidecar(path, &si);
 }
@@ -150,13 +145,7 @@ static const opt_spec map_specs[] = {
     CLI_AXIS_SPEC("x", offsetof(map_args, c.x), CLI_GIVEN_X,
                   "the first parameter, its range and number of values"),
     CLI_AXIS_SPEC("y", offsetof(map_args, c.y), CLI_GIVEN_Y, "the second parameter, likewise"),
-    {.name = "threads",
-     .type = OPT_INT,
-     .arg = "N",
-     .offset = offsetof(map_args, c.threads),
-     .lo = 1,
-     .hi = 1024,
-     .help = "worker threads (default: all cores); results do not\ndepend on it"},
+    CLI_THREADS_SPEC(offsetof(map_args, c.threads)),
     {.name = "csv",
      .type = OPT_STRING,
      .arg = "FILE",

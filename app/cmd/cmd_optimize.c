@@ -14,7 +14,6 @@
 #include "fileio.h"
 #include "status.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdlib.h>
@@ -390,10 +389,8 @@ static int write_csv(const optimize_args *a, const design_result *res, const siz
 {
     const design_config *c = &a->c;
     fileio_file af;
-    if (fileio_open(&af, a->csv) != 0) {
-        cli_error("--csv %s: cannot write: %s", a->csv, fileio_strerror(errno));
+    if (cli_file_open(&af, "--csv", a->csv) != 0)
         return -1;
-    }
     FILE *f = af.f;
     for (int k = 0; k < c->nparams; k++)
         fprintf(f, "%s,", params_info((size_t)c->ax[k].param)->name);
@@ -415,10 +412,8 @@ static int write_csv(const optimize_args *a, const design_result *res, const siz
         cli_energy_csv(f, &q->orbit.energy);
         fprintf(f, ",%d\n", on);
     }
-    if (fileio_commit(&af) != 0) {
-        cli_error("--csv %s: write failed: %s", a->csv, fileio_strerror(errno));
+    if (cli_file_commit(&af, "--csv", a->csv) != 0)
         return -1;
-    }
     return 0;
 }
 
