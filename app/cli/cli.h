@@ -252,6 +252,9 @@ void cli_json_transient(json_writer *w, const run_config *rc, const steady_summa
 void cli_json_status(json_writer *w, int status);
 /* "method" and "tol" of the run options. */
 void cli_json_method(json_writer *w, const run_config *rc);
+/* How every run of a sweep or basins was made: transient, converge, land, periods, the method
+ * and tol, the parameters. */
+void cli_json_engine_run(json_writer *w, const cli_run *r);
 /* "preset": its name or null, "params": the parameters (json_params). */
 void cli_json_preset_params(json_writer *w, const cli_run *r);
 /* capsule run --json of run s with r's settings, to f (the command and libcapsule). */

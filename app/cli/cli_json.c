@@ -44,6 +44,16 @@ void cli_json_method(json_writer *w, const run_config *rc)
     json_num(w, "tol", rc->opt.tol);
 }
 
+void cli_json_engine_run(json_writer *w, const cli_run *r)
+{
+    json_int(w, "transient", r->rc.transient);
+    json_bool(w, "converge", r->rc.converge);
+    json_bool(w, "land", r->rc.converge && r->rc.land);
+    json_int(w, "periods", r->rc.periods);
+    cli_json_method(w, &r->rc);
+    json_params(w, "params", &r->p);
+}
+
 void cli_json_preset_params(json_writer *w, const cli_run *r)
 {
     json_str(w, "preset", r->have_preset ? r->ps.name : NULL);

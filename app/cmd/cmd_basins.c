@@ -291,12 +291,7 @@ static void print_json(const basins_args *a, const basins_result *b)
     print_axis(&w, "x", &a->c.x);
     print_axis(&w, "y", &a->c.y);
     json_bool(&w, "by_state", b->cat.by_state);
-    json_int(&w, "transient", r->rc.transient);
-    json_bool(&w, "converge", r->rc.converge);
-    json_bool(&w, "land", r->rc.converge && r->rc.land);
-    json_int(&w, "periods", r->rc.periods);
-    cli_json_method(&w, &r->rc);
-    json_params(&w, "params", &r->p);
+    cli_json_engine_run(&w, r);
     json_array(&w, "attractors", JSON_LINES);
     for (int k = 0; k < b->cat.n; k++)
         print_attractor(&w, b, &r->p, &b->cat.e[k]);

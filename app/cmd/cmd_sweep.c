@@ -60,12 +60,7 @@ static void print_json(const cli_run *r, const sweep_result *res)
              r->sw.direction == SWEEP_BOTH   ? "both"
              : r->sw.direction == SWEEP_DOWN ? "down"
                                              : "up");
-    json_int(&w, "transient", r->rc.transient);
-    json_bool(&w, "converge", r->rc.converge);
-    json_bool(&w, "land", r->rc.converge && r->rc.land);
-    json_int(&w, "periods", r->rc.periods);
-    cli_json_method(&w, &r->rc);
-    json_params(&w, "params", &r->p);
+    cli_json_engine_run(&w, r);
     json_array(&w, "points", JSON_LINES);
     for (size_t i = 0; i < res->n; i++)
         print_json_point(&w, r, &res->pts[i]);
