@@ -36,6 +36,18 @@ void cont_cli_csv_orbit(FILE *f, const double state[4], int stable, const double
     fprintf(f, ",%.17g,%.17g,%.17g,%.17g,%s", mod[0], progression, cm, stick, seq[0] ? seq : "nan");
 }
 
+void cont_cli_json_orbit(json_writer *w, const double state[4], int stable, const double re[3],
+                         const double im[3], const double mod[3], double progression, double stick,
+                         const char *seq)
+{
+    json_nums(w, "state", state, 4);
+    json_bool(w, "stable", stable);
+    cli_json_multipliers(w, "multipliers", re, im, mod, 3);
+    json_num(w, "avg_progression", progression);
+    json_num(w, "stick_fraction", stick);
+    json_str(w, "sequence", seq);
+}
+
 void cont_cli_config(const cli_run *r, const cont_cli_opts *o, int K, cont_config *c)
 {
     cont_config_default(c);

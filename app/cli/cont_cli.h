@@ -43,6 +43,11 @@ int cont_cli_range_check(const cli_run *r, char *err, size_t len);
 void cont_cli_csv_orbit(FILE *f, const double state[4], int stable, const double re[3],
                         const double im[3], const double mod[3], double progression, double cm,
                         double stick, const char *seq);
+/* The same members of one JSON object (json.h): state, stable, multipliers, avg_progression,
+ * stick_fraction, sequence. */
+void cont_cli_json_orbit(json_writer *w, const double state[4], int stable, const double re[3],
+                         const double im[3], const double mod[3], double progression, double stick,
+                         const char *seq);
 
 /* The continuation's configuration from the run and continuation options, for period K. */
 void cont_cli_config(const cli_run *r, const cont_cli_opts *o, int K, cont_config *c);

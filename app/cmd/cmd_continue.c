@@ -367,12 +367,8 @@ static void print_json_point(json_writer *w, const cont_branch *b, const cont_po
 {
     json_object(w, NULL, JSON_INLINE);
     json_num(w, "param", pt->param);
-    json_nums(w, "state", pt->state, 4);
-    json_bool(w, "stable", pt->stable);
-    cli_json_multipliers(w, "multipliers", pt->re, pt->im, pt->mod, 3);
-    json_num(w, "avg_progression", pt->progression);
-    json_num(w, "stick_fraction", pt->stick_fraction);
-    json_str(w, "sequence", pt->seq);
+    cont_cli_json_orbit(w, pt->state, pt->stable, pt->re, pt->im, pt->mod, pt->progression,
+                        pt->stick_fraction, pt->seq);
     json_num(w, "residual", pt->residual);
     json_str(w, "special", pt->special >= 0 ? cont_kind_name(b->sp[pt->special].kind) : NULL);
     cli_json_energy(w, "energy", en);

@@ -97,12 +97,8 @@ static void json_point(json_writer *w, const char *pn, const char *qn, const cur
     json_object(w, NULL, JSON_INLINE);
     json_num(w, pn, pt->p);
     json_num(w, qn, pt->q);
-    json_nums(w, "state", pt->state, 4);
-    json_bool(w, "stable", pt->stable);
-    cli_json_multipliers(w, "multipliers", pt->re, pt->im, pt->mod, 3);
-    json_num(w, "avg_progression", pt->progression);
-    json_num(w, "stick_fraction", pt->stick_fraction);
-    json_str(w, "sequence", pt->seq);
+    cont_cli_json_orbit(w, pt->state, pt->stable, pt->re, pt->im, pt->mod, pt->progression,
+                        pt->stick_fraction, pt->seq);
     json_num(w, "tau_event", pt->tau_event);
     json_num(w, "test", pt->test);
     json_num(w, "residual", pt->residual);
