@@ -94,22 +94,69 @@ static size_t cells_of(const basins_result *b, int entry, int cls, int status, d
     return m;
 }
 
+/* A grid figure of tiles, one per cell: its figure and panel, room for the coordinates of
+ * every cell (filled for each layer in turn) and a cell's width and height. */
+typedef struct tiles {
+    plot_figure *f;
+    plot_panel *pp;
+    double *x, *y;
+    double dx, dy;
+} tiles;
+
+/* FIG_OK, or the figure's failure with nothing held (out of memory, a bad size). */
+static int tiles_begin(const fig_request *q, const basins_config *c, const basins_result *b,
+                       tiles *t, fig_result *out)
+{
+    size_t n = (size_t)b->nx * b->ny;
+    t->x = malloc((n ? n : 1) * sizeof *t->x);
+    t->y = malloc((n ? n : 1) * sizeof *t->y);
+    t->f = fig_plot_new(q, 1, 1);
+    if (!t->x || !t->y || !t->f) {
+        free(t->x);
+        free(t->y);
+        plot_free(t->f);
+        return fig_fail(out, FIG_EFAIL, "figure %s: out of memory or a bad size", q->kind);
+    }
+    t->pp = plot_get_panel(t->f, 0);
+    t->dx = b->nx > 1 ? (c->x.to - c->x.from) / (b->nx - 1) : fmax(fabs(c->x.from), 1.0);
+    t->dy = b->ny > 1 ? (c->y.to - c->y.from) / (b->ny - 1) : fmax(fabs(c->y.from), 1.0);
+    return FIG_OK;
+}
+
+/* The m cells of t->x, t->y as one layer of tiles in colour (thin edges), hatch and lab. */
+static void tiles_layer(tiles *t, size_t m, unsigned color, int hatch, const char *lab)
+{
+    plot_style s = plot_style_points(color, 1, 1);
+    s.width = 0.6;
+    plot_tiles(t->pp, t->x, t->y, m, fabs(t->dx), fabs(t->dy), &s, hatch, lab);
+}
+
+/* The layers drawn: the coordinates freed, the axes half a cell beyond the grid, the legend
+ * below, the axes' labels. */
+static void tiles_end(tiles *t, const basins_config *c)
+{
+    free(t->x);
+    free(t->y);
+    plot_xlim(t->pp, fmin(c->x.from, c->x.to) - 0.5 * fabs(t->dx),
+              fmax(c->x.from, c->x.to) + 0.5 * fabs(t->dx));
+    plot_ylim(t->pp, fmin(c->y.from, c->y.to) - 0.5 * fabs(t->dy),
+              fmax(c->y.from, c->y.to) + 0.5 * fabs(t->dy));
+    plot_legend(t->pp, PLOT_LEGEND_BELOW);
+    char xl[96], yl[96];
+    fig_param_axis(c->x.param, xl, sizeof xl);
+    fig_param_axis(c->y.param, yl, sizeof yl);
+    plot_labels(t->pp, xl, yl);
+}
+
 /* The census: every cell coloured by how many attractors its starts reached. */
 static int census_draw(const fig_request *q, const basins_config *c, const basins_result *b,
                        fig_result *out)
 {
     size_t n = (size_t)b->nx * b->ny;
-    double *x = malloc((n ? n : 1) * sizeof *x), *y = malloc((n ? n : 1) * sizeof *y);
-    plot_figure *f = fig_plot_new(q, 1, 1);
-    if (!x || !y || !f) {
-        free(x);
-        free(y);
-        plot_free(f);
-        return fig_fail(out, FIG_EFAIL, "figure %s: out of memory or a bad size", q->kind);
-    }
-    plot_panel *pp = plot_get_panel(f, 0);
-    double dx = b->nx > 1 ? (c->x.to - c->x.from) / (b->nx - 1) : fmax(fabs(c->x.from), 1.0);
-    double dy = b->ny > 1 ? (c->y.to - c->y.from) / (b->ny - 1) : fmax(fabs(c->y.from), 1.0);
+    tiles t;
+    int rc = tiles_begin(q, c, b, &t, out);
+    if (rc != FIG_OK)
+        return rc;
     static const struct {
         unsigned color;
         int hatch;
@@ -124,8 +171,8 @@ static int census_draw(const fig_request *q, const basins_config *c, const basin
             if (b->cells[i].coexist == 0 && b->cells[i].stopped >= 1.0)
                 cnt = 5;
             if (cnt == k) {
-                x[m] = b->cells[i].x;
-                y[m++] = b->cells[i].y;
+                t.x[m] = b->cells[i].x;
+                t.y[m++] = b->cells[i].y;
             }
         }
         if (k >= 2 && k <= 4)
@@ -134,34 +181,23 @@ static int census_draw(const fig_request *q, const basins_config *c, const basin
         static const char *what[] = {"no periodic attractor", "1 attractor", "2 attractors",
                                      "3 attractors",          "4 or more",   "every start stopped"};
         snprintf(lab, sizeof lab, "%s · %.1f%%", what[k], 100.0 * (double)m / (double)n);
-        plot_style st = plot_style_points(look[k].color, 1, 1);
-        st.width = 0.6;
         if (m)
-            plot_tiles(pp, x, y, m, fabs(dx), fabs(dy), &st, look[k].hatch, lab);
+            tiles_layer(&t, m, look[k].color, look[k].hatch, lab);
     }
-    free(x);
-    free(y);
-    plot_xlim(pp, fmin(c->x.from, c->x.to) - 0.5 * fabs(dx),
-              fmax(c->x.from, c->x.to) + 0.5 * fabs(dx));
-    plot_ylim(pp, fmin(c->y.from, c->y.to) - 0.5 * fabs(dy),
-              fmax(c->y.from, c->y.to) + 0.5 * fabs(dy));
-    plot_legend(pp, PLOT_LEGEND_BELOW);
-    char xl[96], yl[96], cap[512], cap2[800], title[160];
-    fig_param_axis(c->x.param, xl, sizeof xl);
-    fig_param_axis(c->y.param, yl, sizeof yl);
-    plot_labels(pp, xl, yl);
+    tiles_end(&t, c);
+    char cap[512], cap2[800], title[160];
     snprintf(title, sizeof title,
              "coexisting attractors: %.1f%% of the parameters have two or more",
              100.0 * (double)multi / (double)n);
-    plot_title(pp, title);
+    plot_title(t.pp, title);
     fig_caption(&q->r.p, &q->r.rc, c->x.param, c->y.param, cap, sizeof cap);
     snprintf(
         cap2, sizeof cap2,
         "%s; grid %d x %d, each cell %d starts (θ_{0}, θ′_{0}) in [%.3g, %.3g] x [%.3g, %.3g], "
         "their attractors told apart by their periodic orbits",
         cap, b->nx, b->ny, b->starts, c->box[0], c->box[1], c->box[2], c->box[3]);
-    plot_caption(f, cap2);
-    return fig_add_plot(out, f);
+    plot_caption(t.f, cap2);
+    return fig_add_plot(out, t.f);
 }
 
 /* With two initial-state axes: the request's own start (the preset's, (pi/3, 0) for the paper's
@@ -192,27 +228,18 @@ int fig_basins_draw(const fig_request *q, const basins_config *c, const basins_r
     if (b->starts > 1)
         return census_draw(q, c, b, out);
     size_t n = (size_t)b->nx * b->ny;
-    double *x = malloc((n ? n : 1) * sizeof *x), *y = malloc((n ? n : 1) * sizeof *y);
-    plot_figure *f = fig_plot_new(q, 1, 1);
-    if (!x || !y || !f) {
-        free(x);
-        free(y);
-        plot_free(f);
-        return fig_fail(out, FIG_EFAIL, "figure %s: out of memory or a bad size", q->kind);
-    }
-    plot_panel *pp = plot_get_panel(f, 0);
-    double dx = b->nx > 1 ? (c->x.to - c->x.from) / (b->nx - 1) : fmax(fabs(c->x.from), 1.0);
-    double dy = b->ny > 1 ? (c->y.to - c->y.from) / (b->ny - 1) : fmax(fabs(c->y.from), 1.0);
+    tiles t;
+    int rc = tiles_begin(q, c, b, &t, out);
+    if (rc != FIG_OK)
+        return rc;
     char lab[256];
     for (int k = 0; k < b->cat.n; k++) {
-        size_t m = cells_of(b, k, 0, -1, x, y);
+        size_t m = cells_of(b, k, 0, -1, t.x, t.y);
         unsigned color;
         int hatch;
         entry_look(&b->cat, k, &color, &hatch);
-        plot_style s = plot_style_points(color, 1, 1);
-        s.width = 0.6;
         entry_label(q, b, k, lab, sizeof lab);
-        plot_tiles(pp, x, y, m, fabs(dx), fabs(dy), &s, hatch, lab);
+        tiles_layer(&t, m, color, hatch, lab);
     }
     static const struct {
         int cls, status;
@@ -225,57 +252,44 @@ int fig_basins_draw(const fig_request *q, const basins_config *c, const basins_r
         {ATTR_STOPPED, CAP_LIFTOFF, 0x3C3C3Cu, PLOT_HATCH_NONE, "lift-off (N ≤ 0)"},
     };
     for (size_t i = 0; i < sizeof other / sizeof other[0]; i++) {
-        size_t m = cells_of(b, -1, other[i].cls, other[i].status, x, y);
-        plot_style s = plot_style_points(other[i].color, 1, 1);
-        s.width = 0.6;
+        size_t m = cells_of(b, -1, other[i].cls, other[i].status, t.x, t.y);
         snprintf(lab, sizeof lab, "%s · %.1f%%", other[i].label,
                  100.0 * (double)m / (double)(n ? n : 1));
         if (other[i].cls == ATTR_NOPERIOD)
             snprintf(lab, sizeof lab, "no period ≤ %d within %d periods · %.1f%%",
                      ANALYSIS_MAX_PERIOD, q->r.rc.periods, 100.0 * (double)m / (double)(n ? n : 1));
         if (m)
-            plot_tiles(pp, x, y, m, fabs(dx), fabs(dy), &s, other[i].hatch, lab);
+            tiles_layer(&t, m, other[i].color, other[i].hatch, lab);
     }
     /* any other stop (divergence, a vanishing Delta, ...), one entry each */
     for (int st = CAP_EINVAL; st <= CAP_NOCONV; st++) {
         if (st == CAP_LIFTOFF)
             continue;
-        size_t m = cells_of(b, -1, ATTR_STOPPED, st, x, y);
+        size_t m = cells_of(b, -1, ATTR_STOPPED, st, t.x, t.y);
         if (!m)
             continue;
-        plot_style s = plot_style_points(0x444444u, 1, 1);
-        s.width = 0.6;
         /* a grid stopped part way (Ctrl-C): the cells it did not finish */
         snprintf(lab, sizeof lab, "%s%s · %.1f%%", st == CAP_CANCELLED ? "" : "run stopped: ",
                  st == CAP_CANCELLED ? "not run (interrupted)" : cap_status_str(st),
                  100.0 * (double)m / (double)n);
-        plot_tiles(pp, x, y, m, fabs(dx), fabs(dy), &s, PLOT_HATCH_HORIZ, lab);
+        tiles_layer(&t, m, 0x444444u, PLOT_HATCH_HORIZ, lab);
     }
-    free(x);
-    free(y);
-    start_mark(q, c, pp);
-    plot_xlim(pp, fmin(c->x.from, c->x.to) - 0.5 * fabs(dx),
-              fmax(c->x.from, c->x.to) + 0.5 * fabs(dx));
-    plot_ylim(pp, fmin(c->y.from, c->y.to) - 0.5 * fabs(dy),
-              fmax(c->y.from, c->y.to) + 0.5 * fabs(dy));
-    plot_legend(pp, PLOT_LEGEND_BELOW);
-    char xl[96], yl[96], cap[512], cap2[800];
-    fig_param_axis(c->x.param, xl, sizeof xl);
-    fig_param_axis(c->y.param, yl, sizeof yl);
-    plot_labels(pp, xl, yl);
+    start_mark(q, c, t.pp);
+    tiles_end(&t, c);
+    char cap[512], cap2[800];
     size_t fwd = 0;
     for (int k = 0; k < b->cat.n; k++)
         fwd += b->cat.e[k].orbit.direction > 0 ? b->cat.e[k].count : 0;
     char title[160];
     snprintf(title, sizeof title, "attractor reached from each start: %.1f%% go forward",
              100.0 * (double)fwd / (double)(n ? n : 1));
-    plot_title(pp, title);
+    plot_title(t.pp, title);
     fig_caption(&q->r.p, &q->r.rc, c->x.param, c->y.param, cap, sizeof cap);
     snprintf(cap2, sizeof cap2, "%s; grid %d x %d; attractors %s", cap, b->nx, b->ny,
              b->cat.by_state ? "told apart by their periodic orbits (Newton on the map)"
                              : "grouped by period and direction (the parameters vary)");
-    plot_caption(f, cap2);
-    return fig_add_plot(out, f);
+    plot_caption(t.f, cap2);
+    return fig_add_plot(out, t.f);
 }
 
 /* "; the parameters' start (theta0, theta'0) reaches ID" when the grid is over those two and
