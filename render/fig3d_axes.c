@@ -136,6 +136,18 @@ void fig3d_wbox(const axes3d *a, double lo[3], double hi[3])
     }
 }
 
+double fig3d_axes_camera(gl3d_scene *sc, const axes3d *a, double az, double el, int iw, int ih,
+                         double fs, double ts, int titled, double mr)
+{
+    double top = titled ? 2.2 * ts : 0.8 * ts;
+    double wl[3], wh[3];
+    fig3d_wbox(a, wl, wh);
+    double ml = 5.2 * fs, mb = FIG3D_BOTTOM * fs;
+    gl3d_camera(sc, az, el, wl, wh, ml, top, iw - ml - mr, ih - top - mb);
+    fig3d_axes_gl(sc, a);
+    return top;
+}
+
 /* GL part: back panes with the grid, and the twelve edges. */
 void fig3d_axes_gl(gl3d_scene *sc, const axes3d *a)
 {

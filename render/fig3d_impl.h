@@ -76,6 +76,14 @@ void fig3d_axes_range(axes3d *a, int k, double lo, double hi, double margin);
 void fig3d_wbox(const axes3d *a, double lo[3], double hi[3]);
 /* GL part of the axes: the back panes with the grid, and the twelve edges. */
 void fig3d_axes_gl(gl3d_scene *sc, const axes3d *a);
+/* The bottom margin of a 3D panel, in tick-label sizes (fig3d_axes_camera). */
+#define FIG3D_BOTTOM 5.0
+/* The camera of a 3D panel in an iw x ih px image, from azimuth az and elevation el (degrees)
+ * onto the axes' box, with margins for the ticks and titles (left 5.2 fs, bottom
+ * FIG3D_BOTTOM fs, right mr) and the panel's title (on top 2.2 ts when titled, else 0.8 ts);
+ * then the GL part of the axes. Returns the top margin. */
+double fig3d_axes_camera(gl3d_scene *sc, const axes3d *a, double az, double el, int iw, int ih,
+                         double fs, double ts, int titled, double mr);
 /* Cairo part: ticks, tick labels and titles over the rendered image (panel pw x ph px);
  * fs: tick label size, ts: title size. */
 void fig3d_axes_labels(cairo_t *cr, const gl3d_scene *sc, const axes3d *a, double fs, double ts,

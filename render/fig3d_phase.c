@@ -61,12 +61,7 @@ int fig3d_phase(const fig3d_phase_spec *s, const char *path, char *err, size_t e
             break;
         }
         double fs = s->dpi > 0 ? U.fs : 21 * u, ts = s->dpi > 0 ? U.ts : 25 * u;
-        double top = P->title ? 2.2 * ts : 0.8 * ts;
-        double wl[3], wh[3];
-        fig3d_wbox(&A, wl, wh);
-        double ml = 5.2 * fs, mr = 2.6 * fs, mb = 5.0 * fs;
-        gl3d_camera(sc, s->az, s->el, wl, wh, ml, top, iw - ml - mr, ih - top - mb);
-        fig3d_axes_gl(sc, &A);
+        fig3d_axes_camera(sc, &A, s->az, s->el, iw, ih, fs, ts, P->title != NULL, 2.6 * fs);
         double scale = gl3d_scale(sc);
         for (int c = 0; c < P->ncurves; c++) {
             const fig3d_curve *C = &P->curves[c];

@@ -141,12 +141,9 @@ int fig3d_surface(const fig3d_surface_spec *s, const char *path, char *err, size
         m.lo = zlo - 0.5;
         m.hi = zhi + 0.5;
     }
-    double top = s->title ? 2.2 * ts : 0.8 * ts;
-    double wl[3], wh[3];
-    fig3d_wbox(&A, wl, wh);
-    double ml = 5.2 * fs, mr = 1.0 * fs, mb = 5.0 * fs;
-    gl3d_camera(sc, s->az, s->el, wl, wh, ml, top, iw - ml - mr, ih - top - mb);
-    fig3d_axes_gl(sc, &A);
+    double top =
+        fig3d_axes_camera(sc, &A, s->az, s->el, iw, ih, fs, ts, s->title != NULL, 1.0 * fs);
+    double mb = FIG3D_BOTTOM * fs;
     double *xyz = malloc(n * 3 * sizeof *xyz);
     unsigned *rgb = malloc(n * sizeof *rgb);
     int ok = xyz && rgb;
