@@ -49,25 +49,28 @@ const char *cont_kind_name(int kind)
     return kind >= 0 && kind < CONT_NKINDS ? names[kind] : "?";
 }
 
+/* How a branch stops (enum cont_stop): its name and its sentence. */
+static const struct {
+    const char *name, *text;
+} stops[] = {
+    {"range", "reached the end of the range"},
+    {"liftoff", "the normal force reaches 0 on the orbit (lift-off): outside the model"},
+    {"delta", "the slip determinant Delta reaches 0 on the orbit: outside the model"},
+    {"noconv", "Newton's method failed at the smallest step"},
+    {"points", "the largest number of points was reached"},
+    {"closed", "the branch came back to its first point (a closed loop)"},
+    {"mirror", "at a pitchfork: it goes on as its own mirror image"},
+    {"cancelled", "cancelled"},
+};
+
 const char *cont_stop_name(int stop)
 {
-    static const char *const names[] = {"range",  "liftoff", "delta",  "noconv",
-                                        "points", "closed",  "mirror", "cancelled"};
-    return stop >= 0 && stop <= CONT_STOP_CANCELLED ? names[stop] : "?";
+    return stop >= 0 && stop <= CONT_STOP_CANCELLED ? stops[stop].name : "?";
 }
 
 const char *cont_stop_text(int stop)
 {
-    static const char *const text[] = {
-        "reached the end of the range",
-        "the normal force reaches 0 on the orbit (lift-off): outside the model",
-        "the slip determinant Delta reaches 0 on the orbit: outside the model",
-        "Newton's method failed at the smallest step",
-        "the largest number of points was reached",
-        "the branch came back to its first point (a closed loop)",
-        "at a pitchfork: it goes on as its own mirror image",
-        "cancelled"};
-    return stop >= 0 && stop <= CONT_STOP_CANCELLED ? text[stop] : "?";
+    return stop >= 0 && stop <= CONT_STOP_CANCELLED ? stops[stop].text : "?";
 }
 
 static int new_branch(cwork *w, int K, int parent)

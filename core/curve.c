@@ -84,24 +84,28 @@ const char *curve_cd2_text(int kind)
     return kind >= 0 && kind < CD2_NKINDS ? text[kind] : "?";
 }
 
+/* How a curve ends (enum curve_end): its name and its sentence. */
+static const struct {
+    const char *name, *text;
+} ends[] = {
+    {"range", "the edge of the range"},
+    {"lift-off", "the orbit lifts off (N = 0): outside the model"},
+    {"delta", "Delta reaches 0 on the orbit: outside the model"},
+    {"degenerate", "the defining condition degenerates"},
+    {"noconv", "Newton's method failed at the smallest step"},
+    {"points", "the largest number of points"},
+    {"closed", "the curve closes on itself"},
+    {"cancelled", "cancelled"},
+};
+
 const char *curve_end_name(int end)
 {
-    static const char *const names[] = {"range",  "lift-off", "delta",  "degenerate",
-                                        "noconv", "points",   "closed", "cancelled"};
-    return end >= 0 && end <= CURVE_END_CANCELLED ? names[end] : "?";
+    return end >= 0 && end <= CURVE_END_CANCELLED ? ends[end].name : "?";
 }
 
 const char *curve_end_text(int end)
 {
-    static const char *const text[] = {"the edge of the range",
-                                       "the orbit lifts off (N = 0): outside the model",
-                                       "Delta reaches 0 on the orbit: outside the model",
-                                       "the defining condition degenerates",
-                                       "Newton's method failed at the smallest step",
-                                       "the largest number of points",
-                                       "the curve closes on itself",
-                                       "cancelled"};
-    return end >= 0 && end <= CURVE_END_CANCELLED ? text[end] : "?";
+    return end >= 0 && end <= CURVE_END_CANCELLED ? ends[end].text : "?";
 }
 
 int curve_kind_of(const cont_special *s)
