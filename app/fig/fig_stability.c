@@ -98,13 +98,8 @@ int fig_lyapunov(fig_request *q, fig_result *out)
             plot_points(a, fx, fl, nf, &fs, nf ? lab : NULL);
             plot_style cs = plot_style_points(PLOT_VERMILION, nv > 60 ? 6 : 10, 1.0);
             plot_points(a, cx, cl, nc, &cs, NULL);
-            plot_style ms = plot_style_series(dir > 0 ? 0 : 1);
-            ms.width = 2.2;
-            ms.size = 7;
-            if (nv > 60)
-                ms.marker = PLOT_MARK_NONE;
             snprintf(lab, sizeof lab, "max |μ|%s", dl);
-            plot_line(b, x, m, nv, &ms, both ? lab : NULL);
+            plot_line(b, x, m, nv, &ls, both ? lab : NULL); /* the exponent's line style */
         }
     }
     free(x);
