@@ -49,25 +49,28 @@ const char *cont_kind_name(int kind)
     return kind >= 0 && kind < CONT_NKINDS ? names[kind] : "?";
 }
 
+/* How a branch stops (enum cont_stop): its name and its sentence. */
+static const struct {
+    const char *name, *text;
+} stops[] = {
+    {"range", "reached the end of the range"},
+    {"liftoff", "the normal force reaches 0 on the orbit (lift-off): outside the model"},
+    {"delta", "the slip determinant Delta reaches 0 on the orbit: outside the model"},
+    {"noconv", "Newton's method failed at the smallest step"},
+    {"points", "the largest number of points was reached"},
+    {"closed", "the branch came back to its first point (a closed loop)"},
+    {"mirror", "at a pitchfork: it goes on as its own mirror image"},
+    {"cancelled", "cancelled"},
+};
+
 const char *cont_stop_name(int stop)
 {
-    static const char *const names[] = {"range",  "liftoff", "delta",  "noconv",
-                                        "points", "closed",  "mirror", "cancelled"};
-    return stop >= 0 && stop <= CONT_STOP_CANCELLED ? names[stop] : "?";
+    return stop >= 0 && stop <= CONT_STOP_CANCELLED ? stops[stop].name : "?";
 }
 
 const char *cont_stop_text(int stop)
 {
-    static const char *const text[] = {
-        "reached the end of the range",
-        "the normal force reaches 0 on the orbit (lift-off): outside the model",
-        "the slip determinant Delta reaches 0 on the orbit: outside the model",
-        "Newton's method failed at the smallest step",
-        "the largest number of points was reached",
-        "the branch came back to its first point (a closed loop)",
-        "at a pitchfork: it goes on as its own mirror image",
-        "cancelled"};
-    return stop >= 0 && stop <= CONT_STOP_CANCELLED ? text[stop] : "?";
+    return stop >= 0 && stop <= CONT_STOP_CANCELLED ? stops[stop].text : "?";
 }
 
 static int new_branch(cwork *w, int K, int parent)
@@ -111,6 +114,27 @@ static void work_free(cwork *w)
 {
     sim_free(w->var);
     sim_free(w->plain);
+}
+
+double cont_step_next(double ds, int iters, double ds_min, double ds_max)
+{
+    if (iters <= 3)
+        return fmin(1.5 * ds, ds_max);
+    if (iters <= 5)
+        return fmin(1.1 * ds, ds_max);
+    if (iters >= 8)
+        return fmax(0.6 * ds, ds_min);
+    return ds;
+}
+
+int cont_step_halve(int st, int *fail, double *ds, double ds_min)
+{
+    if (st == CAP_LIFTOFF || st == CAP_DELTA)
+        *fail = st;
+    if (!(*ds > ds_min))
+        return 0;
+    *ds = fmax(0.5 * *ds, ds_min);
+    return 1;
 }
 
 static double dot4(const double a[4], const double b[4])
@@ -173,12 +197,8 @@ static void follow(cwork *w, int bi, csol *x, cont_switch **q, size_t *nq, size_
         if (st == CAP_OK)
             st = cont_fill(w, &y, &pb);
         if (st != CAP_OK) {
-            if (st == CAP_LIFTOFF || st == CAP_DELTA)
-                fail = st;
-            if (ds > c->ds_min) {
-                ds = fmax(0.5 * ds, c->ds_min);
+            if (cont_step_halve(st, &fail, &ds, c->ds_min))
                 continue;
-            }
             if (fail == CAP_LIFTOFF || fail == CAP_DELTA) {
                 csol e;
                 b->stop = fail == CAP_LIFTOFF ? CONT_STOP_LIFTOFF : CONT_STOP_DELTA;
@@ -252,12 +272,7 @@ static void follow(cwork *w, int bi, csol *x, cont_switch **q, size_t *nq, size_
             b->stop = CONT_STOP_CLOSED;
             return;
         }
-        if (y.iters <= 3)
-            ds = fmin(1.5 * ds, c->ds_max);
-        else if (y.iters <= 5)
-            ds = fmin(1.1 * ds, c->ds_max);
-        else if (y.iters >= 8)
-            ds = fmax(0.6 * ds, c->ds_min);
+        ds = cont_step_next(ds, y.iters, c->ds_min, c->ds_max);
         *x = y;
     }
 }
@@ -307,7 +322,7 @@ static int start_switch(cwork *w, const cont_switch *s, csol *x, cont_point *fir
         if (cont_correct(w, s->K, row, dot4(row, sa) + a, 1, x) != CAP_OK)
             continue;
         if (s->type == 1) {
-            cpass b;
+            floquet_pass b;
             if (cont_pass(w, w->plain, s->K / 2, x->u, &b) != CAP_OK || b.r < 1e3 * w->c->ftol)
                 continue; /* that is the K-periodic orbit again */
         } else {
