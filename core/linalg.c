@@ -347,16 +347,21 @@ int linalg_eig(int n, const double *A, double *re, double *im)
     int st = hqr(n, H, re, im);
     if (st != CAP_OK)
         return st;
-    for (int i = 1; i < n; i++)
-        for (int j = i; j > 0 && before(re[j], im[j], re[j - 1], im[j - 1]); j--) {
-            double t = re[j];
-            re[j] = re[j - 1];
-            re[j - 1] = t;
-            t = im[j];
-            im[j] = im[j - 1];
-            im[j - 1] = t;
-        }
+    linalg_sort_pairs(n, re, im, before);
     return CAP_OK;
+}
+
+void linalg_sort_pairs(int n, double *a, double *b, int (*first)(double, double, double, double))
+{
+    for (int i = 1; i < n; i++)
+        for (int j = i; j > 0 && first(a[j], b[j], a[j - 1], b[j - 1]); j--) {
+            double t = a[j];
+            a[j] = a[j - 1];
+            a[j - 1] = t;
+            t = b[j];
+            b[j] = b[j - 1];
+            b[j - 1] = t;
+        }
 }
 
 /* Remove from v its components along the first j vectors of q (one sweep). */

@@ -31,6 +31,9 @@ double linalg_det(int n, const double *A);
  * non-finite entry) or CAP_NONFINITE (no convergence).
  */
 int linalg_eig(int n, const double *A, double *re, double *im);
+/* Sort n pairs (a[k], b[k]) in place, stably: pair x goes before pair y where
+ * first(a_x, b_x, a_y, b_y) (an insertion sort: n is at most LINALG_MAX). */
+void linalg_sort_pairs(int n, double *a, double *b, int (*first)(double, double, double, double));
 /*
  * Orthonormalise m vectors of length n stored one after another (v[j n + i], component i of
  * vector j) by modified Gram-Schmidt with one re-orthogonalisation pass; r[j] receives the

@@ -57,18 +57,12 @@ static int ask_cancel(void *user, const sim *s, double t0, double t1)
     return c->cancel && c->cancel(c->cancel_user);
 }
 
-/* Sort the three exponents (and their errors) largest first; -inf last. */
-static void sort3(double *e, double *err)
+/* The larger exponent first (its error rides along); -inf last. */
+static int larger(double ea, double erra, double eb, double errb)
 {
-    for (int i = 1; i < 3; i++)
-        for (int j = i; j > 0 && e[j] > e[j - 1]; j--) {
-            double t = e[j];
-            e[j] = e[j - 1];
-            e[j - 1] = t;
-            t = err[j];
-            err[j] = err[j - 1];
-            err[j - 1] = t;
-        }
+    (void)erra;
+    (void)errb;
+    return ea > eb;
 }
 
 /* Sums of ln r_jj per batch, and whether each column was ever annihilated. */
@@ -124,7 +118,7 @@ static void finish(const benettin *bn, int n, int N, double T, lyapunov_result *
         out->exponent[j] = mean;
         out->error[j] = nb > 1 ? sqrt(sq / (nb - 1) / nb) : NAN;
     }
-    sort3(out->exponent, out->error);
+    linalg_sort_pairs(3, out->exponent, out->error, larger);
 }
 
 int lyapunov_run(const capsule_params *p, const lyapunov_config *c, const double *y0,
