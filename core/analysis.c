@@ -406,10 +406,11 @@ int analysis_run_hint(const capsule_params *p, const run_config *rc, const doubl
     }
     out->period =
         st == CAP_OK ? analysis_detect_period((const double(*)[4])out->poincare, done) : 0;
-    out->steps = sim_steps(s);
-    out->rejected = sim_rejected(s);
-    out->evals = sim_evals(s) + w.newton_evals;
-    out->events = sim_events(s);
+    sim_counts c = sim_count(s);
+    out->steps = c.steps;
+    out->rejected = c.rejected;
+    out->evals = c.evals + w.newton_evals;
+    out->events = c.events;
     sim_free(s);
     return st;
 }

@@ -179,7 +179,7 @@ int landing_try(const capsule_params *p, const landing_config *c, const double (
         z[3] = c->guess[3];
     }
     int st = newton(s, c, z, M, &out->m_off, out);
-    out->evals = sim_evals(s);
+    out->evals = sim_count(s).evals;
     sim_free(s);
     out->status = st;
     if (st != CAP_OK)

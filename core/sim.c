@@ -67,7 +67,7 @@ static int eval_f(sim *s)
     if (s->n > STEPPER_DIM)
         s->fside = s->damp = sim_side_at(s, s->tau, s->y);
     sim_rhs_ctx c = sim_ctx(s);
-    s->evals++;
+    s->count.evals++;
     return sim_rhs_of(s)(&c, s->tau, s->y, s->f);
 }
 
@@ -140,7 +140,7 @@ static int start(sim *s)
 void sim_reset(sim *s)
 {
     double y[4] = {s->p.theta0, s->p.dtheta0, s->p.X0, s->p.dX0};
-    s->steps = s->rejected = s->evals = s->events = 0;
+    memset(&s->count, 0, sizeof s->count);
     s->w.evals = 0;
     sim_set_state(s, 0.0, y);
 }
@@ -248,7 +248,7 @@ static int switch_phase(sim *s, int j, const sim_observer *obs)
         sim_tangent_switch(s, from, to);
     }
     s->phase = to;
-    s->events++;
+    s->count.events++;
     int st = eval_f(s);
     if (st)
         return fail(s, st, s->tau);
@@ -292,16 +292,16 @@ static int trial_step(sim *s, sim_rhs_ctx *c, stepper_rhs fn, double tau_end, do
         return fail(s, CAP_STEPSIZE, s->tau);
     long before = s->w.evals;
     int st = m->step(&s->w, fn, c, s->tau, s->y, s->f, dt, y1, err);
-    s->evals += s->w.evals - before;
+    s->count.evals += s->w.evals - before;
     if (st == CAP_DELTA && m->adaptive && control_retry(&s->ctl, dt, &s->h)) {
-        s->rejected++;
+        s->count.rejected++;
         return STEP_RETRY;
     }
     if (st)
         return fail(s, st, s->tau);
     if (!finite4(y1)) {
         if (m->adaptive && control_retry(&s->ctl, dt, &s->h)) {
-            s->rejected++;
+            s->count.rejected++;
             return STEP_RETRY;
         }
         return fail(s, CAP_NONFINITE, s->tau + dt);
@@ -310,7 +310,7 @@ static int trial_step(sim *s, sim_rhs_ctx *c, stepper_rhs fn, double tau_end, do
         double en = control_norm(&s->ctl, 4, s->y, y1, err, m->err_low ? m->err_low(&s->w) : NULL);
         int verdict = control_adjust(&s->ctl, en, dt, s->h, *clipped, &s->h);
         if (verdict != CONTROL_ACCEPT)
-            s->rejected++;
+            s->count.rejected++;
         if (verdict == CONTROL_REJECT)
             return STEP_RETRY;
         /* below the smallest step: give up, except in the paper's Sign mode, whose
@@ -332,7 +332,7 @@ static int step_end_values(sim *s, sim_rhs_ctx *c, double dt, const double *y1, 
     *have_g1 = 0;
     if (s->w.f1_valid)
         return CAP_OK;
-    s->evals++;
+    s->count.evals++;
     int st;
     if (s->p.friction == FRICTION_EXACT) {
         model_eval e;
@@ -414,7 +414,7 @@ static int event_step(sim *s, sim_rhs_ctx *c, stepper_rhs fn, int first, double 
         if (st)
             return fail(s, st, s->tau);
         if (!s->w.f1_valid) {
-            s->evals++;
+            s->count.evals++;
             fn(c, s->tau + dte, ye, s->w.f1);
             s->w.f1_valid = 1;
         }
@@ -426,7 +426,7 @@ static int event_step(sim *s, sim_rhs_ctx *c, stepper_rhs fn, int first, double 
     double t0 = s->tau;
     s->tau = t0 + dte;
     memcpy(s->y, ye, (size_t)n * sizeof ye[0]);
-    s->steps++;
+    s->count.steps++;
     int ob = obs && obs->on_step ? obs->on_step(obs->user, s, t0, s->tau) : 0;
     if (ob && ob != SIM_STEP_PAUSE)
         return fail(s, CAP_CANCELLED, s->tau);
@@ -462,7 +462,7 @@ static int accept_step(sim *s, double dt, int clipped, double tau_end, const dou
             s->g_valid = 0;
         s->phase = ph;
     }
-    s->steps++;
+    s->count.steps++;
     int ob = obs && obs->on_step ? obs->on_step(obs->user, s, t0, s->tau) : 0;
     if (ob == SIM_STEP_PAUSE && s->tau < tau_end)
         return CAP_PAUSED;
@@ -605,19 +605,7 @@ double sim_dense_turn(const sim *s, double a, double b, double ga, double gb)
     return t;
 }
 
-long sim_steps(const sim *s)
+sim_counts sim_count(const sim *s)
 {
-    return s->steps;
-}
-long sim_rejected(const sim *s)
-{
-    return s->rejected;
-}
-long sim_evals(const sim *s)
-{
-    return s->evals;
-}
-long sim_events(const sim *s)
-{
-    return s->events;
+    return s->count;
 }

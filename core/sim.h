@@ -96,11 +96,12 @@ void sim_dense(const sim *s, double t, double y[4]);
 /* The tau in [a, b] inside that step where theta' (ga at a, gb at b, opposite signs) is 0, to
  * 1e-9: an extremum of theta, where the damping nu_+/nu_- changes side. */
 double sim_dense_turn(const sim *s, double a, double b, double ga, double gb);
-/* Counters since creation or reset. */
-long sim_steps(const sim *s);
-long sim_rejected(const sim *s);
-long sim_evals(const sim *s);
-long sim_events(const sim *s);
+/* Counters since creation or reset: accepted and rejected steps, right-hand-side evaluations
+ * (of the tangent flow too) and phase switches. */
+typedef struct sim_counts {
+    long steps, rejected, evals, events;
+} sim_counts;
+sim_counts sim_count(const sim *s);
 
 /*
  * The variational flow (options.variational). Phi is row-major, Phi[3 r + j] = d y_r / d y0_j

@@ -54,7 +54,7 @@ int sim_restep(sim *s, double dt, double *y1)
     double err[STEPPER_MAX_DIM];
     long before = s->w.evals;
     int st = s->o.method->step(&s->w, sim_rhs_of(s), &c, s->tau, s->y, s->f, dt, y1, err);
-    s->evals += s->w.evals - before;
+    s->count.evals += s->w.evals - before;
     return st;
 }
 

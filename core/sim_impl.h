@@ -34,7 +34,7 @@ struct sim {
     trig_anchor th, wt; /* the force evaluations' sin/cos of theta and omega tau (trig.h) */
     int status;
     double status_tau;
-    long steps, rejected, evals, events;
+    sim_counts count;
 };
 
 /* What the right-hand side needs besides the state; it remembers cos(omega t) of the last

@@ -74,7 +74,7 @@ int sim_dense_ready(sim *s)
     sim_rhs_ctx c = sim_ctx(s);
     long before = s->w.evals;
     int st = m->dense_prep(&s->w, sim_rhs_of(s), &c);
-    s->evals += s->w.evals - before;
+    s->count.evals += s->w.evals - before;
     return st;
 }
 

@@ -106,7 +106,7 @@ static int tangent_cut(sim *s, double dt, double *y1)
                                err);
     else
         memcpy(yb, ya, sizeof yb);
-    s->evals += w2.evals + 1;
+    s->count.evals += w2.evals + 1;
     if (st == CAP_OK)
         memcpy(y1 + 4, yb + 4, (size_t)(s->n - 4) * sizeof y1[0]);
     return st;

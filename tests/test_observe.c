@@ -214,7 +214,7 @@ static void watching_changes_nothing(void **state)
     sim_state(a, ya);
     sim_state(b, yb);
     assert_memory_equal(ya, yb, sizeof ya);
-    assert_int_equal(sim_steps(a), sim_steps(b));
+    assert_int_equal(sim_count(a).steps, sim_count(b).steps);
     sim_free(a);
     sim_free(b);
     traj_free(&t);

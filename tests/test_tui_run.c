@@ -209,7 +209,7 @@ static void pause_is_bit_neutral(void **state)
             assert_true(sim_tau(a) == sim_tau(b));
         }
         assert_true(pauses > 100);
-        assert_true(sim_events(a) > 20 && sim_events(a) == sim_events(b));
+        assert_true(sim_count(a).events > 20 && sim_count(a).events == sim_count(b).events);
         double ya[4], yb[4];
         sim_state(a, ya);
         sim_state(b, yb);

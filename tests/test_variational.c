@@ -127,9 +127,9 @@ static void same_bits(void **state)
                 sim_state(a, ya);
                 sim_state(b, yb);
                 assert_memory_equal(ya, yb, sizeof ya);
-                assert_int_equal(sim_events(a), sim_events(b));
-                assert_int_equal(sim_steps(a), sim_steps(b));
-                assert_true(mus[q] < 0.05 || sim_events(a) > 10);
+                assert_int_equal(sim_count(a).events, sim_count(b).events);
+                assert_int_equal(sim_count(a).steps, sim_count(b).steps);
+                assert_true(mus[q] < 0.05 || sim_count(a).events > 10);
                 sim_free(a);
                 sim_free(b);
             }

@@ -408,9 +408,9 @@ static void print_json(const replay_args *a, const replay_out *o)
     json_num(&jw, "theta_max", o->w.theta_max);
     json_num(&jw, "stick_fraction", o->stick);
     cli_json_method(&jw, &a->r.rc);
-    json_int(&jw, "steps", sim_steps(o->s));
-    json_int(&jw, "rhs_evals", sim_evals(o->s));
-    json_int(&jw, "events", sim_events(o->s));
+    json_int(&jw, "steps", sim_count(o->s).steps);
+    json_int(&jw, "rhs_evals", sim_count(o->s).evals);
+    json_int(&jw, "events", sim_count(o->s).events);
     json_params(&jw, "params", p);
     json_end(&jw);
     json_finish(&jw);
@@ -467,8 +467,9 @@ static void print_text(const replay_args *a, const replay_out *o)
         printf("recording    differs from the recorded final state by up to %.3g (another "
                "method or tolerance?)\n",
                o->check_diff);
-    printf("work         %ld steps (%ld rejected), %ld rhs evaluations, %ld events\n",
-           sim_steps(o->s), sim_rejected(o->s), sim_evals(o->s), sim_events(o->s));
+    sim_counts c = sim_count(o->s);
+    printf("work         %ld steps (%ld rejected), %ld rhs evaluations, %ld events\n", c.steps,
+           c.rejected, c.evals, c.events);
 }
 
 /* Play the timeline to the end with the observer o->w: o's results, or an exit code. */
