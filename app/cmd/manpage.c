@@ -271,48 +271,67 @@ static void params_section(roff *r)
     }
 }
 
-static void item(roff *r, const char *tag, char ft, const char *text)
+/* A tagged paragraph of the FILES, ENVIRONMENT and EXIT STATUS sections: the tag in font
+ * ft (roff_font's B or I) and its text. */
+typedef struct man_item {
+    const char *tag;
+    char ft;
+    const char *text;
+} man_item;
+
+static void items(roff *r, const char *section, const char *intro, const man_item *it, size_t n)
 {
-    roff_req(r, "TP", NULL);
-    roff_font(r, ft, tag, strlen(tag));
-    roff_endline(r);
-    roff_paragraph(r, text);
+    roff_req(r, "SH", section);
+    if (intro)
+        roff_paragraph(r, intro);
+    for (size_t k = 0; k < n; k++) {
+        roff_req(r, "TP", NULL);
+        roff_font(r, it[k].ft, it[k].tag, strlen(it[k].tag));
+        roff_endline(r);
+        roff_paragraph(r, it[k].text);
+    }
 }
 
 static void files_env_exit(roff *r)
 {
-    roff_req(r, "SH", "FILES");
-    roff_paragraph(r,
-                   "A preset NAME is NAME.ini in the first of these directories that has it (after "
-                   "CAPSULE_PRESET_DIR); `capsule presets --paths` shows which file each comes "
-                   "from.");
-    item(r, "BINDIR/../presets", 'I',
+    static const man_item files[] = {
+        {"BINDIR/../presets", 'I',
          "Beside the directory of the binary: the source tree's presets/ when capsule runs from "
-         "its build directory.");
-    item(r, "BINDIR/../share/capsule/presets", 'I',
+         "its build directory."},
+        {"BINDIR/../share/capsule/presets", 'I',
          "The shipped presets of an installed capsule, found from the binary's own path "
          "(/proc/self/exe), so that an installation under any PREFIX, or staged under DESTDIR, "
          "finds them: /usr/share/capsule/presets for /usr/bin/capsule. Searched when the "
-         "previous directory does not exist.");
-    item(r, PRESET_DIR, 'I', "Where this build was configured to be installed (PREFIX).");
-    item(r, "~/.local/share/capsule/presets", 'I',
+         "previous directory does not exist."},
+        {PRESET_DIR, 'I', "Where this build was configured to be installed (PREFIX)."},
+        {"~/.local/share/capsule/presets", 'I',
          "Your own presets ($XDG_DATA_HOME/capsule/presets when XDG_DATA_HOME is set): what "
-         "`capsule run --save-preset NAME` and the explorer's w key write.");
-    roff_req(r, "SH", "ENVIRONMENT");
-    item(r, "CAPSULE_PRESET_DIR", 'B', "A directory of presets searched before all others.");
-    item(r, "XDG_DATA_HOME", 'B',
-         "If set to an absolute path, your own presets are in $XDG_DATA_HOME/capsule/presets.");
-    item(r, "HOME", 'B', "Otherwise they are in $HOME/.local/share/capsule/presets.");
-    item(r, "NO_COLOR", 'B', "If set, the explorer draws without colours (as with --mono).");
-    item(r, "LC_ALL, LC_CTYPE, LANG", 'B',
+         "`capsule run --save-preset NAME` and the explorer's w key write."},
+    };
+    static const man_item env[] = {
+        {"CAPSULE_PRESET_DIR", 'B', "A directory of presets searched before all others."},
+        {"XDG_DATA_HOME", 'B',
+         "If set to an absolute path, your own presets are in $XDG_DATA_HOME/capsule/presets."},
+        {"HOME", 'B', "Otherwise they are in $HOME/.local/share/capsule/presets."},
+        {"NO_COLOR", 'B', "If set, the explorer draws without colours (as with --mono)."},
+        {"LC_ALL, LC_CTYPE, LANG", 'B',
          "In a UTF-8 locale the explorer draws with box lines and braille plots; otherwise in "
-         "ASCII.");
-    roff_req(r, "SH", "EXIT STATUS");
-    item(r, "0", 'B', "Success.");
-    item(r, "1", 'B',
+         "ASCII."},
+    };
+    static const man_item exits[] = {
+        {"0", 'B', "Success."},
+        {"1", 'B',
          "The run stopped (lift-off N <= 0, a vanishing slip determinant, divergence; the "
-         "message names the tau), or a file could not be written.");
-    item(r, "2", 'B', "Bad usage or input: the message names the option and the text.");
+         "message names the tau), or a file could not be written."},
+        {"2", 'B', "Bad usage or input: the message names the option and the text."},
+    };
+    items(r, "FILES",
+          "A preset NAME is NAME.ini in the first of these directories that has it (after "
+          "CAPSULE_PRESET_DIR); `capsule presets --paths` shows which file each comes "
+          "from.",
+          files, sizeof files / sizeof files[0]);
+    items(r, "ENVIRONMENT", NULL, env, sizeof env / sizeof env[0]);
+    items(r, "EXIT STATUS", NULL, exits, sizeof exits / sizeof exits[0]);
 }
 
 static void examples(roff *r)
