@@ -52,6 +52,13 @@ static const char *keep_str(fig3d_figure *f, const char *s)
     return s ? keep(f, s, strlen(s) + 1) : NULL;
 }
 
+/* The figure's own copies of a spec's texts, in place (NULL-terminated list of fields). */
+static void keep_texts(fig3d_figure *f, const char **const *field)
+{
+    for (; *field; field++)
+        **field = keep_str(f, **field);
+}
+
 static fig3d_figure *figure_new(int kind)
 {
     fig3d_figure *f = calloc(1, sizeof *f);
@@ -88,10 +95,7 @@ fig3d_figure *fig3d_phase_new(const fig3d_phase_spec *s)
         P->curves = cv;
     }
     c->panels = panels;
-    c->xlabel = keep_str(f, s->xlabel);
-    c->ylabel = keep_str(f, s->ylabel);
-    c->zlabel = keep_str(f, s->zlabel);
-    c->caption = keep_str(f, s->caption);
+    keep_texts(f, (const char **const[]){&c->xlabel, &c->ylabel, &c->zlabel, &c->caption, NULL});
     return finish(f);
 }
 
@@ -107,11 +111,8 @@ fig3d_figure *fig3d_surface_new(const fig3d_surface_spec *s)
         c->join_x = keep(f, s->join_x, (size_t)(s->nx - 1) * (size_t)s->ny);
         c->join_y = keep(f, s->join_y, (size_t)s->nx * (size_t)(s->ny - 1));
     }
-    c->xlabel = keep_str(f, s->xlabel);
-    c->ylabel = keep_str(f, s->ylabel);
-    c->zlabel = keep_str(f, s->zlabel);
-    c->title = keep_str(f, s->title);
-    c->caption = keep_str(f, s->caption);
+    keep_texts(f, (const char **const[]){&c->xlabel, &c->ylabel, &c->zlabel, &c->title, &c->caption,
+                                         NULL});
     return finish(f);
 }
 
@@ -121,8 +122,7 @@ fig3d_figure *fig3d_mechanism_new(const fig3d_mech_spec *s)
     if (!f)
         return NULL;
     f->mech = *s;
-    f->mech.title = keep_str(f, s->title);
-    f->mech.caption = keep_str(f, s->caption);
+    keep_texts(f, (const char **const[]){&f->mech.title, &f->mech.caption, NULL});
     return finish(f);
 }
 
