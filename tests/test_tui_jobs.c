@@ -132,7 +132,7 @@ static void sweep_as_capsule_sweep(void **state)
     assert_int_equal(read_csv(csv, rows, 1020), 1020);
     unlink(csv);
     wait_for(&w.job.finished, 120);
-    tui_sweep_reap(&w);
+    tui_job_reap(&w.job);
     assert_int_equal(w.ndone, 1020);
     int runs = 0;
     for (int i = 0; i < 1020; i++) {
@@ -209,9 +209,9 @@ static void continuation_job(void **state)
     static tui_cont w;
     int nu = params_find("nu");
     assert_int_equal(tui_cont_start(&w, &a.r.p, nu, 0.01, 5.1, y, per, &o.rc.opt), 0);
-    wait_for(&w.job.finished, 120);
-    tui_cont_reap(&w);
-    assert_int_equal(w.status, CAP_OK);
+    wait_for(&w.h.job.finished, 120);
+    tui_job_reap(&w.h.job);
+    assert_int_equal(w.h.status, CAP_OK);
     assert_true(w.nup >= 1 && w.shown.nbr >= 2); /* the branch up and down from 1.3 */
     double opt = special(&w, CONT_OPTIMUM);
     print_message("optimum nu = %.10g\n", opt);
@@ -263,8 +263,8 @@ static void continuation_job(void **state)
     settled(&b.r.p, &o, y, &per);
     int rho = params_find("rho");
     assert_int_equal(tui_cont_start(&w, &b.r.p, rho, 0.05, 1.5, y, per, &o.rc.opt), 0);
-    wait_for(&w.job.finished, 120);
-    tui_cont_reap(&w);
+    wait_for(&w.h.job.finished, 120);
+    tui_job_reap(&w.h.job);
     double pf = special(&w, CONT_PITCHFORK);
     print_message("pitchfork rho = %.10g\n", pf);
     assert_true(pf > 1.0 && pf < 1.01 && fabs(pf - 1.006) < 5e-4);
@@ -317,9 +317,9 @@ static void curves_job(void **state)
     assert_int_equal(tui_curves_config(&o, &a.r.p, rho, 1.1, per, &q, &c, msg, sizeof msg), 0);
     static tui_curves w;
     assert_int_equal(tui_curves_start(&w, &a.r.p, &c, 0.95, 1.1, y), 0);
-    wait_for(&w.job.finished, 300);
-    tui_curves_reap(&w);
-    assert_int_equal(w.status, CAP_OK);
+    wait_for(&w.h.job.finished, 300);
+    tui_job_reap(&w.h.job);
+    assert_int_equal(w.h.status, CAP_OK);
     const curve_curve *pe = pitchfork_of(w.cv, w.ncv);
     assert_non_null(pe);
     /* capsule continue ... --curve pitchfork */
@@ -381,7 +381,7 @@ static void curves_job(void **state)
     struct timespec ts = {0, 300000000};
     nanosleep(&ts, NULL);
     double t0 = tui_now();
-    assert_int_equal(tui_curves_stop(&w, 1.0), 0);
+    assert_int_equal(tui_job_stop(&w.h.job, 1.0), 0);
     print_message("stopped in %.3f s\n", tui_now() - t0);
     assert_int_equal(tui_curves_free(&w, 1.0), 0);
     /* Q now outside the range typed: refused with a sentence */
@@ -403,7 +403,7 @@ static void basins_job(void **state)
     const double box[4] = {-M_PI, M_PI, -3, 3};
     assert_int_equal(tui_basin_start(&w, &a.r.p, &o.rc, 2, box, 16, 8), 0);
     wait_for(&w.job.finished, 120);
-    tui_basin_reap(&w);
+    tui_job_reap(&w.job);
     assert_true(w.have && w.shown.nx == 16 && w.shown.ny == 8);
     char csv[64];
     snprintf(csv, sizeof csv, "/tmp/test_tui_basins.%d.csv", (int)getpid());

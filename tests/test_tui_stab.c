@@ -117,7 +117,7 @@ static void live_stability(void **state)
     tui_stab_frame(&w, &q, &o, &r, &st, 0, &shown);
     assert_false(shown.attractor[0]);
     assert_true(isnan(shown.multiplier));
-    assert_int_equal(tui_stab_stop(&w, 5.0), 0);
+    assert_int_equal(tui_job_stop(&w.job, 5.0), 0);
     /* the chaotic case: no period, a positive exponent; its long job stops when asked */
     params_default(&p);
     params_set(&p, params_find("rho"), 0.542857);
@@ -131,7 +131,7 @@ static void live_stability(void **state)
     tui_stab_init(&w);
     assert_int_equal(tui_stab_start(&w, &p, &o, tui_record_pc(&r, 0), 0, 1), 0);
     double t0 = secs_now();
-    assert_int_equal(tui_stab_stop(&w, 5.0), 0);
+    assert_int_equal(tui_job_stop(&w.job, 5.0), 0);
     assert_true(secs_now() - t0 < 0.5);
     /* the live sweep: nu 0.2 .. 0.4 crosses from the mirror image P1- to P1+, all stable */
     params_default(&p);
@@ -151,7 +151,7 @@ static void live_stability(void **state)
     static tui_sweep sw;
     assert_int_equal(tui_sweep_start(&sw, &p, &sc, 20), 0);
     t_end = secs_now() + 30;
-    while (!tui_sweep_reap(&sw) && secs_now() < t_end) {
+    while (!tui_job_reap(&sw.job) && secs_now() < t_end) {
         struct timespec ts = {0, 10000000};
         nanosleep(&ts, NULL);
     }

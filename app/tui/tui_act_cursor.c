@@ -90,7 +90,7 @@ void tui_act_scursor(explorer *ex)
     if (np)
         pthread_mutex_lock(&ex->jobs.sw.mx);
     if (ex->jobs.cont_live)
-        pthread_mutex_lock(&ex->jobs.cont.mx);
+        pthread_mutex_lock(&ex->jobs.cont.h.mx);
     int nb = ex->jobs.cont_live ? (int)ex->jobs.cont.shown.nbr : 0, rows = np + nb;
     if (rows == 0) {
         c->on = 0;
@@ -118,7 +118,7 @@ void tui_act_scursor(explorer *ex)
     }
     c->move = c->nearest = c->click = 0;
     if (ex->jobs.cont_live)
-        pthread_mutex_unlock(&ex->jobs.cont.mx);
+        pthread_mutex_unlock(&ex->jobs.cont.h.mx);
     if (np)
         pthread_mutex_unlock(&ex->jobs.sw.mx);
 }
@@ -163,13 +163,13 @@ void tui_act_scursor_run(explorer *ex)
         return;
     }
     /* a branch's point: its parameter and its orbit's point as the initial state */
-    pthread_mutex_lock(&ex->jobs.cont.mx);
+    pthread_mutex_lock(&ex->jobs.cont.h.mx);
     const cont_result *r = &ex->jobs.cont.shown;
     int ok = c->row - np < (int)r->nbr && c->idx < (int)r->br[c->row - np].npts;
     cont_point pt;
     if (ok)
         pt = r->br[c->row - np].pts[c->idx];
-    pthread_mutex_unlock(&ex->jobs.cont.mx);
+    pthread_mutex_unlock(&ex->jobs.cont.h.mx);
     if (!ok || params_set(&q, param, pt.param) != CAP_OK)
         return;
     q.theta0 = pt.state[0];
@@ -311,11 +311,11 @@ void tui_act_continue(explorer *ex)
 static int branch_has_curves(tui_cont *w)
 {
     int n = 0;
-    pthread_mutex_lock(&w->mx);
+    pthread_mutex_lock(&w->h.mx);
     for (size_t k = 0; k < w->shown.nbr; k++)
         for (size_t i = 0; i < w->shown.br[k].nsp; i++)
             n += curve_kind_of(&w->shown.br[k].sp[i]) >= 0;
-    pthread_mutex_unlock(&w->mx);
+    pthread_mutex_unlock(&w->h.mx);
     return n;
 }
 
@@ -332,12 +332,12 @@ static void curves_defaults(void *user, int param, tui_sweep_req *r)
 void tui_act_curves_form(explorer *ex)
 {
     explorer_jobs *j = &ex->jobs;
-    if (ex->view.ui.plot != TP_SWEEP || !j->cont_live || !atomic_load(&j->cont.job.finished) ||
+    if (ex->view.ui.plot != TP_SWEEP || !j->cont_live || !atomic_load(&j->cont.h.job.finished) ||
         !branch_has_curves(&j->cont)) {
         tui_msg(&ex->view.msg, 1, 6,
                 "V follows the special points of C's branch in a 2nd parameter: %s",
                 !j->cont_live ? "press C first (in the sweep view)"
-                : !atomic_load(&j->cont.job.finished)
+                : !atomic_load(&j->cont.h.job.finished)
                     ? "wait for C to finish"
                     : "C found no fold, pitchfork, ... to follow");
         return;

@@ -86,13 +86,13 @@ static int sweep_figure(explorer *ex, fig_result *res, char *err, size_t len)
         q.r.sw = ex->jobs.sw.cfg;
     } else {
         q.r.sw.param = param;
-        q.r.sw.from = ex->jobs.cont.lo;
-        q.r.sw.to = ex->jobs.cont.hi;
+        q.r.sw.from = ex->jobs.cont.h.lo;
+        q.r.sw.to = ex->jobs.cont.h.hi;
         q.r.sw.steps = 1;
     }
     if (cont) { /* the axis spans the branches' range and the sweep's */
-        q.r.sw.from = fmin(q.r.sw.from, ex->jobs.cont.lo);
-        q.r.sw.to = fmax(q.r.sw.to, ex->jobs.cont.hi);
+        q.r.sw.from = fmin(q.r.sw.from, ex->jobs.cont.h.lo);
+        q.r.sw.to = fmax(q.r.sw.to, ex->jobs.cont.h.hi);
     }
     q.r.have_sweep_param = 1;
     sweep_result sw = {0};
@@ -100,7 +100,7 @@ static int sweep_figure(explorer *ex, fig_result *res, char *err, size_t len)
     int st = have && live_sweep(&ex->jobs.sw, &sw) != CAP_OK ? FIG_EFAIL : FIG_OK;
     if (st == FIG_OK && cont && tui_cont_copy(&ex->jobs.cont, &cr) != CAP_OK)
         st = FIG_EFAIL;
-    double start = ex->jobs.cont.v0;
+    double start = ex->jobs.cont.h.v0;
     fig_given g = {0};
     g.sweep = &sw;
     g.follow = &sw;

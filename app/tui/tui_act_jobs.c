@@ -167,7 +167,7 @@ void tui_act_cancel(explorer *ex)
     tui_ui *u = &ex->view.ui;
     if (u->plot == TP_BASINS) {
         if (ex->jobs.basin_live && !atomic_load(&ex->jobs.basin.job.finished)) {
-            tui_basin_stop(&ex->jobs.basin, 0.05);
+            tui_job_stop(&ex->jobs.basin.job, 0.05);
             tui_msg(&ex->view.msg, 0, 4, "basins stopped; Esc again closes the view");
         } else {
             close_view(ex);
@@ -175,9 +175,9 @@ void tui_act_cancel(explorer *ex)
         return;
     }
     int sw = ex->jobs.sweep_live && !atomic_load(&ex->jobs.sw.job.finished);
-    int co = ex->jobs.cont_live && !atomic_load(&ex->jobs.cont.job.finished);
-    if (ex->jobs.curves_live && !atomic_load(&ex->jobs.curves.job.finished)) {
-        tui_curves_stop(&ex->jobs.curves, 0.05);
+    int co = ex->jobs.cont_live && !atomic_load(&ex->jobs.cont.h.job.finished);
+    if (ex->jobs.curves_live && !atomic_load(&ex->jobs.curves.h.job.finished)) {
+        tui_job_stop(&ex->jobs.curves.h.job, 0.05);
         tui_msg(&ex->view.msg, 0, 6, "curves stopped (those found are kept) · Esc again closes");
         return;
     }
@@ -186,9 +186,9 @@ void tui_act_cancel(explorer *ex)
         return;
     }
     if (sw)
-        tui_sweep_stop(&ex->jobs.sw, 0.05);
+        tui_job_stop(&ex->jobs.sw.job, 0.05);
     if (co)
-        tui_cont_stop(&ex->jobs.cont, 0.05);
+        tui_job_stop(&ex->jobs.cont.h.job, 0.05);
     if (sw)
         tui_msg(&ex->view.msg, 0, 6,
                 "sweep stopped after %d of %d values (kept; values in progress end in the "
@@ -280,7 +280,7 @@ static void cont_summary(tui_cont *w, char *out, size_t len)
 {
     static const int order[] = {CONT_PITCHFORK,    CONT_FOLD,    CONT_PD,      CONT_TORUS,
                                 CONT_BRANCH_POINT, CONT_OPTIMUM, CONT_LIFTOFF, CONT_DELTA};
-    pthread_mutex_lock(&w->mx);
+    pthread_mutex_lock(&w->h.mx);
     size_t used = (size_t)snprintf(out, len, "branch done: %zu branch%s, %zu points", w->shown.nbr,
                                    w->shown.nbr == 1 ? "" : "es", tui_cont_points(w));
     const char *sym = params_info((size_t)w->param)->name;
@@ -296,17 +296,17 @@ static void cont_summary(tui_cont *w, char *out, size_t len)
                                                 cont_kind_name(sp->kind), sym, sp->param));
             }
     }
-    pthread_mutex_unlock(&w->mx);
+    pthread_mutex_unlock(&w->h.mx);
 }
 
 /* What the curves job found, in a sentence: each curve's kind and its codimension-two points. */
 static void curves_summary(tui_curves *w, char *out, size_t len)
 {
-    if (w->status != CAP_OK) {
-        snprintf(out, len, "curves: no branch to start from: %s", cap_status_str(w->status));
+    if (w->h.status != CAP_OK) {
+        snprintf(out, len, "curves: no branch to start from: %s", cap_status_str(w->h.status));
         return;
     }
-    pthread_mutex_lock(&w->mx);
+    pthread_mutex_lock(&w->h.mx);
     size_t used = (size_t)snprintf(out, len, "curves done: %zu", w->ncv);
     for (size_t k = 0; k < w->ncv && used + 40 < len; k++) {
         used += (size_t)snprintf(out + used, len - used, "%s%s", k ? ", " : ": ",
@@ -315,32 +315,32 @@ static void curves_summary(tui_curves *w, char *out, size_t len)
             used += (size_t)snprintf(out + used, len - used, " (%s)",
                                      curve_cd2_name(w->cv[k].sp[i].kind));
     }
-    pthread_mutex_unlock(&w->mx);
+    pthread_mutex_unlock(&w->h.mx);
 }
 
 void tui_act_jobs_frame(explorer *ex)
 {
     explorer_jobs *j = &ex->jobs;
-    if (j->sweep_live && tui_sweep_reap(&j->sw) && !atomic_load(&j->sw.job.cancel))
+    if (j->sweep_live && tui_job_reap(&j->sw.job) && !atomic_load(&j->sw.job.cancel))
         tui_msg(&ex->view.msg, 0, 6, "sweep done: %d values in %.1f s", j->sw.ndone,
                 j->sw.t_end - j->sw.t_start);
-    if (j->cont_live && tui_cont_reap(&j->cont) && !atomic_load(&j->cont.job.cancel)) {
+    if (j->cont_live && tui_job_reap(&j->cont.h.job) && !atomic_load(&j->cont.h.job.cancel)) {
         char s[400];
-        if (j->cont.status != CAP_OK)
+        if (j->cont.h.status != CAP_OK)
             snprintf(s, sizeof s, "continuation: no period-%d orbit near the run's state: %s",
-                     j->cont.period, cap_status_str(j->cont.status));
+                     j->cont.period, cap_status_str(j->cont.h.status));
         else
             cont_summary(&j->cont, s, sizeof s);
-        tui_msg(&ex->view.msg, j->cont.status != CAP_OK, 10, "%s", s);
+        tui_msg(&ex->view.msg, j->cont.h.status != CAP_OK, 10, "%s", s);
     }
-    if (j->curves_live && tui_curves_reap(&j->curves) && !atomic_load(&j->curves.job.cancel)) {
+    if (j->curves_live && tui_job_reap(&j->curves.h.job) && !atomic_load(&j->curves.h.job.cancel)) {
         char s[400];
         curves_summary(&j->curves, s, sizeof s);
-        tui_msg(&ex->view.msg, j->curves.status != CAP_OK, 10, "%s", s);
+        tui_msg(&ex->view.msg, j->curves.h.status != CAP_OK, 10, "%s", s);
     }
     if (ex->view.ui.plot == TP_BASINS)
         basins_ensure(ex);
-    if (j->basin_live && tui_basin_reap(&j->basin) && !atomic_load(&j->basin.job.cancel) &&
+    if (j->basin_live && tui_job_reap(&j->basin.job) && !atomic_load(&j->basin.job.cancel) &&
         j->basin.have) {
         char s[200];
         basin_shares(&j->basin.shown, s, sizeof s);
@@ -372,5 +372,5 @@ int tui_act_jobs_stop(explorer *ex, double secs)
     if (j->curves_live && tui_curves_free(&j->curves, secs) != 0)
         return -1;
     j->curves_live = 0;
-    return tui_stab_stop(&j->stabw, secs);
+    return tui_job_stop(&j->stabw.job, secs);
 }

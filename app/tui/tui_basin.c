@@ -82,19 +82,9 @@ int tui_basin_start(tui_basin *w, const capsule_params *p, const run_config *rc,
     return tui_job_launch(&w->job, &w->mx, basin_thread, w);
 }
 
-int tui_basin_reap(tui_basin *w)
-{
-    return tui_job_reap(&w->job);
-}
-
-int tui_basin_stop(tui_basin *w, double secs)
-{
-    return tui_job_stop(&w->job, secs);
-}
-
 int tui_basin_free(tui_basin *w, double secs)
 {
-    if (tui_basin_stop(w, secs) != 0)
+    if (tui_job_stop(&w->job, secs) != 0)
         return -1;
     if (w->have)
         basins_result_free(&w->shown);

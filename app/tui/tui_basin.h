@@ -37,10 +37,6 @@ typedef struct tui_basin {
  * w must not hold a job (tui_basin_free first). */
 int tui_basin_start(tui_basin *w, const capsule_params *p, const run_config *rc, int threads,
                     const double box[4], int nx, int ny);
-/* If the thread has finished, join it; returns 1 just that once. */
-int tui_basin_reap(tui_basin *w);
-/* Ask it to stop at its next run and join it, waiting at most secs: 0, or -1. */
-int tui_basin_stop(tui_basin *w, double secs);
 /* Stop, then release what it holds; -1 when the thread is still busy. */
 int tui_basin_free(tui_basin *w, double secs);
 /* The attractor entry (its index in shown.cat) of the cell under (theta0, dtheta0), -1 none

@@ -53,7 +53,7 @@ static int copy_branch(cont_branch *dst, const cont_branch *src, int off)
 /* The half's branches in shown: the running result's, copied (the other half's kept). */
 static void publish(tui_cont *w, const cont_result *r)
 {
-    int off = w->half == 0 ? 0 : w->nup;
+    int off = w->h.half == 0 ? 0 : w->nup;
     size_t keep = (size_t)off, n = keep + r->nbr;
     cont_branch *nb = calloc(n ? n : 1, sizeof *nb);
     if (!nb)
@@ -62,7 +62,7 @@ static void publish(tui_cont *w, const cont_result *r)
     for (size_t k = 0; k < r->nbr; k++)
         if (copy_branch(&nb[keep + ok], &r->br[k], off) == 0)
             ok++;
-    pthread_mutex_lock(&w->mx);
+    pthread_mutex_lock(&w->h.mx);
     if (keep) /* the first half's branches (none yet in the first half) */
         memcpy(nb, w->shown.br, keep * sizeof *nb);
     free_branches(w->shown.br + keep, w->shown.nbr - keep);
@@ -70,9 +70,9 @@ static void publish(tui_cont *w, const cont_result *r)
     w->shown.br = nb;
     w->shown.nbr = keep + ok;
     w->shown.passes = r->passes;
-    if (w->half == 0)
+    if (w->h.half == 0)
         w->nup = (int)w->shown.nbr;
-    pthread_mutex_unlock(&w->mx);
+    pthread_mutex_unlock(&w->h.mx);
 }
 
 static int progress(void *user, const cont_result *r, size_t branch)
@@ -80,40 +80,22 @@ static int progress(void *user, const cont_result *r, size_t branch)
     (void)branch;
     tui_cont *w = user;
     publish(w, r);
-    return atomic_load(&w->job.cancel);
+    return atomic_load(&w->h.job.cancel);
 }
 
-static void *cont_thread(void *arg)
+/* One half: the branch from v0 to `to`, published as it grows. */
+static int cont_half(void *user, double to)
 {
-    tui_cont *w = arg;
-    int found = 0, first = CAP_OK;
-    for (int h = 0; h < 2 && !atomic_load(&w->job.cancel); h++) {
-        double to = h == 0 ? w->hi : w->lo;
-        pthread_mutex_lock(&w->mx);
-        w->half = h;
-        pthread_mutex_unlock(&w->mx);
-        if (!(fabs(to - w->v0) > 1e-12 * (fabs(w->v0) + 1)))
-            continue; /* already at that end */
-        cont_config c = w->cfg;
-        c.from = w->v0;
-        c.to = to;
-        cont_result r;
-        int st = cont_run(&w->base, &c, w->y0, &r);
-        if (st == CAP_OK) {
-            found = 1;
-            publish(w, &r);
-        } else if (first == CAP_OK) {
-            first = st;
-        }
-        cont_result_free(&r);
-    }
-    pthread_mutex_lock(&w->mx);
-    w->half = 2;
-    w->status = found ? CAP_OK : first;
-    pthread_mutex_unlock(&w->mx);
-    w->t_end = tui_now();
-    tui_job_finish(&w->job);
-    return NULL;
+    tui_cont *w = user;
+    cont_config c = w->cfg;
+    c.from = w->h.v0;
+    c.to = to;
+    cont_result r;
+    int st = cont_run(&w->base, &c, w->y0, &r);
+    if (st == CAP_OK)
+        publish(w, &r);
+    cont_result_free(&r);
+    return st;
 }
 
 int tui_cont_start(tui_cont *w, const capsule_params *base, int param, double lo, double hi,
@@ -124,9 +106,9 @@ int tui_cont_start(tui_cont *w, const capsule_params *base, int param, double lo
         return -1;
     w->base = *base;
     w->param = param;
-    w->v0 = params_get(base, param);
-    w->lo = lo;
-    w->hi = hi;
+    w->h.v0 = params_get(base, param);
+    w->h.lo = lo;
+    w->h.hi = hi;
     w->period = period > 0 ? period : 1;
     memcpy(w->y0, y0, sizeof w->y0);
     cont_config_default(&w->cfg);
@@ -136,36 +118,24 @@ int tui_cont_start(tui_cont *w, const capsule_params *base, int param, double lo
     w->cfg.opt.variational = 0;
     w->cfg.progress = progress;
     w->cfg.user = w;
-    w->t_start = tui_now();
-    return tui_job_launch(&w->job, &w->mx, cont_thread, w);
-}
-
-int tui_cont_reap(tui_cont *w)
-{
-    return tui_job_reap(&w->job);
-}
-
-int tui_cont_stop(tui_cont *w, double secs)
-{
-    return tui_job_stop(&w->job, secs);
+    w->h.run = cont_half;
+    w->h.user = w;
+    return tui_halves_launch(&w->h);
 }
 
 int tui_cont_free(tui_cont *w, double secs)
 {
-    if (tui_cont_stop(w, secs) != 0)
+    if (tui_job_stop(&w->h.job, secs) != 0)
         return -1;
-    free_branches(w->shown.br, w->shown.nbr);
-    free(w->shown.br);
-    w->shown.br = NULL;
-    w->shown.nbr = 0;
-    pthread_mutex_destroy(&w->mx);
+    cont_result_free(&w->shown);
+    pthread_mutex_destroy(&w->h.mx);
     return 0;
 }
 
 int tui_cont_copy(tui_cont *w, cont_result *out)
 {
     memset(out, 0, sizeof *out);
-    pthread_mutex_lock(&w->mx);
+    pthread_mutex_lock(&w->h.mx);
     out->br = calloc(w->shown.nbr ? w->shown.nbr : 1, sizeof *out->br);
     int st = out->br ? CAP_OK : CAP_ENOMEM;
     for (size_t k = 0; st == CAP_OK && k < w->shown.nbr; k++) {
@@ -175,7 +145,7 @@ int tui_cont_copy(tui_cont *w, cont_result *out)
             out->nbr = k + 1;
     }
     out->passes = w->shown.passes;
-    pthread_mutex_unlock(&w->mx);
+    pthread_mutex_unlock(&w->h.mx);
     if (st != CAP_OK)
         cont_result_free(out);
     return st;

@@ -17,18 +17,13 @@
 #include "tui_job.h"
 
 typedef struct tui_cont {
-    tui_job job;
-    pthread_mutex_t mx;
+    tui_halves h; /* the job, its lock, the value now and the range (h.status: cont_run's) */
     capsule_params base;
-    cont_config cfg;   /* the upward half's (the downward one differs in from, to) */
-    double y0[4];      /* the orbit's point at tau = nT at the value now */
-    double v0, lo, hi; /* the value now and the range */
+    cont_config cfg; /* the upward half's (the downward one differs in from, to) */
+    double y0[4];    /* the orbit's point at tau = nT at the value now */
     int param, period;
     cont_result shown; /* the upward half's branches, then the downward half's */
     int nup;           /* branches of the upward half in shown */
-    int half;          /* the half running: 0 up, 1 down, 2 done */
-    int status;        /* CAP_OK, or why neither half found the orbit (cont_run's) */
-    double t_start, t_end;
 } tui_cont;
 
 /* Start following the period-K orbit through y0 (a state at tau = nT, at param = its value in
@@ -36,10 +31,6 @@ typedef struct tui_cont {
  * no memory, no thread). w must not hold a job (tui_cont_free first). */
 int tui_cont_start(tui_cont *w, const capsule_params *base, int param, double lo, double hi,
                    const double y0[4], int period, const sim_options *opt);
-/* If the thread has finished, join it; returns 1 just that once. */
-int tui_cont_reap(tui_cont *w);
-/* Ask it to stop at its next point and join it, waiting at most secs: 0, or -1. */
-int tui_cont_stop(tui_cont *w, double secs);
 /* Stop, then release what it holds; -1 (nothing released) when the thread is still busy. */
 int tui_cont_free(tui_cont *w, double secs);
 /* A copy of the branches so far, for a figure (free with cont_result_free). 0 or CAP_ENOMEM. */

@@ -46,14 +46,14 @@ static int copy_curve(curve_curve *dst, const curve_curve *src)
 
 static void publish(tui_curves *w, const curve_result *r)
 {
-    size_t keep = w->half == 0 ? 0 : (size_t)w->nup, n = keep + r->ncv, ok = 0;
+    size_t keep = w->h.half == 0 ? 0 : (size_t)w->nup, n = keep + r->ncv, ok = 0;
     curve_curve *nc = calloc(n ? n : 1, sizeof *nc);
     if (!nc)
         return;
     for (size_t k = 0; k < r->ncv; k++)
         if (copy_curve(&nc[keep + ok], &r->cv[k]) == 0)
             ok++;
-    pthread_mutex_lock(&w->mx);
+    pthread_mutex_lock(&w->h.mx);
     if (w->cv) { /* none before the first publish */
         memcpy(nc, w->cv, keep * sizeof *nc);
         free_curves(w->cv + keep, w->ncv - keep);
@@ -61,16 +61,16 @@ static void publish(tui_curves *w, const curve_result *r)
     }
     w->cv = nc;
     w->ncv = keep + ok;
-    if (w->half == 0)
+    if (w->h.half == 0)
         w->nup = (int)w->ncv;
-    pthread_mutex_unlock(&w->mx);
+    pthread_mutex_unlock(&w->h.mx);
 }
 
 static int progress(void *user, const curve_result *r)
 {
     tui_curves *w = user;
     publish(w, r);
-    return atomic_load(&w->job.cancel);
+    return atomic_load(&w->h.job.cancel);
 }
 
 /* The branch in P, before the curves: asked after each of its points, so a stop is quick. */
@@ -79,40 +79,23 @@ static int branch_progress(void *user, const cont_result *r, size_t branch)
     tui_curves *w = user;
     (void)r;
     (void)branch;
-    return atomic_load(&w->job.cancel);
+    return atomic_load(&w->h.job.cancel);
 }
 
-static void *curves_thread(void *arg)
+/* One half: the branch from v0 to `to` and the curves from its special points, published as
+ * they grow. */
+static int curves_half(void *user, double to)
 {
-    tui_curves *w = arg;
-    int found = 0, first = CAP_OK;
-    for (int h = 0; h < 2 && !atomic_load(&w->job.cancel); h++) {
-        double to = h == 0 ? w->hi : w->lo;
-        pthread_mutex_lock(&w->mx);
-        w->half = h;
-        pthread_mutex_unlock(&w->mx);
-        if (!(fabs(to - w->v0) > 1e-12 * (fabs(w->v0) + 1)))
-            continue; /* already at that end */
-        curve_config c = w->cfg;
-        c.cont.from = w->v0;
-        c.cont.to = to;
-        curve_result r;
-        int st = curve_run(&w->base, &c, w->y0, &r);
-        if (st == CAP_OK) {
-            found = 1;
-            publish(w, &r);
-        } else if (first == CAP_OK) {
-            first = st;
-        }
-        curve_result_free(&r);
-    }
-    pthread_mutex_lock(&w->mx);
-    w->half = 2;
-    w->status = found ? CAP_OK : first;
-    pthread_mutex_unlock(&w->mx);
-    w->t_end = tui_now();
-    tui_job_finish(&w->job);
-    return NULL;
+    tui_curves *w = user;
+    curve_config c = w->cfg;
+    c.cont.from = w->h.v0;
+    c.cont.to = to;
+    curve_result r;
+    int st = curve_run(&w->base, &c, w->y0, &r);
+    if (st == CAP_OK)
+        publish(w, &r);
+    curve_result_free(&r);
+    return st;
 }
 
 int tui_curves_config(const tui_opts *o, const capsule_params *p, int param, double hi, int period,
@@ -147,32 +130,23 @@ int tui_curves_start(tui_curves *w, const capsule_params *base, const curve_conf
     w->cfg.user = w;
     w->cfg.cont.progress = branch_progress;
     w->cfg.cont.user = w;
-    w->v0 = params_get(base, c->cont.param);
-    w->lo = lo;
-    w->hi = hi;
+    w->h.v0 = params_get(base, c->cont.param);
+    w->h.lo = lo;
+    w->h.hi = hi;
     memcpy(w->y0, y0, sizeof w->y0);
-    w->t_start = tui_now();
-    return tui_job_launch(&w->job, &w->mx, curves_thread, w);
-}
-
-int tui_curves_reap(tui_curves *w)
-{
-    return tui_job_reap(&w->job);
-}
-
-int tui_curves_stop(tui_curves *w, double secs)
-{
-    return tui_job_stop(&w->job, secs);
+    w->h.run = curves_half;
+    w->h.user = w;
+    return tui_halves_launch(&w->h);
 }
 
 int tui_curves_free(tui_curves *w, double secs)
 {
-    if (tui_curves_stop(w, secs) != 0)
+    if (tui_job_stop(&w->h.job, secs) != 0)
         return -1;
     free_curves(w->cv, w->ncv);
     free(w->cv);
     w->cv = NULL;
     w->ncv = 0;
-    pthread_mutex_destroy(&w->mx);
+    pthread_mutex_destroy(&w->h.mx);
     return 0;
 }

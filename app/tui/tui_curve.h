@@ -15,18 +15,13 @@
 #include "tui_opts.h"
 
 typedef struct tui_curves {
-    tui_job job;
-    pthread_mutex_t mx;
+    tui_halves h; /* the job, its lock, P now and its range (h.status: the branch's) */
     capsule_params base;
-    curve_config cfg;  /* the upward half's (the downward one differs in cont.from, cont.to) */
-    double y0[4];      /* the orbit's point at tau = nT at (P, Q) now */
-    double v0, lo, hi; /* P now and its range */
-    curve_curve *cv;   /* the curves so far: the upward half's, then the downward half's */
+    curve_config cfg; /* the upward half's (the downward one differs in cont.from, cont.to) */
+    double y0[4];     /* the orbit's point at tau = nT at (P, Q) now */
+    curve_curve *cv;  /* the curves so far: the upward half's, then the downward half's */
     size_t ncv;
-    int nup;    /* curves of the upward half */
-    int half;   /* the half running: 0 up, 1 down, 2 done */
-    int status; /* CAP_OK, or why neither half found its branch */
-    double t_start, t_end;
+    int nup; /* curves of the upward half */
 } tui_curves;
 
 /* The curves' configuration as capsule continue --param P --from v --to hi --param2 Q --from2
@@ -40,12 +35,8 @@ int tui_curves_config(const tui_opts *o, const capsule_params *p, int param, dou
  * [lo, hi] from its value in base. 0, or -1 (nothing started). w must hold no job. */
 int tui_curves_start(tui_curves *w, const capsule_params *base, const curve_config *c, double lo,
                      double hi, const double y0[4]);
-/* If the thread has finished, join it; returns 1 just that once. */
-int tui_curves_reap(tui_curves *w);
 /* Stop (at the next point) and release what it holds, waiting at most secs; -1 when the
  * thread is still busy (nothing released). */
 int tui_curves_free(tui_curves *w, double secs);
-/* Ask it to stop at its next point, waiting at most secs: 0, or -1. */
-int tui_curves_stop(tui_curves *w, double secs);
 
 #endif

@@ -4,7 +4,9 @@
  */
 #include "tui_job.h"
 #include "tui_clock.h"
+#include "status.h"
 
+#include <math.h>
 #include <time.h>
 
 void tui_job_init(tui_job *j)
@@ -68,4 +70,36 @@ int tui_job_stop(tui_job *j, double secs)
     pthread_join(j->th, NULL);
     j->started = 0;
     return 0;
+}
+
+static void *halves_thread(void *arg)
+{
+    tui_halves *h = arg;
+    int found = 0, first = CAP_OK;
+    for (int k = 0; k < 2 && !atomic_load(&h->job.cancel); k++) {
+        double to = k == 0 ? h->hi : h->lo;
+        pthread_mutex_lock(&h->mx);
+        h->half = k;
+        pthread_mutex_unlock(&h->mx);
+        if (!(fabs(to - h->v0) > 1e-12 * (fabs(h->v0) + 1)))
+            continue; /* already at that end */
+        int st = h->run(h->user, to);
+        if (st == CAP_OK)
+            found = 1;
+        else if (first == CAP_OK)
+            first = st;
+    }
+    pthread_mutex_lock(&h->mx);
+    h->half = 2;
+    h->status = found ? CAP_OK : first;
+    pthread_mutex_unlock(&h->mx);
+    h->t_end = tui_now();
+    tui_job_finish(&h->job);
+    return NULL;
+}
+
+int tui_halves_launch(tui_halves *h)
+{
+    h->t_start = tui_now();
+    return tui_job_launch(&h->job, &h->mx, halves_thread, h);
 }

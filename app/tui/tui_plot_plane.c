@@ -35,13 +35,13 @@ void tui_draw_plane(explorer *ex)
     if (!ex->jobs.curves_live || !tui_plot_begin(r, 6, 4, 2, c, &b))
         return;
     const curve_config *cf = &w->cfg;
-    tui_map m = {w->lo, w->hi, cf->from2, cf->to2, 2 * b.cw, 4 * b.ch};
+    tui_map m = {w->h.lo, w->h.hi, cf->from2, cf->to2, 2 * b.cw, 4 * b.ch};
     tui_zoom_shown(&ex->view.ui.zsweep, &m, b.col, b.row);
     int px, py, ox = 0, oy = 0, phase = 0;
     tui_map_dot(&m, m.x0, cf->start2, &ox, &oy); /* the branch's line, dashed */
     tui_map_dot(&m, m.x1, cf->start2, &px, &py);
     tui_canvas_dashed(c, ox, oy, px, py, 1 + TC_GREY, 2, &phase);
-    pthread_mutex_lock(&w->mx);
+    pthread_mutex_lock(&w->h.mx);
     int seen[CURVE_NKINDS] = {0};
     for (size_t k = 0; k < w->ncv; k++) {
         const curve_curve *cv = &w->cv[k];
@@ -66,9 +66,9 @@ void tui_draw_plane(explorer *ex)
             tui_put(ex, b.row + py / 4, b.col + px / 2, 1,
                     tui_attr(ex, CP_ATTR + curve_colour(w->cv[k].kind), A_BOLD), t);
         }
-    int fin = atomic_load(&w->job.finished);
+    int fin = atomic_load(&w->h.job.finished);
     size_t ncv = w->ncv;
-    pthread_mutex_unlock(&w->mx);
+    pthread_mutex_unlock(&w->h.mx);
     const param_info *ep = params_info((size_t)cf->cont.param),
                      *eq = params_info((size_t)cf->param2);
     const char *sp = ex->view.utf8 ? ep->symbol : ep->ascii,

@@ -70,11 +70,11 @@ static int view_of(explorer *ex, sweep_view *v)
     v->have_sweep = ex->jobs.sweep_live && ex->jobs.sw.param == v->param;
     v->both = v->have_sweep && ex->jobs.sw.cfg.direction == SWEEP_BOTH;
     const explorer_jobs *j = &ex->jobs;
-    v->x0 = v->have_sweep ? j->sw.from : j->cont_live ? j->cont.lo : j->curves.lo;
-    v->x1 = v->have_sweep ? j->sw.to : j->cont_live ? j->cont.hi : j->curves.hi;
+    v->x0 = v->have_sweep ? j->sw.from : j->cont_live ? j->cont.h.lo : j->curves.h.lo;
+    v->x1 = v->have_sweep ? j->sw.to : j->cont_live ? j->cont.h.hi : j->curves.h.hi;
     if (ex->jobs.cont_live && v->have_sweep) {
-        v->x0 = fmin(v->x0, ex->jobs.cont.lo);
-        v->x1 = fmax(v->x1, ex->jobs.cont.hi);
+        v->x0 = fmin(v->x0, ex->jobs.cont.h.lo);
+        v->x1 = fmax(v->x1, ex->jobs.cont.h.hi);
     }
     return v->x1 > v->x0;
 }
@@ -86,10 +86,10 @@ static void lock(explorer *ex, const sweep_view *v, int on)
         if (v->have_sweep)
             pthread_mutex_lock(&ex->jobs.sw.mx);
         if (ex->jobs.cont_live)
-            pthread_mutex_lock(&ex->jobs.cont.mx);
+            pthread_mutex_lock(&ex->jobs.cont.h.mx);
     } else {
         if (ex->jobs.cont_live)
-            pthread_mutex_unlock(&ex->jobs.cont.mx);
+            pthread_mutex_unlock(&ex->jobs.cont.h.mx);
         if (v->have_sweep)
             pthread_mutex_unlock(&ex->jobs.sw.mx);
     }
@@ -246,7 +246,7 @@ static void diagram_title(explorer *ex, const sweep_view *v, int w, char *t, siz
                  sw->ndone, sw->npts, fin ? (sw->ndone < sw->npts ? " stopped" : " done") : "");
     }
     if (ex->jobs.cont_live) {
-        int fin = atomic_load(&ex->jobs.cont.job.finished);
+        int fin = atomic_load(&ex->jobs.cont.h.job.finished);
         running |= !fin;
         snprintf(p1, sizeof p1, "branch%s ─ stable ┄ unstable", fin ? "" : " …");
     }

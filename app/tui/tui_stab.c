@@ -91,16 +91,6 @@ int tui_stab_start(tui_stab *w, const capsule_params *p, const sim_options *opt,
     return tui_job_start(&w->job, job_thread, w);
 }
 
-int tui_stab_reap(tui_stab *w)
-{
-    return tui_job_reap(&w->job);
-}
-
-int tui_stab_stop(tui_stab *w, double secs)
-{
-    return tui_job_stop(&w->job, secs);
-}
-
 void tui_stab_frame(tui_stab *w, const capsule_params *p, const sim_options *opt,
                     const tui_record *rec, const tui_stats *st, int stopped, tui_stability *shown)
 {
@@ -111,7 +101,7 @@ void tui_stab_frame(tui_stab *w, const capsule_params *p, const sim_options *opt
             atomic_store(&w->job.cancel, 1); /* its answer would be of the old run */
     }
     w->seen_pc = rec->pc_since;
-    if (tui_stab_reap(w) && w->gen == w->cur_gen && !atomic_load(&w->job.cancel)) {
+    if (tui_job_reap(&w->job) && w->gen == w->cur_gen && !atomic_load(&w->job.cancel)) {
         w->kept = w->res;
         w->res_gen = w->gen;
         w->res_period = w->period;

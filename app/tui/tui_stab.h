@@ -58,10 +58,6 @@ void tui_stab_compute(const capsule_params *p, const sim_options *opt, const dou
 /* Start the job on a thread; 0, or -1 when one is still running or the thread did not start. */
 int tui_stab_start(tui_stab *w, const capsule_params *p, const sim_options *opt, const double y0[4],
                    int period, long gen);
-/* If the thread has finished, join it; returns 1 just that once (w->res is the result). */
-int tui_stab_reap(tui_stab *w);
-/* Ask the job to stop and join it, waiting at most secs: 0, or -1 when it has not ended. */
-int tui_stab_stop(tui_stab *w, double secs);
 /*
  * Once a frame, never waiting: a change of p or a reset (rec's Poincare count since a change
  * fell) starts a new generation and cancels a job of the old one; a finished job's answer is

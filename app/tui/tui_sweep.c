@@ -99,19 +99,9 @@ int tui_sweep_start(tui_sweep *w, const capsule_params *base, const sweep_config
     return 0;
 }
 
-int tui_sweep_reap(tui_sweep *w)
-{
-    return tui_job_reap(&w->job);
-}
-
-int tui_sweep_stop(tui_sweep *w, double secs)
-{
-    return tui_job_stop(&w->job, secs);
-}
-
 int tui_sweep_free(tui_sweep *w, double secs)
 {
-    if (tui_sweep_stop(w, secs) != 0)
+    if (tui_job_stop(&w->job, secs) != 0)
         return -1;
     free_arrays(w);
     pthread_mutex_destroy(&w->mx);

@@ -45,13 +45,8 @@ enum tui_sweep_status {
 /* Start sweeping cfg (cfg->steps values of cfg->param from base) on a thread, keeping per
  * Poincare values of each. w must not hold a sweep (tui_sweep_free first). */
 int tui_sweep_start(tui_sweep *w, const capsule_params *base, const sweep_config *cfg, int per);
-/* If the thread has finished, join it; returns 1 just that once. */
-int tui_sweep_reap(tui_sweep *w);
-/* Cancel (after the values in progress) and join, waiting at most secs: 0, or -1 when a value
- * in progress has not ended by then (the thread goes on; w is left as it is). */
-int tui_sweep_stop(tui_sweep *w, double secs);
-/* Stop as above, then release the arrays and the mutex; -1 (nothing released) when the thread
- * is still busy. */
+/* Stop (tui_job_stop on w->job: the values in progress end first), then release the arrays
+ * and the mutex; -1 (nothing released) when the thread is still busy. */
 int tui_sweep_free(tui_sweep *w, double secs);
 /* The finished points, in the engine's order, as a sweep_result of their own (free with
  * sweep_result_free; points not done have done = 0): what the CSV and the figure take. 0, or
