@@ -476,7 +476,9 @@ int cont_run(const capsule_params *base, const cont_config *c, const double y0[4
         int sym = w.sym && b->npts > 0;
         for (size_t i = 0; i < b->npts; i++)
             zmax = fmax(zmax, fmax(fabs(b->pts[i].state[0]), fabs(b->pts[i].state[1])));
-        for (size_t i = 0; i < b->npts && sym; i++)
+        /* a branch born at a pitchfork starts at the located tip, which is an asymmetric
+         * orbit a ptol away in p (its asymmetry grows as the square root of that): not tested */
+        for (size_t i = b->parent >= 0 && b->npts > 1; i < b->npts && sym; i++)
             sym = b->pts[i].asym < 1e-6 * (1.0 + zmax);
         b->symmetric = sym;
     }

@@ -54,7 +54,9 @@ enum plot_marker {
     PLOT_MARK_SQUARE,
     PLOT_MARK_TRIANGLE,
     PLOT_MARK_DIAMOND,
-    PLOT_MARK_CROSS
+    PLOT_MARK_CROSS,
+    PLOT_MARK_TRIANGLE_DOWN,
+    PLOT_MARK_PLUS
 };
 enum plot_legend_pos {
     PLOT_LEGEND_AUTO = 0, /* "best": of nine places in the box the one that hides least data;

@@ -169,6 +169,24 @@ static void axis_ticks(cairo_t *cr, const fonts *F, axis *a, double pixels, int 
     }
 }
 
+/* An automatic linear y range whose end tick lies within half a label's height of the box's
+ * top or bottom edge (its label would touch the frame's corner) widened there until it does
+ * not: the label then sits clear of the frame. */
+static void clear_end_ticks(axis *a, double pixels, double need)
+{
+    if (a->log || a->nt < 2 || !(a->hi > a->lo) || pixels <= need)
+        return;
+    double per = (a->hi - a->lo) / pixels; /* data per px */
+    double dlo = (a->t[0] - a->lo) / per, dhi = (a->hi - a->t[a->nt - 1]) / per;
+    double lo = a->lo, hi = a->hi;
+    if (dlo >= 0 && dlo < need)
+        lo -= (need - dlo) * per;
+    if (dhi >= 0 && dhi < need)
+        hi += (need - dhi) * per;
+    a->lo = lo;
+    a->hi = hi;
+}
+
 /* Does the axis show a note (exponent or offset) beside it? */
 static int has_note(const axis *a)
 {
@@ -254,6 +272,10 @@ static void layout_once(cairo_t *cr, const plot_figure *f, const fonts *F, layou
             }
             axis_ticks(cr, F, &l->xa, l->bw, 1);
             axis_ticks(cr, F, &l->ya, l->bh, 0);
+            if (!p->yfix) {
+                clear_end_ticks(&l->ya, l->bh, 0.6 * F->tick);
+                axis_ticks(cr, F, &l->ya, l->bh, 0);
+            }
             l->ytickw = tick_label_width(cr, F, &l->ya);
             left[i] = 0.5 * F->label + (p->ylabel ? 1.3 * F->label : 0) + l->ytickw + 0.5 * F->tick;
             bottom[i] = 0.5 * F->tick + 1.2 * F->tick + (p->xlabel ? 1.5 * F->label : 0) +

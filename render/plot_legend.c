@@ -42,29 +42,43 @@ static double entry_width(cairo_t *cr, const fonts *F, const item *it)
     return 3.0 * F->legend + plot_text_width(cr, it->label, F->legend) + 1.2 * F->legend;
 }
 
-/* Lay the entries out in a grid across maxw, as many columns of the widest entry as fit: the
- * x offset and row of each labelled item k into xs[k] and rows[k] when they are given;
- * returns the number of rows. */
+/* Lay the entries out in a grid across maxw, row by row, in as many columns as fit, each
+ * column as wide as its widest entry: the x offset and row of each labelled item k into xs[k]
+ * and rows[k] when they are given; returns the number of rows. */
 static int legend_rows(cairo_t *cr, const fonts *F, const plot_panel *p, double maxw, double *xs,
                        int *rows)
 {
-    double colw = 0;
+    enum { MAXCOLS = 8 };
     int n = 0;
     plot_text_font(cr, 0);
     for (size_t k = 0; k < p->n; k++)
-        if (p->it[k].label && p->it[k].kind != IT_TEXT) {
-            colw = fmax(colw, entry_width(cr, F, &p->it[k]));
-            n++;
-        }
-    int ncols = colw > 0 ? (int)(maxw / colw) : 1;
-    if (ncols < 1)
-        ncols = 1;
-    if (ncols > n)
-        ncols = n > 0 ? n : 1;
+        n += p->it[k].label && p->it[k].kind != IT_TEXT;
+    if (n == 0)
+        return 0;
+    double colw[MAXCOLS];
+    int ncols = n < MAXCOLS ? n : MAXCOLS;
+    for (; ncols > 1; ncols--) {
+        double sum = 0;
+        int idx = 0;
+        for (int c = 0; c < ncols; c++)
+            colw[c] = 0;
+        for (size_t k = 0; k < p->n; k++)
+            if (p->it[k].label && p->it[k].kind != IT_TEXT) {
+                int c = idx++ % ncols;
+                colw[c] = fmax(colw[c], entry_width(cr, F, &p->it[k]));
+            }
+        for (int c = 0; c < ncols; c++)
+            sum += colw[c];
+        if (sum <= maxw)
+            break;
+    }
     int idx = 0;
     for (size_t k = 0; k < p->n && xs; k++)
         if (p->it[k].label && p->it[k].kind != IT_TEXT) {
-            xs[k] = (idx % ncols) * colw;
+            double x = 0;
+            for (int c = 0; c < idx % ncols; c++)
+                x += colw[c];
+            xs[k] = x;
             rows[k] = idx / ncols;
             idx++;
         }

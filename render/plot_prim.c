@@ -68,6 +68,18 @@ void plot_marker_path(cairo_t *cr, int m, double x, double y, double r)
         cairo_line_to(cr, x - r, y + 0.65 * r);
         cairo_close_path(cr);
         break;
+    case PLOT_MARK_TRIANGLE_DOWN:
+        cairo_move_to(cr, x, y + 1.15 * r);
+        cairo_line_to(cr, x + r, y - 0.65 * r);
+        cairo_line_to(cr, x - r, y - 0.65 * r);
+        cairo_close_path(cr);
+        break;
+    case PLOT_MARK_PLUS:
+        cairo_move_to(cr, x - 1.15 * r, y);
+        cairo_line_to(cr, x + 1.15 * r, y);
+        cairo_move_to(cr, x, y - 1.15 * r);
+        cairo_line_to(cr, x, y + 1.15 * r);
+        break;
     case PLOT_MARK_DIAMOND:
         cairo_move_to(cr, x, y - 1.2 * r);
         cairo_line_to(cr, x + r, y);
@@ -91,7 +103,7 @@ void plot_marker_path(cairo_t *cr, int m, double x, double y, double r)
 void plot_marker_finish(cairo_t *cr, const plot_style *st, const fonts *F, double alpha)
 {
     plot_set_color(cr, st->color, alpha);
-    if (st->marker == PLOT_MARK_CROSS || st->open) {
+    if (st->marker == PLOT_MARK_CROSS || st->marker == PLOT_MARK_PLUS || st->open) {
         cairo_set_line_width(cr, plot_line_width(F, 1.8));
         cairo_stroke(cr);
     } else {

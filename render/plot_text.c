@@ -186,7 +186,37 @@ void plot_tick_format(double v, double step, char *buf, size_t len)
     plot_tickfmt_text(&f, v, buf, len);
 }
 
-/* Greedy breaking at width maxw. */
+/* The longest prefix of s ending before a space outside braces (and, with parens, outside
+ * parentheses) that is at most maxw wide, or the shortest such prefix when none is; *fits says
+ * which. */
+static size_t longest_fit(cairo_t *cr, const char *s, double size, double maxw, int parens,
+                          int *fits)
+{
+    char buf[1024];
+    size_t len = strlen(s), best = 0;
+    int depth = 0;
+    *fits = 0;
+    for (size_t i = 0; i <= len; i++) {
+        if (s[i] == '{' || (parens && s[i] == '('))
+            depth++;
+        else if ((s[i] == '}' || (parens && s[i] == ')')) && depth > 0)
+            depth--;
+        if ((s[i] == ' ' && depth == 0) || s[i] == 0) {
+            size_t m = i < sizeof buf - 1 ? i : sizeof buf - 1;
+            memcpy(buf, s, m);
+            buf[m] = 0;
+            int ok = plot_text_width(cr, buf, size) <= maxw;
+            if (!ok && best > 0)
+                break;
+            best = i;
+            *fits = ok;
+        }
+    }
+    return best;
+}
+
+/* Greedy breaking at width maxw: at spaces outside parentheses, so that a tuple such as
+ * "(1.047, 0, 0, 0)" stays on one line, unless a parenthesis is wider than a line. */
 static int wrap_greedy(cairo_t *cr, const char *s, double size, double maxw, const char **starts,
                        size_t *lens, int max)
 {
@@ -194,27 +224,12 @@ static int wrap_greedy(cairo_t *cr, const char *s, double size, double maxw, con
     while (*s == ' ')
         s++;
     while (*s && n < max) {
-        size_t len = strlen(s), best = len;
+        size_t best = strlen(s);
         if (n < max - 1) {
-            /* the longest prefix ending before a space outside braces that fits */
-            char buf[1024];
-            int depth = 0;
-            best = 0;
-            for (size_t i = 0; i <= len; i++) {
-                if (s[i] == '{')
-                    depth++;
-                else if (s[i] == '}' && depth > 0)
-                    depth--;
-                if ((s[i] == ' ' && depth == 0) || s[i] == 0) {
-                    size_t m = i < sizeof buf - 1 ? i : sizeof buf - 1;
-                    memcpy(buf, s, m);
-                    buf[m] = 0;
-                    if (plot_text_width(cr, buf, size) <= maxw || best == 0)
-                        best = i;
-                    else
-                        break;
-                }
-            }
+            int fits;
+            best = longest_fit(cr, s, size, maxw, 1, &fits);
+            if (!fits)
+                best = longest_fit(cr, s, size, maxw, 0, &fits);
         }
         starts[n] = s;
         lens[n++] = best;

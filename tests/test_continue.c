@@ -456,6 +456,51 @@ static void pitchfork_and_mirror(void **state)
     cont_result_free(&r);
 }
 
+/* Table 2 PS1 over rho at tol 1e-10 (the continuation figure's): the branches born at the
+ * pitchfork are the symmetric orbit both ways, although each starts at the located tip, an
+ * asymmetric orbit a ptol from it; so --mirror adds the mirror of the asymmetric branch only,
+ * not copies of the symmetric one. */
+static void pitchfork_children_symmetric(void **state)
+{
+    (void)state;
+    capsule_params p = base();
+    set(&p, "rho", 0.05);
+    run_config rc;
+    analysis_config_default(&rc);
+    rc.samples = 0;
+    rc.transient = 300;
+    rc.opt.tol = 1e-10;
+    steady_summary s;
+    assert_int_equal(analysis_run(&p, &rc, NULL, &s, NULL), CAP_OK);
+    cont_config c;
+    cont_config_default(&c);
+    c.param = params_find("rho");
+    c.from = 0.05;
+    c.to = 1.5;
+    c.mirror = 1;
+    c.opt.tol = 1e-10;
+    cont_result r;
+    assert_int_equal(cont_run(&p, &c, s.final_state, &r), CAP_OK);
+    analysis_summary_free(&s);
+    const cont_special *pf = find_special(&r, CONT_PITCHFORK, 0);
+    assert_non_null(pf);
+    int children = 0;
+    for (size_t k = 0; k < r.nbr; k++) {
+        const cont_branch *b = &r.br[k];
+        if (b->parent >= 0 && b->mirror_of < 0) {
+            assert_true(b->symmetric);
+            children++;
+        }
+        if (b->mirror_of >= 0)
+            assert_false(r.br[b->mirror_of].symmetric);
+    }
+    print_message("%zu branches, %d born at the pitchfork (rho = %.9f)\n", r.nbr, children,
+                  pf->param);
+    assert_int_equal(children, 2);
+    assert_int_equal(r.nbr, 4);
+    cont_result_free(&r);
+}
+
 /* The progression of the period-1 orbit of Table 2 PS2 at nu (floquet_solve at tol 1e-12). */
 static double ps2_progression(double nu, double y[4])
 {
@@ -565,6 +610,7 @@ int main(void)
         cmocka_unit_test(period_doubling_where_period_doubles),
         cmocka_unit_test(same_either_way),
         cmocka_unit_test(pitchfork_and_mirror),
+        cmocka_unit_test(pitchfork_children_symmetric),
         cmocka_unit_test(specials_whatever_the_range),
         cmocka_unit_test(liftoff_where_the_orbit_ends),
     };

@@ -16,31 +16,41 @@
 #include "cont_cli.h"
 #include "status.h"
 
-/* How each kind of special point is marked. */
+/* How each kind of special point is marked, by kind (enum cont_kind), and its name in the
+ * legend: every kind a shape and fill of its own (greyscale), the kinds a figure usually shows
+ * together (the optimum, the pitchfork and the changes of the motion's stick and slip) in
+ * colours of their own too. */
 static const struct {
-    int kind;
     int marker, open;
     unsigned color;
-} marks[] = {
-    {CONT_FOLD, PLOT_MARK_TRIANGLE, 0, PLOT_VERMILION},
-    {CONT_PITCHFORK, PLOT_MARK_DIAMOND, 0, PLOT_BLUE},
-    {CONT_BRANCH_POINT, PLOT_MARK_DIAMOND, 1, PLOT_BLUE},
-    {CONT_PD, PLOT_MARK_SQUARE, 0, PLOT_GREEN},
-    {CONT_TORUS, PLOT_MARK_CIRCLE, 0, PLOT_PURPLE},
-    {CONT_STICK, PLOT_MARK_CIRCLE, 1, PLOT_ORANGE},
-    {CONT_GRAZE_BAND, PLOT_MARK_TRIANGLE, 1, PLOT_ORANGE},
-    {CONT_REVERSAL, PLOT_MARK_SQUARE, 1, PLOT_ORANGE},
-    {CONT_SEQUENCE, PLOT_MARK_CROSS, 0, PLOT_ORANGE},
-    {CONT_OPTIMUM, PLOT_MARK_CIRCLE, 0, PLOT_BLACK},
-    {CONT_LIFTOFF, PLOT_MARK_CROSS, 0, PLOT_VERMILION},
-    {CONT_DELTA, PLOT_MARK_CROSS, 0, PLOT_PURPLE},
+    const char *label;
+} marks[CONT_NKINDS] = {
+    [CONT_FOLD] = {PLOT_MARK_TRIANGLE, 0, PLOT_VERMILION, "fold"},
+    [CONT_PD] = {PLOT_MARK_SQUARE, 0, PLOT_GREEN, "period doubling"},
+    [CONT_TORUS] = {PLOT_MARK_DIAMOND, 1, PLOT_PURPLE, "torus bifurcation"},
+    [CONT_PITCHFORK] = {PLOT_MARK_DIAMOND, 0, PLOT_BLUE, "pitchfork"},
+    [CONT_BRANCH_POINT] = {PLOT_MARK_TRIANGLE_DOWN, 1, PLOT_BLUE, "branch point"},
+    [CONT_STICK] = {PLOT_MARK_CIRCLE, 1, PLOT_VERMILION, "stick onset"},
+    [CONT_GRAZE_BAND] = {PLOT_MARK_TRIANGLE_DOWN, 0, PLOT_ORANGE, "stuck interval splits"},
+    [CONT_REVERSAL] = {PLOT_MARK_SQUARE, 1, PLOT_GREEN, "X′ touches 0 in a slide"},
+    [CONT_SEQUENCE] = {PLOT_MARK_PLUS, 0, PLOT_VERMILION, "other stick-slip change"},
+    [CONT_OPTIMUM] = {PLOT_MARK_CIRCLE, 0, PLOT_BLACK, "extremum of progression"},
+    [CONT_LIFTOFF] = {PLOT_MARK_CROSS, 0, PLOT_BLACK, "lift-off: branch ends"},
+    [CONT_DELTA] = {PLOT_MARK_TRIANGLE, 1, PLOT_PURPLE, "Δ = 0: branch ends"},
 };
-enum { NMARKS = sizeof marks / sizeof marks[0] };
+/* The order of the legend: the bifurcations, the changes of stick and slip, the rest. */
+static const int mark_order[CONT_NKINDS] = {
+    CONT_FOLD,       CONT_PITCHFORK, CONT_BRANCH_POINT, CONT_PD,      CONT_TORUS,   CONT_STICK,
+    CONT_GRAZE_BAND, CONT_REVERSAL,  CONT_SEQUENCE,     CONT_OPTIMUM, CONT_LIFTOFF, CONT_DELTA};
+/* Legend labels up to this many bytes keep three columns of entries at a page's width. */
+#define LABEL_MAX 32
 
-/* The colour of a branch: the first one's black, mirror images purple, longer periods green,
- * then orange. */
+/* The colour of a branch: self-symmetric orbits blue, mirror images purple, the first one's
+ * period black, twice it green, longer ones orange. */
 static unsigned branch_color(const cont_result *res, const cont_branch *b)
 {
+    if (b->symmetric)
+        return PLOT_BLUE;
     if (b->mirror_of >= 0)
         return PLOT_PURPLE;
     int K0 = res->nbr ? res->br[0].period : 1;
@@ -113,7 +123,7 @@ static int sweep_dots(plot_panel *pp, const sweep_result *res, int dir, int what
             }
         }
     }
-    plot_style s = plot_style_points(dir > 0 ? PLOT_SKY : PLOT_ORANGE, dir > 0 ? 6.5 : 4.5, 0.6);
+    plot_style s = plot_style_points(dir > 0 ? PLOT_SKY : PLOT_GREY, dir > 0 ? 6.5 : 4.5, 0.6);
     s.marker = dir > 0 ? PLOT_MARK_CIRCLE : PLOT_MARK_SQUARE;
     plot_points(pp, x, y, m, &s, lab);
     free(x);
@@ -122,17 +132,18 @@ static int sweep_dots(plot_panel *pp, const sweep_result *res, int dir, int what
 }
 
 /* The special points of every branch on both panels, one legend entry per kind (with where,
- * when there are at most two). */
+ * when the branches not mirrored have one). */
 static void special_marks(plot_panel *a, plot_panel *b, const cont_result *res, int param)
 {
-    for (int k = 0; k < NMARKS; k++) {
+    for (int o = 0; o < CONT_NKINDS; o++) {
+        int k = mark_order[o];
         double xs[64], ya[64], yb[64], where[2];
         size_t n = 0, nw = 0;
         for (size_t bi = 0; bi < res->nbr; bi++) {
             const cont_branch *br = &res->br[bi];
             for (size_t i = 0; i < br->nsp && n < 64; i++) {
                 const cont_special *s = &br->sp[i];
-                if (s->kind != marks[k].kind || s->point < 0 || (size_t)s->point >= br->npts)
+                if (s->kind != k || s->point < 0 || (size_t)s->point >= br->npts)
                     continue;
                 const cont_point *p = &br->pts[s->point];
                 xs[n] = s->param;
@@ -147,14 +158,12 @@ static void special_marks(plot_panel *a, plot_panel *b, const cont_result *res, 
         if (!n)
             continue;
         char lab[160];
-        int len = snprintf(lab, sizeof lab, "%s", cont_kind_name(marks[k].kind));
-        if (nw <= 2) {
-            len += snprintf(lab + len, sizeof lab - (size_t)len,
-                            " at %s =", params_info((size_t)param)->symbol);
-            for (size_t i = 0; i < nw && len > 0 && (size_t)len < sizeof lab; i++)
-                len += snprintf(lab + len, sizeof lab - (size_t)len, "%s %.6g", i ? "," : "",
-                                where[i]);
-        }
+        snprintf(lab, sizeof lab, "%s", marks[k].label);
+        char at[160];
+        snprintf(at, sizeof at, "%s at %s = %.4g", marks[k].label,
+                 params_info((size_t)param)->symbol, where[0]);
+        if (nw == 1 && strlen(at) <= LABEL_MAX)
+            snprintf(lab, sizeof lab, "%s", at);
         plot_style s = plot_style_points(marks[k].color, 8, 1.0);
         s.marker = marks[k].marker;
         s.open = marks[k].open;
@@ -213,41 +222,48 @@ int fig_continuation(fig_request *q, fig_result *out)
     double lo = fmin(q->r.sw.from, q->r.sw.to), hi = fmax(q->r.sw.from, q->r.sw.to);
     int logx =
         q->xscale == FIG_XSCALE_LOG || (q->xscale == FIG_XSCALE_AUTO && lo > 0 && hi >= 50 * lo);
-    const char *sym = params_info((size_t)q->r.sw.param)->symbol;
     char lab1[96], lab2[96];
     const char *how =
-        q->given && q->given->follow_how ? q->given->follow_how : "following the attractor";
-    snprintf(lab1, sizeof lab1, "sweep %s, increasing %s", how, sym);
-    snprintf(lab2, sizeof lab2, "sweep %s, decreasing %s", how, sym);
+        q->given && q->given->follow_how ? q->given->follow_how : "from previous state";
+    snprintf(lab1, sizeof lab1, "sweep up %s", how);
+    snprintf(lab2, sizeof lab2, "sweep down %s", how);
     int bad = 0;
     for (int w = 0; w < 2; w++) {
         bad |= sweep_dots(w ? b : a, fol, 1, w, w ? NULL : lab1);
         bad |= sweep_dots(w ? b : a, fol, -1, w, w ? NULL : lab2);
     }
-    int said_mirror = 0, said_long = 0, unstable = 0;
+    /* one legend entry per kind of branch (its colour), solid; one for the dashes */
+    unsigned said[8];
+    int nsaid = 0, unstable = 0;
     for (size_t k = 0; k < res->nbr; k++)
         for (size_t i = 0; i + 1 < res->br[k].npts; i++)
             unstable |= !(res->br[k].pts[i].stable && res->br[k].pts[i + 1].stable);
     for (size_t k = 0; k < res->nbr; k++) {
         const cont_branch *br = &res->br[k];
         unsigned c = branch_color(res, br);
-        const char *ls = NULL, *lu = NULL;
-        char l1[96], l2[96];
-        if (k == 0) {
-            snprintf(l1, sizeof l1, "continuation, period %d: stable", br->period);
-            snprintf(l2, sizeof l2, "continuation, period %d: unstable", br->period);
-            ls = l1;
-            lu = unstable ? l2 : NULL;
-        } else if (br->mirror_of >= 0 && !said_mirror++) {
-            ls = unstable ? "mirror image (dashed: unstable)" : "mirror image";
-        } else if (c != PLOT_BLACK && c != PLOT_PURPLE && !said_long++) {
-            snprintf(l1, sizeof l1, "period-%d branch%s", br->period,
-                     unstable ? " (dashed: unstable)" : "");
+        const char *ls = NULL;
+        char l1[96];
+        int seen = 0;
+        for (int i = 0; i < nsaid; i++)
+            seen |= said[i] == c;
+        if (!seen && nsaid < 8) {
+            said[nsaid++] = c;
+            if (br->symmetric)
+                snprintf(l1, sizeof l1, "self-symmetric, no progression");
+            else if (br->mirror_of >= 0)
+                snprintf(l1, sizeof l1, "its mirror image");
+            else
+                snprintf(l1, sizeof l1, "periodic orbit, period %d", br->period);
             ls = l1;
         }
         for (int j = 0; j < br->period && j < CONT_MAX_PERIOD; j++)
-            bad |= branch_lines(a, br, j, c, j ? NULL : ls, j ? NULL : lu);
+            bad |= branch_lines(a, br, j, c, j ? NULL : ls, NULL);
         bad |= branch_lines(b, br, -1, c, NULL, NULL);
+    }
+    if (unstable) {
+        plot_style d = plot_style_line(PLOT_GREY, 1.3);
+        d.dash = PLOT_DASHED;
+        bad |= plot_line(a, NULL, NULL, 0, &d, "dashed: unstable");
     }
     special_marks(a, b, res, q->r.sw.param);
     if (bad) {
@@ -262,13 +278,14 @@ int fig_continuation(fig_request *q, fig_result *out)
     fig_param_axis(q->r.sw.param, xl, sizeof xl);
     plot_labels(a, xl, "θ at τ = nT (rad)");
     plot_labels(b, xl, "ΔX per period (l)");
-    plot_title(a, "periodic orbits followed by continuation, over the follow sweeps");
+    plot_title(a, "periodic orbits by continuation (lines) and by sweeps (dots)");
     plot_title(b, "average progression along the branches");
     for (int i = 0; i < 2; i++) {
         plot_panel *pp = plot_get_panel(f, i);
         plot_legend(pp, i ? PLOT_LEGEND_NONE : PLOT_LEGEND_BELOW);
-        if (hi > lo)
-            plot_xlim(pp, lo, hi);
+        if (hi > lo) /* a little room at the ends: the end values' dots inside the frame */
+            plot_xlim(pp, logx ? lo * pow(hi / lo, -0.015) : lo - 0.015 * (hi - lo),
+                      logx ? hi * pow(hi / lo, 0.015) : hi + 0.015 * (hi - lo));
         plot_xlog(pp, logx);
     }
     plot_letters(f, 1);

@@ -30,20 +30,48 @@ static int run_track(const fig_request *q, const capsule_params *p, int record_t
     return st;
 }
 
-int fig_time(fig_request *q, fig_result *out)
-{
+/* What the time-series kinds draw of one run: its steady state over the standard window and
+ * the run itself, recorded from tau = 0, as a track. */
+typedef struct steady_run {
+    fig_steady ss;
     steady_summary s;
     trajectory t;
     fig_track k;
-    fig_steady ss;
-    int st = fig_steady_of(q, &q->r.p, &ss, out);
-    if (!st)
-        st = run_track(q, &q->r.p, 1, &s, &t, &k, out);
+} steady_run;
+
+/* The steady state of p and its run; FIG_OK, or a status with nothing left to free. */
+static int steady_run_of(const fig_request *q, const capsule_params *p, int record_transient,
+                         steady_run *r, fig_result *out)
+{
+    int st = fig_steady_of(q, p, &r->ss, out);
+    return st ? st : run_track(q, p, record_transient, &r->s, &r->t, &r->k, out);
+}
+
+static void steady_run_free(steady_run *r)
+{
+    fig_track_free(&r->k);
+    analysis_summary_free(&r->s);
+    traj_free(&r->t);
+}
+
+/* X of a track in cm (x = X l), for the figures whose titles and legends give cm. */
+static void track_x_cm(fig_track *k, const capsule_params *p)
+{
+    for (size_t i = 0; i < k->n; i++)
+        k->y[2][i] *= 100 * p->l;
+}
+
+int fig_time(fig_request *q, fig_result *out)
+{
+    steady_run r;
+    int st = steady_run_of(q, &q->r.p, 1, &r, out);
     if (st)
         return st;
+    track_x_cm(&r.k, &q->r.p);
     plot_figure *f = fig_plot_new(q, 2, 1);
     if (f) {
-        /* the transient in a lighter dashed line, the recorded periods in solid blue */
+        /* the transient in a lighter colour, the recorded periods in blue: solid lines, as
+         * dashes break up on a curve that turns every few tau */
         char l1[64], l2[64];
         snprintf(l1, sizeof l1, "periods %d–%d", q->r.rc.transient + 1,
                  q->r.rc.transient + q->r.rc.periods);
@@ -52,27 +80,24 @@ int fig_time(fig_request *q, fig_result *out)
                              plot_style_line(PLOT_SKY, 1.8),
                              l1,
                              q->r.rc.transient ? l2 : NULL,
-                             s.tau_start,
+                             r.s.tau_start,
                              0.55};
-        ts.transient.dash = PLOT_DASHED;
-        double tend = k.tau[k.n - 1];
+        double tend = r.k.tau[r.k.n - 1];
         for (int i = 0; i < 2; i++) {
             plot_panel *pp = plot_get_panel(f, i);
-            fig_panel_time(pp, &k, i ? 2 : 0, &ts, i ? FIG_LABEL_X : FIG_LABEL_THETA);
+            fig_panel_time(pp, &r.k, i ? 2 : 0, &ts, i ? "x (cm)" : FIG_LABEL_THETA);
             plot_xlim(pp, 0, tend);
             plot_legend(pp, i ? PLOT_LEGEND_AUTO : PLOT_LEGEND_NONE);
         }
-        char title[200], n1[64], n2[64], w[64];
-        snprintf(title, sizeof title, "capsule: steady average %s l = %s (%s)",
-                 fig_num(n1, sizeof n1, ss.avg, 3), fig_cm_text(n2, sizeof n2, &q->r.p, ss.avg),
-                 fig_window_text(w, sizeof w, &ss));
+        char title[200], n2[64], w[64];
+        snprintf(title, sizeof title, "capsule: steady average %s (%s)",
+                 fig_cm_text(n2, sizeof n2, &q->r.p, r.ss.avg),
+                 fig_window_text(w, sizeof w, &r.ss));
         plot_title(plot_get_panel(f, 1), title);
         plot_title(plot_get_panel(f, 0), "driving pendulum");
         fig_set_caption(q, f, -1);
     }
-    fig_track_free(&k);
-    analysis_summary_free(&s);
-    traj_free(&t);
+    steady_run_free(&r);
     return fig_add_plot(out, f);
 }
 
@@ -101,7 +126,8 @@ static void last_periods(plot_panel *b, const fig_request *q, const capsule_para
     }
     plot_style ps = plot_style_points(PLOT_VERMILION, 8, 1.0);
     plot_points(b, px, py, np, &ps, NULL);
-    plot_xlim(b, ta, s->tau_end);
+    double pad = 0.015 * (s->tau_end - ta); /* the samples at the ends inside the frame */
+    plot_xlim(b, ta - pad, s->tau_end + pad);
     char lab[64];
     snprintf(lab, sizeof lab, "last %d periods, period-%d", last, s->period);
     if (!s->period)
@@ -180,29 +206,27 @@ int fig_displacement(fig_request *q, fig_result *out)
     fig_steady ss = {0};
     for (int v = 0; v < q->nvalues; v++) {
         capsule_params p;
-        steady_summary s;
-        trajectory t;
-        fig_track k;
+        steady_run r;
         int st = fig_value_params(q, v, &p, out);
         if (!st)
-            st = fig_steady_of(q, &p, &ss, out);
-        if (!st)
-            st = run_track(q, &p, 1, &s, &t, &k, out);
+            st = steady_run_of(q, &p, 1, &r, out);
         if (st) {
             plot_free(f);
             return st;
         }
+        ss = r.ss;
+        track_x_cm(&r.k, &p);
         char lab[128], vl[64], n1[64];
         fig_value_label(q, v, vl, sizeof vl);
         snprintf(lab, sizeof lab, "%s: %s", vl, fig_cm_text(n1, sizeof n1, &p, ss.avg));
+        /* solid lines told apart by colour and by their markers (about 12 along each) */
         plot_style ls = plot_style_series(v);
-        plot_line(pp, k.tau, k.y[2], k.n, &ls, lab);
-        tmax = fmax(tmax, k.tau[k.n - 1]);
-        fig_track_free(&k);
-        analysis_summary_free(&s);
-        traj_free(&t);
+        ls.dash = PLOT_SOLID;
+        plot_line(pp, r.k.tau, r.k.y[2], r.k.n, &ls, lab);
+        tmax = fmax(tmax, r.k.tau[r.k.n - 1]);
+        steady_run_free(&r);
     }
-    plot_labels(pp, FIG_LABEL_TAU, FIG_LABEL_X);
+    plot_labels(pp, FIG_LABEL_TAU, "x (cm)");
     plot_xlim(pp, 0, tmax);
     plot_legend(pp, PLOT_LEGEND_AUTO);
     char title[128], w[64];
@@ -230,7 +254,7 @@ static void stickslip_panels(plot_figure *f, const fig_request *q, const fig_tra
         fig_panel_stick_bands(up, k, t0, t0, t0 + ncyc[c] * T, 0.55);
         fig_panel_stick_bands(dn, k, t0, t0, t0 + ncyc[c] * T, 0.55);
         plot_style ls = plot_style_line(PLOT_BLUE, 2.4);
-        plot_line(up, x, y, n, &ls, "X − X_{0}");
+        plot_line(up, x, y, n, &ls, "x − x_{0}");
         plot_style ms = plot_style_line(PLOT_GREEN, 2.2);
         plot_line(dn, x, m, n, &ms, "Eq. 36 margin");
         plot_style z = plot_style_line(PLOT_BLACK, 1.3);
@@ -238,13 +262,13 @@ static void stickslip_panels(plot_figure *f, const fig_request *q, const fig_tra
         plot_hline(dn, 0, &z, NULL);
         plot_xlim(up, 0, ncyc[c] * T);
         plot_xlim(dn, 0, ncyc[c] * T);
-        plot_labels(up, "τ − τ_{0}", "X − X_{0} (units of l)");
+        plot_labels(up, "τ − τ_{0}", "x − x_{0} (cm)");
         plot_labels(dn, "τ − τ_{0}", "Eq. 36 margin (units of m g)");
         char tt[160], n1[64], n2[64];
         const char *from = q->r.rc.transient ? "cycle" : "cycle from rest";
         if (c == 0)
             snprintf(tt, sizeof tt, "first %s (transient): %s cm", from,
-                     fig_num(n1, sizeof n1, (n ? y[n - 1] : 0) * p->l * 100, 3));
+                     fig_num(n1, sizeof n1, n ? y[n - 1] : 0, 3));
         else {
             fig_cm_text(n2, sizeof n2, p, ss->avg);
             char *per = strstr(n2, " per period");
@@ -267,33 +291,28 @@ static void stickslip_panels(plot_figure *f, const fig_request *q, const fig_tra
 int fig_stickslip(fig_request *q, fig_result *out)
 {
     const capsule_params *p = &q->r.p;
-    steady_summary s;
-    trajectory t;
-    fig_track k;
-    fig_steady ss;
-    int st = fig_steady_of(q, p, &ss, out);
-    if (!st)
-        st = run_track(q, p, 0, &s, &t, &k, out);
+    steady_run r;
+    int st = steady_run_of(q, p, 0, &r, out);
     if (st)
         return st;
     plot_figure *f = fig_plot_new(q, 2, 2);
-    size_t n = t.n;
+    size_t n = r.t.n;
     double *x = malloc((n ? n : 1) * sizeof *x), *y = malloc((n ? n : 1) * sizeof *y),
            *m = malloc((n ? n : 1) * sizeof *m);
     if (f && x && y && m) {
         for (size_t i = 0; i < n; i++) {
-            x[i] = t.s[i].tau - s.tau_start;
-            y[i] = t.s[i].y[2] - s.X_start;
-            m[i] = analytic_eq36_margin(p, t.s[i].y, t.s[i].thdd);
+            x[i] = r.t.s[i].tau - r.s.tau_start;
+            y[i] = (r.t.s[i].y[2] - r.s.X_start) * 100 * p->l;
+            m[i] = analytic_eq36_margin(p, r.t.s[i].y, r.t.s[i].thdd);
         }
-        stickslip_panels(f, q, &k, &s, &ss, x, y, m);
+        stickslip_panels(f, q, &r.k, &r.s, &r.ss, x, y, m);
         char cap[512], cap2[700], w[64];
         fig_caption(&q->r.p, &q->r.rc, -1, -1, cap, sizeof cap);
         char per[32] = "no period found";
-        if (ss.period)
-            snprintf(per, sizeof per, "period %d", ss.period);
+        if (r.ss.period)
+            snprintf(per, sizeof per, "period %d", r.ss.period);
         snprintf(cap2, sizeof cap2, "%s; steady drift over %s (%s, stuck %.0f%%)", cap,
-                 fig_window_text(w, sizeof w, &ss), per, 100 * ss.stick);
+                 fig_window_text(w, sizeof w, &r.ss), per, 100 * r.ss.stick);
         plot_caption(f, cap2);
     } else {
         plot_free(f);
@@ -302,8 +321,6 @@ int fig_stickslip(fig_request *q, fig_result *out)
     free(x);
     free(y);
     free(m);
-    fig_track_free(&k);
-    analysis_summary_free(&s);
-    traj_free(&t);
+    steady_run_free(&r);
     return fig_add_plot(out, f);
 }
