@@ -340,6 +340,37 @@ static void test_print_sizes(void **state)
     cairo_surface_destroy(s);
 }
 
+/* The lyapunov kinds are print figures like the others: a page (17.5 cm = 496.06 pt) wide in
+ * PDF and SVG, not 2067 pt (the pixels of a screen figure, 73 cm). */
+static void test_lyapunov_print_sizes(void **state)
+{
+    (void)state;
+    const char *kinds[][12] = {
+        {"figure", "lyapunov", "--param", "rho", "--from", "0.5", "--to", "0.9", "--steps", "3",
+         NULL},
+        {"figure", "lyapunov-map", "--x", "rho:0.5:0.9:2", "--y", "nu:0.5:1:2", NULL}};
+    for (size_t k = 0; k < 2; k++)
+        for (int svg = 0; svg < 2; svg++) {
+            char p[512];
+            out(p, sizeof p, svg ? "ly.svg" : "ly.pdf");
+            const char *args[24];
+            int n = 0;
+            for (; kinds[k][n]; n++)
+                args[n] = kinds[k][n];
+            const char *rest[] = {"--transient", "5", "--periods", "5", "-o", p, NULL};
+            for (int i = 0; rest[i]; i++)
+                args[n++] = rest[i];
+            args[n] = NULL;
+            assert_int_equal(run(args), 0);
+            long len;
+            unsigned char *b = read_file(p, &len);
+            /* the SVG's width, then its white background's */
+            assert_true(count_bytes(b, len, svg ? "width=\"496.06" : "/MediaBox [ 0 0 496.06") ==
+                        (svg ? 2 : 1));
+            free(b);
+        }
+}
+
 /* 510 values x 100 Poincare points: merged into a few paths, not 51,000 circles. */
 static void test_dense_svg(void **state)
 {
@@ -560,6 +591,7 @@ int main(void)
         cmocka_unit_test(test_bad_requests),
         cmocka_unit_test(test_stuck_intervals),
         cmocka_unit_test(test_print_sizes),
+        cmocka_unit_test(test_lyapunov_print_sizes),
         cmocka_unit_test(test_dense_svg),
         cmocka_unit_test(test_legends_clear),
         cmocka_unit_test(test_spec_command),

@@ -3,7 +3,7 @@
  * (core/stability.c): `lyapunov`, the largest Lyapunov exponent against a swept parameter, with
  * ln(max |multiplier|) / (K T) of the periodic orbits on top (the two agree where the motion is
  * periodic) and the largest |multiplier| under it, the lines broken where the attractor changes;
- * `lyapunov-map`, the largest exponent over a grid of two parameters, a dot per run in four
+ * `lyapunov-map`, the largest exponent over a grid of two parameters, a cell per run in four
  * classes, chaotic (lambda > 0) in vermilion, so that chaotic windows stand out. Both are of the
  * reduced state (theta, theta', X').
  */
@@ -30,7 +30,7 @@ int fig_lyapunov(fig_request *q, fig_result *out)
     }
     out->have_sweep = 1;
     const sweep_result *res = &out->sweep;
-    plot_figure *f = plot_new(q->w, q->h, 2, 1);
+    plot_figure *f = fig_plot_new(q, 2, 1);
     if (!f)
         return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
     plot_panel *a = plot_get_panel(f, 0), *b = plot_get_panel(f, 1);
@@ -125,9 +125,10 @@ int fig_lyapunov(fig_request *q, fig_result *out)
     plot_title(a, "largest Lyapunov exponent of the reduced state (θ, θ′, X′)");
     plot_title(b, "largest Floquet multiplier of the periodic orbit (none: no period found)");
     double lo = fmin(q->r.sw.from, q->r.sw.to), hi = fmax(q->r.sw.from, q->r.sw.to);
-    if (hi > lo) {
-        plot_xlim(a, lo, hi);
-        plot_xlim(b, lo, hi);
+    if (hi > lo) { /* a little room at the ends: the end values' circles inside the frame */
+        double pad = 0.015 * (hi - lo);
+        plot_xlim(a, lo - pad, hi + pad);
+        plot_xlim(b, lo - pad, hi + pad);
     }
     plot_letters(f, 1);
     fig_set_caption(q, f, q->r.sw.param);
@@ -168,7 +169,7 @@ int fig_lyapunov_map(fig_request *q, fig_result *out)
         return st;
     size_t n = (size_t)mr.nx * (size_t)mr.ny;
     double *px = malloc(n * sizeof *px), *py = malloc(n * sizeof *py);
-    plot_figure *f = plot_new(q->w, q->h, 1, 1);
+    plot_figure *f = fig_plot_new(q, 1, 1);
     if (!px || !py || !f) {
         free(px);
         free(py);
