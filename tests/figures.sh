@@ -29,6 +29,14 @@ cmp -s "$d/w.png" "$d/w08.png" && fail "well ignored --set rho=0.8"
 cmp -s "$d/p.png" "$d/p03.png" && fail "portrait ignored --set rho=0.3"
 "$C" figure well --set nu=3 --size 400x300 -o "$d/wnu.png" 2>"$d/err" || fail "well --set nu"
 grep -q "rho only" "$d/err" || fail "well --set nu=3 said nothing about nu"
+# stickslip without --preset starts from table2-ps3, where the capsule sticks (Table 1 PS1,
+# the program's default, never does): its note gives the steady stuck share
+"$C" figure stickslip --size 600x400 -o "$d/ss.png" 2>"$d/err" || fail "figure stickslip"
+awk '/stuck/ { for (i = 1; i <= NF; i++) if ($i == "stuck") s = $(i + 1) + 0 }
+    END { exit !(s > 20 && s < 80) }' "$d/err" || fail "stickslip's default does not stick: $(cat "$d/err")"
+"$C" figure stickslip --preset table1-ps1 --size 600x400 -o "$d/ss1.png" 2>"$d/err" ||
+    fail "figure stickslip --preset table1-ps1"
+grep -q "stuck 0.0%" "$d/err" || fail "table1-ps1 sticks after all: $(cat "$d/err")"
 "$C" figure mechanism --help | grep -q -- "--frames N" || fail "mechanism --help lacks --frames"
 "$C" figure well --help | grep -q -- "--frames" && fail "well --help lists --frames"
 

@@ -128,6 +128,9 @@ typedef struct fig_kind {
     /* the kind's own options (an opt.h table into the command's arguments), or NULL */
     const opt_spec *options;
     const char *help;
+    /* the preset the kind starts from when --preset is not given (NULL: the program's
+     * defaults, Table 1 PS1) */
+    const char *preset;
 } fig_kind;
 
 /* The kinds, in the order of capsule figure --help; a kind by name, or NULL. */

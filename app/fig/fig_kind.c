@@ -255,61 +255,75 @@ static const opt_spec mechanism_specs[] = {
 /* Sizes in cm: a journal column is 8.5 cm wide, a page 17.5 cm. */
 static const fig_kind kinds[] = {
     {"time", fig_time, 0, 20, 10, FIG_PAGE_CM, 10, NULL, 0, 0, NULL,
-     "time histories of theta and X (Fig. 2a, c)"},
+     "time histories of theta and X (Fig. 2a, c)", NULL},
     {"phase", fig_phase, FIG_VALUES, 100, 10, FIG_PAGE_CM, 7.5, fig_phase_size, 0, 0, NULL,
-     "phase portraits with Poincare points (Fig. 2b, d); with --values: Figs. 4, 9"},
+     "phase portraits with Poincare points (Fig. 2b, d); with --values: Figs. 4, 9", NULL},
     {"displacement", fig_displacement, FIG_VALUES, 0, 40, FIG_COLUMN_CM, 7.5, NULL, 0, 0, NULL,
      "X against time for --param NAME --values a,b,c (Figs. 6, 7, 11; default\n"
-     "rho = 0.9, 1.5, 5 as in Fig. 6)"},
+     "rho = 0.9, 1.5, 5 as in Fig. 6)",
+     NULL},
     {"well", fig_well, FIG_RHO_VALUES, 0, 1, FIG_COLUMN_CM, 9, NULL, 0, 0, NULL,
-     "potential U(theta) for rho > 1, = 1, < 1 (Fig. 12), or the rho of --set"},
+     "potential U(theta) for rho > 1, = 1, < 1 (Fig. 12), or the rho of --set", NULL},
     {"portrait", fig_portrait, FIG_RHO_VALUES, 0, 1, FIG_PAGE_CM, 6.5, NULL, 0, 0, NULL,
-     "phase portraits of the stuck pendulum (Fig. 13), or the rho of --set"},
+     "phase portraits of the stuck pendulum (Fig. 13), or the rho of --set", NULL},
     {"bifurcation", fig_bifurcation, FIG_SWEEP, 100, 100, FIG_PAGE_CM, 12, NULL, 0, 0,
      bifurcation_specs,
      "Poincare theta and average progression against a swept parameter (Figs. 3, 8;\n"
-     "default: the preset's [sweep], else rho 0.05..1.5 as in Fig. 3)"},
+     "default: the preset's [sweep], else rho 0.05..1.5 as in Fig. 3)",
+     NULL},
     {"stickslip", fig_stickslip, 0, 0, 10, FIG_PAGE_CM, 12, NULL, 0, 0, NULL,
-     "first and ten cycles with stick intervals and the Eq. 36 margin (Fig. 14)"},
+     "first and ten cycles with stick intervals and the Eq. 36 margin (Fig. 14;\n"
+     "default --preset table2-ps3, stuck about half the time; table1-ps1 never sticks)",
+     "table2-ps3"},
     {"response", fig_response, FIG_SWEEP, 100, 50, FIG_PAGE_CM, 9, NULL, 0, 0, data_specs,
      "harmonic-balance amplitude against omega or rho, with simulated amplitudes\n"
-     "(default: omega 0.2..3 up and down, following the attractor)"},
+     "(default: omega 0.2..3 up and down, following the attractor)",
+     NULL},
     {"lyapunov", fig_lyapunov, FIG_SWEEP, 100, 100, FIG_PAGE_CM, 9, NULL, 0, 0, data_specs,
      "largest Lyapunov exponent and Floquet multiplier against a swept parameter,\n"
-     "chaotic values (exponent > 0) shaded"},
+     "chaotic values (exponent > 0) shaded",
+     NULL},
     {"lyapunov-map", fig_lyapunov_map, FIG_GRID, 100, 100, FIG_PAGE_CM, 11, NULL, 0, 0, grid_specs,
      "largest Lyapunov exponent over --x NAME:FROM:TO:N and --y NAME:FROM:TO:N,\n"
-     "chaotic points in vermilion"},
+     "chaotic points in vermilion",
+     NULL},
     {"basins", fig_basins, FIG_GRID, 100, 100, FIG_PAGE_CM, 13, NULL, 0, 0, grid_specs,
      "the attractor each start reaches over --x NAME:FROM:TO:N and --y NAME:FROM:TO:N\n"
-     "(initial-state values or parameters; default theta0 -pi..pi x dtheta0 -3..3, 41 x 41)"},
+     "(initial-state values or parameters; default theta0 -pi..pi x dtheta0 -3..3, 41 x 41)",
+     NULL},
     {"pareto", fig_pareto, FIG_GRID, 100, 100, FIG_PAGE_CM, 14, NULL, 0, 0, grid_specs,
      "average speed against cost of transport of every design (stable periodic\n"
      "forward motion) of a map over --x and --y, coloured by attractor, the Pareto\n"
      "front and the fastest and cheapest designs marked (default: rho 0.05..1.5 x\n"
-     "nu 0.01..5.1, 21 x 21)"},
+     "nu 0.01..5.1, 21 x 21)",
+     NULL},
     {"energy", fig_energy, FIG_SWEEP, 100, 100, FIG_PAGE_CM, 13, NULL, 0, 0, energy_specs,
      "average input power (W) and cost of transport against a swept parameter,\n"
      "coloured by attractor; motions that do not travel left out of the cost panel\n"
-     "(default: the preset's [sweep], else nu 0.01..5.1)"},
+     "(default: the preset's [sweep], else nu 0.01..5.1)",
+     NULL},
     {"continuation", fig_continuation, FIG_SWEEP, 100, 100, FIG_PAGE_CM, 14, NULL, 0, 0,
      continuation_specs,
      "the branches of capsule continue over the sweeps following the attractor up\n"
      "and down: theta at tau = nT and the progression, stable solid, unstable dashed,\n"
-     "special points marked (continue --param NAME from --from to --to)"},
+     "special points marked (continue --param NAME from --from to --to)",
+     NULL},
     {"curves", fig_curves, FIG_GRID, 100, 100, FIG_PAGE_CM, 24, NULL, 0, 0, curves_specs,
      "the curves of capsule continue --param2 over the map of --x and --y: its regions\n"
-     "and largest Lyapunov exponent, codimension-two points marked"},
+     "and largest Lyapunov exponent, codimension-two points marked",
+     NULL},
     {"phase3d", fig_phase3d, FIG_VALUES | FIG_3D, 30, 20, FIG_PAGE_CM, 9, fig_phase3d_size, -40, 22,
-     phase3d_specs,
-     "X' against X (less the steady drift) and tau, transient lighter (Figs. 5, 10)"},
+     phase3d_specs, "X' against X (less the steady drift) and tau, transient lighter (Figs. 5, 10)",
+     NULL},
     {"surface", fig_surface, FIG_GRID | FIG_3D, 100, 100, FIG_PAGE_CM, 11, NULL, -40, 22,
      grid_specs,
      "average progression over --x NAME:FROM:TO:N and --y NAME:FROM:TO:N, shaded 3D\n"
-     "(default: rho 0.3..1.5 and nu 0.2..3, 13 x 13)"},
+     "(default: rho 0.3..1.5 and nu 0.2..3, 13 x 13)",
+     NULL},
     {"mechanism", fig_mechanism, FIG_3D, 20, 1, FIG_COLUMN_CM, 6.5, NULL, -25, 14, mechanism_specs,
      "the capsule, pendulum, spring and ground at --tau T (default: the end of the\n"
-     "run), or --frames N images over the run's last period"},
+     "run), or --frames N images over the run's last period",
+     NULL},
 };
 
 enum { NKINDS = sizeof kinds / sizeof kinds[0] };
@@ -436,6 +450,11 @@ static int figure_check(void *args)
     const fig_kind *k = a->kind;
     if (a->apply && a->apply(a) != 0)
         return -1;
+    char err[512];
+    if (k->preset && !a->q.r.have_preset && cli_run_preset(&a->q.r, k->preset, err, sizeof err)) {
+        cli_error("figure %s: its preset %s: %s", k->name, k->preset, err);
+        return -1;
+    }
     if (a->q.nvalues && !a->q.r.have_sweep_param && !(k->needs & FIG_RHO_VALUES)) {
         cli_error("figure %s: --values needs --param NAME", k->name);
         return -1;

@@ -314,6 +314,8 @@ int fig_stickslip(fig_request *q, fig_result *out)
         snprintf(cap2, sizeof cap2, "%s; steady drift over %s (%s, stuck %.0f%%)", cap,
                  fig_window_text(w, sizeof w, &r.ss), per, 100 * r.ss.stick);
         plot_caption(f, cap2);
+        snprintf(out->note, sizeof out->note, "figure %s: stuck %.1f%% of %s (%s)", q->kind,
+                 100 * r.ss.stick, w, per);
     } else {
         plot_free(f);
         f = NULL;
