@@ -118,10 +118,11 @@ int fig_response(fig_request *q, fig_result *out)
     double Atop = fmax(0.5, 1.3 * amax_sim);
     /* the wells exist where rho < 1: for the omega sweep at this rho, for the rho sweep below 1 */
     int wells = isom ? p->rho < 1 : lo < 1, any_unstable = 0, *unstable = &any_unstable,
-        any_cross = 0;
+        any_cross = 0, any_filled = 0;
     /* the well's family first (where there are wells), then the one about theta = 0 */
     static const int fams[2] = {ANALYTIC_HB_WELL, ANALYTIC_HB_ZERO};
-    static const char *lab[2] = {"HB in one well", "HB about θ = 0, across the wells"};
+    static const char *lab[2] = {"harmonic balance in one well",
+                                 "harmonic balance about θ = 0, across the wells"};
     for (int k = wells ? 0 : 1; k < 2; k++) {
         int fam = fams[k];
         hb_curve c;
@@ -138,8 +139,7 @@ int fig_response(fig_request *q, fig_result *out)
             any_s |= !isnan(c.ys[i]);
             *unstable |= !isnan(c.yu[i]);
         }
-        plot_line(pp, c.x, c.ys, c.n, &stb,
-                  any_s ? (wells ? lab[k] : "harmonic balance (HB)") : NULL);
+        plot_line(pp, c.x, c.ys, c.n, &stb, any_s ? (wells ? lab[k] : "harmonic balance") : NULL);
         plot_line(pp, c.x, c.yu, c.n, &uns, NULL);
         hb_curve_free(&c);
     }
@@ -173,6 +173,7 @@ int fig_response(fig_request *q, fig_result *out)
                     ps.marker = PLOT_MARK_TRIANGLE;
                 ps.open = cross;
                 any_cross |= cross;
+                any_filled |= !cross;
                 char l[96];
                 snprintf(l, sizeof l, "model, %s %s", dir > 0 ? "increasing" : "decreasing",
                          params_info((size_t)q->r.sw.param)->symbol);
@@ -181,25 +182,35 @@ int fig_response(fig_request *q, fig_result *out)
             free(sx);
             free(sy);
         }
+    if (any_cross && any_filled) /* what open and filled say, as legend entries alone */
+        for (int open = 1; open >= 0; open--) {
+            plot_style e = plot_style_points(0x555555, 8, 1.0);
+            e.open = open;
+            plot_points(pp, NULL, NULL, 0, &e,
+                        open ? "open: the motion crosses θ = 0" : "filled: it does not");
+        }
     char xl[96];
     fig_param_axis(q->r.sw.param, xl, sizeof xl);
     plot_labels(pp, xl, "amplitude of θ (rad)");
-    plot_xlim(pp, lo, hi);
+    double pad = 0.015 * (hi - lo); /* the end values' markers inside the frame */
+    plot_xlim(pp, lo - pad, hi + pad);
     plot_ylim(pp, 0, Atop);
     plot_legend(pp, PLOT_LEGEND_AUTO);
-    plot_title(pp, "cubic stuck pendulum against the model");
+    plot_title(pp, "the pendulum with the capsule held still (sin θ to third order) against the "
+                   "full model");
     plot_letters(f, 0);
     char cap[512], cap2[900];
     fig_caption(&q->r.p, &q->r.rc, q->r.sw.param, -1, cap, sizeof cap);
-    snprintf(cap2, sizeof cap2,
-             "%s; HB of θ″ + (ρ−1)θ + θ^{3}/6 + νθ′ = h cos ωτ%s%s; model: (θ_{max} − "
-             "θ_{min})/2%s",
-             cap,
-             wells ? " with θ = c + A cos(ωτ + φ), c^{2} = 6(1 − ρ) − 3A^{2}/2 in one well, c = 0 "
-                     "across both"
-                   : "",
-             any_unstable ? " (dashed: unstable)" : "",
-             any_cross ? ", open markers where the motion crosses θ = 0" : "");
+    snprintf(
+        cap2, sizeof cap2,
+        "%s; harmonic balance of θ″ + (ρ−1)θ + θ^{3}/6 + νθ′ = h cos ωτ%s%s; model: (θ_{max} − "
+        "θ_{min})/2%s",
+        cap,
+        wells ? " with θ = c + A cos(ωτ + φ) in one well (c^{2} = 6(1 − ρ) − 3A^{2}/2), c = 0 "
+                "across both"
+              : "",
+        any_unstable ? " (dashed: unstable)" : "",
+        any_cross ? ", open markers where the motion crosses θ = 0" : "");
     plot_caption(f, cap2);
     return fig_add_plot(out, f);
 }
