@@ -13,7 +13,6 @@
 #include <cairo-svg.h>
 #include <errno.h>
 #include <math.h>
-#include <stdio.h>
 #include <string.h>
 
 #include "fileio.h"
@@ -210,108 +209,232 @@ void fig3d_text_rot(cairo_t *cr, const char *s, double size, double x, double y,
     cairo_restore(cr);
 }
 
-/* Cairo part: ticks, tick labels and titles. fs: tick label size; ts: title size. */
+/* Where tick i of axis k meets the screen, on the edge through at. */
+static void tick_screen(const gl3d_scene *sc, const axes3d *a, int k, const double at[3], int i,
+                        double *sx, double *sy)
+{
+    double dd[3] = {a->lo[0], a->lo[1], a->lo[2]}, w[3];
+    dd[k] = a->t[k][i];
+    fig3d_world(a, dd, w);
+    w[(k + 1) % 3] = at[(k + 1) % 3];
+    w[(k + 2) % 3] = at[(k + 2) % 3];
+    gl3d_project(sc, w, sx, sy, NULL);
+}
+
+/* The edge an axis is labelled on, as seen on the screen. */
+typedef struct axis_edge {
+    double at[3];          /* a point of the edge (the other two coordinates) */
+    double s0[2], s1[2];   /* its ends on the screen */
+    double d[2], o[2];     /* along it, and outward (away from the box) */
+    int ok, m, r, nlabels; /* labelled every m-th step from index r (label_stride), how many */
+    plot_tickfmt fmt;
+} axis_edge;
+
+/* Is tick i of axis k one of those labelled: on step index r modulo m? */
+static int labelled(const axes3d *a, int k, int i, int m, int r)
+{
+    long long j = llround(a->t[k][i] / a->step[k]) - r;
+    return (j % m + m) % m == 0;
+}
+
+/* Do the labels of axis k on every m-th tick from step index r (in format fmt) stay apart on
+ * the edge through at? Two boxes about as far apart as their ticks: apart in x or in y. */
+static int labels_fit(cairo_t *cr, const gl3d_scene *sc, const axes3d *a, int k, const double at[3],
+                      int m, int r, double fs, const plot_tickfmt *fmt)
+{
+    double px = NAN, py = NAN, pw = 0, gap = 0.15 * fs, th = 0.72 * fs;
+    for (int i = 0; i < a->nt[k]; i++) {
+        if (!labelled(a, k, i, m, r))
+            continue;
+        char lab[64];
+        double sx, sy;
+        plot_tickfmt_text(fmt, a->t[k][i], lab, sizeof lab);
+        tick_screen(sc, a, k, at, i, &sx, &sy);
+        double w = plot_text_width(cr, lab, fs);
+        if (isfinite(px) && fabs(sx - px) < 0.5 * (w + pw) + gap && fabs(sy - py) < th + gap)
+            return 0;
+        px = sx;
+        py = sy;
+        pw = w;
+    }
+    return 1;
+}
+
+/* Which ticks of axis k get a label: every m-th from step index r, for the least m whose labels
+ * (two at least) do not overlap on the edge through at, a nice step apart where one fits, and
+ * of its r the one on the roundest values (multiples of 2 and 5 steps, zero); the labels then
+ * keep one step and one precision, their format into fmt. One label when no two fit. */
+static void label_stride(cairo_t *cr, const gl3d_scene *sc, const axes3d *a, int k,
+                         const double at[3], double fs, axis_edge *e)
+{
+    int n = a->nt[k];
+    for (int pass = 0; pass < 2; pass++) /* labels a nice step apart (1, 2, 5 x 10^k), else any */
+        for (int m = 1; m < n; m++) {
+            double v = m * a->step[k], mant = v / pow(10, floor(log10(v) + 1e-9));
+            if (pass == 0 && fabs(mant - 1) > 1e-6 && fabs(mant - 2) > 1e-6 &&
+                fabs(mant - 5) > 1e-6)
+                continue;
+            int best = -1, bscore = -1;
+            for (int r = 0; r < m; r++) {
+                double lt[MAXT];
+                int nl = 0, score = 0;
+                for (int i = 0; i < n; i++)
+                    if (labelled(a, k, i, m, r)) {
+                        long long j = llround(a->t[k][i] / a->step[k]);
+                        lt[nl++] = a->t[k][i];
+                        score += (j % 2 == 0) + (j % 5 == 0) + 2 * (j == 0);
+                    }
+                plot_tickfmt fmt;
+                plot_tickfmt_of(lt, nl, m * a->step[k], 0, &fmt);
+                if (nl >= 2 && score > bscore && labels_fit(cr, sc, a, k, at, m, r, fs, &fmt)) {
+                    best = r;
+                    bscore = score;
+                    e->fmt = fmt;
+                }
+            }
+            if (best >= 0) {
+                e->m = m;
+                e->r = best;
+                return;
+            }
+        }
+    /* one label: the tick nearest zero */
+    int i0 = 0;
+    for (int i = 1; i < n; i++)
+        if (fabs(a->t[k][i]) < fabs(a->t[k][i0]))
+            i0 = i;
+    e->m = n > 0 ? n + 1 : 1;
+    e->r = n > 0 ? (int)llround(a->t[k][i0] / a->step[k]) : 0;
+    plot_tickfmt_of(a->t[k] + i0, n > 0, a->step[k], 0, &e->fmt);
+}
+
+/* Of the box's edges along axis k, the one to label: the lowest on the screen (the floor axes,
+ * on the floor) or, for the vertical axis, the leftmost; e->ok = 0 when it is seen end on. */
+static void choose_edge(cairo_t *cr, const gl3d_scene *sc, const axes3d *a, int k, double fs,
+                        axis_edge *e)
+{
+    double lo[3], hi[3], c3[3] = {0, 0, 0}, cs[2], score = -HUGE_VAL;
+    fig3d_wbox(a, lo, hi);
+    gl3d_project(sc, c3, &cs[0], &cs[1], NULL);
+    int b = (k + 1) % 3, c = (k + 2) % 3;
+    memset(e, 0, sizeof *e);
+    for (int i = 0; i < 4; i++) {
+        double at[3] = {0, 0, 0}, s0[2], s1[2];
+        at[b] = (i & 1) ? hi[b] : lo[b];
+        at[c] = (i & 2) ? hi[c] : lo[c];
+        if (k != 2 && at[2] != lo[2])
+            continue; /* floor axes on the floor */
+        edge_screen(sc, a, k, at, s0, s1);
+        double m = k == 2 ? -0.5 * (s0[0] + s1[0]) : 0.5 * (s0[1] + s1[1]);
+        if (m > score) {
+            score = m;
+            memcpy(e->at, at, sizeof at);
+            memcpy(e->s0, s0, sizeof s0);
+            memcpy(e->s1, s1, sizeof s1);
+        }
+    }
+    double *d = e->d, *o = e->o, len = hypot(e->s1[0] - e->s0[0], e->s1[1] - e->s0[1]);
+    if (len < 1e-9)
+        return;
+    d[0] = (e->s1[0] - e->s0[0]) / len;
+    d[1] = (e->s1[1] - e->s0[1]) / len;
+    o[0] = -d[1];
+    o[1] = d[0];
+    double mid[2] = {0.5 * (e->s0[0] + e->s1[0]) - cs[0], 0.5 * (e->s0[1] + e->s1[1]) - cs[1]};
+    if (o[0] * mid[0] + o[1] * mid[1] < 0) {
+        o[0] = -o[0];
+        o[1] = -o[1];
+    }
+    if (k == 2) {
+        o[0] = -1;
+        o[1] = 0;
+    }
+    e->ok = 1;
+    label_stride(cr, sc, a, k, e->at, fs, e);
+    for (int i = 0; i < a->nt[k]; i++)
+        e->nlabels += labelled(a, k, i, e->m, e->r);
+}
+
+/* Axis k's ticks, labels and title on its edge e; a label that would overlap one of the nbox
+ * boxes already drawn (another axis's, where two meet at a corner) is left out. */
+static void draw_axis(cairo_t *cr, const gl3d_scene *sc, const axes3d *a, int k, const axis_edge *e,
+                      double fs, double ts, double pw, double ph, double (*boxes)[4], int *nbox)
+{
+    const double *d = e->d, *o = e->o;
+    double tick = 0.45 * fs, gap = 0.35 * fs, far = 0;
+    plot_text_font(cr, 0);
+    for (int i = 0; i < a->nt[k]; i++) {
+        double sx, sy;
+        tick_screen(sc, a, k, e->at, i, &sx, &sy);
+        cairo_move_to(cr, sx, sy);
+        cairo_line_to(cr, sx + tick * o[0], sy + tick * o[1]);
+        cairo_stroke(cr);
+        if (!labelled(a, k, i, e->m, e->r))
+            continue;
+        char lab[64];
+        plot_tickfmt_text(&e->fmt, a->t[k][i], lab, sizeof lab);
+        double tw = plot_text_width(cr, lab, fs), th = 0.72 * fs;
+        double ext = fabs(o[0]) * tw / 2 + fabs(o[1]) * th / 2;
+        double r = tick + gap + ext;
+        double cx = sx + r * o[0], cy = sy + r * o[1], pad = 0.4 * fs;
+        double bx[4] = {cx - tw / 2 - pad, cy - th / 2 - pad, cx + tw / 2 + pad, cy + th / 2 + pad};
+        int clash = 0;
+        for (int j = 0; j < *nbox && !clash; j++)
+            clash = bx[0] < boxes[j][2] && boxes[j][0] < bx[2] && bx[1] < boxes[j][3] &&
+                    boxes[j][1] < bx[3];
+        if (clash)
+            continue;
+        if (*nbox < 64)
+            memcpy(boxes[(*nbox)++], bx, sizeof bx);
+        plot_text_draw(cr, lab, fs, cx, cy + 0.36 * fs, 0.5);
+        far = fmax(far, r + ext);
+    }
+    double ang = k == 2 ? -M_PI / 2 : atan2(d[1], d[0]);
+    if (ang > M_PI / 2)
+        ang -= M_PI;
+    if (ang < -M_PI / 2 - 1e-9)
+        ang += M_PI;
+    double r = far + gap + 0.6 * ts;
+    double mx = 0.5 * (e->s0[0] + e->s1[0]), my = 0.5 * (e->s0[1] + e->s1[1]);
+    double tx = mx + r * o[0], ty = my + r * o[1];
+    /* the title, with the labels' exponent or offset after it, kept inside the panel */
+    char title[256], note[96];
+    plot_tickfmt_note(&e->fmt, note, sizeof note);
+    snprintf(title, sizeof title, "%s%s%s%s", a->label[k] ? a->label[k] : "", note[0] ? "  (" : "",
+             note, note[0] ? ")" : "");
+    plot_text_font(cr, 0);
+    double half = title[0] ? 0.5 * plot_text_width(cr, title, ts) : 0;
+    double hx = fabs(cos(ang)) * half + fabs(sin(ang)) * 0.6 * ts;
+    double hy = fabs(sin(ang)) * half + fabs(cos(ang)) * 0.6 * ts;
+    tx = fmin(fmax(tx, hx + 2), pw - hx - 2);
+    ty = fmin(fmax(ty, hy + 2), ph - hy - 2);
+    if (title[0])
+        fig3d_text_rot(cr, title, ts, tx, ty, ang);
+}
+
+/* Cairo part: ticks, tick labels and titles. fs: tick label size; ts: title size. The axis
+ * with the fewest labels is drawn first: where two axes meet at a corner and their end labels
+ * would overlap, the one with more labels to spare gives way. */
 void fig3d_axes_labels(cairo_t *cr, const gl3d_scene *sc, const axes3d *a, double fs, double ts,
                        double pw, double ph)
 {
-    double lo[3], hi[3], c3[3] = {0, 0, 0}, cs[2];
-    fig3d_wbox(a, lo, hi);
-    gl3d_project(sc, c3, &cs[0], &cs[1], NULL);
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_set_line_width(cr, fmax(fmax(1, fs / 16), a->lw));
-    /* tick labels drawn so far: where two axes meet at a corner, a label that would overlap
-     * one already drawn is left out */
+    axis_edge e[3];
+    int order[3] = {0, 1, 2};
+    for (int k = 0; k < 3; k++)
+        choose_edge(cr, sc, a, k, fs, &e[k]);
+    for (int i = 1; i < 3; i++)
+        for (int j = i; j > 0 && e[order[j]].nlabels < e[order[j - 1]].nlabels; j--) {
+            int t = order[j];
+            order[j] = order[j - 1];
+            order[j - 1] = t;
+        }
     double boxes[64][4];
     int nbox = 0;
-    for (int k = 0; k < 3; k++) {
-        int b = (k + 1) % 3, c = (k + 2) % 3;
-        double best[3] = {0, 0, 0}, bs0[2] = {0, 0}, bs1[2] = {0, 0}, score = -HUGE_VAL;
-        for (int i = 0; i < 4; i++) {
-            double at[3] = {0, 0, 0}, s0[2], s1[2];
-            at[b] = (i & 1) ? hi[b] : lo[b];
-            at[c] = (i & 2) ? hi[c] : lo[c];
-            if (k != 2 && at[2] != lo[2])
-                continue; /* floor axes on the floor */
-            edge_screen(sc, a, k, at, s0, s1);
-            double m = k == 2 ? -0.5 * (s0[0] + s1[0]) : 0.5 * (s0[1] + s1[1]);
-            if (m > score) {
-                score = m;
-                memcpy(best, at, sizeof best);
-                memcpy(bs0, s0, sizeof bs0);
-                memcpy(bs1, s1, sizeof bs1);
-            }
-        }
-        double d[2] = {bs1[0] - bs0[0], bs1[1] - bs0[1]}, len = hypot(d[0], d[1]);
-        if (len < 1e-9)
-            continue;
-        d[0] /= len;
-        d[1] /= len;
-        double o[2] = {-d[1], d[0]};
-        double mid[2] = {0.5 * (bs0[0] + bs1[0]) - cs[0], 0.5 * (bs0[1] + bs1[1]) - cs[1]};
-        if (o[0] * mid[0] + o[1] * mid[1] < 0) {
-            o[0] = -o[0];
-            o[1] = -o[1];
-        }
-        if (k == 2) {
-            o[0] = -1;
-            o[1] = 0;
-        }
-        double tick = 0.45 * fs, gap = 0.35 * fs, far = 0;
-        plot_tickfmt fmt;
-        plot_tickfmt_of(a->t[k], a->nt[k], a->step[k], 0, &fmt);
-        plot_text_font(cr, 0);
-        for (int i = 0; i < a->nt[k]; i++) {
-            double dd[3] = {a->lo[0], a->lo[1], a->lo[2]}, w[3], sx, sy;
-            dd[k] = a->t[k][i];
-            fig3d_world(a, dd, w);
-            w[b] = best[b];
-            w[c] = best[c];
-            gl3d_project(sc, w, &sx, &sy, NULL);
-            cairo_move_to(cr, sx, sy);
-            cairo_line_to(cr, sx + tick * o[0], sy + tick * o[1]);
-            cairo_stroke(cr);
-            char lab[64];
-            plot_tickfmt_text(&fmt, a->t[k][i], lab, sizeof lab);
-            double tw = plot_text_width(cr, lab, fs), th = 0.72 * fs;
-            double ext = fabs(o[0]) * tw / 2 + fabs(o[1]) * th / 2;
-            double r = tick + gap + ext;
-            double cx = sx + r * o[0], cy = sy + r * o[1], pad = 0.15 * fs;
-            double bx[4] = {cx - tw / 2 - pad, cy - th / 2 - pad, cx + tw / 2 + pad,
-                            cy + th / 2 + pad};
-            int clash = 0;
-            for (int j = 0; j < nbox && !clash; j++)
-                clash = bx[0] < boxes[j][2] && boxes[j][0] < bx[2] && bx[1] < boxes[j][3] &&
-                        boxes[j][1] < bx[3];
-            if (clash)
-                continue;
-            if (nbox < 64)
-                memcpy(boxes[nbox++], bx, sizeof bx);
-            plot_text_draw(cr, lab, fs, cx, cy + 0.36 * fs, 0.5);
-            far = fmax(far, r + ext);
-        }
-        double ang = k == 2 ? -M_PI / 2 : atan2(d[1], d[0]);
-        if (ang > M_PI / 2)
-            ang -= M_PI;
-        if (ang < -M_PI / 2 - 1e-9)
-            ang += M_PI;
-        double r = far + gap + 0.6 * ts;
-        double mx = 0.5 * (bs0[0] + bs1[0]), my = 0.5 * (bs0[1] + bs1[1]);
-        /* keep the title inside the panel */
-        double tx = mx + r * o[0], ty = my + r * o[1];
-        /* the title, with the labels' exponent or offset after it */
-        char title[256], note[96];
-        plot_tickfmt_note(&fmt, note, sizeof note);
-        snprintf(title, sizeof title, "%s%s%s%s", a->label[k] ? a->label[k] : "",
-                 note[0] ? "  (" : "", note, note[0] ? ")" : "");
-        plot_text_font(cr, 0);
-        double half = title[0] ? 0.5 * plot_text_width(cr, title, ts) : 0;
-        double hx = fabs(cos(ang)) * half + fabs(sin(ang)) * 0.6 * ts;
-        double hy = fabs(sin(ang)) * half + fabs(cos(ang)) * 0.6 * ts;
-        tx = fmin(fmax(tx, hx + 2), pw - hx - 2);
-        ty = fmin(fmax(ty, hy + 2), ph - hy - 2);
-        if (title[0])
-            fig3d_text_rot(cr, title, ts, tx, ty, ang);
-    }
+    for (int i = 0; i < 3; i++)
+        if (e[order[i]].ok)
+            draw_axis(cr, sc, a, order[i], &e[order[i]], fs, ts, pw, ph, boxes, &nbox);
 }
 
 void fig3d_units(int w, int h, double dpi, units3d *U)
