@@ -37,6 +37,24 @@ awk '/stuck/ { for (i = 1; i <= NF; i++) if ($i == "stuck") s = $(i + 1) + 0 }
 "$C" figure stickslip --preset table1-ps1 --size 600x400 -o "$d/ss1.png" 2>"$d/err" ||
     fail "figure stickslip --preset table1-ps1"
 grep -q "stuck 0.0%" "$d/err" || fail "table1-ps1 sticks after all: $(cat "$d/err")"
+# progression-map against capsule run: the signs of four points (two forward, two backward)
+# and the fastest speed, run alone at each point
+"$C" figure progression-map --preset table2-ps1 --x rho:0.3:0.45:2 --y nu:0.7:0.9:2 \
+    --size 600x400 -o "$d/pm.png" 2>"$d/err" || fail "figure progression-map: $(cat "$d/err")"
+fwd=0 back=0 fast=0
+for r in 0.3 0.45; do
+    for n in 0.7 0.9; do
+        cm=$("$C" run --preset table2-ps1 --set rho=$r --set nu=$n |
+            awk '/^average/ { sub("cm/period,", "", $5); print $5 }')
+        case "$cm" in -*) back=$((back + 1)) ;; *) fwd=$((fwd + 1)) ;; esac
+        fast=$(awk -v a="$fast" -v c="$cm" 'BEGIN { c = c < 0 ? -c : c; print (c > a ? c : a) }')
+    done
+done
+grep -q "$fwd forward, $back backward, 0 still, 0 stopped (of 4)" "$d/err" ||
+    fail "progression-map: not $fwd forward, $back backward: $(cat "$d/err")"
+awk -v f="$fast" '{ for (i = 1; i <= NF; i++) if ($i == "fastest") s = $(i + 1) }
+    END { d = s - f; exit !(d < 1e-3 && d > -1e-3) }' "$d/err" ||
+    fail "progression-map: fastest not $fast cm per period: $(cat "$d/err")"
 "$C" figure mechanism --help | grep -q -- "--frames N" || fail "mechanism --help lacks --frames"
 "$C" figure well --help | grep -q -- "--frames" && fail "well --help lists --frames"
 

@@ -248,6 +248,11 @@ int fig_curves_draw(const fig_request *q, const map_result *mr, const curve_resu
                     double start2, fig_result *out);
 int fig_phase3d(fig_request *q, fig_result *out);
 int fig_surface(fig_request *q, fig_result *out);
+int fig_progression_map(fig_request *q, fig_result *out);
+/* The cells of a map of request q as tiles: their size (the grid's step, in ln on a log axis)
+ * into dx, dy, and the panel's axes: log where the grid is, the box holding the outer cells. */
+void fig_map_cells(plot_panel *pp, const fig_request *q, const map_result *mr, double *dx,
+                   double *dy);
 int fig_mechanism(fig_request *q, fig_result *out);
 /* fig_basins.c: run the basins of q->x x q->y and draw them; fig_basins_draw draws a result
  * (capsule basins --png) into a figure of q's size. */

@@ -223,17 +223,19 @@ static const opt_spec phase3d_specs[] = {
      .help = "draw X itself, not X less the steady drift (the drift then\nfills only the "
              "box's diagonal)"},
     {0}};
+/* --x and --y of a map, their form ARG */
+#define GRID_SPECS(ARG_FORM, XHELP)                                                                \
+    {.name = "x", .type = OPT_STRING, .arg = ARG_FORM, .offset = ARG(xspec), .help = XHELP},       \
+    {                                                                                              \
+        .name = "y", .type = OPT_STRING, .arg = ARG_FORM, .offset = ARG(yspec),                    \
+        .help = "the parameter along"                                                              \
+    }
 static const opt_spec grid_specs[] = {
-    {.name = "x",
-     .type = OPT_STRING,
-     .arg = "NAME:FROM:TO:N",
-     .offset = ARG(xspec),
-     .help = "the parameter across, its range and number of values"},
-    {.name = "y",
-     .type = OPT_STRING,
-     .arg = "NAME:FROM:TO:N",
-     .offset = ARG(yspec),
-     .help = "the parameter along"},
+    GRID_SPECS("NAME:FROM:TO:N", "the parameter across, its range and number of values"), {0}};
+static const opt_spec log_grid_specs[] = {
+    GRID_SPECS("NAME:FROM:TO:N[:log]",
+               "the parameter across, its range and number of values (:log:\n"
+               "evenly in log)"),
     {0}};
 static const opt_spec mechanism_specs[] = {
     {.name = "tau",
@@ -283,7 +285,8 @@ static const fig_kind kinds[] = {
      "largest Lyapunov exponent and Floquet multiplier against a swept parameter,\n"
      "chaotic values (exponent > 0) shaded",
      NULL},
-    {"lyapunov-map", fig_lyapunov_map, FIG_GRID, 100, 100, FIG_PAGE_CM, 11, NULL, 0, 0, grid_specs,
+    {"lyapunov-map", fig_lyapunov_map, FIG_GRID, 100, 100, FIG_PAGE_CM, 11, NULL, 0, 0,
+     log_grid_specs,
      "largest Lyapunov exponent over --x NAME:FROM:TO:N and --y NAME:FROM:TO:N,\n"
      "chaotic points in vermilion",
      NULL},
@@ -314,6 +317,11 @@ static const fig_kind kinds[] = {
      NULL},
     {"phase3d", fig_phase3d, FIG_VALUES | FIG_3D, 30, 20, FIG_PAGE_CM, 9, fig_phase3d_size, -40, 22,
      phase3d_specs, "X' against X (less the steady drift) and tau, transient lighter (Figs. 5, 10)",
+     NULL},
+    {"progression-map", fig_progression_map, FIG_GRID, 100, 100, FIG_PAGE_CM, 11, NULL, 0, 0,
+     log_grid_specs,
+     "average progression over --x and --y as a flat map, with the zero contour and the\n"
+     "lines of the run's own values (default: rho 0.05..1.5 x nu 0.01..5.1 in log, 30 x 30)",
      NULL},
     {"surface", fig_surface, FIG_GRID | FIG_3D, 100, 100, FIG_PAGE_CM, 11, NULL, -40, 22,
      grid_specs,
@@ -434,6 +442,12 @@ static void kind_defaults(const fig_kind *k, fig_options *a)
         if (!a->yspec)
             a->yspec = "dtheta0:-3:3:41";
     }
+    if (k->build == fig_progression_map && !by_value) {
+        if (!a->xspec)
+            a->xspec = "rho:0.05:1.5:30";
+        if (!a->yspec)
+            a->yspec = "nu:0.01:5.1:30:log";
+    }
     if ((k->needs & FIG_GRID) && !by_value) {
         if (!a->xspec)
             a->xspec = a->yspec && !strncmp(a->yspec, "rho:", 4) ? "nu:0.2:3:13" : "rho:0.3:1.5:13";
@@ -526,7 +540,8 @@ static int figure_prepare(void *args)
         char what[64];
         snprintf(what, sizeof what, "figure %s", k->name);
         /* the kinds that draw a map of runs on their axes take a log grid (NAME:FROM:TO:N:log) */
-        int logs = k->build == fig_curves || k->build == fig_lyapunov_map;
+        int logs = k->build == fig_curves || k->build == fig_lyapunov_map ||
+                   k->build == fig_progression_map;
         if ((a->xspec &&
              (cli_axis_parse_spaced("--x", a->xspec, &q->x, logs ? &q->x_spacing : NULL) ||
               cli_axis_parse_spaced("--y", a->yspec, &q->y, logs ? &q->y_spacing : NULL))) ||

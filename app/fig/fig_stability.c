@@ -139,13 +139,6 @@ int fig_lyapunov(fig_request *q, fig_result *out)
 }
 
 /* The step of a grid of n values from a to b, in ln when log (plot_tiles' cell size). */
-static double grid_step(double a, double b, int n, int log_spaced)
-{
-    if (n < 2)
-        return log_spaced ? 0.1 : fmax(fabs(a) * 0.1, 1e-3);
-    return log_spaced ? fabs(log(b / a)) / (n - 1) : fabs(b - a) / (n - 1);
-}
-
 /* The classes of the map, most negative first. */
 static const struct {
     double below; /* lambda < below */
@@ -180,9 +173,8 @@ int fig_lyapunov_map(fig_request *q, fig_result *out)
     plot_panel *pp = plot_get_panel(f, 0);
     /* a cell per run, filling the grid's step (in ln on a log grid), the box holding the outer
      * cells whole */
-    int lx = q->x_spacing == SWEEP_LOG, ly = q->y_spacing == SWEEP_LOG;
-    double dx = grid_step(q->x.from, q->x.to, mr.nx, lx),
-           dy = grid_step(q->y.from, q->y.to, mr.ny, ly);
+    double dx, dy;
+    fig_map_cells(pp, q, &mr, &dx, &dy);
     int counts[NCLASSES + 1] = {0};
     for (int k = 0; k <= NCLASSES; k++) {
         size_t np = 0;
@@ -205,14 +197,6 @@ int fig_lyapunov_map(fig_request *q, fig_result *out)
         if (np)
             plot_tiles(pp, px, py, np, dx, dy, &s, k == NCLASSES - 1 ? PLOT_HATCH_CROSS : 0, lab);
     }
-    double xlo = fmin(q->x.from, q->x.to), xhi = fmax(q->x.from, q->x.to);
-    double ylo = fmin(q->y.from, q->y.to), yhi = fmax(q->y.from, q->y.to);
-    plot_xlog(pp, lx);
-    plot_ylog(pp, ly);
-    plot_xlim(pp, lx ? xlo * exp(-0.5 * dx) : xlo - 0.5 * dx,
-              lx ? xhi * exp(0.5 * dx) : xhi + 0.5 * dx);
-    plot_ylim(pp, ly ? ylo * exp(-0.5 * dy) : ylo - 0.5 * dy,
-              ly ? yhi * exp(0.5 * dy) : yhi + 0.5 * dy);
     plot_legend(pp, PLOT_LEGEND_OUTSIDE);
     char xl[96], yl[96], cap[512], cap2[700];
     fig_param_axis(q->x.param, xl, sizeof xl);
