@@ -90,12 +90,10 @@ static int zero_contour(plot_panel *pp, const map_result *mr, const double *v, i
 {
     int nx = mr->nx, ny = mr->ny;
     size_t cap = 3 * (size_t)(nx > 1 ? nx - 1 : 1) * (size_t)(ny > 1 ? ny - 1 : 1) * 2 + 1;
-    double *x = malloc(cap * sizeof *x), *y = malloc(cap * sizeof *y);
-    if (!x || !y) {
-        free(x);
-        free(y);
+    double *x = malloc(2 * cap * sizeof *x); /* x, then y */
+    if (!x)
         return PLOT_ENOMEM;
-    }
+    double *y = x + cap;
     size_t m = 0;
     for (int j = 0; j + 1 < ny; j++)
         for (int i = 0; i + 1 < nx; i++) {
@@ -122,7 +120,6 @@ static int zero_contour(plot_panel *pp, const map_result *mr, const double *v, i
     plot_style s = plot_style_line(PLOT_BLACK, 1.8);
     int st = plot_line(pp, x, y, m, &s, m ? "zero progression" : NULL);
     free(x);
-    free(y);
     return st;
 }
 
@@ -178,15 +175,11 @@ int fig_progression_map(fig_request *q, fig_result *out)
     if (st != FIG_OK)
         return st;
     size_t n = (size_t)mr.nx * (size_t)mr.ny;
-    double *cm = malloc(n * sizeof *cm), *v = malloc(n * sizeof *v);
-    double *px = malloc(n * sizeof *px), *py = malloc(n * sizeof *py);
-    plot_figure *f = fig_plot_new(q, 1, 1);
-    if (!cm || !v || !px || !py || !f) {
+    /* per cell: cm per period, the value the contour follows, and room for tile centres */
+    double *cm = malloc(4 * n * sizeof *cm), *v = cm + n, *px = cm + 2 * n, *py = cm + 3 * n;
+    plot_figure *f = cm ? fig_plot_new(q, 1, 1) : NULL;
+    if (!f) {
         free(cm);
-        free(v);
-        free(px);
-        free(py);
-        plot_free(f);
         map_result_free(&mr);
         return fig_fail(out, FIG_EFAIL, "figure %s: out of memory", q->kind);
     }
@@ -235,9 +228,6 @@ int fig_progression_map(fig_request *q, fig_result *out)
              "per period",
              q->kind, fwd, back, counts[NBINS + 1], counts[2 * NBINS + 2], n, vmax);
     free(cm);
-    free(v);
-    free(px);
-    free(py);
     map_result_free(&mr);
     if (st != PLOT_OK) {
         plot_free(f);
