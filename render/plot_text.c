@@ -187,8 +187,8 @@ void plot_tick_format(double v, double step, char *buf, size_t len)
 }
 
 /* The longest prefix of s ending before a space outside braces (and, with parens, outside
- * parentheses) that is at most maxw wide, or the shortest such prefix when none is; *fits says
- * which. */
+ * parentheses and not beside an "=") that is at most maxw wide, or the shortest such prefix
+ * when none is; *fits says which. */
 static size_t longest_fit(cairo_t *cr, const char *s, double size, double maxw, int parens,
                           int *fits)
 {
@@ -201,7 +201,9 @@ static size_t longest_fit(cairo_t *cr, const char *s, double size, double maxw, 
             depth++;
         else if ((s[i] == '}' || (parens && s[i] == ')')) && depth > 0)
             depth--;
-        if ((s[i] == ' ' && depth == 0) || s[i] == 0) {
+        /* strict: nor beside an "=", so "a = b" stays whole */
+        int eq = parens && s[i] == ' ' && (s[i + 1] == '=' || (i > 0 && s[i - 1] == '='));
+        if ((s[i] == ' ' && depth == 0 && !eq) || s[i] == 0) {
             size_t m = i < sizeof buf - 1 ? i : sizeof buf - 1;
             memcpy(buf, s, m);
             buf[m] = 0;
@@ -215,8 +217,8 @@ static size_t longest_fit(cairo_t *cr, const char *s, double size, double maxw, 
     return best;
 }
 
-/* Greedy breaking at width maxw: at spaces outside parentheses, so that a tuple such as
- * "(1.047, 0, 0, 0)" stays on one line, unless a parenthesis is wider than a line. */
+/* Greedy breaking at width maxw: at spaces outside parentheses and not beside an "=", so that
+ * "(θ, θ′, X, X′)(0) = (1.047, 0, 0, 0)" stays on one line, unless no such break fits. */
 static int wrap_greedy(cairo_t *cr, const char *s, double size, double maxw, const char **starts,
                        size_t *lens, int max)
 {
