@@ -349,6 +349,50 @@ static void test_legend_best(void **state)
     }
 }
 
+/* Depth of parentheses at the end of the n bytes at s (0: balanced). */
+static int paren_depth(const char *s, size_t n)
+{
+    int d = 0;
+    for (size_t i = 0; i < n; i++)
+        d += (s[i] == '(') - (s[i] == ')');
+    return d;
+}
+
+/* A caption wraps at spaces outside parentheses and not beside an "=": the initial-state tuple
+ * of a figure's caption stays on one line at a column's width; a parenthesis wider than a line
+ * still wraps, inside it, to the width. */
+static void test_caption_wrap(void **state)
+{
+    (void)state;
+    cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 10, 10);
+    cairo_t *cr = cairo_create(sf);
+    plot_text_font(cr, 0);
+    const char *cap = "λ = 3.6, ν = 0.8, h = 1, ω = 1.7, μ = 0.01; (θ, θ′, X, X′)(0) = (1.047, 0, "
+                      "0, 0); dop853, tol 1e-11; 0 + 40 periods";
+    const char *st[8];
+    size_t ln[8];
+    for (double w = 180; w <= 400; w += 20) { /* 8 pt text, a column is about 230 pt */
+        int n = plot_text_wrap(cr, cap, 8, w, st, ln, 8);
+        assert_true(n >= 1);
+        for (int i = 0; i < n; i++) {
+            assert_int_equal(paren_depth(st[i], ln[i]), 0);
+            assert_true(st[i][0] != '=');
+            assert_false(ln[i] > 0 && st[i][ln[i] - 1] == '=');
+        }
+    }
+    const char *longp = "(a parenthesis much wider than the line it has to fit on, so it must "
+                        "break inside)";
+    int n = plot_text_wrap(cr, longp, 8, 100, st, ln, 8);
+    assert_true(n >= 3);
+    for (int i = 0; i < n; i++) {
+        char b[256];
+        snprintf(b, sizeof b, "%.*s", (int)ln[i], st[i]);
+        assert_true(plot_text_width(cr, b, 8) <= 100);
+    }
+    cairo_destroy(cr);
+    cairo_surface_destroy(sf);
+}
+
 static void test_tick_labels(void **state)
 {
     (void)state;
@@ -419,10 +463,11 @@ int main(void)
             return 1;
     }
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_nice_ticks),  cmocka_unit_test(test_png),
-        cmocka_unit_test(test_svg_pdf),     cmocka_unit_test(test_errors),
-        cmocka_unit_test(test_print_png),   cmocka_unit_test(test_dense_svg),
-        cmocka_unit_test(test_legend_best), cmocka_unit_test(test_tick_labels),
+        cmocka_unit_test(test_nice_ticks),   cmocka_unit_test(test_png),
+        cmocka_unit_test(test_svg_pdf),      cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_print_png),    cmocka_unit_test(test_dense_svg),
+        cmocka_unit_test(test_legend_best),  cmocka_unit_test(test_tick_labels),
+        cmocka_unit_test(test_caption_wrap),
     };
     int rc = cmocka_run_group_tests(tests, NULL, NULL);
     if (!keep) {
