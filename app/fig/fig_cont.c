@@ -2,9 +2,10 @@
  * The continuation figure (capsule figure continuation): the branches of core/continue.c over
  * the brute-force sweeps that follow the attractor up and down (core/sweep.c), (a) the theta of
  * each orbit at tau = nT and (b) its average progression against the parameter. A branch is a
- * solid line where its orbit is stable and a dashed one where it is not; mirror images (with
- * --mirror) and the branches born at period doublings have their own colours; each kind of
- * special point has its marker, named in the legend with where it is.
+ * solid line where its orbit is stable and a dashed one where it is not, in the colour of its
+ * kind: self-symmetric orbits (no progression), mirror images (with --mirror) and the branches
+ * born at period doublings each have theirs; each kind of special point has its marker and
+ * fill, named in the legend in plain words (with where it is, when once and short).
  */
 #include "fig.h"
 
@@ -58,9 +59,9 @@ static unsigned branch_color(const cont_result *res, const cont_branch *b)
 }
 
 /* One quantity of a branch (what = 0..K-1: theta at section j; what = -1: the progression)
- * as two lines: the segments between two stable points solid, the others dashed. */
+ * as two lines: the segments between two stable points solid (named label), the others dashed. */
 static int branch_lines(plot_panel *pp, const cont_branch *b, int what, unsigned color,
-                        const char *lab_stable, const char *lab_unstable)
+                        const char *label)
 {
     size_t n = b->npts;
     double *x = malloc((3 * n + 1) * sizeof *x), *y = malloc((3 * n + 1) * sizeof *y);
@@ -89,7 +90,7 @@ static int branch_lines(plot_panel *pp, const cont_branch *b, int what, unsigned
         }
         plot_style s = plot_style_line(color, stable ? 1.6 : 1.3);
         s.dash = stable ? PLOT_SOLID : PLOT_DASHED;
-        plot_line(pp, x, y, m, &s, stable ? lab_stable : lab_unstable);
+        plot_line(pp, x, y, m, &s, stable ? label : NULL);
     }
     free(x);
     free(y);
@@ -257,8 +258,8 @@ int fig_continuation(fig_request *q, fig_result *out)
             ls = l1;
         }
         for (int j = 0; j < br->period && j < CONT_MAX_PERIOD; j++)
-            bad |= branch_lines(a, br, j, c, j ? NULL : ls, NULL);
-        bad |= branch_lines(b, br, -1, c, NULL, NULL);
+            bad |= branch_lines(a, br, j, c, j ? NULL : ls);
+        bad |= branch_lines(b, br, -1, c, NULL);
     }
     if (unstable) {
         plot_style d = plot_style_line(PLOT_GREY, 1.3);
