@@ -476,10 +476,16 @@ int cont_run(const capsule_params *base, const cont_config *c, const double y0[4
         int sym = w.sym && b->npts > 0;
         for (size_t i = 0; i < b->npts; i++)
             zmax = fmax(zmax, fmax(fabs(b->pts[i].state[0]), fabs(b->pts[i].state[1])));
-        /* a branch born at a pitchfork starts at the located tip, which is an asymmetric
-         * orbit a ptol away in p (its asymmetry grows as the square root of that): not tested */
-        for (size_t i = b->parent >= 0 && b->npts > 1; i < b->npts && sym; i++)
+        /* the located pitchforks are not tested: there the symmetric orbit meets the
+         * asymmetric ones, its symmetry-breaking multiplier is 1 and the orbit found a ptol
+         * away is asymmetric by about the square root of that (1e-5 at tol 1e-10); nor is the
+         * first point of a branch started from another, that tip */
+        for (size_t i = b->parent >= 0 && b->npts > 1; i < b->npts && sym; i++) {
+            int sp = b->pts[i].special;
+            if (sp >= 0 && (size_t)sp < b->nsp && b->sp[sp].kind == CONT_PITCHFORK)
+                continue;
             sym = b->pts[i].asym < 1e-6 * (1.0 + zmax);
+        }
         b->symmetric = sym;
     }
     if (c->mirror && w.sym && !w.cancelled)

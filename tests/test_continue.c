@@ -456,15 +456,14 @@ static void pitchfork_and_mirror(void **state)
     cont_result_free(&r);
 }
 
-/* Table 2 PS1 over rho at tol 1e-10 (the continuation figure's): the branches born at the
- * pitchfork are the symmetric orbit both ways, although each starts at the located tip, an
- * asymmetric orbit a ptol from it; so --mirror adds the mirror of the asymmetric branch only,
- * not copies of the symmetric one. */
-static void pitchfork_children_symmetric(void **state)
+/* At tol 1e-10 (the continuation figure's), from the steady state at param = from: the
+ * branches whose symmetry is tested against their located pitchfork, an asymmetric orbit a
+ * ptol away, are found symmetric all the same, so --mirror adds the mirror images of the
+ * asymmetric branches only; nbr branches in all, nsym of them symmetric. */
+static void symmetric_at_1e10(const char *param, double from, double to, size_t nbr, int nsym)
 {
-    (void)state;
     capsule_params p = base();
-    set(&p, "rho", 0.05);
+    set(&p, param, from);
     run_config rc;
     analysis_config_default(&rc);
     rc.samples = 0;
@@ -474,9 +473,9 @@ static void pitchfork_children_symmetric(void **state)
     assert_int_equal(analysis_run(&p, &rc, NULL, &s, NULL), CAP_OK);
     cont_config c;
     cont_config_default(&c);
-    c.param = params_find("rho");
-    c.from = 0.05;
-    c.to = 1.5;
+    c.param = params_find(param);
+    c.from = from;
+    c.to = to;
     c.mirror = 1;
     c.opt.tol = 1e-10;
     cont_result r;
@@ -484,21 +483,27 @@ static void pitchfork_children_symmetric(void **state)
     analysis_summary_free(&s);
     const cont_special *pf = find_special(&r, CONT_PITCHFORK, 0);
     assert_non_null(pf);
-    int children = 0;
+    int syms = 0;
     for (size_t k = 0; k < r.nbr; k++) {
-        const cont_branch *b = &r.br[k];
-        if (b->parent >= 0 && b->mirror_of < 0) {
-            assert_true(b->symmetric);
-            children++;
-        }
-        if (b->mirror_of >= 0)
-            assert_false(r.br[b->mirror_of].symmetric);
+        syms += r.br[k].symmetric;
+        if (r.br[k].mirror_of >= 0)
+            assert_false(r.br[r.br[k].mirror_of].symmetric);
     }
-    print_message("%zu branches, %d born at the pitchfork (rho = %.9f)\n", r.nbr, children,
+    print_message("%s: %zu branches, %d symmetric, the pitchfork at %.9f\n", param, r.nbr, syms,
                   pf->param);
-    assert_int_equal(children, 2);
-    assert_int_equal(r.nbr, 4);
+    assert_int_equal(syms, nsym);
+    assert_int_equal(r.nbr, nbr);
     cont_result_free(&r);
+}
+
+/* Table 2 PS1 over rho: the symmetric orbit born at the pitchfork, both ways (its first point
+ * the tip); Table 1 PS1 over omega: the symmetric branch through its pitchfork (the point
+ * located on it). Both failed before: 6 and 4 branches. */
+static void pitchfork_children_symmetric(void **state)
+{
+    (void)state;
+    symmetric_at_1e10("rho", 0.05, 1.5, 4, 2);
+    symmetric_at_1e10("omega", 0.3, 3.0, 3, 1);
 }
 
 /* The progression of the period-1 orbit of Table 2 PS2 at nu (floquet_solve at tol 1e-12). */

@@ -279,7 +279,7 @@ int fig_continuation(fig_request *q, fig_result *out)
     fig_param_axis(q->r.sw.param, xl, sizeof xl);
     plot_labels(a, xl, "θ at τ = nT (rad)");
     plot_labels(b, xl, "ΔX per period (l)");
-    plot_title(a, "periodic orbits by continuation (lines) and by sweeps (dots)");
+    plot_title(a, "continuation (lines), sweeps (dots)");
     plot_title(b, "average progression along the branches");
     for (int i = 0; i < 2; i++) {
         plot_panel *pp = plot_get_panel(f, i);
