@@ -114,7 +114,7 @@ const report_figure report_figures[] = {
       .transient = 0,
       .periods = 40},
      "Table 2 PS1 at rho = 0.9, 1.5, 5.0, 40 periods from the initial state",
-     "X in units of l (1 l = 30 cm) against tau. The legend gives each steady average over "
+     "x in cm (X l, l = 30 cm) against tau. The legend gives each steady average over "
      "periods 101-200, not the average over the 40 periods drawn, which includes the "
      "transient. For rho > 1 the steady drift is zero: the paper's Fig. 6 shows the capsule "
      "travelling there, which in the exact model is only the transient, and with the paper's "
