@@ -55,6 +55,20 @@ grep -q "$fwd forward, $back backward, 0 still, 0 stopped (of 4)" "$d/err" ||
 awk -v f="$fast" '{ for (i = 1; i <= NF; i++) if ($i == "fastest") s = $(i + 1) }
     END { d = s - f; exit !(d < 1e-3 && d > -1e-3) }' "$d/err" ||
     fail "progression-map: fastest not $fast cm per period: $(cat "$d/err")"
+# its zero contour where it crosses nu = 0.8 against the zeros of the progression along the
+# branch of capsule continue at nu = 0.8 (linear between its points): 0.4002 and 0.4938
+"$C" figure progression-map --preset table2-ps1 --x rho:0.3:0.5:21 --y nu:0.79:0.81:2 \
+    --size 600x400 -o "$d/pm.png" 2>"$d/err" || fail "figure progression-map: $(cat "$d/err")"
+"$C" continue --preset table2-ps1 --param rho --from 0.05 --to 1.5 2>/dev/null |
+    awk '/^branch 0/ { b = 1; next } /^branch/ { b = 0 }
+        b && $1 + 0 == $1 && NF > 8 { r = $1; a = $7
+            if (pa != "" && (pa < 0) != (a < 0) && r < 0.5) print pr + (r - pr) * (0 - pa) / (a - pa)
+            pr = r; pa = a }' >"$d/zeros"
+[ "$(wc -l <"$d/zeros")" -eq 2 ] || fail "continue: not two zeros below rho = 0.5: $(cat "$d/zeros")"
+sed 's/.* at ρ = //; s/,/ /g' "$d/err" | awk -v z="$(tr '\n' ' ' <"$d/zeros")" '{
+    split(z, w, " "); if (NF != 2) exit 1
+    for (i = 1; i <= 2; i++) { e = $i - w[i]; if (e > 1e-3 || e < -1e-3) exit 1 } }' ||
+    fail "progression-map's zero contour $(cat "$d/err") is not where the branch's zeros are: $(cat "$d/zeros")"
 "$C" figure mechanism --help | grep -q -- "--frames N" || fail "mechanism --help lacks --frames"
 "$C" figure well --help | grep -q -- "--frames" && fail "well --help lists --frames"
 

@@ -84,38 +84,61 @@ static double between(double a, double b, double t, int logax)
     return logax ? exp(log(a) + t * (log(b) - log(a))) : a + t * (b - a);
 }
 
-/* The zero contour of v (l per period, NaN: none) as one line broken by NaN: in each square of
- * four cell centres, the points where v changes sign along its edges, joined in pairs. */
-static int zero_contour(plot_panel *pp, const map_result *mr, const double *v, int lx, int ly)
+/* Where the segment (x0, y0)-(x1, y1) crosses y = yc (in ln on a log axis) into *xc; 0: it
+ * does not. */
+static int crossing(double x0, double y0, double x1, double y1, double yc, int lx, int ly,
+                    double *xc)
 {
-    int nx = mr->nx, ny = mr->ny;
+    double a = ly ? log(y0) : y0, b = ly ? log(y1) : y1, c = ly ? log(yc) : yc;
+    if (!((a - c) * (b - c) <= 0) || a == b)
+        return 0;
+    *xc = between(x0, x1, (c - a) / (b - a), lx);
+    return 1;
+}
+
+/* The zero contour of v (l per period, NaN: none) as one line broken by NaN: in each square of
+ * four cell centres, the points where v changes sign along its edges, joined in pairs (the
+ * first two and the last two where there are four); where it crosses y = yc into xc (at most
+ * *nxc, sorted; their count back in *nxc). */
+static int zero_contour(plot_panel *pp, const map_result *mr, const double *v, int lx, int ly,
+                        double yc, double *xc, int *nxc)
+{
+    int nx = mr->nx, ny = mr->ny, cap_xc = *nxc;
     size_t cap = 3 * (size_t)(nx > 1 ? nx - 1 : 1) * (size_t)(ny > 1 ? ny - 1 : 1) * 2 + 1;
     double *x = malloc(2 * cap * sizeof *x); /* x, then y */
     if (!x)
         return PLOT_ENOMEM;
     double *y = x + cap;
     size_t m = 0;
+    *nxc = 0;
     for (int j = 0; j + 1 < ny; j++)
         for (int i = 0; i + 1 < nx; i++) {
             /* the corners counter-clockwise, and the edges between them */
             int ci[4] = {i, i + 1, i + 1, i}, cj[4] = {j, j, j + 1, j + 1};
-            double cx[2], cy[2];
+            double cx[4], cy[4];
             int nc = 0;
-            for (int e = 0; e < 4 && nc < 2; e++) {
-                const map_point *a = &mr->pts[cj[e] * nx + ci[e]],
-                                *b = &mr->pts[cj[(e + 1) % 4] * nx + ci[(e + 1) % 4]];
-                double va = v[cj[e] * nx + ci[e]], vb = v[cj[(e + 1) % 4] * nx + ci[(e + 1) % 4]];
-                if (!(va * vb < 0))
+            for (int e = 0; e < 4; e++) {
+                int ka = cj[e] * nx + ci[e], kb = cj[(e + 1) % 4] * nx + ci[(e + 1) % 4];
+                if (!(v[ka] * v[kb] < 0))
                     continue;
-                double t = va / (va - vb);
-                cx[nc] = between(a->x, b->x, t, lx);
-                cy[nc++] = between(a->y, b->y, t, ly);
+                double t = v[ka] / (v[ka] - v[kb]);
+                cx[nc] = between(mr->pts[ka].x, mr->pts[kb].x, t, lx);
+                cy[nc++] = between(mr->pts[ka].y, mr->pts[kb].y, t, ly);
             }
-            if (nc == 2) {
-                x[m] = cx[0], y[m++] = cy[0];
-                x[m] = cx[1], y[m++] = cy[1];
+            for (int k = 0; k + 1 < nc; k += 2) {
+                double xk;
+                if (*nxc < cap_xc && crossing(cx[k], cy[k], cx[k + 1], cy[k + 1], yc, lx, ly, &xk))
+                    xc[(*nxc)++] = xk;
+                x[m] = cx[k], y[m++] = cy[k];
+                x[m] = cx[k + 1], y[m++] = cy[k + 1];
                 x[m] = y[m] = NAN, m++;
             }
+        }
+    for (int i = 1; i < *nxc; i++) /* sorted, few */
+        for (int k = i; k > 0 && xc[k] < xc[k - 1]; k--) {
+            double t = xc[k];
+            xc[k] = xc[k - 1];
+            xc[k - 1] = t;
         }
     plot_style s = plot_style_line(PLOT_BLACK, 1.8);
     int st = plot_line(pp, x, y, m, &s, m ? "zero progression" : NULL);
@@ -200,7 +223,9 @@ int fig_progression_map(fig_request *q, fig_result *out)
     fig_map_cells(pp, q, &mr, &dx, &dy);
     int counts[2 * NBINS + 3] = {0};
     draw_cells(pp, &mr, cm, step, dx, dy, px, py, counts);
-    st = zero_contour(pp, &mr, v, lx, ly);
+    double yv = params_get(&q->r.p, q->y.param), xc[8];
+    int nxc = 8;
+    st = zero_contour(pp, &mr, v, lx, ly, yv, xc, &nxc);
     run_lines(pp, q);
     plot_legend(pp, PLOT_LEGEND_OUTSIDE);
     char xl[96], yl[96], title[200], cap[512], cap2[900], win[96];
@@ -223,10 +248,17 @@ int fig_progression_map(fig_request *q, fig_result *out)
         fwd += counts[NBINS + 1 + c];
         back += counts[NBINS + 1 - c];
     }
-    snprintf(out->note, sizeof out->note,
-             "figure %s: %d forward, %d backward, %d still, %d stopped (of %zu); fastest %.4g cm "
-             "per period",
-             q->kind, fwd, back, counts[NBINS + 1], counts[2 * NBINS + 2], n, vmax);
+    int len = snprintf(out->note, sizeof out->note,
+                       "figure %s: %d forward, %d backward, %d still, %d stopped (of %zu); "
+                       "fastest %.4g cm per period; the zero contour crosses %s = %g at %s =",
+                       q->kind, fwd, back, counts[NBINS + 1], counts[2 * NBINS + 2], n, vmax,
+                       params_info((size_t)q->y.param)->symbol, yv,
+                       params_info((size_t)q->x.param)->symbol);
+    for (int i = 0; i < nxc && len > 0 && (size_t)len < sizeof out->note; i++)
+        len += snprintf(out->note + len, sizeof out->note - (size_t)len, "%s %.6g", i ? "," : "",
+                        xc[i]);
+    if (!nxc && len > 0 && (size_t)len < sizeof out->note)
+        snprintf(out->note + len, sizeof out->note - (size_t)len, " (nowhere)");
     free(cm);
     map_result_free(&mr);
     if (st != PLOT_OK) {
