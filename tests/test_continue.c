@@ -61,9 +61,9 @@ static capsule_params base(void)
 }
 
 /* The steady state at param = from, then the continuation to `to` (at most max_points a
- * branch, 0: the default). */
-static void follow_n(const capsule_params *b, const char *param, double from, double to, int mirror,
-                     int max_points, cont_result *res)
+ * branch, 0: the default), both at tolerance tol (0: their defaults). */
+static void follow_tol(const capsule_params *b, const char *param, double from, double to,
+                       int mirror, int max_points, double tol, cont_result *res)
 {
     capsule_params p = *b;
     set(&p, param, from);
@@ -71,6 +71,8 @@ static void follow_n(const capsule_params *b, const char *param, double from, do
     analysis_config_default(&rc);
     rc.samples = 0;
     rc.transient = 300;
+    if (tol > 0)
+        rc.opt.tol = tol;
     steady_summary s;
     assert_int_equal(analysis_run(&p, &rc, NULL, &s, NULL), CAP_OK);
     cont_config c;
@@ -82,9 +84,17 @@ static void follow_n(const capsule_params *b, const char *param, double from, do
     c.mirror = mirror;
     if (max_points)
         c.max_points = max_points;
+    if (tol > 0)
+        c.opt.tol = tol;
     assert_int_equal(cont_run(b, &c, s.final_state, res), CAP_OK);
     analysis_summary_free(&s);
     assert_true(res->nbr >= 1);
+}
+
+static void follow_n(const capsule_params *b, const char *param, double from, double to, int mirror,
+                     int max_points, cont_result *res)
+{
+    follow_tol(b, param, from, to, mirror, max_points, 0, res);
 }
 
 static void follow(const capsule_params *b, const char *param, double from, double to, int mirror,
@@ -463,24 +473,8 @@ static void pitchfork_and_mirror(void **state)
 static void symmetric_at_1e10(const char *param, double from, double to, size_t nbr, int nsym)
 {
     capsule_params p = base();
-    set(&p, param, from);
-    run_config rc;
-    analysis_config_default(&rc);
-    rc.samples = 0;
-    rc.transient = 300;
-    rc.opt.tol = 1e-10;
-    steady_summary s;
-    assert_int_equal(analysis_run(&p, &rc, NULL, &s, NULL), CAP_OK);
-    cont_config c;
-    cont_config_default(&c);
-    c.param = params_find(param);
-    c.from = from;
-    c.to = to;
-    c.mirror = 1;
-    c.opt.tol = 1e-10;
     cont_result r;
-    assert_int_equal(cont_run(&p, &c, s.final_state, &r), CAP_OK);
-    analysis_summary_free(&s);
+    follow_tol(&p, param, from, to, 1, 0, 1e-10, &r);
     const cont_special *pf = find_special(&r, CONT_PITCHFORK, 0);
     assert_non_null(pf);
     int syms = 0;
