@@ -169,10 +169,10 @@ int fig_surface(fig_request *q, fig_result *out)
     snprintf(title, sizeof title, "average progression over %s and %s, fresh start at each point",
              params_info((size_t)q->x.param)->symbol, params_info((size_t)q->y.param)->symbol);
     fig3d_surface_spec sp = {
-        z,         m.nx,    m.ny,  q->x.from, q->x.to,
-        q->y.from, q->y.to, xl,    yl,        "average progression (l per period)",
-        title,     cap2,    q->az, q->el,     q->w,
-        q->h,      q->dpi,  1,     jx,        jy};
+        z,        m.nx,   m.ny,  q->x.from, q->x.to,
+        q->y.from, q->y.to, xl,    yl,       "average progression (l per period)",
+        title,    cap2,   q->az, q->el,    q->w,
+        q->h,     q->dpi, 1,     jx,       jy};
     st = fig_add_3d(out, fig3d_surface_new(&sp));
     free(jx);
     free(jy);

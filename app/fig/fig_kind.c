@@ -223,7 +223,7 @@ static const opt_spec phase3d_specs[] = {
      .help = "draw X itself, not X less the steady drift (the drift then\nfills only the "
              "box's diagonal)"},
     {0}};
-/* --x and --y of a map, their form ARG */
+/* --x and --y of a map: their form ARG_FORM, the help of --x XHELP */
 #define GRID_SPECS(ARG_FORM, XHELP)                                                                \
     {.name = "x", .type = OPT_STRING, .arg = ARG_FORM, .offset = ARG(xspec), .help = XHELP},       \
     {                                                                                              \
