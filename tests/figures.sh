@@ -65,7 +65,7 @@ awk -v f="$fast" '{ for (i = 1; i <= NF; i++) if ($i == "fastest") s = $(i + 1) 
             if (pa != "" && (pa < 0) != (a < 0) && r < 0.5) print pr + (r - pr) * (0 - pa) / (a - pa)
             pr = r; pa = a }' >"$d/zeros"
 [ "$(wc -l <"$d/zeros")" -eq 2 ] || fail "continue: not two zeros below rho = 0.5: $(cat "$d/zeros")"
-sed 's/.* at ρ = //; s/,/ /g' "$d/err" | awk -v z="$(tr '\n' ' ' <"$d/zeros")" '{
+grep "zero contour crosses" "$d/err" | sed 's/.* at ρ = //; s/,/ /g' | awk -v z="$(tr '\n' ' ' <"$d/zeros")" '{
     split(z, w, " "); if (NF != 2) exit 1
     for (i = 1; i <= 2; i++) { e = $i - w[i]; if (e > 1e-3 || e < -1e-3) exit 1 } }' ||
     fail "progression-map's zero contour $(cat "$d/err") is not where the branch's zeros are: $(cat "$d/zeros")"
