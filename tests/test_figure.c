@@ -340,6 +340,52 @@ static void test_print_sizes(void **state)
     cairo_surface_destroy(s);
 }
 
+/* Is the pixel (ARGB32) of the Poincare points' vermilion, #D55E00, or close to it? */
+static int vermilion(uint32_t p)
+{
+    int r = (p >> 16) & 0xff, g = (p >> 8) & 0xff, b = p & 0xff;
+    return r > 170 && g > 60 && g < 130 && b < 60;
+}
+
+/* The phase figure with --values: the right panel's Poincare samples, the last at the end of
+ * the run, are drawn inside its frame: no vermilion right of the frame's right edge (the
+ * rightmost dark pixel of the row through the panel's middle). */
+static void test_markers_inside(void **state)
+{
+    (void)state;
+    char p[512];
+    out(p, sizeof p, "ph.png");
+    assert_int_equal(run((const char *[]){"figure", "phase", "--preset", "table2-ps2", "--param",
+                                          "nu", "--values", "0.6", "--transient", "20", "--periods",
+                                          "10", "-o", p, NULL}),
+                     0);
+    cairo_surface_t *s = cairo_image_surface_create_from_png(p);
+    assert_int_equal(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+    cairo_surface_flush(s);
+    int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+    int stride = cairo_image_surface_get_stride(s);
+    const unsigned char *d = cairo_image_surface_get_data(s);
+#define PX(x, y) (*(const uint32_t *)(d + (y)*stride + 4 * (x)) & 0xffffff)
+    int frame = -1;
+    for (int x = w - 1; x >= w / 2 && frame < 0; x--) {
+        uint32_t q = PX(x, h / 3);
+        if (((q >> 16) & 0xff) < 80 && ((q >> 8) & 0xff) < 80 && (q & 0xff) < 80)
+            frame = x;
+    }
+    assert_true(frame > w / 2);
+    long inside = 0, outside = 0;
+    for (int y = 0; y < h; y++)
+        for (int x = w / 2; x < w; x++)
+            if (vermilion(PX(x, y)))
+                *(x > frame ? &outside : &inside) += 1;
+#undef PX
+    cairo_surface_destroy(s);
+    print_message("frame at x = %d of %d: %ld vermilion pixels inside, %ld outside\n", frame, w,
+                  inside, outside);
+    assert_true(inside > 100); /* the samples are there */
+    assert_int_equal(outside, 0);
+}
+
 /* The lyapunov kinds are print figures like the others: a page (17.5 cm = 496.06 pt) wide in
  * PDF and SVG, not 2067 pt (the pixels of a screen figure, 73 cm). */
 static void test_lyapunov_print_sizes(void **state)
@@ -592,6 +638,7 @@ int main(void)
         cmocka_unit_test(test_stuck_intervals),
         cmocka_unit_test(test_print_sizes),
         cmocka_unit_test(test_lyapunov_print_sizes),
+        cmocka_unit_test(test_markers_inside),
         cmocka_unit_test(test_dense_svg),
         cmocka_unit_test(test_legends_clear),
         cmocka_unit_test(test_spec_command),
