@@ -349,6 +349,52 @@ static void test_legend_best(void **state)
     }
 }
 
+/* An automatic y range whose top tick falls on the box's top edge (data 0..0.04/1.04: with the
+ * 4% margin the range ends at 0.04) is widened there: no ink of the tick labels, left of the
+ * box, above the frame's top line (the label "0.04" straddled it). */
+static void test_end_tick_clear(void **state)
+{
+    (void)state;
+    char p[512], err[256];
+    plot_figure *f = plot_new_print(8.5 * PLOT_PT_PER_CM, 6 * PLOT_PT_PER_CM, 300, 1, 1);
+    assert_non_null(f);
+    plot_letters(f, 0);
+    double x[2] = {0, 1}, y[2] = {0, 0.04 / 1.04};
+    plot_style st = plot_style_line(PLOT_BLUE, 1.5);
+    plot_line(plot_get_panel(f, 0), x, y, 2, &st, NULL);
+    path_in(p, sizeof p, "endtick.png");
+    assert_int_equal(plot_save(f, p, err, sizeof err), PLOT_OK);
+    plot_free(f);
+    cairo_surface_t *s = cairo_image_surface_create_from_png(p);
+    cairo_surface_flush(s);
+    int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+    int stride = cairo_image_surface_get_stride(s);
+    const unsigned char *d = cairo_image_surface_get_data(s);
+#define DARK(x, y) ((*(const uint32_t *)(d + (y)*stride + 4 * (x)) & 0xff) < 100)
+    /* the frame: the first row with a dark run across the middle, the left end of the run */
+    int top = -1, left = -1;
+    for (int yy = 0; yy < h / 2 && top < 0; yy++) {
+        int run = 0;
+        for (int xx = w / 4; xx < 3 * w / 4; xx++)
+            run += DARK(xx, yy);
+        if (run > w / 3)
+            top = yy;
+    }
+    assert_true(top > 0);
+    for (int xx = w / 2; xx > 0 && DARK(xx, top); xx--) /* the line's left end */
+        left = xx;
+    assert_true(left > 0);
+    long above = 0;
+    for (int yy = 0; yy < top; yy++)
+        for (int xx = 0; xx < left - 2; xx++)
+            above += DARK(xx, yy);
+#undef DARK
+    cairo_surface_destroy(s);
+    print_message("frame top at y = %d, left at x = %d: %ld dark pixels of tick labels above it\n",
+                  top, left, above);
+    assert_int_equal(above, 0);
+}
+
 /* Depth of parentheses at the end of the n bytes at s (0: balanced). */
 static int paren_depth(const char *s, size_t n)
 {
@@ -467,7 +513,7 @@ int main(void)
         cmocka_unit_test(test_svg_pdf),      cmocka_unit_test(test_errors),
         cmocka_unit_test(test_print_png),    cmocka_unit_test(test_dense_svg),
         cmocka_unit_test(test_legend_best),  cmocka_unit_test(test_tick_labels),
-        cmocka_unit_test(test_caption_wrap),
+        cmocka_unit_test(test_caption_wrap), cmocka_unit_test(test_end_tick_clear),
     };
     int rc = cmocka_run_group_tests(tests, NULL, NULL);
     if (!keep) {
