@@ -61,9 +61,9 @@ static capsule_params base(void)
 }
 
 /* The steady state at param = from, then the continuation to `to` (at most max_points a
- * branch, 0: the default). */
-static void follow_n(const capsule_params *b, const char *param, double from, double to, int mirror,
-                     int max_points, cont_result *res)
+ * branch, 0: the default), both at tolerance tol (0: their defaults). */
+static void follow_tol(const capsule_params *b, const char *param, double from, double to,
+                       int mirror, int max_points, double tol, cont_result *res)
 {
     capsule_params p = *b;
     set(&p, param, from);
@@ -71,6 +71,8 @@ static void follow_n(const capsule_params *b, const char *param, double from, do
     analysis_config_default(&rc);
     rc.samples = 0;
     rc.transient = 300;
+    if (tol > 0)
+        rc.opt.tol = tol;
     steady_summary s;
     assert_int_equal(analysis_run(&p, &rc, NULL, &s, NULL), CAP_OK);
     cont_config c;
@@ -82,9 +84,17 @@ static void follow_n(const capsule_params *b, const char *param, double from, do
     c.mirror = mirror;
     if (max_points)
         c.max_points = max_points;
+    if (tol > 0)
+        c.opt.tol = tol;
     assert_int_equal(cont_run(b, &c, s.final_state, res), CAP_OK);
     analysis_summary_free(&s);
     assert_true(res->nbr >= 1);
+}
+
+static void follow_n(const capsule_params *b, const char *param, double from, double to, int mirror,
+                     int max_points, cont_result *res)
+{
+    follow_tol(b, param, from, to, mirror, max_points, 0, res);
 }
 
 static void follow(const capsule_params *b, const char *param, double from, double to, int mirror,
@@ -456,6 +466,40 @@ static void pitchfork_and_mirror(void **state)
     cont_result_free(&r);
 }
 
+/* At tol 1e-10 (the continuation figure's), from the steady state at param = from: the
+ * branches whose symmetry is tested against their located pitchfork, an asymmetric orbit a
+ * ptol away, are found symmetric all the same, so --mirror adds the mirror images of the
+ * asymmetric branches only; nbr branches in all, nsym of them symmetric. */
+static void symmetric_at_1e10(const char *param, double from, double to, size_t nbr, int nsym)
+{
+    capsule_params p = base();
+    cont_result r;
+    follow_tol(&p, param, from, to, 1, 0, 1e-10, &r);
+    const cont_special *pf = find_special(&r, CONT_PITCHFORK, 0);
+    assert_non_null(pf);
+    int syms = 0;
+    for (size_t k = 0; k < r.nbr; k++) {
+        syms += r.br[k].symmetric;
+        if (r.br[k].mirror_of >= 0)
+            assert_false(r.br[r.br[k].mirror_of].symmetric);
+    }
+    print_message("%s: %zu branches, %d symmetric, the pitchfork at %.9f\n", param, r.nbr, syms,
+                  pf->param);
+    assert_int_equal(syms, nsym);
+    assert_int_equal(r.nbr, nbr);
+    cont_result_free(&r);
+}
+
+/* Table 2 PS1 over rho: the symmetric orbit born at the pitchfork, both ways (its first point
+ * the tip); Table 1 PS1 over omega: the symmetric branch through its pitchfork (the point
+ * located on it). Both failed before: 6 and 4 branches. */
+static void pitchfork_children_symmetric(void **state)
+{
+    (void)state;
+    symmetric_at_1e10("rho", 0.05, 1.5, 4, 2);
+    symmetric_at_1e10("omega", 0.3, 3.0, 3, 1);
+}
+
 /* The progression of the period-1 orbit of Table 2 PS2 at nu (floquet_solve at tol 1e-12). */
 static double ps2_progression(double nu, double y[4])
 {
@@ -565,6 +609,7 @@ int main(void)
         cmocka_unit_test(period_doubling_where_period_doubles),
         cmocka_unit_test(same_either_way),
         cmocka_unit_test(pitchfork_and_mirror),
+        cmocka_unit_test(pitchfork_children_symmetric),
         cmocka_unit_test(specials_whatever_the_range),
         cmocka_unit_test(liftoff_where_the_orbit_ends),
     };

@@ -340,6 +340,83 @@ static void test_print_sizes(void **state)
     cairo_surface_destroy(s);
 }
 
+/* Is the pixel (ARGB32) of the Poincare points' vermilion, #D55E00, or close to it? */
+static int vermilion(uint32_t p)
+{
+    int r = (p >> 16) & 0xff, g = (p >> 8) & 0xff, b = p & 0xff;
+    return r > 170 && g > 60 && g < 130 && b < 60;
+}
+
+/* The phase figure with --values: the right panel's Poincare samples, the last at the end of
+ * the run, are drawn inside its frame: no vermilion right of the frame's right edge (the
+ * rightmost dark pixel of the row through the panel's middle). */
+static void test_markers_inside(void **state)
+{
+    (void)state;
+    char p[512];
+    out(p, sizeof p, "ph.png");
+    assert_int_equal(run((const char *[]){"figure", "phase", "--preset", "table2-ps2", "--param",
+                                          "nu", "--values", "0.6", "--transient", "20", "--periods",
+                                          "10", "-o", p, NULL}),
+                     0);
+    cairo_surface_t *s = cairo_image_surface_create_from_png(p);
+    assert_int_equal(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+    cairo_surface_flush(s);
+    int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+    int stride = cairo_image_surface_get_stride(s);
+    const unsigned char *d = cairo_image_surface_get_data(s);
+#define PX(x, y) (*(const uint32_t *)(d + (y)*stride + 4 * (x)) & 0xffffff)
+    int frame = -1;
+    for (int x = w - 1; x >= w / 2 && frame < 0; x--) {
+        uint32_t q = PX(x, h / 3);
+        if (((q >> 16) & 0xff) < 80 && ((q >> 8) & 0xff) < 80 && (q & 0xff) < 80)
+            frame = x;
+    }
+    assert_true(frame > w / 2);
+    long inside = 0, outside = 0;
+    for (int y = 0; y < h; y++)
+        for (int x = w / 2; x < w; x++)
+            if (vermilion(PX(x, y)))
+                *(x > frame ? &outside : &inside) += 1;
+#undef PX
+    cairo_surface_destroy(s);
+    print_message("frame at x = %d of %d: %ld vermilion pixels inside, %ld outside\n", frame, w,
+                  inside, outside);
+    assert_true(inside > 100); /* the samples are there */
+    assert_int_equal(outside, 0);
+}
+
+/* The lyapunov kinds are print figures like the others: a page (17.5 cm = 496.06 pt) wide in
+ * PDF and SVG, not 2067 pt (the pixels of a screen figure, 73 cm). */
+static void test_lyapunov_print_sizes(void **state)
+{
+    (void)state;
+    const char *kinds[][12] = {
+        {"figure", "lyapunov", "--param", "rho", "--from", "0.5", "--to", "0.9", "--steps", "3",
+         NULL},
+        {"figure", "lyapunov-map", "--x", "rho:0.5:0.9:2", "--y", "nu:0.5:1:2", NULL}};
+    for (size_t k = 0; k < 2; k++)
+        for (int svg = 0; svg < 2; svg++) {
+            char p[512];
+            out(p, sizeof p, svg ? "ly.svg" : "ly.pdf");
+            const char *args[24];
+            int n = 0;
+            for (; kinds[k][n]; n++)
+                args[n] = kinds[k][n];
+            const char *rest[] = {"--transient", "5", "--periods", "5", "-o", p, NULL};
+            for (int i = 0; rest[i]; i++)
+                args[n++] = rest[i];
+            args[n] = NULL;
+            assert_int_equal(run(args), 0);
+            long len;
+            unsigned char *b = read_file(p, &len);
+            /* the SVG's width, then its white background's */
+            assert_true(count_bytes(b, len, svg ? "width=\"496.06" : "/MediaBox [ 0 0 496.06") ==
+                        (svg ? 2 : 1));
+            free(b);
+        }
+}
+
 /* 510 values x 100 Poincare points: merged into a few paths, not 51,000 circles. */
 static void test_dense_svg(void **state)
 {
@@ -560,6 +637,8 @@ int main(void)
         cmocka_unit_test(test_bad_requests),
         cmocka_unit_test(test_stuck_intervals),
         cmocka_unit_test(test_print_sizes),
+        cmocka_unit_test(test_lyapunov_print_sizes),
+        cmocka_unit_test(test_markers_inside),
         cmocka_unit_test(test_dense_svg),
         cmocka_unit_test(test_legends_clear),
         cmocka_unit_test(test_spec_command),

@@ -349,6 +349,96 @@ static void test_legend_best(void **state)
     }
 }
 
+/* An automatic y range whose top tick falls on the box's top edge (data 0..0.04/1.04: with the
+ * 4% margin the range ends at 0.04) is widened there: no ink of the tick labels, left of the
+ * box, above the frame's top line (the label "0.04" straddled it). */
+static void test_end_tick_clear(void **state)
+{
+    (void)state;
+    char p[512], err[256];
+    plot_figure *f = plot_new_print(8.5 * PLOT_PT_PER_CM, 6 * PLOT_PT_PER_CM, 300, 1, 1);
+    assert_non_null(f);
+    plot_letters(f, 0);
+    double x[2] = {0, 1}, y[2] = {0, 0.04 / 1.04};
+    plot_style st = plot_style_line(PLOT_BLUE, 1.5);
+    plot_line(plot_get_panel(f, 0), x, y, 2, &st, NULL);
+    path_in(p, sizeof p, "endtick.png");
+    assert_int_equal(plot_save(f, p, err, sizeof err), PLOT_OK);
+    plot_free(f);
+    cairo_surface_t *s = cairo_image_surface_create_from_png(p);
+    cairo_surface_flush(s);
+    int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+    int stride = cairo_image_surface_get_stride(s);
+    const unsigned char *d = cairo_image_surface_get_data(s);
+#define DARK(x, y) ((*(const uint32_t *)(d + (y)*stride + 4 * (x)) & 0xff) < 100)
+    /* the frame: the first row with a dark run across the middle, the left end of the run */
+    int top = -1, left = -1;
+    for (int yy = 0; yy < h / 2 && top < 0; yy++) {
+        int run = 0;
+        for (int xx = w / 4; xx < 3 * w / 4; xx++)
+            run += DARK(xx, yy);
+        if (run > w / 3)
+            top = yy;
+    }
+    assert_true(top > 0);
+    for (int xx = w / 2; xx > 0 && DARK(xx, top); xx--) /* the line's left end */
+        left = xx;
+    assert_true(left > 0);
+    long above = 0;
+    for (int yy = 0; yy < top; yy++)
+        for (int xx = 0; xx < left - 2; xx++)
+            above += DARK(xx, yy);
+#undef DARK
+    cairo_surface_destroy(s);
+    print_message("frame top at y = %d, left at x = %d: %ld dark pixels of tick labels above it\n",
+                  top, left, above);
+    assert_int_equal(above, 0);
+}
+
+/* Depth of parentheses at the end of the n bytes at s (0: balanced). */
+static int paren_depth(const char *s, size_t n)
+{
+    int d = 0;
+    for (size_t i = 0; i < n; i++)
+        d += (s[i] == '(') - (s[i] == ')');
+    return d;
+}
+
+/* A caption wraps at spaces outside parentheses and not beside an "=": the initial-state tuple
+ * of a figure's caption stays on one line at a column's width; a parenthesis wider than a line
+ * still wraps, inside it, to the width. */
+static void test_caption_wrap(void **state)
+{
+    (void)state;
+    cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 10, 10);
+    cairo_t *cr = cairo_create(sf);
+    plot_text_font(cr, 0);
+    const char *cap = "λ = 3.6, ν = 0.8, h = 1, ω = 1.7, μ = 0.01; (θ, θ′, X, X′)(0) = (1.047, 0, "
+                      "0, 0); dop853, tol 1e-11; 0 + 40 periods";
+    const char *st[8];
+    size_t ln[8];
+    for (double w = 180; w <= 400; w += 20) { /* 8 pt text, a column is about 230 pt */
+        int n = plot_text_wrap(cr, cap, 8, w, st, ln, 8);
+        assert_true(n >= 1);
+        for (int i = 0; i < n; i++) {
+            assert_int_equal(paren_depth(st[i], ln[i]), 0);
+            assert_true(st[i][0] != '=');
+            assert_false(ln[i] > 0 && st[i][ln[i] - 1] == '=');
+        }
+    }
+    const char *longp = "(a parenthesis much wider than the line it has to fit on, so it must "
+                        "break inside)";
+    int n = plot_text_wrap(cr, longp, 8, 100, st, ln, 8);
+    assert_true(n >= 3);
+    for (int i = 0; i < n; i++) {
+        char b[256];
+        snprintf(b, sizeof b, "%.*s", (int)ln[i], st[i]);
+        assert_true(plot_text_width(cr, b, 8) <= 100);
+    }
+    cairo_destroy(cr);
+    cairo_surface_destroy(sf);
+}
+
 static void test_tick_labels(void **state)
 {
     (void)state;
@@ -419,10 +509,11 @@ int main(void)
             return 1;
     }
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_nice_ticks),  cmocka_unit_test(test_png),
-        cmocka_unit_test(test_svg_pdf),     cmocka_unit_test(test_errors),
-        cmocka_unit_test(test_print_png),   cmocka_unit_test(test_dense_svg),
-        cmocka_unit_test(test_legend_best), cmocka_unit_test(test_tick_labels),
+        cmocka_unit_test(test_nice_ticks),   cmocka_unit_test(test_png),
+        cmocka_unit_test(test_svg_pdf),      cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_print_png),    cmocka_unit_test(test_dense_svg),
+        cmocka_unit_test(test_legend_best),  cmocka_unit_test(test_tick_labels),
+        cmocka_unit_test(test_caption_wrap), cmocka_unit_test(test_end_tick_clear),
     };
     int rc = cmocka_run_group_tests(tests, NULL, NULL);
     if (!keep) {

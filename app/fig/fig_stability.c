@@ -3,7 +3,7 @@
  * (core/stability.c): `lyapunov`, the largest Lyapunov exponent against a swept parameter, with
  * ln(max |multiplier|) / (K T) of the periodic orbits on top (the two agree where the motion is
  * periodic) and the largest |multiplier| under it, the lines broken where the attractor changes;
- * `lyapunov-map`, the largest exponent over a grid of two parameters, a dot per run in four
+ * `lyapunov-map`, the largest exponent over a grid of two parameters, a cell per run in four
  * classes, chaotic (lambda > 0) in vermilion, so that chaotic windows stand out. Both are of the
  * reduced state (theta, theta', X').
  */
@@ -30,7 +30,7 @@ int fig_lyapunov(fig_request *q, fig_result *out)
     }
     out->have_sweep = 1;
     const sweep_result *res = &out->sweep;
-    plot_figure *f = plot_new(q->w, q->h, 2, 1);
+    plot_figure *f = fig_plot_new(q, 2, 1);
     if (!f)
         return fig_fail(out, FIG_EFAIL, "figure: bad figure size");
     plot_panel *a = plot_get_panel(f, 0), *b = plot_get_panel(f, 1);
@@ -120,9 +120,10 @@ int fig_lyapunov(fig_request *q, fig_result *out)
     plot_title(a, "largest Lyapunov exponent of the reduced state (θ, θ′, X′)");
     plot_title(b, "largest Floquet multiplier of the periodic orbit (none: no period found)");
     double lo = fmin(q->r.sw.from, q->r.sw.to), hi = fmax(q->r.sw.from, q->r.sw.to);
-    if (hi > lo) {
-        plot_xlim(a, lo, hi);
-        plot_xlim(b, lo, hi);
+    if (hi > lo) { /* a little room at the ends: the end values' circles inside the frame */
+        double pad = 0.015 * (hi - lo);
+        plot_xlim(a, lo - pad, hi + pad);
+        plot_xlim(b, lo - pad, hi + pad);
     }
     plot_letters(f, 1);
     fig_set_caption(q, f, q->r.sw.param);
@@ -133,13 +134,6 @@ int fig_lyapunov(fig_request *q, fig_result *out)
 }
 
 /* The step of a grid of n values from a to b, in ln when log (plot_tiles' cell size). */
-static double grid_step(double a, double b, int n, int log_spaced)
-{
-    if (n < 2)
-        return log_spaced ? 0.1 : fmax(fabs(a) * 0.1, 1e-3);
-    return log_spaced ? fabs(log(b / a)) / (n - 1) : fabs(b - a) / (n - 1);
-}
-
 /* The classes of the map, most negative first. */
 static const struct {
     double below; /* lambda < below */
@@ -163,7 +157,7 @@ int fig_lyapunov_map(fig_request *q, fig_result *out)
         return st;
     size_t n = (size_t)mr.nx * (size_t)mr.ny;
     double *px = malloc(n * sizeof *px), *py = malloc(n * sizeof *py);
-    plot_figure *f = plot_new(q->w, q->h, 1, 1);
+    plot_figure *f = fig_plot_new(q, 1, 1);
     if (!px || !py || !f) {
         free(px);
         free(py);
@@ -174,9 +168,8 @@ int fig_lyapunov_map(fig_request *q, fig_result *out)
     plot_panel *pp = plot_get_panel(f, 0);
     /* a cell per run, filling the grid's step (in ln on a log grid), the box holding the outer
      * cells whole */
-    int lx = q->x_spacing == SWEEP_LOG, ly = q->y_spacing == SWEEP_LOG;
-    double dx = grid_step(q->x.from, q->x.to, mr.nx, lx),
-           dy = grid_step(q->y.from, q->y.to, mr.ny, ly);
+    double dx, dy;
+    fig_map_cells(pp, q, &mr, &dx, &dy);
     int counts[NCLASSES + 1] = {0};
     for (int k = 0; k <= NCLASSES; k++) {
         size_t np = 0;
@@ -199,14 +192,6 @@ int fig_lyapunov_map(fig_request *q, fig_result *out)
         if (np)
             plot_tiles(pp, px, py, np, dx, dy, &s, k == NCLASSES - 1 ? PLOT_HATCH_CROSS : 0, lab);
     }
-    double xlo = fmin(q->x.from, q->x.to), xhi = fmax(q->x.from, q->x.to);
-    double ylo = fmin(q->y.from, q->y.to), yhi = fmax(q->y.from, q->y.to);
-    plot_xlog(pp, lx);
-    plot_ylog(pp, ly);
-    plot_xlim(pp, lx ? xlo * exp(-0.5 * dx) : xlo - 0.5 * dx,
-              lx ? xhi * exp(0.5 * dx) : xhi + 0.5 * dx);
-    plot_ylim(pp, ly ? ylo * exp(-0.5 * dy) : ylo - 0.5 * dy,
-              ly ? yhi * exp(0.5 * dy) : yhi + 0.5 * dy);
     plot_legend(pp, PLOT_LEGEND_OUTSIDE);
     char xl[96], yl[96], cap[512], cap2[700];
     fig_param_axis(q->x.param, xl, sizeof xl);
