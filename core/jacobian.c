@@ -25,15 +25,21 @@ static double damping(const capsule_params *p, int damp, double w)
 }
 
 /* P = sin th - rho th - nu th' + h cos(omega tau) (Eq. 20) with its partials. */
-static dual stuck_P(const capsule_params *p, double tau, double th, double w, double s, double c,
+static dual stuck_P(const capsule_params *p, const jacobian_trig *tr, double th, double w,
                     double nu)
 {
     dual P;
-    P.v = s - p->rho * th - nu * w + p->h * cos(p->omega * tau);
-    P.th = c - p->rho;
+    P.v = tr->s - p->rho * th - nu * w + p->h * tr->cw;
+    P.th = tr->c - p->rho;
     P.w = -nu;
-    P.t = -p->h * p->omega * sin(p->omega * tau);
+    P.t = -p->h * p->omega * tr->sw;
     return P;
+}
+
+static jacobian_trig trig_of(const capsule_params *p, double tau, double th)
+{
+    jacobian_trig tr = {sin(th), cos(th), sin(p->omega * tau), cos(p->omega * tau)};
+    return tr;
 }
 
 static int is_stuck(const capsule_params *p, int phase)
@@ -54,8 +60,15 @@ int jacobian_damping_side(const capsule_params *p, double tau, const double stat
 int jacobian_field(const capsule_params *p, double tau, const double state[4], int phase, int damp,
                    double f[3], double J[3][3], double ft[3])
 {
-    double th = state[0], w = state[1], s = sin(th), c = cos(th), nu = damping(p, damp, w);
-    dual P = stuck_P(p, tau, th, w, s, c, nu);
+    jacobian_trig tr = trig_of(p, tau, state[0]);
+    return jacobian_field_trig(p, &tr, state, phase, damp, f, J, ft);
+}
+
+int jacobian_field_trig(const capsule_params *p, const jacobian_trig *tr, const double state[4],
+                        int phase, int damp, double f[3], double J[3][3], double ft[3])
+{
+    double th = state[0], w = state[1], s = tr->s, c = tr->c, nu = damping(p, damp, w);
+    dual P = stuck_P(p, tr, th, w, nu);
     double tmp[3];
     if (!ft)
         ft = tmp;
@@ -84,7 +97,7 @@ int jacobian_field(const capsule_params *p, double tau, const double state[4], i
     dual num;
     if (p->normal_force == NORMAL_PAPER) {
         double tq = p->rho * th + nu * w;
-        double q = s + p->h * cos(p->omega * tau), q_t = P.t;
+        double q = s + p->h * tr->cw, q_t = P.t;
         num.v = a * q - tq * c - b * w * w - mus * L1;
         num.th = a_th * q + a * c - p->rho * c + tq * s - a * w * w;
         num.w = -nu * c - 2.0 * b * w;
@@ -123,8 +136,9 @@ int jacobian_switch_grad(const capsule_params *p, double tau, const double state
     }
     if (kind != JACOBIAN_SW_LO && kind != JACOBIAN_SW_HI)
         return CAP_EINVAL;
-    double th = state[0], w = state[1], s = sin(th), c = cos(th), nu = model_nu(p, w);
-    dual P = stuck_P(p, tau, th, w, s, c, nu);
+    jacobian_trig tr = trig_of(p, tau, state[0]);
+    double th = state[0], w = state[1], s = tr.s, c = tr.c, nu = model_nu(p, w);
+    dual P = stuck_P(p, &tr, th, w, nu);
     /* D = cos th P - sin th th'^2 */
     dual D = {c * P.v - s * w * w, -s * P.v + c * P.th - c * w * w, c * P.w - 2.0 * s * w, c * P.t};
     /* N = (lambda+1) - sin th P - cos th th'^2 [- (rho th + nu th') sin th] (docs/MODEL.md 2, 2.3)

@@ -38,6 +38,13 @@ int jacobian_damping_side(const capsule_params *p, double tau, const double stat
  */
 int jacobian_field(const capsule_params *p, double tau, const double state[4], int phase, int damp,
                    double f[3], double J[3][3], double ft[3]);
+/* The same from sin and cos of theta and of omega tau, computed by the caller (the
+ * variational flow has them from its anchors, trig.h). */
+typedef struct jacobian_trig {
+    double s, c, sw, cw; /* sin theta, cos theta, sin omega tau, cos omega tau */
+} jacobian_trig;
+int jacobian_field_trig(const capsule_params *p, const jacobian_trig *tr, const double state[4],
+                        int phase, int damp, double f[3], double J[3][3], double ft[3]);
 
 /* The switching functions of docs/MODEL.md 2.2. */
 enum jacobian_switch {

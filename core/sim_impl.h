@@ -45,8 +45,8 @@ typedef struct sim_rhs_ctx {
     const capsule_params *p;
     int phase;
     int have_ct;
-    double t_ct, ct;
-    int damp; /* variational: the damping side of the tangents */
+    double t_ct, ct, st; /* cos and sin of omega t_ct */
+    int damp;            /* variational: the damping side of the tangents */
     trig_anchor th, wt;
 } sim_rhs_ctx;
 

@@ -20,9 +20,8 @@ int sim_rhs(void *vctx, double t, const double y[4], double dydt[4])
     if (c->p->friction == FRICTION_SIGN)
         ph = y[3] > 0 ? PHASE_FWD : y[3] < 0 ? PHASE_BWD : PHASE_STICK;
     if (!c->have_ct || c->t_ct != t) {
-        double st;
         c->t_ct = t;
-        trig_sincos(&c->wt, c->p->omega * t, &st, &c->ct);
+        trig_sincos(&c->wt, c->p->omega * t, &c->st, &c->ct);
         c->have_ct = 1;
     }
     double s, co;
@@ -37,8 +36,11 @@ int sim_rhs_var(void *vctx, double t, const double *y, double *dydt)
     sim_rhs_ctx *c = vctx;
     double f[3], J[3][3];
     int st = sim_rhs(vctx, t, y, dydt);
-    if (st == CAP_OK)
-        st = jacobian_field(c->p, t, y, c->phase, c->damp, f, J, NULL);
+    if (st == CAP_OK) { /* sin and cos as sim_rhs had them (the anchors give the same bits) */
+        jacobian_trig tr = {.sw = c->st, .cw = c->ct};
+        trig_sincos(&c->th, y[0], &tr.s, &tr.c);
+        st = jacobian_field_trig(c->p, &tr, y, c->phase, c->damp, f, J, NULL);
+    }
     if (st != CAP_OK)
         return st;
     for (int j = 0; j < 3; j++) {
