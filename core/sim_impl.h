@@ -45,9 +45,10 @@ typedef struct sim_rhs_ctx {
     const capsule_params *p;
     int phase;
     int have_ct;
-    double t_ct, ct, st; /* cos and sin of omega t_ct */
-    int damp;            /* variational: the damping side of the tangents */
-    trig_anchor th, wt;
+    double t_ct, ct, st;  /* cos and sin of omega t_ct */
+    int damp;             /* variational: the damping side of the tangents */
+    trig_anchor *th, *wt; /* the sim's own (the anchors are caches: any order of evaluations
+                           * gives the same bits) */
 } sim_rhs_ctx;
 
 /* The state's right-hand side in the context's phase (friction = sign: the phase of X'). */
@@ -57,7 +58,7 @@ int sim_rhs(void *vctx, double t, const double y[4], double dydt[4]);
 int sim_rhs_var(void *vctx, double t, const double *y, double *dydt);
 /* The right-hand side a run integrates, and its context for the current phase and step. */
 stepper_rhs sim_rhs_of(const sim *s);
-sim_rhs_ctx sim_ctx(const sim *s);
+sim_rhs_ctx sim_ctx(sim *s);
 /* Make the stepper's dense output usable on the last step; the n components at fraction u. */
 int sim_dense_ready(sim *s);
 void sim_dense_all(const sim *s, double u, double *y);

@@ -21,11 +21,11 @@ int sim_rhs(void *vctx, double t, const double y[4], double dydt[4])
         ph = y[3] > 0 ? PHASE_FWD : y[3] < 0 ? PHASE_BWD : PHASE_STICK;
     if (!c->have_ct || c->t_ct != t) {
         c->t_ct = t;
-        trig_sincos(&c->wt, c->p->omega * t, &c->st, &c->ct);
+        trig_sincos(c->wt, c->p->omega * t, &c->st, &c->ct);
         c->have_ct = 1;
     }
     double s, co;
-    trig_sincos(&c->th, y[0], &s, &co);
+    trig_sincos(c->th, y[0], &s, &co);
     return model_rhs_sc(c->p, s, co, c->ct, y, ph, dydt);
 }
 
@@ -38,7 +38,7 @@ int sim_rhs_var(void *vctx, double t, const double *y, double *dydt)
     int st = sim_rhs(vctx, t, y, dydt);
     if (st == CAP_OK) { /* sin and cos as sim_rhs had them (the anchors give the same bits) */
         jacobian_trig tr = {.sw = c->st, .cw = c->ct};
-        trig_sincos(&c->th, y[0], &tr.s, &tr.c);
+        trig_sincos(c->th, y[0], &tr.s, &tr.c);
         st = jacobian_field_trig(c->p, &tr, y, c->phase, c->damp, f, J, NULL);
     }
     if (st != CAP_OK)
@@ -57,9 +57,9 @@ stepper_rhs sim_rhs_of(const sim *s)
     return s->n > STEPPER_DIM ? sim_rhs_var : sim_rhs;
 }
 
-sim_rhs_ctx sim_ctx(const sim *s)
+sim_rhs_ctx sim_ctx(sim *s)
 {
-    sim_rhs_ctx c = {.p = &s->p, .phase = s->phase, .damp = s->damp};
+    sim_rhs_ctx c = {.p = &s->p, .phase = s->phase, .damp = s->damp, .th = &s->th, .wt = &s->wt};
     return c;
 }
 
