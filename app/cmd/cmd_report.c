@@ -117,9 +117,9 @@ const cmd_entry cmd_report_entry = {
 };
 
 /* The sections of report.md in their order. */
-static int (*const sections[])(report_ctx *, FILE *) = {
-    report_model, report_symmetry, report_rho,      report_stiff,  report_nu,
-    report_plane, report_ps3,      report_numerics, report_optimum};
+static const report_section sections[] = {report_model, report_symmetry, report_rho,
+                                          report_stiff, report_nu,       report_plane,
+                                          report_ps3,   report_numerics, report_optimum};
 enum { NSECTIONS = sizeof sections / sizeof sections[0] };
 
 /*
@@ -224,28 +224,25 @@ static double seconds_since(const struct timespec *t0)
     return (double)(t1.tv_sec - t0->tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0->tv_nsec);
 }
 
-/* The sections into one text (malloc'd, NULL when out of memory); *failed counts those whose
- * computation failed (each says so in its text). */
-static char *make_sections(report_ctx *ctx, int *failed)
+/* The sections and the figures, at once on the report's threads (report_pool_run); the
+ * sections' texts joined in their order into one (malloc'd, NULL when out of memory), ok[k] for
+ * figure k; *failed counts the sections whose computation failed (each says so in its text). */
+static char *make_all(report_ctx *ctx, int *ok, int *failed)
 {
-    char *buf = NULL;
-    size_t len = 0;
-    FILE *f = open_memstream(&buf, &len);
-    if (!f)
-        return NULL;
-    *failed = 0;
-    for (int k = 0; k < NSECTIONS; k++) {
-        struct timespec t0;
-        clock_gettime(CLOCK_MONOTONIC, &t0);
-        *failed += sections[k](ctx, f) != 0;
-        if (ctx->tty)
-            fprintf(stderr, "report: section %d of %d done in %.1f s\n", k + 1, NSECTIONS,
-                    seconds_since(&t0));
+    char *texts[NSECTIONS];
+    *failed = report_pool_run(ctx, sections, NSECTIONS, texts, ok);
+    size_t len = 1;
+    for (int k = 0; k < NSECTIONS; k++)
+        len += texts[k] ? strlen(texts[k]) : 0;
+    char *buf = malloc(len);
+    if (buf) {
+        buf[0] = '\0';
+        for (int k = 0; k < NSECTIONS; k++)
+            if (texts[k])
+                strcat(buf, texts[k]);
     }
-    if (fclose(f) != 0) {
-        free(buf);
-        return NULL;
-    }
+    for (int k = 0; k < NSECTIONS; k++)
+        free(texts[k]);
     return buf;
 }
 
@@ -317,7 +314,7 @@ int cmd_report(int argc, char **argv)
     char *probe = path_in(dir, "report.md"), *sets = sets_text(&a);
     size_t n = report_nfigures;
     int *ok = calloc(n, sizeof *ok), failed = 0, sfailed = 0;
-    if (!probe || !sets || !ok) {
+    if (!probe || !sets || !ok || report_ctx_init(&ctx) != 0) {
         cli_error("report: out of memory");
         status = EXIT_FAIL;
     } else if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
@@ -333,19 +330,13 @@ int cmd_report(int argc, char **argv)
     if (status == EXIT_OK && write_index(probe, sets, NULL, &ctx, NULL) != 0)
         status = EXIT_FAIL;
     if (status == EXIT_OK) {
-        body = make_sections(&ctx, &sfailed);
+        body = make_all(&ctx, ok, &sfailed);
         if (!body) {
             cli_error("report: out of memory");
             status = EXIT_FAIL;
         }
-    }
-    for (size_t k = 0; status == EXIT_OK && k < n; k++) {
-        if (ctx.tty)
-            fprintf(stderr, "report %zu/%zu %s (%.0f s so far)\n", k + 1, n, report_figures[k].file,
-                    seconds_since(&t0));
-        ok[k] = report_figure_make(&ctx, k) == EXIT_OK;
-        if (!ok[k])
-            failed++;
+        for (size_t k = 0; k < n; k++)
+            failed += !ok[k];
     }
     if (status == EXIT_OK && write_index(probe, sets, ok, &ctx, body) != 0)
         status = EXIT_FAIL;

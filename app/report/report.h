@@ -12,6 +12,7 @@
 #define CAPSULE_REPORT_H
 
 #include <stdio.h>
+#include <threads.h>
 
 #include "cli.h"
 #include "fig.h"
@@ -42,16 +43,27 @@ typedef struct report_row {
 } report_row;
 
 /* A command report.md quotes (`capsule CMD`, CMD without the "capsule"), run once: its exit
- * status (-1: it could not be run) and its standard output and error together. */
+ * status (-1: it could not be run), its standard output and error together, its CPU time. */
 typedef struct report_out {
     char cmd[REPORT_CMD];
     char *text;
     int status;
+    int done;   /* 0 while it runs (in another task) */
+    double cpu; /* user + system, s */
 } report_out;
 
+/* The commands run, shared by the tasks that run at once (report_pool.c): a command asked for
+ * while another task runs it is waited for, never run twice. Entries never move. */
+typedef struct report_cache {
+    mtx_t lock;
+    cnd_t ran;
+    report_out outs[REPORT_OUTS];
+    int nouts;
+} report_cache;
+
 /* What the figures and sections share: the user's --preset (the figures') and --set (applied
- * on top of the paper's sets), the summary rows collected, the commands run, and progress on
- * stderr. */
+ * on top of the paper's sets), the summary rows collected (each section's own, then all in
+ * order), the commands run, and progress on stderr. */
 typedef struct report_ctx {
     const char *dir;    /* where the figures go */
     const char *preset; /* the user's --preset for the figures, or NULL: the paper's sets */
@@ -61,10 +73,12 @@ typedef struct report_ctx {
     int tty; /* say on stderr what is being computed */
     report_row rows[REPORT_ROWS];
     int nrows;
-    report_out outs[REPORT_OUTS];
-    int nouts;
-    int made[64]; /* figure k: 0 not made yet, 1 made, -1 failed */
+    report_cache *cache;
 } report_ctx;
+
+/* A section of report.md: one markdown "## ..." heading and its text into f; 0, or -1 when a
+ * computation failed (the section then says so in its text). */
+typedef int (*report_section)(report_ctx *c, FILE *f);
 
 /* Make figure k of report_figures into DIR/FILE (the user's preset and --set applied, as its
  * command in report.md says): capsule figure run as quoted; an exit code. The output of its command
@@ -75,8 +89,18 @@ int report_figure_make(report_ctx *c, size_t k);
 char *report_figure_command(const report_ctx *c, size_t k);
 /* Figure k's command run (made once): its output, NULL when it could not be run. */
 const report_out *report_figure_out(report_ctx *c, size_t k);
-/* Free what was computed once. */
+/* The cache of c made empty (0), or -1 when out of resources; report_ctx_free frees it. */
+int report_ctx_init(report_ctx *c);
 void report_ctx_free(report_ctx *c);
+/*
+ * report_pool.c: the sections and every figure as tasks on c->threads threads at once (the
+ * runner's), taken in a fixed order; texts[k] the text of section k (malloc'd, NULL when out
+ * of memory), fig_ok[k] 1 when figure k was made. The sections' summary rows go into c in the
+ * sections' order, so report.md does not depend on which task ran where. Returns how many
+ * sections failed.
+ */
+int report_pool_run(report_ctx *c, const report_section *sections, int nsec, char **texts,
+                    int *fig_ok);
 
 /*
  * Run `capsule CMD [--preset PRESET [the user's --set]] EXTRA` (EXTRA a printf format, may be
@@ -105,7 +129,6 @@ int report_specials(const report_out *o, const char *param, report_special *sp, 
 int report_special_find(const report_special *sp, int n, const char *kind, int from);
 /* How many times word occurs in o's output (0 when o failed). */
 int report_count(const report_out *o, const char *word);
-void report_outs_free(report_ctx *c);
 /* "`capsule CMD`" of o, into buf; returns buf. */
 const char *report_q(char *buf, size_t len, const report_out *o);
 /* "**`capsule CMD` failed (exit N): first line of its output.**" into f. */

@@ -16,6 +16,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -63,7 +64,7 @@ static int split_words(const char *argv0, const char *line, char ***out)
 }
 
 /* Run the binary with args, its output into *text (malloc'd); the exit status, or -1. */
-static int spawn_capture(const char *args, char **text)
+static int spawn_capture(const char *args, char **text, double *cpu)
 {
     char self[4096];
     ssize_t k = readlink("/proc/self/exe", self, sizeof self - 1);
@@ -112,8 +113,12 @@ static int spawn_capture(const char *args, char **text)
     }
     close(fd[0]);
     int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+    struct rusage ru;
+    memset(&ru, 0, sizeof ru);
+    while (wait4(pid, &status, 0, &ru) < 0 && errno == EINTR)
         ;
+    *cpu = (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec +
+           (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec;
     if (!buf)
         return -1;
     buf[len] = '\0';
@@ -135,31 +140,56 @@ static int command_line(const report_ctx *c, char *buf, size_t len, const char *
     return n > 0 && (size_t)n < len ? 0 : -1;
 }
 
+/* The entry of line in the cache, or a new one (*mine set: the caller runs it); waits while
+ * another task runs it. NULL when the cache is full. */
+static report_out *cache_entry(report_cache *k, const char *line, int *mine)
+{
+    mtx_lock(&k->lock);
+    report_out *o = NULL;
+    for (int i = 0; i < k->nouts && !o; i++)
+        if (strcmp(k->outs[i].cmd, line) == 0)
+            o = &k->outs[i];
+    *mine = !o && k->nouts < REPORT_OUTS;
+    if (*mine) {
+        o = &k->outs[k->nouts];
+        memset(o, 0, sizeof *o);
+        snprintf(o->cmd, sizeof o->cmd, "%s", line);
+        k->nouts++;
+    }
+    while (o && !*mine && !o->done)
+        cnd_wait(&k->ran, &k->lock);
+    mtx_unlock(&k->lock);
+    return o;
+}
+
 const report_out *report_run_line(report_ctx *c, const char *line, const char *out_dir)
 {
-    for (int i = 0; i < c->nouts; i++)
-        if (strcmp(c->outs[i].cmd, line) == 0)
-            return &c->outs[i];
-    if (c->nouts >= REPORT_OUTS)
-        return NULL;
-    report_out *o = &c->outs[c->nouts];
-    memset(o, 0, sizeof *o);
-    snprintf(o->cmd, sizeof o->cmd, "%s", line);
-    char run[sizeof o->cmd + 4200];
-    /* a figure's -o FILE is written into the report's directory */
-    const char *dash_o = strstr(line, " -o ");
-    if (out_dir && dash_o)
-        snprintf(run, sizeof run, "%.*s -o '%s/%s'", (int)(dash_o - line), line, out_dir,
-                 dash_o + 4);
+    int mine;
+    report_out *o = cache_entry(c->cache, line, &mine);
+    if (!o || !mine)
+        return o;
+    char run[REPORT_CMD + 4200];
+    /* a figure's -o FILE and a table's --csv FILE are written into the report's directory */
+    const char *dash_o = strstr(line, " -o "), *csv = strstr(line, " --csv ");
+    const char *at = dash_o ? dash_o : csv;
+    size_t skip = dash_o ? 4 : 7;
+    if (out_dir && at)
+        snprintf(run, sizeof run, "%.*s %s '%s/%s'", (int)(at - line), line,
+                 dash_o ? "-o" : "--csv", out_dir, at + skip);
     else
         snprintf(run, sizeof run, "%s", line);
-    char say[sizeof o->cmd + 16];
-    snprintf(say, sizeof say, "capsule %s", line);
-    report_say(c, say);
-    o->status = spawn_capture(run, &o->text);
-    if (!o->text)
-        o->text = strdup("");
-    c->nouts++;
+    char *text = NULL;
+    double cpu = 0;
+    int status = spawn_capture(run, &text, &cpu);
+    if (c->tty)
+        fprintf(stderr, "report: capsule %s (%.1f s CPU)\n", line, cpu);
+    mtx_lock(&c->cache->lock);
+    o->text = text ? text : strdup("");
+    o->status = o->text ? status : -1;
+    o->cpu = cpu;
+    o->done = 1;
+    cnd_broadcast(&c->cache->ran);
+    mtx_unlock(&c->cache->lock);
     return o;
 }
 
@@ -175,7 +205,7 @@ const report_out *report_exec(report_ctx *c, const char *cmd, const char *preset
     }
     if (command_line(c, line, sizeof line, cmd, preset, extra) != 0)
         return NULL;
-    return report_run_line(c, line, NULL);
+    return report_run_line(c, line, c->dir);
 }
 
 /* Line k (from 0) of text that vsscanf(fmt) reads n values from; 0, or -1. */
@@ -240,9 +270,33 @@ int report_count(const report_out *o, const char *word)
     return n;
 }
 
-void report_outs_free(report_ctx *c)
+int report_ctx_init(report_ctx *c)
 {
-    for (int i = 0; i < c->nouts; i++)
-        free(c->outs[i].text);
-    c->nouts = 0;
+    c->cache = calloc(1, sizeof *c->cache);
+    if (!c->cache)
+        return -1;
+    if (mtx_init(&c->cache->lock, mtx_plain) != thrd_success) {
+        free(c->cache);
+        c->cache = NULL;
+        return -1;
+    }
+    if (cnd_init(&c->cache->ran) != thrd_success) {
+        mtx_destroy(&c->cache->lock);
+        free(c->cache);
+        c->cache = NULL;
+        return -1;
+    }
+    return 0;
+}
+
+void report_ctx_free(report_ctx *c)
+{
+    if (!c->cache)
+        return;
+    for (int i = 0; i < c->cache->nouts; i++)
+        free(c->cache->outs[i].text);
+    cnd_destroy(&c->cache->ran);
+    mtx_destroy(&c->cache->lock);
+    free(c->cache);
+    c->cache = NULL;
 }

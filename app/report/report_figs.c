@@ -177,10 +177,7 @@ const report_figure report_figures[] = {
       .preset = "table2-ps2",
       .set = {"nu=1.3"},
       .x = {"theta0", -3.14159265, 3.14159265, 61},
-      .y = {"dtheta0", -3, 3, 61},
-      .run = 1,
-      .transient = 100,
-      .periods = 50},
+      .y = {"dtheta0", -3, 3, 61}},
      "Table 2 PS2 at nu = 1.3 (the paper's optimum), 61 x 61 starts (theta0, theta'0) over "
      "[-pi, pi] x [-3, 3], 100 + 50 periods each",
      "The attractor each start reaches: the forward motion (blue) and its mirror image "
@@ -194,10 +191,7 @@ const report_figure report_figures[] = {
       .preset = "table2-ps2",
       .set = {"nu=0.1"},
       .x = {"theta0", -3.14159265, 3.14159265, 61},
-      .y = {"dtheta0", -3, 3, 61},
-      .run = 1,
-      .transient = 100,
-      .periods = 50},
+      .y = {"dtheta0", -3, 3, 61}},
      "Table 2 PS2 at nu = 0.1, as above",
      "With light damping the basins interleave finely, a self-symmetric period-3 motion "
      "(yellow, no progression) joins the mirror pair, and most starts lift off. The paper's "
@@ -344,10 +338,7 @@ const report_figure report_figures[] = {
      {.kind = "surface",
       .preset = "table2-ps1",
       .x = {"rho", 0.3, 1.5, 31},
-      .y = {"nu", 0.2, 3, 31},
-      .run = 1,
-      .transient = 100,
-      .periods = 100},
+      .y = {"nu", 0.2, 3, 31}},
      "Table 2 PS1 with rho and nu both varied, a fresh start at each of 31 x 31 points",
      "The average progression per period (l) over the plane of Figs. 3 and 8 as a shaded "
      "surface (OSMesa), on a diverging blue-white-red map centred on zero (progression is "

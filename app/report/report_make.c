@@ -36,15 +36,8 @@ const report_out *report_figure_out(report_ctx *c, size_t k)
     char *line = report_figure_command(c, k);
     if (!line)
         return NULL;
-    const report_out *o = NULL;
-    for (int i = 0; i < c->nouts && !o; i++)
-        if (strcmp(c->outs[i].cmd, line) == 0)
-            o = &c->outs[i];
-    if (!o)
-        o = report_run_line(c, line, c->dir);
+    const report_out *o = report_run_line(c, line, c->dir);
     free(line);
-    if (k < sizeof c->made / sizeof c->made[0])
-        c->made[k] = o && o->status == 0 ? 1 : -1;
     return o;
 }
 
@@ -52,9 +45,4 @@ int report_figure_make(report_ctx *c, size_t k)
 {
     const report_out *o = report_figure_out(c, k);
     return o ? o->status : EXIT_FAIL;
-}
-
-void report_ctx_free(report_ctx *c)
-{
-    report_outs_free(c);
 }

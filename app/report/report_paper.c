@@ -14,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define NRHO 146 /* rho 0.05, 0.06, ..., 1.5, as Fig. 3 */
+#define NRHO 95 /* rho 0.05, 0.06, ..., 0.99: Fig. 3's grid, where the four extrema lie */
 
 /* The period T of Table 2 PS1 (with the user's --set) for a step of T/n. */
 static double period_ps1(const report_ctx *c)
@@ -254,8 +254,9 @@ int report_numerics(report_ctx *c, FILE *f)
                             w->extra, *w->extra ? " " : "");
         else
             o = report_exec(c, "sweep", "table2-ps1",
-                            "%s --dt %.17g --param rho --from 0.05 --to 1.5 --steps %d", w->extra,
-                            T / 1000, NRHO);
+                            "%s --dt %.17g --param rho --from 0.05 --to 0.99 --steps %d "
+                            "--transient 100 --periods 20",
+                            w->extra, T / 1000, NRHO);
         double x[NRHO], v[NRHO];
         int n = curve_of(o, w, x, v, NRHO);
         reading r;
