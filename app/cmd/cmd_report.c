@@ -139,23 +139,12 @@ static int write_index(const char *probe, const char *sets, const int *ok, const
         return -1;
     }
     FILE *f = af.f;
-    fputs("# capsule report: the paper's claims, our numbers, and the figures of Liu, Yu & "
-          "Cang (2018)\n\n"
-          "Made by `capsule report`. Each claim of the paper (docs/MODEL.md 7) is set against "
-          "the number this program computes for it in this run, with why the two differ, the "
-          "figure that shows it and the command that prints it: every number below is read "
-          "from the output of the command quoted beside it, which prints it when run alone "
-          "(from the source tree, or anywhere the presets are found). Then every figure is "
-          "listed with the command that makes it alone and how it differs from the paper's.\n\n"
-          "Print: each figure is a journal column (8.5 cm) or a page (17.5 cm) wide at 300 dpi "
-          "with 8-9 pt type; `-o FILE.pdf` or `.svg` gives the same figure as vectors.\n\n"
-          "Averages: an average progression is the steady state of a run from the paper's "
-          "start, over the recorded periods after its transient; each command's output and "
-          "each figure's footer say how long that transient was, a fixed count or until the "
-          "stroboscopic map converged (docs/MODEL.md 5.2).\n\n"
-          "Mass ratio: λ is the paper's printed 3.6 (5.0, 10), which its dimensionless "
-          "equations use (m = 0.138 kg kept, so M = λ m); the paper's M = 0.5 kg would give "
-          "3.623, a row of the numerics table below.\n\n",
+    fputs("# capsule report: the claims of Liu, Yu & Cang (2018) against our numbers\n\n"
+          "Each claim of the paper is set against our number, why they differ, the figure "
+          "and the command that prints the number (run from the source tree, or wherever the "
+          "presets are installed). The figures follow, each with the command that makes it. "
+          "Figures are 8.5 or 17.5 cm wide at 300 dpi; `-o FILE.pdf` or `.svg` gives vectors."
+          "\n\n",
           f);
     if (user_preset || sets[0])
         fprintf(f,
@@ -178,9 +167,7 @@ static int write_index(const char *probe, const char *sets, const int *ok, const
             fprintf(f, "| %s | %s | %s | %s | %s | %s |\n", w->claim, w->paper, w->ours, w->why,
                     w->figure, w->cmd);
         }
-        fputs("\nThe sections below give each number with how it was computed and the "
-              "evidence; the figures after them show it.\n\n",
-              f);
+        fputc('\n', f);
     }
     if (body)
         fputs(body, f);
@@ -200,15 +187,9 @@ static int write_index(const char *probe, const char *sets, const int *ok, const
             cli_error("report: out of memory");
             return -1;
         }
-        if (user_preset || sets[0])
-            fprintf(f, "- Parameters: from %s%s%s, in place of the paper's: %s\n",
-                    user_preset ? "preset " : "the paper's sets", user_preset ? user_preset : "",
-                    sets, e->params);
-        else
-            fprintf(f, "- Parameters: %s\n", e->params);
         fprintf(f, "- Command: `capsule %s`\n", cmd);
         free(cmd);
-        fprintf(f, "- Compared with the paper: %s\n\n", e->notes);
+        fprintf(f, "- %s\n\n", e->notes);
     }
     if (fileio_commit(&af) != 0) {
         cli_error("report: cannot write %s: %s", probe, fileio_strerror(errno));

@@ -105,8 +105,39 @@ static int save_preset(const cli_run *r, const char *file, int force)
 typedef struct run_args {
     cli_run r;
     const char *csv, *save;
-    int json, force;
+    int json, force, eq36;
 } run_args;
+
+/* --eq36: the paper's stick criterion against the model's phase, counted over the recorded
+ * samples (the CSV's sink, when there is one, still gets each). */
+typedef struct eq36_count {
+    const capsule_params *p;
+    traj_sink next;
+    void *next_user;
+    long stuck, stuck_ok, slip, slip_ok;
+} eq36_count;
+
+static int eq36_sink(void *user, const traj_sample *s)
+{
+    eq36_count *e = user;
+    int ok = analytic_eq36_margin(e->p, s->y, s->thdd) >= 0;
+    if (s->phase == PHASE_STICK) {
+        e->stuck++;
+        e->stuck_ok += ok;
+    } else {
+        e->slip++;
+        e->slip_ok += ok;
+    }
+    return e->next ? e->next(e->next_user, s) : 0;
+}
+
+static void eq36_print(const eq36_count *e)
+{
+    printf("eq36         margin >= 0 (no slide predicted) in %.4f of the stuck samples and %.4f "
+           "of the sliding ones (%ld and %ld samples)\n",
+           e->stuck ? (double)e->stuck_ok / (double)e->stuck : NAN,
+           e->slip ? (double)e->slip_ok / (double)e->slip : NAN, e->stuck, e->slip);
+}
 
 static const opt_spec run_specs[] = {
     {.name = "csv",
@@ -124,6 +155,12 @@ static const opt_spec run_specs[] = {
      .type = OPT_FLAG,
      .offset = offsetof(run_args, json),
      .help = "print the summary as JSON"},
+    {.name = "eq36",
+     .type = OPT_FLAG,
+     .offset = offsetof(run_args, eq36),
+     .help = "also the share of the recorded samples (--samples per period) in\nwhich the "
+             "paper's stick criterion, Eq. 36, predicts no slide (margin\n>= 0), while stuck and "
+             "while sliding (text output)"},
     {.name = "save-preset",
      .type = OPT_STRING,
      .arg = "FILE",
@@ -144,7 +181,7 @@ static const opt_group run_groups[] = {
 const cmd_entry cmd_run_entry = {
     .name = "run",
     .summary = "integrate one parameter set and print its steady state",
-    .usage = "run [run options] [--csv FILE] [--record-transient] [--json]",
+    .usage = "run [run options] [--csv FILE] [--record-transient] [--json] [--eq36]",
     .about = "Integrate from the initial state, discard the transient, record the steady state\n"
              "and print it: average progression per period (l, cm, cm/s), theta range, stick\n"
              "fraction, detected period, the Poincare points at tau = nT and the energy per\n"
@@ -181,19 +218,24 @@ static int run_body(void *args)
     cli_csv_stream cs;
     if (a->csv && cli_csv_stream_open(&cs, a->csv, &a->r.p, &t))
         return EXIT_FAIL;
+    eq36_count e36 = {.p = &a->r.p, .next = t.sink, .next_user = t.sink_user};
+    if (a->eq36)
+        traj_stream(&t, eq36_sink, &e36);
     cli_progress pg;
     double T = params_period(&a->r.p);
     cli_progress_begin(&pg, "run", (a->r.rc.transient + (double)a->r.rc.periods) * T);
     a->r.rc.progress = cli_progress_tau;
     a->r.rc.progress_user = &pg;
     steady_summary s;
-    analysis_run(&a->r.p, &a->r.rc, NULL, &s, a->csv ? &t : NULL);
+    analysis_run(&a->r.p, &a->r.rc, NULL, &s, a->csv || a->eq36 ? &t : NULL);
     cli_progress_end(&pg);
     int rc = EXIT_OK;
     if (a->json)
         cli_run_json(stdout, &a->r, &s);
     else
         print_text(&a->r, &s);
+    if (a->eq36 && !a->json && s.status == CAP_OK)
+        eq36_print(&e36);
     if (a->csv && (cli_csv_stream_close(&cs) || cs.failed))
         rc = EXIT_FAIL;
     if (s.status == CAP_CANCELLED && cli_interrupted()) {

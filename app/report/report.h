@@ -20,10 +20,9 @@
 /* A figure of the report: what `capsule figure SPEC -o FILE` makes. */
 typedef struct report_figure {
     const char *file;
-    const char *paper;  /* the paper's figure, or "(no paper figure)" */
-    fig_spec spec;      /* the kind and its options, by value */
-    const char *params; /* the parameters in words */
-    const char *notes;  /* how it differs from the paper's figure and why */
+    const char *paper; /* the paper's figure, or "(no paper figure)" */
+    fig_spec spec;     /* the kind and its options, by value */
+    const char *notes; /* what it shows, how it differs from the paper's figure */
 } report_figure;
 
 /* The figures, in the order of report.md. */
@@ -55,7 +54,7 @@ typedef struct report_out {
 /* The commands run, shared by the tasks that run at once (report_pool.c): a command asked for
  * while another task runs it is waited for, never run twice. Entries never move. */
 typedef struct report_cache {
-    mtx_t lock;
+    mtx_t lock, spawn; /* the entries; the making of a child's pipe and the child */
     cnd_t ran;
     report_out outs[REPORT_OUTS];
     int nouts;

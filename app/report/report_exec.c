@@ -63,8 +63,11 @@ static int split_words(const char *argv0, const char *line, char ***out)
     return argc;
 }
 
-/* Run the binary with args, its output into *text (malloc'd); the exit status, or -1. */
-static int spawn_capture(const char *args, char **text, double *cpu)
+/* Run the binary with args, its output into *text (malloc'd), its CPU time into *cpu; the
+ * exit status, or -1. The pipe is made close-on-exec under the spawn lock, so that a child
+ * another task starts at the same time does not inherit its write end (the reader would then
+ * wait for that child too). */
+static int spawn_capture(mtx_t *spawn, const char *args, char **text, double *cpu)
 {
     char self[4096];
     ssize_t k = readlink("/proc/self/exe", self, sizeof self - 1);
@@ -74,10 +77,14 @@ static int spawn_capture(const char *args, char **text, double *cpu)
     if (k <= 0 || split_words("capsule", args, &argv) < 0)
         return -1;
     self[k] = '\0';
+    mtx_lock(spawn);
     if (pipe(fd) != 0) {
+        mtx_unlock(spawn);
         free(argv);
         return -1;
     }
+    fcntl(fd[0], F_SETFD, FD_CLOEXEC);
+    fcntl(fd[1], F_SETFD, FD_CLOEXEC);
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_adddup2(&fa, fd[1], 1);
@@ -89,6 +96,7 @@ static int spawn_capture(const char *args, char **text, double *cpu)
     posix_spawn_file_actions_destroy(&fa);
     free(argv);
     close(fd[1]);
+    mtx_unlock(spawn);
     if (e != 0) {
         close(fd[0]);
         return -1;
@@ -180,7 +188,7 @@ const report_out *report_run_line(report_ctx *c, const char *line, const char *o
         snprintf(run, sizeof run, "%s", line);
     char *text = NULL;
     double cpu = 0;
-    int status = spawn_capture(run, &text, &cpu);
+    int status = spawn_capture(&c->cache->spawn, run, &text, &cpu);
     if (c->tty)
         fprintf(stderr, "report: capsule %s (%.1f s CPU)\n", line, cpu);
     mtx_lock(&c->cache->lock);
@@ -280,7 +288,14 @@ int report_ctx_init(report_ctx *c)
         c->cache = NULL;
         return -1;
     }
+    if (mtx_init(&c->cache->spawn, mtx_plain) != thrd_success) {
+        mtx_destroy(&c->cache->lock);
+        free(c->cache);
+        c->cache = NULL;
+        return -1;
+    }
     if (cnd_init(&c->cache->ran) != thrd_success) {
+        mtx_destroy(&c->cache->spawn);
         mtx_destroy(&c->cache->lock);
         free(c->cache);
         c->cache = NULL;
@@ -296,6 +311,7 @@ void report_ctx_free(report_ctx *c)
     for (int i = 0; i < c->cache->nouts; i++)
         free(c->cache->outs[i].text);
     cnd_destroy(&c->cache->ran);
+    mtx_destroy(&c->cache->spawn);
     mtx_destroy(&c->cache->lock);
     free(c->cache);
     c->cache = NULL;

@@ -41,21 +41,18 @@ static int nu_period1(report_ctx *c, const report_out *cont, const report_specia
     fprintf(f,
             "### Period one throughout (Fig. 8)\n\n"
             "The paper: \"the system response keeps behaving period-one motion for ν ∈ [0.01, "
-            "5.1]\" (Sect. 3.3).\n\n"
-            "Ours: yes. One branch of period %d over the whole range, %s (%s), stable at every "
-            "point; its multipliers are largest at the lightest damping, |μ| = %.4f at ν = 0.01 "
-            "(%s).\n\n",
+            "5.1]\".\n\n"
+            "Ours: yes. One stable branch of period %d over the whole range, %s (%s); its "
+            "largest multiplier grows as the damping falls, |μ| = %.4f at ν = 0.01 (%s).\n\n",
             period,
             others ? "with special points besides its optimum"
-                   : "with no bifurcation and no change of its event sequence: its only special "
-                     "point is the optimum",
+                   : "with no bifurcation: its only special point is the optimum",
             report_q(q[0], sizeof q[0], cont), mu, report_q(q[1], sizeof q[1], st));
     fprintf(f,
-            "Why a brute-force sweep can disagree there: a transient shrinks by that |μ| per "
-            "period only, so a fixed transient of 100 periods finds no period at ν = 0.01 (%s), "
-            "while the transient that waits for the stroboscopic map to converge finds period "
-            "%d after %d periods (%s). And the paper's start reaches, value by value, one of "
-            "the attractors that coexist at so little damping:",
+            "Why a sweep from rest can see otherwise: the transient shrinks by |μ| per period, "
+            "so 100 periods find no period at ν = 0.01 (%s), while waiting for convergence "
+            "finds period %d after %d periods (%s). And at such light damping the paper's start "
+            "reaches, value by value, one of several coexisting attractors:",
             report_q(q[2], sizeof q[2], fixed), per, used, report_q(q[3], sizeof q[3], conv));
     for (int k = 0; k < 5; k++) {
         double v;
@@ -64,14 +61,13 @@ static int nu_period1(report_ctx *c, const report_out *cont, const report_specia
             fprintf(f, "%s %s at ν = %.2f", k ? (k == 4 ? " and" : ",") : "", id, v);
     }
     fprintf(f,
-            " (%s): the forward orbit, its mirror image or a self-symmetric one (the basins "
-            "at ν = 0.1, fig-basins-nu01.png).\n\n"
+            " (%s).\n\n"
             "Figure: fig08-continuation-nu.png, fig08-bifurcation-nu.png.\n\n",
             report_q(q[4], sizeof q[4], low));
     char ours[240];
     snprintf(ours, sizeof ours, "yes: one stable period-%d branch; |μ| = %.3f at 0.01", period, mu);
     report_row_add(c, "period one throughout", "ν ∈ [0.01, 5.1]", ours,
-                   "agrees; at the lightest dampings slow transients and coexisting attractors",
+                   "agrees; at the lightest damping slow transients, coexisting attractors",
                    "fig08-continuation-nu.png", q[0]);
     return 0;
 }
@@ -105,21 +101,18 @@ static int nu_amplitude(report_ctx *c, FILE *f)
     char q[3][REPORT_CMD + 16];
     fprintf(f,
             "### The angular displacement decreases monotonically (Fig. 8a)\n\n"
-            "The paper: \"as ν increases, the angular displacement decreases monotonously\" "
-            "(Fig. 8a).\n\n"
-            "Ours: the swing narrows from both ends: θ runs from %.4f to %.4f rad at ν = 0.01 "
-            "and from %.4f to %.4f at 5.1 (%s, %s); along the sweep that follows the "
-            "forward orbit, of its %d steps in ν the width grows at %d and the upper end "
-            "rises at %d (%s). The Poincaré θ (θ at τ = nT, the points of Fig. 8a) rises "
-            "meanwhile, from "
-            "%.4f to %.4f rad.\n\n",
+            "The paper: \"as ν increases, the angular displacement decreases "
+            "monotonously\".\n\n"
+            "Ours: the swing narrows from both ends, θ from %.4f to %.4f rad at ν = 0.01 and "
+            "from %.4f to %.4f at 5.1 (%s, %s); along the sweep that follows the forward orbit, "
+            "of %d steps in ν the width grows at %d and the upper end rises at %d (%s). The "
+            "Poincaré θ (θ at τ = nT, the points of Fig. 8a) rises meanwhile, from %.4f to "
+            "%.4f rad.\n\n",
             th[0][0], th[0][1], th[1][0], th[1][1], report_q(q[0], sizeof q[0], o[0]),
             report_q(q[1], sizeof q[1], o[1]), pts > 0 ? pts - 1 : 0, widen, maxrise,
             report_q(q[2], sizeof q[2], fo), pc[0], pc[1]);
-    fputs("Why: the two are different things. A curve of θ that falls with ν is the swing's "
-          "upper end θ_max or its width, not the Poincaré section, which rises; the paper's "
-          "Fig. 8a, labelled \"angular displacement\", matches the former. Our Fig. 8 (a, b) "
-          "draws both, the Poincaré points and the envelope [θ_min, θ_max].\n\n"
+    fputs("Why: the paper's falling curve matches the swing (θ_max, or its width), not the "
+          "Poincaré section it seems to plot; our Fig. 8 (a, b) draws both.\n\n"
           "Figure: fig08-bifurcation-nu.png.\n\n",
           f);
     char ours[240];
@@ -146,13 +139,10 @@ static int nu_optimum(report_ctx *c, const report_out *cont, const report_specia
     char q[2][REPORT_CMD + 16], b[2][32];
     fprintf(f,
             "### The optimum at ν = 1.3 (Fig. 8b)\n\n"
-            "The paper: the progression is largest at ν = 1.3, rising on (0, 1.3] and falling "
-            "after.\n\n"
-            "Ours: the branch's maximum is at ν = %.7f, %s cm per period (%s); at the paper's "
-            "1.3 the progression is %s cm (%s). The branch rises below its maximum and falls "
-            "above it.\n\n"
-            "Why: a flat maximum, which a sweep on a grid reads anywhere near its top: the "
-            "paper's value agrees.\n\n"
+            "The paper: the progression is largest at ν = 1.3.\n\n"
+            "Ours: the branch's maximum is at ν = %.7f, %s cm per period (%s); at 1.3, %s cm "
+            "(%s).\n\n"
+            "Why: the maximum is flat, so a grid reads it anywhere near the top: agrees.\n\n"
             "Figure: fig08-continuation-nu.png.\n\n",
             sp[io].value, report_num(b[0], sizeof b[0], sp[io].cm),
             report_q(q[0], sizeof q[0], cont), report_num(b[1], sizeof b[1], v13),
@@ -171,8 +161,8 @@ int report_nu(report_ctx *c, FILE *f)
     char q[REPORT_CMD + 16];
     fprintf(f,
             "## Fig. 8: the viscosity sweep (Table 2 PS2, ρ = 0.9)\n\n"
-            "Our numbers come from the branch behind Fig. 8, followed by continuation from "
-            "ν = 5.1 down to 0.01 (%s).\n\n",
+            "Our numbers come from the branch behind Fig. 8, followed from ν = 5.1 down to 0.01 "
+            "(%s).\n\n",
             report_q(q, sizeof q, cont));
     report_special sp[16];
     int n = report_specials(cont, "nu", sp, 16);

@@ -92,8 +92,8 @@ int report_stiff(report_ctx *c, FILE *f)
         report_exec(c, "run", "table2-ps1", "--set rho=1.5 --transient 0 --periods 40");
     char q[4][REPORT_CMD + 16], b[4][32];
     fputs("### Progression for ρ > 1 (Figs. 6 and 7)\n\n"
-          "The paper: \"travelling distance of the capsule increases and then decreases\" with "
-          "the stiffness; its Fig. 6 shows the capsule travel at ρ = 0.9, 1.5 and 5.0.\n\n",
+          "The paper: the travel \"increases and then decreases\" with the stiffness; its "
+          "Fig. 6 shows the capsule travel at ρ = 0.9, 1.5 and 5.0.\n\n",
           f);
     if (ip < 0 || report_scan(o15, 0, 1, "average %*g l/period = %lf cm/period", &v[0]) ||
         report_scan(o5, 0, 1, "average %*g l/period = %lf cm/period", &v[1]) ||
@@ -104,31 +104,28 @@ int report_stiff(report_ctx *c, FILE *f)
     fprintf(f,
             "Ours: beyond the pitchfork at ρ = %.8f (%s) the one attractor is self-symmetric "
             "(P1s) and stands still: %s cm per period at ρ = 1.5 and %s cm at 5.0, rounding "
-            "(%s, %s). Over the first 40 periods from the start, what Fig. 6 draws, the "
-            "transient moves it by %s cm per period (%s).\n\n",
+            "(%s, %s). Over the first 40 periods, what Fig. 6 draws, the transient moves it %s "
+            "cm per period (%s).\n\n",
             sp[ip].value, report_q(q[0], sizeof q[0], cont), report_num(b[0], sizeof b[0], v[0]),
             report_num(b[1], sizeof b[1], v[1]), report_q(q[1], sizeof q[1], o15),
             report_q(q[2], sizeof q[2], o5), report_num(b[2], sizeof b[2], v40),
             report_q(q[3], sizeof q[3], o40));
-    fprintf(f,
-            "Why: a motion that is its own mirror image cannot travel (section \"The mirror "
-            "symmetry\"). With the paper's Sign() and a fixed step the capsule creeps instead, "
-            "and the creep is an error of the step, not of the friction model: at ρ = 1.5 the "
-            "exact orbit never sticks (its stuck share is 0, %s), so Sign() changes nothing by "
-            "keeping it from resting; what a fixed step misses is the instant each slip "
-            "reverses, where the friction force jumps. The creep falls with the step, faster "
-            "than the step, and an adaptive step with the same Sign() leaves only rounding:\n\n",
-            q[1]);
+    fputs("Why: a motion that is its own mirror image cannot travel. With Sign() and a fixed "
+          "step the capsule creeps instead. At ρ = 1.5 the exact orbit never sticks, so the "
+          "creep is not Sign() keeping it from resting: it is the error of a step that does "
+          "not locate the reversals of the slip, where the friction jumps, and it vanishes as "
+          "the step shrinks; an adaptive step with the same Sign() leaves only rounding:\n\n",
+          f);
     double worst;
     int bad = creep_table(c, f, &worst);
-    fputs("Figure: fig06-displacement-rho.png, fig03-bifurcation-rho.png.\n\n", f);
+    fputs("Figure: fig06-displacement-rho.png.\n\n", f);
     char ours[240];
     snprintf(ours, sizeof ours, "no drift past the pitchfork at %.4f (%s cm per period at 1.5)",
              sp[ip].value, b[0]);
     char why[240], bw[32];
     snprintf(why, sizeof why,
-             "a self-symmetric motion cannot travel; a fixed step with Sign() creeps (up to %s "
-             "cm per period at T/1000, the creep table), less with a smaller step",
+             "a self-symmetric motion cannot travel; a fixed step with Sign() creeps (%s cm "
+             "per period at T/1000), less with a smaller step",
              report_num(bw, sizeof bw, worst));
     report_row_add(c, "the capsule travels for ρ = 1.5, 5 (Fig. 6)", "progression, decreasing",
                    ours, why, "fig06-displacement-rho.png", q[1]);
@@ -202,7 +199,7 @@ static const variant variants[] = {
     {"RK4, Sign(), T/1000", "sweep", "--set friction=sign --method rk4"},
     {"Eq. 18 as printed, Euler-Cromer, Sign(), T/1000", "sweep",
      "--set friction=sign --set equations=eq18 --method euler-cromer"},
-    {"rigid-body normal force (docs/MODEL.md 2.3)", "continue", "--set normal_force=rigid"},
+    {"rigid-body normal force", "continue", "--set normal_force=rigid"},
     {"M = 0.5 kg, the paper's masses (λ = 3.623)", "continue", "--set M=0.5"},
     {"h = 0.7 (the paper's 1)", "continue", "--set h=0.7"},
     {"ν = 0.6 (the paper's 0.8)", "continue", "--set nu=0.6"},
@@ -236,11 +233,11 @@ int report_numerics(report_ctx *c, FILE *f)
 {
     double T = period_ps1(c);
     fputs("## The paper's numerics and its Eq. 18\n\n"
-          "The paper integrated its Eq. 18 with Euler-Cromer and a smoothed Sign() (zero at "
-          "zero), without stick events (Sect. 3; RK4 for Fig. 14). Fig. 3's four extrema made "
-          "again every way the paper's numbers could differ from ours: the program's "
-          "continuation locates them; a fixed-step sweep over Fig. 3's range gives them at its "
-          "grid values.\n\n"
+          "The paper integrated its Eq. 18 with Euler-Cromer and Sign() (zero at zero), "
+          "without stick events (RK4 for Fig. 14). Fig. 3's four extrema made again each way "
+          "the paper's numbers could differ from ours: located by continuation, or at the "
+          "grid values (0.01 apart, below ρ = 1 where the extrema lie, 100 + 20 periods) of a "
+          "fixed-step sweep.\n\n"
           "The paper: minimum 0.25, local maximum 0.65, local minimum 0.75, maximum 0.9.\n\n"
           "| how | minimum | local maximum | local minimum | maximum | command |\n"
           "|---|---|---|---|---|---|\n",
@@ -278,13 +275,11 @@ int report_numerics(report_ctx *c, FILE *f)
         fprintf(f, "| %s | %s | %s | %s | %s | %s |\n", w->label, e[0], e[1], e[2], e[3], q);
     }
     fputs("\nThe integrator, the step and Sign() move the extrema by a few hundredths in ρ at "
-          "most and the inner pair not towards the paper's; Eq. 18 as printed (one term with "
-          "−ν sin θ Sign(θ′) where the derivation gives +μν sin θ Sign(θ′): docs/MODEL.md 2.6) "
-          "gives a curve of another shape, so the misprint is in the typesetting, not in "
-          "the paper's code; the other normal force, the paper's masses and the printed "
-          "parameters changed by a quarter move the extrema, none towards the paper's four "
-          "values. Beyond the pitchfork the fixed-step rows creep (section \"Progression for "
-          "ρ > 1\").\n\n",
+          "most, the inner pair not towards the paper's. Eq. 18 as printed (−ν sin θ Sign(θ′) "
+          "where the derivation gives +μν sin θ Sign(θ′)) gives a curve of another shape, so "
+          "the misprint is in the typesetting, not in the paper's code. The other normal "
+          "force, the paper's masses and the printed parameters changed by a quarter move the "
+          "extrema, none towards the paper's four.\n\n",
           f);
     return bad ? -1 : 0;
 }

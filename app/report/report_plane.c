@@ -32,14 +32,11 @@ int report_plane(report_ctx *c, FILE *f)
     report_q(q[1], sizeof q[1], ly);
     fprintf(f,
             "## Mainly periodic? The largest Lyapunov exponent over the plane\n\n"
-            "The paper: the motion of the capsule is \"mainly periodic\" over the ranges of "
-            "Figs. 3 and 8.\n\n"
-            "Ours: over ρ in [0.05, 1.5] and ν in [0.01, 5.1] (25 x 25 values, ν evenly in log), "
-            "%d cells, "
-            "each from the paper's start, the largest Lyapunov exponent is below −0.005 per τ "
+            "The paper: the motion is \"mainly periodic\" over the ranges of Figs. 3 and 8.\n\n"
+            "Ours: over ρ in [0.05, 1.5] and ν in [0.01, 5.1] (ν evenly in log), %d cells, each "
+            "from the paper's start, the largest Lyapunov exponent is below −0.005 per τ "
             "(periodic) at %.1f%%, within 0.005 of zero at %.1f%%, above 0.005 (chaotic) at "
-            "%.1f%%, and the capsule lifts off at %.1f%% (%s; the exponent as in docs/MODEL.md "
-            "5.6). ",
+            "%.1f%%; the capsule lifts off at %.1f%% (%s). ",
             cells, per, zero, chaos, stop, q[0]);
     if (isfinite(l1))
         fprintf(f,
@@ -49,14 +46,10 @@ int report_plane(report_ctx *c, FILE *f)
     else
         fputs("\n\n", f);
     fprintf(f,
-            "Why: %s. The chaotic cells lie at light damping, next to the lift-off region "
-            "(panel b), where the basins interleave "
-            "(fig-basins-nu01.png). Panel (a) shows what each cell's run does and the zero "
-            "curve of the progression; `capsule figure curves` without --curve adds the "
-            "curves of every special point (folds, the pitchfork, the onsets of sticking).\n\n"
+            "Why: %s; the chaotic cells lie at light damping next to the lift-off region, where "
+            "the basins interleave (fig-basins-nu01.png).\n\n"
             "Figure: fig-plane-rho-nu.png.\n\n",
-            chaos < 10 ? "agrees: chaos is rare, periodic motion the rule"
-                       : "chaos is not rare on this plane");
+            chaos < 10 ? "agrees, chaos is rare" : "chaos is not rare on this plane");
     char ours[240];
     snprintf(ours, sizeof ours,
              "%.1f%% periodic, %.1f%% near zero, %.1f%% chaotic, %.1f%% lift "

@@ -68,30 +68,17 @@ static int rho_grazing(report_ctx *c, const report_out *cont, const report_speci
                        FILE *f)
 {
     char q1[REPORT_CMD + 16], q2[REPORT_CMD + 16], q3[REPORT_CMD + 16], q4[REPORT_CMD + 16];
-    char seq[32] = "?";
     int ist = report_special_find(sp, n, "stick", 0);
     if (ist < 0 || n < 1) {
         report_failed(f, cont);
         return -1;
     }
-    sscanf(strstr(sp[ist].text, "vanishes: ") ? strstr(sp[ist].text, "vanishes: ") + 10 : "",
-           "%31s", seq);
-    double first = sp[0].value;
-    const char *fk = sp[0].kind;
     fprintf(f,
             "### Grazing at ρ = 0.25 (Fig. 3a)\n\n"
-            "The paper: \"a grazing of angular displacement occurs at ρ = 0.25\" (Sect. 3.2).\n\n"
-            "Ours: nothing happens at 0.25. The branch keeps one event sequence from ρ = 0.05, "
-            "%s (a forward slip, then a backward one, never stuck), to its first special point, "
-            "the %s at ρ = %.8f%s (%s).\n\n",
-            seq, strcmp(fk, "optimum") == 0 ? "minimum of the progression" : fk, first,
-            strcmp(fk, "optimum") == 0 ? ", then the onset of sticking" : "",
-            report_q(q1, sizeof q1, cont));
-    if (strcmp(fk, "optimum") == 0)
-        fprintf(f,
-                "Its first event is that onset of sticking, at ρ = %.8f; no event lies near "
-                "0.25 (%s).\n\n",
-                sp[ist].value, q1);
+            "The paper: \"a grazing of angular displacement occurs at ρ = 0.25\".\n\n"
+            "Ours: nothing happens at 0.25. From ρ = 0.05 to the onset of sticking at ρ = %.8f "
+            "each period is a forward slip and a backward one, never stuck (%s).\n\n",
+            sp[ist].value, report_q(q1, sizeof q1, cont));
     /* the swing: theta = 0 upright, pi/2 horizontal (leaning back), pi hanging */
     double r_half_max = crossing(c, 1, M_PI / 2, 0.6, 0.9);
     double r_half_min = crossing(c, 0, M_PI / 2, 0.3, 0.5);
@@ -103,29 +90,23 @@ static int rho_grazing(report_ctx *c, const report_out *cont, const report_speci
         fputs("**The swing's crossings could not be computed.**\n\n", f);
         return -1;
     }
-    fprintf(
-        f,
-        "Why, and what the paper leaves out: what changes in that range of ρ is where "
-        "the pendulum swings (θ = 0 upright, π/2 horizontal, π hanging: docs/MODEL.md 1). "
-        "As the spring softens the swing sinks: its lower end passes the horizontal at "
-        "ρ = %.4f (θ from %.4f to %.4f rad, %s), the whole swing lies below the horizontal "
-        "from ρ = %.4f down (θ from %.4f, %s), and its lower end passes the hanging "
-        "position at ρ = %.4f (θ up to %.4f, %s). The onset of sticking comes "
-        "where the upper turning point reaches the horizontal: θ from %.4f rad at "
-        "ρ = %.4f (%s). Below ρ = %.4f the rod swings through the hanging position; a real capsule "
-        "needs room for that below the pivot, which the model does not ask for, and the "
-        "paper's \"grazing\" may be this swing reaching the bottom: the model has no event "
-        "there, so neither has the branch.\n\n"
-        "Figure: fig03-continuation-rho.png (the branch and its special points), "
-        "fig03-bifurcation-rho.png (the swing's envelope, panel a).\n\n",
-        r_half_max, a[0], a[1], report_q(q1, sizeof q1, oa), r_half_min, b[0],
-        report_q(q2, sizeof q2, ob), r_pi, d[1], report_q(q3, sizeof q3, od), e[0], sp[ist].value,
-        report_q(q4, sizeof q4, oe), r_pi);
+    fprintf(f,
+            "Why, and what the paper leaves out: as the spring softens the swing sinks. Its "
+            "lower end passes the horizontal at ρ = %.4f (θ from %.4f to %.4f rad, %s); the "
+            "whole swing lies below the horizontal from ρ = %.4f down (θ from %.4f, %s); it "
+            "passes the hanging position at ρ = %.4f (θ up to %.4f, %s). Sticking begins when "
+            "the upper turning point reaches the horizontal: θ from %.4f rad at ρ = %.4f (%s). "
+            "A real capsule needs room below the pivot for a rod that swings past hanging; the "
+            "paper's \"grazing\" may be that, but the model has no event there.\n\n"
+            "Figure: fig03-continuation-rho.png, fig03-bifurcation-rho.png.\n\n",
+            r_half_max, a[0], a[1], report_q(q1, sizeof q1, oa), r_half_min, b[0],
+            report_q(q2, sizeof q2, ob), r_pi, d[1], report_q(q3, sizeof q3, od), e[0],
+            sp[ist].value, report_q(q4, sizeof q4, oe));
     char ours[240];
     snprintf(ours, sizeof ours, "no event at 0.25; the first, sticking, at %.4f", sp[ist].value);
     report_q(q1, sizeof q1, cont);
     report_row_add(c, "grazing of the angular displacement", "ρ = 0.25", ours,
-                   "the branch is smooth there; the swing passes hanging at 0.164",
+                   "the branch is smooth there; the swing passes hanging nearby",
                    "fig03-continuation-rho.png", q1);
     return 0;
 }
@@ -155,16 +136,14 @@ static int rho_extrema(report_ctx *c, const report_out *cont, const report_speci
         report_num(b[k], sizeof b[k], sp[io[k]].cm);
     fprintf(f,
             "### The extrema of the progression (Fig. 3b)\n\n"
-            "The paper: the global maximum and minimum of the average progression at ρ = 0.9 "
-            "and 0.25, a local maximum and minimum at 0.65 and 0.75.\n\n"
-            "Ours: the minimum at ρ = %.8f (%s cm per period), a local maximum at %.8f (%s cm), "
-            "a corner where sticking begins, a local minimum at %.8f (%s cm) and the maximum at "
-            "%.8f (%s cm) (%s). At the paper's 0.9 and 0.25 the branch gives %s and %s cm "
-            "(%s, %s): near our maximum and minimum, whose tops are flat.\n\n"
-            "Why: our curve has the paper's shape (a minimum, a local maximum and minimum, the "
-            "maximum), shifted to smaller ρ, the inner pair most. No integrator, step, Sign() "
-            "or start that we tried moves it there, nor a change of one printed parameter "
-            "(section \"The paper's numerics\"): open.\n\n"
+            "The paper: maximum at ρ = 0.9, minimum at 0.25, a local maximum and minimum at "
+            "0.65 and 0.75.\n\n"
+            "Ours: minimum at ρ = %.8f (%s cm per period), local maximum at %.8f (%s cm, a "
+            "corner where sticking begins), local minimum at %.8f (%s cm), maximum at %.8f (%s "
+            "cm) (%s). At the paper's 0.9 and 0.25: %s and %s cm (%s, %s).\n\n"
+            "Why: the same shape, shifted to smaller ρ, the inner pair most. No integrator, "
+            "step, Sign() or single printed parameter that we tried moves it back (section "
+            "\"The paper's numerics\"): open.\n\n"
             "Figure: fig03-continuation-rho.png.\n\n",
             sp[io[0]].value, b[0], sp[io[1]].value, b[1], sp[io[2]].value, b[2], sp[io[3]].value,
             b[3], report_q(q, sizeof q, cont), report_num(b9, sizeof b9, v09),
@@ -195,7 +174,7 @@ static int rho_zeros(report_ctx *c, FILE *f)
     fprintf(f,
             "### No net progress at ρ = 0.5 and 0.7 (Figs. 5a, 7)\n\n"
             "The paper: at ρ = 0.5 and 0.7 the capsule oscillates without net progress.\n\n"
-            "Ours: %s cm per period at 0.5 and %s cm at 0.7 (%s, %s). ",
+            "Ours: %s cm per period at 0.5, %s cm at 0.7 (%s, %s). ",
             report_num(b[0], sizeof b[0], v[0]), report_num(b[1], sizeof b[1], v[1]),
             report_q(q[0], sizeof q[0], o[0]), report_q(q[1], sizeof q[1], o[1]));
     const report_out *zo = report_exec(c, "continue", "table2-ps1",
@@ -205,16 +184,14 @@ static int rho_zeros(report_ctx *c, FILE *f)
     if (report_scan(zo, 0, 1, "curve 0 zero (period %*d), %*d points, from rho = %lf", &z0) == 0 &&
         report_scan(zo, 0, 2, " and at rho = %lf, nu = %lf", &zr, &zn) == 0)
         fprintf(f,
-                "The progression first changes sign on the branch at ρ = %.6f; followed in "
-                "(ρ, ν), that zero runs to ρ = %.4f at ν = %.2f (%s; the curve in "
-                "fig-plane-rho-nu.png).\n\n",
+                "The progression first changes sign at ρ = %.6f; followed in (ρ, ν) that zero "
+                "reaches ρ = %.4f at ν = %.2f (%s).\n\n",
                 z0, zr, zn, report_q(qz, sizeof qz, zo));
     else
         fputs("\n\n", f);
-    fputs("Why: the paper's first value lies near a zero of our curve, so it nearly agrees; "
-          "its second lies past our last zero, on the climb to the maximum, so the capsule "
-          "crawls forward there: the shift of the whole curve (above).\n\nFigure: "
-          "fig07-displacement-rho-low.png, fig-plane-rho-nu.png.\n\n",
+    fputs("Why: 0.5 lies next to a zero of our curve; 0.7 lies past it, on the climb to the "
+          "maximum: the shift above.\n\nFigure: fig07-displacement-rho-low.png, "
+          "fig-plane-rho-nu.png.\n\n",
           f);
     char ours[240];
     snprintf(ours, sizeof ours, "%s cm per period at 0.5, %s at 0.7", b[0], b[1]);
@@ -227,14 +204,12 @@ static int rho_zeros(report_ctx *c, FILE *f)
 int report_rho(report_ctx *c, FILE *f)
 {
     const report_out *cont = report_exec(c, "continue", "table2-ps1", RHO_CONT);
-    const report_out *help = report_exec(c, "continue --help", NULL, NULL);
-    char q[REPORT_CMD + 16], qh[REPORT_CMD + 16];
+    char q[REPORT_CMD + 16];
     fprintf(f,
             "## Fig. 3: the elasticity sweep (Table 2 PS1, ν = 0.8)\n\n"
             "Our numbers come from the branch of periodic orbits behind Fig. 3, followed in ρ "
-            "by continuation, stable or not, with its special points located to 1e-8 in ρ "
-            "(%s; %s).\n\n",
-            report_q(q, sizeof q, cont), report_q(qh, sizeof qh, help));
+            "by continuation, stable or not, its special points located to 1e-8 (%s).\n\n",
+            report_q(q, sizeof q, cont));
     report_special sp[NSP];
     int n = report_specials(cont, "rho", sp, NSP);
     if (n < 1) {

@@ -17,53 +17,43 @@ int report_model(report_ctx *c, FILE *f)
 {
     char doc[4200];
     int have = preset_doc_find("docs/MODEL.md", doc, sizeof doc) == 0;
-    const report_out *help = report_exec(c, "run --help", NULL, NULL);
-    char q[REPORT_CMD + 16];
     fputs("## The model\n\n"
           "The full statement is docs/MODEL.md, installed as PREFIX/share/doc/capsule/MODEL.md",
           f);
     if (have)
-        fprintf(f, " (for the program that made this report: %s)", doc);
-    fputs(". In short, with τ = ω_n t, X = x/l and θ = 0 the pendulum upright (docs/MODEL.md 1), "
-          "the program integrates Eqs. 14-15 as the paper derives them (docs/MODEL.md 2):\n\n"
+        fprintf(f, " (here: %s)", doc);
+    (void)c;
+    fputs(". With τ = ω_n t, X = x/l and θ = 0 the pendulum upright (π/2 horizontal, π "
+          "hanging), the program integrates the paper's Eqs. 14-15:\n\n"
           "    θ'' − cos θ X'' − sin θ + ρ θ + ν θ' = h cos ωτ\n"
           "    (λ+1) X'' − cos θ θ'' + sin θ θ'² + F = 0\n\n"
           "with the holding force D = cos θ θ'' − sin θ θ'² and the normal force "
-          "N = (λ+1) − sin θ θ'' − cos θ θ'² − (ρθ + νθ') sin θ (the paper's Eq. 4; "
-          "`normal_force=rigid` drops the last term, docs/MODEL.md 2.3). Coulomb friction: "
-          "F = +μ+ N sliding forward, −μ− N sliding backward, and F = D while stuck "
-          "(X' = 0, X'' = 0). Switching (docs/MODEL.md 2.2): the capsule stays stuck while "
-          "−μ− N ≤ D ≤ μ+ N, starts to slide the instant D leaves that band, and when a slide "
-          "stops (X' = 0) sticks if D is inside the band, else slides the other way; N ≤ 0 is "
-          "lift-off and ends the run. Every switch is an event located to 1e-12 in τ on an "
-          "adaptive integrator's dense output (DOP853, tolerance 1e-10 to 1e-11; "
-          "docs/MODEL.md 2.7-2.8). Two variants reproduce the paper's numerics: "
-          "`friction=sign` (its smoothed Sign(), no stick events, docs/MODEL.md 2.5) and "
-          "`equations=eq18` (its Eq. 18 as printed, 2.6).\n\n"
+          "N = (λ+1) − sin θ θ'' − cos θ θ'² − (ρθ + νθ') sin θ (Eq. 4). Friction: F = +μ+ N "
+          "sliding forward, −μ− N sliding backward, F = D while stuck (X' = 0). The capsule "
+          "stays stuck while −μ− N ≤ D ≤ μ+ N and slides the instant D leaves that band; a "
+          "slide that stops sticks if D is inside the band, else reverses; N ≤ 0 (lift-off) "
+          "ends the run. Each switch is located to 1e-12 in τ on the dense output of an "
+          "adaptive DOP853. Variants: `normal_force=rigid` drops the last term of N; "
+          "`friction=sign` is the paper's Sign() without stick events; `equations=eq18` its "
+          "Eq. 18 as printed.\n\n"
           "| parameter | meaning | Table 2 PS1 / PS2 / PS3 |\n|---|---|---|\n"
           "| ρ = k/(m g l) | torsion stiffness | swept / 0.9 / 1.2 |\n"
           "| ν = c/(m l² ω_n) | pivot damping | 0.8 / swept / 0.6 |\n"
           "| h = A/(m g l) | torque amplitude | 1 / 1 / 0.5 (assumed) |\n"
           "| ω = Ω/ω_n | forcing frequency | 1.7 / 1.7 / 0.314 (assumed) |\n"
-          "| λ = M/m | mass ratio | 3.6 / 3.6 / 10 |\n"
+          "| λ = M/m | mass ratio, as printed | 3.6 / 3.6 / 10 |\n"
           "| μ+ = μ− | Coulomb friction | 0.01 / 0.01 / 0.01 |\n\n"
           "with m = 0.138 kg, l = 0.3 m, g = 9.81 m/s² and the start (θ, θ', X, X')(0) = "
-          "(π/3, 0, 0, 0); every parameter with its range and unit is docs/MODEL.md 1.1, the "
-          "sets are the shipped presets (`capsule presets`, docs/MODEL.md 6).\n\n",
+          "(π/3, 0, 0, 0); the sets are the shipped presets (`capsule presets`).\n\n"
+          "Attractors: P1+ is a motion of one forcing period that travels forward, P1− its "
+          "mirror image (θ → −θ, X → −X, half a period later), travelling backward at the "
+          "same speed. A motion that is its own mirror image is marked s (P1s, P3s: period 1, "
+          "3) and does not travel. One branch whose progression changes sign is one motion, "
+          "named forward or backward by its direction.\n\n"
+          "Numbers: progression in cm per forcing period, angles in rad, time in τ; an "
+          "average is taken after the transient, which ends when the stroboscopic map has "
+          "converged unless `--transient N` fixes it.\n\n",
           f);
-    fputs("Attractor ids (docs/MODEL.md 5.7): P1+ is a motion of one forcing period that "
-          "travels forward, P1− its mirror image (θ → −θ, X → −X, half a period later), "
-          "which travels backward at the same speed; P1+ and P1− always name such a pair. A "
-          "motion that is its own mirror image is marked s (P1s, P3s, P5s: period 1, 3, 5) "
-          "and travels nowhere. One branch whose progression changes sign is one motion; its "
-          "stretches are named forward and backward, never by these ids.\n\n",
-          f);
-    fprintf(f,
-            "Numbers: progression in cm per forcing period, angles in rad, time in τ. An "
-            "average is over the recorded periods after the transient; the transient ends "
-            "when the stroboscopic map has converged unless a command fixes it with "
-            "--transient N (%s); each figure's footer says which.\n\n",
-            report_q(q, sizeof q, help));
     return have ? 0 : -1;
 }
 
@@ -118,12 +108,10 @@ static void basins_sentence(const basin_read *b, FILE *f)
 int report_symmetry(report_ctx *c, FILE *f)
 {
     fputs("## The mirror symmetry (not in the paper)\n\n"
-          "With symmetric friction and damping (μ+ = μ−, ν+ = ν−, the paper's Sect. 2.2) Eqs. "
-          "14-15 do not change when θ and X change sign and time moves by half a forcing "
-          "period (docs/MODEL.md 3.1). So every motion that is not its own mirror image has a "
-          "mirror image that travels the other way at the same speed, and which of the two a "
-          "run reaches depends on its start; a motion that is its own image travels nowhere, "
-          "each half period undoing the progression of the one before.\n\n",
+          "With μ+ = μ− and ν+ = ν− Eqs. 14-15 do not change when θ and X change sign and "
+          "time moves by half a period (docs/MODEL.md 3.1). So every motion that is not its "
+          "own mirror image has a twin that travels the other way at the same speed, and the "
+          "start decides which one a run reaches; a self-symmetric motion does not travel.\n\n",
           f);
     basin_read b13, b01;
     char q[2][REPORT_CMD + 16];
@@ -132,17 +120,15 @@ int report_symmetry(report_ctx *c, FILE *f)
         report_failed(f, b13.o ? b01.o : b13.o);
         return -1;
     }
-    fputs("Ours: at ν = 1.3 the starts (θ0, θ′0) of a grid over the plane reach", f);
+    fputs("Ours: at ν = 1.3 the starts (θ0, θ′0) reach", f);
     basins_sentence(&b13, f);
-    fprintf(f,
-            ", and the paper's start lies in the basin of %s (%s). At ν = 0.1 the basins "
-            "interleave finely:",
+    fprintf(f, "; the paper's start reaches %s (%s). At ν = 0.1 the basins interleave:",
             b13.start[0] ? b13.start : "(none)", report_q(q[0], sizeof q[0], b13.o));
     basins_sentence(&b01, f);
     fprintf(f,
-            "; there the paper's start reaches %s (%s), which is why Fig. 8's sweep from the "
-            "paper's start goes backward at some light dampings, and why a sweep that follows "
-            "the attractor does not. The mirror pair goes at the same speed in both.\n\n"
+            "; the paper's start reaches %s (%s), so Fig. 8's sweep from the paper's start "
+            "goes backward at light damping while a sweep that follows the attractor does "
+            "not.\n\n"
             "Figure: fig-basins-nu13.png, fig-basins-nu01.png.\n\n",
             b01.start[0] ? b01.start : "(none)", report_q(q[1], sizeof q[1], b01.o));
     char ours[240];
