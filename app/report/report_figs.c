@@ -11,13 +11,12 @@ const report_figure report_figures[] = {
     {"fig02-time.png",
      "Fig. 2a, c",
      {.kind = "time", .preset = "table1-ps1", .run = 1, .transient = 20, .periods = 10},
-     "θ and X over 30 periods, the first 20 (transient) dashed; the title's average is the steady "
-     "one. The paper joins these with the phase planes in one figure."},
+     "θ and X over 30 periods, the transient dashed; the title gives the steady average."},
     {"fig02-phase.png",
      "Fig. 2b, d",
      {.kind = "phase", .preset = "table1-ps1", .run = 1, .transient = 100, .periods = 10},
-     "θ-θ' with the transient in grey, the steady orbit and its Poincaré points; X-X' shows only "
-     "the 10 steady periods, since X drifts."},
+     "The transient in grey, the steady orbit and its Poincaré points; X-X' over the steady "
+     "periods only."},
     {"fig03-bifurcation-rho.png",
      "Fig. 3",
      {.kind = "bifurcation",
@@ -27,9 +26,8 @@ const report_figure report_figures[] = {
       .to = 1.5,
       .steps = 146,
       .follow = 1},
-     "Exact stick-slip events instead of Euler-Cromer with Sign(). (a, c) from the paper's start "
-     "at each ρ, (b, d) following the attractor; (a, b) add the swing's range [θ_min, θ_max]. Open "
-     "circles: no period found near the pitchfork."},
+     "Exact events, not Euler-Cromer with Sign(); (a, c) from the paper's start, (b, d) following "
+     "the attractor; (a, b) add the swing's range."},
     {"fig03-continuation-rho.png",
      "Fig. 3 (continuation)",
      {.kind = "continuation",
@@ -39,9 +37,8 @@ const report_figure report_figures[] = {
       .to = 1.5,
       .steps = 146,
       .mirror = 1},
-     "The branch behind the paper's brute-force Fig. 3, stable or not, with its extrema (dots), "
-     "the onsets of sticking and the pitchfork near ρ = 1; dashed where unstable; the mirror image "
-     "in purple."},
+     "The branch behind Fig. 3 with its extrema (dots), onsets of sticking and pitchfork; dashed "
+     "where unstable, the mirror image purple."},
     {"fig04-phase-rho.png",
      "Fig. 4",
      {.kind = "phase",
@@ -52,8 +49,7 @@ const report_figure report_figures[] = {
       .run = 1,
       .transient = 100,
       .periods = 10},
-     "One row per ρ: phase plane and θ over 10 steady periods. At ρ = 2.5 and 5 the orbit is its "
-     "own mirror image; at 0.9 it lies in one well."},
+     "One row per ρ; at ρ = 2.5 and 5 the orbit is its own mirror image."},
     {"fig05-phase3d-rho.png",
      "Fig. 5",
      {.kind = "phase3d",
@@ -64,8 +60,7 @@ const report_figure report_figures[] = {
       .run = 1,
       .transient = 30,
       .periods = 20},
-     "X' against X - vτ (X less its steady drift) and τ, the transient lighter. The paper reads ρ "
-     "= 0.7 as without net progress; here it crawls forward."},
+     "X' against X − vτ (less the steady drift) and τ; ρ = 0.7 crawls forward here."},
     {"fig06-displacement-rho.png",
      "Fig. 6",
      {.kind = "displacement",
@@ -76,8 +71,8 @@ const report_figure report_figures[] = {
       .run = 1,
       .transient = 0,
       .periods = 40},
-     "X over 40 periods from rest; the legend gives the steady averages. For ρ > 1 only the "
-     "transient moves the capsule (section \"Progression for ρ > 1\")."},
+     "X over 40 periods from rest, the steady averages in the legend; for ρ > 1 only the transient "
+     "moves."},
     {"fig07-displacement-rho-low.png",
      "Fig. 7",
      {.kind = "displacement",
@@ -88,7 +83,7 @@ const report_figure report_figures[] = {
       .run = 1,
       .transient = 0,
       .periods = 40},
-     "As Fig. 6: ρ = 0.5 lies near a zero of the progression, ρ = 0.7 crawls forward."},
+     "As Fig. 6; ρ = 0.7 crawls forward."},
     {"fig08-bifurcation-nu.png",
      "Fig. 8",
      {.kind = "bifurcation",
@@ -99,9 +94,8 @@ const report_figure report_figures[] = {
       .steps = 103,
       .spacing = 1,
       .follow = 1},
-     "As Fig. 3, ν on a log axis. From the paper's start light damping lands on the backward "
-     "mirror image (see the basins); the sweep that follows the attractor stays forward, as the "
-     "paper's Fig. 8 does."},
+     "As Fig. 3; from the paper's start light damping lands on the backward mirror image, the "
+     "followed sweep stays forward."},
     {"fig08-continuation-nu.png",
      "Fig. 8 (continuation)",
      {.kind = "continuation",
@@ -111,8 +105,7 @@ const report_figure report_figures[] = {
       .to = 0.01,
       .steps = 103,
       .mirror = 1},
-     "One stable period-1 branch with no bifurcation; its stable mirror image (purple) goes "
-     "backward at the same speed. The optimum (dot) is a flat maximum."},
+     "One stable period-1 branch and its mirror image (purple); the optimum (dot) is flat."},
     {"fig-basins-nu13.png",
      "(no paper figure: the symmetry)",
      {.kind = "basins",
@@ -120,8 +113,7 @@ const report_figure report_figures[] = {
       .set = {"nu=1.3"},
       .x = {"theta0", -3.14159265, 3.14159265, 61},
       .y = {"dtheta0", -3, 3, 61}},
-     "Not in the paper: the attractor each start (θ0, θ'0) reaches; forward (blue) and its mirror "
-     "image (hatched) share the plane; the rest lifts off. Ringed: the paper's start."},
+     "Not in the paper: the attractor each start reaches; ringed, the paper's start."},
     {"fig-basins-nu01.png",
      "(no paper figure: the symmetry)",
      {.kind = "basins",
@@ -129,8 +121,7 @@ const report_figure report_figures[] = {
       .set = {"nu=0.1"},
       .x = {"theta0", -3.14159265, 3.14159265, 61},
       .y = {"dtheta0", -3, 3, 61}},
-     "As above at ν = 0.1: the basins interleave, a self-symmetric period-3 motion joins, most "
-     "starts lift off; the paper's start lies in the backward basin."},
+     "As above: the basins interleave; the paper's start goes backward."},
     {"fig09-phase-nu.png",
      "Fig. 9",
      {.kind = "phase",
@@ -152,7 +143,7 @@ const report_figure report_figures[] = {
       .run = 1,
       .transient = 30,
       .periods = 20},
-     "As Fig. 5, for the damping."},
+     "As Fig. 5."},
     {"fig11-displacement-nu.png",
      "Fig. 11",
      {.kind = "displacement",
@@ -163,22 +154,21 @@ const report_figure report_figures[] = {
       .run = 1,
       .transient = 0,
       .periods = 40},
-     "As Fig. 6: the progression falls with ν beyond the optimum, as the paper says."},
+     "As Fig. 6."},
     {"fig12-well.png",
      "Fig. 12",
      {.kind = "well", .values = {1.5, 1, 0.5}, .nvalues = 3},
-     "The paper gives no ρ; 1.5, 1 and 0.5 are chosen. Exact U (thick) and Eq. 27 (thin); "
-     "equilibria from sin θ = ρ θ (dots) and Eq. 32 (diamonds)."},
+     "ρ chosen (the paper gives none); exact U (thick), Eq. 27 (thin), equilibria exact (dots) and "
+     "by Eq. 32 (diamonds)."},
     {"fig13-portrait.png",
      "Fig. 13",
      {.kind = "portrait", .values = {1.5, 0.5, 1}, .nvalues = 3},
-     "Level curves of the unforced, undamped stuck pendulum, exact; the paper's portraits are "
-     "trajectories whose parameters it does not give."},
+     "Exact level curves of the unforced, undamped stuck pendulum."},
     {"fig14-stickslip.png",
      "Fig. 14",
      {.kind = "stickslip", .preset = "table2-ps3"},
-     "h = 0.5 and ω = 0.314 assumed (illegible in the paper). Only the first cycle moves the "
-     "capsule; then it shuttles in place. Stick intervals shaded, the Eq. 36 margin below."},
+     "h and ω assumed; only the first cycle moves the capsule. Stuck intervals shaded, Eq. 36's "
+     "margin below."},
     {"fig14-anisotropic.png",
      "Fig. 14 (anisotropic friction)",
      {.kind = "bifurcation",
@@ -192,13 +182,11 @@ const report_figure report_figures[] = {
       .transient = 100,
       .periods = 100,
       .xscale = FIG_XSCALE_LOG},
-     "Not in the paper: μ− swept at μ+ = 0.01. At μ− = μ+ the motion stands (P1s); it travels the "
-     "way the friction is weaker."},
+     "Not in the paper: μ− swept; the capsule travels the way the friction is weaker."},
     {"fig14-stickslip-anisotropic.png",
      "Fig. 14 (mu- = 3 mu+)",
      {.kind = "stickslip", .preset = "table2-ps3", .set = {"mu_m=0.03", "h=0.74"}},
-     "μ− = 3 μ+ and h = 0.74, the value the section \"Table 2 PS3\" fits to the paper's 4.2 cm per "
-     "cycle: an always-forward stick-slip motion."},
+     "μ− = 3 μ+, h fitted to the paper's 4.2 cm per cycle (section \"Table 2 PS3\")."},
     {"response-omega.png",
      "(no paper figure)",
      {.kind = "response",
@@ -212,8 +200,8 @@ const report_figure report_figures[] = {
       .run = 1,
       .transient = 100,
       .periods = 50},
-     "Not in the paper: the simulated amplitude (θ_max − θ_min)/2 against harmonic balance of the "
-     "stuck pendulum's cubic approximation."},
+     "Not in the paper: the amplitude against harmonic balance of the stuck pendulum's cubic "
+     "approximation."},
     {"fig-plane-rho-nu.png",
      "(no paper figure: the plane of Figs. 3 and 8)",
      {.kind = "curves",
@@ -222,17 +210,15 @@ const report_figure report_figures[] = {
       .y = {"nu", 0.01, 5.1, 25},
       .y_log = 1,
       .curve = "zero"},
-     "Not in the paper: (a) what the run from the paper's start does in each cell, with the zero "
-     "curve of the progression; (b) the largest Lyapunov exponent. Dashed: Fig. 3's sweep; dotted: "
-     "Fig. 8's."},
+     "Not in the paper: (a) the motion in each cell and the zero curve of the progression, (b) the "
+     "largest Lyapunov exponent."},
     {"surface-rho-nu.png",
      "(no paper figure)",
      {.kind = "surface",
       .preset = "table2-ps1",
       .x = {"rho", 0.3, 1.5, 31},
       .y = {"nu", 0.2, 3, 31}},
-     "Not in the paper: the average progression over the plane of Figs. 3 and 8, from the paper's "
-     "start; gaps where neighbours are on different motions."},
+     "Not in the paper: the progression over the plane of Figs. 3 and 8."},
     {"pareto-rho-nu.png",
      "(no paper figure: the optimal viscoelastic parameters)",
      {.kind = "pareto",
@@ -240,13 +226,12 @@ const report_figure report_figures[] = {
       .set = {"nu=1.3"},
       .x = {"rho", 0.05, 1.5, 21},
       .y = {"nu", 0.01, 5.1, 21}},
-     "Not in the paper: every stable forward motion of the map by speed and cost of transport, "
-     "hollow where the rod swings below the horizontal; the Pareto front; the cross is the paper's "
-     "point."},
+     "Not in the paper: each stable forward motion by speed and cost, the Pareto front; the cross "
+     "is the paper's point."},
     {"mechanism.png",
      "(no paper figure)",
      {.kind = "mechanism", .preset = "table1-ps1", .run = 1, .transient = 100, .periods = 1},
-     "Not in the paper: the capsule after 101 periods, green while slipping, amber while stuck."},
+     "Not in the paper: the capsule, green while slipping, amber while stuck."},
 };
 
 const size_t report_nfigures = sizeof report_figures / sizeof report_figures[0];

@@ -33,12 +33,12 @@ typedef struct creep_row {
 } creep_row;
 
 static const creep_row creep_rows[] = {
-    {"Euler-Cromer, Sign() (the paper's method)", "euler-cromer", 1000, 1},
+    {"Euler-Cromer, Sign() (the paper's)", "euler-cromer", 1000, 1},
     {"Euler-Cromer, Sign()", "euler-cromer", 10000, 1},
-    {"RK4, Sign() (the paper's Sect. 4.3)", "rk4", 1000, 1},
+    {"RK4, Sign()", "rk4", 1000, 1},
     {"RK4, Sign()", "rk4", 10000, 1},
-    {"DOP853 (adaptive), Sign()", NULL, 0, 1},
-    {"DOP853, exact stick-slip events (the program)", NULL, 0, 0},
+    {"DOP853, Sign()", NULL, 0, 1},
+    {"DOP853, exact events (ours)", NULL, 0, 0},
 };
 enum { NCREEP = sizeof creep_rows / sizeof creep_rows[0] };
 
@@ -110,11 +110,11 @@ int report_stiff(report_ctx *c, FILE *f)
             report_num(b[1], sizeof b[1], v[1]), report_q(q[1], sizeof q[1], o15),
             report_q(q[2], sizeof q[2], o5), report_num(b[2], sizeof b[2], v40),
             report_q(q[3], sizeof q[3], o40));
-    fputs("Why: a motion that is its own mirror image cannot travel. With Sign() and a fixed "
-          "step the capsule creeps instead. At ρ = 1.5 the exact orbit never sticks, so the "
-          "creep is not Sign() keeping it from resting: it is the error of a step that does "
-          "not locate the reversals of the slip, where the friction jumps, and it vanishes as "
-          "the step shrinks; an adaptive step with the same Sign() leaves only rounding:\n\n",
+    fputs("Why: a motion that is its own mirror image cannot travel. The paper's creep is an "
+          "error of the fixed step, not of Sign(): the exact orbit never sticks here, and a "
+          "step that does not locate the reversals of the slip, where the friction jumps, "
+          "errs there; the creep vanishes as the step shrinks, and an adaptive step with the "
+          "same Sign() leaves only rounding:\n\n",
           f);
     double worst;
     int bad = creep_table(c, f, &worst);
@@ -192,8 +192,8 @@ typedef struct variant {
 } variant;
 
 static const variant variants[] = {
-    {"exact events, DOP853 (the program)", "continue", ""},
-    {"the paper's method: Euler-Cromer, Sign(), T/1000", "sweep",
+    {"ours: exact events, DOP853", "continue", ""},
+    {"the paper's: Euler-Cromer, Sign(), T/1000", "sweep",
      "--set friction=sign "
      "--method euler-cromer"},
     {"RK4, Sign(), T/1000", "sweep", "--set friction=sign --method rk4"},
@@ -233,11 +233,10 @@ int report_numerics(report_ctx *c, FILE *f)
 {
     double T = period_ps1(c);
     fputs("## The paper's numerics and its Eq. 18\n\n"
-          "The paper integrated its Eq. 18 with Euler-Cromer and Sign() (zero at zero), "
-          "without stick events (RK4 for Fig. 14). Fig. 3's four extrema made again each way "
-          "the paper's numbers could differ from ours: located by continuation, or at the "
-          "grid values (0.01 apart, below ρ = 1 where the extrema lie, 100 + 20 periods) of a "
-          "fixed-step sweep.\n\n"
+          "The paper integrated its Eq. 18 with Euler-Cromer and Sign(), without stick events. "
+          "Fig. 3's four extrema made again each way the paper's numbers could differ from "
+          "ours: located by continuation, or read from a fixed-step sweep at grid values 0.01 "
+          "apart below ρ = 1, where they lie.\n\n"
           "The paper: minimum 0.25, local maximum 0.65, local minimum 0.75, maximum 0.9.\n\n"
           "| how | minimum | local maximum | local minimum | maximum | command |\n"
           "|---|---|---|---|---|---|\n",

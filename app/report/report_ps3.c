@@ -132,12 +132,11 @@ static int ps3_search(report_ctx *ctx, FILE *f, double *first_cm)
     *first_cm = cm;
     char q[4][REPORT_CMD + 16], b[32];
     fprintf(f,
-            "A search for a motion that travels, h and ω over [0.1, 3]: from the paper's start "
-            "the runs reach %s, without a period %.2f%%, lifting off %.2f%%, forward %.2f%% "
-            "(%s); a census with 16 starts (θ0, θ′0) per cell finds %s, forward %.2f%% (%s). "
-            "None found: every periodic motion is its own mirror image. At the preset's ω no h "
-            "in [0.1, 3] moves the capsule 4.2 cm even in the first cycle from rest (%s): at "
-            "most %s cm, at h = %g (%s).\n\n",
+            "No travelling motion found over h and ω in [0.1, 3]: from the paper's start the "
+            "runs reach %s, no period %.2f%%, lift-off %.2f%%, forward %.2f%% (%s); with 16 "
+            "starts (θ0, θ′0) per cell, %s, forward %.2f%% (%s). At the preset's ω no h in "
+            "[0.1, 3] moves the capsule 4.2 cm even in the first cycle (%s): at most %s cm, at "
+            "h = %g, the end of the range (%s).\n\n",
             kg.ids, kg.noper, kg.stopped, kg.forward, report_q(q[0], sizeof q[0], og), kc.ids,
             kc.forward, report_q(q[1], sizeof q[1], oc), report_q(q[2], sizeof q[2], os),
             report_num(b, sizeof b, cm), hbest, report_q(q[3], sizeof q[3], o1));
@@ -184,11 +183,10 @@ static int ps3_aniso(report_ctx *ctx, const cli_run *r, FILE *f, double *hs)
         return -1;
     }
     fprintf(f,
-            "\nThe capsule goes the way its friction is weaker; from μ− = 2 μ+ on it never "
-            "slides backward (a forward slip and a rest each cycle). With μ− = %g and h = %.4f "
-            "the steady state gives the paper's numbers: %s cm per cycle at %.3f cm/s, stuck "
-            "%.4f of the time (%s). That fits two free values to one number; it shows what "
-            "Fig. 14 needs, not what the paper used.\n\n",
+            "\nThe capsule goes the way its friction is weaker, and from μ− = 2 μ+ on never "
+            "slides backward. With μ− = %g and h = %.4f the steady state gives the paper's "
+            "numbers: %s cm per cycle at %.3f cm/s, stuck %.4f of the time (%s): a fit of two "
+            "free values to one number, what Fig. 14 needs, not what the paper used.\n\n",
             qp.mu_m, *hs, report_num(b, sizeof b, cm), vel, st, report_q(q, sizeof q, o));
     return bad;
 }
@@ -214,9 +212,9 @@ static int ps3_eq36(report_ctx *ctx, FILE *f, double mu_m, double hs)
     fprintf(f,
             "The paper's stick criterion, Eq. 36, drawn under Fig. 14's panels: over 10 steady "
             "cycles it predicts no slide in %.4f of the stuck time and %.4f of the sliding time "
-            "(%s), with μ− = 3 μ+ in %.4f and %.4f (%s). It is not the model's stick condition: "
-            "its horizontal force has a ρ θ cos θ term that Eq. 15 has not, and its normal "
-            "force lacks the damping term of Eq. 4.\n\n",
+            "(%s), with μ− = 3 μ+ in %.4f and %.4f (%s). It is not the model's stick test: its "
+            "horizontal force has a ρ θ cos θ term Eq. 15 has not, its normal force lacks Eq. "
+            "4's damping term.\n\n",
             st[0], sl[0], report_q(q[0], sizeof q[0], o[0]), st[1], sl[1],
             report_q(q[1], sizeof q[1], o[1]));
     return 0;
@@ -244,7 +242,7 @@ int report_ps3(report_ctx *ctx, FILE *f)
     }
     fprintf(f,
             "The paper's h and ω are illegible; the preset takes ω = %.3g, a cycle of %.4g s "
-            "(%s), from the paper's 4.2 cm at 1.2 cm/s, and h = %.3g, a clear stick-slip motion. "
+            "(%s), from the paper's 4.2 cm at 1.2 cm/s, and h = %.3g. "
             "From rest the capsule moves %s cm in the first cycle (%s) and %s cm per cycle over "
             "the first ten (%s); in the steady state %s cm per cycle, stuck %.4f of the time "
             "(%s). The paper's method, RK4 with Sign() at T/1000, gives %s cm and %s cm per "

@@ -96,8 +96,8 @@ static int rho_grazing(report_ctx *c, const report_out *cont, const report_speci
             "whole swing lies below the horizontal from ρ = %.4f down (θ from %.4f, %s); it "
             "passes the hanging position at ρ = %.4f (θ up to %.4f, %s). Sticking begins when "
             "the upper turning point reaches the horizontal: θ from %.4f rad at ρ = %.4f (%s). "
-            "A real capsule needs room below the pivot for a rod that swings past hanging; the "
-            "paper's \"grazing\" may be that, but the model has no event there.\n\n"
+            "A rod swinging past hanging needs room a real capsule may lack; the paper's "
+            "\"grazing\" may be that, but the model has no event there.\n\n"
             "Figure: fig03-continuation-rho.png, fig03-bifurcation-rho.png.\n\n",
             r_half_max, a[0], a[1], report_q(q1, sizeof q1, oa), r_half_min, b[0],
             report_q(q2, sizeof q2, ob), r_pi, d[1], report_q(q3, sizeof q3, od), e[0],
@@ -141,9 +141,8 @@ static int rho_extrema(report_ctx *c, const report_out *cont, const report_speci
             "Ours: minimum at ρ = %.8f (%s cm per period), local maximum at %.8f (%s cm, a "
             "corner where sticking begins), local minimum at %.8f (%s cm), maximum at %.8f (%s "
             "cm) (%s). At the paper's 0.9 and 0.25: %s and %s cm (%s, %s).\n\n"
-            "Why: the same shape, shifted to smaller ρ, the inner pair most. No integrator, "
-            "step, Sign() or single printed parameter that we tried moves it back (section "
-            "\"The paper's numerics\"): open.\n\n"
+            "Why: the same shape, shifted to smaller ρ; no integrator, step, Sign() or printed "
+            "parameter we tried moves it back (section \"The paper's numerics\"): open.\n\n"
             "Figure: fig03-continuation-rho.png.\n\n",
             sp[io[0]].value, b[0], sp[io[1]].value, b[1], sp[io[2]].value, b[2], sp[io[3]].value,
             b[3], report_q(q, sizeof q, cont), report_num(b9, sizeof b9, v09),
@@ -208,7 +207,7 @@ int report_rho(report_ctx *c, FILE *f)
     fprintf(f,
             "## Fig. 3: the elasticity sweep (Table 2 PS1, ν = 0.8)\n\n"
             "Our numbers come from the branch of periodic orbits behind Fig. 3, followed in ρ "
-            "by continuation, stable or not, its special points located to 1e-8 (%s).\n\n",
+            "by continuation (%s).\n\n",
             report_q(q, sizeof q, cont));
     report_special sp[NSP];
     int n = report_specials(cont, "rho", sp, NSP);

@@ -33,8 +33,8 @@ int report_model(report_ctx *c, FILE *f)
           "stays stuck while −μ− N ≤ D ≤ μ+ N and slides the instant D leaves that band; a "
           "slide that stops sticks if D is inside the band, else reverses; N ≤ 0 (lift-off) "
           "ends the run. Each switch is located to 1e-12 in τ on the dense output of an "
-          "adaptive DOP853. Variants: `normal_force=rigid` drops the last term of N; "
-          "`friction=sign` is the paper's Sign() without stick events; `equations=eq18` its "
+          "adaptive DOP853. Variants: `normal_force=rigid` drops N's last term, "
+          "`friction=sign` is the paper's Sign() without stick events, `equations=eq18` its "
           "Eq. 18 as printed.\n\n"
           "| parameter | meaning | Table 2 PS1 / PS2 / PS3 |\n|---|---|---|\n"
           "| ρ = k/(m g l) | torsion stiffness | swept / 0.9 / 1.2 |\n"
@@ -45,14 +45,11 @@ int report_model(report_ctx *c, FILE *f)
           "| μ+ = μ− | Coulomb friction | 0.01 / 0.01 / 0.01 |\n\n"
           "with m = 0.138 kg, l = 0.3 m, g = 9.81 m/s² and the start (θ, θ', X, X')(0) = "
           "(π/3, 0, 0, 0); the sets are the shipped presets (`capsule presets`).\n\n"
-          "Attractors: P1+ is a motion of one forcing period that travels forward, P1− its "
-          "mirror image (θ → −θ, X → −X, half a period later), travelling backward at the "
-          "same speed. A motion that is its own mirror image is marked s (P1s, P3s: period 1, "
-          "3) and does not travel. One branch whose progression changes sign is one motion, "
-          "named forward or backward by its direction.\n\n"
-          "Numbers: progression in cm per forcing period, angles in rad, time in τ; an "
-          "average is taken after the transient, which ends when the stroboscopic map has "
-          "converged unless `--transient N` fixes it.\n\n",
+          "Attractors: P1+ travels forward with the forcing's period, P1− is its mirror image "
+          "(θ → −θ, X → −X, half a period later) and travels backward as fast; s marks a "
+          "motion that is its own mirror image (P1s, P3s) and does not travel.\n\n"
+          "Units: progression in cm per forcing period, angles in rad, time in τ; averages "
+          "are taken once the stroboscopic map has converged, or after `--transient N`.\n\n",
           f);
     return have ? 0 : -1;
 }
