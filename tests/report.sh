@@ -3,15 +3,17 @@
 # file with the command that makes it alone, and that command run alone gives the same image
 # byte for byte. Every number of its sections comes with the command that prints it
 # (tests/report_nocmd.awk lists the paragraphs and table rows that give a number without one),
-# and the cheap commands (run, stability, lyapunov, info, continue), run alone, print every
-# number the text gives just before them (tests/report_pairs.awk pairs them,
-# tests/report_has.awk compares to the precision written). A bad --preset is one error and
+# and the commands of the text (run, stability, lyapunov, info, continue, sweep, basins,
+# optimize), run alone, print every number the text gives just before them
+# (tests/report_pairs.awk pairs them, tests/report_has.awk compares to the precision written).
+# capsule run --eq36's shares agree with the CSV's own eq36_margin and phase columns. A bad --preset is one error and
 # exit 2, before any figure is made. A report from a preset whose path has spaces in it (made
 # beside the first) works, and its commands quote the path so that a shell runs them as they
 # are.
 set -u
 CAPSULE=${CAPSULE:-build/capsule}
-t=$(dirname "$0")
+CAPSULE=$(cd "$(dirname "$CAPSULE")" && pwd)/$(basename "$CAPSULE")
+t=$(cd "$(dirname "$0")" && pwd)
 d=$(mktemp -d)
 trap 'rm -rf "$d"' EXIT
 fail=0
@@ -75,10 +77,12 @@ awk -f "$t/report_pairs.awk" "$r" >"$d/pairs"
 checked=0
 tab=$(printf '\t')
 while IFS="$tab" read -r nums c1 c2 c3; do
-    case "$c1" in run* | stability* | lyapunov* | info* | continue*) ;; *) continue ;; esac
+    case "$c1" in run* | stability* | lyapunov* | info* | continue* | sweep* | basins* | optimize*) ;;
+    *) continue ;;
+    esac
     checked=$((checked + 1))
     # shellcheck disable=SC2086
-    miss=$({
+    miss=$(cd "$d" && {
         echo "$c1 $c2 $c3"
         "$CAPSULE" $c1 2>&1
         [ -z "$c2" ] || "$CAPSULE" $c2 2>&1
@@ -87,6 +91,13 @@ while IFS="$tab" read -r nums c1 c2 c3; do
     [ -z "$miss" ] || { echo "report: '$miss' not printed by capsule $c1 ${c2:+/ $c2}"; fail=1; }
 done <"$d/pairs"
 [ "$checked" -ge 20 ] || { echo "report: only $checked commands checked"; fail=1; }
+# --eq36 against the trajectory's own columns (phase 0 stuck; eq36_margin >= 0)
+"$CAPSULE" run --preset table2-ps3 --transient 100 --periods 10 --samples 400 --eq36 \
+    --csv "$d/eq36.csv" >"$d/eq36.txt" || fail=1
+got=$(sed -n 's/^eq36 *margin >= 0 (no slide predicted) in \([0-9.]*\) of the stuck samples and \([0-9.]*\) of.*/\1 \2/p' "$d/eq36.txt")
+want=$(awk -F, 'NR > 1 { s = ($6 == 0); n[s]++; if ($11 >= 0) k[s]++ }
+    END { printf "%.4f %.4f", k[1] / n[1], k[0] / n[0] }' "$d/eq36.csv")
+[ -n "$got" ] && [ "$got" = "$want" ] || { echo "report: --eq36 gives '$got', the CSV '$want'"; fail=1; }
 # the listed command of one figure, run alone, reproduces it
 cmd=$(sed -n 's/^- Command: `capsule \(figure well .*\) -o fig12-well.png`$/\1/p' "$r")
 # shellcheck disable=SC2086

@@ -104,12 +104,15 @@ static int nu_amplitude(report_ctx *c, FILE *f)
             "The paper: \"as ν increases, the angular displacement decreases "
             "monotonously\".\n\n"
             "Ours: the swing narrows from both ends, θ from %.4f to %.4f rad at ν = 0.01 and "
-            "from %.4f to %.4f at 5.1 (%s, %s); along the sweep that follows the forward orbit, "
-            "of %d steps in ν the width grows at %d and the upper end rises at %d (%s). The "
+            "from %.4f to %.4f at 5.1 (%s, %s); along the sweep that follows the forward orbit "
+            "%s (%s). The "
             "Poincaré θ (θ at τ = nT, the points of Fig. 8a) rises meanwhile, from %.4f to "
             "%.4f rad.\n\n",
             th[0][0], th[0][1], th[1][0], th[1][1], report_q(q[0], sizeof q[0], o[0]),
-            report_q(q[1], sizeof q[1], o[1]), pts > 0 ? pts - 1 : 0, widen, maxrise,
+            report_q(q[1], sizeof q[1], o[1]),
+            pts < 2                      ? "(no values)"
+            : widen == 0 && maxrise == 0 ? "neither the width nor the upper end grows at any step"
+                                         : "the width or the upper end grows at some steps",
             report_q(q[2], sizeof q[2], fo), pc[0], pc[1]);
     fputs("Why: the paper's falling curve matches the swing (θ_max, or its width), not the "
           "Poincaré section it seems to plot; our Fig. 8 (a, b) draws both.\n\n"

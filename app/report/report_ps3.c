@@ -134,9 +134,9 @@ static int ps3_search(report_ctx *ctx, FILE *f, double *first_cm)
     fprintf(f,
             "No travelling motion found over h and ω in [0.1, 3]: from the paper's start the "
             "runs reach %s, no period %.2f%%, lift-off %.2f%%, forward %.2f%% (%s); with 16 "
-            "starts (θ0, θ′0) per cell, %s, forward %.2f%% (%s). At the preset's ω no h in "
-            "[0.1, 3] moves the capsule 4.2 cm even in the first cycle (%s): at most %s cm, at "
-            "h = %g, the end of the range (%s).\n\n",
+            "starts (θ0, θ′0) per cell, %s, forward %.2f%% (%s). At the preset's ω even the "
+            "first cycle falls short of the paper's distance for every h in [0.1, 3] (%s): at "
+            "most %s cm, at h = %g, the end of the range (%s).\n\n",
             kg.ids, kg.noper, kg.stopped, kg.forward, report_q(q[0], sizeof q[0], og), kc.ids,
             kc.forward, report_q(q[1], sizeof q[1], oc), report_q(q[2], sizeof q[2], os),
             report_num(b, sizeof b, cm), hbest, report_q(q[3], sizeof q[3], o1));

@@ -188,10 +188,11 @@ static int rho_zeros(report_ctx *c, FILE *f)
                 z0, zr, zn, report_q(qz, sizeof qz, zo));
     else
         fputs("\n\n", f);
-    fputs("Why: 0.5 lies next to a zero of our curve; 0.7 lies past it, on the climb to the "
-          "maximum: the shift above.\n\nFigure: fig07-displacement-rho-low.png, "
-          "fig-plane-rho-nu.png.\n\n",
-          f);
+    fputs(
+        "Why: the paper's first value lies next to a zero of our curve, its second past it, "
+        "on the climb to the maximum: the shift above.\n\nFigure: fig07-displacement-rho-low.png, "
+        "fig-plane-rho-nu.png.\n\n",
+        f);
     char ours[240];
     snprintf(ours, sizeof ours, "%s cm per period at 0.5, %s at 0.7", b[0], b[1]);
     report_row_add(c, "no net progress", "ρ = 0.5 and 0.7", ours,
