@@ -121,6 +121,9 @@ static const report_section sections[] = {report_model, report_symmetry, report_
                                           report_stiff, report_nu,       report_plane,
                                           report_ps3,   report_numerics, report_optimum};
 enum { NSECTIONS = sizeof sections / sizeof sections[0] };
+/* The order they are started in, the longest first (CPU seconds, measured: the
+ * numerics 8, PS3 6, the plane 4.5, the symmetry and the optimum 2.5, the rest below 1.5). */
+static const int section_start[NSECTIONS] = {7, 6, 5, 1, 8, 3, 2, 4, 0};
 
 /*
  * report.md: with ok NULL, the index of a report being made, marked incomplete, written before
@@ -211,7 +214,7 @@ static double seconds_since(const struct timespec *t0)
 static char *make_all(report_ctx *ctx, int *ok, int *failed)
 {
     char *texts[NSECTIONS];
-    *failed = report_pool_run(ctx, sections, NSECTIONS, texts, ok);
+    *failed = report_pool_run(ctx, sections, NSECTIONS, section_start, texts, ok);
     size_t len = 1;
     for (int k = 0; k < NSECTIONS; k++)
         len += texts[k] ? strlen(texts[k]) : 0;

@@ -92,14 +92,14 @@ const report_out *report_figure_out(report_ctx *c, size_t k);
 int report_ctx_init(report_ctx *c);
 void report_ctx_free(report_ctx *c);
 /*
- * report_pool.c: the sections and every figure as tasks on c->threads threads at once (the
- * runner's), taken in a fixed order; texts[k] the text of section k (malloc'd, NULL when out
- * of memory), fig_ok[k] 1 when figure k was made. The sections' summary rows go into c in the
- * sections' order, so report.md does not depend on which task ran where. Returns how many
- * sections failed.
+ * report_pool.c: the sections and every figure as tasks, 2 c->threads at once (the runner's), the
+ * sections started in the order start[0..nsec-1] (the longest first; NULL: as listed), then the
+ * figures; texts[k] the text of section k (malloc'd, NULL when out of memory), fig_ok[k] 1 when
+ * figure k was made. The sections' summary rows go into c in the sections' order, so report.md does
+ * not depend on which task ran where or when. Returns how many sections failed.
  */
-int report_pool_run(report_ctx *c, const report_section *sections, int nsec, char **texts,
-                    int *fig_ok);
+int report_pool_run(report_ctx *c, const report_section *sections, int nsec, const int *start,
+                    char **texts, int *fig_ok);
 
 /*
  * Run `capsule CMD [--preset PRESET [the user's --set]] EXTRA` (EXTRA a printf format, may be

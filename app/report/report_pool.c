@@ -1,11 +1,12 @@
 /*
  * The report's work at once (report.h): each section and each figure is a task, run by the
- * runner (core/runner.c) on the report's threads, taken in index order: the sections first,
- * then the figures not made yet. A section writes into its own text and collects its own
- * summary rows; the commands are shared through the cache (report_exec.c), so a figure a
- * section reads is made once, by whichever task asks first. The texts and rows are put
- * together in the sections' order afterwards: report.md is the same byte for byte whatever
- * ran where and when.
+ * runner (core/runner.c) on twice as many threads as the report has cores (a task mostly
+ * waits for its child, whose engines use every core themselves), taken in index order: the
+ * sections first (the longest first, so that the last to finish is short), then the figures
+ * not made yet. A section writes into its own text and collects its own summary rows; the
+ * commands are shared through the cache (report_exec.c), so a figure a section reads is made
+ * once, by whichever task asks first. The texts and rows are put together in the sections'
+ * order afterwards: report.md is the same byte for byte whatever ran where and when.
  */
 #include "report.h"
 
@@ -19,6 +20,7 @@ typedef struct pool {
     const report_ctx *base;
     const report_section *sections;
     int nsec;
+    const int *start;
     report_ctx *own; /* one context per section: its rows */
     char **texts;
     int *failed; /* per section */
@@ -34,6 +36,8 @@ static int pool_item(void *user, size_t i, runner_ctx *x)
         p->fig_ok[k] = report_figure_make(&p->own[0], k) == EXIT_OK;
         return CAP_OK;
     }
+    if (p->start)
+        i = (size_t)p->start[i];
     report_ctx *c = &p->own[i];
     char *buf = NULL;
     size_t len = 0;
@@ -51,10 +55,15 @@ static int pool_item(void *user, size_t i, runner_ctx *x)
     return CAP_OK;
 }
 
-int report_pool_run(report_ctx *c, const report_section *sections, int nsec, char **texts,
-                    int *fig_ok)
+int report_pool_run(report_ctx *c, const report_section *sections, int nsec, const int *start,
+                    char **texts, int *fig_ok)
 {
-    pool p = {.base = c, .sections = sections, .nsec = nsec, .texts = texts, .fig_ok = fig_ok};
+    pool p = {.base = c,
+              .sections = sections,
+              .nsec = nsec,
+              .start = start,
+              .texts = texts,
+              .fig_ok = fig_ok};
     p.own = calloc((size_t)nsec + 1, sizeof *p.own);
     p.failed = calloc((size_t)nsec + 1, sizeof *p.failed);
     if (!p.own || !p.failed) {
@@ -70,7 +79,7 @@ int report_pool_run(report_ctx *c, const report_section *sections, int nsec, cha
     if (nsec == 0)
         p.own[0] = *c;
     runner_job job = {.n = (size_t)nsec + report_nfigures,
-                      .threads = c->threads > 0 ? c->threads : 1,
+                      .threads = 2 * (c->threads > 0 ? c->threads : 1),
                       .run = pool_item,
                       .user = &p,
                       .kind = "report"};
