@@ -45,9 +45,10 @@ int report_model(report_ctx *c, FILE *f)
           "| μ+ = μ− | Coulomb friction | 0.01 / 0.01 / 0.01 |\n\n"
           "with m = 0.138 kg, l = 0.3 m, g = 9.81 m/s² and the start (θ, θ', X, X')(0) = "
           "(π/3, 0, 0, 0); the sets are the shipped presets (`capsule presets`).\n\n"
-          "Attractors: P1+ travels forward with the forcing's period, P1− is its mirror image "
-          "(θ → −θ, X → −X, half a period later) and travels backward as fast; s marks a "
-          "motion that is its own mirror image (P1s, P3s) and does not travel.\n\n"
+          "Attractors: P1+ travels forward with the forcing's period (the number is the "
+          "period), P1− is its mirror image (θ → −θ, X → −X, half a period later) and travels "
+          "backward as fast; s marks a motion that is its own mirror image (P1s, P3s, P5s) and "
+          "does not travel.\n\n"
           "Units: progression in cm per forcing period, angles in rad, time in τ; averages "
           "are taken once the stroboscopic map has converged, or after `--transient N`.\n\n",
           f);
