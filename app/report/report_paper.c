@@ -3,7 +3,7 @@
  * and 7), where the exact model stands still and a fixed step with the paper's Sign() creeps,
  * measured against the step for each method; and Fig. 3's four extrema made again every way the
  * paper's numbers could differ from ours: its method (Euler-Cromer with a smoothed Sign(),
- * MATLAB's sign(0) = 0, core's friction=sign), RK4, Eq. 18 as printed (core's model variant
+ * MATLAB's sign(0) = 0, core's friction=sign), Eq. 18 as printed (core's model variant
  * equations=eq18), the other normal force, the mass ratio of the paper's masses and the printed
  * parameters changed. Every row is a command: a continuation (its extrema located) for the
  * exact model, a sweep (its extrema at grid values) for the fixed-step methods.
@@ -196,7 +196,6 @@ static const variant variants[] = {
     {"the paper's: Euler-Cromer, Sign(), T/1000", "sweep",
      "--set friction=sign "
      "--method euler-cromer"},
-    {"RK4, Sign(), T/1000", "sweep", "--set friction=sign --method rk4"},
     {"Eq. 18 as printed, Euler-Cromer, Sign(), T/1000", "sweep",
      "--set friction=sign --set equations=eq18 --method euler-cromer"},
     {"rigid-body normal force", "continue", "--set normal_force=rigid"},
@@ -273,12 +272,12 @@ int report_numerics(report_ctx *c, FILE *f)
                 snprintf(e[i], sizeof e[i], "none");
         fprintf(f, "| %s | %s | %s | %s | %s | %s |\n", w->label, e[0], e[1], e[2], e[3], q);
     }
-    fputs("\nThe integrator, the step and Sign() move the extrema by a few hundredths in ρ at "
-          "most, the inner pair not towards the paper's. Eq. 18 as printed (−ν sin θ Sign(θ′) "
-          "where the derivation gives +μν sin θ Sign(θ′)) gives a curve of another shape, so "
-          "the misprint is in the typesetting, not in the paper's code. The other normal "
-          "force, the paper's masses and the printed parameters changed by a quarter move the "
-          "extrema, none towards the paper's four.\n\n",
+    fputs("\nThe paper's method moves the extrema by a hundredth or two in ρ, the inner pair not "
+          "towards the paper's (RK4 at that step creeps less: section \"Progression for ρ > 1\"). "
+          "Eq. 18 as printed (−ν sin θ Sign(θ′) where the derivation gives +μν sin θ "
+          "Sign(θ′)) gives a curve of another shape, so the misprint is in the typesetting, not "
+          "in the paper's code. The other normal force, the paper's masses and the printed "
+          "parameters changed by a quarter move the extrema, none towards the paper's four.\n\n",
           f);
     return bad ? -1 : 0;
 }

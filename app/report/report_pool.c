@@ -17,11 +17,10 @@
 #include "status.h"
 
 typedef struct pool {
-    const report_ctx *base;
     const report_section *sections;
     int nsec;
     const int *start;
-    report_ctx *own; /* one context per section: its rows */
+    report_ctx *own; /* one context per section (its rows), then the figures' */
     char **texts;
     int *failed; /* per section */
     int *fig_ok;
@@ -33,7 +32,7 @@ static int pool_item(void *user, size_t i, runner_ctx *x)
     pool *p = user;
     if (i >= (size_t)p->nsec) {
         size_t k = i - (size_t)p->nsec;
-        p->fig_ok[k] = report_figure_make(&p->own[0], k) == EXIT_OK;
+        p->fig_ok[k] = report_figure_make(&p->own[p->nsec], k) == EXIT_OK;
         return CAP_OK;
     }
     if (p->start)
@@ -58,12 +57,9 @@ static int pool_item(void *user, size_t i, runner_ctx *x)
 int report_pool_run(report_ctx *c, const report_section *sections, int nsec, const int *start,
                     char **texts, int *fig_ok)
 {
-    pool p = {.base = c,
-              .sections = sections,
-              .nsec = nsec,
-              .start = start,
-              .texts = texts,
-              .fig_ok = fig_ok};
+    pool p = {.sections = sections, .nsec = nsec, .start = start, .texts = texts, .fig_ok = fig_ok};
+    for (int k = 0; k < nsec; k++)
+        texts[k] = NULL;
     p.own = calloc((size_t)nsec + 1, sizeof *p.own);
     p.failed = calloc((size_t)nsec + 1, sizeof *p.failed);
     if (!p.own || !p.failed) {
@@ -71,13 +67,11 @@ int report_pool_run(report_ctx *c, const report_section *sections, int nsec, con
         free(p.failed);
         return nsec;
     }
-    for (int k = 0; k < nsec; k++) {
+    /* one context per section, and one for the figures: only their rows differ */
+    for (int k = 0; k <= nsec; k++) {
         p.own[k] = *c;
         p.own[k].nrows = 0;
-        texts[k] = NULL;
     }
-    if (nsec == 0)
-        p.own[0] = *c;
     runner_job job = {.n = (size_t)nsec + report_nfigures,
                       .threads = 2 * (c->threads > 0 ? c->threads : 1),
                       .run = pool_item,
