@@ -99,8 +99,8 @@ static int read_catalogue(const report_out *o, catalogue *k)
                : -1;
 }
 
-#define PS3_GRID   "--x h:0.1:3:15 --y omega:0.1:3:15 --transient 100 --periods 40"
-#define PS3_CENSUS "--x h:0.1:3:5 --y omega:0.1:3:5 --starts 4 --transient 100 --periods 40"
+#define PS3_GRID   "--x h:0.1:3:15 --y omega:0.1:3:15 --transient 100 --periods 10"
+#define PS3_CENSUS "--x h:0.1:3:5 --y omega:0.1:3:5 --starts 4 --transient 100 --periods 10"
 
 /* The search for a travelling motion with symmetric friction, and the first cycle against h. */
 static int ps3_search(report_ctx *ctx, FILE *f, double *first_cm)
