@@ -58,6 +58,9 @@ grep -q "^| claim | the paper | ours | why | figure | command |" "$r" ||
 rows=$(sed -n '/^## Summary/,/^## /p' "$r" | grep -c '^| .* | `capsule [^`]*` |$')
 [ "$rows" -ge 9 ] || { echo "report: $rows summary rows with a command"; fail=1; }
 grep -q "incomplete" "$r" && { echo "report: still marked incomplete"; fail=1; }
+# short enough to be read (issue 27: under 5,000 words, the figure index included)
+words=$(wc -w <"$r")
+[ "$words" -lt 5000 ] || { echo "report: $words words"; fail=1; }
 grep -q "failed" "$r" && { echo "report: a computation failed: $(grep failed "$r" | head -1)"; fail=1; }
 # every number with its command
 awk -f "$t/report_nocmd.awk" "$r" >"$d/nocmd"

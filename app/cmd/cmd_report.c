@@ -3,13 +3,14 @@
  * (the shipped presets), with the branches behind Figs. 3 and 8 followed by continuation, the
  * basins that show the symmetry and the anisotropic friction Fig. 14 needs beside them, written
  * into one directory with report.md. report.md sets each of the paper's claims against the
- * program's number, computed by the same run (app/report), says why they differ with the
- * evidence, and lists each figure (app/report/report_figs.c) with its parameters, the exact command
- * that makes it alone and how it differs from the paper's figure. Every figure is made from its
- * options given by value (app/fig's fig_spec, as capsule figure's parse would set them), and
- * the command in the index is written from the same values, so it is the one that was run.
- * report.md is written first, marked incomplete, and rewritten complete at the end: a report
- * killed midway says so.
+ * program's number, read from the output of the command quoted beside it (app/report), says
+ * why they differ with the evidence, and lists each figure (app/report/report_figs.c) with the
+ * exact command that makes it alone and how it differs from the paper's figure. The sections
+ * and figures run at once (report_pool_run), and report.md does not depend on their order. Every
+ * figure is made from its options given by value (app/fig's fig_spec, as capsule figure's parse
+ * would set them), and the command in the index is written from the same values, so it is the one
+ * that was run. report.md is written first, marked incomplete, and rewritten complete at the end: a
+ * report killed midway says so.
  */
 #include "cli.h"
 #include "commands.h"

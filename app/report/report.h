@@ -6,7 +6,8 @@
  * viscosity sweep of Fig. 8; report_plane.c: the (rho, nu) plane, its Lyapunov map and curves;
  * report_ps3.c: Fig. 14's parameter set; report_sym.c: the symmetry; report_paper.c: what the
  * paper's numerics and its misprinted Eq. 18 change). Sections are markdown written into a
- * FILE; the summary table at the top of report.md is collected from them as they run.
+ * FILE; the summary table at the top of report.md is collected from them as they run. The
+ * sections and figures run at once as tasks (report_pool.c), sharing the commands' cache.
  */
 #ifndef CAPSULE_REPORT_H
 #define CAPSULE_REPORT_H
@@ -126,8 +127,6 @@ typedef struct report_special {
 int report_specials(const report_out *o, const char *param, report_special *sp, int max);
 /* The first of kind in sp[0..n-1] from index from, or -1. */
 int report_special_find(const report_special *sp, int n, const char *kind, int from);
-/* How many times word occurs in o's output (0 when o failed). */
-int report_count(const report_out *o, const char *word);
 /* "`capsule CMD`" of o, into buf; returns buf. */
 const char *report_q(char *buf, size_t len, const report_out *o);
 /* "**`capsule CMD` failed (exit N): first line of its output.**" into f. */
@@ -143,8 +142,6 @@ void report_row_add(report_ctx *c, const char *claim, const char *paper, const c
 /* "1.069" for a progression in cm (4 significant digits, 2 for |v| < 1e-4 as 2.7e-09), with a
  * true minus sign; returns buf. */
 const char *report_num(char *buf, size_t len, double v);
-/* Say what is being computed (on a terminal). */
-void report_say(const report_ctx *c, const char *what);
 
 /* The sections, each one markdown "## ..." heading and its text; 0, or -1 when a computation
  * failed (the section then says so in its text). */

@@ -1,8 +1,8 @@
 /*
  * What the sections of capsule report share (report.h): the run of a shipped preset with the
  * user's --set on top, the summary rows, numbers as report.md prints them, the quoting of a
- * command, progress on stderr. In a file of their own so that the command (cmd_report.c) and
- * its sections (report_*.c) depend on it and not on each other.
+ * command. In a file of their own so that the command (cmd_report.c) and its sections
+ * (report_*.c) depend on it and not on each other.
  */
 #include "report.h"
 
@@ -71,10 +71,4 @@ void report_failed(FILE *f, const report_out *o)
     const char *e = strchr(t, '\n');
     fprintf(f, "**`capsule %s` failed (exit %d): %.*s**\n\n", o->cmd, o->status,
             (int)(e ? e - t : (long)strlen(t)), t);
-}
-
-void report_say(const report_ctx *c, const char *what)
-{
-    if (c->tty)
-        fprintf(stderr, "report: %s\n", what);
 }

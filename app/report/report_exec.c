@@ -2,8 +2,11 @@
  * The commands report.md quotes, run as they are quoted (report.h): every number a section
  * gives is read from the output of the command printed beside it, run by this binary as a child
  * process (/proc/self/exe, so the same program and the same presets), its standard output and
- * error captured through a pipe. A command run twice is run once: the outputs are kept in the
- * report's context by the command's text. The scanners read a value from the first (or the
+ * error captured through a pipe, its CPU time from wait4. A command run twice is run once: the
+ * outputs are kept in the report's cache by the command's text, and a task that asks for a
+ * command another task is running waits for it (report_pool.c runs the tasks at once). A
+ * figure's -o FILE and a table's --csv FILE are written into the report's directory. The
+ * scanners read a value from the first (or the
  * k-th) line of an output that matches a scanf format, so a section names what it reads by the
  * words the command prints beside it.
  */
@@ -268,14 +271,6 @@ int report_special_find(const report_special *sp, int n, const char *kind, int f
         if (strcmp(sp[i].kind, kind) == 0)
             return i;
     return -1;
-}
-
-int report_count(const report_out *o, const char *word)
-{
-    int n = 0;
-    for (const char *p = o && o->status == 0 ? o->text : ""; (p = strstr(p, word)); p++)
-        n++;
-    return n;
 }
 
 int report_ctx_init(report_ctx *c)
