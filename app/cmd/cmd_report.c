@@ -111,8 +111,9 @@ const cmd_entry cmd_report_entry = {
     .summary = "the paper's figures and an index, in one directory",
     .usage = "report [-o DIR] [--preset NAME|FILE] [--set NAME=VALUE ...]",
     .about = "Write the figures that reproduce the paper's Figs. 2-14 into DIR\n"
-             "(default: report), with report.md listing each figure, its parameters, the command\n"
-             "that makes it alone and how it differs from the paper's figure.",
+             "(default: report), with report.md: each claim of the paper against our number,\n"
+             "why they differ, the figure and the command that prints the number; then each\n"
+             "figure with the command that makes it alone and how it differs from the paper's.",
     .groups = report_groups,
     .exec = cmd_report,
 };
