@@ -6,10 +6,11 @@
 # and the commands of the text (run, stability, lyapunov, info, continue, sweep, basins,
 # optimize), run alone, print every number the text gives just before them
 # (tests/report_pairs.awk pairs them, tests/report_has.awk compares to the precision written).
-# capsule run --eq36's shares agree with the CSV's own eq36_margin and phase columns. A bad --preset is one error and
-# exit 2, before any figure is made. A report from a preset whose path has spaces in it (made
-# beside the first) works, and its commands quote the path so that a shell runs them as they
-# are.
+# capsule run --eq36's shares agree with the CSV's own eq36_margin and phase columns. A bad
+# --preset is one error and exit 2, before any figure is made. A report from a preset whose
+# path has spaces in it (made beside the first, into a directory with a space and a quote in
+# its name) works, and its commands quote the path so that a shell runs them as they are; the
+# report is under 5,000 words.
 set -u
 CAPSULE=${CAPSULE:-build/capsule}
 CAPSULE=$(cd "$(dirname "$CAPSULE")" && pwd)/$(basename "$CAPSULE")
@@ -19,7 +20,7 @@ trap 'rm -rf "$d"' EXIT
 fail=0
 mkdir -p "$d/my presets"
 cp presets/table1-ps1.ini "$d/my presets/ps 1.ini"
-"$CAPSULE" report --preset "$d/my presets/ps 1.ini" -o "$d/with space" >/dev/null \
+"$CAPSULE" report --preset "$d/my presets/ps 1.ini" -o "$d/it's a dir" >/dev/null \
     2>"$d/err-space" &
 space=$!
 if ! "$CAPSULE" report -o "$d/r" >/dev/null 2>"$d/err"; then
@@ -113,15 +114,15 @@ if ! wait "$space"; then
     cat "$d/err-space"
     fail=1
 fi
-rs="$d/with space/report.md"
+rs="$d/it's a dir/report.md"
 grep -q "incomplete" "$rs" && { echo "report (space): still marked incomplete"; fail=1; }
-[ "$(ls "$d/with space"/*.png | wc -l)" -eq "$n" ] || { echo "report (space): figures missing"; fail=1; }
+[ "$(ls "$d/it's a dir"/*.png | wc -l)" -eq "$n" ] || { echo "report (space): figures missing"; fail=1; }
 np=$(grep -c "^- Command: .* --preset '$d/my presets/ps 1.ini' " "$rs")
 [ "$np" -eq "$(grep -c '^- Command: .* --preset ' "$r")" ] && [ "$np" -ge 15 ] ||
     { echo "report (space): $np commands quote the preset"; fail=1; }
 cmd=$(sed -n 's/^- Command: `capsule \(figure time .*\) -o fig02-time.png`$/\1/p' "$rs")
 eval "\"\$CAPSULE\" $cmd -o \"\$d/alone-space.png\"" || fail=1
-cmp -s "$d/alone-space.png" "$d/with space/fig02-time.png" ||
+cmp -s "$d/alone-space.png" "$d/it's a dir/fig02-time.png" ||
     { echo "report (space): fig02 alone differs: $cmd"; fail=1; }
 # a bad preset: one line, exit 2, nothing written
 "$CAPSULE" report --preset no-such-preset -o "$d/bad" 2>"$d/err2"

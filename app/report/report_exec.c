@@ -151,6 +151,23 @@ static int command_line(const report_ctx *c, char *buf, size_t len, const char *
     return n > 0 && (size_t)n < len ? 0 : -1;
 }
 
+/* "DIR/FILE" into buf as one word of split_words: a backslash before each space, quote and
+ * backslash, so that any directory name reaches the child as it is (truncated when too long). */
+static void quote_path(char *buf, size_t len, const char *dir, const char *file)
+{
+    size_t n = 0;
+    for (int part = 0; part < 2; part++)
+        for (const char *p = part ? file : dir; *p && n + 3 < len; p++) {
+            if (*p == ' ' || *p == '\'' || *p == '\\')
+                buf[n++] = '\\';
+            buf[n++] = *p;
+            if (!part && !p[1] && n + 1 < len)
+                buf[n++] = '/';
+        }
+    if (len)
+        buf[n < len ? n : len - 1] = '\0';
+}
+
 /* The entry of line in the cache, or a new one (*mine set: the caller runs it); waits while
  * another task runs it. NULL when the cache is full. */
 static report_out *cache_entry(report_cache *k, const char *line, int *mine)
@@ -184,11 +201,13 @@ const report_out *report_run_line(report_ctx *c, const char *line, const char *o
     const char *dash_o = strstr(line, " -o "), *csv = strstr(line, " --csv ");
     const char *at = dash_o ? dash_o : csv;
     size_t skip = dash_o ? 4 : 7;
-    if (out_dir && at)
-        snprintf(run, sizeof run, "%.*s %s '%s/%s'", (int)(at - line), line,
-                 dash_o ? "-o" : "--csv", out_dir, at + skip);
-    else
+    if (out_dir && at) {
+        int n =
+            snprintf(run, sizeof run, "%.*s %s ", (int)(at - line), line, dash_o ? "-o" : "--csv");
+        quote_path(run + n, sizeof run - (size_t)n, out_dir, at + skip);
+    } else {
         snprintf(run, sizeof run, "%s", line);
+    }
     char *text = NULL;
     double cpu = 0;
     int status = spawn_capture(&c->cache->spawn, run, &text, &cpu);
