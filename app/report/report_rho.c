@@ -106,7 +106,7 @@ static int rho_grazing(report_ctx *c, const report_out *cont, const report_speci
     snprintf(ours, sizeof ours, "no event at 0.25; the first, sticking, at %.4f", sp[ist].value);
     report_q(q1, sizeof q1, cont);
     report_row_add(c, "grazing of the angular displacement", "ρ = 0.25", ours,
-                   "the branch is smooth there; the swing passes hanging nearby",
+                   "the branch is smooth there; the swing passes hanging at a lower ρ",
                    "fig03-continuation-rho.png", q1);
     return 0;
 }
