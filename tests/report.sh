@@ -58,6 +58,9 @@ grep -q "^| claim | the paper | ours | why | figure | command |" "$r" ||
     { echo "report: no summary table"; fail=1; }
 rows=$(sed -n '/^## Summary/,/^## /p' "$r" | grep -c '^| .* | `capsule [^`]*` |$')
 [ "$rows" -ge 9 ] || { echo "report: $rows summary rows with a command"; fail=1; }
+# every row of the summary has its six cells (a "|" in a cell would split it)
+sed -n '/^## Summary/,/^## /p' "$r" | awk -F'|' '/^\|/ && NF != 8 { print "report: summary row of " NF - 2 " cells: " substr($0, 1, 80) }' >"$d/cells"
+[ -s "$d/cells" ] && { cat "$d/cells"; fail=1; }
 grep -q "incomplete" "$r" && { echo "report: still marked incomplete"; fail=1; }
 # short enough to be read (issue 27: under 5,000 words, the figure index included)
 words=$(wc -w <"$r")

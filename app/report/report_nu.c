@@ -65,7 +65,8 @@ static int nu_period1(report_ctx *c, const report_out *cont, const report_specia
             "Figure: fig08-continuation-nu.png, fig08-bifurcation-nu.png.\n\n",
             report_q(q[4], sizeof q[4], low));
     char ours[240];
-    snprintf(ours, sizeof ours, "yes: one stable period-%d branch; |μ| = %.3f at 0.01", period, mu);
+    snprintf(ours, sizeof ours,
+             "yes: one stable period-%d branch; largest multiplier %.3f at ν = 0.01", period, mu);
     report_row_add(c, "period one throughout", "ν ∈ [0.01, 5.1]", ours,
                    "agrees; at the lightest damping slow transients, coexisting attractors",
                    "fig08-continuation-nu.png", q[0]);
