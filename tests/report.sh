@@ -105,6 +105,10 @@ got=$(sed -n 's/^eq36 *margin >= 0 (no slide predicted) in \([0-9.]*\) of the st
 want=$(awk -F, 'NR > 1 { s = ($6 == 0); n[s]++; if ($11 >= 0) k[s]++ }
     END { printf "%.4f %.4f", k[1] / n[1], k[0] / n[0] }' "$d/eq36.csv")
 [ -n "$got" ] && [ "$got" = "$want" ] || { echo "report: --eq36 gives '$got', the CSV '$want'"; fail=1; }
+"$CAPSULE" run --eq36 --json >/dev/null 2>"$d/err-eq36"
+rc=$?
+[ "$rc" -eq 2 ] && [ "$(wc -l <"$d/err-eq36")" -eq 1 ] ||
+    { echo "report: run --eq36 --json gave exit $rc: $(cat "$d/err-eq36")"; fail=1; }
 # the listed command of one figure, run alone, reproduces it
 cmd=$(sed -n 's/^- Command: `capsule \(figure well .*\) -o fig12-well.png`$/\1/p' "$r")
 # shellcheck disable=SC2086

@@ -194,10 +194,14 @@ const cmd_entry cmd_run_entry = {
     .exec = cmd_run,
 };
 
-/* The check of the CSV beyond its directory: its size. */
+/* --eq36 without --json; the check of the CSV beyond its directory: its size. */
 static int run_prepare(void *args)
 {
     run_args *a = args;
+    if (a->eq36 && a->json) {
+        cli_error("run: --eq36 adds a line to the text summary; leave out --json");
+        return -1;
+    }
     if (a->csv) {
         double per = a->r.rc.samples > 0 ? a->r.rc.samples : 100;
         double recorded = a->r.rc.periods + (a->r.rc.record_transient ? a->r.rc.transient : 0);
