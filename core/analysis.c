@@ -144,6 +144,11 @@ static int try_land(sim *s, const run_config *rc, const converge *cv, way *w, in
                          .opt = *sim_opts(s),
                          .cancel = ask_cancel,
                          .cancel_user = &a};
+    /* a coarse transient only finds the way: Newton's runs are no coarser than
+     * ANALYSIS_LAND_TOL times the run's tolerance (the coarse map's fixed point is off by
+     * about its tolerance, which the last evaluation's chord step would carry) */
+    if (lc.opt.tol > ANALYSIS_LAND_TOL * rc->opt.tol)
+        lc.opt.tol = ANALYSIS_LAND_TOL * rc->opt.tol;
     out->land_tries++;
     int v = landing_try(sim_params(s), &lc, (const double(*)[4])w->hist, w->nh, &out->land);
     out->newton_periods += out->land.evaluations * K;
@@ -401,10 +406,11 @@ int analysis_run_hint(const capsule_params *p, const run_config *rc, const doubl
     }
     out->period =
         st == CAP_OK ? analysis_detect_period((const double(*)[4])out->poincare, done) : 0;
-    out->steps = sim_steps(s);
-    out->rejected = sim_rejected(s);
-    out->evals = sim_evals(s) + w.newton_evals;
-    out->events = sim_events(s);
+    sim_counts c = sim_count(s);
+    out->steps = c.steps;
+    out->rejected = c.rejected;
+    out->evals = c.evals + w.newton_evals;
+    out->events = c.events;
     sim_free(s);
     return st;
 }

@@ -84,24 +84,28 @@ const char *curve_cd2_text(int kind)
     return kind >= 0 && kind < CD2_NKINDS ? text[kind] : "?";
 }
 
+/* How a curve ends (enum curve_end): its name and its sentence. */
+static const struct {
+    const char *name, *text;
+} ends[] = {
+    {"range", "the edge of the range"},
+    {"lift-off", "the orbit lifts off (N = 0): outside the model"},
+    {"delta", "Delta reaches 0 on the orbit: outside the model"},
+    {"degenerate", "the defining condition degenerates"},
+    {"noconv", "Newton's method failed at the smallest step"},
+    {"points", "the largest number of points"},
+    {"closed", "the curve closes on itself"},
+    {"cancelled", "cancelled"},
+};
+
 const char *curve_end_name(int end)
 {
-    static const char *const names[] = {"range",  "lift-off", "delta",  "degenerate",
-                                        "noconv", "points",   "closed", "cancelled"};
-    return end >= 0 && end <= CURVE_END_CANCELLED ? names[end] : "?";
+    return end >= 0 && end <= CURVE_END_CANCELLED ? ends[end].name : "?";
 }
 
 const char *curve_end_text(int end)
 {
-    static const char *const text[] = {"the edge of the range",
-                                       "the orbit lifts off (N = 0): outside the model",
-                                       "Delta reaches 0 on the orbit: outside the model",
-                                       "the defining condition degenerates",
-                                       "Newton's method failed at the smallest step",
-                                       "the largest number of points",
-                                       "the curve closes on itself",
-                                       "cancelled"};
-    return end >= 0 && end <= CURVE_END_CANCELLED ? text[end] : "?";
+    return end >= 0 && end <= CURVE_END_CANCELLED ? ends[end].text : "?";
 }
 
 int curve_kind_of(const cont_special *s)
@@ -337,12 +341,8 @@ static int follow_half(cvwork *cw, curve_curve *cv, const cvsol *x0, int dir, cv
         if (st == CAP_OK)
             st = cv_fill(cw, &y, &pt, ty);
         if (st != CAP_OK) {
-            if (st == CAP_LIFTOFF || st == CAP_DELTA)
-                fail = st;
-            if (ds > c->ds_min) {
-                ds = fmax(0.5 * ds, c->ds_min);
+            if (cont_step_halve(st, &fail, &ds, c->ds_min))
                 continue;
-            }
             return end_at_failure(cw, cv, &x, fail);
         }
         fail = CAP_NOCONV;
@@ -364,12 +364,7 @@ static int follow_half(cvwork *cw, curve_curve *cv, const cvsol *x0, int dir, cv
             dist += (s1[i] - s0[i]) * (s1[i] - s0[i]);
         if (cv->npts > 20 && sqrt(dist) < 0.5 * ds && dir * dot5(y.t, x0->t) > 0.9)
             return CURVE_END_CLOSED;
-        if (y.iters <= 3)
-            ds = fmin(1.5 * ds, c->ds_max);
-        else if (y.iters <= 5)
-            ds = fmin(1.1 * ds, c->ds_max);
-        else if (y.iters >= 8)
-            ds = fmax(0.6 * ds, c->ds_min);
+        ds = cont_step_next(ds, y.iters, c->ds_min, c->ds_max);
         x = y;
         memcpy(tx, ty, sizeof tx);
         strcpy(seqx, pt.seq);

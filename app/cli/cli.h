@@ -55,7 +55,7 @@ enum cli_task { CLI_TASK_TRAJ = 0, CLI_TASK_RUN, CLI_TASK_SWEEP, CLI_TASK_BASINS
  * (1.4e-10 and 5.2e-11 at nu = 0.8 and 1.3; the drivers' 1e-11 gives 1.2e-9 and 5.9e-10) */
 #define CLI_RUN_TOL          5e-12
 #define CLI_SWEEP_TOL        1e-10
-#define CLI_SWEEP_COARSE_TOL 1e-8
+#define CLI_SWEEP_COARSE_TOL 1e-6
 #define CLI_BASINS_TOL       1e-11
 /* a sweep point's one recorded cycle (and the orbit it lands on) at this times --tol: its
  * average progression within 1e-9 of a brute-force run at tol 1e-13 (scripts/bench.sh) */
@@ -186,6 +186,12 @@ int cli_close_stdout(int rc);
 /* Print "capsule: " + message + newline on stderr. */
 void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
+/* Open the output file path of option opt (fileio_open: a temporary name): 0, or -1 with
+ * "OPT PATH: cannot write: why" printed. */
+int cli_file_open(fileio_file *af, const char *opt, const char *path);
+/* Commit it (renamed into place): 0, or -1 with "OPT PATH: write failed: why" printed. */
+int cli_file_commit(fileio_file *af, const char *opt, const char *path);
+
 /* Write a trajectory as CSV atomically (tau, states, phase, forces, Eq. 36 and Lemma 1
  * margins); error printed. */
 int cli_write_trajectory_csv(const char *path, const capsule_params *p, const trajectory *t);
@@ -246,6 +252,9 @@ void cli_json_transient(json_writer *w, const run_config *rc, const steady_summa
 void cli_json_status(json_writer *w, int status);
 /* "method" and "tol" of the run options. */
 void cli_json_method(json_writer *w, const run_config *rc);
+/* How every run of a sweep or basins was made: transient, converge, land, periods, the method
+ * and tol, the parameters. */
+void cli_json_engine_run(json_writer *w, const cli_run *r);
 /* "preset": its name or null, "params": the parameters (json_params). */
 void cli_json_preset_params(json_writer *w, const cli_run *r);
 /* capsule run --json of run s with r's settings, to f (the command and libcapsule). */
@@ -320,6 +329,12 @@ int cli_axis_option(void *axis, const char *opt, const char *const *v, char *err
     {                                                                                              \
         .name = opt, .type = OPT_CALL, .fn = cli_axis_option, .nvalues = 1,                        \
         .arg = "NAME:FROM:TO:N", .offset = off, .given = bit, .help = text                         \
+    }
+/* --threads N of the parallel engines (sweep, map, basins), into the int at off. */
+#define CLI_THREADS_SPEC(off)                                                                      \
+    {                                                                                              \
+        .name = "threads", .type = OPT_INT, .arg = "N", .offset = off, .lo = 1, .hi = 1024,        \
+        .help = "worker threads (default: all cores); results do not\ndepend on it"                \
     }
 /* The two axes of a grid: both given (CLI_GIVEN_X, CLI_GIVEN_Y in given), of different
  * parameters, at least min_n values each; 0, or -1 with "what: ..." printed. */

@@ -128,6 +128,9 @@ typedef struct fig_kind {
     /* the kind's own options (an opt.h table into the command's arguments), or NULL */
     const opt_spec *options;
     const char *help;
+    /* the preset the kind starts from when --preset is not given (NULL: the program's
+     * defaults, Table 1 PS1) */
+    const char *preset;
 } fig_kind;
 
 /* The kinds, in the order of capsule figure --help; a kind by name, or NULL. */
@@ -245,6 +248,11 @@ int fig_curves_draw(const fig_request *q, const map_result *mr, const curve_resu
                     double start2, fig_result *out);
 int fig_phase3d(fig_request *q, fig_result *out);
 int fig_surface(fig_request *q, fig_result *out);
+int fig_progression_map(fig_request *q, fig_result *out);
+/* The cells of a map of request q as tiles: their size (the grid's step, in ln on a log axis)
+ * into dx, dy, and the panel's axes: log where the grid is, the box holding the outer cells. */
+void fig_map_cells(plot_panel *pp, const fig_request *q, const map_result *mr, double *dx,
+                   double *dy);
 int fig_mechanism(fig_request *q, fig_result *out);
 /* fig_basins.c: run the basins of q->x x q->y and draw them; fig_basins_draw draws a result
  * (capsule basins --png) into a figure of q's size. */

@@ -71,8 +71,8 @@ const report_figure report_figures[] = {
       .run = 1,
       .transient = 0,
       .periods = 40},
-     "X over 40 periods from rest, the steady averages in the legend; for ρ > 1 only the transient "
-     "moves."},
+     "x in cm over 40 periods from rest, the steady averages in the legend; for ρ > 1 only the "
+     "transient moves."},
     {"fig07-displacement-rho-low.png",
      "Fig. 7",
      {.kind = "displacement",
