@@ -183,7 +183,7 @@ static int write_index(const char *probe, const char *sets, const int *ok, const
         if (!ok)
             fputs("_(not made yet)_\n\n", f);
         else if (ok[k])
-            fprintf(f, "![%s](%s)\n\n", e->paper, e->file);
+            fprintf(f, "![%s](%s)\n\n", e->file, e->file);
         else
             fputs("**This figure failed; run its command to see why.**\n\n", f);
         char *cmd = report_figure_command(ctx, k);

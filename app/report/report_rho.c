@@ -157,6 +157,27 @@ static int rho_extrema(report_ctx *c, const report_out *cont, const report_speci
     return 0;
 }
 
+/* Where the progression map's zero contour crosses nu = 0.8, as its figure's note says: one
+ * sentence into f, nothing when the figure failed. */
+static void map_zeros(report_ctx *c, FILE *f)
+{
+    long k = report_figure_find("map-rho-nu.png");
+    const report_out *o = k >= 0 ? report_figure_out(c, (size_t)k) : NULL;
+    const char *t =
+        o && o->status == 0 ? strstr(o->text, "the zero contour crosses ν = 0.8 at ρ = ") : NULL;
+    double z[4];
+    int n = t ? sscanf(t + strlen("the zero contour crosses ν = 0.8 at ρ = "), "%lf, %lf, %lf, %lf",
+                       &z[0], &z[1], &z[2], &z[3])
+              : 0;
+    if (n < 1)
+        return;
+    fputs("From the paper's start the map of the plane crosses zero on ν = 0.8 at ρ =", f);
+    for (int i = 0; i < n; i++)
+        fprintf(f, "%s %g", i ? (i + 1 == n ? " and" : ",") : "", z[i]);
+    char q[REPORT_CMD + 16];
+    fprintf(f, " (%s).", report_q(q, sizeof q, o));
+}
+
 /* No net progress at 0.5 and 0.7: the runs there and the zeros of the branch (the zero curves
  * of the plane where they meet nu = 0.8). */
 static int rho_zeros(report_ctx *c, FILE *f)
@@ -184,15 +205,13 @@ static int rho_zeros(report_ctx *c, FILE *f)
         report_scan(zo, 0, 2, " and at rho = %lf, nu = %lf", &zr, &zn) == 0)
         fprintf(f,
                 "The progression first changes sign at ρ = %.6f; followed in (ρ, ν) that zero "
-                "reaches ρ = %.4f at ν = %.2f (%s).\n\n",
+                "reaches ρ = %.4f at ν = %.2f (%s). ",
                 z0, zr, zn, report_q(qz, sizeof qz, zo));
-    else
-        fputs("\n\n", f);
-    fputs(
-        "Why: the paper's first value lies next to a zero of our curve, its second past it, "
-        "on the climb to the maximum: the shift above.\n\nFigure: fig07-displacement-rho-low.png, "
-        "fig-plane-rho-nu.png.\n\n",
-        f);
+    map_zeros(c, f);
+    fputs("\n\nWhy: the paper's first value lies next to a zero of our curve, its second past "
+          "it, on the climb to the maximum: the shift above.\n\nFigure: "
+          "fig07-displacement-rho-low.png, map-rho-nu.png.\n\n",
+          f);
     char ours[240];
     snprintf(ours, sizeof ours, "%s cm per period at 0.5, %s at 0.7", b[0], b[1]);
     report_row_add(c, "no net progress", "ρ = 0.5 and 0.7", ours,
