@@ -3,21 +3,24 @@
 # file with the command that makes it alone, and that command run alone gives the same image
 # byte for byte. Every number of its sections comes with the command that prints it
 # (tests/report_nocmd.awk lists the paragraphs and table rows that give a number without one),
-# and the cheap commands (run, stability, lyapunov, info, continue), run alone, print every
-# number the text gives just before them (tests/report_pairs.awk pairs them,
-# tests/report_has.awk compares to the precision written). A bad --preset is one error and
-# exit 2, before any figure is made. A report from a preset whose path has spaces in it (made
-# beside the first) works, and its commands quote the path so that a shell runs them as they
-# are.
+# and the commands of the text (run, stability, lyapunov, info, continue, sweep, basins,
+# optimize), run alone, print every number the text gives just before them
+# (tests/report_pairs.awk pairs them, tests/report_has.awk compares to the precision written).
+# capsule run --eq36's shares agree with the CSV's own eq36_margin and phase columns. A bad
+# --preset is one error and exit 2, before any figure is made. A report from a preset whose
+# path has spaces in it (made beside the first, into a directory with a space and a quote in
+# its name) works, and its commands quote the path so that a shell runs them as they are; the
+# report is under 5,000 words.
 set -u
 CAPSULE=${CAPSULE:-build/capsule}
-t=$(dirname "$0")
+CAPSULE=$(cd "$(dirname "$CAPSULE")" && pwd)/$(basename "$CAPSULE")
+t=$(cd "$(dirname "$0")" && pwd)
 d=$(mktemp -d)
 trap 'rm -rf "$d"' EXIT
 fail=0
 mkdir -p "$d/my presets"
 cp presets/table1-ps1.ini "$d/my presets/ps 1.ini"
-"$CAPSULE" report --preset "$d/my presets/ps 1.ini" -o "$d/with space" >/dev/null \
+"$CAPSULE" report --preset "$d/my presets/ps 1.ini" -o "$d/it's a dir" >/dev/null \
     2>"$d/err-space" &
 space=$!
 if ! "$CAPSULE" report -o "$d/r" >/dev/null 2>"$d/err"; then
@@ -55,7 +58,13 @@ grep -q "^| claim | the paper | ours | why | figure | command |" "$r" ||
     { echo "report: no summary table"; fail=1; }
 rows=$(sed -n '/^## Summary/,/^## /p' "$r" | grep -c '^| .* | `capsule [^`]*` |$')
 [ "$rows" -ge 9 ] || { echo "report: $rows summary rows with a command"; fail=1; }
+# every row of the summary has its six cells (a "|" in a cell would split it)
+sed -n '/^## Summary/,/^## /p' "$r" | awk -F'|' '/^\|/ && NF != 8 { print "report: summary row of " NF - 2 " cells: " substr($0, 1, 80) }' >"$d/cells"
+[ -s "$d/cells" ] && { cat "$d/cells"; fail=1; }
 grep -q "incomplete" "$r" && { echo "report: still marked incomplete"; fail=1; }
+# short enough to be read (issue 27: under 5,000 words, the figure index included)
+words=$(wc -w <"$r")
+[ "$words" -lt 5000 ] || { echo "report: $words words"; fail=1; }
 grep -q "failed" "$r" && { echo "report: a computation failed: $(grep failed "$r" | head -1)"; fail=1; }
 # every number with its command
 awk -f "$t/report_nocmd.awk" "$r" >"$d/nocmd"
@@ -75,10 +84,12 @@ awk -f "$t/report_pairs.awk" "$r" >"$d/pairs"
 checked=0
 tab=$(printf '\t')
 while IFS="$tab" read -r nums c1 c2 c3; do
-    case "$c1" in run* | stability* | lyapunov* | info* | continue*) ;; *) continue ;; esac
+    case "$c1" in run* | stability* | lyapunov* | info* | continue* | sweep* | basins* | optimize*) ;;
+    *) continue ;;
+    esac
     checked=$((checked + 1))
     # shellcheck disable=SC2086
-    miss=$({
+    miss=$(cd "$d" && {
         echo "$c1 $c2 $c3"
         "$CAPSULE" $c1 2>&1
         [ -z "$c2" ] || "$CAPSULE" $c2 2>&1
@@ -87,6 +98,17 @@ while IFS="$tab" read -r nums c1 c2 c3; do
     [ -z "$miss" ] || { echo "report: '$miss' not printed by capsule $c1 ${c2:+/ $c2}"; fail=1; }
 done <"$d/pairs"
 [ "$checked" -ge 20 ] || { echo "report: only $checked commands checked"; fail=1; }
+# --eq36 against the trajectory's own columns (phase 0 stuck; eq36_margin >= 0)
+"$CAPSULE" run --preset table2-ps3 --transient 100 --periods 10 --samples 400 --eq36 \
+    --csv "$d/eq36.csv" >"$d/eq36.txt" || fail=1
+got=$(sed -n 's/^eq36 *margin >= 0 (no slide predicted) in \([0-9.]*\) of the stuck samples and \([0-9.]*\) of.*/\1 \2/p' "$d/eq36.txt")
+want=$(awk -F, 'NR > 1 { s = ($6 == 0); n[s]++; if ($11 >= 0) k[s]++ }
+    END { printf "%.4f %.4f", k[1] / n[1], k[0] / n[0] }' "$d/eq36.csv")
+[ -n "$got" ] && [ "$got" = "$want" ] || { echo "report: --eq36 gives '$got', the CSV '$want'"; fail=1; }
+"$CAPSULE" run --eq36 --json >/dev/null 2>"$d/err-eq36"
+rc=$?
+[ "$rc" -eq 2 ] && [ "$(wc -l <"$d/err-eq36")" -eq 1 ] ||
+    { echo "report: run --eq36 --json gave exit $rc: $(cat "$d/err-eq36")"; fail=1; }
 # the listed command of one figure, run alone, reproduces it
 cmd=$(sed -n 's/^- Command: `capsule \(figure well .*\) -o fig12-well.png`$/\1/p' "$r")
 # shellcheck disable=SC2086
@@ -99,15 +121,15 @@ if ! wait "$space"; then
     cat "$d/err-space"
     fail=1
 fi
-rs="$d/with space/report.md"
+rs="$d/it's a dir/report.md"
 grep -q "incomplete" "$rs" && { echo "report (space): still marked incomplete"; fail=1; }
-[ "$(ls "$d/with space"/*.png | wc -l)" -eq "$n" ] || { echo "report (space): figures missing"; fail=1; }
+[ "$(ls "$d/it's a dir"/*.png | wc -l)" -eq "$n" ] || { echo "report (space): figures missing"; fail=1; }
 np=$(grep -c "^- Command: .* --preset '$d/my presets/ps 1.ini' " "$rs")
 [ "$np" -eq "$(grep -c '^- Command: .* --preset ' "$r")" ] && [ "$np" -ge 15 ] ||
     { echo "report (space): $np commands quote the preset"; fail=1; }
 cmd=$(sed -n 's/^- Command: `capsule \(figure time .*\) -o fig02-time.png`$/\1/p' "$rs")
 eval "\"\$CAPSULE\" $cmd -o \"\$d/alone-space.png\"" || fail=1
-cmp -s "$d/alone-space.png" "$d/with space/fig02-time.png" ||
+cmp -s "$d/alone-space.png" "$d/it's a dir/fig02-time.png" ||
     { echo "report (space): fig02 alone differs: $cmd"; fail=1; }
 # a bad preset: one line, exit 2, nothing written
 "$CAPSULE" report --preset no-such-preset -o "$d/bad" 2>"$d/err2"

@@ -3,13 +3,14 @@
  * (the shipped presets), with the branches behind Figs. 3 and 8 followed by continuation, the
  * basins that show the symmetry and the anisotropic friction Fig. 14 needs beside them, written
  * into one directory with report.md. report.md sets each of the paper's claims against the
- * program's number, computed by the same run (app/report), says why they differ with the
- * evidence, and lists each figure (app/report/report_figs.c) with its parameters, the exact command
- * that makes it alone and how it differs from the paper's figure. Every figure is made from its
- * options given by value (app/fig's fig_spec, as capsule figure's parse would set them), and
- * the command in the index is written from the same values, so it is the one that was run.
- * report.md is written first, marked incomplete, and rewritten complete at the end: a report
- * killed midway says so.
+ * program's number, read from the output of the command quoted beside it (app/report), says
+ * why they differ with the evidence, and lists each figure (app/report/report_figs.c) with the
+ * exact command that makes it alone and how it differs from the paper's figure. The sections
+ * and figures run at once (report_pool_run), and report.md does not depend on their order. Every
+ * figure is made from its options given by value (app/fig's fig_spec, as capsule figure's parse
+ * would set them), and the command in the index is written from the same values, so it is the one
+ * that was run. report.md is written first, marked incomplete, and rewritten complete at the end: a
+ * report killed midway says so.
  */
 #include "cli.h"
 #include "commands.h"
@@ -110,17 +111,21 @@ const cmd_entry cmd_report_entry = {
     .summary = "the paper's figures and an index, in one directory",
     .usage = "report [-o DIR] [--preset NAME|FILE] [--set NAME=VALUE ...]",
     .about = "Write the figures that reproduce the paper's Figs. 2-14 into DIR\n"
-             "(default: report), with report.md listing each figure, its parameters, the command\n"
-             "that makes it alone and how it differs from the paper's figure.",
+             "(default: report), with report.md: each claim of the paper against our number,\n"
+             "why they differ, the figure and the command that prints the number; then each\n"
+             "figure with the command that makes it alone and how it differs from the paper's.",
     .groups = report_groups,
     .exec = cmd_report,
 };
 
 /* The sections of report.md in their order. */
-static int (*const sections[])(report_ctx *, FILE *) = {
-    report_model, report_symmetry, report_rho,      report_stiff,  report_nu,
-    report_plane, report_ps3,      report_numerics, report_optimum};
+static const report_section sections[] = {report_model, report_symmetry, report_rho,
+                                          report_stiff, report_nu,       report_plane,
+                                          report_ps3,   report_numerics, report_optimum};
 enum { NSECTIONS = sizeof sections / sizeof sections[0] };
+/* The order they are started in, the longest first (CPU seconds, measured: the
+ * numerics 8, PS3 6, the plane 4.5, the symmetry and the optimum 2.5, the rest below 1.5). */
+static const int section_start[NSECTIONS] = {7, 6, 5, 1, 8, 3, 2, 4, 0};
 
 /*
  * report.md: with ok NULL, the index of a report being made, marked incomplete, written before
@@ -139,23 +144,12 @@ static int write_index(const char *probe, const char *sets, const int *ok, const
         return -1;
     }
     FILE *f = af.f;
-    fputs("# capsule report: the paper's claims, our numbers, and the figures of Liu, Yu & "
-          "Cang (2018)\n\n"
-          "Made by `capsule report`. Each claim of the paper (docs/MODEL.md 7) is set against "
-          "the number this program computes for it in this run, with why the two differ, the "
-          "figure that shows it and the command that prints it: every number below is read "
-          "from the output of the command quoted beside it, which prints it when run alone "
-          "(from the source tree, or anywhere the presets are found). Then every figure is "
-          "listed with the command that makes it alone and how it differs from the paper's.\n\n"
-          "Print: each figure is a journal column (8.5 cm) or a page (17.5 cm) wide at 300 dpi "
-          "with 8-9 pt type; `-o FILE.pdf` or `.svg` gives the same figure as vectors.\n\n"
-          "Averages: an average progression is the steady state of a run from the paper's "
-          "start, over the recorded periods after its transient; each command's output and "
-          "each figure's footer say how long that transient was, a fixed count or until the "
-          "stroboscopic map converged (docs/MODEL.md 5.2).\n\n"
-          "Mass ratio: λ is the paper's printed 3.6 (5.0, 10), which its dimensionless "
-          "equations use (m = 0.138 kg kept, so M = λ m); the paper's M = 0.5 kg would give "
-          "3.623, a row of the numerics table below.\n\n",
+    fputs("# capsule report: the claims of Liu, Yu & Cang (2018) against our numbers\n\n"
+          "Each claim of the paper is set against our number, why they differ, the figure "
+          "and the command that prints the number (run from the source tree, or wherever the "
+          "presets are installed). The figures follow, each with the command that makes it. "
+          "Figures are 8.5 or 17.5 cm wide at 300 dpi; `-o FILE.pdf` or `.svg` gives vectors."
+          "\n\n",
           f);
     if (user_preset || sets[0])
         fprintf(f,
@@ -178,9 +172,7 @@ static int write_index(const char *probe, const char *sets, const int *ok, const
             fprintf(f, "| %s | %s | %s | %s | %s | %s |\n", w->claim, w->paper, w->ours, w->why,
                     w->figure, w->cmd);
         }
-        fputs("\nThe sections below give each number with how it was computed and the "
-              "evidence; the figures after them show it.\n\n",
-              f);
+        fputc('\n', f);
     }
     if (body)
         fputs(body, f);
@@ -191,7 +183,7 @@ static int write_index(const char *probe, const char *sets, const int *ok, const
         if (!ok)
             fputs("_(not made yet)_\n\n", f);
         else if (ok[k])
-            fprintf(f, "![%s](%s)\n\n", e->paper, e->file);
+            fprintf(f, "![%s](%s)\n\n", e->file, e->file);
         else
             fputs("**This figure failed; run its command to see why.**\n\n", f);
         char *cmd = report_figure_command(ctx, k);
@@ -200,15 +192,9 @@ static int write_index(const char *probe, const char *sets, const int *ok, const
             cli_error("report: out of memory");
             return -1;
         }
-        if (user_preset || sets[0])
-            fprintf(f, "- Parameters: from %s%s%s, in place of the paper's: %s\n",
-                    user_preset ? "preset " : "the paper's sets", user_preset ? user_preset : "",
-                    sets, e->params);
-        else
-            fprintf(f, "- Parameters: %s\n", e->params);
         fprintf(f, "- Command: `capsule %s`\n", cmd);
         free(cmd);
-        fprintf(f, "- Compared with the paper: %s\n\n", e->notes);
+        fprintf(f, "- %s\n\n", e->notes);
     }
     if (fileio_commit(&af) != 0) {
         cli_error("report: cannot write %s: %s", probe, fileio_strerror(errno));
@@ -224,28 +210,25 @@ static double seconds_since(const struct timespec *t0)
     return (double)(t1.tv_sec - t0->tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0->tv_nsec);
 }
 
-/* The sections into one text (malloc'd, NULL when out of memory); *failed counts those whose
- * computation failed (each says so in its text). */
-static char *make_sections(report_ctx *ctx, int *failed)
+/* The sections and the figures, at once on the report's threads (report_pool_run); the
+ * sections' texts joined in their order into one (malloc'd, NULL when out of memory), ok[k] for
+ * figure k; *failed counts the sections whose computation failed (each says so in its text). */
+static char *make_all(report_ctx *ctx, int *ok, int *failed)
 {
-    char *buf = NULL;
-    size_t len = 0;
-    FILE *f = open_memstream(&buf, &len);
-    if (!f)
-        return NULL;
-    *failed = 0;
-    for (int k = 0; k < NSECTIONS; k++) {
-        struct timespec t0;
-        clock_gettime(CLOCK_MONOTONIC, &t0);
-        *failed += sections[k](ctx, f) != 0;
-        if (ctx->tty)
-            fprintf(stderr, "report: section %d of %d done in %.1f s\n", k + 1, NSECTIONS,
-                    seconds_since(&t0));
+    char *texts[NSECTIONS];
+    *failed = report_pool_run(ctx, sections, NSECTIONS, section_start, texts, ok);
+    size_t len = 1;
+    for (int k = 0; k < NSECTIONS; k++)
+        len += texts[k] ? strlen(texts[k]) : 0;
+    char *buf = malloc(len);
+    if (buf) {
+        buf[0] = '\0';
+        for (int k = 0; k < NSECTIONS; k++)
+            if (texts[k])
+                strcat(buf, texts[k]);
     }
-    if (fclose(f) != 0) {
-        free(buf);
-        return NULL;
-    }
+    for (int k = 0; k < NSECTIONS; k++)
+        free(texts[k]);
     return buf;
 }
 
@@ -317,7 +300,7 @@ int cmd_report(int argc, char **argv)
     char *probe = path_in(dir, "report.md"), *sets = sets_text(&a);
     size_t n = report_nfigures;
     int *ok = calloc(n, sizeof *ok), failed = 0, sfailed = 0;
-    if (!probe || !sets || !ok) {
+    if (!probe || !sets || !ok || report_ctx_init(&ctx) != 0) {
         cli_error("report: out of memory");
         status = EXIT_FAIL;
     } else if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
@@ -333,19 +316,13 @@ int cmd_report(int argc, char **argv)
     if (status == EXIT_OK && write_index(probe, sets, NULL, &ctx, NULL) != 0)
         status = EXIT_FAIL;
     if (status == EXIT_OK) {
-        body = make_sections(&ctx, &sfailed);
+        body = make_all(&ctx, ok, &sfailed);
         if (!body) {
             cli_error("report: out of memory");
             status = EXIT_FAIL;
         }
-    }
-    for (size_t k = 0; status == EXIT_OK && k < n; k++) {
-        if (ctx.tty)
-            fprintf(stderr, "report %zu/%zu %s (%.0f s so far)\n", k + 1, n, report_figures[k].file,
-                    seconds_since(&t0));
-        ok[k] = report_figure_make(&ctx, k) == EXIT_OK;
-        if (!ok[k])
-            failed++;
+        for (size_t k = 0; k < n; k++)
+            failed += !ok[k];
     }
     if (status == EXIT_OK && write_index(probe, sets, ok, &ctx, body) != 0)
         status = EXIT_FAIL;

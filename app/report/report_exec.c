@@ -2,8 +2,11 @@
  * The commands report.md quotes, run as they are quoted (report.h): every number a section
  * gives is read from the output of the command printed beside it, run by this binary as a child
  * process (/proc/self/exe, so the same program and the same presets), its standard output and
- * error captured through a pipe. A command run twice is run once: the outputs are kept in the
- * report's context by the command's text. The scanners read a value from the first (or the
+ * error captured through a pipe, its CPU time from wait4. A command run twice is run once: the
+ * outputs are kept in the report's cache by the command's text, and a task that asks for a
+ * command another task is running waits for it (report_pool.c runs the tasks at once). A
+ * figure's -o FILE and a table's --csv FILE are written into the report's directory. The
+ * scanners read a value from the first (or the
  * k-th) line of an output that matches a scanf format, so a section names what it reads by the
  * words the command prints beside it.
  */
@@ -16,6 +19,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -62,8 +66,11 @@ static int split_words(const char *argv0, const char *line, char ***out)
     return argc;
 }
 
-/* Run the binary with args, its output into *text (malloc'd); the exit status, or -1. */
-static int spawn_capture(const char *args, char **text)
+/* Run the binary with args, its output into *text (malloc'd), its CPU time into *cpu; the
+ * exit status, or -1. The pipe is made close-on-exec under the spawn lock, so that a child
+ * another task starts at the same time does not inherit its write end (the reader would then
+ * wait for that child too). */
+static int spawn_capture(mtx_t *spawn, const char *args, char **text, double *cpu)
 {
     char self[4096];
     ssize_t k = readlink("/proc/self/exe", self, sizeof self - 1);
@@ -73,10 +80,14 @@ static int spawn_capture(const char *args, char **text)
     if (k <= 0 || split_words("capsule", args, &argv) < 0)
         return -1;
     self[k] = '\0';
+    mtx_lock(spawn);
     if (pipe(fd) != 0) {
+        mtx_unlock(spawn);
         free(argv);
         return -1;
     }
+    fcntl(fd[0], F_SETFD, FD_CLOEXEC);
+    fcntl(fd[1], F_SETFD, FD_CLOEXEC);
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_adddup2(&fa, fd[1], 1);
@@ -88,6 +99,7 @@ static int spawn_capture(const char *args, char **text)
     posix_spawn_file_actions_destroy(&fa);
     free(argv);
     close(fd[1]);
+    mtx_unlock(spawn);
     if (e != 0) {
         close(fd[0]);
         return -1;
@@ -112,8 +124,12 @@ static int spawn_capture(const char *args, char **text)
     }
     close(fd[0]);
     int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+    struct rusage ru;
+    memset(&ru, 0, sizeof ru);
+    while (wait4(pid, &status, 0, &ru) < 0 && errno == EINTR)
         ;
+    *cpu = (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec +
+           (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec;
     if (!buf)
         return -1;
     buf[len] = '\0';
@@ -135,31 +151,75 @@ static int command_line(const report_ctx *c, char *buf, size_t len, const char *
     return n > 0 && (size_t)n < len ? 0 : -1;
 }
 
+/* "DIR/FILE" into buf as one word of split_words: a backslash before each space, quote and
+ * backslash, so that any directory name reaches the child as it is (truncated when too long). */
+static void quote_path(char *buf, size_t len, const char *dir, const char *file)
+{
+    size_t n = 0;
+    for (int part = 0; part < 2; part++)
+        for (const char *p = part ? file : dir; *p && n + 3 < len; p++) {
+            if (*p == ' ' || *p == '\'' || *p == '\\')
+                buf[n++] = '\\';
+            buf[n++] = *p;
+            if (!part && !p[1] && n + 1 < len)
+                buf[n++] = '/';
+        }
+    if (len)
+        buf[n < len ? n : len - 1] = '\0';
+}
+
+/* The entry of line in the cache, or a new one (*mine set: the caller runs it); waits while
+ * another task runs it. NULL when the cache is full. */
+static report_out *cache_entry(report_cache *k, const char *line, int *mine)
+{
+    mtx_lock(&k->lock);
+    report_out *o = NULL;
+    for (int i = 0; i < k->nouts && !o; i++)
+        if (strcmp(k->outs[i].cmd, line) == 0)
+            o = &k->outs[i];
+    *mine = !o && k->nouts < REPORT_OUTS;
+    if (*mine) {
+        o = &k->outs[k->nouts];
+        memset(o, 0, sizeof *o);
+        snprintf(o->cmd, sizeof o->cmd, "%s", line);
+        k->nouts++;
+    }
+    while (o && !*mine && !o->done)
+        cnd_wait(&k->ran, &k->lock);
+    mtx_unlock(&k->lock);
+    return o;
+}
+
 const report_out *report_run_line(report_ctx *c, const char *line, const char *out_dir)
 {
-    for (int i = 0; i < c->nouts; i++)
-        if (strcmp(c->outs[i].cmd, line) == 0)
-            return &c->outs[i];
-    if (c->nouts >= REPORT_OUTS)
-        return NULL;
-    report_out *o = &c->outs[c->nouts];
-    memset(o, 0, sizeof *o);
-    snprintf(o->cmd, sizeof o->cmd, "%s", line);
-    char run[sizeof o->cmd + 4200];
-    /* a figure's -o FILE is written into the report's directory */
-    const char *dash_o = strstr(line, " -o ");
-    if (out_dir && dash_o)
-        snprintf(run, sizeof run, "%.*s -o '%s/%s'", (int)(dash_o - line), line, out_dir,
-                 dash_o + 4);
-    else
+    int mine;
+    report_out *o = cache_entry(c->cache, line, &mine);
+    if (!o || !mine)
+        return o;
+    char run[REPORT_CMD + 4200];
+    /* a figure's -o FILE and a table's --csv FILE are written into the report's directory */
+    const char *dash_o = strstr(line, " -o "), *csv = strstr(line, " --csv ");
+    const char *at = dash_o ? dash_o : csv;
+    size_t skip = dash_o ? 4 : 7;
+    if (out_dir && at) {
+        int n =
+            snprintf(run, sizeof run, "%.*s %s ", (int)(at - line), line, dash_o ? "-o" : "--csv");
+        quote_path(run + n, sizeof run - (size_t)n, out_dir, at + skip);
+    } else {
         snprintf(run, sizeof run, "%s", line);
-    char say[sizeof o->cmd + 16];
-    snprintf(say, sizeof say, "capsule %s", line);
-    report_say(c, say);
-    o->status = spawn_capture(run, &o->text);
-    if (!o->text)
-        o->text = strdup("");
-    c->nouts++;
+    }
+    char *text = NULL;
+    double cpu = 0;
+    int status = spawn_capture(&c->cache->spawn, run, &text, &cpu);
+    if (c->tty)
+        fprintf(stderr, "report: capsule %s (%.1f s CPU)\n", line, cpu);
+    mtx_lock(&c->cache->lock);
+    o->text = text ? text : strdup("");
+    o->status = o->text ? status : -1;
+    o->cpu = cpu;
+    o->done = 1;
+    cnd_broadcast(&c->cache->ran);
+    mtx_unlock(&c->cache->lock);
     return o;
 }
 
@@ -175,7 +235,7 @@ const report_out *report_exec(report_ctx *c, const char *cmd, const char *preset
     }
     if (command_line(c, line, sizeof line, cmd, preset, extra) != 0)
         return NULL;
-    return report_run_line(c, line, NULL);
+    return report_run_line(c, line, c->dir);
 }
 
 /* Line k (from 0) of text that vsscanf(fmt) reads n values from; 0, or -1. */
@@ -232,17 +292,41 @@ int report_special_find(const report_special *sp, int n, const char *kind, int f
     return -1;
 }
 
-int report_count(const report_out *o, const char *word)
+int report_ctx_init(report_ctx *c)
 {
-    int n = 0;
-    for (const char *p = o && o->status == 0 ? o->text : ""; (p = strstr(p, word)); p++)
-        n++;
-    return n;
+    c->cache = calloc(1, sizeof *c->cache);
+    if (!c->cache)
+        return -1;
+    if (mtx_init(&c->cache->lock, mtx_plain) != thrd_success) {
+        free(c->cache);
+        c->cache = NULL;
+        return -1;
+    }
+    if (mtx_init(&c->cache->spawn, mtx_plain) != thrd_success) {
+        mtx_destroy(&c->cache->lock);
+        free(c->cache);
+        c->cache = NULL;
+        return -1;
+    }
+    if (cnd_init(&c->cache->ran) != thrd_success) {
+        mtx_destroy(&c->cache->spawn);
+        mtx_destroy(&c->cache->lock);
+        free(c->cache);
+        c->cache = NULL;
+        return -1;
+    }
+    return 0;
 }
 
-void report_outs_free(report_ctx *c)
+void report_ctx_free(report_ctx *c)
 {
-    for (int i = 0; i < c->nouts; i++)
-        free(c->outs[i].text);
-    c->nouts = 0;
+    if (!c->cache)
+        return;
+    for (int i = 0; i < c->cache->nouts; i++)
+        free(c->cache->outs[i].text);
+    cnd_destroy(&c->cache->ran);
+    mtx_destroy(&c->cache->spawn);
+    mtx_destroy(&c->cache->lock);
+    free(c->cache);
+    c->cache = NULL;
 }

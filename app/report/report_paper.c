@@ -3,7 +3,7 @@
  * and 7), where the exact model stands still and a fixed step with the paper's Sign() creeps,
  * measured against the step for each method; and Fig. 3's four extrema made again every way the
  * paper's numbers could differ from ours: its method (Euler-Cromer with a smoothed Sign(),
- * MATLAB's sign(0) = 0, core's friction=sign), RK4, Eq. 18 as printed (core's model variant
+ * MATLAB's sign(0) = 0, core's friction=sign), Eq. 18 as printed (core's model variant
  * equations=eq18), the other normal force, the mass ratio of the paper's masses and the printed
  * parameters changed. Every row is a command: a continuation (its extrema located) for the
  * exact model, a sweep (its extrema at grid values) for the fixed-step methods.
@@ -14,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define NRHO 146 /* rho 0.05, 0.06, ..., 1.5, as Fig. 3 */
+#define NRHO 95 /* rho 0.05, 0.06, ..., 0.99: Fig. 3's grid, where the four extrema lie */
 
 /* The period T of Table 2 PS1 (with the user's --set) for a step of T/n. */
 static double period_ps1(const report_ctx *c)
@@ -33,12 +33,12 @@ typedef struct creep_row {
 } creep_row;
 
 static const creep_row creep_rows[] = {
-    {"Euler-Cromer, Sign() (the paper's method)", "euler-cromer", 1000, 1},
+    {"Euler-Cromer, Sign() (the paper's)", "euler-cromer", 1000, 1},
     {"Euler-Cromer, Sign()", "euler-cromer", 10000, 1},
-    {"RK4, Sign() (the paper's Sect. 4.3)", "rk4", 1000, 1},
+    {"RK4, Sign()", "rk4", 1000, 1},
     {"RK4, Sign()", "rk4", 10000, 1},
-    {"DOP853 (adaptive), Sign()", NULL, 0, 1},
-    {"DOP853, exact stick-slip events (the program)", NULL, 0, 0},
+    {"DOP853, Sign()", NULL, 0, 1},
+    {"DOP853, exact events (ours)", NULL, 0, 0},
 };
 enum { NCREEP = sizeof creep_rows / sizeof creep_rows[0] };
 
@@ -92,8 +92,8 @@ int report_stiff(report_ctx *c, FILE *f)
         report_exec(c, "run", "table2-ps1", "--set rho=1.5 --transient 0 --periods 40");
     char q[4][REPORT_CMD + 16], b[4][32];
     fputs("### Progression for ρ > 1 (Figs. 6 and 7)\n\n"
-          "The paper: \"travelling distance of the capsule increases and then decreases\" with "
-          "the stiffness; its Fig. 6 shows the capsule travel at ρ = 0.9, 1.5 and 5.0.\n\n",
+          "The paper: the travel \"increases and then decreases\" with the stiffness; its "
+          "Fig. 6 shows the capsule travel at ρ = 0.9, 1.5 and 5.0.\n\n",
           f);
     if (ip < 0 || report_scan(o15, 0, 1, "average %*g l/period = %lf cm/period", &v[0]) ||
         report_scan(o5, 0, 1, "average %*g l/period = %lf cm/period", &v[1]) ||
@@ -104,31 +104,28 @@ int report_stiff(report_ctx *c, FILE *f)
     fprintf(f,
             "Ours: beyond the pitchfork at ρ = %.8f (%s) the one attractor is self-symmetric "
             "(P1s) and stands still: %s cm per period at ρ = 1.5 and %s cm at 5.0, rounding "
-            "(%s, %s). Over the first 40 periods from the start, what Fig. 6 draws, the "
-            "transient moves it by %s cm per period (%s).\n\n",
+            "(%s, %s). Over the first 40 periods, what Fig. 6 draws, the transient moves it %s "
+            "cm per period (%s).\n\n",
             sp[ip].value, report_q(q[0], sizeof q[0], cont), report_num(b[0], sizeof b[0], v[0]),
             report_num(b[1], sizeof b[1], v[1]), report_q(q[1], sizeof q[1], o15),
             report_q(q[2], sizeof q[2], o5), report_num(b[2], sizeof b[2], v40),
             report_q(q[3], sizeof q[3], o40));
-    fprintf(f,
-            "Why: a motion that is its own mirror image cannot travel (section \"The mirror "
-            "symmetry\"). With the paper's Sign() and a fixed step the capsule creeps instead, "
-            "and the creep is an error of the step, not of the friction model: at ρ = 1.5 the "
-            "exact orbit never sticks (its stuck share is 0, %s), so Sign() changes nothing by "
-            "keeping it from resting; what a fixed step misses is the instant each slip "
-            "reverses, where the friction force jumps. The creep falls with the step, faster "
-            "than the step, and an adaptive step with the same Sign() leaves only rounding:\n\n",
-            q[1]);
+    fputs("Why: a motion that is its own mirror image cannot travel. The paper's creep is an "
+          "error of the fixed step, not of Sign(): the exact orbit never sticks here, and a "
+          "step that does not locate the reversals of the slip, where the friction jumps, "
+          "errs there; the creep vanishes as the step shrinks, and an adaptive step with the "
+          "same Sign() leaves only rounding:\n\n",
+          f);
     double worst;
     int bad = creep_table(c, f, &worst);
-    fputs("Figure: fig06-displacement-rho.png, fig03-bifurcation-rho.png.\n\n", f);
+    fputs("Figure: fig06-displacement-rho.png.\n\n", f);
     char ours[240];
     snprintf(ours, sizeof ours, "no drift past the pitchfork at %.4f (%s cm per period at 1.5)",
              sp[ip].value, b[0]);
     char why[240], bw[32];
     snprintf(why, sizeof why,
-             "a self-symmetric motion cannot travel; a fixed step with Sign() creeps (up to %s "
-             "cm per period at T/1000, the creep table), less with a smaller step",
+             "a self-symmetric motion cannot travel; a fixed step with Sign() creeps (%s cm "
+             "per period at T/1000), less with a smaller step",
              report_num(bw, sizeof bw, worst));
     report_row_add(c, "the capsule travels for ρ = 1.5, 5 (Fig. 6)", "progression, decreasing",
                    ours, why, "fig06-displacement-rho.png", q[1]);
@@ -195,14 +192,13 @@ typedef struct variant {
 } variant;
 
 static const variant variants[] = {
-    {"exact events, DOP853 (the program)", "continue", ""},
-    {"the paper's method: Euler-Cromer, Sign(), T/1000", "sweep",
+    {"ours: exact events, DOP853", "continue", ""},
+    {"the paper's: Euler-Cromer, Sign(), T/1000", "sweep",
      "--set friction=sign "
      "--method euler-cromer"},
-    {"RK4, Sign(), T/1000", "sweep", "--set friction=sign --method rk4"},
     {"Eq. 18 as printed, Euler-Cromer, Sign(), T/1000", "sweep",
      "--set friction=sign --set equations=eq18 --method euler-cromer"},
-    {"rigid-body normal force (docs/MODEL.md 2.3)", "continue", "--set normal_force=rigid"},
+    {"rigid-body normal force", "continue", "--set normal_force=rigid"},
     {"M = 0.5 kg, the paper's masses (λ = 3.623)", "continue", "--set M=0.5"},
     {"h = 0.7 (the paper's 1)", "continue", "--set h=0.7"},
     {"ν = 0.6 (the paper's 0.8)", "continue", "--set nu=0.6"},
@@ -236,11 +232,10 @@ int report_numerics(report_ctx *c, FILE *f)
 {
     double T = period_ps1(c);
     fputs("## The paper's numerics and its Eq. 18\n\n"
-          "The paper integrated its Eq. 18 with Euler-Cromer and a smoothed Sign() (zero at "
-          "zero), without stick events (Sect. 3; RK4 for Fig. 14). Fig. 3's four extrema made "
-          "again every way the paper's numbers could differ from ours: the program's "
-          "continuation locates them; a fixed-step sweep over Fig. 3's range gives them at its "
-          "grid values.\n\n"
+          "The paper integrated its Eq. 18 with Euler-Cromer and Sign(), without stick events. "
+          "Fig. 3's four extrema made again each way the paper's numbers could differ from "
+          "ours: located by continuation, or read from a fixed-step sweep at grid values 0.01 "
+          "apart below ρ = 1, where they lie.\n\n"
           "The paper: minimum 0.25, local maximum 0.65, local minimum 0.75, maximum 0.9.\n\n"
           "| how | minimum | local maximum | local minimum | maximum | command |\n"
           "|---|---|---|---|---|---|\n",
@@ -254,8 +249,9 @@ int report_numerics(report_ctx *c, FILE *f)
                             w->extra, *w->extra ? " " : "");
         else
             o = report_exec(c, "sweep", "table2-ps1",
-                            "%s --dt %.17g --param rho --from 0.05 --to 1.5 --steps %d", w->extra,
-                            T / 1000, NRHO);
+                            "%s --dt %.17g --param rho --from 0.05 --to 0.99 --steps %d "
+                            "--transient 100 --periods 20",
+                            w->extra, T / 1000, NRHO);
         double x[NRHO], v[NRHO];
         int n = curve_of(o, w, x, v, NRHO);
         reading r;
@@ -276,14 +272,12 @@ int report_numerics(report_ctx *c, FILE *f)
                 snprintf(e[i], sizeof e[i], "none");
         fprintf(f, "| %s | %s | %s | %s | %s | %s |\n", w->label, e[0], e[1], e[2], e[3], q);
     }
-    fputs("\nThe integrator, the step and Sign() move the extrema by a few hundredths in ρ at "
-          "most and the inner pair not towards the paper's; Eq. 18 as printed (one term with "
-          "−ν sin θ Sign(θ′) where the derivation gives +μν sin θ Sign(θ′): docs/MODEL.md 2.6) "
-          "gives a curve of another shape, so the misprint is in the typesetting, not in "
-          "the paper's code; the other normal force, the paper's masses and the printed "
-          "parameters changed by a quarter move the extrema, none towards the paper's four "
-          "values. Beyond the pitchfork the fixed-step rows creep (section \"Progression for "
-          "ρ > 1\").\n\n",
+    fputs("\nThe paper's method moves the extrema by a hundredth or two in ρ, the inner pair not "
+          "towards the paper's (RK4 at that step creeps less: section \"Progression for ρ > 1\"). "
+          "Eq. 18 as printed (−ν sin θ Sign(θ′) where the derivation gives +μν sin θ "
+          "Sign(θ′)) gives a curve of another shape, so the misprint is in the typesetting, not "
+          "in the paper's code. The other normal force, the paper's masses and the printed "
+          "parameters changed by a quarter move the extrema, none towards the paper's four.\n\n",
           f);
     return bad ? -1 : 0;
 }
