@@ -58,6 +58,22 @@ int analysis_detect_period(const double (*pts)[4], int n)
     return 0;
 }
 
+void analysis_brief(const steady_summary *s, steady_brief *b)
+{
+    memset(b, 0, sizeof *b); /* padding too: points are compared and sent as bytes */
+    b->status = s->status;
+    b->avg_progression = s->avg_progression;
+    b->stick_fraction = s->stick_fraction;
+    b->theta_min = s->theta_min;
+    b->theta_max = s->theta_max;
+    b->period = s->period;
+    b->transient_used = s->transient_used;
+    b->cycle = s->cycle;
+    b->residual = s->residual;
+    b->evals = s->evals;
+    b->energy = s->energy;
+}
+
 double analysis_cm_per_period(const capsule_params *p, double avg_l)
 {
     return avg_l * p->l * 100.0;

@@ -117,6 +117,22 @@ typedef struct steady_summary {
     landing_result land;
 } steady_summary;
 
+/* What a point of an engine (sweep, map) keeps of its run's summary. */
+typedef struct steady_brief {
+    int status; /* the run's; CAP_CANCELLED: not run (a stopped engine), every value NAN */
+    double avg_progression, stick_fraction, theta_min, theta_max;
+    int period;
+    /* the transient: periods used, converged cycle (0: none or not converging), residual
+     * reached (NaN: no estimate); the work */
+    int transient_used, cycle;
+    double residual;
+    long evals;
+    energy_period energy; /* per period of the recorded window (docs/MODEL.md 3.0) */
+} steady_brief;
+
+/* The brief of a summary (every byte of b written, its padding zero). */
+void analysis_brief(const steady_summary *s, steady_brief *b);
+
 /*
  * Run from the parameters' initial state (or from y0 when not NULL) for transient + periods
  * forcing periods; fill out (free with analysis_summary_free) and, when traj is not NULL and

@@ -28,9 +28,9 @@ static void point_blank(map_point *pt)
     memset(pt, 0, sizeof *pt);
     pt->x = x;
     pt->y = y;
-    pt->status = CAP_CANCELLED;
-    pt->avg_progression = pt->stick_fraction = pt->theta_min = pt->theta_max = NAN;
-    pt->max_multiplier = pt->lyapunov_max = pt->residual = NAN;
+    pt->s.status = CAP_CANCELLED;
+    pt->s.avg_progression = pt->s.stick_fraction = pt->s.theta_min = pt->s.theta_max = NAN;
+    pt->max_multiplier = pt->lyapunov_max = pt->s.residual = NAN;
 }
 
 /* Run one point at its (x, y) from the initial state, filling every result field of pt: the
@@ -43,22 +43,12 @@ static int item_run(void *user, size_t k, runner_ctx *x)
     capsule_params p = *j->base;
     if (params_set(&p, c->x.param, pt->x) != CAP_OK ||
         params_set(&p, c->y.param, pt->y) != CAP_OK) {
-        pt->status = CAP_EINVAL;
+        pt->s.status = CAP_EINVAL;
         return CAP_OK;
     }
     steady_summary s;
     int st = runner_steady(&p, &c->run, NULL, NULL, x, &s);
-    pt->status = s.status;
-    pt->avg_progression = s.avg_progression;
-    pt->stick_fraction = s.stick_fraction;
-    pt->theta_min = s.theta_min;
-    pt->theta_max = s.theta_max;
-    pt->period = s.period;
-    pt->evals = s.evals;
-    pt->transient_used = s.transient_used;
-    pt->cycle = s.cycle;
-    pt->residual = s.residual;
-    pt->energy = s.energy;
+    analysis_brief(&s, &pt->s);
     if (st == CAP_OK)
         st = stability_point(&p, &c->run, &s, c->stability, c->attractors, runner_cancel_hook, x,
                              &pt->max_multiplier, &pt->lyapunov_max, &pt->attractor);
@@ -72,7 +62,7 @@ static size_t item_pack(void *user, size_t k, unsigned char *buf, size_t cap)
 {
     const job *j = user;
     const map_point *pt = &j->r->pts[k];
-    if (pt->status == CAP_CANCELLED)
+    if (pt->s.status == CAP_CANCELLED)
         return 0;
     if (buf && cap >= sizeof *pt)
         memcpy(buf, pt, sizeof *pt);
@@ -89,8 +79,8 @@ static int item_unpack(void *user, size_t k, const unsigned char *buf, size_t le
         return CAP_EINVAL;
     memcpy(&got, buf, sizeof got);
     const attractor_brief *a = &got.attractor;
-    if (got.x != pt->x || got.y != pt->y || got.status < 0 || got.status > CAP_EREMOTE ||
-        got.status == CAP_CANCELLED || got.period < 0 || got.period > ANALYSIS_MAX_PERIOD ||
+    if (got.x != pt->x || got.y != pt->y || got.s.status < 0 || got.s.status > CAP_EREMOTE ||
+        got.s.status == CAP_CANCELLED || got.s.period < 0 || got.s.period > ANALYSIS_MAX_PERIOD ||
         !memchr(a->id, '\0', sizeof a->id) || a->cls < ATTR_PERIODIC || a->cls > ATTR_STOPPED ||
         a->period < 0 || a->period > ATTRACTOR_MAX_PERIOD)
         return CAP_EINVAL;

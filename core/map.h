@@ -31,16 +31,9 @@ typedef struct map_config {
 
 typedef struct map_point {
     double x, y;
-    int status; /* the run's; CAP_CANCELLED: not run (stopped before), every value NAN */
-    double avg_progression, stick_fraction, theta_min, theta_max;
-    int period;
-    long evals;
+    steady_brief s;                      /* the run's */
     double max_multiplier, lyapunov_max; /* with map_config.stability, else NAN */
     attractor_brief attractor;           /* with map_config.attractors, else zero */
-    /* the transient (steady_summary): periods used, converged cycle (0: none), residual */
-    int transient_used, cycle;
-    double residual;
-    energy_period energy; /* per period of the recorded window (docs/MODEL.md 3.0) */
 } map_point;
 
 typedef struct map_result {

@@ -71,25 +71,15 @@ static int point_run(const job *j, sweep_point *pt, const double *y0, const anal
     capsule_params p = *j->base;
     pt->max_multiplier = pt->lyapunov_max = NAN;
     if (params_set(&p, c->param, pt->value) != CAP_OK) {
-        pt->status = CAP_EINVAL;
+        pt->s.status = CAP_EINVAL;
         pt->done = 1;
         return CAP_OK;
     }
     steady_summary s;
     int st = runner_steady(&p, &c->run, y0, hint, x, &s);
-    pt->status = s.status;
+    analysis_brief(&s, &pt->s);
     pt->status_tau = s.status_tau;
-    pt->avg_progression = s.avg_progression;
-    pt->theta_min = s.theta_min;
-    pt->theta_max = s.theta_max;
-    pt->stick_fraction = s.stick_fraction;
-    pt->period = s.period;
     pt->npoincare = s.npoincare;
-    pt->transient_used = s.transient_used;
-    pt->cycle = s.cycle;
-    pt->residual = s.residual;
-    pt->evals = s.evals;
-    pt->energy = s.energy;
     memcpy(pt->final_state, s.final_state, sizeof pt->final_state);
     pt->theta_poincare = malloc((size_t)(s.npoincare > 0 ? s.npoincare : 1) * sizeof(double));
     if (pt->theta_poincare)
@@ -118,11 +108,11 @@ static int point_run(const job *j, sweep_point *pt, const double *y0, const anal
 static const analysis_hint *follow_hint(const sweep_point *pts, size_t k, analysis_hint *h)
 {
     const sweep_point *a = k >= 1 ? &pts[k - 1] : NULL, *b = k >= 2 ? &pts[k - 2] : NULL;
-    if (!a || a->status != CAP_OK || a->cycle <= 0 || a->period <= 0)
+    if (!a || a->s.status != CAP_OK || a->s.cycle <= 0 || a->s.period <= 0)
         return NULL;
-    h->period = a->period;
+    h->period = a->s.period;
     memcpy(h->y, a->final_state, sizeof h->y);
-    if (a->period == 1 && b && b->status == CAP_OK && b->cycle > 0 && b->period == 1 &&
+    if (a->s.period == 1 && b && b->s.status == CAP_OK && b->s.cycle > 0 && b->s.period == 1 &&
         b->value != a->value) {
         double t = (pts[k].value - a->value) / (a->value - b->value);
         for (int i = 0; i < 4; i++)
@@ -147,7 +137,7 @@ static int item_run(void *user, size_t i, runner_ctx *x)
             return CAP_CANCELLED;
         runner_point(x, q);
         /* a failed run hands no state on: the next value starts fresh */
-        prev = pt->status == CAP_OK ? pt->final_state : NULL;
+        prev = pt->s.status == CAP_OK ? pt->final_state : NULL;
     }
     return CAP_OK;
 }
@@ -186,9 +176,9 @@ static int point_valid(const job *j, const sweep_point *got, const sweep_point *
 {
     const attractor_brief *a = &got->attractor;
     return got->value == mine->value && got->dir == mine->dir && got->done == 1 &&
-           got->npoincare >= 0 && got->npoincare <= j->c->run.periods && got->status >= 0 &&
-           got->status <= CAP_EREMOTE && got->status != CAP_CANCELLED && got->period >= 0 &&
-           got->period <= ANALYSIS_MAX_PERIOD && memchr(a->id, '\0', sizeof a->id) &&
+           got->npoincare >= 0 && got->npoincare <= j->c->run.periods && got->s.status >= 0 &&
+           got->s.status <= CAP_EREMOTE && got->s.status != CAP_CANCELLED && got->s.period >= 0 &&
+           got->s.period <= ANALYSIS_MAX_PERIOD && memchr(a->id, '\0', sizeof a->id) &&
            a->cls >= ATTR_PERIODIC && a->cls <= ATTR_STOPPED && a->period >= 0 &&
            a->period <= ATTRACTOR_MAX_PERIOD;
 }

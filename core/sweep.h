@@ -35,23 +35,15 @@ typedef struct sweep_config {
 
 typedef struct sweep_point {
     double value;
-    int dir; /* +1 computed on the upward pass, -1 on the downward pass */
-    int status;
+    int dir;        /* +1 computed on the upward pass, -1 on the downward pass */
+    steady_brief s; /* the run's */
     double status_tau;
-    double avg_progression, theta_min, theta_max, stick_fraction;
-    int period;
     int npoincare;
     double *theta_poincare; /* theta at each recorded tau = nT (npoincare of them) */
     double final_state[4];
     double max_multiplier, lyapunov_max; /* with sweep_config.stability, else NAN */
     attractor_brief attractor;           /* with sweep_config.attractors, else zero */
     int done;
-    /* how the run went (steady_summary): transient periods used, the cycle it converged to
-     * (0: none or not converging), the residual reached (NaN: no estimate), work */
-    int transient_used, cycle;
-    double residual;
-    long evals;
-    energy_period energy; /* per period of the recorded window (docs/MODEL.md 3.0) */
 } sweep_point;
 
 typedef struct sweep_result {

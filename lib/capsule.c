@@ -447,6 +447,25 @@ static int engine_status(capsule *c, const char *what, int st)
     return -1;
 }
 
+/* A point of the sweep or the map at (x, y) with parameters p, from its run's brief. */
+static void lib_point(const capsule_params *p, const steady_brief *b, double x, double y,
+                      capsule_point *o)
+{
+    *o = (capsule_point){.x = x,
+                         .y = y,
+                         .status = b->status,
+                         .avg_progression = b->avg_progression,
+                         .avg_progression_cm = analysis_cm_per_period(p, b->avg_progression),
+                         .theta_min = b->theta_min,
+                         .theta_max = b->theta_max,
+                         .stick_fraction = b->stick_fraction,
+                         .period = b->period,
+                         .transient = b->transient_used,
+                         .cycle = b->cycle,
+                         .residual = b->residual};
+    lib_energy(&b->energy, &o->energy);
+}
+
 int capsule_sweep(capsule *c, const char *param, double from, double to, int steps,
                   capsule_point **pts, size_t *n)
 {
@@ -473,21 +492,10 @@ int capsule_sweep(capsule *c, const char *param, double from, double to, int ste
             capsule_params p = a.r.p;
             params_set(&p, a.r.sw.param, q->value);
             capsule_point *o = &(*pts)[i];
-            *o = (capsule_point){.x = q->value,
-                                 .y = NAN,
-                                 .direction = q->dir,
-                                 .status = q->status,
-                                 .avg_progression = q->avg_progression,
-                                 .avg_progression_cm =
-                                     analysis_cm_per_period(&p, q->avg_progression),
-                                 .theta_min = q->npoincare ? q->theta_min : NAN,
-                                 .theta_max = q->npoincare ? q->theta_max : NAN,
-                                 .stick_fraction = q->stick_fraction,
-                                 .period = q->period,
-                                 .transient = q->transient_used,
-                                 .cycle = q->cycle,
-                                 .residual = q->residual};
-            lib_energy(&q->energy, &o->energy);
+            lib_point(&p, &q->s, q->value, NAN, o);
+            o->direction = q->dir;
+            if (!q->npoincare)
+                o->theta_min = o->theta_max = NAN;
         }
         if (rc == 0)
             *n = res.n;
@@ -523,20 +531,7 @@ int capsule_map(capsule *c, const char *x, const char *y, capsule_point **pts, s
             params_set(&p, mc.x.param, q->x);
             params_set(&p, mc.y.param, q->y);
             capsule_point *o = &(*pts)[i];
-            *o = (capsule_point){.x = q->x,
-                                 .y = q->y,
-                                 .status = q->status,
-                                 .avg_progression = q->avg_progression,
-                                 .avg_progression_cm =
-                                     analysis_cm_per_period(&p, q->avg_progression),
-                                 .theta_min = q->theta_min,
-                                 .theta_max = q->theta_max,
-                                 .stick_fraction = q->stick_fraction,
-                                 .period = q->period,
-                                 .transient = q->transient_used,
-                                 .cycle = q->cycle,
-                                 .residual = q->residual};
-            lib_energy(&q->energy, &o->energy);
+            lib_point(&p, &q->s, q->x, q->y, o);
         }
         if (rc == 0)
             *n = total;

@@ -218,7 +218,7 @@ static void stable_equals_sweep(const capsule_params *p, const char *param, doub
     double worst = 0.0;
     for (size_t i = 0; i < sw.n; i++) {
         const sweep_point *sp = &sw.pts[i];
-        assert_int_equal(sp->status, CAP_OK);
+        assert_int_equal(sp->s.status, CAP_OK);
         cont_point pt;
         assert_int_equal(cont_point_at(p, &c, &r.br[0], sp->value, &pt), CAP_OK);
         assert_true(pt.stable);
@@ -317,7 +317,7 @@ static void folds_where_sweeps_jump(void **state)
     double up_a = NAN, up_b = NAN, dn_a = NAN, dn_b = NAN;
     for (size_t i = 0; i + 1 < sw.n; i++) {
         const sweep_point *a = &sw.pts[i], *b = &sw.pts[i + 1];
-        if (a->dir != b->dir || fabs(a->theta_max - b->theta_max) < 0.3)
+        if (a->dir != b->dir || fabs(a->s.theta_max - b->s.theta_max) < 0.3)
             continue;
         if (a->dir > 0) {
             up_a = a->value;
@@ -353,9 +353,9 @@ static void period_doubling_where_period_doubles(void **state)
     follow_sweep(&p, "nu", 0.27, 0.245, 6, 4000, 64, SWEEP_UP, &sw);
     double last1 = NAN, first2 = NAN;
     for (size_t i = 0; i < sw.n; i++) {
-        if (sw.pts[i].period == 1)
+        if (sw.pts[i].s.period == 1)
             last1 = sw.pts[i].value;
-        if (sw.pts[i].period == 2 && isnan(first2))
+        if (sw.pts[i].s.period == 2 && isnan(first2))
             first2 = sw.pts[i].value;
     }
     print_message("period doubling at nu = %.10f; the sweep's period is 1 down to %g and 2 from "

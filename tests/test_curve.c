@@ -218,7 +218,7 @@ static void separates(const map_result *m, int kind,
                 else
                     others++;
             }
-            if (mine != 1 || others != 0 || a->status != CAP_OK || b->status != CAP_OK)
+            if (mine != 1 || others != 0 || a->s.status != CAP_OK || b->s.status != CAP_OK)
                 continue;
             (*pairs)++;
             *good += holds(a, b);
@@ -227,17 +227,17 @@ static void separates(const map_result *m, int kind,
 
 static int sign_changes(const map_point *a, const map_point *b)
 {
-    return a->avg_progression * b->avg_progression < 0;
+    return a->s.avg_progression * b->s.avg_progression < 0;
 }
 
 static int drift_appears(const map_point *a, const map_point *b)
 {
-    return (fabs(a->avg_progression) < 1e-6) != (fabs(b->avg_progression) < 1e-6);
+    return (fabs(a->s.avg_progression) < 1e-6) != (fabs(b->s.avg_progression) < 1e-6);
 }
 
 static int stick_appears(const map_point *a, const map_point *b)
 {
-    return (a->stick_fraction > 0) != (b->stick_fraction > 0);
+    return (a->s.stick_fraction > 0) != (b->s.stick_fraction > 0);
 }
 
 static void curves_separate_the_map(void **state)

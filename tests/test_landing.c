@@ -217,14 +217,14 @@ static void follow_sweep_warm_starts(void **state)
     int warm = 0;
     for (size_t i = 0; i < r.n; i++) {
         const sweep_point *a = &r.pts[i], *q = &rb.pts[i];
-        assert_int_equal(a->status, CAP_OK);
-        assert_memory_equal(&a->avg_progression, &r2.pts[i].avg_progression, sizeof(double));
-        assert_int_equal(a->transient_used, r2.pts[i].transient_used);
+        assert_int_equal(a->s.status, CAP_OK);
+        assert_memory_equal(&a->s.avg_progression, &r2.pts[i].s.avg_progression, sizeof(double));
+        assert_int_equal(a->s.transient_used, r2.pts[i].s.transient_used);
         assert_string_equal(a->attractor.id, q->attractor.id);
-        assert_int_equal(a->period, q->period);
-        assert_true(fabs(a->avg_progression - q->avg_progression) <=
-                    1e-9 * fabs(q->avg_progression));
-        warm += a->transient_used <= 2 * a->period;
+        assert_int_equal(a->s.period, q->s.period);
+        assert_true(fabs(a->s.avg_progression - q->s.avg_progression) <=
+                    1e-9 * fabs(q->s.avg_progression));
+        warm += a->s.transient_used <= 2 * a->s.period;
     }
     assert_true(warm >= (int)r.n - 2); /* the first of each pass starts cold */
     sweep_result_free(&r);
@@ -297,7 +297,7 @@ static void sweep_one(const engine *e, const capsule_params *base, const run_con
     c.run = *rc;
     sweep_result r;
     assert_int_equal(sweep_run(base, &c, &r, NULL, NULL), CAP_OK);
-    point_outcome(&r.pts[0].attractor, r.pts[0].period, r.pts[0].avg_progression, o);
+    point_outcome(&r.pts[0].attractor, r.pts[0].s.period, r.pts[0].s.avg_progression, o);
     sweep_result_free(&r);
     o->fell_back = fell_back(e, base, rc, v);
 }
@@ -314,7 +314,7 @@ static void map_one(const engine *e, const capsule_params *base, const run_confi
     c.run = *rc;
     map_result r;
     assert_int_equal(map_run(base, &c, &r, NULL, NULL), CAP_OK);
-    point_outcome(&r.pts[0].attractor, r.pts[0].period, r.pts[0].avg_progression, o);
+    point_outcome(&r.pts[0].attractor, r.pts[0].s.period, r.pts[0].s.avg_progression, o);
     map_result_free(&r);
     o->fell_back = fell_back(e, base, rc, v);
 }

@@ -120,7 +120,7 @@ static void threads_do_not_change_results(void **state)
     assert_int_equal(a.ny, 3);
     for (int k = 0; k < 12; k++) {
         assert_memory_equal(&a.pts[k], &b.pts[k], sizeof a.pts[k]);
-        assert_int_equal(a.pts[k].status, CAP_OK);
+        assert_int_equal(a.pts[k].s.status, CAP_OK);
     }
     /* row-major, ends exact */
     assert_true(a.pts[0].x == 0.8 && a.pts[3].x == 1.0 && a.pts[0].y == 0.5);
@@ -131,14 +131,14 @@ static void threads_do_not_change_results(void **state)
     params_set(&q, c1.y.param, a.pts[6].y);
     steady_summary s;
     assert_int_equal(analysis_run(&q, &c1.run, NULL, &s, NULL), CAP_OK);
-    assert_true(s.avg_progression == a.pts[6].avg_progression);
+    assert_true(s.avg_progression == a.pts[6].s.avg_progression);
     analysis_summary_free(&s);
     /* and the map is not flat */
-    assert_true(a.pts[0].avg_progression != a.pts[11].avg_progression);
+    assert_true(a.pts[0].s.avg_progression != a.pts[11].s.avg_progression);
     /* heat map: written, and its cells show the values */
     double z[12];
     for (int k = 0; k < 12; k++)
-        z[k] = a.pts[k].avg_progression;
+        z[k] = a.pts[k].s.avg_progression;
     z[5] = NAN;
     char path[] = "/tmp/capsule-test-map-XXXXXX.png", err[256];
     int fd = mkstemps(path, 4);

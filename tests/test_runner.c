@@ -236,8 +236,8 @@ static void stop_inside_a_lyapunov_run(void **state)
     assert_int_equal(map_run(&p, &c, &m, ask_progress, &a), CAP_CANCELLED);
     answered(&a, t, "map --stability");
     for (int k = 0; k < 2; k++) {
-        assert_int_equal(m.pts[k].status, CAP_CANCELLED);
-        assert_true(isnan(m.pts[k].avg_progression) && isnan(m.pts[k].lyapunov_max));
+        assert_int_equal(m.pts[k].s.status, CAP_CANCELLED);
+        assert_true(isnan(m.pts[k].s.avg_progression) && isnan(m.pts[k].lyapunov_max));
     }
     map_result_free(&m);
 }
@@ -367,7 +367,7 @@ static void corrupt_point(runner_job *job, size_t i, unsigned char *buf, size_t 
             else if (k == 2)
                 memset(bad.attractor.id, 'x', sizeof bad.attractor.id); /* no NUL */
             else
-                bad.period = ANALYSIS_MAX_PERIOD + 1;
+                bad.s.period = ANALYSIS_MAX_PERIOD + 1;
             memcpy(buf, &bad, sizeof bad);
             corrupt += job->unpack(job->user, i, buf, n) == CAP_EINVAL;
         }
@@ -380,7 +380,7 @@ static void corrupt_point(runner_job *job, size_t i, unsigned char *buf, size_t 
             if (k == 0)
                 bad.y = -bad.y - 1;
             else if (k == 1)
-                bad.status = 1000;
+                bad.s.status = 1000;
             else
                 bad.attractor.period = -1;
             memcpy(buf, &bad, sizeof bad);

@@ -33,7 +33,7 @@ static void same_points(const sweep_result *a, const sweep_result *b)
     for (size_t i = 0; i < a->n; i++) {
         const sweep_point *p = &a->pts[i], *q = &b->pts[i];
         assert_true(p->value == q->value && p->dir == q->dir);
-        assert_memory_equal(&p->avg_progression, &q->avg_progression, sizeof(double));
+        assert_memory_equal(&p->s.avg_progression, &q->s.avg_progression, sizeof(double));
         assert_memory_equal(p->final_state, q->final_state, sizeof p->final_state);
         assert_int_equal(p->npoincare, q->npoincare);
         assert_memory_equal(p->theta_poincare, q->theta_poincare,
@@ -83,7 +83,7 @@ static void fresh_points_equal_single_runs(void **state)
     params_set(&q, c.param, r.pts[3].value);
     steady_summary s;
     analysis_run(&q, &c.run, NULL, &s, NULL);
-    assert_memory_equal(&s.avg_progression, &r.pts[3].avg_progression, sizeof(double));
+    assert_memory_equal(&s.avg_progression, &r.pts[3].s.avg_progression, sizeof(double));
     analysis_summary_free(&s);
     sweep_result_free(&r);
 }

@@ -139,8 +139,8 @@ static void sweep_as_capsule_sweep(void **state)
         const sweep_point *p = &w.pt[i];
         assert_true(p->value == rows[i].value && p->dir == rows[i].dir);
         assert_string_equal(p->attractor.id, rows[i].id);
-        assert_int_equal(p->period, rows[i].period);
-        assert_true(p->avg_progression == rows[i].avg); /* the same bits, %.17g */
+        assert_int_equal(p->s.period, rows[i].period);
+        assert_true(p->s.avg_progression == rows[i].avg); /* the same bits, %.17g */
         runs += i > 0 && i < 510 && strcmp(rows[i].id, rows[i - 1].id) != 0;
     }
     /* what the issue quotes of capsule sweep: P1+ 0.01, P5s 0.02, P1- 0.03-0.04, P1+

@@ -211,15 +211,15 @@ int cli_sweep_csv_write(const char *path, const capsule_params *base, const swee
         capsule_params q = *base;
         params_set(&q, sw->param, pt->value);
         fprintf(af.f, "%.17g,%s,%s,%.17g,%.17g,%.17g,%.17g,%.17g,%d,", pt->value,
-                pt->dir > 0 ? "up" : "down", cap_status_name(pt->status), pt->avg_progression,
-                analysis_cm_per_period(&q, pt->avg_progression), pt->theta_min, pt->theta_max,
-                pt->stick_fraction, pt->period);
+                pt->dir > 0 ? "up" : "down", cap_status_name(pt->s.status), pt->s.avg_progression,
+                analysis_cm_per_period(&q, pt->s.avg_progression), pt->s.theta_min, pt->s.theta_max,
+                pt->s.stick_fraction, pt->s.period);
         if (sw->attractors)
             fprintf(af.f, "%s,", pt->attractor.id[0] ? pt->attractor.id : "nan");
         if (sw->stability)
             fprintf(af.f, "%.17g,%.17g,", pt->max_multiplier, pt->lyapunov_max);
-        fprintf(af.f, "%d,%.3g,", pt->transient_used, pt->residual);
-        cli_energy_csv(af.f, &pt->energy);
+        fprintf(af.f, "%d,%.3g,", pt->s.transient_used, pt->s.residual);
+        cli_energy_csv(af.f, &pt->s.energy);
         fputc('\n', af.f);
     }
     if (fileio_commit(&af) != 0) {
@@ -250,10 +250,10 @@ int cli_write_poincare_csv(const char *path, const cli_run *r, const sweep_resul
         if (!pt->done)
             continue;
         /* a K-cycle's points are the first K of the recorded ones, which repeat them */
-        int n = pt->period > 0 && pt->period < pt->npoincare ? pt->period : pt->npoincare;
+        int n = pt->s.period > 0 && pt->s.period < pt->npoincare ? pt->s.period : pt->npoincare;
         for (int k = 0; k < n; k++)
             fprintf(af.f, "%.17g,%s,%d,%d,%.17g\n", pt->value, pt->dir > 0 ? "up" : "down",
-                    pt->period, k, pt->theta_poincare[k]);
+                    pt->s.period, k, pt->theta_poincare[k]);
     }
     if (cli_file_commit(&af, "--poincare", path) != 0)
         return -1;

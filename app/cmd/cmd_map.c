@@ -53,13 +53,13 @@ static int write_csv(const char *path, const cli_run *r, const map_config *c, co
         params_set(&p, c->x.param, pt->x);
         params_set(&p, c->y.param, pt->y);
         fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%s,%s", pt->x, pt->y,
-                pt->avg_progression, analysis_cm_per_period(&p, pt->avg_progression),
-                pt->stick_fraction, pt->theta_min, pt->theta_max, pt->period,
-                cap_status_name(pt->status), pt->attractor.id[0] ? pt->attractor.id : "nan");
+                pt->s.avg_progression, analysis_cm_per_period(&p, pt->s.avg_progression),
+                pt->s.stick_fraction, pt->s.theta_min, pt->s.theta_max, pt->s.period,
+                cap_status_name(pt->s.status), pt->attractor.id[0] ? pt->attractor.id : "nan");
         if (c->stability)
             fprintf(f, ",%.17g,%.17g", pt->max_multiplier, pt->lyapunov_max);
-        fprintf(f, ",%d,%.3g,", pt->transient_used, pt->residual);
-        cli_energy_csv(f, &pt->energy);
+        fprintf(f, ",%d,%.3g,", pt->s.transient_used, pt->s.residual);
+        cli_energy_csv(f, &pt->s.energy);
         fputc('\n', f);
     }
     if (cli_file_commit(&af, "--csv", path) != 0)
@@ -108,14 +108,14 @@ static int write_png(const char *png, const cli_run *r, const map_config *c, con
         params_set(&p, c->x.param, pt->x);
         params_set(&p, c->y.param, pt->y);
         z[k] = NAN;
-        if (pt->status != CAP_OK)
+        if (pt->s.status != CAP_OK)
             continue;
         if (value == MAP_PROGRESSION)
-            z[k] = analysis_cm_per_period(&p, pt->avg_progression);
-        else if (pt->energy.valid)
-            z[k] = value == MAP_POWER   ? pt->energy.power_W
-                   : pt->energy.travels ? pt->energy.cost
-                                        : HUGE_VAL;
+            z[k] = analysis_cm_per_period(&p, pt->s.avg_progression);
+        else if (pt->s.energy.valid)
+            z[k] = value == MAP_POWER     ? pt->s.energy.power_W
+                   : pt->s.energy.travels ? pt->s.energy.cost
+                                          : HUGE_VAL;
     }
     heatmap_spec hs = {z,
                        m->nx,
@@ -267,8 +267,8 @@ int cmd_map(int argc, char **argv)
     }
     size_t n = (size_t)m.nx * m.ny, done = 0, failed = 0;
     for (size_t k = 0; k < n; k++) {
-        done += m.pts[k].status != CAP_CANCELLED;
-        failed += m.pts[k].status != CAP_OK && m.pts[k].status != CAP_CANCELLED;
+        done += m.pts[k].s.status != CAP_CANCELLED;
+        failed += m.pts[k].s.status != CAP_OK && m.pts[k].s.status != CAP_CANCELLED;
     }
     if (stopped)
         cli_error("map interrupted: %zu of %zu points done, written (the others: status "

@@ -25,23 +25,23 @@ static void print_json_point(json_writer *w, const cli_run *r, const sweep_point
     json_object(w, NULL, JSON_INLINE);
     json_num(w, "value", pt->value);
     json_str(w, "direction", pt->dir > 0 ? "up" : "down");
-    json_str(w, "status", cap_status_name(pt->status));
-    json_num(w, "avg_progression", pt->avg_progression);
-    json_num(w, "avg_progression_cm", analysis_cm_per_period(&q, pt->avg_progression));
-    json_num(w, "theta_min", pt->npoincare ? pt->theta_min : NAN);
-    json_num(w, "theta_max", pt->npoincare ? pt->theta_max : NAN);
-    json_num(w, "stick_fraction", pt->stick_fraction);
+    json_str(w, "status", cap_status_name(pt->s.status));
+    json_num(w, "avg_progression", pt->s.avg_progression);
+    json_num(w, "avg_progression_cm", analysis_cm_per_period(&q, pt->s.avg_progression));
+    json_num(w, "theta_min", pt->npoincare ? pt->s.theta_min : NAN);
+    json_num(w, "theta_max", pt->npoincare ? pt->s.theta_max : NAN);
+    json_num(w, "stick_fraction", pt->s.stick_fraction);
     if (r->sw.stability) {
         json_num(w, "max_multiplier", pt->max_multiplier);
         json_num(w, "lyapunov_max", pt->lyapunov_max);
     }
     if (r->sw.attractors)
         json_str(w, "attractor", pt->attractor.id[0] ? pt->attractor.id : NULL);
-    json_int(w, "period", pt->period);
-    json_int(w, "transient", pt->transient_used);
-    json_int(w, "cycle", pt->cycle);
-    json_num(w, "residual", pt->residual);
-    cli_json_energy(w, "energy", &pt->energy);
+    json_int(w, "period", pt->s.period);
+    json_int(w, "transient", pt->s.transient_used);
+    json_int(w, "cycle", pt->s.cycle);
+    json_num(w, "residual", pt->s.residual);
+    cli_json_energy(w, "energy", &pt->s.energy);
     json_nums(w, "theta_poincare", pt->theta_poincare, (size_t)pt->npoincare);
     json_end(w);
 }
@@ -91,18 +91,18 @@ static void print_text(const cli_run *r, const sweep_result *res)
     for (size_t i = 0; i < res->n; i++) {
         const sweep_point *pt = &res->pts[i];
         char per[16];
-        if (pt->period)
-            snprintf(per, sizeof per, "%d", pt->period);
+        if (pt->s.period)
+            snprintf(per, sizeof per, "%d", pt->s.period);
         else
             snprintf(per, sizeof per, "-");
         printf("%12.6g %4s %16.10g %12.6g %12.6g %8.4f %6s", pt->value, pt->dir > 0 ? "up" : "down",
-               pt->avg_progression, pt->theta_min, pt->theta_max, pt->stick_fraction, per);
+               pt->s.avg_progression, pt->s.theta_min, pt->s.theta_max, pt->s.stick_fraction, per);
         printf(" %-9s", pt->attractor.id[0] ? pt->attractor.id : "-");
         if (r->sw.stability)
             printf(" %10.6f %+11.6f", pt->max_multiplier, pt->lyapunov_max);
-        const energy_period *e = &pt->energy;
+        const energy_period *e = &pt->s.energy;
         printf(" %10.6f %9.5g  %s\n", e->valid ? e->power_W : NAN, e->valid ? e->cost : NAN,
-               pt->status ? cap_status_str(pt->status) : "ok");
+               pt->s.status ? cap_status_str(pt->s.status) : "ok");
     }
 }
 

@@ -118,12 +118,12 @@ static size_t surface_joins(const map_result *m, unsigned char **jx, unsigned ch
                     continue;
                 const map_point *b = d == 0 ? a + 1 : a + nx;
                 /* runs without a period join each other, as in a sweep's line */
-                int ok = a->status == CAP_OK && b->status == CAP_OK &&
-                         ((a->period <= 0 && b->period <= 0) ||
-                          fig_same_motion(a->period, a->theta_min, a->theta_max, b->period,
-                                          b->theta_min, b->theta_max));
+                int ok = a->s.status == CAP_OK && b->s.status == CAP_OK &&
+                         ((a->s.period <= 0 && b->s.period <= 0) ||
+                          fig_same_motion(a->s.period, a->s.theta_min, a->s.theta_max, b->s.period,
+                                          b->s.theta_min, b->s.theta_max));
                 /* edges at a stopped run are holes anyway: count only the cuts between values */
-                cut += !ok && a->status == CAP_OK && b->status == CAP_OK;
+                cut += !ok && a->s.status == CAP_OK && b->s.status == CAP_OK;
                 if (d == 0)
                     (*jx)[j * (nx - 1) + i] = (unsigned char)ok;
                 else
@@ -146,8 +146,8 @@ int fig_surface(fig_request *q, fig_result *out)
         return fig_fail(out, FIG_EFAIL, "figure surface: out of memory");
     }
     for (size_t k = 0; k < n; k++) {
-        z[k] = m.pts[k].status == CAP_OK ? m.pts[k].avg_progression : NAN;
-        failed += m.pts[k].status != CAP_OK;
+        z[k] = m.pts[k].s.status == CAP_OK ? m.pts[k].s.avg_progression : NAN;
+        failed += m.pts[k].s.status != CAP_OK;
     }
     unsigned char *jx, *jy;
     size_t cut = surface_joins(&m, &jx, &jy);
@@ -169,10 +169,10 @@ int fig_surface(fig_request *q, fig_result *out)
     snprintf(title, sizeof title, "average progression over %s and %s, fresh start at each point",
              params_info((size_t)q->x.param)->symbol, params_info((size_t)q->y.param)->symbol);
     fig3d_surface_spec sp = {
-        z,        m.nx,   m.ny,  q->x.from, q->x.to,
-        q->y.from, q->y.to, xl,    yl,       "average progression (l per period)",
-        title,    cap2,   q->az, q->el,    q->w,
-        q->h,     q->dpi, 1,     jx,       jy};
+        z,         m.nx,    m.ny,  q->x.from, q->x.to,
+        q->y.from, q->y.to, xl,    yl,        "average progression (l per period)",
+        title,     cap2,    q->az, q->el,     q->w,
+        q->h,      q->dpi,  1,     jx,        jy};
     st = fig_add_3d(out, fig3d_surface_new(&sp));
     free(jx);
     free(jy);

@@ -112,11 +112,11 @@ static int sweep_dots(plot_panel *pp, const sweep_result *res, int dir, int what
     size_t m = 0;
     for (size_t i = 0; i < res->n; i++) {
         const sweep_point *pt = &res->pts[i];
-        if (pt->dir != dir || pt->status != CAP_OK)
+        if (pt->dir != dir || pt->s.status != CAP_OK)
             continue;
         if (what) {
             x[m] = pt->value;
-            y[m++] = pt->avg_progression;
+            y[m++] = pt->s.avg_progression;
         } else {
             for (int k = 0; k < pt->npoincare; k++) {
                 x[m] = pt->value;

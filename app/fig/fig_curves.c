@@ -65,21 +65,21 @@ static const cell_class exponents[L_N] = {
 
 static int region_of(const map_point *pt)
 {
-    if (pt->status != CAP_OK)
+    if (pt->s.status != CAP_OK)
         return R_STOP;
     if (pt->lyapunov_max > FIG_LYAP_ZERO)
         return R_CHAOS;
-    int stick = pt->stick_fraction > 1e-9;
-    if (pt->avg_progression > NO_DRIFT)
+    int stick = pt->s.stick_fraction > 1e-9;
+    if (pt->s.avg_progression > NO_DRIFT)
         return stick ? R_FWD_S : R_FWD;
-    if (pt->avg_progression < -NO_DRIFT)
+    if (pt->s.avg_progression < -NO_DRIFT)
         return stick ? R_BWD_S : R_BWD;
     return stick ? R_SYM_S : R_SYM;
 }
 
 static int exponent_of(const map_point *pt)
 {
-    if (pt->status != CAP_OK || isnan(pt->lyapunov_max))
+    if (pt->s.status != CAP_OK || isnan(pt->lyapunov_max))
         return L_STOP;
     double l = pt->lyapunov_max;
     return l < -0.05 ? L_NEG : l < -FIG_LYAP_ZERO ? L_SMALL : l <= FIG_LYAP_ZERO ? L_ZERO : L_POS;

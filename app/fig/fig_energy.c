@@ -20,14 +20,14 @@
 
 int fig_energy_value(const sweep_point *pt, int what, double *v)
 {
-    if (pt->status != CAP_OK || !pt->energy.valid)
+    if (pt->s.status != CAP_OK || !pt->s.energy.valid)
         return 0;
     if (what == FIG_ENERGY_POWER) {
-        *v = pt->energy.power_W;
+        *v = pt->s.energy.power_W;
         return isfinite(*v);
     }
-    *v = pt->energy.cost;
-    return pt->energy.travels && isfinite(*v);
+    *v = pt->s.energy.cost;
+    return pt->s.energy.travels && isfinite(*v);
 }
 
 /* The points of one kind ("" : no period) in panel pn: power (what 0) or cost (1). */
@@ -73,7 +73,7 @@ int fig_energy(fig_request *q, fig_result *out)
     double cmin = HUGE_VAL, cmax = 0, v;
     for (size_t i = 0; i < res->n; i++) {
         const sweep_point *pt = &res->pts[i];
-        if (pt->status != CAP_OK) {
+        if (pt->s.status != CAP_OK) {
             stopped++;
             continue;
         }

@@ -208,8 +208,8 @@ int fig_progression_map(fig_request *q, fig_result *out)
     }
     double vmax = 0;
     for (size_t i = 0; i < n; i++) {
-        int ok = mr.pts[i].status == CAP_OK && isfinite(mr.pts[i].avg_progression);
-        cm[i] = ok ? analysis_cm_per_period(&q->r.p, mr.pts[i].avg_progression) : NAN;
+        int ok = mr.pts[i].s.status == CAP_OK && isfinite(mr.pts[i].s.avg_progression);
+        cm[i] = ok ? analysis_cm_per_period(&q->r.p, mr.pts[i].s.avg_progression) : NAN;
         v[i] = ok && fabs(cm[i]) >= STILL_CM ? cm[i] : ok ? 0 : NAN;
         vmax = ok ? fmax(vmax, fabs(cm[i])) : vmax;
     }

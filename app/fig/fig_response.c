@@ -113,8 +113,8 @@ int fig_response(fig_request *q, fig_result *out)
     double lo = fmin(q->r.sw.from, q->r.sw.to), hi = fmax(q->r.sw.from, q->r.sw.to);
     double amax_sim = 0;
     for (size_t i = 0; i < res->n; i++)
-        if (res->pts[i].status == CAP_OK)
-            amax_sim = fmax(amax_sim, 0.5 * (res->pts[i].theta_max - res->pts[i].theta_min));
+        if (res->pts[i].s.status == CAP_OK)
+            amax_sim = fmax(amax_sim, 0.5 * (res->pts[i].s.theta_max - res->pts[i].s.theta_min));
     double Atop = fmax(0.5, 1.3 * amax_sim);
     /* the wells exist where rho < 1: for the omega sweep at this rho, for the rho sweep below 1 */
     int wells = isom ? p->rho < 1 : lo < 1, any_unstable = 0, *unstable = &any_unstable,
@@ -161,10 +161,10 @@ int fig_response(fig_request *q, fig_result *out)
             size_t ns = 0;
             for (size_t i = 0; sx && sy && i < res->n; i++) {
                 const sweep_point *pt = &res->pts[i];
-                int crosses = pt->theta_min < 0 && pt->theta_max > 0;
-                if (pt->dir == dir && pt->status == CAP_OK && crosses == cross) {
+                int crosses = pt->s.theta_min < 0 && pt->s.theta_max > 0;
+                if (pt->dir == dir && pt->s.status == CAP_OK && crosses == cross) {
                     sx[ns] = pt->value;
-                    sy[ns++] = 0.5 * (pt->theta_max - pt->theta_min);
+                    sy[ns++] = 0.5 * (pt->s.theta_max - pt->s.theta_min);
                 }
             }
             if (ns) {

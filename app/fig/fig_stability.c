@@ -67,17 +67,17 @@ int fig_lyapunov(fig_request *q, fig_result *out)
                 }
                 prev = pt;
                 x[nv] = pt->value;
-                l[nv] = pt->status == CAP_OK ? pt->lyapunov_max : NAN;
-                m[nv++] = pt->status == CAP_OK ? pt->max_multiplier : NAN;
+                l[nv] = pt->s.status == CAP_OK ? pt->lyapunov_max : NAN;
+                m[nv++] = pt->s.status == CAP_OK ? pt->max_multiplier : NAN;
                 if (pt->lyapunov_max > LYAP_ZERO) {
                     cx[nc] = pt->value;
                     cl[nc++] = pt->lyapunov_max;
                 }
-                if (pt->period > 0 && pt->max_multiplier > 0) {
+                if (pt->s.period > 0 && pt->max_multiplier > 0) {
                     capsule_params p = q->r.p;
                     params_set(&p, q->r.sw.param, pt->value);
                     fx[nf] = pt->value;
-                    fl[nf++] = log(pt->max_multiplier) / (pt->period * params_period(&p));
+                    fl[nf++] = log(pt->max_multiplier) / (pt->s.period * params_period(&p));
                 }
             }
             if (!nv)
@@ -176,7 +176,7 @@ int fig_lyapunov_map(fig_request *q, fig_result *out)
         for (size_t i = 0; i < n; i++) {
             const map_point *pt = &mr.pts[i];
             int cls = NCLASSES;
-            if (pt->status == CAP_OK && !isnan(pt->lyapunov_max))
+            if (pt->s.status == CAP_OK && !isnan(pt->lyapunov_max))
                 for (cls = 0; cls < NCLASSES - 1 && !(pt->lyapunov_max < classes[cls].below);)
                     cls++;
             if (cls != k)

@@ -29,10 +29,10 @@ int fig_same_motion(int pa, double mina, double maxa, int pb, double minb, doubl
 
 int fig_same_attractor(const sweep_point *a, const sweep_point *b)
 {
-    if (a->period <= 0 || b->period <= 0)
+    if (a->s.period <= 0 || b->s.period <= 0)
         return 1;
-    return fig_same_motion(a->period, a->theta_min, a->theta_max, b->period, b->theta_min,
-                           b->theta_max);
+    return fig_same_motion(a->s.period, a->s.theta_min, a->s.theta_max, b->s.period, b->s.theta_min,
+                           b->s.theta_max);
 }
 
 /* What a column of the bifurcation figure draws from: one sweep. */
@@ -91,11 +91,11 @@ static void stopped_bands(const bif_column *c, double step)
 {
     for (size_t i = 0; i < c->res->n; i++) {
         const sweep_point *pt = &c->res->pts[i];
-        if (pt->status == CAP_OK)
+        if (pt->s.status == CAP_OK)
             continue;
         char lab[96];
         snprintf(lab, sizeof lab, "run stopped: %s",
-                 pt->status == CAP_LIFTOFF ? "lift-off, N ≤ 0" : cap_status_name(pt->status));
+                 pt->s.status == CAP_LIFTOFF ? "lift-off, N ≤ 0" : cap_status_name(pt->s.status));
         double v = pt->value;
         double a = c->log_grid ? v * exp(-0.5 * step) : v - 0.5 * step;
         double b = c->log_grid ? v * exp(0.5 * step) : v + 0.5 * step;
@@ -173,13 +173,13 @@ static void progression_series(const bif_column *c, int dir, const plot_style *l
             const sweep_point *pt = &res->pts[i];
             if (pt->dir != dir)
                 continue;
-            if (pt->status != CAP_OK) {
+            if (pt->s.status != CAP_OK) {
                 prev = NULL;
                 continue;
             }
-            if (!pt->period) {
+            if (!pt->s.period) {
                 nx[nn] = pt->value;
-                ny[nn++] = pt->avg_progression;
+                ny[nn++] = pt->s.avg_progression;
                 prev = NULL;
                 continue;
             }
@@ -201,7 +201,7 @@ static void progression_series(const bif_column *c, int dir, const plot_style *l
                 first = pt;
             }
             x[m] = pt->value;
-            y[m++] = pt->avg_progression;
+            y[m++] = pt->s.avg_progression;
             prev = pt;
         }
         if (m > 0 && nseg < BIF_MAX_SEGS)
@@ -258,7 +258,7 @@ static void envelope_series(const bif_column *c, int dir, unsigned color)
             const sweep_point *pt = &res->pts[i];
             if (pt->dir != dir)
                 continue;
-            if (pt->status != CAP_OK || !isfinite(pt->theta_min)) {
+            if (pt->s.status != CAP_OK || !isfinite(pt->s.theta_min)) {
                 prev = NULL;
                 continue;
             }
@@ -267,8 +267,8 @@ static void envelope_series(const bif_column *c, int dir, unsigned color)
                 m++;
             }
             x[m] = pt->value;
-            y0[m] = pt->theta_min;
-            y1[m++] = pt->theta_max;
+            y0[m] = pt->s.theta_min;
+            y1[m++] = pt->s.theta_max;
             prev = pt;
         }
         plot_style es = plot_style_line(color, 1.0);
@@ -303,7 +303,7 @@ static int bif_draw(const fig_request *q, const bif_column *c, double step)
         size_t nb = 0;
         for (size_t i = 0; i < res->n; i++) {
             const sweep_point *pt = &res->pts[i];
-            if (pt->dir != dir || pt->status != CAP_OK)
+            if (pt->dir != dir || pt->s.status != CAP_OK)
                 continue;
             for (int k = 0; k < pt->npoincare; k++) {
                 bx[nb] = pt->value;
@@ -359,19 +359,19 @@ static void sweep_range(const sweep_result *r, int what, double *lo, double *hi)
 {
     for (size_t i = 0; i < r->n; i++) {
         const sweep_point *pt = &r->pts[i];
-        if (pt->status != CAP_OK)
+        if (pt->s.status != CAP_OK)
             continue;
         if (what) {
-            *lo = fmin(*lo, pt->avg_progression);
-            *hi = fmax(*hi, pt->avg_progression);
+            *lo = fmin(*lo, pt->s.avg_progression);
+            *hi = fmax(*hi, pt->s.avg_progression);
         } else {
             for (int k = 0; k < pt->npoincare; k++) {
                 *lo = fmin(*lo, pt->theta_poincare[k]);
                 *hi = fmax(*hi, pt->theta_poincare[k]);
             }
-            if (isfinite(pt->theta_min)) {
-                *lo = fmin(*lo, pt->theta_min);
-                *hi = fmax(*hi, pt->theta_max);
+            if (isfinite(pt->s.theta_min)) {
+                *lo = fmin(*lo, pt->s.theta_min);
+                *hi = fmax(*hi, pt->s.theta_max);
             }
         }
     }

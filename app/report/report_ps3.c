@@ -127,15 +127,15 @@ static int search(report_ctx *ctx, const cli_run *r, FILE *f, double *first_best
     double worst = 0;
     for (size_t k = 0; k < n; k++) {
         const map_point *pt = &m.pts[k];
-        if (pt->status != CAP_OK) {
+        if (pt->s.status != CAP_OK) {
             nstop++;
             continue;
         }
-        if (!pt->period) {
+        if (!pt->s.period) {
             nnop++;
             continue;
         }
-        worst = fmax(worst, fabs(pt->avg_progression));
+        worst = fmax(worst, fabs(pt->s.avg_progression));
         if (pt->attractor.symmetric)
             nsym++;
         else
@@ -145,13 +145,13 @@ static int search(report_ctx *ctx, const cli_run *r, FILE *f, double *first_best
     double best = -HUGE_VAL, bh = NAN, bw = NAN, sh = NAN, sw = NAN, sd = NAN, svel = HUGE_VAL;
     for (size_t k = 0; k < n; k++) {
         const map_point *pt = &m1.pts[k];
-        if (pt->status != CAP_OK)
+        if (pt->s.status != CAP_OK)
             continue;
         capsule_params p = r->p;
         p.h = pt->x;
         p.omega = pt->y;
-        double cm = analysis_cm_per_period(&p, pt->avg_progression);
-        double vel = analysis_velocity_cm_s(&p, pt->avg_progression);
+        double cm = analysis_cm_per_period(&p, pt->s.avg_progression);
+        double vel = analysis_velocity_cm_s(&p, pt->s.avg_progression);
         if (cm > best) {
             best = cm;
             bh = pt->x;

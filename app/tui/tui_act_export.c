@@ -70,7 +70,7 @@ static int live_sweep(tui_sweep *w, sweep_result *out)
     int st = tui_sweep_result(w, out);
     for (size_t i = 0; st == CAP_OK && i < out->n; i++)
         if (!out->pts[i].done)
-            out->pts[i].status = CAP_CANCELLED;
+            out->pts[i].s.status = CAP_CANCELLED;
     return st;
 }
 

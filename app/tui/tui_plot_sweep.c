@@ -188,19 +188,19 @@ static int cursor_point(explorer *ex, const sweep_view *v, int what, double *x, 
             return 0;
         const sweep_point *p = &w->pt[i];
         *x = p->value;
-        *y = what < 0 ? p->avg_progression : w->count[i] > 0 ? w->theta[i * w->per] : NAN;
+        *y = what < 0 ? p->s.avg_progression : w->count[i] > 0 ? w->theta[i * w->per] : NAN;
         const char *arrow = dir > 0 ? "↑" : "↓", *id = p->attractor.id[0] ? p->attractor.id : "-";
-        if (p->status != CAP_OK)
+        if (p->s.status != CAP_OK)
             snprintf(out, len, " %s %.6g %s: stopped (%s) ", sym, p->value, arrow,
-                     cap_status_name(p->status));
+                     cap_status_name(p->s.status));
         else {
             snprintf(out, len, " %s %.6g %s: %s period-%d %s %.4f avg %+.5f l/T stuck %.1f%% ", sym,
-                     p->value, arrow, id, p->period, mu, p->attractor.max_multiplier,
-                     p->avg_progression, 100 * p->stick_fraction);
+                     p->value, arrow, id, p->s.period, mu, p->attractor.max_multiplier,
+                     p->s.avg_progression, 100 * p->s.stick_fraction);
             if (tui_shown_width(ex, out) > width) /* the id says the period */
                 snprintf(out, len, " %s %.5g %s %s %s%.3f %+.5f stuck %.0f%% ", sym, p->value,
-                         arrow, id, mu, p->attractor.max_multiplier, p->avg_progression,
-                         100 * p->stick_fraction);
+                         arrow, id, mu, p->attractor.max_multiplier, p->s.avg_progression,
+                         100 * p->s.stick_fraction);
         }
         return 1;
     }
@@ -366,7 +366,7 @@ static int pass_runs(const tui_sweep *w, int dir, double x0, double x1, att_run 
         const sweep_point *p = &w->pt[i];
         if (p->dir != dir || w->count[i] < 0 || p->value < x0 || p->value > x1)
             continue;
-        const char *id = p->status ? "stopped" : p->attractor.id[0] ? p->attractor.id : "-";
+        const char *id = p->s.status ? "stopped" : p->attractor.id[0] ? p->attractor.id : "-";
         if (n > 0 && strcmp(out[n - 1].id, id) == 0) {
             out[n - 1].lo = fmin(out[n - 1].lo, p->value);
             out[n - 1].hi = fmax(out[n - 1].hi, p->value);
@@ -480,8 +480,8 @@ void tui_draw_sweep_progress(explorer *ex)
     const tui_sweep *w = &ex->jobs.sw;
     for (int i = 0; v.have_sweep && i < w->npts; i++)
         if (w->count[i] > 0 && w->pt[i].value >= x0 && w->pt[i].value <= x1) {
-            lo = fmin(lo, w->pt[i].avg_progression);
-            hi = fmax(hi, w->pt[i].avg_progression);
+            lo = fmin(lo, w->pt[i].s.avg_progression);
+            hi = fmax(hi, w->pt[i].s.avg_progression);
         }
     const cont_result *cr = &ex->jobs.cont.shown;
     for (size_t k = 0; ex->jobs.cont_live && k < cr->nbr; k++)
@@ -506,7 +506,7 @@ void tui_draw_sweep_progress(explorer *ex)
             if (w->pt[i].dir != pass || w->count[i] <= 0)
                 continue;
             int layer = 1 + tui_attractor_colour(w->pt[i].attractor.id);
-            pass_dot(&m, &v, w->pt[i].value, w->pt[i].avg_progression, pass, &px, &py);
+            pass_dot(&m, &v, w->pt[i].value, w->pt[i].s.avg_progression, pass, &px, &py);
             /* no line from one attractor to another (a motion and its mirror image) */
             if (last >= 0 && w->pt[i].attractor.id[0] &&
                 !strcmp(w->pt[i].attractor.id, w->pt[last].attractor.id))

@@ -27,12 +27,12 @@ static int sweep_cb(void *user, size_t index, size_t done, size_t total)
         sweep_point *q = &w->pt[index];
         *q = *pt;
         q->theta_poincare = w->theta + (size_t)index * (size_t)w->per;
-        int n = pt->status ? 0 : pt->npoincare < w->per ? pt->npoincare : w->per;
+        int n = pt->s.status ? 0 : pt->npoincare < w->per ? pt->npoincare : w->per;
         for (int k = 0; k < n; k++)
             q->theta_poincare[k] = pt->theta_poincare[k];
         q->npoincare = n;
         w->count[index] = n;
-        w->nfailed += pt->status != CAP_OK;
+        w->nfailed += pt->s.status != CAP_OK;
         w->ndone++;
     }
     pthread_mutex_unlock(&w->mx);
