@@ -11,7 +11,7 @@
  * far below the dense output's own error (DOP853's 7th-order extension: about tol); a step
  * where theta' changes sign is split at its root when the damping changes side there. The
  * cost is the dense output's three extra stages and eight evaluations of the forces per step,
- * over the recorded window only.
+ * over the recorded window only, their sin and cos from the accumulator's anchors (trig.h).
  */
 #include "energy.h"
 #include "model.h"
@@ -40,15 +40,17 @@ static void add_node(energy_acc *a, const sim *s, double t, double wt)
     const capsule_params *p = sim_params(s);
     double y[4];
     sim_dense(s, t, y);
-    double w = y[1];
-    a->W_in += wt * p->h * cos(p->omega * t) * w;
+    double w = y[1], sw, cw, sn, cs;
+    trig_sincos(&a->wt, p->omega * t, &sw, &cw);
+    a->W_in += wt * p->h * cw * w;
     a->W_damp += wt * model_nu(p, w) * w * w;
     /* exact friction: the step's phase; sign mode: Sign(X') at the node, as the rhs takes it */
     int ph = p->friction == FRICTION_EXACT ? sim_phase(s) : (y[3] > 0) - (y[3] < 0);
     if (ph == PHASE_STICK || y[3] == 0.0)
         return;
     model_eval e;
-    int st = model_eval_phase(p, t, y, ph, &e);
+    trig_sincos(&a->th, y[0], &sn, &cs);
+    int st = model_eval_sc(p, sn, cs, cw, y, ph, &e);
     if (st != CAP_OK) {
         a->status = st;
         return;

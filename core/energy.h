@@ -13,6 +13,7 @@
 
 #include "params.h"
 #include "sim.h"
+#include "trig.h"
 
 /* |progression| at or below this (l per period) does not travel: the cost of transport is
  * infinite (the attractors' no-drift threshold, docs/MODEL.md 5.7). */
@@ -26,6 +27,7 @@ typedef struct energy_acc {
     double tau0, tau1;           /* the span added so far (NAN: nothing yet) */
     double E0, E1, X0, X1;       /* E (docs/MODEL.md 3) and X at tau0 and tau1 */
     int status;                  /* CAP_OK, or the model's status at a node (CAP_DELTA) */
+    trig_anchor th, wt;          /* sin and cos at the nodes (trig.h) */
 } energy_acc;
 
 /* Nothing added yet. */
