@@ -200,8 +200,9 @@ const report_figure report_figures[] = {
       .run = 1,
       .transient = 100,
       .periods = 50},
-     "Not in the paper: the amplitude against harmonic balance of the stuck pendulum's cubic "
-     "approximation."},
+     "Not in the paper: the swing's amplitude against the forcing frequency, from the full "
+     "model and from harmonic balance (one harmonic) of the pendulum with the capsule held "
+     "still and sin θ taken to third order."},
     {"fig-plane-rho-nu.png",
      "(no paper figure: the plane of Figs. 3 and 8)",
      {.kind = "curves",
