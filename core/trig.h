@@ -6,9 +6,10 @@
  *
  * with sin d and cos d from their Taylor series (|d| <= TRIG_CELL / 2 = 0.4: the first omitted
  * terms are below 1e-18 of the result), a few multiply-adds instead of a libm call; libm is
- * asked only when x moves to another cell. The grid is fixed, so the result is a function of x
- * alone, whatever was asked before: a run paused and resumed, or one that evaluates more (a
- * variational run), gets the same bits. It agrees with libm's to a few units in the last place.
+ * asked only when x moves to a cell other than the last two. The grid is fixed, so the result is a
+ * function of x alone, whatever was asked before: a run paused and resumed, or one that evaluates
+ * more (a variational run), gets the same bits. It agrees with libm's to a few units in the last
+ * place.
  */
 #ifndef CAPSULE_TRIG_H
 #define CAPSULE_TRIG_H
@@ -17,9 +18,14 @@
 
 #define TRIG_CELL 0.8
 
-typedef struct trig_anchor {
+typedef struct trig_cell {
     double k, x0, s0, c0; /* the cell k, x0 = k TRIG_CELL, sin x0, cos x0 */
     int valid;
+} trig_cell;
+
+/* The cell last used and the one before it (an evaluation's stages straddle a boundary). */
+typedef struct trig_anchor {
+    trig_cell cur, prev;
 } trig_anchor;
 
 /* sin and cos of |d| <= TRIG_CELL / 2 by their series (Horner in d^2). */
@@ -43,22 +49,28 @@ static inline void trig_near(double d, double *s, double *c)
  * the cell is known without computing it, and the result is the same. */
 static inline void trig_sincos(trig_anchor *a, double x, double *s, double *c)
 {
-    double d = x - a->x0;
-    if (!(a->valid && fabs(d) < 0.5 * TRIG_CELL - 1e-9)) {
+    trig_cell *e = &a->cur;
+    double d = x - e->x0;
+    if (!(e->valid && fabs(d) < 0.5 * TRIG_CELL - 1e-9)) {
         double k = floor(x * (1.0 / TRIG_CELL) + 0.5);
-        if (!a->valid || k != a->k) {
-            a->k = k;
-            a->x0 = k * TRIG_CELL;
-            a->s0 = sin(a->x0);
-            a->c0 = cos(a->x0);
-            a->valid = 1;
+        if (!e->valid || k != e->k) {
+            trig_cell t = a->prev;
+            a->prev = a->cur;
+            if (!t.valid || t.k != k) {
+                t.k = k;
+                t.x0 = k * TRIG_CELL;
+                t.s0 = sin(t.x0);
+                t.c0 = cos(t.x0);
+                t.valid = 1;
+            }
+            a->cur = t;
         }
-        d = x - a->x0;
+        d = x - e->x0;
     }
     double sd, cd;
     trig_near(d, &sd, &cd);
-    *s = a->s0 * cd + a->c0 * sd;
-    *c = a->c0 * cd - a->s0 * sd;
+    *s = e->s0 * cd + e->c0 * sd;
+    *c = e->c0 * cd - e->s0 * sd;
 }
 
 #endif
