@@ -125,6 +125,12 @@ typedef struct report_special {
 } report_special;
 /* The special points of o's output in param, in order; how many (at most max). */
 int report_specials(const report_out *o, const char *param, report_special *sp, int max);
+/* A continuation section's opening: its branch (capsule continue args on preset), the text
+ * intro followed by the branch's command in parentheses, and the branch's special points in
+ * param (at most max; how many in *n). Returns the branch's output. */
+const report_out *report_branch(report_ctx *c, FILE *f, const char *preset, const char *args,
+                                const char *intro, const char *param, report_special *sp, int max,
+                                int *n);
 /* The first of kind in sp[0..n-1] from index from, or -1. */
 int report_special_find(const report_special *sp, int n, const char *kind, int from);
 /* "`capsule CMD`" of o, into buf; returns buf. */

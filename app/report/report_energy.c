@@ -41,8 +41,6 @@ int report_optimum(report_ctx *c, FILE *f)
         return -1;
     }
     char q[2][REPORT_CMD + 16];
-    report_q(q[0], sizeof q[0], o);
-    report_q(q[1], sizeof q[1], op);
     fprintf(f,
             "Ours: over both at once (the ranges of Figs. 3 and 8) the fastest stable forward "
             "motion with the rod above the horizontal is at ρ = %.4f, ν = %.4f, %.4g cm/s at a "
@@ -54,8 +52,8 @@ int report_optimum(report_ctx *c, FILE *f)
             "optimum; the least damping is the cheapest, since the damping takes nearly all "
             "of the input.\n\n"
             "Figure: pareto-rho-nu.png.\n\n",
-            r[0], n[0], v[0], cost, r[1], n[1], v[1], cheap_cost, r[2], n[2], v[2], q[0], pv, pc,
-            q[1]);
+            r[0], n[0], v[0], cost, r[1], n[1], v[1], cheap_cost, r[2], n[2], v[2],
+            report_q(q[0], sizeof q[0], o), pv, pc, report_q(q[1], sizeof q[1], op));
     char ours[200];
     snprintf(ours, sizeof ours, "ρ = %.4f, ν = %.4f: %.4g cm/s (%.4g at the paper's point)", r[0],
              n[0], v[0], pv);

@@ -284,6 +284,17 @@ int report_specials(const report_out *o, const char *param, report_special *sp, 
     return n;
 }
 
+const report_out *report_branch(report_ctx *c, FILE *f, const char *preset, const char *args,
+                                const char *intro, const char *param, report_special *sp, int max,
+                                int *n)
+{
+    const report_out *cont = report_exec(c, "continue", preset, "%s", args);
+    char q[REPORT_CMD + 16];
+    fprintf(f, "%s (%s).\n\n", intro, report_q(q, sizeof q, cont));
+    *n = report_specials(cont, param, sp, max);
+    return cont;
+}
+
 int report_special_find(const report_special *sp, int n, const char *kind, int from)
 {
     for (int i = from < 0 ? 0 : from; i < n; i++)

@@ -161,15 +161,14 @@ static int nu_optimum(report_ctx *c, const report_out *cont, const report_specia
 
 int report_nu(report_ctx *c, FILE *f)
 {
-    const report_out *cont = report_exec(c, "continue", "table2-ps2", NU_CONT);
-    char q[REPORT_CMD + 16];
-    fprintf(f,
-            "## Fig. 8: the viscosity sweep (Table 2 PS2, ρ = 0.9)\n\n"
-            "Our numbers come from the branch behind Fig. 8, followed from ν = 5.1 down to 0.01 "
-            "(%s).\n\n",
-            report_q(q, sizeof q, cont));
     report_special sp[16];
-    int n = report_specials(cont, "nu", sp, 16);
+    int n;
+    const report_out *cont =
+        report_branch(c, f, "table2-ps2", NU_CONT,
+                      "## Fig. 8: the viscosity sweep (Table 2 PS2, ρ = 0.9)\n\n"
+                      "Our numbers come from the branch behind Fig. 8, followed from ν = 5.1 "
+                      "down to 0.01",
+                      "nu", sp, 16, &n);
     if (n < 1) {
         report_failed(f, cont);
         return -1;

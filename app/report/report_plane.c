@@ -28,8 +28,6 @@ int report_plane(report_ctx *c, FILE *f)
     }
     report_scan(ly, 0, 1, " lambda1 %lf", &l1);
     char q[2][REPORT_CMD + 16];
-    report_q(q[0], sizeof q[0], o);
-    report_q(q[1], sizeof q[1], ly);
     fprintf(f,
             "## Mainly periodic? The largest Lyapunov exponent over the plane\n\n"
             "The paper: the motion is \"mainly periodic\" over the ranges of Figs. 3 and 8.\n\n"
@@ -37,12 +35,12 @@ int report_plane(report_ctx *c, FILE *f)
             "from the paper's start, the largest Lyapunov exponent is below −0.005 per τ "
             "(periodic) at %.1f%%, within 0.005 of zero at %.1f%%, above 0.005 (chaotic) at "
             "%.1f%%; the capsule lifts off at %.1f%% (%s). ",
-            cells, per, zero, chaos, stop, q[0]);
+            cells, per, zero, chaos, stop, report_q(q[0], sizeof q[0], o));
     if (isfinite(l1))
         fprintf(f,
                 "Chaos exists: at ρ = 0.542857, ν = 0.113878 the largest exponent is %+.3f "
                 "per τ (%s).\n\n",
-                l1, q[1]);
+                l1, report_q(q[1], sizeof q[1], ly));
     else
         fputs("\n\n", f);
     fprintf(f,

@@ -222,15 +222,14 @@ static int rho_zeros(report_ctx *c, FILE *f)
 
 int report_rho(report_ctx *c, FILE *f)
 {
-    const report_out *cont = report_exec(c, "continue", "table2-ps1", RHO_CONT);
-    char q[REPORT_CMD + 16];
-    fprintf(f,
-            "## Fig. 3: the elasticity sweep (Table 2 PS1, ν = 0.8)\n\n"
-            "Our numbers come from the branch of periodic orbits behind Fig. 3, followed in ρ "
-            "by continuation (%s).\n\n",
-            report_q(q, sizeof q, cont));
     report_special sp[NSP];
-    int n = report_specials(cont, "rho", sp, NSP);
+    int n;
+    const report_out *cont =
+        report_branch(c, f, "table2-ps1", RHO_CONT,
+                      "## Fig. 3: the elasticity sweep (Table 2 PS1, ν = 0.8)\n\n"
+                      "Our numbers come from the branch of periodic orbits behind Fig. 3, "
+                      "followed in ρ by continuation",
+                      "rho", sp, NSP, &n);
     if (n < 1) {
         report_failed(f, cont);
         return -1;

@@ -27,15 +27,14 @@ void tui_opts_sweep_rc(const tui_opts *o, run_config *rc)
 
 void tui_opts_sweep(const tui_opts *o, const tui_sweep_req *q, sweep_config *c)
 {
-    memset(c, 0, sizeof *c);
-    c->param = q->param;
-    c->from = q->from;
-    c->to = q->to;
-    c->steps = q->steps;
-    c->ic = q->ic;
-    c->direction = q->direction;
-    c->threads = o->threads;
-    c->attractors = 1; /* as capsule sweep always does */
+    *c = (sweep_config){.param = q->param,
+                        .from = q->from,
+                        .to = q->to,
+                        .steps = q->steps,
+                        .ic = q->ic,
+                        .direction = q->direction,
+                        .threads = o->threads,
+                        .attractors = 1}; /* as capsule sweep always does */
     tui_opts_sweep_rc(o, &c->run);
 }
 
