@@ -180,12 +180,7 @@ static int no_period(const capsule_params *p, const attractor_config *c, const s
     if (c->chaos_periods <= 0 || p->friction == FRICTION_SIGN)
         return CAP_OK;
     lyapunov_config lc;
-    lyapunov_config_default(&lc);
-    lc.transient = 0;
-    lc.periods = c->chaos_periods;
-    lc.opt = c->opt;
-    lc.cancel = c->cancel;
-    lc.cancel_user = c->cancel_user;
+    lyapunov_config_on(&lc, c->chaos_periods, &c->opt, c->cancel, c->cancel_user);
     double y0[4];
     memcpy(y0, s->final_state, sizeof y0);
     y0[2] = 0.0;

@@ -33,6 +33,17 @@ void lyapunov_config_default(lyapunov_config *c)
     sim_options_default(&c->opt);
 }
 
+void lyapunov_config_on(lyapunov_config *c, int periods, const sim_options *opt,
+                        int (*cancel)(void *user), void *cancel_user)
+{
+    lyapunov_config_default(c);
+    c->transient = 0;
+    c->periods = periods;
+    c->opt = *opt;
+    c->cancel = cancel;
+    c->cancel_user = cancel_user;
+}
+
 /* What the observer counts (slip-to-stick switches) and asks (the caller's cancel hook). */
 typedef struct watch {
     long sticks;

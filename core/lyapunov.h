@@ -28,6 +28,10 @@ typedef struct lyapunov_config {
 /* Defaults: 100 transient, 20 alignment and 1000 measured periods, 10 batches, default sim
  * options. */
 void lyapunov_config_default(lyapunov_config *c);
+/* The defaults for a state already on its attractor (the end of a run's transient): no
+ * transient, `periods` measured, integration opt and the cancel hook (may be NULL). */
+void lyapunov_config_on(lyapunov_config *c, int periods, const sim_options *opt,
+                        int (*cancel)(void *user), void *cancel_user);
 
 typedef struct lyapunov_result {
     int status;         /* CAP_OK, CAP_EINVAL (friction = sign, bad config) or a run's status */

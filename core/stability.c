@@ -40,12 +40,7 @@ int stability_columns(const capsule_params *p, const run_config *rc, const stead
             *max_multiplier = pow(f.mod[0], (double)s->period / f.period);
     }
     lyapunov_config lc;
-    lyapunov_config_default(&lc);
-    lc.transient = 0;
-    lc.periods = rc->periods;
-    lc.opt = rc->opt;
-    lc.cancel = cancel;
-    lc.cancel_user = cancel_user;
+    lyapunov_config_on(&lc, rc->periods, &rc->opt, cancel, cancel_user);
     lyapunov_result l;
     int st = lyapunov_run(p, &lc, y0, &l);
     if (st == CAP_CANCELLED) {
