@@ -13,9 +13,10 @@
 
 #include <math.h>
 
-int sim_rhs(void *vctx, double t, const double y[4], double dydt[4])
+/* The state's right-hand side, leaving in tr the sin and cos it took (theta's from the
+ * context's anchor, omega t's remembered for the stages that share a time). */
+static int state_rhs(sim_rhs_ctx *c, double t, const double y[4], double dydt[4], jacobian_trig *tr)
 {
-    sim_rhs_ctx *c = vctx;
     int ph = c->phase;
     if (c->p->friction == FRICTION_SIGN)
         ph = y[3] > 0 ? PHASE_FWD : y[3] < 0 ? PHASE_BWD : PHASE_STICK;
@@ -24,23 +25,29 @@ int sim_rhs(void *vctx, double t, const double y[4], double dydt[4])
         trig_sincos(c->wt, c->p->omega * t, &c->st, &c->ct);
         c->have_ct = 1;
     }
-    double s, co;
-    trig_sincos(c->th, y[0], &s, &co);
-    return model_rhs_sc(c->p, s, co, c->ct, y, ph, dydt);
+    tr->sw = c->st;
+    tr->cw = c->ct;
+    trig_sincos(c->th, y[0], &tr->s, &tr->c);
+    return model_rhs_sc(c->p, tr->s, tr->c, c->ct, y, ph, dydt);
+}
+
+int sim_rhs(void *vctx, double t, const double y[4], double dydt[4])
+{
+    jacobian_trig tr;
+    return state_rhs(vctx, t, y, dydt, &tr);
 }
 
 /* The variational right-hand side: the state's (the same bits as rhs), then J v for each
- * column v of Phi, J the reduced field's Jacobian with the step's damping side. */
+ * column v of Phi, J the reduced field's Jacobian with the step's damping side, from the
+ * state's own sin and cos. */
 int sim_rhs_var(void *vctx, double t, const double *y, double *dydt)
 {
     sim_rhs_ctx *c = vctx;
     double f[3], J[3][3];
-    int st = sim_rhs(vctx, t, y, dydt);
-    if (st == CAP_OK) { /* sin and cos as sim_rhs had them (the anchors give the same bits) */
-        jacobian_trig tr = {.sw = c->st, .cw = c->ct};
-        trig_sincos(c->th, y[0], &tr.s, &tr.c);
+    jacobian_trig tr;
+    int st = state_rhs(c, t, y, dydt, &tr);
+    if (st == CAP_OK)
         st = jacobian_field_trig(c->p, &tr, y, c->phase, c->damp, f, J, NULL);
-    }
     if (st != CAP_OK)
         return st;
     for (int j = 0; j < 3; j++) {

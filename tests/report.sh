@@ -5,7 +5,8 @@
 # (tests/report_nocmd.awk lists the paragraphs and table rows that give a number without one),
 # and the commands of the text (run, stability, lyapunov, info, continue, sweep, basins,
 # optimize), run alone, print every number the text gives just before them
-# (tests/report_pairs.awk pairs them, tests/report_has.awk compares to the precision written).
+# (tests/report_pairs.awk pairs them, tests/report_has.awk compares to the precision written;
+# tests/report_refs.awk is what both strip before they read numbers).
 # capsule run --eq36's shares agree with the CSV's own eq36_margin and phase columns. A bad
 # --preset is one error and exit 2, before any figure is made. A report from a preset whose
 # path has spaces in it (made beside the first, into a directory with a space and a quote in
@@ -67,7 +68,7 @@ words=$(wc -w <"$r")
 [ "$words" -lt 5000 ] || { echo "report: $words words"; fail=1; }
 grep -q "failed" "$r" && { echo "report: a computation failed: $(grep failed "$r" | head -1)"; fail=1; }
 # every number with its command
-awk -f "$t/report_nocmd.awk" "$r" >"$d/nocmd"
+awk -f "$t/report_refs.awk" -f "$t/report_nocmd.awk" "$r" >"$d/nocmd"
 [ -s "$d/nocmd" ] && { echo "report: numbers without a command:"; cat "$d/nocmd"; fail=1; }
 # the creep table: each row's command run alone prints its drift
 sed -n '/^| method | step | drift/,/^$/p' "$r" | sed '1,2d;/^$/d' >"$d/creep"
@@ -80,7 +81,7 @@ while IFS='|' read -r _ _ _ drift _ cmd _; do
     [ -z "$miss" ] || { echo "report: capsule $cmd does not print $drift"; fail=1; }
 done <"$d/creep"
 # the numbers the prose gives before the cheap commands, printed by those commands run alone
-awk -f "$t/report_pairs.awk" "$r" >"$d/pairs"
+awk -f "$t/report_refs.awk" -f "$t/report_pairs.awk" "$r" >"$d/pairs"
 checked=0
 tab=$(printf '\t')
 while IFS="$tab" read -r nums c1 c2 c3; do

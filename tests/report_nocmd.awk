@@ -2,15 +2,7 @@
 # (a section closed by a "Commands:" paragraph has its commands there).
 function strip(t) {
     gsub(/`[^`]*`/, " ", t)
-    gsub(/section "[^"]*"/, " ", t)
-    gsub(/π\/[0-9]+/, " ", t)
-    gsub(/fig[a-z0-9-]*\.(png|svg|pdf)/, " ", t)
-    gsub(/docs\/MODEL\.md [0-9.]+(-[0-9.]+)?(, [0-9.]+(-[0-9.]+)?)*/, " ", t)
-    gsub(/(Figs?|Eqs?|Sects?|Tables?)\.? [0-9]+(\.[0-9]+)*[a-z]?((-| and |, )[0-9]+[a-z]?)*/, " ", t)
-    gsub(/(PS|P)[0-9]+[+s−-]?/, " ", t)
-    gsub(/[A-Za-zθνρμλωτπΔ′_]+[0-9]+/, " ", t)
-    gsub(/[0-9]+-(cycle|period)/, " ", t)
-    return t
+    return strip_refs(t, "[A-Za-zθνρμλωτπΔ′_]+[0-9]+")
 }
 function flush(   i) {
     if (!covered)

@@ -2,14 +2,7 @@
 # ", " or "; "), the numbers of the text before it (since the paragraph's start or the group
 # before) and the commands: "N1 N2 ...<TAB>CMD1<TAB>CMD2".
 function strip(t) {
-    gsub(/section "[^"]*"/, " ", t)
-    gsub(/π\/[0-9]+/, " ", t)
-    gsub(/fig[a-z0-9-]*\.(png|svg|pdf)/, " ", t)
-    gsub(/docs\/MODEL\.md [0-9.]+(-[0-9.]+)?(, [0-9.]+(-[0-9.]+)?)*/, " ", t)
-    gsub(/(Figs?|Eqs?|Sects?|Tables?)\.? [0-9]+(\.[0-9]+)*[a-z]?((-| and |, )[0-9]+[a-z]?)*/, " ", t)
-    gsub(/(PS|P)[0-9]+[+s−-]?/, " ", t)
-    gsub(/[A-Za-zθνρμλωτπΔ′_|]+[0-9]+/, " ", t)
-    gsub(/[0-9]+-(cycle|period)/, " ", t)
+    t = strip_refs(t, "[A-Za-zθνρμλωτπΔ′_|]+[0-9]+")
     gsub(/−/, "-", t)
     return t
 }
