@@ -142,6 +142,13 @@ timeout 60 "$CAPSULE" figure time $short --size 400x300 -o so.png >>img.log 2>/d
     [ -L so.png ] && ok || bad "figure -o a link to /dev/stdout: $(file img.log)"
 ls -a /tmp | grep -q "capsule-stream.capsule-tmp.$$" && bad "a stream's temporary was left" || ok
 
+# the paper's Eq. 18 with an adaptive method: refused at once (it ground on for minutes at
+# tau < 1); with the paper's fixed step it runs
+expect eq18-adaptive 2 "needs a fixed-step method" run --set equations=eq18 --set friction=sign \
+    --transient 0 --periods 1
+expect eq18-fixed 0 "" run --set equations=eq18 --set friction=sign --method rk4 --transient 0 \
+    --periods 1
+
 # 22.8 two outputs on one file, an output on the preset being read: refused before the run
 expect same-png 2 "are the same file" basins --x rho:0.5:1:2 --y nu:1:2:2 --csv same.png \
     --png same.png $short

@@ -366,6 +366,16 @@ int cli_run_finish(cli_run *r)
         cli_error("%s", err);
         return -1;
     }
+    /* Eq. 18 as printed jumps with Sign(X') in every term: an adaptive step shrinks without
+     * end at the jumps (tens of millions of steps before tau = 1), so it is stepped with a
+     * fixed step, as the paper did */
+    const stepper_type *m = r->rc.opt.method ? r->rc.opt.method : &stepper_dop853;
+    if (r->p.equations == EQUATIONS_EQ18 && m->adaptive) {
+        cli_error("equations=eq18 (the paper's Eq. 18, with Sign(X')) needs a fixed-step method "
+                  "(--method euler-cromer or rk4), not %s",
+                  m->name);
+        return -1;
+    }
     cli_task_config(&r->rc, r->task, r->given, r->have_preset ? &r->ps : NULL, r->land);
     return 0;
 }
