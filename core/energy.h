@@ -32,7 +32,7 @@ typedef struct energy_acc {
 
 /* Nothing added yet. */
 void energy_init(energy_acc *a);
-/* Add [t0, t1], inside the last step s reported to on_step, by 8-point Gauss-Legendre on the
+/* Add [t0, t1], inside the last step s reported to on_step, by 4-point Gauss-Legendre on the
  * dense output (split where theta' changes sign when nu_+ != nu_-). Spans must follow on. */
 void energy_add(energy_acc *a, const sim *s, double t0, double t1);
 
