@@ -22,7 +22,7 @@ typedef struct map_axis {
 typedef struct map_config {
     map_axis x, y;
     int threads;    /* >= 1 */
-    int stability;  /* 1: also each point's max_multiplier and lyapunov_max (stability.h) */
+    int stability;  /* enum stability_mode: also each point's max_multiplier and lyapunov_max */
     int attractors; /* 1: also each point's attractor (attractor.h: its kind, P1+, ...) */
     run_config run;
     int x_spacing, y_spacing;      /* enum sweep_spacing of each axis (sweep.h): 0 evenly */

@@ -1,7 +1,8 @@
 /*
  * The two stability columns of a sweep or map point (stability.h): Newton's method on the
  * run's own period from its final state (a few variational periods when the run has settled),
- * then Benettin's method over as many periods as the run recorded (about 2.6 times their cost).
+ * then Benettin's method over as many periods as the run recorded (about 2.6 times their cost),
+ * or (STABILITY_FLOQUET, for a run with a period) the exponent its largest multiplier gives.
  * X is set to 0: it never enters the dynamics.
  */
 #include "stability.h"
@@ -13,8 +14,8 @@
 #include <string.h>
 
 int stability_columns(const capsule_params *p, const run_config *rc, const steady_summary *s,
-                      int (*cancel)(void *user), void *cancel_user, double *max_multiplier,
-                      double *lyapunov_max)
+                      int mode, int (*cancel)(void *user), void *cancel_user,
+                      double *max_multiplier, double *lyapunov_max)
 {
     *max_multiplier = *lyapunov_max = NAN;
     if (s->status != CAP_OK || p->friction == FRICTION_SIGN)
@@ -39,6 +40,10 @@ int stability_columns(const capsule_params *p, const run_config *rc, const stead
         if (st == CAP_OK)
             *max_multiplier = pow(f.mod[0], (double)s->period / f.period);
     }
+    if (mode == STABILITY_FLOQUET && s->period > 0 && *max_multiplier > 0) {
+        *lyapunov_max = log(*max_multiplier) / (s->period * params_period(p));
+        return CAP_OK;
+    }
     lyapunov_config lc;
     lyapunov_config_on(&lc, rc->periods, &rc->opt, cancel, cancel_user);
     lyapunov_result l;
@@ -58,7 +63,8 @@ int stability_point(const capsule_params *p, const run_config *rc, const steady_
 {
     int st = CAP_OK;
     if (stability)
-        st = stability_columns(p, rc, s, cancel, cancel_user, max_multiplier, lyapunov_max);
+        st = stability_columns(p, rc, s, stability, cancel, cancel_user, max_multiplier,
+                               lyapunov_max);
     if (st == CAP_OK && attractors) {
         attractor_config ac;
         attractor_config_default(&ac);

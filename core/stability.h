@@ -11,19 +11,29 @@
 #include "attractor.h"
 #include "params.h"
 
+/* How the largest exponent is measured (sweep_config.stability, map_config.stability). */
+enum stability_mode {
+    STABILITY_OFF = 0,
+    STABILITY_BENETTIN = 1, /* Benettin's method over rc->periods periods, for every run */
+    STABILITY_FLOQUET = 2   /* a run that found its period K: ln(max_multiplier) / (K T), the
+                             * exponent of a periodic orbit exactly (Benettin's over a finite
+                             * window approaches it); Benettin's for the others */
+};
+
 /*
  * From the run's final state s->final_state (a section tau = nT): *max_multiplier, the largest
  * modulus of the multipliers of the s->period-period map at the orbit found by Newton's method
  * (floquet.h; NAN when the run found no period or Newton does not converge), and
- * *lyapunov_max, the largest exponent per unit tau over rc->periods more periods (lyapunov.h;
- * NAN when that run stops). Both NAN for a run that stopped or friction = sign. cancel (may
+ * *lyapunov_max, the largest exponent per unit tau as mode says (enum stability_mode; NAN
+ * when Benettin's run stops). Both NAN for a run that stopped or friction = sign. cancel (may
  * be NULL) is asked after every step: non-zero stops with CAP_CANCELLED (both NAN); else CAP_OK.
  */
 int stability_columns(const capsule_params *p, const run_config *rc, const steady_summary *s,
-                      int (*cancel)(void *user), void *cancel_user, double *max_multiplier,
-                      double *lyapunov_max);
+                      int mode, int (*cancel)(void *user), void *cancel_user,
+                      double *max_multiplier, double *lyapunov_max);
 
-/* The columns a sweep or map point asks for after its run s: with `stability` the two above,
+/* The columns a sweep or map point asks for after its run s: with `stability` (a mode) the two
+ * above,
  * with `attractors` its attractor (attractor_brief_run with rc's integration, a landed run's rough
  * multipliers as attractor_brief_of); cancel as above.
  * CAP_OK or CAP_CANCELLED. */

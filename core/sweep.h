@@ -27,7 +27,7 @@ typedef struct sweep_config {
     int ic;         /* enum sweep_ic */
     int direction;  /* enum sweep_dir */
     int threads;    /* >= 1 */
-    int stability;  /* 1: also each point's max_multiplier and lyapunov_max (stability.h) */
+    int stability;  /* enum stability_mode: also each point's max_multiplier and lyapunov_max */
     int attractors; /* 1: also each point's attractor (attractor.h: its kind, P1+, ...) */
     run_config run;
     const runner_backend *backend; /* where the points run (runner.h); NULL: threads */

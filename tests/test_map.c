@@ -20,6 +20,7 @@
 #include "fig3d.h"
 #include "heatmap.h"
 #include "map.h"
+#include "stability.h"
 #include "status.h"
 
 static void config(map_config *c, int threads)
@@ -153,6 +154,52 @@ static void threads_do_not_change_results(void **state)
     map_result_free(&b);
 }
 
+/*
+ * The largest exponent of a periodic point from its multiplier (STABILITY_FLOQUET) against
+ * Benettin's method over the recorded periods (STABILITY_BENETTIN), the independent way: at
+ * every point with a period the two agree to Benettin's finite-window error, and are negative
+ * (the orbits are stable); where no period was found the two modes are the same computation.
+ */
+static void floquet_exponent_against_benettin(void **state)
+{
+    (void)state;
+    capsule_params p;
+    params_default(&p);
+    map_config cb, cf;
+    config(&cb, 2);
+    cb.x = (map_axis){params_find("rho"), 0.3, 1.2, 6};
+    cb.y = (map_axis){params_find("nu"), 0.05, 3.0, 5};
+    cb.run.transient = 100;
+    cb.run.periods = 100;
+    cb.run.converge = 1;
+    cb.run.land = 1;
+    cb.stability = STABILITY_BENETTIN;
+    cf = cb;
+    cf.stability = STABILITY_FLOQUET;
+    map_result b, f;
+    assert_int_equal(map_run(&p, &cb, &b, NULL, NULL), CAP_OK);
+    assert_int_equal(map_run(&p, &cf, &f, NULL, NULL), CAP_OK);
+    int periodic = 0;
+    for (int k = 0; k < 30; k++) {
+        const map_point *a = &b.pts[k], *c = &f.pts[k];
+        assert_int_equal(a->s.period, c->s.period);
+        assert_memory_equal(&a->max_multiplier, &c->max_multiplier, sizeof a->max_multiplier);
+        if (c->s.period > 0 && c->max_multiplier > 0) {
+            periodic++;
+            double lb = a->lyapunov_max, lf = c->lyapunov_max;
+            printf("rho %.3f nu %.3f: period %d |mu1| %.6f exponent %.6f, Benettin %.6f\n", c->x,
+                   c->y, c->s.period, c->max_multiplier, lf, lb);
+            assert_true(lf < 0);
+            assert_true(fabs(lf - lb) <= 0.05 * fabs(lf) + 2e-3);
+        } else {
+            assert_memory_equal(&a->lyapunov_max, &c->lyapunov_max, sizeof a->lyapunov_max);
+        }
+    }
+    assert_true(periodic >= 15);
+    map_result_free(&b);
+    map_result_free(&f);
+}
+
 static void bad_config_refused(void **state)
 {
     (void)state;
@@ -170,6 +217,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(threads_do_not_change_results),
+        cmocka_unit_test(floquet_exponent_against_benettin),
         cmocka_unit_test(bad_config_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

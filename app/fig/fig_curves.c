@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "curve_cli.h"
+#include "stability.h"
 #include "status.h"
 
 /* |average progression| below this, l per period, is no drift (a symmetric orbit's is ~1e-12) */
@@ -277,8 +278,9 @@ int fig_curves_draw(const fig_request *q, const map_result *mr, const curve_resu
     fig_caption(&q->r.p, &q->r.rc, q->x.param, q->y.param, cap, sizeof cap);
     snprintf(cap2, sizeof cap2,
              "%s; grid %d x %d; curves by two-parameter continuation from the branch in %s at "
-             "%s = %.4g",
-             cap, mr->nx, mr->ny, ex->symbol, ey->symbol, start2);
+             "%s = %.4g; exponent of a periodic cell ln|μ₁|/(KT) from its largest Floquet "
+             "multiplier, of the others by Benettin's method over %d periods",
+             cap, mr->nx, mr->ny, ex->symbol, ey->symbol, start2, q->r.rc.periods);
     plot_caption(f, cap2);
     double all = (double)mr->nx * (double)mr->ny / 100.0;
     snprintf(out->note, sizeof out->note,
@@ -321,7 +323,7 @@ int fig_curves(fig_request *q, fig_result *out)
     if (curve_cli_work_text(&r, &o, &co, msg, sizeof msg))
         return fig_fail(out, FIG_EUSAGE, "figure %s: %s", q->kind, msg);
     map_result mr;
-    int st = fig_map_of(q, 1, &mr, out);
+    int st = fig_map_of(q, STABILITY_FLOQUET, &mr, out);
     if (st != FIG_OK)
         return st;
     curve_result cr;

@@ -313,7 +313,8 @@ static const fig_kind kinds[] = {
      NULL},
     {"curves", fig_curves, FIG_GRID, 100, 100, FIG_PAGE_CM, 24, NULL, 0, 0, curves_specs,
      "the curves of capsule continue --param2 over the map of --x and --y: its regions\n"
-     "and largest Lyapunov exponent, codimension-two points marked",
+     "and largest Lyapunov exponent (a periodic cell's ln|mu1|/(K T)), codimension-two\n"
+     "points marked",
      NULL},
     {"phase3d", fig_phase3d, FIG_VALUES | FIG_3D, 30, 20, FIG_PAGE_CM, 9, fig_phase3d_size, -40, 22,
      phase3d_specs, "X' against X (less the steady drift) and tau, transient lighter (Figs. 5, 10)",

@@ -32,7 +32,9 @@ int report_plane(report_ctx *c, FILE *f)
             "## Mainly periodic? The largest Lyapunov exponent over the plane\n\n"
             "The paper: the motion is \"mainly periodic\" over the ranges of Figs. 3 and 8.\n\n"
             "Ours: over ρ in [0.05, 1.5] and ν in [0.01, 5.1] (ν evenly in log), %d cells, each "
-            "from the paper's start, the largest Lyapunov exponent is below −0.005 per τ "
+            "from the paper's start, the largest Lyapunov exponent (a periodic cell's from its "
+            "largest Floquet multiplier, ln|μ₁|/(KT); Benettin's method for the others) is "
+            "below −0.005 per τ "
             "(periodic) at %.1f%%, within 0.005 of zero at %.1f%%, above 0.005 (chaotic) at "
             "%.1f%%; the capsule lifts off at %.1f%% (%s). ",
             cells, per, zero, chaos, stop, report_q(q[0], sizeof q[0], o));
