@@ -99,7 +99,31 @@ typedef struct way {
     double before[4];
     long newton_evals;         /* rhs evaluations of every landing tried */
     const analysis_hint *hint; /* a warm start, until its landing has been tried */
+    /* a slow approach (docs/MODEL.md 5.2): tried once from farther out; the stable orbit a
+     * declined try found, tried again (from it) once star_need of the run's K-steps back
+     * from its newest point lie within LANDING_NEAR of it */
+    int slow_tried;
+    int star_on, star_n, star_need;
+    analysis_hint star;
 } way;
+
+/* The run's newest points, K-steps back, within LANDING_NEAR of the remembered orbit: at least
+ * w->star_need of them (at its own phase n = star_n mod K). */
+static int star_ready(const way *w, int n)
+{
+    int K = w->star.period;
+    if (!w->star_on || (n - w->star_n) % K != 0)
+        return 0;
+    int near = 0;
+    for (int i = w->nh - 1; i >= 0 && near < w->star_need; i -= K) {
+        const double *y = w->hist[i], *z = w->star.y;
+        double d = fmax(fabs(y[0] - z[0]), fmax(fabs(y[1] - z[1]), fabs(y[3] - z[3])));
+        if (!(d <= LANDING_NEAR))
+            break;
+        near++;
+    }
+    return near >= w->star_need;
+}
 
 static void way_push(way *w, const double y[4])
 {
@@ -140,11 +164,23 @@ static int try_land(sim *s, const run_config *rc, const converge *cv, way *w, in
      * first until a try is declined */
     const analysis_hint *h =
         w->allowed && w->hint && w->nh >= 2 * w->hint->period + 1 ? w->hint : NULL;
+    int star = !h && w->allowed && star_ready(w, n);
+    if (star)
+        h = &w->star;
     int K = h            ? h->period
             : w->allowed ? converge_smallest(cv, w->next_try, out->land_declined == 0)
                          : 0;
+    /* a slow approach, whose residual stays above next_try for long: once, from farther out,
+     * to find the orbit it approaches */
+    int slow = 0;
+    if (K < 1 && w->allowed && !w->slow_tried) {
+        int k = converge_smallest(cv, ANALYSIS_LAND_SLOW_FROM, 0);
+        slow = k >= 1 && cv->q_k[k] >= ANALYSIS_LAND_SLOW_Q;
+        K = slow ? k : 0;
+    }
     if (K < 1 || w->nh < 2 * K + 1)
         return CAP_OK;
+    w->slow_tried |= slow;
     w->hint = NULL;
     ask a = {rc, n * T};
     landing_config lc = {.K = K,
@@ -156,7 +192,8 @@ static int try_land(sim *s, const run_config *rc, const converge *cv, way *w, in
                          .drift_tol = 1e-9 / ANALYSIS_DRIFT_REL,
                          .drift_abs = 1e-12 / ANALYSIS_DRIFT_ABS,
                          .noise = ANALYSIS_LAND_NOISE * sim_opts(s)->tol,
-                         .max_iter = ANALYSIS_LAND_ITER,
+                         .max_iter = slow || star ? ANALYSIS_LAND_SLOW_ITER : ANALYSIS_LAND_ITER,
+                         .shrink = slow || star ? ANALYSIS_LAND_SLOW_SHRINK : 0,
                          .opt = *sim_opts(s),
                          .cancel = ask_cancel,
                          .cancel_user = &a};
@@ -176,6 +213,16 @@ static int try_land(sim *s, const run_config *rc, const converge *cv, way *w, in
         if (!h)
             w->next_try = ANALYSIS_LAND_BACKOFF * cv->res_k[K];
         w->allowed = out->land_tries < ANALYSIS_LAND_TRIES;
+        /* a stable orbit the run is not yet near enough (or not yet long enough) to judge:
+         * again from it once more of the run is near it */
+        w->star_on = out->land.status == CAP_OK && out->land.stable &&
+                     (v == LANDING_AWAY || v == LANDING_FARAWAY);
+        if (w->star_on) {
+            w->star_need = star ? 2 * w->star_need : 3;
+            w->star_n = n;
+            w->star.period = K;
+            memcpy(w->star.y, out->land.y, sizeof w->star.y);
+        }
         return CAP_OK;
     }
     w->n_before = n;

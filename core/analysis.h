@@ -73,6 +73,16 @@ typedef struct run_config {
 #define ANALYSIS_LAND_TRIES   6
 #define ANALYSIS_LAND_NEAR    1e-5
 #define ANALYSIS_LAND_NOISE   1e3
+/* A slow approach (contraction per cycle ANALYSIS_LAND_SLOW_Q or slower, its residual staying
+ * above ANALYSIS_LAND_FROM for long) is tried once its residual is below ANALYSIS_LAND_SLOW_FROM,
+ * with Newton's steps shrinking by ANALYSIS_LAND_SLOW_SHRINK (near a pitchfork, where I - M is
+ * nearly singular, they shrink by about 2/3) over up to ANALYSIS_LAND_SLOW_ITER evaluations;
+ * a stable orbit found that the run is not yet near is tried again, from it, once 3 of the
+ * run's cycles back are within LANDING_NEAR of it (then 6, 12, ...). */
+#define ANALYSIS_LAND_SLOW_FROM   5e-2
+#define ANALYSIS_LAND_SLOW_Q      0.9
+#define ANALYSIS_LAND_SLOW_SHRINK 0.8
+#define ANALYSIS_LAND_SLOW_ITER   12
 /* Newton's map evaluations at most this times the run's tolerance (a coarse_tol transient
  * hands its points over at its own, coarser one) */
 #define ANALYSIS_LAND_TOL 100.0

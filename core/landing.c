@@ -15,9 +15,6 @@
 #include <math.h>
 #include <string.h>
 
-/* points farther than this from y* (max norm over the reduced state) are not compared */
-#define LANDING_NEAR 5e-2
-
 const char *landing_verdict_name(int verdict)
 {
     static const char *names[] = {"ok", "newton", "unstable", "away", "faraway", "stopped"};
@@ -40,10 +37,11 @@ static double norm3(const double d[3])
  * The linear check over the history: each delta_{j-1} against M delta_j, and delta_0 against
  * M^J delta_J over the J K-steps back to the farthest point within LANDING_NEAR. A run that
  * stands still (heading elsewhere) moves by (1 - M^J) delta_J where the orbit's pull says it
- * should: over a history with |mu1|^J <= 1/2 the whole-history comparison tells the two apart
- * (bound (1 - |mu1|^J)/2), and each step needs only to follow M to LANDING_LINEAR; over a
- * shorter one every step must (bound (1 - |mu1|)/2). Returns 1 when the run follows; *worst
- * is the largest relative error seen.
+ * should: the whole-history comparison tells the two apart (bound (1 - |mu1|^J)/2, the errors
+ * the steps' own bound lets add up over a slow pull). Over a history with |mu1|^J <= 1/2 each
+ * step needs only to follow M to LANDING_LINEAR; over a shorter one every step must follow it
+ * to (1 - |mu1|)/2, within which each step brings the run closer. Returns 1 when the run
+ * follows; *worst is the largest relative error seen.
  */
 static int follows(const double MK[9], double mu1, const double (*hist)[4], int n, int K,
                    const double *ys, double noise, double *worst)
@@ -79,10 +77,8 @@ static int follows(const double MK[9], double mu1, const double (*hist)[4], int 
     double whole = norm3(v) / (a + noise / LANDING_LINEAR);
     *worst = fmax(*worst, whole);
     double pull = pow(mu1, J);
-    if (pull <= 0.5)
-        return step <= LANDING_LINEAR && whole <= fmin(LANDING_LINEAR, 0.5 * (1.0 - pull));
-    double eta = fmin(LANDING_LINEAR, 0.5 * (1.0 - mu1));
-    return step <= eta && whole <= eta;
+    double eta = pull <= 0.5 ? LANDING_LINEAR : fmin(LANDING_LINEAR, 0.5 * (1.0 - mu1));
+    return step <= eta && whole <= fmin(LANDING_LINEAR, 0.5 * (1.0 - pull));
 }
 
 /* The last evaluation's tolerance from the drift the ones before measured. */
@@ -124,7 +120,8 @@ static int newton(sim *s, const landing_config *c, double z[4], double M[9], dou
             return CAP_NOCONV;
         out->residual = fmax(fabs(z1[0] - z[0]), fmax(fabs(z1[1] - z[1]), fabs(z1[3] - z[3])));
         double step = norm3(dz);
-        if (!(fine ? step <= c->near : step < LANDING_SHRINK * prev))
+        double shrink = c->shrink > 0 ? c->shrink : LANDING_SHRINK;
+        if (!(fine ? step <= c->near : step < shrink * prev))
             return CAP_NOCONV;
         *m_off = chord ? *m_off + step : step;
         z[0] += dz[0];

@@ -10,10 +10,12 @@
  *   - Newton's steps shrank as they do near a regular fixed point (each under LANDING_SHRINK
  *     of the one before, the last under `near`), and y* is stable (every |multiplier| < 1);
  *   - the run's own points follow the linearisation about y*: with delta_j = P_{n-jK} - y*
- *     over the reduced state, every delta_{j-1} is M delta_j and delta_0 is M^J delta_J over
- *     the whole history, to eta |delta_j| plus the integration's noise, with eta =
- *     min(LANDING_LINEAR, (1 - |mu_1|)/2): a run heading anywhere else does not shrink its
- *     distance to y* by the factors M predicts, and within that margin the map contracts;
+ *     over the reduced state, every delta_{j-1} is M delta_j to eta |delta_j| plus the
+ *     integration's noise, with eta = min(LANDING_LINEAR, (1 - |mu_1|)/2) (LANDING_LINEAR alone
+ *     over a history along which M pulls by |mu_1|^J <= 1/2), and delta_0 is M^J delta_J over
+ *     the whole history to min(LANDING_LINEAR, (1 - |mu_1|^J)/2): a run heading anywhere else
+ *     does not shrink its distance to y* by the factors M predicts, and within that margin
+ *     the map contracts at every step;
  *   - the newest point is no farther from y* than LANDING_FAR times the detector's own
  *     estimate of its distance to the cycle it approaches.
  *
@@ -27,9 +29,11 @@
 #include "sim.h"
 
 /* the longest cycle, and the points of the run's history looked at (two cycles of it and more) */
-#define LANDING_MAX_K     32
-#define LANDING_HISTORY   72
-#define LANDING_LINEAR    0.2
+#define LANDING_MAX_K   32
+#define LANDING_HISTORY 72
+#define LANDING_LINEAR  0.2
+/* points farther than this from y* (max norm over the reduced state) are not compared */
+#define LANDING_NEAR      5e-2
 #define LANDING_FAR       8.0
 #define LANDING_SHRINK    0.5
 #define LANDING_TOL_FLOOR 1e-14
@@ -62,6 +66,8 @@ typedef struct landing_config {
                           * step above LANDING_EXACT is followed by a second */
     double noise;        /* distances below this are the integration's noise (absolute) */
     int max_iter;        /* Newton's map evaluations, the last one included */
+    double shrink;       /* each Newton step under this times the one before (0: LANDING_SHRINK;
+                          * a slow approach's near-singular I - M shrinks them by about 2/3) */
     sim_options opt;     /* Newton's integration, at the run's tolerance but for the last */
     int (*cancel)(void *user); /* asked after every step (NULL: never) */
     void *cancel_user;

@@ -384,7 +384,10 @@ static run_config brute_run(const run_config *rc, const outcome *a, double tol, 
  * n points of engine e against the brute force at tol 1e-14: the same attractor (basins: the
  * same orbit) and period, and for a periodic one the average within 1e-9 relative or 1e-12
  * absolute. Near zero (|avg| < 1e-3, where the absolute bound rules) the brute force's own
- * error is of that order too: there the bound is widened by its change from tol 1e-13.
+ * error is of that order too (thousands of periods at a tolerance near the rounding of the
+ * doubles): there the bound is widened by its change from tol 1e-13, and the average is held
+ * to the nearer of the two brute forces (at the pitchfork of PS1, a self-symmetric orbit whose
+ * average is 0 exactly: 7e-12 at tol 1e-14, 1.4e-12 at 1e-13).
  */
 static void check_engine(const engine *e, int n, uint64_t seed, tally *t)
 {
@@ -411,6 +414,8 @@ static void check_engine(const engine *e, int n, uint64_t seed, tally *t)
         for (int k = 0; same && e->run == basins_one && a.periodic && k < 3; k++)
             same = fabs(a.pt[k] - b.pt[k]) < 1e-6;
         double d = fabs(a.avg - b.avg);
+        if (slack > 0)
+            d = fmin(d, fabs(a.avg - b13.avg));
         int ok = same && (!a.periodic || d <= fmax(1e-9 * fabs(b.avg), 1e-12) + slack);
         t->points++;
         t->agree += ok;
