@@ -17,10 +17,10 @@ LDFLAGS += $(SAN)
 
 # OSMesa's headers are needed to build, its library only when a 3D figure is drawn: render/
 # gl3d_load.c opens it with dlopen, so no command links libOSMesa (and its libLLVM) at start-up.
-PKGS_RENDER := cairo osmesa
+PKGS_RENDER := cairo osmesa libpng
 PKGS_APP    := ncursesw inih
 RENDER_CFLAGS = $(shell pkg-config --cflags $(PKGS_RENDER) 2>/dev/null)
-RENDER_LIBS   = $(shell pkg-config --libs cairo 2>/dev/null) -ldl
+RENDER_LIBS   = $(shell pkg-config --libs cairo libpng 2>/dev/null) -ldl
 APP_CFLAGS    = $(shell pkg-config --cflags $(PKGS_APP) 2>/dev/null)
 APP_LIBS      = $(shell pkg-config --libs $(PKGS_APP) 2>/dev/null)
 CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka 2>/dev/null)
@@ -142,7 +142,7 @@ $(BUILD)/libcapsule.a: $(BUILD)/pic/capsule.o
 	ar rcs $@ $<
 lib: $(BUILD)/$(LIB_SO) $(BUILD)/libcapsule.a
 # capsule.pc for the PREFIX of make install; Requires.private: the libraries libcapsule.so uses
-PC_REQUIRES = $(foreach m,cairo inih,$(if $(shell readelf -d $(BUILD)/$(LIB_SO) | grep "NEEDED.*lib$(m)"),$(m)))
+PC_REQUIRES = $(foreach m,cairo png inih,$(if $(shell readelf -d $(BUILD)/$(LIB_SO) | grep "NEEDED.*lib$(m)"),$(subst png,libpng,$(m))))
 
 # The layering, checked on every build: includes (scripts/layers.sh reads them) and links (each
 # layer's archive whole, with only the layers below it: an upward call is an undefined symbol).

@@ -1,8 +1,8 @@
 /*
  * PNG files that carry their resolution. Cairo writes no pHYs chunk, so a viewer or a journal's
  * system takes a 2067 px wide figure for 72 or 96 dpi and prints it 55 cm wide. pngfile_write
- * lets Cairo encode the image into memory and writes it out with a pHYs chunk (pixels per metre,
- * the unit "metre") right after IHDR, where the PNG specification puts it.
+ * encodes the image with libpng, with a pHYs chunk (pixels per metre, the unit "metre") before
+ * the image data, where the PNG specification puts it, at a zlib level chosen for speed.
  */
 #ifndef CAPSULE_PNGFILE_H
 #define CAPSULE_PNGFILE_H
@@ -14,7 +14,7 @@
  * (CAIRO_STATUS_WRITE_ERROR when the file cannot be written). */
 cairo_status_t pngfile_write(cairo_surface_t *s, const char *path, double dpi);
 
-/* The CRC-32 of the PNG specification (ISO 3309) over n bytes. */
+/* The CRC-32 of the PNG specification (ISO 3309) over n bytes (the tests check chunks with it). */
 unsigned long pngfile_crc(const unsigned char *b, size_t n);
 
 #endif

@@ -18,11 +18,12 @@ command -v pkg-config >/dev/null 2>&1 || need="$need pkg-config"
 if command -v pkg-config >/dev/null 2>&1; then
     check_pc ncursesw libncurses-dev
     check_pc cairo libcairo2-dev
+    check_pc libpng libpng-dev
     check_pc osmesa libosmesa6-dev
     check_pc cmocka libcmocka-dev
     check_pc inih libinih-dev
 else
-    need="$need libncurses-dev libcairo2-dev libosmesa6-dev libcmocka-dev libinih-dev"
+    need="$need libncurses-dev libcairo2-dev libpng-dev libosmesa6-dev libcmocka-dev libinih-dev"
 fi
 [ -f /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf ] || need="$need fonts-dejavu-core"
 command -v tmux >/dev/null 2>&1 || need="$need tmux"
