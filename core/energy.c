@@ -9,9 +9,10 @@
  * state cannot split. On the dense output each step is one phase throughout and the integrands
  * are smooth inside it (F X' is m_s N X' while slipping and 0 stuck), so the rule is exact to
  * far below the dense output's own error (DOP853's 7th-order extension: about tol; 4 points
- * are exact for its degree-7 polynomial, and 8 changed W_in by 1e-11 relative); a step
+ * are exact for its degree-7 polynomial, and 8 changed W_in by 1e-11 relative; 2 on the cubic
+ * Hermite output of the fixed-step methods); a step
  * where theta' changes sign is split at its root when the damping changes side there. The
- * cost is the dense output's three extra stages and four evaluations of the forces per step,
+ * cost is the dense output's three extra stages and four (two) evaluations of the forces per step,
  * over the recorded window only, their sin and cos from the accumulator's anchors (trig.h).
  */
 #include "energy.h"
@@ -21,10 +22,13 @@
 #include <math.h>
 #include <string.h>
 
-/* Gauss-Legendre on [0, 1]: nodes 1/2 +- x_k / 2 with weights w_k / 2. */
-#define GL_HALF 2
-static const double gl_x[GL_HALF] = {0.33998104358485626480, 0.86113631159405257522};
-static const double gl_w[GL_HALF] = {0.65214515486254614263, 0.34785484513745385737};
+/* Gauss-Legendre on [0, 1]: nodes 1/2 +- x_k / 2 with weights w_k / 2; 4 points (exact to
+ * degree 7: DOP853's dense output) or, on a cubic Hermite dense output (the fixed-step
+ * methods), 2 (exact to degree 3). */
+static const double gl4_x[2] = {0.33998104358485626480, 0.86113631159405257522};
+static const double gl4_w[2] = {0.65214515486254614263, 0.34785484513745385737};
+static const double gl2_x[1] = {0.57735026918962576451};
+static const double gl2_w[1] = {1.0};
 
 void energy_init(energy_acc *a)
 {
@@ -62,10 +66,13 @@ static void add_node(energy_acc *a, const sim *s, double t, double wt)
 
 static void add_piece(energy_acc *a, const sim *s, double t0, double t1)
 {
-    double h = t1 - t0, m = 0.5 * (t0 + t1);
-    for (int k = 0; k < GL_HALF; k++) {
-        add_node(a, s, m - 0.5 * h * gl_x[k], 0.5 * h * gl_w[k]);
-        add_node(a, s, m + 0.5 * h * gl_x[k], 0.5 * h * gl_w[k]);
+    const stepper_type *m = sim_opts(s)->method;
+    int cubic = m && !m->dense, half = cubic ? 1 : 2;
+    const double *x = cubic ? gl2_x : gl4_x, *w = cubic ? gl2_w : gl4_w;
+    double h = t1 - t0, c = 0.5 * (t0 + t1);
+    for (int k = 0; k < half; k++) {
+        add_node(a, s, c - 0.5 * h * x[k], 0.5 * h * w[k]);
+        add_node(a, s, c + 0.5 * h * x[k], 0.5 * h * w[k]);
     }
 }
 
