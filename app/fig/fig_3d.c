@@ -166,7 +166,8 @@ int fig_surface(fig_request *q, fig_result *out)
              "between motions%s",
              cap, m.nx, m.ny, failed ? " (holes: runs that stopped)" : "",
              fig_window(&q->r.rc, win, sizeof win), cut ? "" : " (none here)");
-    snprintf(title, sizeof title, "average progression over %s and %s, fresh start at each point",
+    snprintf(title, sizeof title,
+             "average progression over %s and %s, each point from the initial state",
              params_info((size_t)q->x.param)->symbol, params_info((size_t)q->y.param)->symbol);
     fig3d_surface_spec sp = {
         z,         m.nx,    m.ny,  q->x.from, q->x.to,

@@ -237,9 +237,9 @@ int fig_progression_map(fig_request *q, fig_result *out)
     plot_title(pp, title);
     fig_caption(&q->r.p, &q->r.rc, q->x.param, q->y.param, cap, sizeof cap);
     snprintf(cap2, sizeof cap2,
-             "%s; a fresh start at each point of a %d x %d grid%s; %s; hatched: backward; the "
-             "zero contour also marks where neighbouring fresh starts land on a motion and its "
-             "mirror image",
+             "%s; each point of a %d x %d grid run from the initial state%s; %s; hatched: "
+             "backward; the zero contour also marks where neighbouring points, each from the "
+             "initial state, land on a motion and its mirror image",
              cap, mr.nx, mr.ny, ly || lx ? " (evenly in log on a log axis)" : "",
              fig_window(&q->r.rc, win, sizeof win));
     plot_caption(f, cap2);
