@@ -71,6 +71,29 @@ expect stale 0 "" run $short --csv x.csv
 # report: killed midway, report.md says it is incomplete
 timeout -s KILL 2 "$CAPSULE" report -o rep >/dev/null 2>&1
 grep -q "Incomplete" rep/report.md && ok || bad "a killed report left no incomplete index"
+# and its commands do not run on: a command started with CAPSULE_PARENT (as report starts them)
+# is sent SIGTERM when that parent dies, even by SIGKILL (app/cli/cli_out.c,
+# cli_die_with_parent). Here a 9 s map whose parent is killed 0.5 s in must end within 2 s.
+if [ -d /proc/self ]; then
+    sh -c 'CAPSULE_PARENT=$$ "$0" map --preset table2-ps1 --x rho:0.5:1.2:200 \
+        --y nu:0.01:5.1:200 --csv /dev/null >/dev/null 2>&1 & echo $! >kid.pid; wait' "$CAPSULE" &
+    parent=$!
+    sleep 0.5
+    kill -KILL "$parent"
+    wait "$parent" 2>/dev/null
+    kid=$(cat kid.pid)
+    i=0
+    while [ -n "$(tr -d '\0' 2>/dev/null <"/proc/$kid/cmdline")" ] && [ $i -lt 20 ]; do
+        sleep 0.1
+        i=$((i + 1))
+    done
+    if [ -n "$(tr -d '\0' 2>/dev/null <"/proc/$kid/cmdline")" ]; then
+        bad "a command whose report was killed ran on"
+        kill "$kid" 2>/dev/null
+    else
+        ok
+    fi
+fi
 
 # Time and memory:
 expect dt-no-advance 2 "is too small for tau up to" run --method rk4 --dt 1e-300

@@ -183,6 +183,13 @@ void cli_interrupt(int sig);
  * a closed pipe) is reported and turns an exit code rc of 0 into 1. Returns the exit code. */
 int cli_close_stdout(int rc);
 
+/* capsule report runs its commands as children with CAPSULE_PARENT_ENV=its pid. Such a child
+ * asks the kernel for SIGTERM when the report dies (Linux: PR_SET_PDEATHSIG; even a SIGKILL'd
+ * report leaves no child running on), or ends at once when the report is already gone; the
+ * variable is then cleared. Called first thing by main. */
+#define CAPSULE_PARENT_ENV "CAPSULE_PARENT"
+void cli_die_with_parent(void);
+
 /* Print "capsule: " + message + newline on stderr. */
 void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 

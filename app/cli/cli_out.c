@@ -15,9 +15,13 @@
 #include <errno.h>
 #include <math.h>
 #include <signal.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 
 static volatile sig_atomic_t interrupted;
 static struct sigaction old_int, old_term;
@@ -28,6 +32,24 @@ static void on_signal(int sig)
     interrupted = sig;
     /* a second signal takes the default action: the user insists */
     signal(sig, SIG_DFL);
+}
+
+void cli_die_with_parent(void)
+{
+    const char *e = getenv(CAPSULE_PARENT_ENV);
+    if (!e)
+        return;
+    char *end;
+    long parent = strtol(e, &end, 10);
+    unsetenv(CAPSULE_PARENT_ENV);
+    if (end == e || *end || parent <= 1)
+        return;
+#ifdef __linux__
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+#endif
+    /* the report died before the request took effect */
+    if ((long)getppid() != parent)
+        _exit(EXIT_FAIL);
 }
 
 static double now_s(void)

@@ -46,5 +46,6 @@ static int dispatch(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
+    cli_die_with_parent();
     return cli_close_stdout(dispatch(argc, argv));
 }

@@ -25,6 +25,26 @@
 
 extern char **environ;
 
+/* The children's environment: the report's, with CAPSULE_PARENT=its pid (main.c: a child
+ * whose report dies, even by SIGKILL, is sent SIGTERM); NULL when out of memory. */
+static char **child_env(char *own, size_t len)
+{
+    size_t n = 0;
+    while (environ[n])
+        n++;
+    char **env = malloc((n + 2) * sizeof *env);
+    if (!env)
+        return NULL;
+    size_t k = 0;
+    for (size_t i = 0; i < n; i++)
+        if (strncmp(environ[i], CAPSULE_PARENT_ENV "=", sizeof CAPSULE_PARENT_ENV) != 0)
+            env[k++] = environ[i];
+    snprintf(own, len, "%s=%ld", CAPSULE_PARENT_ENV, (long)getpid());
+    env[k++] = own;
+    env[k] = NULL;
+    return env;
+}
+
 /* Split a command line into words as a POSIX shell splits words of single quotes, backslashes
  * and plain characters (fig_spec_command's quoting); argv is argv0 and the words, NULL-ended,
  * all in one malloc'd block; the number of words, or -1. */
@@ -95,8 +115,11 @@ static int spawn_capture(mtx_t *spawn, const char *args, char **text, double *cp
     posix_spawn_file_actions_addclose(&fa, fd[0]);
     posix_spawn_file_actions_addclose(&fa, fd[1]);
     pid_t pid;
-    int e = posix_spawn(&pid, self, &fa, NULL, argv, environ);
+    char own[64];
+    char **env = child_env(own, sizeof own);
+    int e = posix_spawn(&pid, self, &fa, NULL, argv, env ? env : environ);
     posix_spawn_file_actions_destroy(&fa);
+    free(env);
     free(argv);
     close(fd[1]);
     mtx_unlock(spawn);
