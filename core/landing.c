@@ -97,8 +97,10 @@ static double fine_tol(const landing_config *c, double drift, double tol)
  * under c->near. The fine evaluation is a plain run taking the last monodromy for its step
  * (a chord step: its error is that monodromy's, about c->near, times the step, itself about
  * the distance of the coarse map's fixed point from the fine one's). Where a small drift
- * asked for a finer tolerance its absolute error matters: there the fine evaluation carries
- * the monodromy too, and a fine step above LANDING_EXACT is followed by a second one.
+ * asked for a finer tolerance its absolute error matters: there chord steps follow while a
+ * step is above LANDING_EXACT, up to LANDING_EXACT_STEPS fine evaluations (each shrinks the
+ * error by that monodromy's error over 1 - |mu1|; carrying the monodromy through the fine
+ * evaluations instead cost twice as much on the self-symmetric orbits of PS1).
  * CAP_OK with z the orbit, M the last monodromy and *m_off how far from z it was taken. */
 static int newton(sim *s, const landing_config *c, double z[4], double M[9], double *m_off,
                   landing_result *out)
@@ -111,7 +113,7 @@ static int newton(sim *s, const landing_config *c, double z[4], double M[9], dou
     double prev = HUGE_VAL, z1[4], dz[3], Mp[9];
     int fine = 0, exact = 0;
     for (int it = 0;; it++) {
-        int chord = fine && !exact; /* a plain evaluation: M stays the last one's */
+        int chord = fine; /* a plain evaluation: M stays the last one's */
         int st = floquet_map(s, &fc, c->tau0, z, z1, chord ? Mp : M);
         out->evaluations++;
         if (st == CAP_CANCELLED)
@@ -130,7 +132,7 @@ static int newton(sim *s, const landing_config *c, double z[4], double M[9], dou
         out->drift = (z1[2] - z[2]) / c->K;
         out->tol = sim_opts(s)->tol;
         out->event_tol = sim_opts(s)->event_tol;
-        if (fine && !(exact && fine == 1 && step > LANDING_EXACT))
+        if (fine && !(exact && fine < LANDING_EXACT_STEPS && step > LANDING_EXACT))
             return CAP_OK;
         if (fine) {
             fine++;
@@ -145,7 +147,7 @@ static int newton(sim *s, const landing_config *c, double z[4], double M[9], dou
             exact = o.tol < t && c->drift_tol * fabs(out->drift) < c->drift_abs;
             if (exact)
                 o.event_tol = fmin(o.event_tol > 0 ? o.event_tol : 1e-12, o.tol);
-            o.variational = exact;
+            o.variational = 0;
             sim_set_options(s, &o);
         } else if (it + 2 >= c->max_iter) {
             return CAP_NOCONV;

@@ -33,11 +33,12 @@
 #define LANDING_HISTORY 72
 #define LANDING_LINEAR  0.2
 /* points farther than this from y* (max norm over the reduced state) are not compared */
-#define LANDING_NEAR      5e-2
-#define LANDING_FAR       8.0
-#define LANDING_SHRINK    0.5
-#define LANDING_TOL_FLOOR 1e-14
-#define LANDING_EXACT     1e-9
+#define LANDING_NEAR        5e-2
+#define LANDING_FAR         8.0
+#define LANDING_SHRINK      0.5
+#define LANDING_TOL_FLOOR   1e-14
+#define LANDING_EXACT       1e-9
+#define LANDING_EXACT_STEPS 3
 
 /* Why an orbit was declined (or LANDING_OK). */
 enum landing_verdict {
@@ -63,7 +64,8 @@ typedef struct landing_config {
     double drift_tol;    /* or smaller: the drift measured times drift_tol, floored at drift_abs */
     double drift_abs;    /* (and at LANDING_TOL_FLOOR), where a small drift needs it; where the
                           * floor rules, events are located to that tolerance too and a fine
-                          * step above LANDING_EXACT is followed by a second */
+                          * step above LANDING_EXACT is followed by another chord step (up to
+                          * LANDING_EXACT_STEPS fine evaluations) */
     double noise;        /* distances below this are the integration's noise (absolute) */
     int max_iter;        /* Newton's map evaluations, the last one included */
     double shrink;       /* each Newton step under this times the one before (0: LANDING_SHRINK;
