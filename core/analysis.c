@@ -74,6 +74,12 @@ void analysis_brief(const steady_summary *s, steady_brief *b)
     b->energy = s->energy;
 }
 
+int analysis_brief_valid(const steady_brief *b)
+{
+    return b->status >= 0 && b->status <= CAP_EREMOTE && b->status != CAP_CANCELLED &&
+           b->period >= 0 && b->period <= ANALYSIS_MAX_PERIOD;
+}
+
 double analysis_cm_per_period(const capsule_params *p, double avg_l)
 {
     return avg_l * p->l * 100.0;
@@ -103,8 +109,8 @@ typedef struct way {
      * declined try found, tried again (from it) once star_need of the run's K-steps back
      * from its newest point lie within LANDING_NEAR of it */
     int slow_tried;
-    int star_on, star_n, star_need;
-    analysis_hint star;
+    int star_n, star_need;
+    analysis_hint star; /* period 0: none */
 } way;
 
 /* The run's newest points, K-steps back, within LANDING_NEAR of the remembered orbit: at least
@@ -112,13 +118,11 @@ typedef struct way {
 static int star_ready(const way *w, int n)
 {
     int K = w->star.period;
-    if (!w->star_on || (n - w->star_n) % K != 0)
+    if (K < 1 || (n - w->star_n) % K != 0)
         return 0;
     int near = 0;
     for (int i = w->nh - 1; i >= 0 && near < w->star_need; i -= K) {
-        const double *y = w->hist[i], *z = w->star.y;
-        double d = fmax(fabs(y[0] - z[0]), fmax(fabs(y[1] - z[1]), fabs(y[3] - z[3])));
-        if (!(d <= LANDING_NEAR))
+        if (!(landing_distance(w->hist[i], w->star.y) <= LANDING_NEAR))
             break;
         near++;
     }
@@ -215,9 +219,9 @@ static int try_land(sim *s, const run_config *rc, const converge *cv, way *w, in
         w->allowed = out->land_tries < ANALYSIS_LAND_TRIES;
         /* a stable orbit the run is not yet near enough (or not yet long enough) to judge:
          * again from it once more of the run is near it */
-        w->star_on = out->land.status == CAP_OK && out->land.stable &&
-                     (v == LANDING_AWAY || v == LANDING_FARAWAY);
-        if (w->star_on) {
+        w->star.period = 0;
+        if (out->land.status == CAP_OK && out->land.stable &&
+            (v == LANDING_AWAY || v == LANDING_FARAWAY)) {
             w->star_need = star ? 2 * w->star_need : 3;
             w->star_n = n;
             w->star.period = K;

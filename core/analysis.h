@@ -142,6 +142,8 @@ typedef struct steady_brief {
 
 /* The brief of a summary (every byte of b written, its padding zero). */
 void analysis_brief(const steady_summary *s, steady_brief *b);
+/* A brief from another process: 1 when its status is a run's and its period in range. */
+int analysis_brief_valid(const steady_brief *b);
 
 /*
  * Run from the parameters' initial state (or from y0 when not NULL) for transient + periods

@@ -438,6 +438,12 @@ void attractor_brief_of(const capsule_params *p, const sim_options *opt, const s
     attractor_brief_run(p, &c, s, b);
 }
 
+int attractor_brief_valid(const attractor_brief *b)
+{
+    return memchr(b->id, '\0', sizeof b->id) && b->cls >= ATTR_PERIODIC && b->cls <= ATTR_STOPPED &&
+           b->period >= 0 && b->period <= ATTRACTOR_MAX_PERIOD;
+}
+
 int attractor_brief_run(const capsule_params *p, const attractor_config *c, const steady_summary *s,
                         attractor_brief *b)
 {

@@ -78,8 +78,8 @@ typedef struct attractor_orbit {
     double lyapunov;       /* no period: the largest exponent per unit tau, NAN: not classed */
     double size;           /* the largest |theta|, |theta'|, |X'| along the orbit */
     double pts[ATTRACTOR_MAX_PERIOD][3]; /* (theta, theta', X') at tau = nT, pts[0] canonical */
-    double mirror[3];   /* -(theta, theta', X') at T/2 after pts[0]: on the mirror orbit */
-    char sequence[128]; /* the phases of one pass from pts[0]: "slip+, stick, slip+" */
+    double mirror[3];     /* -(theta, theta', X') at T/2 after pts[0]: on the mirror orbit */
+    char sequence[128];   /* the phases of one pass from pts[0]: "slip+, stick, slip+" */
     energy_period energy; /* per period of the pass along the orbit (docs/MODEL.md 3.0); the
                            * run's window for a run without an orbit (not valid: stopped) */
 } attractor_orbit;
@@ -141,5 +141,7 @@ void attractor_brief_of(const capsule_params *p, const sim_options *opt, const s
  * CAP_OK, or CAP_CANCELLED (b zeroed) when c's cancel stopped it. */
 int attractor_brief_run(const capsule_params *p, const attractor_config *c, const steady_summary *s,
                         attractor_brief *b);
+/* A brief from another process: 1 when its id is a string and its class and period in range. */
+int attractor_brief_valid(const attractor_brief *b);
 
 #endif

@@ -10,10 +10,10 @@
  * are smooth inside it (F X' is m_s N X' while slipping and 0 stuck), so the rule is exact to
  * far below the dense output's own error (DOP853's 7th-order extension: about tol; 4 points
  * are exact for its degree-7 polynomial, and 8 changed W_in by 1e-11 relative; 2 on the cubic
- * Hermite output of the fixed-step methods); a step
- * where theta' changes sign is split at its root when the damping changes side there. The
- * cost is the dense output's three extra stages and four (two) evaluations of the forces per step,
- * over the recorded window only, their sin and cos from the accumulator's anchors (trig.h).
+ * Hermite output of the fixed-step methods); a step where theta' changes sign is split at its
+ * root when the damping changes side there. The cost is the dense output's three extra stages
+ * and four (two) evaluations of the forces per step, over the recorded window only, their sin
+ * and cos from the accumulator's anchors (trig.h).
  */
 #include "energy.h"
 #include "model.h"

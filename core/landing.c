@@ -33,6 +33,13 @@ static double norm3(const double d[3])
     return fmax(fabs(d[0]), fmax(fabs(d[1]), fabs(d[2])));
 }
 
+double landing_distance(const double y[4], const double ys[4])
+{
+    double d[3];
+    reduced_delta(y, ys, d);
+    return norm3(d);
+}
+
 /*
  * The linear check over the history: each delta_{j-1} against M delta_j, and delta_0 against
  * M^J delta_J over the J K-steps back to the farthest point within LANDING_NEAR. A run that
@@ -192,9 +199,7 @@ int landing_try(const capsule_params *p, const landing_config *c, const double (
     memcpy(out->im, f.im, sizeof out->im);
     memcpy(out->mod, f.mod, sizeof out->mod);
     out->stable = f.stable;
-    double d0[3];
-    reduced_delta(hist[n - 1], out->y, d0);
-    out->distance = norm3(d0);
+    out->distance = landing_distance(hist[n - 1], out->y);
     int lin = follows(M, f.mod[0], hist, n, K, out->y, c->noise, &out->linear);
     if (!f.stable)
         return out->verdict = LANDING_UNSTABLE;

@@ -92,6 +92,10 @@ typedef struct landing_result {
     double linear;               /* worst error of the linear prediction, relative */
 } landing_result;
 
+/* The distance of y to ys over the reduced state (theta, theta', X'), max norm: the one
+ * LANDING_NEAR bounds. */
+double landing_distance(const double y[4], const double ys[4]);
+
 /* The name of a verdict ("ok", "newton", "unstable", "away", "faraway", "stopped"). */
 const char *landing_verdict_name(int verdict);
 

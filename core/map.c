@@ -78,11 +78,8 @@ static int item_unpack(void *user, size_t k, const unsigned char *buf, size_t le
     if (len != sizeof got)
         return CAP_EINVAL;
     memcpy(&got, buf, sizeof got);
-    const attractor_brief *a = &got.attractor;
-    if (got.x != pt->x || got.y != pt->y || got.s.status < 0 || got.s.status > CAP_EREMOTE ||
-        got.s.status == CAP_CANCELLED || got.s.period < 0 || got.s.period > ANALYSIS_MAX_PERIOD ||
-        !memchr(a->id, '\0', sizeof a->id) || a->cls < ATTR_PERIODIC || a->cls > ATTR_STOPPED ||
-        a->period < 0 || a->period > ATTRACTOR_MAX_PERIOD)
+    if (got.x != pt->x || got.y != pt->y || !analysis_brief_valid(&got.s) ||
+        !attractor_brief_valid(&got.attractor))
         return CAP_EINVAL;
     *pt = got;
     return CAP_OK;

@@ -33,10 +33,8 @@ int stability_columns(const capsule_params *p, const run_config *rc, const stead
                       double *max_multiplier, double *lyapunov_max);
 
 /* The columns a sweep or map point asks for after its run s: with `stability` (a mode) the two
- * above,
- * with `attractors` its attractor (attractor_brief_run with rc's integration, a landed run's rough
- * multipliers as attractor_brief_of); cancel as above.
- * CAP_OK or CAP_CANCELLED. */
+ * above, with `attractors` its attractor (attractor_brief_run with rc's integration, a landed
+ * run's rough multipliers as attractor_brief_of); cancel as above. CAP_OK or CAP_CANCELLED. */
 int stability_point(const capsule_params *p, const run_config *rc, const steady_summary *s,
                     int stability, int attractors, int (*cancel)(void *user), void *cancel_user,
                     double *max_multiplier, double *lyapunov_max, attractor_brief *b);

@@ -174,13 +174,9 @@ static size_t item_pack(void *user, size_t i, unsigned char *buf, size_t cap)
 /* A point from another process: the layout's own, with counts and names in range. */
 static int point_valid(const job *j, const sweep_point *got, const sweep_point *mine)
 {
-    const attractor_brief *a = &got->attractor;
     return got->value == mine->value && got->dir == mine->dir && got->done == 1 &&
-           got->npoincare >= 0 && got->npoincare <= j->c->run.periods && got->s.status >= 0 &&
-           got->s.status <= CAP_EREMOTE && got->s.status != CAP_CANCELLED && got->s.period >= 0 &&
-           got->s.period <= ANALYSIS_MAX_PERIOD && memchr(a->id, '\0', sizeof a->id) &&
-           a->cls >= ATTR_PERIODIC && a->cls <= ATTR_STOPPED && a->period >= 0 &&
-           a->period <= ATTRACTOR_MAX_PERIOD;
+           got->npoincare >= 0 && got->npoincare <= j->c->run.periods &&
+           analysis_brief_valid(&got->s) && attractor_brief_valid(&got->attractor);
 }
 
 static int item_unpack(void *user, size_t i, const unsigned char *buf, size_t len)

@@ -95,7 +95,7 @@ gl3d_scene *gl3d_new(int w, int h, int *st, char *err, size_t errlen)
 #ifdef __GLIBC__
     /* llvmpipe allocates and frees its scene's large blocks for every tile; kept in the heap
      * (blocks up to 32 MB, up to 128 MB free before it is trimmed) they are not faulted in
-     * again each time: a phase3d figure 0.90 -> 0.77 CPU s, 56k -> 39k page faults */
+     * again each time: a phase3d figure 0.90 -> 0.73 CPU s, 56k -> 39k page faults */
     mallopt(M_MMAP_THRESHOLD, 32 << 20);
     mallopt(M_TRIM_THRESHOLD, 128 << 20);
 #endif

@@ -34,25 +34,6 @@ static void write_rows(png_structp png, const unsigned char *data, int w, int h,
     }
 }
 
-/* s as an RGB24 image surface: itself, or a copy painted onto white (the caller destroys it). */
-static cairo_surface_t *rgb24_of(cairo_surface_t *s)
-{
-    if (cairo_surface_get_type(s) == CAIRO_SURFACE_TYPE_IMAGE &&
-        cairo_image_surface_get_format(s) == CAIRO_FORMAT_RGB24)
-        return cairo_surface_reference(s);
-    cairo_surface_t *src = cairo_surface_map_to_image(s, NULL);
-    int w = cairo_image_surface_get_width(src), h = cairo_image_surface_get_height(src);
-    cairo_surface_t *img = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
-    cairo_t *cr = cairo_create(img);
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_paint(cr);
-    cairo_set_source_surface(cr, src, 0, 0);
-    cairo_paint(cr);
-    cairo_destroy(cr);
-    cairo_surface_unmap_image(s, src);
-    return img;
-}
-
 /* libpng's errors end the encoding quietly (the caller says what failed), its warnings are
  * dropped. */
 static void png_fail(png_structp png, png_const_charp msg)
@@ -100,39 +81,24 @@ static int encode(FILE *f, const unsigned char *data, int w, int h, int stride, 
 
 cairo_status_t pngfile_write(cairo_surface_t *s, const char *path, double dpi)
 {
+    if (cairo_surface_get_type(s) != CAIRO_SURFACE_TYPE_IMAGE ||
+        cairo_image_surface_get_format(s) != CAIRO_FORMAT_RGB24)
+        return CAIRO_STATUS_INVALID_FORMAT;
     cairo_surface_flush(s);
-    cairo_surface_t *img = rgb24_of(s);
-    if (cairo_surface_status(img) != CAIRO_STATUS_SUCCESS) {
-        cairo_surface_destroy(img);
-        return CAIRO_STATUS_NO_MEMORY;
-    }
-    cairo_surface_flush(img);
-    int w = cairo_image_surface_get_width(img), h = cairo_image_surface_get_height(img);
-    const unsigned char *data = cairo_image_surface_get_data(img);
+    int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
+    const unsigned char *data = cairo_image_surface_get_data(s);
     unsigned char *row = w > 0 ? malloc(3 * (size_t)w) : NULL;
     cairo_status_t st = CAIRO_STATUS_NO_MEMORY;
     if (row && data) {
         FILE *f = fopen(path, "wb");
         st = CAIRO_STATUS_WRITE_ERROR;
         if (f) {
-            int ok = encode(f, data, w, h, cairo_image_surface_get_stride(img), row, dpi) == 0;
+            int ok = encode(f, data, w, h, cairo_image_surface_get_stride(s), row, dpi) == 0;
             ok &= fflush(f) == 0 && !ferror(f);
             ok &= fclose(f) == 0;
             st = ok ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
         }
     }
     free(row);
-    cairo_surface_destroy(img);
     return st;
-}
-
-unsigned long pngfile_crc(const unsigned char *b, size_t n)
-{
-    unsigned long c = 0xffffffffUL;
-    for (size_t i = 0; i < n; i++) {
-        c ^= b[i];
-        for (int k = 0; k < 8; k++)
-            c = (c & 1) ? 0xedb88320UL ^ (c >> 1) : c >> 1;
-    }
-    return c ^ 0xffffffffUL;
 }

@@ -8,13 +8,10 @@
 #define CAPSULE_PNGFILE_H
 
 #include <cairo.h>
-#include <stddef.h>
 
-/* Write image surface s to path as a PNG of dpi dots per inch (> 0); a cairo_status_t
- * (CAIRO_STATUS_WRITE_ERROR when the file cannot be written). */
+/* Write RGB24 image surface s (every figure's) to path as a PNG of dpi dots per inch (> 0); a
+ * cairo_status_t (CAIRO_STATUS_INVALID_FORMAT for another surface, CAIRO_STATUS_WRITE_ERROR when
+ * the file cannot be written). */
 cairo_status_t pngfile_write(cairo_surface_t *s, const char *path, double dpi);
-
-/* The CRC-32 of the PNG specification (ISO 3309) over n bytes (the tests check chunks with it). */
-unsigned long pngfile_crc(const unsigned char *b, size_t n);
 
 #endif

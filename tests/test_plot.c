@@ -194,6 +194,19 @@ static const char *find_bytes(const char *b, size_t n, const char *s, size_t k)
     return NULL;
 }
 
+/* The CRC-32 of the PNG specification (ISO 3309) over n bytes, bit by bit: the chunks'
+ * check, independent of the zlib libpng writes them with. */
+static unsigned long png_crc(const unsigned char *b, size_t n)
+{
+    unsigned long c = 0xffffffffUL;
+    for (size_t i = 0; i < n; i++) {
+        c ^= b[i];
+        for (int k = 0; k < 8; k++)
+            c = (c & 1) ? 0xedb88320UL ^ (c >> 1) : c >> 1;
+    }
+    return c ^ 0xffffffffUL;
+}
+
 static unsigned long be32(const unsigned char *p)
 {
     return ((unsigned long)p[0] << 24) | ((unsigned long)p[1] << 16) | ((unsigned long)p[2] << 8) |
@@ -216,7 +229,7 @@ static long png_ppm(const char *path)
             assert_int_equal(len, 9);
             assert_int_equal(be32(b + off + 8), be32(b + off + 12)); /* square pixels */
             assert_int_equal(b[off + 16], 1);                        /* per metre */
-            assert_int_equal(pngfile_crc(type, 13), be32(b + off + 17));
+            assert_int_equal(png_crc(type, 13), be32(b + off + 17));
             ppm = (long)be32(b + off + 8);
         }
         off += 12 + (long)len;
@@ -229,7 +242,7 @@ static void test_print_png(void **state)
 {
     (void)state;
     /* the CRC of the PNG specification: the standard check value */
-    assert_int_equal(pngfile_crc((const unsigned char *)"123456789", 9), 0xCBF43926UL);
+    assert_int_equal(png_crc((const unsigned char *)"123456789", 9), 0xCBF43926UL);
     char p[512], err[256];
     plot_figure *f = plot_new_print(8.5 * PLOT_PT_PER_CM, 6 * PLOT_PT_PER_CM, 300, 1, 1);
     assert_non_null(f);
